@@ -154,7 +154,7 @@ INSTANTIATE_TEST_SUITE_P(AllMeasuresTypesAndSizes, KernelMatchesReference,
                                                               SimilarityMeasure::Euclidean),
                                             ::testing::Values(SampleType::UInt8, SampleType::UInt16,
                                                               SampleType::Int16, SampleType::Float32),
-                                            ::testing::Values(1, 2, 5, 16), ::testing::Values(7, 164)),
+                                            ::testing::Values(1, 2, 5, 16), ::testing::Values(7, 20, 164)),
                          [](const auto& info) {
                              return measureName(std::get<0>(info.param)) + "_" +
                                     std::string(sampleTypeName(std::get<1>(info.param))) + "_" +
@@ -171,8 +171,11 @@ TEST(Classifier, EuclideanUnitNormMatchesReference) {
     const auto actual =
         SimilarityClassifier(SimilarityMeasure::Euclidean).classify(scene.cube, scene.references, settings);
     EXPECT_EQ(actual.labels, expected.labels);
-    for (std::size_t i = 0; i < actual.bestScore.size(); ++i)
-        if (!std::isnan(expected.bestScore[i])) EXPECT_NEAR(actual.bestScore[i], expected.bestScore[i], 1e-4);
+    for (std::size_t i = 0; i < actual.bestScore.size(); ++i) {
+        if (!std::isnan(expected.bestScore[i])) {
+            EXPECT_NEAR(actual.bestScore[i], expected.bestScore[i], 1e-4);
+        }
+    }
 }
 
 TEST(Classifier, ThresholdRejectsToUnknownAndPerClassOverridesApply) {

@@ -8,11 +8,22 @@
 // that row's accumulator; at the end a shuffle tree reduces the accumulators (8 in 24 vector operations).
 // Row counts are template parameters, so every pass does exactly the FMAs its classes need.
 
-typedef float FloatBlock __attribute__((vector_size(kBandBlock * sizeof(float))));
-typedef int IntBlock __attribute__((vector_size(kBandBlock * sizeof(int))));
-typedef unsigned char U8Block __attribute__((vector_size(kBandBlock)));
-typedef unsigned short U16Block __attribute__((vector_size(kBandBlock * 2)));
-typedef short I16Block __attribute__((vector_size(kBandBlock * 2)));
+// Lanes per vector: 16 with AVX-512, 8 with AVX2, 4 on baseline SSE2. Bands stay padded to kBandBlock (16),
+// a multiple of every lane count, so the reference rows are the same for all three. Wider blocks than the
+// registers made GCC spill nearly every accumulator (AVX2 ran 8x slower than AVX-512 before this).
+#if defined(__AVX512F__)
+constexpr int kLanes = 16;
+#elif defined(__AVX2__)
+constexpr int kLanes = 8;
+#else
+constexpr int kLanes = 4;
+#endif
+
+typedef float FloatBlock __attribute__((vector_size(kLanes * sizeof(float))));
+typedef int IntBlock __attribute__((vector_size(kLanes * sizeof(int))));
+typedef unsigned char U8Block __attribute__((vector_size(kLanes)));
+typedef unsigned short U16Block __attribute__((vector_size(kLanes * 2)));
+typedef short I16Block __attribute__((vector_size(kLanes * 2)));
 
 template <typename T>
 struct BlockOf;
@@ -53,21 +64,15 @@ inline FloatBlock loadBlock(const T* p) {
         }
         return (FloatBlock)_mm512_cvtepi32_ps(wide);
 #elif defined(__AVX2__)
-        __m256i lo, hi;
+        __m256i wide;
         if constexpr (sizeof(T) == 1) {
-            lo = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p)));
-            hi = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p + 8)));
+            wide = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p)));
         } else if constexpr (static_cast<T>(-1) > 0) {
-            lo = _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
-            hi = _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 8)));
+            wide = _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
         } else {
-            lo = _mm256_cvtepi16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
-            hi = _mm256_cvtepi16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 8)));
+            wide = _mm256_cvtepi16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
         }
-        const __m256 halves[2] = {_mm256_cvtepi32_ps(lo), _mm256_cvtepi32_ps(hi)};
-        FloatBlock v;
-        __builtin_memcpy(&v, halves, sizeof v);
-        return v;
+        return (FloatBlock)_mm256_cvtepi32_ps(wide);
 #else
         typename BlockOf<T>::type v;
         __builtin_memcpy(&v, p, sizeof v);
@@ -92,8 +97,8 @@ inline FloatBlock loadTail(const T* p, int count) {
         return (FloatBlock)_mm512_cvtepi32_ps(_mm512_cvtepi16_epi32(_mm256_maskz_loadu_epi16(mask, p)));
     }
 #endif
-    T tmp[kBandBlock];
-    for (int i = 0; i < kBandBlock; ++i) tmp[i] = i < count ? p[i] : T(0);
+    T tmp[kLanes];
+    for (int i = 0; i < kLanes; ++i) tmp[i] = i < count ? p[i] : T(0);
     return loadBlock(tmp);
 }
 
@@ -114,22 +119,74 @@ inline FloatBlock vectorLog(FloatBlock x) {
     return __builtin_convertvector(exponent, FloatBlock) * 0.693147181f + s * series;
 }
 
-// log(max(v, eps)) of uint8 samples from a 256-entry table: one gather instead of the series (AVX-512).
-inline FloatBlock tableLog(const unsigned char* p, bool partial, int count, const float* table) {
+// log(max(v, eps)) of uint8 samples. With AVX-512, without memory: an integer v in 1..255 is exactly
+// 2^e (1 + j/128) with j its float mantissa's top 7 bits, so log v = e ln 2 + log(1 + j/128), the second term
+// from a 128-entry table held in eight registers (four permutes and three blends: 2.2x faster than the
+// 16-lane gather on this machine's SID); v = 0 takes log eps. AVX2 gathers from the 256-entry table, baseline
+// reads it lane by lane.
 #if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__)
+struct ByteLogTable {
+    __m512 part[8];  // log(1 + j/128) for j = 0..127, 16 per register
+    __m512 logEps;
+};
+// From the 256-entry table by value: log(1 + j/128) = log(128 + j) - log 128.
+inline ByteLogTable makeByteLogTable(const float* byValue) {
+    ByteLogTable t;
+    float mantissaLogs[128];
+    for (int j = 0; j < 128; ++j) mantissaLogs[j] = byValue[128 + j] - byValue[128];
+    for (int i = 0; i < 8; ++i) t.part[i] = _mm512_loadu_ps(mantissaLogs + 16 * i);
+    t.logEps = _mm512_set1_ps(byValue[0]);
+    return t;
+}
+inline FloatBlock tableLog(const unsigned char* p, bool partial, int count, const ByteLogTable& t) {
     const __mmask16 mask =
         partial ? static_cast<__mmask16>((1u << count) - 1) : static_cast<__mmask16>(0xffff);
-    const __m512i index = _mm512_cvtepu8_epi32(_mm_maskz_loadu_epi8(mask, p));
-    return (FloatBlock)_mm512_mask_i32gather_ps(_mm512_setzero_ps(), mask, index, table, 4);
-#else
-    FloatBlock out = {};
-    for (int i = 0; i < (partial ? count : kBandBlock); ++i) out[i] = table[p[i]];
-    return out;
-#endif
+    const __m512i v = _mm512_cvtepu8_epi32(_mm_maskz_loadu_epi8(mask, p));
+    const __m512i bits = _mm512_castps_si512(_mm512_cvtepi32_ps(v));
+    const __m512i j = _mm512_and_si512(_mm512_srli_epi32(bits, 16), _mm512_set1_epi32(0x7f));
+    const __m512 exponent =
+        _mm512_cvtepi32_ps(_mm512_sub_epi32(_mm512_srli_epi32(bits, 23), _mm512_set1_epi32(127)));
+    const __m512 low = _mm512_permutex2var_ps(t.part[0], j, t.part[1]);  // j & 31 picks from 0..31
+    const __m512 mid1 = _mm512_permutex2var_ps(t.part[2], j, t.part[3]);
+    const __m512 mid2 = _mm512_permutex2var_ps(t.part[4], j, t.part[5]);
+    const __m512 high = _mm512_permutex2var_ps(t.part[6], j, t.part[7]);
+    const __mmask16 bit5 = _mm512_test_epi32_mask(j, _mm512_set1_epi32(32));
+    const __mmask16 bit6 = _mm512_test_epi32_mask(j, _mm512_set1_epi32(64));
+    const __m512 lower = _mm512_mask_blend_ps(bit5, low, mid1);
+    const __m512 upper = _mm512_mask_blend_ps(bit5, mid2, high);
+    const __m512 mantissaLog = _mm512_mask_blend_ps(bit6, lower, upper);
+    __m512 result = _mm512_fmadd_ps(exponent, _mm512_set1_ps(0.693147181f), mantissaLog);
+    const __mmask16 zero = _mm512_mask_cmpeq_epi32_mask(mask, v, _mm512_setzero_si512());
+    result = _mm512_mask_mov_ps(result, zero, t.logEps);
+    return (FloatBlock)_mm512_maskz_mov_ps(mask, result);
 }
+#else
+struct ByteLogTable {
+    const float* byValue;  // 256 entries
+};
+inline ByteLogTable makeByteLogTable(const float* byValue) {
+    return ByteLogTable{byValue};
+}
+inline FloatBlock tableLog(const unsigned char* p, bool partial, int count, const ByteLogTable& t) {
+    FloatBlock out = {};
+#if defined(__AVX2__)
+    if (!partial)
+        return (FloatBlock)_mm256_i32gather_ps(
+            t.byValue, _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p))), 4);
+#endif
+    for (int i = 0; i < (partial ? count : kLanes); ++i) out[i] = t.byValue[p[i]];
+    return out;
+}
+#endif
 
-// Sums of accumulators as the lanes of one block (lane i = sum of acc[i]); reduce8 handles up to 8 in 24
-// vector operations, reduce16 up to 16 in 45. Unused accumulators must be zero.
+// The sums of up to 16 accumulators, sums.lane[i] = sum of acc[i]'s lanes, by shuffle trees: with 16 lanes,
+// 8 accumulators in 24 vector operations and 16 in 45; narrower vectors reduce in groups of their lane count.
+// Unused accumulators must be zero.
+struct Sums {
+    float lane[16];
+};
+
+#if defined(__AVX512F__)
 template <typename V>
 inline V pairStep1(V a, V b) {
     return __builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19, 20, 21, 22, 23) +
@@ -151,19 +208,73 @@ inline V pairStep4(V a, V b) {
            __builtin_shufflevector(a, b, 1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31);
 }
 
-inline FloatBlock reduce8(const FloatBlock* acc) {
-    const FloatBlock l2a = pairStep2(pairStep1(acc[0], acc[1]), pairStep1(acc[2], acc[3]));
-    const FloatBlock l2b = pairStep2(pairStep1(acc[4], acc[5]), pairStep1(acc[6], acc[7]));
-    const FloatBlock l3 = pairStep3(l2a, l2b);
-    return pairStep4(l3, l3);  // lanes 0-7 (and 8-15 again)
+template <int kSlots>
+inline Sums reduceAccumulators(const FloatBlock* acc) {
+    FloatBlock result;
+    if constexpr (kSlots == 8) {
+        const FloatBlock l2a = pairStep2(pairStep1(acc[0], acc[1]), pairStep1(acc[2], acc[3]));
+        const FloatBlock l2b = pairStep2(pairStep1(acc[4], acc[5]), pairStep1(acc[6], acc[7]));
+        const FloatBlock l3 = pairStep3(l2a, l2b);
+        result = pairStep4(l3, l3);  // lanes 0-7 (and 8-15 again)
+    } else {
+        FloatBlock l2[4];
+        for (int i = 0; i < 4; ++i)
+            l2[i] =
+                pairStep2(pairStep1(acc[4 * i], acc[4 * i + 1]), pairStep1(acc[4 * i + 2], acc[4 * i + 3]));
+        result = pairStep4(pairStep3(l2[0], l2[1]), pairStep3(l2[2], l2[3]));
+    }
+    Sums sums;
+    __builtin_memcpy(sums.lane, &result, sizeof result);
+    return sums;
+}
+#elif defined(__AVX2__)
+// 8 lanes: three halving steps take 8 accumulators to one vector, lane i holding accumulator kOrder[i].
+template <typename V>
+inline V halveStep1(V a, V b) {
+    return __builtin_shufflevector(a, b, 0, 1, 2, 3, 8, 9, 10, 11) +
+           __builtin_shufflevector(a, b, 4, 5, 6, 7, 12, 13, 14, 15);
+}
+template <typename V>
+inline V halveStep2(V a, V b) {
+    return __builtin_shufflevector(a, b, 0, 1, 8, 9, 4, 5, 12, 13) +
+           __builtin_shufflevector(a, b, 2, 3, 10, 11, 6, 7, 14, 15);
+}
+template <typename V>
+inline V halveStep3(V a, V b) {
+    return __builtin_shufflevector(a, b, 0, 8, 2, 10, 4, 12, 6, 14) +
+           __builtin_shufflevector(a, b, 1, 9, 3, 11, 5, 13, 7, 15);
 }
 
-inline FloatBlock reduce16(const FloatBlock* acc) {
-    FloatBlock l2[4];
-    for (int i = 0; i < 4; ++i)
-        l2[i] = pairStep2(pairStep1(acc[4 * i], acc[4 * i + 1]), pairStep1(acc[4 * i + 2], acc[4 * i + 3]));
-    return pairStep4(pairStep3(l2[0], l2[1]), pairStep3(l2[2], l2[3]));
+template <int kSlots>
+inline Sums reduceAccumulators(const FloatBlock* acc) {
+    // Inputs in the order (0, 4, 2, 6, 1, 5, 3, 7) come out in lanes 0..7.
+    Sums sums;
+    for (int g = 0; g < kSlots; g += 8) {
+        const FloatBlock* a = acc + g;
+        const FloatBlock low = halveStep2(halveStep1(a[0], a[4]), halveStep1(a[2], a[6]));
+        const FloatBlock high = halveStep2(halveStep1(a[1], a[5]), halveStep1(a[3], a[7]));
+        const FloatBlock all = halveStep3(low, high);
+        __builtin_memcpy(sums.lane + g, &all, sizeof all);
+    }
+    return sums;
 }
+#else
+template <int kSlots>
+inline Sums reduceAccumulators(const FloatBlock* acc) {
+    Sums sums;
+    for (int g = 0; g < kSlots; g += 4) {
+        const FloatBlock* a = acc + g;
+        const FloatBlock ab =
+            __builtin_shufflevector(a[0], a[1], 0, 1, 4, 5) + __builtin_shufflevector(a[0], a[1], 2, 3, 6, 7);
+        const FloatBlock cd =
+            __builtin_shufflevector(a[2], a[3], 0, 1, 4, 5) + __builtin_shufflevector(a[2], a[3], 2, 3, 6, 7);
+        const FloatBlock all =
+            __builtin_shufflevector(ab, cd, 0, 2, 4, 6) + __builtin_shufflevector(ab, cd, 1, 3, 5, 7);
+        __builtin_memcpy(sums.lane + g, &all, sizeof all);
+    }
+    return sums;
+}
+#endif
 
 // How a pass treats the samples. kPlain (SAM, Euclidean): x, moments {sum x^2}. kCentred (SCM): x - x[0],
 // moments {sum, sum of squares, raw sum of squares}. kClipped (SID): c(x) = max(x, eps) dotted with the
@@ -173,8 +284,8 @@ inline FloatBlock reduce16(const FloatBlock* acc) {
 enum PassMode { kPlain, kPlainSum, kCentred, kClipped };
 
 // SID on uint8: samples are >= 0 integers, so c(x) = x but for zeros (eps, which changes sums by ~1e-12): the
-// clip, the tail mask and the raw sum of squares are dropped, and sum x tells all-zero pixels (it is 0 only for
-// them). Their logs come from a table.
+// clip, the tail mask and the raw sum of squares are dropped, and sum x tells all-zero pixels (it is 0 only
+// for them). Their logs come from a table.
 template <typename T, PassMode kMode>
 constexpr bool byteSid() {
     return kMode == kClipped && sizeof(T) == 1;
@@ -188,8 +299,8 @@ constexpr int momentCount() {
 // One pass over a pixel's blocks: kLin linear rows, kLog log rows (kClipped only), and with kMoments the
 // moment accumulators after them. Returns the sums as lanes [linear..., log..., moments...].
 template <typename T, PassMode kMode, int kLin, int kLog, bool kMoments>
-inline FloatBlock pixelPass(const T* pixel, int fullBlocks, int tail, const float* linRows,
-                            const float* logRows, int stride, FloatBlock tailMask, const float* logTable) {
+inline Sums pixelPass(const T* pixel, int fullBlocks, int tail, const float* linRows, const float* logRows,
+                      int stride, FloatBlock tailMask, const ByteLogTable& logTable) {
     constexpr int kAcc = kLin + kLog + (kMoments ? momentCount<T, kMode>() : 0);
     constexpr bool kByteSid = byteSid<T, kMode>();
     constexpr int kSlots = kAcc <= 8 ? 8 : 16;
@@ -201,7 +312,7 @@ inline FloatBlock pixelPass(const T* pixel, int fullBlocks, int tail, const floa
     const int blocks = fullBlocks + (tail ? 1 : 0);
     for (int k = 0; k < blocks; ++k) {
         const bool partial = k == fullBlocks;
-        FloatBlock x = partial ? loadTail(pixel + k * kBandBlock, tail) : loadBlock(pixel + k * kBandBlock);
+        FloatBlock x = partial ? loadTail(pixel + k * kLanes, tail) : loadBlock(pixel + k * kLanes);
         const FloatBlock raw = x;
         if (kMode == kClipped && !kByteSid) x = x > kSidEpsilon ? x : FloatBlock{} + kSidEpsilon;
         if (kMode == kCentred) x -= shift;
@@ -209,14 +320,14 @@ inline FloatBlock pixelPass(const T* pixel, int fullBlocks, int tail, const floa
         FloatBlock lx = {};
         if (kMode == kClipped && (kLog > 0 || kMoments)) {
             if constexpr (sizeof(T) == 1) {
-                lx = tableLog(reinterpret_cast<const unsigned char*>(pixel) + k * kBandBlock, partial, tail,
+                lx = tableLog(reinterpret_cast<const unsigned char*>(pixel) + k * kLanes, partial, tail,
                               logTable);
             } else {
                 lx = vectorLog(x > 0.0f ? x : FloatBlock{} + 1.0f);
                 if (partial) lx *= tailMask;
             }
         }
-        const float* wl = linRows + k * kBandBlock;
+        const float* wl = linRows + k * kLanes;
 #pragma GCC unroll 16
         for (int r = 0; r < kLin; ++r) {
             FloatBlock w;
@@ -224,7 +335,7 @@ inline FloatBlock pixelPass(const T* pixel, int fullBlocks, int tail, const floa
             acc[r] += x * w;
         }
         if (kLog > 0) {
-            const float* wg = logRows + k * kBandBlock;
+            const float* wg = logRows + k * kLanes;
 #pragma GCC unroll 16
             for (int r = 0; r < kLog; ++r) {
                 FloatBlock w;
@@ -250,34 +361,30 @@ inline FloatBlock pixelPass(const T* pixel, int fullBlocks, int tail, const floa
             }
         }
     }
-    if constexpr (kSlots == 8) {
-        return reduce8(acc);
-    } else {
-        return reduce16(acc);
-    }
+    return reduceAccumulators<kSlots>(acc);
 }
 
 // Writes the moments of a first pass into m[0..3] = sum, sum of squares, sum x log x, raw sum of squares.
 template <typename T, PassMode kMode>
-inline void storeMoments(FloatBlock sums, int at, double* m) {
+inline void storeMoments(const Sums& sums, int at, double* m) {
     if (kMode == kPlain) {
         m[0] = 0;
-        m[1] = m[3] = sums[at];
+        m[1] = m[3] = sums.lane[at];
         m[2] = 0;
     } else if (kMode == kPlainSum) {
-        m[0] = sums[at];
-        m[1] = m[3] = sums[at + 1];
+        m[0] = sums.lane[at];
+        m[1] = m[3] = sums.lane[at + 1];
         m[2] = 0;
     } else if (kMode == kCentred) {
-        m[0] = sums[at];
-        m[1] = sums[at + 1];
+        m[0] = sums.lane[at];
+        m[1] = sums.lane[at + 1];
         m[2] = 0;
-        m[3] = sums[at + 2];
+        m[3] = sums.lane[at + 2];
     } else {
-        m[0] = sums[at];
+        m[0] = sums.lane[at];
         m[1] = 0;
-        m[2] = sums[at + 1];
-        m[3] = byteSid<T, kMode>() ? sums[at] : sums[at + 2];
+        m[2] = sums.lane[at + 1];
+        m[3] = byteSid<T, kMode>() ? sums.lane[at] : sums.lane[at + 2];
     }
 }
 
@@ -286,30 +393,31 @@ inline void storeMoments(FloatBlock sums, int at, double* m) {
 // its linear and its log row.
 template <PassMode kMode>
 constexpr int classesPerPass() {
-    return kMode == kClipped ? 6 : 8;
+    // SID: 6 classes (12 rows + 2 moments in 16 accumulators) where there are 32 registers, 4 with 16.
+    return kMode == kClipped ? (kLanes == 16 ? 6 : 4) : 8;
 }
 
 template <typename T, PassMode kMode, int kClasses>
 inline void groupPass(bool first, const T* pixel, int fullBlocks, int tail, const float* linRows,
-                      const float* logRows, int stride, FloatBlock tailMask, const float* logTable,
+                      const float* logRows, int stride, FloatBlock tailMask, const ByteLogTable& logTable,
                       float* linOut, float* logOut, double* m) {
     constexpr int kLog = kMode == kClipped ? kClasses : 0;
-    FloatBlock sums;
+    Sums sums;
     if (first)
         sums = pixelPass<T, kMode, kClasses, kLog, true>(pixel, fullBlocks, tail, linRows, logRows, stride,
                                                          tailMask, logTable);
     else
         sums = pixelPass<T, kMode, kClasses, kLog, false>(pixel, fullBlocks, tail, linRows, logRows, stride,
                                                           tailMask, logTable);
-    for (int j = 0; j < kClasses; ++j) linOut[j] = sums[j];
-    for (int j = 0; j < kLog; ++j) logOut[j] = sums[kClasses + j];
+    for (int j = 0; j < kClasses; ++j) linOut[j] = sums.lane[j];
+    for (int j = 0; j < kLog; ++j) logOut[j] = sums.lane[kClasses + j];
     if (first) storeMoments<T, kMode>(sums, kClasses + kLog, m);
 }
 
 template <typename T, PassMode kMode>
 void groupPassFor(int classes, bool first, const T* pixel, int fullBlocks, int tail, const float* linRows,
-                  const float* logRows, int stride, FloatBlock tailMask, const float* logTable, float* linOut,
-                  float* logOut, double* m) {
+                  const float* logRows, int stride, FloatBlock tailMask, const ByteLogTable& logTable,
+                  float* linOut, float* logOut, double* m) {
 #define SPECTRAMAP_GROUP(n)                                                                                  \
     case n:                                                                                                  \
         groupPass<T, kMode, (n <= classesPerPass<kMode>() ? n : 1)>(first, pixel, fullBlocks, tail, linRows, \
@@ -333,14 +441,16 @@ void groupPassFor(int classes, bool first, const T* pixel, int fullBlocks, int t
 
 template <typename T, PassMode kMode>
 void runKernelMode(const DotKernelArgs& a) {
-    const int fullBlocks = a.bands / kBandBlock;
-    const int tail = a.bands % kBandBlock;
+    const int fullBlocks = a.bands / kLanes;
+    const int tail = a.bands % kLanes;
     const int classes = a.linearRowCount;
     const int rowsOut = a.linearRowCount + a.logRowCount;
     constexpr int kPerPass = classesPerPass<kMode>();
     FloatBlock tailMask;
-    for (int i = 0; i < kBandBlock; ++i) tailMask[i] = i < tail ? 1.0f : 0.0f;
+    for (int i = 0; i < kLanes; ++i) tailMask[i] = i < tail ? 1.0f : 0.0f;
     const T* pixel = static_cast<const T*>(a.pixels);
+    ByteLogTable byteLogs{};
+    if (byteSid<T, kMode>()) byteLogs = makeByteLogTable(a.logTable);
     for (std::size_t i = 0; i < a.pixelCount; ++i, pixel += a.bands) {
         float* out = a.dots + static_cast<std::size_t>(rowsOut) * i;
         double* m = a.moments + 4 * i;
@@ -349,7 +459,7 @@ void runKernelMode(const DotKernelArgs& a) {
             const std::size_t offset = static_cast<std::size_t>(c) * a.bandsPadded;
             groupPassFor<T, kMode>(n, c == 0, pixel, fullBlocks, tail, a.linearRows + offset,
                                    a.logRows ? a.logRows + offset : nullptr, a.bandsPadded, tailMask,
-                                   a.logTable, out + c, out + classes + c, m);
+                                   byteLogs, out + c, out + classes + c, m);
         }
     }
 }
