@@ -4,7 +4,7 @@ file(GLOB SPECTRAMAP_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 list(REMOVE_ITEM SPECTRAMAP_GUI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(spectramap_gui STATIC ${SPECTRAMAP_GUI_SOURCES})
 target_include_directories(spectramap_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(spectramap_gui PUBLIC spectramap_core Qt6::Widgets Qt6::Charts Qt6::Concurrent)
+target_link_libraries(spectramap_gui PUBLIC spectramap_core Qt6::Widgets Qt6::Charts Qt6::Svg Qt6::Concurrent)
 # The classification view lists the classifier plugins the registry finds in the build tree.
 foreach(plugin sam sid scm euclidean)
   if(TARGET spectramap_classifier_${plugin})

@@ -4,11 +4,13 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
 #include <QSignalBlocker>
 #include <QSlider>
+#include <QTabWidget>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -16,6 +18,7 @@
 #include <cmath>
 #include <map>
 
+#include "classthresholdtable.h"
 #include "plugin/pluginregistry.h"
 
 namespace spectramap::gui {
@@ -52,6 +55,46 @@ ClassificationPanel::ClassificationPanel(QWidget* parent) : QWidget(parent) {
     statusLabel_ = new QLabel(tr("No classification yet"), this);
     statusLabel_->setWordWrap(true);
 
+    classThresholds_ = new ClassThresholdTable(this);
+
+    minAreaSpin_ = new QDoubleSpinBox(this);
+    minAreaSpin_->setObjectName("minAreaSpin");
+    minAreaSpin_->setRange(0, 10000);
+    minAreaSpin_->setDecimals(3);
+    minAreaSpin_->setValue(0.1);
+    minAreaSpin_->setSuffix(tr(" m²"));
+    minAreaSpin_->setSpecialValueText(tr("off"));
+    minAreaSpin_->setKeyboardTracking(false);
+    minAreaSpin_->setToolTip(
+        tr("Regions smaller than this on the ground are absorbed by their neighbour "
+           "(the paper's size filter, Eq. 1)"));
+    approximationCombo_ = new QComboBox(this);
+    approximationCombo_->setObjectName("approximationCombo");
+    approximationCombo_->addItem(tr("Thickness (paper)"), 1);
+    approximationCombo_->addItem(tr("Douglas-Peucker"), 2);
+    approximationCombo_->addItem(tr("Exact pixel boundaries"), 0);
+    toleranceSpin_ = new QDoubleSpinBox(this);
+    toleranceSpin_->setObjectName("toleranceSpin");
+    toleranceSpin_->setRange(0.1, 200);
+    toleranceSpin_->setDecimals(1);
+    toleranceSpin_->setValue(2.0);
+    toleranceSpin_->setSuffix(tr(" px"));
+    toleranceSpin_->setKeyboardTracking(false);
+    toleranceSpin_->setToolTip(tr("The largest distance of a dropped vertex from the simplified boundary"));
+    exactPolygonsCheck_ = new QCheckBox(tr("Polygons before approximation"), this);
+    exactPolygonsCheck_->setObjectName("exactPolygonsCheck");
+    approxPolygonsCheck_ = new QCheckBox(tr("Polygons after approximation"), this);
+    approxPolygonsCheck_->setObjectName("approxPolygonsCheck");
+    approxPolygonsCheck_->setChecked(true);
+    heightSpin_ = new QDoubleSpinBox(this);
+    heightSpin_->setRange(0.1, 10000);
+    heightSpin_->setValue(40);
+    heightSpin_->setSuffix(tr(" m AGL"));
+    fovSpin_ = new QDoubleSpinBox(this);
+    fovSpin_->setRange(0.1, 179.9);
+    fovSpin_->setValue(35);
+    fovSpin_->setSuffix(tr(" °"));
+
     auto* thresholdRow = new QHBoxLayout;
     thresholdRow->addWidget(thresholdSlider_, 1);
     thresholdRow->addWidget(thresholdSpin_);
@@ -60,10 +103,28 @@ ClassificationPanel::ClassificationPanel(QWidget* parent) : QWidget(parent) {
     form->addRow(unitLabel_, thresholdRow);
     form->addRow(tr("Overlay opacity"), opacitySlider_);
     form->addRow(QString(), edgesCheck_);
+
+    auto* vectorForm = new QFormLayout;
+    vectorForm->addRow(tr("Minimum area"), minAreaSpin_);
+    vectorForm->addRow(tr("Approximation"), approximationCombo_);
+    vectorForm->addRow(tr("Thickness"), toleranceSpin_);
+    vectorForm->addRow(QString(), exactPolygonsCheck_);
+    vectorForm->addRow(QString(), approxPolygonsCheck_);
+    vectorForm->addRow(tr("Camera height"), heightSpin_);
+    vectorForm->addRow(tr("Field of view"), fovSpin_);
+    auto* vectorPage = new QWidget(this);
+    auto* vectorLayout = new QVBoxLayout(vectorPage);
+    vectorLayout->addLayout(vectorForm);
+    vectorLayout->addStretch();
+
+    auto* tabs = new QTabWidget(this);
+    tabs->setObjectName("classificationTabs");
+    tabs->addTab(legend_, tr("Legend"));
+    tabs->addTab(classThresholds_, tr("Per-class thresholds"));
+    tabs->addTab(vectorPage, tr("Polygons"));
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form);
-    layout->addWidget(new QLabel(tr("Legend"), this));
-    layout->addWidget(legend_, 1);
+    layout->addWidget(tabs, 1);
     layout->addWidget(statusLabel_);
 
     debounce_ = new QTimer(this);
@@ -79,6 +140,16 @@ ClassificationPanel::ClassificationPanel(QWidget* parent) : QWidget(parent) {
     connect(opacitySlider_, &QSlider::valueChanged, this,
             [this](int value) { emit opacityChanged(value / 100.0); });
     connect(edgesCheck_, &QCheckBox::toggled, this, &ClassificationPanel::edgesToggled);
+    connect(classThresholds_, &ClassThresholdTable::overridesChanged, this,
+            &ClassificationPanel::scheduleRun);
+    for (QDoubleSpinBox* spin : {minAreaSpin_, toleranceSpin_, heightSpin_, fovSpin_})
+        connect(spin, &QDoubleSpinBox::valueChanged, this, &ClassificationPanel::scheduleRun);
+    connect(approximationCombo_, &QComboBox::currentIndexChanged, this, [this] {
+        toleranceSpin_->setEnabled(approximation().has_value());
+        scheduleRun();
+    });
+    connect(exactPolygonsCheck_, &QCheckBox::toggled, this, &ClassificationPanel::polygonsToggled);
+    connect(approxPolygonsCheck_, &QCheckBox::toggled, this, &ClassificationPanel::polygonsToggled);
     setLegend({});
 }
 
@@ -131,6 +202,7 @@ void ClassificationPanel::classifierChanged() {
         thresholdSpin_->setValue(info.toDisplay(info.defaultValue));
     }
     syncSliderFromSpin();
+    classThresholds_->setThresholdInfo(thresholdInfo_, info.defaultValue);
     scheduleRun();
 }
 
@@ -166,7 +238,59 @@ bool ClassificationPanel::edgesShown() const {
     return edgesCheck_->isChecked();
 }
 
+std::map<int, double> ClassificationPanel::classThresholds() const {
+    return classThresholds_->overrides();
+}
+
+double ClassificationPanel::minAreaM2() const {
+    return minAreaSpin_->value();
+}
+
+std::optional<ApproximationMethod> ClassificationPanel::approximation() const {
+    switch (approximationCombo_->currentData().toInt()) {
+        case 1:
+            return ApproximationMethod::Thickness;
+        case 2:
+            return ApproximationMethod::DouglasPeucker;
+        default:
+            return std::nullopt;
+    }
+}
+
+double ClassificationPanel::tolerancePx() const {
+    return toleranceSpin_->value();
+}
+
+bool ClassificationPanel::exactPolygonsShown() const {
+    return exactPolygonsCheck_->isChecked();
+}
+
+bool ClassificationPanel::approximatedPolygonsShown() const {
+    return approxPolygonsCheck_->isChecked();
+}
+
+void ClassificationPanel::setFrameGeometry(std::optional<double> heightAglM, std::optional<double> fovDeg) {
+    const QSignalBlocker b1(heightSpin_), b2(fovSpin_);
+    if (heightAglM) heightSpin_->setValue(*heightAglM);
+    if (fovDeg) fovSpin_->setValue(*fovDeg);
+    heightSpin_->setReadOnly(heightAglM.has_value());
+    fovSpin_->setReadOnly(fovDeg.has_value());
+    const QString fromTelemetry = tr("From the flight's telemetry");
+    heightSpin_->setToolTip(heightAglM ? fromTelemetry
+                                       : tr("Camera height above ground, for the area filter"));
+    fovSpin_->setToolTip(fovDeg ? fromTelemetry : tr("Camera field of view, for the area filter"));
+}
+
+double ClassificationPanel::heightAglM() const {
+    return heightSpin_->value();
+}
+
+double ClassificationPanel::fovDeg() const {
+    return fovSpin_->value();
+}
+
 void ClassificationPanel::setLegend(const SpectralLibrary& library, const ClassificationResult* result) {
+    classThresholds_->setClasses(library);
     std::map<int, std::size_t> counts;
     if (result)
         for (std::uint16_t label : result->labels) ++counts[label];

@@ -4,11 +4,13 @@
 // into one runRequested() signal; the panel itself classifies nothing.
 #include <QWidget>
 
+#include <map>
 #include <optional>
 #include <string>
 
 #include "classify/spectralclassifier.h"
 #include "plugin/pluginmetadata.h"
+#include "segment/boundaryapproximation.h"
 #include "spectral/spectrallibrary.h"
 
 class QCheckBox;
@@ -18,12 +20,15 @@ class QLabel;
 class QListWidget;
 class QSlider;
 class QTimer;
+class QGroupBox;
 
 namespace spectramap {
 class PluginRegistry;
 }
 
 namespace spectramap::gui {
+
+class ClassThresholdTable;
 
 class ClassificationPanel : public QWidget {
     Q_OBJECT
@@ -41,6 +46,27 @@ class ClassificationPanel : public QWidget {
     double displayThreshold() const;
     double overlayOpacity() const;  // 0..1
     bool edgesShown() const;
+    // Per-class overrides: class id -> threshold in natural units.
+    std::map<int, double> classThresholds() const;
+    ClassThresholdTable* classThresholdTable() const { return classThresholds_; }
+
+    // Vectorizing the shown frame: the area filter (m^2 on the ground, 0 = off), the approximation
+    // (nullopt = exact pixel boundaries) and its tolerance, and which polygons to draw.
+    double minAreaM2() const;
+    std::optional<ApproximationMethod> approximation() const;
+    double tolerancePx() const;
+    bool exactPolygonsShown() const;
+    bool approximatedPolygonsShown() const;
+    // Height and field of view for the area filter: from the flight's telemetry when it has some (then the
+    // spin boxes show it read-only), else what the user enters for a lone cube.
+    void setFrameGeometry(std::optional<double> heightAglM, std::optional<double> fovDeg);
+    double heightAglM() const;
+    double fovDeg() const;
+    QDoubleSpinBox* minAreaSpinBox() const { return minAreaSpin_; }
+    QComboBox* approximationCombo() const { return approximationCombo_; }
+    QDoubleSpinBox* toleranceSpinBox() const { return toleranceSpin_; }
+    QCheckBox* exactPolygonsCheckBox() const { return exactPolygonsCheck_; }
+    QCheckBox* approximatedPolygonsCheckBox() const { return approxPolygonsCheck_; }
 
     // The legend: unknown first, then every class; with a result, the share of pixels of each.
     void setLegend(const SpectralLibrary& library, const ClassificationResult* result = nullptr);
@@ -61,6 +87,7 @@ class ClassificationPanel : public QWidget {
     void runRequested();
     void opacityChanged(double opacity);
     void edgesToggled(bool shown);
+    void polygonsToggled();
 
   private:
     void classifierChanged();
@@ -75,6 +102,14 @@ class ClassificationPanel : public QWidget {
     QSlider* thresholdSlider_ = nullptr;
     QSlider* opacitySlider_ = nullptr;
     QCheckBox* edgesCheck_ = nullptr;
+    ClassThresholdTable* classThresholds_ = nullptr;
+    QDoubleSpinBox* minAreaSpin_ = nullptr;
+    QComboBox* approximationCombo_ = nullptr;
+    QDoubleSpinBox* toleranceSpin_ = nullptr;
+    QCheckBox* exactPolygonsCheck_ = nullptr;
+    QCheckBox* approxPolygonsCheck_ = nullptr;
+    QDoubleSpinBox* heightSpin_ = nullptr;
+    QDoubleSpinBox* fovSpin_ = nullptr;
     QListWidget* legend_ = nullptr;
     QLabel* statusLabel_ = nullptr;
     QTimer* debounce_ = nullptr;

@@ -5,6 +5,7 @@
 #include "classify/libraryreferences.h"
 #include "plugin/pluginregistry.h"
 #include "segment/edgedetection.h"
+#include "segment/regionextraction.h"
 #include "util/feedback.h"
 
 namespace spectramap::gui {
@@ -59,6 +60,36 @@ void ClassificationWorker::onDone() {
     if (outcome.generation == generation_) emit finished(outcome);
 }
 
+void ClassificationWorker::vectorizeOutcome(const ClassificationRequest& request,
+                                            ClassificationOutcome& outcome) {
+    ClassificationResult& r = outcome.result;
+    RegionMap regions = extractRegions(r.labels.data(), r.width, r.height);
+    outcome.polygons.regions = regions.regionCount();
+    if (request.geometry && request.minAreaM2 > 0) {
+        const AreaFilterResult filtered = filterSmallRegions(regions, *request.geometry, request.minAreaM2);
+        outcome.polygons.regionsAbsorbed = filtered.regionsAbsorbed;
+        outcome.polygons.regions = filtered.regionsAfter;
+        // The overlay shows the filtered labels, so raster and polygons agree.
+        for (int y = 0; y < r.height; ++y) {
+            const std::uint16_t* row = regions.labels.ptr<std::uint16_t>(y);
+            std::copy(row, row + r.width, r.labels.begin() + static_cast<std::ptrdiff_t>(y) * r.width);
+        }
+    }
+    for (const Region& region : regions.toRegions()) {
+        outcome.polygons.verticesExact += region.polygon.vertexCount();
+        outcome.exactPolygons.push_back(region.polygon);
+    }
+    if (request.approximation) {
+        ApproximationOptions options;
+        options.method = *request.approximation;
+        options.tolerancePx = request.tolerancePx;
+        for (const Region& region : approximateRegions(regions, options)) {
+            outcome.polygons.verticesApproximated += region.polygon.vertexCount();
+            outcome.approximatedPolygons.push_back(region.polygon);
+        }
+    }
+}
+
 ClassificationOutcome ClassificationWorker::run(const PluginRegistry& registry,
                                                 const ClassificationRequest& request, Feedback* feedback) {
     ClassificationOutcome outcome;
@@ -66,11 +97,16 @@ ClassificationOutcome ClassificationWorker::run(const PluginRegistry& registry,
     try {
         if (!request.cube || request.cube->empty()) throw std::runtime_error("no cube");
         if (request.library.empty()) throw std::runtime_error("the library has no classes");
-        const std::vector<ClassReference> references = referencesForCube(request.library, *request.cube);
+        std::vector<ClassReference> references = referencesForCube(request.library, *request.cube);
+        for (ClassReference& ref : references) {
+            const auto own = request.classThresholds.find(ref.classId);
+            if (own != request.classThresholds.end()) ref.threshold = own->second;
+        }
         ClassifierSettings settings;
         settings.threshold = request.threshold;
         outcome.result = registry.createClassifier(request.classifierId)
                              ->classify(*request.cube, references, settings, feedback);
+        if (request.vectorize) vectorizeOutcome(request, outcome);
         outcome.edges.resize(outcome.result.labels.size());
         detectEdges(outcome.result.labels.data(), outcome.result.width, outcome.result.height,
                     outcome.edges.data());

@@ -6,10 +6,13 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "classify/spectralclassifier.h"
+#include "segment/areafilter.h"
+#include "segment/boundaryapproximation.h"
 #include "spectral/spectrallibrary.h"
 
 namespace spectramap {
@@ -23,14 +26,32 @@ struct ClassificationRequest {
     std::shared_ptr<const Cube> cube;
     SpectralLibrary library;  // a copy: the GUI may edit its own while this runs
     std::string classifierId;
-    double threshold = 0.0;  // in the classifier's natural unit
+    double threshold = 0.0;                 // in the classifier's natural unit
+    std::map<int, double> classThresholds;  // class id -> own threshold, natural unit
+    // Vectorizing: with a geometry and a positive minimum area the area filter runs; polygons are traced
+    // when `vectorize` is set, and approximated when `approximation` is.
+    bool vectorize = false;
+    std::optional<FrameGeometry> geometry;
+    double minAreaM2 = 0;
+    std::optional<ApproximationMethod> approximation;
+    double tolerancePx = 2.0;
+};
+
+struct PolygonSummary {
+    int regions = 0;
+    int regionsAbsorbed = 0;  // by the area filter
+    std::size_t verticesExact = 0;
+    std::size_t verticesApproximated = 0;
 };
 
 struct ClassificationOutcome {
     int generation = 0;
     std::shared_ptr<const Cube> cube;  // the cube the labels belong to
-    ClassificationResult result;
-    std::vector<std::uint8_t> edges;  // 255 on class boundaries, width * height
+    ClassificationResult result;       // labels after the area filter when it ran (raster and polygons agree)
+    std::vector<std::uint8_t> edges;   // 255 on class boundaries, width * height
+    std::vector<GridPolygon> exactPolygons;         // pixel-corner coordinates, with vectorize
+    std::vector<GridPolygon> approximatedPolygons;  // with an approximation
+    PolygonSummary polygons;
     // Mean spectrum and pixel count of every class that got pixels (for the spectral plot).
     std::map<int, std::vector<double>> classMeans;
     std::map<int, std::size_t> classPixelCounts;
@@ -57,6 +78,7 @@ class ClassificationWorker : public QObject {
     void finished(const spectramap::gui::ClassificationOutcome& outcome);
 
   private:
+    static void vectorizeOutcome(const ClassificationRequest& request, ClassificationOutcome& outcome);
     void startNext();
     void onDone();
 

@@ -1,5 +1,6 @@
 #include "imageview.h"
 
+#include <QGraphicsPathItem>
 #include <QGraphicsPixmapItem>
 #include <QMouseEvent>
 #include <QWheelEvent>
@@ -25,6 +26,37 @@ ImageView::ImageView(QWidget* parent) : QGraphicsView(parent) {
     edgeItem_->setTransformationMode(Qt::FastTransformation);
     edgeItem_->setZValue(2);
     edgeItem_->setVisible(false);
+    QPen exactPen(QColor(255, 255, 255, 220), 1);
+    exactPen.setCosmetic(true);  // one screen pixel wide at any zoom
+    exactItem_ = scene()->addPath(QPainterPath(), exactPen);
+    exactItem_->setZValue(3);
+    exactItem_->setVisible(false);
+    QPen approxPen(QColor(255, 215, 0), 1.5);
+    approxPen.setCosmetic(true);
+    approxItem_ = scene()->addPath(QPainterPath(), approxPen);
+    approxItem_->setZValue(4);
+}
+
+void ImageView::setPolygons(const QPainterPath& exact, const QPainterPath& approximated) {
+    exactItem_->setPath(exact);
+    approxItem_->setPath(approximated);
+}
+
+void ImageView::setPolygonsVisible(bool exact, bool approximated) {
+    exactItem_->setVisible(exact);
+    approxItem_->setVisible(approximated);
+}
+
+bool ImageView::exactPolygonsVisible() const {
+    return exactItem_->isVisible();
+}
+
+bool ImageView::approximatedPolygonsVisible() const {
+    return approxItem_->isVisible();
+}
+
+int ImageView::approximatedPolygonElementCount() const {
+    return approxItem_->path().elementCount();
 }
 
 void ImageView::setOverlay(const QImage& overlay) {

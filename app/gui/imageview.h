@@ -2,8 +2,10 @@
 // Shows an RGB image with zoom (wheel, fit) and pan (drag), and reports the image pixel under the mouse.
 #include <QGraphicsView>
 #include <QImage>
+#include <QPainterPath>
 
 class QGraphicsPixmapItem;
+class QGraphicsPathItem;
 
 namespace spectramap::gui {
 
@@ -21,6 +23,13 @@ class ImageView : public QGraphicsView {
     const QImage& overlay() const { return overlay_; }
     double overlayOpacity() const;
     bool edgesVisible() const;
+    // Region outlines in pixel-corner coordinates (pixel (x, y) covers [x, x+1] x [y, y+1]): exact ones thin
+    // and white, approximated ones yellow with their vertices marked.
+    void setPolygons(const QPainterPath& exact, const QPainterPath& approximated);
+    void setPolygonsVisible(bool exact, bool approximated);
+    bool exactPolygonsVisible() const;
+    bool approximatedPolygonsVisible() const;
+    int approximatedPolygonElementCount() const;
     void zoomToFit();
     double zoomFactor() const;
 
@@ -41,6 +50,8 @@ class ImageView : public QGraphicsView {
     QGraphicsPixmapItem* pixmapItem_ = nullptr;
     QGraphicsPixmapItem* overlayItem_ = nullptr;
     QGraphicsPixmapItem* edgeItem_ = nullptr;
+    QGraphicsPathItem* exactItem_ = nullptr;
+    QGraphicsPathItem* approxItem_ = nullptr;
 };
 
 }  // namespace spectramap::gui

@@ -35,4 +35,17 @@ QImage LabelOverlay::edgeImage(const std::vector<std::uint8_t>& edges, int width
     return image;
 }
 
+QPainterPath LabelOverlay::polygonPath(const std::vector<GridPolygon>& polygons) {
+    QPainterPath path;
+    for (const GridPolygon& polygon : polygons) {
+        for (const Ring& ring : polygon.rings) {
+            if (ring.size() < 3) continue;
+            path.moveTo(ring[0].x, ring[0].y);
+            for (std::size_t i = 1; i < ring.size(); ++i) path.lineTo(ring[i].x, ring[i].y);
+            path.closeSubpath();
+        }
+    }
+    return path;
+}
+
 }  // namespace spectramap::gui

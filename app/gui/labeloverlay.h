@@ -2,11 +2,13 @@
 // Turns a label image into pictures for the image view: class colours (unknown in black) and the edge image.
 #include <QColor>
 #include <QImage>
+#include <QPainterPath>
 
 #include <cstdint>
 #include <map>
 #include <vector>
 
+#include "segment/gridgeometry.h"
 #include "spectral/spectrallibrary.h"
 
 namespace spectramap::gui {
@@ -20,6 +22,8 @@ class LabelOverlay {
                              const std::map<int, QColor>& colours);
     // Edges (255) as opaque white, everything else transparent.
     static QImage edgeImage(const std::vector<std::uint8_t>& edges, int width, int height);
+    // Every ring of the polygons as one path, in pixel-corner coordinates (the image view's scene units).
+    static QPainterPath polygonPath(const std::vector<GridPolygon>& polygons);
 };
 
 }  // namespace spectramap::gui

@@ -4,29 +4,44 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
+#include <QDir>
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QHeaderView>
 #include <QLabel>
 #include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProgressDialog>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTabWidget>
+#include <QTableWidget>
 #include <QToolBar>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 #include <cmath>
 #include <cstring>
 
 #include "classificationpanel.h"
+#include "classify/classifierfactory.h"
 #include "cube/cubereader.h"
 #include "cube/falsergb.h"
+#include "exportdialog.h"
+#include "flightjob.h"
+#include "geo/cameramodel.h"
 #include "imageview.h"
 #include "labeloverlay.h"
+#include "librarydocument.h"
+#include "librarypanel.h"
+#include "mapcanvas.h"
 #include "plugin/pluginregistry.h"
 #include "pluginsdialog.h"
+#include "spectral/export/envispeclibwriter.h"
+#include "spectral/import/libraryimport.h"
 #include "spectral/libraryjson.h"
 #include "spectrumplot.h"
 #include "util/error.h"
@@ -54,8 +69,17 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
     : QMainWindow(parent), registry_(registry ? std::move(registry) : std::make_shared<PluginRegistry>()) {
     setWindowTitle(tr("Spectramap[*]"));
     setObjectName("MainWindow");
+    libraryDoc_ = new LibraryDocument(this);
     imageView_ = new ImageView(this);
-    setCentralWidget(imageView_);
+    mapCanvas_ = new MapCanvas(this);
+    centralTabs_ = new QTabWidget(this);
+    centralTabs_->setObjectName("CentralTabs");
+    centralTabs_->addTab(imageView_, tr("Frame"));
+    centralTabs_->addTab(mapCanvas_, tr("Map"));
+    setCentralWidget(centralTabs_);
+    flightJob_ = new FlightJob(registry_, this);
+    geoLabel_ = new QLabel(this);
+    statusBar()->addPermanentWidget(geoLabel_);
     wavelengthLabel_ = new QLabel(this);
     statusBar()->addPermanentWidget(wavelengthLabel_);
     pixelLabel_ = new QLabel(this);
@@ -77,6 +101,26 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
             &ImageView::setOverlayOpacity);
     connect(classificationPanel_, &ClassificationPanel::edgesToggled, imageView_,
             &ImageView::setEdgesVisible);
+    connect(classificationPanel_, &ClassificationPanel::polygonsToggled, this, &MainWindow::updatePolygons);
+    connect(libraryDoc_, &LibraryDocument::changed, this, &MainWindow::libraryChanged);
+    connect(libraryDoc_, &LibraryDocument::modifiedChanged, this, [this] { updateTitle(); });
+    connect(mapCanvas_, &MapCanvas::featureSelected, this, &MainWindow::showFeature);
+    connect(mapCanvas_, &MapCanvas::mapPointHovered, this, &MainWindow::showMapPosition);
+    connect(flightJob_, &FlightJob::frameStarted, this, [this](int index, int total, int frameId) {
+        if (progressDialog_) {
+            progressDialog_->setMaximum(total);
+            progressDialog_->setValue(index);
+            progressDialog_->setLabelText(
+                tr("Processing frame %1 (%2 of %3)...").arg(frameId).arg(index + 1).arg(total));
+        }
+    });
+    connect(flightJob_, &FlightJob::frameDone, this, [this](int index, int total, const MapScene& scene) {
+        if (!flightJob_->isRunning()) return;  // arrived after the run's end: the final map is shown already
+        mapCanvas_->setScene(scene);
+        if (progressDialog_) progressDialog_->setValue(index + 1);
+        statusBar()->showMessage(tr("Processed %1 of %2 frames").arg(index + 1).arg(total));
+    });
+    connect(flightJob_, &FlightJob::finished, this, &MainWindow::processingDone);
     classificationPanel_->setRegistry(*registry_);
     imageView_->setOverlayOpacity(classificationPanel_->overlayOpacity());
     resize(1280, 800);
@@ -120,6 +164,16 @@ void MainWindow::buildMenus() {
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
 
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = libraryDoc_->undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    undo->setObjectName("undoAction");
+    QAction* redo = libraryDoc_->undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    redo->setObjectName("redoAction");
+    edit->addAction(undo);
+    edit->addAction(redo);
+
     QMenu* libraryMenu = menuBar()->addMenu(tr("&Library"));
     addClassAction_ =
         libraryMenu->addAction(tr("&Add Class from Pixel..."), this, [this] { addClassFromPickedPixel(); });
@@ -127,6 +181,33 @@ void MainWindow::buildMenus() {
     addClassAction_->setEnabled(false);
     QAction* pinAction =
         libraryMenu->addAction(tr("&Pin Pixel Spectrum"), this, [this] { spectrumPlot_->pinPixel(); });
+
+    libraryMenu->addSeparator();
+    libraryMenu->addAction(tr("&Import Classes..."), this, [this] {
+        const QString path = QFileDialog::getOpenFileName(
+            this, tr("Import library"), {},
+            tr("Spectral libraries (*.json *.sli *.hdr *.txt *.csv);;All files (*)"));
+        if (!path.isEmpty()) importLibrary(path);
+    });
+    libraryMenu->addAction(tr("&Export Library..."), this, [this] {
+        const QString path =
+            QFileDialog::getSaveFileName(this, tr("Export library"), QStringLiteral("library.json"),
+                                         tr("Spectramap library (*.json);;ENVI spectral library (*.sli)"));
+        if (!path.isEmpty()) exportLibrary(path);
+    });
+
+    QMenu* mapMenu = menuBar()->addMenu(tr("&Map"));
+    processAction_ = mapMenu->addAction(tr("&Process Flight"), this, [this] { processFlight(); });
+    processAction_->setToolTip(tr("Classify, vectorize, georeference and stitch every frame of the flight"));
+    processAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_P));
+    exportMapAction_ = mapMenu->addAction(tr("&Export Map..."), this, [this] {
+        const QString dir =
+            flight_ ? QString::fromStdString(flight_->file.parent_path().string()) : QDir::homePath();
+        if (auto choice = ExportDialog::ask(dir, QStringLiteral("map"), this)) exportMap(*choice);
+    });
+    exportMapAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    exportMapAction_->setEnabled(false);
+    mapMenu->addAction(tr("Zoom Map to &Fit"), this, [this] { mapCanvas_->zoomToFit(); });
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     view->addAction(tr("Zoom to &Fit"), this, [this] { imageView_->zoomToFit(); });
@@ -152,8 +233,14 @@ void MainWindow::buildMenus() {
     toolbar->addAction(openCubeAction);
     toolbar->addAction(saveAction);
     toolbar->addSeparator();
+    toolbar->addAction(undo);
+    toolbar->addAction(redo);
+    toolbar->addSeparator();
     toolbar->addAction(addClassAction_);
     toolbar->addAction(pinAction);
+    toolbar->addSeparator();
+    toolbar->addAction(processAction_);
+    toolbar->addAction(exportMapAction_);
 }
 
 void MainWindow::buildDocks() {
@@ -164,11 +251,36 @@ void MainWindow::buildDocks() {
     addDockWidget(Qt::LeftDockWidgetArea, frames);
     connect(frameList_, &QListWidget::currentRowChanged, this, &MainWindow::showFrame);
 
-    libraryList_ = new QListWidget(this);
+    libraryPanel_ = new LibraryPanel(libraryDoc_, this);
     auto* library = new QDockWidget(tr("Library"), this);
     library->setObjectName("LibraryDock");
-    library->setWidget(libraryList_);
+    library->setWidget(libraryPanel_);
     addDockWidget(Qt::LeftDockWidgetArea, library);
+    connect(libraryPanel_, &LibraryPanel::editFailed, this,
+            [this](const QString& message) { reportError(tr("Cannot edit the library"), message); });
+    connect(libraryPanel_, &LibraryPanel::importRequested, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(
+            this, tr("Import library"), {},
+            tr("Spectral libraries (*.json *.sli *.hdr *.txt *.csv);;All files (*)"));
+        if (!path.isEmpty()) importLibrary(path);
+    });
+    connect(libraryPanel_, &LibraryPanel::exportRequested, this, [this] {
+        const QString path =
+            QFileDialog::getSaveFileName(this, tr("Export library"), QStringLiteral("library.json"),
+                                         tr("Spectramap library (*.json);;ENVI spectral library (*.sli)"));
+        if (!path.isEmpty()) exportLibrary(path);
+    });
+
+    featureTable_ = new QTableWidget(0, 2, this);
+    featureTable_->setObjectName("FeatureTable");
+    featureTable_->setHorizontalHeaderLabels({tr("Attribute"), tr("Value")});
+    featureTable_->horizontalHeader()->setStretchLastSection(true);
+    featureTable_->verticalHeader()->hide();
+    featureTable_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    auto* feature = new QDockWidget(tr("Map Feature"), this);
+    feature->setObjectName("FeatureDock");
+    feature->setWidget(featureTable_);
+    addDockWidget(Qt::RightDockWidgetArea, feature);
 
     classificationPanel_ = new ClassificationPanel(this);
     auto* classification = new QDockWidget(tr("Classification"), this);
@@ -204,6 +316,8 @@ void MainWindow::showCube(Cube cube, const QString& title, const QString& path, 
     spectrumPlot_->setClassMeans({});
     imageView_->setOverlay({});
     imageView_->setEdges({});
+    imageView_->setPolygons({}, {});
+    updateFrameGeometry();
     statusBar()->showMessage(tr("%1: %2 x %3 px, %4 bands")
                                  .arg(title)
                                  .arg(cube_->width())
@@ -232,7 +346,7 @@ bool MainWindow::openFlight(const QString& path) {
         Flight flight = loadFlight(path.toStdString());
         flight_ = std::move(flight);
         setWindowTitle(tr("Spectramap - %1[*]").arg(QString::fromStdString(flight_->name)));
-        if (!flight_->library.empty() && library_.empty())
+        if (!flight_->library.empty() && library().empty())
             openLibrary(QString::fromStdString(flight_->resolve(flight_->library).string()));
         const QSignalBlocker blocker(frameList_);
         frameList_->clear();
@@ -255,9 +369,7 @@ bool MainWindow::openFlight(const QString& path) {
 
 bool MainWindow::openLibrary(const QString& path) {
     try {
-        library_ = loadLibraryJson(path.toStdString());
-        libraryPath_ = QFileInfo(path).absoluteFilePath();
-        libraryChanged(false);
+        libraryDoc_->reset(loadLibraryJson(path.toStdString()), QFileInfo(path).absoluteFilePath());
         addRecentFile(path);
         return true;
     } catch (const std::exception& e) {
@@ -268,9 +380,8 @@ bool MainWindow::openLibrary(const QString& path) {
 
 bool MainWindow::saveLibrary(const QString& path) {
     try {
-        saveLibraryJson(library_, path.toStdString());
-        libraryPath_ = QFileInfo(path).absoluteFilePath();
-        libraryModified_ = false;
+        saveLibraryJson(library(), path.toStdString());
+        libraryDoc_->markSaved(QFileInfo(path).absoluteFilePath());
         updateTitle();
         statusBar()->showMessage(tr("Library saved to %1").arg(path));
         addRecentFile(path);
@@ -281,8 +392,58 @@ bool MainWindow::saveLibrary(const QString& path) {
     }
 }
 
+bool MainWindow::importLibrary(const QString& path) {
+    try {
+        const SpectralLibrary imported = spectramap::importLibrary(path.toStdString());
+        const int added = libraryDoc_->addImported(imported, QFileInfo(path).fileName());
+        statusBar()->showMessage(tr("Imported %n class(es) from %1", nullptr, added).arg(path));
+        addRecentFile(path);
+        return added > 0;
+    } catch (const std::exception& e) {
+        reportError(tr("Cannot import library"), QString::fromStdString(e.what()));
+        return false;
+    }
+}
+
+bool MainWindow::exportLibrary(const QString& path) {
+    try {
+        if (path.endsWith(".sli", Qt::CaseInsensitive)) {
+            EnviLibraryExportOptions options;
+            if (cube_) {
+                options.wavelengthsNm = cube_->metadata().wavelengthsNm;
+                if (cube_->metadata().fwhmNm.size() == options.wavelengthsNm.size())
+                    options.fwhmNm = cube_->metadata().fwhmNm;
+            }
+            writeEnviSpectralLibrary(library(), path.toStdString(), options);
+        } else {
+            saveLibraryJson(library(), path.toStdString());
+        }
+        statusBar()->showMessage(tr("Library exported to %1").arg(path));
+        return true;
+    } catch (const std::exception& e) {
+        reportError(tr("Cannot export library"), QString::fromStdString(e.what()));
+        return false;
+    }
+}
+
+const SpectralLibrary& MainWindow::library() const {
+    return libraryDoc_->library();
+}
+
+bool MainWindow::isLibraryModified() const {
+    return libraryDoc_->isModified();
+}
+
+QString MainWindow::libraryPath() const {
+    return libraryDoc_->path();
+}
+
+QListWidget* MainWindow::libraryList() const {
+    return libraryPanel_->list();
+}
+
 bool MainWindow::saveLibraryWithDialog(bool askForPath) {
-    QString path = libraryPath_;
+    QString path = libraryPath();
     if (askForPath || path.isEmpty()) {
         path = QFileDialog::getSaveFileName(this, tr("Save library"),
                                             path.isEmpty() ? QStringLiteral("library.json") : path,
@@ -293,7 +454,7 @@ bool MainWindow::saveLibraryWithDialog(bool askForPath) {
 }
 
 bool MainWindow::maybeSaveLibrary() {
-    if (!libraryModified_ || !dialogsEnabled_) return true;
+    if (!isLibraryModified() || !dialogsEnabled_) return true;
     const auto answer = QMessageBox::warning(
         this, tr("Unsaved library"), tr("The spectral library has unsaved changes. Save them?"),
         QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
@@ -303,6 +464,15 @@ bool MainWindow::maybeSaveLibrary() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+    if (isProcessing()) {
+        if (dialogsEnabled_ &&
+            QMessageBox::question(this, tr("Processing"),
+                                  tr("A flight is being processed. Stop it and quit?")) != QMessageBox::Yes) {
+            event->ignore();
+            return;
+        }
+        cancelProcessing();
+    }
     if (maybeSaveLibrary())
         event->accept();
     else
@@ -310,7 +480,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 }
 
 void MainWindow::updateTitle() {
-    setWindowModified(libraryModified_);
+    setWindowModified(isLibraryModified());
 }
 
 void MainWindow::showFrame(int row) {
@@ -325,23 +495,17 @@ void MainWindow::showFrame(int row) {
     }
 }
 
-void MainWindow::libraryChanged(bool modified) {
-    libraryModified_ = modified;
+void MainWindow::libraryChanged() {
     updateTitle();
-    refreshLibraryList();
-    classificationPanel_->setLegend(library_, classification_ ? &classification_->result : nullptr);
+    refreshLibraryCurves();
+    classificationPanel_->setLegend(library(), classification_ ? &classification_->result : nullptr);
+    updateOverlay();  // colours may have changed
     classificationPanel_->scheduleRun();
 }
 
-void MainWindow::refreshLibraryList() {
-    libraryList_->clear();
+void MainWindow::refreshLibraryCurves() {
     std::vector<SpectrumPlot::Curve> references;
-    for (const SpectralClass& cls : library_.classes()) {
-        QPixmap swatch(14, 14);
-        swatch.fill(toQColor(cls.colour));
-        auto* item = new QListWidgetItem(QIcon(swatch), QString::fromStdString(cls.name), libraryList_);
-        item->setToolTip(QString::fromStdString(cls.instanceLabel));
-        item->setData(Qt::UserRole, cls.id);
+    for (const SpectralClass& cls : library().classes()) {
         if (!cls.spectra.empty()) {
             SpectrumPlot::Curve curve;
             curve.name = QString::fromStdString(cls.name);
@@ -356,16 +520,40 @@ void MainWindow::refreshLibraryList() {
 
 void MainWindow::runClassification() {
     if (!cube_) return;
-    if (library_.empty()) {
+    if (library().empty()) {
         classificationPanel_->setStatus(tr("Open or build a library to classify"));
         return;
     }
     if (classificationPanel_->classifierId().empty()) return;
     ClassificationRequest request;
     request.cube = cube_;
-    request.library = library_;
+    request.library = library();
     request.classifierId = classificationPanel_->classifierId();
     request.threshold = classificationPanel_->threshold();
+    request.classThresholds = classificationPanel_->classThresholds();
+    request.vectorize = true;
+    request.minAreaM2 = classificationPanel_->minAreaM2();
+    request.approximation = classificationPanel_->approximation();
+    request.tolerancePx = classificationPanel_->tolerancePx();
+    const FlightFrame* frame = nullptr;
+    if (flight_)
+        for (const FlightFrame& f : flight_->frames)
+            if (f.id == frameId_) frame = &f;
+    try {
+        if (frame) {
+            const CameraModel camera = CameraModel::fromFlight(flight_->camera, frame->pose.fovDeg);
+            request.geometry = FrameGeometry{cube_->width(), cube_->height(), frame->pose.heightAglM,
+                                             camera.fovXDeg, camera.fovYDeg};
+        } else {
+            request.geometry =
+                FrameGeometry::square(cube_->width(), cube_->height(), classificationPanel_->heightAglM(),
+                                      classificationPanel_->fovDeg());
+        }
+        request.geometry->validate();
+    } catch (const std::exception& e) {
+        request.geometry.reset();  // no area filter for a frame without a usable geometry
+        classificationPanel_->setStatus(tr("No area filter: %1").arg(QString::fromStdString(e.what())));
+    }
     worker_->submit(std::move(request));
 }
 
@@ -378,7 +566,7 @@ void MainWindow::applyClassification(const ClassificationOutcome& outcome) {
         imageView_->setEdges({});
         classificationPanel_->setStatus(
             tr("Classification failed: %1").arg(QString::fromStdString(outcome.error)));
-        classificationPanel_->setLegend(library_);
+        classificationPanel_->setLegend(library());
         emit classificationUpdated();
         return;
     }
@@ -386,7 +574,7 @@ void MainWindow::applyClassification(const ClassificationOutcome& outcome) {
     updateOverlay();
     std::vector<SpectrumPlot::Curve> means;
     for (const auto& [label, mean] : outcome.classMeans) {
-        const SpectralClass* cls = library_.findById(label);
+        const SpectralClass* cls = library().findById(label);
         SpectrumPlot::Curve curve;
         curve.name = tr("Mean %1 (%2 px)")
                          .arg(cls ? QString::fromStdString(cls->name) : QString::number(label))
@@ -399,11 +587,19 @@ void MainWindow::applyClassification(const ClassificationOutcome& outcome) {
     spectrumPlot_->setClassMeans(std::move(means));
     const auto& labels = outcome.result.labels;
     const auto unknown = std::count(labels.begin(), labels.end(), std::uint16_t{0});
-    classificationPanel_->setLegend(library_, &classification_->result);
-    classificationPanel_->setStatus(tr("%1: %2 of %3 pixels unknown")
-                                        .arg(classificationPanel_->classifierCombo()->currentText())
-                                        .arg(unknown)
-                                        .arg(labels.size()));
+    classificationPanel_->setLegend(library(), &classification_->result);
+    QString status = tr("%1: %2 of %3 pixels unknown")
+                         .arg(classificationPanel_->classifierCombo()->currentText())
+                         .arg(unknown)
+                         .arg(labels.size());
+    const PolygonSummary& p = outcome.polygons;
+    status += tr("; %1 regions (%2 absorbed), %3 vertices")
+                  .arg(p.regions)
+                  .arg(p.regionsAbsorbed)
+                  .arg(p.verticesExact);
+    if (!outcome.approximatedPolygons.empty())
+        status += tr(" -> %1 after approximation").arg(p.verticesApproximated);
+    classificationPanel_->setStatus(status);
     emit classificationUpdated();
 }
 
@@ -411,9 +607,17 @@ void MainWindow::updateOverlay() {
     if (!classification_) return;
     const ClassificationResult& r = classification_->result;
     imageView_->setOverlay(
-        LabelOverlay::labelImage(r.labels, r.width, r.height, LabelOverlay::classColours(library_)));
+        LabelOverlay::labelImage(r.labels, r.width, r.height, LabelOverlay::classColours(library())));
     imageView_->setEdges(LabelOverlay::edgeImage(classification_->edges, r.width, r.height));
     imageView_->setEdgesVisible(classificationPanel_->edgesShown());
+    imageView_->setPolygons(LabelOverlay::polygonPath(classification_->exactPolygons),
+                            LabelOverlay::polygonPath(classification_->approximatedPolygons));
+    updatePolygons();
+}
+
+void MainWindow::updatePolygons() {
+    imageView_->setPolygonsVisible(classificationPanel_->exactPolygonsShown(),
+                                   classificationPanel_->approximatedPolygonsShown());
 }
 
 void MainWindow::showPixel(int x, int y) {
@@ -429,8 +633,8 @@ bool MainWindow::addClassFromPickedPixel() {
         reportError(tr("Add class"), tr("Click a pixel first"));
         return false;
     }
-    NewClassInfo suggestion{tr("Class %1").arg(library_.size() + 1),
-                            toQColor(paletteColour(static_cast<int>(library_.size()))), QString()};
+    NewClassInfo suggestion{tr("Class %1").arg(library().size() + 1),
+                            toQColor(paletteColour(static_cast<int>(library().size()))), QString()};
     const std::optional<NewClassInfo> info =
         classPrompt_ ? classPrompt_(suggestion) : AddClassDialog::ask(suggestion, this);
     if (!info) return false;
@@ -455,22 +659,21 @@ bool MainWindow::addClassFromPickedPixel(const NewClassInfo& info) {
     spectrum.provenance.y = picked_->y();
     SpectralClass cls;
     cls.name = info.name.trimmed().toStdString();
-    const QColor colour = info.colour.isValid() ? info.colour : toQColor(paletteColour(int(library_.size())));
+    const QColor colour =
+        info.colour.isValid() ? info.colour : toQColor(paletteColour(int(library().size())));
     cls.colour = Rgb8{static_cast<std::uint8_t>(colour.red()), static_cast<std::uint8_t>(colour.green()),
                       static_cast<std::uint8_t>(colour.blue())};
     cls.instanceLabel = info.instanceLabel.trimmed().toStdString();
     cls.spectra.push_back(std::move(spectrum));
+    const QString name = QString::fromStdString(cls.name);
     try {
-        const SpectralClass& added = library_.addClass(std::move(cls));
-        statusBar()->showMessage(tr("Added class \"%1\" from pixel (%2, %3)")
-                                     .arg(QString::fromStdString(added.name))
-                                     .arg(picked_->x())
-                                     .arg(picked_->y()));
+        libraryDoc_->addClass(std::move(cls), tr("Add class \"%1\"").arg(name));
+        statusBar()->showMessage(
+            tr("Added class \"%1\" from pixel (%2, %3)").arg(name).arg(picked_->x()).arg(picked_->y()));
     } catch (const std::exception& e) {
         reportError(tr("Cannot add class"), QString::fromStdString(e.what()));
         return false;
     }
-    libraryChanged(true);
     return true;
 }
 
@@ -509,6 +712,179 @@ void MainWindow::rebuildRecentMenu() {
             ->setToolTip(path);
     }
     recentMenu_->setEnabled(!recentMenu_->isEmpty());
+}
+
+namespace {
+std::optional<SimilarityMeasure> measureOfClassifier(const std::string& id) {
+    for (SimilarityMeasure m : {SimilarityMeasure::Sam, SimilarityMeasure::Sid, SimilarityMeasure::Scm,
+                                SimilarityMeasure::Euclidean})
+        if (PluginRegistry::classifierIdFor(m) == id) return m;
+    return std::nullopt;
+}
+}  // namespace
+
+bool MainWindow::processFlight() {
+    if (!flight_) {
+        reportError(tr("Process flight"), tr("Open a flight first (File > Open Flight)"));
+        return false;
+    }
+    if (library().empty()) {
+        reportError(tr("Process flight"),
+                    tr("The library has no classes: pick pixels or open a library first"));
+        return false;
+    }
+    if (isProcessing()) return false;
+    const std::optional<SimilarityMeasure> measure =
+        measureOfClassifier(classificationPanel_->classifierId());
+    if (!measure) {
+        reportError(tr("Process flight"),
+                    tr("Processing a flight needs one of the built-in measures (SAM, SID, "
+                       "SCM, Euclidean)"));
+        return false;
+    }
+    FlightJobRequest request;
+    request.flight = *flight_;
+    request.library = library();
+    request.options.measure = *measure;
+    request.options.threshold = classificationPanel_->threshold();
+    request.options.classThresholds = classificationPanel_->classThresholds();
+    request.options.minAreaM2 = classificationPanel_->minAreaM2();
+    request.options.approximation = classificationPanel_->approximation();
+    request.options.tolerancePx = classificationPanel_->tolerancePx();
+    request.options.keepGoing = true;  // a bad frame is reported, the rest still make the map
+    mapCanvas_->clear();
+    featureTable_->setRowCount(0);
+    centralTabs_->setCurrentWidget(mapCanvas_);
+    delete progressDialog_;
+    progressDialog_ = new QProgressDialog(tr("Processing the flight..."), tr("Cancel"), 0,
+                                          static_cast<int>(flight_->frames.size()), this);
+    progressDialog_->setWindowTitle(tr("Process Flight"));
+    progressDialog_->setWindowModality(Qt::WindowModal);
+    progressDialog_->setMinimumDuration(0);
+    progressDialog_->setAutoClose(false);
+    progressDialog_->setAutoReset(false);
+    connect(progressDialog_, &QProgressDialog::canceled, this, &MainWindow::cancelProcessing);
+    progressDialog_->setValue(0);
+    processAction_->setEnabled(false);
+    flightJob_->start(std::move(request));
+    statusBar()->showMessage(
+        tr("Processing %n frame(s)...", nullptr, static_cast<int>(flight_->frames.size())));
+    return true;
+}
+
+void MainWindow::cancelProcessing() {
+    flightJob_->cancel();
+}
+
+bool MainWindow::isProcessing() const {
+    return flightJob_->isRunning();
+}
+
+std::shared_ptr<const ProcessResult> MainWindow::processResult() const {
+    return flightJob_->result();
+}
+
+void MainWindow::processingDone(bool canceled, const QString& error) {
+    processAction_->setEnabled(true);
+    if (progressDialog_) {
+        progressDialog_->hide();
+        progressDialog_->deleteLater();
+        progressDialog_ = nullptr;
+    }
+    const auto result = flightJob_->result();
+    exportMapAction_->setEnabled(result && !result->map.features().empty());
+    if (!error.isEmpty()) {
+        reportError(tr("Processing failed"), error);
+    } else if (result) {
+        mapCanvas_->setScene(MapScene::fromMap(result->map));
+        QString message =
+            canceled ? tr("Canceled after %n frame(s)", nullptr, static_cast<int>(result->frames.size()))
+                     : tr("Processed %n frame(s)", nullptr, static_cast<int>(result->frames.size()));
+        message += tr(": %1 features, %2 ms")
+                       .arg(result->map.features().size())
+                       .arg(result->times.totalMs, 0, 'f', 0);
+        if (result->failedFrames() > 0) {
+            QStringList failures;
+            for (const FrameOutcome& f : result->frames)
+                if (!f.ok) failures << QString::fromStdString(f.error);
+            reportError(tr("Some frames failed"),
+                        tr("%n frame(s) could not be processed:\n", nullptr, result->failedFrames()) +
+                            failures.join("\n"));
+        }
+        statusBar()->showMessage(message);
+    }
+    emit processingFinished(canceled, error);
+}
+
+bool MainWindow::exportMap(const ExportChoice& choice) {
+    const auto result = flightJob_->result();
+    if (!result || result->map.footprints().empty()) {
+        reportError(tr("Export map"), tr("Process a flight first: there is no map to export"));
+        return false;
+    }
+    try {
+        QApplication::setOverrideCursor(Qt::WaitCursor);
+        spectramap::exportMap(result->map, choice.format, choice.path.toStdString(), choice.options);
+        QApplication::restoreOverrideCursor();
+        statusBar()->showMessage(tr("Map exported to %1").arg(choice.path));
+        return true;
+    } catch (const std::exception& e) {
+        QApplication::restoreOverrideCursor();
+        reportError(tr("Cannot export the map"), QString::fromStdString(e.what()));
+        return false;
+    }
+}
+
+void MainWindow::showFeature(int featureId) {
+    featureTable_->setRowCount(0);
+    const MapSceneFeature* f = mapCanvas_->scene().feature(featureId);
+    if (!f) return;
+    const std::vector<std::pair<QString, QString>> rows = {
+        {tr("Feature id"), QString::number(f->id)},
+        {tr("Class"), f->className},
+        {tr("Class id"), QString::number(f->classId)},
+        {tr("instanceLabel"), f->instanceLabel},
+        {tr("Area"), tr("%1 m²").arg(f->areaM2, 0, 'f', 2)},
+        {tr("Frames"), f->frameIds},
+        {tr("Mean score"), std::isnan(f->meanScore) ? tr("n/a") : QString::number(f->meanScore, 'g', 4)},
+        {tr("Colour"), f->colour.name()},
+    };
+    featureTable_->setRowCount(static_cast<int>(rows.size()));
+    for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
+        featureTable_->setItem(i, 0, new QTableWidgetItem(rows[i].first));
+        featureTable_->setItem(i, 1, new QTableWidgetItem(rows[i].second));
+    }
+}
+
+void MainWindow::showMapPosition(QPointF mapPoint, bool inside) {
+    if (!inside) {
+        geoLabel_->clear();
+        return;
+    }
+    double lat = 0, lon = 0;
+    mapCanvas_->scene().zone.reverse({mapPoint.x(), mapPoint.y()}, lat, lon);
+    geoLabel_->setText(tr("%1° %2, %3° %4  (E %5 m, N %6 m)")
+                           .arg(std::abs(lat), 0, 'f', 6)
+                           .arg(lat >= 0 ? tr("N") : tr("S"))
+                           .arg(std::abs(lon), 0, 'f', 6)
+                           .arg(lon >= 0 ? tr("E") : tr("W"))
+                           .arg(mapPoint.x(), 0, 'f', 1)
+                           .arg(mapPoint.y(), 0, 'f', 1));
+}
+
+QString MainWindow::mapPositionText() const {
+    return geoLabel_->text();
+}
+
+void MainWindow::updateFrameGeometry() {
+    std::optional<double> height, fov;
+    if (flight_)
+        for (const FlightFrame& f : flight_->frames)
+            if (f.id == frameId_) {
+                height = f.pose.heightAglM;
+                fov = f.pose.fovDeg > 0 ? f.pose.fovDeg : flight_->camera.fovDeg;
+            }
+    classificationPanel_->setFrameGeometry(height, fov);
 }
 
 }  // namespace spectramap::gui

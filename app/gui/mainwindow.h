@@ -1,6 +1,6 @@
 #pragma once
-// The workstation's main window: image view (false RGB + label overlay) in the centre; frames, library,
-// classification and spectral plot as docks.
+// The workstation's main window: in the centre the frame view (false RGB + label overlay + polygons) and the
+// map canvas as tabs; frames, library, classification, spectral plot and feature attributes as docks.
 #include <QMainWindow>
 
 #include <filesystem>
@@ -11,12 +11,17 @@
 #include "addclassdialog.h"
 #include "classificationworker.h"
 #include "cube/cube.h"
+#include "exportdialog.h"
+#include "pipeline/flightprocessor.h"
 #include "source/flight.h"
 #include "spectral/spectrallibrary.h"
 
 class QListWidget;
 class QLabel;
 class QMenu;
+class QProgressDialog;
+class QTabWidget;
+class QTableWidget;
 
 namespace spectramap {
 class PluginRegistry;
@@ -25,7 +30,11 @@ class PluginRegistry;
 namespace spectramap::gui {
 
 class ClassificationPanel;
+class FlightJob;
 class ImageView;
+class LibraryDocument;
+class LibraryPanel;
+class MapCanvas;
 class SpectrumPlot;
 
 class MainWindow : public QMainWindow {
@@ -40,6 +49,20 @@ class MainWindow : public QMainWindow {
     bool openFlight(const QString& path);
     bool openLibrary(const QString& path);
     bool saveLibrary(const QString& path);  // saveLibraryJson; the path becomes the library's file
+    // Adds the classes of any library file (JSON, ENVI .sli, USGS, ECOSTRESS, CSV), as one undoable edit.
+    bool importLibrary(const QString& path);
+    // Writes the library as JSON or, for .sli, an ENVI spectral library on the shown cube's bands when there
+    // is one. The library's own file and modified state do not change.
+    bool exportLibrary(const QString& path);
+
+    // Processes the open flight with the classification panel's settings (off the GUI thread, with a progress
+    // dialog); the map canvas grows frame by frame. false when there is no flight or library, or a run goes.
+    bool processFlight();
+    void cancelProcessing();
+    bool isProcessing() const;
+    // The last processing's map (nullptr before); partial after a cancel.
+    std::shared_ptr<const ProcessResult> processResult() const;
+    bool exportMap(const ExportChoice& choice);
 
     // Tests run without modal dialogs: errors are kept in lastError() instead, and closing never asks.
     void setDialogsEnabled(bool enabled) { dialogsEnabled_ = enabled; }
@@ -58,9 +81,11 @@ class MainWindow : public QMainWindow {
     const Cube* currentCube() const { return cube_.get(); }
     std::shared_ptr<const Cube> currentCubeShared() const { return cube_; }
     const std::optional<Flight>& flight() const { return flight_; }
-    const SpectralLibrary& library() const { return library_; }
-    bool isLibraryModified() const { return libraryModified_; }
-    QString libraryPath() const { return libraryPath_; }
+    const SpectralLibrary& library() const;
+    bool isLibraryModified() const;
+    QString libraryPath() const;
+    LibraryDocument* libraryDocument() const { return libraryDoc_; }
+    LibraryPanel* libraryPanel() const { return libraryPanel_; }
     const PluginRegistry& pluginRegistry() const { return *registry_; }
     // The newest classification of the shown cube (nullptr before the first or after a failure).
     const ClassificationOutcome* classification() const {
@@ -70,11 +95,17 @@ class MainWindow : public QMainWindow {
     SpectrumPlot* spectrumPlot() const { return spectrumPlot_; }
     ClassificationPanel* classificationPanel() const { return classificationPanel_; }
     QListWidget* frameList() const { return frameList_; }
-    QListWidget* libraryList() const { return libraryList_; }
+    QListWidget* libraryList() const;
+    MapCanvas* mapCanvas() const { return mapCanvas_; }
+    QTabWidget* centralTabs() const { return centralTabs_; }
+    QTableWidget* featureTable() const { return featureTable_; }
+    QProgressDialog* progressDialog() const { return progressDialog_; }
+    QString mapPositionText() const;
     QStringList recentFiles() const;
 
   signals:
     void classificationUpdated();
+    void processingFinished(bool canceled, const QString& error);
 
   protected:
     void closeEvent(QCloseEvent* event) override;
@@ -87,9 +118,14 @@ class MainWindow : public QMainWindow {
   private:
     void buildMenus();
     void buildDocks();
+    void showFeature(int featureId);
+    void showMapPosition(QPointF mapPoint, bool inside);
+    void processingDone(bool canceled, const QString& error);
+    void updatePolygons();
+    void updateFrameGeometry();
     void showCube(Cube cube, const QString& title, const QString& path, int frameId);
-    void libraryChanged(bool modified);
-    void refreshLibraryList();
+    void libraryChanged();
+    void refreshLibraryCurves();
     void runClassification();
     void applyClassification(const ClassificationOutcome& outcome);
     void updateOverlay();
@@ -106,7 +142,16 @@ class MainWindow : public QMainWindow {
     ClassificationPanel* classificationPanel_ = nullptr;
     ClassificationWorker* worker_ = nullptr;
     QListWidget* frameList_ = nullptr;
-    QListWidget* libraryList_ = nullptr;
+    LibraryDocument* libraryDoc_ = nullptr;
+    LibraryPanel* libraryPanel_ = nullptr;
+    MapCanvas* mapCanvas_ = nullptr;
+    QTabWidget* centralTabs_ = nullptr;
+    QTableWidget* featureTable_ = nullptr;
+    FlightJob* flightJob_ = nullptr;
+    QProgressDialog* progressDialog_ = nullptr;
+    QAction* processAction_ = nullptr;
+    QAction* exportMapAction_ = nullptr;
+    QLabel* geoLabel_ = nullptr;
     QLabel* pixelLabel_ = nullptr;
     QLabel* wavelengthLabel_ = nullptr;
     QMenu* recentMenu_ = nullptr;
@@ -118,9 +163,6 @@ class MainWindow : public QMainWindow {
     std::optional<QPoint> picked_;
     std::optional<ClassificationOutcome> classification_;
     std::optional<Flight> flight_;
-    SpectralLibrary library_;
-    QString libraryPath_;
-    bool libraryModified_ = false;
     ClassPrompt classPrompt_;
     bool dialogsEnabled_ = true;
     QString lastError_;

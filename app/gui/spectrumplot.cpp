@@ -1,5 +1,11 @@
 #include "spectrumplot.h"
 
+#include <QBuffer>
+#include <QMessageBox>
+#include <QPainter>
+#include <QSaveFile>
+#include <QSvgGenerator>
+
 #include <QChart>
 #include <QChartView>
 #include <QCheckBox>
@@ -69,7 +75,8 @@ SpectrumPlot::SpectrumPlot(QWidget* parent) : QWidget(parent) {
     meansCheck_ = new QCheckBox(tr("Class means"), this);
     meansCheck_->setToolTip(tr("Mean spectrum of the pixels classified as each class"));
     auto* pngButton = new QToolButton(this);
-    pngButton->setText(tr("Export PNG..."));
+    pngButton->setText(tr("Export Plot..."));
+    pngButton->setToolTip(tr("Save the plot as a PNG image or an SVG drawing"));
     auto* csvButton = new QToolButton(this);
     csvButton->setText(tr("Export CSV..."));
     connect(pinButton_, &QToolButton::clicked, this, &SpectrumPlot::pinPixel);
@@ -263,8 +270,8 @@ bool SpectrumPlot::exportCsv(const QString& path, QString* error) const {
             const auto row = std::lower_bound(rowX.begin(), rowX.end(), x - kTolerance);
             if (row != rowX.end()) rows[row - rowX.begin()][k] = curves[k].values[i];
         }
-    QFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text)) {
+    QSaveFile file(path);  // an existing file is replaced only by a complete one
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Text)) {
         if (error) *error = tr("Cannot write %1: %2").arg(path, file.errorString());
         return false;
     }
@@ -278,28 +285,70 @@ bool SpectrumPlot::exportCsv(const QString& path, QString* error) const {
         out << '\n';
     }
     out.flush();
-    if (file.error() != QFileDevice::NoError) {
+    if (file.error() != QFileDevice::NoError || !file.commit()) {
         if (error) *error = tr("Cannot write %1: %2").arg(path, file.errorString());
         return false;
     }
     return true;
 }
 
+namespace {
+// Written whole or not at all: an existing file is replaced only by a complete one.
+bool saveAtomically(const QString& path, const QByteArray& bytes) {
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly)) return false;
+    if (file.write(bytes) != bytes.size()) {
+        file.cancelWriting();
+        return false;
+    }
+    return file.commit();
+}
+}  // namespace
+
 bool SpectrumPlot::exportPng(const QString& path) const {
-    return view_->grab().save(path, "PNG");
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    if (!view_->grab().save(&buffer, "PNG")) return false;
+    return saveAtomically(path, bytes);
 }
 
-void SpectrumPlot::exportWithDialog(bool png) {
+bool SpectrumPlot::exportSvg(const QString& path) const {
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    QSvgGenerator generator;
+    generator.setOutputDevice(&buffer);
+    generator.setSize(view_->size());
+    generator.setViewBox(QRect(QPoint(0, 0), view_->size()));
+    generator.setTitle(tr("Spectra"));
+    generator.setDescription(tr("Spectral plot exported by Spectramap"));
+    {
+        QPainter painter(&generator);
+        view_->render(&painter);
+    }
+    return saveAtomically(path, bytes);
+}
+
+void SpectrumPlot::exportWithDialog(bool plot) {
+    QString selectedFilter;
     const QString path =
-        png ? QFileDialog::getSaveFileName(this, tr("Export plot"), QStringLiteral("spectra.png"),
-                                           tr("PNG images (*.png)"))
-            : QFileDialog::getSaveFileName(this, tr("Export spectra"), QStringLiteral("spectra.csv"),
-                                           tr("CSV files (*.csv)"));
+        plot ? QFileDialog::getSaveFileName(this, tr("Export plot"), QStringLiteral("spectra.png"),
+                                            tr("PNG images (*.png);;SVG drawings (*.svg)"), &selectedFilter)
+             : QFileDialog::getSaveFileName(this, tr("Export spectra"), QStringLiteral("spectra.csv"),
+                                            tr("CSV files (*.csv)"));
     if (path.isEmpty()) return;
-    if (png)
-        exportPng(path);
+    QString error;
+    bool ok = false;
+    if (!plot)
+        ok = exportCsv(path, &error);
+    else if (path.endsWith(".svg", Qt::CaseInsensitive))
+        ok = exportSvg(path);
     else
-        exportCsv(path);
+        ok = exportPng(path);
+    if (!ok)
+        QMessageBox::critical(this, tr("Export failed"),
+                              error.isEmpty() ? tr("Cannot write %1").arg(path) : error);
 }
 
 bool SpectrumPlot::eventFilter(QObject* watched, QEvent* event) {

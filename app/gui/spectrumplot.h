@@ -1,6 +1,6 @@
 #pragma once
 // The spectral plot panel: wavelength (nm) against data value for the picked pixel, pinned pixels and the
-// library's references at once, with a legend, distinct colours and line styles, and PNG / CSV export.
+// library's references at once, with a legend, distinct colours and line styles, and PNG / SVG / CSV export.
 #include <QColor>
 #include <QWidget>
 
@@ -53,6 +53,7 @@ class SpectrumPlot : public QWidget {
     // value.
     bool exportCsv(const QString& path, QString* error = nullptr) const;
     bool exportPng(const QString& path) const;
+    bool exportSvg(const QString& path) const;
     QChartView* chartView() const { return view_; }
 
   signals:

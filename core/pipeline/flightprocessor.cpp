@@ -8,6 +8,7 @@
 #include "segment/areafilter.h"
 #include "segment/regionextraction.h"
 #include "util/error.h"
+#include "util/feedback.h"
 #include "util/timing.h"
 
 namespace spectramap {
@@ -48,7 +49,7 @@ std::vector<MapClass> mapClassesFor(const SpectralLibrary& library) {
 
 ProcessResult processFlight(const Flight& flight, const SpectralLibrary& library,
                             const PluginRegistry& registry, const ProcessOptions& options,
-                            const ProcessProgress& progress) {
+                            const ProcessProgress& progress, const FrameDone& frameDone) {
     if (flight.frames.empty()) throw Error("the flight has no frames");
     Stopwatch total;
     const FramePose& first = flight.frames.front().pose;
@@ -57,7 +58,8 @@ ProcessResult processFlight(const Flight& flight, const SpectralLibrary& library
         SemanticMap(UtmZone::forPoint(first.latitudeDeg, first.longitudeDeg), mapClassesFor(library)),
         {},
         {},
-        0};
+        0,
+        false};
     const std::string pluginId = PluginRegistry::classifierIdFor(options.measure);
     const auto classifier = registry.createClassifier(pluginId);
     ClassifierSettings settings;
@@ -69,6 +71,10 @@ ProcessResult processFlight(const Flight& flight, const SpectralLibrary& library
     const int count = static_cast<int>(flight.frames.size());
     for (int index = 0; index < count; ++index) {
         const FlightFrame& frame = flight.frames[index];
+        if (options.feedback && options.feedback->isCanceled()) {
+            result.canceled = true;
+            break;
+        }
         if (progress) progress(index, count, frame);
         FrameOutcome outcome;
         outcome.frameId = frame.id;
@@ -86,8 +92,13 @@ ProcessResult processFlight(const Flight& flight, const SpectralLibrary& library
                                             options.headingReference);
 
             watch.restart();
-            const std::vector<ClassReference> references = referencesForCube(library, cube);
-            const ClassificationResult classes = classifier->classify(cube, references, settings);
+            std::vector<ClassReference> references = referencesForCube(library, cube);
+            for (ClassReference& ref : references) {
+                const auto own = options.classThresholds.find(ref.classId);
+                if (own != options.classThresholds.end()) ref.threshold = own->second;
+            }
+            const ClassificationResult classes =
+                classifier->classify(cube, references, settings, options.feedback);
             t.classificationMs += watch.elapsedMs();
 
             watch.restart();
@@ -148,6 +159,9 @@ ProcessResult processFlight(const Flight& flight, const SpectralLibrary& library
             outcome.stitch = result.map.addFrame(footprint, ground);
             t.stitchingMs += watch.elapsedMs();
             outcome.ok = true;
+        } catch (const Canceled&) {
+            result.canceled = true;
+            break;
         } catch (const std::exception& e) {
             const std::string message = "frame " + std::to_string(frame.id) + " (" +
                                         flight.cubePath(frame).string() + "): " + e.what();
@@ -155,6 +169,7 @@ ProcessResult processFlight(const Flight& flight, const SpectralLibrary& library
             outcome.error = message;
         }
         result.frames.push_back(outcome);
+        if (frameDone) frameDone(outcome, result.map);
     }
     t.totalMs = total.elapsedMs();
     return result;

@@ -8,3 +8,22 @@ target_compile_definitions(spectramap_gui_tests PRIVATE SPECTRAMAP_SHARED_DATA_D
 add_dependencies(spectramap_gui_tests spectramap-cli)
 add_test(NAME gui.mainwindow COMMAND spectramap_gui_tests)
 set_tests_properties(gui.mainwindow PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp")
+
+# The mapping workflow: library editing with undo, overrides, polygons, flight processing, map canvas, export.
+add_executable(spectramap_workstation_tests test_workstation.cpp)
+target_link_libraries(spectramap_workstation_tests PRIVATE spectramap_gui Qt6::Test)
+target_compile_definitions(spectramap_workstation_tests PRIVATE
+    SPECTRAMAP_CLI="$<TARGET_FILE:spectramap-cli>"
+    SPECTRAMAP_GUI_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(spectramap_workstation_tests spectramap-cli)
+add_test(NAME gui.workstation COMMAND spectramap_workstation_tests)
+set_tests_properties(gui.workstation PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp"
+    TIMEOUT 600)
+# The same screenshots on a real X server (Xvfb, xcb platform): what a person sees, fonts and all.
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME gui.screenshots.xvfb
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:spectramap_workstation_tests> writesScreenshots)
+  set_tests_properties(gui.screenshots.xvfb PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=/tmp"
+      TIMEOUT 600)
+endif()

@@ -1,0 +1,63 @@
+#pragma once
+// What the map canvas draws: a snapshot of the semantic map as Qt paths in map coordinates (UTM metres,
+// y = northing), made on the processing thread so the GUI thread never touches OGR geometries.
+#include <QColor>
+#include <QMetaType>
+#include <QPainterPath>
+#include <QPolygonF>
+#include <QRectF>
+#include <QString>
+
+#include <vector>
+
+#include "geo/utmzone.h"
+
+namespace spectramap {
+class SemanticMap;
+}
+
+namespace spectramap::gui {
+
+struct MapSceneFeature {
+    int id = 0;
+    int classId = 0;
+    QString className;
+    QString instanceLabel;
+    QColor colour;
+    double areaM2 = 0;
+    QString frameIds;      // "0, 1, 4"
+    double meanScore = 0;  // NaN when unknown
+    QPainterPath path;     // odd-even fill: holes cut out
+};
+
+struct MapSceneFootprint {
+    int frameId = 0;
+    QPolygonF polygon;
+    double gsdM = 0;
+};
+
+struct MapSceneClass {
+    int classId = 0;
+    QString name;
+    QColor colour;
+    double areaM2 = 0;
+};
+
+struct MapScene {
+    UtmZone zone;
+    std::vector<MapSceneFeature> features;
+    std::vector<MapSceneFootprint> footprints;
+    std::vector<MapSceneClass> classes;  // classes with area in the map, in class id order
+    QRectF bounds;                       // of footprints and features
+
+    bool empty() const { return footprints.empty() && features.empty(); }
+    // The topmost feature containing the point (map coordinates), or nullptr.
+    const MapSceneFeature* featureAt(const QPointF& mapPoint) const;
+    const MapSceneFeature* feature(int id) const;
+
+    static MapScene fromMap(const SemanticMap& map);
+};
+
+}  // namespace spectramap::gui
+
+Q_DECLARE_METATYPE(spectramap::gui::MapScene)

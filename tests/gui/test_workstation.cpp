@@ -1,0 +1,353 @@
+// The workstation's mapping jobs driven as a person would: edit the library with undo, override a class
+// threshold, vectorize the frame, process the flight into the map canvas, click a feature, export the map.
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QProcess>
+#include <QProgressDialog>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QtTest>
+
+#include <gdal_priv.h>
+#include <ogrsf_frmts.h>
+
+#include "classificationpanel.h"
+#include "classthresholdtable.h"
+#include "exportdialog.h"
+#include "imageview.h"
+#include "librarydocument.h"
+#include "librarypanel.h"
+#include "mainwindow.h"
+#include "mapcanvas.h"
+#include "spectrumplot.h"
+
+using spectramap::gui::MainWindow;
+
+namespace {
+constexpr int kTimeoutMs = 60000;
+
+bool runCli(const QStringList& arguments) {
+    QProcess cli;
+    cli.start(SPECTRAMAP_CLI, arguments);
+    return cli.waitForFinished(180000) && cli.exitStatus() == QProcess::NormalExit && cli.exitCode() == 0;
+}
+
+// Features of a layer of a vector file, through OGR.
+long long featureCount(const QString& path, const char* layer) {
+    GDALAllRegister();
+    std::unique_ptr<GDALDataset> ds(static_cast<GDALDataset*>(
+        GDALOpenEx(path.toUtf8().constData(), GDAL_OF_VECTOR, nullptr, nullptr, nullptr)));
+    if (!ds) return -1;
+    OGRLayer* l = ds->GetLayerByName(layer);
+    return l ? l->GetFeatureCount() : -1;
+}
+
+// A point inside a shown feature (a grid search over its bounds).
+QPointF pointInside(const spectramap::gui::MapSceneFeature& feature) {
+    const QRectF box = feature.path.boundingRect();
+    for (int i = 1; i < 40; ++i)
+        for (int j = 1; j < 40; ++j) {
+            const QPointF p(box.left() + box.width() * i / 40, box.top() + box.height() * j / 40);
+            if (feature.path.contains(p)) return p;
+        }
+    return box.center();
+}
+
+std::size_t labelCount(const MainWindow& window, int label) {
+    const auto& labels = window.classification()->result.labels;
+    return static_cast<std::size_t>(
+        std::count(labels.begin(), labels.end(), static_cast<std::uint16_t>(label)));
+}
+}  // namespace
+
+class WorkstationTest : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        QCoreApplication::setOrganizationName("SpectramapWorkstationTest");
+        QSettings().clear();
+        QVERIFY(demoDir_.isValid());
+        QVERIFY(runCli({"demo-data", "--out", demoDir_.path(), "--frames", "4", "--size", "96x96"}));
+    }
+
+    void editsTheLibraryWithUndoAndRedo() {
+        MainWindow window;
+        window.setDialogsEnabled(false);
+        QVERIFY2(window.openFlight(demoDir_.path()), qPrintable(window.lastError()));
+        const spectramap::SpectralLibrary original = window.library();
+        QVERIFY(!window.isLibraryModified());
+        auto* panel = window.libraryPanel();
+        auto* undo = window.libraryDocument()->undoStack();
+        QCOMPARE(panel->list()->count(), static_cast<int>(original.size()));
+
+        // Rename in place, as a double-click edit does.
+        const int grass = original.findByName("grass")->id;
+        QVERIFY(panel->selectClass(grass));
+        panel->list()->currentItem()->setText("lawn");
+        QVERIFY(window.library().findByName("lawn") != nullptr);
+        QCOMPARE(window.library().findByName("lawn")->id, grass);
+        QVERIFY(window.isLibraryModified());
+        QVERIFY(window.isWindowModified());
+        // A duplicate name is refused with a message and the list shows the library's name again.
+        panel->list()->currentItem()->setText("water");
+        QVERIFY(window.lastError().contains("water"));
+        QCOMPARE(panel->list()->currentItem()->text(), QString("lawn"));
+        QCOMPARE(undo->count(), 1);
+
+        window.libraryDocument()->recolour(grass, {1, 2, 3});
+        window.libraryDocument()->setInstanceLabel(grass, "landscape/vegetation/lawn");
+        const int water = original.findByName("water")->id;
+        QVERIFY(panel->selectClass(water));
+        panel->deleteSelected();
+        QVERIFY(window.library().findById(water) == nullptr);
+        QCOMPARE(panel->list()->count(), static_cast<int>(original.size()) - 1);
+        QCOMPARE(undo->count(), 4);
+
+        // Undo every edit: exactly the library that was opened, and unmodified again.
+        for (int i = 0; i < 4; ++i) undo->undo();
+        QVERIFY(window.library() == original);
+        QVERIFY(!window.isLibraryModified());
+        // Redo brings them back in order.
+        undo->redo();
+        undo->redo();
+        QCOMPARE(window.library().findById(grass)->name, std::string("lawn"));
+        QCOMPARE(window.library().findById(grass)->colour.b, 3);
+        QVERIFY(window.isLibraryModified());
+
+        // Saving makes the current state clean; undoing past it is modified again.
+        QTemporaryDir dir;
+        QVERIFY(window.saveLibrary(dir.filePath("saved.json")));
+        QVERIFY(!window.isLibraryModified());
+        undo->undo();
+        QVERIFY(window.isLibraryModified());
+
+        // Import adds classes as one undoable edit (names made unique); export writes JSON and ENVI .sli.
+        const std::size_t before = window.library().size();
+        QVERIFY2(window.importLibrary(QDir(demoDir_.path()).filePath("library.json")),
+                 qPrintable(window.lastError()));
+        QCOMPARE(window.library().size(), 2 * before);
+        QVERIFY(window.library().findByName("water (2)") != nullptr);
+        undo->undo();
+        QCOMPARE(window.library().size(), before);
+        QVERIFY(window.exportLibrary(dir.filePath("out.sli")));
+        QVERIFY(QFile::exists(dir.filePath("out.sli")) && QFile::exists(dir.filePath("out.hdr")));
+        QVERIFY(!window.importLibrary(dir.filePath("missing.csv")));
+        QVERIFY(window.lastError().contains("missing.csv"));
+    }
+
+    void perClassThresholdOverridesApply() {
+        MainWindow window;
+        window.setDialogsEnabled(false);
+        QVERIFY2(window.openFlight(demoDir_.path()), qPrintable(window.lastError()));
+        QTRY_VERIFY_WITH_TIMEOUT(window.classification() != nullptr, kTimeoutMs);
+        const int grass = window.library().findByName("grass")->id;
+        const std::size_t grassPixels = labelCount(window, grass);
+        QVERIFY(grassPixels > 10);
+        int other = 0;
+        for (const auto& cls : window.library().classes())
+            if (cls.id != grass && labelCount(window, cls.id) > 0) other = cls.id;
+        QVERIFY(other != 0);
+        // Grass gets a threshold of 0: only its own picked pixel (angle 0) can stay grass.
+        window.classificationPanel()->classThresholdTable()->setOverride(grass, 0.0);
+        QCOMPARE(window.classificationPanel()->classThresholds().at(grass), 0.0);
+        QTRY_VERIFY_WITH_TIMEOUT(labelCount(window, grass) <= 1, kTimeoutMs);
+        // The other classes keep the global threshold.
+        QVERIFY(labelCount(window, other) > 0);
+        window.classificationPanel()->classThresholdTable()->setOverride(grass, std::nullopt);
+        QTRY_COMPARE_WITH_TIMEOUT(labelCount(window, grass), grassPixels, kTimeoutMs);
+    }
+
+    void vectorizesTheFrameWithTheAreaFilterAndApproximation() {
+        MainWindow window;
+        window.setDialogsEnabled(false);
+        QVERIFY2(window.openFlight(demoDir_.path()), qPrintable(window.lastError()));
+        auto* panel = window.classificationPanel();
+        panel->minAreaSpinBox()->setValue(0);  // off
+        QTRY_VERIFY_WITH_TIMEOUT(window.classification() &&
+                                     window.classification()->polygons.regionsAbsorbed == 0 &&
+                                     !window.classification()->exactPolygons.empty(),
+                                 kTimeoutMs);
+        const int regionsUnfiltered = window.classification()->polygons.regions;
+        // A minimum of 2 m^2 absorbs the small regions; the overlay shows the filtered labels.
+        panel->minAreaSpinBox()->setValue(2.0);
+        QTRY_VERIFY_WITH_TIMEOUT(window.classification()->polygons.regionsAbsorbed > 0, kTimeoutMs);
+        const auto& outcome = *window.classification();
+        QVERIFY(outcome.polygons.regions < regionsUnfiltered);
+        QCOMPARE(static_cast<int>(outcome.exactPolygons.size()), outcome.polygons.regions);
+        // The thickness approximation keeps fewer vertices than the exact pixel boundaries.
+        QVERIFY(outcome.polygons.verticesApproximated < outcome.polygons.verticesExact);
+        QVERIFY(window.imageView()->approximatedPolygonsVisible());
+        QVERIFY(!window.imageView()->exactPolygonsVisible());
+        panel->exactPolygonsCheckBox()->setChecked(true);
+        panel->approximatedPolygonsCheckBox()->setChecked(false);
+        QVERIFY(window.imageView()->exactPolygonsVisible());
+        QVERIFY(!window.imageView()->approximatedPolygonsVisible());
+        // A larger thickness drops more vertices.
+        const std::size_t at2 = outcome.polygons.verticesApproximated;
+        panel->toleranceSpinBox()->setValue(6.0);
+        QTRY_VERIFY_WITH_TIMEOUT(window.classification()->polygons.verticesApproximated < at2, kTimeoutMs);
+        // Exact boundaries: no approximated polygons.
+        panel->approximationCombo()->setCurrentIndex(panel->approximationCombo()->findData(0));
+        QTRY_VERIFY_WITH_TIMEOUT(window.classification()->approximatedPolygons.empty(), kTimeoutMs);
+    }
+
+    void processesTheFlightIntoTheMapAndExportsIt() {
+        MainWindow window;
+        window.setDialogsEnabled(false);
+        window.resize(1300, 850);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY2(window.openFlight(demoDir_.path()), qPrintable(window.lastError()));
+        QSignalSpy done(&window, &MainWindow::processingFinished);
+        QVERIFY2(window.processFlight(), qPrintable(window.lastError()));
+        QVERIFY(window.isProcessing());
+        QVERIFY(window.progressDialog() != nullptr);
+        QVERIFY(done.wait(kTimeoutMs));
+        QCOMPARE(done.front().at(0).toBool(), false);  // not canceled
+        QCOMPARE(done.front().at(1).toString(), QString());
+        const auto result = window.processResult();
+        QVERIFY(result != nullptr);
+        QCOMPARE(result->frames.size(), std::size_t(4));
+        QCOMPARE(result->failedFrames(), 0);
+
+        // The canvas shows every footprint and feature, in the map CRS.
+        auto* canvas = window.mapCanvas();
+        QCOMPARE(window.centralTabs()->currentWidget(), canvas);
+        QCOMPARE(canvas->scene().footprints.size(), std::size_t(4));
+        QCOMPARE(canvas->scene().features.size(), result->map.features().size());
+        QCOMPARE(canvas->scene().zone.epsg(), result->map.zone().epsg());
+        QVERIFY(canvas->scaleBarMetres() > 0);
+
+        // Click the biggest feature: its attributes appear.
+        const auto biggest =
+            std::max_element(result->map.features().begin(), result->map.features().end(),
+                             [](const auto& a, const auto& b) { return a.second.areaM2 < b.second.areaM2; });
+        const QPointF at = canvas->toWidget(pointInside(*canvas->scene().feature(biggest->first)));
+        QTest::mouseClick(canvas, Qt::LeftButton, Qt::NoModifier, at.toPoint());
+        QVERIFY(canvas->selectedFeature().has_value());
+        QCOMPARE(window.featureTable()->item(1, 1)->text(),
+                 QString::fromStdString(result->map.features().at(*canvas->selectedFeature()).className));
+        // Hovering shows latitude and longitude near the flight's first frame.
+        QTest::mouseMove(canvas, canvas->rect().center());
+        const QString position = window.mapPositionText();
+        const double lat = window.flight()->frames.front().pose.latitudeDeg;
+        QVERIFY2(position.startsWith(QString::number(std::abs(lat), 'f', 2).left(4)), qPrintable(position));
+        // Zoom keeps the point under the cursor.
+        const QPointF before = canvas->toMap(QPointF(100, 80));
+        canvas->zoomBy(2.0, QPointF(100, 80));
+        QVERIFY(QLineF(canvas->toMap(QPointF(100, 80)), before).length() < 1e-6);
+
+        // Export: a GeoPackage with every feature and footprint, a GeoJSON, and a clear error for a bad path.
+        QTemporaryDir dir;
+        spectramap::gui::ExportChoice gpkg{
+            spectramap::MapExportFormat::GeoPackage, dir.filePath("map.gpkg"), {}};
+        QVERIFY2(window.exportMap(gpkg), qPrintable(window.lastError()));
+        QCOMPARE(featureCount(gpkg.path, "features"), static_cast<long long>(result->map.features().size()));
+        QCOMPARE(featureCount(gpkg.path, "footprints"), 4LL);
+        spectramap::gui::ExportDialog dialog(dir.path(), "flight");
+        dialog.setFormat(spectramap::MapExportFormat::GeoJson);
+        QVERIFY(dialog.pathEdit()->text().endsWith("flight.geojson"));
+        dialog.setFormat(spectramap::MapExportFormat::Shapefile);
+        QVERIFY(dialog.pathEdit()->text().endsWith("flight_shp"));
+        QVERIFY(window.exportMap(dialog.choice()));
+        QCOMPARE(featureCount(dir.filePath("flight_shp/features.shp"), "features"),
+                 static_cast<long long>(result->map.features().size()));
+        spectramap::gui::ExportChoice bad{
+            spectramap::MapExportFormat::GeoPackage, "/proc/no/such/dir/map.gpkg", {}};
+        QVERIFY(!window.exportMap(bad));
+        QVERIFY(window.lastError().contains("/proc/no/such/dir"));
+        QCOMPARE(featureCount(gpkg.path, "features"), static_cast<long long>(result->map.features().size()));
+    }
+
+    void cancelKeepsTheFramesDoneSoFar() {
+        QTemporaryDir longFlight;
+        QVERIFY(runCli({"demo-data", "--out", longFlight.path(), "--frames", "12", "--size", "160x160"}));
+        MainWindow window;
+        window.setDialogsEnabled(false);
+        QVERIFY2(window.openFlight(longFlight.path()), qPrintable(window.lastError()));
+        QSignalSpy done(&window, &MainWindow::processingFinished);
+        QVERIFY(window.processFlight());
+        QVERIFY(!window.processFlight());  // one run at a time
+        auto* cancel = window.progressDialog()->findChild<QPushButton*>();
+        QVERIFY(cancel != nullptr);
+        QTest::mouseClick(cancel, Qt::LeftButton);  // the dialog's Cancel button
+        QVERIFY(done.wait(kTimeoutMs));
+        QCOMPARE(done.front().at(0).toBool(), true);
+        const auto result = window.processResult();
+        QVERIFY(result && result->canceled);
+        QVERIFY(result->frames.size() < 12);
+        QCOMPARE(window.mapCanvas()->scene().footprints.size(), result->map.footprints().size());
+        QVERIFY(!window.isProcessing());
+        QVERIFY(window.progressDialog() == nullptr);
+    }
+
+    void exportsThePlotAsSvg() {
+        MainWindow window;
+        window.setDialogsEnabled(false);
+        QVERIFY2(window.openFlight(demoDir_.path()), qPrintable(window.lastError()));
+        window.pickPixel(5, 5);
+        QTemporaryDir dir;
+        const QString svg = dir.filePath("plot.svg");
+        QVERIFY(window.spectrumPlot()->exportSvg(svg));
+        QFile file(svg);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QByteArray text = file.readAll();
+        QVERIFY(text.contains("<svg"));
+        QVERIFY(text.contains("</svg>"));
+        QVERIFY(text.contains("path") || text.contains("polyline"));
+    }
+
+    // PNGs of the populated workstation for a person to look at (run under Xvfb by the gui.screenshots test).
+    void writesScreenshots() {
+        MainWindow window;
+        window.setDialogsEnabled(false);
+        window.resize(1500, 950);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY2(window.openFlight(demoDir_.path()), qPrintable(window.lastError()));
+        QTRY_VERIFY_WITH_TIMEOUT(
+            window.classification() != nullptr && !window.classification()->approximatedPolygons.empty(),
+            kTimeoutMs);
+        window.pickPixel(30, 30);
+        window.spectrumPlot()->pinPixel();
+        window.pickPixel(70, 60);
+        window.classificationPanel()->findChild<QTabWidget*>("classificationTabs")->setCurrentIndex(2);
+        QTest::qWait(150);
+        const QDir out(SPECTRAMAP_GUI_SCREENSHOT_DIR);
+        QVERIFY(window.grab().save(out.filePath("workstation_frame_polygons.png")));
+        QSignalSpy done(&window, &MainWindow::processingFinished);
+        QVERIFY(window.processFlight());
+        QVERIFY(done.wait(kTimeoutMs));
+        QVERIFY(window.mapCanvas()->scene().features.size() > 0);
+        const auto& features = window.processResult()->map.features();
+        window.mapCanvas()->selectAt(window.mapCanvas()->toWidget(
+            pointInside(*window.mapCanvas()->scene().feature(features.begin()->first))));
+        QTest::qWait(150);
+        QVERIFY(window.grab().save(out.filePath("workstation_map.png")));
+        QVERIFY(window.mapCanvas()->grab().save(out.filePath("workstation_map_canvas.png")));
+        window.classificationPanel()->findChild<QTabWidget*>("classificationTabs")->setCurrentIndex(1);
+        QTest::qWait(100);
+        QVERIFY(window.classificationPanel()->grab().save(out.filePath("workstation_class_thresholds.png")));
+        QVERIFY(window.libraryPanel()->grab().save(out.filePath("workstation_library.png")));
+        spectramap::gui::ExportDialog dialog(demoDir_.path(), "map");
+        dialog.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+        QVERIFY(dialog.grab().save(out.filePath("workstation_export_dialog.png")));
+    }
+
+  private:
+    QTemporaryDir demoDir_;
+};
+
+QTEST_MAIN(WorkstationTest)
+#include "test_workstation.moc"
