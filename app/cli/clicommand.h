@@ -32,5 +32,7 @@ int runVectorize(const QStringList& arguments);
 int runProcess(const QStringList& arguments);
 int runEvaluateMap(const QStringList& arguments);
 int runEvaluate(const QStringList& arguments);
+int runSources(const QStringList& arguments);
+int runLive(const QStringList& arguments);
 
 }  // namespace spectramap::cli

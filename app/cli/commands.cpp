@@ -22,6 +22,9 @@ const std::vector<CliCommand>& commands() {
         {"evaluate-map", "Compare a map with a truth raster: IoU, areas, edge error", runEvaluateMap},
         {"evaluate", "Accuracy against a truth raster: confusion matrix, OA, kappa, PA/UA, F1, IoU",
          runEvaluate},
+        {"sources", "List the camera-source plugins (replay, Cuvis) and what each can open", runSources},
+        {"live", "Real-time mapping: map frames from a camera source as they arrive (bounded, drop-oldest)",
+         runLive},
     };
     return table;
 }

@@ -66,7 +66,7 @@ std::string pluginStatusName(PluginStatus status) {
 }
 
 std::vector<PluginKind> defaultPluginKinds() {
-    return {PluginKind::of<ClassifierPlugin>()};
+    return {PluginKind::of<ClassifierPlugin>(), PluginKind::of<CameraSourcePlugin>()};
 }
 
 std::vector<fs::path> PluginRegistry::defaultSearchPath() {
@@ -276,6 +276,16 @@ const ThresholdInfo& PluginRegistry::classifierThreshold(const std::string& id) 
                PluginInterfaceTraits<ClassifierPlugin>::kind);  // throws when it is not a loaded classifier
     const PluginRecord& record = loadedRecord(id);
     return *record.threshold;  // validation guarantees a threshold for every classifier
+}
+
+std::unique_ptr<FrameSource> PluginRegistry::openSource(const std::string& id,
+                                                        const SourceRequest& request) const {
+    const CameraSourcePlugin* plugin = instance<CameraSourcePlugin>(id);
+    const SourceProbe probe = plugin->probe(request);
+    if (!probe.canOpen) throw Error("source plugin '" + id + "' cannot open this: " + probe.reason);
+    std::unique_ptr<FrameSource> source = plugin->open(request);
+    if (!source) throw Error("source plugin '" + id + "' returned no source (" + loadedRecord(id).file + ")");
+    return source;
 }
 
 }  // namespace spectramap

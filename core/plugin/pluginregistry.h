@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "classify/spectralclassifier.h"
+#include "plugin/camerasourceplugin.h"
 #include "plugin/classifierplugin.h"
 #include "plugin/pluginkind.h"
 #include "plugin/pluginmetadata.h"
@@ -44,7 +45,7 @@ struct PluginRecord {
     std::string reason;  // why it was rejected or failed; empty when loaded
 };
 
-// The plugin kinds this build knows: the classifier interface (a frame-source interface joins later).
+// The plugin kinds this build knows: classifiers and camera sources.
 std::vector<PluginKind> defaultPluginKinds();
 
 class PluginRegistry {
@@ -88,6 +89,10 @@ class PluginRegistry {
     std::unique_ptr<SpectralClassifier> createClassifier(SimilarityMeasure measure) const;
     // The threshold unit, range and default of a loaded classifier plugin (for the GUI's threshold control).
     const ThresholdInfo& classifierThreshold(const std::string& id) const;
+
+    // A new, stopped frame source from the source plugin with that id ("sources.replay"). Throws Error when
+    // there is no such plugin, when it cannot open the request (with its reason) or when opening fails.
+    std::unique_ptr<FrameSource> openSource(const std::string& id, const SourceRequest& request) const;
 
   private:
     struct Loaded {

@@ -21,5 +21,6 @@ endforeach()
 foreach(name sam sid scm euclidean)
   add_dependencies(spectramap_unit_tests spectramap_classifier_${name})
 endforeach()
+add_dependencies(spectramap_unit_tests spectramap_source_replay)
 target_compile_definitions(spectramap_unit_tests PRIVATE
     SPECTRAMAP_TEST_PLUGIN_DIR="${SPECTRAMAP_TEST_PLUGIN_DIR}")

@@ -224,9 +224,9 @@ TEST(PluginRegistry, UnknownInterfaceIsRejected) {
     ASSERT_FALSE(registry.records().empty());
     for (const auto& record : registry.records()) {
         EXPECT_EQ(record.status, PluginStatus::Rejected);
-        EXPECT_NE(record.reason.find("unknown interface 'org.spectramap.ClassifierPlugin/1'"),
-                  std::string::npos)
-            << record.reason;
+        const std::string iid = record.kind == "source" ? "org.spectramap.CameraSourcePlugin/1"
+                                                        : "org.spectramap.ClassifierPlugin/1";
+        EXPECT_NE(record.reason.find("unknown interface '" + iid + "'"), std::string::npos) << record.reason;
     }
 }
 

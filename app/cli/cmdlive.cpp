@@ -1,0 +1,329 @@
+// spectramap-cli live --source replay|cuvis (--flight REC | --session FILE [--simulate] | --camera ...)
+//                     [--rate HZ | --fast] [--loop] [--max-frames N] [--queue N] [--pose ...] [--fov-deg D]
+//                     [--depth 8|16] --library LIB.json --measure M [--threshold T] [--min-area-m2 A]
+//                     [--approx ...] [--tolerance-px T] [--heading-north true|grid] [--threads N]
+//                     --out MAP.gpkg [--json]
+// Real-time mapping: every frame is mapped as it arrives; frames the pipeline cannot keep up with are
+// dropped oldest first and counted. Ctrl-C stops the run and still writes the complete map.
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <csignal>
+#include <cstdio>
+
+#include "clicommand.h"
+#include "cliparser.h"
+#include "export/mapexport.h"
+#include "pipeline/liverunner.h"
+#include "plugin/pluginregistry.h"
+#include "source/recording.h"
+#include "spectral/import/libraryimport.h"
+
+namespace spectramap::cli {
+
+namespace {
+
+std::atomic<LiveRunner*> activeRunner{nullptr};
+
+extern "C" void stopOnSignal(int) {
+    // Only an atomic flag is set here, which is async-signal-safe.
+    if (LiveRunner* runner = activeRunner.load()) runner->stop();
+}
+
+bool parsePose(const QString& text, FramePose& pose) {
+    const QStringList parts = text.split(',');
+    if (parts.size() != 4) return false;
+    double values[4];
+    for (int i = 0; i < 4; ++i) {
+        bool ok = false;
+        values[i] = parts[i].trimmed().toDouble(&ok);
+        if (!ok) return false;
+    }
+    pose.latitudeDeg = values[0];
+    pose.longitudeDeg = values[1];
+    pose.heightAglM = values[2];
+    pose.headingDeg = values[3];
+    pose.altitudeM = values[2];
+    return true;
+}
+
+QJsonObject statsJson(const LiveStats& s) {
+    QJsonObject json;
+    json["received"] = static_cast<qint64>(s.received);
+    json["processed"] = static_cast<qint64>(s.processed);
+    json["dropped"] = static_cast<qint64>(s.dropped);
+    json["failed"] = static_cast<qint64>(s.failed);
+    json["lost_at_source"] = static_cast<qint64>(s.lostAtSource);
+    json["latency_ms_median"] = s.latencyMsMedian;
+    json["latency_ms_p95"] = s.latencyMsP95;
+    json["rate_hz"] = s.rateHz;
+    json["elapsed_ms"] = s.elapsedMs;
+    return json;
+}
+
+}  // namespace
+
+int runLive(const QStringList& arguments) {
+    QCommandLineParser parser;
+    parser.setApplicationDescription(
+        "Map frames as they arrive from a camera source (a replayed recording, a Cuvis session or camera): "
+        "classify, vectorize, georeference and stitch each into the growing map. A bounded queue sits "
+        "between the source and the pipeline; when processing falls behind, the oldest waiting frames are "
+        "dropped and counted. Ctrl-C stops and writes the map of every processed frame.");
+    parser.addOption(
+        {"source", "Source plugin: replay, cuvis or a full id (sources.replay).", "name", "replay"});
+    parser.addOption(
+        {"flight", "Recording to replay: a flight, a folder of cubes with telemetry.csv, a cube.", "path"});
+    parser.addOption(
+        {"session", "A Cuvis session file (.cu3s) to read, or to simulate a camera from.", "file"});
+    parser.addOption({"simulate", "With --session: run the SDK's camera simulation fed from the session."});
+    parser.addOption({"camera", "A live camera (Cuvis: --settings-dir, --factory-dir)."});
+    parser.addOption({"settings-dir", "Camera SDK settings folder.", "dir", "/etc/cuvis/user/settings"});
+    parser.addOption({"factory-dir", "Camera factory calibration folder.", "dir", "/etc/cuvis/factory"});
+    parser.addOption(
+        {"operation-mode", "Camera trigger: software, internal or external.", "mode", "internal"});
+    parser.addOption({"integration-ms", "Camera integration time in ms.", "ms", "10"});
+    parser.addOption({"fps", "Camera capture rate in internal mode (Hz).", "hz", "4"});
+    parser.addOption({"processing", "Camera processing: raw, dark, reflectance or radiance.", "mode", "raw"});
+    parser.addOption({"dark", "Dark reference (session file).", "file"});
+    parser.addOption({"white", "White reference (session file).", "file"});
+    parser.addOption({"white-dark", "White-dark reference (session file).", "file"});
+    parser.addOption({"radiance-ref", "Spectral-radiance reference (session file).", "file"});
+    parser.addOption({"capture-timeout-ms", "One camera frame's wait before a timeout.", "ms", "1000"});
+    parser.addOption({"height-agl", "Height above ground (m) where the camera gives no distance.", "m", "0"});
+    parser.addOption({"depth", "Sample depth for 12-bit camera data: 8 or 16.", "bits", "8"});
+    parser.addOption({"rate", "Replay at this rate instead of the recorded times.", "hz"});
+    parser.addOption({"fast", "Replay as fast as possible."});
+    parser.addOption(
+        {"loop", "Start the replay again after its last frame (stop with --max-frames or Ctrl-C)."});
+    parser.addOption({"max-frames", "Stop after receiving this many frames.", "n", "0"});
+    parser.addOption({"queue", "Frames that may wait between source and pipeline.", "n", "2"});
+    parser.addOption({"pose", "Pose of a single cube: LAT,LON,HEIGHT_AGL_M,HEADING_DEG.", "pose"});
+    parser.addOption({"fov-deg", "Field of view where the recording has none (degrees).", "deg"});
+    parser.addOption({"library", "Spectral library (default: the replayed flight's library).", "file"});
+    parser.addOption({"measure", "sam, sid, scm or euclidean.", "name", "sam"});
+    parser.addOption(
+        {"threshold", "Largest accepted score (measure units, or e.g. 14deg). Default: the plugin's.", "t"});
+    parser.addOption({"min-area-m2", "Absorb regions smaller than this ground area.", "m2", "0"});
+    parser.addOption({"approx", "Polygon approximation: thickness, dp or none.", "method", "thickness"});
+    parser.addOption({"tolerance-px", "Approximation tolerance in pixels.", "px", "2"});
+    parser.addOption({"heading-north", "Headings measured from true or grid north.", "ref", "true"});
+    parser.addOption({"threads", "Classification threads (default: one per core).", "n", "0"});
+    parser.addOption({"out", "The GeoPackage to write when the run ends.", "file"});
+    parser.addOption({"json", "Print the run report as JSON."});
+    int exitCode = 0;
+    if (!parseOrExplain(parser, arguments, exitCode)) return exitCode;
+    if (!requireOption(parser, "out", exitCode)) return exitCode;
+
+    // What to open.
+    SourceRequest request;
+    const int targets =
+        int(parser.isSet("flight")) + int(parser.isSet("session")) + int(parser.isSet("camera"));
+    if (targets != 1) {
+        printError("give exactly one of --flight, --session or --camera");
+        return kExitUsage;
+    }
+    if (parser.isSet("camera")) {
+        request.target = SourceRequest::Target::Camera;
+    } else {
+        request.path =
+            (parser.isSet("flight") ? parser.value("flight") : parser.value("session")).toStdString();
+        request.target = parser.isSet("simulate") ? SourceRequest::Target::SimulatedCamera
+                                                  : SourceRequest::Target::Recording;
+    }
+    if (parser.isSet("rate") && parser.isSet("fast")) {
+        printError("--rate and --fast exclude each other");
+        return kExitUsage;
+    }
+    if (parser.isSet("rate")) {
+        if (!parseNumberOption(parser, "rate", request.rateHz) || !(request.rateHz > 0)) {
+            printError("--rate wants a positive number of Hz");
+            return kExitUsage;
+        }
+        request.timing = ReplayTiming::FixedRate;
+    } else if (parser.isSet("fast")) {
+        request.timing = ReplayTiming::AsFastAsPossible;
+    }
+    request.loop = parser.isSet("loop");
+    if (parser.isSet("pose")) {
+        FramePose pose;
+        if (!parsePose(parser.value("pose"), pose)) {
+            printError("--pose wants LAT,LON,HEIGHT_AGL_M,HEADING_DEG (four numbers)");
+            return kExitUsage;
+        }
+        request.pose = pose;
+    }
+    if (parser.isSet("fov-deg")) {
+        double fov = 0;
+        if (!parseNumberOption(parser, "fov-deg", fov) || !(fov > 0 && fov < 180)) {
+            printError("--fov-deg wants a number between 0 and 180");
+            return kExitUsage;
+        }
+        request.fovDeg = fov;
+    }
+    const QString depth = parser.value("depth");
+    if (depth != "8" && depth != "16") {
+        printError("--depth is 8 or 16");
+        return kExitUsage;
+    }
+    request.depth = depth == "16" ? CubeDepth::Bits16 : CubeDepth::Bits8;
+    LiveCameraSettings& cam = request.camera;
+    cam.settingsDir = parser.value("settings-dir").toStdString();
+    cam.factoryDir = parser.value("factory-dir").toStdString();
+    cam.operationMode = parser.value("operation-mode").toStdString();
+    if (cam.operationMode != "software" && cam.operationMode != "internal" &&
+        cam.operationMode != "external") {
+        printError("--operation-mode is software, internal or external");
+        return kExitUsage;
+    }
+    const auto processing = cameraProcessingFromName(parser.value("processing").toStdString());
+    if (!processing) {
+        printError("--processing is raw, dark, reflectance or radiance");
+        return kExitUsage;
+    }
+    cam.processing = *processing;
+    double captureTimeoutMs = 0;
+    if (!parseNumberOption(parser, "integration-ms", cam.integrationTimeMs) ||
+        !parseNumberOption(parser, "fps", cam.fpsHz) ||
+        !parseNumberOption(parser, "capture-timeout-ms", captureTimeoutMs) ||
+        !parseNumberOption(parser, "height-agl", cam.heightAglM))
+        return kExitUsage;
+    cam.captureTimeoutMs = static_cast<int>(captureTimeoutMs);
+    cam.darkReference = parser.value("dark").toStdString();
+    cam.whiteReference = parser.value("white").toStdString();
+    cam.whiteDarkReference = parser.value("white-dark").toStdString();
+    cam.radianceReference = parser.value("radiance-ref").toStdString();
+
+    // How to process.
+    LiveOptions options;
+    ProcessOptions& process = options.process;
+    const auto measure = measureFromName(parser.value("measure").toStdString());
+    if (!measure) {
+        printError("unknown measure \"" + parser.value("measure").toStdString() +
+                   "\" (sam, sid, scm, euclidean)");
+        return kExitUsage;
+    }
+    process.measure = *measure;
+    if (!parseNumberOption(parser, "min-area-m2", process.minAreaM2) ||
+        !parseNumberOption(parser, "tolerance-px", process.tolerancePx))
+        return kExitUsage;
+    if (process.minAreaM2 < 0 || process.tolerancePx < 0) {
+        printError("--min-area-m2 and --tolerance-px cannot be negative");
+        return kExitUsage;
+    }
+    const QString method = parser.value("approx");
+    if (method == "thickness")
+        process.approximation = ApproximationMethod::Thickness;
+    else if (method == "dp")
+        process.approximation = ApproximationMethod::DouglasPeucker;
+    else if (method == "none")
+        process.approximation.reset();
+    else {
+        printError("--approx is thickness, dp or none");
+        return kExitUsage;
+    }
+    const QString north = parser.value("heading-north");
+    if (north != "true" && north != "grid") {
+        printError("--heading-north is true or grid");
+        return kExitUsage;
+    }
+    process.headingReference = north == "grid" ? HeadingReference::GridNorth : HeadingReference::TrueNorth;
+    process.threads = parser.value("threads").toInt();
+    bool ok = false;
+    options.maxFrames = parser.value("max-frames").toLongLong(&ok);
+    if (!ok || options.maxFrames < 0) {
+        printError("--max-frames wants a whole number >= 0");
+        return kExitUsage;
+    }
+    const int queue = parser.value("queue").toInt(&ok);
+    if (!ok || queue < 1) {
+        printError("--queue wants a whole number >= 1");
+        return kExitUsage;
+    }
+    options.queueCapacity = static_cast<std::size_t>(queue);
+
+    const PluginRegistry registry;
+    const std::string classifierId = PluginRegistry::classifierIdFor(process.measure);
+    const ThresholdInfo& thresholdInfo = registry.classifierThreshold(classifierId);
+    if (parser.isSet("threshold")) {
+        double value = 0;
+        if (!parseThreshold(parser.value("threshold"), thresholdInfo.unit, value)) {
+            printError("--threshold wants a non-negative number in " + thresholdInfo.unit);
+            return kExitUsage;
+        }
+        process.threshold = value;
+    }
+
+    std::filesystem::path libraryPath = parser.value("library").toStdString();
+    if (libraryPath.empty()) {
+        // A replayed flight may name its library; nothing else does.
+        if (request.target == SourceRequest::Target::Recording &&
+            detectRecording(request.path) == RecordingKind::FlightFile) {
+            const Flight flight = loadFlight(request.path);
+            if (!flight.library.empty()) libraryPath = flight.resolve(flight.library);
+        }
+        if (libraryPath.empty()) {
+            printError("give --library (only a replayed flight file can name its own)");
+            return kExitUsage;
+        }
+    }
+    const SpectralLibrary library = importLibrary(libraryPath);
+
+    QString sourceId = parser.value("source");
+    if (!sourceId.contains('.')) sourceId = "sources." + sourceId;
+    std::unique_ptr<FrameSource> source = registry.openSource(sourceId.toStdString(), request);
+
+    LiveRunner runner(*source, library, registry, options);
+    const bool json = parser.isSet("json");
+    runner.setFrameCallback([&](const LiveFrameEvent& e) {
+        if (json) return;
+        if (e.outcome.ok)
+            std::fprintf(stderr, "frame %d: %d polygons, %.0f ms, %zu waiting, %lld dropped\n",
+                         e.outcome.frameId, e.outcome.polygons, e.latencyMs, e.queued,
+                         static_cast<long long>(e.stats.dropped));
+        else
+            std::fprintf(stderr, "error: %s (skipped)\n", e.outcome.error.c_str());
+    });
+    activeRunner.store(&runner);
+    auto previousInt = std::signal(SIGINT, stopOnSignal);
+    auto previousTerm = std::signal(SIGTERM, stopOnSignal);
+    LiveResult result = runner.run();
+    std::signal(SIGINT, previousInt);
+    std::signal(SIGTERM, previousTerm);
+    activeRunner.store(nullptr);
+
+    for (const std::string& error : result.errors)
+        if (json) std::fprintf(stderr, "error: %s\n", error.c_str());
+    if (!result.map) {
+        printError("no frame was processed (" + std::to_string(result.stats.received) +
+                   " received): there is no map to write");
+        return kExitFailure;
+    }
+    const std::string out = parser.value("out").toStdString();
+    writeMapGeoPackage(*result.map, out);
+
+    const LiveStats& s = result.stats;
+    if (json) {
+        QJsonObject report = statsJson(s);
+        report["source"] = QString::fromStdString(result.sourceDescription);
+        report["features"] = static_cast<qint64>(result.map->features().size());
+        report["threshold"] = result.thresholdUsed;
+        report["queue_capacity"] = static_cast<qint64>(options.queueCapacity);
+        report["out"] = QString::fromStdString(out);
+        std::printf("%s", QJsonDocument(report).toJson(QJsonDocument::Indented).constData());
+    } else {
+        std::printf("%s\n", result.sourceDescription.c_str());
+        std::printf("received %lld, processed %lld, dropped %lld, failed %lld, lost at source %lld\n",
+                    static_cast<long long>(s.received), static_cast<long long>(s.processed),
+                    static_cast<long long>(s.dropped), static_cast<long long>(s.failed),
+                    static_cast<long long>(s.lostAtSource));
+        std::printf("latency median %.1f ms, p95 %.1f ms; sustained %.2f Hz over %.1f s\n", s.latencyMsMedian,
+                    s.latencyMsP95, s.rateHz, s.elapsedMs / 1000.0);
+        std::printf("%zu features, map CRS EPSG:%d\n", result.map->features().size(),
+                    result.map->zone().epsg());
+        std::printf("wrote %s\n", out.c_str());
+    }
+    return s.failed > 0 ? kExitFailure : kExitOk;
+}
+
+}  // namespace spectramap::cli

@@ -1,0 +1,111 @@
+// spectramap-cli sources [--json] [--probe PATH]: the camera-source plugins found, what each can open, and
+// (with --probe) which of them would open a given recording.
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <cstdio>
+
+#include "clicommand.h"
+#include "cliparser.h"
+#include "plugin/pluginregistry.h"
+
+namespace spectramap::cli {
+
+namespace {
+
+QString q(const std::string& text) {
+    return QString::fromStdString(text);
+}
+
+}  // namespace
+
+int runSources(const QStringList& arguments) {
+    QCommandLineParser parser;
+    parser.setApplicationDescription(
+        "List the camera-source plugins (file replay, Cuvis, ...) and what each can open: recordings, "
+        "cameras, simulated cameras. Plugins of this kind that were refused are listed with the reason.");
+    parser.addOption({"json", "Print JSON instead of text."});
+    parser.addOption(
+        {"probe", "Also say which plugin can open this recording (and why the others cannot).", "path"});
+    int exitCode = 0;
+    if (!parseOrExplain(parser, arguments, exitCode)) return exitCode;
+    if (!parser.positionalArguments().isEmpty()) {
+        printError("sources takes no file arguments (use --probe PATH)");
+        return kExitUsage;
+    }
+    const PluginRegistry registry;
+    const std::string kind = PluginInterfaceTraits<CameraSourcePlugin>::kind;
+    SourceRequest probeRequest;
+    probeRequest.path = parser.value("probe").toStdString();
+    const bool probing = parser.isSet("probe");
+
+    QJsonArray plugins;
+    for (const PluginRecord& record : registry.records()) {
+        if (record.kind != kind) continue;
+        QJsonObject json;
+        json["id"] = q(record.id);
+        json["name"] = q(record.name);
+        json["version"] = q(record.version);
+        json["file"] = q(record.file);
+        json["status"] = q(pluginStatusName(record.status));
+        if (!record.reason.empty()) json["reason"] = q(record.reason);
+        if (record.status == PluginStatus::Loaded) {
+            const auto* plugin = registry.instance<CameraSourcePlugin>(record.id);
+            QJsonArray targets;
+            for (const SourceTargetInfo& t : plugin->targets()) {
+                QJsonObject target;
+                target["target"] = q(sourceTargetName(t.target));
+                target["name"] = q(t.name);
+                target["description"] = q(t.description);
+                QJsonArray suffixes;
+                for (const auto& s : t.fileSuffixes) suffixes.append(q(s));
+                target["suffixes"] = suffixes;
+                targets.append(target);
+            }
+            json["opens"] = targets;
+            if (probing) {
+                const SourceProbe probe = plugin->probe(probeRequest);
+                QJsonObject p;
+                p["can_open"] = probe.canOpen;
+                if (probe.canOpen) p["as"] = q(probe.targetName);
+                if (!probe.canOpen) p["reason"] = q(probe.reason);
+                json["probe"] = p;
+            }
+        }
+        plugins.append(json);
+    }
+
+    if (parser.isSet("json")) {
+        std::printf("%s", QJsonDocument(plugins).toJson(QJsonDocument::Indented).constData());
+        return kExitOk;
+    }
+    if (plugins.isEmpty()) {
+        std::printf("No camera-source plugins found (see spectramap-cli plugins for the search path).\n");
+        return kExitOk;
+    }
+    for (const auto& value : plugins) {
+        const QJsonObject p = value.toObject();
+        std::printf("%s  %s  %s  (%s)\n", p["id"].toString().toUtf8().constData(),
+                    p["version"].toString().toUtf8().constData(), p["status"].toString().toUtf8().constData(),
+                    p["name"].toString().toUtf8().constData());
+        if (p.contains("reason")) std::printf("    why: %s\n", p["reason"].toString().toUtf8().constData());
+        for (const auto& t : p["opens"].toArray()) {
+            const QJsonObject target = t.toObject();
+            std::printf("    opens %-12s %-16s %s\n", target["name"].toString().toUtf8().constData(),
+                        ("[" + target["target"].toString() + "]").toUtf8().constData(),
+                        target["description"].toString().toUtf8().constData());
+        }
+        if (p.contains("probe")) {
+            const QJsonObject probe = p["probe"].toObject();
+            if (probe["can_open"].toBool())
+                std::printf("    probe: can open it as %s\n", probe["as"].toString().toUtf8().constData());
+            else
+                std::printf("    probe: cannot open it: %s\n",
+                            probe["reason"].toString().toUtf8().constData());
+        }
+    }
+    return kExitOk;
+}
+
+}  // namespace spectramap::cli

@@ -1,0 +1,177 @@
+#include "pipeline/liverunner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <thread>
+
+#include "pipeline/frameprocessor.h"
+#include "plugin/pluginregistry.h"
+#include "util/clock.h"
+#include "util/dropoldestqueue.h"
+#include "util/error.h"
+
+namespace spectramap {
+
+namespace {
+
+struct Arrival {
+    Frame frame;
+    double arrivalMs = 0;  // steady clock, when next() handed it over
+};
+
+}  // namespace
+
+struct LiveRunner::Impl {
+    Impl(FrameSource& s, const SpectralLibrary& l, const PluginRegistry& r, LiveOptions o)
+        : source(s),
+          library(l),
+          options(std::move(o)),
+          processor(l, r, options.process),
+          queue(std::max<std::size_t>(options.queueCapacity, 1)) {}
+
+    FrameSource& source;
+    const SpectralLibrary& library;
+    LiveOptions options;
+    FrameProcessor processor;
+    DropOldestQueue<Arrival> queue;
+
+    mutable std::mutex mutex;  // guards the fields below
+    LiveStats stats;
+    std::vector<std::string> readErrors;  // from the reader thread, moved into the result
+    std::exception_ptr startError;
+};
+
+double percentileMs(std::vector<double> samples, double percent) {
+    if (samples.empty()) return 0;
+    std::sort(samples.begin(), samples.end());
+    const double rank = std::ceil(percent / 100.0 * static_cast<double>(samples.size()));
+    const std::size_t index = static_cast<std::size_t>(std::clamp(rank, 1.0, double(samples.size()))) - 1;
+    return samples[index];
+}
+
+LiveRunner::LiveRunner(FrameSource& source, const SpectralLibrary& library, const PluginRegistry& registry,
+                       LiveOptions options)
+    : impl_(std::make_unique<Impl>(source, library, registry, std::move(options))) {}
+
+LiveRunner::~LiveRunner() = default;
+
+LiveStats LiveRunner::statsSoFar() const {
+    std::lock_guard lock(impl_->mutex);
+    return impl_->stats;
+}
+
+LiveResult LiveRunner::run() {
+    Impl& m = *impl_;
+    const std::shared_ptr<Clock> clock = steadyClock();
+    const double startMs = clock->nowMs();
+    LiveResult result;
+    result.thresholdUsed = m.processor.thresholdUsed();
+    result.sourceDescription = m.source.description();
+    const FlightCamera camera = m.source.camera();
+
+    // The reader: owns the source for the whole run, so a source is only ever used from one thread.
+    std::thread reader([&] {
+        try {
+            m.source.start();
+        } catch (...) {
+            std::lock_guard lock(m.mutex);
+            m.startError = std::current_exception();
+            m.queue.close();
+            return;
+        }
+        while (!stopRequested()) {
+            Arrival arrival;
+            NextStatus status = NextStatus::Timeout;
+            try {
+                status = m.source.next(m.options.pollTimeoutMs, arrival.frame);
+            } catch (const std::exception& e) {
+                std::lock_guard lock(m.mutex);
+                ++m.stats.received;
+                ++m.stats.failed;
+                m.readErrors.push_back(e.what());
+                continue;
+            }
+            if (status == NextStatus::End) break;
+            if (status == NextStatus::Timeout) continue;
+            arrival.arrivalMs = clock->nowMs();
+            const bool dropped = m.queue.push(std::move(arrival)).has_value();
+            std::lock_guard lock(m.mutex);
+            m.stats.dropped += dropped ? 1 : 0;
+            ++m.stats.received;  // after the push: received counts frames already handed over
+            m.stats.lostAtSource = m.source.lostFrames();
+            if (m.options.maxFrames > 0 && m.stats.received >= m.options.maxFrames) break;
+        }
+        try {
+            m.source.stop();
+        } catch (const std::exception& e) {
+            std::lock_guard lock(m.mutex);
+            m.readErrors.push_back(std::string("stopping the source: ") + e.what());
+        }
+        {
+            std::lock_guard lock(m.mutex);
+            m.stats.lostAtSource = m.source.lostFrames();
+        }
+        m.queue.close();
+    });
+
+    std::vector<double> latencies;
+    double firstArrivalMs = -1, lastStitchMs = -1;
+    while (std::optional<Arrival> item = m.queue.pop()) {
+        if (stopRequested()) {
+            std::lock_guard lock(m.mutex);
+            ++m.stats.dropped;  // the frame was waiting when the run was stopped
+            continue;
+        }
+        Frame& frame = item->frame;
+        if (firstArrivalMs < 0) firstArrivalMs = item->arrivalMs;
+        if (!result.map)
+            result.map.emplace(UtmZone::forPoint(frame.pose.latitudeDeg, frame.pose.longitudeDeg),
+                               mapClassesFor(m.library));
+        FrameOutcome outcome;
+        outcome.frameId = frame.id;
+        try {
+            outcome = m.processor.process(frame.cube, camera, frame.id, frame.timeUtcMs, frame.pose,
+                                          *result.map, result.times);
+        } catch (const std::exception& e) {
+            outcome.ok = false;
+            outcome.error = "frame " + std::to_string(frame.id) + " (" + frame.origin + "): " + e.what();
+            result.errors.push_back(outcome.error);
+        }
+        const double nowMs = clock->nowMs();
+        const double latencyMs = nowMs - item->arrivalMs;
+        LiveStats snapshot;
+        {
+            std::lock_guard lock(m.mutex);
+            if (outcome.ok) {
+                ++m.stats.processed;
+                latencies.push_back(latencyMs);
+                lastStitchMs = nowMs;
+            } else {
+                ++m.stats.failed;
+            }
+            snapshot = m.stats;
+        }
+        result.frames.push_back(outcome);
+        if (onFrame_)
+            onFrame_(LiveFrameEvent{result.frames.back(), *result.map, snapshot, latencyMs, m.queue.size()});
+    }
+    // Anything pushed after the consumer stopped looking (a stop between pop and close).
+    const std::size_t leftOver = m.queue.drain().size();
+    reader.join();
+
+    std::lock_guard lock(m.mutex);
+    if (m.startError) std::rethrow_exception(m.startError);
+    m.stats.dropped += static_cast<std::int64_t>(leftOver);
+    for (std::string& e : m.readErrors) result.errors.push_back(std::move(e));
+    m.stats.latencyMsMedian = percentileMs(latencies, 50);
+    m.stats.latencyMsP95 = percentileMs(latencies, 95);
+    if (m.stats.processed > 0 && lastStitchMs > firstArrivalMs)
+        m.stats.rateHz = m.stats.processed * 1000.0 / (lastStitchMs - firstArrivalMs);
+    m.stats.elapsedMs = clock->nowMs() - startMs;
+    result.times.totalMs = m.stats.elapsedMs;
+    result.stats = m.stats;
+    return result;
+}
+
+}  // namespace spectramap

@@ -1,0 +1,51 @@
+#pragma once
+// The interface of a camera-source plugin's root object: says what it can open and opens it as a core
+// FrameSource. Stateless, like every plugin root; the sources it opens own all the state.
+#include <QtPlugin>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "plugin/pluginkind.h"
+#include "source/framesource.h"
+#include "source/sourcerequest.h"
+
+// Bump when CameraSourcePlugin, FrameSource, Frame or SourceRequest change incompatibly.
+#define SPECTRAMAP_CAMERA_SOURCE_PLUGIN_IID "org.spectramap.CameraSourcePlugin/1"
+
+namespace spectramap {
+
+// One kind of thing a source plugin opens, for `spectramap-cli sources` and the GUI's open dialog.
+struct SourceTargetInfo {
+    SourceRequest::Target target = SourceRequest::Target::Recording;
+    std::string name;         // short, stable: "flight", "cube-folder", "cube", "session", "camera"
+    std::string description;  // what it is and how to give it
+    std::vector<std::string> fileSuffixes;  // ".json", ".cu3s"; empty for folders and cameras
+};
+
+// Whether a plugin can open a request, and if not why (so a caller can say which plugin to use).
+struct SourceProbe {
+    bool canOpen = false;
+    std::string targetName;  // which of targets() it would open, when it can
+    std::string reason;      // why not, when it cannot
+};
+
+class CameraSourcePlugin {
+  public:
+    virtual ~CameraSourcePlugin() = default;
+    virtual std::vector<SourceTargetInfo> targets() const = 0;
+    // Cheap: looks at names and headers only, opens nothing for long.
+    virtual SourceProbe probe(const SourceRequest& request) const = 0;
+    // A new, stopped source. Throws Error naming the file or camera and the problem.
+    virtual std::unique_ptr<FrameSource> open(const SourceRequest& request) const = 0;
+};
+
+template <>
+struct PluginInterfaceTraits<CameraSourcePlugin> {
+    static constexpr const char* kind = "source";
+};
+
+}  // namespace spectramap
+
+Q_DECLARE_INTERFACE(spectramap::CameraSourcePlugin, SPECTRAMAP_CAMERA_SOURCE_PLUGIN_IID)

@@ -1,0 +1,269 @@
+// The file-replay source: recorded times, fixed rate, as fast as possible, loop, seek, timeouts and bad
+// frames, all on a manual clock (nothing sleeps); the recordings it opens (flight, cubes + telemetry.csv,
+// single cube); and the replay plugin loaded through the registry.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "demo/demoflight.h"
+#include "errors.h"
+#include "plugin/pluginregistry.h"
+#include "source/recording.h"
+#include "source/replaysource.h"
+#include "source/telemetrycsv.h"
+#include "testdata.h"
+
+namespace spectramap {
+namespace {
+
+namespace fs = std::filesystem;
+using test::contains;
+using test::errorOf;
+
+// A small demo flight (4 frames of 24 x 24 px, 12 bands), generated once for the suite.
+class Replay : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        dir_ = new test::TempDir();
+        DemoFlightOptions options;
+        options.frames = 4;
+        options.widthPx = options.heightPx = 24;
+        options.bands = 12;
+        demo_ = new DemoFlightResult(generateDemoFlight(options, dir_->path() / "demo"));
+    }
+    static void TearDownTestSuite() {
+        delete demo_;
+        delete dir_;
+    }
+    static const Flight& flight() { return demo_->flight; }
+    static double recordedOffsetMs(int index) {
+        return static_cast<double>(flight().frames[index].timeUtcMs - flight().frames[0].timeUtcMs);
+    }
+    static test::TempDir* dir_;
+    static DemoFlightResult* demo_;
+};
+test::TempDir* Replay::dir_ = nullptr;
+DemoFlightResult* Replay::demo_ = nullptr;
+
+TEST_F(Replay, DeliversFramesAtTheirRecordedTimes) {
+    auto clock = std::make_shared<ManualClock>();
+    ReplaySource source(flight(), {}, clock);
+    source.start();
+    Frame frame;
+    for (int i = 0; i < 4; ++i) {
+        ASSERT_EQ(source.next(1000000, frame), NextStatus::Frame) << i;
+        EXPECT_EQ(frame.id, flight().frames[i].id);
+        EXPECT_EQ(frame.timeUtcMs, flight().frames[i].timeUtcMs);
+        EXPECT_DOUBLE_EQ(frame.pose.latitudeDeg, flight().frames[i].pose.latitudeDeg);
+        EXPECT_EQ(frame.cube.width(), 24);
+        EXPECT_EQ(frame.cube.bands(), 12);
+        EXPECT_DOUBLE_EQ(clock->nowMs(), recordedOffsetMs(i)) << "frame " << i << " handed out at its time";
+    }
+    EXPECT_EQ(source.next(1000, frame), NextStatus::End);
+    ASSERT_GT(recordedOffsetMs(1), 0) << "the demo frames must be spaced in time for this test";
+}
+
+TEST_F(Replay, ReportsATimeoutWhenTheNextFrameIsNotDueYet) {
+    auto clock = std::make_shared<ManualClock>();
+    ReplaySource source(flight(), {}, clock);
+    source.start();
+    Frame frame;
+    ASSERT_EQ(source.next(0, frame), NextStatus::Frame);
+    const double gapMs = recordedOffsetMs(1);
+    ASSERT_GT(gapMs, 10);
+    EXPECT_EQ(source.next(10, frame), NextStatus::Timeout);
+    EXPECT_DOUBLE_EQ(clock->nowMs(), 10) << "a timeout waits the whole timeout";
+    ASSERT_EQ(source.next(static_cast<int>(gapMs), frame), NextStatus::Frame);
+    EXPECT_EQ(frame.id, flight().frames[1].id);
+    EXPECT_DOUBLE_EQ(clock->nowMs(), gapMs);
+}
+
+TEST_F(Replay, FixedRateAndAsFastAsPossible) {
+    auto clock = std::make_shared<ManualClock>();
+    ReplaySource fixed(flight(), {ReplayTiming::FixedRate, 20.0, false}, clock);
+    EXPECT_DOUBLE_EQ(*fixed.capabilities().nominalRateHz, 20.0);
+    fixed.start();
+    Frame frame;
+    for (int i = 0; i < 4; ++i) {
+        ASSERT_EQ(fixed.next(1000, frame), NextStatus::Frame);
+        EXPECT_DOUBLE_EQ(clock->nowMs(), 50.0 * i);
+    }
+    const double before = clock->nowMs();
+    ReplaySource fast(flight(), {ReplayTiming::AsFastAsPossible, 0, false}, clock);
+    EXPECT_FALSE(fast.capabilities().nominalRateHz.has_value());
+    fast.start();
+    for (int i = 0; i < 4; ++i) ASSERT_EQ(fast.next(0, frame), NextStatus::Frame);
+    EXPECT_DOUBLE_EQ(clock->nowMs(), before) << "as fast as possible never waits";
+    EXPECT_TRUE(contains(errorOf([&] { ReplaySource(flight(), {ReplayTiming::FixedRate, 0, false}); }),
+                         "positive number of Hz"));
+}
+
+TEST_F(Replay, LoopsWithNewIdsAndShiftedTimes) {
+    auto clock = std::make_shared<ManualClock>();
+    ReplaySource source(flight(), {ReplayTiming::AsFastAsPossible, 0, true}, clock);
+    source.start();
+    Frame frame;
+    std::set<int> ids;
+    for (int i = 0; i < 10; ++i) {
+        ASSERT_EQ(source.next(0, frame), NextStatus::Frame);
+        EXPECT_TRUE(ids.insert(frame.id).second) << "id " << frame.id << " repeated";
+        if (i == 4) {
+            EXPECT_EQ(frame.id, flight().frames[0].id + flight().frames.back().id + 1);
+            EXPECT_GT(frame.timeUtcMs, flight().frames.back().timeUtcMs);
+        }
+    }
+}
+
+TEST_F(Replay, SeeksAndRefusesFramesOutsideTheRecording) {
+    auto clock = std::make_shared<ManualClock>();
+    ReplaySource source(flight(), {}, clock);
+    EXPECT_TRUE(source.capabilities().seekable);
+    EXPECT_EQ(*source.capabilities().frameCount, 4);
+    source.start();
+    clock->advanceMs(5);
+    source.seek(2);
+    Frame frame;
+    ASSERT_EQ(source.next(0, frame), NextStatus::Frame) << "the sought frame is due at once";
+    EXPECT_EQ(frame.id, flight().frames[2].id);
+    EXPECT_TRUE(contains(errorOf([&] { source.seek(4); }), "frames 0..3"));
+    EXPECT_TRUE(contains(errorOf([&] { source.seek(-1); }), "cannot seek"));
+}
+
+TEST_F(Replay, AFrameThatCannotBeReadIsNamedAndSkipped) {
+    test::TempDir dir;
+    Flight broken = flight();
+    broken.frames[1].cube = dir / "missing.img";
+    ReplaySource source(broken, {ReplayTiming::AsFastAsPossible, 0, false});
+    source.start();
+    Frame frame;
+    ASSERT_EQ(source.next(0, frame), NextStatus::Frame);
+    const std::string message = errorOf([&] { source.next(0, frame); });
+    EXPECT_TRUE(contains(message, "missing.img"));
+    EXPECT_TRUE(contains(message, "frame " + std::to_string(broken.frames[1].id)));
+    ASSERT_EQ(source.next(0, frame), NextStatus::Frame);
+    EXPECT_EQ(frame.id, broken.frames[2].id);
+}
+
+TEST_F(Replay, StoppedOrNotStartedSourcesHaveEnded) {
+    ReplaySource source(flight(), {});
+    Frame frame;
+    EXPECT_EQ(source.next(0, frame), NextStatus::End);
+    source.start();
+    source.stop();
+    EXPECT_EQ(source.next(0, frame), NextStatus::End);
+    Flight empty = flight();
+    empty.frames.clear();
+    EXPECT_TRUE(contains(errorOf([&] { ReplaySource(empty, {}); }), "no frames"));
+}
+
+TEST_F(Replay, RecordedRateIsTheNominalRate) {
+    ReplaySource source(flight(), {});
+    const double spanS = recordedOffsetMs(3) / 1000.0;
+    EXPECT_NEAR(*source.capabilities().nominalRateHz, 3 / spanS, 1e-9);
+    EXPECT_FALSE(source.capabilities().live);
+}
+
+// Writes telemetry.csv for the demo's cubes (header in a different order than documented, a comment line).
+fs::path writeTelemetry(const Flight& flight, const fs::path& folder, bool withFov, const std::string& extraRow = {}) {
+    fs::create_directories(folder);
+    std::ofstream csv(folder / kTelemetryFileName);
+    csv << "# exported by the drone\n";
+    csv << "time_utc,cube,latitude_deg,longitude_deg,altitude_m,height_agl_m,heading_deg" << (withFov ? ",fov_deg" : "")
+        << "\n";
+    csv.precision(17);
+    for (const FlightFrame& f : flight.frames) {
+        csv << formatUtcTime(f.timeUtcMs) << "," << flight.cubePath(f).string() << "," << f.pose.latitudeDeg << ","
+            << f.pose.longitudeDeg << "," << f.pose.altitudeM << "," << f.pose.heightAglM << "," << f.pose.headingDeg;
+        if (withFov) csv << "," << f.pose.fovDeg;
+        csv << "\n";
+    }
+    csv << extraRow;
+    return folder / kTelemetryFileName;
+}
+
+TEST_F(Replay, ReadsAFolderOfCubesWithTelemetry) {
+    test::TempDir dir;
+    writeTelemetry(flight(), dir / "cubes", true);
+    ASSERT_EQ(detectRecording(dir / "cubes"), RecordingKind::CubeFolder);
+    const Flight read = loadRecording(dir / "cubes");
+    ASSERT_EQ(read.frames.size(), 4u);
+    EXPECT_EQ(read.camera.widthPx, 24);
+    EXPECT_EQ(read.camera.bands, 12);
+    for (int i = 0; i < 4; ++i) {
+        EXPECT_EQ(read.frames[i].id, i);
+        EXPECT_EQ(read.frames[i].timeUtcMs, flight().frames[i].timeUtcMs);
+        EXPECT_DOUBLE_EQ(read.frames[i].pose.longitudeDeg, flight().frames[i].pose.longitudeDeg);
+        EXPECT_DOUBLE_EQ(read.frames[i].pose.fovDeg, flight().frames[i].pose.fovDeg);
+    }
+}
+
+TEST_F(Replay, TelemetryProblemsNameTheFileAndLine) {
+    test::TempDir dir;
+    const fs::path noFov = writeTelemetry(flight(), dir / "a", false);
+    EXPECT_TRUE(contains(errorOf([&] { loadTelemetryCsv(noFov); }), "line 3: no 'fov_deg'"));
+    EXPECT_EQ(loadTelemetryCsv(noFov, 40.0).frames[0].pose.fovDeg, 40.0);
+    const fs::path badNumber =
+        writeTelemetry(flight(), dir / "b", true, "2024-04-18T16:31:00.000Z,x.img,north,0,0,40,0,35\n");
+    const std::string message = errorOf([&] { loadTelemetryCsv(badNumber); });
+    EXPECT_TRUE(contains(message, kTelemetryFileName));
+    EXPECT_TRUE(contains(message, "line 7: 'latitude_deg' is not a number: \"north\""));
+    fs::create_directories(dir / "c");
+    std::ofstream(dir / "c" / kTelemetryFileName) << "cube,time_utc\nx.img,2024-04-18T16:30:00Z\n";
+    EXPECT_TRUE(contains(errorOf([&] { loadRecording(dir / "c"); }), "no column 'latitude_deg'"));
+}
+
+TEST_F(Replay, ASingleCubeNeedsItsPose) {
+    const fs::path cube = flight().cubePath(flight().frames[0]);
+    ASSERT_EQ(detectRecording(cube), RecordingKind::SingleCube);
+    EXPECT_TRUE(contains(errorOf([&] { loadRecording(cube); }), "a single cube carries no pose"));
+    FramePose pose = flight().frames[0].pose;
+    const Flight one = loadRecording(cube, pose);
+    ASSERT_EQ(one.frames.size(), 1u);
+    EXPECT_DOUBLE_EQ(one.frames[0].pose.heightAglM, pose.heightAglM);
+    pose.fovDeg = 0;
+    EXPECT_TRUE(contains(errorOf([&] { loadRecording(cube, pose); }), "field of view"));
+    EXPECT_DOUBLE_EQ(loadRecording(cube, pose, 30.0).camera.fovDeg, 30.0);
+}
+
+TEST_F(Replay, RecognisesWhatItCannotOpen) {
+    test::TempDir dir;
+    std::string why;
+    EXPECT_FALSE(detectRecording(dir.path(), &why));
+    EXPECT_TRUE(contains(why, "neither flight.json nor telemetry.csv"));
+    EXPECT_FALSE(detectRecording(dir / "nothing-here", &why));
+    EXPECT_TRUE(contains(why, "no such file"));
+    std::ofstream(dir / "session.cu3s") << "x";
+    EXPECT_FALSE(detectRecording(dir / "session.cu3s", &why));
+    EXPECT_TRUE(contains(why, "sources.cuvis"));
+}
+
+TEST_F(Replay, ThePluginOpensRecordingsThroughTheRegistry) {
+    const PluginRegistry registry;
+    ASSERT_TRUE(registry.isLoaded("sources.replay")) << "build the replay plugin first";
+    const auto* plugin = registry.instance<CameraSourcePlugin>("sources.replay");
+    ASSERT_EQ(plugin->targets().size(), 3u);
+    SourceRequest request;
+    request.path = dir_->path() / "demo";
+    request.timing = ReplayTiming::AsFastAsPossible;
+    const SourceProbe probe = plugin->probe(request);
+    EXPECT_TRUE(probe.canOpen);
+    EXPECT_EQ(probe.targetName, "flight");
+    auto source = registry.openSource("sources.replay", request);
+    source->start();
+    Frame frame;
+    int frames = 0;
+    while (source->next(0, frame) == NextStatus::Frame) ++frames;
+    EXPECT_EQ(frames, 4);
+
+    request.target = SourceRequest::Target::Camera;
+    EXPECT_TRUE(contains(errorOf([&] { registry.openSource("sources.replay", request); }),
+                         "cannot open this: it replays recordings and cannot open a camera"));
+    EXPECT_TRUE(contains(errorOf([&] { registry.openSource("sources.nothing", request); }),
+                         "no source plugin with id 'sources.nothing'"));
+    EXPECT_TRUE(contains(errorOf([&] { registry.instance<CameraSourcePlugin>("classifiers.sam"); }),
+                         "is a classifier plugin, not a source plugin"));
+}
+
+}  // namespace
+}  // namespace spectramap
