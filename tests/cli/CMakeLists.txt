@@ -123,3 +123,36 @@ endif()
 # The .deb: built with CPack, dependencies real, contents runnable.
 add_test(NAME cli.deb-package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deb_test.sh ${CMAKE_BINARY_DIR} ${WORK})
 set_tests_properties(cli.deb-package PROPERTIES ENVIRONMENT "SPECTRAMAP_PLUGIN_PATH=" DEPENDS cli.install-prefix)
+
+# Camera sources and real-time mapping through the file replay (the test double for a live camera).
+cli_test(sources-text 0 "sources.replay +1.0.0 +loaded" ${CLI} sources)
+cli_test(sources-json-probe 0 "\"can_open\": true" ${CLI} sources --json --probe ${WORK}/demo)
+set_tests_properties(cli.sources-json-probe PROPERTIES DEPENDS cli.demo-data-small)
+cli_test(sources-probe-cannot 0 "cannot open it: .*neither flight.json nor telemetry.csv" ${CLI} sources
+         --probe ${WORK})
+cli_test(live-replay-json 0 "\"processed\": 2," ${CLI} live --source replay
+         --flight ${WORK}/demo --fast --queue 8 --library ${WORK}/demo/library.json --measure sam
+         --out ${WORK}/live_map.gpkg --json)
+set_tests_properties(cli.live-replay-json PROPERTIES DEPENDS cli.demo-data-small)
+cli_test(live-replay-json-keys 0 "\"latency_ms_p95\": [0-9.e+-]+," ${CLI} live --flight ${WORK}/demo --fast
+         --library ${WORK}/demo/library.json --out ${WORK}/live_map_keys.gpkg --json)
+set_tests_properties(cli.live-replay-json-keys PROPERTIES DEPENDS cli.demo-data-small)
+# A forced high rate into a one-frame queue: how many are dropped depends on the machine; the report says.
+cli_test(live-replay-high-rate 0 "received 30, processed [0-9]+, dropped [0-9]+, failed 0" ${CLI} live
+         --flight ${WORK}/demo --rate 5000 --loop --max-frames 30 --queue 1 --out ${WORK}/live_map_fast.gpkg)
+set_tests_properties(cli.live-replay-high-rate PROPERTIES DEPENDS cli.demo-data-small)
+cli_test(live-map-evaluates 0 "\"iou\": [0-9.]+" ${CLI} evaluate-map --map ${WORK}/live_map.gpkg
+         --truth ${WORK}/demo/truth.tif --json)
+set_tests_properties(cli.live-map-evaluates PROPERTIES DEPENDS cli.live-replay-json)
+cli_test(live-no-target 2 "exactly one of --flight, --session or --camera" ${CLI} live --out ${WORK}/x.gpkg)
+cli_test(live-bad-rate 2 "--rate wants a positive number" ${CLI} live --flight ${WORK}/demo --rate -3
+         --out ${WORK}/x.gpkg)
+cli_test(live-missing-flight 1 "no-such-flight: no such file or folder" ${CLI} live --flight ${WORK}/no-such-flight
+         --library ${WORK}/demo/library.json --out ${WORK}/x.gpkg)
+set_tests_properties(cli.live-missing-flight PROPERTIES DEPENDS cli.demo-data-small)
+cli_test(live-replay-camera 1 "sources.replay' cannot open this: .*cannot open a camera" ${CLI} live --camera
+         --library ${WORK}/demo/library.json --out ${WORK}/x.gpkg)
+set_tests_properties(cli.live-replay-camera PROPERTIES DEPENDS cli.demo-data-small)
+cli_test(live-single-cube-needs-pose 1 "a single cube carries no pose" ${CLI} live
+         --flight ${WORK}/demo/frames/frame_000.img --library ${WORK}/demo/library.json --out ${WORK}/x.gpkg)
+set_tests_properties(cli.live-single-cube-needs-pose PROPERTIES DEPENDS cli.demo-data-small)
