@@ -14,6 +14,7 @@ target_compile_definitions(spectramap_unit_tests PRIVATE
 gtest_discover_tests(spectramap_unit_tests DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "SPECTRAMAP_PLUGIN_PATH=${SPECTRAMAP_PLUGIN_BUILD_DIR}")
 add_subdirectory(plugins)
+add_subdirectory(cuvis)
 
 add_subdirectory(cli)
 if(SPECTRAMAP_BUILD_GUI)

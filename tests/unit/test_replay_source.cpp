@@ -95,7 +95,9 @@ TEST_F(Replay, FixedRateAndAsFastAsPossible) {
     fast.start();
     for (int i = 0; i < 4; ++i) ASSERT_EQ(fast.next(0, frame), NextStatus::Frame);
     EXPECT_DOUBLE_EQ(clock->nowMs(), before) << "as fast as possible never waits";
-    EXPECT_TRUE(contains(errorOf([&] { ReplaySource(flight(), {ReplayTiming::FixedRate, 0, false}); }),
+    EXPECT_TRUE(contains(errorOf([&] {
+                             ReplaySource(flight(), {ReplayTiming::FixedRate, 0, false});
+                         }),
                          "positive number of Hz"));
 }
 
@@ -165,16 +167,18 @@ TEST_F(Replay, RecordedRateIsTheNominalRate) {
 }
 
 // Writes telemetry.csv for the demo's cubes (header in a different order than documented, a comment line).
-fs::path writeTelemetry(const Flight& flight, const fs::path& folder, bool withFov, const std::string& extraRow = {}) {
+fs::path writeTelemetry(const Flight& flight, const fs::path& folder, bool withFov,
+                        const std::string& extraRow = {}) {
     fs::create_directories(folder);
     std::ofstream csv(folder / kTelemetryFileName);
     csv << "# exported by the drone\n";
-    csv << "time_utc,cube,latitude_deg,longitude_deg,altitude_m,height_agl_m,heading_deg" << (withFov ? ",fov_deg" : "")
-        << "\n";
+    csv << "time_utc,cube,latitude_deg,longitude_deg,altitude_m,height_agl_m,heading_deg"
+        << (withFov ? ",fov_deg" : "") << "\n";
     csv.precision(17);
     for (const FlightFrame& f : flight.frames) {
-        csv << formatUtcTime(f.timeUtcMs) << "," << flight.cubePath(f).string() << "," << f.pose.latitudeDeg << ","
-            << f.pose.longitudeDeg << "," << f.pose.altitudeM << "," << f.pose.heightAglM << "," << f.pose.headingDeg;
+        csv << formatUtcTime(f.timeUtcMs) << "," << flight.cubePath(f).string() << "," << f.pose.latitudeDeg
+            << "," << f.pose.longitudeDeg << "," << f.pose.altitudeM << "," << f.pose.heightAglM << ","
+            << f.pose.headingDeg;
         if (withFov) csv << "," << f.pose.fovDeg;
         csv << "\n";
     }
