@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <sstream>
 
 #include "clicommand.h"
 #include "cliparser.h"
@@ -18,9 +17,11 @@
 #include "cube/falsergb.h"
 #include "cube/labelraster.h"
 #include "cube/rgbimagewriter.h"
+#include "evaluate/accuracycsv.h"
 #include "evaluate/classmatching.h"
 #include "evaluate/confusionmatrix.h"
 #include "evaluate/referenceevaluation.h"
+#include "evaluate/thresholdsweep.h"
 #include "util/atomicfile.h"
 #include "util/error.h"
 
@@ -38,20 +39,6 @@ bool parseThreshold(const QString& text, SimilarityMeasure measure, double& valu
 QJsonValue jsonNumber(double v) {
     return std::isnan(v) ? QJsonValue() : QJsonValue(v);
 }
-std::string csvNumber(double v) {
-    if (std::isnan(v)) return "";
-    std::ostringstream s;
-    s.precision(17);
-    s << v;
-    return s.str();
-}
-std::string csvText(const std::string& text) {
-    if (text.find_first_of(",\"\n") == std::string::npos) return text;
-    std::string out = "\"";
-    for (char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-    return out + "\"";
-}
-
 QJsonObject reportJson(const ConfusionMatrix& m) {
     QJsonObject root;
     root["overall_accuracy"] = jsonNumber(m.overallAccuracy());
@@ -113,22 +100,6 @@ void printReport(const ConfusionMatrix& m) {
     }
 }
 
-// One row per truth class: the figures, then its confusion-matrix row.
-std::string reportCsv(const ConfusionMatrix& m) {
-    std::string out = "class,value,producers_accuracy,users_accuracy,f1,iou,truth_pixels";
-    for (const EvaluationClass& c : m.classes()) out += ",predicted " + csvText(c.name);
-    out += ",predicted unknown\n";
-    for (std::size_t r = 0; r < m.classes().size(); ++r) {
-        const ClassAccuracy a = m.classAccuracy(r);
-        out += csvText(a.name) + "," + std::to_string(a.value) + "," + csvNumber(a.producersAccuracy) + "," +
-               csvNumber(a.usersAccuracy) + "," + csvNumber(a.f1) + "," + csvNumber(a.iou) + "," +
-               std::to_string(a.truthPixels);
-        for (std::size_t c = 0; c < m.columns(); ++c) out += "," + std::to_string(m.count(r, c));
-        out += "\n";
-    }
-    return out;
-}
-
 bool parseSweep(const QString& text, double& from, double& to, double& step, SimilarityMeasure measure) {
     const QStringList parts = text.split(':');
     return parts.size() == 3 && parseThreshold(parts[0], measure, from) &&
@@ -180,26 +151,23 @@ int runSweep(const Cube& cube, const LabelRaster& truth, const ReferenceEvaluati
              double from, double to, double step, bool asJson, const QString& csvPath,
              const QString& plotPath) {
     const ClassificationResult result = classifyWithClassMeans(cube, truth, settings);
+    const std::vector<SweepRow> sweep =
+        thresholdSweep(result, truth.labels, sweepThresholds(from, to, step), settings.ignoreTruth);
     QJsonArray rows;
-    std::string csv = "threshold,overall_accuracy,kappa,unknown_fraction\n";
     std::vector<std::array<double, 4>> plotRows;
     if (!asJson)
         std::printf("%s, class-mean references\n%12s %9s %9s %9s\n", measureName(settings.measure).c_str(),
                     "threshold", "OA", "kappa", "unknown");
-    const int steps = static_cast<int>(std::floor((to - from) / step + 1e-9));
-    for (int k = 0; k <= steps; ++k) {
-        const double t = from + k * step;
-        const ConfusionMatrix m(labelsAtThreshold(result, t), truth.labels, {}, settings.ignoreTruth);
+    for (const SweepRow& row : sweep) {
         if (asJson)
-            rows.append(QJsonObject{{"threshold", t},
-                                    {"overall_accuracy", jsonNumber(m.overallAccuracy())},
-                                    {"kappa", jsonNumber(m.kappa())},
-                                    {"unknown_fraction", jsonNumber(m.unknownFraction())}});
+            rows.append(QJsonObject{{"threshold", row.threshold},
+                                    {"overall_accuracy", jsonNumber(row.overallAccuracy)},
+                                    {"kappa", jsonNumber(row.kappa)},
+                                    {"unknown_fraction", jsonNumber(row.unknownFraction)}});
         else
-            std::printf("%12.6g %9.3f %9.3f %9.3f\n", t, m.overallAccuracy(), m.kappa(), m.unknownFraction());
-        plotRows.push_back({t, m.overallAccuracy(), m.kappa(), m.unknownFraction()});
-        csv += csvNumber(t) + "," + csvNumber(m.overallAccuracy()) + "," + csvNumber(m.kappa()) + "," +
-               csvNumber(m.unknownFraction()) + "\n";
+            std::printf("%12.6g %9.3f %9.3f %9.3f\n", row.threshold, row.overallAccuracy, row.kappa,
+                        row.unknownFraction);
+        plotRows.push_back({row.threshold, row.overallAccuracy, row.kappa, row.unknownFraction});
     }
     if (asJson)
         std::printf("%s", QJsonDocument(
@@ -207,7 +175,7 @@ int runSweep(const Cube& cube, const LabelRaster& truth, const ReferenceEvaluati
                                           {"sweep", rows}})
                               .toJson(QJsonDocument::Indented)
                               .constData());
-    if (!csvPath.isEmpty()) writeFileAtomically(csvPath.toStdString(), csv);
+    if (!csvPath.isEmpty()) writeFileAtomically(csvPath.toStdString(), thresholdSweepCsv(sweep));
     if (!plotPath.isEmpty()) {
         writeSweepPlot(plotRows, plotPath.toStdString());
         if (!asJson) std::printf("wrote %s\n", plotPath.toStdString().c_str());
@@ -301,7 +269,7 @@ int runEvaluate(const QStringList& arguments) {
             std::printf("%s", QJsonDocument(reportJson(m)).toJson(QJsonDocument::Indented).constData());
         else
             printReport(m);
-        if (!csvPath.isEmpty()) writeFileAtomically(csvPath.toStdString(), reportCsv(m));
+        if (!csvPath.isEmpty()) writeFileAtomically(csvPath.toStdString(), confusionReportCsv(m));
         return kExitOk;
     }
 
@@ -373,7 +341,7 @@ int runEvaluate(const QStringList& arguments) {
                         settings.threshold);
             printReport(m);
         }
-        if (!csvPath.isEmpty()) writeFileAtomically(csvPath.toStdString(), reportCsv(m));
+        if (!csvPath.isEmpty()) writeFileAtomically(csvPath.toStdString(), confusionReportCsv(m));
         return kExitOk;
     }
 
@@ -409,7 +377,7 @@ int runEvaluate(const QStringList& arguments) {
         std::printf("\nthe median draw (#%zu):\n", e.medianDraw + 1);
         printReport(median);
     }
-    if (!csvPath.isEmpty()) writeFileAtomically(csvPath.toStdString(), reportCsv(median));
+    if (!csvPath.isEmpty()) writeFileAtomically(csvPath.toStdString(), confusionReportCsv(median));
     return kExitOk;
 }
 

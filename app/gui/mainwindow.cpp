@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "accuracydialog.h"
 #include "classificationpanel.h"
 #include "cube/cubereader.h"
 #include "cube/falsergb.h"
@@ -132,6 +133,13 @@ void MainWindow::buildMenus() {
     view->addAction(tr("Zoom to &Fit"), this, [this] { imageView_->zoomToFit(); });
     view->addSeparator();
     for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
+
+    QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+    tools->addAction(tr("&Accuracy Assessment..."), this, [this] {
+        if (!cube_ || classificationPanel_->classifierId().empty())
+            return reportError(tr("Accuracy assessment"), tr("Open a cube (with a classifier plugin loaded) first."));
+        openAccuracyDialog(this, cube_, library_, registry_, classificationPanel_)->setDialogsEnabled(dialogsEnabled_);
+    });
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Spectramap"), this, [this] {

@@ -68,7 +68,7 @@ class MainWindowTest : public QObject {
         MainWindow window;
         QStringList titles;
         for (QAction* action : window.menuBar()->actions()) titles << action->text();
-        QCOMPARE(titles, (QStringList{"&File", "&Library", "&View", "&Help"}));
+        QCOMPARE(titles, (QStringList{"&File", "&Library", "&View", "&Tools", "&Help"}));
     }
 
     void opensACubeAndPlotsAClickedPixel() {
