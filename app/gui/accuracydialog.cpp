@@ -128,8 +128,12 @@ AccuracyDialog::AccuracyDialog(std::shared_ptr<const Cube> cube, SpectralLibrary
     classifierLabel->setObjectName("classifierLabel");
 
     auto* form = new QFormLayout;
-    form->addRow(tr("&Truth raster:"), truthRow);
-    form->addRow(tr("&References:"), referencesCombo_);
+    auto* truthLabel = new QLabel(tr("&Truth raster:"));
+    truthLabel->setBuddy(truthEdit_);
+    auto* referencesLabel = new QLabel(tr("&References:"));
+    referencesLabel->setBuddy(referencesCombo_);
+    form->addRow(truthLabel, truthRow);
+    form->addRow(referencesLabel, referencesCombo_);
     form->addRow(tr("Classifier:"), classifierLabel);
     form->addRow(tr("Threshold sweep:"), sweepRow);
     auto* inputs = new QGroupBox(tr("Evaluation"));
@@ -236,6 +240,7 @@ AccuracyDialog::AccuracyDialog(std::shared_ptr<const Cube> cube, SpectralLibrary
     results->addWidget(sweepBox);
     results->setStretchFactor(0, 3);
     results->setStretchFactor(1, 2);
+    results->setSizes({560, 250});  // the matrix needs the height; the sweep reads well when flatter
 
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close);
     connect(buttons, &QDialogButtonBox::rejected, this, &AccuracyDialog::reject);
@@ -245,7 +250,7 @@ AccuracyDialog::AccuracyDialog(std::shared_ptr<const Cube> cube, SpectralLibrary
     layout->addLayout(runRow);
     layout->addWidget(results, 1);
     layout->addWidget(buttons);
-    resize(1280, 880);
+    resize(1280, 860);
 }
 
 AccuracyDialog::~AccuracyDialog() {

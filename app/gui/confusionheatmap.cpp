@@ -118,16 +118,22 @@ QRect ConfusionHeatMap::cellRect(int row, int column) const {
     return QRect(l.grid.left() + column * l.cell, l.grid.top() + row * l.cell, l.cell, l.cell);
 }
 
-QSize ConfusionHeatMap::sizeHint() const {
+// Room for the axis titles, the class names, the legend and `cell`-sized cells.
+QSize ConfusionHeatMap::sizeFor(int cell) const {
     const QFontMetrics fm = fontMetrics();
-    const int cells = std::max(columnCount(), 3);
-    const int rows = std::max(rowCount(), 2);
-    return QSize(2 * fm.height() + labelWidth(rowNames_) + 48 * cells + 90,
-                 2 * fm.height() + labelWidth(columnNames_) + 48 * rows + 20);
+    const int axisTitle = fm.height() + kGap;
+    const int legendWidth = kGap * 5 + kLegendBar + fm.horizontalAdvance(QStringLiteral("100 %")) + fm.height();
+    const int columns = std::max(columnCount(), 3), rows = std::max(rowCount(), 2);
+    return QSize(axisTitle + labelWidth(rowNames_) + kGap + cell * columns + legendWidth + kGap,
+                 axisTitle + labelWidth(columnNames_) + kGap + cell * rows + kGap);
+}
+
+QSize ConfusionHeatMap::sizeHint() const {
+    return sizeFor(48);
 }
 
 QSize ConfusionHeatMap::minimumSizeHint() const {
-    return QSize(240, 200);
+    return sizeFor(kMinCell);
 }
 
 void ConfusionHeatMap::paintEvent(QPaintEvent*) {
@@ -174,7 +180,12 @@ void ConfusionHeatMap::paintEvent(QPaintEvent*) {
 
     // Cells, with the counts in a size that fits.
     QFont countFont = font();
-    countFont.setPointSizeF(std::max(6.0, std::min(font().pointSizeF(), l.cell / 3.2)));
+    countFont.setPointSizeF(std::min(font().pointSizeF(), l.cell / 3.0));
+    QString widest;
+    for (std::size_t n : counts_)
+        if (compactCount(n).size() > widest.size()) widest = compactCount(n);
+    while (countFont.pointSizeF() > 6.0 && QFontMetrics(countFont).horizontalAdvance(widest) > l.cell - 4)
+        countFont.setPointSizeF(countFont.pointSizeF() - 0.5);
     p.setFont(countFont);
     for (int r = 0; r < rowCount(); ++r)
         for (int c = 0; c < columnCount(); ++c) {

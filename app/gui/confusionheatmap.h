@@ -54,6 +54,7 @@ class ConfusionHeatMap : public QWidget {
         return static_cast<std::size_t>(row) * columnNames_.size() + column;
     }
     int labelWidth(const QStringList& names) const;
+    QSize sizeFor(int cell) const;
 
     QStringList rowNames_;
     QStringList columnNames_;

@@ -23,7 +23,6 @@ QLineSeries* makeSeries(const QString& name, const QColor& colour, Qt::PenStyle 
 
 SweepPlot::SweepPlot(QWidget* parent) : QChartView(parent) {
     auto* chart = new QChart;
-    chart->setTitle(tr("Threshold sweep"));
     chart->setMargins(QMargins(4, 4, 4, 4));
     chart->legend()->setAlignment(Qt::AlignBottom);
     // Colours as the CLI's sweep PNG: OA blue, kappa green, unknown orange.

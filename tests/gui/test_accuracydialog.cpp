@@ -332,7 +332,7 @@ class AccuracyDialogTest : public QObject {
         QCOMPARE(dialog.sweepPlot()->overallAccuracySeries()->count(), 41);
         if (scene.startsWith("salinas")) {
             QCOMPARE(dialog.heatMap()->rowCount(), 6);
-            dialog.chooseDisplayThreshold(8.0);  // a threshold that leaves some pixels unknown
+            dialog.chooseDisplayThreshold(4.0);  // a threshold that leaves some pixels unknown
             QVERIFY(dialog.outcome()->matrixAt(dialog.figuresThreshold()).unknown() > 0);
             QTest::qWait(100);
             saveScreenshot(dialog, "accuracy_dialog_salinas_a.png");
