@@ -84,9 +84,9 @@ AccuracyDialog::AccuracyDialog(std::shared_ptr<const Cube> cube, SpectralLibrary
     truthEdit_->setPlaceholderText(tr("Label raster of the cube's size (0 = unlabelled)"));
     auto* browse = new QPushButton(tr("&Browse..."));
     connect(browse, &QPushButton::clicked, this, [this] {
-        const QString path = QFileDialog::getOpenFileName(
-            this, tr("Truth raster"), truthEdit_->text(),
-            tr("Label rasters (*.tif *.tiff *.hdr *.img);;All files (*)"));
+        const QString path =
+            QFileDialog::getOpenFileName(this, tr("Truth raster"), truthEdit_->text(),
+                                         tr("Label rasters (*.tif *.tiff *.hdr *.img);;All files (*)"));
         if (!path.isEmpty()) truthEdit_->setText(path);
     });
     auto* truthRow = new QHBoxLayout;
@@ -95,9 +95,11 @@ AccuracyDialog::AccuracyDialog(std::shared_ptr<const Cube> cube, SpectralLibrary
 
     referencesCombo_ = new QComboBox;
     referencesCombo_->setObjectName("references");
-    referencesCombo_->addItem(tr("Current library (%n class(es))", nullptr, static_cast<int>(library_.size())),
-                              static_cast<int>(AccuracyReferences::Library));
-    referencesCombo_->addItem(tr("Class means from the truth"), static_cast<int>(AccuracyReferences::ClassMeans));
+    referencesCombo_->addItem(
+        tr("Current library (%n class(es))", nullptr, static_cast<int>(library_.size())),
+        static_cast<int>(AccuracyReferences::Library));
+    referencesCombo_->addItem(tr("Class means from the truth"),
+                              static_cast<int>(AccuracyReferences::ClassMeans));
     if (library_.empty()) referencesCombo_->setCurrentIndex(1);
 
     const double lo = info_.toDisplay(info_.min), hi = info_.toDisplay(info_.max);
@@ -115,7 +117,8 @@ AccuracyDialog::AccuracyDialog(std::shared_ptr<const Cube> cube, SpectralLibrary
     stepSpin_ = makeSpin("sweepStep", niceStep(hi - lo, kSweepPointsByDefault));
     stepSpin_->setMinimum(0.001);
     auto* sweepRow = new QHBoxLayout;
-    for (auto [text, spin] : {std::pair{tr("from"), fromSpin_}, {tr("to"), toSpin_}, {tr("step"), stepSpin_}}) {
+    for (auto [text, spin] :
+         {std::pair{tr("from"), fromSpin_}, {tr("to"), toSpin_}, {tr("step"), stepSpin_}}) {
         sweepRow->addWidget(new QLabel(text));
         sweepRow->addWidget(spin);
     }
@@ -217,7 +220,8 @@ AccuracyDialog::AccuracyDialog(std::shared_ptr<const Cube> cube, SpectralLibrary
     plot_->setMarker(info_.toDisplay(threshold_));
     useThresholdButton_ = new QPushButton(tr("&Use This Threshold"));
     useThresholdButton_->setObjectName("useThreshold");
-    useThresholdButton_->setToolTip(tr("Set the classification panel's threshold to the one chosen on the plot"));
+    useThresholdButton_->setToolTip(
+        tr("Set the classification panel's threshold to the one chosen on the plot"));
     useThresholdButton_->setEnabled(false);
     connect(plot_, &SweepPlot::thresholdClicked, this, &AccuracyDialog::chooseDisplayThreshold);
     connect(useThresholdButton_, &QPushButton::clicked, this,
@@ -330,13 +334,14 @@ void AccuracyDialog::onDone() {
     plot_->setSweep(outcome_->sweep, info_);
     plot_->setMarker(info_.toDisplay(figuresThreshold_));
     showFigures();
-    QString text = tr("Evaluated %n labelled pixel(s).", nullptr, static_cast<int>(outcome_->matrixAt(
-                                                                       figuresThreshold_).total()));
+    QString text = tr("Evaluated %n labelled pixel(s).", nullptr,
+                      static_cast<int>(outcome_->matrixAt(figuresThreshold_).total()));
     if (!outcome_->unmatchedTruth.empty()) {
         QStringList names;
         for (const std::string& name : outcome_->unmatchedTruth) names << QString::fromStdString(name);
-        text += QStringLiteral(" ") +
-                tr("No reference for the truth class(es) %1: their pixels count as errors.").arg(names.join(", "));
+        text +=
+            QStringLiteral(" ") + tr("No reference for the truth class(es) %1: their pixels count as errors.")
+                                      .arg(names.join(", "));
     }
     message_->setStyleSheet({});
     message_->setText(text);
@@ -368,8 +373,12 @@ void AccuracyDialog::showFigures() {
     table_->setRowCount(static_cast<int>(classes.size()));
     for (int r = 0; r < static_cast<int>(classes.size()); ++r) {
         const ClassAccuracy& c = classes[r];
-        const QStringList cells{QString::fromStdString(c.name), figure(c.producersAccuracy), figure(c.usersAccuracy),
-                                figure(c.f1),  figure(c.iou), QString::number(c.truthPixels)};
+        const QStringList cells{QString::fromStdString(c.name),
+                                figure(c.producersAccuracy),
+                                figure(c.usersAccuracy),
+                                figure(c.f1),
+                                figure(c.iou),
+                                QString::number(c.truthPixels)};
         for (int k = 0; k < cells.size(); ++k) {
             auto* item = new QTableWidgetItem(cells[k]);
             if (k > 0) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
@@ -400,20 +409,20 @@ QString AccuracyDialog::figuresCsv() const {
         referencesCombo_->currentData().toInt() == static_cast<int>(AccuracyReferences::ClassMeans)
             ? "class means from the truth"
             : "current library";
-    const std::string csv =
-        accuracySummaryCsv(m, {{"classifier", classifierId_},
-                               {"threshold", csvNumber(figuresThreshold_)},
-                               {"threshold_unit", info_.unit},
-                               {"references", references},
-                               {"truth", truthEdit_->text().toStdString()}}) +
-        "\n" + confusionReportCsv(m) + "\n" + thresholdSweepCsv(outcome_->sweep);
+    const std::string csv = accuracySummaryCsv(m, {{"classifier", classifierId_},
+                                                   {"threshold", csvNumber(figuresThreshold_)},
+                                                   {"threshold_unit", info_.unit},
+                                                   {"references", references},
+                                                   {"truth", truthEdit_->text().toStdString()}}) +
+                            "\n" + confusionReportCsv(m) + "\n" + thresholdSweepCsv(outcome_->sweep);
     return QString::fromStdString(csv);
 }
 
 bool AccuracyDialog::exportCsv(const QString& path) {
     QSaveFile file(path);
     const QByteArray data = figuresCsv().toUtf8();
-    if (data.isEmpty() || !file.open(QIODevice::WriteOnly) || file.write(data) != data.size() || !file.commit()) {
+    if (data.isEmpty() || !file.open(QIODevice::WriteOnly) || file.write(data) != data.size() ||
+        !file.commit()) {
         showError(data.isEmpty() ? tr("Nothing to export yet: evaluate first.")
                                  : tr("Cannot write %1: %2").arg(path, file.errorString()));
         return false;
@@ -424,12 +433,13 @@ bool AccuracyDialog::exportCsv(const QString& path) {
 }
 
 AccuracyDialog* openAccuracyDialog(QWidget* parent, std::shared_ptr<const Cube> cube,
-                                   const SpectralLibrary& library, std::shared_ptr<const PluginRegistry> registry,
+                                   const SpectralLibrary& library,
+                                   std::shared_ptr<const PluginRegistry> registry,
                                    ClassificationPanel* panel) {
     const std::string id = panel->classifierId();
     const ThresholdInfo info = registry->classifierThreshold(id);
-    auto* dialog = new AccuracyDialog(std::move(cube), library, std::move(registry), id, panel->threshold(), info,
-                                      parent);
+    auto* dialog = new AccuracyDialog(std::move(cube), library, std::move(registry), id, panel->threshold(),
+                                      info, parent);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     QObject::connect(dialog, &AccuracyDialog::thresholdChosen, panel,
                      [panel, info](double natural) { panel->setDisplayThreshold(info.toDisplay(natural)); });

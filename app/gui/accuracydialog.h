@@ -133,6 +133,7 @@ class ClassificationPanel;
 // For the main window's Tools menu: a non-modal dialog (deleted on close) for `cube` with the panel's
 // classifier and threshold; "Use This Threshold" sets the panel's threshold.
 AccuracyDialog* openAccuracyDialog(QWidget* parent, std::shared_ptr<const Cube> cube,
-                                   const SpectralLibrary& library, std::shared_ptr<const PluginRegistry> registry,
+                                   const SpectralLibrary& library,
+                                   std::shared_ptr<const PluginRegistry> registry,
                                    ClassificationPanel* panel);
 }  // namespace spectramap::gui

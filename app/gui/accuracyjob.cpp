@@ -22,7 +22,8 @@ ConfusionMatrix AccuracyOutcome::matrixAt(double threshold) const {
     return ConfusionMatrix(labelsAtThreshold(result, threshold), truthLabels, classes);
 }
 
-AccuracyOutcome runAccuracy(const PluginRegistry& registry, const AccuracyRequest& request, Feedback* feedback) {
+AccuracyOutcome runAccuracy(const PluginRegistry& registry, const AccuracyRequest& request,
+                            Feedback* feedback) {
     AccuracyOutcome outcome;
     try {
         if (!request.cube || request.cube->empty()) throw Error(tr("No cube is shown.").toStdString());
@@ -37,13 +38,14 @@ AccuracyOutcome runAccuracy(const PluginRegistry& registry, const AccuracyReques
         }
         const Cube& cube = *request.cube;
         if (truth.width != cube.width() || truth.height != cube.height())
-            throw Error(tr("The truth raster is %1 x %2 pixels but the cube is %3 x %4: they must be the same "
-                           "size.")
-                            .arg(truth.width)
-                            .arg(truth.height)
-                            .arg(cube.width())
-                            .arg(cube.height())
-                            .toStdString());
+            throw Error(
+                tr("The truth raster is %1 x %2 pixels but the cube is %3 x %4: they must be the same "
+                   "size.")
+                    .arg(truth.width)
+                    .arg(truth.height)
+                    .arg(cube.width())
+                    .arg(cube.height())
+                    .toStdString());
         if (feedback && feedback->isCanceled()) throw Canceled{};
 
         const SpectralLibrary library = request.references == AccuracyReferences::ClassMeans
@@ -54,7 +56,9 @@ AccuracyOutcome runAccuracy(const PluginRegistry& registry, const AccuracyReques
         try {
             matching = matchClasses(library, truth);
         } catch (const std::exception& e) {
-            throw Error(tr("The library's classes do not match the truth's: %1").arg(QString::fromUtf8(e.what())).toStdString());
+            throw Error(tr("The library's classes do not match the truth's: %1")
+                            .arg(QString::fromUtf8(e.what()))
+                            .toStdString());
         }
 
         // One run without rejection: every threshold's labels follow from the best scores.
@@ -65,7 +69,8 @@ AccuracyOutcome runAccuracy(const PluginRegistry& registry, const AccuracyReques
         outcome.truthLabels = std::move(truth.labels);
         outcome.classes = matching.classes;
         outcome.unmatchedTruth = matching.unmatchedTruth;
-        outcome.sweep = thresholdSweep(outcome.result, outcome.truthLabels, request.sweepThresholds, 0, feedback);
+        outcome.sweep =
+            thresholdSweep(outcome.result, outcome.truthLabels, request.sweepThresholds, 0, feedback);
     } catch (const Canceled&) {
         outcome.error = QStringLiteral("canceled");
     } catch (const std::exception& e) {

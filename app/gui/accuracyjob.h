@@ -51,6 +51,7 @@ struct AccuracyOutcome {
     ConfusionMatrix matrixAt(double threshold) const;
 };
 
-AccuracyOutcome runAccuracy(const PluginRegistry& registry, const AccuracyRequest& request, Feedback* feedback);
+AccuracyOutcome runAccuracy(const PluginRegistry& registry, const AccuracyRequest& request,
+                            Feedback* feedback);
 
 }  // namespace spectramap::gui

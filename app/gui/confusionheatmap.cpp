@@ -17,18 +17,19 @@ constexpr int kMinCell = 26, kMaxCell = 64, kGap = 6, kLegendBar = 14;
 
 // ColorBrewer "Blues": sequential, light for small shares so counts stay readable.
 constexpr std::array<std::array<int, 3>, 9> kBlues{{{247, 251, 255},
-                                                     {222, 235, 247},
-                                                     {198, 219, 239},
-                                                     {158, 202, 225},
-                                                     {107, 174, 214},
-                                                     {66, 146, 198},
-                                                     {33, 113, 181},
-                                                     {8, 81, 156},
-                                                     {8, 48, 107}}};
+                                                    {222, 235, 247},
+                                                    {198, 219, 239},
+                                                    {158, 202, 225},
+                                                    {107, 174, 214},
+                                                    {66, 146, 198},
+                                                    {33, 113, 181},
+                                                    {8, 81, 156},
+                                                    {8, 48, 107}}};
 
 QString compactCount(std::size_t n) {
     if (n < 10000) return QString::number(n);
-    if (n < 1000000) return QStringLiteral("%1k").arg(static_cast<double>(n) / 1e3, 0, 'f', n < 100000 ? 1 : 0);
+    if (n < 1000000)
+        return QStringLiteral("%1k").arg(static_cast<double>(n) / 1e3, 0, 'f', n < 100000 ? 1 : 0);
     return QStringLiteral("%1M").arg(static_cast<double>(n) / 1e6, 0, 'f', 1);
 }
 }  // namespace
@@ -104,7 +105,8 @@ ConfusionHeatMap::Layout ConfusionHeatMap::layout() const {
     const int axisTitle = fm.height() + kGap;
     const int left = axisTitle + labelWidth(rowNames_) + kGap;
     const int top = axisTitle + labelWidth(columnNames_) + kGap;
-    const int legendWidth = kGap * 5 + kLegendBar + fm.horizontalAdvance(QStringLiteral("100 %")) + fm.height();
+    const int legendWidth =
+        kGap * 5 + kLegendBar + fm.horizontalAdvance(QStringLiteral("100 %")) + fm.height();
     const int availableW = width() - left - legendWidth - kGap;
     const int availableH = height() - top - kGap;
     l.cell = std::clamp(std::min(availableW / columnCount(), availableH / rowCount()), kMinCell, kMaxCell);
@@ -122,7 +124,8 @@ QRect ConfusionHeatMap::cellRect(int row, int column) const {
 QSize ConfusionHeatMap::sizeFor(int cell) const {
     const QFontMetrics fm = fontMetrics();
     const int axisTitle = fm.height() + kGap;
-    const int legendWidth = kGap * 5 + kLegendBar + fm.horizontalAdvance(QStringLiteral("100 %")) + fm.height();
+    const int legendWidth =
+        kGap * 5 + kLegendBar + fm.horizontalAdvance(QStringLiteral("100 %")) + fm.height();
     const int columns = std::max(columnCount(), 3), rows = std::max(rowCount(), 2);
     return QSize(axisTitle + labelWidth(rowNames_) + kGap + cell * columns + legendWidth + kGap,
                  axisTitle + labelWidth(columnNames_) + kGap + cell * rows + kGap);
@@ -157,7 +160,8 @@ void ConfusionHeatMap::paintEvent(QPaintEvent*) {
     p.save();
     p.translate(0, l.grid.center().y());
     p.rotate(-90);
-    p.drawText(QRect(-l.grid.height() / 2, 0, l.grid.height(), fm.height()), Qt::AlignCenter, tr("Truth class"));
+    p.drawText(QRect(-l.grid.height() / 2, 0, l.grid.height(), fm.height()), Qt::AlignCenter,
+               tr("Truth class"));
     p.restore();
     p.setFont(font());
 
@@ -224,8 +228,8 @@ void ConfusionHeatMap::paintEvent(QPaintEvent*) {
     for (int k = 0; k <= 4; ++k) {
         const int y = bar.bottom() - k * (bar.height() - 1) / 4;
         p.drawLine(bar.right(), y, bar.right() + 3, y);
-        p.drawText(QRect(bar.right() + 5, y - fm.height() / 2, 60, fm.height()), Qt::AlignLeft | Qt::AlignVCenter,
-                   QStringLiteral("%1 %").arg(25 * k));
+        p.drawText(QRect(bar.right() + 5, y - fm.height() / 2, 60, fm.height()),
+                   Qt::AlignLeft | Qt::AlignVCenter, QStringLiteral("%1 %").arg(25 * k));
     }
     p.save();
     const int titleX = bar.right() + 8 + fm.horizontalAdvance(QStringLiteral("100 %"));

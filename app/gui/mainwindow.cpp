@@ -137,8 +137,10 @@ void MainWindow::buildMenus() {
     QMenu* tools = menuBar()->addMenu(tr("&Tools"));
     tools->addAction(tr("&Accuracy Assessment..."), this, [this] {
         if (!cube_ || classificationPanel_->classifierId().empty())
-            return reportError(tr("Accuracy assessment"), tr("Open a cube (with a classifier plugin loaded) first."));
-        openAccuracyDialog(this, cube_, library_, registry_, classificationPanel_)->setDialogsEnabled(dialogsEnabled_);
+            return reportError(tr("Accuracy assessment"),
+                               tr("Open a cube (with a classifier plugin loaded) first."));
+        openAccuracyDialog(this, cube_, library_, registry_, classificationPanel_)
+            ->setDialogsEnabled(dialogsEnabled_);
     });
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));

@@ -17,8 +17,10 @@ std::vector<double> sweepThresholds(double from, double to, double step) {
     return thresholds;
 }
 
-std::vector<SweepRow> thresholdSweep(const ClassificationResult& result, const std::vector<std::uint16_t>& truth,
-                                     const std::vector<double>& thresholds, int ignoreTruth, Feedback* feedback) {
+std::vector<SweepRow> thresholdSweep(const ClassificationResult& result,
+                                     const std::vector<std::uint16_t>& truth,
+                                     const std::vector<double>& thresholds, int ignoreTruth,
+                                     Feedback* feedback) {
     std::vector<SweepRow> rows;
     rows.reserve(thresholds.size());
     for (std::size_t k = 0; k < thresholds.size(); ++k) {

@@ -23,7 +23,8 @@ std::vector<double> sweepThresholds(double from, double to, double step);
 
 // `result`: labels already in the truth's numbering, classified with a threshold no smaller than the largest
 // swept one. Polls `feedback` between thresholds (throws Canceled) and reports progress in percent.
-std::vector<SweepRow> thresholdSweep(const ClassificationResult& result, const std::vector<std::uint16_t>& truth,
+std::vector<SweepRow> thresholdSweep(const ClassificationResult& result,
+                                     const std::vector<std::uint16_t>& truth,
                                      const std::vector<double>& thresholds, int ignoreTruth = 0,
                                      Feedback* feedback = nullptr);
 

@@ -45,9 +45,11 @@ Cube syntheticCube() {
         for (int x = 0; x < kWidth; ++x) {
             const double wobble = 0.02 * ((x * 7 + y * 3) % 5);
             std::array<double, kBands> s{};
-            if (x < 4) s = {0.8, 0.5 + wobble, 0.2, 0.1};                          // water
-            else if (x < 8) s = {0.3, 0.4, 0.5 + wobble, 0.6};                     // soil
-            else {                                                                  // grass, then soil-like
+            if (x < 4)
+                s = {0.8, 0.5 + wobble, 0.2, 0.1};  // water
+            else if (x < 8)
+                s = {0.3, 0.4, 0.5 + wobble, 0.6};  // soil
+            else {                                  // grass, then soil-like
                 const double t = 0.3 * (x - 8);
                 s = {0.1 + 0.2 * t, 0.3 + 0.1 * t, 0.25 + 0.27 * t + wobble, 0.8 - 0.2 * t};
             }
@@ -88,8 +90,8 @@ SpectralLibrary syntheticLibrary() {
 }
 
 // What the dialog must show: the registry's SAM, the library matched by name, then the confusion matrix.
-ConfusionMatrix expectedMatrix(const PluginRegistry& registry, const Cube& cube, const SpectralLibrary& library,
-                               const LabelRaster& truth, double threshold) {
+ConfusionMatrix expectedMatrix(const PluginRegistry& registry, const Cube& cube,
+                               const SpectralLibrary& library, const LabelRaster& truth, double threshold) {
     ClassifierSettings settings;
     settings.threshold = threshold;
     const ClassificationResult result =
@@ -158,7 +160,8 @@ class AccuracyDialogTest : public QObject {
         QCOMPARE(table->rowCount(), 3);
         QCOMPARE(table->item(1, 0)->text(), QStringLiteral("Soil"));
         QCOMPARE(table->item(1, 5)->text(), QString::number(expected.classAccuracy(1).truthPixels));
-        QCOMPARE(table->item(2, 1)->text(), QString::number(expected.classAccuracy(2).producersAccuracy, 'f', 3));
+        QCOMPARE(table->item(2, 1)->text(),
+                 QString::number(expected.classAccuracy(2).producersAccuracy, 'f', 3));
 
         // The sweep: one point per threshold of the default range, the unknown fraction never rising.
         const std::size_t points = sweepThresholds(info_.fromDisplay(dialog.sweepFromSpin()->value()),
@@ -263,7 +266,8 @@ class AccuracyDialogTest : public QObject {
                                                         readLabelRaster(truthPath_.toStdString()), threshold);
         const QStringList summary = sections[0].split('\n');
         QCOMPARE(summary[0], QStringLiteral("metric,value"));
-        QVERIFY(summary.contains("overall_accuracy," + QString::fromStdString(csvNumber(expected.overallAccuracy()))));
+        QVERIFY(summary.contains("overall_accuracy," +
+                                 QString::fromStdString(csvNumber(expected.overallAccuracy()))));
         QVERIFY(summary.contains("kappa," + QString::fromStdString(csvNumber(expected.kappa()))));
         QVERIFY(summary.contains("classifier,classifiers.sam"));
         QCOMPARE(sections[1] + "\n", QString::fromStdString(confusionReportCsv(expected)));
@@ -275,8 +279,8 @@ class AccuracyDialogTest : public QObject {
         ClassificationResult all = registry_->createClassifier(kSam)->classify(
             *cube_, referencesForCube(syntheticLibrary(), *cube_), ClassifierSettings{});
         all.labels = toTruthNumbering(all.labels, matchClasses(syntheticLibrary(), truth));
-        const std::vector<SweepRow> rows =
-            thresholdSweep(all, truth.labels, sweepThresholds(0.0, info_.fromDisplay(20.0), info_.fromDisplay(5.0)));
+        const std::vector<SweepRow> rows = thresholdSweep(
+            all, truth.labels, sweepThresholds(0.0, info_.fromDisplay(20.0), info_.fromDisplay(5.0)));
         QCOMPARE(sections[2], QString::fromStdString(thresholdSweepCsv(rows)));
 
         QVERIFY(!dialog.exportCsv(dir_.filePath("no/such/folder/figures.csv")));
