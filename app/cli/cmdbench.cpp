@@ -60,12 +60,13 @@ void timePipelineStages(const ClassificationResult& result, const DemoFlightOpti
     detectEdges(result.labels.data(), result.width, result.height, edges.data());
     const double edgesMs = watch.elapsedMs();
     watch.restart();
-    RegionMap regions = extractRegions(result.labels.data(), result.width, result.height);
-    const double regionsMs = watch.elapsedMs();
-    watch.restart();
-    filterSmallRegions(
-        regions, FrameGeometry::square(result.width, result.height, demo.heightAglM, demo.fovDeg), 0.05);
-    const double filterMs = watch.elapsedMs();
+    const FrameGeometry frame =
+        FrameGeometry::square(result.width, result.height, demo.heightAglM, demo.fovDeg);
+    FilteredRegionMap filtered = extractFilteredRegions(result.labels.data(), result.width, result.height,
+                                                        minAreaInPixels(frame, 0.05));
+    const RegionMap& regions = filtered.map;
+    const double regionsMs = filtered.extractMs;
+    const double filterMs = filtered.filterMs;
     watch.restart();
     const auto polygons = approximateRegions(regions, ApproximationOptions{});
     const double approximationMs = watch.elapsedMs();

@@ -59,8 +59,10 @@ int runVectorize(const QStringList& arguments) {
         if (!requireOption(parser, name, exitCode)) return exitCode;
 
     double heightAglM = 0, fovXDeg = 0, fovYDeg = 0, minAreaM2 = 0, tolerancePx = 0;
-    if (!parseNumberOption(parser, "height-agl", heightAglM) || !parseNumberOption(parser, "fov-deg", fovXDeg) ||
-        !parseNumberOption(parser, "min-area-m2", minAreaM2) || !parseNumberOption(parser, "tolerance-px", tolerancePx))
+    if (!parseNumberOption(parser, "height-agl", heightAglM) ||
+        !parseNumberOption(parser, "fov-deg", fovXDeg) ||
+        !parseNumberOption(parser, "min-area-m2", minAreaM2) ||
+        !parseNumberOption(parser, "tolerance-px", tolerancePx))
         return kExitUsage;
     fovYDeg = fovXDeg;
     if (parser.isSet("fov-y-deg") && !parseNumberOption(parser, "fov-y-deg", fovYDeg)) return kExitUsage;
@@ -92,16 +94,16 @@ int runVectorize(const QStringList& arguments) {
         edges.geo = raster.geo;
         writeLabelRaster(edges, parser.value("edges").toStdString());
     }
-    t0 = std::chrono::steady_clock::now();
-    RegionMap map = extractRegions(raster);
-    summary["regions"] = map.regionCount();
-    summary["regions_ms"] = msSince(t0);
+    FilteredRegionMap filtered =
+        extractFilteredRegions(raster.labels.data(), raster.width, raster.height,
+                               minAreaM2 > 0 ? minAreaInPixels(frame, minAreaM2) : 0.0);
+    RegionMap& map = filtered.map;
+    summary["regions"] = filtered.filter.regionsBefore;
+    summary["regions_ms"] = filtered.extractMs;
     if (minAreaM2 > 0) {
-        t0 = std::chrono::steady_clock::now();
-        const AreaFilterResult filtered = filterSmallRegions(map, frame, minAreaM2);
-        summary["filter_ms"] = msSince(t0);
-        summary["regions_absorbed"] = filtered.regionsAbsorbed;
-        summary["pixels_relabelled"] = static_cast<double>(filtered.pixelsRelabelled);
+        summary["filter_ms"] = filtered.filterMs;
+        summary["regions_absorbed"] = filtered.filter.regionsAbsorbed;
+        summary["pixels_relabelled"] = static_cast<double>(filtered.filter.pixelsRelabelled);
         summary["regions_after_filter"] = map.regionCount();
     }
     const std::vector<Region> exact = map.toRegions();

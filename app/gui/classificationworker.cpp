@@ -63,12 +63,14 @@ void ClassificationWorker::onDone() {
 void ClassificationWorker::vectorizeOutcome(const ClassificationRequest& request,
                                             ClassificationOutcome& outcome) {
     ClassificationResult& r = outcome.result;
-    RegionMap regions = extractRegions(r.labels.data(), r.width, r.height);
+    const bool filter = request.geometry && request.minAreaM2 > 0;
+    FilteredRegionMap filtered =
+        extractFilteredRegions(r.labels.data(), r.width, r.height,
+                               filter ? minAreaInPixels(*request.geometry, request.minAreaM2) : 0.0);
+    RegionMap& regions = filtered.map;
     outcome.polygons.regions = regions.regionCount();
-    if (request.geometry && request.minAreaM2 > 0) {
-        const AreaFilterResult filtered = filterSmallRegions(regions, *request.geometry, request.minAreaM2);
-        outcome.polygons.regionsAbsorbed = filtered.regionsAbsorbed;
-        outcome.polygons.regions = filtered.regionsAfter;
+    outcome.polygons.regionsAbsorbed = filtered.filter.regionsAbsorbed;
+    if (filtered.filter.regionsAbsorbed > 0) {
         // The overlay shows the filtered labels, so raster and polygons agree.
         for (int y = 0; y < r.height; ++y) {
             const std::uint16_t* row = regions.labels.ptr<std::uint16_t>(y);

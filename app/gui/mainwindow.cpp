@@ -220,7 +220,7 @@ void MainWindow::buildMenus() {
         if (!cube_ || classificationPanel_->classifierId().empty())
             return reportError(tr("Accuracy assessment"),
                                tr("Open a cube (with a classifier plugin loaded) first."));
-        openAccuracyDialog(this, cube_, library_, registry_, classificationPanel_)
+        openAccuracyDialog(this, cube_, library(), registry_, classificationPanel_)
             ->setDialogsEnabled(dialogsEnabled_);
     });
 

@@ -62,19 +62,20 @@ FrameOutcome FrameProcessor::process(const Cube& cube, const FlightCamera& fligh
         const auto own = options_.classThresholds.find(ref.classId);
         if (own != options_.classThresholds.end()) ref.threshold = own->second;
     }
-    const ClassificationResult classes = classifier_->classify(cube, references, settings_, options_.feedback);
+    const ClassificationResult classes =
+        classifier_->classify(cube, references, settings_, options_.feedback);
     t.classificationMs += watch.elapsedMs();
 
-    watch.restart();
-    RegionMap regions = extractRegions(classes.labels.data(), classes.width, classes.height);
-    t.contourMs += watch.elapsedMs();
-    if (options_.minAreaM2 > 0) {
-        watch.restart();
-        const FrameGeometry geometry{cube.width(), cube.height(), pose.heightAglM, camera.fovXDeg,
-                                     camera.fovYDeg};
-        filterSmallRegions(regions, geometry, options_.minAreaM2);
-        t.filterMs += watch.elapsedMs();
-    }
+    double minAreaPx = 0;
+    if (options_.minAreaM2 > 0)
+        minAreaPx = minAreaInPixels(
+            FrameGeometry{cube.width(), cube.height(), pose.heightAglM, camera.fovXDeg, camera.fovYDeg},
+            options_.minAreaM2);
+    FilteredRegionMap filtered =
+        extractFilteredRegions(classes.labels.data(), classes.width, classes.height, minAreaPx);
+    RegionMap& regions = filtered.map;
+    t.contourMs += filtered.extractMs;
+    t.filterMs += filtered.filterMs;
     watch.restart();
     std::vector<Region> polygons;
     if (options_.approximation) {

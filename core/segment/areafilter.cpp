@@ -1,5 +1,8 @@
 #include "segment/areafilter.h"
 
+#include "segment/speckfilter.h"
+#include "util/timing.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -47,8 +50,34 @@ AreaFilterResult filterSmallRegions(RegionMap& map, const FrameGeometry& frame, 
         throw Error("area filter: the frame geometry is for " + std::to_string(frame.widthPx) + "x" +
                     std::to_string(frame.heightPx) + " pixels, the labels are " + std::to_string(map.width) +
                     "x" + std::to_string(map.height));
+    return filterSmallRegions(map, minAreaInPixels(frame, minAreaM2));
+}
+
+double minAreaInPixels(const FrameGeometry& frame, double minAreaM2) {
+    frame.validate();
     // An area equal to the minimum up to rounding (9 pixels of 0.04 m^2 against 0.36 m^2) is not smaller.
-    return filterSmallRegions(map, minAreaM2 / frame.pixelAreaM2() * (1.0 - 1e-9));
+    return minAreaM2 / frame.pixelAreaM2() * (1.0 - 1e-9);
+}
+
+FilteredRegionMap extractFilteredRegions(const std::uint16_t* labels, int width, int height,
+                                         double minAreaPx) {
+    FilteredRegionMap out;
+    Stopwatch watch;
+    std::vector<std::uint16_t> cleaned(
+        labels, labels + static_cast<std::size_t>(std::max(width, 0)) * std::max(height, 0));
+    const SpeckFilterResult specks = absorbEnclosedSpecks(cleaned.data(), width, height, minAreaPx);
+    out.filterMs = watch.elapsedMs();
+    watch.restart();
+    out.map = extractRegions(cleaned.data(), width, height);
+    out.extractMs = watch.elapsedMs();
+    watch.restart();
+    out.filter = minAreaPx > 1 ? filterSmallRegions(out.map, minAreaPx) : AreaFilterResult{};
+    out.filterMs += watch.elapsedMs();
+    if (minAreaPx <= 1) out.filter.regionsBefore = out.filter.regionsAfter = out.map.regionCount();
+    if (specks.regions > 0) out.filter.regionsBefore = specks.regions;
+    out.filter.regionsAbsorbed += specks.specksAbsorbed;
+    out.filter.pixelsRelabelled += specks.pixelsRelabelled;
+    return out;
 }
 
 AreaFilterResult filterSmallRegions(RegionMap& map, double minAreaPx) {

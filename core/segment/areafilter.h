@@ -44,5 +44,19 @@ struct AreaFilterResult {
 AreaFilterResult filterSmallRegions(RegionMap& map, double minAreaPx);
 // The same with the minimum in square metres on the ground (the frame must match the map's size).
 AreaFilterResult filterSmallRegions(RegionMap& map, const FrameGeometry& frame, double minAreaM2);
+// minAreaM2 on the ground as pixels of that frame (validated).
+double minAreaInPixels(const FrameGeometry& frame, double minAreaM2);
+
+// Labels to filtered regions, the fast way with the result of extractRegions + filterSmallRegions: enclosed
+// specks are relabelled on the raster first (speckfilter.h), then the rest is extracted and filtered.
+// minAreaPx <= 1 filters nothing. filter.regionsBefore counts the regions of the unfiltered labels.
+struct FilteredRegionMap {
+    RegionMap map;
+    AreaFilterResult filter;
+    double extractMs = 0;  // tracing the regions that remain after the speck pass
+    double filterMs = 0;   // the speck pass and the region filter
+};
+FilteredRegionMap extractFilteredRegions(const std::uint16_t* labels, int width, int height,
+                                         double minAreaPx);
 
 }  // namespace spectramap

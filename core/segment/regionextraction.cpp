@@ -70,23 +70,15 @@ void refreshRegionInfo(RegionMap& map) {
     for (int r = 0; r < n; ++r) map.regions[r].parent = parents[r];
 }
 
-RegionMap extractRegions(const std::uint16_t* labels, int width, int height) {
-    if (width < 0 || height < 0) throw Error("label image with a negative size");
-    RegionMap map;
-    map.width = width;
-    map.height = height;
-    map.labels = cv::Mat(height, width, CV_16UC1);
-    if (width > 0 && height > 0)
-        std::copy(labels, labels + static_cast<std::size_t>(width) * height, map.labels.ptr<std::uint16_t>());
-    map.rowStart.assign(static_cast<std::size_t>(height) + 1, 0);
-    if (width == 0 || height == 0) return map;
-    const std::uint16_t* data = map.labels.ptr<std::uint16_t>();
-
+int connectRuns(const std::uint16_t* data, int width, int height, std::vector<PixelRun>& runs,
+                std::vector<std::int32_t>& rowStart) {
+    runs.clear();
+    rowStart.assign(static_cast<std::size_t>(height) + 1, 0);
+    if (width <= 0 || height <= 0) return 0;
     // Runs of equal labels per row.
-    std::vector<PixelRun>& runs = map.runs;
     runs.reserve(static_cast<std::size_t>(height) * 16);
     for (int y = 0; y < height; ++y) {
-        map.rowStart[y] = static_cast<std::int32_t>(runs.size());
+        rowStart[y] = static_cast<std::int32_t>(runs.size());
         const std::uint16_t* row = data + static_cast<std::size_t>(y) * width;
         int x = 0;
         while (x < width) {
@@ -97,7 +89,7 @@ RegionMap extractRegions(const std::uint16_t* labels, int width, int height) {
             x = end;
         }
     }
-    map.rowStart[height] = static_cast<std::int32_t>(runs.size());
+    rowStart[height] = static_cast<std::int32_t>(runs.size());
 
     // Union-find over runs: runs of one label overlapping in consecutive rows share an edge (4-connected).
     std::vector<std::int32_t> parent(runs.size());
@@ -105,10 +97,10 @@ RegionMap extractRegions(const std::uint16_t* labels, int width, int height) {
     for (int y = 1; y < height; ++y) {
         const std::uint16_t* above = data + static_cast<std::size_t>(y - 1) * width;
         const std::uint16_t* row = data + static_cast<std::size_t>(y) * width;
-        int i = map.rowStart[y - 1];
-        const int iEnd = map.rowStart[y];
-        int j = map.rowStart[y];
-        const int jEnd = map.rowStart[y + 1];
+        int i = rowStart[y - 1];
+        const int iEnd = rowStart[y];
+        int j = rowStart[y];
+        const int jEnd = rowStart[y + 1];
         while (i < iEnd && j < jEnd) {
             const PixelRun& up = runs[i];
             const PixelRun& cur = runs[j];
@@ -138,6 +130,22 @@ RegionMap extractRegions(const std::uint16_t* labels, int width, int height) {
         if (regionOfRoot[root] < 0) regionOfRoot[root] = regionCount++;
         runs[k].region = regionOfRoot[root];
     }
+    return regionCount;
+}
+
+RegionMap extractRegions(const std::uint16_t* labels, int width, int height) {
+    if (width < 0 || height < 0) throw Error("label image with a negative size");
+    RegionMap map;
+    map.width = width;
+    map.height = height;
+    map.labels = cv::Mat(height, width, CV_16UC1);
+    if (width > 0 && height > 0)
+        std::copy(labels, labels + static_cast<std::size_t>(width) * height, map.labels.ptr<std::uint16_t>());
+    map.rowStart.assign(static_cast<std::size_t>(height) + 1, 0);
+    if (width == 0 || height == 0) return map;
+    const std::uint16_t* data = map.labels.ptr<std::uint16_t>();
+
+    const int regionCount = connectRuns(data, width, height, map.runs, map.rowStart);
     map.regions.assign(static_cast<std::size_t>(regionCount), {});
     map.graph = traceBoundaryGraph(data, width, height, map.runs, map.rowStart, regionCount);
     refreshRegionInfo(map);

@@ -58,6 +58,12 @@ struct RegionMap {
     cv::Mat regionIdImage() const;
 };
 
+// Runs of equal labels per row (row y at [rowStart[y], rowStart[y + 1])) joined into 4-connected regions,
+// numbered in raster order of their first pixel; returns the region count. The first step of extraction,
+// without the boundary tracing.
+int connectRuns(const std::uint16_t* labels, int width, int height, std::vector<PixelRun>& runs,
+                std::vector<std::int32_t>& rowStart);
+
 // labels: CV_16UC1 (copied).
 RegionMap extractRegions(const cv::Mat& labels);
 RegionMap extractRegions(const std::uint16_t* labels, int width, int height);

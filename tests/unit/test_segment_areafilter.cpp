@@ -7,6 +7,7 @@
 #include "labelart.h"
 #include "segment/areafilter.h"
 #include "segment/polygonvalidation.h"
+#include "segment/speckfilter.h"
 #include "segment/syntheticlabels.h"
 #include "util/error.h"
 
@@ -191,4 +192,57 @@ TEST(AreaFilter, GeneratedFrameKeepsOnlyLargeRegions) {
     EXPECT_LT(map.regionCount(), before);
     EXPECT_EQ(r.regionsBefore, before);
     expectSameAsFreshExtraction(map);
+}
+
+// The speck pass before tracing must change nothing but the cost: the same labels, regions and polygons as
+// extracting everything and filtering on the region graph.
+TEST(AreaFilter, SpeckPassGivesTheSameResultAsTheRegionFilter) {
+    int specksSeen = 0;
+    for (unsigned seed = 1; seed <= 12; ++seed) {
+        SyntheticLabelOptions options;
+        options.width = 90 + 7 * static_cast<int>(seed);
+        options.height = 70 + 5 * static_cast<int>(seed);
+        options.islandCount = 10 + static_cast<int>(seed);
+        options.speckleCount = 300;
+        options.seed = seed;
+        const cv::Mat labels =
+            seed % 4 == 0 ? randomLabels(40, 30, 3, seed) : generateSyntheticLabels(options);
+        for (double minPx : {2.0, 6.0, 40.0, 400.0}) {
+            RegionMap reference = extractRegions(labels);
+            const AreaFilterResult expected = filterSmallRegions(reference, minPx);
+            const FilteredRegionMap fast =
+                extractFilteredRegions(labels.ptr<std::uint16_t>(), labels.cols, labels.rows, minPx);
+            ASSERT_EQ(cv::countNonZero(fast.map.labels != reference.labels), 0)
+                << "seed " << seed << " min " << minPx;
+            ASSERT_EQ(fast.map.regionCount(), reference.regionCount());
+            for (int r = 0; r < reference.regionCount(); ++r)
+                EXPECT_EQ(fast.map.polygon(r).rings, reference.polygon(r).rings) << "region " << r;
+            EXPECT_EQ(fast.filter.regionsBefore, expected.regionsBefore);
+            EXPECT_EQ(fast.filter.regionsAbsorbed, expected.regionsAbsorbed);
+            EXPECT_EQ(fast.filter.pixelsRelabelled, expected.pixelsRelabelled);
+            EXPECT_EQ(fast.filter.regionsAfter, expected.regionsAfter);
+            expectSameAsFreshExtraction(fast.map);
+            specksSeen += absorbEnclosedSpecks(cv::Mat(labels.clone()).ptr<std::uint16_t>(), labels.cols,
+                                               labels.rows, minPx)
+                              .specksAbsorbed;
+        }
+    }
+    EXPECT_GT(specksSeen, 100);  // the pass did real work
+}
+
+TEST(AreaFilter, SpeckPassTakesOnlySpecksWithOneLargeNeighbour) {
+    // 0 0 0 0 0 0
+    // 0 1 0 0 2 3     the 1 lies inside the 0 region: absorbed; the 2 touches 0 and the 3 speck: left for the
+    // 0 0 0 0 0 3     region filter (its neighbours are not one large region); the 3 (2 px) touches 0 and 2.
+    cv::Mat labels = (cv::Mat_<std::uint16_t>(3, 6) << 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 2, 3, 0, 0, 0, 0, 0, 3);
+    const SpeckFilterResult r = absorbEnclosedSpecks(labels.ptr<std::uint16_t>(), 6, 3, 3.0);
+    EXPECT_EQ(r.regions, 4);
+    EXPECT_EQ(r.specksAbsorbed, 1);
+    EXPECT_EQ(r.pixelsRelabelled, 1);
+    EXPECT_EQ(labels.at<std::uint16_t>(1, 1), 0);
+    EXPECT_EQ(labels.at<std::uint16_t>(1, 4), 2);
+    EXPECT_EQ(labels.at<std::uint16_t>(1, 5), 3);
+    // A minimum of one pixel or less removes nothing.
+    cv::Mat again = (cv::Mat_<std::uint16_t>(1, 3) << 0, 1, 0);
+    EXPECT_EQ(absorbEnclosedSpecks(again.ptr<std::uint16_t>(), 3, 1, 1.0).specksAbsorbed, 0);
 }

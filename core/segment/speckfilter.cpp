@@ -1,0 +1,92 @@
+#include "segment/speckfilter.h"
+
+#include <vector>
+
+#include "segment/regionextraction.h"
+
+namespace spectramap {
+
+namespace {
+constexpr int kNone = -1;
+constexpr int kSeveral = -2;
+}  // namespace
+
+SpeckFilterResult absorbEnclosedSpecks(std::uint16_t* labels, int width, int height, double minAreaPx) {
+    SpeckFilterResult result;
+    if (width <= 0 || height <= 0 || !(minAreaPx > 1)) return result;
+    std::vector<PixelRun> runs;
+    std::vector<std::int32_t> rowStart;
+    const int n = connectRuns(labels, width, height, runs, rowStart);
+    result.regions = n;
+    std::vector<std::int64_t> area(n, 0);
+    for (const PixelRun& run : runs) area[run.region] += run.x1 - run.x0;
+    std::vector<char> small(n);
+    bool anySmall = false;
+    for (int r = 0; r < n; ++r) anySmall |= (small[r] = static_cast<double>(area[r]) < minAreaPx);
+    if (!anySmall) return result;
+
+    // The one neighbour of each small region (kSeveral once a second one shows up).
+    std::vector<int> neighbour(n, kNone);
+    auto note = [&](int a, int b) {
+        if (!small[a] || a == b) return;
+        int& current = neighbour[a];
+        if (current == kNone)
+            current = b;
+        else if (current != b)
+            current = kSeveral;
+    };
+    for (int y = 0; y < height; ++y) {
+        for (int k = rowStart[y] + 1; k < rowStart[y + 1]; ++k) {  // left-right neighbours in a row
+            note(runs[k - 1].region, runs[k].region);
+            note(runs[k].region, runs[k - 1].region);
+        }
+        if (y == 0) continue;
+        int i = rowStart[y - 1];
+        int j = rowStart[y];
+        const int iEnd = rowStart[y];
+        const int jEnd = rowStart[y + 1];
+        while (i < iEnd && j < jEnd) {  // runs of consecutive rows sharing an edge
+            const PixelRun& up = runs[i];
+            const PixelRun& cur = runs[j];
+            if (up.x0 < cur.x1 && cur.x0 < up.x1) {
+                note(up.region, cur.region);
+                note(cur.region, up.region);
+            }
+            if (up.x1 < cur.x1)
+                ++i;
+            else if (cur.x1 < up.x1)
+                ++j;
+            else {
+                ++i;
+                ++j;
+            }
+        }
+    }
+
+    std::vector<std::uint16_t> classOf(n);
+    for (int y = 0; y < height; ++y)
+        for (int k = rowStart[y]; k < rowStart[y + 1]; ++k)
+            classOf[runs[k].region] = labels[static_cast<std::size_t>(y) * width + runs[k].x0];
+    std::vector<char> absorbed(n, 0);
+    for (int r = 0; r < n; ++r) {
+        const int s = neighbour[r];
+        if (small[r] && s >= 0 && !small[s]) {
+            absorbed[r] = 1;
+            ++result.specksAbsorbed;
+        }
+    }
+    if (result.specksAbsorbed == 0) return result;
+    for (int y = 0; y < height; ++y) {
+        std::uint16_t* row = labels + static_cast<std::size_t>(y) * width;
+        for (int k = rowStart[y]; k < rowStart[y + 1]; ++k) {
+            const PixelRun& run = runs[k];
+            if (!absorbed[run.region]) continue;
+            const std::uint16_t into = classOf[neighbour[run.region]];
+            for (int x = run.x0; x < run.x1; ++x) row[x] = into;
+            result.pixelsRelabelled += run.x1 - run.x0;
+        }
+    }
+    return result;
+}
+
+}  // namespace spectramap

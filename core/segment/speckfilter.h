@@ -1,0 +1,21 @@
+#pragma once
+// The cheap half of the area filter, on the raster before any boundary is traced. Noisy classifier output
+// has tens of thousands of specks; most lie inside one large region. A region smaller than the minimum
+// whose only 4-neighbour is one region at least the minimum is relabelled to that region's class: exactly
+// what filterSmallRegions does with it (its only neighbour takes it, and that neighbour, never below the
+// minimum, is never absorbed itself), so the result is identical while tracing and graph work shrink to
+// the regions that need a decision.
+#include <cstdint>
+
+namespace spectramap {
+
+struct SpeckFilterResult {
+    int regions = 0;         // 4-connected regions before
+    int specksAbsorbed = 0;  // regions relabelled
+    std::int64_t pixelsRelabelled = 0;
+};
+
+// labels: row-major, width * height, edited in place.
+SpeckFilterResult absorbEnclosedSpecks(std::uint16_t* labels, int width, int height, double minAreaPx);
+
+}  // namespace spectramap
