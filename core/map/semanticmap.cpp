@@ -135,6 +135,29 @@ std::vector<SemanticMap::CellKey> SemanticMap::cellsOf(const OGREnvelope& e) con
     return cells;
 }
 
+SemanticMap SemanticMap::restore(UtmZone zone, std::vector<MapClass> classes, std::vector<MapFootprint> footprints,
+                                 std::vector<MapFeature> features, double indexCellM) {
+    SemanticMap map(zone, std::move(classes), indexCellM);
+    std::set<int> frameIds;
+    for (MapFootprint& fp : footprints) {
+        if (!frameIds.insert(fp.frameId).second)
+            throw Error("semantic map: frame " + std::to_string(fp.frameId) + " is stored twice");
+        OGREnvelope envelope;
+        fp.polygon().getEnvelope(&envelope);
+        const int index = static_cast<int>(map.footprints_.size());
+        for (CellKey c : map.cellsOf(envelope)) map.footprintIndex_[c].push_back(index);
+        map.footprints_.push_back(std::move(fp));
+    }
+    for (MapFeature& f : features) {
+        if (map.features_.count(f.id)) throw Error("semantic map: feature " + std::to_string(f.id) + " is stored twice");
+        map.nextId_ = std::max(map.nextId_, f.id + 1);
+        const int id = f.id;
+        map.features_.emplace(id, std::move(f));
+        map.indexFeature(map.features_.at(id));
+    }
+    return map;
+}
+
 void SemanticMap::indexFeature(const MapFeature& feature) {
     std::vector<CellKey> cells = cellsOf(envelopeOf(feature.geometry));
     for (CellKey c : cells) featureIndex_[c].insert(feature.id);

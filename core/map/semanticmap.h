@@ -81,6 +81,11 @@ class SemanticMap {
     // frame id already in the map.
     AddFrameStats addFrame(const MapFootprint& footprint, const std::vector<FramePolygon>& polygons);
 
+    // A map as it was stored (read back from a GeoPackage): its footprints and features taken as they are
+    // (already clipped and merged), indexed for further frames. Throws Error for repeated ids.
+    static SemanticMap restore(UtmZone zone, std::vector<MapClass> classes, std::vector<MapFootprint> footprints,
+                               std::vector<MapFeature> features, double indexCellM = 20.0);
+
     const std::map<int, MapFeature>& features() const { return features_; }
     const std::vector<MapFootprint>& footprints() const { return footprints_; }
     const std::vector<MapClass>& classes() const { return classes_; }

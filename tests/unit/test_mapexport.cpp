@@ -10,7 +10,9 @@
 
 #include "cube/labelraster.h"
 #include "export/mapexport.h"
+#include "export/mapimport.h"
 #include "map/semanticmap.h"
+#include "util/error.h"
 #include "testdata.h"
 
 using namespace spectramap;
@@ -212,4 +214,51 @@ TEST(Export, ClassMosaicRasterisesTheFeatures) {
     EXPECT_EQ(at(-6.9, 5.1), 3);
     ASSERT_NE(r.category(2), nullptr);
     EXPECT_EQ(r.category(2)->name, "water");
+}
+
+TEST(Export, GeoPackageReadsBackAsTheSameMap) {
+    test::TempDir dir;
+    const SemanticMap map = sampleMap();
+    const auto path = dir.path() / "map.gpkg";
+    writeMapGeoPackage(map, path);
+    SemanticMap back = readMapGeoPackage(path);
+    EXPECT_EQ(back.zone().epsg(), map.zone().epsg());
+    ASSERT_EQ(back.features().size(), map.features().size());
+    for (const auto& [id, f] : map.features()) {
+        const MapFeature& g = back.features().at(id);
+        EXPECT_EQ(g.classId, f.classId);
+        EXPECT_EQ(g.className, f.className);
+        EXPECT_EQ(g.instanceLabel, f.instanceLabel);
+        EXPECT_EQ(g.colour, f.colour);
+        EXPECT_EQ(g.frameIds, f.frameIds);
+        EXPECT_NEAR(g.areaM2, f.areaM2, 1e-9);
+        EXPECT_TRUE(g.geometry.Equals(&f.geometry)) << "feature " << id;
+    }
+    ASSERT_EQ(back.footprints().size(), map.footprints().size());
+    for (std::size_t i = 0; i < map.footprints().size(); ++i) {
+        EXPECT_EQ(back.footprints()[i].frameId, map.footprints()[i].frameId);
+        EXPECT_EQ(back.footprints()[i].timeUtcMs, map.footprints()[i].timeUtcMs);
+        EXPECT_NEAR(back.footprints()[i].centre.eastingM, map.footprints()[i].centre.eastingM, 1e-6);
+    }
+    // The restored map takes further frames like the original.
+    SemanticMap original = sampleMap();
+    const MapFootprint next = frame(99, 60.0);
+    const std::vector<FramePolygon> polygons{{1, rect(50, -10, 70, 10)}};
+    original.addFrame(next, polygons);
+    back.addFrame(next, polygons);
+    EXPECT_EQ(back.features().size(), original.features().size());
+    EXPECT_NEAR(back.classAreasM2().at(1), original.classAreasM2().at(1), 1e-6);
+}
+
+TEST(Export, ReadingAFileThatIsNoMapNamesIt) {
+    test::TempDir dir;
+    const auto path = dir.path() / "other.gpkg";
+    EXPECT_THROW(readMapGeoPackage(path), Error);
+    writeMapGeoJson(sampleMap(), dir.path() / "map.geojson");
+    try {
+        readMapGeoPackage(dir.path() / "map.geojson");
+        FAIL() << "a GeoJSON is no map GeoPackage";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("map.geojson"), std::string::npos) << e.what();
+    }
 }
