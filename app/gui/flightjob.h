@@ -35,6 +35,10 @@ class FlightJob : public QObject {
 
     // The last finished run's result (also after a cancel: the frames done before it); nullptr before.
     std::shared_ptr<const ProcessResult> result() const { return result_; }
+    // A result from elsewhere (a recovered session's map); ignored while a run goes.
+    void setResult(std::shared_ptr<const ProcessResult> result) {
+        if (!running_) result_ = std::move(result);
+    }
 
   signals:
     void frameStarted(int index, int total, int frameId);

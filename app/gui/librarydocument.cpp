@@ -47,6 +47,11 @@ void LibraryDocument::reset(SpectralLibrary library, const QString& path) {
     emit modifiedChanged(false);
 }
 
+void LibraryDocument::resetRecovered(SpectralLibrary onDisk, SpectralLibrary recovered, const QString& path) {
+    reset(std::move(onDisk), path);
+    if (!(recovered == library_)) push(std::move(recovered), tr("Recovered changes"));
+}
+
 void LibraryDocument::markSaved(const QString& path) {
     path_ = path;
     undoStack_->setClean();

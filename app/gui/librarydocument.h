@@ -24,6 +24,9 @@ class LibraryDocument : public QObject {
     // Replaces the library without undo history (open, new); `path` is where it lives ("" for none).
     void reset(SpectralLibrary library, const QString& path);
     void markSaved(const QString& path);
+    // A recovered library: the saved file's version (`onDisk`) as the clean state, the recovered one on top
+    // as one undoable edit, so the document is modified and undo shows what the file holds.
+    void resetRecovered(SpectralLibrary onDisk, SpectralLibrary recovered, const QString& path);
 
     // Edits; each throws Error (library unchanged, nothing pushed) when the library refuses it.
     void addClass(SpectralClass cls, const QString& description);

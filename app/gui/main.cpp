@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
 
     spectramap::gui::MainWindow window;
     window.show();
+    if (window.offerRecovery()) return app.exec();  // the recovered session instead of the command line's
     if (parser.isSet("library")) window.openLibrary(parser.value("library"));
     if (parser.isSet("flight")) window.openFlight(parser.value("flight"));
     if (parser.isSet("cube")) window.openCube(parser.value("cube"));

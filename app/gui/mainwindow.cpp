@@ -6,12 +6,15 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHeaderView>
+#include <QJsonObject>
 #include <QLabel>
 #include <QListWidget>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressDialog>
@@ -29,8 +32,10 @@
 #include "accuracydialog.h"
 #include "classificationpanel.h"
 #include "classify/classifierfactory.h"
+#include "classthresholdtable.h"
 #include "cube/cubereader.h"
 #include "cube/falsergb.h"
+#include "export/mapimport.h"
 #include "exportdialog.h"
 #include "flightjob.h"
 #include "geo/cameramodel.h"
@@ -124,6 +129,11 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
     connect(flightJob_, &FlightJob::finished, this, &MainWindow::processingDone);
     classificationPanel_->setRegistry(*registry_);
     imageView_->setOverlayOpacity(classificationPanel_->overlayOpacity());
+    autosave_ = new SessionAutosave(
+        SessionAutosave::defaultRoot(), [this] { return sessionSnapshot(); }, this);
+    connect(libraryDoc_, &LibraryDocument::changed, autosave_, [this] { autosave_->markDirty(); });
+    connect(classificationPanel_, &ClassificationPanel::runRequested, autosave_,
+            [this] { autosave_->markDirty(); });
     resize(1280, 800);
     QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
@@ -131,6 +141,7 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
 }
 
 MainWindow::~MainWindow() {
+    autosave_->removeOwnFolder();  // a clean end; a crash leaves the folder for recovery
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());
     settings.setValue("window/state", saveState());
@@ -342,6 +353,7 @@ bool MainWindow::openCube(const QString& path) {
         flight_.reset();
         frameList_->clear();
         showCube(std::move(cube), QFileInfo(path).fileName(), path, -1);
+        autosave_->markDirty();
         setWindowTitle(tr("Spectramap - %1[*]").arg(QFileInfo(path).fileName()));
         addRecentFile(path);
         return true;
@@ -366,6 +378,7 @@ bool MainWindow::openFlight(const QString& path) {
                                     .arg(frame.pose.heightAglM, 0, 'f', 1)
                                     .arg(frame.pose.headingDeg, 0, 'f', 0));
         addRecentFile(path);
+        autosave_->markDirty();
         if (!flight_->frames.empty()) {
             frameList_->setCurrentRow(0);
             showFrame(0);
@@ -796,6 +809,8 @@ std::shared_ptr<const ProcessResult> MainWindow::processResult() const {
 
 void MainWindow::processingDone(bool canceled, const QString& error) {
     processAction_->setEnabled(true);
+    autosave_->markDirty(true);
+    autosave_->saveNow();  // a processed map is the costliest thing to lose
     if (progressDialog_) {
         progressDialog_->hide();
         progressDialog_->deleteLater();
@@ -895,6 +910,110 @@ void MainWindow::updateFrameGeometry() {
                 fov = f.pose.fovDeg > 0 ? f.pose.fovDeg : flight_->camera.fovDeg;
             }
     classificationPanel_->setFrameGeometry(height, fov);
+}
+
+SessionSnapshot MainWindow::sessionSnapshot() const {
+    SessionSnapshot snapshot;
+    QJsonObject& o = snapshot.session;
+    o["version"] = 1;
+    if (flight_) {
+        o["flight"] = QString::fromStdString(flight_->file.string());
+        o["frame_id"] = frameId_;
+    } else if (!cubePath_.isEmpty()) {
+        o["cube"] = cubePath_;
+    }
+    o["library_path"] = libraryPath();
+    o["library_modified"] = isLibraryModified();
+    o["classifier"] = QString::fromStdString(classificationPanel_->classifierId());
+    o["threshold_display"] = classificationPanel_->displayThreshold();
+    QJsonObject overrides;
+    for (const auto& [id, t] : classificationPanel_->classThresholds()) overrides[QString::number(id)] = t;
+    o["class_thresholds"] = overrides;
+    o["min_area_m2"] = classificationPanel_->minAreaM2();
+    o["approximation"] = classificationPanel_->approximationCombo()->currentData().toInt();
+    o["tolerance_px"] = classificationPanel_->tolerancePx();
+    snapshot.library = library();
+    if (const auto result = flightJob_->result())
+        snapshot.map = std::shared_ptr<const SemanticMap>(result, &result->map);
+    return snapshot;
+}
+
+std::optional<RecoverableSession> MainWindow::recoverableSession() const {
+    return SessionAutosave::findRecoverable(SessionAutosave::defaultRoot());
+}
+
+bool MainWindow::recoverSession(const RecoverableSession& session) {
+    const QJsonObject& o = session.session;
+    bool ok = true;
+    if (o.contains("flight"))
+        ok = openFlight(o.value("flight").toString()) && ok;
+    else if (o.contains("cube"))
+        ok = openCube(o.value("cube").toString()) && ok;
+    if (!session.libraryFile.isEmpty()) {
+        try {
+            SpectralLibrary recovered = loadLibraryJson(session.libraryFile.toStdString());
+            const QString path = o.value("library_path").toString();
+            SpectralLibrary onDisk = recovered;
+            if (!path.isEmpty() && QFile::exists(path)) onDisk = loadLibraryJson(path.toStdString());
+            if (o.value("library_modified").toBool() || !(onDisk == recovered))
+                libraryDoc_->resetRecovered(std::move(onDisk), std::move(recovered), path);
+            else
+                libraryDoc_->reset(std::move(recovered), path);
+        } catch (const std::exception& e) {
+            reportError(tr("Cannot recover the library"), QString::fromStdString(e.what()));
+            ok = false;
+        }
+    }
+    auto* panel = classificationPanel_;
+    panel->selectClassifier(o.value("classifier").toString().toStdString());
+    if (o.contains("threshold_display")) panel->setDisplayThreshold(o.value("threshold_display").toDouble());
+    const QJsonObject overrides = o.value("class_thresholds").toObject();
+    for (auto it = overrides.begin(); it != overrides.end(); ++it)
+        panel->classThresholdTable()->setOverride(it.key().toInt(), it.value().toDouble());
+    if (o.contains("min_area_m2")) panel->minAreaSpinBox()->setValue(o.value("min_area_m2").toDouble());
+    const int approximation = panel->approximationCombo()->findData(o.value("approximation").toInt(1));
+    if (approximation >= 0) panel->approximationCombo()->setCurrentIndex(approximation);
+    if (o.contains("tolerance_px")) panel->toleranceSpinBox()->setValue(o.value("tolerance_px").toDouble());
+    if (flight_ && o.contains("frame_id"))
+        for (int row = 0; row < static_cast<int>(flight_->frames.size()); ++row)
+            if (flight_->frames[row].id == o.value("frame_id").toInt()) frameList_->setCurrentRow(row);
+    if (!session.mapFile.isEmpty()) {
+        try {
+            auto result = std::make_shared<ProcessResult>(
+                ProcessResult{readMapGeoPackage(session.mapFile.toStdString()), {}, {}, 0, false});
+            flightJob_->setResult(result);
+            mapCanvas_->clear();
+            mapCanvas_->setScene(MapScene::fromMap(result->map));
+            exportMapAction_->setEnabled(!result->map.features().empty());
+        } catch (const std::exception& e) {
+            reportError(tr("Cannot recover the map"), QString::fromStdString(e.what()));
+            ok = false;
+        }
+    }
+    SessionAutosave::discard(session);
+    autosave_->markDirty(true);
+    autosave_->saveNow();  // the recovered state is this process's session now
+    statusBar()->showMessage(
+        tr("Recovered the session saved %1").arg(QLocale().toString(session.savedUtc.toLocalTime())));
+    return ok;
+}
+
+bool MainWindow::offerRecovery() {
+    const std::optional<RecoverableSession> session = recoverableSession();
+    if (!session || !dialogsEnabled_) return false;
+    const QString what = session->session.contains("flight") ? session->session.value("flight").toString()
+                                                             : session->session.value("cube").toString();
+    const auto answer = QMessageBox::question(
+        this, tr("Recover session"),
+        tr("Spectramap did not close properly. Recover the session saved %1?\n\n%2%3")
+            .arg(QLocale().toString(session->savedUtc.toLocalTime()), what,
+                 session->mapFile.isEmpty() ? QString() : tr("\nwith its processed map")),
+        QMessageBox::Yes | QMessageBox::Discard, QMessageBox::Yes);
+    if (answer != QMessageBox::Yes) {
+        SessionAutosave::discard(*session);
+        return false;
+    }
+    return recoverSession(*session);
 }
 
 }  // namespace spectramap::gui

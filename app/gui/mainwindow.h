@@ -13,6 +13,7 @@
 #include "cube/cube.h"
 #include "exportdialog.h"
 #include "pipeline/flightprocessor.h"
+#include "sessionautosave.h"
 #include "source/flight.h"
 #include "spectral/spectrallibrary.h"
 
@@ -63,6 +64,14 @@ class MainWindow : public QMainWindow {
     // The last processing's map (nullptr before); partial after a cancel.
     std::shared_ptr<const ProcessResult> processResult() const;
     bool exportMap(const ExportChoice& choice);
+
+    // Crash recovery (see SessionAutosave): the session a crashed workstation left, if any; recovering opens
+    // its flight or cube, its library as edited (modified, undo shows the saved file), its settings and its
+    // processed map. offerRecovery asks the user (returns true when a session was recovered).
+    std::optional<RecoverableSession> recoverableSession() const;
+    bool recoverSession(const RecoverableSession& session);
+    bool offerRecovery();
+    SessionAutosave* autosave() const { return autosave_; }
 
     // Tests run without modal dialogs: errors are kept in lastError() instead, and closing never asks.
     void setDialogsEnabled(bool enabled) { dialogsEnabled_ = enabled; }
@@ -123,6 +132,7 @@ class MainWindow : public QMainWindow {
     void processingDone(bool canceled, const QString& error);
     void updatePolygons();
     void updateFrameGeometry();
+    SessionSnapshot sessionSnapshot() const;
     void showCube(Cube cube, const QString& title, const QString& path, int frameId);
     void libraryChanged();
     void refreshLibraryCurves();
@@ -152,6 +162,7 @@ class MainWindow : public QMainWindow {
     QAction* processAction_ = nullptr;
     QAction* exportMapAction_ = nullptr;
     QLabel* geoLabel_ = nullptr;
+    SessionAutosave* autosave_ = nullptr;
     QLabel* pixelLabel_ = nullptr;
     QLabel* wavelengthLabel_ = nullptr;
     QMenu* recentMenu_ = nullptr;

@@ -53,7 +53,8 @@ SemanticMap readMapGeoPackage(const std::filesystem::path& path) {
     if (!ds) throw Error(where + ": " + gdal::lastError("cannot open as a vector dataset"));
     OGRLayer* features = ds->GetLayerByName(kMapFeaturesLayer);
     OGRLayer* footprints = ds->GetLayerByName(kMapFootprintsLayer);
-    if (!features || !footprints) throw Error(where + ": not a Spectramap map (layers features and footprints)");
+    if (!features || !footprints)
+        throw Error(where + ": not a Spectramap map (layers features and footprints)");
     const OGRSpatialReference* srs = features->GetSpatialRef();
     const char* code = srs ? srs->GetAuthorityCode(nullptr) : nullptr;
     const int epsg = code ? std::atoi(code) : 0;
@@ -74,10 +75,12 @@ SemanticMap readMapGeoPackage(const std::filesystem::path& path) {
             fp.gsdM = f->GetFieldAsDouble(gsdField);
             const OGRGeometry* g = f->GetGeometryRef();
             if (!g || wkbFlatten(g->getGeometryType()) != wkbPolygon)
-                throw Error(where + ": footprint of frame " + std::to_string(fp.frameId) + " is not a polygon");
+                throw Error(where + ": footprint of frame " + std::to_string(fp.frameId) +
+                            " is not a polygon");
             const OGRLinearRing* ring = g->toPolygon()->getExteriorRing();
             const int n = ring ? ring->getNumPoints() - 1 : 0;  // the ring repeats its first point
-            if (n < 3) throw Error(where + ": footprint of frame " + std::to_string(fp.frameId) + " is degenerate");
+            if (n < 3)
+                throw Error(where + ": footprint of frame " + std::to_string(fp.frameId) + " is degenerate");
             for (int i = 0; i < n; ++i) {
                 fp.corners.push_back({ring->getX(i), ring->getY(i)});
                 fp.centre.eastingM += ring->getX(i) / n;
@@ -121,7 +124,8 @@ SemanticMap readMapGeoPackage(const std::filesystem::path& path) {
     std::vector<MapClass> classList;
     for (auto& [id, cls] : classes) classList.push_back(cls);
     try {
-        return SemanticMap::restore(zone, std::move(classList), std::move(storedFootprints), std::move(storedFeatures));
+        return SemanticMap::restore(zone, std::move(classList), std::move(storedFootprints),
+                                    std::move(storedFeatures));
     } catch (const std::exception& e) {
         throw Error(where + ": " + e.what());
     }

@@ -135,8 +135,9 @@ std::vector<SemanticMap::CellKey> SemanticMap::cellsOf(const OGREnvelope& e) con
     return cells;
 }
 
-SemanticMap SemanticMap::restore(UtmZone zone, std::vector<MapClass> classes, std::vector<MapFootprint> footprints,
-                                 std::vector<MapFeature> features, double indexCellM) {
+SemanticMap SemanticMap::restore(UtmZone zone, std::vector<MapClass> classes,
+                                 std::vector<MapFootprint> footprints, std::vector<MapFeature> features,
+                                 double indexCellM) {
     SemanticMap map(zone, std::move(classes), indexCellM);
     std::set<int> frameIds;
     for (MapFootprint& fp : footprints) {
@@ -149,7 +150,8 @@ SemanticMap SemanticMap::restore(UtmZone zone, std::vector<MapClass> classes, st
         map.footprints_.push_back(std::move(fp));
     }
     for (MapFeature& f : features) {
-        if (map.features_.count(f.id)) throw Error("semantic map: feature " + std::to_string(f.id) + " is stored twice");
+        if (map.features_.count(f.id))
+            throw Error("semantic map: feature " + std::to_string(f.id) + " is stored twice");
         map.nextId_ = std::max(map.nextId_, f.id + 1);
         const int id = f.id;
         map.features_.emplace(id, std::move(f));

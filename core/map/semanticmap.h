@@ -83,8 +83,9 @@ class SemanticMap {
 
     // A map as it was stored (read back from a GeoPackage): its footprints and features taken as they are
     // (already clipped and merged), indexed for further frames. Throws Error for repeated ids.
-    static SemanticMap restore(UtmZone zone, std::vector<MapClass> classes, std::vector<MapFootprint> footprints,
-                               std::vector<MapFeature> features, double indexCellM = 20.0);
+    static SemanticMap restore(UtmZone zone, std::vector<MapClass> classes,
+                               std::vector<MapFootprint> footprints, std::vector<MapFeature> features,
+                               double indexCellM = 20.0);
 
     const std::map<int, MapFeature>& features() const { return features_; }
     const std::vector<MapFootprint>& footprints() const { return footprints_; }

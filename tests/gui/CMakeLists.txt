@@ -15,7 +15,12 @@ target_link_libraries(spectramap_workstation_tests PRIVATE spectramap_gui Qt6::T
 target_compile_definitions(spectramap_workstation_tests PRIVATE
     SPECTRAMAP_CLI="$<TARGET_FILE:spectramap-cli>"
     SPECTRAMAP_GUI_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-add_dependencies(spectramap_workstation_tests spectramap-cli)
+# The workstation the crash-recovery test kills.
+add_executable(spectramap_crash_child crashchild.cpp)
+target_link_libraries(spectramap_crash_child PRIVATE spectramap_gui)
+target_compile_definitions(spectramap_workstation_tests PRIVATE
+    SPECTRAMAP_CRASH_CHILD="$<TARGET_FILE:spectramap_crash_child>")
+add_dependencies(spectramap_workstation_tests spectramap-cli spectramap_crash_child)
 add_test(NAME gui.workstation COMMAND spectramap_workstation_tests)
 set_tests_properties(gui.workstation PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp"
     TIMEOUT 600)

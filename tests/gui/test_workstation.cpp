@@ -19,6 +19,7 @@
 
 #include <gdal_priv.h>
 #include <ogrsf_frmts.h>
+#include <csignal>
 
 #include "classificationpanel.h"
 #include "classthresholdtable.h"
@@ -305,6 +306,57 @@ class WorkstationTest : public QObject {
         QVERIFY(text.contains("<svg"));
         QVERIFY(text.contains("</svg>"));
         QVERIFY(text.contains("path") || text.contains("polyline"));
+    }
+
+    void recoversAfterTheWorkstationIsKilled() {
+        QTemporaryDir autosaveRoot, work;
+        qputenv("SPECTRAMAP_AUTOSAVE_DIR", autosaveRoot.path().toLocal8Bit());
+        qputenv("SPECTRAMAP_AUTOSAVE_INTERVAL_MS", "200");
+        const QString ready = work.filePath("ready.txt");
+        QProcess child;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert("QT_QPA_PLATFORM", "offscreen");
+        child.setProcessEnvironment(env);
+        child.start(SPECTRAMAP_CRASH_CHILD, {demoDir_.path(), ready});
+        QVERIFY(child.waitForStarted());
+        QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(ready) || child.state() == QProcess::NotRunning, kTimeoutMs);
+        QVERIFY2(child.state() == QProcess::Running, qPrintable(child.readAllStandardError()));
+        QFile readyFile(ready);
+        QVERIFY(readyFile.open(QIODevice::ReadOnly));
+        const qint64 features = readyFile.readAll().toLongLong();
+        QVERIFY(features > 0);
+        const QDir childFolder(QDir(autosaveRoot.path()).filePath(QString::number(child.processId())));
+        QVERIFY(childFolder.exists("session.json") && childFolder.exists("map.gpkg"));
+
+        // Killed mid-work: unsaved library edits and a processed map, no chance to clean up.
+        QVERIFY(::kill(static_cast<pid_t>(child.processId()), SIGKILL) == 0);
+        QVERIFY(child.waitForFinished(10000));
+        QCOMPARE(child.exitStatus(), QProcess::CrashExit);
+
+        MainWindow window;
+        window.setDialogsEnabled(false);
+        const auto session = window.recoverableSession();
+        QVERIFY(session.has_value());
+        QVERIFY(!session->mapFile.isEmpty());
+        QVERIFY2(window.recoverSession(*session), qPrintable(window.lastError()));
+        QVERIFY(window.flight().has_value());
+        QVERIFY(window.library().findByName("crash tarp") != nullptr);
+        QVERIFY(window.isLibraryModified());  // recovered edits are not saved yet
+        QCOMPARE(static_cast<qint64>(window.processResult()->map.features().size()), features);
+        QCOMPARE(window.mapCanvas()->scene().footprints.size(), std::size_t(4));
+        // Undo shows what the library file holds.
+        window.libraryDocument()->undoStack()->undo();
+        QVERIFY(window.library().findByName("crash tarp") == nullptr);
+        window.libraryDocument()->undoStack()->redo();
+        // The recovered map exports like a processed one; the crashed session is gone.
+        QTemporaryDir out;
+        QVERIFY(
+            window.exportMap({spectramap::MapExportFormat::GeoPackage, out.filePath("recovered.gpkg"), {}}));
+        QCOMPARE(featureCount(out.filePath("recovered.gpkg"), "features"), features);
+        QVERIFY(!childFolder.exists());
+        QVERIFY(!window.recoverableSession().has_value());
+        qunsetenv("SPECTRAMAP_AUTOSAVE_DIR");
+        qunsetenv("SPECTRAMAP_AUTOSAVE_INTERVAL_MS");
     }
 
     // PNGs of the populated workstation for a person to look at (run under Xvfb by the gui.screenshots test).
