@@ -43,6 +43,8 @@
 #include "labeloverlay.h"
 #include "librarydocument.h"
 #include "librarypanel.h"
+#include "livedialog.h"
+#include "livejob.h"
 #include "mapcanvas.h"
 #include "plugin/pluginregistry.h"
 #include "pluginsdialog.h"
@@ -84,6 +86,7 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
     centralTabs_->addTab(mapCanvas_, tr("Map"));
     setCentralWidget(centralTabs_);
     flightJob_ = new FlightJob(registry_, this);
+    liveJob_ = new LiveJob(registry_, this);
     geoLabel_ = new QLabel(this);
     statusBar()->addPermanentWidget(geoLabel_);
     wavelengthLabel_ = new QLabel(this);
@@ -127,6 +130,18 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
         statusBar()->showMessage(tr("Processed %1 of %2 frames").arg(index + 1).arg(total));
     });
     connect(flightJob_, &FlightJob::finished, this, &MainWindow::processingDone);
+    connect(
+        liveJob_, &LiveJob::frameDone, this,
+        [this](const MapScene& scene, qint64 received, qint64 processed, qint64 dropped, double latencyMs) {
+            if (!liveJob_->isRunning()) return;
+            mapCanvas_->setScene(scene);
+            statusBar()->showMessage(tr("Live: %1 received, %2 processed, %3 dropped; last latency %4 ms")
+                                         .arg(received)
+                                         .arg(processed)
+                                         .arg(dropped)
+                                         .arg(latencyMs, 0, 'f', 0));
+        });
+    connect(liveJob_, &LiveJob::finished, this, &MainWindow::liveDone);
     classificationPanel_->setRegistry(*registry_);
     imageView_->setOverlayOpacity(classificationPanel_->overlayOpacity());
     autosave_ = new SessionAutosave(
@@ -219,6 +234,19 @@ void MainWindow::buildMenus() {
     });
     exportMapAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
     exportMapAction_->setEnabled(false);
+    mapMenu->addSeparator();
+    liveAction_ = mapMenu->addAction(tr("Go &Live..."), this, [this] {
+        const QString suggested =
+            flight_ ? QString::fromStdString(flight_->file.parent_path().string()) : QString();
+        LiveDialog dialog(*registry_, suggested, this);
+        if (dialog.exec() != QDialog::Accepted) return;
+        const LiveChoice choice = dialog.choice();
+        startLive(choice.sourceId, choice.request, choice.queueCapacity);
+    });
+    liveAction_->setToolTip(tr("Map frames as a camera (or a replayed recording) delivers them"));
+    stopLiveAction_ = mapMenu->addAction(tr("&Stop Live"), this, &MainWindow::stopLive);
+    stopLiveAction_->setEnabled(false);
+    mapMenu->addSeparator();
     mapMenu->addAction(tr("Zoom Map to &Fit"), this, [this] { mapCanvas_->zoomToFit(); });
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
@@ -261,6 +289,8 @@ void MainWindow::buildMenus() {
     toolbar->addAction(pinAction);
     toolbar->addSeparator();
     toolbar->addAction(processAction_);
+    toolbar->addAction(liveAction_);
+    toolbar->addAction(stopLiveAction_);
     toolbar->addAction(exportMapAction_);
 }
 
@@ -496,6 +526,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         }
         cancelProcessing();
     }
+    stopLive();
     if (maybeSaveLibrary())
         event->accept();
     else
@@ -756,25 +787,13 @@ bool MainWindow::processFlight() {
                     tr("The library has no classes: pick pixels or open a library first"));
         return false;
     }
-    if (isProcessing()) return false;
-    const std::optional<SimilarityMeasure> measure =
-        measureOfClassifier(classificationPanel_->classifierId());
-    if (!measure) {
-        reportError(tr("Process flight"),
-                    tr("Processing a flight needs one of the built-in measures (SAM, SID, "
-                       "SCM, Euclidean)"));
-        return false;
-    }
+    if (isProcessing() || isLive()) return false;
+    bool ok = false;
     FlightJobRequest request;
+    request.options = processOptionsFromPanel(&ok);
+    if (!ok) return false;
     request.flight = *flight_;
     request.library = library();
-    request.options.measure = *measure;
-    request.options.threshold = classificationPanel_->threshold();
-    request.options.classThresholds = classificationPanel_->classThresholds();
-    request.options.minAreaM2 = classificationPanel_->minAreaM2();
-    request.options.approximation = classificationPanel_->approximation();
-    request.options.tolerancePx = classificationPanel_->tolerancePx();
-    request.options.keepGoing = true;  // a bad frame is reported, the rest still make the map
     mapCanvas_->clear();
     featureTable_->setRowCount(0);
     centralTabs_->setCurrentWidget(mapCanvas_);
@@ -793,6 +812,88 @@ bool MainWindow::processFlight() {
     statusBar()->showMessage(
         tr("Processing %n frame(s)...", nullptr, static_cast<int>(flight_->frames.size())));
     return true;
+}
+
+ProcessOptions MainWindow::processOptionsFromPanel(bool* ok) {
+    ProcessOptions options;
+    const std::optional<SimilarityMeasure> measure =
+        measureOfClassifier(classificationPanel_->classifierId());
+    *ok = measure.has_value();
+    if (!measure) {
+        reportError(tr("Map"), tr("Mapping needs one of the built-in measures (SAM, SID, SCM, Euclidean)"));
+        return options;
+    }
+    options.measure = *measure;
+    options.threshold = classificationPanel_->threshold();
+    options.classThresholds = classificationPanel_->classThresholds();
+    options.minAreaM2 = classificationPanel_->minAreaM2();
+    options.approximation = classificationPanel_->approximation();
+    options.tolerancePx = classificationPanel_->tolerancePx();
+    options.keepGoing = true;  // a bad frame is reported, the rest still make the map
+    return options;
+}
+
+bool MainWindow::startLive(const std::string& sourceId, const SourceRequest& source,
+                           std::size_t queueCapacity) {
+    if (library().empty()) {
+        reportError(tr("Live mapping"),
+                    tr("The library has no classes: pick pixels or open a library first"));
+        return false;
+    }
+    if (isProcessing() || isLive()) return false;
+    bool ok = false;
+    LiveJobRequest request;
+    request.options.process = processOptionsFromPanel(&ok);
+    if (!ok) return false;
+    request.sourceId = sourceId;
+    request.source = source;
+    request.library = library();
+    request.options.queueCapacity = std::max<std::size_t>(1, queueCapacity);
+    mapCanvas_->clear();
+    featureTable_->setRowCount(0);
+    centralTabs_->setCurrentWidget(mapCanvas_);
+    liveJob_->start(std::move(request));
+    liveAction_->setEnabled(false);
+    processAction_->setEnabled(false);
+    stopLiveAction_->setEnabled(true);
+    statusBar()->showMessage(tr("Live: waiting for frames from %1...").arg(QString::fromStdString(sourceId)));
+    return true;
+}
+
+void MainWindow::stopLive() {
+    liveJob_->stop();
+}
+
+bool MainWindow::isLive() const {
+    return liveJob_->isRunning();
+}
+
+void MainWindow::liveDone(const QString& error) {
+    liveAction_->setEnabled(true);
+    processAction_->setEnabled(true);
+    stopLiveAction_->setEnabled(false);
+    const LiveStats& stats = liveJob_->lastStats();
+    if (const auto result = liveJob_->result(); result && error.isEmpty()) {
+        flightJob_->setResult(result);  // the live map is the one to export and autosave
+        mapCanvas_->setScene(MapScene::fromMap(result->map));
+        exportMapAction_->setEnabled(!result->map.features().empty());
+        autosave_->markDirty(true);
+        autosave_->saveNow();
+    }
+    if (!error.isEmpty()) {
+        reportError(tr("Live mapping failed"), error);
+    } else {
+        statusBar()->showMessage(
+            tr("Live run ended: %1 received, %2 processed, %3 dropped; latency median %4 ms, "
+               "p95 %5 ms; %6 Hz")
+                .arg(stats.received)
+                .arg(stats.processed)
+                .arg(stats.dropped)
+                .arg(stats.latencyMsMedian, 0, 'f', 0)
+                .arg(stats.latencyMsP95, 0, 'f', 0)
+                .arg(stats.rateHz, 0, 'f', 2));
+    }
+    emit liveFinished(error);
 }
 
 void MainWindow::cancelProcessing() {

@@ -15,6 +15,7 @@
 #include "pipeline/flightprocessor.h"
 #include "sessionautosave.h"
 #include "source/flight.h"
+#include "source/sourcerequest.h"
 #include "spectral/spectrallibrary.h"
 
 class QListWidget;
@@ -34,6 +35,7 @@ class ClassificationPanel;
 class FlightJob;
 class ImageView;
 class LibraryDocument;
+class LiveJob;
 class LibraryPanel;
 class MapCanvas;
 class SpectrumPlot;
@@ -64,6 +66,13 @@ class MainWindow : public QMainWindow {
     // The last processing's map (nullptr before); partial after a cancel.
     std::shared_ptr<const ProcessResult> processResult() const;
     bool exportMap(const ExportChoice& choice);
+
+    // Live mode: frames from a camera-source plugin mapped as they arrive (see LiveJob); false when a run
+    // goes or there is no library.
+    bool startLive(const std::string& sourceId, const SourceRequest& request, std::size_t queueCapacity = 2);
+    void stopLive();
+    bool isLive() const;
+    LiveJob* liveJob() const { return liveJob_; }
 
     // Crash recovery (see SessionAutosave): the session a crashed workstation left, if any; recovering opens
     // its flight or cube, its library as edited (modified, undo shows the saved file), its settings and its
@@ -115,6 +124,7 @@ class MainWindow : public QMainWindow {
   signals:
     void classificationUpdated();
     void processingFinished(bool canceled, const QString& error);
+    void liveFinished(const QString& error);
 
   protected:
     void closeEvent(QCloseEvent* event) override;
@@ -130,6 +140,8 @@ class MainWindow : public QMainWindow {
     void showFeature(int featureId);
     void showMapPosition(QPointF mapPoint, bool inside);
     void processingDone(bool canceled, const QString& error);
+    void liveDone(const QString& error);
+    ProcessOptions processOptionsFromPanel(bool* ok);
     void updatePolygons();
     void updateFrameGeometry();
     SessionSnapshot sessionSnapshot() const;
@@ -163,6 +175,9 @@ class MainWindow : public QMainWindow {
     QAction* exportMapAction_ = nullptr;
     QLabel* geoLabel_ = nullptr;
     SessionAutosave* autosave_ = nullptr;
+    LiveJob* liveJob_ = nullptr;
+    QAction* liveAction_ = nullptr;
+    QAction* stopLiveAction_ = nullptr;
     QLabel* pixelLabel_ = nullptr;
     QLabel* wavelengthLabel_ = nullptr;
     QMenu* recentMenu_ = nullptr;

@@ -27,6 +27,8 @@
 #include "imageview.h"
 #include "librarydocument.h"
 #include "librarypanel.h"
+#include "livedialog.h"
+#include "livejob.h"
 #include "mainwindow.h"
 #include "mapcanvas.h"
 #include "spectrumplot.h"
@@ -290,6 +292,60 @@ class WorkstationTest : public QObject {
         QCOMPARE(window.mapCanvas()->scene().footprints.size(), result->map.footprints().size());
         QVERIFY(!window.isProcessing());
         QVERIFY(window.progressDialog() == nullptr);
+    }
+
+    void mapsLiveFromAReplayedRecording() {
+        MainWindow window;
+        window.setDialogsEnabled(false);
+        QVERIFY2(window.openFlight(demoDir_.path()), qPrintable(window.lastError()));
+        // The live dialog lists the loaded source plugins.
+        spectramap::gui::LiveDialog dialog(window.pluginRegistry(), demoDir_.path());
+        QVERIFY(dialog.sourceCombo()->findData(QStringLiteral("sources.replay")) >= 0);
+        QCOMPARE(dialog.choice().sourceId, std::string("sources.replay"));
+        QCOMPARE(QString::fromStdString(dialog.choice().request.path.string()), demoDir_.path());
+
+        // A fixed 20 Hz replay of the 4 frames, queue large enough for none to drop: the map of all four.
+        spectramap::SourceRequest request;
+        request.path = demoDir_.path().toStdString();
+        request.timing = spectramap::ReplayTiming::FixedRate;
+        request.rateHz = 20;
+        QSignalSpy done(&window, &MainWindow::liveFinished);
+        QVERIFY2(window.startLive("sources.replay", request, 8), qPrintable(window.lastError()));
+        QVERIFY(window.isLive());
+        QVERIFY(!window.processFlight());  // one run at a time
+        QVERIFY(done.wait(kTimeoutMs));
+        QCOMPARE(done.front().at(0).toString(), QString());
+        const auto& stats = window.liveJob()->lastStats();
+        QCOMPARE(stats.received, 4);
+        QCOMPARE(stats.processed + stats.dropped, stats.received);
+        const auto result = window.processResult();
+        QVERIFY(result != nullptr);
+        QCOMPARE(static_cast<std::int64_t>(result->map.footprints().size()), stats.processed);
+        QCOMPARE(window.mapCanvas()->scene().footprints.size(), result->map.footprints().size());
+
+        // Looping as fast as possible runs until Stop, which keeps a complete map.
+        request.timing = spectramap::ReplayTiming::AsFastAsPossible;
+        request.loop = true;
+        done.clear();
+        QVERIFY(window.startLive("sources.replay", request, 2));
+        QTRY_VERIFY_WITH_TIMEOUT(window.mapCanvas()->scene().footprints.size() >= 6, kTimeoutMs);
+        window.stopLive();
+        QVERIFY(done.wait(kTimeoutMs));
+        const auto looped = window.processResult();
+        QVERIFY(looped->map.footprints().size() >= 6);
+        QCOMPARE(static_cast<std::int64_t>(looped->map.footprints().size()),
+                 window.liveJob()->lastStats().processed);
+        QTemporaryDir dir;
+        QVERIFY(window.exportMap({spectramap::MapExportFormat::GeoPackage, dir.filePath("live.gpkg"), {}}));
+        QCOMPARE(featureCount(dir.filePath("live.gpkg"), "footprints"),
+                 static_cast<long long>(looped->map.footprints().size()));
+        // A source that cannot open the path reports why.
+        request.path = dir.filePath("nothing-here").toStdString();
+        request.loop = false;
+        done.clear();
+        QVERIFY(window.startLive("sources.replay", request, 2));
+        QVERIFY(done.wait(kTimeoutMs));
+        QVERIFY(window.lastError().contains("nothing-here"));
     }
 
     void exportsThePlotAsSvg() {

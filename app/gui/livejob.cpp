@@ -1,0 +1,73 @@
+#include "livejob.h"
+
+#include <QtConcurrent>
+
+#include "plugin/pluginregistry.h"
+
+namespace spectramap::gui {
+
+LiveJob::LiveJob(std::shared_ptr<const PluginRegistry> registry, QObject* parent)
+    : QObject(parent), registry_(std::move(registry)) {
+    qRegisterMetaType<MapScene>();
+    connect(&watcher_, &QFutureWatcher<Outcome>::finished, this, &LiveJob::onDone);
+}
+
+LiveJob::~LiveJob() {
+    stop();
+    watcher_.waitForFinished();
+}
+
+bool LiveJob::start(LiveJobRequest request) {
+    if (running_) return false;
+    running_ = true;
+    stopRequested_ = false;
+    auto registry = registry_;
+    // `this` outlives the run: the destructor stops and waits.
+    watcher_.setFuture(QtConcurrent::run([this, registry, request = std::move(request)]() {
+        Outcome outcome;
+        try {
+            std::unique_ptr<FrameSource> source = registry->openSource(request.sourceId, request.source);
+            LiveRunner runner(*source, request.library, *registry, request.options);
+            runner.setFrameCallback([this](const LiveFrameEvent& e) {
+                emit frameDone(MapScene::fromMap(e.map), e.stats.received, e.stats.processed, e.stats.dropped,
+                               e.latencyMs);
+            });
+            {
+                std::lock_guard<std::mutex> lock(runnerMutex_);
+                runner_ = &runner;
+                if (stopRequested_) runner.stop();
+            }
+            LiveResult live = runner.run();
+            {
+                std::lock_guard<std::mutex> lock(runnerMutex_);
+                runner_ = nullptr;
+            }
+            outcome.stats = live.stats;
+            if (live.map)
+                outcome.result = std::make_shared<ProcessResult>(
+                    ProcessResult{std::move(*live.map), live.times, live.frames, live.thresholdUsed, false});
+        } catch (const std::exception& e) {
+            std::lock_guard<std::mutex> lock(runnerMutex_);
+            runner_ = nullptr;
+            outcome.error = QString::fromStdString(e.what());
+        }
+        return outcome;
+    }));
+    return true;
+}
+
+void LiveJob::stop() {
+    std::lock_guard<std::mutex> lock(runnerMutex_);
+    stopRequested_ = true;
+    if (runner_) runner_->stop();
+}
+
+void LiveJob::onDone() {
+    running_ = false;
+    const Outcome outcome = watcher_.result();
+    lastStats_ = outcome.stats;
+    if (outcome.result) result_ = outcome.result;
+    emit finished(outcome.error);
+}
+
+}  // namespace spectramap::gui

@@ -1,0 +1,65 @@
+#pragma once
+// The workstation's Live mode: frames from a camera-source plugin (a live camera, or a recording replayed
+// at its own pace) go through the pipeline as they arrive, on a worker thread (LiveRunner); the map canvas
+// grows with every stitched frame and the counters (received, processed, dropped, rate) are shown. Stop
+// ends the run after the frame in progress and keeps the complete map.
+#include <QFutureWatcher>
+#include <QObject>
+
+#include <memory>
+#include <mutex>
+
+#include "mapscene.h"
+#include "pipeline/liverunner.h"
+#include "source/sourcerequest.h"
+
+namespace spectramap {
+class PluginRegistry;
+}
+
+namespace spectramap::gui {
+
+struct LiveJobRequest {
+    std::string sourceId;  // "sources.replay", "sources.cuvis"
+    SourceRequest source;
+    SpectralLibrary library;
+    LiveOptions options;
+};
+
+class LiveJob : public QObject {
+    Q_OBJECT
+  public:
+    explicit LiveJob(std::shared_ptr<const PluginRegistry> registry, QObject* parent = nullptr);
+    ~LiveJob() override;  // stops and waits
+
+    bool start(LiveJobRequest request);  // false while a run goes
+    void stop();
+    bool isRunning() const { return running_; }
+    // The last run's map and figures (nullptr before, or when no frame was processed).
+    std::shared_ptr<const ProcessResult> result() const { return result_; }
+    const LiveStats& lastStats() const { return lastStats_; }
+
+  signals:
+    void frameDone(const spectramap::gui::MapScene& scene, qint64 received, qint64 processed, qint64 dropped,
+                   double latencyMs);
+    void finished(const QString& error);
+
+  private:
+    struct Outcome {
+        std::shared_ptr<ProcessResult> result;
+        LiveStats stats;
+        QString error;
+    };
+    void onDone();
+
+    std::shared_ptr<const PluginRegistry> registry_;
+    QFutureWatcher<Outcome> watcher_;
+    std::mutex runnerMutex_;
+    LiveRunner* runner_ = nullptr;  // while run() goes, for stop()
+    bool stopRequested_ = false;
+    std::shared_ptr<const ProcessResult> result_;
+    LiveStats lastStats_;
+    bool running_ = false;
+};
+
+}  // namespace spectramap::gui
