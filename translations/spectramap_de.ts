@@ -2,422 +2,1305 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>spectramap::gui</name>
+    <message>
+        <source>No cube is shown.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a truth raster.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot read the truth raster %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The truth raster is %1 x %2 pixels but the cube is %3 x %4: they must be the same size.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The library has no classes.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The library&apos;s classes do not match the truth&apos;s: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>spectramap::gui::AccuracyDialog</name>
+    <message>
+        <source>Accuracy Assessment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Label raster of the cube&apos;s size (0 = unlabelled)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Browse...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Truth raster</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Label rasters (*.tif *.tiff *.hdr *.img);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Current library (%n class(es))</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Class means from the truth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>from</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, threshold %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Truth raster:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;References:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Classifier:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Threshold sweep:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Evaluation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Evaluate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Confusion matrix (pixels)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Overall accuracy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Kappa</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mean IoU</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unknown</source>
+        <translation type="unfinished">Unbekannt</translation>
+    </message>
+    <message>
+        <source>Class</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Producer&apos;s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>User&apos;s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>F1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>IoU</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Truth pixels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>E&amp;xport CSV...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export accuracy figures</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Figures</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Use This Threshold</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set the classification panel&apos;s threshold to the one chosen on the plot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Threshold sweep (click to choose a threshold)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sweep needs FROM &lt;= TO and a positive STEP.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sweep would have %1 thresholds; choose a larger step (at most %2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Classifying and evaluating...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Canceled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Evaluated %n labelled pixel(s).</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No reference for the truth class(es) %1: their pixels count as errors.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>At threshold %1 (the classification panel&apos;s: %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Accuracy assessment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing to export yet: evaluate first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot write %1: %2</source>
+        <translation type="unfinished">%1 kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>Wrote %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>spectramap::gui::AddClassDialog</name>
     <message>
-        <location filename="../app/gui/addclassdialog.cpp" line="13"/>
         <source>Add Class from Pixel</source>
         <translation>Klasse aus Pixel hinzufügen</translation>
     </message>
     <message>
-        <location filename="../app/gui/addclassdialog.cpp" line="16"/>
         <source>landscape/water</source>
         <translation>landschaft/wasser</translation>
     </message>
     <message>
-        <location filename="../app/gui/addclassdialog.cpp" line="20"/>
         <source>Class colour</source>
         <translation>Klassenfarbe</translation>
     </message>
     <message>
-        <location filename="../app/gui/addclassdialog.cpp" line="24"/>
         <source>Name</source>
         <translation>Name</translation>
     </message>
     <message>
-        <location filename="../app/gui/addclassdialog.cpp" line="25"/>
         <source>Colour</source>
         <translation>Farbe</translation>
     </message>
     <message>
-        <location filename="../app/gui/addclassdialog.cpp" line="26"/>
         <source>Instance label</source>
         <translation>Instanz-Label</translation>
     </message>
 </context>
 <context>
+    <name>spectramap::gui::ClassThresholdTable</name>
+    <message>
+        <source>Class</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Own threshold</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Check a class to give it its own threshold instead of the global one</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>spectramap::gui::ClassificationPanel</name>
     <message>
-        <location filename="../app/gui/classificationpanel.cpp" line="48"/>
         <source>Show edge image</source>
         <translation>Kantenbild anzeigen</translation>
     </message>
     <message>
-        <location filename="../app/gui/classificationpanel.cpp" line="52"/>
         <source>No classification yet</source>
         <translation>Noch keine Klassifikation</translation>
     </message>
     <message>
-        <location filename="../app/gui/classificationpanel.cpp" line="59"/>
         <source>Classifier</source>
         <translation>Klassifikator</translation>
     </message>
     <message>
-        <location filename="../app/gui/classificationpanel.cpp" line="61"/>
         <source>Overlay opacity</source>
         <translation>Deckkraft der Überlagerung</translation>
     </message>
     <message>
-        <location filename="../app/gui/classificationpanel.cpp" line="65"/>
         <source>Legend</source>
         <translation>Legende</translation>
     </message>
     <message>
-        <location filename="../app/gui/classificationpanel.cpp" line="96"/>
         <source>No classifier plugins are loaded (see Help &gt; About Plugins)</source>
         <translation>Keine Klassifikator-Plugins geladen (siehe Hilfe &gt; Über Plugins)</translation>
     </message>
     <message>
-        <location filename="../app/gui/classificationpanel.cpp" line="123"/>
         <source>Threshold (%1)</source>
         <translation>Schwellenwert (%1)</translation>
     </message>
     <message>
-        <location filename="../app/gui/classificationpanel.cpp" line="178"/>
         <source>Unknown</source>
         <translation>Unbekannt</translation>
+    </message>
+    <message>
+        <source> m²</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Regions smaller than this on the ground are absorbed by their neighbour (the paper&apos;s size filter, Eq. 1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Thickness (paper)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Douglas-Peucker</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exact pixel boundaries</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The largest distance of a dropped vertex from the simplified boundary</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Polygons before approximation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Polygons after approximation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> m AGL</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> °</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Minimum area</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Approximation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Thickness</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Camera height</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Field of view</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Per-class thresholds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Polygons</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>From the flight&apos;s telemetry</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Camera height above ground, for the area filter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Camera field of view, for the area filter</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>spectramap::gui::ConfusionHeatMap</name>
+    <message>
+        <source>unknown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Truth: %1
+Predicted: %2
+Pixels: %3
+%4 % of the truth row</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Evaluate to see the confusion matrix</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Predicted class</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Truth class</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Share of truth row</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>spectramap::gui::ExportDialog</name>
+    <message>
+        <source>Export Map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ground size of one mosaic cell</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GeoPackage and Shapefile are in the map&apos;s UTM zone; GeoJSON and KML in WGS 84 longitude/latitude. Files are written to a temporary name and renamed, so an existing file is only replaced by a complete one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Format:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Path:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mosaic &amp;cell:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (*%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export map</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>spectramap::gui::LibraryDocument</name>
+    <message>
+        <source>Recovered changes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rename &quot;%1&quot; to &quot;%2&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recolour &quot;%1&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change the label path of &quot;%1&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete &quot;%1&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Import %n class(es) from %1</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>spectramap::gui::LibraryPanel</name>
+    <message>
+        <source>Colour</source>
+        <translation type="unfinished">Farbe</translation>
+    </message>
+    <message>
+        <source>Change the class colour</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change the instanceLabel path (e.g. landscape/water)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete the class (undo with Edit &gt; Undo)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add classes from a library file (JSON, ENVI .sli, USGS, ECOSTRESS, CSV)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write the library as JSON or ENVI .sli</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(no label path)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1
+id %2, %3 spectrum(s)
+%4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Colour of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Label path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>instanceLabel path of %1 (e.g. landscape/vegetation/grass):</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>spectramap::gui::LiveDialog</name>
+    <message>
+        <source>Live Mapping</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recording (flight, cube folder + telemetry, session file)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Live camera</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulated camera (from a recording)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>At the recorded times</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>At a fixed rate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>As fast as possible</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> Hz</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loop the recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frames waiting for the pipeline; when it falls behind the oldest are dropped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Source:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Open:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Path:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Pace:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Rate:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Queue:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Go Live</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recording folder</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>spectramap::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="55"/>
         <source>Spectramap[*]</source>
         <translation>Spectramap[*]</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="63"/>
         <source>Open a cube or a flight to begin</source>
         <translation>Öffnen Sie einen Würfel oder einen Flug</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="70"/>
         <source>%1 nm</source>
         <translation>%1 nm</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="74"/>
         <source>Classifying...</source>
         <translation>Klassifiziere...</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="95"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="96"/>
         <source>Open &amp;Cube...</source>
         <translation>&amp;Würfel öffnen...</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="98"/>
         <source>Open cube</source>
         <translation>Würfel öffnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="98"/>
         <source>Cubes (*.hdr *.img *.tif *.tiff *.mat);;All files (*)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="102"/>
         <source>Open &amp;Flight...</source>
         <translation>&amp;Flug öffnen...</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="103"/>
         <source>Open flight</source>
         <translation>Flug öffnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="103"/>
         <source>Flight (*.json)</source>
         <translation>Flug (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="106"/>
         <source>Open &amp;Library...</source>
         <translation>&amp;Bibliothek öffnen...</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="109"/>
         <source>Open library</source>
         <translation>Bibliothek öffnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="109"/>
-        <location filename="../app/gui/mainwindow.cpp" line="289"/>
         <source>Library (*.json)</source>
         <translation>Bibliothek (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="113"/>
         <source>&amp;Save Library</source>
         <translation>Bibliothek &amp;speichern</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="115"/>
         <source>Save Library &amp;As...</source>
         <translation>Bibliothek speichern &amp;unter...</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="117"/>
         <source>&amp;Recent Files</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="120"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="123"/>
         <source>&amp;Library</source>
         <translation>&amp;Bibliothek</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="125"/>
         <source>&amp;Add Class from Pixel...</source>
         <translation>Klasse aus &amp;Pixel hinzufügen...</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="126"/>
         <source>Make a class of the picked pixel&apos;s spectrum and classify again</source>
         <translation>Aus dem Spektrum des gewählten Pixels eine Klasse machen und neu klassifizieren</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="129"/>
         <source>&amp;Pin Pixel Spectrum</source>
         <translation>Pixelspektrum &amp;anheften</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="131"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="132"/>
         <source>Zoom to &amp;Fit</source>
         <translation>&amp;Einpassen</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="136"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="137"/>
         <source>&amp;About Spectramap</source>
         <translation>&amp;Über Spectramap</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="139"/>
         <source>About Spectramap</source>
         <translation>Über Spectramap</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="140"/>
         <source>&lt;b&gt;Spectramap %1&lt;/b&gt;&lt;p&gt;Hyperspectral frames to georeferenced semantic maps, with no training data.&lt;/p&gt;</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="144"/>
         <source>About &amp;Plugins...</source>
         <translation>Über &amp;Plugins...</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="148"/>
         <source>About &amp;Qt</source>
         <translation>Über &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="150"/>
         <source>Main</source>
         <translation>Haupt</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="161"/>
         <source>Frames</source>
         <translation>Bilder</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="168"/>
         <source>Library</source>
         <translation>Bibliothek</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="174"/>
         <source>Classification</source>
         <translation>Klassifikation</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="180"/>
         <source>Spectral Plot</source>
         <translation>Spektrendiagramm</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="207"/>
         <source>%1: %2 x %3 px, %4 bands</source>
         <translation>%1: %2 x %3 px, %4 Kanäle</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="221"/>
-        <location filename="../app/gui/mainwindow.cpp" line="234"/>
         <source>Spectramap - %1[*]</source>
         <translation>Spectramap - %1[*]</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="225"/>
         <source>Cannot open cube</source>
         <translation>Würfel kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="240"/>
         <source>Frame %1  (%2 m AGL, heading %3°)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="251"/>
         <source>Cannot open flight</source>
         <translation>Flug kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="264"/>
         <source>Cannot open library</source>
         <translation>Bibliothek kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="275"/>
         <source>Library saved to %1</source>
         <translation>Bibliothek gespeichert unter %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="279"/>
         <source>Cannot save library</source>
         <translation>Bibliothek kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="287"/>
         <source>Save library</source>
         <translation>Bibliothek speichern</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="298"/>
         <source>Unsaved library</source>
         <translation>Ungespeicherte Bibliothek</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="298"/>
         <source>The spectral library has unsaved changes. Save them?</source>
         <translation>Die Spektralbibliothek hat ungespeicherte Änderungen. Speichern?</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="321"/>
         <source>Frame %1</source>
         <translation>Bild %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="324"/>
         <source>Cannot open frame</source>
         <translation>Bild kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="360"/>
         <source>Open or build a library to classify</source>
         <translation>Öffnen oder erstellen Sie eine Bibliothek zum Klassifizieren</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="380"/>
         <source>Classification failed: %1</source>
         <translation>Klassifikation fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="391"/>
         <source>Mean %1 (%2 px)</source>
         <translation>Mittel %1 (%2 px)</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="403"/>
         <source>%1: %2 of %3 pixels unknown</source>
         <translation>%1: %2 von %3 Pixeln unbekannt</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="423"/>
         <source>Pixel x=%1 y=%2</source>
         <translation>Pixel x=%1 y=%2</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="429"/>
-        <location filename="../app/gui/mainwindow.cpp" line="442"/>
         <source>Add class</source>
         <translation>Klasse hinzufügen</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="429"/>
-        <location filename="../app/gui/mainwindow.cpp" line="442"/>
         <source>Click a pixel first</source>
         <translation>Klicken Sie zuerst auf ein Pixel</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="432"/>
         <source>Class %1</source>
         <translation>Klasse %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="465"/>
         <source>Added class &quot;%1&quot; from pixel (%2, %3)</source>
         <translation>Klasse „%1“ aus Pixel (%2, %3) hinzugefügt</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="470"/>
         <source>Cannot add class</source>
         <translation>Klasse kann nicht hinzugefügt werden</translation>
     </message>
     <message>
-        <location filename="../app/gui/mainwindow.cpp" line="478"/>
         <source>x %1, y %2</source>
         <translation>x %1, y %2</translation>
+    </message>
+    <message>
+        <source>Frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Processing frame %1 (%2 of %3)...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Processed %1 of %2 frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Live: %1 received, %2 processed, %3 dropped; last latency %4 ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Import Classes...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import library</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Spectral libraries (*.json *.sli *.hdr *.txt *.csv);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Export Library...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export library</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Spectramap library (*.json);;ENVI spectral library (*.sli)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Process Flight</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Classify, vectorize, georeference and stitch every frame of the flight</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Export Map...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Go &amp;Live...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Map frames as a camera (or a replayed recording) delivers them</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Stop Live</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zoom Map to &amp;Fit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Tools</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Accuracy Assessment...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Accuracy assessment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open a cube (with a classifier plugin loaded) first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot edit the library</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Attribute</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation type="unfinished">Wert</translation>
+    </message>
+    <message>
+        <source>Map Feature</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %n class(es) from %1</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Cannot import library</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Library exported to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot export library</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Processing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A flight is being processed. Stop it and quit?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No area filter: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>; %1 regions (%2 absorbed), %3 vertices</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> -&gt; %1 after approximation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add class &quot;%1&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Process flight</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open a flight first (File &gt; Open Flight)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The library has no classes: pick pixels or open a library first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Processing the flight...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Process Flight</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Processing %n frame(s)...</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Mapping needs one of the built-in measures (SAM, SID, SCM, Euclidean)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Live mapping</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Live: waiting for frames from %1...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Live mapping failed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Live run ended: %1 received, %2 processed, %3 dropped; latency median %4 ms, p95 %5 ms; %6 Hz</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Processing failed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Canceled after %n frame(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Processed %n frame(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>: %1 features, %2 ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Some frames failed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n frame(s) could not be processed:
+</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Export map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Process a flight first: there is no map to export</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Map exported to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot export the map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Feature id</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Class</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Class id</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>instanceLabel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Area</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 m²</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mean score</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>n/a</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Colour</source>
+        <translation type="unfinished">Farbe</translation>
+    </message>
+    <message>
+        <source>%1° %2, %3° %4  (E %5 m, N %6 m)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>S</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>E</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>W</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot recover the library</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot recover the map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recovered the session saved %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recover session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Spectramap did not close properly. Recover the session saved %1?
+
+%2%3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>
+with its processed map</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>spectramap::gui::MapCanvas</name>
+    <message>
+        <source>Process a flight to build the map (Map &gt; Process Flight)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frame %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 km</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Classes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1  (%2 m²)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>WGS 84 / UTM zone %1%2 (EPSG:%3)</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>spectramap::gui::PluginsDialog</name>
     <message>
-        <location filename="../app/gui/pluginsdialog.cpp" line="14"/>
         <source>About Plugins</source>
         <translation>Über Plugins</translation>
     </message>
     <message>
-        <location filename="../app/gui/pluginsdialog.cpp" line="18"/>
         <source>Id</source>
         <translation>Id</translation>
     </message>
     <message>
-        <location filename="../app/gui/pluginsdialog.cpp" line="18"/>
         <source>Name</source>
         <translation>Name</translation>
     </message>
     <message>
-        <location filename="../app/gui/pluginsdialog.cpp" line="18"/>
         <source>Version</source>
         <translation>Version</translation>
     </message>
     <message>
-        <location filename="../app/gui/pluginsdialog.cpp" line="18"/>
         <source>Status</source>
         <translation>Status</translation>
     </message>
     <message>
-        <location filename="../app/gui/pluginsdialog.cpp" line="18"/>
         <source>Reason</source>
         <translation>Grund</translation>
     </message>
     <message>
-        <location filename="../app/gui/pluginsdialog.cpp" line="18"/>
         <source>File</source>
         <translation>Datei</translation>
     </message>
     <message>
-        <location filename="../app/gui/pluginsdialog.cpp" line="37"/>
         <source>Search path: %1</source>
         <translation>Suchpfad: %1</translation>
     </message>
@@ -425,96 +1308,127 @@
 <context>
     <name>spectramap::gui::SpectrumPlot</name>
     <message>
-        <location filename="../app/gui/spectrumplot.cpp" line="41"/>
         <source>Spectra</source>
         <translation>Spektren</translation>
     </message>
     <message>
-        <location filename="../app/gui/spectrumplot.cpp" line="45"/>
-        <location filename="../app/gui/spectrumplot.cpp" line="209"/>
         <source>Wavelength (nm)</source>
         <translation>Wellenlänge (nm)</translation>
     </message>
     <message>
-        <location filename="../app/gui/spectrumplot.cpp" line="47"/>
         <source>Value</source>
         <translation>Wert</translation>
     </message>
     <message>
-        <location filename="../app/gui/spectrumplot.cpp" line="57"/>
         <source>Pin Pixel</source>
         <translation>Pixel anheften</translation>
     </message>
     <message>
-        <location filename="../app/gui/spectrumplot.cpp" line="58"/>
         <source>Keep the picked pixel&apos;s spectrum in the plot</source>
         <translation>Das Spektrum des gewählten Pixels im Diagramm behalten</translation>
     </message>
     <message>
-        <location filename="../app/gui/spectrumplot.cpp" line="61"/>
         <source>Clear Pins</source>
         <translation>Angeheftete entfernen</translation>
     </message>
     <message>
-        <location filename="../app/gui/spectrumplot.cpp" line="62"/>
         <source>Library references</source>
         <translation>Bibliotheksreferenzen</translation>
     </message>
     <message>
-        <location filename="../app/gui/spectrumplot.cpp" line="64"/>
         <source>Class means</source>
         <translation>Klassenmittel</translation>
     </message>
     <message>
-        <location filename="../app/gui/spectrumplot.cpp" line="65"/>
         <source>Mean spectrum of the pixels classified as each class</source>
         <translation>Mittleres Spektrum der Pixel jeder Klasse</translation>
     </message>
     <message>
-        <location filename="../app/gui/spectrumplot.cpp" line="67"/>
-        <source>Export PNG...</source>
-        <translation>PNG exportieren...</translation>
-    </message>
-    <message>
-        <location filename="../app/gui/spectrumplot.cpp" line="69"/>
         <source>Export CSV...</source>
         <translation>CSV exportieren...</translation>
     </message>
     <message>
-        <location filename="../app/gui/spectrumplot.cpp" line="106"/>
         <source>Pin %1: %2</source>
         <translation>Angeheftet %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/spectrumplot.cpp" line="209"/>
         <source>Band</source>
         <translation>Kanal</translation>
     </message>
     <message>
-        <location filename="../app/gui/spectrumplot.cpp" line="263"/>
-        <location filename="../app/gui/spectrumplot.cpp" line="277"/>
         <source>Cannot write %1: %2</source>
         <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/spectrumplot.cpp" line="289"/>
         <source>Export plot</source>
         <translation>Diagramm exportieren</translation>
     </message>
     <message>
-        <location filename="../app/gui/spectrumplot.cpp" line="290"/>
-        <source>PNG images (*.png)</source>
-        <translation>PNG-Bilder (*.png)</translation>
-    </message>
-    <message>
-        <location filename="../app/gui/spectrumplot.cpp" line="291"/>
         <source>Export spectra</source>
         <translation>Spektren exportieren</translation>
     </message>
     <message>
-        <location filename="../app/gui/spectrumplot.cpp" line="292"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV-Dateien (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export Plot...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the plot as a PNG image or an SVG drawing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Spectral plot exported by Spectramap</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PNG images (*.png);;SVG drawings (*.svg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot write %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>spectramap::gui::SweepPlot</name>
+    <message>
+        <source>Overall accuracy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Kappa</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unknown fraction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Chosen threshold</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Threshold</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fraction (0 to 1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Click to choose a threshold</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Threshold (%1)</source>
+        <translation type="unfinished">Schwellenwert (%1)</translation>
     </message>
 </context>
 </TS>
