@@ -15,6 +15,7 @@
 #include "cliparser.h"
 #include "export/mapexport.h"
 #include "pipeline/liverunner.h"
+#include "pipelineoptions.h"
 #include "plugin/pluginregistry.h"
 #include "source/recording.h"
 #include "spectral/import/libraryimport.h"
@@ -101,14 +102,7 @@ int runLive(const QStringList& arguments) {
     parser.addOption({"pose", "Pose of a single cube: LAT,LON,HEIGHT_AGL_M,HEADING_DEG.", "pose"});
     parser.addOption({"fov-deg", "Field of view where the recording has none (degrees).", "deg"});
     parser.addOption({"library", "Spectral library (default: the replayed flight's library).", "file"});
-    parser.addOption({"measure", "sam, sid, scm or euclidean.", "name", "sam"});
-    parser.addOption(
-        {"threshold", "Largest accepted score (measure units, or e.g. 14deg). Default: the plugin's.", "t"});
-    parser.addOption({"min-area-m2", "Absorb regions smaller than this ground area.", "m2", "0"});
-    parser.addOption({"approx", "Polygon approximation: thickness, dp or none.", "method", "thickness"});
-    parser.addOption({"tolerance-px", "Approximation tolerance in pixels.", "px", "2"});
-    parser.addOption({"heading-north", "Headings measured from true or grid north.", "ref", "true"});
-    parser.addOption({"threads", "Classification threads (default: one per core).", "n", "0"});
+    addPipelineOptions(parser);
     parser.addOption({"out", "The GeoPackage to write when the run ends.", "file"});
     parser.addOption({"json", "Print the run report as JSON."});
     int exitCode = 0;
@@ -197,38 +191,7 @@ int runLive(const QStringList& arguments) {
     // How to process.
     LiveOptions options;
     ProcessOptions& process = options.process;
-    const auto measure = measureFromName(parser.value("measure").toStdString());
-    if (!measure) {
-        printError("unknown measure \"" + parser.value("measure").toStdString() +
-                   "\" (sam, sid, scm, euclidean)");
-        return kExitUsage;
-    }
-    process.measure = *measure;
-    if (!parseNumberOption(parser, "min-area-m2", process.minAreaM2) ||
-        !parseNumberOption(parser, "tolerance-px", process.tolerancePx))
-        return kExitUsage;
-    if (process.minAreaM2 < 0 || process.tolerancePx < 0) {
-        printError("--min-area-m2 and --tolerance-px cannot be negative");
-        return kExitUsage;
-    }
-    const QString method = parser.value("approx");
-    if (method == "thickness")
-        process.approximation = ApproximationMethod::Thickness;
-    else if (method == "dp")
-        process.approximation = ApproximationMethod::DouglasPeucker;
-    else if (method == "none")
-        process.approximation.reset();
-    else {
-        printError("--approx is thickness, dp or none");
-        return kExitUsage;
-    }
-    const QString north = parser.value("heading-north");
-    if (north != "true" && north != "grid") {
-        printError("--heading-north is true or grid");
-        return kExitUsage;
-    }
-    process.headingReference = north == "grid" ? HeadingReference::GridNorth : HeadingReference::TrueNorth;
-    process.threads = parser.value("threads").toInt();
+    if (!readPipelineOptions(parser, process)) return kExitUsage;
     bool ok = false;
     options.maxFrames = parser.value("max-frames").toLongLong(&ok);
     if (!ok || options.maxFrames < 0) {

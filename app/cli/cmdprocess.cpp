@@ -14,6 +14,7 @@
 #include "export/mapexport.h"
 #include "export/ontologyexport.h"
 #include "pipeline/flightprocessor.h"
+#include "pipelineoptions.h"
 #include "plugin/pluginregistry.h"
 #include "spectral/import/libraryimport.h"
 #include "util/error.h"
@@ -47,17 +48,7 @@ int runProcess(const QStringList& arguments) {
         "stitching) and write the semantic map.");
     parser.addOption({"flight", "The flight folder or its flight file.", "path"});
     parser.addOption({"library", "Spectral library (default: the flight's library).", "file"});
-    parser.addOption({"measure", "sam, sid, scm or euclidean.", "name", "sam"});
-    parser.addOption(
-        {"threshold", "Largest accepted score (measure units, or e.g. 14deg). Default: the plugin's.", "t"});
-    parser.addOption({"min-area-m2", "Absorb regions smaller than this ground area.", "m2", "0"});
-    parser.addOption({"approx", "Polygon approximation: thickness, dp or none.", "method", "thickness"});
-    parser.addOption({"tolerance-px", "Approximation tolerance in pixels.", "px", "2"});
-    parser.addOption(
-        {"heading-north",
-         "What the headings are measured from: true (telemetry; meridian convergence applied) or grid "
-         "(UTM grid north, as the synthetic demo flight is generated).",
-         "ref", "true"});
+    addPipelineOptions(parser);
     parser.addOption({"out", "The GeoPackage to write (layers features and footprints).", "file"});
     parser.addOption({"shapefile", "Also write features.shp and footprints.shp into this folder.", "dir"});
     parser.addOption({"geojson", "Also write the features as GeoJSON (RFC 7946, WGS 84).", "file"});
@@ -66,46 +57,14 @@ int runProcess(const QStringList& arguments) {
     parser.addOption({"ontology", "Also write the map as RDF Turtle (GeoSPARQL geometries).", "file"});
     parser.addOption({"mosaic-cell-m", "Mosaic cell size in metres (default: the finest frame GSD).", "m"});
     parser.addOption({"keep-going", "Skip bad frames, write what could be made, then exit 1."});
-    parser.addOption({"threads", "Classification threads (default: one per core).", "n", "0"});
     int exitCode = 0;
     if (!parseOrExplain(parser, arguments, exitCode)) return exitCode;
     for (const char* name : {"flight", "out"})
         if (!requireOption(parser, name, exitCode)) return exitCode;
 
     ProcessOptions options;
-    const auto measure = measureFromName(parser.value("measure").toStdString());
-    if (!measure) {
-        printError("unknown measure \"" + parser.value("measure").toStdString() +
-                   "\" (sam, sid, scm, euclidean)");
-        return kExitUsage;
-    }
-    options.measure = *measure;
-    if (!parseNumberOption(parser, "min-area-m2", options.minAreaM2) ||
-        !parseNumberOption(parser, "tolerance-px", options.tolerancePx))
-        return kExitUsage;
-    if (options.minAreaM2 < 0 || options.tolerancePx < 0) {
-        printError("--min-area-m2 and --tolerance-px cannot be negative");
-        return kExitUsage;
-    }
-    const QString method = parser.value("approx");
-    if (method == "thickness")
-        options.approximation = ApproximationMethod::Thickness;
-    else if (method == "dp")
-        options.approximation = ApproximationMethod::DouglasPeucker;
-    else if (method == "none")
-        options.approximation.reset();
-    else {
-        printError("--approx is thickness, dp or none");
-        return kExitUsage;
-    }
-    const QString north = parser.value("heading-north");
-    if (north != "true" && north != "grid") {
-        printError("--heading-north is true or grid");
-        return kExitUsage;
-    }
-    options.headingReference = north == "grid" ? HeadingReference::GridNorth : HeadingReference::TrueNorth;
+    if (!readPipelineOptions(parser, options)) return kExitUsage;
     options.keepGoing = parser.isSet("keep-going");
-    options.threads = parser.value("threads").toInt();
     double mosaicCellM = 0;
     if (parser.isSet("mosaic-cell-m") &&
         (!parseNumberOption(parser, "mosaic-cell-m", mosaicCellM) || !(mosaicCellM > 0))) {

@@ -97,31 +97,16 @@ int connectRuns(const std::uint16_t* data, int width, int height, std::vector<Pi
     for (int y = 1; y < height; ++y) {
         const std::uint16_t* above = data + static_cast<std::size_t>(y - 1) * width;
         const std::uint16_t* row = data + static_cast<std::size_t>(y) * width;
-        int i = rowStart[y - 1];
-        const int iEnd = rowStart[y];
-        int j = rowStart[y];
-        const int jEnd = rowStart[y + 1];
-        while (i < iEnd && j < jEnd) {
-            const PixelRun& up = runs[i];
-            const PixelRun& cur = runs[j];
-            if (up.x0 < cur.x1 && cur.x0 < up.x1 && above[up.x0] == row[cur.x0]) {
-                const int a = findRoot(parent, i);
-                const int b = findRoot(parent, j);
-                // Keep the earlier run as root, so region ids follow the raster order of first pixels.
-                if (a < b)
-                    parent[b] = a;
-                else if (b < a)
-                    parent[a] = b;
-            }
-            if (up.x1 < cur.x1)
-                ++i;
-            else if (cur.x1 < up.x1)
-                ++j;
-            else {
-                ++i;
-                ++j;
-            }
-        }
+        forEachVerticalContact(runs, rowStart, y, [&](int i, int j) {
+            if (above[runs[i].x0] != row[runs[j].x0]) return;
+            const int a = findRoot(parent, i);
+            const int b = findRoot(parent, j);
+            // Keep the earlier run as root, so region ids follow the raster order of first pixels.
+            if (a < b)
+                parent[b] = a;
+            else if (b < a)
+                parent[a] = b;
+        });
     }
     std::vector<std::int32_t> regionOfRoot(runs.size(), -1);
     int regionCount = 0;

@@ -58,6 +58,27 @@ struct RegionMap {
     cv::Mat regionIdImage() const;
 };
 
+// Calls contact(i, j) for every run i of row y - 1 and run j of row y that overlap in x (share pixel edges).
+template <typename Contact>
+void forEachVerticalContact(const std::vector<PixelRun>& runs, const std::vector<std::int32_t>& rowStart,
+                            int y, Contact&& contact) {
+    int i = rowStart[y - 1];
+    int j = rowStart[y];
+    const int iEnd = rowStart[y];
+    const int jEnd = rowStart[y + 1];
+    while (i < iEnd && j < jEnd) {
+        if (runs[i].x0 < runs[j].x1 && runs[j].x0 < runs[i].x1) contact(i, j);
+        if (runs[i].x1 < runs[j].x1) {
+            ++i;
+        } else if (runs[j].x1 < runs[i].x1) {
+            ++j;
+        } else {
+            ++i;
+            ++j;
+        }
+    }
+}
+
 // Runs of equal labels per row (row y at [rowStart[y], rowStart[y + 1])) joined into 4-connected regions,
 // numbered in raster order of their first pixel; returns the region count. The first step of extraction,
 // without the boundary tracing.

@@ -41,26 +41,10 @@ SpeckFilterResult absorbEnclosedSpecks(std::uint16_t* labels, int width, int hei
             note(runs[k].region, runs[k - 1].region);
         }
         if (y == 0) continue;
-        int i = rowStart[y - 1];
-        int j = rowStart[y];
-        const int iEnd = rowStart[y];
-        const int jEnd = rowStart[y + 1];
-        while (i < iEnd && j < jEnd) {  // runs of consecutive rows sharing an edge
-            const PixelRun& up = runs[i];
-            const PixelRun& cur = runs[j];
-            if (up.x0 < cur.x1 && cur.x0 < up.x1) {
-                note(up.region, cur.region);
-                note(cur.region, up.region);
-            }
-            if (up.x1 < cur.x1)
-                ++i;
-            else if (cur.x1 < up.x1)
-                ++j;
-            else {
-                ++i;
-                ++j;
-            }
-        }
+        forEachVerticalContact(runs, rowStart, y, [&](int i, int j) {
+            note(runs[i].region, runs[j].region);
+            note(runs[j].region, runs[i].region);
+        });
     }
 
     std::vector<std::uint16_t> classOf(n);
