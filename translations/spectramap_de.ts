@@ -5,228 +5,228 @@
     <name>spectramap::gui</name>
     <message>
         <source>No cube is shown.</source>
-        <translation type="unfinished"></translation>
+        <translation>Es wird kein Würfel angezeigt.</translation>
     </message>
     <message>
         <source>Choose a truth raster.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wählen Sie ein Referenzraster.</translation>
     </message>
     <message>
         <source>Cannot read the truth raster %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Referenzraster %1 kann nicht gelesen werden: %2</translation>
     </message>
     <message>
         <source>The truth raster is %1 x %2 pixels but the cube is %3 x %4: they must be the same size.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Referenzraster hat %1 x %2 Pixel, der Würfel aber %3 x %4: Beide müssen gleich groß sein.</translation>
     </message>
     <message>
         <source>The library has no classes.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Bibliothek enthält keine Klassen.</translation>
     </message>
     <message>
         <source>The library&apos;s classes do not match the truth&apos;s: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Klassen der Bibliothek stimmen nicht mit denen des Referenzrasters überein: %1</translation>
     </message>
 </context>
 <context>
     <name>spectramap::gui::AccuracyDialog</name>
     <message>
         <source>Accuracy Assessment</source>
-        <translation type="unfinished"></translation>
+        <translation>Genauigkeitsbewertung</translation>
     </message>
     <message>
         <source>Label raster of the cube&apos;s size (0 = unlabelled)</source>
-        <translation type="unfinished"></translation>
+        <translation>Label-Raster in Würfelgröße (0 = ohne Label)</translation>
     </message>
     <message>
         <source>&amp;Browse...</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Durchsuchen...</translation>
     </message>
     <message>
         <source>Truth raster</source>
-        <translation type="unfinished"></translation>
+        <translation>Referenzraster</translation>
     </message>
     <message>
         <source>Label rasters (*.tif *.tiff *.hdr *.img);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Label-Raster (*.tif *.tiff *.hdr *.img);;Alle Dateien (*)</translation>
     </message>
     <message numerus="yes">
         <source>Current library (%n class(es))</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Aktuelle Bibliothek (%n Klasse)</numerusform>
+            <numerusform>Aktuelle Bibliothek (%n Klassen)</numerusform>
         </translation>
     </message>
     <message>
         <source>Class means from the truth</source>
-        <translation type="unfinished"></translation>
+        <translation>Klassenmittel aus dem Referenzraster</translation>
     </message>
     <message>
         <source>from</source>
-        <translation type="unfinished"></translation>
+        <translation>von</translation>
     </message>
     <message>
         <source>to</source>
-        <translation type="unfinished"></translation>
+        <translation>bis</translation>
     </message>
     <message>
         <source>step</source>
-        <translation type="unfinished"></translation>
+        <translation>Schritt</translation>
     </message>
     <message>
         <source>%1, threshold %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1, Schwellenwert %2</translation>
     </message>
     <message>
         <source>&amp;Truth raster:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Referenzraster:</translation>
     </message>
     <message>
         <source>&amp;References:</source>
-        <translation type="unfinished"></translation>
+        <translation>Re&amp;ferenzen:</translation>
     </message>
     <message>
         <source>Classifier:</source>
-        <translation type="unfinished"></translation>
+        <translation>Klassifikator:</translation>
     </message>
     <message>
         <source>Threshold sweep:</source>
-        <translation type="unfinished"></translation>
+        <translation>Schwellenwertdurchlauf:</translation>
     </message>
     <message>
         <source>Evaluation</source>
-        <translation type="unfinished"></translation>
+        <translation>Auswertung</translation>
     </message>
     <message>
         <source>&amp;Evaluate</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Auswerten</translation>
     </message>
     <message>
         <source>&amp;Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>Abbre&amp;chen</translation>
     </message>
     <message>
         <source>Confusion matrix (pixels)</source>
-        <translation type="unfinished"></translation>
+        <translation>Konfusionsmatrix (Pixel)</translation>
     </message>
     <message>
         <source>Overall accuracy</source>
-        <translation type="unfinished"></translation>
+        <translation>Gesamtgenauigkeit</translation>
     </message>
     <message>
         <source>Kappa</source>
-        <translation type="unfinished"></translation>
+        <translation>Kappa</translation>
     </message>
     <message>
         <source>Mean IoU</source>
-        <translation type="unfinished"></translation>
+        <translation>Mittlere IoU</translation>
     </message>
     <message>
         <source>Unknown</source>
-        <translation type="unfinished">Unbekannt</translation>
+        <translation>Unbekannt</translation>
     </message>
     <message>
         <source>Class</source>
-        <translation type="unfinished"></translation>
+        <translation>Klasse</translation>
     </message>
     <message>
         <source>Producer&apos;s</source>
-        <translation type="unfinished"></translation>
+        <translation>Herstellergenauigkeit</translation>
     </message>
     <message>
         <source>User&apos;s</source>
-        <translation type="unfinished"></translation>
+        <translation>Nutzergenauigkeit</translation>
     </message>
     <message>
         <source>F1</source>
-        <translation type="unfinished"></translation>
+        <translation>F1</translation>
     </message>
     <message>
         <source>IoU</source>
-        <translation type="unfinished"></translation>
+        <translation>IoU</translation>
     </message>
     <message>
         <source>Truth pixels</source>
-        <translation type="unfinished"></translation>
+        <translation>Referenzpixel</translation>
     </message>
     <message>
         <source>E&amp;xport CSV...</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV e&amp;xportieren...</translation>
     </message>
     <message>
         <source>Export accuracy figures</source>
-        <translation type="unfinished"></translation>
+        <translation>Genauigkeitswerte exportieren</translation>
     </message>
     <message>
         <source>CSV (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV (*.csv)</translation>
     </message>
     <message>
         <source>Figures</source>
-        <translation type="unfinished"></translation>
+        <translation>Kennzahlen</translation>
     </message>
     <message>
         <source>&amp;Use This Threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>Diesen Schwellenwert &amp;übernehmen</translation>
     </message>
     <message>
         <source>Set the classification panel&apos;s threshold to the one chosen on the plot</source>
-        <translation type="unfinished"></translation>
+        <translation>Den Schwellenwert des Klassifikationsbereichs auf den im Diagramm gewählten setzen</translation>
     </message>
     <message>
         <source>Threshold sweep (click to choose a threshold)</source>
-        <translation type="unfinished"></translation>
+        <translation>Schwellenwertdurchlauf (klicken, um einen Schwellenwert zu wählen)</translation>
     </message>
     <message>
         <source>%1 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %2</translation>
     </message>
     <message>
         <source>The sweep needs FROM &lt;= TO and a positive STEP.</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Durchlauf erfordert VON &lt;= BIS und einen positiven SCHRITT.</translation>
     </message>
     <message>
         <source>The sweep would have %1 thresholds; choose a larger step (at most %2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Durchlauf hätte %1 Schwellenwerte; wählen Sie einen größeren Schritt (höchstens %2).</translation>
     </message>
     <message>
         <source>Classifying and evaluating...</source>
-        <translation type="unfinished"></translation>
+        <translation>Klassifiziere und werte aus...</translation>
     </message>
     <message>
         <source>Canceled.</source>
-        <translation type="unfinished"></translation>
+        <translation>Abgebrochen.</translation>
     </message>
     <message numerus="yes">
         <source>Evaluated %n labelled pixel(s).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Pixel mit Label ausgewertet.</numerusform>
+            <numerusform>%n Pixel mit Label ausgewertet.</numerusform>
         </translation>
     </message>
     <message>
         <source>No reference for the truth class(es) %1: their pixels count as errors.</source>
-        <translation type="unfinished"></translation>
+        <translation>Keine Referenz für die Klasse(n) %1 des Referenzrasters: Deren Pixel zählen als Fehler.</translation>
     </message>
     <message>
         <source>At threshold %1 (the classification panel&apos;s: %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Bei Schwellenwert %1 (Klassifikationsbereich: %2)</translation>
     </message>
     <message>
         <source>Accuracy assessment</source>
-        <translation type="unfinished"></translation>
+        <translation>Genauigkeitsbewertung</translation>
     </message>
     <message>
         <source>Nothing to export yet: evaluate first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Noch nichts zu exportieren: Werten Sie zuerst aus.</translation>
     </message>
     <message>
         <source>Cannot write %1: %2</source>
-        <translation type="unfinished">%1 kann nicht geschrieben werden: %2</translation>
+        <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
         <source>Wrote %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 geschrieben</translation>
     </message>
 </context>
 <context>
@@ -260,15 +260,15 @@
     <name>spectramap::gui::ClassThresholdTable</name>
     <message>
         <source>Class</source>
-        <translation type="unfinished"></translation>
+        <translation>Klasse</translation>
     </message>
     <message>
         <source>Own threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>Eigener Schwellenwert</translation>
     </message>
     <message>
         <source>Check a class to give it its own threshold instead of the global one</source>
-        <translation type="unfinished"></translation>
+        <translation>Markieren Sie eine Klasse, um ihr statt des globalen einen eigenen Schwellenwert zu geben</translation>
     </message>
 </context>
 <context>
@@ -307,201 +307,204 @@
     </message>
     <message>
         <source> m²</source>
-        <translation type="unfinished"></translation>
+        <translation> m²</translation>
     </message>
     <message>
         <source>off</source>
-        <translation type="unfinished"></translation>
+        <translation>aus</translation>
     </message>
     <message>
         <source>Regions smaller than this on the ground are absorbed by their neighbour (the paper&apos;s size filter, Eq. 1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Regionen, die am Boden kleiner sind, gehen in ihrer Nachbarregion auf (Größenfilter der Publikation, Gl. 1)</translation>
     </message>
     <message>
         <source>Thickness (paper)</source>
-        <translation type="unfinished"></translation>
+        <translation>Dicke (Publikation)</translation>
     </message>
     <message>
         <source>Douglas-Peucker</source>
-        <translation type="unfinished"></translation>
+        <translation>Douglas-Peucker</translation>
     </message>
     <message>
         <source>Exact pixel boundaries</source>
-        <translation type="unfinished"></translation>
+        <translation>Exakte Pixelgrenzen</translation>
     </message>
     <message>
         <source> px</source>
-        <translation type="unfinished"></translation>
+        <translation> px</translation>
     </message>
     <message>
         <source>The largest distance of a dropped vertex from the simplified boundary</source>
-        <translation type="unfinished"></translation>
+        <translation>Größter Abstand eines entfernten Stützpunkts von der vereinfachten Grenze</translation>
     </message>
     <message>
         <source>Polygons before approximation</source>
-        <translation type="unfinished"></translation>
+        <translation>Polygone vor der Vereinfachung</translation>
     </message>
     <message>
         <source>Polygons after approximation</source>
-        <translation type="unfinished"></translation>
+        <translation>Polygone nach der Vereinfachung</translation>
     </message>
     <message>
         <source> m AGL</source>
-        <translation type="unfinished"></translation>
+        <translation> m AGL</translation>
     </message>
     <message>
         <source> °</source>
-        <translation type="unfinished"></translation>
+        <translation> °</translation>
     </message>
     <message>
         <source>Minimum area</source>
-        <translation type="unfinished"></translation>
+        <translation>Mindestfläche</translation>
     </message>
     <message>
         <source>Approximation</source>
-        <translation type="unfinished"></translation>
+        <translation>Vereinfachung</translation>
     </message>
     <message>
         <source>Thickness</source>
-        <translation type="unfinished"></translation>
+        <translation>Dicke</translation>
     </message>
     <message>
         <source>Camera height</source>
-        <translation type="unfinished"></translation>
+        <translation>Kamerahöhe</translation>
     </message>
     <message>
         <source>Field of view</source>
-        <translation type="unfinished"></translation>
+        <translation>Sichtfeld</translation>
     </message>
     <message>
         <source>Per-class thresholds</source>
-        <translation type="unfinished"></translation>
+        <translation>Schwellenwerte je Klasse</translation>
     </message>
     <message>
         <source>Polygons</source>
-        <translation type="unfinished"></translation>
+        <translation>Polygone</translation>
     </message>
     <message>
         <source>From the flight&apos;s telemetry</source>
-        <translation type="unfinished"></translation>
+        <translation>Aus der Telemetrie des Flugs</translation>
     </message>
     <message>
         <source>Camera height above ground, for the area filter</source>
-        <translation type="unfinished"></translation>
+        <translation>Kamerahöhe über Grund, für den Mindestflächenfilter</translation>
     </message>
     <message>
         <source>Camera field of view, for the area filter</source>
-        <translation type="unfinished"></translation>
+        <translation>Sichtfeld der Kamera, für den Mindestflächenfilter</translation>
     </message>
 </context>
 <context>
     <name>spectramap::gui::ConfusionHeatMap</name>
     <message>
         <source>unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannt</translation>
     </message>
     <message>
         <source>Truth: %1
 Predicted: %2
 Pixels: %3
 %4 % of the truth row</source>
-        <translation type="unfinished"></translation>
+        <translation>Referenz: %1
+Vorhergesagt: %2
+Pixel: %3
+%4 % der Referenzzeile</translation>
     </message>
     <message>
         <source>Evaluate to see the confusion matrix</source>
-        <translation type="unfinished"></translation>
+        <translation>Werten Sie aus, um die Konfusionsmatrix zu sehen</translation>
     </message>
     <message>
         <source>Predicted class</source>
-        <translation type="unfinished"></translation>
+        <translation>Vorhergesagte Klasse</translation>
     </message>
     <message>
         <source>Truth class</source>
-        <translation type="unfinished"></translation>
+        <translation>Referenzklasse</translation>
     </message>
     <message>
         <source>Share of truth row</source>
-        <translation type="unfinished"></translation>
+        <translation>Anteil an der Referenzzeile</translation>
     </message>
 </context>
 <context>
     <name>spectramap::gui::ExportDialog</name>
     <message>
         <source>Export Map</source>
-        <translation type="unfinished"></translation>
+        <translation>Karte exportieren</translation>
     </message>
     <message>
         <source>Browse...</source>
-        <translation type="unfinished"></translation>
+        <translation>Durchsuchen...</translation>
     </message>
     <message>
         <source> m</source>
-        <translation type="unfinished"></translation>
+        <translation> m</translation>
     </message>
     <message>
         <source>Ground size of one mosaic cell</source>
-        <translation type="unfinished"></translation>
+        <translation>Größe einer Mosaikzelle am Boden</translation>
     </message>
     <message>
         <source>GeoPackage and Shapefile are in the map&apos;s UTM zone; GeoJSON and KML in WGS 84 longitude/latitude. Files are written to a temporary name and renamed, so an existing file is only replaced by a complete one.</source>
-        <translation type="unfinished"></translation>
+        <translation>GeoPackage und Shapefile liegen in der UTM-Zone der Karte, GeoJSON und KML in WGS 84 (Länge/Breite). Dateien werden unter einem temporären Namen geschrieben und dann umbenannt, sodass eine vorhandene Datei nur durch eine vollständige ersetzt wird.</translation>
     </message>
     <message>
         <source>&amp;Format:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Format:</translation>
     </message>
     <message>
         <source>&amp;Path:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Pfad:</translation>
     </message>
     <message>
         <source>Mosaic &amp;cell:</source>
-        <translation type="unfinished"></translation>
+        <translation>Mosaik&amp;zelle:</translation>
     </message>
     <message>
         <source>Export</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportieren</translation>
     </message>
     <message>
         <source>Export folder</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportordner</translation>
     </message>
     <message>
         <source>%1 (*%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (*%2)</translation>
     </message>
     <message>
         <source>Export map</source>
-        <translation type="unfinished"></translation>
+        <translation>Karte exportieren</translation>
     </message>
 </context>
 <context>
     <name>spectramap::gui::LibraryDocument</name>
     <message>
         <source>Recovered changes</source>
-        <translation type="unfinished"></translation>
+        <translation>Wiederhergestellte Änderungen</translation>
     </message>
     <message>
         <source>Rename &quot;%1&quot; to &quot;%2&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>„%1“ in „%2“ umbenennen</translation>
     </message>
     <message>
         <source>Recolour &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>Farbe von „%1“ ändern</translation>
     </message>
     <message>
         <source>Change the label path of &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>Label-Pfad von „%1“ ändern</translation>
     </message>
     <message>
         <source>Delete &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>„%1“ löschen</translation>
     </message>
     <message numerus="yes">
         <source>Import %n class(es) from %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Klasse aus %1 importieren</numerusform>
+            <numerusform>%n Klassen aus %1 importieren</numerusform>
         </translation>
     </message>
 </context>
@@ -509,144 +512,146 @@ Pixels: %3
     <name>spectramap::gui::LibraryPanel</name>
     <message>
         <source>Colour</source>
-        <translation type="unfinished">Farbe</translation>
+        <translation>Farbe</translation>
     </message>
     <message>
         <source>Change the class colour</source>
-        <translation type="unfinished"></translation>
+        <translation>Klassenfarbe ändern</translation>
     </message>
     <message>
         <source>Label</source>
-        <translation type="unfinished"></translation>
+        <translation>Label</translation>
     </message>
     <message>
         <source>Change the instanceLabel path (e.g. landscape/water)</source>
-        <translation type="unfinished"></translation>
+        <translation>instanceLabel-Pfad ändern (z. B. landschaft/wasser)</translation>
     </message>
     <message>
         <source>Delete</source>
-        <translation type="unfinished"></translation>
+        <translation>Löschen</translation>
     </message>
     <message>
         <source>Delete the class (undo with Edit &gt; Undo)</source>
-        <translation type="unfinished"></translation>
+        <translation>Klasse löschen (rückgängig mit Bearbeiten &gt; Rückgängig)</translation>
     </message>
     <message>
         <source>Import...</source>
-        <translation type="unfinished"></translation>
+        <translation>Importieren...</translation>
     </message>
     <message>
         <source>Add classes from a library file (JSON, ENVI .sli, USGS, ECOSTRESS, CSV)</source>
-        <translation type="unfinished"></translation>
+        <translation>Klassen aus einer Bibliotheksdatei hinzufügen (JSON, ENVI .sli, USGS, ECOSTRESS, CSV)</translation>
     </message>
     <message>
         <source>Export...</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportieren...</translation>
     </message>
     <message>
         <source>Write the library as JSON or ENVI .sli</source>
-        <translation type="unfinished"></translation>
+        <translation>Bibliothek als JSON oder ENVI .sli schreiben</translation>
     </message>
     <message>
         <source>(no label path)</source>
-        <translation type="unfinished"></translation>
+        <translation>(kein Label-Pfad)</translation>
     </message>
     <message>
         <source>%1
 id %2, %3 spectrum(s)
 %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1
+ID %2, Spektren: %3
+%4</translation>
     </message>
     <message>
         <source>Colour of %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Farbe von %1</translation>
     </message>
     <message>
         <source>Label path</source>
-        <translation type="unfinished"></translation>
+        <translation>Label-Pfad</translation>
     </message>
     <message>
         <source>instanceLabel path of %1 (e.g. landscape/vegetation/grass):</source>
-        <translation type="unfinished"></translation>
+        <translation>instanceLabel-Pfad von %1 (z. B. landschaft/vegetation/gras):</translation>
     </message>
 </context>
 <context>
     <name>spectramap::gui::LiveDialog</name>
     <message>
         <source>Live Mapping</source>
-        <translation type="unfinished"></translation>
+        <translation>Live-Kartierung</translation>
     </message>
     <message>
         <source>Recording (flight, cube folder + telemetry, session file)</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufzeichnung (Flug, Würfelordner + Telemetrie, Sitzungsdatei)</translation>
     </message>
     <message>
         <source>Live camera</source>
-        <translation type="unfinished"></translation>
+        <translation>Live-Kamera</translation>
     </message>
     <message>
         <source>Simulated camera (from a recording)</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulierte Kamera (aus einer Aufzeichnung)</translation>
     </message>
     <message>
         <source>Browse...</source>
-        <translation type="unfinished"></translation>
+        <translation>Durchsuchen...</translation>
     </message>
     <message>
         <source>At the recorded times</source>
-        <translation type="unfinished"></translation>
+        <translation>Zu den aufgezeichneten Zeitpunkten</translation>
     </message>
     <message>
         <source>At a fixed rate</source>
-        <translation type="unfinished"></translation>
+        <translation>Mit fester Rate</translation>
     </message>
     <message>
         <source>As fast as possible</source>
-        <translation type="unfinished"></translation>
+        <translation>So schnell wie möglich</translation>
     </message>
     <message>
         <source> Hz</source>
-        <translation type="unfinished"></translation>
+        <translation> Hz</translation>
     </message>
     <message>
         <source>Loop the recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufzeichnung in Schleife abspielen</translation>
     </message>
     <message>
         <source>Frames waiting for the pipeline; when it falls behind the oldest are dropped</source>
-        <translation type="unfinished"></translation>
+        <translation>Bilder, die auf die Verarbeitung warten; kommt sie nicht nach, werden die ältesten verworfen</translation>
     </message>
     <message>
         <source>&amp;Source:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Quelle:</translation>
     </message>
     <message>
         <source>&amp;Open:</source>
-        <translation type="unfinished"></translation>
+        <translation>Ö&amp;ffnen:</translation>
     </message>
     <message>
         <source>&amp;Path:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Pfad:</translation>
     </message>
     <message>
         <source>&amp;Pace:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Tempo:</translation>
     </message>
     <message>
         <source>&amp;Rate:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Rate:</translation>
     </message>
     <message>
         <source>&amp;Queue:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Warteschlange:</translation>
     </message>
     <message>
         <source>Go Live</source>
-        <translation type="unfinished"></translation>
+        <translation>Live starten</translation>
     </message>
     <message>
         <source>Recording folder</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufzeichnungsordner</translation>
     </message>
 </context>
 <context>
@@ -681,7 +686,7 @@ id %2, %3 spectrum(s)
     </message>
     <message>
         <source>Cubes (*.hdr *.img *.tif *.tiff *.mat);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Würfel (*.hdr *.img *.tif *.tiff *.mat);;Alle Dateien (*)</translation>
     </message>
     <message>
         <source>Open &amp;Flight...</source>
@@ -761,7 +766,7 @@ id %2, %3 spectrum(s)
     </message>
     <message>
         <source>&lt;b&gt;Spectramap %1&lt;/b&gt;&lt;p&gt;Hyperspectral frames to georeferenced semantic maps, with no training data.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Spectramap %1&lt;/b&gt;&lt;p&gt;Von hyperspektralen Bildern zu georeferenzierten semantischen Karten, ohne Trainingsdaten.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>About &amp;Plugins...</source>
@@ -805,7 +810,7 @@ id %2, %3 spectrum(s)
     </message>
     <message>
         <source>Frame %1  (%2 m AGL, heading %3°)</source>
-        <translation type="unfinished"></translation>
+        <translation>Bild %1  (%2 m AGL, Kurs %3°)</translation>
     </message>
     <message>
         <source>Cannot open flight</source>
@@ -889,385 +894,390 @@ id %2, %3 spectrum(s)
     </message>
     <message>
         <source>Frame</source>
-        <translation type="unfinished"></translation>
+        <translation>Bild</translation>
     </message>
     <message>
         <source>Map</source>
-        <translation type="unfinished"></translation>
+        <translation>Karte</translation>
     </message>
     <message>
         <source>Processing frame %1 (%2 of %3)...</source>
-        <translation type="unfinished"></translation>
+        <translation>Verarbeite Bild %1 (%2 von %3)...</translation>
     </message>
     <message>
         <source>Processed %1 of %2 frames</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 von %2 Bildern verarbeitet</translation>
     </message>
     <message>
         <source>Live: %1 received, %2 processed, %3 dropped; last latency %4 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>Live: %1 empfangen, %2 verarbeitet, %3 verworfen; letzte Latenz %4 ms</translation>
     </message>
     <message>
         <source>&amp;Edit</source>
-        <translation type="unfinished"></translation>
+        <translation>B&amp;earbeiten</translation>
     </message>
     <message>
         <source>&amp;Undo</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Rückgängig</translation>
     </message>
     <message>
         <source>&amp;Redo</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Wiederholen</translation>
     </message>
     <message>
         <source>&amp;Import Classes...</source>
-        <translation type="unfinished"></translation>
+        <translation>Klassen &amp;importieren...</translation>
     </message>
     <message>
         <source>Import library</source>
-        <translation type="unfinished"></translation>
+        <translation>Bibliothek importieren</translation>
     </message>
     <message>
         <source>Spectral libraries (*.json *.sli *.hdr *.txt *.csv);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Spektralbibliotheken (*.json *.sli *.hdr *.txt *.csv);;Alle Dateien (*)</translation>
     </message>
     <message>
         <source>&amp;Export Library...</source>
-        <translation type="unfinished"></translation>
+        <translation>Bibliothek &amp;exportieren...</translation>
     </message>
     <message>
         <source>Export library</source>
-        <translation type="unfinished"></translation>
+        <translation>Bibliothek exportieren</translation>
     </message>
     <message>
         <source>Spectramap library (*.json);;ENVI spectral library (*.sli)</source>
-        <translation type="unfinished"></translation>
+        <translation>Spectramap-Bibliothek (*.json);;ENVI-Spektralbibliothek (*.sli)</translation>
     </message>
     <message>
         <source>&amp;Map</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Karte</translation>
     </message>
     <message>
         <source>&amp;Process Flight</source>
-        <translation type="unfinished"></translation>
+        <translation>Flug &amp;verarbeiten</translation>
     </message>
     <message>
         <source>Classify, vectorize, georeference and stitch every frame of the flight</source>
-        <translation type="unfinished"></translation>
+        <translation>Jedes Bild des Flugs klassifizieren, vektorisieren, georeferenzieren und zusammenfügen</translation>
     </message>
     <message>
         <source>&amp;Export Map...</source>
-        <translation type="unfinished"></translation>
+        <translation>Karte e&amp;xportieren...</translation>
     </message>
     <message>
         <source>Go &amp;Live...</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Live-Modus starten...</translation>
     </message>
     <message>
         <source>Map frames as a camera (or a replayed recording) delivers them</source>
-        <translation type="unfinished"></translation>
+        <translation>Bilder kartieren, sobald eine Kamera (oder eine abgespielte Aufzeichnung) sie liefert</translation>
     </message>
     <message>
         <source>&amp;Stop Live</source>
-        <translation type="unfinished"></translation>
+        <translation>Live-Modus &amp;beenden</translation>
     </message>
     <message>
         <source>Zoom Map to &amp;Fit</source>
-        <translation type="unfinished"></translation>
+        <translation>Karte &amp;einpassen</translation>
     </message>
     <message>
         <source>&amp;Tools</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Werkzeuge</translation>
     </message>
     <message>
         <source>&amp;Accuracy Assessment...</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Genauigkeitsbewertung...</translation>
     </message>
     <message>
         <source>Accuracy assessment</source>
-        <translation type="unfinished"></translation>
+        <translation>Genauigkeitsbewertung</translation>
     </message>
     <message>
         <source>Open a cube (with a classifier plugin loaded) first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Öffnen Sie zuerst einen Würfel (mit geladenem Klassifikator-Plugin).</translation>
     </message>
     <message>
         <source>Cannot edit the library</source>
-        <translation type="unfinished"></translation>
+        <translation>Bibliothek kann nicht bearbeitet werden</translation>
     </message>
     <message>
         <source>Attribute</source>
-        <translation type="unfinished"></translation>
+        <translation>Attribut</translation>
     </message>
     <message>
         <source>Value</source>
-        <translation type="unfinished">Wert</translation>
+        <translation>Wert</translation>
     </message>
     <message>
         <source>Map Feature</source>
-        <translation type="unfinished"></translation>
+        <translation>Kartenobjekt</translation>
     </message>
     <message numerus="yes">
         <source>Imported %n class(es) from %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Klasse aus %1 importiert</numerusform>
+            <numerusform>%n Klassen aus %1 importiert</numerusform>
         </translation>
     </message>
     <message>
         <source>Cannot import library</source>
-        <translation type="unfinished"></translation>
+        <translation>Bibliothek kann nicht importiert werden</translation>
     </message>
     <message>
         <source>Library exported to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Bibliothek exportiert nach %1</translation>
     </message>
     <message>
         <source>Cannot export library</source>
-        <translation type="unfinished"></translation>
+        <translation>Bibliothek kann nicht exportiert werden</translation>
     </message>
     <message>
         <source>Processing</source>
-        <translation type="unfinished"></translation>
+        <translation>Verarbeitung</translation>
     </message>
     <message>
         <source>A flight is being processed. Stop it and quit?</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Flug wird gerade verarbeitet. Abbrechen und beenden?</translation>
     </message>
     <message>
         <source>No area filter: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Kein Mindestflächenfilter: %1</translation>
     </message>
     <message>
         <source>; %1 regions (%2 absorbed), %3 vertices</source>
-        <translation type="unfinished"></translation>
+        <translation>; %1 Regionen (%2 zusammengeführt), %3 Stützpunkte</translation>
     </message>
     <message>
         <source> -&gt; %1 after approximation</source>
-        <translation type="unfinished"></translation>
+        <translation> -&gt; %1 nach der Vereinfachung</translation>
     </message>
     <message>
         <source>Add class &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>Klasse „%1“ hinzufügen</translation>
     </message>
     <message>
         <source>Process flight</source>
-        <translation type="unfinished"></translation>
+        <translation>Flug verarbeiten</translation>
     </message>
     <message>
         <source>Open a flight first (File &gt; Open Flight)</source>
-        <translation type="unfinished"></translation>
+        <translation>Öffnen Sie zuerst einen Flug (Datei &gt; Flug öffnen)</translation>
     </message>
     <message>
         <source>The library has no classes: pick pixels or open a library first</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Bibliothek enthält keine Klassen: Wählen Sie zuerst Pixel aus oder öffnen Sie eine Bibliothek</translation>
     </message>
     <message>
         <source>Processing the flight...</source>
-        <translation type="unfinished"></translation>
+        <translation>Verarbeite den Flug...</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>Abbrechen</translation>
     </message>
     <message>
         <source>Process Flight</source>
-        <translation type="unfinished"></translation>
+        <translation>Flug verarbeiten</translation>
     </message>
     <message numerus="yes">
         <source>Processing %n frame(s)...</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Verarbeite %n Bild...</numerusform>
+            <numerusform>Verarbeite %n Bilder...</numerusform>
         </translation>
     </message>
     <message>
         <source>Mapping needs one of the built-in measures (SAM, SID, SCM, Euclidean)</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Kartierung erfordert eines der eingebauten Maße (SAM, SID, SCM, euklidisch)</translation>
     </message>
     <message>
         <source>Live mapping</source>
-        <translation type="unfinished"></translation>
+        <translation>Live-Kartierung</translation>
     </message>
     <message>
         <source>Live: waiting for frames from %1...</source>
-        <translation type="unfinished"></translation>
+        <translation>Live: warte auf Bilder von %1...</translation>
     </message>
     <message>
         <source>Live mapping failed</source>
-        <translation type="unfinished"></translation>
+        <translation>Live-Kartierung fehlgeschlagen</translation>
     </message>
     <message>
         <source>Live run ended: %1 received, %2 processed, %3 dropped; latency median %4 ms, p95 %5 ms; %6 Hz</source>
-        <translation type="unfinished"></translation>
+        <translation>Live-Lauf beendet: %1 empfangen, %2 verarbeitet, %3 verworfen; Latenz Median %4 ms, p95 %5 ms; %6 Hz</translation>
     </message>
     <message>
         <source>Processing failed</source>
-        <translation type="unfinished"></translation>
+        <translation>Verarbeitung fehlgeschlagen</translation>
     </message>
     <message numerus="yes">
         <source>Canceled after %n frame(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Abgebrochen nach %n Bild</numerusform>
+            <numerusform>Abgebrochen nach %n Bildern</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Processed %n frame(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Bild verarbeitet</numerusform>
+            <numerusform>%n Bilder verarbeitet</numerusform>
         </translation>
     </message>
     <message>
         <source>: %1 features, %2 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>: %1 Objekte, %2 ms</translation>
     </message>
     <message>
         <source>Some frames failed</source>
-        <translation type="unfinished"></translation>
+        <translation>Einige Bilder sind fehlgeschlagen</translation>
     </message>
     <message numerus="yes">
         <source>%n frame(s) could not be processed:
 </source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Bild konnte nicht verarbeitet werden:
+</numerusform>
+            <numerusform>%n Bilder konnten nicht verarbeitet werden:
+</numerusform>
         </translation>
     </message>
     <message>
         <source>Export map</source>
-        <translation type="unfinished"></translation>
+        <translation>Karte exportieren</translation>
     </message>
     <message>
         <source>Process a flight first: there is no map to export</source>
-        <translation type="unfinished"></translation>
+        <translation>Verarbeiten Sie zuerst einen Flug: Es gibt keine Karte zum Exportieren</translation>
     </message>
     <message>
         <source>Map exported to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Karte exportiert nach %1</translation>
     </message>
     <message>
         <source>Cannot export the map</source>
-        <translation type="unfinished"></translation>
+        <translation>Karte kann nicht exportiert werden</translation>
     </message>
     <message>
         <source>Feature id</source>
-        <translation type="unfinished"></translation>
+        <translation>Objekt-ID</translation>
     </message>
     <message>
         <source>Class</source>
-        <translation type="unfinished"></translation>
+        <translation>Klasse</translation>
     </message>
     <message>
         <source>Class id</source>
-        <translation type="unfinished"></translation>
+        <translation>Klassen-ID</translation>
     </message>
     <message>
         <source>instanceLabel</source>
-        <translation type="unfinished"></translation>
+        <translation>instanceLabel</translation>
     </message>
     <message>
         <source>Area</source>
-        <translation type="unfinished"></translation>
+        <translation>Fläche</translation>
     </message>
     <message>
         <source>%1 m²</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 m²</translation>
     </message>
     <message>
         <source>Mean score</source>
-        <translation type="unfinished"></translation>
+        <translation>Mittlerer Score</translation>
     </message>
     <message>
         <source>n/a</source>
-        <translation type="unfinished"></translation>
+        <translation>k. A.</translation>
     </message>
     <message>
         <source>Colour</source>
-        <translation type="unfinished">Farbe</translation>
+        <translation>Farbe</translation>
     </message>
     <message>
         <source>%1° %2, %3° %4  (E %5 m, N %6 m)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1° %2, %3° %4  (O %5 m, N %6 m)</translation>
     </message>
     <message>
         <source>N</source>
-        <translation type="unfinished"></translation>
+        <translation>N</translation>
     </message>
     <message>
         <source>S</source>
-        <translation type="unfinished"></translation>
+        <translation>S</translation>
     </message>
     <message>
         <source>E</source>
-        <translation type="unfinished"></translation>
+        <translation>O</translation>
     </message>
     <message>
         <source>W</source>
-        <translation type="unfinished"></translation>
+        <translation>W</translation>
     </message>
     <message>
         <source>Cannot recover the library</source>
-        <translation type="unfinished"></translation>
+        <translation>Bibliothek kann nicht wiederhergestellt werden</translation>
     </message>
     <message>
         <source>Cannot recover the map</source>
-        <translation type="unfinished"></translation>
+        <translation>Karte kann nicht wiederhergestellt werden</translation>
     </message>
     <message>
         <source>Recovered the session saved %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzung vom %1 wiederhergestellt</translation>
     </message>
     <message>
         <source>Recover session</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzung wiederherstellen</translation>
     </message>
     <message>
         <source>Spectramap did not close properly. Recover the session saved %1?
 
 %2%3</source>
-        <translation type="unfinished"></translation>
+        <translation>Spectramap wurde nicht ordnungsgemäß beendet. Die Sitzung vom %1 wiederherstellen?
+
+%2%3</translation>
     </message>
     <message>
         <source>
 with its processed map</source>
-        <translation type="unfinished"></translation>
+        <translation>
+mit der verarbeiteten Karte</translation>
     </message>
 </context>
 <context>
     <name>spectramap::gui::MapCanvas</name>
     <message>
         <source>Process a flight to build the map (Map &gt; Process Flight)</source>
-        <translation type="unfinished"></translation>
+        <translation>Verarbeiten Sie einen Flug, um die Karte zu erstellen (Karte &gt; Flug verarbeiten)</translation>
     </message>
     <message>
         <source>frame %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Bild %1</translation>
     </message>
     <message>
         <source>%1 km</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 km</translation>
     </message>
     <message>
         <source>%1 m</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 m</translation>
     </message>
     <message>
         <source>N</source>
-        <translation type="unfinished"></translation>
+        <translation>N</translation>
     </message>
     <message>
         <source>Classes</source>
-        <translation type="unfinished"></translation>
+        <translation>Klassen</translation>
     </message>
     <message>
         <source>%1  (%2 m²)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1  (%2 m²)</translation>
     </message>
     <message>
         <source>WGS 84 / UTM zone %1%2 (EPSG:%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>WGS 84 / UTM-Zone %1%2 (EPSG:%3)</translation>
     </message>
 </context>
 <context>
@@ -1373,62 +1383,62 @@ with its processed map</source>
     </message>
     <message>
         <source>Export Plot...</source>
-        <translation type="unfinished"></translation>
+        <translation>Diagramm exportieren...</translation>
     </message>
     <message>
         <source>Save the plot as a PNG image or an SVG drawing</source>
-        <translation type="unfinished"></translation>
+        <translation>Diagramm als PNG-Bild oder SVG-Zeichnung speichern</translation>
     </message>
     <message>
         <source>Spectral plot exported by Spectramap</source>
-        <translation type="unfinished"></translation>
+        <translation>Von Spectramap exportiertes Spektrendiagramm</translation>
     </message>
     <message>
         <source>PNG images (*.png);;SVG drawings (*.svg)</source>
-        <translation type="unfinished"></translation>
+        <translation>PNG-Bilder (*.png);;SVG-Zeichnungen (*.svg)</translation>
     </message>
     <message>
         <source>Export failed</source>
-        <translation type="unfinished"></translation>
+        <translation>Export fehlgeschlagen</translation>
     </message>
     <message>
         <source>Cannot write %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 kann nicht geschrieben werden</translation>
     </message>
 </context>
 <context>
     <name>spectramap::gui::SweepPlot</name>
     <message>
         <source>Overall accuracy</source>
-        <translation type="unfinished"></translation>
+        <translation>Gesamtgenauigkeit</translation>
     </message>
     <message>
         <source>Kappa</source>
-        <translation type="unfinished"></translation>
+        <translation>Kappa</translation>
     </message>
     <message>
         <source>Unknown fraction</source>
-        <translation type="unfinished"></translation>
+        <translation>Anteil unbekannt</translation>
     </message>
     <message>
         <source>Chosen threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>Gewählter Schwellenwert</translation>
     </message>
     <message>
         <source>Threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>Schwellenwert</translation>
     </message>
     <message>
         <source>Fraction (0 to 1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Anteil (0 bis 1)</translation>
     </message>
     <message>
         <source>Click to choose a threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>Klicken, um einen Schwellenwert zu wählen</translation>
     </message>
     <message>
         <source>Threshold (%1)</source>
-        <translation type="unfinished">Schwellenwert (%1)</translation>
+        <translation>Schwellenwert (%1)</translation>
     </message>
 </context>
 </TS>

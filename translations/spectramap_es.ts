@@ -5,228 +5,228 @@
     <name>spectramap::gui</name>
     <message>
         <source>No cube is shown.</source>
-        <translation type="unfinished"></translation>
+        <translation>No se muestra ningún cubo.</translation>
     </message>
     <message>
         <source>Choose a truth raster.</source>
-        <translation type="unfinished"></translation>
+        <translation>Elija un ráster de referencia.</translation>
     </message>
     <message>
         <source>Cannot read the truth raster %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede leer el ráster de referencia %1: %2</translation>
     </message>
     <message>
         <source>The truth raster is %1 x %2 pixels but the cube is %3 x %4: they must be the same size.</source>
-        <translation type="unfinished"></translation>
+        <translation>El ráster de referencia tiene %1 x %2 píxeles, pero el cubo %3 x %4: deben tener el mismo tamaño.</translation>
     </message>
     <message>
         <source>The library has no classes.</source>
-        <translation type="unfinished"></translation>
+        <translation>La biblioteca no tiene clases.</translation>
     </message>
     <message>
         <source>The library&apos;s classes do not match the truth&apos;s: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Las clases de la biblioteca no coinciden con las del ráster de referencia: %1</translation>
     </message>
 </context>
 <context>
     <name>spectramap::gui::AccuracyDialog</name>
     <message>
         <source>Accuracy Assessment</source>
-        <translation type="unfinished"></translation>
+        <translation>Evaluación de la exactitud</translation>
     </message>
     <message>
         <source>Label raster of the cube&apos;s size (0 = unlabelled)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ráster de etiquetas del tamaño del cubo (0 = sin etiqueta)</translation>
     </message>
     <message>
         <source>&amp;Browse...</source>
-        <translation type="unfinished"></translation>
+        <translation>Exa&amp;minar...</translation>
     </message>
     <message>
         <source>Truth raster</source>
-        <translation type="unfinished"></translation>
+        <translation>Ráster de referencia</translation>
     </message>
     <message>
         <source>Label rasters (*.tif *.tiff *.hdr *.img);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Rásteres de etiquetas (*.tif *.tiff *.hdr *.img);;Todos los archivos (*)</translation>
     </message>
     <message numerus="yes">
         <source>Current library (%n class(es))</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Biblioteca actual (%n clase)</numerusform>
+            <numerusform>Biblioteca actual (%n clases)</numerusform>
         </translation>
     </message>
     <message>
         <source>Class means from the truth</source>
-        <translation type="unfinished"></translation>
+        <translation>Medias de clase del ráster de referencia</translation>
     </message>
     <message>
         <source>from</source>
-        <translation type="unfinished"></translation>
+        <translation>desde</translation>
     </message>
     <message>
         <source>to</source>
-        <translation type="unfinished"></translation>
+        <translation>hasta</translation>
     </message>
     <message>
         <source>step</source>
-        <translation type="unfinished"></translation>
+        <translation>paso</translation>
     </message>
     <message>
         <source>%1, threshold %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1, umbral %2</translation>
     </message>
     <message>
         <source>&amp;Truth raster:</source>
-        <translation type="unfinished"></translation>
+        <translation>Ráster de &amp;referencia:</translation>
     </message>
     <message>
         <source>&amp;References:</source>
-        <translation type="unfinished"></translation>
+        <translation>Re&amp;ferencias:</translation>
     </message>
     <message>
         <source>Classifier:</source>
-        <translation type="unfinished"></translation>
+        <translation>Clasificador:</translation>
     </message>
     <message>
         <source>Threshold sweep:</source>
-        <translation type="unfinished"></translation>
+        <translation>Barrido de umbral:</translation>
     </message>
     <message>
         <source>Evaluation</source>
-        <translation type="unfinished"></translation>
+        <translation>Evaluación</translation>
     </message>
     <message>
         <source>&amp;Evaluate</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Evaluar</translation>
     </message>
     <message>
         <source>&amp;Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Cancelar</translation>
     </message>
     <message>
         <source>Confusion matrix (pixels)</source>
-        <translation type="unfinished"></translation>
+        <translation>Matriz de confusión (píxeles)</translation>
     </message>
     <message>
         <source>Overall accuracy</source>
-        <translation type="unfinished"></translation>
+        <translation>Exactitud global</translation>
     </message>
     <message>
         <source>Kappa</source>
-        <translation type="unfinished"></translation>
+        <translation>Kappa</translation>
     </message>
     <message>
         <source>Mean IoU</source>
-        <translation type="unfinished"></translation>
+        <translation>IoU media</translation>
     </message>
     <message>
         <source>Unknown</source>
-        <translation type="unfinished">Desconocido</translation>
+        <translation>Desconocido</translation>
     </message>
     <message>
         <source>Class</source>
-        <translation type="unfinished"></translation>
+        <translation>Clase</translation>
     </message>
     <message>
         <source>Producer&apos;s</source>
-        <translation type="unfinished"></translation>
+        <translation>Exactitud del productor</translation>
     </message>
     <message>
         <source>User&apos;s</source>
-        <translation type="unfinished"></translation>
+        <translation>Exactitud del usuario</translation>
     </message>
     <message>
         <source>F1</source>
-        <translation type="unfinished"></translation>
+        <translation>F1</translation>
     </message>
     <message>
         <source>IoU</source>
-        <translation type="unfinished"></translation>
+        <translation>IoU</translation>
     </message>
     <message>
         <source>Truth pixels</source>
-        <translation type="unfinished"></translation>
+        <translation>Píxeles de referencia</translation>
     </message>
     <message>
         <source>E&amp;xport CSV...</source>
-        <translation type="unfinished"></translation>
+        <translation>E&amp;xportar CSV...</translation>
     </message>
     <message>
         <source>Export accuracy figures</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportar métricas de exactitud</translation>
     </message>
     <message>
         <source>CSV (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV (*.csv)</translation>
     </message>
     <message>
         <source>Figures</source>
-        <translation type="unfinished"></translation>
+        <translation>Métricas</translation>
     </message>
     <message>
         <source>&amp;Use This Threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Usar este umbral</translation>
     </message>
     <message>
         <source>Set the classification panel&apos;s threshold to the one chosen on the plot</source>
-        <translation type="unfinished"></translation>
+        <translation>Ajustar el umbral del panel de clasificación al elegido en el gráfico</translation>
     </message>
     <message>
         <source>Threshold sweep (click to choose a threshold)</source>
-        <translation type="unfinished"></translation>
+        <translation>Barrido de umbral (haga clic para elegir un umbral)</translation>
     </message>
     <message>
         <source>%1 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %2</translation>
     </message>
     <message>
         <source>The sweep needs FROM &lt;= TO and a positive STEP.</source>
-        <translation type="unfinished"></translation>
+        <translation>El barrido requiere DESDE &lt;= HASTA y un PASO positivo.</translation>
     </message>
     <message>
         <source>The sweep would have %1 thresholds; choose a larger step (at most %2).</source>
-        <translation type="unfinished"></translation>
+        <translation>El barrido tendría %1 umbrales; elija un paso mayor (como máximo %2).</translation>
     </message>
     <message>
         <source>Classifying and evaluating...</source>
-        <translation type="unfinished"></translation>
+        <translation>Clasificando y evaluando...</translation>
     </message>
     <message>
         <source>Canceled.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cancelado.</translation>
     </message>
     <message numerus="yes">
         <source>Evaluated %n labelled pixel(s).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Se evaluó %n píxel etiquetado.</numerusform>
+            <numerusform>Se evaluaron %n píxeles etiquetados.</numerusform>
         </translation>
     </message>
     <message>
         <source>No reference for the truth class(es) %1: their pixels count as errors.</source>
-        <translation type="unfinished"></translation>
+        <translation>No hay referencia para la(s) clase(s) %1 del ráster de referencia: sus píxeles cuentan como errores.</translation>
     </message>
     <message>
         <source>At threshold %1 (the classification panel&apos;s: %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Con el umbral %1 (el del panel de clasificación: %2)</translation>
     </message>
     <message>
         <source>Accuracy assessment</source>
-        <translation type="unfinished"></translation>
+        <translation>Evaluación de la exactitud</translation>
     </message>
     <message>
         <source>Nothing to export yet: evaluate first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aún no hay nada que exportar: evalúe primero.</translation>
     </message>
     <message>
         <source>Cannot write %1: %2</source>
-        <translation type="unfinished">No se puede escribir %1: %2</translation>
+        <translation>No se puede escribir %1: %2</translation>
     </message>
     <message>
         <source>Wrote %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Se escribió %1</translation>
     </message>
 </context>
 <context>
@@ -260,15 +260,15 @@
     <name>spectramap::gui::ClassThresholdTable</name>
     <message>
         <source>Class</source>
-        <translation type="unfinished"></translation>
+        <translation>Clase</translation>
     </message>
     <message>
         <source>Own threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>Umbral propio</translation>
     </message>
     <message>
         <source>Check a class to give it its own threshold instead of the global one</source>
-        <translation type="unfinished"></translation>
+        <translation>Marque una clase para darle su propio umbral en lugar del global</translation>
     </message>
 </context>
 <context>
@@ -307,201 +307,204 @@
     </message>
     <message>
         <source> m²</source>
-        <translation type="unfinished"></translation>
+        <translation> m²</translation>
     </message>
     <message>
         <source>off</source>
-        <translation type="unfinished"></translation>
+        <translation>desactivado</translation>
     </message>
     <message>
         <source>Regions smaller than this on the ground are absorbed by their neighbour (the paper&apos;s size filter, Eq. 1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Las regiones menores que esto sobre el terreno se integran en su vecina (filtro de tamaño del artículo, ec. 1)</translation>
     </message>
     <message>
         <source>Thickness (paper)</source>
-        <translation type="unfinished"></translation>
+        <translation>Grosor (artículo)</translation>
     </message>
     <message>
         <source>Douglas-Peucker</source>
-        <translation type="unfinished"></translation>
+        <translation>Douglas-Peucker</translation>
     </message>
     <message>
         <source>Exact pixel boundaries</source>
-        <translation type="unfinished"></translation>
+        <translation>Límites exactos de píxel</translation>
     </message>
     <message>
         <source> px</source>
-        <translation type="unfinished"></translation>
+        <translation> px</translation>
     </message>
     <message>
         <source>The largest distance of a dropped vertex from the simplified boundary</source>
-        <translation type="unfinished"></translation>
+        <translation>Distancia máxima de un vértice eliminado al límite simplificado</translation>
     </message>
     <message>
         <source>Polygons before approximation</source>
-        <translation type="unfinished"></translation>
+        <translation>Polígonos antes de la simplificación</translation>
     </message>
     <message>
         <source>Polygons after approximation</source>
-        <translation type="unfinished"></translation>
+        <translation>Polígonos después de la simplificación</translation>
     </message>
     <message>
         <source> m AGL</source>
-        <translation type="unfinished"></translation>
+        <translation> m AGL</translation>
     </message>
     <message>
         <source> °</source>
-        <translation type="unfinished"></translation>
+        <translation> °</translation>
     </message>
     <message>
         <source>Minimum area</source>
-        <translation type="unfinished"></translation>
+        <translation>Área mínima</translation>
     </message>
     <message>
         <source>Approximation</source>
-        <translation type="unfinished"></translation>
+        <translation>Simplificación</translation>
     </message>
     <message>
         <source>Thickness</source>
-        <translation type="unfinished"></translation>
+        <translation>Grosor</translation>
     </message>
     <message>
         <source>Camera height</source>
-        <translation type="unfinished"></translation>
+        <translation>Altura de la cámara</translation>
     </message>
     <message>
         <source>Field of view</source>
-        <translation type="unfinished"></translation>
+        <translation>Campo de visión</translation>
     </message>
     <message>
         <source>Per-class thresholds</source>
-        <translation type="unfinished"></translation>
+        <translation>Umbrales por clase</translation>
     </message>
     <message>
         <source>Polygons</source>
-        <translation type="unfinished"></translation>
+        <translation>Polígonos</translation>
     </message>
     <message>
         <source>From the flight&apos;s telemetry</source>
-        <translation type="unfinished"></translation>
+        <translation>De la telemetría del vuelo</translation>
     </message>
     <message>
         <source>Camera height above ground, for the area filter</source>
-        <translation type="unfinished"></translation>
+        <translation>Altura de la cámara sobre el terreno, para el filtro de área mínima</translation>
     </message>
     <message>
         <source>Camera field of view, for the area filter</source>
-        <translation type="unfinished"></translation>
+        <translation>Campo de visión de la cámara, para el filtro de área mínima</translation>
     </message>
 </context>
 <context>
     <name>spectramap::gui::ConfusionHeatMap</name>
     <message>
         <source>unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>desconocido</translation>
     </message>
     <message>
         <source>Truth: %1
 Predicted: %2
 Pixels: %3
 %4 % of the truth row</source>
-        <translation type="unfinished"></translation>
+        <translation>Referencia: %1
+Predicción: %2
+Píxeles: %3
+%4 % de la fila de referencia</translation>
     </message>
     <message>
         <source>Evaluate to see the confusion matrix</source>
-        <translation type="unfinished"></translation>
+        <translation>Evalúe para ver la matriz de confusión</translation>
     </message>
     <message>
         <source>Predicted class</source>
-        <translation type="unfinished"></translation>
+        <translation>Clase predicha</translation>
     </message>
     <message>
         <source>Truth class</source>
-        <translation type="unfinished"></translation>
+        <translation>Clase de referencia</translation>
     </message>
     <message>
         <source>Share of truth row</source>
-        <translation type="unfinished"></translation>
+        <translation>Proporción de la fila de referencia</translation>
     </message>
 </context>
 <context>
     <name>spectramap::gui::ExportDialog</name>
     <message>
         <source>Export Map</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportar mapa</translation>
     </message>
     <message>
         <source>Browse...</source>
-        <translation type="unfinished"></translation>
+        <translation>Examinar...</translation>
     </message>
     <message>
         <source> m</source>
-        <translation type="unfinished"></translation>
+        <translation> m</translation>
     </message>
     <message>
         <source>Ground size of one mosaic cell</source>
-        <translation type="unfinished"></translation>
+        <translation>Tamaño sobre el terreno de una celda del mosaico</translation>
     </message>
     <message>
         <source>GeoPackage and Shapefile are in the map&apos;s UTM zone; GeoJSON and KML in WGS 84 longitude/latitude. Files are written to a temporary name and renamed, so an existing file is only replaced by a complete one.</source>
-        <translation type="unfinished"></translation>
+        <translation>GeoPackage y Shapefile usan la zona UTM del mapa; GeoJSON y KML, longitud/latitud WGS 84. Los archivos se escriben con un nombre temporal y luego se renombran, de modo que un archivo existente solo se sustituye por uno completo.</translation>
     </message>
     <message>
         <source>&amp;Format:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Formato:</translation>
     </message>
     <message>
         <source>&amp;Path:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ruta:</translation>
     </message>
     <message>
         <source>Mosaic &amp;cell:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Celda del mosaico:</translation>
     </message>
     <message>
         <source>Export</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportar</translation>
     </message>
     <message>
         <source>Export folder</source>
-        <translation type="unfinished"></translation>
+        <translation>Carpeta de exportación</translation>
     </message>
     <message>
         <source>%1 (*%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (*%2)</translation>
     </message>
     <message>
         <source>Export map</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportar mapa</translation>
     </message>
 </context>
 <context>
     <name>spectramap::gui::LibraryDocument</name>
     <message>
         <source>Recovered changes</source>
-        <translation type="unfinished"></translation>
+        <translation>Cambios recuperados</translation>
     </message>
     <message>
         <source>Rename &quot;%1&quot; to &quot;%2&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>Renombrar «%1» como «%2»</translation>
     </message>
     <message>
         <source>Recolour &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>Cambiar el color de «%1»</translation>
     </message>
     <message>
         <source>Change the label path of &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>Cambiar la ruta de etiqueta de «%1»</translation>
     </message>
     <message>
         <source>Delete &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>Eliminar «%1»</translation>
     </message>
     <message numerus="yes">
         <source>Import %n class(es) from %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Importar %n clase de %1</numerusform>
+            <numerusform>Importar %n clases de %1</numerusform>
         </translation>
     </message>
 </context>
@@ -509,144 +512,146 @@ Pixels: %3
     <name>spectramap::gui::LibraryPanel</name>
     <message>
         <source>Colour</source>
-        <translation type="unfinished">Color</translation>
+        <translation>Color</translation>
     </message>
     <message>
         <source>Change the class colour</source>
-        <translation type="unfinished"></translation>
+        <translation>Cambiar el color de la clase</translation>
     </message>
     <message>
         <source>Label</source>
-        <translation type="unfinished"></translation>
+        <translation>Etiqueta</translation>
     </message>
     <message>
         <source>Change the instanceLabel path (e.g. landscape/water)</source>
-        <translation type="unfinished"></translation>
+        <translation>Cambiar la ruta instanceLabel (p. ej., paisaje/agua)</translation>
     </message>
     <message>
         <source>Delete</source>
-        <translation type="unfinished"></translation>
+        <translation>Eliminar</translation>
     </message>
     <message>
         <source>Delete the class (undo with Edit &gt; Undo)</source>
-        <translation type="unfinished"></translation>
+        <translation>Eliminar la clase (se deshace con Editar &gt; Deshacer)</translation>
     </message>
     <message>
         <source>Import...</source>
-        <translation type="unfinished"></translation>
+        <translation>Importar...</translation>
     </message>
     <message>
         <source>Add classes from a library file (JSON, ENVI .sli, USGS, ECOSTRESS, CSV)</source>
-        <translation type="unfinished"></translation>
+        <translation>Añadir clases desde un archivo de biblioteca (JSON, ENVI .sli, USGS, ECOSTRESS, CSV)</translation>
     </message>
     <message>
         <source>Export...</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportar...</translation>
     </message>
     <message>
         <source>Write the library as JSON or ENVI .sli</source>
-        <translation type="unfinished"></translation>
+        <translation>Escribir la biblioteca como JSON o ENVI .sli</translation>
     </message>
     <message>
         <source>(no label path)</source>
-        <translation type="unfinished"></translation>
+        <translation>(sin ruta de etiqueta)</translation>
     </message>
     <message>
         <source>%1
 id %2, %3 spectrum(s)
 %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1
+ID %2, %3 espectro(s)
+%4</translation>
     </message>
     <message>
         <source>Colour of %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Color de %1</translation>
     </message>
     <message>
         <source>Label path</source>
-        <translation type="unfinished"></translation>
+        <translation>Ruta de etiqueta</translation>
     </message>
     <message>
         <source>instanceLabel path of %1 (e.g. landscape/vegetation/grass):</source>
-        <translation type="unfinished"></translation>
+        <translation>Ruta instanceLabel de %1 (p. ej., paisaje/vegetación/hierba):</translation>
     </message>
 </context>
 <context>
     <name>spectramap::gui::LiveDialog</name>
     <message>
         <source>Live Mapping</source>
-        <translation type="unfinished"></translation>
+        <translation>Cartografía en vivo</translation>
     </message>
     <message>
         <source>Recording (flight, cube folder + telemetry, session file)</source>
-        <translation type="unfinished"></translation>
+        <translation>Grabación (vuelo, carpeta de cubos + telemetría, archivo de sesión)</translation>
     </message>
     <message>
         <source>Live camera</source>
-        <translation type="unfinished"></translation>
+        <translation>Cámara en vivo</translation>
     </message>
     <message>
         <source>Simulated camera (from a recording)</source>
-        <translation type="unfinished"></translation>
+        <translation>Cámara simulada (a partir de una grabación)</translation>
     </message>
     <message>
         <source>Browse...</source>
-        <translation type="unfinished"></translation>
+        <translation>Examinar...</translation>
     </message>
     <message>
         <source>At the recorded times</source>
-        <translation type="unfinished"></translation>
+        <translation>En los tiempos grabados</translation>
     </message>
     <message>
         <source>At a fixed rate</source>
-        <translation type="unfinished"></translation>
+        <translation>A frecuencia fija</translation>
     </message>
     <message>
         <source>As fast as possible</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo más rápido posible</translation>
     </message>
     <message>
         <source> Hz</source>
-        <translation type="unfinished"></translation>
+        <translation> Hz</translation>
     </message>
     <message>
         <source>Loop the recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Reproducir la grabación en bucle</translation>
     </message>
     <message>
         <source>Frames waiting for the pipeline; when it falls behind the oldest are dropped</source>
-        <translation type="unfinished"></translation>
+        <translation>Fotogramas en espera de procesamiento; si este se retrasa, se descartan los más antiguos</translation>
     </message>
     <message>
         <source>&amp;Source:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Fuente:</translation>
     </message>
     <message>
         <source>&amp;Open:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Abrir:</translation>
     </message>
     <message>
         <source>&amp;Path:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ruta:</translation>
     </message>
     <message>
         <source>&amp;Pace:</source>
-        <translation type="unfinished"></translation>
+        <translation>Ri&amp;tmo:</translation>
     </message>
     <message>
         <source>&amp;Rate:</source>
-        <translation type="unfinished"></translation>
+        <translation>Fre&amp;cuencia:</translation>
     </message>
     <message>
         <source>&amp;Queue:</source>
-        <translation type="unfinished"></translation>
+        <translation>C&amp;ola:</translation>
     </message>
     <message>
         <source>Go Live</source>
-        <translation type="unfinished"></translation>
+        <translation>Iniciar en vivo</translation>
     </message>
     <message>
         <source>Recording folder</source>
-        <translation type="unfinished"></translation>
+        <translation>Carpeta de la grabación</translation>
     </message>
 </context>
 <context>
@@ -681,7 +686,7 @@ id %2, %3 spectrum(s)
     </message>
     <message>
         <source>Cubes (*.hdr *.img *.tif *.tiff *.mat);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Cubos (*.hdr *.img *.tif *.tiff *.mat);;Todos los archivos (*)</translation>
     </message>
     <message>
         <source>Open &amp;Flight...</source>
@@ -761,7 +766,7 @@ id %2, %3 spectrum(s)
     </message>
     <message>
         <source>&lt;b&gt;Spectramap %1&lt;/b&gt;&lt;p&gt;Hyperspectral frames to georeferenced semantic maps, with no training data.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Spectramap %1&lt;/b&gt;&lt;p&gt;De fotogramas hiperespectrales a mapas semánticos georreferenciados, sin datos de entrenamiento.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>About &amp;Plugins...</source>
@@ -805,7 +810,7 @@ id %2, %3 spectrum(s)
     </message>
     <message>
         <source>Frame %1  (%2 m AGL, heading %3°)</source>
-        <translation type="unfinished"></translation>
+        <translation>Fotograma %1  (%2 m AGL, rumbo %3°)</translation>
     </message>
     <message>
         <source>Cannot open flight</source>
@@ -889,385 +894,390 @@ id %2, %3 spectrum(s)
     </message>
     <message>
         <source>Frame</source>
-        <translation type="unfinished"></translation>
+        <translation>Fotograma</translation>
     </message>
     <message>
         <source>Map</source>
-        <translation type="unfinished"></translation>
+        <translation>Mapa</translation>
     </message>
     <message>
         <source>Processing frame %1 (%2 of %3)...</source>
-        <translation type="unfinished"></translation>
+        <translation>Procesando fotograma %1 (%2 de %3)...</translation>
     </message>
     <message>
         <source>Processed %1 of %2 frames</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 de %2 fotogramas procesados</translation>
     </message>
     <message>
         <source>Live: %1 received, %2 processed, %3 dropped; last latency %4 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>En vivo: %1 recibidos, %2 procesados, %3 descartados; última latencia %4 ms</translation>
     </message>
     <message>
         <source>&amp;Edit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Editar</translation>
     </message>
     <message>
         <source>&amp;Undo</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Deshacer</translation>
     </message>
     <message>
         <source>&amp;Redo</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Rehacer</translation>
     </message>
     <message>
         <source>&amp;Import Classes...</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Importar clases...</translation>
     </message>
     <message>
         <source>Import library</source>
-        <translation type="unfinished"></translation>
+        <translation>Importar biblioteca</translation>
     </message>
     <message>
         <source>Spectral libraries (*.json *.sli *.hdr *.txt *.csv);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Bibliotecas espectrales (*.json *.sli *.hdr *.txt *.csv);;Todos los archivos (*)</translation>
     </message>
     <message>
         <source>&amp;Export Library...</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Exportar biblioteca...</translation>
     </message>
     <message>
         <source>Export library</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportar biblioteca</translation>
     </message>
     <message>
         <source>Spectramap library (*.json);;ENVI spectral library (*.sli)</source>
-        <translation type="unfinished"></translation>
+        <translation>Biblioteca de Spectramap (*.json);;Biblioteca espectral ENVI (*.sli)</translation>
     </message>
     <message>
         <source>&amp;Map</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Mapa</translation>
     </message>
     <message>
         <source>&amp;Process Flight</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Procesar vuelo</translation>
     </message>
     <message>
         <source>Classify, vectorize, georeference and stitch every frame of the flight</source>
-        <translation type="unfinished"></translation>
+        <translation>Clasificar, vectorizar, georreferenciar y unir todos los fotogramas del vuelo</translation>
     </message>
     <message>
         <source>&amp;Export Map...</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Exportar mapa...</translation>
     </message>
     <message>
         <source>Go &amp;Live...</source>
-        <translation type="unfinished"></translation>
+        <translation>Iniciar modo en &amp;vivo...</translation>
     </message>
     <message>
         <source>Map frames as a camera (or a replayed recording) delivers them</source>
-        <translation type="unfinished"></translation>
+        <translation>Cartografiar los fotogramas a medida que los entrega una cámara (o una grabación reproducida)</translation>
     </message>
     <message>
         <source>&amp;Stop Live</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Detener modo en vivo</translation>
     </message>
     <message>
         <source>Zoom Map to &amp;Fit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ajustar mapa a la ventana</translation>
     </message>
     <message>
         <source>&amp;Tools</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Herramientas</translation>
     </message>
     <message>
         <source>&amp;Accuracy Assessment...</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Evaluación de la exactitud...</translation>
     </message>
     <message>
         <source>Accuracy assessment</source>
-        <translation type="unfinished"></translation>
+        <translation>Evaluación de la exactitud</translation>
     </message>
     <message>
         <source>Open a cube (with a classifier plugin loaded) first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Abra primero un cubo (con un plugin de clasificación cargado).</translation>
     </message>
     <message>
         <source>Cannot edit the library</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede editar la biblioteca</translation>
     </message>
     <message>
         <source>Attribute</source>
-        <translation type="unfinished"></translation>
+        <translation>Atributo</translation>
     </message>
     <message>
         <source>Value</source>
-        <translation type="unfinished">Valor</translation>
+        <translation>Valor</translation>
     </message>
     <message>
         <source>Map Feature</source>
-        <translation type="unfinished"></translation>
+        <translation>Entidad del mapa</translation>
     </message>
     <message numerus="yes">
         <source>Imported %n class(es) from %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n clase importada de %1</numerusform>
+            <numerusform>%n clases importadas de %1</numerusform>
         </translation>
     </message>
     <message>
         <source>Cannot import library</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede importar la biblioteca</translation>
     </message>
     <message>
         <source>Library exported to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Biblioteca exportada a %1</translation>
     </message>
     <message>
         <source>Cannot export library</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede exportar la biblioteca</translation>
     </message>
     <message>
         <source>Processing</source>
-        <translation type="unfinished"></translation>
+        <translation>Procesamiento</translation>
     </message>
     <message>
         <source>A flight is being processed. Stop it and quit?</source>
-        <translation type="unfinished"></translation>
+        <translation>Se está procesando un vuelo. ¿Detenerlo y salir?</translation>
     </message>
     <message>
         <source>No area filter: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Sin filtro de área mínima: %1</translation>
     </message>
     <message>
         <source>; %1 regions (%2 absorbed), %3 vertices</source>
-        <translation type="unfinished"></translation>
+        <translation>; %1 regiones (%2 absorbidas), %3 vértices</translation>
     </message>
     <message>
         <source> -&gt; %1 after approximation</source>
-        <translation type="unfinished"></translation>
+        <translation> -&gt; %1 tras la simplificación</translation>
     </message>
     <message>
         <source>Add class &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>Añadir la clase «%1»</translation>
     </message>
     <message>
         <source>Process flight</source>
-        <translation type="unfinished"></translation>
+        <translation>Procesar vuelo</translation>
     </message>
     <message>
         <source>Open a flight first (File &gt; Open Flight)</source>
-        <translation type="unfinished"></translation>
+        <translation>Abra primero un vuelo (Archivo &gt; Abrir vuelo)</translation>
     </message>
     <message>
         <source>The library has no classes: pick pixels or open a library first</source>
-        <translation type="unfinished"></translation>
+        <translation>La biblioteca no tiene clases: elija primero píxeles o abra una biblioteca</translation>
     </message>
     <message>
         <source>Processing the flight...</source>
-        <translation type="unfinished"></translation>
+        <translation>Procesando el vuelo...</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>Cancelar</translation>
     </message>
     <message>
         <source>Process Flight</source>
-        <translation type="unfinished"></translation>
+        <translation>Procesar vuelo</translation>
     </message>
     <message numerus="yes">
         <source>Processing %n frame(s)...</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Procesando %n fotograma...</numerusform>
+            <numerusform>Procesando %n fotogramas...</numerusform>
         </translation>
     </message>
     <message>
         <source>Mapping needs one of the built-in measures (SAM, SID, SCM, Euclidean)</source>
-        <translation type="unfinished"></translation>
+        <translation>La cartografía requiere una de las medidas integradas (SAM, SID, SCM, euclídea)</translation>
     </message>
     <message>
         <source>Live mapping</source>
-        <translation type="unfinished"></translation>
+        <translation>Cartografía en vivo</translation>
     </message>
     <message>
         <source>Live: waiting for frames from %1...</source>
-        <translation type="unfinished"></translation>
+        <translation>En vivo: esperando fotogramas de %1...</translation>
     </message>
     <message>
         <source>Live mapping failed</source>
-        <translation type="unfinished"></translation>
+        <translation>Falló la cartografía en vivo</translation>
     </message>
     <message>
         <source>Live run ended: %1 received, %2 processed, %3 dropped; latency median %4 ms, p95 %5 ms; %6 Hz</source>
-        <translation type="unfinished"></translation>
+        <translation>Sesión en vivo finalizada: %1 recibidos, %2 procesados, %3 descartados; latencia mediana %4 ms, p95 %5 ms; %6 Hz</translation>
     </message>
     <message>
         <source>Processing failed</source>
-        <translation type="unfinished"></translation>
+        <translation>Falló el procesamiento</translation>
     </message>
     <message numerus="yes">
         <source>Canceled after %n frame(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Cancelado tras %n fotograma</numerusform>
+            <numerusform>Cancelado tras %n fotogramas</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Processed %n frame(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n fotograma procesado</numerusform>
+            <numerusform>%n fotogramas procesados</numerusform>
         </translation>
     </message>
     <message>
         <source>: %1 features, %2 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>: %1 entidades, %2 ms</translation>
     </message>
     <message>
         <source>Some frames failed</source>
-        <translation type="unfinished"></translation>
+        <translation>Algunos fotogramas fallaron</translation>
     </message>
     <message numerus="yes">
         <source>%n frame(s) could not be processed:
 </source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>No se pudo procesar %n fotograma:
+</numerusform>
+            <numerusform>No se pudieron procesar %n fotogramas:
+</numerusform>
         </translation>
     </message>
     <message>
         <source>Export map</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportar mapa</translation>
     </message>
     <message>
         <source>Process a flight first: there is no map to export</source>
-        <translation type="unfinished"></translation>
+        <translation>Procese primero un vuelo: no hay ningún mapa que exportar</translation>
     </message>
     <message>
         <source>Map exported to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Mapa exportado a %1</translation>
     </message>
     <message>
         <source>Cannot export the map</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede exportar el mapa</translation>
     </message>
     <message>
         <source>Feature id</source>
-        <translation type="unfinished"></translation>
+        <translation>ID de entidad</translation>
     </message>
     <message>
         <source>Class</source>
-        <translation type="unfinished"></translation>
+        <translation>Clase</translation>
     </message>
     <message>
         <source>Class id</source>
-        <translation type="unfinished"></translation>
+        <translation>ID de clase</translation>
     </message>
     <message>
         <source>instanceLabel</source>
-        <translation type="unfinished"></translation>
+        <translation>instanceLabel</translation>
     </message>
     <message>
         <source>Area</source>
-        <translation type="unfinished"></translation>
+        <translation>Área</translation>
     </message>
     <message>
         <source>%1 m²</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 m²</translation>
     </message>
     <message>
         <source>Mean score</source>
-        <translation type="unfinished"></translation>
+        <translation>Puntuación media</translation>
     </message>
     <message>
         <source>n/a</source>
-        <translation type="unfinished"></translation>
+        <translation>n/d</translation>
     </message>
     <message>
         <source>Colour</source>
-        <translation type="unfinished">Color</translation>
+        <translation>Color</translation>
     </message>
     <message>
         <source>%1° %2, %3° %4  (E %5 m, N %6 m)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1° %2, %3° %4  (E %5 m, N %6 m)</translation>
     </message>
     <message>
         <source>N</source>
-        <translation type="unfinished"></translation>
+        <translation>N</translation>
     </message>
     <message>
         <source>S</source>
-        <translation type="unfinished"></translation>
+        <translation>S</translation>
     </message>
     <message>
         <source>E</source>
-        <translation type="unfinished"></translation>
+        <translation>E</translation>
     </message>
     <message>
         <source>W</source>
-        <translation type="unfinished"></translation>
+        <translation>O</translation>
     </message>
     <message>
         <source>Cannot recover the library</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede recuperar la biblioteca</translation>
     </message>
     <message>
         <source>Cannot recover the map</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede recuperar el mapa</translation>
     </message>
     <message>
         <source>Recovered the session saved %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Se recuperó la sesión guardada el %1</translation>
     </message>
     <message>
         <source>Recover session</source>
-        <translation type="unfinished"></translation>
+        <translation>Recuperar sesión</translation>
     </message>
     <message>
         <source>Spectramap did not close properly. Recover the session saved %1?
 
 %2%3</source>
-        <translation type="unfinished"></translation>
+        <translation>Spectramap no se cerró correctamente. ¿Recuperar la sesión guardada el %1?
+
+%2%3</translation>
     </message>
     <message>
         <source>
 with its processed map</source>
-        <translation type="unfinished"></translation>
+        <translation>
+con su mapa procesado</translation>
     </message>
 </context>
 <context>
     <name>spectramap::gui::MapCanvas</name>
     <message>
         <source>Process a flight to build the map (Map &gt; Process Flight)</source>
-        <translation type="unfinished"></translation>
+        <translation>Procese un vuelo para crear el mapa (Mapa &gt; Procesar vuelo)</translation>
     </message>
     <message>
         <source>frame %1</source>
-        <translation type="unfinished"></translation>
+        <translation>fotograma %1</translation>
     </message>
     <message>
         <source>%1 km</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 km</translation>
     </message>
     <message>
         <source>%1 m</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 m</translation>
     </message>
     <message>
         <source>N</source>
-        <translation type="unfinished"></translation>
+        <translation>N</translation>
     </message>
     <message>
         <source>Classes</source>
-        <translation type="unfinished"></translation>
+        <translation>Clases</translation>
     </message>
     <message>
         <source>%1  (%2 m²)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1  (%2 m²)</translation>
     </message>
     <message>
         <source>WGS 84 / UTM zone %1%2 (EPSG:%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>WGS 84 / UTM zona %1%2 (EPSG:%3)</translation>
     </message>
 </context>
 <context>
@@ -1373,62 +1383,62 @@ with its processed map</source>
     </message>
     <message>
         <source>Export Plot...</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportar gráfico...</translation>
     </message>
     <message>
         <source>Save the plot as a PNG image or an SVG drawing</source>
-        <translation type="unfinished"></translation>
+        <translation>Guardar el gráfico como imagen PNG o dibujo SVG</translation>
     </message>
     <message>
         <source>Spectral plot exported by Spectramap</source>
-        <translation type="unfinished"></translation>
+        <translation>Gráfico espectral exportado por Spectramap</translation>
     </message>
     <message>
         <source>PNG images (*.png);;SVG drawings (*.svg)</source>
-        <translation type="unfinished"></translation>
+        <translation>Imágenes PNG (*.png);;Dibujos SVG (*.svg)</translation>
     </message>
     <message>
         <source>Export failed</source>
-        <translation type="unfinished"></translation>
+        <translation>Falló la exportación</translation>
     </message>
     <message>
         <source>Cannot write %1</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede escribir %1</translation>
     </message>
 </context>
 <context>
     <name>spectramap::gui::SweepPlot</name>
     <message>
         <source>Overall accuracy</source>
-        <translation type="unfinished"></translation>
+        <translation>Exactitud global</translation>
     </message>
     <message>
         <source>Kappa</source>
-        <translation type="unfinished"></translation>
+        <translation>Kappa</translation>
     </message>
     <message>
         <source>Unknown fraction</source>
-        <translation type="unfinished"></translation>
+        <translation>Fracción desconocida</translation>
     </message>
     <message>
         <source>Chosen threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>Umbral elegido</translation>
     </message>
     <message>
         <source>Threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>Umbral</translation>
     </message>
     <message>
         <source>Fraction (0 to 1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Fracción (0 a 1)</translation>
     </message>
     <message>
         <source>Click to choose a threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>Haga clic para elegir un umbral</translation>
     </message>
     <message>
         <source>Threshold (%1)</source>
-        <translation type="unfinished">Umbral (%1)</translation>
+        <translation>Umbral (%1)</translation>
     </message>
 </context>
 </TS>
