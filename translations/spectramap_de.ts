@@ -726,7 +726,7 @@ ID %2, Spektren: %3
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation>&amp;Beenden</translation>
+        <translation>Be&amp;Beendenamp;enden</translation>
     </message>
     <message>
         <source>&amp;Library</source>
