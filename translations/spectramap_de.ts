@@ -1244,6 +1244,38 @@ with its processed map</source>
         <translation>
 mit der verarbeiteten Karte</translation>
     </message>
+    <message>
+        <source>False RGB</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> False RGB: </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>R</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>G</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>B</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> nm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no wavelength</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nearest band: %1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>spectramap::gui::MapCanvas</name>

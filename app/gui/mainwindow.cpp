@@ -292,6 +292,27 @@ void MainWindow::buildMenus() {
     toolbar->addAction(liveAction_);
     toolbar->addAction(stopLiveAction_);
     toolbar->addAction(exportMapAction_);
+
+    // False-RGB bands by wavelength: the band nearest each value is shown.
+    QToolBar* rgbBar = addToolBar(tr("False RGB"));
+    rgbBar->setObjectName("RgbToolbar");
+    rgbBar->addWidget(new QLabel(tr(" False RGB: "), rgbBar));
+    const QVariantList saved = QSettings().value("view/rgbNm").toList();
+    const std::array<double, 3> defaults{640.0, 550.0, 460.0};
+    const std::array<QString, 3> names{tr("R"), tr("G"), tr("B")};
+    for (int c = 0; c < 3; ++c) {
+        rgbBar->addWidget(new QLabel(names[c], rgbBar));
+        rgbSpins_[c] = new QDoubleSpinBox(rgbBar);
+        rgbSpins_[c]->setRange(200, 2600);
+        rgbSpins_[c]->setDecimals(0);
+        rgbSpins_[c]->setSuffix(tr(" nm"));
+        rgbSpins_[c]->setKeyboardTracking(false);
+        rgbSpins_[c]->setValue(saved.size() == 3 ? saved[c].toDouble() : defaults[c]);
+        rgbBar->addWidget(rgbSpins_[c]);
+        connect(rgbSpins_[c], &QDoubleSpinBox::valueChanged, this, [this] {
+            setRgbWavelengths(rgbSpins_[0]->value(), rgbSpins_[1]->value(), rgbSpins_[2]->value());
+        });
+    }
 }
 
 void MainWindow::buildDocks() {
@@ -355,9 +376,36 @@ void MainWindow::reportError(const QString& title, const QString& message) {
     if (dialogsEnabled_) QMessageBox::critical(this, title, message);
 }
 
+void MainWindow::renderFrameImage() {
+    if (!cube_) return;
+    FalseRgbOptions options;
+    for (int c = 0; c < 3; ++c) options.wavelengthsNm[c] = rgbSpins_[c]->value();
+    const RgbImage rgb = renderFalseRgb(*cube_, options);
+    rgbBands_ = rgb.bands;
+    imageView_->setImage(toQImage(rgb));
+    QStringList tips;
+    const auto& wavelengths = cube_->metadata().wavelengthsNm;
+    for (int c = 0; c < 3; ++c) {
+        const QString at = rgb.bands[c] < static_cast<int>(wavelengths.size())
+                               ? tr("%1 nm").arg(wavelengths[rgb.bands[c]], 0, 'f', 1)
+                               : tr("no wavelength");
+        rgbSpins_[c]->setToolTip(tr("Nearest band: %1 (%2)").arg(rgb.bands[c] + 1).arg(at));
+    }
+}
+
+void MainWindow::setRgbWavelengths(double redNm, double greenNm, double blueNm) {
+    const std::array<double, 3> values{redNm, greenNm, blueNm};
+    for (int c = 0; c < 3; ++c) {
+        const QSignalBlocker blocker(rgbSpins_[c]);
+        rgbSpins_[c]->setValue(values[c]);
+    }
+    QSettings().setValue("view/rgbNm", QVariantList{redNm, greenNm, blueNm});
+    renderFrameImage();
+}
+
 void MainWindow::showCube(Cube cube, const QString& title, const QString& path, int frameId) {
-    imageView_->setImage(toQImage(renderFalseRgb(cube)));
     cube_ = std::make_shared<const Cube>(std::move(cube));
+    renderFrameImage();
     cubePath_ = path;
     cubeTitle_ = title;
     frameId_ = frameId;

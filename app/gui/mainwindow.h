@@ -3,6 +3,7 @@
 // map canvas as tabs; frames, library, classification, spectral plot and feature attributes as docks.
 #include <QMainWindow>
 
+#include <array>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -21,6 +22,7 @@
 class QListWidget;
 class QLabel;
 class QMenu;
+class QDoubleSpinBox;
 class QProgressDialog;
 class QTabWidget;
 class QTableWidget;
@@ -119,6 +121,9 @@ class MainWindow : public QMainWindow {
     QTableWidget* featureTable() const { return featureTable_; }
     QProgressDialog* progressDialog() const { return progressDialog_; }
     QString mapPositionText() const;
+    // The false-RGB bands of the frame view, chosen by wavelength (nearest band; remembered in the settings).
+    void setRgbWavelengths(double redNm, double greenNm, double blueNm);
+    std::array<int, 3> rgbBands() const { return rgbBands_; }
     QStringList recentFiles() const;
 
   signals:
@@ -144,6 +149,7 @@ class MainWindow : public QMainWindow {
     ProcessOptions processOptionsFromPanel(bool* ok);
     void updatePolygons();
     void updateFrameGeometry();
+    void renderFrameImage();
     SessionSnapshot sessionSnapshot() const;
     void showCube(Cube cube, const QString& title, const QString& path, int frameId);
     void libraryChanged();
@@ -175,6 +181,8 @@ class MainWindow : public QMainWindow {
     QAction* exportMapAction_ = nullptr;
     QLabel* geoLabel_ = nullptr;
     SessionAutosave* autosave_ = nullptr;
+    std::array<QDoubleSpinBox*, 3> rgbSpins_{};
+    std::array<int, 3> rgbBands_{};
     LiveJob* liveJob_ = nullptr;
     QAction* liveAction_ = nullptr;
     QAction* stopLiveAction_ = nullptr;

@@ -23,6 +23,7 @@
 
 #include "classificationpanel.h"
 #include "classthresholdtable.h"
+#include "cube/falsergb.h"
 #include "exportdialog.h"
 #include "imageview.h"
 #include "librarydocument.h"
@@ -346,6 +347,26 @@ class WorkstationTest : public QObject {
         QVERIFY(window.startLive("sources.replay", request, 2));
         QVERIFY(done.wait(kTimeoutMs));
         QVERIFY(window.lastError().contains("nothing-here"));
+    }
+
+    void choosesTheFalseRgbBandsByWavelength() {
+        MainWindow window;
+        window.setDialogsEnabled(false);
+        QVERIFY2(window.openFlight(demoDir_.path()), qPrintable(window.lastError()));
+        const auto& wavelengths = window.currentCube()->metadata().wavelengthsNm;
+        const QImage before = window.imageView()->image();
+        window.setRgbWavelengths(850, 650, 550);  // a colour-infrared composite
+        const std::array<int, 3> bands = window.rgbBands();
+        QCOMPARE(bands[0], spectramap::nearestBand(wavelengths, 850));
+        QCOMPARE(bands[1], spectramap::nearestBand(wavelengths, 650));
+        QCOMPARE(bands[2], spectramap::nearestBand(wavelengths, 550));
+        QVERIFY(window.imageView()->image() != before);
+        // Remembered for the next window, and used for every frame shown.
+        MainWindow other;
+        other.setDialogsEnabled(false);
+        QVERIFY(other.openFlight(demoDir_.path()));
+        QCOMPARE(other.rgbBands(), bands);
+        window.setRgbWavelengths(640, 550, 460);
     }
 
     void exportsThePlotAsSvg() {
