@@ -1250,31 +1250,31 @@ mit der verarbeiteten Karte</translation>
     </message>
     <message>
         <source> False RGB: </source>
-        <translation type="unfinished"></translation>
+        <translation> Falschfarben-RGB: </translation>
     </message>
     <message>
         <source>R</source>
-        <translation type="unfinished"></translation>
+        <translation>R</translation>
     </message>
     <message>
         <source>G</source>
-        <translation type="unfinished"></translation>
+        <translation>G</translation>
     </message>
     <message>
         <source>B</source>
-        <translation type="unfinished"></translation>
+        <translation>B</translation>
     </message>
     <message>
         <source> nm</source>
-        <translation type="unfinished"></translation>
+        <translation> nm</translation>
     </message>
     <message>
         <source>no wavelength</source>
-        <translation type="unfinished"></translation>
+        <translation>keine Wellenlänge</translation>
     </message>
     <message>
         <source>Nearest band: %1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Nächster Kanal: %1 (%2)</translation>
     </message>
 </context>
 <context>
