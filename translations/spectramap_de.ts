@@ -1246,7 +1246,7 @@ mit der verarbeiteten Karte</translation>
     </message>
     <message>
         <source>False RGB</source>
-        <translation type="unfinished"></translation>
+        <translation>Falschfarben-RGB</translation>
     </message>
     <message>
         <source> False RGB: </source>

@@ -1246,7 +1246,7 @@ con su mapa procesado</translation>
     </message>
     <message>
         <source>False RGB</source>
-        <translation type="unfinished"></translation>
+        <translation>RGB en falso color</translation>
     </message>
     <message>
         <source> False RGB: </source>
