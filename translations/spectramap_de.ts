@@ -1276,6 +1276,10 @@ mit der verarbeiteten Karte</translation>
         <source>Nearest band: %1 (%2)</source>
         <translation>Nächster Kanal: %1 (%2)</translation>
     </message>
+    <message>
+        <source>Live: frame %1</source>
+        <translation>Live: Bild %1</translation>
+    </message>
 </context>
 <context>
     <name>spectramap::gui::MapCanvas</name>

@@ -1276,6 +1276,10 @@ con su mapa procesado</translation>
         <source>Nearest band: %1 (%2)</source>
         <translation>Banda más cercana: %1 (%2)</translation>
     </message>
+    <message>
+        <source>Live: frame %1</source>
+        <translation>En vivo: fotograma %1</translation>
+    </message>
 </context>
 <context>
     <name>spectramap::gui::MapCanvas</name>

@@ -2,6 +2,10 @@
 
 #include <QtConcurrent>
 
+#include <cstring>
+
+#include "cube/falsergb.h"
+#include "labeloverlay.h"
 #include "plugin/pluginregistry.h"
 
 namespace spectramap::gui {
@@ -9,6 +13,7 @@ namespace spectramap::gui {
 LiveJob::LiveJob(std::shared_ptr<const PluginRegistry> registry, QObject* parent)
     : QObject(parent), registry_(std::move(registry)) {
     qRegisterMetaType<MapScene>();
+    qRegisterMetaType<std::shared_ptr<const Cube>>("std::shared_ptr<const spectramap::Cube>");
     connect(&watcher_, &QFutureWatcher<Outcome>::finished, this, &LiveJob::onDone);
 }
 
@@ -21,6 +26,8 @@ bool LiveJob::start(LiveJobRequest request) {
     if (running_) return false;
     running_ = true;
     stopRequested_ = false;
+    displayLibrary_ = request.library;
+    libraryUpdated_ = false;
     auto registry = registry_;
     // `this` outlives the run: the destructor stops and waits.
     watcher_.setFuture(QtConcurrent::run([this, registry, request = std::move(request)]() {
@@ -28,14 +35,32 @@ bool LiveJob::start(LiveJobRequest request) {
         try {
             std::unique_ptr<FrameSource> source = registry->openSource(request.sourceId, request.source);
             LiveRunner runner(*source, request.library, *registry, request.options);
-            runner.setFrameCallback([this](const LiveFrameEvent& e) {
+            const FalseRgbOptions rgbOptions = request.rgb;
+            runner.setFrameCallback([this, rgbOptions](const LiveFrameEvent& e) {
                 emit frameDone(MapScene::fromMap(e.map), e.stats.received, e.stats.processed, e.stats.dropped,
                                e.latencyMs);
+                if (e.queued > 0 || !e.cube || !e.labels || e.labels->empty()) return;  // catch up first
+                auto cube = std::make_shared<const Cube>(std::move(*e.cube));
+                std::map<int, QColor> colours;
+                {
+                    std::lock_guard<std::mutex> lock(runnerMutex_);
+                    colours = LabelOverlay::classColours(displayLibrary_);
+                }
+                const RgbImage rgb = renderFalseRgb(*cube, rgbOptions);
+                QImage image(rgb.width, rgb.height, QImage::Format_RGB888);
+                for (int y = 0; y < rgb.height; ++y)
+                    std::memcpy(image.scanLine(y),
+                                rgb.rgb.data() + static_cast<std::size_t>(y) * rgb.width * 3,
+                                static_cast<std::size_t>(rgb.width) * 3);
+                emit frameShown(cube, image,
+                                LabelOverlay::labelImage(*e.labels, cube->width(), cube->height(), colours),
+                                e.outcome.frameId);
             });
             {
                 std::lock_guard<std::mutex> lock(runnerMutex_);
                 runner_ = &runner;
                 if (stopRequested_) runner.stop();
+                if (libraryUpdated_) runner.updateLibrary(displayLibrary_);
             }
             LiveResult live = runner.run();
             {
@@ -54,6 +79,13 @@ bool LiveJob::start(LiveJobRequest request) {
         return outcome;
     }));
     return true;
+}
+
+void LiveJob::updateLibrary(const SpectralLibrary& library) {
+    std::lock_guard<std::mutex> lock(runnerMutex_);
+    displayLibrary_ = library;
+    libraryUpdated_ = true;
+    if (runner_) runner_->updateLibrary(library);
 }
 
 void LiveJob::stop() {

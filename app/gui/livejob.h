@@ -4,11 +4,13 @@
 // grows with every stitched frame and the counters (received, processed, dropped, rate) are shown. Stop
 // ends the run after the frame in progress and keeps the complete map.
 #include <QFutureWatcher>
+#include <QImage>
 #include <QObject>
 
 #include <memory>
 #include <mutex>
 
+#include "cube/falsergb.h"
 #include "mapscene.h"
 #include "pipeline/liverunner.h"
 #include "source/sourcerequest.h"
@@ -24,6 +26,7 @@ struct LiveJobRequest {
     SourceRequest source;
     SpectralLibrary library;
     LiveOptions options;
+    FalseRgbOptions rgb;  // how the frame view renders each frame
 };
 
 class LiveJob : public QObject {
@@ -34,6 +37,8 @@ class LiveJob : public QObject {
 
     bool start(LiveJobRequest request);  // false while a run goes
     void stop();
+    // A class added during the run takes effect from the next frame.
+    void updateLibrary(const SpectralLibrary& library);
     bool isRunning() const { return running_; }
     // The last run's map and figures (nullptr before, or when no frame was processed).
     std::shared_ptr<const ProcessResult> result() const { return result_; }
@@ -42,6 +47,9 @@ class LiveJob : public QObject {
   signals:
     void frameDone(const spectramap::gui::MapScene& scene, qint64 received, qint64 processed, qint64 dropped,
                    double latencyMs);
+    // The frame just mapped, for the frame view (skipped while frames are waiting, to keep up).
+    void frameShown(std::shared_ptr<const spectramap::Cube> cube, const QImage& rgb, const QImage& overlay,
+                    int frameId);
     void finished(const QString& error);
 
   private:
@@ -57,6 +65,8 @@ class LiveJob : public QObject {
     std::mutex runnerMutex_;
     LiveRunner* runner_ = nullptr;  // while run() goes, for stop()
     bool stopRequested_ = false;
+    SpectralLibrary displayLibrary_;  // for the overlay's colours; guarded by runnerMutex_
+    bool libraryUpdated_ = false;     // an update before the runner existed; guarded by runnerMutex_
     std::shared_ptr<const ProcessResult> result_;
     LiveStats lastStats_;
     bool running_ = false;

@@ -142,6 +142,21 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
                                          .arg(latencyMs, 0, 'f', 0));
         });
     connect(liveJob_, &LiveJob::finished, this, &MainWindow::liveDone);
+    connect(liveJob_, &LiveJob::frameShown, this,
+            [this](std::shared_ptr<const Cube> cube, const QImage& rgb, const QImage& overlay, int frameId) {
+                if (!liveJob_->isRunning()) return;
+                // The live frame is the shown cube: a pixel picked on it can become a class mid-run.
+                cube_ = std::move(cube);
+                cubePath_.clear();
+                frameId_ = frameId;
+                if (picked_ && (picked_->x() >= cube_->width() || picked_->y() >= cube_->height()))
+                    picked_.reset();
+                imageView_->setImage(rgb);
+                imageView_->setOverlay(overlay);
+                imageView_->setEdges({});
+                imageView_->setPolygons({}, {});
+                classificationPanel_->setStatus(tr("Live: frame %1").arg(frameId));
+            });
     classificationPanel_->setRegistry(*registry_);
     imageView_->setOverlayOpacity(classificationPanel_->overlayOpacity());
     autosave_ = new SessionAutosave(
@@ -598,6 +613,7 @@ void MainWindow::showFrame(int row) {
 }
 
 void MainWindow::libraryChanged() {
+    if (isLive()) liveJob_->updateLibrary(library());  // from the next frame on
     updateTitle();
     refreshLibraryCurves();
     classificationPanel_->setLegend(library(), classification_ ? &classification_->result : nullptr);
@@ -621,7 +637,7 @@ void MainWindow::refreshLibraryCurves() {
 }
 
 void MainWindow::runClassification() {
-    if (!cube_) return;
+    if (!cube_ || isLive()) return;  // live frames come classified by the live run
     if (library().empty()) {
         classificationPanel_->setStatus(tr("Open or build a library to classify"));
         return;
@@ -897,6 +913,7 @@ bool MainWindow::startLive(const std::string& sourceId, const SourceRequest& sou
     request.source = source;
     request.library = library();
     request.options.queueCapacity = std::max<std::size_t>(1, queueCapacity);
+    for (int c = 0; c < 3; ++c) request.rgb.wavelengthsNm[c] = rgbSpins_[c]->value();
     mapCanvas_->clear();
     featureTable_->setRowCount(0);
     centralTabs_->setCurrentWidget(mapCanvas_);

@@ -266,7 +266,7 @@ AddFrameStats SemanticMap::addFrame(const MapFootprint& footprint,
         if (!clipped) throw Error("semantic map: GEOS failed on frame " + std::to_string(footprint.frameId));
         OGRMultiPolygon parts = polygonParts(clipped.get());
         for (int i = 0; i < parts.getNumGeometries(); ++i)
-            pieces[fp.classId].push_back({*parts.getGeometryRef(i)->toPolygon(), fp.meanScore});
+            pieces[fp.classId].push_back({*parts.getGeometryRef(i), fp.meanScore});
     }
 
     // 4. Per class: union with the touching same-class features, split into connected groups.

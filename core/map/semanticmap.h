@@ -90,6 +90,8 @@ class SemanticMap {
     const std::map<int, MapFeature>& features() const { return features_; }
     const std::vector<MapFootprint>& footprints() const { return footprints_; }
     const std::vector<MapClass>& classes() const { return classes_; }
+    // New names, labels and colours for the frames still to come (a class added during a live run).
+    void setClasses(std::vector<MapClass> classes) { classes_ = std::move(classes); }
     const MapClass* findClass(int classId) const;
     // Total area per class id (m^2).
     std::map<int, double> classAreasM2() const;

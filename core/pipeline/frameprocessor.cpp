@@ -44,7 +44,7 @@ FrameProcessor::~FrameProcessor() = default;
 
 FrameOutcome FrameProcessor::process(const Cube& cube, const FlightCamera& flightCamera, int frameId,
                                      std::int64_t timeUtcMs, const FramePose& pose, SemanticMap& map,
-                                     StageTimes& t) const {
+                                     StageTimes& t, std::vector<std::uint16_t>* labelsOut) const {
     FrameOutcome outcome;
     outcome.frameId = frameId;
     if (cube.width() != flightCamera.widthPx || cube.height() != flightCamera.heightPx)
@@ -74,6 +74,10 @@ FrameOutcome FrameProcessor::process(const Cube& cube, const FlightCamera& fligh
     FilteredRegionMap filtered =
         extractFilteredRegions(classes.labels.data(), classes.width, classes.height, minAreaPx);
     RegionMap& regions = filtered.map;
+    if (labelsOut) {
+        const std::uint16_t* first = regions.labels.ptr<std::uint16_t>();
+        labelsOut->assign(first, first + regions.labels.total());
+    }
     t.contourMs += filtered.extractMs;
     t.filterMs += filtered.filterMs;
     watch.restart();

@@ -28,8 +28,10 @@ class FrameProcessor {
     // Processes one frame into `map`, adding the stage times to `times` (all but readMs). Throws Error for
     // a cube that does not fit the camera; the map is unchanged then (the frame is stitched last, in one
     // step).
+    // labelsOut: when given, the frame's class labels after the area filter (for display).
     FrameOutcome process(const Cube& cube, const FlightCamera& camera, int frameId, std::int64_t timeUtcMs,
-                         const FramePose& pose, SemanticMap& map, StageTimes& times) const;
+                         const FramePose& pose, SemanticMap& map, StageTimes& times,
+                         std::vector<std::uint16_t>* labelsOut = nullptr) const;
 
   private:
     const SpectralLibrary& library_;

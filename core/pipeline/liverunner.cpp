@@ -25,16 +25,19 @@ struct Arrival {
 struct LiveRunner::Impl {
     Impl(FrameSource& s, const SpectralLibrary& l, const PluginRegistry& r, LiveOptions o)
         : source(s),
+          registry(r),
           library(l),
           options(std::move(o)),
-          processor(l, r, options.process),
+          processor(std::make_unique<FrameProcessor>(library, r, options.process)),
           queue(std::max<std::size_t>(options.queueCapacity, 1)) {}
 
     FrameSource& source;
-    const SpectralLibrary& library;
+    const PluginRegistry& registry;
+    SpectralLibrary library;  // the processor's; replaced between frames by updateLibrary()
     LiveOptions options;
-    FrameProcessor processor;
+    std::unique_ptr<FrameProcessor> processor;
     DropOldestQueue<Arrival> queue;
+    std::optional<SpectralLibrary> pendingLibrary;  // guarded by mutex
 
     mutable std::mutex mutex;  // guards the fields below
     LiveStats stats;
@@ -56,6 +59,11 @@ LiveRunner::LiveRunner(FrameSource& source, const SpectralLibrary& library, cons
 
 LiveRunner::~LiveRunner() = default;
 
+void LiveRunner::updateLibrary(SpectralLibrary library) {
+    std::lock_guard lock(impl_->mutex);
+    impl_->pendingLibrary = std::move(library);
+}
+
 LiveStats LiveRunner::statsSoFar() const {
     std::lock_guard lock(impl_->mutex);
     return impl_->stats;
@@ -66,7 +74,7 @@ LiveResult LiveRunner::run() {
     const std::shared_ptr<Clock> clock = steadyClock();
     const double startMs = clock->nowMs();
     LiveResult result;
-    result.thresholdUsed = m.processor.thresholdUsed();
+    result.thresholdUsed = m.processor->thresholdUsed();
     result.sourceDescription = m.source.description();
     const FlightCamera camera = m.source.camera();
 
@@ -128,11 +136,22 @@ LiveResult LiveRunner::run() {
         if (!result.map)
             result.map.emplace(UtmZone::forPoint(frame.pose.latitudeDeg, frame.pose.longitudeDeg),
                                mapClassesFor(m.library));
+        std::optional<SpectralLibrary> newLibrary;
+        {
+            std::lock_guard lock(m.mutex);
+            newLibrary.swap(m.pendingLibrary);
+        }
+        if (newLibrary) {  // from this frame on
+            m.library = std::move(*newLibrary);
+            m.processor = std::make_unique<FrameProcessor>(m.library, m.registry, m.options.process);
+            result.map->setClasses(mapClassesFor(m.library));
+        }
         FrameOutcome outcome;
         outcome.frameId = frame.id;
+        std::vector<std::uint16_t> labels;
         try {
-            outcome = m.processor.process(frame.cube, camera, frame.id, frame.timeUtcMs, frame.pose,
-                                          *result.map, result.times);
+            outcome = m.processor->process(frame.cube, camera, frame.id, frame.timeUtcMs, frame.pose,
+                                           *result.map, result.times, onFrame_ ? &labels : nullptr);
         } catch (const std::exception& e) {
             outcome.ok = false;
             outcome.error = "frame " + std::to_string(frame.id) + " (" + frame.origin + "): " + e.what();
@@ -154,7 +173,8 @@ LiveResult LiveRunner::run() {
         }
         result.frames.push_back(outcome);
         if (onFrame_)
-            onFrame_(LiveFrameEvent{result.frames.back(), *result.map, snapshot, latencyMs, m.queue.size()});
+            onFrame_(LiveFrameEvent{result.frames.back(), *result.map, snapshot, latencyMs, m.queue.size(),
+                                    &frame.cube, &labels});
     }
     // Anything pushed after the consumer stopped looking (a stop between pop and close).
     const std::size_t leftOver = m.queue.drain().size();

@@ -52,6 +52,10 @@ struct LiveFrameEvent {
     const LiveStats& stats;
     double latencyMs = 0;
     std::size_t queued = 0;  // frames waiting after this one
+    // The frame's cube, which the callback may move away (the runner is done with it), and its class labels
+    // after the area filter (row-major; empty when the frame failed).
+    Cube* cube = nullptr;
+    const std::vector<std::uint16_t>* labels = nullptr;
 };
 
 struct LiveResult {
@@ -68,8 +72,8 @@ class LiveRunner {
   public:
     using FrameCallback = std::function<void(const LiveFrameEvent&)>;
 
-    // Creates the classifier (throws Error when its plugin is missing). The source, library and registry
-    // must outlive the runner.
+    // Creates the classifier (throws Error when its plugin is missing). The source and registry must outlive
+    // the runner; the library is copied.
     LiveRunner(FrameSource& source, const SpectralLibrary& library, const PluginRegistry& registry,
                LiveOptions options);
     ~LiveRunner();
@@ -84,6 +88,8 @@ class LiveRunner {
     // Ends the run soon: thread-safe, callable from any thread and from the frame callback.
     void stop() { stopRequested_.store(true); }
     bool stopRequested() const { return stopRequested_.load(); }
+    // A new library (a class added during the run): used from the next frame on. Thread-safe.
+    void updateLibrary(SpectralLibrary library);
     // Counters so far (latency and rate are filled in at the end of run()); thread-safe.
     LiveStats statsSoFar() const;
 

@@ -324,12 +324,32 @@ class WorkstationTest : public QObject {
         QCOMPARE(static_cast<std::int64_t>(result->map.footprints().size()), stats.processed);
         QCOMPARE(window.mapCanvas()->scene().footprints.size(), result->map.footprints().size());
 
+        // The live view shows the frame just mapped; a class added from one of its pixels mid-run takes
+        // effect on the next frames (2 Hz: the frames after the first are still to come).
+        window.classificationPanel()->minAreaSpinBox()->setValue(0);  // single pixels stay
+        request.rateHz = 2;
+        done.clear();
+        QVERIFY(window.startLive("sources.replay", request, 8));
+        QTRY_VERIFY_WITH_TIMEOUT(window.currentCube() != nullptr && !window.imageView()->overlay().isNull(),
+                                 kTimeoutMs);
+        QCOMPARE(window.imageView()->image().size(), QSize(96, 96));
+        window.pickPixel(48, 48);
+        QVERIFY2(
+            window.addClassFromPickedPixel({"live tarp", QColor(255, 0, 255), "landscape/artificial/tarp"}),
+            qPrintable(window.lastError()));
+        QVERIFY(done.wait(kTimeoutMs));
+        bool liveTarp = false;
+        for (const auto& [id, f] : window.processResult()->map.features())
+            liveTarp |= f.className == "live tarp";
+        QVERIFY(liveTarp);
+
         // Looping as fast as possible runs until Stop, which keeps a complete map.
         request.timing = spectramap::ReplayTiming::AsFastAsPossible;
         request.loop = true;
         done.clear();
         QVERIFY(window.startLive("sources.replay", request, 2));
-        QTRY_VERIFY_WITH_TIMEOUT(window.mapCanvas()->scene().footprints.size() >= 6, kTimeoutMs);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            window.liveJob()->isRunning() && window.mapCanvas()->scene().footprints.size() >= 6, kTimeoutMs);
         window.stopLive();
         QVERIFY(done.wait(kTimeoutMs));
         const auto looped = window.processResult();

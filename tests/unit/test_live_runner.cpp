@@ -224,5 +224,46 @@ TEST(LivePercentile, NearestRank) {
     EXPECT_EQ(percentileMs(hundred, 100), 100);
 }
 
+// A library change during the run (the GUI's "add a class" mid-flight) takes effect from the next frame:
+// grass renamed "lawn" under a new id, so every later frame labels lawn, never grass, and the map's new
+// features carry the new name.
+TEST_F(Live, LibraryUpdateTakesEffectFromTheNextFrame) {
+    ReplaySource source(demo_->flight, fast());
+    LiveRunner runner(source, demo_->library, *registry_, options(16));
+    const int grassId = demo_->library.findByName("grass")->id;
+    SpectralLibrary updated = demo_->library;
+    SpectralClass lawn = *updated.findByName("grass");
+    updated.removeClass(grassId);
+    lawn.id = 0;
+    lawn.name = "lawn";
+    const int lawnId = updated.addClass(lawn).id;
+    std::vector<std::set<int>> labelsPerFrame;
+    runner.setFrameCallback([&](const LiveFrameEvent& e) {
+        ASSERT_NE(e.labels, nullptr);
+        ASSERT_NE(e.cube, nullptr);
+        EXPECT_EQ(e.labels->size(), static_cast<std::size_t>(e.cube->width()) * e.cube->height());
+        labelsPerFrame.emplace_back(e.labels->begin(), e.labels->end());
+        if (labelsPerFrame.size() == 1) runner.updateLibrary(updated);
+    });
+    const LiveResult result = runner.run();
+    ASSERT_EQ(labelsPerFrame.size(), 6u);
+    EXPECT_TRUE(labelsPerFrame[0].count(grassId)) << "the first frame sees grass";
+    EXPECT_FALSE(labelsPerFrame[0].count(lawnId));
+    int lawnFrames = 0;
+    for (std::size_t f = 1; f < labelsPerFrame.size(); ++f) {
+        EXPECT_FALSE(labelsPerFrame[f].count(grassId)) << "frame " << f;
+        lawnFrames += labelsPerFrame[f].count(lawnId) ? 1 : 0;
+    }
+    EXPECT_GT(lawnFrames, 0);
+    ASSERT_TRUE(result.map.has_value());
+    bool lawnFeature = false;
+    for (const auto& [id, f] : result.map->features())
+        if (f.classId == lawnId) {
+            lawnFeature = true;
+            EXPECT_EQ(f.className, "lawn");
+        }
+    EXPECT_TRUE(lawnFeature);
+}
+
 }  // namespace
 }  // namespace spectramap

@@ -144,8 +144,9 @@ TEST(SemanticMap, SeamsHaveNoGapsOrOverlapsWithRotatedFrames) {
             double overlap = 0;
             if (both) overlap = polygonParts(both.get(), 0).get_Area();
             EXPECT_LT(overlap, 1e-4) << i << " " << k;
-            if (f.classId == g.classId)
+            if (f.classId == g.classId) {
                 EXPECT_FALSE(f.geometry.Intersects(&g.geometry)) << "unmerged " << i << " " << k;
+            }
         }
 }
 
