@@ -74,7 +74,10 @@ RgbImage renderFalseRgb(const Cube& cube, const FalseRgbOptions& options) {
     const auto& ignore = cube.metadata().dataIgnoreValue;
     for (int channel = 0; channel < 3; ++channel) {
         const int band = image.bands[channel];
-        const auto [lo, hi] = stretchBounds(cube, band, options.lowPercent, options.highPercent);
+        // Not a structured binding: clang 14 (the sanitizer and fuzz builds) cannot capture those in lambdas.
+        const std::pair<double, double> bounds =
+            stretchBounds(cube, band, options.lowPercent, options.highPercent);
+        const double lo = bounds.first, hi = bounds.second;
         const double scale = 255.0 / (hi - lo);
         dispatchSampleType(cube.sampleType(), [&](auto tag) {
             using T = decltype(tag);

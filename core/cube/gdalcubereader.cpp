@@ -52,6 +52,17 @@ std::string enviField(GDALDataset& ds, const char* key) {
     return value ? value : "";
 }
 
+// "header offset": bytes before the samples. Anything but a non-negative integer is refused (GDAL reads it
+// with atoi, and a negative or huge value must not reach the unsigned arithmetic below).
+std::uintmax_t enviHeaderOffset(GDALDataset& ds, const fs::path& path) {
+    const std::string text = enviField(ds, "header_offset");
+    if (text.empty()) return 0;
+    const auto values = parseEnviNumberList(text, path, "header offset");
+    if (values.size() != 1 || !(values[0] >= 0) || values[0] > 9.0e15 || std::trunc(values[0]) != values[0])
+        throwFileError(path, "header offset \"" + text + "\" is not a non-negative integer");
+    return static_cast<std::uintmax_t>(values[0]);
+}
+
 // ENVI readers in GDAL accept short data files and return zeros; we refuse them, naming the size mismatch.
 void checkEnviDataSize(GDALDataset& ds, const fs::path& path, GDALDataType storedType) {
     char** files = ds.GetFileList();
@@ -66,8 +77,7 @@ void checkEnviDataSize(GDALDataset& ds, const fs::path& path, GDALDataType store
     }
     CSLDestroy(files);
     if (dataFile.empty()) return;
-    const double headerOffset = std::atof(enviField(ds, "header_offset").c_str());
-    const std::uintmax_t expected = static_cast<std::uintmax_t>(headerOffset) +
+    const std::uintmax_t expected = enviHeaderOffset(ds, path) +
                                     static_cast<std::uintmax_t>(ds.GetRasterXSize()) * ds.GetRasterYSize() *
                                         ds.GetRasterCount() * GDALGetDataTypeSizeBytes(storedType);
     std::error_code ec;
@@ -261,8 +271,7 @@ std::optional<std::pair<fs::path, std::uintmax_t>> directlyReadableEnvi(GDALData
     }
     CSLDestroy(files);
     if (!data) return std::nullopt;
-    return std::make_pair(*data,
-                          static_cast<std::uintmax_t>(std::atof(enviField(ds, "header_offset").c_str())));
+    return std::make_pair(*data, enviHeaderOffset(ds, info.metadata.sourcePath));
 }
 
 void readRawInto(const fs::path& file, std::uintmax_t offset, std::byte* buffer, std::size_t bytes) {

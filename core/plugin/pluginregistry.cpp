@@ -6,6 +6,7 @@
 #include <QPluginLoader>
 
 #include <algorithm>
+#include <exception>
 #include <set>
 #include <system_error>
 
@@ -195,7 +196,16 @@ void PluginRegistry::scanFile(const fs::path& file) {
         return reject(PluginStatus::Rejected,
                       "duplicate id '" + meta.id + "': already provided by " + records_[first->record].file);
 
-    QObject* root = loader->instance();
+    // The first plugin code that runs: a constructor that throws fails this plugin, not the program. (A
+    // plugin that crashes outright, a segfault, takes the process with it; plugins run in-process.)
+    QObject* root = nullptr;
+    try {
+        root = loader->instance();
+    } catch (const std::exception& e) {
+        return reject(PluginStatus::Failed, std::string("its constructor threw: ") + e.what());
+    } catch (...) {
+        return reject(PluginStatus::Failed, "its constructor threw an unknown exception");
+    }
     if (!root) return reject(PluginStatus::Failed, "could not load: " + loader->errorString().toStdString());
     if (!kind->implementedBy(root))
         return reject(PluginStatus::Failed,
@@ -261,7 +271,15 @@ void PluginRegistry::throwNotLoaded(const std::string& id, const std::string& ki
 
 std::unique_ptr<SpectralClassifier> PluginRegistry::createClassifier(const std::string& id) const {
     const ClassifierPlugin* plugin = instance<ClassifierPlugin>(id);
-    std::unique_ptr<SpectralClassifier> classifier = plugin->createClassifier();
+    std::unique_ptr<SpectralClassifier> classifier;
+    try {
+        classifier = plugin->createClassifier();
+    } catch (const Error&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw Error("classifier plugin '" + id + "' failed to create its classifier: " + e.what() + " (" +
+                    loadedRecord(id).file + ")");
+    }
     if (!classifier)
         throw Error("classifier plugin '" + id + "' returned no classifier (" + loadedRecord(id).file + ")");
     return classifier;

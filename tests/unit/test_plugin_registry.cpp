@@ -26,6 +26,7 @@ namespace fs = std::filesystem;
 
 const fs::path kBuildPluginDir = SPECTRAMAP_PLUGIN_BUILD_DIR;
 const fs::path kTestPluginDir = SPECTRAMAP_TEST_PLUGIN_DIR;
+const fs::path kTestThrowingPluginDir = SPECTRAMAP_TEST_THROWING_PLUGIN_DIR;
 
 const PluginRecord* recordByFile(const PluginRegistry& registry, const std::string& fileNamePart) {
     for (const auto& record : registry.records())
@@ -216,6 +217,29 @@ TEST(PluginRegistry, FileThatIsNotAPluginIsRecordedAsFailed) {
     EXPECT_NE(record.reason.find("not a Qt plugin"), std::string::npos) << record.reason;
     EXPECT_TRUE(record.id.empty());
     EXPECT_TRUE(registry.loadedIds().empty());
+}
+
+// A plugin whose constructor throws is recorded as failed with its message; the others still load.
+TEST(PluginRegistry, ConstructorThatThrowsIsRecordedAsFailed) {
+    const PluginRegistry registry({kTestThrowingPluginDir, kBuildPluginDir});
+    const PluginRecord* record = recordByFile(registry, "throwingctor");
+    ASSERT_NE(record, nullptr);
+    EXPECT_EQ(record->status, PluginStatus::Failed);
+    EXPECT_NE(record->reason.find("its constructor threw: test plugin: no licence found"), std::string::npos)
+        << record->reason;
+    EXPECT_TRUE(registry.isLoaded("classifiers.sam"));
+    const std::string message = errorOf([&] { registry.createClassifier("classifiers.throwingctor"); });
+    EXPECT_NE(message.find("no licence found"), std::string::npos) << message;
+}
+
+TEST(PluginRegistry, FactoryThatThrowsBecomesAnErrorNamingThePlugin) {
+    const PluginRegistry registry({kTestThrowingPluginDir});
+    ASSERT_TRUE(registry.isLoaded("classifiers.throwingfactory"));
+    const std::string message = errorOf([&] { registry.createClassifier("classifiers.throwingfactory"); });
+    EXPECT_NE(message.find("classifier plugin 'classifiers.throwingfactory' failed to create its classifier: "
+                           "test plugin: kernel initialisation failed"),
+              std::string::npos)
+        << message;
 }
 
 TEST(PluginRegistry, UnknownInterfaceIsRejected) {

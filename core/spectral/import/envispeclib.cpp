@@ -86,7 +86,8 @@ long long integerField(const fs::path& header, const std::map<std::string, std::
         throwFileError(header, "the header has no \"" + key + "\"");
     }
     const auto number = parseNumber(it->second);
-    if (!number || std::trunc(*number) != *number || *number < 0)
+    // The upper bound keeps the conversion defined (and no file has 2^53 of anything).
+    if (!number || std::trunc(*number) != *number || *number < 0 || *number > 9.0e15)
         throwFileError(header, "\"" + key + " = " + it->second + "\" is not a non-negative integer");
     return static_cast<long long>(*number);
 }
@@ -199,6 +200,21 @@ std::vector<ImportedSpectrum> readEnviSpectralLibrary(const fs::path& path, cons
     if (sampleBytes == 0)
         throwFileError(header, "data type " + std::to_string(dataType) + " is not supported");
     if (channels < 1) throwFileError(header, "the library has no channels (samples = 0)");
+    if (spectraCount < 1) throwFileError(header, "the library has no spectra (lines = 0)");
+
+    // The data file must hold what the header describes; checked before anything of that size is allocated.
+    const fs::path& data = files.data;
+    std::error_code sizeError;
+    const std::uintmax_t fileBytes = fs::file_size(data, sizeError);
+    if (sizeError) throwFileError(data, "cannot be read: " + sizeError.message());
+    const std::uintmax_t available =
+        fileBytes > static_cast<std::uintmax_t>(offset) ? fileBytes - static_cast<std::uintmax_t>(offset) : 0;
+    if (static_cast<std::uintmax_t>(channels) > available / sampleBytes / static_cast<std::uintmax_t>(spectraCount))
+        throwFileError(data, "is too short: the header describes " + std::to_string(spectraCount) +
+                                 " spectra x " + std::to_string(channels) + " channels of " +
+                                 std::to_string(sampleBytes) + " bytes after an offset of " +
+                                 std::to_string(offset) + ", the file holds " + std::to_string(fileBytes) +
+                                 " bytes");
 
     // Wavelengths, their unit, and FWHM.
     if (field("wavelength").empty())
@@ -237,7 +253,6 @@ std::vector<ImportedSpectrum> readEnviSpectralLibrary(const fs::path& path, cons
     }
 
     // Samples.
-    const fs::path& data = files.data;
     std::ifstream in(data, std::ios::binary);
     if (!in) throwFileError(data, std::string("cannot be opened: ") + std::strerror(errno));
     const std::size_t count = static_cast<std::size_t>(channels) * static_cast<std::size_t>(spectraCount);
