@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages Spectramap builds and tests with, skipping those already present.
+# --hardening adds clang and its sanitizer/libFuzzer runtimes for packaging/sanitize.sh and packaging/fuzz.sh.
 set -euo pipefail
 
 packages=(
@@ -9,6 +10,9 @@ packages=(
   libgtest-dev libgmock-dev
   xvfb xauth
 )
+if [ "${1:-}" = "--hardening" ]; then
+  packages+=(clang libclang-rt-14-dev llvm-14)
+fi
 
 missing=()
 for package in "${packages[@]}"; do

@@ -103,6 +103,8 @@ int runClassify(const QStringList& arguments) {
     Stopwatch total;
     const Cube cube = readCube(parser.value("cube").toStdString());
     const SpectralLibrary library = importLibrary(parser.value("library").toStdString());
+    if (library.classes().empty())
+        throwFileError(parser.value("library").toStdString(), "the library has no classes to classify with");
     ReferenceReport report;
     std::vector<ClassReference> references = referencesForCube(library, cube, &report);
     for (const QString& entry : parser.values("class-threshold")) {

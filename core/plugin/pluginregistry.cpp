@@ -196,16 +196,23 @@ void PluginRegistry::scanFile(const fs::path& file) {
         return reject(PluginStatus::Rejected,
                       "duplicate id '" + meta.id + "': already provided by " + records_[first->record].file);
 
-    // The first plugin code that runs: a constructor that throws fails this plugin, not the program. (A
-    // plugin that crashes outright, a segfault, takes the process with it; plugins run in-process.)
-    QObject* root = nullptr;
-    try {
-        root = loader->instance();
-    } catch (const std::exception& e) {
-        return reject(PluginStatus::Failed, std::string("its constructor threw: ") + e.what());
-    } catch (...) {
-        return reject(PluginStatus::Failed, "its constructor threw an unknown exception");
+    // The first plugin code that runs: a constructor that throws fails this plugin, not the program. The
+    // plugin's instance function is called here directly, because an exception cannot be caught reliably
+    // through QPluginLoader::instance() (QtCore is built without exception support); the loader then returns
+    // the instance the plugin keeps. (A plugin that crashes outright, a segfault, takes the process with it:
+    // plugins run in-process.)
+    QLibrary library(QString::fromStdString(record.file));
+    using InstanceFunction = QObject* (*)();
+    if (const auto create = reinterpret_cast<InstanceFunction>(library.resolve("qt_plugin_instance"))) {
+        try {
+            create();
+        } catch (const std::exception& e) {
+            return reject(PluginStatus::Failed, std::string("its constructor threw: ") + e.what());
+        } catch (...) {
+            return reject(PluginStatus::Failed, "its constructor threw an unknown exception");
+        }
     }
+    QObject* root = loader->instance();
     if (!root) return reject(PluginStatus::Failed, "could not load: " + loader->errorString().toStdString());
     if (!kind->implementedBy(root))
         return reject(PluginStatus::Failed,

@@ -30,7 +30,9 @@ std::string uniqueTag() {
 StagedOutput::StagedOutput(fs::path finalPath) : finalPath_(std::move(finalPath)) {
     const fs::path dir = finalPath_.has_parent_path() ? finalPath_.parent_path() : fs::path(".");
     std::error_code ec;
-    if (!fs::is_directory(dir, ec)) throwFileError(finalPath_, "the output folder does not exist");
+    if (!fs::is_directory(dir, ec))
+        throwFileError(finalPath_, fs::exists(dir, ec) ? "the output folder " + dir.string() + " is not a folder"
+                                                       : "the output folder does not exist");
     tempPath_ = dir / ("." + finalPath_.stem().string() + ".partial-" + uniqueTag() +
                        finalPath_.extension().string());
 }

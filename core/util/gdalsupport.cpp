@@ -3,6 +3,8 @@
 #include <cpl_conv.h>
 #include <cpl_error.h>
 
+#include <cerrno>
+#include <cstring>
 #include <mutex>
 #include <vector>
 
@@ -11,7 +13,16 @@
 namespace spectramap::gdal {
 
 namespace {
-void CPL_STDCALL quietHandler(CPLErr, CPLErrorNum, const char*) {}
+bool isOutOfSpace(int error) {
+    return error == ENOSPC || error == EFBIG || error == EDQUOT;
+}
+// The system error of a write that ran out of space, seen when GDAL reported a failure (errno is gone by the
+// time the error reaches our code).
+thread_local int outOfSpaceError = 0;
+
+void CPL_STDCALL quietHandler(CPLErr severity, CPLErrorNum, const char*) {
+    if (severity >= CE_Failure && isOutOfSpace(errno)) outOfSpaceError = errno;
+}
 }  // namespace
 
 void ensureInitialised() {
@@ -25,13 +36,24 @@ void ensureInitialised() {
 }
 
 std::string lastError(const std::string& fallback) {
+    // A full disk (or file size limit) shows in GDAL's messages as a driver detail ("TIFFRewriteDirectory:
+    // Error fetching directory link"); the system's reason says what to do about it.
+    const int systemError = outOfSpaceError ? outOfSpaceError : errno;
+    const bool outOfSpace = isOutOfSpace(systemError);
     const char* message = CPLGetLastErrorMsg();
-    if (message && *message) return message;
-    return fallback;
+    std::string text = message && *message ? message : fallback;
+    // Some drivers quote whole SQL scripts (GeoPackage on a full disk); the start says what failed.
+    constexpr std::size_t kMaxLength = 300;
+    if (text.size() > kMaxLength) text = text.substr(0, kMaxLength) + "...";
+    if (outOfSpace && text.find(std::strerror(systemError)) == std::string::npos)
+        text += std::string(" (") + std::strerror(systemError) + ")";
+    return text;
 }
 
 void closeWritten(GDALDataset* ds, const std::filesystem::path& reportedPath) {
     CPLErrorReset();
+    errno = 0;
+    outOfSpaceError = 0;
     GDALClose(ds);
     if (CPLGetLastErrorType() >= CE_Failure)
         throwFileError(reportedPath, lastError("finishing the file failed (disk full?)"));

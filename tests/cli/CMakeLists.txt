@@ -123,3 +123,80 @@ endif()
 # The .deb: built with CPack, dependencies real, contents runnable.
 add_test(NAME cli.deb-package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deb_test.sh ${CMAKE_BINARY_DIR} ${WORK})
 set_tests_properties(cli.deb-package PROPERTIES ENVIRONMENT "SPECTRAMAP_PLUGIN_PATH=" DEPENDS cli.install-prefix)
+
+# The README's "Bad input" table: every row is one of these (broken files from make_bad_inputs.sh).
+set(BAD ${WORK}/bad)
+add_test(NAME cli.bad-inputs-setup COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/make_bad_inputs.sh ${WORK}/demo ${BAD})
+set_tests_properties(cli.bad-inputs-setup PROPERTIES DEPENDS cli.demo-data-small FIXTURES_SETUP bad_inputs)
+function(bad_input_test name exit_code regex)
+  cli_test(bad-${name} ${exit_code} ${regex} ${ARGN})
+  set_tests_properties(cli.bad-${name} PROPERTIES FIXTURES_REQUIRED bad_inputs)
+endfunction()
+bad_input_test(truncated-cube 1 "truncated.img: the data file holds 19 bytes .* = 24 bytes [(]truncated[?][)]"
+               ${CLI} info ${BAD}/truncated.hdr)
+bad_input_test(header-smaller-than-data 1 "oversized.img: the data file holds 100 bytes but the header .* = 24 bytes"
+               ${CLI} info ${BAD}/oversized.hdr)
+bad_input_test(unknown-data-type 1 "datatype.img: .*data_type.*not|datatype.img: .*data_type that is recognised"
+               ${CLI} info ${BAD}/datatype.hdr)
+bad_input_test(zero-bands 1 "zerobands.img: GDAL cannot open this data file" ${CLI} info ${BAD}/zerobands.hdr)
+bad_input_test(not-a-raster 1 "garbage.img: not a raster format that GDAL recognises" ${CLI} info ${BAD}/garbage.img)
+bad_input_test(one-pixel-cube 0 "grass +1 px +100.0 %" ${CLI} classify --cube ${BAD}/one.hdr
+               --library ${BAD}/good.json --out ${BAD}/one_labels.tif)
+bad_input_test(unknown-wavelength-unit 1 "units.img: unknown wavelength unit \"furlongs\"" ${CLI} info ${BAD}/units.hdr)
+bad_input_test(ambiguous-wavelengths 1 "have no unit and look neither like nm nor like micrometres"
+               ${CLI} info ${BAD}/ambiguousunits.hdr)
+bad_input_test(wavelength-count 1 "wlcount.img: the header lists 3 wavelengths for 4 bands" ${CLI} info ${BAD}/wlcount.hdr)
+bad_input_test(nan-inf-samples 0 "unknown +3 px +75.0 %" ${CLI} classify --cube ${BAD}/nan.hdr
+               --library ${BAD}/good.json --out ${BAD}/nan_labels.tif)
+bad_input_test(library-no-overlap 1 "class \"swir\": 4 of the cube's bands .* lie outside its spectrum's range"
+               ${CLI} classify --cube ${BAD}/nan.hdr --library ${BAD}/nooverlap.json --out ${BAD}/x.tif)
+bad_input_test(library-value-count 1 "countmismatch.json: classes.0. .\"grass\".\\.spectra.0.: 3 values but 4 wavelengths"
+               ${CLI} classify --cube ${BAD}/nan.hdr --library ${BAD}/countmismatch.json --out ${BAD}/x.tif)
+bad_input_test(library-empty 1 "empty.json: the library has no classes" ${CLI} classify --cube ${BAD}/nan.hdr
+               --library ${BAD}/empty.json --out ${BAD}/x.tif)
+bad_input_test(library-duplicate-names 1 "duplicate.json: classes.1. .\"grass\".: duplicate class name" ${CLI} classify
+               --cube ${BAD}/nan.hdr --library ${BAD}/duplicate.json --out ${BAD}/x.tif)
+bad_input_test(library-nan-value 1 "nanvalue.json: not valid JSON: illegal number at line 1, column [0-9]+" ${CLI}
+               classify --cube ${BAD}/nan.hdr --library ${BAD}/nanvalue.json --out ${BAD}/x.tif)
+bad_input_test(library-truncated 1 "truncated.json: not valid JSON: unterminated object" ${CLI} classify
+               --cube ${BAD}/nan.hdr --library ${BAD}/truncated.json --out ${BAD}/x.tif)
+bad_input_test(library-newer 1 "newer.json: written by a newer Spectramap: schema version 7" ${CLI} library list
+               ${BAD}/newer.json)
+bad_input_test(csv-ragged-row 1 "ragged.csv: line 3: has 2 values, but the header has 3 wavelengths" ${CLI} library
+               import ${BAD}/ragged.csv --out ${BAD}/x.json)
+bad_input_test(ecostress-truncated 1 "has 2 data rows, but its header says \"Number of X Values: 4\"" ${CLI} library
+               import ${BAD}/truncated.spectrum.txt --out ${BAD}/x.json)
+bad_input_test(flight-missing-gps 1 "bad_no_gps.json: frame 0: \"latitudeDeg\" is missing" ${CLI} process
+               --flight ${WORK}/demo/bad_no_gps.json --out ${BAD}/x.gpkg)
+bad_input_test(flight-latitude-range 1 "frame 1: latitudeDeg 95 is outside \\[-90, 90\\]" ${CLI} process
+               --flight ${WORK}/demo/bad_lat_range.json --out ${BAD}/x.gpkg)
+bad_input_test(flight-longitude-range 1 "frame 0: longitudeDeg -200 is outside \\[-180, 180\\]" ${CLI} process
+               --flight ${WORK}/demo/bad_lon_range.json --out ${BAD}/x.gpkg)
+bad_input_test(flight-negative-height 1 "frame 0: heightAglM must be > 0 .*, not -40" ${CLI} process
+               --flight ${WORK}/demo/bad_height.json --out ${BAD}/x.gpkg)
+bad_input_test(flight-fov-0 1 "camera: fovDeg 0 is outside 0..180 degrees" ${CLI} process
+               --flight ${WORK}/demo/bad_fov0.json --out ${BAD}/x.gpkg)
+bad_input_test(flight-fov-180 1 "frame 0: fovDeg 180 is outside 0..180 degrees" ${CLI} process
+               --flight ${WORK}/demo/bad_fov180.json --out ${BAD}/x.gpkg)
+bad_input_test(flight-time-order 1 "frame 0: taken at .* before frame 1 .*: frames must be in time order" ${CLI} process
+               --flight ${WORK}/demo/bad_time_order.json --out ${BAD}/x.gpkg)
+bad_input_test(flight-missing-cube 1 "frame 1: cube file frames/missing.img does not exist" ${CLI} process
+               --flight ${WORK}/demo/bad_no_cube.json --out ${BAD}/x.gpkg)
+bad_input_test(flight-time-without-zone 1 "frame 0: timeUtc \"2024-04-18T16:30:00\" is not an ISO-8601 time with a zone"
+               ${CLI} process --flight ${WORK}/demo/bad_no_zone.json --out ${BAD}/x.gpkg)
+bad_input_test(flight-newer 1 "format version 9 was written by a newer Spectramap" ${CLI} process
+               --flight ${WORK}/demo/bad_newer.json --out ${BAD}/x.gpkg)
+bad_input_test(output-folder-missing 1 "no-such-folder/labels.tif: the output folder does not exist" ${CLI} classify
+               --cube ${BAD}/nan.hdr --library ${BAD}/good.json --out ${BAD}/no-such-folder/labels.tif)
+bad_input_test(output-folder-is-a-file 1 "good.json/labels.tif: the output folder .*good.json is not a folder" ${CLI}
+               classify --cube ${BAD}/nan.hdr --library ${BAD}/good.json --out ${BAD}/good.json/labels.tif)
+# /proc takes no new files, even from root (for whom permission bits do not apply).
+bad_input_test(output-folder-not-writable 1 "/proc/.*labels.*: .*(failed|denied|No such file)" ${CLI} classify
+               --cube ${BAD}/nan.hdr --library ${BAD}/good.json --out /proc/labels.tif)
+add_test(NAME cli.bad-disk-full COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_test.sh ${CLI} ${WORK}
+         ${WORK}/demo/frames/frame_000.img ${WORK}/demo/library.json)
+set_tests_properties(cli.bad-disk-full PROPERTIES DEPENDS cli.demo-data-small)
+bad_input_test(plugin-constructor-throws 0 "why: its constructor threw: test plugin: no licence found"
+               ${CLI} plugins)
+set_tests_properties(cli.bad-plugin-constructor-throws PROPERTIES
+                     ENVIRONMENT "SPECTRAMAP_PLUGIN_PATH=${CMAKE_BINARY_DIR}/tests/plugins/lib-throwing")

@@ -12,3 +12,10 @@ add_custom_target(fuzz_all)
 foreach(name ${SPECTRAMAP_FUZZ_TARGETS})
   add_dependencies(fuzz_all fuzz_${name})
 endforeach()
+
+# With the test suite (packaging/sanitize.sh): every seed, and every input a fuzzer once crashed on, replayed.
+if(SPECTRAMAP_BUILD_TESTS)
+  foreach(name ${SPECTRAMAP_FUZZ_TARGETS})
+    add_test(NAME fuzz.corpus.${name} COMMAND fuzz_${name} -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  endforeach()
+endif()

@@ -14,14 +14,22 @@
 namespace spectramap::fuzz {
 
 // One folder per fuzzing process (parallel jobs do not share files); RAM-backed when /dev/shm exists.
+// Removed again when the fuzzer exits normally (a crash leaves it for inspection).
 inline const std::filesystem::path& scratchFolder() {
-    static const std::filesystem::path folder = [] {
-        const char* base = std::filesystem::is_directory("/dev/shm") ? "/dev/shm" : "/tmp";
-        std::filesystem::path dir = std::filesystem::path(base) / ("spectramap-fuzz-" + std::to_string(getpid()));
-        std::filesystem::create_directories(dir);
-        return dir;
-    }();
-    return folder;
+    struct Folder {
+        std::filesystem::path path;
+        Folder() {
+            const char* base = std::filesystem::is_directory("/dev/shm") ? "/dev/shm" : "/tmp";
+            path = std::filesystem::path(base) / ("spectramap-fuzz-" + std::to_string(getpid()));
+            std::filesystem::create_directories(path);
+        }
+        ~Folder() {
+            std::error_code ec;
+            std::filesystem::remove_all(path, ec);
+        }
+    };
+    static const Folder folder;
+    return folder.path;
 }
 
 inline std::filesystem::path writeScratch(const std::string& name, std::string_view bytes) {

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# make_bad_inputs.sh DEMO_DIR OUT_DIR: writes the broken files of the README's "Bad input" table into OUT_DIR
+# (cubes, libraries, spectra) and broken flights into DEMO_DIR (next to the demo flight's cubes, so that only
+# the broken field is wrong). The CLI tests then check each one's message and exit code.
+set -euo pipefail
+demo="$1"; out="$2"
+rm -rf "$out" && mkdir -p "$out"
+cd "$out"
+
+# ENVI header for SAMPLES LINES BANDS DATATYPE, plus extra lines.
+header() {
+  printf 'ENVI\nsamples = %s\nlines = %s\nbands = %s\nheader offset = 0\nfile type = ENVI Standard\n' "$1" "$2" "$3"
+  printf 'data type = %s\ninterleave = bip\nbyte order = 0\n' "$4"
+  shift 4
+  for line in "$@"; do printf '%s\n' "$line"; done
+}
+wl4='wavelength = {450, 550, 650, 750}'
+units='wavelength units = Nanometers'
+
+header 4 3 2 1 > truncated.hdr;            head -c 19 /dev/zero > truncated.img     # 24 bytes described
+header 4 3 2 1 > oversized.hdr;            head -c 100 /dev/zero > oversized.img
+header 2 2 4 77 "$units" "$wl4" > datatype.hdr; head -c 16 /dev/zero > datatype.img
+header 2 2 0 1 > zerobands.hdr;            : > zerobands.img
+header 2 2 4 1 "wavelength units = furlongs" "$wl4" > units.hdr; head -c 16 /dev/zero > units.img
+header 2 2 4 1 "$units" 'wavelength = {450, 550, 650}' > wlcount.hdr; head -c 16 /dev/zero > wlcount.img
+header 2 2 4 1 "$wl4" 'wavelength units = Unknown' > nounits.hdr; head -c 16 /dev/zero > nounits.img
+sed 's/{450, 550, 650, 750}/{0.45, 12, 450, 2500}/' nounits.hdr > ambiguousunits.hdr; cp nounits.img ambiguousunits.img
+# A 1 x 1 cube of 4 float32 bands and a 2 x 2 one whose samples are NaN and infinite (and one good pixel).
+header 1 1 4 4 "$units" "$wl4" > one.hdr; printf '\x00\x00\x80\x3e\x00\x00\x00\x3f\x00\x00\x40\x3f\x00\x00\x80\x3f' > one.img
+header 2 2 4 4 "$units" "$wl4" > nan.hdr
+{ for i in 1 2 3 4; do printf '\x00\x00\xc0\x7f'; done      # NaN
+  for i in 1 2 3 4; do printf '\x00\x00\x80\x7f'; done      # +Inf
+  for i in 1 2 3 4; do printf '\x00\x00\x80\xff'; done      # -Inf
+  printf '\x00\x00\x80\x3e\x00\x00\x00\x3f\x00\x00\x40\x3f\x00\x00\x80\x3f'; } > nan.img
+printf 'not a raster at all\n' > garbage.img
+
+# Libraries.
+lib() { printf '{"format": "spectramap-library", "version": %s, "classes": [%s]}\n' "$1" "$2"; }
+cls() { printf '{"id": %s, "name": "%s", "colour": "#20a020", "spectra": [{"wavelengthsNm": %s, "values": %s}]}' "$@"; }
+lib 1 "$(cls 1 grass '[450, 550, 650, 750]' '[0.25, 0.5, 0.75, 1.0]')" > good.json
+lib 1 '' > empty.json
+lib 1 "$(cls 1 grass '[450, 550, 650, 750]' '[0.1, 0.2, 0.3, 0.4]'), $(cls 2 grass '[450, 550, 650, 750]' '[0.4, 0.3, 0.2, 0.1]')" > duplicate.json
+lib 1 "$(cls 1 swir '[1500, 1600, 1700]' '[0.1, 0.2, 0.3]')" > nooverlap.json
+lib 1 "$(cls 1 grass '[450, 550, 650, 750]' '[0.1, 0.2, 0.3]')" > countmismatch.json
+lib 1 "$(cls 1 grass '[450, 550, 650, 750]' '[0.1, NaN, 0.3, 0.4]')" > nanvalue.json
+lib 7 '' > newer.json
+head -c 60 good.json > truncated.json
+printf 'name,450,550,650\ngrass,0.1,0.2,0.3\nsoil,0.2,0.3\n' > ragged.csv
+printf 'Name: grass\nX Units: Wavelength (micrometers)\nY Units: Reflectance (percent)\nNumber of X Values: 4\n\n0.45 10\n0.55 20\n' > truncated.spectrum.txt
+
+# Broken flights beside the demo flight's cubes: one field changed each.
+flight="$demo/flight.json"
+python3 - "$flight" "$demo" <<'PY'
+import json, sys
+flight, demo = sys.argv[1], sys.argv[2]
+base = json.load(open(flight))
+def variant(name, change):
+    f = json.loads(json.dumps(base))
+    change(f)
+    json.dump(f, open(f"{demo}/bad_{name}.json", "w"), indent=1)
+variant("no_gps", lambda f: f["frames"][0].pop("latitudeDeg"))
+variant("lat_range", lambda f: f["frames"][1].__setitem__("latitudeDeg", 95.0))
+variant("lon_range", lambda f: f["frames"][0].__setitem__("longitudeDeg", -200.0))
+variant("height", lambda f: f["frames"][0].__setitem__("heightAglM", -40.0))
+variant("fov0", lambda f: f["camera"].__setitem__("fovDeg", 0))
+variant("fov180", lambda f: f["frames"][0].__setitem__("fovDeg", 180))
+variant("time_order", lambda f: f["frames"].reverse())
+variant("no_cube", lambda f: f["frames"][1].__setitem__("cube", "frames/missing.img"))
+variant("no_zone", lambda f: f["frames"][0].__setitem__("timeUtc", "2024-04-18T16:30:00"))
+variant("newer", lambda f: f.__setitem__("version", 9))
+PY
+echo "bad inputs written to $out and $demo/bad_*.json"
