@@ -106,7 +106,12 @@ int runClassify(const QStringList& arguments) {
     if (library.classes().empty())
         throwFileError(parser.value("library").toStdString(), "the library has no classes to classify with");
     ReferenceReport report;
-    std::vector<ClassReference> references = referencesForCube(library, cube, &report);
+    std::vector<ClassReference> references;
+    try {
+        references = referencesForCube(library, cube, &report);
+    } catch (const Error& e) {
+        throwFileError(parser.value("library").toStdString(), e.what());  // which library does not fit
+    }
     for (const QString& entry : parser.values("class-threshold")) {
         const int eq = entry.lastIndexOf('=');
         double value = 0;

@@ -1,9 +1,12 @@
 #include "util/atomicfile.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 #include <QSaveFile>
 #include <QString>
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 
 #include "util/error.h"
 
@@ -35,6 +38,13 @@ StagedOutput::StagedOutput(fs::path finalPath) : finalPath_(std::move(finalPath)
                                                        : "the output folder does not exist");
     tempPath_ = dir / ("." + finalPath_.stem().string() + ".partial-" + uniqueTag() +
                        finalPath_.extension().string());
+    // Probe the folder now, so that a read-only or foreign folder is reported for the file the user named
+    // rather than as a library's complaint about the temporary one.
+    const int fd = ::open(tempPath_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd < 0)
+        throwFileError(finalPath_, "cannot write in the output folder " + dir.string() + ": " + std::strerror(errno));
+    ::close(fd);
+    ::unlink(tempPath_.c_str());
 }
 
 std::vector<fs::path> StagedOutput::stagedFiles() const {

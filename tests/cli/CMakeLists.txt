@@ -148,7 +148,7 @@ bad_input_test(ambiguous-wavelengths 1 "have no unit and look neither like nm no
 bad_input_test(wavelength-count 1 "wlcount.img: the header lists 3 wavelengths for 4 bands" ${CLI} info ${BAD}/wlcount.hdr)
 bad_input_test(nan-inf-samples 0 "unknown +3 px +75.0 %" ${CLI} classify --cube ${BAD}/nan.hdr
                --library ${BAD}/good.json --out ${BAD}/nan_labels.tif)
-bad_input_test(library-no-overlap 1 "class \"swir\": 4 of the cube's bands .* lie outside its spectrum's range"
+bad_input_test(library-no-overlap 1 "nooverlap.json: class \"swir\": 4 of the cube's bands .* lie outside its spectrum's range"
                ${CLI} classify --cube ${BAD}/nan.hdr --library ${BAD}/nooverlap.json --out ${BAD}/x.tif)
 bad_input_test(library-value-count 1 "countmismatch.json: classes.0. .\"grass\".\\.spectra.0.: 3 values but 4 wavelengths"
                ${CLI} classify --cube ${BAD}/nan.hdr --library ${BAD}/countmismatch.json --out ${BAD}/x.tif)
@@ -191,7 +191,7 @@ bad_input_test(output-folder-missing 1 "no-such-folder/labels.tif: the output fo
 bad_input_test(output-folder-is-a-file 1 "good.json/labels.tif: the output folder .*good.json is not a folder" ${CLI}
                classify --cube ${BAD}/nan.hdr --library ${BAD}/good.json --out ${BAD}/good.json/labels.tif)
 # /proc takes no new files, even from root (for whom permission bits do not apply).
-bad_input_test(output-folder-not-writable 1 "/proc/.*labels.*: .*(failed|denied|No such file)" ${CLI} classify
+bad_input_test(output-folder-not-writable 1 "/proc/labels.tif: cannot write in the output folder /proc: " ${CLI} classify
                --cube ${BAD}/nan.hdr --library ${BAD}/good.json --out /proc/labels.tif)
 add_test(NAME cli.bad-disk-full COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_test.sh ${CLI} ${WORK}
          ${WORK}/demo/frames/frame_000.img ${WORK}/demo/library.json)
