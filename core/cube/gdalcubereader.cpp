@@ -77,9 +77,9 @@ void checkEnviDataSize(GDALDataset& ds, const fs::path& path, GDALDataType store
     }
     CSLDestroy(files);
     if (dataFile.empty()) return;
-    const std::uintmax_t expected = enviHeaderOffset(ds, path) +
-                                    static_cast<std::uintmax_t>(ds.GetRasterXSize()) * ds.GetRasterYSize() *
-                                        ds.GetRasterCount() * GDALGetDataTypeSizeBytes(storedType);
+    const std::uintmax_t expected =
+        enviHeaderOffset(ds, path) + static_cast<std::uintmax_t>(ds.GetRasterXSize()) * ds.GetRasterYSize() *
+                                         ds.GetRasterCount() * GDALGetDataTypeSizeBytes(storedType);
     std::error_code ec;
     const std::uintmax_t actual = fs::file_size(dataFile, ec);
     if (ec) throwFileError(dataFile, "cannot read the data file: " + ec.message());

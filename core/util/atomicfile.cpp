@@ -34,15 +34,17 @@ StagedOutput::StagedOutput(fs::path finalPath) : finalPath_(std::move(finalPath)
     const fs::path dir = finalPath_.has_parent_path() ? finalPath_.parent_path() : fs::path(".");
     std::error_code ec;
     if (!fs::is_directory(dir, ec))
-        throwFileError(finalPath_, fs::exists(dir, ec) ? "the output folder " + dir.string() + " is not a folder"
-                                                       : "the output folder does not exist");
+        throwFileError(finalPath_, fs::exists(dir, ec)
+                                       ? "the output folder " + dir.string() + " is not a folder"
+                                       : "the output folder does not exist");
     tempPath_ = dir / ("." + finalPath_.stem().string() + ".partial-" + uniqueTag() +
                        finalPath_.extension().string());
     // Probe the folder now, so that a read-only or foreign folder is reported for the file the user named
     // rather than as a library's complaint about the temporary one.
     const int fd = ::open(tempPath_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (fd < 0)
-        throwFileError(finalPath_, "cannot write in the output folder " + dir.string() + ": " + std::strerror(errno));
+        throwFileError(finalPath_,
+                       "cannot write in the output folder " + dir.string() + ": " + std::strerror(errno));
     ::close(fd);
     ::unlink(tempPath_.c_str());
 }

@@ -6,7 +6,8 @@
 #include "util/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    const auto path = spectramap::fuzz::writeScratch("library.csv", {reinterpret_cast<const char*>(data), size});
+    const auto path =
+        spectramap::fuzz::writeScratch("library.csv", {reinterpret_cast<const char*>(data), size});
     try {
         (void)spectramap::readCsvLibrary(path);
     } catch (const spectramap::Error&) {

@@ -34,12 +34,14 @@ inline const std::filesystem::path& scratchFolder() {
 
 inline std::filesystem::path writeScratch(const std::string& name, std::string_view bytes) {
     const std::filesystem::path path = scratchFolder() / name;
-    std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), std::streamsize(bytes.size()));
+    std::ofstream(path, std::ios::binary | std::ios::trunc)
+        .write(bytes.data(), std::streamsize(bytes.size()));
     return path;
 }
 
 // Two files in one input: "<first>\n@@DATA@@\n<second>" (no marker: all of it is the first file).
-inline std::pair<std::string_view, std::string_view> splitTwoFiles(const std::uint8_t* data, std::size_t size) {
+inline std::pair<std::string_view, std::string_view> splitTwoFiles(const std::uint8_t* data,
+                                                                   std::size_t size) {
     const std::string_view all(reinterpret_cast<const char*>(data), size);
     constexpr std::string_view marker = "\n@@DATA@@\n";
     const std::size_t at = all.find(marker);

@@ -14,8 +14,9 @@ using namespace spectramap::test;
 
 TEST(FuzzRegressions, EnviLibraryWithHugeLineCountIsRefusedBeforeAllocating) {
     TempDir dir;
-    writeText(dir / "l.hdr",
-              "ENVI\nsamples = 3\nlines = 900000000000000\nbands = 1\ndata type = 4\nwavelength = {400,500,600}\n");
+    writeText(
+        dir / "l.hdr",
+        "ENVI\nsamples = 3\nlines = 900000000000000\nbands = 1\ndata type = 4\nwavelength = {400,500,600}\n");
     writeText(dir / "l.sli", std::string(24, '\0'));
     const std::string message = errorOf([&] { readEnviSpectralLibrary(dir / "l.sli"); });
     EXPECT_TRUE(contains(message, "l.sli: is too short"));
@@ -32,7 +33,8 @@ TEST(FuzzRegressions, EnviLibraryCountBeyondAnyIntegerIsNotConverted) {
 
 TEST(FuzzRegressions, EnviLibraryWithNoSpectra) {
     TempDir dir;
-    writeText(dir / "l.hdr", "ENVI\nsamples = 2\nlines = 0\nbands = 1\ndata type = 4\nwavelength = {400,500}\n");
+    writeText(dir / "l.hdr",
+              "ENVI\nsamples = 2\nlines = 0\nbands = 1\ndata type = 4\nwavelength = {400,500}\n");
     writeText(dir / "l.sli", "");
     EXPECT_TRUE(contains(errorOf([&] { readEnviSpectralLibrary(dir / "l.sli"); }), "no spectra (lines = 0)"));
 }

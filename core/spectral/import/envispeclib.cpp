@@ -209,7 +209,8 @@ std::vector<ImportedSpectrum> readEnviSpectralLibrary(const fs::path& path, cons
     if (sizeError) throwFileError(data, "cannot be read: " + sizeError.message());
     const std::uintmax_t available =
         fileBytes > static_cast<std::uintmax_t>(offset) ? fileBytes - static_cast<std::uintmax_t>(offset) : 0;
-    if (static_cast<std::uintmax_t>(channels) > available / sampleBytes / static_cast<std::uintmax_t>(spectraCount))
+    if (static_cast<std::uintmax_t>(channels) >
+        available / sampleBytes / static_cast<std::uintmax_t>(spectraCount))
         throwFileError(data, "is too short: the header describes " + std::to_string(spectraCount) +
                                  " spectra x " + std::to_string(channels) + " channels of " +
                                  std::to_string(sampleBytes) + " bytes after an offset of " +
