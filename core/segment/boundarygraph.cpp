@@ -116,13 +116,17 @@ class Tracer {
                 return visited_[key(vx, vy - 1)];
         }
     }
+    // crackFlag sets bit, so it must run before bit is read: in "crackFlag(..., bit) |= bit" C++17 reads the
+    // right side first (clang does; GCC 12 happened not to), and "&" leaves the order unspecified.
     bool visited(int vx, int vy, int dir) {
         std::uint8_t bit = 0;
-        return (crackFlag(vx, vy, dir, bit) & bit) != 0;
+        const std::uint8_t flags = crackFlag(vx, vy, dir, bit);
+        return (flags & bit) != 0;
     }
     void markVisited(int vx, int vy, int dir) {
         std::uint8_t bit = 0;
-        crackFlag(vx, vy, dir, bit) |= bit;
+        std::uint8_t& flags = crackFlag(vx, vy, dir, bit);
+        flags |= bit;
     }
 
     // Follows the boundary from vertex (vx, vy) leaving in direction dir until the next node (open) or back
