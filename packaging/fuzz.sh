@@ -21,7 +21,7 @@ if ! grep -qs '^SPECTRAMAP_FUZZ:BOOL=ON' "$build/CMakeCache.txt"; then
 fi
 cmake --build "$build" -j"$(nproc)" --target fuzz_all
 
-# Leaks in GDAL/Qt's one-time initialisation are not ours (see tests/sanitizer-suppressions/lsan.supp).
+# Third-party leak suppressions, if ever needed, live in tests/sanitizer-suppressions/lsan.supp (none today).
 export ASAN_OPTIONS="${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1:allocator_may_return_null=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/tests/sanitizer-suppressions/lsan.supp:print_suppressions=0}"

@@ -2,7 +2,7 @@
 # Builds everything with AddressSanitizer + UndefinedBehaviorSanitizer into build-asan/ and runs the whole
 # test suite there (unit, plugin, CLI, GUI on the offscreen platform). Any sanitizer report fails its test:
 # ASan aborts, UBSan is built with -fno-sanitize-recover=all. Leak reports from third-party one-time
-# initialisation are suppressed in tests/sanitizer-suppressions/lsan.supp (nothing of ours).
+# initialisation would be suppressed in tests/sanitizer-suppressions/lsan.supp (none is needed today).
 #   SPECTRAMAP_ASAN_BUILD_DIR  build tree (default build-asan/)
 #   CXX                        compiler (default clang++ when present, which also builds the fuzz targets into
 #                              the same tree so packaging/fuzz.sh can reuse it; else g++)
