@@ -49,7 +49,8 @@ TEST(FuzzRegressions, CubeHeaderOffsetMustBeANonNegativeInteger) {
         // GDAL refuses a negative offset itself; the others reach our check.
         const std::string message = errorOf([&] { readCube(dir / "c.hdr"); });
         EXPECT_TRUE(contains(message, "c.img: ")) << offset;
-        if (offset != "-8")
+        if (offset != "-8") {
             EXPECT_TRUE(contains(message, "header offset \"" + offset + "\" is not a non-negative integer"));
+        }
     }
 }

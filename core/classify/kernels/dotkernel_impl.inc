@@ -138,14 +138,14 @@ inline ByteLogTable makeByteLogTable(const float* byValue) {
     t.logEps = _mm512_set1_ps(byValue[0]);
     return t;
 }
-inline FloatBlock tableLog(const unsigned char* p, bool partial, int count, const ByteLogTable& t) {
-    const __mmask16 mask =
-        partial ? static_cast<__mmask16>((1u << count) - 1) : static_cast<__mmask16>(0xffff);
-    const __m512i v = _mm512_cvtepu8_epi32(_mm_maskz_loadu_epi8(mask, p));
-    const __m512i bits = _mm512_castps_si512(_mm512_cvtepi32_ps(v));
-    const __m512i j = _mm512_and_si512(_mm512_srli_epi32(bits, 16), _mm512_set1_epi32(0x7f));
-    const __m512 exponent =
-        _mm512_cvtepi32_ps(_mm512_sub_epi32(_mm512_srli_epi32(bits, 23), _mm512_set1_epi32(127)));
+// x: the samples already converted (exact integers 0..255; lanes past the spectrum are 0 and take log eps,
+// which their zero weights cancel). getexp gives the exponent in one operation; the mantissa's top 7 bits
+// index the table.
+inline FloatBlock tableLog(FloatBlock x, const ByteLogTable& t) {
+    const __m512 xs = (__m512)x;
+    const __m512i j =
+        _mm512_and_si512(_mm512_srli_epi32(_mm512_castps_si512(xs), 16), _mm512_set1_epi32(0x7f));
+    const __m512 exponent = _mm512_getexp_ps(xs);
     const __m512 low = _mm512_permutex2var_ps(t.part[0], j, t.part[1]);  // j & 31 picks from 0..31
     const __m512 mid1 = _mm512_permutex2var_ps(t.part[2], j, t.part[3]);
     const __m512 mid2 = _mm512_permutex2var_ps(t.part[4], j, t.part[5]);
@@ -155,10 +155,9 @@ inline FloatBlock tableLog(const unsigned char* p, bool partial, int count, cons
     const __m512 lower = _mm512_mask_blend_ps(bit5, low, mid1);
     const __m512 upper = _mm512_mask_blend_ps(bit5, mid2, high);
     const __m512 mantissaLog = _mm512_mask_blend_ps(bit6, lower, upper);
-    __m512 result = _mm512_fmadd_ps(exponent, _mm512_set1_ps(0.693147181f), mantissaLog);
-    const __mmask16 zero = _mm512_mask_cmpeq_epi32_mask(mask, v, _mm512_setzero_si512());
-    result = _mm512_mask_mov_ps(result, zero, t.logEps);
-    return (FloatBlock)_mm512_maskz_mov_ps(mask, result);
+    const __m512 result = _mm512_fmadd_ps(exponent, _mm512_set1_ps(0.693147181f), mantissaLog);
+    const __mmask16 zero = _mm512_cmp_ps_mask(xs, _mm512_setzero_ps(), _CMP_EQ_OQ);
+    return (FloatBlock)_mm512_mask_mov_ps(result, zero, t.logEps);
 }
 #else
 struct ByteLogTable {
@@ -320,8 +319,12 @@ inline Sums pixelPass(const T* pixel, int fullBlocks, int tail, const float* lin
         FloatBlock lx = {};
         if (kMode == kClipped && (kLog > 0 || kMoments)) {
             if constexpr (sizeof(T) == 1) {
+#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__)
+                lx = tableLog(x, logTable);
+#else
                 lx = tableLog(reinterpret_cast<const unsigned char*>(pixel) + k * kLanes, partial, tail,
                               logTable);
+#endif
             } else {
                 lx = vectorLog(x > 0.0f ? x : FloatBlock{} + 1.0f);
                 if (partial) lx *= tailMask;
