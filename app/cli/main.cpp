@@ -7,6 +7,7 @@
 #include "clicommand.h"
 #include "cliparser.h"
 #include "util/error.h"
+#include "util/memorytuning.h"
 
 namespace {
 
@@ -20,6 +21,7 @@ void printUsage() {
 }  // namespace
 
 int main(int argc, char** argv) {
+    spectramap::keepFreedMemoryForReuse();
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName("spectramap-cli");
     QCoreApplication::setApplicationVersion(SPECTRAMAP_VERSION);

@@ -5,8 +5,10 @@
 #include <QTranslator>
 
 #include "mainwindow.h"
+#include "util/memorytuning.h"
 
 int main(int argc, char** argv) {
+    spectramap::keepFreedMemoryForReuse();
     QApplication app(argc, argv);
     QApplication::setOrganizationName("Spectramap");
     QApplication::setApplicationName("Spectramap");

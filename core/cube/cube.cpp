@@ -9,12 +9,12 @@
 #include <type_traits>
 #include <vector>
 
+#include "cube/cubebufferpool.h"
 #include "util/error.h"
 
 namespace spectramap {
 
 namespace {
-constexpr std::align_val_t kAlignment{64};  // one cache line, and enough for any SIMD width we use
 
 template <typename T>
 T saturateTo(double value) {
@@ -30,7 +30,7 @@ T saturateTo(double value) {
 }  // namespace
 
 void Cube::AlignedFree::operator()(std::byte* p) const {
-    ::operator delete[](p, kAlignment);
+    releaseCubeBuffer(p, bytes);
 }
 
 Cube::Cube(int height, int width, int bands, SampleType type, bool zeroFill)
@@ -40,7 +40,7 @@ Cube::Cube(int height, int width, int bands, SampleType type, bool zeroFill)
                     std::to_string(width) + " x " + std::to_string(bands));
     const std::size_t size = byteSize();
     if (size == 0) return;
-    data_.reset(static_cast<std::byte*>(::operator new[](size, kAlignment)));
+    data_ = std::unique_ptr<std::byte[], AlignedFree>(acquireCubeBuffer(size), AlignedFree{size});
     if (zeroFill) std::memset(data_.get(), 0, size);
 }
 

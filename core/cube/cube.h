@@ -84,6 +84,11 @@ class Cube {
 
   private:
     struct AlignedFree {
+        // Constructors rather than a member initializer: unique_ptr needs the deleter default-constructible
+        // while Cube is still incomplete.
+        AlignedFree() noexcept : bytes(0) {}
+        explicit AlignedFree(std::size_t size) noexcept : bytes(size) {}
+        std::size_t bytes;  // the buffer's size, for the buffer pool
         void operator()(std::byte* p) const;
     };
     std::size_t pixelOffset(int x, int y) const;

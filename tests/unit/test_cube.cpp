@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
 #include "cube/cube.h"
+#include "cube/cubebufferpool.h"
+
+#include <vector>
 #include "util/error.h"
 
 using namespace spectramap;
@@ -70,4 +73,23 @@ TEST(Cube, CloneIsADeepCopyWithMetadata) {
 TEST(Cube, BufferIsCacheLineAligned) {
     Cube cube(3, 5, 7, SampleType::UInt8);
     EXPECT_EQ(reinterpret_cast<std::uintptr_t>(cube.bytes()) % 64, 0u);
+}
+
+TEST(CubeBufferPool, AFrameSizedBufferIsReusedForTheNextCubeOfThatSize) {
+    const int side = 800;  // 800 x 800 x 32 bytes = 20 MB: pooled
+    const std::byte* first = nullptr;
+    {
+        Cube a(side, side, 32, SampleType::UInt8, false);
+        first = a.bytes();
+    }
+    EXPECT_GE(pooledCubeBuffers(), 1);
+    Cube b(side, side, 32, SampleType::UInt8, true);
+    EXPECT_EQ(b.bytes(), first) << "the freed frame buffer is handed out again";
+    EXPECT_EQ(b.sample(5, 7, 3), 0.0) << "zero-filled on request, reused or not";
+    // Small cubes are not pooled, and the pool stays bounded.
+    std::vector<Cube> many;
+    for (int i = 0; i < kMaxPooledBuffers + 3; ++i)
+        many.emplace_back(side, side, 32, SampleType::UInt8, false);
+    many.clear();
+    EXPECT_LE(pooledCubeBuffers(), kMaxPooledBuffers);
 }
