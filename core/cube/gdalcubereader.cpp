@@ -284,12 +284,17 @@ void readRawInto(const fs::path& file, std::uintmax_t offset, std::byte* buffer,
 
 }  // namespace
 
-Cube readCubeWithGdal(const fs::path& path) {
+Cube readCubeWithGdal(const fs::path& path, Cube* recycled) {
     auto ds = gdal::openForReading(path);
     CubeInfo info = describe(*ds, path);
     const GDALDataType stored = ds->GetRasterBand(1)->GetRasterDataType();
     const TypeMapping mapping = mapType(stored, path);
-    Cube cube(info.height, info.width, info.bands, info.sampleType, false);
+    const bool reuse = recycled && recycled->height() == info.height && recycled->width() == info.width &&
+                       recycled->bands() == info.bands && recycled->sampleType() == info.sampleType &&
+                       recycled->byteSize() > 0;
+    Cube cube =
+        reuse ? std::move(*recycled) : Cube(info.height, info.width, info.bands, info.sampleType, false);
+    if (reuse) cube.metadata() = CubeMetadata{};
     if (const auto direct = directlyReadableEnvi(*ds, info, mapping.converted)) {
         readRawInto(direct->first, direct->second, cube.bytes(), cube.byteSize());
         cube.metadata() = std::move(info.metadata);

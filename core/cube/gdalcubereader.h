@@ -6,7 +6,8 @@
 
 namespace spectramap {
 
-Cube readCubeWithGdal(const std::filesystem::path& path);
+// recycled: a cube whose buffer is reused when it has the file's size and type (moved from then).
+Cube readCubeWithGdal(const std::filesystem::path& path, Cube* recycled = nullptr);
 CubeInfo readCubeInfoWithGdal(const std::filesystem::path& path);
 
 }  // namespace spectramap

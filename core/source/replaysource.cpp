@@ -105,6 +105,11 @@ void ReplaySource::seek(int index) {
     startMs_ = clock_->nowMs() - offsetMs(pass_, index_);
 }
 
+void ReplaySource::recycle(Cube&& cube) {
+    std::lock_guard lock(spareMutex_);
+    if (spare_.size() < 2 && cube.byteSize() > 0) spare_.push_back(std::move(cube));
+}
+
 NextStatus ReplaySource::next(int timeoutMs, Frame& frame) {
     if (!running_) return NextStatus::End;
     if (index_ >= static_cast<int>(flight_.frames.size())) {
@@ -122,8 +127,15 @@ NextStatus ReplaySource::next(int timeoutMs, Frame& frame) {
     const std::filesystem::path cubePath = flight_.cubePath(recorded);
     ++index_;  // a frame that cannot be read is skipped, not retried forever
     Cube cube;
+    {
+        std::lock_guard lock(spareMutex_);
+        if (!spare_.empty()) {
+            cube = std::move(spare_.back());
+            spare_.pop_back();
+        }
+    }
     try {
-        cube = readCube(cubePath);
+        cube = readCube(cubePath, std::move(cube));
     } catch (const std::exception& e) {
         throw Error("frame " + std::to_string(recorded.id) + " (" + cubePath.string() + "): " + e.what());
     }

@@ -8,6 +8,8 @@
 // timeout away is not read yet (Timeout). The frame's time is its recorded time shifted by whole passes, and
 // later passes renumber ids (id + pass * (largest id + 1)) so every frame of a run stays distinct.
 #include <memory>
+#include <mutex>
+#include <vector>
 
 #include "source/flight.h"
 #include "source/framesource.h"
@@ -33,6 +35,7 @@ class ReplaySource : public FrameSource {
     void start() override;
     void stop() override;
     NextStatus next(int timeoutMs, Frame& frame) override;
+    void recycle(Cube&& cube) override;  // kept (at most two) and read into
     void seek(int index) override;
 
     const Flight& flight() const { return flight_; }
@@ -42,6 +45,8 @@ class ReplaySource : public FrameSource {
 
     Flight flight_;
     ReplayOptions options_;
+    std::mutex spareMutex_;
+    std::vector<Cube> spare_;  // recycled cubes to read the next frames into
     std::shared_ptr<Clock> clock_;
     double passMs_ = 0;  // Recorded: length of one pass
     int idStride_ = 1;   // largest id + 1
