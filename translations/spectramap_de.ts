@@ -1103,10 +1103,6 @@ ID %2, Spektren: %3
         <translation>Live-Kartierung fehlgeschlagen</translation>
     </message>
     <message>
-        <source>Live run ended: %1 received, %2 processed, %3 dropped; latency median %4 ms, p95 %5 ms; %6 Hz</source>
-        <translation>Live-Lauf beendet: %1 empfangen, %2 verarbeitet, %3 verworfen; Latenz Median %4 ms, p95 %5 ms; %6 Hz</translation>
-    </message>
-    <message>
         <source>Processing failed</source>
         <translation>Verarbeitung fehlgeschlagen</translation>
     </message>
@@ -1279,6 +1275,10 @@ mit der verarbeiteten Karte</translation>
     <message>
         <source>Live: frame %1</source>
         <translation>Live: Bild %1</translation>
+    </message>
+    <message>
+        <source>Live run ended: %1 received, %2 processed, %3 dropped, %7 failed; latency median %4 ms, p95 %5 ms; %6 Hz</source>
+        <translation>Live-Lauf beendet: %1 empfangen, %2 verarbeitet, %3 verworfen, %7 fehlgeschlagen; Latenz Median %4 ms, p95 %5 ms; %6 Hz</translation>
     </message>
 </context>
 <context>

@@ -1103,10 +1103,6 @@ ID %2, %3 espectro(s)
         <translation>Falló la cartografía en vivo</translation>
     </message>
     <message>
-        <source>Live run ended: %1 received, %2 processed, %3 dropped; latency median %4 ms, p95 %5 ms; %6 Hz</source>
-        <translation>Sesión en vivo finalizada: %1 recibidos, %2 procesados, %3 descartados; latencia mediana %4 ms, p95 %5 ms; %6 Hz</translation>
-    </message>
-    <message>
         <source>Processing failed</source>
         <translation>Falló el procesamiento</translation>
     </message>
@@ -1279,6 +1275,10 @@ con su mapa procesado</translation>
     <message>
         <source>Live: frame %1</source>
         <translation>En vivo: fotograma %1</translation>
+    </message>
+    <message>
+        <source>Live run ended: %1 received, %2 processed, %3 dropped, %7 failed; latency median %4 ms, p95 %5 ms; %6 Hz</source>
+        <translation>Ejecución en vivo terminada: %1 recibidos, %2 procesados, %3 descartados, %7 fallidos; latencia mediana %4 ms, p95 %5 ms; %6 Hz</translation>
     </message>
 </context>
 <context>

@@ -949,14 +949,15 @@ void MainWindow::liveDone(const QString& error) {
         reportError(tr("Live mapping failed"), error);
     } else {
         statusBar()->showMessage(
-            tr("Live run ended: %1 received, %2 processed, %3 dropped; latency median %4 ms, "
+            tr("Live run ended: %1 received, %2 processed, %3 dropped, %7 failed; latency median %4 ms, "
                "p95 %5 ms; %6 Hz")
                 .arg(stats.received)
                 .arg(stats.processed)
                 .arg(stats.dropped)
                 .arg(stats.latencyMsMedian, 0, 'f', 0)
                 .arg(stats.latencyMsP95, 0, 'f', 0)
-                .arg(stats.rateHz, 0, 'f', 2));
+                .arg(stats.rateHz, 0, 'f', 2)
+                .arg(stats.failed));
     }
     emit liveFinished(error);
 }

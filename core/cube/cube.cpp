@@ -7,6 +7,7 @@
 #include <new>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "cube/cubebufferpool.h"
@@ -42,6 +43,25 @@ Cube::Cube(int height, int width, int bands, SampleType type, bool zeroFill)
     if (size == 0) return;
     data_ = std::unique_ptr<std::byte[], AlignedFree>(acquireCubeBuffer(size), AlignedFree{size});
     if (zeroFill) std::memset(data_.get(), 0, size);
+}
+
+Cube::Cube(Cube&& other) noexcept
+    : height_(std::exchange(other.height_, 0)),
+      width_(std::exchange(other.width_, 0)),
+      bands_(std::exchange(other.bands_, 0)),
+      type_(other.type_),
+      data_(std::move(other.data_)),
+      metadata_(std::move(other.metadata_)) {}
+
+Cube& Cube::operator=(Cube&& other) noexcept {
+    if (this == &other) return *this;
+    height_ = std::exchange(other.height_, 0);
+    width_ = std::exchange(other.width_, 0);
+    bands_ = std::exchange(other.bands_, 0);
+    type_ = other.type_;
+    data_ = std::move(other.data_);
+    metadata_ = std::move(other.metadata_);
+    return *this;
 }
 
 Cube Cube::clone() const {

@@ -32,8 +32,9 @@ class Cube {
     // Allocates height x width x bands samples, zero-filled unless zeroFill is false (readers overwrite
     // anyway).
     Cube(int height, int width, int bands, SampleType type, bool zeroFill = true);
-    Cube(Cube&&) noexcept = default;
-    Cube& operator=(Cube&&) noexcept = default;
+    // A moved-from cube is empty (0 x 0 x 0), never a size without a buffer.
+    Cube(Cube&& other) noexcept;
+    Cube& operator=(Cube&& other) noexcept;
     // Cubes are large: copies are explicit.
     Cube(const Cube&) = delete;
     Cube& operator=(const Cube&) = delete;

@@ -291,7 +291,7 @@ Cube readCubeWithGdal(const fs::path& path, Cube* recycled) {
     const TypeMapping mapping = mapType(stored, path);
     const bool reuse = recycled && recycled->height() == info.height && recycled->width() == info.width &&
                        recycled->bands() == info.bands && recycled->sampleType() == info.sampleType &&
-                       recycled->byteSize() > 0;
+                       recycled->bytes() != nullptr;
     Cube cube =
         reuse ? std::move(*recycled) : Cube(info.height, info.width, info.bands, info.sampleType, false);
     if (reuse) cube.metadata() = CubeMetadata{};

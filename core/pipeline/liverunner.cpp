@@ -175,7 +175,8 @@ LiveResult LiveRunner::run() {
         if (onFrame_)
             onFrame_(LiveFrameEvent{result.frames.back(), *result.map, snapshot, latencyMs, m.queue.size(),
                                     &frame.cube, &labels});
-        if (frame.cube.byteSize() > 0) m.source.recycle(std::move(frame.cube));  // the next read goes into it
+        if (frame.cube.bytes() != nullptr)
+            m.source.recycle(std::move(frame.cube));  // the next read goes into it
     }
     // Anything pushed after the consumer stopped looking (a stop between pop and close).
     const std::size_t leftOver = m.queue.drain().size();

@@ -107,7 +107,7 @@ void ReplaySource::seek(int index) {
 
 void ReplaySource::recycle(Cube&& cube) {
     std::lock_guard lock(spareMutex_);
-    if (spare_.size() < 2 && cube.byteSize() > 0) spare_.push_back(std::move(cube));
+    if (spare_.size() < 2 && cube.bytes() != nullptr) spare_.push_back(std::move(cube));
 }
 
 NextStatus ReplaySource::next(int timeoutMs, Frame& frame) {

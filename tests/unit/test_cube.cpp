@@ -93,3 +93,16 @@ TEST(CubeBufferPool, AFrameSizedBufferIsReusedForTheNextCubeOfThatSize) {
     many.clear();
     EXPECT_LE(pooledCubeBuffers(), kMaxPooledBuffers);
 }
+
+TEST(Cube, AMovedFromCubeIsEmpty) {
+    Cube a(3, 4, 5, SampleType::UInt16, true);
+    Cube b(std::move(a));
+    EXPECT_EQ(b.width(), 4);
+    EXPECT_EQ(a.width(), 0);  // NOLINT(bugprone-use-after-move): the state after a move is the point
+    EXPECT_EQ(a.byteSize(), 0u);
+    EXPECT_EQ(a.bytes(), nullptr);
+    Cube c;
+    c = std::move(b);
+    EXPECT_EQ(c.bands(), 5);
+    EXPECT_EQ(b.byteSize(), 0u);  // NOLINT(bugprone-use-after-move)
+}
