@@ -53,7 +53,9 @@ void ClassThresholdTable::rebuild() {
     rebuilding_ = true;
     setRowCount(static_cast<int>(classes_.size()));
     for (int row = 0; row < rowCount(); ++row) {
-        const auto [id, name] = classes_[row];
+        // Plain variables, not a structured binding: clang 14 cannot capture bindings in the lambdas below.
+        const int id = classes_[row].first;
+        const QString name = classes_[row].second;
         auto* check = new QCheckBox(name, this);
         check->setChecked(enabled_.count(id) && enabled_[id]);
         setCellWidget(row, 0, check);
