@@ -25,8 +25,10 @@ add_test(NAME gui.workstation COMMAND spectramap_workstation_tests)
 set_tests_properties(gui.workstation PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp"
     TIMEOUT 600)
 # The same screenshots on a real X server (Xvfb, xcb platform): what a person sees, fonts and all.
+# Not in the sanitizer tree: libxkbcommon-x11 (under Qt's xcb platform) reads past a buffer in strndup at
+# connection time, which AddressSanitizer stops on; the offscreen GUI tests cover our code there.
 find_program(XVFB_RUN xvfb-run)
-if(XVFB_RUN)
+if(XVFB_RUN AND SPECTRAMAP_SANITIZE STREQUAL "")
   add_test(NAME gui.screenshots.xvfb
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:spectramap_workstation_tests> writesScreenshots)
   set_tests_properties(gui.screenshots.xvfb PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=/tmp"

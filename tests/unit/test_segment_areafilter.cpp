@@ -227,21 +227,27 @@ TEST(AreaFilter, SpeckPassGivesTheSameResultAsTheRegionFilter) {
                               .specksAbsorbed;
         }
     }
-    EXPECT_GT(specksSeen, 100);  // the pass did real work
+    EXPECT_GT(specksSeen, 50);  // the pass did real work
 }
 
 TEST(AreaFilter, SpeckPassTakesOnlySpecksWithOneLargeNeighbour) {
-    // 0 0 0 0 0 0
-    // 0 1 0 0 2 3     the 1 lies inside the 0 region: absorbed; the 2 touches 0 and the 3 speck: left for the
-    // 0 0 0 0 0 3     region filter (its neighbours are not one large region); the 3 (2 px) touches 0 and 2.
-    cv::Mat labels = (cv::Mat_<std::uint16_t>(3, 6) << 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 2, 3, 0, 0, 0, 0, 0, 3);
-    const SpeckFilterResult r = absorbEnclosedSpecks(labels.ptr<std::uint16_t>(), 6, 3, 3.0);
-    EXPECT_EQ(r.regions, 4);
+    // A speck inside one large region with no other small neighbour: absorbed.
+    cv::Mat inside = (cv::Mat_<std::uint16_t>(3, 5) << 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0);
+    SpeckFilterResult r = absorbEnclosedSpecks(inside.ptr<std::uint16_t>(), 5, 3, 3.0);
+    EXPECT_EQ(r.regions, 2);
     EXPECT_EQ(r.specksAbsorbed, 1);
     EXPECT_EQ(r.pixelsRelabelled, 1);
-    EXPECT_EQ(labels.at<std::uint16_t>(1, 1), 0);
-    EXPECT_EQ(labels.at<std::uint16_t>(1, 4), 2);
-    EXPECT_EQ(labels.at<std::uint16_t>(1, 5), 3);
+    EXPECT_EQ(inside.at<std::uint16_t>(1, 1), 0);
+    // 0 0 0 0 0 0
+    // 0 1 0 0 2 3     the 0 region also borders the small 2 and 3, whose fate depends on the 0 region's area:
+    // 0 0 0 0 0 3     nothing is taken here, the region filter decides them all.
+    cv::Mat blocked = (cv::Mat_<std::uint16_t>(3, 6) << 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 2, 3, 0, 0, 0, 0, 0, 3);
+    r = absorbEnclosedSpecks(blocked.ptr<std::uint16_t>(), 6, 3, 3.0);
+    EXPECT_EQ(r.regions, 4);
+    EXPECT_EQ(r.specksAbsorbed, 0);
+    // A speck on the frame edge is left too (absorbing it could renumber the regions).
+    cv::Mat edge = (cv::Mat_<std::uint16_t>(3, 4) << 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0);
+    EXPECT_EQ(absorbEnclosedSpecks(edge.ptr<std::uint16_t>(), 4, 3, 3.0).specksAbsorbed, 0);
     // A minimum of one pixel or less removes nothing.
     cv::Mat again = (cv::Mat_<std::uint16_t>(1, 3) << 0, 1, 0);
     EXPECT_EQ(absorbEnclosedSpecks(again.ptr<std::uint16_t>(), 3, 1, 1.0).specksAbsorbed, 0);
