@@ -100,10 +100,7 @@ ClassificationOutcome ClassificationWorker::run(const PluginRegistry& registry,
         if (!request.cube || request.cube->empty()) throw std::runtime_error("no cube");
         if (request.library.empty()) throw std::runtime_error("the library has no classes");
         std::vector<ClassReference> references = referencesForCube(request.library, *request.cube);
-        for (ClassReference& ref : references) {
-            const auto own = request.classThresholds.find(ref.classId);
-            if (own != request.classThresholds.end()) ref.threshold = own->second;
-        }
+        applyClassThresholds(references, request.classThresholds);
         ClassifierSettings settings;
         settings.threshold = request.threshold;
         outcome.result = registry.createClassifier(request.classifierId)

@@ -1,5 +1,7 @@
 #include "labeloverlay.h"
 
+#include <cstring>
+
 namespace spectramap::gui {
 
 std::map<int, QColor> LabelOverlay::classColours(const SpectralLibrary& library) {
@@ -46,6 +48,14 @@ QPainterPath LabelOverlay::polygonPath(const std::vector<GridPolygon>& polygons)
         }
     }
     return path;
+}
+
+QImage LabelOverlay::rgbImage(const RgbImage& rgb) {
+    QImage image(rgb.width, rgb.height, QImage::Format_RGB888);
+    for (int y = 0; y < rgb.height; ++y)
+        std::memcpy(image.scanLine(y), rgb.rgb.data() + static_cast<std::size_t>(y) * rgb.width * 3,
+                    static_cast<std::size_t>(rgb.width) * 3);
+    return image;
 }
 
 }  // namespace spectramap::gui

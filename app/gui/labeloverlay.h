@@ -8,15 +8,22 @@
 #include <map>
 #include <vector>
 
+#include "cube/falsergb.h"
 #include "segment/gridgeometry.h"
 #include "spectral/spectrallibrary.h"
 
 namespace spectramap::gui {
 
+inline QColor toQColor(Rgb8 c) {
+    return QColor(c.r, c.g, c.b);
+}
+
 class LabelOverlay {
   public:
     // Colours of the library's classes by id; labels without a class are drawn like unknown.
     static std::map<int, QColor> classColours(const SpectralLibrary& library);
+    // A false-RGB rendering as a QImage (copied row by row: QImage rows are 32-bit aligned).
+    static QImage rgbImage(const RgbImage& rgb);
     // Opaque RGB image, one pixel per label; the view blends it with its opacity.
     static QImage labelImage(const std::vector<std::uint16_t>& labels, int width, int height,
                              const std::map<int, QColor>& colours);

@@ -47,12 +47,7 @@ bool LiveJob::start(LiveJobRequest request) {
                     colours = LabelOverlay::classColours(displayLibrary_);
                 }
                 const RgbImage rgb = renderFalseRgb(*cube, rgbOptions);
-                QImage image(rgb.width, rgb.height, QImage::Format_RGB888);
-                for (int y = 0; y < rgb.height; ++y)
-                    std::memcpy(image.scanLine(y),
-                                rgb.rgb.data() + static_cast<std::size_t>(y) * rgb.width * 3,
-                                static_cast<std::size_t>(rgb.width) * 3);
-                emit frameShown(cube, image,
+                emit frameShown(cube, LabelOverlay::rgbImage(rgb),
                                 LabelOverlay::labelImage(*e.labels, cube->width(), cube->height(), colours),
                                 e.outcome.frameId);
             });

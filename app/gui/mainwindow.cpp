@@ -60,17 +60,6 @@ namespace {
 constexpr int kMaxRecentFiles = 8;
 const char* kRecentFilesKey = "recentFiles";
 
-QImage toQImage(const RgbImage& rgb) {
-    QImage image(rgb.width, rgb.height, QImage::Format_RGB888);
-    for (int y = 0; y < rgb.height; ++y)
-        std::memcpy(image.scanLine(y), rgb.rgb.data() + static_cast<std::size_t>(y) * rgb.width * 3,
-                    rgb.width * 3);
-    return image;
-}
-
-QColor toQColor(Rgb8 c) {
-    return QColor(c.r, c.g, c.b);
-}
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry)
@@ -225,18 +214,8 @@ void MainWindow::buildMenus() {
         libraryMenu->addAction(tr("&Pin Pixel Spectrum"), this, [this] { spectrumPlot_->pinPixel(); });
 
     libraryMenu->addSeparator();
-    libraryMenu->addAction(tr("&Import Classes..."), this, [this] {
-        const QString path = QFileDialog::getOpenFileName(
-            this, tr("Import library"), {},
-            tr("Spectral libraries (*.json *.sli *.hdr *.txt *.csv);;All files (*)"));
-        if (!path.isEmpty()) importLibrary(path);
-    });
-    libraryMenu->addAction(tr("&Export Library..."), this, [this] {
-        const QString path =
-            QFileDialog::getSaveFileName(this, tr("Export library"), QStringLiteral("library.json"),
-                                         tr("Spectramap library (*.json);;ENVI spectral library (*.sli)"));
-        if (!path.isEmpty()) exportLibrary(path);
-    });
+    libraryMenu->addAction(tr("&Import Classes..."), this, [this] { importLibraryWithDialog(); });
+    libraryMenu->addAction(tr("&Export Library..."), this, [this] { exportLibraryWithDialog(); });
 
     QMenu* mapMenu = menuBar()->addMenu(tr("&Map"));
     processAction_ = mapMenu->addAction(tr("&Process Flight"), this, [this] { processFlight(); });
@@ -345,18 +324,8 @@ void MainWindow::buildDocks() {
     addDockWidget(Qt::LeftDockWidgetArea, library);
     connect(libraryPanel_, &LibraryPanel::editFailed, this,
             [this](const QString& message) { reportError(tr("Cannot edit the library"), message); });
-    connect(libraryPanel_, &LibraryPanel::importRequested, this, [this] {
-        const QString path = QFileDialog::getOpenFileName(
-            this, tr("Import library"), {},
-            tr("Spectral libraries (*.json *.sli *.hdr *.txt *.csv);;All files (*)"));
-        if (!path.isEmpty()) importLibrary(path);
-    });
-    connect(libraryPanel_, &LibraryPanel::exportRequested, this, [this] {
-        const QString path =
-            QFileDialog::getSaveFileName(this, tr("Export library"), QStringLiteral("library.json"),
-                                         tr("Spectramap library (*.json);;ENVI spectral library (*.sli)"));
-        if (!path.isEmpty()) exportLibrary(path);
-    });
+    connect(libraryPanel_, &LibraryPanel::importRequested, this, [this] { importLibraryWithDialog(); });
+    connect(libraryPanel_, &LibraryPanel::exportRequested, this, [this] { exportLibraryWithDialog(); });
 
     featureTable_ = new QTableWidget(0, 2, this);
     featureTable_->setObjectName("FeatureTable");
@@ -397,7 +366,7 @@ void MainWindow::renderFrameImage() {
     for (int c = 0; c < 3; ++c) options.wavelengthsNm[c] = rgbSpins_[c]->value();
     const RgbImage rgb = renderFalseRgb(*cube_, options);
     rgbBands_ = rgb.bands;
-    imageView_->setImage(toQImage(rgb));
+    imageView_->setImage(LabelOverlay::rgbImage(rgb));
     QStringList tips;
     const auto& wavelengths = cube_->metadata().wavelengthsNm;
     for (int c = 0; c < 3; ++c) {
@@ -506,6 +475,20 @@ bool MainWindow::saveLibrary(const QString& path) {
         reportError(tr("Cannot save library"), QString::fromStdString(e.what()));
         return false;
     }
+}
+
+void MainWindow::importLibraryWithDialog() {
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Import library"), {},
+        tr("Spectral libraries (*.json *.sli *.hdr *.txt *.csv);;All files (*)"));
+    if (!path.isEmpty()) importLibrary(path);
+}
+
+void MainWindow::exportLibraryWithDialog() {
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Export library"), QStringLiteral("library.json"),
+                                     tr("Spectramap library (*.json);;ENVI spectral library (*.sli)"));
+    if (!path.isEmpty()) exportLibrary(path);
 }
 
 bool MainWindow::importLibrary(const QString& path) {

@@ -159,6 +159,8 @@ class MainWindow : public QMainWindow {
     void updateOverlay();
     bool maybeSaveLibrary();  // false when the user cancels
     bool saveLibraryWithDialog(bool askForPath);
+    void importLibraryWithDialog();
+    void exportLibraryWithDialog();
     void updateTitle();
     void addRecentFile(const QString& path);
     void rebuildRecentMenu();

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "labeloverlay.h"
 #include "map/semanticmap.h"
 
 namespace spectramap::gui {
@@ -15,10 +16,6 @@ void addRing(QPainterPath& path, const OGRLinearRing* ring) {
     for (int i = 0; i < ring->getNumPoints(); ++i) polygon << QPointF(ring->getX(i), ring->getY(i));
     path.addPolygon(polygon);
     path.closeSubpath();
-}
-
-QColor toQColor(Rgb8 c) {
-    return QColor(c.r, c.g, c.b);
 }
 
 }  // namespace

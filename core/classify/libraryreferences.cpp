@@ -65,4 +65,11 @@ std::vector<ClassReference> referencesForCube(const SpectralLibrary& library, co
     return references;
 }
 
+void applyClassThresholds(std::vector<ClassReference>& references, const std::map<int, double>& thresholds) {
+    for (ClassReference& ref : references) {
+        const auto own = thresholds.find(ref.classId);
+        if (own != thresholds.end()) ref.threshold = own->second;
+    }
+}
+
 }  // namespace spectramap

@@ -1,5 +1,6 @@
 #pragma once
 // Turns a spectral library into the per-class references a classifier compares against, on a cube's bands.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -18,5 +19,8 @@ struct ReferenceReport {
 // spectrum's range, a class without spectra).
 std::vector<ClassReference> referencesForCube(const SpectralLibrary& library, const Cube& cube,
                                               ReferenceReport* report = nullptr);
+
+// Gives the references of the listed classes (by id) their own threshold.
+void applyClassThresholds(std::vector<ClassReference>& references, const std::map<int, double>& thresholds);
 
 }  // namespace spectramap

@@ -58,10 +58,7 @@ FrameOutcome FrameProcessor::process(const Cube& cube, const FlightCamera& fligh
 
     watch.restart();
     std::vector<ClassReference> references = referencesForCube(library_, cube);
-    for (ClassReference& ref : references) {
-        const auto own = options_.classThresholds.find(ref.classId);
-        if (own != options_.classThresholds.end()) ref.threshold = own->second;
-    }
+    applyClassThresholds(references, options_.classThresholds);
     const ClassificationResult classes =
         classifier_->classify(cube, references, settings_, options_.feedback);
     t.classificationMs += watch.elapsedMs();
