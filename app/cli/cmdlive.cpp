@@ -19,6 +19,7 @@
 #include "plugin/pluginregistry.h"
 #include "source/recording.h"
 #include "spectral/import/libraryimport.h"
+#include "stagetable.h"
 
 namespace spectramap::cli {
 
@@ -273,6 +274,8 @@ int runLive(const QStringList& arguments) {
         report["threshold"] = result.thresholdUsed;
         report["queue_capacity"] = static_cast<qint64>(options.queueCapacity);
         report["out"] = QString::fromStdString(out);
+        report["stage_ms_mean"] =
+            stageMeansJson(result.times, static_cast<int>(s.received), static_cast<int>(s.processed));
         std::printf("%s", QJsonDocument(report).toJson(QJsonDocument::Indented).constData());
     } else {
         std::printf("%s\n", result.sourceDescription.c_str());
@@ -284,6 +287,7 @@ int runLive(const QStringList& arguments) {
                     s.latencyMsP95, s.rateHz, s.elapsedMs / 1000.0);
         std::printf("%zu features, map CRS EPSG:%d\n", result.map->features().size(),
                     result.map->zone().epsg());
+        printStageTable(result.times, static_cast<int>(s.received), static_cast<int>(s.processed));
         std::printf("wrote %s\n", out.c_str());
     }
     return s.failed > 0 ? kExitFailure : kExitOk;

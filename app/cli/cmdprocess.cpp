@@ -17,28 +17,11 @@
 #include "pipelineoptions.h"
 #include "plugin/pluginregistry.h"
 #include "spectral/import/libraryimport.h"
+#include "stagetable.h"
 #include "util/error.h"
 #include "util/timing.h"
 
 namespace spectramap::cli {
-
-namespace {
-
-void printTimes(const StageTimes& t, int frames) {
-    const double n = std::max(frames, 1);
-    std::printf("%-22s %12s %12s\n", "stage", "total ms", "per frame");
-    auto row = [&](const char* name, double ms) { std::printf("%-22s %12.1f %12.2f\n", name, ms, ms / n); };
-    row("read cubes", t.readMs);
-    row("classification", t.classificationMs);
-    row("contour extraction", t.contourMs);
-    row("size filtering", t.filterMs);
-    row("polygon approximation", t.approximationMs);
-    row("georeferencing", t.georeferencingMs);
-    row("stitching", t.stitchingMs);
-    row("total", t.totalMs);
-}
-
-}  // namespace
 
 int runProcess(const QStringList& arguments) {
     QCommandLineParser parser;
@@ -138,7 +121,8 @@ int runProcess(const QStringList& arguments) {
         const MapClass* c = map.findClass(classId);
         std::printf("  %-24s %10.1f m^2\n", c ? c->name.c_str() : "?", areaM2);
     }
-    printTimes(result.times, static_cast<int>(result.frames.size()));
+    const int frames = static_cast<int>(result.frames.size());
+    printStageTable(result.times, frames, frames);
     std::printf("%-22s %12.1f\n", "export", exportMs);
     std::printf("wrote %s\n", parser.value("out").toLocal8Bit().constData());
     return result.failedFrames() > 0 ? kExitFailure : kExitOk;

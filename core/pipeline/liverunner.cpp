@@ -42,6 +42,7 @@ struct LiveRunner::Impl {
     mutable std::mutex mutex;  // guards the fields below
     LiveStats stats;
     std::vector<std::string> readErrors;  // from the reader thread, moved into the result
+    double readMs = 0;                    // the source's read time over every frame received
     std::exception_ptr startError;
 };
 
@@ -103,9 +104,14 @@ LiveResult LiveRunner::run() {
             if (status == NextStatus::End) break;
             if (status == NextStatus::Timeout) continue;
             arrival.arrivalMs = clock->nowMs();
-            const bool dropped = m.queue.push(std::move(arrival)).has_value();
+            const double readMs = arrival.frame.readMs;
+            std::optional<Arrival> droppedFrame = m.queue.push(std::move(arrival));
+            const bool dropped = droppedFrame.has_value();
+            // Its buffer is read into next: a fresh frame buffer costs seconds on some virtual machines.
+            if (dropped) m.source.recycle(std::move(droppedFrame->frame.cube));
             std::lock_guard lock(m.mutex);
             m.stats.dropped += dropped ? 1 : 0;
+            m.readMs += readMs;
             ++m.stats.received;  // after the push: received counts frames already handed over
             m.stats.lostAtSource = m.source.lostFrames();
             if (m.options.maxFrames > 0 && m.stats.received >= m.options.maxFrames) break;
@@ -192,6 +198,7 @@ LiveResult LiveRunner::run() {
         m.stats.rateHz = m.stats.processed * 1000.0 / (lastStitchMs - firstArrivalMs);
     m.stats.elapsedMs = clock->nowMs() - startMs;
     result.times.totalMs = m.stats.elapsedMs;
+    result.times.readMs = m.readMs;
     result.stats = m.stats;
     return result;
 }

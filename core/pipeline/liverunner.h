@@ -61,7 +61,7 @@ struct LiveFrameEvent {
 struct LiveResult {
     std::optional<SemanticMap> map;  // empty when no frame was processed (its CRS comes from the first frame)
     LiveStats stats;
-    StageTimes times;
+    StageTimes times;  // summed: readMs over every frame received, the other stages over frames processed
     std::vector<FrameOutcome> frames;  // processed and failed frames, in processing order
     std::vector<std::string> errors;   // one per failed frame, naming it
     double thresholdUsed = 0;

@@ -21,6 +21,7 @@ struct Frame {
     FramePose pose;
     Cube cube;
     std::string origin;  // where it came from, for messages: a cube file, "session.cu3s #4", "camera"
+    double readMs = 0;   // time the source spent getting the cube into memory (reading, converting)
 };
 
 struct SourceCapabilities {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "cube/cubebufferpool.h"
 #include "cube/cubereader.h"
 #include "util/error.h"
 
@@ -84,7 +85,42 @@ double ReplaySource::offsetMs(long long pass, int index) const {
     return 0;
 }
 
+namespace {
+
+// Reads one byte per page, so the pages are mapped for user-space reads as well as for the kernel's writes.
+void touchPages(const Cube& cube) {
+    constexpr std::size_t kPageBytes = 4096;
+    const auto* bytes = reinterpret_cast<const volatile unsigned char*>(cube.bytes());
+    unsigned sum = 0;
+    for (std::size_t i = 0; i < cube.byteSize(); i += kPageBytes) sum += bytes[i];
+    (void)sum;
+}
+
+}  // namespace
+
+void ReplaySource::prepareBuffers() {
+    const FlightFrame& first = flight_.frames.front();
+    const std::filesystem::path path = flight_.cubePath(first);
+    int wanted = kMaxPooledBuffers;
+    if (!options_.loop) wanted = std::min<int>(wanted, static_cast<int>(flight_.frames.size()));
+    try {
+        const CubeInfo info = readCubeInfo(path);
+        const std::size_t bytes =
+            static_cast<std::size_t>(info.width) * info.height * info.bands * bytesPerSample(info.sampleType);
+        if (bytes < kPooledBufferMinBytes) return;
+        std::vector<Cube> prepared;
+        for (int i = recycler_.size(); i < wanted; ++i) {
+            prepared.push_back(readCube(path));
+            touchPages(prepared.back());
+        }
+        for (Cube& cube : prepared) recycler_.give(std::move(cube));
+    } catch (const std::exception&) {
+        // A first frame that cannot be read is reported by next(), naming it; nothing to prepare then.
+    }
+}
+
 void ReplaySource::start() {
+    if (options_.prepareBuffers) prepareBuffers();
     running_ = true;
     pass_ = 0;
     index_ = 0;
@@ -106,8 +142,7 @@ void ReplaySource::seek(int index) {
 }
 
 void ReplaySource::recycle(Cube&& cube) {
-    std::lock_guard lock(spareMutex_);
-    if (spare_.size() < 2 && cube.bytes() != nullptr) spare_.push_back(std::move(cube));
+    recycler_.give(std::move(cube));
 }
 
 NextStatus ReplaySource::next(int timeoutMs, Frame& frame) {
@@ -126,20 +161,16 @@ NextStatus ReplaySource::next(int timeoutMs, Frame& frame) {
     const FlightFrame& recorded = flight_.frames[index_];
     const std::filesystem::path cubePath = flight_.cubePath(recorded);
     ++index_;  // a frame that cannot be read is skipped, not retried forever
-    Cube cube;
-    {
-        std::lock_guard lock(spareMutex_);
-        if (!spare_.empty()) {
-            cube = std::move(spare_.back());
-            spare_.pop_back();
-        }
-    }
+    Cube cube = recycler_.take();
+    const double readStartMs = clock_->nowMs();
     try {
         cube = readCube(cubePath, std::move(cube));
     } catch (const std::exception& e) {
         throw Error("frame " + std::to_string(recorded.id) + " (" + cubePath.string() + "): " + e.what());
     }
+    const double readMs = clock_->nowMs() - readStartMs;
     clock_->sleepForMs(dueMs - clock_->nowMs());
+    frame.readMs = readMs;
     frame.id = recorded.id + static_cast<int>(pass_) * idStride_;
     frame.timeUtcMs = recorded.timeUtcMs + static_cast<std::int64_t>(std::llround(pass_ * passMs_));
     frame.pose = recorded.pose;

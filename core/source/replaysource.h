@@ -8,9 +8,8 @@
 // timeout away is not read yet (Timeout). The frame's time is its recorded time shifted by whole passes, and
 // later passes renumber ids (id + pass * (largest id + 1)) so every frame of a run stays distinct.
 #include <memory>
-#include <mutex>
-#include <vector>
 
+#include "source/cuberecycler.h"
 #include "source/flight.h"
 #include "source/framesource.h"
 #include "source/sourcerequest.h"
@@ -22,6 +21,8 @@ struct ReplayOptions {
     ReplayTiming timing = ReplayTiming::Recorded;
     double rateHz = 0;  // FixedRate: > 0
     bool loop = false;
+    // start() prepares the frame buffers a run circulates (see prepareBuffers); off for tests of timing.
+    bool prepareBuffers = true;
 };
 
 class ReplaySource : public FrameSource {
@@ -35,18 +36,25 @@ class ReplaySource : public FrameSource {
     void start() override;
     void stop() override;
     NextStatus next(int timeoutMs, Frame& frame) override;
-    void recycle(Cube&& cube) override;  // kept (at most two) and read into
+    void recycle(Cube&& cube) override;  // kept (up to kMaxPooledBuffers) and read into
     void seek(int index) override;
 
     const Flight& flight() const { return flight_; }
+    int spareCubes() const { return recycler_.size(); }  // buffers ready to read frames into
 
   private:
+    // Frame buffers are written by the kernel (read()) and then read by the pipeline. Where fresh memory is
+    // expensive (a virtual machine with shadow page tables charges microseconds per 4 KiB page the first
+    // time the kernel and then user space touch it: about 3 s for a full-size 583 MB frame), the first frames
+    // of a run would pay that for every buffer. So start() fills the buffers a run circulates (queued, at
+    // work, being read: up to kMaxPooledBuffers, fewer for a short flight that does not loop) the way a
+    // camera SDK allocates its buffer ring before acquisition. Only frame-sized buffers (>= 16 MiB).
+    void prepareBuffers();
     double offsetMs(long long pass, int index) const;  // due time relative to the start of pass 0
 
     Flight flight_;
     ReplayOptions options_;
-    std::mutex spareMutex_;
-    std::vector<Cube> spare_;  // recycled cubes to read the next frames into
+    CubeRecycler recycler_;  // cubes handed back, read the next frames into
     std::shared_ptr<Clock> clock_;
     double passMs_ = 0;  // Recorded: length of one pass
     int idStride_ = 1;   // largest id + 1

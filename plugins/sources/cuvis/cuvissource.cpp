@@ -5,8 +5,10 @@
 #include <mutex>
 #include <string>
 
+#include "source/cuberecycler.h"
 #include "util/clock.h"
 #include "util/error.h"
+#include "util/timing.h"
 
 // The SDK header (or the tests' fake): macros, unscoped enumerators. Kept to this file.
 #include <cuvis.h>
@@ -89,7 +91,10 @@ CUVIS_PROCESSING_MODE sdkMode(CameraProcessing mode) {
 
 // Copies the measurement's cube out (raw stays valid only while the handle lives and is not reprocessed)
 // and reads its pose. Throws Error naming what is missing.
-void readMeasurement(CUVIS_MESU mesu, const SourceRequest& request, bool rawData, Frame& frame) {
+// The cube goes into a recycled buffer of the same shape when there is one.
+void readMeasurement(CUVIS_MESU mesu, const SourceRequest& request, bool rawData, CubeRecycler& recycler,
+                     Frame& frame) {
+    const Stopwatch watch;
     CUVIS_IMBUFFER buffer{};
     check(cuvis_measurement_get_data_image(mesu, CUVIS_MESU_CUBE_KEY, &buffer), "reading the cube");
     // `length` is ambiguous in the header: size the copy ourselves.
@@ -100,22 +105,21 @@ void readMeasurement(CUVIS_MESU mesu, const SourceRequest& request, bool rawData
     switch (buffer.format) {
         case imbuffer_format_uint16:
             if (rawData) {
-                frame.cube =
-                    Cube(h, w, c, request.depth == CubeDepth::Bits8 ? SampleType::UInt8 : SampleType::UInt16,
-                         false);
+                frame.cube = recycler.take(
+                    h, w, c, request.depth == CubeDepth::Bits8 ? SampleType::UInt8 : SampleType::UInt16);
                 convertRaw12(reinterpret_cast<const std::uint16_t*>(buffer.raw), count, request.depth,
                              frame.cube);
             } else {
-                frame.cube = Cube(h, w, c, SampleType::UInt16, false);
+                frame.cube = recycler.take(h, w, c, SampleType::UInt16);
                 std::memcpy(frame.cube.bytes(), buffer.raw, count * 2);
             }
             break;
         case imbuffer_format_uint8:
-            frame.cube = Cube(h, w, c, SampleType::UInt8, false);
+            frame.cube = recycler.take(h, w, c, SampleType::UInt8);
             std::memcpy(frame.cube.bytes(), buffer.raw, count);
             break;
         case imbuffer_format_float:
-            frame.cube = Cube(h, w, c, SampleType::Float32, false);
+            frame.cube = recycler.take(h, w, c, SampleType::Float32);
             std::memcpy(frame.cube.bytes(), buffer.raw, count * 4);
             break;
         default:
@@ -144,6 +148,7 @@ void readMeasurement(CUVIS_MESU mesu, const SourceRequest& request, bool rawData
     frame.pose.fovDeg = request.fovDeg.value_or(kDefaultFovDeg);
     frame.timeUtcMs = static_cast<std::int64_t>(meta.capture_time != 0 ? meta.capture_time : gps.time);
     frame.id = static_cast<int>(meta.measurement_frame_id);
+    frame.readMs = watch.elapsedMs();
 }
 
 FlightCamera cameraFor(const Frame& first, const SourceRequest& request) {
@@ -203,6 +208,7 @@ class SessionSource : public FrameSource {
         restartClock();
     }
     std::int64_t lostFrames() const override { return lost_; }
+    void recycle(Cube&& cube) override { recycler_.give(std::move(cube)); }
     NextStatus next(int, Frame& frame) override {
         while (running_) {
             if (index_ >= count_) {
@@ -249,7 +255,7 @@ class SessionSource : public FrameSource {
                   "processing measurement " + std::to_string(index));
         }
         try {
-            readMeasurement(mesu.get(), request_, true, frame);
+            readMeasurement(mesu.get(), request_, true, recycler_, frame);
         } catch (const Error& e) {
             throw Error(request_.path.string() + " #" + std::to_string(index) + ": " + e.what());
         }
@@ -286,6 +292,7 @@ class SessionSource : public FrameSource {
     int pass_ = 0;
     long long delivered_ = 0;
     std::int64_t lost_ = 0;
+    CubeRecycler recycler_;  // processed frames' cubes, filled again
     std::optional<double> fpsHz_;
     bool running_ = false;
     double startMs_ = 0;
@@ -372,6 +379,9 @@ class CameraSource : public FrameSource {
     std::int64_t lostFrames() const override {
         return lost_;
     }
+    void recycle(Cube&& cube) override {
+        recycler_.give(std::move(cube));
+    }
     NextStatus next(int timeoutMs, Frame& frame) override {
         if (!running_) return NextStatus::End;
         const int waitMs = std::max(1, std::min(timeoutMs, request_.camera.captureTimeoutMs));
@@ -383,7 +393,8 @@ class CameraSource : public FrameSource {
             return NextStatus::Timeout;
         check(status, "capturing a frame");
         check(cuvis_proc_cont_apply(proc_.get(), mesu.get()), "processing a frame");
-        readMeasurement(mesu.get(), request_, request_.camera.processing == CameraProcessing::Raw, frame);
+        readMeasurement(mesu.get(), request_, request_.camera.processing == CameraProcessing::Raw, recycler_,
+                        frame);
         // Measurement ids count up; a jump means the camera's queue lost frames.
         if (lastId_ && frame.id > *lastId_ + 1) lost_ += frame.id - *lastId_ - 1;
         lastId_ = frame.id;
@@ -440,6 +451,7 @@ class CameraSource : public FrameSource {
     bool running_ = false;
     std::optional<int> lastId_;
     std::int64_t lost_ = 0;
+    CubeRecycler recycler_;  // processed frames' cubes, filled again
 };
 
 }  // namespace
