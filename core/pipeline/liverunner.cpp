@@ -10,10 +10,13 @@
 #include "util/clock.h"
 #include "util/dropoldestqueue.h"
 #include "util/error.h"
+#include "util/memorytuning.h"
 
 namespace spectramap {
 
 namespace {
+
+constexpr std::size_t kFrameArrayBytesPerPixel = 40;
 
 struct Arrival {
     Frame frame;
@@ -78,6 +81,10 @@ LiveResult LiveRunner::run() {
     result.thresholdUsed = m.processor->thresholdUsed();
     result.sourceDescription = m.source.description();
     const FlightCamera camera = m.source.camera();
+
+    // This thread's heap holds every frame's arrays (labels, scores, region images: about 40 bytes per
+    // pixel); mapping it now keeps the first frame from paying the fresh pages.
+    prefaultHeap(static_cast<std::size_t>(camera.widthPx) * camera.heightPx * kFrameArrayBytesPerPixel);
 
     // The reader: owns the source for the whole run, so a source is only ever used from one thread.
     std::thread reader([&] {
