@@ -21,6 +21,11 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(SPECTRAMAP_PLUGIN_BUILD_DIR ${CMAKE_BINARY_DIR}/lib/spectramap/plugins)
 set(SPECTRAMAP_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/spectramap/plugins)
+# libspectramap_core.so is private to the package: installed programs find it through their RPATH, plugins
+# through theirs (spectramap_plugin_rpath), wherever the prefix is.
+set(SPECTRAMAP_CORE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/spectramap)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${SPECTRAMAP_CORE_INSTALL_DIR}")
+set(SPECTRAMAP_PLUGIN_INSTALL_RPATH "$ORIGIN/..")
 
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core)

@@ -1,7 +1,11 @@
 # spectramap_core: every algorithm and file format, headless (QtCore at most, never QtGui/QtWidgets).
 file(GLOB_RECURSE SPECTRAMAP_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
-add_library(spectramap_core STATIC ${SPECTRAMAP_CORE_SOURCES})
+# Shared, so the programs and every plugin they load use one copy of core's process-wide state (the frame
+# buffer pool above all: with a static core each plugin kept its own, and buffers freed in the program never
+# reached the source plugin that reads frames).
+add_library(spectramap_core SHARED ${SPECTRAMAP_CORE_SOURCES})
+install(TARGETS spectramap_core LIBRARY DESTINATION ${SPECTRAMAP_CORE_INSTALL_DIR})
 target_include_directories(spectramap_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(spectramap_core
     # GDAL is public: the semantic map's features are OGR geometries.

@@ -35,7 +35,8 @@ bool parseNumberOption(const QCommandLineParser& parser, const QString& name, do
     bool ok = false;
     out = parser.value(name).toDouble(&ok);
     if (!ok)
-        printError("--" + name.toStdString() + " wants a number, not '" + parser.value(name).toStdString() + "'");
+        printError("--" + name.toStdString() + " wants a number, not '" + parser.value(name).toStdString() +
+                   "'");
     return ok;
 }
 

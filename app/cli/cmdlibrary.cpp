@@ -123,13 +123,7 @@ int importFiles(const QStringList& arguments) {
         ImportOptions options;
         options.instanceLabel = parser.value("label").toStdString();
         const SpectralLibrary imported = importLibrary(file.toStdString(), options);
-        for (SpectralClass cls : imported.classes()) {
-            cls.id = 0;
-            std::string name = cls.name;
-            for (int n = 2; merged.findByName(name); ++n) name = cls.name + " (" + std::to_string(n) + ")";
-            cls.name = name;
-            merged.addClass(std::move(cls));
-        }
+        mergeClasses(merged, imported);
     }
     saveLibraryJson(merged, parser.value("out").toStdString());
     std::printf("wrote %s: %zu classes\n", parser.value("out").toLocal8Bit().constData(), merged.size());

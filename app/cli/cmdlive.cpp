@@ -207,16 +207,7 @@ int runLive(const QStringList& arguments) {
     options.queueCapacity = static_cast<std::size_t>(queue);
 
     const PluginRegistry registry;
-    const std::string classifierId = PluginRegistry::classifierIdFor(process.measure);
-    const ThresholdInfo& thresholdInfo = registry.classifierThreshold(classifierId);
-    if (parser.isSet("threshold")) {
-        double value = 0;
-        if (!parseThreshold(parser.value("threshold"), thresholdInfo.unit, value)) {
-            printError("--threshold wants a non-negative number in " + thresholdInfo.unit);
-            return kExitUsage;
-        }
-        process.threshold = value;
-    }
+    if (!readPipelineThreshold(parser, registry, process)) return kExitUsage;
 
     std::filesystem::path libraryPath = parser.value("library").toStdString();
     if (libraryPath.empty()) {
@@ -256,8 +247,8 @@ int runLive(const QStringList& arguments) {
     std::signal(SIGTERM, previousTerm);
     activeRunner.store(nullptr);
 
-    for (const std::string& error : result.errors)
-        if (json) std::fprintf(stderr, "error: %s\n", error.c_str());
+    if (json)  // the text report named them as they happened
+        for (const std::string& error : result.errors) std::fprintf(stderr, "error: %s\n", error.c_str());
     if (!result.map) {
         printError("no frame was processed (" + std::to_string(result.stats.received) +
                    " received): there is no map to write");

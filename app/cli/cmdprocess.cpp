@@ -56,16 +56,9 @@ int runProcess(const QStringList& arguments) {
     }
 
     const PluginRegistry registry;
-    const std::string pluginId = PluginRegistry::classifierIdFor(options.measure);
-    const ThresholdInfo& thresholdInfo = registry.classifierThreshold(pluginId);
-    if (parser.isSet("threshold")) {
-        double value = 0;
-        if (!parseThreshold(parser.value("threshold"), thresholdInfo.unit, value)) {
-            printError("--threshold wants a non-negative number in " + thresholdInfo.unit);
-            return kExitUsage;
-        }
-        options.threshold = value;
-    }
+    if (!readPipelineThreshold(parser, registry, options)) return kExitUsage;
+    const ThresholdInfo& thresholdInfo =
+        registry.classifierThreshold(PluginRegistry::classifierIdFor(options.measure));
 
     const Flight flight = loadFlight(parser.value("flight").toStdString());
     std::filesystem::path libraryPath = parser.value("library").toStdString();

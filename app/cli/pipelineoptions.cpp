@@ -2,6 +2,7 @@
 
 #include "classify/spectralclassifier.h"
 #include "cliparser.h"
+#include "plugin/pluginregistry.h"
 
 namespace spectramap::cli {
 
@@ -53,6 +54,20 @@ bool readPipelineOptions(const QCommandLineParser& parser, ProcessOptions& optio
     }
     options.headingReference = north == "grid" ? HeadingReference::GridNorth : HeadingReference::TrueNorth;
     options.threads = parser.value("threads").toInt();
+    return true;
+}
+
+bool readPipelineThreshold(const QCommandLineParser& parser, const PluginRegistry& registry,
+                           ProcessOptions& options) {
+    if (!parser.isSet("threshold")) return true;
+    const std::string& unit =
+        registry.classifierThreshold(PluginRegistry::classifierIdFor(options.measure)).unit;
+    double value = 0;
+    if (!parseThreshold(parser.value("threshold"), unit, value)) {
+        printError("--threshold wants a non-negative number in " + unit);
+        return false;
+    }
+    options.threshold = value;
     return true;
 }
 

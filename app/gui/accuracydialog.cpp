@@ -14,19 +14,21 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QSaveFile>
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <cmath>
+#include <string_view>
 
 #include "classificationpanel.h"
 #include "confusionheatmap.h"
 #include "evaluate/accuracycsv.h"
 #include "plugin/pluginregistry.h"
 #include "sweepplot.h"
+#include "util/atomicfile.h"
+#include "util/error.h"
 #include "util/feedback.h"
 
 namespace spectramap::gui {
@@ -334,8 +336,7 @@ void AccuracyDialog::onDone() {
     plot_->setSweep(outcome_->sweep, info_);
     plot_->setMarker(info_.toDisplay(figuresThreshold_));
     showFigures();
-    QString text = tr("Evaluated %n labelled pixel(s).", nullptr,
-                      static_cast<int>(outcome_->matrixAt(figuresThreshold_).total()));
+    QString text = tr("Evaluated %n labelled pixel(s).", nullptr, static_cast<int>(shownMatrix_->total()));
     if (!outcome_->unmatchedTruth.empty()) {
         QStringList names;
         for (const std::string& name : outcome_->unmatchedTruth) names << QString::fromStdString(name);
@@ -359,7 +360,8 @@ void AccuracyDialog::chooseDisplayThreshold(double displayValue) {
 }
 
 void AccuracyDialog::showFigures() {
-    const ConfusionMatrix m = outcome_->matrixAt(figuresThreshold_);
+    shownMatrix_ = outcome_->matrixAt(figuresThreshold_);
+    const ConfusionMatrix& m = *shownMatrix_;
     heatMap_->setMatrix(m);
     oaLabel_->setText(figure(m.overallAccuracy()));
     kappaLabel_->setText(figure(m.kappa()));
@@ -403,8 +405,8 @@ void AccuracyDialog::showError(const QString& message) {
 }
 
 QString AccuracyDialog::figuresCsv() const {
-    if (!outcome_) return {};
-    const ConfusionMatrix m = outcome_->matrixAt(figuresThreshold_);
+    if (!outcome_ || !shownMatrix_) return {};
+    const ConfusionMatrix& m = *shownMatrix_;
     const std::string references =
         referencesCombo_->currentData().toInt() == static_cast<int>(AccuracyReferences::ClassMeans)
             ? "class means from the truth"
@@ -419,12 +421,16 @@ QString AccuracyDialog::figuresCsv() const {
 }
 
 bool AccuracyDialog::exportCsv(const QString& path) {
-    QSaveFile file(path);
     const QByteArray data = figuresCsv().toUtf8();
-    if (data.isEmpty() || !file.open(QIODevice::WriteOnly) || file.write(data) != data.size() ||
-        !file.commit()) {
-        showError(data.isEmpty() ? tr("Nothing to export yet: evaluate first.")
-                                 : tr("Cannot write %1: %2").arg(path, file.errorString()));
+    if (data.isEmpty()) {
+        showError(tr("Nothing to export yet: evaluate first."));
+        return false;
+    }
+    try {
+        writeFileAtomically(path.toStdString(),
+                            std::string_view(data.constData(), static_cast<std::size_t>(data.size())));
+    } catch (const Error& e) {
+        showError(tr("Cannot write the figures: %1").arg(QString::fromStdString(e.what())));
         return false;
     }
     message_->setStyleSheet({});

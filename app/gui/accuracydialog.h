@@ -122,6 +122,7 @@ class AccuracyDialog : public QDialog {
     std::unique_ptr<QFutureWatcher<AccuracyOutcome>> watcher_;
     std::shared_ptr<Feedback> feedback_;  // of the running job; null when idle
     std::optional<AccuracyOutcome> outcome_;
+    std::optional<ConfusionMatrix> shownMatrix_;  // at figuresThreshold_, set by showFigures
     bool dialogsEnabled_ = true;
     QString lastError_;
 };

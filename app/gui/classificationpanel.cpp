@@ -4,7 +4,6 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
-#include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
@@ -19,6 +18,7 @@
 #include <map>
 
 #include "classthresholdtable.h"
+#include "labeloverlay.h"
 #include "plugin/pluginregistry.h"
 
 namespace spectramap::gui {
@@ -302,7 +302,7 @@ void ClassificationPanel::setLegend(const SpectralLibrary& library, const Classi
     auto* unknown = new QListWidgetItem(swatch(Qt::black), tr("Unknown") + share(0), legend_);
     unknown->setData(Qt::UserRole, 0);
     for (const SpectralClass& cls : library.classes()) {
-        auto* item = new QListWidgetItem(swatch(QColor(cls.colour.r, cls.colour.g, cls.colour.b)),
+        auto* item = new QListWidgetItem(swatch(toQColor(cls.colour)),
                                          QString::fromStdString(cls.name) + share(cls.id), legend_);
         item->setData(Qt::UserRole, cls.id);
         item->setToolTip(QString::fromStdString(cls.instanceLabel));

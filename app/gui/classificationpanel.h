@@ -20,7 +20,6 @@ class QLabel;
 class QListWidget;
 class QSlider;
 class QTimer;
-class QGroupBox;
 
 namespace spectramap {
 class PluginRegistry;

@@ -56,14 +56,6 @@ void ConfusionHeatMap::setMatrix(const ConfusionMatrix& matrix) {
     update();
 }
 
-void ConfusionHeatMap::clear() {
-    rowNames_.clear();
-    columnNames_.clear();
-    counts_.clear();
-    rowTotals_.clear();
-    update();
-}
-
 double ConfusionHeatMap::rowShare(int row, int column) const {
     return rowTotals_[row] ? static_cast<double>(count(row, column)) / rowTotals_[row] : 0.0;
 }

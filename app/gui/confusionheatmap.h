@@ -21,7 +21,6 @@ class ConfusionHeatMap : public QWidget {
     explicit ConfusionHeatMap(QWidget* parent = nullptr);
 
     void setMatrix(const ConfusionMatrix& matrix);
-    void clear();
 
     int rowCount() const { return rowNames_.size(); }
     int columnCount() const { return columnNames_.size(); }  // the classes, then "unknown"

@@ -70,10 +70,6 @@ void ExportDialog::setFormat(MapExportFormat format) {
     format_->setCurrentIndex(format_->findData(static_cast<int>(format)));
 }
 
-void ExportDialog::setPath(const QString& path) {
-    path_->setText(path);
-}
-
 void ExportDialog::formatChanged() {
     const MapExportFormatInfo& info = mapExportFormatInfo(choice().format);
     cell_->setEnabled(info.format == MapExportFormat::ClassMosaic);

@@ -26,7 +26,6 @@ class ExportDialog : public QDialog {
     ExportDialog(const QString& directory, const QString& baseName, QWidget* parent = nullptr);
     ExportChoice choice() const;
     void setFormat(MapExportFormat format);
-    void setPath(const QString& path);
 
     QComboBox* formatCombo() const { return format_; }
     QLineEdit* pathEdit() const { return path_; }

@@ -55,10 +55,6 @@ bool ImageView::approximatedPolygonsVisible() const {
     return approxItem_->isVisible();
 }
 
-int ImageView::approximatedPolygonElementCount() const {
-    return approxItem_->path().elementCount();
-}
-
 void ImageView::setOverlay(const QImage& overlay) {
     overlay_ = overlay;
     overlayItem_->setPixmap(overlay.isNull() ? QPixmap() : QPixmap::fromImage(overlay));

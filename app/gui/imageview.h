@@ -24,12 +24,11 @@ class ImageView : public QGraphicsView {
     double overlayOpacity() const;
     bool edgesVisible() const;
     // Region outlines in pixel-corner coordinates (pixel (x, y) covers [x, x+1] x [y, y+1]): exact ones thin
-    // and white, approximated ones yellow with their vertices marked.
+    // and white, approximated ones yellow and a little wider.
     void setPolygons(const QPainterPath& exact, const QPainterPath& approximated);
     void setPolygonsVisible(bool exact, bool approximated);
     bool exactPolygonsVisible() const;
     bool approximatedPolygonsVisible() const;
-    int approximatedPolygonElementCount() const;
     void zoomToFit();
     double zoomFactor() const;
 

@@ -6,8 +6,7 @@ namespace spectramap::gui {
 
 std::map<int, QColor> LabelOverlay::classColours(const SpectralLibrary& library) {
     std::map<int, QColor> colours;
-    for (const SpectralClass& cls : library.classes())
-        colours[cls.id] = QColor(cls.colour.r, cls.colour.g, cls.colour.b);
+    for (const SpectralClass& cls : library.classes()) colours[cls.id] = toQColor(cls.colour);
     return colours;
 }
 

@@ -17,6 +17,10 @@ namespace spectramap::gui {
 inline QColor toQColor(Rgb8 c) {
     return QColor(c.r, c.g, c.b);
 }
+inline Rgb8 toRgb8(const QColor& c) {
+    return Rgb8{static_cast<std::uint8_t>(c.red()), static_cast<std::uint8_t>(c.green()),
+                static_cast<std::uint8_t>(c.blue())};
+}
 
 class LabelOverlay {
   public:

@@ -3,6 +3,7 @@
 #include <QUndoCommand>
 #include <QUndoStack>
 
+#include "spectral/import/libraryimport.h"
 #include "util/error.h"
 
 namespace spectramap::gui {
@@ -117,16 +118,7 @@ void LibraryDocument::removeClass(int classId) {
 
 int LibraryDocument::addImported(const SpectralLibrary& imported, const QString& fileName) {
     SpectralLibrary after = library_;
-    int added = 0;
-    for (const SpectralClass& cls : imported.classes()) {
-        SpectralClass copy = cls;
-        copy.id = 0;  // next free id here
-        std::string name = copy.name;
-        for (int n = 2; after.findByName(name); ++n) name = copy.name + " (" + std::to_string(n) + ")";
-        copy.name = name;
-        after.addClass(std::move(copy));
-        ++added;
-    }
+    const int added = mergeClasses(after, imported);
     if (added > 0) push(std::move(after), tr("Import %n class(es) from %1", nullptr, added).arg(fileName));
     return added;
 }

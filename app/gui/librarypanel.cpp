@@ -8,6 +8,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include "labeloverlay.h"
 #include "librarydocument.h"
 
 namespace spectramap::gui {
@@ -18,7 +19,7 @@ QIcon swatch(Rgb8 colour) {
     pixmap.fill(Qt::transparent);
     QPainter painter(&pixmap);
     painter.setPen(QColor(60, 60, 60));
-    painter.setBrush(QColor(colour.r, colour.g, colour.b));
+    painter.setBrush(toQColor(colour));
     painter.drawRect(1, 1, 13, 13);
     return QIcon(pixmap);
 }
@@ -122,12 +123,10 @@ void LibraryPanel::updateButtons() {
 void LibraryPanel::recolourSelected() {
     const SpectralClass* cls = document_->library().findById(selectedClassId());
     if (!cls) return;
-    const QColor chosen = QColorDialog::getColor(QColor(cls->colour.r, cls->colour.g, cls->colour.b), this,
+    const QColor chosen = QColorDialog::getColor(toQColor(cls->colour), this,
                                                  tr("Colour of %1").arg(QString::fromStdString(cls->name)));
     if (!chosen.isValid()) return;
-    document_->recolour(
-        cls->id, Rgb8{static_cast<std::uint8_t>(chosen.red()), static_cast<std::uint8_t>(chosen.green()),
-                      static_cast<std::uint8_t>(chosen.blue())});
+    document_->recolour(cls->id, toRgb8(chosen));
 }
 
 void LibraryPanel::editLabelOfSelected() {

@@ -3,8 +3,6 @@
 #include <QtConcurrent>
 
 #include <cstring>
-#include <memory>
-#include <vector>
 
 #include "cube/falsergb.h"
 #include "labeloverlay.h"
@@ -18,24 +16,6 @@ LiveJob::LiveJob(std::shared_ptr<const PluginRegistry> registry, QObject* parent
     qRegisterMetaType<std::shared_ptr<const Cube>>("std::shared_ptr<const spectramap::Cube>");
     connect(&watcher_, &QFutureWatcher<Outcome>::finished, this, &LiveJob::onDone);
 }
-
-namespace {
-
-constexpr std::size_t kShownCubesTracked = 3;  // the window holds one, a queued signal or two may hold more
-
-// Moves one shown cube nothing else holds any more into `slot` (which the runner hands to the source), and
-// forgets the oldest beyond what the window can still be holding.
-void handBackReleasedCube(std::vector<std::shared_ptr<Cube>>& shown, Cube& slot) {
-    for (auto it = shown.begin(); it != shown.end(); ++it) {
-        if (it->use_count() != 1) continue;
-        slot = std::move(**it);
-        shown.erase(it);
-        break;
-    }
-    while (shown.size() >= kShownCubesTracked) shown.erase(shown.begin());
-}
-
-}  // namespace
 
 LiveJob::~LiveJob() {
     stop();
@@ -56,17 +36,14 @@ bool LiveJob::start(LiveJobRequest request) {
             std::unique_ptr<FrameSource> source = registry->openSource(request.sourceId, request.source);
             LiveRunner runner(*source, request.library, *registry, request.options);
             const FalseRgbOptions rgbOptions = request.rgb;
-            // Cubes shown so far that the window may still hold. Once it lets one go, its buffer goes back
-            // to the source to read a later frame into: a fresh frame-sized buffer costs seconds on some
-            // virtual machines, and a run would otherwise need one per frame shown.
-            std::vector<std::shared_ptr<Cube>> shownBefore;
-            runner.setFrameCallback([this, rgbOptions, &shownBefore](const LiveFrameEvent& e) {
-                emit frameDone(MapScene::fromMap(e.map), e.stats.received, e.stats.processed, e.stats.dropped,
-                               e.latencyMs);
-                if (e.queued > 0 || !e.cube || !e.labels || e.labels->empty()) return;  // catch up first
-                auto cube = std::make_shared<Cube>(std::move(*e.cube));
-                handBackReleasedCube(shownBefore, *e.cube);
-                shownBefore.push_back(cube);
+            // A shown cube's buffer returns to the shared cube buffer pool once the window lets it go, and
+            // the source reads a later frame into it.
+            runner.setFrameCallback([this, rgbOptions](const LiveFrameEvent& e) {
+                emit frameDone(e.stats.received, e.stats.processed, e.stats.dropped, e.latencyMs);
+                if (e.queued > 0) return;  // catch up first
+                emit mapGrown(MapScene::fromMap(e.map));
+                if (!e.cube || !e.labels || e.labels->empty()) return;
+                auto cube = std::make_shared<const Cube>(std::move(*e.cube));
                 std::map<int, QColor> colours;
                 {
                     std::lock_guard<std::mutex> lock(runnerMutex_);

@@ -45,8 +45,11 @@ class LiveJob : public QObject {
     const LiveStats& lastStats() const { return lastStats_; }
 
   signals:
-    void frameDone(const spectramap::gui::MapScene& scene, qint64 received, qint64 processed, qint64 dropped,
-                   double latencyMs);
+    // After every frame: the run's counters.
+    void frameDone(qint64 received, qint64 processed, qint64 dropped, double latencyMs);
+    // The map so far as a scene for the canvas (skipped while frames are waiting: building it takes the
+    // pipeline's thread, and the canvas only needs the newest).
+    void mapGrown(const spectramap::gui::MapScene& scene);
     // The frame just mapped, for the frame view (skipped while frames are waiting, to keep up).
     void frameShown(std::shared_ptr<const spectramap::Cube> cube, const QImage& rgb, const QImage& overlay,
                     int frameId);

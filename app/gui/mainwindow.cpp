@@ -113,23 +113,25 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
         }
     });
     connect(flightJob_, &FlightJob::frameDone, this, [this](int index, int total, const MapScene& scene) {
-        if (!flightJob_->isRunning()) return;  // arrived after the run's end: the final map is shown already
+        if (!flightJob_->isRunning()) return;  // arrived after the run's end: processingDone shows the map
         mapCanvas_->setScene(scene);
+        framesShown_ = static_cast<std::size_t>(index) + 1;
         if (progressDialog_) progressDialog_->setValue(index + 1);
         statusBar()->showMessage(tr("Processed %1 of %2 frames").arg(index + 1).arg(total));
     });
     connect(flightJob_, &FlightJob::finished, this, &MainWindow::processingDone);
-    connect(
-        liveJob_, &LiveJob::frameDone, this,
-        [this](const MapScene& scene, qint64 received, qint64 processed, qint64 dropped, double latencyMs) {
-            if (!liveJob_->isRunning()) return;
-            mapCanvas_->setScene(scene);
-            statusBar()->showMessage(tr("Live: %1 received, %2 processed, %3 dropped; last latency %4 ms")
-                                         .arg(received)
-                                         .arg(processed)
-                                         .arg(dropped)
-                                         .arg(latencyMs, 0, 'f', 0));
-        });
+    connect(liveJob_, &LiveJob::mapGrown, this, [this](const MapScene& scene) {
+        if (liveJob_->isRunning()) mapCanvas_->setScene(scene);
+    });
+    connect(liveJob_, &LiveJob::frameDone, this,
+            [this](qint64 received, qint64 processed, qint64 dropped, double latencyMs) {
+                if (!liveJob_->isRunning()) return;
+                statusBar()->showMessage(tr("Live: %1 received, %2 processed, %3 dropped; last latency %4 ms")
+                                             .arg(received)
+                                             .arg(processed)
+                                             .arg(dropped)
+                                             .arg(latencyMs, 0, 'f', 0));
+            });
     connect(liveJob_, &LiveJob::finished, this, &MainWindow::liveDone);
     connect(liveJob_, &LiveJob::frameShown, this,
             [this](std::shared_ptr<const Cube> cube, const QImage& rgb, const QImage& overlay, int frameId) {
@@ -762,8 +764,7 @@ bool MainWindow::addClassFromPickedPixel(const NewClassInfo& info) {
     cls.name = info.name.trimmed().toStdString();
     const QColor colour =
         info.colour.isValid() ? info.colour : toQColor(paletteColour(int(library().size())));
-    cls.colour = Rgb8{static_cast<std::uint8_t>(colour.red()), static_cast<std::uint8_t>(colour.green()),
-                      static_cast<std::uint8_t>(colour.blue())};
+    cls.colour = toRgb8(colour);
     cls.instanceLabel = info.instanceLabel.trimmed().toStdString();
     cls.spectra.push_back(std::move(spectrum));
     const QString name = QString::fromStdString(cls.name);
@@ -842,6 +843,7 @@ bool MainWindow::processFlight() {
     request.flight = *flight_;
     request.library = library();
     mapCanvas_->clear();
+    framesShown_ = 0;
     featureTable_->setRowCount(0);
     centralTabs_->setCurrentWidget(mapCanvas_);
     delete progressDialog_;
@@ -971,7 +973,10 @@ void MainWindow::processingDone(bool canceled, const QString& error) {
     if (!error.isEmpty()) {
         reportError(tr("Processing failed"), error);
     } else if (result) {
-        mapCanvas_->setScene(MapScene::fromMap(result->map));
+        // processFlight reports the map after every frame it keeps, so the last frameDone scene is the final
+        // map; rebuild it here only when that scene was not shown (no frame done before a cancel, or a late
+        // signal dropped).
+        if (framesShown_ != result->frames.size()) mapCanvas_->setScene(MapScene::fromMap(result->map));
         QString message =
             canceled ? tr("Canceled after %n frame(s)", nullptr, static_cast<int>(result->frames.size()))
                      : tr("Processed %n frame(s)", nullptr, static_cast<int>(result->frames.size()));

@@ -196,6 +196,7 @@ class MainWindow : public QMainWindow {
     QString cubePath_;
     QString cubeTitle_;
     int frameId_ = -1;
+    std::size_t framesShown_ = 0;  // frames of the running flight whose map scene the canvas shows
     std::optional<QPoint> picked_;
     std::optional<ClassificationOutcome> classification_;
     std::optional<Flight> flight_;

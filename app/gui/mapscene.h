@@ -33,7 +33,6 @@ struct MapSceneFeature {
 struct MapSceneFootprint {
     int frameId = 0;
     QPolygonF polygon;
-    double gsdM = 0;
 };
 
 struct MapSceneClass {

@@ -2,8 +2,8 @@
 
 #include <QCoreApplication>
 #include <QDir>
+#include <QFile>
 #include <QJsonDocument>
-#include <QSaveFile>
 #include <QStandardPaths>
 #include <QTimer>
 
@@ -13,6 +13,7 @@
 #include "export/mapexport.h"
 #include "map/semanticmap.h"
 #include "spectral/libraryjson.h"
+#include "util/atomicfile.h"
 
 namespace spectramap::gui {
 
@@ -30,8 +31,9 @@ bool processIsRunning(qint64 pid) {
 
 SessionAutosave::SessionAutosave(const QString& root, std::function<SessionSnapshot()> snapshot,
                                  QObject* parent)
-    : QObject(parent), root_(root), snapshot_(std::move(snapshot)) {
-    folder_ = QDir(root_).filePath(QString::number(QCoreApplication::applicationPid()));
+    : QObject(parent),
+      folder_(QDir(root).filePath(QString::number(QCoreApplication::applicationPid()))),
+      snapshot_(std::move(snapshot)) {
     timer_ = new QTimer(this);
     timer_->setInterval(defaultIntervalMs());
     connect(timer_, &QTimer::timeout, this, [this] {
@@ -54,10 +56,6 @@ int SessionAutosave::defaultIntervalMs() {
     return ok && ms > 0 ? ms : kDefaultIntervalMs;
 }
 
-void SessionAutosave::setIntervalMs(int ms) {
-    timer_->setInterval(ms);
-}
-
 void SessionAutosave::markDirty(bool mapChanged) {
     dirty_ = true;
     mapDirty_ = mapDirty_ || mapChanged;
@@ -77,19 +75,16 @@ bool SessionAutosave::saveNow() {
         session["saved_utc"] = QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs);
         session["pid"] = QCoreApplication::applicationPid();
         session["has_map"] = snapshot.map != nullptr;
-        QSaveFile file(dir.filePath(kSessionFile));  // last, so it never points at files not yet written
-        if (!file.open(QIODevice::WriteOnly) || file.write(QJsonDocument(session).toJson()) < 0 ||
-            !file.commit())
-            throw std::runtime_error(dir.filePath(kSessionFile).toStdString() + ": " +
-                                     file.errorString().toStdString());
+        const QByteArray json = QJsonDocument(session).toJson();
+        // Last, so it never points at files not yet written.
+        writeFileAtomically(dir.filePath(kSessionFile).toStdString(),
+                            std::string_view(json.constData(), static_cast<std::size_t>(json.size())));
     } catch (const std::exception& e) {
         lastError_ = QString::fromStdString(e.what());
         return false;
     }
     dirty_ = false;
     mapDirty_ = false;
-    ++saveCount_;
-    emit saved();
     return true;
 }
 

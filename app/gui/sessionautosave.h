@@ -51,14 +51,12 @@ class SessionAutosave : public QObject {
     // SPECTRAMAP_AUTOSAVE_INTERVAL_MS, else 30 s.
     static int defaultIntervalMs();
 
-    void setIntervalMs(int ms);
     QString folder() const { return folder_; }
     // Something changed: saved at the next tick. mapChanged: the map must be written again too.
     void markDirty(bool mapChanged = false);
     // Saves now; false (with the reason in lastError) when a write failed. The previous files stay then.
     bool saveNow();
     QString lastError() const { return lastError_; }
-    int saveCount() const { return saveCount_; }
 
     // The newest session left by a process that is not running any more (never this process's own).
     static std::optional<RecoverableSession> findRecoverable(const QString& root);
@@ -67,17 +65,12 @@ class SessionAutosave : public QObject {
     // The clean end: this process's folder goes.
     void removeOwnFolder();
 
-  signals:
-    void saved();
-
   private:
-    QString root_;
     QString folder_;
     std::function<SessionSnapshot()> snapshot_;
     QTimer* timer_ = nullptr;
     bool dirty_ = false;
     bool mapDirty_ = false;
-    int saveCount_ = 0;
     QString lastError_;
 };
 

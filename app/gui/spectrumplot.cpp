@@ -23,6 +23,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string_view>
+
+#include "util/atomicfile.h"
+#include "util/error.h"
 
 namespace spectramap::gui {
 
@@ -295,13 +299,13 @@ bool SpectrumPlot::exportCsv(const QString& path, QString* error) const {
 namespace {
 // Written whole or not at all: an existing file is replaced only by a complete one.
 bool saveAtomically(const QString& path, const QByteArray& bytes) {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly)) return false;
-    if (file.write(bytes) != bytes.size()) {
-        file.cancelWriting();
+    try {
+        writeFileAtomically(path.toStdString(),
+                            std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
+        return true;
+    } catch (const Error&) {
         return false;
     }
-    return file.commit();
 }
 }  // namespace
 

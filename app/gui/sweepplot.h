@@ -22,7 +22,6 @@ class SweepPlot : public QChartView {
     // Rows in the natural unit; shown in `info`'s display unit.
     void setSweep(const std::vector<SweepRow>& rows, const ThresholdInfo& info);
     void setMarker(double displayThreshold);
-    double marker() const { return marker_; }
 
     QLineSeries* overallAccuracySeries() const { return oa_; }
     QLineSeries* kappaSeries() const { return kappa_; }

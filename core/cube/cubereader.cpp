@@ -34,11 +34,6 @@ Cube readCube(const std::filesystem::path& path, const CubeReadOptions& options)
     return readCubeWithGdal(dataFileFor(path));
 }
 
-Cube readCube(const std::filesystem::path& path, Cube&& recycled, const CubeReadOptions& options) {
-    if (isMatFile(path)) return readCubeFromMat(path, options.matVariable);
-    return readCubeWithGdal(dataFileFor(path), &recycled);
-}
-
 CubeInfo readCubeInfo(const std::filesystem::path& path, const CubeReadOptions& options) {
     if (isMatFile(path)) return readCubeInfoFromMat(path, options.matVariable);
     return readCubeInfoWithGdal(dataFileFor(path));

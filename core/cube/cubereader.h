@@ -13,9 +13,6 @@ struct CubeReadOptions {
 };
 
 Cube readCube(const std::filesystem::path& path, const CubeReadOptions& options = {});
-// The same, reading into `recycled`'s buffer when it has the file's size and sample type (a frame after
-// frame loop hands back the last frame's cube: no fresh memory, no page faults); otherwise like readCube.
-Cube readCube(const std::filesystem::path& path, Cube&& recycled, const CubeReadOptions& options = {});
 
 // Reads only the header/metadata (dimensions in the returned cube's metadata fields, no samples): for `info`.
 struct CubeInfo {

@@ -284,17 +284,14 @@ void readRawInto(const fs::path& file, std::uintmax_t offset, std::byte* buffer,
 
 }  // namespace
 
-Cube readCubeWithGdal(const fs::path& path, Cube* recycled) {
+Cube readCubeWithGdal(const fs::path& path) {
     auto ds = gdal::openForReading(path);
     CubeInfo info = describe(*ds, path);
     const GDALDataType stored = ds->GetRasterBand(1)->GetRasterDataType();
     const TypeMapping mapping = mapType(stored, path);
-    const bool reuse = recycled && recycled->height() == info.height && recycled->width() == info.width &&
-                       recycled->bands() == info.bands && recycled->sampleType() == info.sampleType &&
-                       recycled->bytes() != nullptr;
-    Cube cube =
-        reuse ? std::move(*recycled) : Cube(info.height, info.width, info.bands, info.sampleType, false);
-    if (reuse) cube.metadata() = CubeMetadata{};
+    // The samples go into a pooled buffer when one of this size is free (cubebufferpool.h): a frame after
+    // frame loop reads into the last frame's memory.
+    Cube cube(info.height, info.width, info.bands, info.sampleType, false);
     if (const auto direct = directlyReadableEnvi(*ds, info, mapping.converted)) {
         readRawInto(direct->first, direct->second, cube.bytes(), cube.byteSize());
         cube.metadata() = std::move(info.metadata);

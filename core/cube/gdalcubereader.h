@@ -6,8 +6,7 @@
 
 namespace spectramap {
 
-// recycled: a cube whose buffer is reused when it has the file's size and type (moved from then).
-Cube readCubeWithGdal(const std::filesystem::path& path, Cube* recycled = nullptr);
+Cube readCubeWithGdal(const std::filesystem::path& path);
 CubeInfo readCubeInfoWithGdal(const std::filesystem::path& path);
 
 }  // namespace spectramap

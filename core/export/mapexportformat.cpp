@@ -24,12 +24,6 @@ const MapExportFormatInfo& mapExportFormatInfo(MapExportFormat format) {
     throw Error("unknown map export format");
 }
 
-std::optional<MapExportFormat> mapExportFormatFromId(const std::string& id) {
-    for (const MapExportFormatInfo& info : mapExportFormats())
-        if (info.id == id) return info.format;
-    return std::nullopt;
-}
-
 void exportMap(const SemanticMap& map, MapExportFormat format, const std::filesystem::path& path,
                const MapExportOptions& options) {
     if (path.empty()) throw Error("no output path for the " + mapExportFormatInfo(format).displayName);

@@ -1,5 +1,5 @@
 #pragma once
-// Every format the semantic map exports to, by name, for the CLI and the workstation's export dialog.
+// Every format the semantic map exports to, by name, for the workstation's export dialog.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -21,7 +21,6 @@ struct MapExportFormatInfo {
 
 const std::vector<MapExportFormatInfo>& mapExportFormats();
 const MapExportFormatInfo& mapExportFormatInfo(MapExportFormat format);
-std::optional<MapExportFormat> mapExportFormatFromId(const std::string& id);
 
 struct MapExportOptions {
     double mosaicCellM = 0.1;  // class mosaic cell size on the ground

@@ -35,8 +35,6 @@ struct ProcessOptions {
 };
 
 // Wall-clock milliseconds per stage, summed over frames (the paper's Table I).
-class Feedback;
-
 struct StageTimes {
     double readMs = 0;
     double classificationMs = 0;

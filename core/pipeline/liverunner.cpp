@@ -112,10 +112,9 @@ LiveResult LiveRunner::run() {
             if (status == NextStatus::Timeout) continue;
             arrival.arrivalMs = clock->nowMs();
             const double readMs = arrival.frame.readMs;
-            std::optional<Arrival> droppedFrame = m.queue.push(std::move(arrival));
-            const bool dropped = droppedFrame.has_value();
-            // Its buffer is read into next: a fresh frame buffer costs seconds on some virtual machines.
-            if (dropped) m.source.recycle(std::move(droppedFrame->frame.cube));
+            // A dropped frame's cube dies here and its buffer goes back to the shared pool, which the
+            // source's next read takes it from.
+            const bool dropped = m.queue.push(std::move(arrival)).has_value();
             std::lock_guard lock(m.mutex);
             m.stats.dropped += dropped ? 1 : 0;
             m.readMs += readMs;
@@ -188,16 +187,12 @@ LiveResult LiveRunner::run() {
         if (onFrame_)
             onFrame_(LiveFrameEvent{result.frames.back(), *result.map, snapshot, latencyMs, m.queue.size(),
                                     &frame.cube, &labels});
-        if (frame.cube.bytes() != nullptr)
-            m.source.recycle(std::move(frame.cube));  // the next read goes into it
     }
-    // Anything pushed after the consumer stopped looking (a stop between pop and close).
-    const std::size_t leftOver = m.queue.drain().size();
+    // pop() ends only once the reader has closed the queue and it is empty: nothing is left in it.
     reader.join();
 
     std::lock_guard lock(m.mutex);
     if (m.startError) std::rethrow_exception(m.startError);
-    m.stats.dropped += static_cast<std::int64_t>(leftOver);
     for (std::string& e : m.readErrors) result.errors.push_back(std::move(e));
     m.stats.latencyMsMedian = percentileMs(latencies, 50);
     m.stats.latencyMsP95 = percentileMs(latencies, 95);

@@ -63,12 +63,16 @@ FilteredRegionMap extractFilteredRegions(const std::uint16_t* labels, int width,
                                          double minAreaPx) {
     FilteredRegionMap out;
     Stopwatch watch;
-    std::vector<std::uint16_t> cleaned(
-        labels, labels + static_cast<std::size_t>(std::max(width, 0)) * std::max(height, 0));
-    const SpeckFilterResult specks = absorbEnclosedSpecks(cleaned.data(), width, height, minAreaPx);
+    if (width < 0 || height < 0) throw Error("label image with a negative size");
+    // The speck pass edits a copy of the labels, which then becomes the region map's own label image.
+    cv::Mat cleaned(height, width, CV_16UC1);
+    if (width > 0 && height > 0)
+        std::copy(labels, labels + static_cast<std::size_t>(width) * height, cleaned.ptr<std::uint16_t>());
+    const SpeckFilterResult specks =
+        absorbEnclosedSpecks(cleaned.ptr<std::uint16_t>(), width, height, minAreaPx);
     out.filterMs = watch.elapsedMs();
     watch.restart();
-    out.map = extractRegions(cleaned.data(), width, height);
+    out.map = extractRegionsOf(std::move(cleaned));
     out.extractMs = watch.elapsedMs();
     watch.restart();
     out.filter = minAreaPx > 1 ? filterSmallRegions(out.map, minAreaPx) : AreaFilterResult{};

@@ -120,12 +120,20 @@ int connectRuns(const std::uint16_t* data, int width, int height, std::vector<Pi
 
 RegionMap extractRegions(const std::uint16_t* labels, int width, int height) {
     if (width < 0 || height < 0) throw Error("label image with a negative size");
-    RegionMap map;
-    map.width = width;
-    map.height = height;
-    map.labels = cv::Mat(height, width, CV_16UC1);
+    cv::Mat copy(height, width, CV_16UC1);
     if (width > 0 && height > 0)
-        std::copy(labels, labels + static_cast<std::size_t>(width) * height, map.labels.ptr<std::uint16_t>());
+        std::copy(labels, labels + static_cast<std::size_t>(width) * height, copy.ptr<std::uint16_t>());
+    return extractRegionsOf(std::move(copy));
+}
+
+RegionMap extractRegionsOf(cv::Mat&& labels) {
+    if (labels.total() > 0 && (labels.type() != CV_16UC1 || !labels.isContinuous()))
+        throw Error("region extraction needs a continuous 16-bit single-channel label image");
+    RegionMap map;
+    map.width = labels.cols;
+    map.height = labels.rows;
+    const int width = map.width, height = map.height;
+    map.labels = std::move(labels);
     map.rowStart.assign(static_cast<std::size_t>(height) + 1, 0);
     if (width == 0 || height == 0) return map;
     const std::uint16_t* data = map.labels.ptr<std::uint16_t>();

@@ -89,6 +89,8 @@ int connectRuns(const std::uint16_t* labels, int width, int height, std::vector<
 RegionMap extractRegions(const cv::Mat& labels);
 RegionMap extractRegions(const std::uint16_t* labels, int width, int height);
 RegionMap extractRegions(const LabelRaster& raster);
+// The same on labels it takes over (continuous CV_16UC1): no copy, for a label image made for it.
+RegionMap extractRegionsOf(cv::Mat&& labels);
 
 // Recomputes region attributes (area, bounding box, class, parents) from runs, labels and graph.
 void refreshRegionInfo(RegionMap& map);

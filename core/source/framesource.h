@@ -57,9 +57,6 @@ class FrameSource {
     // Frames the source itself lost before they reached us (gaps in a recorded session, a camera's
     // overflowing queue), so far.
     virtual std::int64_t lostFrames() const { return 0; }
-    // A processed frame's cube handed back (from any thread) so the source can read a later frame into its
-    // memory instead of fresh pages; sources that cannot use it just drop it.
-    virtual void recycle(Cube&& cube) { (void)cube; }
     // Makes frame `index` (0-based, in one pass) the next one. Throws Error unless capabilities().seekable
     // and 0 <= index < frameCount.
     virtual void seek(int index);

@@ -108,12 +108,13 @@ void ReplaySource::prepareBuffers() {
         const std::size_t bytes =
             static_cast<std::size_t>(info.width) * info.height * info.bands * bytesPerSample(info.sampleType);
         if (bytes < kPooledBufferMinBytes) return;
+        // Each buffer is read into (a read of the file, not a copy: the kernel's side of the page mapping is
+        // what costs), then touched; freed together, they wait in the buffer pool for the run's reads.
         std::vector<Cube> prepared;
-        for (int i = recycler_.size(); i < wanted; ++i) {
+        for (int i = 0; i < wanted; ++i) {
             prepared.push_back(readCube(path));
             touchPages(prepared.back());
         }
-        for (Cube& cube : prepared) recycler_.give(std::move(cube));
     } catch (const std::exception&) {
         // A first frame that cannot be read is reported by next(), naming it; nothing to prepare then.
     }
@@ -141,10 +142,6 @@ void ReplaySource::seek(int index) {
     startMs_ = clock_->nowMs() - offsetMs(pass_, index_);
 }
 
-void ReplaySource::recycle(Cube&& cube) {
-    recycler_.give(std::move(cube));
-}
-
 NextStatus ReplaySource::next(int timeoutMs, Frame& frame) {
     if (!running_) return NextStatus::End;
     if (index_ >= static_cast<int>(flight_.frames.size())) {
@@ -161,10 +158,10 @@ NextStatus ReplaySource::next(int timeoutMs, Frame& frame) {
     const FlightFrame& recorded = flight_.frames[index_];
     const std::filesystem::path cubePath = flight_.cubePath(recorded);
     ++index_;  // a frame that cannot be read is skipped, not retried forever
-    Cube cube = recycler_.take();
     const double readStartMs = clock_->nowMs();
+    Cube cube;
     try {
-        cube = readCube(cubePath, std::move(cube));
+        cube = readCube(cubePath);
     } catch (const std::exception& e) {
         throw Error("frame " + std::to_string(recorded.id) + " (" + cubePath.string() + "): " + e.what());
     }

@@ -9,7 +9,6 @@
 // later passes renumber ids (id + pass * (largest id + 1)) so every frame of a run stays distinct.
 #include <memory>
 
-#include "source/cuberecycler.h"
 #include "source/flight.h"
 #include "source/framesource.h"
 #include "source/sourcerequest.h"
@@ -36,11 +35,9 @@ class ReplaySource : public FrameSource {
     void start() override;
     void stop() override;
     NextStatus next(int timeoutMs, Frame& frame) override;
-    void recycle(Cube&& cube) override;  // kept (up to kMaxPooledBuffers) and read into
     void seek(int index) override;
 
     const Flight& flight() const { return flight_; }
-    int spareCubes() const { return recycler_.size(); }  // buffers ready to read frames into
 
   private:
     // Frame buffers are written by the kernel (read()) and then read by the pipeline. Where fresh memory is
@@ -48,13 +45,13 @@ class ReplaySource : public FrameSource {
     // time the kernel and then user space touch it: about 3 s for a full-size 583 MB frame), the first frames
     // of a run would pay that for every buffer. So start() fills the buffers a run circulates (queued, at
     // work, being read: up to kMaxPooledBuffers, fewer for a short flight that does not loop) the way a
-    // camera SDK allocates its buffer ring before acquisition. Only frame-sized buffers (>= 16 MiB).
+    // camera SDK allocates its buffer ring before acquisition; they wait in the cube buffer pool. Only
+    // frame-sized buffers (>= 16 MiB).
     void prepareBuffers();
     double offsetMs(long long pass, int index) const;  // due time relative to the start of pass 0
 
     Flight flight_;
     ReplayOptions options_;
-    CubeRecycler recycler_;  // cubes handed back, read the next frames into
     std::shared_ptr<Clock> clock_;
     double passMs_ = 0;  // Recorded: length of one pass
     int idStride_ = 1;   // largest id + 1

@@ -2,10 +2,7 @@
 # written to the build tree's plugin folder so the registry finds them without installing.
 function(spectramap_add_classifier_plugin name)
   set(target spectramap_classifier_${name})
-  add_library(${target} MODULE ${name}/${name}plugin.cpp ${name}/${name}.json)
-  target_link_libraries(${target} PRIVATE spectramap_core Qt6::Core)
-  # The generator expression stops multi-config generators from appending a per-config subfolder.
-  set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY $<1:${SPECTRAMAP_PLUGIN_BUILD_DIR}>)
+  spectramap_add_plugin(${target} SOURCES ${name}/${name}plugin.cpp ${name}/${name}.json)
   install(TARGETS ${target} LIBRARY DESTINATION ${SPECTRAMAP_PLUGIN_INSTALL_DIR})
 endfunction()
 

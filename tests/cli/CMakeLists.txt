@@ -168,7 +168,9 @@ bad_input_test(truncated-cube 1 "truncated.img: the data file holds 19 bytes .* 
                ${CLI} info ${BAD}/truncated.hdr)
 bad_input_test(header-smaller-than-data 1 "oversized.img: the data file holds 100 bytes but the header .* = 24 bytes"
                ${CLI} info ${BAD}/oversized.hdr)
-bad_input_test(unknown-data-type 1 "datatype.img: .*data_type.*not|datatype.img: .*data_type that is recognised"
+# GDAL's ENVI driver words this one (GDAL 3.6); the CLI prints it after the file name.
+bad_input_test(unknown-data-type 1
+               "datatype.img: The file does not have a value for the data_type that is recognised by the GDAL ENVI driver"
                ${CLI} info ${BAD}/datatype.hdr)
 bad_input_test(zero-bands 1 "zerobands.img: GDAL cannot open this data file" ${CLI} info ${BAD}/zerobands.hdr)
 bad_input_test(not-a-raster 1 "garbage.img: not a raster format that GDAL recognises" ${CLI} info ${BAD}/garbage.img)
@@ -228,7 +230,7 @@ bad_input_test(output-folder-not-writable 1 "/proc/labels.tif: cannot write in t
 add_test(NAME cli.bad-disk-full COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_test.sh ${CLI} ${WORK}
          ${WORK}/demo/frames/frame_000.img ${WORK}/demo/library.json)
 set_tests_properties(cli.bad-disk-full PROPERTIES DEPENDS cli.demo-data-small)
-bad_input_test(plugin-constructor-throws 0 "why: its constructor threw: test plugin: no licence found"
-               ${CLI} plugins)
+# In the README's bad-input table, but needs none of its files: only the throwing plugin's folder on the path.
+cli_test(bad-plugin-constructor-throws 0 "why: its constructor threw: test plugin: no licence found" ${CLI} plugins)
 set_tests_properties(cli.bad-plugin-constructor-throws PROPERTIES
-                     ENVIRONMENT "SPECTRAMAP_PLUGIN_PATH=${CMAKE_BINARY_DIR}/tests/plugins/lib-throwing")
+                     ENVIRONMENT "SPECTRAMAP_PLUGIN_PATH=$<TARGET_FILE_DIR:spectramap_test_throwingctor_plugin>")

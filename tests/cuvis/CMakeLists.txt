@@ -7,8 +7,8 @@ set_target_properties(spectramap_fake_cuvis PROPERTIES POSITION_INDEPENDENT_CODE
 
 # The plugin as shipped, linked to the fake, in a folder of its own (the real registry never sees it).
 set(SPECTRAMAP_FAKE_CUVIS_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/plugins)
-spectramap_add_source_plugin(spectramap_source_cuvis_fake SOURCES ${SPECTRAMAP_CUVIS_PLUGIN_SOURCES}
-                             LIBRARIES spectramap_fake_cuvis OUTPUT_DIR ${SPECTRAMAP_FAKE_CUVIS_PLUGIN_DIR})
+spectramap_add_plugin(spectramap_source_cuvis_fake SOURCES ${SPECTRAMAP_CUVIS_PLUGIN_SOURCES}
+                      LIBRARIES spectramap_fake_cuvis OUTPUT_DIR ${SPECTRAMAP_FAKE_CUVIS_PLUGIN_DIR})
 
 add_executable(spectramap_cuvis_tests test_cuvis_source.cpp ${SPECTRAMAP_CUVIS_PLUGIN_SOURCES})
 target_include_directories(spectramap_cuvis_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support

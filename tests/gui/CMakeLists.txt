@@ -37,6 +37,7 @@ endif()
 # The Accuracy dialog, driven on a synthetic scene (always) and on Salinas-A / Samson (when shared data is there).
 add_executable(spectramap_accuracy_tests test_accuracydialog.cpp)
 target_link_libraries(spectramap_accuracy_tests PRIVATE spectramap_gui Qt6::Test)
-target_compile_definitions(spectramap_accuracy_tests PRIVATE SPECTRAMAP_SHARED_DATA_DIR="${SPECTRAMAP_SHARED_DATA_DIR}")
+target_compile_definitions(spectramap_accuracy_tests PRIVATE SPECTRAMAP_SHARED_DATA_DIR="${SPECTRAMAP_SHARED_DATA_DIR}"
+    SPECTRAMAP_GUI_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_test(NAME gui.accuracy COMMAND spectramap_accuracy_tests)
 set_tests_properties(gui.accuracy PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp")

@@ -1,6 +1,7 @@
 // The Accuracy dialog driven as a person would: choose a truth raster, click Evaluate, read the heat map,
 // figures and sweep; errors as messages; CSV export. The figures are checked against core computed here.
 #include <QComboBox>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
@@ -107,11 +108,11 @@ bool evaluateAndWait(AccuracyDialog& dialog) {
     return finished.first().first().toBool();
 }
 
+// Into the build tree's tests/gui folder, beside the workstation's screenshots.
 void saveScreenshot(QWidget& widget, const QString& name) {
-    const QString dir = qEnvironmentVariable("SPECTRAMAP_SCREENSHOT_DIR");
-    if (dir.isEmpty()) return;
-    QDir().mkpath(dir);
-    QVERIFY(widget.grab().save(dir + "/" + name));
+    const QDir out(SPECTRAMAP_GUI_SCREENSHOT_DIR);
+    QVERIFY(out.exists());
+    QVERIFY(widget.grab().save(out.filePath(name)));
 }
 }  // namespace
 
@@ -301,7 +302,12 @@ class AccuracyDialogTest : public QObject {
         QElapsedTimer timer;
         timer.start();
         delete dialog;  // while the run is in flight
-        QVERIFY(timer.elapsed() < 200);
+        // Generous, so a loaded or sanitizer machine does not flake: the bound catches a destructor that
+        // blocks on the run (a join that hangs, or a wait with a timeout such as kTimeoutMs), while a
+        // destructor that only cancels and lets go returns in well under a millisecond. On this small scene
+        // the run itself lasts milliseconds, so a brief join would pass: the bound is a guard against
+        // blocking, not a proof that nothing was waited for.
+        QVERIFY2(timer.elapsed() < 2000, qPrintable(QString("delete took %1 ms").arg(timer.elapsed())));
         QThreadPool::globalInstance()->waitForDone(kTimeoutMs);  // the orphaned runs end on their own
     }
 

@@ -8,9 +8,11 @@
 #include <QProcess>
 #include <QProgressDialog>
 #include <QPushButton>
+#include <QScopeGuard>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -376,6 +378,8 @@ class WorkstationTest : public QObject {
         const auto& wavelengths = window.currentCube()->metadata().wavelengthsNm;
         const QImage before = window.imageView()->image();
         window.setRgbWavelengths(850, 650, 550);  // a colour-infrared composite
+        // The choice is remembered: put the usual composite back for the tests after this one, pass or fail.
+        const auto restoreRgb = qScopeGuard([&window] { window.setRgbWavelengths(640, 550, 460); });
         const std::array<int, 3> bands = window.rgbBands();
         QCOMPARE(bands[0], spectramap::nearestBand(wavelengths, 850));
         QCOMPARE(bands[1], spectramap::nearestBand(wavelengths, 650));
@@ -386,29 +390,44 @@ class WorkstationTest : public QObject {
         other.setDialogsEnabled(false);
         QVERIFY(other.openFlight(demoDir_.path()));
         QCOMPARE(other.rgbBands(), bands);
-        window.setRgbWavelengths(640, 550, 460);
     }
 
     void exportsThePlotAsSvg() {
         MainWindow window;
         window.setDialogsEnabled(false);
         QVERIFY2(window.openFlight(demoDir_.path()), qPrintable(window.lastError()));
-        window.pickPixel(5, 5);
         QTemporaryDir dir;
-        const QString svg = dir.filePath("plot.svg");
-        QVERIFY(window.spectrumPlot()->exportSvg(svg));
-        QFile file(svg);
-        QVERIFY(file.open(QIODevice::ReadOnly));
-        const QByteArray text = file.readAll();
+        // The plot's lines (Qt Charts through QSvgGenerator): <polyline> for solid segments, <path> else.
+        const auto exported = [&dir, &window](const QString& name) {
+            const QString svg = dir.filePath(name);
+            if (!window.spectrumPlot()->exportSvg(svg)) return QByteArray();
+            QFile file(svg);
+            return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+        };
+        const auto lines = [](const QByteArray& text) {
+            return text.count("<polyline") + text.count("<path");
+        };
+        const QByteArray before = exported("before.svg");  // what the plot shows before a pixel is picked
+        QVERIFY(before.contains("</svg>"));
+        window.pickPixel(5, 5);
+        const QByteArray text = exported("plot.svg");
         QVERIFY(text.contains("<svg"));
         QVERIFY(text.contains("</svg>"));
-        QVERIFY(text.contains("path") || text.contains("polyline"));
+        // The picked spectrum is drawn: more line elements than before it was picked.
+        QVERIFY2(
+            lines(text) > lines(before),
+            qPrintable(
+                QString("%1 line elements before the pick, %2 after").arg(lines(before)).arg(lines(text))));
     }
 
     void recoversAfterTheWorkstationIsKilled() {
         QTemporaryDir autosaveRoot, work;
         qputenv("SPECTRAMAP_AUTOSAVE_DIR", autosaveRoot.path().toLocal8Bit());
         qputenv("SPECTRAMAP_AUTOSAVE_INTERVAL_MS", "200");
+        const auto unsetAutosave = qScopeGuard([] {
+            qunsetenv("SPECTRAMAP_AUTOSAVE_DIR");
+            qunsetenv("SPECTRAMAP_AUTOSAVE_INTERVAL_MS");
+        });
         const QString ready = work.filePath("ready.txt");
         QProcess child;
         QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
@@ -452,8 +471,6 @@ class WorkstationTest : public QObject {
         QCOMPARE(featureCount(out.filePath("recovered.gpkg"), "features"), features);
         QVERIFY(!childFolder.exists());
         QVERIFY(!window.recoverableSession().has_value());
-        qunsetenv("SPECTRAMAP_AUTOSAVE_DIR");
-        qunsetenv("SPECTRAMAP_AUTOSAVE_INTERVAL_MS");
     }
 
     // PNGs of the populated workstation for a person to look at (run under Xvfb by the gui.screenshots test).
@@ -492,6 +509,23 @@ class WorkstationTest : public QObject {
         dialog.show();
         QVERIFY(QTest::qWaitForWindowExposed(&dialog));
         QVERIFY(dialog.grab().save(out.filePath("workstation_export_dialog.png")));
+        dialog.close();
+
+        // Live mode mid-run: the frame just mapped, the growing map beside it, the counters in the status
+        // bar.
+        spectramap::SourceRequest request;
+        request.path = demoDir_.path().toStdString();
+        request.timing = spectramap::ReplayTiming::FixedRate;
+        request.rateHz = 8;
+        request.loop = true;
+        QSignalSpy liveDone(&window, &MainWindow::liveFinished);
+        QVERIFY2(window.startLive("sources.replay", request, 2), qPrintable(window.lastError()));
+        QTRY_VERIFY_WITH_TIMEOUT(window.mapCanvas()->scene().footprints.size() >= 6 &&
+                                     window.statusBar()->currentMessage().startsWith("Live:"),
+                                 kTimeoutMs);
+        QVERIFY(window.grab().save(out.filePath("workstation_live.png")));
+        window.stopLive();
+        QVERIFY(liveDone.wait(kTimeoutMs));
     }
 
   private:

@@ -86,12 +86,23 @@ TEST(CubeBufferPool, AFrameSizedBufferIsReusedForTheNextCubeOfThatSize) {
     Cube b(side, side, 32, SampleType::UInt8, true);
     EXPECT_EQ(b.bytes(), first) << "the freed frame buffer is handed out again";
     EXPECT_EQ(b.sample(5, 7, 3), 0.0) << "zero-filled on request, reused or not";
-    // Small cubes are not pooled, and the pool stays bounded.
+    const int pooled = pooledCubeBuffers();
+    { Cube small(3, 3, 3, SampleType::UInt8); }
+    EXPECT_EQ(pooledCubeBuffers(), pooled) << "small cubes are not pooled";
+    { Cube empty; }
+    EXPECT_EQ(pooledCubeBuffers(), pooled) << "an empty cube has nothing to keep";
+    { Cube moved = std::move(b); }
+    EXPECT_EQ(pooledCubeBuffers(), pooled + 1) << "a moved buffer is kept once, by the cube that holds it";
+    {
+        Cube otherSize(side, side, 64, SampleType::UInt8, false);
+        EXPECT_NE(otherSize.bytes(), first) << "a buffer goes only to a cube of its own size";
+    }
+    // The pool stays bounded.
     std::vector<Cube> many;
     for (int i = 0; i < kMaxPooledBuffers + 3; ++i)
         many.emplace_back(side, side, 32, SampleType::UInt8, false);
     many.clear();
-    EXPECT_LE(pooledCubeBuffers(), kMaxPooledBuffers);
+    EXPECT_EQ(pooledCubeBuffers(), kMaxPooledBuffers);
 }
 
 TEST(Cube, AMovedFromCubeIsEmpty) {

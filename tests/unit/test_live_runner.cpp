@@ -4,7 +4,7 @@
 // reported.
 #include <gtest/gtest.h>
 
-#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <mutex>
 #include <set>
@@ -65,11 +65,6 @@ class GatedSource : public FrameSource {
     FlightCamera camera() const override { return inner_.camera(); }
     void start() override { inner_.start(); }
     void stop() override { inner_.stop(); }
-    void recycle(Cube&& cube) override {
-        if (cube.bytes() != nullptr) ++recycled_;
-        inner_.recycle(std::move(cube));
-    }
-    int recycled() const { return recycled_.load(); }
     NextStatus next(int timeoutMs, Frame& frame) override {
         if (delivered_ > 0) {
             std::unique_lock lock(mutex_);
@@ -91,7 +86,6 @@ class GatedSource : public FrameSource {
   private:
     FrameSource& inner_;
     int delivered_ = 0;
-    std::atomic<int> recycled_{0};
     std::mutex mutex_;
     std::condition_variable opened_;
     bool open_ = false;
@@ -136,7 +130,16 @@ TEST_F(Live, DropsTheOldestFramesWhenProcessingFallsBehind) {
         if (processedIds.size() > 1) return;
         // The pipeline is "busy" with the first frame while the other five arrive: only two fit the queue.
         source.open();
-        while (runner.statsSoFar().received < 6) std::this_thread::yield();
+        // A stalled source fails the test instead of hanging it.
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+        while (runner.statsSoFar().received < 6) {
+            if (std::chrono::steady_clock::now() > deadline) {
+                ADD_FAILURE() << "the source delivered only " << runner.statsSoFar().received
+                              << " of 6 frames";
+                break;
+            }
+            std::this_thread::yield();
+        }
     });
     const LiveResult result = runner.run();
     EXPECT_EQ(result.stats.received, 6);
@@ -145,7 +148,6 @@ TEST_F(Live, DropsTheOldestFramesWhenProcessingFallsBehind) {
     const auto& frames = demo_->flight.frames;
     EXPECT_EQ(processedIds, (std::vector<int>{frames[0].id, frames[4].id, frames[5].id}))
         << "the newest frames are kept";
-    EXPECT_EQ(source.recycled(), 6) << "processed and dropped frames alike hand their buffer back";
     ASSERT_TRUE(result.map.has_value());
     EXPECT_EQ(result.map->footprints().size(), 3u);
     for (const auto& [id, feature] : result.map->features()) EXPECT_TRUE(feature.geometry.IsValid()) << id;

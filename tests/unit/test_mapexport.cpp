@@ -9,11 +9,12 @@
 #include <memory>
 
 #include "cube/labelraster.h"
+#include "errors.h"
 #include "export/mapexport.h"
 #include "export/mapimport.h"
 #include "map/semanticmap.h"
-#include "util/error.h"
 #include "testdata.h"
+#include "util/error.h"
 
 using namespace spectramap;
 
@@ -255,10 +256,7 @@ TEST(Export, ReadingAFileThatIsNoMapNamesIt) {
     const auto path = dir.path() / "other.gpkg";
     EXPECT_THROW(readMapGeoPackage(path), Error);
     writeMapGeoJson(sampleMap(), dir.path() / "map.geojson");
-    try {
-        readMapGeoPackage(dir.path() / "map.geojson");
-        FAIL() << "a GeoJSON is no map GeoPackage";
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("map.geojson"), std::string::npos) << e.what();
-    }
+    // A GeoJSON is no map GeoPackage: the error names the file.
+    EXPECT_TRUE(
+        test::contains(test::errorOf([&] { readMapGeoPackage(dir.path() / "map.geojson"); }), "map.geojson"));
 }

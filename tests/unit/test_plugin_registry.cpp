@@ -15,6 +15,7 @@
 #include <numbers>
 #include <string>
 
+#include "errors.h"
 #include "plugin/pluginmetadata.h"
 #include "plugin/pluginregistry.h"
 #include "util/error.h"
@@ -225,21 +226,19 @@ TEST(PluginRegistry, ConstructorThatThrowsIsRecordedAsFailed) {
     const PluginRecord* record = recordByFile(registry, "throwingctor");
     ASSERT_NE(record, nullptr);
     EXPECT_EQ(record->status, PluginStatus::Failed);
-    EXPECT_NE(record->reason.find("its constructor threw: test plugin: no licence found"), std::string::npos)
-        << record->reason;
+    EXPECT_TRUE(test::contains(record->reason, "its constructor threw: test plugin: no licence found"));
     EXPECT_TRUE(registry.isLoaded("classifiers.sam"));
-    const std::string message = errorOf([&] { registry.createClassifier("classifiers.throwingctor"); });
-    EXPECT_NE(message.find("no licence found"), std::string::npos) << message;
+    EXPECT_TRUE(test::contains(test::errorOf([&] { registry.createClassifier("classifiers.throwingctor"); }),
+                               "no licence found"));
 }
 
 TEST(PluginRegistry, FactoryThatThrowsBecomesAnErrorNamingThePlugin) {
     const PluginRegistry registry({kTestThrowingPluginDir});
     ASSERT_TRUE(registry.isLoaded("classifiers.throwingfactory"));
-    const std::string message = errorOf([&] { registry.createClassifier("classifiers.throwingfactory"); });
-    EXPECT_NE(message.find("classifier plugin 'classifiers.throwingfactory' failed to create its classifier: "
-                           "test plugin: kernel initialisation failed"),
-              std::string::npos)
-        << message;
+    EXPECT_TRUE(
+        test::contains(test::errorOf([&] { registry.createClassifier("classifiers.throwingfactory"); }),
+                       "classifier plugin 'classifiers.throwingfactory' failed to create its classifier: "
+                       "test plugin: kernel initialisation failed"));
 }
 
 TEST(PluginRegistry, UnknownInterfaceIsRejected) {

@@ -3,6 +3,7 @@
 // single cube); and the replay plugin loaded through the registry.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -275,11 +276,12 @@ TEST_F(Replay, ThePluginOpensRecordingsThroughTheRegistry) {
 TEST_F(Replay, SmallFramesNeedNoPreparedBuffers) {
     ReplaySource source(flight(), {ReplayTiming::AsFastAsPossible, 0, true});
     source.start();
-    EXPECT_EQ(source.spareCubes(), 0) << "a 24 x 24 px frame is not worth keeping memory for";
+    EXPECT_EQ(pooledCubeBuffers(), 0) << "a 24 x 24 px frame is not worth keeping memory for";
 }
 
 // Frame-sized buffers (>= 16 MiB) are read into before the first frame, as many as a run circulates, and
-// every frame after that reuses them: what a processed frame hands back is read into next.
+// wait in the cube buffer pool; every frame after that reuses them: a frame's freed buffer is read into
+// again.
 TEST(ReplayBuffers, StartPreparesTheBuffersARunCirculatesAndFramesReuseThem) {
     test::TempDir dir;
     DemoFlightOptions options;
@@ -287,37 +289,41 @@ TEST(ReplayBuffers, StartPreparesTheBuffersARunCirculatesAndFramesReuseThem) {
     options.widthPx = options.heightPx = 330;  // 330 x 330 x 164 uint8: 17.9 MB per frame
     options.bands = 164;
     const DemoFlightResult demo = generateDemoFlight(options, dir.path() / "big");
-
-    ReplaySource once(demo.flight, {ReplayTiming::AsFastAsPossible, 0, false});
-    once.start();
-    EXPECT_EQ(once.spareCubes(), 2) << "a flight that does not loop never has more frames in flight";
-
-    ReplaySource looping(demo.flight, {ReplayTiming::AsFastAsPossible, 0, true});
-    looping.start();
-    ASSERT_EQ(looping.spareCubes(), kMaxPooledBuffers);
-    Frame frame;
-    ASSERT_EQ(looping.next(0, frame), NextStatus::Frame);
-    EXPECT_EQ(looping.spareCubes(), kMaxPooledBuffers - 1);
-    EXPECT_GT(frame.readMs, 0);
-    const std::byte* buffer = frame.cube.bytes();
-    const Cube expected = readCube(demo.flight.cubePath(demo.flight.frames[0]));
-    ASSERT_EQ(frame.cube.byteSize(), expected.byteSize());
-    EXPECT_EQ(std::memcmp(frame.cube.bytes(), expected.bytes(), expected.byteSize()), 0);
-    looping.recycle(std::move(frame.cube));
-    EXPECT_EQ(looping.spareCubes(), kMaxPooledBuffers);
-    // Take every spare: the first one out is the one just handed back, now holding frame 1.
-    std::vector<Frame> frames(kMaxPooledBuffers);
-    for (Frame& f : frames) ASSERT_EQ(looping.next(0, f), NextStatus::Frame);
-    EXPECT_EQ(looping.spareCubes(), 0);
-    EXPECT_EQ(frames.front().cube.bytes(), buffer) << "the handed-back buffer is read into first";
+    // The expected samples, read first: they hold two buffers outside the pool throughout.
+    const Cube first = readCube(demo.flight.cubePath(demo.flight.frames[0]));
     const Cube second = readCube(demo.flight.cubePath(demo.flight.frames[1]));
-    EXPECT_EQ(std::memcmp(frames.front().cube.bytes(), second.bytes(), second.byteSize()), 0);
+    ASSERT_EQ(pooledCubeBuffers(), 0);
 
     ReplayOptions unprepared{ReplayTiming::AsFastAsPossible, 0, true};
     unprepared.prepareBuffers = false;
     ReplaySource plain(demo.flight, unprepared);
     plain.start();
-    EXPECT_EQ(plain.spareCubes(), 0);
+    EXPECT_EQ(pooledCubeBuffers(), 0);
+
+    {
+        ReplaySource once(demo.flight, {ReplayTiming::AsFastAsPossible, 0, false});
+        once.start();
+        EXPECT_EQ(pooledCubeBuffers(), 2) << "a flight that does not loop never has more frames in flight";
+    }
+    ReplaySource looping(demo.flight, {ReplayTiming::AsFastAsPossible, 0, true});
+    looping.start();
+    ASSERT_EQ(pooledCubeBuffers(), kMaxPooledBuffers);
+    Frame frame;
+    ASSERT_EQ(looping.next(0, frame), NextStatus::Frame);
+    EXPECT_EQ(pooledCubeBuffers(), kMaxPooledBuffers - 1) << "the frame was read into a prepared buffer";
+    EXPECT_GT(frame.readMs, 0);
+    ASSERT_EQ(frame.cube.byteSize(), first.byteSize());
+    EXPECT_EQ(std::memcmp(frame.cube.bytes(), first.bytes(), first.byteSize()), 0);
+    const std::byte* buffer = frame.cube.bytes();
+    frame.cube = Cube();  // the pipeline is done with it
+    EXPECT_EQ(pooledCubeBuffers(), kMaxPooledBuffers);
+    std::vector<Frame> frames(kMaxPooledBuffers);
+    for (Frame& f : frames) ASSERT_EQ(looping.next(0, f), NextStatus::Frame);
+    EXPECT_EQ(pooledCubeBuffers(), 0);
+    EXPECT_TRUE(std::any_of(frames.begin(), frames.end(), [&](const Frame& f) {
+        return f.cube.bytes() == buffer;
+    })) << "the freed buffer is read into again";
+    EXPECT_EQ(std::memcmp(frames.front().cube.bytes(), second.bytes(), second.byteSize()), 0);
 }
 
 }  // namespace

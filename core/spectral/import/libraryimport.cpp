@@ -79,6 +79,17 @@ int addImportedSpectra(SpectralLibrary& library, std::vector<ImportedSpectrum> s
     return added;
 }
 
+int mergeClasses(SpectralLibrary& into, const SpectralLibrary& from) {
+    int added = 0;
+    for (SpectralClass cls : from.classes()) {
+        cls.id = 0;  // next free id in `into`
+        cls.name = uniqueName(into, cls.name);
+        into.addClass(std::move(cls));
+        ++added;
+    }
+    return added;
+}
+
 SpectralLibrary importLibrary(const fs::path& path, const ImportOptions& options) {
     const LibraryFileFormat format = detectLibraryFormat(path);
     if (format == LibraryFileFormat::SpectramapJson) return loadLibraryJson(path);

@@ -27,4 +27,9 @@ SpectralLibrary importLibrary(const std::filesystem::path& path, const ImportOpt
 int addImportedSpectra(SpectralLibrary& library, std::vector<ImportedSpectrum> spectra,
                        const std::string& instanceLabel = {});
 
+// Adds copies of every class of `from` to `into`, each with the next free id and its name made unique as
+// above; returns how many were added. Throws Error as SpectralLibrary::addClass does (`into` then holds the
+// classes added before).
+int mergeClasses(SpectralLibrary& into, const SpectralLibrary& from);
+
 }  // namespace spectramap

@@ -30,13 +30,14 @@ if(SPECTRAMAP_CUVIS_LIBRARY AND SPECTRAMAP_CUVIS_INCLUDE_DIR)
   add_library(spectramap_cuvis_sdk SHARED IMPORTED)
   set_target_properties(spectramap_cuvis_sdk PROPERTIES IMPORTED_LOCATION ${SPECTRAMAP_CUVIS_LIBRARY}
                         INTERFACE_INCLUDE_DIRECTORIES ${SPECTRAMAP_CUVIS_INCLUDE_DIR})
-  spectramap_add_source_plugin(spectramap_source_cuvis SOURCES ${SPECTRAMAP_CUVIS_PLUGIN_SOURCES}
-                               LIBRARIES spectramap_cuvis_sdk)
+  spectramap_add_plugin(spectramap_source_cuvis SOURCES ${SPECTRAMAP_CUVIS_PLUGIN_SOURCES}
+                        LIBRARIES spectramap_cuvis_sdk)
   if(cuvis_version VERSION_LESS 3.5)
     target_compile_definitions(spectramap_source_cuvis PRIVATE SPECTRAMAP_CUVIS_API_35=0)
   endif()
   get_filename_component(cuvis_lib_dir ${SPECTRAMAP_CUVIS_LIBRARY} DIRECTORY)
-  set_target_properties(spectramap_source_cuvis PROPERTIES INSTALL_RPATH ${cuvis_lib_dir} BUILD_RPATH ${cuvis_lib_dir})
+  set_target_properties(spectramap_source_cuvis PROPERTIES
+                        INSTALL_RPATH "${SPECTRAMAP_PLUGIN_INSTALL_RPATH};${cuvis_lib_dir}" BUILD_RPATH ${cuvis_lib_dir})
   install(TARGETS spectramap_source_cuvis LIBRARY DESTINATION ${SPECTRAMAP_PLUGIN_INSTALL_DIR})
   message(STATUS "Cuvis SDK ${cuvis_version} found: building sources.cuvis")
 else()

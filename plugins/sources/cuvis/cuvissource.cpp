@@ -5,7 +5,6 @@
 #include <mutex>
 #include <string>
 
-#include "source/cuberecycler.h"
 #include "util/clock.h"
 #include "util/error.h"
 #include "util/timing.h"
@@ -75,6 +74,15 @@ using Calib = Handle<cuvis_calib_free>;
 using Acq = Handle<cuvis_acq_cont_free>;
 using Proc = Handle<cuvis_proc_cont_free>;
 
+// A processing context with the session's own references (the call gained an argument in SDK 3.5).
+void createSessionProcessing(const Session& session, Proc& proc) {
+#if SPECTRAMAP_CUVIS_API_35
+    check(cuvis_proc_cont_create_from_session_file(session.get(), 1, proc.out()), "processing setup");
+#else
+    check(cuvis_proc_cont_create_from_session_file(session.get(), proc.out()), "processing setup");
+#endif
+}
+
 CUVIS_PROCESSING_MODE sdkMode(CameraProcessing mode) {
     switch (mode) {
         case CameraProcessing::Raw:
@@ -91,9 +99,7 @@ CUVIS_PROCESSING_MODE sdkMode(CameraProcessing mode) {
 
 // Copies the measurement's cube out (raw stays valid only while the handle lives and is not reprocessed)
 // and reads its pose. Throws Error naming what is missing.
-// The cube goes into a recycled buffer of the same shape when there is one.
-void readMeasurement(CUVIS_MESU mesu, const SourceRequest& request, bool rawData, CubeRecycler& recycler,
-                     Frame& frame) {
+void readMeasurement(CUVIS_MESU mesu, const SourceRequest& request, bool rawData, Frame& frame) {
     const Stopwatch watch;
     CUVIS_IMBUFFER buffer{};
     check(cuvis_measurement_get_data_image(mesu, CUVIS_MESU_CUBE_KEY, &buffer), "reading the cube");
@@ -105,21 +111,22 @@ void readMeasurement(CUVIS_MESU mesu, const SourceRequest& request, bool rawData
     switch (buffer.format) {
         case imbuffer_format_uint16:
             if (rawData) {
-                frame.cube = recycler.take(
-                    h, w, c, request.depth == CubeDepth::Bits8 ? SampleType::UInt8 : SampleType::UInt16);
+                frame.cube =
+                    Cube(h, w, c, request.depth == CubeDepth::Bits8 ? SampleType::UInt8 : SampleType::UInt16,
+                         false);
                 convertRaw12(reinterpret_cast<const std::uint16_t*>(buffer.raw), count, request.depth,
                              frame.cube);
             } else {
-                frame.cube = recycler.take(h, w, c, SampleType::UInt16);
+                frame.cube = Cube(h, w, c, SampleType::UInt16, false);
                 std::memcpy(frame.cube.bytes(), buffer.raw, count * 2);
             }
             break;
         case imbuffer_format_uint8:
-            frame.cube = recycler.take(h, w, c, SampleType::UInt8);
+            frame.cube = Cube(h, w, c, SampleType::UInt8, false);
             std::memcpy(frame.cube.bytes(), buffer.raw, count);
             break;
         case imbuffer_format_float:
-            frame.cube = recycler.take(h, w, c, SampleType::Float32);
+            frame.cube = Cube(h, w, c, SampleType::Float32, false);
             std::memcpy(frame.cube.bytes(), buffer.raw, count * 4);
             break;
         default:
@@ -181,6 +188,7 @@ class SessionSource : public FrameSource {
         }
         if (!camera_.widthPx)
             throw Error(request.path.string() + ": the session has no readable measurement");
+        lost_ = 0;  // gaps met while probing are counted when the run passes them
     }
     std::string description() const override {
         return "Cuvis session " + request_.path.string() + ", " + std::to_string(count_) + " frames";
@@ -208,7 +216,6 @@ class SessionSource : public FrameSource {
         restartClock();
     }
     std::int64_t lostFrames() const override { return lost_; }
-    void recycle(Cube&& cube) override { recycler_.give(std::move(cube)); }
     NextStatus next(int, Frame& frame) override {
         while (running_) {
             if (index_ >= count_) {
@@ -241,13 +248,7 @@ class SessionSource : public FrameSource {
         if (cuvis_measurement_get_data_image(mesu.get(), CUVIS_MESU_CUBE_KEY, &probe) != status_ok) {
             // Saved without full export: process it first, with the session's references.
             if (!proc_) {
-#if SPECTRAMAP_CUVIS_API_35
-                check(cuvis_proc_cont_create_from_session_file(session_.get(), 1, proc_.out()),
-                      "processing setup");
-#else
-                check(cuvis_proc_cont_create_from_session_file(session_.get(), proc_.out()),
-                      "processing setup");
-#endif
+                createSessionProcessing(session_, proc_);
                 check(cuvis_proc_cont_set_args(proc_.get(), CUVIS_PROC_ARGS{Cube_Raw, 0}),
                       "processing setup");
             }
@@ -255,7 +256,7 @@ class SessionSource : public FrameSource {
                   "processing measurement " + std::to_string(index));
         }
         try {
-            readMeasurement(mesu.get(), request_, true, recycler_, frame);
+            readMeasurement(mesu.get(), request_, true, frame);
         } catch (const Error& e) {
             throw Error(request_.path.string() + " #" + std::to_string(index) + ": " + e.what());
         }
@@ -292,7 +293,6 @@ class SessionSource : public FrameSource {
     int pass_ = 0;
     long long delivered_ = 0;
     std::int64_t lost_ = 0;
-    CubeRecycler recycler_;  // processed frames' cubes, filled again
     std::optional<double> fpsHz_;
     bool running_ = false;
     double startMs_ = 0;
@@ -312,12 +312,7 @@ class CameraSource : public FrameSource {
                   "opening session " + request.path.string());
             check(cuvis_acq_cont_create_from_session_file(session_.get(), 1, acq_.out()),
                   "simulating a camera");
-#if SPECTRAMAP_CUVIS_API_35
-            check(cuvis_proc_cont_create_from_session_file(session_.get(), 1, proc_.out()),
-                  "processing setup");
-#else
-            check(cuvis_proc_cont_create_from_session_file(session_.get(), proc_.out()), "processing setup");
-#endif
+            createSessionProcessing(session_, proc_);
         } else {
             check(cuvis_calib_create_from_path(s.factoryDir.string().c_str(), calib_.out()),
                   "loading the factory calibration " + s.factoryDir.string());
@@ -337,9 +332,7 @@ class CameraSource : public FrameSource {
         check(cuvis_proc_cont_set_args(proc_.get(), CUVIS_PROC_ARGS{sdkMode(s.processing), 0}),
               "setting processing mode " + cameraProcessingName(s.processing));
     }
-    ~CameraSource() override {
-        stop();
-    }
+    ~CameraSource() override { stop(); }
     std::string description() const override {
         return std::string(simulated_ ? "simulated Cuvis camera from " + request_.path.string()
                                       : "Cuvis camera") +
@@ -376,12 +369,7 @@ class CameraSource : public FrameSource {
         if (running_ && mode_ != OperationMode_Software) cuvis_acq_cont_continuous_set(acq_.get(), 0);
         running_ = false;
     }
-    std::int64_t lostFrames() const override {
-        return lost_;
-    }
-    void recycle(Cube&& cube) override {
-        recycler_.give(std::move(cube));
-    }
+    std::int64_t lostFrames() const override { return lost_; }
     NextStatus next(int timeoutMs, Frame& frame) override {
         if (!running_) return NextStatus::End;
         const int waitMs = std::max(1, std::min(timeoutMs, request_.camera.captureTimeoutMs));
@@ -393,8 +381,7 @@ class CameraSource : public FrameSource {
             return NextStatus::Timeout;
         check(status, "capturing a frame");
         check(cuvis_proc_cont_apply(proc_.get(), mesu.get()), "processing a frame");
-        readMeasurement(mesu.get(), request_, request_.camera.processing == CameraProcessing::Raw, recycler_,
-                        frame);
+        readMeasurement(mesu.get(), request_, request_.camera.processing == CameraProcessing::Raw, frame);
         // Measurement ids count up; a jump means the camera's queue lost frames.
         if (lastId_ && frame.id > *lastId_ + 1) lost_ += frame.id - *lastId_ - 1;
         lastId_ = frame.id;
@@ -451,7 +438,6 @@ class CameraSource : public FrameSource {
     bool running_ = false;
     std::optional<int> lastId_;
     std::int64_t lost_ = 0;
-    CubeRecycler recycler_;  // processed frames' cubes, filled again
 };
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -180,9 +181,6 @@ int makeMesu(const FakeFrame& frame, int frameId) {
 }  // namespace
 
 namespace fakecuvis {
-void reset() {
-    state() = State{};
-}
 int initCalls() {
     return state().initCalls;
 }

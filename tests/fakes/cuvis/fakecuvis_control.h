@@ -4,7 +4,6 @@
 // A fake session file (.cu3s) is JSON:
 //   { "fake_cuvis_session": 1,
 //     "fps": 4,                                   optional: recorded in internal mode
-//     "wavelengths_from_cube": true,              the cube's header gives the (integer nm) wavelengths
 //     "frames": [ { "cube": "frames/frame_000.img",   an 8-bit ENVI cube, relative to the session file;
 //                                                      the raw 12-bit data is its DN x 16
 //                   "dropped": false,                 a gap: get_mesu says status_no_measurement
@@ -14,19 +13,19 @@
 //                   "distance_mm": 40000 } ],         optional (-1: unset)
 //     "timeouts_before": [2],                     live: one timeout before delivering frame 2
 //     "value": 100 }                              a reference session: every raw sample is this
+// A measurement's wavelengths are always its cube header's, rounded to integer nm.
 // A factory folder for a "camera" holds fake_camera.json, a session of the frames the camera captures.
 #include <string>
 
 namespace fakecuvis {
 
-void reset();                    // forget every handle, init and setting
-int initCalls();                 // cuvis_init calls since reset
-int liveHandles();               // handles not yet freed
+int initCalls();                  // cuvis_init calls in this process
+int liveHandles();                // handles not yet freed
 std::string lastOperationMode();  // "software", "internal", "external", "" before any set
 double lastIntegrationTimeMs();
 double lastFps();
 bool continuousRunning();
-int lastProcessingMode();        // CUVIS_PROCESSING_MODE of the last set_args, -1 before
+int lastProcessingMode();  // CUVIS_PROCESSING_MODE of the last set_args, -1 before
 void failNext(const std::string& function, const std::string& message);  // that function's next call fails
 
 }  // namespace fakecuvis
