@@ -1,5 +1,6 @@
 #include "livejob.h"
 
+#include <QElapsedTimer>
 #include <QtConcurrent>
 
 #include <cstring>
@@ -9,6 +10,10 @@
 #include "plugin/pluginregistry.h"
 
 namespace spectramap::gui {
+
+namespace {
+constexpr qint64 kBehindSceneIntervalMs = 500;
+}  // namespace
 
 LiveJob::LiveJob(std::shared_ptr<const PluginRegistry> registry, QObject* parent)
     : QObject(parent), registry_(std::move(registry)) {
@@ -38,10 +43,16 @@ bool LiveJob::start(LiveJobRequest request) {
             const FalseRgbOptions rgbOptions = request.rgb;
             // A shown cube's buffer returns to the shared cube buffer pool once the window lets it go, and
             // the source reads a later frame into it.
-            runner.setFrameCallback([this, rgbOptions](const LiveFrameEvent& e) {
+            QElapsedTimer sinceScene;
+            runner.setFrameCallback([this, rgbOptions, &sinceScene](const LiveFrameEvent& e) {
                 emit frameDone(e.stats.received, e.stats.processed, e.stats.dropped, e.latencyMs);
-                if (e.queued > 0) return;  // catch up first
-                emit mapGrown(MapScene::fromMap(e.map));
+                // The map scene when caught up, and while falling behind still a few times a second.
+                if (e.queued == 0 || !sinceScene.isValid() ||
+                    sinceScene.elapsed() >= kBehindSceneIntervalMs) {
+                    emit mapGrown(MapScene::fromMap(e.map));
+                    sinceScene.start();
+                }
+                if (e.queued > 0) return;  // the frame view catches up first
                 if (!e.cube || !e.labels || e.labels->empty()) return;
                 auto cube = std::make_shared<const Cube>(std::move(*e.cube));
                 std::map<int, QColor> colours;

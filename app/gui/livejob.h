@@ -47,8 +47,8 @@ class LiveJob : public QObject {
   signals:
     // After every frame: the run's counters.
     void frameDone(qint64 received, qint64 processed, qint64 dropped, double latencyMs);
-    // The map so far as a scene for the canvas (skipped while frames are waiting: building it takes the
-    // pipeline's thread, and the canvas only needs the newest).
+    // The map so far as a scene for the canvas: after a frame when none is waiting, and at most twice a
+    // second while frames wait (building it takes the pipeline's thread; the canvas needs only the newest).
     void mapGrown(const spectramap::gui::MapScene& scene);
     // The frame just mapped, for the frame view (skipped while frames are waiting, to keep up).
     void frameShown(std::shared_ptr<const spectramap::Cube> cube, const QImage& rgb, const QImage& overlay,
