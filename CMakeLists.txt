@@ -56,6 +56,15 @@ if(SPECTRAMAP_BUILD_GUI)
   add_subdirectory(translations)
 endif()
 
+# What the main job runs (packaging/quickstart.sh builds only this): the programs, the product plugins and the
+# translations (embedded in the workstation). The test targets come with the default `all`.
+get_property(spectramap_product_plugins GLOBAL PROPERTY SPECTRAMAP_PRODUCT_PLUGINS)
+add_custom_target(spectramap_programs)
+add_dependencies(spectramap_programs spectramap-cli ${spectramap_product_plugins})
+if(SPECTRAMAP_BUILD_GUI)
+  add_dependencies(spectramap_programs spectramap)
+endif()
+
 if(SPECTRAMAP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

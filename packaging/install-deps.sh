@@ -1,18 +1,29 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages Spectramap builds and tests with, skipping those already present.
-# --hardening adds clang and its sanitizer/libFuzzer runtimes for packaging/sanitize.sh and packaging/fuzz.sh.
+# Each package is named: a minimal Debian 12 (mmdebstrap --variant=minbase) has none of them, and recommends are
+# left out, so nothing may come by luck (Qt6Charts' CMake package needs Qt6OpenGL's: libqt6opengl6-dev).
+#   --hardening             adds clang and its sanitizer/libFuzzer runtimes (packaging/sanitize.sh, fuzz.sh)
+#   --fresh-machine-check   adds mmdebstrap (packaging/fresh-machine-check.sh)
 set -euo pipefail
 
+# libxkbcommon-dev: Qt6Gui's CMake package looks for XKB; without it configure prints "Could NOT find XKB". The
+# workstation does not build against it (the xcb platform plugin links libxkbcommon at run time), but a clean
+# configure leaves no doubt on a new machine.
 packages=(
-  build-essential cmake ninja-build pkg-config
-  qt6-base-dev qt6-charts-dev qt6-svg-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libgl-dev
+  build-essential cmake ninja-build pkg-config ccache
+  qt6-base-dev qt6-charts-dev qt6-svg-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libgl-dev libqt6opengl6-dev
+  libxkbcommon-dev
   libopencv-dev libeigen3-dev libgdal-dev gdal-bin libgeographiclib-dev libmatio-dev
-  libgtest-dev libgmock-dev
+  libgtest-dev libgmock-dev python3
   xvfb xauth
 )
-if [ "${1:-}" = "--hardening" ]; then
-  packages+=(clang libclang-rt-14-dev llvm-14)
-fi
+for group in "$@"; do
+  case "$group" in
+    --hardening) packages+=(clang libclang-rt-14-dev llvm-14) ;;
+    --fresh-machine-check) packages+=(mmdebstrap) ;;
+    *) echo "install-deps: unknown option '$group'" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for package in "${packages[@]}"; do

@@ -6,7 +6,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${SPECTRAMAP_BUILD_DIR:-$root/build}"
 "$root/packaging/install-deps.sh"
-"$root/packaging/build.sh"
+"$root/packaging/build.sh" spectramap_programs
 
 flight="$build/demo-flight"
 out="$build/demo-output"

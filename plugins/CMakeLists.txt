@@ -5,6 +5,8 @@ function(spectramap_add_plugin target)
   cmake_parse_arguments(ARG "" "OUTPUT_DIR" "SOURCES;LIBRARIES" ${ARGN})
   if(NOT ARG_OUTPUT_DIR)
     set(ARG_OUTPUT_DIR ${SPECTRAMAP_PLUGIN_BUILD_DIR})
+    # A product plugin (test plugins name their own folder): part of the spectramap_programs target.
+    set_property(GLOBAL APPEND PROPERTY SPECTRAMAP_PRODUCT_PLUGINS ${target})
   endif()
   add_library(${target} MODULE ${ARG_SOURCES})
   target_link_libraries(${target} PRIVATE spectramap_core Qt6::Core ${ARG_LIBRARIES})
