@@ -9,9 +9,9 @@ install(TARGETS spectramap_core LIBRARY DESTINATION ${SPECTRAMAP_CORE_INSTALL_DI
 target_include_directories(spectramap_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(spectramap_core
     # GDAL is public: the semantic map's features are OGR geometries.
-    PUBLIC Qt6::Core Eigen3::Eigen ${OpenCV_LIBS} GDAL::GDAL
+    PUBLIC Qt6::Core Eigen3::Eigen OpenCV::imgproc GDAL::GDAL
     PRIVATE ${GeographicLib_LIBRARIES} PkgConfig::MATIO)
-target_include_directories(spectramap_core PUBLIC ${OpenCV_INCLUDE_DIRS} PRIVATE ${GeographicLib_INCLUDE_DIRS})
+target_include_directories(spectramap_core PRIVATE ${GeographicLib_INCLUDE_DIRS})
 set_target_properties(spectramap_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_definitions(spectramap_core PUBLIC SPECTRAMAP_VERSION="${PROJECT_VERSION}"
     SPECTRAMAP_PLUGIN_BUILD_DIR="${SPECTRAMAP_PLUGIN_BUILD_DIR}"

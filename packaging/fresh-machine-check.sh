@@ -99,13 +99,14 @@ if [ -d "$shared" ]; then bind "$shared" "$rootfs/root/shared" ro; fi
 
 # The clone: from a bundle of the commit under test (HEAD of this repository), as `git clone` makes it.
 commit="$(git -C "$repo" rev-parse HEAD)"
-git -C "$repo" bundle create "$rootfs/tmp/spectramap.bundle" HEAD 2> /dev/null
+branch="$(git -C "$repo" symbolic-ref -q HEAD || true)"  # the clone checks out the same branch (CI: main)
+git -C "$repo" bundle create "$rootfs/tmp/spectramap.bundle" HEAD ${branch:+"$branch"} 2> /dev/null
 in_root() { # a bare login shell in the root, in the clone
   chroot "$rootfs" /usr/bin/env -i HOME=/root USER=root LOGNAME=root SHELL=/bin/bash \
     PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin /bin/bash -c "cd /root/spectramap && $1"
 }
 chroot "$rootfs" /usr/bin/env -i HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin \
-  git clone --quiet /tmp/spectramap.bundle /root/spectramap
+  git -c advice.detachedHead=false clone --quiet /tmp/spectramap.bundle /root/spectramap
 say "root $rootfs, clone of $commit"
 
 logs="$rootfs/root/fresh-machine-logs"

@@ -95,12 +95,10 @@ ClassificationPanel::ClassificationPanel(QWidget* parent) : QWidget(parent) {
     fovSpin_->setValue(35);
     fovSpin_->setSuffix(tr(" °"));
 
-    auto* thresholdRow = new QHBoxLayout;
-    thresholdRow->addWidget(thresholdSlider_, 1);
-    thresholdRow->addWidget(thresholdSpin_);
     auto* form = new QFormLayout;
     form->addRow(tr("Classifier"), classifierCombo_);
-    form->addRow(unitLabel_, thresholdRow);
+    form->addRow(unitLabel_, thresholdSpin_);
+    form->addRow(thresholdSlider_);  // the whole width: more pixels, finer steps
     form->addRow(tr("Overlay opacity"), opacitySlider_);
     form->addRow(QString(), edgesCheck_);
 
@@ -206,16 +204,31 @@ void ClassificationPanel::classifierChanged() {
     scheduleRun();
 }
 
-void ClassificationPanel::syncSliderFromSpin() {
+// The slider spans the useful part of the range (up to four times the plugin's default, or the value typed
+// in the spin box if larger) on a quadratic scale, so a pixel of travel near the default is a small step
+// (about 0.2 deg for SAM at 14 deg where a linear slider over 0-90 deg moved 0.8 deg); the spin box takes
+// any value of the full range.
+double ClassificationPanel::sliderTopDisplay() const {
     const double lo = thresholdSpin_->minimum(), hi = thresholdSpin_->maximum();
-    const double t = hi > lo ? (thresholdSpin_->value() - lo) / (hi - lo) : 0.0;
+    double top = thresholdInfo_ ? thresholdInfo_->toDisplay(thresholdInfo_->defaultValue) * 4 : hi;
+    if (!(top > lo)) top = hi;
+    return std::min(hi, std::max(top, thresholdSpin_->value()));
+}
+
+void ClassificationPanel::syncSliderFromSpin() {
+    const double lo = thresholdSpin_->minimum();
+    const double top = sliderTopDisplay();
+    const double t = top > lo ? std::clamp((thresholdSpin_->value() - lo) / (top - lo), 0.0, 1.0) : 0.0;
     const QSignalBlocker blocker(thresholdSlider_);
-    thresholdSlider_->setValue(static_cast<int>(std::lround(t * kSliderSteps)));
+    thresholdSlider_->setValue(static_cast<int>(std::lround(std::sqrt(t) * kSliderSteps)));
+    classThresholds_->setGlobalThreshold(threshold());
 }
 
 void ClassificationPanel::syncSpinFromSlider(int position) {
-    const double lo = thresholdSpin_->minimum(), hi = thresholdSpin_->maximum();
-    thresholdSpin_->setValue(lo + (hi - lo) * position / kSliderSteps);  // schedules the run
+    const double lo = thresholdSpin_->minimum();
+    const double top = sliderTopDisplay();
+    const double p = static_cast<double>(position) / kSliderSteps;
+    thresholdSpin_->setValue(lo + (top - lo) * p * p);  // schedules the run
 }
 
 double ClassificationPanel::threshold() const {

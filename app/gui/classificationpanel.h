@@ -90,6 +90,7 @@ class ClassificationPanel : public QWidget {
 
   private:
     void classifierChanged();
+    double sliderTopDisplay() const;
     void syncSliderFromSpin();
     void syncSpinFromSlider(int position);
 

@@ -32,6 +32,20 @@ void ClassThresholdTable::setThresholdInfo(const std::optional<ThresholdInfo>& i
     rebuild();
 }
 
+void ClassThresholdTable::setGlobalThreshold(double natural) {
+    if (natural == defaultNatural_) return;
+    defaultNatural_ = natural;
+    // Rows without a value of their own show (and start from) the global threshold as it is now.
+    for (int row = 0; row < rowCount(); ++row) {
+        const int id = classes_[row].first;
+        if (values_.count(id)) continue;
+        if (auto* spin = qobject_cast<QDoubleSpinBox*>(cellWidget(row, 1))) {
+            const QSignalBlocker blocker(spin);
+            spin->setValue(info_ ? info_->toDisplay(natural) : natural);
+        }
+    }
+}
+
 std::map<int, double> ClassThresholdTable::overrides() const {
     std::map<int, double> out;
     for (const auto& [id, name] : classes_) {

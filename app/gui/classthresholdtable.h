@@ -17,6 +17,8 @@ class ClassThresholdTable : public QTableWidget {
     explicit ClassThresholdTable(QWidget* parent = nullptr);
 
     void setClasses(const SpectralLibrary& library);
+    // The global threshold (natural unit): shown by the classes without a value of their own.
+    void setGlobalThreshold(double natural);
     // The unit the values are shown in; values already set are kept in natural units.
     void setThresholdInfo(const std::optional<ThresholdInfo>& info, double defaultNatural);
 

@@ -39,6 +39,7 @@ class FlightJob : public QObject {
     void setResult(std::shared_ptr<const ProcessResult> result) {
         if (!running_) result_ = std::move(result);
     }
+    void clearResult() { setResult(nullptr); }
 
   signals:
     void frameStarted(int index, int total, int frameId);

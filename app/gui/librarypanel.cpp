@@ -1,5 +1,6 @@
 #include "librarypanel.h"
 
+#include <QAction>
 #include <QColorDialog>
 #include <QHBoxLayout>
 #include <QInputDialog>
@@ -61,6 +62,13 @@ LibraryPanel::LibraryPanel(LibraryDocument* document, QWidget* parent)
     connect(colourButton_, &QToolButton::clicked, this, &LibraryPanel::recolourSelected);
     connect(labelButton_, &QToolButton::clicked, this, &LibraryPanel::editLabelOfSelected);
     connect(deleteButton_, &QToolButton::clicked, this, &LibraryPanel::deleteSelected);
+    // The Delete key in the list deletes the selected class, as in any list a user edits (undoable).
+    auto* deleteAction = new QAction(tr("Delete Class"), list_);
+    deleteAction->setShortcuts({QKeySequence(QKeySequence::Delete), QKeySequence(Qt::Key_Backspace)});
+    deleteAction->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    list_->addAction(deleteAction);
+    // A rename in progress keeps its keys: the line editor takes Delete and Backspace (ShortcutOverride).
+    connect(deleteAction, &QAction::triggered, this, &LibraryPanel::deleteSelected);
     connect(importButton, &QToolButton::clicked, this, &LibraryPanel::importRequested);
     connect(exportButton, &QToolButton::clicked, this, &LibraryPanel::exportRequested);
     refresh();

@@ -1,4 +1,5 @@
-// spectramap: the workstation. Options open a flight, a cube or a library at start.
+// spectramap: the workstation. Options open a flight, a cube or a library at start; a plain path (what a file
+// manager passes through the .desktop file's %F) is opened by what it is.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QLocale>
@@ -25,6 +26,8 @@ int main(int argc, char** argv) {
     parser.addOption({"flight", "Open a flight (folder or flight.json).", "path"});
     parser.addOption({"cube", "Open a cube.", "file"});
     parser.addOption({"library", "Open a spectral library.", "file"});
+    parser.addPositionalArgument("path", "A flight folder or flight.json, a cube, or a spectral library.",
+                                 "[path...]");
     parser.process(app);
 
     spectramap::gui::MainWindow window;
@@ -33,5 +36,6 @@ int main(int argc, char** argv) {
     if (parser.isSet("library")) window.openLibrary(parser.value("library"));
     if (parser.isSet("flight")) window.openFlight(parser.value("flight"));
     if (parser.isSet("cube")) window.openCube(parser.value("cube"));
+    for (const QString& path : parser.positionalArguments()) window.openPath(path);
     return app.exec();
 }

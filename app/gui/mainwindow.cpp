@@ -18,6 +18,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressDialog>
+#include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -51,6 +52,7 @@
 #include "spectral/export/envispeclibwriter.h"
 #include "spectral/import/libraryimport.h"
 #include "spectral/libraryjson.h"
+#include "source/inputkind.h"
 #include "spectrumplot.h"
 #include "util/error.h"
 
@@ -74,6 +76,13 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
     centralTabs_->addTab(imageView_, tr("Frame"));
     centralTabs_->addTab(mapCanvas_, tr("Map"));
     setCentralWidget(centralTabs_);
+    // Each tab's position readout belongs to it: a pixel position must not stay on the Map tab, nor a map
+    // position on the Frame tab.
+    connect(centralTabs_, &QTabWidget::currentChanged, this, [this] {
+        pixelLabel_->clear();
+        geoLabel_->clear();
+        wavelengthLabel_->clear();
+    });
     flightJob_ = new FlightJob(registry_, this);
     liveJob_ = new LiveJob(registry_, this);
     geoLabel_ = new QLabel(this);
@@ -104,20 +113,22 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
     connect(libraryDoc_, &LibraryDocument::modifiedChanged, this, [this] { updateTitle(); });
     connect(mapCanvas_, &MapCanvas::featureSelected, this, &MainWindow::showFeature);
     connect(mapCanvas_, &MapCanvas::mapPointHovered, this, &MainWindow::showMapPosition);
+    // Progress signals are queued from the worker: one that arrives after the run's end (processingDone has
+    // shown the final state) or after a cancel was asked must not overwrite that state.
     connect(flightJob_, &FlightJob::frameStarted, this, [this](int index, int total, int frameId) {
-        if (progressDialog_) {
-            progressDialog_->setMaximum(total);
-            progressDialog_->setValue(index);
-            progressDialog_->setLabelText(
-                tr("Processing frame %1 (%2 of %3)...").arg(frameId).arg(index + 1).arg(total));
-        }
+        if (!flightJob_->isRunning() || cancelRequested_ || !progressDialog_) return;
+        progressDialog_->setMaximum(total);
+        progressDialog_->setLabelText(
+            tr("Processing frame %1 (%2 of %3)...").arg(frameId).arg(index + 1).arg(total));
+        progressDialog_->setValue(index);
     });
     connect(flightJob_, &FlightJob::frameDone, this, [this](int index, int total, const MapScene& scene) {
         if (!flightJob_->isRunning()) return;  // arrived after the run's end: processingDone shows the map
         mapCanvas_->setScene(scene);
         framesShown_ = static_cast<std::size_t>(index) + 1;
-        if (progressDialog_) progressDialog_->setValue(index + 1);
+        if (cancelRequested_) return;
         statusBar()->showMessage(tr("Processed %1 of %2 frames").arg(index + 1).arg(total));
+        if (progressDialog_) progressDialog_->setValue(index + 1);
     });
     connect(flightJob_, &FlightJob::finished, this, &MainWindow::processingDone);
     connect(liveJob_, &LiveJob::mapGrown, this, [this](const MapScene& scene) {
@@ -176,10 +187,14 @@ void MainWindow::buildMenus() {
         if (!path.isEmpty()) openCube(path);
     });
     openCubeAction->setShortcut(QKeySequence::Open);
-    file->addAction(tr("Open &Flight..."), this, [this] {
+    QAction* openFlightAction = file->addAction(tr("Open &Flight..."), this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Open flight"), {}, tr("Flight (*.json)"));
         if (!path.isEmpty()) openFlight(path);
     });
+    openFlightAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+    openFlightAction->setToolTip(tr("Open a flight (flight.json): its frames, poses and library"));
+    file->addAction(tr("&New Library"), this, [this] { newLibrary(); })
+        ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N));
     file->addAction(tr("Open &Library..."), this, [this] {
         if (!maybeSaveLibrary()) return;
         const QString path =
@@ -198,7 +213,8 @@ void MainWindow::buildMenus() {
     quit->setShortcut(QKeySequence::Quit);
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    QAction* undo = libraryDoc_->undoStack()->createUndoAction(this, tr("&Undo"));
+    QUndoStack* stack = libraryDoc_->undoStack();
+    QAction* undo = stack->createUndoAction(this, tr("&Undo"));
     undo->setShortcut(QKeySequence::Undo);
     undo->setObjectName("undoAction");
     QAction* redo = libraryDoc_->undoStack()->createRedoAction(this, tr("&Redo"));
@@ -211,6 +227,7 @@ void MainWindow::buildMenus() {
     addClassAction_ =
         libraryMenu->addAction(tr("&Add Class from Pixel..."), this, [this] { addClassFromPickedPixel(); });
     addClassAction_->setToolTip(tr("Make a class of the picked pixel's spectrum and classify again"));
+    addClassAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_K));
     addClassAction_->setEnabled(false);
     QAction* pinAction =
         libraryMenu->addAction(tr("&Pin Pixel Spectrum"), this, [this] { spectrumPlot_->pinPixel(); });
@@ -223,11 +240,7 @@ void MainWindow::buildMenus() {
     processAction_ = mapMenu->addAction(tr("&Process Flight"), this, [this] { processFlight(); });
     processAction_->setToolTip(tr("Classify, vectorize, georeference and stitch every frame of the flight"));
     processAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_P));
-    exportMapAction_ = mapMenu->addAction(tr("&Export Map..."), this, [this] {
-        const QString dir =
-            flight_ ? QString::fromStdString(flight_->file.parent_path().string()) : QDir::homePath();
-        if (auto choice = ExportDialog::ask(dir, QStringLiteral("map"), this)) exportMap(*choice);
-    });
+    exportMapAction_ = mapMenu->addAction(tr("&Export Map..."), this, [this] { exportMapWithDialog(); });
     exportMapAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
     exportMapAction_->setEnabled(false);
     mapMenu->addSeparator();
@@ -240,13 +253,16 @@ void MainWindow::buildMenus() {
         startLive(choice.sourceId, choice.request, choice.queueCapacity);
     });
     liveAction_->setToolTip(tr("Map frames as a camera (or a replayed recording) delivers them"));
+    liveAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
     stopLiveAction_ = mapMenu->addAction(tr("&Stop Live"), this, &MainWindow::stopLive);
     stopLiveAction_->setEnabled(false);
     mapMenu->addSeparator();
-    mapMenu->addAction(tr("Zoom Map to &Fit"), this, [this] { mapCanvas_->zoomToFit(); });
+    mapMenu->addAction(tr("Zoom Map to &Fit"), this, [this] { mapCanvas_->zoomToFit(); })
+        ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_0));
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
-    view->addAction(tr("Zoom to &Fit"), this, [this] { imageView_->zoomToFit(); });
+    view->addAction(tr("Zoom to &Fit"), this, [this] { imageView_->zoomToFit(); })
+        ->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
     view->addSeparator();
     for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
 
@@ -276,10 +292,28 @@ void MainWindow::buildMenus() {
     QToolBar* toolbar = addToolBar(tr("Main"));
     toolbar->setObjectName("MainToolbar");
     toolbar->addAction(openCubeAction);
+    toolbar->addAction(openFlightAction);
     toolbar->addAction(saveAction);
     toolbar->addSeparator();
-    toolbar->addAction(undo);
-    toolbar->addAction(redo);
+    // The toolbar's own Undo/Redo keep their text ("Undo 'Rename...'" would resize the toolbar and move every
+    // button after it under the cursor); what they undo is in the tooltip.
+    auto* toolbarUndo = new QAction(tr("Undo"), toolbar);
+    toolbarUndo->setObjectName("toolbarUndo");
+    auto* toolbarRedo = new QAction(tr("Redo"), toolbar);
+    toolbarRedo->setObjectName("toolbarRedo");
+    connect(toolbarUndo, &QAction::triggered, stack, &QUndoStack::undo);
+    connect(toolbarRedo, &QAction::triggered, stack, &QUndoStack::redo);
+    const auto syncToolbarUndo = [stack, toolbarUndo, toolbarRedo] {
+        toolbarUndo->setEnabled(stack->canUndo());
+        toolbarUndo->setToolTip(stack->canUndo() ? tr("Undo %1").arg(stack->undoText()) : tr("Nothing to undo"));
+        toolbarRedo->setEnabled(stack->canRedo());
+        toolbarRedo->setToolTip(stack->canRedo() ? tr("Redo %1").arg(stack->redoText()) : tr("Nothing to redo"));
+    };
+    connect(stack, &QUndoStack::indexChanged, toolbar, syncToolbarUndo);
+    connect(stack, &QUndoStack::cleanChanged, toolbar, syncToolbarUndo);
+    syncToolbarUndo();
+    toolbar->addAction(toolbarUndo);
+    toolbar->addAction(toolbarRedo);
     toolbar->addSeparator();
     toolbar->addAction(addClassAction_);
     toolbar->addAction(pinAction);
@@ -335,6 +369,9 @@ void MainWindow::buildDocks() {
     featureTable_->horizontalHeader()->setStretchLastSection(true);
     featureTable_->verticalHeader()->hide();
     featureTable_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    // Room for every attribute row (a dock squeezed to its minimum showed two).
+    featureTable_->setMinimumHeight(featureTable_->horizontalHeader()->sizeHint().height() +
+                                    9 * featureTable_->verticalHeader()->defaultSectionSize() + 4);
     auto* feature = new QDockWidget(tr("Map Feature"), this);
     feature->setObjectName("FeatureDock");
     feature->setWidget(featureTable_);
@@ -427,13 +464,41 @@ bool MainWindow::openCube(const QString& path) {
     }
 }
 
+bool MainWindow::openPath(const QString& path) {
+    try {
+        const DetectedInput input = detectInputKind(path.toStdString());
+        const QString file = QString::fromStdString(input.path.string());
+        switch (input.kind) {
+            case InputKind::Flight: return openFlight(file);
+            case InputKind::LibraryJson: return maybeSaveLibrary() && openLibrary(file);
+            case InputKind::LibraryImport: return importLibrary(file);
+            case InputKind::Cube: return openCube(file);
+        }
+    } catch (const std::exception& e) {
+        reportError(tr("Cannot open"), QString::fromStdString(e.what()));
+    }
+    return false;
+}
+
 bool MainWindow::openFlight(const QString& path) {
+    if (isProcessing() || isLive()) {
+        reportError(tr("Cannot open flight"), tr("Stop the running flight processing or live run first."));
+        return false;
+    }
     try {
         Flight flight = loadFlight(path.toStdString());
+        // A new flight is a new session: the previous flight's map must not stay (or be exported as this
+        // one's), and the flight's own library is offered.
+        if (!maybeKeepMap()) return false;
+        const QString flightLibrary =
+            flight.library.empty() ? QString()
+                                   : QFileInfo(QString::fromStdString(flight.resolve(flight.library).string()))
+                                         .absoluteFilePath();
+        if (!flightLibrary.isEmpty() && flightLibrary != libraryPath() && offerFlightLibrary(flightLibrary))
+            openLibrary(flightLibrary);
+        clearMap();
         flight_ = std::move(flight);
         setWindowTitle(tr("Spectramap - %1[*]").arg(QString::fromStdString(flight_->name)));
-        if (!flight_->library.empty() && library().empty())
-            openLibrary(QString::fromStdString(flight_->resolve(flight_->library).string()));
         const QSignalBlocker blocker(frameList_);
         frameList_->clear();
         for (const FlightFrame& frame : flight_->frames)
@@ -452,6 +517,72 @@ bool MainWindow::openFlight(const QString& path) {
         reportError(tr("Cannot open flight"), QString::fromStdString(e.what()));
         return false;
     }
+}
+
+bool MainWindow::newLibrary() {
+    if (!maybeSaveLibrary()) return false;
+    libraryDoc_->reset(SpectralLibrary{}, QString());
+    statusBar()->showMessage(tr("New, empty library: pick pixels to add classes"));
+    return true;
+}
+
+bool MainWindow::offerFlightLibrary(const QString& flightLibrary) {
+    if (library().empty()) return true;
+    if (dialogsEnabled_) {
+        const auto answer = QMessageBox::question(
+            this, tr("Open flight"),
+            tr("The flight comes with its library %1. Open it in place of the current library?")
+                .arg(QDir::toNativeSeparators(flightLibrary)),
+            QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+        if (answer != QMessageBox::Yes) return false;
+    }
+    return maybeSaveLibrary();
+}
+
+void MainWindow::clearMap() {
+    flightJob_->clearResult();
+    mapUnexported_ = false;
+    mapClassifierId_.clear();
+    mapCanvas_->clear();
+    framesShown_ = 0;
+    featureTable_->setRowCount(0);
+    exportMapAction_->setEnabled(false);
+    autosave_->markDirty(true);
+}
+
+QStringList MainWindow::unsavedWork() const {
+    QStringList work;
+    if (isLibraryModified())
+        work << tr("the spectral library's changes (%1)")
+                    .arg(libraryPath().isEmpty() ? tr("never saved") : QFileInfo(libraryPath()).fileName());
+    if (mapUnexported_)
+        if (const auto result = flightJob_->result())
+            work << tr("the processed map (%n feature(s)), not exported", nullptr,
+                       static_cast<int>(result->map.features().size()));
+    return work;
+}
+
+bool MainWindow::maybeKeepMap() {
+    if (!mapUnexported_ || !dialogsEnabled_) return true;
+    const auto result = flightJob_->result();
+    if (!result) return true;
+    QMessageBox box(QMessageBox::Warning, tr("Unexported map"),
+                    tr("The processed map (%n feature(s)) has not been exported. Export it first?", nullptr,
+                       static_cast<int>(result->map.features().size())),
+                    QMessageBox::Discard | QMessageBox::Cancel, this);
+    QPushButton* exportButton = box.addButton(tr("&Export..."), QMessageBox::AcceptRole);
+    box.setDefaultButton(exportButton);
+    box.setInformativeText(tr("An autosave keeps it only until Spectramap closes cleanly."));
+    box.exec();
+    if (box.clickedButton() == exportButton) return exportMapWithDialog();
+    return box.standardButton(box.clickedButton()) == QMessageBox::Discard;
+}
+
+bool MainWindow::exportMapWithDialog() {
+    const QString dir =
+        flight_ ? QString::fromStdString(flight_->file.parent_path().string()) : QDir::homePath();
+    if (auto choice = ExportDialog::ask(dir, QStringLiteral("map"), this)) return exportMap(*choice);
+    return false;
 }
 
 bool MainWindow::openLibrary(const QString& path) {
@@ -575,7 +706,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         cancelProcessing();
     }
     stopLive();
-    if (maybeSaveLibrary())
+    if (maybeSaveLibrary() && maybeKeepMap())
         event->accept();
     else
         event->ignore();
@@ -803,14 +934,7 @@ void MainWindow::rebuildRecentMenu() {
     for (const QString& path : recentFiles()) {
         recentMenu_
             ->addAction(QFileInfo(path).fileName(), this,
-                        [this, path] {
-                            if (path.endsWith("flight.json") || QFileInfo(path).isDir())
-                                openFlight(path);
-                            else if (path.endsWith(".json")) {
-                                if (maybeSaveLibrary()) openLibrary(path);
-                            } else
-                                openCube(path);
-                        })
+                        [this, path] { openPath(path); })
             ->setToolTip(path);
     }
     recentMenu_->setEnabled(!recentMenu_->isEmpty());
@@ -842,6 +966,7 @@ bool MainWindow::processFlight() {
     if (!ok) return false;
     request.flight = *flight_;
     request.library = library();
+    mapClassifierId_ = classificationPanel_->classifierId();
     mapCanvas_->clear();
     framesShown_ = 0;
     featureTable_->setRowCount(0);
@@ -850,13 +975,17 @@ bool MainWindow::processFlight() {
     progressDialog_ = new QProgressDialog(tr("Processing the flight..."), tr("Cancel"), 0,
                                           static_cast<int>(flight_->frames.size()), this);
     progressDialog_->setWindowTitle(tr("Process Flight"));
-    progressDialog_->setWindowModality(Qt::WindowModal);
+    // Not modal: a modal QProgressDialog runs the event loop inside setValue(), so the run's end could be
+    // handled in the middle of a progress update, which then overwrote the final status. The map can be
+    // looked at while it grows; what would conflict with the run (Process Flight, Open Flight) is refused.
+    progressDialog_->setWindowModality(Qt::NonModal);
     progressDialog_->setMinimumDuration(0);
     progressDialog_->setAutoClose(false);
     progressDialog_->setAutoReset(false);
     connect(progressDialog_, &QProgressDialog::canceled, this, &MainWindow::cancelProcessing);
     progressDialog_->setValue(0);
     processAction_->setEnabled(false);
+    cancelRequested_ = false;
     flightJob_->start(std::move(request));
     statusBar()->showMessage(
         tr("Processing %n frame(s)...", nullptr, static_cast<int>(flight_->frames.size())));
@@ -897,6 +1026,7 @@ bool MainWindow::startLive(const std::string& sourceId, const SourceRequest& sou
     request.sourceId = sourceId;
     request.source = source;
     request.library = library();
+    mapClassifierId_ = classificationPanel_->classifierId();
     request.options.queueCapacity = std::max<std::size_t>(1, queueCapacity);
     for (int c = 0; c < 3; ++c) request.rgb.wavelengthsNm[c] = rgbSpins_[c]->value();
     mapCanvas_->clear();
@@ -925,6 +1055,7 @@ void MainWindow::liveDone(const QString& error) {
     const LiveStats& stats = liveJob_->lastStats();
     if (const auto result = liveJob_->result(); result && error.isEmpty()) {
         flightJob_->setResult(result);  // the live map is the one to export and autosave
+        mapUnexported_ = !result->map.features().empty();
         mapCanvas_->setScene(MapScene::fromMap(result->map));
         exportMapAction_->setEnabled(!result->map.features().empty());
         autosave_->markDirty(true);
@@ -948,7 +1079,11 @@ void MainWindow::liveDone(const QString& error) {
 }
 
 void MainWindow::cancelProcessing() {
-    flightJob_->cancel();
+    if (!isProcessing()) return;
+    cancelRequested_ = true;
+    flightJob_->cancel();  // the pipeline stops at its next stage boundary
+    statusBar()->showMessage(tr("Canceling: the frames done so far stay in the map..."));
+    if (progressDialog_) progressDialog_->setLabelText(tr("Canceling..."));
 }
 
 bool MainWindow::isProcessing() const {
@@ -961,6 +1096,7 @@ std::shared_ptr<const ProcessResult> MainWindow::processResult() const {
 
 void MainWindow::processingDone(bool canceled, const QString& error) {
     processAction_->setEnabled(true);
+    cancelRequested_ = false;
     autosave_->markDirty(true);
     autosave_->saveNow();  // a processed map is the costliest thing to lose
     if (progressDialog_) {
@@ -970,6 +1106,7 @@ void MainWindow::processingDone(bool canceled, const QString& error) {
     }
     const auto result = flightJob_->result();
     exportMapAction_->setEnabled(result && !result->map.features().empty());
+    mapUnexported_ = result && !result->map.features().empty();
     if (!error.isEmpty()) {
         reportError(tr("Processing failed"), error);
     } else if (result) {
@@ -1006,6 +1143,7 @@ bool MainWindow::exportMap(const ExportChoice& choice) {
         QApplication::setOverrideCursor(Qt::WaitCursor);
         spectramap::exportMap(result->map, choice.format, choice.path.toStdString(), choice.options);
         QApplication::restoreOverrideCursor();
+        mapUnexported_ = false;
         statusBar()->showMessage(tr("Map exported to %1").arg(choice.path));
         return true;
     } catch (const std::exception& e) {
@@ -1026,7 +1164,7 @@ void MainWindow::showFeature(int featureId) {
         {tr("instanceLabel"), f->instanceLabel},
         {tr("Area"), tr("%1 m²").arg(f->areaM2, 0, 'f', 2)},
         {tr("Frames"), f->frameIds},
-        {tr("Mean score"), std::isnan(f->meanScore) ? tr("n/a") : QString::number(f->meanScore, 'g', 4)},
+        {tr("Mean score"), meanScoreText(f->meanScore)},
         {tr("Colour"), f->colour.name()},
     };
     featureTable_->setRowCount(static_cast<int>(rows.size()));
@@ -1034,6 +1172,21 @@ void MainWindow::showFeature(int featureId) {
         featureTable_->setItem(i, 0, new QTableWidgetItem(rows[i].first));
         featureTable_->setItem(i, 1, new QTableWidgetItem(rows[i].second));
     }
+}
+
+QString MainWindow::meanScoreText(double score) const {
+    if (std::isnan(score)) return tr("n/a");
+    // In the unit of the classifier that made the map (its natural unit, and the display unit beside it).
+    std::optional<ThresholdInfo> info;
+    try {
+        if (!mapClassifierId_.empty()) info = registry_->classifierThreshold(mapClassifierId_);
+    } catch (const std::exception&) {  // a recovered map's classifier plugin may be gone
+    }
+    if (!info) return QString::number(score, 'g', 4);
+    QString text = tr("%1 %2").arg(score, 0, 'g', 4).arg(QString::fromStdString(info->unit));
+    if (info->displayUnit != info->unit)
+        text += tr(" (%1 %2)").arg(info->toDisplay(score), 0, 'g', 4).arg(QString::fromStdString(info->displayUnit));
+    return text;
 }
 
 void MainWindow::showMapPosition(QPointF mapPoint, bool inside) {
@@ -1054,6 +1207,10 @@ void MainWindow::showMapPosition(QPointF mapPoint, bool inside) {
 
 QString MainWindow::mapPositionText() const {
     return geoLabel_->text();
+}
+
+QString MainWindow::pixelPositionText() const {
+    return pixelLabel_->text();
 }
 
 void MainWindow::updateFrameGeometry() {
@@ -1137,6 +1294,8 @@ bool MainWindow::recoverSession(const RecoverableSession& session) {
             auto result = std::make_shared<ProcessResult>(
                 ProcessResult{readMapGeoPackage(session.mapFile.toStdString()), {}, {}, 0, false});
             flightJob_->setResult(result);
+            mapUnexported_ = !result->map.features().empty();  // recovered, not yet exported by anyone
+            mapClassifierId_ = o.value("classifier").toString().toStdString();
             mapCanvas_->clear();
             mapCanvas_->setScene(MapScene::fromMap(result->map));
             exportMapAction_->setEnabled(!result->map.features().empty());

@@ -51,8 +51,14 @@ class MainWindow : public QMainWindow {
 
     // Each returns false after showing the error in a dialog (or, with dialogs disabled, only storing it).
     bool openCube(const QString& path);
+    // Opens a flight folder or file, a library or a cube by what it is (detectInputKind): what `spectramap PATH`
+    // and a file manager's "Open with" do.
+    bool openPath(const QString& path);
+    // A new session: the previous map is cleared (after offering to export it, when it is not exported), and
+    // the flight's own library offered in place of the current one.
     bool openFlight(const QString& path);
     bool openLibrary(const QString& path);
+    bool newLibrary();  // an empty library in place of the current one (asking to save it first)
     bool saveLibrary(const QString& path);  // saveLibraryJson; the path becomes the library's file
     // Adds the classes of any library file (JSON, ENVI .sli, USGS, ECOSTRESS, CSV), as one undoable edit.
     bool importLibrary(const QString& path);
@@ -68,6 +74,9 @@ class MainWindow : public QMainWindow {
     // The last processing's map (nullptr before); partial after a cancel.
     std::shared_ptr<const ProcessResult> processResult() const;
     bool exportMap(const ExportChoice& choice);
+    // What closing or opening another flight would lose, one line each (the library's unsaved changes, a
+    // processed or live map not exported since it was made); empty when nothing.
+    QStringList unsavedWork() const;
 
     // Live mode: frames from a camera-source plugin mapped as they arrive (see LiveJob); false when a run
     // goes or there is no library.
@@ -121,6 +130,7 @@ class MainWindow : public QMainWindow {
     QTableWidget* featureTable() const { return featureTable_; }
     QProgressDialog* progressDialog() const { return progressDialog_; }
     QString mapPositionText() const;
+    QString pixelPositionText() const;  // the frame view's "x, y" readout
     // The false-RGB bands of the frame view, chosen by wavelength (nearest band; remembered in the settings).
     void setRgbWavelengths(double redNm, double greenNm, double blueNm);
     std::array<int, 3> rgbBands() const { return rgbBands_; }
@@ -144,6 +154,7 @@ class MainWindow : public QMainWindow {
     void buildDocks();
     void showFeature(int featureId);
     void showMapPosition(QPointF mapPoint, bool inside);
+    QString meanScoreText(double score) const;
     void processingDone(bool canceled, const QString& error);
     void liveDone(const QString& error);
     ProcessOptions processOptionsFromPanel(bool* ok);
@@ -158,6 +169,10 @@ class MainWindow : public QMainWindow {
     void applyClassification(const ClassificationOutcome& outcome);
     void updateOverlay();
     bool maybeSaveLibrary();  // false when the user cancels
+    bool maybeKeepMap();      // offers to export an unexported map; false when the user cancels
+    bool exportMapWithDialog();
+    bool offerFlightLibrary(const QString& flightLibrary);  // true: open it (the current one saved or let go)
+    void clearMap();
     bool saveLibraryWithDialog(bool askForPath);
     void importLibraryWithDialog();
     void exportLibraryWithDialog();
@@ -197,6 +212,9 @@ class MainWindow : public QMainWindow {
     QString cubeTitle_;
     int frameId_ = -1;
     std::size_t framesShown_ = 0;  // frames of the running flight whose map scene the canvas shows
+    bool cancelRequested_ = false;  // Cancel pressed for the running flight; its progress no longer shown
+    bool mapUnexported_ = false;    // a processed, live or recovered map not exported since
+    std::string mapClassifierId_;   // the classifier of the shown map (for its score unit)
     std::optional<QPoint> picked_;
     std::optional<ClassificationOutcome> classification_;
     std::optional<Flight> flight_;

@@ -1,5 +1,7 @@
 #include "mapcanvas.h"
 
+#include <algorithm>
+
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
@@ -133,12 +135,19 @@ void MapCanvas::paintEvent(QPaintEvent*) {
             painter.drawPath(t.map(f->path));
         }
     }
+    // Frame labels decluttered, newest first: a looped replay or overlapping frames put labels on top of
+    // each other, and text drawn many times over itself turns into a smudge.
     painter.setPen(QColor(60, 60, 70));
-    for (const MapSceneFootprint& fp : scene_.footprints) {
-        const QPointF c = t.map(fp.polygon.boundingRect().center());
-        painter.drawText(QRectF(c.x() - 30, c.y() - 9, 60, 18), Qt::AlignCenter,
-                         tr("frame %1").arg(fp.frameId));
+    std::vector<QRectF> labelled;
+    for (auto it = scene_.footprints.rbegin(); it != scene_.footprints.rend(); ++it) {
+        const QPointF c = t.map(it->polygon.boundingRect().center());
+        const QRectF box(c.x() - 30, c.y() - 9, 60, 18);
+        if (std::any_of(labelled.begin(), labelled.end(), [&](const QRectF& r) { return r.intersects(box); }))
+            continue;
+        labelled.push_back(box);
+        painter.drawText(box, Qt::AlignCenter, tr("frame %1").arg(it->frameId));
     }
+    labelsDrawn_ = static_cast<int>(labelled.size());
     drawLegend(painter);
     drawNorthArrow(painter);
     drawScaleBar(painter);

@@ -33,6 +33,8 @@ class MapCanvas : public QWidget {
 
     // The scale bar's length on the ground (metres) and on screen (pixels), as last drawn.
     double scaleBarMetres() const;
+    // Frame labels drawn at the last paint (overlapping ones are left out, the newest frame's kept).
+    int frameLabelsDrawn() const { return labelsDrawn_; }
 
     QSize sizeHint() const override { return {640, 480}; }
 
@@ -51,6 +53,7 @@ class MapCanvas : public QWidget {
     void resizeEvent(QResizeEvent* event) override;
 
   private:
+    int labelsDrawn_ = 0;
     QTransform mapToWidget() const;
     void drawScaleBar(QPainter& painter) const;
     void drawNorthArrow(QPainter& painter) const;

@@ -7,6 +7,7 @@
 #include "segment/areafilter.h"
 #include "segment/regionextraction.h"
 #include "util/error.h"
+#include "util/feedback.h"
 #include "util/timing.h"
 
 namespace spectramap {
@@ -62,6 +63,9 @@ FrameOutcome FrameProcessor::process(const Cube& cube, const FlightCamera& fligh
     const ClassificationResult classes =
         classifier_->classify(cube, references, settings_, options_.feedback);
     t.classificationMs += watch.elapsedMs();
+    // A cancel takes effect between stages (not only between frames: a full-size frame's stages take
+    // hundreds of ms each); the frame is then left out whole and the map keeps the frames before it.
+    throwIfCanceled(options_.feedback);
 
     double minAreaPx = 0;
     if (options_.minAreaM2 > 0)
@@ -77,6 +81,7 @@ FrameOutcome FrameProcessor::process(const Cube& cube, const FlightCamera& fligh
     }
     t.contourMs += filtered.extractMs;
     t.filterMs += filtered.filterMs;
+    throwIfCanceled(options_.feedback);
     watch.restart();
     std::vector<Region> polygons;
     if (options_.approximation) {
@@ -120,6 +125,7 @@ FrameOutcome FrameProcessor::process(const Cube& cube, const FlightCamera& fligh
     for (const UtmPoint& p : georef.footprint()) footprint.corners.push_back(p);
     t.georeferencingMs += watch.elapsedMs();
     outcome.polygons = static_cast<int>(ground.size());
+    throwIfCanceled(options_.feedback);  // the last point before the map changes
 
     watch.restart();
     outcome.stitch = map.addFrame(footprint, ground);

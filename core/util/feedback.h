@@ -31,4 +31,9 @@ class Feedback {
 // Thrown by stages that stop because feedback->isCanceled().
 struct Canceled {};
 
+// Between two stages: stops there when a cancel was asked (feedback may be null).
+inline void throwIfCanceled(const Feedback* feedback) {
+    if (feedback && feedback->isCanceled()) throw Canceled{};
+}
+
 }  // namespace spectramap

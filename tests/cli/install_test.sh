@@ -15,5 +15,9 @@ cli="$prefix/bin/spectramap-cli"
 "$cli" classify --cube "$work/install-demo/frames/frame_000.img" --library "$work/install-demo/library.json" \
   --out "$work/install-demo/labels.tif" | grep -q "classified"
 test -f "$prefix/share/applications/org.spectramap.Spectramap.desktop"
+# A file manager passes the chosen files (%F) for the types the workstation opens; ours are declared.
+grep -q '^Exec=spectramap %F$' "$prefix/share/applications/org.spectramap.Spectramap.desktop"
+grep -q '^MimeType=.*application/x-spectramap-flight;' "$prefix/share/applications/org.spectramap.Spectramap.desktop"
+grep -q 'type="application/x-spectramap-flight"' "$prefix/share/mime/packages/org.spectramap.Spectramap.xml"
 if [ -x "$build/bin/spectramap" ]; then test -x "$prefix/bin/spectramap"; fi  # GUI builds only
 echo "installed programs work from $prefix"

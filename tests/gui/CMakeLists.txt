@@ -41,3 +41,20 @@ target_compile_definitions(spectramap_accuracy_tests PRIVATE SPECTRAMAP_SHARED_D
     SPECTRAMAP_GUI_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_test(NAME gui.accuracy COMMAND spectramap_accuracy_tests)
 set_tests_properties(gui.accuracy PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp")
+# The session: opening another flight, opening a path by what it is, the status after a run and a cancel,
+# work that closing would lose.
+add_executable(spectramap_session_tests test_session.cpp)
+target_link_libraries(spectramap_session_tests PRIVATE spectramap_gui Qt6::Test)
+target_compile_definitions(spectramap_session_tests PRIVATE SPECTRAMAP_CLI="$<TARGET_FILE:spectramap-cli>")
+add_dependencies(spectramap_session_tests spectramap-cli)
+add_test(NAME gui.session COMMAND spectramap_session_tests)
+set_tests_properties(gui.session PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp"
+    TIMEOUT 600)
+# Rough edges: New Library, Delete key, toolbar, shortcuts, thresholds, readouts, feature dock, frame labels.
+add_executable(spectramap_details_tests test_details.cpp)
+target_link_libraries(spectramap_details_tests PRIVATE spectramap_gui Qt6::Test)
+target_compile_definitions(spectramap_details_tests PRIVATE SPECTRAMAP_CLI="$<TARGET_FILE:spectramap-cli>")
+add_dependencies(spectramap_details_tests spectramap-cli)
+add_test(NAME gui.details COMMAND spectramap_details_tests)
+set_tests_properties(gui.details PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp"
+    TIMEOUT 600)
