@@ -17,12 +17,14 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QToolBar>
+#include <QUndoStack>
 #include <QtTest>
 
 #include <cmath>
 
 #include "classificationpanel.h"
 #include "classthresholdtable.h"
+#include "imageview.h"
 #include "librarydocument.h"
 #include "mainwindow.h"
 #include "mapcanvas.h"
@@ -71,6 +73,8 @@ class DetailsTest : public QObject {
         MainWindow window;
         window.setDialogsEnabled(false);
         window.show();
+        window.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&window));  // shortcuts reach the active window only
         QVERIFY(window.openFlight(flight_.path()));
         const std::size_t classes = window.library().size();
         QVERIFY(classes >= 3);
