@@ -6,8 +6,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <functional>
 #include <memory>
 
+#include "export/layerstyle.h"
 #include "source/flight.h"
 #include "util/atomicfile.h"
 #include "util/error.h"
@@ -138,17 +142,93 @@ void writeLayers(GDALDataset* ds, const SemanticMap& map, const fs::path& path, 
     }
 }
 
+// Runs after the layers are written, before the dataset is closed; sidecars it writes under the temporary
+// stem are renamed with the main file.
+using AfterLayers = std::function<void(GDALDataset* ds, const fs::path& tempPath)>;
+
 void writeVector(const std::string& driver, const SemanticMap& map, const fs::path& path, bool features,
-                 bool footprints, bool toWgs84, bool styles,
-                 const std::vector<std::string>& layerOptions = {}) {
+                 bool footprints, bool toWgs84, bool styles, const std::vector<std::string>& layerOptions = {},
+                 const AfterLayers& afterLayers = {}) {
     gdal::ensureInitialised();
     StagedOutput staged(path);
     {
         gdal::DatasetPtr ds = gdal::create(driver, staged.tempPath(), 0, 0, 0, GDT_Unknown);
         writeLayers(ds.get(), map, path, features, footprints, toWgs84, styles, layerOptions);
+        if (afterLayers) afterLayers(ds.get(), staged.tempPath());
         gdal::closeWritten(ds, path);
     }
     staged.commit();
+}
+
+// The footprints are drawn as outlines, so the classes beneath stay visible.
+constexpr Rgb8 kFootprintOutline{90, 90, 90};
+
+std::string layerQml(const SemanticMap& map, const char* layerName) {
+    return std::strcmp(layerName, kMapFeaturesLayer) == 0
+               ? categorizedStyleQml(mapStyleCategories(map), "class_id")
+               : outlineStyleQml(kFootprintOutline);
+}
+
+// The layer_styles table QGIS reads (and writes) in a GeoPackage: one default style per layer.
+void writeGeoPackageStyles(GDALDataset* ds, const SemanticMap& map, const fs::path& path) {
+    const char* options[] = {"FID=id", nullptr};
+    OGRLayer* styles = ds->CreateLayer(kLayerStylesTable, nullptr, wkbNone, const_cast<char**>(options));
+    if (!styles) throwFileError(path, gdal::lastError("cannot create the layer_styles table"));
+    // The columns as QGIS creates them.
+    struct Column {
+        const char* name;
+        OGRFieldType type;
+        int width = 0;
+        OGRFieldSubType subType = OFSTNone;
+        const char* defaultValue = nullptr;
+    };
+    const Column columns[] = {{"f_table_catalog", OFTString, 256}, {"f_table_schema", OFTString, 256},
+                              {"f_table_name", OFTString, 256},    {"f_geometry_column", OFTString, 256},
+                              {"styleName", OFTString, 30},        {"styleQML", OFTString},
+                              {"styleSLD", OFTString},             {"useAsDefault", OFTInteger, 0, OFSTBoolean},
+                              {"description", OFTString},          {"owner", OFTString, 30},
+                              {"ui", OFTString, 30},
+                              {"update_time", OFTDateTime, 0, OFSTNone, "CURRENT_TIMESTAMP"}};
+    for (const Column& column : columns) {
+        OGRFieldDefn field(column.name, column.type);
+        field.SetWidth(column.width);
+        field.SetSubType(column.subType);
+        if (column.defaultValue) field.SetDefault(column.defaultValue);
+        if (styles->CreateField(&field) != OGRERR_NONE)
+            throwFileError(path, gdal::lastError(std::string("cannot create the field ") + column.name));
+    }
+    const std::time_t now = std::time(nullptr);
+    std::tm utc{};
+    gmtime_r(&now, &utc);
+    for (const char* layerName : {kMapFeaturesLayer, kMapFootprintsLayer}) {
+        OGRLayer* layer = ds->GetLayerByName(layerName);
+        if (!layer) continue;
+        OGRFeature row(styles->GetLayerDefn());
+        row.SetField("f_table_catalog", "");
+        row.SetField("f_table_schema", "");
+        row.SetField("f_table_name", layerName);
+        row.SetField("f_geometry_column", layer->GetGeometryColumn());
+        row.SetField("styleName", layerName);
+        row.SetField("styleQML", layerQml(map, layerName).c_str());
+        row.SetField("styleSLD", "");
+        row.SetField("useAsDefault", 1);
+        row.SetField("description", "Spectramap class colours");
+        row.SetField("owner", "");
+        row.SetField("ui", "");
+        row.SetField(row.GetFieldIndex("update_time"), utc.tm_year + 1900, utc.tm_mon + 1, utc.tm_mday,
+                     utc.tm_hour, utc.tm_min, static_cast<float>(utc.tm_sec), 100);
+        if (styles->CreateFeature(&row) != OGRERR_NONE)
+            throwFileError(path, gdal::lastError(std::string("cannot write the style of ") + layerName));
+    }
+}
+
+// A Shapefile's style is a sidecar "<name>.qml", staged and renamed with the .shp.
+AfterLayers shapefileStyle(const SemanticMap& map, const char* layerName) {
+    return [&map, layerName](GDALDataset*, const fs::path& tempPath) {
+        fs::path qml = tempPath;
+        qml.replace_extension(".qml");
+        writeFileAtomically(qml, layerQml(map, layerName));
+    };
 }
 
 }  // namespace
@@ -163,7 +243,8 @@ std::string wktForEpsg(int epsg) {
 }
 
 void writeMapGeoPackage(const SemanticMap& map, const fs::path& path) {
-    writeVector("GPKG", map, path, true, true, false, false);
+    writeVector("GPKG", map, path, true, true, false, false, {},
+                [&](GDALDataset* ds, const fs::path&) { writeGeoPackageStyles(ds, map, path); });
 }
 
 void writeMapShapefile(const SemanticMap& map, const fs::path& dir) {
@@ -171,8 +252,10 @@ void writeMapShapefile(const SemanticMap& map, const fs::path& dir) {
     fs::create_directories(dir, ec);
     if (ec) throwFileError(dir, "cannot create the folder: " + ec.message());
     // One single-layer Shapefile per layer, each staged under a temporary stem and renamed with its sidecars.
-    writeVector("ESRI Shapefile", map, dir / "features.shp", true, false, false, false, {"ENCODING=UTF-8"});
-    writeVector("ESRI Shapefile", map, dir / "footprints.shp", false, true, false, false, {"ENCODING=UTF-8"});
+    writeVector("ESRI Shapefile", map, dir / "features.shp", true, false, false, false, {"ENCODING=UTF-8"},
+                shapefileStyle(map, kMapFeaturesLayer));
+    writeVector("ESRI Shapefile", map, dir / "footprints.shp", false, true, false, false, {"ENCODING=UTF-8"},
+                shapefileStyle(map, kMapFootprintsLayer));
 }
 
 void writeMapGeoJson(const SemanticMap& map, const fs::path& path) {

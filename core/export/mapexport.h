@@ -19,10 +19,13 @@ namespace spectramap {
 
 inline constexpr const char* kMapFeaturesLayer = "features";
 inline constexpr const char* kMapFootprintsLayer = "footprints";
+// The QGIS style table in a GeoPackage (see layerstyle.h).
+inline constexpr const char* kLayerStylesTable = "layer_styles";
 
-// Layers "features" and "footprints".
+// Layers "features" and "footprints", and their QGIS styles (class colours) in the table "layer_styles".
 void writeMapGeoPackage(const SemanticMap& map, const std::filesystem::path& path);
-// dir/features.shp and dir/footprints.shp (+ .shx, .dbf, .prj, .cpg UTF-8); dir is created when missing.
+// dir/features.shp and dir/footprints.shp (+ .shx, .dbf, .prj, .cpg UTF-8, and a QGIS style .qml with the
+// class colours); dir is created when missing.
 void writeMapShapefile(const SemanticMap& map, const std::filesystem::path& dir);
 // The features only (GeoJSON holds one layer).
 void writeMapGeoJson(const SemanticMap& map, const std::filesystem::path& path);

@@ -4,8 +4,12 @@
 #include <gdal_priv.h>
 #include <ogrsf_frmts.h>
 
+#include <QFile>
+#include <QXmlStreamReader>
+
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <memory>
 
 #include "cube/labelraster.h"
@@ -93,6 +97,57 @@ void expectValidFeatures(OGRLayer* layer) {
     }
 }
 
+// What a QGIS QML style says: its renderer, and per category value the label and the symbol's fill colour.
+struct QmlStyle {
+    std::string renderer, attribute;
+    std::map<std::string, std::pair<std::string, std::string>> categories;  // value -> (label, "r,g,b,a")
+    std::string error;
+};
+
+QmlStyle parseQml(const QByteArray& text) {
+    QmlStyle style;
+    QXmlStreamReader xml(text);
+    std::map<std::string, std::string> symbolOfValue, labelOfValue, colourOfSymbol;
+    std::string symbol;
+    while (!xml.atEnd()) {
+        if (xml.readNext() != QXmlStreamReader::StartElement) continue;
+        const auto a = xml.attributes();
+        const QStringView name = xml.name();
+        if (name == u"renderer-v2") {
+            style.renderer = a.value("type").toString().toStdString();
+            style.attribute = a.value("attr").toString().toStdString();
+        } else if (name == u"category") {
+            const std::string value = a.value("value").toString().toStdString();
+            symbolOfValue[value] = a.value("symbol").toString().toStdString();
+            labelOfValue[value] = a.value("label").toString().toStdString();
+        } else if (name == u"symbol") {
+            symbol = a.value("name").toString().toStdString();
+        } else if (name == u"Option" && a.value("name") == u"color") {
+            colourOfSymbol[symbol] = a.value("value").toString().toStdString();
+        }
+    }
+    if (xml.hasError()) style.error = xml.errorString().toStdString();
+    for (const auto& [value, sym] : symbolOfValue)
+        style.categories[value] = {labelOfValue[value], colourOfSymbol[sym]};
+    return style;
+}
+
+// The sample map's three classes, each in its library colour.
+void expectClassCategories(const QmlStyle& style) {
+    EXPECT_EQ(style.error, "");
+    EXPECT_EQ(style.renderer, "categorizedSymbol");
+    EXPECT_EQ(style.attribute, "class_id");
+    ASSERT_EQ(style.categories.size(), 3u);
+    EXPECT_EQ(style.categories.at("1"), std::make_pair(std::string("grass"), std::string("0,160,0,255")));
+    EXPECT_EQ(style.categories.at("2"), std::make_pair(std::string("water"), std::string("0,0,255,255")));
+    EXPECT_EQ(style.categories.at("3"), std::make_pair(std::string("tarp"), std::string("30,60,250,255")));
+}
+
+QByteArray readAll(const std::filesystem::path& path) {
+    QFile file(QString::fromStdString(path.string()));
+    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
+
 }  // namespace
 
 TEST(Export, SampleMapIsWhatTheTestsExpect) {
@@ -109,7 +164,7 @@ TEST(Export, GeoPackageHasBothLayersInUtm) {
     writeMapGeoPackage(map, dir / "map.gpkg");
     auto ds = openVector(dir / "map.gpkg");
     ASSERT_TRUE(ds);
-    EXPECT_EQ(ds->GetLayerCount(), 2);
+    EXPECT_EQ(ds->GetLayerCount(), 3);  // + layer_styles
     OGRLayer* features = ds->GetLayerByName("features");
     OGRLayer* footprints = ds->GetLayerByName("footprints");
     ASSERT_TRUE(features && footprints);
@@ -163,6 +218,61 @@ TEST(Export, ShapefileWithPrjCpgAndShortNames) {
     EXPECT_GE(defn->GetFieldIndex("inst_label"), 0);
     EXPECT_GE(defn->GetFieldIndex("mean_score"), 0);
     expectValidFeatures(layer);
+}
+
+TEST(Export, GeoPackageCarriesTheClassColoursAsQgisLayerStyles) {
+    test::TempDir dir;
+    writeMapGeoPackage(sampleMap(), dir / "map.gpkg");
+    auto ds = openVector(dir / "map.gpkg");
+    ASSERT_TRUE(ds);
+    OGRLayer* styles = ds->GetLayerByName("layer_styles");
+    ASSERT_TRUE(styles);
+    EXPECT_EQ(styles->GetGeomType(), wkbNone);
+    OGRFeatureDefn* defn = styles->GetLayerDefn();
+    for (const char* column : {"f_table_catalog", "f_table_schema", "f_table_name", "f_geometry_column",
+                               "styleName", "styleQML", "styleSLD", "useAsDefault", "description", "owner", "ui",
+                               "update_time"})
+        EXPECT_GE(defn->GetFieldIndex(column), 0) << column;
+    EXPECT_EQ(defn->GetFieldDefn(defn->GetFieldIndex("useAsDefault"))->GetSubType(), OFSTBoolean);
+    EXPECT_EQ(styles->GetFeatureCount(), 2);  // one style per layer
+    std::map<std::string, std::string> qmlOfTable;
+    styles->ResetReading();
+    while (OGRFeature* row = styles->GetNextFeature()) {
+        const std::string table = row->GetFieldAsString("f_table_name");
+        EXPECT_EQ(qmlOfTable.count(table), 0u) << table;
+        qmlOfTable[table] = row->GetFieldAsString("styleQML");
+        EXPECT_EQ(row->GetFieldAsInteger("useAsDefault"), 1) << table;
+        EXPECT_STREQ(row->GetFieldAsString("f_table_schema"), "");
+        OGRLayer* styled = ds->GetLayerByName(table.c_str());
+        ASSERT_TRUE(styled) << table;
+        // QGIS finds a layer's style by table and geometry column.
+        EXPECT_STREQ(row->GetFieldAsString("f_geometry_column"), styled->GetGeometryColumn());
+        EXPECT_STRNE(row->GetFieldAsString("styleName"), "");
+        EXPECT_TRUE(row->IsFieldSetAndNotNull(row->GetFieldIndex("update_time")));
+        OGRFeature::DestroyFeature(row);
+    }
+    ASSERT_EQ(qmlOfTable.count("features"), 1u);
+    ASSERT_EQ(qmlOfTable.count("footprints"), 1u);
+    expectClassCategories(parseQml(QByteArray::fromStdString(qmlOfTable["features"])));
+    const QmlStyle footprints = parseQml(QByteArray::fromStdString(qmlOfTable["footprints"]));
+    EXPECT_EQ(footprints.error, "");
+    EXPECT_EQ(footprints.renderer, "singleSymbol");
+}
+
+TEST(Export, ShapefileHasAQgisStyleBesideEachLayer) {
+    test::TempDir dir;
+    writeMapShapefile(sampleMap(), dir / "shp");
+    ASSERT_TRUE(std::filesystem::exists(dir / "shp" / "features.qml"));
+    ASSERT_TRUE(std::filesystem::exists(dir / "shp" / "footprints.qml"));
+    expectClassCategories(parseQml(readAll(dir / "shp" / "features.qml")));
+    EXPECT_EQ(parseQml(readAll(dir / "shp" / "footprints.qml")).renderer, "singleSymbol");
+    // A class the library lacks still gets a category, in its feature's colour.
+    SemanticMap map(UtmZone{14, true}, {{1, "grass", "", {0, 160, 0}}});
+    map.addFrame(frame(0, 0), {{1, rect(-10, -10, 0, 10)}, {7, rect(0, -10, 10, 10)}});
+    writeMapShapefile(map, dir / "shp2");
+    const QmlStyle style = parseQml(readAll(dir / "shp2" / "features.qml"));
+    ASSERT_EQ(style.categories.size(), 2u);
+    EXPECT_EQ(style.categories.at("7").first, map.findClass(7) ? map.findClass(7)->name : "class 7");
 }
 
 TEST(Export, GeoJsonIsWgs84LonLat) {
