@@ -35,6 +35,30 @@ ImageView::ImageView(QWidget* parent) : QGraphicsView(parent) {
     approxPen.setCosmetic(true);
     approxItem_ = scene()->addPath(QPainterPath(), approxPen);
     approxItem_->setZValue(4);
+    // Dark under light: the marker shows on bright and dark pixels alike.
+    QPainterPath ring;
+    ring.addEllipse(QPointF(0, 0), 7, 7);
+    ring.moveTo(-12, 0);
+    ring.lineTo(-3, 0);
+    ring.moveTo(3, 0);
+    ring.lineTo(12, 0);
+    ring.moveTo(0, -12);
+    ring.lineTo(0, -3);
+    ring.moveTo(0, 3);
+    ring.lineTo(0, 12);
+    auto* marker = scene()->addPath(ring, QPen(QColor(0, 0, 0, 200), 4));
+    auto* light = new QGraphicsPathItem(ring, marker);
+    light->setPen(QPen(QColor(255, 255, 255), 1.5));
+    marker->setFlag(QGraphicsItem::ItemIgnoresTransformations);  // screen-sized at any zoom
+    marker->setZValue(5);
+    marker->setVisible(false);
+    pickMarker_ = marker;
+}
+
+void ImageView::setPickedPixel(std::optional<QPoint> pixel) {
+    picked_ = pixel;
+    pickMarker_->setVisible(pixel.has_value());
+    if (pixel) pickMarker_->setPos(pixel->x() + 0.5, pixel->y() + 0.5);  // the pixel's centre
 }
 
 void ImageView::setPolygons(const QPainterPath& exact, const QPainterPath& approximated) {

@@ -4,6 +4,8 @@
 #include <QImage>
 #include <QPainterPath>
 
+#include <optional>
+
 class QGraphicsPixmapItem;
 class QGraphicsPathItem;
 
@@ -29,6 +31,9 @@ class ImageView : public QGraphicsView {
     void setPolygonsVisible(bool exact, bool approximated);
     bool exactPolygonsVisible() const;
     bool approximatedPolygonsVisible() const;
+    // A ring and cross on the pixel whose spectrum is plotted (the same size at any zoom); none when empty.
+    void setPickedPixel(std::optional<QPoint> pixel);
+    std::optional<QPoint> pickedPixel() const { return picked_; }
     void zoomToFit();
     double zoomFactor() const;
 
@@ -51,6 +56,8 @@ class ImageView : public QGraphicsView {
     QGraphicsPixmapItem* edgeItem_ = nullptr;
     QGraphicsPathItem* exactItem_ = nullptr;
     QGraphicsPathItem* approxItem_ = nullptr;
+    QGraphicsItem* pickMarker_ = nullptr;
+    std::optional<QPoint> picked_;
 };
 
 }  // namespace spectramap::gui

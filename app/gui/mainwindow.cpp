@@ -396,6 +396,8 @@ void MainWindow::showCube(Cube cube, const QString& title, const QString& path, 
     cubeTitle_ = title;
     frameId_ = frameId;
     picked_.reset();
+    imageView_->setPickedPixel(std::nullopt);
+    spectrumPlot_->setShownCube(title, *cube_);  // the last frame's pick goes; pins stay, named by frame
     addClassAction_->setEnabled(false);
     classification_.reset();
     spectrumPlot_->setClassMeans({});
@@ -726,6 +728,7 @@ void MainWindow::updatePolygons() {
 void MainWindow::showPixel(int x, int y) {
     if (!cube_ || x < 0 || y < 0 || x >= cube_->width() || y >= cube_->height()) return;
     picked_ = QPoint(x, y);
+    imageView_->setPickedPixel(picked_);
     addClassAction_->setEnabled(true);
     spectrumPlot_->setPixelSpectrum(tr("Pixel x=%1 y=%2").arg(x).arg(y), cube_->metadata().wavelengthsNm,
                                     cube_->spectrumAsDouble(x, y));

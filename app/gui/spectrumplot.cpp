@@ -1,6 +1,7 @@
 #include "spectrumplot.h"
 
 #include <QBuffer>
+#include <QCoreApplication>
 #include <QMessageBox>
 #include <QPainter>
 #include <QSaveFile>
@@ -12,9 +13,12 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QHBoxLayout>
+#include <QGraphicsScene>
 #include <QLegend>
 #include <QLineSeries>
+#include <QListWidget>
 #include <QMouseEvent>
+#include <QScatterSeries>
 #include <QTextStream>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -25,18 +29,45 @@
 #include <limits>
 #include <string_view>
 
+#include "cube/cube.h"
+#include "plotexportdialog.h"
+#include "plotlegend.h"
 #include "util/atomicfile.h"
 #include "util/error.h"
 
 namespace spectramap::gui {
 
 namespace {
-// Pinned curves: colours far from the usual class colours, and a line style each, so they read apart in
-// print.
-const QColor kPinColours[] = {QColor(0, 0, 0),      QColor(230, 25, 75),  QColor(0, 130, 200),
-                              QColor(60, 180, 75),  QColor(145, 30, 180), QColor(245, 130, 48),
-                              QColor(70, 240, 240), QColor(128, 128, 0)};
-const Qt::PenStyle kPinStyles[] = {Qt::DashLine, Qt::DotLine, Qt::DashDotLine, Qt::DashDotDotLine};
+// Pinned curves: a palette of their own (muted, dark tones unlike the saturated class colours) and a marker
+// each; a palette colour close to a class colour shown in the plot is skipped, so a pin never reads as a
+// library reference or class mean.
+const QColor kPinColours[] = {QColor(96, 96, 96),   QColor(140, 80, 20),  QColor(20, 110, 110),
+                              QColor(120, 40, 110), QColor(110, 110, 0),  QColor(70, 70, 150),
+                              QColor(170, 110, 60), QColor(60, 120, 60),  QColor(150, 150, 150),
+                              QColor(100, 30, 30)};
+constexpr QScatterSeries::MarkerShape kChartMarkers[SpectrumPlot::kMarkerShapes] = {
+    QScatterSeries::MarkerShapeCircle,   QScatterSeries::MarkerShapeRectangle,
+    QScatterSeries::MarkerShapeTriangle, QScatterSeries::MarkerShapeRotatedRectangle,
+    QScatterSeries::MarkerShapeStar,     QScatterSeries::MarkerShapePentagon};
+constexpr double kMinColourDistance = 90.0;  // RGB distance below which two curves are hard to tell apart
+constexpr int kMarkersPerCurve = 12;
+
+double colourDistance(const QColor& a, const QColor& b) {
+    const double dr = a.red() - b.red(), dg = a.green() - b.green(), db = a.blue() - b.blue();
+    return std::sqrt(dr * dr + dg * dg + db * db);
+}
+
+int markerOf(const SpectrumPlot::Curve& curve) {
+    return curve.pin > 0 ? (curve.pin - 1) % SpectrumPlot::kMarkerShapes : -1;
+}
+
+QPen penOf(const SpectrumPlot::Curve& curve) {
+    using Kind = SpectrumPlot::CurveKind;
+    QPen pen(curve.colour);
+    pen.setStyle(curve.style);
+    pen.setWidthF(curve.kind == Kind::Pixel ? 2.5 : curve.kind == Kind::Pinned ? 2.0 : 1.5);
+    return pen;
+}
 
 QString csvField(const QString& text) {
     if (!text.contains(',') && !text.contains('"') && !text.contains('\n')) return text;
@@ -49,19 +80,10 @@ QString csvField(const QString& text) {
 SpectrumPlot::SpectrumPlot(QWidget* parent) : QWidget(parent) {
     chart_ = new QChart;
     chart_->setTitle(tr("Spectra"));
-    chart_->legend()->setVisible(true);
-    chart_->legend()->setAlignment(Qt::AlignRight);
-    // Many curves at once: a compact legend still fits beside a short plot (Qt hides one that does not fit).
-    QFont legendFont = chart_->legend()->font();
-    legendFont.setPointSizeF(std::max(6.0, legendFont.pointSizeF() - 2.0));
-    chart_->legend()->setFont(legendFont);
+    // Qt's legend drops the entries that do not fit; ours (a list beside the chart) scrolls.
+    chart_->legend()->setVisible(false);
     chart_->setMargins(QMargins(4, 4, 4, 4));
-    auto* xAxis = new QValueAxis;
-    xAxis->setTitleText(tr("Wavelength (nm)"));
-    auto* yAxis = new QValueAxis;
-    yAxis->setTitleText(tr("Value"));
-    chart_->addAxis(xAxis, Qt::AlignBottom);
-    chart_->addAxis(yAxis, Qt::AlignLeft);
+    valueTitle_ = valueAxisTitle(ValueUnit{});
     view_ = new QChartView(chart_, this);
     view_->setRenderHint(QPainter::Antialiasing);
     view_->setMouseTracking(true);
@@ -100,14 +122,55 @@ SpectrumPlot::SpectrumPlot(QWidget* parent) : QWidget(parent) {
     tools->addWidget(csvButton);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
+    legend_ = new QListWidget(this);
+    legend_->setObjectName("plotLegend");
+    legend_->setSelectionMode(QAbstractItemView::NoSelection);
+    legend_->setFocusPolicy(Qt::NoFocus);
+    legend_->setIconSize(QSize(36, 14));
+    legend_->setWordWrap(true);
+    legend_->setMinimumWidth(140);
+    legend_->setToolTip(tr("Curves in the plot"));
+    legend_->setMaximumWidth(340);  // the chart keeps the room; long names wrap or scroll
+    auto* plotRow = new QHBoxLayout;
+    plotRow->addWidget(view_, 1);
+    plotRow->addWidget(legend_);
     layout->addLayout(tools);
-    layout->addWidget(view_, 1);
+    layout->addLayout(plotRow, 1);
+    rebuild();
+}
+
+QString SpectrumPlot::valueAxisTitle(const ValueUnit& unit) {
+    const QString text = QString::fromStdString(unit.unit);
+    switch (unit.kind) {
+        case ValueUnit::Kind::Reflectance:
+            return unit.reflectanceScale == 1.0
+                       ? tr("Reflectance")
+                       : tr("Reflectance x %1").arg(QString::number(unit.reflectanceScale, 'g', 10));
+        case ValueUnit::Kind::Radiance:
+            return text.contains(QStringLiteral("radiance"), Qt::CaseInsensitive) ? text
+                                                                                  : tr("Radiance (%1)").arg(text);
+        case ValueUnit::Kind::DigitalNumber:
+            return tr("Digital number (DN)");
+        case ValueUnit::Kind::Other:
+            return tr("Value (%1)").arg(text);
+        case ValueUnit::Kind::Unknown:
+            break;
+    }
+    return tr("Value (no unit)");
+}
+
+void SpectrumPlot::setShownCube(const QString& title, const Cube& cube) {
+    source_ = title;
+    valueTitle_ = valueAxisTitle(valueUnitOf(cube.metadata(), cube.sampleType()));
+    std::erase_if(curves_, [](const Curve& c) { return c.kind == CurveKind::Pixel; });
+    pinButton_->setEnabled(false);
+    rebuild();
 }
 
 void SpectrumPlot::setPixelSpectrum(const QString& name, const std::vector<double>& wavelengthsNm,
                                     const std::vector<double>& values) {
     std::erase_if(curves_, [](const Curve& c) { return c.kind == CurveKind::Pixel; });
-    Curve curve{name, CurveKind::Pixel, wavelengthsNm, values, Qt::black, Qt::SolidLine};
+    Curve curve{name, CurveKind::Pixel, wavelengthsNm, values, Qt::black, Qt::SolidLine, 0, source_};
     curves_.insert(curves_.begin(), std::move(curve));
     pinButton_->setEnabled(true);
     rebuild();
@@ -119,10 +182,11 @@ bool SpectrumPlot::pinPixel() {
     if (pixel == curves_.end()) return false;
     Curve pinned = *pixel;
     pinned.kind = CurveKind::Pinned;
-    pinned.name = tr("Pin %1: %2").arg(pinCount_ + 1).arg(pixel->name);
-    pinned.colour = kPinColours[(pinCount_ + 1) % std::size(kPinColours)];
-    pinned.style = kPinStyles[pinCount_ % std::size(kPinStyles)];
     ++pinCount_;
+    pinned.pin = pinCount_;
+    pinned.name = pixel->source.isEmpty() ? tr("Pin %1: %2").arg(pinCount_).arg(pixel->name)
+                                          : tr("Pin %1: %2 (%3)").arg(pinCount_).arg(pixel->name, pixel->source);
+    pinned.style = Qt::SolidLine;  // dashes belong to the class means
     curves_.push_back(std::move(pinned));
     rebuild();
     return true;
@@ -168,7 +232,7 @@ void SpectrumPlot::setClassMeansVisible(bool visible) {
 void SpectrumPlot::showSpectrum(const QString& name, const std::vector<double>& wavelengthsNm,
                                 const std::vector<double>& values, const QColor& colour) {
     std::erase_if(curves_, [&](const Curve& c) { return c.name == name; });
-    curves_.push_back(Curve{name, CurveKind::Reference, wavelengthsNm, values, colour, Qt::SolidLine});
+    curves_.push_back(Curve{name, CurveKind::Reference, wavelengthsNm, values, colour, Qt::SolidLine, 0, {}});
     rebuild();
 }
 
@@ -189,48 +253,83 @@ std::vector<SpectrumPlot::Curve> SpectrumPlot::shownCurves() const {
 }
 
 int SpectrumPlot::curveCount() const {
-    return static_cast<int>(chart_->series().size());
+    return static_cast<int>(curveNames().size());
 }
 
 QStringList SpectrumPlot::curveNames() const {
     QStringList names;
-    for (auto* s : chart_->series()) names << s->name();
+    for (auto* s : chart_->series())
+        if (s->type() == QAbstractSeries::SeriesTypeLine) names << s->name();  // not the pins' marker series
     return names;
 }
 
-void SpectrumPlot::rebuild() {
-    chart_->removeAllSeries();
+void SpectrumPlot::assignPinColours() {
+    std::vector<QColor> taken;
+    for (const Curve& c : curves_)
+        if (c.kind != CurveKind::Pinned) taken.push_back(c.colour);
+    // Beyond the palette, muted tones of every hue and greys: with many classes one of them stays clear.
+    static const std::vector<QColor> candidates = [] {
+        std::vector<QColor> all(std::begin(kPinColours), std::end(kPinColours));
+        for (int value : {90, 150, 210})
+            for (int hue = 0; hue < 360; hue += 30) all.push_back(QColor::fromHsv(hue, 140, value));
+        for (int grey : {40, 120, 180}) all.push_back(QColor(grey, grey, grey));
+        return all;
+    }();
+    for (Curve& pin : curves_) {
+        if (pin.kind != CurveKind::Pinned) continue;
+        // The first colour clear of every colour taken, starting at the pin's own palette entry so that pins
+        // keep their colour while the classes stay the same; else the one farthest from all of them.
+        const std::size_t n = std::size(kPinColours);
+        const std::size_t start = static_cast<std::size_t>(pin.pin - 1) % n;
+        QColor best = kPinColours[start];
+        double bestDistance = -1.0;
+        for (std::size_t k = 0; k < candidates.size(); ++k) {
+            const QColor& candidate = k < n ? candidates[(start + k) % n] : candidates[k];
+            double nearest = std::numeric_limits<double>::infinity();
+            for (const QColor& t : taken) nearest = std::min(nearest, colourDistance(candidate, t));
+            if (nearest >= kMinColourDistance) {
+                best = candidate;
+                break;
+            }
+            if (nearest > bestDistance) {
+                bestDistance = nearest;
+                best = candidate;
+            }
+        }
+        pin.colour = best;
+        taken.push_back(best);
+    }
+}
+
+void SpectrumPlot::fillChart(QChart* chart, const std::vector<Curve>& curves) const {
+    chart->removeAllSeries();
+    for (QAbstractAxis* axis : chart->axes()) {
+        chart->removeAxis(axis);
+        delete axis;
+    }
+    auto* xAxis = new QValueAxis;
+    auto* yAxis = new QValueAxis;
+    chart->addAxis(xAxis, Qt::AlignBottom);
+    chart->addAxis(yAxis, Qt::AlignLeft);
     bool allHaveWavelengths = true;
-    for (const Curve& curve : shownCurves()) {
+    double xMin = 0, xMax = 1, yMin = 0, yMax = 1;
+    bool first = true;
+    auto attach = [&](QXYSeries* series) {
+        chart->addSeries(series);
+        series->attachAxis(xAxis);
+        series->attachAxis(yAxis);
+    };
+    for (const Curve& curve : curves) {
         auto* series = new QLineSeries;
         series->setName(curve.name);
         const bool haveWavelengths = curve.wavelengthsNm.size() == curve.values.size();
         allHaveWavelengths = allHaveWavelengths && haveWavelengths;
         QList<QPointF> points;
         points.reserve(static_cast<qsizetype>(curve.values.size()));
-        for (std::size_t i = 0; i < curve.values.size(); ++i)
-            points.append(
-                QPointF(haveWavelengths ? curve.wavelengthsNm[i] : static_cast<double>(i), curve.values[i]));
-        series->replace(points);
-        QPen pen(curve.colour);
-        pen.setStyle(curve.style);
-        pen.setWidthF(curve.kind == CurveKind::Pixel ? 2.5 : curve.kind == CurveKind::Pinned ? 2.0 : 1.5);
-        series->setPen(pen);
-        chart_->addSeries(series);
-        series->attachAxis(chart_->axes(Qt::Horizontal).front());
-        series->attachAxis(chart_->axes(Qt::Vertical).front());
-    }
-    chart_->axes(Qt::Horizontal)
-        .front()
-        ->setTitleText(allHaveWavelengths ? tr("Wavelength (nm)") : tr("Band"));
-    rescaleAxes();
-}
-
-void SpectrumPlot::rescaleAxes() {
-    double xMin = 0, xMax = 1, yMin = 0, yMax = 1;
-    bool first = true;
-    for (auto* s : chart_->series()) {
-        for (const QPointF& p : static_cast<QLineSeries*>(s)->points()) {
+        for (std::size_t i = 0; i < curve.values.size(); ++i) {
+            const QPointF p(haveWavelengths ? curve.wavelengthsNm[i] : static_cast<double>(i), curve.values[i]);
+            points.append(p);
+            if (!std::isfinite(p.y())) continue;
             if (first) {
                 xMin = xMax = p.x();
                 yMin = yMax = p.y();
@@ -241,11 +340,70 @@ void SpectrumPlot::rescaleAxes() {
             yMin = std::min(yMin, p.y());
             yMax = std::max(yMax, p.y());
         }
+        series->replace(points);
+        series->setPen(penOf(curve));
+        attach(series);
+        if (const int marker = markerOf(curve); marker >= 0 && !points.isEmpty()) {
+            // A marker every few bands, offset per pin so that markers of pins on one line stay apart.
+            auto* markers = new QScatterSeries;
+            markers->setName(curve.name);
+            markers->setMarkerShape(kChartMarkers[marker]);
+            markers->setMarkerSize(9.0);
+            markers->setColor(curve.colour);
+            markers->setBorderColor(curve.colour.darker(150));
+            const int step = std::max<int>(1, static_cast<int>(points.size()) / kMarkersPerCurve);
+            for (int i = (curve.pin * step / 3) % step; i < points.size(); i += step) markers->append(points[i]);
+            attach(markers);
+        }
     }
     if (xMax <= xMin) xMax = xMin + 1;
     if (yMax <= yMin) yMax = yMin + 1;
-    chart_->axes(Qt::Horizontal).front()->setRange(xMin, xMax);
-    chart_->axes(Qt::Vertical).front()->setRange(std::min(0.0, yMin), yMax * 1.05);
+    xAxis->setRange(xMin, xMax);
+    yAxis->setRange(std::min(0.0, yMin), yMax * 1.05);
+    xAxis->setTitleText(allHaveWavelengths ? tr("Wavelength (nm)") : tr("Band"));
+    yAxis->setTitleText(valueTitle_);
+    chart->legend()->setVisible(false);
+}
+
+void SpectrumPlot::rebuild() {
+    assignPinColours();
+    const std::vector<Curve> shown = shownCurves();
+    fillChart(chart_, shown);
+    legend_->clear();
+    for (const Curve& curve : shown) {
+        auto* item = new QListWidgetItem(swatchIcon({curve.name, penOf(curve), markerOf(curve)}, legend_->iconSize()),
+                                         curve.name, legend_);
+        item->setToolTip(curve.name);
+    }
+}
+
+void SpectrumPlot::render(QPainter& painter, const QSizeF& size) const {
+    const std::vector<Curve> shown = shownCurves();
+    std::vector<LegendEntry> entries;
+    for (const Curve& c : shown) entries.push_back({c.name, penOf(c), markerOf(c)});
+    QFont font = legend_->font();
+    const double margin = 8.0;
+    const QRectF legendArea(0, margin, size.width(), size.height() - 2 * margin);
+    // The legend takes what it needs on the right, up to 40 % of the width; the chart the rest.
+    const double legendWidth = layoutLegend(nullptr, legendArea, size.width() * 0.4, entries, font);
+    const QRectF chartRect(0, 0, size.width() - legendWidth - (legendWidth > 0 ? margin : 0), size.height());
+    QChart chart;
+    chart.setTitle(chart_->title());
+    chart.setMargins(chart_->margins());
+    chart.setBackgroundRoundness(0);
+    fillChart(&chart, shown);
+    QGraphicsScene scene;
+    scene.addItem(&chart);
+    chart.setGeometry(chartRect);
+    QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);  // lay it out now: it is not shown
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.fillRect(QRectF(QPointF(0, 0), size), Qt::white);
+    scene.render(&painter, chartRect, chartRect);
+    layoutLegend(&painter, legendArea.adjusted(chartRect.width() + margin, 0, 0, 0), size.width() * 0.4,
+                 entries, font);
+    painter.restore();
+    scene.removeItem(&chart);
 }
 
 bool SpectrumPlot::exportCsv(const QString& path, QString* error) const {
@@ -309,11 +467,26 @@ bool saveAtomically(const QString& path, const QByteArray& bytes) {
 }
 }  // namespace
 
-bool SpectrumPlot::exportPng(const QString& path) const {
+bool SpectrumPlot::exportPng(const QString& path, QSize sizePx, double dpi) const {
+    constexpr double kScreenDpi = 96.0;  // the device-independent pixel the layout is made in
+    if (sizePx.isEmpty()) sizePx = view_->size() * view_->devicePixelRatioF();
+    if (!(dpi > 0)) dpi = kScreenDpi;
+    QImage image(sizePx, QImage::Format_RGB32);
+    image.fill(Qt::white);
+    {
+        QPainter painter(&image);
+        const double scale = dpi / kScreenDpi;
+        painter.scale(scale, scale);
+        render(painter, QSizeF(sizePx) / scale);
+    }
+    // Recorded only now: fonts painted on an image of 300 dpi would grow by the painter's scale once more.
+    constexpr double kInchesPerMetre = 1.0 / 0.0254;
+    image.setDotsPerMeterX(static_cast<int>(std::lround(dpi * kInchesPerMetre)));
+    image.setDotsPerMeterY(static_cast<int>(std::lround(dpi * kInchesPerMetre)));
     QByteArray bytes;
     QBuffer buffer(&bytes);
     buffer.open(QIODevice::WriteOnly);
-    if (!view_->grab().save(&buffer, "PNG")) return false;
+    if (!image.save(&buffer, "PNG")) return false;
     return saveAtomically(path, bytes);
 }
 
@@ -321,15 +494,16 @@ bool SpectrumPlot::exportSvg(const QString& path) const {
     QByteArray bytes;
     QBuffer buffer(&bytes);
     buffer.open(QIODevice::WriteOnly);
+    const QSize size = view_->size().expandedTo(QSize(640, 400)) + QSize(legend_->width(), 0);
     QSvgGenerator generator;
     generator.setOutputDevice(&buffer);
-    generator.setSize(view_->size());
-    generator.setViewBox(QRect(QPoint(0, 0), view_->size()));
+    generator.setSize(size);
+    generator.setViewBox(QRect(QPoint(0, 0), size));
     generator.setTitle(tr("Spectra"));
     generator.setDescription(tr("Spectral plot exported by Spectramap"));
     {
         QPainter painter(&generator);
-        view_->render(&painter);
+        render(painter, QSizeF(size));
     }
     return saveAtomically(path, bytes);
 }
@@ -348,8 +522,10 @@ void SpectrumPlot::exportWithDialog(bool plot) {
         ok = exportCsv(path, &error);
     else if (path.endsWith(".svg", Qt::CaseInsensitive))
         ok = exportSvg(path);
+    else if (const auto size = PlotExportDialog::ask(this))
+        ok = exportPng(path, size->pixels, size->dpi);
     else
-        ok = exportPng(path);
+        return;
     if (!ok)
         QMessageBox::critical(this, tr("Export failed"),
                               error.isEmpty() ? tr("Cannot write %1").arg(path) : error);

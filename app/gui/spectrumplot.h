@@ -1,15 +1,24 @@
 #pragma once
 // The spectral plot panel: wavelength (nm) against data value for the picked pixel, pinned pixels and the
-// library's references at once, with a legend, distinct colours and line styles, and PNG / SVG / CSV export.
+// library's references at once, with a legend that lists every curve, distinct colours and line styles, and
+// PNG (any size and resolution) / SVG / CSV export.
 #include <QColor>
 #include <QWidget>
 
 #include <vector>
 
+#include "cube/valueunit.h"
+
 class QChart;
 class QChartView;
 class QCheckBox;
+class QListWidget;
+class QPainter;
 class QToolButton;
+
+namespace spectramap {
+class Cube;
+}
 
 namespace spectramap::gui {
 
@@ -24,10 +33,20 @@ class SpectrumPlot : public QWidget {
         std::vector<double> values;
         QColor colour;
         Qt::PenStyle style = Qt::SolidLine;
+        int pin = 0;      // 1, 2, ... for pinned curves: their marker shape and colour come from this
+        QString source;  // the frame or cube the curve was picked in
     };
+    // Pinned curves carry a marker shape each (circle, square, triangle, diamond, star, pentagon).
+    static constexpr int kMarkerShapes = 6;
 
     explicit SpectrumPlot(QWidget* parent = nullptr);
 
+    // A new cube is shown: the picked pixel's curve goes (pins stay, named with their frame), the value axis
+    // takes the cube's unit, and later picks are named with title.
+    void setShownCube(const QString& title, const Cube& cube);
+    // The value axis title for a unit: "Reflectance", "Radiance (W/...)", "Digital number (DN)", ...
+    static QString valueAxisTitle(const ValueUnit& unit);
+    QString valueAxisTitle() const { return valueTitle_; }
     // The picked pixel's curve (replaces the previous pick).
     void setPixelSpectrum(const QString& name, const std::vector<double>& wavelengthsNm,
                           const std::vector<double>& values);
@@ -52,9 +71,16 @@ class SpectrumPlot : public QWidget {
     // wavelength_nm (or band) column, then one column per shown curve; empty cells where a curve has no
     // value.
     bool exportCsv(const QString& path, QString* error = nullptr) const;
-    bool exportPng(const QString& path) const;
+    // An image of sizePx pixels (the plot's on-screen size when empty) for dpi dots per inch: text and lines
+    // keep their printed size, so a 3000 x 1800 px image at 300 dpi is a 10 x 6 inch figure.
+    bool exportPng(const QString& path, QSize sizePx = {}, double dpi = 96.0) const;
     bool exportSvg(const QString& path) const;
     QChartView* chartView() const { return view_; }
+    // Every shown curve, with its pen and marker, in a scrolling list beside the chart.
+    QListWidget* legendList() const { return legend_; }
+    // Draws the plot with its full legend (in columns, as many as it needs) into painter over a
+    // size.width() x size.height() area in device-independent pixels.
+    void render(QPainter& painter, const QSizeF& size) const;
 
   signals:
     void wavelengthHovered(double wavelengthNm);  // NaN when outside the plot
@@ -64,15 +90,19 @@ class SpectrumPlot : public QWidget {
 
   private:
     void rebuild();
-    void rescaleAxes();
+    void assignPinColours();
+    void fillChart(QChart* chart, const std::vector<Curve>& curves) const;
     void exportWithDialog(bool png);
 
     std::vector<Curve> curves_;
+    QString source_;
+    QString valueTitle_;
     bool referencesVisible_ = true;
     bool classMeansVisible_ = false;
     int pinCount_ = 0;
     QChart* chart_ = nullptr;
     QChartView* view_ = nullptr;
+    QListWidget* legend_ = nullptr;
     QToolButton* pinButton_ = nullptr;
     QCheckBox* referencesCheck_ = nullptr;
     QCheckBox* meansCheck_ = nullptr;

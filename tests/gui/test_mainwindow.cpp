@@ -277,11 +277,14 @@ class MainWindowTest : public QObject {
         QCOMPARE(plot->curveCount(), references + 2);
         QVERIFY(plot->curveNames().contains("Pixel x=40 y=50"));
         QVERIFY(plot->curveNames().filter("Pin 1").size() == 1);
-        // Distinct pens: the pin is dashed, the pick solid.
+        // Distinct pens: the pick solid black, the pin with a marker and a colour no reference has.
         const auto curves = plot->shownCurves();
         QCOMPARE(curves.front().style, Qt::SolidLine);
-        QVERIFY(std::any_of(curves.begin(), curves.end(),
-                            [](const auto& c) { return c.style != Qt::SolidLine; }));
+        const auto pin = std::find_if(curves.begin(), curves.end(), [](const auto& c) { return c.pin > 0; });
+        QVERIFY(pin != curves.end());
+        QVERIFY(std::none_of(curves.begin(), curves.end(), [&pin](const auto& c) {
+            return c.kind == spectramap::gui::SpectrumPlot::CurveKind::Reference && c.colour == pin->colour;
+        }));
 
         QTemporaryDir dir;
         const QString csv = dir.filePath("spectra.csv");
