@@ -20,3 +20,16 @@ add_subdirectory(cli)
 if(SPECTRAMAP_BUILD_GUI)
   add_subdirectory(gui)
 endif()
+
+# Every German and Spanish string finished, with no broken ampersands or mnemonics; lupdate runs over the GUI
+# sources on copies of the .ts files first, so a tr() string added without a translation fails here.
+if(SPECTRAMAP_BUILD_GUI)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND AND TARGET Qt6::lupdate)
+    add_test(NAME translations.complete
+             COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/translations/check_translations.py
+                     ${PROJECT_SOURCE_DIR}/translations/spectramap_de.ts ${PROJECT_SOURCE_DIR}/translations/spectramap_es.ts
+                     --lupdate $<TARGET_FILE:Qt6::lupdate> --sources ${PROJECT_SOURCE_DIR}/app/gui
+                     --plugins ${PROJECT_SOURCE_DIR}/plugins)
+  endif()
+endif()

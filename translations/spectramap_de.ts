@@ -36,7 +36,7 @@
     </message>
     <message>
         <source>Label raster of the cube&apos;s size (0 = unlabelled)</source>
-        <translation>Label-Raster in Würfelgröße (0 = ohne Label)</translation>
+        <translation>Klassenraster in der Größe des Würfels (0 = ohne Klasse)</translation>
     </message>
     <message>
         <source>&amp;Browse...</source>
@@ -48,7 +48,7 @@
     </message>
     <message>
         <source>Label rasters (*.tif *.tiff *.hdr *.img);;All files (*)</source>
-        <translation>Label-Raster (*.tif *.tiff *.hdr *.img);;Alle Dateien (*)</translation>
+        <translation>Klassenraster (*.tif *.tiff *.hdr *.img);;Alle Dateien (*)</translation>
     </message>
     <message numerus="yes">
         <source>Current library (%n class(es))</source>
@@ -200,8 +200,8 @@
     <message numerus="yes">
         <source>Evaluated %n labelled pixel(s).</source>
         <translation>
-            <numerusform>%n Pixel mit Label ausgewertet.</numerusform>
-            <numerusform>%n Pixel mit Label ausgewertet.</numerusform>
+            <numerusform>%n Referenzpixel ausgewertet.</numerusform>
+            <numerusform>%n Referenzpixel ausgewertet.</numerusform>
         </translation>
     </message>
     <message>
@@ -221,12 +221,12 @@
         <translation>Noch nichts zu exportieren: Werten Sie zuerst aus.</translation>
     </message>
     <message>
-        <source>Cannot write %1: %2</source>
-        <translation>%1 kann nicht geschrieben werden: %2</translation>
-    </message>
-    <message>
         <source>Wrote %1</source>
         <translation>%1 geschrieben</translation>
+    </message>
+    <message>
+        <source>Cannot write the figures: %1</source>
+        <translation>Die Abbildungen können nicht geschrieben werden: %1</translation>
     </message>
 </context>
 <context>
@@ -253,7 +253,7 @@
     </message>
     <message>
         <source>Instance label</source>
-        <translation>Instanz-Label</translation>
+        <translation>Instanzbezeichnung</translation>
     </message>
 </context>
 <context>
@@ -494,7 +494,7 @@ Pixel: %3
     </message>
     <message>
         <source>Change the label path of &quot;%1&quot;</source>
-        <translation>Label-Pfad von „%1“ ändern</translation>
+        <translation>Bezeichnungspfad von „%1“ ändern</translation>
     </message>
     <message>
         <source>Delete &quot;%1&quot;</source>
@@ -520,7 +520,7 @@ Pixel: %3
     </message>
     <message>
         <source>Label</source>
-        <translation>Label</translation>
+        <translation>Bezeichnung</translation>
     </message>
     <message>
         <source>Change the instanceLabel path (e.g. landscape/water)</source>
@@ -552,7 +552,7 @@ Pixel: %3
     </message>
     <message>
         <source>(no label path)</source>
-        <translation>(kein Label-Pfad)</translation>
+        <translation>(kein Bezeichnungspfad)</translation>
     </message>
     <message>
         <source>%1
@@ -568,7 +568,7 @@ ID %2, Spektren: %3
     </message>
     <message>
         <source>Label path</source>
-        <translation>Label-Pfad</translation>
+        <translation>Bezeichnungspfad</translation>
     </message>
     <message>
         <source>instanceLabel path of %1 (e.g. landscape/vegetation/grass):</source>
@@ -634,7 +634,7 @@ ID %2, Spektren: %3
         <translation>&amp;Pfad:</translation>
     </message>
     <message>
-        <source>&amp;Pace:</source>
+        <source>Pa&amp;ce:</source>
         <translation>&amp;Tempo:</translation>
     </message>
     <message>
@@ -702,7 +702,7 @@ ID %2, Spektren: %3
     </message>
     <message>
         <source>Open &amp;Library...</source>
-        <translation>&amp;Bibliothek öffnen...</translation>
+        <translation>B&amp;ibliothek öffnen...</translation>
     </message>
     <message>
         <source>Open library</source>
@@ -726,7 +726,7 @@ ID %2, Spektren: %3
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation>Be&amp;Beendenamp;enden</translation>
+        <translation>&amp;Beenden</translation>
     </message>
     <message>
         <source>&amp;Library</source>
@@ -1317,6 +1317,41 @@ mit der verarbeiteten Karte</translation>
     </message>
 </context>
 <context>
+    <name>spectramap::gui::PlotExportDialog</name>
+    <message>
+        <source>Plot Image Size</source>
+        <translation>Bildgröße des Diagramms</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source> dpi</source>
+        <translation> dpi</translation>
+    </message>
+    <message>
+        <source>&amp;Width:</source>
+        <translation>&amp;Breite:</translation>
+    </message>
+    <message>
+        <source>&amp;Height:</source>
+        <translation>&amp;Höhe:</translation>
+    </message>
+    <message>
+        <source>&amp;Resolution:</source>
+        <translation>&amp;Auflösung:</translation>
+    </message>
+    <message>
+        <source>Print size:</source>
+        <translation>Druckgröße:</translation>
+    </message>
+    <message>
+        <source>%1 x %2 cm</source>
+        <translation>%1 x %2 cm</translation>
+    </message>
+</context>
+<context>
     <name>spectramap::gui::PluginsDialog</name>
     <message>
         <source>About Plugins</source>
@@ -1360,10 +1395,6 @@ mit der verarbeiteten Karte</translation>
     <message>
         <source>Wavelength (nm)</source>
         <translation>Wellenlänge (nm)</translation>
-    </message>
-    <message>
-        <source>Value</source>
-        <translation>Wert</translation>
     </message>
     <message>
         <source>Pin Pixel</source>
@@ -1440,6 +1471,38 @@ mit der verarbeiteten Karte</translation>
     <message>
         <source>Cannot write %1</source>
         <translation>%1 kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <source>Curves in the plot</source>
+        <translation>Kurven im Diagramm</translation>
+    </message>
+    <message>
+        <source>Reflectance</source>
+        <translation>Reflexionsgrad</translation>
+    </message>
+    <message>
+        <source>Reflectance x %1</source>
+        <translation>Reflexionsgrad x %1</translation>
+    </message>
+    <message>
+        <source>Radiance (%1)</source>
+        <translation>Strahldichte (%1)</translation>
+    </message>
+    <message>
+        <source>Digital number (DN)</source>
+        <translation>Digitalwert (DN)</translation>
+    </message>
+    <message>
+        <source>Value (%1)</source>
+        <translation>Wert (%1)</translation>
+    </message>
+    <message>
+        <source>Value (no unit)</source>
+        <translation>Wert (ohne Einheit)</translation>
+    </message>
+    <message>
+        <source>Pin %1: %2 (%3)</source>
+        <translation>Angeheftet %1: %2 (%3)</translation>
     </message>
 </context>
 <context>

@@ -221,12 +221,12 @@
         <translation>Aún no hay nada que exportar: evalúe primero.</translation>
     </message>
     <message>
-        <source>Cannot write %1: %2</source>
-        <translation>No se puede escribir %1: %2</translation>
-    </message>
-    <message>
         <source>Wrote %1</source>
         <translation>Se escribió %1</translation>
+    </message>
+    <message>
+        <source>Cannot write the figures: %1</source>
+        <translation>No se pueden escribir las figuras: %1</translation>
     </message>
 </context>
 <context>
@@ -634,7 +634,7 @@ ID %2, %3 espectro(s)
         <translation>&amp;Ruta:</translation>
     </message>
     <message>
-        <source>&amp;Pace:</source>
+        <source>Pa&amp;ce:</source>
         <translation>Ri&amp;tmo:</translation>
     </message>
     <message>
@@ -718,7 +718,7 @@ ID %2, %3 espectro(s)
     </message>
     <message>
         <source>Save Library &amp;As...</source>
-        <translation>Guardar biblioteca &amp;como...</translation>
+        <translation>Guardar biblioteca c&amp;omo...</translation>
     </message>
     <message>
         <source>&amp;Recent Files</source>
@@ -1317,6 +1317,41 @@ con su mapa procesado</translation>
     </message>
 </context>
 <context>
+    <name>spectramap::gui::PlotExportDialog</name>
+    <message>
+        <source>Plot Image Size</source>
+        <translation>Tamaño de la imagen del gráfico</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source> dpi</source>
+        <translation> ppp</translation>
+    </message>
+    <message>
+        <source>&amp;Width:</source>
+        <translation>&amp;Ancho:</translation>
+    </message>
+    <message>
+        <source>&amp;Height:</source>
+        <translation>A&amp;lto:</translation>
+    </message>
+    <message>
+        <source>&amp;Resolution:</source>
+        <translation>&amp;Resolución:</translation>
+    </message>
+    <message>
+        <source>Print size:</source>
+        <translation>Tamaño de impresión:</translation>
+    </message>
+    <message>
+        <source>%1 x %2 cm</source>
+        <translation>%1 x %2 cm</translation>
+    </message>
+</context>
+<context>
     <name>spectramap::gui::PluginsDialog</name>
     <message>
         <source>About Plugins</source>
@@ -1360,10 +1395,6 @@ con su mapa procesado</translation>
     <message>
         <source>Wavelength (nm)</source>
         <translation>Longitud de onda (nm)</translation>
-    </message>
-    <message>
-        <source>Value</source>
-        <translation>Valor</translation>
     </message>
     <message>
         <source>Pin Pixel</source>
@@ -1440,6 +1471,38 @@ con su mapa procesado</translation>
     <message>
         <source>Cannot write %1</source>
         <translation>No se puede escribir %1</translation>
+    </message>
+    <message>
+        <source>Curves in the plot</source>
+        <translation>Curvas del gráfico</translation>
+    </message>
+    <message>
+        <source>Reflectance</source>
+        <translation>Reflectancia</translation>
+    </message>
+    <message>
+        <source>Reflectance x %1</source>
+        <translation>Reflectancia x %1</translation>
+    </message>
+    <message>
+        <source>Radiance (%1)</source>
+        <translation>Radiancia (%1)</translation>
+    </message>
+    <message>
+        <source>Digital number (DN)</source>
+        <translation>Número digital (ND)</translation>
+    </message>
+    <message>
+        <source>Value (%1)</source>
+        <translation>Valor (%1)</translation>
+    </message>
+    <message>
+        <source>Value (no unit)</source>
+        <translation>Valor (sin unidad)</translation>
+    </message>
+    <message>
+        <source>Pin %1: %2 (%3)</source>
+        <translation>Fijado %1: %2 (%3)</translation>
     </message>
 </context>
 <context>

@@ -30,6 +30,7 @@
 #include "util/atomicfile.h"
 #include "util/error.h"
 #include "util/feedback.h"
+#include "plugintexts.h"
 
 namespace spectramap::gui {
 
@@ -128,7 +129,7 @@ AccuracyDialog::AccuracyDialog(std::shared_ptr<const Cube> cube, SpectralLibrary
 
     QString classifierName = QString::fromStdString(classifierId_);
     if (registry_ && registry_->isLoaded(classifierId_))
-        classifierName = QString::fromStdString(registry_->loadedRecord(classifierId_).name);
+        classifierName = pluginName(registry_->loadedRecord(classifierId_));
     auto* classifierLabel = new QLabel(tr("%1, threshold %2").arg(classifierName, displayText(threshold_)));
     classifierLabel->setObjectName("classifierLabel");
 

@@ -20,6 +20,7 @@
 #include "classthresholdtable.h"
 #include "labeloverlay.h"
 #include "plugin/pluginregistry.h"
+#include "plugintexts.h"
 
 namespace spectramap::gui {
 
@@ -159,9 +160,9 @@ void ClassificationPanel::setRegistry(const PluginRegistry& registry) {
     classifierCombo_->clear();
     for (const std::string& id : registry.loadedIds("classifier")) {
         const PluginRecord& record = registry.loadedRecord(id);
-        classifierCombo_->addItem(QString::fromStdString(record.name), QString::fromStdString(id));
+        classifierCombo_->addItem(pluginName(record), QString::fromStdString(id));
         classifierCombo_->setItemData(classifierCombo_->count() - 1,
-                                      QString::fromStdString(record.description), Qt::ToolTipRole);
+                                      pluginDescription(record), Qt::ToolTipRole);
     }
     if (classifierCombo_->count() == 0) {
         setStatus(tr("No classifier plugins are loaded (see Help > About Plugins)"));
@@ -192,13 +193,13 @@ void ClassificationPanel::classifierChanged() {
     const double hi = info.toDisplay(info.max);
     const QString unit = QString::fromStdString(info.displayUnit);
     unitLabel_->setText(tr("Threshold (%1)").arg(unit));
-    unitLabel_->setToolTip(QString::fromStdString(info.description));
+    unitLabel_->setToolTip(thresholdDescription(info));
     {
         const QSignalBlocker blocker(thresholdSpin_);
         thresholdSpin_->setRange(lo, hi);
         thresholdSpin_->setSingleStep(std::max((hi - lo) / 200.0, 0.001));
         thresholdSpin_->setSuffix(QStringLiteral(" ") + unit);
-        thresholdSpin_->setToolTip(QString::fromStdString(info.description));
+        thresholdSpin_->setToolTip(thresholdDescription(info));
         thresholdSpin_->setValue(info.toDisplay(info.defaultValue));
     }
     syncSliderFromSpin();

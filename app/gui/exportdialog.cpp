@@ -12,6 +12,8 @@
 #include <QLineEdit>
 #include <QPushButton>
 
+#include "formrow.h"
+
 namespace spectramap::gui {
 
 ExportDialog::ExportDialog(const QString& directory, const QString& baseName, QWidget* parent)
@@ -40,7 +42,7 @@ ExportDialog::ExportDialog(const QString& directory, const QString& baseName, QW
     note->setWordWrap(true);
     auto* form = new QFormLayout;
     form->addRow(tr("&Format:"), format_);
-    form->addRow(tr("&Path:"), pathRow);
+    addFormRow(form, tr("&Path:"), pathRow, path_);
     form->addRow(tr("Mosaic &cell:"), cell_);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     ok_ = buttons->button(QDialogButtonBox::Ok);

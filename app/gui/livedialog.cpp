@@ -14,6 +14,8 @@
 #include <QVBoxLayout>
 
 #include "plugin/pluginregistry.h"
+#include "formrow.h"
+#include "plugintexts.h"
 
 namespace spectramap::gui {
 
@@ -23,8 +25,8 @@ LiveDialog::LiveDialog(const PluginRegistry& registry, const QString& suggestedP
     source_ = new QComboBox(this);
     for (const std::string& id : registry.loadedIds("source")) {
         const PluginRecord& record = registry.loadedRecord(id);
-        source_->addItem(QString::fromStdString(record.name), QString::fromStdString(id));
-        source_->setItemData(source_->count() - 1, QString::fromStdString(record.description),
+        source_->addItem(pluginName(record), QString::fromStdString(id));
+        source_->setItemData(source_->count() - 1, pluginDescription(record),
                              Qt::ToolTipRole);
     }
     const int replay = source_->findData(QStringLiteral("sources.replay"));
@@ -57,8 +59,8 @@ LiveDialog::LiveDialog(const PluginRegistry& registry, const QString& suggestedP
     auto* form = new QFormLayout;
     form->addRow(tr("&Source:"), source_);
     form->addRow(tr("&Open:"), target_);
-    form->addRow(tr("&Path:"), pathRow);
-    form->addRow(tr("&Pace:"), timing_);
+    addFormRow(form, tr("&Path:"), pathRow, path_);
+    form->addRow(tr("Pa&ce:"), timing_);
     form->addRow(tr("&Rate:"), rate_);
     form->addRow(QString(), loop_);
     form->addRow(tr("&Queue:"), queue_);

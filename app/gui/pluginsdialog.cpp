@@ -7,6 +7,7 @@
 #include <QVBoxLayout>
 
 #include "plugin/pluginregistry.h"
+#include "plugintexts.h"
 
 namespace spectramap::gui {
 
@@ -21,12 +22,12 @@ PluginsDialog::PluginsDialog(const PluginRegistry& registry, QWidget* parent) : 
     for (int row = 0; row < static_cast<int>(records.size()); ++row) {
         const PluginRecord& r = records[row];
         const QStringList cells{
-            QString::fromStdString(r.id),      QString::fromStdString(r.name),
+            QString::fromStdString(r.id),      pluginName(r),
             QString::fromStdString(r.version), QString::fromStdString(pluginStatusName(r.status)),
             QString::fromStdString(r.reason),  QString::fromStdString(r.file)};
         for (int column = 0; column < cells.size(); ++column) {
             auto* item = new QTableWidgetItem(cells[column]);
-            item->setToolTip(column == 1 ? QString::fromStdString(r.description) : cells[column]);
+            item->setToolTip(column == 1 ? pluginDescription(r) : cells[column]);
             table_->setItem(row, column, item);
         }
     }

@@ -96,6 +96,27 @@ std::optional<double> requireNumber(const QJsonObject& json, const char* key, co
     return std::nullopt;
 }
 
+// "key[xx]" entries: the translations of key.
+Translations parseTranslations(const QJsonObject& json, const char* key, const std::string& where,
+                               Problems& problems) {
+    static const QRegularExpression pattern("^([A-Za-z]+)\\[([^\\]]*)\\]$");
+    static const QRegularExpression localePattern("^[a-z]{2,3}(_[A-Z]{2})?$");
+    Translations translations;
+    for (auto it = json.begin(); it != json.end(); ++it) {
+        const QRegularExpressionMatch match = pattern.match(it.key());
+        if (!match.hasMatch() || match.captured(1) != QLatin1String(key)) continue;
+        const std::string locale = match.captured(2).toStdString();
+        const std::string name = where + it.key().toStdString();
+        if (!localePattern.match(match.captured(2)).hasMatch())
+            problems.add("'" + name + "': '" + locale + "' is not a locale like 'de' or 'pt_BR'");
+        else if (!it.value().isString() || it.value().toString().trimmed().isEmpty())
+            problems.add("'" + name + "' must be a non-empty string");
+        else
+            translations[locale] = it.value().toString().toStdString();
+    }
+    return translations;
+}
+
 int parseApiVersion(const QJsonObject& json, Problems& problems) {
     const QJsonValue value = json.value("apiVersion");
     if (value.isUndefined()) {
@@ -132,6 +153,7 @@ std::optional<ThresholdInfo> parseThreshold(const QJsonObject& json, Problems& p
     info.displayUnit = optionalString(t, "displayUnit", where, local);
     if (info.displayUnit.empty()) info.displayUnit = info.unit;
     info.description = requireString(t, "description", where, local);
+    info.descriptionTranslations = parseTranslations(t, "description", where, local);
     const auto min = requireNumber(t, "min", where, local);
     const auto max = requireNumber(t, "max", where, local);
     const auto def = requireNumber(t, "default", where, local);
@@ -162,6 +184,14 @@ double ThresholdInfo::fromDisplay(double displayValue) const {
     return unit == "rad" && displayUnit == "deg" ? displayValue / kDegPerRad : displayValue;
 }
 
+std::string translated(const std::string& text, const Translations& translations, const std::string& locale) {
+    if (const auto exact = translations.find(locale); exact != translations.end()) return exact->second;
+    if (const auto language = translations.find(locale.substr(0, locale.find('_')));
+        language != translations.end())
+        return language->second;
+    return text;
+}
+
 bool isValidPluginId(const std::string& id) {
     static const QRegularExpression pattern("^[a-z][a-z0-9_]*(\\.[a-z][a-z0-9_]*)+$");
     return pattern.match(QString::fromStdString(id)).hasMatch();
@@ -182,6 +212,8 @@ PluginMetadata parsePluginMetadata(const QJsonObject& json) {
     meta.apiVersion = parseApiVersion(json, problems);
     meta.kind = requireString(json, "kind", "", problems);
     meta.description = optionalString(json, "description", "", problems);
+    meta.nameTranslations = parseTranslations(json, "name", "", problems);
+    meta.descriptionTranslations = parseTranslations(json, "description", "", problems);
 
     if (!meta.id.empty() && !isValidPluginId(meta.id)) {
         problems.add("id '" + meta.id + "' is not a dotted lower-case id like 'classifiers.sam'");

@@ -3,16 +3,24 @@
 // plugin code runs. Schema:
 //   { "id": "classifiers.sam", "name": "...", "version": "1.0.0", "apiVersion": 1, "kind": "classifier",
 //     "description": "...",                                   (optional)
+//     "name[de]": "...", "description[es]": "...",            (optional: the text in a language, "xx" or "xx_YY")
 //     "threshold": { "unit": "rad", "displayUnit": "deg",     (classifiers only; displayUnit optional)
-//                    "min": 0, "max": 1.57, "default": 0.246, "description": "..." } }
+//                    "min": 0, "max": 1.57, "default": 0.246, "description": "...", "description[de]": "..." } }
 // Unknown keys are ignored so newer plugins can add fields without breaking older hosts.
 #include <QByteArray>
 #include <QJsonObject>
 
+#include <map>
 #include <optional>
 #include <string>
 
 namespace spectramap {
+
+// A text in other languages, by locale name ("de", "pt_BR"). A plugin ships its own translations: the host's
+// translation files cannot know the names of plugins built elsewhere.
+using Translations = std::map<std::string, std::string>;
+// The text for locale ("de_DE" finds "de_DE", then "de"), else the untranslated text.
+std::string translated(const std::string& text, const Translations& translations, const std::string& locale);
 
 // The rejection threshold of a classifier, in the unit its scores come in (smaller score = more similar).
 struct ThresholdInfo {
@@ -22,6 +30,7 @@ struct ThresholdInfo {
     double max = 0.0;
     double defaultValue = 0.0;
     std::string description;
+    Translations descriptionTranslations;
 
     // Converts a threshold between unit and displayUnit (identity when they are the same).
     double toDisplay(double value) const;
@@ -35,6 +44,8 @@ struct PluginMetadata {
     int apiVersion = 0;   // the plugin interface version it was built for (must match the IID's "/N")
     std::string kind;     // "classifier", "source", ...
     std::string description;
+    Translations nameTranslations;
+    Translations descriptionTranslations;
     std::optional<ThresholdInfo> threshold;  // present for classifiers
 };
 

@@ -49,6 +49,8 @@ void fillFromMetadata(PluginRecord& record, const PluginMetadata& meta) {
     record.kind = meta.kind;
     record.apiVersion = meta.apiVersion;
     record.description = meta.description;
+    record.nameTranslations = meta.nameTranslations;
+    record.descriptionTranslations = meta.descriptionTranslations;
     record.threshold = meta.threshold;
 }
 

@@ -40,6 +40,8 @@ struct PluginRecord {
     std::string kind;
     int apiVersion = 0;
     std::string description;
+    Translations nameTranslations;  // by locale, from "name[xx]" (see pluginmetadata.h)
+    Translations descriptionTranslations;
     std::optional<ThresholdInfo> threshold;  // classifiers
     PluginStatus status = PluginStatus::Failed;
     std::string reason;  // why it was rejected or failed; empty when loaded

@@ -41,3 +41,18 @@ target_compile_definitions(spectramap_accuracy_tests PRIVATE SPECTRAMAP_SHARED_D
     SPECTRAMAP_GUI_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_test(NAME gui.accuracy COMMAND spectramap_accuracy_tests)
 set_tests_properties(gui.accuracy PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp")
+# The spectral plot (pins, legend, value unit, image export) and the picked-pixel marker on the frame.
+add_executable(spectramap_plot_tests test_spectrumplot.cpp)
+target_link_libraries(spectramap_plot_tests PRIVATE spectramap_gui Qt6::Test)
+target_compile_definitions(spectramap_plot_tests PRIVATE SPECTRAMAP_CLI="$<TARGET_FILE:spectramap-cli>"
+    SPECTRAMAP_GUI_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(spectramap_plot_tests spectramap-cli)
+add_test(NAME gui.plot COMMAND spectramap_plot_tests)
+set_tests_properties(gui.plot PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp")
+# Menus and dialogs in each language: mnemonics, label buddies, plugin names (the .qm files of the build).
+add_executable(spectramap_translation_tests test_translations.cpp)
+target_link_libraries(spectramap_translation_tests PRIVATE spectramap_gui Qt6::Test)
+target_compile_definitions(spectramap_translation_tests PRIVATE SPECTRAMAP_QM_DIR="${PROJECT_BINARY_DIR}/translations")
+add_dependencies(spectramap_translation_tests spectramap_lrelease)
+add_test(NAME gui.translations COMMAND spectramap_translation_tests)
+set_tests_properties(gui.translations PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp")

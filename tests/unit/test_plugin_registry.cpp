@@ -358,6 +358,41 @@ TEST(PluginMetadata, OtherKindsNeedNoThreshold) {
     EXPECT_FALSE(meta.threshold.has_value());
 }
 
+TEST(PluginMetadata, CarriesItsOwnTranslations) {
+    const PluginMetadata meta = parsePluginMetadata(QByteArray(
+        R"({"id": "sources.replay", "name": "File replay", "name[de]": "Dateiwiedergabe", "version": "1.0",)"
+        R"( "apiVersion": 1, "kind": "source", "description": "Replays", "description[es]": "Reproduce",)"
+        R"( "description[pt_BR]": "Reproduz"})"));
+    EXPECT_EQ(meta.nameTranslations, (Translations{{"de", "Dateiwiedergabe"}}));
+    EXPECT_EQ(translated(meta.name, meta.nameTranslations, "de_DE"), "Dateiwiedergabe");  // language part
+    EXPECT_EQ(translated(meta.name, meta.nameTranslations, "es_ES"), "File replay");     // none: as spelt
+    EXPECT_EQ(translated(meta.description, meta.descriptionTranslations, "pt_BR"), "Reproduz");
+    EXPECT_EQ(translated(meta.description, meta.descriptionTranslations, "pt_PT"), "Replays");
+    // A bad locale or an empty text is reported, naming the key.
+    const std::string message = metadataError(
+        R"({"id": "sources.replay", "name": "Replay", "name[German]": "Wiedergabe", "name[de]": "",)"
+        R"( "version": "1.0", "apiVersion": 1, "kind": "source"})");
+    EXPECT_TRUE(test::contains(message, "'name[German]'")) << message;
+    EXPECT_TRUE(test::contains(message, "'name[de]' must be a non-empty string")) << message;
+}
+
+TEST(PluginRegistry, BuiltInPluginsCarryGermanAndSpanishNames) {
+    const PluginRegistry registry({kBuildPluginDir});
+    for (const std::string& id : registry.loadedIds("classifier")) {
+        const PluginRecord& record = registry.loadedRecord(id);
+        for (const char* language : {"de", "es"}) {
+            EXPECT_EQ(record.nameTranslations.count(language), 1u) << id << " " << language;
+            EXPECT_EQ(record.descriptionTranslations.count(language), 1u) << id << " " << language;
+            ASSERT_TRUE(record.threshold);
+            EXPECT_EQ(record.threshold->descriptionTranslations.count(language), 1u) << id << " " << language;
+        }
+    }
+    if (registry.isLoaded("sources.replay")) {
+        EXPECT_EQ(translated("", registry.loadedRecord("sources.replay").nameTranslations, "de"),
+                  "Dateiwiedergabe");
+    }
+}
+
 TEST(PluginMetadata, MissingApiVersion) {
     const std::string message = metadataError(withKey("apiVersion", ""));
     EXPECT_NE(message.find("invalid plugin metadata: missing 'apiVersion'"), std::string::npos) << message;
