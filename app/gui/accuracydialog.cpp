@@ -26,11 +26,11 @@
 #include "confusionheatmap.h"
 #include "evaluate/accuracycsv.h"
 #include "plugin/pluginregistry.h"
+#include "plugintexts.h"
 #include "sweepplot.h"
 #include "util/atomicfile.h"
 #include "util/error.h"
 #include "util/feedback.h"
-#include "plugintexts.h"
 
 namespace spectramap::gui {
 

@@ -161,8 +161,8 @@ void ClassificationPanel::setRegistry(const PluginRegistry& registry) {
     for (const std::string& id : registry.loadedIds("classifier")) {
         const PluginRecord& record = registry.loadedRecord(id);
         classifierCombo_->addItem(pluginName(record), QString::fromStdString(id));
-        classifierCombo_->setItemData(classifierCombo_->count() - 1,
-                                      pluginDescription(record), Qt::ToolTipRole);
+        classifierCombo_->setItemData(classifierCombo_->count() - 1, pluginDescription(record),
+                                      Qt::ToolTipRole);
     }
     if (classifierCombo_->count() == 0) {
         setStatus(tr("No classifier plugins are loaded (see Help > About Plugins)"));

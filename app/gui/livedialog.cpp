@@ -13,8 +13,8 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
-#include "plugin/pluginregistry.h"
 #include "formrow.h"
+#include "plugin/pluginregistry.h"
 #include "plugintexts.h"
 
 namespace spectramap::gui {
@@ -26,8 +26,7 @@ LiveDialog::LiveDialog(const PluginRegistry& registry, const QString& suggestedP
     for (const std::string& id : registry.loadedIds("source")) {
         const PluginRecord& record = registry.loadedRecord(id);
         source_->addItem(pluginName(record), QString::fromStdString(id));
-        source_->setItemData(source_->count() - 1, pluginDescription(record),
-                             Qt::ToolTipRole);
+        source_->setItemData(source_->count() - 1, pluginDescription(record), Qt::ToolTipRole);
     }
     const int replay = source_->findData(QStringLiteral("sources.replay"));
     if (replay >= 0) source_->setCurrentIndex(replay);

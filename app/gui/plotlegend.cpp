@@ -76,8 +76,8 @@ QIcon swatchIcon(const LegendEntry& entry, const QSize& size) {
     return QIcon(pixmap);
 }
 
-double layoutLegend(QPainter* painter, const QRectF& rect, double maxWidth, const std::vector<LegendEntry>& entries,
-                    const QFont& font) {
+double layoutLegend(QPainter* painter, const QRectF& rect, double maxWidth,
+                    const std::vector<LegendEntry>& entries, const QFont& font) {
     if (entries.empty()) return 0.0;
     const QFontMetricsF metrics(font);
     const double rowHeight = metrics.height() * 1.35;

@@ -26,7 +26,7 @@ QIcon swatchIcon(const LegendEntry& entry, const QSize& size);
 // Lays the entries out top to bottom in as many columns as they need within rect.height(), no wider than
 // maxWidth (names are elided when even that is too narrow), and returns the width used; draws them when
 // painter is given.
-double layoutLegend(QPainter* painter, const QRectF& rect, double maxWidth, const std::vector<LegendEntry>& entries,
-                    const QFont& font);
+double layoutLegend(QPainter* painter, const QRectF& rect, double maxWidth,
+                    const std::vector<LegendEntry>& entries, const QFont& font);
 
 }  // namespace spectramap::gui

@@ -12,8 +12,8 @@
 #include <QCheckBox>
 #include <QFile>
 #include <QFileDialog>
-#include <QHBoxLayout>
 #include <QGraphicsScene>
+#include <QHBoxLayout>
 #include <QLegend>
 #include <QLineSeries>
 #include <QListWidget>
@@ -41,9 +41,9 @@ namespace {
 // Pinned curves: a palette of their own (muted, dark tones unlike the saturated class colours) and a marker
 // each; a palette colour close to a class colour shown in the plot is skipped, so a pin never reads as a
 // library reference or class mean.
-const QColor kPinColours[] = {QColor(96, 96, 96),   QColor(140, 80, 20),  QColor(20, 110, 110),
-                              QColor(120, 40, 110), QColor(110, 110, 0),  QColor(70, 70, 150),
-                              QColor(170, 110, 60), QColor(60, 120, 60),  QColor(150, 150, 150),
+const QColor kPinColours[] = {QColor(96, 96, 96),   QColor(140, 80, 20), QColor(20, 110, 110),
+                              QColor(120, 40, 110), QColor(110, 110, 0), QColor(70, 70, 150),
+                              QColor(170, 110, 60), QColor(60, 120, 60), QColor(150, 150, 150),
                               QColor(100, 30, 30)};
 constexpr QScatterSeries::MarkerShape kChartMarkers[SpectrumPlot::kMarkerShapes] = {
     QScatterSeries::MarkerShapeCircle,   QScatterSeries::MarkerShapeRectangle,
@@ -147,8 +147,9 @@ QString SpectrumPlot::valueAxisTitle(const ValueUnit& unit) {
                        ? tr("Reflectance")
                        : tr("Reflectance x %1").arg(QString::number(unit.reflectanceScale, 'g', 10));
         case ValueUnit::Kind::Radiance:
-            return text.contains(QStringLiteral("radiance"), Qt::CaseInsensitive) ? text
-                                                                                  : tr("Radiance (%1)").arg(text);
+            return text.contains(QStringLiteral("radiance"), Qt::CaseInsensitive)
+                       ? text
+                       : tr("Radiance (%1)").arg(text);
         case ValueUnit::Kind::DigitalNumber:
             return tr("Digital number (DN)");
         case ValueUnit::Kind::Other:
@@ -184,8 +185,9 @@ bool SpectrumPlot::pinPixel() {
     pinned.kind = CurveKind::Pinned;
     ++pinCount_;
     pinned.pin = pinCount_;
-    pinned.name = pixel->source.isEmpty() ? tr("Pin %1: %2").arg(pinCount_).arg(pixel->name)
-                                          : tr("Pin %1: %2 (%3)").arg(pinCount_).arg(pixel->name, pixel->source);
+    pinned.name = pixel->source.isEmpty()
+                      ? tr("Pin %1: %2").arg(pinCount_).arg(pixel->name)
+                      : tr("Pin %1: %2 (%3)").arg(pinCount_).arg(pixel->name, pixel->source);
     pinned.style = Qt::SolidLine;  // dashes belong to the class means
     curves_.push_back(std::move(pinned));
     rebuild();
@@ -327,7 +329,8 @@ void SpectrumPlot::fillChart(QChart* chart, const std::vector<Curve>& curves) co
         QList<QPointF> points;
         points.reserve(static_cast<qsizetype>(curve.values.size()));
         for (std::size_t i = 0; i < curve.values.size(); ++i) {
-            const QPointF p(haveWavelengths ? curve.wavelengthsNm[i] : static_cast<double>(i), curve.values[i]);
+            const QPointF p(haveWavelengths ? curve.wavelengthsNm[i] : static_cast<double>(i),
+                            curve.values[i]);
             points.append(p);
             if (!std::isfinite(p.y())) continue;
             if (first) {
@@ -352,7 +355,8 @@ void SpectrumPlot::fillChart(QChart* chart, const std::vector<Curve>& curves) co
             markers->setColor(curve.colour);
             markers->setBorderColor(curve.colour.darker(150));
             const int step = std::max<int>(1, static_cast<int>(points.size()) / kMarkersPerCurve);
-            for (int i = (curve.pin * step / 3) % step; i < points.size(); i += step) markers->append(points[i]);
+            for (int i = (curve.pin * step / 3) % step; i < points.size(); i += step)
+                markers->append(points[i]);
             attach(markers);
         }
     }
@@ -371,8 +375,9 @@ void SpectrumPlot::rebuild() {
     fillChart(chart_, shown);
     legend_->clear();
     for (const Curve& curve : shown) {
-        auto* item = new QListWidgetItem(swatchIcon({curve.name, penOf(curve), markerOf(curve)}, legend_->iconSize()),
-                                         curve.name, legend_);
+        auto* item =
+            new QListWidgetItem(swatchIcon({curve.name, penOf(curve), markerOf(curve)}, legend_->iconSize()),
+                                curve.name, legend_);
         item->setToolTip(curve.name);
     }
 }

@@ -33,7 +33,7 @@ class SpectrumPlot : public QWidget {
         std::vector<double> values;
         QColor colour;
         Qt::PenStyle style = Qt::SolidLine;
-        int pin = 0;      // 1, 2, ... for pinned curves: their marker shape and colour come from this
+        int pin = 0;     // 1, 2, ... for pinned curves: their marker shape and colour come from this
         QString source;  // the frame or cube the curve was picked in
     };
     // Pinned curves carry a marker shape each (circle, square, triangle, diamond, star, pentagon).

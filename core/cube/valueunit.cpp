@@ -10,9 +10,8 @@ namespace {
 
 // GDAL hands ENVI keys over with '_' for ' ' ("reflectance_scale_factor"); other sources keep the spaces.
 std::string normalisedKey(std::string key) {
-    std::transform(key.begin(), key.end(), key.begin(), [](unsigned char c) {
-        return c == ' ' ? '_' : static_cast<char>(std::tolower(c));
-    });
+    std::transform(key.begin(), key.end(), key.begin(),
+                   [](unsigned char c) { return c == ' ' ? '_' : static_cast<char>(std::tolower(c)); });
     return key;
 }
 
@@ -63,8 +62,8 @@ ValueUnit valueUnitOf(const CubeMetadata& metadata, SampleType sampleType) {
         else
             result.kind = ValueUnit::Kind::Other;
     }
-    if (!scaleText.empty() && (result.kind == ValueUnit::Kind::Unknown ||
-                               result.kind == ValueUnit::Kind::Reflectance)) {
+    if (!scaleText.empty() &&
+        (result.kind == ValueUnit::Kind::Unknown || result.kind == ValueUnit::Kind::Reflectance)) {
         char* end = nullptr;
         const double factor = std::strtod(scaleText.c_str(), &end);
         if (end != scaleText.c_str() && factor > 0) {

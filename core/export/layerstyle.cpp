@@ -30,11 +30,13 @@ void beginDocument(QXmlStreamWriter& xml) {
 
 // One SimpleFill symbol. Its properties are written both as the Option map of QGIS >= 3.26 and as the
 // <prop> list older QGIS 3 releases read.
-void writeFillSymbol(QXmlStreamWriter& xml, const QString& name, const QString& fill, const QString& fillStyle,
-                     const QString& outline) {
+void writeFillSymbol(QXmlStreamWriter& xml, const QString& name, const QString& fill,
+                     const QString& fillStyle, const QString& outline) {
     const std::vector<std::pair<QString, QString>> props{
-        {QStringLiteral("color"), fill},           {QStringLiteral("joinstyle"), QStringLiteral("bevel")},
-        {QStringLiteral("outline_color"), outline}, {QStringLiteral("outline_style"), QStringLiteral("solid")},
+        {QStringLiteral("color"), fill},
+        {QStringLiteral("joinstyle"), QStringLiteral("bevel")},
+        {QStringLiteral("outline_color"), outline},
+        {QStringLiteral("outline_style"), QStringLiteral("solid")},
         {QStringLiteral("outline_width"), QStringLiteral("0.26")},
         {QStringLiteral("outline_width_unit"), QStringLiteral("MM")},
         {QStringLiteral("style"), fillStyle}};

@@ -30,7 +30,9 @@ std::string hexColour(const Rgb8& c) {
 }
 
 // Transactions make GeoPackage inserts fast; drivers without them refuse politely, which is not an error.
-bool beginTransaction(OGRLayer* layer) { return layer->StartTransaction() == OGRERR_NONE; }
+bool beginTransaction(OGRLayer* layer) {
+    return layer->StartTransaction() == OGRERR_NONE;
+}
 void commitTransaction(OGRLayer* layer, bool started, const fs::path& path) {
     if (started && layer->CommitTransaction() != OGRERR_NONE)
         throwFileError(path, gdal::lastError("writing the features failed (disk full?)"));
@@ -147,8 +149,8 @@ void writeLayers(GDALDataset* ds, const SemanticMap& map, const fs::path& path, 
 using AfterLayers = std::function<void(GDALDataset* ds, const fs::path& tempPath)>;
 
 void writeVector(const std::string& driver, const SemanticMap& map, const fs::path& path, bool features,
-                 bool footprints, bool toWgs84, bool styles, const std::vector<std::string>& layerOptions = {},
-                 const AfterLayers& afterLayers = {}) {
+                 bool footprints, bool toWgs84, bool styles,
+                 const std::vector<std::string>& layerOptions = {}, const AfterLayers& afterLayers = {}) {
     gdal::ensureInitialised();
     StagedOutput staged(path);
     {
@@ -182,11 +184,16 @@ void writeGeoPackageStyles(GDALDataset* ds, const SemanticMap& map, const fs::pa
         OGRFieldSubType subType = OFSTNone;
         const char* defaultValue = nullptr;
     };
-    const Column columns[] = {{"f_table_catalog", OFTString, 256}, {"f_table_schema", OFTString, 256},
-                              {"f_table_name", OFTString, 256},    {"f_geometry_column", OFTString, 256},
-                              {"styleName", OFTString, 30},        {"styleQML", OFTString},
-                              {"styleSLD", OFTString},             {"useAsDefault", OFTInteger, 0, OFSTBoolean},
-                              {"description", OFTString},          {"owner", OFTString, 30},
+    const Column columns[] = {{"f_table_catalog", OFTString, 256},
+                              {"f_table_schema", OFTString, 256},
+                              {"f_table_name", OFTString, 256},
+                              {"f_geometry_column", OFTString, 256},
+                              {"styleName", OFTString, 30},
+                              {"styleQML", OFTString},
+                              {"styleSLD", OFTString},
+                              {"useAsDefault", OFTInteger, 0, OFSTBoolean},
+                              {"description", OFTString},
+                              {"owner", OFTString, 30},
                               {"ui", OFTString, 30},
                               {"update_time", OFTDateTime, 0, OFSTNone, "CURRENT_TIMESTAMP"}};
     for (const Column& column : columns) {

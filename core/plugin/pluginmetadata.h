@@ -3,9 +3,11 @@
 // plugin code runs. Schema:
 //   { "id": "classifiers.sam", "name": "...", "version": "1.0.0", "apiVersion": 1, "kind": "classifier",
 //     "description": "...",                                   (optional)
-//     "name[de]": "...", "description[es]": "...",            (optional: the text in a language, "xx" or "xx_YY")
-//     "threshold": { "unit": "rad", "displayUnit": "deg",     (classifiers only; displayUnit optional)
-//                    "min": 0, "max": 1.57, "default": 0.246, "description": "...", "description[de]": "..." } }
+//     "name[de]": "...", "description[es]": "...",            (optional: the text in a language, "xx" or
+//     "xx_YY") "threshold": { "unit": "rad", "displayUnit": "deg",     (classifiers only; displayUnit
+//     optional)
+//                    "min": 0, "max": 1.57, "default": 0.246, "description": "...", "description[de]": "..."
+//                    } }
 // Unknown keys are ignored so newer plugins can add fields without breaking older hosts.
 #include <QByteArray>
 #include <QJsonObject>

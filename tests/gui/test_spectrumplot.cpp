@@ -47,8 +47,7 @@ double distance(const QColor& a, const QColor& b) {
 int countColour(const QImage& image, const QColor& colour, int tolerance = 40) {
     int n = 0;
     for (int y = 0; y < image.height(); ++y)
-        for (int x = 0; x < image.width(); ++x)
-            n += distance(image.pixelColor(x, y), colour) < tolerance;
+        for (int x = 0; x < image.width(); ++x) n += distance(image.pixelColor(x, y), colour) < tolerance;
     return n;
 }
 
@@ -64,7 +63,8 @@ void fillPlot(SpectrumPlot& plot, int references) {
                               QColor(245, 130, 48), QColor(70, 240, 240), QColor(128, 128, 0)};
     std::vector<SpectrumPlot::Curve> refs;
     for (int i = 0; i < references; ++i)
-        refs.push_back(curve(QString("Reference %1").arg(i + 1), colours[i % std::size(colours)], 0.1 + 0.05 * i));
+        refs.push_back(
+            curve(QString("Reference %1").arg(i + 1), colours[i % std::size(colours)], 0.1 + 0.05 * i));
     plot.setReferences(std::move(refs));
     const auto pixel = curve("pixel", Qt::black, 0.3);
     plot.setPixelSpectrum("Pixel x=1 y=2", pixel.wavelengthsNm, pixel.values);
@@ -80,7 +80,8 @@ class SpectrumPlotTest : public QObject {
         QCoreApplication::setOrganizationName("SpectramapTest");
         QSettings().clear();
         QProcess cli;
-        cli.start(SPECTRAMAP_CLI, {"demo-data", "--out", demoDir_.path(), "--frames", "2", "--size", "64x64"});
+        cli.start(SPECTRAMAP_CLI,
+                  {"demo-data", "--out", demoDir_.path(), "--frames", "2", "--size", "64x64"});
         QVERIFY(cli.waitForFinished(120000));
         QCOMPARE(cli.exitCode(), 0);
     }
@@ -115,7 +116,8 @@ class SpectrumPlotTest : public QObject {
         }
         // The markers are drawn: one marker series per pin, not counted as curves.
         int scatter = 0;
-        for (auto* s : plot.chartView()->chart()->series()) scatter += s->type() == QAbstractSeries::SeriesTypeScatter;
+        for (auto* s : plot.chartView()->chart()->series())
+            scatter += s->type() == QAbstractSeries::SeriesTypeScatter;
         QCOMPARE(scatter, 4);
         QCOMPARE(plot.curveCount(), 12 + 1 + 1 + 4);
     }

@@ -50,8 +50,8 @@ QStringList mnemonicProblems(const QString& where, const QStringList& texts) {
         if (letters.size() > 1) problems << where + ": \"" + text + "\" has several mnemonics";
         if (letters.isEmpty()) continue;
         if (owner.contains(letters.front()))
-            problems << where + ": \"" + text + "\" and \"" + owner[letters.front()] + "\" share the mnemonic " +
-                            letters.front();
+            problems << where + ": \"" + text + "\" and \"" + owner[letters.front()] +
+                            "\" share the mnemonic " + letters.front();
         owner[letters.front()] = text;
     }
     return problems;
@@ -62,7 +62,8 @@ QStringList menuProblems(const QString& where, const QList<QAction*>& actions) {
     for (QAction* action : actions) {
         if (action->isSeparator() || action->text().isEmpty()) continue;
         texts << action->text();
-        if (QMenu* sub = action->menu()) problems += menuProblems(where + " > " + action->text(), sub->actions());
+        if (QMenu* sub = action->menu())
+            problems += menuProblems(where + " > " + action->text(), sub->actions());
     }
     return mnemonicProblems(where, texts) + problems;
 }
@@ -105,7 +106,8 @@ class TranslationsTest : public QObject {
             QVERIFY(translator.load(QString(SPECTRAMAP_QM_DIR) + "/spectramap_" + language + ".qm"));
             QCoreApplication::installTranslator(&translator);
         }
-        const auto uninstall = qScopeGuard([&translator] { QCoreApplication::removeTranslator(&translator); });
+        const auto uninstall =
+            qScopeGuard([&translator] { QCoreApplication::removeTranslator(&translator); });
         MainWindow window;
         window.setDialogsEnabled(false);
         QStringList problems = menuProblems("menu bar", window.menuBar()->actions());

@@ -229,9 +229,9 @@ TEST(Export, GeoPackageCarriesTheClassColoursAsQgisLayerStyles) {
     ASSERT_TRUE(styles);
     EXPECT_EQ(styles->GetGeomType(), wkbNone);
     OGRFeatureDefn* defn = styles->GetLayerDefn();
-    for (const char* column : {"f_table_catalog", "f_table_schema", "f_table_name", "f_geometry_column",
-                               "styleName", "styleQML", "styleSLD", "useAsDefault", "description", "owner", "ui",
-                               "update_time"})
+    for (const char* column :
+         {"f_table_catalog", "f_table_schema", "f_table_name", "f_geometry_column", "styleName", "styleQML",
+          "styleSLD", "useAsDefault", "description", "owner", "ui", "update_time"})
         EXPECT_GE(defn->GetFieldIndex(column), 0) << column;
     EXPECT_EQ(defn->GetFieldDefn(defn->GetFieldIndex("useAsDefault"))->GetSubType(), OFSTBoolean);
     EXPECT_EQ(styles->GetFeatureCount(), 2);  // one style per layer

@@ -365,7 +365,7 @@ TEST(PluginMetadata, CarriesItsOwnTranslations) {
         R"( "description[pt_BR]": "Reproduz"})"));
     EXPECT_EQ(meta.nameTranslations, (Translations{{"de", "Dateiwiedergabe"}}));
     EXPECT_EQ(translated(meta.name, meta.nameTranslations, "de_DE"), "Dateiwiedergabe");  // language part
-    EXPECT_EQ(translated(meta.name, meta.nameTranslations, "es_ES"), "File replay");     // none: as spelt
+    EXPECT_EQ(translated(meta.name, meta.nameTranslations, "es_ES"), "File replay");      // none: as spelt
     EXPECT_EQ(translated(meta.description, meta.descriptionTranslations, "pt_BR"), "Reproduz");
     EXPECT_EQ(translated(meta.description, meta.descriptionTranslations, "pt_PT"), "Replays");
     // A bad locale or an empty text is reported, naming the key.
