@@ -3,7 +3,10 @@
 #include <QString>
 #include <QXmlStreamWriter>
 
+#include <initializer_list>
 #include <map>
+#include <utility>
+#include <vector>
 
 namespace spectramap {
 
@@ -19,13 +22,28 @@ Rgb8 darker(const Rgb8& c) {
             static_cast<std::uint8_t>(c.b * 2 / 3)};
 }
 
+using Attributes = std::initializer_list<std::pair<const char*, QString>>;
+
+void startElement(QXmlStreamWriter& xml, const char* name, Attributes attributes, bool empty = false) {
+    if (empty)
+        xml.writeEmptyElement(QLatin1String(name));
+    else
+        xml.writeStartElement(QLatin1String(name));
+    for (const auto& [key, value] : attributes) xml.writeAttribute(QLatin1String(key), value);
+}
+
+// A renderer with no symbol levels, order-by or raster fallback, as QGIS writes its defaults.
+void beginRenderer(QXmlStreamWriter& xml, const QString& type, const QString& attribute = {}) {
+    startElement(xml, "renderer-v2",
+                 {{"type", type}, {"symbollevels", "0"}, {"enableorderby", "0"}, {"forceraster", "0"}});
+    if (!attribute.isEmpty()) xml.writeAttribute(QStringLiteral("attr"), attribute);
+}
+
 void beginDocument(QXmlStreamWriter& xml) {
     xml.setAutoFormatting(true);
     xml.writeStartDocument();
     xml.writeDTD(QStringLiteral("<!DOCTYPE qgis PUBLIC 'http://mrcc.com/qgis.dtd' 'SYSTEM'>"));
-    xml.writeStartElement(QStringLiteral("qgis"));
-    xml.writeAttribute(QStringLiteral("version"), QStringLiteral("3.28.0"));
-    xml.writeAttribute(QStringLiteral("styleCategories"), QStringLiteral("Symbology"));
+    startElement(xml, "qgis", {{"version", "3.28.0"}, {"styleCategories", "Symbology"}});
 }
 
 // One SimpleFill symbol. Its properties are written both as the Option map of QGIS >= 3.26 and as the
@@ -40,31 +58,15 @@ void writeFillSymbol(QXmlStreamWriter& xml, const QString& name, const QString& 
         {QStringLiteral("outline_width"), QStringLiteral("0.26")},
         {QStringLiteral("outline_width_unit"), QStringLiteral("MM")},
         {QStringLiteral("style"), fillStyle}};
-    xml.writeStartElement(QStringLiteral("symbol"));
-    xml.writeAttribute(QStringLiteral("type"), QStringLiteral("fill"));
-    xml.writeAttribute(QStringLiteral("name"), name);
-    xml.writeAttribute(QStringLiteral("alpha"), QStringLiteral("1"));
-    xml.writeAttribute(QStringLiteral("clip_to_extent"), QStringLiteral("1"));
-    xml.writeAttribute(QStringLiteral("force_rhr"), QStringLiteral("0"));
-    xml.writeStartElement(QStringLiteral("layer"));
-    xml.writeAttribute(QStringLiteral("class"), QStringLiteral("SimpleFill"));
-    xml.writeAttribute(QStringLiteral("enabled"), QStringLiteral("1"));
-    xml.writeAttribute(QStringLiteral("locked"), QStringLiteral("0"));
-    xml.writeAttribute(QStringLiteral("pass"), QStringLiteral("0"));
-    xml.writeStartElement(QStringLiteral("Option"));
-    xml.writeAttribute(QStringLiteral("type"), QStringLiteral("Map"));
-    for (const auto& [key, value] : props) {
-        xml.writeEmptyElement(QStringLiteral("Option"));
-        xml.writeAttribute(QStringLiteral("type"), QStringLiteral("QString"));
-        xml.writeAttribute(QStringLiteral("name"), key);
-        xml.writeAttribute(QStringLiteral("value"), value);
-    }
+    startElement(
+        xml, "symbol",
+        {{"type", "fill"}, {"name", name}, {"alpha", "1"}, {"clip_to_extent", "1"}, {"force_rhr", "0"}});
+    startElement(xml, "layer", {{"class", "SimpleFill"}, {"enabled", "1"}, {"locked", "0"}, {"pass", "0"}});
+    startElement(xml, "Option", {{"type", "Map"}});
+    for (const auto& [key, value] : props)
+        startElement(xml, "Option", {{"type", "QString"}, {"name", key}, {"value", value}}, true);
     xml.writeEndElement();  // Option
-    for (const auto& [key, value] : props) {
-        xml.writeEmptyElement(QStringLiteral("prop"));
-        xml.writeAttribute(QStringLiteral("k"), key);
-        xml.writeAttribute(QStringLiteral("v"), value);
-    }
+    for (const auto& [key, value] : props) startElement(xml, "prop", {{"k", key}, {"v", value}}, true);
     xml.writeEndElement();  // layer
     xml.writeEndElement();  // symbol
 }
@@ -91,19 +93,15 @@ std::string categorizedStyleQml(const std::vector<StyleCategory>& categories, co
     QString text;
     QXmlStreamWriter xml(&text);
     beginDocument(xml);
-    xml.writeStartElement(QStringLiteral("renderer-v2"));
-    xml.writeAttribute(QStringLiteral("type"), QStringLiteral("categorizedSymbol"));
-    xml.writeAttribute(QStringLiteral("attr"), QString::fromStdString(attribute));
-    xml.writeAttribute(QStringLiteral("symbollevels"), QStringLiteral("0"));
-    xml.writeAttribute(QStringLiteral("enableorderby"), QStringLiteral("0"));
-    xml.writeAttribute(QStringLiteral("forceraster"), QStringLiteral("0"));
+    beginRenderer(xml, QStringLiteral("categorizedSymbol"), QString::fromStdString(attribute));
     xml.writeStartElement(QStringLiteral("categories"));
     for (std::size_t i = 0; i < categories.size(); ++i) {
-        xml.writeEmptyElement(QStringLiteral("category"));
-        xml.writeAttribute(QStringLiteral("value"), QString::number(categories[i].classId));
-        xml.writeAttribute(QStringLiteral("symbol"), QString::number(i));
-        xml.writeAttribute(QStringLiteral("label"), QString::fromStdString(categories[i].label));
-        xml.writeAttribute(QStringLiteral("render"), QStringLiteral("true"));
+        startElement(xml, "category",
+                     {{"value", QString::number(categories[i].classId)},
+                      {"symbol", QString::number(i)},
+                      {"label", QString::fromStdString(categories[i].label)},
+                      {"render", "true"}},
+                     true);
     }
     xml.writeEndElement();  // categories
     xml.writeStartElement(QStringLiteral("symbols"));
@@ -119,11 +117,7 @@ std::string outlineStyleQml(const Rgb8& colour) {
     QString text;
     QXmlStreamWriter xml(&text);
     beginDocument(xml);
-    xml.writeStartElement(QStringLiteral("renderer-v2"));
-    xml.writeAttribute(QStringLiteral("type"), QStringLiteral("singleSymbol"));
-    xml.writeAttribute(QStringLiteral("symbollevels"), QStringLiteral("0"));
-    xml.writeAttribute(QStringLiteral("enableorderby"), QStringLiteral("0"));
-    xml.writeAttribute(QStringLiteral("forceraster"), QStringLiteral("0"));
+    beginRenderer(xml, QStringLiteral("singleSymbol"));
     xml.writeStartElement(QStringLiteral("symbols"));
     writeFillSymbol(xml, QStringLiteral("0"), rgba(colour, 0), QStringLiteral("no"), rgba(colour));
     xml.writeEndElement();  // symbols
