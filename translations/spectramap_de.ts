@@ -574,6 +574,10 @@ ID %2, Spektren: %3
         <source>instanceLabel path of %1 (e.g. landscape/vegetation/grass):</source>
         <translation>instanceLabel-Pfad von %1 (z. B. landschaft/vegetation/gras):</translation>
     </message>
+    <message>
+        <source>Delete Class</source>
+        <translation>Klasse löschen</translation>
+    </message>
 </context>
 <context>
     <name>spectramap::gui::LiveDialog</name>
@@ -1279,6 +1283,104 @@ mit der verarbeiteten Karte</translation>
     <message>
         <source>Live run ended: %1 received, %2 processed, %3 dropped, %7 failed; latency median %4 ms, p95 %5 ms; %6 Hz</source>
         <translation>Live-Lauf beendet: %1 empfangen, %2 verarbeitet, %3 verworfen, %7 fehlgeschlagen; Latenz Median %4 ms, p95 %5 ms; %6 Hz</translation>
+    </message>
+    <message>
+        <source>Open a flight (flight.json): its frames, poses and library</source>
+        <translation>Einen Flug öffnen (flight.json): seine Frames, Posen und Bibliothek</translation>
+    </message>
+    <message>
+        <source>&amp;New Library</source>
+        <translation>&amp;Neue Bibliothek</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>Rückgängig</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>Wiederholen</translation>
+    </message>
+    <message>
+        <source>Undo %1</source>
+        <translation>%1 rückgängig machen</translation>
+    </message>
+    <message>
+        <source>Nothing to undo</source>
+        <translation>Nichts rückgängig zu machen</translation>
+    </message>
+    <message>
+        <source>Redo %1</source>
+        <translation>%1 wiederholen</translation>
+    </message>
+    <message>
+        <source>Nothing to redo</source>
+        <translation>Nichts zu wiederholen</translation>
+    </message>
+    <message>
+        <source>Cannot open</source>
+        <translation>Öffnen nicht möglich</translation>
+    </message>
+    <message>
+        <source>Stop the running flight processing or live run first.</source>
+        <translation>Beenden Sie zuerst die laufende Flugverarbeitung oder den Live-Modus.</translation>
+    </message>
+    <message>
+        <source>New, empty library: pick pixels to add classes</source>
+        <translation>Neue, leere Bibliothek: Pixel auswählen, um Klassen hinzuzufügen</translation>
+    </message>
+    <message>
+        <source>The flight comes with its library %1. Open it in place of the current library?</source>
+        <translation>Der Flug bringt seine Bibliothek %1 mit. Anstelle der aktuellen Bibliothek öffnen?</translation>
+    </message>
+    <message>
+        <source>the spectral library&apos;s changes (%1)</source>
+        <translation>die Änderungen der Spektralbibliothek (%1)</translation>
+    </message>
+    <message>
+        <source>never saved</source>
+        <translation>nie gespeichert</translation>
+    </message>
+    <message numerus="yes">
+        <source>the processed map (%n feature(s)), not exported</source>
+        <translation>
+            <numerusform>die verarbeitete Karte (%n Objekt), nicht exportiert</numerusform>
+            <numerusform>die verarbeitete Karte (%n Objekte), nicht exportiert</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Unexported map</source>
+        <translation>Nicht exportierte Karte</translation>
+    </message>
+    <message numerus="yes">
+        <source>The processed map (%n feature(s)) has not been exported. Export it first?</source>
+        <translation>
+            <numerusform>Die verarbeitete Karte (%n Objekt) wurde nicht exportiert. Zuerst exportieren?</numerusform>
+            <numerusform>Die verarbeitete Karte (%n Objekte) wurde nicht exportiert. Zuerst exportieren?</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&amp;Export...</source>
+        <translation>&amp;Exportieren...</translation>
+    </message>
+    <message>
+        <source>An autosave keeps it only until Spectramap closes cleanly.</source>
+        <translation>Eine automatische Sicherung hält sie nur, bis Spectramap ordnungsgemäß beendet wird.</translation>
+    </message>
+    <message>
+        <source>Canceling: the frames done so far stay in the map...</source>
+        <translation>Abbruch: Die bereits verarbeiteten Frames bleiben in der Karte...</translation>
+    </message>
+    <message>
+        <source>Canceling...</source>
+        <translation>Wird abgebrochen...</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source> (%1 %2)</source>
+        <translation> (%1 %2)</translation>
     </message>
 </context>
 <context>

@@ -574,6 +574,10 @@ ID %2, %3 espectro(s)
         <source>instanceLabel path of %1 (e.g. landscape/vegetation/grass):</source>
         <translation>Ruta instanceLabel de %1 (p. ej., paisaje/vegetación/hierba):</translation>
     </message>
+    <message>
+        <source>Delete Class</source>
+        <translation>Eliminar clase</translation>
+    </message>
 </context>
 <context>
     <name>spectramap::gui::LiveDialog</name>
@@ -1279,6 +1283,104 @@ con su mapa procesado</translation>
     <message>
         <source>Live run ended: %1 received, %2 processed, %3 dropped, %7 failed; latency median %4 ms, p95 %5 ms; %6 Hz</source>
         <translation>Ejecución en vivo terminada: %1 recibidos, %2 procesados, %3 descartados, %7 fallidos; latencia mediana %4 ms, p95 %5 ms; %6 Hz</translation>
+    </message>
+    <message>
+        <source>Open a flight (flight.json): its frames, poses and library</source>
+        <translation>Abrir un vuelo (flight.json): sus fotogramas, poses y biblioteca</translation>
+    </message>
+    <message>
+        <source>&amp;New Library</source>
+        <translation>&amp;Nueva biblioteca</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>Deshacer</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>Rehacer</translation>
+    </message>
+    <message>
+        <source>Undo %1</source>
+        <translation>Deshacer %1</translation>
+    </message>
+    <message>
+        <source>Nothing to undo</source>
+        <translation>Nada que deshacer</translation>
+    </message>
+    <message>
+        <source>Redo %1</source>
+        <translation>Rehacer %1</translation>
+    </message>
+    <message>
+        <source>Nothing to redo</source>
+        <translation>Nada que rehacer</translation>
+    </message>
+    <message>
+        <source>Cannot open</source>
+        <translation>No se puede abrir</translation>
+    </message>
+    <message>
+        <source>Stop the running flight processing or live run first.</source>
+        <translation>Detenga primero el procesamiento del vuelo o el modo en vivo en curso.</translation>
+    </message>
+    <message>
+        <source>New, empty library: pick pixels to add classes</source>
+        <translation>Biblioteca nueva y vacía: elija píxeles para añadir clases</translation>
+    </message>
+    <message>
+        <source>The flight comes with its library %1. Open it in place of the current library?</source>
+        <translation>El vuelo trae su biblioteca %1. ¿Abrirla en lugar de la biblioteca actual?</translation>
+    </message>
+    <message>
+        <source>the spectral library&apos;s changes (%1)</source>
+        <translation>los cambios de la biblioteca espectral (%1)</translation>
+    </message>
+    <message>
+        <source>never saved</source>
+        <translation>nunca guardada</translation>
+    </message>
+    <message numerus="yes">
+        <source>the processed map (%n feature(s)), not exported</source>
+        <translation>
+            <numerusform>el mapa procesado (%n entidad), sin exportar</numerusform>
+            <numerusform>el mapa procesado (%n entidades), sin exportar</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Unexported map</source>
+        <translation>Mapa sin exportar</translation>
+    </message>
+    <message numerus="yes">
+        <source>The processed map (%n feature(s)) has not been exported. Export it first?</source>
+        <translation>
+            <numerusform>El mapa procesado (%n entidad) no se ha exportado. ¿Exportarlo primero?</numerusform>
+            <numerusform>El mapa procesado (%n entidades) no se ha exportado. ¿Exportarlo primero?</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&amp;Export...</source>
+        <translation>&amp;Exportar...</translation>
+    </message>
+    <message>
+        <source>An autosave keeps it only until Spectramap closes cleanly.</source>
+        <translation>Un guardado automático lo conserva solo hasta que Spectramap se cierre correctamente.</translation>
+    </message>
+    <message>
+        <source>Canceling: the frames done so far stay in the map...</source>
+        <translation>Cancelando: los fotogramas ya procesados permanecen en el mapa...</translation>
+    </message>
+    <message>
+        <source>Canceling...</source>
+        <translation>Cancelando...</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source> (%1 %2)</source>
+        <translation> (%1 %2)</translation>
     </message>
 </context>
 <context>
