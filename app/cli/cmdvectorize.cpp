@@ -1,21 +1,26 @@
-// spectramap-cli vectorize --labels LABELS.tif --height-agl M --fov-deg F [--fov-y-deg F] [--min-area-m2 A]
+// spectramap-cli vectorize --labels LABELS.tif [--height-agl M --fov-deg F [--fov-y-deg F]] [--min-area-m2 A]
 //                          [--approx thickness|dp|none] [--tolerance-px T] --out POLYGONS.gpkg
 //                          [--filtered-labels OUT.tif] [--edges EDGES.tif] [--json]
+// A georeferenced raster (a geotransform, as the class mosaic of process --mosaic has) is vectorised in its
+// CRS with its own pixel size, as gdal_polygonize does; a frame's labels without one need the height and FOV.
 #include <QJsonDocument>
 #include <QJsonObject>
 
 #include <chrono>
 #include <cstdio>
+#include <optional>
 
 #include "clicommand.h"
 #include "cliparser.h"
 #include "cube/labelraster.h"
+#include "geo/rastergeoreference.h"
 #include "segment/areafilter.h"
 #include "segment/boundaryapproximation.h"
 #include "segment/edgedetection.h"
 #include "segment/polygonstats.h"
 #include "segment/regionextraction.h"
 #include "segment/regionvectorwriter.h"
+#include "util/error.h"
 
 namespace spectramap::cli {
 
@@ -30,15 +35,22 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 int runVectorize(const QStringList& arguments) {
     QCommandLineParser parser;
     parser.setApplicationDescription(
-        "Turn a label image into class polygons (one per 4-connected region, with holes) in pixel-corner "
-        "coordinates: optional area filter in square metres, topology-preserving polygon approximation.");
+        "Turn a label image into class polygons (one per 4-connected region, with holes): in the raster's "
+        "CRS "
+        "when it is georeferenced (its geotransform also gives the pixel area), else in pixel-corner "
+        "coordinates with the pixel footprint from --height-agl and --fov-deg; optional area filter in "
+        "square "
+        "metres, topology-preserving polygon approximation.");
     parser.addOption({"labels",
                       "The label raster (GeoTIFF, ENVI classification, any single-band integer raster).",
                       "file"});
-    parser.addOption({"height-agl", "Flight height above ground in metres (for the pixel footprint).", "m"});
+    parser.addOption({"height-agl",
+                      "Flight height above ground in metres (for the pixel footprint of a raster without "
+                      "georeferencing).",
+                      "m"});
     parser.addOption({"fov-deg",
                       "Field of view across the image width in degrees (and height, for a square "
-                      "sensor).",
+                      "sensor); for a raster without georeferencing.",
                       "deg"});
     parser.addOption({"fov-y-deg", "Field of view across the image height, if it differs.", "deg"});
     parser.addOption(
@@ -55,17 +67,13 @@ int runVectorize(const QStringList& arguments) {
     parser.addOption({"json", "Print the summary as JSON."});
     int exitCode = 0;
     if (!parseOrExplain(parser, arguments, exitCode)) return exitCode;
-    for (const char* name : {"labels", "height-agl", "fov-deg", "out"})
+    for (const char* name : {"labels", "out"})
         if (!requireOption(parser, name, exitCode)) return exitCode;
 
-    double heightAglM = 0, fovXDeg = 0, fovYDeg = 0, minAreaM2 = 0, tolerancePx = 0;
-    if (!parseNumberOption(parser, "height-agl", heightAglM) ||
-        !parseNumberOption(parser, "fov-deg", fovXDeg) ||
-        !parseNumberOption(parser, "min-area-m2", minAreaM2) ||
+    double minAreaM2 = 0, tolerancePx = 0;
+    if (!parseNumberOption(parser, "min-area-m2", minAreaM2) ||
         !parseNumberOption(parser, "tolerance-px", tolerancePx))
         return kExitUsage;
-    fovYDeg = fovXDeg;
-    if (parser.isSet("fov-y-deg") && !parseNumberOption(parser, "fov-y-deg", fovYDeg)) return kExitUsage;
     const QString method = parser.value("approx");
     if (method != "thickness" && method != "dp" && method != "none") {
         printError("--approx is thickness, dp or none");
@@ -76,9 +84,40 @@ int runVectorize(const QStringList& arguments) {
         return kExitUsage;
     }
 
-    LabelRaster raster = readLabelRaster(parser.value("labels").toStdString());
-    const FrameGeometry frame{raster.width, raster.height, heightAglM, fovXDeg, fovYDeg};
-    frame.validate();
+    const std::string labelsPath = parser.value("labels").toStdString();
+    LabelRaster raster = readLabelRaster(labelsPath);
+    std::optional<RasterGeoreference> georeference;
+    try {
+        georeference = rasterGeoreference(raster.geo, raster.width, raster.height);
+    } catch (const Error& e) {
+        throwFileError(labelsPath, e.what());
+    }
+    double pixelAreaM2 = 0;
+    if (georeference) {
+        pixelAreaM2 = georeference->pixelAreaM2;
+        if (parser.isSet("height-agl") || parser.isSet("fov-deg") || parser.isSet("fov-y-deg"))
+            std::fprintf(stderr,
+                         "note: %s is georeferenced: its geotransform gives the pixel size, so --height-agl "
+                         "and --fov-deg are not used\n",
+                         labelsPath.c_str());
+    } else {
+        if (!parser.isSet("height-agl") || !parser.isSet("fov-deg")) {
+            printError(labelsPath +
+                       ": the raster has no georeferencing (no geotransform), so its pixel footprint needs "
+                       "--height-agl and --fov-deg");
+            return kExitUsage;
+        }
+        double heightAglM = 0, fovXDeg = 0;
+        if (!parseNumberOption(parser, "height-agl", heightAglM) ||
+            !parseNumberOption(parser, "fov-deg", fovXDeg))
+            return kExitUsage;
+        double fovYDeg = fovXDeg;
+        if (parser.isSet("fov-y-deg") && !parseNumberOption(parser, "fov-y-deg", fovYDeg)) return kExitUsage;
+        const FrameGeometry frame{raster.width, raster.height, heightAglM, fovXDeg, fovYDeg};
+        frame.validate();
+        pixelAreaM2 = frame.pixelAreaM2();
+    }
+    const std::string crs = georeference ? crsLabel(georeference->projectionWkt) : "pixel coordinates";
 
     QJsonObject summary;
     auto t0 = std::chrono::steady_clock::now();
@@ -96,7 +135,7 @@ int runVectorize(const QStringList& arguments) {
     }
     FilteredRegionMap filtered =
         extractFilteredRegions(raster.labels.data(), raster.width, raster.height,
-                               minAreaM2 > 0 ? minAreaInPixels(frame, minAreaM2) : 0.0);
+                               minAreaM2 > 0 ? minAreaInPixels(pixelAreaM2, minAreaM2) : 0.0);
     RegionMap& map = filtered.map;
     summary["regions"] = filtered.filter.regionsBefore;
     summary["regions_ms"] = filtered.extractMs;
@@ -128,9 +167,12 @@ int runVectorize(const QStringList& arguments) {
     }
     RegionVectorOptions vectorOptions;
     vectorOptions.categories = raster.categories;
-    vectorOptions.pixelAreaM2 = frame.pixelAreaM2();
+    vectorOptions.pixelAreaM2 = pixelAreaM2;
+    vectorOptions.georeference = georeference;
     writeRegionsGeoPackage(parser.value("out").toStdString(), polygons, vectorOptions);
-    summary["pixel_area_m2"] = frame.pixelAreaM2();
+    summary["pixel_area_m2"] = pixelAreaM2;
+    summary["georeferenced"] = georeference.has_value();
+    summary["crs"] = QString::fromStdString(crs);
     summary["polygons"] = static_cast<int>(polygons.size());
     summary["out"] = parser.value("out");
     if (parser.isSet("filtered-labels")) {
@@ -145,14 +187,14 @@ int runVectorize(const QStringList& arguments) {
         std::printf("%d regions", summary["regions"].toInt());
         if (summary.contains("regions_after_filter"))
             std::printf(", %d after the area filter (%.3g m^2 = %.1f pixels)",
-                        summary["regions_after_filter"].toInt(), minAreaM2, minAreaM2 / frame.pixelAreaM2());
+                        summary["regions_after_filter"].toInt(), minAreaM2, minAreaM2 / pixelAreaM2);
         std::printf("\n");
         if (summary.contains("vertices_before"))
             std::printf("%s approximation at %.2f px: %.0f -> %.0f vertices, Hausdorff max %.2f px\n",
                         method.toLocal8Bit().constData(), tolerancePx, summary["vertices_before"].toDouble(),
                         summary["vertices_after"].toDouble(), summary["hausdorff_max_px"].toDouble());
-        std::printf("wrote %d polygons to %s\n", summary["polygons"].toInt(),
-                    parser.value("out").toLocal8Bit().constData());
+        std::printf("wrote %d polygons to %s (%s, pixel %.6g m^2)\n", summary["polygons"].toInt(),
+                    parser.value("out").toLocal8Bit().constData(), crs.c_str(), pixelAreaM2);
     }
     return kExitOk;
 }

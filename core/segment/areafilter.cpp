@@ -55,8 +55,13 @@ AreaFilterResult filterSmallRegions(RegionMap& map, const FrameGeometry& frame, 
 
 double minAreaInPixels(const FrameGeometry& frame, double minAreaM2) {
     frame.validate();
+    return minAreaInPixels(frame.pixelAreaM2(), minAreaM2);
+}
+
+double minAreaInPixels(double pixelAreaM2, double minAreaM2) {
+    if (!(pixelAreaM2 > 0)) throw Error("the pixel area must be positive");
     // An area equal to the minimum up to rounding (9 pixels of 0.04 m^2 against 0.36 m^2) is not smaller.
-    return minAreaM2 / frame.pixelAreaM2() * (1.0 - 1e-9);
+    return minAreaM2 / pixelAreaM2 * (1.0 - 1e-9);
 }
 
 FilteredRegionMap extractFilteredRegions(const std::uint16_t* labels, int width, int height,

@@ -46,6 +46,8 @@ AreaFilterResult filterSmallRegions(RegionMap& map, double minAreaPx);
 AreaFilterResult filterSmallRegions(RegionMap& map, const FrameGeometry& frame, double minAreaM2);
 // minAreaM2 on the ground as pixels of that frame (validated).
 double minAreaInPixels(const FrameGeometry& frame, double minAreaM2);
+// The same for pixels of a known ground area (a georeferenced raster's), pixelAreaM2 > 0.
+double minAreaInPixels(double pixelAreaM2, double minAreaM2);
 
 // Labels to filtered regions, the fast way with the result of extractRegions + filterSmallRegions: enclosed
 // specks are relabelled on the raster first (speckfilter.h), then the rest is extracted and filtered.

@@ -26,11 +26,18 @@ void writeRegionsGeoPackage(const std::filesystem::path& path, const std::vector
     StagedOutput staged(path);
     {
         gdal::DatasetPtr ds = gdal::create("GPKG", staged.tempPath(), 0, 0, 0, GDT_Unknown);
-        // Pixel coordinates: GeoPackage's "undefined Cartesian" system (srs_id -1), not the default
-        // geographic one.
-        OGRSpatialReference pixels;
-        pixels.SetLocalCS("Undefined Cartesian SRS");
-        OGRLayer* layer = ds->CreateLayer(options.layerName.c_str(), &pixels, wkbPolygon, nullptr);
+        // Pixel coordinates, or a geotransform without a CRS: GeoPackage's "undefined Cartesian" system
+        // (srs_id -1), not the default geographic one.
+        OGRSpatialReference srs;
+        const auto& georeference = options.georeference;
+        if (georeference && !georeference->projectionWkt.empty()) {
+            if (srs.importFromWkt(georeference->projectionWkt.c_str()) != OGRERR_NONE)
+                throwFileError(path, "the raster's CRS is not well-known text that GDAL reads");
+            srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);  // x = easting or longitude, as rasters
+        } else {
+            srs.SetLocalCS("Undefined Cartesian SRS");
+        }
+        OGRLayer* layer = ds->CreateLayer(options.layerName.c_str(), &srs, wkbPolygon, nullptr);
         if (!layer) throwFileError(path, gdal::lastError("cannot create the layer " + options.layerName));
         addField(layer, "region_id", OFTInteger, path);
         addField(layer, "class_id", OFTInteger, path);
@@ -53,7 +60,9 @@ void writeRegionsGeoPackage(const std::filesystem::path& path, const std::vector
                 feature.SetField("area_m2", static_cast<double>(region.pixelArea) * options.pixelAreaM2);
             feature.SetField("parent_id", region.parentId);
             feature.SetField("vertices", static_cast<int>(region.polygon.vertexCount()));
-            feature.SetGeometryDirectly(toOgrPolygon(region.polygon).release());
+            feature.SetGeometryDirectly(
+                (georeference ? toOgrPolygon(region.polygon, *georeference) : toOgrPolygon(region.polygon))
+                    .release());
             if (layer->CreateFeature(&feature) != OGRERR_NONE)
                 throwFileError(path, gdal::lastError("cannot write region " + std::to_string(region.id)));
         }

@@ -62,6 +62,17 @@ cli_test(process-demo 0 "2 of 2 frames, sam threshold .* EPSG:32614" ${CLI} proc
          --shapefile ${WORK}/demo_map_shp --geojson ${WORK}/demo_map.geojson --kml ${WORK}/demo_map.kml
          --mosaic ${WORK}/demo_mosaic.tif)
 set_tests_properties(cli.process-demo PROPERTIES DEPENDS cli.demo-data-small)
+# The class mosaic is georeferenced: vectorize takes its CRS and pixel size (no height or FOV), as gdal_polygonize.
+cli_test(vectorize-mosaic 0 "wrote [0-9]+ polygons to .*demo_mosaic_regions.gpkg [(]EPSG:32614, pixel 0[.]2[0-9]+ m.2[)]"
+         ${CLI} vectorize --labels ${WORK}/demo_mosaic.tif --min-area-m2 0.1 --out ${WORK}/demo_mosaic_regions.gpkg)
+set_tests_properties(cli.vectorize-mosaic PROPERTIES DEPENDS cli.process-demo)
+cli_test(vectorize-mosaic-json 0 "\"crs\": \"EPSG:32614\"" ${CLI} vectorize --labels ${WORK}/demo_mosaic.tif
+         --approx none --out ${WORK}/demo_mosaic_exact.gpkg --json)
+set_tests_properties(cli.vectorize-mosaic-json PROPERTIES DEPENDS cli.process-demo)
+# A frame's labels have no georeferencing: the pixel footprint must come from the height and FOV.
+cli_test(vectorize-no-georeference 2 "demo_labels.tif: the raster has no georeferencing .*--height-agl and --fov-deg"
+         ${CLI} vectorize --labels ${WORK}/demo_labels.tif --out ${WORK}/x.gpkg)
+set_tests_properties(cli.vectorize-no-georeference PROPERTIES DEPENDS cli.classify-demo)
 cli_test(process-timing-table 0 "stitching +[0-9.]+ +[0-9.]+" ${CLI} process --flight ${WORK}/demo/flight.json
          --library ${WORK}/demo/library.json --measure sid --out ${WORK}/demo_map_sid.gpkg)
 set_tests_properties(cli.process-timing-table PROPERTIES DEPENDS cli.demo-data-small)

@@ -7,12 +7,17 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <optional>
 
 #include "demo/demoflight.h"
 #include "export/mapexport.h"
+#include "geo/rastergeoreference.h"
 #include "map/mapevaluation.h"
 #include "pipeline/flightprocessor.h"
 #include "plugin/pluginregistry.h"
+#include "segment/areafilter.h"
+#include "segment/regionvectorwriter.h"
 #include "testdata.h"
 #include "util/error.h"
 
@@ -125,4 +130,61 @@ TEST_F(ProcessDemo, BadFrameIsNamedOrSkipped) {
     // Telemetry that puts the camera underground.
     flight.frames[1].pose.heightAglM = 0;
     EXPECT_THROW(processFlight(flight, demo_->library, registry, ProcessOptions{}), Error);
+}
+
+TEST_F(ProcessDemo, VectorizedMosaicKeepsTheMosaicsCrsAndPixelAreas) {
+    // What `vectorize --labels MOSAIC.tif` does with the class mosaic of a processed flight: polygons in
+    // the mosaic's CRS, where its pixels are, with areas from its geotransform.
+    const PluginRegistry registry;
+    ProcessOptions options;
+    options.minAreaM2 = 0.1;
+    const ProcessResult result = processFlight(demo_->flight, demo_->library, registry, options);
+    test::TempDir dir;
+    writeClassMosaic(result.map, dir / "mosaic.tif", 0.1);
+    const LabelRaster raster = readLabelRaster(dir / "mosaic.tif");
+    const std::optional<RasterGeoreference> georeference =
+        rasterGeoreference(raster.geo, raster.width, raster.height);
+    ASSERT_TRUE(georeference);
+    EXPECT_NEAR(georeference->pixelAreaM2, 0.01, 1e-12);
+    const std::vector<Region> regions =
+        extractFilteredRegions(raster.labels.data(), raster.width, raster.height, 0).map.toRegions();
+    RegionVectorOptions vectorOptions;
+    vectorOptions.categories = raster.categories;
+    vectorOptions.pixelAreaM2 = georeference->pixelAreaM2;
+    vectorOptions.georeference = georeference;
+    writeRegionsGeoPackage(dir / "mosaic.gpkg", regions, vectorOptions);
+
+    GDALAllRegister();
+    std::unique_ptr<GDALDataset> ds(GDALDataset::Open((dir / "mosaic.gpkg").c_str(), GDAL_OF_VECTOR));
+    ASSERT_TRUE(ds);
+    OGRLayer* layer = ds->GetLayerByName("regions");
+    ASSERT_TRUE(layer);
+    ASSERT_TRUE(layer->GetSpatialRef());
+    OGRSpatialReference rasterCrs;
+    ASSERT_EQ(rasterCrs.importFromWkt(raster.geo.projectionWkt.c_str()), OGRERR_NONE);
+    EXPECT_TRUE(layer->GetSpatialRef()->IsSame(&rasterCrs));
+    EXPECT_STREQ(layer->GetSpatialRef()->GetAuthorityCode(nullptr), "32614");
+    const auto& t = raster.geo.geoTransform;
+    const double west = t[0], north = t[3], east = t[0] + raster.width * t[1],
+                 south = t[3] + raster.height * t[5];
+    double totalM2 = 0;
+    std::int64_t pixels = 0;
+    for (auto& feature : *layer) {
+        const OGRGeometry* g = feature->GetGeometryRef();
+        ASSERT_TRUE(g);
+        OGREnvelope e;
+        g->getEnvelope(&e);
+        EXPECT_GE(e.MinX, west - 1e-6);
+        EXPECT_LE(e.MaxX, east + 1e-6);
+        EXPECT_GE(e.MinY, south - 1e-6);
+        EXPECT_LE(e.MaxY, north + 1e-6);
+        const double areaM2 = g->toPolygon()->get_Area();
+        const GIntBig count = feature->GetFieldAsInteger64("pixel_area");
+        EXPECT_NEAR(areaM2, count * 0.01, 1e-6 * std::max(1.0, areaM2));
+        EXPECT_NEAR(feature->GetFieldAsDouble("area_m2"), areaM2, 1e-6 * std::max(1.0, areaM2));
+        totalM2 += areaM2;
+        pixels += count;
+    }
+    EXPECT_EQ(pixels, static_cast<std::int64_t>(raster.width) * raster.height);
+    EXPECT_NEAR(totalM2, (east - west) * (north - south), 1e-3);
 }
