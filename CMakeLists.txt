@@ -35,6 +35,8 @@ endif()
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GDAL CONFIG REQUIRED)
+# GEOS's C API for the map's fixed-grid overlays (OGR wraps only the floating ones); libgdal-dev needs it.
+find_package(GEOS CONFIG REQUIRED)
 find_package(GeographicLib REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)

@@ -10,7 +10,7 @@ target_include_directories(spectramap_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(spectramap_core
     # GDAL is public: the semantic map's features are OGR geometries.
     PUBLIC Qt6::Core Eigen3::Eigen ${OpenCV_LIBS} GDAL::GDAL
-    PRIVATE ${GeographicLib_LIBRARIES} PkgConfig::MATIO)
+    PRIVATE ${GeographicLib_LIBRARIES} PkgConfig::MATIO GEOS::geos_c)
 target_include_directories(spectramap_core PUBLIC ${OpenCV_INCLUDE_DIRS} PRIVATE ${GeographicLib_INCLUDE_DIRS})
 set_target_properties(spectramap_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_definitions(spectramap_core PUBLIC SPECTRAMAP_VERSION="${PROJECT_VERSION}"

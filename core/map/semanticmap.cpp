@@ -4,16 +4,12 @@
 #include <memory>
 #include <numeric>
 
+#include "map/gridoverlay.h"
 #include "util/error.h"
 
 namespace spectramap {
 
 namespace {
-
-struct GeometryDeleter {
-    void operator()(OGRGeometry* g) const { OGRGeometryFactory::destroyGeometry(g); }
-};
-using GeometryPtr = std::unique_ptr<OGRGeometry, GeometryDeleter>;
 
 OGRPolygon polygonOf(const std::vector<UtmPoint>& points) {
     OGRPolygon polygon;
@@ -49,6 +45,15 @@ void addParts(const OGRGeometry* g, double minAreaM2, OGRMultiPolygon& out) {
         }
         default:
             return;  // points and lines: the zero-area leftovers of touching shapes
+    }
+}
+
+// The polygons of a polygon or multipolygon, one by one (GEOS unions a flat collection).
+void addPolygons(const OGRGeometry& g, OGRGeometryCollection& out) {
+    if (wkbFlatten(g.getGeometryType()) == wkbMultiPolygon) {
+        for (const OGRPolygon* p : *g.toMultiPolygon()) out.addGeometry(p);
+    } else {
+        out.addGeometry(&g);
     }
 }
 
@@ -196,19 +201,21 @@ std::vector<int> SemanticMap::footprintsNear(const OGREnvelope& envelope) const 
     return {indices.begin(), indices.end()};
 }
 
-AddFrameStats SemanticMap::addFrame(const MapFootprint& footprint,
-                                    const std::vector<FramePolygon>& polygons) {
+AddFrameStats SemanticMap::addFrame(const MapFootprint& footprint, const std::vector<FramePolygon>& polygons,
+                                    double minAreaM2) {
     for (const MapFootprint& f : footprints_)
         if (f.frameId == footprint.frameId)
             throw Error("semantic map: frame " + std::to_string(footprint.frameId) + " was already added");
     if (footprint.corners.size() < 3)
         throw Error("semantic map: frame " + std::to_string(footprint.frameId) + " has no footprint");
     AddFrameStats stats;
+    const GridOverlay grid(kGridM);
     const OGRPolygon footprintPolygon = footprint.polygon();
     const OGREnvelope footprintEnvelope = envelopeOf(footprintPolygon);
+    const double sliverWidthM = footprint.gsdM > 0 ? kSliverWidthPx * footprint.gsdM : 0.0;
 
     // 1. The new frame's cell: its footprint minus what earlier frames see from nearer.
-    GeometryPtr cell(footprintPolygon.clone());
+    OGRMultiPolygon cellParts = grid.snap(footprintPolygon);
     const UtmPoint& cn = footprint.centre;
     for (int j : footprintsNear(footprintEnvelope)) {
         const MapFootprint& other = footprints_[j];
@@ -220,135 +227,197 @@ AddFrameStats SemanticMap::addFrame(const MapFootprint& footprint,
             dx == 0 && dy == 0 ? other.corners : clipConvex(other.corners, -dx, -dy, -(dx * mx + dy * my));
         if (nearer.size() < 3) continue;
         const OGRPolygon lost = polygonOf(nearer);
-        if (!lost.Intersects(cell.get())) continue;
+        if (cellParts.IsEmpty() || !lost.Intersects(&cellParts)) continue;
         ++stats.neighbourFrames;
-        cell.reset(cell->Difference(&lost));
-        if (!cell) throw Error("semantic map: GEOS failed on frame " + std::to_string(footprint.frameId));
+        cellParts = grid.difference(cellParts, lost);
     }
-    const OGRMultiPolygon cellParts = polygonParts(cell.get());
     const int footprintIndex = static_cast<int>(footprints_.size());
     footprints_.push_back(footprint);
     for (CellKey c : cellsOf(footprintEnvelope)) footprintIndex_[c].push_back(footprintIndex);
     if (cellParts.IsEmpty()) return stats;  // seen better by earlier frames everywhere
     const OGREnvelope cellEnvelope = envelopeOf(cellParts);
 
-    // 2. Existing features give up the cell.
+    // 2. Existing features give up the cell; what clipping leaves too thin or too small of them is set
+    // aside (step 4 gives it to a neighbour).
+    std::vector<Sliver> slivers;
     const std::set<int> near = featuresNear(cellEnvelope);
     stats.featuresExamined = static_cast<int>(near.size());
     for (int id : near) {
         MapFeature& f = features_.at(id);
         if (!envelopesIntersect(envelopeOf(f.geometry), cellEnvelope) || !f.geometry.Intersects(&cellParts))
             continue;
-        GeometryPtr rest(f.geometry.Difference(&cellParts));
-        if (!rest) throw Error("semantic map: GEOS failed on frame " + std::to_string(footprint.frameId));
-        OGRMultiPolygon parts = polygonParts(rest.get());
+        OGRMultiPolygon parts = grid.difference(f.geometry, cellParts);
         if (std::abs(parts.get_Area() - f.areaM2) < 1e-6) continue;  // touched along the edge only
         ++stats.featuresClipped;
         unindexFeature(f);
-        if (parts.IsEmpty()) {
+        OGRMultiPolygon kept;
+        for (int i = 0; i < parts.getNumGeometries(); ++i) {
+            const OGRPolygon* part = parts.getGeometryRef(i);
+            if (isSliver(*part, sliverWidthM, minAreaM2))
+                slivers.push_back({*part, f.classId});
+            else
+                kept.addGeometry(part);
+        }
+        if (kept.IsEmpty()) {
             features_.erase(id);
             continue;
         }
-        f.geometry = std::move(parts);
+        f.geometry = std::move(kept);
         f.areaM2 = f.geometry.get_Area();
         indexFeature(f);
     }
 
-    // 3. The new polygons, clipped to the cell, grouped by class.
-    struct Piece {
-        OGRPolygon polygon;
-        double score;
-    };
+    // 3. The new polygons, clipped to the cell, grouped by class; thin parts, and small ones the clip made,
+    // are set aside too.
     std::map<int, std::vector<Piece>> pieces;
     for (const FramePolygon& fp : polygons) {
-        if (!envelopesIntersect(envelopeOf(fp.polygon), cellEnvelope)) continue;
-        GeometryPtr clipped(fp.polygon.Intersection(&cellParts));
-        if (!clipped) throw Error("semantic map: GEOS failed on frame " + std::to_string(footprint.frameId));
-        OGRMultiPolygon parts = polygonParts(clipped.get());
-        for (int i = 0; i < parts.getNumGeometries(); ++i)
-            pieces[fp.classId].push_back({*parts.getGeometryRef(i), fp.meanScore});
-    }
-
-    // 4. Per class: union with the touching same-class features, split into connected groups.
-    for (auto& [classId, classPieces] : pieces) {
-        std::vector<const OGRGeometry*> shapes;  // pieces, then absorbed features
-        std::vector<double> scores, areas;
-        std::vector<int> owner;  // feature id for absorbed features, -1 for pieces
-        for (const Piece& p : classPieces) {
-            shapes.push_back(&p.polygon);
-            scores.push_back(p.score);
-            areas.push_back(p.polygon.get_Area());
-            owner.push_back(-1);
-        }
-        OGREnvelope piecesEnvelope;
-        for (const Piece& p : classPieces) piecesEnvelope.Merge(envelopeOf(p.polygon));
-        for (int id : featuresNear(piecesEnvelope)) {
-            const MapFeature& f = features_.at(id);
-            if (f.classId != classId) continue;
-            const OGREnvelope fe = envelopeOf(f.geometry);
-            for (const Piece& p : classPieces)
-                if (envelopesIntersect(fe, envelopeOf(p.polygon)) && f.geometry.Intersects(&p.polygon)) {
-                    shapes.push_back(&f.geometry);
-                    scores.push_back(f.meanScore);
-                    areas.push_back(f.areaM2);
-                    owner.push_back(id);
-                    break;
-                }
-        }
-        // Connected groups by touch or overlap.
-        const int n = static_cast<int>(shapes.size());
-        std::vector<int> parent(n);
-        std::iota(parent.begin(), parent.end(), 0);
-        std::vector<OGREnvelope> envelopes(n);
-        for (int i = 0; i < n; ++i) envelopes[i] = envelopeOf(*shapes[i]);
-        for (int i = 0; i < n; ++i)
-            for (int k = i + 1; k < n; ++k)
-                if (findRoot(parent, i) != findRoot(parent, k) &&
-                    envelopesIntersect(envelopes[i], envelopes[k]) && shapes[i]->Intersects(shapes[k]))
-                    parent[findRoot(parent, i)] = findRoot(parent, k);
-        std::map<int, std::vector<int>> groups;
-        for (int i = 0; i < n; ++i) groups[findRoot(parent, i)].push_back(i);
-
-        const MapClass cls = classFor(classId);
-        for (const auto& [root, members] : groups) {
-            MapFeature merged;
-            OGRMultiPolygon all;
-            double scoreSum = 0, scoreArea = 0;
-            int keepId = -1;
-            for (int i : members) {
-                addParts(shapes[i], 0.0, all);
-                if (std::isfinite(scores[i])) scoreSum += scores[i] * areas[i], scoreArea += areas[i];
-                if (owner[i] >= 0) {
-                    const MapFeature& f = features_.at(owner[i]);
-                    merged.frameIds.insert(f.frameIds.begin(), f.frameIds.end());
-                    keepId = keepId < 0 ? owner[i] : std::min(keepId, owner[i]);
-                }
-            }
-            GeometryPtr unioned(members.size() == 1 ? all.clone() : all.UnionCascaded());
-            if (!unioned)
-                throw Error("semantic map: GEOS union failed on frame " + std::to_string(footprint.frameId));
-            // Absorbed features leave the map before the group comes back as one.
-            for (int i : members)
-                if (owner[i] >= 0) {
-                    unindexFeature(features_.at(owner[i]));
-                    features_.erase(owner[i]);
-                    ++stats.featuresMerged;
-                }
-            merged.id = keepId >= 0 ? keepId : nextId_++;
-            merged.classId = classId;
-            merged.className = cls.name;
-            merged.instanceLabel = cls.instanceLabel;
-            merged.colour = cls.colour;
-            merged.geometry = polygonParts(unioned.get());
-            merged.areaM2 = merged.geometry.get_Area();
-            merged.frameIds.insert(footprint.frameId);
-            if (scoreArea > 0) merged.meanScore = scoreSum / scoreArea;
-            if (merged.geometry.IsEmpty()) continue;
-            indexFeature(merged);
-            features_.emplace(merged.id, std::move(merged));
+        const OGREnvelope polygonEnvelope = envelopeOf(fp.polygon);
+        if (!envelopesIntersect(polygonEnvelope, cellEnvelope)) continue;
+        OGRMultiPolygon parts = grid.intersection(fp.polygon, cellParts);
+        // The frame's area filter saw the whole polygon; a part the clip cut off is the map's to judge.
+        const double polygonAreaM2 = fp.polygon.get_Area();
+        const bool clipped = std::abs(parts.get_Area() - polygonAreaM2) > 1e-4 * polygonAreaM2;
+        for (int i = 0; i < parts.getNumGeometries(); ++i) {
+            const OGRPolygon* part = parts.getGeometryRef(i);
+            if (isSliver(*part, sliverWidthM, clipped ? minAreaM2 : 0.0))
+                slivers.push_back({*part, fp.classId});
+            else
+                pieces[fp.classId].push_back({*part, fp.meanScore});
         }
     }
+
+    // 4. Each sliver joins the neighbour (new piece or feature) it shares the longest boundary with, so a
+    // cut never leaves a strip along a seam; one with no neighbour (unknown ground around it) is dropped.
+    std::vector<std::pair<int, OGRPolygon>> absorbed;
+    for (const Sliver& s : slivers) {
+        const int classId = neighbourClass(grid, s, pieces);
+        if (classId < 0) {
+            ++stats.sliversDropped;
+            continue;
+        }
+        ++stats.sliversAbsorbed;
+        absorbed.emplace_back(classId, s.polygon);
+    }
+    for (auto& [classId, polygon] : absorbed)
+        pieces[classId].push_back({std::move(polygon), std::numeric_limits<double>::quiet_NaN()});
+
+    // 5. Per class: union with the touching same-class features, split into connected groups.
+    for (auto& [classId, classPieces] : pieces)
+        mergeClass(grid, footprint.frameId, classId, classPieces, stats);
     return stats;
+}
+
+bool SemanticMap::isSliver(const OGRPolygon& part, double widthM, double minAreaM2) {
+    const double areaM2 = part.get_Area();
+    if (areaM2 < minAreaM2) return true;
+    double perimeterM = 0;
+    for (const OGRLinearRing* ring : part) perimeterM += ring->get_Length();
+    // 2 A / P: the width of a long strip (a little under it), half the side of a square.
+    return perimeterM > 0 && 2 * areaM2 / perimeterM < widthM;
+}
+
+int SemanticMap::neighbourClass(const GridOverlay& grid, const Sliver& sliver,
+                                const std::map<int, std::vector<Piece>>& pieces) const {
+    OGREnvelope reach = envelopeOf(sliver.polygon);
+    reach.MinX -= grid.gridM(), reach.MinY -= grid.gridM(), reach.MaxX += grid.gridM(),
+        reach.MaxY += grid.gridM();
+    double bestM = 0, bestSameM = 0;
+    int best = -1;
+    auto consider = [&](int classId, const OGRGeometry& g) {
+        if (!envelopesIntersect(envelopeOf(g), reach)) return;
+        const double sharedM = grid.sharedBoundaryM(sliver.polygon, g);
+        if (sharedM > bestM) bestM = sharedM, best = classId;
+        if (classId == sliver.classId) bestSameM = std::max(bestSameM, sharedM);
+    };
+    for (const auto& [classId, classPieces] : pieces)
+        for (const Piece& p : classPieces) consider(classId, p.polygon);
+    for (int id : featuresNear(reach)) consider(features_.at(id).classId, features_.at(id).geometry);
+    if (bestM < grid.gridM()) return -1;  // meets its neighbours at points only
+    // The two long sides of a strip are about equally long: keep its class when it may.
+    return bestSameM >= 0.9 * bestM ? sliver.classId : best;
+}
+
+void SemanticMap::mergeClass(const GridOverlay& grid, int frameId, int classId,
+                             std::vector<Piece>& classPieces, AddFrameStats& stats) {
+    std::vector<const OGRGeometry*> shapes;  // pieces, then the same-class features near them
+    std::vector<double> scores, areas;
+    std::vector<int> owner;  // feature id for features, -1 for pieces
+    for (const Piece& p : classPieces) {
+        shapes.push_back(&p.polygon);
+        scores.push_back(p.score);
+        areas.push_back(p.polygon.get_Area());
+        owner.push_back(-1);
+    }
+    OGREnvelope piecesEnvelope;
+    for (const Piece& p : classPieces) piecesEnvelope.Merge(envelopeOf(p.polygon));
+    const double reachM = grid.gridM();
+    piecesEnvelope.MinX -= reachM, piecesEnvelope.MinY -= reachM;
+    piecesEnvelope.MaxX += reachM, piecesEnvelope.MaxY += reachM;
+    for (int id : featuresNear(piecesEnvelope)) {
+        const MapFeature& f = features_.at(id);
+        if (f.classId != classId) continue;
+        shapes.push_back(&f.geometry);
+        scores.push_back(f.meanScore);
+        areas.push_back(f.areaM2);
+        owner.push_back(id);
+    }
+    // Connected groups by touch or overlap (within a grid step: separate overlays round cuts apart).
+    const int n = static_cast<int>(shapes.size());
+    std::vector<int> parent(n);
+    std::iota(parent.begin(), parent.end(), 0);
+    std::vector<OGREnvelope> envelopes(n);
+    for (int i = 0; i < n; ++i) {
+        envelopes[i] = envelopeOf(*shapes[i]);
+        envelopes[i].MinX -= reachM, envelopes[i].MinY -= reachM;
+        envelopes[i].MaxX += reachM, envelopes[i].MaxY += reachM;
+    }
+    const GridShapes geos(grid, shapes);
+    for (int i = 0; i < n; ++i)
+        for (int k = i + 1; k < n; ++k)
+            // k's index serves every earlier shape: features come after the pieces, and are the large ones.
+            if (findRoot(parent, i) != findRoot(parent, k) &&
+                envelopesIntersect(envelopes[i], envelopes[k]) && geos.near(k, i))
+                parent[findRoot(parent, i)] = findRoot(parent, k);
+    std::map<int, std::vector<int>> groups;
+    for (int i = 0; i < n; ++i) groups[findRoot(parent, i)].push_back(i);
+
+    const MapClass cls = classFor(classId);
+    for (const auto& [root, members] : groups) {
+        if (owner[members.front()] >= 0) continue;  // features only: no new piece reached them
+        MapFeature merged;
+        OGRGeometryCollection all;
+        double scoreSum = 0, scoreArea = 0;
+        int keepId = -1;
+        for (int i : members) {
+            addPolygons(*shapes[i], all);
+            if (std::isfinite(scores[i])) scoreSum += scores[i] * areas[i], scoreArea += areas[i];
+            if (owner[i] >= 0) {
+                const MapFeature& f = features_.at(owner[i]);
+                merged.frameIds.insert(f.frameIds.begin(), f.frameIds.end());
+                keepId = keepId < 0 ? owner[i] : std::min(keepId, owner[i]);
+            }
+        }
+        // On the grid: edges that two members share dissolve, even where their overlays rounded them apart.
+        merged.geometry = grid.unionOf(all);
+        // Absorbed features leave the map before the group comes back as one.
+        for (int i : members)
+            if (owner[i] >= 0) {
+                unindexFeature(features_.at(owner[i]));
+                features_.erase(owner[i]);
+                ++stats.featuresMerged;
+            }
+        merged.id = keepId >= 0 ? keepId : nextId_++;
+        merged.classId = classId;
+        merged.className = cls.name;
+        merged.instanceLabel = cls.instanceLabel;
+        merged.colour = cls.colour;
+        merged.areaM2 = merged.geometry.get_Area();
+        merged.frameIds.insert(frameId);
+        if (scoreArea > 0) merged.meanScore = scoreSum / scoreArea;
+        if (merged.geometry.IsEmpty()) continue;
+        indexFeature(merged);
+        features_.emplace(merged.id, std::move(merged));
+    }
 }
 
 }  // namespace spectramap

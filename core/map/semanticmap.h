@@ -7,8 +7,17 @@
 // minus, for every earlier overlapping frame j, the part of j's footprint that is nearer to j's centre than
 // to n's (a half-plane clip of a convex quadrilateral, done exactly by hand). The new frame's polygons are
 // clipped to that cell, the cell is cut out of the existing features, and same-class polygons that touch
-// or overlap are unioned into one feature. Cell and cut use the same geometry, so seams get neither gaps
-// nor double cover; floating-point crumbs of GEOS overlays (parts and holes under 1e-6 m^2) are dropped.
+// or overlap are unioned into one feature.
+//
+// Seams: every overlay runs on a fixed 1 mm grid (GridOverlay), so the two sides of a cell boundary share
+// its edge exactly and a same-class union across it leaves no crack (floating overlays left cuts 1e-10 m
+// apart: unmerged neighbours or zero-width inlets, drawn as lines through uniform ground). Cell boundaries
+// do not follow pixel edges, and two frames place a class edge up to a pixel or two apart, so a cut near a
+// class edge that runs along the seam leaves strips a fraction of a pixel wide; and a pixel straddling two
+// classes often reads as a third, so a long straight class edge gives a line of it one pixel wide ("bare
+// soil" 60 m x 2.5 cm along the road) that passes the area filter. Parts narrower than kSliverWidthPx
+// pixels, or left by the clip under the area filter, go to the neighbour they share the longest edge with
+// (their own class when it is about as long), so no sliver stays in the map.
 //
 // Cost per frame: a uniform grid index over feature and footprint envelopes finds what lies near the new
 // footprint, so only those features are read or changed (a feature that spans the whole map still has to
@@ -28,6 +37,8 @@
 #include "spectral/spectrallibrary.h"
 
 namespace spectramap {
+
+class GridOverlay;
 
 struct MapClass {
     int classId = 0;
@@ -69,6 +80,8 @@ struct AddFrameStats {
     int featuresExamined = 0;  // features the index returned near the footprint
     int featuresClipped = 0;   // features that lost ground to the new frame
     int featuresMerged = 0;    // existing features unioned with new polygons
+    int sliversAbsorbed = 0;   // parts the clip left too thin or small, given to a neighbour
+    int sliversDropped = 0;    // such parts with no neighbour along a line (unknown ground around them)
 };
 
 class SemanticMap {
@@ -77,9 +90,19 @@ class SemanticMap {
     explicit SemanticMap(UtmZone zone, std::vector<MapClass> classes = {}, double indexCellM = 20.0);
 
     const UtmZone& zone() const { return zone_; }
-    // Adds one frame. footprint.corners must be convex (a frame's ground quadrilateral). Throws Error for a
-    // frame id already in the map.
-    AddFrameStats addFrame(const MapFootprint& footprint, const std::vector<FramePolygon>& polygons);
+    // Vertices lie on this grid (metres): far finer than any GSD, coarse enough that overlays meet exactly.
+    static constexpr double kGridM = 1e-3;
+    // Parts narrower than this many pixels (2 area / perimeter, the width of a strip) are not kept: a line
+    // one pixel wide (2A/P just under 1 px) is a mixed pixel on a class edge or a crumb of clipping; a band
+    // two pixels wide (just under 2 px) is kept.
+    static constexpr double kSliverWidthPx = 1.5;
+
+    // Adds one frame. footprint.corners must be convex (a frame's ground quadrilateral). A part narrower than
+    // kSliverWidthPx pixels of footprint.gsdM, or one the clip to the frame's cell leaves under minAreaM2
+    // (the area filter), goes to the neighbour it shares the longest boundary with. Throws Error for a frame
+    // id already in the map.
+    AddFrameStats addFrame(const MapFootprint& footprint, const std::vector<FramePolygon>& polygons,
+                           double minAreaM2 = 0);
 
     // A map as it was stored (read back from a GeoPackage): its footprints and features taken as they are
     // (already clipped and merged), indexed for further frames. Throws Error for repeated ids.
@@ -98,6 +121,20 @@ class SemanticMap {
 
   private:
     using CellKey = std::int64_t;
+    struct Piece {
+        OGRPolygon polygon;
+        double score;
+    };
+    struct Sliver {
+        OGRPolygon polygon;
+        int classId;
+    };
+    static bool isSliver(const OGRPolygon& part, double widthM, double minAreaM2);
+    // The class a sliver takes (-1: none, drop it).
+    int neighbourClass(const GridOverlay& grid, const Sliver& sliver,
+                       const std::map<int, std::vector<Piece>>& pieces) const;
+    void mergeClass(const GridOverlay& grid, int frameId, int classId, std::vector<Piece>& classPieces,
+                    AddFrameStats& stats);
     std::vector<CellKey> cellsOf(const OGREnvelope& envelope) const;
     void indexFeature(const MapFeature& feature);
     void unindexFeature(const MapFeature& feature);

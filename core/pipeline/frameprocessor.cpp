@@ -122,7 +122,7 @@ FrameOutcome FrameProcessor::process(const Cube& cube, const FlightCamera& fligh
     outcome.polygons = static_cast<int>(ground.size());
 
     watch.restart();
-    outcome.stitch = map.addFrame(footprint, ground);
+    outcome.stitch = map.addFrame(footprint, ground, options_.minAreaM2);
     t.stitchingMs += watch.elapsedMs();
     outcome.ok = true;
     return outcome;

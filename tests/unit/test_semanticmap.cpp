@@ -119,8 +119,9 @@ TEST(SemanticMap, SeamsHaveNoGapsOrOverlapsWithRotatedFrames) {
                 clipConvex(f.corners, 1, 0.3 * id, f.centre.eastingM + 0.3 * id * f.centre.northingM);
             const std::vector<UtmPoint> right =
                 clipConvex(f.corners, -1, -0.3 * id, -(f.centre.eastingM + 0.3 * id * f.centre.northingM));
-            map.addFrame(f, {FramePolygon{1 + id % 3, polygonOf(left)},
-                             FramePolygon{1 + (id + 1) % 3, polygonOf(right)}});
+            const AddFrameStats stats = map.addFrame(f, {FramePolygon{1 + id % 3, polygonOf(left)},
+                                                         FramePolygon{1 + (id + 1) % 3, polygonOf(right)}});
+            EXPECT_EQ(stats.sliversDropped, 0);  // a gap in the map
             const OGRPolygon footprint = polygonOf(f.corners);
             footprints.addGeometry(&footprint);
             ++id;
@@ -132,8 +133,14 @@ TEST(SemanticMap, SeamsHaveNoGapsOrOverlapsWithRotatedFrames) {
         sum += f.geometry.get_Area();
     }
     const std::unique_ptr<OGRGeometry> all = unionOfAll(map);
-    // Sum of feature areas == area of their union (no overlaps) == area covered by the frames (no gaps).
-    EXPECT_NEAR(sum, polygonParts(covered.get(), 0).get_Area(), 1e-3);
+    // Sum of feature areas == area of their union (no overlaps) == area covered by the frames (no gaps), up
+    // to the outline's vertices moving onto the map grid (at most half a diagonal step each way).
+    const OGRMultiPolygon coveredParts = polygonParts(covered.get(), 0);
+    double outlineM = 0;
+    for (const OGRPolygon* part : coveredParts)
+        for (const OGRLinearRing* ring : part) outlineM += ring->get_Length();
+    const double snapM2 = outlineM * SemanticMap::kGridM * M_SQRT1_2;
+    EXPECT_NEAR(sum, coveredParts.get_Area(), snapM2);
     EXPECT_NEAR(polygonParts(all.get(), 0).get_Area(), sum, 1e-3);
     EXPECT_GT(sum, 3 * 14 * 3 * 13.0);
     // Features of different classes meet but do not overlap.
@@ -183,4 +190,59 @@ TEST(SemanticMap, PerFrameWorkDoesNotGrowWithTheMap) {
     // Only the neighbours' features are looked at: as few at frame 59 as at frame 5.
     EXPECT_LE(*std::max_element(examined.begin() + 5, examined.end()), 12);
     EXPECT_THROW(map.addFrame(footprintAt(3, 0, 0, 10), {}), std::exception);
+}
+
+TEST(SemanticMap, OneClassUnderRotatedFramesIsOneFeatureWithoutCracks) {
+    // Seams between rotated frames run at odd angles, through no vertex of either side: the two sides of a
+    // cut must still meet exactly, or the union keeps a crack (a zero-width inlet, drawn as a line through
+    // uniform grass) or leaves the sides as two features.
+    SemanticMap map(UtmZone{14, true}, classes());
+    OGRMultiPolygon footprints;
+    int id = 0;
+    for (int row = 0; row < 3; ++row)
+        for (int col = 0; col < 4; ++col) {
+            const MapFootprint f = footprintAt(id, col * 14.3 + 0.7 * row, row * 13.1, 10, 11.0 * id - 23);
+            map.addFrame(f, whole(f, 1));
+            const OGRPolygon footprint = polygonOf(f.corners);
+            footprints.addGeometry(&footprint);
+            ++id;
+        }
+    ASSERT_EQ(map.features().size(), 1u);
+    const OGRMultiPolygon& grass = map.features().begin()->second.geometry;
+    ASSERT_EQ(grass.getNumGeometries(), 1);
+    const OGRPolygon* outline = grass.getGeometryRef(0);
+    EXPECT_EQ(outline->getNumInteriorRings(), 0);
+    std::unique_ptr<OGRGeometry> covered(footprints.UnionCascaded());
+    const OGRMultiPolygon truth = polygonParts(covered.get(), 0);
+    ASSERT_EQ(truth.getNumGeometries(), 1);
+    // An inlet adds twice its length to the outline.
+    EXPECT_NEAR(outline->getExteriorRing()->get_Length(),
+                truth.getGeometryRef(0)->getExteriorRing()->get_Length(), 0.01);
+    EXPECT_NEAR(outline->get_Area(), truth.get_Area(), 0.01);
+}
+
+TEST(SemanticMap, ClassEdgeAlongASeamLeavesNoSliver) {
+    // Two frames place the same class edge 2 cm either side of their seam (x = 5): a sees grass up to 4.98,
+    // b up to 5.02. Clipped to their cells each leaves a strip 2 cm wide (a fifth of the GSD) of the other
+    // class along the seam; those go to the neighbour along their length, not into the map.
+    SemanticMap map(UtmZone{14, true}, classes());
+    const MapFootprint a = footprintAt(0, 0, 0, 10), b = footprintAt(1, 10, 0, 10);
+    auto rectangle = [](double west, double east) {
+        return polygonOf(
+            {{kE0 + west, kN0 + 10}, {kE0 + east, kN0 + 10}, {kE0 + east, kN0 - 10}, {kE0 + west, kN0 - 10}});
+    };
+    map.addFrame(a, {FramePolygon{1, rectangle(-10, 4.98), 0.1}, FramePolygon{2, rectangle(4.98, 10), 0.2}});
+    const AddFrameStats stats = map.addFrame(
+        b, {FramePolygon{1, rectangle(0, 5.02), 0.1}, FramePolygon{2, rectangle(5.02, 20), 0.2}});
+    EXPECT_EQ(stats.sliversAbsorbed, 2);
+    ASSERT_EQ(map.features().size(), 2u);
+    for (const auto& [id, f] : map.features()) {
+        ASSERT_EQ(f.geometry.getNumGeometries(), 1) << f.className;
+        const OGRPolygon* p = f.geometry.getGeometryRef(0);
+        EXPECT_GT(2 * p->get_Area() / p->getExteriorRing()->get_Length(), a.gsdM) << f.className;
+        EXPECT_TRUE(f.geometry.IsValid());
+    }
+    // The edge ends up within the strips (4.98..5.02), the map still covers both frames.
+    EXPECT_NEAR(areaOfClass(map, 1), 15 * 20, 0.05 * 20);
+    EXPECT_NEAR(areaOfClass(map, 1) + areaOfClass(map, 2), 30 * 20, 1e-3);
 }
