@@ -142,8 +142,9 @@ TEST_P(StitchedDemo, NoSliversNoSeamsOneFeaturePerTruthRegion) {
                 m.features, m.slivers, m.cracks, m.seams, m.worst.c_str());
     // One class may be one region off: at 200 px (GSD 12.6 cm) the 0.4 m soil strip along the crop field's
     // west edge is 3 pixels of mixtures to the classifier, which finds under one pixel of soil in it (a
-    // matter of resolution: 400 px frames map all 12 soil regions). Before the fix: soil 16 (the
-    // strips along the road, the gaps between crop rows cut at a seam), wood pile 4 (along the field).
+    // matter of resolution: 400 px frames map all 12 soil regions). Before the fix (12 frames): 7 slivers,
+    // cracks in grass, water and concrete, 3 seams, soil 16 (strips along the road, gaps between crop rows
+    // cut at a seam), wood pile 3 (strips along the field), crop 11.
     int classesOff = 0;
     for (int c = 1; c <= kDemoMaterialCount; ++c) {
         const auto counted = m.countedPerClass.find(c);
