@@ -10,5 +10,5 @@ set(CPACK_DEBIAN_PACKAGE_SECTION "science")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 # Named explicitly (dpkg-shlibdeps would need the package built in a Debian source tree).
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "libqt6core6, libqt6gui6, libqt6widgets6, libqt6charts6, libqt6svg6, libqt6concurrent6, libgdal32, libgeographiclib23, libmatio11, libopencv-core406, libopencv-imgproc406, qt6-qpa-plugins")
+    "libqt6core6, libqt6gui6, libqt6widgets6, libqt6charts6, libqt6svg6, libqt6concurrent6, libgdal32, libgeos-c1v5, libgeographiclib23, libmatio11, libopencv-core406, libopencv-imgproc406, qt6-qpa-plugins")
 include(CPack)

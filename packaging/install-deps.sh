@@ -13,7 +13,7 @@ packages=(
   build-essential cmake ninja-build pkg-config ccache
   qt6-base-dev qt6-charts-dev qt6-svg-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libgl-dev libqt6opengl6-dev
   libxkbcommon-dev
-  libopencv-dev libeigen3-dev libgdal-dev gdal-bin libgeographiclib-dev libmatio-dev
+  libopencv-dev libeigen3-dev libgdal-dev libgeos-dev gdal-bin libgeographiclib-dev libmatio-dev
   libgtest-dev libgmock-dev python3
   xvfb xauth
 )
