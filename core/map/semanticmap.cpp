@@ -67,6 +67,12 @@ OGREnvelope envelopeOf(const OGRGeometry& g) {
     return e;
 }
 
+// An envelope grown by marginM on every side: what may lie within that distance of it.
+OGREnvelope grown(OGREnvelope e, double marginM) {
+    e.MinX -= marginM, e.MinY -= marginM, e.MaxX += marginM, e.MaxY += marginM;
+    return e;
+}
+
 // Union-find over part indices.
 int findRoot(std::vector<int>& parent, int i) {
     while (parent[i] != i) i = parent[i] = parent[parent[i]];
@@ -318,9 +324,7 @@ bool SemanticMap::isSliver(const OGRPolygon& part, double widthM, double minArea
 
 int SemanticMap::neighbourClass(const GridOverlay& grid, const Sliver& sliver,
                                 const std::map<int, std::vector<Piece>>& pieces) const {
-    OGREnvelope reach = envelopeOf(sliver.polygon);
-    reach.MinX -= grid.gridM(), reach.MinY -= grid.gridM(), reach.MaxX += grid.gridM(),
-        reach.MaxY += grid.gridM();
+    const OGREnvelope reach = grown(envelopeOf(sliver.polygon), grid.gridM());
     double bestM = 0, bestSameM = 0;
     int best = -1;
     auto consider = [&](int classId, const OGRGeometry& g) {
@@ -351,8 +355,7 @@ void SemanticMap::mergeClass(const GridOverlay& grid, int frameId, int classId,
     OGREnvelope piecesEnvelope;
     for (const Piece& p : classPieces) piecesEnvelope.Merge(envelopeOf(p.polygon));
     const double reachM = grid.gridM();
-    piecesEnvelope.MinX -= reachM, piecesEnvelope.MinY -= reachM;
-    piecesEnvelope.MaxX += reachM, piecesEnvelope.MaxY += reachM;
+    piecesEnvelope = grown(piecesEnvelope, reachM);
     for (int id : featuresNear(piecesEnvelope)) {
         const MapFeature& f = features_.at(id);
         if (f.classId != classId) continue;
@@ -366,11 +369,7 @@ void SemanticMap::mergeClass(const GridOverlay& grid, int frameId, int classId,
     std::vector<int> parent(n);
     std::iota(parent.begin(), parent.end(), 0);
     std::vector<OGREnvelope> envelopes(n);
-    for (int i = 0; i < n; ++i) {
-        envelopes[i] = envelopeOf(*shapes[i]);
-        envelopes[i].MinX -= reachM, envelopes[i].MinY -= reachM;
-        envelopes[i].MaxX += reachM, envelopes[i].MaxY += reachM;
-    }
+    for (int i = 0; i < n; ++i) envelopes[i] = grown(envelopeOf(*shapes[i]), reachM);
     const GridShapes geos(grid, shapes);
     for (int i = 0; i < n; ++i)
         for (int k = i + 1; k < n; ++k)
