@@ -68,8 +68,8 @@ TEST_F(ProcessDemo, StitchedMapAgreesWithTruth) {
     const MapEvaluation e = evaluateMap(gpkg, readLabelRaster(demo_->truthFile));
     std::map<std::string, double> iou;
     for (const ClassAgreement& c : e.classes) iou[c.name] = c.iou;
-    // The bar: IoU >= 0.9 for the large classes (measured: grass 0.968, concrete 0.998, water 0.991,
-    // crop 0.912, bare soil 0.907; the small tarp 0.934 and wood pile 0.845 are not held to it).
+    // The bar: IoU >= 0.9 for the large classes (measured: grass 0.968, concrete 0.986, water 0.991,
+    // crop 0.912, bare soil 0.920; the small tarp 0.934 and wood pile 0.966 are not held to it).
     for (const char* large : {"grass", "concrete", "water", "crop", "bare soil"})
         EXPECT_GE(iou[large], 0.9) << large;
     EXPECT_GT(e.accuracy, 0.95);
