@@ -128,7 +128,7 @@ FrameOutcome FrameProcessor::process(const Cube& cube, const FlightCamera& fligh
     throwIfCanceled(options_.feedback);  // the last point before the map changes
 
     watch.restart();
-    outcome.stitch = map.addFrame(footprint, ground);
+    outcome.stitch = map.addFrame(footprint, ground, options_.minAreaM2);
     t.stitchingMs += watch.elapsedMs();
     outcome.ok = true;
     return outcome;
