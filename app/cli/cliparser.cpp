@@ -1,9 +1,42 @@
 #include "cliparser.h"
 
+#include <QFile>
+
 #include <cmath>
 #include <cstdio>
+#include <string_view>
+#include <vector>
 
 namespace spectramap::cli {
+
+namespace {
+std::vector<std::string>& rawArguments() {
+    static std::vector<std::string> arguments;
+    return arguments;
+}
+}  // namespace
+
+void keepRawArguments(int argc, char** argv) {
+    rawArguments().assign(argv, argv + argc);
+}
+
+std::filesystem::path pathArgument(const QString& value) {
+    for (const std::string& raw : rawArguments()) {
+        std::string_view candidate = raw;
+        if (QString::fromLocal8Bit(candidate.data(), qsizetype(candidate.size())) == value)
+            return std::string(candidate);
+        const auto equals = candidate.find('=');
+        if (candidate.rfind("--", 0) != 0 || equals == std::string_view::npos) continue;
+        candidate.remove_prefix(equals + 1);
+        if (QString::fromLocal8Bit(candidate.data(), qsizetype(candidate.size())) == value)
+            return std::string(candidate);
+    }
+    return QFile::encodeName(value).toStdString();
+}
+
+std::filesystem::path pathOption(const QCommandLineParser& parser, const QString& name) {
+    return pathArgument(parser.value(name));
+}
 
 bool parseOrExplain(QCommandLineParser& parser, const QStringList& arguments, int& exitCode) {
     parser.addHelpOption();

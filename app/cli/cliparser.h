@@ -3,6 +3,7 @@
 #include <QCommandLineParser>
 #include <QStringList>
 
+#include <filesystem>
 #include <string>
 
 namespace spectramap::cli {
@@ -10,6 +11,12 @@ namespace spectramap::cli {
 // Parses; on --help prints help and returns false with exitCode 0; on error prints it and returns false
 // with 2.
 bool parseOrExplain(QCommandLineParser& parser, const QStringList& arguments, int& exitCode);
+// Keeps argv's bytes (main calls it once): QCoreApplication decodes the arguments as UTF-8, and a file name
+// that is not valid UTF-8 would come back from the QString as another name ("no such file").
+void keepRawArguments(int argc, char** argv);
+// A file name from the command line as the bytes the user gave (an argument, or the value of --opt=value).
+std::filesystem::path pathArgument(const QString& value);
+std::filesystem::path pathOption(const QCommandLineParser& parser, const QString& name);
 // Prints "spectramap-cli: <message>" to stderr.
 void printError(const std::string& message);
 // A required option; prints a usage error when missing.

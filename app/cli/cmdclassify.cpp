@@ -101,16 +101,16 @@ int runClassify(const QStringList& arguments) {
     }
 
     Stopwatch total;
-    const Cube cube = readCube(parser.value("cube").toStdString());
-    const SpectralLibrary library = importLibrary(parser.value("library").toStdString());
+    const Cube cube = readCube(pathOption(parser, "cube"));
+    const SpectralLibrary library = importLibrary(pathOption(parser, "library"));
     if (library.classes().empty())
-        throwFileError(parser.value("library").toStdString(), "the library has no classes to classify with");
+        throwFileError(pathOption(parser, "library"), "the library has no classes to classify with");
     ReferenceReport report;
     std::vector<ClassReference> references;
     try {
         references = referencesForCube(library, cube, &report);
     } catch (const Error& e) {
-        throwFileError(parser.value("library").toStdString(), e.what());  // which library does not fit
+        throwFileError(pathOption(parser, "library"), e.what());  // which library does not fit
     }
     for (const QString& entry : parser.values("class-threshold")) {
         const int eq = entry.lastIndexOf('=');

@@ -252,8 +252,8 @@ int runEvaluate(const QStringList& arguments) {
                 return kExitUsage;
             }
         const QString labelsPath = parser.value("labels");
-        const LabelRaster predicted = readLabelRaster(labelsPath.toStdString());
-        const LabelRaster truth = readLabelRaster(truthPath.toStdString());
+        const LabelRaster predicted = readLabelRaster(pathArgument(labelsPath));
+        const LabelRaster truth = readLabelRaster(pathArgument(truthPath));
         checkSameSize(predicted, labelsPath, truth, truthPath);
         ClassMatching matching;
         try {
@@ -320,8 +320,8 @@ int runEvaluate(const QStringList& arguments) {
     }
 
     const QString cubePath = parser.value("cube");
-    const Cube cube = readCube(cubePath.toStdString());
-    const LabelRaster truth = readLabelRaster(truthPath.toStdString());
+    const Cube cube = readCube(pathArgument(cubePath));
+    const LabelRaster truth = readLabelRaster(pathArgument(truthPath));
     if (truth.width != cube.width() || truth.height != cube.height())
         throw Error(truthPath.toStdString() + ": " + std::to_string(truth.width) + " x " +
                     std::to_string(truth.height) + " pixels, but the cube " + cubePath.toStdString() +

@@ -25,8 +25,8 @@ int runEvaluateMap(const QStringList& arguments) {
     if (!parseOrExplain(parser, arguments, exitCode)) return exitCode;
     for (const char* name : {"map", "truth"})
         if (!requireOption(parser, name, exitCode)) return exitCode;
-    const LabelRaster truth = readLabelRaster(parser.value("truth").toStdString());
-    const MapEvaluation e = evaluateMap(parser.value("map").toStdString(), truth);
+    const LabelRaster truth = readLabelRaster(pathOption(parser, "truth"));
+    const MapEvaluation e = evaluateMap(pathOption(parser, "map"), truth);
     if (parser.isSet("json")) {
         QJsonObject root;
         QJsonArray classes;

@@ -78,7 +78,7 @@ int runInfo(const QStringList& arguments) {
     }
     CubeReadOptions options;
     options.matVariable = parser.value("variable").toStdString();
-    const CubeInfo info = readCubeInfo(parser.positionalArguments().front().toStdString(), options);
+    const CubeInfo info = readCubeInfo(pathArgument(parser.positionalArguments().front()), options);
     if (parser.isSet("json"))
         std::printf("%s", QJsonDocument(infoToJson(info)).toJson(QJsonDocument::Indented).constData());
     else

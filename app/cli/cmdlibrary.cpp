@@ -49,13 +49,13 @@ int pick(const QStringList& arguments) {
         printError("--colour wants #RRGGBB");
         return kExitUsage;
     }
-    const std::string cubePath = parser.value("cube").toStdString();
+    const std::string cubePath = pathOption(parser, "cube");
     const Cube cube = readCube(cubePath);
     if (x < 0 || y < 0 || x >= cube.width() || y >= cube.height())
         throw Error("pixel " + std::to_string(x) + "," + std::to_string(y) + " is outside the " +
                     std::to_string(cube.width()) + " x " + std::to_string(cube.height()) + " cube " +
                     cubePath);
-    const std::filesystem::path libraryPath = parser.value("library").toStdString();
+    const std::filesystem::path libraryPath = pathOption(parser, "library");
     SpectralLibrary library;
     if (std::filesystem::exists(libraryPath)) library = loadLibraryJson(libraryPath);
     ReferenceSpectrum spectrum;
@@ -91,9 +91,9 @@ int fromLabels(const QStringList& arguments) {
     if (!parseOrExplain(parser, arguments, exitCode)) return exitCode;
     for (const char* required : {"cube", "labels", "out"})
         if (!requireOption(parser, required, exitCode)) return exitCode;
-    const std::string cubePath = parser.value("cube").toStdString();
+    const std::string cubePath = pathOption(parser, "cube");
     const Cube cube = readCube(cubePath);
-    const LabelRaster labels = readLabelRaster(parser.value("labels").toStdString());
+    const LabelRaster labels = readLabelRaster(pathOption(parser, "labels"));
     const SpectralLibrary library = libraryFromLabels(cube, labels, cubePath);
     saveLibraryJson(library, parser.value("out").toStdString());
     std::printf("wrote %s: %zu classes\n", parser.value("out").toLocal8Bit().constData(), library.size());
@@ -122,7 +122,7 @@ int importFiles(const QStringList& arguments) {
     for (const QString& file : parser.positionalArguments()) {
         ImportOptions options;
         options.instanceLabel = parser.value("label").toStdString();
-        const SpectralLibrary imported = importLibrary(file.toStdString(), options);
+        const SpectralLibrary imported = importLibrary(pathArgument(file), options);
         mergeClasses(merged, imported);
     }
     saveLibraryJson(merged, parser.value("out").toStdString());
@@ -142,10 +142,10 @@ int exportLibrary(const QStringList& arguments) {
     if (!parseOrExplain(parser, arguments, exitCode)) return exitCode;
     for (const char* required : {"library", "out"})
         if (!requireOption(parser, required, exitCode)) return exitCode;
-    const SpectralLibrary library = importLibrary(parser.value("library").toStdString());
+    const SpectralLibrary library = importLibrary(pathOption(parser, "library"));
     EnviLibraryExportOptions options;
     if (parser.isSet("cube")) {
-        const CubeInfo info = readCubeInfo(parser.value("cube").toStdString());
+        const CubeInfo info = readCubeInfo(pathOption(parser, "cube"));
         options.wavelengthsNm = info.metadata.wavelengthsNm;
         options.fwhmNm = info.metadata.fwhmNm;
     }
@@ -164,7 +164,7 @@ int list(const QStringList& arguments) {
         printError("library list takes one file");
         return kExitUsage;
     }
-    const SpectralLibrary library = importLibrary(parser.positionalArguments().front().toStdString());
+    const SpectralLibrary library = importLibrary(pathArgument(parser.positionalArguments().front()));
     for (const SpectralClass& cls : library.classes()) {
         const auto& s = cls.spectra.empty() ? ReferenceSpectrum{} : cls.spectra.front();
         std::printf("%4d  %-32s %s  %-36s %zu spectra, %zu values%s\n", cls.id, cls.name.c_str(),

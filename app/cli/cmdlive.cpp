@@ -121,8 +121,7 @@ int runLive(const QStringList& arguments) {
     if (parser.isSet("camera")) {
         request.target = SourceRequest::Target::Camera;
     } else {
-        request.path =
-            (parser.isSet("flight") ? parser.value("flight") : parser.value("session")).toStdString();
+        request.path = pathArgument(parser.isSet("flight") ? parser.value("flight") : parser.value("session"));
         request.target = parser.isSet("simulate") ? SourceRequest::Target::SimulatedCamera
                                                   : SourceRequest::Target::Recording;
     }
@@ -209,7 +208,7 @@ int runLive(const QStringList& arguments) {
     const PluginRegistry registry;
     if (!readPipelineThreshold(parser, registry, process)) return kExitUsage;
 
-    std::filesystem::path libraryPath = parser.value("library").toStdString();
+    std::filesystem::path libraryPath = pathOption(parser, "library");
     if (libraryPath.empty()) {
         // A replayed flight may name its library; nothing else does.
         if (request.target == SourceRequest::Target::Recording &&

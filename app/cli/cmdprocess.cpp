@@ -60,8 +60,8 @@ int runProcess(const QStringList& arguments) {
     const ThresholdInfo& thresholdInfo =
         registry.classifierThreshold(PluginRegistry::classifierIdFor(options.measure));
 
-    const Flight flight = loadFlight(parser.value("flight").toStdString());
-    std::filesystem::path libraryPath = parser.value("library").toStdString();
+    const Flight flight = loadFlight(pathOption(parser, "flight"));
+    std::filesystem::path libraryPath = pathOption(parser, "library");
     if (libraryPath.empty()) {
         if (flight.library.empty()) {
             printError("the flight names no library: give --library");

@@ -46,7 +46,7 @@ int runRender(const QStringList& arguments) {
         }
         options.bandIndices = std::array<int, 3>{int(bands[0]), int(bands[1]), int(bands[2])};
     }
-    const Cube cube = readCube(parser.value("cube").toStdString());
+    const Cube cube = readCube(pathOption(parser, "cube"));
     const RgbImage image = renderFalseRgb(cube, options);
     writeRgbImage(image, parser.value("out").toStdString());
     std::printf("wrote %s (bands %d, %d, %d)\n", parser.value("out").toLocal8Bit().constData(),

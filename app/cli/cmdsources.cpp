@@ -37,7 +37,7 @@ int runSources(const QStringList& arguments) {
     const PluginRegistry registry;
     const std::string kind = PluginInterfaceTraits<CameraSourcePlugin>::kind;
     SourceRequest probeRequest;
-    probeRequest.path = parser.value("probe").toStdString();
+    probeRequest.path = pathOption(parser, "probe");
     const bool probing = parser.isSet("probe");
 
     QJsonArray plugins;

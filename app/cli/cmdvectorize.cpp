@@ -76,7 +76,7 @@ int runVectorize(const QStringList& arguments) {
         return kExitUsage;
     }
 
-    LabelRaster raster = readLabelRaster(parser.value("labels").toStdString());
+    LabelRaster raster = readLabelRaster(pathOption(parser, "labels"));
     const FrameGeometry frame{raster.width, raster.height, heightAglM, fovXDeg, fovYDeg};
     frame.validate();
 

@@ -22,6 +22,7 @@ void printUsage() {
 
 int main(int argc, char** argv) {
     spectramap::keepFreedMemoryForReuse();
+    spectramap::cli::keepRawArguments(argc, argv);
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName("spectramap-cli");
     QCoreApplication::setApplicationVersion(SPECTRAMAP_VERSION);

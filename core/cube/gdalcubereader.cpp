@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "cube/enviheaderfields.h"
+#include "cube/userraster.h"
 #include "util/error.h"
 #include "util/gdalsupport.h"
 
@@ -50,48 +51,6 @@ TypeMapping mapType(GDALDataType stored, const fs::path& path) {
 std::string enviField(GDALDataset& ds, const char* key) {
     const char* value = ds.GetMetadataItem(key, "ENVI");
     return value ? value : "";
-}
-
-// "header offset": bytes before the samples. Anything but a non-negative integer is refused (GDAL reads it
-// with atoi, and a negative or huge value must not reach the unsigned arithmetic below).
-std::uintmax_t enviHeaderOffset(GDALDataset& ds, const fs::path& path) {
-    const std::string text = enviField(ds, "header_offset");
-    if (text.empty()) return 0;
-    const auto values = parseEnviNumberList(text, path, "header offset");
-    if (values.size() != 1 || !(values[0] >= 0) || values[0] > 9.0e15 || std::trunc(values[0]) != values[0])
-        throwFileError(path, "header offset \"" + text + "\" is not a non-negative integer");
-    return static_cast<std::uintmax_t>(values[0]);
-}
-
-// ENVI readers in GDAL accept short data files and return zeros; we refuse them, naming the size mismatch.
-void checkEnviDataSize(GDALDataset& ds, const fs::path& path, GDALDataType storedType) {
-    char** files = ds.GetFileList();
-    fs::path dataFile;
-    for (int i = 0; files && files[i]; ++i) {
-        const fs::path candidate(files[i]);
-        const std::string ext = candidate.extension().string();
-        if (ext != ".hdr" && ext != ".HDR" && ext != ".sta" && ext != ".aux.xml") {
-            dataFile = candidate;
-            break;
-        }
-    }
-    CSLDestroy(files);
-    if (dataFile.empty()) return;
-    const std::uintmax_t expected =
-        enviHeaderOffset(ds, path) + static_cast<std::uintmax_t>(ds.GetRasterXSize()) * ds.GetRasterYSize() *
-                                         ds.GetRasterCount() * GDALGetDataTypeSizeBytes(storedType);
-    std::error_code ec;
-    const std::uintmax_t actual = fs::file_size(dataFile, ec);
-    if (ec) throwFileError(dataFile, "cannot read the data file: " + ec.message());
-    if (actual != expected) {
-        throwFileError(dataFile, "the data file holds " + std::to_string(actual) + " bytes but the header (" +
-                                     path.filename().string() + ") describes " +
-                                     std::to_string(ds.GetRasterXSize()) + " samples x " +
-                                     std::to_string(ds.GetRasterYSize()) + " lines x " +
-                                     std::to_string(ds.GetRasterCount()) + " bands of " +
-                                     GDALGetDataTypeName(storedType) + " = " + std::to_string(expected) +
-                                     " bytes" + (actual < expected ? " (truncated?)" : ""));
-    }
 }
 
 std::string interleaveOf(GDALDataset& ds) {
@@ -203,7 +162,8 @@ void validateSpectralAxis(const CubeMetadata& meta, int bands, const fs::path& p
         if (!(w > 0)) throwFileError(path, "wavelength " + std::to_string(w) + " is not positive");
 }
 
-CubeInfo describe(GDALDataset& ds, const fs::path& path) {
+CubeInfo describe(const UserRaster& raster, const fs::path& path) {
+    GDALDataset& ds = *raster.dataset;
     CubeInfo info;
     info.width = ds.GetRasterXSize();
     info.height = ds.GetRasterYSize();
@@ -221,8 +181,7 @@ CubeInfo describe(GDALDataset& ds, const fs::path& path) {
     meta.sourceFormat = ds.GetDriver() ? ds.GetDriver()->GetDescription() : "";
     meta.sourceInterleave = interleaveOf(ds);
     if (mapping.converted) meta.sourceSampleType = GDALGetDataTypeName(stored);
-    if (meta.sourceFormat == "ENVI") {
-        checkEnviDataSize(ds, path, stored);
+    if (raster.envi) {
         readEnviMetadata(ds, path, meta);
     } else {
         readBandMetadata(ds, path, meta);
@@ -244,8 +203,7 @@ CubeInfo describe(GDALDataset& ds, const fs::path& path) {
 }  // namespace
 
 CubeInfo readCubeInfoWithGdal(const fs::path& path) {
-    auto ds = gdal::openForReading(path);
-    return describe(*ds, path);
+    return describe(openUserRaster(path), path);
 }
 
 namespace {
@@ -253,25 +211,12 @@ namespace {
 // The ENVI data file when it already holds exactly the bytes of our buffer (BIP, native byte order, no type
 // conversion): then one sequential read replaces GDAL's per-band block cache, which for a 164-band frame is
 // both slow and as large as the cube again.
-std::optional<std::pair<fs::path, std::uintmax_t>> directlyReadableEnvi(GDALDataset& ds, const CubeInfo& info,
-                                                                        bool converted) {
-    if (info.metadata.sourceFormat != "ENVI" || info.metadata.sourceInterleave != "BIP" || converted)
-        return std::nullopt;
-    const std::string byteOrder = enviField(ds, "byte_order");
-    const bool littleEndianFile = byteOrder.empty() || std::atoi(byteOrder.c_str()) == 0;
+std::optional<std::uintmax_t> directlyReadableEnvi(const UserRaster& raster, const CubeInfo& info,
+                                                  bool converted) {
+    if (!raster.envi || info.metadata.sourceInterleave != "BIP" || converted) return std::nullopt;
+    const bool littleEndianFile = raster.envi->byteOrder == 0;
     if (littleEndianFile != (CPL_IS_LSB == 1)) return std::nullopt;
-    char** files = ds.GetFileList();
-    std::optional<fs::path> data;
-    for (int i = 0; files && files[i]; ++i) {
-        const fs::path candidate(files[i]);
-        if (candidate.extension() != ".hdr" && candidate.extension() != ".HDR") {
-            data = candidate;
-            break;
-        }
-    }
-    CSLDestroy(files);
-    if (!data) return std::nullopt;
-    return std::make_pair(*data, enviHeaderOffset(ds, info.metadata.sourcePath));
+    return raster.envi->headerOffsetBytes;
 }
 
 void readRawInto(const fs::path& file, std::uintmax_t offset, std::byte* buffer, std::size_t bytes) {
@@ -285,15 +230,16 @@ void readRawInto(const fs::path& file, std::uintmax_t offset, std::byte* buffer,
 }  // namespace
 
 Cube readCubeWithGdal(const fs::path& path) {
-    auto ds = gdal::openForReading(path);
-    CubeInfo info = describe(*ds, path);
+    const UserRaster raster = openUserRaster(path);
+    GDALDataset* ds = raster.dataset.get();
+    CubeInfo info = describe(raster, path);
     const GDALDataType stored = ds->GetRasterBand(1)->GetRasterDataType();
     const TypeMapping mapping = mapType(stored, path);
     // The samples go into a pooled buffer when one of this size is free (cubebufferpool.h): a frame after
     // frame loop reads into the last frame's memory.
     Cube cube(info.height, info.width, info.bands, info.sampleType, false);
-    if (const auto direct = directlyReadableEnvi(*ds, info, mapping.converted)) {
-        readRawInto(direct->first, direct->second, cube.bytes(), cube.byteSize());
+    if (const auto offset = directlyReadableEnvi(raster, info, mapping.converted)) {
+        readRawInto(path, *offset, cube.bytes(), cube.byteSize());
         cube.metadata() = std::move(info.metadata);
         return cube;
     }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cube/userraster.h"
 #include "util/atomicfile.h"
 #include "util/error.h"
 #include "util/gdalsupport.h"
@@ -72,19 +73,9 @@ void writeLabelRaster(const LabelRaster& raster, const fs::path& path) {
 }
 
 LabelRaster readLabelRaster(const fs::path& inputPath) {
-    fs::path path = inputPath;
-    if (path.extension() == ".hdr") {
-        for (const char* ext : {".img", ".dat", ""}) {
-            auto candidate = inputPath;
-            candidate.replace_extension(ext);
-            std::error_code ec;
-            if (fs::is_regular_file(candidate, ec)) {
-                path = candidate;
-                break;
-            }
-        }
-    }
-    auto ds = gdal::openForReading(path);
+    const fs::path path = userRasterDataFile(inputPath);
+    const UserRaster opened = openUserRaster(path);
+    GDALDataset* ds = opened.dataset.get();
     if (ds->GetRasterCount() != 1)
         throwFileError(path,
                        "a label raster has one band, this file has " + std::to_string(ds->GetRasterCount()));

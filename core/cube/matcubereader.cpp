@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "util/error.h"
+#include "util/inputfile.h"
 
 namespace fs = std::filesystem;
 
@@ -69,8 +70,7 @@ std::size_t elementCount(const matvar_t* v) {
 }
 
 MatPtr openMat(const fs::path& path) {
-    std::error_code ec;
-    if (!fs::exists(path, ec)) throwFileError(path, "no such file");
+    requireRegularFile(path);
     MatPtr mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
     if (!mat)
         throwFileError(path,

@@ -9,6 +9,7 @@
 #include <map>
 
 #include "util/error.h"
+#include "util/inputfile.h"
 #include "util/gdalsupport.h"
 
 namespace spectramap {
@@ -74,9 +75,12 @@ cv::Mat boundaryImage(const std::vector<std::uint16_t>& labels, const std::vecto
 MapEvaluation evaluateMap(const std::filesystem::path& path, const LabelRaster& truth) {
     gdal::ensureInitialised();
     if (!truth.geo.hasGeoTransform) throw Error("the truth raster has no georeference");
+    requireRegularFile(path);
+    // Only the GeoPackage that `process` writes: other vector drivers (OGR VRT above all) can read any file.
+    const char* const drivers[] = {"GPKG", nullptr};
     gdal::DatasetPtr ds(static_cast<GDALDataset*>(
-        GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
-    if (!ds) throwFileError(path, gdal::lastError("cannot open the map"));
+        GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, drivers, nullptr, nullptr)));
+    if (!ds) throwFileError(path, gdal::lastError("cannot open the map (a GeoPackage written by process)"));
     OGRLayer* features = ds->GetLayerByName("features");
     OGRLayer* footprints = ds->GetLayerByName("footprints");
     if (!features || !footprints) throwFileError(path, "the map has no features or footprints layer");

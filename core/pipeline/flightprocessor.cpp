@@ -53,6 +53,7 @@ ProcessResult processFlight(const Flight& flight, const SpectralLibrary& library
             Stopwatch watch;
             const Cube cube = readCube(flight.cubePath(frame));
             t.readMs += watch.elapsedMs();
+            checkFrameBands(flight, frame, cube.bands());
             outcome =
                 processor.process(cube, flight.camera, frame.id, frame.timeUtcMs, frame.pose, result.map, t);
         } catch (const Canceled&) {

@@ -2,7 +2,6 @@
 
 #include <QByteArray>
 #include <QDateTime>
-#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -16,6 +15,7 @@
 
 #include "util/atomicfile.h"
 #include "util/error.h"
+#include "util/inputfile.h"
 #include "util/jsontext.h"
 
 namespace fs = std::filesystem;
@@ -115,6 +115,9 @@ std::string frameName(const FlightFrame& frame) {
     return "frame " + std::to_string(frame.id);
 }
 
+constexpr const char* kOnlyPathsAccepted =
+    "must be a path to a local file; GDAL virtual file systems (/vsi...) are not accepted";
+
 void checkFov(double fovDeg, const char* key, const fs::path& file, const std::string& where) {
     if (!(fovDeg > 0 && fovDeg < 180))
         throwFileError(
@@ -153,6 +156,10 @@ void validateFlight(const Flight& flight, const fs::path& sourcePath, bool check
     if (camera.fovXDeg) checkFov(*camera.fovXDeg, "fovXDeg", sourcePath, "camera");
     if (camera.fovYDeg) checkFov(*camera.fovYDeg, "fovYDeg", sourcePath, "camera");
 
+    if (isGdalVirtualPath(flight.truth)) throwFileError(sourcePath, std::string("\"truth\" ") + kOnlyPathsAccepted);
+    if (isGdalVirtualPath(flight.library))
+        throwFileError(sourcePath, std::string("\"library\" ") + kOnlyPathsAccepted);
+
     std::set<int> ids;
     const FlightFrame* previous = nullptr;
     for (const FlightFrame& frame : flight.frames) {
@@ -173,10 +180,16 @@ void validateFlight(const Flight& flight, const fs::path& sourcePath, bool check
         if (previous && frame.timeUtcMs < previous->timeUtcMs)
             fail("taken at " + formatUtcTime(frame.timeUtcMs) + ", before " + frameName(*previous) + " (" +
                  formatUtcTime(previous->timeUtcMs) + "): frames must be in time order");
+        if (isGdalVirtualPath(frame.cube)) fail(std::string("\"cube\" ") + kOnlyPathsAccepted);
         if (checkFiles) {
             const fs::path cube = flight.resolve(frame.cube);
-            std::error_code ec;
-            if (!fs::is_regular_file(cube, ec))
+            bool present = false;
+            try {
+                present = regularFileIfPresent(cube);
+            } catch (const Error& e) {
+                fail(e.what());  // a FIFO or a folder where the cube should be
+            }
+            if (!present)
                 fail("cube file " + frame.cube.generic_string() + " does not exist (looked for " +
                      cube.string() + ")");
         }
@@ -292,20 +305,23 @@ Flight flightFromJson(const std::string& json, const fs::path& sourcePath) {
 Flight loadFlight(const fs::path& path) {
     std::error_code ec;
     fs::path file = path;
-    if (fs::is_directory(path, ec)) {
+    if (!isGdalVirtualPath(path) && fs::is_directory(path, ec)) {
         file = path / kFlightFileName;
-        if (!fs::is_regular_file(file, ec))
-            throwFileError(path, std::string("the folder has no ") + kFlightFileName);
-    } else if (!fs::exists(path, ec)) {
+        if (!regularFileIfPresent(file)) throwFileError(path, std::string("the folder has no ") + kFlightFileName);
+    } else if (!regularFileIfPresent(path)) {
         throwFileError(path, "the flight file does not exist");
     }
-    QFile input(QString::fromStdString(file.string()));
-    if (!input.open(QIODevice::ReadOnly))
-        throwFileError(file, "cannot read: " + input.errorString().toStdString());
-    const QByteArray bytes = input.readAll();
-    Flight flight = flightFromJson(bytes.toStdString(), file);
+    // Read by its native path: a QString would turn a file name that is not UTF-8 into another name.
+    Flight flight = flightFromJson(readUserFile(file), file);
     validateFlight(flight, file, true);
     return flight;
+}
+
+void checkFrameBands(const Flight& flight, const FlightFrame& frame, int cubeBands) {
+    if (cubeBands != flight.camera.bands)
+        throwFileError(flight.cubePath(frame), "the cube has " + std::to_string(cubeBands) +
+                                                   " bands, but the flight's camera has " +
+                                                   std::to_string(flight.camera.bands) + " (camera.bands)");
 }
 
 void saveFlight(const Flight& flight, const fs::path& path) {

@@ -15,7 +15,8 @@
 //     "frames": [                           required, may be empty
 //       { "id": 0,                          required integer, unique
 //         "cube": "frames/frame_000.img",   required: the cube's data file, relative to this file's folder
-//                                           (or absolute)
+//                                           (or absolute); only a path to a local regular file: GDAL
+//                                           virtual file systems (/vsi...), URLs and VRTs are refused
 //         "timeUtc": "2024-04-18T16:30:00.000Z",  required ISO-8601 with a zone (Z or +hh:mm);
 //                                                  frames are in non-decreasing time order
 //         "latitudeDeg": 30.63,             required, [-90, 90], WGS 84
@@ -98,6 +99,10 @@ std::string flightToJson(const Flight& flight);
 Flight flightFromJson(const std::string& json, const std::filesystem::path& sourcePath);
 // Throws Error("<sourcePath>: ...") for the first problem; checkFiles also requires every cube file to exist.
 void validateFlight(const Flight& flight, const std::filesystem::path& sourcePath, bool checkFiles);
+
+// Throws Error("<cube>: the cube has N bands, but the flight's camera has M") when a frame's cube does not
+// have the camera's band count (a frame from another camera or another processing run).
+void checkFrameBands(const Flight& flight, const FlightFrame& frame, int cubeBands);
 
 // ISO-8601 UTC with milliseconds ("2024-04-18T16:30:00.000Z"), and back (nullopt when malformed or without
 // a time zone).

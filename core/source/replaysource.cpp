@@ -162,6 +162,7 @@ NextStatus ReplaySource::next(int timeoutMs, Frame& frame) {
     Cube cube;
     try {
         cube = readCube(cubePath);
+        checkFrameBands(flight_, recorded, cube.bands());
     } catch (const std::exception& e) {
         throw Error("frame " + std::to_string(recorded.id) + " (" + cubePath.string() + "): " + e.what());
     }

@@ -1,12 +1,18 @@
 #include "source/telemetrycsv.h"
 
-#include <QFile>
-#include <QStringList>
-
+#include <charconv>
+#include <cmath>
+#include <limits>
 #include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "cube/cubereader.h"
+#include "spectral/import/importcommon.h"
 #include "util/error.h"
+#include "util/inputfile.h"
 
 namespace spectramap {
 
@@ -14,78 +20,144 @@ namespace fs = std::filesystem;
 
 namespace {
 
-QStringList splitRow(const QString& line) {
-    QStringList cells = line.split(',');
-    for (QString& cell : cells) cell = cell.trimmed();
+const std::vector<std::string> kRequiredColumns{"cube",       "time_utc",     "latitude_deg", "longitude_deg",
+                                                "altitude_m", "height_agl_m", "heading_deg"};
+
+std::vector<std::string> splitRow(const std::string& line) {
+    std::vector<std::string> cells;
+    std::istringstream parts(line + ",");  // the extra comma keeps a trailing empty cell
+    std::string cell;
+    while (std::getline(parts, cell, ',')) cells.push_back(trimmed(cell));
     return cells;
 }
+
+std::string joined(const std::vector<std::string>& names) {
+    std::string text;
+    for (const auto& name : names) text += (text.empty() ? "" : ",") + name;
+    return text;
+}
+
+// One data row, read against the header's columns; every error names the file, the line and the column.
+class RowReader {
+  public:
+    RowReader(const fs::path& csv, int lineNo, const std::map<std::string, std::size_t>& columns,
+              std::vector<std::string> cells)
+        : csv_(csv), lineNo_(lineNo), columns_(columns), cells_(std::move(cells)) {}
+
+    [[noreturn]] void fail(const std::string& problem) const {
+        throwFileError(csv_, "line " + std::to_string(lineNo_) + ": " + problem);
+    }
+    std::string cell(const std::string& name) const {
+        const auto it = columns_.find(name);
+        return it == columns_.end() ? std::string() : cells_[it->second];
+    }
+    // The whole cell as a finite number (C locale: a decimal comma would have split the cell).
+    double number(const std::string& name) const {
+        const std::string text = cell(name);
+        double value = 0;
+        const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size() ||
+            !std::isfinite(value))
+            fail("'" + name + "' is not a number: \"" + text + "\"");
+        return value;
+    }
+    double numberIn(const std::string& name, double low, double high, const std::string& range) const {
+        const double value = number(name);
+        if (!(value >= low && value <= high)) fail("'" + name + "' " + cell(name) + " is outside " + range);
+        return value;
+    }
+    int wholeNumber(const std::string& name) const {
+        const std::string text = cell(name);
+        int value = 0;
+        const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size())
+            fail("'" + name + "' is not a whole number: \"" + text + "\"");
+        return value;
+    }
+
+  private:
+    const fs::path& csv_;
+    int lineNo_;
+    const std::map<std::string, std::size_t>& columns_;
+    std::vector<std::string> cells_;
+};
 
 }  // namespace
 
 Flight loadTelemetryCsv(const fs::path& csvPath, std::optional<double> fovDeg) {
-    QFile input(QString::fromStdString(csvPath.string()));
-    if (!input.exists()) throwFileError(csvPath, "no such file");
-    if (!input.open(QIODevice::ReadOnly | QIODevice::Text))
-        throwFileError(csvPath, "cannot read: " + input.errorString().toStdString());
-    const QStringList lines = QString::fromUtf8(input.readAll()).split('\n');
+    std::istringstream lines(readUserFile(csvPath));
 
     Flight flight;
     flight.file = csvPath;
     flight.name = csvPath.parent_path().filename().string();
-    std::map<QString, int> column;
-    const QStringList required{"cube",       "time_utc",     "latitude_deg", "longitude_deg",
-                               "altitude_m", "height_agl_m", "heading_deg"};
+    std::map<std::string, std::size_t> column;
+    std::size_t columnCount = 0;
+    std::map<int, int> lineOfId;
+    int previousTimeLine = 0;
+    std::string raw;
     int lineNo = 0;
-    for (const QString& raw : lines) {
+    while (std::getline(lines, raw)) {
         ++lineNo;
-        const QString line = raw.trimmed();
-        if (line.isEmpty() || line.startsWith('#')) continue;
-        const QStringList cells = splitRow(line);
+        if (lineNo == 1 && raw.rfind("\xef\xbb\xbf", 0) == 0) raw.erase(0, 3);  // UTF-8 byte order mark
+        const std::string line = trimmed(raw);
+        if (line.empty() || line[0] == '#') continue;
+        std::vector<std::string> cells = splitRow(line);
         auto fail = [&](const std::string& problem) {
             throwFileError(csvPath, "line " + std::to_string(lineNo) + ": " + problem);
         };
-        if (column.empty()) {
-            for (int i = 0; i < cells.size(); ++i) column[cells[i].toLower()] = i;
-            for (const QString& name : required)
+        if (columnCount == 0) {
+            for (std::size_t i = 0; i < cells.size(); ++i) {
+                const std::string name = lowerCase(cells[i]);
+                if (name.empty()) fail("column " + std::to_string(i + 1) + " of the header has no name");
+                if (!column.emplace(name, i).second)
+                    fail("the header names column '" + name + "' twice (columns " +
+                         std::to_string(column[name] + 1) + " and " + std::to_string(i + 1) + ")");
+            }
+            for (const std::string& name : kRequiredColumns)
                 if (!column.count(name))
-                    fail("the header has no column '" + name.toStdString() + "' (needs " +
-                         required.join(",").toStdString() + ")");
+                    fail("the header has no column '" + name + "' (needs " + joined(kRequiredColumns) + ")");
+            columnCount = cells.size();
             continue;
         }
-        auto cell = [&](const QString& name) -> QString {
-            const auto it = column.find(name);
-            if (it == column.end() || it->second >= cells.size()) return {};
-            return cells[it->second];
-        };
-        auto number = [&](const QString& name) {
-            bool ok = false;
-            const double value = cell(name).toDouble(&ok);
-            if (!ok)
-                fail("'" + name.toStdString() + "' is not a number: \"" + cell(name).toStdString() + "\"");
-            return value;
-        };
+        // A row with more cells than the header is most often a decimal comma ("30,63"): reading it by
+        // position would shift every later column.
+        if (cells.size() != columnCount)
+            fail("has " + std::to_string(cells.size()) + " cells but the header has " +
+                 std::to_string(columnCount) + " (cells are separated by commas; decimals take a point)");
+        const RowReader row(csvPath, lineNo, column, std::move(cells));
         FlightFrame frame;
         frame.id = static_cast<int>(flight.frames.size());
-        if (!cell("id").isEmpty()) frame.id = static_cast<int>(number("id"));
-        frame.cube = cell("cube").toStdString();
+        if (!row.cell("id").empty()) frame.id = row.wholeNumber("id");
+        if (const auto [it, fresh] = lineOfId.emplace(frame.id, lineNo); !fresh)
+            fail("'id' " + std::to_string(frame.id) + " is already used on line " + std::to_string(it->second));
+        frame.cube = row.cell("cube");
         if (frame.cube.empty()) fail("'cube' is empty");
-        const auto time = parseUtcTime(cell("time_utc").toStdString());
-        if (!time) fail("'time_utc' is not ISO-8601 with a zone: \"" + cell("time_utc").toStdString() + "\"");
+        const auto time = parseUtcTime(row.cell("time_utc"));
+        if (!time) fail("'time_utc' is not ISO-8601 with a zone: \"" + row.cell("time_utc") + "\"");
         frame.timeUtcMs = *time;
-        frame.pose.latitudeDeg = number("latitude_deg");
-        frame.pose.longitudeDeg = number("longitude_deg");
-        frame.pose.altitudeM = number("altitude_m");
-        frame.pose.heightAglM = number("height_agl_m");
-        frame.pose.headingDeg = number("heading_deg");
-        if (!cell("fov_deg").isEmpty())
-            frame.pose.fovDeg = number("fov_deg");
-        else if (fovDeg)
+        if (!flight.frames.empty() && frame.timeUtcMs < flight.frames.back().timeUtcMs)
+            fail("'time_utc' " + row.cell("time_utc") + " is before line " + std::to_string(previousTimeLine) +
+                 "'s (" + formatUtcTime(flight.frames.back().timeUtcMs) + "): rows must be in time order");
+        previousTimeLine = lineNo;
+        frame.pose.latitudeDeg = row.numberIn("latitude_deg", -90, 90, "[-90, 90]");
+        frame.pose.longitudeDeg = row.numberIn("longitude_deg", -180, 180, "[-180, 180]");
+        frame.pose.altitudeM = row.number("altitude_m");
+        frame.pose.heightAglM = row.number("height_agl_m");
+        if (!(frame.pose.heightAglM > 0))
+            fail("'height_agl_m' " + row.cell("height_agl_m") + " must be > 0 (height above the ground)");
+        frame.pose.headingDeg = row.numberIn("heading_deg", -180, 360, "[-180, 360]");
+        if (!row.cell("fov_deg").empty()) {
+            frame.pose.fovDeg = row.number("fov_deg");
+            if (!(frame.pose.fovDeg > 0 && frame.pose.fovDeg < 180))
+                fail("'fov_deg' " + row.cell("fov_deg") + " is outside 0..180 degrees (exclusive)");
+        } else if (fovDeg) {
             frame.pose.fovDeg = *fovDeg;
-        else
+        } else {
             fail("no 'fov_deg' for this frame and no field of view given (--fov-deg)");
+        }
         flight.frames.push_back(frame);
     }
-    if (column.empty()) throwFileError(csvPath, "empty: no header row");
+    if (columnCount == 0) throwFileError(csvPath, "empty: no header row");
     if (flight.frames.empty()) throwFileError(csvPath, "no frames after the header row");
 
     const fs::path firstCube = flight.cubePath(flight.frames.front());

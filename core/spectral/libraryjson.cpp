@@ -19,6 +19,7 @@
 
 #include "util/atomicfile.h"
 #include "util/error.h"
+#include "util/inputfile.h"
 #include "util/jsontext.h"
 
 // Writing is done by hand rather than with QJsonDocument::toJson: numeric arrays stay on one line (a
@@ -367,12 +368,7 @@ void saveLibraryJson(const SpectralLibrary& library, const std::filesystem::path
 }
 
 SpectralLibrary loadLibraryJson(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throwFileError(path, std::string("cannot be opened: ") + std::strerror(errno));
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    if (in.bad()) throwFileError(path, "cannot be read");
-    return libraryFromJson(buffer.str(), path.string());
+    return libraryFromJson(readUserFile(path), path.string());
 }
 
 }  // namespace spectramap

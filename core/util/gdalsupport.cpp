@@ -29,6 +29,13 @@ void ensureInitialised() {
     static std::once_flag once;
     std::call_once(once, [] {
         GDALAllRegister();
+        // Defence in depth behind the driver lists and the refusal of /vsi paths (inputfile.h): no file GDAL
+        // opens for Spectramap reaches the network, whatever a driver would like to fetch.
+        CPLSetConfigOption("CPL_VSIL_CURL_ALLOWED_EXTENSIONS", ".spectramap-no-network");
+        CPLSetConfigOption("GDAL_HTTP_MAX_RETRY", "0");
+        CPLSetConfigOption("GDAL_HTTP_TIMEOUT", "1");
+        CPLSetConfigOption("GDAL_HTTP_CONNECTTIMEOUT", "1");
+        CPLSetConfigOption("GDAL_DISABLE_READDIR_ON_OPEN", "TRUE");
         // Errors are surfaced through exceptions with CPLGetLastErrorMsg(); no printing to stderr from a
         // library.
         CPLSetErrorHandler(quietHandler);
@@ -63,25 +70,21 @@ void closeWritten(DatasetPtr& ds, const std::filesystem::path& reportedPath) {
     closeWritten(ds.release(), reportedPath);
 }
 
-DatasetPtr openForReading(const std::filesystem::path& path) {
+DatasetPtr openReadOnly(const std::filesystem::path& path, const std::vector<std::string>& drivers) {
     ensureInitialised();
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) throwFileError(path, "no such file");
-    if (std::filesystem::is_directory(path, ec)) throwFileError(path, "is a folder, not a raster file");
+    std::vector<const char*> names;
+    for (const auto& name : drivers) names.push_back(name.c_str());
+    names.push_back(nullptr);
     CPLErrorReset();
-    GDALDataset* ds = static_cast<GDALDataset*>(
-        GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr));
-    if (!ds) {
-        auto header = path;
-        header.replace_extension(".hdr");
-        if (path.extension() != ".hdr" && std::filesystem::exists(header, ec))
-            throwFileError(path, lastError("GDAL cannot open this data file with its ENVI header " +
-                                           header.filename().string() + " (" +
-                                           std::to_string(std::filesystem::file_size(path, ec)) +
-                                           " bytes; too small or not matching the header)"));
-        throwFileError(path, lastError("not a raster format that GDAL recognises"));
-    }
-    return DatasetPtr(ds);
+    return DatasetPtr(static_cast<GDALDataset*>(
+        GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, names.data(), nullptr, nullptr)));
+}
+
+bool identifiedAs(const std::filesystem::path& path, const char* driverName) {
+    ensureInitialised();
+    const char* const only[] = {driverName, nullptr};
+    CPLErrorReset();
+    return GDALIdentifyDriverEx(path.c_str(), GDAL_OF_RASTER, only, nullptr) != nullptr;
 }
 
 DatasetPtr create(const std::string& driverName, const std::filesystem::path& path, int width, int height,

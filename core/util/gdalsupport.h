@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace spectramap::gdal {
 
@@ -22,7 +23,12 @@ using DatasetPtr = std::unique_ptr<GDALDataset, DatasetCloser>;
 void closeWritten(DatasetPtr& ds, const std::filesystem::path& reportedPath);
 void closeWritten(GDALDataset* ds, const std::filesystem::path& reportedPath);
 
-DatasetPtr openForReading(const std::filesystem::path& path);
+// Opens a local file for reading with only the named drivers (no VRT, no network driver unless named);
+// nullptr when none of them opens it (GDAL's reason in lastError). The caller checks the path first
+// (requireRegularFile).
+DatasetPtr openReadOnly(const std::filesystem::path& path, const std::vector<std::string>& drivers);
+// Whether the named driver recognises the file from its first bytes (no dataset is opened).
+bool identifiedAs(const std::filesystem::path& path, const char* driverName);
 // Creates a dataset with a driver; throws Error naming the path.
 DatasetPtr create(const std::string& driverName, const std::filesystem::path& path, int width, int height,
                   int bands, GDALDataType type, const std::vector<std::string>& options = {});

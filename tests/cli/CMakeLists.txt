@@ -168,12 +168,43 @@ bad_input_test(truncated-cube 1 "truncated.img: the data file holds 19 bytes .* 
                ${CLI} info ${BAD}/truncated.hdr)
 bad_input_test(header-smaller-than-data 1 "oversized.img: the data file holds 100 bytes but the header .* = 24 bytes"
                ${CLI} info ${BAD}/oversized.hdr)
-# GDAL's ENVI driver words this one (GDAL 3.6); the CLI prints it after the file name.
 bad_input_test(unknown-data-type 1
-               "datatype.img: The file does not have a value for the data_type that is recognised by the GDAL ENVI driver"
+               "datatype.hdr: header field \"data type\" is \"77\"; allowed: 1, 2, 3, 4, 5, 6, 9, 12, 13, 14, 15"
                ${CLI} info ${BAD}/datatype.hdr)
-bad_input_test(zero-bands 1 "zerobands.img: GDAL cannot open this data file" ${CLI} info ${BAD}/zerobands.hdr)
-bad_input_test(not-a-raster 1 "garbage.img: not a raster format that GDAL recognises" ${CLI} info ${BAD}/garbage.img)
+bad_input_test(zero-bands 1 "zerobands.hdr: header field \"bands\" is \"0\"; allowed: a whole number from 1 to 2147483647"
+               ${CLI} info ${BAD}/zerobands.hdr)
+bad_input_test(not-a-raster 1 "garbage.img: not a raster format Spectramap reads" ${CLI} info ${BAD}/garbage.img)
+# ENVI header values outside the format: refused before GDAL reads the header.
+bad_input_test(header-interleave 1 "interleave.hdr: header field \"interleave\" is \"xyz\"; allowed: bsq, bil or bip"
+               ${CLI} info ${BAD}/interleave.hdr)
+bad_input_test(header-data-type-7 1
+               "datatype7.hdr: header field \"data type\" is \"7\"; allowed: .* [(]the ENVI types; Spectramap reads 1, 2, 3, 4, 5, 12, 13, 14, 15[)]"
+               ${CLI} info ${BAD}/datatype7.img)
+bad_input_test(header-byte-order 1 "byteorder.hdr: header field \"byte order\" is \"3\"; allowed: 0 [(]little-endian[)] or 1"
+               ${CLI} info ${BAD}/byteorder.hdr)
+bad_input_test(header-offset-negative 1 "offset.hdr: header field \"header offset\" is \"-4\"; allowed: a whole number of bytes"
+               ${CLI} info ${BAD}/offset.hdr)
+bad_input_test(header-samples-over-32-bits 1
+               "samples64.hdr: header field \"samples\" is \"4294967297\"; allowed: a whole number from 1 to 2147483647"
+               ${CLI} info ${BAD}/samples64.hdr)
+# Special files: refused by what they are, before anything opens (and blocks on) them.
+bad_input_test(fifo-data-file 1 "fifodata.img: is a FIFO [(]named pipe[)], not a regular file" ${CLI} info ${BAD}/fifodata.hdr)
+bad_input_test(fifo-header 1 "fifoheader.hdr: is a FIFO [(]named pipe[)], not a regular file" ${CLI} info ${BAD}/fifoheader.img)
+bad_input_test(fifo-library 1 "fifo.json: is a FIFO [(]named pipe[)], not a regular file" ${CLI} classify
+               --cube ${BAD}/one.hdr --library ${BAD}/fifo.json --out ${BAD}/x.tif)
+bad_input_test(header-is-a-folder 1 "folderheader.hdr: is a folder, not a regular file" ${CLI} info ${BAD}/folderheader.img)
+set_tests_properties(cli.bad-fifo-data-file cli.bad-fifo-header cli.bad-fifo-library PROPERTIES TIMEOUT 30)
+# Files that would open other files: a VRT, a GDAL virtual file system path.
+bad_input_test(vrt-over-passwd 1 "passwd.vrt: is a GDAL virtual raster [(]VRT[)], which is not accepted" ${CLI} classify
+               --cube ${BAD}/passwd.vrt --library ${BAD}/good.json --out ${BAD}/x.tif)
+bad_input_test(vrt-over-a-cube 1 "wrap.vrt: is a GDAL virtual raster [(]VRT[)], which is not accepted" ${CLI} info
+               ${BAD}/wrap.vrt)
+bad_input_test(vsicurl-path 1 "/vsicurl/http://127.0.0.1:9/x.tif: GDAL virtual file system paths [(]/vsi...[)] are not accepted"
+               ${CLI} info /vsicurl/http://127.0.0.1:9/x.tif)
+set_tests_properties(cli.bad-vsicurl-path PROPERTIES TIMEOUT 10)
+# A file name that is not UTF-8 is used as its bytes (QCoreApplication's decoded arguments would lose them).
+add_test(NAME cli.bad-name-not-utf8 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/name_not_utf8_test.sh ${CLI} ${BAD})
+set_tests_properties(cli.bad-name-not-utf8 PROPERTIES FIXTURES_REQUIRED bad_inputs)
 bad_input_test(one-pixel-cube 0 "grass +1 px +100.0 %" ${CLI} classify --cube ${BAD}/one.hdr
                --library ${BAD}/good.json --out ${BAD}/one_labels.tif)
 bad_input_test(unknown-wavelength-unit 1 "units.img: unknown wavelength unit \"furlongs\"" ${CLI} info ${BAD}/units.hdr)
@@ -220,6 +251,18 @@ bad_input_test(flight-time-without-zone 1 "frame 0: timeUtc \"2024-04-18T16:30:0
                ${CLI} process --flight ${WORK}/demo/bad_no_zone.json --out ${BAD}/x.gpkg)
 bad_input_test(flight-newer 1 "format version 9 was written by a newer Spectramap" ${CLI} process
                --flight ${WORK}/demo/bad_newer.json --out ${BAD}/x.gpkg)
+bad_input_test(flight-band-count 1 "frame 0 .*frame_000.img: the cube has 40 bands, but the flight's camera has 41"
+               ${CLI} process --flight ${WORK}/demo/bad_bands.json --out ${BAD}/x.gpkg)
+# Telemetry tables: each row exactly the header's cells, each column once, whole numbers in range.
+bad_input_test(telemetry-decimal-comma 1 "tele_comma/telemetry.csv: line 2: has 9 cells but the header has 8" ${CLI} live
+               --flight ${WORK}/demo/tele_comma --library ${WORK}/demo/library.json --out ${BAD}/x.gpkg)
+bad_input_test(telemetry-duplicate-column 1
+               "telemetry.csv: line 1: the header names column 'latitude_deg' twice [(]columns 3 and 9[)]" ${CLI} live
+               --flight ${WORK}/demo/tele_duplicate --library ${WORK}/demo/library.json --out ${BAD}/x.gpkg)
+bad_input_test(telemetry-nan-id 1 "telemetry.csv: line 2: 'id' is not a whole number: \"NaN\"" ${CLI} live
+               --flight ${WORK}/demo/tele_nan_id --library ${WORK}/demo/library.json --out ${BAD}/x.gpkg)
+bad_input_test(telemetry-latitude 1 "telemetry.csv: line 2: 'latitude_deg' 95 is outside \\[-90, 90\\]" ${CLI} live
+               --flight ${WORK}/demo/tele_latitude --library ${WORK}/demo/library.json --out ${BAD}/x.gpkg)
 bad_input_test(output-folder-missing 1 "no-such-folder/labels.tif: the output folder does not exist" ${CLI} classify
                --cube ${BAD}/nan.hdr --library ${BAD}/good.json --out ${BAD}/no-such-folder/labels.tif)
 bad_input_test(output-folder-is-a-file 1 "good.json/labels.tif: the output folder .*good.json is not a folder" ${CLI}

@@ -33,6 +33,35 @@ header 2 2 4 4 "$units" "$wl4" > nan.hdr
   for i in 1 2 3 4; do printf '\x00\x00\x80\xff'; done      # -Inf
   printf '\x00\x00\x80\x3e\x00\x00\x00\x3f\x00\x00\x40\x3f\x00\x00\x80\x3f'; } > nan.img
 printf 'not a raster at all\n' > garbage.img
+# Header values the ENVI format does not define, one field each (the data file fits the rest).
+header 2 2 2 1 | sed 's/^interleave = bip$/interleave = xyz/' > interleave.hdr; head -c 8 /dev/zero > interleave.img
+header 2 2 2 7 > datatype7.hdr;            head -c 8 /dev/zero > datatype7.img
+header 2 2 2 1 | sed 's/^byte order = 0$/byte order = 3/' > byteorder.hdr;    head -c 8 /dev/zero > byteorder.img
+header 2 2 2 1 | sed 's/^header offset = 0$/header offset = -4/' > offset.hdr; head -c 8 /dev/zero > offset.img
+header 4294967297 2 2 1 > samples64.hdr;   head -c 4 /dev/zero > samples64.img   # 2^32 + 1, cut to 32 bits: 1
+# Special files: FIFOs as a cube's data file, as its header and as a library; a folder as a header.
+header 2 2 2 1 > fifodata.hdr;             mkfifo fifodata.img
+head -c 8 /dev/zero > fifoheader.img;      mkfifo fifoheader.hdr
+mkfifo fifo.json
+head -c 24 /dev/zero > folderheader.img;   mkdir folderheader.hdr
+# VRTs: one reading /etc/passwd as a raw raster, one wrapping a real cube.
+cat > passwd.vrt <<'VRT'
+<VRTDataset rasterXSize="8" rasterYSize="1">
+  <VRTRasterBand dataType="Byte" band="1" subClass="VRTRawRasterBand">
+    <SourceFilename relativetoVRT="0">/etc/passwd</SourceFilename>
+    <ImageOffset>0</ImageOffset><PixelOffset>1</PixelOffset><LineOffset>8</LineOffset>
+  </VRTRasterBand>
+</VRTDataset>
+VRT
+cat > wrap.vrt <<'VRT'
+<VRTDataset rasterXSize="1" rasterYSize="1">
+  <VRTRasterBand dataType="Float32" band="1">
+    <SimpleSource><SourceFilename relativeToVRT="1">one.img</SourceFilename><SourceBand>1</SourceBand></SimpleSource>
+  </VRTRasterBand>
+</VRTDataset>
+VRT
+# A cube whose file name is not UTF-8 (Latin-1 "café").
+cp one.hdr "caf"$'\xe9'".hdr"; cp one.img "caf"$'\xe9'".img"
 
 # Libraries.
 lib() { printf '{"format": "spectramap-library", "version": %s, "classes": [%s]}\n' "$1" "$2"; }
@@ -68,5 +97,18 @@ variant("time_order", lambda f: f["frames"].reverse())
 variant("no_cube", lambda f: f["frames"][1].__setitem__("cube", "frames/missing.img"))
 variant("no_zone", lambda f: f["frames"][0].__setitem__("timeUtc", "2024-04-18T16:30:00"))
 variant("newer", lambda f: f.__setitem__("version", 9))
+variant("bands", lambda f: f["camera"].__setitem__("bands", f["camera"]["bands"] + 1))
 PY
+
+# Broken telemetry tables (a folder each, beside the demo's cubes): one row with one problem.
+telemetry() {  # FOLDER EXTRA_COLUMNS ROW
+  mkdir -p "$demo/$1"
+  printf 'cube,time_utc,latitude_deg,longitude_deg,altitude_m,height_agl_m,heading_deg,fov_deg%s\n%s\n' "$2" "$3" \
+    > "$demo/$1/telemetry.csv"
+}
+frame0="$demo/frames/frame_000.img,2024-04-18T16:30:00Z"
+telemetry tele_comma "" "$frame0,30,63,-96.48,130,40,0,35"   # a decimal comma: one cell too many
+telemetry tele_duplicate ",latitude_deg" "$frame0,30.63,-96.48,130,40,0,35,31"
+telemetry tele_nan_id ",id" "$frame0,30.63,-96.48,130,40,0,35,NaN"
+telemetry tele_latitude "" "$frame0,95,-96.48,130,40,0,35"
 echo "bad inputs written to $out and $demo/bad_*.json"

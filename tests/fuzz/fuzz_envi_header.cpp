@@ -1,8 +1,10 @@
-// libFuzzer target: ENVI cubes through GDAL and our header fields (wavelength units, lists, data size check).
+// libFuzzer target: ENVI cubes through GDAL and our header fields (the format check of every field we read,
+// wavelength units, lists, data size check).
 // Input: the .hdr text, "\n@@DATA@@\n", then the data file's bytes.
 #include <cstdint>
 
 #include "cube/cubereader.h"
+#include "cube/enviheader.h"
 #include "cube/enviheaderfields.h"
 #include "fuzzsupport.h"
 #include "util/error.h"
@@ -15,6 +17,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const std::string text(header);
         (void)splitEnviList(text);
         (void)parseEnviNumberList(text, "fuzz.hdr", "wavelength");
+    } catch (const Error&) {
+    }
+    try {
+        // The header check on its own, as readCube runs it before GDAL sees the header.
+        const EnviLayout layout = validateEnviCubeHeader(parseEnviHeaderText(std::string(header), "fuzz.hdr"), "fuzz.hdr");
+        (void)layout.dataBytes();
     } catch (const Error&) {
     }
     fuzz::writeScratch("cube.hdr", header);

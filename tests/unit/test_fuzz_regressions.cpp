@@ -46,11 +46,9 @@ TEST(FuzzRegressions, CubeHeaderOffsetMustBeANonNegativeInteger) {
         std::string header = enviHeader(2, 2, 1, 4, "bip");
         header.replace(header.find("header offset = 0"), 17, "header offset = " + offset);
         writeText(dir / "c.hdr", header);
-        // GDAL refuses a negative offset itself; the others reach our check.
+        // Checked in the header before GDAL reads it (GDAL used to refuse only the negative one itself).
         const std::string message = errorOf([&] { readCube(dir / "c.hdr"); });
-        EXPECT_TRUE(contains(message, "c.img: ")) << offset;
-        if (offset != "-8") {
-            EXPECT_TRUE(contains(message, "header offset \"" + offset + "\" is not a non-negative integer"));
-        }
+        EXPECT_TRUE(contains(message, "c.hdr: ")) << offset;
+        EXPECT_TRUE(contains(message, "header field \"header offset\" is \"" + offset + "\"; allowed: a whole number"));
     }
 }

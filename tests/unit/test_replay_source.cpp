@@ -221,6 +221,60 @@ TEST_F(Replay, TelemetryProblemsNameTheFileAndLine) {
     EXPECT_TRUE(contains(errorOf([&] { loadRecording(dir / "c"); }), "no column 'latitude_deg'"));
 }
 
+// Each row is read against the header: no extra cells (a decimal comma), no column twice, whole cells
+// that are numbers in range, ids whole and unique, rows in time order; errors name the line and column.
+TEST_F(Replay, TelemetryRowsAreReadStrictly) {
+    test::TempDir dir;
+    int folder = 0;
+    const auto withRow = [&](const std::string& row) {
+        return writeTelemetry(flight(), dir / std::to_string(folder++), true, row + "\n");
+    };
+    const std::string cube = flight().cubePath(flight().frames[0]).string();
+    const auto row = [&](const std::string& time, const std::string& rest) { return time + "," + cube + "," + rest; };
+    const std::string late = "2024-04-18T17:00:00.000Z";
+    const std::vector<std::pair<std::string, std::string>> cases{
+        {row(late, "30,63,-96.48,130,40,0,35"), "line 7: has 9 cells but the header has 8"},
+        {row(late, "95,-96.48,130,40,0,35"), "line 7: 'latitude_deg' 95 is outside [-90, 90]"},
+        {row(late, "30.6,-181,130,40,0,35"), "line 7: 'longitude_deg' -181 is outside [-180, 180]"},
+        {row(late, "30.6,-96.4,130,40,400,35"), "line 7: 'heading_deg' 400 is outside [-180, 360]"},
+        {row(late, "30.6,-96.4,130,0,0,35"), "line 7: 'height_agl_m' 0 must be > 0"},
+        {row(late, "30.6,-96.4,130,40,0,180"), "line 7: 'fov_deg' 180 is outside 0..180"},
+        {row(late, "30.6,-96.4,130 m,40,0,35"), "line 7: 'altitude_m' is not a number: \"130 m\""},
+        {row(late, "30.6,-96.4,nan,40,0,35"), "line 7: 'altitude_m' is not a number: \"nan\""},
+        {row("2024-04-18T16:00:00.000Z", "30.6,-96.4,130,40,0,35"), "line 7: 'time_utc' 2024-04-18T16:00:00.000Z is before line 6's"}};
+    for (const auto& [badRow, expected] : cases) {
+        const std::string message = errorOf([&] { loadTelemetryCsv(withRow(badRow)); });
+        EXPECT_TRUE(contains(message, kTelemetryFileName));
+        EXPECT_TRUE(contains(message, expected));
+    }
+    const auto table = [&](const std::string& header, const std::string& rows) {
+        const fs::path folderPath = dir / std::to_string(folder++);
+        fs::create_directories(folderPath);
+        std::ofstream(folderPath / kTelemetryFileName) << header << "\n" << rows;
+        return folderPath / kTelemetryFileName;
+    };
+    const std::string columns = "cube,time_utc,latitude_deg,longitude_deg,altitude_m,height_agl_m,heading_deg,fov_deg";
+    const std::string good = cube + ",2024-04-18T16:30:00Z,30.6,-96.4,130,40,0,35";
+    EXPECT_TRUE(contains(errorOf([&] { loadTelemetryCsv(table(columns + ",Latitude_deg", good + ",31\n")); }),
+                         "line 1: the header names column 'latitude_deg' twice (columns 3 and 9)"));
+    EXPECT_TRUE(contains(errorOf([&] { loadTelemetryCsv(table(columns + ",id", good + ",NaN\n")); }),
+                         "line 2: 'id' is not a whole number: \"NaN\""));
+    EXPECT_TRUE(contains(errorOf([&] { loadTelemetryCsv(table(columns + ",id", good + ",7\n" + good + ",7\n")); }),
+                         "line 3: 'id' 7 is already used on line 2"));
+    EXPECT_EQ(loadTelemetryCsv(table(columns + ",id", good + ",7\n")).frames[0].id, 7);
+}
+
+TEST_F(Replay, AFrameWithAnotherBandCountThanTheCameraFailsThatFrame) {
+    Flight other = flight();
+    other.camera.bands = 13;  // the demo's cubes have 12
+    ReplaySource source(other, {ReplayTiming::AsFastAsPossible, 0, false});
+    source.start();
+    Frame frame;
+    const std::string message = errorOf([&] { source.next(0, frame); });
+    EXPECT_TRUE(contains(message, flight().cubePath(flight().frames[0]).string()));
+    EXPECT_TRUE(contains(message, "the cube has 12 bands, but the flight's camera has 13"));
+}
+
 TEST_F(Replay, ASingleCubeNeedsItsPose) {
     const fs::path cube = flight().cubePath(flight().frames[0]);
     ASSERT_EQ(detectRecording(cube), RecordingKind::SingleCube);

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "util/error.h"
+#include "util/inputfile.h"
 
 namespace fs = std::filesystem;
 
@@ -85,6 +86,7 @@ char detectCsvSeparator(const std::string& headerLine) {
 }
 
 std::vector<ImportedSpectrum> readCsvLibrary(const fs::path& path, const ImportOptions& options) {
+    requireRegularFile(path);
     std::ifstream in(path, std::ios::binary);
     if (!in) throwFileError(path, std::string("cannot be opened: ") + std::strerror(errno));
 

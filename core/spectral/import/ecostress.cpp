@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "util/error.h"
+#include "util/inputfile.h"
 
 namespace fs = std::filesystem;
 
@@ -35,6 +36,7 @@ bool looksLikeEcostressHeader(const std::string& firstLines) {
 }
 
 ImportedSpectrum readEcostressSpectrum(const fs::path& path, const ImportOptions& options) {
+    requireRegularFile(path);
     std::ifstream in(path, std::ios::binary);
     if (!in) throwFileError(path, std::string("cannot be opened: ") + std::strerror(errno));
 

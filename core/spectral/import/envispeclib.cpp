@@ -10,51 +10,15 @@
 #include <map>
 #include <sstream>
 
+#include "cube/enviheader.h"
 #include "util/error.h"
+#include "util/inputfile.h"
 
 namespace fs = std::filesystem;
 
 namespace spectramap {
 
 namespace {
-
-// "key = value" pairs of an ENVI header, keys lower-case with single spaces; brace lists kept with their
-// braces.
-std::map<std::string, std::string> parseEnviHeader(const fs::path& headerPath) {
-    std::ifstream in(headerPath, std::ios::binary);
-    if (!in) throwFileError(headerPath, std::string("cannot be opened: ") + std::strerror(errno));
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    const std::string text = buffer.str();
-
-    std::map<std::string, std::string> fields;
-    std::istringstream lines(text);
-    std::string line;
-    bool sawMagic = false;
-    while (std::getline(lines, line)) {
-        line = trimmed(line);
-        if (line.empty() || line[0] == ';') continue;
-        if (!sawMagic) {
-            if (line.rfind("ENVI", 0) != 0)
-                throwFileError(headerPath, "not an ENVI header (no \"ENVI\" first line)");
-            sawMagic = true;
-            continue;
-        }
-        const auto equals = line.find('=');
-        if (equals == std::string::npos) continue;  // ENVI itself ignores such lines
-        const std::string key = lowerCase(collapseSpaces(line.substr(0, equals)));
-        std::string value = trimmed(line.substr(equals + 1));
-        if (!value.empty() && value[0] == '{') {
-            // Brace lists run over several lines until the closing brace.
-            while (value.find('}') == std::string::npos && std::getline(lines, line)) value += "\n" + line;
-            if (value.find('}') == std::string::npos)
-                throwFileError(headerPath, "the list \"" + key + "\" has no closing brace");
-        }
-        fields[key] = value;
-    }
-    if (!sawMagic) throwFileError(headerPath, "empty header");
-    return fields;
-}
 
 std::vector<std::string> listItems(const std::string& value) {
     std::string body = value;
@@ -148,8 +112,11 @@ std::size_t bytesPerSample(int dataType) {
 }  // namespace
 
 EnviLibraryFiles findEnviLibraryFiles(const fs::path& path) {
-    std::error_code ec;
-    const auto isFile = [&](const fs::path& p) { return fs::is_regular_file(p, ec); };
+    // Side files that are there but no regular file (a FIFO, a folder) are Errors, not "not found".
+    const auto isFile = [](const fs::path& p) {
+        std::error_code ec;
+        return !fs::is_directory(p, ec) && regularFileIfPresent(p);
+    };
     EnviLibraryFiles files;
     if (lowerCase(path.extension().string()) == ".hdr") {
         if (!isFile(path)) throwFileError(path, "does not exist");
@@ -181,7 +148,7 @@ EnviLibraryFiles findEnviLibraryFiles(const fs::path& path) {
 std::vector<ImportedSpectrum> readEnviSpectralLibrary(const fs::path& path, const ImportOptions& options) {
     const EnviLibraryFiles files = findEnviLibraryFiles(path);
     const fs::path& header = files.header;
-    const auto fields = parseEnviHeader(header);
+    const EnviHeaderFields fields = readEnviHeader(header);
     const auto field = [&](const std::string& key) -> std::string {
         const auto it = fields.find(key);
         return it == fields.end() ? std::string() : it->second;
@@ -254,6 +221,7 @@ std::vector<ImportedSpectrum> readEnviSpectralLibrary(const fs::path& path, cons
     }
 
     // Samples.
+    requireRegularFile(data);
     std::ifstream in(data, std::ios::binary);
     if (!in) throwFileError(data, std::string("cannot be opened: ") + std::strerror(errno));
     const std::size_t count = static_cast<std::size_t>(channels) * static_cast<std::size_t>(spectraCount);

@@ -8,6 +8,7 @@
 #include "spectral/import/usgsrecord.h"
 #include "spectral/libraryjson.h"
 #include "util/error.h"
+#include "util/inputfile.h"
 
 namespace fs = std::filesystem;
 
@@ -41,8 +42,8 @@ std::string uniqueName(const SpectralLibrary& library, const std::string& name) 
 
 LibraryFileFormat detectLibraryFormat(const fs::path& path) {
     std::error_code ec;
-    if (!fs::exists(path, ec)) throwFileError(path, "does not exist");
-    if (fs::is_directory(path, ec)) throwFileError(path, "is a folder, not a spectral library file");
+    // Checked before anything opens it: a FIFO would block the first read for ever.
+    if (!regularFileIfPresent(path)) throwFileError(path, "does not exist");
     const std::string ext = lowerCase(path.extension().string());
     if (ext == ".json") return LibraryFileFormat::SpectramapJson;
     if (ext == ".sli" || ext == ".hdr") return LibraryFileFormat::EnviSpectralLibrary;

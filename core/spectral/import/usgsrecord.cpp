@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "util/error.h"
+#include "util/inputfile.h"
 
 namespace fs = std::filesystem;
 
@@ -26,6 +27,7 @@ struct UsgsColumn {
 };
 
 UsgsColumn readColumn(const fs::path& path) {
+    requireRegularFile(path);
     std::ifstream in(path, std::ios::binary);
     if (!in) throwFileError(path, std::string("cannot be opened: ") + std::strerror(errno));
     UsgsColumn column;

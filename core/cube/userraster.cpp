@@ -1,0 +1,85 @@
+#include "cube/userraster.h"
+
+#include <algorithm>
+#include <fstream>
+
+#include "util/error.h"
+#include "util/inputfile.h"
+
+namespace fs = std::filesystem;
+
+namespace spectramap {
+
+namespace {
+
+// The header GDAL's ENVI driver would use, in its order (x.img.hdr before x.hdr); a candidate that exists
+// but is no regular file is an Error here, before anything opens (and blocks on) it.
+std::optional<fs::path> enviHeaderBeside(const fs::path& data) {
+    std::vector<fs::path> candidates{data.string() + ".hdr", data.string() + ".HDR"};
+    if (data.has_extension())
+        for (const char* ext : {".hdr", ".HDR"}) candidates.push_back(fs::path(data).replace_extension(ext));
+    for (const fs::path& candidate : candidates)
+        if (candidate != data && regularFileIfPresent(candidate)) return candidate;
+    return std::nullopt;
+}
+
+// ENVI itself writes headers beside GeoTIFFs ("file type = TIFF"); GDAL reads those files as GeoTIFF.
+bool startsLikeTiff(const fs::path& path) {
+    char magic[4] = {};
+    std::ifstream(path, std::ios::binary).read(magic, sizeof magic);
+    const std::string bytes(magic, sizeof magic);
+    return bytes == std::string("II*\0", 4) || bytes == std::string("MM\0*", 4) ||
+           bytes == std::string("II+\0", 4) || bytes == std::string("MM\0+", 4);
+}
+
+}  // namespace
+
+// Anything but a folder counts as the data file, so that a FIFO there is refused by name when it is opened,
+// not skipped.
+fs::path userRasterDataFile(const fs::path& path) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+    if (ext != ".hdr") return path;
+    requireRegularFile(path);
+    constexpr const char* kDataExtensions[] = {".img", ".dat", ".raw", ".bsq", ".bil", ".bip", ".sli", ""};
+    std::string tried;
+    for (const char* candidate : kDataExtensions) {
+        auto data = path;
+        data.replace_extension(candidate);
+        std::error_code ec;
+        if (fs::exists(data, ec) && !fs::is_directory(data, ec)) return data;
+        tried += (tried.empty() ? "" : ", ") + data.filename().string();
+    }
+    throwFileError(path, "no data file beside this ENVI header (looked for " + tried + ")");
+}
+
+UserRaster openUserRaster(const fs::path& dataPath) {
+    requireRegularFile(dataPath);
+    // GDAL's side files: the metadata sidecar is opened too when it is there.
+    (void)regularFileIfPresent(dataPath.string() + ".aux.xml");
+    UserRaster raster;
+    std::vector<std::string> drivers{"GTiff"};
+    if (const auto header = enviHeaderBeside(dataPath)) {
+        const std::string text = readUserFile(*header);
+        if (looksLikeEnviHeader(text) && !startsLikeTiff(dataPath)) {
+            raster.envi = validateEnviCubeHeader(parseEnviHeaderText(text, *header), *header);
+            checkEnviDataFileSize(*raster.envi, *header, dataPath);
+            raster.header = *header;
+            drivers = {"ENVI"};
+        }
+    }
+    raster.dataset = gdal::openReadOnly(dataPath, drivers);
+    if (raster.dataset) return raster;
+    if (raster.envi)
+        throwFileError(dataPath, gdal::lastError("GDAL's ENVI driver cannot open it with its header " +
+                                                 raster.header.filename().string()));
+    if (startsLikeTiff(dataPath)) throwFileError(dataPath, gdal::lastError("GDAL cannot read this GeoTIFF"));
+    if (gdal::identifiedAs(dataPath, "VRT"))
+        throwFileError(dataPath,
+                       "is a GDAL virtual raster (VRT), which is not accepted: a VRT can make Spectramap read "
+                       "any other file or fetch one over the network; give the cube itself (" +
+                           std::string(kUserRasterFormats) + ")");
+    throwFileError(dataPath, std::string("not a raster format Spectramap reads (") + kUserRasterFormats + ")");
+}
+
+}  // namespace spectramap
