@@ -121,7 +121,8 @@ int runLive(const QStringList& arguments) {
     if (parser.isSet("camera")) {
         request.target = SourceRequest::Target::Camera;
     } else {
-        request.path = pathArgument(parser.isSet("flight") ? parser.value("flight") : parser.value("session"));
+        request.path =
+            pathArgument(parser.isSet("flight") ? parser.value("flight") : parser.value("session"));
         request.target = parser.isSet("simulate") ? SourceRequest::Target::SimulatedCamera
                                                   : SourceRequest::Target::Recording;
     }

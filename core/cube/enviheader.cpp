@@ -1,8 +1,11 @@
 #include "cube/enviheader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <climits>
+#include <cstdint>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -17,9 +20,9 @@ namespace spectramap {
 namespace {
 
 // Fields whose value Spectramap uses: given twice, which one counts would be a guess.
-const std::set<std::string> kFieldsRead{"samples",    "lines",       "bands",          "data type",
-                                        "interleave", "byte order",  "header offset",  "wavelength",
-                                        "fwhm",       "band names",  "wavelength units", "data ignore value"};
+const std::set<std::string> kFieldsRead{
+    "samples",       "lines",      "bands", "data type",  "interleave",       "byte order",
+    "header offset", "wavelength", "fwhm",  "band names", "wavelength units", "data ignore value"};
 
 std::string joined(const int* begin, const int* end) {
     std::string text;
@@ -31,7 +34,8 @@ std::string joined(const int* begin, const int* end) {
 std::optional<unsigned long long> wholeNumber(const std::string& text) {
     unsigned long long value = 0;
     const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size()) return std::nullopt;
+    if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size())
+        return std::nullopt;
     return value;
 }
 
@@ -44,8 +48,8 @@ class FieldChecker {
         return it == fields_.end() ? nullptr : &it->second;
     }
     [[noreturn]] void outside(const char* key, const std::string& value, const std::string& allowed) const {
-        throwFileError(header_, std::string("header field \"") + key + "\" is \"" + value + "\"; allowed: " +
-                                    allowed);
+        throwFileError(header_,
+                       std::string("header field \"") + key + "\" is \"" + value + "\"; allowed: " + allowed);
     }
     // A required count: 1..INT_MAX (GDAL keeps sizes in int; a larger value would be cut to 32 bits).
     int count(const char* key) const {
@@ -198,7 +202,8 @@ EnviLayout validateEnviCubeHeader(const EnviHeaderFields& fields, const fs::path
             check.outside("interleave", *interleave, "bsq, bil or bip");
     }
     if (const std::string* order = check.find("byte order")) {
-        if (*order != "0" && *order != "1") check.outside("byte order", *order, "0 (little-endian) or 1 (big-endian)");
+        if (*order != "0" && *order != "1")
+            check.outside("byte order", *order, "0 (little-endian) or 1 (big-endian)");
         layout.byteOrder = *order == "1" ? 1 : 0;
     }
     if (const std::string* offset = check.find("header offset")) {
@@ -222,9 +227,9 @@ void checkEnviDataFileSize(const EnviLayout& layout, const fs::path& headerPath,
                                    : " after a header offset of " + std::to_string(layout.headerOffsetBytes);
     throwFileError(dataPath, "the data file holds " + std::to_string(actual) + " bytes but the header (" +
                                  headerPath.filename().string() + ") describes " +
-                                 std::to_string(layout.samples) + " samples x " + std::to_string(layout.lines) +
-                                 " lines x " + std::to_string(layout.bands) + " bands of " +
-                                 enviDataTypeName(layout.dataType) + offset + " = " +
+                                 std::to_string(layout.samples) + " samples x " +
+                                 std::to_string(layout.lines) + " lines x " + std::to_string(layout.bands) +
+                                 " bands of " + enviDataTypeName(layout.dataType) + offset + " = " +
                                  (expected == UINTMAX_MAX ? std::string("more than any disk holds")
                                                           : std::to_string(expected) + " bytes") +
                                  (actual < expected ? " (truncated?)" : ""));

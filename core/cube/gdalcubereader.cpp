@@ -212,7 +212,7 @@ namespace {
 // conversion): then one sequential read replaces GDAL's per-band block cache, which for a 164-band frame is
 // both slow and as large as the cube again.
 std::optional<std::uintmax_t> directlyReadableEnvi(const UserRaster& raster, const CubeInfo& info,
-                                                  bool converted) {
+                                                   bool converted) {
     if (!raster.envi || info.metadata.sourceInterleave != "BIP" || converted) return std::nullopt;
     const bool littleEndianFile = raster.envi->byteOrder == 0;
     if (littleEndianFile != (CPL_IS_LSB == 1)) return std::nullopt;

@@ -75,11 +75,13 @@ UserRaster openUserRaster(const fs::path& dataPath) {
                                                  raster.header.filename().string()));
     if (startsLikeTiff(dataPath)) throwFileError(dataPath, gdal::lastError("GDAL cannot read this GeoTIFF"));
     if (gdal::identifiedAs(dataPath, "VRT"))
-        throwFileError(dataPath,
-                       "is a GDAL virtual raster (VRT), which is not accepted: a VRT can make Spectramap read "
-                       "any other file or fetch one over the network; give the cube itself (" +
-                           std::string(kUserRasterFormats) + ")");
-    throwFileError(dataPath, std::string("not a raster format Spectramap reads (") + kUserRasterFormats + ")");
+        throwFileError(
+            dataPath,
+            "is a GDAL virtual raster (VRT), which is not accepted: a VRT can make Spectramap read "
+            "any other file or fetch one over the network; give the cube itself (" +
+                std::string(kUserRasterFormats) + ")");
+    throwFileError(dataPath,
+                   std::string("not a raster format Spectramap reads (") + kUserRasterFormats + ")");
 }
 
 }  // namespace spectramap

@@ -13,7 +13,7 @@ namespace spectramap {
 
 struct UserRaster {
     gdal::DatasetPtr dataset;
-    std::filesystem::path header;  // the ENVI header, empty for a GeoTIFF
+    std::filesystem::path header;    // the ENVI header, empty for a GeoTIFF
     std::optional<EnviLayout> envi;  // the checked header fields of an ENVI file
 };
 

@@ -9,8 +9,8 @@
 #include <map>
 
 #include "util/error.h"
-#include "util/inputfile.h"
 #include "util/gdalsupport.h"
+#include "util/inputfile.h"
 
 namespace spectramap {
 

@@ -156,7 +156,8 @@ void validateFlight(const Flight& flight, const fs::path& sourcePath, bool check
     if (camera.fovXDeg) checkFov(*camera.fovXDeg, "fovXDeg", sourcePath, "camera");
     if (camera.fovYDeg) checkFov(*camera.fovYDeg, "fovYDeg", sourcePath, "camera");
 
-    if (isGdalVirtualPath(flight.truth)) throwFileError(sourcePath, std::string("\"truth\" ") + kOnlyPathsAccepted);
+    if (isGdalVirtualPath(flight.truth))
+        throwFileError(sourcePath, std::string("\"truth\" ") + kOnlyPathsAccepted);
     if (isGdalVirtualPath(flight.library))
         throwFileError(sourcePath, std::string("\"library\" ") + kOnlyPathsAccepted);
 
@@ -307,7 +308,8 @@ Flight loadFlight(const fs::path& path) {
     fs::path file = path;
     if (!isGdalVirtualPath(path) && fs::is_directory(path, ec)) {
         file = path / kFlightFileName;
-        if (!regularFileIfPresent(file)) throwFileError(path, std::string("the folder has no ") + kFlightFileName);
+        if (!regularFileIfPresent(file))
+            throwFileError(path, std::string("the folder has no ") + kFlightFileName);
     } else if (!regularFileIfPresent(path)) {
         throwFileError(path, "the flight file does not exist");
     }

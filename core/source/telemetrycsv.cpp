@@ -129,15 +129,17 @@ Flight loadTelemetryCsv(const fs::path& csvPath, std::optional<double> fovDeg) {
         frame.id = static_cast<int>(flight.frames.size());
         if (!row.cell("id").empty()) frame.id = row.wholeNumber("id");
         if (const auto [it, fresh] = lineOfId.emplace(frame.id, lineNo); !fresh)
-            fail("'id' " + std::to_string(frame.id) + " is already used on line " + std::to_string(it->second));
+            fail("'id' " + std::to_string(frame.id) + " is already used on line " +
+                 std::to_string(it->second));
         frame.cube = row.cell("cube");
         if (frame.cube.empty()) fail("'cube' is empty");
         const auto time = parseUtcTime(row.cell("time_utc"));
         if (!time) fail("'time_utc' is not ISO-8601 with a zone: \"" + row.cell("time_utc") + "\"");
         frame.timeUtcMs = *time;
         if (!flight.frames.empty() && frame.timeUtcMs < flight.frames.back().timeUtcMs)
-            fail("'time_utc' " + row.cell("time_utc") + " is before line " + std::to_string(previousTimeLine) +
-                 "'s (" + formatUtcTime(flight.frames.back().timeUtcMs) + "): rows must be in time order");
+            fail("'time_utc' " + row.cell("time_utc") + " is before line " +
+                 std::to_string(previousTimeLine) + "'s (" + formatUtcTime(flight.frames.back().timeUtcMs) +
+                 "): rows must be in time order");
         previousTimeLine = lineNo;
         frame.pose.latitudeDeg = row.numberIn("latitude_deg", -90, 90, "[-90, 90]");
         frame.pose.longitudeDeg = row.numberIn("longitude_deg", -180, 180, "[-180, 180]");

@@ -169,23 +169,23 @@ bad_input_test(truncated-cube 1 "truncated.img: the data file holds 19 bytes .* 
 bad_input_test(header-smaller-than-data 1 "oversized.img: the data file holds 100 bytes but the header .* = 24 bytes"
                ${CLI} info ${BAD}/oversized.hdr)
 bad_input_test(unknown-data-type 1
-               "datatype.hdr: header field \"data type\" is \"77\"; allowed: 1, 2, 3, 4, 5, 6, 9, 12, 13, 14, 15"
+               "datatype.hdr: header field \"data type\" is \"77\". allowed: 1, 2, 3, 4, 5, 6, 9, 12, 13, 14, 15"
                ${CLI} info ${BAD}/datatype.hdr)
-bad_input_test(zero-bands 1 "zerobands.hdr: header field \"bands\" is \"0\"; allowed: a whole number from 1 to 2147483647"
+bad_input_test(zero-bands 1 "zerobands.hdr: header field \"bands\" is \"0\". allowed: a whole number from 1 to 2147483647"
                ${CLI} info ${BAD}/zerobands.hdr)
 bad_input_test(not-a-raster 1 "garbage.img: not a raster format Spectramap reads" ${CLI} info ${BAD}/garbage.img)
 # ENVI header values outside the format: refused before GDAL reads the header.
-bad_input_test(header-interleave 1 "interleave.hdr: header field \"interleave\" is \"xyz\"; allowed: bsq, bil or bip"
+bad_input_test(header-interleave 1 "interleave.hdr: header field \"interleave\" is \"xyz\". allowed: bsq, bil or bip"
                ${CLI} info ${BAD}/interleave.hdr)
 bad_input_test(header-data-type-7 1
-               "datatype7.hdr: header field \"data type\" is \"7\"; allowed: .* [(]the ENVI types; Spectramap reads 1, 2, 3, 4, 5, 12, 13, 14, 15[)]"
+               "datatype7.hdr: header field \"data type\" is \"7\". allowed: .* [(]the ENVI types. Spectramap reads 1, 2, 3, 4, 5, 12, 13, 14, 15[)]"
                ${CLI} info ${BAD}/datatype7.img)
-bad_input_test(header-byte-order 1 "byteorder.hdr: header field \"byte order\" is \"3\"; allowed: 0 [(]little-endian[)] or 1"
+bad_input_test(header-byte-order 1 "byteorder.hdr: header field \"byte order\" is \"3\". allowed: 0 [(]little-endian[)] or 1"
                ${CLI} info ${BAD}/byteorder.hdr)
-bad_input_test(header-offset-negative 1 "offset.hdr: header field \"header offset\" is \"-4\"; allowed: a whole number of bytes"
+bad_input_test(header-offset-negative 1 "offset.hdr: header field \"header offset\" is \"-4\". allowed: a whole number of bytes"
                ${CLI} info ${BAD}/offset.hdr)
 bad_input_test(header-samples-over-32-bits 1
-               "samples64.hdr: header field \"samples\" is \"4294967297\"; allowed: a whole number from 1 to 2147483647"
+               "samples64.hdr: header field \"samples\" is \"4294967297\". allowed: a whole number from 1 to 2147483647"
                ${CLI} info ${BAD}/samples64.hdr)
 # Special files: refused by what they are, before anything opens (and blocks on) them.
 bad_input_test(fifo-data-file 1 "fifodata.img: is a FIFO [(]named pipe[)], not a regular file" ${CLI} info ${BAD}/fifodata.hdr)

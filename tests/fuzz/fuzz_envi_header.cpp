@@ -21,7 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     try {
         // The header check on its own, as readCube runs it before GDAL sees the header.
-        const EnviLayout layout = validateEnviCubeHeader(parseEnviHeaderText(std::string(header), "fuzz.hdr"), "fuzz.hdr");
+        const EnviLayout layout =
+            validateEnviCubeHeader(parseEnviHeaderText(std::string(header), "fuzz.hdr"), "fuzz.hdr");
         (void)layout.dataBytes();
     } catch (const Error&) {
     }

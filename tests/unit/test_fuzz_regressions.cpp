@@ -49,6 +49,7 @@ TEST(FuzzRegressions, CubeHeaderOffsetMustBeANonNegativeInteger) {
         // Checked in the header before GDAL reads it (GDAL used to refuse only the negative one itself).
         const std::string message = errorOf([&] { readCube(dir / "c.hdr"); });
         EXPECT_TRUE(contains(message, "c.hdr: ")) << offset;
-        EXPECT_TRUE(contains(message, "header field \"header offset\" is \"" + offset + "\"; allowed: a whole number"));
+        EXPECT_TRUE(contains(
+            message, "header field \"header offset\" is \"" + offset + "\"; allowed: a whole number"));
     }
 }

@@ -230,7 +230,9 @@ TEST_F(Replay, TelemetryRowsAreReadStrictly) {
         return writeTelemetry(flight(), dir / std::to_string(folder++), true, row + "\n");
     };
     const std::string cube = flight().cubePath(flight().frames[0]).string();
-    const auto row = [&](const std::string& time, const std::string& rest) { return time + "," + cube + "," + rest; };
+    const auto row = [&](const std::string& time, const std::string& rest) {
+        return time + "," + cube + "," + rest;
+    };
     const std::string late = "2024-04-18T17:00:00.000Z";
     const std::vector<std::pair<std::string, std::string>> cases{
         {row(late, "30,63,-96.48,130,40,0,35"), "line 7: has 9 cells but the header has 8"},
@@ -241,7 +243,8 @@ TEST_F(Replay, TelemetryRowsAreReadStrictly) {
         {row(late, "30.6,-96.4,130,40,0,180"), "line 7: 'fov_deg' 180 is outside 0..180"},
         {row(late, "30.6,-96.4,130 m,40,0,35"), "line 7: 'altitude_m' is not a number: \"130 m\""},
         {row(late, "30.6,-96.4,nan,40,0,35"), "line 7: 'altitude_m' is not a number: \"nan\""},
-        {row("2024-04-18T16:00:00.000Z", "30.6,-96.4,130,40,0,35"), "line 7: 'time_utc' 2024-04-18T16:00:00.000Z is before line 6's"}};
+        {row("2024-04-18T16:00:00.000Z", "30.6,-96.4,130,40,0,35"),
+         "line 7: 'time_utc' 2024-04-18T16:00:00.000Z is before line 6's"}};
     for (const auto& [badRow, expected] : cases) {
         const std::string message = errorOf([&] { loadTelemetryCsv(withRow(badRow)); });
         EXPECT_TRUE(contains(message, kTelemetryFileName));
@@ -253,14 +256,16 @@ TEST_F(Replay, TelemetryRowsAreReadStrictly) {
         std::ofstream(folderPath / kTelemetryFileName) << header << "\n" << rows;
         return folderPath / kTelemetryFileName;
     };
-    const std::string columns = "cube,time_utc,latitude_deg,longitude_deg,altitude_m,height_agl_m,heading_deg,fov_deg";
+    const std::string columns =
+        "cube,time_utc,latitude_deg,longitude_deg,altitude_m,height_agl_m,heading_deg,fov_deg";
     const std::string good = cube + ",2024-04-18T16:30:00Z,30.6,-96.4,130,40,0,35";
     EXPECT_TRUE(contains(errorOf([&] { loadTelemetryCsv(table(columns + ",Latitude_deg", good + ",31\n")); }),
                          "line 1: the header names column 'latitude_deg' twice (columns 3 and 9)"));
     EXPECT_TRUE(contains(errorOf([&] { loadTelemetryCsv(table(columns + ",id", good + ",NaN\n")); }),
                          "line 2: 'id' is not a whole number: \"NaN\""));
-    EXPECT_TRUE(contains(errorOf([&] { loadTelemetryCsv(table(columns + ",id", good + ",7\n" + good + ",7\n")); }),
-                         "line 3: 'id' 7 is already used on line 2"));
+    EXPECT_TRUE(
+        contains(errorOf([&] { loadTelemetryCsv(table(columns + ",id", good + ",7\n" + good + ",7\n")); }),
+                 "line 3: 'id' 7 is already used on line 2"));
     EXPECT_EQ(loadTelemetryCsv(table(columns + ",id", good + ",7\n")).frames[0].id, 7);
 }
 

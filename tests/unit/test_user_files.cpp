@@ -55,7 +55,8 @@ class FifoUnblocker {
               while (!stop_) {
                   std::this_thread::sleep_for(std::chrono::milliseconds(200));
                   for (const fs::path& fifo : fifos_) {
-                      const int fd = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);  // only succeeds with a reader
+                      const int fd =
+                          ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);  // only succeeds with a reader
                       if (fd >= 0) ::close(fd);
                   }
               }
@@ -87,9 +88,8 @@ TEST(UserFiles, AVrtOverAnyFileIsRefused) {
     TempDir dir;
     const fs::path vrt = dir / "passwd.vrt";
     writeText(vrt, vrtOverRawFile("/etc/passwd"));
-    for (const std::string& message :
-         {errorOf([&] { readCube(vrt); }), errorOf([&] { readCubeInfo(vrt); }),
-          errorOf([&] { readLabelRaster(vrt); })})
+    for (const std::string& message : {errorOf([&] { readCube(vrt); }), errorOf([&] { readCubeInfo(vrt); }),
+                                       errorOf([&] { readLabelRaster(vrt); })})
         expectErrorWith(message, {vrt.string(), "VRT", "not accepted"});
 }
 
@@ -98,11 +98,12 @@ TEST(UserFiles, AVrtWrappingARealCubeIsRefused) {
     writeSmallCube(dir / "real.img");
     ASSERT_EQ(readCube(dir / "real.img").bands(), 2);
     const fs::path vrt = dir / "wrap.vrt";
-    writeText(vrt,
-              "<VRTDataset rasterXSize=\"2\" rasterYSize=\"2\">\n"
-              "  <VRTRasterBand dataType=\"Byte\" band=\"1\"><SimpleSource><SourceFilename relativeToVRT=\"1\">"
-              "real.img</SourceFilename><SourceBand>1</SourceBand></SimpleSource></VRTRasterBand>\n"
-              "</VRTDataset>\n");
+    writeText(
+        vrt,
+        "<VRTDataset rasterXSize=\"2\" rasterYSize=\"2\">\n"
+        "  <VRTRasterBand dataType=\"Byte\" band=\"1\"><SimpleSource><SourceFilename relativeToVRT=\"1\">"
+        "real.img</SourceFilename><SourceBand>1</SourceBand></SimpleSource></VRTRasterBand>\n"
+        "</VRTDataset>\n");
     expectErrorWith(errorOf([&] { readCube(vrt); }), {"wrap.vrt", "VRT", "not accepted"});
 }
 
@@ -118,12 +119,14 @@ TEST(UserFiles, VsiPathsAreRefusedWithoutANetworkAttempt) {
     socklen_t length = sizeof address;
     ASSERT_EQ(::getsockname(listener, reinterpret_cast<sockaddr*>(&address), &length), 0);
     const std::string url = "/vsicurl/http://127.0.0.1:" + std::to_string(ntohs(address.sin_port));
-    const std::vector<std::string> messages{
-        errorOf([&] { readCube(url + "/x.tif"); }),         errorOf([&] { readCubeInfo(url + "/x.img"); }),
-        errorOf([&] { readLabelRaster(url + "/t.tif"); }),  errorOf([&] { importLibrary(url + "/l.json"); }),
-        errorOf([&] { loadLibraryJson(url + "/l.json"); }), errorOf([&] { loadFlight(url + "/flight.json"); }),
-        errorOf([&] { loadTelemetryCsv(url + "/telemetry.csv"); }),
-        errorOf([&] { readCube(url + "/x.mat"); })};
+    const std::vector<std::string> messages{errorOf([&] { readCube(url + "/x.tif"); }),
+                                            errorOf([&] { readCubeInfo(url + "/x.img"); }),
+                                            errorOf([&] { readLabelRaster(url + "/t.tif"); }),
+                                            errorOf([&] { importLibrary(url + "/l.json"); }),
+                                            errorOf([&] { loadLibraryJson(url + "/l.json"); }),
+                                            errorOf([&] { loadFlight(url + "/flight.json"); }),
+                                            errorOf([&] { loadTelemetryCsv(url + "/telemetry.csv"); }),
+                                            errorOf([&] { readCube(url + "/x.mat"); })};
     for (const std::string& message : messages) expectErrorWith(message, {url, "/vsi", "not accepted"});
     EXPECT_LT(::accept(listener, nullptr, nullptr), 0) << "a reader connected to " << url;
     ::close(listener);
@@ -152,8 +155,9 @@ TEST(UserFiles, FifosAndFoldersAreRefusedBeforeAnythingOpensThem) {
     for (const char* name : {"lib.json", "flight.json", "telemetry.csv", "truth.tif", "scene.mat", "lib.sli"})
         makeFifo(dir / name);
     writeText(dir / "lib.hdr", enviHeader(3, 1, 1, 4, "bsq", "wavelength = {1, 2, 3}\n"));
-    const FifoUnblocker unblocker({dir / "data.img", dir / "header.hdr", dir / "lib.json", dir / "flight.json",
-                                   dir / "telemetry.csv", dir / "truth.tif", dir / "scene.mat", dir / "lib.sli"});
+    const FifoUnblocker unblocker({dir / "data.img", dir / "header.hdr", dir / "lib.json",
+                                   dir / "flight.json", dir / "telemetry.csv", dir / "truth.tif",
+                                   dir / "scene.mat", dir / "lib.sli"});
     const std::string fifo = "is a FIFO (named pipe), not a regular file";
     expectErrorWith(errorOf([&] { readCube(dir / "data.hdr"); }), {"data.img", fifo});
     expectErrorWith(errorOf([&] { readCubeInfo(dir / "data.img"); }), {"data.img", fifo});
@@ -222,8 +226,10 @@ INSTANTIATE_TEST_SUITE_P(
                        {"\"data type\" is \"7\"", "1, 2, 3, 4, 5, 6, 9, 12, 13, 14, 15",
                         "Spectramap reads 1, 2, 3, 4, 5, 12, 13, 14, 15"}},
         BadHeaderField{"data type", "data type = 9", 128, {"\"data type\" is \"9\"", "complex"}},
-        BadHeaderField{"byte order", "byte order = 3", 8, {"\"byte order\" is \"3\"", "0 (little-endian) or 1"}},
-        BadHeaderField{"header offset", "header offset = -4", 8, {"\"header offset\" is \"-4\"", "0 or more"}},
+        BadHeaderField{
+            "byte order", "byte order = 3", 8, {"\"byte order\" is \"3\"", "0 (little-endian) or 1"}},
+        BadHeaderField{
+            "header offset", "header offset = -4", 8, {"\"header offset\" is \"-4\"", "0 or more"}},
         BadHeaderField{"header offset", "header offset = ten", 8, {"\"header offset\" is \"ten\""}},
         // 2^32 + 1: cut to 32 bits it is 1, and the 4 bytes of a 1 x 2 x 2 cube would have been read.
         BadHeaderField{"samples",
@@ -267,9 +273,10 @@ TEST(UserFiles, NamesThatAreNotUtf8AreUsedAsTheirBytes) {
     writeSmallCube(folder / "caf\xe9.img");
     EXPECT_EQ(readCube(folder / "caf\xe9.img").bands(), 2);
     EXPECT_EQ(readCubeInfo(folder / "caf\xe9.hdr").width, 2);
-    writeText(folder / "flight.json",
-              "{\"format\": \"spectramap-flight\", \"version\": 1, \"camera\": {\"widthPx\": 2, \"heightPx\": 2,"
-              " \"bands\": 2, \"fovDeg\": 30}, \"frames\": []}");
+    writeText(
+        folder / "flight.json",
+        "{\"format\": \"spectramap-flight\", \"version\": 1, \"camera\": {\"widthPx\": 2, \"heightPx\": 2,"
+        " \"bands\": 2, \"fovDeg\": 30}, \"frames\": []}");
     EXPECT_EQ(loadFlight(folder).camera.bands, 2);
     writeText(folder / "telemetry.csv",
               "cube,time_utc,latitude_deg,longitude_deg,altitude_m,height_agl_m,heading_deg,fov_deg\n"

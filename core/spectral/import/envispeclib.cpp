@@ -90,25 +90,6 @@ double sampleAsDouble(int dataType, const unsigned char* bytes, bool swap) {
     return std::nan("");
 }
 
-std::size_t bytesPerSample(int dataType) {
-    switch (dataType) {
-        case 1:
-            return 1;
-        case 2:
-        case 12:
-            return 2;
-        case 3:
-        case 4:
-        case 13:
-            return 4;
-        case 5:
-        case 14:
-        case 15:
-            return 8;
-    }
-    return 0;
-}
-
 }  // namespace
 
 EnviLibraryFiles findEnviLibraryFiles(const fs::path& path) {
@@ -163,7 +144,10 @@ std::vector<ImportedSpectrum> readEnviSpectralLibrary(const fs::path& path, cons
     if (bands != 1)
         throwFileError(header, "has " + std::to_string(bands) +
                                    " bands: it is an image cube, not a spectral library (open it as a cube)");
-    const std::size_t sampleBytes = bytesPerSample(dataType);
+    // The real-valued ENVI types; complex ones hold no reflectance.
+    const bool readable = std::find(std::begin(kEnviCubeDataTypes), std::end(kEnviCubeDataTypes), dataType) !=
+                          std::end(kEnviCubeDataTypes);
+    const std::size_t sampleBytes = readable ? static_cast<std::size_t>(enviBytesPerSample(dataType)) : 0;
     if (sampleBytes == 0)
         throwFileError(header, "data type " + std::to_string(dataType) + " is not supported");
     if (channels < 1) throwFileError(header, "the library has no channels (samples = 0)");
