@@ -47,14 +47,15 @@ TEST(CubeBadInput, UnknownDataType) {
     TempDir dir;
     writeRaw(dir / "u.img", std::vector<std::uint8_t>(24));
     writeText(dir / "u.hdr", enviHeader(4, 3, 2, 77, "bip"));
-    expectError([&] { readCube(dir / "u.img"); }, {"u.img"});
+    // The header holds the bad field, so the message names it.
+    expectError([&] { readCube(dir / "u.img"); }, {"u.hdr", "\"data type\" is \"77\""});
 }
 
 TEST(CubeBadInput, ComplexDataIsRefused) {
     TempDir dir;
     writeRaw(dir / "c.img", std::vector<float>(2 * 2 * 2));
     writeText(dir / "c.hdr", enviHeader(2, 1, 1, 6, "bsq"));  // ENVI 6 = complex float
-    expectError([&] { readCube(dir / "c.img"); }, {"c.img", "complex"});
+    expectError([&] { readCube(dir / "c.img"); }, {"c.hdr", "\"data type\" is \"6\"", "complex"});
 }
 
 TEST(CubeBadInput, WavelengthCountDoesNotMatchBands) {
@@ -86,7 +87,7 @@ TEST(CubeBadInput, ZeroBands) {
     TempDir dir;
     writeRaw(dir / "z.img", std::vector<std::uint8_t>(4));
     writeText(dir / "z.hdr", enviHeader(2, 2, 0, 1, "bip"));
-    expectError([&] { readCube(dir / "z.img"); }, {"z.img"});
+    expectError([&] { readCube(dir / "z.img"); }, {"z.hdr", "\"bands\" is \"0\""});
 }
 
 TEST(CubeBadInput, OneByOnePixelCubeIsFine) {
