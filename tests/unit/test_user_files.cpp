@@ -72,6 +72,16 @@ class FifoUnblocker {
     std::thread thread_;
 };
 
+// A flight of one 2 x 2 x 2 frame whose "cube" is the given text.
+void writeOneFrameFlight(const fs::path& file, int id, const std::string& cube) {
+    writeText(file, R"({"format": "spectramap-flight", "version": 1,
+                        "camera": {"widthPx": 2, "heightPx": 2, "bands": 2, "fovDeg": 30},
+                        "frames": [{"id": )" +
+                        std::to_string(id) + R"(, "cube": ")" + cube +
+                        R"(", "timeUtc": "2024-04-18T16:30:00Z", "latitudeDeg": 30, "longitudeDeg": -96,
+                                    "altitudeM": 100, "heightAglM": 40, "headingDeg": 0}]})");
+}
+
 std::string vrtOverRawFile(const fs::path& source) {
     return "<VRTDataset rasterXSize=\"8\" rasterYSize=\"1\">\n"
            "  <VRTRasterBand dataType=\"Byte\" band=\"1\" subClass=\"VRTRawRasterBand\">\n"
@@ -134,13 +144,7 @@ TEST(UserFiles, VsiPathsAreRefusedWithoutANetworkAttempt) {
 
 TEST(UserFiles, AFlightRefersToCubesOnlyByPath) {
     TempDir dir;
-    writeSmallCube(dir / "f.img");
-    writeText(dir / "flight.json",
-              R"({"format": "spectramap-flight", "version": 1,
-                  "camera": {"widthPx": 2, "heightPx": 2, "bands": 2, "fovDeg": 30},
-                  "frames": [{"id": 0, "cube": "/vsicurl/http://127.0.0.1:9/x.tif",
-                              "timeUtc": "2024-04-18T16:30:00Z", "latitudeDeg": 30, "longitudeDeg": -96,
-                              "altitudeM": 100, "heightAglM": 40, "headingDeg": 0}]})");
+    writeOneFrameFlight(dir / "flight.json", 0, "/vsicurl/http://127.0.0.1:9/x.tif");
     expectErrorWith(errorOf([&] { loadFlight(dir.path()); }),
                     {"flight.json", "frame 0", "\"cube\" must be a path to a local file", "/vsi"});
 }
@@ -182,11 +186,7 @@ TEST(UserFiles, FifosAndFoldersAreRefusedBeforeAnythingOpensThem) {
 TEST(UserFiles, AFlightFrameThatIsAFifoIsNamed) {
     TempDir dir;
     makeFifo(dir / "f.img");
-    writeText(dir / "flight.json",
-              R"({"format": "spectramap-flight", "version": 1,
-                  "camera": {"widthPx": 2, "heightPx": 2, "bands": 2, "fovDeg": 30},
-                  "frames": [{"id": 4, "cube": "f.img", "timeUtc": "2024-04-18T16:30:00Z", "latitudeDeg": 30,
-                              "longitudeDeg": -96, "altitudeM": 100, "heightAglM": 40, "headingDeg": 0}]})");
+    writeOneFrameFlight(dir / "flight.json", 4, "f.img");
     expectErrorWith(errorOf([&] { loadFlight(dir.path()); }), {"frame 4", "f.img", "is a FIFO"});
 }
 
