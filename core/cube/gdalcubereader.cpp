@@ -155,6 +155,9 @@ void validateSpectralAxis(const CubeMetadata& meta, int bands, const fs::path& p
     if (!meta.wavelengthsNm.empty() && static_cast<int>(meta.wavelengthsNm.size()) != bands)
         throwFileError(path, "the header lists " + std::to_string(meta.wavelengthsNm.size()) +
                                  " wavelengths for " + std::to_string(bands) + " bands");
+    if (!meta.bandNames.empty() && static_cast<int>(meta.bandNames.size()) != bands)
+        throwFileError(path, "the header lists " + std::to_string(meta.bandNames.size()) + " band names for " +
+                                 std::to_string(bands) + " bands");
     if (!meta.fwhmNm.empty() && static_cast<int>(meta.fwhmNm.size()) != bands)
         throwFileError(path, "the header lists " + std::to_string(meta.fwhmNm.size()) + " FWHM values for " +
                                  std::to_string(bands) + " bands");

@@ -211,6 +211,7 @@ bad_input_test(unknown-wavelength-unit 1 "units.img: unknown wavelength unit \"f
 bad_input_test(ambiguous-wavelengths 1 "have no unit and look neither like nm nor like micrometres"
                ${CLI} info ${BAD}/ambiguousunits.hdr)
 bad_input_test(wavelength-count 1 "wlcount.img: the header lists 3 wavelengths for 4 bands" ${CLI} info ${BAD}/wlcount.hdr)
+bad_input_test(band-names-count 1 "bandnames.img: the header lists 3 band names for 4 bands" ${CLI} info ${BAD}/bandnames.hdr)
 bad_input_test(nan-inf-samples 0 "unknown +3 px +75.0 %" ${CLI} classify --cube ${BAD}/nan.hdr
                --library ${BAD}/good.json --out ${BAD}/nan_labels.tif)
 bad_input_test(library-no-overlap 1 "nooverlap.json: class \"swir\": 4 of the cube's bands .* lie outside its spectrum's range"

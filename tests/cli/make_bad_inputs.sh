@@ -23,6 +23,7 @@ header 2 2 4 77 "$units" "$wl4" > datatype.hdr; head -c 16 /dev/zero > datatype.
 header 2 2 0 1 > zerobands.hdr;            : > zerobands.img
 header 2 2 4 1 "wavelength units = furlongs" "$wl4" > units.hdr; head -c 16 /dev/zero > units.img
 header 2 2 4 1 "$units" 'wavelength = {450, 550, 650}' > wlcount.hdr; head -c 16 /dev/zero > wlcount.img
+header 2 2 4 1 'band names = {red, green, blue}' > bandnames.hdr; head -c 16 /dev/zero > bandnames.img
 header 2 2 4 1 "$wl4" 'wavelength units = Unknown' > nounits.hdr; head -c 16 /dev/zero > nounits.img
 sed 's/{450, 550, 650, 750}/{0.45, 12, 450, 2500}/' nounits.hdr > ambiguousunits.hdr; cp nounits.img ambiguousunits.img
 # A 1 x 1 cube of 4 float32 bands and a 2 x 2 one whose samples are NaN and infinite (and one good pixel).

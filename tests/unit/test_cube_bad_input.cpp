@@ -66,6 +66,13 @@ TEST(CubeBadInput, WavelengthCountDoesNotMatchBands) {
     expectError([&] { readCube(dir / "w.img"); }, {"w.img", "2 wavelengths for 3 bands"});
 }
 
+TEST(CubeBadInput, BandNamesCountDoesNotMatchBands) {
+    TempDir dir;
+    writeRaw(dir / "b.img", std::vector<std::uint8_t>(2 * 2 * 3));
+    writeText(dir / "b.hdr", enviHeader(2, 2, 3, 1, "bip", "band names = {red, green}\n"));
+    expectError([&] { readCube(dir / "b.img"); }, {"b.img", "2 band names for 3 bands"});
+}
+
 TEST(CubeBadInput, WavelengthThatIsNotANumber) {
     TempDir dir;
     writeRaw(dir / "n.img", std::vector<std::uint8_t>(2 * 2 * 2));
