@@ -23,6 +23,21 @@ std::optional<fs::path> enviHeaderBeside(const fs::path& data) {
     return std::nullopt;
 }
 
+// GDAL opens side files of its own (x.img.aux.xml, x.tfw, x.ovr, x.rpb, ...; with directory listing off it
+// probes them by name). None may be a FIFO or device, which would block that open; folders it skips.
+void refuseSpecialSideFiles(const fs::path& data) {
+    const std::string stem = data.stem().string();
+    std::error_code ec;
+    for (fs::directory_iterator it(data.parent_path().empty() ? "." : data.parent_path(), ec), end;
+         !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (name.size() <= stem.size() || name.compare(0, stem.size(), stem) != 0) continue;
+        if (name[stem.size()] != '.' && name[stem.size()] != '_') continue;
+        std::error_code typeError;
+        if (!it->is_regular_file(typeError) && !it->is_directory(typeError)) requireRegularFile(it->path());
+    }
+}
+
 // ENVI itself writes headers beside GeoTIFFs ("file type = TIFF"); GDAL reads those files as GeoTIFF.
 bool startsLikeTiff(const fs::path& path) {
     char magic[4] = {};
@@ -55,8 +70,7 @@ fs::path userRasterDataFile(const fs::path& path) {
 
 UserRaster openUserRaster(const fs::path& dataPath) {
     requireRegularFile(dataPath);
-    // GDAL's side files: the metadata sidecar is opened too when it is there.
-    (void)regularFileIfPresent(dataPath.string() + ".aux.xml");
+    refuseSpecialSideFiles(dataPath);
     UserRaster raster;
     std::vector<std::string> drivers{"GTiff"};
     if (const auto header = enviHeaderBeside(dataPath)) {

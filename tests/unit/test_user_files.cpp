@@ -161,7 +161,7 @@ TEST(UserFiles, FifosAndFoldersAreRefusedBeforeAnythingOpensThem) {
     writeText(dir / "lib.hdr", enviHeader(3, 1, 1, 4, "bsq", "wavelength = {1, 2, 3}\n"));
     const FifoUnblocker unblocker({dir / "data.img", dir / "header.hdr", dir / "lib.json",
                                    dir / "flight.json", dir / "telemetry.csv", dir / "truth.tif",
-                                   dir / "scene.mat", dir / "lib.sli"});
+                                   dir / "scene.mat", dir / "lib.sli", dir / "side.img.aux.xml"});
     const std::string fifo = "is a FIFO (named pipe), not a regular file";
     expectErrorWith(errorOf([&] { readCube(dir / "data.hdr"); }), {"data.img", fifo});
     expectErrorWith(errorOf([&] { readCubeInfo(dir / "data.img"); }), {"data.img", fifo});
@@ -175,6 +175,11 @@ TEST(UserFiles, FifosAndFoldersAreRefusedBeforeAnythingOpensThem) {
     expectErrorWith(errorOf([&] { loadTelemetryCsv(dir / "telemetry.csv"); }), {"telemetry.csv", fifo});
     expectErrorWith(errorOf([&] { readLabelRaster(dir / "truth.tif"); }), {"truth.tif", fifo});
     expectErrorWith(errorOf([&] { readCube(dir / "scene.mat"); }), {"scene.mat", fifo});
+
+    // A FIFO among the side files GDAL opens itself.
+    writeSmallCube(dir / "side.img");
+    makeFifo(dir / "side.img.aux.xml");
+    expectErrorWith(errorOf([&] { readCube(dir / "side.img"); }), {"side.img.aux.xml", fifo});
 
     // A folder where the header should be: said so, not "24 bytes".
     writeRaw(dir / "folder.img", std::vector<std::uint8_t>(24));
