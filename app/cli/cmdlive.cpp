@@ -122,7 +122,7 @@ int runLive(const QStringList& arguments) {
         request.target = SourceRequest::Target::Camera;
     } else {
         request.path =
-            (parser.isSet("flight") ? parser.value("flight") : parser.value("session")).toStdString();
+            pathArgument(parser.isSet("flight") ? parser.value("flight") : parser.value("session"));
         request.target = parser.isSet("simulate") ? SourceRequest::Target::SimulatedCamera
                                                   : SourceRequest::Target::Recording;
     }
@@ -209,7 +209,7 @@ int runLive(const QStringList& arguments) {
     const PluginRegistry registry;
     if (!readPipelineThreshold(parser, registry, process)) return kExitUsage;
 
-    std::filesystem::path libraryPath = parser.value("library").toStdString();
+    std::filesystem::path libraryPath = pathOption(parser, "library");
     if (libraryPath.empty()) {
         // A replayed flight may name its library; nothing else does.
         if (request.target == SourceRequest::Target::Recording &&

@@ -84,7 +84,7 @@ int runVectorize(const QStringList& arguments) {
         return kExitUsage;
     }
 
-    const std::string labelsPath = parser.value("labels").toStdString();
+    const std::filesystem::path labelsPath = pathOption(parser, "labels");
     LabelRaster raster = readLabelRaster(labelsPath);
     std::optional<RasterGeoreference> georeference;
     try {
@@ -102,7 +102,7 @@ int runVectorize(const QStringList& arguments) {
                          labelsPath.c_str());
     } else {
         if (!parser.isSet("height-agl") || !parser.isSet("fov-deg")) {
-            printError(labelsPath +
+            printError(labelsPath.string() +
                        ": the raster has no georeferencing (no geotransform), so its pixel footprint needs "
                        "--height-agl and --fov-deg");
             return kExitUsage;
