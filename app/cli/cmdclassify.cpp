@@ -11,7 +11,9 @@
 #include "cube/cubewriter.h"
 #include "cube/labelraster.h"
 #include "plugin/pluginregistry.h"
+#include "runfiles.h"
 #include "spectral/import/libraryimport.h"
+#include "util/atomicfile.h"
 #include "util/error.h"
 #include "util/timing.h"
 
@@ -100,6 +102,13 @@ int runClassify(const QStringList& arguments) {
         return kExitUsage;
     }
 
+    RunFiles files;
+    files.addInput(parser.value("cube").toStdString(), "--cube");
+    files.addInput(parser.value("library").toStdString(), "--library");
+    files.addOutput(parser.value("out").toStdString(), "--out", true);
+    if (parser.isSet("scores")) files.addOutput(parser.value("scores").toStdString(), "--scores", true);
+    files.refuseOverlaps();
+
     Stopwatch total;
     const Cube cube = readCube(parser.value("cube").toStdString());
     const SpectralLibrary library = importLibrary(parser.value("library").toStdString());
@@ -131,9 +140,11 @@ int runClassify(const QStringList& arguments) {
     Stopwatch classifyWatch;
     const ClassificationResult result = classifier->classify(cube, references, settings);
     const double classifyMs = classifyWatch.elapsedMs();
+    StagedOutputs outputs;
     writeLabelRaster(labelRasterFor(result, library, cube), parser.value("out").toStdString());
     if (parser.isSet("scores"))
         writeCube(scoreCube(result, library, cube, thresholdInfo.unit), parser.value("scores").toStdString());
+    outputs.commit();
 
     std::map<int, std::size_t> counts;
     for (auto label : result.labels) ++counts[label];

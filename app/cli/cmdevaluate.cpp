@@ -24,6 +24,7 @@
 #include "evaluate/thresholdsweep.h"
 #include "util/atomicfile.h"
 #include "util/error.h"
+#include "util/outputguard.h"
 
 namespace spectramap::cli {
 
@@ -176,10 +177,7 @@ int runSweep(const Cube& cube, const LabelRaster& truth, const ReferenceEvaluati
                               .toJson(QJsonDocument::Indented)
                               .constData());
     if (!csvPath.isEmpty()) writeFileAtomically(csvPath.toStdString(), thresholdSweepCsv(sweep));
-    if (!plotPath.isEmpty()) {
-        writeSweepPlot(plotRows, plotPath.toStdString());
-        if (!asJson) std::printf("wrote %s\n", plotPath.toStdString().c_str());
-    }
+    if (!plotPath.isEmpty()) writeSweepPlot(plotRows, plotPath.toStdString());
     return kExitOk;
 }
 
@@ -244,6 +242,13 @@ int runEvaluate(const QStringList& arguments) {
     const bool asJson = parser.isSet("json");
     const QString truthPath = parser.value("truth");
     const QString csvPath = parser.value("csv");
+    RunFiles files;
+    for (const char* option : {"labels", "cube", "truth"})
+        if (parser.isSet(option)) files.addInput(parser.value(option).toStdString(), std::string("--") + option);
+    files.addOutput(csvPath.toStdString(), "--csv");
+    files.addOutput(parser.value("plot").toStdString(), "--plot", true);
+    files.refuseOverlaps();
+    StagedOutputs outputs;  // the CSV and the plot: both or neither
 
     if (parser.isSet("labels")) {
         for (const char* name : {"measure", "threshold", "references", "draws", "seed", "sweep", "plot"})
@@ -270,6 +275,7 @@ int runEvaluate(const QStringList& arguments) {
         else
             printReport(m);
         if (!csvPath.isEmpty()) writeFileAtomically(csvPath.toStdString(), confusionReportCsv(m));
+        outputs.commit();
         return kExitOk;
     }
 
@@ -326,8 +332,12 @@ int runEvaluate(const QStringList& arguments) {
         throw Error(truthPath.toStdString() + ": " + std::to_string(truth.width) + " x " +
                     std::to_string(truth.height) + " pixels, but the cube " + cubePath.toStdString() +
                     " is " + std::to_string(cube.width()) + " x " + std::to_string(cube.height()));
-    if (parser.isSet("sweep"))
-        return runSweep(cube, truth, settings, from, to, step, asJson, csvPath, parser.value("plot"));
+    if (parser.isSet("sweep")) {
+        const int code = runSweep(cube, truth, settings, from, to, step, asJson, csvPath, parser.value("plot"));
+        outputs.commit();
+        if (parser.isSet("plot") && !asJson) std::printf("wrote %s\n", parser.value("plot").toStdString().c_str());
+        return code;
+    }
 
     if (references == "mean") {
         const ConfusionMatrix m = evaluateClassMeans(cube, truth, settings);
@@ -342,6 +352,7 @@ int runEvaluate(const QStringList& arguments) {
             printReport(m);
         }
         if (!csvPath.isEmpty()) writeFileAtomically(csvPath.toStdString(), confusionReportCsv(m));
+        outputs.commit();
         return kExitOk;
     }
 
@@ -378,6 +389,7 @@ int runEvaluate(const QStringList& arguments) {
         printReport(median);
     }
     if (!csvPath.isEmpty()) writeFileAtomically(csvPath.toStdString(), confusionReportCsv(median));
+    outputs.commit();
     return kExitOk;
 }
 

@@ -16,6 +16,7 @@
 #include "spectral/labelmeans.h"
 #include "spectral/libraryjson.h"
 #include "util/error.h"
+#include "util/outputguard.h"
 
 namespace spectramap::cli {
 
@@ -50,6 +51,11 @@ int pick(const QStringList& arguments) {
         return kExitUsage;
     }
     const std::string cubePath = parser.value("cube").toStdString();
+    // The library is updated in place (that is what pick does); it must not be the cube.
+    RunFiles files;
+    files.addInput(cubePath, "--cube");
+    files.addOutput(parser.value("library").toStdString(), "--library");
+    files.refuseOverlaps();
     const Cube cube = readCube(cubePath);
     if (x < 0 || y < 0 || x >= cube.width() || y >= cube.height())
         throw Error("pixel " + std::to_string(x) + "," + std::to_string(y) + " is outside the " +
@@ -92,6 +98,11 @@ int fromLabels(const QStringList& arguments) {
     for (const char* required : {"cube", "labels", "out"})
         if (!requireOption(parser, required, exitCode)) return exitCode;
     const std::string cubePath = parser.value("cube").toStdString();
+    RunFiles files;
+    files.addInput(cubePath, "--cube");
+    files.addInput(parser.value("labels").toStdString(), "--labels");
+    files.addOutput(parser.value("out").toStdString(), "--out");
+    files.refuseOverlaps();
     const Cube cube = readCube(cubePath);
     const LabelRaster labels = readLabelRaster(parser.value("labels").toStdString());
     const SpectralLibrary library = libraryFromLabels(cube, labels, cubePath);
@@ -118,6 +129,10 @@ int importFiles(const QStringList& arguments) {
         printError("library import needs at least one file");
         return kExitUsage;
     }
+    RunFiles files;
+    for (const QString& file : parser.positionalArguments()) files.addInput(file.toStdString(), "an imported file");
+    files.addOutput(parser.value("out").toStdString(), "--out");
+    files.refuseOverlaps();
     SpectralLibrary merged;
     for (const QString& file : parser.positionalArguments()) {
         ImportOptions options;
@@ -142,6 +157,11 @@ int exportLibrary(const QStringList& arguments) {
     if (!parseOrExplain(parser, arguments, exitCode)) return exitCode;
     for (const char* required : {"library", "out"})
         if (!requireOption(parser, required, exitCode)) return exitCode;
+    RunFiles files;
+    files.addInput(parser.value("library").toStdString(), "--library");
+    if (parser.isSet("cube")) files.addInput(parser.value("cube").toStdString(), "--cube");
+    files.addOutput(parser.value("out").toStdString(), "--out", true);  // the .sli and its .hdr
+    files.refuseOverlaps();
     const SpectralLibrary library = importLibrary(parser.value("library").toStdString());
     EnviLibraryExportOptions options;
     if (parser.isSet("cube")) {

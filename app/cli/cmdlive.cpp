@@ -16,10 +16,13 @@
 #include "export/mapexport.h"
 #include "pipeline/liverunner.h"
 #include "pipelineoptions.h"
+#include "runfiles.h"
 #include "plugin/pluginregistry.h"
 #include "source/recording.h"
 #include "spectral/import/libraryimport.h"
 #include "stagetable.h"
+#include "util/atomicfile.h"
+#include "util/stagingregistry.h"
 
 namespace spectramap::cli {
 
@@ -31,6 +34,32 @@ extern "C" void stopOnSignal(int) {
     // Only an atomic flag is set here, which is async-signal-safe.
     if (LiveRunner* runner = activeRunner.load()) runner->stop();
 }
+
+// While alive, every signal that would end the run (Ctrl-C, kill, hang-up, a write to a closed terminal or
+// pipe) stops it instead, so the map of every processed frame is still written; a second one during the
+// write does not lose it either. Signals ignored from the start (nohup) stay ignored.
+class StopOnRunEndingSignals {
+  public:
+    StopOnRunEndingSignals() {
+        for (std::size_t i = 0; i < std::size(kRunEndingSignals); ++i) {
+            struct sigaction action {};
+            action.sa_handler = stopOnSignal;
+            sigemptyset(&action.sa_mask);
+            sigaction(kRunEndingSignals[i], nullptr, &previous_[i]);
+            if (previous_[i].sa_handler != SIG_IGN) sigaction(kRunEndingSignals[i], &action, nullptr);
+        }
+    }
+    ~StopOnRunEndingSignals() {
+        activeRunner.store(nullptr);
+        for (std::size_t i = 0; i < std::size(kRunEndingSignals); ++i)
+            sigaction(kRunEndingSignals[i], &previous_[i], nullptr);
+    }
+    StopOnRunEndingSignals(const StopOnRunEndingSignals&) = delete;
+    StopOnRunEndingSignals& operator=(const StopOnRunEndingSignals&) = delete;
+
+  private:
+    struct sigaction previous_[std::size(kRunEndingSignals)] {};
+};
 
 bool parsePose(const QString& text, FramePose& pose) {
     const QStringList parts = text.split(',');
@@ -222,6 +251,13 @@ int runLive(const QStringList& arguments) {
             return kExitUsage;
         }
     }
+    RunFiles files;
+    if (!request.path.empty()) addRecordingInputs(files, request.path);
+    files.addInput(libraryPath, "--library");
+    for (const char* option : {"dark", "white", "white-dark", "radiance-ref"})
+        if (parser.isSet(option)) files.addInput(parser.value(option).toStdString(), std::string("--") + option);
+    files.addOutput(parser.value("out").toStdString(), "--out");
+    files.refuseOverlaps();
     const SpectralLibrary library = importLibrary(libraryPath);
 
     QString sourceId = parser.value("source");
@@ -240,12 +276,8 @@ int runLive(const QStringList& arguments) {
             std::fprintf(stderr, "error: %s (skipped)\n", e.outcome.error.c_str());
     });
     activeRunner.store(&runner);
-    auto previousInt = std::signal(SIGINT, stopOnSignal);
-    auto previousTerm = std::signal(SIGTERM, stopOnSignal);
+    const StopOnRunEndingSignals stopOnSignals;  // until the map is written and the report printed
     LiveResult result = runner.run();
-    std::signal(SIGINT, previousInt);
-    std::signal(SIGTERM, previousTerm);
-    activeRunner.store(nullptr);
 
     if (json)  // the text report named them as they happened
         for (const std::string& error : result.errors) std::fprintf(stderr, "error: %s\n", error.c_str());
@@ -255,7 +287,9 @@ int runLive(const QStringList& arguments) {
         return kExitFailure;
     }
     const std::string out = parser.value("out").toStdString();
+    StagedOutputs outputs;
     writeMapGeoPackage(*result.map, out);
+    outputs.commit();
 
     const LiveStats& s = result.stats;
     if (json) {

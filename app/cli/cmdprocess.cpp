@@ -15,9 +15,11 @@
 #include "export/ontologyexport.h"
 #include "pipeline/flightprocessor.h"
 #include "pipelineoptions.h"
+#include "runfiles.h"
 #include "plugin/pluginregistry.h"
 #include "spectral/import/libraryimport.h"
 #include "stagetable.h"
+#include "util/atomicfile.h"
 #include "util/error.h"
 #include "util/timing.h"
 
@@ -69,6 +71,16 @@ int runProcess(const QStringList& arguments) {
         }
         libraryPath = flight.resolve(flight.library);
     }
+    // Refused before any work: an output that is one of the run's inputs would destroy it.
+    RunFiles files;
+    addFlightInputs(files, flight);
+    files.addInput(libraryPath, "--library");
+    files.addOutput(parser.value("out").toStdString(), "--out");
+    if (parser.isSet("shapefile")) files.addShapefileOutput(parser.value("shapefile").toStdString(), "--shapefile");
+    for (const char* option : {"geojson", "kml", "ontology"})
+        if (parser.isSet(option)) files.addOutput(parser.value(option).toStdString(), std::string("--") + option);
+    if (parser.isSet("mosaic")) files.addOutput(parser.value("mosaic").toStdString(), "--mosaic", true);
+    files.refuseOverlaps();
     const SpectralLibrary library = importLibrary(libraryPath);
 
     const bool terminal = isatty(fileno(stderr));
@@ -90,6 +102,7 @@ int runProcess(const QStringList& arguments) {
 
     Stopwatch exportWatch;
     const SemanticMap& map = result.map;
+    StagedOutputs outputs;  // all or nothing: an export that fails leaves every old output as it was
     writeMapGeoPackage(map, parser.value("out").toStdString());
     if (parser.isSet("shapefile")) writeMapShapefile(map, parser.value("shapefile").toStdString());
     if (parser.isSet("geojson")) writeMapGeoJson(map, parser.value("geojson").toStdString());
@@ -103,6 +116,7 @@ int runProcess(const QStringList& arguments) {
         if (!map.footprints().empty())
             writeClassMosaic(map, parser.value("mosaic").toStdString(), mosaicCellM);
     }
+    outputs.commit();
     const double exportMs = exportWatch.elapsedMs();
 
     const int ok = static_cast<int>(result.frames.size()) - result.failedFrames();

@@ -6,6 +6,7 @@
 #include "cube/cubereader.h"
 #include "cube/falsergb.h"
 #include "cube/rgbimagewriter.h"
+#include "util/outputguard.h"
 
 namespace spectramap::cli {
 
@@ -46,6 +47,10 @@ int runRender(const QStringList& arguments) {
         }
         options.bandIndices = std::array<int, 3>{int(bands[0]), int(bands[1]), int(bands[2])};
     }
+    RunFiles files;
+    files.addInput(parser.value("cube").toStdString(), "--cube");
+    files.addOutput(parser.value("out").toStdString(), "--out", true);
+    files.refuseOverlaps();
     const Cube cube = readCube(parser.value("cube").toStdString());
     const RgbImage image = renderFalseRgb(cube, options);
     writeRgbImage(image, parser.value("out").toStdString());

@@ -16,6 +16,8 @@
 #include "segment/polygonstats.h"
 #include "segment/regionextraction.h"
 #include "segment/regionvectorwriter.h"
+#include "util/atomicfile.h"
+#include "util/outputguard.h"
 
 namespace spectramap::cli {
 
@@ -75,6 +77,15 @@ int runVectorize(const QStringList& arguments) {
         printError("--min-area-m2 and --tolerance-px cannot be negative");
         return kExitUsage;
     }
+
+    RunFiles files;
+    files.addInput(parser.value("labels").toStdString(), "--labels");
+    files.addOutput(parser.value("out").toStdString(), "--out");
+    for (const char* option : {"filtered-labels", "edges"})
+        if (parser.isSet(option))
+            files.addOutput(parser.value(option).toStdString(), std::string("--") + option, true);
+    files.refuseOverlaps();
+    StagedOutputs outputs;  // all or nothing
 
     LabelRaster raster = readLabelRaster(parser.value("labels").toStdString());
     const FrameGeometry frame{raster.width, raster.height, heightAglM, fovXDeg, fovYDeg};
@@ -138,6 +149,7 @@ int runVectorize(const QStringList& arguments) {
         writeLabelRaster(raster, parser.value("filtered-labels").toStdString());
         summary["filtered_labels"] = parser.value("filtered-labels");
     }
+    outputs.commit();
 
     if (parser.isSet("json")) {
         std::printf("%s", QJsonDocument(summary).toJson(QJsonDocument::Indented).constData());

@@ -8,6 +8,7 @@
 #include "cliparser.h"
 #include "util/error.h"
 #include "util/memorytuning.h"
+#include "util/stagingregistry.h"
 
 namespace {
 
@@ -22,6 +23,8 @@ void printUsage() {
 
 int main(int argc, char** argv) {
     spectramap::keepFreedMemoryForReuse();
+    // An interrupted run removes its partial files and leaves every old output as it was.
+    spectramap::installStagedOutputCleanupOnSignals();
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName("spectramap-cli");
     QCoreApplication::setApplicationVersion(SPECTRAMAP_VERSION);

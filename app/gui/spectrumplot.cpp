@@ -3,7 +3,6 @@
 #include <QBuffer>
 #include <QMessageBox>
 #include <QPainter>
-#include <QSaveFile>
 #include <QSvgGenerator>
 
 #include <QChart>
@@ -274,12 +273,8 @@ bool SpectrumPlot::exportCsv(const QString& path, QString* error) const {
             const auto row = std::lower_bound(rowX.begin(), rowX.end(), x - kTolerance);
             if (row != rowX.end()) rows[row - rowX.begin()][k] = curves[k].values[i];
         }
-    QSaveFile file(path);  // an existing file is replaced only by a complete one
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Text)) {
-        if (error) *error = tr("Cannot write %1: %2").arg(path, file.errorString());
-        return false;
-    }
-    QTextStream out(&file);
+    QString text;
+    QTextStream out(&text);
     out << (allHaveWavelengths ? "wavelength_nm" : "band");
     for (const Curve& c : curves) out << ',' << csvField(c.name);
     out << '\n';
@@ -289,8 +284,12 @@ bool SpectrumPlot::exportCsv(const QString& path, QString* error) const {
         out << '\n';
     }
     out.flush();
-    if (file.error() != QFileDevice::NoError || !file.commit()) {
-        if (error) *error = tr("Cannot write %1: %2").arg(path, file.errorString());
+    try {  // the one staged writer: an existing file is replaced only by a complete one
+        const QByteArray bytes = text.toUtf8();
+        writeFileAtomically(path.toStdString(),
+                            std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
+    } catch (const Error& e) {
+        if (error) *error = tr("Cannot write %1: %2").arg(path, QString::fromStdString(e.what()));
         return false;
     }
     return true;

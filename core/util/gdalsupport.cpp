@@ -2,9 +2,11 @@
 
 #include <cpl_conv.h>
 #include <cpl_error.h>
+#include <ogrsf_frmts.h>
 
 #include <cerrno>
 #include <cstring>
+#include <map>
 #include <mutex>
 #include <vector>
 
@@ -50,13 +52,110 @@ std::string lastError(const std::string& fallback) {
     return text;
 }
 
+namespace {
+
+// What a written dataset should hold when it is read back.
+struct WrittenShape {
+    std::string file, driver;
+    std::vector<std::pair<std::string, GIntBig>> layers;  // count -1: the driver cannot tell before closing
+    int width = 0, height = 0, bands = 0;
+};
+
+// The file each dataset of create() was made as: writers may set the description (ENVI puts it in the
+// header), so that is no name to read the file back by.
+std::mutex createdMutex;
+std::map<const GDALDataset*, std::string> createdFiles;
+
+void rememberCreated(const GDALDataset* ds, const std::string& file) {
+    std::lock_guard lock(createdMutex);
+    createdFiles[ds] = file;
+}
+
+std::string forgetCreated(const GDALDataset* ds) {
+    std::lock_guard lock(createdMutex);
+    auto it = createdFiles.find(ds);
+    if (it == createdFiles.end()) return ds->GetDescription();
+    std::string file = std::move(it->second);
+    createdFiles.erase(it);
+    return file;
+}
+
+WrittenShape shapeOf(GDALDataset* ds) {
+    WrittenShape shape;
+    shape.file = forgetCreated(ds);
+    shape.driver = ds->GetDriver() ? ds->GetDriver()->GetDescription() : "";
+    for (int i = 0; i < ds->GetLayerCount(); ++i) {
+        OGRLayer* layer = ds->GetLayer(i);
+        // Streaming writers (GeoJSON, KML) cannot count what they wrote; their read-back must parse.
+        const bool countable = layer->TestCapability(OLCFastFeatureCount);
+        shape.layers.emplace_back(layer->GetName(), countable ? layer->GetFeatureCount(FALSE) : -1);
+    }
+    shape.width = ds->GetRasterXSize();
+    shape.height = ds->GetRasterYSize();
+    shape.bands = ds->GetRasterCount();
+    return shape;
+}
+
+// Opens a dataset just written and reads it, as the next program will: GDAL's streaming drivers (GeoJSON,
+// KML) ignore failed writes, so a full disk shows only as a file that does not parse or lacks features.
+void verifyReadBack(const WrittenShape& shape, const std::filesystem::path& reportedPath, int writeErrno) {
+    if (shape.file.empty() || shape.driver == "MEM" || shape.file.rfind("/vsimem/", 0) == 0) return;
+    const bool vector = !shape.layers.empty() || shape.bands == 0;
+    const char* drivers[] = {shape.driver.c_str(), nullptr};
+    CPLErrorReset();
+    DatasetPtr ds(static_cast<GDALDataset*>(
+        GDALOpenEx(shape.file.c_str(), (vector ? GDAL_OF_VECTOR : GDAL_OF_RASTER) | GDAL_OF_READONLY,
+                   drivers, nullptr, nullptr)));
+    const std::string incomplete =
+        "the written file is incomplete (" +
+        std::string(isOutOfSpace(writeErrno) ? std::strerror(writeErrno) : "disk full?") + ")";
+    const auto gdalSays = [] {
+        const char* message = CPLGetLastErrorMsg();
+        return std::string(message && *message ? std::string(": ") + message : "");
+    };
+    if (!ds) throwFileError(reportedPath, incomplete + ", it cannot be read back" + gdalSays());
+    if (vector) {
+        for (const auto& [name, count] : shape.layers) {
+            OGRLayer* layer = ds->GetLayerByName(name.c_str());
+            if (!layer) throwFileError(reportedPath, incomplete + ": the layer " + name + " is missing");
+            const GIntBig found = layer->GetFeatureCount(TRUE);
+            if (CPLGetLastErrorType() >= CE_Failure) throwFileError(reportedPath, incomplete + gdalSays());
+            if (count >= 0 && found != count)
+                throwFileError(reportedPath, incomplete + ": the layer " + name + " holds " +
+                                                 std::to_string(found) + " of " + std::to_string(count) +
+                                                 " features");
+        }
+        return;
+    }
+    if (ds->GetRasterXSize() != shape.width || ds->GetRasterYSize() != shape.height ||
+        ds->GetRasterCount() != shape.bands)
+        throwFileError(reportedPath, incomplete + ": its size reads back differently");
+    // The last pixel of the last band: a file cut short fails here.
+    double last = 0;
+    if (shape.bands > 0 && ds->GetRasterBand(shape.bands)->RasterIO(GF_Read, shape.width - 1,
+                                                                     shape.height - 1, 1, 1, &last, 1, 1,
+                                                                     GDT_Float64, 0, 0) != CE_None)
+        throwFileError(reportedPath, incomplete + gdalSays());
+}
+
+}  // namespace
+
+void closeUnchecked(GDALDataset* ds) {
+    if (!ds) return;
+    forgetCreated(ds);
+    GDALClose(ds);
+}
+
 void closeWritten(GDALDataset* ds, const std::filesystem::path& reportedPath) {
+    const WrittenShape shape = shapeOf(ds);
     CPLErrorReset();
     errno = 0;
     outOfSpaceError = 0;
     GDALClose(ds);
+    const int writeErrno = outOfSpaceError ? outOfSpaceError : errno;
     if (CPLGetLastErrorType() >= CE_Failure)
         throwFileError(reportedPath, lastError("finishing the file failed (disk full?)"));
+    verifyReadBack(shape, reportedPath, writeErrno);
 }
 
 void closeWritten(DatasetPtr& ds, const std::filesystem::path& reportedPath) {
@@ -95,6 +194,7 @@ DatasetPtr create(const std::string& driverName, const std::filesystem::path& pa
     CPLErrorReset();
     GDALDataset* ds = driver->Create(path.c_str(), width, height, bands, type, optionPointers.data());
     if (!ds) throwFileError(path, lastError("cannot create the file"));
+    rememberCreated(ds, path.string());
     return DatasetPtr(ds);
 }
 

@@ -13,12 +13,15 @@ void ensureInitialised();
 // The last GDAL error message, or fallback if there is none.
 std::string lastError(const std::string& fallback);
 
+// Closes without checks (an aborted write: its staged file is removed anyway).
+void closeUnchecked(GDALDataset* ds);
 struct DatasetCloser {
-    void operator()(GDALDataset* ds) const { GDALClose(ds); }
+    void operator()(GDALDataset* ds) const { closeUnchecked(ds); }
 };
 using DatasetPtr = std::unique_ptr<GDALDataset, DatasetCloser>;
 
-// Closes (flushes) a dataset being written; GDAL 3.6's GDALClose returns nothing, so errors are read back.
+// Closes (flushes) a dataset being written; GDAL 3.6's GDALClose returns nothing, so errors are read back,
+// and then the file is opened and read as the next program will (see verifyReadBack).
 void closeWritten(DatasetPtr& ds, const std::filesystem::path& reportedPath);
 void closeWritten(GDALDataset* ds, const std::filesystem::path& reportedPath);
 

@@ -230,6 +230,19 @@ bad_input_test(output-folder-not-writable 1 "/proc/labels.tif: cannot write in t
 add_test(NAME cli.bad-disk-full COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_test.sh ${CLI} ${WORK}
          ${WORK}/demo/frames/frame_000.img ${WORK}/demo/library.json)
 set_tests_properties(cli.bad-disk-full PROPERTIES DEPENDS cli.demo-data-small)
+# Nothing lost, nothing read that should not be: every output format on a full disk, killed mid-write,
+# interrupted; one run's outputs all or nothing; outputs that are inputs; names without an extension.
+foreach(case disk-full all-or-nothing no-extension input-output kill process-signals live-signals)
+  add_test(NAME cli.bad-output-${case} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_safety_test.sh ${CLI} ${WORK}
+           ${WORK}/demo ${case})
+  set_tests_properties(cli.bad-output-${case} PROPERTIES DEPENDS cli.demo-data-small TIMEOUT 600)
+endforeach()
+bad_input_test(output-is-the-flight-file 1 "flight.json: the output [(]--out[)] is the input .*flight.json [(]the flight file[)]"
+               ${CLI} process --flight ${BAD}/flight --out ${BAD}/flight/flight.json)
+bad_input_test(output-is-the-library 1 "good.json: the output [(]--out[)] is the input .*good.json [(]--library[)]"
+               ${CLI} classify --cube ${BAD}/nan.hdr --library ${BAD}/good.json --out ${BAD}/good.json)
+bad_input_test(output-is-the-cube-header 1 "nan.hdr: the output [(]--out[)] is the input .*nan.hdr [(]--cube[)]"
+               ${CLI} classify --cube ${BAD}/nan.hdr --library ${BAD}/good.json --out ${BAD}/nan.hdr)
 # In the README's bad-input table, but needs none of its files: only the throwing plugin's folder on the path.
 cli_test(bad-plugin-constructor-throws 0 "why: its constructor threw: test plugin: no licence found" ${CLI} plugins)
 set_tests_properties(cli.bad-plugin-constructor-throws PROPERTIES

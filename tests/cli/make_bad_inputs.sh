@@ -69,4 +69,6 @@ variant("no_cube", lambda f: f["frames"][1].__setitem__("cube", "frames/missing.
 variant("no_zone", lambda f: f["frames"][0].__setitem__("timeUtc", "2024-04-18T16:30:00"))
 variant("newer", lambda f: f.__setitem__("version", 9))
 PY
+# A copy of the demo flight, for outputs that name one of its files (refused; the copy keeps the demo safe).
+cp -r "$demo" "$out/flight"
 echo "bad inputs written to $out and $demo/bad_*.json"

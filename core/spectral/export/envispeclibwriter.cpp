@@ -140,12 +140,8 @@ void writeEnviSpectralLibrary(const SpectralLibrary& library, const fs::path& pa
 
     StagedOutput staged(path);
     const fs::path tempHeader = fs::path(staged.tempPath()).replace_extension(".hdr");
-    for (const auto& [file, bytes] : {std::pair{staged.tempPath(), &data}, std::pair{tempHeader, &header}}) {
-        std::ofstream out(file, std::ios::binary | std::ios::trunc);
-        out.write(bytes->data(), static_cast<std::streamsize>(bytes->size()));
-        out.close();
-        if (!out) throwFileError(path, "cannot write " + file.filename().string());
-    }
+    staged.write(data);
+    writeWholeFile(tempHeader, header, fs::path(path).replace_extension(".hdr"));
     staged.commit();
 }
 
