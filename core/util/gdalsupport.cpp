@@ -3,6 +3,8 @@
 #include <cpl_conv.h>
 #include <cpl_error.h>
 #include <ogrsf_frmts.h>
+#include <sys/resource.h>
+#include <sys/statvfs.h>
 
 #include <cerrno>
 #include <cstring>
@@ -11,6 +13,7 @@
 #include <vector>
 
 #include "util/error.h"
+#include "util/stagingregistry.h"
 
 namespace spectramap::gdal {
 
@@ -37,19 +40,54 @@ void ensureInitialised() {
     });
 }
 
-std::string lastError(const std::string& fallback) {
-    // A full disk (or file size limit) shows in GDAL's messages as a driver detail ("TIFFRewriteDirectory:
-    // Error fetching directory link"); the system's reason says what to do about it.
+namespace {
+
+// The file each dataset of create() was made as: writers may set the description (ENVI puts it in the
+// header), so that is no name to read the file back by.
+std::mutex createdMutex;
+std::map<const GDALDataset*, std::string> createdFiles;
+
+// ENOSPC or EFBIG when the file's disk is full or a file beside it reached the file size limit: some
+// drivers fail only later, on a read or a seek, with errno long gone.
+int outOfSpaceCause(const std::string& file) {
+    if (file.empty() || file.rfind("/vsimem/", 0) == 0) return 0;
+    const std::filesystem::path dir = std::filesystem::path(file).parent_path();
+    struct statvfs disk {};
+    if (::statvfs(dir.c_str(), &disk) == 0 && disk.f_bavail * disk.f_frsize < 64 * 1024) return ENOSPC;
+    rlimit limit{};
+    if (::getrlimit(RLIMIT_FSIZE, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) return 0;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(dir, ec))
+        if (entry.is_regular_file(ec) && entry.file_size(ec) >= limit.rlim_cur) return EFBIG;
+    return 0;
+}
+
+int currentOutOfSpaceCause() {
     const int systemError = outOfSpaceError ? outOfSpaceError : errno;
-    const bool outOfSpace = isOutOfSpace(systemError);
+    if (isOutOfSpace(systemError)) return systemError;
+    std::lock_guard lock(createdMutex);
+    for (const auto& [ds, file] : createdFiles)
+        if (const int cause = outOfSpaceCause(file)) return cause;
+    return 0;
+}
+
+std::string describe(const std::string& fallback, int systemError) {
     const char* message = CPLGetLastErrorMsg();
     std::string text = message && *message ? message : fallback;
     // Some drivers quote whole SQL scripts (GeoPackage on a full disk); the start says what failed.
     constexpr std::size_t kMaxLength = 300;
     if (text.size() > kMaxLength) text = text.substr(0, kMaxLength) + "...";
-    if (outOfSpace && text.find(std::strerror(systemError)) == std::string::npos)
+    if (isOutOfSpace(systemError) && text.find(std::strerror(systemError)) == std::string::npos)
         text += std::string(" (") + std::strerror(systemError) + ")";
     return text;
+}
+
+}  // namespace
+
+std::string lastError(const std::string& fallback) {
+    // A full disk (or file size limit) shows in GDAL's messages as a driver detail ("TIFFRewriteDirectory:
+    // Error fetching directory link"); the system's reason says what to do about it.
+    return describe(fallback, currentOutOfSpaceCause());
 }
 
 namespace {
@@ -60,11 +98,6 @@ struct WrittenShape {
     std::vector<std::pair<std::string, GIntBig>> layers;  // count -1: the driver cannot tell before closing
     int width = 0, height = 0, bands = 0;
 };
-
-// The file each dataset of create() was made as: writers may set the description (ENVI puts it in the
-// header), so that is no name to read the file back by.
-std::mutex createdMutex;
-std::map<const GDALDataset*, std::string> createdFiles;
 
 void rememberCreated(const GDALDataset* ds, const std::string& file) {
     std::lock_guard lock(createdMutex);
@@ -117,6 +150,8 @@ void verifyReadBack(const WrittenShape& shape, const std::filesystem::path& repo
     if (vector) {
         for (const auto& [name, count] : shape.layers) {
             OGRLayer* layer = ds->GetLayerByName(name.c_str());
+            // One-layer formats name the layer they read after the file (GeoJSON without a name).
+            if (!layer && shape.layers.size() == 1 && ds->GetLayerCount() == 1) layer = ds->GetLayer(0);
             if (!layer) throwFileError(reportedPath, incomplete + ": the layer " + name + " is missing");
             const GIntBig found = layer->GetFeatureCount(TRUE);
             if (CPLGetLastErrorType() >= CE_Failure) throwFileError(reportedPath, incomplete + gdalSays());
@@ -152,9 +187,10 @@ void closeWritten(GDALDataset* ds, const std::filesystem::path& reportedPath) {
     errno = 0;
     outOfSpaceError = 0;
     GDALClose(ds);
-    const int writeErrno = outOfSpaceError ? outOfSpaceError : errno;
+    int writeErrno = outOfSpaceError ? outOfSpaceError : errno;
+    if (!isOutOfSpace(writeErrno)) writeErrno = outOfSpaceCause(shape.file);
     if (CPLGetLastErrorType() >= CE_Failure)
-        throwFileError(reportedPath, lastError("finishing the file failed (disk full?)"));
+        throwFileError(reportedPath, describe("finishing the file failed (disk full?)", writeErrno));
     verifyReadBack(shape, reportedPath, writeErrno);
 }
 
@@ -187,13 +223,13 @@ DatasetPtr create(const std::string& driverName, const std::filesystem::path& pa
                   int bands, GDALDataType type, const std::vector<std::string>& options) {
     ensureInitialised();
     GDALDriver* driver = GetGDALDriverManager()->GetDriverByName(driverName.c_str());
-    if (!driver) throwFileError(path, "GDAL has no " + driverName + " driver");
+    if (!driver) throwFileError(userPathOf(path), "GDAL has no " + driverName + " driver");
     std::vector<char*> optionPointers;
     for (const auto& option : options) optionPointers.push_back(const_cast<char*>(option.c_str()));
     optionPointers.push_back(nullptr);
     CPLErrorReset();
     GDALDataset* ds = driver->Create(path.c_str(), width, height, bands, type, optionPointers.data());
-    if (!ds) throwFileError(path, lastError("cannot create the file"));
+    if (!ds) throwFileError(userPathOf(path), lastError("cannot create the file"));
     rememberCreated(ds, path.string());
     return DatasetPtr(ds);
 }

@@ -125,6 +125,12 @@ bool isPartialName(const std::string& name, long* pid) {
     return true;
 }
 
+fs::path userPathOf(const fs::path& file) {
+    const fs::path folder = file.parent_path();
+    if (!isPartialName(folder.filename().string())) return file;
+    return folder.parent_path() / file.filename();
+}
+
 void removeStalePartialFiles(const fs::path& folder) {
     std::error_code ec;
     for (const auto& entry : fs::directory_iterator(folder, ec)) {

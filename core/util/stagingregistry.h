@@ -36,6 +36,8 @@ class CommitInProgress {
 void removeStalePartialFiles(const std::filesystem::path& folder);
 // True for a name this process family gives staged files; pid receives the writer's process id.
 bool isPartialName(const std::string& name, long* pid = nullptr);
+// The file the user named for a file in a staging folder (messages name that one); others as they are.
+std::filesystem::path userPathOf(const std::filesystem::path& file);
 
 // For programs: HUP, INT, TERM and PIPE remove this process's staged files and then end it by the same
 // signal (the exit status a shell expects); XFSZ is ignored, so a file size limit becomes a write error

@@ -58,7 +58,7 @@ disk-full)
     printf '%s\n' "$old" > "$dir/$file"; cp "$dir/$file" "$root/expected"
     set +e
     # shellcheck disable=SC2086
-    output="$(bash -c 'ulimit -f 1; exec "$@"' limit "$cli" $command 2>&1)"; code=$?
+    output="$(bash -c 'ulimit -f 1; exec "$@"' limit "$cli" $command 2>&1 > /dev/null)"; code=$?
     set -e
     [ "$code" -eq 1 ] || fail "$name under a 1 KiB file size limit: exit $code, not 1: $output"
     echo "$output" | grep -Eq "(File too large|No space left)" || fail "$name: no clear message: $output"
@@ -75,7 +75,7 @@ disk-full)
         mount --make-rprivate / && mount -t tmpfs -o size=512k tmpfs "$dir"
         mkdir -p "$dir/$(dirname "$file")"; printf "%s\n" "$old" > "$dir/$file"; cp "$dir/$file" "$dir/../expected-tmpfs"
         head -c 10M /dev/zero > "$dir/filler" 2>/dev/null || true
-        set +e; "$@" 2>&1; code=$?; set -e
+        set +e; "$@" 2>&1 > /dev/null; code=$?; set -e
         cmp -s "$dir/$file" "$dir/../expected-tmpfs" || { echo "OLD FILE CHANGED"; exit 3; }
         [ -z "$(find "$dir" -name ".*partial*")" ] || { echo "PARTIAL LEFT: $(find "$dir" -name ".*partial*")"; exit 4; }
         exit $code' tmpfs "$dir" "$file" "$old" "$cli" $command 2>&1)"; code=$?
@@ -129,9 +129,9 @@ input-output)
     "$flight/frames/frame_001.img" process --flight "$flight" --out "$root/m.gpkg" --geojson "$flight/frames/frame_001.img"
   expect_refused "process --kml the library" "library.json: the output [(]--kml[)] is the input" \
     "$library" process --flight "$flight" --out "$root/m.gpkg" --kml "$library"
-  expect_refused "classify --out the cube's header" "frame_000.hdr: the output [(]--out[)] is the input .*frame_000.img [(]--cube[)]" \
+  expect_refused "classify --out the cube's header" "frame_000.hdr: the output [(]--out[)] is the input .*frame_000.hdr [(]--cube[)]" \
     "$flight/frames/frame_000.hdr" classify --cube "$cube" --library "$library" --out "$flight/frames/frame_000.hdr"
-  expect_refused "classify --out a hard link to the library" "library-link.json: the output [(]--out[)] is the input" \
+  expect_refused "classify --out a hard link to the library" "library.json: the output [(]--out[)] is the input .*library-link.json [(]--library[)]" \
     "$library" classify --cube "$cube" --library "$root/library-link.json" --out "$library"
   expect_refused "evaluate --csv the truth" "frame_truth.tif: the output [(]--csv[)] is the input" \
     "$flight/frame_truth.tif" evaluate --cube "$cube" --truth "$flight/frame_truth.tif" --csv "$flight/frame_truth.tif"

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 
 #include <fstream>
@@ -141,7 +142,7 @@ TEST(StagedOutputs, RunEndingSignalsRemoveTheStagedFilesAndKeepTheOldOutputs) {
     for (int signal : kRunEndingSignals) {
         test::TempDir dir;
         writeText(dir / "map.gpkg", "old map");
-        test::Child child([&](int report) {
+        test::Child child([&](int report) -> int {
             installStagedOutputCleanupOnSignals();
             StagedOutputs run;
             writeFileAtomically(dir / "map.gpkg", "new map");
