@@ -244,7 +244,8 @@ int runEvaluate(const QStringList& arguments) {
     const QString csvPath = parser.value("csv");
     RunFiles files;
     for (const char* option : {"labels", "cube", "truth"})
-        if (parser.isSet(option)) files.addInput(parser.value(option).toStdString(), std::string("--") + option);
+        if (parser.isSet(option))
+            files.addInput(parser.value(option).toStdString(), std::string("--") + option);
     files.addOutput(csvPath.toStdString(), "--csv");
     files.addOutput(parser.value("plot").toStdString(), "--plot", true);
     files.refuseOverlaps();
@@ -333,9 +334,11 @@ int runEvaluate(const QStringList& arguments) {
                     std::to_string(truth.height) + " pixels, but the cube " + cubePath.toStdString() +
                     " is " + std::to_string(cube.width()) + " x " + std::to_string(cube.height()));
     if (parser.isSet("sweep")) {
-        const int code = runSweep(cube, truth, settings, from, to, step, asJson, csvPath, parser.value("plot"));
+        const int code =
+            runSweep(cube, truth, settings, from, to, step, asJson, csvPath, parser.value("plot"));
         outputs.commit();
-        if (parser.isSet("plot") && !asJson) std::printf("wrote %s\n", parser.value("plot").toStdString().c_str());
+        if (parser.isSet("plot") && !asJson)
+            std::printf("wrote %s\n", parser.value("plot").toStdString().c_str());
         return code;
     }
 

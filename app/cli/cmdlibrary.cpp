@@ -130,7 +130,8 @@ int importFiles(const QStringList& arguments) {
         return kExitUsage;
     }
     RunFiles files;
-    for (const QString& file : parser.positionalArguments()) files.addInput(file.toStdString(), "an imported file");
+    for (const QString& file : parser.positionalArguments())
+        files.addInput(file.toStdString(), "an imported file");
     files.addOutput(parser.value("out").toStdString(), "--out");
     files.refuseOverlaps();
     SpectralLibrary merged;

@@ -16,8 +16,8 @@
 #include "export/mapexport.h"
 #include "pipeline/liverunner.h"
 #include "pipelineoptions.h"
-#include "runfiles.h"
 #include "plugin/pluginregistry.h"
+#include "runfiles.h"
 #include "source/recording.h"
 #include "spectral/import/libraryimport.h"
 #include "stagetable.h"
@@ -58,7 +58,7 @@ class StopOnRunEndingSignals {
     StopOnRunEndingSignals& operator=(const StopOnRunEndingSignals&) = delete;
 
   private:
-    struct sigaction previous_[std::size(kRunEndingSignals)] {};
+    struct sigaction previous_[std::size(kRunEndingSignals)]{};
 };
 
 bool parsePose(const QString& text, FramePose& pose) {
@@ -255,7 +255,8 @@ int runLive(const QStringList& arguments) {
     if (!request.path.empty()) addRecordingInputs(files, request.path);
     files.addInput(libraryPath, "--library");
     for (const char* option : {"dark", "white", "white-dark", "radiance-ref"})
-        if (parser.isSet(option)) files.addInput(parser.value(option).toStdString(), std::string("--") + option);
+        if (parser.isSet(option))
+            files.addInput(parser.value(option).toStdString(), std::string("--") + option);
     files.addOutput(parser.value("out").toStdString(), "--out");
     files.refuseOverlaps();
     const SpectralLibrary library = importLibrary(libraryPath);

@@ -15,8 +15,8 @@
 #include "export/ontologyexport.h"
 #include "pipeline/flightprocessor.h"
 #include "pipelineoptions.h"
-#include "runfiles.h"
 #include "plugin/pluginregistry.h"
+#include "runfiles.h"
 #include "spectral/import/libraryimport.h"
 #include "stagetable.h"
 #include "util/atomicfile.h"
@@ -76,9 +76,11 @@ int runProcess(const QStringList& arguments) {
     addFlightInputs(files, flight);
     files.addInput(libraryPath, "--library");
     files.addOutput(parser.value("out").toStdString(), "--out");
-    if (parser.isSet("shapefile")) files.addShapefileOutput(parser.value("shapefile").toStdString(), "--shapefile");
+    if (parser.isSet("shapefile"))
+        files.addShapefileOutput(parser.value("shapefile").toStdString(), "--shapefile");
     for (const char* option : {"geojson", "kml", "ontology"})
-        if (parser.isSet(option)) files.addOutput(parser.value(option).toStdString(), std::string("--") + option);
+        if (parser.isSet(option))
+            files.addOutput(parser.value(option).toStdString(), std::string("--") + option);
     if (parser.isSet("mosaic")) files.addOutput(parser.value("mosaic").toStdString(), "--mosaic", true);
     files.refuseOverlaps();
     const SpectralLibrary library = importLibrary(libraryPath);

@@ -25,7 +25,8 @@ void addRecordingInputs(RunFiles& files, const fs::path& recording) {
         return;
     }
     // A folder of cubes with telemetry.csv: whatever is in it (two levels, as recordings are laid out).
-    for (auto it = fs::recursive_directory_iterator(recording, ec); !ec && it != fs::end(it); it.increment(ec)) {
+    for (auto it = fs::recursive_directory_iterator(recording, ec); !ec && it != fs::end(it);
+         it.increment(ec)) {
         if (it.depth() > 1) it.disable_recursion_pending();
         if (it->is_regular_file(ec)) files.addInput(it->path(), "a file of the recording");
     }

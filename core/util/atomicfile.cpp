@@ -24,7 +24,9 @@ std::string uniqueTag() {
     return std::to_string(::getpid()) + "-" + std::to_string(counter++);
 }
 
-std::string systemError(const std::string& what) { return what + ": " + std::strerror(errno); }
+std::string systemError(const std::string& what) {
+    return what + ": " + std::strerror(errno);
+}
 
 void fsyncFile(const fs::path& file, int openFlags, const fs::path& reportedPath) {
     const int fd = ::open(file.c_str(), openFlags | O_CLOEXEC);
@@ -158,7 +160,9 @@ StagedOutput::StagedOutput(fs::path finalPath) : finalPath_(std::move(finalPath)
 
 StagedOutput::~StagedOutput() = default;
 
-void StagedOutput::write(std::string_view bytes) { writeWholeFile(tempPath_, bytes, finalPath_); }
+void StagedOutput::write(std::string_view bytes) {
+    writeWholeFile(tempPath_, bytes, finalPath_);
+}
 
 void StagedOutput::commit() {
     if (!folder_) throwFileError(finalPath_, "committed twice");
@@ -172,16 +176,22 @@ void StagedOutput::commit() {
     folder_.reset();
 }
 
-StagedOutputs::StagedOutputs() : previous_(currentRun) { currentRun = this; }
+StagedOutputs::StagedOutputs() : previous_(currentRun) {
+    currentRun = this;
+}
 
 StagedOutputs::~StagedOutputs() {
     currentRun = previous_;
     folders_.clear();  // removes whatever was not committed
 }
 
-StagedOutputs* StagedOutputs::current() { return currentRun; }
+StagedOutputs* StagedOutputs::current() {
+    return currentRun;
+}
 
-void StagedOutputs::adopt(std::unique_ptr<StagingFolder> folder) { folders_.push_back(std::move(folder)); }
+void StagedOutputs::adopt(std::unique_ptr<StagingFolder> folder) {
+    folders_.push_back(std::move(folder));
+}
 
 void StagedOutputs::commit() {
     if (currentRun == this) currentRun = previous_;  // from here on, writes go straight into place

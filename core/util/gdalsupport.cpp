@@ -137,8 +137,8 @@ void verifyReadBack(const WrittenShape& shape, const std::filesystem::path& repo
     const char* drivers[] = {shape.driver.c_str(), nullptr};
     CPLErrorReset();
     DatasetPtr ds(static_cast<GDALDataset*>(
-        GDALOpenEx(shape.file.c_str(), (vector ? GDAL_OF_VECTOR : GDAL_OF_RASTER) | GDAL_OF_READONLY,
-                   drivers, nullptr, nullptr)));
+        GDALOpenEx(shape.file.c_str(), (vector ? GDAL_OF_VECTOR : GDAL_OF_RASTER) | GDAL_OF_READONLY, drivers,
+                   nullptr, nullptr)));
     const std::string incomplete =
         "the written file is incomplete (" +
         std::string(isOutOfSpace(writeErrno) ? std::strerror(writeErrno) : "disk full?") + ")";
@@ -167,9 +167,9 @@ void verifyReadBack(const WrittenShape& shape, const std::filesystem::path& repo
         throwFileError(reportedPath, incomplete + ": its size reads back differently");
     // The last pixel of the last band: a file cut short fails here.
     double last = 0;
-    if (shape.bands > 0 && ds->GetRasterBand(shape.bands)->RasterIO(GF_Read, shape.width - 1,
-                                                                     shape.height - 1, 1, 1, &last, 1, 1,
-                                                                     GDT_Float64, 0, 0) != CE_None)
+    if (shape.bands > 0 && ds->GetRasterBand(shape.bands)
+                                   ->RasterIO(GF_Read, shape.width - 1, shape.height - 1, 1, 1, &last, 1, 1,
+                                              GDT_Float64, 0, 0) != CE_None)
         throwFileError(reportedPath, incomplete + gdalSays());
 }
 

@@ -19,15 +19,19 @@ std::string lowerExtension(const fs::path& path) {
     return ext;
 }
 
-fs::path withExtension(fs::path path, const char* ext) { return path.replace_extension(ext); }
+fs::path withExtension(fs::path path, const char* ext) {
+    return path.replace_extension(ext);
+}
 
 bool sameFile(const fs::path& a, const fs::path& b) {
-    struct stat sa {}, sb {};
+    struct stat sa {
+    }, sb{};
     if (::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0)
         return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
     // Not both there yet: the same name, once the links and the dots are resolved.
     std::error_code ea, eb;
-    const fs::path ca = fs::weakly_canonical(fs::absolute(a), ea), cb = fs::weakly_canonical(fs::absolute(b), eb);
+    const fs::path ca = fs::weakly_canonical(fs::absolute(a), ea),
+                   cb = fs::weakly_canonical(fs::absolute(b), eb);
     return !ea && !eb && ca == cb;
 }
 
@@ -72,7 +76,8 @@ void RunFiles::refuseOverlaps() const {
             if (!fs::exists(in.path, ec)) continue;
             if (sameFile(out.path, in.path))
                 throwFileError(out.path, "the output (" + out.role + ") is the input " + in.path.string() +
-                                             " (" + in.role + "); refusing to overwrite it, choose another name");
+                                             " (" + in.role +
+                                             "); refusing to overwrite it, choose another name");
         }
         for (std::size_t j = 0; j < i; ++j)
             if (outputs_[j].role != out.role && sameFile(out.path, outputs_[j].path))

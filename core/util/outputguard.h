@@ -17,7 +17,8 @@ class RunFiles {
     // An input with the files that come with it: an ENVI header's data file and the other way round, a
     // GeoTIFF's .aux.xml.
     void addInput(const std::filesystem::path& path, const std::string& role);
-    // An output file, and the sidecars its writer may add (raster: the .hdr of an ENVI file, else the .aux.xml).
+    // An output file, and the sidecars its writer may add (raster: the .hdr of an ENVI file, else the
+    // .aux.xml).
     void addOutput(const std::filesystem::path& path, const std::string& role, bool raster = false);
     // The files of an ESRI Shapefile export into folder.
     void addShapefileOutput(const std::filesystem::path& folder, const std::string& role);

@@ -127,7 +127,8 @@ std::vector<Format> formats() {
         {"KML", "map.kml", [](const fs::path& d) { writeMapKml(bigMap(), d / "map.kml"); }},
         {"GeoTIFF mosaic", "mosaic.tif",
          [](const fs::path& d) { writeClassMosaic(bigMap(), d / "mosaic.tif", 0.05); }},
-        {"GeoTIFF labels", "labels.tif", [](const fs::path& d) { writeLabelRaster(noisyLabels(), d / "labels.tif"); }},
+        {"GeoTIFF labels", "labels.tif",
+         [](const fs::path& d) { writeLabelRaster(noisyLabels(), d / "labels.tif"); }},
         {"ENVI labels", "labels", [](const fs::path& d) { writeLabelRaster(noisyLabels(), d / "labels"); }},
         {"ENVI cube", "cube.img", [](const fs::path& d) { writeCubeEnvi(smallCube(), d / "cube.img"); }},
         {"Turtle", "map.ttl", [](const fs::path& d) { writeMapTurtle(bigMap(), d / "map.ttl"); }},
@@ -223,7 +224,8 @@ TEST(OutputFaults, FullTmpfsFailsEveryFormatAndKeepsTheOldFile) {
             std::ofstream(dir / "filler-tail", std::ios::binary) << std::string(4096, 't');
             return checkFaultedWrite(dir.path(), format, "No space left", report);
         });
-        if (outcome.exitCode == kNoNamespace) GTEST_SKIP() << "no mount namespace here (the file size test covers it)";
+        if (outcome.exitCode == kNoNamespace)
+            GTEST_SKIP() << "no mount namespace here (the file size test covers it)";
         EXPECT_EQ(outcome.exitCode, kReported) << format.name << ": " << outcome.report;
     }
 }
@@ -240,9 +242,9 @@ TEST(OutputFaults, KillDuringTheWriteKeepsTheOldFileAndTheNextRunLeavesNoPartial
             format.write(reference.path());
             return 0;
         });
-        const auto writeUs = std::chrono::duration_cast<std::chrono::microseconds>(
-                                 std::chrono::steady_clock::now() - start)
-                                 .count();
+        const auto writeUs =
+            std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - start)
+                .count();
         ASSERT_EQ(full.exitCode, 0) << format.name << ": " << full.report;
         const std::string complete = readAll(reference / format.file);
         ASSERT_NE(complete, kOldContent);
@@ -250,7 +252,8 @@ TEST(OutputFaults, KillDuringTheWriteKeepsTheOldFileAndTheNextRunLeavesNoPartial
         test::TempDir dir;
         prepareOld(dir.path(), format);
         for (int iteration = 0; iteration < 6; ++iteration) {
-            const int delayUs = std::uniform_int_distribution<int>(0, static_cast<int>(writeUs * 1.2))(random);
+            const int delayUs =
+                std::uniform_int_distribution<int>(0, static_cast<int>(writeUs * 1.2))(random);
             {
                 test::Child child([&](int) {
                     format.write(dir.path());
@@ -262,7 +265,8 @@ TEST(OutputFaults, KillDuringTheWriteKeepsTheOldFileAndTheNextRunLeavesNoPartial
             }
             const std::string now = readAll(dir / format.file);
             EXPECT_TRUE(now == kOldContent || now == complete)
-                << format.name << ", killed after " << delayUs << " us: the file is neither the old nor the new one";
+                << format.name << ", killed after " << delayUs
+                << " us: the file is neither the old nor the new one";
             if (now == complete) prepareOld(dir.path(), format);  // the kill came after the rename
         }
         // The next run, a new process, writes and sweeps what the killed ones left.
