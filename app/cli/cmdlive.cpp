@@ -4,7 +4,8 @@
 //                     [--approx ...] [--tolerance-px T] [--heading-north true|grid] [--threads N]
 //                     --out MAP.gpkg [--json]
 // Real-time mapping: every frame is mapped as it arrives; frames the pipeline cannot keep up with are
-// dropped oldest first and counted. Ctrl-C stops the run and still writes the complete map.
+// dropped oldest first and counted. Ctrl-C, kill (SIGTERM), a hang-up and a closed terminal or pipe stop the
+// run and still write the complete map.
 #include <QJsonDocument>
 #include <QJsonObject>
 

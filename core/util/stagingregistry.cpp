@@ -68,6 +68,12 @@ sigset_t runEndingSet() {
     return set;
 }
 
+bool registeredHere(const std::string& path) {
+    for (int i = 0; i < kSlots; ++i)
+        if (slotState[i].load() == kReady && path == slotPath[i]) return true;
+    return false;
+}
+
 bool processRuns(long pid) {
     if (pid <= 0) return true;  // not ours to judge
     return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH;
@@ -136,7 +142,8 @@ void removeStalePartialFiles(const fs::path& folder) {
     for (const auto& entry : fs::directory_iterator(folder, ec)) {
         long pid = 0;
         if (!isPartialName(entry.path().filename().string(), &pid)) continue;
-        if (pid == ::getpid() || processRuns(pid)) continue;
+        // Our own pid: a file of this process, or of a dead one whose pid we were given (after an exec).
+        if (pid == ::getpid() ? registeredHere(entry.path().string()) : processRuns(pid)) continue;
         std::error_code removeError;
         fs::remove_all(entry.path(), removeError);  // best effort: another run may be removing it too
     }
