@@ -6,9 +6,12 @@
 
 #include "mainwindow.h"
 #include "util/memorytuning.h"
+#include "util/stagingregistry.h"
 
 int main(int argc, char** argv) {
     spectramap::keepFreedMemoryForReuse();
+    // Closed from its terminal or killed while saving: no partial files left beside the user's.
+    spectramap::installStagedOutputCleanupOnSignals();
     QApplication app(argc, argv);
     QApplication::setOrganizationName("Spectramap");
     QApplication::setApplicationName("Spectramap");

@@ -154,6 +154,7 @@ kill)
     "$cli" $command > /dev/null 2>&1
     run_ms=$(( ($(date +%s%N) - start) / 1000000 ))
     printf '%s\n' "$old" > "$dir/$file"
+    mid_write=0
     for i in 1 2 3 4 5 6; do
       delay_ms=$(( RANDOM % (run_ms + 1) ))
       # shellcheck disable=SC2086
@@ -162,6 +163,7 @@ kill)
       sleep "$(seconds "$delay_ms")"
       kill -9 "$pid" 2>/dev/null || true
       wait "$pid" 2>/dev/null || true
+      [ -z "$(find "$dir" -name ".*.partial-$pid-*")" ] || mid_write=$((mid_write + 1))
       if cmp -s "$dir/$file" "$root/complete"; then
         printf '%s\n' "$old" > "$dir/$file"  # the kill came after the rename: start again from the old file
       else
@@ -172,7 +174,7 @@ kill)
     # shellcheck disable=SC2086
     "$cli" $command > /dev/null 2>&1 || fail "$name: the run after the kills failed"
     no_partials "$dir" "$name, after the next run"
-    echo "$name: 6 kills within $run_ms ms, the old file or the complete new one each time; the next run leaves no partial file"
+    echo "$name: 6 kills within $run_ms ms ($mid_write of them while files were staged), the old file or the complete new one each time; the next run leaves no partial file"
   done
   ;;
 process-signals)
