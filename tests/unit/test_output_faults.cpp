@@ -9,6 +9,7 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <functional>
 #include <random>
@@ -198,6 +199,7 @@ TEST(OutputFaults, FileSizeLimitFailsEveryFormatAndKeepsTheOldFile) {
             return checkFaultedWrite(dir.path(), format, "File too large", report);
         });
         EXPECT_EQ(outcome.exitCode, kReported) << format.name << ": " << outcome.report;
+        std::printf("%s, file size limit: %s", format.name.c_str(), outcome.report.c_str());
         EXPECT_EQ(readAll(dir / format.file), kOldContent) << format.name;
         EXPECT_TRUE(test::partialFilesUnder(dir.path()).empty()) << format.name;
     }
@@ -227,6 +229,7 @@ TEST(OutputFaults, FullTmpfsFailsEveryFormatAndKeepsTheOldFile) {
         if (outcome.exitCode == kNoNamespace)
             GTEST_SKIP() << "no mount namespace here (the file size test covers it)";
         EXPECT_EQ(outcome.exitCode, kReported) << format.name << ": " << outcome.report;
+        std::printf("%s, full tmpfs: %s", format.name.c_str(), outcome.report.c_str());
     }
 }
 

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 
 #include "spectral/resample.h"
 #include "util/atomicfile.h"
