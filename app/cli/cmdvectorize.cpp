@@ -21,6 +21,8 @@
 #include "segment/regionextraction.h"
 #include "segment/regionvectorwriter.h"
 #include "util/error.h"
+#include "util/atomicfile.h"
+#include "util/outputguard.h"
 
 namespace spectramap::cli {
 
@@ -83,6 +85,15 @@ int runVectorize(const QStringList& arguments) {
         printError("--min-area-m2 and --tolerance-px cannot be negative");
         return kExitUsage;
     }
+
+    RunFiles files;
+    files.addInput(pathOption(parser, "labels"), "--labels");
+    files.addOutput(parser.value("out").toStdString(), "--out");
+    for (const char* option : {"filtered-labels", "edges"})
+        if (parser.isSet(option))
+            files.addOutput(parser.value(option).toStdString(), std::string("--") + option, true);
+    files.refuseOverlaps();
+    StagedOutputs outputs;  // all or nothing
 
     const std::filesystem::path labelsPath = pathOption(parser, "labels");
     LabelRaster raster = readLabelRaster(labelsPath);
@@ -180,6 +191,7 @@ int runVectorize(const QStringList& arguments) {
         writeLabelRaster(raster, parser.value("filtered-labels").toStdString());
         summary["filtered_labels"] = parser.value("filtered-labels");
     }
+    outputs.commit();
 
     if (parser.isSet("json")) {
         std::printf("%s", QJsonDocument(summary).toJson(QJsonDocument::Indented).constData());

@@ -112,4 +112,6 @@ telemetry tele_comma "" "$frame0,30,63,-96.48,130,40,0,35"   # a decimal comma: 
 telemetry tele_duplicate ",latitude_deg" "$frame0,30.63,-96.48,130,40,0,35,31"
 telemetry tele_nan_id ",id" "$frame0,30.63,-96.48,130,40,0,35,NaN"
 telemetry tele_latitude "" "$frame0,95,-96.48,130,40,0,35"
+# A copy of the demo flight, for outputs that name one of its files (refused; the copy keeps the demo safe).
+cp -r "$demo" "$out/flight"
 echo "bad inputs written to $out and $demo/bad_*.json"
