@@ -261,6 +261,8 @@ int runEvaluate(const QStringList& arguments) {
         } catch (const Error& e) {
             throw Error(labelsPath.toStdString() + " vs " + truthPath.toStdString() + ": " + e.what());
         }
+        if (matching.matchedBy == MatchedBy::Id)
+            std::fprintf(stderr, "note: neither raster has class names: the classes are matched by id\n");
         for (const std::string& name : matching.unmatchedTruth)
             std::fprintf(stderr, "note: no predicted class for the truth class \"%s\"\n", name.c_str());
         const ConfusionMatrix m(toTruthNumbering(predicted.labels, matching), truth.labels, matching.classes,

@@ -1,7 +1,9 @@
 #include "cube/labelraster.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <map>
 
 #include "util/atomicfile.h"
 #include "util/error.h"
@@ -10,6 +12,30 @@
 namespace fs = std::filesystem;
 
 namespace spectramap {
+
+namespace {
+
+constexpr const char* kClassNameKey = "SPECTRAMAP_CLASS_NAME_";
+
+// The names writeLabelRaster embeds in a GeoTIFF's band metadata, for a file whose .aux.xml is gone.
+std::map<int, std::string> embeddedClassNames(GDALRasterBand& band) {
+    std::map<int, std::string> names;
+    const std::string prefix = kClassNameKey;
+    for (char** item = band.GetMetadata(); item && *item; ++item) {
+        const std::string entry = *item;
+        const auto equals = entry.find('=');
+        if (equals == std::string::npos || entry.compare(0, prefix.size(), prefix) != 0) continue;
+        const std::string digits = entry.substr(prefix.size(), equals - prefix.size());
+        if (digits.empty() || digits.size() > 5 ||
+            !std::all_of(digits.begin(), digits.end(), [](unsigned char ch) { return std::isdigit(ch); }))
+            continue;
+        const int value = std::stoi(digits);
+        if (value <= 65535 && equals + 1 < entry.size()) names[value] = entry.substr(equals + 1);
+    }
+    return names;
+}
+
+}  // namespace
 
 const LabelCategory* LabelRaster::category(int value) const {
     auto it = std::find_if(categories.begin(), categories.end(),
@@ -54,6 +80,12 @@ void writeLabelRaster(const LabelRaster& raster, const fs::path& path) {
         for (auto& n : names) namePointers.push_back(n.data());
         namePointers.push_back(nullptr);
         band->SetCategoryNames(namePointers.data());
+        // GTiff keeps category names in the .aux.xml sidecar only, which a copied or mailed truth.tif
+        // loses; band metadata lives inside the TIFF (GDAL_METADATA tag), so the names travel with it.
+        if (geoTiff)
+            for (const auto& c : raster.categories)
+                if (c.value >= 0 && !c.name.empty())
+                    band->SetMetadataItem((kClassNameKey + std::to_string(c.value)).c_str(), c.name.c_str());
         if (byteLabels || geoTiff) band->SetColorTable(&colours);
         if (raster.geo.hasGeoTransform) {
             double transform[6];
@@ -111,12 +143,15 @@ LabelRaster readLabelRaster(const fs::path& inputPath) {
     // GTiff loads its .aux.xml (where category names live) lazily: ask for the colour table first.
     ds->GetMetadata();
     const GDALColorTable* colours = band->GetColorTable();
-    char** names = band->GetCategoryNames();
-    for (int v = 0; names && names[v]; ++v) {
-        if (!*names[v]) continue;
+    std::map<int, std::string> names;
+    if (char** list = band->GetCategoryNames())
+        for (int v = 0; list[v]; ++v)
+            if (*list[v]) names[v] = list[v];
+    if (names.empty()) names = embeddedClassNames(*band);
+    for (const auto& [v, name] : names) {
         LabelCategory c;
         c.value = v;
-        c.name = names[v];
+        c.name = name;
         if (colours && v < colours->GetColorEntryCount()) {
             const GDALColorEntry* e = colours->GetColorEntry(v);
             c.colour = Rgb8{static_cast<std::uint8_t>(e->c1), static_cast<std::uint8_t>(e->c2),

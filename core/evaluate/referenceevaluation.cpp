@@ -42,13 +42,13 @@ ClassificationResult classifyAgainst(const Cube& cube, const SpectralLibrary& li
 ClassificationResult classifyWithClassMeans(const Cube& cube, const LabelRaster& truth,
                                             const ReferenceEvaluationSettings& settings) {
     const SpectralLibrary library = libraryFromLabels(cube, truth, {}, settings.ignoreTruth);
-    return classifyAgainst(cube, library, matchClasses(library, truth, settings.ignoreTruth), settings);
+    return classifyAgainst(cube, library, matchTruthItself(truth, settings.ignoreTruth), settings);
 }
 
 ConfusionMatrix evaluateClassMeans(const Cube& cube, const LabelRaster& truth,
                                    const ReferenceEvaluationSettings& settings) {
     const SpectralLibrary library = libraryFromLabels(cube, truth, {}, settings.ignoreTruth);
-    const ClassMatching matching = matchClasses(library, truth, settings.ignoreTruth);
+    const ClassMatching matching = matchTruthItself(truth, settings.ignoreTruth);
     const ClassificationResult result = classifyAgainst(cube, library, matching, settings);
     return ConfusionMatrix(result.labels, truth.labels, matching.classes, settings.ignoreTruth);
 }
@@ -118,7 +118,7 @@ OnePixelEvaluation evaluateOnePixel(const Cube& cube, const LabelRaster& truth,
             cls.spectra.push_back(std::move(spectrum));
             library.addClass(std::move(cls));
         }
-        const ClassMatching matching = matchClasses(library, truth, settings.ignoreTruth);
+        const ClassMatching matching = matchTruthItself(truth, settings.ignoreTruth);
         const ClassificationResult result = classifyAgainst(cube, library, matching, settings);
         evaluation.draws.emplace_back(result.labels, truth.labels, matching.classes, settings.ignoreTruth);
         accuracies.push_back(evaluation.draws.back().overallAccuracy());

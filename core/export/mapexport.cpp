@@ -1,6 +1,5 @@
 #include "export/mapexport.h"
 
-#include <gdal_alg.h>
 #include <ogr_spatialref.h>
 #include <ogrsf_frmts.h>
 
@@ -8,6 +7,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "map/rasterize.h"
 #include "source/flight.h"
 #include "util/atomicfile.h"
 #include "util/error.h"
@@ -185,30 +185,13 @@ void writeMapKml(const SemanticMap& map, const fs::path& path) {
 
 std::vector<std::uint16_t> rasterizeFeatures(const SemanticMap& map, int width, int height,
                                              const std::array<double, 6>& geoTransform) {
-    gdal::ensureInitialised();
-    if (width <= 0 || height <= 0) throw Error("rasterize: the grid is empty");
-    GDALDriver* mem = GetGDALDriverManager()->GetDriverByName("MEM");
-    if (!mem) throw Error("GDAL has no MEM driver");
-    gdal::DatasetPtr ds(mem->Create("", width, height, 1, GDT_UInt16, nullptr));
-    if (!ds) throw Error(gdal::lastError("cannot create an in-memory raster"));
-    std::array<double, 6> gt = geoTransform;
-    ds->SetGeoTransform(gt.data());
-    std::vector<OGRGeometryH> geometries;
-    std::vector<double> burn;
+    std::vector<const OGRGeometry*> geometries;
+    std::vector<double> classIds;
     for (const auto& [id, f] : map.features()) {
-        geometries.push_back(OGRGeometry::ToHandle(const_cast<OGRMultiPolygon*>(&f.geometry)));
-        burn.push_back(f.classId);
+        geometries.push_back(&f.geometry);
+        classIds.push_back(f.classId);
     }
-    int band = 1;
-    if (!geometries.empty() &&
-        GDALRasterizeGeometries(ds.get(), 1, &band, static_cast<int>(geometries.size()), geometries.data(),
-                                nullptr, nullptr, burn.data(), nullptr, nullptr, nullptr) != CE_None)
-        throw Error(gdal::lastError("rasterizing the map failed"));
-    std::vector<std::uint16_t> labels(static_cast<std::size_t>(width) * height);
-    if (ds->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, width, height, labels.data(), width, height, GDT_UInt16,
-                                       0, 0) != CE_None)
-        throw Error(gdal::lastError("reading the rasterized map failed"));
-    return labels;
+    return rasterizeGeometries(geometries, classIds, width, height, geoTransform);
 }
 
 LabelRaster classMosaic(const SemanticMap& map, double cellM) {

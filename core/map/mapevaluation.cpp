@@ -1,13 +1,16 @@
 #include "map/mapevaluation.h"
 
-#include <gdal_alg.h>
+#include <ogr_spatialref.h>
 #include <ogrsf_frmts.h>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 
+#include "evaluate/classmatching.h"
+#include "map/rasterize.h"
 #include "util/error.h"
 #include "util/gdalsupport.h"
 
@@ -15,44 +18,10 @@ namespace spectramap {
 
 namespace {
 
-// Burns the layer's geometries (value per feature) into a fresh grid like the truth's.
-std::vector<std::uint16_t> burn(OGRLayer* layer, const LabelRaster& truth,
-                                const std::map<std::string, int>& values, bool constantOne,
-                                const std::filesystem::path& path) {
-    GDALDriver* mem = GetGDALDriverManager()->GetDriverByName("MEM");
-    gdal::DatasetPtr ds(mem->Create("", truth.width, truth.height, 1, GDT_UInt16, nullptr));
-    if (!ds) throw Error(gdal::lastError("cannot create an in-memory raster"));
-    std::array<double, 6> gt = truth.geo.geoTransform;
-    ds->SetGeoTransform(gt.data());
-    std::vector<OGRGeometryH> geometries;
-    std::vector<double> burnValues;
-    layer->ResetReading();
-    while (OGRFeature* f = layer->GetNextFeature()) {
-        int value = 1;
-        if (!constantOne) {
-            auto it = values.find(f->GetFieldAsString("class_name"));
-            value = it == values.end() ? 0 : it->second;
-        }
-        if (value > 0 && f->GetGeometryRef()) {
-            geometries.push_back(OGRGeometry::ToHandle(f->StealGeometry()));
-            burnValues.push_back(value);
-        }
-        OGRFeature::DestroyFeature(f);
-    }
-    int band = 1;
-    CPLErr err = CE_None;
-    if (!geometries.empty())
-        err = GDALRasterizeGeometries(ds.get(), 1, &band, static_cast<int>(geometries.size()),
-                                      geometries.data(), nullptr, nullptr, burnValues.data(), nullptr,
-                                      nullptr, nullptr);
-    for (OGRGeometryH g : geometries) OGR_G_DestroyGeometry(g);
-    if (err != CE_None) throwFileError(path, gdal::lastError("cannot rasterize the map"));
-    std::vector<std::uint16_t> out(static_cast<std::size_t>(truth.width) * truth.height);
-    if (ds->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, truth.width, truth.height, out.data(), truth.width,
-                                       truth.height, GDT_UInt16, 0, 0) != CE_None)
-        throw Error(gdal::lastError("cannot read the rasterized map"));
-    return out;
-}
+struct ClassGeometry {
+    std::string className;
+    const OGRGeometry* geometry = nullptr;
+};
 
 // 0 on class boundaries (a 4-neighbour inside the mask has another label), 255 elsewhere.
 cv::Mat boundaryImage(const std::vector<std::uint16_t>& labels, const std::vector<std::uint16_t>& mask, int w,
@@ -69,23 +38,56 @@ cv::Mat boundaryImage(const std::vector<std::uint16_t>& labels, const std::vecto
     return out;
 }
 
-}  // namespace
+std::string crsName(const OGRSpatialReference& srs) {
+    const char* name = srs.GetName();
+    return name && *name ? name : "an unnamed CRS";
+}
 
-MapEvaluation evaluateMap(const std::filesystem::path& path, const LabelRaster& truth) {
-    gdal::ensureInitialised();
-    if (!truth.geo.hasGeoTransform) throw Error("the truth raster has no georeference");
-    gdal::DatasetPtr ds(static_cast<GDALDataset*>(
-        GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
-    if (!ds) throwFileError(path, gdal::lastError("cannot open the map"));
-    OGRLayer* features = ds->GetLayerByName("features");
-    OGRLayer* footprints = ds->GetLayerByName("footprints");
-    if (!features || !footprints) throwFileError(path, "the map has no features or footprints layer");
-    std::map<std::string, int> values;
-    for (const LabelCategory& c : truth.categories) values[c.name] = c.value;
+// Both CRSs known and different: the grids would not line up.
+void checkSameCrs(const LabelRaster& truth, const OGRSpatialReference* mapSrs) {
+    if (!mapSrs || truth.geo.projectionWkt.empty()) return;
+    OGRSpatialReference truthSrs;
+    if (truthSrs.importFromWkt(truth.geo.projectionWkt.c_str()) != OGRERR_NONE) return;
+    const char* options[] = {"IGNORE_DATA_AXIS_TO_SRS_AXIS_MAPPING=YES", nullptr};
+    if (!truthSrs.IsSame(mapSrs, options))
+        throw Error("the truth raster is in " + crsName(truthSrs) + " but the map is in " + crsName(*mapSrs) +
+                    ": they must share a CRS");
+}
 
+// The truth value of every feature's class, matched by name.
+std::vector<double> truthValuesOf(const std::vector<ClassGeometry>& features, const LabelRaster& truth) {
+    std::map<std::string, int> idOf;
+    std::vector<EvaluationClass> classes;
+    for (const ClassGeometry& f : features)
+        if (!f.className.empty() && idOf.emplace(f.className, static_cast<int>(idOf.size()) + 1).second)
+            classes.push_back({idOf[f.className], f.className});
+    ClassMatching matching;
+    try {
+        matching = matchClasses(classes, truth.categories);
+    } catch (const std::exception& e) {
+        throw Error(std::string("the map's classes do not match the truth's: ") + e.what());
+    }
+    std::vector<double> values;
+    for (const ClassGeometry& f : features)
+        values.push_back(f.className.empty() ? 0 : matching.truthValueOf.at(idOf.at(f.className)));
+    return values;
+}
+
+MapEvaluation compare(const std::vector<ClassGeometry>& features,
+                      const std::vector<const OGRGeometry*>& footprints, const LabelRaster& truth) {
     const int w = truth.width, h = truth.height;
-    const std::vector<std::uint16_t> mapLabels = burn(features, truth, values, false, path);
-    const std::vector<std::uint16_t> mask = burn(footprints, truth, values, true, path);
+    std::vector<const OGRGeometry*> geometries;
+    std::vector<double> values;
+    const std::vector<double> truthValues = truthValuesOf(features, truth);
+    for (std::size_t i = 0; i < features.size(); ++i)
+        if (truthValues[i] > 0) {  // a feature without a class name stays unmapped
+            geometries.push_back(features[i].geometry);
+            values.push_back(truthValues[i]);
+        }
+    const std::vector<std::uint16_t> mapLabels =
+        rasterizeGeometries(geometries, values, w, h, truth.geo.geoTransform);
+    const std::vector<std::uint16_t> mask = rasterizeGeometries(
+        footprints, std::vector<double>(footprints.size(), 1.0), w, h, truth.geo.geoTransform);
     const double cellM = std::abs(truth.geo.geoTransform[1]);
     const double cellAreaM2 = cellM * std::abs(truth.geo.geoTransform[5]);
 
@@ -137,6 +139,63 @@ MapEvaluation evaluateMap(const std::filesystem::path& path, const LabelRaster& 
         e.edgeErrorP90M = distances[std::min(distances.size() - 1, distances.size() * 9 / 10)] * cellM;
     }
     return e;
+}
+
+void checkGeoreferenced(const LabelRaster& truth) {
+    if (!truth.geo.hasGeoTransform) throw Error("the truth raster has no georeference");
+}
+
+}  // namespace
+
+MapEvaluation evaluateMap(const std::filesystem::path& path, const LabelRaster& truth) {
+    gdal::ensureInitialised();
+    checkGeoreferenced(truth);
+    gdal::DatasetPtr ds(static_cast<GDALDataset*>(
+        GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
+    if (!ds) throwFileError(path, gdal::lastError("cannot open the map"));
+    OGRLayer* featureLayer = ds->GetLayerByName("features");
+    OGRLayer* footprintLayer = ds->GetLayerByName("footprints");
+    if (!featureLayer || !footprintLayer) throwFileError(path, "the map has no features or footprints layer");
+    try {
+        checkSameCrs(truth, featureLayer->GetSpatialRef());
+        std::vector<std::unique_ptr<OGRGeometry>> owned;
+        const auto take = [&](OGRFeature* f) -> const OGRGeometry* {
+            OGRGeometry* g = f->StealGeometry();
+            if (g) owned.emplace_back(g);
+            return g;
+        };
+        std::vector<ClassGeometry> features;
+        featureLayer->ResetReading();
+        while (OGRFeature* f = featureLayer->GetNextFeature()) {
+            const std::string name = f->GetFieldAsString("class_name");
+            if (const OGRGeometry* g = take(f)) features.push_back({name, g});
+            OGRFeature::DestroyFeature(f);
+        }
+        std::vector<const OGRGeometry*> footprints;
+        footprintLayer->ResetReading();
+        while (OGRFeature* f = footprintLayer->GetNextFeature()) {
+            if (const OGRGeometry* g = take(f)) footprints.push_back(g);
+            OGRFeature::DestroyFeature(f);
+        }
+        return compare(features, footprints, truth);
+    } catch (const Error& e) {
+        throwFileError(path, e.what());
+    }
+}
+
+MapEvaluation evaluateMap(const SemanticMap& map, const LabelRaster& truth) {
+    gdal::ensureInitialised();
+    checkGeoreferenced(truth);
+    OGRSpatialReference mapSrs;
+    if (mapSrs.importFromEPSG(map.zone().epsg()) == OGRERR_NONE) checkSameCrs(truth, &mapSrs);
+    std::vector<ClassGeometry> features;
+    for (const auto& [id, f] : map.features()) features.push_back({f.className, &f.geometry});
+    std::vector<OGRPolygon> polygons;
+    polygons.reserve(map.footprints().size());
+    for (const MapFootprint& fp : map.footprints()) polygons.push_back(fp.polygon());
+    std::vector<const OGRGeometry*> footprints;
+    for (const OGRPolygon& p : polygons) footprints.push_back(&p);
+    return compare(features, footprints, truth);
 }
 
 }  // namespace spectramap

@@ -135,7 +135,7 @@ TEST(ConfusionMatrixEdges, SizeMismatchThrows) {
 TEST(EvaluateClassMatching, MatchesNamesCaseInsensitiveAndTrimmed) {
     const std::vector<LabelCategory> truth{{0, "Unclassified", {}}, {3, "Water", {}}, {7, " rock ", {}}};
     const ClassMatching m = matchClasses({{1, "ROCK"}, {2, "water"}}, truth);
-    EXPECT_TRUE(m.byName);
+    EXPECT_EQ(m.matchedBy, MatchedBy::Name);
     EXPECT_EQ(m.truthValueOf.at(1), 7);
     EXPECT_EQ(m.truthValueOf.at(2), 3);
     ASSERT_EQ(m.classes.size(), 2u);
@@ -149,11 +149,71 @@ TEST(EvaluateClassMatching, ReportsTruthClassesWithoutAClassifierClass) {
     EXPECT_EQ(m.unmatchedTruth[0], "Tree");
 }
 
-TEST(EvaluateClassMatching, FallsBackToIdsWithoutTruthNames) {
-    const ClassMatching m = matchClasses({{1, "Rock"}, {2, "Tree"}}, {});
-    EXPECT_FALSE(m.byName);
+TEST(EvaluateClassMatching, RefusesToGuessIdsWhenOnlyTheClassifierHasNames) {
+    // The case: a library clicked in another order than the truth's ids, the truth without names.
+    LabelRaster truth;
+    truth.width = 3;
+    truth.height = 1;
+    truth.labels = {1, 2, 2};
+    SpectralLibrary library;
+    for (const char* name : {"grass", "crop"}) {
+        SpectralClass c;
+        c.name = name;
+        library.addClass(c);
+    }
+    try {
+        matchClasses(library, truth);
+        FAIL() << "expected TruthNamesMissing";
+    } catch (const TruthNamesMissing& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("no class names"), std::string::npos) << message;
+        EXPECT_NE(message.find("Classifier classes: \"grass\", \"crop\""), std::string::npos) << message;
+        EXPECT_NE(message.find("truth classes: \"class 1\", \"class 2\""), std::string::npos) << message;
+    }
+    // Names on the truth only are no better.
+    EXPECT_THROW(matchClasses({{1, ""}, {2, ""}}, {{1, "Rock", {}}}), Error);
+}
+
+TEST(EvaluateClassMatching, TakesIdsOnlyWhenNeitherSideHasNamesAndSaysSo) {
+    const ClassMatching m = matchClasses({{1, ""}, {2, ""}}, {});
+    EXPECT_EQ(m.matchedBy, MatchedBy::Id);
     EXPECT_EQ(m.truthValueOf.at(2), 2);
     EXPECT_EQ(toTruthNumbering({2, 9}, m), (std::vector<std::uint16_t>{2, 9}));
+    EXPECT_NE(matchedByText(m.matchedBy).find("by id"), std::string::npos);
+}
+
+TEST(EvaluateClassMatching, MatchesByHandWithTheTruthsNumbering) {
+    LabelRaster truth;
+    truth.width = 4;
+    truth.height = 1;
+    truth.labels = {1, 2, 3, 0};
+    const std::vector<EvaluationClass> library{{1, "grass"}, {2, "crop"}};
+    // Truth 1 is crop, 2 is grass, 3 is in no library class.
+    const ClassMatching m = matchClassesByHand(library, truth, {{1, 2}, {2, 1}, {3, 0}});
+    EXPECT_EQ(m.matchedBy, MatchedBy::Hand);
+    EXPECT_EQ(toTruthNumbering({1, 2, 0}, m), (std::vector<std::uint16_t>{2, 1, 0}));
+    ASSERT_EQ(m.classes.size(), 3u);
+    EXPECT_EQ(m.classes[0].name, "class 1");  // the truth's rows, never the library's names
+    EXPECT_EQ(m.unmatchedTruth, (std::vector<std::string>{"class 3"}));
+    // One class for two truth values, a library class left out, or a value the truth lacks: refused.
+    EXPECT_THROW(matchClassesByHand(library, truth, {{1, 1}, {2, 1}}), Error);
+    EXPECT_THROW(matchClassesByHand(library, truth, {{1, 1}}), Error);
+    EXPECT_THROW(matchClassesByHand(library, truth, {{1, 1}, {2, 2}, {7, 0}}), Error);
+    EXPECT_THROW(matchClassesByHand(library, truth, {{1, 1}, {2, 5}}), Error);
+}
+
+TEST(EvaluateClassMatching, ReferencesFromTheTruthKeepItsNamesWherePartlyNamed) {
+    LabelRaster truth;
+    truth.width = 3;
+    truth.height = 1;
+    truth.labels = {1, 2, 5};
+    truth.categories = {{1, "Water", {}}, {2, "Soil", {}}};
+    const ClassMatching m = matchTruthItself(truth);
+    EXPECT_EQ(m.matchedBy, MatchedBy::TruthItself);
+    ASSERT_EQ(m.classes.size(), 3u);
+    EXPECT_EQ(m.classes[0].name, "Water");
+    EXPECT_EQ(m.classes[2].name, "class 5");
+    EXPECT_EQ(toTruthNumbering({5, 1}, m), (std::vector<std::uint16_t>{5, 1}));
 }
 
 TEST(EvaluateClassMatching, UnmatchedNamesListBothSides) {

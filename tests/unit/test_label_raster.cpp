@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "cube/labelraster.h"
 #include "testdata.h"
 #include "util/error.h"
@@ -47,6 +49,20 @@ INSTANTIATE_TEST_SUITE_P(ByteAndWide, LabelRasterRoundTrip,
                          ::testing::Values(std::tuple{2, std::string(".tif")},
                                            std::tuple{300, std::string(".tif")},
                                            std::tuple{2, std::string(".img")}));
+
+// GTiff keeps category names in the .aux.xml sidecar; a truth.tif copied or mailed alone must keep them.
+TEST(LabelRaster, GeoTiffNamesSurviveWithoutTheSidecar) {
+    TempDir dir;
+    writeLabelRaster(sampleRaster(2), dir / "truth.tif");
+    std::filesystem::create_directory(dir / "copy");
+    std::filesystem::copy_file(dir / "truth.tif", dir / "copy" / "truth.tif");
+    ASSERT_FALSE(std::filesystem::exists(dir / "copy" / "truth.tif.aux.xml"));
+    const LabelRaster back = readLabelRaster(dir / "copy" / "truth.tif");
+    ASSERT_EQ(back.categories.size(), 2u);
+    EXPECT_EQ(back.category(1)->name, "grass");
+    EXPECT_EQ(back.category(2)->name, "water");
+    EXPECT_EQ(back.category(2)->colour, (Rgb8{0, 90, 250}));  // the colour table is inside the TIFF
+}
 
 TEST(LabelRaster, ReadsEnviClassificationGroundTruth) {
     SPECTRAMAP_REQUIRE_SHARED_FILE("salinas_a/salinas_a_gt.hdr");

@@ -60,7 +60,20 @@ TEST_F(ProcessDemo, StitchedMapAgreesWithTruth) {
     const std::filesystem::path gpkg = dir_->path() / "map.gpkg";
     writeMapGeoPackage(result.map, gpkg);
 
-    const MapEvaluation e = evaluateMap(gpkg, readLabelRaster(demo_->truthFile));
+    const LabelRaster truth = readLabelRaster(demo_->truthFile);
+    const MapEvaluation e = evaluateMap(gpkg, truth);
+    // The workstation compares the map in memory: the same figures as from the file.
+    const MapEvaluation inMemory = evaluateMap(result.map, truth);
+    EXPECT_DOUBLE_EQ(inMemory.accuracy, e.accuracy);
+    EXPECT_DOUBLE_EQ(inMemory.evaluatedAreaM2, e.evaluatedAreaM2);
+    EXPECT_DOUBLE_EQ(inMemory.edgeErrorMeanM, e.edgeErrorMeanM);
+    EXPECT_DOUBLE_EQ(inMemory.edgeErrorP90M, e.edgeErrorP90M);
+    ASSERT_EQ(inMemory.classes.size(), e.classes.size());
+    for (std::size_t i = 0; i < e.classes.size(); ++i) {
+        EXPECT_EQ(inMemory.classes[i].name, e.classes[i].name);
+        EXPECT_DOUBLE_EQ(inMemory.classes[i].iou, e.classes[i].iou);
+        EXPECT_DOUBLE_EQ(inMemory.classes[i].mapAreaM2, e.classes[i].mapAreaM2);
+    }
     std::map<std::string, double> iou;
     for (const ClassAgreement& c : e.classes) iou[c.name] = c.iou;
     // The bar: IoU >= 0.9 for the large classes (measured: grass 0.968, concrete 0.998, water 0.991,
@@ -83,6 +96,37 @@ TEST_F(ProcessDemo, StitchedMapAgreesWithTruth) {
     EXPECT_EQ(ds->GetLayerByName("footprints")->GetFeatureCount(), 6);
     EXPECT_STREQ(features->GetSpatialRef()->GetAuthorityCode(nullptr), "32614");
     GDALClose(ds);
+}
+
+TEST_F(ProcessDemo, MapEvaluationRefusesTruthsItCannotMatch) {
+    const PluginRegistry registry;
+    const ProcessResult result = processFlight(demo_->flight, demo_->library, registry, ProcessOptions{});
+    const LabelRaster truth = readLabelRaster(demo_->truthFile);
+    const auto message = [&](const LabelRaster& t) {
+        try {
+            evaluateMap(result.map, t);
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    // Another CRS: the grids would not line up.
+    LabelRaster otherZone = truth;
+    otherZone.geo.projectionWkt = wktForEpsg(32615);
+    EXPECT_NE(message(otherZone).find("UTM zone 15N but the map is in WGS 84 / UTM zone 14N"),
+              std::string::npos)
+        << message(otherZone);
+    // Truth names that miss a map class: refused with both lists, never silently left unmapped.
+    LabelRaster renamed = truth;
+    for (LabelCategory& c : renamed.categories)
+        if (c.name == "grass") c.name = "lawn";
+    const std::string unmatched = message(renamed);
+    EXPECT_NE(unmatched.find("\"grass\" not among the truth classes"), std::string::npos) << unmatched;
+    EXPECT_NE(unmatched.find("\"lawn\""), std::string::npos) << unmatched;
+    // No names at all: which value is which class cannot be told.
+    LabelRaster unnamed = truth;
+    unnamed.categories.clear();
+    EXPECT_NE(message(unnamed).find("has no class names"), std::string::npos) << message(unnamed);
 }
 
 TEST_F(ProcessDemo, GridNorthReadingTurnsTheFramesByTheConvergence) {
