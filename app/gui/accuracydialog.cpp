@@ -14,7 +14,9 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSettings>
 #include <QSplitter>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
@@ -25,6 +27,8 @@
 #include "classificationpanel.h"
 #include "confusionheatmap.h"
 #include "evaluate/accuracycsv.h"
+#include "figurelabel.h"
+#include "mapaccuracypanel.h"
 #include "plugin/pluginregistry.h"
 #include "sweepplot.h"
 #include "util/atomicfile.h"
@@ -36,6 +40,9 @@ namespace spectramap::gui {
 namespace {
 constexpr int kSweepPointsByDefault = 50;
 constexpr double kMaxSweepPoints = 10000;
+constexpr const char* kTruthKey = "accuracy/truthPath";
+constexpr const char* kMappingKey = "accuracy/classMapping";  // truth path -> {truth value: class name}
+constexpr int kNotChosen = -1;
 
 // (to - from) / n rounded to 1, 2 or 5 times a power of ten, so the sweep's thresholds read well.
 double niceStep(double span, int n) {
@@ -47,21 +54,6 @@ double niceStep(double span, int n) {
     return 10.0 * power;
 }
 
-QString figure(double v, int decimals = 3) {
-    return std::isnan(v) ? QStringLiteral("–") : QString::number(v, 'f', decimals);
-}
-
-QLabel* makeFigure(const QString& objectName) {
-    auto* label = new QLabel(QStringLiteral("–"));
-    label->setObjectName(objectName);
-    QFont font = label->font();
-    font.setPointSizeF(font.pointSizeF() * 1.6);
-    font.setBold(true);
-    label->setFont(font);
-    label->setAlignment(Qt::AlignCenter);
-    label->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    return label;
-}
 }  // namespace
 
 AccuracyDialog::AccuracyDialog(std::shared_ptr<const Cube> cube, SpectralLibrary library,
@@ -81,7 +73,7 @@ AccuracyDialog::AccuracyDialog(std::shared_ptr<const Cube> cube, SpectralLibrary
     const QString suffix = unit.isEmpty() ? QString() : QStringLiteral(" ") + unit;
 
     // Inputs.
-    truthEdit_ = new QLineEdit;
+    truthEdit_ = new QLineEdit(QSettings().value(kTruthKey).toString());
     truthEdit_->setObjectName("truthPath");
     truthEdit_->setPlaceholderText(tr("Label raster of the cube's size (0 = unlabelled)"));
     auto* browse = new QPushButton(tr("&Browse..."));
@@ -103,6 +95,28 @@ AccuracyDialog::AccuracyDialog(std::shared_ptr<const Cube> cube, SpectralLibrary
     referencesCombo_->addItem(tr("Class means from the truth"),
                               static_cast<int>(AccuracyReferences::ClassMeans));
     if (library_.empty()) referencesCombo_->setCurrentIndex(1);
+
+    // For a truth without class names: which library class each truth value is, chosen by the user.
+    mappingTable_ = new QTableWidget(0, 2);
+    mappingTable_->setObjectName("classMapping");
+    mappingTable_->setHorizontalHeaderLabels({tr("Truth value"), tr("Library class")});
+    mappingTable_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
+    mappingTable_->verticalHeader()->setVisible(false);
+    mappingTable_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    mappingTable_->setMaximumHeight(180);
+    auto* mappingNote = new QLabel(
+        tr("The truth raster has no class names, and its values need not be the library's class ids: choose "
+           "the library class of each truth value (or \"none\": its pixels count as errors)."));
+    mappingNote->setWordWrap(true);
+    mappingBox_ = new QGroupBox(tr("Class mapping"));
+    mappingBox_->setObjectName("classMappingBox");
+    auto* mappingLayout = new QVBoxLayout(mappingBox_);
+    mappingLayout->addWidget(mappingNote);
+    mappingLayout->addWidget(mappingTable_);
+    mappingBox_->setVisible(false);
+    connect(truthEdit_, &QLineEdit::textChanged, this, &AccuracyDialog::updateClassMappingVisibility);
+    connect(referencesCombo_, &QComboBox::currentIndexChanged, this,
+            &AccuracyDialog::updateClassMappingVisibility);
 
     const double lo = info_.toDisplay(info_.min), hi = info_.toDisplay(info_.max);
     const auto makeSpin = [&](const QString& name, double value) {
@@ -174,10 +188,10 @@ AccuracyDialog::AccuracyDialog(std::shared_ptr<const Cube> cube, SpectralLibrary
     auto* matrixLayout = new QVBoxLayout(matrixBox);
     matrixLayout->addWidget(heatMap_);
 
-    oaLabel_ = makeFigure("overallAccuracy");
-    kappaLabel_ = makeFigure("kappa");
-    iouLabel_ = makeFigure("meanIou");
-    unknownLabel_ = makeFigure("unknownFraction");
+    oaLabel_ = makeFigureLabel("overallAccuracy");
+    kappaLabel_ = makeFigureLabel("kappa");
+    iouLabel_ = makeFigureLabel("meanIou");
+    unknownLabel_ = makeFigureLabel("unknownFraction");
     auto* figures = new QGridLayout;
     int column = 0;
     for (auto [caption, label] : {std::pair{tr("Overall accuracy"), oaLabel_},
@@ -191,6 +205,9 @@ AccuracyDialog::AccuracyDialog(std::shared_ptr<const Cube> cube, SpectralLibrary
     }
     figuresAtLabel_ = new QLabel;
     figuresAtLabel_->setObjectName("figuresAt");
+    matchedByLabel_ = new QLabel;
+    matchedByLabel_->setObjectName("matchedBy");
+    matchedByLabel_->setWordWrap(true);
     table_ = new QTableWidget(0, 6);
     table_->setObjectName("perClassTable");
     table_->setHorizontalHeaderLabels(
@@ -211,6 +228,7 @@ AccuracyDialog::AccuracyDialog(std::shared_ptr<const Cube> cube, SpectralLibrary
     auto* figuresLayout = new QVBoxLayout(figuresBox);
     figuresLayout->addLayout(figures);
     figuresLayout->addWidget(figuresAtLabel_);
+    figuresLayout->addWidget(matchedByLabel_);
     figuresLayout->addWidget(table_, 1);
     auto* exportRow = new QHBoxLayout;
     exportRow->addStretch();
@@ -251,10 +269,20 @@ AccuracyDialog::AccuracyDialog(std::shared_ptr<const Cube> cube, SpectralLibrary
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close);
     connect(buttons, &QDialogButtonBox::rejected, this, &AccuracyDialog::reject);
 
+    auto* frameTab = new QWidget;
+    auto* frameLayout = new QVBoxLayout(frameTab);
+    frameLayout->addWidget(inputs);
+    frameLayout->addWidget(mappingBox_);
+    frameLayout->addLayout(runRow);
+    frameLayout->addWidget(results, 1);
+    mapPanel_ = new MapAccuracyPanel;
+    tabs_ = new QTabWidget;
+    tabs_->setObjectName("accuracyTabs");
+    tabs_->addTab(frameTab, tr("&Frame"));
+    tabs_->addTab(mapPanel_, tr("&Map"));
+
     auto* layout = new QVBoxLayout(this);
-    layout->addWidget(inputs);
-    layout->addLayout(runRow);
-    layout->addWidget(results, 1);
+    layout->addWidget(tabs_, 1);
     layout->addWidget(buttons);
     resize(1280, 860);
 }
@@ -293,6 +321,25 @@ void AccuracyDialog::evaluate() {
     request->classifierId = classifierId_;
     request->truthPath = truthEdit_->text().trimmed();
     request->sweepThresholds = thresholds;
+    if (classMappingInUse()) {
+        bool complete = false;
+        request->libraryClassOfTruth = chosenClassMapping(complete);
+        if (!complete) {
+            showError(tr("Choose the library class of every truth value in the class mapping table."));
+            return;
+        }
+        // Remembered by class name for this truth file: ids change as the library is edited.
+        QVariantMap names;
+        for (const auto& [value, id] : *request->libraryClassOfTruth) {
+            const SpectralClass* c = library_.findById(id);
+            names[QString::number(value)] = c ? QString::fromStdString(c->name) : QString();
+        }
+        QVariantMap remembered = QSettings().value(kMappingKey).toMap();
+        remembered[request->truthPath] = names;
+        QSettings().setValue(kMappingKey, remembered);
+    }
+    if (!request->truthPath.isEmpty()) QSettings().setValue(kTruthKey, request->truthPath);
+    evaluatedTruth_ = request->truthPath;
     auto feedback = std::make_shared<Feedback>();
     feedback_ = feedback;
     std::shared_ptr<const PluginRegistry> registry = registry_;
@@ -318,6 +365,7 @@ void AccuracyDialog::cancel() {
 
 void AccuracyDialog::reject() {
     cancel();
+    mapPanel_->cancel();
     QDialog::reject();
 }
 
@@ -326,6 +374,19 @@ void AccuracyDialog::onDone() {
     watcher_.reset();
     feedback_.reset();
     setBusy(false);
+    if (outcome.needsClassMapping) {
+        showClassMapping(outcome.truthClasses, evaluatedTruth_);
+        showError(outcome.error, false);  // the table is the answer, not a warning box
+        emit evaluationFinished(false);
+        return;
+    }
+    if (outcome.mapLevelTruth) {
+        showError(outcome.error, false);
+        mapPanel_->truthPathEdit()->setText(evaluatedTruth_);
+        showMapTab();
+        emit evaluationFinished(false);
+        return;
+    }
     if (!outcome.ok()) {
         showError(outcome.error);
         emit evaluationFinished(false);
@@ -346,6 +407,21 @@ void AccuracyDialog::onDone() {
     }
     message_->setStyleSheet({});
     message_->setText(text);
+    switch (outcome_->matchedBy) {
+        case MatchedBy::Name:
+            matchedByLabel_->setText(
+                tr("Classes matched by name (library class = truth class of that name)."));
+            break;
+        case MatchedBy::Hand:
+            matchedByLabel_->setText(tr("Classes matched by hand (the class mapping table)."));
+            break;
+        case MatchedBy::TruthItself:
+            matchedByLabel_->setText(tr("References made from the truth's own classes."));
+            break;
+        case MatchedBy::Id:
+            matchedByLabel_->setText(tr("Classes matched by id: neither side has class names."));
+            break;
+    }
     exportButton_->setEnabled(true);
     useThresholdButton_->setEnabled(true);
     lastError_.clear();
@@ -363,9 +439,9 @@ void AccuracyDialog::showFigures() {
     shownMatrix_ = outcome_->matrixAt(figuresThreshold_);
     const ConfusionMatrix& m = *shownMatrix_;
     heatMap_->setMatrix(m);
-    oaLabel_->setText(figure(m.overallAccuracy()));
-    kappaLabel_->setText(figure(m.kappa()));
-    iouLabel_->setText(figure(m.meanIou()));
+    oaLabel_->setText(figureText(m.overallAccuracy()));
+    kappaLabel_->setText(figureText(m.kappa()));
+    iouLabel_->setText(figureText(m.meanIou()));
     unknownLabel_->setText(std::isnan(m.unknownFraction())
                                ? QStringLiteral("–")
                                : QStringLiteral("%1 %").arg(100.0 * m.unknownFraction(), 0, 'f', 1));
@@ -376,10 +452,10 @@ void AccuracyDialog::showFigures() {
     for (int r = 0; r < static_cast<int>(classes.size()); ++r) {
         const ClassAccuracy& c = classes[r];
         const QStringList cells{QString::fromStdString(c.name),
-                                figure(c.producersAccuracy),
-                                figure(c.usersAccuracy),
-                                figure(c.f1),
-                                figure(c.iou),
+                                figureText(c.producersAccuracy),
+                                figureText(c.usersAccuracy),
+                                figureText(c.f1),
+                                figureText(c.iou),
                                 QString::number(c.truthPixels)};
         for (int k = 0; k < cells.size(); ++k) {
             auto* item = new QTableWidgetItem(cells[k]);
@@ -397,11 +473,91 @@ void AccuracyDialog::setBusy(bool busy) {
     progress_->setVisible(busy);
 }
 
-void AccuracyDialog::showError(const QString& message) {
+void AccuracyDialog::showError(const QString& message, bool warn) {
     lastError_ = message;
     message_->setStyleSheet(QStringLiteral("color: #b00020;"));
     message_->setText(message);
-    if (dialogsEnabled_) QMessageBox::warning(this, tr("Accuracy assessment"), message);
+    if (warn && dialogsEnabled_) QMessageBox::warning(this, tr("Accuracy assessment"), message);
+}
+
+void AccuracyDialog::setDialogsEnabled(bool enabled) {
+    dialogsEnabled_ = enabled;
+    mapPanel_->setDialogsEnabled(enabled);
+}
+
+void AccuracyDialog::setMap(std::shared_ptr<const SemanticMap> map) {
+    mapPanel_->setMap(std::move(map));
+}
+
+void AccuracyDialog::showMapTab() {
+    tabs_->setCurrentWidget(mapPanel_);
+}
+
+void AccuracyDialog::showClassMapping(const std::vector<EvaluationClass>& truthClasses,
+                                      const QString& truthPath) {
+    const QVariantMap remembered = QSettings().value(kMappingKey).toMap().value(truthPath).toMap();
+    mappingTable_->setRowCount(static_cast<int>(truthClasses.size()));
+    for (int r = 0; r < static_cast<int>(truthClasses.size()); ++r) {
+        const EvaluationClass& t = truthClasses[r];
+        auto* item = new QTableWidgetItem(QString::fromStdString(t.name));
+        item->setData(Qt::UserRole, t.value);
+        mappingTable_->setItem(r, 0, item);
+        auto* combo = new QComboBox;
+        combo->setObjectName(QStringLiteral("libraryClassOf%1").arg(t.value));
+        combo->addItem(tr("(choose)"), kNotChosen);
+        combo->addItem(tr("none (its pixels count as errors)"), 0);
+        for (const SpectralClass& c : library_.classes())
+            combo->addItem(QString::fromStdString(c.name), c.id);
+        // Prefilled only where it is not a guess: the user's own earlier choice for this file, or the one
+        // class there is for the one truth value.
+        int choice = kNotChosen;
+        const QString key = QString::number(t.value);
+        if (remembered.contains(key)) {
+            const QString name = remembered.value(key).toString();
+            const SpectralClass* c = library_.findByName(name.toStdString());
+            choice = name.isEmpty() ? 0 : c ? c->id : kNotChosen;
+        } else if (truthClasses.size() == 1 && library_.size() == 1)
+            choice = library_.classes().front().id;
+        combo->setCurrentIndex(std::max(0, combo->findData(choice)));
+        mappingTable_->setCellWidget(r, 1, combo);
+    }
+    mappingTable_->resizeColumnToContents(0);
+    mappingFor_ = truthPath;
+    updateClassMappingVisibility();
+}
+
+bool AccuracyDialog::classMappingInUse() const {
+    const bool library =
+        referencesCombo_->currentData().toInt() == static_cast<int>(AccuracyReferences::Library);
+    return library && !mappingFor_.isEmpty() && truthEdit_->text().trimmed() == mappingFor_;
+}
+
+void AccuracyDialog::updateClassMappingVisibility() {
+    mappingBox_->setVisible(classMappingInUse());
+}
+
+std::optional<std::map<int, int>> AccuracyDialog::chosenClassMapping(bool& complete) const {
+    std::map<int, int> mapping;
+    complete = true;
+    for (int r = 0; r < mappingTable_->rowCount(); ++r) {
+        const int value = mappingTable_->item(r, 0)->data(Qt::UserRole).toInt();
+        const int id = static_cast<QComboBox*>(mappingTable_->cellWidget(r, 1))->currentData().toInt();
+        if (id == kNotChosen) complete = false;
+        mapping[value] = id;
+    }
+    return mapping;
+}
+
+bool AccuracyDialog::chooseLibraryClass(int truthValue, int classId) {
+    for (int r = 0; r < mappingTable_->rowCount(); ++r) {
+        if (mappingTable_->item(r, 0)->data(Qt::UserRole).toInt() != truthValue) continue;
+        auto* combo = static_cast<QComboBox*>(mappingTable_->cellWidget(r, 1));
+        const int index = combo->findData(classId);
+        if (index < 0) return false;
+        combo->setCurrentIndex(index);
+        return true;
+    }
+    return false;
 }
 
 QString AccuracyDialog::figuresCsv() const {
@@ -415,6 +571,7 @@ QString AccuracyDialog::figuresCsv() const {
                                                    {"threshold", csvNumber(figuresThreshold_)},
                                                    {"threshold_unit", info_.unit},
                                                    {"references", references},
+                                                   {"class_matching", matchedByText(outcome_->matchedBy)},
                                                    {"truth", truthEdit_->text().toStdString()}}) +
                             "\n" + confusionReportCsv(m) + "\n" + thresholdSweepCsv(outcome_->sweep);
     return QString::fromStdString(csv);
@@ -440,13 +597,15 @@ bool AccuracyDialog::exportCsv(const QString& path) {
 
 AccuracyDialog* openAccuracyDialog(QWidget* parent, std::shared_ptr<const Cube> cube,
                                    const SpectralLibrary& library,
-                                   std::shared_ptr<const PluginRegistry> registry,
-                                   ClassificationPanel* panel) {
+                                   std::shared_ptr<const PluginRegistry> registry, ClassificationPanel* panel,
+                                   std::shared_ptr<const SemanticMap> map) {
     const std::string id = panel->classifierId();
-    const ThresholdInfo info = registry->classifierThreshold(id);
+    // Without a classifier only the Map tab can run; the Frame tab then reports what is missing.
+    const ThresholdInfo info = registry->isLoaded(id) ? registry->classifierThreshold(id) : ThresholdInfo{};
     auto* dialog = new AccuracyDialog(std::move(cube), library, std::move(registry), id, panel->threshold(),
                                       info, parent);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setMap(std::move(map));
     QObject::connect(dialog, &AccuracyDialog::thresholdChosen, panel,
                      [panel, info](double natural) { panel->setDisplayThreshold(info.toDisplay(natural)); });
     dialog->show();

@@ -1,15 +1,20 @@
 #pragma once
-// Accuracy assessment of the shown cube against a ground-truth raster: the confusion matrix as a heat map,
-// overall accuracy, kappa, mean IoU, the unknown fraction, per-class figures and the threshold sweep. The
-// work runs off the GUI thread; closing or canceling never waits for it.
+// Accuracy assessment, two tabs. Frame: the shown cube against a ground-truth raster of its size, the
+// confusion matrix as a heat map, overall accuracy, kappa, mean IoU, the unknown fraction, per-class figures
+// and the threshold sweep; a truth without class names gets a class mapping table the user fills. Map: the
+// processed flight's stitched map against a georeferenced truth (MapAccuracyPanel); a map-level truth given
+// to the Frame tab switches there. The work runs off the GUI thread; closing or canceling never waits for it.
+// The truth paths are remembered between openings.
 #include <QDialog>
 #include <QFutureWatcher>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "accuracyjob.h"
+#include "map/semanticmap.h"
 #include "plugin/pluginmetadata.h"
 
 class QComboBox;
@@ -18,6 +23,8 @@ class QLabel;
 class QLineEdit;
 class QProgressBar;
 class QPushButton;
+class QGroupBox;
+class QTabWidget;
 class QTableWidget;
 
 namespace spectramap {
@@ -27,6 +34,7 @@ class PluginRegistry;
 namespace spectramap::gui {
 
 class ConfusionHeatMap;
+class MapAccuracyPanel;
 class SweepPlot;
 
 class AccuracyDialog : public QDialog {
@@ -39,7 +47,7 @@ class AccuracyDialog : public QDialog {
     ~AccuracyDialog() override;
 
     // Tests run without modal dialogs: errors are shown in the dialog only (and kept in lastError()).
-    void setDialogsEnabled(bool enabled) { dialogsEnabled_ = enabled; }
+    void setDialogsEnabled(bool enabled);
     QString lastError() const { return lastError_; }
 
     bool isBusy() const { return feedback_ != nullptr; }
@@ -51,6 +59,20 @@ class AccuracyDialog : public QDialog {
     // The figures, per-class table and sweep as CSV (sections separated by a blank line).
     QString figuresCsv() const;
     bool exportCsv(const QString& path);  // false (and the error shown) when it cannot be written
+
+    // The stitched map for the Map tab (nullptr: none processed yet); showMapTab brings that tab forward.
+    void setMap(std::shared_ptr<const SemanticMap> map);
+    void showMapTab();
+    QTabWidget* tabs() const { return tabs_; }
+    MapAccuracyPanel* mapPanel() const { return mapPanel_; }
+
+    // The class mapping table (shown for a truth without class names): one row per truth value, column 1 a
+    // combo box of the library's classes (data: class id, 0 for none, -1 not chosen yet).
+    QGroupBox* classMappingBox() const { return mappingBox_; }
+    QTableWidget* classMappingTable() const { return mappingTable_; }
+    // Chooses the library class `classId` (0: none) for `truthValue` as the combo box would.
+    bool chooseLibraryClass(int truthValue, int classId);
+    QLabel* matchedByLabel() const { return matchedByLabel_; }
 
     QLineEdit* truthPathEdit() const { return truthEdit_; }
     QComboBox* referencesCombo() const { return referencesCombo_; }
@@ -86,9 +108,13 @@ class AccuracyDialog : public QDialog {
 
   private:
     void onDone();
+    void showClassMapping(const std::vector<EvaluationClass>& truthClasses, const QString& truthPath);
+    bool classMappingInUse() const;  // the table belongs to the truth and references chosen now
+    void updateClassMappingVisibility();
+    std::optional<std::map<int, int>> chosenClassMapping(bool& complete) const;
     void showFigures();
     void setBusy(bool busy);
-    void showError(const QString& message);
+    void showError(const QString& message, bool warn = true);
     QString displayText(double natural) const;
 
     std::shared_ptr<const Cube> cube_;
@@ -116,6 +142,13 @@ class AccuracyDialog : public QDialog {
     QLabel* unknownLabel_ = nullptr;
     QLabel* figuresAtLabel_ = nullptr;
     QTableWidget* table_ = nullptr;
+    QLabel* matchedByLabel_ = nullptr;
+    QGroupBox* mappingBox_ = nullptr;
+    QTableWidget* mappingTable_ = nullptr;
+    QString mappingFor_;  // the truth path the mapping table was made for
+    QTabWidget* tabs_ = nullptr;
+    MapAccuracyPanel* mapPanel_ = nullptr;
+    QString evaluatedTruth_;  // the truth path of the run in flight or last run
     ConfusionHeatMap* heatMap_ = nullptr;
     SweepPlot* plot_ = nullptr;
 
@@ -131,10 +164,11 @@ class AccuracyDialog : public QDialog {
 
 namespace spectramap::gui {
 class ClassificationPanel;
-// For the main window's Tools menu: a non-modal dialog (deleted on close) for `cube` with the panel's
-// classifier and threshold; "Use This Threshold" sets the panel's threshold.
+// For the main window's Tools and Map menus: a non-modal dialog (deleted on close) for `cube` (may be null:
+// the Map tab only) with the panel's classifier and threshold, and the processed `map` (may be null); "Use
+// This Threshold" sets the panel's threshold.
 AccuracyDialog* openAccuracyDialog(QWidget* parent, std::shared_ptr<const Cube> cube,
                                    const SpectralLibrary& library,
-                                   std::shared_ptr<const PluginRegistry> registry,
-                                   ClassificationPanel* panel);
+                                   std::shared_ptr<const PluginRegistry> registry, ClassificationPanel* panel,
+                                   std::shared_ptr<const SemanticMap> map = nullptr);
 }  // namespace spectramap::gui

@@ -2,8 +2,9 @@
 
 #include <QCoreApplication>
 
+#include <cmath>
+
 #include "classify/libraryreferences.h"
-#include "evaluate/classmatching.h"
 #include "evaluate/referenceevaluation.h"
 #include "plugin/pluginregistry.h"
 #include "spectral/labelmeans.h"
@@ -37,6 +38,19 @@ AccuracyOutcome runAccuracy(const PluginRegistry& registry, const AccuracyReques
                             .toStdString());
         }
         const Cube& cube = *request.cube;
+        if ((truth.width != cube.width() || truth.height != cube.height()) && truth.geo.hasGeoTransform) {
+            outcome.mapLevelTruth = true;
+            throw Error(tr("%1 is a map-level truth: a georeferenced raster of %2 x %3 cells of %4 m, not a "
+                           "label image of this %5 x %6 pixel frame. Compare it with the stitched map in "
+                           "the Map tab.")
+                            .arg(request.truthPath)
+                            .arg(truth.width)
+                            .arg(truth.height)
+                            .arg(std::abs(truth.geo.geoTransform[1]), 0, 'g', 4)
+                            .arg(cube.width())
+                            .arg(cube.height())
+                            .toStdString());
+        }
         if (truth.width != cube.width() || truth.height != cube.height())
             throw Error(
                 tr("The truth raster is %1 x %2 pixels but the cube is %3 x %4: they must be the same "
@@ -48,18 +62,31 @@ AccuracyOutcome runAccuracy(const PluginRegistry& registry, const AccuracyReques
                     .toStdString());
         if (feedback && feedback->isCanceled()) throw Canceled{};
 
-        const SpectralLibrary library = request.references == AccuracyReferences::ClassMeans
-                                            ? libraryFromLabels(cube, truth)
-                                            : request.library;
+        const bool classMeans = request.references == AccuracyReferences::ClassMeans;
+        const SpectralLibrary library = classMeans ? libraryFromLabels(cube, truth) : request.library;
         if (library.empty()) throw Error(tr("The library has no classes.").toStdString());
         ClassMatching matching;
         try {
-            matching = matchClasses(library, truth);
+            if (classMeans)
+                matching = matchTruthItself(truth);
+            else if (request.libraryClassOfTruth)
+                matching = matchClassesByHand(library, truth, *request.libraryClassOfTruth);
+            else
+                matching = matchClasses(library, truth);
+        } catch (const TruthNamesMissing&) {
+            outcome.needsClassMapping = true;
+            outcome.truthClasses = truthClasses(truth);
+            throw Error(tr("%1 has no class names, so its values cannot be matched to the library's classes "
+                           "by name: choose the library class of each truth value in the class mapping "
+                           "table, then evaluate.")
+                            .arg(request.truthPath)
+                            .toStdString());
         } catch (const std::exception& e) {
             throw Error(tr("The library's classes do not match the truth's: %1")
                             .arg(QString::fromUtf8(e.what()))
                             .toStdString());
         }
+        outcome.matchedBy = matching.matchedBy;
 
         // One run without rejection: every threshold's labels follow from the best scores.
         ClassifierSettings settings;

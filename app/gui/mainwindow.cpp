@@ -243,6 +243,8 @@ void MainWindow::buildMenus() {
     stopLiveAction_ = mapMenu->addAction(tr("&Stop Live"), this, &MainWindow::stopLive);
     stopLiveAction_->setEnabled(false);
     mapMenu->addSeparator();
+    mapMenu->addAction(tr("Map &Accuracy..."), this, [this] { openAccuracyAssessment(true); })
+        ->setToolTip(tr("Compare the stitched map with a georeferenced truth raster"));
     mapMenu->addAction(tr("Zoom Map to &Fit"), this, [this] { mapCanvas_->zoomToFit(); });
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
@@ -251,13 +253,7 @@ void MainWindow::buildMenus() {
     for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
 
     QMenu* tools = menuBar()->addMenu(tr("&Tools"));
-    tools->addAction(tr("&Accuracy Assessment..."), this, [this] {
-        if (!cube_ || classificationPanel_->classifierId().empty())
-            return reportError(tr("Accuracy assessment"),
-                               tr("Open a cube (with a classifier plugin loaded) first."));
-        openAccuracyDialog(this, cube_, library(), registry_, classificationPanel_)
-            ->setDialogsEnabled(dialogsEnabled_);
-    });
+    tools->addAction(tr("&Accuracy Assessment..."), this, [this] { openAccuracyAssessment(false); });
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Spectramap"), this, [this] {
@@ -929,6 +925,7 @@ void MainWindow::liveDone(const QString& error) {
         exportMapAction_->setEnabled(!result->map.features().empty());
         autosave_->markDirty(true);
         autosave_->saveNow();
+        updateAccuracyDialogs();
     }
     if (!error.isEmpty()) {
         reportError(tr("Live mapping failed"), error);
@@ -959,6 +956,32 @@ std::shared_ptr<const ProcessResult> MainWindow::processResult() const {
     return flightJob_->result();
 }
 
+std::shared_ptr<const SemanticMap> MainWindow::processedMap() const {
+    const auto result = flightJob_->result();
+    return result ? std::shared_ptr<const SemanticMap>(result, &result->map) : nullptr;
+}
+
+AccuracyDialog* MainWindow::openAccuracyAssessment(bool mapTab) {
+    const std::shared_ptr<const SemanticMap> map = processedMap();
+    if (mapTab && (!map || map->footprints().empty())) {
+        reportError(tr("Map accuracy"), tr("Process a flight first (Map > Process Flight): there is no map "
+                                           "to assess."));
+        return nullptr;
+    }
+    if (!mapTab && (!cube_ || classificationPanel_->classifierId().empty())) {
+        reportError(tr("Accuracy assessment"), tr("Open a cube (with a classifier plugin loaded) first."));
+        return nullptr;
+    }
+    AccuracyDialog* dialog = openAccuracyDialog(this, cube_, library(), registry_, classificationPanel_, map);
+    dialog->setDialogsEnabled(dialogsEnabled_);
+    if (mapTab) dialog->showMapTab();
+    return dialog;
+}
+
+void MainWindow::updateAccuracyDialogs() {
+    for (AccuracyDialog* dialog : findChildren<AccuracyDialog*>()) dialog->setMap(processedMap());
+}
+
 void MainWindow::processingDone(bool canceled, const QString& error) {
     processAction_->setEnabled(true);
     autosave_->markDirty(true);
@@ -970,6 +993,7 @@ void MainWindow::processingDone(bool canceled, const QString& error) {
     }
     const auto result = flightJob_->result();
     exportMapAction_->setEnabled(result && !result->map.features().empty());
+    updateAccuracyDialogs();
     if (!error.isEmpty()) {
         reportError(tr("Processing failed"), error);
     } else if (result) {

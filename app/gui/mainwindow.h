@@ -37,6 +37,7 @@ class ClassificationPanel;
 class FlightJob;
 class ImageView;
 class LibraryDocument;
+class AccuracyDialog;
 class LiveJob;
 class LibraryPanel;
 class MapCanvas;
@@ -68,6 +69,9 @@ class MainWindow : public QMainWindow {
     // The last processing's map (nullptr before); partial after a cancel.
     std::shared_ptr<const ProcessResult> processResult() const;
     bool exportMap(const ExportChoice& choice);
+    // Tools > Accuracy Assessment (the Frame tab: needs a cube and a classifier) or Map > Map Accuracy
+    // (the Map tab: needs a processed map); nullptr after reporting what is missing.
+    AccuracyDialog* openAccuracyAssessment(bool mapTab);
 
     // Live mode: frames from a camera-source plugin mapped as they arrive (see LiveJob); false when a run
     // goes or there is no library.
@@ -165,6 +169,8 @@ class MainWindow : public QMainWindow {
     void addRecentFile(const QString& path);
     void rebuildRecentMenu();
     void reportError(const QString& title, const QString& message);
+    std::shared_ptr<const SemanticMap> processedMap() const;  // the last run's map, sharing its result
+    void updateAccuracyDialogs();                             // open dialogs get the new map
 
     std::shared_ptr<PluginRegistry> registry_;
     ImageView* imageView_ = nullptr;

@@ -38,6 +38,8 @@ endif()
 add_executable(spectramap_accuracy_tests test_accuracydialog.cpp)
 target_link_libraries(spectramap_accuracy_tests PRIVATE spectramap_gui Qt6::Test)
 target_compile_definitions(spectramap_accuracy_tests PRIVATE SPECTRAMAP_SHARED_DATA_DIR="${SPECTRAMAP_SHARED_DATA_DIR}"
+    SPECTRAMAP_CLI="$<TARGET_FILE:spectramap-cli>"
     SPECTRAMAP_GUI_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(spectramap_accuracy_tests spectramap-cli)  # the map test makes a demo flight with it
 add_test(NAME gui.accuracy COMMAND spectramap_accuracy_tests)
 set_tests_properties(gui.accuracy PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp")

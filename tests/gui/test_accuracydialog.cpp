@@ -1,5 +1,6 @@
 // The Accuracy dialog driven as a person would: choose a truth raster, click Evaluate, read the heat map,
-// figures and sweep; errors as messages; CSV export. The figures are checked against core computed here.
+// figures and sweep; errors as messages; CSV export; classes mapped by hand for a truth without names; the
+// Map tab on a flight processed in the workstation. The figures are checked against core computed here.
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
@@ -8,8 +9,13 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QLineSeries>
+#include <QProcess>
 #include <QPushButton>
+#include <QRegularExpression>
+#include <QSettings>
 #include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QValueAxis>
@@ -25,12 +31,19 @@
 #include "evaluate/accuracycsv.h"
 #include "evaluate/classmatching.h"
 #include "evaluate/referenceevaluation.h"
+#include "exportdialog.h"
+#include "mainwindow.h"
+#include "map/mapevaluation.h"
+#include "map/mapevaluationcsv.h"
+#include "mapaccuracypanel.h"
 #include "plugin/pluginregistry.h"
 #include "sweepplot.h"
 
 using namespace spectramap;
 using spectramap::gui::AccuracyDialog;
 using spectramap::gui::ConfusionHeatMap;
+using spectramap::gui::MainWindow;
+using spectramap::gui::MapAccuracyPanel;
 
 namespace {
 constexpr int kTimeoutMs = 60000;
@@ -101,6 +114,28 @@ ConfusionMatrix expectedMatrix(const PluginRegistry& registry, const Cube& cube,
     return ConfusionMatrix(toTruthNumbering(result.labels, matching), truth.labels, matching.classes);
 }
 
+// A truth.tif copied alone, as a user mails it: without the .aux.xml sidecar GDAL keeps its names in.
+QString copiedAlone(const QString& tif, const QString& folder) {
+    QDir().mkpath(folder);
+    const QString copy = QDir(folder).filePath("truth.tif");
+    QFile::remove(copy);
+    return QFile::copy(tif, copy) && !QFile::exists(copy + ".aux.xml") ? copy : QString();
+}
+
+QStringList rowNames(const QTableWidget& table) {
+    QStringList names;
+    for (int r = 0; r < table.rowCount(); ++r) names << table.item(r, 0)->text();
+    return names;
+}
+
+bool sameCounts(const ConfusionHeatMap& map, const ConfusionMatrix& expected) {
+    if (map.rowCount() != static_cast<int>(expected.classes().size())) return false;
+    for (int r = 0; r < map.rowCount(); ++r)
+        for (int c = 0; c < map.columnCount(); ++c)
+            if (map.count(r, c) != expected.count(r, c)) return false;
+    return true;
+}
+
 bool evaluateAndWait(AccuracyDialog& dialog) {
     QSignalSpy finished(&dialog, &AccuracyDialog::evaluationFinished);
     QTest::mouseClick(dialog.evaluateButton(), Qt::LeftButton);
@@ -120,6 +155,9 @@ class AccuracyDialogTest : public QObject {
     Q_OBJECT
   private slots:
     void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        QCoreApplication::setOrganizationName("SpectramapAccuracyTest");
+        QSettings().clear();
         QVERIFY(dir_.isValid());
         registry_ = std::make_shared<PluginRegistry>();
         if (!registry_->isLoaded(kSam)) QFAIL("the SAM plugin is not in the build tree");
@@ -245,7 +283,106 @@ class AccuracyDialogTest : public QObject {
         dialog.setDialogsEnabled(false);
         dialog.truthPathEdit()->setText(truthPath_);
         QVERIFY(!evaluateAndWait(dialog));
-        QVERIFY(dialog.messageLabel()->text().contains("Asphalt"));
+        const QString message = dialog.messageLabel()->text();
+        QVERIFY2(message.contains("\"Asphalt\" not among the truth classes"), qPrintable(message));
+        // Both lists, so the user sees what to rename.
+        QVERIFY2(message.contains("Classifier classes: \"grass\", \"WATER\", \"Soil\", \"Asphalt\""),
+                 qPrintable(message));
+        QVERIFY2(message.contains("truth classes: \"Water\", \"Soil\", \"Grass\""), qPrintable(message));
+        QVERIFY(!dialog.outcome());
+    }
+
+    // The issue's case: a library clicked in another order than the truth's ids (grass is 1 in the library,
+    // 3 in the truth), the truth.tif copied without its sidecar. The names inside the TIFF match the classes;
+    // the rows carry the truth's names.
+    void matchesALibraryInAnotherOrderByName() {
+        const QString copy = copiedAlone(truthPath_, dir_.filePath("mailed"));
+        QVERIFY(!copy.isEmpty());
+        const double threshold = 10.0 * M_PI / 180;
+        const SpectralLibrary library = syntheticLibrary();
+        QVERIFY(library.findByName("grass")->id != syntheticTruth().categories[3].value);
+        AccuracyDialog dialog(cube_, library, registry_, kSam, threshold, info_);
+        dialog.setDialogsEnabled(false);
+        dialog.truthPathEdit()->setText(copy);
+        QVERIFY2(evaluateAndWait(dialog), qPrintable(dialog.lastError()));
+        const ConfusionMatrix expected =
+            expectedMatrix(*registry_, *cube_, library, syntheticTruth(), threshold);
+        QVERIFY(expected.overallAccuracy() > 0.7);
+        QCOMPARE(dialog.overallAccuracyLabel()->text(), QString::number(expected.overallAccuracy(), 'f', 3));
+        QCOMPARE(dialog.kappaLabel()->text(), QString::number(expected.kappa(), 'f', 3));
+        QVERIFY(sameCounts(*dialog.heatMap(), expected));
+        QCOMPARE(rowNames(*dialog.perClassTable()), (QStringList{"Water", "Soil", "Grass"}));
+        QVERIFY(dialog.matchedByLabel()->text().contains("by name"));
+        QVERIFY(!dialog.classMappingBox()->isVisibleTo(&dialog));
+        QVERIFY(dialog.figuresCsv().contains("class_matching,by name"));
+    }
+
+    // A truth without class names: no guess by id. The dialog asks for the mapping (nothing prefilled: any
+    // choice would be a guess), refuses to run half-filled, and the mapping by hand gives the right figures.
+    void mapsTheClassesByHandForATruthWithoutNames() {
+        LabelRaster unnamed = syntheticTruth();
+        unnamed.categories.clear();
+        const QString path = dir_.filePath("unnamed_truth.tif");
+        writeLabelRaster(unnamed, path.toStdString());
+        const double threshold = 10.0 * M_PI / 180;
+        const SpectralLibrary library = syntheticLibrary();
+        AccuracyDialog dialog(cube_, library, registry_, kSam, threshold, info_);
+        dialog.setDialogsEnabled(false);
+        dialog.resize(1280, 900);
+        dialog.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+        dialog.truthPathEdit()->setText(path);
+        QVERIFY(!evaluateAndWait(dialog));
+        QVERIFY2(dialog.lastError().contains("has no class names"), qPrintable(dialog.lastError()));
+        QVERIFY(!dialog.outcome());
+        QVERIFY(dialog.classMappingBox()->isVisible());
+        QTableWidget* mapping = dialog.classMappingTable();
+        QCOMPARE(rowNames(*mapping), (QStringList{"class 1", "class 2", "class 3"}));
+        for (int r = 0; r < 3; ++r)
+            QCOMPARE(static_cast<QComboBox*>(mapping->cellWidget(r, 1))->currentData().toInt(), -1);
+        QTest::qWait(50);
+        saveScreenshot(dialog, "accuracy_dialog_class_mapping.png");
+
+        dialog.evaluate();  // half-filled: refused before anything runs
+        QVERIFY(!dialog.isBusy());
+        QVERIFY(dialog.lastError().contains("Choose the library class of every truth value"));
+        QVERIFY(dialog.chooseLibraryClass(1, library.findByName("WATER")->id));
+        QVERIFY(dialog.chooseLibraryClass(2, library.findByName("Soil")->id));
+        QVERIFY(dialog.chooseLibraryClass(3, library.findByName("grass")->id));
+        QVERIFY2(evaluateAndWait(dialog), qPrintable(dialog.lastError()));
+        const ConfusionMatrix expected =
+            expectedMatrix(*registry_, *cube_, library, syntheticTruth(), threshold);
+        QCOMPARE(dialog.overallAccuracyLabel()->text(), QString::number(expected.overallAccuracy(), 'f', 3));
+        QCOMPARE(dialog.kappaLabel()->text(), QString::number(expected.kappa(), 'f', 3));
+        QVERIFY(sameCounts(*dialog.heatMap(), expected));
+        QCOMPARE(rowNames(*dialog.perClassTable()), (QStringList{"class 1", "class 2", "class 3"}));
+        QVERIFY(dialog.matchedByLabel()->text().contains("by hand"));
+        QVERIFY(dialog.figuresCsv().contains("class_matching,by hand"));
+
+        // The next opening prefills the user's own mapping for this file (and the truth path).
+        AccuracyDialog again(cube_, library, registry_, kSam, threshold, info_);
+        again.setDialogsEnabled(false);
+        QCOMPARE(again.truthPathEdit()->text(), path);
+        QVERIFY(!evaluateAndWait(again));
+        QVERIFY(again.classMappingBox()->isVisibleTo(&again));
+        QVERIFY2(evaluateAndWait(again), qPrintable(again.lastError()));
+        QCOMPARE(again.overallAccuracyLabel()->text(), dialog.overallAccuracyLabel()->text());
+        // Class means need no mapping: their references are the truth's own classes.
+        again.referencesCombo()->setCurrentIndex(1);
+        QVERIFY(!again.classMappingBox()->isVisibleTo(&again));
+    }
+
+    // Class means take the raster's own category names (here only inside the TIFF), not "class 1/2/3".
+    void classMeansUseTheRastersCategoryNames() {
+        const QString copy = copiedAlone(truthPath_, dir_.filePath("mailed_means"));
+        QVERIFY(!copy.isEmpty());
+        AccuracyDialog dialog(cube_, SpectralLibrary{}, registry_, kSam, info_.max, info_);
+        dialog.setDialogsEnabled(false);
+        dialog.truthPathEdit()->setText(copy);
+        QVERIFY2(evaluateAndWait(dialog), qPrintable(dialog.lastError()));
+        QCOMPARE(rowNames(*dialog.perClassTable()), (QStringList{"Water", "Soil", "Grass"}));
+        QCOMPARE(dialog.heatMap()->rowNames(), (QStringList{"Water", "Soil", "Grass"}));
+        QVERIFY(dialog.matchedByLabel()->text().contains("truth's own classes"));
     }
 
     void exportsTheFiguresAsCsv() {
@@ -309,6 +446,97 @@ class AccuracyDialogTest : public QObject {
         // blocking, not a proof that nothing was waited for.
         QVERIFY2(timer.elapsed() < 2000, qPrintable(QString("delete took %1 ms").arg(timer.elapsed())));
         QThreadPool::globalInstance()->waitForDone(kTimeoutMs);  // the orphaned runs end on their own
+    }
+
+    // Map mode: the demo flight processed in the workstation, its map-level truth.tif given to the Frame tab
+    // (which switches to the Map tab), then the map assessed there; figures as core's evaluateMap and as
+    // `spectramap-cli evaluate-map` prints them.
+    void assessesTheProcessedFlightMap() {
+        QTemporaryDir demo;
+        QVERIFY(demo.isValid());
+        QProcess cli;
+        cli.start(SPECTRAMAP_CLI, {"demo-data", "--out", demo.path(), "--frames", "4", "--size", "96x96"});
+        QVERIFY(cli.waitForFinished(180000) && cli.exitCode() == 0);
+        const QString truthPath = QDir(demo.path()).filePath("truth.tif");
+
+        MainWindow window(nullptr, registry_);
+        window.setDialogsEnabled(false);
+        QVERIFY2(window.openFlight(demo.path()), qPrintable(window.lastError()));
+        QVERIFY(window.openAccuracyAssessment(true) == nullptr);  // no map yet
+        QVERIFY(window.lastError().contains("Process a flight first"));
+        QSignalSpy processed(&window, &MainWindow::processingFinished);
+        QVERIFY2(window.processFlight(), qPrintable(window.lastError()));
+        QVERIFY(processed.wait(kTimeoutMs));
+        const auto result = window.processResult();
+        QVERIFY(result && result->map.footprints().size() == 4);
+
+        AccuracyDialog* dialog = window.openAccuracyAssessment(false);
+        QVERIFY(dialog);
+        dialog->resize(1100, 760);
+        QVERIFY(QTest::qWaitForWindowExposed(dialog));
+        MapAccuracyPanel* panel = dialog->mapPanel();
+        QVERIFY2(panel->mapLabel()->text().contains("4 frame"), qPrintable(panel->mapLabel()->text()));
+        QVERIFY(panel->mapLabel()->text().contains("UTM zone 14N"));
+        dialog->truthPathEdit()->setText(truthPath);
+        QVERIFY(!evaluateAndWait(*dialog));
+        QVERIFY2(dialog->lastError().contains("map-level truth"), qPrintable(dialog->lastError()));
+        QVERIFY(!dialog->lastError().contains("must be the same size"));
+        QCOMPARE(dialog->tabs()->currentWidget(), panel);
+        QCOMPARE(panel->truthPathEdit()->text(), truthPath);
+
+        QSignalSpy finished(panel, &MapAccuracyPanel::evaluationFinished);
+        QTest::mouseClick(panel->evaluateButton(), Qt::LeftButton);
+        QVERIFY(panel->isBusy());
+        QVERIFY(finished.wait(kTimeoutMs));
+        QVERIFY2(finished.first().first().toBool(), qPrintable(panel->lastError()));
+
+        const MapEvaluation expected = evaluateMap(result->map, readLabelRaster(truthPath.toStdString()));
+        QVERIFY(expected.accuracy > 0.8);
+        QCOMPARE(panel->accuracyLabel()->text(), QString::number(expected.accuracy, 'f', 3));
+        QCOMPARE(panel->areaLabel()->text(), QString::number(expected.evaluatedAreaM2, 'f', 1));
+        QCOMPARE(panel->edgeMeanLabel()->text(), QString::number(expected.edgeErrorMeanM, 'f', 2));
+        QCOMPARE(panel->edgeP90Label()->text(), QString::number(expected.edgeErrorP90M, 'f', 2));
+        QTableWidget* table = panel->perClassTable();
+        QCOMPARE(table->rowCount(), static_cast<int>(expected.classes.size()));
+        for (int r = 0; r < table->rowCount(); ++r) {
+            QCOMPARE(table->item(r, 0)->text(), QString::fromStdString(expected.classes[r].name));
+            QCOMPARE(table->item(r, 1)->text(), QString::number(expected.classes[r].iou, 'f', 3));
+            QCOMPARE(table->item(r, 2)->text(), QString::number(expected.classes[r].truthAreaM2, 'f', 1));
+            QCOMPARE(table->item(r, 3)->text(), QString::number(expected.classes[r].mapAreaM2, 'f', 1));
+        }
+
+        // As the CLI prints it for the exported map.
+        QTemporaryDir out;
+        const QString gpkg = out.filePath("map.gpkg");
+        QVERIFY(window.exportMap({MapExportFormat::GeoPackage, gpkg, {}}));
+        cli.start(SPECTRAMAP_CLI, {"evaluate-map", "--map", gpkg, "--truth", truthPath});
+        QVERIFY(cli.waitForFinished(180000) && cli.exitCode() == 0);
+        const QString printed = QString::fromUtf8(cli.readAllStandardOutput());
+        const QRegularExpressionMatch accuracy =
+            QRegularExpression(R"(accuracy ([0-9.]+) over ([0-9.]+) m\^2)").match(printed);
+        QVERIFY2(accuracy.hasMatch(), qPrintable(printed));
+        QCOMPARE(panel->accuracyLabel()->text(), accuracy.captured(1));
+        QCOMPARE(panel->areaLabel()->text(), accuracy.captured(2));
+
+        // CSV through QSaveFile, and a clear error for a folder that is not there.
+        const QString csv = out.filePath("map_accuracy.csv");
+        QVERIFY(panel->exportCsv(csv));
+        QFile file(csv);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QStringList sections = QString::fromUtf8(file.readAll()).split("\n\n");
+        const QStringList core = QString::fromStdString(mapEvaluationCsv(expected)).split("\n\n");
+        QCOMPARE(sections.size(), 2);
+        QVERIFY(sections[0].startsWith(core[0]));  // the figures, then what was compared
+        QVERIFY(sections[0].contains("class_matching,by name"));
+        QCOMPARE(sections[1], core[1]);  // one row per class
+        QVERIFY(!panel->exportCsv(out.filePath("no/such/folder/map.csv")));
+        QVERIFY(panel->messageLabel()->text().contains("Cannot write"));
+        panel->evaluate();  // the figures again, for the screenshot
+        QVERIFY(finished.wait(kTimeoutMs));
+
+        QTest::qWait(100);
+        saveScreenshot(*dialog, "accuracy_dialog_map.png");
+        dialog->close();
     }
 
     // Real scenes with their ground truth (../shared/data): class-mean references reproduce the reference

@@ -1,0 +1,281 @@
+#include "mapaccuracypanel.h"
+
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <ogr_spatialref.h>
+
+#include <string_view>
+
+#include "figurelabel.h"
+#include "map/mapevaluationcsv.h"
+#include "util/atomicfile.h"
+#include "util/error.h"
+
+namespace spectramap::gui {
+
+namespace {
+constexpr const char* kTruthKey = "accuracy/mapTruthPath";
+
+QString areaText(double m2) {
+    return QString::number(m2, 'f', 1);
+}
+
+QString crsName(int epsg) {
+    OGRSpatialReference srs;
+    if (srs.importFromEPSG(epsg) != OGRERR_NONE || !srs.GetName()) return QStringLiteral("EPSG:%1").arg(epsg);
+    return QString::fromUtf8(srs.GetName());
+}
+}  // namespace
+
+MapAccuracyPanel::MapAccuracyPanel(QWidget* parent) : QWidget(parent) {
+    setObjectName("MapAccuracyPanel");
+    mapLabel_ = new QLabel;
+    mapLabel_->setObjectName("mapInfo");
+    mapLabel_->setWordWrap(true);
+    truthEdit_ = new QLineEdit(QSettings().value(kTruthKey).toString());
+    truthEdit_->setObjectName("mapTruthPath");
+    truthEdit_->setPlaceholderText(tr("Georeferenced label raster in the map's CRS (0 = unlabelled)"));
+    auto* browse = new QPushButton(tr("&Browse..."));
+    connect(browse, &QPushButton::clicked, this, [this] {
+        const QString path =
+            QFileDialog::getOpenFileName(this, tr("Map truth raster"), truthEdit_->text(),
+                                         tr("Label rasters (*.tif *.tiff *.hdr *.img);;All files (*)"));
+        if (!path.isEmpty()) truthEdit_->setText(path);
+    });
+    auto* truthRow = new QHBoxLayout;
+    truthRow->addWidget(truthEdit_, 1);
+    truthRow->addWidget(browse);
+    auto* form = new QFormLayout;
+    form->addRow(tr("Map:"), mapLabel_);
+    auto* truthLabel = new QLabel(tr("&Truth raster:"));
+    truthLabel->setBuddy(truthEdit_);
+    form->addRow(truthLabel, truthRow);
+    auto* inputs = new QGroupBox(tr("Stitched map against a georeferenced truth"));
+    inputs->setLayout(form);
+
+    evaluateButton_ = new QPushButton(tr("&Evaluate Map"));
+    evaluateButton_->setObjectName("evaluateMap");
+    cancelButton_ = new QPushButton(tr("&Cancel"));
+    cancelButton_->setObjectName("cancelMap");
+    cancelButton_->setEnabled(false);
+    progress_ = new QProgressBar;
+    progress_->setRange(0, 0);
+    progress_->setMaximumWidth(160);
+    progress_->setTextVisible(false);
+    progress_->setVisible(false);
+    message_ = new QLabel;
+    message_->setObjectName("mapMessage");
+    message_->setWordWrap(true);
+    message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    auto* runRow = new QHBoxLayout;
+    runRow->addWidget(evaluateButton_);
+    runRow->addWidget(cancelButton_);
+    runRow->addWidget(progress_);
+    runRow->addWidget(message_, 1);
+    connect(evaluateButton_, &QPushButton::clicked, this, &MapAccuracyPanel::evaluate);
+    connect(cancelButton_, &QPushButton::clicked, this, &MapAccuracyPanel::cancel);
+
+    accuracyLabel_ = makeFigureLabel("mapAccuracy");
+    areaLabel_ = makeFigureLabel("evaluatedArea");
+    edgeMeanLabel_ = makeFigureLabel("edgeErrorMean");
+    edgeMedianLabel_ = makeFigureLabel("edgeErrorMedian");
+    edgeP90Label_ = makeFigureLabel("edgeErrorP90");
+    auto* figures = new QGridLayout;
+    int column = 0;
+    for (auto [caption, label] : {std::pair{tr("Overall accuracy"), accuracyLabel_},
+                                  {tr("Evaluated area (m²)"), areaLabel_},
+                                  {tr("Edge error mean (m)"), edgeMeanLabel_},
+                                  {tr("Edge error median (m)"), edgeMedianLabel_},
+                                  {tr("Edge error p90 (m)"), edgeP90Label_}}) {
+        auto* captionLabel = new QLabel(caption);
+        captionLabel->setAlignment(Qt::AlignCenter);
+        figures->addWidget(label, 0, column);
+        figures->addWidget(captionLabel, 1, column++);
+    }
+    auto* note =
+        new QLabel(tr("Inside the frames' footprints, on the truth's grid; classes matched by name. "
+                      "Edge error: the distance from each class boundary to the nearest boundary "
+                      "of the other raster."));
+    note->setWordWrap(true);
+    table_ = new QTableWidget(0, 4);
+    table_->setObjectName("mapPerClassTable");
+    table_->setHorizontalHeaderLabels({tr("Class"), tr("IoU"), tr("Truth m²"), tr("Map m²")});
+    table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+    table_->verticalHeader()->setVisible(false);
+    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table_->setAlternatingRowColors(true);
+    exportButton_ = new QPushButton(tr("E&xport CSV..."));
+    exportButton_->setObjectName("exportMapCsv");
+    exportButton_->setEnabled(false);
+    connect(exportButton_, &QPushButton::clicked, this, [this] {
+        const QString path =
+            QFileDialog::getSaveFileName(this, tr("Export map accuracy"), {}, tr("CSV (*.csv)"));
+        if (!path.isEmpty()) exportCsv(path);
+    });
+    auto* figuresBox = new QGroupBox(tr("Figures"));
+    auto* figuresLayout = new QVBoxLayout(figuresBox);
+    figuresLayout->addLayout(figures);
+    figuresLayout->addWidget(note);
+    figuresLayout->addWidget(table_, 1);
+    auto* exportRow = new QHBoxLayout;
+    exportRow->addStretch();
+    exportRow->addWidget(exportButton_);
+    figuresLayout->addLayout(exportRow);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(inputs);
+    layout->addLayout(runRow);
+    layout->addWidget(figuresBox, 1);
+    setMap(nullptr);
+}
+
+MapAccuracyPanel::~MapAccuracyPanel() {
+    // The job holds its own reference to the map: it may finish after the panel.
+    if (watcher_) watcher_->disconnect(this);
+}
+
+void MapAccuracyPanel::setMap(std::shared_ptr<const SemanticMap> map) {
+    cancel();
+    map_ = std::move(map);
+    evaluation_.reset();
+    table_->setRowCount(0);
+    for (QLabel* label : {accuracyLabel_, areaLabel_, edgeMeanLabel_, edgeMedianLabel_, edgeP90Label_})
+        label->setText(QStringLiteral("–"));
+    exportButton_->setEnabled(false);
+    if (!map_ || map_->footprints().empty()) {
+        mapLabel_->setText(tr("none yet: process a flight first (Map > Process Flight)"));
+        evaluateButton_->setEnabled(false);
+        return;
+    }
+    mapLabel_->setText(tr("%n frame(s), ", nullptr, static_cast<int>(map_->footprints().size())) +
+                       tr("%n feature(s) in %1", nullptr, static_cast<int>(map_->features().size()))
+                           .arg(crsName(map_->zone().epsg())));
+    evaluateButton_->setEnabled(true);
+}
+
+void MapAccuracyPanel::evaluate() {
+    cancel();
+    if (!map_) {
+        showError(tr("There is no map: process a flight first (Map > Process Flight)."));
+        emit evaluationFinished(false);
+        return;
+    }
+    const QString truthPath = truthEdit_->text().trimmed();
+    if (!truthPath.isEmpty()) QSettings().setValue(kTruthKey, truthPath);
+    std::shared_ptr<const SemanticMap> map = map_;
+    watcher_ = std::make_unique<QFutureWatcher<MapAccuracyOutcome>>();
+    connect(watcher_.get(), &QFutureWatcher<MapAccuracyOutcome>::finished, this, &MapAccuracyPanel::onDone);
+    setBusy(true);
+    message_->setStyleSheet({});
+    message_->setText(tr("Comparing the map with the truth..."));
+    evaluatedTruth_ = truthPath;
+    watcher_->setFuture(QtConcurrent::run([map, truthPath] { return runMapAccuracy(*map, truthPath); }));
+}
+
+void MapAccuracyPanel::cancel() {
+    if (!watcher_) return;
+    // Forget the run without waiting: its result is dropped when it ends.
+    watcher_->disconnect(this);
+    watcher_.release()->deleteLater();
+    setBusy(false);
+    message_->setText(tr("Canceled."));
+    emit evaluationFinished(false);
+}
+
+void MapAccuracyPanel::onDone() {
+    MapAccuracyOutcome outcome = watcher_->result();
+    watcher_.reset();
+    setBusy(false);
+    if (!outcome.ok()) {
+        showError(outcome.error);
+        emit evaluationFinished(false);
+        return;
+    }
+    evaluation_ = std::move(outcome.evaluation);
+    showFigures();
+    message_->setStyleSheet({});
+    message_->setText(
+        tr("Evaluated %1 m² inside %n footprint(s).", nullptr, static_cast<int>(map_->footprints().size()))
+            .arg(areaText(evaluation_->evaluatedAreaM2)));
+    exportButton_->setEnabled(true);
+    lastError_.clear();
+    emit evaluationFinished(true);
+}
+
+void MapAccuracyPanel::showFigures() {
+    const MapEvaluation& e = *evaluation_;
+    accuracyLabel_->setText(figureText(e.accuracy));
+    areaLabel_->setText(areaText(e.evaluatedAreaM2));
+    edgeMeanLabel_->setText(figureText(e.edgeErrorMeanM, 2));
+    edgeMedianLabel_->setText(figureText(e.edgeErrorMedianM, 2));
+    edgeP90Label_->setText(figureText(e.edgeErrorP90M, 2));
+    table_->setRowCount(static_cast<int>(e.classes.size()));
+    for (int r = 0; r < static_cast<int>(e.classes.size()); ++r) {
+        const ClassAgreement& c = e.classes[r];
+        const QStringList cells{QString::fromStdString(c.name), figureText(c.iou), areaText(c.truthAreaM2),
+                                areaText(c.mapAreaM2)};
+        for (int k = 0; k < cells.size(); ++k) {
+            auto* item = new QTableWidgetItem(cells[k]);
+            if (k > 0) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            table_->setItem(r, k, item);
+        }
+    }
+    table_->resizeColumnsToContents();
+    table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+}
+
+void MapAccuracyPanel::setBusy(bool busy) {
+    evaluateButton_->setEnabled(!busy && map_);
+    cancelButton_->setEnabled(busy);
+    progress_->setVisible(busy);
+}
+
+void MapAccuracyPanel::showError(const QString& message) {
+    lastError_ = message;
+    message_->setStyleSheet(QStringLiteral("color: #b00020;"));
+    message_->setText(message);
+    if (dialogsEnabled_) QMessageBox::warning(this, tr("Map accuracy"), message);
+}
+
+QString MapAccuracyPanel::figuresCsv() const {
+    if (!evaluation_) return {};
+    return QString::fromStdString(
+        mapEvaluationCsv(*evaluation_, {{"truth", evaluatedTruth_.toStdString()},
+                                        {"frames", std::to_string(map_ ? map_->footprints().size() : 0)},
+                                        {"class_matching", "by name"}}));
+}
+
+bool MapAccuracyPanel::exportCsv(const QString& path) {
+    const QByteArray data = figuresCsv().toUtf8();
+    if (data.isEmpty()) {
+        showError(tr("Nothing to export yet: evaluate first."));
+        return false;
+    }
+    try {
+        // QSaveFile underneath: a failed write never leaves a half-written file.
+        writeFileAtomically(path.toStdString(),
+                            std::string_view(data.constData(), static_cast<std::size_t>(data.size())));
+    } catch (const Error& e) {
+        showError(tr("Cannot write the figures: %1").arg(QString::fromStdString(e.what())));
+        return false;
+    }
+    message_->setStyleSheet({});
+    message_->setText(tr("Wrote %1").arg(path));
+    return true;
+}
+
+}  // namespace spectramap::gui
