@@ -103,7 +103,6 @@ AccuracyDialog::AccuracyDialog(std::shared_ptr<const Cube> cube, SpectralLibrary
     mappingTable_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
     mappingTable_->verticalHeader()->setVisible(false);
     mappingTable_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    mappingTable_->setMaximumHeight(180);
     auto* mappingNote = new QLabel(
         tr("The truth raster has no class names, and its values need not be the library's class ids: choose "
            "the library class of each truth value (or \"none\": its pixels count as errors)."));
@@ -377,12 +376,13 @@ void AccuracyDialog::onDone() {
     if (outcome.needsClassMapping) {
         showClassMapping(outcome.truthClasses, evaluatedTruth_);
         showError(outcome.error, false);  // the table is the answer, not a warning box
+        message_->setStyleSheet({});      // and a request, not an error
         emit evaluationFinished(false);
         return;
     }
     if (outcome.mapLevelTruth) {
         showError(outcome.error, false);
-        mapPanel_->truthPathEdit()->setText(evaluatedTruth_);
+        mapPanel_->offerTruth(evaluatedTruth_);
         showMapTab();
         emit evaluationFinished(false);
         return;
@@ -522,6 +522,10 @@ void AccuracyDialog::showClassMapping(const std::vector<EvaluationClass>& truthC
         mappingTable_->setCellWidget(r, 1, combo);
     }
     mappingTable_->resizeColumnToContents(0);
+    // As tall as its rows (up to eight), so the figures below keep their room.
+    int height = mappingTable_->horizontalHeader()->sizeHint().height() + 2 * mappingTable_->frameWidth();
+    for (int r = 0; r < std::min(mappingTable_->rowCount(), 8); ++r) height += mappingTable_->rowHeight(r);
+    mappingTable_->setFixedHeight(height);
     mappingFor_ = truthPath;
     updateClassMappingVisibility();
 }

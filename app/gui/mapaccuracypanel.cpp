@@ -114,7 +114,7 @@ MapAccuracyPanel::MapAccuracyPanel(QWidget* parent) : QWidget(parent) {
     table_ = new QTableWidget(0, 4);
     table_->setObjectName("mapPerClassTable");
     table_->setHorizontalHeaderLabels({tr("Class"), tr("IoU"), tr("Truth m²"), tr("Map m²")});
-    table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     table_->verticalHeader()->setVisible(false);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->setAlternatingRowColors(true);
@@ -165,6 +165,16 @@ void MapAccuracyPanel::setMap(std::shared_ptr<const SemanticMap> map) {
                        tr("%n feature(s) in %1", nullptr, static_cast<int>(map_->features().size()))
                            .arg(crsName(map_->zone().epsg())));
     evaluateButton_->setEnabled(true);
+}
+
+void MapAccuracyPanel::offerTruth(const QString& path) {
+    truthEdit_->setText(path);
+    message_->setStyleSheet({});
+    message_->setText(map_ ? tr("%1 is a map-level truth: compare the stitched map with it here (Evaluate Map).")
+                                 .arg(path)
+                           : tr("%1 is a map-level truth: process a flight first (Map > Process Flight), then "
+                                "compare its stitched map with it here.")
+                                 .arg(path));
 }
 
 void MapAccuracyPanel::evaluate() {
@@ -234,8 +244,6 @@ void MapAccuracyPanel::showFigures() {
             table_->setItem(r, k, item);
         }
     }
-    table_->resizeColumnsToContents();
-    table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
 }
 
 void MapAccuracyPanel::setBusy(bool busy) {

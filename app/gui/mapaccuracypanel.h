@@ -31,6 +31,9 @@ class MapAccuracyPanel : public QWidget {
     bool isBusy() const { return watcher_ != nullptr; }
     const MapEvaluation* evaluation() const { return evaluation_ ? &*evaluation_ : nullptr; }
 
+    // A map-level truth handed over from the Frame tab: its path, and what to do with it.
+    void offerTruth(const QString& path);
+
     QString figuresCsv() const;
     bool exportCsv(const QString& path);  // false (and the error shown) when it cannot be written
 

@@ -117,6 +117,14 @@ if(EXISTS ${DATA}/salinas_a/salinas_a.hdr)
   cli_test(evaluate-names-unmatched 1 "\"Brocoli_green_weeds_1\" not among the truth classes.*truth classes: \"Broccoli\""
            ${CLI} evaluate --labels ${WORK}/salinas_sid.tif --truth ${WORK}/salinas_gt_renamed.hdr)
   set_tests_properties(cli.evaluate-names-unmatched PROPERTIES DEPENDS cli.classify-salinas)
+  # A truth without class names: refused with both sides, never matched by id on a guess.
+  file(READ ${DATA}/salinas_a/salinas_a_gt.hdr SALINAS_GT_UNNAMED)
+  string(REGEX REPLACE "class names = {[^}]*}" "" SALINAS_GT_UNNAMED "${SALINAS_GT_UNNAMED}")
+  file(WRITE ${WORK}/salinas_gt_unnamed.hdr "${SALINAS_GT_UNNAMED}")
+  configure_file(${DATA}/salinas_a/salinas_a_gt.img ${WORK}/salinas_gt_unnamed.img COPYONLY)
+  cli_test(evaluate-truth-without-names 1 "has no class names.*Classifier classes: .*Brocoli_green_weeds_1.*truth classes: \"class 1\""
+           ${CLI} evaluate --labels ${WORK}/salinas_sid.tif --truth ${WORK}/salinas_gt_unnamed.hdr)
+  set_tests_properties(cli.evaluate-truth-without-names PROPERTIES DEPENDS cli.classify-salinas)
   cli_test(evaluate-samson-endmembers 0 "\"name\": \"Water\"" ${CLI} evaluate --cube ${DATA}/samson/samson.hdr
            --truth ${DATA}/samson/samson_gt.hdr --measure sid --references one-pixel --json)
 endif()

@@ -6,6 +6,7 @@
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QGroupBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QLineSeries>
@@ -340,8 +341,6 @@ class AccuracyDialogTest : public QObject {
         QCOMPARE(rowNames(*mapping), (QStringList{"class 1", "class 2", "class 3"}));
         for (int r = 0; r < 3; ++r)
             QCOMPARE(static_cast<QComboBox*>(mapping->cellWidget(r, 1))->currentData().toInt(), -1);
-        QTest::qWait(50);
-        saveScreenshot(dialog, "accuracy_dialog_class_mapping.png");
 
         dialog.evaluate();  // half-filled: refused before anything runs
         QVERIFY(!dialog.isBusy());
@@ -358,6 +357,8 @@ class AccuracyDialogTest : public QObject {
         QCOMPARE(rowNames(*dialog.perClassTable()), (QStringList{"class 1", "class 2", "class 3"}));
         QVERIFY(dialog.matchedByLabel()->text().contains("by hand"));
         QVERIFY(dialog.figuresCsv().contains("class_matching,by hand"));
+        QTest::qWait(50);
+        saveScreenshot(dialog, "accuracy_dialog_class_mapping.png");
 
         // The next opening prefills the user's own mapping for this file (and the truth path).
         AccuracyDialog again(cube_, library, registry_, kSam, threshold, info_);
@@ -483,6 +484,7 @@ class AccuracyDialogTest : public QObject {
         QVERIFY(!dialog->lastError().contains("must be the same size"));
         QCOMPARE(dialog->tabs()->currentWidget(), panel);
         QCOMPARE(panel->truthPathEdit()->text(), truthPath);
+        QVERIFY(panel->messageLabel()->text().contains("map-level truth"));
 
         QSignalSpy finished(panel, &MapAccuracyPanel::evaluationFinished);
         QTest::mouseClick(panel->evaluateButton(), Qt::LeftButton);
