@@ -22,16 +22,14 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <cmath>
-#include <string_view>
 
+#include "accuracywidgets.h"
 #include "classificationpanel.h"
 #include "confusionheatmap.h"
 #include "evaluate/accuracycsv.h"
-#include "figurelabel.h"
 #include "mapaccuracypanel.h"
 #include "plugin/pluginregistry.h"
 #include "sweepplot.h"
-#include "util/atomicfile.h"
 #include "util/error.h"
 #include "util/feedback.h"
 
@@ -76,16 +74,7 @@ AccuracyDialog::AccuracyDialog(std::shared_ptr<const Cube> cube, SpectralLibrary
     truthEdit_ = new QLineEdit(QSettings().value(kTruthKey).toString());
     truthEdit_->setObjectName("truthPath");
     truthEdit_->setPlaceholderText(tr("Label raster of the cube's size (0 = unlabelled)"));
-    auto* browse = new QPushButton(tr("&Browse..."));
-    connect(browse, &QPushButton::clicked, this, [this] {
-        const QString path =
-            QFileDialog::getOpenFileName(this, tr("Truth raster"), truthEdit_->text(),
-                                         tr("Label rasters (*.tif *.tiff *.hdr *.img);;All files (*)"));
-        if (!path.isEmpty()) truthEdit_->setText(path);
-    });
-    auto* truthRow = new QHBoxLayout;
-    truthRow->addWidget(truthEdit_, 1);
-    truthRow->addWidget(browse);
+    QHBoxLayout* truthRow = truthPathRow(truthEdit_, tr("Truth raster"));
 
     referencesCombo_ = new QComboBox;
     referencesCombo_->setObjectName("references");
@@ -191,17 +180,10 @@ AccuracyDialog::AccuracyDialog(std::shared_ptr<const Cube> cube, SpectralLibrary
     kappaLabel_ = makeFigureLabel("kappa");
     iouLabel_ = makeFigureLabel("meanIou");
     unknownLabel_ = makeFigureLabel("unknownFraction");
-    auto* figures = new QGridLayout;
-    int column = 0;
-    for (auto [caption, label] : {std::pair{tr("Overall accuracy"), oaLabel_},
-                                  {tr("Kappa"), kappaLabel_},
-                                  {tr("Mean IoU"), iouLabel_},
-                                  {tr("Unknown"), unknownLabel_}}) {
-        auto* captionLabel = new QLabel(caption);
-        captionLabel->setAlignment(Qt::AlignCenter);
-        figures->addWidget(label, 0, column);
-        figures->addWidget(captionLabel, 1, column++);
-    }
+    QGridLayout* figures = figureRow({{tr("Overall accuracy"), oaLabel_},
+                                      {tr("Kappa"), kappaLabel_},
+                                      {tr("Mean IoU"), iouLabel_},
+                                      {tr("Unknown"), unknownLabel_}});
     figuresAtLabel_ = new QLabel;
     figuresAtLabel_->setObjectName("figuresAt");
     matchedByLabel_ = new QLabel;
@@ -582,16 +564,8 @@ QString AccuracyDialog::figuresCsv() const {
 }
 
 bool AccuracyDialog::exportCsv(const QString& path) {
-    const QByteArray data = figuresCsv().toUtf8();
-    if (data.isEmpty()) {
-        showError(tr("Nothing to export yet: evaluate first."));
-        return false;
-    }
-    try {
-        writeFileAtomically(path.toStdString(),
-                            std::string_view(data.constData(), static_cast<std::size_t>(data.size())));
-    } catch (const Error& e) {
-        showError(tr("Cannot write the figures: %1").arg(QString::fromStdString(e.what())));
+    if (const QString error = writeFiguresCsv(path, figuresCsv()); !error.isEmpty()) {
+        showError(error);
         return false;
     }
     message_->setStyleSheet({});

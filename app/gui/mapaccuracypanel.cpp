@@ -18,12 +18,8 @@
 
 #include <ogr_spatialref.h>
 
-#include <string_view>
-
-#include "figurelabel.h"
+#include "accuracywidgets.h"
 #include "map/mapevaluationcsv.h"
-#include "util/atomicfile.h"
-#include "util/error.h"
 
 namespace spectramap::gui {
 
@@ -49,16 +45,7 @@ MapAccuracyPanel::MapAccuracyPanel(QWidget* parent) : QWidget(parent) {
     truthEdit_ = new QLineEdit(QSettings().value(kTruthKey).toString());
     truthEdit_->setObjectName("mapTruthPath");
     truthEdit_->setPlaceholderText(tr("Georeferenced label raster in the map's CRS (0 = unlabelled)"));
-    auto* browse = new QPushButton(tr("&Browse..."));
-    connect(browse, &QPushButton::clicked, this, [this] {
-        const QString path =
-            QFileDialog::getOpenFileName(this, tr("Map truth raster"), truthEdit_->text(),
-                                         tr("Label rasters (*.tif *.tiff *.hdr *.img);;All files (*)"));
-        if (!path.isEmpty()) truthEdit_->setText(path);
-    });
-    auto* truthRow = new QHBoxLayout;
-    truthRow->addWidget(truthEdit_, 1);
-    truthRow->addWidget(browse);
+    QHBoxLayout* truthRow = truthPathRow(truthEdit_, tr("Map truth raster"));
     auto* form = new QFormLayout;
     form->addRow(tr("Map:"), mapLabel_);
     auto* truthLabel = new QLabel(tr("&Truth raster:"));
@@ -94,18 +81,11 @@ MapAccuracyPanel::MapAccuracyPanel(QWidget* parent) : QWidget(parent) {
     edgeMeanLabel_ = makeFigureLabel("edgeErrorMean");
     edgeMedianLabel_ = makeFigureLabel("edgeErrorMedian");
     edgeP90Label_ = makeFigureLabel("edgeErrorP90");
-    auto* figures = new QGridLayout;
-    int column = 0;
-    for (auto [caption, label] : {std::pair{tr("Overall accuracy"), accuracyLabel_},
-                                  {tr("Evaluated area (m²)"), areaLabel_},
-                                  {tr("Edge error mean (m)"), edgeMeanLabel_},
-                                  {tr("Edge error median (m)"), edgeMedianLabel_},
-                                  {tr("Edge error p90 (m)"), edgeP90Label_}}) {
-        auto* captionLabel = new QLabel(caption);
-        captionLabel->setAlignment(Qt::AlignCenter);
-        figures->addWidget(label, 0, column);
-        figures->addWidget(captionLabel, 1, column++);
-    }
+    QGridLayout* figures = figureRow({{tr("Overall accuracy"), accuracyLabel_},
+                                      {tr("Evaluated area (m²)"), areaLabel_},
+                                      {tr("Edge error mean (m)"), edgeMeanLabel_},
+                                      {tr("Edge error median (m)"), edgeMedianLabel_},
+                                      {tr("Edge error p90 (m)"), edgeP90Label_}});
     auto* note =
         new QLabel(tr("Inside the frames' footprints, on the truth's grid; classes matched by name. "
                       "Edge error: the distance from each class boundary to the nearest boundary "
@@ -170,11 +150,11 @@ void MapAccuracyPanel::setMap(std::shared_ptr<const SemanticMap> map) {
 void MapAccuracyPanel::offerTruth(const QString& path) {
     truthEdit_->setText(path);
     message_->setStyleSheet({});
-    message_->setText(map_ ? tr("%1 is a map-level truth: compare the stitched map with it here (Evaluate Map).")
-                                 .arg(path)
-                           : tr("%1 is a map-level truth: process a flight first (Map > Process Flight), then "
-                                "compare its stitched map with it here.")
-                                 .arg(path));
+    message_->setText(
+        map_ ? tr("%1 is a map-level truth: compare the stitched map with it here (Evaluate Map).").arg(path)
+             : tr("%1 is a map-level truth: process a flight first (Map > Process Flight), then "
+                  "compare its stitched map with it here.")
+                   .arg(path));
 }
 
 void MapAccuracyPanel::evaluate() {
@@ -268,17 +248,8 @@ QString MapAccuracyPanel::figuresCsv() const {
 }
 
 bool MapAccuracyPanel::exportCsv(const QString& path) {
-    const QByteArray data = figuresCsv().toUtf8();
-    if (data.isEmpty()) {
-        showError(tr("Nothing to export yet: evaluate first."));
-        return false;
-    }
-    try {
-        // QSaveFile underneath: a failed write never leaves a half-written file.
-        writeFileAtomically(path.toStdString(),
-                            std::string_view(data.constData(), static_cast<std::size_t>(data.size())));
-    } catch (const Error& e) {
-        showError(tr("Cannot write the figures: %1").arg(QString::fromStdString(e.what())));
+    if (const QString error = writeFiguresCsv(path, figuresCsv()); !error.isEmpty()) {
+        showError(error);
         return false;
     }
     message_->setStyleSheet({});

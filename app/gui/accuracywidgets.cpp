@@ -1,0 +1,80 @@
+#include "accuracywidgets.h"
+
+#include <QCoreApplication>
+#include <QFileDialog>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+
+#include <cmath>
+#include <string_view>
+
+#include "util/atomicfile.h"
+#include "util/error.h"
+
+namespace spectramap::gui {
+
+namespace {
+// The strings came from the Accuracy dialog and keep its context, so their translations stay valid.
+QString tr(const char* text) {
+    return QCoreApplication::translate("spectramap::gui::AccuracyDialog", text);
+}
+}  // namespace
+
+QLabel* makeFigureLabel(const QString& objectName) {
+    auto* label = new QLabel(QStringLiteral("–"));
+    label->setObjectName(objectName);
+    QFont font = label->font();
+    font.setPointSizeF(font.pointSizeF() * 1.6);
+    font.setBold(true);
+    label->setFont(font);
+    label->setAlignment(Qt::AlignCenter);
+    label->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    return label;
+}
+
+QString figureText(double value, int decimals) {
+    return std::isnan(value) ? QStringLiteral("–") : QString::number(value, 'f', decimals);
+}
+
+QGridLayout* figureRow(const std::vector<std::pair<QString, QLabel*>>& figures) {
+    auto* grid = new QGridLayout;
+    int column = 0;
+    for (const auto& [caption, label] : figures) {
+        auto* captionLabel = new QLabel(caption);
+        captionLabel->setAlignment(Qt::AlignCenter);
+        grid->addWidget(label, 0, column);
+        grid->addWidget(captionLabel, 1, column++);
+    }
+    return grid;
+}
+
+QHBoxLayout* truthPathRow(QLineEdit* edit, const QString& title) {
+    auto* browse = new QPushButton(tr("&Browse..."));
+    QObject::connect(browse, &QPushButton::clicked, edit, [edit, title] {
+        const QString path =
+            QFileDialog::getOpenFileName(edit->window(), title, edit->text(),
+                                         tr("Label rasters (*.tif *.tiff *.hdr *.img);;All files (*)"));
+        if (!path.isEmpty()) edit->setText(path);
+    });
+    auto* row = new QHBoxLayout;
+    row->addWidget(edit, 1);
+    row->addWidget(browse);
+    return row;
+}
+
+QString writeFiguresCsv(const QString& path, const QString& csv) {
+    const QByteArray data = csv.toUtf8();
+    if (data.isEmpty()) return tr("Nothing to export yet: evaluate first.");
+    try {
+        writeFileAtomically(path.toStdString(),
+                            std::string_view(data.constData(), static_cast<std::size_t>(data.size())));
+    } catch (const Error& e) {
+        return tr("Cannot write the figures: %1").arg(QString::fromStdString(e.what()));
+    }
+    return {};
+}
+
+}  // namespace spectramap::gui

@@ -1,0 +1,27 @@
+#pragma once
+// Pieces the accuracy tabs (frame and map) share: the large figure labels and their number format ("–" for
+// an undefined figure), the row of figures with captions, the truth path row with its Browse button, and
+// the CSV export.
+#include <QString>
+
+#include <utility>
+#include <vector>
+
+class QGridLayout;
+class QHBoxLayout;
+class QLabel;
+class QLineEdit;
+class QWidget;
+
+namespace spectramap::gui {
+
+QLabel* makeFigureLabel(const QString& objectName);
+QString figureText(double value, int decimals = 3);
+// Each figure above its caption, side by side.
+QGridLayout* figureRow(const std::vector<std::pair<QString, QLabel*>>& figures);
+// `edit` beside a Browse... button that opens a label raster into it (dialog title `title`).
+QHBoxLayout* truthPathRow(QLineEdit* edit, const QString& title);
+// Writes `csv` to `path` atomically (QSaveFile): the error to show, empty when it was written.
+QString writeFiguresCsv(const QString& path, const QString& csv);
+
+}  // namespace spectramap::gui
