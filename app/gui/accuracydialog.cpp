@@ -189,22 +189,10 @@ AccuracyDialog::AccuracyDialog(std::shared_ptr<const Cube> cube, SpectralLibrary
     matchedByLabel_ = new QLabel;
     matchedByLabel_->setObjectName("matchedBy");
     matchedByLabel_->setWordWrap(true);
-    table_ = new QTableWidget(0, 6);
-    table_->setObjectName("perClassTable");
-    table_->setHorizontalHeaderLabels(
-        {tr("Class"), tr("Producer's"), tr("User's"), tr("F1"), tr("IoU"), tr("Truth pixels")});
-    table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
-    table_->verticalHeader()->setVisible(false);
-    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    table_->setAlternatingRowColors(true);
-    exportButton_ = new QPushButton(tr("E&xport CSV..."));
-    exportButton_->setObjectName("exportCsv");
-    exportButton_->setEnabled(false);
-    connect(exportButton_, &QPushButton::clicked, this, [this] {
-        const QString path =
-            QFileDialog::getSaveFileName(this, tr("Export accuracy figures"), {}, tr("CSV (*.csv)"));
-        if (!path.isEmpty()) exportCsv(path);
-    });
+    table_ = makeFiguresTable("perClassTable", {tr("Class"), tr("Producer's"), tr("User's"), tr("F1"),
+                                                tr("IoU"), tr("Truth pixels")});
+    exportButton_ = makeExportButton("exportCsv", tr("Export accuracy figures"),
+                                     [this](const QString& path) { exportCsv(path); });
     auto* figuresBox = new QGroupBox(tr("Figures"));
     auto* figuresLayout = new QVBoxLayout(figuresBox);
     figuresLayout->addLayout(figures);

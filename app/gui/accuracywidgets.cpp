@@ -4,9 +4,11 @@
 #include <QFileDialog>
 #include <QGridLayout>
 #include <QHBoxLayout>
+#include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QTableWidget>
 
 #include <cmath>
 #include <string_view>
@@ -63,6 +65,29 @@ QHBoxLayout* truthPathRow(QLineEdit* edit, const QString& title) {
     row->addWidget(edit, 1);
     row->addWidget(browse);
     return row;
+}
+
+QTableWidget* makeFiguresTable(const QString& objectName, const QStringList& headers) {
+    auto* table = new QTableWidget(0, static_cast<int>(headers.size()));
+    table->setObjectName(objectName);
+    table->setHorizontalHeaderLabels(headers);
+    table->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+    table->verticalHeader()->setVisible(false);
+    table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table->setAlternatingRowColors(true);
+    return table;
+}
+
+QPushButton* makeExportButton(const QString& objectName, const QString& title,
+                              std::function<void(const QString& path)> exportTo) {
+    auto* button = new QPushButton(tr("E&xport CSV..."));
+    button->setObjectName(objectName);
+    button->setEnabled(false);
+    QObject::connect(button, &QPushButton::clicked, button, [button, title, exportTo] {
+        const QString path = QFileDialog::getSaveFileName(button->window(), title, {}, tr("CSV (*.csv)"));
+        if (!path.isEmpty()) exportTo(path);
+    });
+    return button;
 }
 
 QString writeFiguresCsv(const QString& path, const QString& csv) {

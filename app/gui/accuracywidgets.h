@@ -3,7 +3,9 @@
 // an undefined figure), the row of figures with captions, the truth path row with its Browse button, and
 // the CSV export.
 #include <QString>
+#include <QStringList>
 
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -11,6 +13,8 @@ class QGridLayout;
 class QHBoxLayout;
 class QLabel;
 class QLineEdit;
+class QPushButton;
+class QTableWidget;
 class QWidget;
 
 namespace spectramap::gui {
@@ -21,6 +25,11 @@ QString figureText(double value, int decimals = 3);
 QGridLayout* figureRow(const std::vector<std::pair<QString, QLabel*>>& figures);
 // `edit` beside a Browse... button that opens a label raster into it (dialog title `title`).
 QHBoxLayout* truthPathRow(QLineEdit* edit, const QString& title);
+// A read-only per-class table with these column headers, the first column stretched.
+QTableWidget* makeFiguresTable(const QString& objectName, const QStringList& headers);
+// "Export CSV...", disabled until there are figures; asks for a path (dialog title `title`) and hands it on.
+QPushButton* makeExportButton(const QString& objectName, const QString& title,
+                              std::function<void(const QString& path)> exportTo);
 // Writes `csv` to `path` atomically (QSaveFile): the error to show, empty when it was written.
 QString writeFiguresCsv(const QString& path, const QString& csv);
 

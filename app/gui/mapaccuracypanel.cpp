@@ -1,6 +1,5 @@
 #include "mapaccuracypanel.h"
 
-#include <QFileDialog>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QGroupBox>
@@ -91,21 +90,10 @@ MapAccuracyPanel::MapAccuracyPanel(QWidget* parent) : QWidget(parent) {
                       "Edge error: the distance from each class boundary to the nearest boundary "
                       "of the other raster."));
     note->setWordWrap(true);
-    table_ = new QTableWidget(0, 4);
-    table_->setObjectName("mapPerClassTable");
-    table_->setHorizontalHeaderLabels({tr("Class"), tr("IoU"), tr("Truth m²"), tr("Map m²")});
+    table_ = makeFiguresTable("mapPerClassTable", {tr("Class"), tr("IoU"), tr("Truth m²"), tr("Map m²")});
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-    table_->verticalHeader()->setVisible(false);
-    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    table_->setAlternatingRowColors(true);
-    exportButton_ = new QPushButton(tr("E&xport CSV..."));
-    exportButton_->setObjectName("exportMapCsv");
-    exportButton_->setEnabled(false);
-    connect(exportButton_, &QPushButton::clicked, this, [this] {
-        const QString path =
-            QFileDialog::getSaveFileName(this, tr("Export map accuracy"), {}, tr("CSV (*.csv)"));
-        if (!path.isEmpty()) exportCsv(path);
-    });
+    exportButton_ = makeExportButton("exportMapCsv", tr("Export map accuracy"),
+                                     [this](const QString& path) { exportCsv(path); });
     auto* figuresBox = new QGroupBox(tr("Figures"));
     auto* figuresLayout = new QVBoxLayout(figuresBox);
     figuresLayout->addLayout(figures);
