@@ -146,26 +146,13 @@ AccuracyDialog::AccuracyDialog(std::shared_ptr<const Cube> cube, SpectralLibrary
     auto* inputs = new QGroupBox(tr("Evaluation"));
     inputs->setLayout(form);
 
-    evaluateButton_ = new QPushButton(tr("&Evaluate"));
-    evaluateButton_->setObjectName("evaluate");
+    const RunRow run = makeRunRow(tr("&Evaluate"));
+    evaluateButton_ = run.evaluate;
     evaluateButton_->setDefault(true);
-    cancelButton_ = new QPushButton(tr("&Cancel"));
-    cancelButton_->setObjectName("cancel");
-    cancelButton_->setEnabled(false);
-    progress_ = new QProgressBar;
-    progress_->setRange(0, 0);  // busy indicator: the classifier reports no overall progress
-    progress_->setMaximumWidth(160);
-    progress_->setTextVisible(false);
-    progress_->setVisible(false);
-    message_ = new QLabel;
-    message_->setObjectName("message");
-    message_->setWordWrap(true);
-    message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    auto* runRow = new QHBoxLayout;
-    runRow->addWidget(evaluateButton_);
-    runRow->addWidget(cancelButton_);
-    runRow->addWidget(progress_);
-    runRow->addWidget(message_, 1);
+    cancelButton_ = run.cancel;
+    progress_ = run.progress;
+    message_ = run.message;
+    QHBoxLayout* runRow = run.layout;
     connect(evaluateButton_, &QPushButton::clicked, this, &AccuracyDialog::evaluate);
     connect(cancelButton_, &QPushButton::clicked, this, &AccuracyDialog::cancel);
 
@@ -546,7 +533,7 @@ QString AccuracyDialog::figuresCsv() const {
                                                    {"threshold_unit", info_.unit},
                                                    {"references", references},
                                                    {"class_matching", matchedByText(outcome_->matchedBy)},
-                                                   {"truth", truthEdit_->text().toStdString()}}) +
+                                                   {"truth", evaluatedTruth_.toStdString()}}) +
                             "\n" + confusionReportCsv(m) + "\n" + thresholdSweepCsv(outcome_->sweep);
     return QString::fromStdString(csv);
 }

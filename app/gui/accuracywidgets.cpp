@@ -7,6 +7,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QTableWidget>
 
@@ -64,6 +65,34 @@ QHBoxLayout* truthPathRow(QLineEdit* edit, const QString& title) {
     auto* row = new QHBoxLayout;
     row->addWidget(edit, 1);
     row->addWidget(browse);
+    return row;
+}
+
+RunRow makeRunRow(const QString& evaluateText, const QString& prefix) {
+    const auto name = [&](QString part) {
+        if (!prefix.isEmpty()) part[0] = part[0].toUpper();
+        return prefix + part;
+    };
+    RunRow row;
+    row.evaluate = new QPushButton(evaluateText);
+    row.evaluate->setObjectName(name("evaluate"));
+    row.cancel = new QPushButton(tr("&Cancel"));
+    row.cancel->setObjectName(name("cancel"));
+    row.cancel->setEnabled(false);
+    row.progress = new QProgressBar;
+    row.progress->setRange(0, 0);  // busy indicator: the work reports no overall progress
+    row.progress->setMaximumWidth(160);
+    row.progress->setTextVisible(false);
+    row.progress->setVisible(false);
+    row.message = new QLabel;
+    row.message->setObjectName(name("message"));
+    row.message->setWordWrap(true);
+    row.message->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    row.layout = new QHBoxLayout;
+    row.layout->addWidget(row.evaluate);
+    row.layout->addWidget(row.cancel);
+    row.layout->addWidget(row.progress);
+    row.layout->addWidget(row.message, 1);
     return row;
 }
 

@@ -13,6 +13,7 @@ class QGridLayout;
 class QHBoxLayout;
 class QLabel;
 class QLineEdit;
+class QProgressBar;
 class QPushButton;
 class QTableWidget;
 class QWidget;
@@ -25,6 +26,17 @@ QString figureText(double value, int decimals = 3);
 QGridLayout* figureRow(const std::vector<std::pair<QString, QLabel*>>& figures);
 // `edit` beside a Browse... button that opens a label raster into it (dialog title `title`).
 QHBoxLayout* truthPathRow(QLineEdit* edit, const QString& title);
+// The run row: Evaluate, Cancel (disabled until a run goes), a busy bar (hidden) and the message.
+struct RunRow {
+    QPushButton* evaluate = nullptr;
+    QPushButton* cancel = nullptr;
+    QProgressBar* progress = nullptr;
+    QLabel* message = nullptr;
+    QHBoxLayout* layout = nullptr;
+};
+// Object names: `prefix` + "evaluate", "cancel", "message" (camel-cased when prefix is not empty).
+RunRow makeRunRow(const QString& evaluateText, const QString& prefix = {});
+
 // A read-only per-class table with these column headers, the first column stretched.
 QTableWidget* makeFiguresTable(const QString& objectName, const QStringList& headers);
 // "Export CSV...", disabled until there are figures; asks for a path (dialog title `title`) and hands it on.

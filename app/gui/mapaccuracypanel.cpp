@@ -53,25 +53,12 @@ MapAccuracyPanel::MapAccuracyPanel(QWidget* parent) : QWidget(parent) {
     auto* inputs = new QGroupBox(tr("Stitched map against a georeferenced truth"));
     inputs->setLayout(form);
 
-    evaluateButton_ = new QPushButton(tr("&Evaluate Map"));
-    evaluateButton_->setObjectName("evaluateMap");
-    cancelButton_ = new QPushButton(tr("&Cancel"));
-    cancelButton_->setObjectName("cancelMap");
-    cancelButton_->setEnabled(false);
-    progress_ = new QProgressBar;
-    progress_->setRange(0, 0);
-    progress_->setMaximumWidth(160);
-    progress_->setTextVisible(false);
-    progress_->setVisible(false);
-    message_ = new QLabel;
-    message_->setObjectName("mapMessage");
-    message_->setWordWrap(true);
-    message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    auto* runRow = new QHBoxLayout;
-    runRow->addWidget(evaluateButton_);
-    runRow->addWidget(cancelButton_);
-    runRow->addWidget(progress_);
-    runRow->addWidget(message_, 1);
+    const RunRow run = makeRunRow(tr("&Evaluate Map"), "map");
+    evaluateButton_ = run.evaluate;
+    cancelButton_ = run.cancel;
+    progress_ = run.progress;
+    message_ = run.message;
+    QHBoxLayout* runRow = run.layout;
     connect(evaluateButton_, &QPushButton::clicked, this, &MapAccuracyPanel::evaluate);
     connect(cancelButton_, &QPushButton::clicked, this, &MapAccuracyPanel::cancel);
 
