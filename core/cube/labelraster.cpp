@@ -1,5 +1,7 @@
 #include "cube/labelraster.h"
 
+#include <gdal_rat.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -31,6 +33,33 @@ std::map<int, std::string> embeddedClassNames(GDALRasterBand& band) {
             continue;
         const int value = std::stoi(digits);
         if (value <= 65535 && equals + 1 < entry.size()) names[value] = entry.substr(equals + 1);
+    }
+    return names;
+}
+
+// Class names in a raster attribute table (thematic rasters from GIS tools): the name column (GFU_Name, else
+// one called "class_name", "class" or "name") against the value column (GFU_MinMax / GFU_Min, else "value"),
+// or the row number where there is none.
+std::map<int, std::string> attributeTableNames(GDALRasterBand& band) {
+    std::map<int, std::string> names;
+    const GDALRasterAttributeTable* rat = band.GetDefaultRAT();
+    if (!rat || rat->GetRowCount() <= 0) return names;
+    const auto columnNamed = [&](std::initializer_list<const char*> wanted) {
+        for (int c = 0; c < rat->GetColumnCount(); ++c)
+            for (const char* w : wanted)
+                if (EQUAL(rat->GetNameOfCol(c), w)) return c;
+        return -1;
+    };
+    int nameColumn = rat->GetColOfUsage(GFU_Name);
+    if (nameColumn < 0) nameColumn = columnNamed({"class_name", "classname", "class", "name"});
+    if (nameColumn < 0 || rat->GetTypeOfCol(nameColumn) != GFT_String) return names;
+    int valueColumn = rat->GetColOfUsage(GFU_MinMax);
+    if (valueColumn < 0) valueColumn = rat->GetColOfUsage(GFU_Min);
+    if (valueColumn < 0) valueColumn = columnNamed({"value"});
+    for (int row = 0; row < rat->GetRowCount(); ++row) {
+        const int value = valueColumn < 0 ? row : rat->GetValueAsInt(row, valueColumn);
+        const char* name = rat->GetValueAsString(row, nameColumn);
+        if (value >= 0 && value <= 65535 && name && *name) names[value] = name;
     }
     return names;
 }
@@ -148,6 +177,7 @@ LabelRaster readLabelRaster(const fs::path& inputPath) {
         for (int v = 0; list[v]; ++v)
             if (*list[v]) names[v] = list[v];
     if (names.empty()) names = embeddedClassNames(*band);
+    if (names.empty()) names = attributeTableNames(*band);
     for (const auto& [v, name] : names) {
         LabelCategory c;
         c.value = v;

@@ -32,7 +32,8 @@ struct LabelRaster {
 // GeoTIFF for .tif/.tiff (uint8 when every label fits, else uint16), ENVI classification otherwise. Atomic.
 void writeLabelRaster(const LabelRaster& raster, const std::filesystem::path& path);
 // Reads any single-band integer raster GDAL opens, with categories from the GDAL category names/colour table
-// (GeoTIFF) or the ENVI "class names"/"class lookup" header fields.
+// (GeoTIFF) or the ENVI "class names"/"class lookup" header fields; where those give no names, from the names
+// writeLabelRaster embeds in a GeoTIFF (for a file without its .aux.xml) or a raster attribute table.
 LabelRaster readLabelRaster(const std::filesystem::path& path);
 
 }  // namespace spectramap

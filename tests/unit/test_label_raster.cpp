@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <gdal_priv.h>
+#include <gdal_rat.h>
+
+#include <cstdint>
 #include <filesystem>
 
 #include "cube/labelraster.h"
@@ -62,6 +66,37 @@ TEST(LabelRaster, GeoTiffNamesSurviveWithoutTheSidecar) {
     EXPECT_EQ(back.category(1)->name, "grass");
     EXPECT_EQ(back.category(2)->name, "water");
     EXPECT_EQ(back.category(2)->colour, (Rgb8{0, 90, 250}));  // the colour table is inside the TIFF
+}
+
+// Thematic rasters from GIS tools name their classes in a raster attribute table, not as category names.
+TEST(LabelRaster, ReadsClassNamesFromARasterAttributeTable) {
+    TempDir dir;
+    const std::filesystem::path path = dir / "thematic.tif";
+    GDALAllRegister();
+    {
+        GDALDriver* gtiff = GetGDALDriverManager()->GetDriverByName("GTiff");
+        GDALDataset* ds = gtiff->Create(path.c_str(), 3, 1, 1, GDT_Byte, nullptr);
+        ASSERT_NE(ds, nullptr);
+        std::uint8_t labels[3] = {4, 9, 0};
+        ASSERT_EQ(ds->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, 3, 1, labels, 3, 1, GDT_Byte, 0, 0),
+                  CE_None);
+        GDALDefaultRasterAttributeTable rat;
+        rat.CreateColumn("Value", GFT_Integer, GFU_MinMax);
+        rat.CreateColumn("Class_Name", GFT_String, GFU_Name);
+        rat.SetRowCount(2);
+        rat.SetValue(0, 0, 4);
+        rat.SetValue(0, 1, "water");
+        rat.SetValue(1, 0, 9);
+        rat.SetValue(1, 1, "grass");
+        ASSERT_EQ(ds->GetRasterBand(1)->SetDefaultRAT(&rat), CE_None);
+        GDALClose(ds);
+    }
+    const LabelRaster back = readLabelRaster(path);
+    ASSERT_EQ(back.categories.size(), 2u);
+    ASSERT_NE(back.category(4), nullptr);
+    EXPECT_EQ(back.category(4)->name, "water");
+    ASSERT_NE(back.category(9), nullptr);
+    EXPECT_EQ(back.category(9)->name, "grass");
 }
 
 TEST(LabelRaster, ReadsEnviClassificationGroundTruth) {
