@@ -36,7 +36,7 @@
     </message>
     <message>
         <source>Label raster of the cube&apos;s size (0 = unlabelled)</source>
-        <translation>Label-Raster in Würfelgröße (0 = ohne Label)</translation>
+        <translation>Klassenraster in der Größe des Würfels (0 = ohne Klasse)</translation>
     </message>
     <message>
         <source>&amp;Browse...</source>
@@ -48,7 +48,7 @@
     </message>
     <message>
         <source>Label rasters (*.tif *.tiff *.hdr *.img);;All files (*)</source>
-        <translation>Label-Raster (*.tif *.tiff *.hdr *.img);;Alle Dateien (*)</translation>
+        <translation>Klassenraster (*.tif *.tiff *.hdr *.img);;Alle Dateien (*)</translation>
     </message>
     <message numerus="yes">
         <source>Current library (%n class(es))</source>
@@ -200,8 +200,8 @@
     <message numerus="yes">
         <source>Evaluated %n labelled pixel(s).</source>
         <translation>
-            <numerusform>%n Pixel mit Label ausgewertet.</numerusform>
-            <numerusform>%n Pixel mit Label ausgewertet.</numerusform>
+            <numerusform>%n Referenzpixel ausgewertet.</numerusform>
+            <numerusform>%n Referenzpixel ausgewertet.</numerusform>
         </translation>
     </message>
     <message>
@@ -221,12 +221,12 @@
         <translation>Noch nichts zu exportieren: Werten Sie zuerst aus.</translation>
     </message>
     <message>
-        <source>Cannot write %1: %2</source>
-        <translation>%1 kann nicht geschrieben werden: %2</translation>
-    </message>
-    <message>
         <source>Wrote %1</source>
         <translation>%1 geschrieben</translation>
+    </message>
+    <message>
+        <source>Cannot write the figures: %1</source>
+        <translation>Die Abbildungen können nicht geschrieben werden: %1</translation>
     </message>
 </context>
 <context>
@@ -253,7 +253,7 @@
     </message>
     <message>
         <source>Instance label</source>
-        <translation>Instanz-Label</translation>
+        <translation>Instanzbezeichnung</translation>
     </message>
 </context>
 <context>
@@ -494,7 +494,7 @@ Pixel: %3
     </message>
     <message>
         <source>Change the label path of &quot;%1&quot;</source>
-        <translation>Label-Pfad von „%1“ ändern</translation>
+        <translation>Bezeichnungspfad von „%1“ ändern</translation>
     </message>
     <message>
         <source>Delete &quot;%1&quot;</source>
@@ -520,7 +520,7 @@ Pixel: %3
     </message>
     <message>
         <source>Label</source>
-        <translation>Label</translation>
+        <translation>Bezeichnung</translation>
     </message>
     <message>
         <source>Change the instanceLabel path (e.g. landscape/water)</source>
@@ -552,7 +552,7 @@ Pixel: %3
     </message>
     <message>
         <source>(no label path)</source>
-        <translation>(kein Label-Pfad)</translation>
+        <translation>(kein Bezeichnungspfad)</translation>
     </message>
     <message>
         <source>%1
@@ -568,11 +568,15 @@ ID %2, Spektren: %3
     </message>
     <message>
         <source>Label path</source>
-        <translation>Label-Pfad</translation>
+        <translation>Bezeichnungspfad</translation>
     </message>
     <message>
         <source>instanceLabel path of %1 (e.g. landscape/vegetation/grass):</source>
         <translation>instanceLabel-Pfad von %1 (z. B. landschaft/vegetation/gras):</translation>
+    </message>
+    <message>
+        <source>Delete Class</source>
+        <translation>Klasse löschen</translation>
     </message>
 </context>
 <context>
@@ -634,7 +638,7 @@ ID %2, Spektren: %3
         <translation>&amp;Pfad:</translation>
     </message>
     <message>
-        <source>&amp;Pace:</source>
+        <source>Pa&amp;ce:</source>
         <translation>&amp;Tempo:</translation>
     </message>
     <message>
@@ -702,7 +706,7 @@ ID %2, Spektren: %3
     </message>
     <message>
         <source>Open &amp;Library...</source>
-        <translation>&amp;Bibliothek öffnen...</translation>
+        <translation>B&amp;ibliothek öffnen...</translation>
     </message>
     <message>
         <source>Open library</source>
@@ -726,7 +730,7 @@ ID %2, Spektren: %3
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation>Be&amp;Beendenamp;enden</translation>
+        <translation>&amp;Beenden</translation>
     </message>
     <message>
         <source>&amp;Library</source>
@@ -1280,6 +1284,104 @@ mit der verarbeiteten Karte</translation>
         <source>Live run ended: %1 received, %2 processed, %3 dropped, %7 failed; latency median %4 ms, p95 %5 ms; %6 Hz</source>
         <translation>Live-Lauf beendet: %1 empfangen, %2 verarbeitet, %3 verworfen, %7 fehlgeschlagen; Latenz Median %4 ms, p95 %5 ms; %6 Hz</translation>
     </message>
+    <message>
+        <source>Open a flight (flight.json): its frames, poses and library</source>
+        <translation>Einen Flug öffnen (flight.json): seine Frames, Posen und Bibliothek</translation>
+    </message>
+    <message>
+        <source>&amp;New Library</source>
+        <translation>&amp;Neue Bibliothek</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>Rückgängig</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>Wiederholen</translation>
+    </message>
+    <message>
+        <source>Undo %1</source>
+        <translation>%1 rückgängig machen</translation>
+    </message>
+    <message>
+        <source>Nothing to undo</source>
+        <translation>Nichts rückgängig zu machen</translation>
+    </message>
+    <message>
+        <source>Redo %1</source>
+        <translation>%1 wiederholen</translation>
+    </message>
+    <message>
+        <source>Nothing to redo</source>
+        <translation>Nichts zu wiederholen</translation>
+    </message>
+    <message>
+        <source>Cannot open</source>
+        <translation>Öffnen nicht möglich</translation>
+    </message>
+    <message>
+        <source>Stop the running flight processing or live run first.</source>
+        <translation>Beenden Sie zuerst die laufende Flugverarbeitung oder den Live-Modus.</translation>
+    </message>
+    <message>
+        <source>New, empty library: pick pixels to add classes</source>
+        <translation>Neue, leere Bibliothek: Pixel auswählen, um Klassen hinzuzufügen</translation>
+    </message>
+    <message>
+        <source>The flight comes with its library %1. Open it in place of the current library?</source>
+        <translation>Der Flug bringt seine Bibliothek %1 mit. Anstelle der aktuellen Bibliothek öffnen?</translation>
+    </message>
+    <message>
+        <source>the spectral library&apos;s changes (%1)</source>
+        <translation>die Änderungen der Spektralbibliothek (%1)</translation>
+    </message>
+    <message>
+        <source>never saved</source>
+        <translation>nie gespeichert</translation>
+    </message>
+    <message numerus="yes">
+        <source>the processed map (%n feature(s)), not exported</source>
+        <translation>
+            <numerusform>die verarbeitete Karte (%n Objekt), nicht exportiert</numerusform>
+            <numerusform>die verarbeitete Karte (%n Objekte), nicht exportiert</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Unexported map</source>
+        <translation>Nicht exportierte Karte</translation>
+    </message>
+    <message numerus="yes">
+        <source>The processed map (%n feature(s)) has not been exported. Export it first?</source>
+        <translation>
+            <numerusform>Die verarbeitete Karte (%n Objekt) wurde nicht exportiert. Zuerst exportieren?</numerusform>
+            <numerusform>Die verarbeitete Karte (%n Objekte) wurde nicht exportiert. Zuerst exportieren?</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&amp;Export...</source>
+        <translation>&amp;Exportieren...</translation>
+    </message>
+    <message>
+        <source>An autosave keeps it only until Spectramap closes cleanly.</source>
+        <translation>Eine automatische Sicherung hält sie nur, bis Spectramap ordnungsgemäß beendet wird.</translation>
+    </message>
+    <message>
+        <source>Canceling: the frames done so far stay in the map...</source>
+        <translation>Abbruch: Die bereits verarbeiteten Frames bleiben in der Karte...</translation>
+    </message>
+    <message>
+        <source>Canceling...</source>
+        <translation>Wird abgebrochen...</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source> (%1 %2)</source>
+        <translation> (%1 %2)</translation>
+    </message>
 </context>
 <context>
     <name>spectramap::gui::MapCanvas</name>
@@ -1314,6 +1416,41 @@ mit der verarbeiteten Karte</translation>
     <message>
         <source>WGS 84 / UTM zone %1%2 (EPSG:%3)</source>
         <translation>WGS 84 / UTM-Zone %1%2 (EPSG:%3)</translation>
+    </message>
+</context>
+<context>
+    <name>spectramap::gui::PlotExportDialog</name>
+    <message>
+        <source>Plot Image Size</source>
+        <translation>Bildgröße des Diagramms</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source> dpi</source>
+        <translation> dpi</translation>
+    </message>
+    <message>
+        <source>&amp;Width:</source>
+        <translation>&amp;Breite:</translation>
+    </message>
+    <message>
+        <source>&amp;Height:</source>
+        <translation>&amp;Höhe:</translation>
+    </message>
+    <message>
+        <source>&amp;Resolution:</source>
+        <translation>&amp;Auflösung:</translation>
+    </message>
+    <message>
+        <source>Print size:</source>
+        <translation>Druckgröße:</translation>
+    </message>
+    <message>
+        <source>%1 x %2 cm</source>
+        <translation>%1 x %2 cm</translation>
     </message>
 </context>
 <context>
@@ -1360,10 +1497,6 @@ mit der verarbeiteten Karte</translation>
     <message>
         <source>Wavelength (nm)</source>
         <translation>Wellenlänge (nm)</translation>
-    </message>
-    <message>
-        <source>Value</source>
-        <translation>Wert</translation>
     </message>
     <message>
         <source>Pin Pixel</source>
@@ -1440,6 +1573,38 @@ mit der verarbeiteten Karte</translation>
     <message>
         <source>Cannot write %1</source>
         <translation>%1 kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <source>Curves in the plot</source>
+        <translation>Kurven im Diagramm</translation>
+    </message>
+    <message>
+        <source>Reflectance</source>
+        <translation>Reflexionsgrad</translation>
+    </message>
+    <message>
+        <source>Reflectance x %1</source>
+        <translation>Reflexionsgrad x %1</translation>
+    </message>
+    <message>
+        <source>Radiance (%1)</source>
+        <translation>Strahldichte (%1)</translation>
+    </message>
+    <message>
+        <source>Digital number (DN)</source>
+        <translation>Digitalwert (DN)</translation>
+    </message>
+    <message>
+        <source>Value (%1)</source>
+        <translation>Wert (%1)</translation>
+    </message>
+    <message>
+        <source>Value (no unit)</source>
+        <translation>Wert (ohne Einheit)</translation>
+    </message>
+    <message>
+        <source>Pin %1: %2 (%3)</source>
+        <translation>Angeheftet %1: %2 (%3)</translation>
     </message>
 </context>
 <context>

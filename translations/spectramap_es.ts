@@ -221,12 +221,12 @@
         <translation>Aún no hay nada que exportar: evalúe primero.</translation>
     </message>
     <message>
-        <source>Cannot write %1: %2</source>
-        <translation>No se puede escribir %1: %2</translation>
-    </message>
-    <message>
         <source>Wrote %1</source>
         <translation>Se escribió %1</translation>
+    </message>
+    <message>
+        <source>Cannot write the figures: %1</source>
+        <translation>No se pueden escribir las figuras: %1</translation>
     </message>
 </context>
 <context>
@@ -574,6 +574,10 @@ ID %2, %3 espectro(s)
         <source>instanceLabel path of %1 (e.g. landscape/vegetation/grass):</source>
         <translation>Ruta instanceLabel de %1 (p. ej., paisaje/vegetación/hierba):</translation>
     </message>
+    <message>
+        <source>Delete Class</source>
+        <translation>Eliminar clase</translation>
+    </message>
 </context>
 <context>
     <name>spectramap::gui::LiveDialog</name>
@@ -634,7 +638,7 @@ ID %2, %3 espectro(s)
         <translation>&amp;Ruta:</translation>
     </message>
     <message>
-        <source>&amp;Pace:</source>
+        <source>Pa&amp;ce:</source>
         <translation>Ri&amp;tmo:</translation>
     </message>
     <message>
@@ -718,7 +722,7 @@ ID %2, %3 espectro(s)
     </message>
     <message>
         <source>Save Library &amp;As...</source>
-        <translation>Guardar biblioteca &amp;como...</translation>
+        <translation>Guardar biblioteca c&amp;omo...</translation>
     </message>
     <message>
         <source>&amp;Recent Files</source>
@@ -1280,6 +1284,104 @@ con su mapa procesado</translation>
         <source>Live run ended: %1 received, %2 processed, %3 dropped, %7 failed; latency median %4 ms, p95 %5 ms; %6 Hz</source>
         <translation>Ejecución en vivo terminada: %1 recibidos, %2 procesados, %3 descartados, %7 fallidos; latencia mediana %4 ms, p95 %5 ms; %6 Hz</translation>
     </message>
+    <message>
+        <source>Open a flight (flight.json): its frames, poses and library</source>
+        <translation>Abrir un vuelo (flight.json): sus fotogramas, poses y biblioteca</translation>
+    </message>
+    <message>
+        <source>&amp;New Library</source>
+        <translation>&amp;Nueva biblioteca</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>Deshacer</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>Rehacer</translation>
+    </message>
+    <message>
+        <source>Undo %1</source>
+        <translation>Deshacer %1</translation>
+    </message>
+    <message>
+        <source>Nothing to undo</source>
+        <translation>Nada que deshacer</translation>
+    </message>
+    <message>
+        <source>Redo %1</source>
+        <translation>Rehacer %1</translation>
+    </message>
+    <message>
+        <source>Nothing to redo</source>
+        <translation>Nada que rehacer</translation>
+    </message>
+    <message>
+        <source>Cannot open</source>
+        <translation>No se puede abrir</translation>
+    </message>
+    <message>
+        <source>Stop the running flight processing or live run first.</source>
+        <translation>Detenga primero el procesamiento del vuelo o el modo en vivo en curso.</translation>
+    </message>
+    <message>
+        <source>New, empty library: pick pixels to add classes</source>
+        <translation>Biblioteca nueva y vacía: elija píxeles para añadir clases</translation>
+    </message>
+    <message>
+        <source>The flight comes with its library %1. Open it in place of the current library?</source>
+        <translation>El vuelo trae su biblioteca %1. ¿Abrirla en lugar de la biblioteca actual?</translation>
+    </message>
+    <message>
+        <source>the spectral library&apos;s changes (%1)</source>
+        <translation>los cambios de la biblioteca espectral (%1)</translation>
+    </message>
+    <message>
+        <source>never saved</source>
+        <translation>nunca guardada</translation>
+    </message>
+    <message numerus="yes">
+        <source>the processed map (%n feature(s)), not exported</source>
+        <translation>
+            <numerusform>el mapa procesado (%n entidad), sin exportar</numerusform>
+            <numerusform>el mapa procesado (%n entidades), sin exportar</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Unexported map</source>
+        <translation>Mapa sin exportar</translation>
+    </message>
+    <message numerus="yes">
+        <source>The processed map (%n feature(s)) has not been exported. Export it first?</source>
+        <translation>
+            <numerusform>El mapa procesado (%n entidad) no se ha exportado. ¿Exportarlo primero?</numerusform>
+            <numerusform>El mapa procesado (%n entidades) no se ha exportado. ¿Exportarlo primero?</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&amp;Export...</source>
+        <translation>&amp;Exportar...</translation>
+    </message>
+    <message>
+        <source>An autosave keeps it only until Spectramap closes cleanly.</source>
+        <translation>Un guardado automático lo conserva solo hasta que Spectramap se cierre correctamente.</translation>
+    </message>
+    <message>
+        <source>Canceling: the frames done so far stay in the map...</source>
+        <translation>Cancelando: los fotogramas ya procesados permanecen en el mapa...</translation>
+    </message>
+    <message>
+        <source>Canceling...</source>
+        <translation>Cancelando...</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source> (%1 %2)</source>
+        <translation> (%1 %2)</translation>
+    </message>
 </context>
 <context>
     <name>spectramap::gui::MapCanvas</name>
@@ -1314,6 +1416,41 @@ con su mapa procesado</translation>
     <message>
         <source>WGS 84 / UTM zone %1%2 (EPSG:%3)</source>
         <translation>WGS 84 / UTM zona %1%2 (EPSG:%3)</translation>
+    </message>
+</context>
+<context>
+    <name>spectramap::gui::PlotExportDialog</name>
+    <message>
+        <source>Plot Image Size</source>
+        <translation>Tamaño de la imagen del gráfico</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source> dpi</source>
+        <translation> ppp</translation>
+    </message>
+    <message>
+        <source>&amp;Width:</source>
+        <translation>&amp;Ancho:</translation>
+    </message>
+    <message>
+        <source>&amp;Height:</source>
+        <translation>A&amp;lto:</translation>
+    </message>
+    <message>
+        <source>&amp;Resolution:</source>
+        <translation>&amp;Resolución:</translation>
+    </message>
+    <message>
+        <source>Print size:</source>
+        <translation>Tamaño de impresión:</translation>
+    </message>
+    <message>
+        <source>%1 x %2 cm</source>
+        <translation>%1 x %2 cm</translation>
     </message>
 </context>
 <context>
@@ -1360,10 +1497,6 @@ con su mapa procesado</translation>
     <message>
         <source>Wavelength (nm)</source>
         <translation>Longitud de onda (nm)</translation>
-    </message>
-    <message>
-        <source>Value</source>
-        <translation>Valor</translation>
     </message>
     <message>
         <source>Pin Pixel</source>
@@ -1440,6 +1573,38 @@ con su mapa procesado</translation>
     <message>
         <source>Cannot write %1</source>
         <translation>No se puede escribir %1</translation>
+    </message>
+    <message>
+        <source>Curves in the plot</source>
+        <translation>Curvas del gráfico</translation>
+    </message>
+    <message>
+        <source>Reflectance</source>
+        <translation>Reflectancia</translation>
+    </message>
+    <message>
+        <source>Reflectance x %1</source>
+        <translation>Reflectancia x %1</translation>
+    </message>
+    <message>
+        <source>Radiance (%1)</source>
+        <translation>Radiancia (%1)</translation>
+    </message>
+    <message>
+        <source>Digital number (DN)</source>
+        <translation>Número digital (ND)</translation>
+    </message>
+    <message>
+        <source>Value (%1)</source>
+        <translation>Valor (%1)</translation>
+    </message>
+    <message>
+        <source>Value (no unit)</source>
+        <translation>Valor (sin unidad)</translation>
+    </message>
+    <message>
+        <source>Pin %1: %2 (%3)</source>
+        <translation>Fijado %1: %2 (%3)</translation>
     </message>
 </context>
 <context>

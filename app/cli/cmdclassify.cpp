@@ -11,7 +11,9 @@
 #include "cube/cubewriter.h"
 #include "cube/labelraster.h"
 #include "plugin/pluginregistry.h"
+#include "runfiles.h"
 #include "spectral/import/libraryimport.h"
+#include "util/atomicfile.h"
 #include "util/error.h"
 #include "util/timing.h"
 
@@ -100,17 +102,24 @@ int runClassify(const QStringList& arguments) {
         return kExitUsage;
     }
 
+    RunFiles files;
+    files.addInput(parser.value("cube").toStdString(), "--cube");
+    files.addInput(parser.value("library").toStdString(), "--library");
+    files.addOutput(parser.value("out").toStdString(), "--out", true);
+    if (parser.isSet("scores")) files.addOutput(parser.value("scores").toStdString(), "--scores", true);
+    files.refuseOverlaps();
+
     Stopwatch total;
-    const Cube cube = readCube(parser.value("cube").toStdString());
-    const SpectralLibrary library = importLibrary(parser.value("library").toStdString());
+    const Cube cube = readCube(pathOption(parser, "cube"));
+    const SpectralLibrary library = importLibrary(pathOption(parser, "library"));
     if (library.classes().empty())
-        throwFileError(parser.value("library").toStdString(), "the library has no classes to classify with");
+        throwFileError(pathOption(parser, "library"), "the library has no classes to classify with");
     ReferenceReport report;
     std::vector<ClassReference> references;
     try {
         references = referencesForCube(library, cube, &report);
     } catch (const Error& e) {
-        throwFileError(parser.value("library").toStdString(), e.what());  // which library does not fit
+        throwFileError(pathOption(parser, "library"), e.what());  // which library does not fit
     }
     for (const QString& entry : parser.values("class-threshold")) {
         const int eq = entry.lastIndexOf('=');
@@ -131,9 +140,11 @@ int runClassify(const QStringList& arguments) {
     Stopwatch classifyWatch;
     const ClassificationResult result = classifier->classify(cube, references, settings);
     const double classifyMs = classifyWatch.elapsedMs();
+    StagedOutputs outputs;
     writeLabelRaster(labelRasterFor(result, library, cube), parser.value("out").toStdString());
     if (parser.isSet("scores"))
         writeCube(scoreCube(result, library, cube, thresholdInfo.unit), parser.value("scores").toStdString());
+    outputs.commit();
 
     std::map<int, std::size_t> counts;
     for (auto label : result.labels) ++counts[label];

@@ -20,6 +20,7 @@
 #include "classthresholdtable.h"
 #include "labeloverlay.h"
 #include "plugin/pluginregistry.h"
+#include "plugintexts.h"
 
 namespace spectramap::gui {
 
@@ -95,12 +96,10 @@ ClassificationPanel::ClassificationPanel(QWidget* parent) : QWidget(parent) {
     fovSpin_->setValue(35);
     fovSpin_->setSuffix(tr(" °"));
 
-    auto* thresholdRow = new QHBoxLayout;
-    thresholdRow->addWidget(thresholdSlider_, 1);
-    thresholdRow->addWidget(thresholdSpin_);
     auto* form = new QFormLayout;
     form->addRow(tr("Classifier"), classifierCombo_);
-    form->addRow(unitLabel_, thresholdRow);
+    form->addRow(unitLabel_, thresholdSpin_);
+    form->addRow(thresholdSlider_);  // the whole width: more pixels, finer steps
     form->addRow(tr("Overlay opacity"), opacitySlider_);
     form->addRow(QString(), edgesCheck_);
 
@@ -159,9 +158,9 @@ void ClassificationPanel::setRegistry(const PluginRegistry& registry) {
     classifierCombo_->clear();
     for (const std::string& id : registry.loadedIds("classifier")) {
         const PluginRecord& record = registry.loadedRecord(id);
-        classifierCombo_->addItem(QString::fromStdString(record.name), QString::fromStdString(id));
-        classifierCombo_->setItemData(classifierCombo_->count() - 1,
-                                      QString::fromStdString(record.description), Qt::ToolTipRole);
+        classifierCombo_->addItem(pluginName(record), QString::fromStdString(id));
+        classifierCombo_->setItemData(classifierCombo_->count() - 1, pluginDescription(record),
+                                      Qt::ToolTipRole);
     }
     if (classifierCombo_->count() == 0) {
         setStatus(tr("No classifier plugins are loaded (see Help > About Plugins)"));
@@ -192,13 +191,13 @@ void ClassificationPanel::classifierChanged() {
     const double hi = info.toDisplay(info.max);
     const QString unit = QString::fromStdString(info.displayUnit);
     unitLabel_->setText(tr("Threshold (%1)").arg(unit));
-    unitLabel_->setToolTip(QString::fromStdString(info.description));
+    unitLabel_->setToolTip(thresholdDescription(info));
     {
         const QSignalBlocker blocker(thresholdSpin_);
         thresholdSpin_->setRange(lo, hi);
         thresholdSpin_->setSingleStep(std::max((hi - lo) / 200.0, 0.001));
         thresholdSpin_->setSuffix(QStringLiteral(" ") + unit);
-        thresholdSpin_->setToolTip(QString::fromStdString(info.description));
+        thresholdSpin_->setToolTip(thresholdDescription(info));
         thresholdSpin_->setValue(info.toDisplay(info.defaultValue));
     }
     syncSliderFromSpin();
@@ -206,16 +205,31 @@ void ClassificationPanel::classifierChanged() {
     scheduleRun();
 }
 
-void ClassificationPanel::syncSliderFromSpin() {
+// The slider spans the useful part of the range (up to four times the plugin's default, or the value typed
+// in the spin box if larger) on a quadratic scale, so a pixel of travel near the default is a small step
+// (about 0.2 deg for SAM at 14 deg where a linear slider over 0-90 deg moved 0.8 deg); the spin box takes
+// any value of the full range.
+double ClassificationPanel::sliderTopDisplay() const {
     const double lo = thresholdSpin_->minimum(), hi = thresholdSpin_->maximum();
-    const double t = hi > lo ? (thresholdSpin_->value() - lo) / (hi - lo) : 0.0;
+    double top = thresholdInfo_ ? thresholdInfo_->toDisplay(thresholdInfo_->defaultValue) * 4 : hi;
+    if (!(top > lo)) top = hi;
+    return std::min(hi, std::max(top, thresholdSpin_->value()));
+}
+
+void ClassificationPanel::syncSliderFromSpin() {
+    const double lo = thresholdSpin_->minimum();
+    const double top = sliderTopDisplay();
+    const double t = top > lo ? std::clamp((thresholdSpin_->value() - lo) / (top - lo), 0.0, 1.0) : 0.0;
     const QSignalBlocker blocker(thresholdSlider_);
-    thresholdSlider_->setValue(static_cast<int>(std::lround(t * kSliderSteps)));
+    thresholdSlider_->setValue(static_cast<int>(std::lround(std::sqrt(t) * kSliderSteps)));
+    classThresholds_->setGlobalThreshold(threshold());
 }
 
 void ClassificationPanel::syncSpinFromSlider(int position) {
-    const double lo = thresholdSpin_->minimum(), hi = thresholdSpin_->maximum();
-    thresholdSpin_->setValue(lo + (hi - lo) * position / kSliderSteps);  // schedules the run
+    const double lo = thresholdSpin_->minimum();
+    const double top = sliderTopDisplay();
+    const double p = static_cast<double>(position) / kSliderSteps;
+    thresholdSpin_->setValue(lo + (top - lo) * p * p);  // schedules the run
 }
 
 double ClassificationPanel::threshold() const {

@@ -13,6 +13,7 @@
 #include "map/rasterize.h"
 #include "util/error.h"
 #include "util/gdalsupport.h"
+#include "util/inputfile.h"
 
 namespace spectramap {
 
@@ -150,9 +151,12 @@ void checkGeoreferenced(const LabelRaster& truth) {
 MapEvaluation evaluateMap(const std::filesystem::path& path, const LabelRaster& truth) {
     gdal::ensureInitialised();
     checkGeoreferenced(truth);
+    requireRegularFile(path);
+    // Only the GeoPackage that `process` writes: other vector drivers (OGR VRT above all) can read any file.
+    const char* const drivers[] = {"GPKG", nullptr};
     gdal::DatasetPtr ds(static_cast<GDALDataset*>(
-        GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
-    if (!ds) throwFileError(path, gdal::lastError("cannot open the map"));
+        GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, drivers, nullptr, nullptr)));
+    if (!ds) throwFileError(path, gdal::lastError("cannot open the map (a GeoPackage written by process)"));
     OGRLayer* featureLayer = ds->GetLayerByName("features");
     OGRLayer* footprintLayer = ds->GetLayerByName("footprints");
     if (!featureLayer || !footprintLayer) throwFileError(path, "the map has no features or footprints layer");

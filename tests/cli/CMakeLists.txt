@@ -62,6 +62,17 @@ cli_test(process-demo 0 "2 of 2 frames, sam threshold .* EPSG:32614" ${CLI} proc
          --shapefile ${WORK}/demo_map_shp --geojson ${WORK}/demo_map.geojson --kml ${WORK}/demo_map.kml
          --mosaic ${WORK}/demo_mosaic.tif)
 set_tests_properties(cli.process-demo PROPERTIES DEPENDS cli.demo-data-small)
+# The class mosaic is georeferenced: vectorize takes its CRS and pixel size (no height or FOV), as gdal_polygonize.
+cli_test(vectorize-mosaic 0 "wrote [0-9]+ polygons to .*demo_mosaic_regions.gpkg [(]EPSG:32614, pixel 0[.]2[0-9]+ m.2[)]"
+         ${CLI} vectorize --labels ${WORK}/demo_mosaic.tif --min-area-m2 0.1 --out ${WORK}/demo_mosaic_regions.gpkg)
+set_tests_properties(cli.vectorize-mosaic PROPERTIES DEPENDS cli.process-demo)
+cli_test(vectorize-mosaic-json 0 "\"crs\": \"EPSG:32614\"" ${CLI} vectorize --labels ${WORK}/demo_mosaic.tif
+         --approx none --out ${WORK}/demo_mosaic_exact.gpkg --json)
+set_tests_properties(cli.vectorize-mosaic-json PROPERTIES DEPENDS cli.process-demo)
+# A frame's labels have no georeferencing: the pixel footprint must come from the height and FOV.
+cli_test(vectorize-no-georeference 2 "demo_labels.tif: the raster has no georeferencing .*--height-agl and --fov-deg"
+         ${CLI} vectorize --labels ${WORK}/demo_labels.tif --out ${WORK}/x.gpkg)
+set_tests_properties(cli.vectorize-no-georeference PROPERTIES DEPENDS cli.classify-demo)
 cli_test(process-timing-table 0 "stitching +[0-9.]+ +[0-9.]+" ${CLI} process --flight ${WORK}/demo/flight.json
          --library ${WORK}/demo/library.json --measure sid --out ${WORK}/demo_map_sid.gpkg)
 set_tests_properties(cli.process-timing-table PROPERTIES DEPENDS cli.demo-data-small)
@@ -176,18 +187,50 @@ bad_input_test(truncated-cube 1 "truncated.img: the data file holds 19 bytes .* 
                ${CLI} info ${BAD}/truncated.hdr)
 bad_input_test(header-smaller-than-data 1 "oversized.img: the data file holds 100 bytes but the header .* = 24 bytes"
                ${CLI} info ${BAD}/oversized.hdr)
-# GDAL's ENVI driver words this one (GDAL 3.6); the CLI prints it after the file name.
 bad_input_test(unknown-data-type 1
-               "datatype.img: The file does not have a value for the data_type that is recognised by the GDAL ENVI driver"
+               "datatype.hdr: header field \"data type\" is \"77\". allowed: 1, 2, 3, 4, 5, 6, 9, 12, 13, 14, 15"
                ${CLI} info ${BAD}/datatype.hdr)
-bad_input_test(zero-bands 1 "zerobands.img: GDAL cannot open this data file" ${CLI} info ${BAD}/zerobands.hdr)
-bad_input_test(not-a-raster 1 "garbage.img: not a raster format that GDAL recognises" ${CLI} info ${BAD}/garbage.img)
+bad_input_test(zero-bands 1 "zerobands.hdr: header field \"bands\" is \"0\". allowed: a whole number from 1 to 2147483647"
+               ${CLI} info ${BAD}/zerobands.hdr)
+bad_input_test(not-a-raster 1 "garbage.img: not a raster format Spectramap reads" ${CLI} info ${BAD}/garbage.img)
+# ENVI header values outside the format: refused before GDAL reads the header.
+bad_input_test(header-interleave 1 "interleave.hdr: header field \"interleave\" is \"xyz\". allowed: bsq, bil or bip"
+               ${CLI} info ${BAD}/interleave.hdr)
+bad_input_test(header-data-type-7 1
+               "datatype7.hdr: header field \"data type\" is \"7\". allowed: .* [(]the ENVI types. Spectramap reads 1, 2, 3, 4, 5, 12, 13, 14, 15[)]"
+               ${CLI} info ${BAD}/datatype7.img)
+bad_input_test(header-byte-order 1 "byteorder.hdr: header field \"byte order\" is \"3\". allowed: 0 [(]little-endian[)] or 1"
+               ${CLI} info ${BAD}/byteorder.hdr)
+bad_input_test(header-offset-negative 1 "offset.hdr: header field \"header offset\" is \"-4\". allowed: a whole number of bytes"
+               ${CLI} info ${BAD}/offset.hdr)
+bad_input_test(header-samples-over-32-bits 1
+               "samples64.hdr: header field \"samples\" is \"4294967297\". allowed: a whole number from 1 to 2147483647"
+               ${CLI} info ${BAD}/samples64.hdr)
+# Special files: refused by what they are, before anything opens (and blocks on) them.
+bad_input_test(fifo-data-file 1 "fifodata.img: is a FIFO [(]named pipe[)], not a regular file" ${CLI} info ${BAD}/fifodata.hdr)
+bad_input_test(fifo-header 1 "fifoheader.hdr: is a FIFO [(]named pipe[)], not a regular file" ${CLI} info ${BAD}/fifoheader.img)
+bad_input_test(fifo-library 1 "fifo.json: is a FIFO [(]named pipe[)], not a regular file" ${CLI} classify
+               --cube ${BAD}/one.hdr --library ${BAD}/fifo.json --out ${BAD}/x.tif)
+bad_input_test(header-is-a-folder 1 "folderheader.hdr: is a folder, not a regular file" ${CLI} info ${BAD}/folderheader.img)
+set_tests_properties(cli.bad-fifo-data-file cli.bad-fifo-header cli.bad-fifo-library PROPERTIES TIMEOUT 30)
+# Files that would open other files: a VRT, a GDAL virtual file system path.
+bad_input_test(vrt-over-passwd 1 "passwd.vrt: is a GDAL virtual raster [(]VRT[)], which is not accepted" ${CLI} classify
+               --cube ${BAD}/passwd.vrt --library ${BAD}/good.json --out ${BAD}/x.tif)
+bad_input_test(vrt-over-a-cube 1 "wrap.vrt: is a GDAL virtual raster [(]VRT[)], which is not accepted" ${CLI} info
+               ${BAD}/wrap.vrt)
+bad_input_test(vsicurl-path 1 "/vsicurl/http://127.0.0.1:9/x.tif: GDAL virtual file system paths [(]/vsi...[)] are not accepted"
+               ${CLI} info /vsicurl/http://127.0.0.1:9/x.tif)
+set_tests_properties(cli.bad-vsicurl-path PROPERTIES TIMEOUT 10)
+# A file name that is not UTF-8 is used as its bytes (QCoreApplication's decoded arguments would lose them).
+add_test(NAME cli.bad-name-not-utf8 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/name_not_utf8_test.sh ${CLI} ${BAD})
+set_tests_properties(cli.bad-name-not-utf8 PROPERTIES FIXTURES_REQUIRED bad_inputs)
 bad_input_test(one-pixel-cube 0 "grass +1 px +100.0 %" ${CLI} classify --cube ${BAD}/one.hdr
                --library ${BAD}/good.json --out ${BAD}/one_labels.tif)
 bad_input_test(unknown-wavelength-unit 1 "units.img: unknown wavelength unit \"furlongs\"" ${CLI} info ${BAD}/units.hdr)
 bad_input_test(ambiguous-wavelengths 1 "have no unit and look neither like nm nor like micrometres"
                ${CLI} info ${BAD}/ambiguousunits.hdr)
 bad_input_test(wavelength-count 1 "wlcount.img: the header lists 3 wavelengths for 4 bands" ${CLI} info ${BAD}/wlcount.hdr)
+bad_input_test(band-names-count 1 "bandnames.img: the header lists 3 band names for 4 bands" ${CLI} info ${BAD}/bandnames.hdr)
 bad_input_test(nan-inf-samples 0 "unknown +3 px +75.0 %" ${CLI} classify --cube ${BAD}/nan.hdr
                --library ${BAD}/good.json --out ${BAD}/nan_labels.tif)
 bad_input_test(library-no-overlap 1 "nooverlap.json: class \"swir\": 4 of the cube's bands .* lie outside its spectrum's range"
@@ -228,6 +271,18 @@ bad_input_test(flight-time-without-zone 1 "frame 0: timeUtc \"2024-04-18T16:30:0
                ${CLI} process --flight ${WORK}/demo/bad_no_zone.json --out ${BAD}/x.gpkg)
 bad_input_test(flight-newer 1 "format version 9 was written by a newer Spectramap" ${CLI} process
                --flight ${WORK}/demo/bad_newer.json --out ${BAD}/x.gpkg)
+bad_input_test(flight-band-count 1 "frame 0 .*frame_000.img: the cube has 40 bands, but the flight's camera has 41"
+               ${CLI} process --flight ${WORK}/demo/bad_bands.json --out ${BAD}/x.gpkg)
+# Telemetry tables: each row exactly the header's cells, each column once, whole numbers in range.
+bad_input_test(telemetry-decimal-comma 1 "tele_comma/telemetry.csv: line 2: has 9 cells but the header has 8" ${CLI} live
+               --flight ${WORK}/demo/tele_comma --library ${WORK}/demo/library.json --out ${BAD}/x.gpkg)
+bad_input_test(telemetry-duplicate-column 1
+               "telemetry.csv: line 1: the header names column 'latitude_deg' twice [(]columns 3 and 9[)]" ${CLI} live
+               --flight ${WORK}/demo/tele_duplicate --library ${WORK}/demo/library.json --out ${BAD}/x.gpkg)
+bad_input_test(telemetry-nan-id 1 "telemetry.csv: line 2: 'id' is not a whole number: \"NaN\"" ${CLI} live
+               --flight ${WORK}/demo/tele_nan_id --library ${WORK}/demo/library.json --out ${BAD}/x.gpkg)
+bad_input_test(telemetry-latitude 1 "telemetry.csv: line 2: 'latitude_deg' 95 is outside \\[-90, 90\\]" ${CLI} live
+               --flight ${WORK}/demo/tele_latitude --library ${WORK}/demo/library.json --out ${BAD}/x.gpkg)
 bad_input_test(output-folder-missing 1 "no-such-folder/labels.tif: the output folder does not exist" ${CLI} classify
                --cube ${BAD}/nan.hdr --library ${BAD}/good.json --out ${BAD}/no-such-folder/labels.tif)
 bad_input_test(output-folder-is-a-file 1 "good.json/labels.tif: the output folder .*good.json is not a folder" ${CLI}
@@ -238,6 +293,19 @@ bad_input_test(output-folder-not-writable 1 "/proc/labels.tif: cannot write in t
 add_test(NAME cli.bad-disk-full COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_test.sh ${CLI} ${WORK}
          ${WORK}/demo/frames/frame_000.img ${WORK}/demo/library.json)
 set_tests_properties(cli.bad-disk-full PROPERTIES DEPENDS cli.demo-data-small)
+# Nothing lost, nothing read that should not be: every output format on a full disk, killed mid-write,
+# interrupted; one run's outputs all or nothing; outputs that are inputs; names without an extension.
+foreach(case disk-full all-or-nothing no-extension input-output kill process-signals live-signals)
+  add_test(NAME cli.bad-output-${case} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_safety_test.sh ${CLI} ${WORK}
+           ${WORK}/demo ${case})
+  set_tests_properties(cli.bad-output-${case} PROPERTIES DEPENDS cli.demo-data-small TIMEOUT 600)
+endforeach()
+bad_input_test(output-is-the-flight-file 1 "flight.json: the output [(]--out[)] is the input .*flight.json [(]the flight file[)]"
+               ${CLI} process --flight ${BAD}/flight --out ${BAD}/flight/flight.json)
+bad_input_test(output-is-the-library 1 "good.json: the output [(]--out[)] is the input .*good.json [(]--library[)]"
+               ${CLI} classify --cube ${BAD}/nan.hdr --library ${BAD}/good.json --out ${BAD}/good.json)
+bad_input_test(output-is-the-cube-header 1 "nan.hdr: the output [(]--out[)] is the input .*nan.hdr [(]--cube[)]"
+               ${CLI} classify --cube ${BAD}/nan.hdr --library ${BAD}/good.json --out ${BAD}/nan.hdr)
 # In the README's bad-input table, but needs none of its files: only the throwing plugin's folder on the path.
 cli_test(bad-plugin-constructor-throws 0 "why: its constructor threw: test plugin: no licence found" ${CLI} plugins)
 set_tests_properties(cli.bad-plugin-constructor-throws PROPERTIES

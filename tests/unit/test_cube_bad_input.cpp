@@ -47,14 +47,15 @@ TEST(CubeBadInput, UnknownDataType) {
     TempDir dir;
     writeRaw(dir / "u.img", std::vector<std::uint8_t>(24));
     writeText(dir / "u.hdr", enviHeader(4, 3, 2, 77, "bip"));
-    expectError([&] { readCube(dir / "u.img"); }, {"u.img"});
+    // The header holds the bad field, so the message names it.
+    expectError([&] { readCube(dir / "u.img"); }, {"u.hdr", "\"data type\" is \"77\""});
 }
 
 TEST(CubeBadInput, ComplexDataIsRefused) {
     TempDir dir;
     writeRaw(dir / "c.img", std::vector<float>(2 * 2 * 2));
     writeText(dir / "c.hdr", enviHeader(2, 1, 1, 6, "bsq"));  // ENVI 6 = complex float
-    expectError([&] { readCube(dir / "c.img"); }, {"c.img", "complex"});
+    expectError([&] { readCube(dir / "c.img"); }, {"c.hdr", "\"data type\" is \"6\"", "complex"});
 }
 
 TEST(CubeBadInput, WavelengthCountDoesNotMatchBands) {
@@ -63,6 +64,13 @@ TEST(CubeBadInput, WavelengthCountDoesNotMatchBands) {
     writeText(dir / "w.hdr",
               enviHeader(2, 2, 3, 1, "bip", "wavelength = {500, 600}\nwavelength units = nm\n"));
     expectError([&] { readCube(dir / "w.img"); }, {"w.img", "2 wavelengths for 3 bands"});
+}
+
+TEST(CubeBadInput, BandNamesCountDoesNotMatchBands) {
+    TempDir dir;
+    writeRaw(dir / "b.img", std::vector<std::uint8_t>(2 * 2 * 3));
+    writeText(dir / "b.hdr", enviHeader(2, 2, 3, 1, "bip", "band names = {red, green}\n"));
+    expectError([&] { readCube(dir / "b.img"); }, {"b.img", "2 band names for 3 bands"});
 }
 
 TEST(CubeBadInput, WavelengthThatIsNotANumber) {
@@ -86,7 +94,7 @@ TEST(CubeBadInput, ZeroBands) {
     TempDir dir;
     writeRaw(dir / "z.img", std::vector<std::uint8_t>(4));
     writeText(dir / "z.hdr", enviHeader(2, 2, 0, 1, "bip"));
-    expectError([&] { readCube(dir / "z.img"); }, {"z.img"});
+    expectError([&] { readCube(dir / "z.img"); }, {"z.hdr", "\"bands\" is \"0\""});
 }
 
 TEST(CubeBadInput, OneByOnePixelCubeIsFine) {
