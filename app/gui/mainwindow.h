@@ -37,6 +37,7 @@ class ClassificationPanel;
 class FlightJob;
 class ImageView;
 class LibraryDocument;
+class AccuracyDialog;
 class LiveJob;
 class LibraryPanel;
 class MapCanvas;
@@ -77,6 +78,9 @@ class MainWindow : public QMainWindow {
     // What closing or opening another flight would lose, one line each (the library's unsaved changes, a
     // processed or live map not exported since it was made); empty when nothing.
     QStringList unsavedWork() const;
+    // Tools > Accuracy Assessment (the Frame tab: needs a cube and a classifier) or Map > Map Accuracy
+    // (the Map tab: needs a processed map); nullptr after reporting what is missing.
+    AccuracyDialog* openAccuracyAssessment(bool mapTab);
 
     // Live mode: frames from a camera-source plugin mapped as they arrive (see LiveJob); false when a run
     // goes or there is no library.
@@ -180,6 +184,8 @@ class MainWindow : public QMainWindow {
     void addRecentFile(const QString& path);
     void rebuildRecentMenu();
     void reportError(const QString& title, const QString& message);
+    std::shared_ptr<const SemanticMap> processedMap() const;  // the last run's map, sharing its result
+    void updateAccuracyDialogs();                             // open dialogs get the new map
 
     std::shared_ptr<PluginRegistry> registry_;
     ImageView* imageView_ = nullptr;

@@ -1,7 +1,11 @@
 #include "cube/labelraster.h"
 
+#include <gdal_rat.h>
+
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <map>
 
 #include "cube/userraster.h"
 #include "util/atomicfile.h"
@@ -11,6 +15,57 @@
 namespace fs = std::filesystem;
 
 namespace spectramap {
+
+namespace {
+
+constexpr const char* kClassNameKey = "SPECTRAMAP_CLASS_NAME_";
+
+// The names writeLabelRaster embeds in a GeoTIFF's band metadata, for a file whose .aux.xml is gone.
+std::map<int, std::string> embeddedClassNames(GDALRasterBand& band) {
+    std::map<int, std::string> names;
+    const std::string prefix = kClassNameKey;
+    for (char** item = band.GetMetadata(); item && *item; ++item) {
+        const std::string entry = *item;
+        const auto equals = entry.find('=');
+        if (equals == std::string::npos || entry.compare(0, prefix.size(), prefix) != 0) continue;
+        const std::string digits = entry.substr(prefix.size(), equals - prefix.size());
+        if (digits.empty() || digits.size() > 5 ||
+            !std::all_of(digits.begin(), digits.end(), [](unsigned char ch) { return std::isdigit(ch); }))
+            continue;
+        const int value = std::stoi(digits);
+        if (value <= 65535 && equals + 1 < entry.size()) names[value] = entry.substr(equals + 1);
+    }
+    return names;
+}
+
+// Class names in a raster attribute table (thematic rasters from GIS tools): the name column (GFU_Name, else
+// one called "class_name", "class" or "name") against the value column (GFU_MinMax / GFU_Min, else "value"),
+// or the row number where there is none.
+std::map<int, std::string> attributeTableNames(GDALRasterBand& band) {
+    std::map<int, std::string> names;
+    const GDALRasterAttributeTable* rat = band.GetDefaultRAT();
+    if (!rat || rat->GetRowCount() <= 0) return names;
+    const auto columnNamed = [&](std::initializer_list<const char*> wanted) {
+        for (int c = 0; c < rat->GetColumnCount(); ++c)
+            for (const char* w : wanted)
+                if (EQUAL(rat->GetNameOfCol(c), w)) return c;
+        return -1;
+    };
+    int nameColumn = rat->GetColOfUsage(GFU_Name);
+    if (nameColumn < 0) nameColumn = columnNamed({"class_name", "classname", "class", "name"});
+    if (nameColumn < 0 || rat->GetTypeOfCol(nameColumn) != GFT_String) return names;
+    int valueColumn = rat->GetColOfUsage(GFU_MinMax);
+    if (valueColumn < 0) valueColumn = rat->GetColOfUsage(GFU_Min);
+    if (valueColumn < 0) valueColumn = columnNamed({"value"});
+    for (int row = 0; row < rat->GetRowCount(); ++row) {
+        const int value = valueColumn < 0 ? row : rat->GetValueAsInt(row, valueColumn);
+        const char* name = rat->GetValueAsString(row, nameColumn);
+        if (value >= 0 && value <= 65535 && name && *name) names[value] = name;
+    }
+    return names;
+}
+
+}  // namespace
 
 const LabelCategory* LabelRaster::category(int value) const {
     auto it = std::find_if(categories.begin(), categories.end(),
@@ -55,6 +110,12 @@ void writeLabelRaster(const LabelRaster& raster, const fs::path& path) {
         for (auto& n : names) namePointers.push_back(n.data());
         namePointers.push_back(nullptr);
         band->SetCategoryNames(namePointers.data());
+        // GTiff keeps category names in the .aux.xml sidecar only, which a copied or mailed truth.tif
+        // loses; band metadata lives inside the TIFF (GDAL_METADATA tag), so the names travel with it.
+        if (geoTiff)
+            for (const auto& c : raster.categories)
+                if (c.value >= 0 && !c.name.empty())
+                    band->SetMetadataItem((kClassNameKey + std::to_string(c.value)).c_str(), c.name.c_str());
         if (byteLabels || geoTiff) band->SetColorTable(&colours);
         if (raster.geo.hasGeoTransform) {
             double transform[6];
@@ -102,12 +163,16 @@ LabelRaster readLabelRaster(const fs::path& inputPath) {
     // GTiff loads its .aux.xml (where category names live) lazily: ask for the colour table first.
     ds->GetMetadata();
     const GDALColorTable* colours = band->GetColorTable();
-    char** names = band->GetCategoryNames();
-    for (int v = 0; names && names[v]; ++v) {
-        if (!*names[v]) continue;
+    std::map<int, std::string> names;
+    if (char** list = band->GetCategoryNames())
+        for (int v = 0; list[v]; ++v)
+            if (*list[v]) names[v] = list[v];
+    if (names.empty()) names = embeddedClassNames(*band);
+    if (names.empty()) names = attributeTableNames(*band);
+    for (const auto& [v, name] : names) {
         LabelCategory c;
         c.value = v;
-        c.name = names[v];
+        c.name = name;
         if (colours && v < colours->GetColorEntryCount()) {
             const GDALColorEntry* e = colours->GetColorEntry(v);
             c.colour = Rgb8{static_cast<std::uint8_t>(e->c1), static_cast<std::uint8_t>(e->c2),
