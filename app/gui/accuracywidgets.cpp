@@ -20,9 +20,10 @@
 namespace spectramap::gui {
 
 namespace {
-// The strings came from the Accuracy dialog and keep its context, so their translations stay valid.
+// lupdate files a free tr() call in this namespace under the context "spectramap::gui" (it cannot see this
+// helper), so the strings are looked up there too: otherwise their translations would never be found.
 QString tr(const char* text) {
-    return QCoreApplication::translate("spectramap::gui::AccuracyDialog", text);
+    return QCoreApplication::translate("spectramap::gui", text);
 }
 }  // namespace
 
