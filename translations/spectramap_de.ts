@@ -27,6 +27,54 @@
         <source>The library&apos;s classes do not match the truth&apos;s: %1</source>
         <translation>Die Klassen der Bibliothek stimmen nicht mit denen des Referenzrasters überein: %1</translation>
     </message>
+    <message>
+        <source>%1 is a map-level truth: a georeferenced raster of %2 x %3 cells of %4 m, not a label image of this %5 x %6 pixel frame. Compare it with the stitched map in the Map tab.</source>
+        <translation>%1 ist eine Referenz auf Kartenebene: ein georeferenziertes Raster aus %2 x %3 Zellen zu %4 m, kein Klassenraster dieses Bilds mit %5 x %6 Pixeln. Vergleichen Sie sie in der Registerkarte „Karte“ mit der zusammengefügten Karte.</translation>
+    </message>
+    <message>
+        <source>%1 has no class names, so its values cannot be matched to the library&apos;s classes by name: choose the library class of each truth value in the class mapping table, then evaluate.</source>
+        <translation>%1 hat keine Klassennamen, daher lassen sich seine Werte den Klassen der Bibliothek nicht über den Namen zuordnen: Wählen Sie in der Klassenzuordnungstabelle für jeden Referenzwert die Bibliotheksklasse und werten Sie dann aus.</translation>
+    </message>
+    <message>
+        <source>&amp;Browse...</source>
+        <translation>&amp;Durchsuchen...</translation>
+    </message>
+    <message>
+        <source>Label rasters (*.tif *.tiff *.hdr *.img);;All files (*)</source>
+        <translation>Klassenraster (*.tif *.tiff *.hdr *.img);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>Abbre&amp;chen</translation>
+    </message>
+    <message>
+        <source>E&amp;xport CSV...</source>
+        <translation>CSV e&amp;xportieren...</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Nothing to export yet: evaluate first.</source>
+        <translation>Noch nichts zu exportieren: Werten Sie zuerst aus.</translation>
+    </message>
+    <message>
+        <source>Cannot write the figures: %1</source>
+        <translation>Die Kennzahlen können nicht geschrieben werden: %1</translation>
+    </message>
+    <message>
+        <source>There is no map: process a flight first (Map &gt; Process Flight).</source>
+        <translation>Es gibt keine Karte: Verarbeiten Sie zuerst einen Flug (Karte &gt; Flug verarbeiten).</translation>
+    </message>
+    <message>
+        <source>Choose a georeferenced truth raster.</source>
+        <translation>Wählen Sie ein georeferenziertes Referenzraster.</translation>
+    </message>
+    <message>
+        <source>Cannot compare the map with %1: %2</source>
+        <translation>Die Karte kann nicht mit %1 verglichen werden: %2</translation>
+    </message>
 </context>
 <context>
     <name>spectramap::gui::AccuracyDialog</name>
@@ -39,16 +87,8 @@
         <translation>Klassenraster in der Größe des Würfels (0 = ohne Klasse)</translation>
     </message>
     <message>
-        <source>&amp;Browse...</source>
-        <translation>&amp;Durchsuchen...</translation>
-    </message>
-    <message>
         <source>Truth raster</source>
         <translation>Referenzraster</translation>
-    </message>
-    <message>
-        <source>Label rasters (*.tif *.tiff *.hdr *.img);;All files (*)</source>
-        <translation>Klassenraster (*.tif *.tiff *.hdr *.img);;Alle Dateien (*)</translation>
     </message>
     <message numerus="yes">
         <source>Current library (%n class(es))</source>
@@ -102,10 +142,6 @@
         <translation>&amp;Auswerten</translation>
     </message>
     <message>
-        <source>&amp;Cancel</source>
-        <translation>Abbre&amp;chen</translation>
-    </message>
-    <message>
         <source>Confusion matrix (pixels)</source>
         <translation>Konfusionsmatrix (Pixel)</translation>
     </message>
@@ -150,16 +186,8 @@
         <translation>Referenzpixel</translation>
     </message>
     <message>
-        <source>E&amp;xport CSV...</source>
-        <translation>CSV e&amp;xportieren...</translation>
-    </message>
-    <message>
         <source>Export accuracy figures</source>
         <translation>Genauigkeitswerte exportieren</translation>
-    </message>
-    <message>
-        <source>CSV (*.csv)</source>
-        <translation>CSV (*.csv)</translation>
     </message>
     <message>
         <source>Figures</source>
@@ -217,16 +245,60 @@
         <translation>Genauigkeitsbewertung</translation>
     </message>
     <message>
-        <source>Nothing to export yet: evaluate first.</source>
-        <translation>Noch nichts zu exportieren: Werten Sie zuerst aus.</translation>
-    </message>
-    <message>
         <source>Wrote %1</source>
         <translation>%1 geschrieben</translation>
     </message>
     <message>
-        <source>Cannot write the figures: %1</source>
-        <translation>Die Abbildungen können nicht geschrieben werden: %1</translation>
+        <source>Truth value</source>
+        <translation>Referenzwert</translation>
+    </message>
+    <message>
+        <source>Library class</source>
+        <translation>Bibliotheksklasse</translation>
+    </message>
+    <message>
+        <source>The truth raster has no class names, and its values need not be the library&apos;s class ids: choose the library class of each truth value (or &quot;none&quot;: its pixels count as errors).</source>
+        <translation>Das Referenzraster hat keine Klassennamen, und seine Werte müssen nicht den Klassen-IDs der Bibliothek entsprechen: Wählen Sie für jeden Referenzwert die Bibliotheksklasse (oder „keine“: Seine Pixel zählen als Fehler).</translation>
+    </message>
+    <message>
+        <source>Class mapping</source>
+        <translation>Klassenzuordnung</translation>
+    </message>
+    <message>
+        <source>&amp;Frame</source>
+        <translation>&amp;Bild</translation>
+    </message>
+    <message>
+        <source>&amp;Map</source>
+        <translation>&amp;Karte</translation>
+    </message>
+    <message>
+        <source>Choose the library class of every truth value in the class mapping table.</source>
+        <translation>Wählen Sie in der Klassenzuordnungstabelle für jeden Referenzwert die Bibliotheksklasse.</translation>
+    </message>
+    <message>
+        <source>Classes matched by name (library class = truth class of that name).</source>
+        <translation>Klassen über den Namen zugeordnet (Bibliotheksklasse = Referenzklasse gleichen Namens).</translation>
+    </message>
+    <message>
+        <source>Classes matched by hand (the class mapping table).</source>
+        <translation>Klassen von Hand zugeordnet (Klassenzuordnungstabelle).</translation>
+    </message>
+    <message>
+        <source>References made from the truth&apos;s own classes.</source>
+        <translation>Referenzen aus den eigenen Klassen des Referenzrasters gebildet.</translation>
+    </message>
+    <message>
+        <source>Classes matched by id: neither side has class names.</source>
+        <translation>Klassen über die ID zugeordnet: Keine der beiden Seiten hat Klassennamen.</translation>
+    </message>
+    <message>
+        <source>(choose)</source>
+        <translation>(auswählen)</translation>
+    </message>
+    <message>
+        <source>none (its pixels count as errors)</source>
+        <translation>keine (seine Pixel zählen als Fehler)</translation>
     </message>
 </context>
 <context>
@@ -1381,6 +1453,150 @@ mit der verarbeiteten Karte</translation>
     <message>
         <source> (%1 %2)</source>
         <translation> (%1 %2)</translation>
+    </message>
+    <message>
+        <source>Map &amp;Accuracy...</source>
+        <translation>Karten&amp;genauigkeit...</translation>
+    </message>
+    <message>
+        <source>Compare the stitched map with a georeferenced truth raster</source>
+        <translation>Die zusammengefügte Karte mit einem georeferenzierten Referenzraster vergleichen</translation>
+    </message>
+    <message>
+        <source>Map accuracy</source>
+        <translation>Kartengenauigkeit</translation>
+    </message>
+    <message>
+        <source>Process a flight first (Map &gt; Process Flight): there is no map to assess.</source>
+        <translation>Verarbeiten Sie zuerst einen Flug (Karte &gt; Flug verarbeiten): Es gibt keine Karte zu bewerten.</translation>
+    </message>
+</context>
+<context>
+    <name>spectramap::gui::MapAccuracyPanel</name>
+    <message>
+        <source>Georeferenced label raster in the map&apos;s CRS (0 = unlabelled)</source>
+        <translation>Georeferenziertes Klassenraster im Koordinatenbezugssystem der Karte (0 = ohne Klasse)</translation>
+    </message>
+    <message>
+        <source>Map truth raster</source>
+        <translation>Referenzraster der Karte</translation>
+    </message>
+    <message>
+        <source>Map:</source>
+        <translation>Karte:</translation>
+    </message>
+    <message>
+        <source>&amp;Truth raster:</source>
+        <translation>&amp;Referenzraster:</translation>
+    </message>
+    <message>
+        <source>Stitched map against a georeferenced truth</source>
+        <translation>Zusammengefügte Karte im Vergleich mit einer georeferenzierten Referenz</translation>
+    </message>
+    <message>
+        <source>&amp;Evaluate Map</source>
+        <translation>Karte &amp;auswerten</translation>
+    </message>
+    <message>
+        <source>Overall accuracy</source>
+        <translation>Gesamtgenauigkeit</translation>
+    </message>
+    <message>
+        <source>Evaluated area (m²)</source>
+        <translation>Ausgewertete Fläche (m²)</translation>
+    </message>
+    <message>
+        <source>Edge error mean (m)</source>
+        <translation>Kantenfehler Mittelwert (m)</translation>
+    </message>
+    <message>
+        <source>Edge error median (m)</source>
+        <translation>Kantenfehler Median (m)</translation>
+    </message>
+    <message>
+        <source>Edge error p90 (m)</source>
+        <translation>Kantenfehler p90 (m)</translation>
+    </message>
+    <message>
+        <source>Inside the frames&apos; footprints, on the truth&apos;s grid; classes matched by name. Edge error: the distance from each class boundary to the nearest boundary of the other raster.</source>
+        <translation>Innerhalb der Footprints der Bilder, auf dem Gitter der Referenz; Klassen über den Namen zugeordnet. Kantenfehler: der Abstand jeder Klassengrenze zur nächstgelegenen Grenze des anderen Rasters.</translation>
+    </message>
+    <message>
+        <source>Class</source>
+        <translation>Klasse</translation>
+    </message>
+    <message>
+        <source>IoU</source>
+        <translation>IoU</translation>
+    </message>
+    <message>
+        <source>Truth m²</source>
+        <translation>Referenz (m²)</translation>
+    </message>
+    <message>
+        <source>Map m²</source>
+        <translation>Karte (m²)</translation>
+    </message>
+    <message>
+        <source>Export map accuracy</source>
+        <translation>Kartengenauigkeit exportieren</translation>
+    </message>
+    <message>
+        <source>Figures</source>
+        <translation>Kennzahlen</translation>
+    </message>
+    <message>
+        <source>none yet: process a flight first (Map &gt; Process Flight)</source>
+        <translation>noch keine: Verarbeiten Sie zuerst einen Flug (Karte &gt; Flug verarbeiten)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n frame(s), </source>
+        <translation>
+            <numerusform>%n Bild, </numerusform>
+            <numerusform>%n Bilder, </numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n feature(s) in %1</source>
+        <translation>
+            <numerusform>%n Objekt in %1</numerusform>
+            <numerusform>%n Objekte in %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 is a map-level truth: compare the stitched map with it here (Evaluate Map).</source>
+        <translation>%1 ist eine Referenz auf Kartenebene: Vergleichen Sie hier die zusammengefügte Karte mit ihr (Karte auswerten).</translation>
+    </message>
+    <message>
+        <source>%1 is a map-level truth: process a flight first (Map &gt; Process Flight), then compare its stitched map with it here.</source>
+        <translation>%1 ist eine Referenz auf Kartenebene: Verarbeiten Sie zuerst einen Flug (Karte &gt; Flug verarbeiten) und vergleichen Sie dann hier dessen zusammengefügte Karte mit ihr.</translation>
+    </message>
+    <message>
+        <source>There is no map: process a flight first (Map &gt; Process Flight).</source>
+        <translation>Es gibt keine Karte: Verarbeiten Sie zuerst einen Flug (Karte &gt; Flug verarbeiten).</translation>
+    </message>
+    <message>
+        <source>Comparing the map with the truth...</source>
+        <translation>Vergleiche die Karte mit der Referenz...</translation>
+    </message>
+    <message>
+        <source>Canceled.</source>
+        <translation>Abgebrochen.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Evaluated %1 m² inside %n footprint(s).</source>
+        <translation>
+            <numerusform>%1 m² in %n Footprint ausgewertet.</numerusform>
+            <numerusform>%1 m² in %n Footprints ausgewertet.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Map accuracy</source>
+        <translation>Kartengenauigkeit</translation>
+    </message>
+    <message>
+        <source>Wrote %1</source>
+        <translation>%1 geschrieben</translation>
     </message>
 </context>
 <context>

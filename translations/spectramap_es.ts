@@ -27,6 +27,54 @@
         <source>The library&apos;s classes do not match the truth&apos;s: %1</source>
         <translation>Las clases de la biblioteca no coinciden con las del ráster de referencia: %1</translation>
     </message>
+    <message>
+        <source>%1 is a map-level truth: a georeferenced raster of %2 x %3 cells of %4 m, not a label image of this %5 x %6 pixel frame. Compare it with the stitched map in the Map tab.</source>
+        <translation>%1 es una referencia a nivel de mapa: un ráster georreferenciado de %2 x %3 celdas de %4 m, no una imagen de etiquetas de este fotograma de %5 x %6 píxeles. Compárela con el mapa unido en la pestaña Mapa.</translation>
+    </message>
+    <message>
+        <source>%1 has no class names, so its values cannot be matched to the library&apos;s classes by name: choose the library class of each truth value in the class mapping table, then evaluate.</source>
+        <translation>%1 no tiene nombres de clase, por lo que sus valores no pueden asociarse por nombre a las clases de la biblioteca: elija la clase de la biblioteca de cada valor de referencia en la tabla de correspondencia de clases y luego evalúe.</translation>
+    </message>
+    <message>
+        <source>&amp;Browse...</source>
+        <translation>Exa&amp;minar...</translation>
+    </message>
+    <message>
+        <source>Label rasters (*.tif *.tiff *.hdr *.img);;All files (*)</source>
+        <translation>Rásteres de etiquetas (*.tif *.tiff *.hdr *.img);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>&amp;Cancelar</translation>
+    </message>
+    <message>
+        <source>E&amp;xport CSV...</source>
+        <translation>E&amp;xportar CSV...</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Nothing to export yet: evaluate first.</source>
+        <translation>Aún no hay nada que exportar: evalúe primero.</translation>
+    </message>
+    <message>
+        <source>Cannot write the figures: %1</source>
+        <translation>No se pueden escribir las métricas: %1</translation>
+    </message>
+    <message>
+        <source>There is no map: process a flight first (Map &gt; Process Flight).</source>
+        <translation>No hay ningún mapa: procese primero un vuelo (Mapa &gt; Procesar vuelo).</translation>
+    </message>
+    <message>
+        <source>Choose a georeferenced truth raster.</source>
+        <translation>Elija un ráster de referencia georreferenciado.</translation>
+    </message>
+    <message>
+        <source>Cannot compare the map with %1: %2</source>
+        <translation>No se puede comparar el mapa con %1: %2</translation>
+    </message>
 </context>
 <context>
     <name>spectramap::gui::AccuracyDialog</name>
@@ -39,16 +87,8 @@
         <translation>Ráster de etiquetas del tamaño del cubo (0 = sin etiqueta)</translation>
     </message>
     <message>
-        <source>&amp;Browse...</source>
-        <translation>Exa&amp;minar...</translation>
-    </message>
-    <message>
         <source>Truth raster</source>
         <translation>Ráster de referencia</translation>
-    </message>
-    <message>
-        <source>Label rasters (*.tif *.tiff *.hdr *.img);;All files (*)</source>
-        <translation>Rásteres de etiquetas (*.tif *.tiff *.hdr *.img);;Todos los archivos (*)</translation>
     </message>
     <message numerus="yes">
         <source>Current library (%n class(es))</source>
@@ -102,10 +142,6 @@
         <translation>&amp;Evaluar</translation>
     </message>
     <message>
-        <source>&amp;Cancel</source>
-        <translation>&amp;Cancelar</translation>
-    </message>
-    <message>
         <source>Confusion matrix (pixels)</source>
         <translation>Matriz de confusión (píxeles)</translation>
     </message>
@@ -150,16 +186,8 @@
         <translation>Píxeles de referencia</translation>
     </message>
     <message>
-        <source>E&amp;xport CSV...</source>
-        <translation>E&amp;xportar CSV...</translation>
-    </message>
-    <message>
         <source>Export accuracy figures</source>
         <translation>Exportar métricas de exactitud</translation>
-    </message>
-    <message>
-        <source>CSV (*.csv)</source>
-        <translation>CSV (*.csv)</translation>
     </message>
     <message>
         <source>Figures</source>
@@ -217,16 +245,60 @@
         <translation>Evaluación de la exactitud</translation>
     </message>
     <message>
-        <source>Nothing to export yet: evaluate first.</source>
-        <translation>Aún no hay nada que exportar: evalúe primero.</translation>
-    </message>
-    <message>
         <source>Wrote %1</source>
         <translation>Se escribió %1</translation>
     </message>
     <message>
-        <source>Cannot write the figures: %1</source>
-        <translation>No se pueden escribir las figuras: %1</translation>
+        <source>Truth value</source>
+        <translation>Valor de referencia</translation>
+    </message>
+    <message>
+        <source>Library class</source>
+        <translation>Clase de la biblioteca</translation>
+    </message>
+    <message>
+        <source>The truth raster has no class names, and its values need not be the library&apos;s class ids: choose the library class of each truth value (or &quot;none&quot;: its pixels count as errors).</source>
+        <translation>El ráster de referencia no tiene nombres de clase y sus valores no tienen por qué ser los ID de clase de la biblioteca: elija la clase de la biblioteca de cada valor de referencia (o «ninguna»: sus píxeles cuentan como errores).</translation>
+    </message>
+    <message>
+        <source>Class mapping</source>
+        <translation>Correspondencia de clases</translation>
+    </message>
+    <message>
+        <source>&amp;Frame</source>
+        <translation>F&amp;otograma</translation>
+    </message>
+    <message>
+        <source>&amp;Map</source>
+        <translation>M&amp;apa</translation>
+    </message>
+    <message>
+        <source>Choose the library class of every truth value in the class mapping table.</source>
+        <translation>Elija la clase de la biblioteca de cada valor de referencia en la tabla de correspondencia de clases.</translation>
+    </message>
+    <message>
+        <source>Classes matched by name (library class = truth class of that name).</source>
+        <translation>Clases asociadas por nombre (clase de la biblioteca = clase de referencia con ese nombre).</translation>
+    </message>
+    <message>
+        <source>Classes matched by hand (the class mapping table).</source>
+        <translation>Clases asociadas a mano (tabla de correspondencia de clases).</translation>
+    </message>
+    <message>
+        <source>References made from the truth&apos;s own classes.</source>
+        <translation>Referencias creadas a partir de las propias clases del ráster de referencia.</translation>
+    </message>
+    <message>
+        <source>Classes matched by id: neither side has class names.</source>
+        <translation>Clases asociadas por ID: ninguna de las dos partes tiene nombres de clase.</translation>
+    </message>
+    <message>
+        <source>(choose)</source>
+        <translation>(elegir)</translation>
+    </message>
+    <message>
+        <source>none (its pixels count as errors)</source>
+        <translation>ninguna (sus píxeles cuentan como errores)</translation>
     </message>
 </context>
 <context>
@@ -1381,6 +1453,150 @@ con su mapa procesado</translation>
     <message>
         <source> (%1 %2)</source>
         <translation> (%1 %2)</translation>
+    </message>
+    <message>
+        <source>Map &amp;Accuracy...</source>
+        <translation>E&amp;xactitud del mapa...</translation>
+    </message>
+    <message>
+        <source>Compare the stitched map with a georeferenced truth raster</source>
+        <translation>Comparar el mapa unido con un ráster de referencia georreferenciado</translation>
+    </message>
+    <message>
+        <source>Map accuracy</source>
+        <translation>Exactitud del mapa</translation>
+    </message>
+    <message>
+        <source>Process a flight first (Map &gt; Process Flight): there is no map to assess.</source>
+        <translation>Procese primero un vuelo (Mapa &gt; Procesar vuelo): no hay ningún mapa que evaluar.</translation>
+    </message>
+</context>
+<context>
+    <name>spectramap::gui::MapAccuracyPanel</name>
+    <message>
+        <source>Georeferenced label raster in the map&apos;s CRS (0 = unlabelled)</source>
+        <translation>Ráster de etiquetas georreferenciado en el SRC del mapa (0 = sin etiqueta)</translation>
+    </message>
+    <message>
+        <source>Map truth raster</source>
+        <translation>Ráster de referencia del mapa</translation>
+    </message>
+    <message>
+        <source>Map:</source>
+        <translation>Mapa:</translation>
+    </message>
+    <message>
+        <source>&amp;Truth raster:</source>
+        <translation>Ráster de &amp;referencia:</translation>
+    </message>
+    <message>
+        <source>Stitched map against a georeferenced truth</source>
+        <translation>Mapa unido frente a una referencia georreferenciada</translation>
+    </message>
+    <message>
+        <source>&amp;Evaluate Map</source>
+        <translation>&amp;Evaluar mapa</translation>
+    </message>
+    <message>
+        <source>Overall accuracy</source>
+        <translation>Exactitud global</translation>
+    </message>
+    <message>
+        <source>Evaluated area (m²)</source>
+        <translation>Área evaluada (m²)</translation>
+    </message>
+    <message>
+        <source>Edge error mean (m)</source>
+        <translation>Error de borde medio (m)</translation>
+    </message>
+    <message>
+        <source>Edge error median (m)</source>
+        <translation>Error de borde mediano (m)</translation>
+    </message>
+    <message>
+        <source>Edge error p90 (m)</source>
+        <translation>Error de borde p90 (m)</translation>
+    </message>
+    <message>
+        <source>Inside the frames&apos; footprints, on the truth&apos;s grid; classes matched by name. Edge error: the distance from each class boundary to the nearest boundary of the other raster.</source>
+        <translation>Dentro de las huellas de los fotogramas, en la cuadrícula de la referencia; clases asociadas por nombre. Error de borde: la distancia de cada límite de clase al límite más cercano del otro ráster.</translation>
+    </message>
+    <message>
+        <source>Class</source>
+        <translation>Clase</translation>
+    </message>
+    <message>
+        <source>IoU</source>
+        <translation>IoU</translation>
+    </message>
+    <message>
+        <source>Truth m²</source>
+        <translation>Referencia (m²)</translation>
+    </message>
+    <message>
+        <source>Map m²</source>
+        <translation>Mapa (m²)</translation>
+    </message>
+    <message>
+        <source>Export map accuracy</source>
+        <translation>Exportar la exactitud del mapa</translation>
+    </message>
+    <message>
+        <source>Figures</source>
+        <translation>Métricas</translation>
+    </message>
+    <message>
+        <source>none yet: process a flight first (Map &gt; Process Flight)</source>
+        <translation>aún ninguno: procese primero un vuelo (Mapa &gt; Procesar vuelo)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n frame(s), </source>
+        <translation>
+            <numerusform>%n fotograma, </numerusform>
+            <numerusform>%n fotogramas, </numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n feature(s) in %1</source>
+        <translation>
+            <numerusform>%n entidad en %1</numerusform>
+            <numerusform>%n entidades en %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 is a map-level truth: compare the stitched map with it here (Evaluate Map).</source>
+        <translation>%1 es una referencia a nivel de mapa: compare aquí el mapa unido con ella (Evaluar mapa).</translation>
+    </message>
+    <message>
+        <source>%1 is a map-level truth: process a flight first (Map &gt; Process Flight), then compare its stitched map with it here.</source>
+        <translation>%1 es una referencia a nivel de mapa: procese primero un vuelo (Mapa &gt; Procesar vuelo) y compare después aquí su mapa unido con ella.</translation>
+    </message>
+    <message>
+        <source>There is no map: process a flight first (Map &gt; Process Flight).</source>
+        <translation>No hay ningún mapa: procese primero un vuelo (Mapa &gt; Procesar vuelo).</translation>
+    </message>
+    <message>
+        <source>Comparing the map with the truth...</source>
+        <translation>Comparando el mapa con la referencia...</translation>
+    </message>
+    <message>
+        <source>Canceled.</source>
+        <translation>Cancelado.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Evaluated %1 m² inside %n footprint(s).</source>
+        <translation>
+            <numerusform>Se evaluaron %1 m² dentro de %n huella.</numerusform>
+            <numerusform>Se evaluaron %1 m² dentro de %n huellas.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Map accuracy</source>
+        <translation>Exactitud del mapa</translation>
+    </message>
+    <message>
+        <source>Wrote %1</source>
+        <translation>Se escribió %1</translation>
     </message>
 </context>
 <context>
