@@ -222,8 +222,13 @@ void writeGeoPackageStyles(GDALDataset* ds, const SemanticMap& map, const fs::pa
         row.SetField("description", "Spectramap class colours");
         row.SetField("owner", "");
         row.SetField("ui", "");
-        row.SetField(row.GetFieldIndex("update_time"), utc.tm_year + 1900, utc.tm_mon + 1, utc.tm_mday,
-                     utc.tm_hour, utc.tm_min, static_cast<float>(utc.tm_sec), 100);
+        // GDAL's own switch for reproducible files (it stamps gpkg_contents with it too): two exports of
+        // one map are then byte-equal.
+        if (const char* fixedDate = CPLGetConfigOption("OGR_CURRENT_DATE", nullptr))
+            row.SetField(row.GetFieldIndex("update_time"), fixedDate);
+        else
+            row.SetField(row.GetFieldIndex("update_time"), utc.tm_year + 1900, utc.tm_mon + 1, utc.tm_mday,
+                         utc.tm_hour, utc.tm_min, static_cast<float>(utc.tm_sec), 100);
         if (styles->CreateFeature(&row) != OGRERR_NONE)
             throwFileError(path, gdal::lastError(std::string("cannot write the style of ") + layerName));
     }
