@@ -26,30 +26,19 @@
 #include "classthresholdtable.h"
 #include "imageview.h"
 #include "librarydocument.h"
+#include "guitestsupport.h"
 #include "mainwindow.h"
 #include "mapcanvas.h"
 
 using spectramap::gui::MainWindow;
 
+using spectramap::test::pointInside;
+using spectramap::test::runCli;
+
 namespace {
 constexpr int kTimeoutMs = 120000;
 
-bool runCli(const QStringList& arguments) {
-    QProcess cli;
-    cli.start(SPECTRAMAP_CLI, arguments);
-    return cli.waitForFinished(180000) && cli.exitStatus() == QProcess::NormalExit && cli.exitCode() == 0;
-}
 
-// A point inside a shown feature (a grid search over its bounds).
-QPointF pointInside(const spectramap::gui::MapSceneFeature& feature) {
-    const QRectF box = feature.path.boundingRect();
-    for (int i = 1; i < 40; ++i)
-        for (int j = 1; j < 40; ++j) {
-            const QPointF p(box.left() + box.width() * i / 40, box.top() + box.height() * j / 40);
-            if (feature.path.contains(p)) return p;
-        }
-    return box.center();
-}
 
 QAction* actionNamed(QWidget* window, const QString& text) {
     for (QAction* a : window->findChildren<QAction*>())

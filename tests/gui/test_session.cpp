@@ -15,20 +15,19 @@
 #include <QtTest>
 
 #include "exportdialog.h"
+#include "guitestsupport.h"
 #include "mainwindow.h"
 #include "mapcanvas.h"
 #include "spectral/libraryjson.h"
 
 using spectramap::gui::MainWindow;
 
+using spectramap::test::pointInside;
+using spectramap::test::runCli;
+
 namespace {
 constexpr int kTimeoutMs = 120000;
 
-bool runCli(const QStringList& arguments) {
-    QProcess cli;
-    cli.start(SPECTRAMAP_CLI, arguments);
-    return cli.waitForFinished(180000) && cli.exitStatus() == QProcess::NormalExit && cli.exitCode() == 0;
-}
 
 QString statusOf(const MainWindow& window) {
     return window.statusBar()->currentMessage();

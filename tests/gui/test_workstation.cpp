@@ -32,20 +32,19 @@
 #include "librarypanel.h"
 #include "livedialog.h"
 #include "livejob.h"
+#include "guitestsupport.h"
 #include "mainwindow.h"
 #include "mapcanvas.h"
 #include "spectrumplot.h"
 
 using spectramap::gui::MainWindow;
 
+using spectramap::test::pointInside;
+using spectramap::test::runCli;
+
 namespace {
 constexpr int kTimeoutMs = 60000;
 
-bool runCli(const QStringList& arguments) {
-    QProcess cli;
-    cli.start(SPECTRAMAP_CLI, arguments);
-    return cli.waitForFinished(180000) && cli.exitStatus() == QProcess::NormalExit && cli.exitCode() == 0;
-}
 
 // Features of a layer of a vector file, through OGR.
 long long featureCount(const QString& path, const char* layer) {
@@ -57,16 +56,6 @@ long long featureCount(const QString& path, const char* layer) {
     return l ? l->GetFeatureCount() : -1;
 }
 
-// A point inside a shown feature (a grid search over its bounds).
-QPointF pointInside(const spectramap::gui::MapSceneFeature& feature) {
-    const QRectF box = feature.path.boundingRect();
-    for (int i = 1; i < 40; ++i)
-        for (int j = 1; j < 40; ++j) {
-            const QPointF p(box.left() + box.width() * i / 40, box.top() + box.height() * j / 40);
-            if (feature.path.contains(p)) return p;
-        }
-    return box.center();
-}
 
 std::size_t labelCount(const MainWindow& window, int label) {
     const auto& labels = window.classification()->result.labels;

@@ -1,0 +1,30 @@
+#pragma once
+// What the workstation's QTest suites share: running the real CLI (to write demo flights) and finding a point
+// inside a shown map feature to click.
+#include <QPointF>
+#include <QProcess>
+#include <QStringList>
+
+#include "mapscene.h"
+
+namespace spectramap::test {
+
+// spectramap-cli with these arguments; true when it ran and exited 0.
+inline bool runCli(const QStringList& arguments) {
+    QProcess cli;
+    cli.start(SPECTRAMAP_CLI, arguments);
+    return cli.waitForFinished(180000) && cli.exitStatus() == QProcess::NormalExit && cli.exitCode() == 0;
+}
+
+// A point inside a shown feature (a grid search over its bounds; its centre when none is found).
+inline QPointF pointInside(const spectramap::gui::MapSceneFeature& feature) {
+    const QRectF box = feature.path.boundingRect();
+    for (int i = 1; i < 40; ++i)
+        for (int j = 1; j < 40; ++j) {
+            const QPointF p(box.left() + box.width() * i / 40, box.top() + box.height() * j / 40);
+            if (feature.path.contains(p)) return p;
+        }
+    return box.center();
+}
+
+}  // namespace spectramap::test
