@@ -109,8 +109,9 @@ chroot "$rootfs" /usr/bin/env -i HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin \
   git -c advice.detachedHead=false clone --quiet /tmp/spectramap.bundle /root/spectramap
 say "root $rootfs, clone of $commit"
 
-logs="$rootfs/root/fresh-machine-logs"
-mkdir -p "$logs"
+# The logs stay outside the root, which goes at the end: a failure's log is still there to read.
+logs="$(mktemp -d /var/tmp/spectramap-fresh-logs.XXXXXX)"
+say "logs in $logs"
 durations=()
 run_step() { # run_step NAME COMMAND
   local started=$SECONDS status=0
