@@ -7,6 +7,8 @@
 # Usage: packaging/fresh-machine-check.sh [--then 'COMMAND'] [--keep-root]
 #   --then 'COMMAND'   run COMMAND in the clone inside the root after the README's commands (CI: the .deb check)
 #   --keep-root        leave the root in place for a look afterwards (its path is printed)
+#   --only-then        skip the README's commands and run only --then's (a quick rerun of CI's later stages in a
+#                      fresh root while working on them; CI itself always runs everything)
 # Environment:
 #   SPECTRAMAP_CI_CACHE   the root tarball, the downloaded .debs and the root's compiler cache (ccache, which the
 #                         README's build uses) (default /var/cache/spectramap-ci): later runs on the same machine
@@ -19,15 +21,18 @@ set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 then_command=""
 keep_root=0
+only_then=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --then) then_command="$2"; shift 2 ;;
     --keep-root) keep_root=1; shift ;;
+    --only-then) only_then=1; shift ;;
     *) echo "fresh-machine-check: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
 if [ "$(id -u)" -ne 0 ]; then
-  exec sudo -- "$0" ${then_command:+--then "$then_command"} $([ $keep_root -eq 1 ] && echo --keep-root)
+  exec sudo -- "$0" ${then_command:+--then "$then_command"} $([ $keep_root -eq 1 ] && echo --keep-root) \
+    $([ $only_then -eq 1 ] && echo --only-then)
 fi
 
 cache="${SPECTRAMAP_CI_CACHE:-/var/cache/spectramap-ci}"
@@ -121,6 +126,7 @@ run_step() { # run_step NAME COMMAND
   [ $status -eq 0 ] || fail "\`$2\` exited $status (log: $logs/$1.log)"
 }
 
+if [ $only_then -eq 0 ]; then
 run_step main "${readme_commands[0]}"
 map="$rootfs/root/spectramap/build/demo-output/map.gpkg"
 [ -s "$map" ] || fail "the first command wrote no stitched map ($map)"
@@ -135,9 +141,10 @@ summary="$(grep -E '^[0-9]+% tests passed, [0-9]+ tests failed out of [0-9]+' "$
 tests_failed="$(sed -E 's/.* ([0-9]+) tests failed.*/\1/' <<< "$summary")"
 tests_total="$(sed -E 's/.* out of ([0-9]+).*/\1/' <<< "$summary")"
 [ "$tests_failed" -eq 0 ] && [ "$tests_total" -gt 0 ] || fail "test summary: $summary"
+fi
 
 if [ -n "$then_command" ]; then run_step then "$then_command"; fi
 
 say "passed on a fresh Debian 12 root in $((SECONDS - check_start)) s; durations:"
 printf '  %s\n' "${durations[@]}"
-say "tests: $summary"
+[ $only_then -eq 1 ] || say "tests: $summary"

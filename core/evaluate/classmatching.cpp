@@ -173,7 +173,10 @@ ClassMatching matchClassesByHand(const std::vector<EvaluationClass>& predicted, 
             std::find_if(classifier.begin(), classifier.end(), [&](const auto& c) { return c.value == id; });
         return it == classifier.end() ? std::string{} : it->name;
     };
-    for (const auto& [truthValue, classId] : classifierOfTruth) {
+    for (const auto& entry : classifierOfTruth) {
+        // Plain names, not a structured binding: clang 14 cannot capture bindings in a lambda.
+        const int truthValue = entry.first;
+        const int classId = entry.second;
         if (std::none_of(m.classes.begin(), m.classes.end(),
                          [&](const auto& t) { return t.value == truthValue; }))
             throw Error("the class mapping names the truth value " + std::to_string(truthValue) +

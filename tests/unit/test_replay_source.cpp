@@ -245,7 +245,10 @@ TEST_F(Replay, TelemetryRowsAreReadStrictly) {
         {row(late, "30.6,-96.4,nan,40,0,35"), "line 7: 'altitude_m' is not a number: \"nan\""},
         {row("2024-04-18T16:00:00.000Z", "30.6,-96.4,130,40,0,35"),
          "line 7: 'time_utc' 2024-04-18T16:00:00.000Z is before line 6's"}};
-    for (const auto& [badRow, expected] : cases) {
+    for (const auto& testCase : cases) {
+        // Plain names, not a structured binding: clang 14 cannot capture bindings in a lambda.
+        const std::string& badRow = testCase.first;
+        const std::string& expected = testCase.second;
         const std::string message = errorOf([&] { loadTelemetryCsv(withRow(badRow)); });
         EXPECT_TRUE(contains(message, kTelemetryFileName));
         EXPECT_TRUE(contains(message, expected));
