@@ -147,4 +147,8 @@ if [ -n "$then_command" ]; then run_step then "$then_command"; fi
 
 say "passed on a fresh Debian 12 root in $((SECONDS - check_start)) s; durations:"
 printf '  %s\n' "${durations[@]}"
-[ $only_then -eq 1 ] || say "tests: $summary"
+if [ $only_then -eq 0 ]; then
+  say "tests: $summary"
+  # The plain closing line CI reads: the README test command's count.
+  echo "tests: $((tests_total - tests_failed)) passed, $tests_failed failed"
+fi
