@@ -6,6 +6,7 @@
 // Real-time mapping: every frame is mapped as it arrives; frames the pipeline cannot keep up with are
 // dropped oldest first and counted. Ctrl-C, kill (SIGTERM), a hang-up and a closed terminal or pipe stop the
 // run and still write the complete map.
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 
@@ -296,6 +297,9 @@ int runLive(const QStringList& arguments) {
     const LiveStats& s = result.stats;
     if (json) {
         QJsonObject report = statsJson(s);
+        QJsonArray errors;  // each failed frame by id, file and reason, for a program reading the report
+        for (const std::string& error : result.errors) errors.append(QString::fromStdString(error));
+        report["errors"] = errors;
         report["source"] = QString::fromStdString(result.sourceDescription);
         report["features"] = static_cast<qint64>(result.map->features().size());
         report["threshold"] = result.thresholdUsed;

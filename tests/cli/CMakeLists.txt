@@ -310,3 +310,5 @@ bad_input_test(output-is-the-cube-header 1 "nan.hdr: the output [(]--out[)] is t
 cli_test(bad-plugin-constructor-throws 0 "why: its constructor threw: test plugin: no licence found" ${CLI} plugins)
 set_tests_properties(cli.bad-plugin-constructor-throws PROPERTIES
                      ENVIRONMENT "SPECTRAMAP_PLUGIN_PATH=$<TARGET_FILE_DIR:spectramap_test_throwingctor_plugin>")
+# A live frame that fails is named (frame id, file, reason), not only counted.
+add_test(NAME cli.bad-live-frame-named COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/live_failed_frame_test.sh ${CLI} ${WORK})
