@@ -54,6 +54,15 @@ std::vector<ClassReference> referencesForCube(const SpectralLibrary& library, co
             const std::vector<double> values = onCubeBands(cls, spectrum, cube);
             for (int b = 0; b < cube.bands(); ++b) ref.spectrum[b] += values[b] / cls.spectra.size();
         }
+        // The kernels sum squares of references in 32-bit floats: a value beyond this would overflow them
+        // and every score of the class would be NaN (nothing classified, no word why). Far above any
+        // reflectance, radiance or digital number.
+        constexpr double kLargestReferenceValue = 1e15;
+        for (int b = 0; b < cube.bands(); ++b)
+            if (std::isfinite(ref.spectrum[b]) && std::abs(ref.spectrum[b]) > kLargestReferenceValue)
+                throw Error("class \"" + cls.name + "\": its reference value " + std::to_string(ref.spectrum[b]) +
+                            " (cube band " + std::to_string(b + 1) + ") is too large to classify with (more than " +
+                            "1e15 in magnitude); check the library's values and their scale");
         if (report && cls.spectra.front().valueUnit == "reflectance" &&
             cube.sampleType() != SampleType::Float32)
             report->warnings.push_back(

@@ -237,6 +237,8 @@ bad_input_test(library-no-overlap 1 "nooverlap.json: class \"swir\": 4 of the cu
                ${CLI} classify --cube ${BAD}/nan.hdr --library ${BAD}/nooverlap.json --out ${BAD}/x.tif)
 bad_input_test(library-value-count 1 "countmismatch.json: classes.0. .\"grass\".\\.spectra.0.: 3 values but 4 wavelengths"
                ${CLI} classify --cube ${BAD}/nan.hdr --library ${BAD}/countmismatch.json --out ${BAD}/x.tif)
+bad_input_test(library-huge-value 1 "huge.json: class \"grass\": its reference value .* is too large to classify with"
+               ${CLI} classify --cube ${BAD}/nan.hdr --library ${BAD}/huge.json --out ${BAD}/x.tif)
 bad_input_test(library-empty 1 "empty.json: the library has no classes" ${CLI} classify --cube ${BAD}/nan.hdr
                --library ${BAD}/empty.json --out ${BAD}/x.tif)
 bad_input_test(library-duplicate-names 1 "duplicate.json: classes.1. .\"grass\".: duplicate class name" ${CLI} classify

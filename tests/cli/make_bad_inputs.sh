@@ -72,6 +72,7 @@ lib 1 '' > empty.json
 lib 1 "$(cls 1 grass '[450, 550, 650, 750]' '[0.1, 0.2, 0.3, 0.4]'), $(cls 2 grass '[450, 550, 650, 750]' '[0.4, 0.3, 0.2, 0.1]')" > duplicate.json
 lib 1 "$(cls 1 swir '[1500, 1600, 1700]' '[0.1, 0.2, 0.3]')" > nooverlap.json
 lib 1 "$(cls 1 grass '[450, 550, 650, 750]' '[0.1, 0.2, 0.3]')" > countmismatch.json
+lib 1 "$(cls 1 grass '[450, 550, 650, 750]' '[1e308, 1e308, 1e308, 1e308]')" > huge.json
 lib 1 "$(cls 1 grass '[450, 550, 650, 750]' '[0.1, NaN, 0.3, 0.4]')" > nanvalue.json
 lib 7 '' > newer.json
 head -c 60 good.json > truncated.json
