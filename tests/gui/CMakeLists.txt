@@ -1,29 +1,34 @@
 # GUI tests: QTest drives the real widgets on the offscreen platform.
 find_package(Qt6 REQUIRED COMPONENTS Test)
-add_executable(spectramap_gui_tests test_mainwindow.cpp)
-target_link_libraries(spectramap_gui_tests PRIVATE spectramap_gui Qt6::Test)
-target_compile_definitions(spectramap_gui_tests PRIVATE SPECTRAMAP_SHARED_DATA_DIR="${SPECTRAMAP_SHARED_DATA_DIR}"
-    SPECTRAMAP_CLI="$<TARGET_FILE:spectramap-cli>"
-    SPECTRAMAP_GUI_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-add_dependencies(spectramap_gui_tests spectramap-cli)
-add_test(NAME gui.mainwindow COMMAND spectramap_gui_tests)
-set_tests_properties(gui.mainwindow PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp")
+
+# spectramap_gui_test(NAME TARGET SOURCE [TIMEOUT S]): a QTest executable on the GUI library, run offscreen, that
+# can write demo flights with the real CLI, read the shared data and write screenshots for review.
+function(spectramap_gui_test name target source)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "" ${ARGN})
+  add_executable(${target} ${source})
+  target_link_libraries(${target} PRIVATE spectramap_gui Qt6::Test)
+  target_compile_definitions(${target} PRIVATE SPECTRAMAP_CLI="$<TARGET_FILE:spectramap-cli>"
+      SPECTRAMAP_SHARED_DATA_DIR="${SPECTRAMAP_SHARED_DATA_DIR}"
+      SPECTRAMAP_GUI_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+  add_dependencies(${target} spectramap-cli)
+  add_test(NAME ${name} COMMAND ${target})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp"
+      TIMEOUT ${ARG_TIMEOUT})
+endfunction()
+
+spectramap_gui_test(gui.mainwindow spectramap_gui_tests test_mainwindow.cpp)
 
 # The mapping workflow: library editing with undo, overrides, polygons, flight processing, map canvas, export.
-add_executable(spectramap_workstation_tests test_workstation.cpp)
-target_link_libraries(spectramap_workstation_tests PRIVATE spectramap_gui Qt6::Test)
-target_compile_definitions(spectramap_workstation_tests PRIVATE
-    SPECTRAMAP_CLI="$<TARGET_FILE:spectramap-cli>"
-    SPECTRAMAP_GUI_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+spectramap_gui_test(gui.workstation spectramap_workstation_tests test_workstation.cpp TIMEOUT 600)
 # The workstation the crash-recovery test kills.
 add_executable(spectramap_crash_child crashchild.cpp)
 target_link_libraries(spectramap_crash_child PRIVATE spectramap_gui)
 target_compile_definitions(spectramap_workstation_tests PRIVATE
     SPECTRAMAP_CRASH_CHILD="$<TARGET_FILE:spectramap_crash_child>")
-add_dependencies(spectramap_workstation_tests spectramap-cli spectramap_crash_child)
-add_test(NAME gui.workstation COMMAND spectramap_workstation_tests)
-set_tests_properties(gui.workstation PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp"
-    TIMEOUT 600)
+add_dependencies(spectramap_workstation_tests spectramap_crash_child)
 # The same screenshots on a real X server (Xvfb, xcb platform): what a person sees, fonts and all.
 # Not in the sanitizer tree: libxkbcommon-x11 (under Qt's xcb platform) reads past a buffer in strndup at
 # connection time, which AddressSanitizer stops on; the offscreen GUI tests cover our code there.
@@ -34,23 +39,17 @@ if(XVFB_RUN AND SPECTRAMAP_SANITIZE STREQUAL "")
   set_tests_properties(gui.screenshots.xvfb PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=/tmp"
       TIMEOUT 600)
 endif()
-# The Accuracy dialog, driven on a synthetic scene (always) and on Salinas-A / Samson (when shared data is there).
-add_executable(spectramap_accuracy_tests test_accuracydialog.cpp)
-target_link_libraries(spectramap_accuracy_tests PRIVATE spectramap_gui Qt6::Test)
-target_compile_definitions(spectramap_accuracy_tests PRIVATE SPECTRAMAP_SHARED_DATA_DIR="${SPECTRAMAP_SHARED_DATA_DIR}"
-    SPECTRAMAP_CLI="$<TARGET_FILE:spectramap-cli>"
-    SPECTRAMAP_GUI_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-add_dependencies(spectramap_accuracy_tests spectramap-cli)  # the map test makes a demo flight with it
-add_test(NAME gui.accuracy COMMAND spectramap_accuracy_tests)
-set_tests_properties(gui.accuracy PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp")
+# The Accuracy dialog, driven on a synthetic scene (always), on Salinas-A / Samson (when shared data is there),
+# and on a processed demo flight (the Map tab).
+spectramap_gui_test(gui.accuracy spectramap_accuracy_tests test_accuracydialog.cpp)
 # The spectral plot (pins, legend, value unit, image export) and the picked-pixel marker on the frame.
-add_executable(spectramap_plot_tests test_spectrumplot.cpp)
-target_link_libraries(spectramap_plot_tests PRIVATE spectramap_gui Qt6::Test)
-target_compile_definitions(spectramap_plot_tests PRIVATE SPECTRAMAP_CLI="$<TARGET_FILE:spectramap-cli>"
-    SPECTRAMAP_GUI_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-add_dependencies(spectramap_plot_tests spectramap-cli)
-add_test(NAME gui.plot COMMAND spectramap_plot_tests)
-set_tests_properties(gui.plot PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp")
+spectramap_gui_test(gui.plot spectramap_plot_tests test_spectrumplot.cpp)
+# The session: opening another flight, opening a path by what it is, the status after a run and a cancel,
+# work that closing would lose.
+spectramap_gui_test(gui.session spectramap_session_tests test_session.cpp TIMEOUT 600)
+# Rough edges: New Library, Delete key, toolbar, shortcuts, thresholds, readouts, feature dock, frame labels.
+spectramap_gui_test(gui.details spectramap_details_tests test_details.cpp TIMEOUT 600)
+
 # Menus and dialogs in each language: mnemonics, label buddies, plugin names (the .qm files of the build).
 add_executable(spectramap_translation_tests test_translations.cpp)
 target_link_libraries(spectramap_translation_tests PRIVATE spectramap_gui Qt6::Test)
@@ -58,20 +57,3 @@ target_compile_definitions(spectramap_translation_tests PRIVATE SPECTRAMAP_QM_DI
 add_dependencies(spectramap_translation_tests spectramap_lrelease)
 add_test(NAME gui.translations COMMAND spectramap_translation_tests)
 set_tests_properties(gui.translations PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp")
-# The session: opening another flight, opening a path by what it is, the status after a run and a cancel,
-# work that closing would lose.
-add_executable(spectramap_session_tests test_session.cpp)
-target_link_libraries(spectramap_session_tests PRIVATE spectramap_gui Qt6::Test)
-target_compile_definitions(spectramap_session_tests PRIVATE SPECTRAMAP_CLI="$<TARGET_FILE:spectramap-cli>")
-add_dependencies(spectramap_session_tests spectramap-cli)
-add_test(NAME gui.session COMMAND spectramap_session_tests)
-set_tests_properties(gui.session PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp"
-    TIMEOUT 600)
-# Rough edges: New Library, Delete key, toolbar, shortcuts, thresholds, readouts, feature dock, frame labels.
-add_executable(spectramap_details_tests test_details.cpp)
-target_link_libraries(spectramap_details_tests PRIVATE spectramap_gui Qt6::Test)
-target_compile_definitions(spectramap_details_tests PRIVATE SPECTRAMAP_CLI="$<TARGET_FILE:spectramap-cli>")
-add_dependencies(spectramap_details_tests spectramap-cli)
-add_test(NAME gui.details COMMAND spectramap_details_tests)
-set_tests_properties(gui.details PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp"
-    TIMEOUT 600)
