@@ -42,7 +42,8 @@ QTableWidget* makeFiguresTable(const QString& objectName, const QStringList& hea
 // "Export CSV...", disabled until there are figures; asks for a path (dialog title `title`) and hands it on.
 QPushButton* makeExportButton(const QString& objectName, const QString& title,
                               std::function<void(const QString& path)> exportTo);
-// Writes `csv` to `path` atomically (QSaveFile): the error to show, empty when it was written.
+// Writes `csv` to `path` through the staged writer (writeFileAtomically): the error to show, empty when it
+// was written.
 QString writeFiguresCsv(const QString& path, const QString& csv);
 
 }  // namespace spectramap::gui

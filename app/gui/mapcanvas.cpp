@@ -1,13 +1,14 @@
 #include "mapcanvas.h"
 
-#include <algorithm>
-
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
 #include <QWheelEvent>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <unordered_map>
 
 namespace spectramap::gui {
 
@@ -137,17 +138,35 @@ void MapCanvas::paintEvent(QPaintEvent*) {
     }
     // Frame labels decluttered, newest first: a looped replay or overlapping frames put labels on top of
     // each other, and text drawn many times over itself turns into a smudge.
+    // Labels are 60 x 18 px: two can only overlap when their centres are in the same or a neighbouring cell of
+    // a 60 x 18 px grid, so each paint stays linear in the footprints (a long looped live run has thousands),
+    // and labels off the screen are not considered at all.
     painter.setPen(QColor(60, 60, 70));
-    std::vector<QRectF> labelled;
+    constexpr double kLabelW = 60, kLabelH = 18;
+    std::unordered_map<std::int64_t, std::vector<QRectF>> labelled;
+    const auto cellKey = [](std::int64_t cx, std::int64_t cy) { return (cx << 32) ^ (cy & 0xffffffff); };
+    const QRectF visible = QRectF(rect()).adjusted(-kLabelW, -kLabelH, kLabelW, kLabelH);
+    int drawn = 0;
     for (auto it = scene_.footprints.rbegin(); it != scene_.footprints.rend(); ++it) {
         const QPointF c = t.map(it->polygon.boundingRect().center());
-        const QRectF box(c.x() - 30, c.y() - 9, 60, 18);
-        if (std::any_of(labelled.begin(), labelled.end(), [&](const QRectF& r) { return r.intersects(box); }))
-            continue;
-        labelled.push_back(box);
+        if (!visible.contains(c)) continue;
+        const QRectF box(c.x() - kLabelW / 2, c.y() - kLabelH / 2, kLabelW, kLabelH);
+        const auto cx = static_cast<std::int64_t>(std::floor(c.x() / kLabelW));
+        const auto cy = static_cast<std::int64_t>(std::floor(c.y() / kLabelH));
+        bool overlaps = false;
+        for (std::int64_t dx = -1; dx <= 1 && !overlaps; ++dx)
+            for (std::int64_t dy = -1; dy <= 1 && !overlaps; ++dy) {
+                const auto cell = labelled.find(cellKey(cx + dx, cy + dy));
+                if (cell != labelled.end())
+                    overlaps = std::any_of(cell->second.begin(), cell->second.end(),
+                                           [&](const QRectF& r) { return r.intersects(box); });
+            }
+        if (overlaps) continue;
+        labelled[cellKey(cx, cy)].push_back(box);
         painter.drawText(box, Qt::AlignCenter, tr("frame %1").arg(it->frameId));
+        ++drawn;
     }
-    labelsDrawn_ = static_cast<int>(labelled.size());
+    labelsDrawn_ = drawn;
     drawLegend(painter);
     drawNorthArrow(painter);
     drawScaleBar(painter);

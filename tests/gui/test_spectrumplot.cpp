@@ -21,6 +21,7 @@
 #include "mainwindow.h"
 #include "plotexportdialog.h"
 #include "plotlegend.h"
+#include "guitestsupport.h"
 #include "spectrumplot.h"
 
 using spectramap::Cube;
@@ -79,11 +80,8 @@ class SpectrumPlotTest : public QObject {
         QStandardPaths::setTestModeEnabled(true);
         QCoreApplication::setOrganizationName("SpectramapTest");
         QSettings().clear();
-        QProcess cli;
-        cli.start(SPECTRAMAP_CLI,
-                  {"demo-data", "--out", demoDir_.path(), "--frames", "2", "--size", "64x64"});
-        QVERIFY(cli.waitForFinished(120000));
-        QCOMPARE(cli.exitCode(), 0);
+        QVERIFY(spectramap::test::runCli(
+            {"demo-data", "--out", demoDir_.path(), "--frames", "2", "--size", "64x64"}));
     }
 
     // Pins: a palette and a marker of their own, never a class colour, never the class means' dashes.
