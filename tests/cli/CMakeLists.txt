@@ -175,7 +175,7 @@ set_tests_properties(cli.live-replay-camera PROPERTIES DEPENDS cli.demo-data-sma
 cli_test(live-single-cube-needs-pose 1 "a single cube carries no pose" ${CLI} live
          --flight ${WORK}/demo/frames/frame_000.img --library ${WORK}/demo/library.json --out ${WORK}/x.gpkg)
 set_tests_properties(cli.live-single-cube-needs-pose PROPERTIES DEPENDS cli.demo-data-small)
-# The README's "Bad input" table: every row is one of these (broken files from make_bad_inputs.sh).
+# The bad-input table (docs/bad-input.md): every row is one of these (broken files from make_bad_inputs.sh).
 set(BAD ${WORK}/bad)
 add_test(NAME cli.bad-inputs-setup COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/make_bad_inputs.sh ${WORK}/demo ${BAD})
 set_tests_properties(cli.bad-inputs-setup PROPERTIES DEPENDS cli.demo-data-small FIXTURES_SETUP bad_inputs)
@@ -308,7 +308,7 @@ bad_input_test(output-is-the-library 1 "good.json: the output [(]--out[)] is the
                ${CLI} classify --cube ${BAD}/nan.hdr --library ${BAD}/good.json --out ${BAD}/good.json)
 bad_input_test(output-is-the-cube-header 1 "nan.hdr: the output [(]--out[)] is the input .*nan.hdr [(]--cube[)]"
                ${CLI} classify --cube ${BAD}/nan.hdr --library ${BAD}/good.json --out ${BAD}/nan.hdr)
-# In the README's bad-input table, but needs none of its files: only the throwing plugin's folder on the path.
+# A row of docs/bad-input.md that needs none of its files: only the throwing plugin's folder on the path.
 cli_test(bad-plugin-constructor-throws 0 "why: its constructor threw: test plugin: no licence found" ${CLI} plugins)
 set_tests_properties(cli.bad-plugin-constructor-throws PROPERTIES
                      ENVIRONMENT "SPECTRAMAP_PLUGIN_PATH=$<TARGET_FILE_DIR:spectramap_test_throwingctor_plugin>")
