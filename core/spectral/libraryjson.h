@@ -1,5 +1,5 @@
 #pragma once
-// The library's own file format: versioned JSON (schema documented in README.md, "Spectral library file").
+// The library's own file format: versioned JSON (schema documented in docs/formats.md).
 #include <filesystem>
 #include <string>
 

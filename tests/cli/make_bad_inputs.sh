@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# make_bad_inputs.sh DEMO_DIR OUT_DIR: writes the broken files of the README's "Bad input" table into OUT_DIR
+# make_bad_inputs.sh DEMO_DIR OUT_DIR: writes the broken files of docs/bad-input.md into OUT_DIR
 # (cubes, libraries, spectra) and broken flights into DEMO_DIR (next to the demo flight's cubes, so that only
 # the broken field is wrong). The CLI tests then check each one's message and exit code.
 set -euo pipefail
