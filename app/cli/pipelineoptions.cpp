@@ -16,7 +16,7 @@ void addPipelineOptions(QCommandLineParser& parser) {
     parser.addOption(
         {"heading-north",
          "What the headings are measured from: true (telemetry; meridian convergence applied) or grid "
-         "(UTM grid north, as the synthetic demo flight is generated).",
+         "(UTM grid north: headings already measured on the map grid). The demo flight records true north.",
          "ref", "true"});
     parser.addOption({"threads", "Classification threads (default: one per core).", "n", "0"});
 }
