@@ -11,6 +11,7 @@
 #include "util/atomicfile.h"
 #include "util/error.h"
 #include "util/gdalsupport.h"
+#include "util/rastersize.h"
 
 namespace fs = std::filesystem;
 
@@ -149,6 +150,11 @@ LabelRaster readLabelRaster(const fs::path& inputPath) {
     LabelRaster raster;
     raster.width = ds->GetRasterXSize();
     raster.height = ds->GetRasterYSize();
+    try {  // a compressed GeoTIFF may declare any size
+        checkRasterCells(raster.width, raster.height, "the label raster");
+    } catch (const Error& e) {
+        throwFileError(path, e.what());
+    }
     std::vector<std::int32_t> wide(static_cast<std::size_t>(raster.width) * raster.height);
     CPLErrorReset();
     if (band->RasterIO(GF_Read, 0, 0, raster.width, raster.height, wide.data(), raster.width, raster.height,

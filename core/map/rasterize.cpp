@@ -4,6 +4,7 @@
 
 #include "util/error.h"
 #include "util/gdalsupport.h"
+#include "util/rastersize.h"
 
 namespace spectramap {
 
@@ -11,7 +12,7 @@ std::vector<std::uint16_t> rasterizeGeometries(const std::vector<const OGRGeomet
                                                const std::vector<double>& values, int width, int height,
                                                const std::array<double, 6>& geoTransform) {
     gdal::ensureInitialised();
-    if (width <= 0 || height <= 0) throw Error("rasterize: the grid is empty");
+    checkRasterCells(width, height, "rasterize");
     if (geometries.size() != values.size()) throw Error("rasterize: one value per geometry is needed");
     GDALDriver* mem = GetGDALDriverManager()->GetDriverByName("MEM");
     if (!mem) throw Error("GDAL has no MEM driver");

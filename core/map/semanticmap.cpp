@@ -1,6 +1,7 @@
 #include "map/semanticmap.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <memory>
 #include <numeric>
 
@@ -135,15 +136,57 @@ std::map<int, double> SemanticMap::classAreasM2() const {
     return areas;
 }
 
-std::vector<SemanticMap::CellKey> SemanticMap::cellsOf(const OGREnvelope& e) const {
-    const auto x0 = static_cast<std::int64_t>(std::floor(e.MinX / indexCellM_));
-    const auto x1 = static_cast<std::int64_t>(std::floor(e.MaxX / indexCellM_));
-    const auto y0 = static_cast<std::int64_t>(std::floor(e.MinY / indexCellM_));
-    const auto y1 = static_cast<std::int64_t>(std::floor(e.MaxY / indexCellM_));
+void SemanticMap::checkFootprint(const MapFootprint& footprint) {
+    const std::string frame = "frame " + std::to_string(footprint.frameId);
+    for (const UtmPoint& p : footprint.corners)
+        if (!std::isfinite(p.eastingM) || !std::isfinite(p.northingM))
+            throw Error(frame + ": its ground footprint is not finite (check heightAglM and fovDeg)");
+    const OGREnvelope e = envelopeOf(footprint.polygon());
+    const double acrossM = std::max(e.MaxX - e.MinX, e.MaxY - e.MinY);
+    if (acrossM > kMaxFootprintM) {
+        char text[160];
+        std::snprintf(text, sizeof text,
+                      ": its ground footprint is %.3g km across, more than the %.0f km a frame may cover "
+                      "(check heightAglM and fovDeg)",
+                      acrossM / 1000, kMaxFootprintM / 1000);
+        throw Error(frame + text);
+    }
+}
+
+std::optional<std::vector<SemanticMap::CellKey>> SemanticMap::cellsOf(const OGREnvelope& e) const {
+    if (!std::isfinite(e.MinX) || !std::isfinite(e.MaxX) || !std::isfinite(e.MinY) || !std::isfinite(e.MaxY))
+        return std::nullopt;
+    // Counted in doubles first: an envelope far larger than the cell would overflow the integer keys.
+    const double x0 = std::floor(e.MinX / indexCellM_), x1 = std::floor(e.MaxX / indexCellM_);
+    const double y0 = std::floor(e.MinY / indexCellM_), y1 = std::floor(e.MaxY / indexCellM_);
+    if ((x1 - x0 + 1) * (y1 - y0 + 1) > static_cast<double>(kMaxCellsPerEnvelope)) return std::nullopt;
     std::vector<CellKey> cells;
-    for (auto y = y0; y <= y1; ++y)
-        for (auto x = x0; x <= x1; ++x) cells.push_back((y << 32) ^ (x & 0xffffffff));
+    for (auto y = static_cast<std::int64_t>(y0); y <= static_cast<std::int64_t>(y1); ++y)
+        for (auto x = static_cast<std::int64_t>(x0); x <= static_cast<std::int64_t>(x1); ++x)
+            cells.push_back((y << 32) ^ (x & 0xffffffff));
     return cells;
+}
+
+void SemanticMap::indexFootprint(int index) {
+    const auto cells = cellsOf(envelopeOf(footprints_[index].polygon()));
+    if (!cells) {
+        wideFootprints_.push_back(index);
+        return;
+    }
+    for (CellKey c : *cells) footprintIndex_[c].push_back(index);
+}
+
+void SemanticMap::fitIndexTo(const OGREnvelope& e) {
+    const double acrossM = std::max(e.MaxX - e.MinX, e.MaxY - e.MinY);
+    if (!(acrossM > kFootprintCellsAcross * indexCellM_)) return;
+    while (acrossM > kFootprintCellsAcross * indexCellM_) indexCellM_ *= 2;
+    footprintIndex_.clear();
+    wideFootprints_.clear();
+    featureIndex_.clear();
+    featureCells_.clear();
+    wideFeatures_.clear();
+    for (int i = 0; i < static_cast<int>(footprints_.size()); ++i) indexFootprint(i);
+    for (const auto& [id, f] : features_) indexFeature(f);
 }
 
 SemanticMap SemanticMap::restore(UtmZone zone, std::vector<MapClass> classes,
@@ -154,11 +197,10 @@ SemanticMap SemanticMap::restore(UtmZone zone, std::vector<MapClass> classes,
     for (MapFootprint& fp : footprints) {
         if (!frameIds.insert(fp.frameId).second)
             throw Error("semantic map: frame " + std::to_string(fp.frameId) + " is stored twice");
-        OGREnvelope envelope;
-        fp.polygon().getEnvelope(&envelope);
-        const int index = static_cast<int>(map.footprints_.size());
-        for (CellKey c : map.cellsOf(envelope)) map.footprintIndex_[c].push_back(index);
+        checkFootprint(fp);
+        map.fitIndexTo(envelopeOf(fp.polygon()));
         map.footprints_.push_back(std::move(fp));
+        map.indexFootprint(static_cast<int>(map.footprints_.size()) - 1);
     }
     for (MapFeature& f : features) {
         if (map.features_.count(f.id))
@@ -172,12 +214,17 @@ SemanticMap SemanticMap::restore(UtmZone zone, std::vector<MapClass> classes,
 }
 
 void SemanticMap::indexFeature(const MapFeature& feature) {
-    std::vector<CellKey> cells = cellsOf(envelopeOf(feature.geometry));
-    for (CellKey c : cells) featureIndex_[c].insert(feature.id);
-    featureCells_[feature.id] = std::move(cells);
+    auto cells = cellsOf(envelopeOf(feature.geometry));
+    if (!cells) {
+        wideFeatures_.insert(feature.id);
+        return;
+    }
+    for (CellKey c : *cells) featureIndex_[c].insert(feature.id);
+    featureCells_[feature.id] = std::move(*cells);
 }
 
 void SemanticMap::unindexFeature(const MapFeature& feature) {
+    wideFeatures_.erase(feature.id);
     auto it = featureCells_.find(feature.id);
     if (it == featureCells_.end()) return;
     for (CellKey c : it->second) {
@@ -190,8 +237,13 @@ void SemanticMap::unindexFeature(const MapFeature& feature) {
 }
 
 std::set<int> SemanticMap::featuresNear(const OGREnvelope& envelope) const {
-    std::set<int> ids;
-    for (CellKey c : cellsOf(envelope)) {
+    std::set<int> ids = wideFeatures_;
+    const auto cells = cellsOf(envelope);
+    if (!cells) {  // a query wider than the index: every feature is a candidate
+        for (const auto& [id, f] : features_) ids.insert(id);
+        return ids;
+    }
+    for (CellKey c : *cells) {
         auto it = featureIndex_.find(c);
         if (it != featureIndex_.end()) ids.insert(it->second.begin(), it->second.end());
     }
@@ -199,8 +251,14 @@ std::set<int> SemanticMap::featuresNear(const OGREnvelope& envelope) const {
 }
 
 std::vector<int> SemanticMap::footprintsNear(const OGREnvelope& envelope) const {
-    std::set<int> indices;
-    for (CellKey c : cellsOf(envelope)) {
+    std::set<int> indices(wideFootprints_.begin(), wideFootprints_.end());
+    const auto cells = cellsOf(envelope);
+    if (!cells) {
+        std::vector<int> all(footprints_.size());
+        std::iota(all.begin(), all.end(), 0);
+        return all;
+    }
+    for (CellKey c : *cells) {
         auto it = footprintIndex_.find(c);
         if (it != footprintIndex_.end()) indices.insert(it->second.begin(), it->second.end());
     }
@@ -214,10 +272,12 @@ AddFrameStats SemanticMap::addFrame(const MapFootprint& footprint, const std::ve
             throw Error("semantic map: frame " + std::to_string(footprint.frameId) + " was already added");
     if (footprint.corners.size() < 3)
         throw Error("semantic map: frame " + std::to_string(footprint.frameId) + " has no footprint");
+    checkFootprint(footprint);
     AddFrameStats stats;
     const GridOverlay grid(kGridM);
     const OGRPolygon footprintPolygon = footprint.polygon();
     const OGREnvelope footprintEnvelope = envelopeOf(footprintPolygon);
+    fitIndexTo(footprintEnvelope);
     const double sliverWidthM = footprint.gsdM > 0 ? kSliverWidthPx * footprint.gsdM : 0.0;
 
     // 1. The new frame's cell: its footprint minus what earlier frames see from nearer.
@@ -239,7 +299,7 @@ AddFrameStats SemanticMap::addFrame(const MapFootprint& footprint, const std::ve
     }
     const int footprintIndex = static_cast<int>(footprints_.size());
     footprints_.push_back(footprint);
-    for (CellKey c : cellsOf(footprintEnvelope)) footprintIndex_[c].push_back(footprintIndex);
+    indexFootprint(footprintIndex);
     if (cellParts.IsEmpty()) return stats;  // seen better by earlier frames everywhere
     const OGREnvelope cellEnvelope = envelopeOf(cellParts);
 

@@ -22,12 +22,18 @@
 // Cost per frame: a uniform grid index over feature and footprint envelopes finds what lies near the new
 // footprint, so only those features are read or changed (a feature that spans the whole map still has to
 // be clipped and unioned as a whole when a frame touches it).
+//
+// Memory follows the work, not the input's numbers: the index cell grows (doubling, index rebuilt) so that
+// no footprint spans more than kFootprintCellsAcross cells, an envelope that would still cover more than
+// kMaxCellsPerEnvelope cells is kept in a short list searched every time instead, and a footprint wider
+// than kMaxFootprintM is an error naming the frame (a height of 1e9 m or a FOV of 179.9 degrees).
 #include <ogr_geometry.h>
 
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <unordered_map>
@@ -96,6 +102,14 @@ class SemanticMap {
     // one pixel wide (2A/P just under 1 px) is a mixed pixel on a class edge or a crumb of clipping; a band
     // two pixels wide (just under 2 px) is kept.
     static constexpr double kSliverWidthPx = 1.5;
+    // The widest ground footprint a frame may have (its envelope's longer side, metres): beyond the flat
+    // ground this camera model assumes (the Earth drops 8 m at 10 km from nadir).
+    static constexpr double kMaxFootprintM = 20000.0;
+    static constexpr double kFootprintCellsAcross = 16;
+    static constexpr std::int64_t kMaxCellsPerEnvelope = 4096;
+
+    // Throws Error("frame <id>: ...") for a footprint with non-finite corners or wider than kMaxFootprintM.
+    static void checkFootprint(const MapFootprint& footprint);
 
     // Adds one frame. footprint.corners must be convex (a frame's ground quadrilateral). A part narrower than
     // kSliverWidthPx pixels of footprint.gsdM, or one the clip to the frame's cell leaves under minAreaM2
@@ -118,6 +132,9 @@ class SemanticMap {
     const MapClass* findClass(int classId) const;
     // Total area per class id (m^2).
     std::map<int, double> classAreasM2() const;
+    // The index's cell (metres; grows with the footprints) and how many cells it holds.
+    double indexCellM() const { return indexCellM_; }
+    std::size_t indexCellCount() const { return featureIndex_.size() + footprintIndex_.size(); }
 
   private:
     using CellKey = std::int64_t;
@@ -135,7 +152,11 @@ class SemanticMap {
                        const std::map<int, std::vector<Piece>>& pieces) const;
     void mergeClass(const GridOverlay& grid, int frameId, int classId, std::vector<Piece>& classPieces,
                     AddFrameStats& stats);
-    std::vector<CellKey> cellsOf(const OGREnvelope& envelope) const;
+    // The cells an envelope covers; nullopt when they are more than kMaxCellsPerEnvelope.
+    std::optional<std::vector<CellKey>> cellsOf(const OGREnvelope& envelope) const;
+    // Grows the index cell for a footprint that many cells wide and rebuilds the index.
+    void fitIndexTo(const OGREnvelope& footprintEnvelope);
+    void indexFootprint(int index);
     void indexFeature(const MapFeature& feature);
     void unindexFeature(const MapFeature& feature);
     std::set<int> featuresNear(const OGREnvelope& envelope) const;
@@ -150,6 +171,8 @@ class SemanticMap {
     std::unordered_map<CellKey, std::set<int>> featureIndex_;       // cell -> feature ids
     std::unordered_map<CellKey, std::vector<int>> footprintIndex_;  // cell -> footprint indices
     std::unordered_map<int, std::vector<CellKey>> featureCells_;    // feature id -> its cells
+    std::set<int> wideFeatures_;                                    // too many cells: searched always
+    std::vector<int> wideFootprints_;
     int nextId_ = 1;
 };
 

@@ -56,6 +56,14 @@ FrameOutcome FrameProcessor::process(const Cube& cube, const FlightCamera& fligh
     const CameraModel camera = CameraModel::fromFlight(flightCamera, pose.fovDeg);
     const FrameGeoreferencer georef(camera, CameraPose::fromFrame(pose), map.zone(),
                                     options_.headingReference);
+    // The footprint first: one too large for the map is refused before the frame's work is done.
+    MapFootprint footprint;
+    footprint.frameId = frameId;
+    footprint.timeUtcMs = timeUtcMs;
+    footprint.gsdM = georef.gsdM();
+    footprint.centre = georef.centre();
+    for (const UtmPoint& p : georef.footprint()) footprint.corners.push_back(p);
+    SemanticMap::checkFootprint(footprint);
 
     watch.restart();
     std::vector<ClassReference> references = referencesForCube(library_, cube);
@@ -117,12 +125,6 @@ FrameOutcome FrameProcessor::process(const Cube& cube, const FlightCamera& fligh
             fp.meanScore = scoreSum[r.id] / scoreCount[r.id];
         ground.push_back(std::move(fp));
     }
-    MapFootprint footprint;
-    footprint.frameId = frameId;
-    footprint.timeUtcMs = timeUtcMs;
-    footprint.gsdM = georef.gsdM();
-    footprint.centre = georef.centre();
-    for (const UtmPoint& p : georef.footprint()) footprint.corners.push_back(p);
     t.georeferencingMs += watch.elapsedMs();
     outcome.polygons = static_cast<int>(ground.size());
     throwIfCanceled(options_.feedback);  // the last point before the map changes

@@ -7,8 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <set>
 
 #include "map/semanticmap.h"
+#include "util/error.h"
 
 using namespace spectramap;
 
@@ -245,4 +247,70 @@ TEST(SemanticMap, ClassEdgeAlongASeamLeavesNoSliver) {
     // The edge ends up within the strips (4.98..5.02), the map still covers both frames.
     EXPECT_NEAR(areaOfClass(map, 1), 15 * 20, 0.05 * 20);
     EXPECT_NEAR(areaOfClass(map, 1) + areaOfClass(map, 2), 30 * 20, 1e-3);
+}
+
+// Memory follows the work: a footprint kilometres wide grows the index cell instead of filling millions of
+// 20 m cells, and the map stays right (a feature per class, the frames merged).
+TEST(SemanticMap, TheIndexCellGrowsWithTheFootprints) {
+    SemanticMap map(UtmZone{14, true}, classes());
+    map.addFrame(footprintAt(1, 0, 0, 10), whole(footprintAt(1, 0, 0, 10), 1));
+    EXPECT_EQ(map.indexCellM(), 20.0);
+    const std::size_t smallCells = map.indexCellCount();
+    // 16 km across: at 20 m cells 640 000 of them; the cell doubles until 16 span the footprint.
+    const MapFootprint wide = footprintAt(2, 8000, 0, 8000);
+    map.addFrame(wide, whole(wide, 1));
+    EXPECT_GE(map.indexCellM(), 16000.0 / SemanticMap::kFootprintCellsAcross);
+    EXPECT_LE(
+        map.indexCellCount(),
+        2 * (SemanticMap::kFootprintCellsAcross + 2) * (SemanticMap::kFootprintCellsAcross + 2) + smallCells);
+    // The rebuilt index still finds the neighbours: a third frame loses ground to the first (the second's
+    // centre is kilometres away) and merges with the one feature.
+    const MapFootprint third = footprintAt(3, -5, 0, 10);
+    const AddFrameStats stats = map.addFrame(third, whole(third, 1));
+    EXPECT_EQ(stats.neighbourFrames, 1);
+    EXPECT_EQ(stats.featuresMerged, 1);
+    ASSERT_EQ(map.features().size(), 1u);
+    EXPECT_EQ(map.features().begin()->second.frameIds, (std::set<int>{1, 2, 3}));
+}
+
+// A footprint wider than the limit (a height of 1e9 m, a FOV of 179.9 degrees) is an error naming the frame
+// and the limit, and leaves the map as it was; so is one with non-finite corners.
+TEST(SemanticMap, AFootprintBeyondTheLimitIsAnErrorNamingTheFrame) {
+    SemanticMap map(UtmZone{14, true}, classes());
+    const MapFootprint huge = footprintAt(7, 0, 0, 3e8);
+    try {
+        map.addFrame(huge, whole(huge, 1));
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("frame 7: its ground footprint is 6e+05 km across, more than the 20 km"),
+                  std::string::npos)
+            << message;
+    }
+    EXPECT_TRUE(map.footprints().empty());
+    EXPECT_EQ(map.indexCellCount(), 0u);
+    MapFootprint nan = footprintAt(8, 0, 0, 10);
+    nan.corners[2].eastingM = std::nan("");
+    EXPECT_THROW(map.addFrame(nan, {}), Error);
+    // Just under the limit is mapped.
+    const MapFootprint limit = footprintAt(9, 0, 0, SemanticMap::kMaxFootprintM / 2 - 1);
+    EXPECT_NO_THROW(map.addFrame(limit, whole(limit, 2)));
+    // A stored map with such a footprint is refused the same way.
+    EXPECT_THROW(SemanticMap::restore(UtmZone{14, true}, classes(), {huge}, {}), Error);
+}
+
+// A feature far wider than the index cell (read back from a file) goes to the short list of wide ones: no
+// cell per 20 m of it, and it is still found.
+TEST(SemanticMap, AWideStoredFeatureDoesNotFillTheIndex) {
+    MapFeature f;
+    f.id = 1;
+    f.classId = 1;
+    const OGRPolygon big = polygonOf(square(0, 0, 1e6));
+    f.geometry.addGeometry(&big);
+    f.areaM2 = f.geometry.get_Area();
+    SemanticMap map = SemanticMap::restore(UtmZone{14, true}, classes(), {footprintAt(1, 0, 0, 10)}, {f});
+    EXPECT_LT(map.indexCellCount(), 100u);
+    const MapFootprint next = footprintAt(2, 5, 0, 10);
+    const AddFrameStats stats = map.addFrame(next, whole(next, 1));
+    EXPECT_EQ(stats.featuresExamined, 1);
 }
