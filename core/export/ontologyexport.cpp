@@ -46,7 +46,18 @@ std::string localName(const std::vector<std::string>& parts, std::size_t count) 
     std::string name = "label";
     for (std::size_t i = 0; i < count; ++i) {
         name += '_';
-        for (char c : parts[i]) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+        // Letters and digits as they are, every other byte percent-encoded ('_' too, the separator):
+        // reversible, so labels that differ only in punctuation ("a/x y", "a/x_y") keep apart.
+        for (char c : parts[i]) {
+            const auto byte = static_cast<unsigned char>(c);
+            if (std::isalnum(byte) && byte < 0x80) {
+                name += c;
+            } else {
+                char hex[4];
+                std::snprintf(hex, sizeof hex, "%%%02X", byte);
+                name += hex;
+            }
+        }
     }
     return name;
 }

@@ -20,7 +20,8 @@ inline constexpr const char* kSpectramapOntologyIri = "https://spectramap.org/on
 std::string mapToTurtle(const SemanticMap& map);
 void writeMapTurtle(const SemanticMap& map, const std::filesystem::path& path);
 
-// The class local name of an instanceLabel path: "label_" + segments joined by '_', other characters as '_'.
+// The class local name of an instanceLabel path: "label_" + segments joined by '_'; within a segment
+// letters and digits stay, every other byte is %XX (Turtle's PLX), so distinct paths give distinct names.
 std::string labelClassName(const std::string& instanceLabelPath);
 
 }  // namespace spectramap

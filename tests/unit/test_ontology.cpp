@@ -6,6 +6,7 @@
 
 #include <cctype>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -187,5 +188,29 @@ TEST(ExportTurtle, FeaturesLabelsAndShapesParseBack) {
     OGRGeometryFactory::destroyGeometry(g);
     // A quote in a class name survives; a class without a label path gets "things/<name>".
     EXPECT_NE(ttl.find("sm:className \"pond \\\"A\\\"\""), std::string::npos);
-    EXPECT_EQ(labelClassName("things/pond \"A\""), "label_things_pond__A_");
+    EXPECT_EQ(labelClassName("things/pond \"A\""), "label_things_pond%20%22A%22");
+}
+
+// Labels that differ only in punctuation, or in where a segment ends, name different classes.
+TEST(ExportTurtle, LabelClassNamesAreDistinctAndStable) {
+    const std::vector<std::string> labels{"a/x y", "a/x_y", "a/x-y", "a/x/y", "a_x/y", "a/x%20y", "a/xy"};
+    std::set<std::string> names;
+    for (const std::string& label : labels) names.insert(labelClassName(label));
+    EXPECT_EQ(names.size(), labels.size());
+    EXPECT_EQ(labelClassName("a/x y"), "label_a_x%20y");
+    EXPECT_EQ(labelClassName("a/x_y"), "label_a_x%5Fy");
+    EXPECT_EQ(labelClassName("objects/caf\xc3\xa9"), "label_objects_caf%C3%A9");
+    // The names parse back as prefixed names of one class each in the written Turtle.
+    SemanticMap map(UtmZone{56, false}, {{1, "space", "a/x y", {1, 2, 3}}, {2, "under", "a/x_y", {4, 5, 6}}});
+    MapFootprint f;
+    f.frameId = 1;
+    f.centre = {300010, 6250010};
+    f.corners = {{300000, 6250020}, {300020, 6250020}, {300020, 6250000}, {300000, 6250000}};
+    map.addFrame(f,
+                 {{1, rect(300000, 6250000, 300010, 6250020)}, {2, rect(300010, 6250000, 300020, 6250020)}});
+    const std::vector<Triple> triples = TurtleReader(mapToTurtle(map)).read();
+    EXPECT_TRUE(has(triples, kSm + "label_a_x%20y", kSubClass, kSm + "label_a"));
+    EXPECT_TRUE(has(triples, kSm + "label_a_x%5Fy", kSubClass, kSm + "label_a"));
+    EXPECT_TRUE(has(triples, kSm + "feature_1", kType, kSm + "label_a_x%20y"));
+    EXPECT_TRUE(has(triples, kSm + "feature_2", kType, kSm + "label_a_x%5Fy"));
 }
