@@ -16,6 +16,7 @@
 #include "util/atomicfile.h"
 #include "util/error.h"
 #include "util/gdalsupport.h"
+#include "util/rastersize.h"
 
 namespace spectramap {
 
@@ -70,12 +71,18 @@ void writeLayers(GDALDataset* ds, const SemanticMap& map, const fs::path& path, 
     std::vector<const char*> options;
     for (const std::string& o : layerOptions) options.push_back(o.c_str());
     options.push_back(nullptr);
+    // A map across the antimeridian (its UTM zone reaches past 180 degrees) is split there in longitudes, as
+    // RFC 7946 asks: a polygon from 179.9 to -179.9 would otherwise span the whole globe the other way.
+    const char* const wrapOptions[] = {"WRAPDATELINE=YES", nullptr};
     auto place = [&](OGRFeature& feature, const OGRGeometry& geometry) {
-        OGRGeometry* g = geometry.clone();
-        if (transform && g->transform(transform.get()) != OGRERR_NONE) {
-            OGRGeometryFactory::destroyGeometry(g);
-            throwFileError(path, gdal::lastError("cannot reproject a geometry"));
+        if (!transform) {
+            feature.SetGeometry(&geometry);
+            return;
         }
+        CPLErrorReset();
+        OGRGeometry* g = OGRGeometryFactory::transformWithOptions(&geometry, transform.get(),
+                                                                  const_cast<char**>(wrapOptions));
+        if (!g) throwFileError(path, gdal::lastError("cannot reproject a geometry to WGS 84"));
         feature.SetGeometryDirectly(g);
     };
     auto commit = [&](OGRLayer* layer, OGRFeature& feature, const std::string& what) {
@@ -299,9 +306,14 @@ LabelRaster classMosaic(const SemanticMap& map, double cellM) {
         e.Merge(fe);
     }
     const double west = std::floor(e.MinX / cellM) * cellM, north = std::ceil(e.MaxY / cellM) * cellM;
+    const double widthCells = std::ceil((e.MaxX - west) / cellM),
+                 heightCells = std::ceil((north - e.MinY) / cellM);
+    char cell[64];
+    std::snprintf(cell, sizeof cell, "%g", cellM);
+    checkRasterCells(widthCells, heightCells, std::string("mosaic of ") + cell + " m cells (a larger cell?)");
     LabelRaster raster;
-    raster.width = static_cast<int>(std::ceil((e.MaxX - west) / cellM));
-    raster.height = static_cast<int>(std::ceil((north - e.MinY) / cellM));
+    raster.width = static_cast<int>(widthCells);
+    raster.height = static_cast<int>(heightCells);
     raster.geo.geoTransform = {west, cellM, 0, north, 0, -cellM};
     raster.geo.hasGeoTransform = true;
     raster.geo.projectionWkt = wktForEpsg(map.zone().epsg());
