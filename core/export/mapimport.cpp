@@ -11,6 +11,7 @@
 #include "source/flight.h"
 #include "util/error.h"
 #include "util/gdalsupport.h"
+#include "util/uservector.h"
 
 namespace spectramap {
 
@@ -46,11 +47,10 @@ std::set<int> parseFrameIds(const std::string& text) {
 }  // namespace
 
 SemanticMap readMapGeoPackage(const std::filesystem::path& path) {
-    gdal::ensureInitialised();
     const std::string where = path.string();
-    gdal::DatasetPtr ds(static_cast<GDALDataset*>(
-        GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
-    if (!ds) throw Error(where + ": " + gdal::lastError("cannot open as a vector dataset"));
+    // Only the GeoPackage a map is written to: it alone holds both layers in the map CRS.
+    gdal::DatasetPtr ds =
+        openUserVector(path, {"GPKG"}, "a map GeoPackage (written by process or the workstation)");
     OGRLayer* features = ds->GetLayerByName(kMapFeaturesLayer);
     OGRLayer* footprints = ds->GetLayerByName(kMapFootprintsLayer);
     if (!features || !footprints)

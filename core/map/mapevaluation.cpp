@@ -14,6 +14,7 @@
 #include "util/error.h"
 #include "util/gdalsupport.h"
 #include "util/inputfile.h"
+#include "util/uservector.h"
 
 namespace spectramap {
 
@@ -151,12 +152,8 @@ void checkGeoreferenced(const LabelRaster& truth) {
 MapEvaluation evaluateMap(const std::filesystem::path& path, const LabelRaster& truth) {
     gdal::ensureInitialised();
     checkGeoreferenced(truth);
-    requireRegularFile(path);
     // Only the GeoPackage that `process` writes: other vector drivers (OGR VRT above all) can read any file.
-    const char* const drivers[] = {"GPKG", nullptr};
-    gdal::DatasetPtr ds(static_cast<GDALDataset*>(
-        GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, drivers, nullptr, nullptr)));
-    if (!ds) throwFileError(path, gdal::lastError("cannot open the map (a GeoPackage written by process)"));
+    gdal::DatasetPtr ds = openUserVector(path, {"GPKG"}, "a map GeoPackage written by process");
     OGRLayer* featureLayer = ds->GetLayerByName("features");
     OGRLayer* footprintLayer = ds->GetLayerByName("footprints");
     if (!featureLayer || !footprintLayer) throwFileError(path, "the map has no features or footprints layer");

@@ -1,6 +1,8 @@
 // Every export of the semantic map read back with GDAL/OGR: layers, CRS, counts, attributes, validity.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <gdal_priv.h>
 #include <ogrsf_frmts.h>
 
@@ -9,6 +11,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 
@@ -16,6 +19,7 @@
 #include "errors.h"
 #include "export/mapexport.h"
 #include "export/mapimport.h"
+#include "map/mapevaluation.h"
 #include "map/semanticmap.h"
 #include "testdata.h"
 #include "util/error.h"
@@ -369,4 +373,39 @@ TEST(Export, ReadingAFileThatIsNoMapNamesIt) {
     // A GeoJSON is no map GeoPackage: the error names the file.
     EXPECT_TRUE(
         test::contains(test::errorOf([&] { readMapGeoPackage(dir.path() / "map.geojson"); }), "map.geojson"));
+}
+
+// A map is read only from a regular GeoPackage: an OGR VRT (which can read any file), a FIFO (which would
+// block the open), a folder and another vector format are refused by name, by the map reader and by the
+// map evaluation alike.
+TEST(Export, MapReadersOpenOnlyARegularGeoPackage) {
+    test::TempDir dir;
+    const SemanticMap map = sampleMap();
+    writeMapGeoPackage(map, dir.path() / "map.gpkg");
+    namespace fs = std::filesystem;
+    const fs::path vrt = dir.path() / "map.vrt";
+    std::ofstream(vrt) << ("<OGRVRTDataSource><OGRVRTLayer name=\"features\"><SrcDataSource>" +
+                           (dir.path() / "map.gpkg").string() +
+                           "</SrcDataSource></OGRVRTLayer></OGRVRTDataSource>\n");
+    const fs::path fifo = dir.path() / "fifo.gpkg";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    fs::create_directory(dir.path() / "folder.gpkg");
+    writeMapGeoJson(map, dir.path() / "map.geojson");
+    LabelRaster truth;
+    truth.width = truth.height = 2;
+    truth.labels.assign(4, 0);
+    truth.geo.hasGeoTransform = true;
+    truth.geo.geoTransform = {0, 1, 0, 2, 0, -1};
+    const std::vector<std::pair<fs::path, std::string>> cases{
+        {vrt, "is an OGR virtual vector file (VRT), which is not accepted"},
+        {fifo, "is a FIFO (named pipe), not a regular file"},
+        {dir.path() / "folder.gpkg", "is a folder, not a regular file"},
+        {dir.path() / "map.geojson", "is a GeoJSON file, not a map GeoPackage"}};
+    for (const auto& [path, expected] : cases) {
+        const std::string read = test::errorOf([&] { readMapGeoPackage(path); });
+        EXPECT_TRUE(test::contains(read, path.string() + ": " + expected)) << read;
+        const std::string evaluated = test::errorOf([&] { evaluateMap(path, truth); });
+        EXPECT_TRUE(test::contains(evaluated, path.string() + ": " + expected)) << evaluated;
+    }
+    EXPECT_EQ(readMapGeoPackage(dir.path() / "map.gpkg").features().size(), map.features().size());
 }
