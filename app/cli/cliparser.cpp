@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "cube/userraster.h"
+
 namespace spectramap::cli {
 
 namespace {
@@ -40,6 +42,11 @@ std::filesystem::path pathOption(const QCommandLineParser& parser, const QString
 
 bool parseOrExplain(QCommandLineParser& parser, const QStringList& arguments, int& exitCode) {
     parser.addHelpOption();
+    // Every command that reads a cube or a label raster takes it; a VRT is refused without it.
+    parser.addOption(
+        {"allow-vrt",
+         "Also read cubes and label rasters that are GDAL VRT files (their sources must be local "
+         "ENVI, GeoTIFF or VRT files; no /vsi path, no network). Same as SPECTRAMAP_ALLOW_VRT=1."});
     if (!parser.parse(arguments)) {
         printError(parser.errorText().toStdString() + " (try --help)");
         exitCode = 2;
@@ -50,6 +57,7 @@ bool parseOrExplain(QCommandLineParser& parser, const QStringList& arguments, in
         exitCode = 0;
         return false;
     }
+    if (parser.isSet("allow-vrt")) setUserVrtAllowed(true);
     return true;
 }
 

@@ -1,7 +1,12 @@
 #include "cube/userraster.h"
 
+#include <cpl_minixml.h>
+
 #include <algorithm>
+#include <atomic>
+#include <cstdlib>
 #include <fstream>
+#include <memory>
 
 #include "util/error.h"
 #include "util/inputfile.h"
@@ -47,7 +52,69 @@ bool startsLikeTiff(const fs::path& path) {
            bytes == std::string("II+\0", 4) || bytes == std::string("MM\0+", 4);
 }
 
+std::atomic<bool> vrtAllowed{false};
+
+bool isVrtSourceElement(const CPLXMLNode* node) {
+    return node->eType == CXT_Element &&
+           (EQUAL(node->pszValue, "SourceFilename") || EQUAL(node->pszValue, "SourceDataset"));
+}
+
+// Every file a VRT names, resolved as GDAL does (relativeToVRT="1": beside the VRT).
+void collectVrtSources(const CPLXMLNode* node, const fs::path& vrt, std::vector<fs::path>& out) {
+    for (; node; node = node->psNext) {
+        if (isVrtSourceElement(node)) {
+            const char* name = CPLGetXMLValue(node, nullptr, "");
+            const bool relative = CPLTestBool(CPLGetXMLValue(node, "relativeToVRT", "0"));
+            fs::path source(name);
+            if (relative && !source.is_absolute() && !isGdalVirtualPath(source))
+                source = vrt.parent_path() / source;
+            out.push_back(source);
+        }
+        if (node->eType == CXT_Element) collectVrtSources(node->psChild, vrt, out);
+    }
+}
+
+thread_local int vrtDepth = 0;  // nested VRTs, bounded (a VRT naming itself)
+
+// A VRT opened on purpose: each file it names passes the same gate as a user raster, opened and closed here
+// before GDAL's VRT driver opens it with any driver.
+void checkVrtSources(const fs::path& vrt) {
+    constexpr int kMaxVrtDepth = 8;
+    if (vrtDepth >= kMaxVrtDepth)
+        throwFileError(
+            vrt, "VRTs nested more than " + std::to_string(kMaxVrtDepth) + " deep (a VRT naming itself?)");
+    std::unique_ptr<CPLXMLNode, void (*)(CPLXMLNode*)> tree(CPLParseXMLString(readUserFile(vrt).c_str()),
+                                                            &CPLDestroyXMLNode);
+    if (!tree) throwFileError(vrt, gdal::lastError("is not a readable VRT"));
+    std::vector<fs::path> sources;
+    collectVrtSources(tree.get(), vrt, sources);
+    ++vrtDepth;
+    try {
+        for (const fs::path& source : sources) {
+            try {
+                openUserRaster(userRasterDataFile(source));
+            } catch (const Error& e) {
+                throw Error(vrt.string() + ": a source of this VRT is refused: " + e.what());
+            }
+        }
+    } catch (...) {
+        --vrtDepth;
+        throw;
+    }
+    --vrtDepth;
+}
+
 }  // namespace
+
+void setUserVrtAllowed(bool allowed) {
+    vrtAllowed = allowed;
+}
+
+bool userVrtAllowed() {
+    if (vrtAllowed) return true;
+    const char* env = std::getenv("SPECTRAMAP_ALLOW_VRT");
+    return env && std::string(env) == "1";
+}
 
 // Anything but a folder counts as the data file, so that a FIFO there is refused by name when it is opened,
 // not skipped.
@@ -82,18 +149,26 @@ UserRaster openUserRaster(const fs::path& dataPath) {
             drivers = {"ENVI"};
         }
     }
+    const bool vrt = !raster.envi && gdal::identifiedAs(dataPath, "VRT");
+    if (vrt && userVrtAllowed()) {
+        checkVrtSources(dataPath);
+        drivers = {"VRT"};
+    }
     raster.dataset = gdal::openReadOnly(dataPath, drivers);
     if (raster.dataset) return raster;
     if (raster.envi)
         throwFileError(dataPath, gdal::lastError("GDAL's ENVI driver cannot open it with its header " +
                                                  raster.header.filename().string()));
     if (startsLikeTiff(dataPath)) throwFileError(dataPath, gdal::lastError("GDAL cannot read this GeoTIFF"));
-    if (gdal::identifiedAs(dataPath, "VRT"))
+    if (vrt && userVrtAllowed()) throwFileError(dataPath, gdal::lastError("GDAL cannot read this VRT"));
+    if (vrt)
         throwFileError(
             dataPath,
             "is a GDAL virtual raster (VRT), which is not accepted: a VRT can make Spectramap read "
             "any other file or fetch one over the network; give the cube itself (" +
-                std::string(kUserRasterFormats) + ")");
+                std::string(kUserRasterFormats) +
+                "), or --allow-vrt (SPECTRAMAP_ALLOW_VRT=1) to read "
+                "a VRT of local files on purpose");
     throwFileError(dataPath,
                    std::string("not a raster format Spectramap reads (") + kUserRasterFormats + ")");
 }

@@ -40,6 +40,8 @@ void ensureInitialised() {
         CPLSetConfigOption("GDAL_HTTP_MAX_RETRY", "0");
         CPLSetConfigOption("GDAL_HTTP_TIMEOUT", "1");
         CPLSetConfigOption("GDAL_HTTP_CONNECTTIMEOUT", "1");
+        // A VRT read on purpose (--allow-vrt) runs no Python pixel function.
+        CPLSetConfigOption("GDAL_VRT_ENABLE_PYTHON", "NO");
         // Side files (ENVI header, .aux.xml, ...) are then probed by name, the names the readers checked.
         CPLSetConfigOption("GDAL_DISABLE_READDIR_ON_OPEN", "TRUE");
         // Errors are surfaced through exceptions with CPLGetLastErrorMsg(); no printing to stderr from a

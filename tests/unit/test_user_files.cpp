@@ -18,6 +18,7 @@
 #include "cube/cubereader.h"
 #include "cube/cubewriter.h"
 #include "cube/labelraster.h"
+#include "cube/userraster.h"
 #include "enviwriter.h"
 #include "errors.h"
 #include "source/flight.h"
@@ -115,6 +116,42 @@ TEST(UserFiles, AVrtWrappingARealCubeIsRefused) {
         "real.img</SourceFilename><SourceBand>1</SourceBand></SimpleSource></VRTRasterBand>\n"
         "</VRTDataset>\n");
     expectErrorWith(errorOf([&] { readCube(vrt); }), {"wrap.vrt", "VRT", "not accepted"});
+}
+
+// A VRT on purpose (--allow-vrt): one over a local cube is read; one over any other file, a /vsi path or a
+// FIFO stays refused, naming the VRT and its source. Off again, the same VRT is refused.
+TEST(UserFiles, AVrtIsReadOnlyWhenAllowedAndOnlyOverUserRasters) {
+    TempDir dir;
+    writeSmallCube(dir / "real.img");
+    const fs::path vrt = dir / "wrap.vrt";
+    writeText(
+        vrt,
+        "<VRTDataset rasterXSize=\"2\" rasterYSize=\"2\">\n"
+        "  <VRTRasterBand dataType=\"Byte\" band=\"1\"><SimpleSource><SourceFilename relativeToVRT=\"1\">"
+        "real.img</SourceFilename><SourceBand>2</SourceBand></SimpleSource></VRTRasterBand>\n"
+        "</VRTDataset>\n");
+    const fs::path passwd = dir / "passwd.vrt";
+    writeText(passwd, vrtOverRawFile("/etc/passwd"));
+    const fs::path vsi = dir / "vsi.vrt";
+    writeText(vsi, vrtOverRawFile("/vsicurl/http://127.0.0.1:9/x.tif"));
+    makeFifo(dir / "fifo.img");
+    const fs::path fifo = dir / "fifo.vrt";
+    writeText(fifo, vrtOverRawFile(dir / "fifo.img"));
+    const fs::path self = dir / "self.vrt";
+    writeText(self, vrtOverRawFile(self));
+    const FifoUnblocker unblocker({dir / "fifo.img"});
+
+    setUserVrtAllowed(true);
+    const Cube cube = readCube(vrt);
+    EXPECT_EQ(cube.bands(), 1);
+    EXPECT_EQ(cube.width(), 2);
+    expectErrorWith(errorOf([&] { readCube(passwd); }),
+                    {"passwd.vrt: a source of this VRT is refused: /etc/passwd: not a raster format"});
+    expectErrorWith(errorOf([&] { readCube(vsi); }), {"vsi.vrt: a source of this VRT is refused", "/vsi"});
+    expectErrorWith(errorOf([&] { readLabelRaster(fifo); }), {"fifo.img: is a FIFO"});
+    expectErrorWith(errorOf([&] { readCubeInfo(self); }), {"self.vrt", "nested more than 8 deep"});
+    setUserVrtAllowed(false);
+    expectErrorWith(errorOf([&] { readCube(vrt); }), {"wrap.vrt", "VRT", "not accepted", "--allow-vrt"});
 }
 
 TEST(UserFiles, VsiPathsAreRefusedWithoutANetworkAttempt) {
