@@ -103,10 +103,10 @@ int runClassify(const QStringList& arguments) {
     }
 
     RunFiles files;
-    files.addInput(parser.value("cube").toStdString(), "--cube");
-    files.addInput(parser.value("library").toStdString(), "--library");
-    files.addOutput(parser.value("out").toStdString(), "--out", true);
-    if (parser.isSet("scores")) files.addOutput(parser.value("scores").toStdString(), "--scores", true);
+    files.addInput(pathOption(parser, "cube"), "--cube");
+    files.addInput(pathOption(parser, "library"), "--library");
+    files.addOutput(pathOption(parser, "out"), "--out", true);
+    if (parser.isSet("scores")) files.addOutput(pathOption(parser, "scores"), "--scores", true);
     files.refuseOverlaps();
 
     Stopwatch total;
@@ -141,9 +141,9 @@ int runClassify(const QStringList& arguments) {
     const ClassificationResult result = classifier->classify(cube, references, settings);
     const double classifyMs = classifyWatch.elapsedMs();
     StagedOutputs outputs;
-    writeLabelRaster(labelRasterFor(result, library, cube), parser.value("out").toStdString());
+    writeLabelRaster(labelRasterFor(result, library, cube), pathOption(parser, "out"));
     if (parser.isSet("scores"))
-        writeCube(scoreCube(result, library, cube, thresholdInfo.unit), parser.value("scores").toStdString());
+        writeCube(scoreCube(result, library, cube, thresholdInfo.unit), pathOption(parser, "scores"));
     outputs.commit();
 
     std::map<int, std::size_t> counts;

@@ -57,7 +57,7 @@ int runDemoData(const QStringList& arguments) {
     }
     QElapsedTimer timer;
     timer.start();
-    const DemoFlightResult result = generateDemoFlight(options, parser.value("out").toStdString());
+    const DemoFlightResult result = generateDemoFlight(options, pathOption(parser, "out"));
     std::printf(
         "wrote %s: %zu frames of %d x %d px x %d bands, truth %s, library %s (%zu classes) in %.1f s\n",
         result.flightFile.string().c_str(), result.flight.frames.size(), options.widthPx, options.heightPx,

@@ -176,16 +176,16 @@ int runSweep(const Cube& cube, const LabelRaster& truth, const ReferenceEvaluati
                                           {"sweep", rows}})
                               .toJson(QJsonDocument::Indented)
                               .constData());
-    if (!csvPath.isEmpty()) writeFileAtomically(csvPath.toStdString(), thresholdSweepCsv(sweep));
-    if (!plotPath.isEmpty()) writeSweepPlot(plotRows, plotPath.toStdString());
+    if (!csvPath.isEmpty()) writeFileAtomically(pathArgument(csvPath), thresholdSweepCsv(sweep));
+    if (!plotPath.isEmpty()) writeSweepPlot(plotRows, pathArgument(plotPath));
     return kExitOk;
 }
 
 void checkSameSize(const LabelRaster& a, const QString& aPath, const LabelRaster& b, const QString& bPath) {
     if (a.width != b.width || a.height != b.height)
-        throw Error(aPath.toStdString() + ": " + std::to_string(a.width) + " x " + std::to_string(a.height) +
-                    " pixels, but the truth " + bPath.toStdString() + " is " + std::to_string(b.width) +
-                    " x " + std::to_string(b.height));
+        throw Error(pathArgument(aPath).string() + ": " + std::to_string(a.width) + " x " +
+                    std::to_string(a.height) + " pixels, but the truth " + pathArgument(bPath).string() +
+                    " is " + std::to_string(b.width) + " x " + std::to_string(b.height));
 }
 
 }  // namespace
@@ -244,10 +244,9 @@ int runEvaluate(const QStringList& arguments) {
     const QString csvPath = parser.value("csv");
     RunFiles files;
     for (const char* option : {"labels", "cube", "truth"})
-        if (parser.isSet(option))
-            files.addInput(parser.value(option).toStdString(), std::string("--") + option);
-    files.addOutput(csvPath.toStdString(), "--csv");
-    files.addOutput(parser.value("plot").toStdString(), "--plot", true);
+        if (parser.isSet(option)) files.addInput(pathOption(parser, option), std::string("--") + option);
+    files.addOutput(pathArgument(csvPath), "--csv");
+    files.addOutput(pathOption(parser, "plot"), "--plot", true);
     files.refuseOverlaps();
     StagedOutputs outputs;  // the CSV and the plot: both or neither
 
@@ -265,7 +264,8 @@ int runEvaluate(const QStringList& arguments) {
         try {
             matching = matchClasses(predicted, truth, settings.ignoreTruth);
         } catch (const Error& e) {
-            throw Error(labelsPath.toStdString() + " vs " + truthPath.toStdString() + ": " + e.what());
+            throw Error(pathArgument(labelsPath).string() + " vs " + pathArgument(truthPath).string() + ": " +
+                        e.what());
         }
         if (matching.matchedBy == MatchedBy::Id)
             std::fprintf(stderr, "note: neither raster has class names: the classes are matched by id\n");
@@ -277,7 +277,7 @@ int runEvaluate(const QStringList& arguments) {
             std::printf("%s", QJsonDocument(reportJson(m)).toJson(QJsonDocument::Indented).constData());
         else
             printReport(m);
-        if (!csvPath.isEmpty()) writeFileAtomically(csvPath.toStdString(), confusionReportCsv(m));
+        if (!csvPath.isEmpty()) writeFileAtomically(pathArgument(csvPath), confusionReportCsv(m));
         outputs.commit();
         return kExitOk;
     }
@@ -332,15 +332,15 @@ int runEvaluate(const QStringList& arguments) {
     const Cube cube = readCube(pathArgument(cubePath));
     const LabelRaster truth = readLabelRaster(pathArgument(truthPath));
     if (truth.width != cube.width() || truth.height != cube.height())
-        throw Error(truthPath.toStdString() + ": " + std::to_string(truth.width) + " x " +
-                    std::to_string(truth.height) + " pixels, but the cube " + cubePath.toStdString() +
-                    " is " + std::to_string(cube.width()) + " x " + std::to_string(cube.height()));
+        throw Error(pathArgument(truthPath).string() + ": " + std::to_string(truth.width) + " x " +
+                    std::to_string(truth.height) + " pixels, but the cube " +
+                    pathArgument(cubePath).string() + " is " + std::to_string(cube.width()) + " x " +
+                    std::to_string(cube.height()));
     if (parser.isSet("sweep")) {
         const int code =
             runSweep(cube, truth, settings, from, to, step, asJson, csvPath, parser.value("plot"));
         outputs.commit();
-        if (parser.isSet("plot") && !asJson)
-            std::printf("wrote %s\n", parser.value("plot").toStdString().c_str());
+        if (parser.isSet("plot") && !asJson) std::printf("wrote %s\n", pathOption(parser, "plot").c_str());
         return code;
     }
 
@@ -356,7 +356,7 @@ int runEvaluate(const QStringList& arguments) {
                         settings.threshold);
             printReport(m);
         }
-        if (!csvPath.isEmpty()) writeFileAtomically(csvPath.toStdString(), confusionReportCsv(m));
+        if (!csvPath.isEmpty()) writeFileAtomically(pathArgument(csvPath), confusionReportCsv(m));
         outputs.commit();
         return kExitOk;
     }
@@ -393,7 +393,7 @@ int runEvaluate(const QStringList& arguments) {
         std::printf("\nthe median draw (#%zu):\n", e.medianDraw + 1);
         printReport(median);
     }
-    if (!csvPath.isEmpty()) writeFileAtomically(csvPath.toStdString(), confusionReportCsv(median));
+    if (!csvPath.isEmpty()) writeFileAtomically(pathArgument(csvPath), confusionReportCsv(median));
     outputs.commit();
     return kExitOk;
 }

@@ -54,7 +54,7 @@ int pick(const QStringList& arguments) {
     // The library is updated in place (that is what pick does); it must not be the cube.
     RunFiles files;
     files.addInput(cubePath, "--cube");
-    files.addOutput(parser.value("library").toStdString(), "--library");
+    files.addOutput(pathOption(parser, "library"), "--library");
     files.refuseOverlaps();
     const Cube cube = readCube(cubePath);
     if (x < 0 || y < 0 || x >= cube.width() || y >= cube.height())
@@ -100,14 +100,14 @@ int fromLabels(const QStringList& arguments) {
     const std::string cubePath = pathOption(parser, "cube");
     RunFiles files;
     files.addInput(cubePath, "--cube");
-    files.addInput(parser.value("labels").toStdString(), "--labels");
-    files.addOutput(parser.value("out").toStdString(), "--out");
+    files.addInput(pathOption(parser, "labels"), "--labels");
+    files.addOutput(pathOption(parser, "out"), "--out");
     files.refuseOverlaps();
     const Cube cube = readCube(cubePath);
     const LabelRaster labels = readLabelRaster(pathOption(parser, "labels"));
     const SpectralLibrary library = libraryFromLabels(cube, labels, cubePath);
-    saveLibraryJson(library, parser.value("out").toStdString());
-    std::printf("wrote %s: %zu classes\n", parser.value("out").toLocal8Bit().constData(), library.size());
+    saveLibraryJson(library, pathOption(parser, "out"));
+    std::printf("wrote %s: %zu classes\n", pathOption(parser, "out").c_str(), library.size());
     for (const SpectralClass& cls : library.classes())
         std::printf("  %3d %-30s %d pixels\n", cls.id, cls.name.c_str(),
                     cls.spectra.front().provenance.pixelCount);
@@ -131,8 +131,8 @@ int importFiles(const QStringList& arguments) {
     }
     RunFiles files;
     for (const QString& file : parser.positionalArguments())
-        files.addInput(file.toStdString(), "an imported file");
-    files.addOutput(parser.value("out").toStdString(), "--out");
+        files.addInput(pathArgument(file), "an imported file");
+    files.addOutput(pathOption(parser, "out"), "--out");
     files.refuseOverlaps();
     SpectralLibrary merged;
     for (const QString& file : parser.positionalArguments()) {
@@ -141,8 +141,8 @@ int importFiles(const QStringList& arguments) {
         const SpectralLibrary imported = importLibrary(pathArgument(file), options);
         mergeClasses(merged, imported);
     }
-    saveLibraryJson(merged, parser.value("out").toStdString());
-    std::printf("wrote %s: %zu classes\n", parser.value("out").toLocal8Bit().constData(), merged.size());
+    saveLibraryJson(merged, pathOption(parser, "out"));
+    std::printf("wrote %s: %zu classes\n", pathOption(parser, "out").c_str(), merged.size());
     return kExitOk;
 }
 
@@ -159,9 +159,9 @@ int exportLibrary(const QStringList& arguments) {
     for (const char* required : {"library", "out"})
         if (!requireOption(parser, required, exitCode)) return exitCode;
     RunFiles files;
-    files.addInput(parser.value("library").toStdString(), "--library");
-    if (parser.isSet("cube")) files.addInput(parser.value("cube").toStdString(), "--cube");
-    files.addOutput(parser.value("out").toStdString(), "--out", true);  // the .sli and its .hdr
+    files.addInput(pathOption(parser, "library"), "--library");
+    if (parser.isSet("cube")) files.addInput(pathOption(parser, "cube"), "--cube");
+    files.addOutput(pathOption(parser, "out"), "--out", true);  // the .sli and its .hdr
     files.refuseOverlaps();
     const SpectralLibrary library = importLibrary(pathOption(parser, "library"));
     EnviLibraryExportOptions options;
@@ -170,8 +170,8 @@ int exportLibrary(const QStringList& arguments) {
         options.wavelengthsNm = info.metadata.wavelengthsNm;
         options.fwhmNm = info.metadata.fwhmNm;
     }
-    writeEnviSpectralLibrary(library, parser.value("out").toStdString(), options);
-    std::printf("wrote %s: %zu classes\n", parser.value("out").toLocal8Bit().constData(), library.size());
+    writeEnviSpectralLibrary(library, pathOption(parser, "out"), options);
+    std::printf("wrote %s: %zu classes\n", pathOption(parser, "out").c_str(), library.size());
     return kExitOk;
 }
 

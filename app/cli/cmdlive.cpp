@@ -194,8 +194,8 @@ int runLive(const QStringList& arguments) {
     }
     request.depth = depth == "16" ? CubeDepth::Bits16 : CubeDepth::Bits8;
     LiveCameraSettings& cam = request.camera;
-    cam.settingsDir = parser.value("settings-dir").toStdString();
-    cam.factoryDir = parser.value("factory-dir").toStdString();
+    cam.settingsDir = pathOption(parser, "settings-dir");
+    cam.factoryDir = pathOption(parser, "factory-dir");
     cam.operationMode = parser.value("operation-mode").toStdString();
     if (cam.operationMode != "software" && cam.operationMode != "internal" &&
         cam.operationMode != "external") {
@@ -215,10 +215,10 @@ int runLive(const QStringList& arguments) {
         !parseNumberOption(parser, "height-agl", cam.heightAglM))
         return kExitUsage;
     cam.captureTimeoutMs = static_cast<int>(captureTimeoutMs);
-    cam.darkReference = parser.value("dark").toStdString();
-    cam.whiteReference = parser.value("white").toStdString();
-    cam.whiteDarkReference = parser.value("white-dark").toStdString();
-    cam.radianceReference = parser.value("radiance-ref").toStdString();
+    cam.darkReference = pathOption(parser, "dark");
+    cam.whiteReference = pathOption(parser, "white");
+    cam.whiteDarkReference = pathOption(parser, "white-dark");
+    cam.radianceReference = pathOption(parser, "radiance-ref");
 
     // How to process.
     LiveOptions options;
@@ -257,9 +257,8 @@ int runLive(const QStringList& arguments) {
     if (!request.path.empty()) addRecordingInputs(files, request.path);
     files.addInput(libraryPath, "--library");
     for (const char* option : {"dark", "white", "white-dark", "radiance-ref"})
-        if (parser.isSet(option))
-            files.addInput(parser.value(option).toStdString(), std::string("--") + option);
-    files.addOutput(parser.value("out").toStdString(), "--out");
+        if (parser.isSet(option)) files.addInput(pathOption(parser, option), std::string("--") + option);
+    files.addOutput(pathOption(parser, "out"), "--out");
     files.refuseOverlaps();
     const SpectralLibrary library = importLibrary(libraryPath);
 
@@ -289,7 +288,7 @@ int runLive(const QStringList& arguments) {
                    " received): there is no map to write");
         return kExitFailure;
     }
-    const std::string out = parser.value("out").toStdString();
+    const std::string out = pathOption(parser, "out");
     StagedOutputs outputs;
     writeMapGeoPackage(*result.map, out);
     outputs.commit();

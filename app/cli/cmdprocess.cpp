@@ -75,13 +75,11 @@ int runProcess(const QStringList& arguments) {
     RunFiles files;
     addFlightInputs(files, flight);
     files.addInput(libraryPath, "--library");
-    files.addOutput(parser.value("out").toStdString(), "--out");
-    if (parser.isSet("shapefile"))
-        files.addShapefileOutput(parser.value("shapefile").toStdString(), "--shapefile");
+    files.addOutput(pathOption(parser, "out"), "--out");
+    if (parser.isSet("shapefile")) files.addShapefileOutput(pathOption(parser, "shapefile"), "--shapefile");
     for (const char* option : {"geojson", "kml", "ontology"})
-        if (parser.isSet(option))
-            files.addOutput(parser.value(option).toStdString(), std::string("--") + option);
-    if (parser.isSet("mosaic")) files.addOutput(parser.value("mosaic").toStdString(), "--mosaic", true);
+        if (parser.isSet(option)) files.addOutput(pathOption(parser, option), std::string("--") + option);
+    if (parser.isSet("mosaic")) files.addOutput(pathOption(parser, "mosaic"), "--mosaic", true);
     files.refuseOverlaps();
     const SpectralLibrary library = importLibrary(libraryPath);
 
@@ -105,18 +103,17 @@ int runProcess(const QStringList& arguments) {
     Stopwatch exportWatch;
     const SemanticMap& map = result.map;
     StagedOutputs outputs;  // all or nothing: an export that fails leaves every old output as it was
-    writeMapGeoPackage(map, parser.value("out").toStdString());
-    if (parser.isSet("shapefile")) writeMapShapefile(map, parser.value("shapefile").toStdString());
-    if (parser.isSet("geojson")) writeMapGeoJson(map, parser.value("geojson").toStdString());
-    if (parser.isSet("kml")) writeMapKml(map, parser.value("kml").toStdString());
-    if (parser.isSet("ontology")) writeMapTurtle(map, parser.value("ontology").toStdString());
+    writeMapGeoPackage(map, pathOption(parser, "out"));
+    if (parser.isSet("shapefile")) writeMapShapefile(map, pathOption(parser, "shapefile"));
+    if (parser.isSet("geojson")) writeMapGeoJson(map, pathOption(parser, "geojson"));
+    if (parser.isSet("kml")) writeMapKml(map, pathOption(parser, "kml"));
+    if (parser.isSet("ontology")) writeMapTurtle(map, pathOption(parser, "ontology"));
     if (parser.isSet("mosaic")) {
         if (mosaicCellM <= 0) {
             mosaicCellM = 1e9;
             for (const MapFootprint& fp : map.footprints()) mosaicCellM = std::min(mosaicCellM, fp.gsdM);
         }
-        if (!map.footprints().empty())
-            writeClassMosaic(map, parser.value("mosaic").toStdString(), mosaicCellM);
+        if (!map.footprints().empty()) writeClassMosaic(map, pathOption(parser, "mosaic"), mosaicCellM);
     }
     outputs.commit();
     const double exportMs = exportWatch.elapsedMs();
@@ -133,7 +130,7 @@ int runProcess(const QStringList& arguments) {
     const int frames = static_cast<int>(result.frames.size());
     printStageTable(result.times, frames, frames);
     std::printf("%-22s %12.1f\n", "export", exportMs);
-    std::printf("wrote %s\n", parser.value("out").toLocal8Bit().constData());
+    std::printf("wrote %s\n", pathOption(parser, "out").c_str());
     return result.failedFrames() > 0 ? kExitFailure : kExitOk;
 }
 

@@ -48,14 +48,14 @@ int runRender(const QStringList& arguments) {
         options.bandIndices = std::array<int, 3>{int(bands[0]), int(bands[1]), int(bands[2])};
     }
     RunFiles files;
-    files.addInput(parser.value("cube").toStdString(), "--cube");
-    files.addOutput(parser.value("out").toStdString(), "--out", true);
+    files.addInput(pathOption(parser, "cube"), "--cube");
+    files.addOutput(pathOption(parser, "out"), "--out", true);
     files.refuseOverlaps();
     const Cube cube = readCube(pathOption(parser, "cube"));
     const RgbImage image = renderFalseRgb(cube, options);
-    writeRgbImage(image, parser.value("out").toStdString());
-    std::printf("wrote %s (bands %d, %d, %d)\n", parser.value("out").toLocal8Bit().constData(),
-                image.bands[0], image.bands[1], image.bands[2]);
+    writeRgbImage(image, pathOption(parser, "out"));
+    std::printf("wrote %s (bands %d, %d, %d)\n", pathOption(parser, "out").c_str(), image.bands[0],
+                image.bands[1], image.bands[2]);
     return kExitOk;
 }
 

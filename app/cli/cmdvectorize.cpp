@@ -20,8 +20,8 @@
 #include "segment/polygonstats.h"
 #include "segment/regionextraction.h"
 #include "segment/regionvectorwriter.h"
-#include "util/error.h"
 #include "util/atomicfile.h"
+#include "util/error.h"
 #include "util/outputguard.h"
 
 namespace spectramap::cli {
@@ -88,10 +88,10 @@ int runVectorize(const QStringList& arguments) {
 
     RunFiles files;
     files.addInput(pathOption(parser, "labels"), "--labels");
-    files.addOutput(parser.value("out").toStdString(), "--out");
+    files.addOutput(pathOption(parser, "out"), "--out");
     for (const char* option : {"filtered-labels", "edges"})
         if (parser.isSet(option))
-            files.addOutput(parser.value(option).toStdString(), std::string("--") + option, true);
+            files.addOutput(pathOption(parser, option), std::string("--") + option, true);
     files.refuseOverlaps();
     StagedOutputs outputs;  // all or nothing
 
@@ -142,7 +142,7 @@ int runVectorize(const QStringList& arguments) {
         std::copy(e.begin(), e.end(), edges.labels.begin());
         edges.categories = {{0, "interior", {0, 0, 0}}, {255, "edge", {255, 255, 255}}};
         edges.geo = raster.geo;
-        writeLabelRaster(edges, parser.value("edges").toStdString());
+        writeLabelRaster(edges, pathOption(parser, "edges"));
     }
     FilteredRegionMap filtered =
         extractFilteredRegions(raster.labels.data(), raster.width, raster.height,
@@ -180,7 +180,7 @@ int runVectorize(const QStringList& arguments) {
     vectorOptions.categories = raster.categories;
     vectorOptions.pixelAreaM2 = pixelAreaM2;
     vectorOptions.georeference = georeference;
-    writeRegionsGeoPackage(parser.value("out").toStdString(), polygons, vectorOptions);
+    writeRegionsGeoPackage(pathOption(parser, "out"), polygons, vectorOptions);
     summary["pixel_area_m2"] = pixelAreaM2;
     summary["georeferenced"] = georeference.has_value();
     summary["crs"] = QString::fromStdString(crs);
@@ -188,7 +188,7 @@ int runVectorize(const QStringList& arguments) {
     summary["out"] = parser.value("out");
     if (parser.isSet("filtered-labels")) {
         std::copy(map.labels.begin<std::uint16_t>(), map.labels.end<std::uint16_t>(), raster.labels.begin());
-        writeLabelRaster(raster, parser.value("filtered-labels").toStdString());
+        writeLabelRaster(raster, pathOption(parser, "filtered-labels"));
         summary["filtered_labels"] = parser.value("filtered-labels");
     }
     outputs.commit();
@@ -206,7 +206,7 @@ int runVectorize(const QStringList& arguments) {
                         method.toLocal8Bit().constData(), tolerancePx, summary["vertices_before"].toDouble(),
                         summary["vertices_after"].toDouble(), summary["hausdorff_max_px"].toDouble());
         std::printf("wrote %d polygons to %s (%s, pixel %.6g m^2)\n", summary["polygons"].toInt(),
-                    parser.value("out").toLocal8Bit().constData(), crs.c_str(), pixelAreaM2);
+                    pathOption(parser, "out").c_str(), crs.c_str(), pixelAreaM2);
     }
     return kExitOk;
 }
