@@ -221,6 +221,26 @@ bad_input_test(vrt-over-a-cube 1 "wrap.vrt: is a GDAL virtual raster [(]VRT[)], 
 bad_input_test(vsicurl-path 1 "/vsicurl/http://127.0.0.1:9/x.tif: GDAL virtual file system paths [(]/vsi...[)] are not accepted"
                ${CLI} info /vsicurl/http://127.0.0.1:9/x.tif)
 set_tests_properties(cli.bad-vsicurl-path PROPERTIES TIMEOUT 10)
+# A VRT on purpose: --allow-vrt (or SPECTRAMAP_ALLOW_VRT=1) reads one whose sources are local cubes; sources
+# that are other files or /vsi paths stay refused.
+bad_input_test(vrt-allowed 0 "\"width\": 1" ${CLI} info --json --allow-vrt ${BAD}/wrap.vrt)
+bad_input_test(vrt-allowed-by-environment 0 "\"width\": 1" ${CLI} info --json ${BAD}/wrap.vrt)
+set_tests_properties(cli.bad-vrt-allowed-by-environment PROPERTIES ENVIRONMENT "SPECTRAMAP_ALLOW_VRT=1")
+bad_input_test(vrt-allowed-over-passwd 1
+               "passwd.vrt: a source of this VRT is refused: /etc/passwd: not a raster format Spectramap reads"
+               ${CLI} classify --allow-vrt --cube ${BAD}/passwd.vrt --library ${BAD}/good.json --out ${BAD}/x.tif)
+bad_input_test(vrt-allowed-vsi-source 1
+               "vsisource.vrt: a source of this VRT is refused: /vsicurl/http://127.0.0.1:9/x.tif: GDAL virtual file system paths"
+               ${CLI} info --allow-vrt ${BAD}/vsisource.vrt)
+set_tests_properties(cli.bad-vrt-allowed-vsi-source PROPERTIES TIMEOUT 10)
+# A map is read only from a regular GeoPackage file: no OGR VRT, FIFO or folder.
+bad_input_test(map-is-an-ogr-vrt 1 "map.vrt: is an OGR virtual vector file [(]VRT[)], which is not accepted" ${CLI}
+               evaluate-map --map ${BAD}/map.vrt --truth ${WORK}/demo/truth.tif)
+bad_input_test(map-is-a-fifo 1 "fifomap.gpkg: is a FIFO [(]named pipe[)], not a regular file" ${CLI}
+               evaluate-map --map ${BAD}/fifomap.gpkg --truth ${WORK}/demo/truth.tif)
+set_tests_properties(cli.bad-map-is-a-fifo PROPERTIES TIMEOUT 30)
+bad_input_test(map-is-a-folder 1 "foldermap.gpkg: is a folder, not a regular file" ${CLI}
+               evaluate-map --map ${BAD}/foldermap.gpkg --truth ${WORK}/demo/truth.tif)
 # A file name that is not UTF-8 is used as its bytes (QCoreApplication's decoded arguments would lose them).
 add_test(NAME cli.bad-name-not-utf8 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/name_not_utf8_test.sh ${CLI} ${BAD})
 set_tests_properties(cli.bad-name-not-utf8 PROPERTIES FIXTURES_REQUIRED bad_inputs)
@@ -273,6 +293,21 @@ bad_input_test(flight-time-without-zone 1 "frame 0: timeUtc \"2024-04-18T16:30:0
                ${CLI} process --flight ${WORK}/demo/bad_no_zone.json --out ${BAD}/x.gpkg)
 bad_input_test(flight-newer 1 "format version 9 was written by a newer Spectramap" ${CLI} process
                --flight ${WORK}/demo/bad_newer.json --out ${BAD}/x.gpkg)
+# Absurd heights and fields of view: an error naming the frame, in bounded memory (1.5 GB of address space;
+# the map's grid index once grew past 5.8 GB on them).
+bad_input_test(flight-height-1e9 1 "frame 0 .*: its ground footprint is [0-9.e+]+ km across, more than the 20 km a frame may cover"
+               sh -c "ulimit -v 1500000 && exec \"$0\" \"$@\"" ${CLI} process --flight ${WORK}/demo/bad_height_1e9.json --out ${BAD}/x.gpkg)
+bad_input_test(flight-fov-179.9 1 "frame 0 .*: its ground footprint is [0-9.e+]+ km across, more than the 20 km a frame may cover"
+               sh -c "ulimit -v 1500000 && exec \"$0\" \"$@\"" ${CLI} process --flight ${WORK}/demo/bad_fov_179_9.json --out ${BAD}/x.gpkg)
+set_tests_properties(cli.bad-flight-height-1e9 cli.bad-flight-fov-179.9 PROPERTIES TIMEOUT 60)
+# A grid whose size follows from numbers given: the class mosaic of a 1 mm cell (1e-3 m over a 40 m flight).
+bad_input_test(mosaic-cell-too-small 1 "mosaic of 1e-05 m cells [(]a larger cell[?][)]: [0-9]+ x [0-9]+ cells, more than the 1074 million a grid may have"
+               sh -c "ulimit -v 1500000 && exec \"$0\" \"$@\"" ${CLI} process --flight ${WORK}/demo --out ${BAD}/x.gpkg
+               --mosaic ${BAD}/x.tif --mosaic-cell-m 0.00001)
+# A flight across the antimeridian maps in the first frame's zone; GeoJSON and KML split it at 180 degrees.
+add_test(NAME cli.bad-flight-antimeridian COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/antimeridian_test.sh ${CLI}
+         ${WORK}/demo/bad_antimeridian.json ${BAD})
+set_tests_properties(cli.bad-flight-antimeridian PROPERTIES FIXTURES_REQUIRED bad_inputs)
 bad_input_test(flight-band-count 1 "frame 0 .*frame_000.img: the cube has 40 bands, but the flight's camera has 41"
                ${CLI} process --flight ${WORK}/demo/bad_bands.json --out ${BAD}/x.gpkg)
 # Telemetry tables: each row exactly the header's cells, each column once, whole numbers in range.

@@ -61,6 +61,12 @@ cat > wrap.vrt <<'VRT'
   </VRTRasterBand>
 </VRTDataset>
 VRT
+# A VRT over a /vsicurl/ URL: refused even with --allow-vrt (its source is no local file).
+sed 's#<SourceFilename relativeToVRT="1">one.img#<SourceFilename relativeToVRT="0">/vsicurl/http://127.0.0.1:9/x.tif#' wrap.vrt > vsisource.vrt
+# Vector files given as a map: an OGR VRT over /etc/passwd, a FIFO, a folder.
+printf '<OGRVRTDataSource><OGRVRTLayer name="features"><SrcDataSource>/etc/passwd</SrcDataSource></OGRVRTLayer></OGRVRTDataSource>\n' > map.vrt
+mkfifo fifomap.gpkg
+mkdir foldermap.gpkg
 # A cube whose file name is not UTF-8 (Latin-1 "café").
 cp one.hdr "caf"$'\xe9'".hdr"; cp one.img "caf"$'\xe9'".img"
 
@@ -100,6 +106,14 @@ variant("no_cube", lambda f: f["frames"][1].__setitem__("cube", "frames/missing.
 variant("no_zone", lambda f: f["frames"][0].__setitem__("timeUtc", "2024-04-18T16:30:00"))
 variant("newer", lambda f: f.__setitem__("version", 9))
 variant("bands", lambda f: f["camera"].__setitem__("bands", f["camera"]["bands"] + 1))
+variant("height_1e9", lambda f: f["frames"][0].__setitem__("heightAglM", 1e9))
+variant("fov_179_9", lambda f: f["frames"][0].__setitem__("fovDeg", 179.9))
+# The flight moved onto the antimeridian: frame centres 1 m west of 180 degrees, footprints across it.
+def antimeridian(f):
+    lon = sum(fr["longitudeDeg"] for fr in f["frames"]) / len(f["frames"])
+    for fr in f["frames"]:
+        fr["longitudeDeg"] = fr["longitudeDeg"] - lon + 180 - 1e-5
+variant("antimeridian", antimeridian)
 PY
 
 # Broken telemetry tables (a folder each, beside the demo's cubes): one row with one problem.
