@@ -156,13 +156,34 @@ void validateSpectralAxis(const CubeMetadata& meta, int bands, const fs::path& p
         throwFileError(path, "the header lists " + std::to_string(meta.wavelengthsNm.size()) +
                                  " wavelengths for " + std::to_string(bands) + " bands");
     if (!meta.bandNames.empty() && static_cast<int>(meta.bandNames.size()) != bands)
-        throwFileError(path, "the header lists " + std::to_string(meta.bandNames.size()) + " band names for " +
-                                 std::to_string(bands) + " bands");
+        throwFileError(path, "the header lists " + std::to_string(meta.bandNames.size()) +
+                                 " band names for " + std::to_string(bands) + " bands");
     if (!meta.fwhmNm.empty() && static_cast<int>(meta.fwhmNm.size()) != bands)
         throwFileError(path, "the header lists " + std::to_string(meta.fwhmNm.size()) + " FWHM values for " +
                                  std::to_string(bands) + " bands");
     for (double w : meta.wavelengthsNm)
         if (!(w > 0)) throwFileError(path, "wavelength " + std::to_string(w) + " is not positive");
+}
+
+// A GeoTIFF's size is a number in its header, not bounded by its bytes as an ENVI file's is (the header check
+// compares those): a small compressed file may declare terabytes, and reading it would allocate them.
+// Hyperspectral samples compress a few times at most; more than kMaxCompression times the file, beyond 1 GiB,
+// is a damaged or crafted file.
+void checkDeclaredSize(GDALDataset& ds, const fs::path& path) {
+    constexpr double kMaxCompression = 100, kAlwaysBytes = 1024.0 * 1024 * 1024;
+    const double declaredBytes = double(ds.GetRasterXSize()) * ds.GetRasterYSize() * ds.GetRasterCount() *
+                                 GDALGetDataTypeSizeBytes(ds.GetRasterBand(1)->GetRasterDataType());
+    std::error_code ec;
+    const double fileBytes = double(fs::file_size(path, ec));
+    if (declaredBytes <= kAlwaysBytes || declaredBytes <= kMaxCompression * fileBytes) return;
+    char text[240];
+    std::snprintf(
+        text, sizeof text,
+        "the GeoTIFF declares %d x %d pixels x %d bands (%.3g GB) in a file of %.0f bytes, more than "
+        "%.0f times its size: a damaged or crafted file",
+        ds.GetRasterXSize(), ds.GetRasterYSize(), ds.GetRasterCount(), declaredBytes / 1e9, fileBytes,
+        kMaxCompression);
+    throwFileError(path, text);
 }
 
 CubeInfo describe(const UserRaster& raster, const fs::path& path) {
@@ -173,6 +194,8 @@ CubeInfo describe(const UserRaster& raster, const fs::path& path) {
     info.bands = ds.GetRasterCount();
     if (info.bands <= 0) throwFileError(path, "the raster has 0 bands");
     if (info.width <= 0 || info.height <= 0) throwFileError(path, "the raster has no pixels");
+    if (!raster.envi && std::string(ds.GetDriver() ? ds.GetDriver()->GetDescription() : "") == "GTiff")
+        checkDeclaredSize(ds, path);
     const GDALDataType stored = ds.GetRasterBand(1)->GetRasterDataType();
     for (int b = 2; b <= info.bands; ++b)
         if (ds.GetRasterBand(b)->GetRasterDataType() != stored)

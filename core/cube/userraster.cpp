@@ -74,7 +74,12 @@ void collectVrtSources(const CPLXMLNode* node, const fs::path& vrt, std::vector<
     }
 }
 
-thread_local int vrtDepth = 0;  // nested VRTs, bounded (a VRT naming itself)
+thread_local int vrtDepth = 0;  // VRTs being checked on this thread, bounded (a VRT naming itself)
+
+struct VrtDepthGuard {
+    VrtDepthGuard() { ++vrtDepth; }
+    ~VrtDepthGuard() { --vrtDepth; }
+};
 
 // A VRT opened on purpose: each file it names passes the same gate as a user raster, opened and closed here
 // before GDAL's VRT driver opens it with any driver.
@@ -88,20 +93,14 @@ void checkVrtSources(const fs::path& vrt) {
     if (!tree) throwFileError(vrt, gdal::lastError("is not a readable VRT"));
     std::vector<fs::path> sources;
     collectVrtSources(tree.get(), vrt, sources);
-    ++vrtDepth;
-    try {
-        for (const fs::path& source : sources) {
-            try {
-                openUserRaster(userRasterDataFile(source));
-            } catch (const Error& e) {
-                throw Error(vrt.string() + ": a source of this VRT is refused: " + e.what());
-            }
+    const VrtDepthGuard depth;
+    for (const fs::path& source : sources) {
+        try {
+            openUserRaster(userRasterDataFile(source));
+        } catch (const Error& e) {
+            throw Error(vrt.string() + ": a source of this VRT is refused: " + e.what());
         }
-    } catch (...) {
-        --vrtDepth;
-        throw;
     }
-    --vrtDepth;
 }
 
 }  // namespace

@@ -1,6 +1,11 @@
 // Bad cube files get an Error that names the file and the problem, never a crash.
 #include <gtest/gtest.h>
 
+#include <gdal_priv.h>
+
+#include <filesystem>
+#include <functional>
+
 #include "cube/cubereader.h"
 #include "cube/cubewriter.h"
 #include "enviwriter.h"
@@ -140,4 +145,20 @@ TEST(CubeBadInput, AFailedWriteKeepsTheOldFile) {
     Cube empty;
     EXPECT_THROW(writeCube(empty, dir / "keep.tif"), Error);
     EXPECT_EQ(readCube(dir / "keep.tif").sample(1, 1, 1), 99);
+}
+
+// A small compressed GeoTIFF that declares 40 GB (50000 x 50000 x 4 float bands, no block written) is refused
+// before anything is allocated for it; one whose size follows from its bytes is read.
+TEST(CubeBadInput, GeoTiffDeclaringFarMoreThanItsBytes) {
+    TempDir dir;
+    const auto path = dir.path() / "sparse.tif";
+    GDALAllRegister();
+    GDALDriver* gtiff = GetGDALDriverManager()->GetDriverByName("GTiff");
+    const char* options[] = {"SPARSE_OK=TRUE", "COMPRESS=DEFLATE", "TILED=YES", "BIGTIFF=YES", nullptr};
+    GDALClose(gtiff->Create(path.c_str(), 50000, 50000, 4, GDT_Float32, const_cast<char**>(options)));
+    ASSERT_LT(std::filesystem::file_size(path), 10u * 1024 * 1024);
+    for (const auto& read :
+         std::initializer_list<std::function<void()>>{[&] { readCube(path); }, [&] { readCubeInfo(path); }})
+        expectError(read,
+                    {path.string(), "declares 50000 x 50000 pixels x 4 bands (40 GB)", "damaged or crafted"});
 }
