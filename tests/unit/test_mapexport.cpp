@@ -401,7 +401,9 @@ TEST(Export, MapReadersOpenOnlyARegularGeoPackage) {
         {fifo, "is a FIFO (named pipe), not a regular file"},
         {dir.path() / "folder.gpkg", "is a folder, not a regular file"},
         {dir.path() / "map.geojson", "is a GeoJSON file, not a map GeoPackage"}};
-    for (const auto& [path, expected] : cases) {
+    for (const auto& item : cases) {  // no structured binding: clang 14 cannot capture one in a lambda
+        const fs::path& path = item.first;
+        const std::string& expected = item.second;
         const std::string read = test::errorOf([&] { readMapGeoPackage(path); });
         EXPECT_TRUE(test::contains(read, path.string() + ": " + expected)) << read;
         const std::string evaluated = test::errorOf([&] { evaluateMap(path, truth); });
