@@ -26,6 +26,10 @@ set(SPECTRAMAP_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/spectramap/plugins)
 set(SPECTRAMAP_CORE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/spectramap)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${SPECTRAMAP_CORE_INSTALL_DIR}")
 set(SPECTRAMAP_PLUGIN_INSTALL_RPATH "$ORIGIN/..")
+# The plugin SDK (cmake/SpectramapSdk.cmake): headers under include/spectramap, the CMake package beside them.
+set(SPECTRAMAP_SDK_INCLUDE_DIR ${CMAKE_INSTALL_INCLUDEDIR}/spectramap)
+# What the .deb's spectramap package holds; the SDK goes to the "dev" component (spectramap-dev).
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME runtime)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake /usr/share/cmake/geographiclib)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
@@ -53,6 +57,7 @@ add_subdirectory(core)
 add_subdirectory(plugins)
 add_subdirectory(app)
 add_subdirectory(resources)
+include(cmake/SpectramapSdk.cmake)
 add_subdirectory(packaging)
 if(SPECTRAMAP_BUILD_GUI)
   add_subdirectory(translations)

@@ -7,7 +7,9 @@ set(SPECTRAMAP_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
 file(GLOB SPECTRAMAP_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(spectramap_unit_tests ${SPECTRAMAP_UNIT_TEST_SOURCES})
 target_include_directories(spectramap_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(spectramap_unit_tests PRIVATE spectramap_core GDAL::GDAL GTest::gtest GTest::gtest_main)
+# The kernel tests reach the similarity kernel library and its double-precision oracle directly.
+target_link_libraries(spectramap_unit_tests PRIVATE spectramap_core spectramap_similarity_reference GDAL::GDAL
+                      GTest::gtest GTest::gtest_main)
 target_compile_definitions(spectramap_unit_tests PRIVATE
     SPECTRAMAP_SHARED_DATA_DIR="${SPECTRAMAP_SHARED_DATA_DIR}"
     SPECTRAMAP_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -17,6 +19,7 @@ add_subdirectory(plugins)
 add_subdirectory(cuvis)
 
 add_subdirectory(cli)
+add_subdirectory(sdk)
 if(SPECTRAMAP_BUILD_GUI)
   add_subdirectory(gui)
 endif()

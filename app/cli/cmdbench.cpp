@@ -1,5 +1,5 @@
-// spectramap-cli bench [--size WxHxB] [--classes 2,5] [--measures sam,...] [--threads N] [--repeat R]
-// [--json]
+// spectramap-cli bench [--size WxHxB] [--classes 2,5] [--classifiers ID,... | --measures sam,...] [--threads N]
+//                      [--repeat R] [--json]
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -8,11 +8,11 @@
 #include <random>
 #include <thread>
 
-#include "classify/classifierfactory.h"
-#include "classify/kernels/dotkernel.h"
+#include "classifieroption.h"
 #include "clicommand.h"
 #include "cliparser.h"
 #include "demo/demoflight.h"
+#include "plugin/pluginregistry.h"
 #include "segment/areafilter.h"
 #include "segment/boundaryapproximation.h"
 #include "segment/edgedetection.h"
@@ -26,7 +26,7 @@ namespace spectramap::cli {
 namespace {
 
 struct BenchRow {
-    std::string stage, measure;
+    std::string stage, measure, classifier;  // measure: the classifier's short name
     int classes = 0, width = 0, height = 0, bands = 0, threads = 0;
     TimingSummary timing;
 };
@@ -99,8 +99,11 @@ int runBench(const QStringList& arguments) {
     parser.addOption({"size", "Frame size WIDTHxHEIGHTxBANDS (default the camera's 1886x1886x164).", "WxHxB",
                       "1886x1886x164"});
     parser.addOption({"classes", "Comma-separated class counts (default 2,5).", "list", "2,5"});
-    parser.addOption({"measures", "Comma-separated measures (default sam,sid,scm,euclidean).", "list",
-                      "sam,sid,scm,euclidean"});
+    parser.addOption({"classifiers",
+                      "Comma-separated classifier plugin ids (default the four built-in: classifiers.sam, "
+                      "classifiers.sid, classifiers.scm, classifiers.euclidean).",
+                      "list"});
+    parser.addOption({"measures", "Short for --classifiers: comma-separated short names (sam,sid,...).", "list"});
     parser.addOption({"threads", "Worker threads (default: one per core).", "n", "0"});
     parser.addOption({"repeat", "Timed repeats per case (default 5).", "r", "5"});
     parser.addOption({"json", "Print JSON rows instead of a table."});
@@ -127,15 +130,19 @@ int runBench(const QStringList& arguments) {
         printError("--classes wants positive numbers such as 2,5,16");
         return kExitUsage;
     }
-    std::vector<SimilarityMeasure> measures;
-    for (const QString& name : parser.value("measures").split(',', Qt::SkipEmptyParts)) {
-        const auto m = measureFromName(name.trimmed().toStdString());
-        if (!m) {
-            printError("unknown measure \"" + name.toStdString() + "\" (sam, sid, scm, euclidean)");
-            return kExitUsage;
-        }
-        measures.push_back(*m);
+    if (parser.isSet("classifiers") && parser.isSet("measures")) {
+        printError("give --classifiers or --measures, not both");
+        return kExitUsage;
     }
+    const PluginRegistry registry;
+    const std::optional<std::vector<std::string>> classifierIds =
+        parser.isSet("measures")
+            ? readClassifierList(parser.value("measures"), registry, "--measures")
+            : readClassifierList(parser.isSet("classifiers") ? parser.value("classifiers")
+                                                             : "classifiers.sam,classifiers.sid,classifiers.scm,"
+                                                               "classifiers.euclidean",
+                                 registry, "--classifiers");
+    if (!classifierIds) return kExitUsage;
     const int repeat = std::max(1, parser.value("repeat").toInt());
     const int threads = resolveThreadCount(parser.value("threads").toInt());
     const bool json = parser.isSet("json");
@@ -153,8 +160,13 @@ int runBench(const QStringList& arguments) {
     ClassifierSettings settings;
     settings.threads = threads;
     settings.threshold = 1e30;
-    for (SimilarityMeasure measure : measures) {
-        const auto classifier = makeClassifier(measure);
+    std::vector<std::string> implementations;  // per classifier, for the closing line
+    for (const std::string& classifierId : *classifierIds) {
+        const auto classifier = registry.createClassifier(classifierId);
+        const std::string measure = PluginRegistry::shortName(classifierId);
+        implementations.push_back(measure + (classifier->implementation().empty()
+                                                 ? std::string()
+                                                 : " " + classifier->implementation()));
         for (int classes : classCounts) {
             const auto refs = pickedReferences(cube, classes, 7u + classes);
             classifier->classify(cube, refs, settings);  // warm-up: page in, spin up threads
@@ -176,8 +188,8 @@ int runBench(const QStringList& arguments) {
                 stageSamples.push_back({"total", stages.total});
             }
             for (const auto& [stage, values] : stageSamples) {
-                BenchRow row{stage,   measureName(measure), classes, width, height, bands,
-                             threads, summarise(values)};
+                BenchRow row{stage, measure, classifierId, classes, width, height, bands, threads,
+                             summarise(values)};
                 rows.push_back(row);
                 if (!json)
                     std::printf(
@@ -202,6 +214,7 @@ int runBench(const QStringList& arguments) {
             QJsonObject o;
             o["stage"] = QString::fromStdString(row.stage);
             o["measure"] = QString::fromStdString(row.measure);
+            o["classifier"] = QString::fromStdString(row.classifier);
             o["classes"] = row.classes;
             o["width"] = row.width;
             o["height"] = row.height;
@@ -214,8 +227,10 @@ int runBench(const QStringList& arguments) {
         }
         std::printf("%s", QJsonDocument(array).toJson(QJsonDocument::Indented).constData());
     } else {
-        std::printf("kernel: %s, %u cores\n", kernels::isaName(kernels::bestIsa()).c_str(),
-                    std::thread::hardware_concurrency());
+        // The code path each classifier ran ("sam avx512"), as its plugin reports it.
+        std::string kernels;
+        for (const std::string& text : implementations) kernels += (kernels.empty() ? "" : ", ") + text;
+        std::printf("kernel: %s; %u cores\n", kernels.c_str(), std::thread::hardware_concurrency());
     }
     return kExitOk;
 }

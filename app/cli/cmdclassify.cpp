@@ -1,9 +1,10 @@
-// spectramap-cli classify --cube FILE --library LIB.json --measure sam|sid|scm|euclidean [--threshold T]
+// spectramap-cli classify --cube FILE --library LIB.json [--classifier ID | --measure NAME] [--threshold T]
 //                         [--class-threshold NAME=T ...] --out LABELS.tif [--scores SCORES.tif] [--threads N]
 #include <cmath>
 #include <cstdio>
 #include <map>
 
+#include "classifieroption.h"
 #include "classify/libraryreferences.h"
 #include "clicommand.h"
 #include "cliparser.h"
@@ -64,10 +65,10 @@ int runClassify(const QStringList& arguments) {
         "unless its score exceeds the threshold; then it stays unknown (label 0).");
     parser.addOption({"cube", "The cube to classify.", "file"});
     parser.addOption({"library", "The spectral library (JSON, or any format library import reads).", "file"});
-    parser.addOption({"measure", "sam, sid, scm or euclidean (default sam).", "name", "sam"});
+    addClassifierOptions(parser);
     parser.addOption({"threshold",
-                      "Largest accepted score, in the measure's unit (SAM/SCM radians, or e.g. 14deg; "
-                      "SID nats; Euclidean data units). Default: the plugin's default.",
+                      "Largest accepted score, in the classifier plugin's threshold unit (SAM/SCM radians, "
+                      "or e.g. 14deg; SID nats; Euclidean data units). Default: the plugin's default.",
                       "t"});
     parser.addOption({"class-threshold", "Per-class threshold NAME=T (repeatable).", "name=t"});
     parser.addOption(
@@ -79,15 +80,11 @@ int runClassify(const QStringList& arguments) {
     if (!parseOrExplain(parser, arguments, exitCode)) return exitCode;
     for (const char* required : {"cube", "library", "out"})
         if (!requireOption(parser, required, exitCode)) return exitCode;
-    const auto measure = measureFromName(parser.value("measure").toStdString());
-    if (!measure) {
-        printError("unknown measure \"" + parser.value("measure").toStdString() +
-                   "\" (sam, sid, scm, euclidean)");
-        return kExitUsage;
-    }
 
     const PluginRegistry registry;
-    const std::string pluginId = PluginRegistry::classifierIdFor(*measure);
+    const std::optional<std::string> classifierId = readClassifierOption(parser, registry);
+    if (!classifierId) return kExitUsage;
+    const std::string& pluginId = *classifierId;
     const auto classifier = registry.createClassifier(pluginId);
     const ThresholdInfo& thresholdInfo = registry.classifierThreshold(pluginId);
 
@@ -95,12 +92,8 @@ int runClassify(const QStringList& arguments) {
     settings.threads = parser.value("threads").toInt();
     settings.keepClassScores = parser.isSet("scores");
     settings.threshold = thresholdInfo.defaultValue;
-    if (parser.isSet("threshold") &&
-        !parseThreshold(parser.value("threshold"), thresholdInfo.unit, settings.threshold)) {
-        printError("--threshold wants a non-negative number in " + thresholdInfo.unit +
-                   (thresholdInfo.unit == "rad" ? " (or degrees with a deg suffix)" : ""));
+    if (parser.isSet("threshold") && !readThresholdOption(parser, "threshold", thresholdInfo, settings.threshold))
         return kExitUsage;
-    }
 
     RunFiles files;
     files.addInput(parser.value("cube").toStdString(), "--cube");
@@ -150,7 +143,7 @@ int runClassify(const QStringList& arguments) {
     for (auto label : result.labels) ++counts[label];
     const double pixels = static_cast<double>(result.labels.size());
     std::printf("%s, threshold %g %s: %d x %d px classified in %.1f ms (%.1f ms with I/O)\n",
-                measureName(*measure).c_str(), settings.threshold, thresholdInfo.unit.c_str(), result.width,
+                PluginRegistry::shortName(pluginId).c_str(), settings.threshold, thresholdInfo.unit.c_str(), result.width,
                 result.height, classifyMs, total.elapsedMs());
     std::printf("  %-28s %10zu px  %5.1f %%\n", "unknown", counts[0], 100.0 * counts[0] / pixels);
     for (const SpectralClass& cls : library.classes())

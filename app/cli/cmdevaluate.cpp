@@ -1,5 +1,6 @@
 // spectramap-cli evaluate --labels PRED.tif --truth GT [--ignore V] [--json] [--csv FILE]
-// spectramap-cli evaluate --cube FILE --truth GT --measure M [--threshold T] [--references mean|one-pixel]
+// spectramap-cli evaluate --cube FILE --truth GT [--classifier ID | --measure M] [--threshold T]
+//                         [--references mean|one-pixel]
 //                         [--draws N] [--seed S] [--sweep FROM:TO:STEP] [--ignore V] [--json] [--csv FILE]
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -11,6 +12,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "classifieroption.h"
 #include "clicommand.h"
 #include "cliparser.h"
 #include "cube/cubereader.h"
@@ -22,6 +24,7 @@
 #include "evaluate/confusionmatrix.h"
 #include "evaluate/referenceevaluation.h"
 #include "evaluate/thresholdsweep.h"
+#include "plugin/pluginregistry.h"
 #include "util/atomicfile.h"
 #include "util/error.h"
 #include "util/outputguard.h"
@@ -29,12 +32,6 @@
 namespace spectramap::cli {
 
 namespace {
-
-// Thresholds as classify takes them; SAM and SCM scores are angles in radians.
-bool parseThreshold(const QString& text, SimilarityMeasure measure, double& value) {
-    const bool angle = measure == SimilarityMeasure::Sam || measure == SimilarityMeasure::Scm;
-    return cli::parseThreshold(text, angle ? "rad" : "", value);
-}
 
 // NaN (an undefined ratio) becomes JSON null.
 QJsonValue jsonNumber(double v) {
@@ -101,11 +98,11 @@ void printReport(const ConfusionMatrix& m) {
     }
 }
 
-bool parseSweep(const QString& text, double& from, double& to, double& step, SimilarityMeasure measure) {
+// Thresholds as classify takes them, in the plugin's unit.
+bool parseSweep(const QString& text, double& from, double& to, double& step, const std::string& unit) {
     const QStringList parts = text.split(':');
-    return parts.size() == 3 && parseThreshold(parts[0], measure, from) &&
-           parseThreshold(parts[1], measure, to) && parseThreshold(parts[2], measure, step) && step > 0 &&
-           to >= from && (to - from) / step <= 100000;
+    return parts.size() == 3 && parseThreshold(parts[0], unit, from) && parseThreshold(parts[1], unit, to) &&
+           parseThreshold(parts[2], unit, step) && step > 0 && to >= from && (to - from) / step <= 100000;
 }
 
 // The sweep as a PNG: y from 0 (bottom) to 1 (top) with a grey line every 0.1, x from FROM to TO; OA in
@@ -148,16 +145,23 @@ void writeSweepPlot(const std::vector<std::array<double, 4>>& rows, const std::s
     writeRgbImage(image, path);
 }
 
-int runSweep(const Cube& cube, const LabelRaster& truth, const ReferenceEvaluationSettings& settings,
-             double from, double to, double step, bool asJson, const QString& csvPath,
-             const QString& plotPath) {
-    const ClassificationResult result = classifyWithClassMeans(cube, truth, settings);
+// What the reports call the classifier: the short name of a built-in ("sam"), the plugin id otherwise.
+struct ClassifierChoice {
+    std::string id;
+    std::string name;  // PluginRegistry::shortName(id)
+    const SpectralClassifier* classifier = nullptr;
+};
+
+int runSweep(const ClassifierChoice& choice, const Cube& cube, const LabelRaster& truth,
+             const ReferenceEvaluationSettings& settings, double from, double to, double step, bool asJson,
+             const QString& csvPath, const QString& plotPath) {
+    const ClassificationResult result = classifyWithClassMeans(*choice.classifier, cube, truth, settings);
     const std::vector<SweepRow> sweep =
         thresholdSweep(result, truth.labels, sweepThresholds(from, to, step), settings.ignoreTruth);
     QJsonArray rows;
     std::vector<std::array<double, 4>> plotRows;
     if (!asJson)
-        std::printf("%s, class-mean references\n%12s %9s %9s %9s\n", measureName(settings.measure).c_str(),
+        std::printf("%s, class-mean references\n%12s %9s %9s %9s\n", choice.name.c_str(),
                     "threshold", "OA", "kappa", "unknown");
     for (const SweepRow& row : sweep) {
         if (asJson)
@@ -172,7 +176,8 @@ int runSweep(const Cube& cube, const LabelRaster& truth, const ReferenceEvaluati
     }
     if (asJson)
         std::printf("%s", QJsonDocument(
-                              QJsonObject{{"measure", QString::fromStdString(measureName(settings.measure))},
+                              QJsonObject{{"measure", QString::fromStdString(choice.name)},
+                                          {"classifier", QString::fromStdString(choice.id)},
                                           {"sweep", rows}})
                               .toJson(QJsonDocument::Indented)
                               .constData());
@@ -202,12 +207,11 @@ int runEvaluate(const QStringList& arguments) {
     parser.addOption({"truth", "The ground-truth label raster (0 = unlabelled).", "file"});
     parser.addOption(
         {"ignore", "A further truth value to exclude (default 0: none besides 0).", "value", "0"});
-    parser.addOption({"measure", "sam, sid, scm or euclidean (default sam), with --cube.", "name", "sam"});
-    parser.addOption(
-        {"threshold",
-         "Largest accepted score (SAM/SCM radians or e.g. 14deg; SID nats; Euclidean data units). "
-         "Default: no rejection.",
-         "t"});
+    addClassifierOptions(parser);  // with --cube
+    parser.addOption({"threshold",
+                      "Largest accepted score, in the classifier plugin's threshold unit (SAM/SCM radians or "
+                      "e.g. 14deg; SID nats; Euclidean data units). Default: no rejection.",
+                      "t"});
     parser.addOption({"references",
                       "mean (class means of the truth) or one-pixel (one random labelled "
                       "pixel per class, repeated --draws times).",
@@ -252,7 +256,7 @@ int runEvaluate(const QStringList& arguments) {
     StagedOutputs outputs;  // the CSV and the plot: both or neither
 
     if (parser.isSet("labels")) {
-        for (const char* name : {"measure", "threshold", "references", "draws", "seed", "sweep", "plot"})
+        for (const char* name : {"classifier", "measure", "threshold", "references", "draws", "seed", "sweep", "plot"})
             if (parser.isSet(name)) {
                 printError(std::string("--") + name + " needs --cube, not --labels");
                 return kExitUsage;
@@ -282,21 +286,12 @@ int runEvaluate(const QStringList& arguments) {
         return kExitOk;
     }
 
-    const auto measure = measureFromName(parser.value("measure").toStdString());
-    if (!measure) {
-        printError("unknown measure \"" + parser.value("measure").toStdString() +
-                   "\" (sam, sid, scm, euclidean)");
+    const PluginRegistry registry;
+    const std::optional<std::string> classifierId = readClassifierOption(parser, registry);
+    if (!classifierId) return kExitUsage;
+    const ThresholdInfo& thresholdInfo = registry.classifierThreshold(*classifierId);
+    if (parser.isSet("threshold") && !readThresholdOption(parser, "threshold", thresholdInfo, settings.threshold))
         return kExitUsage;
-    }
-    settings.measure = *measure;
-    if (parser.isSet("threshold") &&
-        !parseThreshold(parser.value("threshold"), *measure, settings.threshold)) {
-        printError("--threshold wants a non-negative number" +
-                   std::string(*measure == SimilarityMeasure::Sam || *measure == SimilarityMeasure::Scm
-                                   ? " in radians (or degrees with a deg suffix)"
-                                   : ""));
-        return kExitUsage;
-    }
     const QString references = parser.value("references");
     if (references != "mean" && references != "one-pixel") {
         printError("--references is mean or one-pixel");
@@ -318,7 +313,7 @@ int runEvaluate(const QStringList& arguments) {
     }
     double from = 0, to = 0, step = 0;
     if (parser.isSet("sweep")) {
-        if (!parseSweep(parser.value("sweep"), from, to, step, *measure)) {
+        if (!parseSweep(parser.value("sweep"), from, to, step, thresholdInfo.unit)) {
             printError("--sweep wants FROM:TO:STEP, non-negative, FROM <= TO, STEP > 0");
             return kExitUsage;
         }
@@ -335,9 +330,11 @@ int runEvaluate(const QStringList& arguments) {
         throw Error(truthPath.toStdString() + ": " + std::to_string(truth.width) + " x " +
                     std::to_string(truth.height) + " pixels, but the cube " + cubePath.toStdString() +
                     " is " + std::to_string(cube.width()) + " x " + std::to_string(cube.height()));
+    const std::unique_ptr<SpectralClassifier> classifier = registry.createClassifier(*classifierId);
+    const ClassifierChoice choice{*classifierId, PluginRegistry::shortName(*classifierId), classifier.get()};
     if (parser.isSet("sweep")) {
         const int code =
-            runSweep(cube, truth, settings, from, to, step, asJson, csvPath, parser.value("plot"));
+            runSweep(choice, cube, truth, settings, from, to, step, asJson, csvPath, parser.value("plot"));
         outputs.commit();
         if (parser.isSet("plot") && !asJson)
             std::printf("wrote %s\n", parser.value("plot").toStdString().c_str());
@@ -345,14 +342,15 @@ int runEvaluate(const QStringList& arguments) {
     }
 
     if (references == "mean") {
-        const ConfusionMatrix m = evaluateClassMeans(cube, truth, settings);
+        const ConfusionMatrix m = evaluateClassMeans(*classifier, cube, truth, settings);
         if (asJson) {
             QJsonObject root = reportJson(m);
-            root["measure"] = QString::fromStdString(measureName(*measure));
+            root["measure"] = QString::fromStdString(choice.name);
+            root["classifier"] = QString::fromStdString(choice.id);
             root["references"] = "mean";
             std::printf("%s", QJsonDocument(root).toJson(QJsonDocument::Indented).constData());
         } else {
-            std::printf("%s, class-mean references, threshold %g\n", measureName(*measure).c_str(),
+            std::printf("%s, class-mean references, threshold %g\n", choice.name.c_str(),
                         settings.threshold);
             printReport(m);
         }
@@ -361,7 +359,7 @@ int runEvaluate(const QStringList& arguments) {
         return kExitOk;
     }
 
-    const OnePixelEvaluation e = evaluateOnePixel(cube, truth, settings);
+    const OnePixelEvaluation e = evaluateOnePixel(*classifier, cube, truth, settings);
     const ConfusionMatrix& median = e.draws[e.medianDraw];
     const auto spreadJson = [](const Spread& s) {
         return QJsonObject{{"min", s.min}, {"q1", s.q1}, {"median", s.median}, {"q3", s.q3}, {"max", s.max}};
@@ -369,7 +367,8 @@ int runEvaluate(const QStringList& arguments) {
     if (asJson) {
         // The figures of the median draw (by OA), with OA and kappa replaced by the medians over all draws.
         QJsonObject root = reportJson(median);
-        root["measure"] = QString::fromStdString(measureName(*measure));
+        root["measure"] = QString::fromStdString(choice.name);
+        root["classifier"] = QString::fromStdString(choice.id);
         root["references"] = "one-pixel";
         root["draws"] = settings.draws;
         root["seed"] = static_cast<qint64>(settings.seed);
@@ -386,7 +385,7 @@ int runEvaluate(const QStringList& arguments) {
         std::printf("%s", QJsonDocument(root).toJson(QJsonDocument::Indented).constData());
     } else {
         std::printf("%s, one random labelled pixel per class, %d draws (seed %u), threshold %g\n",
-                    measureName(*measure).c_str(), settings.draws, settings.seed, settings.threshold);
+                    choice.name.c_str(), settings.draws, settings.seed, settings.threshold);
         std::printf("%-18s %7s %7s %7s %7s %7s\n", "", "min", "q1", "median", "q3", "max");
         for (const auto& [label, s] : {std::pair{"overall accuracy", e.overallAccuracy}, {"kappa", e.kappa}})
             std::printf("%-18s %7.3f %7.3f %7.3f %7.3f %7.3f\n", label, s.min, s.q1, s.median, s.q3, s.max);

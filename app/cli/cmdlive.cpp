@@ -1,6 +1,6 @@
 // spectramap-cli live --source replay|cuvis (--flight REC | --session FILE [--simulate] | --camera ...)
 //                     [--rate HZ | --fast] [--loop] [--max-frames N] [--queue N] [--pose ...] [--fov-deg D]
-//                     [--depth 8|16] --library LIB.json --measure M [--threshold T] [--min-area-m2 A]
+//                     [--depth 8|16] --library LIB.json --classifier ID|--measure M [--threshold T] [--min-area-m2 A]
 //                     [--approx ...] [--tolerance-px T] [--heading-north true|grid] [--threads N]
 //                     --out MAP.gpkg [--json]
 // Real-time mapping: every frame is mapped as it arrives; frames the pipeline cannot keep up with are
@@ -238,7 +238,7 @@ int runLive(const QStringList& arguments) {
     options.queueCapacity = static_cast<std::size_t>(queue);
 
     const PluginRegistry registry;
-    if (!readPipelineThreshold(parser, registry, process)) return kExitUsage;
+    if (!readPipelineClassifier(parser, registry, process)) return kExitUsage;
 
     std::filesystem::path libraryPath = pathOption(parser, "library");
     if (libraryPath.empty()) {

@@ -1,4 +1,5 @@
-// spectramap-cli process --flight FLIGHT --library LIB.json --measure M [--threshold T] [--min-area-m2 A]
+// spectramap-cli process --flight FLIGHT --library LIB.json --classifier ID|--measure M [--threshold T]
+//                        [--min-area-m2 A]
 //                        [--approx thickness|dp|none --tolerance-px T] [--heading-north true|grid]
 //                        --out MAP.gpkg [--shapefile DIR] [--geojson FILE] [--kml FILE]
 //                        [--mosaic CLASSES.tif [--mosaic-cell-m C]] [--ontology MAP.ttl] [--keep-going]
@@ -58,9 +59,8 @@ int runProcess(const QStringList& arguments) {
     }
 
     const PluginRegistry registry;
-    if (!readPipelineThreshold(parser, registry, options)) return kExitUsage;
-    const ThresholdInfo& thresholdInfo =
-        registry.classifierThreshold(PluginRegistry::classifierIdFor(options.measure));
+    if (!readPipelineClassifier(parser, registry, options)) return kExitUsage;
+    const ThresholdInfo& thresholdInfo = registry.classifierThreshold(options.classifierId);
 
     const Flight flight = loadFlight(pathOption(parser, "flight"));
     std::filesystem::path libraryPath = pathOption(parser, "library");
@@ -123,7 +123,7 @@ int runProcess(const QStringList& arguments) {
 
     const int ok = static_cast<int>(result.frames.size()) - result.failedFrames();
     std::printf("%d of %zu frames, %s threshold %g %s, map CRS EPSG:%d\n", ok, result.frames.size(),
-                measureName(options.measure).c_str(), result.thresholdUsed, thresholdInfo.unit.c_str(),
+                PluginRegistry::shortName(options.classifierId).c_str(), result.thresholdUsed, thresholdInfo.unit.c_str(),
                 map.zone().epsg());
     std::printf("%zu features:\n", map.features().size());
     for (const auto& [classId, areaM2] : map.classAreasM2()) {

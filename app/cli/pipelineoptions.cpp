@@ -1,15 +1,17 @@
 #include "pipelineoptions.h"
 
-#include "classify/spectralclassifier.h"
+#include "classifieroption.h"
 #include "cliparser.h"
 #include "plugin/pluginregistry.h"
 
 namespace spectramap::cli {
 
 void addPipelineOptions(QCommandLineParser& parser) {
-    parser.addOption({"measure", "sam, sid, scm or euclidean.", "name", "sam"});
-    parser.addOption(
-        {"threshold", "Largest accepted score (measure units, or e.g. 14deg). Default: the plugin's.", "t"});
+    addClassifierOptions(parser);
+    parser.addOption({"threshold",
+                      "Largest accepted score, in the classifier plugin's threshold unit (or e.g. 14deg "
+                      "where it is radians). Default: the plugin's.",
+                      "t"});
     parser.addOption({"min-area-m2", "Absorb regions smaller than this ground area.", "m2", "0"});
     parser.addOption({"approx", "Polygon approximation: thickness, dp or none.", "method", "thickness"});
     parser.addOption({"tolerance-px", "Approximation tolerance in pixels.", "px", "2"});
@@ -22,13 +24,6 @@ void addPipelineOptions(QCommandLineParser& parser) {
 }
 
 bool readPipelineOptions(const QCommandLineParser& parser, ProcessOptions& options) {
-    const auto measure = measureFromName(parser.value("measure").toStdString());
-    if (!measure) {
-        printError("unknown measure \"" + parser.value("measure").toStdString() +
-                   "\" (sam, sid, scm, euclidean)");
-        return false;
-    }
-    options.measure = *measure;
     if (!parseNumberOption(parser, "min-area-m2", options.minAreaM2) ||
         !parseNumberOption(parser, "tolerance-px", options.tolerancePx))
         return false;
@@ -57,16 +52,14 @@ bool readPipelineOptions(const QCommandLineParser& parser, ProcessOptions& optio
     return true;
 }
 
-bool readPipelineThreshold(const QCommandLineParser& parser, const PluginRegistry& registry,
-                           ProcessOptions& options) {
+bool readPipelineClassifier(const QCommandLineParser& parser, const PluginRegistry& registry,
+                            ProcessOptions& options) {
+    const std::optional<std::string> id = readClassifierOption(parser, registry);
+    if (!id) return false;
+    options.classifierId = *id;
     if (!parser.isSet("threshold")) return true;
-    const std::string& unit =
-        registry.classifierThreshold(PluginRegistry::classifierIdFor(options.measure)).unit;
     double value = 0;
-    if (!parseThreshold(parser.value("threshold"), unit, value)) {
-        printError("--threshold wants a non-negative number in " + unit);
-        return false;
-    }
+    if (!readThresholdOption(parser, "threshold", registry.classifierThreshold(*id), value)) return false;
     options.threshold = value;
     return true;
 }

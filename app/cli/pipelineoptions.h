@@ -1,5 +1,5 @@
 #pragma once
-// The pipeline options `process` and `live` share: measure, threshold, area filter, approximation,
+// The pipeline options `process` and `live` share: classifier, threshold, area filter, approximation,
 // heading reference and threads, declared and read in one place.
 #include <QCommandLineParser>
 
@@ -12,12 +12,12 @@ class PluginRegistry;
 namespace spectramap::cli {
 
 void addPipelineOptions(QCommandLineParser& parser);
-// Everything but the threshold (its unit comes from the plugin, read after the registry is loaded). Prints
-// the problem and returns false on a bad value.
-bool readPipelineOptions(const QCommandLineParser& parser, ProcessOptions& options);
-// --threshold in the unit of the plugin for options.measure (after readPipelineOptions). Prints the problem
+// Everything but the classifier and its threshold (read once the registry is loaded). Prints the problem
 // and returns false on a bad value.
-bool readPipelineThreshold(const QCommandLineParser& parser, const PluginRegistry& registry,
-                           ProcessOptions& options);
+bool readPipelineOptions(const QCommandLineParser& parser, ProcessOptions& options);
+// --classifier / --measure, and --threshold in that plugin's unit. Prints the problem and returns false on a
+// bad value.
+bool readPipelineClassifier(const QCommandLineParser& parser, const PluginRegistry& registry,
+                            ProcessOptions& options);
 
 }  // namespace spectramap::cli

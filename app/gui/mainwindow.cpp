@@ -32,7 +32,6 @@
 
 #include "accuracydialog.h"
 #include "classificationpanel.h"
-#include "classify/classifierfactory.h"
 #include "classthresholdtable.h"
 #include "cube/cubereader.h"
 #include "cube/falsergb.h"
@@ -939,15 +938,6 @@ void MainWindow::rebuildRecentMenu() {
     recentMenu_->setEnabled(!recentMenu_->isEmpty());
 }
 
-namespace {
-std::optional<SimilarityMeasure> measureOfClassifier(const std::string& id) {
-    for (SimilarityMeasure m : {SimilarityMeasure::Sam, SimilarityMeasure::Sid, SimilarityMeasure::Scm,
-                                SimilarityMeasure::Euclidean})
-        if (PluginRegistry::classifierIdFor(m) == id) return m;
-    return std::nullopt;
-}
-}  // namespace
-
 bool MainWindow::processFlight() {
     if (!flight_) {
         reportError(tr("Process flight"), tr("Open a flight first (File > Open Flight)"));
@@ -993,14 +983,8 @@ bool MainWindow::processFlight() {
 
 ProcessOptions MainWindow::processOptionsFromPanel(bool* ok) {
     ProcessOptions options;
-    const std::optional<SimilarityMeasure> measure =
-        measureOfClassifier(classificationPanel_->classifierId());
-    *ok = measure.has_value();
-    if (!measure) {
-        reportError(tr("Map"), tr("Mapping needs one of the built-in measures (SAM, SID, SCM, Euclidean)"));
-        return options;
-    }
-    options.measure = *measure;
+    *ok = true;
+    options.classifierId = classificationPanel_->classifierId();
     options.threshold = classificationPanel_->threshold();
     options.classThresholds = classificationPanel_->classThresholds();
     options.minAreaM2 = classificationPanel_->minAreaM2();

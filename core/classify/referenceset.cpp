@@ -8,12 +8,16 @@
 
 namespace spectramap {
 
-std::vector<ClassReference> sortedValidatedReferences(SimilarityMeasure measure, const Cube& cube,
+std::string referenceLabel(const ClassReference& ref) {
+    return "class \"" + ref.name + "\" (id " + std::to_string(ref.classId) + ")";
+}
+
+std::vector<ClassReference> sortedValidatedReferences(const Cube& cube,
                                                       const std::vector<ClassReference>& references) {
     if (references.empty()) throw Error("the library has no classes to classify with");
     std::set<int> ids;
     for (const auto& ref : references) {
-        const std::string who = "class \"" + ref.name + "\" (id " + std::to_string(ref.classId) + ")";
+        const std::string who = referenceLabel(ref);
         if (ref.classId <= 0 || ref.classId > 65535) throw Error(who + ": class ids must be 1-65535");
         if (!ids.insert(ref.classId).second) throw Error(who + ": duplicate class id");
         if (static_cast<int>(ref.spectrum.size()) != cube.bands())
@@ -21,12 +25,6 @@ std::vector<ClassReference> sortedValidatedReferences(SimilarityMeasure measure,
                         std::to_string(cube.bands()) + " bands");
         if (!std::all_of(ref.spectrum.begin(), ref.spectrum.end(), [](double v) { return std::isfinite(v); }))
             throw Error(who + " has missing (NaN) or infinite values; resample it to the cube's bands first");
-        const bool allZero =
-            std::all_of(ref.spectrum.begin(), ref.spectrum.end(), [](double v) { return v == 0; });
-        const auto [lo, hi] = std::minmax_element(ref.spectrum.begin(), ref.spectrum.end());
-        if (measure == SimilarityMeasure::Scm && *lo == *hi)
-            throw Error(who + " is constant: its correlation with any spectrum is undefined");
-        if (measure != SimilarityMeasure::Euclidean && allZero) throw Error(who + " is all zero");
         if (ref.threshold && !(*ref.threshold >= 0)) throw Error(who + ": its threshold must be >= 0");
     }
     std::vector<ClassReference> sorted = references;

@@ -1,6 +1,8 @@
 #pragma once
 // Checks a set of class references against a cube and puts them in class-id order (ties go to the lower id,
-// and score planes come out in this order). Shared by the optimised and the reference classifier.
+// and score planes come out in this order). For every classifier plugin: what each measure further needs of a
+// spectrum (not all zero, not constant) is the plugin's own check, after this one.
+#include <string>
 #include <vector>
 
 #include "classify/spectralclassifier.h"
@@ -8,9 +10,10 @@
 namespace spectramap {
 
 // Throws Error when: no references; a spectrum's length differs from the cube's band count; a duplicate or
-// non-positive class id; a non-finite value; a spectrum the measure cannot use (all zero for
-// SAM/SID/Euclidean unit norm, constant for SCM).
-std::vector<ClassReference> sortedValidatedReferences(SimilarityMeasure measure, const Cube& cube,
+// out-of-range class id; a non-finite value; a negative threshold.
+std::vector<ClassReference> sortedValidatedReferences(const Cube& cube,
                                                       const std::vector<ClassReference>& references);
+// "class \"grass\" (id 2)", how errors name a reference.
+std::string referenceLabel(const ClassReference& ref);
 
 }  // namespace spectramap

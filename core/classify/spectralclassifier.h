@@ -2,8 +2,9 @@
 // Pixel-wise classification by spectral similarity: every pixel takes the most similar reference class unless
 // even that one is more dissimilar than the threshold, in which case it stays unknown (label 0).
 //
-// Scores are kept in natural units (smaller = more similar): SAM in radians, SID in nats, SCM as the angle
-// acos(Pearson r) in radians, Euclidean in the cube's data units. See README.md, "Similarity measures".
+// Part of the classifier plugin contract (plugin/classifierplugin.h): a classifier is known to the host only by
+// its plugin id, and its scores come in the threshold unit its plugin's metadata declares (smaller = more
+// similar).
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -15,10 +16,6 @@
 namespace spectramap {
 
 class Feedback;
-
-enum class SimilarityMeasure { Sam, Sid, Scm, Euclidean };
-std::string measureName(SimilarityMeasure measure);  // "sam", "sid", "scm", "euclidean"
-std::optional<SimilarityMeasure> measureFromName(const std::string& name);  // case-insensitive
 
 // One class to compare against, already resampled to the cube's bands (one value per band).
 struct ClassReference {
@@ -50,7 +47,8 @@ struct ClassificationResult {
 class SpectralClassifier {
   public:
     virtual ~SpectralClassifier() = default;
-    virtual SimilarityMeasure measure() const = 0;
+    // Which code path does the work, for reports such as `bench` ("avx512"); empty when there is one only.
+    virtual std::string implementation() const { return {}; }
     // Throws Error for references that do not match the cube (band count) or are unusable (all zero).
     virtual ClassificationResult classify(const Cube& cube, const std::vector<ClassReference>& references,
                                           const ClassifierSettings& settings,

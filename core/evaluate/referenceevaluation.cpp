@@ -5,7 +5,6 @@
 #include <map>
 #include <random>
 
-#include "classify/classifierfactory.h"
 #include "classify/libraryreferences.h"
 #include "evaluate/classmatching.h"
 #include "spectral/labelmeans.h"
@@ -26,30 +25,32 @@ bool validSpectrum(const std::vector<double>& s, const Cube& cube) {
     return nonZero;
 }
 
-ClassificationResult classifyAgainst(const Cube& cube, const SpectralLibrary& library,
+ClassificationResult classifyAgainst(const SpectralClassifier& classifier, const Cube& cube,
+                                     const SpectralLibrary& library,
                                      const ClassMatching& matching,
                                      const ReferenceEvaluationSettings& settings) {
     ClassifierSettings classifierSettings;
     classifierSettings.threshold = settings.threshold;
-    ClassificationResult result = makeClassifier(settings.measure)
-                                      ->classify(cube, referencesForCube(library, cube), classifierSettings);
+    ClassificationResult result =
+        classifier.classify(cube, referencesForCube(library, cube), classifierSettings);
     result.labels = toTruthNumbering(result.labels, matching);
     return result;
 }
 
 }  // namespace
 
-ClassificationResult classifyWithClassMeans(const Cube& cube, const LabelRaster& truth,
+ClassificationResult classifyWithClassMeans(const SpectralClassifier& classifier, const Cube& cube,
+                                            const LabelRaster& truth,
                                             const ReferenceEvaluationSettings& settings) {
     const SpectralLibrary library = libraryFromLabels(cube, truth, {}, settings.ignoreTruth);
-    return classifyAgainst(cube, library, matchTruthItself(truth, settings.ignoreTruth), settings);
+    return classifyAgainst(classifier, cube, library, matchTruthItself(truth, settings.ignoreTruth), settings);
 }
 
-ConfusionMatrix evaluateClassMeans(const Cube& cube, const LabelRaster& truth,
-                                   const ReferenceEvaluationSettings& settings) {
+ConfusionMatrix evaluateClassMeans(const SpectralClassifier& classifier, const Cube& cube,
+                                   const LabelRaster& truth, const ReferenceEvaluationSettings& settings) {
     const SpectralLibrary library = libraryFromLabels(cube, truth, {}, settings.ignoreTruth);
     const ClassMatching matching = matchTruthItself(truth, settings.ignoreTruth);
-    const ClassificationResult result = classifyAgainst(cube, library, matching, settings);
+    const ClassificationResult result = classifyAgainst(classifier, cube, library, matching, settings);
     return ConfusionMatrix(result.labels, truth.labels, matching.classes, settings.ignoreTruth);
 }
 
@@ -78,8 +79,8 @@ Spread spreadOf(std::vector<double> values) {
     return s;
 }
 
-OnePixelEvaluation evaluateOnePixel(const Cube& cube, const LabelRaster& truth,
-                                    const ReferenceEvaluationSettings& settings) {
+OnePixelEvaluation evaluateOnePixel(const SpectralClassifier& classifier, const Cube& cube,
+                                    const LabelRaster& truth, const ReferenceEvaluationSettings& settings) {
     if (settings.draws < 1) throw Error("the number of draws must be at least 1");
     if (truth.width != cube.width() || truth.height != cube.height())
         throw Error("the truth raster is " + std::to_string(truth.width) + " x " +
@@ -119,7 +120,7 @@ OnePixelEvaluation evaluateOnePixel(const Cube& cube, const LabelRaster& truth,
             library.addClass(std::move(cls));
         }
         const ClassMatching matching = matchTruthItself(truth, settings.ignoreTruth);
-        const ClassificationResult result = classifyAgainst(cube, library, matching, settings);
+        const ClassificationResult result = classifyAgainst(classifier, cube, library, matching, settings);
         evaluation.draws.emplace_back(result.labels, truth.labels, matching.classes, settings.ignoreTruth);
         accuracies.push_back(evaluation.draws.back().overallAccuracy());
         kappas.push_back(evaluation.draws.back().kappa());

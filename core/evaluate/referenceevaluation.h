@@ -1,5 +1,5 @@
 #pragma once
-// One-shot accuracy of a measure on a labelled scene: references taken from the truth itself, either the
+// One-shot accuracy of a classifier on a labelled scene: references taken from the truth itself, either the
 // class means or (the paper's workflow) one random labelled pixel per class, repeated over seeded draws.
 #include <cstdint>
 #include <limits>
@@ -12,8 +12,8 @@
 
 namespace spectramap {
 
+// The classifier comes from a plugin (PluginRegistry::createClassifier); the threshold is in its unit.
 struct ReferenceEvaluationSettings {
-    SimilarityMeasure measure = SimilarityMeasure::Sam;
     double threshold = std::numeric_limits<double>::infinity();  // +inf: no rejection
     int ignoreTruth = 0;
     int draws = 25;          // one-pixel only
@@ -21,11 +21,12 @@ struct ReferenceEvaluationSettings {
 };
 
 // Class-mean references (libraryFromLabels), classified and compared with the truth.
-ConfusionMatrix evaluateClassMeans(const Cube& cube, const LabelRaster& truth,
-                                   const ReferenceEvaluationSettings& settings);
+ConfusionMatrix evaluateClassMeans(const SpectralClassifier& classifier, const Cube& cube,
+                                   const LabelRaster& truth, const ReferenceEvaluationSettings& settings);
 
 // The class-mean classification's best scores and labels (truth numbering), for a threshold sweep.
-ClassificationResult classifyWithClassMeans(const Cube& cube, const LabelRaster& truth,
+ClassificationResult classifyWithClassMeans(const SpectralClassifier& classifier, const Cube& cube,
+                                            const LabelRaster& truth,
                                             const ReferenceEvaluationSettings& settings);
 // `result` with every pixel whose best score exceeds `threshold` set to unknown.
 std::vector<std::uint16_t> labelsAtThreshold(const ClassificationResult& result, double threshold);
@@ -44,7 +45,7 @@ struct OnePixelEvaluation {
 
 // Each draw: one uniformly chosen labelled pixel with a valid spectrum per truth class as that class's
 // reference. Throws Error when a class has no such pixel or draws < 1.
-OnePixelEvaluation evaluateOnePixel(const Cube& cube, const LabelRaster& truth,
-                                    const ReferenceEvaluationSettings& settings);
+OnePixelEvaluation evaluateOnePixel(const SpectralClassifier& classifier, const Cube& cube,
+                                    const LabelRaster& truth, const ReferenceEvaluationSettings& settings);
 
 }  // namespace spectramap

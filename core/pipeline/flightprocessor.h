@@ -20,7 +20,7 @@ namespace spectramap {
 class PluginRegistry;
 
 struct ProcessOptions {
-    SimilarityMeasure measure = SimilarityMeasure::Sam;
+    std::string classifierId = "classifiers.sam";  // the classifier plugin's id
     std::optional<double> threshold;        // classifier units; default: the plugin's default
     std::map<int, double> classThresholds;  // class id -> its own threshold (classifier units)
     double minAreaM2 = 0;                   // area filter; 0: off

@@ -35,7 +35,7 @@ OGRPolygon groundPolygon(const GridPolygon& polygon, const FrameGeoreferencer& g
 FrameProcessor::FrameProcessor(const SpectralLibrary& library, const PluginRegistry& registry,
                                const ProcessOptions& options)
     : library_(library), options_(options) {
-    const std::string pluginId = PluginRegistry::classifierIdFor(options.measure);
+    const std::string& pluginId = options.classifierId;
     classifier_ = registry.createClassifier(pluginId);
     settings_.threads = options.threads;
     settings_.threshold = options.threshold.value_or(registry.classifierThreshold(pluginId).defaultValue);

@@ -16,7 +16,7 @@ class PluginRegistry;
 
 class FrameProcessor {
   public:
-    // Creates the classifier from the registry's plugin for options.measure (throws Error when missing).
+    // Creates the classifier from the registry's plugin for options.classifierId (throws Error when missing).
     FrameProcessor(const SpectralLibrary& library, const PluginRegistry& registry,
                    const ProcessOptions& options);
     ~FrameProcessor();

@@ -8,9 +8,11 @@
 #include "classify/spectralclassifier.h"
 #include "plugin/pluginkind.h"
 
-// Bump the number when ClassifierPlugin or SpectralClassifier changes incompatibly; plugins built against the
-// old header are then rejected by the registry (before any of their code runs) instead of crashing.
-#define SPECTRAMAP_CLASSIFIER_PLUGIN_IID "org.spectramap.ClassifierPlugin/1"
+// Bump the number when ClassifierPlugin or SpectralClassifier (or a type they use) changes incompatibly;
+// plugins built against the old header are then rejected by the registry (before any of their code runs)
+// instead of crashing. /2: SpectralClassifier::measure() left the interface (classifiers are known by plugin
+// id only), implementation() joined it.
+#define SPECTRAMAP_CLASSIFIER_PLUGIN_IID "org.spectramap.ClassifierPlugin/2"
 
 namespace spectramap {
 

@@ -6,6 +6,7 @@
 #include <QPluginLoader>
 
 #include <algorithm>
+#include <cctype>
 #include <exception>
 #include <set>
 #include <system_error>
@@ -92,18 +93,26 @@ std::vector<fs::path> PluginRegistry::defaultSearchPath() {
     return path;
 }
 
-std::string PluginRegistry::classifierIdFor(SimilarityMeasure measure) {
-    switch (measure) {
-        case SimilarityMeasure::Sam:
-            return "classifiers.sam";
-        case SimilarityMeasure::Sid:
-            return "classifiers.sid";
-        case SimilarityMeasure::Scm:
-            return "classifiers.scm";
-        case SimilarityMeasure::Euclidean:
-            return "classifiers.euclidean";
-    }
-    throw Error("unknown similarity measure " + std::to_string(static_cast<int>(measure)));
+std::string PluginRegistry::shortName(const std::string& id) {
+    const std::size_t dot = id.rfind('.');
+    return dot == std::string::npos ? id : id.substr(dot + 1);
+}
+
+std::optional<std::string> PluginRegistry::findClassifier(const std::string& idOrShortName) const {
+    std::string lower = idOrShortName;
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const std::vector<std::string> ids = loadedIds(PluginInterfaceTraits<ClassifierPlugin>::kind);
+    for (const std::string& id : ids)
+        if (id == lower) return id;
+    // "sam" for "classifiers.sam": the last part of the id, as long as only one loaded classifier has it.
+    std::optional<std::string> found;
+    for (const std::string& id : ids)
+        if (shortName(id) == lower) {
+            if (found) return std::nullopt;
+            found = id;
+        }
+    return found;
 }
 
 PluginRegistry::PluginRegistry() : PluginRegistry(defaultSearchPath()) {}
@@ -292,10 +301,6 @@ std::unique_ptr<SpectralClassifier> PluginRegistry::createClassifier(const std::
     if (!classifier)
         throw Error("classifier plugin '" + id + "' returned no classifier (" + loadedRecord(id).file + ")");
     return classifier;
-}
-
-std::unique_ptr<SpectralClassifier> PluginRegistry::createClassifier(SimilarityMeasure measure) const {
-    return createClassifier(classifierIdFor(measure));
 }
 
 const ThresholdInfo& PluginRegistry::classifierThreshold(const std::string& id) const {

@@ -56,8 +56,9 @@ class PluginRegistry {
     // running program's bin/ folder (the build tree in a build, the prefix of an installed or relocated
     // package; the compiled-in build tree when there is none), then the configured install prefix's.
     static std::vector<std::filesystem::path> defaultSearchPath();
-    // The id of the built-in plugin for a similarity measure: "classifiers.sam", "classifiers.sid", ...
-    static std::string classifierIdFor(SimilarityMeasure measure);
+    // The last part of a plugin id ("sam" for "classifiers.sam"): the short name the CLI's --measure takes and
+    // its reports print.
+    static std::string shortName(const std::string& id);
 
     PluginRegistry();  // scans defaultSearchPath()
     // Scans the folders in order; missing folders are skipped and a folder listed twice is scanned once.
@@ -85,10 +86,12 @@ class PluginRegistry {
         return qobject_cast<const Interface*>(rootObject(id, PluginInterfaceTraits<Interface>::kind));
     }
 
+    // The id of the loaded classifier plugin named by its id or by its short name ("sam"), case-insensitive;
+    // nullopt when none is loaded or the short name is ambiguous.
+    std::optional<std::string> findClassifier(const std::string& idOrShortName) const;
     // A new classifier from the plugin with that id. Throws Error("no classifier plugin with id 'x' (loaded:
     // ...)") when there is none, and when the plugin returns no object.
     std::unique_ptr<SpectralClassifier> createClassifier(const std::string& id) const;
-    std::unique_ptr<SpectralClassifier> createClassifier(SimilarityMeasure measure) const;
     // The threshold unit, range and default of a loaded classifier plugin (for the GUI's threshold control).
     const ThresholdInfo& classifierThreshold(const std::string& id) const;
 

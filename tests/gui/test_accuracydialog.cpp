@@ -251,10 +251,9 @@ class AccuracyDialogTest : public QObject {
         QCOMPARE(dialog.referencesCombo()->currentIndex(), 1);  // no library: class means preselected
         QVERIFY(evaluateAndWait(dialog));
         ReferenceEvaluationSettings settings;
-        settings.measure = SimilarityMeasure::Sam;
         settings.threshold = info_.max;
-        const ConfusionMatrix expected =
-            evaluateClassMeans(*cube_, readLabelRaster(truthPath_.toStdString()), settings);
+        const ConfusionMatrix expected = evaluateClassMeans(*registry_->createClassifier(kSam), *cube_,
+                                                            readLabelRaster(truthPath_.toStdString()), settings);
         for (int r = 0; r < dialog.heatMap()->rowCount(); ++r)
             for (int c = 0; c < dialog.heatMap()->columnCount(); ++c)
                 QCOMPARE(dialog.heatMap()->count(r, c), expected.count(r, c));

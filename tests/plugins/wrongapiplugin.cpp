@@ -1,4 +1,4 @@
-// A plugin built against a future ClassifierPlugin/2 header: it only needs to carry the IID and metadata.
+// A plugin built against a future ClassifierPlugin/3 header: it only needs to carry the IID and metadata.
 #include <QObject>
 #include <QtPlugin>
 
@@ -8,7 +8,7 @@ SPECTRAMAP_TEST_PLUGIN_SENTINEL("wrongapi")
 
 class WrongApiPlugin : public QObject {
     Q_OBJECT
-    Q_PLUGIN_METADATA(IID "org.spectramap.ClassifierPlugin/2" FILE "wrongapi.json")
+    Q_PLUGIN_METADATA(IID "org.spectramap.ClassifierPlugin/3" FILE "wrongapi.json")
 };
 
 #include "wrongapiplugin.moc"

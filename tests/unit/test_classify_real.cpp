@@ -2,7 +2,7 @@
 // ../shared/data/README.md (numpy, double precision) to within 0.002 overall accuracy.
 #include <gtest/gtest.h>
 
-#include "classify/classifierfactory.h"
+#include "similarity/classifierfactory.h"
 #include "classify/libraryreferences.h"
 #include "cube/cubereader.h"
 #include "cube/labelraster.h"

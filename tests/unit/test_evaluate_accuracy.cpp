@@ -10,6 +10,7 @@
 #include "evaluate/classmatching.h"
 #include "evaluate/confusionmatrix.h"
 #include "evaluate/referenceevaluation.h"
+#include "plugin/pluginregistry.h"
 #include "testdata.h"
 #include "util/error.h"
 
@@ -242,21 +243,30 @@ namespace {
 
 struct SceneCase {
     std::string cube, truth;
-    SimilarityMeasure measure;
+    std::string measure;  // the classifier plugin's short name: "sam" for classifiers.sam
     double overall, kappa;                  // class-mean references
     double onePixelOverall, onePixelKappa;  // median of 25 one-pixel draws
 };
 
 const SceneCase kSalinasSam{"salinas_a/salinas_a.hdr",
                             "salinas_a/salinas_a_gt.hdr",
-                            SimilarityMeasure::Sam,
+                            "sam",
                             0.769,
                             0.716,
                             0.763,
                             0.706};
 
+// The classifiers as every command gets them: from their plugins in the build tree.
+const PluginRegistry& registry() {
+    static const PluginRegistry instance({SPECTRAMAP_PLUGIN_BUILD_DIR});
+    return instance;
+}
+std::unique_ptr<SpectralClassifier> classifierNamed(const std::string& shortName) {
+    return registry().createClassifier("classifiers." + shortName);
+}
+
 std::string caseName(const ::testing::TestParamInfo<SceneCase>& info) {
-    return info.param.cube.substr(0, info.param.cube.find('/')) + "_" + measureName(info.param.measure);
+    return info.param.cube.substr(0, info.param.cube.find('/')) + "_" + info.param.measure;
 }
 
 }  // namespace
@@ -270,10 +280,9 @@ TEST_P(ClassMeanReferences, ReproducesTheReferenceFigures) {
     const Cube cube = readCube(sharedDataDir() / c.cube);
     const LabelRaster truth = readLabelRaster(sharedDataDir() / c.truth);
     ReferenceEvaluationSettings settings;
-    settings.measure = c.measure;
-    const ConfusionMatrix m = evaluateClassMeans(cube, truth, settings);
-    EXPECT_NEAR(m.overallAccuracy(), c.overall, 0.002) << measureName(c.measure) << " on " << c.cube;
-    EXPECT_NEAR(m.kappa(), c.kappa, 0.003) << measureName(c.measure) << " on " << c.cube;
+    const ConfusionMatrix m = evaluateClassMeans(*classifierNamed(c.measure), cube, truth, settings);
+    EXPECT_NEAR(m.overallAccuracy(), c.overall, 0.002) << c.measure << " on " << c.cube;
+    EXPECT_NEAR(m.kappa(), c.kappa, 0.003) << c.measure << " on " << c.cube;
     EXPECT_EQ(m.unknown(), 0u);  // no threshold: nothing rejected
 }
 
@@ -281,18 +290,18 @@ INSTANTIATE_TEST_SUITE_P(
     AccuracySalinasSamson, ClassMeanReferences,
     ::testing::Values(kSalinasSam,
                       SceneCase{"salinas_a/salinas_a.hdr", "salinas_a/salinas_a_gt.hdr",
-                                SimilarityMeasure::Sid, 0.765, 0.712, 0.763, 0.708},
+                                "sid", 0.765, 0.712, 0.763, 0.708},
                       SceneCase{"salinas_a/salinas_a.hdr", "salinas_a/salinas_a_gt.hdr",
-                                SimilarityMeasure::Euclidean, 0.777, 0.730, 0.824, 0.785},
+                                "euclidean", 0.777, 0.730, 0.824, 0.785},
                       SceneCase{"salinas_a/salinas_a.hdr", "salinas_a/salinas_a_gt.hdr",
-                                SimilarityMeasure::Scm, 0.729, 0.670, NAN, NAN},
-                      SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", SimilarityMeasure::Sam, 0.999,
+                                "scm", 0.729, 0.670, NAN, NAN},
+                      SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", "sam", 0.999,
                                 0.999, 0.998, 0.996},
-                      SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", SimilarityMeasure::Sid, 0.995,
+                      SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", "sid", 0.995,
                                 0.992, 0.981, 0.971},
-                      SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", SimilarityMeasure::Euclidean,
+                      SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", "euclidean",
                                 0.946, 0.918, 0.829, 0.744},
-                      SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", SimilarityMeasure::Scm, 1.000,
+                      SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", "scm", 1.000,
                                 1.000, NAN, NAN}),
     caseName);
 
@@ -303,17 +312,17 @@ class OnePixelReferences : public ::testing::TestWithParam<SceneCase> {};
 TEST_P(OnePixelReferences, MedianOfTwentyFiveDrawsIsNearTheReference) {
     const SceneCase c = GetParam();
     SPECTRAMAP_REQUIRE_SHARED_FILE(c.cube);
-    if (std::isnan(c.onePixelOverall)) GTEST_SKIP() << "no reference figure for " << measureName(c.measure);
+    if (std::isnan(c.onePixelOverall)) GTEST_SKIP() << "no reference figure for " << c.measure;
     const Cube cube = readCube(sharedDataDir() / c.cube);
     const LabelRaster truth = readLabelRaster(sharedDataDir() / c.truth);
     ReferenceEvaluationSettings settings;
-    settings.measure = c.measure;
     settings.draws = 25;
     settings.seed = 1;
-    const OnePixelEvaluation e = evaluateOnePixel(cube, truth, settings);
+    const auto classifier = classifierNamed(c.measure);
+    const OnePixelEvaluation e = evaluateOnePixel(*classifier, cube, truth, settings);
     ASSERT_EQ(e.draws.size(), 25u);
     std::printf("%s on %s: one-pixel median OA %.4f kappa %.4f (min %.4f, max %.4f)\n",
-                measureName(c.measure).c_str(), c.cube.c_str(), e.overallAccuracy.median, e.kappa.median,
+                c.measure.c_str(), c.cube.c_str(), e.overallAccuracy.median, e.kappa.median,
                 e.overallAccuracy.min, e.overallAccuracy.max);
     EXPECT_NEAR(e.overallAccuracy.median, c.onePixelOverall, 0.03);
     EXPECT_NEAR(e.kappa.median, c.onePixelKappa, 0.04);
@@ -321,7 +330,7 @@ TEST_P(OnePixelReferences, MedianOfTwentyFiveDrawsIsNearTheReference) {
     EXPECT_LE(e.overallAccuracy.median, e.overallAccuracy.max);
     // Seeded: the same seed draws the same pixels.
     settings.draws = 2;
-    EXPECT_DOUBLE_EQ(evaluateOnePixel(cube, truth, settings).draws[1].overallAccuracy(),
+    EXPECT_DOUBLE_EQ(evaluateOnePixel(*classifier, cube, truth, settings).draws[1].overallAccuracy(),
                      e.draws[1].overallAccuracy());
 }
 
@@ -329,14 +338,14 @@ INSTANTIATE_TEST_SUITE_P(
     AccuracySalinasSamson, OnePixelReferences,
     ::testing::Values(kSalinasSam,
                       SceneCase{"salinas_a/salinas_a.hdr", "salinas_a/salinas_a_gt.hdr",
-                                SimilarityMeasure::Sid, 0.765, 0.712, 0.763, 0.708},
+                                "sid", 0.765, 0.712, 0.763, 0.708},
                       SceneCase{"salinas_a/salinas_a.hdr", "salinas_a/salinas_a_gt.hdr",
-                                SimilarityMeasure::Euclidean, 0.777, 0.730, 0.824, 0.785},
-                      SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", SimilarityMeasure::Sam, 0.999,
+                                "euclidean", 0.777, 0.730, 0.824, 0.785},
+                      SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", "sam", 0.999,
                                 0.999, 0.998, 0.996},
-                      SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", SimilarityMeasure::Sid, 0.995,
+                      SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", "sid", 0.995,
                                 0.992, 0.981, 0.971},
-                      SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", SimilarityMeasure::Euclidean,
+                      SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", "euclidean",
                                 0.946, 0.918, 0.829, 0.744}),
     caseName);
 
@@ -347,11 +356,12 @@ TEST(AccuracySweep, PostHocThresholdMatchesClassifyingAtThatThreshold) {
     const Cube cube = readCube(sharedDataDir() / "salinas_a/salinas_a.hdr");
     const LabelRaster truth = readLabelRaster(sharedDataDir() / "salinas_a/salinas_a_gt.hdr");
     ReferenceEvaluationSettings settings;
-    const ClassificationResult all = classifyWithClassMeans(cube, truth, settings);
+    const auto sam = classifierNamed("sam");
+    const ClassificationResult all = classifyWithClassMeans(*sam, cube, truth, settings);
     double previousUnknown = 2;
     for (double degrees : {1.0, 3.0, 5.0, 8.0}) {
         settings.threshold = degrees * M_PI / 180;
-        const ConfusionMatrix direct = evaluateClassMeans(cube, truth, settings);
+        const ConfusionMatrix direct = evaluateClassMeans(*sam, cube, truth, settings);
         const ConfusionMatrix swept(labelsAtThreshold(all, settings.threshold), truth.labels, {});
         EXPECT_EQ(swept.correct(), direct.correct()) << degrees << " deg";
         EXPECT_EQ(swept.unknown(), direct.unknown()) << degrees << " deg";

@@ -1,5 +1,6 @@
 // The plugin registry: discovery, metadata validation before any plugin code runs, rejection reasons, typed
-// lookup. Needs no correct kernel: a created classifier only has to report the right measure.
+// lookup. Needs no correct kernel: a created classifier only has to be the right measure's (the similarity
+// kernel library's type, seen through the plugin interface).
 #include <gtest/gtest.h>
 
 #include <QByteArray>
@@ -18,6 +19,7 @@
 #include "errors.h"
 #include "plugin/pluginmetadata.h"
 #include "plugin/pluginregistry.h"
+#include "similarity/similarityclassifier.h"
 #include "util/error.h"
 
 namespace spectramap {
@@ -42,6 +44,13 @@ std::string errorOf(const std::function<void()>& action) {
         return e.what();
     }
     return "(no error)";
+}
+
+// The measure of a built-in plugin's classifier; nullopt when it is not the similarity kernel library's.
+std::optional<SimilarityMeasure> measureOf(const std::unique_ptr<SpectralClassifier>& classifier) {
+    const auto* similarity = dynamic_cast<const SimilarityClassifier*>(classifier.get());
+    if (!similarity) return std::nullopt;
+    return similarity->measure();
 }
 
 bool testPluginCodeRan(const std::string& name) {
@@ -69,13 +78,13 @@ TEST(PluginRegistry, LoadsEveryBuiltInClassifierFromTheBuildTree) {
     const PluginRegistry registry({kBuildPluginDir});
     for (const auto measure : {SimilarityMeasure::Sam, SimilarityMeasure::Sid, SimilarityMeasure::Scm,
                                SimilarityMeasure::Euclidean}) {
-        const std::string id = PluginRegistry::classifierIdFor(measure);
+        const std::string id = "classifiers." + measureName(measure);
         SCOPED_TRACE(id);
         ASSERT_TRUE(registry.isLoaded(id));
         const PluginRecord& record = registry.loadedRecord(id);
         EXPECT_EQ(record.status, PluginStatus::Loaded);
         EXPECT_EQ(record.kind, "classifier");
-        EXPECT_EQ(record.apiVersion, 1);
+        EXPECT_EQ(record.apiVersion, 2);
         EXPECT_TRUE(record.reason.empty());
         EXPECT_TRUE(fs::path(record.file).is_absolute());
         EXPECT_FALSE(record.name.empty());
@@ -84,11 +93,11 @@ TEST(PluginRegistry, LoadsEveryBuiltInClassifierFromTheBuildTree) {
 
         const auto byId = registry.createClassifier(id);
         ASSERT_NE(byId, nullptr);
-        EXPECT_EQ(byId->measure(), measure);
-        const auto byMeasure = registry.createClassifier(measure);
-        ASSERT_NE(byMeasure, nullptr);
-        EXPECT_EQ(byMeasure->measure(), measure);
-        EXPECT_NE(byId.get(), byMeasure.get()) << "every call creates a new work object";
+        EXPECT_EQ(measureOf(byId), measure);
+        EXPECT_FALSE(byId->implementation().empty()) << "the kernel names its instruction set";
+        const auto again = registry.createClassifier(id);
+        ASSERT_NE(again, nullptr);
+        EXPECT_NE(byId.get(), again.get()) << "every call creates a new work object";
     }
     for (const auto& record : registry.records())
         EXPECT_EQ(record.status, PluginStatus::Loaded) << record.file << ": " << record.reason;
@@ -185,7 +194,7 @@ TEST(PluginRegistry, DuplicateIdIsRejectedNamingTheFirstFile) {
         << duplicate->reason;
     EXPECT_NE(duplicate->reason.find(real->file), std::string::npos) << duplicate->reason;
     // (No "code never ran" check here: other tests load this plugin in the same process.)
-    EXPECT_EQ(registry.createClassifier("classifiers.sam")->measure(), SimilarityMeasure::Sam);
+    EXPECT_EQ(measureOf(registry.createClassifier("classifiers.sam")), SimilarityMeasure::Sam);
 }
 
 TEST(PluginRegistry, FirstFolderOnTheSearchPathWins) {
@@ -248,7 +257,7 @@ TEST(PluginRegistry, UnknownInterfaceIsRejected) {
     for (const auto& record : registry.records()) {
         EXPECT_EQ(record.status, PluginStatus::Rejected);
         const std::string iid = record.kind == "source" ? "org.spectramap.CameraSourcePlugin/1"
-                                                        : "org.spectramap.ClassifierPlugin/1";
+                                                        : "org.spectramap.ClassifierPlugin/2";
         EXPECT_NE(record.reason.find("unknown interface '" + iid + "'"), std::string::npos) << record.reason;
     }
 }
@@ -269,7 +278,7 @@ TEST(PluginRegistry, MissingIdErrorListsWhatIsLoaded) {
 TEST(PluginRegistry, EmptyRegistryErrorNamesTheSearchPath) {
     const PluginRegistry registry({"/nonexistent/spectramap/plugins"});
     EXPECT_TRUE(registry.records().empty());
-    const std::string message = errorOf([&] { registry.createClassifier(SimilarityMeasure::Sid); });
+    const std::string message = errorOf([&] { registry.createClassifier("classifiers.sid"); });
     EXPECT_NE(message.find("no classifier plugin with id 'classifiers.sid' (loaded: none; searched: "
                            "/nonexistent/spectramap/plugins)"),
               std::string::npos)
@@ -286,11 +295,15 @@ TEST(PluginRegistry, DefaultSearchPathPutsTheEnvironmentFirst) {
     EXPECT_EQ(path[3], fs::path(SPECTRAMAP_PLUGIN_INSTALL_DIR));
 }
 
-TEST(PluginRegistry, IdsForMeasures) {
-    EXPECT_EQ(PluginRegistry::classifierIdFor(SimilarityMeasure::Sam), "classifiers.sam");
-    EXPECT_EQ(PluginRegistry::classifierIdFor(SimilarityMeasure::Sid), "classifiers.sid");
-    EXPECT_EQ(PluginRegistry::classifierIdFor(SimilarityMeasure::Scm), "classifiers.scm");
-    EXPECT_EQ(PluginRegistry::classifierIdFor(SimilarityMeasure::Euclidean), "classifiers.euclidean");
+TEST(PluginRegistry, FindsClassifiersByIdOrShortName) {
+    const PluginRegistry registry({kBuildPluginDir});
+    EXPECT_EQ(registry.findClassifier("classifiers.sid"), "classifiers.sid");
+    EXPECT_EQ(registry.findClassifier("SAM"), "classifiers.sam");
+    EXPECT_EQ(registry.findClassifier("euclidean"), "classifiers.euclidean");
+    EXPECT_EQ(registry.findClassifier("cosine"), std::nullopt);
+    EXPECT_EQ(registry.findClassifier("sources.replay"), std::nullopt) << "not a classifier";
+    EXPECT_EQ(registry.findClassifier("replay"), std::nullopt) << "not a classifier";
+    EXPECT_EQ(PluginRegistry::shortName("classifiers.scm"), "scm");
     EXPECT_EQ(pluginStatusName(PluginStatus::Rejected), "rejected");
 }
 
@@ -309,8 +322,8 @@ TEST(PluginKindTest, SplitsTheVersionOffTheIid) {
 
     const PluginKind kind = PluginKind::of<ClassifierPlugin>();
     EXPECT_EQ(kind.name, "classifier");
-    EXPECT_EQ(kind.iid, "org.spectramap.ClassifierPlugin/1");
-    EXPECT_EQ(kind.apiVersion, 1);
+    EXPECT_EQ(kind.iid, "org.spectramap.ClassifierPlugin/2");
+    EXPECT_EQ(kind.apiVersion, 2);
 }
 
 // --- Metadata validation on JSON

@@ -1,8 +1,9 @@
-// The Spectral Angle Mapper (SAM) classifier plugin: a stateless factory around the core kernel.
+// The Spectral Angle Mapper (SAM) classifier plugin:
+// a stateless factory around the similarity kernel library the four built-in classifiers share.
 #include <QObject>
 
-#include "classify/classifierfactory.h"
 #include "plugin/classifierplugin.h"
+#include "similarity/classifierfactory.h"
 
 namespace spectramap {
 

@@ -1,8 +1,9 @@
-// The Spectral Correlation Mapper (SCM) classifier plugin: a stateless factory around the core kernel.
+// The Spectral Correlation Mapper (SCM) classifier plugin:
+// a stateless factory around the similarity kernel library the four built-in classifiers share.
 #include <QObject>
 
-#include "classify/classifierfactory.h"
 #include "plugin/classifierplugin.h"
+#include "similarity/classifierfactory.h"
 
 namespace spectramap {
 

@@ -3,7 +3,7 @@
 // is tested against (and a readable statement of the formulas). Slow on purpose.
 #include <span>
 
-#include "classify/spectralclassifier.h"
+#include "similarity/similaritymeasure.h"
 
 namespace spectramap {
 

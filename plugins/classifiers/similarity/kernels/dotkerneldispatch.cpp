@@ -2,7 +2,7 @@
 #include <cstring>
 #include <string>
 
-#include "classify/kernels/dotkernel.h"
+#include "similarity/kernels/dotkernel.h"
 
 namespace spectramap::kernels {
 

@@ -1,6 +1,6 @@
-#include "classify/classifierfactory.h"
+#include "similarity/classifierfactory.h"
 
-#include "classify/similarityclassifier.h"
+#include "similarity/similarityclassifier.h"
 
 namespace spectramap {
 

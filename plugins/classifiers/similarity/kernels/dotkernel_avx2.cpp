@@ -1,12 +1,12 @@
 // The dot-product kernel compiled for avx2 (compile flags set in core/CMakeLists.txt).
 #include <immintrin.h>
 
-#include "classify/kernels/dotkernel.h"
+#include "similarity/kernels/dotkernel.h"
 
 namespace spectramap::kernels {
 namespace avx2_impl {
 namespace {
-#include "classify/kernels/dotkernel_impl.inc"
+#include "similarity/kernels/dotkernel_impl.inc"
 }  // namespace
 }  // namespace avx2_impl
 

@@ -1,11 +1,11 @@
-#include "classify/referenceclassifier.h"
+#include "similarity/referenceclassifier.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
 
-#include "classify/referenceset.h"
+#include "similarity/similaritymeasure.h"
 
 namespace spectramap {
 

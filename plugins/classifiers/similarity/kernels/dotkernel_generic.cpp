@@ -1,10 +1,10 @@
 // The dot-product kernel compiled for generic (compile flags set in core/CMakeLists.txt).
-#include "classify/kernels/dotkernel.h"
+#include "similarity/kernels/dotkernel.h"
 
 namespace spectramap::kernels {
 namespace generic_impl {
 namespace {
-#include "classify/kernels/dotkernel_impl.inc"
+#include "similarity/kernels/dotkernel_impl.inc"
 }  // namespace
 }  // namespace generic_impl
 

@@ -1,7 +1,7 @@
 #pragma once
 #include <memory>
 
-#include "classify/spectralclassifier.h"
+#include "similarity/similaritymeasure.h"
 
 namespace spectramap {
 

@@ -1,8 +1,8 @@
 #pragma once
 // The optimised classifier for all four measures: one pass over the cube in row chunks on all cores; per
 // pixel the dot products with every class at once (dotkernel.h), then a small per-measure epilogue in double.
-#include "classify/kernels/dotkernel.h"
-#include "classify/spectralclassifier.h"
+#include "similarity/kernels/dotkernel.h"
+#include "similarity/similaritymeasure.h"
 
 namespace spectramap {
 
@@ -10,7 +10,8 @@ class SimilarityClassifier : public SpectralClassifier {
   public:
     explicit SimilarityClassifier(SimilarityMeasure measure, kernels::KernelIsa isa = kernels::bestIsa())
         : measure_(measure), isa_(isa) {}
-    SimilarityMeasure measure() const override { return measure_; }
+    SimilarityMeasure measure() const { return measure_; }
+    std::string implementation() const override;
     ClassificationResult classify(const Cube& cube, const std::vector<ClassReference>& references,
                                   const ClassifierSettings& settings,
                                   Feedback* feedback = nullptr) const override;

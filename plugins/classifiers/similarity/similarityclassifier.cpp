@@ -1,4 +1,4 @@
-#include "classify/similarityclassifier.h"
+#include "similarity/similarityclassifier.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <memory>
 #include <new>
 
-#include "classify/referenceset.h"
+#include "similarity/similaritymeasure.h"
 #include "util/error.h"
 #include "util/feedback.h"
 #include "util/parallel.h"
@@ -135,6 +135,10 @@ bool containsValue(const Cube& cube, std::size_t pixel, double value) {
 }
 
 }  // namespace
+
+std::string SimilarityClassifier::implementation() const {
+    return kernels::isaName(isa_);
+}
 
 ClassificationResult SimilarityClassifier::classify(const Cube& cube,
                                                     const std::vector<ClassReference>& references,

@@ -1,7 +1,10 @@
 #include <algorithm>
 #include <cctype>
 
-#include "classify/spectralclassifier.h"
+#include "similarity/similaritymeasure.h"
+
+#include "classify/referenceset.h"
+#include "util/error.h"
 
 namespace spectramap {
 
@@ -27,6 +30,19 @@ std::optional<SimilarityMeasure> measureFromName(const std::string& name) {
                    SimilarityMeasure::Euclidean})
         if (measureName(m) == lower) return m;
     return std::nullopt;
+}
+
+std::vector<ClassReference> sortedValidatedReferences(SimilarityMeasure measure, const Cube& cube,
+                                                      const std::vector<ClassReference>& references) {
+    std::vector<ClassReference> sorted = sortedValidatedReferences(cube, references);
+    for (const ClassReference& ref : sorted) {
+        const auto [lo, hi] = std::minmax_element(ref.spectrum.begin(), ref.spectrum.end());
+        if (measure == SimilarityMeasure::Scm && *lo == *hi)
+            throw Error(referenceLabel(ref) + " is constant: its correlation with any spectrum is undefined");
+        if (measure != SimilarityMeasure::Euclidean && *lo == 0 && *hi == 0)
+            throw Error(referenceLabel(ref) + " is all zero");
+    }
+    return sorted;
 }
 
 }  // namespace spectramap

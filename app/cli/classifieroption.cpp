@@ -1,0 +1,71 @@
+#include "classifieroption.h"
+
+#include "cliparser.h"
+#include "plugin/pluginregistry.h"
+
+namespace spectramap::cli {
+
+namespace {
+
+// "classifiers.euclidean, classifiers.sam, ..." or the short names, for error messages.
+std::string loadedClassifiers(const PluginRegistry& registry, bool shortNames) {
+    std::string text;
+    for (const std::string& id : registry.loadedIds("classifier"))
+        text += (text.empty() ? "" : ", ") + (shortNames ? PluginRegistry::shortName(id) : id);
+    return text.empty() ? "none" : text;
+}
+
+std::optional<std::string> resolve(const std::string& name, const PluginRegistry& registry, bool alias,
+                                   const std::string& option) {
+    if (auto id = registry.findClassifier(name)) return id;
+    printError(std::string(alias ? "unknown measure \"" : "no classifier plugin \"") + name + "\" for " +
+               option + " (loaded: " + loadedClassifiers(registry, alias) + ")");
+    return std::nullopt;
+}
+
+}  // namespace
+
+void addClassifierOptions(QCommandLineParser& parser) {
+    parser.addOption({"classifier",
+                      "The classifier plugin's id (see `spectramap-cli plugins`; default classifiers.sam).",
+                      "id"});
+    parser.addOption(
+        {"measure", "Short for --classifier classifiers.NAME: sam, sid, scm, euclidean, ...", "name"});
+}
+
+std::optional<std::string> readClassifierOption(const QCommandLineParser& parser,
+                                                const PluginRegistry& registry) {
+    if (parser.isSet("classifier") && parser.isSet("measure")) {
+        printError("give --classifier or --measure, not both");
+        return std::nullopt;
+    }
+    if (parser.isSet("measure"))
+        return resolve(parser.value("measure").toStdString(), registry, true, "--measure");
+    return resolve(parser.isSet("classifier") ? parser.value("classifier").toStdString() : kDefaultClassifierId,
+                   registry, false, "--classifier");
+}
+
+std::optional<std::vector<std::string>> readClassifierList(const QString& list, const PluginRegistry& registry,
+                                                           const std::string& option) {
+    std::vector<std::string> ids;
+    for (const QString& name : list.split(',', Qt::SkipEmptyParts)) {
+        const auto id = resolve(name.trimmed().toStdString(), registry, option == "--measures", option);
+        if (!id) return std::nullopt;
+        ids.push_back(*id);
+    }
+    if (ids.empty()) {
+        printError(option + " names no classifier");
+        return std::nullopt;
+    }
+    return ids;
+}
+
+bool readThresholdOption(const QCommandLineParser& parser, const QString& option, const ThresholdInfo& info,
+                         double& value) {
+    if (parseThreshold(parser.value(option), info.unit, value)) return true;
+    printError("--" + option.toStdString() + " wants a non-negative number in " + info.unit +
+               (info.unit == "rad" ? " (or degrees with a deg suffix)" : ""));
+    return false;
+}
+
+}  // namespace spectramap::cli

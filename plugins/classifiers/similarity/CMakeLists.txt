@@ -1,0 +1,30 @@
+# The kernel library the four built-in classifier plugins share (as Tiled's plugins share libtiled): the
+# similarity measures, their optimised classifier and its per-instruction-set dot kernels. Not part of the
+# plugin SDK: the host and other plugins know classifiers only by plugin id.
+add_library(spectramap_similarity SHARED
+    similaritymeasure.cpp similaritymeasure.h
+    similarityclassifier.cpp similarityclassifier.h
+    classifierfactory.cpp classifierfactory.h
+    kernels/dotkernel.h kernels/dotkernel_impl.inc kernels/dotkerneldispatch.cpp
+    kernels/dotkernel_generic.cpp kernels/dotkernel_avx2.cpp kernels/dotkernel_avx512.cpp)
+target_include_directories(spectramap_similarity PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(spectramap_similarity PUBLIC spectramap_core)
+# Beside libspectramap_core.so: the plugins' RPATH ($ORIGIN/..) finds both.
+set_target_properties(spectramap_similarity PROPERTIES INSTALL_RPATH "$ORIGIN")
+install(TARGETS spectramap_similarity LIBRARY DESTINATION ${SPECTRAMAP_CORE_INSTALL_DIR})
+
+# The classification hot loop, compiled once per instruction set and chosen at run time (see dotkernel.h).
+set_source_files_properties(kernels/dotkernel_avx2.cpp
+    PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-O3;-Wno-psabi")
+set_source_files_properties(kernels/dotkernel_avx512.cpp
+    PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512vl;-mavx512dq;-mavx2;-mfma;-O3;-mprefer-vector-width=512;-Wno-maybe-uninitialized")
+set_source_files_properties(kernels/dotkernel_generic.cpp
+    PROPERTIES COMPILE_OPTIONS "-O3;-Wno-psabi")
+
+# The plain double-precision definition of every measure, the oracle of the kernel tests: test code, so a
+# static library the product does not ship.
+if(SPECTRAMAP_BUILD_TESTS)
+  add_library(spectramap_similarity_reference STATIC referenceclassifier.cpp referenceclassifier.h)
+  target_link_libraries(spectramap_similarity_reference PUBLIC spectramap_similarity)
+  set_target_properties(spectramap_similarity_reference PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
