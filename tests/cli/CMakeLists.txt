@@ -24,6 +24,27 @@ cli_test(classify-demo 0 "crop +[0-9]+ px" ${CLI} classify --cube ${WORK}/demo/f
          --library ${WORK}/demo/library.json --measure sam --threshold 14deg --out ${WORK}/demo_labels.tif
          --scores ${WORK}/demo_scores.tif)
 cli_test(classify-bad-measure 2 "unknown measure" ${CLI} classify --cube a --library b --out c --measure cosine)
+# Classifiers by plugin id (--measure NAME is short for --classifier classifiers.NAME), in every command.
+cli_test(classify-by-plugin-id 0 "^sid, threshold [0-9.]+ nats: 48 x 48 px" ${CLI} classify
+         --cube ${WORK}/demo/frames/frame_000.img --library ${WORK}/demo/library.json --classifier classifiers.sid
+         --out ${WORK}/demo_labels_sid.tif)
+set_tests_properties(cli.classify-by-plugin-id PROPERTIES DEPENDS cli.demo-data-small)
+cli_test(classify-unknown-classifier 2
+         "no classifier plugin \"classifiers.cosine\" for --classifier [(]loaded: classifiers.euclidean, classifiers.sam"
+         ${CLI} classify --cube a --library b --out c --classifier classifiers.cosine)
+cli_test(classify-classifier-and-measure 2 "give --classifier or --measure, not both" ${CLI} classify --cube a
+         --library b --out c --classifier classifiers.sam --measure sid)
+cli_test(evaluate-by-plugin-id 0 "\"classifier\": \"classifiers.scm\"" ${CLI} evaluate
+         --cube ${WORK}/demo/frames/frame_000.img --truth ${WORK}/demo_labels.tif --classifier classifiers.scm --json)
+set_tests_properties(cli.evaluate-by-plugin-id PROPERTIES DEPENDS cli.classify-demo)
+cli_test(bench-by-plugin-id 0 "\"classifier\": \"classifiers.scm\"" ${CLI} bench --size 16x16x8 --classes 2
+         --repeat 1 --no-stages --classifiers classifiers.scm --json)
+cli_test(bench-kernel-named-by-plugin 0 "kernel: sam (generic|avx2|avx512)" ${CLI} bench --size 16x16x8
+         --classes 2 --repeat 1 --no-stages --measures sam)
+cli_test(bench-unknown-measure 2 "unknown measure \"cosine\" for --measures" ${CLI} bench --measures sam,cosine)
+cli_test(process-by-plugin-id 0 "2 of 2 frames, euclidean threshold" ${CLI} process --flight ${WORK}/demo
+         --library ${WORK}/demo/library.json --classifier classifiers.euclidean --out ${WORK}/demo_map_euclidean.gpkg)
+set_tests_properties(cli.process-by-plugin-id PROPERTIES DEPENDS cli.demo-data-small)
 cli_test(classify-missing-cube 1 "no-such-cube.img: no such file" ${CLI} classify --cube ${WORK}/no-such-cube.img
          --library ${WORK}/demo/library.json --out ${WORK}/x.tif)
 cli_test(library-pick 0 "class \"tarp\" [(]id 1, #2040ff[)]" ${CLI} library pick --cube ${WORK}/demo/frames/frame_000.img
@@ -153,6 +174,9 @@ cli_test(live-replay-json 0 "\"processed\": 2," ${CLI} live --source replay
          --flight ${WORK}/demo --fast --queue 8 --library ${WORK}/demo/library.json --measure sam
          --out ${WORK}/live_map.gpkg --json)
 set_tests_properties(cli.live-replay-json PROPERTIES DEPENDS cli.demo-data-small)
+cli_test(live-by-plugin-id 0 "\"processed\": 2," ${CLI} live --flight ${WORK}/demo --fast
+         --library ${WORK}/demo/library.json --classifier classifiers.sid --out ${WORK}/live_map_sid.gpkg --json)
+set_tests_properties(cli.live-by-plugin-id PROPERTIES DEPENDS cli.demo-data-small)
 cli_test(live-replay-json-keys 0 "\"latency_ms_p95\": [0-9.e+-]+," ${CLI} live --flight ${WORK}/demo --fast
          --library ${WORK}/demo/library.json --out ${WORK}/live_map_keys.gpkg --json)
 set_tests_properties(cli.live-replay-json-keys PROPERTIES DEPENDS cli.demo-data-small)

@@ -1,5 +1,6 @@
 # Test-only plugins, written to their own folder so the real registry never sees them:
-#   wrongapi:  built for a future ClassifierPlugin/2 interface  -> rejected before any of its code runs
+#   wrongapi:  built for a future ClassifierPlugin/3 interface  -> rejected before any of its code runs
+#   oldapi:    built for the old ClassifierPlugin/1 interface   -> rejected before any of its code runs
 #   badmeta:   metadata without apiVersion and with a bad id     -> rejected before any of its code runs
 #   duplicate: a second "classifiers.sam" whose factory returns null -> rejected as a duplicate, or, when its
 #              folder comes first on the search path, loaded in place of the real one
@@ -17,7 +18,7 @@ function(spectramap_add_test_plugin name dir)
   add_dependencies(spectramap_unit_tests ${target})
 endfunction()
 
-foreach(name wrongapi badmeta duplicate)
+foreach(name wrongapi oldapi badmeta duplicate)
   spectramap_add_test_plugin(${name} ${SPECTRAMAP_TEST_PLUGIN_DIR})
 endforeach()
 foreach(name throwingctor throwingfactory)

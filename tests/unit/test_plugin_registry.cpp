@@ -159,16 +159,28 @@ TEST(PluginRegistry, WrongApiVersionIsRejectedBeforeItsCodeRuns) {
     ASSERT_NE(record, nullptr);
     EXPECT_EQ(record->status, PluginStatus::Rejected);
     EXPECT_EQ(record->id, "classifiers.wrongapi") << "the record still says which plugin it was";
-    EXPECT_NE(record->reason.find("API version 2"), std::string::npos) << record->reason;
-    EXPECT_NE(record->reason.find("supports API version 1"), std::string::npos) << record->reason;
+    EXPECT_NE(record->reason.find("API version 3"), std::string::npos) << record->reason;
+    EXPECT_NE(record->reason.find("supports API version 2"), std::string::npos) << record->reason;
     EXPECT_FALSE(testPluginCodeRan("wrongapi"));
     EXPECT_FALSE(registry.isLoaded("classifiers.wrongapi"));
 
     const std::string message = errorOf([&] { registry.createClassifier("classifiers.wrongapi"); });
     EXPECT_NE(message.find("no classifier plugin with id 'classifiers.wrongapi'"), std::string::npos)
         << message;
-    EXPECT_NE(message.find("was rejected: built for classifier plugin API version 2"), std::string::npos)
+    EXPECT_NE(message.find("was rejected: built for classifier plugin API version 3"), std::string::npos)
         << message;
+}
+
+// A plugin built before SpectralClassifier::measure() left the interface (/1) is refused, not called.
+TEST(PluginRegistry, PluginOfTheOldApiIsRejectedBeforeItsCodeRuns) {
+    const PluginRegistry registry({kTestPluginDir});
+    const PluginRecord* record = recordByFile(registry, "oldapi");
+    ASSERT_NE(record, nullptr);
+    EXPECT_EQ(record->status, PluginStatus::Rejected);
+    EXPECT_NE(record->reason.find("built for classifier plugin API version 1 (org.spectramap.ClassifierPlugin/1)"),
+              std::string::npos)
+        << record->reason;
+    EXPECT_FALSE(testPluginCodeRan("oldapi"));
 }
 
 TEST(PluginRegistry, InvalidMetadataIsRejectedBeforeItsCodeRuns) {
