@@ -9,6 +9,7 @@ include(CMakePackageConfigHelpers)
 # plugin calls (reference checks, errors, feedback, the parallel loop). Paths relative to core/.
 set(SPECTRAMAP_SDK_HEADERS
     plugin/classifierplugin.h plugin/camerasourceplugin.h plugin/pluginkind.h plugin/pluginmetadata.h
+    plugin/sourceoptions.h
     classify/spectralclassifier.h classify/referenceset.h
     cube/cube.h cube/cubemetadata.h cube/sampletype.h
     source/flight.h source/framesource.h source/sourcerequest.h

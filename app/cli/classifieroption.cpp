@@ -41,11 +41,13 @@ std::optional<std::string> readClassifierOption(const QCommandLineParser& parser
     }
     if (parser.isSet("measure"))
         return resolve(parser.value("measure").toStdString(), registry, true, "--measure");
-    return resolve(parser.isSet("classifier") ? parser.value("classifier").toStdString() : kDefaultClassifierId,
-                   registry, false, "--classifier");
+    return resolve(
+        parser.isSet("classifier") ? parser.value("classifier").toStdString() : kDefaultClassifierId,
+        registry, false, "--classifier");
 }
 
-std::optional<std::vector<std::string>> readClassifierList(const QString& list, const PluginRegistry& registry,
+std::optional<std::vector<std::string>> readClassifierList(const QString& list,
+                                                           const PluginRegistry& registry,
                                                            const std::string& option) {
     std::vector<std::string> ids;
     for (const QString& name : list.split(',', Qt::SkipEmptyParts)) {

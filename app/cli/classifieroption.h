@@ -25,7 +25,8 @@ std::optional<std::string> readClassifierOption(const QCommandLineParser& parser
                                                 const PluginRegistry& registry);
 // A comma-separated list of classifier ids or short names, each resolved as above; nullopt (printed) when
 // one is unknown.
-std::optional<std::vector<std::string>> readClassifierList(const QString& list, const PluginRegistry& registry,
+std::optional<std::vector<std::string>> readClassifierList(const QString& list,
+                                                           const PluginRegistry& registry,
                                                            const std::string& option);
 // The value of a threshold option in the plugin's unit ("14deg" where the unit is radians). Prints the
 // problem and returns false on a bad value.

@@ -1,4 +1,5 @@
-// spectramap-cli bench [--size WxHxB] [--classes 2,5] [--classifiers ID,... | --measures sam,...] [--threads N]
+// spectramap-cli bench [--size WxHxB] [--classes 2,5] [--classifiers ID,... | --measures sam,...] [--threads
+// N]
 //                      [--repeat R] [--json]
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -103,7 +104,8 @@ int runBench(const QStringList& arguments) {
                       "Comma-separated classifier plugin ids (default the four built-in: classifiers.sam, "
                       "classifiers.sid, classifiers.scm, classifiers.euclidean).",
                       "list"});
-    parser.addOption({"measures", "Short for --classifiers: comma-separated short names (sam,sid,...).", "list"});
+    parser.addOption(
+        {"measures", "Short for --classifiers: comma-separated short names (sam,sid,...).", "list"});
     parser.addOption({"threads", "Worker threads (default: one per core).", "n", "0"});
     parser.addOption({"repeat", "Timed repeats per case (default 5).", "r", "5"});
     parser.addOption({"json", "Print JSON rows instead of a table."});
@@ -136,12 +138,12 @@ int runBench(const QStringList& arguments) {
     }
     const PluginRegistry registry;
     const std::optional<std::vector<std::string>> classifierIds =
-        parser.isSet("measures")
-            ? readClassifierList(parser.value("measures"), registry, "--measures")
-            : readClassifierList(parser.isSet("classifiers") ? parser.value("classifiers")
-                                                             : "classifiers.sam,classifiers.sid,classifiers.scm,"
-                                                               "classifiers.euclidean",
-                                 registry, "--classifiers");
+        parser.isSet("measures") ? readClassifierList(parser.value("measures"), registry, "--measures")
+                                 : readClassifierList(parser.isSet("classifiers")
+                                                          ? parser.value("classifiers")
+                                                          : "classifiers.sam,classifiers.sid,classifiers.scm,"
+                                                            "classifiers.euclidean",
+                                                      registry, "--classifiers");
     if (!classifierIds) return kExitUsage;
     const int repeat = std::max(1, parser.value("repeat").toInt());
     const int threads = resolveThreadCount(parser.value("threads").toInt());
@@ -188,8 +190,8 @@ int runBench(const QStringList& arguments) {
                 stageSamples.push_back({"total", stages.total});
             }
             for (const auto& [stage, values] : stageSamples) {
-                BenchRow row{stage, measure, classifierId, classes, width, height, bands, threads,
-                             summarise(values)};
+                BenchRow row{stage,  measure, classifierId, classes,          width,
+                             height, bands,   threads,      summarise(values)};
                 rows.push_back(row);
                 if (!json)
                     std::printf(

@@ -92,7 +92,8 @@ int runClassify(const QStringList& arguments) {
     settings.threads = parser.value("threads").toInt();
     settings.keepClassScores = parser.isSet("scores");
     settings.threshold = thresholdInfo.defaultValue;
-    if (parser.isSet("threshold") && !readThresholdOption(parser, "threshold", thresholdInfo, settings.threshold))
+    if (parser.isSet("threshold") &&
+        !readThresholdOption(parser, "threshold", thresholdInfo, settings.threshold))
         return kExitUsage;
 
     RunFiles files;
@@ -143,8 +144,8 @@ int runClassify(const QStringList& arguments) {
     for (auto label : result.labels) ++counts[label];
     const double pixels = static_cast<double>(result.labels.size());
     std::printf("%s, threshold %g %s: %d x %d px classified in %.1f ms (%.1f ms with I/O)\n",
-                PluginRegistry::shortName(pluginId).c_str(), settings.threshold, thresholdInfo.unit.c_str(), result.width,
-                result.height, classifyMs, total.elapsedMs());
+                PluginRegistry::shortName(pluginId).c_str(), settings.threshold, thresholdInfo.unit.c_str(),
+                result.width, result.height, classifyMs, total.elapsedMs());
     std::printf("  %-28s %10zu px  %5.1f %%\n", "unknown", counts[0], 100.0 * counts[0] / pixels);
     for (const SpectralClass& cls : library.classes())
         std::printf("  %-28s %10zu px  %5.1f %%\n", cls.name.c_str(), counts[cls.id],

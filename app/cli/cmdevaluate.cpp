@@ -161,8 +161,8 @@ int runSweep(const ClassifierChoice& choice, const Cube& cube, const LabelRaster
     QJsonArray rows;
     std::vector<std::array<double, 4>> plotRows;
     if (!asJson)
-        std::printf("%s, class-mean references\n%12s %9s %9s %9s\n", choice.name.c_str(),
-                    "threshold", "OA", "kappa", "unknown");
+        std::printf("%s, class-mean references\n%12s %9s %9s %9s\n", choice.name.c_str(), "threshold", "OA",
+                    "kappa", "unknown");
     for (const SweepRow& row : sweep) {
         if (asJson)
             rows.append(QJsonObject{{"threshold", row.threshold},
@@ -175,10 +175,9 @@ int runSweep(const ClassifierChoice& choice, const Cube& cube, const LabelRaster
         plotRows.push_back({row.threshold, row.overallAccuracy, row.kappa, row.unknownFraction});
     }
     if (asJson)
-        std::printf("%s", QJsonDocument(
-                              QJsonObject{{"measure", QString::fromStdString(choice.name)},
-                                          {"classifier", QString::fromStdString(choice.id)},
-                                          {"sweep", rows}})
+        std::printf("%s", QJsonDocument(QJsonObject{{"measure", QString::fromStdString(choice.name)},
+                                                    {"classifier", QString::fromStdString(choice.id)},
+                                                    {"sweep", rows}})
                               .toJson(QJsonDocument::Indented)
                               .constData());
     if (!csvPath.isEmpty()) writeFileAtomically(csvPath.toStdString(), thresholdSweepCsv(sweep));
@@ -256,7 +255,8 @@ int runEvaluate(const QStringList& arguments) {
     StagedOutputs outputs;  // the CSV and the plot: both or neither
 
     if (parser.isSet("labels")) {
-        for (const char* name : {"classifier", "measure", "threshold", "references", "draws", "seed", "sweep", "plot"})
+        for (const char* name :
+             {"classifier", "measure", "threshold", "references", "draws", "seed", "sweep", "plot"})
             if (parser.isSet(name)) {
                 printError(std::string("--") + name + " needs --cube, not --labels");
                 return kExitUsage;
@@ -290,7 +290,8 @@ int runEvaluate(const QStringList& arguments) {
     const std::optional<std::string> classifierId = readClassifierOption(parser, registry);
     if (!classifierId) return kExitUsage;
     const ThresholdInfo& thresholdInfo = registry.classifierThreshold(*classifierId);
-    if (parser.isSet("threshold") && !readThresholdOption(parser, "threshold", thresholdInfo, settings.threshold))
+    if (parser.isSet("threshold") &&
+        !readThresholdOption(parser, "threshold", thresholdInfo, settings.threshold))
         return kExitUsage;
     const QString references = parser.value("references");
     if (references != "mean" && references != "one-pixel") {
@@ -350,8 +351,7 @@ int runEvaluate(const QStringList& arguments) {
             root["references"] = "mean";
             std::printf("%s", QJsonDocument(root).toJson(QJsonDocument::Indented).constData());
         } else {
-            std::printf("%s, class-mean references, threshold %g\n", choice.name.c_str(),
-                        settings.threshold);
+            std::printf("%s, class-mean references, threshold %g\n", choice.name.c_str(), settings.threshold);
             printReport(m);
         }
         if (!csvPath.isEmpty()) writeFileAtomically(csvPath.toStdString(), confusionReportCsv(m));

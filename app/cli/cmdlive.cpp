@@ -1,6 +1,7 @@
 // spectramap-cli live --source replay|cuvis (--flight REC | --session FILE [--simulate] | --camera ...)
-//                     [--rate HZ | --fast] [--loop] [--max-frames N] [--queue N] [--pose ...] [--fov-deg D]
-//                     [--depth 8|16] --library LIB.json --classifier ID|--measure M [--threshold T] [--min-area-m2 A]
+//                     [--source-option KEY=VALUE ...] [--rate HZ | --fast] [--loop] [--max-frames N]
+//                     [--queue N] [--pose ...] [--fov-deg D] [--depth 8|16] --library LIB.json
+//                     [--classifier ID | --measure M] [--threshold T] [--min-area-m2 A]
 //                     [--approx ...] [--tolerance-px T] [--heading-north true|grid] [--threads N]
 //                     --out MAP.gpkg [--json]
 // Real-time mapping: every frame is mapped as it arrives; frames the pipeline cannot keep up with are
@@ -110,20 +111,14 @@ int runLive(const QStringList& arguments) {
     parser.addOption(
         {"session", "A Cuvis session file (.cu3s) to read, or to simulate a camera from.", "file"});
     parser.addOption({"simulate", "With --session: run the SDK's camera simulation fed from the session."});
-    parser.addOption({"camera", "A live camera (Cuvis: --settings-dir, --factory-dir)."});
-    parser.addOption({"settings-dir", "Camera SDK settings folder.", "dir", "/etc/cuvis/user/settings"});
-    parser.addOption({"factory-dir", "Camera factory calibration folder.", "dir", "/etc/cuvis/factory"});
     parser.addOption(
-        {"operation-mode", "Camera trigger: software, internal or external.", "mode", "internal"});
-    parser.addOption({"integration-ms", "Camera integration time in ms.", "ms", "10"});
-    parser.addOption({"fps", "Camera capture rate in internal mode (Hz).", "hz", "4"});
-    parser.addOption({"processing", "Camera processing: raw, dark, reflectance or radiance.", "mode", "raw"});
-    parser.addOption({"dark", "Dark reference (session file).", "file"});
-    parser.addOption({"white", "White reference (session file).", "file"});
-    parser.addOption({"white-dark", "White-dark reference (session file).", "file"});
-    parser.addOption({"radiance-ref", "Spectral-radiance reference (session file).", "file"});
-    parser.addOption({"capture-timeout-ms", "One camera frame's wait before a timeout.", "ms", "1000"});
-    parser.addOption({"height-agl", "Height above ground (m) where the camera gives no distance.", "m", "0"});
+        {"camera",
+         "A live camera (Cuvis: --source-option settings-dir=DIR --source-option factory-dir=DIR)."});
+    parser.addOption(
+        {"source-option",
+         "A setting the source plugin declares, KEY=VALUE (repeatable; each plugin's keys, types, "
+         "units and defaults: spectramap-cli sources).",
+         "key=value"});
     parser.addOption({"depth", "Sample depth for 12-bit camera data: 8 or 16.", "bits", "8"});
     parser.addOption({"rate", "Replay at this rate instead of the recorded times.", "hz"});
     parser.addOption({"fast", "Replay as fast as possible."});
@@ -193,32 +188,14 @@ int runLive(const QStringList& arguments) {
         return kExitUsage;
     }
     request.depth = depth == "16" ? CubeDepth::Bits16 : CubeDepth::Bits8;
-    LiveCameraSettings& cam = request.camera;
-    cam.settingsDir = parser.value("settings-dir").toStdString();
-    cam.factoryDir = parser.value("factory-dir").toStdString();
-    cam.operationMode = parser.value("operation-mode").toStdString();
-    if (cam.operationMode != "software" && cam.operationMode != "internal" &&
-        cam.operationMode != "external") {
-        printError("--operation-mode is software, internal or external");
-        return kExitUsage;
+    for (const QString& entry : parser.values("source-option")) {
+        const qsizetype eq = entry.indexOf('=');
+        if (eq <= 0) {
+            printError("--source-option wants KEY=VALUE, not \"" + entry.toStdString() + "\"");
+            return kExitUsage;
+        }
+        request.options[entry.left(eq).toStdString()] = entry.mid(eq + 1).toStdString();
     }
-    const auto processing = cameraProcessingFromName(parser.value("processing").toStdString());
-    if (!processing) {
-        printError("--processing is raw, dark, reflectance or radiance");
-        return kExitUsage;
-    }
-    cam.processing = *processing;
-    double captureTimeoutMs = 0;
-    if (!parseNumberOption(parser, "integration-ms", cam.integrationTimeMs) ||
-        !parseNumberOption(parser, "fps", cam.fpsHz) ||
-        !parseNumberOption(parser, "capture-timeout-ms", captureTimeoutMs) ||
-        !parseNumberOption(parser, "height-agl", cam.heightAglM))
-        return kExitUsage;
-    cam.captureTimeoutMs = static_cast<int>(captureTimeoutMs);
-    cam.darkReference = parser.value("dark").toStdString();
-    cam.whiteReference = parser.value("white").toStdString();
-    cam.whiteDarkReference = parser.value("white-dark").toStdString();
-    cam.radianceReference = parser.value("radiance-ref").toStdString();
 
     // How to process.
     LiveOptions options;

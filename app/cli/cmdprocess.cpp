@@ -123,8 +123,8 @@ int runProcess(const QStringList& arguments) {
 
     const int ok = static_cast<int>(result.frames.size()) - result.failedFrames();
     std::printf("%d of %zu frames, %s threshold %g %s, map CRS EPSG:%d\n", ok, result.frames.size(),
-                PluginRegistry::shortName(options.classifierId).c_str(), result.thresholdUsed, thresholdInfo.unit.c_str(),
-                map.zone().epsg());
+                PluginRegistry::shortName(options.classifierId).c_str(), result.thresholdUsed,
+                thresholdInfo.unit.c_str(), map.zone().epsg());
     std::printf("%zu features:\n", map.features().size());
     for (const auto& [classId, areaM2] : map.classAreasM2()) {
         const MapClass* c = map.findClass(classId);

@@ -64,6 +64,22 @@ int runSources(const QStringList& arguments) {
                 targets.append(target);
             }
             json["opens"] = targets;
+            // The settings it takes (--source-option KEY=VALUE), as its metadata declares them.
+            QJsonArray options;
+            for (const SourceOptionInfo& o : record.sourceOptions) {
+                QJsonObject option{{"key", q(o.key)},
+                                   {"type", q(sourceOptionTypeName(o.type))},
+                                   {"description", q(o.description)}};
+                if (!o.unit.empty()) option["unit"] = q(o.unit);
+                if (o.defaultValue) option["default"] = q(*o.defaultValue);
+                if (o.min) option["min"] = *o.min;
+                if (o.max) option["max"] = *o.max;
+                QJsonArray values;
+                for (const std::string& v : o.allowedValues) values.append(q(v));
+                if (!values.isEmpty()) option["values"] = values;
+                options.append(option);
+            }
+            json["options"] = options;
             if (probing) {
                 const SourceProbe probe = plugin->probe(probeRequest);
                 QJsonObject p;
@@ -95,6 +111,21 @@ int runSources(const QStringList& arguments) {
             std::printf("    opens %-12s %-16s %s\n", target["name"].toString().toUtf8().constData(),
                         ("[" + target["target"].toString() + "]").toUtf8().constData(),
                         target["description"].toString().toUtf8().constData());
+        }
+        for (const auto& o : p["options"].toArray()) {
+            const QJsonObject option = o.toObject();
+            QString type = option["type"].toString();
+            if (option.contains("values")) {
+                QStringList values;
+                for (const auto& v : option["values"].toArray()) values << v.toString();
+                type = values.join('|');
+            }
+            if (option.contains("unit")) type += " " + option["unit"].toString();
+            const QString fallback =
+                option.contains("default") ? ", default " + option["default"].toString() : "";
+            std::printf("    option %-18s %-28s %s\n", option["key"].toString().toUtf8().constData(),
+                        (type + fallback).toUtf8().constData(),
+                        option["description"].toString().toUtf8().constData());
         }
         if (p.contains("probe")) {
             const QJsonObject probe = p["probe"].toObject();

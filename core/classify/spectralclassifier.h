@@ -2,8 +2,8 @@
 // Pixel-wise classification by spectral similarity: every pixel takes the most similar reference class unless
 // even that one is more dissimilar than the threshold, in which case it stays unknown (label 0).
 //
-// Part of the classifier plugin contract (plugin/classifierplugin.h): a classifier is known to the host only by
-// its plugin id, and its scores come in the threshold unit its plugin's metadata declares (smaller = more
+// Part of the classifier plugin contract (plugin/classifierplugin.h): a classifier is known to the host only
+// by its plugin id, and its scores come in the threshold unit its plugin's metadata declares (smaller = more
 // similar).
 #include <cstdint>
 #include <limits>

@@ -26,8 +26,7 @@ bool validSpectrum(const std::vector<double>& s, const Cube& cube) {
 }
 
 ClassificationResult classifyAgainst(const SpectralClassifier& classifier, const Cube& cube,
-                                     const SpectralLibrary& library,
-                                     const ClassMatching& matching,
+                                     const SpectralLibrary& library, const ClassMatching& matching,
                                      const ReferenceEvaluationSettings& settings) {
     ClassifierSettings classifierSettings;
     classifierSettings.threshold = settings.threshold;
@@ -43,7 +42,8 @@ ClassificationResult classifyWithClassMeans(const SpectralClassifier& classifier
                                             const LabelRaster& truth,
                                             const ReferenceEvaluationSettings& settings) {
     const SpectralLibrary library = libraryFromLabels(cube, truth, {}, settings.ignoreTruth);
-    return classifyAgainst(classifier, cube, library, matchTruthItself(truth, settings.ignoreTruth), settings);
+    return classifyAgainst(classifier, cube, library, matchTruthItself(truth, settings.ignoreTruth),
+                           settings);
 }
 
 ConfusionMatrix evaluateClassMeans(const SpectralClassifier& classifier, const Cube& cube,

@@ -21,9 +21,9 @@ class PluginRegistry;
 
 struct ProcessOptions {
     std::string classifierId = "classifiers.sam";  // the classifier plugin's id
-    std::optional<double> threshold;        // classifier units; default: the plugin's default
-    std::map<int, double> classThresholds;  // class id -> its own threshold (classifier units)
-    double minAreaM2 = 0;                   // area filter; 0: off
+    std::optional<double> threshold;               // classifier units; default: the plugin's default
+    std::map<int, double> classThresholds;         // class id -> its own threshold (classifier units)
+    double minAreaM2 = 0;                          // area filter; 0: off
     std::optional<ApproximationMethod> approximation = ApproximationMethod::Thickness;  // nullopt: exact
     double tolerancePx = 2.0;
     HeadingReference headingReference = HeadingReference::TrueNorth;

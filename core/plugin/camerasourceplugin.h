@@ -8,11 +8,13 @@
 #include <vector>
 
 #include "plugin/pluginkind.h"
+#include "plugin/sourceoptions.h"  // reading the request's options
 #include "source/framesource.h"
 #include "source/sourcerequest.h"
 
-// Bump when CameraSourcePlugin, FrameSource, Frame or SourceRequest change incompatibly.
-#define SPECTRAMAP_CAMERA_SOURCE_PLUGIN_IID "org.spectramap.CameraSourcePlugin/1"
+// Bump when CameraSourcePlugin, FrameSource, Frame or SourceRequest change incompatibly. /2: the camera
+// settings left SourceRequest for the options each plugin declares (SourceRequest::options).
+#define SPECTRAMAP_CAMERA_SOURCE_PLUGIN_IID "org.spectramap.CameraSourcePlugin/2"
 
 namespace spectramap {
 

@@ -226,6 +226,11 @@ PluginMetadata parsePluginMetadata(const QJsonObject& json) {
     if (!meta.version.empty() && !versionPattern.match(QString::fromStdString(meta.version)).hasMatch())
         problems.add("version '" + meta.version + "' is not like '1.0.0'");
     if (meta.kind == "classifier") meta.threshold = parseThreshold(json, problems);
+    if (meta.kind == "source") {
+        std::vector<std::string> optionProblems;
+        meta.sourceOptions = parseSourceOptions(json.value("options"), optionProblems);
+        for (std::string& problem : optionProblems) problems.add(std::move(problem));
+    }
 
     if (!problems.empty()) throw Error("invalid plugin metadata: " + problems.joined());
     return meta;

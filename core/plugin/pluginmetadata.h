@@ -8,6 +8,7 @@
 //     optional)
 //                    "min": 0, "max": 1.57, "default": 0.246, "description": "...", "description[de]": "..."
 //                    } }
+// Source plugins may declare their settings: "options": [...] (see plugin/sourceoptions.h).
 // Unknown keys are ignored so newer plugins can add fields without breaking older hosts.
 #include <QByteArray>
 #include <QJsonObject>
@@ -15,6 +16,9 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include "plugin/sourceoptions.h"
 
 namespace spectramap {
 
@@ -48,7 +52,8 @@ struct PluginMetadata {
     std::string description;
     Translations nameTranslations;
     Translations descriptionTranslations;
-    std::optional<ThresholdInfo> threshold;  // present for classifiers
+    std::optional<ThresholdInfo> threshold;       // present for classifiers
+    std::vector<SourceOptionInfo> sourceOptions;  // sources: the settings they take ("options")
 };
 
 // Parses the plugin's own metadata object. Throws Error listing every problem found ("; "-separated).

@@ -53,6 +53,7 @@ void fillFromMetadata(PluginRecord& record, const PluginMetadata& meta) {
     record.nameTranslations = meta.nameTranslations;
     record.descriptionTranslations = meta.descriptionTranslations;
     record.threshold = meta.threshold;
+    record.sourceOptions = meta.sourceOptions;
 }
 
 }  // namespace
@@ -313,9 +314,15 @@ const ThresholdInfo& PluginRegistry::classifierThreshold(const std::string& id) 
 std::unique_ptr<FrameSource> PluginRegistry::openSource(const std::string& id,
                                                         const SourceRequest& request) const {
     const CameraSourcePlugin* plugin = instance<CameraSourcePlugin>(id);
-    const SourceProbe probe = plugin->probe(request);
+    SourceRequest resolved = request;
+    try {
+        resolved.options = resolveSourceOptions(loadedRecord(id).sourceOptions, request.options);
+    } catch (const Error& e) {
+        throw Error("source plugin '" + id + "': " + e.what());
+    }
+    const SourceProbe probe = plugin->probe(resolved);
     if (!probe.canOpen) throw Error("source plugin '" + id + "' cannot open this: " + probe.reason);
-    std::unique_ptr<FrameSource> source = plugin->open(request);
+    std::unique_ptr<FrameSource> source = plugin->open(resolved);
     if (!source) throw Error("source plugin '" + id + "' returned no source (" + loadedRecord(id).file + ")");
     return source;
 }

@@ -42,7 +42,8 @@ struct PluginRecord {
     std::string description;
     Translations nameTranslations;  // by locale, from "name[xx]" (see pluginmetadata.h)
     Translations descriptionTranslations;
-    std::optional<ThresholdInfo> threshold;  // classifiers
+    std::optional<ThresholdInfo> threshold;       // classifiers
+    std::vector<SourceOptionInfo> sourceOptions;  // sources: the settings they take
     PluginStatus status = PluginStatus::Failed;
     std::string reason;  // why it was rejected or failed; empty when loaded
 };
@@ -56,8 +57,8 @@ class PluginRegistry {
     // running program's bin/ folder (the build tree in a build, the prefix of an installed or relocated
     // package; the compiled-in build tree when there is none), then the configured install prefix's.
     static std::vector<std::filesystem::path> defaultSearchPath();
-    // The last part of a plugin id ("sam" for "classifiers.sam"): the short name the CLI's --measure takes and
-    // its reports print.
+    // The last part of a plugin id ("sam" for "classifiers.sam"): the short name the CLI's --measure takes
+    // and its reports print.
     static std::string shortName(const std::string& id);
 
     PluginRegistry();  // scans defaultSearchPath()
@@ -95,8 +96,10 @@ class PluginRegistry {
     // The threshold unit, range and default of a loaded classifier plugin (for the GUI's threshold control).
     const ThresholdInfo& classifierThreshold(const std::string& id) const;
 
-    // A new, stopped frame source from the source plugin with that id ("sources.replay"). Throws Error when
-    // there is no such plugin, when it cannot open the request (with its reason) or when opening fails.
+    // A new, stopped frame source from the source plugin with that id ("sources.replay"). request.options are
+    // checked against the plugin's declared options and completed with their defaults first. Throws Error
+    // when there is no such plugin, an option is unknown or invalid, the plugin cannot open the request (with
+    // its reason) or opening fails.
     std::unique_ptr<FrameSource> openSource(const std::string& id, const SourceRequest& request) const;
 
   private:

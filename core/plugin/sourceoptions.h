@@ -9,11 +9,11 @@
 //                  "description": "..." } ]
 #include <QJsonValue>
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "plugin/pluginmetadata.h"
 #include "source/sourcerequest.h"
 
 namespace spectramap {
@@ -27,7 +27,7 @@ struct SourceOptionInfo {
     std::vector<std::string> allowedValues;   // Choice only
     std::optional<double> min, max;           // Number and Integer only
     std::string description;
-    Translations descriptionTranslations;
+    std::map<std::string, std::string> descriptionTranslations;  // by locale, from "description[xx]"
 };
 std::string sourceOptionTypeName(SourceOptionInfo::Type type);  // "string", "path", "number", ...
 

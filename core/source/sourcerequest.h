@@ -1,8 +1,9 @@
 #pragma once
 // What to open, as one typed value that the CLI and the GUI fill in the same way and any source plugin
-// reads the fields it understands from (a replay ignores the camera settings, a camera ignores the replay
-// timing).
+// reads the fields it understands from (a camera ignores the replay timing); what only one plugin knows
+// (a camera's settings folder, integration time, processing mode) is in its declared options.
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -17,27 +18,13 @@ enum class ReplayTiming {
     AsFastAsPossible  // no waiting at all (benchmarks, batch runs)
 };
 
-// The processing a camera applies before we see the cube (Cuvis processing modes).
-enum class CameraProcessing { Raw, DarkSubtract, Reflectance, SpectralRadiance };
-std::string cameraProcessingName(CameraProcessing mode);  // "raw", "dark", "reflectance", "radiance"
-std::optional<CameraProcessing> cameraProcessingFromName(const std::string& name);
-
 // The sample depth cubes are delivered in when the camera gives more (12-bit raw data).
 enum class CubeDepth { Bits8, Bits16 };
 
-struct LiveCameraSettings {
-    std::filesystem::path settingsDir;       // SDK settings folder (Cuvis: /etc/cuvis/user/settings)
-    std::filesystem::path factoryDir;        // factory calibration folder (Cuvis: /etc/cuvis/factory)
-    std::string operationMode = "internal";  // "software" (triggered), "internal" (free running), "external"
-    double integrationTimeMs = 10;
-    double fpsHz = 4;  // capture rate in internal mode (Ultris X20 Plus: 4 Hz)
-    CameraProcessing processing = CameraProcessing::Raw;
-    // Reference measurements the processing mode needs (dark for dark-subtract; dark + white for
-    // reflectance; dark + spectral radiance for radiance), as recorded session files.
-    std::filesystem::path darkReference, whiteReference, whiteDarkReference, radianceReference;
-    int captureTimeoutMs = 1000;  // one frame's wait before a timeout is reported
-    double heightAglM = 0;        // height above ground when the camera has no distance estimate (> 0)
-};
+// A source plugin's own settings by key ("integration-ms" -> "12.5"), as text. The plugin declares them in
+// its metadata (plugin/sourceoptions.h); PluginRegistry::openSource checks the given ones against that
+// declaration and adds the defaults before the plugin sees the request.
+using SourceOptions = std::map<std::string, std::string>;
 
 struct SourceRequest {
     enum class Target {
@@ -57,7 +44,7 @@ struct SourceRequest {
     std::optional<double> fovDeg;
 
     CubeDepth depth = CubeDepth::Bits8;  // for cameras that deliver 12-bit raw data
-    LiveCameraSettings camera;           // Camera and SimulatedCamera
+    SourceOptions options;               // the plugin's declared settings
 };
 
 // "recording", "camera", "simulated-camera".

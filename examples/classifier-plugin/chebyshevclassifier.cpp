@@ -42,8 +42,10 @@ double normalisedChebyshevPercent(const std::vector<double>& pixel,
     return 100.0 * worst;
 }
 
-ClassificationResult ChebyshevClassifier::classify(const Cube& cube, const std::vector<ClassReference>& references,
-                                                   const ClassifierSettings& settings, Feedback* feedback) const {
+ClassificationResult ChebyshevClassifier::classify(const Cube& cube,
+                                                   const std::vector<ClassReference>& references,
+                                                   const ClassifierSettings& settings,
+                                                   Feedback* feedback) const {
     // The host's checks first (band count, ids, finite values), in class-id order as the contract asks.
     const std::vector<ClassReference> sorted = sortedValidatedReferences(cube, references);
     std::vector<std::vector<double>> normalised;
@@ -56,7 +58,8 @@ ClassificationResult ChebyshevClassifier::classify(const Cube& cube, const std::
     const std::size_t classes = sorted.size();
     result.labels.assign(pixels, 0);
     result.bestScore.assign(pixels, std::numeric_limits<float>::quiet_NaN());
-    if (settings.keepClassScores) result.classScores.assign(classes * pixels, std::numeric_limits<float>::quiet_NaN());
+    if (settings.keepClassScores)
+        result.classScores.assign(classes * pixels, std::numeric_limits<float>::quiet_NaN());
     for (const ClassReference& ref : sorted) result.classIds.push_back(ref.classId);
 
     // Rows in chunks on all cores; written for clarity, not speed (one spectrum copy per pixel).
@@ -70,7 +73,8 @@ ClassificationResult ChebyshevClassifier::classify(const Cube& cube, const std::
                 std::size_t bestClass = classes;
                 for (std::size_t k = 0; k < classes; ++k) {
                     const double score = normalisedChebyshevPercent(spectrum, normalised[k]);
-                    if (settings.keepClassScores) result.classScores[k * pixels + i] = static_cast<float>(score);
+                    if (settings.keepClassScores)
+                        result.classScores[k * pixels + i] = static_cast<float>(score);
                     if (score < best) {
                         best = score;
                         bestClass = k;
@@ -79,7 +83,8 @@ ClassificationResult ChebyshevClassifier::classify(const Cube& cube, const std::
                 if (bestClass == classes) continue;  // no valid spectrum: unknown, NaN score
                 result.bestScore[i] = static_cast<float>(best);
                 const double threshold = sorted[bestClass].threshold.value_or(settings.threshold);
-                if (best <= threshold) result.labels[i] = static_cast<std::uint16_t>(sorted[bestClass].classId);
+                if (best <= threshold)
+                    result.labels[i] = static_cast<std::uint16_t>(sorted[bestClass].classId);
             }
         }
     });

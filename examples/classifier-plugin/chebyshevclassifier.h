@@ -11,7 +11,8 @@ namespace chebyshev {
 
 // 100 * max_b |pixel_b / mean(pixel) - reference_b / mean(reference)|; NaN when the pixel's mean is not
 // positive or a value is not finite.
-double normalisedChebyshevPercent(const std::vector<double>& pixel, const std::vector<double>& unitMeanReference);
+double normalisedChebyshevPercent(const std::vector<double>& pixel,
+                                  const std::vector<double>& unitMeanReference);
 
 class ChebyshevClassifier : public spectramap::SpectralClassifier {
   public:

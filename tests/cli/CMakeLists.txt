@@ -177,6 +177,16 @@ set_tests_properties(cli.live-replay-json PROPERTIES DEPENDS cli.demo-data-small
 cli_test(live-by-plugin-id 0 "\"processed\": 2," ${CLI} live --flight ${WORK}/demo --fast
          --library ${WORK}/demo/library.json --classifier classifiers.sid --out ${WORK}/live_map_sid.gpkg --json)
 set_tests_properties(cli.live-by-plugin-id PROPERTIES DEPENDS cli.demo-data-small)
+# A source's settings are the options its metadata declares: the replay takes none.
+cli_test(live-undeclared-source-option 1 "source plugin 'sources.replay': unknown option 'gain' [(]it takes: none[)]"
+         ${CLI} live --flight ${WORK}/demo --fast --library ${WORK}/demo/library.json --source-option gain=2
+         --out ${WORK}/live_map_gain.gpkg)
+set_tests_properties(cli.live-undeclared-source-option PROPERTIES DEPENDS cli.demo-data-small)
+cli_test(live-bad-source-option 2 "--source-option wants KEY=VALUE, not \"gain\"" ${CLI} live --flight ${WORK}/demo
+         --source-option gain --out ${WORK}/x.gpkg)
+# (The Cuvis plugin as the tests build it, against the fake SDK.)
+cli_test(sources-list-options 0 "option processing +raw[|]dark[|]reflectance[|]radiance, default raw" env
+         SPECTRAMAP_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/cuvis/plugins ${CLI} sources)
 cli_test(live-replay-json-keys 0 "\"latency_ms_p95\": [0-9.e+-]+," ${CLI} live --flight ${WORK}/demo --fast
          --library ${WORK}/demo/library.json --out ${WORK}/live_map_keys.gpkg --json)
 set_tests_properties(cli.live-replay-json-keys PROPERTIES DEPENDS cli.demo-data-small)

@@ -8,6 +8,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -76,8 +77,8 @@ class Cuvis : public ::testing::Test {
         r.target = target;
         r.path = session();
         r.timing = ReplayTiming::AsFastAsPossible;
-        r.camera.settingsDir = settings();
-        r.camera.factoryDir = dir_->path() / "factory";
+        r.options["settings-dir"] = settings().string();
+        r.options["factory-dir"] = (dir_->path() / "factory").string();
         return r;
     }
     static const Cube& demoCube(int index) {
@@ -152,7 +153,7 @@ TEST_F(Cuvis, ErrorsCarryTheSdkMessage) {
     fakecuvis::failNext("cuvis_session_file_get_mesu", "disk read error");
     EXPECT_TRUE(contains(errorOf([&] { cuvis::openCuvisSource(request()); }), "disk read error"));
     r = request();
-    r.camera.settingsDir = dir_->path() / "other-settings";
+    r.options["settings-dir"] = (dir_->path() / "other-settings").string();
     EXPECT_TRUE(contains(errorOf([&] { cuvis::openCuvisSource(r); }), "already initialised"));
     EXPECT_EQ(fakecuvis::initCalls(), 1) << "cuvis_init runs once per process";
 }
@@ -168,7 +169,7 @@ TEST_F(Cuvis, AMeasurementWithoutGpsOrDistanceIsRefusedNamingIt) {
     SourceRequest r = request();
     r.path = path;
     EXPECT_TRUE(contains(errorOf([&] { cuvis::openCuvisSource(r); }), "no distance estimate"));
-    r.camera.heightAglM = 30;
+    r.options["height-agl"] = "30";
     auto source = cuvis::openCuvisSource(r);
     source->start();
     Frame frame;
@@ -180,8 +181,8 @@ TEST_F(Cuvis, AMeasurementWithoutGpsOrDistanceIsRefusedNamingIt) {
 
 TEST_F(Cuvis, TheSimulatedCameraCapturesContinuouslyWithTimeoutsAndLostFrames) {
     SourceRequest r = request(SourceRequest::Target::SimulatedCamera);
-    r.camera.fpsHz = 4;
-    r.camera.integrationTimeMs = 12.5;
+    r.options["fps"] = "4";
+    r.options["integration-ms"] = "12.5";
     auto source = cuvis::openCuvisSource(r);
     EXPECT_TRUE(source->capabilities().live);
     source->start();
@@ -202,12 +203,12 @@ TEST_F(Cuvis, TheSimulatedCameraCapturesContinuouslyWithTimeoutsAndLostFrames) {
 
 TEST_F(Cuvis, TheLiveCameraNeedsItsReferencesAndCalibration) {
     SourceRequest r = request(SourceRequest::Target::Camera);
-    r.camera.processing = CameraProcessing::Reflectance;
-    r.camera.darkReference = dir_->path() / "dark.cu3s";
+    r.options["processing"] = "reflectance";
+    r.options["dark"] = (dir_->path() / "dark.cu3s").string();
     EXPECT_TRUE(contains(errorOf([&] { cuvis::openCuvisSource(r); }),
-                         "reflectance needs a white (--white) reference"));
-    r.camera.whiteReference = dir_->path() / "white.cu3s";
-    r.camera.operationMode = "software";
+                         "reflectance needs a white (option white) reference"));
+    r.options["white"] = (dir_->path() / "white.cu3s").string();
+    r.options["operation-mode"] = "software";
     auto source = cuvis::openCuvisSource(r);
     source->start();
     EXPECT_EQ(fakecuvis::lastOperationMode(), "software");
@@ -218,7 +219,7 @@ TEST_F(Cuvis, TheLiveCameraNeedsItsReferencesAndCalibration) {
     EXPECT_NEAR(frame.cube.sample(2, 2, 2), 10000.0 * (dn * 16 - 160) / (4000 - 160), 0.01);
 
     SourceRequest missing = request(SourceRequest::Target::Camera);
-    missing.camera.factoryDir = dir_->path() / "nowhere";
+    missing.options["factory-dir"] = (dir_->path() / "nowhere").string();
     EXPECT_TRUE(contains(errorOf([&] { cuvis::openCuvisSource(missing); }), "no factory calibration in"));
     fakecuvis::failNext("cuvis_acq_cont_integration_time_set", "integration time out of range");
     auto bad = cuvis::openCuvisSource(request(SourceRequest::Target::Camera));
@@ -234,6 +235,35 @@ TEST_F(Cuvis, ThePluginLoadsThroughTheRegistry) {
     EXPECT_EQ(plugin->probe(r).targetName, "session");
     r.path = "frame.img";
     EXPECT_TRUE(contains(plugin->probe(r).reason, "not a Cuvis session file"));
+}
+
+// The settings are the plugin's declared options: the registry refuses unknown keys and bad values before
+// the plugin sees the request, and fills in the declared defaults.
+TEST_F(Cuvis, TheRegistryChecksTheDeclaredOptions) {
+    const PluginRegistry registry({SPECTRAMAP_FAKE_CUVIS_PLUGIN_DIR});
+    ASSERT_TRUE(registry.isLoaded("sources.cuvis"));
+    const std::vector<SourceOptionInfo>& declared = registry.loadedRecord("sources.cuvis").sourceOptions;
+    const auto processing = std::find_if(declared.begin(), declared.end(),
+                                         [](const SourceOptionInfo& o) { return o.key == "processing"; });
+    ASSERT_NE(processing, declared.end());
+    EXPECT_EQ(processing->type, SourceOptionInfo::Type::Choice);
+    EXPECT_EQ(processing->defaultValue, "raw");
+
+    SourceRequest r = request();
+    r.options["gain"] = "2";
+    EXPECT_TRUE(contains(errorOf([&] { registry.openSource("sources.cuvis", r); }),
+                         "source plugin 'sources.cuvis': unknown option 'gain' (it takes: settings-dir, "
+                         "factory-dir, operation-mode,"));
+    r = request();
+    r.options["integration-ms"] = "fast";
+    r.options["processing"] = "hdr";
+    const std::string message = errorOf([&] { registry.openSource("sources.cuvis", r); });
+    EXPECT_TRUE(contains(message, "option 'integration-ms' wants a number, not 'fast'")) << message;
+    EXPECT_TRUE(
+        contains(message, "option 'processing' is one of raw, dark, reflectance, radiance, not 'hdr'"))
+        << message;
+    auto source = registry.openSource("sources.cuvis", request());
+    EXPECT_TRUE(contains(source->description(), "flight.cu3s")) << source->description();
 }
 
 TEST_F(Cuvis, LiveMappingOverASession) {

@@ -252,8 +252,8 @@ class AccuracyDialogTest : public QObject {
         QVERIFY(evaluateAndWait(dialog));
         ReferenceEvaluationSettings settings;
         settings.threshold = info_.max;
-        const ConfusionMatrix expected = evaluateClassMeans(*registry_->createClassifier(kSam), *cube_,
-                                                            readLabelRaster(truthPath_.toStdString()), settings);
+        const ConfusionMatrix expected = evaluateClassMeans(
+            *registry_->createClassifier(kSam), *cube_, readLabelRaster(truthPath_.toStdString()), settings);
         for (int r = 0; r < dialog.heatMap()->rowCount(); ++r)
             for (int c = 0; c < dialog.heatMap()->columnCount(); ++c)
                 QCOMPARE(dialog.heatMap()->count(r, c), expected.count(r, c));

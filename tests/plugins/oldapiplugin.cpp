@@ -1,5 +1,5 @@
-// A plugin built against the ClassifierPlugin/1 header (before measure() left the interface): it only needs to
-// carry the IID and metadata.
+// A plugin built against the ClassifierPlugin/1 header (before measure() left the interface): it only needs
+// to carry the IID and metadata.
 #include <QObject>
 #include <QtPlugin>
 

@@ -2,10 +2,10 @@
 // ../shared/data/README.md (numpy, double precision) to within 0.002 overall accuracy.
 #include <gtest/gtest.h>
 
-#include "similarity/classifierfactory.h"
 #include "classify/libraryreferences.h"
 #include "cube/cubereader.h"
 #include "cube/labelraster.h"
+#include "similarity/classifierfactory.h"
 #include "spectral/labelmeans.h"
 #include "testdata.h"
 

@@ -243,18 +243,13 @@ namespace {
 
 struct SceneCase {
     std::string cube, truth;
-    std::string measure;  // the classifier plugin's short name: "sam" for classifiers.sam
+    std::string measure;                    // the classifier plugin's short name: "sam" for classifiers.sam
     double overall, kappa;                  // class-mean references
     double onePixelOverall, onePixelKappa;  // median of 25 one-pixel draws
 };
 
-const SceneCase kSalinasSam{"salinas_a/salinas_a.hdr",
-                            "salinas_a/salinas_a_gt.hdr",
-                            "sam",
-                            0.769,
-                            0.716,
-                            0.763,
-                            0.706};
+const SceneCase kSalinasSam{
+    "salinas_a/salinas_a.hdr", "salinas_a/salinas_a_gt.hdr", "sam", 0.769, 0.716, 0.763, 0.706};
 
 // The classifiers as every command gets them: from their plugins in the build tree.
 const PluginRegistry& registry() {
@@ -288,21 +283,16 @@ TEST_P(ClassMeanReferences, ReproducesTheReferenceFigures) {
 
 INSTANTIATE_TEST_SUITE_P(
     AccuracySalinasSamson, ClassMeanReferences,
-    ::testing::Values(kSalinasSam,
-                      SceneCase{"salinas_a/salinas_a.hdr", "salinas_a/salinas_a_gt.hdr",
-                                "sid", 0.765, 0.712, 0.763, 0.708},
-                      SceneCase{"salinas_a/salinas_a.hdr", "salinas_a/salinas_a_gt.hdr",
-                                "euclidean", 0.777, 0.730, 0.824, 0.785},
-                      SceneCase{"salinas_a/salinas_a.hdr", "salinas_a/salinas_a_gt.hdr",
-                                "scm", 0.729, 0.670, NAN, NAN},
-                      SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", "sam", 0.999,
-                                0.999, 0.998, 0.996},
-                      SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", "sid", 0.995,
-                                0.992, 0.981, 0.971},
-                      SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", "euclidean",
-                                0.946, 0.918, 0.829, 0.744},
-                      SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", "scm", 1.000,
-                                1.000, NAN, NAN}),
+    ::testing::Values(
+        kSalinasSam,
+        SceneCase{"salinas_a/salinas_a.hdr", "salinas_a/salinas_a_gt.hdr", "sid", 0.765, 0.712, 0.763, 0.708},
+        SceneCase{"salinas_a/salinas_a.hdr", "salinas_a/salinas_a_gt.hdr", "euclidean", 0.777, 0.730, 0.824,
+                  0.785},
+        SceneCase{"salinas_a/salinas_a.hdr", "salinas_a/salinas_a_gt.hdr", "scm", 0.729, 0.670, NAN, NAN},
+        SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", "sam", 0.999, 0.999, 0.998, 0.996},
+        SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", "sid", 0.995, 0.992, 0.981, 0.971},
+        SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", "euclidean", 0.946, 0.918, 0.829, 0.744},
+        SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", "scm", 1.000, 1.000, NAN, NAN}),
     caseName);
 
 class OnePixelReferences : public ::testing::TestWithParam<SceneCase> {};
@@ -321,9 +311,9 @@ TEST_P(OnePixelReferences, MedianOfTwentyFiveDrawsIsNearTheReference) {
     const auto classifier = classifierNamed(c.measure);
     const OnePixelEvaluation e = evaluateOnePixel(*classifier, cube, truth, settings);
     ASSERT_EQ(e.draws.size(), 25u);
-    std::printf("%s on %s: one-pixel median OA %.4f kappa %.4f (min %.4f, max %.4f)\n",
-                c.measure.c_str(), c.cube.c_str(), e.overallAccuracy.median, e.kappa.median,
-                e.overallAccuracy.min, e.overallAccuracy.max);
+    std::printf("%s on %s: one-pixel median OA %.4f kappa %.4f (min %.4f, max %.4f)\n", c.measure.c_str(),
+                c.cube.c_str(), e.overallAccuracy.median, e.kappa.median, e.overallAccuracy.min,
+                e.overallAccuracy.max);
     EXPECT_NEAR(e.overallAccuracy.median, c.onePixelOverall, 0.03);
     EXPECT_NEAR(e.kappa.median, c.onePixelKappa, 0.04);
     EXPECT_LE(e.overallAccuracy.min, e.overallAccuracy.median);
@@ -336,17 +326,14 @@ TEST_P(OnePixelReferences, MedianOfTwentyFiveDrawsIsNearTheReference) {
 
 INSTANTIATE_TEST_SUITE_P(
     AccuracySalinasSamson, OnePixelReferences,
-    ::testing::Values(kSalinasSam,
-                      SceneCase{"salinas_a/salinas_a.hdr", "salinas_a/salinas_a_gt.hdr",
-                                "sid", 0.765, 0.712, 0.763, 0.708},
-                      SceneCase{"salinas_a/salinas_a.hdr", "salinas_a/salinas_a_gt.hdr",
-                                "euclidean", 0.777, 0.730, 0.824, 0.785},
-                      SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", "sam", 0.999,
-                                0.999, 0.998, 0.996},
-                      SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", "sid", 0.995,
-                                0.992, 0.981, 0.971},
-                      SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", "euclidean",
-                                0.946, 0.918, 0.829, 0.744}),
+    ::testing::Values(
+        kSalinasSam,
+        SceneCase{"salinas_a/salinas_a.hdr", "salinas_a/salinas_a_gt.hdr", "sid", 0.765, 0.712, 0.763, 0.708},
+        SceneCase{"salinas_a/salinas_a.hdr", "salinas_a/salinas_a_gt.hdr", "euclidean", 0.777, 0.730, 0.824,
+                  0.785},
+        SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", "sam", 0.999, 0.999, 0.998, 0.996},
+        SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", "sid", 0.995, 0.992, 0.981, 0.971},
+        SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", "euclidean", 0.946, 0.918, 0.829, 0.744}),
     caseName);
 
 // The sweep thresholds one unthresholded classification afterwards; that must agree with classifying at each

@@ -177,8 +177,9 @@ TEST(PluginRegistry, PluginOfTheOldApiIsRejectedBeforeItsCodeRuns) {
     const PluginRecord* record = recordByFile(registry, "oldapi");
     ASSERT_NE(record, nullptr);
     EXPECT_EQ(record->status, PluginStatus::Rejected);
-    EXPECT_NE(record->reason.find("built for classifier plugin API version 1 (org.spectramap.ClassifierPlugin/1)"),
-              std::string::npos)
+    EXPECT_NE(
+        record->reason.find("built for classifier plugin API version 1 (org.spectramap.ClassifierPlugin/1)"),
+        std::string::npos)
         << record->reason;
     EXPECT_FALSE(testPluginCodeRan("oldapi"));
 }
@@ -268,7 +269,7 @@ TEST(PluginRegistry, UnknownInterfaceIsRejected) {
     ASSERT_FALSE(registry.records().empty());
     for (const auto& record : registry.records()) {
         EXPECT_EQ(record.status, PluginStatus::Rejected);
-        const std::string iid = record.kind == "source" ? "org.spectramap.CameraSourcePlugin/1"
+        const std::string iid = record.kind == "source" ? "org.spectramap.CameraSourcePlugin/2"
                                                         : "org.spectramap.ClassifierPlugin/2";
         EXPECT_NE(record.reason.find("unknown interface '" + iid + "'"), std::string::npos) << record.reason;
     }
@@ -496,6 +497,107 @@ TEST(PluginMetadata, SyntaxAndShapeErrors) {
     EXPECT_NE(metadataError("{\"id\": ").find("JSON syntax error at offset"), std::string::npos);
     EXPECT_NE(metadataError("[1, 2]").find("top level must be an object"), std::string::npos);
     EXPECT_NE(metadataError("{}").find("empty"), std::string::npos);
+}
+
+// --- Source options: declared in the metadata, checked by the host ---------------------------------------
+
+const char* kSourceWithOptions = R"({
+    "id": "sources.test", "name": "Test", "version": "1.0", "apiVersion": 2, "kind": "source",
+    "options": [
+        {"key": "integration-ms", "type": "number", "unit": "ms", "min": 0, "max": 100, "default": 10,
+         "description": "Integration time.", "description[de]": "Belichtungszeit."},
+        {"key": "mode", "type": "choice", "values": ["a", "b"], "default": "a", "description": "Mode."},
+        {"key": "frames", "type": "integer", "description": "Frame count."},
+        {"key": "mirror", "type": "bool", "default": false, "description": "Mirror."},
+        {"key": "dir", "type": "path", "description": "A folder."}
+    ]})";
+
+TEST(SourceOptions, AreParsedFromTheMetadata) {
+    const PluginMetadata meta = parsePluginMetadata(QByteArray(kSourceWithOptions));
+    ASSERT_EQ(meta.sourceOptions.size(), 5u);
+    const SourceOptionInfo& time = meta.sourceOptions[0];
+    EXPECT_EQ(time.key, "integration-ms");
+    EXPECT_EQ(time.type, SourceOptionInfo::Type::Number);
+    EXPECT_EQ(time.unit, "ms");
+    EXPECT_EQ(time.min, 0.0);
+    EXPECT_EQ(time.max, 100.0);
+    EXPECT_EQ(time.defaultValue, "10");
+    EXPECT_EQ(time.descriptionTranslations.at("de"), "Belichtungszeit.");
+    EXPECT_EQ(meta.sourceOptions[1].allowedValues, (std::vector<std::string>{"a", "b"}));
+    EXPECT_EQ(meta.sourceOptions[2].defaultValue, std::nullopt);
+    EXPECT_EQ(meta.sourceOptions[3].defaultValue, "false");
+}
+
+TEST(SourceOptions, BadDeclarationsAreRejected) {
+    const auto error = [](const char* options) {
+        return errorOf([&] {
+            parsePluginMetadata(QByteArray(R"({"id": "sources.t", "name": "T", "version": "1.0",
+                "apiVersion": 2, "kind": "source", "options": )") +
+                                options + "}");
+        });
+    };
+    EXPECT_NE(error(R"({"key": "x"})").find("'options' must be an array"), std::string::npos);
+    EXPECT_NE(
+        error(R"([{"key": "Gain", "type": "number", "description": "x"}])").find("is not a lower-case key"),
+        std::string::npos);
+    EXPECT_NE(
+        error(R"([{"key": "gain", "type": "float", "description": "x"}])").find("'type' is string, path"),
+        std::string::npos);
+    EXPECT_NE(
+        error(R"([{"key": "m", "type": "choice", "values": ["a"], "default": "c", "description": "x"}])")
+            .find("option 'm': its default 'c' is one of a"),
+        std::string::npos);
+    EXPECT_NE(error(R"([{"key": "g", "type": "number", "max": 1, "default": 5, "description": "x"}])")
+                  .find("its default '5' must be at most"),
+              std::string::npos);
+    EXPECT_NE(error(R"([{"key": "g", "type": "number"}])").find("option 'g': missing 'description'"),
+              std::string::npos);
+    EXPECT_NE(error(R"([{"key": "g", "type": "path", "description": "x"},
+                        {"key": "g", "type": "path", "description": "y"}])")
+                  .find("duplicate option 'g'"),
+              std::string::npos);
+}
+
+TEST(SourceOptions, ValuesAreCheckedAndDefaultsFilledIn) {
+    const std::vector<SourceOptionInfo> declared =
+        parsePluginMetadata(QByteArray(kSourceWithOptions)).sourceOptions;
+    const SourceOptions resolved = resolveSourceOptions(declared, {{"frames", "3"}, {"dir", "/tmp/x"}});
+    EXPECT_EQ(resolved, (SourceOptions{{"integration-ms", "10"},
+                                       {"mode", "a"},
+                                       {"frames", "3"},
+                                       {"mirror", "false"},
+                                       {"dir", "/tmp/x"}}));
+    EXPECT_EQ(sourceOptionNumber(resolved, "integration-ms"), 10.0);
+    EXPECT_FALSE(sourceOptionIsSet(resolveSourceOptions(declared, {}), "frames")) << "no default: unset";
+
+    const std::string message = errorOf([&] {
+        resolveSourceOptions(
+            declared,
+            {{"gain", "2"}, {"integration-ms", "200"}, {"frames", "2.5"}, {"mode", "c"}, {"mirror", "yes"}});
+    });
+    EXPECT_NE(message.find("unknown option 'gain' (it takes: integration-ms, mode, frames, mirror, dir)"),
+              std::string::npos)
+        << message;
+    EXPECT_NE(message.find("option 'integration-ms' must be at most 100"), std::string::npos) << message;
+    EXPECT_NE(message.find("option 'frames' wants a whole number, not '2.5'"), std::string::npos) << message;
+    EXPECT_NE(message.find("option 'mode' is one of a, b, not 'c'"), std::string::npos) << message;
+    EXPECT_NE(message.find("option 'mirror' is true or false, not 'yes'"), std::string::npos) << message;
+    EXPECT_NE(errorOf([&] {
+                  resolveSourceOptions({}, {{"x", "1"}});
+              }).find("(it takes: none)"),
+              std::string::npos);
+}
+
+TEST(SourceOptions, TheRegistryRefusesAnUndeclaredOptionBeforeTheSourceOpens) {
+    const PluginRegistry registry({kBuildPluginDir});
+    ASSERT_TRUE(registry.isLoaded("sources.replay"));
+    SourceRequest request;
+    request.path = "/nonexistent/flight.json";
+    request.options["gain"] = "2";
+    EXPECT_NE(errorOf([&] {
+                  registry.openSource("sources.replay", request);
+              }).find("source plugin 'sources.replay': unknown option 'gain' (it takes: none)"),
+              std::string::npos);
 }
 
 }  // namespace

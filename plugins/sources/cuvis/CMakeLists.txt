@@ -3,6 +3,7 @@
 # ourselves first and only then ask the module for its version. The tests build the same sources against a
 # fake of the C API (tests/fakes/cuvis), whatever is found here.
 set(SPECTRAMAP_CUVIS_PLUGIN_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cuvisplugin.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/cuvissettings.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/cuvissource.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cuvis.json CACHE INTERNAL "")
 
 find_library(SPECTRAMAP_CUVIS_LIBRARY NAMES cuvis HINTS /lib/cuvis $ENV{PROGRAMFILES}/Cuvis/bin)

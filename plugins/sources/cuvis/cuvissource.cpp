@@ -5,6 +5,7 @@
 #include <mutex>
 #include <string>
 
+#include "cuvissettings.h"
 #include "util/clock.h"
 #include "util/error.h"
 #include "util/timing.h"
@@ -99,7 +100,7 @@ CUVIS_PROCESSING_MODE sdkMode(CameraProcessing mode) {
 
 // Copies the measurement's cube out (raw stays valid only while the handle lives and is not reprocessed)
 // and reads its pose. Throws Error naming what is missing.
-void readMeasurement(CUVIS_MESU mesu, const SourceRequest& request, bool rawData, Frame& frame) {
+void readMeasurement(CUVIS_MESU mesu, const CuvisRequest& request, bool rawData, Frame& frame) {
     const Stopwatch watch;
     CUVIS_IMBUFFER buffer{};
     check(cuvis_measurement_get_data_image(mesu, CUVIS_MESU_CUBE_KEY, &buffer), "reading the cube");
@@ -150,7 +151,8 @@ void readMeasurement(CUVIS_MESU mesu, const SourceRequest& request, bool rawData
     frame.pose.heightAglM = meta.distance > 0 ? meta.distance / 1000.0 : request.camera.heightAglM;
     if (!(frame.pose.heightAglM > 0))
         throw Error(
-            "Cuvis: the measurement has no distance estimate: give the height above ground (--height-agl)");
+            "Cuvis: the measurement has no distance estimate: give the height above ground (option "
+            "height-agl)");
     frame.pose.headingDeg = request.pose ? request.pose->headingDeg : 0;  // Cuvis records no heading
     frame.pose.fovDeg = request.fovDeg.value_or(kDefaultFovDeg);
     frame.timeUtcMs = static_cast<std::int64_t>(meta.capture_time != 0 ? meta.capture_time : gps.time);
@@ -171,7 +173,7 @@ FlightCamera cameraFor(const Frame& first, const SourceRequest& request) {
 // A recorded session: every measurement in order (gaps counted as lost), paced like a replay.
 class SessionSource : public FrameSource {
   public:
-    explicit SessionSource(const SourceRequest& request) : request_(request) {
+    explicit SessionSource(const CuvisRequest& request) : request_(request) {
         initOnce(request.camera.settingsDir);
         check(cuvis_session_file_load(request.path.string().c_str(), session_.out()),
               "opening session " + request.path.string());
@@ -283,7 +285,7 @@ class SessionSource : public FrameSource {
         delivered_ = 0;
     }
 
-    SourceRequest request_;
+    CuvisRequest request_;
     std::shared_ptr<Clock> clock_ = steadyClock();
     Session session_;
     Proc proc_;
@@ -303,7 +305,7 @@ class SessionSource : public FrameSource {
 // trigger) or a software trigger per frame, each frame processed in the chosen mode.
 class CameraSource : public FrameSource {
   public:
-    explicit CameraSource(const SourceRequest& request) : request_(request) {
+    explicit CameraSource(const CuvisRequest& request) : request_(request) {
         const LiveCameraSettings& s = request.camera;
         initOnce(s.settingsDir);
         simulated_ = request.target == SourceRequest::Target::SimulatedCamera;
@@ -401,11 +403,11 @@ class CameraSource : public FrameSource {
         };
         const bool dark = s.processing != CameraProcessing::Raw;
         const std::vector<Need> needs{
-            {s.darkReference, Reference_Dark, "dark (--dark)", dark && !simulated_},
-            {s.whiteReference, Reference_White, "white (--white)",
+            {s.darkReference, Reference_Dark, "dark (option dark)", dark && !simulated_},
+            {s.whiteReference, Reference_White, "white (option white)",
              s.processing == CameraProcessing::Reflectance && !simulated_},
-            {s.whiteDarkReference, Reference_WhiteDark, "white-dark (--white-dark)", false},
-            {s.radianceReference, Reference_SpRad, "spectral radiance (--radiance-ref)",
+            {s.whiteDarkReference, Reference_WhiteDark, "white-dark (option white-dark)", false},
+            {s.radianceReference, Reference_SpRad, "spectral radiance (option radiance-ref)",
              s.processing == CameraProcessing::SpectralRadiance && !simulated_},
         };
         for (const Need& need : needs) {
@@ -427,7 +429,7 @@ class CameraSource : public FrameSource {
         }
     }
 
-    SourceRequest request_;
+    CuvisRequest request_;
     bool simulated_ = false;
     Session session_;
     Calib calib_;
@@ -453,7 +455,8 @@ void convertRaw12(const std::uint16_t* raw, std::size_t count, CubeDepth depth, 
     }
 }
 
-std::unique_ptr<FrameSource> openCuvisSource(const SourceRequest& request) {
+std::unique_ptr<FrameSource> openCuvisSource(const SourceRequest& plainRequest) {
+    const CuvisRequest request(plainRequest);
     if (request.target == SourceRequest::Target::Camera) return std::make_unique<CameraSource>(request);
     std::error_code ec;
     if (!std::filesystem::is_regular_file(request.path, ec))
