@@ -9,7 +9,8 @@ For every .ts file given:
 With --lupdate and --sources, lupdate is run on temporary copies of the .ts files over the GUI sources first,
 so a tr() string that was added without a translation fails here too.
 With --plugins, every plugin metadata file (*.json) must carry "name[<lang>]" (and "description[<lang>]"
-where it has a description, also in its threshold) for each language of the .ts files.
+where it has a description, also in its threshold and its declared options) for each language of the .ts
+files.
 """
 import argparse
 import json
@@ -96,6 +97,9 @@ def check_plugins(folder, langs):
             continue  # not plugin metadata
         parts = [("", meta)] + ([("threshold.", meta["threshold"])] if isinstance(meta.get("threshold"), dict)
                                 else [])
+        # A source plugin's declared settings (their descriptions label the Live dialog's form).
+        parts += [(f"options[{o.get('key', i)}].", o) for i, o in enumerate(meta.get("options", []))
+                  if isinstance(o, dict)]
         for prefix, obj in parts:
             keys = (["name"] if not prefix else []) + (["description"] if "description" in obj else [])
             for key in keys:
