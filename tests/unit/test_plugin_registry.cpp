@@ -1,5 +1,6 @@
 // The plugin registry: discovery, metadata validation before any plugin code runs, rejection reasons, typed
-// lookup. Needs no correct kernel: a created classifier only has to report the right measure.
+// lookup. Needs no correct kernel: a created classifier only has to be the right measure's (the similarity
+// kernel library's type, seen through the plugin interface).
 #include <gtest/gtest.h>
 
 #include <QByteArray>
@@ -18,6 +19,7 @@
 #include "errors.h"
 #include "plugin/pluginmetadata.h"
 #include "plugin/pluginregistry.h"
+#include "similarity/similarityclassifier.h"
 #include "util/error.h"
 
 namespace spectramap {
@@ -42,6 +44,13 @@ std::string errorOf(const std::function<void()>& action) {
         return e.what();
     }
     return "(no error)";
+}
+
+// The measure of a built-in plugin's classifier; nullopt when it is not the similarity kernel library's.
+std::optional<SimilarityMeasure> measureOf(const std::unique_ptr<SpectralClassifier>& classifier) {
+    const auto* similarity = dynamic_cast<const SimilarityClassifier*>(classifier.get());
+    if (!similarity) return std::nullopt;
+    return similarity->measure();
 }
 
 bool testPluginCodeRan(const std::string& name) {
@@ -69,13 +78,13 @@ TEST(PluginRegistry, LoadsEveryBuiltInClassifierFromTheBuildTree) {
     const PluginRegistry registry({kBuildPluginDir});
     for (const auto measure : {SimilarityMeasure::Sam, SimilarityMeasure::Sid, SimilarityMeasure::Scm,
                                SimilarityMeasure::Euclidean}) {
-        const std::string id = PluginRegistry::classifierIdFor(measure);
+        const std::string id = "classifiers." + measureName(measure);
         SCOPED_TRACE(id);
         ASSERT_TRUE(registry.isLoaded(id));
         const PluginRecord& record = registry.loadedRecord(id);
         EXPECT_EQ(record.status, PluginStatus::Loaded);
         EXPECT_EQ(record.kind, "classifier");
-        EXPECT_EQ(record.apiVersion, 1);
+        EXPECT_EQ(record.apiVersion, 2);
         EXPECT_TRUE(record.reason.empty());
         EXPECT_TRUE(fs::path(record.file).is_absolute());
         EXPECT_FALSE(record.name.empty());
@@ -84,11 +93,11 @@ TEST(PluginRegistry, LoadsEveryBuiltInClassifierFromTheBuildTree) {
 
         const auto byId = registry.createClassifier(id);
         ASSERT_NE(byId, nullptr);
-        EXPECT_EQ(byId->measure(), measure);
-        const auto byMeasure = registry.createClassifier(measure);
-        ASSERT_NE(byMeasure, nullptr);
-        EXPECT_EQ(byMeasure->measure(), measure);
-        EXPECT_NE(byId.get(), byMeasure.get()) << "every call creates a new work object";
+        EXPECT_EQ(measureOf(byId), measure);
+        EXPECT_FALSE(byId->implementation().empty()) << "the kernel names its instruction set";
+        const auto again = registry.createClassifier(id);
+        ASSERT_NE(again, nullptr);
+        EXPECT_NE(byId.get(), again.get()) << "every call creates a new work object";
     }
     for (const auto& record : registry.records())
         EXPECT_EQ(record.status, PluginStatus::Loaded) << record.file << ": " << record.reason;
@@ -150,16 +159,29 @@ TEST(PluginRegistry, WrongApiVersionIsRejectedBeforeItsCodeRuns) {
     ASSERT_NE(record, nullptr);
     EXPECT_EQ(record->status, PluginStatus::Rejected);
     EXPECT_EQ(record->id, "classifiers.wrongapi") << "the record still says which plugin it was";
-    EXPECT_NE(record->reason.find("API version 2"), std::string::npos) << record->reason;
-    EXPECT_NE(record->reason.find("supports API version 1"), std::string::npos) << record->reason;
+    EXPECT_NE(record->reason.find("API version 3"), std::string::npos) << record->reason;
+    EXPECT_NE(record->reason.find("supports API version 2"), std::string::npos) << record->reason;
     EXPECT_FALSE(testPluginCodeRan("wrongapi"));
     EXPECT_FALSE(registry.isLoaded("classifiers.wrongapi"));
 
     const std::string message = errorOf([&] { registry.createClassifier("classifiers.wrongapi"); });
     EXPECT_NE(message.find("no classifier plugin with id 'classifiers.wrongapi'"), std::string::npos)
         << message;
-    EXPECT_NE(message.find("was rejected: built for classifier plugin API version 2"), std::string::npos)
+    EXPECT_NE(message.find("was rejected: built for classifier plugin API version 3"), std::string::npos)
         << message;
+}
+
+// A plugin built before SpectralClassifier::measure() left the interface (/1) is refused, not called.
+TEST(PluginRegistry, PluginOfTheOldApiIsRejectedBeforeItsCodeRuns) {
+    const PluginRegistry registry({kTestPluginDir});
+    const PluginRecord* record = recordByFile(registry, "oldapi");
+    ASSERT_NE(record, nullptr);
+    EXPECT_EQ(record->status, PluginStatus::Rejected);
+    EXPECT_NE(
+        record->reason.find("built for classifier plugin API version 1 (org.spectramap.ClassifierPlugin/1)"),
+        std::string::npos)
+        << record->reason;
+    EXPECT_FALSE(testPluginCodeRan("oldapi"));
 }
 
 TEST(PluginRegistry, InvalidMetadataIsRejectedBeforeItsCodeRuns) {
@@ -185,7 +207,7 @@ TEST(PluginRegistry, DuplicateIdIsRejectedNamingTheFirstFile) {
         << duplicate->reason;
     EXPECT_NE(duplicate->reason.find(real->file), std::string::npos) << duplicate->reason;
     // (No "code never ran" check here: other tests load this plugin in the same process.)
-    EXPECT_EQ(registry.createClassifier("classifiers.sam")->measure(), SimilarityMeasure::Sam);
+    EXPECT_EQ(measureOf(registry.createClassifier("classifiers.sam")), SimilarityMeasure::Sam);
 }
 
 TEST(PluginRegistry, FirstFolderOnTheSearchPathWins) {
@@ -247,8 +269,8 @@ TEST(PluginRegistry, UnknownInterfaceIsRejected) {
     ASSERT_FALSE(registry.records().empty());
     for (const auto& record : registry.records()) {
         EXPECT_EQ(record.status, PluginStatus::Rejected);
-        const std::string iid = record.kind == "source" ? "org.spectramap.CameraSourcePlugin/1"
-                                                        : "org.spectramap.ClassifierPlugin/1";
+        const std::string iid = record.kind == "source" ? "org.spectramap.CameraSourcePlugin/2"
+                                                        : "org.spectramap.ClassifierPlugin/2";
         EXPECT_NE(record.reason.find("unknown interface '" + iid + "'"), std::string::npos) << record.reason;
     }
 }
@@ -269,7 +291,7 @@ TEST(PluginRegistry, MissingIdErrorListsWhatIsLoaded) {
 TEST(PluginRegistry, EmptyRegistryErrorNamesTheSearchPath) {
     const PluginRegistry registry({"/nonexistent/spectramap/plugins"});
     EXPECT_TRUE(registry.records().empty());
-    const std::string message = errorOf([&] { registry.createClassifier(SimilarityMeasure::Sid); });
+    const std::string message = errorOf([&] { registry.createClassifier("classifiers.sid"); });
     EXPECT_NE(message.find("no classifier plugin with id 'classifiers.sid' (loaded: none; searched: "
                            "/nonexistent/spectramap/plugins)"),
               std::string::npos)
@@ -286,11 +308,15 @@ TEST(PluginRegistry, DefaultSearchPathPutsTheEnvironmentFirst) {
     EXPECT_EQ(path[3], fs::path(SPECTRAMAP_PLUGIN_INSTALL_DIR));
 }
 
-TEST(PluginRegistry, IdsForMeasures) {
-    EXPECT_EQ(PluginRegistry::classifierIdFor(SimilarityMeasure::Sam), "classifiers.sam");
-    EXPECT_EQ(PluginRegistry::classifierIdFor(SimilarityMeasure::Sid), "classifiers.sid");
-    EXPECT_EQ(PluginRegistry::classifierIdFor(SimilarityMeasure::Scm), "classifiers.scm");
-    EXPECT_EQ(PluginRegistry::classifierIdFor(SimilarityMeasure::Euclidean), "classifiers.euclidean");
+TEST(PluginRegistry, FindsClassifiersByIdOrShortName) {
+    const PluginRegistry registry({kBuildPluginDir});
+    EXPECT_EQ(registry.findClassifier("classifiers.sid"), "classifiers.sid");
+    EXPECT_EQ(registry.findClassifier("SAM"), "classifiers.sam");
+    EXPECT_EQ(registry.findClassifier("euclidean"), "classifiers.euclidean");
+    EXPECT_EQ(registry.findClassifier("cosine"), std::nullopt);
+    EXPECT_EQ(registry.findClassifier("sources.replay"), std::nullopt) << "not a classifier";
+    EXPECT_EQ(registry.findClassifier("replay"), std::nullopt) << "not a classifier";
+    EXPECT_EQ(PluginRegistry::shortName("classifiers.scm"), "scm");
     EXPECT_EQ(pluginStatusName(PluginStatus::Rejected), "rejected");
 }
 
@@ -309,8 +335,8 @@ TEST(PluginKindTest, SplitsTheVersionOffTheIid) {
 
     const PluginKind kind = PluginKind::of<ClassifierPlugin>();
     EXPECT_EQ(kind.name, "classifier");
-    EXPECT_EQ(kind.iid, "org.spectramap.ClassifierPlugin/1");
-    EXPECT_EQ(kind.apiVersion, 1);
+    EXPECT_EQ(kind.iid, "org.spectramap.ClassifierPlugin/2");
+    EXPECT_EQ(kind.apiVersion, 2);
 }
 
 // --- Metadata validation on JSON
@@ -471,6 +497,107 @@ TEST(PluginMetadata, SyntaxAndShapeErrors) {
     EXPECT_NE(metadataError("{\"id\": ").find("JSON syntax error at offset"), std::string::npos);
     EXPECT_NE(metadataError("[1, 2]").find("top level must be an object"), std::string::npos);
     EXPECT_NE(metadataError("{}").find("empty"), std::string::npos);
+}
+
+// --- Source options: declared in the metadata, checked by the host ---------------------------------------
+
+const char* kSourceWithOptions = R"({
+    "id": "sources.test", "name": "Test", "version": "1.0", "apiVersion": 2, "kind": "source",
+    "options": [
+        {"key": "integration-ms", "type": "number", "unit": "ms", "min": 0, "max": 100, "default": 10,
+         "description": "Integration time.", "description[de]": "Belichtungszeit."},
+        {"key": "mode", "type": "choice", "values": ["a", "b"], "default": "a", "description": "Mode."},
+        {"key": "frames", "type": "integer", "description": "Frame count."},
+        {"key": "mirror", "type": "bool", "default": false, "description": "Mirror."},
+        {"key": "dir", "type": "path", "description": "A folder."}
+    ]})";
+
+TEST(SourceOptions, AreParsedFromTheMetadata) {
+    const PluginMetadata meta = parsePluginMetadata(QByteArray(kSourceWithOptions));
+    ASSERT_EQ(meta.sourceOptions.size(), 5u);
+    const SourceOptionInfo& time = meta.sourceOptions[0];
+    EXPECT_EQ(time.key, "integration-ms");
+    EXPECT_EQ(time.type, SourceOptionInfo::Type::Number);
+    EXPECT_EQ(time.unit, "ms");
+    EXPECT_EQ(time.min, 0.0);
+    EXPECT_EQ(time.max, 100.0);
+    EXPECT_EQ(time.defaultValue, "10");
+    EXPECT_EQ(time.descriptionTranslations.at("de"), "Belichtungszeit.");
+    EXPECT_EQ(meta.sourceOptions[1].allowedValues, (std::vector<std::string>{"a", "b"}));
+    EXPECT_EQ(meta.sourceOptions[2].defaultValue, std::nullopt);
+    EXPECT_EQ(meta.sourceOptions[3].defaultValue, "false");
+}
+
+TEST(SourceOptions, BadDeclarationsAreRejected) {
+    const auto error = [](const char* options) {
+        return errorOf([&] {
+            parsePluginMetadata(QByteArray(R"({"id": "sources.t", "name": "T", "version": "1.0",
+                "apiVersion": 2, "kind": "source", "options": )") +
+                                options + "}");
+        });
+    };
+    EXPECT_NE(error(R"({"key": "x"})").find("'options' must be an array"), std::string::npos);
+    EXPECT_NE(
+        error(R"([{"key": "Gain", "type": "number", "description": "x"}])").find("is not a lower-case key"),
+        std::string::npos);
+    EXPECT_NE(
+        error(R"([{"key": "gain", "type": "float", "description": "x"}])").find("'type' is string, path"),
+        std::string::npos);
+    EXPECT_NE(
+        error(R"([{"key": "m", "type": "choice", "values": ["a"], "default": "c", "description": "x"}])")
+            .find("option 'm': its default 'c' is one of a"),
+        std::string::npos);
+    EXPECT_NE(error(R"([{"key": "g", "type": "number", "max": 1, "default": 5, "description": "x"}])")
+                  .find("its default '5' must be at most"),
+              std::string::npos);
+    EXPECT_NE(error(R"([{"key": "g", "type": "number"}])").find("option 'g': missing 'description'"),
+              std::string::npos);
+    EXPECT_NE(error(R"([{"key": "g", "type": "path", "description": "x"},
+                        {"key": "g", "type": "path", "description": "y"}])")
+                  .find("duplicate option 'g'"),
+              std::string::npos);
+}
+
+TEST(SourceOptions, ValuesAreCheckedAndDefaultsFilledIn) {
+    const std::vector<SourceOptionInfo> declared =
+        parsePluginMetadata(QByteArray(kSourceWithOptions)).sourceOptions;
+    const SourceOptions resolved = resolveSourceOptions(declared, {{"frames", "3"}, {"dir", "/tmp/x"}});
+    EXPECT_EQ(resolved, (SourceOptions{{"integration-ms", "10"},
+                                       {"mode", "a"},
+                                       {"frames", "3"},
+                                       {"mirror", "false"},
+                                       {"dir", "/tmp/x"}}));
+    EXPECT_EQ(sourceOptionNumber(resolved, "integration-ms"), 10.0);
+    EXPECT_FALSE(sourceOptionIsSet(resolveSourceOptions(declared, {}), "frames")) << "no default: unset";
+
+    const std::string message = errorOf([&] {
+        resolveSourceOptions(
+            declared,
+            {{"gain", "2"}, {"integration-ms", "200"}, {"frames", "2.5"}, {"mode", "c"}, {"mirror", "yes"}});
+    });
+    EXPECT_NE(message.find("unknown option 'gain' (it takes: integration-ms, mode, frames, mirror, dir)"),
+              std::string::npos)
+        << message;
+    EXPECT_NE(message.find("option 'integration-ms' must be at most 100"), std::string::npos) << message;
+    EXPECT_NE(message.find("option 'frames' wants a whole number, not '2.5'"), std::string::npos) << message;
+    EXPECT_NE(message.find("option 'mode' is one of a, b, not 'c'"), std::string::npos) << message;
+    EXPECT_NE(message.find("option 'mirror' is true or false, not 'yes'"), std::string::npos) << message;
+    EXPECT_NE(errorOf([&] {
+                  resolveSourceOptions({}, {{"x", "1"}});
+              }).find("(it takes: none)"),
+              std::string::npos);
+}
+
+TEST(SourceOptions, TheRegistryRefusesAnUndeclaredOptionBeforeTheSourceOpens) {
+    const PluginRegistry registry({kBuildPluginDir});
+    ASSERT_TRUE(registry.isLoaded("sources.replay"));
+    SourceRequest request;
+    request.path = "/nonexistent/flight.json";
+    request.options["gain"] = "2";
+    EXPECT_NE(errorOf([&] {
+                  registry.openSource("sources.replay", request);
+              }).find("source plugin 'sources.replay': unknown option 'gain' (it takes: none)"),
+              std::string::npos);
 }
 
 }  // namespace
