@@ -333,6 +333,33 @@ QString ClassificationPanel::status() const {
 
 void ClassificationPanel::scheduleRun() {
     debounce_->start();
+    emit settingsChanged();
+}
+
+ClassificationSettings ClassificationPanel::settings() const {
+    ClassificationSettings s;
+    s.classifierId = classifierId();
+    s.threshold = threshold();
+    s.thresholdDisplay = displayThreshold();
+    s.classThresholds = classThresholds();
+    s.minAreaM2 = minAreaM2();
+    s.approximation = approximation();
+    s.tolerancePx = tolerancePx();
+    s.heightAglM = heightAglM();
+    s.fovDeg = fovDeg();
+    return s;
+}
+
+void ClassificationPanel::setSettings(const ClassificationSettings& s) {
+    if (!s.classifierId.empty()) selectClassifier(s.classifierId);
+    setDisplayThreshold(s.thresholdDisplay);
+    for (const auto& [id, t] : s.classThresholds) classThresholds_->setOverride(id, t);
+    minAreaSpin_->setValue(s.minAreaM2);
+    const int approximation = approximationCombo_->findData(approximationCode(s.approximation));
+    if (approximation >= 0) approximationCombo_->setCurrentIndex(approximation);
+    toleranceSpin_->setValue(s.tolerancePx);
+    if (!heightSpin_->isReadOnly()) heightSpin_->setValue(s.heightAglM);
+    if (!fovSpin_->isReadOnly()) fovSpin_->setValue(s.fovDeg);
 }
 
 }  // namespace spectramap::gui

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "classificationsettings.h"
 #include "classify/spectralclassifier.h"
 #include "plugin/pluginmetadata.h"
 #include "segment/boundaryapproximation.h"
@@ -37,6 +38,11 @@ class ClassificationPanel : public QWidget {
     explicit ClassificationPanel(QWidget* parent = nullptr);
     // Lists the registry's loaded classifiers; selects SAM when there is one.
     void setRegistry(const PluginRegistry& registry);
+
+    // Everything the classification is run with, as one value; setSettings selects the classifier (when
+    // loaded), then sets its threshold and the rest. settingsChanged() follows any change, at once.
+    ClassificationSettings settings() const;
+    void setSettings(const ClassificationSettings& settings);
 
     std::string classifierId() const;
     bool selectClassifier(const std::string& id);
@@ -83,6 +89,7 @@ class ClassificationPanel : public QWidget {
     QListWidget* legendList() const { return legend_; }
 
   signals:
+    void settingsChanged();
     void runRequested();
     void opacityChanged(double opacity);
     void edgesToggled(bool shown);

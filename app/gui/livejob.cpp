@@ -1,7 +1,6 @@
 #include "livejob.h"
 
 #include <QElapsedTimer>
-#include <QtConcurrent>
 
 #include <cstring>
 
@@ -19,23 +18,20 @@ LiveJob::LiveJob(std::shared_ptr<const PluginRegistry> registry, QObject* parent
     : QObject(parent), registry_(std::move(registry)) {
     qRegisterMetaType<MapScene>();
     qRegisterMetaType<std::shared_ptr<const Cube>>("std::shared_ptr<const spectramap::Cube>");
-    connect(&watcher_, &QFutureWatcher<Outcome>::finished, this, &LiveJob::onDone);
 }
 
 LiveJob::~LiveJob() {
-    stop();
-    watcher_.waitForFinished();
+    stop();  // job_'s destructor waits for the run
 }
 
 bool LiveJob::start(LiveJobRequest request) {
-    if (running_) return false;
-    running_ = true;
+    if (isRunning()) return false;
     stopRequested_ = false;
     displayLibrary_ = request.library;
     libraryUpdated_ = false;
     auto registry = registry_;
     // `this` outlives the run: the destructor stops and waits.
-    watcher_.setFuture(QtConcurrent::run([this, registry, request = std::move(request)]() {
+    job_.start([this, registry, request = std::move(request)](JobContext&) {
         Outcome outcome;
         try {
             std::unique_ptr<FrameSource> source = registry->openSource(request.sourceId, request.source);
@@ -86,7 +82,7 @@ bool LiveJob::start(LiveJobRequest request) {
             outcome.error = QString::fromStdString(e.what());
         }
         return outcome;
-    }));
+    }, [this](const Outcome& outcome) { onDone(outcome); });
     return true;
 }
 
@@ -103,9 +99,7 @@ void LiveJob::stop() {
     if (runner_) runner_->stop();
 }
 
-void LiveJob::onDone() {
-    running_ = false;
-    const Outcome outcome = watcher_.result();
+void LiveJob::onDone(const Outcome& outcome) {
     lastStats_ = outcome.stats;
     if (outcome.result) result_ = outcome.result;
     emit finished(outcome.error);

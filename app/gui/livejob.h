@@ -3,13 +3,13 @@
 // at its own pace) go through the pipeline as they arrive, on a worker thread (LiveRunner); the map canvas
 // grows with every stitched frame and the counters (received, processed, dropped, rate) are shown. Stop
 // ends the run after the frame in progress and keeps the complete map.
-#include <QFutureWatcher>
 #include <QImage>
 #include <QObject>
 
 #include <memory>
 #include <mutex>
 
+#include "backgroundjob.h"
 #include "cube/falsergb.h"
 #include "mapscene.h"
 #include "pipeline/liverunner.h"
@@ -39,7 +39,7 @@ class LiveJob : public QObject {
     void stop();
     // A class added during the run takes effect from the next frame.
     void updateLibrary(const SpectralLibrary& library);
-    bool isRunning() const { return running_; }
+    bool isRunning() const { return job_.isRunning(); }
     // The last run's map and figures (nullptr before, or when no frame was processed).
     std::shared_ptr<const ProcessResult> result() const { return result_; }
     const LiveStats& lastStats() const { return lastStats_; }
@@ -61,10 +61,9 @@ class LiveJob : public QObject {
         LiveStats stats;
         QString error;
     };
-    void onDone();
+    void onDone(const Outcome& outcome);
 
     std::shared_ptr<const PluginRegistry> registry_;
-    QFutureWatcher<Outcome> watcher_;
     std::mutex runnerMutex_;
     LiveRunner* runner_ = nullptr;  // while run() goes, for stop()
     bool stopRequested_ = false;
@@ -72,7 +71,7 @@ class LiveJob : public QObject {
     bool libraryUpdated_ = false;     // an update before the runner existed; guarded by runnerMutex_
     std::shared_ptr<const ProcessResult> result_;
     LiveStats lastStats_;
-    bool running_ = false;
+    BackgroundJob job_;  // last: destroyed (stopped and waited for) first
 };
 
 }  // namespace spectramap::gui

@@ -31,6 +31,8 @@
 #include <cstring>
 
 #include "accuracydialog.h"
+#include "backgroundjob.h"
+#include "classifierchoice.h"
 #include "classificationpanel.h"
 #include "classify/classifierfactory.h"
 #include "classthresholdtable.h"
@@ -55,11 +57,15 @@
 #include "source/inputkind.h"
 #include "spectrumplot.h"
 #include "util/error.h"
+#include "workspace.h"
 
 namespace spectramap::gui {
 
 namespace {
 constexpr int kMaxRecentFiles = 8;
+Cube readUserCube(const std::string& path) {
+    return readCube(path);
+}
 const char* kRecentFilesKey = "recentFiles";
 
 }  // namespace
@@ -68,7 +74,8 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
     : QMainWindow(parent), registry_(registry ? std::move(registry) : std::make_shared<PluginRegistry>()) {
     setWindowTitle(tr("Spectramap[*]"));
     setObjectName("MainWindow");
-    libraryDoc_ = new LibraryDocument(this);
+    workspace_ = new Workspace(this);
+    LibraryDocument* libraryDoc = workspace_->libraryDocument();
     imageView_ = new ImageView(this);
     mapCanvas_ = new MapCanvas(this);
     centralTabs_ = new QTabWidget(this);
@@ -83,7 +90,10 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
         geoLabel_->clear();
         wavelengthLabel_->clear();
     });
-    flightJob_ = new FlightJob(registry_, this);
+    openJob_ = new BackgroundJob(this);
+    libraryJob_ = new BackgroundJob(this);
+    flightJob_ = new BackgroundJob(this);
+    classifyJob_ = new BackgroundJob(this);
     liveJob_ = new LiveJob(registry_, this);
     geoLabel_ = new QLabel(this);
     statusBar()->addPermanentWidget(geoLabel_);
@@ -92,7 +102,6 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
     pixelLabel_ = new QLabel(this);
     statusBar()->addPermanentWidget(pixelLabel_);
     statusBar()->showMessage(tr("Open a cube or a flight to begin"));
-    worker_ = new ClassificationWorker(registry_, this);
     buildDocks();
     buildMenus();
     connect(imageView_, &ImageView::pixelClicked, this, &MainWindow::showPixel);
@@ -100,8 +109,7 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
     connect(spectrumPlot_, &SpectrumPlot::wavelengthHovered, this, [this](double nm) {
         wavelengthLabel_->setText(std::isnan(nm) ? QString() : tr("%1 nm").arg(nm, 0, 'f', 1));
     });
-    connect(worker_, &ClassificationWorker::finished, this, &MainWindow::applyClassification);
-    connect(worker_, &ClassificationWorker::started, this,
+    connect(classifyJob_, &BackgroundJob::started, this,
             [this] { classificationPanel_->setStatus(tr("Classifying...")); });
     connect(classificationPanel_, &ClassificationPanel::runRequested, this, &MainWindow::runClassification);
     connect(classificationPanel_, &ClassificationPanel::opacityChanged, imageView_,
@@ -109,28 +117,12 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
     connect(classificationPanel_, &ClassificationPanel::edgesToggled, imageView_,
             &ImageView::setEdgesVisible);
     connect(classificationPanel_, &ClassificationPanel::polygonsToggled, this, &MainWindow::updatePolygons);
-    connect(libraryDoc_, &LibraryDocument::changed, this, &MainWindow::libraryChanged);
-    connect(libraryDoc_, &LibraryDocument::modifiedChanged, this, [this] { updateTitle(); });
+    connect(classificationPanel_, &ClassificationPanel::settingsChanged, workspace_,
+            [this] { workspace_->setClassificationSettings(classificationPanel_->settings()); });
+    connect(libraryDoc, &LibraryDocument::changed, this, &MainWindow::libraryChanged);
+    connect(libraryDoc, &LibraryDocument::modifiedChanged, this, [this] { updateTitle(); });
     connect(mapCanvas_, &MapCanvas::featureSelected, this, &MainWindow::showFeature);
     connect(mapCanvas_, &MapCanvas::mapPointHovered, this, &MainWindow::showMapPosition);
-    // Progress signals are queued from the worker: one that arrives after the run's end (processingDone has
-    // shown the final state) or after a cancel was asked must not overwrite that state.
-    connect(flightJob_, &FlightJob::frameStarted, this, [this](int index, int total, int frameId) {
-        if (!flightJob_->isRunning() || cancelRequested_ || !progressDialog_) return;
-        progressDialog_->setMaximum(total);
-        progressDialog_->setLabelText(
-            tr("Processing frame %1 (%2 of %3)...").arg(frameId).arg(index + 1).arg(total));
-        progressDialog_->setValue(index);
-    });
-    connect(flightJob_, &FlightJob::frameDone, this, [this](int index, int total, const MapScene& scene) {
-        if (!flightJob_->isRunning()) return;  // arrived after the run's end: processingDone shows the map
-        mapCanvas_->setScene(scene);
-        framesShown_ = static_cast<std::size_t>(index) + 1;
-        if (cancelRequested_) return;
-        statusBar()->showMessage(tr("Processed %1 of %2 frames").arg(index + 1).arg(total));
-        if (progressDialog_) progressDialog_->setValue(index + 1);
-    });
-    connect(flightJob_, &FlightJob::finished, this, &MainWindow::processingDone);
     connect(liveJob_, &LiveJob::mapGrown, this, [this](const MapScene& scene) {
         if (liveJob_->isRunning()) mapCanvas_->setScene(scene);
     });
@@ -148,11 +140,7 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
             [this](std::shared_ptr<const Cube> cube, const QImage& rgb, const QImage& overlay, int frameId) {
                 if (!liveJob_->isRunning()) return;
                 // The live frame is the shown cube: a pixel picked on it can become a class mid-run.
-                cube_ = std::move(cube);
-                cubePath_.clear();
-                frameId_ = frameId;
-                if (picked_ && (picked_->x() >= cube_->width() || picked_->y() >= cube_->height()))
-                    picked_.reset();
+                workspace_->setLiveCube(std::move(cube), frameId);
                 imageView_->setImage(rgb);
                 imageView_->setOverlay(overlay);
                 imageView_->setEdges({});
@@ -162,10 +150,10 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
     classificationPanel_->setRegistry(*registry_);
     imageView_->setOverlayOpacity(classificationPanel_->overlayOpacity());
     autosave_ = new SessionAutosave(
-        SessionAutosave::defaultRoot(), [this] { return sessionSnapshot(); }, this);
-    connect(libraryDoc_, &LibraryDocument::changed, autosave_, [this] { autosave_->markDirty(); });
-    connect(classificationPanel_, &ClassificationPanel::runRequested, autosave_,
-            [this] { autosave_->markDirty(); });
+        SessionAutosave::defaultRoot(), [this] { return workspace_->snapshot(); }, this);
+    connect(workspace_, &Workspace::sessionChanged, autosave_,
+            [this](bool mapChanged) { autosave_->markDirty(mapChanged); });
+    workspace_->setClassificationSettings(classificationPanel_->settings());
     resize(1280, 800);
     QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
@@ -213,11 +201,11 @@ void MainWindow::buildMenus() {
     quit->setShortcut(QKeySequence::Quit);
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    QUndoStack* stack = libraryDoc_->undoStack();
+    QUndoStack* stack = libraryDocument()->undoStack();
     QAction* undo = stack->createUndoAction(this, tr("&Undo"));
     undo->setShortcut(QKeySequence::Undo);
     undo->setObjectName("undoAction");
-    QAction* redo = libraryDoc_->undoStack()->createRedoAction(this, tr("&Redo"));
+    QAction* redo = stack->createRedoAction(this, tr("&Redo"));
     redo->setShortcut(QKeySequence::Redo);
     redo->setObjectName("redoAction");
     edit->addAction(undo);
@@ -246,7 +234,7 @@ void MainWindow::buildMenus() {
     mapMenu->addSeparator();
     liveAction_ = mapMenu->addAction(tr("Go &Live..."), this, [this] {
         const QString suggested =
-            flight_ ? QString::fromStdString(flight_->file.parent_path().string()) : QString();
+            flight() ? QString::fromStdString(flight()->file.parent_path().string()) : QString();
         LiveDialog dialog(*registry_, suggested, this);
         if (dialog.exec() != QDialog::Accepted) return;
         const LiveChoice choice = dialog.choice();
@@ -349,7 +337,7 @@ void MainWindow::buildDocks() {
     addDockWidget(Qt::LeftDockWidgetArea, frames);
     connect(frameList_, &QListWidget::currentRowChanged, this, &MainWindow::showFrame);
 
-    libraryPanel_ = new LibraryPanel(libraryDoc_, this);
+    libraryPanel_ = new LibraryPanel(libraryDocument(), this);
     auto* library = new QDockWidget(tr("Library"), this);
     library->setObjectName("LibraryDock");
     library->setWidget(libraryPanel_);
@@ -396,14 +384,15 @@ void MainWindow::reportError(const QString& title, const QString& message) {
 }
 
 void MainWindow::renderFrameImage() {
-    if (!cube_) return;
+    const std::shared_ptr<const Cube>& cube = workspace_->cube();
+    if (!cube) return;
     FalseRgbOptions options;
     for (int c = 0; c < 3; ++c) options.wavelengthsNm[c] = rgbSpins_[c]->value();
-    const RgbImage rgb = renderFalseRgb(*cube_, options);
+    const RgbImage rgb = renderFalseRgb(*cube, options);
     rgbBands_ = rgb.bands;
     imageView_->setImage(LabelOverlay::rgbImage(rgb));
     QStringList tips;
-    const auto& wavelengths = cube_->metadata().wavelengthsNm;
+    const auto& wavelengths = cube->metadata().wavelengthsNm;
     for (int c = 0; c < 3; ++c) {
         const QString at = rgb.bands[c] < static_cast<int>(wavelengths.size())
                                ? tr("%1 nm").arg(wavelengths[rgb.bands[c]], 0, 'f', 1)
@@ -422,48 +411,78 @@ void MainWindow::setRgbWavelengths(double redNm, double greenNm, double blueNm) 
     renderFrameImage();
 }
 
-void MainWindow::showCube(Cube cube, const QString& title, const QString& path, int frameId) {
-    cube_ = std::make_shared<const Cube>(std::move(cube));
+void MainWindow::showCube(std::shared_ptr<const Cube> cube, const QString& title, const QString& path,
+                          int frameId) {
+    workspace_->setCube(std::move(cube), path, title, frameId);
+    const Cube& shown = *workspace_->cube();
     renderFrameImage();
-    cubePath_ = path;
-    cubeTitle_ = title;
-    frameId_ = frameId;
-    picked_.reset();
     imageView_->setPickedPixel(std::nullopt);
-    spectrumPlot_->setShownCube(title, *cube_);  // the last frame's pick goes; pins stay, named by frame
+    spectrumPlot_->setShownCube(title, shown);  // the last frame's pick goes; pins stay, named by frame
     addClassAction_->setEnabled(false);
-    classification_.reset();
     spectrumPlot_->setClassMeans({});
     imageView_->setOverlay({});
     imageView_->setEdges({});
     imageView_->setPolygons({}, {});
     updateFrameGeometry();
-    statusBar()->showMessage(tr("%1: %2 x %3 px, %4 bands")
-                                 .arg(title)
-                                 .arg(cube_->width())
-                                 .arg(cube_->height())
-                                 .arg(cube_->bands()));
+    statusBar()->showMessage(
+        tr("%1: %2 x %3 px, %4 bands").arg(title).arg(shown.width()).arg(shown.height()).arg(shown.bands()));
     classificationPanel_->scheduleRun();
 }
 
+template <typename Value, typename Apply>
+bool MainWindow::openInBackground(BackgroundJob* job, const QString& path, const QString& errorTitle,
+                                  std::function<Value(const std::string&)> load, Apply apply) {
+    auto applied = std::make_shared<std::optional<bool>>();
+    const OpenHook hook = openHook_;
+    const int ticket = job->start(
+        [load = std::move(load), hook, path](JobContext&) {
+            if (hook) hook(path);
+            return std::make_shared<Value>(load(path.toStdString()));
+        },
+        [this, applied, apply](std::shared_ptr<Value> value) { *applied = apply(std::move(*value)); },
+        [this, errorTitle, applied](const QString& message) {
+            *applied = false;
+            reportError(errorTitle, message);
+        });
+    // A slow file shows a progress dialog after a moment; Cancel drops the open (the file may still be
+    // read to its end on the worker thread, but nothing of it is shown).
+    QProgressDialog progress(tr("Opening %1...").arg(QFileInfo(path).fileName()), tr("Cancel"), 0, 0, this);
+    progress.setWindowTitle(tr("Open"));
+    progress.setWindowModality(Qt::NonModal);
+    progress.setMinimumDuration(400);
+    progress.setAutoClose(false);
+    progress.setAutoReset(false);
+    connect(&progress, &QProgressDialog::canceled, job, [job, ticket] {
+        if (job->isCurrent(ticket)) job->drop();
+    });
+    progress.setValue(0);
+    job->waitFor(ticket);  // runs the event loop: the window stays responsive
+    return applied->value_or(false);
+}
+
+bool MainWindow::isOpening() const {
+    return openJob_->isRunning() || libraryJob_->isRunning();
+}
+
+void MainWindow::cancelOpening() {
+    openJob_->drop();
+    libraryJob_->drop();
+}
+
 bool MainWindow::openCube(const QString& path) {
-    try {
-        Cube cube = readCube(path.toStdString());
-        flight_.reset();
+    return openInBackground<Cube>(openJob_, path, tr("Cannot open cube"), readUserCube, [this, path](Cube cube) {
+        workspace_->setFlight(std::nullopt);
         frameList_->clear();
-        showCube(std::move(cube), QFileInfo(path).fileName(), path, -1);
-        autosave_->markDirty();
+        showCube(std::make_shared<const Cube>(std::move(cube)), QFileInfo(path).fileName(), path, -1);
         setWindowTitle(tr("Spectramap - %1[*]").arg(QFileInfo(path).fileName()));
         addRecentFile(path);
         return true;
-    } catch (const std::exception& e) {
-        reportError(tr("Cannot open cube"), QString::fromStdString(e.what()));
-        return false;
-    }
+    });
 }
 
 bool MainWindow::openPath(const QString& path) {
     try {
+        // Only a stat of the path and a look at a folder's names: no user file is read here.
         const DetectedInput input = detectInputKind(path.toStdString());
         const QString file = QString::fromStdString(input.path.string());
         switch (input.kind) {
@@ -483,43 +502,44 @@ bool MainWindow::openFlight(const QString& path) {
         reportError(tr("Cannot open flight"), tr("Stop the running flight processing or live run first."));
         return false;
     }
-    try {
-        Flight flight = loadFlight(path.toStdString());
-        // A new flight is a new session: the previous flight's map must not stay (or be exported as this
-        // one's), and the flight's own library is offered.
-        if (!maybeKeepMap()) return false;
-        const QString flightLibrary =
-            flight.library.empty() ? QString()
-                                   : QFileInfo(QString::fromStdString(flight.resolve(flight.library).string()))
-                                         .absoluteFilePath();
-        if (!flightLibrary.isEmpty() && flightLibrary != libraryPath() && offerFlightLibrary(flightLibrary))
-            openLibrary(flightLibrary);
-        clearMap();
-        flight_ = std::move(flight);
-        setWindowTitle(tr("Spectramap - %1[*]").arg(QString::fromStdString(flight_->name)));
-        const QSignalBlocker blocker(frameList_);
-        frameList_->clear();
-        for (const FlightFrame& frame : flight_->frames)
-            frameList_->addItem(tr("Frame %1  (%2 m AGL, heading %3°)")
-                                    .arg(frame.id)
-                                    .arg(frame.pose.heightAglM, 0, 'f', 1)
-                                    .arg(frame.pose.headingDeg, 0, 'f', 0));
-        addRecentFile(path);
-        autosave_->markDirty();
-        if (!flight_->frames.empty()) {
-            frameList_->setCurrentRow(0);
-            showFrame(0);
-        }
-        return true;
-    } catch (const std::exception& e) {
-        reportError(tr("Cannot open flight"), QString::fromStdString(e.what()));
-        return false;
+    return openInBackground<Flight>(
+        openJob_, path, tr("Cannot open flight"), [](const std::string& p) { return loadFlight(p); },
+        [this, path](Flight flight) { return applyFlight(std::move(flight), path); });
+}
+
+bool MainWindow::applyFlight(Flight flight, const QString& path) {
+    if (isProcessing() || isLive()) return false;  // one started while the flight was read
+    // A new flight is a new session: the previous flight's map must not stay (or be exported as this one's),
+    // and the flight's own library is offered.
+    if (!maybeKeepMap()) return false;
+    const QString flightLibrary =
+        flight.library.empty()
+            ? QString()
+            : QFileInfo(QString::fromStdString(flight.resolve(flight.library).string())).absoluteFilePath();
+    if (!flightLibrary.isEmpty() && flightLibrary != libraryPath() && offerFlightLibrary(flightLibrary))
+        openLibrary(flightLibrary);
+    clearMap();
+    workspace_->setFlight(std::move(flight));
+    const Flight& f = *workspace_->flight();
+    setWindowTitle(tr("Spectramap - %1[*]").arg(QString::fromStdString(f.name)));
+    const QSignalBlocker blocker(frameList_);
+    frameList_->clear();
+    for (const FlightFrame& frame : f.frames)
+        frameList_->addItem(tr("Frame %1  (%2 m AGL, heading %3°)")
+                                .arg(frame.id)
+                                .arg(frame.pose.heightAglM, 0, 'f', 1)
+                                .arg(frame.pose.headingDeg, 0, 'f', 0));
+    addRecentFile(path);
+    if (!f.frames.empty()) {
+        frameList_->setCurrentRow(0);
+        showFrame(0);
     }
+    return true;
 }
 
 bool MainWindow::newLibrary() {
     if (!maybeSaveLibrary()) return false;
-    libraryDoc_->reset(SpectralLibrary{}, QString());
+    libraryDocument()->reset(SpectralLibrary{}, QString());
     statusBar()->showMessage(tr("New, empty library: pick pixels to add classes"));
     return true;
 }
@@ -538,14 +558,11 @@ bool MainWindow::offerFlightLibrary(const QString& flightLibrary) {
 }
 
 void MainWindow::clearMap() {
-    flightJob_->clearResult();
-    mapUnexported_ = false;
-    mapClassifierId_.clear();
+    workspace_->clearMap();
     mapCanvas_->clear();
     framesShown_ = 0;
     featureTable_->setRowCount(0);
     exportMapAction_->setEnabled(false);
-    autosave_->markDirty(true);
 }
 
 QStringList MainWindow::unsavedWork() const {
@@ -553,16 +570,16 @@ QStringList MainWindow::unsavedWork() const {
     if (isLibraryModified())
         work << tr("the spectral library's changes (%1)")
                     .arg(libraryPath().isEmpty() ? tr("never saved") : QFileInfo(libraryPath()).fileName());
-    if (mapUnexported_)
-        if (const auto result = flightJob_->result())
+    if (workspace_->isMapUnexported())
+        if (const auto result = workspace_->mapResult())
             work << tr("the processed map (%n feature(s)), not exported", nullptr,
                        static_cast<int>(result->map.features().size()));
     return work;
 }
 
 bool MainWindow::maybeKeepMap() {
-    if (!mapUnexported_ || !dialogsEnabled_) return true;
-    const auto result = flightJob_->result();
+    if (!workspace_->isMapUnexported() || !dialogsEnabled_) return true;
+    const auto result = workspace_->mapResult();
     if (!result) return true;
     QMessageBox box(QMessageBox::Warning, tr("Unexported map"),
                     tr("The processed map (%n feature(s)) has not been exported. Export it first?", nullptr,
@@ -578,26 +595,25 @@ bool MainWindow::maybeKeepMap() {
 
 bool MainWindow::exportMapWithDialog() {
     const QString dir =
-        flight_ ? QString::fromStdString(flight_->file.parent_path().string()) : QDir::homePath();
+        flight() ? QString::fromStdString(flight()->file.parent_path().string()) : QDir::homePath();
     if (auto choice = ExportDialog::ask(dir, QStringLiteral("map"), this)) return exportMap(*choice);
     return false;
 }
 
 bool MainWindow::openLibrary(const QString& path) {
-    try {
-        libraryDoc_->reset(loadLibraryJson(path.toStdString()), QFileInfo(path).absoluteFilePath());
-        addRecentFile(path);
-        return true;
-    } catch (const std::exception& e) {
-        reportError(tr("Cannot open library"), QString::fromStdString(e.what()));
-        return false;
-    }
+    return openInBackground<SpectralLibrary>(
+        libraryJob_, path, tr("Cannot open library"), [](const std::string& p) { return loadLibraryJson(p); },
+        [this, path](SpectralLibrary library) {
+            libraryDocument()->reset(std::move(library), QFileInfo(path).absoluteFilePath());
+            addRecentFile(path);
+            return true;
+        });
 }
 
 bool MainWindow::saveLibrary(const QString& path) {
     try {
         saveLibraryJson(library(), path.toStdString());
-        libraryDoc_->markSaved(QFileInfo(path).absoluteFilePath());
+        libraryDocument()->markSaved(QFileInfo(path).absoluteFilePath());
         updateTitle();
         statusBar()->showMessage(tr("Library saved to %1").arg(path));
         addRecentFile(path);
@@ -623,26 +639,25 @@ void MainWindow::exportLibraryWithDialog() {
 }
 
 bool MainWindow::importLibrary(const QString& path) {
-    try {
-        const SpectralLibrary imported = spectramap::importLibrary(path.toStdString());
-        const int added = libraryDoc_->addImported(imported, QFileInfo(path).fileName());
-        statusBar()->showMessage(tr("Imported %n class(es) from %1", nullptr, added).arg(path));
-        addRecentFile(path);
-        return added > 0;
-    } catch (const std::exception& e) {
-        reportError(tr("Cannot import library"), QString::fromStdString(e.what()));
-        return false;
-    }
+    return openInBackground<SpectralLibrary>(
+        libraryJob_, path, tr("Cannot import library"),
+        [](const std::string& p) { return spectramap::importLibrary(p); },
+        [this, path](SpectralLibrary imported) {
+            const int added = libraryDocument()->addImported(imported, QFileInfo(path).fileName());
+            statusBar()->showMessage(tr("Imported %n class(es) from %1", nullptr, added).arg(path));
+            addRecentFile(path);
+            return added > 0;
+        });
 }
 
 bool MainWindow::exportLibrary(const QString& path) {
     try {
         if (path.endsWith(".sli", Qt::CaseInsensitive)) {
             EnviLibraryExportOptions options;
-            if (cube_) {
-                options.wavelengthsNm = cube_->metadata().wavelengthsNm;
-                if (cube_->metadata().fwhmNm.size() == options.wavelengthsNm.size())
-                    options.fwhmNm = cube_->metadata().fwhmNm;
+            if (const std::shared_ptr<const Cube> cube = workspace_->cube()) {
+                options.wavelengthsNm = cube->metadata().wavelengthsNm;
+                if (cube->metadata().fwhmNm.size() == options.wavelengthsNm.size())
+                    options.fwhmNm = cube->metadata().fwhmNm;
             }
             writeEnviSpectralLibrary(library(), path.toStdString(), options);
         } else {
@@ -657,15 +672,39 @@ bool MainWindow::exportLibrary(const QString& path) {
 }
 
 const SpectralLibrary& MainWindow::library() const {
-    return libraryDoc_->library();
+    return workspace_->library();
+}
+
+LibraryDocument* MainWindow::libraryDocument() const {
+    return workspace_->libraryDocument();
 }
 
 bool MainWindow::isLibraryModified() const {
-    return libraryDoc_->isModified();
+    return libraryDocument()->isModified();
 }
 
 QString MainWindow::libraryPath() const {
-    return libraryDoc_->path();
+    return libraryDocument()->path();
+}
+
+const Cube* MainWindow::currentCube() const {
+    return workspace_->cube().get();
+}
+
+std::shared_ptr<const Cube> MainWindow::currentCubeShared() const {
+    return workspace_->cube();
+}
+
+const std::optional<Flight>& MainWindow::flight() const {
+    return workspace_->flight();
+}
+
+std::optional<QPoint> MainWindow::pickedPixel() const {
+    return workspace_->pickedPixel();
+}
+
+const ClassificationOutcome* MainWindow::classification() const {
+    return workspace_->classification();
 }
 
 QListWidget* MainWindow::libraryList() const {
@@ -715,22 +754,28 @@ void MainWindow::updateTitle() {
 }
 
 void MainWindow::showFrame(int row) {
-    if (!flight_ || row < 0 || row >= static_cast<int>(flight_->frames.size())) return;
-    const FlightFrame& frame = flight_->frames[row];
-    try {
-        const std::filesystem::path path = flight_->cubePath(frame);
-        showCube(readCube(path), tr("Frame %1").arg(frame.id), QString::fromStdString(path.string()),
-                 frame.id);
-    } catch (const std::exception& e) {
-        reportError(tr("Cannot open frame"), QString::fromStdString(e.what()));
-    }
+    showFrameAt(row);
+}
+
+bool MainWindow::showFrameAt(int row) {
+    const std::optional<Flight>& f = flight();
+    if (!f || row < 0 || row >= static_cast<int>(f->frames.size())) return false;
+    const int frameId = f->frames[row].id;
+    const std::filesystem::path path = f->cubePath(f->frames[row]);
+    const QString file = QString::fromStdString(path.string());
+    return openInBackground<Cube>(openJob_, file, tr("Cannot open frame"), readUserCube,
+                                  [this, frameId, file](Cube cube) {
+                                      showCube(std::make_shared<const Cube>(std::move(cube)),
+                                               tr("Frame %1").arg(frameId), file, frameId);
+                                      return true;
+                                  });
 }
 
 void MainWindow::libraryChanged() {
     if (isLive()) liveJob_->updateLibrary(library());  // from the next frame on
     updateTitle();
     refreshLibraryCurves();
-    classificationPanel_->setLegend(library(), classification_ ? &classification_->result : nullptr);
+    classificationPanel_->setLegend(library(), classification() ? &classification()->result : nullptr);
     updateOverlay();  // colours may have changed
     classificationPanel_->scheduleRun();
 }
@@ -751,48 +796,48 @@ void MainWindow::refreshLibraryCurves() {
 }
 
 void MainWindow::runClassification() {
-    if (!cube_ || isLive()) return;  // live frames come classified by the live run
+    const std::shared_ptr<const Cube>& cube = workspace_->cube();
+    if (!cube || isLive()) return;  // live frames come classified by the live run
     if (library().empty()) {
         classificationPanel_->setStatus(tr("Open or build a library to classify"));
         return;
     }
-    if (classificationPanel_->classifierId().empty()) return;
+    const ClassificationSettings settings = classificationPanel_->settings();
+    if (settings.classifierId.empty()) return;
     ClassificationRequest request;
-    request.cube = cube_;
+    request.cube = cube;
     request.library = library();
-    request.classifierId = classificationPanel_->classifierId();
-    request.threshold = classificationPanel_->threshold();
-    request.classThresholds = classificationPanel_->classThresholds();
+    request.classifierId = settings.classifierId;
+    request.threshold = settings.threshold;
+    request.classThresholds = settings.classThresholds;
     request.vectorize = true;
-    request.minAreaM2 = classificationPanel_->minAreaM2();
-    request.approximation = classificationPanel_->approximation();
-    request.tolerancePx = classificationPanel_->tolerancePx();
-    const FlightFrame* frame = nullptr;
-    if (flight_)
-        for (const FlightFrame& f : flight_->frames)
-            if (f.id == frameId_) frame = &f;
+    request.minAreaM2 = settings.minAreaM2;
+    request.approximation = settings.approximation;
+    request.tolerancePx = settings.tolerancePx;
     try {
-        if (frame) {
-            const CameraModel camera = CameraModel::fromFlight(flight_->camera, frame->pose.fovDeg);
-            request.geometry = FrameGeometry{cube_->width(), cube_->height(), frame->pose.heightAglM,
+        if (const FlightFrame* frame = workspace_->currentFrame()) {
+            const CameraModel camera = CameraModel::fromFlight(flight()->camera, frame->pose.fovDeg);
+            request.geometry = FrameGeometry{cube->width(), cube->height(), frame->pose.heightAglM,
                                              camera.fovXDeg, camera.fovYDeg};
         } else {
             request.geometry =
-                FrameGeometry::square(cube_->width(), cube_->height(), classificationPanel_->heightAglM(),
-                                      classificationPanel_->fovDeg());
+                FrameGeometry::square(cube->width(), cube->height(), settings.heightAglM, settings.fovDeg);
         }
         request.geometry->validate();
     } catch (const std::exception& e) {
         request.geometry.reset();  // no area filter for a frame without a usable geometry
         classificationPanel_->setStatus(tr("No area filter: %1").arg(QString::fromStdString(e.what())));
     }
-    worker_->submit(std::move(request));
+    // A newer request supersedes the running one: only the newest result is shown.
+    classifyJob_->start([registry = registry_, request = std::move(request)](
+                            JobContext& context) { return classifyFrame(*registry, request, &context.feedback()); },
+                        [this](const ClassificationOutcome& outcome) { applyClassification(outcome); });
 }
 
 void MainWindow::applyClassification(const ClassificationOutcome& outcome) {
-    if (outcome.cube != cube_) return;  // a result for a frame no longer shown
+    if (outcome.cube != workspace_->cube()) return;  // a result for a frame no longer shown
     if (!outcome.error.empty()) {
-        classification_.reset();
+        workspace_->setClassification(std::nullopt);
         spectrumPlot_->setClassMeans({});
         imageView_->setOverlay({});
         imageView_->setEdges({});
@@ -802,7 +847,7 @@ void MainWindow::applyClassification(const ClassificationOutcome& outcome) {
         emit classificationUpdated();
         return;
     }
-    classification_ = outcome;
+    workspace_->setClassification(outcome);
     updateOverlay();
     std::vector<SpectrumPlot::Curve> means;
     for (const auto& [label, mean] : outcome.classMeans) {
@@ -819,7 +864,7 @@ void MainWindow::applyClassification(const ClassificationOutcome& outcome) {
     spectrumPlot_->setClassMeans(std::move(means));
     const auto& labels = outcome.result.labels;
     const auto unknown = std::count(labels.begin(), labels.end(), std::uint16_t{0});
-    classificationPanel_->setLegend(library(), &classification_->result);
+    classificationPanel_->setLegend(library(), &classification()->result);
     QString status = tr("%1: %2 of %3 pixels unknown")
                          .arg(classificationPanel_->classifierCombo()->currentText())
                          .arg(unknown)
@@ -836,14 +881,15 @@ void MainWindow::applyClassification(const ClassificationOutcome& outcome) {
 }
 
 void MainWindow::updateOverlay() {
-    if (!classification_) return;
-    const ClassificationResult& r = classification_->result;
+    const ClassificationOutcome* shown = classification();
+    if (!shown) return;
+    const ClassificationResult& r = shown->result;
     imageView_->setOverlay(
         LabelOverlay::labelImage(r.labels, r.width, r.height, LabelOverlay::classColours(library())));
-    imageView_->setEdges(LabelOverlay::edgeImage(classification_->edges, r.width, r.height));
+    imageView_->setEdges(LabelOverlay::edgeImage(shown->edges, r.width, r.height));
     imageView_->setEdgesVisible(classificationPanel_->edgesShown());
-    imageView_->setPolygons(LabelOverlay::polygonPath(classification_->exactPolygons),
-                            LabelOverlay::polygonPath(classification_->approximatedPolygons));
+    imageView_->setPolygons(LabelOverlay::polygonPath(shown->exactPolygons),
+                            LabelOverlay::polygonPath(shown->approximatedPolygons));
     updatePolygons();
 }
 
@@ -853,16 +899,16 @@ void MainWindow::updatePolygons() {
 }
 
 void MainWindow::showPixel(int x, int y) {
-    if (!cube_ || x < 0 || y < 0 || x >= cube_->width() || y >= cube_->height()) return;
-    picked_ = QPoint(x, y);
-    imageView_->setPickedPixel(picked_);
+    if (!workspace_->setPickedPixel(QPoint(x, y))) return;
+    const Cube& cube = *workspace_->cube();
+    imageView_->setPickedPixel(QPoint(x, y));
     addClassAction_->setEnabled(true);
-    spectrumPlot_->setPixelSpectrum(tr("Pixel x=%1 y=%2").arg(x).arg(y), cube_->metadata().wavelengthsNm,
-                                    cube_->spectrumAsDouble(x, y));
+    spectrumPlot_->setPixelSpectrum(tr("Pixel x=%1 y=%2").arg(x).arg(y), cube.metadata().wavelengthsNm,
+                                    cube.spectrumAsDouble(x, y));
 }
 
 bool MainWindow::addClassFromPickedPixel() {
-    if (!cube_ || !picked_) {
+    if (!currentCube() || !pickedPixel()) {
         reportError(tr("Add class"), tr("Click a pixel first"));
         return false;
     }
@@ -875,21 +921,23 @@ bool MainWindow::addClassFromPickedPixel() {
 }
 
 bool MainWindow::addClassFromPickedPixel(const NewClassInfo& info) {
-    if (!cube_ || !picked_) {
+    const std::optional<QPoint> picked = pickedPixel();
+    if (!currentCube() || !picked) {
         reportError(tr("Add class"), tr("Click a pixel first"));
         return false;
     }
+    const Cube& cube = *currentCube();
     ReferenceSpectrum spectrum;
-    spectrum.wavelengthsNm = cube_->metadata().wavelengthsNm;
-    spectrum.fwhmNm = cube_->metadata().fwhmNm;
+    spectrum.wavelengthsNm = cube.metadata().wavelengthsNm;
+    spectrum.fwhmNm = cube.metadata().fwhmNm;
     if (spectrum.fwhmNm.size() != spectrum.wavelengthsNm.size()) spectrum.fwhmNm.clear();
-    spectrum.values = cube_->spectrumAsDouble(picked_->x(), picked_->y());
-    spectrum.valueUnit = cube_->sampleType() == SampleType::Float32 ? "data" : "DN";
+    spectrum.values = cube.spectrumAsDouble(picked->x(), picked->y());
+    spectrum.valueUnit = cube.sampleType() == SampleType::Float32 ? "data" : "DN";
     spectrum.provenance.kind = Provenance::Kind::PickedPixel;
-    spectrum.provenance.file = cubePath_.toStdString();
-    spectrum.provenance.frame = frameId_;
-    spectrum.provenance.x = picked_->x();
-    spectrum.provenance.y = picked_->y();
+    spectrum.provenance.file = workspace_->cubePath().toStdString();
+    spectrum.provenance.frame = workspace_->frameId();
+    spectrum.provenance.x = picked->x();
+    spectrum.provenance.y = picked->y();
     SpectralClass cls;
     cls.name = info.name.trimmed().toStdString();
     const QColor colour =
@@ -899,9 +947,9 @@ bool MainWindow::addClassFromPickedPixel(const NewClassInfo& info) {
     cls.spectra.push_back(std::move(spectrum));
     const QString name = QString::fromStdString(cls.name);
     try {
-        libraryDoc_->addClass(std::move(cls), tr("Add class \"%1\"").arg(name));
+        libraryDocument()->addClass(std::move(cls), tr("Add class \"%1\"").arg(name));
         statusBar()->showMessage(
-            tr("Added class \"%1\" from pixel (%2, %3)").arg(name).arg(picked_->x()).arg(picked_->y()));
+            tr("Added class \"%1\" from pixel (%2, %3)").arg(name).arg(picked->x()).arg(picked->y()));
     } catch (const std::exception& e) {
         reportError(tr("Cannot add class"), QString::fromStdString(e.what()));
         return false;
@@ -939,17 +987,8 @@ void MainWindow::rebuildRecentMenu() {
     recentMenu_->setEnabled(!recentMenu_->isEmpty());
 }
 
-namespace {
-std::optional<SimilarityMeasure> measureOfClassifier(const std::string& id) {
-    for (SimilarityMeasure m : {SimilarityMeasure::Sam, SimilarityMeasure::Sid, SimilarityMeasure::Scm,
-                                SimilarityMeasure::Euclidean})
-        if (PluginRegistry::classifierIdFor(m) == id) return m;
-    return std::nullopt;
-}
-}  // namespace
-
 bool MainWindow::processFlight() {
-    if (!flight_) {
+    if (!flight()) {
         reportError(tr("Process flight"), tr("Open a flight first (File > Open Flight)"));
         return false;
     }
@@ -959,20 +998,20 @@ bool MainWindow::processFlight() {
         return false;
     }
     if (isProcessing() || isLive()) return false;
-    bool ok = false;
     FlightJobRequest request;
-    request.options = processOptionsFromPanel(&ok);
-    if (!ok) return false;
-    request.flight = *flight_;
+    const std::optional<ProcessOptions> options = processOptionsFromPanel();
+    if (!options) return false;
+    request.options = *options;
+    request.flight = *flight();
     request.library = library();
-    mapClassifierId_ = classificationPanel_->classifierId();
+    runClassifierId_ = classificationPanel_->classifierId();
+    const int frames = static_cast<int>(flight()->frames.size());
     mapCanvas_->clear();
     framesShown_ = 0;
     featureTable_->setRowCount(0);
     centralTabs_->setCurrentWidget(mapCanvas_);
     delete progressDialog_;
-    progressDialog_ = new QProgressDialog(tr("Processing the flight..."), tr("Cancel"), 0,
-                                          static_cast<int>(flight_->frames.size()), this);
+    progressDialog_ = new QProgressDialog(tr("Processing the flight..."), tr("Cancel"), 0, frames, this);
     progressDialog_->setWindowTitle(tr("Process Flight"));
     // Not modal: a modal QProgressDialog runs the event loop inside setValue(), so the run's end could be
     // handled in the middle of a progress update, which then overwrote the final status. The map can be
@@ -985,27 +1024,45 @@ bool MainWindow::processFlight() {
     progressDialog_->setValue(0);
     processAction_->setEnabled(false);
     cancelRequested_ = false;
-    flightJob_->start(std::move(request));
-    statusBar()->showMessage(
-        tr("Processing %n frame(s)...", nullptr, static_cast<int>(flight_->frames.size())));
+    // Progress is handed over only while the run is current; after a cancel it no longer moves the dialog.
+    FlightJobProgress progress;
+    progress.frameStarted = [this](int index, int total, int frameId) {
+        if (cancelRequested_ || !progressDialog_) return;
+        progressDialog_->setMaximum(total);
+        progressDialog_->setLabelText(tr("Processing frame %1 (%2 of %3)...").arg(frameId).arg(index + 1).arg(total));
+        progressDialog_->setValue(index);
+    };
+    progress.frameDone = [this](int index, int total, const MapScene& scene) {
+        mapCanvas_->setScene(scene);
+        framesShown_ = static_cast<std::size_t>(index) + 1;
+        if (cancelRequested_) return;
+        statusBar()->showMessage(tr("Processed %1 of %2 frames").arg(index + 1).arg(total));
+        if (progressDialog_) progressDialog_->setValue(index + 1);
+    };
+    flightJob_->start(
+        [registry = registry_, request = std::move(request), progress](JobContext& context) {
+            return runFlightJob(request, *registry, context, progress);
+        },
+        [this](std::shared_ptr<const ProcessResult> result) { processingDone(std::move(result), QString()); },
+        [this](const QString& error) { processingDone(nullptr, error); });
+    statusBar()->showMessage(tr("Processing %n frame(s)...", nullptr, frames));
     return true;
 }
 
-ProcessOptions MainWindow::processOptionsFromPanel(bool* ok) {
+std::optional<ProcessOptions> MainWindow::processOptionsFromPanel() {
+    const ClassificationSettings settings = classificationPanel_->settings();
     ProcessOptions options;
-    const std::optional<SimilarityMeasure> measure =
-        measureOfClassifier(classificationPanel_->classifierId());
-    *ok = measure.has_value();
-    if (!measure) {
-        reportError(tr("Map"), tr("Mapping needs one of the built-in measures (SAM, SID, SCM, Euclidean)"));
-        return options;
+    try {
+        setMappingClassifier(options, settings.classifierId);
+    } catch (const std::exception& e) {
+        reportError(tr("Map"), QString::fromStdString(e.what()));
+        return std::nullopt;
     }
-    options.measure = *measure;
-    options.threshold = classificationPanel_->threshold();
-    options.classThresholds = classificationPanel_->classThresholds();
-    options.minAreaM2 = classificationPanel_->minAreaM2();
-    options.approximation = classificationPanel_->approximation();
-    options.tolerancePx = classificationPanel_->tolerancePx();
+    options.threshold = settings.threshold;
+    options.classThresholds = settings.classThresholds;
+    options.minAreaM2 = settings.minAreaM2;
+    options.approximation = settings.approximation;
+    options.tolerancePx = settings.tolerancePx;
     options.keepGoing = true;  // a bad frame is reported, the rest still make the map
     return options;
 }
@@ -1018,14 +1075,14 @@ bool MainWindow::startLive(const std::string& sourceId, const SourceRequest& sou
         return false;
     }
     if (isProcessing() || isLive()) return false;
-    bool ok = false;
     LiveJobRequest request;
-    request.options.process = processOptionsFromPanel(&ok);
-    if (!ok) return false;
+    const std::optional<ProcessOptions> options = processOptionsFromPanel();
+    if (!options) return false;
+    request.options.process = *options;
     request.sourceId = sourceId;
     request.source = source;
     request.library = library();
-    mapClassifierId_ = classificationPanel_->classifierId();
+    runClassifierId_ = classificationPanel_->classifierId();
     request.options.queueCapacity = std::max<std::size_t>(1, queueCapacity);
     for (int c = 0; c < 3; ++c) request.rgb.wavelengthsNm[c] = rgbSpins_[c]->value();
     mapCanvas_->clear();
@@ -1053,11 +1110,9 @@ void MainWindow::liveDone(const QString& error) {
     stopLiveAction_->setEnabled(false);
     const LiveStats& stats = liveJob_->lastStats();
     if (const auto result = liveJob_->result(); result && error.isEmpty()) {
-        flightJob_->setResult(result);  // the live map is the one to export and autosave
-        mapUnexported_ = !result->map.features().empty();
+        workspace_->setMap(result, runClassifierId_);  // the live map is the one to export and autosave
         mapCanvas_->setScene(MapScene::fromMap(result->map));
         exportMapAction_->setEnabled(!result->map.features().empty());
-        autosave_->markDirty(true);
         autosave_->saveNow();
         updateAccuracyDialogs();
     }
@@ -1091,48 +1146,43 @@ bool MainWindow::isProcessing() const {
 }
 
 std::shared_ptr<const ProcessResult> MainWindow::processResult() const {
-    return flightJob_->result();
-}
-
-std::shared_ptr<const SemanticMap> MainWindow::processedMap() const {
-    const auto result = flightJob_->result();
-    return result ? std::shared_ptr<const SemanticMap>(result, &result->map) : nullptr;
+    return workspace_->mapResult();
 }
 
 AccuracyDialog* MainWindow::openAccuracyAssessment(bool mapTab) {
-    const std::shared_ptr<const SemanticMap> map = processedMap();
+    const std::shared_ptr<const SemanticMap> map = workspace_->map();
     if (mapTab && (!map || map->footprints().empty())) {
         reportError(tr("Map accuracy"), tr("Process a flight first (Map > Process Flight): there is no map "
                                            "to assess."));
         return nullptr;
     }
-    if (!mapTab && (!cube_ || classificationPanel_->classifierId().empty())) {
+    if (!mapTab && (!currentCube() || classificationPanel_->classifierId().empty())) {
         reportError(tr("Accuracy assessment"), tr("Open a cube (with a classifier plugin loaded) first."));
         return nullptr;
     }
-    AccuracyDialog* dialog = openAccuracyDialog(this, cube_, library(), registry_, classificationPanel_, map);
+    AccuracyDialog* dialog = openAccuracyDialog(this, currentCubeShared(), library(), registry_, classificationPanel_, map);
     dialog->setDialogsEnabled(dialogsEnabled_);
     if (mapTab) dialog->showMapTab();
     return dialog;
 }
 
 void MainWindow::updateAccuracyDialogs() {
-    for (AccuracyDialog* dialog : findChildren<AccuracyDialog*>()) dialog->setMap(processedMap());
+    for (AccuracyDialog* dialog : findChildren<AccuracyDialog*>()) dialog->setMap(workspace_->map());
 }
 
-void MainWindow::processingDone(bool canceled, const QString& error) {
+void MainWindow::processingDone(std::shared_ptr<const ProcessResult> result, const QString& error) {
     processAction_->setEnabled(true);
     cancelRequested_ = false;
-    autosave_->markDirty(true);
+    if (result) workspace_->setMap(result, runClassifierId_);
     autosave_->saveNow();  // a processed map is the costliest thing to lose
     if (progressDialog_) {
         progressDialog_->hide();
         progressDialog_->deleteLater();
         progressDialog_ = nullptr;
     }
-    const auto result = flightJob_->result();
+    const bool canceled = result && result->canceled;
+    result = workspace_->mapResult();
     exportMapAction_->setEnabled(result && !result->map.features().empty());
-    mapUnexported_ = result && !result->map.features().empty();
     updateAccuracyDialogs();
     if (!error.isEmpty()) {
         reportError(tr("Processing failed"), error);
@@ -1161,7 +1211,7 @@ void MainWindow::processingDone(bool canceled, const QString& error) {
 }
 
 bool MainWindow::exportMap(const ExportChoice& choice) {
-    const auto result = flightJob_->result();
+    const auto result = workspace_->mapResult();
     if (!result || result->map.footprints().empty()) {
         reportError(tr("Export map"), tr("Process a flight first: there is no map to export"));
         return false;
@@ -1170,7 +1220,7 @@ bool MainWindow::exportMap(const ExportChoice& choice) {
         QApplication::setOverrideCursor(Qt::WaitCursor);
         spectramap::exportMap(result->map, choice.format, choice.path.toStdString(), choice.options);
         QApplication::restoreOverrideCursor();
-        mapUnexported_ = false;
+        workspace_->markMapExported();
         statusBar()->showMessage(tr("Map exported to %1").arg(choice.path));
         return true;
     } catch (const std::exception& e) {
@@ -1206,7 +1256,8 @@ QString MainWindow::meanScoreText(double score) const {
     // In the unit of the classifier that made the map (its natural unit, and the display unit beside it).
     std::optional<ThresholdInfo> info;
     try {
-        if (!mapClassifierId_.empty()) info = registry_->classifierThreshold(mapClassifierId_);
+        const std::string& id = workspace_->mapClassifierId();
+        if (!id.empty()) info = registry_->classifierThreshold(id);
     } catch (const std::exception&) {  // a recovered map's classifier plugin may be gone
     }
     if (!info) return QString::number(score, 'g', 4);
@@ -1242,39 +1293,11 @@ QString MainWindow::pixelPositionText() const {
 
 void MainWindow::updateFrameGeometry() {
     std::optional<double> height, fov;
-    if (flight_)
-        for (const FlightFrame& f : flight_->frames)
-            if (f.id == frameId_) {
-                height = f.pose.heightAglM;
-                fov = f.pose.fovDeg > 0 ? f.pose.fovDeg : flight_->camera.fovDeg;
-            }
-    classificationPanel_->setFrameGeometry(height, fov);
-}
-
-SessionSnapshot MainWindow::sessionSnapshot() const {
-    SessionSnapshot snapshot;
-    QJsonObject& o = snapshot.session;
-    o["version"] = 1;
-    if (flight_) {
-        o["flight"] = QString::fromStdString(flight_->file.string());
-        o["frame_id"] = frameId_;
-    } else if (!cubePath_.isEmpty()) {
-        o["cube"] = cubePath_;
+    if (const FlightFrame* f = workspace_->currentFrame()) {
+        height = f->pose.heightAglM;
+        fov = f->pose.fovDeg > 0 ? f->pose.fovDeg : flight()->camera.fovDeg;
     }
-    o["library_path"] = libraryPath();
-    o["library_modified"] = isLibraryModified();
-    o["classifier"] = QString::fromStdString(classificationPanel_->classifierId());
-    o["threshold_display"] = classificationPanel_->displayThreshold();
-    QJsonObject overrides;
-    for (const auto& [id, t] : classificationPanel_->classThresholds()) overrides[QString::number(id)] = t;
-    o["class_thresholds"] = overrides;
-    o["min_area_m2"] = classificationPanel_->minAreaM2();
-    o["approximation"] = classificationPanel_->approximationCombo()->currentData().toInt();
-    o["tolerance_px"] = classificationPanel_->tolerancePx();
-    snapshot.library = library();
-    if (const auto result = flightJob_->result())
-        snapshot.map = std::shared_ptr<const SemanticMap>(result, &result->map);
-    return snapshot;
+    classificationPanel_->setFrameGeometry(height, fov);
 }
 
 std::optional<RecoverableSession> MainWindow::recoverableSession() const {
@@ -1282,54 +1305,57 @@ std::optional<RecoverableSession> MainWindow::recoverableSession() const {
 }
 
 bool MainWindow::recoverSession(const RecoverableSession& session) {
-    const QJsonObject& o = session.session;
+    const SessionFile file = SessionFile::fromJson(session.session, classificationPanel_->settings());
     bool ok = true;
-    if (o.contains("flight"))
-        ok = openFlight(o.value("flight").toString()) && ok;
-    else if (o.contains("cube"))
-        ok = openCube(o.value("cube").toString()) && ok;
+    if (!file.flightPath.isEmpty())
+        ok = openFlight(file.flightPath) && ok;
+    else if (!file.cubePath.isEmpty())
+        ok = openCube(file.cubePath) && ok;
     if (!session.libraryFile.isEmpty()) {
-        try {
-            SpectralLibrary recovered = loadLibraryJson(session.libraryFile.toStdString());
-            const QString path = o.value("library_path").toString();
-            SpectralLibrary onDisk = recovered;
-            if (!path.isEmpty() && QFile::exists(path)) onDisk = loadLibraryJson(path.toStdString());
-            if (o.value("library_modified").toBool() || !(onDisk == recovered))
-                libraryDoc_->resetRecovered(std::move(onDisk), std::move(recovered), path);
-            else
-                libraryDoc_->reset(std::move(recovered), path);
-        } catch (const std::exception& e) {
-            reportError(tr("Cannot recover the library"), QString::fromStdString(e.what()));
-            ok = false;
-        }
+        // The autosaved library and the file it was opened from are read off the GUI thread too.
+        const QString path = file.libraryPath;
+        const bool modified = file.libraryModified;
+        ok = openInBackground<std::pair<SpectralLibrary, SpectralLibrary>>(
+                 libraryJob_, session.libraryFile, tr("Cannot recover the library"),
+                 [path](const std::string& autosaved) {
+                     SpectralLibrary recovered = loadLibraryJson(autosaved);
+                     SpectralLibrary onDisk = recovered;
+                     if (!path.isEmpty() && QFile::exists(path)) onDisk = loadLibraryJson(path.toStdString());
+                     return std::make_pair(std::move(onDisk), std::move(recovered));
+                 },
+                 [this, path, modified](std::pair<SpectralLibrary, SpectralLibrary> libraries) {
+                     if (modified || !(libraries.first == libraries.second))
+                         libraryDocument()->resetRecovered(std::move(libraries.first), std::move(libraries.second), path);
+                     else
+                         libraryDocument()->reset(std::move(libraries.second), path);
+                     return true;
+                 }) &&
+             ok;
     }
-    auto* panel = classificationPanel_;
-    panel->selectClassifier(o.value("classifier").toString().toStdString());
-    if (o.contains("threshold_display")) panel->setDisplayThreshold(o.value("threshold_display").toDouble());
-    const QJsonObject overrides = o.value("class_thresholds").toObject();
-    for (auto it = overrides.begin(); it != overrides.end(); ++it)
-        panel->classThresholdTable()->setOverride(it.key().toInt(), it.value().toDouble());
-    if (o.contains("min_area_m2")) panel->minAreaSpinBox()->setValue(o.value("min_area_m2").toDouble());
-    const int approximation = panel->approximationCombo()->findData(o.value("approximation").toInt(1));
-    if (approximation >= 0) panel->approximationCombo()->setCurrentIndex(approximation);
-    if (o.contains("tolerance_px")) panel->toleranceSpinBox()->setValue(o.value("tolerance_px").toDouble());
-    if (flight_ && o.contains("frame_id"))
-        for (int row = 0; row < static_cast<int>(flight_->frames.size()); ++row)
-            if (flight_->frames[row].id == o.value("frame_id").toInt()) frameList_->setCurrentRow(row);
+    classificationPanel_->setSettings(file.settings);
+    if (flight() && file.frameId)
+        for (int row = 0; row < static_cast<int>(flight()->frames.size()); ++row)
+            if (flight()->frames[row].id == *file.frameId && row != frameList_->currentRow()) {
+                const QSignalBlocker blocker(frameList_);
+                frameList_->setCurrentRow(row);
+                ok = showFrameAt(row) && ok;
+            }
     if (!session.mapFile.isEmpty()) {
-        try {
-            auto result = std::make_shared<ProcessResult>(
-                ProcessResult{readMapGeoPackage(session.mapFile.toStdString()), {}, {}, 0, false});
-            flightJob_->setResult(result);
-            mapUnexported_ = !result->map.features().empty();  // recovered, not yet exported by anyone
-            mapClassifierId_ = o.value("classifier").toString().toStdString();
-            mapCanvas_->clear();
-            mapCanvas_->setScene(MapScene::fromMap(result->map));
-            exportMapAction_->setEnabled(!result->map.features().empty());
-        } catch (const std::exception& e) {
-            reportError(tr("Cannot recover the map"), QString::fromStdString(e.what()));
-            ok = false;
-        }
+        const std::string classifierId = file.settings.classifierId;
+        ok = openInBackground<std::shared_ptr<const ProcessResult>>(
+                 libraryJob_, session.mapFile, tr("Cannot recover the map"),
+                 [](const std::string& map) {
+                     return std::make_shared<const ProcessResult>(
+                         ProcessResult{readMapGeoPackage(map), {}, {}, 0, false});
+                 },
+                 [this, classifierId](std::shared_ptr<const ProcessResult> result) {
+                     workspace_->setMap(result, classifierId);  // recovered, not yet exported by anyone
+                     mapCanvas_->clear();
+                     mapCanvas_->setScene(MapScene::fromMap(result->map));
+                     exportMapAction_->setEnabled(!result->map.features().empty());
+                     return true;
+                 }) &&
+             ok;
     }
     SessionAutosave::discard(session);
     autosave_->markDirty(true);

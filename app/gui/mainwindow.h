@@ -10,7 +10,7 @@
 #include <optional>
 
 #include "addclassdialog.h"
-#include "classificationworker.h"
+#include "frameclassification.h"
 #include "cube/cube.h"
 #include "exportdialog.h"
 #include "pipeline/flightprocessor.h"
@@ -33,8 +33,9 @@ class PluginRegistry;
 
 namespace spectramap::gui {
 
+class BackgroundJob;
 class ClassificationPanel;
-class FlightJob;
+class Workspace;
 class ImageView;
 class LibraryDocument;
 class AccuracyDialog;
@@ -50,7 +51,11 @@ class MainWindow : public QMainWindow {
     explicit MainWindow(QWidget* parent = nullptr, std::shared_ptr<PluginRegistry> registry = nullptr);
     ~MainWindow() override;
 
-    // Each returns false after showing the error in a dialog (or, with dialogs disabled, only storing it).
+    // Every open reads the user's file off the GUI thread (BackgroundJob) with a progress dialog that can
+    // cancel it; the call runs the event loop until the file is read and shown, so the window stays
+    // responsive (a hanging file never freezes it). Opening something else meanwhile supersedes the open:
+    // its result is dropped and it returns false without an error. Each returns false after showing the
+    // error in a dialog (or, with dialogs disabled, only storing it).
     bool openCube(const QString& path);
     // Opens a flight folder or file, a library or a cube by what it is (detectInputKind): what `spectramap PATH`
     // and a file manager's "Open with" do.
@@ -97,6 +102,14 @@ class MainWindow : public QMainWindow {
     bool offerRecovery();
     SessionAutosave* autosave() const { return autosave_; }
 
+    // Runs on the worker thread before every user file is read (tests make an open slow or block it).
+    using OpenHook = std::function<void(const QString& path)>;
+    void setOpenHookForTests(OpenHook hook) { openHook_ = std::move(hook); }
+    // The job that reads flights, cubes and frames (one at a time: a newer open supersedes the older).
+    BackgroundJob* openJob() const { return openJob_; }
+    bool isOpening() const;
+    void cancelOpening();  // drops the open in progress
+
     // Tests run without modal dialogs: errors are kept in lastError() instead, and closing never asks.
     void setDialogsEnabled(bool enabled) { dialogsEnabled_ = enabled; }
     QString lastError() const { return lastError_; }
@@ -109,21 +122,20 @@ class MainWindow : public QMainWindow {
     bool addClassFromPickedPixel();
     bool addClassFromPickedPixel(const NewClassInfo& info);
     void pickPixel(int x, int y) { showPixel(x, y); }
-    std::optional<QPoint> pickedPixel() const { return picked_; }
+    std::optional<QPoint> pickedPixel() const;
 
-    const Cube* currentCube() const { return cube_.get(); }
-    std::shared_ptr<const Cube> currentCubeShared() const { return cube_; }
-    const std::optional<Flight>& flight() const { return flight_; }
+    Workspace* workspace() const { return workspace_; }
+    const Cube* currentCube() const;
+    std::shared_ptr<const Cube> currentCubeShared() const;
+    const std::optional<Flight>& flight() const;
     const SpectralLibrary& library() const;
     bool isLibraryModified() const;
     QString libraryPath() const;
-    LibraryDocument* libraryDocument() const { return libraryDoc_; }
+    LibraryDocument* libraryDocument() const;
     LibraryPanel* libraryPanel() const { return libraryPanel_; }
     const PluginRegistry& pluginRegistry() const { return *registry_; }
     // The newest classification of the shown cube (nullptr before the first or after a failure).
-    const ClassificationOutcome* classification() const {
-        return classification_ ? &*classification_ : nullptr;
-    }
+    const ClassificationOutcome* classification() const;
     ImageView* imageView() const { return imageView_; }
     SpectrumPlot* spectrumPlot() const { return spectrumPlot_; }
     ClassificationPanel* classificationPanel() const { return classificationPanel_; }
@@ -159,14 +171,21 @@ class MainWindow : public QMainWindow {
     void showFeature(int featureId);
     void showMapPosition(QPointF mapPoint, bool inside);
     QString meanScoreText(double score) const;
-    void processingDone(bool canceled, const QString& error);
+    void processingDone(std::shared_ptr<const ProcessResult> result, const QString& error);
     void liveDone(const QString& error);
-    ProcessOptions processOptionsFromPanel(bool* ok);
+    std::optional<ProcessOptions> processOptionsFromPanel();
     void updatePolygons();
     void updateFrameGeometry();
     void renderFrameImage();
-    SessionSnapshot sessionSnapshot() const;
-    void showCube(Cube cube, const QString& title, const QString& path, int frameId);
+    void showCube(std::shared_ptr<const Cube> cube, const QString& title, const QString& path, int frameId);
+    // Reads `load(path)` off the GUI thread on `job` (progress dialog, cancel) and passes the value to
+    // `apply` here; false when it failed (reported under errorTitle), was canceled or superseded, or apply
+    // returned false.
+    template <typename Value, typename Apply>
+    bool openInBackground(BackgroundJob* job, const QString& path, const QString& errorTitle,
+                          std::function<Value(const std::string&)> load, Apply apply);
+    bool applyFlight(Flight flight, const QString& path);
+    bool showFrameAt(int row);
     void libraryChanged();
     void refreshLibraryCurves();
     void runClassification();
@@ -184,21 +203,22 @@ class MainWindow : public QMainWindow {
     void addRecentFile(const QString& path);
     void rebuildRecentMenu();
     void reportError(const QString& title, const QString& message);
-    std::shared_ptr<const SemanticMap> processedMap() const;  // the last run's map, sharing its result
     void updateAccuracyDialogs();                             // open dialogs get the new map
 
     std::shared_ptr<PluginRegistry> registry_;
+    Workspace* workspace_ = nullptr;
     ImageView* imageView_ = nullptr;
     SpectrumPlot* spectrumPlot_ = nullptr;
     ClassificationPanel* classificationPanel_ = nullptr;
-    ClassificationWorker* worker_ = nullptr;
+    BackgroundJob* classifyJob_ = nullptr;
+    BackgroundJob* openJob_ = nullptr;     // flights, cubes, frames
+    BackgroundJob* libraryJob_ = nullptr;  // libraries opened or imported
+    BackgroundJob* flightJob_ = nullptr;
     QListWidget* frameList_ = nullptr;
-    LibraryDocument* libraryDoc_ = nullptr;
     LibraryPanel* libraryPanel_ = nullptr;
     MapCanvas* mapCanvas_ = nullptr;
     QTabWidget* centralTabs_ = nullptr;
     QTableWidget* featureTable_ = nullptr;
-    FlightJob* flightJob_ = nullptr;
     QProgressDialog* progressDialog_ = nullptr;
     QAction* processAction_ = nullptr;
     QAction* exportMapAction_ = nullptr;
@@ -213,18 +233,11 @@ class MainWindow : public QMainWindow {
     QLabel* wavelengthLabel_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QAction* addClassAction_ = nullptr;
-    std::shared_ptr<const Cube> cube_;
-    QString cubePath_;
-    QString cubeTitle_;
-    int frameId_ = -1;
-    std::size_t framesShown_ = 0;  // frames of the running flight whose map scene the canvas shows
+    std::size_t framesShown_ = 0;   // frames of the running flight whose map scene the canvas shows
     bool cancelRequested_ = false;  // Cancel pressed for the running flight; its progress no longer shown
-    bool mapUnexported_ = false;    // a processed, live or recovered map not exported since
-    std::string mapClassifierId_;   // the classifier of the shown map (for its score unit)
-    std::optional<QPoint> picked_;
-    std::optional<ClassificationOutcome> classification_;
-    std::optional<Flight> flight_;
+    std::string runClassifierId_;   // the classifier the running flight or live run maps with
     ClassPrompt classPrompt_;
+    OpenHook openHook_;
     bool dialogsEnabled_ = true;
     QString lastError_;
 };

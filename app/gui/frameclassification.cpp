@@ -1,6 +1,4 @@
-#include "classificationworker.h"
-
-#include <QtConcurrent/QtConcurrentRun>
+#include "frameclassification.h"
 
 #include "classify/libraryreferences.h"
 #include "plugin/pluginregistry.h"
@@ -10,58 +8,9 @@
 
 namespace spectramap::gui {
 
-ClassificationWorker::ClassificationWorker(std::shared_ptr<const PluginRegistry> registry, QObject* parent)
-    : QObject(parent), registry_(std::move(registry)) {
-    qRegisterMetaType<ClassificationOutcome>();
-    connect(&watcher_, &QFutureWatcher<ClassificationOutcome>::finished, this, &ClassificationWorker::onDone);
-}
-
-ClassificationWorker::~ClassificationWorker() {
-    if (runningFeedback_) runningFeedback_->cancel();
-    watcher_.waitForFinished();  // the run reads the registry and cube we hold
-}
-
-int ClassificationWorker::submit(ClassificationRequest request) {
-    ++generation_;
-    pending_ = std::make_unique<ClassificationRequest>(std::move(request));
-    pendingGeneration_ = generation_;
-    if (running_) {
-        if (runningFeedback_) runningFeedback_->cancel();  // its result would be dropped anyway
-    } else {
-        startNext();
-    }
-    return generation_;
-}
-
-void ClassificationWorker::startNext() {
-    if (!pending_) return;
-    std::shared_ptr<ClassificationRequest> request(pending_.release());
-    const int generation = pendingGeneration_;
-    auto feedback = std::make_shared<Feedback>();
-    runningFeedback_ = feedback;
-    running_ = true;
-    emit started(generation);
-    std::shared_ptr<const PluginRegistry> registry = registry_;
-    watcher_.setFuture(QtConcurrent::run([registry, request, feedback, generation] {
-        ClassificationOutcome outcome = run(*registry, *request, feedback.get());
-        outcome.generation = generation;
-        return outcome;
-    }));
-}
-
-void ClassificationWorker::onDone() {
-    running_ = false;
-    runningFeedback_.reset();
-    ClassificationOutcome outcome = watcher_.result();
-    if (pending_) {
-        startNext();  // a newer request arrived: this result is stale
-        return;
-    }
-    if (outcome.generation == generation_) emit finished(outcome);
-}
-
-void ClassificationWorker::vectorizeOutcome(const ClassificationRequest& request,
-                                            ClassificationOutcome& outcome) {
+namespace {
+// The area filter, the regions and their polygons (exact, and approximated when asked).
+void vectorizeOutcome(const ClassificationRequest& request, ClassificationOutcome& outcome) {
     ClassificationResult& r = outcome.result;
     const bool filter = request.geometry && request.minAreaM2 > 0;
     FilteredRegionMap filtered =
@@ -92,8 +41,10 @@ void ClassificationWorker::vectorizeOutcome(const ClassificationRequest& request
     }
 }
 
-ClassificationOutcome ClassificationWorker::run(const PluginRegistry& registry,
-                                                const ClassificationRequest& request, Feedback* feedback) {
+}  // namespace
+
+ClassificationOutcome classifyFrame(const PluginRegistry& registry, const ClassificationRequest& request,
+                                    Feedback* feedback) {
     ClassificationOutcome outcome;
     outcome.cube = request.cube;
     try {

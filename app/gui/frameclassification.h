@@ -1,8 +1,8 @@
 #pragma once
-// Runs a classification off the GUI thread (QtConcurrent) and hands back only the newest result: a request
-// made while another runs cancels the older one, and results of superseded requests are dropped.
-#include <QFutureWatcher>
-#include <QObject>
+// The shown frame's classification: classify through a plugin, filter by area, trace and approximate the
+// polygons, and the mean spectrum of each class. The workstation runs it off the GUI thread (BackgroundJob:
+// a newer request supersedes the running one).
+#include <QMetaType>
 
 #include <map>
 #include <memory>
@@ -45,7 +45,6 @@ struct PolygonSummary {
 };
 
 struct ClassificationOutcome {
-    int generation = 0;
     std::shared_ptr<const Cube> cube;  // the cube the labels belong to
     ClassificationResult result;       // labels after the area filter when it ran (raster and polygons agree)
     std::vector<std::uint8_t> edges;   // 255 on class boundaries, width * height
@@ -58,38 +57,9 @@ struct ClassificationOutcome {
     std::string error;  // non-empty when the run failed
 };
 
-class ClassificationWorker : public QObject {
-    Q_OBJECT
-  public:
-    explicit ClassificationWorker(std::shared_ptr<const PluginRegistry> registry, QObject* parent = nullptr);
-    ~ClassificationWorker() override;
-
-    // Starts a run (or queues it behind the running one, which is canceled). Returns its generation.
-    int submit(ClassificationRequest request);
-    bool isBusy() const { return running_; }
-    int latestGeneration() const { return generation_; }
-
-    // The work itself, synchronous and thread-safe (also used by tests to compare against).
-    static ClassificationOutcome run(const PluginRegistry& registry, const ClassificationRequest& request,
-                                     Feedback* feedback);
-
-  signals:
-    void started(int generation);
-    void finished(const spectramap::gui::ClassificationOutcome& outcome);
-
-  private:
-    static void vectorizeOutcome(const ClassificationRequest& request, ClassificationOutcome& outcome);
-    void startNext();
-    void onDone();
-
-    std::shared_ptr<const PluginRegistry> registry_;
-    QFutureWatcher<ClassificationOutcome> watcher_;
-    std::shared_ptr<Feedback> runningFeedback_;
-    std::unique_ptr<ClassificationRequest> pending_;
-    int pendingGeneration_ = 0;
-    int generation_ = 0;
-    bool running_ = false;
-};
+// The work itself, synchronous and thread-safe; a failure (or a cancel) is in outcome.error.
+ClassificationOutcome classifyFrame(const PluginRegistry& registry, const ClassificationRequest& request,
+                                    Feedback* feedback);
 
 }  // namespace spectramap::gui
 

@@ -1,0 +1,127 @@
+#include "workspace.h"
+
+#include "librarydocument.h"
+
+namespace spectramap::gui {
+
+SessionFile SessionFile::fromJson(const QJsonObject& o, const ClassificationSettings& defaults) {
+    SessionFile file;
+    file.flightPath = o.value("flight").toString();
+    if (file.flightPath.isEmpty()) file.cubePath = o.value("cube").toString();
+    if (o.contains("frame_id")) file.frameId = o.value("frame_id").toInt();
+    file.libraryPath = o.value("library_path").toString();
+    file.libraryModified = o.value("library_modified").toBool();
+    file.settings = defaults;
+    file.settings.readJson(o);
+    return file;
+}
+
+Workspace::Workspace(QObject* parent) : QObject(parent), library_(new LibraryDocument(this)) {
+    connect(library_, &LibraryDocument::changed, this, [this] { emit sessionChanged(false); });
+}
+
+const SpectralLibrary& Workspace::library() const {
+    return library_->library();
+}
+
+void Workspace::setFlight(std::optional<Flight> flight) {
+    flight_ = std::move(flight);
+    emit flightChanged();
+    emit sessionChanged(false);
+}
+
+void Workspace::setCube(std::shared_ptr<const Cube> cube, const QString& path, const QString& title, int frameId) {
+    cube_ = std::move(cube);
+    cubePath_ = path;
+    cubeTitle_ = title;
+    frameId_ = frameId;
+    picked_.reset();
+    classification_.reset();
+    emit cubeChanged();
+    emit sessionChanged(false);
+}
+
+void Workspace::setLiveCube(std::shared_ptr<const Cube> cube, int frameId) {
+    cube_ = std::move(cube);
+    cubePath_.clear();
+    frameId_ = frameId;
+    if (picked_ && (!cube_ || picked_->x() >= cube_->width() || picked_->y() >= cube_->height())) {
+        picked_.reset();
+        emit pickedPixelChanged();
+    }
+}
+
+const FlightFrame* Workspace::currentFrame() const {
+    if (!flight_ || frameId_ < 0) return nullptr;
+    for (const FlightFrame& f : flight_->frames)
+        if (f.id == frameId_) return &f;
+    return nullptr;
+}
+
+bool Workspace::setPickedPixel(std::optional<QPoint> pixel) {
+    if (pixel && (!cube_ || pixel->x() < 0 || pixel->y() < 0 || pixel->x() >= cube_->width() ||
+                  pixel->y() >= cube_->height()))
+        return false;
+    picked_ = pixel;
+    emit pickedPixelChanged();
+    return true;
+}
+
+bool Workspace::setClassification(std::optional<ClassificationOutcome> outcome) {
+    if (outcome && outcome->cube != cube_) return false;  // a result for a frame no longer shown
+    classification_ = std::move(outcome);
+    emit classificationChanged();
+    return true;
+}
+
+void Workspace::setClassificationSettings(const ClassificationSettings& settings) {
+    if (settings == settings_) return;
+    settings_ = settings;
+    emit settingsChanged();
+    emit sessionChanged(false);
+}
+
+void Workspace::setMap(std::shared_ptr<const ProcessResult> result, const std::string& classifierId) {
+    map_ = std::move(result);
+    mapClassifierId_ = classifierId;
+    mapUnexported_ = map_ && !map_->map.features().empty();
+    emit mapChanged();
+    emit sessionChanged(true);
+}
+
+void Workspace::clearMap() {
+    setMap(nullptr, {});
+}
+
+std::shared_ptr<const SemanticMap> Workspace::map() const {
+    return map_ ? std::shared_ptr<const SemanticMap>(map_, &map_->map) : nullptr;
+}
+
+void Workspace::markMapExported() {
+    mapUnexported_ = false;
+}
+
+QJsonObject Workspace::sessionJson() const {
+    QJsonObject o;
+    o["version"] = 1;
+    if (flight_) {
+        o["flight"] = QString::fromStdString(flight_->file.string());
+        o["frame_id"] = frameId_;
+    } else if (!cubePath_.isEmpty()) {
+        o["cube"] = cubePath_;
+    }
+    o["library_path"] = library_->path();
+    o["library_modified"] = library_->isModified();
+    settings_.writeJson(o);
+    return o;
+}
+
+SessionSnapshot Workspace::snapshot() const {
+    SessionSnapshot snapshot;
+    snapshot.session = sessionJson();
+    snapshot.library = library();
+    snapshot.map = map();
+    return snapshot;
+}
+
+}  // namespace spectramap::gui
