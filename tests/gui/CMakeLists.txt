@@ -57,3 +57,5 @@ target_compile_definitions(spectramap_translation_tests PRIVATE SPECTRAMAP_QM_DI
 add_dependencies(spectramap_translation_tests spectramap_lrelease)
 add_test(NAME gui.translations COMMAND spectramap_translation_tests)
 set_tests_properties(gui.translations PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp")
+# The session state (Workspace and its JSON), the job helper, and opening user files off the GUI thread.
+spectramap_gui_test(gui.workspace spectramap_workspace_tests test_workspace.cpp)
