@@ -68,6 +68,8 @@ AccuracyDialog::AccuracyDialog(std::shared_ptr<const Cube> cube, SpectralLibrary
       info_(std::move(info)) {
     setWindowTitle(tr("Accuracy Assessment"));
     setObjectName("AccuracyDialog");
+    job_ = new BackgroundJob(this);
+    job_->setDetachOnDestroy(true);  // the run holds its own cube, library and registry
     const QString unit = QString::fromStdString(info_.displayUnit);
     const QString suffix = unit.isEmpty() ? QString() : QStringLiteral(" ") + unit;
 
@@ -244,11 +246,7 @@ AccuracyDialog::AccuracyDialog(std::shared_ptr<const Cube> cube, SpectralLibrary
     resize(1280, 860);
 }
 
-AccuracyDialog::~AccuracyDialog() {
-    // The job holds its own references to cube, registry and feedback: it may finish after the dialog.
-    if (feedback_) feedback_->cancel();
-    if (watcher_) watcher_->disconnect(this);
-}
+AccuracyDialog::~AccuracyDialog() = default;  // job_ cancels the run and lets it end on its own
 
 QString AccuracyDialog::displayText(double natural) const {
     const QString unit = QString::fromStdString(info_.displayUnit);
@@ -297,24 +295,17 @@ void AccuracyDialog::evaluate() {
     }
     if (!request->truthPath.isEmpty()) QSettings().setValue(kTruthKey, request->truthPath);
     evaluatedTruth_ = request->truthPath;
-    auto feedback = std::make_shared<Feedback>();
-    feedback_ = feedback;
     std::shared_ptr<const PluginRegistry> registry = registry_;
-    watcher_ = std::make_unique<QFutureWatcher<AccuracyOutcome>>();
-    connect(watcher_.get(), &QFutureWatcher<AccuracyOutcome>::finished, this, &AccuracyDialog::onDone);
     setBusy(true);
     message_->setText(tr("Classifying and evaluating..."));
-    watcher_->setFuture(QtConcurrent::run(
-        [registry, request, feedback] { return runAccuracy(*registry, *request, feedback.get()); }));
+    job_->start([registry, request](
+                    JobContext& context) { return runAccuracy(*registry, *request, &context.feedback()); },
+                [this](AccuracyOutcome outcome) { onDone(std::move(outcome)); });
 }
 
 void AccuracyDialog::cancel() {
-    if (!feedback_) return;
-    feedback_->cancel();
-    // Forget the run without waiting: its result is dropped when it ends.
-    watcher_->disconnect(this);
-    watcher_.release()->deleteLater();  // the watcher may not outlive its future's end; deleteLater is safe
-    feedback_.reset();
+    if (!job_->isRunning()) return;
+    job_->drop();  // forget the run without waiting: its result is dropped when it ends
     setBusy(false);
     message_->setText(tr("Canceled."));
     emit evaluationFinished(false);
@@ -326,10 +317,7 @@ void AccuracyDialog::reject() {
     QDialog::reject();
 }
 
-void AccuracyDialog::onDone() {
-    AccuracyOutcome outcome = watcher_->result();
-    watcher_.reset();
-    feedback_.reset();
+void AccuracyDialog::onDone(AccuracyOutcome outcome) {
     setBusy(false);
     if (outcome.needsClassMapping) {
         showClassMapping(outcome.truthClasses, evaluatedTruth_);

@@ -6,7 +6,6 @@
 // to the Frame tab switches there. The work runs off the GUI thread; closing or canceling never waits for it.
 // The truth paths are remembered between openings.
 #include <QDialog>
-#include <QFutureWatcher>
 
 #include <map>
 #include <memory>
@@ -14,6 +13,7 @@
 #include <string>
 
 #include "accuracyjob.h"
+#include "backgroundjob.h"
 #include "map/semanticmap.h"
 #include "plugin/pluginmetadata.h"
 
@@ -50,7 +50,7 @@ class AccuracyDialog : public QDialog {
     void setDialogsEnabled(bool enabled);
     QString lastError() const { return lastError_; }
 
-    bool isBusy() const { return feedback_ != nullptr; }
+    bool isBusy() const { return job_->isRunning(); }
     const AccuracyOutcome* outcome() const { return outcome_ ? &*outcome_ : nullptr; }
     // The threshold the figures are shown at (natural unit): the classifier's, or the one chosen on the plot.
     double figuresThreshold() const { return figuresThreshold_; }
@@ -107,7 +107,7 @@ class AccuracyDialog : public QDialog {
     void reject() override;  // Esc / Close: cancels the run, never waits
 
   private:
-    void onDone();
+    void onDone(AccuracyOutcome outcome);
     void showClassMapping(const std::vector<EvaluationClass>& truthClasses, const QString& truthPath);
     bool classMappingInUse() const;  // the table belongs to the truth and references chosen now
     void updateClassMappingVisibility();
@@ -152,8 +152,7 @@ class AccuracyDialog : public QDialog {
     ConfusionHeatMap* heatMap_ = nullptr;
     SweepPlot* plot_ = nullptr;
 
-    std::unique_ptr<QFutureWatcher<AccuracyOutcome>> watcher_;
-    std::shared_ptr<Feedback> feedback_;  // of the running job; null when idle
+    BackgroundJob* job_ = nullptr;
     std::optional<AccuracyOutcome> outcome_;
     std::optional<ConfusionMatrix> shownMatrix_;  // at figuresThreshold_, set by showFigures
     bool dialogsEnabled_ = true;

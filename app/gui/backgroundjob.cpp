@@ -26,8 +26,8 @@ BackgroundJob::~BackgroundJob() {
     for (auto& [watcher, feedback] : watchers_) feedback->cancel();
     for (auto& [watcher, feedback] : watchers_) {
         watcher->disconnect(this);
-        watcher->waitForFinished();
-        delete watcher;
+        if (!detachOnDestroy_) watcher->waitForFinished();
+        delete watcher;  // a running future ends on its own; nothing receives its result
     }
 }
 

@@ -46,7 +46,10 @@ class BackgroundJob : public QObject {
     Q_OBJECT
   public:
     explicit BackgroundJob(QObject* parent = nullptr);
-    ~BackgroundJob() override;  // cancels every run and waits for them
+    ~BackgroundJob() override;  // cancels every run and waits for them (unless detached)
+    // Work that owns everything it uses (copies, shared pointers) need not be waited for: the destructor
+    // then cancels and lets it end on its own (an accuracy run reading a slow truth file).
+    void setDetachOnDestroy(bool detach) { detachOnDestroy_ = detach; }
 
     // Starts `work(context)` on the thread pool and supersedes the run before it (canceled, its result
     // dropped). `done(result)` or `failed(message)` follows on the GUI thread, unless the run is stale by
@@ -87,6 +90,7 @@ class BackgroundJob : public QObject {
     void finish(int ticket, QFutureWatcher<Delivery>* watcher);
     void emitProgress(int ticket, double percent);
 
+    bool detachOnDestroy_ = false;
     int ticket_ = 0;   // the newest run's ticket
     int current_ = 0;  // the run whose result will be delivered (0: none)
     std::shared_ptr<Feedback> feedback_;

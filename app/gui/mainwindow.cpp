@@ -94,6 +94,8 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
     libraryJob_ = new BackgroundJob(this);
     flightJob_ = new BackgroundJob(this);
     classifyJob_ = new BackgroundJob(this);
+    // Reading a user file and classifying own what they use: closing need not wait for a slow disk.
+    for (BackgroundJob* job : {openJob_, libraryJob_, classifyJob_}) job->setDetachOnDestroy(true);
     liveJob_ = new LiveJob(registry_, this);
     geoLabel_ = new QLabel(this);
     statusBar()->addPermanentWidget(geoLabel_);

@@ -38,6 +38,8 @@ QString crsName(int epsg) {
 
 MapAccuracyPanel::MapAccuracyPanel(QWidget* parent) : QWidget(parent) {
     setObjectName("MapAccuracyPanel");
+    job_ = new BackgroundJob(this);
+    job_->setDetachOnDestroy(true);  // the run holds its own map
     mapLabel_ = new QLabel;
     mapLabel_->setObjectName("mapInfo");
     mapLabel_->setWordWrap(true);
@@ -98,10 +100,7 @@ MapAccuracyPanel::MapAccuracyPanel(QWidget* parent) : QWidget(parent) {
     setMap(nullptr);
 }
 
-MapAccuracyPanel::~MapAccuracyPanel() {
-    // The job holds its own reference to the map: it may finish after the panel.
-    if (watcher_) watcher_->disconnect(this);
-}
+MapAccuracyPanel::~MapAccuracyPanel() = default;
 
 void MapAccuracyPanel::setMap(std::shared_ptr<const SemanticMap> map) {
     cancel();
@@ -142,28 +141,23 @@ void MapAccuracyPanel::evaluate() {
     const QString truthPath = truthEdit_->text().trimmed();
     if (!truthPath.isEmpty()) QSettings().setValue(kTruthKey, truthPath);
     std::shared_ptr<const SemanticMap> map = map_;
-    watcher_ = std::make_unique<QFutureWatcher<MapAccuracyOutcome>>();
-    connect(watcher_.get(), &QFutureWatcher<MapAccuracyOutcome>::finished, this, &MapAccuracyPanel::onDone);
     setBusy(true);
     message_->setStyleSheet({});
     message_->setText(tr("Comparing the map with the truth..."));
     evaluatedTruth_ = truthPath;
-    watcher_->setFuture(QtConcurrent::run([map, truthPath] { return runMapAccuracy(*map, truthPath); }));
+    job_->start([map, truthPath](JobContext&) { return runMapAccuracy(*map, truthPath); },
+                [this](MapAccuracyOutcome outcome) { onDone(std::move(outcome)); });
 }
 
 void MapAccuracyPanel::cancel() {
-    if (!watcher_) return;
-    // Forget the run without waiting: its result is dropped when it ends.
-    watcher_->disconnect(this);
-    watcher_.release()->deleteLater();
+    if (!job_->isRunning()) return;
+    job_->drop();  // forget the run without waiting: its result is dropped when it ends
     setBusy(false);
     message_->setText(tr("Canceled."));
     emit evaluationFinished(false);
 }
 
-void MapAccuracyPanel::onDone() {
-    MapAccuracyOutcome outcome = watcher_->result();
-    watcher_.reset();
+void MapAccuracyPanel::onDone(MapAccuracyOutcome outcome) {
     setBusy(false);
     if (!outcome.ok()) {
         showError(outcome.error);

@@ -2,12 +2,12 @@
 // The Accuracy dialog's Map tab: the stitched map of the processed flight against a georeferenced truth
 // raster (what `spectramap-cli evaluate-map` does): overall accuracy inside the footprints, per-class IoU and
 // areas, edge position error; CSV export. The comparison runs off the GUI thread; cancel never waits.
-#include <QFutureWatcher>
 #include <QWidget>
 
 #include <memory>
 #include <optional>
 
+#include "backgroundjob.h"
 #include "mapaccuracyjob.h"
 
 class QLabel;
@@ -28,7 +28,7 @@ class MapAccuracyPanel : public QWidget {
     void setMap(std::shared_ptr<const SemanticMap> map);
     void setDialogsEnabled(bool enabled) { dialogsEnabled_ = enabled; }
     QString lastError() const { return lastError_; }
-    bool isBusy() const { return watcher_ != nullptr; }
+    bool isBusy() const { return job_->isRunning(); }
     const MapEvaluation* evaluation() const { return evaluation_ ? &*evaluation_ : nullptr; }
 
     // A map-level truth handed over from the Frame tab: its path, and what to do with it.
@@ -58,7 +58,7 @@ class MapAccuracyPanel : public QWidget {
     void evaluationFinished(bool ok);
 
   private:
-    void onDone();
+    void onDone(MapAccuracyOutcome outcome);
     void showFigures();
     void setBusy(bool busy);
     void showError(const QString& message);
@@ -78,7 +78,7 @@ class MapAccuracyPanel : public QWidget {
     QLabel* edgeP90Label_ = nullptr;
     QTableWidget* table_ = nullptr;
 
-    std::unique_ptr<QFutureWatcher<MapAccuracyOutcome>> watcher_;  // of the running job; null when idle
+    BackgroundJob* job_ = nullptr;
     std::optional<MapEvaluation> evaluation_;
     QString evaluatedTruth_;
     bool dialogsEnabled_ = true;
