@@ -41,6 +41,7 @@
 #include "export/mapimport.h"
 #include "exportdialog.h"
 #include "flightjob.h"
+#include "frameview.h"
 #include "geo/cameramodel.h"
 #include "imageview.h"
 #include "labeloverlay.h"
@@ -93,9 +94,8 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
     openJob_ = new BackgroundJob(this);
     libraryJob_ = new BackgroundJob(this);
     flightJob_ = new BackgroundJob(this);
-    classifyJob_ = new BackgroundJob(this);
-    // Reading a user file and classifying own what they use: closing need not wait for a slow disk.
-    for (BackgroundJob* job : {openJob_, libraryJob_, classifyJob_}) job->setDetachOnDestroy(true);
+    // Reading a user file owns what it uses: closing need not wait for a slow disk.
+    for (BackgroundJob* job : {openJob_, libraryJob_}) job->setDetachOnDestroy(true);
     liveJob_ = new LiveJob(registry_, this);
     geoLabel_ = new QLabel(this);
     statusBar()->addPermanentWidget(geoLabel_);
@@ -106,19 +106,15 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
     statusBar()->showMessage(tr("Open a cube or a flight to begin"));
     buildDocks();
     buildMenus();
-    connect(imageView_, &ImageView::pixelClicked, this, &MainWindow::showPixel);
+    frameView_ = new FrameView(workspace_, registry_, imageView_, spectrumPlot_, classificationPanel_, rgbSpins_,
+                               [this] { return isLive(); }, this);
+    connect(frameView_, &FrameView::statusMessage, this, [this](const QString& text) { statusBar()->showMessage(text); });
+    connect(frameView_, &FrameView::pixelPicked, addClassAction_, &QAction::setEnabled);
+    connect(frameView_, &FrameView::classificationUpdated, this, &MainWindow::classificationUpdated);
     connect(imageView_, &ImageView::pixelHovered, this, &MainWindow::showHover);
     connect(spectrumPlot_, &SpectrumPlot::wavelengthHovered, this, [this](double nm) {
         wavelengthLabel_->setText(std::isnan(nm) ? QString() : tr("%1 nm").arg(nm, 0, 'f', 1));
     });
-    connect(classifyJob_, &BackgroundJob::started, this,
-            [this] { classificationPanel_->setStatus(tr("Classifying...")); });
-    connect(classificationPanel_, &ClassificationPanel::runRequested, this, &MainWindow::runClassification);
-    connect(classificationPanel_, &ClassificationPanel::opacityChanged, imageView_,
-            &ImageView::setOverlayOpacity);
-    connect(classificationPanel_, &ClassificationPanel::edgesToggled, imageView_,
-            &ImageView::setEdgesVisible);
-    connect(classificationPanel_, &ClassificationPanel::polygonsToggled, this, &MainWindow::updatePolygons);
     connect(classificationPanel_, &ClassificationPanel::settingsChanged, workspace_,
             [this] { workspace_->setClassificationSettings(classificationPanel_->settings()); });
     connect(libraryDoc, &LibraryDocument::changed, this, &MainWindow::libraryChanged);
@@ -150,7 +146,6 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
                 classificationPanel_->setStatus(tr("Live: frame %1").arg(frameId));
             });
     classificationPanel_->setRegistry(*registry_);
-    imageView_->setOverlayOpacity(classificationPanel_->overlayOpacity());
     autosave_ = new SessionAutosave(
         SessionAutosave::defaultRoot(), [this] { return workspace_->snapshot(); }, this);
     connect(workspace_, &Workspace::sessionChanged, autosave_,
@@ -385,52 +380,6 @@ void MainWindow::reportError(const QString& title, const QString& message) {
     if (dialogsEnabled_) QMessageBox::critical(this, title, message);
 }
 
-void MainWindow::renderFrameImage() {
-    const std::shared_ptr<const Cube>& cube = workspace_->cube();
-    if (!cube) return;
-    FalseRgbOptions options;
-    for (int c = 0; c < 3; ++c) options.wavelengthsNm[c] = rgbSpins_[c]->value();
-    const RgbImage rgb = renderFalseRgb(*cube, options);
-    rgbBands_ = rgb.bands;
-    imageView_->setImage(LabelOverlay::rgbImage(rgb));
-    QStringList tips;
-    const auto& wavelengths = cube->metadata().wavelengthsNm;
-    for (int c = 0; c < 3; ++c) {
-        const QString at = rgb.bands[c] < static_cast<int>(wavelengths.size())
-                               ? tr("%1 nm").arg(wavelengths[rgb.bands[c]], 0, 'f', 1)
-                               : tr("no wavelength");
-        rgbSpins_[c]->setToolTip(tr("Nearest band: %1 (%2)").arg(rgb.bands[c] + 1).arg(at));
-    }
-}
-
-void MainWindow::setRgbWavelengths(double redNm, double greenNm, double blueNm) {
-    const std::array<double, 3> values{redNm, greenNm, blueNm};
-    for (int c = 0; c < 3; ++c) {
-        const QSignalBlocker blocker(rgbSpins_[c]);
-        rgbSpins_[c]->setValue(values[c]);
-    }
-    QSettings().setValue("view/rgbNm", QVariantList{redNm, greenNm, blueNm});
-    renderFrameImage();
-}
-
-void MainWindow::showCube(std::shared_ptr<const Cube> cube, const QString& title, const QString& path,
-                          int frameId) {
-    workspace_->setCube(std::move(cube), path, title, frameId);
-    const Cube& shown = *workspace_->cube();
-    renderFrameImage();
-    imageView_->setPickedPixel(std::nullopt);
-    spectrumPlot_->setShownCube(title, shown);  // the last frame's pick goes; pins stay, named by frame
-    addClassAction_->setEnabled(false);
-    spectrumPlot_->setClassMeans({});
-    imageView_->setOverlay({});
-    imageView_->setEdges({});
-    imageView_->setPolygons({}, {});
-    updateFrameGeometry();
-    statusBar()->showMessage(
-        tr("%1: %2 x %3 px, %4 bands").arg(title).arg(shown.width()).arg(shown.height()).arg(shown.bands()));
-    classificationPanel_->scheduleRun();
-}
-
 template <typename Value, typename Apply>
 bool MainWindow::openInBackground(BackgroundJob* job, const QString& path, const QString& errorTitle,
                                   std::function<Value(const std::string&)> load, Apply apply) {
@@ -475,7 +424,7 @@ bool MainWindow::openCube(const QString& path) {
     return openInBackground<Cube>(openJob_, path, tr("Cannot open cube"), readUserCube, [this, path](Cube cube) {
         workspace_->setFlight(std::nullopt);
         frameList_->clear();
-        showCube(std::make_shared<const Cube>(std::move(cube)), QFileInfo(path).fileName(), path, -1);
+        frameView_->showCube(std::make_shared<const Cube>(std::move(cube)), QFileInfo(path).fileName(), path, -1);
         setWindowTitle(tr("Spectramap - %1[*]").arg(QFileInfo(path).fileName()));
         addRecentFile(path);
         return true;
@@ -767,7 +716,7 @@ bool MainWindow::showFrameAt(int row) {
     const QString file = QString::fromStdString(path.string());
     return openInBackground<Cube>(openJob_, file, tr("Cannot open frame"), readUserCube,
                                   [this, frameId, file](Cube cube) {
-                                      showCube(std::make_shared<const Cube>(std::move(cube)),
+                                      frameView_->showCube(std::make_shared<const Cube>(std::move(cube)),
                                                tr("Frame %1").arg(frameId), file, frameId);
                                       return true;
                                   });
@@ -776,137 +725,19 @@ bool MainWindow::showFrameAt(int row) {
 void MainWindow::libraryChanged() {
     if (isLive()) liveJob_->updateLibrary(library());  // from the next frame on
     updateTitle();
-    refreshLibraryCurves();
-    classificationPanel_->setLegend(library(), classification() ? &classification()->result : nullptr);
-    updateOverlay();  // colours may have changed
-    classificationPanel_->scheduleRun();
+    frameView_->libraryChanged();
 }
 
-void MainWindow::refreshLibraryCurves() {
-    std::vector<SpectrumPlot::Curve> references;
-    for (const SpectralClass& cls : library().classes()) {
-        if (!cls.spectra.empty()) {
-            SpectrumPlot::Curve curve;
-            curve.name = QString::fromStdString(cls.name);
-            curve.wavelengthsNm = cls.spectra.front().wavelengthsNm;
-            curve.values = cls.spectra.front().values;
-            curve.colour = toQColor(cls.colour);
-            references.push_back(std::move(curve));
-        }
-    }
-    spectrumPlot_->setReferences(std::move(references));
+void MainWindow::setRgbWavelengths(double redNm, double greenNm, double blueNm) {
+    frameView_->setRgbWavelengths(redNm, greenNm, blueNm);
 }
 
-void MainWindow::runClassification() {
-    const std::shared_ptr<const Cube>& cube = workspace_->cube();
-    if (!cube || isLive()) return;  // live frames come classified by the live run
-    if (library().empty()) {
-        classificationPanel_->setStatus(tr("Open or build a library to classify"));
-        return;
-    }
-    const ClassificationSettings settings = classificationPanel_->settings();
-    if (settings.classifierId.empty()) return;
-    ClassificationRequest request;
-    request.cube = cube;
-    request.library = library();
-    request.classifierId = settings.classifierId;
-    request.threshold = settings.threshold;
-    request.classThresholds = settings.classThresholds;
-    request.vectorize = true;
-    request.minAreaM2 = settings.minAreaM2;
-    request.approximation = settings.approximation;
-    request.tolerancePx = settings.tolerancePx;
-    try {
-        if (const FlightFrame* frame = workspace_->currentFrame()) {
-            const CameraModel camera = CameraModel::fromFlight(flight()->camera, frame->pose.fovDeg);
-            request.geometry = FrameGeometry{cube->width(), cube->height(), frame->pose.heightAglM,
-                                             camera.fovXDeg, camera.fovYDeg};
-        } else {
-            request.geometry =
-                FrameGeometry::square(cube->width(), cube->height(), settings.heightAglM, settings.fovDeg);
-        }
-        request.geometry->validate();
-    } catch (const std::exception& e) {
-        request.geometry.reset();  // no area filter for a frame without a usable geometry
-        classificationPanel_->setStatus(tr("No area filter: %1").arg(QString::fromStdString(e.what())));
-    }
-    // A newer request supersedes the running one: only the newest result is shown.
-    classifyJob_->start([registry = registry_, request = std::move(request)](
-                            JobContext& context) { return classifyFrame(*registry, request, &context.feedback()); },
-                        [this](const ClassificationOutcome& outcome) { applyClassification(outcome); });
+std::array<int, 3> MainWindow::rgbBands() const {
+    return frameView_->rgbBands();
 }
 
-void MainWindow::applyClassification(const ClassificationOutcome& outcome) {
-    if (outcome.cube != workspace_->cube()) return;  // a result for a frame no longer shown
-    if (!outcome.error.empty()) {
-        workspace_->setClassification(std::nullopt);
-        spectrumPlot_->setClassMeans({});
-        imageView_->setOverlay({});
-        imageView_->setEdges({});
-        classificationPanel_->setStatus(
-            tr("Classification failed: %1").arg(QString::fromStdString(outcome.error)));
-        classificationPanel_->setLegend(library());
-        emit classificationUpdated();
-        return;
-    }
-    workspace_->setClassification(outcome);
-    updateOverlay();
-    std::vector<SpectrumPlot::Curve> means;
-    for (const auto& [label, mean] : outcome.classMeans) {
-        const SpectralClass* cls = library().findById(label);
-        SpectrumPlot::Curve curve;
-        curve.name = tr("Mean %1 (%2 px)")
-                         .arg(cls ? QString::fromStdString(cls->name) : QString::number(label))
-                         .arg(outcome.classPixelCounts.at(label));
-        curve.wavelengthsNm = outcome.cube->metadata().wavelengthsNm;
-        curve.values = mean;
-        curve.colour = cls ? toQColor(cls->colour) : QColor(Qt::gray);
-        means.push_back(std::move(curve));
-    }
-    spectrumPlot_->setClassMeans(std::move(means));
-    const auto& labels = outcome.result.labels;
-    const auto unknown = std::count(labels.begin(), labels.end(), std::uint16_t{0});
-    classificationPanel_->setLegend(library(), &classification()->result);
-    QString status = tr("%1: %2 of %3 pixels unknown")
-                         .arg(classificationPanel_->classifierCombo()->currentText())
-                         .arg(unknown)
-                         .arg(labels.size());
-    const PolygonSummary& p = outcome.polygons;
-    status += tr("; %1 regions (%2 absorbed), %3 vertices")
-                  .arg(p.regions)
-                  .arg(p.regionsAbsorbed)
-                  .arg(p.verticesExact);
-    if (!outcome.approximatedPolygons.empty())
-        status += tr(" -> %1 after approximation").arg(p.verticesApproximated);
-    classificationPanel_->setStatus(status);
-    emit classificationUpdated();
-}
-
-void MainWindow::updateOverlay() {
-    const ClassificationOutcome* shown = classification();
-    if (!shown) return;
-    const ClassificationResult& r = shown->result;
-    imageView_->setOverlay(
-        LabelOverlay::labelImage(r.labels, r.width, r.height, LabelOverlay::classColours(library())));
-    imageView_->setEdges(LabelOverlay::edgeImage(shown->edges, r.width, r.height));
-    imageView_->setEdgesVisible(classificationPanel_->edgesShown());
-    imageView_->setPolygons(LabelOverlay::polygonPath(shown->exactPolygons),
-                            LabelOverlay::polygonPath(shown->approximatedPolygons));
-    updatePolygons();
-}
-
-void MainWindow::updatePolygons() {
-    imageView_->setPolygonsVisible(classificationPanel_->exactPolygonsShown(),
-                                   classificationPanel_->approximatedPolygonsShown());
-}
-
-void MainWindow::showPixel(int x, int y) {
-    if (!workspace_->setPickedPixel(QPoint(x, y))) return;
-    const Cube& cube = *workspace_->cube();
-    imageView_->setPickedPixel(QPoint(x, y));
-    addClassAction_->setEnabled(true);
-    spectrumPlot_->setPixelSpectrum(tr("Pixel x=%1 y=%2").arg(x).arg(y), cube.metadata().wavelengthsNm,
-                                    cube.spectrumAsDouble(x, y));
+void MainWindow::pickPixel(int x, int y) {
+    frameView_->showPixel(x, y);
 }
 
 bool MainWindow::addClassFromPickedPixel() {
@@ -1291,15 +1122,6 @@ QString MainWindow::mapPositionText() const {
 
 QString MainWindow::pixelPositionText() const {
     return pixelLabel_->text();
-}
-
-void MainWindow::updateFrameGeometry() {
-    std::optional<double> height, fov;
-    if (const FlightFrame* f = workspace_->currentFrame()) {
-        height = f->pose.heightAglM;
-        fov = f->pose.fovDeg > 0 ? f->pose.fovDeg : flight()->camera.fovDeg;
-    }
-    classificationPanel_->setFrameGeometry(height, fov);
 }
 
 std::optional<RecoverableSession> MainWindow::recoverableSession() const {

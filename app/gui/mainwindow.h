@@ -35,6 +35,7 @@ namespace spectramap::gui {
 
 class BackgroundJob;
 class ClassificationPanel;
+class FrameView;
 class Workspace;
 class ImageView;
 class LibraryDocument;
@@ -121,7 +122,7 @@ class MainWindow : public QMainWindow {
     // prompt was canceled or the library refused the class (duplicate name).
     bool addClassFromPickedPixel();
     bool addClassFromPickedPixel(const NewClassInfo& info);
-    void pickPixel(int x, int y) { showPixel(x, y); }
+    void pickPixel(int x, int y);
     std::optional<QPoint> pickedPixel() const;
 
     Workspace* workspace() const { return workspace_; }
@@ -149,7 +150,7 @@ class MainWindow : public QMainWindow {
     QString pixelPositionText() const;  // the frame view's "x, y" readout
     // The false-RGB bands of the frame view, chosen by wavelength (nearest band; remembered in the settings).
     void setRgbWavelengths(double redNm, double greenNm, double blueNm);
-    std::array<int, 3> rgbBands() const { return rgbBands_; }
+    std::array<int, 3> rgbBands() const;
     QStringList recentFiles() const;
 
   signals:
@@ -162,7 +163,6 @@ class MainWindow : public QMainWindow {
 
   private slots:
     void showFrame(int row);
-    void showPixel(int x, int y);
     void showHover(int x, int y);
 
   private:
@@ -174,10 +174,6 @@ class MainWindow : public QMainWindow {
     void processingDone(std::shared_ptr<const ProcessResult> result, const QString& error);
     void liveDone(const QString& error);
     std::optional<ProcessOptions> processOptionsFromPanel();
-    void updatePolygons();
-    void updateFrameGeometry();
-    void renderFrameImage();
-    void showCube(std::shared_ptr<const Cube> cube, const QString& title, const QString& path, int frameId);
     // Reads `load(path)` off the GUI thread on `job` (progress dialog, cancel) and passes the value to
     // `apply` here; false when it failed (reported under errorTitle), was canceled or superseded, or apply
     // returned false.
@@ -187,10 +183,6 @@ class MainWindow : public QMainWindow {
     bool applyFlight(Flight flight, const QString& path);
     bool showFrameAt(int row);
     void libraryChanged();
-    void refreshLibraryCurves();
-    void runClassification();
-    void applyClassification(const ClassificationOutcome& outcome);
-    void updateOverlay();
     bool maybeSaveLibrary();  // false when the user cancels
     bool maybeKeepMap();      // offers to export an unexported map; false when the user cancels
     bool exportMapWithDialog();
@@ -207,10 +199,10 @@ class MainWindow : public QMainWindow {
 
     std::shared_ptr<PluginRegistry> registry_;
     Workspace* workspace_ = nullptr;
+    FrameView* frameView_ = nullptr;
     ImageView* imageView_ = nullptr;
     SpectrumPlot* spectrumPlot_ = nullptr;
     ClassificationPanel* classificationPanel_ = nullptr;
-    BackgroundJob* classifyJob_ = nullptr;
     BackgroundJob* openJob_ = nullptr;     // flights, cubes, frames
     BackgroundJob* libraryJob_ = nullptr;  // libraries opened or imported
     BackgroundJob* flightJob_ = nullptr;
@@ -225,7 +217,6 @@ class MainWindow : public QMainWindow {
     QLabel* geoLabel_ = nullptr;
     SessionAutosave* autosave_ = nullptr;
     std::array<QDoubleSpinBox*, 3> rgbSpins_{};
-    std::array<int, 3> rgbBands_{};
     LiveJob* liveJob_ = nullptr;
     QAction* liveAction_ = nullptr;
     QAction* stopLiveAction_ = nullptr;
