@@ -50,6 +50,7 @@
 #include "livedialog.h"
 #include "livejob.h"
 #include "mapcanvas.h"
+#include "mapview.h"
 #include "plugin/pluginregistry.h"
 #include "pluginsdialog.h"
 #include "spectral/export/envispeclibwriter.h"
@@ -93,10 +94,8 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
     });
     openJob_ = new BackgroundJob(this);
     libraryJob_ = new BackgroundJob(this);
-    flightJob_ = new BackgroundJob(this);
     // Reading a user file owns what it uses: closing need not wait for a slow disk.
     for (BackgroundJob* job : {openJob_, libraryJob_}) job->setDetachOnDestroy(true);
-    liveJob_ = new LiveJob(registry_, this);
     geoLabel_ = new QLabel(this);
     statusBar()->addPermanentWidget(geoLabel_);
     wavelengthLabel_ = new QLabel(this);
@@ -119,21 +118,13 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
             [this] { workspace_->setClassificationSettings(classificationPanel_->settings()); });
     connect(libraryDoc, &LibraryDocument::changed, this, &MainWindow::libraryChanged);
     connect(libraryDoc, &LibraryDocument::modifiedChanged, this, [this] { updateTitle(); });
-    connect(mapCanvas_, &MapCanvas::featureSelected, this, &MainWindow::showFeature);
-    connect(mapCanvas_, &MapCanvas::mapPointHovered, this, &MainWindow::showMapPosition);
-    connect(liveJob_, &LiveJob::mapGrown, this, [this](const MapScene& scene) {
-        if (liveJob_->isRunning()) mapCanvas_->setScene(scene);
-    });
-    connect(liveJob_, &LiveJob::frameDone, this,
-            [this](qint64 received, qint64 processed, qint64 dropped, double latencyMs) {
-                if (!liveJob_->isRunning()) return;
-                statusBar()->showMessage(tr("Live: %1 received, %2 processed, %3 dropped; last latency %4 ms")
-                                             .arg(received)
-                                             .arg(processed)
-                                             .arg(dropped)
-                                             .arg(latencyMs, 0, 'f', 0));
-            });
-    connect(liveJob_, &LiveJob::finished, this, &MainWindow::liveDone);
+    mapView_ = new MapView(workspace_, registry_, mapCanvas_, featureTable_, geoLabel_, this);
+    liveJob_ = mapView_->liveJob();
+    connect(mapView_, &MapView::statusMessage, this, [this](const QString& text) { statusBar()->showMessage(text); });
+    connect(mapView_, &MapView::errorReported, this, &MainWindow::reportError);
+    connect(mapView_, &MapView::runningChanged, this, &MainWindow::runningChanged);
+    connect(mapView_, &MapView::processingFinished, this, &MainWindow::processingFinished);
+    connect(mapView_, &MapView::liveFinished, this, &MainWindow::liveFinished);
     connect(liveJob_, &LiveJob::frameShown, this,
             [this](std::shared_ptr<const Cube> cube, const QImage& rgb, const QImage& overlay, int frameId) {
                 if (!liveJob_->isRunning()) return;
@@ -510,9 +501,7 @@ bool MainWindow::offerFlightLibrary(const QString& flightLibrary) {
 
 void MainWindow::clearMap() {
     workspace_->clearMap();
-    mapCanvas_->clear();
-    framesShown_ = 0;
-    featureTable_->setRowCount(0);
+    mapView_->clear();
     exportMapAction_->setEnabled(false);
 }
 
@@ -837,48 +826,8 @@ bool MainWindow::processFlight() {
     request.options = *options;
     request.flight = *flight();
     request.library = library();
-    runClassifierId_ = classificationPanel_->classifierId();
-    const int frames = static_cast<int>(flight()->frames.size());
-    mapCanvas_->clear();
-    framesShown_ = 0;
-    featureTable_->setRowCount(0);
     centralTabs_->setCurrentWidget(mapCanvas_);
-    delete progressDialog_;
-    progressDialog_ = new QProgressDialog(tr("Processing the flight..."), tr("Cancel"), 0, frames, this);
-    progressDialog_->setWindowTitle(tr("Process Flight"));
-    // Not modal: a modal QProgressDialog runs the event loop inside setValue(), so the run's end could be
-    // handled in the middle of a progress update, which then overwrote the final status. The map can be
-    // looked at while it grows; what would conflict with the run (Process Flight, Open Flight) is refused.
-    progressDialog_->setWindowModality(Qt::NonModal);
-    progressDialog_->setMinimumDuration(0);
-    progressDialog_->setAutoClose(false);
-    progressDialog_->setAutoReset(false);
-    connect(progressDialog_, &QProgressDialog::canceled, this, &MainWindow::cancelProcessing);
-    progressDialog_->setValue(0);
-    processAction_->setEnabled(false);
-    cancelRequested_ = false;
-    // Progress is handed over only while the run is current; after a cancel it no longer moves the dialog.
-    FlightJobProgress progress;
-    progress.frameStarted = [this](int index, int total, int frameId) {
-        if (cancelRequested_ || !progressDialog_) return;
-        progressDialog_->setMaximum(total);
-        progressDialog_->setLabelText(tr("Processing frame %1 (%2 of %3)...").arg(frameId).arg(index + 1).arg(total));
-        progressDialog_->setValue(index);
-    };
-    progress.frameDone = [this](int index, int total, const MapScene& scene) {
-        mapCanvas_->setScene(scene);
-        framesShown_ = static_cast<std::size_t>(index) + 1;
-        if (cancelRequested_) return;
-        statusBar()->showMessage(tr("Processed %1 of %2 frames").arg(index + 1).arg(total));
-        if (progressDialog_) progressDialog_->setValue(index + 1);
-    };
-    flightJob_->start(
-        [registry = registry_, request = std::move(request), progress](JobContext& context) {
-            return runFlightJob(request, *registry, context, progress);
-        },
-        [this](std::shared_ptr<const ProcessResult> result) { processingDone(std::move(result), QString()); },
-        [this](const QString& error) { processingDone(nullptr, error); });
-    statusBar()->showMessage(tr("Processing %n frame(s)...", nullptr, frames));
+    mapView_->processFlight(std::move(request), classificationPanel_->classifierId());
     return true;
 }
 
@@ -915,67 +864,43 @@ bool MainWindow::startLive(const std::string& sourceId, const SourceRequest& sou
     request.sourceId = sourceId;
     request.source = source;
     request.library = library();
-    runClassifierId_ = classificationPanel_->classifierId();
     request.options.queueCapacity = std::max<std::size_t>(1, queueCapacity);
     for (int c = 0; c < 3; ++c) request.rgb.wavelengthsNm[c] = rgbSpins_[c]->value();
-    mapCanvas_->clear();
-    featureTable_->setRowCount(0);
     centralTabs_->setCurrentWidget(mapCanvas_);
-    liveJob_->start(std::move(request));
-    liveAction_->setEnabled(false);
-    processAction_->setEnabled(false);
-    stopLiveAction_->setEnabled(true);
-    statusBar()->showMessage(tr("Live: waiting for frames from %1...").arg(QString::fromStdString(sourceId)));
+    mapView_->startLive(std::move(request), classificationPanel_->classifierId());
     return true;
 }
 
 void MainWindow::stopLive() {
-    liveJob_->stop();
+    mapView_->stopLive();
 }
 
 bool MainWindow::isLive() const {
-    return liveJob_->isRunning();
+    return mapView_->isLive();
 }
 
-void MainWindow::liveDone(const QString& error) {
-    liveAction_->setEnabled(true);
-    processAction_->setEnabled(true);
-    stopLiveAction_->setEnabled(false);
-    const LiveStats& stats = liveJob_->lastStats();
-    if (const auto result = liveJob_->result(); result && error.isEmpty()) {
-        workspace_->setMap(result, runClassifierId_);  // the live map is the one to export and autosave
-        mapCanvas_->setScene(MapScene::fromMap(result->map));
-        exportMapAction_->setEnabled(!result->map.features().empty());
-        autosave_->saveNow();
-        updateAccuracyDialogs();
-    }
-    if (!error.isEmpty()) {
-        reportError(tr("Live mapping failed"), error);
-    } else {
-        statusBar()->showMessage(
-            tr("Live run ended: %1 received, %2 processed, %3 dropped, %7 failed; latency median %4 ms, "
-               "p95 %5 ms; %6 Hz")
-                .arg(stats.received)
-                .arg(stats.processed)
-                .arg(stats.dropped)
-                .arg(stats.latencyMsMedian, 0, 'f', 0)
-                .arg(stats.latencyMsP95, 0, 'f', 0)
-                .arg(stats.rateHz, 0, 'f', 2)
-                .arg(stats.failed));
-    }
-    emit liveFinished(error);
+// A run started or ended: what would conflict with it is refused meanwhile; its map is saved at once.
+void MainWindow::runningChanged(bool running) {
+    processAction_->setEnabled(!running);
+    liveAction_->setEnabled(!running);
+    stopLiveAction_->setEnabled(mapView_->isLive());
+    if (running) return;
+    const auto result = workspace_->mapResult();
+    exportMapAction_->setEnabled(result && !result->map.features().empty());
+    autosave_->saveNow();  // a processed map is the costliest thing to lose
+    updateAccuracyDialogs();
 }
 
 void MainWindow::cancelProcessing() {
-    if (!isProcessing()) return;
-    cancelRequested_ = true;
-    flightJob_->cancel();  // the pipeline stops at its next stage boundary
-    statusBar()->showMessage(tr("Canceling: the frames done so far stay in the map..."));
-    if (progressDialog_) progressDialog_->setLabelText(tr("Canceling..."));
+    mapView_->cancelProcessing();
 }
 
 bool MainWindow::isProcessing() const {
-    return flightJob_->isRunning();
+    return mapView_->isProcessing();
+}
+
+QProgressDialog* MainWindow::progressDialog() const {
+    return mapView_->progressDialog();
 }
 
 std::shared_ptr<const ProcessResult> MainWindow::processResult() const {
@@ -1003,46 +928,6 @@ void MainWindow::updateAccuracyDialogs() {
     for (AccuracyDialog* dialog : findChildren<AccuracyDialog*>()) dialog->setMap(workspace_->map());
 }
 
-void MainWindow::processingDone(std::shared_ptr<const ProcessResult> result, const QString& error) {
-    processAction_->setEnabled(true);
-    cancelRequested_ = false;
-    if (result) workspace_->setMap(result, runClassifierId_);
-    autosave_->saveNow();  // a processed map is the costliest thing to lose
-    if (progressDialog_) {
-        progressDialog_->hide();
-        progressDialog_->deleteLater();
-        progressDialog_ = nullptr;
-    }
-    const bool canceled = result && result->canceled;
-    result = workspace_->mapResult();
-    exportMapAction_->setEnabled(result && !result->map.features().empty());
-    updateAccuracyDialogs();
-    if (!error.isEmpty()) {
-        reportError(tr("Processing failed"), error);
-    } else if (result) {
-        // processFlight reports the map after every frame it keeps, so the last frameDone scene is the final
-        // map; rebuild it here only when that scene was not shown (no frame done before a cancel, or a late
-        // signal dropped).
-        if (framesShown_ != result->frames.size()) mapCanvas_->setScene(MapScene::fromMap(result->map));
-        QString message =
-            canceled ? tr("Canceled after %n frame(s)", nullptr, static_cast<int>(result->frames.size()))
-                     : tr("Processed %n frame(s)", nullptr, static_cast<int>(result->frames.size()));
-        message += tr(": %1 features, %2 ms")
-                       .arg(result->map.features().size())
-                       .arg(result->times.totalMs, 0, 'f', 0);
-        if (result->failedFrames() > 0) {
-            QStringList failures;
-            for (const FrameOutcome& f : result->frames)
-                if (!f.ok) failures << QString::fromStdString(f.error);
-            reportError(tr("Some frames failed"),
-                        tr("%n frame(s) could not be processed:\n", nullptr, result->failedFrames()) +
-                            failures.join("\n"));
-        }
-        statusBar()->showMessage(message);
-    }
-    emit processingFinished(canceled, error);
-}
-
 bool MainWindow::exportMap(const ExportChoice& choice) {
     const auto result = workspace_->mapResult();
     if (!result || result->map.footprints().empty()) {
@@ -1061,59 +946,6 @@ bool MainWindow::exportMap(const ExportChoice& choice) {
         reportError(tr("Cannot export the map"), QString::fromStdString(e.what()));
         return false;
     }
-}
-
-void MainWindow::showFeature(int featureId) {
-    featureTable_->setRowCount(0);
-    const MapSceneFeature* f = mapCanvas_->scene().feature(featureId);
-    if (!f) return;
-    const std::vector<std::pair<QString, QString>> rows = {
-        {tr("Feature id"), QString::number(f->id)},
-        {tr("Class"), f->className},
-        {tr("Class id"), QString::number(f->classId)},
-        {tr("instanceLabel"), f->instanceLabel},
-        {tr("Area"), tr("%1 m²").arg(f->areaM2, 0, 'f', 2)},
-        {tr("Frames"), f->frameIds},
-        {tr("Mean score"), meanScoreText(f->meanScore)},
-        {tr("Colour"), f->colour.name()},
-    };
-    featureTable_->setRowCount(static_cast<int>(rows.size()));
-    for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
-        featureTable_->setItem(i, 0, new QTableWidgetItem(rows[i].first));
-        featureTable_->setItem(i, 1, new QTableWidgetItem(rows[i].second));
-    }
-}
-
-QString MainWindow::meanScoreText(double score) const {
-    if (std::isnan(score)) return tr("n/a");
-    // In the unit of the classifier that made the map (its natural unit, and the display unit beside it).
-    std::optional<ThresholdInfo> info;
-    try {
-        const std::string& id = workspace_->mapClassifierId();
-        if (!id.empty()) info = registry_->classifierThreshold(id);
-    } catch (const std::exception&) {  // a recovered map's classifier plugin may be gone
-    }
-    if (!info) return QString::number(score, 'g', 4);
-    QString text = tr("%1 %2").arg(score, 0, 'g', 4).arg(QString::fromStdString(info->unit));
-    if (info->displayUnit != info->unit)
-        text += tr(" (%1 %2)").arg(info->toDisplay(score), 0, 'g', 4).arg(QString::fromStdString(info->displayUnit));
-    return text;
-}
-
-void MainWindow::showMapPosition(QPointF mapPoint, bool inside) {
-    if (!inside) {
-        geoLabel_->clear();
-        return;
-    }
-    double lat = 0, lon = 0;
-    mapCanvas_->scene().zone.reverse({mapPoint.x(), mapPoint.y()}, lat, lon);
-    geoLabel_->setText(tr("%1° %2, %3° %4  (E %5 m, N %6 m)")
-                           .arg(std::abs(lat), 0, 'f', 6)
-                           .arg(lat >= 0 ? tr("N") : tr("S"))
-                           .arg(std::abs(lon), 0, 'f', 6)
-                           .arg(lon >= 0 ? tr("E") : tr("W"))
-                           .arg(mapPoint.x(), 0, 'f', 1)
-                           .arg(mapPoint.y(), 0, 'f', 1));
 }
 
 QString MainWindow::mapPositionText() const {
@@ -1174,8 +1006,7 @@ bool MainWindow::recoverSession(const RecoverableSession& session) {
                  },
                  [this, classifierId](std::shared_ptr<const ProcessResult> result) {
                      workspace_->setMap(result, classifierId);  // recovered, not yet exported by anyone
-                     mapCanvas_->clear();
-                     mapCanvas_->setScene(MapScene::fromMap(result->map));
+                     mapView_->showMap(result->map);
                      exportMapAction_->setEnabled(!result->map.features().empty());
                      return true;
                  }) &&

@@ -36,6 +36,7 @@ namespace spectramap::gui {
 class BackgroundJob;
 class ClassificationPanel;
 class FrameView;
+class MapView;
 class Workspace;
 class ImageView;
 class LibraryDocument;
@@ -145,7 +146,7 @@ class MainWindow : public QMainWindow {
     MapCanvas* mapCanvas() const { return mapCanvas_; }
     QTabWidget* centralTabs() const { return centralTabs_; }
     QTableWidget* featureTable() const { return featureTable_; }
-    QProgressDialog* progressDialog() const { return progressDialog_; }
+    QProgressDialog* progressDialog() const;
     QString mapPositionText() const;
     QString pixelPositionText() const;  // the frame view's "x, y" readout
     // The false-RGB bands of the frame view, chosen by wavelength (nearest band; remembered in the settings).
@@ -168,12 +169,8 @@ class MainWindow : public QMainWindow {
   private:
     void buildMenus();
     void buildDocks();
-    void showFeature(int featureId);
-    void showMapPosition(QPointF mapPoint, bool inside);
-    QString meanScoreText(double score) const;
-    void processingDone(std::shared_ptr<const ProcessResult> result, const QString& error);
-    void liveDone(const QString& error);
     std::optional<ProcessOptions> processOptionsFromPanel();
+    void runningChanged(bool running);
     // Reads `load(path)` off the GUI thread on `job` (progress dialog, cancel) and passes the value to
     // `apply` here; false when it failed (reported under errorTitle), was canceled or superseded, or apply
     // returned false.
@@ -200,18 +197,17 @@ class MainWindow : public QMainWindow {
     std::shared_ptr<PluginRegistry> registry_;
     Workspace* workspace_ = nullptr;
     FrameView* frameView_ = nullptr;
+    MapView* mapView_ = nullptr;
     ImageView* imageView_ = nullptr;
     SpectrumPlot* spectrumPlot_ = nullptr;
     ClassificationPanel* classificationPanel_ = nullptr;
     BackgroundJob* openJob_ = nullptr;     // flights, cubes, frames
     BackgroundJob* libraryJob_ = nullptr;  // libraries opened or imported
-    BackgroundJob* flightJob_ = nullptr;
     QListWidget* frameList_ = nullptr;
     LibraryPanel* libraryPanel_ = nullptr;
     MapCanvas* mapCanvas_ = nullptr;
     QTabWidget* centralTabs_ = nullptr;
     QTableWidget* featureTable_ = nullptr;
-    QProgressDialog* progressDialog_ = nullptr;
     QAction* processAction_ = nullptr;
     QAction* exportMapAction_ = nullptr;
     QLabel* geoLabel_ = nullptr;
@@ -224,9 +220,6 @@ class MainWindow : public QMainWindow {
     QLabel* wavelengthLabel_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QAction* addClassAction_ = nullptr;
-    std::size_t framesShown_ = 0;   // frames of the running flight whose map scene the canvas shows
-    bool cancelRequested_ = false;  // Cancel pressed for the running flight; its progress no longer shown
-    std::string runClassifierId_;   // the classifier the running flight or live run maps with
     ClassPrompt classPrompt_;
     OpenHook openHook_;
     bool dialogsEnabled_ = true;
