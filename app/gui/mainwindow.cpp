@@ -40,12 +40,14 @@
 #include "cube/falsergb.h"
 #include "export/mapimport.h"
 #include "exportdialog.h"
+#include "fileopener.h"
 #include "flightjob.h"
 #include "frameview.h"
 #include "geo/cameramodel.h"
 #include "imageview.h"
 #include "labeloverlay.h"
 #include "librarydocument.h"
+#include "libraryfiles.h"
 #include "librarypanel.h"
 #include "livedialog.h"
 #include "livejob.h"
@@ -92,10 +94,11 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
         geoLabel_->clear();
         wavelengthLabel_->clear();
     });
-    openJob_ = new BackgroundJob(this);
-    libraryJob_ = new BackgroundJob(this);
-    // Reading a user file owns what it uses: closing need not wait for a slow disk.
-    for (BackgroundJob* job : {openJob_, libraryJob_}) job->setDetachOnDestroy(true);
+    const auto errors = [this](const QString& title, const QString& message) { reportError(title, message); };
+    opener_ = new FileOpener(this, errors);
+    libraryFiles_ = new LibraryFiles(workspace_, opener_, this, errors, [this] { return dialogsEnabled_; });
+    connect(libraryFiles_, &LibraryFiles::statusMessage, this, [this](const QString& text) { statusBar()->showMessage(text); });
+    connect(libraryFiles_, &LibraryFiles::fileUsed, this, &MainWindow::addRecentFile);
     geoLabel_ = new QLabel(this);
     statusBar()->addPermanentWidget(geoLabel_);
     wavelengthLabel_ = new QLabel(this);
@@ -172,15 +175,15 @@ void MainWindow::buildMenus() {
     file->addAction(tr("&New Library"), this, [this] { newLibrary(); })
         ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N));
     file->addAction(tr("Open &Library..."), this, [this] {
-        if (!maybeSaveLibrary()) return;
+        if (!libraryFiles_->maybeSave()) return;
         const QString path =
             QFileDialog::getOpenFileName(this, tr("Open library"), {}, tr("Library (*.json)"));
         if (!path.isEmpty()) openLibrary(path);
     });
     QAction* saveAction =
-        file->addAction(tr("&Save Library"), this, [this] { saveLibraryWithDialog(false); });
+        file->addAction(tr("&Save Library"), this, [this] { libraryFiles_->saveWithDialog(false); });
     saveAction->setShortcut(QKeySequence::Save);
-    file->addAction(tr("Save Library &As..."), this, [this] { saveLibraryWithDialog(true); })
+    file->addAction(tr("Save Library &As..."), this, [this] { libraryFiles_->saveWithDialog(true); })
         ->setShortcut(QKeySequence::SaveAs);
     recentMenu_ = file->addMenu(tr("&Recent Files"));
     rebuildRecentMenu();
@@ -209,8 +212,8 @@ void MainWindow::buildMenus() {
         libraryMenu->addAction(tr("&Pin Pixel Spectrum"), this, [this] { spectrumPlot_->pinPixel(); });
 
     libraryMenu->addSeparator();
-    libraryMenu->addAction(tr("&Import Classes..."), this, [this] { importLibraryWithDialog(); });
-    libraryMenu->addAction(tr("&Export Library..."), this, [this] { exportLibraryWithDialog(); });
+    libraryMenu->addAction(tr("&Import Classes..."), this, [this] { libraryFiles_->importWithDialog(); });
+    libraryMenu->addAction(tr("&Export Library..."), this, [this] { libraryFiles_->exportWithDialog(); });
 
     QMenu* mapMenu = menuBar()->addMenu(tr("&Map"));
     processAction_ = mapMenu->addAction(tr("&Process Flight"), this, [this] { processFlight(); });
@@ -332,8 +335,8 @@ void MainWindow::buildDocks() {
     addDockWidget(Qt::LeftDockWidgetArea, library);
     connect(libraryPanel_, &LibraryPanel::editFailed, this,
             [this](const QString& message) { reportError(tr("Cannot edit the library"), message); });
-    connect(libraryPanel_, &LibraryPanel::importRequested, this, [this] { importLibraryWithDialog(); });
-    connect(libraryPanel_, &LibraryPanel::exportRequested, this, [this] { exportLibraryWithDialog(); });
+    connect(libraryPanel_, &LibraryPanel::importRequested, this, [this] { libraryFiles_->importWithDialog(); });
+    connect(libraryPanel_, &LibraryPanel::exportRequested, this, [this] { libraryFiles_->exportWithDialog(); });
 
     featureTable_ = new QTableWidget(0, 2, this);
     featureTable_->setObjectName("FeatureTable");
@@ -371,48 +374,24 @@ void MainWindow::reportError(const QString& title, const QString& message) {
     if (dialogsEnabled_) QMessageBox::critical(this, title, message);
 }
 
-template <typename Value, typename Apply>
-bool MainWindow::openInBackground(BackgroundJob* job, const QString& path, const QString& errorTitle,
-                                  std::function<Value(const std::string&)> load, Apply apply) {
-    auto applied = std::make_shared<std::optional<bool>>();
-    const OpenHook hook = openHook_;
-    const int ticket = job->start(
-        [load = std::move(load), hook, path](JobContext&) {
-            if (hook) hook(path);
-            return std::make_shared<Value>(load(path.toStdString()));
-        },
-        [this, applied, apply](std::shared_ptr<Value> value) { *applied = apply(std::move(*value)); },
-        [this, errorTitle, applied](const QString& message) {
-            *applied = false;
-            reportError(errorTitle, message);
-        });
-    // A slow file shows a progress dialog after a moment; Cancel drops the open (the file may still be
-    // read to its end on the worker thread, but nothing of it is shown).
-    QProgressDialog progress(tr("Opening %1...").arg(QFileInfo(path).fileName()), tr("Cancel"), 0, 0, this);
-    progress.setWindowTitle(tr("Open"));
-    progress.setWindowModality(Qt::NonModal);
-    progress.setMinimumDuration(400);
-    progress.setAutoClose(false);
-    progress.setAutoReset(false);
-    connect(&progress, &QProgressDialog::canceled, job, [job, ticket] {
-        if (job->isCurrent(ticket)) job->drop();
-    });
-    progress.setValue(0);
-    job->waitFor(ticket);  // runs the event loop: the window stays responsive
-    return applied->value_or(false);
-}
-
 bool MainWindow::isOpening() const {
-    return openJob_->isRunning() || libraryJob_->isRunning();
+    return opener_->isOpening();
 }
 
 void MainWindow::cancelOpening() {
-    openJob_->drop();
-    libraryJob_->drop();
+    opener_->cancel();
+}
+
+BackgroundJob* MainWindow::openJob() const {
+    return opener_->sessionJob();
+}
+
+void MainWindow::setOpenHookForTests(OpenHook hook) {
+    opener_->setHook(std::move(hook));
 }
 
 bool MainWindow::openCube(const QString& path) {
-    return openInBackground<Cube>(openJob_, path, tr("Cannot open cube"), readUserCube, [this, path](Cube cube) {
+    return opener_->open<Cube>(opener_->sessionJob(), path, tr("Cannot open cube"), readUserCube, [this, path](Cube cube) {
         workspace_->setFlight(std::nullopt);
         frameList_->clear();
         frameView_->showCube(std::make_shared<const Cube>(std::move(cube)), QFileInfo(path).fileName(), path, -1);
@@ -429,7 +408,7 @@ bool MainWindow::openPath(const QString& path) {
         const QString file = QString::fromStdString(input.path.string());
         switch (input.kind) {
             case InputKind::Flight: return openFlight(file);
-            case InputKind::LibraryJson: return maybeSaveLibrary() && openLibrary(file);
+            case InputKind::LibraryJson: return libraryFiles_->maybeSave() && openLibrary(file);
             case InputKind::LibraryImport: return importLibrary(file);
             case InputKind::Cube: return openCube(file);
         }
@@ -444,8 +423,8 @@ bool MainWindow::openFlight(const QString& path) {
         reportError(tr("Cannot open flight"), tr("Stop the running flight processing or live run first."));
         return false;
     }
-    return openInBackground<Flight>(
-        openJob_, path, tr("Cannot open flight"), [](const std::string& p) { return loadFlight(p); },
+    return opener_->open<Flight>(
+        opener_->sessionJob(), path, tr("Cannot open flight"), [](const std::string& p) { return loadFlight(p); },
         [this, path](Flight flight) { return applyFlight(std::move(flight), path); });
 }
 
@@ -458,7 +437,7 @@ bool MainWindow::applyFlight(Flight flight, const QString& path) {
         flight.library.empty()
             ? QString()
             : QFileInfo(QString::fromStdString(flight.resolve(flight.library).string())).absoluteFilePath();
-    if (!flightLibrary.isEmpty() && flightLibrary != libraryPath() && offerFlightLibrary(flightLibrary))
+    if (!flightLibrary.isEmpty() && flightLibrary != libraryPath() && libraryFiles_->offerFlightLibrary(flightLibrary))
         openLibrary(flightLibrary);
     clearMap();
     workspace_->setFlight(std::move(flight));
@@ -477,26 +456,6 @@ bool MainWindow::applyFlight(Flight flight, const QString& path) {
         showFrame(0);
     }
     return true;
-}
-
-bool MainWindow::newLibrary() {
-    if (!maybeSaveLibrary()) return false;
-    libraryDocument()->reset(SpectralLibrary{}, QString());
-    statusBar()->showMessage(tr("New, empty library: pick pixels to add classes"));
-    return true;
-}
-
-bool MainWindow::offerFlightLibrary(const QString& flightLibrary) {
-    if (library().empty()) return true;
-    if (dialogsEnabled_) {
-        const auto answer = QMessageBox::question(
-            this, tr("Open flight"),
-            tr("The flight comes with its library %1. Open it in place of the current library?")
-                .arg(QDir::toNativeSeparators(flightLibrary)),
-            QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
-        if (answer != QMessageBox::Yes) return false;
-    }
-    return maybeSaveLibrary();
 }
 
 void MainWindow::clearMap() {
@@ -540,75 +499,24 @@ bool MainWindow::exportMapWithDialog() {
     return false;
 }
 
+bool MainWindow::newLibrary() {
+    return libraryFiles_->newLibrary();
+}
+
 bool MainWindow::openLibrary(const QString& path) {
-    return openInBackground<SpectralLibrary>(
-        libraryJob_, path, tr("Cannot open library"), [](const std::string& p) { return loadLibraryJson(p); },
-        [this, path](SpectralLibrary library) {
-            libraryDocument()->reset(std::move(library), QFileInfo(path).absoluteFilePath());
-            addRecentFile(path);
-            return true;
-        });
+    return libraryFiles_->open(path);
 }
 
 bool MainWindow::saveLibrary(const QString& path) {
-    try {
-        saveLibraryJson(library(), path.toStdString());
-        libraryDocument()->markSaved(QFileInfo(path).absoluteFilePath());
-        updateTitle();
-        statusBar()->showMessage(tr("Library saved to %1").arg(path));
-        addRecentFile(path);
-        return true;
-    } catch (const std::exception& e) {
-        reportError(tr("Cannot save library"), QString::fromStdString(e.what()));
-        return false;
-    }
-}
-
-void MainWindow::importLibraryWithDialog() {
-    const QString path = QFileDialog::getOpenFileName(
-        this, tr("Import library"), {},
-        tr("Spectral libraries (*.json *.sli *.hdr *.txt *.csv);;All files (*)"));
-    if (!path.isEmpty()) importLibrary(path);
-}
-
-void MainWindow::exportLibraryWithDialog() {
-    const QString path =
-        QFileDialog::getSaveFileName(this, tr("Export library"), QStringLiteral("library.json"),
-                                     tr("Spectramap library (*.json);;ENVI spectral library (*.sli)"));
-    if (!path.isEmpty()) exportLibrary(path);
+    return libraryFiles_->save(path);
 }
 
 bool MainWindow::importLibrary(const QString& path) {
-    return openInBackground<SpectralLibrary>(
-        libraryJob_, path, tr("Cannot import library"),
-        [](const std::string& p) { return spectramap::importLibrary(p); },
-        [this, path](SpectralLibrary imported) {
-            const int added = libraryDocument()->addImported(imported, QFileInfo(path).fileName());
-            statusBar()->showMessage(tr("Imported %n class(es) from %1", nullptr, added).arg(path));
-            addRecentFile(path);
-            return added > 0;
-        });
+    return libraryFiles_->importFile(path);
 }
 
 bool MainWindow::exportLibrary(const QString& path) {
-    try {
-        if (path.endsWith(".sli", Qt::CaseInsensitive)) {
-            EnviLibraryExportOptions options;
-            if (const std::shared_ptr<const Cube> cube = workspace_->cube()) {
-                options.wavelengthsNm = cube->metadata().wavelengthsNm;
-                if (cube->metadata().fwhmNm.size() == options.wavelengthsNm.size())
-                    options.fwhmNm = cube->metadata().fwhmNm;
-            }
-            writeEnviSpectralLibrary(library(), path.toStdString(), options);
-        } else {
-            saveLibraryJson(library(), path.toStdString());
-        }
-        statusBar()->showMessage(tr("Library exported to %1").arg(path));
-        return true;
-    } catch (const std::exception& e) {
-        reportError(tr("Cannot export library"), QString::fromStdString(e.what()));
-        return false;
-    }
+    return libraryFiles_->exportTo(path);
 }
 
 const SpectralLibrary& MainWindow::library() const {
@@ -651,27 +559,6 @@ QListWidget* MainWindow::libraryList() const {
     return libraryPanel_->list();
 }
 
-bool MainWindow::saveLibraryWithDialog(bool askForPath) {
-    QString path = libraryPath();
-    if (askForPath || path.isEmpty()) {
-        path = QFileDialog::getSaveFileName(this, tr("Save library"),
-                                            path.isEmpty() ? QStringLiteral("library.json") : path,
-                                            tr("Library (*.json)"));
-        if (path.isEmpty()) return false;
-    }
-    return saveLibrary(path);
-}
-
-bool MainWindow::maybeSaveLibrary() {
-    if (!isLibraryModified() || !dialogsEnabled_) return true;
-    const auto answer = QMessageBox::warning(
-        this, tr("Unsaved library"), tr("The spectral library has unsaved changes. Save them?"),
-        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
-    if (answer == QMessageBox::Cancel) return false;
-    if (answer == QMessageBox::Save) return saveLibraryWithDialog(false);
-    return true;
-}
-
 void MainWindow::closeEvent(QCloseEvent* event) {
     if (isProcessing()) {
         if (dialogsEnabled_ &&
@@ -683,7 +570,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         cancelProcessing();
     }
     stopLive();
-    if (maybeSaveLibrary() && maybeKeepMap())
+    if (libraryFiles_->maybeSave() && maybeKeepMap())
         event->accept();
     else
         event->ignore();
@@ -703,7 +590,7 @@ bool MainWindow::showFrameAt(int row) {
     const int frameId = f->frames[row].id;
     const std::filesystem::path path = f->cubePath(f->frames[row]);
     const QString file = QString::fromStdString(path.string());
-    return openInBackground<Cube>(openJob_, file, tr("Cannot open frame"), readUserCube,
+    return opener_->open<Cube>(opener_->sessionJob(), file, tr("Cannot open frame"), readUserCube,
                                   [this, frameId, file](Cube cube) {
                                       frameView_->showCube(std::make_shared<const Cube>(std::move(cube)),
                                                tr("Frame %1").arg(frameId), file, frameId);
@@ -748,25 +635,12 @@ bool MainWindow::addClassFromPickedPixel(const NewClassInfo& info) {
         reportError(tr("Add class"), tr("Click a pixel first"));
         return false;
     }
-    const Cube& cube = *currentCube();
-    ReferenceSpectrum spectrum;
-    spectrum.wavelengthsNm = cube.metadata().wavelengthsNm;
-    spectrum.fwhmNm = cube.metadata().fwhmNm;
-    if (spectrum.fwhmNm.size() != spectrum.wavelengthsNm.size()) spectrum.fwhmNm.clear();
-    spectrum.values = cube.spectrumAsDouble(picked->x(), picked->y());
-    spectrum.valueUnit = cube.sampleType() == SampleType::Float32 ? "data" : "DN";
-    spectrum.provenance.kind = Provenance::Kind::PickedPixel;
-    spectrum.provenance.file = workspace_->cubePath().toStdString();
-    spectrum.provenance.frame = workspace_->frameId();
-    spectrum.provenance.x = picked->x();
-    spectrum.provenance.y = picked->y();
-    SpectralClass cls;
+    SpectralClass cls = workspace_->pickedPixelClass();
     cls.name = info.name.trimmed().toStdString();
     const QColor colour =
         info.colour.isValid() ? info.colour : toQColor(paletteColour(int(library().size())));
     cls.colour = toRgb8(colour);
     cls.instanceLabel = info.instanceLabel.trimmed().toStdString();
-    cls.spectra.push_back(std::move(spectrum));
     const QString name = QString::fromStdString(cls.name);
     try {
         libraryDocument()->addClass(std::move(cls), tr("Add class \"%1\"").arg(name));
@@ -971,8 +845,8 @@ bool MainWindow::recoverSession(const RecoverableSession& session) {
         // The autosaved library and the file it was opened from are read off the GUI thread too.
         const QString path = file.libraryPath;
         const bool modified = file.libraryModified;
-        ok = openInBackground<std::pair<SpectralLibrary, SpectralLibrary>>(
-                 libraryJob_, session.libraryFile, tr("Cannot recover the library"),
+        ok = opener_->open<std::pair<SpectralLibrary, SpectralLibrary>>(
+                 opener_->libraryJob(), session.libraryFile, tr("Cannot recover the library"),
                  [path](const std::string& autosaved) {
                      SpectralLibrary recovered = loadLibraryJson(autosaved);
                      SpectralLibrary onDisk = recovered;
@@ -998,8 +872,8 @@ bool MainWindow::recoverSession(const RecoverableSession& session) {
             }
     if (!session.mapFile.isEmpty()) {
         const std::string classifierId = file.settings.classifierId;
-        ok = openInBackground<std::shared_ptr<const ProcessResult>>(
-                 libraryJob_, session.mapFile, tr("Cannot recover the map"),
+        ok = opener_->open<std::shared_ptr<const ProcessResult>>(
+                 opener_->libraryJob(), session.mapFile, tr("Cannot recover the map"),
                  [](const std::string& map) {
                      return std::make_shared<const ProcessResult>(
                          ProcessResult{readMapGeoPackage(map), {}, {}, 0, false});

@@ -35,6 +35,8 @@ namespace spectramap::gui {
 
 class BackgroundJob;
 class ClassificationPanel;
+class FileOpener;
+class LibraryFiles;
 class FrameView;
 class MapView;
 class Workspace;
@@ -106,9 +108,9 @@ class MainWindow : public QMainWindow {
 
     // Runs on the worker thread before every user file is read (tests make an open slow or block it).
     using OpenHook = std::function<void(const QString& path)>;
-    void setOpenHookForTests(OpenHook hook) { openHook_ = std::move(hook); }
+    void setOpenHookForTests(OpenHook hook);
     // The job that reads flights, cubes and frames (one at a time: a newer open supersedes the older).
-    BackgroundJob* openJob() const { return openJob_; }
+    BackgroundJob* openJob() const;
     bool isOpening() const;
     void cancelOpening();  // drops the open in progress
 
@@ -171,23 +173,12 @@ class MainWindow : public QMainWindow {
     void buildDocks();
     std::optional<ProcessOptions> processOptionsFromPanel();
     void runningChanged(bool running);
-    // Reads `load(path)` off the GUI thread on `job` (progress dialog, cancel) and passes the value to
-    // `apply` here; false when it failed (reported under errorTitle), was canceled or superseded, or apply
-    // returned false.
-    template <typename Value, typename Apply>
-    bool openInBackground(BackgroundJob* job, const QString& path, const QString& errorTitle,
-                          std::function<Value(const std::string&)> load, Apply apply);
     bool applyFlight(Flight flight, const QString& path);
     bool showFrameAt(int row);
     void libraryChanged();
-    bool maybeSaveLibrary();  // false when the user cancels
     bool maybeKeepMap();      // offers to export an unexported map; false when the user cancels
     bool exportMapWithDialog();
-    bool offerFlightLibrary(const QString& flightLibrary);  // true: open it (the current one saved or let go)
     void clearMap();
-    bool saveLibraryWithDialog(bool askForPath);
-    void importLibraryWithDialog();
-    void exportLibraryWithDialog();
     void updateTitle();
     void addRecentFile(const QString& path);
     void rebuildRecentMenu();
@@ -201,8 +192,8 @@ class MainWindow : public QMainWindow {
     ImageView* imageView_ = nullptr;
     SpectrumPlot* spectrumPlot_ = nullptr;
     ClassificationPanel* classificationPanel_ = nullptr;
-    BackgroundJob* openJob_ = nullptr;     // flights, cubes, frames
-    BackgroundJob* libraryJob_ = nullptr;  // libraries opened or imported
+    FileOpener* opener_ = nullptr;
+    LibraryFiles* libraryFiles_ = nullptr;
     QListWidget* frameList_ = nullptr;
     LibraryPanel* libraryPanel_ = nullptr;
     MapCanvas* mapCanvas_ = nullptr;
@@ -221,7 +212,6 @@ class MainWindow : public QMainWindow {
     QMenu* recentMenu_ = nullptr;
     QAction* addClassAction_ = nullptr;
     ClassPrompt classPrompt_;
-    OpenHook openHook_;
     bool dialogsEnabled_ = true;
     QString lastError_;
 };

@@ -67,6 +67,24 @@ bool Workspace::setPickedPixel(std::optional<QPoint> pixel) {
     return true;
 }
 
+SpectralClass Workspace::pickedPixelClass() const {
+    const Cube& cube = *cube_;
+    ReferenceSpectrum spectrum;
+    spectrum.wavelengthsNm = cube.metadata().wavelengthsNm;
+    spectrum.fwhmNm = cube.metadata().fwhmNm;
+    if (spectrum.fwhmNm.size() != spectrum.wavelengthsNm.size()) spectrum.fwhmNm.clear();
+    spectrum.values = cube.spectrumAsDouble(picked_->x(), picked_->y());
+    spectrum.valueUnit = cube.sampleType() == SampleType::Float32 ? "data" : "DN";
+    spectrum.provenance.kind = Provenance::Kind::PickedPixel;
+    spectrum.provenance.file = cubePath_.toStdString();
+    spectrum.provenance.frame = frameId_;
+    spectrum.provenance.x = picked_->x();
+    spectrum.provenance.y = picked_->y();
+    SpectralClass cls;
+    cls.spectra.push_back(std::move(spectrum));
+    return cls;
+}
+
 bool Workspace::setClassification(std::optional<ClassificationOutcome> outcome) {
     if (outcome && outcome->cube != cube_) return false;  // a result for a frame no longer shown
     classification_ = std::move(outcome);

@@ -59,6 +59,9 @@ class Workspace : public QObject {
     // false (nothing changes) for a pixel outside the shown cube.
     bool setPickedPixel(std::optional<QPoint> pixel);
     std::optional<QPoint> pickedPixel() const { return picked_; }
+    // A class (no name or colour yet) whose one spectrum is the picked pixel's, with its provenance (file,
+    // frame, pixel). Needs a picked pixel.
+    SpectralClass pickedPixelClass() const;
 
     // The shown cube's newest classification; a result for a cube no longer shown is dropped (false).
     bool setClassification(std::optional<ClassificationOutcome> outcome);
