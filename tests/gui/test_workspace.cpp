@@ -4,6 +4,7 @@
 // a FIFO is refused at once).
 #include <QDir>
 #include <QElapsedTimer>
+#include <QProgressDialog>
 #include <QSemaphore>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -277,11 +278,14 @@ class WorkspaceTest : public QObject {
             std::this_thread::sleep_for(std::chrono::milliseconds(1500));
         });
         int ticks = 0, ticksWhileReading = 0;
+        bool progressShown = false;
         QTimer timer;
         timer.setInterval(20);
         connect(&timer, &QTimer::timeout, &window, [&] {
             ++ticks;
             if (reading && !window.currentCube()) ++ticksWhileReading;
+            for (QProgressDialog* dialog : window.findChildren<QProgressDialog*>())
+                if (dialog->isVisible() && dialog->labelText().startsWith("Opening")) progressShown = true;
             window.imageView()->viewport()->update();
         });
         timer.start();
@@ -292,6 +296,7 @@ class WorkspaceTest : public QObject {
         QVERIFY(window.currentCube() != nullptr);  // the result arrived after the wait
         QVERIFY2(ticksWhileReading >= 20, qPrintable(QString::number(ticksWhileReading)));
         QVERIFY2(painter.paints >= 5, qPrintable(QString::number(painter.paints)));
+        QVERIFY(progressShown);  // a slow open says what it waits for, with Cancel
     }
 
     // The user opens another cube while the first is still being read: the first one's result is dropped.
