@@ -402,20 +402,19 @@ bool MainWindow::openCube(const QString& path) {
 }
 
 bool MainWindow::openPath(const QString& path) {
-    try {
-        // Only a stat of the path and a look at a folder's names: no user file is read here.
-        const DetectedInput input = detectInputKind(path.toStdString());
-        const QString file = QString::fromStdString(input.path.string());
-        switch (input.kind) {
-            case InputKind::Flight: return openFlight(file);
-            case InputKind::LibraryJson: return libraryFiles_->maybeSave() && openLibrary(file);
-            case InputKind::LibraryImport: return importLibrary(file);
-            case InputKind::Cube: return openCube(file);
-        }
-    } catch (const std::exception& e) {
-        reportError(tr("Cannot open"), QString::fromStdString(e.what()));
-    }
-    return false;
+    // Telling a flight from a library reads the file's head: off the GUI thread too.
+    return opener_->open<DetectedInput>(
+        opener_->sessionJob(), path, tr("Cannot open"), [](const std::string& p) { return detectInputKind(p); },
+        [this](const DetectedInput& input) {
+            const QString file = QString::fromStdString(input.path.string());
+            switch (input.kind) {
+                case InputKind::Flight: return openFlight(file);
+                case InputKind::LibraryJson: return libraryFiles_->maybeSave() && openLibrary(file);
+                case InputKind::LibraryImport: return importLibrary(file);
+                case InputKind::Cube: return openCube(file);
+            }
+            return false;
+        });
 }
 
 bool MainWindow::openFlight(const QString& path) {

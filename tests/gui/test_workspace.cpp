@@ -352,6 +352,10 @@ class WorkspaceTest : public QObject {
         QVERIFY2(window.lastError().contains("FIFO"), qPrintable(window.lastError()));
         QVERIFY(!window.importLibrary(fifo));
         QVERIFY2(window.lastError().contains("FIFO"), qPrintable(window.lastError()));
+        const QString fifoJson = dir.filePath("flight.json");  // openPath reads a JSON file's head to tell
+        QCOMPARE(::mkfifo(fifoJson.toLocal8Bit().constData(), 0600), 0);  // a flight from a library
+        QVERIFY(!window.openPath(fifoJson));
+        QVERIFY(!window.lastError().isEmpty());
         QVERIFY(clock.elapsed() < 10000);
         QVERIFY(!window.isOpening());
     }
