@@ -41,6 +41,16 @@ FrameView::FrameView(Workspace* workspace, std::shared_ptr<const PluginRegistry>
     imageView_->setOverlayOpacity(classificationPanel_->overlayOpacity());
 }
 
+void FrameView::showLiveFrame(std::shared_ptr<const Cube> cube, const QImage& rgb, const QImage& overlay,
+                              int frameId) {
+    workspace_->setLiveCube(std::move(cube), frameId);
+    imageView_->setImage(rgb);
+    imageView_->setOverlay(overlay);
+    imageView_->setEdges({});
+    imageView_->setPolygons({}, {});
+    classificationPanel_->setStatus(tr("Live: frame %1").arg(frameId));
+}
+
 void FrameView::libraryChanged() {
     refreshLibraryCurves();
     classificationPanel_->setLegend(workspace_->library(),

@@ -2,6 +2,7 @@
 // The Frame tab's presentation of the Workspace: the shown cube in false RGB, the picked pixel's spectrum,
 // the library's curves, and the shown frame's classification (run off the GUI thread on a BackgroundJob,
 // newest request only) as overlay, edges, polygons, class means and legend.
+#include <QImage>
 #include <QObject>
 #include <QString>
 
@@ -35,6 +36,8 @@ class FrameView : public QObject {
 
     // Shows a cube just read (the workspace's new shown cube) and classifies it.
     void showCube(std::shared_ptr<const Cube> cube, const QString& title, const QString& path, int frameId);
+    // A frame the live run mapped: it becomes the shown cube (a pixel picked on it can become a class).
+    void showLiveFrame(std::shared_ptr<const Cube> cube, const QImage& rgb, const QImage& overlay, int frameId);
     void showPixel(int x, int y);
     void libraryChanged();  // curves, legend, colours, and a new classification
     void setRgbWavelengths(double redNm, double greenNm, double blueNm);

@@ -121,23 +121,17 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
             [this] { workspace_->setClassificationSettings(classificationPanel_->settings()); });
     connect(libraryDoc, &LibraryDocument::changed, this, &MainWindow::libraryChanged);
     connect(libraryDoc, &LibraryDocument::modifiedChanged, this, [this] { updateTitle(); });
-    mapView_ = new MapView(workspace_, registry_, mapCanvas_, featureTable_, geoLabel_, this);
+    mapView_ = new MapView(workspace_, registry_, mapCanvas_, featureTable_, geoLabel_, this,
+                           [this] { return dialogsEnabled_; });
     liveJob_ = mapView_->liveJob();
     connect(mapView_, &MapView::statusMessage, this, [this](const QString& text) { statusBar()->showMessage(text); });
     connect(mapView_, &MapView::errorReported, this, &MainWindow::reportError);
     connect(mapView_, &MapView::runningChanged, this, &MainWindow::runningChanged);
     connect(mapView_, &MapView::processingFinished, this, &MainWindow::processingFinished);
     connect(mapView_, &MapView::liveFinished, this, &MainWindow::liveFinished);
-    connect(liveJob_, &LiveJob::frameShown, this,
+    connect(liveJob_, &LiveJob::frameShown, frameView_,
             [this](std::shared_ptr<const Cube> cube, const QImage& rgb, const QImage& overlay, int frameId) {
-                if (!liveJob_->isRunning()) return;
-                // The live frame is the shown cube: a pixel picked on it can become a class mid-run.
-                workspace_->setLiveCube(std::move(cube), frameId);
-                imageView_->setImage(rgb);
-                imageView_->setOverlay(overlay);
-                imageView_->setEdges({});
-                imageView_->setPolygons({}, {});
-                classificationPanel_->setStatus(tr("Live: frame %1").arg(frameId));
+                if (liveJob_->isRunning()) frameView_->showLiveFrame(std::move(cube), rgb, overlay, frameId);
             });
     classificationPanel_->setRegistry(*registry_);
     autosave_ = new SessionAutosave(
@@ -219,7 +213,7 @@ void MainWindow::buildMenus() {
     processAction_ = mapMenu->addAction(tr("&Process Flight"), this, [this] { processFlight(); });
     processAction_->setToolTip(tr("Classify, vectorize, georeference and stitch every frame of the flight"));
     processAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_P));
-    exportMapAction_ = mapMenu->addAction(tr("&Export Map..."), this, [this] { exportMapWithDialog(); });
+    exportMapAction_ = mapMenu->addAction(tr("&Export Map..."), this, [this] { mapView_->exportWithDialog(); });
     exportMapAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
     exportMapAction_->setEnabled(false);
     mapMenu->addSeparator();
@@ -431,7 +425,7 @@ bool MainWindow::applyFlight(Flight flight, const QString& path) {
     if (isProcessing() || isLive()) return false;  // one started while the flight was read
     // A new flight is a new session: the previous flight's map must not stay (or be exported as this one's),
     // and the flight's own library is offered.
-    if (!maybeKeepMap()) return false;
+    if (!mapView_->maybeKeepMap()) return false;
     const QString flightLibrary =
         flight.library.empty()
             ? QString()
@@ -473,29 +467,6 @@ QStringList MainWindow::unsavedWork() const {
             work << tr("the processed map (%n feature(s)), not exported", nullptr,
                        static_cast<int>(result->map.features().size()));
     return work;
-}
-
-bool MainWindow::maybeKeepMap() {
-    if (!workspace_->isMapUnexported() || !dialogsEnabled_) return true;
-    const auto result = workspace_->mapResult();
-    if (!result) return true;
-    QMessageBox box(QMessageBox::Warning, tr("Unexported map"),
-                    tr("The processed map (%n feature(s)) has not been exported. Export it first?", nullptr,
-                       static_cast<int>(result->map.features().size())),
-                    QMessageBox::Discard | QMessageBox::Cancel, this);
-    QPushButton* exportButton = box.addButton(tr("&Export..."), QMessageBox::AcceptRole);
-    box.setDefaultButton(exportButton);
-    box.setInformativeText(tr("An autosave keeps it only until Spectramap closes cleanly."));
-    box.exec();
-    if (box.clickedButton() == exportButton) return exportMapWithDialog();
-    return box.standardButton(box.clickedButton()) == QMessageBox::Discard;
-}
-
-bool MainWindow::exportMapWithDialog() {
-    const QString dir =
-        flight() ? QString::fromStdString(flight()->file.parent_path().string()) : QDir::homePath();
-    if (auto choice = ExportDialog::ask(dir, QStringLiteral("map"), this)) return exportMap(*choice);
-    return false;
 }
 
 bool MainWindow::newLibrary() {
@@ -569,7 +540,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         cancelProcessing();
     }
     stopLive();
-    if (libraryFiles_->maybeSave() && maybeKeepMap())
+    if (libraryFiles_->maybeSave() && mapView_->maybeKeepMap())
         event->accept();
     else
         event->ignore();
@@ -802,23 +773,7 @@ void MainWindow::updateAccuracyDialogs() {
 }
 
 bool MainWindow::exportMap(const ExportChoice& choice) {
-    const auto result = workspace_->mapResult();
-    if (!result || result->map.footprints().empty()) {
-        reportError(tr("Export map"), tr("Process a flight first: there is no map to export"));
-        return false;
-    }
-    try {
-        QApplication::setOverrideCursor(Qt::WaitCursor);
-        spectramap::exportMap(result->map, choice.format, choice.path.toStdString(), choice.options);
-        QApplication::restoreOverrideCursor();
-        workspace_->markMapExported();
-        statusBar()->showMessage(tr("Map exported to %1").arg(choice.path));
-        return true;
-    } catch (const std::exception& e) {
-        QApplication::restoreOverrideCursor();
-        reportError(tr("Cannot export the map"), QString::fromStdString(e.what()));
-        return false;
-    }
+    return mapView_->exportMap(choice);
 }
 
 QString MainWindow::mapPositionText() const {

@@ -176,8 +176,6 @@ class MainWindow : public QMainWindow {
     bool applyFlight(Flight flight, const QString& path);
     bool showFrameAt(int row);
     void libraryChanged();
-    bool maybeKeepMap();      // offers to export an unexported map; false when the user cancels
-    bool exportMapWithDialog();
     void clearMap();
     void updateTitle();
     void addRecentFile(const QString& path);

@@ -1,12 +1,17 @@
 #include "mapview.h"
 
+#include <QApplication>
+#include <QDir>
 #include <QLabel>
+#include <QMessageBox>
+#include <QPushButton>
 #include <QProgressDialog>
 #include <QTableWidget>
 
 #include <cmath>
 
 #include "backgroundjob.h"
+#include "export/mapexport.h"
 #include "mapcanvas.h"
 #include "plugin/pluginregistry.h"
 #include "workspace.h"
@@ -14,14 +19,16 @@
 namespace spectramap::gui {
 
 MapView::MapView(Workspace* workspace, std::shared_ptr<const PluginRegistry> registry, MapCanvas* canvas,
-                 QTableWidget* featureTable, QLabel* positionLabel, QWidget* window)
+                 QTableWidget* featureTable, QLabel* positionLabel, QWidget* window,
+                 std::function<bool()> dialogsEnabled)
     : QObject(window),
       workspace_(workspace),
       registry_(std::move(registry)),
       mapCanvas_(canvas),
       featureTable_(featureTable),
       geoLabel_(positionLabel),
-      window_(window) {
+      window_(window),
+      dialogsEnabled_(std::move(dialogsEnabled)) {
     flightJob_ = new BackgroundJob(this);  // waits for the run at the end: it calls back into this view
     liveJob_ = new LiveJob(registry_, this);
     connect(mapCanvas_, &MapCanvas::featureSelected, this, &MapView::showFeature);
@@ -183,6 +190,50 @@ void MapView::liveDone(const QString& error) {
                 .arg(stats.failed));
     }
     emit liveFinished(error);
+}
+
+bool MapView::maybeKeepMap() {
+    if (!workspace_->isMapUnexported() || !dialogsEnabled_()) return true;
+    const auto result = workspace_->mapResult();
+    if (!result) return true;
+    QMessageBox box(QMessageBox::Warning, tr("Unexported map"),
+                    tr("The processed map (%n feature(s)) has not been exported. Export it first?", nullptr,
+                       static_cast<int>(result->map.features().size())),
+                    QMessageBox::Discard | QMessageBox::Cancel, window_);
+    QPushButton* exportButton = box.addButton(tr("&Export..."), QMessageBox::AcceptRole);
+    box.setDefaultButton(exportButton);
+    box.setInformativeText(tr("An autosave keeps it only until Spectramap closes cleanly."));
+    box.exec();
+    if (box.clickedButton() == exportButton) return exportWithDialog();
+    return box.standardButton(box.clickedButton()) == QMessageBox::Discard;
+}
+
+bool MapView::exportWithDialog() {
+    const QString dir =
+        workspace_->flight() ? QString::fromStdString(workspace_->flight()->file.parent_path().string())
+                             : QDir::homePath();
+    if (auto choice = ExportDialog::ask(dir, QStringLiteral("map"), window_)) return exportMap(*choice);
+    return false;
+}
+
+bool MapView::exportMap(const ExportChoice& choice) {
+    const auto result = workspace_->mapResult();
+    if (!result || result->map.footprints().empty()) {
+        emit errorReported(tr("Export map"), tr("Process a flight first: there is no map to export"));
+        return false;
+    }
+    try {
+        QApplication::setOverrideCursor(Qt::WaitCursor);
+        spectramap::exportMap(result->map, choice.format, choice.path.toStdString(), choice.options);
+        QApplication::restoreOverrideCursor();
+        workspace_->markMapExported();
+        emit statusMessage(tr("Map exported to %1").arg(choice.path));
+        return true;
+    } catch (const std::exception& e) {
+        QApplication::restoreOverrideCursor();
+        emit errorReported(tr("Cannot export the map"), QString::fromStdString(e.what()));
+        return false;
+    }
 }
 
 void MapView::showFeature(int featureId) {

@@ -6,9 +6,11 @@
 #include <QPointF>
 #include <QString>
 
+#include <functional>
 #include <memory>
 #include <string>
 
+#include "exportdialog.h"
 #include "flightjob.h"
 #include "livejob.h"
 
@@ -32,7 +34,8 @@ class MapView : public QObject {
   public:
     // window: the parent of the progress dialog.
     MapView(Workspace* workspace, std::shared_ptr<const PluginRegistry> registry, MapCanvas* canvas,
-            QTableWidget* featureTable, QLabel* positionLabel, QWidget* window);
+            QTableWidget* featureTable, QLabel* positionLabel, QWidget* window,
+            std::function<bool()> dialogsEnabled);
 
     // Starts the run (the caller checked there is a flight, a library and no run); classifierId names
     // the classifier of the map it makes (for its score unit).
@@ -47,6 +50,11 @@ class MapView : public QObject {
     QProgressDialog* progressDialog() const { return progressDialog_; }
     void clear();  // the canvas and the feature table
     void showMap(const SemanticMap& map);  // a map from elsewhere (a recovered session's)
+    // Writes the Workspace's map; false (reported) when there is none or the write failed.
+    bool exportMap(const ExportChoice& choice);
+    bool exportWithDialog();
+    // Offers to export an unexported map before it is let go; false when the user cancels.
+    bool maybeKeepMap();
 
   signals:
     void statusMessage(const QString& text);
@@ -69,6 +77,7 @@ class MapView : public QObject {
     QTableWidget* featureTable_;
     QLabel* geoLabel_;
     QWidget* window_;
+    std::function<bool()> dialogsEnabled_;
     BackgroundJob* flightJob_ = nullptr;
     LiveJob* liveJob_ = nullptr;
     QProgressDialog* progressDialog_ = nullptr;
