@@ -1,6 +1,9 @@
 #pragma once
 // The workstation's main window: in the centre the frame view (false RGB + label overlay + polygons) and the
 // map canvas as tabs; frames, library, classification, spectral plot and feature attributes as docks.
+// It holds the actions, menus and docks and routes between the parts: the session state is the Workspace's,
+// FrameView and MapView present it (and run the classification, flight and live jobs), FileOpener reads
+// user files off the GUI thread, LibraryFiles does the library's file operations.
 #include <QMainWindow>
 
 #include <array>
@@ -10,9 +13,9 @@
 #include <optional>
 
 #include "addclassdialog.h"
-#include "frameclassification.h"
 #include "cube/cube.h"
 #include "exportdialog.h"
+#include "frameclassification.h"
 #include "pipeline/flightprocessor.h"
 #include "sessionautosave.h"
 #include "source/flight.h"
@@ -33,20 +36,20 @@ class PluginRegistry;
 
 namespace spectramap::gui {
 
+class AccuracyDialog;
 class BackgroundJob;
 class ClassificationPanel;
 class FileOpener;
-class LibraryFiles;
 class FrameView;
-class MapView;
-class Workspace;
 class ImageView;
 class LibraryDocument;
-class AccuracyDialog;
-class LiveJob;
+class LibraryFiles;
 class LibraryPanel;
+class LiveJob;
 class MapCanvas;
+class MapView;
 class SpectrumPlot;
+class Workspace;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -181,7 +184,7 @@ class MainWindow : public QMainWindow {
     void addRecentFile(const QString& path);
     void rebuildRecentMenu();
     void reportError(const QString& title, const QString& message);
-    void updateAccuracyDialogs();                             // open dialogs get the new map
+    void updateAccuracyDialogs();  // open dialogs get the new map
 
     std::shared_ptr<PluginRegistry> registry_;
     Workspace* workspace_ = nullptr;
