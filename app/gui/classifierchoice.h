@@ -1,20 +1,11 @@
 #pragma once
-// The workstation names classifiers by plugin id only. The two places that still need the core's
-// SimilarityMeasure enum are here, so they can go together once the core takes plugin ids everywhere.
+// The workstation names classifiers by plugin id only; old session files named the measure.
 #include <string>
-
-namespace spectramap {
-struct ProcessOptions;
-}
 
 namespace spectramap::gui {
 
-// Sets the classifier a flight or live run maps with. Throws Error naming the plugin when the core's
-// pipeline cannot map with it yet (it takes the four built-in measures).
-void setMappingClassifier(ProcessOptions& options, const std::string& pluginId);
-
 // A session file's classifier: a plugin id as written today, or an old file's measure name ("sam", "SID")
-// mapped to its plugin id ("classifiers.sam").
+// mapped to its plugin id ("classifiers.sam"), as the CLI's --measure alias does.
 std::string classifierIdOfSessionName(const std::string& name);
 
 }  // namespace spectramap::gui

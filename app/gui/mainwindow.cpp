@@ -25,7 +25,6 @@
 
 #include "accuracydialog.h"
 #include "backgroundjob.h"
-#include "classifierchoice.h"
 #include "classificationpanel.h"
 #include "cube/cubereader.h"
 #include "export/mapimport.h"
@@ -665,12 +664,7 @@ bool MainWindow::processFlight() {
 std::optional<ProcessOptions> MainWindow::processOptionsFromPanel() {
     const ClassificationSettings settings = classificationPanel_->settings();
     ProcessOptions options;
-    try {
-        setMappingClassifier(options, settings.classifierId);
-    } catch (const std::exception& e) {
-        reportError(tr("Map"), QString::fromStdString(e.what()));
-        return std::nullopt;
-    }
+    options.classifierId = settings.classifierId;  // any loaded classifier plugin
     options.threshold = settings.threshold;
     options.classThresholds = settings.classThresholds;
     options.minAreaM2 = settings.minAreaM2;
