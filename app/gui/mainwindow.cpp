@@ -3,62 +3,59 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
-#include <QComboBox>
-#include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
-#include <QElapsedTimer>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHeaderView>
-#include <QJsonObject>
 #include <QLabel>
 #include <QListWidget>
 #include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressDialog>
-#include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QToolBar>
 #include <QUndoStack>
-#include <QVBoxLayout>
 
 #include <cmath>
-#include <cstring>
 
 #include "accuracydialog.h"
+#include "backgroundjob.h"
 #include "classificationpanel.h"
-#include "classthresholdtable.h"
 #include "cube/cubereader.h"
-#include "cube/falsergb.h"
 #include "export/mapimport.h"
 #include "exportdialog.h"
+#include "fileopener.h"
 #include "flightjob.h"
-#include "geo/cameramodel.h"
+#include "frameview.h"
 #include "imageview.h"
 #include "labeloverlay.h"
 #include "librarydocument.h"
+#include "libraryfiles.h"
 #include "librarypanel.h"
 #include "livedialog.h"
 #include "livejob.h"
 #include "mapcanvas.h"
+#include "mapview.h"
 #include "plugin/pluginregistry.h"
 #include "pluginsdialog.h"
-#include "spectral/export/envispeclibwriter.h"
-#include "spectral/import/libraryimport.h"
 #include "spectral/libraryjson.h"
 #include "source/inputkind.h"
 #include "spectrumplot.h"
 #include "util/error.h"
+#include "workspace.h"
 
 namespace spectramap::gui {
 
 namespace {
 constexpr int kMaxRecentFiles = 8;
+Cube readUserCube(const std::string& path) {
+    return readCube(path);
+}
 const char* kRecentFilesKey = "recentFiles";
 
 }  // namespace
@@ -67,7 +64,8 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
     : QMainWindow(parent), registry_(registry ? std::move(registry) : std::make_shared<PluginRegistry>()) {
     setWindowTitle(tr("Spectramap[*]"));
     setObjectName("MainWindow");
-    libraryDoc_ = new LibraryDocument(this);
+    workspace_ = new Workspace(this);
+    LibraryDocument* libraryDoc = workspace_->libraryDocument();
     imageView_ = new ImageView(this);
     mapCanvas_ = new MapCanvas(this);
     centralTabs_ = new QTabWidget(this);
@@ -82,8 +80,11 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
         geoLabel_->clear();
         wavelengthLabel_->clear();
     });
-    flightJob_ = new FlightJob(registry_, this);
-    liveJob_ = new LiveJob(registry_, this);
+    const auto errors = [this](const QString& title, const QString& message) { reportError(title, message); };
+    opener_ = new FileOpener(this, errors);
+    libraryFiles_ = new LibraryFiles(workspace_, opener_, this, errors, [this] { return dialogsEnabled_; });
+    connect(libraryFiles_, &LibraryFiles::statusMessage, this, [this](const QString& text) { statusBar()->showMessage(text); });
+    connect(libraryFiles_, &LibraryFiles::fileUsed, this, &MainWindow::addRecentFile);
     geoLabel_ = new QLabel(this);
     statusBar()->addPermanentWidget(geoLabel_);
     wavelengthLabel_ = new QLabel(this);
@@ -91,80 +92,39 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
     pixelLabel_ = new QLabel(this);
     statusBar()->addPermanentWidget(pixelLabel_);
     statusBar()->showMessage(tr("Open a cube or a flight to begin"));
-    worker_ = new ClassificationWorker(registry_, this);
     buildDocks();
     buildMenus();
-    connect(imageView_, &ImageView::pixelClicked, this, &MainWindow::showPixel);
+    frameView_ = new FrameView(workspace_, registry_, imageView_, spectrumPlot_, classificationPanel_, rgbSpins_,
+                               [this] { return isLive(); }, this);
+    connect(frameView_, &FrameView::statusMessage, this, [this](const QString& text) { statusBar()->showMessage(text); });
+    connect(frameView_, &FrameView::pixelPicked, addClassAction_, &QAction::setEnabled);
+    connect(frameView_, &FrameView::classificationUpdated, this, &MainWindow::classificationUpdated);
     connect(imageView_, &ImageView::pixelHovered, this, &MainWindow::showHover);
     connect(spectrumPlot_, &SpectrumPlot::wavelengthHovered, this, [this](double nm) {
         wavelengthLabel_->setText(std::isnan(nm) ? QString() : tr("%1 nm").arg(nm, 0, 'f', 1));
     });
-    connect(worker_, &ClassificationWorker::finished, this, &MainWindow::applyClassification);
-    connect(worker_, &ClassificationWorker::started, this,
-            [this] { classificationPanel_->setStatus(tr("Classifying...")); });
-    connect(classificationPanel_, &ClassificationPanel::runRequested, this, &MainWindow::runClassification);
-    connect(classificationPanel_, &ClassificationPanel::opacityChanged, imageView_,
-            &ImageView::setOverlayOpacity);
-    connect(classificationPanel_, &ClassificationPanel::edgesToggled, imageView_,
-            &ImageView::setEdgesVisible);
-    connect(classificationPanel_, &ClassificationPanel::polygonsToggled, this, &MainWindow::updatePolygons);
-    connect(libraryDoc_, &LibraryDocument::changed, this, &MainWindow::libraryChanged);
-    connect(libraryDoc_, &LibraryDocument::modifiedChanged, this, [this] { updateTitle(); });
-    connect(mapCanvas_, &MapCanvas::featureSelected, this, &MainWindow::showFeature);
-    connect(mapCanvas_, &MapCanvas::mapPointHovered, this, &MainWindow::showMapPosition);
-    // Progress signals are queued from the worker: one that arrives after the run's end (processingDone has
-    // shown the final state) or after a cancel was asked must not overwrite that state.
-    connect(flightJob_, &FlightJob::frameStarted, this, [this](int index, int total, int frameId) {
-        if (!flightJob_->isRunning() || cancelRequested_ || !progressDialog_) return;
-        progressDialog_->setMaximum(total);
-        progressDialog_->setLabelText(
-            tr("Processing frame %1 (%2 of %3)...").arg(frameId).arg(index + 1).arg(total));
-        progressDialog_->setValue(index);
-    });
-    connect(flightJob_, &FlightJob::frameDone, this, [this](int index, int total, const MapScene& scene) {
-        if (!flightJob_->isRunning()) return;  // arrived after the run's end: processingDone shows the map
-        mapCanvas_->setScene(scene);
-        framesShown_ = static_cast<std::size_t>(index) + 1;
-        if (cancelRequested_) return;
-        statusBar()->showMessage(tr("Processed %1 of %2 frames").arg(index + 1).arg(total));
-        if (progressDialog_) progressDialog_->setValue(index + 1);
-    });
-    connect(flightJob_, &FlightJob::finished, this, &MainWindow::processingDone);
-    connect(liveJob_, &LiveJob::mapGrown, this, [this](const MapScene& scene) {
-        if (liveJob_->isRunning()) mapCanvas_->setScene(scene);
-    });
-    connect(liveJob_, &LiveJob::frameDone, this,
-            [this](qint64 received, qint64 processed, qint64 dropped, double latencyMs) {
-                if (!liveJob_->isRunning()) return;
-                statusBar()->showMessage(tr("Live: %1 received, %2 processed, %3 dropped; last latency %4 ms")
-                                             .arg(received)
-                                             .arg(processed)
-                                             .arg(dropped)
-                                             .arg(latencyMs, 0, 'f', 0));
-            });
-    connect(liveJob_, &LiveJob::finished, this, &MainWindow::liveDone);
-    connect(liveJob_, &LiveJob::frameShown, this,
+    connect(classificationPanel_, &ClassificationPanel::settingsChanged, workspace_,
+            [this] { workspace_->setClassificationSettings(classificationPanel_->settings()); });
+    connect(libraryDoc, &LibraryDocument::changed, this, &MainWindow::libraryChanged);
+    connect(libraryDoc, &LibraryDocument::modifiedChanged, this, [this] { updateTitle(); });
+    mapView_ = new MapView(workspace_, registry_, mapCanvas_, featureTable_, geoLabel_, this,
+                           [this] { return dialogsEnabled_; });
+    liveJob_ = mapView_->liveJob();
+    connect(mapView_, &MapView::statusMessage, this, [this](const QString& text) { statusBar()->showMessage(text); });
+    connect(mapView_, &MapView::errorReported, this, &MainWindow::reportError);
+    connect(mapView_, &MapView::runningChanged, this, &MainWindow::runningChanged);
+    connect(mapView_, &MapView::processingFinished, this, &MainWindow::processingFinished);
+    connect(mapView_, &MapView::liveFinished, this, &MainWindow::liveFinished);
+    connect(liveJob_, &LiveJob::frameShown, frameView_,
             [this](std::shared_ptr<const Cube> cube, const QImage& rgb, const QImage& overlay, int frameId) {
-                if (!liveJob_->isRunning()) return;
-                // The live frame is the shown cube: a pixel picked on it can become a class mid-run.
-                cube_ = std::move(cube);
-                cubePath_.clear();
-                frameId_ = frameId;
-                if (picked_ && (picked_->x() >= cube_->width() || picked_->y() >= cube_->height()))
-                    picked_.reset();
-                imageView_->setImage(rgb);
-                imageView_->setOverlay(overlay);
-                imageView_->setEdges({});
-                imageView_->setPolygons({}, {});
-                classificationPanel_->setStatus(tr("Live: frame %1").arg(frameId));
+                if (liveJob_->isRunning()) frameView_->showLiveFrame(std::move(cube), rgb, overlay, frameId);
             });
     classificationPanel_->setRegistry(*registry_);
-    imageView_->setOverlayOpacity(classificationPanel_->overlayOpacity());
     autosave_ = new SessionAutosave(
-        SessionAutosave::defaultRoot(), [this] { return sessionSnapshot(); }, this);
-    connect(libraryDoc_, &LibraryDocument::changed, autosave_, [this] { autosave_->markDirty(); });
-    connect(classificationPanel_, &ClassificationPanel::runRequested, autosave_,
-            [this] { autosave_->markDirty(); });
+        SessionAutosave::defaultRoot(), [this] { return workspace_->snapshot(); }, this);
+    connect(workspace_, &Workspace::sessionChanged, autosave_,
+            [this](bool mapChanged) { autosave_->markDirty(mapChanged); });
+    workspace_->setClassificationSettings(classificationPanel_->settings());
     resize(1280, 800);
     QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
@@ -195,15 +155,15 @@ void MainWindow::buildMenus() {
     file->addAction(tr("&New Library"), this, [this] { newLibrary(); })
         ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N));
     file->addAction(tr("Open &Library..."), this, [this] {
-        if (!maybeSaveLibrary()) return;
+        if (!libraryFiles_->maybeSave()) return;
         const QString path =
             QFileDialog::getOpenFileName(this, tr("Open library"), {}, tr("Library (*.json)"));
         if (!path.isEmpty()) openLibrary(path);
     });
     QAction* saveAction =
-        file->addAction(tr("&Save Library"), this, [this] { saveLibraryWithDialog(false); });
+        file->addAction(tr("&Save Library"), this, [this] { libraryFiles_->saveWithDialog(false); });
     saveAction->setShortcut(QKeySequence::Save);
-    file->addAction(tr("Save Library &As..."), this, [this] { saveLibraryWithDialog(true); })
+    file->addAction(tr("Save Library &As..."), this, [this] { libraryFiles_->saveWithDialog(true); })
         ->setShortcut(QKeySequence::SaveAs);
     recentMenu_ = file->addMenu(tr("&Recent Files"));
     rebuildRecentMenu();
@@ -212,11 +172,11 @@ void MainWindow::buildMenus() {
     quit->setShortcut(QKeySequence::Quit);
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    QUndoStack* stack = libraryDoc_->undoStack();
+    QUndoStack* stack = libraryDocument()->undoStack();
     QAction* undo = stack->createUndoAction(this, tr("&Undo"));
     undo->setShortcut(QKeySequence::Undo);
     undo->setObjectName("undoAction");
-    QAction* redo = libraryDoc_->undoStack()->createRedoAction(this, tr("&Redo"));
+    QAction* redo = stack->createRedoAction(this, tr("&Redo"));
     redo->setShortcut(QKeySequence::Redo);
     redo->setObjectName("redoAction");
     edit->addAction(undo);
@@ -232,20 +192,20 @@ void MainWindow::buildMenus() {
         libraryMenu->addAction(tr("&Pin Pixel Spectrum"), this, [this] { spectrumPlot_->pinPixel(); });
 
     libraryMenu->addSeparator();
-    libraryMenu->addAction(tr("&Import Classes..."), this, [this] { importLibraryWithDialog(); });
-    libraryMenu->addAction(tr("&Export Library..."), this, [this] { exportLibraryWithDialog(); });
+    libraryMenu->addAction(tr("&Import Classes..."), this, [this] { libraryFiles_->importWithDialog(); });
+    libraryMenu->addAction(tr("&Export Library..."), this, [this] { libraryFiles_->exportWithDialog(); });
 
     QMenu* mapMenu = menuBar()->addMenu(tr("&Map"));
     processAction_ = mapMenu->addAction(tr("&Process Flight"), this, [this] { processFlight(); });
     processAction_->setToolTip(tr("Classify, vectorize, georeference and stitch every frame of the flight"));
     processAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_P));
-    exportMapAction_ = mapMenu->addAction(tr("&Export Map..."), this, [this] { exportMapWithDialog(); });
+    exportMapAction_ = mapMenu->addAction(tr("&Export Map..."), this, [this] { mapView_->exportWithDialog(); });
     exportMapAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
     exportMapAction_->setEnabled(false);
     mapMenu->addSeparator();
     liveAction_ = mapMenu->addAction(tr("Go &Live..."), this, [this] {
         const QString suggested =
-            flight_ ? QString::fromStdString(flight_->file.parent_path().string()) : QString();
+            flight() ? QString::fromStdString(flight()->file.parent_path().string()) : QString();
         LiveDialog dialog(*registry_, suggested, this);
         if (dialog.exec() != QDialog::Accepted) return;
         const LiveChoice choice = dialog.choice();
@@ -348,15 +308,15 @@ void MainWindow::buildDocks() {
     addDockWidget(Qt::LeftDockWidgetArea, frames);
     connect(frameList_, &QListWidget::currentRowChanged, this, &MainWindow::showFrame);
 
-    libraryPanel_ = new LibraryPanel(libraryDoc_, this);
+    libraryPanel_ = new LibraryPanel(libraryDocument(), this);
     auto* library = new QDockWidget(tr("Library"), this);
     library->setObjectName("LibraryDock");
     library->setWidget(libraryPanel_);
     addDockWidget(Qt::LeftDockWidgetArea, library);
     connect(libraryPanel_, &LibraryPanel::editFailed, this,
             [this](const QString& message) { reportError(tr("Cannot edit the library"), message); });
-    connect(libraryPanel_, &LibraryPanel::importRequested, this, [this] { importLibraryWithDialog(); });
-    connect(libraryPanel_, &LibraryPanel::exportRequested, this, [this] { exportLibraryWithDialog(); });
+    connect(libraryPanel_, &LibraryPanel::importRequested, this, [this] { libraryFiles_->importWithDialog(); });
+    connect(libraryPanel_, &LibraryPanel::exportRequested, this, [this] { libraryFiles_->exportWithDialog(); });
 
     featureTable_ = new QTableWidget(0, 2, this);
     featureTable_->setObjectName("FeatureTable");
@@ -394,87 +354,47 @@ void MainWindow::reportError(const QString& title, const QString& message) {
     if (dialogsEnabled_) QMessageBox::critical(this, title, message);
 }
 
-void MainWindow::renderFrameImage() {
-    if (!cube_) return;
-    FalseRgbOptions options;
-    for (int c = 0; c < 3; ++c) options.wavelengthsNm[c] = rgbSpins_[c]->value();
-    const RgbImage rgb = renderFalseRgb(*cube_, options);
-    rgbBands_ = rgb.bands;
-    imageView_->setImage(LabelOverlay::rgbImage(rgb));
-    QStringList tips;
-    const auto& wavelengths = cube_->metadata().wavelengthsNm;
-    for (int c = 0; c < 3; ++c) {
-        const QString at = rgb.bands[c] < static_cast<int>(wavelengths.size())
-                               ? tr("%1 nm").arg(wavelengths[rgb.bands[c]], 0, 'f', 1)
-                               : tr("no wavelength");
-        rgbSpins_[c]->setToolTip(tr("Nearest band: %1 (%2)").arg(rgb.bands[c] + 1).arg(at));
-    }
+bool MainWindow::isOpening() const {
+    return opener_->isOpening();
 }
 
-void MainWindow::setRgbWavelengths(double redNm, double greenNm, double blueNm) {
-    const std::array<double, 3> values{redNm, greenNm, blueNm};
-    for (int c = 0; c < 3; ++c) {
-        const QSignalBlocker blocker(rgbSpins_[c]);
-        rgbSpins_[c]->setValue(values[c]);
-    }
-    QSettings().setValue("view/rgbNm", QVariantList{redNm, greenNm, blueNm});
-    renderFrameImage();
+void MainWindow::cancelOpening() {
+    opener_->cancel();
 }
 
-void MainWindow::showCube(Cube cube, const QString& title, const QString& path, int frameId) {
-    cube_ = std::make_shared<const Cube>(std::move(cube));
-    renderFrameImage();
-    cubePath_ = path;
-    cubeTitle_ = title;
-    frameId_ = frameId;
-    picked_.reset();
-    imageView_->setPickedPixel(std::nullopt);
-    spectrumPlot_->setShownCube(title, *cube_);  // the last frame's pick goes; pins stay, named by frame
-    addClassAction_->setEnabled(false);
-    classification_.reset();
-    spectrumPlot_->setClassMeans({});
-    imageView_->setOverlay({});
-    imageView_->setEdges({});
-    imageView_->setPolygons({}, {});
-    updateFrameGeometry();
-    statusBar()->showMessage(tr("%1: %2 x %3 px, %4 bands")
-                                 .arg(title)
-                                 .arg(cube_->width())
-                                 .arg(cube_->height())
-                                 .arg(cube_->bands()));
-    classificationPanel_->scheduleRun();
+BackgroundJob* MainWindow::openJob() const {
+    return opener_->sessionJob();
+}
+
+void MainWindow::setOpenHookForTests(OpenHook hook) {
+    opener_->setHook(std::move(hook));
 }
 
 bool MainWindow::openCube(const QString& path) {
-    try {
-        Cube cube = readCube(path.toStdString());
-        flight_.reset();
+    return opener_->open<Cube>(opener_->sessionJob(), path, tr("Cannot open cube"), readUserCube, [this, path](Cube cube) {
+        workspace_->setFlight(std::nullopt);
         frameList_->clear();
-        showCube(std::move(cube), QFileInfo(path).fileName(), path, -1);
-        autosave_->markDirty();
+        frameView_->showCube(std::make_shared<const Cube>(std::move(cube)), QFileInfo(path).fileName(), path, -1);
         setWindowTitle(tr("Spectramap - %1[*]").arg(QFileInfo(path).fileName()));
         addRecentFile(path);
         return true;
-    } catch (const std::exception& e) {
-        reportError(tr("Cannot open cube"), QString::fromStdString(e.what()));
-        return false;
-    }
+    });
 }
 
 bool MainWindow::openPath(const QString& path) {
-    try {
-        const DetectedInput input = detectInputKind(path.toStdString());
-        const QString file = QString::fromStdString(input.path.string());
-        switch (input.kind) {
-            case InputKind::Flight: return openFlight(file);
-            case InputKind::LibraryJson: return maybeSaveLibrary() && openLibrary(file);
-            case InputKind::LibraryImport: return importLibrary(file);
-            case InputKind::Cube: return openCube(file);
-        }
-    } catch (const std::exception& e) {
-        reportError(tr("Cannot open"), QString::fromStdString(e.what()));
-    }
-    return false;
+    // Telling a flight from a library reads the file's head: off the GUI thread too.
+    return opener_->open<DetectedInput>(
+        opener_->sessionJob(), path, tr("Cannot open"), [](const std::string& p) { return detectInputKind(p); },
+        [this](const DetectedInput& input) {
+            const QString file = QString::fromStdString(input.path.string());
+            switch (input.kind) {
+                case InputKind::Flight: return openFlight(file);
+                case InputKind::LibraryJson: return libraryFiles_->maybeSave() && openLibrary(file);
+                case InputKind::LibraryImport: return importLibrary(file);
+                case InputKind::Cube: return openCube(file);
+            }
+            return false;
+        });
 }
 
 bool MainWindow::openFlight(const QString& path) {
@@ -482,69 +402,45 @@ bool MainWindow::openFlight(const QString& path) {
         reportError(tr("Cannot open flight"), tr("Stop the running flight processing or live run first."));
         return false;
     }
-    try {
-        Flight flight = loadFlight(path.toStdString());
-        // A new flight is a new session: the previous flight's map must not stay (or be exported as this
-        // one's), and the flight's own library is offered.
-        if (!maybeKeepMap()) return false;
-        const QString flightLibrary =
-            flight.library.empty() ? QString()
-                                   : QFileInfo(QString::fromStdString(flight.resolve(flight.library).string()))
-                                         .absoluteFilePath();
-        if (!flightLibrary.isEmpty() && flightLibrary != libraryPath() && offerFlightLibrary(flightLibrary))
-            openLibrary(flightLibrary);
-        clearMap();
-        flight_ = std::move(flight);
-        setWindowTitle(tr("Spectramap - %1[*]").arg(QString::fromStdString(flight_->name)));
-        const QSignalBlocker blocker(frameList_);
-        frameList_->clear();
-        for (const FlightFrame& frame : flight_->frames)
-            frameList_->addItem(tr("Frame %1  (%2 m AGL, heading %3°)")
-                                    .arg(frame.id)
-                                    .arg(frame.pose.heightAglM, 0, 'f', 1)
-                                    .arg(frame.pose.headingDeg, 0, 'f', 0));
-        addRecentFile(path);
-        autosave_->markDirty();
-        if (!flight_->frames.empty()) {
-            frameList_->setCurrentRow(0);
-            showFrame(0);
-        }
-        return true;
-    } catch (const std::exception& e) {
-        reportError(tr("Cannot open flight"), QString::fromStdString(e.what()));
-        return false;
-    }
+    return opener_->open<Flight>(
+        opener_->sessionJob(), path, tr("Cannot open flight"), [](const std::string& p) { return loadFlight(p); },
+        [this, path](Flight flight) { return applyFlight(std::move(flight), path); });
 }
 
-bool MainWindow::newLibrary() {
-    if (!maybeSaveLibrary()) return false;
-    libraryDoc_->reset(SpectralLibrary{}, QString());
-    statusBar()->showMessage(tr("New, empty library: pick pixels to add classes"));
+bool MainWindow::applyFlight(Flight flight, const QString& path) {
+    if (isProcessing() || isLive()) return false;  // one started while the flight was read
+    // A new flight is a new session: the previous flight's map must not stay (or be exported as this one's),
+    // and the flight's own library is offered.
+    if (!mapView_->maybeKeepMap()) return false;
+    const QString flightLibrary =
+        flight.library.empty()
+            ? QString()
+            : QFileInfo(QString::fromStdString(flight.resolve(flight.library).string())).absoluteFilePath();
+    if (!flightLibrary.isEmpty() && flightLibrary != libraryPath() && libraryFiles_->offerFlightLibrary(flightLibrary))
+        openLibrary(flightLibrary);
+    clearMap();
+    workspace_->setFlight(std::move(flight));
+    const Flight& f = *workspace_->flight();
+    setWindowTitle(tr("Spectramap - %1[*]").arg(QString::fromStdString(f.name)));
+    const QSignalBlocker blocker(frameList_);
+    frameList_->clear();
+    for (const FlightFrame& frame : f.frames)
+        frameList_->addItem(tr("Frame %1  (%2 m AGL, heading %3°)")
+                                .arg(frame.id)
+                                .arg(frame.pose.heightAglM, 0, 'f', 1)
+                                .arg(frame.pose.headingDeg, 0, 'f', 0));
+    addRecentFile(path);
+    if (!f.frames.empty()) {
+        frameList_->setCurrentRow(0);
+        showFrame(0);
+    }
     return true;
 }
 
-bool MainWindow::offerFlightLibrary(const QString& flightLibrary) {
-    if (library().empty()) return true;
-    if (dialogsEnabled_) {
-        const auto answer = QMessageBox::question(
-            this, tr("Open flight"),
-            tr("The flight comes with its library %1. Open it in place of the current library?")
-                .arg(QDir::toNativeSeparators(flightLibrary)),
-            QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
-        if (answer != QMessageBox::Yes) return false;
-    }
-    return maybeSaveLibrary();
-}
-
 void MainWindow::clearMap() {
-    flightJob_->clearResult();
-    mapUnexported_ = false;
-    mapClassifierId_.clear();
-    mapCanvas_->clear();
-    framesShown_ = 0;
-    featureTable_->setRowCount(0);
+    workspace_->clearMap();
+    mapView_->clear();
     exportMapAction_->setEnabled(false);
-    autosave_->markDirty(true);
 }
 
 QStringList MainWindow::unsavedWork() const {
@@ -552,144 +448,71 @@ QStringList MainWindow::unsavedWork() const {
     if (isLibraryModified())
         work << tr("the spectral library's changes (%1)")
                     .arg(libraryPath().isEmpty() ? tr("never saved") : QFileInfo(libraryPath()).fileName());
-    if (mapUnexported_)
-        if (const auto result = flightJob_->result())
+    if (workspace_->isMapUnexported())
+        if (const auto result = workspace_->mapResult())
             work << tr("the processed map (%n feature(s)), not exported", nullptr,
                        static_cast<int>(result->map.features().size()));
     return work;
 }
 
-bool MainWindow::maybeKeepMap() {
-    if (!mapUnexported_ || !dialogsEnabled_) return true;
-    const auto result = flightJob_->result();
-    if (!result) return true;
-    QMessageBox box(QMessageBox::Warning, tr("Unexported map"),
-                    tr("The processed map (%n feature(s)) has not been exported. Export it first?", nullptr,
-                       static_cast<int>(result->map.features().size())),
-                    QMessageBox::Discard | QMessageBox::Cancel, this);
-    QPushButton* exportButton = box.addButton(tr("&Export..."), QMessageBox::AcceptRole);
-    box.setDefaultButton(exportButton);
-    box.setInformativeText(tr("An autosave keeps it only until Spectramap closes cleanly."));
-    box.exec();
-    if (box.clickedButton() == exportButton) return exportMapWithDialog();
-    return box.standardButton(box.clickedButton()) == QMessageBox::Discard;
-}
-
-bool MainWindow::exportMapWithDialog() {
-    const QString dir =
-        flight_ ? QString::fromStdString(flight_->file.parent_path().string()) : QDir::homePath();
-    if (auto choice = ExportDialog::ask(dir, QStringLiteral("map"), this)) return exportMap(*choice);
-    return false;
+bool MainWindow::newLibrary() {
+    return libraryFiles_->newLibrary();
 }
 
 bool MainWindow::openLibrary(const QString& path) {
-    try {
-        libraryDoc_->reset(loadLibraryJson(path.toStdString()), QFileInfo(path).absoluteFilePath());
-        addRecentFile(path);
-        return true;
-    } catch (const std::exception& e) {
-        reportError(tr("Cannot open library"), QString::fromStdString(e.what()));
-        return false;
-    }
+    return libraryFiles_->open(path);
 }
 
 bool MainWindow::saveLibrary(const QString& path) {
-    try {
-        saveLibraryJson(library(), path.toStdString());
-        libraryDoc_->markSaved(QFileInfo(path).absoluteFilePath());
-        updateTitle();
-        statusBar()->showMessage(tr("Library saved to %1").arg(path));
-        addRecentFile(path);
-        return true;
-    } catch (const std::exception& e) {
-        reportError(tr("Cannot save library"), QString::fromStdString(e.what()));
-        return false;
-    }
-}
-
-void MainWindow::importLibraryWithDialog() {
-    const QString path = QFileDialog::getOpenFileName(
-        this, tr("Import library"), {},
-        tr("Spectral libraries (*.json *.sli *.hdr *.txt *.csv);;All files (*)"));
-    if (!path.isEmpty()) importLibrary(path);
-}
-
-void MainWindow::exportLibraryWithDialog() {
-    const QString path =
-        QFileDialog::getSaveFileName(this, tr("Export library"), QStringLiteral("library.json"),
-                                     tr("Spectramap library (*.json);;ENVI spectral library (*.sli)"));
-    if (!path.isEmpty()) exportLibrary(path);
+    return libraryFiles_->save(path);
 }
 
 bool MainWindow::importLibrary(const QString& path) {
-    try {
-        const SpectralLibrary imported = spectramap::importLibrary(path.toStdString());
-        const int added = libraryDoc_->addImported(imported, QFileInfo(path).fileName());
-        statusBar()->showMessage(tr("Imported %n class(es) from %1", nullptr, added).arg(path));
-        addRecentFile(path);
-        return added > 0;
-    } catch (const std::exception& e) {
-        reportError(tr("Cannot import library"), QString::fromStdString(e.what()));
-        return false;
-    }
+    return libraryFiles_->importFile(path);
 }
 
 bool MainWindow::exportLibrary(const QString& path) {
-    try {
-        if (path.endsWith(".sli", Qt::CaseInsensitive)) {
-            EnviLibraryExportOptions options;
-            if (cube_) {
-                options.wavelengthsNm = cube_->metadata().wavelengthsNm;
-                if (cube_->metadata().fwhmNm.size() == options.wavelengthsNm.size())
-                    options.fwhmNm = cube_->metadata().fwhmNm;
-            }
-            writeEnviSpectralLibrary(library(), path.toStdString(), options);
-        } else {
-            saveLibraryJson(library(), path.toStdString());
-        }
-        statusBar()->showMessage(tr("Library exported to %1").arg(path));
-        return true;
-    } catch (const std::exception& e) {
-        reportError(tr("Cannot export library"), QString::fromStdString(e.what()));
-        return false;
-    }
+    return libraryFiles_->exportTo(path);
 }
 
 const SpectralLibrary& MainWindow::library() const {
-    return libraryDoc_->library();
+    return workspace_->library();
+}
+
+LibraryDocument* MainWindow::libraryDocument() const {
+    return workspace_->libraryDocument();
 }
 
 bool MainWindow::isLibraryModified() const {
-    return libraryDoc_->isModified();
+    return libraryDocument()->isModified();
 }
 
 QString MainWindow::libraryPath() const {
-    return libraryDoc_->path();
+    return libraryDocument()->path();
+}
+
+const Cube* MainWindow::currentCube() const {
+    return workspace_->cube().get();
+}
+
+std::shared_ptr<const Cube> MainWindow::currentCubeShared() const {
+    return workspace_->cube();
+}
+
+const std::optional<Flight>& MainWindow::flight() const {
+    return workspace_->flight();
+}
+
+std::optional<QPoint> MainWindow::pickedPixel() const {
+    return workspace_->pickedPixel();
+}
+
+const ClassificationOutcome* MainWindow::classification() const {
+    return workspace_->classification();
 }
 
 QListWidget* MainWindow::libraryList() const {
     return libraryPanel_->list();
-}
-
-bool MainWindow::saveLibraryWithDialog(bool askForPath) {
-    QString path = libraryPath();
-    if (askForPath || path.isEmpty()) {
-        path = QFileDialog::getSaveFileName(this, tr("Save library"),
-                                            path.isEmpty() ? QStringLiteral("library.json") : path,
-                                            tr("Library (*.json)"));
-        if (path.isEmpty()) return false;
-    }
-    return saveLibrary(path);
-}
-
-bool MainWindow::maybeSaveLibrary() {
-    if (!isLibraryModified() || !dialogsEnabled_) return true;
-    const auto answer = QMessageBox::warning(
-        this, tr("Unsaved library"), tr("The spectral library has unsaved changes. Save them?"),
-        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
-    if (answer == QMessageBox::Cancel) return false;
-    if (answer == QMessageBox::Save) return saveLibraryWithDialog(false);
-    return true;
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
@@ -703,7 +526,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         cancelProcessing();
     }
     stopLive();
-    if (maybeSaveLibrary() && maybeKeepMap())
+    if (libraryFiles_->maybeSave() && mapView_->maybeKeepMap())
         event->accept();
     else
         event->ignore();
@@ -714,154 +537,43 @@ void MainWindow::updateTitle() {
 }
 
 void MainWindow::showFrame(int row) {
-    if (!flight_ || row < 0 || row >= static_cast<int>(flight_->frames.size())) return;
-    const FlightFrame& frame = flight_->frames[row];
-    try {
-        const std::filesystem::path path = flight_->cubePath(frame);
-        showCube(readCube(path), tr("Frame %1").arg(frame.id), QString::fromStdString(path.string()),
-                 frame.id);
-    } catch (const std::exception& e) {
-        reportError(tr("Cannot open frame"), QString::fromStdString(e.what()));
-    }
+    showFrameAt(row);
+}
+
+bool MainWindow::showFrameAt(int row) {
+    const std::optional<Flight>& f = flight();
+    if (!f || row < 0 || row >= static_cast<int>(f->frames.size())) return false;
+    const int frameId = f->frames[row].id;
+    const std::filesystem::path path = f->cubePath(f->frames[row]);
+    const QString file = QString::fromStdString(path.string());
+    return opener_->open<Cube>(opener_->sessionJob(), file, tr("Cannot open frame"), readUserCube,
+                                  [this, frameId, file](Cube cube) {
+                                      frameView_->showCube(std::make_shared<const Cube>(std::move(cube)),
+                                               tr("Frame %1").arg(frameId), file, frameId);
+                                      return true;
+                                  });
 }
 
 void MainWindow::libraryChanged() {
     if (isLive()) liveJob_->updateLibrary(library());  // from the next frame on
     updateTitle();
-    refreshLibraryCurves();
-    classificationPanel_->setLegend(library(), classification_ ? &classification_->result : nullptr);
-    updateOverlay();  // colours may have changed
-    classificationPanel_->scheduleRun();
+    frameView_->libraryChanged();
 }
 
-void MainWindow::refreshLibraryCurves() {
-    std::vector<SpectrumPlot::Curve> references;
-    for (const SpectralClass& cls : library().classes()) {
-        if (!cls.spectra.empty()) {
-            SpectrumPlot::Curve curve;
-            curve.name = QString::fromStdString(cls.name);
-            curve.wavelengthsNm = cls.spectra.front().wavelengthsNm;
-            curve.values = cls.spectra.front().values;
-            curve.colour = toQColor(cls.colour);
-            references.push_back(std::move(curve));
-        }
-    }
-    spectrumPlot_->setReferences(std::move(references));
+void MainWindow::setRgbWavelengths(double redNm, double greenNm, double blueNm) {
+    frameView_->setRgbWavelengths(redNm, greenNm, blueNm);
 }
 
-void MainWindow::runClassification() {
-    if (!cube_ || isLive()) return;  // live frames come classified by the live run
-    if (library().empty()) {
-        classificationPanel_->setStatus(tr("Open or build a library to classify"));
-        return;
-    }
-    if (classificationPanel_->classifierId().empty()) return;
-    ClassificationRequest request;
-    request.cube = cube_;
-    request.library = library();
-    request.classifierId = classificationPanel_->classifierId();
-    request.threshold = classificationPanel_->threshold();
-    request.classThresholds = classificationPanel_->classThresholds();
-    request.vectorize = true;
-    request.minAreaM2 = classificationPanel_->minAreaM2();
-    request.approximation = classificationPanel_->approximation();
-    request.tolerancePx = classificationPanel_->tolerancePx();
-    const FlightFrame* frame = nullptr;
-    if (flight_)
-        for (const FlightFrame& f : flight_->frames)
-            if (f.id == frameId_) frame = &f;
-    try {
-        if (frame) {
-            const CameraModel camera = CameraModel::fromFlight(flight_->camera, frame->pose.fovDeg);
-            request.geometry = FrameGeometry{cube_->width(), cube_->height(), frame->pose.heightAglM,
-                                             camera.fovXDeg, camera.fovYDeg};
-        } else {
-            request.geometry =
-                FrameGeometry::square(cube_->width(), cube_->height(), classificationPanel_->heightAglM(),
-                                      classificationPanel_->fovDeg());
-        }
-        request.geometry->validate();
-    } catch (const std::exception& e) {
-        request.geometry.reset();  // no area filter for a frame without a usable geometry
-        classificationPanel_->setStatus(tr("No area filter: %1").arg(QString::fromStdString(e.what())));
-    }
-    worker_->submit(std::move(request));
+std::array<int, 3> MainWindow::rgbBands() const {
+    return frameView_->rgbBands();
 }
 
-void MainWindow::applyClassification(const ClassificationOutcome& outcome) {
-    if (outcome.cube != cube_) return;  // a result for a frame no longer shown
-    if (!outcome.error.empty()) {
-        classification_.reset();
-        spectrumPlot_->setClassMeans({});
-        imageView_->setOverlay({});
-        imageView_->setEdges({});
-        classificationPanel_->setStatus(
-            tr("Classification failed: %1").arg(QString::fromStdString(outcome.error)));
-        classificationPanel_->setLegend(library());
-        emit classificationUpdated();
-        return;
-    }
-    classification_ = outcome;
-    updateOverlay();
-    std::vector<SpectrumPlot::Curve> means;
-    for (const auto& [label, mean] : outcome.classMeans) {
-        const SpectralClass* cls = library().findById(label);
-        SpectrumPlot::Curve curve;
-        curve.name = tr("Mean %1 (%2 px)")
-                         .arg(cls ? QString::fromStdString(cls->name) : QString::number(label))
-                         .arg(outcome.classPixelCounts.at(label));
-        curve.wavelengthsNm = outcome.cube->metadata().wavelengthsNm;
-        curve.values = mean;
-        curve.colour = cls ? toQColor(cls->colour) : QColor(Qt::gray);
-        means.push_back(std::move(curve));
-    }
-    spectrumPlot_->setClassMeans(std::move(means));
-    const auto& labels = outcome.result.labels;
-    const auto unknown = std::count(labels.begin(), labels.end(), std::uint16_t{0});
-    classificationPanel_->setLegend(library(), &classification_->result);
-    QString status = tr("%1: %2 of %3 pixels unknown")
-                         .arg(classificationPanel_->classifierCombo()->currentText())
-                         .arg(unknown)
-                         .arg(labels.size());
-    const PolygonSummary& p = outcome.polygons;
-    status += tr("; %1 regions (%2 absorbed), %3 vertices")
-                  .arg(p.regions)
-                  .arg(p.regionsAbsorbed)
-                  .arg(p.verticesExact);
-    if (!outcome.approximatedPolygons.empty())
-        status += tr(" -> %1 after approximation").arg(p.verticesApproximated);
-    classificationPanel_->setStatus(status);
-    emit classificationUpdated();
-}
-
-void MainWindow::updateOverlay() {
-    if (!classification_) return;
-    const ClassificationResult& r = classification_->result;
-    imageView_->setOverlay(
-        LabelOverlay::labelImage(r.labels, r.width, r.height, LabelOverlay::classColours(library())));
-    imageView_->setEdges(LabelOverlay::edgeImage(classification_->edges, r.width, r.height));
-    imageView_->setEdgesVisible(classificationPanel_->edgesShown());
-    imageView_->setPolygons(LabelOverlay::polygonPath(classification_->exactPolygons),
-                            LabelOverlay::polygonPath(classification_->approximatedPolygons));
-    updatePolygons();
-}
-
-void MainWindow::updatePolygons() {
-    imageView_->setPolygonsVisible(classificationPanel_->exactPolygonsShown(),
-                                   classificationPanel_->approximatedPolygonsShown());
-}
-
-void MainWindow::showPixel(int x, int y) {
-    if (!cube_ || x < 0 || y < 0 || x >= cube_->width() || y >= cube_->height()) return;
-    picked_ = QPoint(x, y);
-    imageView_->setPickedPixel(picked_);
-    addClassAction_->setEnabled(true);
-    spectrumPlot_->setPixelSpectrum(tr("Pixel x=%1 y=%2").arg(x).arg(y), cube_->metadata().wavelengthsNm,
-                                    cube_->spectrumAsDouble(x, y));
+void MainWindow::pickPixel(int x, int y) {
+    frameView_->showPixel(x, y);
 }
 
 bool MainWindow::addClassFromPickedPixel() {
-    if (!cube_ || !picked_) {
+    if (!currentCube() || !pickedPixel()) {
         reportError(tr("Add class"), tr("Click a pixel first"));
         return false;
     }
@@ -874,33 +586,22 @@ bool MainWindow::addClassFromPickedPixel() {
 }
 
 bool MainWindow::addClassFromPickedPixel(const NewClassInfo& info) {
-    if (!cube_ || !picked_) {
+    const std::optional<QPoint> picked = pickedPixel();
+    if (!currentCube() || !picked) {
         reportError(tr("Add class"), tr("Click a pixel first"));
         return false;
     }
-    ReferenceSpectrum spectrum;
-    spectrum.wavelengthsNm = cube_->metadata().wavelengthsNm;
-    spectrum.fwhmNm = cube_->metadata().fwhmNm;
-    if (spectrum.fwhmNm.size() != spectrum.wavelengthsNm.size()) spectrum.fwhmNm.clear();
-    spectrum.values = cube_->spectrumAsDouble(picked_->x(), picked_->y());
-    spectrum.valueUnit = cube_->sampleType() == SampleType::Float32 ? "data" : "DN";
-    spectrum.provenance.kind = Provenance::Kind::PickedPixel;
-    spectrum.provenance.file = cubePath_.toStdString();
-    spectrum.provenance.frame = frameId_;
-    spectrum.provenance.x = picked_->x();
-    spectrum.provenance.y = picked_->y();
-    SpectralClass cls;
+    SpectralClass cls = workspace_->pickedPixelClass();
     cls.name = info.name.trimmed().toStdString();
     const QColor colour =
         info.colour.isValid() ? info.colour : toQColor(paletteColour(int(library().size())));
     cls.colour = toRgb8(colour);
     cls.instanceLabel = info.instanceLabel.trimmed().toStdString();
-    cls.spectra.push_back(std::move(spectrum));
     const QString name = QString::fromStdString(cls.name);
     try {
-        libraryDoc_->addClass(std::move(cls), tr("Add class \"%1\"").arg(name));
+        libraryDocument()->addClass(std::move(cls), tr("Add class \"%1\"").arg(name));
         statusBar()->showMessage(
-            tr("Added class \"%1\" from pixel (%2, %3)").arg(name).arg(picked_->x()).arg(picked_->y()));
+            tr("Added class \"%1\" from pixel (%2, %3)").arg(name).arg(picked->x()).arg(picked->y()));
     } catch (const std::exception& e) {
         reportError(tr("Cannot add class"), QString::fromStdString(e.what()));
         return false;
@@ -939,7 +640,7 @@ void MainWindow::rebuildRecentMenu() {
 }
 
 bool MainWindow::processFlight() {
-    if (!flight_) {
+    if (!flight()) {
         reportError(tr("Process flight"), tr("Open a flight first (File > Open Flight)"));
         return false;
     }
@@ -949,47 +650,26 @@ bool MainWindow::processFlight() {
         return false;
     }
     if (isProcessing() || isLive()) return false;
-    bool ok = false;
     FlightJobRequest request;
-    request.options = processOptionsFromPanel(&ok);
-    if (!ok) return false;
-    request.flight = *flight_;
+    const std::optional<ProcessOptions> options = processOptionsFromPanel();
+    if (!options) return false;
+    request.options = *options;
+    request.flight = *flight();
     request.library = library();
-    mapClassifierId_ = classificationPanel_->classifierId();
-    mapCanvas_->clear();
-    framesShown_ = 0;
-    featureTable_->setRowCount(0);
     centralTabs_->setCurrentWidget(mapCanvas_);
-    delete progressDialog_;
-    progressDialog_ = new QProgressDialog(tr("Processing the flight..."), tr("Cancel"), 0,
-                                          static_cast<int>(flight_->frames.size()), this);
-    progressDialog_->setWindowTitle(tr("Process Flight"));
-    // Not modal: a modal QProgressDialog runs the event loop inside setValue(), so the run's end could be
-    // handled in the middle of a progress update, which then overwrote the final status. The map can be
-    // looked at while it grows; what would conflict with the run (Process Flight, Open Flight) is refused.
-    progressDialog_->setWindowModality(Qt::NonModal);
-    progressDialog_->setMinimumDuration(0);
-    progressDialog_->setAutoClose(false);
-    progressDialog_->setAutoReset(false);
-    connect(progressDialog_, &QProgressDialog::canceled, this, &MainWindow::cancelProcessing);
-    progressDialog_->setValue(0);
-    processAction_->setEnabled(false);
-    cancelRequested_ = false;
-    flightJob_->start(std::move(request));
-    statusBar()->showMessage(
-        tr("Processing %n frame(s)...", nullptr, static_cast<int>(flight_->frames.size())));
+    mapView_->processFlight(std::move(request), classificationPanel_->classifierId());
     return true;
 }
 
-ProcessOptions MainWindow::processOptionsFromPanel(bool* ok) {
+std::optional<ProcessOptions> MainWindow::processOptionsFromPanel() {
+    const ClassificationSettings settings = classificationPanel_->settings();
     ProcessOptions options;
-    *ok = true;
-    options.classifierId = classificationPanel_->classifierId();
-    options.threshold = classificationPanel_->threshold();
-    options.classThresholds = classificationPanel_->classThresholds();
-    options.minAreaM2 = classificationPanel_->minAreaM2();
-    options.approximation = classificationPanel_->approximation();
-    options.tolerancePx = classificationPanel_->tolerancePx();
+    options.classifierId = settings.classifierId;  // any loaded classifier plugin
+    options.threshold = settings.threshold;
+    options.classThresholds = settings.classThresholds;
+    options.minAreaM2 = settings.minAreaM2;
+    options.approximation = settings.approximation;
+    options.tolerancePx = settings.tolerancePx;
     options.keepGoing = true;  // a bad frame is reported, the rest still make the map
     return options;
 }
@@ -1002,218 +682,79 @@ bool MainWindow::startLive(const std::string& sourceId, const SourceRequest& sou
         return false;
     }
     if (isProcessing() || isLive()) return false;
-    bool ok = false;
     LiveJobRequest request;
-    request.options.process = processOptionsFromPanel(&ok);
-    if (!ok) return false;
+    const std::optional<ProcessOptions> options = processOptionsFromPanel();
+    if (!options) return false;
+    request.options.process = *options;
     request.sourceId = sourceId;
     request.source = source;
     request.library = library();
-    mapClassifierId_ = classificationPanel_->classifierId();
     request.options.queueCapacity = std::max<std::size_t>(1, queueCapacity);
     for (int c = 0; c < 3; ++c) request.rgb.wavelengthsNm[c] = rgbSpins_[c]->value();
-    mapCanvas_->clear();
-    featureTable_->setRowCount(0);
     centralTabs_->setCurrentWidget(mapCanvas_);
-    liveJob_->start(std::move(request));
-    liveAction_->setEnabled(false);
-    processAction_->setEnabled(false);
-    stopLiveAction_->setEnabled(true);
-    statusBar()->showMessage(tr("Live: waiting for frames from %1...").arg(QString::fromStdString(sourceId)));
+    mapView_->startLive(std::move(request), classificationPanel_->classifierId());
     return true;
 }
 
 void MainWindow::stopLive() {
-    liveJob_->stop();
+    mapView_->stopLive();
 }
 
 bool MainWindow::isLive() const {
-    return liveJob_->isRunning();
+    return mapView_->isLive();
 }
 
-void MainWindow::liveDone(const QString& error) {
-    liveAction_->setEnabled(true);
-    processAction_->setEnabled(true);
-    stopLiveAction_->setEnabled(false);
-    const LiveStats& stats = liveJob_->lastStats();
-    if (const auto result = liveJob_->result(); result && error.isEmpty()) {
-        flightJob_->setResult(result);  // the live map is the one to export and autosave
-        mapUnexported_ = !result->map.features().empty();
-        mapCanvas_->setScene(MapScene::fromMap(result->map));
-        exportMapAction_->setEnabled(!result->map.features().empty());
-        autosave_->markDirty(true);
-        autosave_->saveNow();
-        updateAccuracyDialogs();
-    }
-    if (!error.isEmpty()) {
-        reportError(tr("Live mapping failed"), error);
-    } else {
-        statusBar()->showMessage(
-            tr("Live run ended: %1 received, %2 processed, %3 dropped, %7 failed; latency median %4 ms, "
-               "p95 %5 ms; %6 Hz")
-                .arg(stats.received)
-                .arg(stats.processed)
-                .arg(stats.dropped)
-                .arg(stats.latencyMsMedian, 0, 'f', 0)
-                .arg(stats.latencyMsP95, 0, 'f', 0)
-                .arg(stats.rateHz, 0, 'f', 2)
-                .arg(stats.failed));
-    }
-    emit liveFinished(error);
+// A run started or ended: what would conflict with it is refused meanwhile; its map is saved at once.
+void MainWindow::runningChanged(bool running) {
+    processAction_->setEnabled(!running);
+    liveAction_->setEnabled(!running);
+    stopLiveAction_->setEnabled(mapView_->isLive());
+    if (running) return;
+    const auto result = workspace_->mapResult();
+    exportMapAction_->setEnabled(result && !result->map.features().empty());
+    autosave_->saveNow();  // a processed map is the costliest thing to lose
+    updateAccuracyDialogs();
 }
 
 void MainWindow::cancelProcessing() {
-    if (!isProcessing()) return;
-    cancelRequested_ = true;
-    flightJob_->cancel();  // the pipeline stops at its next stage boundary
-    statusBar()->showMessage(tr("Canceling: the frames done so far stay in the map..."));
-    if (progressDialog_) progressDialog_->setLabelText(tr("Canceling..."));
+    mapView_->cancelProcessing();
 }
 
 bool MainWindow::isProcessing() const {
-    return flightJob_->isRunning();
+    return mapView_->isProcessing();
+}
+
+QProgressDialog* MainWindow::progressDialog() const {
+    return mapView_->progressDialog();
 }
 
 std::shared_ptr<const ProcessResult> MainWindow::processResult() const {
-    return flightJob_->result();
-}
-
-std::shared_ptr<const SemanticMap> MainWindow::processedMap() const {
-    const auto result = flightJob_->result();
-    return result ? std::shared_ptr<const SemanticMap>(result, &result->map) : nullptr;
+    return workspace_->mapResult();
 }
 
 AccuracyDialog* MainWindow::openAccuracyAssessment(bool mapTab) {
-    const std::shared_ptr<const SemanticMap> map = processedMap();
+    const std::shared_ptr<const SemanticMap> map = workspace_->map();
     if (mapTab && (!map || map->footprints().empty())) {
         reportError(tr("Map accuracy"), tr("Process a flight first (Map > Process Flight): there is no map "
                                            "to assess."));
         return nullptr;
     }
-    if (!mapTab && (!cube_ || classificationPanel_->classifierId().empty())) {
+    if (!mapTab && (!currentCube() || classificationPanel_->classifierId().empty())) {
         reportError(tr("Accuracy assessment"), tr("Open a cube (with a classifier plugin loaded) first."));
         return nullptr;
     }
-    AccuracyDialog* dialog = openAccuracyDialog(this, cube_, library(), registry_, classificationPanel_, map);
+    AccuracyDialog* dialog = openAccuracyDialog(this, currentCubeShared(), library(), registry_, classificationPanel_, map);
     dialog->setDialogsEnabled(dialogsEnabled_);
     if (mapTab) dialog->showMapTab();
     return dialog;
 }
 
 void MainWindow::updateAccuracyDialogs() {
-    for (AccuracyDialog* dialog : findChildren<AccuracyDialog*>()) dialog->setMap(processedMap());
-}
-
-void MainWindow::processingDone(bool canceled, const QString& error) {
-    processAction_->setEnabled(true);
-    cancelRequested_ = false;
-    autosave_->markDirty(true);
-    autosave_->saveNow();  // a processed map is the costliest thing to lose
-    if (progressDialog_) {
-        progressDialog_->hide();
-        progressDialog_->deleteLater();
-        progressDialog_ = nullptr;
-    }
-    const auto result = flightJob_->result();
-    exportMapAction_->setEnabled(result && !result->map.features().empty());
-    mapUnexported_ = result && !result->map.features().empty();
-    updateAccuracyDialogs();
-    if (!error.isEmpty()) {
-        reportError(tr("Processing failed"), error);
-    } else if (result) {
-        // processFlight reports the map after every frame it keeps, so the last frameDone scene is the final
-        // map; rebuild it here only when that scene was not shown (no frame done before a cancel, or a late
-        // signal dropped).
-        if (framesShown_ != result->frames.size()) mapCanvas_->setScene(MapScene::fromMap(result->map));
-        QString message =
-            canceled ? tr("Canceled after %n frame(s)", nullptr, static_cast<int>(result->frames.size()))
-                     : tr("Processed %n frame(s)", nullptr, static_cast<int>(result->frames.size()));
-        message += tr(": %1 features, %2 ms")
-                       .arg(result->map.features().size())
-                       .arg(result->times.totalMs, 0, 'f', 0);
-        if (result->failedFrames() > 0) {
-            QStringList failures;
-            for (const FrameOutcome& f : result->frames)
-                if (!f.ok) failures << QString::fromStdString(f.error);
-            reportError(tr("Some frames failed"),
-                        tr("%n frame(s) could not be processed:\n", nullptr, result->failedFrames()) +
-                            failures.join("\n"));
-        }
-        statusBar()->showMessage(message);
-    }
-    emit processingFinished(canceled, error);
+    for (AccuracyDialog* dialog : findChildren<AccuracyDialog*>()) dialog->setMap(workspace_->map());
 }
 
 bool MainWindow::exportMap(const ExportChoice& choice) {
-    const auto result = flightJob_->result();
-    if (!result || result->map.footprints().empty()) {
-        reportError(tr("Export map"), tr("Process a flight first: there is no map to export"));
-        return false;
-    }
-    try {
-        QApplication::setOverrideCursor(Qt::WaitCursor);
-        spectramap::exportMap(result->map, choice.format, choice.path.toStdString(), choice.options);
-        QApplication::restoreOverrideCursor();
-        mapUnexported_ = false;
-        statusBar()->showMessage(tr("Map exported to %1").arg(choice.path));
-        return true;
-    } catch (const std::exception& e) {
-        QApplication::restoreOverrideCursor();
-        reportError(tr("Cannot export the map"), QString::fromStdString(e.what()));
-        return false;
-    }
-}
-
-void MainWindow::showFeature(int featureId) {
-    featureTable_->setRowCount(0);
-    const MapSceneFeature* f = mapCanvas_->scene().feature(featureId);
-    if (!f) return;
-    const std::vector<std::pair<QString, QString>> rows = {
-        {tr("Feature id"), QString::number(f->id)},
-        {tr("Class"), f->className},
-        {tr("Class id"), QString::number(f->classId)},
-        {tr("instanceLabel"), f->instanceLabel},
-        {tr("Area"), tr("%1 m²").arg(f->areaM2, 0, 'f', 2)},
-        {tr("Frames"), f->frameIds},
-        {tr("Mean score"), meanScoreText(f->meanScore)},
-        {tr("Colour"), f->colour.name()},
-    };
-    featureTable_->setRowCount(static_cast<int>(rows.size()));
-    for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
-        featureTable_->setItem(i, 0, new QTableWidgetItem(rows[i].first));
-        featureTable_->setItem(i, 1, new QTableWidgetItem(rows[i].second));
-    }
-}
-
-QString MainWindow::meanScoreText(double score) const {
-    if (std::isnan(score)) return tr("n/a");
-    // In the unit of the classifier that made the map (its natural unit, and the display unit beside it).
-    std::optional<ThresholdInfo> info;
-    try {
-        if (!mapClassifierId_.empty()) info = registry_->classifierThreshold(mapClassifierId_);
-    } catch (const std::exception&) {  // a recovered map's classifier plugin may be gone
-    }
-    if (!info) return QString::number(score, 'g', 4);
-    QString text = tr("%1 %2").arg(score, 0, 'g', 4).arg(QString::fromStdString(info->unit));
-    if (info->displayUnit != info->unit)
-        text += tr(" (%1 %2)").arg(info->toDisplay(score), 0, 'g', 4).arg(QString::fromStdString(info->displayUnit));
-    return text;
-}
-
-void MainWindow::showMapPosition(QPointF mapPoint, bool inside) {
-    if (!inside) {
-        geoLabel_->clear();
-        return;
-    }
-    double lat = 0, lon = 0;
-    mapCanvas_->scene().zone.reverse({mapPoint.x(), mapPoint.y()}, lat, lon);
-    geoLabel_->setText(tr("%1° %2, %3° %4  (E %5 m, N %6 m)")
-                           .arg(std::abs(lat), 0, 'f', 6)
-                           .arg(lat >= 0 ? tr("N") : tr("S"))
-                           .arg(std::abs(lon), 0, 'f', 6)
-                           .arg(lon >= 0 ? tr("E") : tr("W"))
-                           .arg(mapPoint.x(), 0, 'f', 1)
-                           .arg(mapPoint.y(), 0, 'f', 1));
+    return mapView_->exportMap(choice);
 }
 
 QString MainWindow::mapPositionText() const {
@@ -1224,96 +765,61 @@ QString MainWindow::pixelPositionText() const {
     return pixelLabel_->text();
 }
 
-void MainWindow::updateFrameGeometry() {
-    std::optional<double> height, fov;
-    if (flight_)
-        for (const FlightFrame& f : flight_->frames)
-            if (f.id == frameId_) {
-                height = f.pose.heightAglM;
-                fov = f.pose.fovDeg > 0 ? f.pose.fovDeg : flight_->camera.fovDeg;
-            }
-    classificationPanel_->setFrameGeometry(height, fov);
-}
-
-SessionSnapshot MainWindow::sessionSnapshot() const {
-    SessionSnapshot snapshot;
-    QJsonObject& o = snapshot.session;
-    o["version"] = 1;
-    if (flight_) {
-        o["flight"] = QString::fromStdString(flight_->file.string());
-        o["frame_id"] = frameId_;
-    } else if (!cubePath_.isEmpty()) {
-        o["cube"] = cubePath_;
-    }
-    o["library_path"] = libraryPath();
-    o["library_modified"] = isLibraryModified();
-    o["classifier"] = QString::fromStdString(classificationPanel_->classifierId());
-    o["threshold_display"] = classificationPanel_->displayThreshold();
-    QJsonObject overrides;
-    for (const auto& [id, t] : classificationPanel_->classThresholds()) overrides[QString::number(id)] = t;
-    o["class_thresholds"] = overrides;
-    o["min_area_m2"] = classificationPanel_->minAreaM2();
-    o["approximation"] = classificationPanel_->approximationCombo()->currentData().toInt();
-    o["tolerance_px"] = classificationPanel_->tolerancePx();
-    snapshot.library = library();
-    if (const auto result = flightJob_->result())
-        snapshot.map = std::shared_ptr<const SemanticMap>(result, &result->map);
-    return snapshot;
-}
-
 std::optional<RecoverableSession> MainWindow::recoverableSession() const {
     return SessionAutosave::findRecoverable(SessionAutosave::defaultRoot());
 }
 
 bool MainWindow::recoverSession(const RecoverableSession& session) {
-    const QJsonObject& o = session.session;
+    const SessionFile file = SessionFile::fromJson(session.session, classificationPanel_->settings());
     bool ok = true;
-    if (o.contains("flight"))
-        ok = openFlight(o.value("flight").toString()) && ok;
-    else if (o.contains("cube"))
-        ok = openCube(o.value("cube").toString()) && ok;
+    if (!file.flightPath.isEmpty())
+        ok = openFlight(file.flightPath) && ok;
+    else if (!file.cubePath.isEmpty())
+        ok = openCube(file.cubePath) && ok;
     if (!session.libraryFile.isEmpty()) {
-        try {
-            SpectralLibrary recovered = loadLibraryJson(session.libraryFile.toStdString());
-            const QString path = o.value("library_path").toString();
-            SpectralLibrary onDisk = recovered;
-            if (!path.isEmpty() && QFile::exists(path)) onDisk = loadLibraryJson(path.toStdString());
-            if (o.value("library_modified").toBool() || !(onDisk == recovered))
-                libraryDoc_->resetRecovered(std::move(onDisk), std::move(recovered), path);
-            else
-                libraryDoc_->reset(std::move(recovered), path);
-        } catch (const std::exception& e) {
-            reportError(tr("Cannot recover the library"), QString::fromStdString(e.what()));
-            ok = false;
-        }
+        // The autosaved library and the file it was opened from are read off the GUI thread too.
+        const QString path = file.libraryPath;
+        const bool modified = file.libraryModified;
+        ok = opener_->open<std::pair<SpectralLibrary, SpectralLibrary>>(
+                 opener_->libraryJob(), session.libraryFile, tr("Cannot recover the library"),
+                 [path](const std::string& autosaved) {
+                     SpectralLibrary recovered = loadLibraryJson(autosaved);
+                     SpectralLibrary onDisk = recovered;
+                     if (!path.isEmpty() && QFile::exists(path)) onDisk = loadLibraryJson(path.toStdString());
+                     return std::make_pair(std::move(onDisk), std::move(recovered));
+                 },
+                 [this, path, modified](std::pair<SpectralLibrary, SpectralLibrary> libraries) {
+                     if (modified || !(libraries.first == libraries.second))
+                         libraryDocument()->resetRecovered(std::move(libraries.first), std::move(libraries.second), path);
+                     else
+                         libraryDocument()->reset(std::move(libraries.second), path);
+                     return true;
+                 }) &&
+             ok;
     }
-    auto* panel = classificationPanel_;
-    panel->selectClassifier(o.value("classifier").toString().toStdString());
-    if (o.contains("threshold_display")) panel->setDisplayThreshold(o.value("threshold_display").toDouble());
-    const QJsonObject overrides = o.value("class_thresholds").toObject();
-    for (auto it = overrides.begin(); it != overrides.end(); ++it)
-        panel->classThresholdTable()->setOverride(it.key().toInt(), it.value().toDouble());
-    if (o.contains("min_area_m2")) panel->minAreaSpinBox()->setValue(o.value("min_area_m2").toDouble());
-    const int approximation = panel->approximationCombo()->findData(o.value("approximation").toInt(1));
-    if (approximation >= 0) panel->approximationCombo()->setCurrentIndex(approximation);
-    if (o.contains("tolerance_px")) panel->toleranceSpinBox()->setValue(o.value("tolerance_px").toDouble());
-    if (flight_ && o.contains("frame_id"))
-        for (int row = 0; row < static_cast<int>(flight_->frames.size()); ++row)
-            if (flight_->frames[row].id == o.value("frame_id").toInt()) frameList_->setCurrentRow(row);
+    classificationPanel_->setSettings(file.settings);
+    if (flight() && file.frameId)
+        for (int row = 0; row < static_cast<int>(flight()->frames.size()); ++row)
+            if (flight()->frames[row].id == *file.frameId && row != frameList_->currentRow()) {
+                const QSignalBlocker blocker(frameList_);
+                frameList_->setCurrentRow(row);
+                ok = showFrameAt(row) && ok;
+            }
     if (!session.mapFile.isEmpty()) {
-        try {
-            auto result = std::make_shared<ProcessResult>(
-                ProcessResult{readMapGeoPackage(session.mapFile.toStdString()), {}, {}, 0, false});
-            flightJob_->setResult(result);
-            mapUnexported_ = !result->map.features().empty();  // recovered, not yet exported by anyone
-            mapClassifierId_ = o.value("classifier").toString().toStdString();
-            mapCanvas_->clear();
-            mapCanvas_->setScene(MapScene::fromMap(result->map));
-            exportMapAction_->setEnabled(!result->map.features().empty());
-        } catch (const std::exception& e) {
-            reportError(tr("Cannot recover the map"), QString::fromStdString(e.what()));
-            ok = false;
-        }
+        const std::string classifierId = file.settings.classifierId;
+        ok = opener_->open<std::shared_ptr<const ProcessResult>>(
+                 opener_->libraryJob(), session.mapFile, tr("Cannot recover the map"),
+                 [](const std::string& map) {
+                     return std::make_shared<const ProcessResult>(
+                         ProcessResult{readMapGeoPackage(map), {}, {}, 0, false});
+                 },
+                 [this, classifierId](std::shared_ptr<const ProcessResult> result) {
+                     workspace_->setMap(result, classifierId);  // recovered, not yet exported by anyone
+                     mapView_->showMap(result->map);
+                     exportMapAction_->setEnabled(!result->map.features().empty());
+                     return true;
+                 }) &&
+             ok;
     }
     SessionAutosave::discard(session);
     autosave_->markDirty(true);

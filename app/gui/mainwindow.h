@@ -1,6 +1,9 @@
 #pragma once
 // The workstation's main window: in the centre the frame view (false RGB + label overlay + polygons) and the
 // map canvas as tabs; frames, library, classification, spectral plot and feature attributes as docks.
+// It holds the actions, menus and docks and routes between the parts: the session state is the Workspace's,
+// FrameView and MapView present it (and run the classification, flight and live jobs), FileOpener reads
+// user files off the GUI thread, LibraryFiles does the library's file operations.
 #include <QMainWindow>
 
 #include <array>
@@ -10,9 +13,9 @@
 #include <optional>
 
 #include "addclassdialog.h"
-#include "classificationworker.h"
 #include "cube/cube.h"
 #include "exportdialog.h"
+#include "frameclassification.h"
 #include "pipeline/flightprocessor.h"
 #include "sessionautosave.h"
 #include "source/flight.h"
@@ -33,15 +36,20 @@ class PluginRegistry;
 
 namespace spectramap::gui {
 
+class AccuracyDialog;
+class BackgroundJob;
 class ClassificationPanel;
-class FlightJob;
+class FileOpener;
+class FrameView;
 class ImageView;
 class LibraryDocument;
-class AccuracyDialog;
-class LiveJob;
+class LibraryFiles;
 class LibraryPanel;
+class LiveJob;
 class MapCanvas;
+class MapView;
 class SpectrumPlot;
+class Workspace;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -50,7 +58,11 @@ class MainWindow : public QMainWindow {
     explicit MainWindow(QWidget* parent = nullptr, std::shared_ptr<PluginRegistry> registry = nullptr);
     ~MainWindow() override;
 
-    // Each returns false after showing the error in a dialog (or, with dialogs disabled, only storing it).
+    // Every open reads the user's file off the GUI thread (BackgroundJob) with a progress dialog that can
+    // cancel it; the call runs the event loop until the file is read and shown, so the window stays
+    // responsive (a hanging file never freezes it). Opening something else meanwhile supersedes the open:
+    // its result is dropped and it returns false without an error. Each returns false after showing the
+    // error in a dialog (or, with dialogs disabled, only storing it).
     bool openCube(const QString& path);
     // Opens a flight folder or file, a library or a cube by what it is (detectInputKind): what `spectramap PATH`
     // and a file manager's "Open with" do.
@@ -97,6 +109,14 @@ class MainWindow : public QMainWindow {
     bool offerRecovery();
     SessionAutosave* autosave() const { return autosave_; }
 
+    // Runs on the worker thread before every user file is read (tests make an open slow or block it).
+    using OpenHook = std::function<void(const QString& path)>;
+    void setOpenHookForTests(OpenHook hook);
+    // The job that reads flights, cubes and frames (one at a time: a newer open supersedes the older).
+    BackgroundJob* openJob() const;
+    bool isOpening() const;
+    void cancelOpening();  // drops the open in progress
+
     // Tests run without modal dialogs: errors are kept in lastError() instead, and closing never asks.
     void setDialogsEnabled(bool enabled) { dialogsEnabled_ = enabled; }
     QString lastError() const { return lastError_; }
@@ -108,22 +128,21 @@ class MainWindow : public QMainWindow {
     // prompt was canceled or the library refused the class (duplicate name).
     bool addClassFromPickedPixel();
     bool addClassFromPickedPixel(const NewClassInfo& info);
-    void pickPixel(int x, int y) { showPixel(x, y); }
-    std::optional<QPoint> pickedPixel() const { return picked_; }
+    void pickPixel(int x, int y);
+    std::optional<QPoint> pickedPixel() const;
 
-    const Cube* currentCube() const { return cube_.get(); }
-    std::shared_ptr<const Cube> currentCubeShared() const { return cube_; }
-    const std::optional<Flight>& flight() const { return flight_; }
+    Workspace* workspace() const { return workspace_; }
+    const Cube* currentCube() const;
+    std::shared_ptr<const Cube> currentCubeShared() const;
+    const std::optional<Flight>& flight() const;
     const SpectralLibrary& library() const;
     bool isLibraryModified() const;
     QString libraryPath() const;
-    LibraryDocument* libraryDocument() const { return libraryDoc_; }
+    LibraryDocument* libraryDocument() const;
     LibraryPanel* libraryPanel() const { return libraryPanel_; }
     const PluginRegistry& pluginRegistry() const { return *registry_; }
     // The newest classification of the shown cube (nullptr before the first or after a failure).
-    const ClassificationOutcome* classification() const {
-        return classification_ ? &*classification_ : nullptr;
-    }
+    const ClassificationOutcome* classification() const;
     ImageView* imageView() const { return imageView_; }
     SpectrumPlot* spectrumPlot() const { return spectrumPlot_; }
     ClassificationPanel* classificationPanel() const { return classificationPanel_; }
@@ -132,12 +151,12 @@ class MainWindow : public QMainWindow {
     MapCanvas* mapCanvas() const { return mapCanvas_; }
     QTabWidget* centralTabs() const { return centralTabs_; }
     QTableWidget* featureTable() const { return featureTable_; }
-    QProgressDialog* progressDialog() const { return progressDialog_; }
+    QProgressDialog* progressDialog() const;
     QString mapPositionText() const;
     QString pixelPositionText() const;  // the frame view's "x, y" readout
     // The false-RGB bands of the frame view, chosen by wavelength (nearest band; remembered in the settings).
     void setRgbWavelengths(double redNm, double greenNm, double blueNm);
-    std::array<int, 3> rgbBands() const { return rgbBands_; }
+    std::array<int, 3> rgbBands() const;
     QStringList recentFiles() const;
 
   signals:
@@ -150,62 +169,42 @@ class MainWindow : public QMainWindow {
 
   private slots:
     void showFrame(int row);
-    void showPixel(int x, int y);
     void showHover(int x, int y);
 
   private:
     void buildMenus();
     void buildDocks();
-    void showFeature(int featureId);
-    void showMapPosition(QPointF mapPoint, bool inside);
-    QString meanScoreText(double score) const;
-    void processingDone(bool canceled, const QString& error);
-    void liveDone(const QString& error);
-    ProcessOptions processOptionsFromPanel(bool* ok);
-    void updatePolygons();
-    void updateFrameGeometry();
-    void renderFrameImage();
-    SessionSnapshot sessionSnapshot() const;
-    void showCube(Cube cube, const QString& title, const QString& path, int frameId);
+    std::optional<ProcessOptions> processOptionsFromPanel();
+    void runningChanged(bool running);
+    bool applyFlight(Flight flight, const QString& path);
+    bool showFrameAt(int row);
     void libraryChanged();
-    void refreshLibraryCurves();
-    void runClassification();
-    void applyClassification(const ClassificationOutcome& outcome);
-    void updateOverlay();
-    bool maybeSaveLibrary();  // false when the user cancels
-    bool maybeKeepMap();      // offers to export an unexported map; false when the user cancels
-    bool exportMapWithDialog();
-    bool offerFlightLibrary(const QString& flightLibrary);  // true: open it (the current one saved or let go)
     void clearMap();
-    bool saveLibraryWithDialog(bool askForPath);
-    void importLibraryWithDialog();
-    void exportLibraryWithDialog();
     void updateTitle();
     void addRecentFile(const QString& path);
     void rebuildRecentMenu();
     void reportError(const QString& title, const QString& message);
-    std::shared_ptr<const SemanticMap> processedMap() const;  // the last run's map, sharing its result
-    void updateAccuracyDialogs();                             // open dialogs get the new map
+    void updateAccuracyDialogs();  // open dialogs get the new map
 
     std::shared_ptr<PluginRegistry> registry_;
+    Workspace* workspace_ = nullptr;
+    FrameView* frameView_ = nullptr;
+    MapView* mapView_ = nullptr;
     ImageView* imageView_ = nullptr;
     SpectrumPlot* spectrumPlot_ = nullptr;
     ClassificationPanel* classificationPanel_ = nullptr;
-    ClassificationWorker* worker_ = nullptr;
+    FileOpener* opener_ = nullptr;
+    LibraryFiles* libraryFiles_ = nullptr;
     QListWidget* frameList_ = nullptr;
-    LibraryDocument* libraryDoc_ = nullptr;
     LibraryPanel* libraryPanel_ = nullptr;
     MapCanvas* mapCanvas_ = nullptr;
     QTabWidget* centralTabs_ = nullptr;
     QTableWidget* featureTable_ = nullptr;
-    FlightJob* flightJob_ = nullptr;
-    QProgressDialog* progressDialog_ = nullptr;
     QAction* processAction_ = nullptr;
     QAction* exportMapAction_ = nullptr;
     QLabel* geoLabel_ = nullptr;
     SessionAutosave* autosave_ = nullptr;
     std::array<QDoubleSpinBox*, 3> rgbSpins_{};
-    std::array<int, 3> rgbBands_{};
     LiveJob* liveJob_ = nullptr;
     QAction* liveAction_ = nullptr;
     QAction* stopLiveAction_ = nullptr;
@@ -213,17 +212,6 @@ class MainWindow : public QMainWindow {
     QLabel* wavelengthLabel_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QAction* addClassAction_ = nullptr;
-    std::shared_ptr<const Cube> cube_;
-    QString cubePath_;
-    QString cubeTitle_;
-    int frameId_ = -1;
-    std::size_t framesShown_ = 0;  // frames of the running flight whose map scene the canvas shows
-    bool cancelRequested_ = false;  // Cancel pressed for the running flight; its progress no longer shown
-    bool mapUnexported_ = false;    // a processed, live or recovered map not exported since
-    std::string mapClassifierId_;   // the classifier of the shown map (for its score unit)
-    std::optional<QPoint> picked_;
-    std::optional<ClassificationOutcome> classification_;
-    std::optional<Flight> flight_;
     ClassPrompt classPrompt_;
     bool dialogsEnabled_ = true;
     QString lastError_;
