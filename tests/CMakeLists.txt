@@ -17,6 +17,22 @@ add_subdirectory(plugins)
 add_subdirectory(cuvis)
 
 add_subdirectory(cli)
+
+# No include runs up the data flow (the order is at the top of check_includes.py), and core stays headless;
+# the fixture holds one breach of each kind (a folder up the flow, an unlisted folder, QtGui by path and by
+# class name, a plugin including app/) beside allowed includes: all five found, nothing else.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+get_target_property(spectramap_qtcore_includes Qt6::Core INTERFACE_INCLUDE_DIRECTORIES)
+list(FILTER spectramap_qtcore_includes INCLUDE REGEX "/QtCore$")
+list(GET spectramap_qtcore_includes 0 spectramap_qtcore_include)
+get_filename_component(spectramap_qt_include_root "${spectramap_qtcore_include}" DIRECTORY)
+set(check_includes ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_includes.py)
+add_test(NAME layering.includes COMMAND Python3::Interpreter ${check_includes} ${PROJECT_SOURCE_DIR}
+         --qt-include-dir ${spectramap_qt_include_root})
+set(layering_fixture ${CMAKE_CURRENT_SOURCE_DIR}/tools/layering_fixture)
+add_test(NAME layering.checker-fails-on-breaches
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 1 "^5 include[(]s[)] against the data flow"
+                 -- ${Python3_EXECUTABLE} ${check_includes} ${layering_fixture} --qt-include-dir ${layering_fixture}/qt)
 if(SPECTRAMAP_BUILD_GUI)
   add_subdirectory(gui)
 endif()
@@ -24,8 +40,7 @@ endif()
 # Every German and Spanish string finished, with no broken ampersands or mnemonics; lupdate runs over the GUI
 # sources on copies of the .ts files first, so a tr() string added without a translation fails here.
 if(SPECTRAMAP_BUILD_GUI)
-  find_package(Python3 COMPONENTS Interpreter)
-  if(Python3_Interpreter_FOUND AND TARGET Qt6::lupdate)
+  if(TARGET Qt6::lupdate)
     add_test(NAME translations.complete
              COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/translations/check_translations.py
                      ${PROJECT_SOURCE_DIR}/translations/spectramap_de.ts ${PROJECT_SOURCE_DIR}/translations/spectramap_es.ts

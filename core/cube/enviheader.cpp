@@ -9,9 +9,9 @@
 #include <set>
 #include <sstream>
 
-#include "spectral/import/importcommon.h"
 #include "util/error.h"
 #include "util/inputfile.h"
+#include "util/text.h"
 
 namespace fs = std::filesystem;
 

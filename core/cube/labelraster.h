@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "cube/cubemetadata.h"
-#include "spectral/spectrallibrary.h"
+#include "util/colour.h"
 
 namespace spectramap {
 

@@ -12,7 +12,7 @@
 
 #include "export/layerstyle.h"
 #include "map/rasterize.h"
-#include "source/flight.h"
+#include "util/utctime.h"
 #include "util/atomicfile.h"
 #include "util/error.h"
 #include "util/gdalsupport.h"

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "export/mapexport.h"
-#include "source/flight.h"
+#include "util/utctime.h"
 #include "util/error.h"
 #include "util/gdalsupport.h"
 

@@ -7,7 +7,7 @@
 // image centre.
 #include <optional>
 
-#include "source/flight.h"
+#include "geo/pose.h"
 
 namespace spectramap {
 

@@ -1,7 +1,6 @@
 #include "source/flight.h"
 
 #include <QByteArray>
-#include <QDateTime>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -10,13 +9,13 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <set>
 
 #include "util/atomicfile.h"
 #include "util/error.h"
 #include "util/inputfile.h"
 #include "util/jsontext.h"
+#include "util/utctime.h"
 
 namespace fs = std::filesystem;
 
@@ -129,21 +128,6 @@ void checkFov(double fovDeg, const char* key, const fs::path& file, const std::s
 fs::path Flight::resolve(const fs::path& relative) const {
     if (relative.empty() || relative.is_absolute() || file.empty()) return relative;
     return file.parent_path() / relative;
-}
-
-std::string formatUtcTime(std::int64_t timeUtcMs) {
-    return QDateTime::fromMSecsSinceEpoch(timeUtcMs, Qt::UTC).toString(Qt::ISODateWithMs).toStdString();
-}
-
-std::optional<std::int64_t> parseUtcTime(const std::string& text) {
-    const QDateTime time = QDateTime::fromString(QString::fromStdString(text), Qt::ISODateWithMs);
-    // Without a zone the time would silently be the reader's local time: refuse it.
-    if (!time.isValid() || time.timeSpec() == Qt::LocalTime) return std::nullopt;
-    return time.toMSecsSinceEpoch();
-}
-
-double footprintSideM(double heightAglM, double fovDeg) {
-    return 2.0 * heightAglM * std::tan(fovDeg * std::numbers::pi / 360.0);
 }
 
 void validateFlight(const Flight& flight, const fs::path& sourcePath, bool checkFiles) {

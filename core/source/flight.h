@@ -38,30 +38,14 @@
 #include <string>
 #include <vector>
 
+#include "geo/pose.h"
+#include "util/utctime.h"
+
 namespace spectramap {
 
 inline constexpr int kFlightSchemaVersion = 1;
 inline constexpr const char* kFlightFormatName = "spectramap-flight";
 inline constexpr const char* kFlightFileName = "flight.json";
-
-struct FlightCamera {
-    std::string model;
-    int widthPx = 0;
-    int heightPx = 0;
-    int bands = 0;
-    double fovDeg = 0;  // across the image width
-    std::optional<double> fovXDeg, fovYDeg;
-};
-
-// Where and how a frame was taken.
-struct FramePose {
-    double latitudeDeg = 0;
-    double longitudeDeg = 0;
-    double altitudeM = 0;   // above mean sea level
-    double heightAglM = 0;  // above the ground
-    double headingDeg = 0;  // clockwise from north, image top along it
-    double fovDeg = 0;      // across the image width
-};
 
 struct FlightFrame {
     int id = 0;
@@ -103,13 +87,5 @@ void validateFlight(const Flight& flight, const std::filesystem::path& sourcePat
 // Throws Error("<cube>: the cube has N bands, but the flight's camera has M") when a frame's cube does not
 // have the camera's band count (a frame from another camera or another processing run).
 void checkFrameBands(const Flight& flight, const FlightFrame& frame, int cubeBands);
-
-// ISO-8601 UTC with milliseconds ("2024-04-18T16:30:00.000Z"), and back (nullopt when malformed or without
-// a time zone).
-std::string formatUtcTime(std::int64_t timeUtcMs);
-std::optional<std::int64_t> parseUtcTime(const std::string& text);
-
-// Side of the ground footprint of a nadir camera at heightAglM with that field of view: 2 h tan(fov/2).
-double footprintSideM(double heightAglM, double fovDeg);
 
 }  // namespace spectramap

@@ -7,14 +7,9 @@
 #include <string>
 #include <vector>
 
-namespace spectramap {
+#include "util/colour.h"
 
-struct Rgb8 {
-    std::uint8_t r = 0, g = 0, b = 0;
-    bool operator==(const Rgb8&) const = default;
-};
-std::string toHex(Rgb8 colour);                           // "#rrggbb"
-std::optional<Rgb8> rgbFromHex(const std::string& text);  // accepts "#rrggbb" or "rrggbb"
+namespace spectramap {
 
 // Where a reference spectrum came from.
 struct Provenance {
@@ -81,8 +76,5 @@ class SpectralLibrary {
   private:
     std::vector<SpectralClass> classes_;
 };
-
-// A distinct colour for the n-th class (0-based), for classes that come without one.
-Rgb8 paletteColour(int index);
 
 }  // namespace spectramap

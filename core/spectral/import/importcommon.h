@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "spectral/spectrallibrary.h"
+#include "util/text.h"
 
 namespace spectramap {
 
@@ -60,12 +61,5 @@ void sortByWavelength(std::vector<double>& wavelengthsNm, std::vector<double>& f
 ImportedSpectrum makeImportedSpectrum(std::string name, std::vector<double> wavelengthsNm,
                                       std::vector<double> fwhmNm, std::vector<double> values, double scale,
                                       const std::string& file, const std::string& valueUnit = "reflectance");
-
-// Parsing helpers shared by the text formats.
-std::string trimmed(const std::string& text);
-std::string lowerCase(std::string text);
-std::string collapseSpaces(const std::string& text);  // trims and replaces runs of white space by one space
-// Parses a whole field as a double (surrounding blanks allowed); nullopt when it is not a number.
-std::optional<double> parseNumber(const std::string& text);
 
 }  // namespace spectramap
