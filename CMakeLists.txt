@@ -27,17 +27,19 @@ set(SPECTRAMAP_CORE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/spectramap)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${SPECTRAMAP_CORE_INSTALL_DIR}")
 set(SPECTRAMAP_PLUGIN_INSTALL_RPATH "$ORIGIN/..")
 
-list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake /usr/share/cmake/geographiclib)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
 if(SPECTRAMAP_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets Charts Svg LinguistTools)
 endif()
 find_package(SpectramapOpenCV 4 REQUIRED)
+# Eigen for linear algebra: link Eigen3::Eigen PRIVATE to the target that does it (the calibration to come);
+# nothing does yet, and no header exposes it, so nothing links it.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GDAL CONFIG REQUIRED)
 # GEOS's C API for the map's fixed-grid overlays (OGR wraps only the floating ones); libgdal-dev needs it.
 find_package(GEOS CONFIG REQUIRED)
-find_package(GeographicLib REQUIRED)
+find_package(SpectramapGeographicLib REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 
@@ -60,9 +62,9 @@ endif()
 
 # What the main job runs (packaging/quickstart.sh builds only this): the programs, the product plugins and the
 # translations (embedded in the workstation). The test targets come with the default `all`.
-get_property(spectramap_product_plugins GLOBAL PROPERTY SPECTRAMAP_PRODUCT_PLUGINS)
 add_custom_target(spectramap_programs)
-add_dependencies(spectramap_programs spectramap-cli ${spectramap_product_plugins})
+add_dependencies(spectramap_programs spectramap-cli)
+spectramap_depends_on_product_plugins(spectramap_programs)
 if(SPECTRAMAP_BUILD_GUI)
   add_dependencies(spectramap_programs spectramap)
 endif()

@@ -11,14 +11,17 @@ add_library(spectramap_core SHARED ${SPECTRAMAP_CORE_SOURCES})
 install(TARGETS spectramap_core LIBRARY DESTINATION ${SPECTRAMAP_CORE_INSTALL_DIR})
 target_include_directories(spectramap_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(spectramap_core
-    # GDAL is public: the semantic map's features are OGR geometries.
-    PUBLIC Qt6::Core Eigen3::Eigen OpenCV::imgproc GDAL::GDAL
-    PRIVATE ${GeographicLib_LIBRARIES} PkgConfig::MATIO GEOS::geos_c)
-target_include_directories(spectramap_core PRIVATE ${GeographicLib_INCLUDE_DIRS})
+    # Public only what core's headers use: GDAL (the semantic map's features are OGR geometries), OpenCV
+    # (segment/ hands cv::Mat images on), QtCore. GeographicLib, matio and GEOS stay inside.
+    PUBLIC Qt6::Core OpenCV::imgproc GDAL::GDAL
+    PRIVATE GeographicLib::GeographicLib PkgConfig::MATIO GEOS::geos_c)
 set_target_properties(spectramap_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_compile_definitions(spectramap_core PUBLIC SPECTRAMAP_VERSION="${PROJECT_VERSION}"
-    SPECTRAMAP_PLUGIN_BUILD_DIR="${SPECTRAMAP_PLUGIN_BUILD_DIR}"
-    SPECTRAMAP_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/${SPECTRAMAP_PLUGIN_INSTALL_DIR}")
+target_compile_definitions(spectramap_core PUBLIC SPECTRAMAP_VERSION="${PROJECT_VERSION}")
+# Where the registry looks for plugins, in a generated header only core's sources include: a build-tree path
+# as a public definition went into every program, plugin and test compiled against core.
+set(SPECTRAMAP_PLUGIN_INSTALL_PATH "${CMAKE_INSTALL_PREFIX}/${SPECTRAMAP_PLUGIN_INSTALL_DIR}")
+configure_file(plugin/pluginpaths.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/plugin/pluginpaths.h @ONLY)
+target_include_directories(spectramap_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 # The classification hot loop, compiled once per instruction set and chosen at run time (see dotkernel.h).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/classify/kernels/dotkernel_avx2.cpp

@@ -15,5 +15,12 @@ function(spectramap_add_plugin target)
                         INSTALL_RPATH "${SPECTRAMAP_PLUGIN_INSTALL_RPATH}")
 endfunction()
 
+# spectramap_depends_on_product_plugins(target): the product plugins are built before target, which loads
+# them from the build tree. Their one list is the property spectramap_add_plugin fills; nothing else names them.
+function(spectramap_depends_on_product_plugins target)
+  get_property(plugins GLOBAL PROPERTY SPECTRAMAP_PRODUCT_PLUGINS)
+  add_dependencies(${target} ${plugins})
+endfunction()
+
 add_subdirectory(classifiers)
 add_subdirectory(sources)

@@ -8,6 +8,7 @@
 #include <random>
 #include <thread>
 
+#include "bench/segmentationbench.h"
 #include "classify/classifierfactory.h"
 #include "classify/kernels/dotkernel.h"
 #include "clicommand.h"
@@ -17,7 +18,6 @@
 #include "segment/boundaryapproximation.h"
 #include "segment/edgedetection.h"
 #include "segment/regionextraction.h"
-#include "segment/segmentationbench.h"
 #include "util/parallel.h"
 #include "util/timing.h"
 
@@ -62,8 +62,7 @@ void timePipelineStages(const ClassificationResult& result, const DemoFlightOpti
     watch.restart();
     const FrameGeometry frame =
         FrameGeometry::square(result.width, result.height, demo.heightAglM, demo.fovDeg);
-    FilteredRegionMap filtered = extractFilteredRegions(result.labels.data(), result.width, result.height,
-                                                        minAreaInPixels(frame, 0.05));
+    FilteredRegionMap filtered = extractFilteredRegions(result.image(), minAreaInPixels(frame, 0.05));
     const RegionMap& regions = filtered.map;
     const double regionsMs = filtered.extractMs;
     const double filterMs = filtered.filterMs;

@@ -23,10 +23,7 @@ namespace {
 
 LabelRaster labelRasterFor(const ClassificationResult& result, const SpectralLibrary& library,
                            const Cube& cube) {
-    LabelRaster raster;
-    raster.width = result.width;
-    raster.height = result.height;
-    raster.labels = result.labels;
+    LabelRaster raster(result.image());
     raster.geo = cube.metadata().geo;
     raster.categories.push_back({0, "unknown", Rgb8{0, 0, 0}});
     for (const SpectralClass& cls : library.classes())

@@ -133,10 +133,7 @@ int runVectorize(const QStringList& arguments) {
     QJsonObject summary;
     auto t0 = std::chrono::steady_clock::now();
     if (parser.isSet("edges")) {
-        LabelRaster edges;
-        edges.width = raster.width;
-        edges.height = raster.height;
-        edges.labels.resize(raster.labels.size());
+        LabelRaster edges(LabelImage(raster.width, raster.height));
         std::vector<std::uint8_t> e(raster.labels.size());
         detectEdges(raster.labels.data(), raster.width, raster.height, e.data());
         std::copy(e.begin(), e.end(), edges.labels.begin());
@@ -145,8 +142,7 @@ int runVectorize(const QStringList& arguments) {
         writeLabelRaster(edges, parser.value("edges").toStdString());
     }
     FilteredRegionMap filtered =
-        extractFilteredRegions(raster.labels.data(), raster.width, raster.height,
-                               minAreaM2 > 0 ? minAreaInPixels(pixelAreaM2, minAreaM2) : 0.0);
+        extractFilteredRegions(raster.image(), minAreaM2 > 0 ? minAreaInPixels(pixelAreaM2, minAreaM2) : 0.0);
     RegionMap& map = filtered.map;
     summary["regions"] = filtered.filter.regionsBefore;
     summary["regions_ms"] = filtered.extractMs;
@@ -187,7 +183,7 @@ int runVectorize(const QStringList& arguments) {
     summary["polygons"] = static_cast<int>(polygons.size());
     summary["out"] = parser.value("out");
     if (parser.isSet("filtered-labels")) {
-        std::copy(map.labels.begin<std::uint16_t>(), map.labels.end<std::uint16_t>(), raster.labels.begin());
+        raster.labels = map.labels;
         writeLabelRaster(raster, parser.value("filtered-labels").toStdString());
         summary["filtered_labels"] = parser.value("filtered-labels");
     }

@@ -6,11 +6,7 @@ add_library(spectramap_gui STATIC ${SPECTRAMAP_GUI_SOURCES})
 target_include_directories(spectramap_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(spectramap_gui PUBLIC spectramap_core Qt6::Widgets Qt6::Charts Qt6::Svg Qt6::Concurrent)
 # The classification view lists the classifier plugins the registry finds in the build tree.
-foreach(plugin sam sid scm euclidean)
-  if(TARGET spectramap_classifier_${plugin})
-    add_dependencies(spectramap_gui spectramap_classifier_${plugin})
-  endif()
-endforeach()
+spectramap_depends_on_product_plugins(spectramap_gui)
 
 add_executable(spectramap main.cpp)
 target_link_libraries(spectramap PRIVATE spectramap_gui spectramap_resources)

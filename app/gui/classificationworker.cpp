@@ -64,19 +64,13 @@ void ClassificationWorker::vectorizeOutcome(const ClassificationRequest& request
                                             ClassificationOutcome& outcome) {
     ClassificationResult& r = outcome.result;
     const bool filter = request.geometry && request.minAreaM2 > 0;
-    FilteredRegionMap filtered =
-        extractFilteredRegions(r.labels.data(), r.width, r.height,
-                               filter ? minAreaInPixels(*request.geometry, request.minAreaM2) : 0.0);
+    FilteredRegionMap filtered = extractFilteredRegions(
+        r.image(), filter ? minAreaInPixels(*request.geometry, request.minAreaM2) : 0.0);
     RegionMap& regions = filtered.map;
     outcome.polygons.regions = regions.regionCount();
     outcome.polygons.regionsAbsorbed = filtered.filter.regionsAbsorbed;
-    if (filtered.filter.regionsAbsorbed > 0) {
-        // The overlay shows the filtered labels, so raster and polygons agree.
-        for (int y = 0; y < r.height; ++y) {
-            const std::uint16_t* row = regions.labels.ptr<std::uint16_t>(y);
-            std::copy(row, row + r.width, r.labels.begin() + static_cast<std::ptrdiff_t>(y) * r.width);
-        }
-    }
+    // The overlay shows the filtered labels, so raster and polygons agree.
+    if (filtered.filter.regionsAbsorbed > 0) r.labels = regions.labels;
     for (const Region& region : regions.toRegions()) {
         outcome.polygons.verticesExact += region.polygon.vertexCount();
         outcome.exactPolygons.push_back(region.polygon);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cube/cube.h"
+#include "cube/labelimage.h"
 
 namespace spectramap {
 
@@ -36,11 +37,9 @@ struct ClassifierSettings {
     bool euclideanUnitNorm = false;  // Euclidean only: compare unit-length spectra instead of raw data
 };
 
-struct ClassificationResult {
-    int width = 0;
-    int height = 0;
-    std::vector<std::uint16_t> labels;  // row-major, 0 = unknown
-    std::vector<float> bestScore;       // row-major; NaN where the pixel has no valid spectrum
+// The label image (0 = unknown) with the scores behind it, on the same pixel grid.
+struct ClassificationResult : LabelImage {
+    std::vector<float> bestScore;    // row-major; NaN where the pixel has no valid spectrum
     std::vector<float> classScores;  // when requested: class-major planes, classScores[k * width*height + i]
     std::vector<int> classIds;       // class id of each score plane / reference, in reference order
 };

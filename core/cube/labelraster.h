@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cube/cubemetadata.h"
+#include "cube/labelimage.h"
 #include "util/colour.h"
 
 namespace spectramap {
@@ -17,15 +18,13 @@ struct LabelCategory {
     Rgb8 colour;
 };
 
-struct LabelRaster {
-    int width = 0;
-    int height = 0;
-    std::vector<std::uint16_t> labels;  // row-major, width * height
+// The label image with what its file says about it: category names and colours, and where it lies.
+struct LabelRaster : LabelImage {
     std::vector<LabelCategory> categories;
     GeoReference geo;
 
-    std::uint16_t at(int x, int y) const { return labels[static_cast<std::size_t>(y) * width + x]; }
-    std::uint16_t& at(int x, int y) { return labels[static_cast<std::size_t>(y) * width + x]; }
+    LabelRaster() = default;
+    explicit LabelRaster(LabelImage image) : LabelImage(std::move(image)) {}
     const LabelCategory* category(int value) const;
 };
 

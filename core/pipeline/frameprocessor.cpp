@@ -72,13 +72,9 @@ FrameOutcome FrameProcessor::process(const Cube& cube, const FlightCamera& fligh
         minAreaPx = minAreaInPixels(
             FrameGeometry{cube.width(), cube.height(), pose.heightAglM, camera.fovXDeg, camera.fovYDeg},
             options_.minAreaM2);
-    FilteredRegionMap filtered =
-        extractFilteredRegions(classes.labels.data(), classes.width, classes.height, minAreaPx);
+    FilteredRegionMap filtered = extractFilteredRegions(classes.image(), minAreaPx);
     RegionMap& regions = filtered.map;
-    if (labelsOut) {
-        const std::uint16_t* first = regions.labels.ptr<std::uint16_t>();
-        labelsOut->assign(first, first + regions.labels.total());
-    }
+    if (labelsOut) *labelsOut = regions.labels;
     t.contourMs += filtered.extractMs;
     t.filterMs += filtered.filterMs;
     throwIfCanceled(options_.feedback);

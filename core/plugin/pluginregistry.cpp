@@ -10,6 +10,7 @@
 #include <set>
 #include <system_error>
 
+#include "plugin/pluginpaths.h"  // generated (core/CMakeLists.txt)
 #include "util/error.h"
 
 namespace spectramap {
@@ -86,9 +87,9 @@ std::vector<fs::path> PluginRegistry::defaultSearchPath() {
     if (!ec && fs::is_directory(besideExe, ec)) {
         path.push_back(besideExe);
     } else {
-        path.emplace_back(SPECTRAMAP_PLUGIN_BUILD_DIR);
+        path.emplace_back(buildconfig::kPluginBuildDir);
     }
-    path.emplace_back(SPECTRAMAP_PLUGIN_INSTALL_DIR);
+    path.emplace_back(buildconfig::kPluginInstallDir);
     return path;
 }
 

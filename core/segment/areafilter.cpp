@@ -64,20 +64,15 @@ double minAreaInPixels(double pixelAreaM2, double minAreaM2) {
     return minAreaM2 / pixelAreaM2 * (1.0 - 1e-9);
 }
 
-FilteredRegionMap extractFilteredRegions(const std::uint16_t* labels, int width, int height,
-                                         double minAreaPx) {
+FilteredRegionMap extractFilteredRegions(LabelImage labels, double minAreaPx) {
     FilteredRegionMap out;
     Stopwatch watch;
-    if (width < 0 || height < 0) throw Error("label image with a negative size");
-    // The speck pass edits a copy of the labels, which then becomes the region map's own label image.
-    cv::Mat cleaned(height, width, CV_16UC1);
-    if (width > 0 && height > 0)
-        std::copy(labels, labels + static_cast<std::size_t>(width) * height, cleaned.ptr<std::uint16_t>());
+    labels.checkSize("region extraction");
     const SpeckFilterResult specks =
-        absorbEnclosedSpecks(cleaned.ptr<std::uint16_t>(), width, height, minAreaPx);
+        absorbEnclosedSpecks(labels.labels.data(), labels.width, labels.height, minAreaPx);
     out.filterMs = watch.elapsedMs();
     watch.restart();
-    out.map = extractRegionsOf(std::move(cleaned));
+    out.map = extractRegions(std::move(labels));
     out.extractMs = watch.elapsedMs();
     watch.restart();
     out.filter = minAreaPx > 1 ? filterSmallRegions(out.map, minAreaPx) : AreaFilterResult{};
@@ -187,7 +182,7 @@ AreaFilterResult filterSmallRegions(RegionMap& map, double minAreaPx) {
     std::vector<PixelRun> runs;
     runs.reserve(map.runs.size());
     for (int y = 0; y < map.height; ++y) {
-        std::uint16_t* row = map.labels.ptr<std::uint16_t>(y);
+        std::uint16_t* row = map.row(y);
         const int begin = map.rowStart[y];
         const int end = map.rowStart[y + 1];
         map.rowStart[y] = static_cast<std::int32_t>(runs.size());

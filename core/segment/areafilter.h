@@ -58,7 +58,7 @@ struct FilteredRegionMap {
     double extractMs = 0;  // tracing the regions that remain after the speck pass
     double filterMs = 0;   // the speck pass and the region filter
 };
-FilteredRegionMap extractFilteredRegions(const std::uint16_t* labels, int width, int height,
-                                         double minAreaPx);
+// The speck pass edits the labels, which then become the map's own: pass an rvalue to spare the copy.
+FilteredRegionMap extractFilteredRegions(LabelImage labels, double minAreaPx);
 
 }  // namespace spectramap

@@ -54,7 +54,7 @@ void refreshRegionInfo(RegionMap& map) {
         info.maxX = info.maxY = -1;
     }
     for (int y = 0; y < map.height; ++y) {
-        const std::uint16_t* row = map.labels.ptr<std::uint16_t>(y);
+        const std::uint16_t* row = map.row(y);
         for (int k = map.rowStart[y]; k < map.rowStart[y + 1]; ++k) {
             const PixelRun& run = map.runs[k];
             RegionInfo& info = map.regions[run.region];
@@ -118,43 +118,20 @@ int connectRuns(const std::uint16_t* data, int width, int height, std::vector<Pi
     return regionCount;
 }
 
-RegionMap extractRegions(const std::uint16_t* labels, int width, int height) {
-    if (width < 0 || height < 0) throw Error("label image with a negative size");
-    cv::Mat copy(height, width, CV_16UC1);
-    if (width > 0 && height > 0)
-        std::copy(labels, labels + static_cast<std::size_t>(width) * height, copy.ptr<std::uint16_t>());
-    return extractRegionsOf(std::move(copy));
-}
-
-RegionMap extractRegionsOf(cv::Mat&& labels) {
-    if (labels.total() > 0 && (labels.type() != CV_16UC1 || !labels.isContinuous()))
-        throw Error("region extraction needs a continuous 16-bit single-channel label image");
+RegionMap extractRegions(LabelImage labels) {
+    labels.checkSize("region extraction");
     RegionMap map;
-    map.width = labels.cols;
-    map.height = labels.rows;
+    map.image() = std::move(labels);
     const int width = map.width, height = map.height;
-    map.labels = std::move(labels);
     map.rowStart.assign(static_cast<std::size_t>(height) + 1, 0);
     if (width == 0 || height == 0) return map;
-    const std::uint16_t* data = map.labels.ptr<std::uint16_t>();
+    const std::uint16_t* data = map.labels.data();
 
     const int regionCount = connectRuns(data, width, height, map.runs, map.rowStart);
     map.regions.assign(static_cast<std::size_t>(regionCount), {});
     map.graph = traceBoundaryGraph(data, width, height, map.runs, map.rowStart, regionCount);
     refreshRegionInfo(map);
     return map;
-}
-
-RegionMap extractRegions(const cv::Mat& labels) {
-    if (labels.type() != CV_16UC1) throw Error("region extraction needs a 16-bit single-channel label image");
-    const cv::Mat input = labels.isContinuous() ? labels : labels.clone();
-    return extractRegions(input.ptr<std::uint16_t>(), input.cols, input.rows);
-}
-
-RegionMap extractRegions(const LabelRaster& raster) {
-    if (raster.labels.size() != static_cast<std::size_t>(raster.width) * raster.height)
-        throw Error("label raster: the label count does not match its size");
-    return extractRegions(raster.labels.data(), raster.width, raster.height);
 }
 
 }  // namespace spectramap

@@ -14,7 +14,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "cube/labelraster.h"
+#include "cube/labelimage.h"
 #include "segment/boundarygraph.h"
 #include "segment/gridgeometry.h"
 
@@ -36,12 +36,9 @@ struct Region {
     GridPolygon polygon;  // outer ring first, then holes; pixel-corner coordinates
 };
 
-// The regions of one label image: labels, runs, region attributes and the shared boundary graph, kept
-// consistent with each other (the area filter edits all of them together).
-struct RegionMap {
-    int width = 0;
-    int height = 0;
-    cv::Mat labels;                      // CV_16UC1, owned
+// The regions of one label image: the labels themselves (the base), runs, region attributes and the shared
+// boundary graph, kept consistent with each other (the area filter edits all of them together).
+struct RegionMap : LabelImage {
     std::vector<PixelRun> runs;          // row-major; row y at [rowStart[y], rowStart[y + 1])
     std::vector<std::int32_t> rowStart;  // height + 1 entries
     std::vector<RegionInfo> regions;     // ids in raster order of each region's first pixel
@@ -85,12 +82,10 @@ void forEachVerticalContact(const std::vector<PixelRun>& runs, const std::vector
 int connectRuns(const std::uint16_t* labels, int width, int height, std::vector<PixelRun>& runs,
                 std::vector<std::int32_t>& rowStart);
 
-// labels: CV_16UC1 (copied).
-RegionMap extractRegions(const cv::Mat& labels);
-RegionMap extractRegions(const std::uint16_t* labels, int width, int height);
-RegionMap extractRegions(const LabelRaster& raster);
-// The same on labels it takes over (continuous CV_16UC1): no copy, for a label image made for it.
-RegionMap extractRegionsOf(cv::Mat&& labels);
+// The regions of a label image (a classification result, a label raster, ...), which the map keeps: pass an
+// rvalue (std::move, or a label image made for it) and it is taken over without a copy. Throws Error when
+// the label count does not match the size.
+RegionMap extractRegions(LabelImage labels);
 
 // Recomputes region attributes (area, bounding box, class, parents) from runs, labels and graph.
 void refreshRegionInfo(RegionMap& map);

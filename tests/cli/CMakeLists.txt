@@ -16,8 +16,11 @@ cli_test(info-no-file 2 "exactly one file" ${CLI} info)
 cli_test(render-missing-option 2 "missing required option --out" ${CLI} render --cube x.img)
 cli_test(demo-data-bad-size 2 "size" ${CLI} demo-data --out ${WORK}/bad --size 0x10)
 cli_test(demo-data-small 0 "flight.json" ${CLI} demo-data --out ${WORK}/demo --frames 2 --size 48x48 --bands 40)
+# Tests that read what another wrote require its fixture: ctest -R runs the writer first, and skips the
+# readers when it fails (DEPENDS only ordered them, and ran them on missing files).
+set_tests_properties(cli.demo-data-small PROPERTIES FIXTURES_SETUP demo_flight)
 cli_test(info-demo-frame 0 "\"bands\": 40" ${CLI} info --json ${WORK}/demo/frames/frame_000.img)
-set_tests_properties(cli.info-demo-frame PROPERTIES DEPENDS cli.demo-data-small)
+set_tests_properties(cli.info-demo-frame PROPERTIES FIXTURES_REQUIRED demo_flight)
 cli_test(plugins-json 0 "\"id\": \"classifiers.sam\"" ${CLI} plugins --json)
 cli_test(plugins-text 0 "classifiers.sid +1.0.0 +classifier +loaded" ${CLI} plugins)
 cli_test(classify-demo 0 "crop +[0-9]+ px" ${CLI} classify --cube ${WORK}/demo/frames/frame_000.img
@@ -33,49 +36,63 @@ cli_test(library-pick-outside 1 "outside" ${CLI} library pick --cube ${WORK}/dem
 cli_test(vectorize-demo 0 "wrote [0-9]+ polygons" ${CLI} vectorize --labels ${WORK}/demo_labels.tif --height-agl 40
          --fov-deg 35 --min-area-m2 0.1 --approx thickness --tolerance-px 1.5 --out ${WORK}/demo_polygons.gpkg
          --filtered-labels ${WORK}/demo_filtered.tif --edges ${WORK}/demo_edges.tif)
-set_tests_properties(cli.vectorize-demo PROPERTIES DEPENDS cli.classify-demo)
+set_tests_properties(cli.vectorize-demo PROPERTIES FIXTURES_REQUIRED demo_labels)
 cli_test(vectorize-bad-fov 1 "field of view" ${CLI} vectorize --labels ${WORK}/demo_labels.tif --height-agl 40
          --fov-deg 180 --out ${WORK}/bad.gpkg)
-set_tests_properties(cli.vectorize-bad-fov PROPERTIES DEPENDS cli.classify-demo)
+set_tests_properties(cli.vectorize-bad-fov PROPERTIES FIXTURES_REQUIRED demo_labels)
 cli_test(library-no-action 2 "wants an action" ${CLI} library)
 set_tests_properties(cli.classify-demo cli.classify-missing-cube cli.library-pick cli.library-pick-outside
-                     PROPERTIES DEPENDS cli.demo-data-small)
-if(EXISTS ${DATA}/samson/samson.img)
+                     PROPERTIES FIXTURES_REQUIRED demo_flight)
+set_tests_properties(cli.classify-demo PROPERTIES FIXTURES_SETUP demo_labels)
+# The shared data sets, each test guarded on the files it reads.
+set(SALINAS ${DATA}/salinas_a/salinas_a.hdr)
+set(SALINAS_GT ${DATA}/salinas_a/salinas_a_gt.hdr)
+set(SAMSON ${DATA}/samson/samson.hdr)
+set(SAMSON_GT ${DATA}/samson/samson_gt.hdr)
+if(EXISTS ${SALINAS} AND EXISTS ${SALINAS_GT})
   cli_test(library-from-labels-salinas 0 "Lettuce_romaine_7wk +799 pixels" ${CLI} library from-labels
-           --cube ${DATA}/salinas_a/salinas_a.hdr --labels ${DATA}/salinas_a/salinas_a_gt.hdr --out ${WORK}/salinas.json)
-  cli_test(classify-salinas 0 "Brocoli_green_weeds_1 +[0-9]+ px" ${CLI} classify --cube ${DATA}/salinas_a/salinas_a.hdr
+           --cube ${SALINAS} --labels ${SALINAS_GT} --out ${WORK}/salinas.json)
+  set_tests_properties(cli.library-from-labels-salinas PROPERTIES FIXTURES_SETUP salinas_library)
+  cli_test(classify-salinas 0 "Brocoli_green_weeds_1 +[0-9]+ px" ${CLI} classify --cube ${SALINAS}
            --library ${WORK}/salinas.json --measure sid --out ${WORK}/salinas_sid.tif)
-  set_tests_properties(cli.classify-salinas PROPERTIES DEPENDS cli.library-from-labels-salinas)
+  set_tests_properties(cli.classify-salinas PROPERTIES FIXTURES_REQUIRED salinas_library
+                       FIXTURES_SETUP salinas_labels)
+endif()
+if(EXISTS ${SALINAS})
+  cli_test(info-salinas-json 0 "\"sample_type\": \"int16\"" ${CLI} info --json ${SALINAS})
+endif()
+if(EXISTS ${DATA}/envi_speclib/library_berlin.sli)
   cli_test(library-list-berlin 0 "75 +bitumen|red clay tile 1" ${CLI} library list ${DATA}/envi_speclib/library_berlin.sli)
+endif()
+if(EXISTS ${DATA}/samson/samson.img)
   cli_test(info-samson 0 "156 bands" ${CLI} info ${DATA}/samson/samson.img)
-  cli_test(info-salinas-json 0 "\"sample_type\": \"int16\"" ${CLI} info --json ${DATA}/salinas_a/salinas_a.hdr)
   cli_test(render-samson 0 "wrote" ${CLI} render --cube ${DATA}/samson/samson.img --out ${WORK}/samson.png)
 endif()
 
 # The install layout: bin/, lib/spectramap/plugins/, share/; the installed CLI finds its plugins by itself.
 add_test(NAME cli.install-prefix COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${WORK})
-set_tests_properties(cli.install-prefix PROPERTIES ENVIRONMENT "SPECTRAMAP_PLUGIN_PATH=")
+set_tests_properties(cli.install-prefix PROPERTIES ENVIRONMENT "SPECTRAMAP_PLUGIN_PATH=" RESOURCE_LOCK build_tree_install)
 
 # The whole pipeline over the small demo flight into a stitched map (every export), then its comparison with truth.
 cli_test(process-demo 0 "2 of 2 frames, sam threshold .* EPSG:32614" ${CLI} process --flight ${WORK}/demo
          --min-area-m2 0.1 --approx dp --tolerance-px 1 --out ${WORK}/demo_map.gpkg
          --shapefile ${WORK}/demo_map_shp --geojson ${WORK}/demo_map.geojson --kml ${WORK}/demo_map.kml
          --mosaic ${WORK}/demo_mosaic.tif)
-set_tests_properties(cli.process-demo PROPERTIES DEPENDS cli.demo-data-small)
+set_tests_properties(cli.process-demo PROPERTIES FIXTURES_REQUIRED demo_flight FIXTURES_SETUP demo_map)
 # The class mosaic is georeferenced: vectorize takes its CRS and pixel size (no height or FOV), as gdal_polygonize.
 cli_test(vectorize-mosaic 0 "wrote [0-9]+ polygons to .*demo_mosaic_regions.gpkg [(]EPSG:32614, pixel 0[.]2[0-9]+ m.2[)]"
          ${CLI} vectorize --labels ${WORK}/demo_mosaic.tif --min-area-m2 0.1 --out ${WORK}/demo_mosaic_regions.gpkg)
-set_tests_properties(cli.vectorize-mosaic PROPERTIES DEPENDS cli.process-demo)
+set_tests_properties(cli.vectorize-mosaic PROPERTIES FIXTURES_REQUIRED demo_map)
 cli_test(vectorize-mosaic-json 0 "\"crs\": \"EPSG:32614\"" ${CLI} vectorize --labels ${WORK}/demo_mosaic.tif
          --approx none --out ${WORK}/demo_mosaic_exact.gpkg --json)
-set_tests_properties(cli.vectorize-mosaic-json PROPERTIES DEPENDS cli.process-demo)
+set_tests_properties(cli.vectorize-mosaic-json PROPERTIES FIXTURES_REQUIRED demo_map)
 # A frame's labels have no georeferencing: the pixel footprint must come from the height and FOV.
 cli_test(vectorize-no-georeference 2 "demo_labels.tif: the raster has no georeferencing .*--height-agl and --fov-deg"
          ${CLI} vectorize --labels ${WORK}/demo_labels.tif --out ${WORK}/x.gpkg)
-set_tests_properties(cli.vectorize-no-georeference PROPERTIES DEPENDS cli.classify-demo)
+set_tests_properties(cli.vectorize-no-georeference PROPERTIES FIXTURES_REQUIRED demo_labels)
 cli_test(process-timing-table 0 "stitching +[0-9.]+ +[0-9.]+" ${CLI} process --flight ${WORK}/demo/flight.json
          --library ${WORK}/demo/library.json --measure sid --out ${WORK}/demo_map_sid.gpkg)
-set_tests_properties(cli.process-timing-table PROPERTIES DEPENDS cli.demo-data-small)
+set_tests_properties(cli.process-timing-table PROPERTIES FIXTURES_REQUIRED demo_flight)
 cli_test(process-missing-flight 1 "no-such-flight" ${CLI} process --flight ${WORK}/no-such-flight --out ${WORK}/x.gpkg)
 cli_test(process-bad-approx 2 "--approx is thickness, dp or none" ${CLI} process --flight ${WORK}/demo --approx spline
          --out ${WORK}/x.gpkg)
@@ -83,13 +100,13 @@ cli_test(process-bad-heading-north 2 "--heading-north is true or grid" ${CLI} pr
          --heading-north magnetic --out ${WORK}/x.gpkg)
 cli_test(evaluate-map-demo 0 "\"iou\": [0-9.]+" ${CLI} evaluate-map --map ${WORK}/demo_map.gpkg
          --truth ${WORK}/demo/truth.tif --json)
-set_tests_properties(cli.evaluate-map-demo PROPERTIES DEPENDS cli.process-demo)
+set_tests_properties(cli.evaluate-map-demo PROPERTIES FIXTURES_REQUIRED demo_map)
 cli_test(evaluate-map-text 0 "edge error mean [0-9.]+ m" ${CLI} evaluate-map --map ${WORK}/demo_map.gpkg
          --truth ${WORK}/demo/truth.tif)
-set_tests_properties(cli.evaluate-map-text PROPERTIES DEPENDS cli.process-demo)
+set_tests_properties(cli.evaluate-map-text PROPERTIES FIXTURES_REQUIRED demo_map)
 cli_test(process-ontology 0 "wrote .*demo_map_ttl.gpkg" ${CLI} process --flight ${WORK}/demo
          --out ${WORK}/demo_map_ttl.gpkg --ontology ${WORK}/demo_map.ttl)
-set_tests_properties(cli.process-ontology PROPERTIES DEPENDS cli.demo-data-small)
+set_tests_properties(cli.process-ontology PROPERTIES FIXTURES_REQUIRED demo_flight)
 
 # evaluate: accuracy against a truth raster (confusion matrix, OA, kappa, PA/UA, F1, IoU).
 cli_test(evaluate-no-input 2 "either --labels or --cube" ${CLI} evaluate --truth ${WORK}/truth.tif)
@@ -102,9 +119,7 @@ cli_test(evaluate-plot-needs-sweep 2 "--plot needs --sweep" ${CLI} evaluate --cu
 cli_test(evaluate-bad-sweep 2 "--sweep wants FROM:TO:STEP" ${CLI} evaluate --cube a --truth b --sweep 1:0:0.1)
 cli_test(evaluate-missing-labels 1 "no-such-labels.tif: no such file" ${CLI} evaluate
          --labels ${WORK}/no-such-labels.tif --truth ${WORK}/no-such-truth.tif)
-if(EXISTS ${DATA}/salinas_a/salinas_a.hdr)
-  set(SALINAS ${DATA}/salinas_a/salinas_a.hdr)
-  set(SALINAS_GT ${DATA}/salinas_a/salinas_a_gt.hdr)
+if(EXISTS ${SALINAS} AND EXISTS ${SALINAS_GT})
   cli_test(evaluate-salinas-sam-mean 0 "\"overall_accuracy\": 0\\.769" ${CLI} evaluate --cube ${SALINAS}
            --truth ${SALINAS_GT} --measure sam --references mean --json)
   cli_test(evaluate-salinas-scm-text 0 "overall accuracy 0\\.729 +kappa 0\\.670" ${CLI} evaluate --cube ${SALINAS}
@@ -116,69 +131,74 @@ if(EXISTS ${DATA}/salinas_a/salinas_a.hdr)
   # The labels written by classify, matched to the truth by class name; unknown pixels are their own column.
   cli_test(evaluate-salinas-labels 0 "Brocoli_green_weeds_1 +389( +0){5} +2$" ${CLI} evaluate --labels ${WORK}/salinas_sid.tif
            --truth ${SALINAS_GT} --csv ${WORK}/salinas_sid_accuracy.csv)
-  set_tests_properties(cli.evaluate-salinas-labels PROPERTIES DEPENDS cli.classify-salinas)
-  cli_test(evaluate-size-mismatch 1 "salinas_sid.tif: 86 x 83 pixels, but the truth .*samson_gt.hdr is 95 x 95"
-           ${CLI} evaluate --labels ${WORK}/salinas_sid.tif --truth ${DATA}/samson/samson_gt.hdr)
-  set_tests_properties(cli.evaluate-size-mismatch PROPERTIES DEPENDS cli.classify-salinas)
+  set_tests_properties(cli.evaluate-salinas-labels PROPERTIES FIXTURES_REQUIRED salinas_labels)
   # A truth whose class names differ: a clear error listing both sides.
-  file(READ ${DATA}/salinas_a/salinas_a_gt.hdr SALINAS_GT_HEADER)
+  file(READ ${SALINAS_GT} SALINAS_GT_HEADER)
   string(REPLACE "Brocoli_green_weeds_1" "Broccoli" SALINAS_GT_HEADER "${SALINAS_GT_HEADER}")
   file(WRITE ${WORK}/salinas_gt_renamed.hdr "${SALINAS_GT_HEADER}")
   configure_file(${DATA}/salinas_a/salinas_a_gt.img ${WORK}/salinas_gt_renamed.img COPYONLY)
   cli_test(evaluate-names-unmatched 1 "\"Brocoli_green_weeds_1\" not among the truth classes.*truth classes: \"Broccoli\""
            ${CLI} evaluate --labels ${WORK}/salinas_sid.tif --truth ${WORK}/salinas_gt_renamed.hdr)
-  set_tests_properties(cli.evaluate-names-unmatched PROPERTIES DEPENDS cli.classify-salinas)
+  set_tests_properties(cli.evaluate-names-unmatched PROPERTIES FIXTURES_REQUIRED salinas_labels)
   # A truth without class names: refused with both sides, never matched by id on a guess.
-  file(READ ${DATA}/salinas_a/salinas_a_gt.hdr SALINAS_GT_UNNAMED)
+  file(READ ${SALINAS_GT} SALINAS_GT_UNNAMED)
   string(REGEX REPLACE "class names = {[^}]*}" "" SALINAS_GT_UNNAMED "${SALINAS_GT_UNNAMED}")
   file(WRITE ${WORK}/salinas_gt_unnamed.hdr "${SALINAS_GT_UNNAMED}")
   configure_file(${DATA}/salinas_a/salinas_a_gt.img ${WORK}/salinas_gt_unnamed.img COPYONLY)
   cli_test(evaluate-truth-without-names 1 "has no class names.*Classifier classes: .*Brocoli_green_weeds_1.*truth classes: \"class 1\""
            ${CLI} evaluate --labels ${WORK}/salinas_sid.tif --truth ${WORK}/salinas_gt_unnamed.hdr)
-  set_tests_properties(cli.evaluate-truth-without-names PROPERTIES DEPENDS cli.classify-salinas)
-  cli_test(evaluate-samson-endmembers 0 "\"name\": \"Water\"" ${CLI} evaluate --cube ${DATA}/samson/samson.hdr
-           --truth ${DATA}/samson/samson_gt.hdr --measure sid --references one-pixel --json)
+  set_tests_properties(cli.evaluate-truth-without-names PROPERTIES FIXTURES_REQUIRED salinas_labels)
+endif()
+if(EXISTS ${SALINAS} AND EXISTS ${SALINAS_GT} AND EXISTS ${SAMSON_GT})
+  cli_test(evaluate-size-mismatch 1 "salinas_sid.tif: 86 x 83 pixels, but the truth .*samson_gt.hdr is 95 x 95"
+           ${CLI} evaluate --labels ${WORK}/salinas_sid.tif --truth ${SAMSON_GT})
+  set_tests_properties(cli.evaluate-size-mismatch PROPERTIES FIXTURES_REQUIRED salinas_labels)
+endif()
+if(EXISTS ${SAMSON} AND EXISTS ${SAMSON_GT})
+  cli_test(evaluate-samson-endmembers 0 "\"name\": \"Water\"" ${CLI} evaluate --cube ${SAMSON}
+           --truth ${SAMSON_GT} --measure sid --references one-pixel --json)
 endif()
 # The .deb: built with CPack, dependencies real, contents runnable.
 add_test(NAME cli.deb-package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deb_test.sh ${CMAKE_BINARY_DIR} ${WORK})
-set_tests_properties(cli.deb-package PROPERTIES ENVIRONMENT "SPECTRAMAP_PLUGIN_PATH=" DEPENDS cli.install-prefix)
+# Both install from the build tree: one at a time (a lock; neither needs the other's files).
+set_tests_properties(cli.deb-package PROPERTIES ENVIRONMENT "SPECTRAMAP_PLUGIN_PATH=" RESOURCE_LOCK build_tree_install)
 
 # Camera sources and real-time mapping through the file replay (the test double for a live camera).
 cli_test(sources-text 0 "sources.replay +1.0.0 +loaded" ${CLI} sources)
 cli_test(sources-json-probe 0 "\"can_open\": true" ${CLI} sources --json --probe ${WORK}/demo)
-set_tests_properties(cli.sources-json-probe PROPERTIES DEPENDS cli.demo-data-small)
+set_tests_properties(cli.sources-json-probe PROPERTIES FIXTURES_REQUIRED demo_flight)
 cli_test(sources-probe-cannot 0 "cannot open it: .*neither flight.json nor telemetry.csv" ${CLI} sources
          --probe ${WORK})
 cli_test(live-replay-json 0 "\"processed\": 2," ${CLI} live --source replay
          --flight ${WORK}/demo --fast --queue 8 --library ${WORK}/demo/library.json --measure sam
          --out ${WORK}/live_map.gpkg --json)
-set_tests_properties(cli.live-replay-json PROPERTIES DEPENDS cli.demo-data-small)
+set_tests_properties(cli.live-replay-json PROPERTIES FIXTURES_REQUIRED demo_flight FIXTURES_SETUP live_map)
 cli_test(live-replay-json-keys 0 "\"latency_ms_p95\": [0-9.e+-]+," ${CLI} live --flight ${WORK}/demo --fast
          --library ${WORK}/demo/library.json --out ${WORK}/live_map_keys.gpkg --json)
-set_tests_properties(cli.live-replay-json-keys PROPERTIES DEPENDS cli.demo-data-small)
+set_tests_properties(cli.live-replay-json-keys PROPERTIES FIXTURES_REQUIRED demo_flight)
 # A forced high rate into a one-frame queue: how many are dropped depends on the machine; the report says.
 cli_test(live-replay-high-rate 0 "received 30, processed [0-9]+, dropped [0-9]+, failed 0" ${CLI} live
          --flight ${WORK}/demo --rate 5000 --loop --max-frames 30 --queue 1 --out ${WORK}/live_map_fast.gpkg)
-set_tests_properties(cli.live-replay-high-rate PROPERTIES DEPENDS cli.demo-data-small)
+set_tests_properties(cli.live-replay-high-rate PROPERTIES FIXTURES_REQUIRED demo_flight)
 cli_test(live-map-evaluates 0 "\"iou\": [0-9.]+" ${CLI} evaluate-map --map ${WORK}/live_map.gpkg
          --truth ${WORK}/demo/truth.tif --json)
-set_tests_properties(cli.live-map-evaluates PROPERTIES DEPENDS cli.live-replay-json)
+set_tests_properties(cli.live-map-evaluates PROPERTIES FIXTURES_REQUIRED live_map)
 cli_test(live-no-target 2 "exactly one of --flight, --session or --camera" ${CLI} live --out ${WORK}/x.gpkg)
 cli_test(live-bad-rate 2 "--rate wants a positive number" ${CLI} live --flight ${WORK}/demo --rate -3
          --out ${WORK}/x.gpkg)
 cli_test(live-missing-flight 1 "no-such-flight: no such file or folder" ${CLI} live --flight ${WORK}/no-such-flight
          --library ${WORK}/demo/library.json --out ${WORK}/x.gpkg)
-set_tests_properties(cli.live-missing-flight PROPERTIES DEPENDS cli.demo-data-small)
+set_tests_properties(cli.live-missing-flight PROPERTIES FIXTURES_REQUIRED demo_flight)
 cli_test(live-replay-camera 1 "sources.replay' cannot open this: .*cannot open a camera" ${CLI} live --camera
          --library ${WORK}/demo/library.json --out ${WORK}/x.gpkg)
-set_tests_properties(cli.live-replay-camera PROPERTIES DEPENDS cli.demo-data-small)
+set_tests_properties(cli.live-replay-camera PROPERTIES FIXTURES_REQUIRED demo_flight)
 cli_test(live-single-cube-needs-pose 1 "a single cube carries no pose" ${CLI} live
          --flight ${WORK}/demo/frames/frame_000.img --library ${WORK}/demo/library.json --out ${WORK}/x.gpkg)
-set_tests_properties(cli.live-single-cube-needs-pose PROPERTIES DEPENDS cli.demo-data-small)
+set_tests_properties(cli.live-single-cube-needs-pose PROPERTIES FIXTURES_REQUIRED demo_flight)
 # The README's "Bad input" table: every row is one of these (broken files from make_bad_inputs.sh).
 set(BAD ${WORK}/bad)
 add_test(NAME cli.bad-inputs-setup COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/make_bad_inputs.sh ${WORK}/demo ${BAD})
-set_tests_properties(cli.bad-inputs-setup PROPERTIES DEPENDS cli.demo-data-small FIXTURES_SETUP bad_inputs)
+set_tests_properties(cli.bad-inputs-setup PROPERTIES FIXTURES_REQUIRED demo_flight FIXTURES_SETUP bad_inputs)
 function(bad_input_test name exit_code regex)
   cli_test(bad-${name} ${exit_code} ${regex} ${ARGN})
   set_tests_properties(cli.bad-${name} PROPERTIES FIXTURES_REQUIRED bad_inputs)
@@ -294,13 +314,13 @@ bad_input_test(output-folder-not-writable 1 "/proc/labels.tif: cannot write in t
                --cube ${BAD}/nan.hdr --library ${BAD}/good.json --out /proc/labels.tif)
 add_test(NAME cli.bad-disk-full COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_test.sh ${CLI} ${WORK}
          ${WORK}/demo/frames/frame_000.img ${WORK}/demo/library.json)
-set_tests_properties(cli.bad-disk-full PROPERTIES DEPENDS cli.demo-data-small)
+set_tests_properties(cli.bad-disk-full PROPERTIES FIXTURES_REQUIRED demo_flight)
 # Nothing lost, nothing read that should not be: every output format on a full disk, killed mid-write,
 # interrupted; one run's outputs all or nothing; outputs that are inputs; names without an extension.
 foreach(case disk-full all-or-nothing no-extension input-output kill process-signals live-signals)
   add_test(NAME cli.bad-output-${case} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_safety_test.sh ${CLI} ${WORK}
            ${WORK}/demo ${case})
-  set_tests_properties(cli.bad-output-${case} PROPERTIES DEPENDS cli.demo-data-small TIMEOUT 600)
+  set_tests_properties(cli.bad-output-${case} PROPERTIES FIXTURES_REQUIRED demo_flight TIMEOUT 600)
 endforeach()
 bad_input_test(output-is-the-flight-file 1 "flight.json: the output [(]--out[)] is the input .*flight.json [(]the flight file[)]"
                ${CLI} process --flight ${BAD}/flight --out ${BAD}/flight/flight.json)

@@ -18,8 +18,6 @@ target_compile_definitions(spectramap_cuvis_tests PRIVATE
     SPECTRAMAP_SHARED_DATA_DIR="${SPECTRAMAP_SHARED_DATA_DIR}"
     SPECTRAMAP_FAKE_CUVIS_PLUGIN_DIR="${SPECTRAMAP_FAKE_CUVIS_PLUGIN_DIR}")
 add_dependencies(spectramap_cuvis_tests spectramap_source_cuvis_fake)
-foreach(name sam sid scm euclidean)
-  add_dependencies(spectramap_cuvis_tests spectramap_classifier_${name})
-endforeach()
+spectramap_depends_on_product_plugins(spectramap_cuvis_tests)
 gtest_discover_tests(spectramap_cuvis_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX cuvis.
     PROPERTIES ENVIRONMENT "SPECTRAMAP_PLUGIN_PATH=${SPECTRAMAP_PLUGIN_BUILD_DIR}")

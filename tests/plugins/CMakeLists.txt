@@ -24,11 +24,8 @@ foreach(name throwingctor throwingfactory)
   spectramap_add_test_plugin(${name} ${SPECTRAMAP_TEST_THROWING_PLUGIN_DIR})
 endforeach()
 
-# The registry tests load the real classifier plugins from the build tree too.
-foreach(name sam sid scm euclidean)
-  add_dependencies(spectramap_unit_tests spectramap_classifier_${name})
-endforeach()
-add_dependencies(spectramap_unit_tests spectramap_source_replay)
+# The registry tests load the real plugins from the build tree too.
+spectramap_depends_on_product_plugins(spectramap_unit_tests)
 target_compile_definitions(spectramap_unit_tests PRIVATE
     SPECTRAMAP_TEST_PLUGIN_DIR="${SPECTRAMAP_TEST_PLUGIN_DIR}"
     SPECTRAMAP_TEST_THROWING_PLUGIN_DIR="${SPECTRAMAP_TEST_THROWING_PLUGIN_DIR}")

@@ -2,12 +2,20 @@
 // Label images for the segmentation tests: drawn as text (one character per pixel) or random.
 #include <opencv2/core.hpp>
 
+#include "cube/labelmat.h"
+#include "segment/regionextraction.h"
+
 #include <cstdint>
 #include <random>
 #include <string>
 #include <vector>
 
 namespace spectramap::test {
+
+// The tests draw their label images with OpenCV: the regions of one (copied into a LabelImage).
+inline RegionMap regionsOf(const cv::Mat& labels) {
+    return extractRegions(labelImageFromMat(labels));
+}
 
 // '0'-'9' are labels 0-9, 'a'-'z' labels 10-35.
 inline cv::Mat labelsFromArt(const std::vector<std::string>& rows) {

@@ -6,8 +6,8 @@
 #include <limits>
 #include <random>
 
-#include "classify/referenceclassifier.h"
 #include "classify/similarityclassifier.h"
+#include "referenceclassifier.h"
 #include "util/error.h"
 
 using namespace spectramap;

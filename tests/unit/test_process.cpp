@@ -190,8 +190,7 @@ TEST_F(ProcessDemo, VectorizedMosaicKeepsTheMosaicsCrsAndPixelAreas) {
         rasterGeoreference(raster.geo, raster.width, raster.height);
     ASSERT_TRUE(georeference);
     EXPECT_NEAR(georeference->pixelAreaM2, 0.01, 1e-12);
-    const std::vector<Region> regions =
-        extractFilteredRegions(raster.labels.data(), raster.width, raster.height, 0).map.toRegions();
+    const std::vector<Region> regions = extractFilteredRegions(raster.image(), 0).map.toRegions();
     RegionVectorOptions vectorOptions;
     vectorOptions.categories = raster.categories;
     vectorOptions.pixelAreaM2 = georeference->pixelAreaM2;

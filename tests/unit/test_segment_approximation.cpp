@@ -6,12 +6,12 @@
 
 #include <random>
 
+#include "bench/syntheticlabels.h"
 #include "labelart.h"
 #include "segment/boundaryapproximation.h"
 #include "segment/douglaspeucker.h"
 #include "segment/polygonstats.h"
 #include "segment/polygonvalidation.h"
-#include "segment/syntheticlabels.h"
 #include "segment/thicknessapproximation.h"
 
 using namespace spectramap;
@@ -107,7 +107,7 @@ TEST(ThicknessApproximation, ClosedRingsWrapAroundWithoutDroppingTheTail) {
     // Densified disc: every vertex of the original lies within the tolerance of the result.
     cv::Mat labels(60, 60, CV_16UC1, cv::Scalar(0));
     cv::circle(labels, {30, 30}, 22, cv::Scalar(1), cv::FILLED);
-    const RegionMap map = extractRegions(labels);
+    const RegionMap map = regionsOf(labels);
     const Ring disc = map.polygon(map.regionAt(30, 30)).rings[0];
     for (double tol : {1.0, 2.0, 4.0}) {
         const Ring out = approximateThicknessRing(disc, tol);
@@ -125,7 +125,7 @@ TEST(ThicknessApproximation, HullBasedSweepMatchesThePlainScan) {
     std::mt19937 rng(5);
     int compared = 0;
     for (unsigned seed = 1; seed <= 6; ++seed) {
-        const RegionMap map = extractRegions(blobbyLabels(70, 60, 3, seed));
+        const RegionMap map = regionsOf(blobbyLabels(70, 60, 3, seed));
         for (const auto& arc : map.graph.arcs) {
             const auto& p = arc.points;
             for (double tol : {0.5, 1.0, 1.5, 2.0, 3.5, 8.0}) {
@@ -168,7 +168,7 @@ TEST(ThicknessApproximation, HullBasedSweepMatchesThePlainScan) {
 }
 
 TEST(PolygonApproximation, DouglasPeuckerKeepsEveryVertexWithinTheTolerance) {
-    const RegionMap map = extractRegions(blobbyLabels(80, 60, 3, 9));
+    const RegionMap map = regionsOf(blobbyLabels(80, 60, 3, 9));
     for (const auto& arc : map.graph.arcs)
         for (double tol : {0.5, 1.0, 3.0}) {
             const auto kept = douglasPeuckerIndices(arc.points.data(), arc.points.size(), tol);
@@ -179,7 +179,7 @@ TEST(PolygonApproximation, DouglasPeuckerKeepsEveryVertexWithinTheTolerance) {
 TEST(PolygonApproximation, NoGapsOrOverlapsAfterApproximation) {
     for (unsigned seed = 1; seed <= 6; ++seed) {
         const cv::Mat labels = seed % 2 ? blobbyLabels(60, 45, 4, seed) : randomLabels(30, 24, 2, seed);
-        const RegionMap map = extractRegions(labels);
+        const RegionMap map = regionsOf(labels);
         const std::vector<Region> exact = map.toRegions();
         for (ApproximationMethod method :
              {ApproximationMethod::Thickness, ApproximationMethod::DouglasPeucker})
@@ -208,7 +208,7 @@ TEST(PolygonApproximation, GeneratedFrameStaysAValidCoverageAndGeosAgrees) {
     frame.featureSizePx = 50;
     frame.islandCount = 150;
     frame.speckleCount = 150;
-    const RegionMap map = extractRegions(generateSyntheticLabels(frame));
+    const RegionMap map = regionsOf(generateSyntheticLabels(frame));
     int refined = 0;
     for (ApproximationMethod method : {ApproximationMethod::Thickness, ApproximationMethod::DouglasPeucker})
         for (double tol : {2.0, 6.0}) {
@@ -232,7 +232,7 @@ TEST(TopologyPreservation, IslandInsideABumpDoesNotJumpToTheOtherSide) {
     labels(cv::Rect(0, 0, 40, 10)).setTo(1);
     labels(cv::Rect(10, 10, 21, 3)).setTo(1);
     labels.at<std::uint16_t>(11, 20) = 3;
-    const RegionMap map = extractRegions(labels);
+    const RegionMap map = regionsOf(labels);
     ASSERT_EQ(map.regionCount(), 3);
     // The straight chord across the bulge is flagged.
     ArcPoints straight;
@@ -269,7 +269,7 @@ TEST(TopologyPreservation, ThinBandBetweenTwoRegionsDoesNotCollapse) {
             if (x + y / 2 > 20) labels.at<std::uint16_t>(y, x) = 2;
             if (x + y / 2 == 20 || x + y / 2 == 21) labels.at<std::uint16_t>(y, x) = 3;
         }
-    const RegionMap map = extractRegions(labels);
+    const RegionMap map = regionsOf(labels);
     for (double tol : {1.0, 3.0, 12.0}) {
         ApproximationOptions options;
         options.tolerancePx = tol;
@@ -280,7 +280,7 @@ TEST(TopologyPreservation, ThinBandBetweenTwoRegionsDoesNotCollapse) {
 }
 
 TEST(PolygonApproximation, SharedBoundariesAreIdenticalOnBothSides) {
-    const RegionMap map = extractRegions(blobbyLabels(50, 40, 3, 4));
+    const RegionMap map = regionsOf(blobbyLabels(50, 40, 3, 4));
     ApproximationOptions options;
     options.tolerancePx = 2.0;
     ApproximatedBoundaries details;
@@ -302,7 +302,7 @@ TEST(PolygonApproximation, SharedBoundariesAreIdenticalOnBothSides) {
 TEST(PolygonApproximation, ReportCountsVerticesAreaAndHausdorff) {
     cv::Mat labels(50, 50, CV_16UC1, cv::Scalar(0));
     cv::circle(labels, {25, 25}, 18, cv::Scalar(1), cv::FILLED);
-    const RegionMap map = extractRegions(labels);
+    const RegionMap map = regionsOf(labels);
     ApproximationOptions options;
     options.tolerancePx = 1.5;
     const std::vector<Region> exact = map.toRegions();
@@ -326,7 +326,7 @@ TEST(PolygonApproximation, ReportCountsVerticesAreaAndHausdorff) {
 }
 
 TEST(PolygonApproximation, GridHausdorffMatchesBruteForce) {
-    const RegionMap map = extractRegions(blobbyLabels(40, 30, 3, 2));
+    const RegionMap map = regionsOf(blobbyLabels(40, 30, 3, 2));
     ApproximationOptions options;
     options.tolerancePx = 3.0;
     const std::vector<Region> exact = map.toRegions();

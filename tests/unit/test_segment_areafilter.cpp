@@ -4,11 +4,11 @@
 
 #include <cmath>
 
+#include "bench/syntheticlabels.h"
 #include "labelart.h"
 #include "segment/areafilter.h"
 #include "segment/polygonvalidation.h"
 #include "segment/speckfilter.h"
-#include "segment/syntheticlabels.h"
 #include "util/error.h"
 
 using namespace spectramap;
@@ -18,7 +18,7 @@ namespace {
 
 // The filtered map must be exactly what extracting the filtered labels gives.
 void expectSameAsFreshExtraction(const RegionMap& filtered) {
-    const RegionMap fresh = extractRegions(filtered.labels);
+    const RegionMap fresh = extractRegions(filtered.image());
     ASSERT_EQ(filtered.regionCount(), fresh.regionCount());
     for (int r = 0; r < fresh.regionCount(); ++r) {
         EXPECT_EQ(filtered.regions[r].classId, fresh.regions[r].classId) << "region " << r;
@@ -63,7 +63,7 @@ TEST(AreaFilter, PixelAreaFollowsEquationOneForSquareAndSeparateFieldsOfView) {
 }
 
 TEST(AreaFilter, RejectsUnusableGeometry) {
-    RegionMap map = extractRegions(labelsFromArt({"01", "10"}));
+    RegionMap map = regionsOf(labelsFromArt({"01", "10"}));
     EXPECT_THROW(filterSmallRegions(map, FrameGeometry::square(2, 2, 10.0, 0.0), 1.0), Error);
     EXPECT_THROW(filterSmallRegions(map, FrameGeometry::square(2, 2, 10.0, 180.0), 1.0), Error);
     EXPECT_THROW(filterSmallRegions(map, FrameGeometry::square(2, 2, -1.0, 60.0), 1.0), Error);
@@ -75,24 +75,24 @@ TEST(AreaFilter, MinimumIsInSquareMetresAndStrictlySmallerRegionsGo) {
     labels(cv::Rect(40, 40, 3, 3)).setTo(1);  // 9 pixels = 0.36 m^2 at 0.04 m^2 per pixel
     const FrameGeometry frame = FrameGeometry::square(100, 100, 10.0, 90.0);
     {
-        RegionMap map = extractRegions(labels);
+        RegionMap map = regionsOf(labels);
         const AreaFilterResult r = filterSmallRegions(map, frame, 0.36);
         EXPECT_EQ(r.regionsAbsorbed, 0);
         EXPECT_EQ(map.regionCount(), 2);
     }
     {
-        RegionMap map = extractRegions(labels);
+        RegionMap map = regionsOf(labels);
         const AreaFilterResult r = filterSmallRegions(map, frame, 0.3601);
         EXPECT_EQ(r.regionsAbsorbed, 1);
         EXPECT_EQ(r.pixelsRelabelled, 9);
         EXPECT_EQ(map.regionCount(), 1);
-        EXPECT_EQ(cv::countNonZero(map.labels), 0);  // the raster follows the polygons
-        EXPECT_EQ(map.polygon(0).rings.size(), 1u);  // the hole is gone
+        EXPECT_EQ(cv::countNonZero(labelMat(map)), 0);  // the raster follows the polygons
+        EXPECT_EQ(map.polygon(0).rings.size(), 1u);     // the hole is gone
     }
 }
 
 TEST(AreaFilter, IslandTakesTheClassOfItsSurroundingRegion) {
-    RegionMap map = extractRegions(labelsFromArt({
+    RegionMap map = regionsOf(labelsFromArt({
         "2222222",
         "2222222",
         "2223222",
@@ -100,14 +100,14 @@ TEST(AreaFilter, IslandTakesTheClassOfItsSurroundingRegion) {
         "1111111",
     }));
     filterSmallRegions(map, 2.0);
-    EXPECT_EQ(map.labels.at<std::uint16_t>(2, 3), 2);
+    EXPECT_EQ(map.at(3, 2), 2);
     EXPECT_EQ(map.regionCount(), 2);
     expectSameAsFreshExtraction(map);
 }
 
 TEST(AreaFilter, SmallRegionBetweenNeighboursJoinsItsParentOrTheLargest) {
     // The 3 lies in the 0's hole (its parent) but also touches the bigger 1 island: the parent wins.
-    RegionMap withParent = extractRegions(labelsFromArt({
+    RegionMap withParent = regionsOf(labelsFromArt({
         "000000000000",
         "011111111110",
         "011111111110",
@@ -120,23 +120,23 @@ TEST(AreaFilter, SmallRegionBetweenNeighboursJoinsItsParentOrTheLargest) {
     ASSERT_GT(withParent.regions[withParent.regionAt(1, 1)].pixelArea,
               withParent.regions[withParent.regionAt(0, 0)].pixelArea);
     filterSmallRegions(withParent, 2.0);
-    EXPECT_EQ(withParent.labels.at<std::uint16_t>(3, 10), 0);
+    EXPECT_EQ(withParent.at(10, 3), 0);
     expectSameAsFreshExtraction(withParent);
     // Touching the frame between two top-level regions: the larger neighbour wins.
-    RegionMap largest = extractRegions(labelsFromArt({
+    RegionMap largest = regionsOf(labelsFromArt({
         "1111222",
         "1113222",
         "1111222",
     }));
     filterSmallRegions(largest, 2.0);
-    EXPECT_EQ(largest.labels.at<std::uint16_t>(1, 3), 1);
+    EXPECT_EQ(largest.at(3, 1), 1);
     expectSameAsFreshExtraction(largest);
 }
 
 TEST(AreaFilter, SameClassRegionsThatComeToTouchBecomeOne) {
     // Absorbing the 2 into the big 1 region joins it to the small 1 on the right: one region, as a fresh
     // extraction of the filtered raster would see it.
-    RegionMap map = extractRegions(labelsFromArt({
+    RegionMap map = regionsOf(labelsFromArt({
         "1111110000",
         "1111121000",
         "1111110000",
@@ -150,7 +150,7 @@ TEST(AreaFilter, SameClassRegionsThatComeToTouchBecomeOne) {
 }
 
 TEST(AreaFilter, EveryRegionSmallMergesDownToOne) {
-    RegionMap map = extractRegions(randomLabels(12, 9, 3, 3));
+    RegionMap map = regionsOf(randomLabels(12, 9, 3, 3));
     filterSmallRegions(map, 1e9);
     EXPECT_EQ(map.regionCount(), 1);
     expectSameAsFreshExtraction(map);
@@ -161,7 +161,7 @@ TEST(AreaFilter, MatchesFreshExtractionOnRandomImages) {
         const cv::Mat labels =
             seed % 3 ? blobbyLabels(40 + seed, 30 + 2 * seed, 4, seed) : randomLabels(25, 20, 3, seed);
         for (double minPx : {2.0, 5.0, 30.0}) {
-            RegionMap map = extractRegions(labels);
+            RegionMap map = regionsOf(labels);
             const AreaFilterResult r = filterSmallRegions(map, minPx);
             EXPECT_EQ(r.regionsAfter, map.regionCount());
             for (const auto& info : map.regions) {
@@ -172,7 +172,7 @@ TEST(AreaFilter, MatchesFreshExtractionOnRandomImages) {
             // The raster and the regions agree pixel by pixel.
             for (int y = 0; y < map.height; ++y)
                 for (int x = 0; x < map.width; ++x)
-                    ASSERT_EQ(map.regions[map.regionAt(x, y)].classId, map.labels.at<std::uint16_t>(y, x));
+                    ASSERT_EQ(map.regions[map.regionAt(x, y)].classId, map.at(x, y));
             expectSameAsFreshExtraction(map);
             const CoverageCheck check = checkCoverage(map.toRegions(), map.width, map.height);
             EXPECT_TRUE(check.ok()) << "seed " << seed << " min " << minPx;
@@ -186,7 +186,7 @@ TEST(AreaFilter, GeneratedFrameKeepsOnlyLargeRegions) {
     options.height = 260;
     options.islandCount = 60;
     options.speckleCount = 80;
-    RegionMap map = extractRegions(generateSyntheticLabels(options));
+    RegionMap map = regionsOf(generateSyntheticLabels(options));
     const int before = map.regionCount();
     const AreaFilterResult r = filterSmallRegions(map, 50.0);
     EXPECT_LT(map.regionCount(), before);
@@ -208,12 +208,10 @@ TEST(AreaFilter, SpeckPassGivesTheSameResultAsTheRegionFilter) {
         const cv::Mat labels =
             seed % 4 == 0 ? randomLabels(40, 30, 3, seed) : generateSyntheticLabels(options);
         for (double minPx : {2.0, 6.0, 40.0, 400.0}) {
-            RegionMap reference = extractRegions(labels);
+            RegionMap reference = regionsOf(labels);
             const AreaFilterResult expected = filterSmallRegions(reference, minPx);
-            const FilteredRegionMap fast =
-                extractFilteredRegions(labels.ptr<std::uint16_t>(), labels.cols, labels.rows, minPx);
-            ASSERT_EQ(cv::countNonZero(fast.map.labels != reference.labels), 0)
-                << "seed " << seed << " min " << minPx;
+            const FilteredRegionMap fast = extractFilteredRegions(labelImageFromMat(labels), minPx);
+            ASSERT_TRUE(fast.map.labels == reference.labels) << "seed " << seed << " min " << minPx;
             ASSERT_EQ(fast.map.regionCount(), reference.regionCount());
             for (int r = 0; r < reference.regionCount(); ++r)
                 EXPECT_EQ(fast.map.polygon(r).rings, reference.polygon(r).rings) << "region " << r;

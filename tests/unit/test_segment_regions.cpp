@@ -9,12 +9,12 @@
 #include <map>
 #include <set>
 
+#include "bench/syntheticlabels.h"
 #include "labelart.h"
 #include "segment/edgedetection.h"
 #include "segment/polygonvalidation.h"
 #include "segment/regionextraction.h"
-#include "segment/suzukitopology.h"
-#include "segment/syntheticlabels.h"
+#include "suzukitopology.h"
 
 using namespace spectramap;
 using namespace spectramap::test;
@@ -95,7 +95,7 @@ TEST(EdgeDetection, MarksBothSidesOfABoundaryAndNothingInUniformAreas) {
 TEST(RegionExtraction, RectangleKeepsFourCornersAndIsAHoleOfTheBackground) {
     cv::Mat labels(8, 10, CV_16UC1, cv::Scalar(0));
     labels(cv::Rect(2, 3, 5, 3)).setTo(1);
-    const RegionMap map = extractRegions(labels);
+    const RegionMap map = regionsOf(labels);
     ASSERT_EQ(map.regionCount(), 2);
     const int rect = regionWithPixel(map, 2, 3);
     const int background = regionWithPixel(map, 0, 0);
@@ -114,7 +114,7 @@ TEST(RegionExtraction, RectangleKeepsFourCornersAndIsAHoleOfTheBackground) {
 }
 
 TEST(RegionExtraction, OnePixelRegionIsAUnitSquare) {
-    const RegionMap map = extractRegions(labelsFromArt({"000", "010", "000"}));
+    const RegionMap map = regionsOf(labelsFromArt({"000", "010", "000"}));
     ASSERT_EQ(map.regionCount(), 2);
     const GridPolygon p = map.polygon(regionWithPixel(map, 1, 1));
     ASSERT_EQ(p.rings.size(), 1u);
@@ -124,7 +124,7 @@ TEST(RegionExtraction, OnePixelRegionIsAUnitSquare) {
 }
 
 TEST(RegionExtraction, LShapeHasSixVertices) {
-    const RegionMap map = extractRegions(labelsFromArt({"1000", "1000", "1110"}));
+    const RegionMap map = regionsOf(labelsFromArt({"1000", "1000", "1110"}));
     const GridPolygon p = map.polygon(regionWithPixel(map, 0, 0));
     ASSERT_EQ(p.rings.size(), 1u);
     EXPECT_EQ(p.rings[0], ring({{0, 0}, {1, 0}, {1, 2}, {3, 2}, {3, 3}, {0, 3}}));
@@ -134,7 +134,7 @@ TEST(RegionExtraction, LShapeHasSixVertices) {
 TEST(RegionExtraction, DiscAreaIsItsPixelCount) {
     cv::Mat labels(41, 41, CV_16UC1, cv::Scalar(2));
     cv::circle(labels, {20, 20}, 15, cv::Scalar(5), cv::FILLED);
-    const RegionMap map = extractRegions(labels);
+    const RegionMap map = regionsOf(labels);
     ASSERT_EQ(map.regionCount(), 2);
     const int disc = regionWithPixel(map, 20, 20);
     EXPECT_EQ(map.regions[disc].pixelArea, cv::countNonZero(labels == 5));
@@ -143,7 +143,7 @@ TEST(RegionExtraction, DiscAreaIsItsPixelCount) {
 }
 
 TEST(ContourHierarchy, RingWithHoleAndNestedIslands) {
-    const RegionMap map = extractRegions(labelsFromArt({
+    const RegionMap map = regionsOf(labelsFromArt({
         "000000000",
         "011111110",
         "012222210",
@@ -167,7 +167,7 @@ TEST(ContourHierarchy, RingWithHoleAndNestedIslands) {
 }
 
 TEST(ContourHierarchy, SiblingsInsideAHoleShareTheParent) {
-    const RegionMap map = extractRegions(labelsFromArt({
+    const RegionMap map = regionsOf(labelsFromArt({
         "0000000",
         "0122330",
         "0122330",
@@ -181,7 +181,7 @@ TEST(ContourHierarchy, SiblingsInsideAHoleShareTheParent) {
 }
 
 TEST(RegionExtraction, RegionsTouchingTheBorderAndEachOtherCloseAlongTheFrame) {
-    const RegionMap map = extractRegions(labelsFromArt({"1122", "1122", "3344"}));
+    const RegionMap map = regionsOf(labelsFromArt({"1122", "1122", "3344"}));
     ASSERT_EQ(map.regionCount(), 4);
     EXPECT_EQ(map.polygon(map.regionAt(0, 0)).rings[0], ring({{0, 0}, {2, 0}, {2, 2}, {0, 2}}));
     EXPECT_EQ(map.polygon(map.regionAt(3, 2)).rings[0], ring({{2, 2}, {4, 2}, {4, 3}, {2, 3}}));
@@ -192,7 +192,7 @@ TEST(RegionExtraction, RegionsTouchingTheBorderAndEachOtherCloseAlongTheFrame) {
 }
 
 TEST(RegionExtraction, CheckerboardCornersGiveSeparateSquaresUnder4Connectivity) {
-    const RegionMap map = extractRegions(labelsFromArt({"1212", "2121", "1212"}));
+    const RegionMap map = regionsOf(labelsFromArt({"1212", "2121", "1212"}));
     EXPECT_EQ(map.regionCount(), 12);
     for (int r = 0; r < map.regionCount(); ++r) {
         const GridPolygon p = map.polygon(r);
@@ -206,7 +206,7 @@ TEST(RegionExtraction, DiagonalTouchInsideOneRegionGivesAHoleTouchingTheOuterRin
     // Region 1 surrounds the 2 at (1,1), which touches the 2 at (2,0) diagonally: the 2s are separate
     // regions, and region 1's hole touches its outer ring at the shared corner (valid, not a self-touching
     // ring).
-    const RegionMap map = extractRegions(labelsFromArt({"112", "121", "111"}));
+    const RegionMap map = regionsOf(labelsFromArt({"112", "121", "111"}));
     const int one = map.regionAt(0, 0);
     const GridPolygon p = map.polygon(one);
     ASSERT_EQ(p.rings.size(), 2u);
@@ -220,7 +220,7 @@ TEST(RegionExtraction, RandomImagesMatchConnectedComponentsSuzukiAndGeos) {
         const int w = 10 + static_cast<int>(seed * 5 % 23), h = 8 + static_cast<int>(seed * 11 % 19);
         for (const cv::Mat& labels :
              {randomLabels(w, h, seed % 2 ? 2 : 4, seed), blobbyLabels(w, h, 3, seed)}) {
-            const RegionMap map = extractRegions(labels);
+            const RegionMap map = regionsOf(labels);
             ASSERT_EQ(map.regionCount(), referenceRegionCount(labels));
             const auto suzuki = suzukiRegionTopology(map);
             for (int r = 0; r < map.regionCount(); ++r) {
@@ -238,7 +238,7 @@ TEST(RegionExtraction, RandomImagesMatchConnectedComponentsSuzukiAndGeos) {
 
 TEST(RegionExtraction, RegionIdImageAgreesWithRuns) {
     const cv::Mat labels = blobbyLabels(30, 20, 3, 7);
-    const RegionMap map = extractRegions(labels);
+    const RegionMap map = regionsOf(labels);
     const cv::Mat ids = map.regionIdImage();
     for (int y = 0; y < 20; ++y)
         for (int x = 0; x < 30; ++x) {
@@ -249,9 +249,9 @@ TEST(RegionExtraction, RegionIdImageAgreesWithRuns) {
 }
 
 TEST(RegionExtraction, EmptyAndSinglePixelImages) {
-    const RegionMap empty = extractRegions(cv::Mat(0, 0, CV_16UC1));
+    const RegionMap empty = regionsOf(cv::Mat(0, 0, CV_16UC1));
     EXPECT_EQ(empty.regionCount(), 0);
-    const RegionMap one = extractRegions(labelsFromArt({"7"}));
+    const RegionMap one = regionsOf(labelsFromArt({"7"}));
     ASSERT_EQ(one.regionCount(), 1);
     EXPECT_EQ(one.polygon(0).rings[0], ring({{0, 0}, {1, 0}, {1, 1}, {0, 1}}));
 }
@@ -263,7 +263,7 @@ TEST(ContourHierarchy, SuzukiBorderFollowingAgreesOnAGeneratedFrame) {
     options.featureSizePx = 40;
     options.islandCount = 120;
     options.speckleCount = 100;
-    const RegionMap map = extractRegions(generateSyntheticLabels(options));
+    const RegionMap map = regionsOf(generateSyntheticLabels(options));
     const auto suzuki = suzukiRegionTopology(map);
     int withParent = 0, withHoles = 0;
     for (int r = 0; r < map.regionCount(); ++r) {
@@ -280,7 +280,7 @@ TEST(ContourHierarchy, SuzukiBorderFollowingAgreesOnAGeneratedFrame) {
 TEST(RegionExtraction, OneRowAndOneColumnFrames) {
     for (unsigned seed = 1; seed <= 5; ++seed) {
         for (const cv::Mat& labels : {randomLabels(17, 1, 3, seed), randomLabels(1, 13, 3, seed)}) {
-            const RegionMap map = extractRegions(labels);
+            const RegionMap map = regionsOf(labels);
             ASSERT_EQ(map.regionCount(), referenceRegionCount(labels));
             expectCoverage(map);
         }

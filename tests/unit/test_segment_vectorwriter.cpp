@@ -16,7 +16,7 @@ using namespace spectramap::test;
 
 TEST(PolygonOutput, GeoPackageHoldsOneValidFeaturePerRegion) {
     TempDir dir;
-    const RegionMap map = extractRegions(blobbyLabels(40, 30, 3, 5));
+    const RegionMap map = regionsOf(blobbyLabels(40, 30, 3, 5));
     ApproximationOptions approx;
     approx.tolerancePx = 1.5;
     const std::vector<Region> regions = approximateRegions(map, approx);

@@ -5,7 +5,8 @@
 // The real-time path gets the same structure from the shared boundary graph (boundarygraph.h), which also
 // gives the exact, shared polygon geometry; this is the paper's route kept as an independent reference (tests
 // compare the two on random images) and for tools that want OpenCV's contours. It costs one findContours per
-// region on its bounding box, so it is far slower on frames with large regions.
+// region on its bounding box, so it is far slower on frames with large regions. Test support: not in the
+// product.
 #include <opencv2/core.hpp>
 
 #include <vector>

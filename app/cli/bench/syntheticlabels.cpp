@@ -1,4 +1,4 @@
-#include "segment/syntheticlabels.h"
+#include "bench/syntheticlabels.h"
 
 #include <opencv2/imgproc.hpp>
 

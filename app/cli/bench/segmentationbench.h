@@ -1,14 +1,15 @@
 #pragma once
-// The issue-4 benchmark behind `spectramap-cli bench`: a generated frame through edges, regions, the area
-// filter and both approximations at several tolerances, with timings (median of repetitions) and the
-// approximation report (vertices, area change, Hausdorff distance).
+// The issue-4 benchmark behind `spectramap-cli bench --segmentation` (in the program, not in core: nothing
+// else needs it): a generated frame through edges, regions, the area filter and both approximations at
+// several tolerances, with timings (median of repetitions) and the approximation report (vertices, area
+// change, Hausdorff distance).
 #include <string>
 #include <vector>
 
+#include "bench/syntheticlabels.h"
 #include "segment/areafilter.h"
 #include "segment/boundaryapproximation.h"
 #include "segment/polygonstats.h"
-#include "segment/syntheticlabels.h"
 
 namespace spectramap {
 

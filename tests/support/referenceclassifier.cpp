@@ -1,4 +1,4 @@
-#include "classify/referenceclassifier.h"
+#include "referenceclassifier.h"
 
 #include <algorithm>
 #include <cmath>

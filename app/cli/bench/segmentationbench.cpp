@@ -1,10 +1,11 @@
-#include "segment/segmentationbench.h"
+#include "bench/segmentationbench.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 
+#include "cube/labelmat.h"
 #include "segment/edgedetection.h"
 #include "segment/regionextraction.h"
 
@@ -29,10 +30,11 @@ double timeMs(F&& f) {
 SegmentationBenchResult runSegmentationBench(const SegmentationBenchOptions& options) {
     SegmentationBenchResult result;
     const cv::Mat labels = generateSyntheticLabels(options.frame);
-    result.width = labels.cols;
-    result.height = labels.rows;
+    const LabelImage image = labelImageFromMat(labels);
+    result.width = image.width;
+    result.height = image.height;
     const FrameGeometry frame =
-        FrameGeometry::square(labels.cols, labels.rows, options.heightAglM, options.fovDeg);
+        FrameGeometry::square(image.width, image.height, options.heightAglM, options.fovDeg);
     result.pixelAreaM2 = frame.pixelAreaM2();
     const int reps = std::max(1, options.repetitions);
 
@@ -42,7 +44,7 @@ SegmentationBenchResult runSegmentationBench(const SegmentationBenchOptions& opt
         cv::Mat e;
         edges.push_back(timeMs([&] { e = detectEdges(labels); }));
         RegionMap map;
-        regions.push_back(timeMs([&] { map = extractRegions(labels); }));
+        regions.push_back(timeMs([&] { map = extractRegions(image); }));
         result.regionsBefore = map.regionCount();
         filter.push_back(timeMs([&] { filterSmallRegions(map, frame, options.minAreaM2); }));
         result.regionsAfter = map.regionCount();

@@ -1,6 +1,7 @@
 #pragma once
 // The plain double-precision definition of every measure, pixel by pixel: the oracle the optimised classifier
-// is tested against (and a readable statement of the formulas). Slow on purpose.
+// is tested against (and a readable statement of the formulas). Slow on purpose. Test support: not in the
+// product.
 #include <span>
 
 #include "classify/spectralclassifier.h"

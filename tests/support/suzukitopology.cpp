@@ -1,4 +1,4 @@
-#include "segment/suzukitopology.h"
+#include "suzukitopology.h"
 
 #include <opencv2/imgproc.hpp>
 
