@@ -9,24 +9,12 @@
 #include "classify/spectralclassifier.h"
 #include "cube/labelmat.h"
 #include "cube/labelraster.h"
+#include "errors.h"
 #include "segment/areafilter.h"
 #include "segment/regionextraction.h"
-#include "util/error.h"
 
 using namespace spectramap;
-
-namespace {
-
-std::string errorOf(auto&& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return {};
-}
-
-}  // namespace
+using namespace spectramap::test;
 
 TEST(LabelImage, ExtractionTakesMovedLabelsOverWithoutACopy) {
     // A classifier result and a raster read from a file are label images: extraction takes either.
