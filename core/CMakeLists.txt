@@ -1,4 +1,7 @@
 # spectramap_core: every algorithm and file format, headless (QtCore at most, never QtGui/QtWidgets).
+# Its folders follow the data flow, lowest first; each includes only from itself and those before it:
+#   util < cube < spectral < classify < evaluate < geo < segment < map < export < source < plugin < pipeline < demo
+# (tests/tools/check_includes.py checks it, as the CTest test layering.includes.)
 file(GLOB_RECURSE SPECTRAMAP_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 # Shared, so the programs and every plugin they load use one copy of core's process-wide state (the frame
@@ -11,12 +14,15 @@ set_target_properties(spectramap_core PROPERTIES EXPORT_NAME core)
 target_include_directories(spectramap_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                                   $<INSTALL_INTERFACE:${SPECTRAMAP_SDK_INCLUDE_DIR}>)
 target_link_libraries(spectramap_core
-    # GDAL is public: the semantic map's features are OGR geometries.
-    PUBLIC Qt6::Core Eigen3::Eigen OpenCV::imgproc GDAL::GDAL
-    PRIVATE ${GeographicLib_LIBRARIES} PkgConfig::MATIO GEOS::geos_c)
-target_include_directories(spectramap_core PRIVATE ${GeographicLib_INCLUDE_DIRS})
+    # Public only what core's headers use: GDAL (the semantic map's features are OGR geometries), OpenCV
+    # (segment/ hands cv::Mat images on), QtCore. GeographicLib, matio and GEOS stay inside.
+    PUBLIC Qt6::Core OpenCV::imgproc GDAL::GDAL
+    PRIVATE GeographicLib::GeographicLib PkgConfig::MATIO GEOS::geos_c)
 set_target_properties(spectramap_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# The plugin folders only in the build: the installed SDK must not carry this build's paths.
-target_compile_definitions(spectramap_core PUBLIC SPECTRAMAP_VERSION="${PROJECT_VERSION}"
-    $<BUILD_INTERFACE:SPECTRAMAP_PLUGIN_BUILD_DIR="${SPECTRAMAP_PLUGIN_BUILD_DIR}">
-    $<BUILD_INTERFACE:SPECTRAMAP_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/${SPECTRAMAP_PLUGIN_INSTALL_DIR}">)
+target_compile_definitions(spectramap_core PUBLIC SPECTRAMAP_VERSION="${PROJECT_VERSION}")
+# Where the registry looks for plugins, in a generated header only core's sources include: a build-tree path
+# as a public definition went into every program, plugin and test compiled against core.
+set(SPECTRAMAP_PLUGIN_INSTALL_PATH "${CMAKE_INSTALL_PREFIX}/${SPECTRAMAP_PLUGIN_INSTALL_DIR}")
+configure_file(plugin/pluginpaths.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/plugin/pluginpaths.h @ONLY)
+target_include_directories(spectramap_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+

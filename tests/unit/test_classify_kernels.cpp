@@ -6,7 +6,7 @@
 #include <limits>
 #include <random>
 
-#include "similarity/referenceclassifier.h"
+#include "referenceclassifier.h"
 #include "similarity/similarityclassifier.h"
 #include "util/error.h"
 

@@ -21,10 +21,4 @@ set_source_files_properties(kernels/dotkernel_avx512.cpp
 set_source_files_properties(kernels/dotkernel_generic.cpp
     PROPERTIES COMPILE_OPTIONS "-O3;-Wno-psabi")
 
-# The plain double-precision definition of every measure, the oracle of the kernel tests: test code, so a
-# static library the product does not ship.
-if(SPECTRAMAP_BUILD_TESTS)
-  add_library(spectramap_similarity_reference STATIC referenceclassifier.cpp referenceclassifier.h)
-  target_link_libraries(spectramap_similarity_reference PUBLIC spectramap_similarity)
-  set_target_properties(spectramap_similarity_reference PROPERTIES POSITION_INDEPENDENT_CODE ON)
-endif()
+# Its oracle, the plain double-precision definition of every measure, is test code: tests/support.

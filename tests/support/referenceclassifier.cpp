@@ -1,4 +1,4 @@
-#include "similarity/referenceclassifier.h"
+#include "referenceclassifier.h"
 
 #include <algorithm>
 #include <cmath>
