@@ -11,9 +11,9 @@ set(SPECTRAMAP_SDK_HEADERS
     plugin/classifierplugin.h plugin/camerasourceplugin.h plugin/pluginkind.h plugin/pluginmetadata.h
     plugin/sourceoptions.h
     classify/spectralclassifier.h classify/referenceset.h
-    cube/cube.h cube/cubemetadata.h cube/sampletype.h
+    cube/cube.h cube/cubemetadata.h cube/labelimage.h cube/sampletype.h geo/pose.h
     source/flight.h source/framesource.h source/sourcerequest.h
-    util/error.h util/feedback.h util/parallel.h)
+    util/error.h util/feedback.h util/parallel.h util/utctime.h)
 foreach(header ${SPECTRAMAP_SDK_HEADERS})
   get_filename_component(folder ${header} DIRECTORY)
   install(FILES ${PROJECT_SOURCE_DIR}/core/${header} DESTINATION ${SPECTRAMAP_SDK_INCLUDE_DIR}/${folder}
