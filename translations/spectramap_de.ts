@@ -551,6 +551,80 @@ Pixel: %3
     </message>
 </context>
 <context>
+    <name>spectramap::gui::FileOpener</name>
+    <message>
+        <source>Opening %1...</source>
+        <translation>%1 wird geöffnet...</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>Öffnen</translation>
+    </message>
+</context>
+<context>
+    <name>spectramap::gui::FrameView</name>
+    <message>
+        <source>Classifying...</source>
+        <translation>Klassifiziere...</translation>
+    </message>
+    <message>
+        <source>Live: frame %1</source>
+        <translation>Live: Bild %1</translation>
+    </message>
+    <message>
+        <source>%1 nm</source>
+        <translation>%1 nm</translation>
+    </message>
+    <message>
+        <source>no wavelength</source>
+        <translation>keine Wellenlänge</translation>
+    </message>
+    <message>
+        <source>Nearest band: %1 (%2)</source>
+        <translation>Nächster Kanal: %1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1: %2 x %3 px, %4 bands</source>
+        <translation>%1: %2 x %3 px, %4 Kanäle</translation>
+    </message>
+    <message>
+        <source>Open or build a library to classify</source>
+        <translation>Öffnen oder erstellen Sie eine Bibliothek zum Klassifizieren</translation>
+    </message>
+    <message>
+        <source>No area filter: %1</source>
+        <translation>Kein Mindestflächenfilter: %1</translation>
+    </message>
+    <message>
+        <source>Classification failed: %1</source>
+        <translation>Klassifikation fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Mean %1 (%2 px)</source>
+        <translation>Mittel %1 (%2 px)</translation>
+    </message>
+    <message>
+        <source>%1: %2 of %3 pixels unknown</source>
+        <translation>%1: %2 von %3 Pixeln unbekannt</translation>
+    </message>
+    <message>
+        <source>; %1 regions (%2 absorbed), %3 vertices</source>
+        <translation>; %1 Regionen (%2 zusammengeführt), %3 Stützpunkte</translation>
+    </message>
+    <message>
+        <source> -&gt; %1 after approximation</source>
+        <translation> -&gt; %1 nach der Vereinfachung</translation>
+    </message>
+    <message>
+        <source>Pixel x=%1 y=%2</source>
+        <translation>Pixel x=%1 y=%2</translation>
+    </message>
+</context>
+<context>
     <name>spectramap::gui::LibraryDocument</name>
     <message>
         <source>Recovered changes</source>
@@ -578,6 +652,84 @@ Pixel: %3
             <numerusform>%n Klasse aus %1 importieren</numerusform>
             <numerusform>%n Klassen aus %1 importieren</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>spectramap::gui::LibraryFiles</name>
+    <message>
+        <source>New, empty library: pick pixels to add classes</source>
+        <translation>Neue, leere Bibliothek: Pixel auswählen, um Klassen hinzuzufügen</translation>
+    </message>
+    <message>
+        <source>Open flight</source>
+        <translation>Flug öffnen</translation>
+    </message>
+    <message>
+        <source>The flight comes with its library %1. Open it in place of the current library?</source>
+        <translation>Der Flug bringt seine Bibliothek %1 mit. Anstelle der aktuellen Bibliothek öffnen?</translation>
+    </message>
+    <message>
+        <source>Cannot open library</source>
+        <translation>Bibliothek kann nicht geöffnet werden</translation>
+    </message>
+    <message>
+        <source>Library saved to %1</source>
+        <translation>Bibliothek gespeichert unter %1</translation>
+    </message>
+    <message>
+        <source>Cannot save library</source>
+        <translation>Bibliothek kann nicht gespeichert werden</translation>
+    </message>
+    <message>
+        <source>Import library</source>
+        <translation>Bibliothek importieren</translation>
+    </message>
+    <message>
+        <source>Spectral libraries (*.json *.sli *.hdr *.txt *.csv);;All files (*)</source>
+        <translation>Spektralbibliotheken (*.json *.sli *.hdr *.txt *.csv);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Export library</source>
+        <translation>Bibliothek exportieren</translation>
+    </message>
+    <message>
+        <source>Spectramap library (*.json);;ENVI spectral library (*.sli)</source>
+        <translation>Spectramap-Bibliothek (*.json);;ENVI-Spektralbibliothek (*.sli)</translation>
+    </message>
+    <message>
+        <source>Cannot import library</source>
+        <translation>Bibliothek kann nicht importiert werden</translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %n class(es) from %1</source>
+        <translation>
+            <numerusform>%n Klasse aus %1 importiert</numerusform>
+            <numerusform>%n Klassen aus %1 importiert</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Library exported to %1</source>
+        <translation>Bibliothek exportiert nach %1</translation>
+    </message>
+    <message>
+        <source>Cannot export library</source>
+        <translation>Bibliothek kann nicht exportiert werden</translation>
+    </message>
+    <message>
+        <source>Save library</source>
+        <translation>Bibliothek speichern</translation>
+    </message>
+    <message>
+        <source>Library (*.json)</source>
+        <translation>Bibliothek (*.json)</translation>
+    </message>
+    <message>
+        <source>Unsaved library</source>
+        <translation>Ungespeicherte Bibliothek</translation>
+    </message>
+    <message>
+        <source>The spectral library has unsaved changes. Save them?</source>
+        <translation>Die Spektralbibliothek hat ungespeicherte Änderungen. Speichern?</translation>
     </message>
 </context>
 <context>
@@ -745,10 +897,6 @@ ID %2, Spektren: %3
         <translation>%1 nm</translation>
     </message>
     <message>
-        <source>Classifying...</source>
-        <translation>Klassifiziere...</translation>
-    </message>
-    <message>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -873,10 +1021,6 @@ ID %2, Spektren: %3
         <translation>Spektrendiagramm</translation>
     </message>
     <message>
-        <source>%1: %2 x %3 px, %4 bands</source>
-        <translation>%1: %2 x %3 px, %4 Kanäle</translation>
-    </message>
-    <message>
         <source>Spectramap - %1[*]</source>
         <translation>Spectramap - %1[*]</translation>
     </message>
@@ -893,56 +1037,12 @@ ID %2, Spektren: %3
         <translation>Flug kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <source>Cannot open library</source>
-        <translation>Bibliothek kann nicht geöffnet werden</translation>
-    </message>
-    <message>
-        <source>Library saved to %1</source>
-        <translation>Bibliothek gespeichert unter %1</translation>
-    </message>
-    <message>
-        <source>Cannot save library</source>
-        <translation>Bibliothek kann nicht gespeichert werden</translation>
-    </message>
-    <message>
-        <source>Save library</source>
-        <translation>Bibliothek speichern</translation>
-    </message>
-    <message>
-        <source>Unsaved library</source>
-        <translation>Ungespeicherte Bibliothek</translation>
-    </message>
-    <message>
-        <source>The spectral library has unsaved changes. Save them?</source>
-        <translation>Die Spektralbibliothek hat ungespeicherte Änderungen. Speichern?</translation>
-    </message>
-    <message>
         <source>Frame %1</source>
         <translation>Bild %1</translation>
     </message>
     <message>
         <source>Cannot open frame</source>
         <translation>Bild kann nicht geöffnet werden</translation>
-    </message>
-    <message>
-        <source>Open or build a library to classify</source>
-        <translation>Öffnen oder erstellen Sie eine Bibliothek zum Klassifizieren</translation>
-    </message>
-    <message>
-        <source>Classification failed: %1</source>
-        <translation>Klassifikation fehlgeschlagen: %1</translation>
-    </message>
-    <message>
-        <source>Mean %1 (%2 px)</source>
-        <translation>Mittel %1 (%2 px)</translation>
-    </message>
-    <message>
-        <source>%1: %2 of %3 pixels unknown</source>
-        <translation>%1: %2 von %3 Pixeln unbekannt</translation>
-    </message>
-    <message>
-        <source>Pixel x=%1 y=%2</source>
-        <translation>Pixel x=%1 y=%2</translation>
     </message>
     <message>
         <source>Add class</source>
@@ -977,18 +1077,6 @@ ID %2, Spektren: %3
         <translation>Karte</translation>
     </message>
     <message>
-        <source>Processing frame %1 (%2 of %3)...</source>
-        <translation>Verarbeite Bild %1 (%2 von %3)...</translation>
-    </message>
-    <message>
-        <source>Processed %1 of %2 frames</source>
-        <translation>%1 von %2 Bildern verarbeitet</translation>
-    </message>
-    <message>
-        <source>Live: %1 received, %2 processed, %3 dropped; last latency %4 ms</source>
-        <translation>Live: %1 empfangen, %2 verarbeitet, %3 verworfen; letzte Latenz %4 ms</translation>
-    </message>
-    <message>
         <source>&amp;Edit</source>
         <translation>B&amp;earbeiten</translation>
     </message>
@@ -1005,24 +1093,8 @@ ID %2, Spektren: %3
         <translation>Klassen &amp;importieren...</translation>
     </message>
     <message>
-        <source>Import library</source>
-        <translation>Bibliothek importieren</translation>
-    </message>
-    <message>
-        <source>Spectral libraries (*.json *.sli *.hdr *.txt *.csv);;All files (*)</source>
-        <translation>Spektralbibliotheken (*.json *.sli *.hdr *.txt *.csv);;Alle Dateien (*)</translation>
-    </message>
-    <message>
         <source>&amp;Export Library...</source>
         <translation>Bibliothek &amp;exportieren...</translation>
-    </message>
-    <message>
-        <source>Export library</source>
-        <translation>Bibliothek exportieren</translation>
-    </message>
-    <message>
-        <source>Spectramap library (*.json);;ENVI spectral library (*.sli)</source>
-        <translation>Spectramap-Bibliothek (*.json);;ENVI-Spektralbibliothek (*.sli)</translation>
     </message>
     <message>
         <source>&amp;Map</source>
@@ -1088,25 +1160,6 @@ ID %2, Spektren: %3
         <source>Map Feature</source>
         <translation>Kartenobjekt</translation>
     </message>
-    <message numerus="yes">
-        <source>Imported %n class(es) from %1</source>
-        <translation>
-            <numerusform>%n Klasse aus %1 importiert</numerusform>
-            <numerusform>%n Klassen aus %1 importiert</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Cannot import library</source>
-        <translation>Bibliothek kann nicht importiert werden</translation>
-    </message>
-    <message>
-        <source>Library exported to %1</source>
-        <translation>Bibliothek exportiert nach %1</translation>
-    </message>
-    <message>
-        <source>Cannot export library</source>
-        <translation>Bibliothek kann nicht exportiert werden</translation>
-    </message>
     <message>
         <source>Processing</source>
         <translation>Verarbeitung</translation>
@@ -1114,18 +1167,6 @@ ID %2, Spektren: %3
     <message>
         <source>A flight is being processed. Stop it and quit?</source>
         <translation>Ein Flug wird gerade verarbeitet. Abbrechen und beenden?</translation>
-    </message>
-    <message>
-        <source>No area filter: %1</source>
-        <translation>Kein Mindestflächenfilter: %1</translation>
-    </message>
-    <message>
-        <source>; %1 regions (%2 absorbed), %3 vertices</source>
-        <translation>; %1 Regionen (%2 zusammengeführt), %3 Stützpunkte</translation>
-    </message>
-    <message>
-        <source> -&gt; %1 after approximation</source>
-        <translation> -&gt; %1 nach der Vereinfachung</translation>
     </message>
     <message>
         <source>Add class &quot;%1&quot;</source>
@@ -1144,147 +1185,8 @@ ID %2, Spektren: %3
         <translation>Die Bibliothek enthält keine Klassen: Wählen Sie zuerst Pixel aus oder öffnen Sie eine Bibliothek</translation>
     </message>
     <message>
-        <source>Processing the flight...</source>
-        <translation>Verarbeite den Flug...</translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation>Abbrechen</translation>
-    </message>
-    <message>
-        <source>Process Flight</source>
-        <translation>Flug verarbeiten</translation>
-    </message>
-    <message numerus="yes">
-        <source>Processing %n frame(s)...</source>
-        <translation>
-            <numerusform>Verarbeite %n Bild...</numerusform>
-            <numerusform>Verarbeite %n Bilder...</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Mapping needs one of the built-in measures (SAM, SID, SCM, Euclidean)</source>
-        <translation>Die Kartierung erfordert eines der eingebauten Maße (SAM, SID, SCM, euklidisch)</translation>
-    </message>
-    <message>
         <source>Live mapping</source>
         <translation>Live-Kartierung</translation>
-    </message>
-    <message>
-        <source>Live: waiting for frames from %1...</source>
-        <translation>Live: warte auf Bilder von %1...</translation>
-    </message>
-    <message>
-        <source>Live mapping failed</source>
-        <translation>Live-Kartierung fehlgeschlagen</translation>
-    </message>
-    <message>
-        <source>Processing failed</source>
-        <translation>Verarbeitung fehlgeschlagen</translation>
-    </message>
-    <message numerus="yes">
-        <source>Canceled after %n frame(s)</source>
-        <translation>
-            <numerusform>Abgebrochen nach %n Bild</numerusform>
-            <numerusform>Abgebrochen nach %n Bildern</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <source>Processed %n frame(s)</source>
-        <translation>
-            <numerusform>%n Bild verarbeitet</numerusform>
-            <numerusform>%n Bilder verarbeitet</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>: %1 features, %2 ms</source>
-        <translation>: %1 Objekte, %2 ms</translation>
-    </message>
-    <message>
-        <source>Some frames failed</source>
-        <translation>Einige Bilder sind fehlgeschlagen</translation>
-    </message>
-    <message numerus="yes">
-        <source>%n frame(s) could not be processed:
-</source>
-        <translation>
-            <numerusform>%n Bild konnte nicht verarbeitet werden:
-</numerusform>
-            <numerusform>%n Bilder konnten nicht verarbeitet werden:
-</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Export map</source>
-        <translation>Karte exportieren</translation>
-    </message>
-    <message>
-        <source>Process a flight first: there is no map to export</source>
-        <translation>Verarbeiten Sie zuerst einen Flug: Es gibt keine Karte zum Exportieren</translation>
-    </message>
-    <message>
-        <source>Map exported to %1</source>
-        <translation>Karte exportiert nach %1</translation>
-    </message>
-    <message>
-        <source>Cannot export the map</source>
-        <translation>Karte kann nicht exportiert werden</translation>
-    </message>
-    <message>
-        <source>Feature id</source>
-        <translation>Objekt-ID</translation>
-    </message>
-    <message>
-        <source>Class</source>
-        <translation>Klasse</translation>
-    </message>
-    <message>
-        <source>Class id</source>
-        <translation>Klassen-ID</translation>
-    </message>
-    <message>
-        <source>instanceLabel</source>
-        <translation>instanceLabel</translation>
-    </message>
-    <message>
-        <source>Area</source>
-        <translation>Fläche</translation>
-    </message>
-    <message>
-        <source>%1 m²</source>
-        <translation>%1 m²</translation>
-    </message>
-    <message>
-        <source>Mean score</source>
-        <translation>Mittlerer Score</translation>
-    </message>
-    <message>
-        <source>n/a</source>
-        <translation>k. A.</translation>
-    </message>
-    <message>
-        <source>Colour</source>
-        <translation>Farbe</translation>
-    </message>
-    <message>
-        <source>%1° %2, %3° %4  (E %5 m, N %6 m)</source>
-        <translation>%1° %2, %3° %4  (O %5 m, N %6 m)</translation>
-    </message>
-    <message>
-        <source>N</source>
-        <translation>N</translation>
-    </message>
-    <message>
-        <source>S</source>
-        <translation>S</translation>
-    </message>
-    <message>
-        <source>E</source>
-        <translation>O</translation>
-    </message>
-    <message>
-        <source>W</source>
-        <translation>W</translation>
     </message>
     <message>
         <source>Cannot recover the library</source>
@@ -1341,22 +1243,6 @@ mit der verarbeiteten Karte</translation>
         <translation> nm</translation>
     </message>
     <message>
-        <source>no wavelength</source>
-        <translation>keine Wellenlänge</translation>
-    </message>
-    <message>
-        <source>Nearest band: %1 (%2)</source>
-        <translation>Nächster Kanal: %1 (%2)</translation>
-    </message>
-    <message>
-        <source>Live: frame %1</source>
-        <translation>Live: Bild %1</translation>
-    </message>
-    <message>
-        <source>Live run ended: %1 received, %2 processed, %3 dropped, %7 failed; latency median %4 ms, p95 %5 ms; %6 Hz</source>
-        <translation>Live-Lauf beendet: %1 empfangen, %2 verarbeitet, %3 verworfen, %7 fehlgeschlagen; Latenz Median %4 ms, p95 %5 ms; %6 Hz</translation>
-    </message>
-    <message>
         <source>Open a flight (flight.json): its frames, poses and library</source>
         <translation>Einen Flug öffnen (flight.json): seine Frames, Posen und Bibliothek</translation>
     </message>
@@ -1397,14 +1283,6 @@ mit der verarbeiteten Karte</translation>
         <translation>Beenden Sie zuerst die laufende Flugverarbeitung oder den Live-Modus.</translation>
     </message>
     <message>
-        <source>New, empty library: pick pixels to add classes</source>
-        <translation>Neue, leere Bibliothek: Pixel auswählen, um Klassen hinzuzufügen</translation>
-    </message>
-    <message>
-        <source>The flight comes with its library %1. Open it in place of the current library?</source>
-        <translation>Der Flug bringt seine Bibliothek %1 mit. Anstelle der aktuellen Bibliothek öffnen?</translation>
-    </message>
-    <message>
         <source>the spectral library&apos;s changes (%1)</source>
         <translation>die Änderungen der Spektralbibliothek (%1)</translation>
     </message>
@@ -1418,41 +1296,6 @@ mit der verarbeiteten Karte</translation>
             <numerusform>die verarbeitete Karte (%n Objekt), nicht exportiert</numerusform>
             <numerusform>die verarbeitete Karte (%n Objekte), nicht exportiert</numerusform>
         </translation>
-    </message>
-    <message>
-        <source>Unexported map</source>
-        <translation>Nicht exportierte Karte</translation>
-    </message>
-    <message numerus="yes">
-        <source>The processed map (%n feature(s)) has not been exported. Export it first?</source>
-        <translation>
-            <numerusform>Die verarbeitete Karte (%n Objekt) wurde nicht exportiert. Zuerst exportieren?</numerusform>
-            <numerusform>Die verarbeitete Karte (%n Objekte) wurde nicht exportiert. Zuerst exportieren?</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>&amp;Export...</source>
-        <translation>&amp;Exportieren...</translation>
-    </message>
-    <message>
-        <source>An autosave keeps it only until Spectramap closes cleanly.</source>
-        <translation>Eine automatische Sicherung hält sie nur, bis Spectramap ordnungsgemäß beendet wird.</translation>
-    </message>
-    <message>
-        <source>Canceling: the frames done so far stay in the map...</source>
-        <translation>Abbruch: Die bereits verarbeiteten Frames bleiben in der Karte...</translation>
-    </message>
-    <message>
-        <source>Canceling...</source>
-        <translation>Wird abgebrochen...</translation>
-    </message>
-    <message>
-        <source>%1 %2</source>
-        <translation>%1 %2</translation>
-    </message>
-    <message>
-        <source> (%1 %2)</source>
-        <translation> (%1 %2)</translation>
     </message>
     <message>
         <source>Map &amp;Accuracy...</source>
@@ -1632,6 +1475,199 @@ mit der verarbeiteten Karte</translation>
     <message>
         <source>WGS 84 / UTM zone %1%2 (EPSG:%3)</source>
         <translation>WGS 84 / UTM-Zone %1%2 (EPSG:%3)</translation>
+    </message>
+</context>
+<context>
+    <name>spectramap::gui::MapView</name>
+    <message>
+        <source>Live: %1 received, %2 processed, %3 dropped; last latency %4 ms</source>
+        <translation>Live: %1 empfangen, %2 verarbeitet, %3 verworfen; letzte Latenz %4 ms</translation>
+    </message>
+    <message>
+        <source>Processing the flight...</source>
+        <translation>Verarbeite den Flug...</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Process Flight</source>
+        <translation>Flug verarbeiten</translation>
+    </message>
+    <message>
+        <source>Processing frame %1 (%2 of %3)...</source>
+        <translation>Verarbeite Bild %1 (%2 von %3)...</translation>
+    </message>
+    <message>
+        <source>Processed %1 of %2 frames</source>
+        <translation>%1 von %2 Bildern verarbeitet</translation>
+    </message>
+    <message numerus="yes">
+        <source>Processing %n frame(s)...</source>
+        <translation>
+            <numerusform>Verarbeite %n Bild...</numerusform>
+            <numerusform>Verarbeite %n Bilder...</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Canceling: the frames done so far stay in the map...</source>
+        <translation>Abbruch: Die bereits verarbeiteten Frames bleiben in der Karte...</translation>
+    </message>
+    <message>
+        <source>Canceling...</source>
+        <translation>Wird abgebrochen...</translation>
+    </message>
+    <message>
+        <source>Processing failed</source>
+        <translation>Verarbeitung fehlgeschlagen</translation>
+    </message>
+    <message numerus="yes">
+        <source>Canceled after %n frame(s)</source>
+        <translation>
+            <numerusform>Abgebrochen nach %n Bild</numerusform>
+            <numerusform>Abgebrochen nach %n Bildern</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Processed %n frame(s)</source>
+        <translation>
+            <numerusform>%n Bild verarbeitet</numerusform>
+            <numerusform>%n Bilder verarbeitet</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>: %1 features, %2 ms</source>
+        <translation>: %1 Objekte, %2 ms</translation>
+    </message>
+    <message>
+        <source>Some frames failed</source>
+        <translation>Einige Bilder sind fehlgeschlagen</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n frame(s) could not be processed:
+</source>
+        <translation>
+            <numerusform>%n Bild konnte nicht verarbeitet werden:
+</numerusform>
+            <numerusform>%n Bilder konnten nicht verarbeitet werden:
+</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Live: waiting for frames from %1...</source>
+        <translation>Live: warte auf Bilder von %1...</translation>
+    </message>
+    <message>
+        <source>Live mapping failed</source>
+        <translation>Live-Kartierung fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>Live run ended: %1 received, %2 processed, %3 dropped, %7 failed; latency median %4 ms, p95 %5 ms; %6 Hz</source>
+        <translation>Live-Lauf beendet: %1 empfangen, %2 verarbeitet, %3 verworfen, %7 fehlgeschlagen; Latenz Median %4 ms, p95 %5 ms; %6 Hz</translation>
+    </message>
+    <message>
+        <source>Unexported map</source>
+        <translation>Nicht exportierte Karte</translation>
+    </message>
+    <message numerus="yes">
+        <source>The processed map (%n feature(s)) has not been exported. Export it first?</source>
+        <translation>
+            <numerusform>Die verarbeitete Karte (%n Objekt) wurde nicht exportiert. Zuerst exportieren?</numerusform>
+            <numerusform>Die verarbeitete Karte (%n Objekte) wurde nicht exportiert. Zuerst exportieren?</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&amp;Export...</source>
+        <translation>&amp;Exportieren...</translation>
+    </message>
+    <message>
+        <source>An autosave keeps it only until Spectramap closes cleanly.</source>
+        <translation>Eine automatische Sicherung hält sie nur, bis Spectramap ordnungsgemäß beendet wird.</translation>
+    </message>
+    <message>
+        <source>Export map</source>
+        <translation>Karte exportieren</translation>
+    </message>
+    <message>
+        <source>Process a flight first: there is no map to export</source>
+        <translation>Verarbeiten Sie zuerst einen Flug: Es gibt keine Karte zum Exportieren</translation>
+    </message>
+    <message>
+        <source>Map exported to %1</source>
+        <translation>Karte exportiert nach %1</translation>
+    </message>
+    <message>
+        <source>Cannot export the map</source>
+        <translation>Karte kann nicht exportiert werden</translation>
+    </message>
+    <message>
+        <source>Feature id</source>
+        <translation>Objekt-ID</translation>
+    </message>
+    <message>
+        <source>Class</source>
+        <translation>Klasse</translation>
+    </message>
+    <message>
+        <source>Class id</source>
+        <translation>Klassen-ID</translation>
+    </message>
+    <message>
+        <source>instanceLabel</source>
+        <translation>instanceLabel</translation>
+    </message>
+    <message>
+        <source>Area</source>
+        <translation>Fläche</translation>
+    </message>
+    <message>
+        <source>%1 m²</source>
+        <translation>%1 m²</translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation>Bilder</translation>
+    </message>
+    <message>
+        <source>Mean score</source>
+        <translation>Mittlerer Score</translation>
+    </message>
+    <message>
+        <source>Colour</source>
+        <translation>Farbe</translation>
+    </message>
+    <message>
+        <source>n/a</source>
+        <translation>k. A.</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source> (%1 %2)</source>
+        <translation> (%1 %2)</translation>
+    </message>
+    <message>
+        <source>%1° %2, %3° %4  (E %5 m, N %6 m)</source>
+        <translation>%1° %2, %3° %4  (O %5 m, N %6 m)</translation>
+    </message>
+    <message>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <source>S</source>
+        <translation>S</translation>
+    </message>
+    <message>
+        <source>E</source>
+        <translation>O</translation>
+    </message>
+    <message>
+        <source>W</source>
+        <translation>W</translation>
     </message>
 </context>
 <context>

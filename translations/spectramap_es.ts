@@ -551,6 +551,80 @@ Píxeles: %3
     </message>
 </context>
 <context>
+    <name>spectramap::gui::FileOpener</name>
+    <message>
+        <source>Opening %1...</source>
+        <translation>Abriendo %1...</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>Abrir</translation>
+    </message>
+</context>
+<context>
+    <name>spectramap::gui::FrameView</name>
+    <message>
+        <source>Classifying...</source>
+        <translation>Clasificando...</translation>
+    </message>
+    <message>
+        <source>Live: frame %1</source>
+        <translation>En vivo: fotograma %1</translation>
+    </message>
+    <message>
+        <source>%1 nm</source>
+        <translation>%1 nm</translation>
+    </message>
+    <message>
+        <source>no wavelength</source>
+        <translation>sin longitud de onda</translation>
+    </message>
+    <message>
+        <source>Nearest band: %1 (%2)</source>
+        <translation>Banda más cercana: %1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1: %2 x %3 px, %4 bands</source>
+        <translation>%1: %2 x %3 px, %4 bandas</translation>
+    </message>
+    <message>
+        <source>Open or build a library to classify</source>
+        <translation>Abra o cree una biblioteca para clasificar</translation>
+    </message>
+    <message>
+        <source>No area filter: %1</source>
+        <translation>Sin filtro de área mínima: %1</translation>
+    </message>
+    <message>
+        <source>Classification failed: %1</source>
+        <translation>Falló la clasificación: %1</translation>
+    </message>
+    <message>
+        <source>Mean %1 (%2 px)</source>
+        <translation>Media %1 (%2 px)</translation>
+    </message>
+    <message>
+        <source>%1: %2 of %3 pixels unknown</source>
+        <translation>%1: %2 de %3 píxeles desconocidos</translation>
+    </message>
+    <message>
+        <source>; %1 regions (%2 absorbed), %3 vertices</source>
+        <translation>; %1 regiones (%2 absorbidas), %3 vértices</translation>
+    </message>
+    <message>
+        <source> -&gt; %1 after approximation</source>
+        <translation> -&gt; %1 tras la simplificación</translation>
+    </message>
+    <message>
+        <source>Pixel x=%1 y=%2</source>
+        <translation>Píxel x=%1 y=%2</translation>
+    </message>
+</context>
+<context>
     <name>spectramap::gui::LibraryDocument</name>
     <message>
         <source>Recovered changes</source>
@@ -578,6 +652,84 @@ Píxeles: %3
             <numerusform>Importar %n clase de %1</numerusform>
             <numerusform>Importar %n clases de %1</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>spectramap::gui::LibraryFiles</name>
+    <message>
+        <source>New, empty library: pick pixels to add classes</source>
+        <translation>Biblioteca nueva y vacía: elija píxeles para añadir clases</translation>
+    </message>
+    <message>
+        <source>Open flight</source>
+        <translation>Abrir vuelo</translation>
+    </message>
+    <message>
+        <source>The flight comes with its library %1. Open it in place of the current library?</source>
+        <translation>El vuelo trae su biblioteca %1. ¿Abrirla en lugar de la biblioteca actual?</translation>
+    </message>
+    <message>
+        <source>Cannot open library</source>
+        <translation>No se puede abrir la biblioteca</translation>
+    </message>
+    <message>
+        <source>Library saved to %1</source>
+        <translation>Biblioteca guardada en %1</translation>
+    </message>
+    <message>
+        <source>Cannot save library</source>
+        <translation>No se puede guardar la biblioteca</translation>
+    </message>
+    <message>
+        <source>Import library</source>
+        <translation>Importar biblioteca</translation>
+    </message>
+    <message>
+        <source>Spectral libraries (*.json *.sli *.hdr *.txt *.csv);;All files (*)</source>
+        <translation>Bibliotecas espectrales (*.json *.sli *.hdr *.txt *.csv);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>Export library</source>
+        <translation>Exportar biblioteca</translation>
+    </message>
+    <message>
+        <source>Spectramap library (*.json);;ENVI spectral library (*.sli)</source>
+        <translation>Biblioteca de Spectramap (*.json);;Biblioteca espectral ENVI (*.sli)</translation>
+    </message>
+    <message>
+        <source>Cannot import library</source>
+        <translation>No se puede importar la biblioteca</translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %n class(es) from %1</source>
+        <translation>
+            <numerusform>%n clase importada de %1</numerusform>
+            <numerusform>%n clases importadas de %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Library exported to %1</source>
+        <translation>Biblioteca exportada a %1</translation>
+    </message>
+    <message>
+        <source>Cannot export library</source>
+        <translation>No se puede exportar la biblioteca</translation>
+    </message>
+    <message>
+        <source>Save library</source>
+        <translation>Guardar biblioteca</translation>
+    </message>
+    <message>
+        <source>Library (*.json)</source>
+        <translation>Biblioteca (*.json)</translation>
+    </message>
+    <message>
+        <source>Unsaved library</source>
+        <translation>Biblioteca sin guardar</translation>
+    </message>
+    <message>
+        <source>The spectral library has unsaved changes. Save them?</source>
+        <translation>La biblioteca espectral tiene cambios sin guardar. ¿Guardarlos?</translation>
     </message>
 </context>
 <context>
@@ -745,10 +897,6 @@ ID %2, %3 espectro(s)
         <translation>%1 nm</translation>
     </message>
     <message>
-        <source>Classifying...</source>
-        <translation>Clasificando...</translation>
-    </message>
-    <message>
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
@@ -873,10 +1021,6 @@ ID %2, %3 espectro(s)
         <translation>Gráfico espectral</translation>
     </message>
     <message>
-        <source>%1: %2 x %3 px, %4 bands</source>
-        <translation>%1: %2 x %3 px, %4 bandas</translation>
-    </message>
-    <message>
         <source>Spectramap - %1[*]</source>
         <translation>Spectramap - %1[*]</translation>
     </message>
@@ -893,56 +1037,12 @@ ID %2, %3 espectro(s)
         <translation>No se puede abrir el vuelo</translation>
     </message>
     <message>
-        <source>Cannot open library</source>
-        <translation>No se puede abrir la biblioteca</translation>
-    </message>
-    <message>
-        <source>Library saved to %1</source>
-        <translation>Biblioteca guardada en %1</translation>
-    </message>
-    <message>
-        <source>Cannot save library</source>
-        <translation>No se puede guardar la biblioteca</translation>
-    </message>
-    <message>
-        <source>Save library</source>
-        <translation>Guardar biblioteca</translation>
-    </message>
-    <message>
-        <source>Unsaved library</source>
-        <translation>Biblioteca sin guardar</translation>
-    </message>
-    <message>
-        <source>The spectral library has unsaved changes. Save them?</source>
-        <translation>La biblioteca espectral tiene cambios sin guardar. ¿Guardarlos?</translation>
-    </message>
-    <message>
         <source>Frame %1</source>
         <translation>Fotograma %1</translation>
     </message>
     <message>
         <source>Cannot open frame</source>
         <translation>No se puede abrir el fotograma</translation>
-    </message>
-    <message>
-        <source>Open or build a library to classify</source>
-        <translation>Abra o cree una biblioteca para clasificar</translation>
-    </message>
-    <message>
-        <source>Classification failed: %1</source>
-        <translation>Falló la clasificación: %1</translation>
-    </message>
-    <message>
-        <source>Mean %1 (%2 px)</source>
-        <translation>Media %1 (%2 px)</translation>
-    </message>
-    <message>
-        <source>%1: %2 of %3 pixels unknown</source>
-        <translation>%1: %2 de %3 píxeles desconocidos</translation>
-    </message>
-    <message>
-        <source>Pixel x=%1 y=%2</source>
-        <translation>Píxel x=%1 y=%2</translation>
     </message>
     <message>
         <source>Add class</source>
@@ -977,18 +1077,6 @@ ID %2, %3 espectro(s)
         <translation>Mapa</translation>
     </message>
     <message>
-        <source>Processing frame %1 (%2 of %3)...</source>
-        <translation>Procesando fotograma %1 (%2 de %3)...</translation>
-    </message>
-    <message>
-        <source>Processed %1 of %2 frames</source>
-        <translation>%1 de %2 fotogramas procesados</translation>
-    </message>
-    <message>
-        <source>Live: %1 received, %2 processed, %3 dropped; last latency %4 ms</source>
-        <translation>En vivo: %1 recibidos, %2 procesados, %3 descartados; última latencia %4 ms</translation>
-    </message>
-    <message>
         <source>&amp;Edit</source>
         <translation>&amp;Editar</translation>
     </message>
@@ -1005,24 +1093,8 @@ ID %2, %3 espectro(s)
         <translation>&amp;Importar clases...</translation>
     </message>
     <message>
-        <source>Import library</source>
-        <translation>Importar biblioteca</translation>
-    </message>
-    <message>
-        <source>Spectral libraries (*.json *.sli *.hdr *.txt *.csv);;All files (*)</source>
-        <translation>Bibliotecas espectrales (*.json *.sli *.hdr *.txt *.csv);;Todos los archivos (*)</translation>
-    </message>
-    <message>
         <source>&amp;Export Library...</source>
         <translation>&amp;Exportar biblioteca...</translation>
-    </message>
-    <message>
-        <source>Export library</source>
-        <translation>Exportar biblioteca</translation>
-    </message>
-    <message>
-        <source>Spectramap library (*.json);;ENVI spectral library (*.sli)</source>
-        <translation>Biblioteca de Spectramap (*.json);;Biblioteca espectral ENVI (*.sli)</translation>
     </message>
     <message>
         <source>&amp;Map</source>
@@ -1088,25 +1160,6 @@ ID %2, %3 espectro(s)
         <source>Map Feature</source>
         <translation>Entidad del mapa</translation>
     </message>
-    <message numerus="yes">
-        <source>Imported %n class(es) from %1</source>
-        <translation>
-            <numerusform>%n clase importada de %1</numerusform>
-            <numerusform>%n clases importadas de %1</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Cannot import library</source>
-        <translation>No se puede importar la biblioteca</translation>
-    </message>
-    <message>
-        <source>Library exported to %1</source>
-        <translation>Biblioteca exportada a %1</translation>
-    </message>
-    <message>
-        <source>Cannot export library</source>
-        <translation>No se puede exportar la biblioteca</translation>
-    </message>
     <message>
         <source>Processing</source>
         <translation>Procesamiento</translation>
@@ -1114,18 +1167,6 @@ ID %2, %3 espectro(s)
     <message>
         <source>A flight is being processed. Stop it and quit?</source>
         <translation>Se está procesando un vuelo. ¿Detenerlo y salir?</translation>
-    </message>
-    <message>
-        <source>No area filter: %1</source>
-        <translation>Sin filtro de área mínima: %1</translation>
-    </message>
-    <message>
-        <source>; %1 regions (%2 absorbed), %3 vertices</source>
-        <translation>; %1 regiones (%2 absorbidas), %3 vértices</translation>
-    </message>
-    <message>
-        <source> -&gt; %1 after approximation</source>
-        <translation> -&gt; %1 tras la simplificación</translation>
     </message>
     <message>
         <source>Add class &quot;%1&quot;</source>
@@ -1144,147 +1185,8 @@ ID %2, %3 espectro(s)
         <translation>La biblioteca no tiene clases: elija primero píxeles o abra una biblioteca</translation>
     </message>
     <message>
-        <source>Processing the flight...</source>
-        <translation>Procesando el vuelo...</translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation>Cancelar</translation>
-    </message>
-    <message>
-        <source>Process Flight</source>
-        <translation>Procesar vuelo</translation>
-    </message>
-    <message numerus="yes">
-        <source>Processing %n frame(s)...</source>
-        <translation>
-            <numerusform>Procesando %n fotograma...</numerusform>
-            <numerusform>Procesando %n fotogramas...</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Mapping needs one of the built-in measures (SAM, SID, SCM, Euclidean)</source>
-        <translation>La cartografía requiere una de las medidas integradas (SAM, SID, SCM, euclídea)</translation>
-    </message>
-    <message>
         <source>Live mapping</source>
         <translation>Cartografía en vivo</translation>
-    </message>
-    <message>
-        <source>Live: waiting for frames from %1...</source>
-        <translation>En vivo: esperando fotogramas de %1...</translation>
-    </message>
-    <message>
-        <source>Live mapping failed</source>
-        <translation>Falló la cartografía en vivo</translation>
-    </message>
-    <message>
-        <source>Processing failed</source>
-        <translation>Falló el procesamiento</translation>
-    </message>
-    <message numerus="yes">
-        <source>Canceled after %n frame(s)</source>
-        <translation>
-            <numerusform>Cancelado tras %n fotograma</numerusform>
-            <numerusform>Cancelado tras %n fotogramas</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <source>Processed %n frame(s)</source>
-        <translation>
-            <numerusform>%n fotograma procesado</numerusform>
-            <numerusform>%n fotogramas procesados</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>: %1 features, %2 ms</source>
-        <translation>: %1 entidades, %2 ms</translation>
-    </message>
-    <message>
-        <source>Some frames failed</source>
-        <translation>Algunos fotogramas fallaron</translation>
-    </message>
-    <message numerus="yes">
-        <source>%n frame(s) could not be processed:
-</source>
-        <translation>
-            <numerusform>No se pudo procesar %n fotograma:
-</numerusform>
-            <numerusform>No se pudieron procesar %n fotogramas:
-</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Export map</source>
-        <translation>Exportar mapa</translation>
-    </message>
-    <message>
-        <source>Process a flight first: there is no map to export</source>
-        <translation>Procese primero un vuelo: no hay ningún mapa que exportar</translation>
-    </message>
-    <message>
-        <source>Map exported to %1</source>
-        <translation>Mapa exportado a %1</translation>
-    </message>
-    <message>
-        <source>Cannot export the map</source>
-        <translation>No se puede exportar el mapa</translation>
-    </message>
-    <message>
-        <source>Feature id</source>
-        <translation>ID de entidad</translation>
-    </message>
-    <message>
-        <source>Class</source>
-        <translation>Clase</translation>
-    </message>
-    <message>
-        <source>Class id</source>
-        <translation>ID de clase</translation>
-    </message>
-    <message>
-        <source>instanceLabel</source>
-        <translation>instanceLabel</translation>
-    </message>
-    <message>
-        <source>Area</source>
-        <translation>Área</translation>
-    </message>
-    <message>
-        <source>%1 m²</source>
-        <translation>%1 m²</translation>
-    </message>
-    <message>
-        <source>Mean score</source>
-        <translation>Puntuación media</translation>
-    </message>
-    <message>
-        <source>n/a</source>
-        <translation>n/d</translation>
-    </message>
-    <message>
-        <source>Colour</source>
-        <translation>Color</translation>
-    </message>
-    <message>
-        <source>%1° %2, %3° %4  (E %5 m, N %6 m)</source>
-        <translation>%1° %2, %3° %4  (E %5 m, N %6 m)</translation>
-    </message>
-    <message>
-        <source>N</source>
-        <translation>N</translation>
-    </message>
-    <message>
-        <source>S</source>
-        <translation>S</translation>
-    </message>
-    <message>
-        <source>E</source>
-        <translation>E</translation>
-    </message>
-    <message>
-        <source>W</source>
-        <translation>O</translation>
     </message>
     <message>
         <source>Cannot recover the library</source>
@@ -1341,22 +1243,6 @@ con su mapa procesado</translation>
         <translation> nm</translation>
     </message>
     <message>
-        <source>no wavelength</source>
-        <translation>sin longitud de onda</translation>
-    </message>
-    <message>
-        <source>Nearest band: %1 (%2)</source>
-        <translation>Banda más cercana: %1 (%2)</translation>
-    </message>
-    <message>
-        <source>Live: frame %1</source>
-        <translation>En vivo: fotograma %1</translation>
-    </message>
-    <message>
-        <source>Live run ended: %1 received, %2 processed, %3 dropped, %7 failed; latency median %4 ms, p95 %5 ms; %6 Hz</source>
-        <translation>Ejecución en vivo terminada: %1 recibidos, %2 procesados, %3 descartados, %7 fallidos; latencia mediana %4 ms, p95 %5 ms; %6 Hz</translation>
-    </message>
-    <message>
         <source>Open a flight (flight.json): its frames, poses and library</source>
         <translation>Abrir un vuelo (flight.json): sus fotogramas, poses y biblioteca</translation>
     </message>
@@ -1397,14 +1283,6 @@ con su mapa procesado</translation>
         <translation>Detenga primero el procesamiento del vuelo o el modo en vivo en curso.</translation>
     </message>
     <message>
-        <source>New, empty library: pick pixels to add classes</source>
-        <translation>Biblioteca nueva y vacía: elija píxeles para añadir clases</translation>
-    </message>
-    <message>
-        <source>The flight comes with its library %1. Open it in place of the current library?</source>
-        <translation>El vuelo trae su biblioteca %1. ¿Abrirla en lugar de la biblioteca actual?</translation>
-    </message>
-    <message>
         <source>the spectral library&apos;s changes (%1)</source>
         <translation>los cambios de la biblioteca espectral (%1)</translation>
     </message>
@@ -1418,41 +1296,6 @@ con su mapa procesado</translation>
             <numerusform>el mapa procesado (%n entidad), sin exportar</numerusform>
             <numerusform>el mapa procesado (%n entidades), sin exportar</numerusform>
         </translation>
-    </message>
-    <message>
-        <source>Unexported map</source>
-        <translation>Mapa sin exportar</translation>
-    </message>
-    <message numerus="yes">
-        <source>The processed map (%n feature(s)) has not been exported. Export it first?</source>
-        <translation>
-            <numerusform>El mapa procesado (%n entidad) no se ha exportado. ¿Exportarlo primero?</numerusform>
-            <numerusform>El mapa procesado (%n entidades) no se ha exportado. ¿Exportarlo primero?</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>&amp;Export...</source>
-        <translation>&amp;Exportar...</translation>
-    </message>
-    <message>
-        <source>An autosave keeps it only until Spectramap closes cleanly.</source>
-        <translation>Un guardado automático lo conserva solo hasta que Spectramap se cierre correctamente.</translation>
-    </message>
-    <message>
-        <source>Canceling: the frames done so far stay in the map...</source>
-        <translation>Cancelando: los fotogramas ya procesados permanecen en el mapa...</translation>
-    </message>
-    <message>
-        <source>Canceling...</source>
-        <translation>Cancelando...</translation>
-    </message>
-    <message>
-        <source>%1 %2</source>
-        <translation>%1 %2</translation>
-    </message>
-    <message>
-        <source> (%1 %2)</source>
-        <translation> (%1 %2)</translation>
     </message>
     <message>
         <source>Map &amp;Accuracy...</source>
@@ -1632,6 +1475,199 @@ con su mapa procesado</translation>
     <message>
         <source>WGS 84 / UTM zone %1%2 (EPSG:%3)</source>
         <translation>WGS 84 / UTM zona %1%2 (EPSG:%3)</translation>
+    </message>
+</context>
+<context>
+    <name>spectramap::gui::MapView</name>
+    <message>
+        <source>Live: %1 received, %2 processed, %3 dropped; last latency %4 ms</source>
+        <translation>En vivo: %1 recibidos, %2 procesados, %3 descartados; última latencia %4 ms</translation>
+    </message>
+    <message>
+        <source>Processing the flight...</source>
+        <translation>Procesando el vuelo...</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+    <message>
+        <source>Process Flight</source>
+        <translation>Procesar vuelo</translation>
+    </message>
+    <message>
+        <source>Processing frame %1 (%2 of %3)...</source>
+        <translation>Procesando fotograma %1 (%2 de %3)...</translation>
+    </message>
+    <message>
+        <source>Processed %1 of %2 frames</source>
+        <translation>%1 de %2 fotogramas procesados</translation>
+    </message>
+    <message numerus="yes">
+        <source>Processing %n frame(s)...</source>
+        <translation>
+            <numerusform>Procesando %n fotograma...</numerusform>
+            <numerusform>Procesando %n fotogramas...</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Canceling: the frames done so far stay in the map...</source>
+        <translation>Cancelando: los fotogramas ya procesados permanecen en el mapa...</translation>
+    </message>
+    <message>
+        <source>Canceling...</source>
+        <translation>Cancelando...</translation>
+    </message>
+    <message>
+        <source>Processing failed</source>
+        <translation>Falló el procesamiento</translation>
+    </message>
+    <message numerus="yes">
+        <source>Canceled after %n frame(s)</source>
+        <translation>
+            <numerusform>Cancelado tras %n fotograma</numerusform>
+            <numerusform>Cancelado tras %n fotogramas</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Processed %n frame(s)</source>
+        <translation>
+            <numerusform>%n fotograma procesado</numerusform>
+            <numerusform>%n fotogramas procesados</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>: %1 features, %2 ms</source>
+        <translation>: %1 entidades, %2 ms</translation>
+    </message>
+    <message>
+        <source>Some frames failed</source>
+        <translation>Algunos fotogramas fallaron</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n frame(s) could not be processed:
+</source>
+        <translation>
+            <numerusform>No se pudo procesar %n fotograma:
+</numerusform>
+            <numerusform>No se pudieron procesar %n fotogramas:
+</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Live: waiting for frames from %1...</source>
+        <translation>En vivo: esperando fotogramas de %1...</translation>
+    </message>
+    <message>
+        <source>Live mapping failed</source>
+        <translation>Falló la cartografía en vivo</translation>
+    </message>
+    <message>
+        <source>Live run ended: %1 received, %2 processed, %3 dropped, %7 failed; latency median %4 ms, p95 %5 ms; %6 Hz</source>
+        <translation>Ejecución en vivo terminada: %1 recibidos, %2 procesados, %3 descartados, %7 fallidos; latencia mediana %4 ms, p95 %5 ms; %6 Hz</translation>
+    </message>
+    <message>
+        <source>Unexported map</source>
+        <translation>Mapa sin exportar</translation>
+    </message>
+    <message numerus="yes">
+        <source>The processed map (%n feature(s)) has not been exported. Export it first?</source>
+        <translation>
+            <numerusform>El mapa procesado (%n entidad) no se ha exportado. ¿Exportarlo primero?</numerusform>
+            <numerusform>El mapa procesado (%n entidades) no se ha exportado. ¿Exportarlo primero?</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&amp;Export...</source>
+        <translation>&amp;Exportar...</translation>
+    </message>
+    <message>
+        <source>An autosave keeps it only until Spectramap closes cleanly.</source>
+        <translation>Un guardado automático lo conserva solo hasta que Spectramap se cierre correctamente.</translation>
+    </message>
+    <message>
+        <source>Export map</source>
+        <translation>Exportar mapa</translation>
+    </message>
+    <message>
+        <source>Process a flight first: there is no map to export</source>
+        <translation>Procese primero un vuelo: no hay ningún mapa que exportar</translation>
+    </message>
+    <message>
+        <source>Map exported to %1</source>
+        <translation>Mapa exportado a %1</translation>
+    </message>
+    <message>
+        <source>Cannot export the map</source>
+        <translation>No se puede exportar el mapa</translation>
+    </message>
+    <message>
+        <source>Feature id</source>
+        <translation>ID de entidad</translation>
+    </message>
+    <message>
+        <source>Class</source>
+        <translation>Clase</translation>
+    </message>
+    <message>
+        <source>Class id</source>
+        <translation>ID de clase</translation>
+    </message>
+    <message>
+        <source>instanceLabel</source>
+        <translation>instanceLabel</translation>
+    </message>
+    <message>
+        <source>Area</source>
+        <translation>Área</translation>
+    </message>
+    <message>
+        <source>%1 m²</source>
+        <translation>%1 m²</translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation>Fotogramas</translation>
+    </message>
+    <message>
+        <source>Mean score</source>
+        <translation>Puntuación media</translation>
+    </message>
+    <message>
+        <source>Colour</source>
+        <translation>Color</translation>
+    </message>
+    <message>
+        <source>n/a</source>
+        <translation>n/d</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source> (%1 %2)</source>
+        <translation> (%1 %2)</translation>
+    </message>
+    <message>
+        <source>%1° %2, %3° %4  (E %5 m, N %6 m)</source>
+        <translation>%1° %2, %3° %4  (E %5 m, N %6 m)</translation>
+    </message>
+    <message>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <source>S</source>
+        <translation>S</translation>
+    </message>
+    <message>
+        <source>E</source>
+        <translation>E</translation>
+    </message>
+    <message>
+        <source>W</source>
+        <translation>O</translation>
     </message>
 </context>
 <context>
