@@ -230,17 +230,22 @@ int runLive(const QStringList& arguments) {
             return kExitUsage;
         }
     }
+    QString sourceId = parser.value("source");
+    if (!sourceId.contains('.')) sourceId = "sources." + sourceId;
+
     RunFiles files;
     if (!request.path.empty()) addRecordingInputs(files, request.path);
     files.addInput(libraryPath, "--library");
-    for (const char* option : {"dark", "white", "white-dark", "radiance-ref"})
-        if (parser.isSet(option)) files.addInput(pathOption(parser, option), std::string("--") + option);
+    // The source's file settings (Cuvis: the dark and white references) are inputs too: never an output.
+    if (registry.isLoaded(sourceId.toStdString()))
+        for (const SourceOptionInfo& declared : registry.loadedRecord(sourceId.toStdString()).sourceOptions) {
+            const auto given = request.options.find(declared.key);
+            if (declared.type == SourceOptionInfo::Type::Path && given != request.options.end())
+                files.addInput(given->second, "--source-option " + declared.key);
+        }
     files.addOutput(pathOption(parser, "out"), "--out");
     files.refuseOverlaps();
     const SpectralLibrary library = importLibrary(libraryPath);
-
-    QString sourceId = parser.value("source");
-    if (!sourceId.contains('.')) sourceId = "sources." + sourceId;
     std::unique_ptr<FrameSource> source = registry.openSource(sourceId.toStdString(), request);
 
     LiveRunner runner(*source, library, registry, options);

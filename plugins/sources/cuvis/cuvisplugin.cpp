@@ -22,9 +22,7 @@ class CuvisPlugin : public QObject, public CameraSourcePlugin {
              {".cu3s"}},
             {T::Camera,
              "camera",
-             "a live Cubert camera: --settings-dir, --factory-dir, --operation-mode, --integration-ms, "
-             "--fps, "
-             "--processing raw|dark|reflectance|radiance with its references",
+             "a live Cubert camera, set up with the options below (--source-option KEY=VALUE)",
              {}},
             {T::SimulatedCamera,
              "simulated-camera",
