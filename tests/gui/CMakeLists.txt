@@ -59,3 +59,17 @@ add_test(NAME gui.translations COMMAND spectramap_translation_tests)
 set_tests_properties(gui.translations PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp")
 # The session state (Workspace and its JSON), the job helper, and opening user files off the GUI thread.
 spectramap_gui_test(gui.workspace spectramap_workspace_tests test_workspace.cpp)
+
+# The SDK's example classifier (examples/classifier-plugin) built from its sources into a folder of its own, put
+# on the plugin path of a workstation test: a classifier the product does not ship, in the classifier list
+# with its own threshold unit, classifying and mapping. (tests/sdk builds the same example out of tree against
+# the installed SDK, for the CLI.)
+set(SPECTRAMAP_EXAMPLE_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/example-plugins)
+set(example_dir ${PROJECT_SOURCE_DIR}/examples/classifier-plugin)
+spectramap_add_plugin(spectramap_test_example_chebyshev OUTPUT_DIR ${SPECTRAMAP_EXAMPLE_PLUGIN_DIR}
+    SOURCES ${example_dir}/chebyshevplugin.cpp ${example_dir}/chebyshevclassifier.cpp
+            ${example_dir}/chebyshevclassifier.h ${example_dir}/chebyshev.json)
+spectramap_gui_test(gui.example-plugin spectramap_example_plugin_tests test_exampleplugin.cpp)
+add_dependencies(spectramap_example_plugin_tests spectramap_test_example_chebyshev)
+set_tests_properties(gui.example-plugin PROPERTIES ENVIRONMENT
+    "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp;SPECTRAMAP_PLUGIN_PATH=${SPECTRAMAP_EXAMPLE_PLUGIN_DIR}")
