@@ -173,7 +173,9 @@ SourceOptions resolveSourceOptions(const std::vector<SourceOptionInfo>& declared
                                    const SourceOptions& given) {
     std::vector<std::string> problems;
     SourceOptions resolved;
-    for (const auto& [key, value] : given) {
+    for (const auto& entry : given) {
+        const std::string& key = entry.first;  // (a lambda may not capture a structured binding in clang 14)
+        const std::string& value = entry.second;
         const auto option = std::find_if(declared.begin(), declared.end(),
                                          [&](const SourceOptionInfo& o) { return o.key == key; });
         if (option == declared.end()) {
