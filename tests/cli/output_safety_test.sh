@@ -218,16 +218,20 @@ live-signals)
   set -m
   for sig in INT TERM HUP; do
     out="$root/live-$sig.gpkg"
-    "$cli" live --flight "$flight" --rate 20 --loop --library "$library" --out "$out" > "$root/live.out" 2> "$root/live.err" &
+    # Files of this run only: with one shared log, the wait below could see the previous run's "frame" line
+    # before this run's redirection had emptied it, and signal a program not yet set up (a false failure).
+    log="$root/live-$sig.out"; err="$root/live-$sig.err"
+    rm -f "$log" "$err"
+    "$cli" live --flight "$flight" --rate 20 --loop --library "$library" --out "$out" > "$log" 2> "$err" &
     pid=$!
-    for _ in $(seq 1 200); do grep -q "^frame " "$root/live.err" 2>/dev/null && break; sleep 0.05; done
-    grep -q "^frame " "$root/live.err" || fail "live printed no frame: $(cat "$root/live.err")"
+    for _ in $(seq 1 200); do grep -q "^frame " "$err" 2>/dev/null && break; sleep 0.05; done
+    grep -q "^frame " "$err" || fail "live printed no frame: $(cat "$err")"
     kill -s "$sig" "$pid"
     set +e; wait "$pid"; code=$?; set -e
-    [ "$code" -eq 0 ] || fail "live after SIG$sig: exit $code: $(cat "$root/live.err")"
-    grep -q "^wrote $out" "$root/live.out" || fail "live after SIG$sig did not report the map: $(cat "$root/live.out")"
+    [ "$code" -eq 0 ] || fail "live after SIG$sig: exit $code: $(cat "$err")"
+    grep -q "^wrote $out" "$log" || fail "live after SIG$sig did not report the map: $(cat "$log")"
     "$cli" evaluate-map --map "$out" --truth "$truth" > /dev/null || fail "the map written after SIG$sig does not read"
-    echo "live, SIG$sig: exit 0, map written: $(grep -o 'received [0-9]*, processed [0-9]*' "$root/live.out")"
+    echo "live, SIG$sig: exit 0, map written: $(grep -o 'received [0-9]*, processed [0-9]*' "$log")"
   done
   # The terminal goes: stderr is a pipe whose reader ends after the first frame line.
   out="$root/live-PIPE.gpkg"
