@@ -1,5 +1,5 @@
 #pragma once
-// The Accuracy dialog's work, synchronous and thread-safe (the dialog runs it with QtConcurrent): read the
+// The Accuracy dialog's work, synchronous and thread-safe (the dialog runs it on a BackgroundJob): read the
 // truth, build the references, classify once without rejection through the plugin registry, then derive the
 // figures at any threshold and the threshold sweep from the best scores.
 #include <QString>

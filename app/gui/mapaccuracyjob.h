@@ -1,5 +1,5 @@
 #pragma once
-// The map accuracy's work, synchronous and thread-safe (the panel runs it with QtConcurrent): read the
+// The map accuracy's work, synchronous and thread-safe (the panel runs it on a BackgroundJob): read the
 // georeferenced truth and compare the stitched map with it (evaluateMap, as `spectramap-cli evaluate-map`).
 #include <QString>
 

@@ -3,13 +3,13 @@
 // name and threshold unit, classifies the frame, and maps the flight.
 #include <QComboBox>
 #include <QDoubleSpinBox>
-#include <QProcess>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
 
 #include "classificationpanel.h"
+#include "guitestsupport.h"
 #include "classify/libraryreferences.h"
 #include "mainwindow.h"
 #include "pipeline/flightprocessor.h"
@@ -31,10 +31,8 @@ class ExamplePluginTest : public QObject {
         QCoreApplication::setOrganizationName("SpectramapTest");
         QSettings().clear();
         QVERIFY(demoDir_.isValid());
-        QProcess cli;
-        cli.start(SPECTRAMAP_CLI, {"demo-data", "--out", demoDir_.path(), "--frames", "2", "--size", "64x64"});
-        QVERIFY(cli.waitForFinished(120000));
-        QCOMPARE(cli.exitCode(), 0);
+        QVERIFY(spectramap::test::runCli(
+            {"demo-data", "--out", demoDir_.path(), "--frames", "2", "--size", "64x64"}));
     }
 
     void isListedWithItsOwnUnitAndClassifies() {
