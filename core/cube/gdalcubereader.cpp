@@ -165,24 +165,30 @@ void validateSpectralAxis(const CubeMetadata& meta, int bands, const fs::path& p
         if (!(w > 0)) throwFileError(path, "wavelength " + std::to_string(w) + " is not positive");
 }
 
-// A GeoTIFF's size is a number in its header, not bounded by its bytes as an ENVI file's is (the header check
-// compares those): a small compressed file may declare terabytes, and reading it would allocate them.
-// Hyperspectral samples compress a few times at most; more than kMaxCompression times the file, beyond 1 GiB,
-// is a damaged or crafted file.
-void checkDeclaredSize(GDALDataset& ds, const fs::path& path) {
+// A GeoTIFF's or a VRT's size is a number in its header, not bounded by its bytes as an ENVI file's is (the
+// header check compares those): a small compressed file, or a VRT of a few lines, may declare terabytes, and
+// reading it would allocate them. The bound is every file the dataset reads (a VRT's sources included):
+// hyperspectral samples compress a few times at most; more than kMaxCompression times those bytes, beyond
+// 1 GiB, is a damaged or crafted file.
+void checkDeclaredSize(GDALDataset& ds, const fs::path& path, const std::string& kind) {
     constexpr double kMaxCompression = 100, kAlwaysBytes = 1024.0 * 1024 * 1024;
     const double declaredBytes = double(ds.GetRasterXSize()) * ds.GetRasterYSize() * ds.GetRasterCount() *
                                  GDALGetDataTypeSizeBytes(ds.GetRasterBand(1)->GetRasterDataType());
-    std::error_code ec;
-    const double fileBytes = double(fs::file_size(path, ec));
-    if (declaredBytes <= kAlwaysBytes || declaredBytes <= kMaxCompression * fileBytes) return;
-    char text[240];
-    std::snprintf(
-        text, sizeof text,
-        "the GeoTIFF declares %d x %d pixels x %d bands (%.3g GB) in a file of %.0f bytes, more than "
-        "%.0f times its size: a damaged or crafted file",
-        ds.GetRasterXSize(), ds.GetRasterYSize(), ds.GetRasterCount(), declaredBytes / 1e9, fileBytes,
-        kMaxCompression);
+    if (declaredBytes <= kAlwaysBytes) return;
+    double fileBytes = 0;
+    const CPLStringList files(ds.GetFileList());
+    for (int i = 0; i < files.size(); ++i) {
+        std::error_code ec;
+        const auto size = fs::file_size(files[i], ec);
+        if (!ec) fileBytes += double(size);
+    }
+    if (declaredBytes <= kMaxCompression * fileBytes) return;
+    char text[280];
+    std::snprintf(text, sizeof text,
+                  "the %s declares %d x %d pixels x %d bands (%.3g GB) in %.0f bytes of files, more than %.0f "
+                  "times their size: a damaged or crafted file",
+                  kind.c_str(), ds.GetRasterXSize(), ds.GetRasterYSize(), ds.GetRasterCount(),
+                  declaredBytes / 1e9, fileBytes, kMaxCompression);
     throwFileError(path, text);
 }
 
@@ -194,8 +200,9 @@ CubeInfo describe(const UserRaster& raster, const fs::path& path) {
     info.bands = ds.GetRasterCount();
     if (info.bands <= 0) throwFileError(path, "the raster has 0 bands");
     if (info.width <= 0 || info.height <= 0) throwFileError(path, "the raster has no pixels");
-    if (!raster.envi && std::string(ds.GetDriver() ? ds.GetDriver()->GetDescription() : "") == "GTiff")
-        checkDeclaredSize(ds, path);
+    const std::string driver = ds.GetDriver() ? ds.GetDriver()->GetDescription() : "";
+    if (!raster.envi && driver == "GTiff") checkDeclaredSize(ds, path, "GeoTIFF");
+    if (!raster.envi && driver == "VRT") checkDeclaredSize(ds, path, "VRT");
     const GDALDataType stored = ds.GetRasterBand(1)->GetRasterDataType();
     for (int b = 2; b <= info.bands; ++b)
         if (ds.GetRasterBand(b)->GetRasterDataType() != stored)

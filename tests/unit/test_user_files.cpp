@@ -154,6 +154,27 @@ TEST(UserFiles, AVrtIsReadOnlyWhenAllowedAndOnlyOverUserRasters) {
     expectErrorWith(errorOf([&] { readCube(vrt); }), {"wrap.vrt", "VRT", "not accepted", "--allow-vrt"});
 }
 
+// A VRT declares its size in a few lines of text: one that claims 40 GB over a 2 x 2 cube is refused before
+// anything is allocated, with the size and the bytes its files hold (the GeoTIFF bound, over every file read).
+TEST(UserFiles, AnAllowedVrtDeclaringFarMoreThanItsFilesIsRefused) {
+    TempDir dir;
+    writeSmallCube(dir / "real.img");
+    const fs::path vrt = dir / "huge.vrt";
+    std::string bands;
+    for (int b = 1; b <= 4; ++b)
+        bands += "  <VRTRasterBand dataType=\"Float32\" band=\"" + std::to_string(b) +
+                 "\"><SimpleSource><SourceFilename relativeToVRT=\"1\">real.img</SourceFilename>"
+                 "<SourceBand>1</SourceBand></SimpleSource></VRTRasterBand>\n";
+    writeText(vrt, "<VRTDataset rasterXSize=\"50000\" rasterYSize=\"50000\">\n" + bands + "</VRTDataset>\n");
+    setUserVrtAllowed(true);
+    const std::string cubeError = errorOf([&] { readCube(vrt); });
+    const std::string infoError = errorOf([&] { readCubeInfo(vrt); });
+    setUserVrtAllowed(false);
+    for (const std::string& message : {cubeError, infoError})
+        expectErrorWith(message, {"huge.vrt", "the VRT declares 50000 x 50000 pixels x 4 bands (40 GB)",
+                                  "bytes of files", "damaged or crafted"});
+}
+
 TEST(UserFiles, VsiPathsAreRefusedWithoutANetworkAttempt) {
     // A listening socket: a reader that tried the URL would leave a connection in its queue.
     const int listener = ::socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK, 0);
