@@ -5,6 +5,7 @@
 #include <QLocale>
 #include <QTranslator>
 
+#include "cube/userraster.h"
 #include "mainwindow.h"
 #include "util/memorytuning.h"
 #include "util/stagingregistry.h"
@@ -29,9 +30,13 @@ int main(int argc, char** argv) {
     parser.addOption({"flight", "Open a flight (folder or flight.json).", "path"});
     parser.addOption({"cube", "Open a cube.", "file"});
     parser.addOption({"library", "Open a spectral library.", "file"});
+    parser.addOption({"allow-vrt",
+                      "Read GDAL virtual rasters (VRT) of local cubes on purpose (as SPECTRAMAP_ALLOW_VRT=1; "
+                      "each file a VRT names is checked like a cube)."});
     parser.addPositionalArgument("path", "A flight folder or flight.json, a cube, or a spectral library.",
                                  "[path...]");
     parser.process(app);
+    if (parser.isSet("allow-vrt")) spectramap::setUserVrtAllowed(true);
 
     spectramap::gui::MainWindow window;
     window.show();

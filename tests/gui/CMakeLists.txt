@@ -73,3 +73,8 @@ spectramap_gui_test(gui.example-plugin spectramap_example_plugin_tests test_exam
 add_dependencies(spectramap_example_plugin_tests spectramap_test_example_chebyshev)
 set_tests_properties(gui.example-plugin PROPERTIES ENVIRONMENT
     "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp;SPECTRAMAP_PLUGIN_PATH=${SPECTRAMAP_EXAMPLE_PLUGIN_DIR}")
+# The workstation's own command line: a VRT on purpose, as in the CLI.
+add_test(NAME gui.command-line-allow-vrt
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/expect.sh 0 "--allow-vrt +Read GDAL virtual rasters" --
+                 $<TARGET_FILE:spectramap> --help)
+set_tests_properties(gui.command-line-allow-vrt PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp")
