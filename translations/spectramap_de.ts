@@ -1741,6 +1741,17 @@ mit der verarbeiteten Karte</translation>
     </message>
 </context>
 <context>
+    <name>spectramap::gui::SourceOptionsForm</name>
+    <message>
+        <source>not set</source>
+        <translation>nicht gesetzt</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>Durchsuchen...</translation>
+    </message>
+</context>
+<context>
     <name>spectramap::gui::SpectrumPlot</name>
     <message>
         <source>Spectra</source>

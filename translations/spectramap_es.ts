@@ -1741,6 +1741,17 @@ con su mapa procesado</translation>
     </message>
 </context>
 <context>
+    <name>spectramap::gui::SourceOptionsForm</name>
+    <message>
+        <source>not set</source>
+        <translation>sin valor</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>Examinar...</translation>
+    </message>
+</context>
+<context>
     <name>spectramap::gui::SpectrumPlot</name>
     <message>
         <source>Spectra</source>

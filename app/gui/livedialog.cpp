@@ -16,11 +16,12 @@
 #include "formrow.h"
 #include "plugin/pluginregistry.h"
 #include "plugintexts.h"
+#include "sourceoptionsform.h"
 
 namespace spectramap::gui {
 
 LiveDialog::LiveDialog(const PluginRegistry& registry, const QString& suggestedPath, QWidget* parent)
-    : QDialog(parent) {
+    : QDialog(parent), registry_(registry) {
     setWindowTitle(tr("Live Mapping"));
     source_ = new QComboBox(this);
     for (const std::string& id : registry.loadedIds("source")) {
@@ -59,6 +60,8 @@ LiveDialog::LiveDialog(const PluginRegistry& registry, const QString& suggestedP
     form->addRow(tr("&Source:"), source_);
     form->addRow(tr("&Open:"), target_);
     addFormRow(form, tr("&Path:"), pathRow, path_);
+    options_ = new SourceOptionsForm(this);
+    form->addRow(options_);
     form->addRow(tr("Pa&ce:"), timing_);
     form->addRow(tr("&Rate:"), rate_);
     form->addRow(QString(), loop_);
@@ -79,6 +82,16 @@ LiveDialog::LiveDialog(const PluginRegistry& registry, const QString& suggestedP
     };
     connect(timing_, &QComboBox::currentIndexChanged, this, update);
     update();
+    connect(source_, &QComboBox::currentIndexChanged, this, &LiveDialog::showSourceOptions);
+    showSourceOptions();
+}
+
+void LiveDialog::showSourceOptions() {
+    const std::string id = source_->currentData().toString().toStdString();
+    options_->setDeclaration(registry_.isLoaded(id) ? registry_.loadedRecord(id).sourceOptions
+                                                    : std::vector<SourceOptionInfo>{});
+    options_->setVisible(options_->rowCount() > 0);
+    adjustSize();
 }
 
 LiveChoice LiveDialog::choice() const {
@@ -89,6 +102,7 @@ LiveChoice LiveDialog::choice() const {
     c.request.timing = static_cast<ReplayTiming>(timing_->currentData().toInt());
     c.request.rateHz = rate_->value();
     c.request.loop = loop_->isChecked();
+    c.request.options = options_->values();
     c.queueCapacity = static_cast<std::size_t>(queue_->value());
     return c;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Asks what to map live from: a camera-source plugin (from the registry), what it opens (a recording
-// folder or file; a camera's settings come with the Cuvis plugin) and the pace of a replay.
+// folder or file), the plugin's own settings (a form built from the options it declares) and the pace of a
+// replay.
 #include <QDialog>
 
 #include "source/sourcerequest.h"
@@ -17,6 +18,8 @@ class PluginRegistry;
 
 namespace spectramap::gui {
 
+class SourceOptionsForm;
+
 struct LiveChoice {
     std::string sourceId;
     SourceRequest request;
@@ -29,9 +32,14 @@ class LiveDialog : public QDialog {
     LiveDialog(const PluginRegistry& registry, const QString& suggestedPath, QWidget* parent = nullptr);
     LiveChoice choice() const;
     QComboBox* sourceCombo() const { return source_; }
+    SourceOptionsForm* sourceOptionsForm() const { return options_; }
 
   private:
+    void showSourceOptions();
+
+    const PluginRegistry& registry_;
     QComboBox* source_ = nullptr;
+    SourceOptionsForm* options_ = nullptr;
     QComboBox* target_ = nullptr;
     QLineEdit* path_ = nullptr;
     QComboBox* timing_ = nullptr;

@@ -23,4 +23,8 @@ QString thresholdDescription(const ThresholdInfo& threshold) {
     return inUserLanguage(threshold.description, threshold.descriptionTranslations);
 }
 
+QString sourceOptionDescription(const SourceOptionInfo& option) {
+    return inUserLanguage(option.description, option.descriptionTranslations);
+}
+
 }  // namespace spectramap::gui

@@ -4,11 +4,13 @@
 #include <QString>
 
 #include "plugin/pluginregistry.h"
+#include "plugin/sourceoptions.h"
 
 namespace spectramap::gui {
 
 QString pluginName(const PluginRecord& record);
 QString pluginDescription(const PluginRecord& record);
 QString thresholdDescription(const ThresholdInfo& threshold);
+QString sourceOptionDescription(const SourceOptionInfo& option);
 
 }  // namespace spectramap::gui

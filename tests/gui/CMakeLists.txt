@@ -78,3 +78,8 @@ add_test(NAME gui.command-line-allow-vrt
          COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/expect.sh 0 "--allow-vrt +Read GDAL virtual rasters" --
                  $<TARGET_FILE:spectramap> --help)
 set_tests_properties(gui.command-line-allow-vrt PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp")
+# The Live dialog's settings form, from the options the (fake-SDK) Cuvis plugin declares.
+spectramap_gui_test(gui.live-dialog spectramap_live_dialog_tests test_livedialog.cpp)
+add_dependencies(spectramap_live_dialog_tests spectramap_source_cuvis_fake)
+set_tests_properties(gui.live-dialog PROPERTIES ENVIRONMENT
+    "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp;SPECTRAMAP_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/cuvis/plugins")
