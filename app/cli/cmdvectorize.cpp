@@ -15,6 +15,7 @@
 #include "cube/labelraster.h"
 #include "geo/rastergeoreference.h"
 #include "segment/areafilter.h"
+#include "segment/approximationchoice.h"
 #include "segment/boundaryapproximation.h"
 #include "segment/edgedetection.h"
 #include "segment/polygonstats.h"
@@ -76,8 +77,8 @@ int runVectorize(const QStringList& arguments) {
     if (!parseNumberOption(parser, "min-area-m2", minAreaM2) ||
         !parseNumberOption(parser, "tolerance-px", tolerancePx))
         return kExitUsage;
-    const QString method = parser.value("approx");
-    if (method != "thickness" && method != "dp" && method != "none") {
+    const auto approximation = approximationChoiceFromName(parser.value("approx").toStdString());
+    if (!approximation) {
         printError("--approx is thickness, dp or none");
         return kExitUsage;
     }
@@ -154,10 +155,9 @@ int runVectorize(const QStringList& arguments) {
     }
     const std::vector<Region> exact = map.toRegions();
     std::vector<Region> polygons = exact;
-    if (method != "none") {
+    if (*approximation) {
         ApproximationOptions options;
-        options.method =
-            method == "dp" ? ApproximationMethod::DouglasPeucker : ApproximationMethod::Thickness;
+        options.method = **approximation;
         options.tolerancePx = tolerancePx;
         options.validateWithGeos = true;  // a safety net worth its few milliseconds before writing
         ApproximatedBoundaries details;
@@ -199,7 +199,7 @@ int runVectorize(const QStringList& arguments) {
         std::printf("\n");
         if (summary.contains("vertices_before"))
             std::printf("%s approximation at %.2f px: %.0f -> %.0f vertices, Hausdorff max %.2f px\n",
-                        method.toLocal8Bit().constData(), tolerancePx, summary["vertices_before"].toDouble(),
+                        approximationChoiceName(*approximation).c_str(), tolerancePx, summary["vertices_before"].toDouble(),
                         summary["vertices_after"].toDouble(), summary["hausdorff_max_px"].toDouble());
         std::printf("wrote %d polygons to %s (%s, pixel %.6g m^2)\n", summary["polygons"].toInt(),
                     pathOption(parser, "out").c_str(), crs.c_str(), pixelAreaM2);

@@ -3,6 +3,7 @@
 #include "classifieroption.h"
 #include "cliparser.h"
 #include "plugin/pluginregistry.h"
+#include "segment/approximationchoice.h"
 
 namespace spectramap::cli {
 
@@ -31,17 +32,12 @@ bool readPipelineOptions(const QCommandLineParser& parser, ProcessOptions& optio
         printError("--min-area-m2 and --tolerance-px cannot be negative");
         return false;
     }
-    const QString method = parser.value("approx");
-    if (method == "thickness") {
-        options.approximation = ApproximationMethod::Thickness;
-    } else if (method == "dp") {
-        options.approximation = ApproximationMethod::DouglasPeucker;
-    } else if (method == "none") {
-        options.approximation.reset();
-    } else {
+    const auto approximation = approximationChoiceFromName(parser.value("approx").toStdString());
+    if (!approximation) {
         printError("--approx is thickness, dp or none");
         return false;
     }
+    options.approximation = *approximation;
     const QString north = parser.value("heading-north");
     if (north != "true" && north != "grid") {
         printError("--heading-north is true or grid");

@@ -21,6 +21,7 @@
 #include "labeloverlay.h"
 #include "plugin/pluginregistry.h"
 #include "plugintexts.h"
+#include "segment/approximationchoice.h"
 
 namespace spectramap::gui {
 
@@ -71,9 +72,9 @@ ClassificationPanel::ClassificationPanel(QWidget* parent) : QWidget(parent) {
            "(the paper's size filter, Eq. 1)"));
     approximationCombo_ = new QComboBox(this);
     approximationCombo_->setObjectName("approximationCombo");
-    approximationCombo_->addItem(tr("Thickness (paper)"), 1);
-    approximationCombo_->addItem(tr("Douglas-Peucker"), 2);
-    approximationCombo_->addItem(tr("Exact pixel boundaries"), 0);
+    approximationCombo_->addItem(tr("Thickness (paper)"), QStringLiteral("thickness"));
+    approximationCombo_->addItem(tr("Douglas-Peucker"), QStringLiteral("dp"));
+    approximationCombo_->addItem(tr("Exact pixel boundaries"), QStringLiteral("none"));
     toleranceSpin_ = new QDoubleSpinBox(this);
     toleranceSpin_->setObjectName("toleranceSpin");
     toleranceSpin_->setRange(0.1, 200);
@@ -261,14 +262,8 @@ double ClassificationPanel::minAreaM2() const {
 }
 
 std::optional<ApproximationMethod> ClassificationPanel::approximation() const {
-    switch (approximationCombo_->currentData().toInt()) {
-        case 1:
-            return ApproximationMethod::Thickness;
-        case 2:
-            return ApproximationMethod::DouglasPeucker;
-        default:
-            return std::nullopt;
-    }
+    return approximationChoiceFromName(approximationCombo_->currentData().toString().toStdString())
+        .value_or(ApproximationMethod::Thickness);
 }
 
 double ClassificationPanel::tolerancePx() const {
@@ -355,7 +350,8 @@ void ClassificationPanel::setSettings(const ClassificationSettings& s) {
     setDisplayThreshold(s.thresholdDisplay);
     for (const auto& [id, t] : s.classThresholds) classThresholds_->setOverride(id, t);
     minAreaSpin_->setValue(s.minAreaM2);
-    const int approximation = approximationCombo_->findData(approximationCode(s.approximation));
+    const int approximation =
+        approximationCombo_->findData(QString::fromStdString(approximationChoiceName(s.approximation)));
     if (approximation >= 0) approximationCombo_->setCurrentIndex(approximation);
     toleranceSpin_->setValue(s.tolerancePx);
     if (!heightSpin_->isReadOnly()) heightSpin_->setValue(s.heightAglM);

@@ -1,6 +1,7 @@
 #include "classificationsettings.h"
 
 #include "classifierchoice.h"
+#include "segment/approximationchoice.h"
 
 namespace spectramap::gui {
 
@@ -25,7 +26,7 @@ void ClassificationSettings::writeJson(QJsonObject& session) const {
     for (const auto& [id, t] : classThresholds) overrides[QString::number(id)] = t;
     session["class_thresholds"] = overrides;
     session["min_area_m2"] = minAreaM2;
-    session["approximation"] = approximationCode(approximation);
+    session["approximation"] = QString::fromStdString(approximationChoiceName(approximation));
     session["tolerance_px"] = tolerancePx;
 }
 
@@ -42,7 +43,15 @@ void ClassificationSettings::readJson(const QJsonObject& session) {
             classThresholds[it.key().toInt()] = it.value().toDouble();
     }
     if (session.contains("min_area_m2")) minAreaM2 = session.value("min_area_m2").toDouble();
-    if (session.contains("approximation")) approximation = approximationFromCode(session.value("approximation").toInt());
+    if (session.contains("approximation")) {
+        const QJsonValue value = session.value("approximation");
+        // Session files before the names stored a code (0 exact, 1 thickness, 2 Douglas-Peucker).
+        if (value.isDouble()) {
+            approximation = approximationFromCode(value.toInt());
+        } else if (const auto named = approximationChoiceFromName(value.toString().toStdString())) {
+            approximation = *named;
+        }
+    }
     if (session.contains("tolerance_px")) tolerancePx = session.value("tolerance_px").toDouble();
 }
 

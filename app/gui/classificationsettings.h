@@ -26,14 +26,14 @@ struct ClassificationSettings {
     bool operator==(const ClassificationSettings&) const = default;
 
     // The session file's keys ("classifier", "threshold_display", "class_thresholds", "min_area_m2",
-    // "approximation" as 0 exact / 1 thickness / 2 Douglas-Peucker, "tolerance_px").
+    // "approximation" by its name: thickness, dp or none, "tolerance_px").
     void writeJson(QJsonObject& session) const;
     // Reads what writeJson wrote; keys that are missing keep this value's. Old session files named the
     // classifier by its measure ("sam", or a "measure" key): those become the plugin id.
     void readJson(const QJsonObject& session);
 };
 
-// The session file's approximation code (0 exact, 1 thickness, 2 Douglas-Peucker).
+// The approximation code of session files written before the names (0 exact, 1 thickness, 2 Douglas-Peucker).
 int approximationCode(const std::optional<ApproximationMethod>& method);
 std::optional<ApproximationMethod> approximationFromCode(int code);
 

@@ -146,6 +146,32 @@ class WorkspaceTest : public QObject {
         QCOMPARE(SessionFile::fromJson(plugin).settings.classifierId, std::string("classifiers.chebyshev"));
     }
 
+    // The approximation is stored by its name (as the CLI's --approx); files with the old codes still read.
+    void sessionFilesNameTheApproximation() {
+        spectramap::gui::ClassificationSettings settings;
+        settings.approximation = spectramap::ApproximationMethod::DouglasPeucker;
+        QJsonObject written;
+        settings.writeJson(written);
+        QCOMPARE(written.value("approximation").toString(), QString("dp"));
+        settings.approximation.reset();
+        settings.writeJson(written);
+        QCOMPARE(written.value("approximation").toString(), QString("none"));
+        QJsonObject named;
+        named["approximation"] = "dp";
+        QCOMPARE(SessionFile::fromJson(named).settings.approximation,
+                 std::optional(spectramap::ApproximationMethod::DouglasPeucker));
+        QJsonObject coded;
+        coded["approximation"] = 0;
+        QCOMPARE(SessionFile::fromJson(coded).settings.approximation, std::nullopt);
+        coded["approximation"] = 2;
+        QCOMPARE(SessionFile::fromJson(coded).settings.approximation,
+                 std::optional(spectramap::ApproximationMethod::DouglasPeucker));
+        QJsonObject unknown;
+        unknown["approximation"] = "spline";  // not a choice: the default stays
+        QCOMPARE(SessionFile::fromJson(unknown).settings.approximation,
+                 std::optional(spectramap::ApproximationMethod::Thickness));
+    }
+
     void panelSettingsRoundTrip() {
         MainWindow window;
         window.setDialogsEnabled(false);

@@ -192,7 +192,7 @@ class WorkstationTest : public QObject {
         panel->toleranceSpinBox()->setValue(6.0);
         QTRY_VERIFY_WITH_TIMEOUT(window.classification()->polygons.verticesApproximated < at2, kTimeoutMs);
         // Exact boundaries: no approximated polygons.
-        panel->approximationCombo()->setCurrentIndex(panel->approximationCombo()->findData(0));
+        panel->approximationCombo()->setCurrentIndex(panel->approximationCombo()->findData(QStringLiteral("none")));
         QTRY_VERIFY_WITH_TIMEOUT(window.classification()->approximatedPolygons.empty(), kTimeoutMs);
     }
 

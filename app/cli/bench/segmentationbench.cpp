@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "cube/labelmat.h"
+#include "segment/approximationchoice.h"
 #include "segment/edgedetection.h"
 #include "segment/regionextraction.h"
 
@@ -108,7 +109,7 @@ std::string formatSegmentationBench(const SegmentationBenchResult& r) {
         std::snprintf(
             line, sizeof line,
             "%-10s %6.2f %9.2f  %6d %7d  %9zu -> %-9zu %16.1f  %10.2f / %-8.3f  %zu -> %zu (%.2f px)\n",
-            a.method == ApproximationMethod::Thickness ? "thickness" : "dp", a.tolerancePx, a.timeMs,
+            approximationChoiceName(a.method).c_str(), a.tolerancePx, a.timeMs,
             a.iterations, a.arcsRefined, a.verticesBefore, a.verticesAfter, a.areaChangePx, a.maxHausdorffPx,
             a.meanHausdorffPx, a.exampleVerticesBefore, a.exampleVerticesAfter, a.exampleHausdorffPx);
         out += line;
