@@ -355,16 +355,23 @@ bad_input_test(flight-newer 1 "format version 9 was written by a newer Spectrama
                --flight ${WORK}/demo/bad_newer.json --out ${BAD}/x.gpkg)
 # Absurd heights and fields of view: an error naming the frame, in bounded memory (1.5 GB of address space, two
 # threads so that the limit does not depend on the machine's cores; the map's grid index once grew past 5.8 GB).
+# A sanitizer build reserves terabytes of shadow address space, so there ASan's own limit on resident memory
+# (hard_rss_limit_mb: the run ends with a report beyond it) bounds the same runs instead.
+if(SPECTRAMAP_SANITIZE STREQUAL "")
+  set(IN_BOUNDED_MEMORY sh -c "ulimit -v 1500000 && exec \"$0\" \"$@\"")
+else()
+  set(IN_BOUNDED_MEMORY sh -c "ASAN_OPTIONS=\"$ASAN_OPTIONS:hard_rss_limit_mb=1500\" exec \"$0\" \"$@\"")
+endif()
 bad_input_test(flight-height-1e9 1 "frame 0 .*: its ground footprint is [0-9.e+]+ km across, more than the 20 km a frame may cover"
-               sh -c "ulimit -v 1500000 && exec \"$0\" \"$@\"" ${CLI} process
+               ${IN_BOUNDED_MEMORY} ${CLI} process
                --flight ${WORK}/demo/bad_height_1e9.json --out ${BAD}/x.gpkg --threads 2)
 bad_input_test(flight-fov-179.9 1 "frame 0 .*: its ground footprint is [0-9.e+]+ km across, more than the 20 km a frame may cover"
-               sh -c "ulimit -v 1500000 && exec \"$0\" \"$@\"" ${CLI} process
+               ${IN_BOUNDED_MEMORY} ${CLI} process
                --flight ${WORK}/demo/bad_fov_179_9.json --out ${BAD}/x.gpkg --threads 2)
 set_tests_properties(cli.bad-flight-height-1e9 cli.bad-flight-fov-179.9 PROPERTIES TIMEOUT 60)
 # A grid whose size follows from numbers given: the class mosaic of a 1 mm cell (1e-3 m over a 40 m flight).
 bad_input_test(mosaic-cell-too-small 1 "mosaic of 1e-05 m cells [(]a larger cell[?][)]: [0-9]+ x [0-9]+ cells, more than the 1074 million a grid may have"
-               sh -c "ulimit -v 1500000 && exec \"$0\" \"$@\"" ${CLI} process --flight ${WORK}/demo --out ${BAD}/x.gpkg
+               ${IN_BOUNDED_MEMORY} ${CLI} process --flight ${WORK}/demo --out ${BAD}/x.gpkg
                --mosaic ${BAD}/x.tif --mosaic-cell-m 0.00001 --threads 2)
 # A flight across the antimeridian maps in the first frame's zone; GeoJSON and KML split it at 180 degrees.
 add_test(NAME cli.bad-flight-antimeridian COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/antimeridian_test.sh ${CLI}
