@@ -1,13 +1,24 @@
 #pragma once
-// What the workstation's QTest suites share: running the real CLI (to write demo flights) and finding a point
-// inside a shown map feature to click.
+// What the workstation's QTest suites share: settings of their own, running the real CLI (to write demo
+// flights) and finding a point inside a shown map feature to click.
+#include <QCoreApplication>
 #include <QPointF>
 #include <QProcess>
+#include <QSettings>
+#include <QStandardPaths>
 #include <QStringList>
 
 #include "mapscene.h"
 
 namespace spectramap::test {
+
+// QSettings (recent files, window state) under a test location and organisation, emptied: a suite never reads
+// or changes the user's, and starts from none.
+inline void useTestSettings(const QString& organisation) {
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName(organisation);
+    QSettings().clear();
+}
 
 // spectramap-cli with these arguments; true when it ran and exited 0.
 inline bool runCli(const QStringList& arguments) {

@@ -33,6 +33,7 @@
 #include "evaluate/classmatching.h"
 #include "evaluate/referenceevaluation.h"
 #include "exportdialog.h"
+#include "guitestsupport.h"
 #include "mainwindow.h"
 #include "map/mapevaluation.h"
 #include "map/mapevaluationcsv.h"
@@ -156,9 +157,7 @@ class AccuracyDialogTest : public QObject {
     Q_OBJECT
   private slots:
     void initTestCase() {
-        QStandardPaths::setTestModeEnabled(true);
-        QCoreApplication::setOrganizationName("SpectramapAccuracyTest");
-        QSettings().clear();
+        spectramap::test::useTestSettings("SpectramapAccuracyTest");
         QVERIFY(dir_.isValid());
         registry_ = std::make_shared<PluginRegistry>();
         if (!registry_->isLoaded(kSam)) QFAIL("the SAM plugin is not in the build tree");

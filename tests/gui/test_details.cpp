@@ -51,9 +51,7 @@ class DetailsTest : public QObject {
     Q_OBJECT
   private slots:
     void initTestCase() {
-        QStandardPaths::setTestModeEnabled(true);
-        QCoreApplication::setOrganizationName("SpectramapDetailsTest");
-        QSettings().clear();
+        spectramap::test::useTestSettings("SpectramapDetailsTest");
         QVERIFY(flight_.isValid());
         QVERIFY(runCli({"demo-data", "--out", flight_.path(), "--frames", "3", "--size", "80x80"}));
     }

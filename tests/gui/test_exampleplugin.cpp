@@ -27,9 +27,7 @@ class ExamplePluginTest : public QObject {
     Q_OBJECT
   private slots:
     void initTestCase() {
-        QStandardPaths::setTestModeEnabled(true);
-        QCoreApplication::setOrganizationName("SpectramapTest");
-        QSettings().clear();
+        spectramap::test::useTestSettings("SpectramapTest");
         QVERIFY(demoDir_.isValid());
         QVERIFY(spectramap::test::runCli(
             {"demo-data", "--out", demoDir_.path(), "--frames", "2", "--size", "64x64"}));

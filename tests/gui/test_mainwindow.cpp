@@ -14,6 +14,7 @@
 
 #include "classificationpanel.h"
 #include "classify/libraryreferences.h"
+#include "guitestsupport.h"
 #include "imageview.h"
 #include "labeloverlay.h"
 #include "mainwindow.h"
@@ -53,9 +54,7 @@ class MainWindowTest : public QObject {
     Q_OBJECT
   private slots:
     void initTestCase() {
-        QStandardPaths::setTestModeEnabled(true);  // QSettings go to a test location, not the user's
-        QCoreApplication::setOrganizationName("SpectramapTest");
-        QSettings().clear();
+        spectramap::test::useTestSettings("SpectramapTest");
         QVERIFY(demoDir_.isValid());
         QProcess cli;
         cli.start(SPECTRAMAP_CLI,

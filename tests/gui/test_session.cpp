@@ -38,9 +38,7 @@ class SessionTest : public QObject {
     Q_OBJECT
   private slots:
     void initTestCase() {
-        QStandardPaths::setTestModeEnabled(true);
-        QCoreApplication::setOrganizationName("SpectramapSessionTest");
-        QSettings().clear();
+        spectramap::test::useTestSettings("SpectramapSessionTest");
         QVERIFY(flightA_.isValid() && flightB_.isValid());
         QVERIFY(runCli({"demo-data", "--out", flightA_.path(), "--frames", "6", "--size", "96x96"}));
         QVERIFY(runCli({"demo-data", "--out", flightB_.path(), "--frames", "2", "--size", "64x64", "--seed",

@@ -77,9 +77,7 @@ class SpectrumPlotTest : public QObject {
     Q_OBJECT
   private slots:
     void initTestCase() {
-        QStandardPaths::setTestModeEnabled(true);
-        QCoreApplication::setOrganizationName("SpectramapTest");
-        QSettings().clear();
+        spectramap::test::useTestSettings("SpectramapTest");
         QVERIFY(spectramap::test::runCli(
             {"demo-data", "--out", demoDir_.path(), "--frames", "2", "--size", "64x64"}));
     }

@@ -68,9 +68,7 @@ class WorkstationTest : public QObject {
     Q_OBJECT
   private slots:
     void initTestCase() {
-        QStandardPaths::setTestModeEnabled(true);
-        QCoreApplication::setOrganizationName("SpectramapWorkstationTest");
-        QSettings().clear();
+        spectramap::test::useTestSettings("SpectramapWorkstationTest");
         QVERIFY(demoDir_.isValid());
         QVERIFY(runCli({"demo-data", "--out", demoDir_.path(), "--frames", "4", "--size", "96x96"}));
     }
