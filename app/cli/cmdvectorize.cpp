@@ -14,8 +14,8 @@
 #include "cliparser.h"
 #include "cube/labelraster.h"
 #include "geo/rastergeoreference.h"
+#include "pipelineoptions.h"
 #include "segment/areafilter.h"
-#include "segment/approximationchoice.h"
 #include "segment/boundaryapproximation.h"
 #include "segment/edgedetection.h"
 #include "segment/polygonstats.h"
@@ -58,9 +58,7 @@ int runVectorize(const QStringList& arguments) {
     parser.addOption({"fov-y-deg", "Field of view across the image height, if it differs.", "deg"});
     parser.addOption(
         {"min-area-m2", "Absorb regions smaller than this ground area into a neighbour.", "m2", "0"});
-    parser.addOption({"approx",
-                      "Polygon approximation: thickness (the paper's), dp (Douglas-Peucker) or none.",
-                      "method", "thickness"});
+    addApproximationOption(parser);
     parser.addOption(
         {"tolerance-px", "Largest distance of a dropped vertex from its new segment, in pixels.", "px", "2"});
     parser.addOption({"out", "The GeoPackage to write.", "file"});
@@ -77,11 +75,8 @@ int runVectorize(const QStringList& arguments) {
     if (!parseNumberOption(parser, "min-area-m2", minAreaM2) ||
         !parseNumberOption(parser, "tolerance-px", tolerancePx))
         return kExitUsage;
-    const auto approximation = approximationChoiceFromName(parser.value("approx").toStdString());
-    if (!approximation) {
-        printError("--approx is thickness, dp or none");
-        return kExitUsage;
-    }
+    const auto approximation = readApproximationOption(parser);
+    if (!approximation) return kExitUsage;
     if (minAreaM2 < 0 || tolerancePx < 0) {
         printError("--min-area-m2 and --tolerance-px cannot be negative");
         return kExitUsage;

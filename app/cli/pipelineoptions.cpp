@@ -3,7 +3,6 @@
 #include "classifieroption.h"
 #include "cliparser.h"
 #include "plugin/pluginregistry.h"
-#include "segment/approximationchoice.h"
 
 namespace spectramap::cli {
 
@@ -14,7 +13,7 @@ void addPipelineOptions(QCommandLineParser& parser) {
                       "where it is radians). Default: the plugin's.",
                       "t"});
     parser.addOption({"min-area-m2", "Absorb regions smaller than this ground area.", "m2", "0"});
-    parser.addOption({"approx", "Polygon approximation: thickness, dp or none.", "method", "thickness"});
+    addApproximationOption(parser);
     parser.addOption({"tolerance-px", "Approximation tolerance in pixels.", "px", "2"});
     parser.addOption(
         {"heading-north",
@@ -32,11 +31,8 @@ bool readPipelineOptions(const QCommandLineParser& parser, ProcessOptions& optio
         printError("--min-area-m2 and --tolerance-px cannot be negative");
         return false;
     }
-    const auto approximation = approximationChoiceFromName(parser.value("approx").toStdString());
-    if (!approximation) {
-        printError("--approx is thickness, dp or none");
-        return false;
-    }
+    const auto approximation = readApproximationOption(parser);
+    if (!approximation) return false;
     options.approximation = *approximation;
     const QString north = parser.value("heading-north");
     if (north != "true" && north != "grid") {
@@ -46,6 +42,17 @@ bool readPipelineOptions(const QCommandLineParser& parser, ProcessOptions& optio
     options.headingReference = north == "grid" ? HeadingReference::GridNorth : HeadingReference::TrueNorth;
     options.threads = parser.value("threads").toInt();
     return true;
+}
+
+void addApproximationOption(QCommandLineParser& parser) {
+    parser.addOption({"approx", "Polygon approximation: thickness (the paper's), dp (Douglas-Peucker) or none.",
+                      "method", "thickness"});
+}
+
+std::optional<ApproximationChoice> readApproximationOption(const QCommandLineParser& parser) {
+    const auto choice = approximationChoiceFromName(parser.value("approx").toStdString());
+    if (!choice) printError("--approx is thickness, dp or none");
+    return choice;
 }
 
 bool readPipelineClassifier(const QCommandLineParser& parser, const PluginRegistry& registry,

@@ -4,6 +4,7 @@
 #include <QCommandLineParser>
 
 #include "pipeline/flightprocessor.h"
+#include "segment/approximationchoice.h"
 
 namespace spectramap {
 class PluginRegistry;
@@ -12,6 +13,10 @@ class PluginRegistry;
 namespace spectramap::cli {
 
 void addPipelineOptions(QCommandLineParser& parser);
+// --approx thickness|dp|none (process, live, vectorize). The read prints the problem and returns nullopt for a
+// name that is no choice.
+void addApproximationOption(QCommandLineParser& parser);
+std::optional<ApproximationChoice> readApproximationOption(const QCommandLineParser& parser);
 // Everything but the classifier and its threshold (read once the registry is loaded). Prints the problem
 // and returns false on a bad value.
 bool readPipelineOptions(const QCommandLineParser& parser, ProcessOptions& options);
