@@ -14,11 +14,9 @@
 #include "clicommand.h"
 #include "cliparser.h"
 #include "demo/demoflight.h"
+#include "pipeline/framesegmentation.h"
 #include "plugin/pluginregistry.h"
-#include "segment/areafilter.h"
-#include "segment/boundaryapproximation.h"
 #include "segment/edgedetection.h"
-#include "segment/regionextraction.h"
 #include "util/parallel.h"
 #include "util/timing.h"
 
@@ -60,16 +58,14 @@ void timePipelineStages(const ClassificationResult& result, const DemoFlightOpti
     std::vector<std::uint8_t> edges(result.labels.size());
     detectEdges(result.labels.data(), result.width, result.height, edges.data());
     const double edgesMs = watch.elapsedMs();
-    watch.restart();
     const FrameGeometry frame =
         FrameGeometry::square(result.width, result.height, demo.heightAglM, demo.fovDeg);
-    FilteredRegionMap filtered = extractFilteredRegions(result.image(), minAreaInPixels(frame, 0.05));
-    const RegionMap& regions = filtered.map;
-    const double regionsMs = filtered.extractMs;
-    const double filterMs = filtered.filterMs;
-    watch.restart();
-    const auto polygons = approximateRegions(regions, ApproximationOptions{});
-    const double approximationMs = watch.elapsedMs();
+    SegmentOptions segment;  // the pipeline's defaults: thickness approximation at 2 px
+    segment.minAreaM2 = 0.05;
+    const FrameSegmentation segmented = segmentFrame(result.image(), frame.pixelAreaM2(), segment);
+    const double regionsMs = segmented.times.regionsMs;
+    const double filterMs = segmented.times.filterMs;
+    const double approximationMs = segmented.times.approximationMs;
     times.edges.push_back(edgesMs);
     times.regions.push_back(regionsMs);
     times.filter.push_back(filterMs);

@@ -199,8 +199,8 @@ int runLive(const QStringList& arguments) {
 
     // How to process.
     LiveOptions options;
-    ProcessOptions& process = options.process;
-    if (!readPipelineOptions(parser, process)) return kExitUsage;
+    PipelineOptions& pipeline = options.pipeline;
+    if (!readPipelineOptions(parser, pipeline)) return kExitUsage;
     bool ok = false;
     options.maxFrames = parser.value("max-frames").toLongLong(&ok);
     if (!ok || options.maxFrames < 0) {
@@ -215,7 +215,7 @@ int runLive(const QStringList& arguments) {
     options.queueCapacity = static_cast<std::size_t>(queue);
 
     const PluginRegistry registry;
-    if (!readPipelineClassifier(parser, registry, process)) return kExitUsage;
+    if (!readPipelineClassifier(parser, registry, pipeline)) return kExitUsage;
 
     std::filesystem::path libraryPath = pathOption(parser, "library");
     if (libraryPath.empty()) {
@@ -248,9 +248,9 @@ int runLive(const QStringList& arguments) {
     const SpectralLibrary library = importLibrary(libraryPath);
     std::unique_ptr<FrameSource> source = registry.openSource(sourceId.toStdString(), request);
 
-    LiveRunner runner(*source, library, registry, options);
     const bool json = parser.isSet("json");
-    runner.setFrameCallback([&](const LiveFrameEvent& e) {
+    RunFeedback feedback;
+    feedback.setFrameDoneCallback([json](const FrameDoneEvent& e) {
         if (json) return;
         if (e.outcome.ok)
             std::fprintf(stderr, "frame %d: %d polygons, %.0f ms, %zu waiting, %lld dropped\n",
@@ -259,6 +259,7 @@ int runLive(const QStringList& arguments) {
         else
             std::fprintf(stderr, "error: %s (skipped)\n", e.outcome.error.c_str());
     });
+    LiveRunner runner(*source, library, registry, options, &feedback);
     activeRunner.store(&runner);
     const StopOnRunEndingSignals stopOnSignals;  // until the map is written and the report printed
     LiveResult result = runner.run();

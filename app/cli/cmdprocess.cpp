@@ -48,7 +48,7 @@ int runProcess(const QStringList& arguments) {
     for (const char* name : {"flight", "out"})
         if (!requireOption(parser, name, exitCode)) return exitCode;
 
-    ProcessOptions options;
+    PipelineOptions options;
     if (!readPipelineOptions(parser, options)) return kExitUsage;
     options.keepGoing = parser.isSet("keep-going");
     double mosaicCellM = 0;
@@ -60,7 +60,7 @@ int runProcess(const QStringList& arguments) {
 
     const PluginRegistry registry;
     if (!readPipelineClassifier(parser, registry, options)) return kExitUsage;
-    const ThresholdInfo& thresholdInfo = registry.classifierThreshold(options.classifierId);
+    const ThresholdInfo& thresholdInfo = registry.classifierThreshold(options.classify.classifierId);
 
     const Flight flight = loadFlight(pathOption(parser, "flight"));
     std::filesystem::path libraryPath = pathOption(parser, "library");
@@ -84,18 +84,21 @@ int runProcess(const QStringList& arguments) {
     const SpectralLibrary library = importLibrary(libraryPath);
 
     const bool terminal = isatty(fileno(stderr));
-    auto progress = [&](int index, int total, const FlightFrame& frame) {
+    RunFeedback feedback;
+    feedback.setFrameStartedCallback([terminal](const FrameStartedEvent& e) {
+        const int index = static_cast<int>(e.index);
+        const int total = e.total.value_or(index + 1);
         if (terminal) {
             constexpr int kBar = 30;
             const int filled = kBar * index / std::max(total, 1);
             std::fprintf(stderr, "\r[%.*s%*s] %d/%d frame %d ", filled, "##############################",
-                         kBar - filled, "", index + 1, total, frame.id);
+                         kBar - filled, "", index + 1, total, e.frameId);
         } else {
-            std::fprintf(stderr, "frame %d/%d (id %d)\n", index + 1, total, frame.id);
+            std::fprintf(stderr, "frame %d/%d (id %d)\n", index + 1, total, e.frameId);
         }
         std::fflush(stderr);
-    };
-    ProcessResult result = processFlight(flight, library, registry, options, progress);
+    });
+    ProcessResult result = processFlight(flight, library, registry, options, &feedback);
     if (terminal) std::fprintf(stderr, "\n");
     for (const FrameOutcome& f : result.frames)
         if (!f.ok) std::fprintf(stderr, "error: %s (skipped)\n", f.error.c_str());
@@ -120,7 +123,7 @@ int runProcess(const QStringList& arguments) {
 
     const int ok = static_cast<int>(result.frames.size()) - result.failedFrames();
     std::printf("%d of %zu frames, %s threshold %g %s, map CRS EPSG:%d\n", ok, result.frames.size(),
-                PluginRegistry::shortName(options.classifierId).c_str(), result.thresholdUsed,
+                PluginRegistry::shortName(options.classify.classifierId).c_str(), result.thresholdUsed,
                 thresholdInfo.unit.c_str(), map.zone().epsg());
     std::printf("%zu features:\n", map.features().size());
     for (const auto& [classId, areaM2] : map.classAreasM2()) {

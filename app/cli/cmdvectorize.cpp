@@ -6,7 +6,6 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
-#include <chrono>
 #include <cstdio>
 #include <optional>
 
@@ -14,26 +13,16 @@
 #include "cliparser.h"
 #include "cube/labelraster.h"
 #include "geo/rastergeoreference.h"
+#include "pipeline/framesegmentation.h"
 #include "pipelineoptions.h"
-#include "segment/areafilter.h"
-#include "segment/boundaryapproximation.h"
 #include "segment/edgedetection.h"
 #include "segment/polygonstats.h"
-#include "segment/regionextraction.h"
 #include "segment/regionvectorwriter.h"
 #include "util/atomicfile.h"
 #include "util/error.h"
 #include "util/outputguard.h"
 
 namespace spectramap::cli {
-
-namespace {
-
-double msSince(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-}  // namespace
 
 int runVectorize(const QStringList& arguments) {
     QCommandLineParser parser;
@@ -127,7 +116,6 @@ int runVectorize(const QStringList& arguments) {
     const std::string crs = georeference ? crsLabel(georeference->projectionWkt) : "pixel coordinates";
 
     QJsonObject summary;
-    auto t0 = std::chrono::steady_clock::now();
     if (parser.isSet("edges")) {
         LabelRaster edges(LabelImage(raster.width, raster.height));
         std::vector<std::uint8_t> e(raster.labels.size());
@@ -137,30 +125,27 @@ int runVectorize(const QStringList& arguments) {
         edges.geo = raster.geo;
         writeLabelRaster(edges, pathOption(parser, "edges"));
     }
-    FilteredRegionMap filtered =
-        extractFilteredRegions(raster.image(), minAreaM2 > 0 ? minAreaInPixels(pixelAreaM2, minAreaM2) : 0.0);
-    RegionMap& map = filtered.map;
-    summary["regions"] = filtered.filter.regionsBefore;
-    summary["regions_ms"] = filtered.extractMs;
+    SegmentOptions segment;
+    segment.minAreaM2 = minAreaM2;
+    segment.approximation = *approximation;
+    segment.tolerancePx = tolerancePx;
+    segment.validateWithGeos = true;  // a safety net worth its few milliseconds before writing
+    // The labels move into the stage; --filtered-labels writes the stage's back.
+    const FrameSegmentation segmented = segmentFrame(std::move(raster.image()), pixelAreaM2, segment);
+    const RegionMap& map = segmented.regions;
+    summary["regions"] = segmented.filter.regionsBefore;
+    summary["regions_ms"] = segmented.times.regionsMs;
     if (minAreaM2 > 0) {
-        summary["filter_ms"] = filtered.filterMs;
-        summary["regions_absorbed"] = filtered.filter.regionsAbsorbed;
-        summary["pixels_relabelled"] = static_cast<double>(filtered.filter.pixelsRelabelled);
+        summary["filter_ms"] = segmented.times.filterMs;
+        summary["regions_absorbed"] = segmented.filter.regionsAbsorbed;
+        summary["pixels_relabelled"] = static_cast<double>(segmented.filter.pixelsRelabelled);
         summary["regions_after_filter"] = map.regionCount();
     }
-    const std::vector<Region> exact = map.toRegions();
-    std::vector<Region> polygons = exact;
+    const std::vector<Region>& polygons = segmented.polygons;
     if (*approximation) {
-        ApproximationOptions options;
-        options.method = **approximation;
-        options.tolerancePx = tolerancePx;
-        options.validateWithGeos = true;  // a safety net worth its few milliseconds before writing
-        ApproximatedBoundaries details;
-        t0 = std::chrono::steady_clock::now();
-        polygons = approximateRegions(map, options, &details);
-        summary["approximation_ms"] = msSince(t0);
-        summary["arcs_refined"] = details.arcsRefined;
-        const ApproximationReport report = compareApproximation(exact, polygons, true);
+        summary["approximation_ms"] = segmented.times.approximationMs;
+        summary["arcs_refined"] = segmented.approximation.arcsRefined;
+        const ApproximationReport report = compareApproximation(map.toRegions(), polygons, true);
         summary["vertices_before"] = static_cast<double>(report.verticesBefore);
         summary["vertices_after"] = static_cast<double>(report.verticesAfter);
         summary["area_change_px"] = report.areaChangePx;
@@ -194,8 +179,9 @@ int runVectorize(const QStringList& arguments) {
         std::printf("\n");
         if (summary.contains("vertices_before"))
             std::printf("%s approximation at %.2f px: %.0f -> %.0f vertices, Hausdorff max %.2f px\n",
-                        approximationChoiceName(*approximation).c_str(), tolerancePx, summary["vertices_before"].toDouble(),
-                        summary["vertices_after"].toDouble(), summary["hausdorff_max_px"].toDouble());
+                        approximationChoiceName(*approximation).c_str(), tolerancePx,
+                        summary["vertices_before"].toDouble(), summary["vertices_after"].toDouble(),
+                        summary["hausdorff_max_px"].toDouble());
         std::printf("wrote %d polygons to %s (%s, pixel %.6g m^2)\n", summary["polygons"].toInt(),
                     pathOption(parser, "out").c_str(), crs.c_str(), pixelAreaM2);
     }

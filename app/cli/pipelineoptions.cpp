@@ -23,29 +23,31 @@ void addPipelineOptions(QCommandLineParser& parser) {
     parser.addOption({"threads", "Classification threads (default: one per core).", "n", "0"});
 }
 
-bool readPipelineOptions(const QCommandLineParser& parser, ProcessOptions& options) {
-    if (!parseNumberOption(parser, "min-area-m2", options.minAreaM2) ||
-        !parseNumberOption(parser, "tolerance-px", options.tolerancePx))
+bool readPipelineOptions(const QCommandLineParser& parser, PipelineOptions& options) {
+    SegmentOptions& segment = options.segment;
+    if (!parseNumberOption(parser, "min-area-m2", segment.minAreaM2) ||
+        !parseNumberOption(parser, "tolerance-px", segment.tolerancePx))
         return false;
-    if (options.minAreaM2 < 0 || options.tolerancePx < 0) {
+    if (segment.minAreaM2 < 0 || segment.tolerancePx < 0) {
         printError("--min-area-m2 and --tolerance-px cannot be negative");
         return false;
     }
     const auto approximation = readApproximationOption(parser);
     if (!approximation) return false;
-    options.approximation = *approximation;
+    segment.approximation = *approximation;
     const QString north = parser.value("heading-north");
     if (north != "true" && north != "grid") {
         printError("--heading-north is true or grid");
         return false;
     }
     options.headingReference = north == "grid" ? HeadingReference::GridNorth : HeadingReference::TrueNorth;
-    options.threads = parser.value("threads").toInt();
+    options.classify.threads = parser.value("threads").toInt();
     return true;
 }
 
 void addApproximationOption(QCommandLineParser& parser) {
-    parser.addOption({"approx", "Polygon approximation: thickness (the paper's), dp (Douglas-Peucker) or none.",
+    parser.addOption({"approx",
+                      "Polygon approximation: thickness (the paper's), dp (Douglas-Peucker) or none.",
                       "method", "thickness"});
 }
 
@@ -56,14 +58,14 @@ std::optional<ApproximationChoice> readApproximationOption(const QCommandLinePar
 }
 
 bool readPipelineClassifier(const QCommandLineParser& parser, const PluginRegistry& registry,
-                            ProcessOptions& options) {
+                            PipelineOptions& options) {
     const std::optional<std::string> id = readClassifierOption(parser, registry);
     if (!id) return false;
-    options.classifierId = *id;
+    options.classify.classifierId = *id;
     if (!parser.isSet("threshold")) return true;
     double value = 0;
     if (!readThresholdOption(parser, "threshold", registry.classifierThreshold(*id), value)) return false;
-    options.threshold = value;
+    options.classify.threshold = value;
     return true;
 }
 

@@ -3,7 +3,7 @@
 // heading reference and threads, declared and read in one place.
 #include <QCommandLineParser>
 
-#include "pipeline/flightprocessor.h"
+#include "pipeline/pipelineoptions.h"
 #include "segment/approximationchoice.h"
 
 namespace spectramap {
@@ -19,10 +19,10 @@ void addApproximationOption(QCommandLineParser& parser);
 std::optional<ApproximationChoice> readApproximationOption(const QCommandLineParser& parser);
 // Everything but the classifier and its threshold (read once the registry is loaded). Prints the problem
 // and returns false on a bad value.
-bool readPipelineOptions(const QCommandLineParser& parser, ProcessOptions& options);
+bool readPipelineOptions(const QCommandLineParser& parser, PipelineOptions& options);
 // --classifier / --measure, and --threshold in that plugin's unit. Prints the problem and returns false on a
 // bad value.
 bool readPipelineClassifier(const QCommandLineParser& parser, const PluginRegistry& registry,
-                            ProcessOptions& options);
+                            PipelineOptions& options);
 
 }  // namespace spectramap::cli

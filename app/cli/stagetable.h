@@ -2,7 +2,7 @@
 // The per-stage time table `process` and `live` print, as text and as JSON (milliseconds).
 #include <QJsonObject>
 
-#include "pipeline/flightprocessor.h"
+#include "pipeline/frameoutcome.h"
 
 namespace spectramap::cli {
 

@@ -31,7 +31,7 @@ BackgroundJob::~BackgroundJob() {
     }
 }
 
-void BackgroundJob::watch(int ticket, QFuture<Delivery> future, std::shared_ptr<Feedback> feedback) {
+void BackgroundJob::watch(int ticket, QFuture<Delivery> future, std::shared_ptr<RunFeedback> feedback) {
     auto* watcher = new QFutureWatcher<Delivery>();
     watchers_.emplace_back(watcher, std::move(feedback));
     connect(watcher, &QFutureWatcher<Delivery>::finished, this, [this, ticket, watcher] { finish(ticket, watcher); });

@@ -19,19 +19,20 @@
 #include <utility>
 #include <vector>
 
-#include "util/feedback.h"
+#include "pipeline/runfeedback.h"
 
 namespace spectramap::gui {
 
 class BackgroundJob;
 
-// What a run's work gets: its Feedback (progress, cancel) and a way to hand intermediate results (a map
-// that grew by a frame) to the GUI thread, where they run only while the run is still the current one.
+// What a run's work gets: its RunFeedback (progress, cancel, per-frame events) and a way to hand intermediate
+// results (a map that grew by a frame) to the GUI thread, where they run only while the run is still the
+// current one.
 class JobContext {
   public:
-    JobContext(QPointer<BackgroundJob> job, int ticket, std::shared_ptr<Feedback> feedback)
+    JobContext(QPointer<BackgroundJob> job, int ticket, std::shared_ptr<RunFeedback> feedback)
         : job_(std::move(job)), ticket_(ticket), feedback_(std::move(feedback)) {}
-    Feedback& feedback() const { return *feedback_; }
+    RunFeedback& feedback() const { return *feedback_; }
     bool isCanceled() const { return feedback_->isCanceled(); }
     // Thread-safe; `onGuiThread` is dropped when the run is stale by the time it would run.
     void post(std::function<void()> onGuiThread) const;
@@ -39,7 +40,7 @@ class JobContext {
   private:
     QPointer<BackgroundJob> job_;
     int ticket_;
-    std::shared_ptr<Feedback> feedback_;
+    std::shared_ptr<RunFeedback> feedback_;
 };
 
 class BackgroundJob : public QObject {
@@ -67,7 +68,7 @@ class BackgroundJob : public QObject {
     bool isRunning() const { return current_ != 0; }
     int ticket() const { return ticket_; }
     // The current run's feedback (nullptr when none), e.g. for a progress dialog.
-    std::shared_ptr<Feedback> feedback() const { return feedback_; }
+    std::shared_ptr<RunFeedback> feedback() const { return feedback_; }
     // Runs the event loop (the window stays responsive) until no run is current; false after timeoutMs.
     bool waitForIdle(int timeoutMs = -1);
     // Runs the event loop until the run `ticket` ended, was dropped or superseded; true when it delivered.
@@ -86,15 +87,15 @@ class BackgroundJob : public QObject {
     friend class JobContext;
     // What a run hands back: the callback with its result bound (runs on the GUI thread), or nothing.
     using Delivery = std::function<void()>;
-    void watch(int ticket, QFuture<Delivery> future, std::shared_ptr<Feedback> feedback);
+    void watch(int ticket, QFuture<Delivery> future, std::shared_ptr<RunFeedback> feedback);
     void finish(int ticket, QFutureWatcher<Delivery>* watcher);
     void emitProgress(int ticket, double percent);
 
     bool detachOnDestroy_ = false;
     int ticket_ = 0;   // the newest run's ticket
     int current_ = 0;  // the run whose result will be delivered (0: none)
-    std::shared_ptr<Feedback> feedback_;
-    std::vector<std::pair<QFutureWatcher<Delivery>*, std::shared_ptr<Feedback>>> watchers_;
+    std::shared_ptr<RunFeedback> feedback_;
+    std::vector<std::pair<QFutureWatcher<Delivery>*, std::shared_ptr<RunFeedback>>> watchers_;
 };
 
 template <typename Work, typename Done>
@@ -103,7 +104,7 @@ int BackgroundJob::start(Work work, Done done, std::function<void(const QString&
     if (feedback_) feedback_->cancel();  // the superseded run stops early; its result is dropped
     const int ticket = ++ticket_;
     current_ = ticket;
-    auto feedback = std::make_shared<Feedback>();
+    auto feedback = std::make_shared<RunFeedback>();
     feedback_ = feedback;
     QPointer<BackgroundJob> self(this);
     feedback->setProgressCallback([self, ticket](double percent) {

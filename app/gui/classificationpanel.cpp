@@ -333,27 +333,31 @@ void ClassificationPanel::scheduleRun() {
 
 ClassificationSettings ClassificationPanel::settings() const {
     ClassificationSettings s;
-    s.classifierId = classifierId();
-    s.threshold = threshold();
+    ClassifyOptions& classify = s.pipeline.classify;
+    classify.classifierId = classifierId();
+    classify.threshold = threshold();
+    classify.classThresholds = classThresholds();
+    SegmentOptions& segment = s.pipeline.segment;
+    segment.minAreaM2 = minAreaM2();
+    segment.approximation = approximation();
+    segment.tolerancePx = tolerancePx();
     s.thresholdDisplay = displayThreshold();
-    s.classThresholds = classThresholds();
-    s.minAreaM2 = minAreaM2();
-    s.approximation = approximation();
-    s.tolerancePx = tolerancePx();
     s.heightAglM = heightAglM();
     s.fovDeg = fovDeg();
     return s;
 }
 
 void ClassificationPanel::setSettings(const ClassificationSettings& s) {
-    if (!s.classifierId.empty()) selectClassifier(s.classifierId);
+    const ClassifyOptions& classify = s.pipeline.classify;
+    if (!classify.classifierId.empty()) selectClassifier(classify.classifierId);
     setDisplayThreshold(s.thresholdDisplay);
-    for (const auto& [id, t] : s.classThresholds) classThresholds_->setOverride(id, t);
-    minAreaSpin_->setValue(s.minAreaM2);
+    for (const auto& [id, t] : classify.classThresholds) classThresholds_->setOverride(id, t);
+    const SegmentOptions& segment = s.pipeline.segment;
+    minAreaSpin_->setValue(segment.minAreaM2);
     const int approximation =
-        approximationCombo_->findData(QString::fromStdString(approximationChoiceName(s.approximation)));
+        approximationCombo_->findData(QString::fromStdString(approximationChoiceName(segment.approximation)));
     if (approximation >= 0) approximationCombo_->setCurrentIndex(approximation);
-    toleranceSpin_->setValue(s.tolerancePx);
+    toleranceSpin_->setValue(segment.tolerancePx);
     if (!heightSpin_->isReadOnly()) heightSpin_->setValue(s.heightAglM);
     if (!fovSpin_->isReadOnly()) fovSpin_->setValue(s.fovDeg);
 }

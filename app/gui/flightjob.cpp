@@ -5,26 +5,25 @@
 
 namespace spectramap::gui {
 
-std::shared_ptr<const ProcessResult> runFlightJob(const FlightJobRequest& request, const PluginRegistry& registry,
-                                                  JobContext& context, const FlightJobProgress& progress) {
-    ProcessOptions options = request.options;
-    options.feedback = &context.feedback();
-    const int total = static_cast<int>(request.flight.frames.size());
-    int done = 0;
-    return std::make_shared<const ProcessResult>(processFlight(
-        request.flight, request.library, registry, options,
-        [&context, &progress](int index, int count, const FlightFrame& frame) {
-            const int frameId = frame.id;
-            if (progress.frameStarted)
-                context.post([started = progress.frameStarted, index, count, frameId] { started(index, count, frameId); });
-        },
-        [&context, &progress, &done, total](const FrameOutcome&, const SemanticMap& map) {
-            const int index = done++;
-            if (progress.frameDone)
-                context.post([frameDone = progress.frameDone, index, total, scene = MapScene::fromMap(map)] {
-                    frameDone(index, total, scene);
-                });
-        }));
+std::shared_ptr<const ProcessResult> runFlightJob(const FlightJobRequest& request,
+                                                  const PluginRegistry& registry, JobContext& context,
+                                                  const FlightJobProgress& progress) {
+    // The job's own feedback runs the flight: its Cancel reaches the frame in progress.
+    RunFeedback& feedback = context.feedback();
+    feedback.setFrameStartedCallback([&context, &progress](const FrameStartedEvent& e) {
+        if (progress.frameStarted)
+            context.post([started = progress.frameStarted, index = static_cast<int>(e.index),
+                          total = e.total.value_or(0),
+                          frameId = e.frameId] { started(index, total, frameId); });
+    });
+    feedback.setFrameDoneCallback([&context, &progress](const FrameDoneEvent& e) {
+        if (progress.frameDone && e.map)
+            context.post([frameDone = progress.frameDone, index = static_cast<int>(e.index),
+                          total = e.total.value_or(0),
+                          scene = MapScene::fromMap(*e.map)] { frameDone(index, total, scene); });
+    });
+    return std::make_shared<const ProcessResult>(
+        processFlight(request.flight, request.library, registry, request.options, &feedback));
 }
 
 }  // namespace spectramap::gui

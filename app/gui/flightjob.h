@@ -19,7 +19,7 @@ class JobContext;
 struct FlightJobRequest {
     Flight flight;
     SpectralLibrary library;
-    ProcessOptions options;  // options.feedback is set to the job's
+    PipelineOptions options;  // the run reports through, and is canceled by, the job's feedback
 };
 
 struct FlightJobProgress {

@@ -1,38 +1,35 @@
 #include "frameclassification.h"
 
-#include "classify/libraryreferences.h"
-#include "plugin/pluginregistry.h"
+#include "pipeline/frameclassifier.h"
+#include "pipeline/framesegmentation.h"
 #include "segment/edgedetection.h"
-#include "segment/regionextraction.h"
 #include "util/feedback.h"
 
 namespace spectramap::gui {
 
 namespace {
 // The area filter, the regions and their polygons (exact, and approximated when asked).
-void vectorizeOutcome(const ClassificationRequest& request, ClassificationOutcome& outcome) {
+void vectorizeOutcome(const ClassificationRequest& request, ClassificationOutcome& outcome,
+                      Feedback* feedback) {
     ClassificationResult& r = outcome.result;
-    const bool filter = request.geometry && request.minAreaM2 > 0;
-    FilteredRegionMap filtered = extractFilteredRegions(
-        r.image(), filter ? minAreaInPixels(*request.geometry, request.minAreaM2) : 0.0);
-    RegionMap& regions = filtered.map;
+    SegmentOptions segment = request.segment;
+    if (!request.geometry) segment.minAreaM2 = 0;  // no ground area known: no area filter
+    const double pixelAreaM2 = request.geometry ? request.geometry->pixelAreaM2() : 0.0;
+    FrameSegmentation segmented = segmentFrame(r.image(), pixelAreaM2, segment, feedback);
+    const RegionMap& regions = segmented.regions;
     outcome.polygons.regions = regions.regionCount();
-    outcome.polygons.regionsAbsorbed = filtered.filter.regionsAbsorbed;
+    outcome.polygons.regionsAbsorbed = segmented.filter.regionsAbsorbed;
     // The overlay shows the filtered labels, so raster and polygons agree.
-    if (filtered.filter.regionsAbsorbed > 0) r.labels = regions.labels;
+    if (segmented.filter.regionsAbsorbed > 0) r.labels = regions.labels;
     for (const Region& region : regions.toRegions()) {
         outcome.polygons.verticesExact += region.polygon.vertexCount();
         outcome.exactPolygons.push_back(region.polygon);
     }
-    if (request.approximation) {
-        ApproximationOptions options;
-        options.method = *request.approximation;
-        options.tolerancePx = request.tolerancePx;
-        for (const Region& region : approximateRegions(regions, options)) {
+    if (segment.approximation)
+        for (Region& region : segmented.polygons) {
             outcome.polygons.verticesApproximated += region.polygon.vertexCount();
-            outcome.approximatedPolygons.push_back(region.polygon);
+            outcome.approximatedPolygons.push_back(std::move(region.polygon));
         }
-    }
 }
 
 }  // namespace
@@ -43,14 +40,9 @@ ClassificationOutcome classifyFrame(const PluginRegistry& registry, const Classi
     outcome.cube = request.cube;
     try {
         if (!request.cube || request.cube->empty()) throw std::runtime_error("no cube");
-        if (request.library.empty()) throw std::runtime_error("the library has no classes");
-        std::vector<ClassReference> references = referencesForCube(request.library, *request.cube);
-        applyClassThresholds(references, request.classThresholds);
-        ClassifierSettings settings;
-        settings.threshold = request.threshold;
-        outcome.result = registry.createClassifier(request.classifierId)
-                             ->classify(*request.cube, references, settings, feedback);
-        if (request.vectorize) vectorizeOutcome(request, outcome);
+        outcome.result =
+            FrameClassifier(registry, request.classify).classify(*request.cube, request.library, feedback);
+        if (request.vectorize) vectorizeOutcome(request, outcome, feedback);
         outcome.edges.resize(outcome.result.labels.size());
         detectEdges(outcome.result.labels.data(), outcome.result.width, outcome.result.height,
                     outcome.edges.data());

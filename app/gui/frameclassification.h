@@ -1,7 +1,7 @@
 #pragma once
-// The shown frame's classification: classify through a plugin, filter by area, trace and approximate the
-// polygons, and the mean spectrum of each class. The workstation runs it off the GUI thread (BackgroundJob:
-// a newer request supersedes the running one).
+// The shown frame's classification: the pipeline's classification and pixel-space stages (FrameClassifier,
+// segmentFrame: the same code a flight run maps with), the edge image, and the mean spectrum of each class.
+// The workstation runs it off the GUI thread (BackgroundJob: a newer request supersedes the running one).
 #include <QMetaType>
 
 #include <map>
@@ -11,8 +11,9 @@
 #include <vector>
 
 #include "classify/spectralclassifier.h"
+#include "pipeline/pipelineoptions.h"
 #include "segment/areafilter.h"
-#include "segment/boundaryapproximation.h"
+#include "segment/gridgeometry.h"
 #include "spectral/spectrallibrary.h"
 
 namespace spectramap {
@@ -25,16 +26,13 @@ namespace spectramap::gui {
 struct ClassificationRequest {
     std::shared_ptr<const Cube> cube;
     SpectralLibrary library;  // a copy: the GUI may edit its own while this runs
-    std::string classifierId;
-    double threshold = 0.0;                 // in the classifier's natural unit
-    std::map<int, double> classThresholds;  // class id -> own threshold, natural unit
-    // Vectorizing: with a geometry and a positive minimum area the area filter runs; polygons are traced
-    // when `vectorize` is set, and approximated when `approximation` is.
+    ClassifyOptions classify;
+    // Vectorizing (the pipeline's pixel-space stage, segmentFrame): polygons are traced when `vectorize` is
+    // set, and approximated when segment.approximation names a method; the area filter runs with a geometry
+    // and a positive segment.minAreaM2.
     bool vectorize = false;
     std::optional<FrameGeometry> geometry;
-    double minAreaM2 = 0;
-    std::optional<ApproximationMethod> approximation;
-    double tolerancePx = 2.0;
+    SegmentOptions segment;
 };
 
 struct PolygonSummary {

@@ -128,17 +128,13 @@ void FrameView::runClassification() {
         return;
     }
     const ClassificationSettings settings = classificationPanel_->settings();
-    if (settings.classifierId.empty()) return;
+    if (settings.pipeline.classify.classifierId.empty()) return;
     ClassificationRequest request;
     request.cube = cube;
     request.library = workspace_->library();
-    request.classifierId = settings.classifierId;
-    request.threshold = settings.threshold;
-    request.classThresholds = settings.classThresholds;
+    request.classify = settings.pipeline.classify;
     request.vectorize = true;
-    request.minAreaM2 = settings.minAreaM2;
-    request.approximation = settings.approximation;
-    request.tolerancePx = settings.tolerancePx;
+    request.segment = settings.pipeline.segment;
     try {
         if (const FlightFrame* frame = workspace_->currentFrame()) {
             const CameraModel camera = CameraModel::fromFlight(workspace_->flight()->camera, frame->pose.fovDeg);

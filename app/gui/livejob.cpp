@@ -31,58 +31,63 @@ bool LiveJob::start(LiveJobRequest request) {
     libraryUpdated_ = false;
     auto registry = registry_;
     // `this` outlives the run: the destructor stops and waits.
-    job_.start([this, registry, request = std::move(request)](JobContext&) {
-        Outcome outcome;
-        try {
-            std::unique_ptr<FrameSource> source = registry->openSource(request.sourceId, request.source);
-            LiveRunner runner(*source, request.library, *registry, request.options);
-            const FalseRgbOptions rgbOptions = request.rgb;
-            // A shown cube's buffer returns to the shared cube buffer pool once the window lets it go, and
-            // the source reads a later frame into it.
-            QElapsedTimer sinceScene;
-            runner.setFrameCallback([this, rgbOptions, &sinceScene](const LiveFrameEvent& e) {
-                emit frameDone(e.stats.received, e.stats.processed, e.stats.dropped, e.latencyMs);
-                // The map scene when caught up, and while falling behind still a few times a second.
-                if (e.queued == 0 || !sinceScene.isValid() ||
-                    sinceScene.elapsed() >= kBehindSceneIntervalMs) {
-                    emit mapGrown(MapScene::fromMap(e.map));
-                    sinceScene.start();
-                }
-                if (e.queued > 0) return;  // the frame view catches up first
-                if (!e.cube || !e.labels || e.labels->empty()) return;
-                auto cube = std::make_shared<const Cube>(std::move(*e.cube));
-                std::map<int, QColor> colours;
+    job_.start(
+        [this, registry, request = std::move(request)](JobContext& context) {
+            Outcome outcome;
+            try {
+                std::unique_ptr<FrameSource> source = registry->openSource(request.sourceId, request.source);
+                const FalseRgbOptions rgbOptions = request.rgb;
+                // A shown cube's buffer returns to the shared cube buffer pool once the window lets it go,
+                // and the source reads a later frame into it.
+                QElapsedTimer sinceScene;
+                RunFeedback& feedback = context.feedback();
+                feedback.setFrameDoneCallback([this, rgbOptions, &sinceScene](const FrameDoneEvent& e) {
+                    emit frameDone(e.stats.received, e.stats.processed, e.stats.dropped, e.latencyMs);
+                    // The map scene when caught up, and while falling behind still a few times a second.
+                    if (e.map && (e.queued == 0 || !sinceScene.isValid() ||
+                                  sinceScene.elapsed() >= kBehindSceneIntervalMs)) {
+                        emit mapGrown(MapScene::fromMap(*e.map));
+                        sinceScene.start();
+                    }
+                    if (e.queued > 0) return;  // the frame view catches up first
+                    if (!e.cube || !e.labels || e.labels->empty()) return;
+                    auto cube = std::make_shared<const Cube>(std::move(*e.cube));
+                    std::map<int, QColor> colours;
+                    {
+                        std::lock_guard<std::mutex> lock(runnerMutex_);
+                        colours = LabelOverlay::classColours(displayLibrary_);
+                    }
+                    const RgbImage rgb = renderFalseRgb(*cube, rgbOptions);
+                    emit frameShown(
+                        cube, LabelOverlay::rgbImage(rgb),
+                        LabelOverlay::labelImage(*e.labels, cube->width(), cube->height(), colours),
+                        e.outcome.frameId);
+                });
+                LiveRunner runner(*source, request.library, *registry, request.options, &feedback);
                 {
                     std::lock_guard<std::mutex> lock(runnerMutex_);
-                    colours = LabelOverlay::classColours(displayLibrary_);
+                    runner_ = &runner;
+                    if (stopRequested_) runner.stop();
+                    if (libraryUpdated_) runner.updateLibrary(displayLibrary_);
                 }
-                const RgbImage rgb = renderFalseRgb(*cube, rgbOptions);
-                emit frameShown(cube, LabelOverlay::rgbImage(rgb),
-                                LabelOverlay::labelImage(*e.labels, cube->width(), cube->height(), colours),
-                                e.outcome.frameId);
-            });
-            {
-                std::lock_guard<std::mutex> lock(runnerMutex_);
-                runner_ = &runner;
-                if (stopRequested_) runner.stop();
-                if (libraryUpdated_) runner.updateLibrary(displayLibrary_);
-            }
-            LiveResult live = runner.run();
-            {
+                LiveResult live = runner.run();
+                {
+                    std::lock_guard<std::mutex> lock(runnerMutex_);
+                    runner_ = nullptr;
+                }
+                outcome.stats = live.stats;
+                if (live.map)
+                    outcome.result = std::make_shared<ProcessResult>(
+                        ProcessResult{std::move(*live.map), live.times, live.frames, live.stats,
+                                      live.thresholdUsed, live.canceled});
+            } catch (const std::exception& e) {
                 std::lock_guard<std::mutex> lock(runnerMutex_);
                 runner_ = nullptr;
+                outcome.error = QString::fromStdString(e.what());
             }
-            outcome.stats = live.stats;
-            if (live.map)
-                outcome.result = std::make_shared<ProcessResult>(
-                    ProcessResult{std::move(*live.map), live.times, live.frames, live.thresholdUsed, false});
-        } catch (const std::exception& e) {
-            std::lock_guard<std::mutex> lock(runnerMutex_);
-            runner_ = nullptr;
-            outcome.error = QString::fromStdString(e.what());
-        }
-        return outcome;
-    }, [this](const Outcome& outcome) { onDone(outcome); });
+            return outcome;
+        },
+        [this](const Outcome& outcome) { onDone(outcome); });
     return true;
 }
 

@@ -12,6 +12,7 @@
 #include "backgroundjob.h"
 #include "cube/falsergb.h"
 #include "mapscene.h"
+#include "pipeline/flightprocessor.h"
 #include "pipeline/liverunner.h"
 #include "source/sourcerequest.h"
 

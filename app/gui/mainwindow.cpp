@@ -651,7 +651,7 @@ bool MainWindow::processFlight() {
     }
     if (isProcessing() || isLive()) return false;
     FlightJobRequest request;
-    const std::optional<ProcessOptions> options = processOptionsFromPanel();
+    const std::optional<PipelineOptions> options = processOptionsFromPanel();
     if (!options) return false;
     request.options = *options;
     request.flight = *flight();
@@ -661,17 +661,8 @@ bool MainWindow::processFlight() {
     return true;
 }
 
-std::optional<ProcessOptions> MainWindow::processOptionsFromPanel() {
-    const ClassificationSettings settings = classificationPanel_->settings();
-    ProcessOptions options;
-    options.classifierId = settings.classifierId;  // any loaded classifier plugin
-    options.threshold = settings.threshold;
-    options.classThresholds = settings.classThresholds;
-    options.minAreaM2 = settings.minAreaM2;
-    options.approximation = settings.approximation;
-    options.tolerancePx = settings.tolerancePx;
-    options.keepGoing = true;  // a bad frame is reported, the rest still make the map
-    return options;
+std::optional<PipelineOptions> MainWindow::processOptionsFromPanel() {
+    return classificationPanel_->settings().pipeline;
 }
 
 bool MainWindow::startLive(const std::string& sourceId, const SourceRequest& source,
@@ -683,9 +674,9 @@ bool MainWindow::startLive(const std::string& sourceId, const SourceRequest& sou
     }
     if (isProcessing() || isLive()) return false;
     LiveJobRequest request;
-    const std::optional<ProcessOptions> options = processOptionsFromPanel();
+    const std::optional<PipelineOptions> options = processOptionsFromPanel();
     if (!options) return false;
-    request.options.process = *options;
+    request.options.pipeline = *options;
     request.sourceId = sourceId;
     request.source = source;
     request.library = library();
@@ -806,7 +797,7 @@ bool MainWindow::recoverSession(const RecoverableSession& session) {
                 ok = showFrameAt(row) && ok;
             }
     if (!session.mapFile.isEmpty()) {
-        const std::string classifierId = file.settings.classifierId;
+        const std::string classifierId = file.settings.pipeline.classify.classifierId;
         ok = opener_->open<std::shared_ptr<const ProcessResult>>(
                  opener_->libraryJob(), session.mapFile, tr("Cannot recover the map"),
                  [](const std::string& map) {

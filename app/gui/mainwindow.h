@@ -174,7 +174,7 @@ class MainWindow : public QMainWindow {
   private:
     void buildMenus();
     void buildDocks();
-    std::optional<ProcessOptions> processOptionsFromPanel();
+    std::optional<PipelineOptions> processOptionsFromPanel();
     void runningChanged(bool running);
     bool applyFlight(Flight flight, const QString& path);
     bool showFrameAt(int row);

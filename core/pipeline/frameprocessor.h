@@ -1,43 +1,48 @@
 #pragma once
-// One frame through the pipeline after its cube is in memory: classify, extract the class regions, absorb
-// small ones, approximate the boundaries, put them on the ground and stitch them into the map. Shared by
-// the batch run over a flight (processFlight) and the live runner, so both make the same map.
-#include <memory>
+// One frame through the whole pipeline once its cube is in memory: classify (FrameClassifier), the
+// pixel-space stage (segmentFrame), then the map stage: put the polygons on the ground and stitch them into
+// the map. The one frame step of the one loop (the live runner, which processFlight runs over a replay), so
+// a flight processed in batch and one mapped live make the same map.
+#include <cstdint>
+#include <vector>
 
-#include "classify/spectralclassifier.h"
 #include "map/semanticmap.h"
-#include "pipeline/flightprocessor.h"
+#include "pipeline/frameclassifier.h"
+#include "pipeline/frameoutcome.h"
+#include "pipeline/pipelineoptions.h"
 #include "source/flight.h"
 #include "spectral/spectrallibrary.h"
 
 namespace spectramap {
 
+class Feedback;
 class PluginRegistry;
 
 class FrameProcessor {
   public:
-    // Creates the classifier from the registry's plugin for options.classifierId (throws Error when missing).
+    // Creates the classifier from the registry's plugin for options.classify (throws Error when missing). The
+    // library must outlive the processor.
     FrameProcessor(const SpectralLibrary& library, const PluginRegistry& registry,
-                   const ProcessOptions& options);
-    ~FrameProcessor();
-    FrameProcessor(const FrameProcessor&) = delete;
-    FrameProcessor& operator=(const FrameProcessor&) = delete;
+                   const PipelineOptions& options);
 
-    double thresholdUsed() const { return settings_.threshold; }
+    double thresholdUsed() const { return classifier_.thresholdUsed(); }
 
-    // Processes one frame into `map`, adding the stage times to `times` (all but readMs). Throws Error for
-    // a cube that does not fit the camera; the map is unchanged then (the frame is stitched last, in one
-    // step).
+    // Processes one frame into `map`, adding the stage times to `times` (all but readMs). Throws Error for a
+    // cube that does not fit the camera or a footprint the map cannot take, Canceled when feedback is
+    // canceled (between stages and inside classification); the map is unchanged then (the frame is stitched
+    // last, in one step).
     // labelsOut: when given, the frame's class labels after the area filter (for display).
     FrameOutcome process(const Cube& cube, const FlightCamera& camera, int frameId, std::int64_t timeUtcMs,
                          const FramePose& pose, SemanticMap& map, StageTimes& times,
-                         std::vector<std::uint16_t>* labelsOut = nullptr) const;
+                         std::vector<std::uint16_t>* labelsOut = nullptr, Feedback* feedback = nullptr) const;
 
   private:
     const SpectralLibrary& library_;
-    ProcessOptions options_;
-    std::unique_ptr<SpectralClassifier> classifier_;
-    ClassifierSettings settings_;
+    PipelineOptions options_;
+    FrameClassifier classifier_;
 };
+
+// The classes of a library as map classes (instanceLabel "things/<name>" when the library has none).
+std::vector<MapClass> mapClassesFor(const SpectralLibrary& library);
 
 }  // namespace spectramap

@@ -1,14 +1,15 @@
 #include "pipeline/liverunner.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <exception>
+#include <mutex>
 #include <thread>
 
 #include "pipeline/frameprocessor.h"
 #include "plugin/pluginregistry.h"
 #include "util/clock.h"
-#include "util/dropoldestqueue.h"
 #include "util/error.h"
 #include "util/memorytuning.h"
 
@@ -18,8 +19,10 @@ namespace {
 
 constexpr std::size_t kFrameArrayBytesPerPixel = 40;
 
+// One item of the hand-over queue: a frame, or a frame the source could not read (readError set).
 struct Arrival {
     Frame frame;
+    std::string readError;
     double arrivalMs = 0;  // steady clock, when next() handed it over
 };
 
@@ -31,22 +34,24 @@ struct LiveRunner::Impl {
           registry(r),
           library(l),
           options(std::move(o)),
-          processor(std::make_unique<FrameProcessor>(library, r, options.process)),
-          queue(std::max<std::size_t>(options.queueCapacity, 1)) {}
+          processor(std::make_unique<FrameProcessor>(library, r, options.pipeline)),
+          queue(std::max<std::size_t>(options.queueCapacity, 1), options.overflow) {}
 
     FrameSource& source;
     const PluginRegistry& registry;
     SpectralLibrary library;  // the processor's; replaced between frames by updateLibrary()
     LiveOptions options;
     std::unique_ptr<FrameProcessor> processor;
-    DropOldestQueue<Arrival> queue;
-    std::optional<SpectralLibrary> pendingLibrary;  // guarded by mutex
+    HandoverQueue<Arrival> queue;
 
     mutable std::mutex mutex;  // guards the fields below
+    std::optional<SpectralLibrary> pendingLibrary;
     LiveStats stats;
-    std::vector<std::string> readErrors;  // from the reader thread, moved into the result
-    double readMs = 0;                    // the source's read time over every frame received
+    // From the reader thread: a live run's failed reads, and stopping the source.
+    std::vector<std::string> lateErrors;
+    double readMs = 0;  // the source's read time over every frame received
     std::exception_ptr startError;
+    std::atomic<bool> ending{false};  // the run itself ends early (stopAtFirstError)
 };
 
 double percentileMs(std::vector<double> samples, double percent) {
@@ -58,8 +63,9 @@ double percentileMs(std::vector<double> samples, double percent) {
 }
 
 LiveRunner::LiveRunner(FrameSource& source, const SpectralLibrary& library, const PluginRegistry& registry,
-                       LiveOptions options)
-    : impl_(std::make_unique<Impl>(source, library, registry, std::move(options))) {}
+                       LiveOptions options, RunFeedback* feedback)
+    : impl_(std::make_unique<Impl>(source, library, registry, std::move(options))),
+      feedback_(feedback ? feedback : &ownFeedback_) {}
 
 LiveRunner::~LiveRunner() = default;
 
@@ -75,12 +81,18 @@ LiveStats LiveRunner::statsSoFar() const {
 
 LiveResult LiveRunner::run() {
     Impl& m = *impl_;
+    RunFeedback& feedback = *feedback_;
     const std::shared_ptr<Clock> clock = steadyClock();
     const double startMs = clock->nowMs();
     LiveResult result;
     result.thresholdUsed = m.processor->thresholdUsed();
     result.sourceDescription = m.source.description();
     const FlightCamera camera = m.source.camera();
+    const SourceCapabilities capabilities = m.source.capabilities();
+    const std::optional<int> total =
+        m.options.maxFrames > 0 || !capabilities.frameCount ? std::nullopt : capabilities.frameCount;
+    const bool waitForRoom = m.options.overflow == QueueOverflow::WaitForRoom;
+    const auto ending = [&] { return feedback.stopRequested() || m.ending.load(); };
 
     // This thread's heap holds every frame's arrays (labels, scores, region images: about 40 bytes per
     // pixel); mapping it now keeps the first frame from paying the fresh pages.
@@ -96,22 +108,36 @@ LiveResult LiveRunner::run() {
             m.queue.close();
             return;
         }
-        while (!stopRequested()) {
+        while (!ending()) {
+            // A batch run reads the next frame only once it has a place in the queue.
+            if (waitForRoom && !m.queue.waitForRoom()) break;
             Arrival arrival;
             NextStatus status = NextStatus::Timeout;
             try {
                 status = m.source.next(m.options.pollTimeoutMs, arrival.frame);
+            } catch (const FrameReadError& e) {
+                arrival.frame.id = e.frameId();
+                arrival.readError = e.what();
+                status = NextStatus::Frame;
             } catch (const std::exception& e) {
-                std::lock_guard lock(m.mutex);
-                ++m.stats.received;
-                ++m.stats.failed;
-                m.readErrors.push_back(e.what());
-                continue;
+                arrival.frame.id = -1;
+                arrival.readError = e.what();
+                status = NextStatus::Frame;
             }
             if (status == NextStatus::End) break;
             if (status == NextStatus::Timeout) continue;
             arrival.arrivalMs = clock->nowMs();
             const double readMs = arrival.frame.readMs;
+            if (!waitForRoom && !arrival.readError.empty()) {
+                // A live run keeps its queue for frames: a failed read never pushes a good frame out. It is
+                // counted and named at once (the batch run's failed reads go through the queue, in order).
+                std::lock_guard lock(m.mutex);
+                ++m.stats.received;
+                ++m.stats.failed;
+                m.lateErrors.push_back(std::move(arrival.readError));
+                if (m.options.maxFrames > 0 && m.stats.received >= m.options.maxFrames) break;
+                continue;
+            }
             // A dropped frame's cube dies here and its buffer goes back to the shared pool, which the
             // source's next read takes it from.
             const bool dropped = m.queue.push(std::move(arrival)).has_value();
@@ -126,7 +152,7 @@ LiveResult LiveRunner::run() {
             m.source.stop();
         } catch (const std::exception& e) {
             std::lock_guard lock(m.mutex);
-            m.readErrors.push_back(std::string("stopping the source: ") + e.what());
+            m.lateErrors.push_back(std::string("stopping the source: ") + e.what());
         }
         {
             std::lock_guard lock(m.mutex);
@@ -137,38 +163,51 @@ LiveResult LiveRunner::run() {
 
     std::vector<double> latencies;
     double firstArrivalMs = -1, lastStitchMs = -1;
+    std::string firstError;  // with stopAtFirstError
+    std::int64_t index = 0;
     while (std::optional<Arrival> item = m.queue.pop()) {
-        if (stopRequested()) {
+        if (ending()) {
             std::lock_guard lock(m.mutex);
             ++m.stats.dropped;  // the frame was waiting when the run was stopped
             continue;
         }
         Frame& frame = item->frame;
-        if (firstArrivalMs < 0) firstArrivalMs = item->arrivalMs;
-        if (!result.map)
-            result.map.emplace(UtmZone::forPoint(frame.pose.latitudeDeg, frame.pose.longitudeDeg),
-                               mapClassesFor(m.library));
-        std::optional<SpectralLibrary> newLibrary;
-        {
-            std::lock_guard lock(m.mutex);
-            newLibrary.swap(m.pendingLibrary);
-        }
-        if (newLibrary) {  // from this frame on
-            m.library = std::move(*newLibrary);
-            m.processor = std::make_unique<FrameProcessor>(m.library, m.registry, m.options.process);
-            result.map->setClasses(mapClassesFor(m.library));
-        }
+        feedback.frameStarted(FrameStartedEvent{index, total, frame.id, frame.origin});
         FrameOutcome outcome;
         outcome.frameId = frame.id;
         std::vector<std::uint16_t> labels;
-        try {
-            outcome = m.processor->process(frame.cube, camera, frame.id, frame.timeUtcMs, frame.pose,
-                                           *result.map, result.times, onFrame_ ? &labels : nullptr);
-        } catch (const std::exception& e) {
-            outcome.ok = false;
-            outcome.error = "frame " + std::to_string(frame.id) + " (" + frame.origin + "): " + e.what();
-            result.errors.push_back(outcome.error);
+        if (!item->readError.empty()) {
+            outcome.error = item->readError;  // the source's message names the frame
+        } else {
+            if (firstArrivalMs < 0) firstArrivalMs = item->arrivalMs;
+            if (!result.map)
+                result.map.emplace(m.options.mapZone.value_or(
+                                       UtmZone::forPoint(frame.pose.latitudeDeg, frame.pose.longitudeDeg)),
+                                   mapClassesFor(m.library));
+            std::optional<SpectralLibrary> newLibrary;
+            {
+                std::lock_guard lock(m.mutex);
+                newLibrary.swap(m.pendingLibrary);
+            }
+            try {
+                if (newLibrary) {  // from this frame on
+                    m.library = std::move(*newLibrary);
+                    m.processor = std::make_unique<FrameProcessor>(m.library, m.registry, m.options.pipeline);
+                    result.map->setClasses(mapClassesFor(m.library));
+                }
+                outcome = m.processor->process(frame.cube, camera, frame.id, frame.timeUtcMs, frame.pose,
+                                               *result.map, result.times,
+                                               feedback.wantsFrames() ? &labels : nullptr, &feedback);
+            } catch (const Canceled&) {
+                std::lock_guard lock(m.mutex);
+                ++m.stats.dropped;  // left out whole, as a frame queued at the stop is
+                break;
+            } catch (const std::exception& e) {
+                outcome.ok = false;
+                outcome.error = "frame " + std::to_string(frame.id) + " (" + frame.origin + "): " + e.what();
+            }
         }
+        if (!outcome.ok) result.errors.push_back(outcome.error);
         const double nowMs = clock->nowMs();
         const double latencyMs = nowMs - item->arrivalMs;
         LiveStats snapshot;
@@ -184,16 +223,30 @@ LiveResult LiveRunner::run() {
             snapshot = m.stats;
         }
         result.frames.push_back(outcome);
-        if (onFrame_)
-            onFrame_(LiveFrameEvent{result.frames.back(), *result.map, snapshot, latencyMs, m.queue.size(),
-                                    &frame.cube, &labels});
+        feedback.frameDone(FrameDoneEvent{result.frames.back(), result.map ? &*result.map : nullptr, snapshot,
+                                          index, total, latencyMs, m.queue.size(),
+                                          item->readError.empty() ? &frame.cube : nullptr, &labels});
+        ++index;
+        if (!outcome.ok && m.options.stopAtFirstError) {
+            firstError = outcome.error;
+            m.ending.store(true);
+        }
     }
-    // pop() ends only once the reader has closed the queue and it is empty: nothing is left in it.
+    // The loop ends once the reader has closed the queue and it is empty, or at a cancel: then the reader
+    // may be waiting for room or inside next(); closing lets it finish, and what is queued is dropped.
+    m.queue.close();
     reader.join();
+    {
+        std::vector<Arrival> left = m.queue.drain();
+        std::lock_guard lock(m.mutex);
+        m.stats.dropped += static_cast<std::int64_t>(left.size());
+    }
 
     std::lock_guard lock(m.mutex);
     if (m.startError) std::rethrow_exception(m.startError);
-    for (std::string& e : m.readErrors) result.errors.push_back(std::move(e));
+    if (!firstError.empty()) throw Error(firstError);
+    result.canceled = feedback.isCanceled();
+    for (std::string& e : m.lateErrors) result.errors.push_back(std::move(e));
     m.stats.latencyMsMedian = percentileMs(latencies, 50);
     m.stats.latencyMsP95 = percentileMs(latencies, 95);
     if (m.stats.processed > 0 && lastStitchMs > firstArrivalMs)

@@ -1,61 +1,48 @@
 #pragma once
-// Real-time mapping: frames from a FrameSource go through the pipeline as they arrive (classify, vectorize,
-// georeference, stitch into the growing map).
+// The one loop that maps frames: frames from a FrameSource go through the pipeline as they arrive (classify,
+// vectorize, georeference, stitch into the growing map). Live mode runs it over a camera or a timed replay;
+// processFlight runs it over a replay read as fast as possible that never drops a frame.
 //
-// Two threads: a reader thread owns the source (start, next, stop) and puts frames into a bounded
-// drop-oldest queue; the thread that calls run() takes them out and processes them one at a time. When
-// processing falls behind, the oldest waiting frames are dropped (counted), so memory stays at capacity + 2
-// frames and the map only ever receives whole frames. stop() (any thread) ends the run after the frame in
-// progress; frames still queued then are dropped and counted. No Qt objects: a GUI worker calls run() on its
-// own thread and turns the callbacks into signals.
+// Two threads: a reader thread owns the source (start, next, stop) and hands frames over through a bounded
+// queue; the thread that calls run() takes them out and processes them one at a time. When processing falls
+// behind, a live run drops the oldest waiting frames (counted), so memory stays at capacity + 2 frames and
+// the map only ever receives whole frames; a batch run (QueueOverflow::WaitForRoom) holds the reader instead,
+// so it reads one frame ahead and drops none. A frame the source cannot read is a failed frame: in a batch
+// run it passes through the queue, so every frame is reported once and in order; a live run counts and names
+// it at once, so it never takes a good frame's place in the queue. The run reports and is stopped through its
+// RunFeedback (runfeedback.h); stop() ends it after the frame in progress, the feedback's cancel() at the
+// next stage boundary. No Qt objects: a GUI worker calls run() on its own thread and turns the callbacks into
+// signals.
 #include <atomic>
 #include <cstdint>
-#include <functional>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "map/semanticmap.h"
-#include "pipeline/flightprocessor.h"
+#include "pipeline/frameoutcome.h"
+#include "pipeline/pipelineoptions.h"
+#include "pipeline/runfeedback.h"
 #include "source/framesource.h"
 #include "spectral/spectrallibrary.h"
+#include "util/handoverqueue.h"
 
 namespace spectramap {
 
 class PluginRegistry;
 
 struct LiveOptions {
-    ProcessOptions process;         // keepGoing is implied: a bad frame is counted and skipped
+    PipelineOptions pipeline;       // keepGoing is not read: a run keeps going unless stopAtFirstError
     std::size_t queueCapacity = 2;  // frames waiting between the source and the pipeline, >= 1
-    int pollTimeoutMs = 200;        // how long one source.next() waits; also how fast a stop is noticed
-    std::int64_t maxFrames = 0;     // stop after receiving this many frames; 0: until the source ends
-};
-
-struct LiveStats {
-    std::int64_t received = 0;      // frames the source delivered
-    std::int64_t processed = 0;     // frames stitched into the map
-    std::int64_t dropped = 0;       // frames dropped unprocessed (queue overflow, or queued at stop)
-    std::int64_t failed = 0;        // frames that could not be read or processed (errors)
-    std::int64_t lostAtSource = 0;  // frames the source itself lost (camera or session gaps)
-    double latencyMsMedian = 0;     // arrival (next() returned) to stitched, over processed frames
-    double latencyMsP95 = 0;        // nearest-rank 95th percentile
-    double rateHz = 0;              // processed frames per second from the first arrival to the last stitch
-    double elapsedMs = 0;           // from start to the end of the run
-};
-
-// After each frame, on the processing thread. The map may be read (copied for display) during the call.
-struct LiveFrameEvent {
-    const FrameOutcome& outcome;
-    const SemanticMap& map;
-    const LiveStats& stats;
-    double latencyMs = 0;
-    std::size_t queued = 0;  // frames waiting after this one
-    // The frame's cube, which the callback may move away (the runner is done with it), and its class labels
-    // after the area filter (row-major; empty when the frame failed).
-    Cube* cube = nullptr;
-    const std::vector<std::uint16_t>* labels = nullptr;
+    QueueOverflow overflow = QueueOverflow::DropOldest;
+    int pollTimeoutMs = 200;     // how long one source.next() waits; also how fast a stop is noticed
+    std::int64_t maxFrames = 0;  // stop after receiving this many frames; 0: until the source ends
+    // End the run at the first frame that fails, and have run() throw its error (processFlight without
+    // keepGoing).
+    bool stopAtFirstError = false;
+    // The map's CRS; default: the UTM zone of the first frame read.
+    std::optional<UtmZone> mapZone;
 };
 
 struct LiveResult {
@@ -65,29 +52,29 @@ struct LiveResult {
     std::vector<FrameOutcome> frames;  // processed and failed frames, in processing order
     std::vector<std::string> errors;   // one per failed frame, naming it
     double thresholdUsed = 0;
+    bool canceled = false;  // ended by the feedback's cancel() before the source ended
     std::string sourceDescription;
 };
 
 class LiveRunner {
   public:
-    using FrameCallback = std::function<void(const LiveFrameEvent&)>;
-
-    // Creates the classifier (throws Error when its plugin is missing). The source and registry must outlive
-    // the runner; the library is copied.
+    // Creates the classifier (throws Error when its plugin is missing). The source, registry and feedback
+    // must outlive the runner; the library is copied. Without a feedback the runner keeps its own.
     LiveRunner(FrameSource& source, const SpectralLibrary& library, const PluginRegistry& registry,
-               LiveOptions options);
+               LiveOptions options, RunFeedback* feedback = nullptr);
     ~LiveRunner();
     LiveRunner(const LiveRunner&) = delete;
     LiveRunner& operator=(const LiveRunner&) = delete;
 
-    void setFrameCallback(FrameCallback callback) { onFrame_ = std::move(callback); }
-
-    // Runs until the source ends, maxFrames were received or stop() is called, and returns the map of
-    // every processed frame. Throws Error when the source cannot start. Call once.
+    // Runs until the source ends, maxFrames were received, or the feedback stops or cancels it, and returns
+    // the map of every processed frame. Throws Error when the source cannot start, and for the first failed
+    // frame with stopAtFirstError. Call once.
     LiveResult run();
-    // Ends the run soon: thread-safe, callable from any thread and from the frame callback.
-    void stop() { stopRequested_.store(true); }
-    bool stopRequested() const { return stopRequested_.load(); }
+    // Ends the run after the frame in progress: thread-safe, callable from any thread and from the
+    // callbacks (the feedback's stopAfterFrame()).
+    void stop() { feedback_->stopAfterFrame(); }
+    bool stopRequested() const { return feedback_->stopRequested(); }
+    RunFeedback& feedback() const { return *feedback_; }
     // A new library (a class added during the run): used from the next frame on. Thread-safe.
     void updateLibrary(SpectralLibrary library);
     // Counters so far (latency and rate are filled in at the end of run()); thread-safe.
@@ -96,8 +83,8 @@ class LiveRunner {
   private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
-    FrameCallback onFrame_;
-    std::atomic<bool> stopRequested_{false};
+    RunFeedback ownFeedback_;
+    RunFeedback* feedback_;
 };
 
 // Nearest-rank percentile (0..100) of the samples; 0 for none.

@@ -12,6 +12,7 @@
 
 #include "cube/cube.h"
 #include "source/flight.h"
+#include "util/error.h"
 
 namespace spectramap {
 
@@ -29,6 +30,17 @@ struct SourceCapabilities {
     bool seekable = false;          // seek(index) works
     std::optional<int> frameCount;  // frames in one pass; nullopt when unknown (a live camera)
     std::optional<double> nominalRateHz;  // the rate frames arrive at when nothing throttles them
+};
+
+// What next() throws for a frame it cannot read, when it knows which frame that was (a replay does; the
+// message names the frame and the file).
+class FrameReadError : public Error {
+  public:
+    FrameReadError(int frameId, const std::string& message) : Error(message), frameId_(frameId) {}
+    int frameId() const { return frameId_; }
+
+  private:
+    int frameId_;
 };
 
 enum class NextStatus {

@@ -164,7 +164,8 @@ NextStatus ReplaySource::next(int timeoutMs, Frame& frame) {
         cube = readCube(cubePath);
         checkFrameBands(flight_, recorded, cube.bands());
     } catch (const std::exception& e) {
-        throw Error("frame " + std::to_string(recorded.id) + " (" + cubePath.string() + "): " + e.what());
+        throw FrameReadError(recorded.id + static_cast<int>(pass_) * idStride_,
+                             "frame " + std::to_string(recorded.id) + " (" + cubePath.string() + "): " + e.what());
     }
     const double readMs = clock_->nowMs() - readStartMs;
     clock_->sleepForMs(dueMs - clock_->nowMs());

@@ -271,7 +271,7 @@ TEST_F(Cuvis, LiveMappingOverASession) {
     auto source = cuvis::openCuvisSource(request());
     LiveOptions options;
     options.queueCapacity = 8;
-    options.process.threads = 1;
+    options.pipeline.classify.threads = 1;
     LiveRunner runner(*source, demo_->library, registry, options);
     const LiveResult result = runner.run();
     EXPECT_EQ(result.stats.received, 4);

@@ -105,13 +105,13 @@ class WorkspaceTest : public QObject {
         Workspace workspace;
         workspace.setCube(smallCube(4, 4), "/data/lone.hdr", "lone.hdr", -1);
         ClassificationSettings settings;
-        settings.classifierId = "classifiers.scm";
-        settings.threshold = 0.12;
+        settings.pipeline.classify.classifierId = "classifiers.scm";
+        settings.pipeline.classify.threshold = 0.12;
         settings.thresholdDisplay = 0.12;
-        settings.classThresholds = {{2, 0.05}, {7, 0.3}};
-        settings.minAreaM2 = 1.5;
-        settings.approximation = ApproximationMethod::DouglasPeucker;
-        settings.tolerancePx = 3.5;
+        settings.pipeline.classify.classThresholds = {{2, 0.05}, {7, 0.3}};
+        settings.pipeline.segment.minAreaM2 = 1.5;
+        settings.pipeline.segment.approximation = ApproximationMethod::DouglasPeucker;
+        settings.pipeline.segment.tolerancePx = 3.5;
         workspace.setClassificationSettings(settings);
         QCOMPARE(workspace.classificationSettings(), settings);
 
@@ -120,55 +120,56 @@ class WorkspaceTest : public QObject {
         const SessionFile file = SessionFile::fromJson(json);
         QCOMPARE(file.cubePath, QString("/data/lone.hdr"));
         QVERIFY(file.flightPath.isEmpty());
-        QCOMPARE(file.settings.classifierId, settings.classifierId);
+        QCOMPARE(file.settings.pipeline.classify.classifierId, settings.pipeline.classify.classifierId);
         QCOMPARE(file.settings.thresholdDisplay, settings.thresholdDisplay);
-        QCOMPARE(file.settings.classThresholds, settings.classThresholds);
-        QCOMPARE(file.settings.minAreaM2, settings.minAreaM2);
-        QVERIFY(file.settings.approximation == settings.approximation);
-        QCOMPARE(file.settings.tolerancePx, settings.tolerancePx);
+        QCOMPARE(file.settings.pipeline.classify.classThresholds, settings.pipeline.classify.classThresholds);
+        QCOMPARE(file.settings.pipeline.segment.minAreaM2, settings.pipeline.segment.minAreaM2);
+        QVERIFY(file.settings.pipeline.segment.approximation == settings.pipeline.segment.approximation);
+        QCOMPARE(file.settings.pipeline.segment.tolerancePx, settings.pipeline.segment.tolerancePx);
+        QVERIFY2(file.settings == settings, "the whole value round-trips (threshold, heading, keep going too)");
 
         // Exact boundaries survive too (nullopt is not "missing").
-        settings.approximation.reset();
+        settings.pipeline.segment.approximation.reset();
         QJsonObject exact;
         settings.writeJson(exact);
-        QVERIFY(!SessionFile::fromJson(exact).settings.approximation);
+        QVERIFY(!SessionFile::fromJson(exact).settings.pipeline.segment.approximation);
     }
 
     void oldSessionFilesNameTheMeasure() {
         QJsonObject old;
         old["classifier"] = "sam";
-        QCOMPARE(SessionFile::fromJson(old).settings.classifierId, std::string("classifiers.sam"));
+        QCOMPARE(SessionFile::fromJson(old).settings.pipeline.classify.classifierId, std::string("classifiers.sam"));
         QJsonObject older;
         older["measure"] = "SID";
-        QCOMPARE(SessionFile::fromJson(older).settings.classifierId, std::string("classifiers.sid"));
+        QCOMPARE(SessionFile::fromJson(older).settings.pipeline.classify.classifierId, std::string("classifiers.sid"));
         QJsonObject plugin;
         plugin["classifier"] = "classifiers.chebyshev";  // any plugin id is kept as it is
-        QCOMPARE(SessionFile::fromJson(plugin).settings.classifierId, std::string("classifiers.chebyshev"));
+        QCOMPARE(SessionFile::fromJson(plugin).settings.pipeline.classify.classifierId, std::string("classifiers.chebyshev"));
     }
 
     // The approximation is stored by its name (as the CLI's --approx); files with the old codes still read.
     void sessionFilesNameTheApproximation() {
         spectramap::gui::ClassificationSettings settings;
-        settings.approximation = spectramap::ApproximationMethod::DouglasPeucker;
+        settings.pipeline.segment.approximation = spectramap::ApproximationMethod::DouglasPeucker;
         QJsonObject written;
         settings.writeJson(written);
         QCOMPARE(written.value("approximation").toString(), QString("dp"));
-        settings.approximation.reset();
+        settings.pipeline.segment.approximation.reset();
         settings.writeJson(written);
         QCOMPARE(written.value("approximation").toString(), QString("none"));
         QJsonObject named;
         named["approximation"] = "dp";
-        QCOMPARE(SessionFile::fromJson(named).settings.approximation,
+        QCOMPARE(SessionFile::fromJson(named).settings.pipeline.segment.approximation,
                  std::optional(spectramap::ApproximationMethod::DouglasPeucker));
         QJsonObject coded;
         coded["approximation"] = 0;
-        QCOMPARE(SessionFile::fromJson(coded).settings.approximation, std::nullopt);
+        QCOMPARE(SessionFile::fromJson(coded).settings.pipeline.segment.approximation, std::nullopt);
         coded["approximation"] = 2;
-        QCOMPARE(SessionFile::fromJson(coded).settings.approximation,
+        QCOMPARE(SessionFile::fromJson(coded).settings.pipeline.segment.approximation,
                  std::optional(spectramap::ApproximationMethod::DouglasPeucker));
         QJsonObject unknown;
         unknown["approximation"] = "spline";  // not a choice: the default stays
-        QCOMPARE(SessionFile::fromJson(unknown).settings.approximation,
+        QCOMPARE(SessionFile::fromJson(unknown).settings.pipeline.segment.approximation,
                  std::optional(spectramap::ApproximationMethod::Thickness));
     }
 
@@ -178,20 +179,20 @@ class WorkspaceTest : public QObject {
         ClassificationPanel* panel = window.classificationPanel();
         QSignalSpy changed(panel, &ClassificationPanel::settingsChanged);
         ClassificationSettings s = panel->settings();
-        QCOMPARE(s.classifierId, std::string("classifiers.sam"));
-        s.classifierId = "classifiers.euclidean";
-        s.minAreaM2 = 2.5;
-        s.tolerancePx = 4;
-        s.approximation = ApproximationMethod::DouglasPeucker;
+        QCOMPARE(s.pipeline.classify.classifierId, std::string("classifiers.sam"));
+        s.pipeline.classify.classifierId = "classifiers.euclidean";
+        s.pipeline.segment.minAreaM2 = 2.5;
+        s.pipeline.segment.tolerancePx = 4;
+        s.pipeline.segment.approximation = ApproximationMethod::DouglasPeucker;
         panel->setSettings(s);
         QVERIFY(changed.count() > 0);
         const ClassificationSettings back = panel->settings();
-        QCOMPARE(back.classifierId, s.classifierId);
-        QCOMPARE(back.minAreaM2, 2.5);
-        QCOMPARE(back.tolerancePx, 4.0);
-        QVERIFY(back.approximation == s.approximation);
+        QCOMPARE(back.pipeline.classify.classifierId, s.pipeline.classify.classifierId);
+        QCOMPARE(back.pipeline.segment.minAreaM2, 2.5);
+        QCOMPARE(back.pipeline.segment.tolerancePx, 4.0);
+        QVERIFY(back.pipeline.segment.approximation == s.pipeline.segment.approximation);
         // The workspace follows the panel (what the autosave writes).
-        QCOMPARE(window.workspace()->classificationSettings().classifierId, s.classifierId);
+        QCOMPARE(window.workspace()->classificationSettings().pipeline.classify.classifierId, s.pipeline.classify.classifierId);
     }
 
     void jobDeliversOnlyTheNewestResult() {

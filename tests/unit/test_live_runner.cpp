@@ -43,8 +43,8 @@ class Live : public ::testing::Test {
         LiveOptions o;
         o.queueCapacity = queue;
         o.pollTimeoutMs = 20;
-        o.process.headingReference = HeadingReference::GridNorth;
-        o.process.threads = 1;
+        o.pipeline.headingReference = HeadingReference::GridNorth;
+        o.pipeline.classify.threads = 1;
         return o;
     }
     static ReplayOptions fast(bool loop = false) { return {ReplayTiming::AsFastAsPossible, 0, loop}; }
@@ -93,11 +93,12 @@ class GatedSource : public FrameSource {
 
 TEST_F(Live, MapsEveryFrameLikeTheBatchRunWhenItKeepsUp) {
     ReplaySource source(demo_->flight, fast());
-    LiveRunner runner(source, demo_->library, *registry_, options(16));
+    RunFeedback feedback;
+    LiveRunner runner(source, demo_->library, *registry_, options(16), &feedback);
     std::vector<int> seenIds;
-    runner.setFrameCallback([&](const LiveFrameEvent& e) {
+    feedback.setFrameDoneCallback([&](const FrameDoneEvent& e) {
         seenIds.push_back(e.outcome.frameId);
-        EXPECT_EQ(e.map.footprints().size(), seenIds.size()) << "the map grows one frame at a time";
+        EXPECT_EQ(e.map->footprints().size(), seenIds.size()) << "the map grows one frame at a time";
     });
     const LiveResult live = runner.run();
     EXPECT_EQ(live.stats.received, 6);
@@ -110,7 +111,7 @@ TEST_F(Live, MapsEveryFrameLikeTheBatchRunWhenItKeepsUp) {
     ASSERT_TRUE(live.map.has_value());
     EXPECT_EQ(seenIds.size(), 6u);
 
-    ProcessOptions batchOptions = options(1).process;
+    PipelineOptions batchOptions = options(1).pipeline;
     const ProcessResult batch = processFlight(demo_->flight, demo_->library, *registry_, batchOptions);
     EXPECT_EQ(live.map->features().size(), batch.map.features().size());
     const auto liveAreas = live.map->classAreasM2();
@@ -123,9 +124,10 @@ TEST_F(Live, MapsEveryFrameLikeTheBatchRunWhenItKeepsUp) {
 TEST_F(Live, DropsTheOldestFramesWhenProcessingFallsBehind) {
     ReplaySource replay(demo_->flight, fast());
     GatedSource source(replay);
-    LiveRunner runner(source, demo_->library, *registry_, options(2));
+    RunFeedback feedback;
+    LiveRunner runner(source, demo_->library, *registry_, options(2), &feedback);
     std::vector<int> processedIds;
-    runner.setFrameCallback([&](const LiveFrameEvent& e) {
+    feedback.setFrameDoneCallback([&](const FrameDoneEvent& e) {
         processedIds.push_back(e.outcome.frameId);
         if (processedIds.size() > 1) return;
         // The pipeline is "busy" with the first frame while the other five arrive: only two fit the queue.
@@ -168,9 +170,10 @@ TEST_F(Live, AccountsForEveryFrameAtAnyPace) {
 
 TEST_F(Live, StopEndsTheRunWithEveryProcessedFrameInTheMap) {
     ReplaySource source(demo_->flight, fast(true));
-    LiveRunner runner(source, demo_->library, *registry_, options(2));
+    RunFeedback feedback;
+    LiveRunner runner(source, demo_->library, *registry_, options(2), &feedback);
     int calls = 0;
-    runner.setFrameCallback([&](const LiveFrameEvent&) {
+    feedback.setFrameDoneCallback([&](const FrameDoneEvent&) {
         if (++calls == 2) runner.stop();
     });
     const LiveResult result = runner.run();
@@ -239,7 +242,8 @@ TEST(LivePercentile, NearestRank) {
 // features carry the new name.
 TEST_F(Live, LibraryUpdateTakesEffectFromTheNextFrame) {
     ReplaySource source(demo_->flight, fast());
-    LiveRunner runner(source, demo_->library, *registry_, options(16));
+    RunFeedback feedback;
+    LiveRunner runner(source, demo_->library, *registry_, options(16), &feedback);
     const int grassId = demo_->library.findByName("grass")->id;
     SpectralLibrary updated = demo_->library;
     SpectralClass lawn = *updated.findByName("grass");
@@ -248,7 +252,7 @@ TEST_F(Live, LibraryUpdateTakesEffectFromTheNextFrame) {
     lawn.name = "lawn";
     const int lawnId = updated.addClass(lawn).id;
     std::vector<std::set<int>> labelsPerFrame;
-    runner.setFrameCallback([&](const LiveFrameEvent& e) {
+    feedback.setFrameDoneCallback([&](const FrameDoneEvent& e) {
         ASSERT_NE(e.labels, nullptr);
         ASSERT_NE(e.cube, nullptr);
         EXPECT_EQ(e.labels->size(), static_cast<std::size_t>(e.cube->width()) * e.cube->height());

@@ -36,8 +36,8 @@ class ProcessDemo : public ::testing::Test {
         delete demo_;
         delete dir_;
     }
-    static ProcessOptions gridOptions() {
-        ProcessOptions options;
+    static PipelineOptions gridOptions() {
+        PipelineOptions options;
         options.headingReference = HeadingReference::GridNorth;  // misreads the demo's true-north headings
         return options;
     }
@@ -51,8 +51,8 @@ DemoFlightResult* ProcessDemo::demo_ = nullptr;
 
 TEST_F(ProcessDemo, StitchedMapAgreesWithTruth) {
     const PluginRegistry registry;
-    ProcessOptions options;
-    options.minAreaM2 = 0.1;  // as the README's and quickstart's run
+    PipelineOptions options;
+    options.segment.minAreaM2 = 0.1;  // as the README's and quickstart's run
     const ProcessResult result = processFlight(demo_->flight, demo_->library, registry, options);
     EXPECT_EQ(result.failedFrames(), 0);
     ASSERT_EQ(result.map.footprints().size(), 6u);
@@ -105,7 +105,7 @@ TEST_F(ProcessDemo, StitchedMapAgreesWithTruth) {
 
 TEST_F(ProcessDemo, MapEvaluationRefusesTruthsItCannotMatch) {
     const PluginRegistry registry;
-    const ProcessResult result = processFlight(demo_->flight, demo_->library, registry, ProcessOptions{});
+    const ProcessResult result = processFlight(demo_->flight, demo_->library, registry, PipelineOptions{});
     const LabelRaster truth = readLabelRaster(demo_->truthFile);
     const auto message = [&](const LabelRaster& t) {
         try {
@@ -138,7 +138,7 @@ TEST_F(ProcessDemo, GridNorthReadingTurnsTheFramesByTheConvergence) {
     // The demo flight records true-north headings like real telemetry; read as grid headings the frames turn
     // by the meridian convergence (~1.28 deg here). Checks that the option is honoured.
     const PluginRegistry registry;
-    ProcessOptions options;
+    PipelineOptions options;
     options.headingReference = HeadingReference::TrueNorth;
     const ProcessResult trueNorth = processFlight(demo_->flight, demo_->library, registry, options);
     const ProcessResult grid = processFlight(demo_->flight, demo_->library, registry, gridOptions());
@@ -158,12 +158,12 @@ TEST_F(ProcessDemo, BadFrameIsNamedOrSkipped) {
     std::filesystem::resize_file(cube, 100);
     const PluginRegistry registry;
     try {
-        processFlight(flight, demo_->library, registry, ProcessOptions{});
+        processFlight(flight, demo_->library, registry, PipelineOptions{});
         FAIL() << "a truncated cube went through";
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("frame 2 ("), std::string::npos) << e.what();
     }
-    ProcessOptions options;
+    PipelineOptions options;
     options.keepGoing = true;
     const ProcessResult result = processFlight(flight, demo_->library, registry, options);
     EXPECT_EQ(result.failedFrames(), 1);
@@ -173,15 +173,15 @@ TEST_F(ProcessDemo, BadFrameIsNamedOrSkipped) {
 
     // Telemetry that puts the camera underground.
     flight.frames[1].pose.heightAglM = 0;
-    EXPECT_THROW(processFlight(flight, demo_->library, registry, ProcessOptions{}), Error);
+    EXPECT_THROW(processFlight(flight, demo_->library, registry, PipelineOptions{}), Error);
 }
 
 TEST_F(ProcessDemo, VectorizedMosaicKeepsTheMosaicsCrsAndPixelAreas) {
     // What `vectorize --labels MOSAIC.tif` does with the class mosaic of a processed flight: polygons in
     // the mosaic's CRS, where its pixels are, with areas from its geotransform.
     const PluginRegistry registry;
-    ProcessOptions options;
-    options.minAreaM2 = 0.1;
+    PipelineOptions options;
+    options.segment.minAreaM2 = 0.1;
     const ProcessResult result = processFlight(demo_->flight, demo_->library, registry, options);
     test::TempDir dir;
     writeClassMosaic(result.map, dir / "mosaic.tif", 0.1);

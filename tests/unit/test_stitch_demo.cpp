@@ -130,8 +130,8 @@ TEST_P(StitchedDemo, NoSliversNoSeamsOneFeaturePerTruthRegion) {
     demo.widthPx = demo.heightPx = 200;  // the smallest that shows it: 100 px frames do not resolve the rows
     const DemoFlightResult flight = generateDemoFlight(demo, dir / "demo");
     const PluginRegistry registry;
-    ProcessOptions options;
-    options.minAreaM2 = kMinAreaM2;
+    PipelineOptions options;
+    options.segment.minAreaM2 = kMinAreaM2;
     const ProcessResult result = processFlight(flight.flight, flight.library, registry, options);
     ASSERT_EQ(result.failedFrames(), 0);
     const double gsdM = result.map.footprints().front().gsdM;

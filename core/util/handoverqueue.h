@@ -1,7 +1,10 @@
 #pragma once
-// A bounded hand-over queue between one producer and one consumer that never blocks the producer: when it
-// is full, push() removes the oldest item to make room and hands it back, so a live camera is never held up
-// by a slow pipeline, memory stays bounded and the newest frames win. Thread-safe.
+// A bounded hand-over queue between one producer and one consumer, with a choice for when it is full:
+// - DropOldest: push() removes the oldest item to make room and hands it back, so a live camera is never
+//   held up by a slow pipeline, memory stays bounded and the newest frames win;
+// - WaitForRoom: push() waits until the consumer has taken one, so nothing is ever dropped (a replayed flight
+//   processed in batch: every frame reaches the map, and the producer reads at most one frame ahead).
+// Thread-safe.
 #include <chrono>
 #include <condition_variable>
 #include <cstddef>
@@ -13,19 +16,24 @@
 
 namespace spectramap {
 
+enum class QueueOverflow { DropOldest, WaitForRoom };
+
 template <class T>
-class DropOldestQueue {
+class HandoverQueue {
   public:
-    explicit DropOldestQueue(std::size_t capacity) : capacity_(capacity) {
-        if (capacity == 0) throw std::invalid_argument("DropOldestQueue: capacity must be at least 1");
+    explicit HandoverQueue(std::size_t capacity, QueueOverflow overflow = QueueOverflow::DropOldest)
+        : capacity_(capacity), overflow_(overflow) {
+        if (capacity == 0) throw std::invalid_argument("HandoverQueue: capacity must be at least 1");
     }
 
-    // Adds item. Returns the item it dropped to make room (the oldest), if any. After close() the item
-    // itself is handed back, unqueued.
+    // Adds item. Returns the item it dropped to make room (the oldest; DropOldest only), if any. After
+    // close() the item itself is handed back, unqueued (also when close() ends a wait for room).
     std::optional<T> push(T item) {
         std::optional<T> dropped;
         {
-            std::lock_guard lock(mutex_);
+            std::unique_lock lock(mutex_);
+            if (overflow_ == QueueOverflow::WaitForRoom)
+                room_.wait(lock, [&] { return items_.size() < capacity_ || closed_; });
             if (closed_) return std::optional<T>(std::move(item));
             if (items_.size() == capacity_) {
                 dropped.emplace(std::move(items_.front()));
@@ -36,6 +44,14 @@ class DropOldestQueue {
         }
         ready_.notify_one();
         return dropped;
+    }
+
+    // Waits until a push would not have to drop or wait (the producer calls it before it makes the next item,
+    // so at most `capacity` items wait while one is at work). Returns false once the queue is closed.
+    bool waitForRoom() {
+        std::unique_lock lock(mutex_);
+        room_.wait(lock, [&] { return items_.size() < capacity_ || closed_; });
+        return !closed_;
     }
 
     // The oldest item; waits until there is one or the queue is closed and empty (nullopt).
@@ -51,24 +67,29 @@ class DropOldestQueue {
         return takeFront();
     }
 
-    // No more pushes; pop() returns what is left, then nullopt.
+    // No more pushes; pop() returns what is left, then nullopt. Wakes a producer waiting for room.
     void close() {
         {
             std::lock_guard lock(mutex_);
             closed_ = true;
         }
         ready_.notify_all();
+        room_.notify_all();
     }
     // Removes and returns everything queued, oldest first.
     std::vector<T> drain() {
-        std::lock_guard lock(mutex_);
         std::vector<T> all;
-        for (T& item : items_) all.push_back(std::move(item));
-        items_.clear();
+        {
+            std::lock_guard lock(mutex_);
+            for (T& item : items_) all.push_back(std::move(item));
+            items_.clear();
+        }
+        room_.notify_all();
         return all;
     }
 
     std::size_t capacity() const { return capacity_; }
+    QueueOverflow overflow() const { return overflow_; }
     std::size_t size() const {
         std::lock_guard lock(mutex_);
         return items_.size();
@@ -84,16 +105,20 @@ class DropOldestQueue {
     }
 
   private:
+    // Called with the lock held.
     std::optional<T> takeFront() {
         if (items_.empty()) return std::nullopt;
         std::optional<T> item(std::move(items_.front()));
         items_.pop_front();
+        room_.notify_one();
         return item;
     }
 
     const std::size_t capacity_;
+    const QueueOverflow overflow_;
     mutable std::mutex mutex_;
     std::condition_variable ready_;
+    std::condition_variable room_;
     std::deque<T> items_;
     std::size_t droppedCount_ = 0;
     bool closed_ = false;

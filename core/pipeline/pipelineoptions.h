@@ -1,0 +1,46 @@
+#pragma once
+// What one run of the pipeline is set up with, declared once. The CLI (app/cli/pipelineoptions), the
+// workstation's classification panel and its session file (pipelineoptionsjson.h) all map to this type; the
+// stages take their own part: the classifier its ClassifyOptions, segmentFrame its SegmentOptions.
+// Values only: how a run reports and is stopped is its RunFeedback (runfeedback.h).
+#include <map>
+#include <optional>
+#include <string>
+
+#include "geo/framegeoreferencer.h"
+#include "segment/approximationchoice.h"
+
+namespace spectramap {
+
+struct ClassifyOptions {
+    std::string classifierId = "classifiers.sam";  // the classifier plugin's id
+    std::optional<double> threshold;               // classifier units; default: the plugin's default
+    std::map<int, double> classThresholds;         // class id -> its own threshold (classifier units)
+    int threads = 0;                               // classification threads; 0: one per core
+
+    bool operator==(const ClassifyOptions&) const = default;
+};
+
+// The pixel-space stage after classification: area filter, regions, polygon approximation.
+struct SegmentOptions {
+    double minAreaM2 = 0;  // the area filter on the ground; 0: off
+    ApproximationChoice approximation = ApproximationMethod::Thickness;  // nullopt: exact pixel boundaries
+    double tolerancePx = 2.0;
+    // Not a user setting: also check every approximated polygon with GEOS (vectorize does, before writing).
+    bool validateWithGeos = false;
+
+    bool operator==(const SegmentOptions&) const = default;
+};
+
+struct PipelineOptions {
+    ClassifyOptions classify;
+    SegmentOptions segment;
+    HeadingReference headingReference = HeadingReference::TrueNorth;
+    // processFlight: skip bad frames (reported in the result) instead of throwing for the first. A live run
+    // always keeps going.
+    bool keepGoing = false;
+
+    bool operator==(const PipelineOptions&) const = default;
+};
+
+}  // namespace spectramap
