@@ -3,23 +3,15 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
-#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QHeaderView>
 #include <QLabel>
 #include <QListWidget>
-#include <QLocale>
-#include <QMenuBar>
 #include <QMessageBox>
-#include <QProgressDialog>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
-#include <QTableWidget>
-#include <QToolBar>
-#include <QUndoStack>
 
 #include <cmath>
 
@@ -27,7 +19,6 @@
 #include "backgroundjob.h"
 #include "classificationpanel.h"
 #include "cube/cubereader.h"
-#include "export/mapimport.h"
 #include "exportdialog.h"
 #include "fileopener.h"
 #include "flightjob.h"
@@ -39,24 +30,24 @@
 #include "librarypanel.h"
 #include "livedialog.h"
 #include "livejob.h"
+#include "mainactions.h"
+#include "maindocks.h"
 #include "mapcanvas.h"
 #include "mapview.h"
 #include "plugin/pluginregistry.h"
 #include "pluginsdialog.h"
-#include "spectral/libraryjson.h"
+#include "recentfiles.h"
+#include "sessionrecovery.h"
 #include "source/inputkind.h"
 #include "spectrumplot.h"
-#include "util/error.h"
 #include "workspace.h"
 
 namespace spectramap::gui {
 
 namespace {
-constexpr int kMaxRecentFiles = 8;
 Cube readUserCube(const std::string& path) {
     return readCube(path);
 }
-const char* kRecentFilesKey = "recentFiles";
 
 }  // namespace
 
@@ -84,7 +75,6 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
     opener_ = new FileOpener(this, errors);
     libraryFiles_ = new LibraryFiles(workspace_, opener_, this, errors, [this] { return dialogsEnabled_; });
     connect(libraryFiles_, &LibraryFiles::statusMessage, this, [this](const QString& text) { statusBar()->showMessage(text); });
-    connect(libraryFiles_, &LibraryFiles::fileUsed, this, &MainWindow::addRecentFile);
     geoLabel_ = new QLabel(this);
     statusBar()->addPermanentWidget(geoLabel_);
     wavelengthLabel_ = new QLabel(this);
@@ -92,12 +82,27 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
     pixelLabel_ = new QLabel(this);
     statusBar()->addPermanentWidget(pixelLabel_);
     statusBar()->showMessage(tr("Open a cube or a flight to begin"));
-    buildDocks();
-    buildMenus();
+    const MainDocks docks(this, libraryDoc);
+    frameList_ = docks.frameList;
+    libraryPanel_ = docks.libraryPanel;
+    featureTable_ = docks.featureTable;
+    classificationPanel_ = docks.classificationPanel;
+    spectrumPlot_ = docks.spectrumPlot;
+    connect(frameList_, &QListWidget::currentRowChanged, this, &MainWindow::showFrame);
+    connect(libraryPanel_, &LibraryPanel::editFailed, this,
+            [this](const QString& message) { reportError(tr("Cannot edit the library"), message); });
+    connect(libraryPanel_, &LibraryPanel::importRequested, this, [this] { libraryFiles_->importWithDialog(); });
+    connect(libraryPanel_, &LibraryPanel::exportRequested, this, [this] { libraryFiles_->exportWithDialog(); });
+    actions_ = std::make_unique<MainActions>(this, libraryDoc->undoStack());
+    rgbSpins_ = actions_->rgbSpins;
+    recentFiles_ = new RecentFiles(actions_->recentMenu, this);
+    connect(recentFiles_, &RecentFiles::openRequested, this, &MainWindow::openPath);
+    connect(libraryFiles_, &LibraryFiles::fileUsed, recentFiles_, &RecentFiles::add);
+    connectActions();
     frameView_ = new FrameView(workspace_, registry_, imageView_, spectrumPlot_, classificationPanel_, rgbSpins_,
                                [this] { return isLive(); }, this);
     connect(frameView_, &FrameView::statusMessage, this, [this](const QString& text) { statusBar()->showMessage(text); });
-    connect(frameView_, &FrameView::pixelPicked, addClassAction_, &QAction::setEnabled);
+    connect(frameView_, &FrameView::pixelPicked, actions_->addClass, &QAction::setEnabled);
     connect(frameView_, &FrameView::classificationUpdated, this, &MainWindow::classificationUpdated);
     connect(imageView_, &ImageView::pixelHovered, this, &MainWindow::showHover);
     connect(spectrumPlot_, &SpectrumPlot::wavelengthHovered, this, [this](double nm) {
@@ -124,6 +129,14 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
         SessionAutosave::defaultRoot(), [this] { return workspace_->snapshot(); }, this);
     connect(workspace_, &Workspace::sessionChanged, autosave_,
             [this](bool mapChanged) { autosave_->markDirty(mapChanged); });
+    const SessionRecovery::Routes routes{
+        [this](const QString& path) { return openFlight(path); }, [this](const QString& path) { return openCube(path); },
+        [this](int frameId) { return showFrameId(frameId); },
+        [this](const ProcessResult& result) {
+            mapView_->showMap(result.map);
+            actions_->exportMap->setEnabled(!result.map.features().empty());
+        }};
+    recovery_ = std::make_unique<SessionRecovery>(workspace_, opener_, classificationPanel_, autosave_, this, routes);
     workspace_->setClassificationSettings(classificationPanel_->settings());
     resize(1280, 800);
     QSettings settings;
@@ -138,72 +151,36 @@ MainWindow::~MainWindow() {
     settings.setValue("window/state", saveState());
 }
 
-void MainWindow::buildMenus() {
-    QMenu* file = menuBar()->addMenu(tr("&File"));
-    QAction* openCubeAction = file->addAction(tr("Open &Cube..."), this, [this] {
+// What each menu and toolbar action does (MainActions made them).
+void MainWindow::connectActions() {
+    const MainActions& a = *actions_;
+    const auto on = [this](QAction* action, auto slot) { connect(action, &QAction::triggered, this, slot); };
+    on(a.openCube, [this] {
         const QString path = QFileDialog::getOpenFileName(
             this, tr("Open cube"), {}, tr("Cubes (*.hdr *.img *.tif *.tiff *.mat);;All files (*)"));
         if (!path.isEmpty()) openCube(path);
     });
-    openCubeAction->setShortcut(QKeySequence::Open);
-    QAction* openFlightAction = file->addAction(tr("Open &Flight..."), this, [this] {
+    on(a.openFlight, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Open flight"), {}, tr("Flight (*.json)"));
         if (!path.isEmpty()) openFlight(path);
     });
-    openFlightAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
-    openFlightAction->setToolTip(tr("Open a flight (flight.json): its frames, poses and library"));
-    file->addAction(tr("&New Library"), this, [this] { newLibrary(); })
-        ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N));
-    file->addAction(tr("Open &Library..."), this, [this] {
+    on(a.newLibrary, [this] { newLibrary(); });
+    on(a.openLibrary, [this] {
         if (!libraryFiles_->maybeSave()) return;
         const QString path =
             QFileDialog::getOpenFileName(this, tr("Open library"), {}, tr("Library (*.json)"));
         if (!path.isEmpty()) openLibrary(path);
     });
-    QAction* saveAction =
-        file->addAction(tr("&Save Library"), this, [this] { libraryFiles_->saveWithDialog(false); });
-    saveAction->setShortcut(QKeySequence::Save);
-    file->addAction(tr("Save Library &As..."), this, [this] { libraryFiles_->saveWithDialog(true); })
-        ->setShortcut(QKeySequence::SaveAs);
-    recentMenu_ = file->addMenu(tr("&Recent Files"));
-    rebuildRecentMenu();
-    file->addSeparator();
-    QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
-    quit->setShortcut(QKeySequence::Quit);
-
-    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    QUndoStack* stack = libraryDocument()->undoStack();
-    QAction* undo = stack->createUndoAction(this, tr("&Undo"));
-    undo->setShortcut(QKeySequence::Undo);
-    undo->setObjectName("undoAction");
-    QAction* redo = stack->createRedoAction(this, tr("&Redo"));
-    redo->setShortcut(QKeySequence::Redo);
-    redo->setObjectName("redoAction");
-    edit->addAction(undo);
-    edit->addAction(redo);
-
-    QMenu* libraryMenu = menuBar()->addMenu(tr("&Library"));
-    addClassAction_ =
-        libraryMenu->addAction(tr("&Add Class from Pixel..."), this, [this] { addClassFromPickedPixel(); });
-    addClassAction_->setToolTip(tr("Make a class of the picked pixel's spectrum and classify again"));
-    addClassAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_K));
-    addClassAction_->setEnabled(false);
-    QAction* pinAction =
-        libraryMenu->addAction(tr("&Pin Pixel Spectrum"), this, [this] { spectrumPlot_->pinPixel(); });
-
-    libraryMenu->addSeparator();
-    libraryMenu->addAction(tr("&Import Classes..."), this, [this] { libraryFiles_->importWithDialog(); });
-    libraryMenu->addAction(tr("&Export Library..."), this, [this] { libraryFiles_->exportWithDialog(); });
-
-    QMenu* mapMenu = menuBar()->addMenu(tr("&Map"));
-    processAction_ = mapMenu->addAction(tr("&Process Flight"), this, [this] { processFlight(); });
-    processAction_->setToolTip(tr("Classify, vectorize, georeference and stitch every frame of the flight"));
-    processAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_P));
-    exportMapAction_ = mapMenu->addAction(tr("&Export Map..."), this, [this] { mapView_->exportWithDialog(); });
-    exportMapAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
-    exportMapAction_->setEnabled(false);
-    mapMenu->addSeparator();
-    liveAction_ = mapMenu->addAction(tr("Go &Live..."), this, [this] {
+    on(a.saveLibrary, [this] { libraryFiles_->saveWithDialog(false); });
+    on(a.saveLibraryAs, [this] { libraryFiles_->saveWithDialog(true); });
+    on(a.quit, [this] { close(); });
+    on(a.addClass, [this] { addClassFromPickedPixel(); });
+    on(a.pinPixel, [this] { spectrumPlot_->pinPixel(); });
+    on(a.importClasses, [this] { libraryFiles_->importWithDialog(); });
+    on(a.exportLibrary, [this] { libraryFiles_->exportWithDialog(); });
+    on(a.process, [this] { processFlight(); });
+    on(a.exportMap, [this] { mapView_->exportWithDialog(); });
+    on(a.live, [this] {
         const QString suggested =
             flight() ? QString::fromStdString(flight()->file.parent_path().string()) : QString();
         LiveDialog dialog(*registry_, suggested, this);
@@ -211,141 +188,27 @@ void MainWindow::buildMenus() {
         const LiveChoice choice = dialog.choice();
         startLive(choice.sourceId, choice.request, choice.queueCapacity);
     });
-    liveAction_->setToolTip(tr("Map frames as a camera (or a replayed recording) delivers them"));
-    liveAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
-    stopLiveAction_ = mapMenu->addAction(tr("&Stop Live"), this, &MainWindow::stopLive);
-    stopLiveAction_->setEnabled(false);
-    mapMenu->addSeparator();
-    mapMenu->addAction(tr("Map &Accuracy..."), this, [this] { openAccuracyAssessment(true); })
-        ->setToolTip(tr("Compare the stitched map with a georeferenced truth raster"));
-    mapMenu->addAction(tr("Zoom Map to &Fit"), this, [this] { mapCanvas_->zoomToFit(); })
-        ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_0));
-
-    QMenu* view = menuBar()->addMenu(tr("&View"));
-    view->addAction(tr("Zoom to &Fit"), this, [this] { imageView_->zoomToFit(); })
-        ->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
-    view->addSeparator();
-    for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
-
-    QMenu* tools = menuBar()->addMenu(tr("&Tools"));
-    tools->addAction(tr("&Accuracy Assessment..."), this, [this] { openAccuracyAssessment(false); });
-
-    QMenu* help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(tr("&About Spectramap"), this, [this] {
+    on(a.stopLive, [this] { stopLive(); });
+    on(a.mapAccuracy, [this] { openAccuracyAssessment(true); });
+    on(a.zoomMapToFit, [this] { mapCanvas_->zoomToFit(); });
+    on(a.zoomFrameToFit, [this] { imageView_->zoomToFit(); });
+    on(a.accuracy, [this] { openAccuracyAssessment(false); });
+    on(a.about, [this] {
         QMessageBox::about(
             this, tr("About Spectramap"),
             tr("<b>Spectramap %1</b><p>Hyperspectral frames to georeferenced semantic maps, with no "
                "training data.</p>")
                 .arg(SPECTRAMAP_VERSION));
     });
-    help->addAction(tr("About &Plugins..."), this, [this] {
+    on(a.aboutPlugins, [this] {
         PluginsDialog dialog(*registry_, this);
         dialog.exec();
     });
-    help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
-
-    QToolBar* toolbar = addToolBar(tr("Main"));
-    toolbar->setObjectName("MainToolbar");
-    toolbar->addAction(openCubeAction);
-    toolbar->addAction(openFlightAction);
-    toolbar->addAction(saveAction);
-    toolbar->addSeparator();
-    // The toolbar's own Undo/Redo keep their text ("Undo 'Rename...'" would resize the toolbar and move every
-    // button after it under the cursor); what they undo is in the tooltip.
-    auto* toolbarUndo = new QAction(tr("Undo"), toolbar);
-    toolbarUndo->setObjectName("toolbarUndo");
-    auto* toolbarRedo = new QAction(tr("Redo"), toolbar);
-    toolbarRedo->setObjectName("toolbarRedo");
-    connect(toolbarUndo, &QAction::triggered, stack, &QUndoStack::undo);
-    connect(toolbarRedo, &QAction::triggered, stack, &QUndoStack::redo);
-    const auto syncToolbarUndo = [stack, toolbarUndo, toolbarRedo] {
-        toolbarUndo->setEnabled(stack->canUndo());
-        toolbarUndo->setToolTip(stack->canUndo() ? tr("Undo %1").arg(stack->undoText()) : tr("Nothing to undo"));
-        toolbarRedo->setEnabled(stack->canRedo());
-        toolbarRedo->setToolTip(stack->canRedo() ? tr("Redo %1").arg(stack->redoText()) : tr("Nothing to redo"));
-    };
-    connect(stack, &QUndoStack::indexChanged, toolbar, syncToolbarUndo);
-    connect(stack, &QUndoStack::cleanChanged, toolbar, syncToolbarUndo);
-    syncToolbarUndo();
-    toolbar->addAction(toolbarUndo);
-    toolbar->addAction(toolbarRedo);
-    toolbar->addSeparator();
-    toolbar->addAction(addClassAction_);
-    toolbar->addAction(pinAction);
-    toolbar->addSeparator();
-    toolbar->addAction(processAction_);
-    toolbar->addAction(liveAction_);
-    toolbar->addAction(stopLiveAction_);
-    toolbar->addAction(exportMapAction_);
-
-    // False-RGB bands by wavelength: the band nearest each value is shown.
-    QToolBar* rgbBar = addToolBar(tr("False RGB"));
-    rgbBar->setObjectName("RgbToolbar");
-    rgbBar->addWidget(new QLabel(tr(" False RGB: "), rgbBar));
-    const QVariantList saved = QSettings().value("view/rgbNm").toList();
-    const std::array<double, 3> defaults{640.0, 550.0, 460.0};
-    const std::array<QString, 3> names{tr("R"), tr("G"), tr("B")};
-    for (int c = 0; c < 3; ++c) {
-        rgbBar->addWidget(new QLabel(names[c], rgbBar));
-        rgbSpins_[c] = new QDoubleSpinBox(rgbBar);
-        rgbSpins_[c]->setRange(200, 2600);
-        rgbSpins_[c]->setDecimals(0);
-        rgbSpins_[c]->setSuffix(tr(" nm"));
-        rgbSpins_[c]->setKeyboardTracking(false);
-        rgbSpins_[c]->setValue(saved.size() == 3 ? saved[c].toDouble() : defaults[c]);
-        rgbBar->addWidget(rgbSpins_[c]);
-        connect(rgbSpins_[c], &QDoubleSpinBox::valueChanged, this, [this] {
+    connect(a.aboutQt, &QAction::triggered, qApp, &QApplication::aboutQt);
+    for (QDoubleSpinBox* spin : rgbSpins_)
+        connect(spin, &QDoubleSpinBox::valueChanged, this, [this] {
             setRgbWavelengths(rgbSpins_[0]->value(), rgbSpins_[1]->value(), rgbSpins_[2]->value());
         });
-    }
-}
-
-void MainWindow::buildDocks() {
-    frameList_ = new QListWidget(this);
-    auto* frames = new QDockWidget(tr("Frames"), this);
-    frames->setObjectName("FramesDock");
-    frames->setWidget(frameList_);
-    addDockWidget(Qt::LeftDockWidgetArea, frames);
-    connect(frameList_, &QListWidget::currentRowChanged, this, &MainWindow::showFrame);
-
-    libraryPanel_ = new LibraryPanel(libraryDocument(), this);
-    auto* library = new QDockWidget(tr("Library"), this);
-    library->setObjectName("LibraryDock");
-    library->setWidget(libraryPanel_);
-    addDockWidget(Qt::LeftDockWidgetArea, library);
-    connect(libraryPanel_, &LibraryPanel::editFailed, this,
-            [this](const QString& message) { reportError(tr("Cannot edit the library"), message); });
-    connect(libraryPanel_, &LibraryPanel::importRequested, this, [this] { libraryFiles_->importWithDialog(); });
-    connect(libraryPanel_, &LibraryPanel::exportRequested, this, [this] { libraryFiles_->exportWithDialog(); });
-
-    featureTable_ = new QTableWidget(0, 2, this);
-    featureTable_->setObjectName("FeatureTable");
-    featureTable_->setHorizontalHeaderLabels({tr("Attribute"), tr("Value")});
-    featureTable_->horizontalHeader()->setStretchLastSection(true);
-    featureTable_->verticalHeader()->hide();
-    featureTable_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    // Room for every attribute row (a dock squeezed to its minimum showed two).
-    featureTable_->setMinimumHeight(featureTable_->horizontalHeader()->sizeHint().height() +
-                                    9 * featureTable_->verticalHeader()->defaultSectionSize() + 4);
-    auto* feature = new QDockWidget(tr("Map Feature"), this);
-    feature->setObjectName("FeatureDock");
-    feature->setWidget(featureTable_);
-    addDockWidget(Qt::RightDockWidgetArea, feature);
-
-    classificationPanel_ = new ClassificationPanel(this);
-    auto* classification = new QDockWidget(tr("Classification"), this);
-    classification->setObjectName("ClassificationDock");
-    classification->setWidget(classificationPanel_);
-    addDockWidget(Qt::RightDockWidgetArea, classification);
-
-    spectrumPlot_ = new SpectrumPlot(this);
-    auto* plot = new QDockWidget(tr("Spectral Plot"), this);
-    plot->setObjectName("SpectralPlotDock");
-    plot->setWidget(spectrumPlot_);
-    addDockWidget(Qt::BottomDockWidgetArea, plot);
-    plot->setMinimumHeight(260);  // curves need room; the image view takes the rest
-    resizeDocks({plot}, {320}, Qt::Vertical);
-    resizeDocks({classification}, {300}, Qt::Horizontal);
 }
 
 void MainWindow::reportError(const QString& title, const QString& message) {
@@ -376,7 +239,7 @@ bool MainWindow::openCube(const QString& path) {
         frameList_->clear();
         frameView_->showCube(std::make_shared<const Cube>(std::move(cube)), QFileInfo(path).fileName(), path, -1);
         setWindowTitle(tr("Spectramap - %1[*]").arg(QFileInfo(path).fileName()));
-        addRecentFile(path);
+        recentFiles_->add(path);
         return true;
     });
 }
@@ -423,13 +286,8 @@ bool MainWindow::applyFlight(Flight flight, const QString& path) {
     const Flight& f = *workspace_->flight();
     setWindowTitle(tr("Spectramap - %1[*]").arg(QString::fromStdString(f.name)));
     const QSignalBlocker blocker(frameList_);
-    frameList_->clear();
-    for (const FlightFrame& frame : f.frames)
-        frameList_->addItem(tr("Frame %1  (%2 m AGL, heading %3°)")
-                                .arg(frame.id)
-                                .arg(frame.pose.heightAglM, 0, 'f', 1)
-                                .arg(frame.pose.headingDeg, 0, 'f', 0));
-    addRecentFile(path);
+    listFlightFrames(frameList_, f);
+    recentFiles_->add(path);
     if (!f.frames.empty()) {
         frameList_->setCurrentRow(0);
         showFrame(0);
@@ -440,7 +298,7 @@ bool MainWindow::applyFlight(Flight flight, const QString& path) {
 void MainWindow::clearMap() {
     workspace_->clearMap();
     mapView_->clear();
-    exportMapAction_->setEnabled(false);
+    actions_->exportMap->setEnabled(false);
 }
 
 QStringList MainWindow::unsavedWork() const {
@@ -554,6 +412,19 @@ bool MainWindow::showFrameAt(int row) {
                                   });
 }
 
+// Selects and shows the open flight's frame with this id (the one a recovered session names).
+bool MainWindow::showFrameId(int frameId) {
+    bool ok = true;
+    if (flight())
+        for (int row = 0; row < static_cast<int>(flight()->frames.size()); ++row)
+            if (flight()->frames[row].id == frameId && row != frameList_->currentRow()) {
+                const QSignalBlocker blocker(frameList_);
+                frameList_->setCurrentRow(row);
+                ok = showFrameAt(row) && ok;
+            }
+    return ok;
+}
+
 void MainWindow::libraryChanged() {
     if (isLive()) liveJob_->updateLibrary(library());  // from the next frame on
     updateTitle();
@@ -614,29 +485,7 @@ void MainWindow::showHover(int x, int y) {
 }
 
 QStringList MainWindow::recentFiles() const {
-    return QSettings().value(kRecentFilesKey).toStringList();
-}
-
-void MainWindow::addRecentFile(const QString& path) {
-    QStringList files = recentFiles();
-    const QString absolute = QFileInfo(path).absoluteFilePath();
-    files.removeAll(absolute);
-    files.prepend(absolute);
-    while (files.size() > kMaxRecentFiles) files.removeLast();
-    QSettings().setValue(kRecentFilesKey, files);
-    rebuildRecentMenu();
-}
-
-void MainWindow::rebuildRecentMenu() {
-    if (!recentMenu_) return;
-    recentMenu_->clear();
-    for (const QString& path : recentFiles()) {
-        recentMenu_
-            ->addAction(QFileInfo(path).fileName(), this,
-                        [this, path] { openPath(path); })
-            ->setToolTip(path);
-    }
-    recentMenu_->setEnabled(!recentMenu_->isEmpty());
+    return recentFiles_->files();
 }
 
 bool MainWindow::processFlight() {
@@ -706,12 +555,12 @@ bool MainWindow::isLive() const {
 
 // A run started or ended: what would conflict with it is refused meanwhile; its map is saved at once.
 void MainWindow::runningChanged(bool running) {
-    processAction_->setEnabled(!running);
-    liveAction_->setEnabled(!running);
-    stopLiveAction_->setEnabled(mapView_->isLive());
+    actions_->process->setEnabled(!running);
+    actions_->live->setEnabled(!running);
+    actions_->stopLive->setEnabled(mapView_->isLive());
     if (running) return;
     const auto result = workspace_->mapResult();
-    exportMapAction_->setEnabled(result && !result->map.features().empty());
+    actions_->exportMap->setEnabled(result && !result->map.features().empty());
     autosave_->saveNow();  // a processed map is the costliest thing to lose
     updateAccuracyDialogs();
 }
@@ -766,85 +615,15 @@ QString MainWindow::pixelPositionText() const {
 }
 
 std::optional<RecoverableSession> MainWindow::recoverableSession() const {
-    return SessionAutosave::findRecoverable(SessionAutosave::defaultRoot());
+    return SessionRecovery::find();
 }
 
 bool MainWindow::recoverSession(const RecoverableSession& session) {
-    const SessionFile file = SessionFile::fromJson(session.session, classificationPanel_->settings());
-    bool ok = true;
-    if (!file.flightPath.isEmpty())
-        ok = openFlight(file.flightPath) && ok;
-    else if (!file.cubePath.isEmpty())
-        ok = openCube(file.cubePath) && ok;
-    if (!session.libraryFile.isEmpty()) {
-        // The autosaved library and the file it was opened from are read off the GUI thread too.
-        const QString path = file.libraryPath;
-        const bool modified = file.libraryModified;
-        ok = opener_->open<std::pair<SpectralLibrary, SpectralLibrary>>(
-                 opener_->libraryJob(), session.libraryFile, tr("Cannot recover the library"),
-                 [path](const std::string& autosaved) {
-                     SpectralLibrary recovered = loadLibraryJson(autosaved);
-                     SpectralLibrary onDisk = recovered;
-                     if (!path.isEmpty() && QFile::exists(path)) onDisk = loadLibraryJson(path.toStdString());
-                     return std::make_pair(std::move(onDisk), std::move(recovered));
-                 },
-                 [this, path, modified](std::pair<SpectralLibrary, SpectralLibrary> libraries) {
-                     if (modified || !(libraries.first == libraries.second))
-                         libraryDocument()->resetRecovered(std::move(libraries.first), std::move(libraries.second), path);
-                     else
-                         libraryDocument()->reset(std::move(libraries.second), path);
-                     return true;
-                 }) &&
-             ok;
-    }
-    classificationPanel_->setSettings(file.settings);
-    if (flight() && file.frameId)
-        for (int row = 0; row < static_cast<int>(flight()->frames.size()); ++row)
-            if (flight()->frames[row].id == *file.frameId && row != frameList_->currentRow()) {
-                const QSignalBlocker blocker(frameList_);
-                frameList_->setCurrentRow(row);
-                ok = showFrameAt(row) && ok;
-            }
-    if (!session.mapFile.isEmpty()) {
-        const std::string classifierId = file.settings.classifierId;
-        ok = opener_->open<std::shared_ptr<const ProcessResult>>(
-                 opener_->libraryJob(), session.mapFile, tr("Cannot recover the map"),
-                 [](const std::string& map) {
-                     return std::make_shared<const ProcessResult>(
-                         ProcessResult{readMapGeoPackage(map), {}, {}, 0, false});
-                 },
-                 [this, classifierId](std::shared_ptr<const ProcessResult> result) {
-                     workspace_->setMap(result, classifierId);  // recovered, not yet exported by anyone
-                     mapView_->showMap(result->map);
-                     exportMapAction_->setEnabled(!result->map.features().empty());
-                     return true;
-                 }) &&
-             ok;
-    }
-    SessionAutosave::discard(session);
-    autosave_->markDirty(true);
-    autosave_->saveNow();  // the recovered state is this process's session now
-    statusBar()->showMessage(
-        tr("Recovered the session saved %1").arg(QLocale().toString(session.savedUtc.toLocalTime())));
-    return ok;
+    return recovery_->recover(session);
 }
 
 bool MainWindow::offerRecovery() {
-    const std::optional<RecoverableSession> session = recoverableSession();
-    if (!session || !dialogsEnabled_) return false;
-    const QString what = session->session.contains("flight") ? session->session.value("flight").toString()
-                                                             : session->session.value("cube").toString();
-    const auto answer = QMessageBox::question(
-        this, tr("Recover session"),
-        tr("Spectramap did not close properly. Recover the session saved %1?\n\n%2%3")
-            .arg(QLocale().toString(session->savedUtc.toLocalTime()), what,
-                 session->mapFile.isEmpty() ? QString() : tr("\nwith its processed map")),
-        QMessageBox::Yes | QMessageBox::Discard, QMessageBox::Yes);
-    if (answer != QMessageBox::Yes) {
-        SessionAutosave::discard(*session);
-        return false;
-    }
-    return recoverSession(*session);
+    return dialogsEnabled_ && recovery_->offer();
 }
 
 }  // namespace spectramap::gui

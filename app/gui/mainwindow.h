@@ -24,7 +24,6 @@
 
 class QListWidget;
 class QLabel;
-class QMenu;
 class QDoubleSpinBox;
 class QProgressDialog;
 class QTabWidget;
@@ -48,6 +47,9 @@ class LibraryPanel;
 class LiveJob;
 class MapCanvas;
 class MapView;
+struct MainActions;
+class RecentFiles;
+class SessionRecovery;
 class SpectrumPlot;
 class Workspace;
 
@@ -172,17 +174,15 @@ class MainWindow : public QMainWindow {
     void showHover(int x, int y);
 
   private:
-    void buildMenus();
-    void buildDocks();
+    void connectActions();
     std::optional<ProcessOptions> processOptionsFromPanel();
     void runningChanged(bool running);
     bool applyFlight(Flight flight, const QString& path);
     bool showFrameAt(int row);
+    bool showFrameId(int frameId);
     void libraryChanged();
     void clearMap();
     void updateTitle();
-    void addRecentFile(const QString& path);
-    void rebuildRecentMenu();
     void reportError(const QString& title, const QString& message);
     void updateAccuracyDialogs();  // open dialogs get the new map
 
@@ -200,18 +200,15 @@ class MainWindow : public QMainWindow {
     MapCanvas* mapCanvas_ = nullptr;
     QTabWidget* centralTabs_ = nullptr;
     QTableWidget* featureTable_ = nullptr;
-    QAction* processAction_ = nullptr;
-    QAction* exportMapAction_ = nullptr;
+    std::unique_ptr<MainActions> actions_;
+    RecentFiles* recentFiles_ = nullptr;
     QLabel* geoLabel_ = nullptr;
     SessionAutosave* autosave_ = nullptr;
+    std::unique_ptr<SessionRecovery> recovery_;
     std::array<QDoubleSpinBox*, 3> rgbSpins_{};
     LiveJob* liveJob_ = nullptr;
-    QAction* liveAction_ = nullptr;
-    QAction* stopLiveAction_ = nullptr;
     QLabel* pixelLabel_ = nullptr;
     QLabel* wavelengthLabel_ = nullptr;
-    QMenu* recentMenu_ = nullptr;
-    QAction* addClassAction_ = nullptr;
     ClassPrompt classPrompt_;
     bool dialogsEnabled_ = true;
     QString lastError_;
