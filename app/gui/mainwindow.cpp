@@ -6,17 +6,15 @@
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QLabel>
 #include <QListWidget>
 #include <QMessageBox>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
 
-#include <cmath>
-
 #include "accuracydialog.h"
 #include "backgroundjob.h"
+#include "classfrompixel.h"
 #include "classificationpanel.h"
 #include "cube/cubereader.h"
 #include "exportdialog.h"
@@ -24,7 +22,6 @@
 #include "flightjob.h"
 #include "frameview.h"
 #include "imageview.h"
-#include "labeloverlay.h"
 #include "librarydocument.h"
 #include "libraryfiles.h"
 #include "librarypanel.h"
@@ -40,6 +37,7 @@
 #include "sessionrecovery.h"
 #include "source/inputkind.h"
 #include "spectrumplot.h"
+#include "statusreadouts.h"
 #include "workspace.h"
 
 namespace spectramap::gui {
@@ -66,21 +64,13 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
     setCentralWidget(centralTabs_);
     // Each tab's position readout belongs to it: a pixel position must not stay on the Map tab, nor a map
     // position on the Frame tab.
-    connect(centralTabs_, &QTabWidget::currentChanged, this, [this] {
-        pixelLabel_->clear();
-        geoLabel_->clear();
-        wavelengthLabel_->clear();
-    });
     const auto errors = [this](const QString& title, const QString& message) { reportError(title, message); };
     opener_ = new FileOpener(this, errors);
     libraryFiles_ = new LibraryFiles(workspace_, opener_, this, errors, [this] { return dialogsEnabled_; });
+    classFromPixel_ = std::make_unique<ClassFromPixel>(workspace_, this, errors);
     connect(libraryFiles_, &LibraryFiles::statusMessage, this, [this](const QString& text) { statusBar()->showMessage(text); });
-    geoLabel_ = new QLabel(this);
-    statusBar()->addPermanentWidget(geoLabel_);
-    wavelengthLabel_ = new QLabel(this);
-    statusBar()->addPermanentWidget(wavelengthLabel_);
-    pixelLabel_ = new QLabel(this);
-    statusBar()->addPermanentWidget(pixelLabel_);
+    readouts_ = new StatusReadouts(statusBar());
+    connect(centralTabs_, &QTabWidget::currentChanged, readouts_, &StatusReadouts::clear);
     statusBar()->showMessage(tr("Open a cube or a flight to begin"));
     const MainDocks docks(this, libraryDoc);
     frameList_ = docks.frameList;
@@ -104,15 +94,13 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
     connect(frameView_, &FrameView::statusMessage, this, [this](const QString& text) { statusBar()->showMessage(text); });
     connect(frameView_, &FrameView::pixelPicked, actions_->addClass, &QAction::setEnabled);
     connect(frameView_, &FrameView::classificationUpdated, this, &MainWindow::classificationUpdated);
-    connect(imageView_, &ImageView::pixelHovered, this, &MainWindow::showHover);
-    connect(spectrumPlot_, &SpectrumPlot::wavelengthHovered, this, [this](double nm) {
-        wavelengthLabel_->setText(std::isnan(nm) ? QString() : tr("%1 nm").arg(nm, 0, 'f', 1));
-    });
+    connect(imageView_, &ImageView::pixelHovered, readouts_, &StatusReadouts::showPixel);
+    connect(spectrumPlot_, &SpectrumPlot::wavelengthHovered, readouts_, &StatusReadouts::showWavelength);
     connect(classificationPanel_, &ClassificationPanel::settingsChanged, workspace_,
             [this] { workspace_->setClassificationSettings(classificationPanel_->settings()); });
     connect(libraryDoc, &LibraryDocument::changed, this, &MainWindow::libraryChanged);
     connect(libraryDoc, &LibraryDocument::modifiedChanged, this, [this] { updateTitle(); });
-    mapView_ = new MapView(workspace_, registry_, mapCanvas_, featureTable_, geoLabel_, this,
+    mapView_ = new MapView(workspace_, registry_, mapCanvas_, featureTable_, readouts_->mapPositionLabel(), this,
                            [this] { return dialogsEnabled_; });
     liveJob_ = mapView_->liveJob();
     connect(mapView_, &MapView::statusMessage, this, [this](const QString& text) { statusBar()->showMessage(text); });
@@ -444,44 +432,11 @@ void MainWindow::pickPixel(int x, int y) {
 }
 
 bool MainWindow::addClassFromPickedPixel() {
-    if (!currentCube() || !pickedPixel()) {
-        reportError(tr("Add class"), tr("Click a pixel first"));
-        return false;
-    }
-    NewClassInfo suggestion{tr("Class %1").arg(library().size() + 1),
-                            toQColor(paletteColour(static_cast<int>(library().size()))), QString()};
-    const std::optional<NewClassInfo> info =
-        classPrompt_ ? classPrompt_(suggestion) : AddClassDialog::ask(suggestion, this);
-    if (!info) return false;
-    return addClassFromPickedPixel(*info);
+    return classFromPixel_->ask(classPrompt_);
 }
 
 bool MainWindow::addClassFromPickedPixel(const NewClassInfo& info) {
-    const std::optional<QPoint> picked = pickedPixel();
-    if (!currentCube() || !picked) {
-        reportError(tr("Add class"), tr("Click a pixel first"));
-        return false;
-    }
-    SpectralClass cls = workspace_->pickedPixelClass();
-    cls.name = info.name.trimmed().toStdString();
-    const QColor colour =
-        info.colour.isValid() ? info.colour : toQColor(paletteColour(int(library().size())));
-    cls.colour = toRgb8(colour);
-    cls.instanceLabel = info.instanceLabel.trimmed().toStdString();
-    const QString name = QString::fromStdString(cls.name);
-    try {
-        libraryDocument()->addClass(std::move(cls), tr("Add class \"%1\"").arg(name));
-        statusBar()->showMessage(
-            tr("Added class \"%1\" from pixel (%2, %3)").arg(name).arg(picked->x()).arg(picked->y()));
-    } catch (const std::exception& e) {
-        reportError(tr("Cannot add class"), QString::fromStdString(e.what()));
-        return false;
-    }
-    return true;
-}
-
-void MainWindow::showHover(int x, int y) {
-    pixelLabel_->setText(x < 0 ? QString() : tr("x %1, y %2").arg(x).arg(y));
+    return classFromPixel_->add(info);
 }
 
 QStringList MainWindow::recentFiles() const {
@@ -607,11 +562,11 @@ bool MainWindow::exportMap(const ExportChoice& choice) {
 }
 
 QString MainWindow::mapPositionText() const {
-    return geoLabel_->text();
+    return readouts_->mapPositionText();
 }
 
 QString MainWindow::pixelPositionText() const {
-    return pixelLabel_->text();
+    return readouts_->pixelText();
 }
 
 std::optional<RecoverableSession> MainWindow::recoverableSession() const {

@@ -23,7 +23,6 @@
 #include "spectral/spectrallibrary.h"
 
 class QListWidget;
-class QLabel;
 class QDoubleSpinBox;
 class QProgressDialog;
 class QTabWidget;
@@ -37,6 +36,7 @@ namespace spectramap::gui {
 
 class AccuracyDialog;
 class BackgroundJob;
+class ClassFromPixel;
 class ClassificationPanel;
 class FileOpener;
 class FrameView;
@@ -51,6 +51,7 @@ struct MainActions;
 class RecentFiles;
 class SessionRecovery;
 class SpectrumPlot;
+class StatusReadouts;
 class Workspace;
 
 class MainWindow : public QMainWindow {
@@ -171,7 +172,6 @@ class MainWindow : public QMainWindow {
 
   private slots:
     void showFrame(int row);
-    void showHover(int x, int y);
 
   private:
     void connectActions();
@@ -195,6 +195,7 @@ class MainWindow : public QMainWindow {
     ClassificationPanel* classificationPanel_ = nullptr;
     FileOpener* opener_ = nullptr;
     LibraryFiles* libraryFiles_ = nullptr;
+    std::unique_ptr<ClassFromPixel> classFromPixel_;
     QListWidget* frameList_ = nullptr;
     LibraryPanel* libraryPanel_ = nullptr;
     MapCanvas* mapCanvas_ = nullptr;
@@ -202,13 +203,11 @@ class MainWindow : public QMainWindow {
     QTableWidget* featureTable_ = nullptr;
     std::unique_ptr<MainActions> actions_;
     RecentFiles* recentFiles_ = nullptr;
-    QLabel* geoLabel_ = nullptr;
+    StatusReadouts* readouts_ = nullptr;
     SessionAutosave* autosave_ = nullptr;
     std::unique_ptr<SessionRecovery> recovery_;
     std::array<QDoubleSpinBox*, 3> rgbSpins_{};
     LiveJob* liveJob_ = nullptr;
-    QLabel* pixelLabel_ = nullptr;
-    QLabel* wavelengthLabel_ = nullptr;
     ClassPrompt classPrompt_;
     bool dialogsEnabled_ = true;
     QString lastError_;
