@@ -25,7 +25,8 @@ bool ClassFromPixel::ask(const Prompt& prompt) {
     const SpectralLibrary& library = workspace_->library();
     NewClassInfo suggestion{MainWindow::tr("Class %1").arg(library.size() + 1),
                             toQColor(paletteColour(static_cast<int>(library.size()))), QString()};
-    const std::optional<NewClassInfo> info = prompt ? prompt(suggestion) : AddClassDialog::ask(suggestion, window_);
+    const std::optional<NewClassInfo> info =
+        prompt ? prompt(suggestion) : AddClassDialog::ask(suggestion, window_);
     if (!info) return false;
     return add(*info);
 }
@@ -42,8 +43,10 @@ bool ClassFromPixel::add(const NewClassInfo& info) {
     const QString name = QString::fromStdString(cls.name);
     try {
         workspace_->libraryDocument()->addClass(std::move(cls), MainWindow::tr("Add class \"%1\"").arg(name));
-        window_->statusBar()->showMessage(
-            MainWindow::tr("Added class \"%1\" from pixel (%2, %3)").arg(name).arg(picked.x()).arg(picked.y()));
+        window_->statusBar()->showMessage(MainWindow::tr("Added class \"%1\" from pixel (%2, %3)")
+                                              .arg(name)
+                                              .arg(picked.x())
+                                              .arg(picked.y()));
     } catch (const std::exception& e) {
         errors_(MainWindow::tr("Cannot add class"), QString::fromStdString(e.what()));
         return false;

@@ -106,7 +106,8 @@ MainActions::MainActions(QMainWindow* window, QUndoStack* undoStack) {
 
     QMenu* mapMenu = bar->addMenu(MainWindow::tr("&Map"));
     process = mapMenu->addAction(MainWindow::tr("&Process Flight"));
-    process->setToolTip(MainWindow::tr("Classify, vectorize, georeference and stitch every frame of the flight"));
+    process->setToolTip(
+        MainWindow::tr("Classify, vectorize, georeference and stitch every frame of the flight"));
     process->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_P));
     exportMap = mapMenu->addAction(MainWindow::tr("&Export Map..."));
     exportMap->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));

@@ -50,8 +50,8 @@ MainDocks::MainDocks(QMainWindow* window, LibraryDocument* library) {
                                           "ClassificationDock", Qt::RightDockWidgetArea);
 
     spectrumPlot = new SpectrumPlot(window);
-    QDockWidget* plot =
-        addDock(window, spectrumPlot, MainWindow::tr("Spectral Plot"), "SpectralPlotDock", Qt::BottomDockWidgetArea);
+    QDockWidget* plot = addDock(window, spectrumPlot, MainWindow::tr("Spectral Plot"), "SpectralPlotDock",
+                                Qt::BottomDockWidgetArea);
     plot->setMinimumHeight(260);  // curves need room; the image view takes the rest
     window->resizeDocks({plot}, {320}, Qt::Vertical);
     window->resizeDocks({classification}, {300}, Qt::Horizontal);

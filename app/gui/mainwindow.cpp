@@ -62,14 +62,15 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
     centralTabs_->addTab(imageView_, tr("Frame"));
     centralTabs_->addTab(mapCanvas_, tr("Map"));
     setCentralWidget(centralTabs_);
-    // Each tab's position readout belongs to it: a pixel position must not stay on the Map tab, nor a map
-    // position on the Frame tab.
     const auto errors = [this](const QString& title, const QString& message) { reportError(title, message); };
+    const auto showStatus = [this](const QString& text) { statusBar()->showMessage(text); };
     opener_ = new FileOpener(this, errors);
     libraryFiles_ = new LibraryFiles(workspace_, opener_, this, errors, [this] { return dialogsEnabled_; });
     classFromPixel_ = std::make_unique<ClassFromPixel>(workspace_, this, errors);
-    connect(libraryFiles_, &LibraryFiles::statusMessage, this, [this](const QString& text) { statusBar()->showMessage(text); });
+    connect(libraryFiles_, &LibraryFiles::statusMessage, this, showStatus);
     readouts_ = new StatusReadouts(statusBar());
+    // Each tab's position readout belongs to it: a pixel position must not stay on the Map tab, nor a map
+    // position on the Frame tab.
     connect(centralTabs_, &QTabWidget::currentChanged, readouts_, &StatusReadouts::clear);
     statusBar()->showMessage(tr("Open a cube or a flight to begin"));
     const MainDocks docks(this, libraryDoc);
@@ -81,8 +82,10 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
     connect(frameList_, &QListWidget::currentRowChanged, this, &MainWindow::showFrame);
     connect(libraryPanel_, &LibraryPanel::editFailed, this,
             [this](const QString& message) { reportError(tr("Cannot edit the library"), message); });
-    connect(libraryPanel_, &LibraryPanel::importRequested, this, [this] { libraryFiles_->importWithDialog(); });
-    connect(libraryPanel_, &LibraryPanel::exportRequested, this, [this] { libraryFiles_->exportWithDialog(); });
+    connect(libraryPanel_, &LibraryPanel::importRequested, this,
+            [this] { libraryFiles_->importWithDialog(); });
+    connect(libraryPanel_, &LibraryPanel::exportRequested, this,
+            [this] { libraryFiles_->exportWithDialog(); });
     actions_ = std::make_unique<MainActions>(this, libraryDoc->undoStack());
     rgbSpins_ = actions_->rgbSpins;
     recentFiles_ = new RecentFiles(actions_->recentMenu, this);
@@ -91,7 +94,7 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
     connectActions();
     frameView_ = new FrameView(workspace_, registry_, imageView_, spectrumPlot_, classificationPanel_, rgbSpins_,
                                [this] { return isLive(); }, this);
-    connect(frameView_, &FrameView::statusMessage, this, [this](const QString& text) { statusBar()->showMessage(text); });
+    connect(frameView_, &FrameView::statusMessage, this, showStatus);
     connect(frameView_, &FrameView::pixelPicked, actions_->addClass, &QAction::setEnabled);
     connect(frameView_, &FrameView::classificationUpdated, this, &MainWindow::classificationUpdated);
     connect(imageView_, &ImageView::pixelHovered, readouts_, &StatusReadouts::showPixel);
@@ -100,10 +103,10 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
             [this] { workspace_->setClassificationSettings(classificationPanel_->settings()); });
     connect(libraryDoc, &LibraryDocument::changed, this, &MainWindow::libraryChanged);
     connect(libraryDoc, &LibraryDocument::modifiedChanged, this, [this] { updateTitle(); });
-    mapView_ = new MapView(workspace_, registry_, mapCanvas_, featureTable_, readouts_->mapPositionLabel(), this,
-                           [this] { return dialogsEnabled_; });
+    mapView_ = new MapView(workspace_, registry_, mapCanvas_, featureTable_, readouts_->mapPositionLabel(),
+                           this, [this] { return dialogsEnabled_; });
     liveJob_ = mapView_->liveJob();
-    connect(mapView_, &MapView::statusMessage, this, [this](const QString& text) { statusBar()->showMessage(text); });
+    connect(mapView_, &MapView::statusMessage, this, showStatus);
     connect(mapView_, &MapView::errorReported, this, &MainWindow::reportError);
     connect(mapView_, &MapView::runningChanged, this, &MainWindow::runningChanged);
     connect(mapView_, &MapView::processingFinished, this, &MainWindow::processingFinished);
@@ -117,14 +120,15 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
         SessionAutosave::defaultRoot(), [this] { return workspace_->snapshot(); }, this);
     connect(workspace_, &Workspace::sessionChanged, autosave_,
             [this](bool mapChanged) { autosave_->markDirty(mapChanged); });
-    const SessionRecovery::Routes routes{
-        [this](const QString& path) { return openFlight(path); }, [this](const QString& path) { return openCube(path); },
-        [this](int frameId) { return showFrameId(frameId); },
-        [this](const ProcessResult& result) {
-            mapView_->showMap(result.map);
-            actions_->exportMap->setEnabled(!result.map.features().empty());
-        }};
-    recovery_ = std::make_unique<SessionRecovery>(workspace_, opener_, classificationPanel_, autosave_, this, routes);
+    SessionRecovery::Routes routes{[this](const QString& path) { return openFlight(path); },
+                                   [this](const QString& path) { return openCube(path); },
+                                   [this](int frameId) { return showFrameId(frameId); },
+                                   [this](const ProcessResult& result) {
+                                       mapView_->showMap(result.map);
+                                       actions_->exportMap->setEnabled(!result.map.features().empty());
+                                   }};
+    recovery_ = std::make_unique<SessionRecovery>(workspace_, opener_, classificationPanel_, autosave_, this,
+                                                  std::move(routes));
     workspace_->setClassificationSettings(classificationPanel_->settings());
     resize(1280, 800);
     QSettings settings;

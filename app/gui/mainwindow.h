@@ -1,9 +1,10 @@
 #pragma once
 // The workstation's main window: in the centre the frame view (false RGB + label overlay + polygons) and the
 // map canvas as tabs; frames, library, classification, spectral plot and feature attributes as docks.
-// It holds the actions, menus and docks and routes between the parts: the session state is the Workspace's,
-// FrameView and MapView present it (and run the classification, flight and live jobs), FileOpener reads
-// user files off the GUI thread, LibraryFiles does the library's file operations.
+// It holds the actions (MainActions builds the menus and toolbars) and the docks (MainDocks) and routes
+// between the parts: the session state is the Workspace's, FrameView and MapView present it (and run the
+// classification, flight and live jobs), FileOpener reads user files off the GUI thread, LibraryFiles does
+// the library's file operations, RecentFiles, ClassFromPixel, StatusReadouts and SessionRecovery the rest.
 #include <QMainWindow>
 
 #include <array>
@@ -45,9 +46,9 @@ class LibraryDocument;
 class LibraryFiles;
 class LibraryPanel;
 class LiveJob;
+struct MainActions;
 class MapCanvas;
 class MapView;
-struct MainActions;
 class RecentFiles;
 class SessionRecovery;
 class SpectrumPlot;

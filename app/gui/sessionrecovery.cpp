@@ -45,8 +45,8 @@ bool SessionRecovery::recover(const RecoverableSession& session) {
     SessionAutosave::discard(session);
     autosave_->markDirty(true);
     autosave_->saveNow();  // the recovered state is this process's session now
-    window_->statusBar()->showMessage(
-        MainWindow::tr("Recovered the session saved %1").arg(QLocale().toString(session.savedUtc.toLocalTime())));
+    window_->statusBar()->showMessage(MainWindow::tr("Recovered the session saved %1")
+                                          .arg(QLocale().toString(session.savedUtc.toLocalTime())));
     return ok;
 }
 
@@ -76,7 +76,8 @@ bool SessionRecovery::recoverMap(const QString& mapFile, const std::string& clas
     return opener_->open<std::shared_ptr<const ProcessResult>>(
         opener_->libraryJob(), mapFile, MainWindow::tr("Cannot recover the map"),
         [](const std::string& map) {
-            return std::make_shared<const ProcessResult>(ProcessResult{readMapGeoPackage(map), {}, {}, 0, false});
+            return std::make_shared<const ProcessResult>(
+                ProcessResult{readMapGeoPackage(map), {}, {}, 0, false});
         },
         [this, classifierId](std::shared_ptr<const ProcessResult> result) {
             workspace_->setMap(result, classifierId);  // recovered, not yet exported by anyone

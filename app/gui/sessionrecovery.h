@@ -33,8 +33,8 @@ class SessionRecovery {
         std::function<void(const ProcessResult& result)> showMap;  // the Workspace has it already
     };
     // window: the dialogs' parent and the status bar; errors go through the opener's error sink.
-    SessionRecovery(Workspace* workspace, FileOpener* opener, ClassificationPanel* panel, SessionAutosave* autosave,
-                    QMainWindow* window, Routes routes);
+    SessionRecovery(Workspace* workspace, FileOpener* opener, ClassificationPanel* panel,
+                    SessionAutosave* autosave, QMainWindow* window, Routes routes);
 
     static std::optional<RecoverableSession> find();  // in SessionAutosave::defaultRoot()
     // false when a part failed (reported); the rest is still recovered and the session discarded.
