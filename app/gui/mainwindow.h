@@ -1,9 +1,10 @@
 #pragma once
 // The workstation's main window: in the centre the frame view (false RGB + label overlay + polygons) and the
 // map canvas as tabs; frames, library, classification, spectral plot and feature attributes as docks.
-// It holds the actions, menus and docks and routes between the parts: the session state is the Workspace's,
-// FrameView and MapView present it (and run the classification, flight and live jobs), FileOpener reads
-// user files off the GUI thread, LibraryFiles does the library's file operations.
+// It holds the actions (MainActions builds the menus and toolbars) and the docks (MainDocks) and routes
+// between the parts: the session state is the Workspace's, FrameView and MapView present it (and run the
+// classification, flight and live jobs), FileOpener reads user files off the GUI thread, LibraryFiles does
+// the library's file operations, RecentFiles, ClassFromPixel, StatusReadouts and SessionRecovery the rest.
 #include <QMainWindow>
 
 #include <array>
@@ -23,8 +24,6 @@
 #include "spectral/spectrallibrary.h"
 
 class QListWidget;
-class QLabel;
-class QMenu;
 class QDoubleSpinBox;
 class QProgressDialog;
 class QTabWidget;
@@ -38,6 +37,7 @@ namespace spectramap::gui {
 
 class AccuracyDialog;
 class BackgroundJob;
+class ClassFromPixel;
 class ClassificationPanel;
 class FileOpener;
 class FrameView;
@@ -46,9 +46,13 @@ class LibraryDocument;
 class LibraryFiles;
 class LibraryPanel;
 class LiveJob;
+struct MainActions;
 class MapCanvas;
 class MapView;
+class RecentFiles;
+class SessionRecovery;
 class SpectrumPlot;
+class StatusReadouts;
 class Workspace;
 
 class MainWindow : public QMainWindow {
@@ -169,20 +173,16 @@ class MainWindow : public QMainWindow {
 
   private slots:
     void showFrame(int row);
-    void showHover(int x, int y);
 
   private:
-    void buildMenus();
-    void buildDocks();
-    std::optional<PipelineOptions> processOptionsFromPanel();
+    void connectActions();
     void runningChanged(bool running);
     bool applyFlight(Flight flight, const QString& path);
     bool showFrameAt(int row);
+    bool showFrameId(int frameId);
     void libraryChanged();
     void clearMap();
     void updateTitle();
-    void addRecentFile(const QString& path);
-    void rebuildRecentMenu();
     void reportError(const QString& title, const QString& message);
     void updateAccuracyDialogs();  // open dialogs get the new map
 
@@ -195,23 +195,19 @@ class MainWindow : public QMainWindow {
     ClassificationPanel* classificationPanel_ = nullptr;
     FileOpener* opener_ = nullptr;
     LibraryFiles* libraryFiles_ = nullptr;
+    std::unique_ptr<ClassFromPixel> classFromPixel_;
     QListWidget* frameList_ = nullptr;
     LibraryPanel* libraryPanel_ = nullptr;
     MapCanvas* mapCanvas_ = nullptr;
     QTabWidget* centralTabs_ = nullptr;
     QTableWidget* featureTable_ = nullptr;
-    QAction* processAction_ = nullptr;
-    QAction* exportMapAction_ = nullptr;
-    QLabel* geoLabel_ = nullptr;
+    std::unique_ptr<MainActions> actions_;
+    RecentFiles* recentFiles_ = nullptr;
+    StatusReadouts* readouts_ = nullptr;
     SessionAutosave* autosave_ = nullptr;
+    std::unique_ptr<SessionRecovery> recovery_;
     std::array<QDoubleSpinBox*, 3> rgbSpins_{};
     LiveJob* liveJob_ = nullptr;
-    QAction* liveAction_ = nullptr;
-    QAction* stopLiveAction_ = nullptr;
-    QLabel* pixelLabel_ = nullptr;
-    QLabel* wavelengthLabel_ = nullptr;
-    QMenu* recentMenu_ = nullptr;
-    QAction* addClassAction_ = nullptr;
     ClassPrompt classPrompt_;
     bool dialogsEnabled_ = true;
     QString lastError_;

@@ -90,7 +90,7 @@ class WorkspaceTest : public QObject {
         workspace.setLiveCube(smallCube(2, 2), 5);
         QVERIFY(!workspace.pickedPixel());
 
-        auto result = std::make_shared<ProcessResult>(ProcessResult{SemanticMap(UtmZone{32, true}), {}, {}, 0, false});
+        auto result = std::make_shared<ProcessResult>(ProcessResult{SemanticMap(UtmZone{32, true})});
         workspace.setMap(result, "classifiers.sid");
         QCOMPARE(workspace.mapClassifierId(), std::string("classifiers.sid"));
         QVERIFY(!workspace.isMapUnexported());  // an empty map is nothing to lose
