@@ -18,6 +18,7 @@
 #include "imageview.h"
 #include "labeloverlay.h"
 #include "mainwindow.h"
+#include "pipeline/flightprocessor.h"
 #include "plugin/pluginregistry.h"
 #include "pluginsdialog.h"
 #include "spectrumplot.h"
@@ -180,6 +181,38 @@ class MainWindowTest : public QObject {
         QTRY_VERIFY_WITH_TIMEOUT(
             window.classification() && window.classification()->cube == window.currentCubeShared(),
             kClassifyTimeoutMs);
+    }
+
+    // One pipeline: the shown frame's labels and regions are what a flight run maps for that frame, area
+    // filter and all.
+    void showsTheFrameAsTheFlightRunMapsIt() {
+        MainWindow window;
+        window.setDialogsEnabled(false);
+        window.show();
+        QVERIFY2(window.openFlight(demoDir_.path()), qPrintable(window.lastError()));
+        auto* panel = window.classificationPanel();
+        panel->minAreaSpinBox()->setValue(3.0);  // large enough to absorb regions of the demo frame
+        const spectramap::Cube* firstCube = window.currentCube();
+        QVERIFY(firstCube != nullptr);
+        QTRY_VERIFY_WITH_TIMEOUT(window.classification() && window.classification()->polygons.regionsAbsorbed > 0,
+                                 kClassifyTimeoutMs);
+        const auto shown = *window.classification();
+
+        const spectramap::PipelineOptions options = panel->settings().pipeline;
+        QCOMPARE(options.segment.minAreaM2, 3.0);
+        spectramap::RunFeedback feedback;
+        std::vector<std::uint16_t> mappedLabels;
+        int mappedRegions = -1;
+        feedback.setFrameDoneCallback([&](const spectramap::FrameDoneEvent& e) {
+            if (e.index != 0 || !e.labels) return;
+            mappedLabels = *e.labels;
+            mappedRegions = e.outcome.regions;
+        });
+        const spectramap::ProcessResult result =
+            spectramap::processFlight(*window.flight(), window.library(), window.pluginRegistry(), options, &feedback);
+        QCOMPARE(result.failedFrames(), 0);
+        QCOMPARE(mappedRegions, shown.polygons.regions);
+        QVERIFY2(mappedLabels == shown.result.labels, "the shown labels are the mapped frame's, after the area filter");
     }
 
     void thresholdZeroLeavesEveryPixelUnknown() {
