@@ -11,9 +11,11 @@
 
 #include "bench/segmentationbench.h"
 #include "classifieroption.h"
+#include "classify/libraryreferences.h"
 #include "clicommand.h"
 #include "cliparser.h"
 #include "demo/demoflight.h"
+#include "demo/texturedscene.h"
 #include "pipeline/framesegmentation.h"
 #include "plugin/pluginregistry.h"
 #include "segment/edgedetection.h"
@@ -52,17 +54,20 @@ struct StageTimes {
     std::vector<double> edges, regions, filter, approximation, total;
 };
 
-void timePipelineStages(const ClassificationResult& result, const DemoFlightOptions& demo, double classifyMs,
-                        StageTimes& times) {
+struct FilteredFrame {
+    LabelImage labels;  // after the area filter
+    int regionsBefore = 0, regionsAfter = 0;
+};
+
+FilteredFrame timePipelineStages(const ClassificationResult& result, double pixelAreaM2, double minAreaM2,
+                                 double classifyMs, StageTimes& times) {
     Stopwatch watch;
     std::vector<std::uint8_t> edges(result.labels.size());
     detectEdges(result.labels.data(), result.width, result.height, edges.data());
     const double edgesMs = watch.elapsedMs();
-    const FrameGeometry frame =
-        FrameGeometry::square(result.width, result.height, demo.heightAglM, demo.fovDeg);
     SegmentOptions segment;  // the pipeline's defaults: thickness approximation at 2 px
-    segment.minAreaM2 = 0.05;
-    const FrameSegmentation segmented = segmentFrame(result.image(), frame.pixelAreaM2(), segment);
+    segment.minAreaM2 = minAreaM2;
+    FrameSegmentation segmented = segmentFrame(result.image(), pixelAreaM2, segment);
     const double regionsMs = segmented.times.regionsMs;
     const double filterMs = segmented.times.filterMs;
     const double approximationMs = segmented.times.approximationMs;
@@ -71,6 +76,16 @@ void timePipelineStages(const ClassificationResult& result, const DemoFlightOpti
     times.filter.push_back(filterMs);
     times.approximation.push_back(approximationMs);
     times.total.push_back(classifyMs + edgesMs + regionsMs + filterMs + approximationMs);
+    return {std::move(segmented.regions.image()), segmented.filter.regionsBefore,
+            segmented.regions.regionCount()};
+}
+
+// Share of the truth's pixels that got their own label (unknown counts as wrong).
+double overallAccuracy(const LabelImage& labels, const LabelImage& truth) {
+    std::size_t right = 0;
+    for (std::size_t i = 0; i < truth.labels.size(); ++i)
+        right += labels.labels[i] == truth.labels[i] ? 1 : 0;
+    return truth.labels.empty() ? 0.0 : static_cast<double>(right) / static_cast<double>(truth.labels.size());
 }
 
 bool parseIntList(const QString& text, std::vector<int>& out) {
@@ -103,6 +118,13 @@ int runBench(const QStringList& arguments) {
         {"measures", "Short for --classifiers: comma-separated short names (sam,sid,...).", "list"});
     parser.addOption({"threads", "Worker threads (default: one per core).", "n", "0"});
     parser.addOption({"repeat", "Timed repeats per case (default 5).", "r", "5"});
+    parser.addOption({"scene",
+                      "The frame: random (the demo's ground classified against pixels picked at random, the "
+                      "worst case: speckle everywhere) or textured (grass blades, leaf litter, gravel, crop "
+                      "rows and a folded tarp at 1.3 cm GSD, classified against its five materials, with "
+                      "its accuracy against the truth).",
+                      "name", "random"});
+    parser.addOption({"min-area-m2", "The area filter's minimum region area on the ground.", "m2", "0.1"});
     parser.addOption({"json", "Print JSON rows instead of a table."});
     parser.addOption({"no-stages", "Time classification only, not the later stages."});
     parser.addOption({"segmentation",
@@ -131,6 +153,22 @@ int runBench(const QStringList& arguments) {
         printError("give --classifiers or --measures, not both");
         return kExitUsage;
     }
+    const QString sceneName = parser.value("scene");
+    if (sceneName != "random" && sceneName != "textured") {
+        printError("--scene is random or textured");
+        return kExitUsage;
+    }
+    const bool textured = sceneName == "textured";
+    double minAreaM2 = 0;
+    if (!parseNumberOption(parser, "min-area-m2", minAreaM2) || !(minAreaM2 >= 0)) {
+        printError("--min-area-m2 wants a number >= 0");
+        return kExitUsage;
+    }
+    if (textured && parser.isSet("classes"))
+        std::fprintf(stderr,
+                     "note: the textured scene is classified against its own %zu materials; "
+                     "--classes is not used\n",
+                     texturedSceneMaterials().size());
     const PluginRegistry registry;
     const std::optional<std::vector<std::string>> classifierIds =
         parser.isSet("measures") ? readClassifierList(parser.value("measures"), registry, "--measures")
@@ -145,18 +183,39 @@ int runBench(const QStringList& arguments) {
     const bool json = parser.isSet("json");
     const bool withStages = !parser.isSet("no-stages");
 
-    DemoFlightOptions demo;
-    demo.widthPx = width;
-    demo.heightPx = height;
-    demo.bands = bands;
-    demo.frames = 1;
-    if (!json) std::fprintf(stderr, "generating a %d x %d x %d uint8 frame...\n", width, height, bands);
-    const Cube cube = renderDemoFrame(demo, 0);
+    if (!json)
+        std::fprintf(stderr, "generating a %d x %d x %d uint8 %s frame...\n", width, height, bands,
+                     textured ? "textured" : "random-pick");
+    Cube cube;
+    TexturedScene scene;
+    double pixelAreaM2 = 0;
+    if (textured) {
+        TexturedSceneOptions sceneOptions;
+        sceneOptions.widthPx = width;
+        sceneOptions.heightPx = height;
+        sceneOptions.bands = bands;
+        // The frame covers the whole scene once: 1.3 cm GSD at the camera's 1886 px, coarser when smaller.
+        sceneOptions.gsdM = kTexturedScenePeriodM / width;
+        scene = renderTexturedScene(sceneOptions);
+        cube = std::move(scene.cube);
+        pixelAreaM2 = sceneOptions.gsdM * sceneOptions.gsdM;
+        classCounts = {static_cast<int>(scene.library.size())};
+    } else {
+        DemoFlightOptions demo;
+        demo.widthPx = width;
+        demo.heightPx = height;
+        demo.bands = bands;
+        demo.frames = 1;
+        cube = renderDemoFrame(demo, 0);
+        pixelAreaM2 = FrameGeometry::square(width, height, demo.heightAglM, demo.fovDeg).pixelAreaM2();
+    }
+    const std::vector<ClassReference> sceneReferences =
+        textured ? referencesForCube(scene.library, cube) : std::vector<ClassReference>{};
+    std::vector<std::string> accuracyLines;
 
     std::vector<BenchRow> rows;
     ClassifierSettings settings;
     settings.threads = threads;
-    settings.threshold = 1e30;
     std::vector<std::string> implementations;  // per classifier, for the closing line
     for (const std::string& classifierId : *classifierIds) {
         const auto classifier = registry.createClassifier(classifierId);
@@ -164,8 +223,11 @@ int runBench(const QStringList& arguments) {
         implementations.push_back(measure + (classifier->implementation().empty()
                                                  ? std::string()
                                                  : " " + classifier->implementation()));
+        // The textured scene is classified as a user would: with the plugin's default threshold, so shadowed
+        // and odd pixels stay unknown. The random picks accept every pixel (the most regions).
+        settings.threshold = textured ? registry.classifierThreshold(classifierId).defaultValue : 1e30;
         for (int classes : classCounts) {
-            const auto refs = pickedReferences(cube, classes, 7u + classes);
+            const auto refs = textured ? sceneReferences : pickedReferences(cube, classes, 7u + classes);
             classifier->classify(cube, refs, settings);  // warm-up: page in, spin up threads
             std::vector<double> samples;
             StageTimes stages;
@@ -173,7 +235,24 @@ int runBench(const QStringList& arguments) {
                 Stopwatch watch;
                 const auto result = classifier->classify(cube, refs, settings);
                 samples.push_back(watch.elapsedMs());
-                if (withStages) timePipelineStages(result, demo, samples.back(), stages);
+                if (!withStages) continue;
+                const FilteredFrame filtered =
+                    timePipelineStages(result, pixelAreaM2, minAreaM2, samples.back(), stages);
+                if (r > 0) continue;
+                char line[240];
+                std::snprintf(
+                    line, sizeof line, "%s, %d classes: %d regions, %d after the area filter (%g m^2)",
+                    measure.c_str(), classes, filtered.regionsBefore, filtered.regionsAfter, minAreaM2);
+                std::string text = line;
+                if (textured) {
+                    std::snprintf(
+                        line, sizeof line,
+                        "; accuracy against the truth: classified %.1f %%, after the area filter %.1f %%",
+                        100 * overallAccuracy(result, scene.truth),
+                        100 * overallAccuracy(filtered.labels, scene.truth));
+                    text += line;
+                }
+                accuracyLines.push_back(text);
             }
             std::vector<std::pair<std::string, std::vector<double>>> stageSamples{
                 {"classification", samples}};
@@ -197,6 +276,8 @@ int runBench(const QStringList& arguments) {
             }
         }
     }
+    if (!json)
+        for (const std::string& line : accuracyLines) std::printf("%s\n", line.c_str());
     if (parser.isSet("segmentation") && !json) {
         // Issue-4 figures: a label image with a few thousand regions, both approximation methods.
         SegmentationBenchOptions segmentation;

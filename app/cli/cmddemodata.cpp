@@ -25,6 +25,11 @@ int runDemoData(const QStringList& arguments) {
     parser.addOption({"seed", "Random seed; the same seed writes the same files.", "s", "1"});
     parser.addOption({"height-agl", "Flying height above ground in metres (default 40).", "m", "40"});
     parser.addOption({"fov-deg", "Camera field of view in degrees (default 35).", "deg", "35"});
+    parser.addOption(
+        {"texture",
+         "Textured ground instead of the smooth demo fields: grass blades, leaf litter, gravel, crop "
+         "rows and a folded tarp at the camera's centimetre scale (use the full --size "
+         "1886x1886), the speckled classifier output real frames give."});
     int exitCode = 0;
     if (!parseOrExplain(parser, arguments, exitCode)) return exitCode;
     if (!requireOption(parser, "out", exitCode)) return exitCode;
@@ -45,6 +50,7 @@ int runDemoData(const QStringList& arguments) {
         printError("--frames, --bands, --seed, --height-agl and --fov-deg take numbers");
         return kExitUsage;
     }
+    options.textured = parser.isSet("texture");
     if (!parseSize(parser.value("size"), options.widthPx, options.heightPx)) {
         printError("--size wants WIDTHxHEIGHT with positive numbers, such as 200x200");
         return kExitUsage;

@@ -17,7 +17,9 @@
 
 #include "cube/cubewriter.h"
 #include "demo/demonoise.h"
+#include "demo/demospectra.h"
 #include "demo/materialmodels.h"
+#include "demo/texturedscene.h"
 #include "spectral/libraryjson.h"
 #include "util/error.h"
 
@@ -27,46 +29,18 @@ namespace spectramap {
 
 namespace {
 
+using demo_spectra::kGaussianTableSize;
+using demo_spectra::kMaxBands;
+using demo_spectra::noiseTable;
+using demo_spectra::SpectralTables;
+using demo_spectra::toDn;
+
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kFirstBandNm = 350.0, kLastBandNm = 1000.0;
 constexpr double kSpeedMps = 5.0;
-constexpr double kTurnS = 4.0;         // extra time to turn onto the next line
-constexpr double kGainDn = 400.0;      // DN of a white reflector at the brightest band, nominal sun
-constexpr float kNoiseSigmaDn = 1.5f;  // sensor noise (read + shot, lumped)
+constexpr double kTurnS = 4.0;  // extra time to turn onto the next line
 constexpr const char* kStartTimeUtc = "2024-04-18T16:30:00.000Z";
 constexpr const char* kCameraModel = "Cubert Ultris X20 Plus (simulated)";
-
-// Sun spectrum times sensor response, relative: peaks in the red, falls toward the UV and the silicon NIR
-// edge.
-double illuminationShape(double wavelengthNm) {
-    const double z = (wavelengthNm - 620.0) / 260.0;
-    return 0.55 + 0.45 * std::exp(-z * z);
-}
-
-// Sensor noise samples (N(0, sigma)) read as a contiguous run from a hashed start: far cheaper per sample
-// than a random engine, independent of rendering order, and the band loop stays vectorisable. The table is
-// padded so a run of up to kMaxBands never wraps.
-constexpr std::size_t kGaussianTableSize = 1u << 16;
-constexpr int kMaxBands = 2000;
-const std::vector<float>& noiseTable() {
-    static const std::vector<float> table = [] {
-        std::vector<float> values(kGaussianTableSize + kMaxBands);
-        for (std::size_t i = 0; i < values.size(); i += 2) {
-            // Box-Muller on hashed uniforms (never 0, so the log is finite).
-            const double u1 = (demo_noise::unit(demo_noise::hash(0x6a09e667ull, i)) * (1.0 - 1e-12)) + 1e-12;
-            const double u2 = demo_noise::unit(demo_noise::hash(0xbb67ae85ull, i));
-            const double r = kNoiseSigmaDn * std::sqrt(-2.0 * std::log(u1));
-            values[i] = static_cast<float>(r * std::cos(2 * std::numbers::pi * u2));
-            values[i + 1] = static_cast<float>(r * std::sin(2 * std::numbers::pi * u2));
-        }
-        return values;
-    }();
-    return table;
-}
-
-inline std::uint8_t toDn(float value) {
-    return static_cast<std::uint8_t>(static_cast<int>(std::min(std::max(value + 0.5f, 0.f), 255.f)));
-}
 
 struct FrameAxes {
     double gsdM = 0;  // ground size of one pixel
@@ -83,34 +57,6 @@ FrameAxes frameAxes(const DemoFlightOptions& options, const DemoFramePlan& frame
     axes.rightE = std::cos(heading);
     axes.rightN = -std::sin(heading);
     return axes;
-}
-
-// Per-material band tables, already multiplied by the illumination shape and gain.
-struct SpectralTables {
-    int bands = 0;
-    // [material 0..7][band]; material 0 unused.
-    std::vector<float> base, delta;
-    const float* baseOf(int m) const { return base.data() + static_cast<std::size_t>(m) * bands; }
-    const float* deltaOf(int m) const { return delta.data() + static_cast<std::size_t>(m) * bands; }
-};
-
-SpectralTables buildTables(int bands) {
-    SpectralTables t;
-    t.bands = bands;
-    t.base.assign(static_cast<std::size_t>(kDemoMaterialCount + 1) * bands, 0.f);
-    t.delta.assign(t.base.size(), 0.f);
-    const auto centres = demoBandCentresNm(bands);
-    const double fwhm = demoBandFwhmNm(bands);
-    for (const MaterialModel& m : demoMaterials()) {
-        for (int b = 0; b < bands; ++b) {
-            const double scale = kGainDn * illuminationShape(centres[b]);
-            const double r0 = m.bandReflectance(centres[b], fwhm, 0.0);
-            const double r1 = m.bandReflectance(centres[b], fwhm, 1.0);
-            t.base[static_cast<std::size_t>(m.classId) * bands + b] = static_cast<float>(r0 * scale);
-            t.delta[static_cast<std::size_t>(m.classId) * bands + b] = static_cast<float>((r1 - r0) * scale);
-        }
-    }
-    return t;
 }
 
 void renderRows(const DemoFlightOptions& options, const DemoFramePlan& frame, const DemoScene& scene,
@@ -133,8 +79,27 @@ void renderRows(const DemoFlightOptions& options, const DemoFramePlan& frame, co
                            frame.northM + u * axes.rightN + v * axes.forwardN};
     };
 
+    const std::vector<float> sky = demo_spectra::skyLightFactor(bands);
     for (int y = firstRow; y < endRow; ++y) {
         for (int x = 0; x < width; ++x) {
+            const double nx = (x + 0.5) / width * 2 - 1, ny = (y + 0.5) / height * 2 - 1;
+            const double irradiance = frame.illumination * (1 + gradientX * nx + gradientY * ny) *
+                                      (1 - 0.04 * (nx * nx + ny * ny) / 2);
+            const float* noise =
+                noise0 + (demo_noise::hash(options.seed, frame.id, (std::uint64_t(y) << 32) | x) &
+                          (kGaussianTableSize - 1));
+            std::uint8_t* pixel = out + (static_cast<std::size_t>(y - firstRow) * width + x) * bands;
+            if (options.textured) {
+                // Texture at the pixel scale: one ground sample per pixel (the texture itself mixes).
+                const LocalPointM centre = ground(x + 0.5, y + 0.5);
+                const TexturedGround g = texturedGroundAt(centre.eastM, -centre.northM, options.seed);
+                if (labels)
+                    labels[static_cast<std::size_t>(y) * width + x] = static_cast<std::uint8_t>(g.material);
+                demo_spectra::writePixel(tables, g.material, static_cast<float>(irradiance * g.brightness),
+                                         static_cast<float>(g.variant), g.shadowed ? sky.data() : nullptr,
+                                         noise, pixel);
+                continue;
+            }
             // 2 x 2 ground samples per pixel: edge pixels become mixtures.
             int count = 0;
             std::array<int, 4> materials{};
@@ -148,10 +113,6 @@ void renderRows(const DemoFlightOptions& options, const DemoFramePlan& frame, co
                 labels[static_cast<std::size_t>(y) * width + x] =
                     static_cast<std::uint8_t>(scene.material(centre.eastM, centre.northM));
             const GroundTexture texture = scene.texture(centre.eastM, centre.northM);
-
-            const double nx = (x + 0.5) / width * 2 - 1, ny = (y + 0.5) / height * 2 - 1;
-            const double irradiance = frame.illumination * (1 + gradientX * nx + gradientY * ny) *
-                                      (1 - 0.04 * (nx * nx + ny * ny) / 2);
             unsigned seen = 0;
             for (const int m : materials) {
                 if (!(seen & (1u << m))) present[count++] = m;
@@ -161,10 +122,6 @@ void renderRows(const DemoFlightOptions& options, const DemoFramePlan& frame, co
                 mixDelta[m] += static_cast<float>(weight * texture.variant);
             }
 
-            std::uint8_t* pixel = out + (static_cast<std::size_t>(y - firstRow) * width + x) * bands;
-            const float* noise =
-                noise0 + (demo_noise::hash(options.seed, frame.id, (std::uint64_t(y) << 32) | x) &
-                          (kGaussianTableSize - 1));
             if (count == 1) {
                 // Most pixels are pure: one fused, vectorisable pass.
                 const int m = present[0];
@@ -337,7 +294,7 @@ Cube renderDemoFrame(const DemoFlightOptions& options, const DemoFramePlan& fram
     if (!(frame.heightAglM > 0) || !(frame.fovDeg > 0 && frame.fovDeg < 180))
         throw Error("demo frame " + std::to_string(frame.id) + ": height and FOV must be positive");
     const DemoScene scene(options.seed);
-    const SpectralTables tables = buildTables(options.bands);
+    const SpectralTables tables = demo_spectra::buildTables(options.bands);
     Cube cube(options.heightPx, options.widthPx, options.bands, SampleType::UInt8, false);
     cube.metadata().wavelengthsNm = demoBandCentresNm(options.bands);
     cube.metadata().fwhmNm.assign(options.bands, demoBandFwhmNm(options.bands));
@@ -395,7 +352,10 @@ LabelRaster renderDemoTruth(const std::vector<DemoFramePlan>& frames, const Demo
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x)
             raster.at(x, y) = static_cast<std::uint16_t>(
-                scene.material(west + (x + 0.5) * cellM, north - (y + 0.5) * cellM));
+                options.textured
+                    ? texturedGroundAt(west + (x + 0.5) * cellM, -(north - (y + 0.5) * cellM), options.seed)
+                          .material
+                    : scene.material(west + (x + 0.5) * cellM, north - (y + 0.5) * cellM));
     for (const MaterialModel& m : demoMaterials()) raster.categories.push_back({m.classId, m.name, m.colour});
     const DemoUtmOrigin& origin = DemoScene::origin();
     raster.geo.geoTransform = {origin.eastingM + west, cellM, 0, origin.northingM + north, 0, -cellM};
@@ -417,7 +377,8 @@ DemoFlightResult generateDemoFlight(const DemoFlightOptions& options, const fs::
     result.libraryFile = outDir / "library.json";
 
     Flight& flight = result.flight;
-    flight.name = "Spectramap demo flight (seed " + std::to_string(options.seed) + ")";
+    flight.name = std::string("Spectramap demo flight (") + (options.textured ? "textured, " : "") + "seed " +
+                  std::to_string(options.seed) + ")";
     flight.camera.model = kCameraModel;
     flight.camera.widthPx = options.widthPx;
     flight.camera.heightPx = options.heightPx;
@@ -451,7 +412,8 @@ DemoFlightResult generateDemoFlight(const DemoFlightOptions& options, const fs::
         flight.frames.push_back(frame);
     }
 
-    writeLabelRaster(renderDemoTruth(plan, options), result.truthFile);
+    // The texture varies at the centimetre scale: a finer truth keeps it.
+    writeLabelRaster(renderDemoTruth(plan, options, options.textured ? 0.02 : 0.1), result.truthFile);
 
     SpectralLibrary& library = result.library;
     library.name = "Spectramap demo library";

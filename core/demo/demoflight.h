@@ -32,6 +32,9 @@ struct DemoFlightOptions {
     double heightAglM = 40;
     double fovDeg = 35;
     double overlap = 0.3;  // fraction of a footprint shared with the next frame along and across track
+    // The textured ground (demo/texturedscene.h: grass blades, leaf litter, gravel, crop rows, a folded tarp)
+    // instead of the demo scene's smooth fields: the speckled classifier output real frames give.
+    bool textured = false;
 };
 
 // One frame of the plan, in the scene's local metres, plus the pose written to the flight file.

@@ -44,6 +44,12 @@ cli_test(bench-by-plugin-id 0 "\"classifier\": \"classifiers.scm\"" ${CLI} bench
          --repeat 1 --no-stages --classifiers classifiers.scm --json)
 cli_test(bench-kernel-named-by-plugin 0 "kernel: sam (generic|avx2|avx512)" ${CLI} bench --size 16x16x8
          --classes 2 --repeat 1 --no-stages --measures sam)
+# The textured scene: its own five materials, the plugin's default threshold, accuracy against its truth.
+cli_test(bench-textured-scene 0 "sam, 5 classes: [0-9]+ regions, [0-9]+ after the area filter \\(0.1 m\\^2\\).{2}accuracy against the truth: classified [0-9.]+ %"
+         ${CLI} bench --scene textured --size 400x400x24 --classifiers classifiers.sam --repeat 1)
+cli_test(bench-unknown-scene 2 "--scene is random or textured" ${CLI} bench --scene meadow)
+cli_test(demo-data-textured 0 "library library.json \\(5 classes\\)" ${CLI} demo-data --texture --out ${WORK}/demo-textured
+         --frames 2 --size 64x64 --bands 20)
 cli_test(bench-unknown-measure 2 "unknown measure \"cosine\" for --measures" ${CLI} bench --measures sam,cosine)
 cli_test(process-by-plugin-id 0 "2 of 2 frames, euclidean threshold" ${CLI} process --flight ${WORK}/demo
          --library ${WORK}/demo/library.json --classifier classifiers.euclidean --out ${WORK}/demo_map_euclidean.gpkg)
