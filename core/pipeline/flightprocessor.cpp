@@ -19,12 +19,14 @@ ProcessResult processFlight(const Flight& flight, const SpectralLibrary& library
     if (flight.frames.empty()) throw Error("the flight has no frames");
     ReplayOptions replay;
     replay.timing = ReplayTiming::AsFastAsPossible;
+    replay.prepareBuffers = false;  // one buffer circulates (lockstep below): nothing to prepare
     ReplaySource source(flight, replay);
     LiveOptions live;
     live.pipeline = options;
-    // One frame waits while one is at work: reading overlaps processing, and nothing is dropped.
+    // Nothing is dropped, and a frame is read once the one before is done: one frame in memory.
     live.queueCapacity = 1;
     live.overflow = QueueOverflow::WaitForRoom;
+    live.lockstep = true;
     live.stopAtFirstError = !options.keepGoing;
     // The first frame's zone for the whole flight, so a flight across a zone edge stays in one CRS, whichever
     // frames can be read.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <condition_variable>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -52,6 +53,9 @@ struct LiveRunner::Impl {
     double readMs = 0;  // the source's read time over every frame received
     std::exception_ptr startError;
     std::atomic<bool> ending{false};  // the run itself ends early (stopAtFirstError)
+    // lockstep: frames handed over and frames done with, and the reader's wait for the two to meet.
+    std::int64_t handedOver = 0, doneWith = 0;
+    std::condition_variable doneWithFrame;
 };
 
 double percentileMs(std::vector<double> samples, double percent) {
@@ -111,6 +115,12 @@ LiveResult LiveRunner::run() {
         while (!ending()) {
             // A batch run reads the next frame only once it has a place in the queue.
             if (waitForRoom && !m.queue.waitForRoom()) break;
+            if (m.options.lockstep) {
+                std::unique_lock lock(m.mutex);
+                m.doneWithFrame.wait(
+                    lock, [&] { return m.doneWith == m.handedOver || ending() || m.queue.closed(); });
+                if (ending() || m.queue.closed()) break;
+            }
             Arrival arrival;
             NextStatus status = NextStatus::Timeout;
             try {
@@ -140,9 +150,13 @@ LiveResult LiveRunner::run() {
             }
             // A dropped frame's cube dies here and its buffer goes back to the shared pool, which the
             // source's next read takes it from.
+            std::unique_lock lock(m.mutex);
+            ++m.handedOver;
+            lock.unlock();
             const bool dropped = m.queue.push(std::move(arrival)).has_value();
-            std::lock_guard lock(m.mutex);
+            lock.lock();
             m.stats.dropped += dropped ? 1 : 0;
+            m.doneWith += dropped ? 1 : 0;
             m.readMs += readMs;
             ++m.stats.received;  // after the push: received counts frames already handed over
             m.stats.lostAtSource = m.source.lostFrames();
@@ -165,10 +179,22 @@ LiveResult LiveRunner::run() {
     double firstArrivalMs = -1, lastStitchMs = -1;
     std::string firstError;  // with stopAtFirstError
     std::int64_t index = 0;
+    // Once a frame is done with (its cube freed, its buffer back in the pool), a lockstep reader reads on.
+    const auto doneWith = [&](std::optional<Arrival>& item) {
+        item.reset();
+        {
+            std::lock_guard lock(m.mutex);
+            ++m.doneWith;
+        }
+        m.doneWithFrame.notify_one();
+    };
     while (std::optional<Arrival> item = m.queue.pop()) {
         if (ending()) {
-            std::lock_guard lock(m.mutex);
-            ++m.stats.dropped;  // the frame was waiting when the run was stopped
+            {
+                std::lock_guard lock(m.mutex);
+                ++m.stats.dropped;  // the frame was waiting when the run was stopped
+            }
+            doneWith(item);
             continue;
         }
         Frame& frame = item->frame;
@@ -231,10 +257,12 @@ LiveResult LiveRunner::run() {
             firstError = outcome.error;
             m.ending.store(true);
         }
+        doneWith(item);
     }
     // The loop ends once the reader has closed the queue and it is empty, or at a cancel: then the reader
     // may be waiting for room or inside next(); closing lets it finish, and what is queued is dropped.
     m.queue.close();
+    m.doneWithFrame.notify_all();
     reader.join();
     {
         std::vector<Arrival> left = m.queue.drain();

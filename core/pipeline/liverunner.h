@@ -41,6 +41,10 @@ struct LiveOptions {
     // End the run at the first frame that fails, and have run() throw its error (processFlight without
     // keepGoing).
     bool stopAtFirstError = false;
+    // Read the next frame only once the one before has been processed: one frame in memory, one buffer
+    // circulating (processFlight: on two cores reading and classifying both need the CPU, so reading ahead
+    // gains nothing and costs a second frame-sized buffer).
+    bool lockstep = false;
     // The map's CRS; default: the UTM zone of the first frame read.
     std::optional<UtmZone> mapZone;
 };

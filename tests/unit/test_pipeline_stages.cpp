@@ -210,7 +210,7 @@ test::TempDir* OnePipeline::dir_ = nullptr;
 DemoFlightResult* OnePipeline::demo_ = nullptr;
 PluginRegistry* OnePipeline::registry_ = nullptr;
 
-// However slow the frames are to process, a batch run reads ahead at most one frame and drops none, and the
+// However slow the frames are to process, a batch run drops none and holds one frame at a time, and the
 // feedback sees every frame start and finish, in order.
 TEST_F(OnePipeline, ABatchRunNeverDropsAFrameAndReportsEachInOrder) {
     RunFeedback feedback;
@@ -227,7 +227,7 @@ TEST_F(OnePipeline, ABatchRunNeverDropsAFrameAndReportsEachInOrder) {
         doneIds.push_back(e.outcome.frameId);
         ASSERT_NE(e.map, nullptr);
         footprints.push_back(e.map->footprints().size());
-        EXPECT_LE(e.queued, 1u) << "one frame read ahead at most";
+        EXPECT_EQ(e.queued, 0u) << "the next frame is read once this one is done: one frame in memory";
         std::this_thread::sleep_for(std::chrono::milliseconds(40));  // a slow pipeline
     });
     const ProcessResult result =
