@@ -1,6 +1,6 @@
 #include "segment/areafilter.h"
 
-#include "segment/speckfilter.h"
+#include "segment/sievefilter.h"
 #include "util/timing.h"
 
 #include <algorithm>
@@ -67,24 +67,18 @@ double minAreaInPixels(double pixelAreaM2, double minAreaM2) {
 FilteredRegionMap extractFilteredRegions(LabelImage labels, double minAreaPx) {
     FilteredRegionMap out;
     Stopwatch watch;
-    labels.checkSize("region extraction");
-    const SpeckFilterResult specks =
-        absorbEnclosedSpecks(labels.labels.data(), labels.width, labels.height, minAreaPx);
+    RegionRuns runs = connectRuns(labels);
+    const double labellingMs = watch.elapsedMs();
+    watch.restart();
+    out.filter = sieveSmallRegions(labels.labels.data(), labels.width, labels.height, runs, minAreaPx);
     out.filterMs = watch.elapsedMs();
     watch.restart();
-    out.map = extractRegions(std::move(labels));
-    out.extractMs = watch.elapsedMs();
-    watch.restart();
-    out.filter = minAreaPx > 1 ? filterSmallRegions(out.map, minAreaPx) : AreaFilterResult{};
-    out.filterMs += watch.elapsedMs();
-    if (minAreaPx <= 1) out.filter.regionsBefore = out.filter.regionsAfter = out.map.regionCount();
-    if (specks.regions > 0) out.filter.regionsBefore = specks.regions;
-    out.filter.regionsAbsorbed += specks.specksAbsorbed;
-    out.filter.pixelsRelabelled += specks.pixelsRelabelled;
+    out.map = extractRegions(std::move(labels), std::move(runs));
+    out.extractMs = labellingMs + watch.elapsedMs();
     return out;
 }
 
-AreaFilterResult filterSmallRegions(RegionMap& map, double minAreaPx) {
+AreaFilterResult filterSmallRegions(RegionMap& map, double minAreaPx, AbsorbingNeighbour rule) {
     AreaFilterResult result;
     const int n = map.regionCount();
     result.regionsBefore = result.regionsAfter = n;
@@ -143,7 +137,9 @@ AreaFilterResult filterSmallRegions(RegionMap& map, double minAreaPx) {
         if (neighbours.size() == 1) {
             target = neighbours.begin()->first;
         } else {
-            const int parent = map.regions[r].parent >= 0 ? find(map.regions[r].parent) : -1;
+            const int parent = rule == AbsorbingNeighbour::ParentOrLargest && map.regions[r].parent >= 0
+                                   ? find(map.regions[r].parent)
+                                   : -1;
             if (parent >= 0 && neighbours.count(parent)) {
                 target = parent;
             } else {

@@ -35,13 +35,22 @@ struct AreaFilterResult {
     std::int64_t pixelsRelabelled = 0;  // pixels whose label changed
 };
 
-// Absorbs every region with fewer than minAreaPx pixels, smallest first: into its only neighbour if it has
-// one (it is surrounded), else into its enclosing (parent) region if that is a neighbour (the paper: "the
-// area occupied by the eliminated contour is classified as the parent contour's class"), else into its
-// largest neighbour (ties: the longer shared boundary, then the lower id). A region grown by absorption that
-// still falls short is considered again. Same-class regions that come to touch merge, as a fresh extraction
-// of the filtered labels would have them. Region ids are renumbered in raster order of first pixels.
-AreaFilterResult filterSmallRegions(RegionMap& map, double minAreaPx);
+// Which neighbour of several takes a small region.
+enum class AbsorbingNeighbour {
+    ParentOrLargest,  // its enclosing (parent) region if that is a neighbour, else the largest
+    Largest,          // the largest, as the raster sieve decides (sievefilter.h)
+};
+
+// The region-level area filter on a traced map, the reference the raster sieve (sievefilter.h, used by
+// extractFilteredRegions) is checked against. Absorbs every region with fewer than minAreaPx pixels,
+// smallest first: into its only neighbour if it has one (it is surrounded), else into its enclosing
+// (parent) region if that is a neighbour (the paper: "the area occupied by the eliminated contour is
+// classified as the parent contour's class"), else into its largest neighbour (ties: the longer shared
+// boundary, then the lower id). A region grown by absorption that still falls short is considered again.
+// Same-class regions that come to touch merge, as a fresh extraction of the filtered labels would have them.
+// Region ids are renumbered in raster order of first pixels.
+AreaFilterResult filterSmallRegions(RegionMap& map, double minAreaPx,
+                                    AbsorbingNeighbour rule = AbsorbingNeighbour::ParentOrLargest);
 // The same with the minimum in square metres on the ground (the frame must match the map's size).
 AreaFilterResult filterSmallRegions(RegionMap& map, const FrameGeometry& frame, double minAreaM2);
 // minAreaM2 on the ground as pixels of that frame (validated).
@@ -49,16 +58,16 @@ double minAreaInPixels(const FrameGeometry& frame, double minAreaM2);
 // The same for pixels of a known ground area (a georeferenced raster's), pixelAreaM2 > 0.
 double minAreaInPixels(double pixelAreaM2, double minAreaM2);
 
-// Labels to filtered regions, the fast way with the result of extractRegions + filterSmallRegions: enclosed
-// specks are relabelled on the raster first (speckfilter.h), then the rest is extracted and filtered.
-// minAreaPx <= 1 filters nothing. filter.regionsBefore counts the regions of the unfiltered labels.
+// Labels to filtered regions: one labelling pass, the raster sieve (sievefilter.h: the rules above with
+// AbsorbingNeighbour::Largest), then only the regions that remain are traced. minAreaPx <= 1 filters
+// nothing. filter.regionsBefore counts the regions of the unfiltered labels.
 struct FilteredRegionMap {
     RegionMap map;
     AreaFilterResult filter;
-    double extractMs = 0;  // tracing the regions that remain after the speck pass
-    double filterMs = 0;   // the speck pass and the region filter
+    double extractMs = 0;  // labelling the regions, and tracing those that remain after the sieve
+    double filterMs = 0;   // the sieve: contacts, merging, relabelling
 };
-// The speck pass edits the labels, which then become the map's own: pass an rvalue to spare the copy.
+// The sieve edits the labels, which then become the map's own: pass an rvalue to spare the copy.
 FilteredRegionMap extractFilteredRegions(LabelImage labels, double minAreaPx);
 
 }  // namespace spectramap

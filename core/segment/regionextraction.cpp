@@ -118,18 +118,29 @@ int connectRuns(const std::uint16_t* data, int width, int height, std::vector<Pi
     return regionCount;
 }
 
+RegionRuns connectRuns(const LabelImage& labels) {
+    labels.checkSize("region extraction");
+    RegionRuns out;
+    out.regionCount = connectRuns(labels.labels.data(), labels.width, labels.height, out.runs, out.rowStart);
+    return out;
+}
+
 RegionMap extractRegions(LabelImage labels) {
+    RegionRuns runs = connectRuns(labels);
+    return extractRegions(std::move(labels), std::move(runs));
+}
+
+RegionMap extractRegions(LabelImage labels, RegionRuns runs) {
     labels.checkSize("region extraction");
     RegionMap map;
     map.image() = std::move(labels);
-    const int width = map.width, height = map.height;
-    map.rowStart.assign(static_cast<std::size_t>(height) + 1, 0);
-    if (width == 0 || height == 0) return map;
-    const std::uint16_t* data = map.labels.data();
-
-    const int regionCount = connectRuns(data, width, height, map.runs, map.rowStart);
-    map.regions.assign(static_cast<std::size_t>(regionCount), {});
-    map.graph = traceBoundaryGraph(data, width, height, map.runs, map.rowStart, regionCount);
+    map.runs = std::move(runs.runs);
+    map.rowStart = std::move(runs.rowStart);
+    map.rowStart.resize(static_cast<std::size_t>(map.height) + 1, 0);
+    if (map.width == 0 || map.height == 0) return map;
+    map.regions.assign(static_cast<std::size_t>(runs.regionCount), {});
+    map.graph =
+        traceBoundaryGraph(map.labels.data(), map.width, map.height, map.runs, map.rowStart, runs.regionCount);
     refreshRegionInfo(map);
     return map;
 }

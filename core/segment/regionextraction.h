@@ -82,10 +82,21 @@ void forEachVerticalContact(const std::vector<PixelRun>& runs, const std::vector
 int connectRuns(const std::uint16_t* labels, int width, int height, std::vector<PixelRun>& runs,
                 std::vector<std::int32_t>& rowStart);
 
+// The 4-connected regions of a label image as runs (connectRuns' result), before any boundary is traced.
+struct RegionRuns {
+    std::vector<PixelRun> runs;
+    std::vector<std::int32_t> rowStart;
+    int regionCount = 0;
+};
+// Throws Error when the label count does not match the size.
+RegionRuns connectRuns(const LabelImage& labels);
+
 // The regions of a label image (a classification result, a label raster, ...), which the map keeps: pass an
 // rvalue (std::move, or a label image made for it) and it is taken over without a copy. Throws Error when
 // the label count does not match the size.
 RegionMap extractRegions(LabelImage labels);
+// The same when the runs are known already (they must be connectRuns' result for these labels): traces only.
+RegionMap extractRegions(LabelImage labels, RegionRuns runs);
 
 // Recomputes region attributes (area, bounding box, class, parents) from runs, labels and graph.
 void refreshRegionInfo(RegionMap& map);

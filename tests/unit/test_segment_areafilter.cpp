@@ -1,52 +1,19 @@
 // The area filter (the paper's Eq. 1): units, absorption rules, and agreement with a fresh extraction of the
-// filtered label raster (raster and polygons agree).
+// filtered label raster (raster and polygons agree). These tests run the region-level filter, the reference
+// the raster sieve is checked against in test_segment_sieve.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "bench/syntheticlabels.h"
 #include "labelart.h"
+#include "regionmapcheck.h"
 #include "segment/areafilter.h"
 #include "segment/polygonvalidation.h"
-#include "segment/speckfilter.h"
 #include "util/error.h"
 
 using namespace spectramap;
 using namespace spectramap::test;
-
-namespace {
-
-// The filtered map must be exactly what extracting the filtered labels gives.
-void expectSameAsFreshExtraction(const RegionMap& filtered) {
-    const RegionMap fresh = extractRegions(filtered.image());
-    ASSERT_EQ(filtered.regionCount(), fresh.regionCount());
-    for (int r = 0; r < fresh.regionCount(); ++r) {
-        EXPECT_EQ(filtered.regions[r].classId, fresh.regions[r].classId) << "region " << r;
-        EXPECT_EQ(filtered.regions[r].pixelArea, fresh.regions[r].pixelArea) << "region " << r;
-        EXPECT_EQ(filtered.regions[r].parent, fresh.regions[r].parent) << "region " << r;
-        EXPECT_EQ(filtered.polygon(r).rings, fresh.polygon(r).rings) << "region " << r;
-    }
-    ASSERT_EQ(filtered.runs.size(), fresh.runs.size());
-    for (std::size_t k = 0; k < fresh.runs.size(); ++k) {
-        EXPECT_EQ(filtered.runs[k].x0, fresh.runs[k].x0);
-        EXPECT_EQ(filtered.runs[k].region, fresh.runs[k].region);
-    }
-    // The same arcs (as sets): the same geometry, sides and nodes.
-    auto key = [](const RegionMap& m) {
-        std::vector<std::tuple<std::vector<std::pair<int, int>>, int, int>> arcs;
-        for (const auto& a : m.graph.arcs) {
-            std::vector<std::pair<int, int>> pts;
-            for (const auto& p : a.points) pts.emplace_back(p.x, p.y);
-            arcs.emplace_back(pts, a.leftRegion, a.rightRegion);
-        }
-        std::sort(arcs.begin(), arcs.end());
-        return arcs;
-    };
-    EXPECT_EQ(key(filtered), key(fresh));
-    EXPECT_EQ(filtered.graph.nodes, fresh.graph.nodes);
-}
-
-}  // namespace
 
 TEST(AreaFilter, PixelAreaFollowsEquationOneForSquareAndSeparateFieldsOfView) {
     const FrameGeometry square = FrameGeometry::square(100, 100, 10.0, 90.0);
@@ -192,61 +159,4 @@ TEST(AreaFilter, GeneratedFrameKeepsOnlyLargeRegions) {
     EXPECT_LT(map.regionCount(), before);
     EXPECT_EQ(r.regionsBefore, before);
     expectSameAsFreshExtraction(map);
-}
-
-// The speck pass before tracing must change nothing but the cost: the same labels, regions and polygons as
-// extracting everything and filtering on the region graph.
-TEST(AreaFilter, SpeckPassGivesTheSameResultAsTheRegionFilter) {
-    int specksSeen = 0;
-    for (unsigned seed = 1; seed <= 12; ++seed) {
-        SyntheticLabelOptions options;
-        options.width = 90 + 7 * static_cast<int>(seed);
-        options.height = 70 + 5 * static_cast<int>(seed);
-        options.islandCount = 10 + static_cast<int>(seed);
-        options.speckleCount = 300;
-        options.seed = seed;
-        const cv::Mat labels =
-            seed % 4 == 0 ? randomLabels(40, 30, 3, seed) : generateSyntheticLabels(options);
-        for (double minPx : {2.0, 6.0, 40.0, 400.0}) {
-            RegionMap reference = regionsOf(labels);
-            const AreaFilterResult expected = filterSmallRegions(reference, minPx);
-            const FilteredRegionMap fast = extractFilteredRegions(labelImageFromMat(labels), minPx);
-            ASSERT_TRUE(fast.map.labels == reference.labels) << "seed " << seed << " min " << minPx;
-            ASSERT_EQ(fast.map.regionCount(), reference.regionCount());
-            for (int r = 0; r < reference.regionCount(); ++r)
-                EXPECT_EQ(fast.map.polygon(r).rings, reference.polygon(r).rings) << "region " << r;
-            EXPECT_EQ(fast.filter.regionsBefore, expected.regionsBefore);
-            EXPECT_EQ(fast.filter.regionsAbsorbed, expected.regionsAbsorbed);
-            EXPECT_EQ(fast.filter.pixelsRelabelled, expected.pixelsRelabelled);
-            EXPECT_EQ(fast.filter.regionsAfter, expected.regionsAfter);
-            expectSameAsFreshExtraction(fast.map);
-            specksSeen += absorbEnclosedSpecks(cv::Mat(labels.clone()).ptr<std::uint16_t>(), labels.cols,
-                                               labels.rows, minPx)
-                              .specksAbsorbed;
-        }
-    }
-    EXPECT_GT(specksSeen, 50);  // the pass did real work
-}
-
-TEST(AreaFilter, SpeckPassTakesOnlySpecksWithOneLargeNeighbour) {
-    // A speck inside one large region with no other small neighbour: absorbed.
-    cv::Mat inside = (cv::Mat_<std::uint16_t>(3, 5) << 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0);
-    SpeckFilterResult r = absorbEnclosedSpecks(inside.ptr<std::uint16_t>(), 5, 3, 3.0);
-    EXPECT_EQ(r.regions, 2);
-    EXPECT_EQ(r.specksAbsorbed, 1);
-    EXPECT_EQ(r.pixelsRelabelled, 1);
-    EXPECT_EQ(inside.at<std::uint16_t>(1, 1), 0);
-    // 0 0 0 0 0 0
-    // 0 1 0 0 2 3     the 0 region also borders the small 2 and 3, whose fate depends on the 0 region's area:
-    // 0 0 0 0 0 3     nothing is taken here, the region filter decides them all.
-    cv::Mat blocked = (cv::Mat_<std::uint16_t>(3, 6) << 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 2, 3, 0, 0, 0, 0, 0, 3);
-    r = absorbEnclosedSpecks(blocked.ptr<std::uint16_t>(), 6, 3, 3.0);
-    EXPECT_EQ(r.regions, 4);
-    EXPECT_EQ(r.specksAbsorbed, 0);
-    // A speck on the frame edge is left too (absorbing it could renumber the regions).
-    cv::Mat edge = (cv::Mat_<std::uint16_t>(3, 4) << 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0);
-    EXPECT_EQ(absorbEnclosedSpecks(edge.ptr<std::uint16_t>(), 4, 3, 3.0).specksAbsorbed, 0);
-    // A minimum of one pixel or less removes nothing.
-    cv::Mat again = (cv::Mat_<std::uint16_t>(1, 3) << 0, 1, 0);
-    EXPECT_EQ(absorbEnclosedSpecks(again.ptr<std::uint16_t>(), 3, 1, 1.0).specksAbsorbed, 0);
 }
