@@ -67,7 +67,7 @@ double minAreaInPixels(double pixelAreaM2, double minAreaM2) {
 FilteredRegionMap extractFilteredRegions(LabelImage labels, double minAreaPx) {
     FilteredRegionMap out;
     Stopwatch watch;
-    RegionRuns runs = connectRuns(labels);
+    RegionRuns runs = connectRuns(labels, minAreaPx > 1);
     const double labellingMs = watch.elapsedMs();
     watch.restart();
     out.filter = sieveSmallRegions(labels.labels.data(), labels.width, labels.height, runs, minAreaPx);

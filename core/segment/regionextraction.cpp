@@ -1,7 +1,12 @@
 #include "segment/regionextraction.h"
 
 #include <algorithm>
+#include <bit>
 #include <limits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "util/error.h"
 
@@ -9,9 +14,25 @@ namespace spectramap {
 
 namespace {
 
-int findRoot(std::vector<std::int32_t>& parent, int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
+// Calls change(x) for every x in [1, width) where row[x - 1] != row[x], in order: eight labels at a time
+// where SSE2 is there (every x86-64), as the frame's rows are mostly long runs.
+template <typename Change>
+inline void forEachLabelChange(const std::uint16_t* row, int width, Change&& change) {
+    int x = 0;
+#if defined(__SSE2__)
+    for (; x + 8 < width; x += 8) {
+        const __m128i here = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + x));
+        const __m128i next = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + x + 1));
+        // Two mask bits per label; the low one of each pair that differs.
+        unsigned differ = ~static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi16(here, next))) & 0x5555u;
+        while (differ) {
+            change(x + 1 + (std::countr_zero(differ) >> 1));
+            differ &= differ - 1;
+        }
+    }
+#endif
+    for (; x + 1 < width; ++x)
+        if (row[x] != row[x + 1]) change(x + 1);
 }
 
 }  // namespace
@@ -71,57 +92,75 @@ void refreshRegionInfo(RegionMap& map) {
 }
 
 int connectRuns(const std::uint16_t* data, int width, int height, std::vector<PixelRun>& runs,
-                std::vector<std::int32_t>& rowStart) {
+                std::vector<std::int32_t>& rowStart, std::vector<RunContact>* verticalContacts) {
     runs.clear();
     rowStart.assign(static_cast<std::size_t>(height) + 1, 0);
+    if (verticalContacts) verticalContacts->clear();
     if (width <= 0 || height <= 0) return 0;
-    // Runs of equal labels per row.
-    runs.reserve(static_cast<std::size_t>(height) * 16);
+    // Runs of equal labels per row: counted first, so that the runs are allocated once.
+    std::size_t count = 0;
     for (int y = 0; y < height; ++y) {
-        rowStart[y] = static_cast<std::int32_t>(runs.size());
-        const std::uint16_t* row = data + static_cast<std::size_t>(y) * width;
-        int x = 0;
-        while (x < width) {
-            const std::uint16_t v = row[x];
-            int end = x + 1;
-            while (end < width && row[end] == v) ++end;
-            runs.push_back({x, end, 0});
-            x = end;
-        }
+        rowStart[y] = static_cast<std::int32_t>(count++);
+        forEachLabelChange(data + static_cast<std::size_t>(y) * width, width, [&](int) { ++count; });
     }
-    rowStart[height] = static_cast<std::int32_t>(runs.size());
+    rowStart[height] = static_cast<std::int32_t>(count);
+    runs.resize(count);
+    for (int y = 0; y < height; ++y) {
+        PixelRun* run = runs.data() + rowStart[y];
+        int x0 = 0;
+        forEachLabelChange(data + static_cast<std::size_t>(y) * width, width, [&](int x) {
+            *run++ = {x0, x, 0};
+            x0 = x;
+        });
+        *run = {x0, width, 0};
+    }
 
-    // Union-find over runs: runs of one label overlapping in consecutive rows share an edge (4-connected).
-    std::vector<std::int32_t> parent(runs.size());
-    for (std::size_t i = 0; i < runs.size(); ++i) parent[i] = static_cast<std::int32_t>(i);
+    // Union-find over runs, the parent kept in each run's region field: runs of one label overlapping in
+    // consecutive rows share an edge (4-connected). The earlier run stays the root, so every run's parent
+    // is an earlier run of its region and the roots are the regions' first runs in raster order.
+    for (std::size_t k = 0; k < runs.size(); ++k) runs[k].region = static_cast<std::int32_t>(k);
+    auto findRoot = [&](int x) {
+        while (runs[x].region != x) x = runs[x].region = runs[runs[x].region].region;
+        return x;
+    };
+    if (verticalContacts) verticalContacts->reserve(runs.size());
     for (int y = 1; y < height; ++y) {
         const std::uint16_t* above = data + static_cast<std::size_t>(y - 1) * width;
         const std::uint16_t* row = data + static_cast<std::size_t>(y) * width;
-        forEachVerticalContact(runs, rowStart, y, [&](int i, int j) {
-            if (above[runs[i].x0] != row[runs[j].x0]) return;
-            const int a = findRoot(parent, i);
-            const int b = findRoot(parent, j);
-            // Keep the earlier run as root, so region ids follow the raster order of first pixels.
-            if (a < b)
-                parent[b] = a;
-            else if (b < a)
-                parent[a] = b;
-        });
+        // Both rows cover [0, width), so each step meets a pair of overlapping runs.
+        int i = rowStart[y - 1];
+        int j = rowStart[y];
+        const int jEnd = rowStart[y + 1];
+        while (j < jEnd) {
+            const int endAbove = runs[i].x1, endBelow = runs[j].x1;
+            if (above[runs[i].x0] != row[runs[j].x0]) {
+                if (verticalContacts) verticalContacts->push_back({i, j});
+            } else {
+                const int a = findRoot(i);
+                const int b = findRoot(j);
+                if (a < b)
+                    runs[b].region = a;
+                else if (b < a)
+                    runs[a].region = b;
+            }
+            i += endAbove <= endBelow;
+            j += endBelow <= endAbove;
+        }
     }
-    std::vector<std::int32_t> regionOfRoot(runs.size(), -1);
     int regionCount = 0;
     for (std::size_t k = 0; k < runs.size(); ++k) {
-        const int root = findRoot(parent, static_cast<int>(k));
-        if (regionOfRoot[root] < 0) regionOfRoot[root] = regionCount++;
-        runs[k].region = regionOfRoot[root];
+        const int parent = runs[k].region;  // earlier runs already carry their region id
+        runs[k].region = parent == static_cast<int>(k) ? regionCount++ : runs[parent].region;
     }
     return regionCount;
 }
 
-RegionRuns connectRuns(const LabelImage& labels) {
+RegionRuns connectRuns(const LabelImage& labels, bool withVerticalContacts) {
     labels.checkSize("region extraction");
     RegionRuns out;
-    out.regionCount = connectRuns(labels.labels.data(), labels.width, labels.height, out.runs, out.rowStart);
+    out.regionCount = connectRuns(labels.labels.data(), labels.width, labels.height, out.runs, out.rowStart,
+                                  withVerticalContacts ? &out.verticalContacts : nullptr);
+    out.verticalContactsListed = withVerticalContacts;
     return out;
 }
 

@@ -76,20 +76,29 @@ void forEachVerticalContact(const std::vector<PixelRun>& runs, const std::vector
     }
 }
 
+// Two runs of consecutive rows (indices into the runs) that share pixel edges and differ in label.
+struct RunContact {
+    std::int32_t above = 0;
+    std::int32_t below = 0;
+};
+
 // Runs of equal labels per row (row y at [rowStart[y], rowStart[y + 1])) joined into 4-connected regions,
 // numbered in raster order of their first pixel; returns the region count. The first step of extraction,
-// without the boundary tracing.
+// without the boundary tracing. With verticalContacts, also every pair of runs of different labels in
+// consecutive rows that share pixel edges, in raster order (the walk that joins the runs finds them anyway).
 int connectRuns(const std::uint16_t* labels, int width, int height, std::vector<PixelRun>& runs,
-                std::vector<std::int32_t>& rowStart);
+                std::vector<std::int32_t>& rowStart, std::vector<RunContact>* verticalContacts = nullptr);
 
 // The 4-connected regions of a label image as runs (connectRuns' result), before any boundary is traced.
 struct RegionRuns {
     std::vector<PixelRun> runs;
     std::vector<std::int32_t> rowStart;
     int regionCount = 0;
+    std::vector<RunContact> verticalContacts;  // only when asked for:
+    bool verticalContactsListed = false;
 };
 // Throws Error when the label count does not match the size.
-RegionRuns connectRuns(const LabelImage& labels);
+RegionRuns connectRuns(const LabelImage& labels, bool withVerticalContacts = false);
 
 // The regions of a label image (a classification result, a label raster, ...), which the map keeps: pass an
 // rvalue (std::move, or a label image made for it) and it is taken over without a copy. Throws Error when
