@@ -4,6 +4,10 @@
 // its enclosing region.
 #include <gtest/gtest.h>
 
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <array>
 #include <cstdio>
 #include <functional>
 #include <random>
@@ -123,31 +127,153 @@ TEST(SieveFilter, MatchesTheRegionFilterWithTheLargestNeighbourRule) {
     EXPECT_GT(absorbed, 10000);  // the cases exercise the merging
 }
 
-// Where the sieve and today's filter part: how often, on the same generated cases.
+// Where the sieve and today's filter part, and why: on the same cases, every difference goes away when the
+// region filter leaves out its enclosing-region rule (as the sieve does), and differences are rare.
 TEST(SieveFilter, DiffersFromTodaysFilterOnlyWhereTheEnclosingRegionRuleDecides) {
     int runs = 0, differingRuns = 0;
-    std::int64_t pixels = 0, differingPixels = 0, regionsToday = 0, regionDifference = 0;
+    std::int64_t pixels = 0, differingPixels = 0;
+    std::vector<std::string> differingCases;
     for (const GeneratedCase& c : generatedCases())
         for (double minPx : kMinimaPx) {
             RegionMap today = regionsOf(c.labels);
             filterSmallRegions(today, minPx);
+            RegionMap largest = regionsOf(c.labels);
+            filterSmallRegions(largest, minPx, AbsorbingNeighbour::Largest);
             const FilteredRegionMap fast = extractFilteredRegions(labelImageFromMat(c.labels), minPx);
+            ASSERT_TRUE(fast.map.labels == largest.labels) << c.name << ", minimum " << minPx;
             std::int64_t differing = 0;
-            for (std::size_t i = 0; i < today.labels.size(); ++i) differing += today.labels[i] != fast.map.labels[i];
+            for (std::size_t i = 0; i < today.labels.size(); ++i)
+                differing += today.labels[i] != fast.map.labels[i];
             ++runs;
-            differingRuns += differing > 0;
             pixels += static_cast<std::int64_t>(today.labels.size());
             differingPixels += differing;
-            regionsToday += today.regionCount();
-            regionDifference += std::abs(today.regionCount() - fast.map.regionCount());
-            if (differing > 0)
-                std::printf("  %s, minimum %g px: %lld of %zu pixels differ, %d regions today, %d sieved\n",
+            if (differing > 0) {
+                ++differingRuns;
+                differingCases.push_back(c.name);
+                std::printf("  %s, minimum %g px: %lld of %zu pixels differ (%d regions today, %d sieved)\n",
                             c.name.c_str(), minPx, static_cast<long long>(differing), today.labels.size(),
                             today.regionCount(), fast.map.regionCount());
+            }
         }
-    std::printf("sieve vs today's filter: %d of %d runs differ; %lld of %lld pixels (%.4f%%); region counts "
-                "differ by %lld of %lld\n",
-                differingRuns, runs, static_cast<long long>(differingPixels), static_cast<long long>(pixels),
-                100.0 * static_cast<double>(differingPixels) / static_cast<double>(pixels),
-                static_cast<long long>(regionDifference), static_cast<long long>(regionsToday));
+    std::printf("sieve vs today's filter: %d of %d runs differ, %lld of %lld pixels (%.4f%%)\n", differingRuns,
+                runs, static_cast<long long>(differingPixels), static_cast<long long>(pixels),
+                100.0 * static_cast<double>(differingPixels) / static_cast<double>(pixels));
+    // The hand-made speck between a ring and the larger island it holds is the one case of that shape.
+    EXPECT_NE(std::find(differingCases.begin(), differingCases.end(), "holes and siblings"), differingCases.end());
+    EXPECT_LT(differingPixels * 10000, pixels);  // under 0.01 %
+}
+
+// The one decision that changed: a small region in its enclosing region's hole that also touches a larger
+// neighbour goes to the larger one (today's filter gives it to the enclosing one).
+TEST(SieveFilter, SmallRegionBetweenItsEnclosingRegionAndALargerOneJoinsTheLarger) {
+    const cv::Mat labels = labelsFromArt({
+        "000000000000",
+        "011111111110",
+        "011111111110",
+        "011111111130",
+        "011111111110",
+        "011111111110",
+        "011111111110",
+        "000000000000",
+    });
+    RegionMap today = regionsOf(labels);
+    filterSmallRegions(today, 2.0);
+    EXPECT_EQ(today.at(10, 3), 0);
+    const FilteredRegionMap fast = extractFilteredRegions(labelImageFromMat(labels), 2.0);
+    EXPECT_EQ(fast.map.at(10, 3), 1);
+    EXPECT_EQ(fast.filter.regionsAbsorbed, 1);
+    EXPECT_EQ(fast.filter.pixelsRelabelled, 1);
+    expectSameAsFreshExtraction(fast.map);
+}
+
+TEST(SieveFilter, NothingSmallOrNoMinimumChangesNothing) {
+    const cv::Mat labels = randomLabels(23, 17, 3, 5);
+    cv::Mat blocks;  // every region at least 2 x 2 pixels
+    cv::resize(labels, blocks, cv::Size(), 2.0, 2.0, cv::INTER_NEAREST);
+    for (const auto& [image, minPx] : std::vector<std::pair<cv::Mat, double>>{
+             {labels, 0.0}, {labels, 1.0}, {labels, -5.0}, {blocks, 4.0}}) {
+        const RegionMap plain = regionsOf(image);
+        const FilteredRegionMap none = extractFilteredRegions(labelImageFromMat(image), minPx);
+        EXPECT_TRUE(none.map.labels == plain.labels) << minPx;
+        EXPECT_EQ(none.map.regionCount(), plain.regionCount());
+        EXPECT_EQ(none.filter.regionsBefore, plain.regionCount());
+        EXPECT_EQ(none.filter.regionsAfter, plain.regionCount());
+        EXPECT_EQ(none.filter.regionsAbsorbed, 0);
+        EXPECT_EQ(none.filter.pixelsRelabelled, 0);
+    }
+    const cv::Mat uniform(9, 31, CV_16UC1, cv::Scalar(4));
+    const FilteredRegionMap one = extractFilteredRegions(labelImageFromMat(uniform), 1e9);
+    EXPECT_EQ(one.map.regionCount(), 1);  // the only region stays, however small
+    EXPECT_EQ(one.filter.regionsAbsorbed, 0);
+    const FilteredRegionMap all = extractFilteredRegions(labelImageFromMat(labels), 1e9);
+    EXPECT_EQ(all.map.regionCount(), 1);
+    expectSameAsFreshExtraction(all.map);
+}
+
+// connectRuns finds runs eight labels at a time and lists the vertical contacts: against a plain scan and a
+// flood fill, on widths around the vector width and images with long runs and with speckle.
+TEST(RegionExtraction, ConnectRunsMatchesAPlainScanAndFloodFill) {
+    std::mt19937 rng(3);
+    for (int width : {1, 2, 7, 8, 9, 15, 16, 17, 33, 100})
+        for (int height : {1, 2, 5, 40})
+            for (int kind = 0; kind < 2; ++kind) {
+                SCOPED_TRACE("width " + std::to_string(width) + ", height " + std::to_string(height));
+                const cv::Mat labels = kind ? randomLabels(width, height, 3, rng())
+                                            : blobbyLabels(width, height, 3, rng());
+                const LabelImage image = labelImageFromMat(labels);
+                const RegionRuns got = connectRuns(image, true);
+                ASSERT_TRUE(got.verticalContactsListed);
+                // Runs by a plain scan.
+                std::vector<std::array<int, 3>> runs;  // y, x0, x1
+                for (int y = 0; y < height; ++y)
+                    for (int x = 0; x < width;) {
+                        int end = x + 1;
+                        while (end < width && image.at(end, y) == image.at(x, y)) ++end;
+                        runs.push_back({y, x, end});
+                        x = end;
+                    }
+                ASSERT_EQ(got.runs.size(), runs.size());
+                for (std::size_t k = 0; k < runs.size(); ++k) {
+                    EXPECT_EQ(got.runs[k].x0, runs[k][1]);
+                    EXPECT_EQ(got.runs[k].x1, runs[k][2]);
+                    EXPECT_GE(static_cast<int>(k), got.rowStart[runs[k][0]]);
+                    EXPECT_LT(static_cast<int>(k), got.rowStart[runs[k][0] + 1]);
+                }
+                // Regions by a 4-connected flood fill, numbered in raster order of their first pixels.
+                std::vector<int> id(image.pixelCount(), -1);
+                int regions = 0;
+                for (int y0 = 0; y0 < height; ++y0)
+                    for (int x0 = 0; x0 < width; ++x0) {
+                        if (id[image.index(x0, y0)] >= 0) continue;
+                        std::vector<std::pair<int, int>> stack{{x0, y0}};
+                        id[image.index(x0, y0)] = regions;
+                        while (!stack.empty()) {
+                            const auto [x, y] = stack.back();
+                            stack.pop_back();
+                            const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
+                            for (int d = 0; d < 4; ++d) {
+                                const int nx = x + dx[d], ny = y + dy[d];
+                                if (nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
+                                if (id[image.index(nx, ny)] >= 0 || image.at(nx, ny) != image.at(x, y)) continue;
+                                id[image.index(nx, ny)] = regions;
+                                stack.push_back({nx, ny});
+                            }
+                        }
+                        ++regions;
+                    }
+                EXPECT_EQ(got.regionCount, regions);
+                for (std::size_t k = 0; k < runs.size(); ++k)
+                    EXPECT_EQ(got.runs[k].region, id[image.index(runs[k][1], runs[k][0])]);
+                // Vertical contacts: every pair of runs of different labels in consecutive rows that overlap.
+                std::vector<std::pair<int, int>> contacts;
+                for (std::size_t i = 0; i < runs.size(); ++i)
+                    for (std::size_t j = i + 1; j < runs.size(); ++j)
+                        if (runs[j][0] == runs[i][0] + 1 && runs[i][1] < runs[j][2] && runs[j][1] < runs[i][2] &&
+                            image.at(runs[i][1], runs[i][0]) != image.at(runs[j][1], runs[j][0]))
+                            contacts.emplace_back(static_cast<int>(i), static_cast<int>(j));
+                std::vector<std::pair<int, int>> listed;
+                for (const RunContact& c : got.verticalContacts) listed.emplace_back(c.above, c.below);
+                std::sort(listed.begin(), listed.end());
+                EXPECT_EQ(listed, contacts);
+            }
 }
