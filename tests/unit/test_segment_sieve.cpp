@@ -167,20 +167,20 @@ TEST(SieveFilter, DiffersFromTodaysFilterOnlyWhereTheEnclosingRegionRuleDecides)
 // neighbour goes to the larger one (today's filter gives it to the enclosing one).
 TEST(SieveFilter, SmallRegionBetweenItsEnclosingRegionAndALargerOneJoinsTheLarger) {
     const cv::Mat labels = labelsFromArt({
-        "000000000000",
-        "011111111110",
-        "011111111110",
-        "011111111130",
-        "011111111110",
-        "011111111110",
-        "011111111110",
-        "000000000000",
+        "00000000000",
+        "01111111110",
+        "03111111110",
+        "01111111110",
+        "01111111110",
+        "00000000000",
     });
     RegionMap today = regionsOf(labels);
+    ASSERT_EQ(today.regions[today.regionAt(1, 2)].parent, today.regionAt(0, 0));
+    ASSERT_GT(today.regions[today.regionAt(2, 2)].pixelArea, today.regions[today.regionAt(0, 0)].pixelArea);
     filterSmallRegions(today, 2.0);
-    EXPECT_EQ(today.at(10, 3), 0);
+    EXPECT_EQ(today.at(1, 2), 0);
     const FilteredRegionMap fast = extractFilteredRegions(labelImageFromMat(labels), 2.0);
-    EXPECT_EQ(fast.map.at(10, 3), 1);
+    EXPECT_EQ(fast.map.at(1, 2), 1);
     EXPECT_EQ(fast.filter.regionsAbsorbed, 1);
     EXPECT_EQ(fast.filter.pixelsRelabelled, 1);
     expectSameAsFreshExtraction(fast.map);
