@@ -187,8 +187,11 @@ AreaFilterResult sieveSmallRegions(std::uint16_t* labels, int width, int height,
         }
     };
 
-    const std::int64_t maxArea =
-        std::min<std::int64_t>(static_cast<std::int64_t>(std::ceil(minAreaPx)) - 1, smallAreaSum);
+    // A small root is made of small regions only, so no queued area exceeds their sum.
+    const double belowMinimum = std::ceil(minAreaPx) - 1;
+    const std::int64_t maxArea = belowMinimum < static_cast<double>(smallAreaSum)
+                                     ? static_cast<std::int64_t>(belowMinimum)
+                                     : smallAreaSum;
     AreaQueue queue(region, maxArea);
     std::vector<std::int32_t> around;  // the neighbours of the region being decided
     std::vector<std::int64_t> shared;  // and the pixel edges it shares with each

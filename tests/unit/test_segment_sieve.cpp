@@ -10,6 +10,7 @@
 #include <array>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -205,9 +206,16 @@ TEST(SieveFilter, NothingSmallOrNoMinimumChangesNothing) {
     const FilteredRegionMap one = extractFilteredRegions(labelImageFromMat(uniform), 1e9);
     EXPECT_EQ(one.map.regionCount(), 1);  // the only region stays, however small
     EXPECT_EQ(one.filter.regionsAbsorbed, 0);
-    const FilteredRegionMap all = extractFilteredRegions(labelImageFromMat(labels), 1e9);
-    EXPECT_EQ(all.map.regionCount(), 1);
-    expectSameAsFreshExtraction(all.map);
+    for (double everything : {1e9, 1e300, std::numeric_limits<double>::infinity()}) {
+        const FilteredRegionMap all = extractFilteredRegions(labelImageFromMat(labels), everything);
+        EXPECT_EQ(all.map.regionCount(), 1);
+        expectSameAsFreshExtraction(all.map);
+    }
+    EXPECT_EQ(extractFilteredRegions(LabelImage(0, 0), 50.0).map.regionCount(), 0);
+    EXPECT_EQ(extractFilteredRegions(LabelImage(7, 0), 50.0).map.regionCount(), 0);
+    const FilteredRegionMap pixel = extractFilteredRegions(LabelImage(1, 1, 3), 50.0);
+    EXPECT_EQ(pixel.map.regionCount(), 1);
+    EXPECT_EQ(pixel.map.at(0, 0), 3);
 }
 
 // connectRuns finds runs eight labels at a time and lists the vertical contacts: against a plain scan and a
