@@ -178,8 +178,8 @@ RegionMap extractRegions(LabelImage labels, RegionRuns runs) {
     map.rowStart.resize(static_cast<std::size_t>(map.height) + 1, 0);
     if (map.width == 0 || map.height == 0) return map;
     map.regions.assign(static_cast<std::size_t>(runs.regionCount), {});
-    map.graph =
-        traceBoundaryGraph(map.labels.data(), map.width, map.height, map.runs, map.rowStart, runs.regionCount);
+    map.graph = traceBoundaryGraph(map.labels.data(), map.width, map.height, map.runs, map.rowStart,
+                                   runs.regionCount);
     refreshRegionInfo(map);
     return map;
 }

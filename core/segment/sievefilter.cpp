@@ -156,7 +156,8 @@ AreaFilterResult sieveSmallRegions(std::uint16_t* labels, int width, int height,
         cursor[r] = {region[r].contactBegin, -1};
     }
     if (contactCount > std::numeric_limits<std::int32_t>::max())
-        throw Error("area filter: too many small regions to index (" + std::to_string(contactCount) + " contacts)");
+        throw Error("area filter: too many small regions to index (" + std::to_string(contactCount) +
+                    " contacts)");
     contacts.resize(static_cast<std::size_t>(contactCount));
     forEachContact([&](int a, int b, int lengthPx) {
         ContactCursor& c = cursor[a];
@@ -195,54 +196,57 @@ AreaFilterResult sieveSmallRegions(std::uint16_t* labels, int width, int height,
     AreaQueue queue(region, maxArea);
     std::vector<std::int32_t> around;  // the neighbours of the region being decided
     std::vector<std::int64_t> shared;  // and the pixel edges it shares with each
-    queue.drain([&](std::int64_t a, int r) {
-        SieveRegion& self = region[r];
-        if (self.root != r || self.area != a) return;  // absorbed, or queued again with its grown area
-        if (self.nextMember < 0 && self.contactEnd - self.contactBegin == 1) {
-            // One neighbour, most specks: it takes the region, and no other region comes to touch it.
-            absorb(r, find(contacts[self.contactBegin].region));
-            ++result.regionsAbsorbed;
-            const int target = self.root;
-            if (static_cast<double>(region[target].area) < minAreaPx) queue.push(region[target].area, target);
-            return;
-        }
-        around.clear();
-        shared.clear();
-        for (int m = r; m >= 0; m = region[m].nextMember)
-            for (int k = region[m].contactBegin; k < region[m].contactEnd; ++k) {
-                const int x = find(contacts[k].region);
-                if (x == r) continue;
-                SieveRegion& neighbour = region[x];
-                if (neighbour.seenBy != r) {
-                    neighbour.seenBy = r;
-                    neighbour.seenIndex = static_cast<std::int32_t>(around.size());
-                    around.push_back(x);
-                    shared.push_back(0);
-                }
-                shared[neighbour.seenIndex] += contacts[k].lengthPx;
+    queue.drain(
+        [&](std::int64_t a, int r) {
+            SieveRegion& self = region[r];
+            if (self.root != r || self.area != a) return;  // absorbed, or queued again with its grown area
+            if (self.nextMember < 0 && self.contactEnd - self.contactBegin == 1) {
+                // One neighbour, most specks: it takes the region, and no other region comes to touch it.
+                absorb(r, find(contacts[self.contactBegin].region));
+                ++result.regionsAbsorbed;
+                const int target = self.root;
+                if (static_cast<double>(region[target].area) < minAreaPx)
+                    queue.push(region[target].area, target);
+                return;
             }
-        if (around.empty()) return;  // the only region left
-        std::size_t best = 0;
-        for (std::size_t i = 1; i < around.size(); ++i) {
-            const std::int64_t ai = region[around[i]].area, ab = region[around[best]].area;
-            if (ai > ab ||
-                (ai == ab && (shared[i] > shared[best] || (shared[i] == shared[best] && around[i] < around[best]))))
-                best = i;
-        }
-        const int target = around[best];
-        absorb(r, target);
-        ++result.regionsAbsorbed;
-        // r's other neighbours of the target's class now touch it: one region, as a fresh extraction has it.
-        const std::uint16_t targetClass = region[target].classId;
-        for (int x : around)
-            if (x != target && region[x].classId == targetClass) absorb(x, target);
-        if (static_cast<double>(region[target].area) < minAreaPx) queue.push(region[target].area, target);
-    },
-    // The regions and their contacts are read in queue order, not memory order: fetch them ahead.
-    [&](int r) {
-        __builtin_prefetch(&region[r]);
-        __builtin_prefetch(&contacts[region[r].contactBegin]);
-    });
+            around.clear();
+            shared.clear();
+            for (int m = r; m >= 0; m = region[m].nextMember)
+                for (int k = region[m].contactBegin; k < region[m].contactEnd; ++k) {
+                    const int x = find(contacts[k].region);
+                    if (x == r) continue;
+                    SieveRegion& neighbour = region[x];
+                    if (neighbour.seenBy != r) {
+                        neighbour.seenBy = r;
+                        neighbour.seenIndex = static_cast<std::int32_t>(around.size());
+                        around.push_back(x);
+                        shared.push_back(0);
+                    }
+                    shared[neighbour.seenIndex] += contacts[k].lengthPx;
+                }
+            if (around.empty()) return;  // the only region left
+            std::size_t best = 0;
+            for (std::size_t i = 1; i < around.size(); ++i) {
+                const std::int64_t ai = region[around[i]].area, ab = region[around[best]].area;
+                if (ai > ab || (ai == ab && (shared[i] > shared[best] ||
+                                             (shared[i] == shared[best] && around[i] < around[best]))))
+                    best = i;
+            }
+            const int target = around[best];
+            absorb(r, target);
+            ++result.regionsAbsorbed;
+            // r's other neighbours of the target's class now touch it: one region, as a fresh extraction has
+            // it.
+            const std::uint16_t targetClass = region[target].classId;
+            for (int x : around)
+                if (x != target && region[x].classId == targetClass) absorb(x, target);
+            if (static_cast<double>(region[target].area) < minAreaPx) queue.push(region[target].area, target);
+        },
+        // The regions and their contacts are read in queue order, not memory order: fetch them ahead.
+        [&](int r) {
+            __builtin_prefetch(&region[r]);
+            __builtin_prefetch(&contacts[region[r].contactBegin]);
+        });
     if (result.regionsAbsorbed == 0) return result;
 
     // Relabel the raster, join the runs that now belong to one region, and number regions in raster order

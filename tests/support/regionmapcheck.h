@@ -41,5 +41,4 @@ inline void expectSameAsFreshExtraction(const RegionMap& filtered) {
     EXPECT_EQ(filtered.graph.nodes, fresh.graph.nodes);
 }
 
-
 }  // namespace spectramap::test

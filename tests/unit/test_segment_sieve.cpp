@@ -35,7 +35,8 @@ cv::Mat speckledLabels(const SyntheticLabelOptions& options, double speckShare) 
     std::uniform_int_distribution<int> pick(0, options.classCount - 1);
     for (int y = 0; y < labels.rows; ++y)
         for (int x = 0; x < labels.cols; ++x)
-            if (unit(rng) < speckShare) labels.at<std::uint16_t>(y, x) = static_cast<std::uint16_t>(pick(rng));
+            if (unit(rng) < speckShare)
+                labels.at<std::uint16_t>(y, x) = static_cast<std::uint16_t>(pick(rng));
     return labels;
 }
 
@@ -112,7 +113,8 @@ TEST(SieveFilter, MatchesTheRegionFilterWithTheLargestNeighbourRule) {
         for (double minPx : kMinimaPx) {
             SCOPED_TRACE(c.name + ", minimum " + std::to_string(minPx) + " px");
             RegionMap reference = regionsOf(c.labels);
-            const AreaFilterResult expected = filterSmallRegions(reference, minPx, AbsorbingNeighbour::Largest);
+            const AreaFilterResult expected =
+                filterSmallRegions(reference, minPx, AbsorbingNeighbour::Largest);
             const FilteredRegionMap fast = extractFilteredRegions(labelImageFromMat(c.labels), minPx);
             ASSERT_TRUE(fast.map.labels == reference.labels);
             ASSERT_EQ(fast.map.regionCount(), reference.regionCount());
@@ -156,11 +158,12 @@ TEST(SieveFilter, DiffersFromTodaysFilterOnlyWhereTheEnclosingRegionRuleDecides)
                             today.regionCount(), fast.map.regionCount());
             }
         }
-    std::printf("sieve vs today's filter: %d of %d runs differ, %lld of %lld pixels (%.4f%%)\n", differingRuns,
-                runs, static_cast<long long>(differingPixels), static_cast<long long>(pixels),
+    std::printf("sieve vs today's filter: %d of %d runs differ, %lld of %lld pixels (%.4f%%)\n",
+                differingRuns, runs, static_cast<long long>(differingPixels), static_cast<long long>(pixels),
                 100.0 * static_cast<double>(differingPixels) / static_cast<double>(pixels));
     // The hand-made speck between a ring and the larger island it holds is the one case of that shape.
-    EXPECT_NE(std::find(differingCases.begin(), differingCases.end(), "holes and siblings"), differingCases.end());
+    EXPECT_NE(std::find(differingCases.begin(), differingCases.end(), "holes and siblings"),
+              differingCases.end());
     EXPECT_LT(differingPixels * 10000, pixels);  // under 0.01 %
 }
 
@@ -226,8 +229,8 @@ TEST(RegionExtraction, ConnectRunsMatchesAPlainScanAndFloodFill) {
         for (int height : {1, 2, 5, 40})
             for (int kind = 0; kind < 2; ++kind) {
                 SCOPED_TRACE("width " + std::to_string(width) + ", height " + std::to_string(height));
-                const cv::Mat labels = kind ? randomLabels(width, height, 3, rng())
-                                            : blobbyLabels(width, height, 3, rng());
+                const cv::Mat labels =
+                    kind ? randomLabels(width, height, 3, rng()) : blobbyLabels(width, height, 3, rng());
                 const LabelImage image = labelImageFromMat(labels);
                 const RegionRuns got = connectRuns(image, true);
                 ASSERT_TRUE(got.verticalContactsListed);
@@ -262,7 +265,8 @@ TEST(RegionExtraction, ConnectRunsMatchesAPlainScanAndFloodFill) {
                             for (int d = 0; d < 4; ++d) {
                                 const int nx = x + dx[d], ny = y + dy[d];
                                 if (nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
-                                if (id[image.index(nx, ny)] >= 0 || image.at(nx, ny) != image.at(x, y)) continue;
+                                if (id[image.index(nx, ny)] >= 0 || image.at(nx, ny) != image.at(x, y))
+                                    continue;
                                 id[image.index(nx, ny)] = regions;
                                 stack.push_back({nx, ny});
                             }
@@ -276,7 +280,8 @@ TEST(RegionExtraction, ConnectRunsMatchesAPlainScanAndFloodFill) {
                 std::vector<std::pair<int, int>> contacts;
                 for (std::size_t i = 0; i < runs.size(); ++i)
                     for (std::size_t j = i + 1; j < runs.size(); ++j)
-                        if (runs[j][0] == runs[i][0] + 1 && runs[i][1] < runs[j][2] && runs[j][1] < runs[i][2] &&
+                        if (runs[j][0] == runs[i][0] + 1 && runs[i][1] < runs[j][2] &&
+                            runs[j][1] < runs[i][2] &&
                             image.at(runs[i][1], runs[i][0]) != image.at(runs[j][1], runs[j][0]))
                             contacts.emplace_back(static_cast<int>(i), static_cast<int>(j));
                 std::vector<std::pair<int, int>> listed;
