@@ -245,7 +245,7 @@ AreaFilterResult sieveSmallRegions(std::uint16_t* labels, int width, int height,
         // The regions and their contacts are read in queue order, not memory order: fetch them ahead.
         [&](int r) {
             __builtin_prefetch(&region[r]);
-            __builtin_prefetch(&contacts[region[r].contactBegin]);
+            __builtin_prefetch(contacts.data() + region[r].contactBegin);
         });
     if (result.regionsAbsorbed == 0) return result;
 
