@@ -10,6 +10,8 @@
 // shared boundary, so that results stay those of the region filter: the only neighbour if there is one,
 // else the largest neighbour (ties: the longer shared boundary, then the lower id). A region grown by
 // absorption that is still short is considered again, and same-class regions that come to touch merge.
+// (GDAL's rule, tried in the same sieve, changed 0.25-0.54 % of the classified benchmark frame's pixels
+// against today's filter at minima of 17 to 1000 pixels; this rule changes none there.)
 //
 // One rule of the region filter is left out: a region inside another's hole goes to that enclosing region
 // when it is one of its neighbours, even when another neighbour is larger. Who encloses whom is a property of
