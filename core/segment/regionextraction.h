@@ -55,27 +55,6 @@ struct RegionMap : LabelImage {
     cv::Mat regionIdImage() const;
 };
 
-// Calls contact(i, j) for every run i of row y - 1 and run j of row y that overlap in x (share pixel edges).
-template <typename Contact>
-void forEachVerticalContact(const std::vector<PixelRun>& runs, const std::vector<std::int32_t>& rowStart,
-                            int y, Contact&& contact) {
-    int i = rowStart[y - 1];
-    int j = rowStart[y];
-    const int iEnd = rowStart[y];
-    const int jEnd = rowStart[y + 1];
-    while (i < iEnd && j < jEnd) {
-        if (runs[i].x0 < runs[j].x1 && runs[j].x0 < runs[i].x1) contact(i, j);
-        if (runs[i].x1 < runs[j].x1) {
-            ++i;
-        } else if (runs[j].x1 < runs[i].x1) {
-            ++j;
-        } else {
-            ++i;
-            ++j;
-        }
-    }
-}
-
 // Two runs of consecutive rows (indices into the runs) that share pixel edges and differ in label.
 struct RunContact {
     std::int32_t above = 0;
@@ -94,7 +73,7 @@ struct RegionRuns {
     std::vector<PixelRun> runs;
     std::vector<std::int32_t> rowStart;
     int regionCount = 0;
-    std::vector<RunContact> verticalContacts;  // only when asked for:
+    std::vector<RunContact> verticalContacts;  // only when asked for (then verticalContactsListed)
     bool verticalContactsListed = false;
 };
 // Throws Error when the label count does not match the size.
