@@ -55,37 +55,36 @@ struct RegionMap : LabelImage {
     cv::Mat regionIdImage() const;
 };
 
-// Calls contact(i, j) for every run i of row y - 1 and run j of row y that overlap in x (share pixel edges).
-template <typename Contact>
-void forEachVerticalContact(const std::vector<PixelRun>& runs, const std::vector<std::int32_t>& rowStart,
-                            int y, Contact&& contact) {
-    int i = rowStart[y - 1];
-    int j = rowStart[y];
-    const int iEnd = rowStart[y];
-    const int jEnd = rowStart[y + 1];
-    while (i < iEnd && j < jEnd) {
-        if (runs[i].x0 < runs[j].x1 && runs[j].x0 < runs[i].x1) contact(i, j);
-        if (runs[i].x1 < runs[j].x1) {
-            ++i;
-        } else if (runs[j].x1 < runs[i].x1) {
-            ++j;
-        } else {
-            ++i;
-            ++j;
-        }
-    }
-}
+// Two runs of consecutive rows (indices into the runs) that share pixel edges and differ in label.
+struct RunContact {
+    std::int32_t above = 0;
+    std::int32_t below = 0;
+};
 
 // Runs of equal labels per row (row y at [rowStart[y], rowStart[y + 1])) joined into 4-connected regions,
 // numbered in raster order of their first pixel; returns the region count. The first step of extraction,
-// without the boundary tracing.
+// without the boundary tracing. With verticalContacts, also every pair of runs of different labels in
+// consecutive rows that share pixel edges, in raster order (the walk that joins the runs finds them anyway).
 int connectRuns(const std::uint16_t* labels, int width, int height, std::vector<PixelRun>& runs,
-                std::vector<std::int32_t>& rowStart);
+                std::vector<std::int32_t>& rowStart, std::vector<RunContact>* verticalContacts = nullptr);
+
+// The 4-connected regions of a label image as runs (connectRuns' result), before any boundary is traced.
+struct RegionRuns {
+    std::vector<PixelRun> runs;
+    std::vector<std::int32_t> rowStart;
+    int regionCount = 0;
+    std::vector<RunContact> verticalContacts;  // only when asked for (then verticalContactsListed)
+    bool verticalContactsListed = false;
+};
+// Throws Error when the label count does not match the size.
+RegionRuns connectRuns(const LabelImage& labels, bool withVerticalContacts = false);
 
 // The regions of a label image (a classification result, a label raster, ...), which the map keeps: pass an
 // rvalue (std::move, or a label image made for it) and it is taken over without a copy. Throws Error when
 // the label count does not match the size.
 RegionMap extractRegions(LabelImage labels);
+// The same when the runs are known already (they must be connectRuns' result for these labels): traces only.
+RegionMap extractRegions(LabelImage labels, RegionRuns runs);
 
 // Recomputes region attributes (area, bounding box, class, parents) from runs, labels and graph.
 void refreshRegionInfo(RegionMap& map);
