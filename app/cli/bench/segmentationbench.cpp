@@ -44,12 +44,13 @@ SegmentationBenchResult runSegmentationBench(const SegmentationBenchOptions& opt
     for (int r = 0; r < reps; ++r) {
         cv::Mat e;
         edges.push_back(timeMs([&] { e = detectEdges(labels); }));
-        RegionMap map;
-        regions.push_back(timeMs([&] { map = extractRegions(image); }));
-        result.regionsBefore = map.regionCount();
-        filter.push_back(timeMs([&] { filterSmallRegions(map, frame, options.minAreaM2); }));
-        result.regionsAfter = map.regionCount();
-        if (r == 0) filtered = std::move(map);
+        // The pipeline's way: the raster sieve, then tracing what remains.
+        FilteredRegionMap out = extractFilteredRegions(image, minAreaInPixels(frame, options.minAreaM2));
+        regions.push_back(out.extractMs);
+        filter.push_back(out.filterMs);
+        result.regionsBefore = out.filter.regionsBefore;
+        result.regionsAfter = out.map.regionCount();
+        if (r == 0) filtered = std::move(out.map);
     }
     result.edgesMs = median(edges);
     result.regionsMs = median(regions);
