@@ -465,6 +465,14 @@
         <source>Camera field of view, for the area filter</source>
         <translation>Sichtfeld der Kamera, für den Mindestflächenfilter</translation>
     </message>
+    <message>
+        <source>Before the size filter, each pixel takes the most frequent class of the window around it</source>
+        <translation>Vor dem Mindestflächenfilter erhält jedes Pixel die häufigste Klasse des Fensters um es herum</translation>
+    </message>
+    <message>
+        <source>Majority filter</source>
+        <translation>Mehrheitsfilter</translation>
+    </message>
 </context>
 <context>
     <name>spectramap::gui::ConfusionHeatMap</name>

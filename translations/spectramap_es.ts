@@ -465,6 +465,14 @@
         <source>Camera field of view, for the area filter</source>
         <translation>Campo de visión de la cámara, para el filtro de área mínima</translation>
     </message>
+    <message>
+        <source>Before the size filter, each pixel takes the most frequent class of the window around it</source>
+        <translation>Antes del filtro de área mínima, cada píxel toma la clase más frecuente de la ventana que lo rodea</translation>
+    </message>
+    <message>
+        <source>Majority filter</source>
+        <translation>Filtro de mayoría</translation>
+    </message>
 </context>
 <context>
     <name>spectramap::gui::ConfusionHeatMap</name>

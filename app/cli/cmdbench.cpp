@@ -51,7 +51,7 @@ std::vector<ClassReference> pickedReferences(const Cube& cube, int classes, unsi
 
 // The per-frame stages after classification, on the classifier's own label image (the paper's Table I).
 struct StageTimes {
-    std::vector<double> edges, regions, filter, approximation, total;
+    std::vector<double> edges, majority, regions, filter, approximation, total;
 };
 
 struct FilteredFrame {
@@ -60,22 +60,25 @@ struct FilteredFrame {
 };
 
 FilteredFrame timePipelineStages(const ClassificationResult& result, double pixelAreaM2, double minAreaM2,
-                                 double classifyMs, StageTimes& times) {
+                                 int majorityPx, double classifyMs, StageTimes& times) {
     Stopwatch watch;
     std::vector<std::uint8_t> edges(result.labels.size());
     detectEdges(result.labels.data(), result.width, result.height, edges.data());
     const double edgesMs = watch.elapsedMs();
     SegmentOptions segment;  // the pipeline's defaults: thickness approximation at 2 px
     segment.minAreaM2 = minAreaM2;
+    segment.majorityPx = majorityPx;
     FrameSegmentation segmented = segmentFrame(result.image(), pixelAreaM2, segment);
     const double regionsMs = segmented.times.regionsMs;
     const double filterMs = segmented.times.filterMs;
     const double approximationMs = segmented.times.approximationMs;
+    const double majorityMs = segmented.times.majorityMs;
     times.edges.push_back(edgesMs);
+    times.majority.push_back(majorityMs);
     times.regions.push_back(regionsMs);
     times.filter.push_back(filterMs);
     times.approximation.push_back(approximationMs);
-    times.total.push_back(classifyMs + edgesMs + regionsMs + filterMs + approximationMs);
+    times.total.push_back(classifyMs + edgesMs + majorityMs + regionsMs + filterMs + approximationMs);
     return {std::move(segmented.regions.image()), segmented.filter.regionsBefore,
             segmented.regions.regionCount()};
 }
@@ -125,6 +128,10 @@ int runBench(const QStringList& arguments) {
                       "its accuracy against the truth).",
                       "name", "random"});
     parser.addOption({"min-area-m2", "The area filter's minimum region area on the ground.", "m2", "0.1"});
+    parser.addOption({"majority-px",
+                      "Also run the majority filter (each pixel takes the most frequent label of the K x K "
+                      "window) before the area filter; K odd. Timed as majority_filter.",
+                      "K", "0"});
     parser.addOption({"json", "Print JSON rows instead of a table."});
     parser.addOption({"no-stages", "Time classification only, not the later stages."});
     parser.addOption({"segmentation",
@@ -162,6 +169,12 @@ int runBench(const QStringList& arguments) {
     double minAreaM2 = 0;
     if (!parseNumberOption(parser, "min-area-m2", minAreaM2) || !(minAreaM2 >= 0)) {
         printError("--min-area-m2 wants a number >= 0");
+        return kExitUsage;
+    }
+    bool majorityOk = false;
+    const int majorityPx = parser.value("majority-px").toInt(&majorityOk);
+    if (!majorityOk || majorityPx < 0 || (majorityPx > 1 && majorityPx % 2 == 0)) {
+        printError("--majority-px wants an odd window size such as 3 or 5 (0: off)");
         return kExitUsage;
     }
     if (textured && parser.isSet("classes"))
@@ -237,7 +250,7 @@ int runBench(const QStringList& arguments) {
                 samples.push_back(watch.elapsedMs());
                 if (!withStages) continue;
                 const FilteredFrame filtered =
-                    timePipelineStages(result, pixelAreaM2, minAreaM2, samples.back(), stages);
+                    timePipelineStages(result, pixelAreaM2, minAreaM2, majorityPx, samples.back(), stages);
                 if (r > 0) continue;
                 char line[240];
                 std::snprintf(
@@ -258,6 +271,7 @@ int runBench(const QStringList& arguments) {
                 {"classification", samples}};
             if (withStages) {
                 stageSamples.push_back({"edge_detection", stages.edges});
+                if (majorityPx > 1) stageSamples.push_back({"majority_filter", stages.majority});
                 stageSamples.push_back({"contour_extraction", stages.regions});
                 stageSamples.push_back({"size_filtering", stages.filter});
                 stageSamples.push_back({"polygon_approximation", stages.approximation});

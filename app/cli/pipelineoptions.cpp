@@ -12,6 +12,10 @@ void addPipelineOptions(QCommandLineParser& parser) {
                       "Largest accepted score, in the classifier plugin's threshold unit (or e.g. 14deg "
                       "where it is radians). Default: the plugin's.",
                       "t"});
+    parser.addOption({"majority-px",
+                      "Before the area filter, each pixel takes the most frequent label of the K x K window "
+                      "(ENVI's majority analysis); K odd, 0: off.",
+                      "K", "0"});
     parser.addOption({"min-area-m2", "Absorb regions smaller than this ground area.", "m2", "0"});
     addApproximationOption(parser);
     parser.addOption({"tolerance-px", "Approximation tolerance in pixels.", "px", "2"});
@@ -30,6 +34,12 @@ bool readPipelineOptions(const QCommandLineParser& parser, PipelineOptions& opti
         return false;
     if (segment.minAreaM2 < 0 || segment.tolerancePx < 0) {
         printError("--min-area-m2 and --tolerance-px cannot be negative");
+        return false;
+    }
+    bool ok = false;
+    segment.majorityPx = parser.value("majority-px").toInt(&ok);
+    if (!ok || segment.majorityPx < 0 || (segment.majorityPx > 1 && segment.majorityPx % 2 == 0)) {
+        printError("--majority-px wants an odd window size such as 3 or 5 (0: off)");
         return false;
     }
     const auto approximation = readApproximationOption(parser);

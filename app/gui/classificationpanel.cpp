@@ -9,6 +9,7 @@
 #include <QListWidget>
 #include <QSignalBlocker>
 #include <QSlider>
+#include <QSpinBox>
 #include <QTabWidget>
 #include <QTimer>
 #include <QVBoxLayout>
@@ -70,6 +71,16 @@ ClassificationPanel::ClassificationPanel(QWidget* parent) : QWidget(parent) {
     minAreaSpin_->setToolTip(
         tr("Regions smaller than this on the ground are absorbed by their neighbour "
            "(the paper's size filter, Eq. 1)"));
+    majoritySpin_ = new QSpinBox(this);
+    majoritySpin_->setObjectName("majoritySpin");
+    majoritySpin_->setRange(1, 15);
+    majoritySpin_->setSingleStep(2);  // odd windows only
+    majoritySpin_->setValue(1);
+    majoritySpin_->setSpecialValueText(tr("off"));
+    majoritySpin_->setSuffix(tr(" px"));
+    majoritySpin_->setKeyboardTracking(false);
+    majoritySpin_->setToolTip(
+        tr("Before the size filter, each pixel takes the most frequent class of the window around it"));
     approximationCombo_ = new QComboBox(this);
     approximationCombo_->setObjectName("approximationCombo");
     approximationCombo_->addItem(tr("Thickness (paper)"), QStringLiteral("thickness"));
@@ -105,6 +116,7 @@ ClassificationPanel::ClassificationPanel(QWidget* parent) : QWidget(parent) {
     form->addRow(QString(), edgesCheck_);
 
     auto* vectorForm = new QFormLayout;
+    vectorForm->addRow(tr("Majority filter"), majoritySpin_);
     vectorForm->addRow(tr("Minimum area"), minAreaSpin_);
     vectorForm->addRow(tr("Approximation"), approximationCombo_);
     vectorForm->addRow(tr("Thickness"), toleranceSpin_);
@@ -144,6 +156,7 @@ ClassificationPanel::ClassificationPanel(QWidget* parent) : QWidget(parent) {
             &ClassificationPanel::scheduleRun);
     for (QDoubleSpinBox* spin : {minAreaSpin_, toleranceSpin_, heightSpin_, fovSpin_})
         connect(spin, &QDoubleSpinBox::valueChanged, this, &ClassificationPanel::scheduleRun);
+    connect(majoritySpin_, &QSpinBox::valueChanged, this, &ClassificationPanel::scheduleRun);
     connect(approximationCombo_, &QComboBox::currentIndexChanged, this, [this] {
         toleranceSpin_->setEnabled(approximation().has_value());
         scheduleRun();
@@ -338,6 +351,7 @@ ClassificationSettings ClassificationPanel::settings() const {
     classify.threshold = threshold();
     classify.classThresholds = classThresholds();
     SegmentOptions& segment = s.pipeline.segment;
+    segment.majorityPx = majoritySpin_->value() > 1 ? (majoritySpin_->value() | 1) : 0;  // odd windows
     segment.minAreaM2 = minAreaM2();
     segment.approximation = approximation();
     segment.tolerancePx = tolerancePx();
@@ -353,6 +367,7 @@ void ClassificationPanel::setSettings(const ClassificationSettings& s) {
     setDisplayThreshold(s.thresholdDisplay);
     for (const auto& [id, t] : classify.classThresholds) classThresholds_->setOverride(id, t);
     const SegmentOptions& segment = s.pipeline.segment;
+    majoritySpin_->setValue(std::max(1, segment.majorityPx));
     minAreaSpin_->setValue(segment.minAreaM2);
     const int approximation =
         approximationCombo_->findData(QString::fromStdString(approximationChoiceName(segment.approximation)));

@@ -17,6 +17,7 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QSpinBox;
 class QLabel;
 class QListWidget;
 class QSlider;
@@ -68,6 +69,7 @@ class ClassificationPanel : public QWidget {
     double heightAglM() const;
     double fovDeg() const;
     QDoubleSpinBox* minAreaSpinBox() const { return minAreaSpin_; }
+    QSpinBox* majoritySpinBox() const { return majoritySpin_; }
     QComboBox* approximationCombo() const { return approximationCombo_; }
     QDoubleSpinBox* toleranceSpinBox() const { return toleranceSpin_; }
     QCheckBox* exactPolygonsCheckBox() const { return exactPolygonsCheck_; }
@@ -111,6 +113,7 @@ class ClassificationPanel : public QWidget {
     QCheckBox* edgesCheck_ = nullptr;
     ClassThresholdTable* classThresholds_ = nullptr;
     QDoubleSpinBox* minAreaSpin_ = nullptr;
+    QSpinBox* majoritySpin_ = nullptr;
     QComboBox* approximationCombo_ = nullptr;
     QDoubleSpinBox* toleranceSpin_ = nullptr;
     QCheckBox* exactPolygonsCheck_ = nullptr;

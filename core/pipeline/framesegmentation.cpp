@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "segment/majorityfilter.h"
 #include "util/error.h"
 #include "util/feedback.h"
 #include "util/timing.h"
@@ -20,6 +21,12 @@ FrameSegmentation segmentFrame(LabelImage labels, double pixelAreaM2, const Segm
         minAreaPx = minAreaInPixels(pixelAreaM2, options.minAreaM2);
     }
     FrameSegmentation out;
+    if (options.majorityPx > 1) {
+        Stopwatch watch;
+        labels = majorityFilter(labels, options.majorityPx);
+        out.times.majorityMs = watch.elapsedMs();
+        throwIfCanceled(feedback);
+    }
     FilteredRegionMap filtered = extractFilteredRegions(std::move(labels), minAreaPx);
     out.regions = std::move(filtered.map);
     out.filter = filtered.filter;

@@ -1,8 +1,8 @@
 #pragma once
-// The pipeline's pixel-space stage, after classification and before the ground: the area filter in square
-// metres, the class regions with their shared boundaries, and the polygon approximation. One function for
-// every path that turns labels into polygons: the map stage (FrameProcessor), the workstation's shown frame,
-// `vectorize` and `bench`.
+// The pipeline's pixel-space stage, after classification and before the ground: the optional majority
+// filter, the area filter in square metres, the class regions with their shared boundaries, and the polygon
+// approximation. One function for every path that turns labels into polygons: the map stage (FrameProcessor),
+// the workstation's shown frame, `vectorize` and `bench`.
 #include <vector>
 
 #include "cube/labelimage.h"
@@ -16,8 +16,9 @@ namespace spectramap {
 class Feedback;
 
 struct SegmentTimes {
-    double regionsMs = 0;  // tracing the regions that remain after the area filter
-    double filterMs = 0;   // the area filter
+    double majorityMs = 0;  // the majority filter, when it ran
+    double regionsMs = 0;   // tracing the regions that remain after the area filter
+    double filterMs = 0;    // the area filter
     double approximationMs = 0;
 };
 

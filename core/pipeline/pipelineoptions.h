@@ -23,6 +23,9 @@ struct ClassifyOptions {
 
 // The pixel-space stage after classification: area filter, regions, polygon approximation.
 struct SegmentOptions {
+    // The majority filter's window in pixels before anything else (segment/majorityfilter.h); odd, 0 or 1:
+    // off.
+    int majorityPx = 0;
     double minAreaM2 = 0;  // the area filter on the ground; 0: off
     ApproximationChoice approximation = ApproximationMethod::Thickness;  // nullopt: exact pixel boundaries
     double tolerancePx = 2.0;

@@ -50,6 +50,7 @@ void writePipelineOptions(const PipelineOptions& options, QJsonObject& json) {
     json["class_thresholds"] = overrides;
     json["threads"] = c.threads;
     const SegmentOptions& s = options.segment;
+    json["majority_px"] = s.majorityPx;
     json["min_area_m2"] = s.minAreaM2;
     json["approximation"] = QString::fromStdString(approximationChoiceName(s.approximation));
     json["tolerance_px"] = s.tolerancePx;
@@ -74,6 +75,10 @@ void readPipelineOptions(const QJsonObject& json, PipelineOptions& options) {
     }
     if (json.value("threads").isDouble()) c.threads = std::max(0, json.value("threads").toInt());
     SegmentOptions& s = options.segment;
+    if (json.value("majority_px").isDouble()) {
+        const int px = json.value("majority_px").toInt();
+        if (px == 0 || (px > 0 && px % 2 == 1)) s.majorityPx = px;
+    }
     readNumber(json, "min_area_m2", s.minAreaM2);
     const QJsonValue approximation = json.value("approximation");
     if (approximation.isDouble()) {

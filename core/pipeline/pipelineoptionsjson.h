@@ -1,7 +1,7 @@
 #pragma once
 // PipelineOptions as JSON, the one mapping the workstation's session file and autosave use (keys:
-// "classifier", "threshold", "class_thresholds", "threads", "min_area_m2", "approximation" by its name,
-// "tolerance_px", "heading_north" true or grid, "keep_going").
+// "classifier", "threshold", "class_thresholds", "threads", "majority_px", "min_area_m2", "approximation" by
+// its name, "tolerance_px", "heading_north" true or grid, "keep_going").
 #include <QJsonObject>
 
 #include "pipeline/pipelineoptions.h"

@@ -110,6 +110,7 @@ class WorkspaceTest : public QObject {
         settings.thresholdDisplay = 0.12;
         settings.pipeline.classify.classThresholds = {{2, 0.05}, {7, 0.3}};
         settings.pipeline.segment.minAreaM2 = 1.5;
+        settings.pipeline.segment.majorityPx = 3;
         settings.pipeline.segment.approximation = ApproximationMethod::DouglasPeucker;
         settings.pipeline.segment.tolerancePx = 3.5;
         workspace.setClassificationSettings(settings);
@@ -182,6 +183,7 @@ class WorkspaceTest : public QObject {
         QCOMPARE(s.pipeline.classify.classifierId, std::string("classifiers.sam"));
         s.pipeline.classify.classifierId = "classifiers.euclidean";
         s.pipeline.segment.minAreaM2 = 2.5;
+        s.pipeline.segment.majorityPx = 5;
         s.pipeline.segment.tolerancePx = 4;
         s.pipeline.segment.approximation = ApproximationMethod::DouglasPeucker;
         panel->setSettings(s);
@@ -189,6 +191,7 @@ class WorkspaceTest : public QObject {
         const ClassificationSettings back = panel->settings();
         QCOMPARE(back.pipeline.classify.classifierId, s.pipeline.classify.classifierId);
         QCOMPARE(back.pipeline.segment.minAreaM2, 2.5);
+        QCOMPARE(back.pipeline.segment.majorityPx, 5);
         QCOMPARE(back.pipeline.segment.tolerancePx, 4.0);
         QVERIFY(back.pipeline.segment.approximation == s.pipeline.segment.approximation);
         // The workspace follows the panel (what the autosave writes).

@@ -19,6 +19,7 @@
 #include "pipeline/framesegmentation.h"
 #include "pipeline/pipelineoptionsjson.h"
 #include "plugin/pluginregistry.h"
+#include "segment/majorityfilter.h"
 #include "segment/polygonstats.h"
 #include "testdata.h"
 #include "util/error.h"
@@ -69,6 +70,18 @@ TEST(FrameSegmentation, FiltersByGroundAreaAndApproximatesWithinTheTolerance) {
     const FrameSegmentation unfiltered = segmentFrame(labels, 0.0, options);
     EXPECT_EQ(unfiltered.regions.labels, labels.labels);
     EXPECT_EQ(unfiltered.regions.regionCount(), unfiltered.filter.regionsBefore);
+}
+
+TEST(FrameSegmentation, TheMajorityFilterRunsFirstWhenAsked) {
+    const LabelImage labels = blobLabels(96, 5);
+    SegmentOptions options;
+    options.majorityPx = 5;
+    options.approximation = std::nullopt;
+    const FrameSegmentation out = segmentFrame(labels, 0.0, options);
+    EXPECT_EQ(out.regions.labels, majorityFilter(labels, 5).labels);
+    EXPECT_LT(out.filter.regionsBefore, extractRegions(labels).regionCount()) << "speckle smoothed away";
+    options.majorityPx = 4;
+    EXPECT_THROW(segmentFrame(labels, 0.0, options), Error);
 }
 
 TEST(FrameSegmentation, TheAreaFilterNeedsThePixelsGroundArea) {
@@ -140,6 +153,7 @@ TEST(PipelineOptionsJson, RoundTripsEveryField) {
     options.classify.threshold = 0.25;
     options.classify.classThresholds = {{3, 0.1}, {12, 0.4}};
     options.classify.threads = 2;
+    options.segment.majorityPx = 5;
     options.segment.minAreaM2 = 0.35;
     options.segment.approximation = ApproximationMethod::DouglasPeucker;
     options.segment.tolerancePx = 1.25;
