@@ -5,7 +5,7 @@ add_library(spectramap_similarity SHARED
     similaritymeasure.cpp similaritymeasure.h
     similarityclassifier.cpp similarityclassifier.h
     classifierfactory.cpp classifierfactory.h
-    kernels/dotkernel.h kernels/dotkernel_impl.inc kernels/dotkerneldispatch.cpp
+    kernels/dotkernel.h kernels/dotkernel_impl.inc kernels/intdotkernel_impl.inc kernels/dotkerneldispatch.cpp
     kernels/dotkernel_generic.cpp kernels/dotkernel_avx2.cpp kernels/dotkernel_avx512.cpp)
 target_include_directories(spectramap_similarity PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(spectramap_similarity PUBLIC spectramap_core)

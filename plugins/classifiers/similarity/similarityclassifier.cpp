@@ -22,17 +22,19 @@ constexpr int kRowsPerChunk = 8;
 
 // Reference rows on 64-byte boundaries: every 16-float block load then stays inside one cache line
 // (a std::vector measured 20-40 % slower with 5 classes).
-struct AlignedFloats {
-    explicit AlignedFloats(std::size_t n)
-        : data(static_cast<float*>(::operator new[](n * sizeof(float), std::align_val_t{64}))), size(n) {
-        std::fill(data, data + n, 0.0f);
+template <typename T>
+struct AlignedArray {
+    explicit AlignedArray(std::size_t n)
+        : data(static_cast<T*>(::operator new[](n * sizeof(T), std::align_val_t{64}))), size(n) {
+        std::fill(data, data + n, T{});
     }
-    ~AlignedFloats() { ::operator delete[](data, std::align_val_t{64}); }
-    AlignedFloats(const AlignedFloats&) = delete;
-    AlignedFloats& operator=(const AlignedFloats&) = delete;
-    float* data;
+    ~AlignedArray() { ::operator delete[](data, std::align_val_t{64}); }
+    AlignedArray(const AlignedArray&) = delete;
+    AlignedArray& operator=(const AlignedArray&) = delete;
+    T* data;
     std::size_t size;
 };
+using AlignedFloats = AlignedArray<float>;
 
 // Everything about the references that does not depend on the pixel, in the layout the kernel wants.
 struct PreparedReferences {
@@ -45,16 +47,67 @@ struct PreparedReferences {
     std::vector<double> entropy;                // SID: sum q log q
     std::vector<double> thresholds;
     std::vector<int> classIds;
+    // The integer path (uint8 cubes; SAM, SCM, Euclidean): the linear rows quantised to int16, row k holding
+    // round(row * scale_k); the dot with the real row is then sum / scale_k (intInvScale). The norms above
+    // are those of the quantised rows, so SAM and SCM are exact for the reference as quantised.
+    std::unique_ptr<AlignedArray<short>> intRows;
+    std::vector<double> intInvScale;
+    std::vector<double> intRowSum;  // SCM: sum of the quantised centred row (rounding leaves it non-zero)
 };
 
+// The measures whose only per-pixel work is <x, r_k> and the pixel's sums (SID needs log x, in float).
+bool integerPathFits(SimilarityMeasure measure, SampleType type) {
+    return type == SampleType::UInt8 && measure != SimilarityMeasure::Sid;
+}
+
+// Scales each linear row so its largest |value| is kernels::intRowLimit(bands) and rounds it; then replaces
+// the norms the epilogue uses by those of the quantised rows.
+void quantiseRows(SimilarityMeasure measure, const std::vector<std::vector<double>>& rows, int bands,
+                  bool euclideanUnitNorm, PreparedReferences& p) {
+    p.intRows = std::make_unique<AlignedArray<short>>(static_cast<std::size_t>(p.classes) * p.bandsPadded);
+    const double limit = kernels::intRowLimit(bands);
+    for (int k = 0; k < p.classes; ++k) {
+        double largest = 0;
+        for (double v : rows[k]) largest = std::max(largest, std::abs(v));
+        const double scale = largest > 0 ? limit / largest : 1.0;
+        short* q = p.intRows->data + static_cast<std::size_t>(k) * p.bandsPadded;
+        double sum = 0, sumSq = 0;
+        for (int b = 0; b < bands; ++b) {
+            q[b] = static_cast<short>(std::lround(rows[k][b] * scale));
+            sum += q[b];
+            sumSq += static_cast<double>(q[b]) * q[b];
+        }
+        p.intRowSum.push_back(sum);
+        double invScale = 1.0 / scale;
+        switch (measure) {
+            case SimilarityMeasure::Sam:
+                p.invNorm[k] = scale / std::sqrt(sumSq);
+                break;
+            case SimilarityMeasure::Scm:
+                p.invNorm[k] = scale / std::sqrt(sumSq - sum * sum / bands);
+                break;
+            case SimilarityMeasure::Euclidean:
+                if (euclideanUnitNorm)
+                    invScale = 1.0 / std::sqrt(sumSq);  // the quantised row's direction, unit length
+                else
+                    p.normSq[k] = sumSq / (scale * scale);
+                break;
+            case SimilarityMeasure::Sid:
+                break;
+        }
+        p.intInvScale.push_back(invScale);
+    }
+}
+
 PreparedReferences prepare(SimilarityMeasure measure, const std::vector<ClassReference>& sorted, int bands,
-                           const ClassifierSettings& settings) {
+                           const ClassifierSettings& settings, bool integerPath) {
     PreparedReferences p;
     p.classes = static_cast<int>(sorted.size());
     p.bandsPadded = kernels::paddedBandCount(bands);
     const std::size_t rowFloats = static_cast<std::size_t>(p.classes) * p.bandsPadded;
     p.linearRows = std::make_unique<AlignedFloats>(rowFloats);
     if (measure == SimilarityMeasure::Sid) p.logRows = std::make_unique<AlignedFloats>(rowFloats);
+    std::vector<std::vector<double>> linearRows;  // in double, for the integer path
     for (int k = 0; k < p.classes; ++k) {
         const std::vector<double>& r = sorted[k].spectrum;
         float* row = p.linearRows->data + static_cast<std::size_t>(k) * p.bandsPadded;
@@ -68,16 +121,20 @@ PreparedReferences prepare(SimilarityMeasure measure, const std::vector<ClassRef
         switch (measure) {
             case SimilarityMeasure::Sam:
                 for (int b = 0; b < bands; ++b) row[b] = static_cast<float>(r[b]);
+                linearRows.push_back(r);
                 p.invNorm.push_back(1.0 / std::sqrt(sumSq));
                 break;
             case SimilarityMeasure::Scm: {
                 // Centred reference: <x, r - mean(r)> is the covariance numerator without cancellation.
                 const double mean = sum / bands;
                 double centredSq = 0;
+                std::vector<double> centred(bands);
                 for (int b = 0; b < bands; ++b) {
-                    row[b] = static_cast<float>(r[b] - mean);
-                    centredSq += (r[b] - mean) * (r[b] - mean);
+                    centred[b] = r[b] - mean;
+                    row[b] = static_cast<float>(centred[b]);
+                    centredSq += centred[b] * centred[b];
                 }
+                linearRows.push_back(std::move(centred));
                 p.invNorm.push_back(1.0 / std::sqrt(centredSq));
                 break;
             }
@@ -90,6 +147,7 @@ PreparedReferences prepare(SimilarityMeasure measure, const std::vector<ClassRef
                 } else {
                     for (int b = 0; b < bands; ++b) row[b] = static_cast<float>(r[b]);
                 }
+                linearRows.push_back(r);  // the unit-length path's scale is the quantised row's norm
                 p.normSq.push_back(sumSq);
                 break;
             case SimilarityMeasure::Sid: {
@@ -108,6 +166,7 @@ PreparedReferences prepare(SimilarityMeasure measure, const std::vector<ClassRef
             }
         }
     }
+    if (integerPath) quantiseRows(measure, linearRows, bands, settings.euclideanUnitNorm, p);
     return p;
 }
 
@@ -134,10 +193,174 @@ bool containsValue(const Cube& cube, std::size_t pixel, double value) {
     });
 }
 
+// A chunk's kernel outputs as the epilogue reads them, in double: the float kernel's (DotKernelArgs) ...
+struct FloatSums {
+    const float* dots;
+    const double* moments;
+    int classes, rowsPerPixel;
+    double dot(std::size_t j, int k) const { return dots[rowsPerPixel * j + k]; }
+    double logDot(std::size_t j, int k) const { return dots[rowsPerPixel * j + classes + k]; }
+    double sum(std::size_t j) const { return moments[4 * j]; }
+    double sumSq(std::size_t j) const { return moments[4 * j + 1]; }
+    double sumXLogX(std::size_t j) const { return moments[4 * j + 2]; }
+    double rawSumSq(std::size_t j) const { return moments[4 * j + 3]; }
+};
+
+// ... or the integer kernel's exact sums, scaled back (IntDotKernelArgs, PreparedReferences::intRows).
+struct IntSums {
+    const std::int32_t* dots;
+    const std::int32_t* sumSqs;
+    const std::int32_t* sums;  // SCM only, else null
+    const double* invScale;    // per class
+    const double* centring;    // SCM: sum(q_k) / bands
+    int classes;
+    double dot(std::size_t j, int k) const {
+        // SCM: <x, q - mean(q)> = <x, q> - sum(x) sum(q) / n: exactly centred although q is rounded.
+        const double d = dots[static_cast<std::size_t>(classes) * j + k];
+        return (sums ? d - sums[j] * centring[k] : d) * invScale[k];
+    }
+    double logDot(std::size_t, int) const { return 0; }
+    double sum(std::size_t j) const { return sums ? sums[j] : 0; }
+    double sumSq(std::size_t j) const { return sumSqs[j]; }
+    double sumXLogX(std::size_t) const { return 0; }
+    double rawSumSq(std::size_t j) const { return sumSqs[j]; }
+};
+
+// The epilogue's first phase: per pixel the best class (-1: none) and its score before the last monotonic
+// step (the cosine for SAM and SCM, the squared distance for Euclidean; SID's score itself). The acos and
+// sqrt of that step run afterwards in a loop of their own (finishScores), where the CPU overlaps many
+// pixels' dependency chains instead of one.
+struct EpilogueContext {
+    SimilarityMeasure measure;
+    const PreparedReferences& prepared;
+    const ClassifierSettings& settings;
+    const Cube& cube;
+    double bands;
+    float* classScores;  // first class's plane at pixel 0, or null
+    std::size_t pixels;
+};
+
+template <typename Sums>
+void pickBest(const EpilogueContext& c, const Sums& s, std::size_t first, std::size_t count, int* best,
+              double* pre) {
+    const PreparedReferences& p = c.prepared;
+    const int classes = p.classes;
+    const auto& ignore = c.cube.metadata().dataIgnoreValue;
+    for (std::size_t j = 0; j < count; ++j) {
+        const std::size_t i = first + j;
+        best[j] = -1;
+        pre[j] = 0;
+        float* classScore = c.classScores ? c.classScores + i : nullptr;
+        auto storeScore = [&](int k, double score) {
+            if (classScore) classScore[static_cast<std::size_t>(k) * c.pixels] = static_cast<float>(score);
+        };
+        if (classScore)
+            for (int k = 0; k < classes; ++k) storeScore(k, kNaNf);
+        const double rawSumSq =
+            s.rawSumSq(j);  // 0: all samples zero; NaN or inf: a sample is NaN or infinite
+        if (!(rawSumSq > 0) || !std::isfinite(rawSumSq) || (ignore && containsValue(c.cube, i, *ignore)))
+            continue;
+        const double sum = s.sum(j), sumSq = s.sumSq(j);
+        int bestK = -1;
+        switch (c.measure) {
+            case SimilarityMeasure::Sam: {
+                // Best class = largest cosine; only the winner (and requested planes) pay for acos.
+                const double invPixelNorm = 1.0 / std::sqrt(sumSq);
+                double bestCos = -std::numeric_limits<double>::infinity();
+                for (int k = 0; k < classes; ++k) {
+                    const double cosine = s.dot(j, k) * p.invNorm[k];  // cosine x |pixel|: same order
+                    if (classScore) storeScore(k, fastAcos(std::clamp(cosine * invPixelNorm, -1.0, 1.0)));
+                    if (cosine > bestCos) {
+                        bestCos = cosine;
+                        bestK = k;
+                    }
+                }
+                pre[j] = bestCos * invPixelNorm;
+                break;
+            }
+            case SimilarityMeasure::Scm: {
+                const double centredSq = sumSq - sum * sum / c.bands;
+                if (!(centredSq > 0)) break;  // constant spectrum: correlation undefined
+                const double invPixelNorm = 1.0 / std::sqrt(centredSq);
+                double bestRho = -std::numeric_limits<double>::infinity();
+                for (int k = 0; k < classes; ++k) {
+                    const double rho = s.dot(j, k) * p.invNorm[k];  // correlation x pixel spread
+                    if (classScore) storeScore(k, fastAcos(std::clamp(rho * invPixelNorm, -1.0, 1.0)));
+                    if (rho > bestRho) {
+                        bestRho = rho;
+                        bestK = k;
+                    }
+                }
+                pre[j] = bestRho * invPixelNorm;
+                break;
+            }
+            case SimilarityMeasure::Euclidean: {
+                double bestSq = std::numeric_limits<double>::infinity();
+                for (int k = 0; k < classes; ++k) {
+                    const double distSq = c.settings.euclideanUnitNorm
+                                              ? std::max(0.0, 2.0 - 2.0 * s.dot(j, k) / std::sqrt(sumSq))
+                                              : std::max(0.0, sumSq - 2.0 * s.dot(j, k) + p.normSq[k]);
+                    if (classScore) storeScore(k, std::sqrt(distSq));
+                    if (distSq < bestSq) {
+                        bestSq = distSq;
+                        bestK = k;
+                    }
+                }
+                pre[j] = bestSq;
+                break;
+            }
+            case SimilarityMeasure::Sid: {
+                // SID = sum p log p - sum p log q - sum q log p + sum q log q, with p = c(x)/S:
+                //     = SL/S - <c(x), log q>/S - <log c(x), q> + sum q log q   (the log S terms cancel)
+                const double sumXLogX = s.sumXLogX(j);
+                double bestScore = std::numeric_limits<double>::infinity();
+                for (int k = 0; k < classes; ++k) {
+                    const double score =
+                        std::max(0.0, sumXLogX / sum - s.dot(j, k) / sum - s.logDot(j, k) + p.entropy[k]);
+                    if (classScore) storeScore(k, score);
+                    if (score < bestScore) {
+                        bestScore = score;
+                        bestK = k;
+                    }
+                }
+                pre[j] = bestScore;
+                break;
+            }
+        }
+        best[j] = bestK;
+    }
+}
+
+// The second phase: the winners' scores in natural units, then labels where they pass the threshold.
+void finishScores(const EpilogueContext& c, std::size_t first, std::size_t count, const int* best,
+                  double* pre, ClassificationResult& result) {
+    switch (c.measure) {
+        case SimilarityMeasure::Sam:
+        case SimilarityMeasure::Scm:
+            for (std::size_t j = 0; j < count; ++j) pre[j] = fastAcos(std::clamp(pre[j], -1.0, 1.0));
+            break;
+        case SimilarityMeasure::Euclidean:
+            for (std::size_t j = 0; j < count; ++j) pre[j] = std::sqrt(pre[j]);
+            break;
+        case SimilarityMeasure::Sid:
+            break;
+    }
+    for (std::size_t j = 0; j < count; ++j) {
+        const std::size_t i = first + j;
+        const int k = best[j];
+        result.labels[i] = 0;
+        result.bestScore[i] = k < 0 ? kNaNf : static_cast<float>(pre[j]);
+        if (k >= 0 && pre[j] <= c.prepared.thresholds[k])
+            result.labels[i] = static_cast<std::uint16_t>(c.prepared.classIds[k]);
+    }
+}
+
 }  // namespace
 
 std::string SimilarityClassifier::implementation() const {
-    return kernels::isaName(isa_);
+    // uint8 cubes take the integer kernel where the measure has one (see integerPathFits).
+    return kernels::isaName(isa_) +
+           (measure_ == SimilarityMeasure::Sid || !integer_ ? "" : ", int16 on uint8");
 }
 
 ClassificationResult SimilarityClassifier::classify(const Cube& cube,
@@ -146,7 +369,8 @@ ClassificationResult SimilarityClassifier::classify(const Cube& cube,
                                                     Feedback* feedback) const {
     if (cube.empty()) throw Error("cannot classify an empty cube");
     const std::vector<ClassReference> sorted = sortedValidatedReferences(measure_, cube, references);
-    const PreparedReferences prepared = prepare(measure_, sorted, cube.bands(), settings);
+    const bool integerPath = integer_ && integerPathFits(measure_, cube.sampleType());
+    const PreparedReferences prepared = prepare(measure_, sorted, cube.bands(), settings, integerPath);
     const int classes = prepared.classes;
     const std::size_t pixels = cube.pixelCount();
     const int width = cube.width();
@@ -169,125 +393,78 @@ ClassificationResult SimilarityClassifier::classify(const Cube& cube,
         for (int v = 0; v < 256; ++v) logTable[v] = std::log(std::max(static_cast<float>(v), kSidEpsilon));
     }
     const auto kernel = kernels::dotKernel(isa_);
-    const auto& ignore = cube.metadata().dataIgnoreValue;
-    const double bandCount = bands;
+    const auto intKernel = kernels::intDotKernel(isa_);
     const int threads = resolveThreadCount(settings.threads);
     const int chunkCount = (cube.height() + kRowsPerChunk - 1) / kRowsPerChunk;
     std::atomic<int> chunksDone{0};
+    const bool withSum = measure_ == SimilarityMeasure::Scm;
+    std::vector<double> centring;  // integer SCM: sum(q_k) / bands
+    for (double rowSum : prepared.intRowSum) centring.push_back(rowSum / bands);
+    const EpilogueContext context{measure_,
+                                  prepared,
+                                  settings,
+                                  cube,
+                                  static_cast<double>(bands),
+                                  settings.keepClassScores ? result.classScores.data() : nullptr,
+                                  pixels};
 
     parallelForChunks(cube.height(), kRowsPerChunk, threads, [&](int rowBegin, int rowEnd, int) {
         if (feedback && feedback->isCanceled()) throw Canceled{};
         const std::size_t first = static_cast<std::size_t>(rowBegin) * width;
         const std::size_t count = static_cast<std::size_t>(rowEnd - rowBegin) * width;
         // Per-chunk buffers: small (a few rows), reused by the chunk's thread only.
-        thread_local std::vector<float> dots;
-        thread_local std::vector<double> moments;
-        dots.resize(count * rowsPerPixel);
-        moments.resize(count * 4);
-        kernels::DotKernelArgs args;
-        args.pixels = cube.bytes() + first * bands * bytesPerSample(cube.sampleType());
-        args.sampleType = cube.sampleType();
-        args.pixelCount = count;
-        args.bands = bands;
-        args.bandsPadded = prepared.bandsPadded;
-        args.linearRows = prepared.linearRows->data;
-        args.linearRowCount = classes;
-        args.logRows = sid ? prepared.logRows->data : nullptr;
-        args.logRowCount = sid ? classes : 0;
-        args.clipForLog = sid;
-        args.logTable = logTable.empty() ? nullptr : logTable.data();
-        // Pearson correlation is shift-invariant; shifting keeps float sums of large, similar values exact.
-        args.centreOnFirstBand = measure_ == SimilarityMeasure::Scm;
-        args.dots = dots.data();
-        args.moments = moments.data();
-        kernel(args);
-
-        for (std::size_t j = 0; j < count; ++j) {
-            const std::size_t i = first + j;
-            const double* m = &moments[4 * j];
-            const float* d = &dots[rowsPerPixel * j];
-            result.labels[i] = 0;
-            result.bestScore[i] = kNaNf;
-            float* classScore = settings.keepClassScores ? &result.classScores[i] : nullptr;
-            auto storeScore = [&](int k, double score) {
-                if (classScore) classScore[static_cast<std::size_t>(k) * pixels] = static_cast<float>(score);
-            };
-            if (classScore)
-                for (int k = 0; k < classes; ++k) storeScore(k, kNaNf);
-            const double rawSumSq = m[3];  // 0: all samples zero; NaN or inf: a sample is NaN or infinite
-            if (!(rawSumSq > 0) || !std::isfinite(rawSumSq) || (ignore && containsValue(cube, i, *ignore)))
-                continue;
-            const double sum = m[0], sumSq = m[1];
-            int best = -1;
-            double bestScore = std::numeric_limits<double>::infinity();
-            switch (measure_) {
-                case SimilarityMeasure::Sam: {
-                    // Best class = largest cosine; only the winner (and requested planes) pay for acos.
-                    const double invPixelNorm = 1.0 / std::sqrt(sumSq);
-                    double bestCos = -std::numeric_limits<double>::infinity();
-                    for (int k = 0; k < classes; ++k) {
-                        const double c = d[k] * prepared.invNorm[k];  // cosine x |pixel|: same order
-                        if (classScore) storeScore(k, fastAcos(std::clamp(c * invPixelNorm, -1.0, 1.0)));
-                        if (c > bestCos) {
-                            bestCos = c;
-                            best = k;
-                        }
-                    }
-                    bestScore = fastAcos(std::clamp(bestCos * invPixelNorm, -1.0, 1.0));
-                    break;
-                }
-                case SimilarityMeasure::Scm: {
-                    const double centredSq = sumSq - sum * sum / bandCount;
-                    if (!(centredSq > 0)) break;  // constant spectrum: correlation undefined
-                    const double invPixelNorm = 1.0 / std::sqrt(centredSq);
-                    double bestRho = -std::numeric_limits<double>::infinity();
-                    for (int k = 0; k < classes; ++k) {
-                        const double rho = d[k] * prepared.invNorm[k];  // correlation x pixel spread
-                        if (classScore) storeScore(k, fastAcos(std::clamp(rho * invPixelNorm, -1.0, 1.0)));
-                        if (rho > bestRho) {
-                            bestRho = rho;
-                            best = k;
-                        }
-                    }
-                    bestScore = fastAcos(std::clamp(bestRho * invPixelNorm, -1.0, 1.0));
-                    break;
-                }
-                case SimilarityMeasure::Euclidean: {
-                    double bestSq = std::numeric_limits<double>::infinity();
-                    for (int k = 0; k < classes; ++k) {
-                        const double distSq = settings.euclideanUnitNorm
-                                                  ? std::max(0.0, 2.0 - 2.0 * d[k] / std::sqrt(sumSq))
-                                                  : std::max(0.0, sumSq - 2.0 * d[k] + prepared.normSq[k]);
-                        if (classScore) storeScore(k, std::sqrt(distSq));
-                        if (distSq < bestSq) {
-                            bestSq = distSq;
-                            best = k;
-                        }
-                    }
-                    bestScore = std::sqrt(bestSq);
-                    break;
-                }
-                case SimilarityMeasure::Sid: {
-                    // SID = sum p log p - sum p log q - sum q log p + sum q log q, with p = c(x)/S:
-                    //     = SL/S - <c(x), log q>/S - <log c(x), q> + sum q log q   (the log S terms cancel)
-                    const double sumXLogX = m[2];
-                    for (int k = 0; k < classes; ++k) {
-                        const double score =
-                            std::max(0.0, sumXLogX / sum - d[k] / sum - d[classes + k] + prepared.entropy[k]);
-                        if (classScore) storeScore(k, score);
-                        if (score < bestScore) {
-                            bestScore = score;
-                            best = k;
-                        }
-                    }
-                    break;
-                }
-            }
-            if (best < 0) continue;
-            result.bestScore[i] = static_cast<float>(bestScore);
-            if (bestScore <= prepared.thresholds[best])
-                result.labels[i] = static_cast<std::uint16_t>(prepared.classIds[best]);
+        thread_local std::vector<int> best;
+        thread_local std::vector<double> pre;
+        best.resize(count);
+        pre.resize(count);
+        if (integerPath) {
+            thread_local std::vector<std::int32_t> intDots, sumSq, sum;
+            intDots.resize(count * classes);
+            sumSq.resize(count);
+            sum.resize(withSum ? count : 0);
+            kernels::IntDotKernelArgs args;
+            args.pixels = reinterpret_cast<const unsigned char*>(cube.bytes()) + first * bands;
+            args.pixelCount = count;
+            args.bands = bands;
+            args.bandsPadded = prepared.bandsPadded;
+            args.rows = prepared.intRows->data;
+            args.rowCount = classes;
+            args.withSum = withSum;
+            args.dots = intDots.data();
+            args.sumSq = sumSq.data();
+            args.sum = withSum ? sum.data() : nullptr;
+            intKernel(args);
+            const IntSums sums{
+                intDots.data(),  sumSq.data(), withSum ? sum.data() : nullptr, prepared.intInvScale.data(),
+                centring.data(), classes};
+            pickBest(context, sums, first, count, best.data(), pre.data());
+        } else {
+            thread_local std::vector<float> dots;
+            thread_local std::vector<double> moments;
+            dots.resize(count * rowsPerPixel);
+            moments.resize(count * 4);
+            kernels::DotKernelArgs args;
+            args.pixels = cube.bytes() + first * bands * bytesPerSample(cube.sampleType());
+            args.sampleType = cube.sampleType();
+            args.pixelCount = count;
+            args.bands = bands;
+            args.bandsPadded = prepared.bandsPadded;
+            args.linearRows = prepared.linearRows->data;
+            args.linearRowCount = classes;
+            args.logRows = sid ? prepared.logRows->data : nullptr;
+            args.logRowCount = sid ? classes : 0;
+            args.clipForLog = sid;
+            args.logTable = logTable.empty() ? nullptr : logTable.data();
+            // Pearson correlation is shift-invariant; shifting keeps float sums of large, similar values
+            // exact.
+            args.centreOnFirstBand = measure_ == SimilarityMeasure::Scm;
+            args.dots = dots.data();
+            args.moments = moments.data();
+            kernel(args);
+            const FloatSums sums{dots.data(), moments.data(), classes, rowsPerPixel};
+            pickBest(context, sums, first, count, best.data(), pre.data());
         }
+        finishScores(context, first, count, best.data(), pre.data(), result);
         if (feedback) feedback->setProgress(100.0 * (++chunksDone) / chunkCount);
     });
     return result;

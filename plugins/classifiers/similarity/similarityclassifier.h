@@ -8,8 +8,11 @@ namespace spectramap {
 
 class SimilarityClassifier : public SpectralClassifier {
   public:
-    explicit SimilarityClassifier(SimilarityMeasure measure, kernels::KernelIsa isa = kernels::bestIsa())
-        : measure_(measure), isa_(isa) {}
+    // integer: uint8 cubes take the int16 kernel for SAM, SCM and Euclidean (false: the float kernel, for
+    // comparison).
+    explicit SimilarityClassifier(SimilarityMeasure measure, kernels::KernelIsa isa = kernels::bestIsa(),
+                                  bool integer = true)
+        : measure_(measure), isa_(isa), integer_(integer) {}
     SimilarityMeasure measure() const { return measure_; }
     std::string implementation() const override;
     ClassificationResult classify(const Cube& cube, const std::vector<ClassReference>& references,
@@ -19,6 +22,7 @@ class SimilarityClassifier : public SpectralClassifier {
   private:
     SimilarityMeasure measure_;
     kernels::KernelIsa isa_;
+    bool integer_;
 };
 
 }  // namespace spectramap

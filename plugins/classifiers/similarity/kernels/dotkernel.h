@@ -7,6 +7,7 @@
 // The same source (dotkernel_impl.inc, GCC vector extensions) is compiled three times, for AVX-512, AVX2+FMA
 // and baseline x86-64, and the best one the CPU supports is chosen at run time.
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -52,5 +53,33 @@ KernelIsa bestIsa();
 
 using DotKernelFn = void (*)(const DotKernelArgs&);
 DotKernelFn dotKernel(KernelIsa isa);
+
+// The integer path for uint8 cubes (intdotkernel_impl.inc): each sample zero-extended to 16 bits and
+// multiplied with reference rows quantised to int16 (vpmaddwd: 16 multiply-adds per AVX2 instruction, twice
+// the float FMA's 8, and no conversion to float), in exact 32-bit sums. The caller scales the sums back.
+struct IntDotKernelArgs {
+    const unsigned char* pixels = nullptr;  // first sample of the block, BIP, `bands` samples per pixel
+    std::size_t pixelCount = 0;
+    int bands = 0;
+    int bandsPadded = 0;          // paddedBandCount(bands)
+    const short* rows = nullptr;  // rowCount x bandsPadded, zero padded past `bands`, 32-byte aligned
+    int rowCount = 0;
+    bool withSum = false;  // also sum x (SCM)
+    // Outputs, per pixel: dots[rowCount * i + row] = sum_b x_b q_row,b; sumSq[i] = sum x^2; sum[i] = sum x
+    // (withSum only).
+    std::int32_t* dots = nullptr;
+    std::int32_t* sumSq = nullptr;
+    std::int32_t* sum = nullptr;
+};
+
+// The largest |quantised reference value| for which no 32-bit sum can overflow with `bands` uint8 samples:
+// 32767 up to 257 bands, less beyond.
+constexpr int intRowLimit(int bands) {
+    const long long bound = 2147483647LL / (255LL * (bands > 0 ? bands : 1));
+    return bound < 32767 ? static_cast<int>(bound) : 32767;
+}
+
+using IntDotKernelFn = void (*)(const IntDotKernelArgs&);
+IntDotKernelFn intDotKernel(KernelIsa isa);
 
 }  // namespace spectramap::kernels

@@ -9,6 +9,9 @@ namespace spectramap::kernels {
 void dotKernel_generic(const DotKernelArgs& args);
 void dotKernel_avx2(const DotKernelArgs& args);
 void dotKernel_avx512(const DotKernelArgs& args);
+void intDotKernel_generic(const IntDotKernelArgs& args);
+void intDotKernel_avx2(const IntDotKernelArgs& args);
+void intDotKernel_avx512(const IntDotKernelArgs& args);
 
 std::string isaName(KernelIsa isa) {
     switch (isa) {
@@ -52,6 +55,18 @@ DotKernelFn dotKernel(KernelIsa isa) {
             break;
     }
     return dotKernel_generic;
+}
+
+IntDotKernelFn intDotKernel(KernelIsa isa) {
+    switch (isa) {
+        case KernelIsa::Avx512:
+            return intDotKernel_avx512;
+        case KernelIsa::Avx2:
+            return intDotKernel_avx2;
+        case KernelIsa::Generic:
+            break;
+    }
+    return intDotKernel_generic;
 }
 
 }  // namespace spectramap::kernels
