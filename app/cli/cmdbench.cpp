@@ -1,11 +1,14 @@
 // spectramap-cli bench [--size WxHxB] [--classes 2,5] [--classifiers ID,... | --measures sam,...] [--threads
 // N]
-//                      [--repeat R] [--json]
+//                      [--repeat R] [--json] [--roofline]
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <immintrin.h>
+
 #include <cstdio>
+#include <functional>
 #include <random>
 #include <thread>
 
@@ -88,6 +91,112 @@ double overallAccuracy(const LabelImage& labels, const LabelImage& truth) {
     return truth.labels.empty() ? 0.0 : static_cast<double>(right) / static_cast<double>(truth.labels.size());
 }
 
+// --roofline: what the classifier is measured against. The time to stream the frame once from memory (a sum
+// of its bytes on `threads` threads, psadbw: far from compute-bound) and the peak multiply-add rates of the
+// two inner loops the kernels use, register-only loops on `threads` threads: float FMA (8 lanes, AVX2) and
+// int16 vpmaddwd + vpaddd (16 lanes, the uint8 kernel's).
+struct Roofline {
+    double streamMs = 0, streamGBps = 0;
+    double fmaMacsPerS = 0, int16MacsPerS = 0;  // 0 where the CPU lacks AVX2
+};
+
+std::uint64_t sumBytes(const unsigned char* p, std::size_t n) {
+    __m128i a = _mm_setzero_si128(), b = _mm_setzero_si128(), c = _mm_setzero_si128(),
+            d = _mm_setzero_si128();
+    const __m128i zero = _mm_setzero_si128();
+    std::size_t i = 0;
+    for (; i + 64 <= n; i += 64) {
+        a = _mm_add_epi64(a, _mm_sad_epu8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p + i)), zero));
+        b = _mm_add_epi64(b,
+                          _mm_sad_epu8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p + i + 16)), zero));
+        c = _mm_add_epi64(c,
+                          _mm_sad_epu8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p + i + 32)), zero));
+        d = _mm_add_epi64(d,
+                          _mm_sad_epu8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p + i + 48)), zero));
+    }
+    const __m128i all = _mm_add_epi64(_mm_add_epi64(a, b), _mm_add_epi64(c, d));
+    std::uint64_t lanes[2];
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(lanes), all);
+    std::uint64_t sum = lanes[0] + lanes[1];
+    for (; i < n; ++i) sum += p[i];
+    return sum;
+}
+
+constexpr int kPeakChains = 12;  // independent accumulators: enough to hide latency on two pipes
+
+__attribute__((target("avx2,fma"))) float fmaPeakLoop(long iterations) {
+    __m256 acc[kPeakChains];
+    for (int r = 0; r < kPeakChains; ++r) acc[r] = _mm256_set1_ps(0.001f * r);
+    const __m256 a = _mm256_set1_ps(0.999999f), b = _mm256_set1_ps(1e-7f);
+    for (long it = 0; it < iterations; ++it)
+        for (int r = 0; r < kPeakChains; ++r) acc[r] = _mm256_fmadd_ps(acc[r], a, b);
+    float out = 0;
+    for (int r = 0; r < kPeakChains; ++r) {
+        float lanes[8];
+        _mm256_storeu_ps(lanes, acc[r]);
+        out += lanes[0];
+    }
+    return out;
+}
+
+__attribute__((target("avx2"))) float int16PeakLoop(long iterations) {
+    typedef int Int32x8 __attribute__((vector_size(32)));
+    Int32x8 acc[kPeakChains];
+    for (int r = 0; r < kPeakChains; ++r) acc[r] = (Int32x8)_mm256_set1_epi32(r);
+    __m256i x = _mm256_set1_epi16(3);
+    const __m256i w = _mm256_set1_epi16(-2);
+    for (long it = 0; it < iterations; ++it) {
+        asm volatile("" : "+x"(x));  // opaque to the compiler, so the multiplies are not hoisted
+        for (int r = 0; r < kPeakChains; ++r) acc[r] += (Int32x8)_mm256_madd_epi16(x, w);
+    }
+    int out = 0;
+    for (int r = 0; r < kPeakChains; ++r) out += acc[r][0];
+    return static_cast<float>(out);
+}
+
+// Wall time of body(worker) run on `threads` threads at once.
+double timeOnThreads(int threads, const std::function<void(int)>& body) {
+    Stopwatch watch;
+    std::vector<std::thread> workers;
+    for (int t = 1; t < threads; ++t) workers.emplace_back(body, t);
+    body(0);
+    for (std::thread& worker : workers) worker.join();
+    return watch.elapsedMs();
+}
+
+Roofline measureRoofline(const Cube& cube, int threads, int repeat) {
+    Roofline roof;
+    const auto* bytes = reinterpret_cast<const unsigned char*>(cube.bytes());
+    const std::size_t size = cube.pixelCount() * cube.bands() * bytesPerSample(cube.sampleType());
+    std::vector<std::uint64_t> sums(threads);
+    auto stream = [&](int t) {
+        const std::size_t begin = size * t / threads, end = size * (t + 1) / threads;
+        sums[t] = sumBytes(bytes + begin, end - begin);
+    };
+    timeOnThreads(threads, stream);  // warm-up
+    std::vector<double> samples;
+    for (int r = 0; r < std::max(repeat, 3); ++r) samples.push_back(timeOnThreads(threads, stream));
+    roof.streamMs = summarise(samples).medianMs;
+    roof.streamGBps = size / (roof.streamMs * 1e6);
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
+        constexpr long kIterations = 20'000'000;
+        std::vector<float> sink(threads);
+        const double macs = static_cast<double>(kIterations) * kPeakChains * threads;
+        const double fmaMs = timeOnThreads(threads, [&](int t) { sink[t] = fmaPeakLoop(kIterations); });
+        const double int16Ms = timeOnThreads(threads, [&](int t) { sink[t] = int16PeakLoop(kIterations); });
+        roof.fmaMacsPerS = macs * 8 / (fmaMs * 1e-3);
+        roof.int16MacsPerS = macs * 16 / (int16Ms * 1e-3);
+    }
+    return roof;
+}
+
+// Multiply-adds a classifier needs per frame: every band of every pixel against each reference row (SID has
+// two per class), the pixel's own sums not counted.
+double frameMacs(const Cube& cube, const std::string& measure, int classes) {
+    return static_cast<double>(cube.pixelCount()) * cube.bands() * classes * (measure == "sid" ? 2 : 1);
+}
+
 bool parseIntList(const QString& text, std::vector<int>& out) {
     out.clear();
     for (const QString& part : text.split(',', Qt::SkipEmptyParts)) {
@@ -127,6 +236,12 @@ int runBench(const QStringList& arguments) {
     parser.addOption({"min-area-m2", "The area filter's minimum region area on the ground.", "m2", "0.1"});
     parser.addOption({"json", "Print JSON rows instead of a table."});
     parser.addOption({"no-stages", "Time classification only, not the later stages."});
+    parser.addOption({"roofline",
+                      "Also measure the limits classification is held against: the time to stream the frame "
+                      "once from memory (a sum of its bytes on the same threads, ms and GB/s) and the peak "
+                      "multiply-add rates of float FMA and int16 vpmaddwd (the uint8 kernel's); then each "
+                      "classification as a multiple of the stream time and as its share of the peak of the "
+                      "kernel it ran."});
     parser.addOption({"segmentation",
                       "Also run the segmentation benchmark (region count, vertices, Hausdorff) on a "
                       "generated label image with a few thousand regions."});
@@ -217,6 +332,9 @@ int runBench(const QStringList& arguments) {
     ClassifierSettings settings;
     settings.threads = threads;
     std::vector<std::string> implementations;  // per classifier, for the closing line
+    const bool roofline = parser.isSet("roofline") && !json;
+    const Roofline roof = roofline ? measureRoofline(cube, threads, repeat) : Roofline{};
+    std::vector<std::string> rooflineLines;
     for (const std::string& classifierId : *classifierIds) {
         const auto classifier = registry.createClassifier(classifierId);
         const std::string measure = PluginRegistry::shortName(classifierId);
@@ -254,6 +372,21 @@ int runBench(const QStringList& arguments) {
                 }
                 accuracyLines.push_back(text);
             }
+            if (roofline) {
+                // The uint8 kernel for the measures that have one (the plugin says "int16"), else float FMA.
+                const bool int16 = classifier->implementation().find("int16") != std::string::npos;
+                const double peak = int16 ? roof.int16MacsPerS : roof.fmaMacsPerS;
+                const double ms = summarise(samples).medianMs;
+                const double macsPerS = frameMacs(cube, measure, classes) / (ms * 1e-3);
+                char line[240];
+                std::snprintf(
+                    line, sizeof line,
+                    "%s, %d classes: %.1f ms = %.1f x the stream time; %.1f G multiply-adds/s = %.0f "
+                    "%% of the %s peak",
+                    measure.c_str(), classes, ms, ms / roof.streamMs, macsPerS * 1e-9,
+                    peak > 0 ? 100 * macsPerS / peak : 0.0, int16 ? "int16" : "float FMA");
+                rooflineLines.push_back(line);
+            }
             std::vector<std::pair<std::string, std::vector<double>>> stageSamples{
                 {"classification", samples}};
             if (withStages) {
@@ -278,6 +411,14 @@ int runBench(const QStringList& arguments) {
     }
     if (!json)
         for (const std::string& line : accuracyLines) std::printf("%s\n", line.c_str());
+    if (roofline) {
+        std::printf(
+            "roofline (%d threads): streaming the %.0f MB frame takes %.1f ms (%.1f GB/s); peak %.1f G "
+            "float FMA lanes/s, %.1f G int16 multiply-adds/s\n",
+            threads, cube.pixelCount() * cube.bands() * bytesPerSample(cube.sampleType()) * 1e-6,
+            roof.streamMs, roof.streamGBps, roof.fmaMacsPerS * 1e-9, roof.int16MacsPerS * 1e-9);
+        for (const std::string& line : rooflineLines) std::printf("roofline %s\n", line.c_str());
+    }
     if (parser.isSet("segmentation") && !json) {
         // Issue-4 figures: a label image with a few thousand regions, both approximation methods.
         SegmentationBenchOptions segmentation;

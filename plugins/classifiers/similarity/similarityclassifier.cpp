@@ -60,7 +60,14 @@ bool integerPathFits(SimilarityMeasure measure, SampleType type) {
     return type == SampleType::UInt8 && measure != SimilarityMeasure::Sid;
 }
 
-// Scales each linear row so its largest |value| is kernels::intRowLimit(bands) and rounds it; then replaces
+// The factor a row is quantised with: its largest |value| to about `limit`, an integer factor where that is
+// >= 1, so rows of integers (references picked from a uint8 cube) are quantised without error.
+double rowScale(double limit, double largest) {
+    if (!(largest > 0)) return 1.0;
+    return limit / largest >= 1 ? std::floor(limit / largest) : limit / largest;
+}
+
+// Scales each linear row so its largest |value| is about kernels::intRowLimit(bands) and rounds it; then replaces
 // the norms the epilogue uses by those of the quantised rows.
 void quantiseRows(SimilarityMeasure measure, const std::vector<std::vector<double>>& rows, int bands,
                   bool euclideanUnitNorm, PreparedReferences& p) {
@@ -69,7 +76,7 @@ void quantiseRows(SimilarityMeasure measure, const std::vector<std::vector<doubl
     for (int k = 0; k < p.classes; ++k) {
         double largest = 0;
         for (double v : rows[k]) largest = std::max(largest, std::abs(v));
-        const double scale = largest > 0 ? limit / largest : 1.0;
+        const double scale = rowScale(limit, largest);
         short* q = p.intRows->data + static_cast<std::size_t>(k) * p.bandsPadded;
         double sum = 0, sumSq = 0;
         for (int b = 0; b < bands; ++b) {
