@@ -21,4 +21,7 @@ set_source_files_properties(kernels/dotkernel_avx512.cpp
 set_source_files_properties(kernels/dotkernel_generic.cpp
     PROPERTIES COMPILE_OPTIONS "-O3;-Wno-psabi")
 
+# The epilogue's sqrt stays one instruction (and vectorises) when it need not set errno, which nothing reads.
+set_source_files_properties(similarityclassifier.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
+
 # Its oracle, the plain double-precision definition of every measure, is test code: tests/support.

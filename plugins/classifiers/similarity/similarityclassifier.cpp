@@ -67,8 +67,8 @@ double rowScale(double limit, double largest) {
     return limit / largest >= 1 ? std::floor(limit / largest) : limit / largest;
 }
 
-// Scales each linear row so its largest |value| is about kernels::intRowLimit(bands) and rounds it; then replaces
-// the norms the epilogue uses by those of the quantised rows.
+// Scales each linear row so its largest |value| is about kernels::intRowLimit(bands) and rounds it; then
+// replaces the norms the epilogue uses by those of the quantised rows.
 void quantiseRows(SimilarityMeasure measure, const std::vector<std::vector<double>>& rows, int bands,
                   bool euclideanUnitNorm, PreparedReferences& p) {
     p.intRows = std::make_unique<AlignedArray<short>>(static_cast<std::size_t>(p.classes) * p.bandsPadded);
@@ -214,20 +214,22 @@ struct FloatSums {
 };
 
 // ... or the integer kernel's exact sums, scaled back (IntDotKernelArgs, PreparedReferences::intRows).
+// kCentred (SCM): <x, q - mean(q)> = <x, q> - sum(x) sum(q) / n, exactly centred although q is rounded.
+template <bool kCentred>
 struct IntSums {
     const std::int32_t* dots;
     const std::int32_t* sumSqs;
-    const std::int32_t* sums;  // SCM only, else null
+    const std::int32_t* sums;  // kCentred only
     const double* invScale;    // per class
-    const double* centring;    // SCM: sum(q_k) / bands
+    const double* centring;    // kCentred: sum(q_k) / bands
     int classes;
     double dot(std::size_t j, int k) const {
-        // SCM: <x, q - mean(q)> = <x, q> - sum(x) sum(q) / n: exactly centred although q is rounded.
         const double d = dots[static_cast<std::size_t>(classes) * j + k];
-        return (sums ? d - sums[j] * centring[k] : d) * invScale[k];
+        if constexpr (kCentred) return (d - sums[j] * centring[k]) * invScale[k];
+        return d * invScale[k];
     }
     double logDot(std::size_t, int) const { return 0; }
-    double sum(std::size_t j) const { return sums ? sums[j] : 0; }
+    double sum(std::size_t j) const { return kCentred ? sums[j] : 0; }
     double sumSq(std::size_t j) const { return sumSqs[j]; }
     double sumXLogX(std::size_t) const { return 0; }
     double rawSumSq(std::size_t j) const { return sumSqs[j]; }
@@ -247,19 +249,30 @@ struct EpilogueContext {
     std::size_t pixels;
 };
 
-template <typename Sums>
-void pickBest(const EpilogueContext& c, const Sums& s, std::size_t first, std::size_t count, int* best,
-              double* pre) {
+// Keeps the better of (score, k) and (best, bestK): selects, not branches (which class wins is data, and
+// mispredicted branches cost more than the arithmetic). Ties keep the lower index, the lower class id.
+template <bool kLargerIsBetter>
+inline void keepBetter(double score, int k, double& best, int& bestK) {
+    const bool better = kLargerIsBetter ? score > best : score < best;
+    best = better ? score : best;
+    bestK = better ? k : bestK;
+}
+
+template <SimilarityMeasure kMeasure, typename Sums>
+void pickBestFor(const EpilogueContext& c, const Sums& s, std::size_t first, std::size_t count, int* best,
+                 double* pre, double* normSq) {
     const PreparedReferences& p = c.prepared;
     const int classes = p.classes;
     const auto& ignore = c.cube.metadata().dataIgnoreValue;
+    const double* invNorm = p.invNorm.data();
     for (std::size_t j = 0; j < count; ++j) {
         const std::size_t i = first + j;
         best[j] = -1;
         pre[j] = 0;
+        normSq[j] = 1;
         float* classScore = c.classScores ? c.classScores + i : nullptr;
         auto storeScore = [&](int k, double score) {
-            if (classScore) classScore[static_cast<std::size_t>(k) * c.pixels] = static_cast<float>(score);
+            classScore[static_cast<std::size_t>(k) * c.pixels] = static_cast<float>(score);
         };
         if (classScore)
             for (int k = 0; k < classes; ++k) storeScore(k, kNaNf);
@@ -269,82 +282,81 @@ void pickBest(const EpilogueContext& c, const Sums& s, std::size_t first, std::s
             continue;
         const double sum = s.sum(j), sumSq = s.sumSq(j);
         int bestK = -1;
-        switch (c.measure) {
-            case SimilarityMeasure::Sam: {
-                // Best class = largest cosine; only the winner (and requested planes) pay for acos.
-                const double invPixelNorm = 1.0 / std::sqrt(sumSq);
-                double bestCos = -std::numeric_limits<double>::infinity();
-                for (int k = 0; k < classes; ++k) {
-                    const double cosine = s.dot(j, k) * p.invNorm[k];  // cosine x |pixel|: same order
-                    if (classScore) storeScore(k, fastAcos(std::clamp(cosine * invPixelNorm, -1.0, 1.0)));
-                    if (cosine > bestCos) {
-                        bestCos = cosine;
-                        bestK = k;
-                    }
-                }
-                pre[j] = bestCos * invPixelNorm;
-                break;
+        if constexpr (kMeasure == SimilarityMeasure::Sam) {
+            // Best class = largest cosine; only the winner (and requested planes) pay for acos, and the
+            // pixel's norm is divided out in finishScores.
+            const double invPixelNorm = classScore ? 1.0 / std::sqrt(sumSq) : 0.0;
+            double bestCos = -std::numeric_limits<double>::infinity();
+            for (int k = 0; k < classes; ++k) {
+                const double cosine = s.dot(j, k) * invNorm[k];  // cosine x |pixel|: same order
+                if (classScore) storeScore(k, fastAcos(std::clamp(cosine * invPixelNorm, -1.0, 1.0)));
+                keepBetter<true>(cosine, k, bestCos, bestK);
             }
-            case SimilarityMeasure::Scm: {
-                const double centredSq = sumSq - sum * sum / c.bands;
-                if (!(centredSq > 0)) break;  // constant spectrum: correlation undefined
-                const double invPixelNorm = 1.0 / std::sqrt(centredSq);
-                double bestRho = -std::numeric_limits<double>::infinity();
-                for (int k = 0; k < classes; ++k) {
-                    const double rho = s.dot(j, k) * p.invNorm[k];  // correlation x pixel spread
-                    if (classScore) storeScore(k, fastAcos(std::clamp(rho * invPixelNorm, -1.0, 1.0)));
-                    if (rho > bestRho) {
-                        bestRho = rho;
-                        bestK = k;
-                    }
-                }
-                pre[j] = bestRho * invPixelNorm;
-                break;
+            pre[j] = bestCos;
+            normSq[j] = sumSq;
+        } else if constexpr (kMeasure == SimilarityMeasure::Scm) {
+            const double centredSq = sumSq - sum * sum / c.bands;
+            if (!(centredSq > 0)) continue;  // constant spectrum: correlation undefined
+            const double invPixelNorm = classScore ? 1.0 / std::sqrt(centredSq) : 0.0;
+            double bestRho = -std::numeric_limits<double>::infinity();
+            for (int k = 0; k < classes; ++k) {
+                const double rho = s.dot(j, k) * invNorm[k];  // correlation x pixel spread
+                if (classScore) storeScore(k, fastAcos(std::clamp(rho * invPixelNorm, -1.0, 1.0)));
+                keepBetter<true>(rho, k, bestRho, bestK);
             }
-            case SimilarityMeasure::Euclidean: {
-                double bestSq = std::numeric_limits<double>::infinity();
-                for (int k = 0; k < classes; ++k) {
-                    const double distSq = c.settings.euclideanUnitNorm
-                                              ? std::max(0.0, 2.0 - 2.0 * s.dot(j, k) / std::sqrt(sumSq))
-                                              : std::max(0.0, sumSq - 2.0 * s.dot(j, k) + p.normSq[k]);
-                    if (classScore) storeScore(k, std::sqrt(distSq));
-                    if (distSq < bestSq) {
-                        bestSq = distSq;
-                        bestK = k;
-                    }
-                }
-                pre[j] = bestSq;
-                break;
+            pre[j] = bestRho;
+            normSq[j] = centredSq;
+        } else if constexpr (kMeasure == SimilarityMeasure::Euclidean) {
+            double bestSq = std::numeric_limits<double>::infinity();
+            const bool unitNorm = c.settings.euclideanUnitNorm;
+            const double invPixelNorm = 1.0 / std::sqrt(sumSq);
+            for (int k = 0; k < classes; ++k) {
+                const double distSq = unitNorm ? std::max(0.0, 2.0 - 2.0 * s.dot(j, k) * invPixelNorm)
+                                               : std::max(0.0, sumSq - 2.0 * s.dot(j, k) + p.normSq[k]);
+                if (classScore) storeScore(k, std::sqrt(distSq));
+                keepBetter<false>(distSq, k, bestSq, bestK);
             }
-            case SimilarityMeasure::Sid: {
-                // SID = sum p log p - sum p log q - sum q log p + sum q log q, with p = c(x)/S:
-                //     = SL/S - <c(x), log q>/S - <log c(x), q> + sum q log q   (the log S terms cancel)
-                const double sumXLogX = s.sumXLogX(j);
-                double bestScore = std::numeric_limits<double>::infinity();
-                for (int k = 0; k < classes; ++k) {
-                    const double score =
-                        std::max(0.0, sumXLogX / sum - s.dot(j, k) / sum - s.logDot(j, k) + p.entropy[k]);
-                    if (classScore) storeScore(k, score);
-                    if (score < bestScore) {
-                        bestScore = score;
-                        bestK = k;
-                    }
-                }
-                pre[j] = bestScore;
-                break;
+            pre[j] = bestSq;
+        } else {
+            // SID = sum p log p - sum p log q - sum q log p + sum q log q, with p = c(x)/S:
+            //     = SL/S - <c(x), log q>/S - <log c(x), q> + sum q log q   (the log S terms cancel)
+            const double sumXLogX = s.sumXLogX(j);
+            double bestScore = std::numeric_limits<double>::infinity();
+            for (int k = 0; k < classes; ++k) {
+                const double score =
+                    std::max(0.0, sumXLogX / sum - s.dot(j, k) / sum - s.logDot(j, k) + p.entropy[k]);
+                if (classScore) storeScore(k, score);
+                keepBetter<false>(score, k, bestScore, bestK);
             }
+            pre[j] = bestScore;
         }
         best[j] = bestK;
     }
 }
 
+template <typename Sums>
+void pickBest(const EpilogueContext& c, const Sums& s, std::size_t first, std::size_t count, int* best,
+              double* pre, double* normSq) {
+    switch (c.measure) {
+        case SimilarityMeasure::Sam:
+            return pickBestFor<SimilarityMeasure::Sam>(c, s, first, count, best, pre, normSq);
+        case SimilarityMeasure::Scm:
+            return pickBestFor<SimilarityMeasure::Scm>(c, s, first, count, best, pre, normSq);
+        case SimilarityMeasure::Euclidean:
+            return pickBestFor<SimilarityMeasure::Euclidean>(c, s, first, count, best, pre, normSq);
+        case SimilarityMeasure::Sid:
+            return pickBestFor<SimilarityMeasure::Sid>(c, s, first, count, best, pre, normSq);
+    }
+}
+
 // The second phase: the winners' scores in natural units, then labels where they pass the threshold.
 void finishScores(const EpilogueContext& c, std::size_t first, std::size_t count, const int* best,
-                  double* pre, ClassificationResult& result) {
+                  double* pre, const double* normSq, ClassificationResult& result) {
     switch (c.measure) {
         case SimilarityMeasure::Sam:
         case SimilarityMeasure::Scm:
-            for (std::size_t j = 0; j < count; ++j) pre[j] = fastAcos(std::clamp(pre[j], -1.0, 1.0));
+            for (std::size_t j = 0; j < count; ++j)
+                pre[j] = fastAcos(std::clamp(pre[j] / std::sqrt(normSq[j]), -1.0, 1.0));
             break;
         case SimilarityMeasure::Euclidean:
             for (std::size_t j = 0; j < count; ++j) pre[j] = std::sqrt(pre[j]);
@@ -421,9 +433,10 @@ ClassificationResult SimilarityClassifier::classify(const Cube& cube,
         const std::size_t count = static_cast<std::size_t>(rowEnd - rowBegin) * width;
         // Per-chunk buffers: small (a few rows), reused by the chunk's thread only.
         thread_local std::vector<int> best;
-        thread_local std::vector<double> pre;
+        thread_local std::vector<double> pre, normSq;
         best.resize(count);
         pre.resize(count);
+        normSq.resize(count);
         if (integerPath) {
             thread_local std::vector<std::int32_t> intDots, sumSq, sum;
             intDots.resize(count * classes);
@@ -441,10 +454,16 @@ ClassificationResult SimilarityClassifier::classify(const Cube& cube,
             args.sumSq = sumSq.data();
             args.sum = withSum ? sum.data() : nullptr;
             intKernel(args);
-            const IntSums sums{
-                intDots.data(),  sumSq.data(), withSum ? sum.data() : nullptr, prepared.intInvScale.data(),
-                centring.data(), classes};
-            pickBest(context, sums, first, count, best.data(), pre.data());
+            if (withSum)
+                pickBest(context,
+                         IntSums<true>{intDots.data(), sumSq.data(), sum.data(), prepared.intInvScale.data(),
+                                       centring.data(), classes},
+                         first, count, best.data(), pre.data(), normSq.data());
+            else
+                pickBest(context,
+                         IntSums<false>{intDots.data(), sumSq.data(), nullptr, prepared.intInvScale.data(),
+                                        nullptr, classes},
+                         first, count, best.data(), pre.data(), normSq.data());
         } else {
             thread_local std::vector<float> dots;
             thread_local std::vector<double> moments;
@@ -462,6 +481,9 @@ ClassificationResult SimilarityClassifier::classify(const Cube& cube,
             args.logRowCount = sid ? classes : 0;
             args.clipForLog = sid;
             args.logTable = logTable.empty() ? nullptr : logTable.data();
+            thread_local std::vector<float> logScratch;
+            logScratch.resize(prepared.bandsPadded);
+            args.logScratch = logScratch.data();
             // Pearson correlation is shift-invariant; shifting keeps float sums of large, similar values
             // exact.
             args.centreOnFirstBand = measure_ == SimilarityMeasure::Scm;
@@ -469,9 +491,9 @@ ClassificationResult SimilarityClassifier::classify(const Cube& cube,
             args.moments = moments.data();
             kernel(args);
             const FloatSums sums{dots.data(), moments.data(), classes, rowsPerPixel};
-            pickBest(context, sums, first, count, best.data(), pre.data());
+            pickBest(context, sums, first, count, best.data(), pre.data(), normSq.data());
         }
-        finishScores(context, first, count, best.data(), pre.data(), result);
+        finishScores(context, first, count, best.data(), pre.data(), normSq.data(), result);
         if (feedback) feedback->setProgress(100.0 * (++chunksDone) / chunkCount);
     });
     return result;

@@ -36,6 +36,7 @@ struct DotKernelArgs {
     int logRowCount = 0;
     bool clipForLog = false;          // SID: use c(x) = max(x, eps) instead of x in linear rows and sums
     const float* logTable = nullptr;  // SID on uint8 cubes: log(max(v, eps)) for v = 0..255 (required there)
+    float* logScratch = nullptr;      // SID on uint8 cubes: bandsPadded floats of scratch (optional)
     bool centreOnFirstBand = false;   // SCM: use x - x[0] for float cubes (integer sums are exact anyway)
     // Outputs, per pixel: dots[(linearRowCount + logRowCount) * i + row]; moments[4 * i + {0,1,2,3}] =
     // sum x, sum x^2, sum c(x) log c(x) (x is the transformed sample: c(x) for SID, x - x[0] for SCM), and

@@ -130,7 +130,7 @@ struct ByteLogTable {
     __m512 logEps;
 };
 // From the 256-entry table by value: log(1 + j/128) = log(128 + j) - log 128.
-inline ByteLogTable makeByteLogTable(const float* byValue) {
+inline ByteLogTable makeByteLogTable(const float* byValue, float*) {
     ByteLogTable t;
     float mantissaLogs[128];
     for (int j = 0; j < 128; ++j) mantissaLogs[j] = byValue[128 + j] - byValue[128];
@@ -162,9 +162,12 @@ inline FloatBlock tableLog(FloatBlock x, const ByteLogTable& t) {
 #else
 struct ByteLogTable {
     const float* byValue;  // 256 entries
+    // bandsPadded floats or null: a pixel's logs, gathered by its first pass and read back by the others
+    // (SID with more classes than one pass holds; the gather is most of SID's cost on AVX2).
+    float* pixelLogs;
 };
-inline ByteLogTable makeByteLogTable(const float* byValue) {
-    return ByteLogTable{byValue};
+inline ByteLogTable makeByteLogTable(const float* byValue, float* pixelLogs) {
+    return ByteLogTable{byValue, pixelLogs};
 }
 inline FloatBlock tableLog(const unsigned char* p, bool partial, int count, const ByteLogTable& t) {
     FloatBlock out = {};
@@ -322,8 +325,13 @@ inline Sums pixelPass(const T* pixel, int fullBlocks, int tail, const float* lin
 #if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__)
                 lx = tableLog(x, logTable);
 #else
-                lx = tableLog(reinterpret_cast<const unsigned char*>(pixel) + k * kLanes, partial, tail,
-                              logTable);
+                if (kMoments || !logTable.pixelLogs) {
+                    lx = tableLog(reinterpret_cast<const unsigned char*>(pixel) + k * kLanes, partial, tail,
+                                  logTable);
+                    if (logTable.pixelLogs) __builtin_memcpy(logTable.pixelLogs + k * kLanes, &lx, sizeof lx);
+                } else {
+                    __builtin_memcpy(&lx, logTable.pixelLogs + k * kLanes, sizeof lx);
+                }
 #endif
             } else {
                 lx = vectorLog(x > 0.0f ? x : FloatBlock{} + 1.0f);
@@ -453,7 +461,8 @@ void runKernelMode(const DotKernelArgs& a) {
     for (int i = 0; i < kLanes; ++i) tailMask[i] = i < tail ? 1.0f : 0.0f;
     const T* pixel = static_cast<const T*>(a.pixels);
     ByteLogTable byteLogs{};
-    if (byteSid<T, kMode>()) byteLogs = makeByteLogTable(a.logTable);
+    if (byteSid<T, kMode>())
+        byteLogs = makeByteLogTable(a.logTable, classes > kPerPass ? a.logScratch : nullptr);
     for (std::size_t i = 0; i < a.pixelCount; ++i, pixel += a.bands) {
         float* out = a.dots + static_cast<std::size_t>(rowsOut) * i;
         double* m = a.moments + 4 * i;
