@@ -44,6 +44,11 @@ cli_test(bench-by-plugin-id 0 "\"classifier\": \"classifiers.scm\"" ${CLI} bench
          --repeat 1 --no-stages --classifiers classifiers.scm --json)
 cli_test(bench-kernel-named-by-plugin 0 "kernel: sam (generic|avx2|avx512)" ${CLI} bench --size 16x16x8
          --classes 2 --repeat 1 --no-stages --measures sam)
+# The roofline: the frame's stream time, the peaks, and each classification against them (uint8: the int16 kernel).
+cli_test(bench-roofline-stream 0 "roofline \\([0-9]+ threads\\): streaming the [0-9]+ MB frame takes [0-9.]+ ms \\([0-9.]+ GB/s\\). peak [0-9.]+ G float FMA lanes/s, [0-9.]+ G int16 multiply-adds/s"
+         ${CLI} bench --size 64x64x20 --classes 2 --repeat 1 --no-stages --measures sam --roofline)
+cli_test(bench-roofline-share 0 "roofline sam, 2 classes: [0-9.]+ ms = [0-9.]+ x the stream time. [0-9.]+ G multiply-adds/s = [0-9]+ % of the (int16|float FMA) peak"
+         ${CLI} bench --size 64x64x20 --classes 2 --repeat 1 --no-stages --measures sam --roofline)
 # The textured scene: its own five materials, the plugin's default threshold, accuracy against its truth.
 cli_test(bench-textured-scene 0 "sam, 5 classes: [0-9]+ regions, [0-9]+ after the area filter \\(0.1 m\\^2\\).{2}accuracy against the truth: classified [0-9.]+ %"
          ${CLI} bench --scene textured --size 400x400x24 --classifiers classifiers.sam --repeat 1)
