@@ -7,10 +7,10 @@
 // bounds how often labels differ.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <random>
 
 #include "classify/libraryreferences.h"
 #include "cube/cubereader.h"
@@ -148,19 +148,17 @@ void report(const std::string& what, SimilarityMeasure measure, KernelIsa isa, c
                 d.intVsFloat, d.intVsReference, d.floatVsReference);
 }
 
-// References the way bench makes them: one pixel picked at random per class.
-std::vector<ClassReference> pickedReferences(const Cube& cube, int classes, unsigned seed) {
-    std::mt19937 rng(seed);
-    std::uniform_int_distribution<int> px(0, cube.width() - 1), py(0, cube.height() - 1);
+// One pixel per class from a fixed scatter over the frame (not all zero), like a user's clicks.
+std::vector<ClassReference> scatteredPixelReferences(const Cube& cube, int classes) {
     std::vector<ClassReference> refs;
-    while (static_cast<int>(refs.size()) < classes) {
+    for (int n = 0; static_cast<int>(refs.size()) < classes; ++n) {
+        const std::vector<double> s = cube.spectrumAsDouble(n * 37 % cube.width(), n * 53 % cube.height());
+        if (std::all_of(s.begin(), s.end(), [](double v) { return v == 0; })) continue;
         ClassReference ref;
         ref.classId = static_cast<int>(refs.size()) + 1;
-        ref.name = "pick" + std::to_string(ref.classId);
-        ref.spectrum = cube.spectrumAsDouble(px(rng), py(rng));
-        double sum = 0;
-        for (double v : ref.spectrum) sum += v;
-        if (sum > 0) refs.push_back(std::move(ref));
+        ref.name = "pixel" + std::to_string(ref.classId);
+        ref.spectrum = s;
+        refs.push_back(std::move(ref));
     }
     return refs;
 }
@@ -203,10 +201,10 @@ TEST(IntegerKernel, GeneratedFramesDifferOnlyAtQuantisationTies) {
         for (KernelIsa isa : kernels::availableIsas()) {
             SCOPED_TRACE(measureName(measure) + " " + kernels::isaName(isa));
             for (int classes : {2, 5, 16}) {
-                // Picked pixels of the random scene: the worst case, classes close together everywhere.
+                // Pixels of the random scene as references: the worst case, classes close together everywhere.
                 // As picked they are integers, which the integer path holds exactly; scaled by 0.731 they are
                 // not (SAM and SCM are scale-invariant, so only the rounding changes for them).
-                std::vector<ClassReference> refs = pickedReferences(random, classes, 7u + classes);
+                std::vector<ClassReference> refs = scatteredPixelReferences(random, classes);
                 const Disagreement d = compare(measure, random, refs, isa);
                 report("random " + std::to_string(classes) + " classes", measure, isa, d);
                 EXPECT_EQ(d.intVsReference, 0);

@@ -1,5 +1,7 @@
 #include "similarity/similarityclassifier.h"
 
+#include <emmintrin.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -190,6 +192,29 @@ double fastAcos(double x) {
     return x >= 0 ? r : 3.14159265358979323846 - r;
 }
 
+// angle[j] = fastAcos(clamp(cosine[j] / sqrt(normSq[j]), -1, 1)), two at a time with SSE2 (baseline x86-64):
+// the scalar loop's branches kept GCC from vectorising it, and it was a fifth of SAM's time.
+void finishAngles(double* cosineToAngle, const double* normSq, std::size_t count) {
+    static constexpr double kA[8] = {1.5707963050, -0.2145988016, 0.0889789874, -0.0501743046,
+                                     0.0308918810, -0.0170881256, 0.0066700901, -0.0012624911};
+    const __m128d one = _mm_set1_pd(1.0), minusOne = _mm_set1_pd(-1.0), zero = _mm_setzero_pd();
+    const __m128d signBit = _mm_set1_pd(-0.0), pi = _mm_set1_pd(3.14159265358979323846);
+    std::size_t j = 0;
+    for (; j + 2 <= count; j += 2) {
+        __m128d x = _mm_div_pd(_mm_loadu_pd(cosineToAngle + j), _mm_sqrt_pd(_mm_loadu_pd(normSq + j)));
+        x = _mm_min_pd(_mm_max_pd(x, minusOne), one);
+        const __m128d a = _mm_andnot_pd(signBit, x);
+        __m128d p = _mm_set1_pd(kA[7]);
+        for (int i = 6; i >= 0; --i) p = _mm_add_pd(_mm_mul_pd(p, a), _mm_set1_pd(kA[i]));
+        const __m128d r = _mm_mul_pd(_mm_sqrt_pd(_mm_max_pd(_mm_sub_pd(one, a), zero)), p);
+        const __m128d negative = _mm_cmplt_pd(x, zero);  // acos(-a) = pi - acos(a)
+        const __m128d angle = _mm_or_pd(_mm_andnot_pd(negative, r), _mm_and_pd(negative, _mm_sub_pd(pi, r)));
+        _mm_storeu_pd(cosineToAngle + j, angle);
+    }
+    for (; j < count; ++j)
+        cosineToAngle[j] = fastAcos(std::clamp(cosineToAngle[j] / std::sqrt(normSq[j]), -1.0, 1.0));
+}
+
 bool containsValue(const Cube& cube, std::size_t pixel, double value) {
     return dispatchSampleType(cube.sampleType(), [&](auto tag) {
         using T = decltype(tag);
@@ -355,8 +380,7 @@ void finishScores(const EpilogueContext& c, std::size_t first, std::size_t count
     switch (c.measure) {
         case SimilarityMeasure::Sam:
         case SimilarityMeasure::Scm:
-            for (std::size_t j = 0; j < count; ++j)
-                pre[j] = fastAcos(std::clamp(pre[j] / std::sqrt(normSq[j]), -1.0, 1.0));
+            finishAngles(pre, normSq, count);
             break;
         case SimilarityMeasure::Euclidean:
             for (std::size_t j = 0; j < count; ++j) pre[j] = std::sqrt(pre[j]);

@@ -45,28 +45,20 @@ KernelIsa bestIsa() {
     return best;
 }
 
+namespace {
+// Every kernel comes in the three builds; this picks one.
+template <typename Fn>
+Fn forIsa(KernelIsa isa, Fn generic, Fn avx2, Fn avx512) {
+    return isa == KernelIsa::Avx512 ? avx512 : isa == KernelIsa::Avx2 ? avx2 : generic;
+}
+}  // namespace
+
 DotKernelFn dotKernel(KernelIsa isa) {
-    switch (isa) {
-        case KernelIsa::Avx512:
-            return dotKernel_avx512;
-        case KernelIsa::Avx2:
-            return dotKernel_avx2;
-        case KernelIsa::Generic:
-            break;
-    }
-    return dotKernel_generic;
+    return forIsa<DotKernelFn>(isa, dotKernel_generic, dotKernel_avx2, dotKernel_avx512);
 }
 
 IntDotKernelFn intDotKernel(KernelIsa isa) {
-    switch (isa) {
-        case KernelIsa::Avx512:
-            return intDotKernel_avx512;
-        case KernelIsa::Avx2:
-            return intDotKernel_avx2;
-        case KernelIsa::Generic:
-            break;
-    }
-    return intDotKernel_generic;
+    return forIsa<IntDotKernelFn>(isa, intDotKernel_generic, intDotKernel_avx2, intDotKernel_avx512);
 }
 
 }  // namespace spectramap::kernels
