@@ -145,10 +145,12 @@ __attribute__((target("avx2"))) float int16PeakLoop(long iterations) {
     for (int r = 0; r < kPeakChains; ++r) acc[r] = (Int32x8)_mm256_set1_epi32(r);
     __m256i x = _mm256_set1_epi16(3);
     const __m256i w = _mm256_set1_epi16(-2);
-    for (long it = 0; it < iterations; ++it) {
-        asm volatile("" : "+x"(x));  // opaque to the compiler, so the multiplies are not hoisted
-        for (int r = 0; r < kPeakChains; ++r) acc[r] += (Int32x8)_mm256_madd_epi16(x, w);
-    }
+    for (long it = 0; it < iterations; ++it)
+        for (int r = 0; r < kPeakChains; ++r) {
+            // Opaque to the compiler: the multiplies are neither hoisted nor shared between the chains.
+            asm volatile("" : "+x"(x));
+            acc[r] += (Int32x8)_mm256_madd_epi16(x, w);
+        }
     int out = 0;
     for (int r = 0; r < kPeakChains; ++r) out += acc[r][0];
     return static_cast<float>(out);
