@@ -283,7 +283,8 @@ inline void keepBetter(double score, int k, double& best, int& bestK) {
     bestK = better ? k : bestK;
 }
 
-template <SimilarityMeasure kMeasure, typename Sums>
+// kPlanes: the class score planes are wanted (a compile-time flag keeps their tests out of the class loops).
+template <SimilarityMeasure kMeasure, bool kPlanes, typename Sums>
 void pickBestFor(const EpilogueContext& c, const Sums& s, std::size_t first, std::size_t count, int* best,
                  double* pre, double* normSq) {
     const PreparedReferences& p = c.prepared;
@@ -295,7 +296,7 @@ void pickBestFor(const EpilogueContext& c, const Sums& s, std::size_t first, std
         best[j] = -1;
         pre[j] = 0;
         normSq[j] = 1;
-        float* classScore = c.classScores ? c.classScores + i : nullptr;
+        float* classScore = kPlanes ? c.classScores + i : nullptr;
         auto storeScore = [&](int k, double score) {
             classScore[static_cast<std::size_t>(k) * c.pixels] = static_cast<float>(score);
         };
@@ -364,13 +365,22 @@ void pickBest(const EpilogueContext& c, const Sums& s, std::size_t first, std::s
               double* pre, double* normSq) {
     switch (c.measure) {
         case SimilarityMeasure::Sam:
-            return pickBestFor<SimilarityMeasure::Sam>(c, s, first, count, best, pre, normSq);
+            return c.classScores
+                       ? pickBestFor<SimilarityMeasure::Sam, true>(c, s, first, count, best, pre, normSq)
+                       : pickBestFor<SimilarityMeasure::Sam, false>(c, s, first, count, best, pre, normSq);
         case SimilarityMeasure::Scm:
-            return pickBestFor<SimilarityMeasure::Scm>(c, s, first, count, best, pre, normSq);
+            return c.classScores
+                       ? pickBestFor<SimilarityMeasure::Scm, true>(c, s, first, count, best, pre, normSq)
+                       : pickBestFor<SimilarityMeasure::Scm, false>(c, s, first, count, best, pre, normSq);
         case SimilarityMeasure::Euclidean:
-            return pickBestFor<SimilarityMeasure::Euclidean>(c, s, first, count, best, pre, normSq);
+            return c.classScores ? pickBestFor<SimilarityMeasure::Euclidean, true>(c, s, first, count, best,
+                                                                                   pre, normSq)
+                                 : pickBestFor<SimilarityMeasure::Euclidean, false>(c, s, first, count, best,
+                                                                                    pre, normSq);
         case SimilarityMeasure::Sid:
-            return pickBestFor<SimilarityMeasure::Sid>(c, s, first, count, best, pre, normSq);
+            return c.classScores
+                       ? pickBestFor<SimilarityMeasure::Sid, true>(c, s, first, count, best, pre, normSq)
+                       : pickBestFor<SimilarityMeasure::Sid, false>(c, s, first, count, best, pre, normSq);
     }
 }
 
