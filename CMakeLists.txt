@@ -37,8 +37,8 @@ if(SPECTRAMAP_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets Charts Svg LinguistTools)
 endif()
 find_package(SpectramapOpenCV 4 REQUIRED)
-# Eigen for linear algebra: link Eigen3::Eigen PRIVATE to the target that does it (the calibration to come);
-# nothing does yet, and no header exposes it, so nothing links it.
+# Eigen for linear algebra: linked PRIVATE by core for the calibration's least squares (core/calibrate); no
+# header exposes it.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GDAL CONFIG REQUIRED)
 # GEOS's C API for the map's fixed-grid overlays (OGR wraps only the floating ones); libgdal-dev needs it.

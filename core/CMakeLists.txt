@@ -1,6 +1,6 @@
 # spectramap_core: every algorithm and file format, headless (QtCore at most, never QtGui/QtWidgets).
 # Its folders follow the data flow, lowest first; each includes only from itself and those before it:
-#   util < cube < spectral < classify < evaluate < geo < segment < map < export < source < plugin < pipeline < demo
+#   util < cube < spectral < calibrate < classify < evaluate < geo < segment < map < export < source < plugin < pipeline < demo
 # (tests/tools/check_includes.py checks it, as the CTest test layering.includes.)
 file(GLOB_RECURSE SPECTRAMAP_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
@@ -17,7 +17,8 @@ target_link_libraries(spectramap_core
     # Public only what core's headers use: GDAL (the semantic map's features are OGR geometries), OpenCV
     # (segment/ hands cv::Mat images on), QtCore. GeographicLib, matio and GEOS stay inside.
     PUBLIC Qt6::Core OpenCV::imgproc GDAL::GDAL
-    PRIVATE GeographicLib::GeographicLib PkgConfig::MATIO GEOS::geos_c)
+    # Eigen: the calibration's least squares (core/calibrate), private: no header of core's uses it.
+    PRIVATE GeographicLib::GeographicLib PkgConfig::MATIO GEOS::geos_c Eigen3::Eigen)
 set_target_properties(spectramap_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_definitions(spectramap_core PUBLIC SPECTRAMAP_VERSION="${PROJECT_VERSION}")
 # Where the registry looks for plugins, in a generated header only core's sources include: a build-tree path
