@@ -143,18 +143,19 @@ __attribute__((target("avx2,fma"))) float fmaPeakLoop(long iterations) {
 }
 
 __attribute__((target("avx2"))) float int16PeakLoop(long iterations) {
-    typedef int Int32x8 __attribute__((vector_size(32)));
-    Int32x8 acc[kPeakChains];
-    for (int r = 0; r < kPeakChains; ++r) acc[r] = (Int32x8)_mm256_set1_epi32(r);
+    // Unsigned lanes: the sums only keep the work alive, and wrapping is defined for them (UBSan).
+    typedef unsigned UInt32x8 __attribute__((vector_size(32)));
+    UInt32x8 acc[kPeakChains];
+    for (int r = 0; r < kPeakChains; ++r) acc[r] = (UInt32x8)_mm256_set1_epi32(r);
     __m256i x = _mm256_set1_epi16(3);
     const __m256i w = _mm256_set1_epi16(-2);
     for (long it = 0; it < iterations; ++it)
         for (int r = 0; r < kPeakChains; ++r) {
             // Opaque to the compiler: the multiplies are neither hoisted nor shared between the chains.
             asm volatile("" : "+x"(x));
-            acc[r] += (Int32x8)_mm256_madd_epi16(x, w);
+            acc[r] += (UInt32x8)_mm256_madd_epi16(x, w);
         }
-    int out = 0;
+    unsigned out = 0;
     for (int r = 0; r < kPeakChains; ++r) out += acc[r][0];
     return static_cast<float>(out);
 }
