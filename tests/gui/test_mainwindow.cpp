@@ -194,8 +194,9 @@ class MainWindowTest : public QObject {
         panel->minAreaSpinBox()->setValue(3.0);  // large enough to absorb regions of the demo frame
         const spectramap::Cube* firstCube = window.currentCube();
         QVERIFY(firstCube != nullptr);
-        QTRY_VERIFY_WITH_TIMEOUT(window.classification() && window.classification()->polygons.regionsAbsorbed > 0,
-                                 kClassifyTimeoutMs);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            window.classification() && window.classification()->polygons.regionsAbsorbed > 0,
+            kClassifyTimeoutMs);
         const auto shown = *window.classification();
 
         const spectramap::PipelineOptions options = panel->settings().pipeline;
@@ -208,11 +209,12 @@ class MainWindowTest : public QObject {
             mappedLabels = *e.labels;
             mappedRegions = e.outcome.regions;
         });
-        const spectramap::ProcessResult result =
-            spectramap::processFlight(*window.flight(), window.library(), window.pluginRegistry(), options, &feedback);
+        const spectramap::ProcessResult result = spectramap::processFlight(
+            *window.flight(), window.library(), window.pluginRegistry(), options, &feedback);
         QCOMPARE(result.failedFrames(), 0);
         QCOMPARE(mappedRegions, shown.polygons.regions);
-        QVERIFY2(mappedLabels == shown.result.labels, "the shown labels are the mapped frame's, after the area filter");
+        QVERIFY2(mappedLabels == shown.result.labels,
+                 "the shown labels are the mapped frame's, after the area filter");
     }
 
     void thresholdZeroLeavesEveryPixelUnknown() {
@@ -383,6 +385,14 @@ class MainWindowTest : public QObject {
         window.spectrumPlot()->setClassMeansVisible(true);
         QTest::qWait(100);  // the chart lays its legend out on the next event loop pass
         QVERIFY(window.spectrumPlot()->grab().save(out.filePath("gui_plot_class_means.png")));
+        // The panel's Polygons page: majority filter, minimum area, approximation.
+        auto* panel = window.classificationPanel();
+        auto* tabs = panel->findChild<QTabWidget*>();
+        QVERIFY(tabs);
+        tabs->setCurrentIndex(tabs->count() - 1);
+        panel->majoritySpinBox()->setValue(5);
+        QTest::qWait(50);
+        QVERIFY(panel->grab().save(out.filePath("gui_panel_polygons.png")));
         spectramap::gui::PluginsDialog dialog(window.pluginRegistry());
         dialog.show();
         QVERIFY(QTest::qWaitForWindowExposed(&dialog));
