@@ -14,6 +14,7 @@
 #include "pipeline/flightprocessor.h"
 #include "pipeline/liverunner.h"
 #include "plugin/pluginregistry.h"
+#include "smalldemoflight.h"
 #include "source/replaysource.h"
 #include "testdata.h"
 
@@ -23,22 +24,8 @@ namespace {
 using test::contains;
 using test::errorOf;
 
-class Live : public ::testing::Test {
+class Live : public test::SmallDemoFlightSuite {
   protected:
-    static void SetUpTestSuite() {
-        dir_ = new test::TempDir();
-        DemoFlightOptions options;
-        options.frames = 6;
-        options.widthPx = options.heightPx = 48;
-        options.bands = 24;
-        demo_ = new DemoFlightResult(generateDemoFlight(options, dir_->path() / "demo"));
-        registry_ = new PluginRegistry();
-    }
-    static void TearDownTestSuite() {
-        delete registry_;
-        delete demo_;
-        delete dir_;
-    }
     static LiveOptions options(std::size_t queue) {
         LiveOptions o;
         o.queueCapacity = queue;
@@ -48,13 +35,7 @@ class Live : public ::testing::Test {
         return o;
     }
     static ReplayOptions fast(bool loop = false) { return {ReplayTiming::AsFastAsPossible, 0, loop}; }
-    static test::TempDir* dir_;
-    static DemoFlightResult* demo_;
-    static PluginRegistry* registry_;
 };
-test::TempDir* Live::dir_ = nullptr;
-DemoFlightResult* Live::demo_ = nullptr;
-PluginRegistry* Live::registry_ = nullptr;
 
 // Holds every frame after the first until opened, so the test decides when the pipeline falls behind.
 class GatedSource : public FrameSource {

@@ -21,6 +21,7 @@
 #include "plugin/pluginregistry.h"
 #include "segment/majorityfilter.h"
 #include "segment/polygonstats.h"
+#include "smalldemoflight.h"
 #include "testdata.h"
 #include "util/error.h"
 
@@ -200,29 +201,7 @@ TEST(PipelineOptionsJson, ReadsOlderFilesAndIgnoresWrongKinds) {
     EXPECT_EQ(classifierIdOfStoredName("Euclidean"), "classifiers.euclidean");
 }
 
-class OnePipeline : public ::testing::Test {
-  protected:
-    static void SetUpTestSuite() {
-        dir_ = new test::TempDir();
-        DemoFlightOptions options;
-        options.frames = 6;
-        options.widthPx = options.heightPx = 48;
-        options.bands = 24;
-        demo_ = new DemoFlightResult(generateDemoFlight(options, dir_->path() / "demo"));
-        registry_ = new PluginRegistry();
-    }
-    static void TearDownTestSuite() {
-        delete registry_;
-        delete demo_;
-        delete dir_;
-    }
-    static test::TempDir* dir_;
-    static DemoFlightResult* demo_;
-    static PluginRegistry* registry_;
-};
-test::TempDir* OnePipeline::dir_ = nullptr;
-DemoFlightResult* OnePipeline::demo_ = nullptr;
-PluginRegistry* OnePipeline::registry_ = nullptr;
+class OnePipeline : public test::SmallDemoFlightSuite {};
 
 // However slow the frames are to process, a batch run drops none and holds one frame at a time, and the
 // feedback sees every frame start and finish, in order.
