@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "util/error.h"
+#include "util/jsontext.h"
 
 namespace spectramap {
 
@@ -90,45 +91,66 @@ void RadiometricCalibration::checkBands(const Cube& cube, const std::string& wha
                     std::to_string(bands()));
 }
 
+double RadiometricCalibration::exposureScale(std::optional<double> integrationMs) const {
+    if (!referenceIntegrationMs) return 1.0;
+    if (!integrationMs || !(*integrationMs > 0) || !std::isfinite(*integrationMs))
+        throw Error("the calibration scales by exposure (reference " + json::number(*referenceIntegrationMs) +
+                    " ms), but the frame has no integration time");
+    return *referenceIntegrationMs / *integrationMs;
+}
+
 double RadiometricCalibration::reflectance(int band, double dn, std::optional<double> integrationMs) const {
-    double scale = 1.0;
-    if (referenceIntegrationMs) {
-        if (!integrationMs || !(*integrationMs > 0))
-            throw Error("the calibration scales by exposure, but the frame has no integration time");
-        scale = *referenceIntegrationMs / *integrationMs;
+    return gain[band] * (dn - darkDn[band]) * exposureScale(integrationMs) + offset[band];
+}
+
+BandAffine RadiometricCalibration::affineFor(std::optional<double> integrationMs) const {
+    const double scale = exposureScale(integrationMs);
+    BandAffine map;
+    map.scale.resize(gain.size());
+    map.shift.resize(gain.size());
+    for (std::size_t b = 0; b < gain.size(); ++b) {
+        map.scale[b] = gain[b] * scale;
+        map.shift[b] = offset[b] - gain[b] * scale * darkDn[b];
     }
-    return gain[band] * (dn - darkDn[band]) * scale + offset[band];
+    return map;
 }
 
 Cube RadiometricCalibration::apply(const Cube& raw, std::optional<double> integrationMs) const {
     validate();
     checkBands(raw, "the cube");
-    double scale = 1.0;
-    if (referenceIntegrationMs) {
-        if (!integrationMs || !(*integrationMs > 0))
-            throw Error("the calibration scales by exposure, but the frame has no integration time");
-        scale = *referenceIntegrationMs / *integrationMs;
-    }
-    Cube out(raw.height(), raw.width(), raw.bands(), SampleType::Float32, false);
+    return applyBandAffine(raw, affineFor(integrationMs));
+}
+
+Cube applyBandAffine(const Cube& raw, const BandAffine& map) {
+    const int bands = raw.bands();
+    if (map.bands() != bands || static_cast<int>(map.shift.size()) != bands)
+        throw Error("the calibration has " + std::to_string(map.bands()) + " bands, the cube " +
+                    std::to_string(bands));
+    Cube out(raw.height(), raw.width(), bands, SampleType::Float32, false);
     out.metadata() = raw.metadata();
     out.metadata().dataIgnoreValue.reset();
-    const int bands = raw.bands();
     std::vector<float> a(bands), c(bands);
     for (int b = 0; b < bands; ++b) {
-        a[b] = static_cast<float>(gain[b] * scale);
-        c[b] = static_cast<float>(offset[b] - gain[b] * scale * darkDn[b]);
+        a[b] = static_cast<float>(map.scale[b]);
+        c[b] = static_cast<float>(map.shift[b]);
     }
     const std::optional<double> ignore = raw.metadata().dataIgnoreValue;
+    constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
     float* dst = out.samples<float>();
-    for (int y = 0; y < raw.height(); ++y)
-        for (int x = 0; x < raw.width(); ++x) {
-            float* pixel = dst + (static_cast<std::size_t>(y) * raw.width() + x) * bands;
-            for (int b = 0; b < bands; ++b) {
-                const double v = raw.sample(x, y, b);
-                pixel[b] = ignore && v == *ignore ? std::numeric_limits<float>::quiet_NaN()
-                                                  : a[b] * static_cast<float>(v) + c[b];
-            }
+    dispatchSampleType(raw.sampleType(), [&](auto tag) {
+        using T = decltype(tag);
+        const T* src = raw.samples<T>();
+        for (std::size_t i = 0; i < raw.pixelCount(); ++i) {
+            const T* in = src + i * bands;
+            float* pixel = dst + i * bands;
+            // A no-data pixel stays no data (all NaN), as a classifier skips a pixel with any NaN.
+            bool noData = false;
+            if (ignore)
+                for (int b = 0; b < bands; ++b) noData |= static_cast<double>(in[b]) == *ignore;
+            for (int b = 0; b < bands; ++b)
+                pixel[b] = noData ? kNaN : a[b] * static_cast<float>(in[b]) + c[b];
         }
+    });
     return out;
 }
 

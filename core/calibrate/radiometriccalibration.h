@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "spectral/bandaffine.h"
 #include "cube/cube.h"
 
 namespace spectramap {
@@ -31,10 +32,20 @@ struct RadiometricCalibration {
     // The reflectance of one raw value in band b; integrationMs: the frame's (needed when the calibration has
     // a reference exposure, ignored otherwise).
     double reflectance(int band, double dn, std::optional<double> integrationMs = std::nullopt) const;
+    // tRef / tFrame (1 without a reference exposure). Throws Error when the calibration has a reference
+    // exposure and the frame no (positive) integration time.
+    double exposureScale(std::optional<double> integrationMs) const;
+    // The calibration of a frame with this integration time as one affine map of its raw values:
+    // scale_b = gain_b tRef/tFrame, shift_b = offset_b - scale_b dark_b. Throws as exposureScale.
+    BandAffine affineFor(std::optional<double> integrationMs = std::nullopt) const;
     // The whole cube as float32 reflectance (wavelengths and FWHM kept; the data ignore value, where the cube
     // has one, becomes NaN). Throws Error for a band-count mismatch or a missing frame exposure.
     Cube apply(const Cube& raw, std::optional<double> integrationMs = std::nullopt) const;
 };
+
+// scale_b * x_b + shift_b of every sample, as float32 (metadata kept; a pixel with the data ignore value in any
+// band becomes all NaN, no data). Throws Error when the map has another number of bands.
+Cube applyBandAffine(const Cube& raw, const BandAffine& map);
 
 // The per-band mean of a dark cube (lens cap, or the camera's dark session) over all its pixels. Throws Error
 // for an empty cube.

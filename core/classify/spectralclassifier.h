@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "spectral/bandaffine.h"
 #include "cube/cube.h"
 #include "cube/labelimage.h"
 
@@ -32,6 +33,10 @@ struct ClassifierSettings {
     int threads = 0;                 // 0: one per core
     bool keepClassScores = false;    // also return one score image per class
     bool euclideanUnitNorm = false;  // Euclidean only: compare unit-length spectra instead of raw data
+    // Classify scale_b * x_b + shift_b instead of the stored samples x (a frame's radiometric calibration);
+    // one value per cube band. Only for classifiers whose takesInputAffine() is true: the host applies it to
+    // the cube for the others (FrameClassifier).
+    std::optional<BandAffine> inputAffine;
 };
 
 // The label image (0 = unknown) with the scores behind it, on the same pixel grid.
@@ -48,6 +53,8 @@ class SpectralClassifier {
     virtual ~SpectralClassifier() = default;
     // Which code path does the work, for reports such as `bench` ("avx512"); empty when there is one only.
     virtual std::string implementation() const { return {}; }
+    // Whether classify() honours settings.inputAffine (false: the host calibrates the cube first).
+    virtual bool takesInputAffine() const { return false; }
     // Throws Error for references that do not match the cube (band count) or are unusable (all zero).
     virtual ClassificationResult classify(const Cube& cube, const std::vector<ClassReference>& references,
                                           const ClassifierSettings& settings,

@@ -40,7 +40,8 @@ ProcessResult processFlight(const Flight& flight, const SpectralLibrary& library
                          std::move(run.frames),
                          run.stats,
                          run.thresholdUsed,
-                         run.canceled};
+                         run.canceled,
+                         std::move(run.radiometry)};
     return result;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The whole pipeline over a recorded flight (the paper's Fig. 1), in batch: the live loop (liverunner.h) over
 // a replay of the flight read as fast as possible that never drops a frame, one frame in memory at a time, so
-// batch and live make the same map. Per frame: read the cube, classify it, extract the class regions, absorb
+// batch and live make the same map. Per frame: read the cube, calibrate it (the flight's radiometry), classify it, extract the class regions, absorb
 // regions under the minimum area, approximate their boundaries, put them on the ground and stitch them into
 // the semantic map.
 #include <vector>
@@ -24,6 +24,7 @@ struct ProcessResult {
     LiveStats stats;
     double thresholdUsed = 0;
     bool canceled = false;  // stopped through the feedback before the last frame
+    Radiometry radiometry;  // the flight's: what was applied as the first stage
     int failedFrames() const;
 };
 

@@ -1,5 +1,6 @@
 #include "pipeline/frameclassifier.h"
 
+#include "calibrate/radiometriccalibration.h"
 #include "classify/libraryreferences.h"
 #include "plugin/pluginregistry.h"
 #include "util/error.h"
@@ -19,13 +20,30 @@ FrameClassifier::~FrameClassifier() = default;
 FrameClassifier::FrameClassifier(FrameClassifier&&) noexcept = default;
 FrameClassifier& FrameClassifier::operator=(FrameClassifier&&) noexcept = default;
 
+bool FrameClassifier::foldsCalibration() const {
+    return classifier_->takesInputAffine();
+}
+
 ClassificationResult FrameClassifier::classify(const Cube& cube, const SpectralLibrary& library,
-                                               Feedback* feedback) const {
+                                               Feedback* feedback, const BandAffine* calibration) const {
     if (cube.empty()) throw Error("no cube to classify");
     if (library.empty()) throw Error("the library has no classes");
     std::vector<ClassReference> references = referencesForCube(library, cube);
     applyClassThresholds(references, classThresholds_);
-    ClassificationResult result = classifier_->classify(cube, references, settings_, feedback);
+    if (calibration && calibration->bands() != cube.bands())
+        throw Error("the calibration has " + std::to_string(calibration->bands()) + " bands, the cube " +
+                    std::to_string(cube.bands()));
+    if (!calibration) return finish(classifier_->classify(cube, references, settings_, feedback), feedback);
+    if (!classifier_->takesInputAffine()) {
+        const Cube calibrated = applyBandAffine(cube, *calibration);
+        return finish(classifier_->classify(calibrated, references, settings_, feedback), feedback);
+    }
+    ClassifierSettings settings = settings_;
+    settings.inputAffine = *calibration;
+    return finish(classifier_->classify(cube, references, settings, feedback), feedback);
+}
+
+ClassificationResult FrameClassifier::finish(ClassificationResult result, Feedback* feedback) {
     throwIfCanceled(feedback);
     return result;
 }

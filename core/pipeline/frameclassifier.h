@@ -25,10 +25,16 @@ class FrameClassifier {
     double thresholdUsed() const { return settings_.threshold; }
 
     // Throws Error for a library that does not fit the cube; Canceled when feedback is canceled.
-    ClassificationResult classify(const Cube& cube, const SpectralLibrary& library,
-                                  Feedback* feedback = nullptr) const;
+    // calibration: the frame's raw-to-reflectance map (RadiometricCalibration::affineFor), applied first:
+    // folded into the classifier where it takes one (takesInputAffine), as a pass over the cube otherwise.
+    ClassificationResult classify(const Cube& cube, const SpectralLibrary& library, Feedback* feedback = nullptr,
+                                  const BandAffine* calibration = nullptr) const;
+    // Whether the classifier takes the calibration itself (no pass over the cube).
+    bool foldsCalibration() const;
 
   private:
+    static ClassificationResult finish(ClassificationResult result, Feedback* feedback);
+
     std::unique_ptr<SpectralClassifier> classifier_;
     ClassifierSettings settings_;
     std::map<int, double> classThresholds_;

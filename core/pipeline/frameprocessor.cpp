@@ -40,12 +40,18 @@ std::vector<MapClass> mapClassesFor(const SpectralLibrary& library) {
 }
 
 FrameProcessor::FrameProcessor(const SpectralLibrary& library, const PluginRegistry& registry,
-                               const PipelineOptions& options)
-    : library_(library), options_(options), classifier_(registry, options.classify) {}
+                               const PipelineOptions& options,
+                               std::optional<RadiometricCalibration> calibration)
+    : library_(library),
+      options_(options),
+      classifier_(registry, options.classify),
+      calibration_(std::move(calibration)) {
+    if (calibration_) calibration_->validate();
+}
 
 FrameOutcome FrameProcessor::process(const Cube& cube, const FlightCamera& flightCamera, int frameId,
-                                     std::int64_t timeUtcMs, const FramePose& pose, SemanticMap& map,
-                                     StageTimes& t, std::vector<std::uint16_t>* labelsOut,
+                                     std::int64_t timeUtcMs, const FramePose& pose,
+                                     std::optional<double> integrationMs, SemanticMap& map, StageTimes& t, std::vector<std::uint16_t>* labelsOut,
                                      Feedback* feedback) const {
     FrameOutcome outcome;
     outcome.frameId = frameId;
@@ -68,8 +74,13 @@ FrameOutcome FrameProcessor::process(const Cube& cube, const FlightCamera& fligh
                                  camera.fovYDeg};
     if (options_.segment.minAreaM2 > 0) geometry.validate();
 
+    // Before any work: a frame without the exposure its calibration needs is refused (throws).
+    std::optional<BandAffine> calibration;
+    if (calibration_) calibration = calibration_->affineFor(integrationMs);
+
     Stopwatch watch;
-    ClassificationResult classes = classifier_.classify(cube, library_, feedback);
+    ClassificationResult classes =
+        classifier_.classify(cube, library_, feedback, calibration ? &*calibration : nullptr);
     t.classificationMs += watch.elapsedMs();
     // A cancel takes effect between stages (not only between frames: a full-size frame's stages take
     // hundreds of ms each); the frame is then left out whole and the map keeps the frames before it.

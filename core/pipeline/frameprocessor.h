@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "calibrate/radiometriccalibration.h"
 #include "map/semanticmap.h"
 #include "pipeline/frameclassifier.h"
 #include "pipeline/frameoutcome.h"
@@ -22,8 +23,11 @@ class FrameProcessor {
   public:
     // Creates the classifier from the registry's plugin for options.classify (throws Error when missing). The
     // library must outlive the processor.
+    // calibration: the recording's raw counts to reflectance, applied as the first stage (each frame with
+    // its own exposure time); nullopt: frames are classified as stored.
     FrameProcessor(const SpectralLibrary& library, const PluginRegistry& registry,
-                   const PipelineOptions& options);
+                   const PipelineOptions& options,
+                   std::optional<RadiometricCalibration> calibration = std::nullopt);
 
     double thresholdUsed() const { return classifier_.thresholdUsed(); }
 
@@ -31,15 +35,18 @@ class FrameProcessor {
     // cube that does not fit the camera or a footprint the map cannot take, Canceled when feedback is
     // canceled (between stages and inside classification); the map is unchanged then (the frame is stitched
     // last, in one step).
-    // labelsOut: when given, the frame's class labels after the area filter (for display).
+    // labelsOut: when given, the frame's class labels after the area filter (for display). integrationMs:
+    // the frame's exposure time (required when the calibration scales by it).
     FrameOutcome process(const Cube& cube, const FlightCamera& camera, int frameId, std::int64_t timeUtcMs,
-                         const FramePose& pose, SemanticMap& map, StageTimes& times,
+                         const FramePose& pose, std::optional<double> integrationMs, SemanticMap& map,
+                         StageTimes& times,
                          std::vector<std::uint16_t>* labelsOut = nullptr, Feedback* feedback = nullptr) const;
 
   private:
     const SpectralLibrary& library_;
     PipelineOptions options_;
     FrameClassifier classifier_;
+    std::optional<RadiometricCalibration> calibration_;
 };
 
 // The classes of a library as map classes (instanceLabel "things/<name>" when the library has none).

@@ -35,14 +35,22 @@ struct LiveRunner::Impl {
           registry(r),
           library(l),
           options(std::move(o)),
-          processor(std::make_unique<FrameProcessor>(library, r, options.pipeline)),
+          radiometry(options.radiometry.value_or(s.radiometry())),
+          processor(makeProcessor()),
           queue(std::max<std::size_t>(options.queueCapacity, 1), options.overflow) {}
 
     FrameSource& source;
     const PluginRegistry& registry;
     SpectralLibrary library;  // the processor's; replaced between frames by updateLibrary()
     LiveOptions options;
+    Radiometry radiometry;
     std::unique_ptr<FrameProcessor> processor;
+
+    std::unique_ptr<FrameProcessor> makeProcessor() const {
+        std::optional<RadiometricCalibration> calibration;
+        if (radiometry.calibration) calibration = radiometry.calibration->calibration;
+        return std::make_unique<FrameProcessor>(library, registry, options.pipeline, std::move(calibration));
+    }
     HandoverQueue<Arrival> queue;
 
     mutable std::mutex mutex;  // guards the fields below
@@ -90,6 +98,7 @@ LiveResult LiveRunner::run() {
     const double startMs = clock->nowMs();
     LiveResult result;
     result.thresholdUsed = m.processor->thresholdUsed();
+    result.radiometry = m.radiometry;
     result.sourceDescription = m.source.description();
     const FlightCamera camera = m.source.camera();
     const SourceCapabilities capabilities = m.source.capabilities();
@@ -218,11 +227,11 @@ LiveResult LiveRunner::run() {
             try {
                 if (newLibrary) {  // from this frame on
                     m.library = std::move(*newLibrary);
-                    m.processor = std::make_unique<FrameProcessor>(m.library, m.registry, m.options.pipeline);
+                    m.processor = m.makeProcessor();
                     result.map->setClasses(mapClassesFor(m.library));
                 }
                 outcome = m.processor->process(frame.cube, camera, frame.id, frame.timeUtcMs, frame.pose,
-                                               *result.map, result.times,
+                                               frame.integrationMs, *result.map, result.times,
                                                feedback.wantsFrames() ? &labels : nullptr, &feedback);
             } catch (const Canceled&) {
                 std::lock_guard lock(m.mutex);

@@ -47,6 +47,9 @@ struct LiveOptions {
     bool lockstep = false;
     // The map's CRS; default: the UTM zone of the first frame read.
     std::optional<UtmZone> mapZone;
+    // What the frames' values are and their calibration (the pipeline's first stage); default: the
+    // source's own (FrameSource::radiometry).
+    std::optional<Radiometry> radiometry;
 };
 
 struct LiveResult {
@@ -56,6 +59,7 @@ struct LiveResult {
     std::vector<FrameOutcome> frames;  // processed and failed frames, in processing order
     std::vector<std::string> errors;   // one per failed frame, naming it
     double thresholdUsed = 0;
+    Radiometry radiometry;  // what the run took the frames' values to be, and the calibration it applied
     bool canceled = false;  // ended by the feedback's cancel() before the source ended
     std::string sourceDescription;
 };

@@ -35,6 +35,32 @@ std::string jsonNumber(double value) {
     return json::number(value);
 }
 
+std::string jsonNumbers(const std::vector<double>& values) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < values.size(); ++i) out += (i ? ", " : "") + jsonNumber(values[i]);
+    return out + "]";
+}
+
+std::string radiometryToJson(const Radiometry& r) {
+    std::string out = "{\n    \"cubeValues\": " + jsonString(cubeValuesName(r.cubeValues));
+    if (!r.reflectanceBy.empty()) out += ",\n    \"reflectanceBy\": " + jsonString(r.reflectanceBy);
+    if (r.calibration) {
+        const StoredCalibration& s = *r.calibration;
+        const RadiometricCalibration& c = s.calibration;
+        out += ",\n    \"calibration\": {\n";
+        out += "      \"method\": " + jsonString(calibrationMethodName(s.method));
+        if (c.referenceIntegrationMs)
+            out += ",\n      \"referenceIntegrationMs\": " + jsonNumber(*c.referenceIntegrationMs);
+        out += ",\n      \"darkDn\": " + jsonNumbers(c.darkDn);
+        out += ",\n      \"gain\": " + jsonNumbers(c.gain);
+        out += ",\n      \"offset\": " + jsonNumbers(c.offset);
+        if (!s.rmsResidual.empty()) out += ",\n      \"rmsResidual\": " + jsonNumbers(s.rmsResidual);
+        if (!s.source.empty()) out += ",\n      \"source\": " + jsonString(s.source);
+        out += "\n    }";
+    }
+    return out + "\n  }";
+}
+
 // ---- reading
 // -------------------------------------------------------------------------------------------------
 
@@ -89,6 +115,17 @@ class FieldReader {
         if (!value.isArray()) fail(std::string("\"") + key + "\" must be an array");
         return value.toArray();
     }
+    std::vector<double> numbers(const char* key) const {
+        const QJsonArray values = array(key);
+        std::vector<double> out;
+        out.reserve(values.size());
+        for (qsizetype i = 0; i < values.size(); ++i) {
+            if (!values[i].isDouble())
+                fail(std::string("\"") + key + "\"[" + std::to_string(i) + "] must be a number");
+            out.push_back(values[i].toDouble());
+        }
+        return out;
+    }
 
   private:
     const QJsonObject& object_;
@@ -108,6 +145,35 @@ std::string describeOffset(const QByteArray& bytes, int offset) {
         }
     }
     return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+Radiometry radiometryFromJson(const QJsonObject& object, const fs::path& file) {
+    const FieldReader field(object, file, "radiometry");
+    Radiometry r;
+    const std::string values = field.has("cubeValues") ? field.string("cubeValues") : "unknown";
+    const auto cubeValues = cubeValuesFromName(values);
+    if (!cubeValues) field.fail("cubeValues \"" + values + "\" is not raw, reflectance or unknown");
+    r.cubeValues = *cubeValues;
+    r.reflectanceBy = field.optionalString("reflectanceBy");
+    if (field.has("calibration")) {
+        const QJsonObject calibrationObject = field.object("calibration");
+        const FieldReader c(calibrationObject, file, "radiometry.calibration");
+        StoredCalibration stored;
+        const std::string method = c.string("method");
+        const auto parsed = calibrationMethodFromName(method);
+        if (!parsed) c.fail("method \"" + method + "\" is not white-reference or empirical-line");
+        stored.method = *parsed;
+        stored.calibration.referenceIntegrationMs = c.optionalNumber("referenceIntegrationMs");
+        stored.calibration.darkDn = c.numbers("darkDn");
+        stored.calibration.gain = c.numbers("gain");
+        stored.calibration.offset = c.numbers("offset");
+        if (c.has("rmsResidual")) stored.rmsResidual = c.numbers("rmsResidual");
+        stored.source = c.optionalString("source");
+        // A calibration without cubeValues can only be of raw counts.
+        if (!field.has("cubeValues")) r.cubeValues = CubeValues::RawCounts;
+        r.calibration = std::move(stored);
+    }
+    return r;
 }
 
 std::string frameName(const FlightFrame& frame) {
@@ -145,6 +211,14 @@ void validateFlight(const Flight& flight, const fs::path& sourcePath, bool check
     if (isGdalVirtualPath(flight.library))
         throwFileError(sourcePath, std::string("\"library\" ") + kOnlyPathsAccepted);
 
+    try {
+        flight.radiometry.validate(camera.bands);
+    } catch (const Error& e) {
+        throwFileError(sourcePath, std::string("radiometry: ") + e.what());
+    }
+    const bool needsExposure =
+        flight.radiometry.calibration && flight.radiometry.calibration->calibration.referenceIntegrationMs;
+
     std::set<int> ids;
     const FlightFrame* previous = nullptr;
     for (const FlightFrame& frame : flight.frames) {
@@ -162,6 +236,10 @@ void validateFlight(const Flight& flight, const fs::path& sourcePath, bool check
             fail("heightAglM must be > 0 (height above the ground), not " + jsonNumber(pose.heightAglM));
         if (!std::isfinite(pose.headingDeg)) fail("headingDeg is not a finite number");
         checkFov(pose.fovDeg, "fovDeg", sourcePath, where);
+        if (frame.integrationMs && !(*frame.integrationMs > 0 && std::isfinite(*frame.integrationMs)))
+            fail("integrationMs must be > 0 milliseconds, not " + jsonNumber(*frame.integrationMs));
+        if (needsExposure && !frame.integrationMs)
+            fail("has no integrationMs, but the calibration scales frames by their exposure time");
         if (previous && frame.timeUtcMs < previous->timeUtcMs)
             fail("taken at " + formatUtcTime(frame.timeUtcMs) + ", before " + frameName(*previous) + " (" +
                  formatUtcTime(previous->timeUtcMs) + "): frames must be in time order");
@@ -182,11 +260,18 @@ void validateFlight(const Flight& flight, const fs::path& sourcePath, bool check
     }
 }
 
+int flightSchemaVersionNeeded(const Flight& flight) {
+    if (!flight.radiometry.empty()) return 2;
+    for (const FlightFrame& frame : flight.frames)
+        if (frame.integrationMs) return 2;
+    return 1;
+}
+
 std::string flightToJson(const Flight& flight) {
     const FlightCamera& camera = flight.camera;
     std::string out = "{\n";
     out += "  \"format\": " + jsonString(kFlightFormatName) + ",\n";
-    out += "  \"version\": " + std::to_string(kFlightSchemaVersion) + ",\n";
+    out += "  \"version\": " + std::to_string(flightSchemaVersionNeeded(flight)) + ",\n";
     out += "  \"name\": " + jsonString(flight.name) + ",\n";
     out += "  \"camera\": {\n";
     out += "    \"model\": " + jsonString(camera.model) + ",\n";
@@ -211,12 +296,15 @@ std::string flightToJson(const Flight& flight) {
         out += "      \"altitudeM\": " + jsonNumber(pose.altitudeM) + ",\n";
         out += "      \"heightAglM\": " + jsonNumber(pose.heightAglM) + ",\n";
         out += "      \"headingDeg\": " + jsonNumber(pose.headingDeg) + ",\n";
-        out += "      \"fovDeg\": " + jsonNumber(pose.fovDeg) + "\n";
+        out += "      \"fovDeg\": " + jsonNumber(pose.fovDeg);
+        if (frame.integrationMs) out += ",\n      \"integrationMs\": " + jsonNumber(*frame.integrationMs);
+        out += "\n";
         out += "    }";
     }
     out += flight.frames.empty() ? "]" : "\n  ]";
     if (!flight.truth.empty()) out += ",\n  \"truth\": " + jsonString(flight.truth.generic_string());
     if (!flight.library.empty()) out += ",\n  \"library\": " + jsonString(flight.library.generic_string());
+    if (!flight.radiometry.empty()) out += ",\n  \"radiometry\": " + radiometryToJson(flight.radiometry);
     out += "\n}\n";
     return out;
 }
@@ -281,8 +369,12 @@ Flight flightFromJson(const std::string& json, const fs::path& sourcePath) {
         frame.pose.heightAglM = field.number("heightAglM");
         frame.pose.headingDeg = field.number("headingDeg");
         frame.pose.fovDeg = field.optionalNumber("fovDeg").value_or(flight.camera.fovDeg);
+        if (version >= 2) frame.integrationMs = field.optionalNumber("integrationMs");
         flight.frames.push_back(std::move(frame));
     }
+    // Version 1 had no radiometry: a key of that name there is someone else's and ignored, as unknown keys are.
+    if (version >= 2 && top.has("radiometry"))
+        flight.radiometry = radiometryFromJson(top.object("radiometry"), sourcePath);
     validateFlight(flight, sourcePath, false);
     return flight;
 }

@@ -3,7 +3,8 @@
 //
 //   {
 //     "format": "spectramap-flight",      required, exactly this
-//     "version": 1,                       required; newer versions are refused with a message
+//     "version": 2,                       required; newer versions are refused with a message (1 is still
+//                                         read; it is written when nothing below needs 2)
 //     "name": "RELLIS demo",              optional
 //     "camera": {
 //       "model": "Cubert Ultris X20 Plus",  optional
@@ -24,10 +25,23 @@
 //         "altitudeM": 130,                 required, above mean sea level (GPS)
 //         "heightAglM": 40,                 required, > 0: height above the ground, what scales the footprint
 //         "headingDeg": 0,                  required, clockwise from north; the image top points along it
-//         "fovDeg": 35 }                    optional, default camera.fovDeg (zoom lenses)
+//         "fovDeg": 35,                     optional, default camera.fovDeg (zoom lenses)
+//         "integrationMs": 12.5 }           version 2, optional: the exposure (integration) time the frame
+//                                           was taken with; required when the calibration scales by it
 //     ],
 //     "truth": "truth.tif",                 optional: ground-truth label raster, relative like "cube"
-//     "library": "library.json"             optional: spectral library to classify with
+//     "library": "library.json",            optional: spectral library to classify with
+//     "radiometry": {                       version 2, optional: what the cube values are (calibrate/radiometry.h)
+//       "cubeValues": "raw",                "raw" (digital numbers), "reflectance" or "unknown" (default)
+//       "reflectanceBy": "Cuvis SDK",       optional, with "reflectance": who made the cubes reflectance
+//       "calibration": {                    optional, with "raw": raw counts to reflectance, per band b
+//         "method": "empirical-line",       "white-reference" or "empirical-line"
+//         "referenceIntegrationMs": 10,     optional: frames are scaled by this over their integrationMs
+//         "darkDn": [...], "gain": [...], "offset": [...],   one number per band each
+//         "rmsResidual": [...],             optional, per band (empirical line)
+//         "source": "panels.json, dark.img" optional, for people
+//       }
+//     }
 //   }
 //
 // Unknown keys are ignored, so later minor additions do not break older readers. The camera looks straight
@@ -38,12 +52,13 @@
 #include <string>
 #include <vector>
 
+#include "calibrate/radiometry.h"
 #include "geo/pose.h"
 #include "util/utctime.h"
 
 namespace spectramap {
 
-inline constexpr int kFlightSchemaVersion = 1;
+inline constexpr int kFlightSchemaVersion = 2;  // the newest read and written
 inline constexpr const char* kFlightFormatName = "spectramap-flight";
 inline constexpr const char* kFlightFileName = "flight.json";
 
@@ -52,6 +67,7 @@ struct FlightFrame {
     std::filesystem::path cube;  // as written in the file; see Flight::resolve
     std::int64_t timeUtcMs = 0;  // milliseconds since 1970-01-01T00:00:00Z
     FramePose pose;
+    std::optional<double> integrationMs;  // exposure time, when the recording has it
 };
 
 struct Flight {
@@ -60,6 +76,7 @@ struct Flight {
     std::vector<FlightFrame> frames;
     std::filesystem::path truth;    // empty when the flight has none
     std::filesystem::path library;  // empty when the flight has none
+    Radiometry radiometry;          // empty for a version 1 flight
     // The flight file this was read from or saved to (empty for one built in memory): relative paths in the
     // flight are relative to its folder.
     std::filesystem::path file;
@@ -77,7 +94,10 @@ Flight loadFlight(const std::filesystem::path& path);
 // nothing in flight; the saved file's relative paths are written as they are.
 void saveFlight(const Flight& flight, const std::filesystem::path& path);
 
-// The JSON text saveFlight writes (keys in the documented order, one frame per block).
+// The oldest schema version that holds the flight: 1 unless it has radiometry or frame exposure times (so
+// older readers, which would ignore them, refuse the file instead).
+int flightSchemaVersionNeeded(const Flight& flight);
+// The JSON text saveFlight writes (keys in the documented order, one frame per block), in that version.
 std::string flightToJson(const Flight& flight);
 // Parses and validates the values; sourcePath names the file in errors and becomes Flight::file.
 Flight flightFromJson(const std::string& json, const std::filesystem::path& sourcePath);

@@ -23,6 +23,7 @@ struct Frame {
     Cube cube;
     std::string origin;  // where it came from, for messages: a cube file, "session.cu3s #4", "camera"
     double readMs = 0;   // time the source spent getting the cube into memory (reading, converting)
+    std::optional<double> integrationMs;  // the exposure time, when the source knows it
 };
 
 struct SourceCapabilities {
@@ -58,6 +59,9 @@ class FrameSource {
     virtual SourceCapabilities capabilities() const = 0;
     // Image size, bands and field of view of the frames (what the georeferencer needs).
     virtual FlightCamera camera() const = 0;
+    // What the frames' values are and how raw counts become reflectance (the pipeline's first stage applies
+    // the calibration); a recording's own, a camera's processing mode. Default: unknown, nothing to apply.
+    virtual Radiometry radiometry() const { return {}; }
 
     // Starts delivering (a camera starts capturing, a replay starts its clock). Throws Error on failure.
     virtual void start() = 0;

@@ -173,6 +173,7 @@ NextStatus ReplaySource::next(int timeoutMs, Frame& frame) {
     frame.id = recorded.id + static_cast<int>(pass_) * idStride_;
     frame.timeUtcMs = recorded.timeUtcMs + static_cast<std::int64_t>(std::llround(pass_ * passMs_));
     frame.pose = recorded.pose;
+    frame.integrationMs = recorded.integrationMs;
     frame.cube = std::move(cube);
     frame.origin = cubePath.string();
     return NextStatus::Frame;

@@ -32,6 +32,7 @@ class ReplaySource : public FrameSource {
     std::string description() const override;
     SourceCapabilities capabilities() const override;
     FlightCamera camera() const override { return flight_.camera; }
+    Radiometry radiometry() const override { return flight_.radiometry; }
     void start() override;
     void stop() override;
     NextStatus next(int timeoutMs, Frame& frame) override;

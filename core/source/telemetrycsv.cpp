@@ -157,6 +157,11 @@ Flight loadTelemetryCsv(const fs::path& csvPath, std::optional<double> fovDeg) {
         } else {
             fail("no 'fov_deg' for this frame and no field of view given (--fov-deg)");
         }
+        if (!row.cell("integration_ms").empty()) {
+            frame.integrationMs = row.number("integration_ms");
+            if (!(*frame.integrationMs > 0))
+                fail("'integration_ms' " + row.cell("integration_ms") + " must be > 0 milliseconds");
+        }
         flight.frames.push_back(frame);
     }
     if (columnCount == 0) throwFileError(csvPath, "empty: no header row");

@@ -4,14 +4,14 @@
 // the columns (any order, each once, extra columns ignored, '#' lines skipped), one row per frame with
 // exactly the header's number of cells:
 //
-//   cube,time_utc,latitude_deg,longitude_deg,altitude_m,height_agl_m,heading_deg[,fov_deg][,id]
+//   cube,time_utc,latitude_deg,longitude_deg,altitude_m,height_agl_m,heading_deg[,fov_deg][,id][,integration_ms]
 //   frame_000.img,2024-04-18T16:30:00.000Z,30.63,-96.48,130,40,0,35,0
 //
 // `cube` is relative to the folder (or absolute); `time_utc` is ISO-8601 with a zone, rows in time order;
 // numbers are whole cells with a decimal point: latitude_deg in [-90, 90], longitude_deg in [-180, 180],
 // height_agl_m > 0, heading_deg clockwise from north in [-180, 360] (0..360 and -180..180 both occur),
 // fov_deg in (0, 180); `fov_deg` may be left out when the caller gives a field of view; `id` is a whole
-// number, unique, default the row number from 0. The camera's size and bands come from the first cube's
+// number, unique, default the row number from 0; `integration_ms`, the exposure time, > 0 (optional). The camera's size and bands come from the first cube's
 // header. The result is validated like a flight file (every cube exists).
 #include <filesystem>
 #include <optional>

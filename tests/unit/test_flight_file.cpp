@@ -223,9 +223,9 @@ TEST(FlightFile, RejectsMalformedFiles) {
     expectLoadError(file, {"not a flight file"});
 
     json = good;
-    json.replace(json.find("\"version\": 1"), 12, "\"version\": 2");
+    json.replace(json.find("\"version\": 1"), 12, "\"version\": 3");
     writeText(file, json);
-    expectLoadError(file, {"version 2", "newer"});
+    expectLoadError(file, {"version 3", "newer"});
 
     json = good;
     json.replace(json.find("\"heightAglM\": 40"), 16, "\"heightAglM\": \"40\"");
