@@ -1,13 +1,34 @@
-// spectramap-cli demo-data --out DIR [--frames N] [--size WxH] [--bands B] [--seed S]
+// spectramap-cli demo-data --out DIR [--frames N] [--size WxH] [--bands B] [--seed S] [--texture] [--raw]
+//                           [--write-reflectance]
 #include <QElapsedTimer>
 
+#include <algorithm>
 #include <cstdio>
+#include <string>
 
 #include "clicommand.h"
 #include "cliparser.h"
 #include "demo/demoflight.h"
 
 namespace spectramap::cli {
+
+namespace {
+
+// What a raw flight holds besides the frames: the light over it and the calibration inputs.
+void printRawSummary(const DemoFlightResult& result) {
+    double shortestMs = 1e300, longestMs = 0;
+    std::string cloudy;
+    for (const DemoFramePlan& f : result.frames) {
+        shortestMs = std::min(shortestMs, f.integrationMs);
+        longestMs = std::max(longestMs, f.integrationMs);
+        if (f.cloudTransmittance < 1) cloudy += (cloudy.empty() ? "" : ", ") + std::to_string(f.id);
+    }
+    std::printf("raw counts: integration %.1f-%.1f ms, cloud over frames %s; dark cube %s, panels %s\n",
+                shortestMs, longestMs, cloudy.empty() ? "none" : cloudy.c_str(),
+                result.darkFile.filename().string().c_str(), result.panelsFile.filename().string().c_str());
+}
+
+}  // namespace
 
 int runDemoData(const QStringList& arguments) {
     QCommandLineParser parser;
@@ -30,6 +51,15 @@ int runDemoData(const QStringList& arguments) {
          "Textured ground instead of the smooth demo fields: grass blades, leaf litter, gravel, crop "
          "rows and a folded tarp at the camera's centimetre scale (use the full --size "
          "1886x1886), the speckled classifier output real frames give."});
+    parser.addOption(
+        {"raw",
+         "Raw camera counts instead: a cloud over the middle third of the flight, the auto exposure's "
+         "integration times in the flight file, the sensor's response and dark signal, white and grey "
+         "reference panels on the first frame (panels.json, grey_panel.csv), a lens-cap dark cube "
+         "(dark.img) and a library of the materials' reflectance spectra. Calibrate it with "
+         "`spectramap-cli calibrate`."});
+    parser.addOption({"write-reflectance",
+                      "Also write each frame's true reflectance as float32 ENVI cubes in reflectance/."});
     int exitCode = 0;
     if (!parseOrExplain(parser, arguments, exitCode)) return exitCode;
     if (!requireOption(parser, "out", exitCode)) return exitCode;
@@ -51,6 +81,8 @@ int runDemoData(const QStringList& arguments) {
         return kExitUsage;
     }
     options.textured = parser.isSet("texture");
+    options.raw = parser.isSet("raw");
+    options.writeReflectance = parser.isSet("write-reflectance");
     if (!parseSize(parser.value("size"), options.widthPx, options.heightPx)) {
         printError("--size wants WIDTHxHEIGHT with positive numbers, such as 200x200");
         return kExitUsage;
@@ -69,6 +101,7 @@ int runDemoData(const QStringList& arguments) {
         result.flightFile.string().c_str(), result.flight.frames.size(), options.widthPx, options.heightPx,
         options.bands, result.truthFile.filename().string().c_str(),
         result.libraryFile.filename().string().c_str(), result.library.size(), timer.elapsed() / 1000.0);
+    if (options.raw) printRawSummary(result);
     return kExitOk;
 }
 

@@ -15,10 +15,13 @@
 #include <string>
 #include <thread>
 
+#include "calibrate/panelsfile.h"
 #include "cube/cubewriter.h"
 #include "demo/demonoise.h"
+#include "demo/demopanels.h"
 #include "demo/demospectra.h"
 #include "demo/materialmodels.h"
+#include "demo/rawcamera.h"
 #include "demo/texturedscene.h"
 #include "spectral/libraryjson.h"
 #include "util/error.h"
@@ -59,24 +62,82 @@ FrameAxes frameAxes(const DemoFlightOptions& options, const DemoFramePlan& frame
     return axes;
 }
 
+// What the raw camera adds to a frame (`--raw`): the reflectance tables are then the ones rendered.
+struct RawFrameCamera {
+    std::vector<float> bandScale;  // DN per unit reflectance at full irradiance (rawcamera.h)
+    std::vector<float> darkDn;
+    std::vector<DemoPanel> panels;
+};
+
+// Where one band of rows goes: DN samples (rows firstRow.. only), the centre labels (the whole frame) and the
+// true reflectance (rows firstRow.. only); null: not wanted.
+struct RowTargets {
+    std::uint8_t* dn = nullptr;
+    std::uint8_t* labels = nullptr;
+    float* reflectance = nullptr;
+};
+
 void renderRows(const DemoFlightOptions& options, const DemoFramePlan& frame, const DemoScene& scene,
-                const SpectralTables& tables, int firstRow, int endRow, std::uint8_t* out,
-                std::uint8_t* labels) {
+                const SpectralTables& tables, const SpectralTables* reflectanceTables,
+                const RawFrameCamera* raw, int firstRow, int endRow, const RowTargets& target) {
     const FrameAxes axes = frameAxes(options, frame);
     const int width = options.widthPx, height = options.heightPx, bands = options.bands;
     const float* noise0 = noiseTable().data();
-    std::vector<float> mixed(bands);
+    std::vector<float> mixed(bands), rho(bands);
     // A slight irradiance gradient across the frame, its direction fixed per frame.
     const double gradientAngle =
         2 * std::numbers::pi * demo_noise::unit(demo_noise::hash(options.seed, 77, frame.id));
     const double gradientX = 0.03 * std::cos(gradientAngle), gradientY = 0.03 * std::sin(gradientAngle);
-    std::vector<float> mixBase(kDemoMaterialCount + 1), mixDelta(kDemoMaterialCount + 1);
+    std::vector<float> mixBase(kDemoTableRows), mixDelta(kDemoTableRows);
     std::array<int, 4> present{};
+    int count = 0;
+    std::array<int, 4> materials{};
+    GroundTexture texture;
 
     auto ground = [&](double xPx, double yPx) {
         const double u = (xPx - width / 2.0) * axes.gsdM, v = (height / 2.0 - yPx) * axes.gsdM;
         return LocalPointM{frame.eastM + u * axes.rightE + v * axes.forwardE,
                            frame.northM + u * axes.rightN + v * axes.forwardN};
+    };
+    // The material (or panel) at a ground point: panels lie on top of everything.
+    auto materialAt = [&](const LocalPointM& p) {
+        const int panel = raw ? demoPanelAt(raw->panels, p.eastM, p.northM) : 0;
+        return panel ? panel : scene.material(p.eastM, p.northM);
+    };
+    // The table weights of the pixel's 2 x 2 ground samples, each lit by `irradiance`.
+    auto accumulate = [&](double irradiance) {
+        count = 0;
+        unsigned seen = 0;
+        for (const int m : materials) {
+            if (!(seen & (1u << m))) present[count++] = m;
+            seen |= 1u << m;
+            const double weight = 0.25 * irradiance * DemoScene::brightness(m, texture.shade);
+            mixBase[m] += static_cast<float>(weight);
+            mixDelta[m] += static_cast<float>(weight * texture.variant);
+        }
+    };
+    auto clearMix = [&] {
+        for (int i = 0; i < count; ++i) mixBase[present[i]] = mixDelta[present[i]] = 0.f;
+    };
+    // The accumulated mixture through the given tables, into rho.
+    auto mixInto = [&](const SpectralTables& t, float* values) {
+        std::fill(values, values + bands, 0.f);
+        for (int i = 0; i < count; ++i) {
+            const int m = present[i];
+            const float a = mixBase[m], c = mixDelta[m];
+            const float* base = t.baseOf(m);
+            const float* delta = t.deltaOf(m);
+            for (int b = 0; b < bands; ++b) values[b] += a * base[b] + c * delta[b];
+        }
+    };
+    // A raw pixel from its reflectance: the light of the frame at this point, the sensor, dark and noise.
+    auto writeRaw = [&](const float* reflectance, double irradiance, const float* noise,
+                        std::uint8_t* pixel) {
+        const float irr = static_cast<float>(irradiance);
+        const float* scale = raw->bandScale.data();
+        const float* dark = raw->darkDn.data();
+        for (int b = 0; b < bands; ++b)
+            pixel[b] = toDn(reflectance[b] * (irr * scale[b]) + dark[b] + noise[b]);
     };
 
     const std::vector<float> sky = demo_spectra::skyLightFactor(bands);
@@ -88,40 +149,57 @@ void renderRows(const DemoFlightOptions& options, const DemoFramePlan& frame, co
             const float* noise =
                 noise0 + (demo_noise::hash(options.seed, frame.id, (std::uint64_t(y) << 32) | x) &
                           (kGaussianTableSize - 1));
-            std::uint8_t* pixel = out + (static_cast<std::size_t>(y - firstRow) * width + x) * bands;
+            const std::size_t rowPixel = static_cast<std::size_t>(y - firstRow) * width + x;
+            std::uint8_t* pixel = target.dn + rowPixel * bands;
+            float* trueReflectance = target.reflectance ? target.reflectance + rowPixel * bands : nullptr;
             if (options.textured) {
                 // Texture at the pixel scale: one ground sample per pixel (the texture itself mixes).
                 const LocalPointM centre = ground(x + 0.5, y + 0.5);
                 const TexturedGround g = texturedGroundAt(centre.eastM, -centre.northM, options.seed);
-                if (labels)
-                    labels[static_cast<std::size_t>(y) * width + x] = static_cast<std::uint8_t>(g.material);
-                demo_spectra::writePixel(tables, g.material, static_cast<float>(irradiance * g.brightness),
-                                         static_cast<float>(g.variant), g.shadowed ? sky.data() : nullptr,
-                                         noise, pixel);
+                const int panel = raw ? demoPanelAt(raw->panels, centre.eastM, centre.northM) : 0;
+                if (target.labels)
+                    target.labels[static_cast<std::size_t>(y) * width + x] =
+                        static_cast<std::uint8_t>(panel ? 0 : g.material);
+                if (!raw)
+                    demo_spectra::writePixel(
+                        tables, g.material, static_cast<float>(irradiance * g.brightness),
+                        static_cast<float>(g.variant), g.shadowed ? sky.data() : nullptr, noise, pixel);
+                if (!raw && !trueReflectance) continue;
+                // The reflectance the camera sees: a shadowed pixel is lit by the sky alone.
+                float* values = trueReflectance ? trueReflectance : rho.data();
+                const float brightness = panel ? 1.f : static_cast<float>(g.brightness);
+                const float c = brightness * static_cast<float>(panel ? 0.0 : g.variant);
+                const float* base = reflectanceTables->baseOf(panel ? panel : g.material);
+                const float* delta = reflectanceTables->deltaOf(panel ? panel : g.material);
+                const bool shadowed = !panel && g.shadowed;
+                for (int b = 0; b < bands; ++b)
+                    values[b] = (brightness * base[b] + c * delta[b]) * (shadowed ? sky[b] : 1.f);
+                if (raw) writeRaw(values, irradiance, noise, pixel);
                 continue;
             }
             // 2 x 2 ground samples per pixel: edge pixels become mixtures.
-            int count = 0;
-            std::array<int, 4> materials{};
             for (int sy = 0; sy < 2; ++sy)
-                for (int sx = 0; sx < 2; ++sx) {
-                    const LocalPointM p = ground(x + 0.25 + 0.5 * sx, y + 0.25 + 0.5 * sy);
-                    materials[sy * 2 + sx] = scene.material(p.eastM, p.northM);
-                }
+                for (int sx = 0; sx < 2; ++sx)
+                    materials[sy * 2 + sx] = materialAt(ground(x + 0.25 + 0.5 * sx, y + 0.25 + 0.5 * sy));
             const LocalPointM centre = ground(x + 0.5, y + 0.5);
-            if (labels)
-                labels[static_cast<std::size_t>(y) * width + x] =
-                    static_cast<std::uint8_t>(scene.material(centre.eastM, centre.northM));
-            const GroundTexture texture = scene.texture(centre.eastM, centre.northM);
-            unsigned seen = 0;
-            for (const int m : materials) {
-                if (!(seen & (1u << m))) present[count++] = m;
-                seen |= 1u << m;
-                const double weight = 0.25 * irradiance * DemoScene::brightness(m, texture.shade);
-                mixBase[m] += static_cast<float>(weight);
-                mixDelta[m] += static_cast<float>(weight * texture.variant);
+            if (target.labels) {
+                const int m = materialAt(centre);
+                target.labels[static_cast<std::size_t>(y) * width + x] =
+                    static_cast<std::uint8_t>(m > kDemoMaterialCount ? 0 : m);  // panels are no class
             }
-
+            texture = scene.texture(centre.eastM, centre.northM);
+            if (raw || trueReflectance) {
+                // Reflectance: the mixture under unit light.
+                float* values = trueReflectance ? trueReflectance : rho.data();
+                accumulate(1.0);
+                mixInto(*reflectanceTables, values);
+                clearMix();
+                if (raw) {
+                    writeRaw(values, irradiance, noise, pixel);
+                    continue;
+                }
+            }
+            accumulate(irradiance);
             if (count == 1) {
                 // Most pixels are pure: one fused, vectorisable pass.
                 const int m = present[0];
@@ -140,7 +218,7 @@ void renderRows(const DemoFlightOptions& options, const DemoFramePlan& frame, co
                 }
                 for (int b = 0; b < bands; ++b) pixel[b] = toDn(mixed[b]);
             }
-            for (int i = 0; i < count; ++i) mixBase[present[i]] = mixDelta[present[i]] = 0.f;
+            clearMix();
         }
     }
 }
@@ -209,6 +287,9 @@ void validateDemoFlightOptions(const DemoFlightOptions& o) {
     if (!(o.heightAglM > 0 && o.heightAglM < 10000)) fail("heightAglM must be > 0 (and below 10 km)");
     if (!(o.fovDeg > 0 && o.fovDeg < 180)) fail("fovDeg must be between 0 and 180 (exclusive)");
     if (!(o.overlap >= 0 && o.overlap < 0.95)) fail("overlap must be in [0, 0.95)");
+    if (o.raw && (o.widthPx < 32 || o.heightPx < 32))
+        fail("raw frames must be at least 32 x 32 pixels (the reference panels need whole pixels), not " +
+             std::to_string(o.widthPx) + " x " + std::to_string(o.heightPx));
 }
 
 std::vector<double> demoBandCentresNm(int bands) {
@@ -263,6 +344,10 @@ std::vector<DemoFramePlan> planDemoFlight(const DemoFlightOptions& options) {
             f.timeUtcMs = startMs + std::llround(timeS * 1000);
             // Thin cloud and sun angle: a few percent per frame.
             f.illumination = 0.96 + 0.08 * demo_noise::unit(demo_noise::hash(options.seed, 31, f.id));
+            const demo_raw::FrameLight light =
+                demo_raw::planFrameLight(options.seed, f.id, options.frames, f.illumination);
+            f.cloudTransmittance = light.cloudTransmittance;
+            f.integrationMs = light.integrationMs;
             const GeoPointDeg geo = DemoScene::toGeographic(f.eastM, f.northM);
             f.pose.latitudeDeg = geo.latitudeDeg;
             f.pose.longitudeDeg = geo.longitudeDeg;
@@ -288,34 +373,125 @@ LocalPointM demoImageToGround(const DemoFlightOptions& options, const DemoFrameP
             frame.northM + u * axes.rightN + v * axes.forwardN};
 }
 
+namespace {
+
+Cube emptyFrame(const DemoFlightOptions& options, SampleType type, const std::string& description) {
+    Cube cube(options.heightPx, options.widthPx, options.bands, type, false);
+    cube.metadata().wavelengthsNm = demoBandCentresNm(options.bands);
+    cube.metadata().fwhmNm.assign(options.bands, demoBandFwhmNm(options.bands));
+    cube.metadata().description = description;
+    return cube;
+}
+
+int renderThreads(const DemoFlightOptions& options, int threads) {
+    if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    return std::clamp(threads, 1, std::max(1, options.heightPx / 8));
+}
+
+demo_raw::FrameLight frameLight(const DemoFramePlan& frame) {
+    demo_raw::FrameLight light;
+    light.illumination = frame.illumination;
+    light.cloudTransmittance = frame.cloudTransmittance;
+    light.integrationMs = frame.integrationMs;
+    return light;
+}
+
+}  // namespace
+
 Cube renderDemoFrame(const DemoFlightOptions& options, const DemoFramePlan& frame,
-                     std::vector<std::uint8_t>* centreLabels, int threads) {
+                     std::vector<std::uint8_t>* centreLabels, int threads, Cube* trueReflectance) {
     validateDemoFlightOptions(options);
     if (!(frame.heightAglM > 0) || !(frame.fovDeg > 0 && frame.fovDeg < 180))
         throw Error("demo frame " + std::to_string(frame.id) + ": height and FOV must be positive");
+    if (options.raw && !(frame.integrationMs > 0))
+        throw Error("demo frame " + std::to_string(frame.id) + ": a raw frame needs its integration time");
     const DemoScene scene(options.seed);
     const SpectralTables tables = demo_spectra::buildTables(options.bands);
-    Cube cube(options.heightPx, options.widthPx, options.bands, SampleType::UInt8, false);
-    cube.metadata().wavelengthsNm = demoBandCentresNm(options.bands);
-    cube.metadata().fwhmNm.assign(options.bands, demoBandFwhmNm(options.bands));
-    cube.metadata().description = "Spectramap demo frame " + std::to_string(frame.id) + " (synthetic, seed " +
-                                  std::to_string(options.seed) + ")";
+    const bool wantReflectance = options.raw || trueReflectance;
+    const SpectralTables reflectanceTables =
+        wantReflectance ? demo_spectra::buildReflectanceTables(options.bands) : SpectralTables{};
+    Cube cube =
+        emptyFrame(options, SampleType::UInt8,
+                   (options.raw ? "Spectramap raw demo frame " : "Spectramap demo frame ") +
+                       std::to_string(frame.id) + " (synthetic, seed " + std::to_string(options.seed) + ")");
     if (centreLabels) centreLabels->assign(cube.pixelCount(), 0);
+    if (trueReflectance)
+        *trueReflectance =
+            emptyFrame(options, SampleType::Float32,
+                       "True reflectance of Spectramap demo frame " + std::to_string(frame.id) +
+                           " (synthetic, seed " + std::to_string(options.seed) + ")");
 
-    if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    threads = std::clamp(threads, 1, std::max(1, options.heightPx / 8));
+    RawFrameCamera raw;
+    if (options.raw) {
+        const auto centres = demoBandCentresNm(options.bands);
+        raw.bandScale = demo_raw::rawBandScale(centres, frameLight(frame));
+        const std::vector<double> dark = demo_raw::darkLevelDn(centres);
+        raw.darkDn.assign(dark.begin(), dark.end());
+        raw.panels = demoPanels(options, planDemoFlight(options).front());
+    }
+    threads = renderThreads(options, threads);
     std::uint8_t* data = cube.samples<std::uint8_t>();
-    std::uint8_t* labels = centreLabels ? centreLabels->data() : nullptr;
+    float* reflectance = trueReflectance ? trueReflectance->samples<float>() : nullptr;
     const std::size_t rowSamples = static_cast<std::size_t>(options.widthPx) * options.bands;
     auto work = [&](int t) {
         const int first = options.heightPx * t / threads, end = options.heightPx * (t + 1) / threads;
-        renderRows(options, frame, scene, tables, first, end, data + first * rowSamples, labels);
+        RowTargets target;
+        target.dn = data + first * rowSamples;
+        target.labels = centreLabels ? centreLabels->data() : nullptr;
+        target.reflectance = reflectance ? reflectance + first * rowSamples : nullptr;
+        renderRows(options, frame, scene, tables, wantReflectance ? &reflectanceTables : nullptr,
+                   options.raw ? &raw : nullptr, first, end, target);
     };
     std::vector<std::thread> pool;
     for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
     work(0);
     for (auto& thread : pool) thread.join();
     return cube;
+}
+
+Cube renderDemoDarkFrame(const DemoFlightOptions& options) {
+    validateDemoFlightOptions(options);
+    Cube cube = emptyFrame(
+        options, SampleType::UInt8,
+        "Spectramap raw demo dark frame (lens cap, synthetic, seed " + std::to_string(options.seed) + ")");
+    const std::vector<double> dark = demo_raw::darkLevelDn(demoBandCentresNm(options.bands));
+    const float* noise0 = noiseTable().data();
+    std::uint8_t* data = cube.samples<std::uint8_t>();
+    const int bands = options.bands;
+    for (int y = 0; y < options.heightPx; ++y)
+        for (int x = 0; x < options.widthPx; ++x) {
+            const float* noise =
+                noise0 + (demo_noise::hash(options.seed, 0xda7cull, (std::uint64_t(y) << 32) | x) &
+                          (kGaussianTableSize - 1));
+            std::uint8_t* pixel = data + (static_cast<std::size_t>(y) * options.widthPx + x) * bands;
+            for (int b = 0; b < bands; ++b) pixel[b] = toDn(static_cast<float>(dark[b]) + noise[b]);
+        }
+    return cube;
+}
+
+SpectralLibrary demoReflectanceLibrary(const std::vector<int>& classIds) {
+    SpectralLibrary library;
+    library.name = "Spectramap demo reflectance library";
+    library.description =
+        "The demo materials' reflectance models at their middle state, 330-1050 nm every nm, as a field "
+        "spectrometer (ASD) record would give them; values are reflectance fractions.";
+    constexpr int kFirstNm = 330, kLastNm = 1050;
+    for (const MaterialModel& m : demoMaterials()) {
+        if (std::find(classIds.begin(), classIds.end(), m.classId) == classIds.end()) continue;
+        SpectralClass cls{m.classId, m.name, m.colour, m.instanceLabel, {}};
+        ReferenceSpectrum spectrum;
+        for (int nm = kFirstNm; nm <= kLastNm; ++nm) {
+            spectrum.wavelengthsNm.push_back(nm);
+            // The frames mix the two states linearly (demo_spectra tables): the middle of that line.
+            spectrum.values.push_back(0.5 * (m.reflectance(nm, 0.0) + m.reflectance(nm, 1.0)));
+        }
+        spectrum.valueUnit = "reflectance";
+        spectrum.provenance.kind = Provenance::Kind::Manual;
+        spectrum.provenance.note = "demo material model " + m.name + ", middle state";
+        cls.spectra.push_back(std::move(spectrum));
+        library.addClass(std::move(cls));
+    }
+    return library;
 }
 
 Cube renderDemoFrame(const DemoFlightOptions& options, int frameIndex) {
@@ -345,6 +521,9 @@ LabelRaster renderDemoTruth(const std::vector<DemoFramePlan>& frames, const Demo
     const int height = static_cast<int>(std::ceil((north - (minN - kMarginM)) / cellM - 1e-9));
 
     const DemoScene scene;
+    // A raw flight's reference panels are no class: unlabelled, so no accuracy counts them.
+    const std::vector<DemoPanel> panels =
+        options.raw ? demoPanels(options, frames.front()) : std::vector<DemoPanel>{};
     LabelRaster raster;
     raster.width = width;
     raster.height = height;
@@ -352,7 +531,8 @@ LabelRaster renderDemoTruth(const std::vector<DemoFramePlan>& frames, const Demo
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x)
             raster.at(x, y) = static_cast<std::uint16_t>(
-                options.textured
+                demoPanelAt(panels, west + (x + 0.5) * cellM, north - (y + 0.5) * cellM) ? 0
+                : options.textured
                     ? texturedGroundAt(west + (x + 0.5) * cellM, -(north - (y + 0.5) * cellM), options.seed)
                           .material
                     : scene.material(west + (x + 0.5) * cellM, north - (y + 0.5) * cellM));
@@ -364,58 +544,13 @@ LabelRaster renderDemoTruth(const std::vector<DemoFramePlan>& frames, const Demo
     return raster;
 }
 
-DemoFlightResult generateDemoFlight(const DemoFlightOptions& options, const fs::path& outDir) {
-    const std::vector<DemoFramePlan> plan = planDemoFlight(options);
-    std::error_code ec;
-    fs::create_directories(outDir / "frames", ec);
-    if (ec) throwFileError(outDir / "frames", "cannot create the folder: " + ec.message());
+namespace {
 
-    DemoFlightResult result;
-    result.frames = plan;
-    result.flightFile = outDir / kFlightFileName;
-    result.truthFile = outDir / "truth.tif";
-    result.libraryFile = outDir / "library.json";
-
-    Flight& flight = result.flight;
-    flight.name = std::string("Spectramap demo flight (") + (options.textured ? "textured, " : "") + "seed " +
-                  std::to_string(options.seed) + ")";
-    flight.camera.model = kCameraModel;
-    flight.camera.widthPx = options.widthPx;
-    flight.camera.heightPx = options.heightPx;
-    flight.camera.bands = options.bands;
-    flight.camera.fovDeg = options.fovDeg;
-    flight.truth = "truth.tif";
-    flight.library = "library.json";
-    flight.file = result.flightFile;
-
-    // Render, write and remember the best pick per material; only one frame is in memory at a time.
-    std::array<Pick, kDemoMaterialCount + 1> picks{};
-    std::array<std::vector<double>, kDemoMaterialCount + 1> pickedSpectra;
-    for (std::size_t i = 0; i < plan.size(); ++i) {
-        const DemoFramePlan& f = plan[i];
-        std::vector<std::uint8_t> labels;
-        const Cube cube = renderDemoFrame(options, f, &labels);
-        const fs::path relative = fs::path("frames") / frameFileName(f.id);
-        writeCubeEnvi(cube, outDir / relative);
-
-        const auto before = picks;
-        updatePicks(labels, options.widthPx, options.heightPx, static_cast<int>(i), picks);
-        for (int m = 1; m <= kDemoMaterialCount; ++m)
-            if (picks[m].frame != before[m].frame || picks[m].x != before[m].x || picks[m].y != before[m].y)
-                pickedSpectra[m] = cube.spectrumAsDouble(picks[m].x, picks[m].y);
-
-        FlightFrame frame;
-        frame.id = f.id;
-        frame.cube = relative;
-        frame.timeUtcMs = f.timeUtcMs;
-        frame.pose = f.pose;
-        flight.frames.push_back(frame);
-    }
-
-    // The texture varies at the centimetre scale: a finer truth keeps it.
-    writeLabelRaster(renderDemoTruth(plan, options, options.textured ? 0.02 : 0.1), result.truthFile);
-
-    SpectralLibrary& library = result.library;
+// The DN library a user would click: per material, the pixel deepest inside a patch of it.
+SpectralLibrary pickedLibrary(const DemoFlightOptions& options, const Flight& flight,
+                              const std::array<Pick, kDemoMaterialCount + 1>& picks,
+                              const std::array<std::vector<double>, kDemoMaterialCount + 1>& pickedSpectra) {
+    SpectralLibrary library;
     library.name = "Spectramap demo library";
     library.description = "One picked pixel per material from the demo flight (seed " +
                           std::to_string(options.seed) + "), values in DN.";
@@ -441,7 +576,96 @@ DemoFlightResult generateDemoFlight(const DemoFlightOptions& options, const fs::
         cls.spectra.push_back(std::move(spectrum));
         library.addClass(std::move(cls));
     }
-    saveLibraryJson(library, result.libraryFile);
+    return library;
+}
+
+void createFolder(const fs::path& folder) {
+    std::error_code ec;
+    fs::create_directories(folder, ec);
+    if (ec) throwFileError(folder, "cannot create the folder: " + ec.message());
+}
+
+}  // namespace
+
+DemoFlightResult generateDemoFlight(const DemoFlightOptions& options, const fs::path& outDir) {
+    const std::vector<DemoFramePlan> plan = planDemoFlight(options);
+    createFolder(outDir / "frames");
+    if (options.writeReflectance) createFolder(outDir / "reflectance");
+
+    DemoFlightResult result;
+    result.frames = plan;
+    result.flightFile = outDir / kFlightFileName;
+    result.truthFile = outDir / "truth.tif";
+    result.libraryFile = outDir / "library.json";
+
+    Flight& flight = result.flight;
+    flight.name = std::string("Spectramap demo flight (") + (options.raw ? "raw counts, " : "") +
+                  (options.textured ? "textured, " : "") + "seed " + std::to_string(options.seed) + ")";
+    flight.camera.model = kCameraModel;
+    flight.camera.widthPx = options.widthPx;
+    flight.camera.heightPx = options.heightPx;
+    flight.camera.bands = options.bands;
+    flight.camera.fovDeg = options.fovDeg;
+    flight.truth = "truth.tif";
+    flight.library = "library.json";
+    flight.file = result.flightFile;
+    // Raw counts and no calibration yet: `spectramap-cli calibrate` adds it from the panels and dark cube.
+    if (options.raw) flight.radiometry.cubeValues = CubeValues::RawCounts;
+
+    // Render, write and remember the best pick per material; only one frame is in memory at a time.
+    std::array<Pick, kDemoMaterialCount + 1> picks{};
+    std::array<std::vector<double>, kDemoMaterialCount + 1> pickedSpectra;
+    std::array<bool, kDemoMaterialCount + 1> seen{};
+    for (std::size_t i = 0; i < plan.size(); ++i) {
+        const DemoFramePlan& f = plan[i];
+        std::vector<std::uint8_t> labels;
+        Cube reflectance;
+        const Cube cube =
+            renderDemoFrame(options, f, &labels, 0, options.writeReflectance ? &reflectance : nullptr);
+        const fs::path relative = fs::path("frames") / frameFileName(f.id);
+        writeCubeEnvi(cube, outDir / relative);
+        if (options.writeReflectance) {
+            result.reflectanceFiles.push_back(outDir / "reflectance" / frameFileName(f.id));
+            writeCubeEnvi(reflectance, result.reflectanceFiles.back());
+        }
+        for (const std::uint8_t label : labels) seen[label] = true;
+
+        if (!options.raw) {
+            const auto before = picks;
+            updatePicks(labels, options.widthPx, options.heightPx, static_cast<int>(i), picks);
+            for (int m = 1; m <= kDemoMaterialCount; ++m)
+                if (picks[m].frame != before[m].frame || picks[m].x != before[m].x ||
+                    picks[m].y != before[m].y)
+                    pickedSpectra[m] = cube.spectrumAsDouble(picks[m].x, picks[m].y);
+        }
+
+        FlightFrame frame;
+        frame.id = f.id;
+        frame.cube = relative;
+        frame.timeUtcMs = f.timeUtcMs;
+        frame.pose = f.pose;
+        if (options.raw) frame.integrationMs = f.integrationMs;
+        flight.frames.push_back(frame);
+    }
+
+    // The texture varies at the centimetre scale: a finer truth keeps it.
+    writeLabelRaster(renderDemoTruth(plan, options, options.textured ? 0.02 : 0.1), result.truthFile);
+
+    if (options.raw) {
+        // What the field team brings home besides the frames: the lens-cap frame and the panels' notes.
+        result.darkFile = outDir / "dark.img";
+        writeCubeEnvi(renderDemoDarkFrame(options), result.darkFile);
+        writeDemoGreyPanelCsv(outDir / kDemoGreyPanelFile);
+        result.panelsFile = outDir / kPanelsFileName;
+        savePanelsFile(demoPanelsFile(demoPanels(options, plan.front()), plan.front().id), result.panelsFile);
+        std::vector<int> classIds;
+        for (int m = 1; m <= kDemoMaterialCount; ++m)
+            if (seen[m]) classIds.push_back(m);
+        result.library = demoReflectanceLibrary(classIds);
+    } else {
+        result.library = pickedLibrary(options, flight, picks, pickedSpectra);
+    }
+    saveLibraryJson(result.library, result.libraryFile);
 
     // Last, so a folder with a flight file is a complete flight.
     saveFlight(flight, result.flightFile);

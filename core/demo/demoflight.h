@@ -35,6 +35,14 @@ struct DemoFlightOptions {
     // The textured ground (demo/texturedscene.h: grass blades, leaf litter, gravel, crop rows, a folded tarp)
     // instead of the demo scene's smooth fields: the speckled classifier output real frames give.
     bool textured = false;
+    // Raw camera counts instead of the calibrated-looking DN (demo/rawcamera.h): a passing cloud, the auto
+    // exposure's integration times, the sensor's response and dark signal, white and grey reference panels
+    // on the first frame (demo/demopanels.h), a dark cube and a reflectance library; the flight says its
+    // cubes are raw and carries no calibration (what `spectramap-cli calibrate` adds). Frames of at least
+    // 32 x 32 pixels.
+    bool raw = false;
+    // Also write each frame's true reflectance as float32 ENVI cubes in reflectance/ (tests, figures).
+    bool writeReflectance = false;
 };
 
 // One frame of the plan, in the scene's local metres, plus the pose written to the flight file.
@@ -46,6 +54,10 @@ struct DemoFramePlan {
     double fovDeg = 0;
     std::int64_t timeUtcMs = 0;
     double illumination = 1.0;  // relative irradiance of this frame (sun angle, haze)
+    // The raw camera's (options.raw): the cloud's transmittance over this frame (1: clear) and the auto
+    // exposure's integration time.
+    double cloudTransmittance = 1.0;
+    double integrationMs = 0;
     FramePose pose;
 };
 
@@ -61,13 +73,24 @@ double demoBandFwhmNm(int bands);                  // 1.5 x the band spacing
 LocalPointM demoImageToGround(const DemoFlightOptions& options, const DemoFramePlan& frame, double xPx,
                               double yPx);
 
-// Renders one frame in memory (uint8, options.bands bands, wavelengths and FWHM in the metadata).
-// centreLabels, when given, receives the material under each pixel centre (row-major). threads 0: one per
-// core.
+// Renders one frame in memory (uint8, options.bands bands, wavelengths and FWHM in the metadata): raw counts
+// with options.raw. centreLabels, when given, receives the material under each pixel centre (row-major; 0
+// on a reference panel). trueReflectance, when given, becomes the float32 reflectance of every pixel (the
+// ground's, shadows included, before the frame's light and the camera): what a perfect calibration of the
+// raw frame recovers. threads 0: one per core.
 Cube renderDemoFrame(const DemoFlightOptions& options, const DemoFramePlan& frame,
-                     std::vector<std::uint8_t>* centreLabels = nullptr, int threads = 0);
+                     std::vector<std::uint8_t>* centreLabels = nullptr, int threads = 0,
+                     Cube* trueReflectance = nullptr);
 // Frame index of planDemoFlight(options), for benchmarks.
 Cube renderDemoFrame(const DemoFlightOptions& options, int frameIndex = 0);
+
+// The raw camera's lens-cap frame: dark signal and noise, the frames' size and bands (uint8).
+Cube renderDemoDarkFrame(const DemoFlightOptions& options);
+
+// The materials' reflectance spectra as a field team's library would hold them (options.raw): each
+// material's model at its middle state, every nm over 330-1050 nm like an ASD record, valueUnit
+// "reflectance"; only the classes in `classIds`.
+SpectralLibrary demoReflectanceLibrary(const std::vector<int>& classIds);
 
 // Class raster of the scene in EPSG:32614 map coordinates, cellM cells, covering every footprint with a
 // margin.
@@ -78,6 +101,9 @@ struct DemoFlightResult {
     std::filesystem::path flightFile;   // outDir/flight.json
     std::filesystem::path truthFile;    // outDir/truth.tif
     std::filesystem::path libraryFile;  // outDir/library.json
+    // options.raw: outDir/dark.img, outDir/panels.json (with outDir/grey_panel.csv).
+    std::filesystem::path darkFile, panelsFile;
+    std::vector<std::filesystem::path> reflectanceFiles;  // options.writeReflectance: one per frame
     Flight flight;
     SpectralLibrary library;
     std::vector<DemoFramePlan> frames;
@@ -85,7 +111,9 @@ struct DemoFlightResult {
 
 // Writes outDir/flight.json, outDir/frames/frame_NNN.img (+ .hdr), outDir/truth.tif and outDir/library.json,
 // creating outDir if needed. The library holds, per material seen, the pixel deepest inside a patch of it
-// over all frames (as a user would click it), with its DN spectrum. Throws Error naming the file that failed.
+// over all frames (as a user would click it), with its DN spectrum; with options.raw the materials'
+// reflectance spectra instead (demoReflectanceLibrary), and the dark cube and panels file besides.
+// Throws Error naming the file that failed.
 DemoFlightResult generateDemoFlight(const DemoFlightOptions& options, const std::filesystem::path& outDir);
 
 }  // namespace spectramap

@@ -5,6 +5,7 @@
 
 #include "demo/demoflight.h"
 #include "demo/demonoise.h"
+#include "demo/demopanels.h"
 #include "demo/materialmodels.h"
 
 namespace spectramap::demo_spectra {
@@ -46,22 +47,49 @@ std::vector<float> skyLightFactor(int bands) {
     return factor;
 }
 
-SpectralTables buildTables(int bands) {
+namespace {
+
+SpectralTables materialTables(int bands, int rows, double (*scaleAt)(double wavelengthNm)) {
     SpectralTables t;
     t.bands = bands;
-    t.base.assign(static_cast<std::size_t>(kDemoMaterialCount + 1) * bands, 0.f);
+    t.base.assign(static_cast<std::size_t>(rows) * bands, 0.f);
     t.delta.assign(t.base.size(), 0.f);
     const auto centres = demoBandCentresNm(bands);
     const double fwhm = demoBandFwhmNm(bands);
     for (const MaterialModel& m : demoMaterials()) {
         for (int b = 0; b < bands; ++b) {
-            const double scale = kGainDn * illuminationShape(centres[b]);
+            const double scale = scaleAt(centres[b]);
             const double r0 = m.bandReflectance(centres[b], fwhm, 0.0);
             const double r1 = m.bandReflectance(centres[b], fwhm, 1.0);
             t.base[static_cast<std::size_t>(m.classId) * bands + b] = static_cast<float>(r0 * scale);
             t.delta[static_cast<std::size_t>(m.classId) * bands + b] = static_cast<float>((r1 - r0) * scale);
         }
     }
+    return t;
+}
+
+}  // namespace
+
+SpectralTables buildTables(int bands) {
+    return materialTables(bands, kDemoMaterialCount + 1,
+                          [](double nm) { return kGainDn * illuminationShape(nm); });
+}
+
+SpectralTables buildReflectanceTables(int bands) {
+    SpectralTables t = materialTables(bands, kDemoTableRows, [](double) { return 1.0; });
+    // The panels seen through the same band responses (their spectra are flat or nearly).
+    const MaterialModel white{kDemoWhitePanel, "white panel", "", {}, [](double nm, double) {
+                                  return demoPanelReflectance(kDemoWhitePanel, nm);
+                              }};
+    const MaterialModel grey{kDemoGreyPanel, "grey panel", "", {}, [](double nm, double) {
+                                 return demoPanelReflectance(kDemoGreyPanel, nm);
+                             }};
+    const auto centres = demoBandCentresNm(bands);
+    const double fwhm = demoBandFwhmNm(bands);
+    for (const MaterialModel* m : {&white, &grey})
+        for (int b = 0; b < bands; ++b)
+            t.base[static_cast<std::size_t>(m->classId) * bands + b] =
+                static_cast<float>(m->bandReflectance(centres[b], fwhm));
     return t;
 }
 

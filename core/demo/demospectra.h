@@ -22,6 +22,9 @@ struct SpectralTables {
     const float* deltaOf(int m) const { return delta.data() + static_cast<std::size_t>(m) * bands; }
 };
 SpectralTables buildTables(int bands);
+// The same rows in reflectance (no light, no gain), with the reference panels after the materials
+// (demopanels.h: kDemoTableRows rows): what a raw frame's ground reflects before the camera sees it.
+SpectralTables buildReflectanceTables(int bands);
 
 // Sensor noise samples (N(0, 1.5 DN)) to read as a contiguous run of `bands` from a hashed start below
 // kGaussianTableSize: far cheaper per sample than a random engine, independent of rendering order, and the

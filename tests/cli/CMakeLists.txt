@@ -55,6 +55,14 @@ cli_test(bench-textured-scene 0 "sam, 5 classes: [0-9]+ regions, [0-9]+ after th
 cli_test(bench-unknown-scene 2 "--scene is random or textured" ${CLI} bench --scene meadow)
 cli_test(demo-data-textured 0 "library library.json \\(5 classes\\)" ${CLI} demo-data --texture --out ${WORK}/demo-textured
          --frames 2 --size 64x64 --bands 20)
+# The raw flight: exposures, the cloud over the middle third (frame 1 of 3), the dark cube and panels file.
+cli_test(demo-data-raw 0 "raw counts: integration [0-9.]+-12.0 ms, cloud over frames 1. dark cube dark.img, panels panels.json"
+         ${CLI} demo-data --raw --texture --out ${WORK}/demo-raw --frames 3 --size 48x48 --bands 30)
+set_tests_properties(cli.demo-data-raw PROPERTIES FIXTURES_SETUP demo_raw_flight)
+cli_test(demo-data-raw-dark 0 "\"sample_type\": \"uint8\"" ${CLI} info --json ${WORK}/demo-raw/dark.img)
+set_tests_properties(cli.demo-data-raw-dark PROPERTIES FIXTURES_REQUIRED demo_raw_flight)
+cli_test(demo-data-raw-too-small 2 "raw frames must be at least 32 x 32 pixels" ${CLI} demo-data --raw
+         --out ${WORK}/bad-raw --size 24x24)
 cli_test(bench-unknown-measure 2 "unknown measure \"cosine\" for --measures" ${CLI} bench --measures sam,cosine)
 cli_test(process-by-plugin-id 0 "2 of 2 frames, euclidean threshold" ${CLI} process --flight ${WORK}/demo
          --library ${WORK}/demo/library.json --classifier classifiers.euclidean --out ${WORK}/demo_map_euclidean.gpkg)
