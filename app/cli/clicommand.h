@@ -34,5 +34,6 @@ int runEvaluateMap(const QStringList& arguments);
 int runEvaluate(const QStringList& arguments);
 int runSources(const QStringList& arguments);
 int runLive(const QStringList& arguments);
+int runCalibrate(const QStringList& arguments);
 
 }  // namespace spectramap::cli

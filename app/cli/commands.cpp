@@ -18,6 +18,8 @@ const std::vector<CliCommand>& commands() {
         {"vectorize",
          "Turn a label image into class polygons (GeoPackage): area filter, polygon approximation",
          runVectorize},
+        {"calibrate", "Raw counts to reflectance: dark, white reference, panels (empirical line) into the flight",
+         runCalibrate},
         {"process", "Whole pipeline over a flight into one georeferenced, stitched map", runProcess},
         {"evaluate-map", "Compare a map with a truth raster: IoU, areas, edge error", runEvaluateMap},
         {"evaluate", "Accuracy against a truth raster: confusion matrix, OA, kappa, PA/UA, F1, IoU",

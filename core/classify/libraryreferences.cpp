@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "cube/valueunit.h"
 #include "spectral/resample.h"
 #include "util/error.h"
 
@@ -44,6 +45,11 @@ std::vector<double> onCubeBands(const SpectralClass& cls, const ReferenceSpectru
 std::vector<ClassReference> referencesForCube(const SpectralLibrary& library, const Cube& cube,
                                               ReferenceReport* report) {
     std::vector<ClassReference> references;
+    // A cube storing reflectance x a scale factor (10000 in many products): reflectance references are put on
+    // the same scale, so distances (Euclidean) compare like with like.
+    const ValueUnit cubeUnit = valueUnitOf(cube.metadata(), cube.sampleType());
+    const double reflectanceScale =
+        cubeUnit.kind == ValueUnit::Kind::Reflectance ? cubeUnit.reflectanceScale : 1.0;
     for (const SpectralClass& cls : library.classes()) {
         if (cls.spectra.empty()) throw Error("class \"" + cls.name + "\" has no reference spectrum");
         ClassReference ref;
@@ -52,7 +58,9 @@ std::vector<ClassReference> referencesForCube(const SpectralLibrary& library, co
         ref.spectrum.assign(cube.bands(), 0.0);
         for (const ReferenceSpectrum& spectrum : cls.spectra) {
             const std::vector<double> values = onCubeBands(cls, spectrum, cube);
-            for (int b = 0; b < cube.bands(); ++b) ref.spectrum[b] += values[b] / cls.spectra.size();
+            const double scale = spectrum.valueUnit == "reflectance" ? reflectanceScale : 1.0;
+            for (int b = 0; b < cube.bands(); ++b)
+                ref.spectrum[b] += values[b] * scale / cls.spectra.size();
         }
         // The kernels sum squares of references in 32-bit floats: a value beyond this would overflow them
         // and every score of the class would be NaN (nothing classified, no word why). Far above any
@@ -64,7 +72,7 @@ std::vector<ClassReference> referencesForCube(const SpectralLibrary& library, co
                             " (cube band " + std::to_string(b + 1) + ") is too large to classify with (more than " +
                             "1e15 in magnitude); check the library's values and their scale");
         if (report && cls.spectra.front().valueUnit == "reflectance" &&
-            cube.sampleType() != SampleType::Float32)
+            cube.sampleType() != SampleType::Float32 && cubeUnit.kind != ValueUnit::Kind::Reflectance)
             report->warnings.push_back(
                 "class \"" + cls.name +
                 "\" is reflectance and the cube holds integers (DN?): angle-based measures "

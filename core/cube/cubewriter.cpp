@@ -1,5 +1,7 @@
 #include "cube/cubewriter.h"
 
+#include <cctype>
+
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
@@ -88,6 +90,14 @@ void writeCubeEnvi(const Cube& cube, const fs::path& path) {
         }
         if (static_cast<int>(meta.fwhmNm.size()) == cube.bands())
             ds->SetMetadataItem("fwhm", enviList(meta.fwhmNm).c_str(), "ENVI");
+        // What the values measure, where the cube says (valueunit.h reads them back): a reflectance cube
+        // stored as integers needs its scale factor.
+        for (const auto& [key, value] : meta.sourceFields) {
+            std::string name = key;
+            for (char& c : name) c = c == ' ' ? '_' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+            if (name == "reflectance_scale_factor" || name == "data_units")
+                ds->SetMetadataItem(name.c_str(), value.c_str(), "ENVI");
+        }
         if (meta.dataIgnoreValue)  // GDAL writes the bands' nodata value as "data ignore value"
             for (int b = 1; b <= cube.bands(); ++b)
                 ds->GetRasterBand(b)->SetNoDataValue(*meta.dataIgnoreValue);
