@@ -1,0 +1,186 @@
+// Acceptance of issue 19 on the raw demo flight (`demo-data --raw`): the calibration built from its panels
+// and dark cube (buildCalibration, what `spectramap-cli calibrate --panels` does) recovers the true
+// reflectance, and the reflectance library classifies the calibrated frames; without calibration it does not.
+// The figures are printed ("[figures] ...") for the README and the issue.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "calibrate/panelsfile.h"
+#include "classify/libraryreferences.h"
+#include "cube/cubereader.h"
+#include "demo/demoflight.h"
+#include "similarity/classifierfactory.h"
+#include "source/flight.h"
+#include "source/flightcalibration.h"
+#include "spectral/libraryjson.h"
+#include "testdata.h"
+
+namespace fs = std::filesystem;
+using namespace spectramap;
+
+namespace {
+
+struct Percentiles {
+    double median = 0, p95 = 0;
+};
+
+Percentiles percentiles(std::vector<float> values) {
+    Percentiles p;
+    if (values.empty()) return p;
+    auto at = [&](double q) {
+        const auto k = static_cast<std::size_t>(q * (values.size() - 1));
+        std::nth_element(values.begin(), values.begin() + k, values.end());
+        return static_cast<double>(values[k]);
+    };
+    p.median = at(0.5);
+    p.p95 = at(0.95);
+    return p;
+}
+
+// Pixels with a truth label (panels are 0: not counted) and how many of them got it.
+struct Tally {
+    std::size_t labelled = 0, correct = 0;
+    double overall() const { return labelled ? static_cast<double>(correct) / labelled : 0.0; }
+    void add(const Tally& t) { labelled += t.labelled, correct += t.correct; }
+};
+
+Tally tally(const LabelImage& predicted, const std::vector<std::uint8_t>& truth) {
+    Tally t;
+    for (std::size_t i = 0; i < truth.size(); ++i) {
+        if (truth[i] == 0) continue;
+        ++t.labelled;
+        t.correct += predicted.labels[i] == truth[i];
+    }
+    return t;
+}
+
+// The default raw flight (6 frames of 200 x 200 x 164, the cloud over frames 2 and 3) and its calibration.
+class RawDemoCalibration : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        dir_ = new test::TempDir();
+        options_.raw = true;
+        generateDemoFlight(options_, dir_->path());
+        flight_ = new Flight(loadFlight(dir_->path()));
+        CalibrationInputs inputs;
+        inputs.darkCube = dir_->path() / "dark.img";
+        inputs.panels = loadPanelsFile(dir_->path() / kPanelsFileName);
+        build_ = new CalibrationBuild(buildCalibration(*flight_, inputs));
+        library_ = new SpectralLibrary(loadLibraryJson(flight_->resolve(flight_->library)));
+    }
+    static void TearDownTestSuite() {
+        delete library_;
+        delete build_;
+        delete flight_;
+        delete dir_;
+    }
+    static DemoFlightOptions options_;
+    static test::TempDir* dir_;
+    static Flight* flight_;
+    static CalibrationBuild* build_;
+    static SpectralLibrary* library_;
+};
+DemoFlightOptions RawDemoCalibration::options_;
+test::TempDir* RawDemoCalibration::dir_ = nullptr;
+Flight* RawDemoCalibration::flight_ = nullptr;
+CalibrationBuild* RawDemoCalibration::build_ = nullptr;
+SpectralLibrary* RawDemoCalibration::library_ = nullptr;
+
+}  // namespace
+
+TEST_F(RawDemoCalibration, PanelsGiveAnEmpiricalLineWithSmallResiduals) {
+    const StoredCalibration& c = build_->calibration;
+    EXPECT_EQ(c.method, CalibrationMethod::EmpiricalLine);
+    ASSERT_EQ(build_->panels.size(), 2u);
+    for (const PanelReport& p : build_->panels) EXPECT_EQ(p.saturatedPixels, 0) << p.name;
+    ASSERT_TRUE(c.calibration.referenceIntegrationMs.has_value());
+    EXPECT_DOUBLE_EQ(*c.calibration.referenceIntegrationMs, *flight_->frames[0].integrationMs);
+    // Two panels: the line goes through both, so the residuals are zero (reported, not hidden).
+    ASSERT_EQ(c.rmsResidual.size(), static_cast<std::size_t>(options_.bands));
+    const double worst = *std::max_element(c.rmsResidual.begin(), c.rmsResidual.end());
+    std::printf("[figures] empirical line over the white and grey panels: worst per-band rms residual %.2g\n",
+                worst);
+    EXPECT_LT(worst, 1e-6);
+}
+
+TEST_F(RawDemoCalibration, RecoversTheReflectanceOnClearFramesNotUnderTheCloud) {
+    const RadiometricCalibration& calibration = build_->calibration.calibration;
+    const std::vector<DemoFramePlan> plan = planDemoFlight(options_);
+    std::vector<float> clearErrors, cloudErrors, rawErrors;
+    for (std::size_t i = 0; i < plan.size(); ++i) {
+        const FlightFrame& frame = flight_->frames[i];
+        const Cube raw = readCube(flight_->cubePath(frame));
+        Cube truth;
+        renderDemoFrame(options_, plan[i], nullptr, 0, &truth);
+        const Cube recovered = calibration.apply(raw, frame.integrationMs);
+        std::vector<float> errors(recovered.sampleCount());
+        const float* r = recovered.samples<float>();
+        const float* t = truth.samples<float>();
+        for (std::size_t k = 0; k < errors.size(); ++k) errors[k] = std::abs(r[k] - t[k]);
+        const Percentiles p = percentiles(errors);
+        std::printf(
+            "[figures] frame %d (%s, %.1f ms): |recovered - true reflectance| median %.4f, p95 %.4f\n",
+            frame.id, plan[i].cloudTransmittance < 1 ? "cloud" : "clear", *frame.integrationMs, p.median,
+            p.p95);
+        auto& pool = plan[i].cloudTransmittance < 1 ? cloudErrors : clearErrors;
+        pool.insert(pool.end(), errors.begin(), errors.end());
+    }
+    const Percentiles clear = percentiles(clearErrors), cloud = percentiles(cloudErrors);
+    std::printf("[figures] clear frames: median %.4f, p95 %.4f; cloud frames: median %.4f, p95 %.4f\n",
+                clear.median, clear.p95, cloud.median, cloud.p95);
+    EXPECT_LE(clear.median, 0.02);
+    EXPECT_LE(clear.p95, 0.12);  // the noise in the weak UV-blue and NIR bands
+    // One calibration for the flight scales each frame by its exposure only: the light the cloud took away
+    // (40-55 %) is still missing from the recovered reflectance. Nothing in the flight measures it (no panel
+    // under the cloud, no irradiance sensor), so this stays an error the demo shows.
+    EXPECT_GT(cloud.median, 0.03);
+}
+
+TEST_F(RawDemoCalibration, ReflectanceLibraryClassifiesCalibratedFramesNotRawOnes) {
+    const RadiometricCalibration& calibration = build_->calibration.calibration;
+    const std::vector<DemoFramePlan> plan = planDemoFlight(options_);
+    for (const SimilarityMeasure measure : {SimilarityMeasure::Sam, SimilarityMeasure::Sid}) {
+        const auto classifier = makeClassifier(measure);
+        Tally clear, cloud, all, raw;
+        for (std::size_t i = 0; i < plan.size(); ++i) {
+            const FlightFrame& frame = flight_->frames[i];
+            const Cube rawFrame = readCube(flight_->cubePath(frame));
+            std::vector<std::uint8_t> truth;  // the material under each pixel centre, 0 on the panels
+            renderDemoFrame(options_, plan[i], &truth);
+            const auto references = referencesForCube(*library_, rawFrame);
+            // Calibrated as the pipeline does: folded into the classifier where it takes the band map.
+            ClassifierSettings settings;
+            Cube reflectance;
+            const Cube* input = &rawFrame;
+            if (classifier->takesInputAffine()) {
+                settings.inputAffine = calibration.affineFor(frame.integrationMs);
+            } else {
+                reflectance = calibration.apply(rawFrame, frame.integrationMs);
+                input = &reflectance;
+            }
+            const Tally calibrated = tally(classifier->classify(*input, references, settings), truth);
+            const Tally uncalibrated = tally(classifier->classify(rawFrame, references, {}), truth);
+            std::printf("[figures] %s frame %d (%s): accuracy calibrated %.3f, raw %.3f\n",
+                        measureName(measure).c_str(), frame.id,
+                        plan[i].cloudTransmittance < 1 ? "cloud" : "clear", calibrated.overall(),
+                        uncalibrated.overall());
+            (plan[i].cloudTransmittance < 1 ? cloud : clear).add(calibrated);
+            all.add(calibrated);
+            raw.add(uncalibrated);
+        }
+        std::printf(
+            "[figures] %s over the flight: calibrated %.3f (clear frames %.3f, cloud frames %.3f), "
+            "raw %.3f\n",
+            measureName(measure).c_str(), all.overall(), clear.overall(), cloud.overall(), raw.overall());
+        EXPECT_GE(all.overall(), 0.95) << measureName(measure);
+        EXPECT_GE(clear.overall(), 0.95) << measureName(measure);
+        // Under the cloud the bluer light makes some soil look like concrete: lower, still most pixels.
+        EXPECT_GE(cloud.overall(), 0.9) << measureName(measure);
+        EXPECT_LT(raw.overall(), 0.3) << measureName(measure);
+    }
+}
