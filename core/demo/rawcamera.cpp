@@ -22,7 +22,7 @@ double sigmoid(double z) {
 double rawResponse(double nm) {
     const double um = nm / 1000.0;
     const double sun = 1.0 / (std::pow(um, 5) * (std::exp(2.48 / um) - 1.0));  // hc / (k 5800 K) = 2.48 um
-    const double silicon = 0.14 + 0.86 * sigmoid((nm - 470.0) / 18.0) * sigmoid((860.0 - nm) / 22.0) *
+    const double silicon = 0.16 + 0.84 * sigmoid((nm - 475.0) / 14.0) * sigmoid((855.0 - nm) / 30.0) *
                                       (0.75 + 0.25 * std::clamp((nm - 450.0) / 350.0, 0.0, 1.0));
     return sun * silicon;
 }

@@ -18,7 +18,7 @@ inline constexpr double kLongestIntegrationMs = 12.0;   // the auto exposure's l
 // white panel stays below 255 with the frame-level and across-frame light changes and the noise.
 inline constexpr double kFullScaleDn = 215.0;
 
-// Relative response of sun x silicon x optics at a wavelength: 1 at its peak, 5-15 x lower at 350-420 nm
+// Relative response of sun x silicon x optics at a wavelength: 1 at its peak, 5-12 x lower at 350-420 nm
 // and past 900 nm.
 double sensorResponse(double wavelengthNm);
 // The dark signal per band (DN): the same camera whatever the scene seed.

@@ -71,7 +71,7 @@ TEST(RawCamera, SiliconResponseIsWeakInTheUvBlueAndPastNineHundredNm) {
     EXPECT_NEAR(peak, 1.0, 1e-6);
     EXPECT_GT(peakNm, 500);
     EXPECT_LT(peakNm, 850);
-    for (double nm : {350.0, 380.0, 400.0, 420.0, 910.0, 950.0, 1000.0}) {
+    for (double nm : {350.0, 380.0, 400.0, 420.0, 905.0, 950.0, 1000.0}) {
         EXPECT_LT(demo_raw::sensorResponse(nm), peak / 5) << nm;
         EXPECT_GT(demo_raw::sensorResponse(nm), peak / 16) << nm;
     }
