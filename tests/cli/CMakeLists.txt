@@ -63,6 +63,30 @@ cli_test(demo-data-raw-dark 0 "\"sample_type\": \"uint8\"" ${CLI} info --json ${
 set_tests_properties(cli.demo-data-raw-dark PROPERTIES FIXTURES_REQUIRED demo_raw_flight)
 cli_test(demo-data-raw-too-small 2 "raw frames must be at least 32 x 32 pixels" ${CLI} demo-data --raw
          --out ${WORK}/bad-raw --size 24x24)
+# Issue 19's story on the default raw flight: calibrate it from its panels and dark cube, then the reflectance
+# library classifies it (no threshold: 8-bit water is too noisy for the default one) at >= 0.95 against the
+# truth, and the uncalibrated flight far lower.
+cli_test(demo-raw-story-data 0 "cloud over frames 2, 3" ${CLI} demo-data --raw --out ${WORK}/demo-raw-story)
+set_tests_properties(cli.demo-raw-story-data PROPERTIES FIXTURES_SETUP demo_raw_story)
+cli_test(demo-raw-story-calibrate 0 "empirical-line from panel \"white\" [(]frame 0[)], panel \"grey\" [(]frame 0[)]. dark dark.img"
+         ${CLI} calibrate --flight ${WORK}/demo-raw-story --panels ${WORK}/demo-raw-story/panels.json
+         --dark ${WORK}/demo-raw-story/dark.img --out ${WORK}/demo-raw-story/calibrated.json)
+set_tests_properties(cli.demo-raw-story-calibrate PROPERTIES FIXTURES_REQUIRED demo_raw_story
+                     FIXTURES_SETUP demo_raw_calibrated)
+cli_test(demo-raw-story-process 0 "6 of 6 frames" ${CLI} process --flight ${WORK}/demo-raw-story/calibrated.json
+         --measure sam --threshold 100 --out ${WORK}/demo-raw-story/calibrated_map.gpkg)
+set_tests_properties(cli.demo-raw-story-process PROPERTIES FIXTURES_REQUIRED demo_raw_calibrated
+                     FIXTURES_SETUP demo_raw_calibrated_map)
+cli_test(demo-raw-story-accuracy 0 "accuracy 0[.]9[5-9][0-9] over" ${CLI} evaluate-map
+         --map ${WORK}/demo-raw-story/calibrated_map.gpkg --truth ${WORK}/demo-raw-story/truth.tif)
+set_tests_properties(cli.demo-raw-story-accuracy PROPERTIES FIXTURES_REQUIRED demo_raw_calibrated_map)
+cli_test(demo-raw-story-process-raw 0 "6 of 6 frames" ${CLI} process --flight ${WORK}/demo-raw-story
+         --measure sam --threshold 100 --out ${WORK}/demo-raw-story/raw_map.gpkg)
+set_tests_properties(cli.demo-raw-story-process-raw PROPERTIES FIXTURES_REQUIRED demo_raw_story
+                     FIXTURES_SETUP demo_raw_raw_map)
+cli_test(demo-raw-story-accuracy-raw 0 "accuracy 0[.][0-2][0-9]* over" ${CLI} evaluate-map
+         --map ${WORK}/demo-raw-story/raw_map.gpkg --truth ${WORK}/demo-raw-story/truth.tif)
+set_tests_properties(cli.demo-raw-story-accuracy-raw PROPERTIES FIXTURES_REQUIRED demo_raw_raw_map)
 cli_test(bench-unknown-measure 2 "unknown measure \"cosine\" for --measures" ${CLI} bench --measures sam,cosine)
 cli_test(process-by-plugin-id 0 "2 of 2 frames, euclidean threshold" ${CLI} process --flight ${WORK}/demo
          --library ${WORK}/demo/library.json --classifier classifiers.euclidean --out ${WORK}/demo_map_euclidean.gpkg)
