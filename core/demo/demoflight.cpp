@@ -119,9 +119,12 @@ void renderRows(const DemoFlightOptions& options, const DemoFramePlan& frame, co
     auto clearMix = [&] {
         for (int i = 0; i < count; ++i) mixBase[present[i]] = mixDelta[present[i]] = 0.f;
     };
-    // The accumulated mixture through the given tables, into rho.
-    auto mixInto = [&](const SpectralTables& t, float* values) {
-        std::fill(values, values + bands, 0.f);
+    // The accumulated mixture through the given tables, added to `start` (the noise, or nothing) in values.
+    auto mixInto = [&](const SpectralTables& t, const float* start, float* values) {
+        if (start)
+            std::copy(start, start + bands, values);
+        else
+            std::fill(values, values + bands, 0.f);
         for (int i = 0; i < count; ++i) {
             const int m = present[i];
             const float a = mixBase[m], c = mixDelta[m];
@@ -192,7 +195,7 @@ void renderRows(const DemoFlightOptions& options, const DemoFramePlan& frame, co
                 // Reflectance: the mixture under unit light.
                 float* values = trueReflectance ? trueReflectance : rho.data();
                 accumulate(1.0);
-                mixInto(*reflectanceTables, values);
+                mixInto(*reflectanceTables, nullptr, values);
                 clearMix();
                 if (raw) {
                     writeRaw(values, irradiance, noise, pixel);
@@ -208,14 +211,7 @@ void renderRows(const DemoFlightOptions& options, const DemoFramePlan& frame, co
                 const float* delta = tables.deltaOf(m);
                 for (int b = 0; b < bands; ++b) pixel[b] = toDn(a * base[b] + c * delta[b] + noise[b]);
             } else {
-                std::copy(noise, noise + bands, mixed.begin());
-                for (int i = 0; i < count; ++i) {
-                    const int m = present[i];
-                    const float a = mixBase[m], c = mixDelta[m];
-                    const float* base = tables.baseOf(m);
-                    const float* delta = tables.deltaOf(m);
-                    for (int b = 0; b < bands; ++b) mixed[b] += a * base[b] + c * delta[b];
-                }
+                mixInto(tables, noise, mixed.data());
                 for (int b = 0; b < bands; ++b) pixel[b] = toDn(mixed[b]);
             }
             clearMix();

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <set>
 #include <string>
 
@@ -235,28 +236,27 @@ TEST(RawDemoFrame, PanelsAreOnTheFirstFrameUnsaturatedAndNoClass) {
     }
 }
 
+// A small raw flight (3 frames, true reflectance written), generated once for the tests that read it.
 class RawDemoFlightFiles : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
-        dir_ = new test::TempDir();
         DemoFlightOptions options = rawOptions();
         options.frames = 3;
         options.writeReflectance = true;
-        result_ = new DemoFlightResult(generateDemoFlight(options, dir_->path()));
+        folder_ = std::make_unique<test::TempDir>();
+        flight_ = std::make_unique<DemoFlightResult>(generateDemoFlight(options, folder_->path()));
     }
     static void TearDownTestSuite() {
-        delete result_;
-        delete dir_;
+        flight_.reset();
+        folder_.reset();
     }
-    static const fs::path& dir() { return dir_->path(); }
-    static const DemoFlightResult& result() { return *result_; }
+    static const fs::path& dir() { return folder_->path(); }
+    static const DemoFlightResult& result() { return *flight_; }
 
   private:
-    static test::TempDir* dir_;
-    static DemoFlightResult* result_;
+    static inline std::unique_ptr<test::TempDir> folder_;
+    static inline std::unique_ptr<DemoFlightResult> flight_;
 };
-test::TempDir* RawDemoFlightFiles::dir_ = nullptr;
-DemoFlightResult* RawDemoFlightFiles::result_ = nullptr;
 
 TEST_F(RawDemoFlightFiles, FlightIsRawWithAnExposureOnEveryFrameAndNoCalibration) {
     const Flight flight = loadFlight(dir());
