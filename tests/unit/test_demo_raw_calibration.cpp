@@ -7,13 +7,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "calibrate/panelsfile.h"
 #include "classify/libraryreferences.h"
 #include "cube/cubereader.h"
 #include "demo/demoflight.h"
+#include "demo/materialmodels.h"
 #include "similarity/classifierfactory.h"
 #include "source/flight.h"
 #include "source/flightcalibration.h"
@@ -183,4 +186,92 @@ TEST_F(RawDemoCalibration, ReflectanceLibraryClassifiesCalibratedFramesNotRawOne
         EXPECT_GE(cloud.overall(), 0.9) << measureName(measure);
         EXPECT_LT(raw.overall(), 0.3) << measureName(measure);
     }
+}
+
+namespace {
+
+// Where a user would click a material on a frame: a pixel whose surroundings (up to 10 px each way) are all
+// that material, the widest such patch first; nullopt where the frame does not show it.
+std::optional<std::pair<int, int>> clickFor(const std::vector<std::uint8_t>& labels, int width, int height,
+                                            int material) {
+    for (int r = 10; r >= 1; --r)
+        for (int y = r; y < height - r; ++y)
+            for (int x = r; x < width - r; ++x) {
+                bool pure = true;
+                for (int dy = -r; dy <= r && pure; ++dy)
+                    for (int dx = -r; dx <= r && pure; ++dx)
+                        pure = labels[static_cast<std::size_t>(y + dy) * width + x + dx] == material;
+                if (pure) return std::make_pair(x, y);
+            }
+    return std::nullopt;
+}
+
+// One clicked pixel per material of the frame, its spectrum from `cube` (raw or calibrated).
+SpectralLibrary clickedLibrary(const Cube& cube, const std::vector<std::uint8_t>& labels, const char* unit) {
+    SpectralLibrary library;
+    for (int m = 1; m <= kDemoMaterialCount; ++m) {
+        const auto click = clickFor(labels, cube.width(), cube.height(), m);
+        if (!click) continue;
+        const MaterialModel& model = demoMaterial(m);
+        SpectralClass cls{m, model.name, model.colour, model.instanceLabel, {}};
+        ReferenceSpectrum spectrum;
+        spectrum.wavelengthsNm = cube.metadata().wavelengthsNm;
+        spectrum.values = cube.spectrumAsDouble(click->first, click->second);
+        spectrum.valueUnit = unit;
+        cls.spectra.push_back(std::move(spectrum));
+        library.addClass(std::move(cls));
+    }
+    return library;
+}
+
+// Accuracy over the pixels whose truth is one of the library's classes.
+Tally tallyOver(const LabelImage& predicted, std::vector<std::uint8_t> truth,
+                const SpectralLibrary& library) {
+    for (std::uint8_t& t : truth)
+        if (!library.findById(t)) t = 0;
+    return tally(predicted, truth);
+}
+
+}  // namespace
+
+// The third figure: a library clicked on frame 0 (crop, grass and soil are there) applied to the later
+// frames, raw and calibrated. SAM ignores the cloud's frame-wide scale and the clicked spectra carry the
+// sensor's response, so the raw clicks hold up under the cloud too; the bluer light does not confuse these
+// three classes.
+TEST_F(RawDemoCalibration, LibraryClickedOnTheFirstFrameStillClassifiesTheCloudFrames) {
+    const RadiometricCalibration& calibration = build_->calibration.calibration;
+    const std::vector<DemoFramePlan> plan = planDemoFlight(options_);
+    const Cube raw0 = readCube(flight_->cubePath(flight_->frames[0]));
+    std::vector<std::uint8_t> truth0;
+    renderDemoFrame(options_, plan[0], &truth0);
+    const SpectralLibrary rawClicks = clickedLibrary(raw0, truth0, "DN");
+    const SpectralLibrary calibratedClicks =
+        clickedLibrary(calibration.apply(raw0, flight_->frames[0].integrationMs), truth0, "reflectance");
+    ASSERT_GE(rawClicks.size(), 3u);
+    const auto classifier = makeClassifier(SimilarityMeasure::Sam);
+    Tally rawClear, rawCloud, calClear, calCloud;
+    for (std::size_t i = 1; i < plan.size(); ++i) {
+        const FlightFrame& frame = flight_->frames[i];
+        const Cube rawFrame = readCube(flight_->cubePath(frame));
+        std::vector<std::uint8_t> truth;
+        renderDemoFrame(options_, plan[i], &truth);
+        const bool cloudy = plan[i].cloudTransmittance < 1;
+        const Tally r = tallyOver(classifier->classify(rawFrame, referencesForCube(rawClicks, rawFrame), {}),
+                                  truth, rawClicks);
+        const Cube calibrated = calibration.apply(rawFrame, frame.integrationMs);
+        const Tally c =
+            tallyOver(classifier->classify(calibrated, referencesForCube(calibratedClicks, calibrated), {}),
+                      truth, calibratedClicks);
+        (cloudy ? rawCloud : rawClear).add(r);
+        (cloudy ? calCloud : calClear).add(c);
+    }
+    std::printf(
+        "[figures] SAM, library clicked on frame 0 (%zu classes): raw clear frames %.3f, cloud frames "
+        "%.3f; calibrated clear %.3f, cloud %.3f\n",
+        rawClicks.size(), rawClear.overall(), rawCloud.overall(), calClear.overall(), calCloud.overall());
+    EXPECT_GT(rawCloud.labelled, 10000u);
+    EXPECT_GE(rawClear.overall(), 0.9);
+    EXPECT_GE(rawCloud.overall(), 0.9);
+    EXPECT_GE(calClear.overall(), 0.9);
+    EXPECT_GE(calCloud.overall(), 0.9);
 }
