@@ -23,9 +23,11 @@ void printRawSummary(const DemoFlightResult& result) {
         longestMs = std::max(longestMs, f.integrationMs);
         if (f.cloudTransmittance < 1) cloudy += (cloudy.empty() ? "" : ", ") + std::to_string(f.id);
     }
-    std::printf("raw counts: integration %.1f-%.1f ms, cloud over frames %s; dark cube %s, panels %s\n",
+    std::printf("raw counts: integration %.1f-%.1f ms, cloud over frames %s; dark cube %s, panels %s; "
+                "%zu samples saturated\n",
                 shortestMs, longestMs, cloudy.empty() ? "none" : cloudy.c_str(),
-                result.darkFile.filename().string().c_str(), result.panelsFile.filename().string().c_str());
+                result.darkFile.filename().string().c_str(), result.panelsFile.filename().string().c_str(),
+                result.saturatedSamples);
 }
 
 }  // namespace

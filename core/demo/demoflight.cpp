@@ -625,6 +625,10 @@ DemoFlightResult generateDemoFlight(const DemoFlightOptions& options, const fs::
             writeCubeEnvi(reflectance, result.reflectanceFiles.back());
         }
         for (const std::uint8_t label : labels) seen[label] = true;
+        if (options.raw) {
+            const std::uint8_t* dn = cube.samples<std::uint8_t>();
+            result.saturatedSamples += static_cast<std::size_t>(std::count(dn, dn + cube.sampleCount(), 255));
+        }
 
         if (!options.raw) {
             const auto before = picks;

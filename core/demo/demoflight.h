@@ -104,6 +104,8 @@ struct DemoFlightResult {
     // options.raw: outDir/dark.img, outDir/panels.json (with outDir/grey_panel.csv).
     std::filesystem::path darkFile, panelsFile;
     std::vector<std::filesystem::path> reflectanceFiles;  // options.writeReflectance: one per frame
+    // options.raw: samples of the frames at 255 (saturated; the exposures keep the white panel below it).
+    std::size_t saturatedSamples = 0;
     Flight flight;
     SpectralLibrary library;
     std::vector<DemoFramePlan> frames;

@@ -56,7 +56,7 @@ cli_test(bench-unknown-scene 2 "--scene is random or textured" ${CLI} bench --sc
 cli_test(demo-data-textured 0 "library library.json \\(5 classes\\)" ${CLI} demo-data --texture --out ${WORK}/demo-textured
          --frames 2 --size 64x64 --bands 20)
 # The raw flight: exposures, the cloud over the middle third (frame 1 of 3), the dark cube and panels file.
-cli_test(demo-data-raw 0 "raw counts: integration [0-9.]+-12.0 ms, cloud over frames 1. dark cube dark.img, panels panels.json"
+cli_test(demo-data-raw 0 "raw counts: integration [0-9.]+-12.0 ms, cloud over frames 1. dark cube dark.img, panels panels.json. 0 samples saturated"
          ${CLI} demo-data --raw --texture --out ${WORK}/demo-raw --frames 3 --size 48x48 --bands 30)
 set_tests_properties(cli.demo-data-raw PROPERTIES FIXTURES_SETUP demo_raw_flight)
 cli_test(demo-data-raw-dark 0 "\"sample_type\": \"uint8\"" ${CLI} info --json ${WORK}/demo-raw/dark.img)

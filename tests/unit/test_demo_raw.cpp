@@ -269,6 +269,7 @@ TEST_F(RawDemoFlightFiles, FlightIsRawWithAnExposureOnEveryFrameAndNoCalibration
         EXPECT_DOUBLE_EQ(*flight.frames[i].integrationMs, result().frames[i].integrationMs);
     }
     EXPECT_GT(*flight.frames[1].integrationMs, *flight.frames[0].integrationMs);  // frame 1 of 3: the cloud
+    EXPECT_EQ(result().saturatedSamples, 0u);
 }
 
 TEST_F(RawDemoFlightFiles, PanelsFileNamesTheFirstFramesPanels) {
