@@ -25,6 +25,7 @@
 #include "evaluate/referenceevaluation.h"
 #include "evaluate/thresholdsweep.h"
 #include "plugin/pluginregistry.h"
+#include "source/flight.h"
 #include "util/atomicfile.h"
 #include "util/error.h"
 #include "util/outputguard.h"
@@ -192,6 +193,25 @@ void checkSameSize(const LabelRaster& a, const QString& aPath, const LabelRaster
                     " is " + std::to_string(b.width) + " x " + std::to_string(b.height));
 }
 
+// The cube as the pipeline classifies it: calibrated with its flight's calibration at its own exposure.
+Cube calibratedFrame(const Flight& flight, const std::filesystem::path& cubePath, Cube cube, bool quiet) {
+    const FlightFrame* frame = nullptr;
+    std::error_code ec;
+    for (const FlightFrame& f : flight.frames)
+        if (std::filesystem::equivalent(flight.cubePath(f), cubePath, ec)) frame = &f;
+    if (!frame) throwFileError(cubePath, "is not a frame of the flight " + flight.file.string());
+    if (!flight.radiometry.calibration) {
+        if (!quiet) std::printf("the flight has no calibration: the cube is classified as stored\n");
+        return cube;
+    }
+    const StoredCalibration& c = *flight.radiometry.calibration;
+    if (!quiet)
+        std::printf("calibrated (%s, frame %d%s)\n", calibrationMethodName(c.method), frame->id,
+                    frame->integrationMs ? (", " + QString::number(*frame->integrationMs).toStdString() + " ms").c_str()
+                                         : "");
+    return c.calibration.apply(cube, frame->integrationMs);
+}
+
 }  // namespace
 
 int runEvaluate(const QStringList& arguments) {
@@ -204,6 +224,10 @@ int runEvaluate(const QStringList& arguments) {
     parser.addOption({"labels", "A classification result (label raster with class names).", "file"});
     parser.addOption({"cube", "A cube to classify with references from the truth.", "file"});
     parser.addOption({"truth", "The ground-truth label raster (0 = unlabelled).", "file"});
+    parser.addOption({"flight",
+                      "With --cube: the flight the cube is a frame of; its calibration (raw counts to "
+                      "reflectance, at the frame's exposure) is applied first.",
+                      "path"});
     parser.addOption(
         {"ignore", "A further truth value to exclude (default 0: none besides 0).", "value", "0"});
     addClassifierOptions(parser);  // with --cube
@@ -325,7 +349,9 @@ int runEvaluate(const QStringList& arguments) {
     }
 
     const QString cubePath = parser.value("cube");
-    const Cube cube = readCube(pathArgument(cubePath));
+    Cube cube = readCube(pathArgument(cubePath));
+    if (parser.isSet("flight")) cube = calibratedFrame(loadFlight(pathOption(parser, "flight")),
+                                                       pathArgument(cubePath), std::move(cube), asJson);
     const LabelRaster truth = readLabelRaster(pathArgument(truthPath));
     if (truth.width != cube.width() || truth.height != cube.height())
         throw Error(pathArgument(truthPath).string() + ": " + std::to_string(truth.width) + " x " +

@@ -285,6 +285,7 @@ int runLive(const QStringList& arguments) {
         report["source"] = QString::fromStdString(result.sourceDescription);
         report["features"] = static_cast<qint64>(result.map->features().size());
         report["threshold"] = result.thresholdUsed;
+        report["cube_values"] = QString::fromStdString(describeRadiometry(result.radiometry));
         report["queue_capacity"] = static_cast<qint64>(options.queueCapacity);
         report["out"] = QString::fromStdString(out);
         report["stage_ms_mean"] =
@@ -292,6 +293,7 @@ int runLive(const QStringList& arguments) {
         std::printf("%s", QJsonDocument(report).toJson(QJsonDocument::Indented).constData());
     } else {
         std::printf("%s\n", result.sourceDescription.c_str());
+        std::printf("cube values: %s\n", describeRadiometry(result.radiometry).c_str());
         std::printf("received %lld, processed %lld, dropped %lld, failed %lld, lost at source %lld\n",
                     static_cast<long long>(s.received), static_cast<long long>(s.processed),
                     static_cast<long long>(s.dropped), static_cast<long long>(s.failed),

@@ -125,6 +125,7 @@ int runProcess(const QStringList& arguments) {
     std::printf("%d of %zu frames, %s threshold %g %s, map CRS EPSG:%d\n", ok, result.frames.size(),
                 PluginRegistry::shortName(options.classify.classifierId).c_str(), result.thresholdUsed,
                 thresholdInfo.unit.c_str(), map.zone().epsg());
+    std::printf("cube values: %s\n", describeRadiometry(result.radiometry).c_str());
     std::printf("%zu features:\n", map.features().size());
     for (const auto& [classId, areaM2] : map.classAreasM2()) {
         const MapClass* c = map.findClass(classId);

@@ -32,6 +32,21 @@ std::optional<CalibrationMethod> calibrationMethodFromName(const std::string& na
     return std::nullopt;
 }
 
+std::string describeRadiometry(const Radiometry& r) {
+    switch (r.cubeValues) {
+        case CubeValues::RawCounts:
+            return r.calibration ? std::string("raw counts, calibrated to reflectance (") +
+                                       calibrationMethodName(r.calibration->method) +
+                                       (r.calibration->source.empty() ? "" : ": " + r.calibration->source) + ")"
+                                 : "raw counts, not calibrated (spectramap-cli calibrate adds a calibration)";
+        case CubeValues::Reflectance:
+            return "reflectance" + (r.reflectanceBy.empty() ? std::string() : " (" + r.reflectanceBy + ")");
+        case CubeValues::Unknown:
+            break;
+    }
+    return "as stored (the recording does not say what its values are)";
+}
+
 void Radiometry::validate(int bands) const {
     if (!calibration) return;
     if (cubeValues == CubeValues::Reflectance)

@@ -42,4 +42,8 @@ struct Radiometry {
     void validate(int bands) const;
 };
 
+// One line for people: "raw counts, calibrated (empirical-line: ...)", "raw counts, not calibrated",
+// "reflectance (Cuvis SDK)", "as stored (the recording does not say what the values are)".
+std::string describeRadiometry(const Radiometry& radiometry);
+
 }  // namespace spectramap

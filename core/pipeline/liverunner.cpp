@@ -29,13 +29,29 @@ struct Arrival {
 
 }  // namespace
 
+namespace {
+
+// The run's radiometry: the options' where given, the source's otherwise. A calibration of raw counts over a
+// source that delivers reflectance would apply twice, and is refused.
+Radiometry chosenRadiometry(const FrameSource& source, const LiveOptions& options) {
+    const Radiometry own = source.radiometry();
+    if (!options.radiometry) return own;
+    if (options.radiometry->calibration && own.cubeValues == CubeValues::Reflectance)
+        throw Error(source.description() + ": the source delivers reflectance already" +
+                    (own.reflectanceBy.empty() ? std::string() : " (" + own.reflectanceBy + ")") +
+                    ": a calibration of raw counts would apply twice");
+    return *options.radiometry;
+}
+
+}  // namespace
+
 struct LiveRunner::Impl {
     Impl(FrameSource& s, const SpectralLibrary& l, const PluginRegistry& r, LiveOptions o)
         : source(s),
           registry(r),
           library(l),
           options(std::move(o)),
-          radiometry(options.radiometry.value_or(s.radiometry())),
+          radiometry(chosenRadiometry(s, options)),
           processor(makeProcessor()),
           queue(std::max<std::size_t>(options.queueCapacity, 1), options.overflow) {}
 

@@ -429,3 +429,50 @@ set_tests_properties(cli.bad-plugin-constructor-throws PROPERTIES
                      ENVIRONMENT "SPECTRAMAP_PLUGIN_PATH=$<TARGET_FILE_DIR:spectramap_test_throwingctor_plugin>")
 # A live frame that fails is named (frame id, file, reason), not only counted.
 add_test(NAME cli.bad-live-frame-named COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/live_failed_frame_test.sh ${CLI} ${WORK})
+
+# Calibration (issue 19): a panel in a frame (one: a white reference), written into the flight, which the
+# pipeline then applies; reflectance cubes; the refusals.
+set_tests_properties(cli.demo-data-textured PROPERTIES FIXTURES_SETUP demo_textured)
+cli_test(calibrate-one-panel 0 "calibration: white-reference from panel .panel 1. \\(frame 0\\)"
+         ${CLI} calibrate --flight ${WORK}/demo --panel 0:2,2,6,6=0.5 --out ${WORK}/demo/flight_calibrated.json)
+set_tests_properties(cli.calibrate-one-panel PROPERTIES FIXTURES_REQUIRED demo_flight FIXTURES_SETUP demo_calibrated)
+cli_test(process-calibrated 0 "cube values: raw counts, calibrated to reflectance \\(white-reference: panel"
+         ${CLI} process --flight ${WORK}/demo/flight_calibrated.json --library ${WORK}/demo/library.json
+         --out ${WORK}/demo_map_calibrated.gpkg)
+set_tests_properties(cli.process-calibrated PROPERTIES FIXTURES_REQUIRED demo_calibrated)
+cli_test(process-uncalibrated-says-so 0 "cube values: as stored" ${CLI} process --flight ${WORK}/demo
+         --library ${WORK}/demo/library.json --out ${WORK}/demo_map_as_stored.gpkg)
+set_tests_properties(cli.process-uncalibrated-says-so PROPERTIES FIXTURES_REQUIRED demo_flight)
+cli_test(calibrate-json 0 "\"saturated_pixels\": 0"
+         ${CLI} calibrate --flight ${WORK}/demo --panel 0:2,2,6,6=0.5 --out ${WORK}/calibrated_json.json --json)
+set_tests_properties(cli.calibrate-json PROPERTIES FIXTURES_REQUIRED demo_flight)
+cli_test(calibrate-write-cubes 0 "wrote .*calibrated_cubes.json" ${CLI} calibrate --flight ${WORK}/demo
+         --panel 0:2,2,6,6=0.5 --out ${WORK}/calibrated_cubes.json --write-cubes ${WORK}/reflectance_cubes)
+set_tests_properties(cli.calibrate-write-cubes PROPERTIES FIXTURES_REQUIRED demo_flight FIXTURES_SETUP demo_reflectance)
+cli_test(process-reflectance-cubes 0 "cube values: reflectance \\(spectramap-cli calibrate" ${CLI} process
+         --flight ${WORK}/calibrated_cubes.json --library ${WORK}/demo/library.json --out ${WORK}/demo_map_refl.gpkg)
+set_tests_properties(cli.process-reflectance-cubes PROPERTIES FIXTURES_REQUIRED demo_reflectance)
+cli_test(calibrate-reflectance-twice 1 "the cubes are reflectance already \\(spectramap-cli calibrate" ${CLI}
+         calibrate --flight ${WORK}/calibrated_cubes.json --panel 0:2,2,6,6=0.5 --out ${WORK}/twice.json)
+set_tests_properties(cli.calibrate-reflectance-twice PROPERTIES FIXTURES_REQUIRED demo_reflectance)
+cli_test(info-reflectance-cube 0 "\"sample_type\": \"int16\"" ${CLI} info --json ${WORK}/reflectance_cubes/frame_000_reflectance.img)
+set_tests_properties(cli.info-reflectance-cube PROPERTIES FIXTURES_REQUIRED demo_reflectance)
+cli_test(calibrate-panel-outside 1 "panel .panel 1. \\(frame 0\\): the panel rectangle 40,40 20 x 20 px is not inside the 48 x 48 px frame"
+         ${CLI} calibrate --flight ${WORK}/demo --panel 0:40,40,20,20=0.9 --out ${WORK}/outside.json)
+set_tests_properties(cli.calibrate-panel-outside PROPERTIES FIXTURES_REQUIRED demo_flight)
+cli_test(calibrate-panel-no-frame 1 "the flight has no frame 7" ${CLI} calibrate --flight ${WORK}/demo
+         --panel 7:2,2,6,6=0.5 --out ${WORK}/noframe.json)
+set_tests_properties(cli.calibrate-panel-no-frame PROPERTIES FIXTURES_REQUIRED demo_flight)
+cli_test(calibrate-dark-other-bands 1 "frame_000.img: the dark cube has 20 bands, the flight's camera 40"
+         ${CLI} calibrate --flight ${WORK}/demo --panel 0:2,2,6,6=0.5 --dark ${WORK}/demo-textured/frames/frame_000.img
+         --out ${WORK}/dark.json)
+set_tests_properties(cli.calibrate-dark-other-bands PROPERTIES FIXTURES_REQUIRED "demo_flight;demo_textured")
+cli_test(calibrate-out-is-input 1 "refusing to overwrite it" ${CLI} calibrate --flight ${WORK}/demo
+         --panel 0:2,2,6,6=0.5 --out ${WORK}/demo/flight.json)
+set_tests_properties(cli.calibrate-out-is-input PROPERTIES FIXTURES_REQUIRED demo_flight)
+cli_test(calibrate-bad-panel 2 "--panel \"0:2,2,0,6=0.5\" is not FRAME:X,Y,W,H=REFL" ${CLI} calibrate --flight x
+         --out y --panel 0:2,2,0,6=0.5)
+cli_test(calibrate-percent-panel 2 "REFL a fraction in \\(0, 1.5\\]" ${CLI} calibrate --flight x --out y --panel 0:2,2,6,6=95)
+cli_test(calibrate-nothing 2 "give a white-reference cube \\(--white-cube\\) or panels" ${CLI} calibrate --flight x --out y)
+cli_test(calibrate-missing-panels-file 1 "no-panels.json: the panels file does not exist" ${CLI} calibrate
+         --flight x --out y --panels ${WORK}/no-panels.json)

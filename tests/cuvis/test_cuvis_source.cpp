@@ -14,6 +14,7 @@
 #include <map>
 
 #include "cube/cubereader.h"
+#include "cube/valueunit.h"
 #include "cuvissource.h"
 #include "demo/demoflight.h"
 #include "errors.h"
@@ -50,6 +51,7 @@ class Cuvis : public ::testing::Test {
             QJsonObject frame{{"cube", QString::fromStdString(demo_->flight.cubePath(f).string())},
                               {"capture_time_ms", double(f.timeUtcMs)},
                               {"distance_mm", f.pose.heightAglM * 1000},
+                              {"integration_ms", 10.0 + i},
                               {"stored_cube", i != 2},
                               {"gps", QJsonObject{{"latitude", f.pose.latitudeDeg},
                                                   {"longitude", f.pose.longitudeDeg},
@@ -115,8 +117,10 @@ TEST_F(Cuvis, ReadsASessionWithItsGapsAndRawOnlyFrames) {
         EXPECT_DOUBLE_EQ(frame.pose.heightAglM, f.pose.heightAglM) << "the distance estimate is the height";
         EXPECT_EQ(frame.timeUtcMs, f.timeUtcMs);
         EXPECT_EQ(frame.cube.metadata().wavelengthsNm.size(), 12u);
+        EXPECT_EQ(frame.integrationMs, std::optional<double>(10.0 + demoIndex)) << "the exposure time";
         ++demoIndex;
     }
+    EXPECT_EQ(source->radiometry().cubeValues, CubeValues::RawCounts) << "a raw session";
     EXPECT_EQ(ids, (std::vector<int>{0, 2, 3, 4}));
     EXPECT_EQ(source->lostFrames(), 1) << "the gap in the session";
     source.reset();
@@ -217,6 +221,26 @@ TEST_F(Cuvis, TheLiveCameraNeedsItsReferencesAndCalibration) {
     ASSERT_EQ(frame.cube.sampleType(), SampleType::Float32) << "reflectance comes as the SDK delivers it";
     const double dn = demoCube(0).sample(2, 2, 2);
     EXPECT_NEAR(frame.cube.sample(2, 2, 2), 10000.0 * (dn * 16 - 160) / (4000 - 160), 0.01);
+    // The SDK made reflectance: the run records it and refuses to calibrate it a second time.
+    EXPECT_EQ(source->radiometry().cubeValues, CubeValues::Reflectance);
+    EXPECT_TRUE(contains(source->radiometry().reflectanceBy, "Cuvis SDK"));
+    EXPECT_EQ(valueUnitOf(frame.cube.metadata(), frame.cube.sampleType()).reflectanceScale, 10000.0);
+    {
+        LiveOptions live;
+        Radiometry calibrated;
+        calibrated.cubeValues = CubeValues::RawCounts;
+        calibrated.calibration = StoredCalibration{CalibrationMethod::WhiteReference,
+                                                   {std::vector<double>(12, 0.0), std::vector<double>(12, 1e-3),
+                                                    std::vector<double>(12, 0.0), std::nullopt},
+                                                   {},
+                                                   "test"};
+        live.radiometry = calibrated;
+        const PluginRegistry registry;
+        SpectralLibrary library;
+        const std::string error = errorOf([&] { LiveRunner runner(*source, library, registry, live); });
+        EXPECT_TRUE(contains(error, "delivers reflectance already (Cuvis SDK, reflectance processing)"));
+        EXPECT_TRUE(contains(error, "would apply twice"));
+    }
 
     SourceRequest missing = request(SourceRequest::Target::Camera);
     missing.options["factory-dir"] = (dir_->path() / "nowhere").string();

@@ -100,7 +100,9 @@ CUVIS_PROCESSING_MODE sdkMode(CameraProcessing mode) {
 
 // Copies the measurement's cube out (raw stays valid only while the handle lives and is not reprocessed)
 // and reads its pose. Throws Error naming what is missing.
-void readMeasurement(CUVIS_MESU mesu, const CuvisRequest& request, bool rawData, Frame& frame) {
+// mode: receives the measurement's processing mode, when given.
+void readMeasurement(CUVIS_MESU mesu, const CuvisRequest& request, bool rawData, Frame& frame,
+                     CUVIS_PROCESSING_MODE* mode = nullptr) {
     const Stopwatch watch;
     CUVIS_IMBUFFER buffer{};
     check(cuvis_measurement_get_data_image(mesu, CUVIS_MESU_CUBE_KEY, &buffer), "reading the cube");
@@ -157,7 +159,33 @@ void readMeasurement(CUVIS_MESU mesu, const CuvisRequest& request, bool rawData,
     frame.pose.fovDeg = request.fovDeg.value_or(kDefaultFovDeg);
     frame.timeUtcMs = static_cast<std::int64_t>(meta.capture_time != 0 ? meta.capture_time : gps.time);
     frame.id = static_cast<int>(meta.measurement_frame_id);
+    if (meta.integration_time > 0) frame.integrationMs = meta.integration_time;
+    // The SDK's reflectance is scaled: 10000 is 100 %. Said in the cube's metadata, so a reflectance
+    // library (fractions) is put on the same scale (libraryreferences.h) and the plot's axis says so.
+    if (meta.processing_mode == Cube_Reflectance) {
+        frame.cube.metadata().sourceFields["data units"] = "Reflectance";
+        frame.cube.metadata().sourceFields["reflectance scale factor"] = "10000";
+    }
+    if (mode) *mode = meta.processing_mode;
     frame.readMs = watch.elapsedMs();
+}
+
+// What the SDK's processing mode makes of the values: reflectance it made itself is not calibrated again.
+Radiometry radiometryOf(CUVIS_PROCESSING_MODE mode) {
+    Radiometry r;
+    switch (mode) {
+        case Cube_Raw:
+        case Cube_DarkSubtract:
+            r.cubeValues = CubeValues::RawCounts;
+            break;
+        case Cube_Reflectance:
+            r.cubeValues = CubeValues::Reflectance;
+            r.reflectanceBy = "Cuvis SDK, reflectance processing";
+            break;
+        default:
+            break;  // spectral radiance: neither counts nor reflectance
+    }
+    return r;
 }
 
 FlightCamera cameraFor(const Frame& first, const SourceRequest& request) {
@@ -204,6 +232,7 @@ class SessionSource : public FrameSource {
         return caps;
     }
     FlightCamera camera() const override { return camera_; }
+    Radiometry radiometry() const override { return radiometry_.value_or(Radiometry{}); }
     void start() override {
         running_ = true;
         index_ = 0;
@@ -258,7 +287,9 @@ class SessionSource : public FrameSource {
                   "processing measurement " + std::to_string(index));
         }
         try {
-            readMeasurement(mesu.get(), request_, true, frame);
+            CUVIS_PROCESSING_MODE mode = Cube_Raw;
+            readMeasurement(mesu.get(), request_, true, frame, &mode);
+            if (!radiometry_) radiometry_ = radiometryOf(mode);  // the session's, from its first frame
         } catch (const Error& e) {
             throw Error(request_.path.string() + " #" + std::to_string(index) + ": " + e.what());
         }
@@ -291,6 +322,7 @@ class SessionSource : public FrameSource {
     Proc proc_;
     FlightCamera camera_;
     int count_ = 0;
+    std::optional<Radiometry> radiometry_;  // from the first frame read
     int index_ = 0;
     int pass_ = 0;
     long long delivered_ = 0;
@@ -347,6 +379,7 @@ class CameraSource : public FrameSource {
         if (mode_ == OperationMode_Internal) caps.nominalRateHz = request_.camera.fpsHz;
         return caps;
     }
+    Radiometry radiometry() const override { return radiometryOf(sdkMode(request_.camera.processing)); }
     FlightCamera camera() const override {
         FlightCamera c = camera_;
         if (!c.widthPx) c.fovDeg = request_.fovDeg.value_or(kDefaultFovDeg);

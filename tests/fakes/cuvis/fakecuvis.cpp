@@ -29,6 +29,7 @@ struct FakeFrame {
     CUVIS_GPS gps{};
     CUVIS_TIMESTAMP captureTimeMs = 0;
     double distanceMm = -1;
+    double integrationMs = 0;
 };
 
 struct FakeSession {
@@ -127,6 +128,7 @@ std::shared_ptr<FakeSession> readSession(const std::string& path) {
         f.cube = folder / o.value("cube").toString().toStdString();
         f.captureTimeMs = static_cast<CUVIS_TIMESTAMP>(o.value("capture_time_ms").toDouble(0));
         f.distanceMm = o.value("distance_mm").toDouble(-1);
+        f.integrationMs = o.value("integration_ms").toDouble(0);
         if (o.contains("gps")) {
             const QJsonObject g = o.value("gps").toObject();
             f.hasGps = true;
@@ -170,6 +172,7 @@ int makeMesu(const FakeFrame& frame, int frameId) {
     m->gps = frame.gps;
     m->meta.capture_time = frame.captureTimeMs;
     m->meta.distance = frame.distanceMm;
+    m->meta.integration_time = frame.integrationMs;
     m->meta.measurement_frame_id = static_cast<CUVIS_SIZE>(frameId);
     m->meta.processing_mode = Cube_Raw;
     std::strncpy(m->meta.product_name, "Ultris X20 Plus (fake)", CUVIS_MAXBUF - 1);
