@@ -22,7 +22,9 @@ constexpr double kGreyCsvFirstNm = 330, kGreyCsvLastNm = 1050;
 
 std::vector<DemoPanel> demoPanels(const DemoFlightOptions& options, const DemoFramePlan& firstFrame) {
     const double gsdM = footprintSideM(firstFrame.heightAglM, firstFrame.fovDeg) / options.widthPx;
-    const double sidePx = std::max(kPanelSideM / gsdM, kMinPanelSidePx);
+    // Both side by side inside the frame whatever its shape (raw frames are at least 32 px a side).
+    const double sidePx = std::min(std::max(kPanelSideM / gsdM, kMinPanelSidePx),
+                                   0.35 * std::min(options.widthPx, options.heightPx));
     const double bottomPx = 0.94 * options.heightPx, topPx = bottomPx - sidePx;
     std::vector<DemoPanel> panels;
     for (int i = 0; i < 2; ++i) {

@@ -10,6 +10,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <utility>
 
 #include "calibrate/panelsfile.h"
 #include "calibrate/radiometriccalibration.h"
@@ -233,6 +234,34 @@ TEST(RawDemoFrame, PanelsAreOnTheFirstFrameUnsaturatedAndNoClass) {
         std::vector<std::uint8_t> other;
         renderDemoFrame(options, plan[i], &other);
         EXPECT_EQ(std::count(other.begin(), other.end(), 0), 0) << "frame " << i;
+    }
+}
+
+TEST(RawDemoFrame, RenderIsIndependentOfThreadCount) {
+    DemoFlightOptions options = rawOptions();
+    options.textured = true;
+    const DemoFramePlan frame = planDemoFlight(options)[2];  // under the cloud
+    Cube rhoOne, rhoMany;
+    const Cube one = renderDemoFrame(options, frame, nullptr, 1, &rhoOne);
+    const Cube many = renderDemoFrame(options, frame, nullptr, 5, &rhoMany);
+    EXPECT_TRUE(std::equal(one.samples<std::uint8_t>(), one.samples<std::uint8_t>() + one.sampleCount(),
+                           many.samples<std::uint8_t>()));
+    EXPECT_TRUE(std::equal(rhoOne.samples<float>(), rhoOne.samples<float>() + rhoOne.sampleCount(),
+                           rhoMany.samples<float>()));
+}
+
+TEST(RawDemoFrame, PanelsFitFramesOfAnyShape) {
+    DemoFlightOptions options = rawOptions();
+    for (const auto& [width, height] : {std::pair{32, 32}, std::pair{4000, 32}, std::pair{32, 400}}) {
+        options.widthPx = width, options.heightPx = height;
+        for (const DemoPanel& p : demoPanels(options, planDemoFlight(options)[0])) {
+            EXPECT_GE(p.rectPx.x, 0) << width << "x" << height;
+            EXPECT_GE(p.rectPx.y, 0) << width << "x" << height;
+            EXPECT_GE(p.rectPx.width, 3) << width << "x" << height;
+            EXPECT_GE(p.rectPx.height, 3) << width << "x" << height;
+            EXPECT_LE(p.rectPx.x + p.rectPx.width, width) << width << "x" << height;
+            EXPECT_LE(p.rectPx.y + p.rectPx.height, height) << width << "x" << height;
+        }
     }
 }
 
