@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "calibrate/empiricalline.h"
 #include "calibrate/panelsfile.h"
 #include "classify/libraryreferences.h"
 #include "cube/cubereader.h"
@@ -234,10 +235,10 @@ Tally tallyOver(const LabelImage& predicted, std::vector<std::uint8_t> truth,
 
 }  // namespace
 
-// The third figure: a library clicked on frame 0 (crop, grass and soil are there) applied to the later
-// frames, raw and calibrated. SAM ignores the cloud's frame-wide scale and the clicked spectra carry the
-// sensor's response, so the raw clicks hold up under the cloud too; the bluer light does not confuse these
-// three classes.
+// The third figure: a library clicked on frame 0 (crop, grass and soil are there) applied to the
+// later frames, raw and calibrated. SAM ignores the cloud's frame-wide scale and the clicked spectra carry
+// the sensor's response, so the raw clicks hold up under the cloud too; the bluer light does not confuse
+// these three classes.
 TEST_F(RawDemoCalibration, LibraryClickedOnTheFirstFrameStillClassifiesTheCloudFrames) {
     const RadiometricCalibration& calibration = build_->calibration.calibration;
     const std::vector<DemoFramePlan> plan = planDemoFlight(options_);
@@ -274,4 +275,35 @@ TEST_F(RawDemoCalibration, LibraryClickedOnTheFirstFrameStillClassifiesTheCloudF
     EXPECT_GE(rawCloud.overall(), 0.9);
     EXPECT_GE(calClear.overall(), 0.9);
     EXPECT_GE(calCloud.overall(), 0.9);
+}
+
+// What the cloud frames would need: a reference seen in their light. The first frame rendered again under
+// frame 2's cloud and exposure (as if the cloud had been over the panels) gives an empirical line that
+// recovers frame 2 as well as the clear frames' does (the flight-wide calibration leaves it ~0.1 off).
+TEST_F(RawDemoCalibration, ReferenceUnderTheCloudsLightRecoversTheCloudFrames) {
+    const std::vector<DemoFramePlan> plan = planDemoFlight(options_);
+    DemoFramePlan panelsUnderCloud = plan[0];
+    panelsUnderCloud.cloudTransmittance = plan[2].cloudTransmittance;
+    panelsUnderCloud.integrationMs = plan[2].integrationMs;
+    const Cube panelsFrame = renderDemoFrame(options_, panelsUnderCloud);
+    const PanelsFile panels = loadPanelsFile(dir_->path() / kPanelsFileName);
+    const auto& meta = panelsFrame.metadata();
+    std::vector<PanelObservation> observations;
+    for (const PanelSpec& p : panels.panels)
+        observations.push_back(
+            {p.name, panelMean(panelsFrame, p.rect).meanDn,
+             panelReflectanceOnBands(p, panels, meta.wavelengthsNm, meta.fwhmNm, panelsFrame.bands())});
+    const std::vector<double> dark = darkReference(readCube(dir_->path() / "dark.img"));
+    const RadiometricCalibration underCloud = empiricalLine(observations, dark).calibration;
+
+    Cube truth;
+    renderDemoFrame(options_, plan[2], nullptr, 0, &truth);
+    const Cube recovered = underCloud.apply(readCube(flight_->cubePath(flight_->frames[2])));
+    std::vector<float> errors(recovered.sampleCount());
+    for (std::size_t k = 0; k < errors.size(); ++k)
+        errors[k] = std::abs(recovered.samples<float>()[k] - truth.samples<float>()[k]);
+    const Percentiles p = percentiles(errors);
+    std::printf("[figures] frame 2 calibrated from panels under its own light: median %.4f, p95 %.4f\n",
+                p.median, p.p95);
+    EXPECT_LE(p.median, 0.02);
 }
