@@ -254,7 +254,7 @@ int runCalibrate(const QStringList& arguments) {
             const FlightFrame& frame = flight.frames[i];
             const Cube raw = readCube(flight.cubePath(frame));
             checkFrameBands(flight, frame, raw.bands());
-            Cube reflectance = reflectanceCube(c.apply(raw, frame.integrationMs));
+            Cube reflectance = reflectanceCube(c.apply(raw, frame.integrationMs, frame.timeUtcMs));
             const fs::path written = cubesDir / (frame.cube.stem().string() + "_reflectance.img");
             writeCubeEnvi(reflectance, written);
             calibrated.frames[i].cube = fs::absolute(written).lexically_relative(fs::absolute(out).parent_path());

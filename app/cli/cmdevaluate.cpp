@@ -209,7 +209,7 @@ Cube calibratedFrame(const Flight& flight, const std::filesystem::path& cubePath
         std::printf("calibrated (%s, frame %d%s)\n", calibrationMethodName(c.method), frame->id,
                     frame->integrationMs ? (", " + QString::number(*frame->integrationMs).toStdString() + " ms").c_str()
                                          : "");
-    return c.calibration.apply(cube, frame->integrationMs);
+    return c.calibration.apply(cube, frame->integrationMs, frame->timeUtcMs);
 }
 
 }  // namespace

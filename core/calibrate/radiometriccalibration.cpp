@@ -83,6 +83,24 @@ void RadiometricCalibration::validate() const {
     checkPerBand(offset, gain.size(), "offset");
     if (referenceIntegrationMs && !(*referenceIntegrationMs > 0 && std::isfinite(*referenceIntegrationMs)))
         throw Error("the calibration's reference integration time must be a positive number of milliseconds");
+    for (std::size_t i = 0; i < illumination.size(); ++i) {
+        const IlluminationSample& sample = illumination[i];
+        const std::string where = "the illumination of frame " + std::to_string(sample.frameId);
+        checkPerBand(sample.relative, gain.size(), where.c_str());
+        for (double v : sample.relative)
+            if (!(v > 0)) throw Error("the calibration's " + where + " is not positive in every band");
+        if (i > 0 && sample.timeUtcMs < illumination[i - 1].timeUtcMs)
+            throw Error("the calibration's illumination samples are not in time order");
+    }
+}
+
+std::vector<double> RadiometricCalibration::lightAt(std::optional<std::int64_t> timeUtcMs) const {
+    if (illumination.empty() || !timeUtcMs) return std::vector<double>(gain.size(), 1.0);
+    const IlluminationSample* nearest = &illumination.front();
+    for (const IlluminationSample& sample : illumination)
+        if (std::llabs(sample.timeUtcMs - *timeUtcMs) < std::llabs(nearest->timeUtcMs - *timeUtcMs))
+            nearest = &sample;
+    return nearest->relative;
 }
 
 void RadiometricCalibration::checkBands(const Cube& cube, const std::string& what) const {
@@ -103,22 +121,26 @@ double RadiometricCalibration::reflectance(int band, double dn, std::optional<do
     return gain[band] * (dn - darkDn[band]) * exposureScale(integrationMs) + offset[band];
 }
 
-BandAffine RadiometricCalibration::affineFor(std::optional<double> integrationMs) const {
+
+BandAffine RadiometricCalibration::affineFor(std::optional<double> integrationMs,
+                                             std::optional<std::int64_t> timeUtcMs) const {
     const double scale = exposureScale(integrationMs);
+    const std::vector<double> light = lightAt(timeUtcMs);
     BandAffine map;
     map.scale.resize(gain.size());
     map.shift.resize(gain.size());
     for (std::size_t b = 0; b < gain.size(); ++b) {
-        map.scale[b] = gain[b] * scale;
-        map.shift[b] = offset[b] - gain[b] * scale * darkDn[b];
+        map.scale[b] = gain[b] * scale / light[b];
+        map.shift[b] = offset[b] - map.scale[b] * darkDn[b];
     }
     return map;
 }
 
-Cube RadiometricCalibration::apply(const Cube& raw, std::optional<double> integrationMs) const {
+Cube RadiometricCalibration::apply(const Cube& raw, std::optional<double> integrationMs,
+                                   std::optional<std::int64_t> timeUtcMs) const {
     validate();
     checkBands(raw, "the cube");
-    return applyBandAffine(raw, affineFor(integrationMs));
+    return applyBandAffine(raw, affineFor(integrationMs, timeUtcMs));
 }
 
 Cube applyBandAffine(const Cube& raw, const BandAffine& map) {

@@ -6,6 +6,12 @@
 // tFrame: the integration time the white reference or panels were recorded at over the frame's, so one
 // reference serves a flight whose exposure changes. Each calibration is a per-band affine map of the raw
 // counts.
+//
+// The light itself can change during a flight (a cloud): panels seen again in later frames measure it, as
+// illumination samples (the irradiance per band relative to the reference's, by capture time); a frame is
+// then divided by the light of the nearest sample in time:
+//     rho_b = gain_b * (DN_b - dark_b) * (tRef / tFrame) / light_b(t) + offset_b
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,16 +21,27 @@
 
 namespace spectramap {
 
+// The light at one time, relative to the reference's, measured on the panels of one frame.
+struct IlluminationSample {
+    int frameId = 0;
+    std::int64_t timeUtcMs = 0;
+    std::vector<double> relative;  // per band, > 0 (1: the reference's light)
+
+    bool operator==(const IlluminationSample&) const = default;
+};
+
 struct RadiometricCalibration {
     std::vector<double> darkDn;  // per band
     std::vector<double> gain;    // reflectance per dark-subtracted DN, at the reference exposure
     std::vector<double> offset;  // reflectance
     // The integration time the gain was found at; unset: frames are not scaled by exposure.
     std::optional<double> referenceIntegrationMs;
+    // In time order; empty: the light is taken as the reference's all flight.
+    std::vector<IlluminationSample> illumination;
 
     int bands() const { return static_cast<int>(gain.size()); }
     // Throws Error unless dark, gain and offset have one finite value per band (and a reference exposure, if
-    // set, is positive).
+    // set, is positive; illumination samples positive, one per band, in time order).
     void validate() const;
     // Throws Error naming both counts when the cube has another number of bands.
     void checkBands(const Cube& cube, const std::string& what) const;
@@ -35,12 +52,18 @@ struct RadiometricCalibration {
     // tRef / tFrame (1 without a reference exposure). Throws Error when the calibration has a reference
     // exposure and the frame no (positive) integration time.
     double exposureScale(std::optional<double> integrationMs) const;
-    // The calibration of a frame with this integration time as one affine map of its raw values:
-    // scale_b = gain_b tRef/tFrame, shift_b = offset_b - scale_b dark_b. Throws as exposureScale.
-    BandAffine affineFor(std::optional<double> integrationMs = std::nullopt) const;
+    // The light at a capture time: the nearest illumination sample's (the earlier on a tie), all ones without
+    // samples or without a time.
+    std::vector<double> lightAt(std::optional<std::int64_t> timeUtcMs) const;
+    // The calibration of a frame with this integration time (and capture time) as one affine map of its raw
+    // values: scale_b = gain_b tRef/tFrame / light_b(t), shift_b = offset_b - scale_b dark_b. Throws as
+    // exposureScale.
+    BandAffine affineFor(std::optional<double> integrationMs = std::nullopt,
+                         std::optional<std::int64_t> timeUtcMs = std::nullopt) const;
     // The whole cube as float32 reflectance (wavelengths and FWHM kept; the data ignore value, where the cube
     // has one, becomes NaN). Throws Error for a band-count mismatch or a missing frame exposure.
-    Cube apply(const Cube& raw, std::optional<double> integrationMs = std::nullopt) const;
+    Cube apply(const Cube& raw, std::optional<double> integrationMs = std::nullopt,
+               std::optional<std::int64_t> timeUtcMs = std::nullopt) const;
 };
 
 // scale_b * x_b + shift_b of every sample, as float32 (metadata kept; a pixel with the data ignore value in any

@@ -76,7 +76,7 @@ FrameOutcome FrameProcessor::process(const Cube& cube, const FlightCamera& fligh
 
     // Before any work: a frame without the exposure its calibration needs is refused (throws).
     std::optional<BandAffine> calibration;
-    if (calibration_) calibration = calibration_->affineFor(integrationMs);
+    if (calibration_) calibration = calibration_->affineFor(integrationMs, timeUtcMs);
 
     Stopwatch watch;
     ClassificationResult classes =

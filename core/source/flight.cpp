@@ -55,6 +55,16 @@ std::string radiometryToJson(const Radiometry& r) {
         out += ",\n      \"gain\": " + jsonNumbers(c.gain);
         out += ",\n      \"offset\": " + jsonNumbers(c.offset);
         if (!s.rmsResidual.empty()) out += ",\n      \"rmsResidual\": " + jsonNumbers(s.rmsResidual);
+        if (!c.illumination.empty()) {
+            out += ",\n      \"illumination\": [";
+            for (std::size_t i = 0; i < c.illumination.size(); ++i) {
+                const IlluminationSample& sample = c.illumination[i];
+                out += std::string(i ? "," : "") + "\n        { \"frame\": " + std::to_string(sample.frameId) +
+                       ", \"timeUtc\": " + jsonString(formatUtcTime(sample.timeUtcMs)) +
+                       ", \"relative\": " + jsonNumbers(sample.relative) + " }";
+            }
+            out += "\n      ]";
+        }
         if (!s.source.empty()) out += ",\n      \"source\": " + jsonString(s.source);
         out += "\n    }";
     }
@@ -168,6 +178,23 @@ Radiometry radiometryFromJson(const QJsonObject& object, const fs::path& file) {
         stored.calibration.gain = c.numbers("gain");
         stored.calibration.offset = c.numbers("offset");
         if (c.has("rmsResidual")) stored.rmsResidual = c.numbers("rmsResidual");
+        if (c.has("illumination")) {
+            const QJsonArray samples = c.array("illumination");
+            for (qsizetype i = 0; i < samples.size(); ++i) {
+                const std::string where = "radiometry.calibration.illumination[" + std::to_string(i) + "]";
+                if (!samples[i].isObject()) c.fail("illumination[" + std::to_string(i) + "] must be an object");
+                const QJsonObject sampleObject = samples[i].toObject();
+                const FieldReader f(sampleObject, file, where);
+                IlluminationSample sample;
+                sample.frameId = f.integer("frame");
+                const std::string time = f.string("timeUtc");
+                const auto timeMs = parseUtcTime(time);
+                if (!timeMs) f.fail("timeUtc \"" + time + "\" is not an ISO-8601 time with a zone");
+                sample.timeUtcMs = *timeMs;
+                sample.relative = f.numbers("relative");
+                stored.calibration.illumination.push_back(std::move(sample));
+            }
+        }
         stored.source = c.optionalString("source");
         // A calibration without cubeValues can only be of raw counts.
         if (!field.has("cubeValues")) r.cubeValues = CubeValues::RawCounts;

@@ -39,6 +39,8 @@
 //         "referenceIntegrationMs": 10,     optional: frames are scaled by this over their integrationMs
 //         "darkDn": [...], "gain": [...], "offset": [...],   one number per band each
 //         "rmsResidual": [...],             optional, per band (empirical line)
+//         "illumination": [                 optional: the light measured on panels seen in several frames
+//           { "frame": 3, "timeUtc": "...", "relative": [...] } ],   per band, 1 = the reference's light
 //         "source": "panels.json, dark.img" optional, for people
 //       }
 //     }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 
+#include <QString>
+
 #include "calibrate/empiricalline.h"
 #include "cube/cubereader.h"
 #include "util/error.h"
@@ -105,6 +107,54 @@ Observation observeWhiteCube(const Flight& flight, const CalibrationInputs& inpu
     return o;
 }
 
+const FlightFrame& frameWithId(const Flight& flight, int id) {
+    return *std::find_if(flight.frames.begin(), flight.frames.end(), [id](const FlightFrame& f) { return f.id == id; });
+}
+
+// The light of every frame with panels other than the reference's, relative to the reference: per band the
+// mean over its panels of (calibrated reflectance - offset) / (known reflectance - offset), with the
+// reference's own light (1) as a sample too. Empty when no later frame shows a panel.
+std::vector<IlluminationSample> measureLight(const Flight& flight, const RadiometricCalibration& c,
+                                             const std::vector<const Observation*>& reference,
+                                             const std::vector<const Observation*>& later,
+                                             std::vector<std::string>& warnings) {
+    std::vector<IlluminationSample> samples;
+    if (later.empty()) return samples;
+    const int bands = c.bands();
+    if (reference.front()->report.frameId >= 0) {
+        const FlightFrame& frame = frameWithId(flight, reference.front()->report.frameId);
+        samples.push_back({frame.id, frame.timeUtcMs, std::vector<double>(bands, 1.0)});
+    }
+    std::map<int, std::vector<const Observation*>> byFrame;
+    for (const Observation* o : later) byFrame[o->report.frameId].push_back(o);
+    for (const auto& entry : byFrame) {
+        const FlightFrame& frame = frameWithId(flight, entry.first);
+        IlluminationSample sample{frame.id, frame.timeUtcMs, std::vector<double>(bands, 0.0)};
+        for (const Observation* o : entry.second) {
+            std::vector<int> dark;
+            for (int b = 0; b < bands; ++b) {
+                const double measured = c.reflectance(b, o->report.meanDn[b], o->integrationMs) - c.offset[b];
+                const double expected = o->report.reflectance[b] - c.offset[b];
+                if (!(measured > 0) || !(expected > 0)) dark.push_back(b);
+                sample.relative[b] += measured / expected / entry.second.size();
+            }
+            if (!dark.empty())
+                throw Error(o->where + ": the panel is at or below the dark level in " + bandList(dark) +
+                            ", so the light there cannot be measured");
+        }
+        double mean = 0;
+        for (double v : sample.relative) mean += v / bands;
+        if (std::abs(mean - 1) > 0.1)
+            warnings.push_back("frame " + std::to_string(frame.id) + ": the light is " +
+                               QString::number(mean, 'f', 2).toStdString() +
+                               " of the reference's (a cloud?); frames nearest to it in time are corrected by it");
+        samples.push_back(std::move(sample));
+    }
+    std::sort(samples.begin(), samples.end(),
+              [](const IlluminationSample& a, const IlluminationSample& b) { return a.timeUtcMs < b.timeUtcMs; });
+    return samples;
+}
+
 }  // namespace
 
 CalibrationBuild buildCalibration(const Flight& flight, const CalibrationInputs& inputs) {
@@ -165,12 +215,20 @@ CalibrationBuild buildCalibration(const Flight& flight, const CalibrationInputs&
                                                                           ? "the offset takes up the dark level"
                                                                           : "the dark level is taken as 0"));
 
-    std::vector<PanelObservation> fitted;
+    // The reference: the white cube, else the panels of the first frame showing any. Panels of other frames
+    // measure the light there (a cloud) against it.
+    std::vector<const Observation*> reference, later;
     for (const Observation& o : observations) {
-        PanelObservation p{o.report.name, o.report.meanDn, o.report.reflectance};
+        const bool isReference = inputs.whiteCube.empty() ? o.report.frameId == observations.front().report.frameId
+                                                          : o.report.frameId < 0;
+        (isReference ? reference : later).push_back(&o);
+    }
+    std::vector<PanelObservation> fitted;
+    for (const Observation* o : reference) {
+        PanelObservation p{o->report.name, o->report.meanDn, o->report.reflectance};
         if (referenceMs)  // counts as if taken at the reference exposure
             for (int b = 0; b < bands; ++b)
-                p.meanDn[b] = darkDn[b] + (p.meanDn[b] - darkDn[b]) * (*referenceMs / *o.integrationMs);
+                p.meanDn[b] = darkDn[b] + (p.meanDn[b] - darkDn[b]) * (*referenceMs / *o->integrationMs);
         fitted.push_back(std::move(p));
     }
     StoredCalibration& stored = build.calibration;
@@ -180,7 +238,7 @@ CalibrationBuild buildCalibration(const Flight& flight, const CalibrationInputs&
             stored.calibration =
                 whiteReferenceCalibration(darkDn, fitted[0].meanDn, fitted[0].reflectance, referenceMs);
         } catch (const Error& e) {
-            throw Error(observations[0].where + ": " + e.what());
+            throw Error(reference[0]->where + ": " + e.what());
         }
     } else {
         stored.method = CalibrationMethod::EmpiricalLine;
@@ -194,8 +252,17 @@ CalibrationBuild buildCalibration(const Flight& flight, const CalibrationInputs&
             throw Error("the panels' counts do not rise with their reflectance in " + bandList(falling) +
                         " (panels swapped, or a reflectance given wrongly?)");
     }
+    stored.calibration.illumination = measureLight(flight, stored.calibration, reference, later, build.warnings);
+    for (Observation& o : observations) o.report.reference = std::find(reference.begin(), reference.end(), &o) != reference.end();
+
     std::string references;
-    for (const Observation& o : observations) references += (references.empty() ? "" : ", ") + o.where;
+    for (const Observation& o : observations)
+        if (o.report.reference) references += (references.empty() ? "" : ", ") + o.where;
+    std::string lightFrames;
+    for (const Observation& o : observations)
+        if (!o.report.reference && lightFrames.find(" " + std::to_string(o.report.frameId) + ",") == std::string::npos)
+            lightFrames += " " + std::to_string(o.report.frameId) + ",";
+    if (!lightFrames.empty()) references += "; light measured on the panels of frame" + lightFrames.substr(0, lightFrames.size() - 1);
     stored.source = references + (source.empty() ? "" : "; " + source);
     for (Observation& o : observations) build.panels.push_back(std::move(o.report));
     return build;

@@ -5,6 +5,10 @@
 // empirical line by least squares, with per-band residuals. Used by `spectramap-cli calibrate` and the
 // workstation's Calibration dialog, so both make the same calibration.
 //
+// Light: the reference is the white cube, or else the panels of the first frame that shows any; panels in
+// later frames (the same panels flown over again, or others) measure the light there against it
+// (RadiometricCalibration::illumination), so frames under a passing cloud come out right too.
+//
 // Exposure: a panel's counts are scaled to the reference exposure (the first panel's frame, or the white
 // cube's) by its frame's integrationMs; the calibration then scales each frame by its own. A white cube's
 // exposure comes from whiteIntegrationMs.
@@ -35,6 +39,7 @@ struct PanelReport {
     int saturatedPixels = 0;
     std::vector<double> meanDn;       // per band, raw
     std::vector<double> reflectance;  // per band, the panel's known reflectance
+    bool reference = false;           // fitted the calibration (else: measured the light of its frame)
 };
 
 struct CalibrationBuild {

@@ -46,8 +46,9 @@ struct PaintedPanel {
     double reflectance;
 };
 
+// light: the irradiance relative to the sun of frame 0 (a cloud: 0.5, bluer), per band.
 Cube rawFrame(const Sensor& s, double exposureMs, double ground, const std::vector<PaintedPanel>& panels,
-              unsigned seed, double noiseDn = 0.8) {
+              unsigned seed, double noiseDn = 0.8, const std::vector<double>& light = {}) {
     Cube cube(kHeight, kWidth, kBands, SampleType::UInt8);
     cube.metadata().wavelengthsNm = s.wavelengthsNm;
     std::mt19937 rng(seed);
@@ -58,7 +59,9 @@ Cube rawFrame(const Sensor& s, double exposureMs, double ground, const std::vect
             for (const PaintedPanel& p : panels)
                 if (x >= p.rect.x && x < p.rect.x + p.rect.width && y >= p.rect.y && y < p.rect.y + p.rect.height)
                     rho = p.reflectance;
-            for (int b = 0; b < kBands; ++b) cube.setSample(x, y, b, s.dn(b, rho, exposureMs) + noise(rng));
+            for (int b = 0; b < kBands; ++b)
+                cube.setSample(x, y, b,
+                               s.dn(b, rho * (light.empty() ? 1.0 : light[b]), exposureMs) + noise(rng));
         }
     return cube;
 }
@@ -70,12 +73,18 @@ struct RawFlight {
     Flight flight;
     const std::vector<double> exposuresMs{10.0, 12.5, 8.0};
 
-    explicit RawFlight(bool withExposure = true) {
+    // cloudOnLast: the last frame lies under a cloud (half the light, bluer) and shows the panels again.
+    explicit RawFlight(bool withExposure = true, bool cloudOnLast = false) {
         for (int i = 0; i < 3; ++i) {
-            const std::vector<PaintedPanel> panels =
-                i == 0 ? std::vector<PaintedPanel>{{kWhite, 0.95}, {kGrey, 0.30}} : std::vector<PaintedPanel>{};
+            const bool cloud = cloudOnLast && i == 2;
+            const std::vector<PaintedPanel> panels = i == 0 || cloud
+                                                         ? std::vector<PaintedPanel>{{kWhite, 0.95}, {kGrey, 0.30}}
+                                                         : std::vector<PaintedPanel>{};
+            std::vector<double> light;
+            if (cloud)
+                for (int b = 0; b < kBands; ++b) light.push_back(0.5 * (1.15 - 0.03 * b));
             const std::string name = "frame_" + std::to_string(i) + ".img";
-            writeCubeEnvi(rawFrame(sensor, exposuresMs[i], 0.35, panels, 7 + i), dir / name);
+            writeCubeEnvi(rawFrame(sensor, exposuresMs[i], 0.35, panels, 7 + i, 0.8, light), dir / name);
             FlightFrame frame;
             frame.id = i;
             frame.cube = name;
@@ -103,10 +112,14 @@ struct RawFlight {
         return path;
     }
 
-    PanelsFile panels(bool withGrey = true) const {
+    PanelsFile panels(bool withGrey = true, bool againOnLast = false) const {
         PanelsFile p;
         p.panels.push_back({"white", 0, kWhite, 0.95, {}});
         if (withGrey) p.panels.push_back({"grey", 0, kGrey, 0.30, {}});
+        if (againOnLast) {
+            p.panels.push_back({"white again", 2, kWhite, 0.95, {}});
+            p.panels.push_back({"grey again", 2, kGrey, 0.30, {}});
+        }
         return p;
     }
 };
@@ -115,7 +128,7 @@ struct RawFlight {
 double meanAbsError(const RawFlight& f, const RadiometricCalibration& c, int frameIndex) {
     const FlightFrame& frame = f.flight.frames[frameIndex];
     const Cube raw = readCube(f.flight.cubePath(frame));
-    const Cube rho = c.apply(raw, frame.integrationMs);
+    const Cube rho = c.apply(raw, frame.integrationMs, frame.timeUtcMs);
     double error = 0;
     int n = 0;
     for (int y = 16; y < kHeight; ++y)
@@ -146,6 +159,36 @@ TEST(FlightCalibration, TwoPanelsGiveAnEmpiricalLineThatServesEveryExposure) {
     EXPECT_EQ(build.panels[0].pixels, 64);
     // Every frame, whatever its exposure, comes out as the ground's reflectance.
     for (int i = 0; i < 3; ++i) EXPECT_LT(meanAbsError(f, s.calibration, i), 0.02) << "frame " << i;
+}
+
+TEST(FlightCalibration, PanelsSeenAgainUnderACloudMeasureItsLight) {
+    const RawFlight f(true, true);
+    CalibrationInputs inputs;
+    inputs.darkCube = f.writeDark();
+    inputs.panels = f.panels();
+    // From the first frame's panels alone, the cloud's frame comes out at about half its reflectance.
+    const CalibrationBuild sunOnly = buildCalibration(f.flight, inputs);
+    EXPECT_TRUE(sunOnly.calibration.calibration.illumination.empty());
+    EXPECT_GT(meanAbsError(f, sunOnly.calibration.calibration, 2), 0.1);
+
+    inputs.panels = f.panels(true, true);
+    const CalibrationBuild build = buildCalibration(f.flight, inputs);
+    const RadiometricCalibration& c = build.calibration.calibration;
+    ASSERT_EQ(c.illumination.size(), 2u);  // the reference frame's light (1) and the cloud's
+    EXPECT_EQ(c.illumination[0].frameId, 0);
+    EXPECT_EQ(c.illumination[1].frameId, 2);
+    for (int b = 0; b < kBands; ++b) EXPECT_NEAR(c.illumination[1].relative[b], 0.5 * (1.15 - 0.03 * b), 0.02) << b;
+    for (int i = 0; i < 3; ++i) EXPECT_LT(meanAbsError(f, c, i), 0.02) << "frame " << i;
+    EXPECT_TRUE(contains(build.calibration.source, "light measured on the panels of frame 2"));
+    ASSERT_FALSE(build.warnings.empty());
+    EXPECT_TRUE(contains(build.warnings.back(), "frame 2: the light is 0.51 of the reference"));
+    // The flight file keeps the samples; the pipeline's affine map for frame 2 divides by its light.
+    saveFlight(withCalibration(f.flight, build.calibration), f.dir / "cloud.json");
+    const Flight back = loadFlight(f.dir / "cloud.json");
+    EXPECT_EQ(back.radiometry.calibration->calibration.illumination, c.illumination);
+    const BandAffine frame2 = c.affineFor(12.5, f.flight.frames[2].timeUtcMs);
+    const BandAffine frame0 = c.affineFor(12.5, f.flight.frames[0].timeUtcMs);
+    EXPECT_NEAR(frame2.scale[0] * c.illumination[1].relative[0], frame0.scale[0], 1e-12);
 }
 
 TEST(FlightCalibration, OnePanelIsAWhiteReferenceAndMissingDarkIsWarned) {
