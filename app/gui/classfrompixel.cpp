@@ -34,14 +34,14 @@ bool ClassFromPixel::ask(const Prompt& prompt) {
 bool ClassFromPixel::add(const NewClassInfo& info) {
     if (!checkPicked()) return false;
     const QPoint picked = *workspace_->pickedPixel();
-    SpectralClass cls = workspace_->pickedPixelClass();
-    cls.name = info.name.trimmed().toStdString();
-    const QColor colour =
-        info.colour.isValid() ? info.colour : toQColor(paletteColour(int(workspace_->library().size())));
-    cls.colour = toRgb8(colour);
-    cls.instanceLabel = info.instanceLabel.trimmed().toStdString();
-    const QString name = QString::fromStdString(cls.name);
+    const QString name = info.name.trimmed();
     try {
+        SpectralClass cls = workspace_->pickedPixelClass();  // throws for a frame its calibration cannot take
+        cls.name = name.toStdString();
+        const QColor colour =
+            info.colour.isValid() ? info.colour : toQColor(paletteColour(int(workspace_->library().size())));
+        cls.colour = toRgb8(colour);
+        cls.instanceLabel = info.instanceLabel.trimmed().toStdString();
         workspace_->libraryDocument()->addClass(std::move(cls), MainWindow::tr("Add class \"%1\"").arg(name));
         window_->statusBar()->showMessage(MainWindow::tr("Added class \"%1\" from pixel (%2, %3)")
                                               .arg(name)

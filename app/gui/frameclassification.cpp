@@ -34,6 +34,12 @@ void vectorizeOutcome(const ClassificationRequest& request, ClassificationOutcom
 
 }  // namespace
 
+std::vector<double> applyAffine(const BandAffine& map, std::vector<double> values) {
+    for (std::size_t b = 0; b < values.size() && b < map.scale.size(); ++b)
+        values[b] = map.scale[b] * values[b] + map.shift[b];
+    return values;
+}
+
 ClassificationOutcome classifyFrame(const PluginRegistry& registry, const ClassificationRequest& request,
                                     Feedback* feedback) {
     ClassificationOutcome outcome;
@@ -41,7 +47,9 @@ ClassificationOutcome classifyFrame(const PluginRegistry& registry, const Classi
     try {
         if (!request.cube || request.cube->empty()) throw std::runtime_error("no cube");
         outcome.result =
-            FrameClassifier(registry, request.classify).classify(*request.cube, request.library, feedback);
+            FrameClassifier(registry, request.classify)
+                .classify(*request.cube, request.library, feedback,
+                          request.calibration ? &*request.calibration : nullptr);
         if (request.vectorize) vectorizeOutcome(request, outcome, feedback);
         outcome.edges.resize(outcome.result.labels.size());
         detectEdges(outcome.result.labels.data(), outcome.result.width, outcome.result.height,
@@ -52,7 +60,9 @@ ClassificationOutcome classifyFrame(const PluginRegistry& registry, const Classi
             for (int x = 0; x < width; ++x) {
                 const int label = outcome.result.labels[static_cast<std::size_t>(y) * width + x];
                 if (label == 0) continue;
-                const std::vector<double> spectrum = request.cube->spectrumAsDouble(x, y);
+                const std::vector<double> spectrum =
+                    request.calibration ? applyAffine(*request.calibration, request.cube->spectrumAsDouble(x, y))
+                                        : request.cube->spectrumAsDouble(x, y);
                 std::vector<double>& sum = outcome.classMeans[label];
                 if (sum.empty()) sum.assign(spectrum.size(), 0.0);
                 for (std::size_t b = 0; b < spectrum.size(); ++b) sum[b] += spectrum[b];

@@ -14,6 +14,7 @@
 #include "pipeline/pipelineoptions.h"
 #include "segment/areafilter.h"
 #include "segment/gridgeometry.h"
+#include "spectral/bandaffine.h"
 #include "spectral/spectrallibrary.h"
 
 namespace spectramap {
@@ -27,6 +28,9 @@ struct ClassificationRequest {
     std::shared_ptr<const Cube> cube;
     SpectralLibrary library;  // a copy: the GUI may edit its own while this runs
     ClassifyOptions classify;
+    // The frame's raw-to-reflectance map (RadiometricCalibration::affineFor with the frame's exposure), applied
+    // first as a flight run does; the class means are then reflectance too.
+    std::optional<BandAffine> calibration;
     // Vectorizing (the pipeline's pixel-space stage, segmentFrame): polygons are traced when `vectorize` is
     // set, and approximated when segment.approximation names a method; the area filter runs with a geometry
     // and a positive segment.minAreaM2.
@@ -54,6 +58,9 @@ struct ClassificationOutcome {
     std::map<int, std::size_t> classPixelCounts;
     std::string error;  // non-empty when the run failed
 };
+
+// One pixel's values through a band affine map (scale_b x_b + shift_b): a calibrated spectrum.
+std::vector<double> applyAffine(const BandAffine& map, std::vector<double> values);
 
 // The work itself, synchronous and thread-safe; a failure (or a cancel) is in outcome.error.
 ClassificationOutcome classifyFrame(const PluginRegistry& registry, const ClassificationRequest& request,

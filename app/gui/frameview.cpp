@@ -39,6 +39,23 @@ FrameView::FrameView(Workspace* workspace, std::shared_ptr<const PluginRegistry>
     connect(classificationPanel_, &ClassificationPanel::edgesToggled, imageView_, &ImageView::setEdgesVisible);
     connect(classificationPanel_, &ClassificationPanel::polygonsToggled, this, &FrameView::updatePolygons);
     imageView_->setOverlayOpacity(classificationPanel_->overlayOpacity());
+    connect(workspace_, &Workspace::calibrationChanged, this, &FrameView::calibrationChanged);
+}
+
+// Applied or replaced: the plot and the classification of the shown frame follow at once.
+void FrameView::calibrationChanged() {
+    updatePlotCalibration();
+    if (const auto picked = workspace_->pickedPixel()) showPixel(picked->x(), picked->y());
+    classificationPanel_->scheduleRun();
+}
+
+void FrameView::updatePlotCalibration() {
+    const StoredCalibration* stored = workspace_->calibration();
+    const std::shared_ptr<const Cube>& cube = workspace_->cube();
+    if (stored && cube && workspace_->currentFrame() && stored->calibration.bands() == cube->bands())
+        spectrumPlot_->setCalibration(cube->metadata().wavelengthsNm, stored->calibration.gain);
+    else
+        spectrumPlot_->clearCalibration();
 }
 
 void FrameView::showLiveFrame(std::shared_ptr<const Cube> cube, const QImage& rgb, const QImage& overlay,
@@ -59,6 +76,8 @@ void FrameView::libraryChanged() {
     classificationPanel_->scheduleRun();
 }
 
+// The raw cube rendered: each channel is stretched between its own percentiles, which a calibration (an
+// increasing affine map per band) carries along, so the calibrated frame's false RGB is this very image.
 void FrameView::renderFrameImage() {
     const std::shared_ptr<const Cube>& cube = workspace_->cube();
     if (!cube) return;
@@ -94,6 +113,7 @@ void FrameView::showCube(std::shared_ptr<const Cube> cube, const QString& title,
     renderFrameImage();
     imageView_->setPickedPixel(std::nullopt);
     spectrumPlot_->setShownCube(title, shown);  // the last frame's pick goes; pins stay, named by frame
+    updatePlotCalibration();
     emit pixelPicked(false);
     spectrumPlot_->setClassMeans({});
     imageView_->setOverlay({});
@@ -135,6 +155,16 @@ void FrameView::runClassification() {
     request.classify = settings.pipeline.classify;
     request.vectorize = true;
     request.segment = settings.pipeline.segment;
+    try {
+        request.calibration = workspace_->shownCalibration();
+    } catch (const std::exception& e) {
+        workspace_->setClassification(std::nullopt);
+        imageView_->setOverlay({});
+        imageView_->setEdges({});
+        classificationPanel_->setStatus(tr("Classification failed: %1").arg(QString::fromStdString(e.what())));
+        emit classificationUpdated();
+        return;
+    }
     try {
         if (const FlightFrame* frame = workspace_->currentFrame()) {
             const CameraModel camera = CameraModel::fromFlight(workspace_->flight()->camera, frame->pose.fovDeg);
@@ -224,8 +254,19 @@ void FrameView::showPixel(int x, int y) {
     const Cube& cube = *workspace_->cube();
     imageView_->setPickedPixel(QPoint(x, y));
     emit pixelPicked(true);
-    spectrumPlot_->setPixelSpectrum(tr("Pixel x=%1 y=%2").arg(x).arg(y), cube.metadata().wavelengthsNm,
-                                    cube.spectrumAsDouble(x, y));
+    const QString name = tr("Pixel x=%1 y=%2").arg(x).arg(y);
+    std::vector<double> raw = cube.spectrumAsDouble(x, y);
+    std::optional<BandAffine> calibration;
+    try {
+        calibration = workspace_->shownCalibration();
+    } catch (const std::exception& e) {
+        emit statusMessage(tr("Not calibrated: %1").arg(QString::fromStdString(e.what())));
+    }
+    // Side by side on a calibrated frame: reflectance (what is classified) and the raw counts it came from.
+    if (calibration)
+        spectrumPlot_->setPixelSpectrum(name, cube.metadata().wavelengthsNm, applyAffine(*calibration, raw), raw);
+    else
+        spectrumPlot_->setPixelSpectrum(name, cube.metadata().wavelengthsNm, raw);
 }
 
 void FrameView::updateFrameGeometry() {

@@ -1,7 +1,9 @@
 #pragma once
 // The Frame tab's presentation of the Workspace: the shown cube in false RGB, the picked pixel's spectrum,
 // the library's curves, and the shown frame's classification (run off the GUI thread on a BackgroundJob,
-// newest request only) as overlay, edges, polygons, class means and legend.
+// newest request only) as overlay, edges, polygons, class means and legend. A frame of a calibrated flight is
+// classified calibrated (its frame's affine map, as a flight run does) and its pixels plotted raw and
+// calibrated.
 #include <QImage>
 #include <QObject>
 #include <QString>
@@ -57,6 +59,8 @@ class FrameView : public QObject {
     void updateOverlay();
     void updatePolygons();
     void updateFrameGeometry();
+    void calibrationChanged();
+    void updatePlotCalibration();
 
     Workspace* workspace_;
     std::shared_ptr<const PluginRegistry> registry_;

@@ -2,6 +2,9 @@
 
 #include <QGraphicsPathItem>
 #include <QGraphicsPixmapItem>
+#include <QGraphicsRectItem>
+#include <QGraphicsSimpleTextItem>
+#include <QKeyEvent>
 #include <QMouseEvent>
 #include <QWheelEvent>
 
@@ -53,6 +56,54 @@ ImageView::ImageView(QWidget* parent) : QGraphicsView(parent) {
     marker->setZValue(5);
     marker->setVisible(false);
     pickMarker_ = marker;
+    QPen bandPen(QColor(0, 220, 255), 2, Qt::DashLine);
+    bandPen.setCosmetic(true);
+    rubberBand_ = scene()->addRect(QRectF(), bandPen);
+    rubberBand_->setZValue(7);
+    rubberBand_->setVisible(false);
+    outlines_ = scene()->createItemGroup({});
+    outlines_->setZValue(6);
+}
+
+void ImageView::setRectangleDrawing(bool on) {
+    if (drawing_ == on) return;
+    drawing_ = on;
+    dragStart_.reset();
+    rubberBand_->setVisible(false);
+    setDragMode(on ? QGraphicsView::NoDrag : QGraphicsView::ScrollHandDrag);
+    viewport()->setCursor(on ? Qt::CrossCursor : Qt::OpenHandCursor);
+    if (on) setFocus();
+    emit rectangleDrawingChanged(on);
+}
+
+void ImageView::setOutlines(const std::vector<Outline>& outlines) {
+    for (QGraphicsItem* item : outlines_->childItems()) {
+        outlines_->removeFromGroup(item);
+        delete item;
+    }
+    // Dark under light, as the pick marker: the outline shows on a white panel and on dark ground.
+    QPen dark(QColor(0, 0, 0, 200), 3);
+    dark.setCosmetic(true);
+    QPen light(QColor(0, 220, 255), 1.5);
+    light.setCosmetic(true);
+    for (const Outline& o : outlines) {
+        const QRectF r(o.rect);
+        outlines_->addToGroup(scene()->addRect(r, dark));
+        outlines_->addToGroup(scene()->addRect(r, light));
+        auto* label = new QGraphicsSimpleTextItem(o.name);
+        label->setBrush(QColor(0, 220, 255));
+        label->setPen(QPen(QColor(0, 0, 0, 160), 0.5));
+        label->setFlag(QGraphicsItem::ItemIgnoresTransformations);  // readable at any zoom
+        label->setPos(r.left(), r.bottom() + 0.5);
+        scene()->addItem(label);
+        outlines_->addToGroup(label);
+    }
+}
+
+int ImageView::outlineCount() const {
+    int rects = 0;
+    for (QGraphicsItem* item : outlines_->childItems()) rects += item->type() == QGraphicsRectItem::Type;
+    return rects / 2;
 }
 
 void ImageView::setPickedPixel(std::optional<QPoint> pixel) {
@@ -133,18 +184,65 @@ QPoint ImageView::imagePixelAt(const QPoint& viewPos) const {
     return {x, y};
 }
 
+QPoint ImageView::clampedPixelAt(const QPoint& viewPos) const {
+    const QPointF scenePos = mapToScene(viewPos);
+    return {std::clamp(static_cast<int>(std::floor(scenePos.x())), 0, std::max(0, image_.width() - 1)),
+            std::clamp(static_cast<int>(std::floor(scenePos.y())), 0, std::max(0, image_.height() - 1))};
+}
+
+// Whole pixels from the drag's first pixel to the one under viewPos, both included.
+QRect ImageView::dragRect(const QPoint& viewPos) const {
+    const QPoint end = clampedPixelAt(viewPos);
+    return QRect(*dragStart_, end).normalized();
+}
+
 void ImageView::mouseMoveEvent(QMouseEvent* event) {
     const QPoint pixel = imagePixelAt(event->pos());
     emit pixelHovered(pixel.x(), pixel.y());
+    if (drawing_ && dragStart_) {
+        rubberBand_->setRect(QRectF(dragRect(event->pos())));
+        rubberBand_->setVisible(true);
+    }
     QGraphicsView::mouseMoveEvent(event);
 }
 
 void ImageView::mousePressEvent(QMouseEvent* event) {
+    if (drawing_) {
+        const QPoint pixel = imagePixelAt(event->pos());
+        if (event->button() == Qt::LeftButton && pixel.x() >= 0) {
+            dragStart_ = pixel;
+            rubberBand_->setRect(QRectF(QRect(pixel, QSize(1, 1))));
+            rubberBand_->setVisible(true);
+        }
+        event->accept();
+        return;
+    }
     if (event->button() == Qt::LeftButton) {
         const QPoint pixel = imagePixelAt(event->pos());
         if (pixel.x() >= 0) emit pixelClicked(pixel.x(), pixel.y());
     }
     QGraphicsView::mousePressEvent(event);
+}
+
+void ImageView::mouseReleaseEvent(QMouseEvent* event) {
+    if (drawing_) {
+        if (event->button() == Qt::LeftButton && dragStart_) {
+            const QRect rect = dragRect(event->pos());
+            setRectangleDrawing(false);
+            emit rectangleDrawn(rect);
+        }
+        event->accept();
+        return;
+    }
+    QGraphicsView::mouseReleaseEvent(event);
+}
+
+void ImageView::keyPressEvent(QKeyEvent* event) {
+    if (drawing_ && event->key() == Qt::Key_Escape) {
+        setRectangleDrawing(false);
+        return;
+    }
+    QGraphicsView::keyPressEvent(event);
 }
 
 }  // namespace spectramap::gui

@@ -1,13 +1,17 @@
 #pragma once
 // Shows an RGB image with zoom (wheel, fit) and pan (drag), and reports the image pixel under the mouse.
+// For the Calibration dialog it also draws rectangles (reference panels) with the mouse and outlines them.
 #include <QGraphicsView>
 #include <QImage>
 #include <QPainterPath>
 
 #include <optional>
+#include <vector>
 
 class QGraphicsPixmapItem;
 class QGraphicsPathItem;
+class QGraphicsRectItem;
+class QGraphicsItemGroup;
 
 namespace spectramap::gui {
 
@@ -37,17 +41,35 @@ class ImageView : public QGraphicsView {
     void zoomToFit();
     double zoomFactor() const;
 
+    // Rectangle drawing: while on, a left-button drag draws a rectangle of whole pixels (no pan, no pick);
+    // the release emits rectangleDrawn and ends the mode. Escape (or false) ends it without one.
+    void setRectangleDrawing(bool on);
+    bool isRectangleDrawing() const { return drawing_; }
+    // Named rectangles in image pixels drawn over the image (the reference panels on this frame).
+    struct Outline {
+        QRect rect;
+        QString name;
+    };
+    void setOutlines(const std::vector<Outline>& outlines);
+    int outlineCount() const;
+
   signals:
     void pixelHovered(int x, int y);  // -1, -1 when outside the image
     void pixelClicked(int x, int y);
+    void rectangleDrawn(const QRect& pixels);  // inside the image, at least one pixel
+    void rectangleDrawingChanged(bool on);
 
   protected:
     void wheelEvent(QWheelEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
 
   private:
     QPoint imagePixelAt(const QPoint& viewPos) const;
+    QPoint clampedPixelAt(const QPoint& viewPos) const;  // the nearest image pixel, also from outside
+    QRect dragRect(const QPoint& viewPos) const;
 
     QImage image_;
     QImage overlay_;
@@ -58,6 +80,10 @@ class ImageView : public QGraphicsView {
     QGraphicsPathItem* approxItem_ = nullptr;
     QGraphicsItem* pickMarker_ = nullptr;
     std::optional<QPoint> picked_;
+    bool drawing_ = false;
+    std::optional<QPoint> dragStart_;  // image pixel where the drawing drag began
+    QGraphicsRectItem* rubberBand_ = nullptr;
+    QGraphicsItemGroup* outlines_ = nullptr;
 };
 
 }  // namespace spectramap::gui

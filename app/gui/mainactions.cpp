@@ -131,6 +131,10 @@ MainActions::MainActions(QMainWindow* window, QUndoStack* undoStack) {
     for (QDockWidget* dock : window->findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
 
     QMenu* tools = bar->addMenu(MainWindow::tr("&Tools"));
+    calibration = tools->addAction(MainWindow::tr("&Calibration..."));
+    calibration->setObjectName("calibrationAction");
+    calibration->setToolTip(MainWindow::tr("Calibrate the flight's raw counts to reflectance: dark and white "
+                                           "references, panels in the frames"));
     accuracy = tools->addAction(MainWindow::tr("&Accuracy Assessment..."));
 
     QMenu* help = bar->addMenu(MainWindow::tr("&Help"));

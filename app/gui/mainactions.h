@@ -40,6 +40,7 @@ struct MainActions {
     QAction* zoomMapToFit = nullptr;
     // View, Tools, Help
     QAction* zoomFrameToFit = nullptr;
+    QAction* calibration = nullptr;
     QAction* accuracy = nullptr;
     QAction* about = nullptr;
     QAction* aboutPlugins = nullptr;

@@ -14,6 +14,7 @@
 
 #include "accuracydialog.h"
 #include "backgroundjob.h"
+#include "calibrationdialog.h"
 #include "classfrompixel.h"
 #include "classificationpanel.h"
 #include "cube/cubereader.h"
@@ -35,9 +36,11 @@
 #include "pluginsdialog.h"
 #include "recentfiles.h"
 #include "sessionrecovery.h"
+#include "source/flightcalibration.h"
 #include "source/inputkind.h"
 #include "spectrumplot.h"
 #include "statusreadouts.h"
+#include "util/error.h"
 #include "workspace.h"
 
 namespace spectramap::gui {
@@ -116,6 +119,13 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
                 if (liveJob_->isRunning()) frameView_->showLiveFrame(std::move(cube), rgb, overlay, frameId);
             });
     classificationPanel_->setRegistry(*registry_);
+    connect(workspace_, &Workspace::cubeChanged, this, &MainWindow::updatePanelOutlines);
+    connect(imageView_, &ImageView::rectangleDrawn, this, [this](const QRect& pixels) {
+        if (calibrationDialog_ && workspace_->currentFrame()) {
+            calibrationDialog_->addDrawnPanel(workspace_->frameId(), pixels);
+            calibrationDialog_->raise();
+        }
+    });
     autosave_ = new SessionAutosave(
         SessionAutosave::defaultRoot(), [this] { return workspace_->snapshot(); }, this);
     connect(workspace_, &Workspace::sessionChanged, autosave_,
@@ -184,6 +194,7 @@ void MainWindow::connectActions() {
     on(a.mapAccuracy, [this] { openAccuracyAssessment(true); });
     on(a.zoomMapToFit, [this] { mapCanvas_->zoomToFit(); });
     on(a.zoomFrameToFit, [this] { imageView_->zoomToFit(); });
+    on(a.calibration, [this] { openCalibrationDialog(); });
     on(a.accuracy, [this] { openAccuracyAssessment(false); });
     on(a.about, [this] {
         QMessageBox::about(
@@ -227,6 +238,7 @@ void MainWindow::setOpenHookForTests(OpenHook hook) {
 
 bool MainWindow::openCube(const QString& path) {
     return opener_->open<Cube>(opener_->sessionJob(), path, tr("Cannot open cube"), readUserCube, [this, path](Cube cube) {
+        if (calibrationDialog_) calibrationDialog_->close();  // it calibrates the flight that goes
         workspace_->setFlight(std::nullopt);
         frameList_->clear();
         frameView_->showCube(std::make_shared<const Cube>(std::move(cube)), QFileInfo(path).fileName(), path, -1);
@@ -274,6 +286,7 @@ bool MainWindow::applyFlight(Flight flight, const QString& path) {
     if (!flightLibrary.isEmpty() && flightLibrary != libraryPath() && libraryFiles_->offerFlightLibrary(flightLibrary))
         openLibrary(flightLibrary);
     clearMap();
+    if (calibrationDialog_) calibrationDialog_->close();  // it calibrates the flight that goes
     workspace_->setFlight(std::move(flight));
     const Flight& f = *workspace_->flight();
     setWindowTitle(tr("Spectramap - %1[*]").arg(QString::fromStdString(f.name)));
@@ -538,6 +551,90 @@ AccuracyDialog* MainWindow::openAccuracyAssessment(bool mapTab) {
     dialog->setDialogsEnabled(dialogsEnabled_);
     if (mapTab) dialog->showMapTab();
     return dialog;
+}
+
+CalibrationDialog* MainWindow::openCalibrationDialog() {
+    if (!flight()) {
+        reportError(tr("Calibration"), tr("Open a flight first (File > Open Flight): a calibration belongs to "
+                                          "the flight whose frames it calibrates."));
+        return nullptr;
+    }
+    if (calibrationDialog_) {
+        calibrationDialog_->raise();
+        calibrationDialog_->activateWindow();
+        return calibrationDialog_;
+    }
+    std::vector<double> wavelengths;
+    if (const Cube* cube = currentCube(); cube && cube->bands() == flight()->camera.bands)
+        wavelengths = cube->metadata().wavelengthsNm;
+    auto* dialog = new CalibrationDialog(*flight(), std::move(wavelengths), workspace_->calibrationInputs(), this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setErrorSink([this](const QString& title, const QString& message) { reportError(title, message); });
+    dialog->setApplyHandler([this](const StoredCalibration& calibration) { return applyCalibration(calibration); });
+    const auto remember = [this, dialog] {
+        try {
+            workspace_->setCalibrationInputs(dialog->inputsJson());
+        } catch (const std::exception&) {
+            // a form that does not read is not remembered; Compute said why
+        }
+    };
+    connect(dialog, &CalibrationDialog::computed, this, remember);
+    connect(dialog, &CalibrationDialog::applied, this, remember);
+    connect(dialog, &CalibrationDialog::drawPanelRequested, this, &MainWindow::startPanelDrawing);
+    connect(dialog, &CalibrationDialog::panelsChanged, this, &MainWindow::updatePanelOutlines);
+    connect(dialog, &QObject::destroyed, this, [this] {
+        imageView_->setRectangleDrawing(false);
+        imageView_->setOutlines({});
+    });
+    calibrationDialog_ = dialog;
+    dialog->show();
+    updatePanelOutlines();
+    return dialog;
+}
+
+CalibrationDialog* MainWindow::calibrationDialog() const {
+    return calibrationDialog_.data();
+}
+
+void MainWindow::startPanelDrawing() {
+    if (!workspace_->currentFrame()) {
+        reportError(tr("Draw a panel"), tr("Show a frame of the flight first: panels are drawn on its frames."));
+        return;
+    }
+    centralTabs_->setCurrentWidget(imageView_);
+    imageView_->setRectangleDrawing(true);
+    statusBar()->showMessage(
+        tr("Drag a rectangle over the panel on frame %1 (Esc cancels)").arg(workspace_->frameId()));
+}
+
+void MainWindow::updatePanelOutlines() {
+    imageView_->setOutlines(calibrationDialog_ && workspace_->currentFrame()
+                                ? calibrationDialog_->outlinesOn(workspace_->frameId())
+                                : std::vector<ImageView::Outline>{});
+}
+
+bool MainWindow::applyCalibration(const StoredCalibration& calibration) {
+    const QString title = tr("Cannot apply the calibration");
+    if (!flight()) {
+        reportError(title, tr("Open a flight first (File > Open Flight)"));
+        return false;
+    }
+    if (isProcessing() || isLive()) {
+        reportError(title, tr("Stop the running flight processing or live run first."));
+        return false;
+    }
+    const QString file = QString::fromStdString(flight()->file.string());
+    try {
+        if (flight()->file.empty()) throw Error("the flight has no file to save it to");
+        const Flight calibrated = withCalibration(*flight(), calibration);
+        saveFlight(calibrated, calibrated.file);  // atomic: the old file stays whole when this fails
+        workspace_->setFlightRadiometry(calibrated.radiometry);
+    } catch (const std::exception& e) {
+        reportError(title, tr("%1: %2").arg(file, QString::fromStdString(e.what())));
+        return false;
+    }
+    statusBar()->showMessage(tr("Calibration applied and saved to %1").arg(file));
+    return true;
 }
 
 void MainWindow::updateAccuracyDialogs() {

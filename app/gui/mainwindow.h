@@ -6,6 +6,7 @@
 // classification, flight and live jobs), FileOpener reads user files off the GUI thread, LibraryFiles does
 // the library's file operations, RecentFiles, ClassFromPixel, StatusReadouts and SessionRecovery the rest.
 #include <QMainWindow>
+#include <QPointer>
 
 #include <array>
 #include <filesystem>
@@ -37,6 +38,7 @@ namespace spectramap::gui {
 
 class AccuracyDialog;
 class BackgroundJob;
+class CalibrationDialog;
 class ClassFromPixel;
 class ClassificationPanel;
 class FileOpener;
@@ -97,6 +99,16 @@ class MainWindow : public QMainWindow {
     // Tools > Accuracy Assessment (the Frame tab: needs a cube and a classifier) or Map > Map Accuracy
     // (the Map tab: needs a processed map); nullptr after reporting what is missing.
     AccuracyDialog* openAccuracyAssessment(bool mapTab);
+
+    // Tools > Calibration...: the open flight's Calibration dialog (not modal; one at a time: a second call
+    // raises it); nullptr after reporting that no flight is open.
+    CalibrationDialog* openCalibrationDialog();
+    CalibrationDialog* calibrationDialog() const;
+    // Puts the calibration in the open flight (its cubes declared raw counts) and saves the flight file
+    // (atomically: the flight in memory and on disk agree); the shown frame is classified calibrated, and
+    // Process Flight and Live take it from the flight. false after reporting why (no flight, a run goes, the
+    // file cannot be written: then nothing changed).
+    bool applyCalibration(const StoredCalibration& calibration);
 
     // Live mode: frames from a camera-source plugin mapped as they arrive (see LiveJob); false when a run
     // goes or there is no library.
@@ -185,6 +197,8 @@ class MainWindow : public QMainWindow {
     void updateTitle();
     void reportError(const QString& title, const QString& message);
     void updateAccuracyDialogs();  // open dialogs get the new map
+    void updatePanelOutlines();    // the Calibration dialog's panels on the shown frame
+    void startPanelDrawing();
 
     std::shared_ptr<PluginRegistry> registry_;
     Workspace* workspace_ = nullptr;
@@ -208,6 +222,7 @@ class MainWindow : public QMainWindow {
     std::unique_ptr<SessionRecovery> recovery_;
     std::array<QDoubleSpinBox*, 3> rgbSpins_{};
     LiveJob* liveJob_ = nullptr;
+    QPointer<CalibrationDialog> calibrationDialog_;
     ClassPrompt classPrompt_;
     bool dialogsEnabled_ = true;
     QString lastError_;

@@ -38,6 +38,7 @@ bool SessionRecovery::recover(const RecoverableSession& session) {
         ok = routes_.openFlight(file.flightPath) && ok;
     else if (!file.cubePath.isEmpty())
         ok = routes_.openCube(file.cubePath) && ok;
+    workspace_->setCalibrationInputs(file.calibrationInputs);  // the flight file has the calibration itself
     if (!session.libraryFile.isEmpty()) ok = recoverLibrary(session.libraryFile, file) && ok;
     panel_->setSettings(file.settings);
     if (file.frameId) ok = routes_.showFrame(*file.frameId) && ok;

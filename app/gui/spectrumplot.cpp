@@ -24,6 +24,7 @@
 #include <QValueAxis>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string_view>
@@ -64,7 +65,7 @@ QPen penOf(const SpectrumPlot::Curve& curve) {
     using Kind = SpectrumPlot::CurveKind;
     QPen pen(curve.colour);
     pen.setStyle(curve.style);
-    pen.setWidthF(curve.kind == Kind::Pixel ? 2.5 : curve.kind == Kind::Pinned ? 2.0 : 1.5);
+    pen.setWidthF(curve.kind == Kind::Pixel ? 2.5 : curve.kind == Kind::Pinned || curve.kind == Kind::RawPixel ? 2.0 : 1.5);
     return pen;
 }
 
@@ -82,7 +83,7 @@ SpectrumPlot::SpectrumPlot(QWidget* parent) : QWidget(parent) {
     // Qt's legend drops the entries that do not fit; ours (a list beside the chart) scrolls.
     chart_->legend()->setVisible(false);
     chart_->setMargins(QMargins(4, 4, 4, 4));
-    valueTitle_ = valueAxisTitle(ValueUnit{});
+    valueTitle_ = cubeTitle_ = rawTitle_ = valueAxisTitle(ValueUnit{});
     view_ = new QChartView(chart_, this);
     view_->setRenderHint(QPainter::Antialiasing);
     view_->setMouseTracking(true);
@@ -98,6 +99,11 @@ SpectrumPlot::SpectrumPlot(QWidget* parent) : QWidget(parent) {
     referencesCheck_ = new QCheckBox(tr("Library references"), this);
     referencesCheck_->setChecked(true);
     meansCheck_ = new QCheckBox(tr("Class means"), this);
+    gainCheck_ = new QCheckBox(tr("Calibration gain"), this);
+    gainCheck_->setObjectName("gainCheck");
+    gainCheck_->setToolTip(tr("The calibration's gain per band (reflectance per DN), on an axis of its own"));
+    gainCheck_->setChecked(true);
+    gainCheck_->setVisible(false);  // only for a calibrated frame
     meansCheck_->setToolTip(tr("Mean spectrum of the pixels classified as each class"));
     auto* pngButton = new QToolButton(this);
     pngButton->setText(tr("Export Plot..."));
@@ -108,6 +114,7 @@ SpectrumPlot::SpectrumPlot(QWidget* parent) : QWidget(parent) {
     connect(clearButton, &QToolButton::clicked, this, &SpectrumPlot::clearPinned);
     connect(referencesCheck_, &QCheckBox::toggled, this, &SpectrumPlot::setReferencesVisible);
     connect(meansCheck_, &QCheckBox::toggled, this, &SpectrumPlot::setClassMeansVisible);
+    connect(gainCheck_, &QCheckBox::toggled, this, &SpectrumPlot::setGainVisible);
     connect(pngButton, &QToolButton::clicked, this, [this] { exportWithDialog(true); });
     connect(csvButton, &QToolButton::clicked, this, [this] { exportWithDialog(false); });
 
@@ -116,6 +123,7 @@ SpectrumPlot::SpectrumPlot(QWidget* parent) : QWidget(parent) {
     tools->addWidget(clearButton);
     tools->addWidget(referencesCheck_);
     tools->addWidget(meansCheck_);
+    tools->addWidget(gainCheck_);
     tools->addStretch(1);
     tools->addWidget(pngButton);
     tools->addWidget(csvButton);
@@ -159,20 +167,65 @@ QString SpectrumPlot::valueAxisTitle(const ValueUnit& unit) {
     return tr("Value (no unit)");
 }
 
+QString SpectrumPlot::gainAxisTitle() {
+    return tr("Gain (reflectance per DN)");
+}
+
+void SpectrumPlot::removeKind(CurveKind kind) {
+    std::erase_if(curves_, [kind](const Curve& c) { return c.kind == kind; });
+}
+
 void SpectrumPlot::setShownCube(const QString& title, const Cube& cube) {
     source_ = title;
-    valueTitle_ = valueAxisTitle(valueUnitOf(cube.metadata(), cube.sampleType()));
-    std::erase_if(curves_, [](const Curve& c) { return c.kind == CurveKind::Pixel; });
+    cubeTitle_ = rawTitle_ = valueAxisTitle(valueUnitOf(cube.metadata(), cube.sampleType()));
+    valueTitle_ = calibrated_ ? valueAxisTitle(ValueUnit{ValueUnit::Kind::Reflectance}) : cubeTitle_;
+    removeKind(CurveKind::Pixel);
+    removeKind(CurveKind::RawPixel);
     pinButton_->setEnabled(false);
     rebuild();
 }
 
 void SpectrumPlot::setPixelSpectrum(const QString& name, const std::vector<double>& wavelengthsNm,
-                                    const std::vector<double>& values) {
-    std::erase_if(curves_, [](const Curve& c) { return c.kind == CurveKind::Pixel; });
-    Curve curve{name, CurveKind::Pixel, wavelengthsNm, values, Qt::black, Qt::SolidLine, 0, source_};
-    curves_.insert(curves_.begin(), std::move(curve));
+                                    const std::vector<double>& values, const std::vector<double>& rawValues) {
+    removeKind(CurveKind::Pixel);
+    removeKind(CurveKind::RawPixel);
+    if (rawValues.empty()) {
+        curves_.insert(curves_.begin(), Curve{name, CurveKind::Pixel, Axis::Value, wavelengthsNm, values,
+                                              Qt::black, Qt::SolidLine, 0, source_});
+    } else {
+        // Side by side, each against its own axis and named with its unit.
+        curves_.insert(curves_.begin(),
+                       {Curve{tr("%1 reflectance").arg(name), CurveKind::Pixel, Axis::Value, wavelengthsNm,
+                              values, Qt::black, Qt::SolidLine, 0, source_},
+                        Curve{tr("%1 raw (DN, right axis)").arg(name), CurveKind::RawPixel, Axis::Raw,
+                              wavelengthsNm, rawValues, QColor(150, 150, 150), Qt::DashDotLine, 0, source_}});
+    }
     pinButton_->setEnabled(true);
+    rebuild();
+}
+
+void SpectrumPlot::setCalibration(const std::vector<double>& wavelengthsNm, const std::vector<double>& gain) {
+    calibrated_ = true;
+    valueTitle_ = valueAxisTitle(ValueUnit{ValueUnit::Kind::Reflectance});
+    removeKind(CurveKind::Gain);
+    curves_.push_back(Curve{tr("Calibration gain (right axis)"), CurveKind::Gain, Axis::Gain, wavelengthsNm, gain,
+                            QColor(200, 120, 0), Qt::DotLine, 0, {}});
+    gainCheck_->setVisible(true);
+    rebuild();
+}
+
+void SpectrumPlot::clearCalibration() {
+    calibrated_ = false;
+    valueTitle_ = cubeTitle_;
+    removeKind(CurveKind::Gain);
+    removeKind(CurveKind::RawPixel);
+    gainCheck_->setVisible(false);
+    rebuild();
+}
+
+void SpectrumPlot::setGainVisible(bool visible) {
+    gainVisible_ = visible;
+    if (gainCheck_->isChecked() != visible) gainCheck_->setChecked(visible);
     rebuild();
 }
 
@@ -233,7 +286,8 @@ void SpectrumPlot::setClassMeansVisible(bool visible) {
 void SpectrumPlot::showSpectrum(const QString& name, const std::vector<double>& wavelengthsNm,
                                 const std::vector<double>& values, const QColor& colour) {
     std::erase_if(curves_, [&](const Curve& c) { return c.name == name; });
-    curves_.push_back(Curve{name, CurveKind::Reference, wavelengthsNm, values, colour, Qt::SolidLine, 0, {}});
+    curves_.push_back(
+        Curve{name, CurveKind::Reference, Axis::Value, wavelengthsNm, values, colour, Qt::SolidLine, 0, {}});
     rebuild();
 }
 
@@ -248,7 +302,7 @@ std::vector<SpectrumPlot::Curve> SpectrumPlot::shownCurves() const {
     std::vector<Curve> shown;
     for (const Curve& c : curves_)
         if ((c.kind != CurveKind::Reference || referencesVisible_) &&
-            (c.kind != CurveKind::ClassMean || classMeansVisible_))
+            (c.kind != CurveKind::ClassMean || classMeansVisible_) && (c.kind != CurveKind::Gain || gainVisible_))
             shown.push_back(c);
     return shown;
 }
@@ -309,18 +363,33 @@ void SpectrumPlot::fillChart(QChart* chart, const std::vector<Curve>& curves) co
         delete axis;
     }
     auto* xAxis = new QValueAxis;
-    auto* yAxis = new QValueAxis;
     chart->addAxis(xAxis, Qt::AlignBottom);
-    chart->addAxis(yAxis, Qt::AlignLeft);
+    // One value axis per unit shown: the left one always, the raw counts' and the gain's on the right.
+    struct ValueAxis {
+        QValueAxis* axis = nullptr;
+        double min = 0, max = 1;
+        bool any = false;
+    };
+    std::array<ValueAxis, 3> valueAxes{};
+    const auto axisFor = [&](Axis which) -> ValueAxis& {
+        ValueAxis& a = valueAxes[static_cast<std::size_t>(which)];
+        if (!a.axis) {
+            a.axis = new QValueAxis;
+            chart->addAxis(a.axis, which == Axis::Value ? Qt::AlignLeft : Qt::AlignRight);
+        }
+        return a;
+    };
+    axisFor(Axis::Value);
     bool allHaveWavelengths = true;
-    double xMin = 0, xMax = 1, yMin = 0, yMax = 1;
+    double xMin = 0, xMax = 1;
     bool first = true;
-    auto attach = [&](QXYSeries* series) {
+    auto attach = [&](QXYSeries* series, QValueAxis* yAxis) {
         chart->addSeries(series);
         series->attachAxis(xAxis);
         series->attachAxis(yAxis);
     };
     for (const Curve& curve : curves) {
+        ValueAxis& y = axisFor(curve.axis);
         auto* series = new QLineSeries;
         series->setName(curve.name);
         const bool haveWavelengths = curve.wavelengthsNm.size() == curve.values.size();
@@ -334,17 +403,20 @@ void SpectrumPlot::fillChart(QChart* chart, const std::vector<Curve>& curves) co
             if (!std::isfinite(p.y())) continue;
             if (first) {
                 xMin = xMax = p.x();
-                yMin = yMax = p.y();
                 first = false;
+            }
+            if (!y.any) {
+                y.min = y.max = p.y();
+                y.any = true;
             }
             xMin = std::min(xMin, p.x());
             xMax = std::max(xMax, p.x());
-            yMin = std::min(yMin, p.y());
-            yMax = std::max(yMax, p.y());
+            y.min = std::min(y.min, p.y());
+            y.max = std::max(y.max, p.y());
         }
         series->replace(points);
         series->setPen(penOf(curve));
-        attach(series);
+        attach(series, y.axis);
         if (const int marker = markerOf(curve); marker >= 0 && !points.isEmpty()) {
             // A marker every few bands, offset per pin so that markers of pins on one line stay apart.
             auto* markers = new QScatterSeries;
@@ -356,15 +428,21 @@ void SpectrumPlot::fillChart(QChart* chart, const std::vector<Curve>& curves) co
             const int step = std::max<int>(1, static_cast<int>(points.size()) / kMarkersPerCurve);
             for (int i = (curve.pin * step / 3) % step; i < points.size(); i += step)
                 markers->append(points[i]);
-            attach(markers);
+            attach(markers, y.axis);
         }
     }
     if (xMax <= xMin) xMax = xMin + 1;
-    if (yMax <= yMin) yMax = yMin + 1;
     xAxis->setRange(xMin, xMax);
-    yAxis->setRange(std::min(0.0, yMin), yMax * 1.05);
     xAxis->setTitleText(allHaveWavelengths ? tr("Wavelength (nm)") : tr("Band"));
-    yAxis->setTitleText(valueTitle_);
+    const std::array<QString, 3> titles{valueTitle_, rawTitle_, gainAxisTitle()};
+    for (std::size_t k = 0; k < valueAxes.size(); ++k) {
+        ValueAxis& a = valueAxes[k];
+        if (!a.axis) continue;
+        if (a.max <= a.min) a.max = a.min + (a.min == 0 ? 1 : std::abs(a.min));
+        a.axis->setRange(std::min(0.0, a.min), a.max * 1.05);
+        a.axis->setTitleText(titles[k]);
+        if (k == static_cast<std::size_t>(Axis::Gain)) a.axis->setLabelFormat(QStringLiteral("%.2g"));
+    }
     chart->legend()->setVisible(false);
 }
 

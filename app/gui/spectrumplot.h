@@ -1,7 +1,9 @@
 #pragma once
 // The spectral plot panel: wavelength (nm) against data value for the picked pixel, pinned pixels and the
 // library's references at once, with a legend that lists every curve, distinct colours and line styles, and
-// PNG (any size and resolution) / SVG / CSV export.
+// PNG (any size and resolution) / SVG / CSV export. On a calibrated frame the value axis is reflectance, the
+// picked pixel is shown calibrated and raw (its digital numbers on an axis of their own, on the right), and
+// the calibration's per-band gain on a third axis.
 #include <QColor>
 #include <QWidget>
 
@@ -25,10 +27,14 @@ namespace spectramap::gui {
 class SpectrumPlot : public QWidget {
     Q_OBJECT
   public:
-    enum class CurveKind { Pixel, Pinned, Reference, ClassMean };
+    enum class CurveKind { Pixel, Pinned, Reference, ClassMean, RawPixel, Gain };
+    // Which value axis a curve is drawn against: the left one (the cube's unit, reflectance when calibrated),
+    // the raw counts' (right) or the calibration gain's (right, outside).
+    enum class Axis { Value, Raw, Gain };
     struct Curve {
         QString name;
         CurveKind kind = CurveKind::Reference;
+        Axis axis = Axis::Value;
         std::vector<double> wavelengthsNm;  // empty or one per value; empty: the x axis is the band index
         std::vector<double> values;
         QColor colour;
@@ -47,9 +53,19 @@ class SpectrumPlot : public QWidget {
     // The value axis title for a unit: "Reflectance", "Radiance (W/...)", "Digital number (DN)", ...
     static QString valueAxisTitle(const ValueUnit& unit);
     QString valueAxisTitle() const { return valueTitle_; }
-    // The picked pixel's curve (replaces the previous pick).
+    // The picked pixel's curve (replaces the previous pick). rawValues: with a calibration, the pixel's raw
+    // counts, drawn against the raw axis beside its calibrated values.
     void setPixelSpectrum(const QString& name, const std::vector<double>& wavelengthsNm,
-                          const std::vector<double>& values);
+                          const std::vector<double>& values, const std::vector<double>& rawValues = {});
+    // The shown frame is calibrated: the value axis is reflectance and the gain (reflectance per DN, one per
+    // band) is plotted; clearCalibration: the cube's own values again.
+    void setCalibration(const std::vector<double>& wavelengthsNm, const std::vector<double>& gain);
+    void clearCalibration();
+    bool isCalibrated() const { return calibrated_; }
+    void setGainVisible(bool visible);
+    // The axis titles: the left one (valueAxisTitle()), the raw counts' and the gain's.
+    QString rawAxisTitle() const { return rawTitle_; }
+    static QString gainAxisTitle();
     // Keeps a copy of the picked pixel with its own colour and line style; false when nothing is picked.
     bool pinPixel();
     void clearPinned();
@@ -93,10 +109,16 @@ class SpectrumPlot : public QWidget {
     void assignPinColours();
     void fillChart(QChart* chart, const std::vector<Curve>& curves) const;
     void exportWithDialog(bool png);
+    void removeKind(CurveKind kind);
 
     std::vector<Curve> curves_;
     QString source_;
     QString valueTitle_;
+    QString cubeTitle_;  // the shown cube's own unit
+    QString rawTitle_;
+    bool calibrated_ = false;
+    bool gainVisible_ = true;
+    QCheckBox* gainCheck_ = nullptr;
     bool referencesVisible_ = true;
     bool classMeansVisible_ = false;
     int pinCount_ = 0;

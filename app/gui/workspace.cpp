@@ -1,6 +1,7 @@
 #include "workspace.h"
 
 #include "librarydocument.h"
+#include "util/error.h"
 
 namespace spectramap::gui {
 
@@ -13,6 +14,7 @@ SessionFile SessionFile::fromJson(const QJsonObject& o, const ClassificationSett
     file.libraryModified = o.value("library_modified").toBool();
     file.settings = defaults;
     file.settings.readJson(o);
+    file.calibrationInputs = o.value("calibration_inputs").toObject();
     return file;
 }
 
@@ -58,6 +60,34 @@ const FlightFrame* Workspace::currentFrame() const {
     return nullptr;
 }
 
+const StoredCalibration* Workspace::calibration() const {
+    return flight_ && flight_->radiometry.calibration ? &*flight_->radiometry.calibration : nullptr;
+}
+
+std::optional<BandAffine> Workspace::shownCalibration() const {
+    const StoredCalibration* stored = calibration();
+    const FlightFrame* frame = currentFrame();
+    if (!stored || !frame || !cube_) return std::nullopt;
+    try {
+        return stored->calibration.affineFor(frame->integrationMs);
+    } catch (const Error& e) {
+        throw Error(cubePath_.toStdString() + ": frame " + std::to_string(frame->id) + ": " + e.what());
+    }
+}
+
+void Workspace::setFlightRadiometry(const Radiometry& radiometry) {
+    if (!flight_) return;
+    flight_->radiometry = radiometry;
+    emit calibrationChanged();
+    emit sessionChanged(false);
+}
+
+void Workspace::setCalibrationInputs(const QJsonObject& inputs) {
+    if (inputs == calibrationInputs_) return;
+    calibrationInputs_ = inputs;
+    emit sessionChanged(false);
+}
+
 bool Workspace::setPickedPixel(std::optional<QPoint> pixel) {
     if (pixel && (!cube_ || pixel->x() < 0 || pixel->y() < 0 || pixel->x() >= cube_->width() ||
                   pixel->y() >= cube_->height()))
@@ -75,6 +105,10 @@ SpectralClass Workspace::pickedPixelClass() const {
     if (spectrum.fwhmNm.size() != spectrum.wavelengthsNm.size()) spectrum.fwhmNm.clear();
     spectrum.values = cube.spectrumAsDouble(picked_->x(), picked_->y());
     spectrum.valueUnit = cube.sampleType() == SampleType::Float32 ? "data" : "DN";
+    if (const std::optional<BandAffine> calibration = shownCalibration()) {
+        spectrum.values = applyAffine(*calibration, std::move(spectrum.values));
+        spectrum.valueUnit = "reflectance";
+    }
     spectrum.provenance.kind = Provenance::Kind::PickedPixel;
     spectrum.provenance.file = cubePath_.toStdString();
     spectrum.provenance.frame = frameId_;
@@ -131,6 +165,7 @@ QJsonObject Workspace::sessionJson() const {
     o["library_path"] = library_->path();
     o["library_modified"] = library_->isModified();
     settings_.writeJson(o);
+    if (!calibrationInputs_.isEmpty()) o["calibration_inputs"] = calibrationInputs_;
     return o;
 }
 

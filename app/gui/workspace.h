@@ -30,6 +30,7 @@ struct SessionFile {
     QString libraryPath;
     bool libraryModified = false;
     ClassificationSettings settings;
+    QJsonObject calibrationInputs;  // what the Calibration dialog was given (calibrationinputsjson.h)
     static SessionFile fromJson(const QJsonObject& session, const ClassificationSettings& defaults = {});
 };
 
@@ -56,11 +57,25 @@ class Workspace : public QObject {
     // The flight frame shown (nullptr for a lone cube or a live frame).
     const FlightFrame* currentFrame() const;
 
+    // The open flight's radiometric calibration (nullptr when it has none).
+    const StoredCalibration* calibration() const;
+    // The shown frame's raw-to-reflectance map: the flight's calibration at the frame's exposure; nullopt
+    // when the flight has no calibration or the shown cube is no frame of it. Throws Error when the
+    // calibration scales by exposure and the frame has no integration time.
+    std::optional<BandAffine> shownCalibration() const;
+    // The open flight with a new radiometry (the Calibration dialog's Apply, once it is saved): the same
+    // frames, so the shown frame stays and is classified again.
+    void setFlightRadiometry(const Radiometry& radiometry);
+    // What the Calibration dialog was last given, kept with the session.
+    const QJsonObject& calibrationInputs() const { return calibrationInputs_; }
+    void setCalibrationInputs(const QJsonObject& inputs);
+
     // false (nothing changes) for a pixel outside the shown cube.
     bool setPickedPixel(std::optional<QPoint> pixel);
     std::optional<QPoint> pickedPixel() const { return picked_; }
     // A class (no name or colour yet) whose one spectrum is the picked pixel's, with its provenance (file,
-    // frame, pixel). Needs a picked pixel.
+    // frame, pixel); reflectance on a calibrated frame (what the classifier compares it with). Needs a picked
+    // pixel; throws as shownCalibration.
     SpectralClass pickedPixelClass() const;
 
     // The shown cube's newest classification; a result for a cube no longer shown is dropped (false).
@@ -90,6 +105,7 @@ class Workspace : public QObject {
     void pickedPixelChanged();
     void classificationChanged();
     void settingsChanged();
+    void calibrationChanged();
     void mapChanged();
     // Something the autosave keeps changed; mapChanged: the map must be written again.
     void sessionChanged(bool mapChanged);
@@ -104,6 +120,7 @@ class Workspace : public QObject {
     std::optional<QPoint> picked_;
     std::optional<ClassificationOutcome> classification_;
     ClassificationSettings settings_;
+    QJsonObject calibrationInputs_;
     std::shared_ptr<const ProcessResult> map_;
     std::string mapClassifierId_;
     bool mapUnexported_ = false;
