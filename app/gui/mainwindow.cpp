@@ -582,9 +582,10 @@ CalibrationDialog* MainWindow::openCalibrationDialog() {
     connect(dialog, &CalibrationDialog::applied, this, remember);
     connect(dialog, &CalibrationDialog::drawPanelRequested, this, &MainWindow::startPanelDrawing);
     connect(dialog, &CalibrationDialog::panelsChanged, this, &MainWindow::updatePanelOutlines);
-    connect(dialog, &QObject::destroyed, this, [this] {
-        imageView_->setRectangleDrawing(false);
-        imageView_->setOutlines({});
+    // The frame view as context: when the window goes, the frame view may be gone before the dialog.
+    connect(dialog, &QObject::destroyed, imageView_, [view = imageView_] {
+        view->setRectangleDrawing(false);
+        view->setOutlines({});
     });
     calibrationDialog_ = dialog;
     dialog->show();

@@ -7,7 +7,7 @@
 namespace spectramap::gui {
 
 namespace {
-QTableWidgetItem* item(const QString& text) {
+QTableWidgetItem* cellOf(const QString& text) {
     return new QTableWidgetItem(text);
 }
 }  // namespace
@@ -28,17 +28,17 @@ PanelTable::PanelTable(QWidget* parent) : QTableWidget(0, ColumnCount, parent) {
 }
 
 void PanelTable::addPanel(const PanelSpec& panel) {
-    const QSignalBlocker blocker(this);
+    QSignalBlocker blocker(this);
     const int row = rowCount();
     insertRow(row);
-    setItem(row, Name, item(QString::fromStdString(panel.name)));
-    setItem(row, Frame, item(QString::number(panel.frameId)));
-    setItem(row, X, item(QString::number(panel.rect.x)));
-    setItem(row, Y, item(QString::number(panel.rect.y)));
-    setItem(row, Width, item(QString::number(panel.rect.width)));
-    setItem(row, Height, item(QString::number(panel.rect.height)));
-    setItem(row, Reflectance, item(panel.reflectance ? QString::number(*panel.reflectance) : QString()));
-    setItem(row, SpectrumFile, item(QString::fromStdString(panel.reflectanceFile.string())));
+    setItem(row, Name, cellOf(QString::fromStdString(panel.name)));
+    setItem(row, Frame, cellOf(QString::number(panel.frameId)));
+    setItem(row, X, cellOf(QString::number(panel.rect.x)));
+    setItem(row, Y, cellOf(QString::number(panel.rect.y)));
+    setItem(row, Width, cellOf(QString::number(panel.rect.width)));
+    setItem(row, Height, cellOf(QString::number(panel.rect.height)));
+    setItem(row, Reflectance, cellOf(panel.reflectance ? QString::number(*panel.reflectance) : QString()));
+    setItem(row, SpectrumFile, cellOf(QString::fromStdString(panel.reflectanceFile.string())));
     blocker.unblock();
     emit panelsChanged();
 }

@@ -39,6 +39,15 @@ if(XVFB_RUN AND SPECTRAMAP_SANITIZE STREQUAL "")
   set_tests_properties(gui.screenshots.xvfb PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=/tmp"
       TIMEOUT 600)
 endif()
+# The Calibration dialog on a raw flight: dark and white cubes, panels drawn on the frame, Compute, Apply (the
+# flight file, the calibrated classification, the raw/calibrated plot), the session, bad inputs.
+spectramap_gui_test(gui.calibration spectramap_calibration_tests test_calibration.cpp)
+if(XVFB_RUN AND SPECTRAMAP_SANITIZE STREQUAL "")
+  add_test(NAME gui.calibration.screenshots.xvfb
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:spectramap_calibration_tests> writesScreenshots)
+  set_tests_properties(gui.calibration.screenshots.xvfb PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=/tmp"
+      TIMEOUT 600)
+endif()
 # The Accuracy dialog, driven on a synthetic scene (always), on Salinas-A / Samson (when shared data is there),
 # and on a processed demo flight (the Map tab).
 spectramap_gui_test(gui.accuracy spectramap_accuracy_tests test_accuracydialog.cpp)

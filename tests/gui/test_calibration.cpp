@@ -1,0 +1,512 @@
+// The Calibration dialog driven as a field team would: a raw flight (digital numbers with a sensor response
+// per band, a dark level and exposures that change), a dark and a white-reference cube, two panels on the
+// first frame. Set the files or draw the panels, Compute, Apply: the flight file on disk has the calibration,
+// the shown frame is classified calibrated (as the original reflectance-proportional frames were), the
+// spectral plot shows the pixel raw and calibrated, the session remembers the inputs, and bad inputs are
+// errors in the dialog.
+#include <QAction>
+#include <QChart>
+#include <QChartView>
+#include <QDoubleSpinBox>
+#include <QJsonObject>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTabWidget>
+#include <QTemporaryDir>
+#include <QValueAxis>
+#include <QtTest>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "calibrationdialog.h"
+#include "calibrationplot.h"
+#include "cube/cubereader.h"
+#include "cube/cubewriter.h"
+#include "demo/demoflight.h"
+#include "guitestsupport.h"
+#include "imageview.h"
+#include "mainwindow.h"
+#include "paneltable.h"
+#include "spectrumplot.h"
+#include "workspace.h"
+
+using spectramap::Cube;
+using spectramap::SampleType;
+using spectramap::gui::CalibrationDialog;
+using spectramap::gui::MainWindow;
+using spectramap::gui::PanelTable;
+namespace fs = std::filesystem;
+
+namespace {
+constexpr int kTimeoutMs = 60000;
+constexpr int kSizePx = 96;
+constexpr int kBands = 32;
+constexpr double kReferenceMs = 10.0;
+// What the panels on frame 0 are, in the demo's DN (reflectance x ~255), and their reflectance.
+constexpr double kWhiteDn = 230.0, kWhiteReflectance = 0.9;
+constexpr double kGreyDn = kWhiteDn / 3.0, kGreyReflectance = 0.3;
+const QRect kWhitePanel(8, 8, 12, 12);
+const QRect kGreyPanel(30, 8, 12, 12);
+constexpr int kSaturatedPixels = 3;  // in the white panel, left out by the calibration
+
+// The sensor: raw = DN x response_b x (t / tRef) + dark_b, as 16-bit counts.
+double responseOf(int band) {
+    return 2.0 + 0.1 * band;
+}
+double darkOf(int band) {
+    return 60.0 + 2.0 * band;
+}
+double rawOf(double dn, int band, double integrationMs) {
+    return dn * responseOf(band) * integrationMs / kReferenceMs + darkOf(band);
+}
+
+Cube rawCube(const Cube& frame, double integrationMs) {
+    Cube raw(frame.height(), frame.width(), frame.bands(), SampleType::UInt16);
+    raw.metadata() = frame.metadata();
+    for (int y = 0; y < frame.height(); ++y)
+        for (int x = 0; x < frame.width(); ++x)
+            for (int b = 0; b < frame.bands(); ++b)
+                raw.setSample(x, y, b, rawOf(frame.sample(x, y, b), b, integrationMs));
+    return raw;
+}
+
+Cube flatCube(const Cube& like, int sizePx, double dn, bool dark) {
+    Cube cube(sizePx, sizePx, like.bands(), SampleType::UInt16);
+    cube.metadata().wavelengthsNm = like.metadata().wavelengthsNm;
+    cube.metadata().fwhmNm = like.metadata().fwhmNm;
+    for (int y = 0; y < sizePx; ++y)
+        for (int x = 0; x < sizePx; ++x)
+            for (int b = 0; b < like.bands(); ++b)
+                cube.setSample(x, y, b, dark ? darkOf(b) : rawOf(dn, b, kReferenceMs));
+    return cube;
+}
+
+void paintPanel(Cube& raw, const QRect& rect, double dn) {
+    for (int y = rect.top(); y <= rect.bottom(); ++y)
+        for (int x = rect.left(); x <= rect.right(); ++x)
+            for (int b = 0; b < raw.bands(); ++b) raw.setSample(x, y, b, rawOf(dn, b, kReferenceMs));
+}
+
+// The share of pixels with the same label, outside the panels (which the original frames do not have).
+double agreement(const std::vector<std::uint16_t>& a, const std::vector<std::uint16_t>& b, bool panels = false) {
+    if (a.size() != b.size() || a.empty()) return 0.0;
+    std::size_t same = 0, counted = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        const QPoint p(static_cast<int>(i % kSizePx), static_cast<int>(i / kSizePx));
+        if (panels && (kWhitePanel.contains(p) || kGreyPanel.contains(p))) continue;
+        same += a[i] == b[i];
+        ++counted;
+    }
+    return static_cast<double>(same) / static_cast<double>(counted);
+}
+
+// The labels of the shown frame once its classification is current.
+std::vector<std::uint16_t> labelsOf(MainWindow& window) {
+    [&] {
+        QTRY_VERIFY_WITH_TIMEOUT(window.classification() != nullptr &&
+                                     window.classification()->cube == window.currentCubeShared(),
+                                 kTimeoutMs);
+    }();
+    return window.classification() ? window.classification()->result.labels : std::vector<std::uint16_t>{};
+}
+
+QPoint viewPointOf(spectramap::gui::ImageView* view, QPoint pixel) {
+    return view->mapFromScene(QPointF(pixel.x() + 0.5, pixel.y() + 0.5));
+}
+
+// Drags a rectangle over these pixels on the frame view, as a person draws a panel.
+void dragRectangle(spectramap::gui::ImageView* view, const QRect& pixels) {
+    QTest::mousePress(view->viewport(), Qt::LeftButton, {}, viewPointOf(view, pixels.topLeft()));
+    QTest::mouseMove(view->viewport(), viewPointOf(view, pixels.center()));
+    QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, viewPointOf(view, pixels.bottomRight()));
+}
+
+QStringList messagesOf(const CalibrationDialog& dialog) {
+    QStringList texts;
+    for (int i = 0; i < dialog.messageList()->count(); ++i) texts << dialog.messageList()->item(i)->text();
+    return texts;
+}
+}  // namespace
+
+class CalibrationTest : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase() {
+        spectramap::test::useTestSettings("SpectramapCalibrationTest");
+        QVERIFY(dir_.isValid());
+        spectramap::DemoFlightOptions options;
+        options.frames = 3;
+        options.widthPx = options.heightPx = kSizePx;
+        options.bands = kBands;
+        const fs::path root = dir_.path().toStdString();
+        spectramap::DemoFlightResult demo = spectramap::generateDemoFlight(options, root / "demo");
+        // The raw flight: the demo's frames as a camera would count them, exposures 10, 20 and 10 ms; two
+        // panels (and three saturated pixels) on frame 0.
+        spectramap::Flight raw = demo.flight;
+        fs::create_directories(root / "raw" / "frames");
+        const double exposures[] = {10.0, 20.0, 10.0};
+        for (std::size_t i = 0; i < raw.frames.size(); ++i) {
+            spectramap::FlightFrame& frame = raw.frames[i];
+            const Cube dn = spectramap::readCube(demo.flight.cubePath(frame));
+            Cube counts = rawCube(dn, exposures[i]);
+            if (i == 0) {
+                paintPanel(counts, kWhitePanel, kWhiteDn);
+                paintPanel(counts, kGreyPanel, kGreyDn);
+                for (int k = 0; k < kSaturatedPixels; ++k) counts.setSample(kWhitePanel.x() + k, kWhitePanel.y(), 5, 65535);
+            }
+            frame.cube = "frames/raw_" + std::to_string(frame.id) + ".img";
+            frame.integrationMs = exposures[i];
+            spectramap::writeCubeEnvi(counts, root / "raw" / frame.cube);
+            if (i == 0) spectramap::writeCubeEnvi(flatCube(counts, 8, kWhiteDn, false), root / "raw" / "white.img");
+            if (i == 0) spectramap::writeCubeEnvi(flatCube(counts, 8, 0, true), root / "raw" / "dark.img");
+        }
+        fs::copy_file(demo.libraryFile, root / "raw" / "library.json");
+        raw.library = "library.json";
+        raw.truth.clear();
+        spectramap::saveFlight(raw, root / "raw" / "flight.json");
+        rawFlight_ = QString::fromStdString((root / "raw" / "flight.json").string());
+        demoFlight_ = QString::fromStdString(demo.flightFile.string());
+        // The original frames' classification: what a calibration (proportional to them) must give back.
+        MainWindow reference;
+        reference.setDialogsEnabled(false);
+        QVERIFY2(reference.openFlight(demoFlight_), qPrintable(reference.lastError()));
+        referenceLabels_[0] = labelsOf(reference);
+        reference.frameList()->setCurrentRow(1);
+        referenceLabels_[1] = labelsOf(reference);
+        QVERIFY(!referenceLabels_[0].empty() && !referenceLabels_[1].empty());
+    }
+
+    // The Cubert workflow: a dark cube and a white-reference cube recorded before the flight.
+    void whiteCubeCalibrationIsAppliedSavedAndClassified() {
+        const QString folder = freshCopy("white");
+        MainWindow window;
+        window.setDialogsEnabled(false);
+        QVERIFY2(window.openFlight(folder + "/flight.json"), qPrintable(window.lastError()));
+        const std::vector<std::uint16_t> rawLabels = labelsOf(window);
+        const double rawAgreement = agreement(rawLabels, referenceLabels_[0], true);
+
+        window.findChild<QAction*>("calibrationAction")->trigger();
+        CalibrationDialog* dialog = window.calibrationDialog();
+        QVERIFY(dialog != nullptr && dialog->isVisible());
+        QVERIFY(!dialog->applyButton()->isEnabled());
+        dialog->darkEdit()->setText(folder + "/dark.img");
+        dialog->whiteEdit()->setText(folder + "/white.img");
+        dialog->whiteExposureSpin()->setValue(kReferenceMs);
+        dialog->whiteReflectanceSpin()->setValue(kWhiteReflectance);
+        QSignalSpy computed(dialog, &CalibrationDialog::computed);
+        QTest::mouseClick(dialog->computeButton(), Qt::LeftButton);
+        QVERIFY(computed.wait(kTimeoutMs));
+        QVERIFY2(dialog->result().has_value(), qPrintable(messagesOf(*dialog).join('\n')));
+        const spectramap::StoredCalibration& stored = dialog->result()->calibration;
+        QCOMPARE(stored.method, spectramap::CalibrationMethod::WhiteReference);
+        QCOMPARE(stored.calibration.bands(), kBands);
+        for (int b = 0; b < kBands; ++b) {
+            QVERIFY(std::abs(stored.calibration.darkDn[b] - darkOf(b)) < 0.6);
+            const double expected = kWhiteReflectance / (kWhiteDn * responseOf(b));
+            QVERIFY2(std::abs(stored.calibration.gain[b] - expected) < 0.002 * expected, qPrintable(QString::number(b)));
+        }
+        QVERIFY(dialog->summaryLabel()->text().contains("White reference"));
+        QVERIFY(dialog->plot()->seriesNames().contains("Gain"));
+        QCOMPARE(dialog->plot()->axisTitles().front(), QString("Gain (reflectance per DN)"));
+        QVERIFY(dialog->applyButton()->isEnabled());
+
+        QSignalSpy reclassified(&window, &MainWindow::classificationUpdated);
+        QTest::mouseClick(dialog->applyButton(), Qt::LeftButton);
+        QVERIFY2(window.lastError().isEmpty(), qPrintable(window.lastError()));
+        // On disk and in memory alike: the flight is raw counts with this calibration.
+        const spectramap::Flight onDisk = spectramap::loadFlight((folder + "/flight.json").toStdString());
+        QCOMPARE(onDisk.radiometry.cubeValues, spectramap::CubeValues::RawCounts);
+        QVERIFY(onDisk.radiometry.calibration.has_value());
+        QCOMPARE(onDisk.radiometry.calibration->calibration.gain.size(), std::size_t(kBands));
+        QVERIFY(window.flight()->radiometry.calibration.has_value());
+        QCOMPARE(window.flight()->radiometry.calibration->calibration.gain, onDisk.radiometry.calibration->calibration.gain);
+        QCOMPARE(onDisk.radiometry.calibration->calibration.referenceIntegrationMs, std::optional<double>(kReferenceMs));
+
+        // The shown frame is classified calibrated: the original frames' labels, which the raw ones were not.
+        QTRY_VERIFY_WITH_TIMEOUT(reclassified.count() > 0, kTimeoutMs);
+        const std::vector<std::uint16_t> calibratedLabels = labelsOf(window);
+        const double calibratedAgreement = agreement(calibratedLabels, referenceLabels_[0], true);
+        QVERIFY2(calibratedAgreement > 0.99 && calibratedAgreement > rawAgreement + 0.05,
+                 qPrintable(QString("calibrated %1, raw %2").arg(calibratedAgreement).arg(rawAgreement)));
+        // Frame 1 was taken at twice the exposure: scaled by its own integration time.
+        window.frameList()->setCurrentRow(1);
+        QVERIFY(window.classification() == nullptr || window.classification()->cube == window.currentCubeShared());
+        const double frame1 = agreement(labelsOf(window), referenceLabels_[1]);
+        QVERIFY2(frame1 > 0.99, qPrintable(QString::number(frame1)));
+
+        // The plot: a picked pixel raw and calibrated side by side, each with its own axis, and the gain.
+        window.pickPixel(50, 60);
+        const auto* plot = window.spectrumPlot();
+        QVERIFY(plot->isCalibrated());
+        QCOMPARE(plot->valueAxisTitle(), QString("Reflectance"));
+        QCOMPARE(plot->rawAxisTitle(), QString("Digital number (DN)"));
+        QStringList axisTitles;
+        for (QAbstractAxis* axis : plot->chartView()->chart()->axes(Qt::Vertical)) axisTitles << axis->titleText();
+        QVERIFY(axisTitles.contains("Reflectance") && axisTitles.contains("Digital number (DN)") &&
+                axisTitles.contains(spectramap::gui::SpectrumPlot::gainAxisTitle()));
+        const auto curves = plot->shownCurves();
+        const auto find = [&](spectramap::gui::SpectrumPlot::CurveKind kind) {
+            return std::find_if(curves.begin(), curves.end(), [kind](const auto& c) { return c.kind == kind; });
+        };
+        using Kind = spectramap::gui::SpectrumPlot::CurveKind;
+        QVERIFY(find(Kind::Pixel) != curves.end() && find(Kind::RawPixel) != curves.end() &&
+                find(Kind::Gain) != curves.end());
+        QVERIFY(find(Kind::Pixel)->name.contains("reflectance"));
+        QVERIFY(find(Kind::RawPixel)->name.contains("DN"));
+        const Cube& cube = *window.currentCube();
+        for (int b = 0; b < kBands; b += 7) {
+            const double raw = cube.sample(50, 60, b);
+            QCOMPARE(find(Kind::RawPixel)->values[b], raw);
+            const double expected = stored.calibration.gain[b] * (raw - stored.calibration.darkDn[b]) * 10.0 / 20.0;
+            QVERIFY(std::abs(find(Kind::Pixel)->values[b] - expected) < 1e-9);
+        }
+        // A class from the pixel is reflectance, as the classifier compares it.
+        QVERIFY(window.addClassFromPickedPixel({"picked", QColor(1, 2, 3), {}}));
+        QCOMPARE(window.library().findByName("picked")->spectra.front().valueUnit, std::string("reflectance"));
+
+        // The session remembers what the dialog was given.
+        const QJsonObject inputs = window.workspace()->sessionJson().value("calibration_inputs").toObject();
+        QCOMPARE(inputs.value("white").toString(), folder + "/white.img");
+        QCOMPARE(inputs.value("dark").toString(), folder + "/dark.img");
+    }
+
+    // Panels seen in the first frame, drawn on it: the empirical line.
+    void panelsDrawnOnTheFrameMakeAnEmpiricalLine() {
+        const QString folder = freshCopy("panels");
+        MainWindow window;
+        window.setDialogsEnabled(false);
+        window.resize(1400, 900);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY2(window.openFlight(folder + "/flight.json"), qPrintable(window.lastError()));
+        labelsOf(window);
+        CalibrationDialog* dialog = window.openCalibrationDialog();
+        QVERIFY(dialog);
+        dialog->darkEdit()->setText(folder + "/dark.img");
+        auto* view = window.imageView();
+        view->zoomToFit();
+        for (const QRect& rect : {kWhitePanel, kGreyPanel}) {
+            QTest::mouseClick(dialog->drawButton(), Qt::LeftButton);
+            QVERIFY(view->isRectangleDrawing());
+            dragRectangle(view, rect);
+            QVERIFY(!view->isRectangleDrawing());
+        }
+        PanelTable* table = dialog->panelTable();
+        QCOMPARE(table->rowCount(), 2);
+        QCOMPARE(table->item(1, PanelTable::X)->text(), QString::number(kGreyPanel.x()));
+        QCOMPARE(table->item(1, PanelTable::Width)->text(), QString::number(kGreyPanel.width()));
+        QCOMPARE(table->item(0, PanelTable::Frame)->text(), QString("0"));
+        QCOMPARE(view->outlineCount(), 2);  // both outlined on the frame
+        table->item(0, PanelTable::Name)->setText("white");
+        table->item(0, PanelTable::Reflectance)->setText(QString::number(kWhiteReflectance));
+        table->item(1, PanelTable::Name)->setText("grey");
+        table->item(1, PanelTable::Reflectance)->setText(QString::number(kGreyReflectance));
+        // Another frame shows none of them.
+        window.frameList()->setCurrentRow(1);
+        QTRY_COMPARE_WITH_TIMEOUT(view->outlineCount(), 0, kTimeoutMs);
+        window.frameList()->setCurrentRow(0);
+        QTRY_COMPARE_WITH_TIMEOUT(view->outlineCount(), 2, kTimeoutMs);
+
+        // panels.json round trip.
+        const QString panelsFile = folder + "/panels.json";
+        QVERIFY(dialog->savePanels(panelsFile));
+        const spectramap::PanelsFile saved = spectramap::loadPanelsFile(panelsFile.toStdString());
+        QCOMPARE(saved.panels.size(), std::size_t(2));
+        QCOMPARE(saved.panels[1].name, std::string("grey"));
+        QCOMPARE(saved.panels[1].rect.width, kGreyPanel.width());
+        QCOMPARE(*saved.panels[1].reflectance, kGreyReflectance);
+        table->setRowCount(0);
+        QVERIFY(dialog->loadPanels(panelsFile));
+        QCOMPARE(table->rowCount(), 2);
+        QCOMPARE(table->item(0, PanelTable::Name)->text(), QString("white"));
+
+        QSignalSpy computed(dialog, &CalibrationDialog::computed);
+        QTest::mouseClick(dialog->computeButton(), Qt::LeftButton);
+        QVERIFY(computed.wait(kTimeoutMs));
+        QVERIFY2(dialog->result().has_value(), qPrintable(messagesOf(*dialog).join('\n')));
+        const spectramap::StoredCalibration& stored = dialog->result()->calibration;
+        QCOMPARE(stored.method, spectramap::CalibrationMethod::EmpiricalLine);
+        QCOMPARE(stored.rmsResidual.size(), std::size_t(kBands));
+        for (int b = 0; b < kBands; ++b) {
+            const double expected = kWhiteReflectance / (kWhiteDn * responseOf(b));
+            QVERIFY2(std::abs(stored.calibration.gain[b] - expected) < 0.01 * expected, qPrintable(QString::number(b)));
+            QVERIFY(std::abs(stored.calibration.offset[b]) < 0.01);
+        }
+        // The saturated pixels were left out, and said so.
+        QVERIFY2(messagesOf(*dialog).join('\n').contains("saturated"), qPrintable(messagesOf(*dialog).join('\n')));
+        QVERIFY(dialog->summaryLabel()->text().contains("Empirical line"));
+        QVERIFY(dialog->summaryLabel()->text().contains("RMS residual"));
+        const QStringList series = dialog->plot()->seriesNames();
+        QVERIFY(series.contains("Gain") && series.contains("Offset") && series.contains("RMS residual"));
+        QCOMPARE(dialog->plot()->axisTitles().size(), 2);
+
+        // An edit after Compute needs a new Compute before Apply.
+        table->item(1, PanelTable::Reflectance)->setText("0.31");
+        QVERIFY(!dialog->applyButton()->isEnabled());
+        table->item(1, PanelTable::Reflectance)->setText(QString::number(kGreyReflectance));
+        QTest::mouseClick(dialog->computeButton(), Qt::LeftButton);
+        QVERIFY(computed.wait(kTimeoutMs));
+        QVERIFY(dialog->applyButton()->isEnabled());
+        QVERIFY(dialog->applyResult());
+        const spectramap::Flight onDisk = spectramap::loadFlight((folder + "/flight.json").toStdString());
+        QVERIFY(onDisk.radiometry.calibration.has_value());
+        QCOMPARE(onDisk.radiometry.calibration->method, spectramap::CalibrationMethod::EmpiricalLine);
+        QCOMPARE(onDisk.radiometry.calibration->rmsResidual.size(), std::size_t(kBands));
+        const double calibrated = agreement(labelsAfterRun(window), referenceLabels_[0], true);
+        QVERIFY2(calibrated > 0.99, qPrintable(QString::number(calibrated)));
+
+        // Reopened (a new session on the same flight), the calibration is the flight's.
+        MainWindow again;
+        again.setDialogsEnabled(false);
+        QVERIFY(again.openFlight(folder + "/flight.json"));
+        QCOMPARE(again.flight()->radiometry.calibration->calibration.gain, stored.calibration.gain);
+        dialog->close();
+        QTRY_VERIFY(window.calibrationDialog() == nullptr);
+        QCOMPARE(view->outlineCount(), 0);
+    }
+
+    // The session's inputs come back with a recovered session (and fill the dialog again).
+    void aRecoveredSessionRemembersTheInputs() {
+        const QString folder = freshCopy("session");
+        QJsonObject session;
+        {
+            MainWindow window;
+            window.setDialogsEnabled(false);
+            QVERIFY(window.openFlight(folder + "/flight.json"));
+            CalibrationDialog* dialog = window.openCalibrationDialog();
+            dialog->whiteEdit()->setText(folder + "/white.img");
+            dialog->whiteExposureSpin()->setValue(kReferenceMs);
+            dialog->addDrawnPanel(0, kGreyPanel);
+            dialog->panelTable()->item(0, PanelTable::Reflectance)->setText(QString::number(kGreyReflectance));
+            QSignalSpy computed(dialog, &CalibrationDialog::computed);
+            QVERIFY(dialog->compute());
+            QVERIFY(computed.wait(kTimeoutMs));
+            QVERIFY2(dialog->result().has_value(), qPrintable(messagesOf(*dialog).join('\n')));
+            session = window.workspace()->sessionJson();
+        }
+        QVERIFY(session.contains("calibration_inputs"));
+        MainWindow window;
+        window.setDialogsEnabled(false);
+        QTemporaryDir autosaveFolder;  // discarded by the recovery
+        spectramap::gui::RecoverableSession recoverable{autosaveFolder.path(), QDateTime::currentDateTimeUtc(),
+                                                        session, {}, {}};
+        QVERIFY2(window.recoverSession(recoverable), qPrintable(window.lastError()));
+        CalibrationDialog* dialog = window.openCalibrationDialog();
+        QVERIFY(dialog);
+        QCOMPARE(dialog->whiteEdit()->text(), folder + "/white.img");
+        QCOMPARE(dialog->whiteExposureSpin()->value(), kReferenceMs);
+        QCOMPARE(dialog->panelTable()->rowCount(), 1);
+        QCOMPARE(dialog->panelTable()->item(0, PanelTable::X)->text(), QString::number(kGreyPanel.x()));
+    }
+
+    // Bad inputs are errors in the dialog (and the window's error dialog), never a crash; nothing is applied.
+    void badInputsAreErrorsInTheDialog() {
+        const QString folder = freshCopy("bad");
+        MainWindow window;
+        window.setDialogsEnabled(false);
+        QVERIFY(window.openFlight(folder + "/flight.json"));
+        CalibrationDialog* dialog = window.openCalibrationDialog();
+        QSignalSpy computed(dialog, &CalibrationDialog::computed);
+        const auto computeFails = [&](const QString& expected) {
+            window.findChild<QObject*>();  // keep the window's event loop turning
+            QTest::mouseClick(dialog->computeButton(), Qt::LeftButton);
+            QVERIFY(computed.count() > 0 || computed.wait(kTimeoutMs));
+            computed.clear();
+            QVERIFY(!dialog->result().has_value());
+            QVERIFY(!dialog->applyButton()->isEnabled());
+            const QString messages = messagesOf(*dialog).join('\n');
+            QVERIFY2(messages.contains(expected), qPrintable(messages));
+            QVERIFY2(window.lastError().contains(expected), qPrintable(window.lastError()));
+        };
+        computeFails("needs a white-reference cube or at least one panel");
+        // White at or below dark in every band: the dark cube given as the white one.
+        dialog->darkEdit()->setText(folder + "/dark.img");
+        dialog->whiteEdit()->setText(folder + "/dark.img");
+        computeFails("bands");
+        dialog->whiteEdit()->setText(folder + "/missing.img");
+        computeFails("missing.img");
+        dialog->whiteEdit()->clear();
+        dialog->addDrawnPanel(0, QRect(90, 90, 20, 20));  // past the frame's edge
+        computeFails("panel 1");
+        dialog->panelTable()->item(0, PanelTable::Width)->setText("wide");
+        computeFails("Panel row 1");
+        QVERIFY(!dialog->loadPanels(folder + "/flight.json"));  // not a panels file
+        QVERIFY(!window.lastError().isEmpty());
+        const spectramap::Flight onDisk = spectramap::loadFlight((folder + "/flight.json").toStdString());
+        QVERIFY(!onDisk.radiometry.calibration.has_value());
+        QVERIFY(!window.flight()->radiometry.calibration.has_value());
+    }
+
+    void noFlightNoDialog() {
+        MainWindow window;
+        window.setDialogsEnabled(false);
+        QVERIFY(window.openCalibrationDialog() == nullptr);
+        QVERIFY(window.lastError().contains("Open a flight"));
+    }
+
+    // PNGs for a person to look at (run under Xvfb by gui.calibration.screenshots.xvfb).
+    void writesScreenshots() {
+        const QString folder = freshCopy("screenshots");
+        MainWindow window;
+        window.setDialogsEnabled(false);
+        window.resize(1500, 950);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openFlight(folder + "/flight.json"));
+        labelsOf(window);
+        CalibrationDialog* dialog = window.openCalibrationDialog();
+        dialog->darkEdit()->setText(folder + "/dark.img");
+        dialog->addDrawnPanel(0, kWhitePanel);
+        dialog->addDrawnPanel(0, kGreyPanel);
+        auto* table = dialog->panelTable();
+        table->item(0, PanelTable::Name)->setText("white");
+        table->item(0, PanelTable::Reflectance)->setText(QString::number(kWhiteReflectance));
+        table->item(1, PanelTable::Name)->setText("grey");
+        table->item(1, PanelTable::Reflectance)->setText(QString::number(kGreyReflectance));
+        QSignalSpy computed(dialog, &CalibrationDialog::computed);
+        QVERIFY(dialog->compute());
+        QVERIFY(computed.wait(kTimeoutMs));
+        QVERIFY(dialog->result().has_value());
+        QVERIFY(QTest::qWaitForWindowExposed(dialog));
+        QTest::qWait(200);
+        const QDir out(SPECTRAMAP_GUI_SCREENSHOT_DIR);
+        QVERIFY(dialog->grab().save(out.filePath("calibration_dialog.png")));
+        QSignalSpy reclassified(&window, &MainWindow::classificationUpdated);
+        QVERIFY(dialog->applyResult());
+        QTRY_VERIFY_WITH_TIMEOUT(reclassified.count() > 0, kTimeoutMs);
+        window.pickPixel(60, 70);
+        QTest::qWait(200);
+        QVERIFY(window.grab().save(out.filePath("calibration_workstation.png")));
+        QVERIFY(window.spectrumPlot()->grab().save(out.filePath("calibration_spectral_plot.png")));
+        QVERIFY(window.spectrumPlot()->exportPng(out.filePath("calibration_spectral_plot_export.png"),
+                                                 QSize(1400, 600), 120));
+    }
+
+  private:
+    // A copy of the raw flight for one test (Apply writes its flight file).
+    QString freshCopy(const QString& name) {
+        const fs::path from = fs::path(rawFlight_.toStdString()).parent_path();
+        const fs::path to = fs::path(dir_.path().toStdString()) / name.toStdString();
+        fs::copy(from, to, fs::copy_options::recursive);
+        return QString::fromStdString(to.string());
+    }
+    // The shown frame's labels after the classification the last change started.
+    std::vector<std::uint16_t> labelsAfterRun(MainWindow& window) {
+        QSignalSpy updated(&window, &MainWindow::classificationUpdated);
+        [&] { QTRY_VERIFY_WITH_TIMEOUT(updated.count() > 0, kTimeoutMs); }();
+        return labelsOf(window);
+    }
+
+    QTemporaryDir dir_;
+    QString rawFlight_;
+    QString demoFlight_;
+    std::vector<std::uint16_t> referenceLabels_[2];
+};
+
+QTEST_MAIN(CalibrationTest)
+#include "test_calibration.moc"
