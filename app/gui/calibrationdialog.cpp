@@ -87,7 +87,7 @@ CalibrationDialog::CalibrationDialog(const Flight& flight, std::vector<double> w
     whiteExposure_->setToolTip(tr("The white cube's integration time: frames with other exposures are scaled "
                                   "by it"));
     whiteForm->addRow(tr("&Exposure:"), whiteExposure_);
-    whiteConstant_ = new QRadioButton(tr("&Constant"), whiteBox);
+    whiteConstant_ = new QRadioButton(tr("Co&nstant"), whiteBox);
     whiteConstant_->setChecked(true);
     whiteReflectance_ = new QDoubleSpinBox(whiteBox);
     whiteReflectance_->setObjectName("whiteReflectanceSpin");
@@ -124,7 +124,7 @@ CalibrationDialog::CalibrationDialog(const Flight& flight, std::vector<double> w
     auto* panelBox = new QGroupBox(tr("Reference panels in the frames"), this);
     auto* panelLayout = new QVBoxLayout(panelBox);
     panels_ = new PanelTable(panelBox);
-    drawButton_ = new QPushButton(tr("&Draw on Frame"), panelBox);
+    drawButton_ = new QPushButton(tr("Draw on &Frame"), panelBox);
     drawButton_->setObjectName("drawPanelButton");
     drawButton_->setToolTip(tr("Drag a rectangle over a panel on the shown frame: it becomes a row"));
     auto* addButton = new QPushButton(tr("&Add"), panelBox);
@@ -357,8 +357,8 @@ void CalibrationDialog::showBuild(const CalibrationBuild& build) {
         std::vector<double> sorted = c.rmsResidual;
         std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
         lines << tr("RMS residual: median %1, largest %2 (band %3)")
-                     .arg(sorted[sorted.size() / 2], 0, 'f', 4)
-                     .arg(*worst, 0, 'f', 4)
+                     .arg(sorted[sorted.size() / 2], 0, 'g', 3)
+                     .arg(*worst, 0, 'g', 3)
                      .arg(worst - c.rmsResidual.begin() + 1);
     }
     summary_->setText(lines.join(QStringLiteral("<br>")));

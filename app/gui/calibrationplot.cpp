@@ -25,10 +25,12 @@ QLineSeries* bandSeries(const QString& name, const std::vector<double>& values, 
     return series;
 }
 
+// From 0 (or below it, for negative values) to a little over the largest value, on round ticks.
 void setPaddedRange(QValueAxis* axis, double lo, double hi) {
     if (!(hi > lo)) hi = lo + (lo == 0 ? 1.0 : std::abs(lo));
     const double pad = 0.05 * (hi - lo);
-    axis->setRange(std::min(0.0, lo - pad), hi + pad);
+    axis->setRange(lo >= 0 ? 0.0 : lo - pad, hi <= 0 ? 0.0 : hi + pad);
+    axis->applyNiceNumbers();
 }
 }  // namespace
 
@@ -78,6 +80,7 @@ void CalibrationPlot::setCalibration(const StoredCalibration& stored, const std:
         // Offset and residual share a unit (reflectance), so one axis on the right.
         auto* reflectanceAxis = new QValueAxis;
         reflectanceAxis->setTitleText(tr("Offset, RMS residual (reflectance)"));
+        reflectanceAxis->setLabelFormat(QStringLiteral("%.2g"));
         chart()->addAxis(reflectanceAxis, Qt::AlignRight);
         double rlo = 0, rhi = 0;
         QPen offsetPen(QColor(20, 140, 60), 1.5, Qt::DashLine);

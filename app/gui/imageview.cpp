@@ -86,24 +86,28 @@ void ImageView::setOutlines(const std::vector<Outline>& outlines) {
     dark.setCosmetic(true);
     QPen light(QColor(0, 220, 255), 1.5);
     light.setCosmetic(true);
+    outlineCount_ = static_cast<int>(outlines.size());
     for (const Outline& o : outlines) {
         const QRectF r(o.rect);
         outlines_->addToGroup(scene()->addRect(r, dark));
         outlines_->addToGroup(scene()->addRect(r, light));
-        auto* label = new QGraphicsSimpleTextItem(o.name);
-        label->setBrush(QColor(0, 220, 255));
-        label->setPen(QPen(QColor(0, 0, 0, 160), 0.5));
-        label->setFlag(QGraphicsItem::ItemIgnoresTransformations);  // readable at any zoom
-        label->setPos(r.left(), r.bottom() + 0.5);
-        scene()->addItem(label);
-        outlines_->addToGroup(label);
+        // The name on a dark plate under the rectangle, screen-sized: readable at any zoom, on any ground.
+        auto* plate = new QGraphicsRectItem;
+        plate->setPen(Qt::NoPen);
+        plate->setBrush(QColor(0, 0, 0, 170));
+        plate->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+        plate->setPos(r.left(), r.bottom());
+        auto* label = new QGraphicsSimpleTextItem(o.name, plate);
+        label->setBrush(Qt::white);
+        label->setPos(3, 1);
+        plate->setRect(label->boundingRect().adjusted(0, 0, 6, 2));
+        scene()->addItem(plate);
+        outlines_->addToGroup(plate);
     }
 }
 
 int ImageView::outlineCount() const {
-    int rects = 0;
-    for (QGraphicsItem* item : outlines_->childItems()) rects += item->type() == QGraphicsRectItem::Type;
-    return rects / 2;
+    return outlineCount_;
 }
 
 void ImageView::setPickedPixel(std::optional<QPoint> pixel) {

@@ -84,6 +84,7 @@ class ImageView : public QGraphicsView {
     std::optional<QPoint> dragStart_;  // image pixel where the drawing drag began
     QGraphicsRectItem* rubberBand_ = nullptr;
     QGraphicsItemGroup* outlines_ = nullptr;
+    int outlineCount_ = 0;
 };
 
 }  // namespace spectramap::gui

@@ -168,7 +168,7 @@ QString SpectrumPlot::valueAxisTitle(const ValueUnit& unit) {
 }
 
 QString SpectrumPlot::gainAxisTitle() {
-    return tr("Gain (reflectance per DN)");
+    return tr("Gain (per DN)");
 }
 
 void SpectrumPlot::removeKind(CurveKind kind) {
@@ -177,7 +177,10 @@ void SpectrumPlot::removeKind(CurveKind kind) {
 
 void SpectrumPlot::setShownCube(const QString& title, const Cube& cube) {
     source_ = title;
-    cubeTitle_ = rawTitle_ = valueAxisTitle(valueUnitOf(cube.metadata(), cube.sampleType()));
+    cubeTitle_ = valueAxisTitle(valueUnitOf(cube.metadata(), cube.sampleType()));
+    rawTitle_ = tr("Raw (%1)").arg(cubeTitle_ == valueAxisTitle(ValueUnit{ValueUnit::Kind::DigitalNumber})
+                                       ? tr("DN")
+                                       : cubeTitle_);
     valueTitle_ = calibrated_ ? valueAxisTitle(ValueUnit{ValueUnit::Kind::Reflectance}) : cubeTitle_;
     removeKind(CurveKind::Pixel);
     removeKind(CurveKind::RawPixel);
@@ -208,7 +211,7 @@ void SpectrumPlot::setCalibration(const std::vector<double>& wavelengthsNm, cons
     calibrated_ = true;
     valueTitle_ = valueAxisTitle(ValueUnit{ValueUnit::Kind::Reflectance});
     removeKind(CurveKind::Gain);
-    curves_.push_back(Curve{tr("Calibration gain (right axis)"), CurveKind::Gain, Axis::Gain, wavelengthsNm, gain,
+    curves_.push_back(Curve{tr("Calibration gain (per DN, far right axis)"), CurveKind::Gain, Axis::Gain, wavelengthsNm, gain,
                             QColor(200, 120, 0), Qt::DotLine, 0, {}});
     gainCheck_->setVisible(true);
     rebuild();
@@ -441,6 +444,8 @@ void SpectrumPlot::fillChart(QChart* chart, const std::vector<Curve>& curves) co
         if (a.max <= a.min) a.max = a.min + (a.min == 0 ? 1 : std::abs(a.min));
         a.axis->setRange(std::min(0.0, a.min), a.max * 1.05);
         a.axis->setTitleText(titles[k]);
+        if (k == static_cast<std::size_t>(Axis::Value)) continue;
+        a.axis->applyNiceNumbers();  // round ticks on the right: they do not line up with the left's anyway
         if (k == static_cast<std::size_t>(Axis::Gain)) a.axis->setLabelFormat(QStringLiteral("%.2g"));
     }
     chart->legend()->setVisible(false);

@@ -29,6 +29,7 @@
 #include "cube/cubewriter.h"
 #include "demo/demoflight.h"
 #include "guitestsupport.h"
+#include "spectral/libraryjson.h"
 #include "imageview.h"
 #include "mainwindow.h"
 #include "paneltable.h"
@@ -50,8 +51,10 @@ constexpr double kReferenceMs = 10.0;
 // What the panels on frame 0 are, in the demo's DN (reflectance x ~255), and their reflectance.
 constexpr double kWhiteDn = 230.0, kWhiteReflectance = 0.9;
 constexpr double kGreyDn = kWhiteDn / 3.0, kGreyReflectance = 0.3;
+constexpr double kBlackDn = kWhiteDn / 18.0, kBlackReflectance = 0.05;
 const QRect kWhitePanel(8, 8, 12, 12);
 const QRect kGreyPanel(30, 8, 12, 12);
+const QRect kBlackPanel(52, 8, 12, 12);
 constexpr int kSaturatedPixels = 3;  // in the white panel, left out by the calibration
 
 // The sensor: raw = DN x response_b x (t / tRef) + dark_b, as 16-bit counts.
@@ -98,7 +101,7 @@ double agreement(const std::vector<std::uint16_t>& a, const std::vector<std::uin
     std::size_t same = 0, counted = 0;
     for (std::size_t i = 0; i < a.size(); ++i) {
         const QPoint p(static_cast<int>(i % kSizePx), static_cast<int>(i / kSizePx));
-        if (panels && (kWhitePanel.contains(p) || kGreyPanel.contains(p))) continue;
+        if (panels && (kWhitePanel.contains(p) || kGreyPanel.contains(p) || kBlackPanel.contains(p))) continue;
         same += a[i] == b[i];
         ++counted;
     }
@@ -124,6 +127,16 @@ void dragRectangle(spectramap::gui::ImageView* view, const QRect& pixels) {
     QTest::mousePress(view->viewport(), Qt::LeftButton, {}, viewPointOf(view, pixels.topLeft()));
     QTest::mouseMove(view->viewport(), viewPointOf(view, pixels.center()));
     QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, viewPointOf(view, pixels.bottomRight()));
+}
+
+// What the field team noted down for the three panels drawn in this order.
+void nameThePanels(PanelTable& table) {
+    const char* names[] = {"white", "grey", "black"};
+    const double reflectances[] = {kWhiteReflectance, kGreyReflectance, kBlackReflectance};
+    for (int row = 0; row < 3; ++row) {
+        table.item(row, PanelTable::Name)->setText(names[row]);
+        table.item(row, PanelTable::Reflectance)->setText(QString::number(reflectances[row]));
+    }
 }
 
 QStringList messagesOf(const CalibrationDialog& dialog) {
@@ -157,15 +170,25 @@ class CalibrationTest : public QObject {
             if (i == 0) {
                 paintPanel(counts, kWhitePanel, kWhiteDn);
                 paintPanel(counts, kGreyPanel, kGreyDn);
+                paintPanel(counts, kBlackPanel, kBlackDn);
                 for (int k = 0; k < kSaturatedPixels; ++k) counts.setSample(kWhitePanel.x() + k, kWhitePanel.y(), 5, 65535);
             }
             frame.cube = "frames/raw_" + std::to_string(frame.id) + ".img";
             frame.integrationMs = exposures[i];
             spectramap::writeCubeEnvi(counts, root / "raw" / frame.cube);
-            if (i == 0) spectramap::writeCubeEnvi(flatCube(counts, 8, kWhiteDn, false), root / "raw" / "white.img");
-            if (i == 0) spectramap::writeCubeEnvi(flatCube(counts, 8, 0, true), root / "raw" / "dark.img");
+            if (i == 0) spectramap::writeCubeEnvi(flatCube(counts, 16, kWhiteDn, false), root / "raw" / "white.img");
+            if (i == 0) spectramap::writeCubeEnvi(flatCube(counts, kSizePx, 0, true), root / "raw" / "dark.img");
         }
-        fs::copy_file(demo.libraryFile, root / "raw" / "library.json");
+        // The library a field team brings: reflectance (the demo's picked DN spectra on the panels' scale).
+        spectramap::SpectralLibrary reflectance;
+        for (spectramap::SpectralClass cls : demo.library.classes()) {
+            for (spectramap::ReferenceSpectrum& spectrum : cls.spectra) {
+                for (double& v : spectrum.values) v *= kWhiteReflectance / kWhiteDn;
+                spectrum.valueUnit = "reflectance";
+            }
+            reflectance.addClass(std::move(cls));
+        }
+        spectramap::saveLibraryJson(reflectance, root / "raw" / "library.json");
         raw.library = "library.json";
         raw.truth.clear();
         spectramap::saveFlight(raw, root / "raw" / "flight.json");
@@ -244,10 +267,10 @@ class CalibrationTest : public QObject {
         const auto* plot = window.spectrumPlot();
         QVERIFY(plot->isCalibrated());
         QCOMPARE(plot->valueAxisTitle(), QString("Reflectance"));
-        QCOMPARE(plot->rawAxisTitle(), QString("Digital number (DN)"));
+        QCOMPARE(plot->rawAxisTitle(), QString("Raw (DN)"));
         QStringList axisTitles;
         for (QAbstractAxis* axis : plot->chartView()->chart()->axes(Qt::Vertical)) axisTitles << axis->titleText();
-        QVERIFY(axisTitles.contains("Reflectance") && axisTitles.contains("Digital number (DN)") &&
+        QVERIFY(axisTitles.contains("Reflectance") && axisTitles.contains("Raw (DN)") &&
                 axisTitles.contains(spectramap::gui::SpectrumPlot::gainAxisTitle()));
         const auto curves = plot->shownCurves();
         const auto find = [&](spectramap::gui::SpectrumPlot::CurveKind kind) {
@@ -290,39 +313,36 @@ class CalibrationTest : public QObject {
         dialog->darkEdit()->setText(folder + "/dark.img");
         auto* view = window.imageView();
         view->zoomToFit();
-        for (const QRect& rect : {kWhitePanel, kGreyPanel}) {
+        for (const QRect& rect : {kWhitePanel, kGreyPanel, kBlackPanel}) {
             QTest::mouseClick(dialog->drawButton(), Qt::LeftButton);
             QVERIFY(view->isRectangleDrawing());
             dragRectangle(view, rect);
             QVERIFY(!view->isRectangleDrawing());
         }
         PanelTable* table = dialog->panelTable();
-        QCOMPARE(table->rowCount(), 2);
+        QCOMPARE(table->rowCount(), 3);
         QCOMPARE(table->item(1, PanelTable::X)->text(), QString::number(kGreyPanel.x()));
         QCOMPARE(table->item(1, PanelTable::Width)->text(), QString::number(kGreyPanel.width()));
         QCOMPARE(table->item(0, PanelTable::Frame)->text(), QString("0"));
-        QCOMPARE(view->outlineCount(), 2);  // both outlined on the frame
-        table->item(0, PanelTable::Name)->setText("white");
-        table->item(0, PanelTable::Reflectance)->setText(QString::number(kWhiteReflectance));
-        table->item(1, PanelTable::Name)->setText("grey");
-        table->item(1, PanelTable::Reflectance)->setText(QString::number(kGreyReflectance));
+        QCOMPARE(view->outlineCount(), 3);  // each outlined on the frame
+        nameThePanels(*table);
         // Another frame shows none of them.
         window.frameList()->setCurrentRow(1);
         QTRY_COMPARE_WITH_TIMEOUT(view->outlineCount(), 0, kTimeoutMs);
         window.frameList()->setCurrentRow(0);
-        QTRY_COMPARE_WITH_TIMEOUT(view->outlineCount(), 2, kTimeoutMs);
+        QTRY_COMPARE_WITH_TIMEOUT(view->outlineCount(), 3, kTimeoutMs);
 
         // panels.json round trip.
         const QString panelsFile = folder + "/panels.json";
         QVERIFY(dialog->savePanels(panelsFile));
         const spectramap::PanelsFile saved = spectramap::loadPanelsFile(panelsFile.toStdString());
-        QCOMPARE(saved.panels.size(), std::size_t(2));
+        QCOMPARE(saved.panels.size(), std::size_t(3));
         QCOMPARE(saved.panels[1].name, std::string("grey"));
         QCOMPARE(saved.panels[1].rect.width, kGreyPanel.width());
         QCOMPARE(*saved.panels[1].reflectance, kGreyReflectance);
         table->setRowCount(0);
         QVERIFY(dialog->loadPanels(panelsFile));
-        QCOMPARE(table->rowCount(), 2);
+        QCOMPARE(table->rowCount(), 3);
         QCOMPARE(table->item(0, PanelTable::Name)->text(), QString("white"));
 
         QSignalSpy computed(dialog, &CalibrationDialog::computed);
@@ -332,6 +352,9 @@ class CalibrationTest : public QObject {
         const spectramap::StoredCalibration& stored = dialog->result()->calibration;
         QCOMPARE(stored.method, spectramap::CalibrationMethod::EmpiricalLine);
         QCOMPARE(stored.rmsResidual.size(), std::size_t(kBands));
+        // Three panels on one line: what is left is the counts' rounding, far under 0.01 reflectance.
+        const double worstResidual = *std::max_element(stored.rmsResidual.begin(), stored.rmsResidual.end());
+        QVERIFY2(worstResidual > 0 && worstResidual < 0.005, qPrintable(QString::number(worstResidual)));
         for (int b = 0; b < kBands; ++b) {
             const double expected = kWhiteReflectance / (kWhiteDn * responseOf(b));
             QVERIFY2(std::abs(stored.calibration.gain[b] - expected) < 0.01 * expected, qPrintable(QString::number(b)));
@@ -461,13 +484,8 @@ class CalibrationTest : public QObject {
         labelsOf(window);
         CalibrationDialog* dialog = window.openCalibrationDialog();
         dialog->darkEdit()->setText(folder + "/dark.img");
-        dialog->addDrawnPanel(0, kWhitePanel);
-        dialog->addDrawnPanel(0, kGreyPanel);
-        auto* table = dialog->panelTable();
-        table->item(0, PanelTable::Name)->setText("white");
-        table->item(0, PanelTable::Reflectance)->setText(QString::number(kWhiteReflectance));
-        table->item(1, PanelTable::Name)->setText("grey");
-        table->item(1, PanelTable::Reflectance)->setText(QString::number(kGreyReflectance));
+        for (const QRect& rect : {kWhitePanel, kGreyPanel, kBlackPanel}) dialog->addDrawnPanel(0, rect);
+        nameThePanels(*dialog->panelTable());
         QSignalSpy computed(dialog, &CalibrationDialog::computed);
         QVERIFY(dialog->compute());
         QVERIFY(computed.wait(kTimeoutMs));
