@@ -79,7 +79,7 @@ bool LiveJob::start(LiveJobRequest request) {
                 if (live.map)
                     outcome.result = std::make_shared<ProcessResult>(
                         ProcessResult{std::move(*live.map), live.times, live.frames, live.stats,
-                                      live.thresholdUsed, live.canceled});
+                                      live.thresholdUsed, live.canceled, std::move(live.radiometry)});
             } catch (const std::exception& e) {
                 std::lock_guard<std::mutex> lock(runnerMutex_);
                 runner_ = nullptr;

@@ -292,6 +292,24 @@ class CalibrationTest : public QObject {
         QVERIFY(window.addClassFromPickedPixel({"picked", QColor(1, 2, 3), {}}));
         QCOMPARE(window.library().findByName("picked")->spectra.front().valueUnit, std::string("reflectance"));
 
+        // Process Flight and Live take the calibration from the flight (in memory, and the file Live replays).
+        QSignalSpy processed(&window, &MainWindow::processingFinished);
+        QVERIFY(window.processFlight());
+        QVERIFY(processed.wait(kTimeoutMs));
+        QVERIFY(window.processResult() && window.processResult()->failedFrames() == 0);
+        QVERIFY(window.processResult()->radiometry.calibration.has_value());
+        QCOMPARE(window.processResult()->radiometry.calibration->calibration.gain, stored.calibration.gain);
+        spectramap::SourceRequest replay;
+        replay.path = folder.toStdString();
+        replay.timing = spectramap::ReplayTiming::AsFastAsPossible;
+        QSignalSpy liveDone(&window, &MainWindow::liveFinished);
+        QVERIFY2(window.startLive("sources.replay", replay, 2), qPrintable(window.lastError()));
+        QVERIFY(liveDone.wait(kTimeoutMs));
+        QVERIFY2(liveDone.front().front().toString().isEmpty(), qPrintable(liveDone.front().front().toString()));
+        QVERIFY(window.processResult() && window.processResult()->frames.size() == 3);
+        QVERIFY(window.processResult()->radiometry.calibration.has_value());
+        QCOMPARE(window.processResult()->radiometry.calibration->calibration.gain, stored.calibration.gain);
+
         // The session remembers what the dialog was given.
         const QJsonObject inputs = window.workspace()->sessionJson().value("calibration_inputs").toObject();
         QCOMPARE(inputs.value("white").toString(), folder + "/white.img");
