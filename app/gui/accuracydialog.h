@@ -51,6 +51,8 @@ class AccuracyDialog : public QDialog {
     QString lastError() const { return lastError_; }
 
     bool isBusy() const { return job_->isRunning(); }
+    // The frame assessed: the shown cube, calibrated when its flight is.
+    const std::shared_ptr<const Cube>& cube() const { return cube_; }
     const AccuracyOutcome* outcome() const { return outcome_ ? &*outcome_ : nullptr; }
     // The threshold the figures are shown at (natural unit): the classifier's, or the one chosen on the plot.
     double figuresThreshold() const { return figuresThreshold_; }

@@ -14,6 +14,7 @@
 
 #include "accuracydialog.h"
 #include "backgroundjob.h"
+#include "calibrate/radiometriccalibration.h"
 #include "calibrationdialog.h"
 #include "classfrompixel.h"
 #include "classificationpanel.h"
@@ -547,7 +548,16 @@ AccuracyDialog* MainWindow::openAccuracyAssessment(bool mapTab) {
         reportError(tr("Accuracy assessment"), tr("Open a cube (with a classifier plugin loaded) first."));
         return nullptr;
     }
-    AccuracyDialog* dialog = openAccuracyDialog(this, currentCubeShared(), library(), registry_, classificationPanel_, map);
+    // The frame as the frame view classifies it: calibrated when the flight is (one pass, for the dialog's runs).
+    std::shared_ptr<const Cube> cube = currentCubeShared();
+    try {
+        if (const std::optional<BandAffine> calibration = cube ? workspace_->shownCalibration() : std::nullopt)
+            cube = std::make_shared<const Cube>(applyBandAffine(*cube, *calibration));
+    } catch (const std::exception& e) {
+        reportError(tr("Accuracy assessment"), QString::fromStdString(e.what()));
+        return nullptr;
+    }
+    AccuracyDialog* dialog = openAccuracyDialog(this, std::move(cube), library(), registry_, classificationPanel_, map);
     dialog->setDialogsEnabled(dialogsEnabled_);
     if (mapTab) dialog->showMapTab();
     return dialog;

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "accuracydialog.h"
 #include "calibrationdialog.h"
 #include "calibrationplot.h"
 #include "cube/cubereader.h"
@@ -288,6 +289,12 @@ class CalibrationTest : public QObject {
             const double expected = stored.calibration.gain[b] * (raw - stored.calibration.darkDn[b]) * 10.0 / 20.0;
             QVERIFY(std::abs(find(Kind::Pixel)->values[b] - expected) < 1e-9);
         }
+        // The Accuracy dialog assesses the frame as it is classified: calibrated.
+        spectramap::gui::AccuracyDialog* accuracy = window.openAccuracyAssessment(false);
+        QVERIFY(accuracy && accuracy->cube());
+        QCOMPARE(accuracy->cube()->sampleType(), SampleType::Float32);
+        QVERIFY(std::abs(accuracy->cube()->sample(50, 60, 3) - find(Kind::Pixel)->values[3]) < 1e-5);
+        accuracy->close();
         // A class from the pixel is reflectance, as the classifier compares it.
         QVERIFY(window.addClassFromPickedPixel({"picked", QColor(1, 2, 3), {}}));
         QCOMPARE(window.library().findByName("picked")->spectra.front().valueUnit, std::string("reflectance"));
