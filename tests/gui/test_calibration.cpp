@@ -8,6 +8,8 @@
 #include <QChart>
 #include <QChartView>
 #include <QDoubleSpinBox>
+#include <QFile>
+#include <QRadioButton>
 #include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
@@ -306,6 +308,7 @@ class CalibrationTest : public QObject {
         QVERIFY(window.processResult() && window.processResult()->failedFrames() == 0);
         QVERIFY(window.processResult()->radiometry.calibration.has_value());
         QCOMPARE(window.processResult()->radiometry.calibration->calibration.gain, stored.calibration.gain);
+        const auto processedMap = window.processResult();
         spectramap::SourceRequest replay;
         replay.path = folder.toStdString();
         replay.timing = spectramap::ReplayTiming::AsFastAsPossible;
@@ -313,7 +316,9 @@ class CalibrationTest : public QObject {
         QVERIFY2(window.startLive("sources.replay", replay, 2), qPrintable(window.lastError()));
         QVERIFY(liveDone.wait(kTimeoutMs));
         QVERIFY2(liveDone.front().front().toString().isEmpty(), qPrintable(liveDone.front().front().toString()));
-        QVERIFY(window.processResult() && window.processResult()->frames.size() == 3);
+        // (frames the pipeline could not keep up with are dropped: at least one was mapped)
+        QVERIFY(window.processResult() && window.processResult() != processedMap &&
+                !window.processResult()->frames.empty());
         QVERIFY(window.processResult()->radiometry.calibration.has_value());
         QCOMPARE(window.processResult()->radiometry.calibration->calibration.gain, stored.calibration.gain);
 
@@ -488,6 +493,49 @@ class CalibrationTest : public QObject {
         const spectramap::Flight onDisk = spectramap::loadFlight((folder + "/flight.json").toStdString());
         QVERIFY(!onDisk.radiometry.calibration.has_value());
         QVERIFY(!window.flight()->radiometry.calibration.has_value());
+    }
+
+    // The white panel's reflectance as a spectrum file (CSV), resampled to the bands; one that does not cover
+    // them is an error naming the file.
+    void aWhiteSpectrumFileGivesTheReflectancePerBand() {
+        const QString folder = freshCopy("spectrum");
+        const auto writeSpectrum = [&](const QString& name, double fromNm, double toNm) {
+            QFile file(folder + "/" + name);
+            [&] { QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Text)); }();
+            QString header = "name", row = "white panel";
+            for (double nm = fromNm; nm <= toNm + 1e-9; nm += 10) {
+                header += QString(",%1").arg(nm);
+                row += QString(",%1").arg(0.8 + 0.15 * (nm - 300) / 750);  // 0.8 at 300 nm, 0.95 at 1050 nm
+            }
+            file.write((header + "\n" + row + "\n").toUtf8());
+            return folder + "/" + name;
+        };
+        MainWindow window;
+        window.setDialogsEnabled(false);
+        QVERIFY(window.openFlight(folder + "/flight.json"));
+        CalibrationDialog* dialog = window.openCalibrationDialog();
+        dialog->darkEdit()->setText(folder + "/dark.img");
+        dialog->whiteEdit()->setText(folder + "/white.img");
+        dialog->whiteExposureSpin()->setValue(kReferenceMs);
+        QTest::mouseClick(dialog->whiteSpectrumButton(), Qt::LeftButton);
+        QVERIFY(dialog->whiteSpectrumEdit()->isEnabled() && !dialog->whiteReflectanceSpin()->isEnabled());
+        dialog->whiteSpectrumEdit()->setText(writeSpectrum("white_panel.csv", 300, 1050));
+        QSignalSpy computed(dialog, &CalibrationDialog::computed);
+        QVERIFY(dialog->compute());
+        QVERIFY(computed.wait(kTimeoutMs));
+        QVERIFY2(dialog->result().has_value(), qPrintable(messagesOf(*dialog).join('\n')));
+        const auto& gain = dialog->result()->calibration.calibration.gain;
+        const std::vector<double> wavelengths = spectramap::demoBandCentresNm(kBands);
+        for (int b : {0, kBands / 2, kBands - 1}) {
+            const double reflectance = 0.8 + 0.15 * (wavelengths[b] - 300) / 750;
+            const double expected = reflectance / (kWhiteDn * responseOf(b));
+            QVERIFY2(std::abs(gain[b] - expected) < 0.005 * expected, qPrintable(QString::number(b)));
+        }
+        dialog->whiteSpectrumEdit()->setText(writeSpectrum("short.csv", 500, 800));  // not 350..1000 nm
+        QVERIFY(dialog->compute());
+        QVERIFY(computed.wait(kTimeoutMs));
+        QVERIFY(!dialog->result().has_value());
+        QVERIFY2(messagesOf(*dialog).join('\n').contains("short.csv"), qPrintable(messagesOf(*dialog).join('\n')));
     }
 
     void noFlightNoDialog() {
