@@ -343,6 +343,15 @@ class CalibrationTest : public QObject {
         dialog->darkEdit()->setText(folder + "/dark.img");
         auto* view = window.imageView();
         view->zoomToFit();
+        // Escape gives up a drawing; a click while drawing picks no pixel.
+        QTest::mouseClick(dialog->drawButton(), Qt::LeftButton);
+        QVERIFY(view->isRectangleDrawing());
+        QTest::mousePress(view->viewport(), Qt::LeftButton, {}, viewPointOf(view, QPoint(40, 40)));
+        QVERIFY(!window.pickedPixel().has_value());
+        QTest::keyClick(view, Qt::Key_Escape);
+        QVERIFY(!view->isRectangleDrawing());
+        QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, viewPointOf(view, QPoint(50, 50)));
+        QCOMPARE(dialog->panelTable()->rowCount(), 0);
         for (const QRect& rect : {kWhitePanel, kGreyPanel, kBlackPanel}) {
             QTest::mouseClick(dialog->drawButton(), Qt::LeftButton);
             QVERIFY(view->isRectangleDrawing());
