@@ -50,21 +50,22 @@ CalibrationDialog::CalibrationDialog(const Flight& flight, std::vector<double> w
                                      const QJsonObject& inputs, QWidget* parent)
     : QDialog(parent), flight_(flight), wavelengthsNm_(std::move(wavelengthsNm)) {
     setObjectName("CalibrationDialog");
-    setWindowTitle(tr("Calibration - %1").arg(QString::fromStdString(flight_.name.empty() ? flight_.file.string()
-                                                                                          : flight_.name)));
+    setWindowTitle(
+        tr("Calibration - %1")
+            .arg(QString::fromStdString(flight_.name.empty() ? flight_.file.string() : flight_.name)));
     job_ = new BackgroundJob(this);
     job_->setDetachOnDestroy(true);  // the build owns its copies of the flight and the inputs
     const QString cubeFilter = tr("Cubes (*.hdr *.img *.tif *.tiff *.mat);;All files (*)");
-    const QString spectrumFilter =
-        tr("Spectra (*.csv *.txt *.json *.sli *.hdr);;All files (*)");
+    const QString spectrumFilter = tr("Spectra (*.csv *.txt *.json *.sli *.hdr);;All files (*)");
 
     auto* darkBox = new QGroupBox(tr("Dark reference"), this);
     auto* darkForm = new QFormLayout(darkBox);
     darkEdit_ = new QLineEdit(darkBox);
     darkEdit_->setObjectName("darkEdit");
     darkEdit_->setPlaceholderText(tr("None: no dark subtraction"));
-    darkEdit_->setToolTip(tr("A dark cube (lens cap, or the camera's dark session): its mean per band is "
-                             "subtracted"));
+    darkEdit_->setToolTip(
+        tr("A dark cube (lens cap, or the camera's dark session): its mean per band is "
+           "subtracted"));
     auto* darkBrowse = new QToolButton(darkBox);
     darkBrowse->setText(tr("Browse..."));
     addFormRow(darkForm, tr("&Dark cube:"), fileRow(darkEdit_, darkBrowse), darkEdit_);
@@ -84,8 +85,9 @@ CalibrationDialog::CalibrationDialog(const Flight& flight, std::vector<double> w
     whiteExposure_->setDecimals(3);
     whiteExposure_->setSuffix(tr(" ms"));
     whiteExposure_->setSpecialValueText(tr("not known"));
-    whiteExposure_->setToolTip(tr("The white cube's integration time: frames with other exposures are scaled "
-                                  "by it"));
+    whiteExposure_->setToolTip(
+        tr("The white cube's integration time: frames with other exposures are scaled "
+           "by it"));
     whiteForm->addRow(tr("&Exposure:"), whiteExposure_);
     whiteConstant_ = new QRadioButton(tr("Co&nstant"), whiteBox);
     whiteConstant_->setChecked(true);
@@ -187,8 +189,9 @@ CalibrationDialog::CalibrationDialog(const Flight& flight, std::vector<double> w
             [this, cubeFilter] { browse(darkEdit_, tr("Dark cube"), cubeFilter); });
     connect(whiteBrowse, &QToolButton::clicked, this,
             [this, cubeFilter] { browse(whiteEdit_, tr("White-reference cube"), cubeFilter); });
-    connect(spectrumBrowse, &QToolButton::clicked, this,
-            [this, spectrumFilter] { browse(whiteSpectrumEdit_, tr("White panel spectrum"), spectrumFilter); });
+    connect(spectrumBrowse, &QToolButton::clicked, this, [this, spectrumFilter] {
+        browse(whiteSpectrumEdit_, tr("White panel spectrum"), spectrumFilter);
+    });
     for (QLineEdit* edit : {darkEdit_, whiteEdit_, whiteSpectrumEdit_})
         connect(edit, &QLineEdit::textChanged, this, &CalibrationDialog::inputsEdited);
     for (QDoubleSpinBox* spin : {whiteExposure_, whiteReflectance_})
@@ -220,8 +223,9 @@ CalibrationDialog::CalibrationDialog(const Flight& flight, std::vector<double> w
     });
     connect(saveButton, &QPushButton::clicked, this, [this] {
         const QString suggested =
-            panelsFile_.isEmpty() ? QString::fromStdString((flight_.file.parent_path() / kPanelsFileName).string())
-                                  : panelsFile_;
+            panelsFile_.isEmpty()
+                ? QString::fromStdString((flight_.file.parent_path() / kPanelsFileName).string())
+                : panelsFile_;
         const QString path =
             QFileDialog::getSaveFileName(this, tr("Save panels"), suggested, tr("Panels (*.json)"));
         if (!path.isEmpty()) savePanels(path);
@@ -235,8 +239,8 @@ CalibrationDialog::CalibrationDialog(const Flight& flight, std::vector<double> w
 CalibrationDialog::~CalibrationDialog() = default;
 
 void CalibrationDialog::browse(QLineEdit* edit, const QString& title, const QString& filter) {
-    const QString start = edit->text().isEmpty() ? QString::fromStdString(flight_.file.parent_path().string())
-                                                 : edit->text();
+    const QString start =
+        edit->text().isEmpty() ? QString::fromStdString(flight_.file.parent_path().string()) : edit->text();
     const QString path = QFileDialog::getOpenFileName(this, title, start, filter);
     if (!path.isEmpty()) edit->setText(path);
 }
@@ -253,8 +257,9 @@ void CalibrationDialog::restore(const QJsonObject& json) {
         panelsFile_ = QString::fromStdString(in.panels.file.string());
         panels_->setPanels(in.panels);
     } catch (const std::exception& e) {
-        addMessage(tr("The session's calibration inputs do not read: %1").arg(QString::fromStdString(e.what())),
-                   true);
+        addMessage(
+            tr("The session's calibration inputs do not read: %1").arg(QString::fromStdString(e.what())),
+            true);
     }
 }
 
@@ -267,7 +272,8 @@ CalibrationInputs CalibrationDialog::inputs() const {
     if (whiteSpectrum_->isChecked()) {
         in.whiteReflectanceFile = whiteSpectrumEdit_->text().trimmed().toStdString();
         if (!in.whiteCube.empty() && in.whiteReflectanceFile.empty())
-            throw Error(tr("Give the white panel's spectrum file, or choose a constant reflectance").toStdString());
+            throw Error(
+                tr("Give the white panel's spectrum file, or choose a constant reflectance").toStdString());
     }
     const std::filesystem::path panelsFile = panelsFile_.isEmpty()
                                                  ? flight_.file.parent_path() / kPanelsFileName
@@ -341,16 +347,19 @@ void CalibrationDialog::showBuild(const CalibrationBuild& build) {
     const StoredCalibration& c = build.calibration;
     QStringList lines;
     lines << (c.method == CalibrationMethod::EmpiricalLine
-                  ? tr("<b>Empirical line</b> over %n panel(s)", nullptr, static_cast<int>(build.panels.size()))
+                  ? tr("<b>Empirical line</b> over %n panel(s)", nullptr,
+                       static_cast<int>(build.panels.size()))
                   : tr("<b>White reference</b>"));
     for (const PanelReport& p : build.panels) {
         const QString where = p.frameId < 0 ? tr("white-reference cube") : tr("frame %1").arg(p.frameId);
         lines << tr("%1 (%2): %n pixel(s)", nullptr, p.pixels)
-                     .arg(QString::fromStdString(p.name).toHtmlEscaped(), where) +
-                     (p.saturatedPixels > 0 ? tr(", %n saturated left out", nullptr, p.saturatedPixels) : QString());
+                         .arg(QString::fromStdString(p.name).toHtmlEscaped(), where) +
+                     (p.saturatedPixels > 0 ? tr(", %n saturated left out", nullptr, p.saturatedPixels)
+                                            : QString());
     }
     lines << (c.calibration.referenceIntegrationMs
-                  ? tr("Reference exposure %1 ms: frames are scaled by their own").arg(*c.calibration.referenceIntegrationMs)
+                  ? tr("Reference exposure %1 ms: frames are scaled by their own")
+                        .arg(*c.calibration.referenceIntegrationMs)
                   : tr("No exposure scaling"));
     if (!c.rmsResidual.empty()) {
         const auto worst = std::max_element(c.rmsResidual.begin(), c.rmsResidual.end());

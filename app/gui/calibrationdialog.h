@@ -1,11 +1,11 @@
 #pragma once
-// Flight > Calibration...: from raw counts to reflectance for the open flight. The dark source (a dark cube,
-// or none), the white source (a white-reference cube with its exposure and its panel's reflectance, a constant
-// or a spectrum file) and/or reference panels in the frames (a table; a rectangle drawn on the shown frame
-// adds one; panels.json loads and saves it). Compute builds the calibration (buildCalibration, off the GUI
-// thread, as `spectramap-cli calibrate` does) and shows its warnings or error and the gain per band (offset
-// and residuals for an empirical line); Apply hands it to the window, which puts it in the flight and saves
-// the flight file. Not modal: the frame view stays usable for drawing panels.
+// Tools > Calibration...: from raw counts to reflectance for the open flight. The dark source (a dark cube,
+// or none), the white source (a white-reference cube with its exposure and its panel's reflectance, a
+// constant or a spectrum file) and/or reference panels in the frames (a table; a rectangle drawn on the shown
+// frame adds one; panels.json loads and saves it). Compute builds the calibration (buildCalibration, off the
+// GUI thread, as `spectramap-cli calibrate` does) and shows its warnings or error and the gain per band
+// (offset and residuals for an empirical line); Apply hands it to the window, which puts it in the flight and
+// saves the flight file. Not modal: the frame view stays usable for drawing panels.
 #include <QDialog>
 #include <QJsonObject>
 

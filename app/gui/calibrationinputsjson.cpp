@@ -24,7 +24,8 @@ QJsonObject calibrationInputsToJson(const CalibrationInputs& inputs, const QStri
     o["panels_file"] = pathText(inputs.panels.file);
     // The panels file's own JSON (panelsfile.h), which refuses an empty list: none is no key.
     if (!inputs.panels.panels.empty())
-        o["panels"] = QJsonDocument::fromJson(QByteArray::fromStdString(panelsToJson(inputs.panels))).object();
+        o["panels"] =
+            QJsonDocument::fromJson(QByteArray::fromStdString(panelsToJson(inputs.panels))).object();
     return o;
 }
 
@@ -32,13 +33,14 @@ CalibrationInputs calibrationInputsFromJson(const QJsonObject& json) {
     CalibrationInputs inputs;
     inputs.darkCube = pathOf(json, "dark");
     inputs.whiteCube = pathOf(json, "white");
-    if (json.contains("white_integration_ms")) inputs.whiteIntegrationMs = json.value("white_integration_ms").toDouble();
+    if (json.contains("white_integration_ms"))
+        inputs.whiteIntegrationMs = json.value("white_integration_ms").toDouble();
     inputs.whiteReflectance = json.value("white_reflectance").toDouble(inputs.whiteReflectance);
     inputs.whiteReflectanceFile = pathOf(json, "white_reflectance_file");
     const std::filesystem::path panelsFile = pathOf(json, "panels_file");
     if (json.contains("panels"))
-        inputs.panels = panelsFromJson(QJsonDocument(json.value("panels").toObject()).toJson().toStdString(),
-                                       panelsFile);
+        inputs.panels =
+            panelsFromJson(QJsonDocument(json.value("panels").toObject()).toJson().toStdString(), panelsFile);
     inputs.panels.file = panelsFile;
     return inputs;
 }

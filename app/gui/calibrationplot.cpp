@@ -52,7 +52,8 @@ void CalibrationPlot::clear() {
     chart()->legend()->setVisible(false);
 }
 
-void CalibrationPlot::setCalibration(const StoredCalibration& stored, const std::vector<double>& wavelengthsNm) {
+void CalibrationPlot::setCalibration(const StoredCalibration& stored,
+                                     const std::vector<double>& wavelengthsNm) {
     clear();
     const RadiometricCalibration& c = stored.calibration;
     const bool haveWavelengths = wavelengthsNm.size() == c.gain.size();
@@ -85,8 +86,9 @@ void CalibrationPlot::setCalibration(const StoredCalibration& stored, const std:
         double rlo = 0, rhi = 0;
         QPen offsetPen(QColor(20, 140, 60), 1.5, Qt::DashLine);
         QPen residualPen(QColor(200, 40, 40), 1.5, Qt::DotLine);
-        for (QLineSeries* s : {bandSeries(tr("Offset"), c.offset, xs, offsetPen, rlo, rhi),
-                               bandSeries(tr("RMS residual"), stored.rmsResidual, xs, residualPen, rlo, rhi)}) {
+        for (QLineSeries* s :
+             {bandSeries(tr("Offset"), c.offset, xs, offsetPen, rlo, rhi),
+              bandSeries(tr("RMS residual"), stored.rmsResidual, xs, residualPen, rlo, rhi)}) {
             chart()->addSeries(s);
             s->attachAxis(x);
             s->attachAxis(reflectanceAxis);

@@ -46,10 +46,9 @@ ClassificationOutcome classifyFrame(const PluginRegistry& registry, const Classi
     outcome.cube = request.cube;
     try {
         if (!request.cube || request.cube->empty()) throw std::runtime_error("no cube");
-        outcome.result =
-            FrameClassifier(registry, request.classify)
-                .classify(*request.cube, request.library, feedback,
-                          request.calibration ? &*request.calibration : nullptr);
+        outcome.result = FrameClassifier(registry, request.classify)
+                             .classify(*request.cube, request.library, feedback,
+                                       request.calibration ? &*request.calibration : nullptr);
         if (request.vectorize) vectorizeOutcome(request, outcome, feedback);
         outcome.edges.resize(outcome.result.labels.size());
         detectEdges(outcome.result.labels.data(), outcome.result.width, outcome.result.height,
@@ -61,8 +60,9 @@ ClassificationOutcome classifyFrame(const PluginRegistry& registry, const Classi
                 const int label = outcome.result.labels[static_cast<std::size_t>(y) * width + x];
                 if (label == 0) continue;
                 const std::vector<double> spectrum =
-                    request.calibration ? applyAffine(*request.calibration, request.cube->spectrumAsDouble(x, y))
-                                        : request.cube->spectrumAsDouble(x, y);
+                    request.calibration
+                        ? applyAffine(*request.calibration, request.cube->spectrumAsDouble(x, y))
+                        : request.cube->spectrumAsDouble(x, y);
                 std::vector<double>& sum = outcome.classMeans[label];
                 if (sum.empty()) sum.assign(spectrum.size(), 0.0);
                 for (std::size_t b = 0; b < spectrum.size(); ++b) sum[b] += spectrum[b];

@@ -28,8 +28,8 @@ struct ClassificationRequest {
     std::shared_ptr<const Cube> cube;
     SpectralLibrary library;  // a copy: the GUI may edit its own while this runs
     ClassifyOptions classify;
-    // The frame's raw-to-reflectance map (RadiometricCalibration::affineFor with the frame's exposure), applied
-    // first as a flight run does; the class means are then reflectance too.
+    // The frame's raw-to-reflectance map (RadiometricCalibration::affineFor with the frame's exposure),
+    // applied first as a flight run does; the class means are then reflectance too.
     std::optional<BandAffine> calibration;
     // Vectorizing (the pipeline's pixel-space stage, segmentFrame): polygons are traced when `vectorize` is
     // set, and approximated when segment.approximation names a method; the area filter runs with a geometry

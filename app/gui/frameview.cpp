@@ -161,7 +161,8 @@ void FrameView::runClassification() {
         workspace_->setClassification(std::nullopt);
         imageView_->setOverlay({});
         imageView_->setEdges({});
-        classificationPanel_->setStatus(tr("Classification failed: %1").arg(QString::fromStdString(e.what())));
+        classificationPanel_->setStatus(
+            tr("Classification failed: %1").arg(QString::fromStdString(e.what())));
         emit classificationUpdated();
         return;
     }
@@ -264,7 +265,8 @@ void FrameView::showPixel(int x, int y) {
     }
     // Side by side on a calibrated frame: reflectance (what is classified) and the raw counts it came from.
     if (calibration)
-        spectrumPlot_->setPixelSpectrum(name, cube.metadata().wavelengthsNm, applyAffine(*calibration, raw), raw);
+        spectrumPlot_->setPixelSpectrum(name, cube.metadata().wavelengthsNm, applyAffine(*calibration, raw),
+                                        raw);
     else
         spectrumPlot_->setPixelSpectrum(name, cube.metadata().wavelengthsNm, raw);
 }

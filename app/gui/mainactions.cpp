@@ -133,8 +133,9 @@ MainActions::MainActions(QMainWindow* window, QUndoStack* undoStack) {
     QMenu* tools = bar->addMenu(MainWindow::tr("&Tools"));
     calibration = tools->addAction(MainWindow::tr("&Calibration..."));
     calibration->setObjectName("calibrationAction");
-    calibration->setToolTip(MainWindow::tr("Calibrate the flight's raw counts to reflectance: dark and white "
-                                           "references, panels in the frames"));
+    calibration->setToolTip(
+        MainWindow::tr("Calibrate the flight's raw counts to reflectance: dark and white "
+                       "references, panels in the frames"));
     accuracy = tools->addAction(MainWindow::tr("&Accuracy Assessment..."));
 
     QMenu* help = bar->addMenu(MainWindow::tr("&Help"));

@@ -238,15 +238,18 @@ void MainWindow::setOpenHookForTests(OpenHook hook) {
 }
 
 bool MainWindow::openCube(const QString& path) {
-    return opener_->open<Cube>(opener_->sessionJob(), path, tr("Cannot open cube"), readUserCube, [this, path](Cube cube) {
-        if (calibrationDialog_) calibrationDialog_->close();  // it calibrates the flight that goes
-        workspace_->setFlight(std::nullopt);
-        frameList_->clear();
-        frameView_->showCube(std::make_shared<const Cube>(std::move(cube)), QFileInfo(path).fileName(), path, -1);
-        setWindowTitle(tr("Spectramap - %1[*]").arg(QFileInfo(path).fileName()));
-        recentFiles_->add(path);
-        return true;
-    });
+    return opener_->open<Cube>(opener_->sessionJob(), path, tr("Cannot open cube"), readUserCube,
+                               [this, path](Cube cube) {
+                                   if (calibrationDialog_)
+                                       calibrationDialog_->close();  // it calibrates the flight that goes
+                                   workspace_->setFlight(std::nullopt);
+                                   frameList_->clear();
+                                   frameView_->showCube(std::make_shared<const Cube>(std::move(cube)),
+                                                        QFileInfo(path).fileName(), path, -1);
+                                   setWindowTitle(tr("Spectramap - %1[*]").arg(QFileInfo(path).fileName()));
+                                   recentFiles_->add(path);
+                                   return true;
+                               });
 }
 
 bool MainWindow::openPath(const QString& path) {
@@ -548,16 +551,19 @@ AccuracyDialog* MainWindow::openAccuracyAssessment(bool mapTab) {
         reportError(tr("Accuracy assessment"), tr("Open a cube (with a classifier plugin loaded) first."));
         return nullptr;
     }
-    // The frame as the frame view classifies it: calibrated when the flight is (one pass, for the dialog's runs).
+    // The frame as the frame view classifies it: calibrated when the flight is (one pass, for the dialog's
+    // runs).
     std::shared_ptr<const Cube> cube = currentCubeShared();
     try {
-        if (const std::optional<BandAffine> calibration = cube ? workspace_->shownCalibration() : std::nullopt)
+        if (const std::optional<BandAffine> calibration =
+                cube ? workspace_->shownCalibration() : std::nullopt)
             cube = std::make_shared<const Cube>(applyBandAffine(*cube, *calibration));
     } catch (const std::exception& e) {
         reportError(tr("Accuracy assessment"), QString::fromStdString(e.what()));
         return nullptr;
     }
-    AccuracyDialog* dialog = openAccuracyDialog(this, std::move(cube), library(), registry_, classificationPanel_, map);
+    AccuracyDialog* dialog =
+        openAccuracyDialog(this, std::move(cube), library(), registry_, classificationPanel_, map);
     dialog->setDialogsEnabled(dialogsEnabled_);
     if (mapTab) dialog->showMapTab();
     return dialog;
@@ -565,8 +571,9 @@ AccuracyDialog* MainWindow::openAccuracyAssessment(bool mapTab) {
 
 CalibrationDialog* MainWindow::openCalibrationDialog() {
     if (!flight()) {
-        reportError(tr("Calibration"), tr("Open a flight first (File > Open Flight): a calibration belongs to "
-                                          "the flight whose frames it calibrates."));
+        reportError(tr("Calibration"),
+                    tr("Open a flight first (File > Open Flight): a calibration belongs to "
+                       "the flight whose frames it calibrates."));
         return nullptr;
     }
     if (calibrationDialog_) {
@@ -577,10 +584,13 @@ CalibrationDialog* MainWindow::openCalibrationDialog() {
     std::vector<double> wavelengths;
     if (const Cube* cube = currentCube(); cube && cube->bands() == flight()->camera.bands)
         wavelengths = cube->metadata().wavelengthsNm;
-    auto* dialog = new CalibrationDialog(*flight(), std::move(wavelengths), workspace_->calibrationInputs(), this);
+    auto* dialog =
+        new CalibrationDialog(*flight(), std::move(wavelengths), workspace_->calibrationInputs(), this);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
-    dialog->setErrorSink([this](const QString& title, const QString& message) { reportError(title, message); });
-    dialog->setApplyHandler([this](const StoredCalibration& calibration) { return applyCalibration(calibration); });
+    dialog->setErrorSink(
+        [this](const QString& title, const QString& message) { reportError(title, message); });
+    dialog->setApplyHandler(
+        [this](const StoredCalibration& calibration) { return applyCalibration(calibration); });
     const auto remember = [this, dialog] {
         try {
             workspace_->setCalibrationInputs(dialog->inputsJson());
@@ -609,7 +619,8 @@ CalibrationDialog* MainWindow::calibrationDialog() const {
 
 void MainWindow::startPanelDrawing() {
     if (!workspace_->currentFrame()) {
-        reportError(tr("Draw a panel"), tr("Show a frame of the flight first: panels are drawn on its frames."));
+        reportError(tr("Draw a panel"),
+                    tr("Show a frame of the flight first: panels are drawn on its frames."));
         return;
     }
     centralTabs_->setCurrentWidget(imageView_);

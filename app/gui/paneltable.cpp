@@ -16,10 +16,12 @@ PanelTable::PanelTable(QWidget* parent) : QTableWidget(0, ColumnCount, parent) {
     setObjectName("panelTable");
     setHorizontalHeaderLabels({tr("Name"), tr("Frame"), tr("X"), tr("Y"), tr("Width"), tr("Height"),
                                tr("Reflectance"), tr("Spectrum file")});
-    horizontalHeaderItem(Reflectance)->setToolTip(tr("The panel's reflectance as a fraction (0.99), or leave "
-                                                     "it empty and give a spectrum file"));
-    horizontalHeaderItem(SpectrumFile)->setToolTip(
-        tr("The panel's reflectance spectrum (CSV or any library format), resampled to the bands"));
+    horizontalHeaderItem(Reflectance)
+        ->setToolTip(tr("The panel's reflectance as a fraction (0.99), or leave "
+                        "it empty and give a spectrum file"));
+    horizontalHeaderItem(SpectrumFile)
+        ->setToolTip(
+            tr("The panel's reflectance spectrum (CSV or any library format), resampled to the bands"));
     horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     horizontalHeader()->setSectionResizeMode(SpectrumFile, QHeaderView::Stretch);
     verticalHeader()->setVisible(false);
@@ -125,7 +127,8 @@ QString PanelTable::freshName() const {
     for (int n = rowCount() + 1;; ++n) {
         const QString name = tr("panel %1").arg(n);
         bool taken = false;
-        for (int row = 0; row < rowCount(); ++row) taken = taken || (item(row, Name) && item(row, Name)->text() == name);
+        for (int row = 0; row < rowCount(); ++row)
+            taken = taken || (item(row, Name) && item(row, Name)->text() == name);
         if (!taken) return name;
     }
 }

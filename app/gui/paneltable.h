@@ -1,7 +1,8 @@
 #pragma once
-// The Calibration dialog's table of reference panels in the flight's frames, one row each: name, frame id, the
-// rectangle in pixels (x, y, width, height) and the panel's reflectance, as a constant or a spectrum file:
-// what panels.json holds (calibrate/panelsfile.h). Cells are edited in place; a drawn rectangle adds a row.
+// The Calibration dialog's table of reference panels in the flight's frames, one row each: name, frame id,
+// the rectangle in pixels (x, y, width, height) and the panel's reflectance, as a constant or a spectrum
+// file: what panels.json holds (calibrate/panelsfile.h). Cells are edited in place; a drawn rectangle adds a
+// row.
 #include <QTableWidget>
 
 #include <filesystem>

@@ -65,7 +65,9 @@ QPen penOf(const SpectrumPlot::Curve& curve) {
     using Kind = SpectrumPlot::CurveKind;
     QPen pen(curve.colour);
     pen.setStyle(curve.style);
-    pen.setWidthF(curve.kind == Kind::Pixel ? 2.5 : curve.kind == Kind::Pinned || curve.kind == Kind::RawPixel ? 2.0 : 1.5);
+    pen.setWidthF(curve.kind == Kind::Pixel                                    ? 2.5
+                  : curve.kind == Kind::Pinned || curve.kind == Kind::RawPixel ? 2.0
+                                                                               : 1.5);
     return pen;
 }
 
@@ -178,9 +180,10 @@ void SpectrumPlot::removeKind(CurveKind kind) {
 void SpectrumPlot::setShownCube(const QString& title, const Cube& cube) {
     source_ = title;
     cubeTitle_ = valueAxisTitle(valueUnitOf(cube.metadata(), cube.sampleType()));
-    rawTitle_ = tr("Raw (%1)").arg(cubeTitle_ == valueAxisTitle(ValueUnit{ValueUnit::Kind::DigitalNumber})
-                                       ? tr("DN")
-                                       : cubeTitle_);
+    rawTitle_ =
+        tr("Raw (%1)")
+            .arg(cubeTitle_ == valueAxisTitle(ValueUnit{ValueUnit::Kind::DigitalNumber}) ? tr("DN")
+                                                                                         : cubeTitle_);
     valueTitle_ = calibrated_ ? valueAxisTitle(ValueUnit{ValueUnit::Kind::Reflectance}) : cubeTitle_;
     removeKind(CurveKind::Pixel);
     removeKind(CurveKind::RawPixel);
@@ -211,8 +214,15 @@ void SpectrumPlot::setCalibration(const std::vector<double>& wavelengthsNm, cons
     calibrated_ = true;
     valueTitle_ = valueAxisTitle(ValueUnit{ValueUnit::Kind::Reflectance});
     removeKind(CurveKind::Gain);
-    curves_.push_back(Curve{tr("Calibration gain (per DN, far right axis)"), CurveKind::Gain, Axis::Gain, wavelengthsNm, gain,
-                            QColor(200, 120, 0), Qt::DotLine, 0, {}});
+    curves_.push_back(Curve{tr("Calibration gain (per DN, far right axis)"),
+                            CurveKind::Gain,
+                            Axis::Gain,
+                            wavelengthsNm,
+                            gain,
+                            QColor(200, 120, 0),
+                            Qt::DotLine,
+                            0,
+                            {}});
     gainCheck_->setVisible(true);
     rebuild();
 }
@@ -305,7 +315,8 @@ std::vector<SpectrumPlot::Curve> SpectrumPlot::shownCurves() const {
     std::vector<Curve> shown;
     for (const Curve& c : curves_)
         if ((c.kind != CurveKind::Reference || referencesVisible_) &&
-            (c.kind != CurveKind::ClassMean || classMeansVisible_) && (c.kind != CurveKind::Gain || gainVisible_))
+            (c.kind != CurveKind::ClassMean || classMeansVisible_) &&
+            (c.kind != CurveKind::Gain || gainVisible_))
             shown.push_back(c);
     return shown;
 }

@@ -9,12 +9,12 @@
 #include <QChartView>
 #include <QDoubleSpinBox>
 #include <QFile>
-#include <QRadioButton>
 #include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
+#include <QRadioButton>
 #include <QSignalSpy>
 #include <QTabWidget>
 #include <QTemporaryDir>
@@ -32,10 +32,10 @@
 #include "cube/cubewriter.h"
 #include "demo/demoflight.h"
 #include "guitestsupport.h"
-#include "spectral/libraryjson.h"
 #include "imageview.h"
 #include "mainwindow.h"
 #include "paneltable.h"
+#include "spectral/libraryjson.h"
 #include "spectrumplot.h"
 #include "workspace.h"
 
@@ -99,12 +99,14 @@ void paintPanel(Cube& raw, const QRect& rect, double dn) {
 }
 
 // The share of pixels with the same label, outside the panels (which the original frames do not have).
-double agreement(const std::vector<std::uint16_t>& a, const std::vector<std::uint16_t>& b, bool panels = false) {
+double agreement(const std::vector<std::uint16_t>& a, const std::vector<std::uint16_t>& b,
+                 bool panels = false) {
     if (a.size() != b.size() || a.empty()) return 0.0;
     std::size_t same = 0, counted = 0;
     for (std::size_t i = 0; i < a.size(); ++i) {
         const QPoint p(static_cast<int>(i % kSizePx), static_cast<int>(i / kSizePx));
-        if (panels && (kWhitePanel.contains(p) || kGreyPanel.contains(p) || kBlackPanel.contains(p))) continue;
+        if (panels && (kWhitePanel.contains(p) || kGreyPanel.contains(p) || kBlackPanel.contains(p)))
+            continue;
         same += a[i] == b[i];
         ++counted;
     }
@@ -114,9 +116,9 @@ double agreement(const std::vector<std::uint16_t>& a, const std::vector<std::uin
 // The labels of the shown frame once its classification is current.
 std::vector<std::uint16_t> labelsOf(MainWindow& window) {
     [&] {
-        QTRY_VERIFY_WITH_TIMEOUT(window.classification() != nullptr &&
-                                     window.classification()->cube == window.currentCubeShared(),
-                                 kTimeoutMs);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            window.classification() != nullptr && window.classification()->cube == window.currentCubeShared(),
+            kTimeoutMs);
     }();
     return window.classification() ? window.classification()->result.labels : std::vector<std::uint16_t>{};
 }
@@ -174,13 +176,16 @@ class CalibrationTest : public QObject {
                 paintPanel(counts, kWhitePanel, kWhiteDn);
                 paintPanel(counts, kGreyPanel, kGreyDn);
                 paintPanel(counts, kBlackPanel, kBlackDn);
-                for (int k = 0; k < kSaturatedPixels; ++k) counts.setSample(kWhitePanel.x() + k, kWhitePanel.y(), 5, 65535);
+                for (int k = 0; k < kSaturatedPixels; ++k)
+                    counts.setSample(kWhitePanel.x() + k, kWhitePanel.y(), 5, 65535);
             }
             frame.cube = "frames/raw_" + std::to_string(frame.id) + ".img";
             frame.integrationMs = exposures[i];
             spectramap::writeCubeEnvi(counts, root / "raw" / frame.cube);
-            if (i == 0) spectramap::writeCubeEnvi(flatCube(counts, 16, kWhiteDn, false), root / "raw" / "white.img");
-            if (i == 0) spectramap::writeCubeEnvi(flatCube(counts, kSizePx, 0, true), root / "raw" / "dark.img");
+            if (i == 0)
+                spectramap::writeCubeEnvi(flatCube(counts, 16, kWhiteDn, false), root / "raw" / "white.img");
+            if (i == 0)
+                spectramap::writeCubeEnvi(flatCube(counts, kSizePx, 0, true), root / "raw" / "dark.img");
         }
         // The library a field team brings: reflectance (the demo's picked DN spectra on the panels' scale).
         spectramap::SpectralLibrary reflectance;
@@ -234,7 +239,8 @@ class CalibrationTest : public QObject {
         for (int b = 0; b < kBands; ++b) {
             QVERIFY(std::abs(stored.calibration.darkDn[b] - darkOf(b)) < 0.6);
             const double expected = kWhiteReflectance / (kWhiteDn * responseOf(b));
-            QVERIFY2(std::abs(stored.calibration.gain[b] - expected) < 0.002 * expected, qPrintable(QString::number(b)));
+            QVERIFY2(std::abs(stored.calibration.gain[b] - expected) < 0.002 * expected,
+                     qPrintable(QString::number(b)));
         }
         QVERIFY(dialog->summaryLabel()->text().contains("White reference"));
         QVERIFY(dialog->plot()->seriesNames().contains("Gain"));
@@ -250,8 +256,10 @@ class CalibrationTest : public QObject {
         QVERIFY(onDisk.radiometry.calibration.has_value());
         QCOMPARE(onDisk.radiometry.calibration->calibration.gain.size(), std::size_t(kBands));
         QVERIFY(window.flight()->radiometry.calibration.has_value());
-        QCOMPARE(window.flight()->radiometry.calibration->calibration.gain, onDisk.radiometry.calibration->calibration.gain);
-        QCOMPARE(onDisk.radiometry.calibration->calibration.referenceIntegrationMs, std::optional<double>(kReferenceMs));
+        QCOMPARE(window.flight()->radiometry.calibration->calibration.gain,
+                 onDisk.radiometry.calibration->calibration.gain);
+        QCOMPARE(onDisk.radiometry.calibration->calibration.referenceIntegrationMs,
+                 std::optional<double>(kReferenceMs));
 
         // The shown frame is classified calibrated: the original frames' labels, which the raw ones were not.
         QTRY_VERIFY_WITH_TIMEOUT(reclassified.count() > 0, kTimeoutMs);
@@ -261,7 +269,8 @@ class CalibrationTest : public QObject {
                  qPrintable(QString("calibrated %1, raw %2").arg(calibratedAgreement).arg(rawAgreement)));
         // Frame 1 was taken at twice the exposure: scaled by its own integration time.
         window.frameList()->setCurrentRow(1);
-        QVERIFY(window.classification() == nullptr || window.classification()->cube == window.currentCubeShared());
+        QVERIFY(window.classification() == nullptr ||
+                window.classification()->cube == window.currentCubeShared());
         const double frame1 = agreement(labelsOf(window), referenceLabels_[1]);
         QVERIFY2(frame1 > 0.99, qPrintable(QString::number(frame1)));
 
@@ -272,12 +281,14 @@ class CalibrationTest : public QObject {
         QCOMPARE(plot->valueAxisTitle(), QString("Reflectance"));
         QCOMPARE(plot->rawAxisTitle(), QString("Raw (DN)"));
         QStringList axisTitles;
-        for (QAbstractAxis* axis : plot->chartView()->chart()->axes(Qt::Vertical)) axisTitles << axis->titleText();
+        for (QAbstractAxis* axis : plot->chartView()->chart()->axes(Qt::Vertical))
+            axisTitles << axis->titleText();
         QVERIFY(axisTitles.contains("Reflectance") && axisTitles.contains("Raw (DN)") &&
                 axisTitles.contains(spectramap::gui::SpectrumPlot::gainAxisTitle()));
         const auto curves = plot->shownCurves();
         const auto find = [&](spectramap::gui::SpectrumPlot::CurveKind kind) {
-            return std::find_if(curves.begin(), curves.end(), [kind](const auto& c) { return c.kind == kind; });
+            return std::find_if(curves.begin(), curves.end(),
+                                [kind](const auto& c) { return c.kind == kind; });
         };
         using Kind = spectramap::gui::SpectrumPlot::CurveKind;
         QVERIFY(find(Kind::Pixel) != curves.end() && find(Kind::RawPixel) != curves.end() &&
@@ -288,7 +299,8 @@ class CalibrationTest : public QObject {
         for (int b = 0; b < kBands; b += 7) {
             const double raw = cube.sample(50, 60, b);
             QCOMPARE(find(Kind::RawPixel)->values[b], raw);
-            const double expected = stored.calibration.gain[b] * (raw - stored.calibration.darkDn[b]) * 10.0 / 20.0;
+            const double expected =
+                stored.calibration.gain[b] * (raw - stored.calibration.darkDn[b]) * 10.0 / 20.0;
             QVERIFY(std::abs(find(Kind::Pixel)->values[b] - expected) < 1e-9);
         }
         // The Accuracy dialog assesses the frame as it is classified: calibrated.
@@ -299,9 +311,11 @@ class CalibrationTest : public QObject {
         accuracy->close();
         // A class from the pixel is reflectance, as the classifier compares it.
         QVERIFY(window.addClassFromPickedPixel({"picked", QColor(1, 2, 3), {}}));
-        QCOMPARE(window.library().findByName("picked")->spectra.front().valueUnit, std::string("reflectance"));
+        QCOMPARE(window.library().findByName("picked")->spectra.front().valueUnit,
+                 std::string("reflectance"));
 
-        // Process Flight and Live take the calibration from the flight (in memory, and the file Live replays).
+        // Process Flight and Live take the calibration from the flight (in memory, and the file Live
+        // replays).
         QSignalSpy processed(&window, &MainWindow::processingFinished);
         QVERIFY(window.processFlight());
         QVERIFY(processed.wait(kTimeoutMs));
@@ -315,7 +329,8 @@ class CalibrationTest : public QObject {
         QSignalSpy liveDone(&window, &MainWindow::liveFinished);
         QVERIFY2(window.startLive("sources.replay", replay, 2), qPrintable(window.lastError()));
         QVERIFY(liveDone.wait(kTimeoutMs));
-        QVERIFY2(liveDone.front().front().toString().isEmpty(), qPrintable(liveDone.front().front().toString()));
+        QVERIFY2(liveDone.front().front().toString().isEmpty(),
+                 qPrintable(liveDone.front().front().toString()));
         // (frames the pipeline could not keep up with are dropped: at least one was mapped)
         QVERIFY(window.processResult() && window.processResult() != processedMap &&
                 !window.processResult()->frames.empty());
@@ -396,11 +411,13 @@ class CalibrationTest : public QObject {
         QVERIFY2(worstResidual > 0 && worstResidual < 0.005, qPrintable(QString::number(worstResidual)));
         for (int b = 0; b < kBands; ++b) {
             const double expected = kWhiteReflectance / (kWhiteDn * responseOf(b));
-            QVERIFY2(std::abs(stored.calibration.gain[b] - expected) < 0.01 * expected, qPrintable(QString::number(b)));
+            QVERIFY2(std::abs(stored.calibration.gain[b] - expected) < 0.01 * expected,
+                     qPrintable(QString::number(b)));
             QVERIFY(std::abs(stored.calibration.offset[b]) < 0.01);
         }
         // The saturated pixels were left out, and said so.
-        QVERIFY2(messagesOf(*dialog).join('\n').contains("saturated"), qPrintable(messagesOf(*dialog).join('\n')));
+        QVERIFY2(messagesOf(*dialog).join('\n').contains("saturated"),
+                 qPrintable(messagesOf(*dialog).join('\n')));
         QVERIFY(dialog->summaryLabel()->text().contains("Empirical line"));
         QVERIFY(dialog->summaryLabel()->text().contains("RMS residual"));
         const QStringList series = dialog->plot()->seriesNames();
@@ -444,7 +461,9 @@ class CalibrationTest : public QObject {
             dialog->whiteEdit()->setText(folder + "/white.img");
             dialog->whiteExposureSpin()->setValue(kReferenceMs);
             dialog->addDrawnPanel(0, kGreyPanel);
-            dialog->panelTable()->item(0, PanelTable::Reflectance)->setText(QString::number(kGreyReflectance));
+            dialog->panelTable()
+                ->item(0, PanelTable::Reflectance)
+                ->setText(QString::number(kGreyReflectance));
             QSignalSpy computed(dialog, &CalibrationDialog::computed);
             QVERIFY(dialog->compute());
             QVERIFY(computed.wait(kTimeoutMs));
@@ -455,8 +474,8 @@ class CalibrationTest : public QObject {
         MainWindow window;
         window.setDialogsEnabled(false);
         QTemporaryDir autosaveFolder;  // discarded by the recovery
-        spectramap::gui::RecoverableSession recoverable{autosaveFolder.path(), QDateTime::currentDateTimeUtc(),
-                                                        session, {}, {}};
+        spectramap::gui::RecoverableSession recoverable{
+            autosaveFolder.path(), QDateTime::currentDateTimeUtc(), session, {}, {}};
         QVERIFY2(window.recoverSession(recoverable), qPrintable(window.lastError()));
         CalibrationDialog* dialog = window.openCalibrationDialog();
         QVERIFY(dialog);
@@ -544,7 +563,8 @@ class CalibrationTest : public QObject {
         QVERIFY(dialog->compute());
         QVERIFY(computed.wait(kTimeoutMs));
         QVERIFY(!dialog->result().has_value());
-        QVERIFY2(messagesOf(*dialog).join('\n').contains("short.csv"), qPrintable(messagesOf(*dialog).join('\n')));
+        QVERIFY2(messagesOf(*dialog).join('\n').contains("short.csv"),
+                 qPrintable(messagesOf(*dialog).join('\n')));
     }
 
     void noFlightNoDialog() {
