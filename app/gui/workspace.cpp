@@ -1,5 +1,6 @@
 #include "workspace.h"
 
+#include "calibrationinputsjson.h"
 #include "librarydocument.h"
 #include "util/error.h"
 
@@ -28,6 +29,10 @@ const SpectralLibrary& Workspace::library() const {
 
 void Workspace::setFlight(std::optional<Flight> flight) {
     flight_ = std::move(flight);
+    // Calibration inputs belong to one flight: another flight's are not kept in this session.
+    if (!calibrationInputs_.isEmpty() &&
+        (!flight_ || calibrationInputsFlight(calibrationInputs_) != QString::fromStdString(flight_->file.string())))
+        calibrationInputs_ = {};
     emit flightChanged();
     emit sessionChanged(false);
 }

@@ -483,6 +483,11 @@ class CalibrationTest : public QObject {
         QCOMPARE(dialog->whiteExposureSpin()->value(), kReferenceMs);
         QCOMPARE(dialog->panelTable()->rowCount(), 1);
         QCOMPARE(dialog->panelTable()->item(0, PanelTable::X)->text(), QString::number(kGreyPanel.x()));
+        // Another flight is another session: these inputs are not its.
+        QVERIFY(window.workspace()->sessionJson().contains("calibration_inputs"));
+        QVERIFY(window.openFlight(demoFlight_));
+        QVERIFY(window.calibrationDialog() == nullptr || !window.calibrationDialog()->isVisible());
+        QVERIFY(!window.workspace()->sessionJson().contains("calibration_inputs"));
     }
 
     // Bad inputs are errors in the dialog (and the window's error dialog), never a crash; nothing is applied.
