@@ -267,6 +267,10 @@ class CalibrationTest : public QObject {
         const double calibratedAgreement = agreement(calibratedLabels, referenceLabels_[0], true);
         QVERIFY2(calibratedAgreement > 0.99 && calibratedAgreement > rawAgreement + 0.05,
                  qPrintable(QString("calibrated %1, raw %2").arg(calibratedAgreement).arg(rawAgreement)));
+        // Its class means are reflectance too (the plot compares them with the library's).
+        QVERIFY(!window.classification()->classMeans.empty());
+        for (const auto& mean : window.classification()->classMeans)
+            QVERIFY(*std::max_element(mean.second.begin(), mean.second.end()) < 1.0);
         // Frame 1 was taken at twice the exposure: scaled by its own integration time.
         window.frameList()->setCurrentRow(1);
         QVERIFY(window.classification() == nullptr ||
@@ -303,6 +307,13 @@ class CalibrationTest : public QObject {
                 stored.calibration.gain[b] * (raw - stored.calibration.darkDn[b]) * 10.0 / 20.0;
             QVERIFY(std::abs(find(Kind::Pixel)->values[b] - expected) < 1e-9);
         }
+        // The CSV export names both, with their units.
+        QTemporaryDir csvDir;
+        QVERIFY(plot->exportCsv(csvDir.filePath("spectra.csv")));
+        QFile csv(csvDir.filePath("spectra.csv"));
+        QVERIFY(csv.open(QIODevice::ReadOnly));
+        const QString header = QString::fromUtf8(csv.readLine());
+        QVERIFY2(header.contains("Pixel x=50 y=60 reflectance") && header.contains("raw (DN"), qPrintable(header));
         // The Accuracy dialog assesses the frame as it is classified: calibrated.
         spectramap::gui::AccuracyDialog* accuracy = window.openAccuracyAssessment(false);
         QVERIFY(accuracy && accuracy->cube());
