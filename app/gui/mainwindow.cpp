@@ -647,7 +647,7 @@ bool MainWindow::applyCalibration(const StoredCalibration& calibration) {
     }
     const QString file = QString::fromStdString(flight()->file.string());
     try {
-        if (flight()->file.empty()) throw Error("the flight has no file to save it to");
+        if (flight()->file.empty()) throw Error(tr("the flight has no file to save it to").toStdString());
         const Flight calibrated = withCalibration(*flight(), calibration);
         saveFlight(calibrated, calibrated.file);  // atomic: the old file stays whole when this fails
         workspace_->setFlightRadiometry(calibrated.radiometry);

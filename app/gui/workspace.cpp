@@ -76,7 +76,7 @@ std::optional<BandAffine> Workspace::shownCalibration() const {
     try {
         return stored->calibration.affineFor(frame->integrationMs);
     } catch (const Error& e) {
-        throw Error(cubePath_.toStdString() + ": frame " + std::to_string(frame->id) + ": " + e.what());
+        throw Error(tr("%1: frame %2: %3").arg(cubePath_).arg(frame->id).arg(QString::fromUtf8(e.what())).toStdString());
     }
 }
 
