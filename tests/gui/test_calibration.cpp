@@ -265,6 +265,8 @@ class CalibrationTest : public QObject {
         QTRY_VERIFY_WITH_TIMEOUT(reclassified.count() > 0, kTimeoutMs);
         const std::vector<std::uint16_t> calibratedLabels = labelsOf(window);
         const double calibratedAgreement = agreement(calibratedLabels, referenceLabels_[0], true);
+        qInfo("labels as the original frames' outside the panels: raw %.4f, calibrated %.4f", rawAgreement,
+              calibratedAgreement);
         QVERIFY2(calibratedAgreement > 0.99 && calibratedAgreement > rawAgreement + 0.05,
                  qPrintable(QString("calibrated %1, raw %2").arg(calibratedAgreement).arg(rawAgreement)));
         // Its class means are reflectance too (the plot compares them with the library's).
