@@ -23,11 +23,12 @@ void printRawSummary(const DemoFlightResult& result) {
         longestMs = std::max(longestMs, f.integrationMs);
         if (f.cloudTransmittance < 1) cloudy += (cloudy.empty() ? "" : ", ") + std::to_string(f.id);
     }
-    std::printf("raw counts: integration %.1f-%.1f ms, cloud over frames %s; dark cube %s, panels %s; "
-                "%zu samples saturated\n",
-                shortestMs, longestMs, cloudy.empty() ? "none" : cloudy.c_str(),
-                result.darkFile.filename().string().c_str(), result.panelsFile.filename().string().c_str(),
-                result.saturatedSamples);
+    std::printf(
+        "raw counts: integration %.1f-%.1f ms, cloud over frames %s; dark cube %s, panels %s; "
+        "%zu samples saturated\n",
+        shortestMs, longestMs, cloudy.empty() ? "none" : cloudy.c_str(),
+        result.darkFile.filename().string().c_str(), result.panelsFile.filename().string().c_str(),
+        result.saturatedSamples);
 }
 
 }  // namespace
@@ -57,7 +58,8 @@ int runDemoData(const QStringList& arguments) {
         {"raw",
          "Raw camera counts instead: a cloud over the middle third of the flight, the auto exposure's "
          "integration times in the flight file, the sensor's response and dark signal, white and grey "
-         "reference panels on the first frame (panels.json, grey_panel.csv), a lens-cap dark cube "
+         "reference panels that every frame sees, the first frame's first (panels.json, "
+         "grey_panel.csv), a lens-cap dark cube "
          "(dark.img) and a library of the materials' reflectance spectra. Calibrate it with "
          "`spectramap-cli calibrate`."});
     parser.addOption({"write-reflectance",

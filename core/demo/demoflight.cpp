@@ -394,9 +394,12 @@ demo_raw::FrameLight frameLight(const DemoFramePlan& frame) {
 
 }  // namespace
 
-Cube renderDemoFrame(const DemoFlightOptions& options, const DemoFramePlan& frame,
-                     std::vector<std::uint8_t>* centreLabels, int threads, Cube* trueReflectance) {
-    validateDemoFlightOptions(options);
+namespace {
+
+// renderDemoFrame with the flight's panels already laid (a raw flight's; computed from its whole plan).
+Cube renderFrame(const DemoFlightOptions& options, const DemoFramePlan& frame,
+                 const std::vector<DemoPanel>& panels, std::vector<std::uint8_t>* centreLabels, int threads,
+                 Cube* trueReflectance) {
     if (!(frame.heightAglM > 0) || !(frame.fovDeg > 0 && frame.fovDeg < 180))
         throw Error("demo frame " + std::to_string(frame.id) + ": height and FOV must be positive");
     if (options.raw && !(frame.integrationMs > 0))
@@ -423,7 +426,7 @@ Cube renderDemoFrame(const DemoFlightOptions& options, const DemoFramePlan& fram
         raw.bandScale = demo_raw::rawBandScale(centres, frameLight(frame));
         const std::vector<double> dark = demo_raw::darkLevelDn(centres);
         raw.darkDn.assign(dark.begin(), dark.end());
-        raw.panels = demoPanels(options, planDemoFlight(options).front());
+        raw.panels = panels;
     }
     threads = renderThreads(options, threads);
     std::uint8_t* data = cube.samples<std::uint8_t>();
@@ -443,6 +446,16 @@ Cube renderDemoFrame(const DemoFlightOptions& options, const DemoFramePlan& fram
     work(0);
     for (auto& thread : pool) thread.join();
     return cube;
+}
+
+}  // namespace
+
+Cube renderDemoFrame(const DemoFlightOptions& options, const DemoFramePlan& frame,
+                     std::vector<std::uint8_t>* centreLabels, int threads, Cube* trueReflectance) {
+    validateDemoFlightOptions(options);
+    const std::vector<DemoPanel> panels =
+        options.raw ? demoPanels(options, planDemoFlight(options)) : std::vector<DemoPanel>{};
+    return renderFrame(options, frame, panels, centreLabels, threads, trueReflectance);
 }
 
 Cube renderDemoDarkFrame(const DemoFlightOptions& options) {
@@ -519,7 +532,7 @@ LabelRaster renderDemoTruth(const std::vector<DemoFramePlan>& frames, const Demo
     const DemoScene scene;
     // A raw flight's reference panels are no class: unlabelled, so no accuracy counts them.
     const std::vector<DemoPanel> panels =
-        options.raw ? demoPanels(options, frames.front()) : std::vector<DemoPanel>{};
+        options.raw ? demoPanels(options, frames) : std::vector<DemoPanel>{};
     LabelRaster raster;
     raster.width = width;
     raster.height = height;
@@ -586,6 +599,7 @@ void createFolder(const fs::path& folder) {
 DemoFlightResult generateDemoFlight(const DemoFlightOptions& options, const fs::path& outDir) {
     const std::vector<DemoFramePlan> plan = planDemoFlight(options);
     createFolder(outDir / "frames");
+    const std::vector<DemoPanel> panels = options.raw ? demoPanels(options, plan) : std::vector<DemoPanel>{};
     if (options.writeReflectance) createFolder(outDir / "reflectance");
 
     DemoFlightResult result;
@@ -617,7 +631,7 @@ DemoFlightResult generateDemoFlight(const DemoFlightOptions& options, const fs::
         std::vector<std::uint8_t> labels;
         Cube reflectance;
         const Cube cube =
-            renderDemoFrame(options, f, &labels, 0, options.writeReflectance ? &reflectance : nullptr);
+            renderFrame(options, f, panels, &labels, 0, options.writeReflectance ? &reflectance : nullptr);
         const fs::path relative = fs::path("frames") / frameFileName(f.id);
         writeCubeEnvi(cube, outDir / relative);
         if (options.writeReflectance) {
@@ -657,7 +671,7 @@ DemoFlightResult generateDemoFlight(const DemoFlightOptions& options, const fs::
         writeCubeEnvi(renderDemoDarkFrame(options), result.darkFile);
         writeDemoGreyPanelCsv(outDir / kDemoGreyPanelFile);
         result.panelsFile = outDir / kPanelsFileName;
-        savePanelsFile(demoPanelsFile(demoPanels(options, plan.front()), plan.front().id), result.panelsFile);
+        savePanelsFile(demoPanelsFile(panels, demoPanelViews(options, plan, panels)), result.panelsFile);
         std::vector<int> classIds;
         for (int m = 1; m <= kDemoMaterialCount; ++m)
             if (seen[m]) classIds.push_back(m);

@@ -36,10 +36,10 @@ struct DemoFlightOptions {
     // instead of the demo scene's smooth fields: the speckled classifier output real frames give.
     bool textured = false;
     // Raw camera counts instead of the calibrated-looking DN (demo/rawcamera.h): a passing cloud, the auto
-    // exposure's integration times, the sensor's response and dark signal, white and grey reference panels
-    // on the first frame (demo/demopanels.h), a dark cube and a reflectance library; the flight says its
-    // cubes are raw and carries no calibration (what `spectramap-cli calibrate` adds). Frames of at least
-    // 32 x 32 pixels.
+    // exposure's integration times, the sensor's response and dark signal, sets of white and grey reference
+    // panels that every frame sees (demo/demopanels.h), a dark cube and a reflectance library; the flight
+    // says its cubes are raw and carries no calibration (what `spectramap-cli calibrate` adds). Frames of at
+    // least 32 x 32 pixels.
     bool raw = false;
     // Also write each frame's true reflectance as float32 ENVI cubes in reflectance/ (tests, figures).
     bool writeReflectance = false;

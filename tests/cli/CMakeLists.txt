@@ -63,12 +63,12 @@ cli_test(demo-data-raw-dark 0 "\"sample_type\": \"uint8\"" ${CLI} info --json ${
 set_tests_properties(cli.demo-data-raw-dark PROPERTIES FIXTURES_REQUIRED demo_raw_flight)
 cli_test(demo-data-raw-too-small 2 "raw frames must be at least 32 x 32 pixels" ${CLI} demo-data --raw
          --out ${WORK}/bad-raw --size 24x24)
-# Issue 19's story on the default raw flight: calibrate it from its panels and dark cube, then the reflectance
-# library classifies it (no threshold: 8-bit water is too noisy for the default one) at >= 0.95 against the
+# Issue 19's story on the default raw flight: calibrate it from its panels (the first frame's fit the line,
+# every later frame's measure its light: the cloud) and dark cube, then the reflectance library classifies it (no threshold: 8-bit water is too noisy for the default one) at >= 0.95 against the
 # truth, and the uncalibrated flight far lower.
 cli_test(demo-raw-story-data 0 "cloud over frames 2, 3" ${CLI} demo-data --raw --out ${WORK}/demo-raw-story)
 set_tests_properties(cli.demo-raw-story-data PROPERTIES FIXTURES_SETUP demo_raw_story)
-cli_test(demo-raw-story-calibrate 0 "empirical-line from panel \"white\" [(]frame 0[)], panel \"grey\" [(]frame 0[)]. dark dark.img"
+cli_test(demo-raw-story-calibrate 0 "empirical-line from panel \"white A, frame 0\" [(]frame 0[)], panel \"grey A, frame 0\" [(]frame 0[)]. light measured on the panels of frame 1, 2, 3, 4, 5"
          ${CLI} calibrate --flight ${WORK}/demo-raw-story --panels ${WORK}/demo-raw-story/panels.json
          --dark ${WORK}/demo-raw-story/dark.img --out ${WORK}/demo-raw-story/calibrated.json)
 set_tests_properties(cli.demo-raw-story-calibrate PROPERTIES FIXTURES_REQUIRED demo_raw_story

@@ -200,40 +200,44 @@ TEST(RawDemoFrame, CloudFramesAreDarkerAndBluerForTheirExposure) {
     EXPECT_LT(std::abs(meanOf(light[0]) / meanOf(light[1]) - 1), 0.08);  // clear frames: the same light
 }
 
-TEST(RawDemoFrame, PanelsAreOnTheFirstFrameUnsaturatedAndNoClass) {
+TEST(RawDemoFrame, EveryFrameSeesAPanelSetUnsaturatedAndNoClass) {
     const DemoFlightOptions options = rawOptions();
     const auto plan = planDemoFlight(options);
-    const std::vector<DemoPanel> panels = demoPanels(options, plan[0]);
-    ASSERT_EQ(panels.size(), 2u);
-    std::vector<std::uint8_t> labels;
-    Cube rho;
-    const Cube frame = renderDemoFrame(options, plan[0], &labels, 0, &rho);
+    const std::vector<DemoPanel> panels = demoPanels(options, plan);
+    ASSERT_GE(panels.size(), 2u);
+    const std::vector<DemoPanelView> views = demoPanelViews(options, plan, panels);
+    ASSERT_FALSE(views.empty());
+    EXPECT_EQ(views.front().frameId, plan[0].id);  // the reference set: on the first frame
     const std::vector<double> dark = demo_raw::darkLevelDn(demoBandCentresNm(options.bands));
-    for (const DemoPanel& p : panels) {
-        SCOPED_TRACE(p.name);
-        ASSERT_GE(p.rectPx.width, 3);
-        ASSERT_GE(p.rectPx.height, 3);
-        const PanelMean mean = panelMean(frame, p.rectPx);
-        EXPECT_EQ(mean.saturatedPixels, 0);
-        EXPECT_EQ(mean.pixels, p.rectPx.width * p.rectPx.height);
-        for (int y = p.rectPx.y; y < p.rectPx.y + p.rectPx.height; ++y)
-            for (int x = p.rectPx.x; x < p.rectPx.x + p.rectPx.width; ++x) {
-                EXPECT_EQ(labels[static_cast<std::size_t>(y) * frame.width() + x], 0);
-                const auto truth = rho.spectrum<float>(x, y);
-                EXPECT_NEAR(truth[20], p.table == kDemoWhitePanel ? 0.95 : 0.30, 0.015);
-            }
-        // Pure panel pixels: the same counts over the rectangle up to the noise.
-        const int peakBand = 35;
-        EXPECT_GT(mean.meanDn[peakBand] - dark[peakBand], p.table == kDemoWhitePanel ? 150 : 45);
-    }
-    // The white panel is the brightest thing in the frame and still under 255 in every band and pixel.
-    const PanelMean white = panelMean(frame, panels[0].rectPx);
-    EXPECT_LT(*std::max_element(white.meanDn.begin(), white.meanDn.end()), 240);
-    // Outside the first frame's plan the panels are not seen: no other frame shows them.
-    for (std::size_t i = 1; i < plan.size(); ++i) {
-        std::vector<std::uint8_t> other;
-        renderDemoFrame(options, plan[i], &other);
-        EXPECT_EQ(std::count(other.begin(), other.end(), 0), 0) << "frame " << i;
+    for (const DemoFramePlan& f : plan) {
+        SCOPED_TRACE("frame " + std::to_string(f.id));
+        std::vector<std::uint8_t> labels;
+        Cube rho;
+        const Cube frame = renderDemoFrame(options, f, &labels, 0, &rho);
+        int white = 0, grey = 0;
+        for (const DemoPanelView& v : views) {
+            if (v.frameId != f.id) continue;
+            const DemoPanel& p = panels[v.panel];
+            SCOPED_TRACE(p.name());
+            (p.table == kDemoWhitePanel ? white : grey) += 1;
+            ASSERT_GE(v.rectPx.width, 3);
+            ASSERT_GE(v.rectPx.height, 3);
+            const PanelMean mean = panelMean(frame, v.rectPx);
+            EXPECT_EQ(mean.saturatedPixels, 0);
+            EXPECT_EQ(mean.pixels, v.rectPx.width * v.rectPx.height);
+            for (int y = v.rectPx.y; y < v.rectPx.y + v.rectPx.height; ++y)
+                for (int x = v.rectPx.x; x < v.rectPx.x + v.rectPx.width; ++x) {
+                    EXPECT_EQ(labels[static_cast<std::size_t>(y) * frame.width() + x], 0);
+                    EXPECT_NEAR(rho.spectrum<float>(x, y)[20], p.table == kDemoWhitePanel ? 0.95 : 0.30,
+                                0.015);
+                }
+            const int peakBand = 35;
+            EXPECT_GT(mean.meanDn[peakBand] - dark[peakBand], p.table == kDemoWhitePanel ? 100 : 30);
+            // The white panel is the brightest thing and still under 255 in every band and pixel.
+            EXPECT_LT(*std::max_element(mean.meanDn.begin(), mean.meanDn.end()), 240);
+        }
+        EXPECT_GE(white, 1);
+        EXPECT_EQ(white, grey);
     }
 }
 
@@ -254,13 +258,18 @@ TEST(RawDemoFrame, PanelsFitFramesOfAnyShape) {
     DemoFlightOptions options = rawOptions();
     for (const auto& [width, height] : {std::pair{32, 32}, std::pair{4000, 32}, std::pair{32, 400}}) {
         options.widthPx = width, options.heightPx = height;
-        for (const DemoPanel& p : demoPanels(options, planDemoFlight(options)[0])) {
-            EXPECT_GE(p.rectPx.x, 0) << width << "x" << height;
-            EXPECT_GE(p.rectPx.y, 0) << width << "x" << height;
-            EXPECT_GE(p.rectPx.width, 3) << width << "x" << height;
-            EXPECT_GE(p.rectPx.height, 3) << width << "x" << height;
-            EXPECT_LE(p.rectPx.x + p.rectPx.width, width) << width << "x" << height;
-            EXPECT_LE(p.rectPx.y + p.rectPx.height, height) << width << "x" << height;
+        const auto plan = planDemoFlight(options);
+        const auto views = demoPanelViews(options, plan, demoPanels(options, plan));
+        ASSERT_GE(views.size(), 2u) << width << "x" << height;
+        EXPECT_EQ(views[0].frameId, 0) << width << "x" << height;
+        EXPECT_EQ(views[1].frameId, 0) << width << "x" << height;
+        for (const DemoPanelView& v : views) {
+            EXPECT_GE(v.rectPx.x, 0) << width << "x" << height;
+            EXPECT_GE(v.rectPx.y, 0) << width << "x" << height;
+            EXPECT_GE(v.rectPx.width, 3) << width << "x" << height;
+            EXPECT_GE(v.rectPx.height, 3) << width << "x" << height;
+            EXPECT_LE(v.rectPx.x + v.rectPx.width, width) << width << "x" << height;
+            EXPECT_LE(v.rectPx.y + v.rectPx.height, height) << width << "x" << height;
         }
     }
 }
@@ -301,22 +310,28 @@ TEST_F(RawDemoFlightFiles, FlightIsRawWithAnExposureOnEveryFrameAndNoCalibration
     EXPECT_EQ(result().saturatedSamples, 0u);
 }
 
-TEST_F(RawDemoFlightFiles, PanelsFileNamesTheFirstFramesPanels) {
+TEST_F(RawDemoFlightFiles, PanelsFileListsEveryFramesPanelsTheFirstFramesFirst) {
     const PanelsFile panels = loadPanelsFile(result().panelsFile);
-    ASSERT_EQ(panels.panels.size(), 2u);
-    const Cube frame = readCube(result().flight.cubePath(result().flight.frames[0]));
-    const auto& meta = frame.metadata();
+    ASSERT_GE(panels.panels.size(), 2u);
+    const Flight& flight = result().flight;
+    EXPECT_EQ(panels.panels[0].frameId, flight.frames[0].id);
+    EXPECT_EQ(panels.panels[1].frameId, flight.frames[0].id);
+    std::set<int> framesWithPanels;
     for (const PanelSpec& p : panels.panels) {
-        EXPECT_EQ(p.frameId, result().flight.frames[0].id);
-        EXPECT_EQ(panelMean(frame, p.rect).saturatedPixels, 0) << p.name;
+        SCOPED_TRACE(p.name);
+        framesWithPanels.insert(p.frameId);
+        const Cube frame = readCube(flight.cubePath(flight.frames.at(p.frameId)));
+        const auto& meta = frame.metadata();
+        EXPECT_EQ(panelMean(frame, p.rect).saturatedPixels, 0);
         const std::vector<double> r =
             panelReflectanceOnBands(p, panels, meta.wavelengthsNm, meta.fwhmNm, frame.bands());
         ASSERT_EQ(static_cast<int>(r.size()), frame.bands());
-        const double expected = p.name == "white" ? 0.95 : 0.30;
-        for (int b = 0; b < frame.bands(); ++b) EXPECT_NEAR(r[b], expected, 0.03) << p.name << " band " << b;
+        const bool white = p.name.starts_with("white");
+        EXPECT_EQ(p.reflectance.has_value(), white);
+        if (!white) EXPECT_EQ(p.reflectanceFile, fs::path(kDemoGreyPanelFile));
+        for (int b = 0; b < frame.bands(); ++b) EXPECT_NEAR(r[b], white ? 0.95 : 0.30, 0.03) << "band " << b;
     }
-    EXPECT_TRUE(panels.panels[0].reflectance.has_value());
-    EXPECT_EQ(panels.panels[1].reflectanceFile, fs::path(kDemoGreyPanelFile));
+    EXPECT_EQ(framesWithPanels.size(), flight.frames.size());  // every frame can measure its light
 }
 
 TEST_F(RawDemoFlightFiles, DarkCubeMatchesTheFrames) {
@@ -359,17 +374,20 @@ TEST_F(RawDemoFlightFiles, LibraryIsFinelySampledReflectanceNotFrames) {
 
 TEST_F(RawDemoFlightFiles, TruthLeavesThePanelsUnlabelled) {
     const LabelRaster truth = readLabelRaster(result().truthFile);
-    const DemoFlightOptions options = rawOptions();
-    for (const DemoPanel& p : demoPanels(options, result().frames[0])) {
+    DemoFlightOptions options = rawOptions();
+    options.frames = 3;
+    const std::vector<DemoPanel> panels = demoPanels(options, result().frames);
+    ASSERT_GE(panels.size(), 2u);
+    for (const DemoPanel& p : panels) {
         const double cx = (p.westM + p.eastM) / 2, cy = (p.southM + p.northM) / 2;
         const auto& gt = truth.geo.geoTransform;
         const int col = static_cast<int>((DemoScene::origin().eastingM + cx - gt[0]) / gt[1]);
         const int row = static_cast<int>((DemoScene::origin().northingM + cy - gt[3]) / gt[5]);
-        EXPECT_EQ(truth.at(col, row), 0) << p.name;
+        EXPECT_EQ(truth.at(col, row), 0) << p.name();
         // Just outside the panel: ground.
         const int outside =
             static_cast<int>((DemoScene::origin().northingM + p.southM - 0.5 - gt[3]) / gt[5]);
-        EXPECT_GT(truth.at(col, outside), 0) << p.name;
+        EXPECT_GT(truth.at(col, outside), 0) << p.name();
     }
 }
 

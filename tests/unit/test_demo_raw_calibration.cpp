@@ -12,7 +12,6 @@
 #include <utility>
 #include <vector>
 
-#include "calibrate/empiricalline.h"
 #include "calibrate/panelsfile.h"
 #include "classify/libraryreferences.h"
 #include "cube/cubereader.h"
@@ -100,8 +99,31 @@ SpectralLibrary* RawDemoCalibration::library_ = nullptr;
 TEST_F(RawDemoCalibration, PanelsGiveAnEmpiricalLineWithSmallResiduals) {
     const StoredCalibration& c = build_->calibration;
     EXPECT_EQ(c.method, CalibrationMethod::EmpiricalLine);
-    ASSERT_EQ(build_->panels.size(), 2u);
-    for (const PanelReport& p : build_->panels) EXPECT_EQ(p.saturatedPixels, 0) << p.name;
+    // The first frame's white and grey panels fit the line; the others (every frame shows a set) measure
+    // the light of their frames.
+    int references = 0;
+    for (const PanelReport& p : build_->panels) {
+        EXPECT_EQ(p.saturatedPixels, 0) << p.name;
+        if (p.reference) {
+            ++references;
+            EXPECT_EQ(p.frameId, flight_->frames[0].id) << p.name;
+        }
+    }
+    EXPECT_EQ(references, 2);
+    const std::vector<DemoFramePlan> plan = planDemoFlight(options_);
+    const auto& light = c.calibration.illumination;
+    ASSERT_EQ(light.size(), plan.size());
+    for (std::size_t i = 0; i < light.size(); ++i) {
+        EXPECT_EQ(light[i].frameId, plan[i].id);
+        double mean = 0;
+        for (const double v : light[i].relative) mean += v / light[i].relative.size();
+        std::printf("[figures] light of frame %d relative to frame 0's: %.3f (cloud transmittance %.3f)\n",
+                    light[i].frameId, mean, plan[i].cloudTransmittance);
+        if (plan[i].cloudTransmittance < 1)
+            EXPECT_NEAR(mean, plan[i].cloudTransmittance, 0.1) << light[i].frameId;
+        else
+            EXPECT_NEAR(mean, 1.0, 0.15) << light[i].frameId;
+    }
     ASSERT_TRUE(c.calibration.referenceIntegrationMs.has_value());
     EXPECT_DOUBLE_EQ(*c.calibration.referenceIntegrationMs, *flight_->frames[0].integrationMs);
     // Two panels: the line goes through both, so the residuals are zero (reported, not hidden).
@@ -112,7 +134,7 @@ TEST_F(RawDemoCalibration, PanelsGiveAnEmpiricalLineWithSmallResiduals) {
     EXPECT_LT(worst, 1e-6);
 }
 
-TEST_F(RawDemoCalibration, RecoversTheReflectanceOnClearFramesNotUnderTheCloud) {
+TEST_F(RawDemoCalibration, RecoversTheReflectanceOnFramesWithAndWithoutTheCloud) {
     const RadiometricCalibration& calibration = build_->calibration.calibration;
     const std::vector<DemoFramePlan> plan = planDemoFlight(options_);
     std::vector<float> clearErrors, cloudErrors, rawErrors;
@@ -121,7 +143,7 @@ TEST_F(RawDemoCalibration, RecoversTheReflectanceOnClearFramesNotUnderTheCloud) 
         const Cube raw = readCube(flight_->cubePath(frame));
         Cube truth;
         renderDemoFrame(options_, plan[i], nullptr, 0, &truth);
-        const Cube recovered = calibration.apply(raw, frame.integrationMs);
+        const Cube recovered = calibration.apply(raw, frame.integrationMs, frame.timeUtcMs);
         std::vector<float> errors(recovered.sampleCount());
         const float* r = recovered.samples<float>();
         const float* t = truth.samples<float>();
@@ -139,10 +161,9 @@ TEST_F(RawDemoCalibration, RecoversTheReflectanceOnClearFramesNotUnderTheCloud) 
                 clear.median, clear.p95, cloud.median, cloud.p95);
     EXPECT_LE(clear.median, 0.02);
     EXPECT_LE(clear.p95, 0.12);  // the noise in the weak UV-blue and NIR bands
-    // One calibration for the flight scales each frame by its exposure only: the light the cloud took away
-    // (40-55 %) is still missing from the recovered reflectance. Nothing in the flight measures it (no panel
-    // under the cloud, no irradiance sensor), so this stays an error the demo shows.
-    EXPECT_GT(cloud.median, 0.03);
+    // Under the cloud: the panels seen there measured its light, each frame is divided by its own.
+    EXPECT_LE(cloud.median, 0.02);
+    EXPECT_LE(cloud.p95, 0.15);  // fewer counts under the cloud: noisier
 }
 
 TEST_F(RawDemoCalibration, ReflectanceLibraryClassifiesCalibratedFramesNotRawOnes) {
@@ -162,9 +183,9 @@ TEST_F(RawDemoCalibration, ReflectanceLibraryClassifiesCalibratedFramesNotRawOne
             Cube reflectance;
             const Cube* input = &rawFrame;
             if (classifier->takesInputAffine()) {
-                settings.inputAffine = calibration.affineFor(frame.integrationMs);
+                settings.inputAffine = calibration.affineFor(frame.integrationMs, frame.timeUtcMs);
             } else {
-                reflectance = calibration.apply(rawFrame, frame.integrationMs);
+                reflectance = calibration.apply(rawFrame, frame.integrationMs, frame.timeUtcMs);
                 input = &reflectance;
             }
             const Tally calibrated = tally(classifier->classify(*input, references, settings), truth);
@@ -235,10 +256,9 @@ Tally tallyOver(const LabelImage& predicted, std::vector<std::uint8_t> truth,
 
 }  // namespace
 
-// The third figure: a library clicked on frame 0 (crop, grass and soil are there) applied to the
-// later frames, raw and calibrated. SAM ignores the cloud's frame-wide scale and the clicked spectra carry
-// the sensor's response, so the raw clicks hold up under the cloud too; the bluer light does not confuse
-// these three classes.
+// The third figure: a library clicked on frame 0 (crop, grass and soil are there) applied to the later
+// frames, raw and calibrated. SAM ignores the cloud's frame-wide scale and the clicked spectra carry the
+// sensor's response, so the raw clicks hold up under the cloud too.
 TEST_F(RawDemoCalibration, LibraryClickedOnTheFirstFrameStillClassifiesTheCloudFrames) {
     const RadiometricCalibration& calibration = build_->calibration.calibration;
     const std::vector<DemoFramePlan> plan = planDemoFlight(options_);
@@ -246,8 +266,9 @@ TEST_F(RawDemoCalibration, LibraryClickedOnTheFirstFrameStillClassifiesTheCloudF
     std::vector<std::uint8_t> truth0;
     renderDemoFrame(options_, plan[0], &truth0);
     const SpectralLibrary rawClicks = clickedLibrary(raw0, truth0, "DN");
-    const SpectralLibrary calibratedClicks =
-        clickedLibrary(calibration.apply(raw0, flight_->frames[0].integrationMs), truth0, "reflectance");
+    const SpectralLibrary calibratedClicks = clickedLibrary(
+        calibration.apply(raw0, flight_->frames[0].integrationMs, flight_->frames[0].timeUtcMs), truth0,
+        "reflectance");
     ASSERT_GE(rawClicks.size(), 3u);
     const auto classifier = makeClassifier(SimilarityMeasure::Sam);
     Tally rawClear, rawCloud, calClear, calCloud;
@@ -259,7 +280,7 @@ TEST_F(RawDemoCalibration, LibraryClickedOnTheFirstFrameStillClassifiesTheCloudF
         const bool cloudy = plan[i].cloudTransmittance < 1;
         const Tally r = tallyOver(classifier->classify(rawFrame, referencesForCube(rawClicks, rawFrame), {}),
                                   truth, rawClicks);
-        const Cube calibrated = calibration.apply(rawFrame, frame.integrationMs);
+        const Cube calibrated = calibration.apply(rawFrame, frame.integrationMs, frame.timeUtcMs);
         const Tally c =
             tallyOver(classifier->classify(calibrated, referencesForCube(calibratedClicks, calibrated), {}),
                       truth, calibratedClicks);
@@ -274,36 +295,7 @@ TEST_F(RawDemoCalibration, LibraryClickedOnTheFirstFrameStillClassifiesTheCloudF
     EXPECT_GE(rawClear.overall(), 0.9);
     EXPECT_GE(rawCloud.overall(), 0.9);
     EXPECT_GE(calClear.overall(), 0.9);
-    EXPECT_GE(calCloud.overall(), 0.9);
-}
-
-// What the cloud frames would need: a reference seen in their light. The first frame rendered again under
-// frame 2's cloud and exposure (as if the cloud had been over the panels) gives an empirical line that
-// recovers frame 2 as well as the clear frames' does (the flight-wide calibration leaves it ~0.1 off).
-TEST_F(RawDemoCalibration, ReferenceUnderTheCloudsLightRecoversTheCloudFrames) {
-    const std::vector<DemoFramePlan> plan = planDemoFlight(options_);
-    DemoFramePlan panelsUnderCloud = plan[0];
-    panelsUnderCloud.cloudTransmittance = plan[2].cloudTransmittance;
-    panelsUnderCloud.integrationMs = plan[2].integrationMs;
-    const Cube panelsFrame = renderDemoFrame(options_, panelsUnderCloud);
-    const PanelsFile panels = loadPanelsFile(dir_->path() / kPanelsFileName);
-    const auto& meta = panelsFrame.metadata();
-    std::vector<PanelObservation> observations;
-    for (const PanelSpec& p : panels.panels)
-        observations.push_back(
-            {p.name, panelMean(panelsFrame, p.rect).meanDn,
-             panelReflectanceOnBands(p, panels, meta.wavelengthsNm, meta.fwhmNm, panelsFrame.bands())});
-    const std::vector<double> dark = darkReference(readCube(dir_->path() / "dark.img"));
-    const RadiometricCalibration underCloud = empiricalLine(observations, dark).calibration;
-
-    Cube truth;
-    renderDemoFrame(options_, plan[2], nullptr, 0, &truth);
-    const Cube recovered = underCloud.apply(readCube(flight_->cubePath(flight_->frames[2])));
-    std::vector<float> errors(recovered.sampleCount());
-    for (std::size_t k = 0; k < errors.size(); ++k)
-        errors[k] = std::abs(recovered.samples<float>()[k] - truth.samples<float>()[k]);
-    const Percentiles p = percentiles(errors);
-    std::printf("[figures] frame 2 calibrated from panels under its own light: median %.4f, p95 %.4f\n",
-                p.median, p.p95);
-    EXPECT_LE(p.median, 0.02);
+    // One noisy pixel per class: under the cloud (fewer counts, more noise after calibration) a fifth of the
+    // grass falls nearer the crop click. The reflectance library above does not have this problem.
+    EXPECT_GE(calCloud.overall(), 0.75);
 }
