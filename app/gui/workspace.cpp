@@ -74,7 +74,7 @@ std::optional<BandAffine> Workspace::shownCalibration() const {
     const FlightFrame* frame = currentFrame();
     if (!stored || !frame || !cube_) return std::nullopt;
     try {
-        return stored->calibration.affineFor(frame->integrationMs);
+        return stored->calibration.affineFor(frame->integrationMs, frame->timeUtcMs);
     } catch (const Error& e) {
         throw Error(tr("%1: frame %2: %3").arg(cubePath_).arg(frame->id).arg(QString::fromUtf8(e.what())).toStdString());
     }
