@@ -329,6 +329,297 @@
     </message>
 </context>
 <context>
+    <name>spectramap::gui::CalibrationDialog</name>
+    <message>
+        <source>Calibration - %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cubes (*.hdr *.img *.tif *.tiff *.mat);;All files (*)</source>
+        <translation type="unfinished">Cubos (*.hdr *.img *.tif *.tiff *.mat);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>Spectra (*.csv *.txt *.json *.sli *.hdr);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dark reference</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>None: no dark subtraction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A dark cube (lens cap, or the camera&apos;s dark session): its mean per band is subtracted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation type="unfinished">Examinar...</translation>
+    </message>
+    <message>
+        <source>&amp;Dark cube:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>White reference cube</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>None: panels in the frames only</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A cube recorded on a white panel before the flight (the Cubert workflow)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;White cube:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not known</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The white cube&apos;s integration time: frames with other exposures are scaled by it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Exposure:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Co&amp;nstant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Spectrum file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Panel reflectance:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reference panels in the frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Draw on &amp;Frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drag a rectangle over a panel on the shown frame: it becomes a row</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Add</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Remove</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Load...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Read the panels from a panels.json file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sa&amp;ve...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write the panels to a panels.json file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>One panel: a white reference; two or more of different reflectance: the empirical line (least squares per band).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose the references, then Compute.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Warnings and errors of the last Compute</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>C&amp;ompute</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A&amp;pply</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrate the flight with this and save it to the flight file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dark cube</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>White-reference cube</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>White panel spectrum</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load panels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Panels (*.json);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save panels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Panels (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The session&apos;s calibration inputs do not read: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Give the white panel&apos;s spectrum file, or choose a constant reflectance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The inputs changed: Compute again to apply them.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No calibration: see the error below.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot compute the calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Computing...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>&lt;b&gt;Empirical line&lt;/b&gt; over %n panel(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;White reference&lt;/b&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>white-reference cube</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frame %1</source>
+        <translation type="unfinished">fotograma %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 (%2): %n pixel(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>, %n saturated left out</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Reference exposure %1 ms: frames are scaled by their own</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No exposure scaling</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RMS residual: median %1, largest %2 (band %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Applied&lt;/b&gt;: saved to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot load the panels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot save the panels</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>spectramap::gui::CalibrationPlot</name>
+    <message>
+        <source>Compute a calibration to see its gain per band</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wavelength (nm)</source>
+        <translation type="unfinished">Longitud de onda (nm)</translation>
+    </message>
+    <message>
+        <source>Band</source>
+        <translation type="unfinished">Banda</translation>
+    </message>
+    <message>
+        <source>Gain (reflectance per DN)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gain</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Offset, RMS residual (reflectance)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Offset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RMS residual</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Empirical line: gain, offset and residual per band</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>White reference: gain per band</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>spectramap::gui::ClassThresholdTable</name>
     <message>
         <source>Class</source>
@@ -630,6 +921,10 @@ Píxeles: %3
     <message>
         <source>Pixel x=%1 y=%2</source>
         <translation>Píxel x=%1 y=%2</translation>
+    </message>
+    <message>
+        <source>Not calibrated: %1</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1321,6 +1616,50 @@ con su mapa procesado</translation>
         <source>Process a flight first (Map &gt; Process Flight): there is no map to assess.</source>
         <translation>Procese primero un vuelo (Mapa &gt; Procesar vuelo): no hay ningún mapa que evaluar.</translation>
     </message>
+    <message>
+        <source>&amp;Calibration...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrate the flight&apos;s raw counts to reflectance: dark and white references, panels in the frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open a flight first (File &gt; Open Flight): a calibration belongs to the flight whose frames it calibrates.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Draw a panel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show a frame of the flight first: panels are drawn on its frames.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drag a rectangle over the panel on frame %1 (Esc cancels)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot apply the calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the flight has no file to save it to</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration applied and saved to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>spectramap::gui::MapAccuracyPanel</name>
@@ -1679,6 +2018,61 @@ con su mapa procesado</translation>
     </message>
 </context>
 <context>
+    <name>spectramap::gui::PanelTable</name>
+    <message>
+        <source>Name</source>
+        <translation type="unfinished">Nombre</translation>
+    </message>
+    <message>
+        <source>Frame</source>
+        <translation type="unfinished">Fotograma</translation>
+    </message>
+    <message>
+        <source>X</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Y</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Width</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Height</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reflectance</source>
+        <translation type="unfinished">Reflectancia</translation>
+    </message>
+    <message>
+        <source>Spectrum file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The panel&apos;s reflectance as a fraction (0.99), or leave it empty and give a spectrum file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The panel&apos;s reflectance spectrum (CSV or any library format), resampled to the bands</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Panel row %1: %2 &quot;%3&quot; is not a whole number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Panel row %1: give the reflectance (a fraction such as 0.99) or a spectrum file; &quot;%2&quot; is not a number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>panel %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>spectramap::gui::PlotExportDialog</name>
     <message>
         <source>Plot Image Size</source>
@@ -1877,6 +2271,38 @@ con su mapa procesado</translation>
         <source>Pin %1: %2 (%3)</source>
         <translation>Fijado %1: %2 (%3)</translation>
     </message>
+    <message>
+        <source>Calibration gain</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The calibration&apos;s gain per band (reflectance per DN), on an axis of its own</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gain (per DN)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Raw (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>DN</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 reflectance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 raw (DN, right axis)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration gain (per DN, far right axis)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>spectramap::gui::SweepPlot</name>
@@ -1911,6 +2337,13 @@ con su mapa procesado</translation>
     <message>
         <source>Threshold (%1)</source>
         <translation>Umbral (%1)</translation>
+    </message>
+</context>
+<context>
+    <name>spectramap::gui::Workspace</name>
+    <message>
+        <source>%1: frame %2: %3</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 </TS>
