@@ -332,291 +332,291 @@
     <name>spectramap::gui::CalibrationDialog</name>
     <message>
         <source>Calibration - %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Kalibrierung - %1</translation>
     </message>
     <message>
         <source>Cubes (*.hdr *.img *.tif *.tiff *.mat);;All files (*)</source>
-        <translation type="unfinished">Würfel (*.hdr *.img *.tif *.tiff *.mat);;Alle Dateien (*)</translation>
+        <translation>Würfel (*.hdr *.img *.tif *.tiff *.mat);;Alle Dateien (*)</translation>
     </message>
     <message>
         <source>Spectra (*.csv *.txt *.json *.sli *.hdr);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Spektren (*.csv *.txt *.json *.sli *.hdr);;Alle Dateien (*)</translation>
     </message>
     <message>
         <source>Dark reference</source>
-        <translation type="unfinished"></translation>
+        <translation>Dunkelreferenz</translation>
     </message>
     <message>
         <source>None: no dark subtraction</source>
-        <translation type="unfinished"></translation>
+        <translation>Keine: kein Abzug der Dunkelreferenz</translation>
     </message>
     <message>
         <source>A dark cube (lens cap, or the camera&apos;s dark session): its mean per band is subtracted</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Dunkelwürfel (Objektivdeckel oder die Dunkelsitzung der Kamera): Sein Mittelwert je Kanal wird abgezogen</translation>
     </message>
     <message>
         <source>Browse...</source>
-        <translation type="unfinished">Durchsuchen...</translation>
+        <translation>Durchsuchen...</translation>
     </message>
     <message>
         <source>&amp;Dark cube:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Dunkelwürfel:</translation>
     </message>
     <message>
         <source>White reference cube</source>
-        <translation type="unfinished"></translation>
+        <translation>Weißreferenzwürfel</translation>
     </message>
     <message>
         <source>None: panels in the frames only</source>
-        <translation type="unfinished"></translation>
+        <translation>Keiner: nur Referenztafeln in den Bildern</translation>
     </message>
     <message>
         <source>A cube recorded on a white panel before the flight (the Cubert workflow)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein vor dem Flug über einer weißen Referenztafel aufgenommener Würfel (der Cubert-Arbeitsablauf)</translation>
     </message>
     <message>
         <source>&amp;White cube:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Weißwürfel:</translation>
     </message>
     <message>
         <source> ms</source>
-        <translation type="unfinished"></translation>
+        <translation> ms</translation>
     </message>
     <message>
         <source>not known</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannt</translation>
     </message>
     <message>
         <source>The white cube&apos;s integration time: frames with other exposures are scaled by it</source>
-        <translation type="unfinished"></translation>
+        <translation>Belichtungszeit des Weißwürfels: Bilder mit anderer Belichtungszeit werden danach skaliert</translation>
     </message>
     <message>
         <source>&amp;Exposure:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Belichtungszeit:</translation>
     </message>
     <message>
         <source>Co&amp;nstant</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Konstant</translation>
     </message>
     <message>
         <source>&amp;Spectrum file</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Spektrumdatei</translation>
     </message>
     <message>
         <source>Panel reflectance:</source>
-        <translation type="unfinished"></translation>
+        <translation>Reflexionsgrad der Referenztafel:</translation>
     </message>
     <message>
         <source>Reference panels in the frames</source>
-        <translation type="unfinished"></translation>
+        <translation>Referenztafeln in den Bildern</translation>
     </message>
     <message>
         <source>Draw on &amp;Frame</source>
-        <translation type="unfinished"></translation>
+        <translation>Im Bild &amp;zeichnen</translation>
     </message>
     <message>
         <source>Drag a rectangle over a panel on the shown frame: it becomes a row</source>
-        <translation type="unfinished"></translation>
+        <translation>Ziehen Sie ein Rechteck über eine Referenztafel im angezeigten Bild: Es wird zu einer Zeile</translation>
     </message>
     <message>
         <source>&amp;Add</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Hinzufügen</translation>
     </message>
     <message>
         <source>&amp;Remove</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Entfernen</translation>
     </message>
     <message>
         <source>&amp;Load...</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Laden...</translation>
     </message>
     <message>
         <source>Read the panels from a panels.json file</source>
-        <translation type="unfinished"></translation>
+        <translation>Referenztafeln aus einer panels.json-Datei lesen</translation>
     </message>
     <message>
         <source>Sa&amp;ve...</source>
-        <translation type="unfinished"></translation>
+        <translation>Spei&amp;chern...</translation>
     </message>
     <message>
         <source>Write the panels to a panels.json file</source>
-        <translation type="unfinished"></translation>
+        <translation>Referenztafeln in eine panels.json-Datei schreiben</translation>
     </message>
     <message>
         <source>One panel: a white reference; two or more of different reflectance: the empirical line (least squares per band).</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Referenztafel: Weißreferenz; zwei oder mehr mit unterschiedlichem Reflexionsgrad: Empirical Line (kleinste Quadrate je Kanal).</translation>
     </message>
     <message>
         <source>Choose the references, then Compute.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wählen Sie die Referenzen und dann Berechnen.</translation>
     </message>
     <message>
         <source>Warnings and errors of the last Compute</source>
-        <translation type="unfinished"></translation>
+        <translation>Warnungen und Fehler der letzten Berechnung</translation>
     </message>
     <message>
         <source>C&amp;ompute</source>
-        <translation type="unfinished"></translation>
+        <translation>Be&amp;rechnen</translation>
     </message>
     <message>
         <source>A&amp;pply</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Anwenden</translation>
     </message>
     <message>
         <source>Calibrate the flight with this and save it to the flight file</source>
-        <translation type="unfinished"></translation>
+        <translation>Den Flug damit kalibrieren und die Kalibrierung in der Flugdatei speichern</translation>
     </message>
     <message>
         <source>Dark cube</source>
-        <translation type="unfinished"></translation>
+        <translation>Dunkelwürfel</translation>
     </message>
     <message>
         <source>White-reference cube</source>
-        <translation type="unfinished"></translation>
+        <translation>Weißreferenzwürfel</translation>
     </message>
     <message>
         <source>White panel spectrum</source>
-        <translation type="unfinished"></translation>
+        <translation>Spektrum der weißen Referenztafel</translation>
     </message>
     <message>
         <source>Load panels</source>
-        <translation type="unfinished"></translation>
+        <translation>Referenztafeln laden</translation>
     </message>
     <message>
         <source>Panels (*.json);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Referenztafeln (*.json);;Alle Dateien (*)</translation>
     </message>
     <message>
         <source>Save panels</source>
-        <translation type="unfinished"></translation>
+        <translation>Referenztafeln speichern</translation>
     </message>
     <message>
         <source>Panels (*.json)</source>
-        <translation type="unfinished"></translation>
+        <translation>Referenztafeln (*.json)</translation>
     </message>
     <message>
         <source>The session&apos;s calibration inputs do not read: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Kalibrierungseingaben der Sitzung lassen sich nicht lesen: %1</translation>
     </message>
     <message>
         <source>Give the white panel&apos;s spectrum file, or choose a constant reflectance</source>
-        <translation type="unfinished"></translation>
+        <translation>Geben Sie die Spektrumdatei der weißen Referenztafel an oder wählen Sie einen konstanten Reflexionsgrad</translation>
     </message>
     <message>
         <source>The inputs changed: Compute again to apply them.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Eingaben haben sich geändert: Klicken Sie erneut auf Berechnen, um sie zu übernehmen.</translation>
     </message>
     <message>
         <source>No calibration: see the error below.</source>
-        <translation type="unfinished"></translation>
+        <translation>Keine Kalibrierung: siehe Fehler unten.</translation>
     </message>
     <message>
         <source>Cannot compute the calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>Kalibrierung kann nicht berechnet werden</translation>
     </message>
     <message>
         <source>Computing...</source>
-        <translation type="unfinished"></translation>
+        <translation>Berechne...</translation>
     </message>
     <message numerus="yes">
         <source>&lt;b&gt;Empirical line&lt;/b&gt; over %n panel(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>&lt;b&gt;Empirical Line&lt;/b&gt; über %n Referenztafel</numerusform>
+            <numerusform>&lt;b&gt;Empirical Line&lt;/b&gt; über %n Referenztafeln</numerusform>
         </translation>
     </message>
     <message>
         <source>&lt;b&gt;White reference&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Weißreferenz&lt;/b&gt;</translation>
     </message>
     <message>
         <source>white-reference cube</source>
-        <translation type="unfinished"></translation>
+        <translation>Weißreferenzwürfel</translation>
     </message>
     <message>
         <source>frame %1</source>
-        <translation type="unfinished">Bild %1</translation>
+        <translation>Bild %1</translation>
     </message>
     <message numerus="yes">
         <source>%1 (%2): %n pixel(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1 (%2): %n Pixel</numerusform>
+            <numerusform>%1 (%2): %n Pixel</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>, %n saturated left out</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>, %n gesättigtes ausgelassen</numerusform>
+            <numerusform>, %n gesättigte ausgelassen</numerusform>
         </translation>
     </message>
     <message>
         <source>Reference exposure %1 ms: frames are scaled by their own</source>
-        <translation type="unfinished"></translation>
+        <translation>Referenz-Belichtungszeit %1 ms: Bilder werden nach ihrer eigenen skaliert</translation>
     </message>
     <message>
         <source>No exposure scaling</source>
-        <translation type="unfinished"></translation>
+        <translation>Keine Skalierung nach Belichtungszeit</translation>
     </message>
     <message>
         <source>RMS residual: median %1, largest %2 (band %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>RMS-Residuum: Median %1, größtes %2 (Kanal %3)</translation>
     </message>
     <message>
         <source>&lt;b&gt;Applied&lt;/b&gt;: saved to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Angewendet&lt;/b&gt;: gespeichert unter %1</translation>
     </message>
     <message>
         <source>Cannot load the panels</source>
-        <translation type="unfinished"></translation>
+        <translation>Referenztafeln können nicht geladen werden</translation>
     </message>
     <message>
         <source>Cannot save the panels</source>
-        <translation type="unfinished"></translation>
+        <translation>Referenztafeln können nicht gespeichert werden</translation>
     </message>
 </context>
 <context>
     <name>spectramap::gui::CalibrationPlot</name>
     <message>
         <source>Compute a calibration to see its gain per band</source>
-        <translation type="unfinished"></translation>
+        <translation>Berechnen Sie eine Kalibrierung, um ihre Verstärkung je Kanal zu sehen</translation>
     </message>
     <message>
         <source>Wavelength (nm)</source>
-        <translation type="unfinished">Wellenlänge (nm)</translation>
+        <translation>Wellenlänge (nm)</translation>
     </message>
     <message>
         <source>Band</source>
-        <translation type="unfinished">Kanal</translation>
+        <translation>Kanal</translation>
     </message>
     <message>
         <source>Gain (reflectance per DN)</source>
-        <translation type="unfinished"></translation>
+        <translation>Verstärkung (Reflexionsgrad je DN)</translation>
     </message>
     <message>
         <source>Gain</source>
-        <translation type="unfinished"></translation>
+        <translation>Verstärkung</translation>
     </message>
     <message>
         <source>Offset, RMS residual (reflectance)</source>
-        <translation type="unfinished"></translation>
+        <translation>Offset, RMS-Residuum (Reflexionsgrad)</translation>
     </message>
     <message>
         <source>Offset</source>
-        <translation type="unfinished"></translation>
+        <translation>Offset</translation>
     </message>
     <message>
         <source>RMS residual</source>
-        <translation type="unfinished"></translation>
+        <translation>RMS-Residuum</translation>
     </message>
     <message>
         <source>Empirical line: gain, offset and residual per band</source>
-        <translation type="unfinished"></translation>
+        <translation>Empirical Line: Verstärkung, Offset und Residuum je Kanal</translation>
     </message>
     <message>
         <source>White reference: gain per band</source>
-        <translation type="unfinished"></translation>
+        <translation>Weißreferenz: Verstärkung je Kanal</translation>
     </message>
 </context>
 <context>
@@ -924,7 +924,7 @@ Pixel: %3
     </message>
     <message>
         <source>Not calibrated: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Nicht kalibriert: %1</translation>
     </message>
 </context>
 <context>
@@ -1618,47 +1618,47 @@ mit der verarbeiteten Karte</translation>
     </message>
     <message>
         <source>&amp;Calibration...</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Kalibrierung...</translation>
     </message>
     <message>
         <source>Calibrate the flight&apos;s raw counts to reflectance: dark and white references, panels in the frames</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Rohwerte des Flugs in Reflexionsgrad umrechnen: Dunkel- und Weißreferenz, Referenztafeln in den Bildern</translation>
     </message>
     <message>
         <source>Calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>Kalibrierung</translation>
     </message>
     <message>
         <source>Open a flight first (File &gt; Open Flight): a calibration belongs to the flight whose frames it calibrates.</source>
-        <translation type="unfinished"></translation>
+        <translation>Öffnen Sie zuerst einen Flug (Datei &gt; Flug öffnen): Eine Kalibrierung gehört zu dem Flug, dessen Bilder sie kalibriert.</translation>
     </message>
     <message>
         <source>Draw a panel</source>
-        <translation type="unfinished"></translation>
+        <translation>Referenztafel zeichnen</translation>
     </message>
     <message>
         <source>Show a frame of the flight first: panels are drawn on its frames.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeigen Sie zuerst ein Bild des Flugs an: Referenztafeln werden in seinen Bildern gezeichnet.</translation>
     </message>
     <message>
         <source>Drag a rectangle over the panel on frame %1 (Esc cancels)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ziehen Sie ein Rechteck über die Referenztafel in Bild %1 (Esc bricht ab)</translation>
     </message>
     <message>
         <source>Cannot apply the calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>Kalibrierung kann nicht angewendet werden</translation>
     </message>
     <message>
         <source>the flight has no file to save it to</source>
-        <translation type="unfinished"></translation>
+        <translation>der Flug hat keine Datei, in der sie gespeichert werden könnte</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2</translation>
     </message>
     <message>
         <source>Calibration applied and saved to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Kalibrierung angewendet und gespeichert unter %1</translation>
     </message>
 </context>
 <context>
@@ -2021,55 +2021,55 @@ mit der verarbeiteten Karte</translation>
     <name>spectramap::gui::PanelTable</name>
     <message>
         <source>Name</source>
-        <translation type="unfinished">Name</translation>
+        <translation>Name</translation>
     </message>
     <message>
         <source>Frame</source>
-        <translation type="unfinished">Bild</translation>
+        <translation>Bild</translation>
     </message>
     <message>
         <source>X</source>
-        <translation type="unfinished"></translation>
+        <translation>X</translation>
     </message>
     <message>
         <source>Y</source>
-        <translation type="unfinished"></translation>
+        <translation>Y</translation>
     </message>
     <message>
         <source>Width</source>
-        <translation type="unfinished"></translation>
+        <translation>Breite</translation>
     </message>
     <message>
         <source>Height</source>
-        <translation type="unfinished"></translation>
+        <translation>Höhe</translation>
     </message>
     <message>
         <source>Reflectance</source>
-        <translation type="unfinished">Reflexionsgrad</translation>
+        <translation>Reflexionsgrad</translation>
     </message>
     <message>
         <source>Spectrum file</source>
-        <translation type="unfinished"></translation>
+        <translation>Spektrumdatei</translation>
     </message>
     <message>
         <source>The panel&apos;s reflectance as a fraction (0.99), or leave it empty and give a spectrum file</source>
-        <translation type="unfinished"></translation>
+        <translation>Reflexionsgrad der Referenztafel als Anteil (0.99); oder leer lassen und eine Spektrumdatei angeben</translation>
     </message>
     <message>
         <source>The panel&apos;s reflectance spectrum (CSV or any library format), resampled to the bands</source>
-        <translation type="unfinished"></translation>
+        <translation>Reflexionsspektrum der Referenztafel (CSV oder ein beliebiges Bibliotheksformat), auf die Kanäle neu abgetastet</translation>
     </message>
     <message>
         <source>Panel row %1: %2 &quot;%3&quot; is not a whole number</source>
-        <translation type="unfinished"></translation>
+        <translation>Referenztafel-Zeile %1: %2 „%3“ ist keine ganze Zahl</translation>
     </message>
     <message>
         <source>Panel row %1: give the reflectance (a fraction such as 0.99) or a spectrum file; &quot;%2&quot; is not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>Referenztafel-Zeile %1: Geben Sie den Reflexionsgrad (einen Anteil wie 0.99) oder eine Spektrumdatei an; „%2“ ist keine Zahl</translation>
     </message>
     <message>
         <source>panel %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Tafel %1</translation>
     </message>
 </context>
 <context>
@@ -2273,35 +2273,35 @@ mit der verarbeiteten Karte</translation>
     </message>
     <message>
         <source>Calibration gain</source>
-        <translation type="unfinished"></translation>
+        <translation>Verstärkung der Kalibrierung</translation>
     </message>
     <message>
         <source>The calibration&apos;s gain per band (reflectance per DN), on an axis of its own</source>
-        <translation type="unfinished"></translation>
+        <translation>Verstärkung der Kalibrierung je Kanal (Reflexionsgrad je DN), auf einer eigenen Achse</translation>
     </message>
     <message>
         <source>Gain (per DN)</source>
-        <translation type="unfinished"></translation>
+        <translation>Verstärkung (je DN)</translation>
     </message>
     <message>
         <source>Raw (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Rohwert (%1)</translation>
     </message>
     <message>
         <source>DN</source>
-        <translation type="unfinished"></translation>
+        <translation>DN</translation>
     </message>
     <message>
         <source>%1 reflectance</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Reflexionsgrad</translation>
     </message>
     <message>
         <source>%1 raw (DN, right axis)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Rohwert (DN, rechte Achse)</translation>
     </message>
     <message>
         <source>Calibration gain (per DN, far right axis)</source>
-        <translation type="unfinished"></translation>
+        <translation>Verstärkung der Kalibrierung (je DN, äußerste rechte Achse)</translation>
     </message>
 </context>
 <context>
@@ -2343,7 +2343,7 @@ mit der verarbeiteten Karte</translation>
     <name>spectramap::gui::Workspace</name>
     <message>
         <source>%1: frame %2: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Bild %2: %3</translation>
     </message>
 </context>
 </TS>

@@ -332,291 +332,291 @@
     <name>spectramap::gui::CalibrationDialog</name>
     <message>
         <source>Calibration - %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Calibración - %1</translation>
     </message>
     <message>
         <source>Cubes (*.hdr *.img *.tif *.tiff *.mat);;All files (*)</source>
-        <translation type="unfinished">Cubos (*.hdr *.img *.tif *.tiff *.mat);;Todos los archivos (*)</translation>
+        <translation>Cubos (*.hdr *.img *.tif *.tiff *.mat);;Todos los archivos (*)</translation>
     </message>
     <message>
         <source>Spectra (*.csv *.txt *.json *.sli *.hdr);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Espectros (*.csv *.txt *.json *.sli *.hdr);;Todos los archivos (*)</translation>
     </message>
     <message>
         <source>Dark reference</source>
-        <translation type="unfinished"></translation>
+        <translation>Referencia oscura</translation>
     </message>
     <message>
         <source>None: no dark subtraction</source>
-        <translation type="unfinished"></translation>
+        <translation>Ninguna: sin restar la referencia oscura</translation>
     </message>
     <message>
         <source>A dark cube (lens cap, or the camera&apos;s dark session): its mean per band is subtracted</source>
-        <translation type="unfinished"></translation>
+        <translation>Un cubo oscuro (tapa del objetivo o la sesión oscura de la cámara): se resta su media por banda</translation>
     </message>
     <message>
         <source>Browse...</source>
-        <translation type="unfinished">Examinar...</translation>
+        <translation>Examinar...</translation>
     </message>
     <message>
         <source>&amp;Dark cube:</source>
-        <translation type="unfinished"></translation>
+        <translation>Cubo &amp;oscuro:</translation>
     </message>
     <message>
         <source>White reference cube</source>
-        <translation type="unfinished"></translation>
+        <translation>Cubo de referencia blanca</translation>
     </message>
     <message>
         <source>None: panels in the frames only</source>
-        <translation type="unfinished"></translation>
+        <translation>Ninguno: solo paneles en los fotogramas</translation>
     </message>
     <message>
         <source>A cube recorded on a white panel before the flight (the Cubert workflow)</source>
-        <translation type="unfinished"></translation>
+        <translation>Un cubo grabado sobre un panel blanco antes del vuelo (el flujo de trabajo de Cubert)</translation>
     </message>
     <message>
         <source>&amp;White cube:</source>
-        <translation type="unfinished"></translation>
+        <translation>Cubo &amp;blanco:</translation>
     </message>
     <message>
         <source> ms</source>
-        <translation type="unfinished"></translation>
+        <translation> ms</translation>
     </message>
     <message>
         <source>not known</source>
-        <translation type="unfinished"></translation>
+        <translation>desconocido</translation>
     </message>
     <message>
         <source>The white cube&apos;s integration time: frames with other exposures are scaled by it</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiempo de exposición del cubo blanco: los fotogramas con otros tiempos de exposición se escalan según él</translation>
     </message>
     <message>
         <source>&amp;Exposure:</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiempo de &amp;exposición:</translation>
     </message>
     <message>
         <source>Co&amp;nstant</source>
-        <translation type="unfinished"></translation>
+        <translation>Co&amp;nstante</translation>
     </message>
     <message>
         <source>&amp;Spectrum file</source>
-        <translation type="unfinished"></translation>
+        <translation>Archivo de e&amp;spectro</translation>
     </message>
     <message>
         <source>Panel reflectance:</source>
-        <translation type="unfinished"></translation>
+        <translation>Reflectancia del panel:</translation>
     </message>
     <message>
         <source>Reference panels in the frames</source>
-        <translation type="unfinished"></translation>
+        <translation>Paneles de referencia en los fotogramas</translation>
     </message>
     <message>
         <source>Draw on &amp;Frame</source>
-        <translation type="unfinished"></translation>
+        <translation>Dibujar en el &amp;fotograma</translation>
     </message>
     <message>
         <source>Drag a rectangle over a panel on the shown frame: it becomes a row</source>
-        <translation type="unfinished"></translation>
+        <translation>Arrastre un rectángulo sobre un panel del fotograma mostrado: se convierte en una fila</translation>
     </message>
     <message>
         <source>&amp;Add</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Añadir</translation>
     </message>
     <message>
         <source>&amp;Remove</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Quitar</translation>
     </message>
     <message>
         <source>&amp;Load...</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Cargar...</translation>
     </message>
     <message>
         <source>Read the panels from a panels.json file</source>
-        <translation type="unfinished"></translation>
+        <translation>Leer los paneles de un archivo panels.json</translation>
     </message>
     <message>
         <source>Sa&amp;ve...</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Guardar...</translation>
     </message>
     <message>
         <source>Write the panels to a panels.json file</source>
-        <translation type="unfinished"></translation>
+        <translation>Escribir los paneles en un archivo panels.json</translation>
     </message>
     <message>
         <source>One panel: a white reference; two or more of different reflectance: the empirical line (least squares per band).</source>
-        <translation type="unfinished"></translation>
+        <translation>Un panel: referencia blanca; dos o más de distinta reflectancia: la línea empírica (mínimos cuadrados por banda).</translation>
     </message>
     <message>
         <source>Choose the references, then Compute.</source>
-        <translation type="unfinished"></translation>
+        <translation>Elija las referencias y luego Calcular.</translation>
     </message>
     <message>
         <source>Warnings and errors of the last Compute</source>
-        <translation type="unfinished"></translation>
+        <translation>Advertencias y errores del último cálculo</translation>
     </message>
     <message>
         <source>C&amp;ompute</source>
-        <translation type="unfinished"></translation>
+        <translation>Ca&amp;lcular</translation>
     </message>
     <message>
         <source>A&amp;pply</source>
-        <translation type="unfinished"></translation>
+        <translation>A&amp;plicar</translation>
     </message>
     <message>
         <source>Calibrate the flight with this and save it to the flight file</source>
-        <translation type="unfinished"></translation>
+        <translation>Calibrar el vuelo con esto y guardarlo en el archivo del vuelo</translation>
     </message>
     <message>
         <source>Dark cube</source>
-        <translation type="unfinished"></translation>
+        <translation>Cubo oscuro</translation>
     </message>
     <message>
         <source>White-reference cube</source>
-        <translation type="unfinished"></translation>
+        <translation>Cubo de referencia blanca</translation>
     </message>
     <message>
         <source>White panel spectrum</source>
-        <translation type="unfinished"></translation>
+        <translation>Espectro del panel blanco</translation>
     </message>
     <message>
         <source>Load panels</source>
-        <translation type="unfinished"></translation>
+        <translation>Cargar paneles</translation>
     </message>
     <message>
         <source>Panels (*.json);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Paneles (*.json);;Todos los archivos (*)</translation>
     </message>
     <message>
         <source>Save panels</source>
-        <translation type="unfinished"></translation>
+        <translation>Guardar paneles</translation>
     </message>
     <message>
         <source>Panels (*.json)</source>
-        <translation type="unfinished"></translation>
+        <translation>Paneles (*.json)</translation>
     </message>
     <message>
         <source>The session&apos;s calibration inputs do not read: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>No se pueden leer los datos de calibración de la sesión: %1</translation>
     </message>
     <message>
         <source>Give the white panel&apos;s spectrum file, or choose a constant reflectance</source>
-        <translation type="unfinished"></translation>
+        <translation>Indique el archivo de espectro del panel blanco o elija una reflectancia constante</translation>
     </message>
     <message>
         <source>The inputs changed: Compute again to apply them.</source>
-        <translation type="unfinished"></translation>
+        <translation>Los datos de entrada cambiaron: pulse de nuevo Calcular para aplicarlos.</translation>
     </message>
     <message>
         <source>No calibration: see the error below.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sin calibración: vea el error más abajo.</translation>
     </message>
     <message>
         <source>Cannot compute the calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede calcular la calibración</translation>
     </message>
     <message>
         <source>Computing...</source>
-        <translation type="unfinished"></translation>
+        <translation>Calculando...</translation>
     </message>
     <message numerus="yes">
         <source>&lt;b&gt;Empirical line&lt;/b&gt; over %n panel(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>&lt;b&gt;Línea empírica&lt;/b&gt; con %n panel</numerusform>
+            <numerusform>&lt;b&gt;Línea empírica&lt;/b&gt; con %n paneles</numerusform>
         </translation>
     </message>
     <message>
         <source>&lt;b&gt;White reference&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Referencia blanca&lt;/b&gt;</translation>
     </message>
     <message>
         <source>white-reference cube</source>
-        <translation type="unfinished"></translation>
+        <translation>cubo de referencia blanca</translation>
     </message>
     <message>
         <source>frame %1</source>
-        <translation type="unfinished">fotograma %1</translation>
+        <translation>fotograma %1</translation>
     </message>
     <message numerus="yes">
         <source>%1 (%2): %n pixel(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1 (%2): %n píxel</numerusform>
+            <numerusform>%1 (%2): %n píxeles</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>, %n saturated left out</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>, %n saturado excluido</numerusform>
+            <numerusform>, %n saturados excluidos</numerusform>
         </translation>
     </message>
     <message>
         <source>Reference exposure %1 ms: frames are scaled by their own</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiempo de exposición de referencia %1 ms: los fotogramas se escalan según el suyo propio</translation>
     </message>
     <message>
         <source>No exposure scaling</source>
-        <translation type="unfinished"></translation>
+        <translation>Sin escalado por tiempo de exposición</translation>
     </message>
     <message>
         <source>RMS residual: median %1, largest %2 (band %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>Residuo RMS: mediana %1, máximo %2 (banda %3)</translation>
     </message>
     <message>
         <source>&lt;b&gt;Applied&lt;/b&gt;: saved to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Aplicada&lt;/b&gt;: guardada en %1</translation>
     </message>
     <message>
         <source>Cannot load the panels</source>
-        <translation type="unfinished"></translation>
+        <translation>No se pueden cargar los paneles</translation>
     </message>
     <message>
         <source>Cannot save the panels</source>
-        <translation type="unfinished"></translation>
+        <translation>No se pueden guardar los paneles</translation>
     </message>
 </context>
 <context>
     <name>spectramap::gui::CalibrationPlot</name>
     <message>
         <source>Compute a calibration to see its gain per band</source>
-        <translation type="unfinished"></translation>
+        <translation>Calcule una calibración para ver su ganancia por banda</translation>
     </message>
     <message>
         <source>Wavelength (nm)</source>
-        <translation type="unfinished">Longitud de onda (nm)</translation>
+        <translation>Longitud de onda (nm)</translation>
     </message>
     <message>
         <source>Band</source>
-        <translation type="unfinished">Banda</translation>
+        <translation>Banda</translation>
     </message>
     <message>
         <source>Gain (reflectance per DN)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ganancia (reflectancia por DN)</translation>
     </message>
     <message>
         <source>Gain</source>
-        <translation type="unfinished"></translation>
+        <translation>Ganancia</translation>
     </message>
     <message>
         <source>Offset, RMS residual (reflectance)</source>
-        <translation type="unfinished"></translation>
+        <translation>Desplazamiento, residuo RMS (reflectancia)</translation>
     </message>
     <message>
         <source>Offset</source>
-        <translation type="unfinished"></translation>
+        <translation>Desplazamiento</translation>
     </message>
     <message>
         <source>RMS residual</source>
-        <translation type="unfinished"></translation>
+        <translation>Residuo RMS</translation>
     </message>
     <message>
         <source>Empirical line: gain, offset and residual per band</source>
-        <translation type="unfinished"></translation>
+        <translation>Línea empírica: ganancia, desplazamiento y residuo por banda</translation>
     </message>
     <message>
         <source>White reference: gain per band</source>
-        <translation type="unfinished"></translation>
+        <translation>Referencia blanca: ganancia por banda</translation>
     </message>
 </context>
 <context>
@@ -924,7 +924,7 @@ Píxeles: %3
     </message>
     <message>
         <source>Not calibrated: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Sin calibrar: %1</translation>
     </message>
 </context>
 <context>
@@ -1618,47 +1618,47 @@ con su mapa procesado</translation>
     </message>
     <message>
         <source>&amp;Calibration...</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Calibración...</translation>
     </message>
     <message>
         <source>Calibrate the flight&apos;s raw counts to reflectance: dark and white references, panels in the frames</source>
-        <translation type="unfinished"></translation>
+        <translation>Calibrar los valores brutos del vuelo a reflectancia: referencias oscura y blanca, paneles en los fotogramas</translation>
     </message>
     <message>
         <source>Calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>Calibración</translation>
     </message>
     <message>
         <source>Open a flight first (File &gt; Open Flight): a calibration belongs to the flight whose frames it calibrates.</source>
-        <translation type="unfinished"></translation>
+        <translation>Abra primero un vuelo (Archivo &gt; Abrir vuelo): una calibración pertenece al vuelo cuyos fotogramas calibra.</translation>
     </message>
     <message>
         <source>Draw a panel</source>
-        <translation type="unfinished"></translation>
+        <translation>Dibujar un panel</translation>
     </message>
     <message>
         <source>Show a frame of the flight first: panels are drawn on its frames.</source>
-        <translation type="unfinished"></translation>
+        <translation>Muestre primero un fotograma del vuelo: los paneles se dibujan en sus fotogramas.</translation>
     </message>
     <message>
         <source>Drag a rectangle over the panel on frame %1 (Esc cancels)</source>
-        <translation type="unfinished"></translation>
+        <translation>Arrastre un rectángulo sobre el panel del fotograma %1 (Esc cancela)</translation>
     </message>
     <message>
         <source>Cannot apply the calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede aplicar la calibración</translation>
     </message>
     <message>
         <source>the flight has no file to save it to</source>
-        <translation type="unfinished"></translation>
+        <translation>el vuelo no tiene ningún archivo en el que guardarla</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2</translation>
     </message>
     <message>
         <source>Calibration applied and saved to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Calibración aplicada y guardada en %1</translation>
     </message>
 </context>
 <context>
@@ -2021,55 +2021,55 @@ con su mapa procesado</translation>
     <name>spectramap::gui::PanelTable</name>
     <message>
         <source>Name</source>
-        <translation type="unfinished">Nombre</translation>
+        <translation>Nombre</translation>
     </message>
     <message>
         <source>Frame</source>
-        <translation type="unfinished">Fotograma</translation>
+        <translation>Fotograma</translation>
     </message>
     <message>
         <source>X</source>
-        <translation type="unfinished"></translation>
+        <translation>X</translation>
     </message>
     <message>
         <source>Y</source>
-        <translation type="unfinished"></translation>
+        <translation>Y</translation>
     </message>
     <message>
         <source>Width</source>
-        <translation type="unfinished"></translation>
+        <translation>Ancho</translation>
     </message>
     <message>
         <source>Height</source>
-        <translation type="unfinished"></translation>
+        <translation>Alto</translation>
     </message>
     <message>
         <source>Reflectance</source>
-        <translation type="unfinished">Reflectancia</translation>
+        <translation>Reflectancia</translation>
     </message>
     <message>
         <source>Spectrum file</source>
-        <translation type="unfinished"></translation>
+        <translation>Archivo de espectro</translation>
     </message>
     <message>
         <source>The panel&apos;s reflectance as a fraction (0.99), or leave it empty and give a spectrum file</source>
-        <translation type="unfinished"></translation>
+        <translation>Reflectancia del panel como fracción (0.99), o déjela vacía e indique un archivo de espectro</translation>
     </message>
     <message>
         <source>The panel&apos;s reflectance spectrum (CSV or any library format), resampled to the bands</source>
-        <translation type="unfinished"></translation>
+        <translation>Espectro de reflectancia del panel (CSV o cualquier formato de biblioteca), remuestreado a las bandas</translation>
     </message>
     <message>
         <source>Panel row %1: %2 &quot;%3&quot; is not a whole number</source>
-        <translation type="unfinished"></translation>
+        <translation>Fila de panel %1: %2 «%3» no es un número entero</translation>
     </message>
     <message>
         <source>Panel row %1: give the reflectance (a fraction such as 0.99) or a spectrum file; &quot;%2&quot; is not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>Fila de panel %1: indique la reflectancia (una fracción como 0.99) o un archivo de espectro; «%2» no es un número</translation>
     </message>
     <message>
         <source>panel %1</source>
-        <translation type="unfinished"></translation>
+        <translation>panel %1</translation>
     </message>
 </context>
 <context>
@@ -2273,35 +2273,35 @@ con su mapa procesado</translation>
     </message>
     <message>
         <source>Calibration gain</source>
-        <translation type="unfinished"></translation>
+        <translation>Ganancia de calibración</translation>
     </message>
     <message>
         <source>The calibration&apos;s gain per band (reflectance per DN), on an axis of its own</source>
-        <translation type="unfinished"></translation>
+        <translation>Ganancia de la calibración por banda (reflectancia por DN), en un eje propio</translation>
     </message>
     <message>
         <source>Gain (per DN)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ganancia (por DN)</translation>
     </message>
     <message>
         <source>Raw (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Valor bruto (%1)</translation>
     </message>
     <message>
         <source>DN</source>
-        <translation type="unfinished"></translation>
+        <translation>DN</translation>
     </message>
     <message>
         <source>%1 reflectance</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 reflectancia</translation>
     </message>
     <message>
         <source>%1 raw (DN, right axis)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 valor bruto (DN, eje derecho)</translation>
     </message>
     <message>
         <source>Calibration gain (per DN, far right axis)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ganancia de calibración (por DN, eje del extremo derecho)</translation>
     </message>
 </context>
 <context>
@@ -2343,7 +2343,7 @@ con su mapa procesado</translation>
     <name>spectramap::gui::Workspace</name>
     <message>
         <source>%1: frame %2: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: fotograma %2: %3</translation>
     </message>
 </context>
 </TS>
