@@ -57,6 +57,18 @@ struct PreparedReferences {
     std::vector<double> intRowSum;  // SCM: sum of the quantised centred row (rounding leaves it non-zero)
 };
 
+// The integer path with a calibration y = a x + c folded in (settings.inputAffine on a uint8 cube). The kernel
+// reads the stored bytes x, and <y, rho> = <x, a o rho> + <c, rho> (o: per band), so the int16 rows are
+// a o rho_k (rho: the reference, centred for SCM) and <c, rho_k> a constant per class. As on the plain path,
+// the norms are those of the reference as quantised, rho'_b = q_b / (s a_b), for which the dots are exact.
+// The pixel's own sums, sum y^2 (and sum y for SCM), come from the kernel in float: quantised weights a^2
+// (measured) moved SAM's angles by up to 2e-3 rad, the pixel's norm then no longer matching its dots.
+struct FoldedCalibration {
+    std::vector<double> shiftDot;    // <c, rho'_k>
+    std::vector<double> centring;    // SCM: sum(rho'_k) / bands
+    std::vector<double> unitFactor;  // unit-norm Euclidean: 1 / |rho'_k|; else 1
+};
+
 // The measures whose only per-pixel work is <x, r_k> and the pixel's sums (SID needs log x, in float).
 bool integerPathFits(SimilarityMeasure measure, SampleType type) {
     return type == SampleType::UInt8 && measure != SimilarityMeasure::Sid;
@@ -69,20 +81,26 @@ double rowScale(double limit, double largest) {
     return limit / largest >= 1 ? std::floor(limit / largest) : limit / largest;
 }
 
-// Scales each linear row so its largest |value| is about kernels::intRowLimit(bands) and rounds it; then
-// replaces the norms the epilogue uses by those of the quantised rows.
+// q_b = round(row_b s) for the first `bands` values, s scaling the largest |value| to about
+// kernels::intRowLimit(bands) (rowScale); returns s.
+double quantiseRow(const std::vector<double>& row, int bands, short* q) {
+    double largest = 0;
+    for (int b = 0; b < bands; ++b) largest = std::max(largest, std::abs(row[b]));
+    const double scale = rowScale(kernels::intRowLimit(bands), largest);
+    for (int b = 0; b < bands; ++b) q[b] = static_cast<short>(std::lround(row[b] * scale));
+    return scale;
+}
+
+// Quantises each linear row (quantiseRow); then replaces the norms the epilogue uses by those of the
+// quantised rows.
 void quantiseRows(SimilarityMeasure measure, const std::vector<std::vector<double>>& rows, int bands,
                   bool euclideanUnitNorm, PreparedReferences& p) {
     p.intRows = std::make_unique<AlignedArray<short>>(static_cast<std::size_t>(p.classes) * p.bandsPadded);
-    const double limit = kernels::intRowLimit(bands);
     for (int k = 0; k < p.classes; ++k) {
-        double largest = 0;
-        for (double v : rows[k]) largest = std::max(largest, std::abs(v));
-        const double scale = rowScale(limit, largest);
         short* q = p.intRows->data + static_cast<std::size_t>(k) * p.bandsPadded;
+        const double scale = quantiseRow(rows[k], bands, q);
         double sum = 0, sumSq = 0;
         for (int b = 0; b < bands; ++b) {
-            q[b] = static_cast<short>(std::lround(rows[k][b] * scale));
             sum += q[b];
             sumSq += static_cast<double>(q[b]) * q[b];
         }
@@ -108,8 +126,57 @@ void quantiseRows(SimilarityMeasure measure, const std::vector<std::vector<doubl
     }
 }
 
+// The rows and constants of FoldedCalibration: replaces p's integer rows (and the norms the epilogue uses) by
+// the folded ones. rows: the classes' linear rows in double (the references, centred for SCM).
+FoldedCalibration foldCalibration(SimilarityMeasure measure, const std::vector<std::vector<double>>& rows,
+                                  const BandAffine& affine, int bands, bool euclideanUnitNorm,
+                                  PreparedReferences& p) {
+    FoldedCalibration f;
+    const std::vector<double>& a = affine.scale;
+    const std::vector<double>& c = affine.shift;
+    p.intRows = std::make_unique<AlignedArray<short>>(static_cast<std::size_t>(p.classes) * p.bandsPadded);
+    auto rowAt = [&](int r) { return p.intRows->data + static_cast<std::size_t>(r) * p.bandsPadded; };
+    std::vector<double> scaled(bands);
+    for (int k = 0; k < p.classes; ++k) {
+        for (int b = 0; b < bands; ++b) scaled[b] = a[b] * rows[k][b];
+        const short* q = rowAt(k);
+        const double scale = quantiseRow(scaled, bands, rowAt(k));
+        double sum = 0, sumSq = 0, shiftDot = 0;
+        for (int b = 0; b < bands; ++b) {
+            // A band the calibration zeroes (a_b = 0) adds nothing to <x, a o rho>: keep rho there.
+            const double rho = a[b] != 0 ? q[b] / (scale * a[b]) : rows[k][b];
+            sum += rho;
+            sumSq += rho * rho;
+            shiftDot += c[b] * rho;
+        }
+        p.intInvScale.push_back(1.0 / scale);
+        f.shiftDot.push_back(shiftDot);
+        f.centring.push_back(sum / bands);
+        f.unitFactor.push_back(1.0);
+        switch (measure) {
+            case SimilarityMeasure::Sam:
+                p.invNorm[k] = 1.0 / std::sqrt(sumSq);
+                break;
+            case SimilarityMeasure::Scm:
+                p.invNorm[k] = 1.0 / std::sqrt(sumSq - sum * sum / bands);
+                break;
+            case SimilarityMeasure::Euclidean:
+                if (euclideanUnitNorm)
+                    f.unitFactor[k] = 1.0 / std::sqrt(sumSq);
+                else
+                    p.normSq[k] = sumSq;
+                break;
+            case SimilarityMeasure::Sid:
+                break;
+        }
+    }
+    return f;
+}
+
+// folded: receives the integer path's folded calibration where settings.inputAffine is set (integerPath
+// only).
 PreparedReferences prepare(SimilarityMeasure measure, const std::vector<ClassReference>& sorted, int bands,
-                           const ClassifierSettings& settings, bool integerPath) {
+                           const ClassifierSettings& settings, bool integerPath, FoldedCalibration* folded) {
     PreparedReferences p;
     p.classes = static_cast<int>(sorted.size());
     p.bandsPadded = kernels::paddedBandCount(bands);
@@ -175,7 +242,10 @@ PreparedReferences prepare(SimilarityMeasure measure, const std::vector<ClassRef
             }
         }
     }
-    if (integerPath) quantiseRows(measure, linearRows, bands, settings.euclideanUnitNorm, p);
+    if (integerPath && settings.inputAffine)
+        *folded = foldCalibration(measure, linearRows, *settings.inputAffine, bands, settings.euclideanUnitNorm, p);
+    else if (integerPath)
+        quantiseRows(measure, linearRows, bands, settings.euclideanUnitNorm, p);
     return p;
 }
 
@@ -213,6 +283,17 @@ void finishAngles(double* cosineToAngle, const double* normSq, std::size_t count
     }
     for (; j < count; ++j)
         cosineToAngle[j] = fastAcos(std::clamp(cosineToAngle[j] / std::sqrt(normSq[j]), -1.0, 1.0));
+}
+
+// A calibration the classifier can apply: one finite scale and shift per cube band.
+void checkAffine(const BandAffine& affine, int bands) {
+    if (affine.bands() != bands || static_cast<int>(affine.shift.size()) != bands)
+        throw Error("the calibration has " + std::to_string(affine.bands()) + " scales and " +
+                    std::to_string(affine.shift.size()) + " shifts, the cube " + std::to_string(bands) +
+                    " bands");
+    for (int b = 0; b < bands; ++b)
+        if (!std::isfinite(affine.scale[b]) || !std::isfinite(affine.shift[b]))
+            throw Error("the calibration of band " + std::to_string(b) + " is not a finite number");
 }
 
 bool containsValue(const Cube& cube, std::size_t pixel, double value) {
@@ -258,6 +339,37 @@ struct IntSums {
     double sumSq(std::size_t j) const { return sumSqs[j]; }
     double sumXLogX(std::size_t) const { return 0; }
     double rawSumSq(std::size_t j) const { return sumSqs[j]; }
+};
+
+// ... or the integer kernel's sums with a calibration folded in (FoldedCalibration): the calibrated pixel's
+// dots and its own float sums; the raw sum of squares still tells an all-zero pixel. kCentred (SCM): the float
+// sums are of y - y_0 (IntDotKernelArgs::calibratedSum), so sum y = calibratedSum + bands y_0.
+template <bool kCentred>
+struct FoldedIntSums {
+    const std::int32_t* dots;
+    const std::int32_t* rawSumSqs;
+    const float* calibratedSumSqs;
+    const float* calibratedSums;  // kCentred only
+    const double* invScale;       // per class
+    const FoldedCalibration& f;
+    int classes;
+    const unsigned char* pixels;  // the chunk's first pixel (for y_0)
+    int bands;
+    float firstScale, firstShift;  // the first band's calibration, as the kernel applies it
+    double calibratedSum(std::size_t j) const {
+        const float first = firstScale * static_cast<float>(pixels[j * bands]) + firstShift;
+        return calibratedSums[j] + static_cast<double>(bands) * first;
+    }
+    double dot(std::size_t j, int k) const {
+        double d = dots[static_cast<std::size_t>(classes) * j + k] * invScale[k] + f.shiftDot[k];
+        if constexpr (kCentred) d -= calibratedSum(j) * f.centring[k];  // <y, rho' - mean(rho')>
+        return d * f.unitFactor[k];
+    }
+    double logDot(std::size_t, int) const { return 0; }
+    double sum(std::size_t j) const { return kCentred ? calibratedSums[j] : 0; }  // shift-invariant use
+    double sumSq(std::size_t j) const { return calibratedSumSqs[j]; }
+    double sumXLogX(std::size_t) const { return 0; }
+    double rawSumSq(std::size_t j) const { return rawSumSqs[j]; }
 };
 
 // The epilogue's first phase: per pixel the best class (-1: none) and its score before the last monotonic
@@ -423,8 +535,17 @@ ClassificationResult SimilarityClassifier::classify(const Cube& cube,
     if (cube.empty()) throw Error("cannot classify an empty cube");
     const std::vector<ClassReference> sorted = sortedValidatedReferences(measure_, cube, references);
     const bool integerPath = integer_ && integerPathFits(measure_, cube.sampleType());
-    const PreparedReferences prepared = prepare(measure_, sorted, cube.bands(), settings, integerPath);
+    const BandAffine* affine = settings.inputAffine ? &*settings.inputAffine : nullptr;
+    if (affine) checkAffine(*affine, cube.bands());
+    FoldedCalibration folded;
+    const PreparedReferences prepared = prepare(measure_, sorted, cube.bands(), settings, integerPath, &folded);
     const int classes = prepared.classes;
+    // The float kernel applies a calibration in registers (DotKernelArgs::affineScale), zero padded.
+    AlignedFloats affineScale(affine ? prepared.bandsPadded : 0), affineShift(affine ? prepared.bandsPadded : 0);
+    for (int b = 0; affine && b < cube.bands(); ++b) {
+        affineScale.data[b] = static_cast<float>(affine->scale[b]);
+        affineShift.data[b] = static_cast<float>(affine->shift[b]);
+    }
     const std::size_t pixels = cube.pixelCount();
     const int width = cube.width();
     const int bands = cube.bands();
@@ -441,7 +562,7 @@ ClassificationResult SimilarityClassifier::classify(const Cube& cube,
 
     // uint8 cubes: log(max(v, eps)) from a table (the samples take only 256 values).
     std::vector<float> logTable;
-    if (sid && cube.sampleType() == SampleType::UInt8) {
+    if (sid && cube.sampleType() == SampleType::UInt8 && !affine) {
         logTable.resize(256);
         for (int v = 0; v < 256; ++v) logTable[v] = std::log(std::max(static_cast<float>(v), kSidEpsilon));
     }
@@ -473,9 +594,12 @@ ClassificationResult SimilarityClassifier::classify(const Cube& cube,
         normSq.resize(count);
         if (integerPath) {
             thread_local std::vector<std::int32_t> intDots, sumSq, sum;
+            thread_local std::vector<float> calibratedSumSq, calibratedSum;
             intDots.resize(count * classes);
             sumSq.resize(count);
             sum.resize(withSum ? count : 0);
+            calibratedSumSq.resize(affine ? count : 0);
+            calibratedSum.resize(affine && withSum ? count : 0);
             kernels::IntDotKernelArgs args;
             args.pixels = reinterpret_cast<const unsigned char*>(cube.bytes()) + first * bands;
             args.pixelCount = count;
@@ -483,12 +607,31 @@ ClassificationResult SimilarityClassifier::classify(const Cube& cube,
             args.bandsPadded = prepared.bandsPadded;
             args.rows = prepared.intRows->data;
             args.rowCount = classes;
-            args.withSum = withSum;
+            args.withSum = withSum && !affine;  // calibrated SCM: the kernel's centred float sums instead
             args.dots = intDots.data();
             args.sumSq = sumSq.data();
-            args.sum = withSum ? sum.data() : nullptr;
+            args.sum = args.withSum ? sum.data() : nullptr;
+            if (affine) {
+                args.affineScale = affineScale.data;
+                args.affineShift = affineShift.data;
+                args.centreOnFirstBand = withSum;
+                args.calibratedSumSq = calibratedSumSq.data();
+                args.calibratedSum = withSum ? calibratedSum.data() : nullptr;
+            }
             intKernel(args);
-            if (withSum)
+            if (affine && withSum)
+                pickBest(context,
+                         FoldedIntSums<true>{intDots.data(), sumSq.data(), calibratedSumSq.data(),
+                                             calibratedSum.data(), prepared.intInvScale.data(), folded, classes,
+                                             args.pixels, bands, affineScale.data[0], affineShift.data[0]},
+                         first, count, best.data(), pre.data(), normSq.data());
+            else if (affine)
+                pickBest(context,
+                         FoldedIntSums<false>{intDots.data(), sumSq.data(), calibratedSumSq.data(), nullptr,
+                                              prepared.intInvScale.data(), folded, classes, args.pixels, bands,
+                                              affineScale.data[0], affineShift.data[0]},
+                         first, count, best.data(), pre.data(), normSq.data());
+            else if (withSum)
                 pickBest(context,
                          IntSums<true>{intDots.data(), sumSq.data(), sum.data(), prepared.intInvScale.data(),
                                        centring.data(), classes},
@@ -521,6 +664,8 @@ ClassificationResult SimilarityClassifier::classify(const Cube& cube,
             // Pearson correlation is shift-invariant; shifting keeps float sums of large, similar values
             // exact.
             args.centreOnFirstBand = measure_ == SimilarityMeasure::Scm;
+            args.affineScale = affine ? affineScale.data : nullptr;
+            args.affineShift = affine ? affineShift.data : nullptr;
             args.dots = dots.data();
             args.moments = moments.data();
             kernel(args);

@@ -15,6 +15,9 @@ class SimilarityClassifier : public SpectralClassifier {
         : measure_(measure), isa_(isa), integer_(integer) {}
     SimilarityMeasure measure() const { return measure_; }
     std::string implementation() const override;
+    // settings.inputAffine is folded into the reference rows (uint8 on the integer kernel) or applied in the
+    // float kernel's registers: never a pass over the cube.
+    bool takesInputAffine() const override { return true; }
     ClassificationResult classify(const Cube& cube, const std::vector<ClassReference>& references,
                                   const ClassifierSettings& settings,
                                   Feedback* feedback = nullptr) const override;

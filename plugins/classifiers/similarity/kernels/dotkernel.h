@@ -38,6 +38,12 @@ struct DotKernelArgs {
     const float* logTable = nullptr;  // SID on uint8 cubes: log(max(v, eps)) for v = 0..255 (required there)
     float* logScratch = nullptr;      // SID on uint8 cubes: bandsPadded floats of scratch (optional)
     bool centreOnFirstBand = false;   // SCM: use x - x[0] for float cubes (integer sums are exact anyway)
+    // A calibration applied in registers (ClassifierSettings::inputAffine): every sample x becomes
+    // scale_b x + shift_b as it is loaded, and "x" below means that value (SCM centres on its first band,
+    // SID clips and takes logs of it); the raw sum of squares stays that of the stored samples. bandsPadded
+    // floats each, zero past `bands`; null: the samples as stored.
+    const float* affineScale = nullptr;
+    const float* affineShift = nullptr;
     // Outputs, per pixel: dots[(linearRowCount + logRowCount) * i + row]; moments[4 * i + {0,1,2,3}] =
     // sum x, sum x^2, sum c(x) log c(x) (x is the transformed sample: c(x) for SID, x - x[0] for SCM), and
     // the sum of the raw samples squared: 0 for an all-zero pixel, non-finite when a sample is NaN or
@@ -66,11 +72,21 @@ struct IntDotKernelArgs {
     const short* rows = nullptr;  // rowCount x bandsPadded, zero padded past `bands`, 32-byte aligned
     int rowCount = 0;
     bool withSum = false;  // also sum x (SCM)
+    // Optional, with a calibration y_b = scale_b x_b + shift_b folded into the rows (the caller's): the
+    // calibrated pixel's own sums, which the rows cannot give exactly, in float beside the exact integer
+    // dots: calibratedSumSq[i] = sum (y - s)^2 and, with centreOnFirstBand, calibratedSum[i] = sum (y - s),
+    // s = y_0 (SCM: keeps the float sums of large, similar values exact), else s = 0. bandsPadded floats
+    // each, zero padded.
+    const float* affineScale = nullptr;
+    const float* affineShift = nullptr;
+    bool centreOnFirstBand = false;
     // Outputs, per pixel: dots[rowCount * i + row] = sum_b x_b q_row,b; sumSq[i] = sum x^2; sum[i] = sum x
-    // (withSum only).
+    // (withSum only); the calibrated sums (affineScale only).
     std::int32_t* dots = nullptr;
     std::int32_t* sumSq = nullptr;
     std::int32_t* sum = nullptr;
+    float* calibratedSumSq = nullptr;
+    float* calibratedSum = nullptr;
 };
 
 // The largest |quantised reference value| for which no 32-bit sum can overflow with `bands` uint8 samples:

@@ -288,40 +288,58 @@ enum PassMode { kPlain, kPlainSum, kCentred, kClipped };
 // SID on uint8: samples are >= 0 integers, so c(x) = x but for zeros (eps, which changes sums by ~1e-12): the
 // clip, the tail mask and the raw sum of squares are dropped, and sum x tells all-zero pixels (it is 0 only
 // for them). Their logs come from a table.
-template <typename T, PassMode kMode>
+// kAffine: the samples are calibrated in registers (DotKernelArgs::affineScale): no longer integers, so
+// byte SID takes computed logarithms, and kPlain adds the raw sum of squares (the calibrated one no longer
+// tells an all-zero pixel).
+template <typename T, PassMode kMode, bool kAffine>
 constexpr bool byteSid() {
-    return kMode == kClipped && sizeof(T) == 1;
+    return kMode == kClipped && sizeof(T) == 1 && !kAffine;
 }
 
-template <typename T, PassMode kMode>
+template <typename T, PassMode kMode, bool kAffine>
 constexpr int momentCount() {
-    return kMode == kPlain ? 1 : kMode == kPlainSum ? 2 : byteSid<T, kMode>() ? 2 : 3;
+    return kMode == kPlain ? (kAffine ? 2 : 1) : kMode == kPlainSum ? 2 : byteSid<T, kMode, kAffine>() ? 2 : 3;
 }
+
+// The calibration's scale and shift for the pass (null without one).
+struct Affine {
+    const float* scale;
+    const float* shift;
+};
 
 // One pass over a pixel's blocks: kLin linear rows, kLog log rows (kClipped only), and with kMoments the
 // moment accumulators after them. Returns the sums as lanes [linear..., log..., moments...].
-template <typename T, PassMode kMode, int kLin, int kLog, bool kMoments>
+template <typename T, PassMode kMode, bool kAffine, int kLin, int kLog, bool kMoments>
 inline Sums pixelPass(const T* pixel, int fullBlocks, int tail, const float* linRows, const float* logRows,
-                      int stride, FloatBlock tailMask, const ByteLogTable& logTable) {
-    constexpr int kAcc = kLin + kLog + (kMoments ? momentCount<T, kMode>() : 0);
-    constexpr bool kByteSid = byteSid<T, kMode>();
+                      int stride, FloatBlock tailMask, const ByteLogTable& logTable, const Affine& affine) {
+    constexpr int kAcc = kLin + kLog + (kMoments ? momentCount<T, kMode, kAffine>() : 0);
+    constexpr bool kByteSid = byteSid<T, kMode, kAffine>();
     constexpr int kSlots = kAcc <= 8 ? 8 : 16;
     static_assert(kAcc <= 16, "too many accumulators for one pass");
     FloatBlock acc[kSlots];
 #pragma GCC unroll 16
     for (int r = 0; r < kSlots; ++r) acc[r] = FloatBlock{};
-    const FloatBlock shift = FloatBlock{} + (kMode == kCentred ? static_cast<float>(pixel[0]) : 0.0f);
+    // SCM's shift: the first band of what is classified (calibrated, with a calibration).
+    const float first =
+        kAffine ? affine.scale[0] * static_cast<float>(pixel[0]) + affine.shift[0] : static_cast<float>(pixel[0]);
+    const FloatBlock shift = FloatBlock{} + (kMode == kCentred ? first : 0.0f);
     const int blocks = fullBlocks + (tail ? 1 : 0);
     for (int k = 0; k < blocks; ++k) {
         const bool partial = k == fullBlocks;
         FloatBlock x = partial ? loadTail(pixel + k * kLanes, tail) : loadBlock(pixel + k * kLanes);
         const FloatBlock raw = x;
+        if constexpr (kAffine) {
+            FloatBlock a, c;  // zero past the bands: padding lanes stay 0
+            __builtin_memcpy(&a, affine.scale + k * kLanes, sizeof a);
+            __builtin_memcpy(&c, affine.shift + k * kLanes, sizeof c);
+            x = x * a + c;
+        }
         if (kMode == kClipped && !kByteSid) x = x > kSidEpsilon ? x : FloatBlock{} + kSidEpsilon;
         if (kMode == kCentred) x -= shift;
         if (kMode != kPlain && !kByteSid && partial) x *= tailMask;  // padding lanes must contribute nothing
         FloatBlock lx = {};
         if (kMode == kClipped && (kLog > 0 || kMoments)) {
-            if constexpr (sizeof(T) == 1) {
+            if constexpr (kByteSid) {
 #if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__)
                 lx = tableLog(x, logTable);
 #else
@@ -358,6 +376,7 @@ inline Sums pixelPass(const T* pixel, int fullBlocks, int tail, const float* lin
             constexpr int m = kLin + kLog;
             if (kMode == kPlain) {
                 acc[m] += x * x;
+                if (kAffine) acc[m + 1] += raw * raw;
             } else if (kMode == kPlainSum) {
                 acc[m] += x;
                 acc[m + 1] += x * x;
@@ -376,12 +395,13 @@ inline Sums pixelPass(const T* pixel, int fullBlocks, int tail, const float* lin
 }
 
 // Writes the moments of a first pass into m[0..3] = sum, sum of squares, sum x log x, raw sum of squares.
-template <typename T, PassMode kMode>
+template <typename T, PassMode kMode, bool kAffine>
 inline void storeMoments(const Sums& sums, int at, double* m) {
     if (kMode == kPlain) {
         m[0] = 0;
-        m[1] = m[3] = sums.lane[at];
+        m[1] = sums.lane[at];
         m[2] = 0;
+        m[3] = kAffine ? sums.lane[at + 1] : sums.lane[at];
     } else if (kMode == kPlainSum) {
         m[0] = sums.lane[at];
         m[1] = m[3] = sums.lane[at + 1];
@@ -395,7 +415,7 @@ inline void storeMoments(const Sums& sums, int at, double* m) {
         m[0] = sums.lane[at];
         m[1] = 0;
         m[2] = sums.lane[at + 1];
-        m[3] = byteSid<T, kMode>() ? sums.lane[at] : sums.lane[at + 2];
+        m[3] = byteSid<T, kMode, kAffine>() ? sums.lane[at] : sums.lane[at + 2];
     }
 }
 
@@ -408,32 +428,32 @@ constexpr int classesPerPass() {
     return kMode == kClipped ? (kLanes == 16 ? 6 : 4) : 8;
 }
 
-template <typename T, PassMode kMode, int kClasses>
+template <typename T, PassMode kMode, bool kAffine, int kClasses>
 inline void groupPass(bool first, const T* pixel, int fullBlocks, int tail, const float* linRows,
                       const float* logRows, int stride, FloatBlock tailMask, const ByteLogTable& logTable,
-                      float* linOut, float* logOut, double* m) {
+                      const Affine& affine, float* linOut, float* logOut, double* m) {
     constexpr int kLog = kMode == kClipped ? kClasses : 0;
     Sums sums;
     if (first)
-        sums = pixelPass<T, kMode, kClasses, kLog, true>(pixel, fullBlocks, tail, linRows, logRows, stride,
-                                                         tailMask, logTable);
+        sums = pixelPass<T, kMode, kAffine, kClasses, kLog, true>(pixel, fullBlocks, tail, linRows, logRows,
+                                                                  stride, tailMask, logTable, affine);
     else
-        sums = pixelPass<T, kMode, kClasses, kLog, false>(pixel, fullBlocks, tail, linRows, logRows, stride,
-                                                          tailMask, logTable);
+        sums = pixelPass<T, kMode, kAffine, kClasses, kLog, false>(pixel, fullBlocks, tail, linRows, logRows,
+                                                                   stride, tailMask, logTable, affine);
     for (int j = 0; j < kClasses; ++j) linOut[j] = sums.lane[j];
     for (int j = 0; j < kLog; ++j) logOut[j] = sums.lane[kClasses + j];
-    if (first) storeMoments<T, kMode>(sums, kClasses + kLog, m);
+    if (first) storeMoments<T, kMode, kAffine>(sums, kClasses + kLog, m);
 }
 
-template <typename T, PassMode kMode>
+template <typename T, PassMode kMode, bool kAffine>
 void groupPassFor(int classes, bool first, const T* pixel, int fullBlocks, int tail, const float* linRows,
                   const float* logRows, int stride, FloatBlock tailMask, const ByteLogTable& logTable,
-                  float* linOut, float* logOut, double* m) {
-#define SPECTRAMAP_GROUP(n)                                                                                  \
-    case n:                                                                                                  \
-        groupPass<T, kMode, (n <= classesPerPass<kMode>() ? n : 1)>(first, pixel, fullBlocks, tail, linRows, \
-                                                                    logRows, stride, tailMask, logTable,     \
-                                                                    linOut, logOut, m);                      \
+                  const Affine& affine, float* linOut, float* logOut, double* m) {
+#define SPECTRAMAP_GROUP(n)                                                                               \
+    case n:                                                                                               \
+        groupPass<T, kMode, kAffine, (n <= classesPerPass<kMode>() ? n : 1)>(                             \
+            first, pixel, fullBlocks, tail, linRows, logRows, stride, tailMask, logTable, affine, linOut, \
+            logOut, m);                                                                                   \
         return;
     switch (classes) {
         SPECTRAMAP_GROUP(1)
@@ -450,7 +470,7 @@ void groupPassFor(int classes, bool first, const T* pixel, int fullBlocks, int t
 #undef SPECTRAMAP_GROUP
 }
 
-template <typename T, PassMode kMode>
+template <typename T, PassMode kMode, bool kAffine>
 void runKernelMode(const DotKernelArgs& a) {
     const int fullBlocks = a.bands / kLanes;
     const int tail = a.bands % kLanes;
@@ -460,8 +480,9 @@ void runKernelMode(const DotKernelArgs& a) {
     FloatBlock tailMask;
     for (int i = 0; i < kLanes; ++i) tailMask[i] = i < tail ? 1.0f : 0.0f;
     const T* pixel = static_cast<const T*>(a.pixels);
+    const Affine affine{a.affineScale, a.affineShift};
     ByteLogTable byteLogs{};
-    if (byteSid<T, kMode>())
+    if (byteSid<T, kMode, kAffine>())
         byteLogs = makeByteLogTable(a.logTable, classes > kPerPass ? a.logScratch : nullptr);
     for (std::size_t i = 0; i < a.pixelCount; ++i, pixel += a.bands) {
         float* out = a.dots + static_cast<std::size_t>(rowsOut) * i;
@@ -469,23 +490,33 @@ void runKernelMode(const DotKernelArgs& a) {
         for (int c = 0; c < classes; c += kPerPass) {
             const int n = classes - c < kPerPass ? classes - c : kPerPass;
             const std::size_t offset = static_cast<std::size_t>(c) * a.bandsPadded;
-            groupPassFor<T, kMode>(n, c == 0, pixel, fullBlocks, tail, a.linearRows + offset,
-                                   a.logRows ? a.logRows + offset : nullptr, a.bandsPadded, tailMask,
-                                   byteLogs, out + c, out + classes + c, m);
+            groupPassFor<T, kMode, kAffine>(n, c == 0, pixel, fullBlocks, tail, a.linearRows + offset,
+                                            a.logRows ? a.logRows + offset : nullptr, a.bandsPadded, tailMask,
+                                            byteLogs, affine, out + c, out + classes + c, m);
         }
     }
 }
 
+template <typename T, bool kAffine>
+void runKernelAffine(const DotKernelArgs& a) {
+    if (a.clipForLog)
+        runKernelMode<T, kClipped, kAffine>(a);
+    else if (a.centreOnFirstBand) {
+        // Float samples shift by the first band; so do calibrated ones (their sums are not integers).
+        if constexpr (sizeof(T) == 4 || kAffine)
+            runKernelMode<T, kCentred, kAffine>(a);
+        else
+            runKernelMode<T, kPlainSum, kAffine>(a);
+    } else
+        runKernelMode<T, kPlain, kAffine>(a);
+}
+
 template <typename T>
 void runKernel(const DotKernelArgs& a) {
-    if (a.clipForLog)
-        runKernelMode<T, kClipped>(a);
-    else if (a.centreOnFirstBand && sizeof(T) == 4)
-        runKernelMode<T, kCentred>(a);
-    else if (a.centreOnFirstBand)
-        runKernelMode<T, kPlainSum>(a);
+    if (a.affineScale)
+        runKernelAffine<T, true>(a);
     else
-        runKernelMode<T, kPlain>(a);
+        runKernelAffine<T, false>(a);
 }
 
 void dotKernelEntry(const DotKernelArgs& a) {

@@ -34,6 +34,17 @@ inline WordVector zeroWords() {
 inline WordVector wordsOf(short v) {
     return _mm256_set1_epi16(v);
 }
+// Half a word vector's lanes as floats (a calibration's sums).
+typedef float FloatLanes __attribute__((vector_size(32)));
+inline void wordsToFloats(WordVector x, FloatLanes& low, FloatLanes& high) {
+    low = (FloatLanes)_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(_mm256_castsi256_si128(x)));
+    high = (FloatLanes)_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(_mm256_extracti128_si256(x, 1)));
+}
+inline float sumLanes(FloatLanes v) {
+    __m128 s = _mm_add_ps(_mm256_castps256_ps128((__m256)v), _mm256_extractf128_ps((__m256)v, 1));
+    s = _mm_add_ps(s, _mm_movehl_ps(s, s));
+    return _mm_cvtss_f32(_mm_add_ss(s, _mm_shuffle_ps(s, s, 1)));
+}
 // The totals of four accumulators, in the four lanes of the result.
 inline __m128i reduceFour(const WordVector* a) {
     const __m256i ab = _mm256_hadd_epi32(a[0], a[1]);  // per 128-bit half: a01 a23 b01 b23
@@ -66,6 +77,16 @@ inline WordVector zeroWords() {
 inline WordVector wordsOf(short v) {
     return _mm_set1_epi16(v);
 }
+typedef float FloatLanes __attribute__((vector_size(16)));
+inline void wordsToFloats(WordVector x, FloatLanes& low, FloatLanes& high) {
+    low = (FloatLanes)_mm_cvtepi32_ps(_mm_unpacklo_epi16(x, _mm_setzero_si128()));
+    high = (FloatLanes)_mm_cvtepi32_ps(_mm_unpackhi_epi16(x, _mm_setzero_si128()));
+}
+inline float sumLanes(FloatLanes v) {
+    __m128 s = (__m128)v;
+    s = _mm_add_ps(s, _mm_movehl_ps(s, s));
+    return _mm_cvtss_f32(_mm_add_ss(s, _mm_shuffle_ps(s, s, 1)));
+}
 // A 4 x 4 transpose by unpacks (SSE2 has no horizontal add).
 inline __m128i reduceFour(const WordVector* a) {
     const __m128i s0 = _mm_add_epi32(_mm_unpacklo_epi32(a[0], a[1]), _mm_unpackhi_epi32(a[0], a[1]));
@@ -90,11 +111,57 @@ struct IntPixel {
     int tail;         // bands % kWordLanes
     bool overRead;    // the tail's full-width load stays inside the block (the next pixel's bytes)
     WordVector tailMask;
+    FloatLanes floatTailMask[2];  // the same for the calibrated sums' low and high halves (1 or 0)
 };
 
-template <int kRows, bool kMoments, bool kSum>
-inline void intPixelPass(const IntPixel& px, const short* rows, int stride, std::int32_t* dots,
-                         std::int32_t* sumSq, std::int32_t* sum) {
+// A calibration's sums beside the dots (IntDotKernelArgs::affineScale): none, sum y^2, or SCM's centred
+// sum (y - y_0) and sum (y - y_0)^2.
+enum IntCalibration { kUncalibrated, kCalibrated, kCalibratedCentred };
+
+struct IntAffine {
+    const float* scale;
+    const float* shift;
+};
+
+// One vector of words calibrated, y = a x + c in float, into the sums: sq += (y - s)^2, sum += y - s.
+// Padding lanes have a = c = 0, so y = 0 there; only the centred sums need them masked.
+template <IntCalibration kCalib, bool kTail>
+inline void accumulateCalibrated(WordVector x, const IntAffine& affine, int at, float first,
+                                 const IntPixel& px, FloatLanes& sq, FloatLanes& sum) {
+    constexpr int kHalf = kWordLanes / 2;
+    FloatLanes y[2];
+    wordsToFloats(x, y[0], y[1]);
+    for (int h = 0; h < 2; ++h) {
+        FloatLanes a, c;
+        __builtin_memcpy(&a, affine.scale + at + h * kHalf, sizeof a);
+        __builtin_memcpy(&c, affine.shift + at + h * kHalf, sizeof c);
+        y[h] = y[h] * a + c;
+        if (kCalib == kCalibratedCentred) {
+            y[h] -= first;
+            if (kTail) y[h] *= px.floatTailMask[h];
+            sum += y[h];
+        }
+        sq += y[h] * y[h];
+    }
+}
+
+// Where a pixel's moments go (IntDotKernelArgs).
+struct IntMoments {
+    std::int32_t* sumSq;
+    std::int32_t* sum;
+    float* calibratedSumSq;
+    float* calibratedSum;
+};
+
+template <int kRows, bool kMoments, bool kSum, IntCalibration kCalib>
+inline void intPixelPass(const IntPixel& px, const short* rows, int stride, const IntAffine& affine,
+                         std::int32_t* dots, const IntMoments& m) {
+    constexpr bool kCalibrate = kMoments && kCalib != kUncalibrated;
+    FloatLanes calibratedSq = {}, calibratedSum = {};
+    // The centring shift: the first band calibrated.
+    const float first = kCalib == kCalibratedCentred
+                            ? affine.scale[0] * static_cast<float>(px.samples[0]) + affine.shift[0]
+                            : 0.0f;
     constexpr int kAcc = kRows + (kMoments ? (kSum ? 2 : 1) : 0);
     constexpr int kSlots = (kAcc + 3) / 4 * 4;
     WordVector acc[kSlots];
@@ -102,9 +169,13 @@ inline void intPixelPass(const IntPixel& px, const short* rows, int stride, std:
     for (int r = 0; r < kSlots; ++r) acc[r] = zeroWords();
     // Two vectors per iteration: GCC then keeps the accumulators in place (one per iteration, it copied each).
 #pragma GCC unroll 2
-    for (int v = 0; v < px.fullVectors; ++v)
-        accumulateWords<kRows, kMoments, kSum>(widenBytes(px.samples + v * kWordLanes), rows + v * kWordLanes,
-                                               stride, acc);
+    for (int v = 0; v < px.fullVectors; ++v) {
+        const WordVector x = widenBytes(px.samples + v * kWordLanes);
+        accumulateWords<kRows, kMoments, kSum>(x, rows + v * kWordLanes, stride, acc);
+        if constexpr (kCalibrate)
+            accumulateCalibrated<kCalib, false>(x, affine, v * kWordLanes, first, px, calibratedSq,
+                                                calibratedSum);
+    }
     if (px.tail) {
         const int at = px.fullVectors * kWordLanes;
         WordVector x;
@@ -116,28 +187,33 @@ inline void intPixelPass(const IntPixel& px, const short* rows, int stride, std:
             x = widenBytes(copy);
         }
         // Padding weights are zero, so only the moments need the next pixel's bytes masked off.
-        accumulateWords<kRows, kMoments, kSum>(andBits(x, px.tailMask), rows + at, stride, acc);
+        x = andBits(x, px.tailMask);
+        accumulateWords<kRows, kMoments, kSum>(x, rows + at, stride, acc);
+        if constexpr (kCalibrate)
+            accumulateCalibrated<kCalib, true>(x, affine, at, first, px, calibratedSq, calibratedSum);
     }
     std::int32_t totals[kSlots];
 #pragma GCC unroll 3
     for (int g = 0; g < kSlots; g += 4)
         _mm_storeu_si128(reinterpret_cast<__m128i*>(totals + g), reduceFour(acc + g));
     for (int r = 0; r < kRows; ++r) dots[r] = totals[r];
-    if (kMoments) *sumSq = totals[kRows];
-    if (kMoments && kSum) *sum = totals[kRows + 1];
+    if (kMoments) *m.sumSq = totals[kRows];
+    if (kMoments && kSum) *m.sum = totals[kRows + 1];
+    if constexpr (kCalibrate) *m.calibratedSumSq = sumLanes(calibratedSq);
+    if constexpr (kCalibrate && kCalib == kCalibratedCentred) *m.calibratedSum = sumLanes(calibratedSum);
 }
 
 constexpr int kIntRowsPerPass = 8;
 
-template <bool kSum>
+template <bool kSum, IntCalibration kCalib>
 void intGroupPassFor(int rows, bool first, const IntPixel& px, const short* rowData, int stride,
-                     std::int32_t* dots, std::int32_t* sumSq, std::int32_t* sum) {
-#define SPECTRAMAP_INT_GROUP(n)                                                  \
-    case n:                                                                      \
-        if (first)                                                               \
-            intPixelPass<n, true, kSum>(px, rowData, stride, dots, sumSq, sum);  \
-        else                                                                     \
-            intPixelPass<n, false, kSum>(px, rowData, stride, dots, sumSq, sum); \
+                     const IntAffine& affine, std::int32_t* dots, const IntMoments& m) {
+#define SPECTRAMAP_INT_GROUP(n)                                                                 \
+    case n:                                                                                     \
+        if (first)                                                                              \
+            intPixelPass<n, true, kSum, kCalib>(px, rowData, stride, affine, dots, m);          \
+        else                                                                                    \
+            intPixelPass<n, false, false, kUncalibrated>(px, rowData, stride, affine, dots, m); \
         return;
     switch (rows) {
         SPECTRAMAP_INT_GROUP(1)
@@ -154,14 +230,20 @@ void intGroupPassFor(int rows, bool first, const IntPixel& px, const short* rowD
 #undef SPECTRAMAP_INT_GROUP
 }
 
-template <bool kSum>
+template <bool kSum, IntCalibration kCalib>
 void runIntKernel(const IntDotKernelArgs& a) {
     IntPixel px;
     px.fullVectors = a.bands / kWordLanes;
     px.tail = a.bands % kWordLanes;
     short maskWords[kWordLanes];
-    for (int i = 0; i < kWordLanes; ++i) maskWords[i] = i < px.tail ? static_cast<short>(-1) : short{0};
+    float maskFloats[kWordLanes];
+    for (int i = 0; i < kWordLanes; ++i) {
+        maskWords[i] = i < px.tail ? static_cast<short>(-1) : short{0};
+        maskFloats[i] = i < px.tail ? 1.0f : 0.0f;
+    }
     px.tailMask = loadWords(maskWords);
+    __builtin_memcpy(px.floatTailMask, maskFloats, sizeof maskFloats);
+    const IntAffine affine{a.affineScale, a.affineShift};
     const std::size_t bands = static_cast<std::size_t>(a.bands);
     for (std::size_t i = 0; i < a.pixelCount; ++i) {
         px.samples = a.pixels + i * bands;
@@ -169,15 +251,23 @@ void runIntKernel(const IntDotKernelArgs& a) {
         std::int32_t* dots = a.dots + static_cast<std::size_t>(a.rowCount) * i;
         for (int c = 0; c < a.rowCount; c += kIntRowsPerPass) {
             const int n = a.rowCount - c < kIntRowsPerPass ? a.rowCount - c : kIntRowsPerPass;
-            intGroupPassFor<kSum>(n, c == 0, px, a.rows + static_cast<std::size_t>(c) * a.bandsPadded,
-                                  a.bandsPadded, dots + c, a.sumSq + i, kSum ? a.sum + i : nullptr);
+            const IntMoments m{a.sumSq + i, kSum ? a.sum + i : nullptr,
+                               kCalib != kUncalibrated ? a.calibratedSumSq + i : nullptr,
+                               kCalib == kCalibratedCentred ? a.calibratedSum + i : nullptr};
+            intGroupPassFor<kSum, kCalib>(n, c == 0, px, a.rows + static_cast<std::size_t>(c) * a.bandsPadded,
+                                          a.bandsPadded, affine, dots + c, m);
         }
     }
 }
 
 void intDotKernelEntry(const IntDotKernelArgs& a) {
-    if (a.withSum)
-        runIntKernel<true>(a);
+    // A calibration's centred sums replace sum x (SCM), which only centred the uncalibrated rows.
+    if (a.affineScale && a.centreOnFirstBand)
+        runIntKernel<false, kCalibratedCentred>(a);
+    else if (a.affineScale)
+        runIntKernel<false, kCalibrated>(a);
+    else if (a.withSum)
+        runIntKernel<true, kUncalibrated>(a);
     else
-        runIntKernel<false>(a);
+        runIntKernel<false, kUncalibrated>(a);
 }
