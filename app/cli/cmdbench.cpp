@@ -1,6 +1,6 @@
 // spectramap-cli bench [--size WxHxB] [--classes 2,5] [--classifiers ID,... | --measures sam,...] [--threads
 // N]
-//                      [--repeat R] [--json] [--roofline]
+//                      [--repeat R] [--json] [--roofline] [--calibrated [--calibration-pass]]
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -12,7 +12,9 @@
 #include <random>
 #include <thread>
 
+#include "bench/calibratedbench.h"
 #include "bench/segmentationbench.h"
+#include "calibrate/radiometriccalibration.h"
 #include "classifieroption.h"
 #include "classify/libraryreferences.h"
 #include "clicommand.h"
@@ -203,6 +205,18 @@ double frameMacs(const Cube& cube, const std::string& measure, int classes) {
     return static_cast<double>(cube.pixelCount()) * cube.bands() * classes * (measure == "sid" ? 2 : 1);
 }
 
+// One warm-up (page in, spin up threads), then `repeat` timed runs of body.
+std::vector<double> timeRepeats(int repeat, const std::function<void()>& body) {
+    body();
+    std::vector<double> samples;
+    for (int r = 0; r < repeat; ++r) {
+        Stopwatch watch;
+        body();
+        samples.push_back(watch.elapsedMs());
+    }
+    return samples;
+}
+
 bool parseIntList(const QString& text, std::vector<int>& out) {
     out.clear();
     for (const QString& part : text.split(',', Qt::SkipEmptyParts)) {
@@ -252,6 +266,16 @@ int runBench(const QStringList& arguments) {
                       "multiply-add rates of float FMA and int16 vpmaddwd (the uint8 kernel's); then each "
                       "classification as a multiple of the stream time and as its share of the peak of the "
                       "kernel it ran."});
+    parser.addOption({"calibrated",
+                      "Also time classification with a radiometric calibration, the pipeline's first stage (a "
+                      "white reference's per-band affine map: dark levels subtracted, gains ten times apart), "
+                      "the references calibrated alike: as the pipeline runs it (folded into a classifier "
+                      "that takes one, else a float32 pass over the frame first). Timed as "
+                      "classification_calibrated."});
+    parser.addOption({"calibration-pass",
+                      "With --calibrated: also time the float32 pass over the frame followed by plain "
+                      "classification, what the pipeline does for a classifier that takes no calibration "
+                      "(needs four times the frame's memory). Timed as classification_calibration_pass."});
     parser.addOption({"segmentation",
                       "Also run the segmentation benchmark (region count, vertices, Hausdorff) on a "
                       "generated label image with a few thousand regions."});
@@ -313,6 +337,12 @@ int runBench(const QStringList& arguments) {
     const int threads = resolveThreadCount(parser.value("threads").toInt());
     const bool json = parser.isSet("json");
     const bool withStages = !parser.isSet("no-stages");
+    const bool calibrated = parser.isSet("calibrated");
+    const bool calibrationPass = parser.isSet("calibration-pass");
+    if (calibrationPass && !calibrated) {
+        printError("--calibration-pass goes with --calibrated");
+        return kExitUsage;
+    }
 
     if (!json)
         std::fprintf(stderr, "generating a %d x %d x %d uint8 %s frame...\n", width, height, bands,
@@ -344,6 +374,7 @@ int runBench(const QStringList& arguments) {
         textured ? referencesForCube(scene.library, cube) : std::vector<ClassReference>{};
     std::vector<std::string> accuracyLines;
 
+    const BandAffine calibration = calibrated ? benchCalibration(bands) : BandAffine{};
     std::vector<BenchRow> rows;
     ClassifierSettings settings;
     settings.threads = threads;
@@ -405,6 +436,25 @@ int runBench(const QStringList& arguments) {
             }
             std::vector<std::pair<std::string, std::vector<double>>> stageSamples{
                 {"classification", samples}};
+            if (calibrated) {
+                // As FrameClassifier runs a calibrated frame: folded where the classifier takes the map.
+                const std::vector<ClassReference> calibratedRefs = calibratedReferences(refs, calibration);
+                ClassifierSettings withMap = settings;
+                withMap.inputAffine = calibration;
+                const bool folds = classifier->takesInputAffine();
+                auto pass = [&] {
+                    const Cube reflectance = applyBandAffine(cube, calibration);
+                    classifier->classify(reflectance, calibratedRefs, settings);
+                };
+                stageSamples.push_back({"classification_calibrated", timeRepeats(repeat, [&] {
+                                            if (folds)
+                                                classifier->classify(cube, calibratedRefs, withMap);
+                                            else
+                                                pass();
+                                        })});
+                if (calibrationPass)
+                    stageSamples.push_back({"classification_calibration_pass", timeRepeats(repeat, pass)});
+            }
             if (withStages) {
                 stageSamples.push_back({"edge_detection", stages.edges});
                 if (majorityPx > 1) stageSamples.push_back({"majority_filter", stages.majority});
@@ -419,7 +469,7 @@ int runBench(const QStringList& arguments) {
                 rows.push_back(row);
                 if (!json)
                     std::printf(
-                        "%-22s %-10s %3d classes  %4dx%dx%d  %d threads  median %8.1f ms  (min %.1f, max "
+                        "%-31s %-10s %3d classes  %4dx%dx%d  %d threads  median %8.1f ms  (min %.1f, max "
                         "%.1f)\n",
                         row.stage.c_str(), row.measure.c_str(), classes, width, height, bands, threads,
                         row.timing.medianMs, row.timing.minMs, row.timing.maxMs);

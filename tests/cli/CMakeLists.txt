@@ -53,6 +53,14 @@ cli_test(bench-roofline-share 0 "roofline sam, 2 classes: [0-9.]+ ms = [0-9.]+ x
 cli_test(bench-textured-scene 0 "sam, 5 classes: [0-9]+ regions, [0-9]+ after the area filter \\(0.1 m\\^2\\).{2}accuracy against the truth: classified [0-9.]+ %"
          ${CLI} bench --scene textured --size 400x400x24 --classifiers classifiers.sam --repeat 1)
 cli_test(bench-unknown-scene 2 "--scene is random or textured" ${CLI} bench --scene meadow)
+# A calibrated frame: folded into the similarity classifiers, and (--calibration-pass) the pass over the frame.
+cli_test(bench-calibrated 0 "classification_calibrated +sid +2 classes +64x64x20 .*median +[0-9.]+ ms"
+         ${CLI} bench --size 64x64x20 --classes 2 --repeat 1 --no-stages --measures sam,sid --calibrated)
+cli_test(bench-calibration-pass 0 "classification_calibration_pass +sam +2 classes +64x64x20 .*median +[0-9.]+ ms"
+         ${CLI} bench --size 64x64x20 --classes 2 --repeat 1 --no-stages --measures sam --calibrated
+         --calibration-pass)
+cli_test(bench-calibration-pass-alone 2 "--calibration-pass goes with --calibrated" ${CLI} bench
+         --calibration-pass)
 cli_test(demo-data-textured 0 "library library.json \\(5 classes\\)" ${CLI} demo-data --texture --out ${WORK}/demo-textured
          --frames 2 --size 64x64 --bands 20)
 cli_test(bench-unknown-measure 2 "unknown measure \"cosine\" for --measures" ${CLI} bench --measures sam,cosine)

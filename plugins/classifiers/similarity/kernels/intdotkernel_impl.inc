@@ -40,6 +40,16 @@ inline void wordsToFloats(WordVector x, FloatLanes& low, FloatLanes& high) {
     low = (FloatLanes)_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(_mm256_castsi256_si128(x)));
     high = (FloatLanes)_mm256_cvtepi32_ps(_mm256_cvtepu16_epi32(_mm256_extracti128_si256(x, 1)));
 }
+// The same straight from the bytes (vpmovzxbd from memory: no extract).
+inline void bytesToFloats(const unsigned char* p, FloatLanes& low, FloatLanes& high) {
+    low = (FloatLanes)_mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p))));
+    high = (FloatLanes)_mm256_cvtepi32_ps(
+        _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p + 8))));
+}
+// a b + c, fused (the build is ISO C++: GCC does not contract a * b + c itself).
+inline FloatLanes mulAdd(FloatLanes a, FloatLanes b, FloatLanes c) {
+    return (FloatLanes)_mm256_fmadd_ps((__m256)a, (__m256)b, (__m256)c);
+}
 inline float sumLanes(FloatLanes v) {
     __m128 s = _mm_add_ps(_mm256_castps256_ps128((__m256)v), _mm256_extractf128_ps((__m256)v, 1));
     s = _mm_add_ps(s, _mm_movehl_ps(s, s));
@@ -82,6 +92,9 @@ inline void wordsToFloats(WordVector x, FloatLanes& low, FloatLanes& high) {
     low = (FloatLanes)_mm_cvtepi32_ps(_mm_unpacklo_epi16(x, _mm_setzero_si128()));
     high = (FloatLanes)_mm_cvtepi32_ps(_mm_unpackhi_epi16(x, _mm_setzero_si128()));
 }
+inline FloatLanes mulAdd(FloatLanes a, FloatLanes b, FloatLanes c) {
+    return a * b + c;
+}
 inline float sumLanes(FloatLanes v) {
     __m128 s = (__m128)v;
     s = _mm_add_ps(s, _mm_movehl_ps(s, s));
@@ -123,26 +136,35 @@ struct IntAffine {
     const float* shift;
 };
 
-// One vector of words calibrated, y = a x + c in float, into the sums: sq += (y - s)^2, sum += y - s.
-// Padding lanes have a = c = 0, so y = 0 there; only the centred sums need them masked.
+// One vector of samples (as floats, in two halves) calibrated, y = a x + c, into the sums: sq += (y - s)^2,
+// sum += y - s. Padding lanes have a = c = 0, so y = 0 there; only the centred sums need them masked.
 template <IntCalibration kCalib, bool kTail>
-inline void accumulateCalibrated(WordVector x, const IntAffine& affine, int at, float first,
+inline void accumulateCalibrated(FloatLanes* y, const IntAffine& affine, int at, float first,
                                  const IntPixel& px, FloatLanes& sq, FloatLanes& sum) {
     constexpr int kHalf = kWordLanes / 2;
-    FloatLanes y[2];
-    wordsToFloats(x, y[0], y[1]);
     for (int h = 0; h < 2; ++h) {
         FloatLanes a, c;
         __builtin_memcpy(&a, affine.scale + at + h * kHalf, sizeof a);
         __builtin_memcpy(&c, affine.shift + at + h * kHalf, sizeof c);
-        y[h] = y[h] * a + c;
+        y[h] = mulAdd(y[h], a, c);
         if (kCalib == kCalibratedCentred) {
             y[h] -= first;
             if (kTail) y[h] *= px.floatTailMask[h];
             sum += y[h];
         }
-        sq += y[h] * y[h];
+        sq = mulAdd(y[h], y[h], sq);
     }
+}
+
+// A full vector's samples as floats: from the bytes where a load can widen them (AVX2), else the words.
+inline void samplesAsFloats(const unsigned char* p, WordVector x, FloatLanes* y) {
+#if defined(__AVX2__)
+    (void)x;
+    bytesToFloats(p, y[0], y[1]);
+#else
+    (void)p;
+    wordsToFloats(x, y[0], y[1]);
+#endif
 }
 
 // Where a pixel's moments go (IntDotKernelArgs).
@@ -172,9 +194,12 @@ inline void intPixelPass(const IntPixel& px, const short* rows, int stride, cons
     for (int v = 0; v < px.fullVectors; ++v) {
         const WordVector x = widenBytes(px.samples + v * kWordLanes);
         accumulateWords<kRows, kMoments, kSum>(x, rows + v * kWordLanes, stride, acc);
-        if constexpr (kCalibrate)
-            accumulateCalibrated<kCalib, false>(x, affine, v * kWordLanes, first, px, calibratedSq,
+        if constexpr (kCalibrate) {
+            FloatLanes y[2];
+            samplesAsFloats(px.samples + v * kWordLanes, x, y);
+            accumulateCalibrated<kCalib, false>(y, affine, v * kWordLanes, first, px, calibratedSq,
                                                 calibratedSum);
+        }
     }
     if (px.tail) {
         const int at = px.fullVectors * kWordLanes;
@@ -189,8 +214,11 @@ inline void intPixelPass(const IntPixel& px, const short* rows, int stride, cons
         // Padding weights are zero, so only the moments need the next pixel's bytes masked off.
         x = andBits(x, px.tailMask);
         accumulateWords<kRows, kMoments, kSum>(x, rows + at, stride, acc);
-        if constexpr (kCalibrate)
-            accumulateCalibrated<kCalib, true>(x, affine, at, first, px, calibratedSq, calibratedSum);
+        if constexpr (kCalibrate) {
+            FloatLanes y[2];
+            wordsToFloats(x, y[0], y[1]);
+            accumulateCalibrated<kCalib, true>(y, affine, at, first, px, calibratedSq, calibratedSum);
+        }
     }
     std::int32_t totals[kSlots];
 #pragma GCC unroll 3
