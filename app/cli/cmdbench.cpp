@@ -266,12 +266,13 @@ int runBench(const QStringList& arguments) {
                       "multiply-add rates of float FMA and int16 vpmaddwd (the uint8 kernel's); then each "
                       "classification as a multiple of the stream time and as its share of the peak of the "
                       "kernel it ran."});
-    parser.addOption({"calibrated",
-                      "Also time classification with a radiometric calibration, the pipeline's first stage (a "
-                      "white reference's per-band affine map: dark levels subtracted, gains ten times apart), "
-                      "the references calibrated alike: as the pipeline runs it (folded into a classifier "
-                      "that takes one, else a float32 pass over the frame first). Timed as "
-                      "classification_calibrated."});
+    parser.addOption(
+        {"calibrated",
+         "Also time classification with a radiometric calibration, the pipeline's first stage (a "
+         "white reference's per-band affine map: dark levels subtracted, gains ten times apart), "
+         "the references calibrated alike: as the pipeline runs it (folded into a classifier "
+         "that takes one, else a float32 pass over the frame first). Timed as "
+         "classification_calibrated."});
     parser.addOption({"calibration-pass",
                       "With --calibrated: also time the float32 pass over the frame followed by plain "
                       "classification, what the pipeline does for a classifier that takes no calibration "

@@ -12,6 +12,8 @@
 #include <random>
 
 #include "calibrate/radiometriccalibration.h"
+#include "pipeline/frameclassifier.h"
+#include "plugin/pluginregistry.h"
 #include "referenceclassifier.h"
 #include "similarity/similarityclassifier.h"
 #include "util/error.h"
@@ -127,7 +129,8 @@ Agreement compare(const ClassificationResult& folded, const ClassificationResult
         }
         ++a.pixels;
         a.labelsDiffer += folded.labels[i] != expected.labels[i];
-        a.bestScoreError = std::max(a.bestScoreError, std::abs(double(folded.bestScore[i]) - expected.bestScore[i]));
+        a.bestScoreError =
+            std::max(a.bestScoreError, std::abs(double(folded.bestScore[i]) - expected.bestScore[i]));
         for (std::size_t k = 0; k < expected.classIds.size(); ++k) {
             const double e = expected.classScores[k * n + i], f = folded.classScores[k * n + i];
             a.classScoreError = std::max(a.classScoreError, std::isnan(f) ? 1e9 : std::abs(f - e));
@@ -159,15 +162,14 @@ TEST_P(FoldedCalibration, AgreesWithCalibratingTheCubeFirst) {
             ASSERT_TRUE(classifier.takesInputAffine());
             const ClassificationResult folded = classifier.classify(scene.raw, scene.references, settings);
             const Agreement a = compare(folded, expected, scene);
-            std::printf("[ folded   ] %s %s %d bands %s%s: %zu px, labels differ %zu (%.3f %%), best score "
-                        "error %.2e, class scores %.2e\n",
-                        measureName(measure).c_str(), std::string(sampleTypeName(type)).c_str(), bands,
-                        kernels::isaName(isa).c_str(), integer && type == SampleType::UInt8 &&
-                                                               measure != SimilarityMeasure::Sid
-                                                           ? " int16"
-                                                           : "",
-                        a.pixels, a.labelsDiffer, 100.0 * a.labelsDiffer / a.pixels, a.bestScoreError,
-                        a.classScoreError);
+            std::printf(
+                "[ folded   ] %s %s %d bands %s%s: %zu px, labels differ %zu (%.3f %%), best score "
+                "error %.2e, class scores %.2e\n",
+                measureName(measure).c_str(), std::string(sampleTypeName(type)).c_str(), bands,
+                kernels::isaName(isa).c_str(),
+                integer && type == SampleType::UInt8 && measure != SimilarityMeasure::Sid ? " int16" : "",
+                a.pixels, a.labelsDiffer, 100.0 * a.labelsDiffer / a.pixels, a.bestScoreError,
+                a.classScoreError);
             EXPECT_LE(a.labelsDiffer, a.pixels / 1000) << "at least 99.9 % of the labels agree";
             EXPECT_LT(a.bestScoreError, 1e-3);
             EXPECT_LT(a.classScoreError, 1e-3);
@@ -213,7 +215,8 @@ TEST(FoldedCalibration, UnitNormEuclideanAgrees) {
 // More classes than one kernel pass holds (8 rows, 6 SID classes), so the folded rows after the classes'
 // land in a later pass.
 TEST(FoldedCalibration, ManyClassesAgree) {
-    for (SimilarityMeasure measure : {SimilarityMeasure::Sam, SimilarityMeasure::Scm, SimilarityMeasure::Sid}) {
+    for (SimilarityMeasure measure :
+         {SimilarityMeasure::Sam, SimilarityMeasure::Scm, SimilarityMeasure::Sid}) {
         const CalibratedScene scene = makeScene(SampleType::UInt8, 128, 96, 40, 12, 9);
         ClassifierSettings settings;
         settings.keepClassScores = true;
@@ -245,5 +248,35 @@ TEST(FoldedCalibration, RejectsAMapOfTheWrongSizeOrNotFinite) {
         settings.inputAffine = bad;
         EXPECT_THROW(SimilarityClassifier(measure).classify(scene.raw, scene.references, settings), Error);
         settings.inputAffine = shortMap;
+    }
+}
+
+// The pipeline's first stage with every built-in plugin: the calibration is folded (no pass over the frame)
+// and labels the frame as the pass would.
+TEST(FoldedCalibration, FrameClassifierFoldsIntoEveryBuiltInPlugin) {
+    const PluginRegistry registry({SPECTRAMAP_PLUGIN_BUILD_DIR});
+    const CalibratedScene scene = makeScene(SampleType::UInt8, 96, 64, 164, 5, 21);
+    SpectralLibrary library;
+    for (const ClassReference& r : scene.references) {
+        ReferenceSpectrum spectrum;
+        spectrum.values = r.spectrum;
+        library.addSpectrum(r.name, spectrum);
+    }
+    const Cube reflectance = applyBandAffine(scene.raw, scene.affine);
+    for (const char* id :
+         {"classifiers.sam", "classifiers.sid", "classifiers.scm", "classifiers.euclidean"}) {
+        ClassifyOptions options;
+        options.classifierId = id;
+        const FrameClassifier classifier(registry, options);
+        EXPECT_TRUE(classifier.foldsCalibration()) << id;
+        const ClassificationResult folded = classifier.classify(scene.raw, library, nullptr, &scene.affine);
+        const ClassificationResult passed = classifier.classify(reflectance, library);
+        std::size_t differ = 0, compared = 0;
+        for (std::size_t i = 0; i < folded.labels.size(); ++i) {
+            if (i == scene.zeroPixel) continue;
+            ++compared;
+            differ += folded.labels[i] != passed.labels[i];
+        }
+        EXPECT_LE(differ, compared / 1000) << id;
     }
 }

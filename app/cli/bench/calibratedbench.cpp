@@ -19,7 +19,8 @@ BandAffine benchCalibration(int bands) {
     return whiteReferenceCalibration(darkDn, whiteDn, panel).affineFor();
 }
 
-std::vector<ClassReference> calibratedReferences(std::vector<ClassReference> references, const BandAffine& map) {
+std::vector<ClassReference> calibratedReferences(std::vector<ClassReference> references,
+                                                 const BandAffine& map) {
     for (ClassReference& r : references)
         for (int b = 0; b < map.bands() && b < static_cast<int>(r.spectrum.size()); ++b)
             r.spectrum[b] = map.scale[b] * r.spectrum[b] + map.shift[b];

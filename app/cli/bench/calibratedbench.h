@@ -15,6 +15,7 @@ namespace spectramap::cli {
 BandAffine benchCalibration(int bands);
 
 // The references as they look calibrated: y_b = scale_b r_b + shift_b.
-std::vector<ClassReference> calibratedReferences(std::vector<ClassReference> references, const BandAffine& map);
+std::vector<ClassReference> calibratedReferences(std::vector<ClassReference> references,
+                                                 const BandAffine& map);
 
 }  // namespace spectramap::cli

@@ -57,12 +57,12 @@ struct PreparedReferences {
     std::vector<double> intRowSum;  // SCM: sum of the quantised centred row (rounding leaves it non-zero)
 };
 
-// The integer path with a calibration y = a x + c folded in (settings.inputAffine on a uint8 cube). The kernel
-// reads the stored bytes x, and <y, rho> = <x, a o rho> + <c, rho> (o: per band), so the int16 rows are
-// a o rho_k (rho: the reference, centred for SCM) and <c, rho_k> a constant per class. As on the plain path,
-// the norms are those of the reference as quantised, rho'_b = q_b / (s a_b), for which the dots are exact.
-// The pixel's own sums, sum y^2 (and sum y for SCM), come from the kernel in float: quantised weights a^2
-// (measured) moved SAM's angles by up to 2e-3 rad, the pixel's norm then no longer matching its dots.
+// The integer path with a calibration y = a x + c folded in (settings.inputAffine on a uint8 cube). The
+// kernel reads the stored bytes x, and <y, rho> = <x, a o rho> + <c, rho> (o: per band), so the int16 rows
+// are a o rho_k (rho: the reference, centred for SCM) and <c, rho_k> a constant per class. As on the plain
+// path, the norms are those of the reference as quantised, rho'_b = q_b / (s a_b), for which the dots are
+// exact. The pixel's own sums, sum y^2 (and sum y for SCM), come from the kernel in float: quantised weights
+// a^2 (measured) moved SAM's angles by up to 2e-3 rad, the pixel's norm then no longer matching its dots.
 struct FoldedCalibration {
     std::vector<double> shiftDot;    // <c, rho'_k>
     std::vector<double> centring;    // SCM: sum(rho'_k) / bands
@@ -243,7 +243,8 @@ PreparedReferences prepare(SimilarityMeasure measure, const std::vector<ClassRef
         }
     }
     if (integerPath && settings.inputAffine)
-        *folded = foldCalibration(measure, linearRows, *settings.inputAffine, bands, settings.euclideanUnitNorm, p);
+        *folded =
+            foldCalibration(measure, linearRows, *settings.inputAffine, bands, settings.euclideanUnitNorm, p);
     else if (integerPath)
         quantiseRows(measure, linearRows, bands, settings.euclideanUnitNorm, p);
     return p;
@@ -342,8 +343,8 @@ struct IntSums {
 };
 
 // ... or the integer kernel's sums with a calibration folded in (FoldedCalibration): the calibrated pixel's
-// dots and its own float sums; the raw sum of squares still tells an all-zero pixel. kCentred (SCM): the float
-// sums are of y - y_0 (IntDotKernelArgs::calibratedSum), so sum y = calibratedSum + bands y_0.
+// dots and its own float sums; the raw sum of squares still tells an all-zero pixel. kCentred (SCM): the
+// float sums are of y - y_0 (IntDotKernelArgs::calibratedSum), so sum y = calibratedSum + bands y_0.
 template <bool kCentred>
 struct FoldedIntSums {
     const std::int32_t* dots;
@@ -538,10 +539,12 @@ ClassificationResult SimilarityClassifier::classify(const Cube& cube,
     const BandAffine* affine = settings.inputAffine ? &*settings.inputAffine : nullptr;
     if (affine) checkAffine(*affine, cube.bands());
     FoldedCalibration folded;
-    const PreparedReferences prepared = prepare(measure_, sorted, cube.bands(), settings, integerPath, &folded);
+    const PreparedReferences prepared =
+        prepare(measure_, sorted, cube.bands(), settings, integerPath, &folded);
     const int classes = prepared.classes;
     // The float kernel applies a calibration in registers (DotKernelArgs::affineScale), zero padded.
-    AlignedFloats affineScale(affine ? prepared.bandsPadded : 0), affineShift(affine ? prepared.bandsPadded : 0);
+    AlignedFloats affineScale(affine ? prepared.bandsPadded : 0),
+        affineShift(affine ? prepared.bandsPadded : 0);
     for (int b = 0; affine && b < cube.bands(); ++b) {
         affineScale.data[b] = static_cast<float>(affine->scale[b]);
         affineShift.data[b] = static_cast<float>(affine->shift[b]);
@@ -620,16 +623,17 @@ ClassificationResult SimilarityClassifier::classify(const Cube& cube,
             }
             intKernel(args);
             if (affine && withSum)
-                pickBest(context,
-                         FoldedIntSums<true>{intDots.data(), sumSq.data(), calibratedSumSq.data(),
-                                             calibratedSum.data(), prepared.intInvScale.data(), folded, classes,
-                                             args.pixels, bands, affineScale.data[0], affineShift.data[0]},
-                         first, count, best.data(), pre.data(), normSq.data());
+                pickBest(
+                    context,
+                    FoldedIntSums<true>{intDots.data(), sumSq.data(), calibratedSumSq.data(),
+                                        calibratedSum.data(), prepared.intInvScale.data(), folded, classes,
+                                        args.pixels, bands, affineScale.data[0], affineShift.data[0]},
+                    first, count, best.data(), pre.data(), normSq.data());
             else if (affine)
                 pickBest(context,
                          FoldedIntSums<false>{intDots.data(), sumSq.data(), calibratedSumSq.data(), nullptr,
-                                              prepared.intInvScale.data(), folded, classes, args.pixels, bands,
-                                              affineScale.data[0], affineShift.data[0]},
+                                              prepared.intInvScale.data(), folded, classes, args.pixels,
+                                              bands, affineScale.data[0], affineShift.data[0]},
                          first, count, best.data(), pre.data(), normSq.data());
             else if (withSum)
                 pickBest(context,

@@ -298,7 +298,8 @@ constexpr bool byteSid() {
 
 template <typename T, PassMode kMode, bool kAffine>
 constexpr int momentCount() {
-    return kMode == kPlain ? (kAffine ? 2 : 1) : kMode == kPlainSum ? 2 : byteSid<T, kMode, kAffine>() ? 2 : 3;
+    if (kMode == kPlain) return kAffine ? 2 : 1;
+    return kMode == kPlainSum ? 2 : byteSid<T, kMode, kAffine>() ? 2 : 3;
 }
 
 // The calibration's scale and shift for the pass (null without one).
@@ -320,8 +321,8 @@ inline Sums pixelPass(const T* pixel, int fullBlocks, int tail, const float* lin
 #pragma GCC unroll 16
     for (int r = 0; r < kSlots; ++r) acc[r] = FloatBlock{};
     // SCM's shift: the first band of what is classified (calibrated, with a calibration).
-    const float first =
-        kAffine ? affine.scale[0] * static_cast<float>(pixel[0]) + affine.shift[0] : static_cast<float>(pixel[0]);
+    const float first = kAffine ? affine.scale[0] * static_cast<float>(pixel[0]) + affine.shift[0]
+                                : static_cast<float>(pixel[0]);
     const FloatBlock shift = FloatBlock{} + (kMode == kCentred ? first : 0.0f);
     const int blocks = fullBlocks + (tail ? 1 : 0);
     for (int k = 0; k < blocks; ++k) {

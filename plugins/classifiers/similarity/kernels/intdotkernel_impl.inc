@@ -42,7 +42,8 @@ inline void wordsToFloats(WordVector x, FloatLanes& low, FloatLanes& high) {
 }
 // The same straight from the bytes (vpmovzxbd from memory: no extract).
 inline void bytesToFloats(const unsigned char* p, FloatLanes& low, FloatLanes& high) {
-    low = (FloatLanes)_mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p))));
+    low = (FloatLanes)_mm256_cvtepi32_ps(
+        _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p))));
     high = (FloatLanes)_mm256_cvtepi32_ps(
         _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p + 8))));
 }
