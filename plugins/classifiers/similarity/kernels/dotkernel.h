@@ -36,7 +36,7 @@ struct DotKernelArgs {
     int logRowCount = 0;
     bool clipForLog = false;          // SID: use c(x) = max(x, eps) instead of x in linear rows and sums
     const float* logTable = nullptr;  // SID on uint8 cubes: log(max(v, eps)) for v = 0..255 (required there)
-    float* logScratch = nullptr;      // SID on uint8 cubes: bandsPadded floats of scratch (optional)
+    float* logScratch = nullptr;      // SID: bandsPadded floats of scratch for a pixel's logs (optional)
     bool centreOnFirstBand = false;   // SCM: use x - x[0] for float cubes (integer sums are exact anyway)
     // A calibration applied in registers (ClassifierSettings::inputAffine): every sample x becomes
     // scale_b x + shift_b as it is loaded, and "x" below means that value (SCM centres on its first band,

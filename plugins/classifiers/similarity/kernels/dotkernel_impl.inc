@@ -302,10 +302,13 @@ constexpr int momentCount() {
     return kMode == kPlainSum ? 2 : byteSid<T, kMode, kAffine>() ? 2 : 3;
 }
 
-// The calibration's scale and shift for the pass (null without one).
+// What a pass needs beside the rows: the calibration's scale and shift (null without one), and for SID with
+// computed logarithms and more classes than one pass holds, bandsPadded floats where the first pass leaves a
+// pixel's logs for the later ones (null: each pass computes them).
 struct Affine {
     const float* scale;
     const float* shift;
+    float* logCache;
 };
 
 // One pass over a pixel's blocks: kLin linear rows, kLog log rows (kClipped only), and with kMoments the
@@ -352,9 +355,12 @@ inline Sums pixelPass(const T* pixel, int fullBlocks, int tail, const float* lin
                     __builtin_memcpy(&lx, logTable.pixelLogs + k * kLanes, sizeof lx);
                 }
 #endif
-            } else {
+            } else if (kMoments || !affine.logCache) {
                 lx = vectorLog(x > 0.0f ? x : FloatBlock{} + 1.0f);
                 if (partial) lx *= tailMask;
+                if (affine.logCache) __builtin_memcpy(affine.logCache + k * kLanes, &lx, sizeof lx);
+            } else {
+                __builtin_memcpy(&lx, affine.logCache + k * kLanes, sizeof lx);
             }
         }
         const float* wl = linRows + k * kLanes;
@@ -481,7 +487,8 @@ void runKernelMode(const DotKernelArgs& a) {
     FloatBlock tailMask;
     for (int i = 0; i < kLanes; ++i) tailMask[i] = i < tail ? 1.0f : 0.0f;
     const T* pixel = static_cast<const T*>(a.pixels);
-    const Affine affine{a.affineScale, a.affineShift};
+    const bool cacheLogs = kMode == kClipped && !byteSid<T, kMode, kAffine>() && classes > kPerPass;
+    const Affine affine{a.affineScale, a.affineShift, cacheLogs ? a.logScratch : nullptr};
     ByteLogTable byteLogs{};
     if (byteSid<T, kMode, kAffine>())
         byteLogs = makeByteLogTable(a.logTable, classes > kPerPass ? a.logScratch : nullptr);
