@@ -67,6 +67,9 @@ struct FoldedCalibration {
     std::vector<double> shiftDot;    // <c, rho'_k>
     std::vector<double> centring;    // SCM: sum(rho'_k) / bands
     std::vector<double> unitFactor;  // unit-norm Euclidean: 1 / |rho'_k|; else 1
+    // SCM: the kernel sums y - s, s the references' mean value (correlation does not see a constant shift,
+    // and float sums of y - s keep the digits that sums of large, similar values would lose).
+    double centre = 0;
 };
 
 // The measures whose only per-pixel work is <x, r_k> and the pixel's sums (SID needs log x, in float).
@@ -344,7 +347,7 @@ struct IntSums {
 
 // ... or the integer kernel's sums with a calibration folded in (FoldedCalibration): the calibrated pixel's
 // dots and its own float sums; the raw sum of squares still tells an all-zero pixel. kCentred (SCM): the
-// float sums are of y - y_0 (IntDotKernelArgs::calibratedSum), so sum y = calibratedSum + bands y_0.
+// float sums are of y - s (FoldedCalibration::centre), so sum y = calibratedSum + bands s.
 template <bool kCentred>
 struct FoldedIntSums {
     const std::int32_t* dots;
@@ -354,13 +357,8 @@ struct FoldedIntSums {
     const double* invScale;       // per class
     const FoldedCalibration& f;
     int classes;
-    const unsigned char* pixels;  // the chunk's first pixel (for y_0)
-    int bands;
-    float firstScale, firstShift;  // the first band's calibration, as the kernel applies it
-    double calibratedSum(std::size_t j) const {
-        const float first = firstScale * static_cast<float>(pixels[j * bands]) + firstShift;
-        return calibratedSums[j] + static_cast<double>(bands) * first;
-    }
+    double bandsTimesCentre;  // bands s
+    double calibratedSum(std::size_t j) const { return calibratedSums[j] + bandsTimesCentre; }
     double dot(std::size_t j, int k) const {
         double d = dots[static_cast<std::size_t>(classes) * j + k] * invScale[k] + f.shiftDot[k];
         if constexpr (kCentred) d -= calibratedSum(j) * f.centring[k];  // <y, rho' - mean(rho')>
@@ -542,12 +540,17 @@ ClassificationResult SimilarityClassifier::classify(const Cube& cube,
     const PreparedReferences prepared =
         prepare(measure_, sorted, cube.bands(), settings, integerPath, &folded);
     const int classes = prepared.classes;
-    // The float kernel applies a calibration in registers (DotKernelArgs::affineScale), zero padded.
+    const bool withSum = measure_ == SimilarityMeasure::Scm;
+    if (affine && integerPath && withSum)
+        for (const ClassReference& r : sorted)
+            for (double v : r.spectrum) folded.centre += v / (static_cast<double>(classes) * cube.bands());
+    // The kernels apply a calibration in registers (DotKernelArgs::affineScale, IntDotKernelArgs), zero
+    // padded; the integer SCM's shift less the centre.
     AlignedFloats affineScale(affine ? prepared.bandsPadded : 0),
         affineShift(affine ? prepared.bandsPadded : 0);
     for (int b = 0; affine && b < cube.bands(); ++b) {
         affineScale.data[b] = static_cast<float>(affine->scale[b]);
-        affineShift.data[b] = static_cast<float>(affine->shift[b]);
+        affineShift.data[b] = static_cast<float>(affine->shift[b] - folded.centre);
     }
     const std::size_t pixels = cube.pixelCount();
     const int width = cube.width();
@@ -574,7 +577,6 @@ ClassificationResult SimilarityClassifier::classify(const Cube& cube,
     const int threads = resolveThreadCount(settings.threads);
     const int chunkCount = (cube.height() + kRowsPerChunk - 1) / kRowsPerChunk;
     std::atomic<int> chunksDone{0};
-    const bool withSum = measure_ == SimilarityMeasure::Scm;
     std::vector<double> centring;  // integer SCM: sum(q_k) / bands
     for (double rowSum : prepared.intRowSum) centring.push_back(rowSum / bands);
     const EpilogueContext context{measure_,
@@ -600,7 +602,7 @@ ClassificationResult SimilarityClassifier::classify(const Cube& cube,
             thread_local std::vector<float> calibratedSumSq, calibratedSum;
             intDots.resize(count * classes);
             sumSq.resize(count);
-            sum.resize(withSum ? count : 0);
+            sum.resize(withSum && !affine ? count : 0);
             calibratedSumSq.resize(affine ? count : 0);
             calibratedSum.resize(affine && withSum ? count : 0);
             kernels::IntDotKernelArgs args;
@@ -610,14 +612,13 @@ ClassificationResult SimilarityClassifier::classify(const Cube& cube,
             args.bandsPadded = prepared.bandsPadded;
             args.rows = prepared.intRows->data;
             args.rowCount = classes;
-            args.withSum = withSum && !affine;  // calibrated SCM: the kernel's centred float sums instead
+            args.withSum = withSum;  // calibrated: sum y in float
             args.dots = intDots.data();
             args.sumSq = sumSq.data();
-            args.sum = args.withSum ? sum.data() : nullptr;
+            args.sum = withSum && !affine ? sum.data() : nullptr;
             if (affine) {
                 args.affineScale = affineScale.data;
                 args.affineShift = affineShift.data;
-                args.centreOnFirstBand = withSum;
                 args.calibratedSumSq = calibratedSumSq.data();
                 args.calibratedSum = withSum ? calibratedSum.data() : nullptr;
             }
@@ -627,13 +628,12 @@ ClassificationResult SimilarityClassifier::classify(const Cube& cube,
                     context,
                     FoldedIntSums<true>{intDots.data(), sumSq.data(), calibratedSumSq.data(),
                                         calibratedSum.data(), prepared.intInvScale.data(), folded, classes,
-                                        args.pixels, bands, affineScale.data[0], affineShift.data[0]},
+                                        bands * folded.centre},
                     first, count, best.data(), pre.data(), normSq.data());
             else if (affine)
                 pickBest(context,
                          FoldedIntSums<false>{intDots.data(), sumSq.data(), calibratedSumSq.data(), nullptr,
-                                              prepared.intInvScale.data(), folded, classes, args.pixels,
-                                              bands, affineScale.data[0], affineShift.data[0]},
+                                              prepared.intInvScale.data(), folded, classes, 0.0},
                          first, count, best.data(), pre.data(), normSq.data());
             else if (withSum)
                 pickBest(context,

@@ -74,14 +74,13 @@ struct IntDotKernelArgs {
     bool withSum = false;  // also sum x (SCM)
     // Optional, with a calibration y_b = scale_b x_b + shift_b folded into the rows (the caller's): the
     // calibrated pixel's own sums, which the rows cannot give exactly, in float beside the exact integer
-    // dots: calibratedSumSq[i] = sum (y - s)^2 and, with centreOnFirstBand, calibratedSum[i] = sum (y - s),
-    // s = y_0 (SCM: keeps the float sums of large, similar values exact), else s = 0. bandsPadded floats
-    // each, zero padded.
+    // dots: calibratedSumSq[i] = sum y^2 and, withSum, calibratedSum[i] = sum y (instead of sum x). A shift
+    // less a constant s keeps the float sums of large, similar values exact where only y - s matters (SCM).
+    // bandsPadded floats each, zero padded.
     const float* affineScale = nullptr;
     const float* affineShift = nullptr;
-    bool centreOnFirstBand = false;
     // Outputs, per pixel: dots[rowCount * i + row] = sum_b x_b q_row,b; sumSq[i] = sum x^2; sum[i] = sum x
-    // (withSum only); the calibrated sums (affineScale only).
+    // (withSum only, uncalibrated); the calibrated sums (affineScale only).
     std::int32_t* dots = nullptr;
     std::int32_t* sumSq = nullptr;
     std::int32_t* sum = nullptr;

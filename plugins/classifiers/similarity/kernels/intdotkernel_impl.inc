@@ -125,34 +125,28 @@ struct IntPixel {
     int tail;         // bands % kWordLanes
     bool overRead;    // the tail's full-width load stays inside the block (the next pixel's bytes)
     WordVector tailMask;
-    FloatLanes floatTailMask[2];  // the same for the calibrated sums' low and high halves (1 or 0)
 };
 
-// A calibration's sums beside the dots (IntDotKernelArgs::affineScale): none, sum y^2, or SCM's centred
-// sum (y - y_0) and sum (y - y_0)^2.
-enum IntCalibration { kUncalibrated, kCalibrated, kCalibratedCentred };
+// A calibration's sums beside the dots (IntDotKernelArgs::affineScale): none, sum y^2, or sum y^2 and sum y.
+enum IntCalibration { kUncalibrated, kCalibrated, kCalibratedWithSum };
 
 struct IntAffine {
     const float* scale;
     const float* shift;
 };
 
-// One vector of samples (as floats, in two halves) calibrated, y = a x + c, into the sums: sq += (y - s)^2,
-// sum += y - s. Padding lanes have a = c = 0, so y = 0 there; only the centred sums need them masked.
-template <IntCalibration kCalib, bool kTail>
-inline void accumulateCalibrated(FloatLanes* y, const IntAffine& affine, int at, float first,
-                                 const IntPixel& px, FloatLanes& sq, FloatLanes& sum) {
+// One vector of samples (as floats, in two halves) calibrated, y = a x + c, into the sums: sq += y^2 and
+// (kCalibratedWithSum) sum += y. Padding lanes have a = c = 0, so y = 0 there.
+template <IntCalibration kCalib>
+inline void accumulateCalibrated(FloatLanes* y, const IntAffine& affine, int at, FloatLanes& sq,
+                                 FloatLanes& sum) {
     constexpr int kHalf = kWordLanes / 2;
     for (int h = 0; h < 2; ++h) {
         FloatLanes a, c;
         __builtin_memcpy(&a, affine.scale + at + h * kHalf, sizeof a);
         __builtin_memcpy(&c, affine.shift + at + h * kHalf, sizeof c);
         y[h] = mulAdd(y[h], a, c);
-        if (kCalib == kCalibratedCentred) {
-            y[h] -= first;
-            if (kTail) y[h] *= px.floatTailMask[h];
-            sum += y[h];
-        }
+        if (kCalib == kCalibratedWithSum) sum += y[h];
         sq = mulAdd(y[h], y[h], sq);
     }
 }
@@ -181,10 +175,6 @@ inline void intPixelPass(const IntPixel& px, const short* rows, int stride, cons
                          std::int32_t* dots, const IntMoments& m) {
     constexpr bool kCalibrate = kMoments && kCalib != kUncalibrated;
     FloatLanes calibratedSq = {}, calibratedSum = {};
-    // The centring shift: the first band calibrated.
-    const float first = kCalib == kCalibratedCentred
-                            ? affine.scale[0] * static_cast<float>(px.samples[0]) + affine.shift[0]
-                            : 0.0f;
     constexpr int kAcc = kRows + (kMoments ? (kSum ? 2 : 1) : 0);
     constexpr int kSlots = (kAcc + 3) / 4 * 4;
     WordVector acc[kSlots];
@@ -198,8 +188,7 @@ inline void intPixelPass(const IntPixel& px, const short* rows, int stride, cons
         if constexpr (kCalibrate) {
             FloatLanes y[2];
             samplesAsFloats(px.samples + v * kWordLanes, x, y);
-            accumulateCalibrated<kCalib, false>(y, affine, v * kWordLanes, first, px, calibratedSq,
-                                                calibratedSum);
+            accumulateCalibrated<kCalib>(y, affine, v * kWordLanes, calibratedSq, calibratedSum);
         }
     }
     if (px.tail) {
@@ -218,7 +207,7 @@ inline void intPixelPass(const IntPixel& px, const short* rows, int stride, cons
         if constexpr (kCalibrate) {
             FloatLanes y[2];
             wordsToFloats(x, y[0], y[1]);
-            accumulateCalibrated<kCalib, true>(y, affine, at, first, px, calibratedSq, calibratedSum);
+            accumulateCalibrated<kCalib>(y, affine, at, calibratedSq, calibratedSum);
         }
     }
     std::int32_t totals[kSlots];
@@ -229,7 +218,7 @@ inline void intPixelPass(const IntPixel& px, const short* rows, int stride, cons
     if (kMoments) *m.sumSq = totals[kRows];
     if (kMoments && kSum) *m.sum = totals[kRows + 1];
     if constexpr (kCalibrate) *m.calibratedSumSq = sumLanes(calibratedSq);
-    if constexpr (kCalibrate && kCalib == kCalibratedCentred) *m.calibratedSum = sumLanes(calibratedSum);
+    if constexpr (kCalibrate && kCalib == kCalibratedWithSum) *m.calibratedSum = sumLanes(calibratedSum);
 }
 
 constexpr int kIntRowsPerPass = 8;
@@ -265,13 +254,8 @@ void runIntKernel(const IntDotKernelArgs& a) {
     px.fullVectors = a.bands / kWordLanes;
     px.tail = a.bands % kWordLanes;
     short maskWords[kWordLanes];
-    float maskFloats[kWordLanes];
-    for (int i = 0; i < kWordLanes; ++i) {
-        maskWords[i] = i < px.tail ? static_cast<short>(-1) : short{0};
-        maskFloats[i] = i < px.tail ? 1.0f : 0.0f;
-    }
+    for (int i = 0; i < kWordLanes; ++i) maskWords[i] = i < px.tail ? static_cast<short>(-1) : short{0};
     px.tailMask = loadWords(maskWords);
-    __builtin_memcpy(px.floatTailMask, maskFloats, sizeof maskFloats);
     const IntAffine affine{a.affineScale, a.affineShift};
     const std::size_t bands = static_cast<std::size_t>(a.bands);
     for (std::size_t i = 0; i < a.pixelCount; ++i) {
@@ -282,7 +266,7 @@ void runIntKernel(const IntDotKernelArgs& a) {
             const int n = a.rowCount - c < kIntRowsPerPass ? a.rowCount - c : kIntRowsPerPass;
             const IntMoments m{a.sumSq + i, kSum ? a.sum + i : nullptr,
                                kCalib != kUncalibrated ? a.calibratedSumSq + i : nullptr,
-                               kCalib == kCalibratedCentred ? a.calibratedSum + i : nullptr};
+                               kCalib == kCalibratedWithSum ? a.calibratedSum + i : nullptr};
             intGroupPassFor<kSum, kCalib>(n, c == 0, px, a.rows + static_cast<std::size_t>(c) * a.bandsPadded,
                                           a.bandsPadded, affine, dots + c, m);
         }
@@ -290,9 +274,9 @@ void runIntKernel(const IntDotKernelArgs& a) {
 }
 
 void intDotKernelEntry(const IntDotKernelArgs& a) {
-    // A calibration's centred sums replace sum x (SCM), which only centred the uncalibrated rows.
-    if (a.affineScale && a.centreOnFirstBand)
-        runIntKernel<false, kCalibratedCentred>(a);
+    // A calibration's sum y replaces sum x (SCM), which only centred the uncalibrated rows.
+    if (a.affineScale && a.withSum)
+        runIntKernel<false, kCalibratedWithSum>(a);
     else if (a.affineScale)
         runIntKernel<false, kCalibrated>(a);
     else if (a.withSum)
