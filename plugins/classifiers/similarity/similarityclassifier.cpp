@@ -572,6 +572,16 @@ ClassificationResult SimilarityClassifier::classify(const Cube& cube,
         logTable.resize(256);
         for (int v = 0; v < 256; ++v) logTable[v] = std::log(std::max(static_cast<float>(v), kSidEpsilon));
     }
+    // Calibrated uint8 SID: the logarithms of every band's 256 calibrated values, as the kernel clips them.
+    std::vector<float> bandLogTable;
+    if (sid && cube.sampleType() == SampleType::UInt8 && affine) {
+        bandLogTable.resize(static_cast<std::size_t>(bands) * 256);
+        for (int b = 0; b < bands; ++b)
+            for (int v = 0; v < 256; ++v) {
+                const float y = affineScale.data[b] * static_cast<float>(v) + affineShift.data[b];
+                bandLogTable[static_cast<std::size_t>(b) * 256 + v] = std::log(std::max(y, kSidEpsilon));
+            }
+    }
     const auto kernel = kernels::dotKernel(isa_);
     const auto intKernel = kernels::intDotKernel(isa_);
     const int threads = resolveThreadCount(settings.threads);
@@ -624,12 +634,11 @@ ClassificationResult SimilarityClassifier::classify(const Cube& cube,
             }
             intKernel(args);
             if (affine && withSum)
-                pickBest(
-                    context,
-                    FoldedIntSums<true>{intDots.data(), sumSq.data(), calibratedSumSq.data(),
-                                        calibratedSum.data(), prepared.intInvScale.data(), folded, classes,
-                                        bands * folded.centre},
-                    first, count, best.data(), pre.data(), normSq.data());
+                pickBest(context,
+                         FoldedIntSums<true>{intDots.data(), sumSq.data(), calibratedSumSq.data(),
+                                             calibratedSum.data(), prepared.intInvScale.data(), folded,
+                                             classes, bands * folded.centre},
+                         first, count, best.data(), pre.data(), normSq.data());
             else if (affine)
                 pickBest(context,
                          FoldedIntSums<false>{intDots.data(), sumSq.data(), calibratedSumSq.data(), nullptr,
@@ -662,6 +671,7 @@ ClassificationResult SimilarityClassifier::classify(const Cube& cube,
             args.logRowCount = sid ? classes : 0;
             args.clipForLog = sid;
             args.logTable = logTable.empty() ? nullptr : logTable.data();
+            args.bandLogTable = bandLogTable.empty() ? nullptr : bandLogTable.data();
             thread_local std::vector<float> logScratch;
             logScratch.resize(prepared.bandsPadded);
             args.logScratch = logScratch.data();

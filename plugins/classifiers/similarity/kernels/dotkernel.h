@@ -44,6 +44,9 @@ struct DotKernelArgs {
     // floats each, zero past `bands`; null: the samples as stored.
     const float* affineScale = nullptr;
     const float* affineShift = nullptr;
+    // SID on uint8 cubes with a calibration: log(max(scale_b v + shift_b, eps)) at [256 b + v], v = 0..255,
+    // for every band (optional: without it, and in the AVX-512 build, the logarithms are computed).
+    const float* bandLogTable = nullptr;
     // Outputs, per pixel: dots[(linearRowCount + logRowCount) * i + row]; moments[4 * i + {0,1,2,3}] =
     // sum x, sum x^2, sum c(x) log c(x) (x is the transformed sample: c(x) for SID, x - x[0] for SCM), and
     // the sum of the raw samples squared: 0 for an all-zero pixel, non-finite when a sample is NaN or

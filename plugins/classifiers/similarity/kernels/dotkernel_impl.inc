@@ -309,7 +309,37 @@ struct Affine {
     const float* scale;
     const float* shift;
     float* logCache;
+    const float* bandLogs;  // DotKernelArgs::bandLogTable (null: none)
 };
+
+// log c(a_b v + c_b) of a block of uint8 samples from the per-band table (DotKernelArgs::bandLogTable); 0 past
+// the spectrum. AVX2 gathers; the AVX-512 build computes its logarithms instead (its byte table is held in
+// registers, not gathered).
+inline FloatBlock bandTableLog(const unsigned char* p, int firstBand, bool partial, int count,
+                               const float* table) {
+    const float* block = table + static_cast<long>(firstBand) * 256;
+    FloatBlock out = {};
+#if defined(__AVX2__) && !defined(__AVX512F__)
+    if (!partial) {
+        const __m256i lane256 = _mm256_setr_epi32(0, 256, 512, 768, 1024, 1280, 1536, 1792);
+        const __m256i index = _mm256_add_epi32(
+            _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p))), lane256);
+        return (FloatBlock)_mm256_i32gather_ps(block, index, 4);
+    }
+#endif
+    for (int i = 0; i < (partial ? count : kLanes); ++i) out[i] = block[i * 256 + p[i]];
+    return out;
+}
+
+// Whether a pass takes the logarithms of calibrated uint8 samples from the per-band table.
+template <typename T, bool kAffine>
+constexpr bool bandTableSid() {
+#if defined(__AVX512F__)
+    return false;
+#else
+    return kAffine && sizeof(T) == 1;
+#endif
+}
 
 // One pass over a pixel's blocks: kLin linear rows, kLog log rows (kClipped only), and with kMoments the
 // moment accumulators after them. Returns the sums as lanes [linear..., log..., moments...].
@@ -356,8 +386,13 @@ inline Sums pixelPass(const T* pixel, int fullBlocks, int tail, const float* lin
                 }
 #endif
             } else if (kMoments || !affine.logCache) {
-                lx = vectorLog(x > 0.0f ? x : FloatBlock{} + 1.0f);
-                if (partial) lx *= tailMask;
+                if (bandTableSid<T, kAffine>() && affine.bandLogs) {
+                    lx = bandTableLog(reinterpret_cast<const unsigned char*>(pixel) + k * kLanes, k * kLanes,
+                                      partial, tail, affine.bandLogs);
+                } else {
+                    lx = vectorLog(x > 0.0f ? x : FloatBlock{} + 1.0f);
+                    if (partial) lx *= tailMask;
+                }
                 if (affine.logCache) __builtin_memcpy(affine.logCache + k * kLanes, &lx, sizeof lx);
             } else {
                 __builtin_memcpy(&lx, affine.logCache + k * kLanes, sizeof lx);
@@ -488,7 +523,7 @@ void runKernelMode(const DotKernelArgs& a) {
     for (int i = 0; i < kLanes; ++i) tailMask[i] = i < tail ? 1.0f : 0.0f;
     const T* pixel = static_cast<const T*>(a.pixels);
     const bool cacheLogs = kMode == kClipped && !byteSid<T, kMode, kAffine>() && classes > kPerPass;
-    const Affine affine{a.affineScale, a.affineShift, cacheLogs ? a.logScratch : nullptr};
+    const Affine affine{a.affineScale, a.affineShift, cacheLogs ? a.logScratch : nullptr, a.bandLogTable};
     ByteLogTable byteLogs{};
     if (byteSid<T, kMode, kAffine>())
         byteLogs = makeByteLogTable(a.logTable, classes > kPerPass ? a.logScratch : nullptr);
