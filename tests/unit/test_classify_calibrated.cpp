@@ -139,6 +139,19 @@ Agreement compare(const ClassificationResult& folded, const ClassificationResult
     return a;
 }
 
+// What the fold replaces: the cube calibrated first, then the plain double-precision classifier.
+ClassificationResult calibratedFirst(SimilarityMeasure measure, const CalibratedScene& scene,
+                                     const ClassifierSettings& settings) {
+    return classifyReference(measure, applyBandAffine(scene.raw, scene.affine), scene.references, settings);
+}
+
+// The requirement: at least 99.9 % of the labels agree, every score within 1e-3.
+void expectWithinRequirement(const Agreement& a, const std::string& what) {
+    EXPECT_LE(a.labelsDiffer, a.pixels / 1000) << what << ": at least 99.9 % of the labels agree";
+    EXPECT_LT(a.bestScoreError, 1e-3) << what;
+    EXPECT_LT(a.classScoreError, 1e-3) << what;
+}
+
 }  // namespace
 
 using CalibratedCase = std::tuple<SimilarityMeasure, SampleType, int /*bands*/>;
@@ -151,8 +164,7 @@ TEST_P(FoldedCalibration, AgreesWithCalibratingTheCubeFirst) {
     ClassifierSettings settings;
     settings.keepClassScores = true;
     settings.threads = 2;
-    const ClassificationResult expected =
-        classifyReference(measure, applyBandAffine(scene.raw, scene.affine), scene.references, settings);
+    const ClassificationResult expected = calibratedFirst(measure, scene, settings);
     settings.inputAffine = scene.affine;
     for (KernelIsa isa : kernels::availableIsas())
         for (bool integer : {true, false}) {
@@ -170,9 +182,7 @@ TEST_P(FoldedCalibration, AgreesWithCalibratingTheCubeFirst) {
                 integer && type == SampleType::UInt8 && measure != SimilarityMeasure::Sid ? " int16" : "",
                 a.pixels, a.labelsDiffer, 100.0 * a.labelsDiffer / a.pixels, a.bestScoreError,
                 a.classScoreError);
-            EXPECT_LE(a.labelsDiffer, a.pixels / 1000) << "at least 99.9 % of the labels agree";
-            EXPECT_LT(a.bestScoreError, 1e-3);
-            EXPECT_LT(a.classScoreError, 1e-3);
+            expectWithinRequirement(a, measureName(measure));
             // All-zero raw samples are no data, calibrated or not.
             EXPECT_EQ(folded.labels[scene.zeroPixel], 0);
             EXPECT_TRUE(std::isnan(folded.bestScore[scene.zeroPixel]));
@@ -198,39 +208,32 @@ TEST(FoldedCalibration, UnitNormEuclideanAgrees) {
     ClassifierSettings settings;
     settings.keepClassScores = true;
     settings.euclideanUnitNorm = true;
-    const ClassificationResult expected = classifyReference(
-        SimilarityMeasure::Euclidean, applyBandAffine(scene.raw, scene.affine), scene.references, settings);
+    const ClassificationResult expected = calibratedFirst(SimilarityMeasure::Euclidean, scene, settings);
     settings.inputAffine = scene.affine;
     for (bool integer : {true, false}) {
         const ClassificationResult folded =
             SimilarityClassifier(SimilarityMeasure::Euclidean, kernels::bestIsa(), integer)
                 .classify(scene.raw, scene.references, settings);
-        const Agreement a = compare(folded, expected, scene);
-        EXPECT_LE(a.labelsDiffer, a.pixels / 1000) << (integer ? "int16" : "float");
-        EXPECT_LT(a.bestScoreError, 1e-3);
-        EXPECT_LT(a.classScoreError, 1e-3);
+        expectWithinRequirement(compare(folded, expected, scene), integer ? "int16" : "float");
     }
 }
 
-// More classes than one kernel pass holds (8 rows, 6 SID classes), so the folded rows after the classes'
-// land in a later pass.
+// More classes than one kernel pass holds (8 rows; 4 or 6 SID classes): the calibrated sums come from the
+// first pass, SID's later passes reuse its logarithms.
 TEST(FoldedCalibration, ManyClassesAgree) {
     for (SimilarityMeasure measure :
          {SimilarityMeasure::Sam, SimilarityMeasure::Scm, SimilarityMeasure::Sid}) {
         const CalibratedScene scene = makeScene(SampleType::UInt8, 128, 96, 40, 12, 9);
         ClassifierSettings settings;
         settings.keepClassScores = true;
-        const ClassificationResult expected =
-            classifyReference(measure, applyBandAffine(scene.raw, scene.affine), scene.references, settings);
+        const ClassificationResult expected = calibratedFirst(measure, scene, settings);
         settings.inputAffine = scene.affine;
         const ClassificationResult folded =
             SimilarityClassifier(measure).classify(scene.raw, scene.references, settings);
         const Agreement a = compare(folded, expected, scene);
         std::printf("[ folded   ] %s uint8 12 classes: labels differ %zu of %zu, best score error %.2e\n",
                     measureName(measure).c_str(), a.labelsDiffer, a.pixels, a.bestScoreError);
-        EXPECT_LE(a.labelsDiffer, a.pixels / 1000) << measureName(measure);
-        EXPECT_LT(a.bestScoreError, 1e-3) << measureName(measure);
-        EXPECT_LT(a.classScoreError, 1e-3) << measureName(measure);
+        expectWithinRequirement(a, measureName(measure));
     }
 }
 
