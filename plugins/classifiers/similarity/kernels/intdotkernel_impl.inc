@@ -5,7 +5,9 @@
 // Per pixel, per vector of bands: zero-extend the bytes to 16-bit words once, then one vpmaddwd (pmaddwd on
 // baseline SSE2) per reference row and a 32-bit add into that row's accumulator. Every product and sum is
 // exact: |q| <= intRowLimit(bands) keeps the largest possible sum inside int32. AVX2 and the AVX-512 build
-// use 256-bit vectors (16 words: one kBandBlock); baseline x86-64 uses 128-bit SSE2 (8 words).
+// use 256-bit vectors (16 words: one kBandBlock); baseline x86-64 uses 128-bit SSE2 (8 words). With a
+// calibration folded into the rows (affineScale), the first pass also sums the calibrated pixel in float: two
+// multiply-adds per 8 bands beside the integer work.
 
 #if defined(__AVX2__)
 typedef __m256i WordVector;
