@@ -288,40 +288,92 @@ enum PassMode { kPlain, kPlainSum, kCentred, kClipped };
 // SID on uint8: samples are >= 0 integers, so c(x) = x but for zeros (eps, which changes sums by ~1e-12): the
 // clip, the tail mask and the raw sum of squares are dropped, and sum x tells all-zero pixels (it is 0 only
 // for them). Their logs come from a table.
-template <typename T, PassMode kMode>
+// kAffine: the samples are calibrated in registers (DotKernelArgs::affineScale): no longer integers, so
+// byte SID takes computed logarithms, and kPlain adds the raw sum of squares (the calibrated one no longer
+// tells an all-zero pixel).
+template <typename T, PassMode kMode, bool kAffine>
 constexpr bool byteSid() {
-    return kMode == kClipped && sizeof(T) == 1;
+    return kMode == kClipped && sizeof(T) == 1 && !kAffine;
 }
 
-template <typename T, PassMode kMode>
+template <typename T, PassMode kMode, bool kAffine>
 constexpr int momentCount() {
-    return kMode == kPlain ? 1 : kMode == kPlainSum ? 2 : byteSid<T, kMode>() ? 2 : 3;
+    if (kMode == kPlain) return kAffine ? 2 : 1;
+    return kMode == kPlainSum ? 2 : byteSid<T, kMode, kAffine>() ? 2 : 3;
+}
+
+// What a pass needs beside the rows: the calibration's scale and shift (null without one), and for SID with
+// computed logarithms and more classes than one pass holds, bandsPadded floats where the first pass leaves a
+// pixel's logs for the later ones (null: each pass computes them).
+struct Affine {
+    const float* scale;
+    const float* shift;
+    float* logCache;
+    const float* bandLogs;  // DotKernelArgs::bandLogTable (null: none)
+};
+
+// log c(a_b v + c_b) of a block of uint8 samples from the per-band table (DotKernelArgs::bandLogTable); 0 past
+// the spectrum. AVX2 gathers; the AVX-512 build computes its logarithms instead (its byte table is held in
+// registers, not gathered).
+inline FloatBlock bandTableLog(const unsigned char* p, int firstBand, bool partial, int count,
+                               const float* table) {
+    const float* block = table + static_cast<long>(firstBand) * 256;
+    FloatBlock out = {};
+#if defined(__AVX2__) && !defined(__AVX512F__)
+    if (!partial) {
+        const __m256i lane256 = _mm256_setr_epi32(0, 256, 512, 768, 1024, 1280, 1536, 1792);
+        const __m256i index = _mm256_add_epi32(
+            _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p))), lane256);
+        return (FloatBlock)_mm256_i32gather_ps(block, index, 4);
+    }
+#endif
+    for (int i = 0; i < (partial ? count : kLanes); ++i) out[i] = block[i * 256 + p[i]];
+    return out;
+}
+
+// Whether a pass takes the logarithms of calibrated uint8 samples from the per-band table.
+template <typename T, bool kAffine>
+constexpr bool bandTableSid() {
+#if defined(__AVX512F__)
+    return false;
+#else
+    return kAffine && sizeof(T) == 1;
+#endif
 }
 
 // One pass over a pixel's blocks: kLin linear rows, kLog log rows (kClipped only), and with kMoments the
 // moment accumulators after them. Returns the sums as lanes [linear..., log..., moments...].
-template <typename T, PassMode kMode, int kLin, int kLog, bool kMoments>
+template <typename T, PassMode kMode, bool kAffine, int kLin, int kLog, bool kMoments>
 inline Sums pixelPass(const T* pixel, int fullBlocks, int tail, const float* linRows, const float* logRows,
-                      int stride, FloatBlock tailMask, const ByteLogTable& logTable) {
-    constexpr int kAcc = kLin + kLog + (kMoments ? momentCount<T, kMode>() : 0);
-    constexpr bool kByteSid = byteSid<T, kMode>();
+                      int stride, FloatBlock tailMask, const ByteLogTable& logTable, const Affine& affine) {
+    constexpr int kAcc = kLin + kLog + (kMoments ? momentCount<T, kMode, kAffine>() : 0);
+    constexpr bool kByteSid = byteSid<T, kMode, kAffine>();
     constexpr int kSlots = kAcc <= 8 ? 8 : 16;
     static_assert(kAcc <= 16, "too many accumulators for one pass");
     FloatBlock acc[kSlots];
 #pragma GCC unroll 16
     for (int r = 0; r < kSlots; ++r) acc[r] = FloatBlock{};
-    const FloatBlock shift = FloatBlock{} + (kMode == kCentred ? static_cast<float>(pixel[0]) : 0.0f);
+    // SCM's shift: the first band of what is classified (calibrated, with a calibration).
+    const float first = kAffine ? affine.scale[0] * static_cast<float>(pixel[0]) + affine.shift[0]
+                                : static_cast<float>(pixel[0]);
+    const FloatBlock shift = FloatBlock{} + (kMode == kCentred ? first : 0.0f);
     const int blocks = fullBlocks + (tail ? 1 : 0);
     for (int k = 0; k < blocks; ++k) {
         const bool partial = k == fullBlocks;
         FloatBlock x = partial ? loadTail(pixel + k * kLanes, tail) : loadBlock(pixel + k * kLanes);
         const FloatBlock raw = x;
+        if constexpr (kAffine) {
+            FloatBlock a, c;  // zero past the bands: padding lanes stay 0
+            __builtin_memcpy(&a, affine.scale + k * kLanes, sizeof a);
+            __builtin_memcpy(&c, affine.shift + k * kLanes, sizeof c);
+            x = x * a + c;
+        }
         if (kMode == kClipped && !kByteSid) x = x > kSidEpsilon ? x : FloatBlock{} + kSidEpsilon;
         if (kMode == kCentred) x -= shift;
         if (kMode != kPlain && !kByteSid && partial) x *= tailMask;  // padding lanes must contribute nothing
         FloatBlock lx = {};
         if (kMode == kClipped && (kLog > 0 || kMoments)) {
-            if constexpr (sizeof(T) == 1) {
+            if constexpr (kByteSid) {
 #if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__)
                 lx = tableLog(x, logTable);
 #else
@@ -333,9 +385,17 @@ inline Sums pixelPass(const T* pixel, int fullBlocks, int tail, const float* lin
                     __builtin_memcpy(&lx, logTable.pixelLogs + k * kLanes, sizeof lx);
                 }
 #endif
+            } else if (kMoments || !affine.logCache) {
+                if (bandTableSid<T, kAffine>() && affine.bandLogs) {
+                    lx = bandTableLog(reinterpret_cast<const unsigned char*>(pixel) + k * kLanes, k * kLanes,
+                                      partial, tail, affine.bandLogs);
+                } else {
+                    lx = vectorLog(x > 0.0f ? x : FloatBlock{} + 1.0f);
+                    if (partial) lx *= tailMask;
+                }
+                if (affine.logCache) __builtin_memcpy(affine.logCache + k * kLanes, &lx, sizeof lx);
             } else {
-                lx = vectorLog(x > 0.0f ? x : FloatBlock{} + 1.0f);
-                if (partial) lx *= tailMask;
+                __builtin_memcpy(&lx, affine.logCache + k * kLanes, sizeof lx);
             }
         }
         const float* wl = linRows + k * kLanes;
@@ -358,6 +418,7 @@ inline Sums pixelPass(const T* pixel, int fullBlocks, int tail, const float* lin
             constexpr int m = kLin + kLog;
             if (kMode == kPlain) {
                 acc[m] += x * x;
+                if (kAffine) acc[m + 1] += raw * raw;
             } else if (kMode == kPlainSum) {
                 acc[m] += x;
                 acc[m + 1] += x * x;
@@ -376,12 +437,13 @@ inline Sums pixelPass(const T* pixel, int fullBlocks, int tail, const float* lin
 }
 
 // Writes the moments of a first pass into m[0..3] = sum, sum of squares, sum x log x, raw sum of squares.
-template <typename T, PassMode kMode>
+template <typename T, PassMode kMode, bool kAffine>
 inline void storeMoments(const Sums& sums, int at, double* m) {
     if (kMode == kPlain) {
         m[0] = 0;
-        m[1] = m[3] = sums.lane[at];
+        m[1] = sums.lane[at];
         m[2] = 0;
+        m[3] = kAffine ? sums.lane[at + 1] : sums.lane[at];
     } else if (kMode == kPlainSum) {
         m[0] = sums.lane[at];
         m[1] = m[3] = sums.lane[at + 1];
@@ -395,7 +457,7 @@ inline void storeMoments(const Sums& sums, int at, double* m) {
         m[0] = sums.lane[at];
         m[1] = 0;
         m[2] = sums.lane[at + 1];
-        m[3] = byteSid<T, kMode>() ? sums.lane[at] : sums.lane[at + 2];
+        m[3] = byteSid<T, kMode, kAffine>() ? sums.lane[at] : sums.lane[at + 2];
     }
 }
 
@@ -408,32 +470,32 @@ constexpr int classesPerPass() {
     return kMode == kClipped ? (kLanes == 16 ? 6 : 4) : 8;
 }
 
-template <typename T, PassMode kMode, int kClasses>
+template <typename T, PassMode kMode, bool kAffine, int kClasses>
 inline void groupPass(bool first, const T* pixel, int fullBlocks, int tail, const float* linRows,
                       const float* logRows, int stride, FloatBlock tailMask, const ByteLogTable& logTable,
-                      float* linOut, float* logOut, double* m) {
+                      const Affine& affine, float* linOut, float* logOut, double* m) {
     constexpr int kLog = kMode == kClipped ? kClasses : 0;
     Sums sums;
     if (first)
-        sums = pixelPass<T, kMode, kClasses, kLog, true>(pixel, fullBlocks, tail, linRows, logRows, stride,
-                                                         tailMask, logTable);
+        sums = pixelPass<T, kMode, kAffine, kClasses, kLog, true>(pixel, fullBlocks, tail, linRows, logRows,
+                                                                  stride, tailMask, logTable, affine);
     else
-        sums = pixelPass<T, kMode, kClasses, kLog, false>(pixel, fullBlocks, tail, linRows, logRows, stride,
-                                                          tailMask, logTable);
+        sums = pixelPass<T, kMode, kAffine, kClasses, kLog, false>(pixel, fullBlocks, tail, linRows, logRows,
+                                                                   stride, tailMask, logTable, affine);
     for (int j = 0; j < kClasses; ++j) linOut[j] = sums.lane[j];
     for (int j = 0; j < kLog; ++j) logOut[j] = sums.lane[kClasses + j];
-    if (first) storeMoments<T, kMode>(sums, kClasses + kLog, m);
+    if (first) storeMoments<T, kMode, kAffine>(sums, kClasses + kLog, m);
 }
 
-template <typename T, PassMode kMode>
+template <typename T, PassMode kMode, bool kAffine>
 void groupPassFor(int classes, bool first, const T* pixel, int fullBlocks, int tail, const float* linRows,
                   const float* logRows, int stride, FloatBlock tailMask, const ByteLogTable& logTable,
-                  float* linOut, float* logOut, double* m) {
-#define SPECTRAMAP_GROUP(n)                                                                                  \
-    case n:                                                                                                  \
-        groupPass<T, kMode, (n <= classesPerPass<kMode>() ? n : 1)>(first, pixel, fullBlocks, tail, linRows, \
-                                                                    logRows, stride, tailMask, logTable,     \
-                                                                    linOut, logOut, m);                      \
+                  const Affine& affine, float* linOut, float* logOut, double* m) {
+#define SPECTRAMAP_GROUP(n)                                                                               \
+    case n:                                                                                               \
+        groupPass<T, kMode, kAffine, (n <= classesPerPass<kMode>() ? n : 1)>(                             \
+            first, pixel, fullBlocks, tail, linRows, logRows, stride, tailMask, logTable, affine, linOut, \
+            logOut, m);                                                                                   \
         return;
     switch (classes) {
         SPECTRAMAP_GROUP(1)
@@ -450,7 +512,7 @@ void groupPassFor(int classes, bool first, const T* pixel, int fullBlocks, int t
 #undef SPECTRAMAP_GROUP
 }
 
-template <typename T, PassMode kMode>
+template <typename T, PassMode kMode, bool kAffine>
 void runKernelMode(const DotKernelArgs& a) {
     const int fullBlocks = a.bands / kLanes;
     const int tail = a.bands % kLanes;
@@ -460,8 +522,10 @@ void runKernelMode(const DotKernelArgs& a) {
     FloatBlock tailMask;
     for (int i = 0; i < kLanes; ++i) tailMask[i] = i < tail ? 1.0f : 0.0f;
     const T* pixel = static_cast<const T*>(a.pixels);
+    const bool cacheLogs = kMode == kClipped && !byteSid<T, kMode, kAffine>() && classes > kPerPass;
+    const Affine affine{a.affineScale, a.affineShift, cacheLogs ? a.logScratch : nullptr, a.bandLogTable};
     ByteLogTable byteLogs{};
-    if (byteSid<T, kMode>())
+    if (byteSid<T, kMode, kAffine>())
         byteLogs = makeByteLogTable(a.logTable, classes > kPerPass ? a.logScratch : nullptr);
     for (std::size_t i = 0; i < a.pixelCount; ++i, pixel += a.bands) {
         float* out = a.dots + static_cast<std::size_t>(rowsOut) * i;
@@ -469,23 +533,33 @@ void runKernelMode(const DotKernelArgs& a) {
         for (int c = 0; c < classes; c += kPerPass) {
             const int n = classes - c < kPerPass ? classes - c : kPerPass;
             const std::size_t offset = static_cast<std::size_t>(c) * a.bandsPadded;
-            groupPassFor<T, kMode>(n, c == 0, pixel, fullBlocks, tail, a.linearRows + offset,
-                                   a.logRows ? a.logRows + offset : nullptr, a.bandsPadded, tailMask,
-                                   byteLogs, out + c, out + classes + c, m);
+            groupPassFor<T, kMode, kAffine>(n, c == 0, pixel, fullBlocks, tail, a.linearRows + offset,
+                                            a.logRows ? a.logRows + offset : nullptr, a.bandsPadded, tailMask,
+                                            byteLogs, affine, out + c, out + classes + c, m);
         }
     }
 }
 
+template <typename T, bool kAffine>
+void runKernelAffine(const DotKernelArgs& a) {
+    if (a.clipForLog)
+        runKernelMode<T, kClipped, kAffine>(a);
+    else if (a.centreOnFirstBand) {
+        // Float samples shift by the first band; so do calibrated ones (their sums are not integers).
+        if constexpr (sizeof(T) == 4 || kAffine)
+            runKernelMode<T, kCentred, kAffine>(a);
+        else
+            runKernelMode<T, kPlainSum, kAffine>(a);
+    } else
+        runKernelMode<T, kPlain, kAffine>(a);
+}
+
 template <typename T>
 void runKernel(const DotKernelArgs& a) {
-    if (a.clipForLog)
-        runKernelMode<T, kClipped>(a);
-    else if (a.centreOnFirstBand && sizeof(T) == 4)
-        runKernelMode<T, kCentred>(a);
-    else if (a.centreOnFirstBand)
-        runKernelMode<T, kPlainSum>(a);
+    if (a.affineScale)
+        runKernelAffine<T, true>(a);
     else
-        runKernelMode<T, kPlain>(a);
+        runKernelAffine<T, false>(a);
 }
 
 void dotKernelEntry(const DotKernelArgs& a) {
