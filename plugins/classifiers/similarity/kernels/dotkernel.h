@@ -36,8 +36,17 @@ struct DotKernelArgs {
     int logRowCount = 0;
     bool clipForLog = false;          // SID: use c(x) = max(x, eps) instead of x in linear rows and sums
     const float* logTable = nullptr;  // SID on uint8 cubes: log(max(v, eps)) for v = 0..255 (required there)
-    float* logScratch = nullptr;      // SID on uint8 cubes: bandsPadded floats of scratch (optional)
+    float* logScratch = nullptr;      // SID: bandsPadded floats of scratch for a pixel's logs (optional)
     bool centreOnFirstBand = false;   // SCM: use x - x[0] for float cubes (integer sums are exact anyway)
+    // A calibration applied in registers (ClassifierSettings::inputAffine): every sample x becomes
+    // scale_b x + shift_b as it is loaded, and "x" below means that value (SCM centres on its first band,
+    // SID clips and takes logs of it); the raw sum of squares stays that of the stored samples. bandsPadded
+    // floats each, zero past `bands`; null: the samples as stored.
+    const float* affineScale = nullptr;
+    const float* affineShift = nullptr;
+    // SID on uint8 cubes with a calibration: log(max(scale_b v + shift_b, eps)) at [256 b + v], v = 0..255,
+    // for every band (optional: without it, and in the AVX-512 build, the logarithms are computed).
+    const float* bandLogTable = nullptr;
     // Outputs, per pixel: dots[(linearRowCount + logRowCount) * i + row]; moments[4 * i + {0,1,2,3}] =
     // sum x, sum x^2, sum c(x) log c(x) (x is the transformed sample: c(x) for SID, x - x[0] for SCM), and
     // the sum of the raw samples squared: 0 for an all-zero pixel, non-finite when a sample is NaN or
@@ -66,11 +75,20 @@ struct IntDotKernelArgs {
     const short* rows = nullptr;  // rowCount x bandsPadded, zero padded past `bands`, 32-byte aligned
     int rowCount = 0;
     bool withSum = false;  // also sum x (SCM)
+    // Optional, with a calibration y_b = scale_b x_b + shift_b folded into the rows (the caller's): the
+    // calibrated pixel's own sums, which the rows cannot give exactly, in float beside the exact integer
+    // dots: calibratedSumSq[i] = sum y^2 and, withSum, calibratedSum[i] = sum y (instead of sum x). A shift
+    // less a constant s keeps the float sums of large, similar values exact where only y - s matters (SCM).
+    // bandsPadded floats each, zero padded.
+    const float* affineScale = nullptr;
+    const float* affineShift = nullptr;
     // Outputs, per pixel: dots[rowCount * i + row] = sum_b x_b q_row,b; sumSq[i] = sum x^2; sum[i] = sum x
-    // (withSum only).
+    // (withSum only, uncalibrated); the calibrated sums (affineScale only).
     std::int32_t* dots = nullptr;
     std::int32_t* sumSq = nullptr;
     std::int32_t* sum = nullptr;
+    float* calibratedSumSq = nullptr;
+    float* calibratedSum = nullptr;
 };
 
 // The largest |quantised reference value| for which no 32-bit sum can overflow with `bands` uint8 samples:
