@@ -15,6 +15,7 @@
 #include "spectral/import/libraryimport.h"
 #include "spectral/labelmeans.h"
 #include "spectral/libraryjson.h"
+#include "spectral/pixelpick.h"
 #include "util/error.h"
 #include "util/outputguard.h"
 
@@ -33,6 +34,9 @@ int pick(const QStringList& arguments) {
     parser.addOption({"label", "instanceLabel path, such as landscape/water/pond.", "path"});
     parser.addOption({"colour", "Class colour #RRGGBB (default: a palette colour).", "hex"});
     parser.addOption({"library", "Library JSON to update or create.", "file"});
+    parser.addOption({"window", "Average the odd N x N pixels around the pixel (default 1: the pixel itself); "
+                                "on calibrated frames 3 keeps the weak bands' noise out of the class.",
+                      "n", "1"});
     int exitCode = 0;
     if (!parseOrExplain(parser, arguments, exitCode)) return exitCode;
     for (const char* required : {"cube", "pixel", "name", "library"})
@@ -67,7 +71,13 @@ int pick(const QStringList& arguments) {
     ReferenceSpectrum spectrum;
     spectrum.wavelengthsNm = cube.metadata().wavelengthsNm;
     spectrum.fwhmNm = cube.metadata().fwhmNm;
-    spectrum.values = cube.spectrumAsDouble(x, y);
+    bool windowOk = false;
+    const int windowPx = parser.value("window").toInt(&windowOk);
+    if (!windowOk || windowPx < 1 || windowPx % 2 == 0) {
+        printError("--window wants an odd number of pixels (1, 3, 5, ...)");
+        return kExitUsage;
+    }
+    spectrum.values = pickSpectrum(cube, x, y, windowPx).values;
     spectrum.valueUnit = cube.sampleType() == SampleType::Float32 ? "data" : "DN";
     spectrum.provenance.kind = Provenance::Kind::PickedPixel;
     spectrum.provenance.file = cubePath;

@@ -1,6 +1,9 @@
 #include "addclassdialog.h"
 
+#include <algorithm>
+
 #include <QColorDialog>
+#include <QComboBox>
 #include <QDialogButtonBox>
 #include <QFormLayout>
 #include <QLineEdit>
@@ -20,10 +23,17 @@ AddClassDialog::AddClassDialog(const NewClassInfo& suggestion, QWidget* parent) 
         const QColor chosen = QColorDialog::getColor(colour_, this, tr("Class colour"));
         if (chosen.isValid()) setColour(chosen);
     });
+    window_ = new QComboBox(this);
+    for (int n : {1, 3, 5})
+        window_->addItem(n == 1 ? tr("the pixel itself") : tr("mean of %1 x %1 pixels").arg(n), n);
+    window_->setCurrentIndex(std::max(0, window_->findData(suggestion.windowPx)));
+    window_->setToolTip(tr("On calibrated frames the weak bands carry more noise: a 3 x 3 mean keeps most of it "
+                           "out of the class"));
     auto* form = new QFormLayout;
     form->addRow(tr("Name"), name_);
     form->addRow(tr("Colour"), colourButton_);
     form->addRow(tr("Instance label"), instanceLabel_);
+    form->addRow(tr("Spectrum"), window_);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
@@ -45,7 +55,7 @@ void AddClassDialog::setColour(const QColor& colour) {
 }
 
 NewClassInfo AddClassDialog::info() const {
-    return {name_->text().trimmed(), colour_, instanceLabel_->text().trimmed()};
+    return {name_->text().trimmed(), colour_, instanceLabel_->text().trimmed(), window_->currentData().toInt()};
 }
 
 std::optional<NewClassInfo> AddClassDialog::ask(const NewClassInfo& suggestion, QWidget* parent) {

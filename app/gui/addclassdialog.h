@@ -5,6 +5,7 @@
 
 #include <optional>
 
+class QComboBox;
 class QLineEdit;
 class QPushButton;
 
@@ -14,6 +15,7 @@ struct NewClassInfo {
     QString name;
     QColor colour;
     QString instanceLabel;  // hierarchy path, "landscape/water"
+    int windowPx = 1;       // the spectrum: the mean of this odd N x N window around the pixel
 };
 
 class AddClassDialog : public QDialog {
@@ -31,6 +33,7 @@ class AddClassDialog : public QDialog {
     QLineEdit* name_ = nullptr;
     QLineEdit* instanceLabel_ = nullptr;
     QPushButton* colourButton_ = nullptr;
+    QComboBox* window_ = nullptr;
     QColor colour_;
 };
 

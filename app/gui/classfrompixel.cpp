@@ -24,7 +24,8 @@ bool ClassFromPixel::ask(const Prompt& prompt) {
     if (!checkPicked()) return false;
     const SpectralLibrary& library = workspace_->library();
     NewClassInfo suggestion{MainWindow::tr("Class %1").arg(library.size() + 1),
-                            toQColor(paletteColour(static_cast<int>(library.size()))), QString()};
+                            toQColor(paletteColour(static_cast<int>(library.size()))), QString(),
+                            lastWindowPx_};
     const std::optional<NewClassInfo> info =
         prompt ? prompt(suggestion) : AddClassDialog::ask(suggestion, window_);
     if (!info) return false;
@@ -36,7 +37,9 @@ bool ClassFromPixel::add(const NewClassInfo& info) {
     const QPoint picked = *workspace_->pickedPixel();
     const QString name = info.name.trimmed();
     try {
-        SpectralClass cls = workspace_->pickedPixelClass();  // throws for a frame its calibration cannot take
+        // Throws for a frame its calibration cannot take, and a window without data.
+        SpectralClass cls = workspace_->pickedPixelClass(info.windowPx);
+        lastWindowPx_ = info.windowPx;
         cls.name = name.toStdString();
         const QColor colour =
             info.colour.isValid() ? info.colour : toQColor(paletteColour(int(workspace_->library().size())));

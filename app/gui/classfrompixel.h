@@ -33,6 +33,7 @@ class ClassFromPixel {
     Workspace* workspace_;
     QMainWindow* window_;
     ErrorSink errors_;
+    int lastWindowPx_ = 1;  // the dialog offers the window the user chose last
 };
 
 }  // namespace spectramap::gui

@@ -2,6 +2,7 @@
 
 #include "calibrationinputsjson.h"
 #include "librarydocument.h"
+#include "spectral/pixelpick.h"
 #include "util/error.h"
 
 namespace spectramap::gui {
@@ -102,13 +103,13 @@ bool Workspace::setPickedPixel(std::optional<QPoint> pixel) {
     return true;
 }
 
-SpectralClass Workspace::pickedPixelClass() const {
+SpectralClass Workspace::pickedPixelClass(int windowPx) const {
     const Cube& cube = *cube_;
     ReferenceSpectrum spectrum;
     spectrum.wavelengthsNm = cube.metadata().wavelengthsNm;
     spectrum.fwhmNm = cube.metadata().fwhmNm;
     if (spectrum.fwhmNm.size() != spectrum.wavelengthsNm.size()) spectrum.fwhmNm.clear();
-    spectrum.values = cube.spectrumAsDouble(picked_->x(), picked_->y());
+    spectrum.values = pickSpectrum(cube, picked_->x(), picked_->y(), windowPx).values;
     spectrum.valueUnit = cube.sampleType() == SampleType::Float32 ? "data" : "DN";
     if (const std::optional<BandAffine> calibration = shownCalibration()) {
         spectrum.values = applyAffine(*calibration, std::move(spectrum.values));

@@ -76,7 +76,8 @@ class Workspace : public QObject {
     // A class (no name or colour yet) whose one spectrum is the picked pixel's, with its provenance (file,
     // frame, pixel); reflectance on a calibrated frame (what the classifier compares it with). Needs a picked
     // pixel; throws as shownCalibration.
-    SpectralClass pickedPixelClass() const;
+    // windowPx: the mean of the odd N x N window around the pixel (pixelpick.h); 1: the pixel itself.
+    SpectralClass pickedPixelClass(int windowPx = 1) const;
 
     // The shown cube's newest classification; a result for a cube no longer shown is dropped (false).
     bool setClassification(std::optional<ClassificationOutcome> outcome);

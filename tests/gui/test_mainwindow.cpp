@@ -279,6 +279,28 @@ class MainWindowTest : public QObject {
         QVERIFY(!window.addClassFromPickedPixel());
         QVERIFY(window.lastError().contains("tarp"));
         QCOMPARE(window.library().size(), before + 1);
+        // A 3 x 3 window: the class holds the mean of the nine pixels, and the next prompt offers it again.
+        window.setClassPrompt([&](const NewClassInfo& suggestion) -> std::optional<NewClassInfo> {
+            asked = suggestion;
+            return NewClassInfo{"tarp mean", QColor(200, 0, 200), "landscape/artificial/tarp", 3};
+        });
+        QVERIFY2(window.addClassFromPickedPixel(), qPrintable(window.lastError()));
+        QCOMPARE(asked.windowPx, 1);
+        const spectramap::SpectralClass* mean = window.library().findByName("tarp mean");
+        QVERIFY(mean != nullptr);
+        const spectramap::Cube& cube = *window.currentCube();
+        for (int b = 0; b < cube.bands(); ++b) {
+            double sum = 0;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) sum += cube.sample(pixel.x() + dx, pixel.y() + dy, b);
+            QCOMPARE(mean->spectra.front().values[b], sum / 9);
+        }
+        window.setClassPrompt([&](const NewClassInfo& suggestion) -> std::optional<NewClassInfo> {
+            asked = suggestion;
+            return std::nullopt;
+        });
+        QVERIFY(!window.addClassFromPickedPixel());
+        QCOMPARE(asked.windowPx, 3);
         // Canceling the prompt adds nothing.
         window.setClassPrompt([](const NewClassInfo&) { return std::optional<NewClassInfo>(); });
         QVERIFY(!window.addClassFromPickedPixel());

@@ -20,6 +20,7 @@
 #include "similarity/classifierfactory.h"
 #include "source/flight.h"
 #include "source/flightcalibration.h"
+#include "spectral/pixelpick.h"
 #include "spectral/libraryjson.h"
 #include "testdata.h"
 
@@ -228,8 +229,10 @@ std::optional<std::pair<int, int>> clickFor(const std::vector<std::uint8_t>& lab
     return std::nullopt;
 }
 
-// One clicked pixel per material of the frame, its spectrum from `cube` (raw or calibrated).
-SpectralLibrary clickedLibrary(const Cube& cube, const std::vector<std::uint8_t>& labels, const char* unit) {
+// One click per material of the frame, its spectrum from `cube` (raw or calibrated): the pixel, or the mean of
+// the windowPx x windowPx pixels around it (the workstation's pick window).
+SpectralLibrary clickedLibrary(const Cube& cube, const std::vector<std::uint8_t>& labels, const char* unit,
+                               int windowPx = 1) {
     SpectralLibrary library;
     for (int m = 1; m <= kDemoMaterialCount; ++m) {
         const auto click = clickFor(labels, cube.width(), cube.height(), m);
@@ -238,7 +241,7 @@ SpectralLibrary clickedLibrary(const Cube& cube, const std::vector<std::uint8_t>
         SpectralClass cls{m, model.name, model.colour, model.instanceLabel, {}};
         ReferenceSpectrum spectrum;
         spectrum.wavelengthsNm = cube.metadata().wavelengthsNm;
-        spectrum.values = cube.spectrumAsDouble(click->first, click->second);
+        spectrum.values = pickSpectrum(cube, click->first, click->second, windowPx).values;
         spectrum.valueUnit = unit;
         cls.spectra.push_back(std::move(spectrum));
         library.addClass(std::move(cls));
@@ -258,44 +261,49 @@ Tally tallyOver(const LabelImage& predicted, std::vector<std::uint8_t> truth,
 
 // The third figure: a library clicked on frame 0 (crop, grass and soil are there) applied to the later
 // frames, raw and calibrated. SAM ignores the cloud's frame-wide scale and the clicked spectra carry the
-// sensor's response, so the raw clicks hold up under the cloud too.
+// sensor's response, so the raw clicks hold up under the cloud too. Calibrated, one pixel carries the weak
+// bands' noise multiplied by their gain (and doubled under the cloud's half light); the 3 x 3 pick window
+// keeps it out.
 TEST_F(RawDemoCalibration, LibraryClickedOnTheFirstFrameStillClassifiesTheCloudFrames) {
     const RadiometricCalibration& calibration = build_->calibration.calibration;
     const std::vector<DemoFramePlan> plan = planDemoFlight(options_);
     const Cube raw0 = readCube(flight_->cubePath(flight_->frames[0]));
     std::vector<std::uint8_t> truth0;
     renderDemoFrame(options_, plan[0], &truth0);
-    const SpectralLibrary rawClicks = clickedLibrary(raw0, truth0, "DN");
-    const SpectralLibrary calibratedClicks = clickedLibrary(
-        calibration.apply(raw0, flight_->frames[0].integrationMs, flight_->frames[0].timeUtcMs), truth0,
-        "reflectance");
-    ASSERT_GE(rawClicks.size(), 3u);
+    const Cube calibrated0 =
+        calibration.apply(raw0, flight_->frames[0].integrationMs, flight_->frames[0].timeUtcMs);
+    // raw one pixel, calibrated one pixel, raw 3 x 3, calibrated 3 x 3
+    const std::vector<SpectralLibrary> libraries{
+        clickedLibrary(raw0, truth0, "DN"), clickedLibrary(calibrated0, truth0, "reflectance"),
+        clickedLibrary(raw0, truth0, "DN", 3), clickedLibrary(calibrated0, truth0, "reflectance", 3)};
+    ASSERT_GE(libraries[0].size(), 3u);
     const auto classifier = makeClassifier(SimilarityMeasure::Sam);
-    Tally rawClear, rawCloud, calClear, calCloud;
+    std::vector<Tally> clear(4), cloud(4);
     for (std::size_t i = 1; i < plan.size(); ++i) {
         const FlightFrame& frame = flight_->frames[i];
         const Cube rawFrame = readCube(flight_->cubePath(frame));
         std::vector<std::uint8_t> truth;
         renderDemoFrame(options_, plan[i], &truth);
         const bool cloudy = plan[i].cloudTransmittance < 1;
-        const Tally r = tallyOver(classifier->classify(rawFrame, referencesForCube(rawClicks, rawFrame), {}),
-                                  truth, rawClicks);
         const Cube calibrated = calibration.apply(rawFrame, frame.integrationMs, frame.timeUtcMs);
-        const Tally c =
-            tallyOver(classifier->classify(calibrated, referencesForCube(calibratedClicks, calibrated), {}),
-                      truth, calibratedClicks);
-        (cloudy ? rawCloud : rawClear).add(r);
-        (cloudy ? calCloud : calClear).add(c);
+        for (std::size_t k = 0; k < libraries.size(); ++k) {
+            const Cube& cube = k % 2 == 0 ? rawFrame : calibrated;
+            (cloudy ? cloud : clear)[k].add(
+                tallyOver(classifier->classify(cube, referencesForCube(libraries[k], cube), {}), truth, libraries[k]));
+        }
     }
     std::printf(
-        "[figures] SAM, library clicked on frame 0 (%zu classes): raw clear frames %.3f, cloud frames "
-        "%.3f; calibrated clear %.3f, cloud %.3f\n",
-        rawClicks.size(), rawClear.overall(), rawCloud.overall(), calClear.overall(), calCloud.overall());
-    EXPECT_GT(rawCloud.labelled, 10000u);
-    EXPECT_GE(rawClear.overall(), 0.9);
-    EXPECT_GE(rawCloud.overall(), 0.9);
-    EXPECT_GE(calClear.overall(), 0.9);
-    // One noisy pixel per class: under the cloud (fewer counts, more noise after calibration) a fifth of the
-    // grass falls nearer the crop click. The reflectance library above does not have this problem.
-    EXPECT_GE(calCloud.overall(), 0.75);
+        "[figures] SAM, library clicked on frame 0 (%zu classes), clear / cloud frames: one pixel raw %.3f / %.3f, "
+        "calibrated %.3f / %.3f; 3 x 3 window raw %.3f / %.3f, calibrated %.3f / %.3f\n",
+        libraries[0].size(), clear[0].overall(), cloud[0].overall(), clear[1].overall(), cloud[1].overall(),
+        clear[2].overall(), cloud[2].overall(), clear[3].overall(), cloud[3].overall());
+    EXPECT_GT(cloud[0].labelled, 10000u);
+    for (std::size_t k : {0u, 2u, 3u}) {
+        EXPECT_GE(clear[k].overall(), 0.95) << "library " << k;
+        EXPECT_GE(cloud[k].overall(), 0.95) << "library " << k;
+    }
+    // One noisy pixel per class, calibrated: under the cloud a fifth of the grass falls nearer the crop click.
+    EXPECT_GE(clear[1].overall(), 0.9);
+    EXPECT_GE(cloud[1].overall(), 0.75);
+    EXPECT_GT(cloud[3].overall(), cloud[1].overall() + 0.1) << "the window is what mends it";
 }

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <random>
 
 #include "calibrate/panelsfile.h"
@@ -14,6 +15,7 @@
 #include "cube/cubewriter.h"
 #include "errors.h"
 #include "source/flightcalibration.h"
+#include "spectral/pixelpick.h"
 #include "testdata.h"
 #include "util/error.h"
 
@@ -420,6 +422,33 @@ TEST(LibraryReferences, ReflectanceReferencesTakeTheCubesReflectanceScale) {
     grass.spectra[0].valueUnit = "DN";
     picked.addClass(grass);
     EXPECT_NEAR(referencesForCube(picked, cube)[0].spectrum[2], 0.3, 1e-12);
+}
+
+}  // namespace
+}  // namespace spectramap
+
+namespace spectramap {
+namespace {
+
+TEST(PixelPick, AWindowAveragesThePixelsWithDataClippedToTheCube) {
+    Cube cube(4, 5, 2, SampleType::Float32);
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 5; ++x) {
+            cube.setSample(x, y, 0, 10 * y + x);
+            cube.setSample(x, y, 1, 1.0);
+        }
+    EXPECT_EQ(pickSpectrum(cube, 2, 1).values, (std::vector<double>{12.0, 1.0}));
+    const PixelPick three = pickSpectrum(cube, 2, 1, 3);
+    EXPECT_EQ(three.pixelsUsed, 9);
+    EXPECT_DOUBLE_EQ(three.values[0], 12.0);
+    // At a corner the window is clipped; a pixel without data is left out.
+    cube.setSample(1, 0, 0, std::numeric_limits<double>::quiet_NaN());
+    const PixelPick corner = pickSpectrum(cube, 0, 0, 3);
+    EXPECT_EQ(corner.pixelsUsed, 3);  // (0,0), (0,1), (1,1)
+    EXPECT_DOUBLE_EQ(corner.values[0], (0.0 + 10.0 + 11.0) / 3);
+    EXPECT_TRUE(contains(errorOf([&] { pickSpectrum(cube, 0, 0, 2); }), "odd number of pixels"));
+    EXPECT_TRUE(contains(errorOf([&] { pickSpectrum(cube, 5, 0, 1); }), "outside the 5 x 4 cube"));
+    EXPECT_TRUE(contains(errorOf([&] { pickSpectrum(cube, 1, 0, 1); }), "holds data"));
 }
 
 }  // namespace
