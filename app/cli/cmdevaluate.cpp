@@ -26,6 +26,7 @@
 #include "evaluate/thresholdsweep.h"
 #include "plugin/pluginregistry.h"
 #include "source/flight.h"
+#include "truthoption.h"
 #include "util/atomicfile.h"
 #include "util/error.h"
 #include "util/outputguard.h"
@@ -223,7 +224,11 @@ int runEvaluate(const QStringList& arguments) {
         "or classify a cube against references taken from the truth (--cube).");
     parser.addOption({"labels", "A classification result (label raster with class names).", "file"});
     parser.addOption({"cube", "A cube to classify with references from the truth.", "file"});
-    parser.addOption({"truth", "The ground-truth label raster (0 = unlabelled).", "file"});
+    parser.addOption({"truth",
+                      "The ground-truth label raster (0 = unlabelled; whole numbers stored as floats are read, "
+                      "NaN and the raster's no-data value count as unlabelled).",
+                      "file"});
+    addTruthNamesOption(parser);
     parser.addOption({"flight",
                       "With --cube: the flight the cube is a frame of; its calibration (raw counts to "
                       "reflectance, at the frame's exposure) is applied first.",
@@ -270,7 +275,7 @@ int runEvaluate(const QStringList& arguments) {
     const QString truthPath = parser.value("truth");
     const QString csvPath = parser.value("csv");
     RunFiles files;
-    for (const char* option : {"labels", "cube", "truth"})
+    for (const char* option : {"labels", "cube", "truth", "truth-names"})
         if (parser.isSet(option)) files.addInput(pathOption(parser, option), std::string("--") + option);
     files.addOutput(pathArgument(csvPath), "--csv");
     files.addOutput(pathOption(parser, "plot"), "--plot", true);
@@ -286,11 +291,14 @@ int runEvaluate(const QStringList& arguments) {
             }
         const QString labelsPath = parser.value("labels");
         const LabelRaster predicted = readLabelRaster(pathArgument(labelsPath));
-        const LabelRaster truth = readLabelRaster(pathArgument(truthPath));
+        const LabelRaster truth = readTruthOption(parser);
         checkSameSize(predicted, labelsPath, truth, truthPath);
         ClassMatching matching;
         try {
             matching = matchClasses(predicted, truth, settings.ignoreTruth);
+        } catch (const TruthNamesMissing& e) {
+            throw Error(pathArgument(labelsPath).string() + " vs " + pathArgument(truthPath).string() + ": " +
+                        e.what() + " (" + kTruthNamesHint + ")");
         } catch (const Error& e) {
             throw Error(pathArgument(labelsPath).string() + " vs " + pathArgument(truthPath).string() + ": " +
                         e.what());
@@ -352,12 +360,17 @@ int runEvaluate(const QStringList& arguments) {
     Cube cube = readCube(pathArgument(cubePath));
     if (parser.isSet("flight")) cube = calibratedFrame(loadFlight(pathOption(parser, "flight")),
                                                        pathArgument(cubePath), std::move(cube), asJson);
-    const LabelRaster truth = readLabelRaster(pathArgument(truthPath));
+    const LabelRaster truth = readTruthOption(parser);
     if (truth.width != cube.width() || truth.height != cube.height())
         throw Error(pathArgument(truthPath).string() + ": " + std::to_string(truth.width) + " x " +
                     std::to_string(truth.height) + " pixels, but the cube " +
                     pathArgument(cubePath).string() + " is " + std::to_string(cube.width()) + " x " +
                     std::to_string(cube.height()));
+    // References come from the truth, so its ids are the classes; without names the report says so.
+    const QString classMatching = hasClassNames(truth) ? "the truth's own classes"
+                                                       : "by id (the truth has no class names)";
+    if (!asJson && !hasClassNames(truth))
+        std::printf("classes matched by id: the truth has no class names (%s)\n", kTruthNamesHint);
     const std::unique_ptr<SpectralClassifier> classifier = registry.createClassifier(*classifierId);
     const ClassifierChoice choice{*classifierId, PluginRegistry::shortName(*classifierId), classifier.get()};
     if (parser.isSet("sweep")) {
@@ -375,6 +388,7 @@ int runEvaluate(const QStringList& arguments) {
             root["measure"] = QString::fromStdString(choice.name);
             root["classifier"] = QString::fromStdString(choice.id);
             root["references"] = "mean";
+            root["class_matching"] = classMatching;
             std::printf("%s", QJsonDocument(root).toJson(QJsonDocument::Indented).constData());
         } else {
             std::printf("%s, class-mean references, threshold %g\n", choice.name.c_str(), settings.threshold);
@@ -396,6 +410,7 @@ int runEvaluate(const QStringList& arguments) {
         root["measure"] = QString::fromStdString(choice.name);
         root["classifier"] = QString::fromStdString(choice.id);
         root["references"] = "one-pixel";
+        root["class_matching"] = classMatching;
         root["draws"] = settings.draws;
         root["seed"] = static_cast<qint64>(settings.seed);
         root["median_draw"] = static_cast<qint64>(e.medianDraw);

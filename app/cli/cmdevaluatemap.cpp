@@ -9,6 +9,7 @@
 #include "cliparser.h"
 #include "cube/labelraster.h"
 #include "map/mapevaluation.h"
+#include "truthoption.h"
 
 namespace spectramap::cli {
 
@@ -19,13 +20,17 @@ int runEvaluateMap(const QStringList& arguments) {
         "and "
         "areas, accuracy, and the position error of feature edges.");
     parser.addOption({"map", "The map (GeoPackage written by process).", "file"});
-    parser.addOption({"truth", "Ground-truth label raster in the map CRS.", "file"});
+    parser.addOption({"truth",
+                      "Ground-truth label raster in the map CRS (whole numbers stored as floats are read; NaN "
+                      "and the no-data value count as unlabelled).",
+                      "file"});
+    addTruthNamesOption(parser);
     parser.addOption({"json", "Print the comparison as JSON."});
     int exitCode = 0;
     if (!parseOrExplain(parser, arguments, exitCode)) return exitCode;
     for (const char* name : {"map", "truth"})
         if (!requireOption(parser, name, exitCode)) return exitCode;
-    const LabelRaster truth = readLabelRaster(pathOption(parser, "truth"));
+    const LabelRaster truth = readTruthOption(parser);
     const MapEvaluation e = evaluateMap(pathOption(parser, "map"), truth);
     if (parser.isSet("json")) {
         QJsonObject root;

@@ -30,6 +30,7 @@
 #include <string_view>
 
 #include "cube/cube.h"
+#include "spectral/bandruns.h"
 #include "plotexportdialog.h"
 #include "plotlegend.h"
 #include "util/atomicfile.h"
@@ -51,6 +52,8 @@ constexpr QScatterSeries::MarkerShape kChartMarkers[SpectrumPlot::kMarkerShapes]
     QScatterSeries::MarkerShapeStar,     QScatterSeries::MarkerShapePentagon};
 constexpr double kMinColourDistance = 90.0;  // RGB distance below which two curves are hard to tell apart
 constexpr int kMarkersPerCurve = 12;
+// Set on the line series that carry a curve's further spectrometers (not curves of their own).
+constexpr const char* kContinuedCurve = "spectramapContinuedCurve";
 
 double colourDistance(const QColor& a, const QColor& b) {
     const double dr = a.red() - b.red(), dg = a.green() - b.green(), db = a.blue() - b.blue();
@@ -328,7 +331,9 @@ int SpectrumPlot::curveCount() const {
 QStringList SpectrumPlot::curveNames() const {
     QStringList names;
     for (auto* s : chart_->series())
-        if (s->type() == QAbstractSeries::SeriesTypeLine) names << s->name();  // not the pins' marker series
+        // Not the pins' marker series, nor a curve's second spectrometer.
+        if (s->type() == QAbstractSeries::SeriesTypeLine && !s->property(kContinuedCurve).toBool())
+            names << s->name();
     return names;
 }
 
@@ -404,8 +409,6 @@ void SpectrumPlot::fillChart(QChart* chart, const std::vector<Curve>& curves) co
     };
     for (const Curve& curve : curves) {
         ValueAxis& y = axisFor(curve.axis);
-        auto* series = new QLineSeries;
-        series->setName(curve.name);
         const bool haveWavelengths = curve.wavelengthsNm.size() == curve.values.size();
         allHaveWavelengths = allHaveWavelengths && haveWavelengths;
         QList<QPointF> points;
@@ -428,9 +431,20 @@ void SpectrumPlot::fillChart(QChart* chart, const std::vector<Curve>& curves) co
             y.min = std::min(y.min, p.y());
             y.max = std::max(y.max, p.y());
         }
-        series->replace(points);
-        series->setPen(penOf(curve));
-        attach(series, y.axis);
+        // One line per spectrometer where the bands overlap (VNIR, then SWIR from below the VNIR's end): one
+        // line through the bands in file order would run back across the overlap.
+        const auto runs = haveWavelengths
+                              ? increasingRuns(curve.wavelengthsNm)
+                              : std::vector<std::pair<std::size_t, std::size_t>>{{0, curve.values.size()}};
+        for (std::size_t r = 0; r < runs.size(); ++r) {
+            auto* series = new QLineSeries;
+            series->setName(curve.name);
+            if (r > 0) series->setProperty(kContinuedCurve, true);
+            series->replace(points.mid(static_cast<qsizetype>(runs[r].first),
+                                       static_cast<qsizetype>(runs[r].second - runs[r].first)));
+            series->setPen(penOf(curve));
+            attach(series, y.axis);
+        }
         if (const int marker = markerOf(curve); marker >= 0 && !points.isEmpty()) {
             // A marker every few bands, offset per pin so that markers of pins on one line stay apart.
             auto* markers = new QScatterSeries;

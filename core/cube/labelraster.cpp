@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <map>
 
@@ -64,6 +65,14 @@ std::map<int, std::string> attributeTableNames(GDALRasterBand& band) {
         if (value >= 0 && value <= 65535 && name && *name) names[value] = name;
     }
     return names;
+}
+
+// A raster value as the file holds it: a Float32 1.1 prints as 1.1, not 1.100000023841858.
+std::string labelValueText(double value, bool float32) {
+    char text[40];
+    const auto end = float32 ? std::to_chars(text, text + sizeof text, static_cast<float>(value)).ptr
+                             : std::to_chars(text, text + sizeof text, value).ptr;
+    return std::string(text, end);
 }
 
 }  // namespace
@@ -143,10 +152,12 @@ LabelRaster readLabelRaster(const fs::path& inputPath) {
                        "a label raster has one band, this file has " + std::to_string(ds->GetRasterCount()));
     GDALRasterBand* band = ds->GetRasterBand(1);
     const GDALDataType type = band->GetRasterDataType();
+    const bool floatLabels = type == GDT_Float32 || type == GDT_Float64;
     if (type != GDT_Byte && type != GDT_UInt16 && type != GDT_Int16 && type != GDT_UInt32 &&
-        type != GDT_Int32)
-        throwFileError(
-            path, std::string("labels must be integers, this raster holds ") + GDALGetDataTypeName(type));
+        type != GDT_Int32 && !floatLabels)
+        throwFileError(path, std::string("labels must be integers (or whole numbers stored as floats), this "
+                                         "raster holds ") +
+                                 GDALGetDataTypeName(type));
     LabelRaster raster;
     raster.width = ds->GetRasterXSize();
     raster.height = ds->GetRasterYSize();
@@ -155,16 +166,33 @@ LabelRaster readLabelRaster(const fs::path& inputPath) {
     } catch (const Error& e) {
         throwFileError(path, e.what());
     }
-    std::vector<std::int32_t> wide(static_cast<std::size_t>(raster.width) * raster.height);
+    // Float64 holds every value of every accepted type exactly.
+    std::vector<double> cells(static_cast<std::size_t>(raster.width) * raster.height);
     CPLErrorReset();
-    if (band->RasterIO(GF_Read, 0, 0, raster.width, raster.height, wide.data(), raster.width, raster.height,
-                       GDT_Int32, 0, 0, nullptr) != CE_None)
+    if (band->RasterIO(GF_Read, 0, 0, raster.width, raster.height, cells.data(), raster.width, raster.height,
+                       GDT_Float64, 0, 0, nullptr) != CE_None)
         throwFileError(path, gdal::lastError("reading the labels failed"));
-    raster.labels.resize(wide.size());
-    for (std::size_t i = 0; i < wide.size(); ++i) {
-        if (wide[i] < 0 || wide[i] > 65535)
-            throwFileError(path, "label value " + std::to_string(wide[i]) + " is outside 0-65535");
-        raster.labels[i] = static_cast<std::uint16_t>(wide[i]);
+    int hasNoData = 0;
+    const double noData = band->GetNoDataValue(&hasNoData);
+    raster.labels.resize(cells.size());
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+        const double v = cells[i];
+        // Tools that write labels as floats mark unlabelled pixels with NaN or the raster's no-data value.
+        if (std::isnan(v) || (hasNoData && v == noData)) {
+            raster.labels[i] = 0;
+            ++raster.noDataPixels;
+            continue;
+        }
+        if (v == std::floor(v) && v >= 0 && v <= 65535) {
+            raster.labels[i] = static_cast<std::uint16_t>(v);
+            continue;
+        }
+        const std::string where = "pixel (" + std::to_string(i % raster.width) + ", " +
+                                  std::to_string(i / raster.width) + ") holds " +
+                                  labelValueText(v, type == GDT_Float32);
+        throwFileError(path, where + (v == std::floor(v) ? ", outside the label range 0-65535"
+                                                         : ", not a whole number: labels are class ids "
+                                                           "0-65535 (0 = unlabelled)"));
     }
     // GTiff loads its .aux.xml (where category names live) lazily: ask for the colour table first.
     ds->GetMetadata();

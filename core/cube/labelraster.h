@@ -22,6 +22,7 @@ struct LabelCategory {
 struct LabelRaster : LabelImage {
     std::vector<LabelCategory> categories;
     GeoReference geo;
+    std::size_t noDataPixels = 0;  // pixels read as 0 (unlabelled) because they held NaN or the no-data value
 
     LabelRaster() = default;
     explicit LabelRaster(LabelImage image) : LabelImage(std::move(image)) {}
@@ -30,9 +31,12 @@ struct LabelRaster : LabelImage {
 
 // GeoTIFF for .tif/.tiff (uint8 when every label fits, else uint16), ENVI classification otherwise. Atomic.
 void writeLabelRaster(const LabelRaster& raster, const std::filesystem::path& path);
-// Reads any single-band integer raster GDAL opens, with categories from the GDAL category names/colour table
-// (GeoTIFF) or the ENVI "class names"/"class lookup" header fields; where those give no names, from the names
-// writeLabelRaster embeds in a GeoTIFF (for a file without its .aux.xml) or a raster attribute table.
+// Reads any single-band integer raster GDAL opens, and Float32/Float64 rasters holding whole numbers (as many
+// tools write labels). Every value must be a whole number in 0-65535, else an Error naming the file, a pixel
+// and its value; NaN and the raster's no-data value read as 0 (unlabelled, counted in noDataPixels).
+// Categories come from the GDAL category names/colour table (GeoTIFF) or the ENVI "class names"/"class
+// lookup" header fields; where those give no names, from the names writeLabelRaster embeds in a GeoTIFF (for
+// a file without its .aux.xml) or a raster attribute table.
 LabelRaster readLabelRaster(const std::filesystem::path& path);
 
 }  // namespace spectramap

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
+#include <optional>
 
+#include "spectral/import/importcommon.h"
 #include "util/error.h"
 
 namespace spectramap {
@@ -30,19 +33,44 @@ void checkSource(std::span<const double> wl, std::span<const double> values) {
     if (wl.size() != values.size())
         throw Error("the source spectrum has " + std::to_string(wl.size()) + " wavelengths but " +
                     std::to_string(values.size()) + " values");
-    if (wl.size() < 2) throw Error("a spectrum needs at least two samples to be resampled");
-    if (!std::isfinite(wl[0])) throw Error("the source spectrum's first wavelength is not a number");
-    for (std::size_t i = 1; i < wl.size(); ++i)
-        if (!(wl[i] > wl[i - 1]) || !std::isfinite(wl[i]))
-            throw Error("source wavelengths must be strictly increasing, but sample " +
-                        std::to_string(i + 1) + " (" + nm(wl[i]) + ") follows " + nm(wl[i - 1]));
+    for (std::size_t i = 0; i < wl.size(); ++i)
+        if (!std::isfinite(wl[i]))
+            throw Error("the source spectrum's wavelength " + std::to_string(i + 1) + " is not a number");
 }
 
-bool sameBands(std::span<const double> source, std::span<const double> target) {
-    if (source.size() != target.size()) return false;
-    for (std::size_t i = 0; i < source.size(); ++i)
-        if (std::fabs(source[i] - target[i]) > 1e-9 * std::max(1.0, std::fabs(source[i]))) return false;
+bool strictlyIncreasing(std::span<const double> wl) {
+    for (std::size_t i = 1; i < wl.size(); ++i)
+        if (!(wl[i] > wl[i - 1])) return false;
     return true;
+}
+
+bool sameWavelength(double a, double b) {
+    return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(a));
+}
+
+// Where the source samples exactly the target band centres, in any order (a pixel of a cube whose bands
+// overlap, exported and read back in wavelength order): the source sample of each target band.
+std::optional<std::vector<std::size_t>> sameBands(std::span<const double> source,
+                                                  std::span<const double> target) {
+    if (source.size() != target.size()) return std::nullopt;
+    std::vector<std::size_t> identity(source.size());
+    std::iota(identity.begin(), identity.end(), std::size_t{0});
+    if (std::equal(source.begin(), source.end(), target.begin(), sameWavelength)) return identity;
+    const auto byWavelength = [](std::span<const double> wl) {
+        std::vector<std::size_t> order(wl.size());
+        std::iota(order.begin(), order.end(), std::size_t{0});
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return wl[a] < wl[b]; });
+        return order;
+    };
+    const std::vector<std::size_t> s = byWavelength(source), t = byWavelength(target);
+    std::vector<std::size_t> sourceOf(target.size());
+    for (std::size_t k = 0; k < t.size(); ++k) {
+        if (!sameWavelength(source[s[k]], target[t[k]])) return std::nullopt;
+        // Two target bands at one wavelength could take either sample: not a plain copy.
+        if (k > 0 && sameWavelength(target[t[k]], target[t[k - 1]])) return std::nullopt;
+        sourceOf[t[k]] = s[k];
+    }
+    return sourceOf;
 }
 
 // Linear interpolation between the nearest valid samples either side of c; at the ends of the range (within
@@ -103,18 +131,31 @@ ResampledSpectrum resampleSpectrum(std::span<const double> sourceWavelengthsNm,
         throw Error("the target has " + std::to_string(targetWavelengthsNm.size()) + " band centres but " +
                     std::to_string(targetFwhmNm.size()) + " FWHM entries");
 
-    const auto& wl = sourceWavelengthsNm;
-    const std::size_t n = wl.size();
     ResampledSpectrum result;
     result.values.assign(targetWavelengthsNm.size(), nanValue());
-
-    if (sameBands(wl, targetWavelengthsNm)) {
-        for (std::size_t b = 0; b < n; ++b) {
-            result.values[b] = sourceValues[b];
-            if (std::isnan(sourceValues[b])) result.noDataBands.push_back(static_cast<int>(b));
+    // Before any reordering: a pixel of a cube whose bands overlap, put back on that cube, stays as it was.
+    if (const auto sourceOf = sameBands(sourceWavelengthsNm, targetWavelengthsNm)) {
+        for (std::size_t b = 0; b < sourceOf->size(); ++b) {
+            result.values[b] = sourceValues[(*sourceOf)[b]];
+            if (std::isnan(result.values[b])) result.noDataBands.push_back(static_cast<int>(b));
         }
         return result;
     }
+    // A spectrum from overlapping spectrometers (VNIR then SWIR) or one running from long to short: in
+    // wavelength order, with samples at one wavelength averaged, as the importers store spectra.
+    std::vector<double> sortedWl, sortedValues, noFwhm;
+    if (!strictlyIncreasing(sourceWavelengthsNm)) {
+        sortedWl.assign(sourceWavelengthsNm.begin(), sourceWavelengthsNm.end());
+        sortedValues.assign(sourceValues.begin(), sourceValues.end());
+        sortByWavelength(sortedWl, noFwhm, sortedValues);
+        sourceWavelengthsNm = sortedWl;
+        sourceValues = sortedValues;
+    }
+    if (sourceWavelengthsNm.size() < 2)
+        throw Error("a spectrum needs at least two samples (at distinct wavelengths) to be resampled");
+
+    const auto& wl = sourceWavelengthsNm;
+    const std::size_t n = wl.size();
 
     const double lowest = wl[0] - 0.5 * (wl[1] - wl[0]);
     const double highest = wl[n - 1] + 0.5 * (wl[n - 1] - wl[n - 2]);

@@ -7,15 +7,16 @@
 //
 // Rules, so nothing is ever silently invented:
 //  - target bands outside the source range (before the first or past the last source wavelength by more than
-//  half
-//    the end source step) are listed in outOfRangeBands and their values are NaN, never zero;
+//    half the end source step) are listed in outOfRangeBands and their values are NaN, never zero;
 //  - NaN source values (bad values) are skipped: the Gaussian is normalised over the valid samples, linear
 //    interpolation bridges to the nearest valid neighbours; a band with no valid sample near it is NaN and
 //    listed in noDataBands;
-//  - a spectrum already sampled at exactly the target band centres is copied unchanged (a pixel picked from
-//  the
-//    same cube must not be smoothed a second time);
-//  - source wavelengths must be strictly increasing (Error otherwise).
+//  - a spectrum already sampled at exactly the target band centres, in any order, is copied unchanged (a
+//    pixel picked from the same cube must not be smoothed a second time);
+//  - source wavelengths need not be in order: a spectrum from overlapping spectrometers (VNIR then SWIR, as
+//    picked from an EnMAP cube) is put in wavelength order first, samples at one wavelength averaged; a
+//    wavelength that is not a number is an Error. Target bands may come in any order (each is resampled on
+//    its own), so spectra go onto such a cube's bands in the cube's band order.
 #include <span>
 #include <string>
 #include <vector>

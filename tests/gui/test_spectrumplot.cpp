@@ -4,6 +4,7 @@
 #include <QChartView>
 #include <QGraphicsItem>
 #include <QLabel>
+#include <QLineSeries>
 #include <QListWidget>
 #include <QPainter>
 #include <QProcess>
@@ -116,6 +117,38 @@ class SpectrumPlotTest : public QObject {
             scatter += s->type() == QAbstractSeries::SeriesTypeScatter;
         QCOMPARE(scatter, 4);
         QCOMPARE(plot.curveCount(), 12 + 1 + 1 + 4);
+    }
+
+    // A cube whose spectrometers overlap (VNIR 420-1000 nm, then SWIR from 900 nm, as EnMAP): each curve is
+    // one line per spectrometer, each rising in wavelength, never a line back across the overlap; it is
+    // still one curve in the legend, and its CSV has every band.
+    void overlappingSpectrometersDrawOneLineEach() {
+        SpectrumPlot plot;
+        plot.resize(600, 300);
+        std::vector<double> wl, values;
+        for (double w = 420; w <= 1000; w += 10) wl.push_back(w);
+        for (double w = 903; w <= 2443; w += 10) wl.push_back(w);
+        for (double w : wl) values.push_back(0.1 + 0.0001 * w);
+        plot.setPixelSpectrum("Pixel x=1 y=2", wl, values);
+        QCOMPARE(plot.curveCount(), 1);
+        QCOMPARE(plot.curveNames(), QStringList{"Pixel x=1 y=2"});
+        int lines = 0, points = 0;
+        for (auto* s : plot.chartView()->chart()->series()) {
+            auto* line = qobject_cast<QLineSeries*>(s);
+            if (!line || s->type() != QAbstractSeries::SeriesTypeLine) continue;
+            ++lines;
+            points += static_cast<int>(line->count());
+            for (qsizetype i = 1; i < line->count(); ++i)
+                QVERIFY2(line->at(i).x() > line->at(i - 1).x(),
+                         qPrintable(QString("%1 nm follows %2 nm").arg(line->at(i).x()).arg(line->at(i - 1).x())));
+        }
+        QCOMPARE(lines, 2);
+        QCOMPARE(points, static_cast<int>(wl.size()));
+        QTemporaryDir dir;
+        QVERIFY(plot.exportCsv(dir.filePath("plot.csv")));
+        QFile csv(dir.filePath("plot.csv"));
+        QVERIFY(csv.open(QIODevice::ReadOnly));
+        QCOMPARE(static_cast<std::size_t>(csv.readAll().count('\n')), wl.size() + 1);  // header + a row per band
     }
 
     // The legend lists every curve, however many (Qt Charts' own legend dropped those past about 8).

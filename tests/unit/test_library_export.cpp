@@ -1,12 +1,14 @@
 // Writing a library as an ENVI spectral library and reading it back with the importer.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
 #include "errors.h"
 #include "spectral/export/envispeclibwriter.h"
 #include "spectral/import/libraryimport.h"
+#include "spectral/resample.h"
 #include "testdata.h"
 #include "util/error.h"
 
@@ -142,4 +144,58 @@ TEST(LibraryEnviExport, BerlinThroughExportAndImport) {
             EXPECT_EQ(copy.spectra[0].values[i],
                       static_cast<double>(static_cast<float>(original.spectra[0].values[i])));
     }
+}
+
+// Spectra on a cube whose spectrometers overlap (VNIR 420-1000 nm, then SWIR 903-2443 nm, as EnMAP): the file
+// keeps the bands in the cube's order (ENVI has one wavelength list, in file order), it reads back in
+// wavelength order with every sample, and goes back onto the cube's bands unchanged.
+TEST(LibraryEnviExport, OverlappingSpectrometersRoundTrip) {
+    std::vector<double> bands;
+    for (double w = 420; w <= 1000; w += 10) bands.push_back(w);
+    for (double w = 903; w <= 2443; w += 10) bands.push_back(w);
+    std::vector<double> values;
+    for (std::size_t b = 0; b < bands.size(); ++b) values.push_back(0.1 + 0.0001 * bands[b] + (b < 59 ? 0.01 : 0));
+    SpectralLibrary library;
+    SpectralClass roof;
+    roof.name = "roof";
+    roof.spectra.push_back(spectrumOf(bands, values));
+    library.addClass(roof);
+
+    TempDir dir;
+    const fs::path sli = dir / "enmap.sli";
+    writeEnviSpectralLibrary(library, sli);
+    std::ifstream header(dir / "enmap.hdr");
+    std::string text((std::istreambuf_iterator<char>(header)), std::istreambuf_iterator<char>());
+    std::erase_if(text, [](char ch) { return ch == ' ' || ch == '\n'; });  // the list wraps its lines
+    EXPECT_TRUE(contains(text, "wavelength={420,430,")) << text;
+    EXPECT_TRUE(contains(text, "990,1000,903,913")) << text;  // the file's order: VNIR, then SWIR
+
+    const SpectralLibrary back = importLibrary(sli);
+    ASSERT_EQ(back.size(), 1u);
+    const ReferenceSpectrum& read = back.classes()[0].spectra[0];
+    ASSERT_EQ(read.wavelengthsNm.size(), bands.size());
+    EXPECT_TRUE(std::is_sorted(read.wavelengthsNm.begin(), read.wavelengthsNm.end()));
+    for (std::size_t b = 0; b < bands.size(); ++b) {
+        const auto at = std::find(read.wavelengthsNm.begin(), read.wavelengthsNm.end(), bands[b]);
+        ASSERT_NE(at, read.wavelengthsNm.end()) << bands[b];
+        EXPECT_FLOAT_EQ(static_cast<float>(read.values[static_cast<std::size_t>(at - read.wavelengthsNm.begin())]),
+                        static_cast<float>(values[b]))
+            << bands[b];
+    }
+    const ResampledSpectrum onCube = resampleSpectrum(read, bands, std::vector<double>(bands.size(), 8.0));
+    for (std::size_t b = 0; b < bands.size(); ++b)
+        EXPECT_FLOAT_EQ(static_cast<float>(onCube.values[b]), static_cast<float>(values[b])) << bands[b];
+
+    // A library in wavelength order exported onto those bands: the file has them in the cube's order too.
+    SpectralLibrary sorted;
+    SpectralClass soil;
+    soil.name = "soil";
+    soil.spectra.push_back(spectrumOf({400, 2500}, {0.2, 0.4}));
+    sorted.addClass(soil);
+    writeEnviSpectralLibrary(sorted, dir / "onbands.sli", EnviLibraryExportOptions{bands, {}});
+    const SpectralLibrary soilLibrary = importLibrary(dir / "onbands.sli");
+    const ReferenceSpectrum& soilBack = soilLibrary.classes()[0].spectra[0];
+    ASSERT_EQ(soilBack.values.size(), bands.size());
+    for (std::size_t k = 0; k < soilBack.values.size(); ++k)
+        EXPECT_NEAR(soilBack.values[k], 0.2 + 0.2 * (soilBack.wavelengthsNm[k] - 400) / 2100, 1e-6);
 }

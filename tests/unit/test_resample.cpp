@@ -120,19 +120,13 @@ TEST(Resample, BandsOutsideTheSourceRangeAreNaNAndReported) {
     }
 }
 
-TEST(Resample, NonIncreasingSourceWavelengthsAreRejected) {
-    EXPECT_TRUE(contains(errorOf([] {
-                             resampleSpectrum(spectrumOf({400, 410, 410, 420}, {1, 2, 3, 4}), {405});
-                         }),
-                         "strictly increasing"));
-    EXPECT_TRUE(contains(errorOf([] {
-                             resampleSpectrum(spectrumOf({900, 800, 700}, {1, 2, 3}), {750});
-                         }),
-                         "strictly increasing"));
+TEST(Resample, SourceWavelengthsThatAreNotNumbersAreRejected) {
     EXPECT_TRUE(contains(errorOf([] {
                              resampleSpectrum(spectrumOf({400, NAN, 420}, {1, 2, 3}), {405});
                          }),
-                         "strictly increasing"));
+                         "wavelength 2 is not a number"));
+    EXPECT_TRUE(contains(errorOf([] { resampleSpectrum(spectrumOf({400, 400}, {1, 2}), {405}); }),
+                         "at least two samples"));
     EXPECT_TRUE(contains(errorOf([] { resampleSpectrum(spectrumOf({400, 410}, {1}), {405}); }), "values"));
     EXPECT_TRUE(contains(errorOf([] { resampleSpectrum(spectrumOf({}, {}), {405}); }), "no wavelengths"));
     EXPECT_TRUE(contains(errorOf([] {
@@ -218,9 +212,70 @@ TEST(Resample, LibraryErrorsNameTheClass) {
     SpectralClass bad;
     bad.name = "tarmac";
     bad.spectra.push_back(spectrumOf({400, 500}, {0.1, 0.2}));
-    bad.spectra.push_back(spectrumOf({500, 400}, {0.1, 0.2}));
+    bad.spectra.push_back(spectrumOf({500, NAN}, {0.1, 0.2}));
     broken.addClass(bad);
     const std::string message = errorOf([&] { resampleLibrary(broken, {450}); });
     EXPECT_TRUE(contains(message, "class \"tarmac\", spectrum 2")) << message;
-    EXPECT_TRUE(contains(message, "strictly increasing")) << message;
+    EXPECT_TRUE(contains(message, "not a number")) << message;
+}
+
+namespace {
+// Band centres like EnMAP's: VNIR 420-1000 nm, then SWIR 900-2440 nm (the two overlap at 900-1000 nm).
+std::vector<double> overlappingBands() {
+    std::vector<double> bands = range(420, 1000, 10);
+    const std::vector<double> swir = range(900, 2440, 10);
+    bands.insert(bands.end(), swir.begin(), swir.end());
+    return bands;
+}
+}  // namespace
+
+// Target bands in the cube's order, VNIR then SWIR: each band gets what it would get on its own.
+TEST(Resample, TargetBandsNeedNotBeSorted) {
+    const std::vector<double> wl = range(350, 2500, 1);
+    std::vector<double> values;
+    for (double w : wl) values.push_back(line(w));
+    const std::vector<double> bands = overlappingBands();
+    const std::vector<double> fwhm(bands.size(), 9.0);
+    const ResampledSpectrum r = resampleSpectrum(spectrumOf(wl, values), bands, fwhm);
+    ASSERT_EQ(r.values.size(), bands.size());
+    EXPECT_TRUE(r.outOfRangeBands.empty());
+    EXPECT_TRUE(r.noDataBands.empty());
+    for (std::size_t b = 0; b < bands.size(); ++b) {
+        EXPECT_NEAR(r.values[b], line(bands[b]), 1e-9) << bands[b];
+        const ResampledSpectrum alone = resampleSpectrum(spectrumOf(wl, values), {bands[b]}, {9.0});
+        EXPECT_DOUBLE_EQ(r.values[b], alone.values[0]) << bands[b];
+    }
+    // The same wavelength in both spectrometers gets the same value.
+    const auto vnir950 = std::find(bands.begin(), bands.end(), 950.0) - bands.begin();
+    const auto swir950 = std::find(bands.begin() + vnir950 + 1, bands.end(), 950.0) - bands.begin();
+    ASSERT_LT(swir950, static_cast<std::ptrdiff_t>(bands.size()));
+    EXPECT_DOUBLE_EQ(r.values[static_cast<std::size_t>(vnir950)], r.values[static_cast<std::size_t>(swir950)]);
+}
+
+// A spectrum picked on such a cube (its wavelengths in band order, not monotonic) goes onto other bands as
+// the spectrum in wavelength order would, the two spectrometers' samples at one wavelength averaged; put
+// back on its own bands it is copied unchanged.
+TEST(Resample, SourceFromOverlappingSpectrometersIsPutInWavelengthOrder) {
+    const std::vector<double> bands = overlappingBands();
+    std::vector<double> values;
+    for (std::size_t b = 0; b < bands.size(); ++b)
+        values.push_back(line(bands[b]) + (b < 59 ? 0.01 : 0.0));  // the VNIR reads 0.01 higher
+    const ResampledSpectrum same = resampleSpectrum(spectrumOf(bands, values), bands);
+    EXPECT_EQ(same.values, values);
+
+    const std::vector<double> targets{425, 905, 950, 995, 1500};
+    const ResampledSpectrum r = resampleSpectrum(spectrumOf(bands, values), targets);
+    ASSERT_EQ(r.values.size(), targets.size());
+    EXPECT_TRUE(r.outOfRangeBands.empty());
+    EXPECT_NEAR(r.values[0], line(425) + 0.01, 1e-12);          // VNIR only
+    EXPECT_NEAR(r.values[2], line(950) + 0.005, 1e-12);         // both: their mean
+    EXPECT_NEAR(r.values[1], line(905) + 0.005, 1e-12);
+    EXPECT_NEAR(r.values[3], line(995) + 0.005, 1e-12);
+    EXPECT_NEAR(r.values[4], line(1500), 1e-12);                // SWIR only
+
+    // Descending wavelengths (some files run from long to short) are the same spectrum.
+    std::vector<double> down = range(400, 500, 10), downValues;
+    std::reverse(down.begin(), down.end());
+    for (double w : down) downValues.push_back(line(w));
+    EXPECT_NEAR(resampleSpectrum(spectrumOf(down, downValues), {455}).values[0], line(455), 1e-12);
 }

@@ -7,8 +7,12 @@
 //
 // Bands: with options.wavelengthsNm empty, every spectrum must already have the same wavelengths (Error
 // naming the first class that differs); with it given, every spectrum is resampled onto it (see resample.h),
-// and bands out of a spectrum's range are written as NaN. Both files are staged and renamed into place
-// together (StagedOutput), so a failed write leaves any previous library untouched.
+// and bands out of a spectrum's range are written as NaN. The bands are written in the order given (the
+// spectra's or the target's), never sorted: spectra on a cube whose spectrometers overlap (EnMAP: VNIR, then
+// SWIR starting below the VNIR's end) keep the cube's band order in the file's one wavelength list, so each
+// column is a band of that cube; importLibrary reads such a file back in wavelength order. Both files are
+// staged and renamed into place together (StagedOutput), so a failed write leaves any previous library
+// untouched.
 #include <filesystem>
 #include <vector>
 

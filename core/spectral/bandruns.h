@@ -1,0 +1,15 @@
+#pragma once
+// Where a cube's band centres run back: instruments with two spectrometers (EnMAP: VNIR to 1000 nm, then SWIR
+// from 900 nm) list each one's bands in turn, so the wavelengths rise, drop at the overlap and rise again.
+#include <cstddef>
+#include <span>
+#include <utility>
+#include <vector>
+
+namespace spectramap {
+
+// Index ranges [first, last) over which the wavelengths do not fall: one for a single spectrometer, one per
+// spectrometer where they overlap. Empty for no bands.
+std::vector<std::pair<std::size_t, std::size_t>> increasingRuns(std::span<const double> wavelengthsNm);
+
+}  // namespace spectramap
