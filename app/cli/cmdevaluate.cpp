@@ -298,7 +298,7 @@ int runEvaluate(const QStringList& arguments) {
             matching = matchClasses(predicted, truth, settings.ignoreTruth);
         } catch (const TruthNamesMissing& e) {
             throw Error(pathArgument(labelsPath).string() + " vs " + pathArgument(truthPath).string() + ": " +
-                        e.what() + " (" + kTruthNamesHint + ")");
+                        e.what() + "; " + kTruthNamesHint);
         } catch (const Error& e) {
             throw Error(pathArgument(labelsPath).string() + " vs " + pathArgument(truthPath).string() + ": " +
                         e.what());
@@ -370,7 +370,7 @@ int runEvaluate(const QStringList& arguments) {
     const QString classMatching = hasClassNames(truth) ? "the truth's own classes"
                                                        : "by id (the truth has no class names)";
     if (!asJson && !hasClassNames(truth))
-        std::printf("classes matched by id: the truth has no class names (%s)\n", kTruthNamesHint);
+        std::printf("classes matched by id: the truth has no class names; %s\n", kTruthNamesHint);
     const std::unique_ptr<SpectralClassifier> classifier = registry.createClassifier(*classifierId);
     const ClassifierChoice choice{*classifierId, PluginRegistry::shortName(*classifierId), classifier.get()};
     if (parser.isSet("sweep")) {

@@ -33,6 +33,6 @@ bool hasClassNames(const LabelRaster& truth) {
                        [](const LabelCategory& c) { return c.value != 0 && !c.name.empty(); });
 }
 
-const char* const kTruthNamesHint = "--truth-names FILE (CSV id,name) names its classes";
+const char* const kTruthNamesHint = "--truth-names FILE names them (CSV lines id,name)";
 
 }  // namespace spectramap::cli

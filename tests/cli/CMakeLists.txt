@@ -177,14 +177,27 @@ if(EXISTS ${SALINAS} AND EXISTS ${SALINAS_GT})
   string(REGEX REPLACE "class names = {[^}]*}" "" SALINAS_GT_UNNAMED "${SALINAS_GT_UNNAMED}")
   file(WRITE ${WORK}/salinas_gt_unnamed.hdr "${SALINAS_GT_UNNAMED}")
   configure_file(${DATA}/salinas_a/salinas_a_gt.img ${WORK}/salinas_gt_unnamed.img COPYONLY)
-  cli_test(evaluate-truth-without-names 1 "has no class names.*Classifier classes: .*Brocoli_green_weeds_1.*truth classes: \"class 1\""
+  cli_test(evaluate-truth-without-names 1 "has no class names.*Classifier classes: .*Brocoli_green_weeds_1.*truth classes: \"class 1\".*--truth-names FILE names them"
            ${CLI} evaluate --labels ${WORK}/salinas_sid.tif --truth ${WORK}/salinas_gt_unnamed.hdr)
   set_tests_properties(cli.evaluate-truth-without-names PROPERTIES FIXTURES_REQUIRED salinas_labels)
+  # Named by --truth-names, the same truth is matched by name.
+  file(WRITE ${WORK}/salinas_names.csv "id,name\n1,Brocoli_green_weeds_1\n2,Corn_senesced_green_weeds\n"
+       "3,Lettuce_romaine_4wk\n4,Lettuce_romaine_5wk\n5,Lettuce_romaine_6wk\n6,Lettuce_romaine_7wk\n")
+  cli_test(evaluate-truth-names 0 "Brocoli_green_weeds_1 +389( +0){5} +2$" ${CLI} evaluate
+           --labels ${WORK}/salinas_sid.tif --truth ${WORK}/salinas_gt_unnamed.hdr
+           --truth-names ${WORK}/salinas_names.csv)
+  set_tests_properties(cli.evaluate-truth-names PROPERTIES FIXTURES_REQUIRED salinas_labels)
 endif()
 if(EXISTS ${SALINAS} AND EXISTS ${SALINAS_GT} AND EXISTS ${SAMSON_GT})
   cli_test(evaluate-size-mismatch 1 "salinas_sid.tif: 86 x 83 pixels, but the truth .*samson_gt.hdr is 95 x 95"
            ${CLI} evaluate --labels ${WORK}/salinas_sid.tif --truth ${SAMSON_GT})
   set_tests_properties(cli.evaluate-size-mismatch PROPERTIES FIXTURES_REQUIRED salinas_labels)
+endif()
+set(ENMAP_LABELS ${DATA}/enmap_potsdam/labels/enmap_potsdam_tile_160_160.tif)
+if(EXISTS ${ENMAP_LABELS})
+  # The EnMAP labels as shipped (float32 class ids, no names): read, and matched by id with the note.
+  cli_test(evaluate-enmap-float-labels 0 "160 labelled pixels evaluated, 0 left unknown"
+           ${CLI} evaluate --labels ${ENMAP_LABELS} --truth ${ENMAP_LABELS})
 endif()
 if(EXISTS ${SAMSON} AND EXISTS ${SAMSON_GT})
   cli_test(evaluate-samson-endmembers 0 "\"name\": \"Water\"" ${CLI} evaluate --cube ${SAMSON}
@@ -317,6 +330,19 @@ add_test(NAME cli.bad-name-not-utf8 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/name_not
 set_tests_properties(cli.bad-name-not-utf8 PROPERTIES FIXTURES_REQUIRED bad_inputs)
 bad_input_test(one-pixel-cube 0 "grass +1 px +100.0 %" ${CLI} classify --cube ${BAD}/one.hdr
                --library ${BAD}/good.json --out ${BAD}/one_labels.tif)
+# Label rasters stored as floats: whole numbers are read; anything else names the file, the pixel and its value.
+bad_input_test(float-label-half 1 "halflabel[.]img: pixel [(]1, 0[)] holds 1[.]5, not a whole number"
+               ${CLI} evaluate --cube ${BAD}/one.hdr --truth ${BAD}/halflabel.hdr)
+bad_input_test(float-label-negative 1 "neglabel[.]img: pixel [(]1, 0[)] holds -1, outside the label range 0-65535"
+               ${CLI} evaluate --cube ${BAD}/one.hdr --truth ${BAD}/neglabel.hdr)
+bad_input_test(float-label-too-large 1 "biglabel[.]img: pixel [(]1, 0[)] holds 70000, outside the label range"
+               ${CLI} evaluate --cube ${BAD}/one.hdr --truth ${BAD}/biglabel.hdr)
+bad_input_test(float-label-whole 0 "classes matched by id: the truth has no class names. --truth-names FILE names them"
+               ${CLI} evaluate --cube ${BAD}/one.hdr --truth ${BAD}/floatlabel.hdr)
+bad_input_test(truth-names-named 0 "\"name\": \"grass\"" ${CLI} evaluate --cube ${BAD}/one.hdr
+               --truth ${BAD}/floatlabel.hdr --truth-names ${BAD}/names.csv --json)
+bad_input_test(truth-names-bad-line 1 "badnames[.]csv: line 3 [(]\"grass.2\"[)]: wants id,name"
+               ${CLI} evaluate --cube ${BAD}/one.hdr --truth ${BAD}/floatlabel.hdr --truth-names ${BAD}/badnames.csv)
 bad_input_test(unknown-wavelength-unit 1 "units.img: unknown wavelength unit \"furlongs\"" ${CLI} info ${BAD}/units.hdr)
 bad_input_test(ambiguous-wavelengths 1 "have no unit and look neither like nm nor like micrometres"
                ${CLI} info ${BAD}/ambiguousunits.hdr)

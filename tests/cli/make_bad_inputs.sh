@@ -40,6 +40,14 @@ header 2 2 2 7 > datatype7.hdr;            head -c 8 /dev/zero > datatype7.img
 header 2 2 2 1 | sed 's/^byte order = 0$/byte order = 3/' > byteorder.hdr;    head -c 8 /dev/zero > byteorder.img
 header 2 2 2 1 | sed 's/^header offset = 0$/header offset = -4/' > offset.hdr; head -c 8 /dev/zero > offset.img
 header 4294967297 2 2 1 > samples64.hdr;   head -c 4 /dev/zero > samples64.img   # 2^32 + 1, cut to 32 bits: 1
+# Label rasters stored as float32 (as many tools write them): 2 x 1 pixels, the second one 1.5, -1 or 70000;
+# a good 1 x 1 one (label 1, for one.hdr) and truth-names files for it, one with a line that is no id,name.
+header 2 1 1 4 > halflabel.hdr;  printf '\x00\x00\x80\x3f\x00\x00\xc0\x3f' > halflabel.img
+header 2 1 1 4 > neglabel.hdr;   printf '\x00\x00\x80\x3f\x00\x00\x80\xbf' > neglabel.img
+header 2 1 1 4 > biglabel.hdr;   printf '\x00\x00\x80\x3f\x00\xb8\x88\x47' > biglabel.img
+header 1 1 1 4 > floatlabel.hdr; printf '\x00\x00\x80\x3f' > floatlabel.img
+printf 'id,name\n1,grass\n' > names.csv
+printf 'id,name\n1,grass\ngrass;2\n' > badnames.csv
 # Special files: FIFOs as a cube's data file, as its header and as a library; a folder as a header.
 header 2 2 2 1 > fifodata.hdr;             mkfifo fifodata.img
 head -c 8 /dev/zero > fifoheader.img;      mkfifo fifoheader.hdr
