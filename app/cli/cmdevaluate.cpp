@@ -224,10 +224,11 @@ int runEvaluate(const QStringList& arguments) {
         "or classify a cube against references taken from the truth (--cube).");
     parser.addOption({"labels", "A classification result (label raster with class names).", "file"});
     parser.addOption({"cube", "A cube to classify with references from the truth.", "file"});
-    parser.addOption({"truth",
-                      "The ground-truth label raster (0 = unlabelled; whole numbers stored as floats are read, "
-                      "NaN and the raster's no-data value count as unlabelled).",
-                      "file"});
+    parser.addOption(
+        {"truth",
+         "The ground-truth label raster (0 = unlabelled; whole numbers stored as floats are read, "
+         "NaN and the raster's no-data value count as unlabelled).",
+         "file"});
     addTruthNamesOption(parser);
     parser.addOption({"flight",
                       "With --cube: the flight the cube is a frame of; its calibration (raw counts to "
@@ -367,8 +368,8 @@ int runEvaluate(const QStringList& arguments) {
                     pathArgument(cubePath).string() + " is " + std::to_string(cube.width()) + " x " +
                     std::to_string(cube.height()));
     // References come from the truth, so its ids are the classes; without names the report says so.
-    const QString classMatching = hasClassNames(truth) ? "the truth's own classes"
-                                                       : "by id (the truth has no class names)";
+    const QString classMatching =
+        hasClassNames(truth) ? "the truth's own classes" : "by id (the truth has no class names)";
     if (!asJson && !hasClassNames(truth))
         std::printf("classes matched by id: the truth has no class names; %s\n", kTruthNamesHint);
     const std::unique_ptr<SpectralClassifier> classifier = registry.createClassifier(*classifierId);

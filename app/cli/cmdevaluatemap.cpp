@@ -20,10 +20,11 @@ int runEvaluateMap(const QStringList& arguments) {
         "and "
         "areas, accuracy, and the position error of feature edges.");
     parser.addOption({"map", "The map (GeoPackage written by process).", "file"});
-    parser.addOption({"truth",
-                      "Ground-truth label raster in the map CRS (whole numbers stored as floats are read; NaN "
-                      "and the no-data value count as unlabelled).",
-                      "file"});
+    parser.addOption(
+        {"truth",
+         "Ground-truth label raster in the map CRS (whole numbers stored as floats are read; NaN "
+         "and the no-data value count as unlabelled).",
+         "file"});
     addTruthNamesOption(parser);
     parser.addOption({"json", "Print the comparison as JSON."});
     int exitCode = 0;

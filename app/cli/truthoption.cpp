@@ -23,7 +23,8 @@ LabelRaster readTruthOption(const QCommandLineParser& parser) {
     LabelRaster truth = readLabelRaster(path);
     applyTruthNames(truth, names);
     if (truth.noDataPixels > 0)
-        std::fprintf(stderr, "note: %zu pixels of %s hold NaN or the no-data value: counted as unlabelled (0)\n",
+        std::fprintf(stderr,
+                     "note: %zu pixels of %s hold NaN or the no-data value: counted as unlabelled (0)\n",
                      truth.noDataPixels, path.filename().c_str());
     return truth;
 }

@@ -30,9 +30,9 @@
 #include <string_view>
 
 #include "cube/cube.h"
-#include "spectral/bandruns.h"
 #include "plotexportdialog.h"
 #include "plotlegend.h"
+#include "spectral/bandruns.h"
 #include "util/atomicfile.h"
 #include "util/error.h"
 

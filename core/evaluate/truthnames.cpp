@@ -46,8 +46,7 @@ std::map<int, std::string> readTruthNames(const std::filesystem::path& path) {
         }
         first = false;
         const std::string where = "line " + std::to_string(number) + " (\"" + trimmed(line) + "\"): ";
-        if (!id)
-            throwFileError(path, where + "wants id,name with id a truth label value from 0 to 65535");
+        if (!id) throwFileError(path, where + "wants id,name with id a truth label value from 0 to 65535");
         if (name.empty()) throwFileError(path, where + "wants id,name: the name is missing");
         if (*id == 0) continue;  // 0 is unlabelled whatever it is called
         if (!names.emplace(*id, name).second)

@@ -59,7 +59,8 @@ std::optional<std::vector<std::size_t>> sameBands(std::span<const double> source
     const auto byWavelength = [](std::span<const double> wl) {
         std::vector<std::size_t> order(wl.size());
         std::iota(order.begin(), order.end(), std::size_t{0});
-        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return wl[a] < wl[b]; });
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::size_t a, std::size_t b) { return wl[a] < wl[b]; });
         return order;
     };
     const std::vector<std::size_t> s = byWavelength(source), t = byWavelength(target);

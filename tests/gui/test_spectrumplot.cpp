@@ -139,8 +139,9 @@ class SpectrumPlotTest : public QObject {
             ++lines;
             points += static_cast<int>(line->count());
             for (qsizetype i = 1; i < line->count(); ++i)
-                QVERIFY2(line->at(i).x() > line->at(i - 1).x(),
-                         qPrintable(QString("%1 nm follows %2 nm").arg(line->at(i).x()).arg(line->at(i - 1).x())));
+                QVERIFY2(
+                    line->at(i).x() > line->at(i - 1).x(),
+                    qPrintable(QString("%1 nm follows %2 nm").arg(line->at(i).x()).arg(line->at(i - 1).x())));
         }
         QCOMPARE(lines, 2);
         QCOMPARE(points, static_cast<int>(wl.size()));
@@ -148,7 +149,8 @@ class SpectrumPlotTest : public QObject {
         QVERIFY(plot.exportCsv(dir.filePath("plot.csv")));
         QFile csv(dir.filePath("plot.csv"));
         QVERIFY(csv.open(QIODevice::ReadOnly));
-        QCOMPARE(static_cast<std::size_t>(csv.readAll().count('\n')), wl.size() + 1);  // header + a row per band
+        // The header, then a row per band.
+        QCOMPARE(static_cast<std::size_t>(csv.readAll().count('\n')), wl.size() + 1);
     }
 
     // The legend lists every curve, however many (Qt Charts' own legend dropped those past about 8).

@@ -3,12 +3,12 @@
 #include <gdal_priv.h>
 #include <gdal_rat.h>
 
-#include <cstdint>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <map>
-#include <filesystem>
 #include <vector>
 
 #include "cube/labelraster.h"
@@ -45,9 +45,10 @@ void writeRaster(const std::filesystem::path& path, GDALDataType type, int width
     GDALDataset* ds = gtiff->Create(path.c_str(), width, height, 1, type, nullptr);
     ASSERT_NE(ds, nullptr);
     if (noData) ds->GetRasterBand(1)->SetNoDataValue(*noData);
-    ASSERT_EQ(ds->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, width, height, const_cast<double*>(values.data()),
-                                             width, height, GDT_Float64, 0, 0),
-              CE_None);
+    ASSERT_EQ(
+        ds->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, width, height, const_cast<double*>(values.data()),
+                                       width, height, GDT_Float64, 0, 0),
+        CE_None);
     GDALClose(ds);
 }
 
@@ -156,8 +157,8 @@ TEST(LabelRaster, RefusesLabelsThatDoNotMatchTheSize) {
     EXPECT_FALSE(std::filesystem::exists(dir / "bad.tif"));
 }
 
-// Labels written as floats (EnMAP-Box, numpy, many GIS tools): read as the whole numbers they hold, NaN and the
-// no-data value as unlabelled.
+// Labels written as floats (EnMAP-Box, numpy, many GIS tools): read as the whole numbers they hold, NaN and
+// the no-data value as unlabelled.
 class FloatLabelRaster : public ::testing::TestWithParam<GDALDataType> {};
 
 TEST_P(FloatLabelRaster, WholeNumbersAreReadNaNAndNoDataAreUnlabelled) {
@@ -205,7 +206,8 @@ TEST(LabelRaster, IntegerRasterOutOfRangeNamesThePixelAndNoDataIsUnlabelled) {
     TempDir dir;
     writeRaster(dir / "int.tif", GDT_Int32, 2, {1, 2, 3, -5});
     const std::string message = errorOf([&] { readLabelRaster(dir / "int.tif"); });
-    EXPECT_TRUE(contains(message, "int.tif: pixel (1, 1) holds -5, outside the label range 0-65535")) << message;
+    EXPECT_TRUE(contains(message, "int.tif: pixel (1, 1) holds -5, outside the label range 0-65535"))
+        << message;
     const double noData = 255;
     writeRaster(dir / "byte.tif", GDT_Byte, 2, {1, 255, 3, 4}, &noData);
     const LabelRaster back = readLabelRaster(dir / "byte.tif");
@@ -216,7 +218,8 @@ TEST(LabelRaster, IntegerRasterOutOfRangeNamesThePixelAndNoDataIsUnlabelled) {
 // The EnMAP Potsdam labels as shipped: float32, ids 0-4 in this tile, no category names.
 TEST(LabelRaster, ReadsEnmapFloatLabels) {
     SPECTRAMAP_REQUIRE_SHARED_FILE("enmap_potsdam/labels/enmap_potsdam_tile_160_160.tif");
-    const LabelRaster truth = readLabelRaster(sharedDataDir() / "enmap_potsdam/labels/enmap_potsdam_tile_160_160.tif");
+    const LabelRaster truth =
+        readLabelRaster(sharedDataDir() / "enmap_potsdam/labels/enmap_potsdam_tile_160_160.tif");
     EXPECT_EQ(truth.width, 32);
     EXPECT_EQ(truth.height, 32);
     EXPECT_TRUE(truth.categories.empty());

@@ -154,7 +154,8 @@ TEST(LibraryEnviExport, OverlappingSpectrometersRoundTrip) {
     for (double w = 420; w <= 1000; w += 10) bands.push_back(w);
     for (double w = 903; w <= 2443; w += 10) bands.push_back(w);
     std::vector<double> values;
-    for (std::size_t b = 0; b < bands.size(); ++b) values.push_back(0.1 + 0.0001 * bands[b] + (b < 59 ? 0.01 : 0));
+    for (std::size_t b = 0; b < bands.size(); ++b)
+        values.push_back(0.1 + 0.0001 * bands[b] + (b < 59 ? 0.01 : 0));
     SpectralLibrary library;
     SpectralClass roof;
     roof.name = "roof";
@@ -178,8 +179,9 @@ TEST(LibraryEnviExport, OverlappingSpectrometersRoundTrip) {
     for (std::size_t b = 0; b < bands.size(); ++b) {
         const auto at = std::find(read.wavelengthsNm.begin(), read.wavelengthsNm.end(), bands[b]);
         ASSERT_NE(at, read.wavelengthsNm.end()) << bands[b];
-        EXPECT_FLOAT_EQ(static_cast<float>(read.values[static_cast<std::size_t>(at - read.wavelengthsNm.begin())]),
-                        static_cast<float>(values[b]))
+        EXPECT_FLOAT_EQ(
+            static_cast<float>(read.values[static_cast<std::size_t>(at - read.wavelengthsNm.begin())]),
+            static_cast<float>(values[b]))
             << bands[b];
     }
     const ResampledSpectrum onCube = resampleSpectrum(read, bands, std::vector<double>(bands.size(), 8.0));

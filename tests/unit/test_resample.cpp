@@ -125,7 +125,9 @@ TEST(Resample, SourceWavelengthsThatAreNotNumbersAreRejected) {
                              resampleSpectrum(spectrumOf({400, NAN, 420}, {1, 2, 3}), {405});
                          }),
                          "wavelength 2 is not a number"));
-    EXPECT_TRUE(contains(errorOf([] { resampleSpectrum(spectrumOf({400, 400}, {1, 2}), {405}); }),
+    EXPECT_TRUE(contains(errorOf([] {
+                             resampleSpectrum(spectrumOf({400, 400}, {1, 2}), {405});
+                         }),
                          "at least two samples"));
     EXPECT_TRUE(contains(errorOf([] { resampleSpectrum(spectrumOf({400, 410}, {1}), {405}); }), "values"));
     EXPECT_TRUE(contains(errorOf([] { resampleSpectrum(spectrumOf({}, {}), {405}); }), "no wavelengths"));
@@ -249,7 +251,8 @@ TEST(Resample, TargetBandsNeedNotBeSorted) {
     const auto vnir950 = std::find(bands.begin(), bands.end(), 950.0) - bands.begin();
     const auto swir950 = std::find(bands.begin() + vnir950 + 1, bands.end(), 950.0) - bands.begin();
     ASSERT_LT(swir950, static_cast<std::ptrdiff_t>(bands.size()));
-    EXPECT_DOUBLE_EQ(r.values[static_cast<std::size_t>(vnir950)], r.values[static_cast<std::size_t>(swir950)]);
+    EXPECT_DOUBLE_EQ(r.values[static_cast<std::size_t>(vnir950)],
+                     r.values[static_cast<std::size_t>(swir950)]);
 }
 
 // A spectrum picked on such a cube (its wavelengths in band order, not monotonic) goes onto other bands as
@@ -267,11 +270,11 @@ TEST(Resample, SourceFromOverlappingSpectrometersIsPutInWavelengthOrder) {
     const ResampledSpectrum r = resampleSpectrum(spectrumOf(bands, values), targets);
     ASSERT_EQ(r.values.size(), targets.size());
     EXPECT_TRUE(r.outOfRangeBands.empty());
-    EXPECT_NEAR(r.values[0], line(425) + 0.01, 1e-12);          // VNIR only
-    EXPECT_NEAR(r.values[2], line(950) + 0.005, 1e-12);         // both: their mean
+    EXPECT_NEAR(r.values[0], line(425) + 0.01, 1e-12);   // VNIR only
+    EXPECT_NEAR(r.values[2], line(950) + 0.005, 1e-12);  // both: their mean
     EXPECT_NEAR(r.values[1], line(905) + 0.005, 1e-12);
     EXPECT_NEAR(r.values[3], line(995) + 0.005, 1e-12);
-    EXPECT_NEAR(r.values[4], line(1500), 1e-12);                // SWIR only
+    EXPECT_NEAR(r.values[4], line(1500), 1e-12);  // SWIR only
 
     // Descending wavelengths (some files run from long to short) are the same spectrum.
     std::vector<double> down = range(400, 500, 10), downValues;
