@@ -282,3 +282,24 @@ TEST(Resample, SourceFromOverlappingSpectrometersIsPutInWavelengthOrder) {
     for (double w : down) downValues.push_back(line(w));
     EXPECT_NEAR(resampleSpectrum(spectrumOf(down, downValues), {455}).values[0], line(455), 1e-12);
 }
+
+// A pixel of such a cube read back in wavelength order (from an .sli export, say) goes back onto the cube's
+// bands unchanged, not smoothed by their response functions.
+TEST(Resample, SpectrumOnTheTargetBandsInAnotherOrderIsCopiedUnchanged) {
+    std::vector<double> bands = range(420, 1000, 10);
+    const std::vector<double> swir = range(903, 2443, 10);
+    bands.insert(bands.end(), swir.begin(), swir.end());
+    std::vector<double> values;
+    for (std::size_t b = 0; b < bands.size(); ++b) values.push_back(b % 2 ? 0.3 : 0.1);  // smoothing shows
+    std::vector<std::size_t> order(bands.size());
+    for (std::size_t b = 0; b < order.size(); ++b) order[b] = b;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return bands[a] < bands[b]; });
+    std::vector<double> sortedWl, sortedValues;
+    for (std::size_t b : order) {
+        sortedWl.push_back(bands[b]);
+        sortedValues.push_back(values[b]);
+    }
+    const ResampledSpectrum r =
+        resampleSpectrum(spectrumOf(sortedWl, sortedValues), bands, std::vector<double>(bands.size(), 20.0));
+    EXPECT_EQ(r.values, values);
+}
