@@ -327,6 +327,22 @@
         <source>Instance label</source>
         <translation>Instanzbezeichnung</translation>
     </message>
+    <message>
+        <source>the pixel itself</source>
+        <translation>nur das Pixel</translation>
+    </message>
+    <message>
+        <source>mean of %1 x %1 pixels</source>
+        <translation>Mittel aus %1 x %1 Pixeln</translation>
+    </message>
+    <message>
+        <source>On calibrated frames the weak bands carry more noise: a 3 x 3 mean keeps most of it out of the class</source>
+        <translation>In kalibrierten Bildern rauschen die schwachen Kanäle stärker: ein 3 x 3-Mittel hält das meiste davon aus der Klasse heraus</translation>
+    </message>
+    <message>
+        <source>Spectrum</source>
+        <translation>Spektrum</translation>
+    </message>
 </context>
 <context>
     <name>spectramap::gui::CalibrationDialog</name>

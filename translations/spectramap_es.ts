@@ -327,6 +327,22 @@
         <source>Instance label</source>
         <translation>Etiqueta de instancia</translation>
     </message>
+    <message>
+        <source>the pixel itself</source>
+        <translation>solo el píxel</translation>
+    </message>
+    <message>
+        <source>mean of %1 x %1 pixels</source>
+        <translation>media de %1 x %1 píxeles</translation>
+    </message>
+    <message>
+        <source>On calibrated frames the weak bands carry more noise: a 3 x 3 mean keeps most of it out of the class</source>
+        <translation>En los fotogramas calibrados las bandas débiles llevan más ruido: una media de 3 x 3 deja la mayor parte fuera de la clase</translation>
+    </message>
+    <message>
+        <source>Spectrum</source>
+        <translation>Espectro</translation>
+    </message>
 </context>
 <context>
     <name>spectramap::gui::CalibrationDialog</name>
