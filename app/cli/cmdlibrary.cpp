@@ -58,6 +58,12 @@ int pick(const QStringList& arguments) {
     // The library is updated in place (that is what pick does); it must not be the cube.
     RunFiles files;
     files.addInput(cubePath, "--cube");
+    bool windowOk = false;
+    const int windowPx = parser.value("window").toInt(&windowOk);
+    if (!windowOk || windowPx < 1 || windowPx % 2 == 0) {
+        printError("--window wants an odd number of pixels (1, 3, 5, ...)");
+        return kExitUsage;
+    }
     files.addOutput(pathOption(parser, "library"), "--library");
     files.refuseOverlaps();
     const Cube cube = readCube(cubePath);
@@ -71,12 +77,6 @@ int pick(const QStringList& arguments) {
     ReferenceSpectrum spectrum;
     spectrum.wavelengthsNm = cube.metadata().wavelengthsNm;
     spectrum.fwhmNm = cube.metadata().fwhmNm;
-    bool windowOk = false;
-    const int windowPx = parser.value("window").toInt(&windowOk);
-    if (!windowOk || windowPx < 1 || windowPx % 2 == 0) {
-        printError("--window wants an odd number of pixels (1, 3, 5, ...)");
-        return kExitUsage;
-    }
     spectrum.values = pickSpectrum(cube, x, y, windowPx).values;
     spectrum.valueUnit = cube.sampleType() == SampleType::Float32 ? "data" : "DN";
     spectrum.provenance.kind = Provenance::Kind::PickedPixel;
