@@ -147,7 +147,8 @@ std::vector<IlluminationSample> measureLight(const Flight& flight, const Radiome
         if (std::abs(mean - 1) > 0.1)
             warnings.push_back("frame " + std::to_string(frame.id) + ": the light is " +
                                QString::number(mean, 'f', 2).toStdString() +
-                               " of the reference's (a cloud?); frames nearest to it in time are corrected by it");
+                               " of the reference's" + (mean < 1 ? " (a cloud?)" : "") +
+                               "; frames nearest to it in time are corrected by it");
         samples.push_back(std::move(sample));
     }
     std::sort(samples.begin(), samples.end(),
