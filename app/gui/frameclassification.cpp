@@ -43,6 +43,7 @@ std::vector<double> applyAffine(const BandAffine& map, std::vector<double> value
 ClassificationOutcome classifyFrame(const PluginRegistry& registry, const ClassificationRequest& request,
                                     Feedback* feedback) {
     ClassificationOutcome outcome;
+    outcome.calibration = request.calibration;
     outcome.cube = request.cube;
     try {
         if (!request.cube || request.cube->empty()) throw std::runtime_error("no cube");

@@ -48,6 +48,7 @@ struct PolygonSummary {
 
 struct ClassificationOutcome {
     std::shared_ptr<const Cube> cube;  // the cube the labels belong to
+    std::optional<BandAffine> calibration;  // the calibration it was classified with (the request's)
     ClassificationResult result;       // labels after the area filter when it ran (raster and polygons agree)
     std::vector<std::uint8_t> edges;   // 255 on class boundaries, width * height
     std::vector<GridPolygon> exactPolygons;         // pixel-corner coordinates, with vectorize

@@ -127,6 +127,15 @@ SpectralClass Workspace::pickedPixelClass(int windowPx) const {
 
 bool Workspace::setClassification(std::optional<ClassificationOutcome> outcome) {
     if (outcome && outcome->cube != cube_) return false;  // a result for a frame no longer shown
+    // ... or one classified before the frame's calibration changed (a run started before Apply).
+    if (outcome) {
+        std::optional<BandAffine> current;
+        try {
+            current = shownCalibration();
+        } catch (const Error&) {
+        }
+        if (outcome->calibration != current) return false;
+    }
     classification_ = std::move(outcome);
     emit classificationChanged();
     return true;

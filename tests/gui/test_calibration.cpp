@@ -113,11 +113,14 @@ double agreement(const std::vector<std::uint16_t>& a, const std::vector<std::uin
     return static_cast<double>(same) / static_cast<double>(counted);
 }
 
-// The labels of the shown frame once its classification is current.
+// The labels of the shown frame once its classification is current: of the frame shown, classified with the
+// flight's calibration when it has one (a run started before Apply may report after it).
 std::vector<std::uint16_t> labelsOf(MainWindow& window) {
     [&] {
         QTRY_VERIFY_WITH_TIMEOUT(
-            window.classification() != nullptr && window.classification()->cube == window.currentCubeShared(),
+            window.classification() != nullptr && window.classification()->cube == window.currentCubeShared() &&
+                window.classification()->calibration.has_value() ==
+                    (window.flight() && window.flight()->radiometry.calibration.has_value()),
             kTimeoutMs);
     }();
     return window.classification() ? window.classification()->result.labels : std::vector<std::uint16_t>{};
