@@ -199,7 +199,8 @@ void FrameView::applyClassification(const ClassificationOutcome& outcome) {
         emit classificationUpdated();
         return;
     }
-    workspace_->setClassification(outcome);
+    // Refused when it is stale (classified before the frame's calibration changed): the newer run shows.
+    if (!workspace_->setClassification(outcome)) return;
     updateOverlay();
     std::vector<SpectrumPlot::Curve> means;
     for (const auto& [label, mean] : outcome.classMeans) {
