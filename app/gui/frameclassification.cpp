@@ -34,12 +34,6 @@ void vectorizeOutcome(const ClassificationRequest& request, ClassificationOutcom
 
 }  // namespace
 
-std::vector<double> applyAffine(const BandAffine& map, std::vector<double> values) {
-    for (std::size_t b = 0; b < values.size() && b < map.scale.size(); ++b)
-        values[b] = map.scale[b] * values[b] + map.shift[b];
-    return values;
-}
-
 ClassificationOutcome classifyFrame(const PluginRegistry& registry, const ClassificationRequest& request,
                                     Feedback* feedback) {
     ClassificationOutcome outcome;
@@ -62,7 +56,7 @@ ClassificationOutcome classifyFrame(const PluginRegistry& registry, const Classi
                 if (label == 0) continue;
                 const std::vector<double> spectrum =
                     request.calibration
-                        ? applyAffine(*request.calibration, request.cube->spectrumAsDouble(x, y))
+                        ? request.calibration->applied(request.cube->spectrumAsDouble(x, y))
                         : request.cube->spectrumAsDouble(x, y);
                 std::vector<double>& sum = outcome.classMeans[label];
                 if (sum.empty()) sum.assign(spectrum.size(), 0.0);

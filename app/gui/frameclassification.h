@@ -60,9 +60,6 @@ struct ClassificationOutcome {
     std::string error;  // non-empty when the run failed
 };
 
-// One pixel's values through a band affine map (scale_b x_b + shift_b): a calibrated spectrum.
-std::vector<double> applyAffine(const BandAffine& map, std::vector<double> values);
-
 // The work itself, synchronous and thread-safe; a failure (or a cancel) is in outcome.error.
 ClassificationOutcome classifyFrame(const PluginRegistry& registry, const ClassificationRequest& request,
                                     Feedback* feedback);

@@ -266,7 +266,7 @@ void FrameView::showPixel(int x, int y) {
     }
     // Side by side on a calibrated frame: reflectance (what is classified) and the raw counts it came from.
     if (calibration)
-        spectrumPlot_->setPixelSpectrum(name, cube.metadata().wavelengthsNm, applyAffine(*calibration, raw),
+        spectrumPlot_->setPixelSpectrum(name, cube.metadata().wavelengthsNm, calibration->applied(raw),
                                         raw);
     else
         spectrumPlot_->setPixelSpectrum(name, cube.metadata().wavelengthsNm, raw);

@@ -61,9 +61,7 @@ void Workspace::setLiveCube(std::shared_ptr<const Cube> cube, int frameId) {
 
 const FlightFrame* Workspace::currentFrame() const {
     if (!flight_ || frameId_ < 0) return nullptr;
-    for (const FlightFrame& f : flight_->frames)
-        if (f.id == frameId_) return &f;
-    return nullptr;
+    return flight_->findFrame(frameId_);
 }
 
 const StoredCalibration* Workspace::calibration() const {
@@ -112,7 +110,7 @@ SpectralClass Workspace::pickedPixelClass(int windowPx) const {
     spectrum.values = pickSpectrum(cube, picked_->x(), picked_->y(), windowPx).values;
     spectrum.valueUnit = cube.sampleType() == SampleType::Float32 ? "data" : "DN";
     if (const std::optional<BandAffine> calibration = shownCalibration()) {
-        spectrum.values = applyAffine(*calibration, std::move(spectrum.values));
+        spectrum.values = calibration->applied(std::move(spectrum.values));
         spectrum.valueUnit = "reflectance";
     }
     spectrum.provenance.kind = Provenance::Kind::PickedPixel;

@@ -14,6 +14,7 @@
 #include "util/atomicfile.h"
 #include "util/error.h"
 #include "util/inputfile.h"
+#include "util/jsonfieldreader.h"
 #include "util/jsontext.h"
 
 namespace fs = std::filesystem;
@@ -23,39 +24,6 @@ namespace spectramap {
 namespace {
 
 constexpr int kPanelsVersion = 1;
-
-// One panel object's fields; every error names the file and the panel.
-class PanelReader {
-  public:
-    PanelReader(const QJsonObject& object, const fs::path& file, std::string where)
-        : object_(object), file_(file), where_(std::move(where)) {}
-    [[noreturn]] void fail(const std::string& problem) const { throwFileError(file_, where_ + ": " + problem); }
-    bool has(const char* key) const {
-        return object_.contains(QLatin1String(key)) && !object_.value(QLatin1String(key)).isNull();
-    }
-    double number(const char* key) const {
-        const QJsonValue v = object_.value(QLatin1String(key));
-        if (v.isUndefined() || v.isNull()) fail(std::string("\"") + key + "\" is missing");
-        if (!v.isDouble()) fail(std::string("\"") + key + "\" must be a number");
-        return v.toDouble();
-    }
-    int integer(const char* key) const {
-        const double v = number(key);
-        if (v != std::floor(v) || std::abs(v) > 1e9)
-            fail(std::string("\"") + key + "\" must be a whole number, not " + json::number(v));
-        return static_cast<int>(v);
-    }
-    std::string string(const char* key) const {
-        const QJsonValue v = object_.value(QLatin1String(key));
-        if (!v.isString()) fail(std::string("\"") + key + "\" must be a string");
-        return v.toString().toStdString();
-    }
-
-  private:
-    const QJsonObject& object_;
-    const fs::path& file_;
-    std::string where_;
-};
 
 }  // namespace
 
@@ -91,8 +59,8 @@ PanelsFile panelsFromJson(const std::string& text, const fs::path& sourcePath) {
         if (!panels[i].isObject()) throwFileError(sourcePath, index + " must be an object");
         const QJsonObject object = panels[i].toObject();
         PanelSpec panel;
-        panel.name = PanelReader(object, sourcePath, index).string("name");
-        const PanelReader field(object, sourcePath, "panel \"" + panel.name + "\"");
+        panel.name = JsonFieldReader(object, sourcePath, index).string("name");
+        const JsonFieldReader field(object, sourcePath, "panel \"" + panel.name + "\"");
         if (panel.name.empty()) field.fail("\"name\" is empty");
         if (!names.insert(panel.name).second) field.fail("the name is used by an earlier panel too");
         panel.frameId = field.integer("frame");
@@ -102,7 +70,7 @@ PanelsFile panelsFromJson(const std::string& text, const fs::path& sourcePath) {
                        std::to_string(panel.rect.height) + " px is empty");
         if (panel.rect.x < 0 || panel.rect.y < 0)
             field.fail("the rectangle starts outside the frame (x and y must be >= 0)");
-        const bool constant = field.has("reflectance"), spectrum = field.has("reflectanceFile");
+        const bool constant = field.hasValue("reflectance"), spectrum = field.hasValue("reflectanceFile");
         if (constant == spectrum)
             field.fail("give exactly one of \"reflectance\" (a fraction) and \"reflectanceFile\" (a spectrum)");
         if (constant) {

@@ -14,6 +14,7 @@
 #include "util/atomicfile.h"
 #include "util/error.h"
 #include "util/inputfile.h"
+#include "util/jsonfieldreader.h"
 #include "util/jsontext.h"
 #include "util/utctime.h"
 
@@ -74,74 +75,6 @@ std::string radiometryToJson(const Radiometry& r) {
 // ---- reading
 // -------------------------------------------------------------------------------------------------
 
-// Reads typed fields of one JSON object, naming the file and the object (e.g. "frame 3") in every error.
-class FieldReader {
-  public:
-    FieldReader(const QJsonObject& object, const fs::path& file, std::string where)
-        : object_(object), file_(file), where_(std::move(where)) {}
-
-    [[noreturn]] void fail(const std::string& problem) const {
-        throwFileError(file_, where_.empty() ? problem : where_ + ": " + problem);
-    }
-    bool has(const char* key) const { return object_.contains(QLatin1String(key)); }
-
-    QJsonValue require(const char* key) const {
-        const QJsonValue value = object_.value(QLatin1String(key));
-        if (value.isUndefined()) fail(std::string("\"") + key + "\" is missing");
-        if (value.isNull()) fail(std::string("\"") + key + "\" is null");
-        return value;
-    }
-    double number(const char* key) const {
-        const QJsonValue value = require(key);
-        if (!value.isDouble()) fail(std::string("\"") + key + "\" must be a number");
-        return value.toDouble();
-    }
-    std::optional<double> optionalNumber(const char* key) const {
-        if (!has(key) || object_.value(QLatin1String(key)).isNull()) return std::nullopt;
-        return number(key);
-    }
-    int integer(const char* key) const {
-        const double value = number(key);
-        if (value != std::floor(value) || std::abs(value) > std::numeric_limits<int>::max())
-            fail(std::string("\"") + key + "\" must be a whole number, not " + jsonNumber(value));
-        return static_cast<int>(value);
-    }
-    std::string string(const char* key) const {
-        const QJsonValue value = require(key);
-        if (!value.isString()) fail(std::string("\"") + key + "\" must be a string");
-        return value.toString().toStdString();
-    }
-    std::string optionalString(const char* key) const {
-        if (!has(key) || object_.value(QLatin1String(key)).isNull()) return {};
-        return string(key);
-    }
-    QJsonObject object(const char* key) const {
-        const QJsonValue value = require(key);
-        if (!value.isObject()) fail(std::string("\"") + key + "\" must be an object");
-        return value.toObject();
-    }
-    QJsonArray array(const char* key) const {
-        const QJsonValue value = require(key);
-        if (!value.isArray()) fail(std::string("\"") + key + "\" must be an array");
-        return value.toArray();
-    }
-    std::vector<double> numbers(const char* key) const {
-        const QJsonArray values = array(key);
-        std::vector<double> out;
-        out.reserve(values.size());
-        for (qsizetype i = 0; i < values.size(); ++i) {
-            if (!values[i].isDouble())
-                fail(std::string("\"") + key + "\"[" + std::to_string(i) + "] must be a number");
-            out.push_back(values[i].toDouble());
-        }
-        return out;
-    }
-
-  private:
-    const QJsonObject& object_;
-    const fs::path& file_;
-    std::string where_;
-};
 
 // 1-based line and column of a byte offset, for JSON syntax errors.
 std::string describeOffset(const QByteArray& bytes, int offset) {
@@ -158,7 +91,7 @@ std::string describeOffset(const QByteArray& bytes, int offset) {
 }
 
 Radiometry radiometryFromJson(const QJsonObject& object, const fs::path& file) {
-    const FieldReader field(object, file, "radiometry");
+    const JsonFieldReader field(object, file, "radiometry");
     Radiometry r;
     const std::string values = field.has("cubeValues") ? field.string("cubeValues") : "unknown";
     const auto cubeValues = cubeValuesFromName(values);
@@ -167,7 +100,7 @@ Radiometry radiometryFromJson(const QJsonObject& object, const fs::path& file) {
     r.reflectanceBy = field.optionalString("reflectanceBy");
     if (field.has("calibration")) {
         const QJsonObject calibrationObject = field.object("calibration");
-        const FieldReader c(calibrationObject, file, "radiometry.calibration");
+        const JsonFieldReader c(calibrationObject, file, "radiometry.calibration");
         StoredCalibration stored;
         const std::string method = c.string("method");
         const auto parsed = calibrationMethodFromName(method);
@@ -184,7 +117,7 @@ Radiometry radiometryFromJson(const QJsonObject& object, const fs::path& file) {
                 const std::string where = "radiometry.calibration.illumination[" + std::to_string(i) + "]";
                 if (!samples[i].isObject()) c.fail("illumination[" + std::to_string(i) + "] must be an object");
                 const QJsonObject sampleObject = samples[i].toObject();
-                const FieldReader f(sampleObject, file, where);
+                const JsonFieldReader f(sampleObject, file, where);
                 IlluminationSample sample;
                 sample.frameId = f.integer("frame");
                 const std::string time = f.string("timeUtc");
@@ -217,6 +150,12 @@ void checkFov(double fovDeg, const char* key, const fs::path& file, const std::s
 }
 
 }  // namespace
+
+const FlightFrame* Flight::findFrame(int id) const {
+    for (const FlightFrame& frame : frames)
+        if (frame.id == id) return &frame;
+    return nullptr;
+}
 
 fs::path Flight::resolve(const fs::path& relative) const {
     if (relative.empty() || relative.is_absolute() || file.empty()) return relative;
@@ -345,7 +284,7 @@ Flight flightFromJson(const std::string& json, const fs::path& sourcePath) {
                                        describeOffset(bytes, parseError.offset) + ")");
     if (!document.isObject()) throwFileError(sourcePath, "a flight file must hold a JSON object");
     const QJsonObject root = document.object();
-    const FieldReader top(root, sourcePath, "");
+    const JsonFieldReader top(root, sourcePath, "");
 
     if (!top.has("format") || !root.value("format").isString() ||
         root.value("format").toString() != QLatin1String(kFlightFormatName))
@@ -364,7 +303,7 @@ Flight flightFromJson(const std::string& json, const fs::path& sourcePath) {
     flight.library = top.optionalString("library");
 
     const QJsonObject cameraObject = top.object("camera");
-    const FieldReader camera(cameraObject, sourcePath, "camera");
+    const JsonFieldReader camera(cameraObject, sourcePath, "camera");
     flight.camera.model = camera.optionalString("model");
     flight.camera.widthPx = camera.integer("widthPx");
     flight.camera.heightPx = camera.integer("heightPx");
@@ -380,9 +319,9 @@ Flight flightFromJson(const std::string& json, const fs::path& sourcePath) {
         if (!frames[i].isObject()) top.fail(index + " must be an object");
         const QJsonObject frameObject = frames[i].toObject();
         FlightFrame frame;
-        frame.id = FieldReader(frameObject, sourcePath, index).integer("id");
+        frame.id = JsonFieldReader(frameObject, sourcePath, index).integer("id");
         // From here on errors name the frame by its id, which is what the user sees elsewhere.
-        const FieldReader field(frameObject, sourcePath, frameName(frame));
+        const JsonFieldReader field(frameObject, sourcePath, frameName(frame));
         frame.cube = field.string("cube");
         const std::string time = field.string("timeUtc");
         const auto timeMs = parseUtcTime(time);

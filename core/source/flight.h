@@ -87,6 +87,8 @@ struct Flight {
     // ones against the flight file's folder.
     std::filesystem::path resolve(const std::filesystem::path& relative) const;
     std::filesystem::path cubePath(const FlightFrame& frame) const { return resolve(frame.cube); }
+    // The frame with this id, or null.
+    const FlightFrame* findFrame(int id) const;
 };
 
 // Reads and validates a flight. path may be the flight file or a folder holding flight.json. Throws Error

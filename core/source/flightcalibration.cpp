@@ -37,8 +37,7 @@ std::string sizeText(int width, int height) {
 }
 
 const FlightFrame& frameById(const Flight& flight, int id, const PanelsFile& panels, const PanelSpec& panel) {
-    for (const FlightFrame& frame : flight.frames)
-        if (frame.id == id) return frame;
+    if (const FlightFrame* frame = flight.findFrame(id)) return *frame;
     throwFileError(panels.file.empty() ? fs::path("panels") : panels.file,
                    "panel \"" + panel.name + "\": the flight has no frame " + std::to_string(id));
 }
@@ -107,10 +106,6 @@ Observation observeWhiteCube(const Flight& flight, const CalibrationInputs& inpu
     return o;
 }
 
-const FlightFrame& frameWithId(const Flight& flight, int id) {
-    return *std::find_if(flight.frames.begin(), flight.frames.end(), [id](const FlightFrame& f) { return f.id == id; });
-}
-
 // The light of every frame with panels other than the reference's, relative to the reference: per band the
 // mean over its panels of (calibrated reflectance - offset) / (known reflectance - offset), with the
 // reference's own light (1) as a sample too. Empty when no later frame shows a panel.
@@ -122,13 +117,13 @@ std::vector<IlluminationSample> measureLight(const Flight& flight, const Radiome
     if (later.empty()) return samples;
     const int bands = c.bands();
     if (reference.front()->report.frameId >= 0) {
-        const FlightFrame& frame = frameWithId(flight, reference.front()->report.frameId);
+        const FlightFrame& frame = *flight.findFrame(reference.front()->report.frameId);
         samples.push_back({frame.id, frame.timeUtcMs, std::vector<double>(bands, 1.0)});
     }
     std::map<int, std::vector<const Observation*>> byFrame;
     for (const Observation* o : later) byFrame[o->report.frameId].push_back(o);
     for (const auto& entry : byFrame) {
-        const FlightFrame& frame = frameWithId(flight, entry.first);
+        const FlightFrame& frame = *flight.findFrame(entry.first);
         IlluminationSample sample{frame.id, frame.timeUtcMs, std::vector<double>(bands, 0.0)};
         for (const Observation* o : entry.second) {
             std::vector<int> dark;

@@ -12,6 +12,12 @@ struct BandAffine {
     std::vector<double> shift;  // per band
 
     int bands() const { return static_cast<int>(scale.size()); }
+    // One spectrum through the map (a picked pixel, calibrated); values past the map's bands stay as they are.
+    std::vector<double> applied(std::vector<double> values) const {
+        for (std::size_t b = 0; b < values.size() && b < scale.size(); ++b)
+            values[b] = scale[b] * values[b] + shift[b];
+        return values;
+    }
     bool operator==(const BandAffine&) const = default;
 };
 

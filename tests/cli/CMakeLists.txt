@@ -542,7 +542,7 @@ cli_test(calibrate-percent-panel 2 "REFL a fraction in \\(0, 1.5\\]" ${CLI} cali
 cli_test(calibrate-nothing 2 "give a white-reference cube \\(--white-cube\\) or panels" ${CLI} calibrate --flight x --out y)
 cli_test(calibrate-missing-panels-file 1 "no-panels.json: the panels file does not exist" ${CLI} calibrate
          --flight x --out y --panels ${WORK}/no-panels.json)
-cli_test(library-pick-window 0 "created class \"mean\"" ${CLI} library pick --cube ${WORK}/demo/frames/frame_000.img
+cli_test(library-pick-window 0 "(created class|added a spectrum to class) \"mean\" .* from pixel 10,10" ${CLI} library pick --cube ${WORK}/demo/frames/frame_000.img
          --pixel 10,10 --window 3 --name mean --library ${WORK}/picked_window.json)
 set_tests_properties(cli.library-pick-window PROPERTIES FIXTURES_REQUIRED demo_flight)
 cli_test(library-pick-even-window 2 "--window wants an odd number of pixels" ${CLI} library pick --cube x.img --pixel 1,1
