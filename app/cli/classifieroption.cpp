@@ -1,7 +1,11 @@
 #include "classifieroption.h"
 
+#include <cstdio>
+#include <map>
+
 #include "cliparser.h"
 #include "plugin/pluginregistry.h"
+#include "util/error.h"
 
 namespace spectramap::cli {
 
@@ -31,6 +35,33 @@ void addClassifierOptions(QCommandLineParser& parser) {
                       "id"});
     parser.addOption(
         {"measure", "Short for --classifier classifiers.NAME: sam, sid, scm, euclidean, ...", "name"});
+    parser.addOption({"exclude-nm",
+                      "Wavelength ranges in nm to leave out of every comparison, e.g. 1340-1460,1790-1960 "
+                      "(bands the header's bbl marks bad and bands without data in any pixel are always "
+                      "left out).",
+                      "ranges"});
+}
+
+bool readExcludeNmOption(const QCommandLineParser& parser, std::vector<NmRange>& ranges) {
+    if (!parser.isSet("exclude-nm")) return true;
+    try {
+        ranges = parseNmRanges(parser.value("exclude-nm").toStdString());
+    } catch (const Error& e) {
+        printError(std::string("--exclude-nm: ") + e.what());
+        return false;
+    }
+    return true;
+}
+
+void noteBandsLeftOut(const BandMask& mask) {
+    if (mask.allKept()) return;
+    std::map<BandUse, int> counts;
+    for (int b = 0; b < mask.bands(); ++b)
+        if (!mask.kept(b)) ++counts[mask.use(b)];
+    std::string why;
+    for (const auto& [use, n] : counts) why += (why.empty() ? "" : ", ") + std::to_string(n) + " " + bandUseName(use);
+    std::fprintf(stderr, "note: %d of %d bands left out (%s); compared over the other %d\n",
+                 mask.bands() - mask.keptCount(), mask.bands(), why.c_str(), mask.keptCount());
 }
 
 std::optional<std::string> readClassifierOption(const QCommandLineParser& parser,

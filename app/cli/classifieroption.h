@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "spectral/bandmask.h"
+
 namespace spectramap {
 class PluginRegistry;
 struct ThresholdInfo;
@@ -17,8 +19,13 @@ namespace spectramap::cli {
 
 inline constexpr const char* kDefaultClassifierId = "classifiers.sam";
 
-// --classifier and --measure (and no --threshold: its help text differs by command).
+// --classifier and --measure (and no --threshold: its help text differs by command), and --exclude-nm.
 void addClassifierOptions(QCommandLineParser& parser);
+// --exclude-nm FROM-TO,...: wavelengths left out besides the cube's bad bands. Prints the problem and returns
+// false on a bad value.
+bool readExcludeNmOption(const QCommandLineParser& parser, std::vector<NmRange>& ranges);
+// One line on stderr saying how many bands the mask leaves out and why; nothing when it keeps all.
+void noteBandsLeftOut(const BandMask& mask);
 // The loaded classifier plugin the options name (default classifiers.sam). Prints the problem (naming the
 // loaded classifiers) and returns nullopt when both options are given or no such plugin is loaded.
 std::optional<std::string> readClassifierOption(const QCommandLineParser& parser,

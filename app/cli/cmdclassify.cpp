@@ -85,6 +85,8 @@ int runClassify(const QStringList& arguments) {
     const auto classifier = registry.createClassifier(pluginId);
     const ThresholdInfo& thresholdInfo = registry.classifierThreshold(pluginId);
 
+    std::vector<NmRange> excludeNm;
+    if (!readExcludeNmOption(parser, excludeNm)) return kExitUsage;
     ClassifierSettings settings;
     settings.threads = parser.value("threads").toInt();
     settings.keepClassScores = parser.isSet("scores");
@@ -101,7 +103,12 @@ int runClassify(const QStringList& arguments) {
     files.refuseOverlaps();
 
     Stopwatch total;
-    const Cube cube = readCube(pathOption(parser, "cube"));
+    const Cube fullCube = readCube(pathOption(parser, "cube"));
+    // The classifier compares over the kept bands only, the references resampled onto them.
+    const BandMask mask = bandMaskFor(fullCube, excludeNm);
+    noteBandsLeftOut(mask);
+    Cube keptStorage;
+    const Cube& cube = cubeOfKeptBands(fullCube, mask, keptStorage);
     const SpectralLibrary library = importLibrary(pathOption(parser, "library"));
     if (library.classes().empty())
         throwFileError(pathOption(parser, "library"), "the library has no classes to classify with");

@@ -9,12 +9,24 @@
 #include "clicommand.h"
 #include "cliparser.h"
 #include "cube/cubereader.h"
+#include "spectral/bandmask.h"
 
 namespace spectramap::cli {
 
 namespace {
 
-QJsonObject infoToJson(const CubeInfo& info) {
+// "band 129 (1357.1 nm)": 1-based, as ENVI and GDAL number bands.
+std::string bandLabel(const CubeMetadata& meta, int band) {
+    std::string label = "band " + std::to_string(band + 1);
+    if (static_cast<int>(meta.wavelengthsNm.size()) > band) {
+        char nm[32];
+        std::snprintf(nm, sizeof nm, " (%.1f nm)", meta.wavelengthsNm[band]);
+        label += nm;
+    }
+    return label;
+}
+
+QJsonObject infoToJson(const CubeInfo& info, const BandMask& mask) {
     const CubeMetadata& meta = info.metadata;
     QJsonObject json;
     json["file"] = QString::fromStdString(meta.sourcePath);
@@ -37,10 +49,21 @@ QJsonObject infoToJson(const CubeInfo& info) {
     QJsonArray warnings;
     for (const auto& w : meta.warnings) warnings.append(QString::fromStdString(w));
     json["warnings"] = warnings;
+    QJsonArray leftOut;
+    for (int b = 0; b < mask.bands(); ++b) {
+        if (mask.kept(b)) continue;
+        QJsonObject band;
+        band["band"] = b + 1;
+        if (static_cast<int>(meta.wavelengthsNm.size()) > b) band["wavelength_nm"] = meta.wavelengthsNm[b];
+        band["reason"] = bandUseName(mask.use(b));
+        leftOut.append(band);
+    }
+    json["bands_left_out"] = leftOut;
+    json["bands_kept"] = mask.keptCount();
     return json;
 }
 
-void printText(const CubeInfo& info) {
+void printText(const CubeInfo& info, const BandMask& mask) {
     const CubeMetadata& meta = info.metadata;
     std::printf("File:         %s\n", meta.sourcePath.c_str());
     std::printf("Format:       %s\n", meta.sourceFormat.c_str());
@@ -59,6 +82,12 @@ void printText(const CubeInfo& info) {
     std::printf("Georeferenced: %s\n",
                 meta.geo.hasGeoTransform && !meta.geo.projectionWkt.empty() ? "yes" : "no");
     for (const auto& w : meta.warnings) std::printf("Note:         %s\n", w.c_str());
+    if (mask.allKept()) return;
+    std::printf("Bands left out: %d of %d (the classifiers compare over the other %d)\n",
+                mask.bands() - mask.keptCount(), mask.bands(), mask.keptCount());
+    for (int b = 0; b < mask.bands(); ++b)
+        if (!mask.kept(b))
+            std::printf("  %-24s %s\n", bandLabel(meta, b).c_str(), bandUseName(mask.use(b)));
 }
 
 }  // namespace
@@ -78,11 +107,14 @@ int runInfo(const QStringList& arguments) {
     }
     CubeReadOptions options;
     options.matVariable = parser.value("variable").toStdString();
-    const CubeInfo info = readCubeInfo(pathArgument(parser.positionalArguments().front()), options);
+    const std::filesystem::path path = pathArgument(parser.positionalArguments().front());
+    const CubeInfo info = readCubeInfo(path, options);
+    // The bands without data show only in the samples: the whole cube is read for the mask.
+    const BandMask mask = bandMaskFor(readCube(path, options));
     if (parser.isSet("json"))
-        std::printf("%s", QJsonDocument(infoToJson(info)).toJson(QJsonDocument::Indented).constData());
+        std::printf("%s", QJsonDocument(infoToJson(info, mask)).toJson(QJsonDocument::Indented).constData());
     else
-        printText(info);
+        printText(info, mask);
     return kExitOk;
 }
 

@@ -38,9 +38,11 @@ ClassificationResult classifyAgainst(const SpectralClassifier& classifier, const
 
 }  // namespace
 
-ClassificationResult classifyWithClassMeans(const SpectralClassifier& classifier, const Cube& cube,
+ClassificationResult classifyWithClassMeans(const SpectralClassifier& classifier, const Cube& fullCube,
                                             const LabelRaster& truth,
                                             const ReferenceEvaluationSettings& settings) {
+    Cube storage;
+    const Cube& cube = cubeOfKeptBands(fullCube, bandMaskFor(fullCube, settings.excludeNm), storage);
     const SpectralLibrary library = libraryFromLabels(cube, truth, {}, settings.ignoreTruth);
     return classifyAgainst(classifier, cube, library, matchTruthItself(truth, settings.ignoreTruth),
                            settings);
@@ -48,9 +50,8 @@ ClassificationResult classifyWithClassMeans(const SpectralClassifier& classifier
 
 ConfusionMatrix evaluateClassMeans(const SpectralClassifier& classifier, const Cube& cube,
                                    const LabelRaster& truth, const ReferenceEvaluationSettings& settings) {
-    const SpectralLibrary library = libraryFromLabels(cube, truth, {}, settings.ignoreTruth);
     const ClassMatching matching = matchTruthItself(truth, settings.ignoreTruth);
-    const ClassificationResult result = classifyAgainst(classifier, cube, library, matching, settings);
+    const ClassificationResult result = classifyWithClassMeans(classifier, cube, truth, settings);
     return ConfusionMatrix(result.labels, truth.labels, matching.classes, settings.ignoreTruth);
 }
 
@@ -79,9 +80,11 @@ Spread spreadOf(std::vector<double> values) {
     return s;
 }
 
-OnePixelEvaluation evaluateOnePixel(const SpectralClassifier& classifier, const Cube& cube,
+OnePixelEvaluation evaluateOnePixel(const SpectralClassifier& classifier, const Cube& fullCube,
                                     const LabelRaster& truth, const ReferenceEvaluationSettings& settings) {
     if (settings.draws < 1) throw Error("the number of draws must be at least 1");
+    Cube storage;
+    const Cube& cube = cubeOfKeptBands(fullCube, bandMaskFor(fullCube, settings.excludeNm), storage);
     if (truth.width != cube.width() || truth.height != cube.height())
         throw Error("the truth raster is " + std::to_string(truth.width) + " x " +
                     std::to_string(truth.height) + " pixels but the cube is " + std::to_string(cube.width()) +

@@ -9,6 +9,7 @@
 #include "cube/cube.h"
 #include "cube/labelraster.h"
 #include "evaluate/confusionmatrix.h"
+#include "spectral/bandmask.h"
 
 namespace spectramap {
 
@@ -18,7 +19,12 @@ struct ReferenceEvaluationSettings {
     int ignoreTruth = 0;
     int draws = 25;          // one-pixel only
     std::uint32_t seed = 1;  // one-pixel only: std::mt19937 seed
+    // Left out besides the cube's bad and empty bands: references and scores use the kept bands only.
+    std::vector<NmRange> excludeNm;
 };
+
+// Every evaluation compares over the cube's kept bands (bandMaskFor with settings.excludeNm): the class
+// means, the drawn pixels and the scores alike.
 
 // Class-mean references (libraryFromLabels), classified and compared with the truth.
 ConfusionMatrix evaluateClassMeans(const SpectralClassifier& classifier, const Cube& cube,

@@ -10,7 +10,8 @@ namespace spectramap {
 
 FrameClassifier::FrameClassifier(const PluginRegistry& registry, const ClassifyOptions& options)
     : classifier_(registry.createClassifier(options.classifierId)),
-      classThresholds_(options.classThresholds) {
+      classThresholds_(options.classThresholds),
+      excludeNm_(options.excludeNm) {
     settings_.threads = options.threads;
     settings_.threshold =
         options.threshold.value_or(registry.classifierThreshold(options.classifierId).defaultValue);
@@ -28,6 +29,20 @@ ClassificationResult FrameClassifier::classify(const Cube& cube, const SpectralL
                                                Feedback* feedback, const BandAffine* calibration) const {
     if (cube.empty()) throw Error("no cube to classify");
     if (library.empty()) throw Error("the library has no classes");
+    const BandMask mask = bandMaskFor(cube, excludeNm_);
+    if (!mask.allKept()) {
+        if (calibration && calibration->bands() != cube.bands())
+            throw Error("the calibration has " + std::to_string(calibration->bands()) + " bands, the cube " +
+                        std::to_string(cube.bands()));
+        const Cube kept = keepBands(cube, mask);
+        const BandAffine keptCalibration = calibration ? keepBands(*calibration, mask) : BandAffine{};
+        return classifyAllBands(kept, library, feedback, calibration ? &keptCalibration : nullptr);
+    }
+    return classifyAllBands(cube, library, feedback, calibration);
+}
+
+ClassificationResult FrameClassifier::classifyAllBands(const Cube& cube, const SpectralLibrary& library,
+                                                       Feedback* feedback, const BandAffine* calibration) const {
     std::vector<ClassReference> references = referencesForCube(library, cube);
     applyClassThresholds(references, classThresholds_);
     if (calibration && calibration->bands() != cube.bands())

@@ -24,6 +24,8 @@ class FrameClassifier {
 
     double thresholdUsed() const { return settings_.threshold; }
 
+    // Compares over the cube's kept bands only (bandMaskFor with the options' excludeNm): the cube, the
+    // references and the calibration are compacted to them first where a band is left out.
     // Throws Error for a library that does not fit the cube; Canceled when feedback is canceled.
     // calibration: the frame's raw-to-reflectance map (RadiometricCalibration::affineFor), applied first:
     // folded into the classifier where it takes one (takesInputAffine), as a pass over the cube otherwise.
@@ -33,11 +35,14 @@ class FrameClassifier {
     bool foldsCalibration() const;
 
   private:
+    ClassificationResult classifyAllBands(const Cube& cube, const SpectralLibrary& library, Feedback* feedback,
+                                          const BandAffine* calibration) const;
     static ClassificationResult finish(ClassificationResult result, Feedback* feedback);
 
     std::unique_ptr<SpectralClassifier> classifier_;
     ClassifierSettings settings_;
     std::map<int, double> classThresholds_;
+    std::vector<NmRange> excludeNm_;
 };
 
 }  // namespace spectramap

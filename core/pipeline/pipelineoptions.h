@@ -9,6 +9,7 @@
 
 #include "geo/framegeoreferencer.h"
 #include "segment/approximationchoice.h"
+#include "spectral/bandmask.h"
 
 namespace spectramap {
 
@@ -17,6 +18,8 @@ struct ClassifyOptions {
     std::optional<double> threshold;               // classifier units; default: the plugin's default
     std::map<int, double> classThresholds;         // class id -> its own threshold (classifier units)
     int threads = 0;                               // classification threads; 0: one per core
+    // Wavelengths left out of every comparison, besides the cube's bad and empty bands (bandmask.h).
+    std::vector<NmRange> excludeNm;
 
     bool operator==(const ClassifyOptions&) const = default;
 };

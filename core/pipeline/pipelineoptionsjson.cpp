@@ -6,6 +6,7 @@
 #include <cctype>
 
 #include "plugin/pluginmetadata.h"
+#include "util/error.h"
 
 namespace spectramap {
 
@@ -49,6 +50,7 @@ void writePipelineOptions(const PipelineOptions& options, QJsonObject& json) {
     for (const auto& [id, t] : c.classThresholds) overrides[QString::number(id)] = t;
     json["class_thresholds"] = overrides;
     json["threads"] = c.threads;
+    json["exclude_nm"] = QString::fromStdString(nmRangesText(c.excludeNm));
     const SegmentOptions& s = options.segment;
     json["majority_px"] = s.majorityPx;
     json["min_area_m2"] = s.minAreaM2;
@@ -74,6 +76,14 @@ void readPipelineOptions(const QJsonObject& json, PipelineOptions& options) {
         }
     }
     if (json.value("threads").isDouble()) c.threads = std::max(0, json.value("threads").toInt());
+    if (json.value("exclude_nm").isString()) {
+        const std::string text = json.value("exclude_nm").toString().trimmed().toStdString();
+        try {
+            c.excludeNm = text.empty() ? std::vector<NmRange>{} : parseNmRanges(text);
+        } catch (const Error&) {
+            // Like every other unreadable value of the file: the default stays.
+        }
+    }
     SegmentOptions& s = options.segment;
     if (json.value("majority_px").isDouble()) {
         const int px = json.value("majority_px").toInt();

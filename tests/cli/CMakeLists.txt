@@ -239,6 +239,16 @@ if(EXISTS ${ENMAP_LABELS})
   cli_test(evaluate-enmap-float-labels 0 "160 labelled pixels evaluated, 0 left unknown"
            ${CLI} evaluate --labels ${ENMAP_LABELS} --truth ${ENMAP_LABELS})
 endif()
+set(ENMAP_TILE ${DATA}/enmap_potsdam/images/enmap_potsdam_tile_160_160.tif)
+if(EXISTS ${ENMAP_TILE} AND EXISTS ${ENMAP_LABELS})
+  # The six water-vapour bands hold no data in every pixel: listed by info, left out of the evaluation.
+  cli_test(info-enmap-bands-left-out 0 "Bands left out: 6 of 224" ${CLI} info ${ENMAP_TILE})
+  cli_test(info-enmap-bands-left-out-json 0 "\"bands_kept\": 218" ${CLI} info --json ${ENMAP_TILE})
+  cli_test(evaluate-enmap-tile 0 "overall accuracy 0[.]819"
+           ${CLI} evaluate --cube ${ENMAP_TILE} --truth ${ENMAP_LABELS} --measure sam)
+  cli_test(evaluate-enmap-exclude-nm 0 "note: 2[0-9] of 224 bands left out [(]6 no data, 1[0-9] excluded[)]"
+           ${CLI} evaluate --cube ${ENMAP_TILE} --truth ${ENMAP_LABELS} --exclude-nm 1340-1460)
+endif()
 if(EXISTS ${SAMSON} AND EXISTS ${SAMSON_GT})
   cli_test(evaluate-samson-endmembers 0 "\"name\": \"Water\"" ${CLI} evaluate --cube ${SAMSON}
            --truth ${SAMSON_GT} --measure sid --references one-pixel --json)
@@ -383,6 +393,21 @@ bad_input_test(truth-names-named 0 "\"name\": \"grass\"" ${CLI} evaluate --cube 
                --truth ${BAD}/floatlabel.hdr --truth-names ${BAD}/names.csv --json)
 bad_input_test(truth-names-bad-line 1 "badnames[.]csv: line 3 [(]\"grass.2\"[)]: wants id,name"
                ${CLI} evaluate --cube ${BAD}/one.hdr --truth ${BAD}/floatlabel.hdr --truth-names ${BAD}/badnames.csv)
+# Band masks: bands the bbl marks bad or without data in any pixel are left out; none left is an error.
+bad_input_test(all-bands-bad 1 "allbad[.]img: every band is bad [(]bbl[)] or holds no data in every pixel"
+               ${CLI} classify --cube ${BAD}/allbad.hdr --library ${BAD}/good.json --out ${BAD}/x.tif)
+bad_input_test(all-bands-no-data 1 "allnodata[.]img: every band is bad [(]bbl[)] or holds no data in every pixel"
+               ${CLI} evaluate --cube ${BAD}/allnodata.hdr --truth ${BAD}/floatlabel.hdr)
+bad_input_test(bbl-length 1 "bblcount[.]img: the bad band list [(]bbl[)] has 3 entries for 4 bands"
+               ${CLI} info ${BAD}/bblcount.hdr)
+bad_input_test(exclude-nm-every-band 1 "one[.]img: --exclude-nm 400-800 leaves no band of 4 to classify with"
+               ${CLI} classify --cube ${BAD}/one.hdr --library ${BAD}/good.json --out ${BAD}/x.tif --exclude-nm 400-800)
+bad_input_test(exclude-nm-not-a-range 2 "--exclude-nm: \"1340\" is no wavelength range FROM-TO in nm"
+               ${CLI} classify --cube ${BAD}/one.hdr --library ${BAD}/good.json --out ${BAD}/x.tif --exclude-nm 1340)
+bad_input_test(info-bbl-band 0 "band 3 [(]650[.]0 nm[)] +bbl"
+               ${CLI} info ${BAD}/onebadband.hdr)
+bad_input_test(classify-bbl-band 0 "note: 1 of 4 bands left out [(]1 bbl[)]"
+               ${CLI} classify --cube ${BAD}/onebadband.hdr --library ${BAD}/good.json --out ${BAD}/onebad_labels.tif)
 bad_input_test(unknown-wavelength-unit 1 "units.img: unknown wavelength unit \"furlongs\"" ${CLI} info ${BAD}/units.hdr)
 bad_input_test(ambiguous-wavelengths 1 "have no unit and look neither like nm nor like micrometres"
                ${CLI} info ${BAD}/ambiguousunits.hdr)

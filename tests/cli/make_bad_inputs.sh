@@ -48,6 +48,13 @@ header 2 1 1 4 > biglabel.hdr;   printf '\x00\x00\x80\x3f\x00\xb8\x88\x47' > big
 header 1 1 1 4 > floatlabel.hdr; printf '\x00\x00\x80\x3f' > floatlabel.img
 printf 'id,name\n1,grass\n' > names.csv
 printf 'id,name\n1,grass\ngrass;2\n' > badnames.csv
+# Band masks on one.img's 1 x 1 x 4 samples: every band bad in the bbl, a bbl one entry short, one bad band;
+# and a cube whose every sample is the no-data value -32768 (float32 0xc7000000).
+header 1 1 4 4 "$units" "$wl4" 'bbl = {0, 0, 0, 0}' > allbad.hdr; cp one.img allbad.img
+header 1 1 4 4 "$units" "$wl4" 'bbl = {1, 1, 1}' > bblcount.hdr; cp one.img bblcount.img
+header 1 1 4 4 "$units" "$wl4" 'bbl = {1, 1, 0, 1}' > onebadband.hdr; cp one.img onebadband.img
+header 1 1 4 4 "$units" "$wl4" 'data ignore value = -32768' > allnodata.hdr
+for i in 1 2 3 4; do printf '\x00\x00\x00\xc7'; done > allnodata.img
 # Special files: FIFOs as a cube's data file, as its header and as a library; a folder as a header.
 header 2 2 2 1 > fifodata.hdr;             mkfifo fifodata.img
 head -c 8 /dev/zero > fifoheader.img;      mkfifo fifoheader.hdr

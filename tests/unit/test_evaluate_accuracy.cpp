@@ -295,6 +295,30 @@ INSTANTIATE_TEST_SUITE_P(
         SceneCase{"samson/samson.hdr", "samson/samson_gt.hdr", "scm", 1.000, 1.000, NAN, NAN}),
     caseName);
 
+// The EnMAP Potsdam tiles as shipped: float32 GeoTIFFs whose six water-vapour bands are no data in every
+// pixel (left out by the band mask, so the README's 218 bands), float32 labels without names.
+SceneCase enmapCase(const std::string& tile, const std::string& measure, double overall, double kappa) {
+    return {"enmap_potsdam/images/enmap_potsdam_tile_" + tile + ".tif",
+            "enmap_potsdam/labels/enmap_potsdam_tile_" + tile + ".tif", measure, overall, kappa, NAN, NAN};
+}
+std::string enmapCaseName(const ::testing::TestParamInfo<SceneCase>& info) {
+    const std::string& cube = info.param.cube;
+    const auto tile = cube.find("tile_");
+    return cube.substr(tile, cube.rfind('.') - tile) + "_" + info.param.measure;
+}
+
+INSTANTIATE_TEST_SUITE_P(AccuracyEnmapPotsdam, ClassMeanReferences,
+                         ::testing::Values(enmapCase("160_128", "sam", 0.869, 0.263),
+                                           enmapCase("160_128", "sid", 0.869, 0.232),
+                                           enmapCase("160_128", "euclidean", 0.862, 0.251),
+                                           enmapCase("160_160", "sam", 0.819, 0.519),
+                                           enmapCase("160_160", "sid", 0.819, 0.519),
+                                           enmapCase("160_160", "euclidean", 0.831, 0.554),
+                                           enmapCase("160_64", "sam", 0.513, 0.215),
+                                           enmapCase("160_64", "sid", 0.520, 0.226),
+                                           enmapCase("160_64", "euclidean", 0.567, 0.302)),
+                         enmapCaseName);
+
 class OnePixelReferences : public ::testing::TestWithParam<SceneCase> {};
 
 // The README's one-pixel medians come from numpy's random draws; ours are std::mt19937 (seed 1) draws of

@@ -154,6 +154,7 @@ TEST(PipelineOptionsJson, RoundTripsEveryField) {
     options.classify.threshold = 0.25;
     options.classify.classThresholds = {{3, 0.1}, {12, 0.4}};
     options.classify.threads = 2;
+    options.classify.excludeNm = {{1340, 1460}, {1790.5, 1960}};
     options.segment.majorityPx = 5;
     options.segment.minAreaM2 = 0.35;
     options.segment.approximation = ApproximationMethod::DouglasPeucker;
@@ -166,6 +167,7 @@ TEST(PipelineOptionsJson, RoundTripsEveryField) {
     EXPECT_EQ(json.value("other").toString(), QString("kept"));
     EXPECT_EQ(json.value("approximation").toString(), QString("dp"));
     EXPECT_EQ(json.value("heading_north").toString(), QString("grid"));
+    EXPECT_EQ(json.value("exclude_nm").toString(), QString("1340-1460,1790.5-1960"));
     PipelineOptions back;
     readPipelineOptions(json, back);
     EXPECT_EQ(back, options);
@@ -187,13 +189,16 @@ TEST(PipelineOptionsJson, ReadsOlderFilesAndIgnoresWrongKinds) {
     old["approximation"] = 2;      // the old code for Douglas-Peucker
     old["min_area_m2"] = "large";  // the wrong kind: ignored
     old["class_thresholds"] = QJsonObject{{"4", 0.2}, {"x", 0.3}, {"5", "high"}};
+    old["exclude_nm"] = "1460-1340";  // no range: ignored
     PipelineOptions options;
+    options.classify.excludeNm = {{400, 450}};
     options.segment.minAreaM2 = 0.5;
     readPipelineOptions(old, options);
     EXPECT_EQ(options.classify.classifierId, "classifiers.sid");
     EXPECT_EQ(options.segment.approximation, ApproximationChoice(ApproximationMethod::DouglasPeucker));
     EXPECT_EQ(options.segment.minAreaM2, 0.5);
     EXPECT_EQ(options.classify.classThresholds, (std::map<int, double>{{4, 0.2}}));
+    EXPECT_EQ(options.classify.excludeNm, (std::vector<NmRange>{{400, 450}}));
     old["approximation"] = 0;
     readPipelineOptions(old, options);
     EXPECT_FALSE(options.segment.approximation.has_value());

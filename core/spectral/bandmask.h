@@ -1,0 +1,58 @@
+#pragma once
+// Which bands of a cube every measure uses. A band is left out when the ENVI header's bad band list (`bbl`)
+// marks it 0, when it holds no data (the data ignore value or NaN) in every pixel, or when the user excludes
+// its wavelength (--exclude-nm). The classifiers compare over the kept bands only, the same bands for every
+// class: callers compact the cube (and a calibration) to them with keepBands, so the kernels never see a
+// left-out band and a pixel is unknown only when a kept band holds no data.
+#include <string>
+#include <vector>
+
+#include "cube/cube.h"
+#include "spectral/bandaffine.h"
+
+namespace spectramap {
+
+// A closed wavelength interval the user leaves out, in nm.
+struct NmRange {
+    double fromNm = 0;
+    double toNm = 0;
+    bool contains(double nm) const { return nm >= fromNm && nm <= toNm; }
+    bool operator==(const NmRange&) const = default;
+};
+
+// "1340-1460,1790-1960" (spaces allowed); throws Error naming the item that is no range.
+std::vector<NmRange> parseNmRanges(const std::string& text);
+// The inverse: "1340-1460,1790-1960".
+std::string nmRangesText(const std::vector<NmRange>& ranges);
+
+enum class BandUse { Kept, BadBandList, NoData, Excluded };
+const char* bandUseName(BandUse use);  // "kept", "bbl", "no data", "excluded"
+
+class BandMask {
+  public:
+    BandMask() = default;
+    explicit BandMask(std::vector<BandUse> uses) : uses_(std::move(uses)) {}
+
+    int bands() const { return static_cast<int>(uses_.size()); }
+    BandUse use(int band) const { return uses_[band]; }
+    bool kept(int band) const { return uses_[band] == BandUse::Kept; }
+    int keptCount() const;
+    bool allKept() const { return keptCount() == bands(); }
+    std::vector<int> keptBands() const;  // ascending band indices
+
+  private:
+    std::vector<BandUse> uses_;
+};
+
+// The cube's mask: its header's `bbl`, its all-no-data bands, and `excludeNm` (which needs wavelengths).
+// Throws Error naming the cube's file for a `bbl` whose length is not the band count, for --exclude-nm on
+// a cube without wavelengths, and when no band is left.
+BandMask bandMaskFor(const Cube& cube, const std::vector<NmRange>& excludeNm = {});
+
+// A copy of the kept bands only, with the per-band metadata (wavelengths, FWHM, names) to match.
+Cube keepBands(const Cube& cube, const BandMask& mask);
+BandAffine keepBands(const BandAffine& affine, const BandMask& mask);
+// The cube itself where the mask keeps every band (no copy), else `storage` set to keepBands(cube, mask).
+const Cube& cubeOfKeptBands(const Cube& cube, const BandMask& mask, Cube& storage);
+
+}  // namespace spectramap
