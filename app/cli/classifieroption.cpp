@@ -59,7 +59,8 @@ void noteBandsLeftOut(const BandMask& mask) {
     for (int b = 0; b < mask.bands(); ++b)
         if (!mask.kept(b)) ++counts[mask.use(b)];
     std::string why;
-    for (const auto& [use, n] : counts) why += (why.empty() ? "" : ", ") + std::to_string(n) + " " + bandUseName(use);
+    for (const auto& [use, n] : counts)
+        why += (why.empty() ? "" : ", ") + std::to_string(n) + " " + bandUseName(use);
     std::fprintf(stderr, "note: %d of %d bands left out (%s); compared over the other %d\n",
                  mask.bands() - mask.keptCount(), mask.bands(), why.c_str(), mask.keptCount());
 }

@@ -284,8 +284,8 @@ int runEvaluate(const QStringList& arguments) {
     StagedOutputs outputs;  // the CSV and the plot: both or neither
 
     if (parser.isSet("labels")) {
-        for (const char* name :
-             {"classifier", "measure", "threshold", "references", "draws", "seed", "sweep", "plot", "exclude-nm"})
+        for (const char* name : {"classifier", "measure", "threshold", "references", "draws", "seed", "sweep",
+                                 "plot", "exclude-nm"})
             if (parser.isSet(name)) {
                 printError(std::string("--") + name + " needs --cube, not --labels");
                 return kExitUsage;

@@ -86,8 +86,7 @@ void printText(const CubeInfo& info, const BandMask& mask) {
     std::printf("Bands left out: %d of %d (the classifiers compare over the other %d)\n",
                 mask.bands() - mask.keptCount(), mask.bands(), mask.keptCount());
     for (int b = 0; b < mask.bands(); ++b)
-        if (!mask.kept(b))
-            std::printf("  %-24s %s\n", bandLabel(meta, b).c_str(), bandUseName(mask.use(b)));
+        if (!mask.kept(b)) std::printf("  %-24s %s\n", bandLabel(meta, b).c_str(), bandUseName(mask.use(b)));
 }
 
 }  // namespace

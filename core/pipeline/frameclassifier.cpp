@@ -42,7 +42,8 @@ ClassificationResult FrameClassifier::classify(const Cube& cube, const SpectralL
 }
 
 ClassificationResult FrameClassifier::classifyAllBands(const Cube& cube, const SpectralLibrary& library,
-                                                       Feedback* feedback, const BandAffine* calibration) const {
+                                                       Feedback* feedback,
+                                                       const BandAffine* calibration) const {
     std::vector<ClassReference> references = referencesForCube(library, cube);
     applyClassThresholds(references, classThresholds_);
     if (calibration && calibration->bands() != cube.bands())

@@ -35,8 +35,8 @@ class FrameClassifier {
     bool foldsCalibration() const;
 
   private:
-    ClassificationResult classifyAllBands(const Cube& cube, const SpectralLibrary& library, Feedback* feedback,
-                                          const BandAffine* calibration) const;
+    ClassificationResult classifyAllBands(const Cube& cube, const SpectralLibrary& library,
+                                          Feedback* feedback, const BandAffine* calibration) const;
     static ClassificationResult finish(ClassificationResult result, Feedback* feedback);
 
     std::unique_ptr<SpectralClassifier> classifier_;

@@ -137,10 +137,11 @@ BandMask bandMaskFor(const Cube& cube, const std::vector<NmRange>& excludeNm) {
     if (bands > 0 && mask.keptCount() == 0) {
         int excluded = 0;
         for (int b = 0; b < bands; ++b) excluded += mask.use(b) == BandUse::Excluded;
-        throwCubeError(cube, excluded > 0 ? "--exclude-nm " + nmRangesText(excludeNm) + " leaves no band of " +
-                                                std::to_string(bands) + " to classify with"
-                                          : "every band is bad (bbl) or holds no data in every pixel: no band "
-                                            "left to classify with");
+        throwCubeError(cube, excluded > 0
+                                 ? "--exclude-nm " + nmRangesText(excludeNm) + " leaves no band of " +
+                                       std::to_string(bands) + " to classify with"
+                                 : "every band is bad (bbl) or holds no data in every pixel: no band "
+                                   "left to classify with");
     }
     return mask;
 }
@@ -158,7 +159,8 @@ Cube keepBands(const Cube& cube, const BandMask& mask) {
     const std::byte* in = cube.bytes();
     std::byte* o = out.bytes();
     for (std::size_t p = 0; p < cube.pixelCount(); ++p, in += inPixelBytes, o += outPixelBytes)
-        for (int k = 0; k < keptCount; ++k) std::memcpy(o + k * sampleBytes, in + kept[k] * sampleBytes, sampleBytes);
+        for (int k = 0; k < keptCount; ++k)
+            std::memcpy(o + k * sampleBytes, in + kept[k] * sampleBytes, sampleBytes);
 
     CubeMetadata meta = cube.metadata();
     const auto pick = [&](auto& perBand) {

@@ -246,8 +246,9 @@ if(EXISTS ${ENMAP_TILE} AND EXISTS ${ENMAP_LABELS})
   cli_test(info-enmap-bands-left-out-json 0 "\"bands_kept\": 218" ${CLI} info --json ${ENMAP_TILE})
   cli_test(evaluate-enmap-tile 0 "overall accuracy 0[.]819"
            ${CLI} evaluate --cube ${ENMAP_TILE} --truth ${ENMAP_LABELS} --measure sam)
-  cli_test(evaluate-enmap-exclude-nm 0 "note: 2[0-9] of 224 bands left out [(]6 no data, 1[0-9] excluded[)]"
-           ${CLI} evaluate --cube ${ENMAP_TILE} --truth ${ENMAP_LABELS} --exclude-nm 1340-1460)
+  # 1300-1500 nm: 1307, 1319 and 1461-1496 nm besides the six empty bands 1331-1391 nm (no band 1391-1461).
+  cli_test(evaluate-enmap-exclude-nm 0 "note: 12 of 224 bands left out [(]6 no data, 6 excluded[)]"
+           ${CLI} evaluate --cube ${ENMAP_TILE} --truth ${ENMAP_LABELS} --exclude-nm 1300-1500)
 endif()
 if(EXISTS ${SAMSON} AND EXISTS ${SAMSON_GT})
   cli_test(evaluate-samson-endmembers 0 "\"name\": \"Water\"" ${CLI} evaluate --cube ${SAMSON}

@@ -90,12 +90,15 @@ TEST(BandMask, RefusesABblOfTheWrongLength) {
 TEST(BandMask, RefusesAMaskThatLeavesNoBand) {
     Cube cube = fiveBandCube();
     cube.metadata().sourceFields["bbl"] = "{0, 0, 0, 0, 0}";
-    EXPECT_NE(errorOf([&] { bandMaskFor(cube); }).find("/data/five.img: every band is bad"), std::string::npos);
+    EXPECT_NE(errorOf([&] { bandMaskFor(cube); }).find("/data/five.img: every band is bad"),
+              std::string::npos);
     Cube empty = fiveBandCube();
     for (int b = 0; b < 5; ++b) fillBand(empty, b, kNoData);
     EXPECT_NE(errorOf([&] { bandMaskFor(empty); }).find("every band is bad (bbl) or holds no data"),
               std::string::npos);
-    EXPECT_EQ(errorOf([&] { bandMaskFor(fiveBandCube(), {{300, 900}}); }),
+    EXPECT_EQ(errorOf([&] {
+                  bandMaskFor(fiveBandCube(), {{300, 900}});
+              }),
               "/data/five.img: --exclude-nm 300-900 leaves no band of 5 to classify with");
 }
 
@@ -111,7 +114,8 @@ TEST(BandMask, ParsesAndWritesNmRanges) {
     EXPECT_EQ(ranges[1], (NmRange{1790.5, 1960}));
     EXPECT_EQ(nmRangesText(ranges), "1340-1460,1790.5-1960");
     for (const char* bad : {"", "1340", "1460-1340", "a-b", "1340-1460,", "1340-1460-1500"})
-        EXPECT_NE(errorOf([&] { parseNmRanges(bad); }).find("is no wavelength range"), std::string::npos) << bad;
+        EXPECT_NE(errorOf([&] { parseNmRanges(bad); }).find("is no wavelength range"), std::string::npos)
+            << bad;
 }
 
 TEST(BandMask, CompactsTheCubeItsMetadataAndACalibration) {
@@ -187,8 +191,8 @@ TEST(BandMask, ClassMeanEvaluationUsesTheKeptBands) {
     EXPECT_DOUBLE_EQ(m.overallAccuracy(), 1.0);
     ReferenceEvaluationSettings settings;
     settings.excludeNm = {{0, 1000}};
-    EXPECT_NE(errorOf([&] { evaluateClassMeans(*registry().createClassifier("classifiers.sam"), cube, truth,
-                                               settings); })
-                  .find("leaves no band"),
+    EXPECT_NE(errorOf([&] {
+                  evaluateClassMeans(*registry().createClassifier("classifiers.sam"), cube, truth, settings);
+              }).find("leaves no band"),
               std::string::npos);
 }

@@ -296,10 +296,16 @@ INSTANTIATE_TEST_SUITE_P(
     caseName);
 
 // The EnMAP Potsdam tiles as shipped: float32 GeoTIFFs whose six water-vapour bands are no data in every
-// pixel (left out by the band mask, so the README's 218 bands), float32 labels without names.
+// pixel (left out by the band mask, so the README's 218 bands), float32 labels without names. SCM has no
+// README figure: ours (acos of Pearson r), measured here.
 SceneCase enmapCase(const std::string& tile, const std::string& measure, double overall, double kappa) {
     return {"enmap_potsdam/images/enmap_potsdam_tile_" + tile + ".tif",
-            "enmap_potsdam/labels/enmap_potsdam_tile_" + tile + ".tif", measure, overall, kappa, NAN, NAN};
+            "enmap_potsdam/labels/enmap_potsdam_tile_" + tile + ".tif",
+            measure,
+            overall,
+            kappa,
+            NAN,
+            NAN};
 }
 std::string enmapCaseName(const ::testing::TestParamInfo<SceneCase>& info) {
     const std::string& cube = info.param.cube;
@@ -307,17 +313,16 @@ std::string enmapCaseName(const ::testing::TestParamInfo<SceneCase>& info) {
     return cube.substr(tile, cube.rfind('.') - tile) + "_" + info.param.measure;
 }
 
-INSTANTIATE_TEST_SUITE_P(AccuracyEnmapPotsdam, ClassMeanReferences,
-                         ::testing::Values(enmapCase("160_128", "sam", 0.869, 0.263),
-                                           enmapCase("160_128", "sid", 0.869, 0.232),
-                                           enmapCase("160_128", "euclidean", 0.862, 0.251),
-                                           enmapCase("160_160", "sam", 0.819, 0.519),
-                                           enmapCase("160_160", "sid", 0.819, 0.519),
-                                           enmapCase("160_160", "euclidean", 0.831, 0.554),
-                                           enmapCase("160_64", "sam", 0.513, 0.215),
-                                           enmapCase("160_64", "sid", 0.520, 0.226),
-                                           enmapCase("160_64", "euclidean", 0.567, 0.302)),
-                         enmapCaseName);
+INSTANTIATE_TEST_SUITE_P(
+    AccuracyEnmapPotsdam, ClassMeanReferences,
+    ::testing::Values(
+        enmapCase("160_128", "sam", 0.869, 0.263), enmapCase("160_128", "sid", 0.869, 0.232),
+        enmapCase("160_128", "euclidean", 0.862, 0.251), enmapCase("160_128", "scm", 0.877, 0.277),
+        enmapCase("160_160", "sam", 0.819, 0.519), enmapCase("160_160", "sid", 0.819, 0.519),
+        enmapCase("160_160", "euclidean", 0.831, 0.554), enmapCase("160_160", "scm", 0.825, 0.537),
+        enmapCase("160_64", "sam", 0.513, 0.215), enmapCase("160_64", "sid", 0.520, 0.226),
+        enmapCase("160_64", "euclidean", 0.567, 0.302), enmapCase("160_64", "scm", 0.533, 0.256)),
+    enmapCaseName);
 
 class OnePixelReferences : public ::testing::TestWithParam<SceneCase> {};
 
