@@ -108,7 +108,7 @@ int runClassify(const QStringList& arguments) {
     const BandMask mask = bandMaskFor(fullCube, excludeNm);
     noteBandsLeftOut(mask);
     Cube keptStorage;
-    const Cube& cube = cubeOfKeptBands(fullCube, mask, keptStorage);
+    const Cube& cube = cubeOfKeptBands(fullCube, mask, keptStorage, settings.threads);
     const SpectralLibrary library = importLibrary(pathOption(parser, "library"));
     if (library.classes().empty())
         throwFileError(pathOption(parser, "library"), "the library has no classes to classify with");

@@ -31,10 +31,9 @@ ClassificationResult FrameClassifier::classify(const Cube& cube, const SpectralL
     if (library.empty()) throw Error("the library has no classes");
     const BandMask mask = bandMaskFor(cube, excludeNm_);
     if (!mask.allKept()) {
-        if (calibration && calibration->bands() != cube.bands())
-            throw Error("the calibration has " + std::to_string(calibration->bands()) + " bands, the cube " +
-                        std::to_string(cube.bands()));
-        const Cube kept = keepBands(cube, mask);
+        // A copy of the kept bands, so the kernels keep their contiguous rows: one pass over the cube, made
+        // only where a band is left out.
+        const Cube kept = keepBands(cube, mask, settings_.threads);
         const BandAffine keptCalibration = calibration ? keepBands(*calibration, mask) : BandAffine{};
         return classifyAllBands(kept, library, feedback, calibration ? &keptCalibration : nullptr);
     }

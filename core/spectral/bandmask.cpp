@@ -6,6 +6,7 @@
 
 #include "cube/enviheaderfields.h"
 #include "util/error.h"
+#include "util/parallel.h"
 #include "util/text.h"
 
 namespace spectramap {
@@ -146,21 +147,37 @@ BandMask bandMaskFor(const Cube& cube, const std::vector<NmRange>& excludeNm) {
     return mask;
 }
 
-Cube keepBands(const Cube& cube, const BandMask& mask) {
+Cube keepBands(const Cube& cube, const BandMask& mask, int threads) {
     if (mask.bands() != cube.bands())
         throw Error("the band mask has " + std::to_string(mask.bands()) + " bands, the cube " +
                     std::to_string(cube.bands()));
     const std::vector<int> kept = mask.keptBands();
     const int keptCount = static_cast<int>(kept.size());
     Cube out(cube.height(), cube.width(), keptCount, cube.sampleType(), false);
+    // The kept bands as runs of consecutive bands: one copy per run and pixel (a few runs, not one copy per
+    // band: that took ten times the classification on a 1000 x 1000 x 164 frame).
+    struct Run {
+        std::size_t fromByte, toByte, bytes;
+    };
     const std::size_t sampleBytes = bytesPerSample(cube.sampleType());
+    std::vector<Run> runs;
+    for (int k = 0; k < keptCount; ++k) {
+        if (!runs.empty() && k > 0 && kept[k] == kept[k - 1] + 1) {
+            runs.back().bytes += sampleBytes;
+            continue;
+        }
+        runs.push_back({kept[k] * sampleBytes, k * sampleBytes, sampleBytes});
+    }
     const std::size_t inPixelBytes = sampleBytes * cube.bands();
     const std::size_t outPixelBytes = sampleBytes * keptCount;
-    const std::byte* in = cube.bytes();
-    std::byte* o = out.bytes();
-    for (std::size_t p = 0; p < cube.pixelCount(); ++p, in += inPixelBytes, o += outPixelBytes)
-        for (int k = 0; k < keptCount; ++k)
-            std::memcpy(o + k * sampleBytes, in + kept[k] * sampleBytes, sampleBytes);
+    const std::size_t rowPixels = static_cast<std::size_t>(cube.width());
+    parallelForChunks(cube.height(), 16, threads, [&](int firstRow, int endRow, int) {
+        const std::byte* in = cube.bytes() + firstRow * rowPixels * inPixelBytes;
+        std::byte* o = out.bytes() + firstRow * rowPixels * outPixelBytes;
+        const std::size_t pixels = (endRow - firstRow) * rowPixels;
+        for (std::size_t p = 0; p < pixels; ++p, in += inPixelBytes, o += outPixelBytes)
+            for (const Run& r : runs) std::memcpy(o + r.toByte, in + r.fromByte, r.bytes);
+    });
 
     CubeMetadata meta = cube.metadata();
     const auto pick = [&](auto& perBand) {
@@ -177,9 +194,9 @@ Cube keepBands(const Cube& cube, const BandMask& mask) {
     return out;
 }
 
-const Cube& cubeOfKeptBands(const Cube& cube, const BandMask& mask, Cube& storage) {
+const Cube& cubeOfKeptBands(const Cube& cube, const BandMask& mask, Cube& storage, int threads) {
     if (mask.allKept()) return cube;
-    storage = keepBands(cube, mask);
+    storage = keepBands(cube, mask, threads);
     return storage;
 }
 

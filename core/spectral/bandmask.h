@@ -49,10 +49,11 @@ class BandMask {
 // a cube without wavelengths, and when no band is left.
 BandMask bandMaskFor(const Cube& cube, const std::vector<NmRange>& excludeNm = {});
 
-// A copy of the kept bands only, with the per-band metadata (wavelengths, FWHM, names) to match.
-Cube keepBands(const Cube& cube, const BandMask& mask);
+// A copy of the kept bands only, with the per-band metadata (wavelengths, FWHM, names) to match; rows split
+// over `threads` (0: one per core).
+Cube keepBands(const Cube& cube, const BandMask& mask, int threads = 0);
 BandAffine keepBands(const BandAffine& affine, const BandMask& mask);
 // The cube itself where the mask keeps every band (no copy), else `storage` set to keepBands(cube, mask).
-const Cube& cubeOfKeptBands(const Cube& cube, const BandMask& mask, Cube& storage);
+const Cube& cubeOfKeptBands(const Cube& cube, const BandMask& mask, Cube& storage, int threads = 0);
 
 }  // namespace spectramap

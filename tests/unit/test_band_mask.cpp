@@ -196,3 +196,21 @@ TEST(BandMask, ClassMeanEvaluationUsesTheKeptBands) {
               }).find("leaves no band"),
               std::string::npos);
 }
+
+// Rows are copied in chunks over threads, kept bands in runs: every sample lands where the serial copy puts
+// it.
+TEST(BandMask, CompactsManyRowsOverThreads) {
+    Cube cube(50, 7, 6, SampleType::UInt16);
+    for (int y = 0; y < 50; ++y)
+        for (int x = 0; x < 7; ++x)
+            for (int b = 0; b < 6; ++b) cube.setSample(x, y, b, (y * 7 + x) * 6 + b);
+    const BandMask mask(
+        {BandUse::Excluded, BandUse::Kept, BandUse::Kept, BandUse::NoData, BandUse::Kept, BandUse::Kept});
+    const Cube kept = keepBands(cube, mask, 3);
+    ASSERT_EQ(kept.bands(), 4);
+    const int source[] = {1, 2, 4, 5};
+    for (int y = 0; y < 50; ++y)
+        for (int x = 0; x < 7; ++x)
+            for (int k = 0; k < 4; ++k)
+                ASSERT_EQ(kept.sample(x, y, k), cube.sample(x, y, source[k])) << x << "," << y;
+}
