@@ -165,6 +165,12 @@ set_tests_properties(cli.vectorize-no-georeference PROPERTIES FIXTURES_REQUIRED 
 cli_test(process-timing-table 0 "stitching +[0-9.]+ +[0-9.]+" ${CLI} process --flight ${WORK}/demo/flight.json
          --library ${WORK}/demo/library.json --measure sid --out ${WORK}/demo_map_sid.gpkg)
 set_tests_properties(cli.process-timing-table PROPERTIES FIXTURES_REQUIRED demo_flight)
+# --exclude-nm reaches the frames' classifier (FrameClassifier): some bands out, then all.
+cli_test(process-exclude-nm 0 "2 of 2 frames, sam threshold" ${CLI} process --flight ${WORK}/demo
+         --exclude-nm 400-450,900-1000 --out ${WORK}/demo_map_exclude.gpkg)
+cli_test(process-exclude-nm-every-band 1 "frame_000[.]img: --exclude-nm 300-1100 leaves no band of 40 to classify with"
+         ${CLI} process --flight ${WORK}/demo --exclude-nm 300-1100 --out ${WORK}/demo_map_none.gpkg)
+set_tests_properties(cli.process-exclude-nm cli.process-exclude-nm-every-band PROPERTIES FIXTURES_REQUIRED demo_flight)
 cli_test(process-missing-flight 1 "no-such-flight" ${CLI} process --flight ${WORK}/no-such-flight --out ${WORK}/x.gpkg)
 cli_test(process-bad-approx 2 "--approx is thickness, dp or none" ${CLI} process --flight ${WORK}/demo --approx spline
          --out ${WORK}/x.gpkg)
