@@ -13,10 +13,10 @@ namespace spectramap {
 
 namespace {
 
-// "1340" or "1339.5": the shortest text that reads back.
+// "1340" or "1339.5": no trailing zeros, ten significant digits (what a session file keeps).
 std::string nmText(double nm) {
     char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%g", nm);
+    std::snprintf(buffer, sizeof buffer, "%.10g", nm);
     return buffer;
 }
 
