@@ -165,6 +165,12 @@ set_tests_properties(cli.vectorize-no-georeference PROPERTIES FIXTURES_REQUIRED 
 cli_test(process-timing-table 0 "stitching +[0-9.]+ +[0-9.]+" ${CLI} process --flight ${WORK}/demo/flight.json
          --library ${WORK}/demo/library.json --measure sid --out ${WORK}/demo_map_sid.gpkg)
 set_tests_properties(cli.process-timing-table PROPERTIES FIXTURES_REQUIRED demo_flight)
+# --exclude-nm reaches the frames' classifier (FrameClassifier): some bands out, then all.
+cli_test(process-exclude-nm 0 "2 of 2 frames, sam threshold" ${CLI} process --flight ${WORK}/demo
+         --exclude-nm 400-450,900-1000 --out ${WORK}/demo_map_exclude.gpkg)
+cli_test(process-exclude-nm-every-band 1 "frame_000[.]img: --exclude-nm 300-1100 leaves no band of 40 to classify with"
+         ${CLI} process --flight ${WORK}/demo --exclude-nm 300-1100 --out ${WORK}/demo_map_none.gpkg)
+set_tests_properties(cli.process-exclude-nm cli.process-exclude-nm-every-band PROPERTIES FIXTURES_REQUIRED demo_flight)
 cli_test(process-missing-flight 1 "no-such-flight" ${CLI} process --flight ${WORK}/no-such-flight --out ${WORK}/x.gpkg)
 cli_test(process-bad-approx 2 "--approx is thickness, dp or none" ${CLI} process --flight ${WORK}/demo --approx spline
          --out ${WORK}/x.gpkg)
@@ -238,6 +244,17 @@ if(EXISTS ${ENMAP_LABELS})
   # The EnMAP labels as shipped (float32 class ids, no names): read, and matched by id with the note.
   cli_test(evaluate-enmap-float-labels 0 "160 labelled pixels evaluated, 0 left unknown"
            ${CLI} evaluate --labels ${ENMAP_LABELS} --truth ${ENMAP_LABELS})
+endif()
+set(ENMAP_TILE ${DATA}/enmap_potsdam/images/enmap_potsdam_tile_160_160.tif)
+if(EXISTS ${ENMAP_TILE} AND EXISTS ${ENMAP_LABELS})
+  # The six water-vapour bands hold no data in every pixel: listed by info, left out of the evaluation.
+  cli_test(info-enmap-bands-left-out 0 "Bands left out: 6 of 224" ${CLI} info ${ENMAP_TILE})
+  cli_test(info-enmap-bands-left-out-json 0 "\"bands_kept\": 218" ${CLI} info --json ${ENMAP_TILE})
+  cli_test(evaluate-enmap-tile 0 "overall accuracy 0[.]819"
+           ${CLI} evaluate --cube ${ENMAP_TILE} --truth ${ENMAP_LABELS} --measure sam)
+  # 1300-1500 nm: 1307, 1319 and 1461-1496 nm besides the six empty bands 1331-1391 nm (no band 1391-1461).
+  cli_test(evaluate-enmap-exclude-nm 0 "note: 12 of 224 bands left out [(]6 no data, 6 excluded[)]"
+           ${CLI} evaluate --cube ${ENMAP_TILE} --truth ${ENMAP_LABELS} --exclude-nm 1300-1500)
 endif()
 if(EXISTS ${SAMSON} AND EXISTS ${SAMSON_GT})
   cli_test(evaluate-samson-endmembers 0 "\"name\": \"Water\"" ${CLI} evaluate --cube ${SAMSON}
@@ -383,6 +400,21 @@ bad_input_test(truth-names-named 0 "\"name\": \"grass\"" ${CLI} evaluate --cube 
                --truth ${BAD}/floatlabel.hdr --truth-names ${BAD}/names.csv --json)
 bad_input_test(truth-names-bad-line 1 "badnames[.]csv: line 3 [(]\"grass.2\"[)]: wants id,name"
                ${CLI} evaluate --cube ${BAD}/one.hdr --truth ${BAD}/floatlabel.hdr --truth-names ${BAD}/badnames.csv)
+# Band masks: bands the bbl marks bad or without data in any pixel are left out; none left is an error.
+bad_input_test(all-bands-bad 1 "allbad[.]img: every band is bad [(]bbl[)] or holds no data in every pixel"
+               ${CLI} classify --cube ${BAD}/allbad.hdr --library ${BAD}/good.json --out ${BAD}/x.tif)
+bad_input_test(all-bands-no-data 1 "allnodata[.]img: every band is bad [(]bbl[)] or holds no data in every pixel"
+               ${CLI} evaluate --cube ${BAD}/allnodata.hdr --truth ${BAD}/floatlabel.hdr)
+bad_input_test(bbl-length 1 "bblcount[.]img: the bad band list [(]bbl[)] has 3 entries for 4 bands"
+               ${CLI} info ${BAD}/bblcount.hdr)
+bad_input_test(exclude-nm-every-band 1 "one[.]img: --exclude-nm 400-800 leaves no band of 4 to classify with"
+               ${CLI} classify --cube ${BAD}/one.hdr --library ${BAD}/good.json --out ${BAD}/x.tif --exclude-nm 400-800)
+bad_input_test(exclude-nm-not-a-range 2 "--exclude-nm: \"1340\" is no wavelength range FROM-TO in nm"
+               ${CLI} classify --cube ${BAD}/one.hdr --library ${BAD}/good.json --out ${BAD}/x.tif --exclude-nm 1340)
+bad_input_test(info-bbl-band 0 "band 3 [(]650[.]0 nm[)] +bbl"
+               ${CLI} info ${BAD}/onebadband.hdr)
+bad_input_test(classify-bbl-band 0 "note: 1 of 4 bands left out [(]1 bbl[)]"
+               ${CLI} classify --cube ${BAD}/onebadband.hdr --library ${BAD}/good.json --out ${BAD}/onebad_labels.tif)
 bad_input_test(unknown-wavelength-unit 1 "units.img: unknown wavelength unit \"furlongs\"" ${CLI} info ${BAD}/units.hdr)
 bad_input_test(ambiguous-wavelengths 1 "have no unit and look neither like nm nor like micrometres"
                ${CLI} info ${BAD}/ambiguousunits.hdr)
