@@ -3,8 +3,8 @@
 
 core/'s folders, lowest first (a folder may include only from itself and the folders before it):
 
-    util < cube < spectral < classify < evaluate < geo < segment < map < export < source < plugin < pipeline
-         < demo
+    util < cube < spectral < calibrate < classify < evaluate < geo < segment < map < export < flightlog < source
+         < plugin < pipeline < demo
 
   util      errors, files, timing, colours, UTC times: what every other folder uses
   cube      cubes, label images and their file formats
@@ -15,6 +15,7 @@ core/'s folders, lowest first (a folder may include only from itself and the fol
   segment   label image -> regions -> polygons (pixel space)
   map       the semantic map (polygons on the ground) and its evaluation
   export    map files: GeoPackage, shapefile, GeoJSON, KML, ontology
+  flightlog drone flight logs (PX4 ULog, ArduPilot DataFlash, CSV records) and the track on GPS time
   source    flights, recordings, telemetry, frame sources (file formats of what a camera delivers)
   plugin    the plugin registry and the classifier/source plugin interfaces
   pipeline  frames -> map: processFlight, the live runner
@@ -32,7 +33,7 @@ import os
 import re
 import sys
 
-CORE_ORDER = ["util", "cube", "spectral", "calibrate", "classify", "evaluate", "geo", "segment", "map", "export", "source",
+CORE_ORDER = ["util", "cube", "spectral", "calibrate", "classify", "evaluate", "geo", "segment", "map", "export", "flightlog", "source",
               "plugin", "pipeline", "demo"]
 RANK = {name: i for i, name in enumerate(CORE_ORDER)}
 FORBIDDEN_QT_MODULES = ("QtGui", "QtWidgets")
