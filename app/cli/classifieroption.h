@@ -19,11 +19,12 @@ namespace spectramap::cli {
 
 inline constexpr const char* kDefaultClassifierId = "classifiers.sam";
 
-// --classifier and --measure (and no --threshold: its help text differs by command), and --exclude-nm.
+// --classifier and --measure (and no --threshold: its help text differs by command), --exclude-nm and --bands.
 void addClassifierOptions(QCommandLineParser& parser);
-// --exclude-nm FROM-TO,...: wavelengths left out besides the cube's bad bands. Prints the problem and returns
-// false on a bad value.
-bool readExcludeNmOption(const QCommandLineParser& parser, std::vector<NmRange>& ranges);
+// --exclude-nm FROM-TO,... (wavelengths) and --bands FIRST-LAST,... (band numbers to use): left out besides
+// the cube's bad bands. Prints the problem and returns false on a bad value; an option not given keeps
+// `selection`'s.
+bool readBandSelectionOptions(const QCommandLineParser& parser, BandSelection& selection);
 // One line on stderr saying how many bands the mask leaves out and why; nothing when it keeps all.
 void noteBandsLeftOut(const BandMask& mask);
 // The loaded classifier plugin the options name (default classifiers.sam). Prints the problem (naming the

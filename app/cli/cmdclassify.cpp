@@ -85,8 +85,8 @@ int runClassify(const QStringList& arguments) {
     const auto classifier = registry.createClassifier(pluginId);
     const ThresholdInfo& thresholdInfo = registry.classifierThreshold(pluginId);
 
-    std::vector<NmRange> excludeNm;
-    if (!readExcludeNmOption(parser, excludeNm)) return kExitUsage;
+    BandSelection bandSelection;
+    if (!readBandSelectionOptions(parser, bandSelection)) return kExitUsage;
     ClassifierSettings settings;
     settings.threads = parser.value("threads").toInt();
     settings.keepClassScores = parser.isSet("scores");
@@ -105,7 +105,7 @@ int runClassify(const QStringList& arguments) {
     Stopwatch total;
     const Cube fullCube = readCube(pathOption(parser, "cube"));
     // The classifier compares over the kept bands only, the references resampled onto them.
-    const BandMask mask = bandMaskFor(fullCube, excludeNm);
+    const BandMask mask = bandMaskFor(fullCube, bandSelection);
     noteBandsLeftOut(mask);
     Cube keptStorage;
     const Cube& cube = cubeOfKeptBands(fullCube, mask, keptStorage, settings.threads);

@@ -285,7 +285,7 @@ int runEvaluate(const QStringList& arguments) {
 
     if (parser.isSet("labels")) {
         for (const char* name : {"classifier", "measure", "threshold", "references", "draws", "seed", "sweep",
-                                 "plot", "exclude-nm"})
+                                 "plot", "exclude-nm", "bands"})
             if (parser.isSet(name)) {
                 printError(std::string("--") + name + " needs --cube, not --labels");
                 return kExitUsage;
@@ -326,7 +326,7 @@ int runEvaluate(const QStringList& arguments) {
     if (parser.isSet("threshold") &&
         !readThresholdOption(parser, "threshold", thresholdInfo, settings.threshold))
         return kExitUsage;
-    if (!readExcludeNmOption(parser, settings.excludeNm)) return kExitUsage;
+    if (!readBandSelectionOptions(parser, settings.bandSelection)) return kExitUsage;
     const QString references = parser.value("references");
     if (references != "mean" && references != "one-pixel") {
         printError("--references is mean or one-pixel");
@@ -368,7 +368,7 @@ int runEvaluate(const QStringList& arguments) {
                     std::to_string(truth.height) + " pixels, but the cube " +
                     pathArgument(cubePath).string() + " is " + std::to_string(cube.width()) + " x " +
                     std::to_string(cube.height()));
-    noteBandsLeftOut(bandMaskFor(cube, settings.excludeNm));  // the evaluation takes the same mask
+    noteBandsLeftOut(bandMaskFor(cube, settings.bandSelection));  // the evaluation takes the same mask
     // References come from the truth, so its ids are the classes; without names the report says so.
     const QString classMatching =
         hasClassNames(truth) ? "the truth's own classes" : "by id (the truth has no class names)";

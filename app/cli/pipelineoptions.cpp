@@ -72,7 +72,7 @@ bool readPipelineClassifier(const QCommandLineParser& parser, const PluginRegist
     const std::optional<std::string> id = readClassifierOption(parser, registry);
     if (!id) return false;
     options.classify.classifierId = *id;
-    if (!readExcludeNmOption(parser, options.classify.excludeNm)) return false;
+    if (!readBandSelectionOptions(parser, options.classify.bandSelection)) return false;
     if (!parser.isSet("threshold")) return true;
     double value = 0;
     if (!readThresholdOption(parser, "threshold", registry.classifierThreshold(*id), value)) return false;

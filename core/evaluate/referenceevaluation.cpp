@@ -42,7 +42,7 @@ ClassificationResult classifyWithClassMeans(const SpectralClassifier& classifier
                                             const LabelRaster& truth,
                                             const ReferenceEvaluationSettings& settings) {
     Cube storage;
-    const Cube& cube = cubeOfKeptBands(fullCube, bandMaskFor(fullCube, settings.excludeNm), storage);
+    const Cube& cube = cubeOfKeptBands(fullCube, bandMaskFor(fullCube, settings.bandSelection), storage);
     const SpectralLibrary library = libraryFromLabels(cube, truth, {}, settings.ignoreTruth);
     return classifyAgainst(classifier, cube, library, matchTruthItself(truth, settings.ignoreTruth),
                            settings);
@@ -84,7 +84,7 @@ OnePixelEvaluation evaluateOnePixel(const SpectralClassifier& classifier, const 
                                     const LabelRaster& truth, const ReferenceEvaluationSettings& settings) {
     if (settings.draws < 1) throw Error("the number of draws must be at least 1");
     Cube storage;
-    const Cube& cube = cubeOfKeptBands(fullCube, bandMaskFor(fullCube, settings.excludeNm), storage);
+    const Cube& cube = cubeOfKeptBands(fullCube, bandMaskFor(fullCube, settings.bandSelection), storage);
     if (truth.width != cube.width() || truth.height != cube.height())
         throw Error("the truth raster is " + std::to_string(truth.width) + " x " +
                     std::to_string(truth.height) + " pixels but the cube is " + std::to_string(cube.width()) +

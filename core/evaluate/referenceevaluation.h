@@ -20,10 +20,10 @@ struct ReferenceEvaluationSettings {
     int draws = 25;          // one-pixel only
     std::uint32_t seed = 1;  // one-pixel only: std::mt19937 seed
     // Left out besides the cube's bad and empty bands: references and scores use the kept bands only.
-    std::vector<NmRange> excludeNm;
+    BandSelection bandSelection;
 };
 
-// Every evaluation compares over the cube's kept bands (bandMaskFor with settings.excludeNm): the class
+// Every evaluation compares over the cube's kept bands (bandMaskFor with settings.bandSelection): the class
 // means, the drawn pixels and the scores alike.
 
 // Class-mean references (libraryFromLabels), classified and compared with the truth.

@@ -11,7 +11,7 @@ namespace spectramap {
 FrameClassifier::FrameClassifier(const PluginRegistry& registry, const ClassifyOptions& options)
     : classifier_(registry.createClassifier(options.classifierId)),
       classThresholds_(options.classThresholds),
-      excludeNm_(options.excludeNm) {
+      bandSelection_(options.bandSelection) {
     settings_.threads = options.threads;
     settings_.threshold =
         options.threshold.value_or(registry.classifierThreshold(options.classifierId).defaultValue);
@@ -29,7 +29,7 @@ ClassificationResult FrameClassifier::classify(const Cube& cube, const SpectralL
                                                Feedback* feedback, const BandAffine* calibration) const {
     if (cube.empty()) throw Error("no cube to classify");
     if (library.empty()) throw Error("the library has no classes");
-    const BandMask mask = bandMaskFor(cube, excludeNm_);
+    const BandMask mask = bandMaskFor(cube, bandSelection_);
     if (!mask.allKept()) {
         // A copy of the kept bands, so the kernels keep their contiguous rows: one pass over the cube, made
         // only where a band is left out.

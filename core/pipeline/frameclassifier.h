@@ -24,7 +24,7 @@ class FrameClassifier {
 
     double thresholdUsed() const { return settings_.threshold; }
 
-    // Compares over the cube's kept bands only (bandMaskFor with the options' excludeNm): the cube, the
+    // Compares over the cube's kept bands only (bandMaskFor with the options' band selection): the cube, the
     // references and the calibration are compacted to them first where a band is left out.
     // Throws Error for a library that does not fit the cube; Canceled when feedback is canceled.
     // calibration: the frame's raw-to-reflectance map (RadiometricCalibration::affineFor), applied first:
@@ -42,7 +42,7 @@ class FrameClassifier {
     std::unique_ptr<SpectralClassifier> classifier_;
     ClassifierSettings settings_;
     std::map<int, double> classThresholds_;
-    std::vector<NmRange> excludeNm_;
+    BandSelection bandSelection_;
 };
 
 }  // namespace spectramap

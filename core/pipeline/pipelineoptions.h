@@ -18,8 +18,9 @@ struct ClassifyOptions {
     std::optional<double> threshold;               // classifier units; default: the plugin's default
     std::map<int, double> classThresholds;         // class id -> its own threshold (classifier units)
     int threads = 0;                               // classification threads; 0: one per core
-    // Wavelengths left out of every comparison, besides the cube's bad and empty bands (bandmask.h).
-    std::vector<NmRange> excludeNm;
+    // Wavelengths and band numbers left out of every comparison, besides the cube's bad and empty bands
+    // (bandmask.h).
+    BandSelection bandSelection;
 
     bool operator==(const ClassifyOptions&) const = default;
 };

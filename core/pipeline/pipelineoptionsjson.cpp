@@ -50,7 +50,8 @@ void writePipelineOptions(const PipelineOptions& options, QJsonObject& json) {
     for (const auto& [id, t] : c.classThresholds) overrides[QString::number(id)] = t;
     json["class_thresholds"] = overrides;
     json["threads"] = c.threads;
-    json["exclude_nm"] = QString::fromStdString(nmRangesText(c.excludeNm));
+    json["exclude_nm"] = QString::fromStdString(nmRangesText(c.bandSelection.excludeNm));
+    json["bands"] = QString::fromStdString(bandRangesText(c.bandSelection.useBands));
     const SegmentOptions& s = options.segment;
     json["majority_px"] = s.majorityPx;
     json["min_area_m2"] = s.minAreaM2;
@@ -76,12 +77,19 @@ void readPipelineOptions(const QJsonObject& json, PipelineOptions& options) {
         }
     }
     if (json.value("threads").isDouble()) c.threads = std::max(0, json.value("threads").toInt());
+    // Like every other unreadable value of the file, an unreadable list keeps the default.
     if (json.value("exclude_nm").isString()) {
         const std::string text = json.value("exclude_nm").toString().trimmed().toStdString();
         try {
-            c.excludeNm = text.empty() ? std::vector<NmRange>{} : parseNmRanges(text);
+            c.bandSelection.excludeNm = text.empty() ? std::vector<NmRange>{} : parseNmRanges(text);
         } catch (const Error&) {
-            // Like every other unreadable value of the file: the default stays.
+        }
+    }
+    if (json.value("bands").isString()) {
+        const std::string text = json.value("bands").toString().trimmed().toStdString();
+        try {
+            c.bandSelection.useBands = text.empty() ? std::vector<BandRange>{} : parseBandRanges(text);
+        } catch (const Error&) {
         }
     }
     SegmentOptions& s = options.segment;

@@ -80,6 +80,37 @@ std::string nmRangesText(const std::vector<NmRange>& ranges) {
     return text;
 }
 
+std::vector<BandRange> parseBandRanges(const std::string& text) {
+    std::vector<BandRange> ranges;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        const std::size_t comma = std::min(text.find(',', start), text.size());
+        const std::string item = trimmed(text.substr(start, comma - start));
+        start = comma + 1;
+        const std::size_t dash = item.find('-');
+        const std::optional<double> first = parseNumber(item.substr(0, dash));
+        const std::optional<double> last =
+            dash == std::string::npos ? first : parseNumber(item.substr(dash + 1));
+        const auto isBandNumber = [](const std::optional<double>& v) {
+            return v && *v >= 1 && *v <= 1e9 && *v == std::floor(*v);
+        };
+        if (!isBandNumber(first) || !isBandNumber(last) || *last < *first)
+            throw Error("\"" + item + "\" is no band number or range FIRST-LAST (bands count from 1, such as 1-120)");
+        ranges.push_back({static_cast<int>(*first), static_cast<int>(*last)});
+    }
+    return ranges;
+}
+
+std::string bandRangesText(const std::vector<BandRange>& ranges) {
+    std::string text;
+    for (const BandRange& r : ranges) {
+        if (!text.empty()) text += ',';
+        text += std::to_string(r.first);
+        if (r.last != r.first) text += "-" + std::to_string(r.last);
+    }
+    return text;
+}
+
 const char* bandUseName(BandUse use) {
     switch (use) {
         case BandUse::Kept:
@@ -107,7 +138,8 @@ std::vector<int> BandMask::keptBands() const {
     return kept;
 }
 
-BandMask bandMaskFor(const Cube& cube, const std::vector<NmRange>& excludeNm) {
+BandMask bandMaskFor(const Cube& cube, const BandSelection& selection) {
+    const std::vector<NmRange>& excludeNm = selection.excludeNm;
     const int bands = cube.bands();
     std::vector<BandUse> uses(bands, BandUse::Kept);
     const auto& fields = cube.metadata().sourceFields;
@@ -134,13 +166,30 @@ BandMask bandMaskFor(const Cube& cube, const std::vector<NmRange>& excludeNm) {
                 if (uses[b] == BandUse::Kept && r.contains(cube.metadata().wavelengthsNm[b]))
                     uses[b] = BandUse::Excluded;
     }
+    if (!selection.useBands.empty()) {
+        for (const BandRange& r : selection.useBands)
+            if (r.last > bands)
+                throwCubeError(cube, "--bands " + bandRangesText(selection.useBands) + " names band " +
+                                         std::to_string(r.last) + ", and the cube has " +
+                                         std::to_string(bands) + " bands");
+        for (int b = 0; b < bands; ++b) {
+            bool listed = false;
+            for (const BandRange& r : selection.useBands) listed = listed || r.contains(b + 1);
+            if (uses[b] == BandUse::Kept && !listed) uses[b] = BandUse::Excluded;
+        }
+    }
     BandMask mask(std::move(uses));
     if (bands > 0 && mask.keptCount() == 0) {
         int excluded = 0;
         for (int b = 0; b < bands; ++b) excluded += mask.use(b) == BandUse::Excluded;
+        std::string chosen;
+        if (!excludeNm.empty()) chosen = "--exclude-nm " + nmRangesText(excludeNm);
+        if (!selection.useBands.empty())
+            chosen += (chosen.empty() ? "" : " with ") + std::string("--bands ") +
+                      bandRangesText(selection.useBands);
         throwCubeError(cube, excluded > 0
-                                 ? "--exclude-nm " + nmRangesText(excludeNm) + " leaves no band of " +
-                                       std::to_string(bands) + " to classify with"
+                                 ? chosen + " leaves no band of " + std::to_string(bands) +
+                                       " to classify with (the others are bad or hold no data)"
                                  : "every band is bad (bbl) or holds no data in every pixel: no band "
                                    "left to classify with");
     }

@@ -25,6 +25,28 @@ std::vector<NmRange> parseNmRanges(const std::string& text);
 // The inverse: "1340-1460,1790-1960".
 std::string nmRangesText(const std::vector<NmRange>& ranges);
 
+// Band numbers FIRST-LAST, 1-based and inclusive, as ENVI and GDAL number bands (gdal_translate -b).
+struct BandRange {
+    int first = 1;
+    int last = 1;
+    bool contains(int bandNumber) const { return bandNumber >= first && bandNumber <= last; }
+    bool operator==(const BandRange&) const = default;
+};
+
+// "1-120,135-224" or "5" (one band); throws Error naming the item that is no band range.
+std::vector<BandRange> parseBandRanges(const std::string& text);
+std::string bandRangesText(const std::vector<BandRange>& ranges);
+
+// What the user leaves out of every comparison, besides the bands the cube itself marks bad or empty:
+// wavelength ranges (--exclude-nm), and the band numbers to use (--bands; empty: every band).
+struct BandSelection {
+    std::vector<NmRange> excludeNm;
+    std::vector<BandRange> useBands;
+
+    bool empty() const { return excludeNm.empty() && useBands.empty(); }
+    bool operator==(const BandSelection&) const = default;
+};
+
 enum class BandUse { Kept, BadBandList, NoData, Excluded };
 const char* bandUseName(BandUse use);  // "kept", "bbl", "no data", "excluded"
 
@@ -44,10 +66,11 @@ class BandMask {
     std::vector<BandUse> uses_;
 };
 
-// The cube's mask: its header's `bbl`, its all-no-data bands, and `excludeNm` (which needs wavelengths).
-// Throws Error naming the cube's file for a `bbl` whose length is not the band count, for --exclude-nm on
-// a cube without wavelengths, and when no band is left.
-BandMask bandMaskFor(const Cube& cube, const std::vector<NmRange>& excludeNm = {});
+// The cube's mask: its header's `bbl`, its all-no-data bands, and the user's selection (excludeNm needs
+// wavelengths). Throws Error naming the cube's file for a `bbl` whose length is not the band count, for
+// --exclude-nm on a cube without wavelengths, for a --bands number past the cube's bands, and when no band
+// is left.
+BandMask bandMaskFor(const Cube& cube, const BandSelection& selection = {});
 
 // A copy of the kept bands only, with the per-band metadata (wavelengths, FWHM, names) to match; rows split
 // over `threads` (0: one per core).

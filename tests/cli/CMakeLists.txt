@@ -255,6 +255,11 @@ if(EXISTS ${ENMAP_TILE} AND EXISTS ${ENMAP_LABELS})
   # 1300-1500 nm: 1307, 1319 and 1461-1496 nm besides the six empty bands 1331-1391 nm (no band 1391-1461).
   cli_test(evaluate-enmap-exclude-nm 0 "note: 12 of 224 bands left out [(]6 no data, 6 excluded[)]"
            ${CLI} evaluate --cube ${ENMAP_TILE} --truth ${ENMAP_LABELS} --exclude-nm 1300-1500)
+  # --bands: the VNIR's bands and the first SWIR ones by number (1-100); the empty bands lie past them.
+  cli_test(evaluate-enmap-bands 0 "note: 124 of 224 bands left out [(]6 no data, 118 excluded[)]. compared over the other 100"
+           ${CLI} evaluate --cube ${ENMAP_TILE} --truth ${ENMAP_LABELS} --bands 1-100)
+  cli_test(evaluate-enmap-bands-past-the-cube 1 "enmap_potsdam_tile_160_160[.]tif: --bands 1-300 names band 300, and the cube has 224 bands"
+           ${CLI} evaluate --cube ${ENMAP_TILE} --truth ${ENMAP_LABELS} --bands 1-300)
 endif()
 if(EXISTS ${SAMSON} AND EXISTS ${SAMSON_GT})
   cli_test(evaluate-samson-endmembers 0 "\"name\": \"Water\"" ${CLI} evaluate --cube ${SAMSON}
@@ -409,6 +414,10 @@ bad_input_test(bbl-length 1 "bblcount[.]img: the bad band list [(]bbl[)] has 3 e
                ${CLI} info ${BAD}/bblcount.hdr)
 bad_input_test(exclude-nm-every-band 1 "one[.]img: --exclude-nm 400-800 leaves no band of 4 to classify with"
                ${CLI} classify --cube ${BAD}/one.hdr --library ${BAD}/good.json --out ${BAD}/x.tif --exclude-nm 400-800)
+bad_input_test(bands-not-a-range 2 "--bands: \"0-3\" is no band number or range FIRST-LAST [(]bands count from 1"
+               ${CLI} classify --cube ${BAD}/one.hdr --library ${BAD}/good.json --out ${BAD}/x.tif --bands 0-3)
+bad_input_test(bands-every-band-out 1 "one[.]img: --exclude-nm 400-600 with --bands 1-2 leaves no band of 4 to classify with"
+               ${CLI} classify --cube ${BAD}/one.hdr --library ${BAD}/good.json --out ${BAD}/x.tif --exclude-nm 400-600 --bands 1-2)
 bad_input_test(exclude-nm-not-a-range 2 "--exclude-nm: \"1340\" is no wavelength range FROM-TO in nm"
                ${CLI} classify --cube ${BAD}/one.hdr --library ${BAD}/good.json --out ${BAD}/x.tif --exclude-nm 1340)
 bad_input_test(info-bbl-band 0 "band 3 [(]650[.]0 nm[)] +bbl"

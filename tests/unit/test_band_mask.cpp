@@ -64,7 +64,7 @@ TEST(BandMask, LeavesOutBblNoDataNanAndExcludedBands) {
     cube.metadata().sourceFields["bbl"] = "{1, 0, 1, 1, 1}";
     fillBand(cube, 2, kNoData);
     fillBand(cube, 3, std::numeric_limits<double>::quiet_NaN());
-    const BandMask mask = bandMaskFor(cube, {{790, 810}});
+    const BandMask mask = bandMaskFor(cube, BandSelection{{{790, 810}}, {}});
     EXPECT_EQ(mask.use(0), BandUse::Kept);
     EXPECT_EQ(mask.use(1), BandUse::BadBandList);
     EXPECT_EQ(mask.use(2), BandUse::NoData);
@@ -97,15 +97,49 @@ TEST(BandMask, RefusesAMaskThatLeavesNoBand) {
     EXPECT_NE(errorOf([&] { bandMaskFor(empty); }).find("every band is bad (bbl) or holds no data"),
               std::string::npos);
     EXPECT_EQ(errorOf([&] {
-                  bandMaskFor(fiveBandCube(), {{300, 900}});
+                  bandMaskFor(fiveBandCube(), BandSelection{{{300, 900}}, {}});
               }),
-              "/data/five.img: --exclude-nm 300-900 leaves no band of 5 to classify with");
+              "/data/five.img: --exclude-nm 300-900 leaves no band of 5 to classify with (the others are bad or "
+              "hold no data)");
+}
+
+TEST(BandMask, UsesOnlyTheBandNumbersListed) {
+    Cube cube = fiveBandCube();
+    cube.metadata().sourceFields["bbl"] = "{1, 1, 1, 0, 1}";
+    // Band numbers count from 1; a listed band the bbl marks bad stays out for the bbl's reason.
+    const BandMask mask = bandMaskFor(cube, BandSelection{{}, {{2, 2}, {4, 5}}});
+    EXPECT_EQ(mask.use(0), BandUse::Excluded);
+    EXPECT_EQ(mask.use(1), BandUse::Kept);
+    EXPECT_EQ(mask.use(2), BandUse::Excluded);
+    EXPECT_EQ(mask.use(3), BandUse::BadBandList);
+    EXPECT_EQ(mask.use(4), BandUse::Kept);
+    // With --exclude-nm too: both apply.
+    EXPECT_EQ(bandMaskFor(cube, BandSelection{{{790, 810}}, {{2, 5}}}).keptBands(), (std::vector<int>{1, 2}));
+}
+
+TEST(BandMask, RefusesBandNumbersPastTheCubeAndASelectionOfNoGoodBand) {
+    EXPECT_EQ(errorOf([&] { bandMaskFor(fiveBandCube(), BandSelection{{}, {{1, 6}}}); }),
+              "/data/five.img: --bands 1-6 names band 6, and the cube has 5 bands");
+    Cube cube = fiveBandCube();
+    fillBand(cube, 1, kNoData);
+    EXPECT_EQ(errorOf([&] { bandMaskFor(cube, BandSelection{{{600, 800}}, {{2, 5}}}); }),
+              "/data/five.img: --exclude-nm 600-800 with --bands 2-5 leaves no band of 5 to classify with "
+              "(the others are bad or hold no data)");
+}
+
+TEST(BandMask, ParsesAndWritesBandRanges) {
+    const std::vector<BandRange> ranges = parseBandRanges(" 1-120, 135 ,140-218");
+    EXPECT_EQ(ranges, (std::vector<BandRange>{{1, 120}, {135, 135}, {140, 218}}));
+    EXPECT_EQ(bandRangesText(ranges), "1-120,135,140-218");
+    for (const char* bad : {"", "0-5", "5-3", "1.5", "a", "1-", "1-120,", "-3"})
+        EXPECT_NE(errorOf([&] { parseBandRanges(bad); }).find("is no band number or range"), std::string::npos)
+            << bad;
 }
 
 TEST(BandMask, ExcludingWavelengthsNeedsThem) {
     Cube cube = fiveBandCube();
     cube.metadata().wavelengthsNm.clear();
-    EXPECT_NE(errorOf([&] { bandMaskFor(cube, {{400, 450}}); }).find("needs wavelengths"), std::string::npos);
+    EXPECT_NE(errorOf([&] { bandMaskFor(cube, BandSelection{{{400, 450}}, {}}); }).find("needs wavelengths"), std::string::npos);
 }
 
 TEST(BandMask, ParsesAndWritesNmRanges) {
@@ -173,7 +207,7 @@ TEST(BandMask, FrameClassifierScoresOverTheKeptBandsOnly) {
     EXPECT_NEAR(calibrated.bestScore[0], 0.1, 1e-3);
 
     // Excluding 750-850 nm leaves band 4 out too: pixel 5 differs from the reference by 0.05 on 3 bands.
-    options.excludeNm = {{750, 850}};
+    options.bandSelection.excludeNm = {{750, 850}};
     const ClassificationResult excluded = FrameClassifier(registry(), options).classify(cube, library);
     EXPECT_NEAR(excluded.bestScore[5], std::sqrt(3 * 0.05 * 0.05), 1e-3);  // 0.1 over 4 bands
 }
@@ -190,7 +224,7 @@ TEST(BandMask, ClassMeanEvaluationUsesTheKeptBands) {
     EXPECT_EQ(m.unknown(), 0u);
     EXPECT_DOUBLE_EQ(m.overallAccuracy(), 1.0);
     ReferenceEvaluationSettings settings;
-    settings.excludeNm = {{0, 1000}};
+    settings.bandSelection.excludeNm = {{0, 1000}};
     EXPECT_NE(errorOf([&] {
                   evaluateClassMeans(*registry().createClassifier("classifiers.sam"), cube, truth, settings);
               }).find("leaves no band"),

@@ -154,7 +154,8 @@ TEST(PipelineOptionsJson, RoundTripsEveryField) {
     options.classify.threshold = 0.25;
     options.classify.classThresholds = {{3, 0.1}, {12, 0.4}};
     options.classify.threads = 2;
-    options.classify.excludeNm = {{1340, 1460}, {1790.5, 1960}};
+    options.classify.bandSelection.excludeNm = {{1340, 1460}, {1790.5, 1960}};
+    options.classify.bandSelection.useBands = {{1, 120}, {135, 135}, {140, 218}};
     options.segment.majorityPx = 5;
     options.segment.minAreaM2 = 0.35;
     options.segment.approximation = ApproximationMethod::DouglasPeucker;
@@ -168,6 +169,7 @@ TEST(PipelineOptionsJson, RoundTripsEveryField) {
     EXPECT_EQ(json.value("approximation").toString(), QString("dp"));
     EXPECT_EQ(json.value("heading_north").toString(), QString("grid"));
     EXPECT_EQ(json.value("exclude_nm").toString(), QString("1340-1460,1790.5-1960"));
+    EXPECT_EQ(json.value("bands").toString(), QString("1-120,135,140-218"));
     PipelineOptions back;
     readPipelineOptions(json, back);
     EXPECT_EQ(back, options);
@@ -190,15 +192,18 @@ TEST(PipelineOptionsJson, ReadsOlderFilesAndIgnoresWrongKinds) {
     old["min_area_m2"] = "large";  // the wrong kind: ignored
     old["class_thresholds"] = QJsonObject{{"4", 0.2}, {"x", 0.3}, {"5", "high"}};
     old["exclude_nm"] = "1460-1340";  // no range: ignored
+    old["bands"] = "0-5";              // bands count from 1: ignored
     PipelineOptions options;
-    options.classify.excludeNm = {{400, 450}};
+    options.classify.bandSelection.excludeNm = {{400, 450}};
+    options.classify.bandSelection.useBands = {{2, 4}};
     options.segment.minAreaM2 = 0.5;
     readPipelineOptions(old, options);
     EXPECT_EQ(options.classify.classifierId, "classifiers.sid");
     EXPECT_EQ(options.segment.approximation, ApproximationChoice(ApproximationMethod::DouglasPeucker));
     EXPECT_EQ(options.segment.minAreaM2, 0.5);
     EXPECT_EQ(options.classify.classThresholds, (std::map<int, double>{{4, 0.2}}));
-    EXPECT_EQ(options.classify.excludeNm, (std::vector<NmRange>{{400, 450}}));
+    EXPECT_EQ(options.classify.bandSelection.excludeNm, (std::vector<NmRange>{{400, 450}}));
+    EXPECT_EQ(options.classify.bandSelection.useBands, (std::vector<BandRange>{{2, 4}}));
     old["approximation"] = 0;
     readPipelineOptions(old, options);
     EXPECT_FALSE(options.segment.approximation.has_value());
