@@ -15,6 +15,7 @@
 #include "spectral/import/libraryimport.h"
 #include "spectral/labelmeans.h"
 #include "spectral/libraryjson.h"
+#include "spectral/cubespectrum.h"
 #include "spectral/pixelpick.h"
 #include "util/error.h"
 #include "util/outputguard.h"
@@ -74,11 +75,8 @@ int pick(const QStringList& arguments) {
     const std::filesystem::path libraryPath = pathOption(parser, "library");
     SpectralLibrary library;
     if (std::filesystem::exists(libraryPath)) library = loadLibraryJson(libraryPath);
-    ReferenceSpectrum spectrum;
-    spectrum.wavelengthsNm = cube.metadata().wavelengthsNm;
-    spectrum.fwhmNm = cube.metadata().fwhmNm;
-    spectrum.values = pickSpectrum(cube, x, y, windowPx).values;
-    spectrum.valueUnit = cube.sampleType() == SampleType::Float32 ? "data" : "DN";
+    const PixelPick pick = pickSpectrum(cube, x, y, windowPx);
+    ReferenceSpectrum spectrum = spectrumOfKeptBands(cube, pick.mask, pick.values);
     spectrum.provenance.kind = Provenance::Kind::PickedPixel;
     spectrum.provenance.file = cubePath;
     spectrum.provenance.x = x;

@@ -13,6 +13,7 @@
 #include "imageview.h"
 #include "labeloverlay.h"
 #include "plugin/pluginregistry.h"
+#include "spectral/cubespectrum.h"
 #include "spectrumplot.h"
 #include "workspace.h"
 
@@ -258,6 +259,12 @@ void FrameView::showPixel(int x, int y) {
     emit pixelPicked(true);
     const QString name = tr("Pixel x=%1 y=%2").arg(x).arg(y);
     std::vector<double> raw = cube.spectrumAsDouble(x, y);
+    try {
+        // A gap where the cube has no data: EnMAP's -32768 in its empty bands would set the value axis.
+        raw = withLeftOutBandsAsNan(std::move(raw), workspace_->dataBands());
+    } catch (const std::exception& e) {
+        emit statusMessage(QString::fromStdString(e.what()));
+    }
     std::optional<BandAffine> calibration;
     try {
         calibration = workspace_->shownCalibration();

@@ -433,9 +433,10 @@ void SpectrumPlot::fillChart(QChart* chart, const std::vector<Curve>& curves) co
         }
         // One line per spectrometer where the bands overlap (VNIR, then SWIR from below the VNIR's end): one
         // line through the bands in file order would run back across the overlap.
-        const auto runs = haveWavelengths
-                              ? increasingRuns(curve.wavelengthsNm)
-                              : std::vector<std::pair<std::size_t, std::size_t>>{{0, curve.values.size()}};
+        // A gap where a band holds no data (NaN) or a spectrum lacks bands (dropped from a library).
+        const auto runs = drawnRuns(haveWavelengths ? std::span<const double>(curve.wavelengthsNm)
+                                                    : std::span<const double>(),
+                                    curve.values);
         for (std::size_t r = 0; r < runs.size(); ++r) {
             auto* series = new QLineSeries;
             series->setName(curve.name);
@@ -455,7 +456,7 @@ void SpectrumPlot::fillChart(QChart* chart, const std::vector<Curve>& curves) co
             markers->setBorderColor(curve.colour.darker(150));
             const int step = std::max<int>(1, static_cast<int>(points.size()) / kMarkersPerCurve);
             for (int i = (curve.pin * step / 3) % step; i < points.size(); i += step)
-                markers->append(points[i]);
+                if (std::isfinite(points[i].y())) markers->append(points[i]);
             attach(markers, y.axis);
         }
     }

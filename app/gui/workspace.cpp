@@ -2,6 +2,7 @@
 
 #include "calibrationinputsjson.h"
 #include "librarydocument.h"
+#include "spectral/cubespectrum.h"
 #include "spectral/pixelpick.h"
 #include "util/error.h"
 
@@ -40,6 +41,7 @@ void Workspace::setFlight(std::optional<Flight> flight) {
 
 void Workspace::setCube(std::shared_ptr<const Cube> cube, const QString& path, const QString& title, int frameId) {
     cube_ = std::move(cube);
+    dataBands_.reset();
     cubePath_ = path;
     cubeTitle_ = title;
     frameId_ = frameId;
@@ -51,12 +53,19 @@ void Workspace::setCube(std::shared_ptr<const Cube> cube, const QString& path, c
 
 void Workspace::setLiveCube(std::shared_ptr<const Cube> cube, int frameId) {
     cube_ = std::move(cube);
+    dataBands_.reset();
     cubePath_.clear();
     frameId_ = frameId;
     if (picked_ && (!cube_ || picked_->x() >= cube_->width() || picked_->y() >= cube_->height())) {
         picked_.reset();
         emit pickedPixelChanged();
     }
+}
+
+const BandMask& Workspace::dataBands() const {
+    if (!cube_) throw Error("no cube is shown");
+    if (!dataBands_) dataBands_ = cubeDataBands(*cube_);
+    return *dataBands_;
 }
 
 const FlightFrame* Workspace::currentFrame() const {
@@ -103,16 +112,12 @@ bool Workspace::setPickedPixel(std::optional<QPoint> pixel) {
 
 SpectralClass Workspace::pickedPixelClass(int windowPx) const {
     const Cube& cube = *cube_;
-    ReferenceSpectrum spectrum;
-    spectrum.wavelengthsNm = cube.metadata().wavelengthsNm;
-    spectrum.fwhmNm = cube.metadata().fwhmNm;
-    if (spectrum.fwhmNm.size() != spectrum.wavelengthsNm.size()) spectrum.fwhmNm.clear();
-    spectrum.values = pickSpectrum(cube, picked_->x(), picked_->y(), windowPx).values;
-    spectrum.valueUnit = cube.sampleType() == SampleType::Float32 ? "data" : "DN";
-    if (const std::optional<BandAffine> calibration = shownCalibration()) {
-        spectrum.values = calibration->applied(std::move(spectrum.values));
-        spectrum.valueUnit = "reflectance";
-    }
+    const BandMask& mask = dataBands();
+    PixelPick pick = pickSpectrum(cube, picked_->x(), picked_->y(), windowPx, &mask);
+    const std::optional<BandAffine> calibration = shownCalibration();
+    if (calibration) pick.values = calibration->applied(std::move(pick.values));
+    ReferenceSpectrum spectrum = spectrumOfKeptBands(cube, mask, pick.values);
+    if (calibration) spectrum.valueUnit = "reflectance";
     spectrum.provenance.kind = Provenance::Kind::PickedPixel;
     spectrum.provenance.file = cubePath_.toStdString();
     spectrum.provenance.frame = frameId_;

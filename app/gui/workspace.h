@@ -51,6 +51,9 @@ class Workspace : public QObject {
     // A live frame in place of the shown cube: the picked pixel stays where it still lies on it.
     void setLiveCube(std::shared_ptr<const Cube> cube, int frameId);
     const std::shared_ptr<const Cube>& cube() const { return cube_; }
+    // The bands the shown cube has data in (its bbl and its empty bands: cubeDataBands), found once per
+    // cube. Throws Error for a bbl of the wrong length or a cube without any good band.
+    const BandMask& dataBands() const;
     QString cubePath() const { return cubePath_; }
     QString cubeTitle() const { return cubeTitle_; }
     int frameId() const { return frameId_; }
@@ -119,6 +122,7 @@ class Workspace : public QObject {
     QString cubeTitle_;
     int frameId_ = -1;
     std::optional<QPoint> picked_;
+    mutable std::optional<BandMask> dataBands_;  // of cube_, found on first use
     std::optional<ClassificationOutcome> classification_;
     ClassificationSettings settings_;
     QJsonObject calibrationInputs_;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <map>
 
+#include "spectral/bandmask.h"
+#include "spectral/cubespectrum.h"
 #include "util/error.h"
 
 namespace spectramap {
@@ -18,21 +20,17 @@ SpectralLibrary libraryFromLabels(const Cube& cube, const LabelRaster& labels, c
         int count = 0;
     };
     std::map<int, Accumulator> classes;
-    const auto& ignore = cube.metadata().dataIgnoreValue;
+    // Over the bands the cube has data in: an EnMAP scene's empty water-vapour bands would make every
+    // pixel invalid, and the class means hold only the kept bands.
+    const BandMask mask = cubeDataBands(cube);
     for (int y = 0; y < cube.height(); ++y)
         for (int x = 0; x < cube.width(); ++x) {
             const int label = labels.at(x, y);
             if (label == 0 || label == ignoreLabel) continue;
             const std::vector<double> s = cube.spectrumAsDouble(x, y);
-            bool valid = false;
-            for (double v : s) {
-                if (!std::isfinite(v) || (ignore && v == *ignore)) {
-                    valid = false;
-                    break;
-                }
-                valid |= v != 0;
-            }
-            if (!valid) continue;
+            bool anyNonZero = false;
+            for (int b = 0; b < cube.bands(); ++b) anyNonZero = anyNonZero || (mask.kept(b) && s[b] != 0);
+            if (!anyNonZero || !holdsDataInKeptBands(s, cube, mask)) continue;
             Accumulator& acc = classes[label];
             if (acc.sum.empty()) acc.sum.assign(cube.bands(), 0.0);
             for (int b = 0; b < cube.bands(); ++b) acc.sum[b] += s[b];
@@ -48,12 +46,9 @@ SpectralLibrary libraryFromLabels(const Cube& cube, const LabelRaster& labels, c
         const LabelCategory* category = labels.category(label);
         cls.name = category && !category->name.empty() ? category->name : "class " + std::to_string(label);
         cls.colour = category ? category->colour : paletteColour(index);
-        ReferenceSpectrum spectrum;
-        spectrum.wavelengthsNm = cube.metadata().wavelengthsNm;
-        spectrum.fwhmNm = cube.metadata().fwhmNm;
-        spectrum.values.resize(cube.bands());
-        for (int b = 0; b < cube.bands(); ++b) spectrum.values[b] = acc.sum[b] / acc.count;
-        spectrum.valueUnit = cube.sampleType() == SampleType::Float32 ? "data" : "DN";
+        std::vector<double> mean(cube.bands());
+        for (int b = 0; b < cube.bands(); ++b) mean[b] = acc.sum[b] / acc.count;
+        ReferenceSpectrum spectrum = spectrumOfKeptBands(cube, mask, mean);
         spectrum.provenance.kind = Provenance::Kind::LabelMean;
         spectrum.provenance.file = cubeFile;
         spectrum.provenance.record = cls.name;

@@ -255,6 +255,17 @@ if(EXISTS ${ENMAP_TILE} AND EXISTS ${ENMAP_LABELS})
   # 1300-1500 nm: 1307, 1319 and 1461-1496 nm besides the six empty bands 1331-1391 nm (no band 1391-1461).
   cli_test(evaluate-enmap-exclude-nm 0 "note: 12 of 224 bands left out [(]6 no data, 6 excluded[)]"
            ${CLI} evaluate --cube ${ENMAP_TILE} --truth ${ENMAP_LABELS} --exclude-nm 1300-1500)
+  # A library picked on the tile holds the 218 bands with data (every pixel lacks the six empty ones), and
+  # classifies the tile; so do class means from the shipped float labels.
+  cli_test(library-pick-enmap 0 "from pixel 5,5 of .*tile_160_160[.]tif"
+           ${CLI} library pick --cube ${ENMAP_TILE} --pixel 5,5 --name roof
+           --library ${WORK}/enmap_picked.json)
+  set_tests_properties(cli.library-pick-enmap PROPERTIES FIXTURES_SETUP enmap_picked)
+  cli_test(classify-enmap-picked 0 "roof +[0-9]+ px" ${CLI} classify --cube ${ENMAP_TILE}
+           --library ${WORK}/enmap_picked.json --out ${WORK}/enmap_picked.tif)
+  set_tests_properties(cli.classify-enmap-picked PROPERTIES FIXTURES_REQUIRED enmap_picked)
+  cli_test(library-from-labels-enmap 0 "4 +class 4 +129 pixels" ${CLI} library from-labels --cube ${ENMAP_TILE}
+           --labels ${ENMAP_LABELS} --out ${WORK}/enmap_means.json)
   # --bands: the VNIR's bands and the first SWIR ones by number (1-100); the empty bands lie past them.
   cli_test(evaluate-enmap-bands 0 "note: 124 of 224 bands left out [(]6 no data, 118 excluded[)]. compared over the other 100"
            ${CLI} evaluate --cube ${ENMAP_TILE} --truth ${ENMAP_LABELS} --bands 1-100)

@@ -10,6 +10,9 @@
 #include "pipeline/frameclassifier.h"
 #include "plugin/pluginregistry.h"
 #include "spectral/bandmask.h"
+#include "spectral/cubespectrum.h"
+#include "spectral/labelmeans.h"
+#include "spectral/pixelpick.h"
 #include "util/error.h"
 
 using namespace spectramap;
@@ -247,4 +250,52 @@ TEST(BandMask, CompactsManyRowsOverThreads) {
         for (int x = 0; x < 7; ++x)
             for (int k = 0; k < 4; ++k)
                 ASSERT_EQ(kept.sample(x, y, k), cube.sample(x, y, source[k])) << x << "," << y;
+}
+
+// A spectrum taken from a cube with an empty band: the band is a gap (NaN) in the pick and is dropped, with its
+// wavelength, from the reference; the pixel still counts (EnMAP's empty water-vapour bands made every pick fail).
+TEST(CubeSpectrum, APickAndAClassMeanHoldTheBandsWithData) {
+    Cube cube = fiveBandCube();
+    fillBand(cube, 2, kNoData);
+    cube.setSample(1, 0, 4, kNoData);  // pixel 1 lacks a kept band: left out of windows and means
+    const PixelPick one = pickSpectrum(cube, 0, 0);
+    EXPECT_EQ(one.pixelsUsed, 1);
+    EXPECT_TRUE(std::isnan(one.values[2]));
+    EXPECT_NEAR(one.values[4], 0.5, 1e-6);
+    const PixelPick window = pickSpectrum(cube, 1, 0, 3);
+    EXPECT_EQ(window.pixelsUsed, 5) << "six pixels, one without data in a kept band";
+    EXPECT_THROW(pickSpectrum(cube, 1, 0), Error);
+
+    const ReferenceSpectrum reference = spectrumOfKeptBands(cube, one.mask, one.values);
+    EXPECT_EQ(reference.wavelengthsNm, (std::vector<double>{400, 500, 700, 800}));
+    EXPECT_EQ(reference.fwhmNm, (std::vector<double>{10, 11, 13, 14}));
+    ASSERT_EQ(reference.values.size(), 4u);
+    EXPECT_NEAR(reference.values[2], 0.4, 1e-6);
+    EXPECT_EQ(reference.valueUnit, "data");
+
+    LabelRaster labels(LabelImage(3, 2));
+    for (int x = 0; x < 3; ++x) labels.at(x, 0) = 1;
+    const SpectralLibrary library = libraryFromLabels(cube, labels);
+    ASSERT_EQ(library.size(), 1u);
+    const ReferenceSpectrum& mean = library.classes().front().spectra.front();
+    EXPECT_EQ(mean.wavelengthsNm, (std::vector<double>{400, 500, 700, 800}));
+    EXPECT_EQ(mean.provenance.pixelCount, 2) << "pixels 0 and 2 of the first row";
+    EXPECT_NEAR(mean.values[0], 0.1 + 0.01, 1e-6);
+}
+
+// The reference made of the kept bands classifies the cube it came from: its own pixel scores best.
+TEST(CubeSpectrum, AReferenceOfTheKeptBandsClassifiesTheCube) {
+    Cube cube = fiveBandCube();
+    fillBand(cube, 1, kNoData);
+    cube.setSample(2, 1, 0, 0.9);  // the last pixel differs in the first band
+    SpectralLibrary library;
+    for (int p : {0, 5}) {
+        const PixelPick pick = pickSpectrum(cube, p % 3, p / 3);
+        library.addSpectrum(p == 0 ? "first" : "last", spectrumOfKeptBands(cube, pick.mask, pick.values), "");
+    }
+    ClassifyOptions options;
+    options.classifierId = "classifiers.euclidean";
+    const ClassificationResult result = FrameClassifier(registry(), options).classify(cube, library);
+    EXPECT_EQ(result.labels[0], library.classes()[0].id);
+    EXPECT_EQ(result.labels[5], library.classes()[1].id);
 }
