@@ -345,6 +345,69 @@
     </message>
 </context>
 <context>
+    <name>spectramap::gui::BandSelectionForm</name>
+    <message>
+        <source>bad in the header&apos;s band list (bbl)</source>
+        <translation>im Kopf als schlecht markiert (bbl)</translation>
+    </message>
+    <message>
+        <source>no data in any pixel</source>
+        <translation>in keinem Pixel Daten</translation>
+    </message>
+    <message>
+        <source>left out by the selection</source>
+        <translation>durch die Auswahl ausgelassen</translation>
+    </message>
+    <message>
+        <source>none; e.g. 1340-1460, 1790-1960</source>
+        <translation>keine; z. B. 1340-1460, 1790-1960</translation>
+    </message>
+    <message>
+        <source>all; e.g. 1-120, 135-218 (from 1)</source>
+        <translation>alle; z. B. 1-120, 135-218 (ab 1)</translation>
+    </message>
+    <message>
+        <source>No cube shown</source>
+        <translation>Kein Würfel angezeigt</translation>
+    </message>
+    <message>
+        <source>Band</source>
+        <translation>Kanal</translation>
+    </message>
+    <message>
+        <source>Wavelength (nm)</source>
+        <translation>Wellenlänge (nm)</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Grund</translation>
+    </message>
+    <message>
+        <source>Leave out (nm)</source>
+        <translation>Auslassen (nm)</translation>
+    </message>
+    <message>
+        <source>Use bands</source>
+        <translation>Kanäle verwenden</translation>
+    </message>
+    <message>
+        <source>Not used: %1</source>
+        <translation>Nicht verwendet: %1</translation>
+    </message>
+    <message>
+        <source>Cannot classify: %1</source>
+        <translation>Klassifizieren nicht möglich: %1</translation>
+    </message>
+    <message>
+        <source>All %1 bands compared</source>
+        <translation>Alle %1 Kanäle verglichen</translation>
+    </message>
+    <message>
+        <source>%1 of %2 bands compared, %3 left out:</source>
+        <translation>%1 von %2 Kanälen verglichen, %3 ausgelassen:</translation>
+    </message>
+</context>
+<context>
     <name>spectramap::gui::CalibrationDialog</name>
     <message>
         <source>Calibration - %1</source>
@@ -779,6 +842,10 @@
     <message>
         <source>Majority filter</source>
         <translation>Mehrheitsfilter</translation>
+    </message>
+    <message>
+        <source>Bands</source>
+        <translation>Kanäle</translation>
     </message>
 </context>
 <context>

@@ -345,6 +345,69 @@
     </message>
 </context>
 <context>
+    <name>spectramap::gui::BandSelectionForm</name>
+    <message>
+        <source>bad in the header&apos;s band list (bbl)</source>
+        <translation>marcada como mala en la cabecera (bbl)</translation>
+    </message>
+    <message>
+        <source>no data in any pixel</source>
+        <translation>sin datos en ningún píxel</translation>
+    </message>
+    <message>
+        <source>left out by the selection</source>
+        <translation>omitida por la selección</translation>
+    </message>
+    <message>
+        <source>none; e.g. 1340-1460, 1790-1960</source>
+        <translation>ninguno; p. ej. 1340-1460, 1790-1960</translation>
+    </message>
+    <message>
+        <source>all; e.g. 1-120, 135-218 (from 1)</source>
+        <translation>todas; p. ej. 1-120, 135-218 (desde 1)</translation>
+    </message>
+    <message>
+        <source>No cube shown</source>
+        <translation>Ningún cubo mostrado</translation>
+    </message>
+    <message>
+        <source>Band</source>
+        <translation>Banda</translation>
+    </message>
+    <message>
+        <source>Wavelength (nm)</source>
+        <translation>Longitud de onda (nm)</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Motivo</translation>
+    </message>
+    <message>
+        <source>Leave out (nm)</source>
+        <translation>Omitir (nm)</translation>
+    </message>
+    <message>
+        <source>Use bands</source>
+        <translation>Usar bandas</translation>
+    </message>
+    <message>
+        <source>Not used: %1</source>
+        <translation>No usado: %1</translation>
+    </message>
+    <message>
+        <source>Cannot classify: %1</source>
+        <translation>No se puede clasificar: %1</translation>
+    </message>
+    <message>
+        <source>All %1 bands compared</source>
+        <translation>Las %1 bandas comparadas</translation>
+    </message>
+    <message>
+        <source>%1 of %2 bands compared, %3 left out:</source>
+        <translation>%1 de %2 bandas comparadas, %3 omitidas:</translation>
+    </message>
+</context>
+<context>
     <name>spectramap::gui::CalibrationDialog</name>
     <message>
         <source>Calibration - %1</source>
@@ -779,6 +842,10 @@
     <message>
         <source>Majority filter</source>
         <translation>Filtro de mayoría</translation>
+    </message>
+    <message>
+        <source>Bands</source>
+        <translation>Bandas</translation>
     </message>
 </context>
 <context>

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <map>
 
+#include "bandselectionform.h"
 #include "classthresholdtable.h"
 #include "labeloverlay.h"
 #include "plugin/pluginregistry.h"
@@ -59,6 +60,7 @@ ClassificationPanel::ClassificationPanel(QWidget* parent) : QWidget(parent) {
     statusLabel_->setWordWrap(true);
 
     classThresholds_ = new ClassThresholdTable(this);
+    bandSelection_ = new BandSelectionForm(this);
 
     minAreaSpin_ = new QDoubleSpinBox(this);
     minAreaSpin_->setObjectName("minAreaSpin");
@@ -134,6 +136,7 @@ ClassificationPanel::ClassificationPanel(QWidget* parent) : QWidget(parent) {
     tabs->addTab(legend_, tr("Legend"));
     tabs->addTab(classThresholds_, tr("Per-class thresholds"));
     tabs->addTab(vectorPage, tr("Polygons"));
+    tabs->addTab(bandSelection_, tr("Bands"));
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form);
     layout->addWidget(tabs, 1);
@@ -144,6 +147,7 @@ ClassificationPanel::ClassificationPanel(QWidget* parent) : QWidget(parent) {
     debounce_->setInterval(kDebounceMs);
     connect(debounce_, &QTimer::timeout, this, &ClassificationPanel::runRequested);
     connect(classifierCombo_, &QComboBox::currentIndexChanged, this, &ClassificationPanel::classifierChanged);
+    connect(bandSelection_, &BandSelectionForm::selectionChanged, this, &ClassificationPanel::scheduleRun);
     connect(thresholdSpin_, &QDoubleSpinBox::valueChanged, this, [this] {
         syncSliderFromSpin();
         scheduleRun();
@@ -331,6 +335,10 @@ void ClassificationPanel::setLegend(const SpectralLibrary& library, const Classi
     }
 }
 
+void ClassificationPanel::setShownCube(std::shared_ptr<const Cube> cube) {
+    bandSelection_->setCube(std::move(cube));
+}
+
 void ClassificationPanel::setStatus(const QString& text) {
     statusLabel_->setText(text);
 }
@@ -350,6 +358,7 @@ ClassificationSettings ClassificationPanel::settings() const {
     classify.classifierId = classifierId();
     classify.threshold = threshold();
     classify.classThresholds = classThresholds();
+    classify.bandSelection = bandSelection_->selection();
     SegmentOptions& segment = s.pipeline.segment;
     segment.majorityPx = majoritySpin_->value() > 1 ? (majoritySpin_->value() | 1) : 0;  // odd windows
     segment.minAreaM2 = minAreaM2();
@@ -366,6 +375,7 @@ void ClassificationPanel::setSettings(const ClassificationSettings& s) {
     if (!classify.classifierId.empty()) selectClassifier(classify.classifierId);
     setDisplayThreshold(s.thresholdDisplay);
     for (const auto& [id, t] : classify.classThresholds) classThresholds_->setOverride(id, t);
+    bandSelection_->setSelection(classify.bandSelection);
     const SegmentOptions& segment = s.pipeline.segment;
     majoritySpin_->setValue(std::max(1, segment.majorityPx));
     minAreaSpin_->setValue(segment.minAreaM2);

@@ -5,6 +5,7 @@
 #include <QWidget>
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -29,6 +30,7 @@ class PluginRegistry;
 
 namespace spectramap::gui {
 
+class BandSelectionForm;
 class ClassThresholdTable;
 
 class ClassificationPanel : public QWidget {
@@ -55,6 +57,9 @@ class ClassificationPanel : public QWidget {
     // Per-class overrides: class id -> threshold in natural units.
     std::map<int, double> classThresholds() const;
     ClassThresholdTable* classThresholdTable() const { return classThresholds_; }
+    BandSelectionForm* bandSelectionForm() const { return bandSelection_; }
+    // The shown cube, for the Bands tab's list of the bands left out.
+    void setShownCube(std::shared_ptr<const Cube> cube);
 
     // Vectorizing the shown frame: the area filter (m^2 on the ground, 0 = off), the approximation
     // (nullopt = exact pixel boundaries) and its tolerance, and which polygons to draw.
@@ -112,6 +117,7 @@ class ClassificationPanel : public QWidget {
     QSlider* opacitySlider_ = nullptr;
     QCheckBox* edgesCheck_ = nullptr;
     ClassThresholdTable* classThresholds_ = nullptr;
+    BandSelectionForm* bandSelection_ = nullptr;
     QDoubleSpinBox* minAreaSpin_ = nullptr;
     QSpinBox* majoritySpin_ = nullptr;
     QComboBox* approximationCombo_ = nullptr;

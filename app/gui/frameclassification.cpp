@@ -3,6 +3,7 @@
 #include "pipeline/frameclassifier.h"
 #include "pipeline/framesegmentation.h"
 #include "segment/edgedetection.h"
+#include "spectral/cubespectrum.h"
 #include "util/feedback.h"
 
 namespace spectramap::gui {
@@ -64,8 +65,12 @@ ClassificationOutcome classifyFrame(const PluginRegistry& registry, const Classi
                 ++outcome.classPixelCounts[label];
             }
         }
-        for (auto& [label, sum] : outcome.classMeans)
+        // A gap in the mean curves where the cube has no data (its no-data value is no reflectance).
+        const BandMask dataBands = cubeDataBands(*request.cube);
+        for (auto& [label, sum] : outcome.classMeans) {
             for (double& v : sum) v /= static_cast<double>(outcome.classPixelCounts[label]);
+            sum = withLeftOutBandsAsNan(std::move(sum), dataBands);
+        }
     } catch (const Canceled&) {
         outcome.error = "canceled";
     } catch (const std::exception& e) {

@@ -121,6 +121,7 @@ void FrameView::showCube(std::shared_ptr<const Cube> cube, const QString& title,
     imageView_->setEdges({});
     imageView_->setPolygons({}, {});
     updateFrameGeometry();
+    classificationPanel_->setShownCube(workspace_->cube());
     emit statusMessage(
         tr("%1: %2 x %3 px, %4 bands").arg(title).arg(shown.width()).arg(shown.height()).arg(shown.bands()));
     classificationPanel_->scheduleRun();

@@ -48,6 +48,15 @@ if(XVFB_RUN AND SPECTRAMAP_SANITIZE STREQUAL "")
   set_tests_properties(gui.calibration.screenshots.xvfb PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=/tmp"
       TIMEOUT 600)
 endif()
+# A real scene from another sensor (an EnMAP tile): the Bands tab, the plot's gaps, classes clicked on it,
+# the band selection reaching the classifier and the session.
+spectramap_gui_test(gui.realscene spectramap_realscene_tests test_realscene.cpp)
+if(XVFB_RUN AND SPECTRAMAP_SANITIZE STREQUAL "")
+  add_test(NAME gui.realscene.screenshots.xvfb
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:spectramap_realscene_tests> writesScreenshots)
+  set_tests_properties(gui.realscene.screenshots.xvfb PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=/tmp"
+      TIMEOUT 300)
+endif()
 # The Accuracy dialog, driven on a synthetic scene (always), on Salinas-A / Samson (when shared data is there),
 # and on a processed demo flight (the Map tab).
 spectramap_gui_test(gui.accuracy spectramap_accuracy_tests test_accuracydialog.cpp)
