@@ -4,6 +4,8 @@
 #include <optional>
 #include <string>
 
+#include "spectral/bandmask.h"
+
 namespace spectramap {
 
 // The camera as a flight records it: image size, bands and field of view.
@@ -14,6 +16,9 @@ struct FlightCamera {
     int bands = 0;
     double fovDeg = 0;  // across the image width
     std::optional<double> fovXDeg, fovYDeg;
+    // The camera's own bands to leave out (a sensor's known noisy or dead bands), used where a run's options
+    // choose none (--exclude-nm, --bands, the classification dock take precedence).
+    BandSelection bandSelection;
 };
 
 // Where and how a frame was taken.

@@ -65,7 +65,11 @@ struct LiveRunner::Impl {
     std::unique_ptr<FrameProcessor> makeProcessor() const {
         std::optional<RadiometricCalibration> calibration;
         if (radiometry.calibration) calibration = radiometry.calibration->calibration;
-        return std::make_unique<FrameProcessor>(library, registry, options.pipeline, std::move(calibration));
+        // The camera's own bands to leave out (a flight's camera "excludeNm"), where the run chose none.
+        PipelineOptions pipeline = options.pipeline;
+        if (pipeline.classify.bandSelection.empty())
+            pipeline.classify.bandSelection = source.camera().bandSelection;
+        return std::make_unique<FrameProcessor>(library, registry, pipeline, std::move(calibration));
     }
     HandoverQueue<Arrival> queue;
 

@@ -16,6 +16,7 @@
 #include "util/inputfile.h"
 #include "util/jsonfieldreader.h"
 #include "util/jsontext.h"
+#include "util/text.h"
 #include "util/utctime.h"
 
 namespace fs = std::filesystem;
@@ -227,7 +228,7 @@ void validateFlight(const Flight& flight, const fs::path& sourcePath, bool check
 }
 
 int flightSchemaVersionNeeded(const Flight& flight) {
-    if (!flight.radiometry.empty()) return 2;
+    if (!flight.radiometry.empty() || !flight.camera.bandSelection.empty()) return 2;
     for (const FlightFrame& frame : flight.frames)
         if (frame.integrationMs) return 2;
     return 1;
@@ -247,6 +248,11 @@ std::string flightToJson(const Flight& flight) {
     out += "    \"fovDeg\": " + jsonNumber(camera.fovDeg);
     if (camera.fovXDeg) out += ",\n    \"fovXDeg\": " + jsonNumber(*camera.fovXDeg);
     if (camera.fovYDeg) out += ",\n    \"fovYDeg\": " + jsonNumber(*camera.fovYDeg);
+    const BandSelection& selection = camera.bandSelection;
+    if (!selection.excludeNm.empty())
+        out += ",\n    \"excludeNm\": " + jsonString(nmRangesText(selection.excludeNm));
+    if (!selection.useBands.empty())
+        out += ",\n    \"useBands\": " + jsonString(bandRangesText(selection.useBands));
     out += "\n  },\n";
     out += "  \"frames\": [";
     for (std::size_t i = 0; i < flight.frames.size(); ++i) {
@@ -311,6 +317,19 @@ Flight flightFromJson(const std::string& json, const fs::path& sourcePath) {
     flight.camera.fovDeg = camera.number("fovDeg");
     flight.camera.fovXDeg = camera.optionalNumber("fovXDeg");
     flight.camera.fovYDeg = camera.optionalNumber("fovYDeg");
+    if (version >= 2) {
+        // As the command line reads them; a list that does not parse names the field.
+        const auto rangesOf = [&](const char* key, auto parse) {
+            const std::string text = trimmed(camera.optionalString(key));
+            try {
+                return text.empty() ? decltype(parse(text)){} : parse(text);
+            } catch (const Error& e) {
+                camera.fail(std::string("\"") + key + "\": " + e.what());
+            }
+        };
+        flight.camera.bandSelection.excludeNm = rangesOf("excludeNm", parseNmRanges);
+        flight.camera.bandSelection.useBands = rangesOf("useBands", parseBandRanges);
+    }
 
     const QJsonArray frames = top.array("frames");
     flight.frames.reserve(frames.size());

@@ -12,7 +12,9 @@
 //       "bands": 164,                       required, > 0
 //       "fovDeg": 35,                       required, 0 < fov < 180, across the image width
 //       "fovXDeg": 35, "fovYDeg": 35        optional, when the two axes differ
-//     },
+//       "excludeNm": "350-400,960-1000",    version 2, optional: the camera's bands to leave out of every
+//       "useBands": "1-160"                 comparison (as --exclude-nm / --bands), unless a run chooses
+//     },                                    its own
 //     "frames": [                           required, may be empty
 //       { "id": 0,                          required integer, unique
 //         "cube": "frames/frame_000.img",   required: the cube's data file, relative to this file's folder

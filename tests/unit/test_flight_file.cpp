@@ -5,6 +5,7 @@
 #include <string>
 
 #include "source/flight.h"
+#include "errors.h"
 #include "testdata.h"
 #include "util/error.h"
 
@@ -95,6 +96,24 @@ TEST(FlightFile, RoundTripIsExact) {
     EXPECT_EQ(loaded.resolve(loaded.truth), dir / "truth.tif");
     // Saving what was loaded gives the same bytes.
     EXPECT_EQ(flightToJson(loaded), flightToJson(flight));
+}
+
+// The camera's bands to leave out travel in the flight (version 2); a list that does not parse names the field.
+TEST(FlightFile, TheCamerasBandSelectionRoundTrips) {
+    test::TempDir dir;
+    Flight flight = sampleFlight(dir.path());
+    flight.camera.bandSelection.excludeNm = {{350, 400}, {960, 1000}};
+    flight.camera.bandSelection.useBands = {{1, 160}};
+    const fs::path file = dir / "flight.json";
+    saveFlight(flight, file);
+    const Flight loaded = loadFlight(file);
+    EXPECT_EQ(loaded.camera.bandSelection, flight.camera.bandSelection);
+    EXPECT_TRUE(test::contains(flightToJson(loaded), "\"version\": 2"));
+    EXPECT_TRUE(test::contains(flightToJson(loaded), "\"excludeNm\": \"350-400,960-1000\""));
+    std::string text = flightToJson(flight);
+    text.replace(text.find("350-400,960-1000"), 16, "400-350");
+    writeText(file, text);
+    expectLoadError(file, {"camera", "\"excludeNm\": \"400-350\" is no wavelength range"});
 }
 
 TEST(FlightFile, DocumentedLayout) {

@@ -286,5 +286,24 @@ TEST_F(OnePipeline, AnUnreadableFrameKeepsItsIdAndPlace) {
     }
 }
 
+// The flight's camera names bands to leave out: a run that chooses none takes them, one that chooses its own
+// takes its own. A camera selection that leaves no band shows it reached the classifier.
+TEST_F(OnePipeline, TheCamerasBandSelectionAppliesWhereTheRunChoosesNone) {
+    Flight flight = demo_->flight;
+    flight.frames.resize(1);
+    flight.camera.bandSelection.excludeNm = {{300, 1100}};
+    try {
+        processFlight(flight, demo_->library, *registry_, PipelineOptions{});
+        FAIL() << "a camera selection leaving no band went through";
+    } catch (const Error& e) {
+        EXPECT_TRUE(test::contains(e.what(), "--exclude-nm 300-1100 leaves no band of 24")) << e.what();
+    }
+    PipelineOptions own;
+    own.classify.bandSelection.useBands = {{1, 20}};
+    const ProcessResult result = processFlight(flight, demo_->library, *registry_, own);
+    EXPECT_EQ(result.stats.processed, 1);
+    EXPECT_TRUE(result.frames[0].ok) << result.frames[0].error;
+}
+
 }  // namespace
 }  // namespace spectramap
