@@ -15,9 +15,15 @@ using Eigen::AngleAxisd;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-Matrix3d rx(double deg) { return AngleAxisd(deg * kTrackDegToRad, Vector3d::UnitX()).toRotationMatrix(); }
-Matrix3d ry(double deg) { return AngleAxisd(deg * kTrackDegToRad, Vector3d::UnitY()).toRotationMatrix(); }
-Matrix3d rz(double deg) { return AngleAxisd(deg * kTrackDegToRad, Vector3d::UnitZ()).toRotationMatrix(); }
+Matrix3d rx(double deg) {
+    return AngleAxisd(deg * kTrackDegToRad, Vector3d::UnitX()).toRotationMatrix();
+}
+Matrix3d ry(double deg) {
+    return AngleAxisd(deg * kTrackDegToRad, Vector3d::UnitY()).toRotationMatrix();
+}
+Matrix3d rz(double deg) {
+    return AngleAxisd(deg * kTrackDegToRad, Vector3d::UnitZ()).toRotationMatrix();
+}
 
 // CameraPose's rotation (forward, right, down -> NED): Rz(heading) * Rx(-roll) * Ry(pitch).
 Matrix3d poseRotation(double headingDeg, double pitchDeg, double rollDeg) {

@@ -2,7 +2,7 @@
 // How the camera sits on the drone, and the camera pose (CameraPose's heading, pitch, roll) that follows
 // from the drone's attitude or the gimbal's angles.
 //
-// Conventions (docs/flight-logs.md):
+// Conventions (docs/flight-track.md):
 // - CameraPose (geo/cameramodel.h, applied by FrameGeoreferencer): the ray in camera axes (right, forward =
 //   image top, down = optical axis) is pitched (positive: the optical axis tilts forward, along the image
 //   top), then rolled (positive: it tilts to the image right), then turned by the heading (clockwise from

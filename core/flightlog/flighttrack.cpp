@@ -17,7 +17,9 @@ std::string secondsText(double seconds) {
     return text;
 }
 
-double secondsBetween(std::int64_t aUs, std::int64_t bUs) { return static_cast<double>(bUs - aUs) * 1e-6; }
+double secondsBetween(std::int64_t aUs, std::int64_t bUs) {
+    return static_cast<double>(bUs - aUs) * 1e-6;
+}
 
 AttitudeQuaternion normalised(double w, double x, double y, double z) {
     const double n = std::sqrt(w * w + x * x + y * y + z * z);
@@ -42,7 +44,8 @@ AttitudeQuaternion slerp(AttitudeQuaternion a, AttitudeQuaternion b, double f) {
 
 // Yaw of a body -> NED quaternion (ZYX Euler), clockwise from north, [0, 360).
 double yawDeg(const AttitudeQuaternion& q) {
-    return wrap360Deg(std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z)) * kTrackRadToDeg);
+    return wrap360Deg(std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z)) *
+                      kTrackRadToDeg);
 }
 
 UtmPoint lerp(const UtmPoint& a, const UtmPoint& b, double f) {
@@ -53,10 +56,14 @@ UtmPoint lerp(const UtmPoint& a, const UtmPoint& b, double f) {
 
 const char* headingSourceName(HeadingSource source) {
     switch (source) {
-        case HeadingSource::Attitude: return "attitude";
-        case HeadingSource::LoggedHeading: return "logged heading";
-        case HeadingSource::CourseOverGround: return "course over ground";
-        case HeadingSource::Gimbal: return "gimbal yaw";
+        case HeadingSource::Attitude:
+            return "attitude";
+        case HeadingSource::LoggedHeading:
+            return "logged heading";
+        case HeadingSource::CourseOverGround:
+            return "course over ground";
+        case HeadingSource::Gimbal:
+            return "gimbal yaw";
     }
     return "?";
 }
@@ -70,7 +77,8 @@ FlightTrack::FlightTrack(const FlightLog& log, const TrackOptions& options)
     warnings_.insert(warnings_.end(), filtered.warnings.begin(), filtered.warnings.end());
     zone_ = UtmZone::forPoint(positions_.front().latitudeDeg, positions_.front().longitudeDeg);
     grid_.reserve(positions_.size());
-    for (const LogPositionSample& p : positions_) grid_.push_back(zone_.forward(p.latitudeDeg, p.longitudeDeg));
+    for (const LogPositionSample& p : positions_)
+        grid_.push_back(zone_.forward(p.latitudeDeg, p.longitudeDeg));
 
     int badAttitudes = 0;
     for (const LogAttitudeSample& a : log.attitudes) {
@@ -82,7 +90,8 @@ FlightTrack::FlightTrack(const FlightLog& log, const TrackOptions& options)
         attitudes_.push_back({a.timeUtcUs, a.qw / n, a.qx / n, a.qy / n, a.qz / n});
     }
     if (badAttitudes > 0)
-        warnings_.push_back(std::to_string(badAttitudes) + " attitude samples without a valid quaternion dropped");
+        warnings_.push_back(std::to_string(badAttitudes) +
+                            " attitude samples without a valid quaternion dropped");
 
     // Course over ground per fix: the logged course where there is one, else the velocity over the window.
     courseDeg_.resize(positions_.size());
@@ -115,12 +124,12 @@ FlightTrack::FlightTrack(const FlightLog& log, const TrackOptions& options)
 
 template <typename Sample>
 std::optional<FlightTrack::Bracket> FlightTrack::bracket(const std::vector<Sample>& samples,
-                                                         std::int64_t timeUtcUs, double maxGapS, const char* what,
-                                                         std::string& reason) {
+                                                         std::int64_t timeUtcUs, double maxGapS,
+                                                         const std::string& what, std::string& reason) {
     const std::int64_t first = samples.front().timeUtcUs, last = samples.back().timeUtcUs;
     if (timeUtcUs < first) {
-        reason = std::string("before the log: ") + secondsText(secondsBetween(timeUtcUs, first)) +
-                 " before its first " + what + " at " + formatTrackTime(first);
+        reason = "before the log: " + secondsText(secondsBetween(timeUtcUs, first)) + " before its first " +
+                 what + " at " + formatTrackTime(first);
         return std::nullopt;
     }
     if (timeUtcUs > last) {
@@ -134,9 +143,10 @@ std::optional<FlightTrack::Bracket> FlightTrack::bracket(const std::vector<Sampl
     if (index + 1 >= samples.size() || samples[index].timeUtcUs == timeUtcUs) return Bracket{index, 0.0};
     const double gapS = secondsBetween(samples[index].timeUtcUs, samples[index + 1].timeUtcUs);
     if (gapS > maxGapS) {
-        reason = std::string("in a gap of ") + secondsText(gapS) + " between " + what + "s at " +
-                 formatTrackTime(samples[index].timeUtcUs) + " and " +
-                 formatTrackTime(samples[index + 1].timeUtcUs) + " (limit " + secondsText(maxGapS) + ")";
+        reason = std::string("in a gap of ") + secondsText(gapS) + " between " + what +
+                 (what.back() == 'x' ? "es" : "s") + " at " + formatTrackTime(samples[index].timeUtcUs) +
+                 " and " + formatTrackTime(samples[index + 1].timeUtcUs) + " (limit " + secondsText(maxGapS) +
+                 ")";
         return std::nullopt;
     }
     return Bracket{index, secondsBetween(samples[index].timeUtcUs, timeUtcUs) / gapS};
@@ -153,8 +163,9 @@ std::optional<UtmPoint> FlightTrack::positionAt(std::int64_t timeUtcUs) const {
 UtmPoint FlightTrack::velocityAt(std::int64_t timeUtcUs) const {
     // Interpolated across gaps on purpose: a course needs only a direction.
     auto pointAt = [this](std::int64_t t) {
-        const auto after = std::upper_bound(positions_.begin(), positions_.end(), t,
-                                            [](std::int64_t v, const LogPositionSample& s) { return v < s.timeUtcUs; });
+        const auto after =
+            std::upper_bound(positions_.begin(), positions_.end(), t,
+                             [](std::int64_t v, const LogPositionSample& s) { return v < s.timeUtcUs; });
         if (after == positions_.begin()) return grid_.front();
         if (after == positions_.end()) return grid_.back();
         const std::size_t i = static_cast<std::size_t>(after - positions_.begin()) - 1;
@@ -171,19 +182,22 @@ UtmPoint FlightTrack::velocityAt(std::int64_t timeUtcUs) const {
     return {(b.eastingM - a.eastingM) / dtS, (b.northingM - a.northingM) / dtS};
 }
 
-bool FlightTrack::courseAt(std::int64_t timeUtcUs, std::size_t index, TrackState& state, std::string& reason) const {
+bool FlightTrack::courseAt(std::int64_t timeUtcUs, std::size_t index, TrackState& state,
+                           std::string& reason) const {
     state.headingSource = HeadingSource::CourseOverGround;
     const LogPositionSample& p = positions_[index];
     double speedMps = 0, courseDeg = 0;
     if (p.courseDeg && p.groundSpeedMps) {
         const std::size_t next = std::min(index + 1, positions_.size() - 1);
         const LogPositionSample& q = positions_[next];
-        const double f = next == index ? 0.0
-                                       : secondsBetween(p.timeUtcUs, timeUtcUs) /
-                                             secondsBetween(p.timeUtcUs, q.timeUtcUs);
+        const double f =
+            next == index ? 0.0
+                          : secondsBetween(p.timeUtcUs, timeUtcUs) / secondsBetween(p.timeUtcUs, q.timeUtcUs);
         const bool bothLogged = q.courseDeg && q.groundSpeedMps;
-        speedMps = bothLogged ? *p.groundSpeedMps + f * (*q.groundSpeedMps - *p.groundSpeedMps) : *p.groundSpeedMps;
-        courseDeg = bothLogged ? interpolateHeadingDeg(*p.courseDeg, *q.courseDeg, f) : wrap360Deg(*p.courseDeg);
+        speedMps =
+            bothLogged ? *p.groundSpeedMps + f * (*q.groundSpeedMps - *p.groundSpeedMps) : *p.groundSpeedMps;
+        courseDeg =
+            bothLogged ? interpolateHeadingDeg(*p.courseDeg, *q.courseDeg, f) : wrap360Deg(*p.courseDeg);
     } else {
         const UtmPoint v = velocityAt(timeUtcUs);
         double gammaDeg = 0;
@@ -234,7 +248,8 @@ TrackLookup FlightTrack::lookup(std::int64_t timeUtcUs) const {
     if (f == 0)
         state.heightAboveTakeoffM = a.heightAboveTakeoffM;
     else if (a.heightAboveTakeoffM && b.heightAboveTakeoffM)
-        state.heightAboveTakeoffM = *a.heightAboveTakeoffM + f * (*b.heightAboveTakeoffM - *a.heightAboveTakeoffM);
+        state.heightAboveTakeoffM =
+            *a.heightAboveTakeoffM + f * (*b.heightAboveTakeoffM - *a.heightAboveTakeoffM);
 
     std::string reason;
     if (!attitudes_.empty()) {

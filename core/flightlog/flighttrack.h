@@ -59,12 +59,12 @@ struct TrackState {
     double longitudeDeg = 0;
     double altitudeMslM = 0;
     std::optional<double> heightAboveTakeoffM;
-    UtmPoint position;                             // in the track's zone
-    std::optional<AttitudeQuaternion> attitude;    // where the log has attitudes
-    double headingDeg = 0;                         // true north, [0, 360)
+    UtmPoint position;                           // in the track's zone
+    std::optional<AttitudeQuaternion> attitude;  // where the log has attitudes
+    double headingDeg = 0;                       // true north, [0, 360)
     HeadingSource headingSource = HeadingSource::Attitude;
-    std::string headingNote;                       // e.g. the hover's kept course, empty otherwise
-    std::optional<GimbalAngles> gimbal;            // where the log has gimbal angles
+    std::string headingNote;             // e.g. the hover's kept course, empty otherwise
+    std::optional<GimbalAngles> gimbal;  // where the log has gimbal angles
 };
 
 struct TrackLookup {
@@ -104,16 +104,16 @@ class FlightTrack {
     // Where the time falls among sorted sample times, or the reason it is not covered.
     template <typename Sample>
     static std::optional<Bracket> bracket(const std::vector<Sample>& samples, std::int64_t timeUtcUs,
-                                          double maxGapS, const char* what, std::string& reason);
+                                          double maxGapS, const std::string& what, std::string& reason);
     bool courseAt(std::int64_t timeUtcUs, std::size_t index, TrackState& state, std::string& reason) const;
 
     TrackOptions options_;
     UtmZone zone_;
     std::vector<LogPositionSample> positions_;
-    std::vector<UtmPoint> grid_;           // positions_ in zone_
-    std::vector<double> courseDeg_;        // per position sample, true north
-    std::vector<double> speedMps_;         // per position sample, horizontal
-    std::vector<long> lastGoodCourse_;     // per position sample: the latest sample <= it above the threshold
+    std::vector<UtmPoint> grid_;        // positions_ in zone_
+    std::vector<double> courseDeg_;     // per position sample, true north
+    std::vector<double> speedMps_;      // per position sample, horizontal
+    std::vector<long> lastGoodCourse_;  // per position sample: the latest sample <= it above the threshold
     long firstGoodCourse_ = -1;
     std::vector<LogAttitudeSample> attitudes_;
     std::vector<LogHeadingSample> headings_;

@@ -8,9 +8,12 @@ namespace spectramap {
 
 const char* angleSourceName(AngleSource source) {
     switch (source) {
-        case AngleSource::Body: return "body attitude";
-        case AngleSource::Gimbal: return "gimbal";
-        case AngleSource::Level: return "level (heading only)";
+        case AngleSource::Body:
+            return "body attitude";
+        case AngleSource::Gimbal:
+            return "gimbal";
+        case AngleSource::Level:
+            return "level (heading only)";
     }
     return "?";
 }

@@ -13,7 +13,7 @@
 
 namespace spectramap {
 
-enum class AngleSource { Body, Gimbal, Level };  // Level: no attitude, only a heading (pitch and roll 0)
+enum class AngleSource { Body, Gimbal, Level };   // Level: no attitude, only a heading (pitch and roll 0)
 const char* angleSourceName(AngleSource source);  // "body attitude", "gimbal", "level (heading only)"
 
 struct FramePoseResult {
@@ -29,7 +29,8 @@ struct FramePoseResult {
     std::vector<std::string> notes;  // e.g. a hover's kept course
 };
 
-FramePoseResult poseForFrame(const FlightTrack& track, std::int64_t frameUtcUs, const CameraMounting& mounting);
+FramePoseResult poseForFrame(const FlightTrack& track, std::int64_t frameUtcUs,
+                             const CameraMounting& mounting);
 
 // Camera clock + offset = GPS time, rounded to the microsecond.
 std::int64_t frameUtcUs(std::int64_t cameraTimeUs, double timeOffsetS);
@@ -52,9 +53,9 @@ struct LeftOutFrame {
 };
 
 struct FramePoseSet {
-    std::vector<PosedFrame> kept;      // in the frames' order
+    std::vector<PosedFrame> kept;  // in the frames' order
     std::vector<LeftOutFrame> leftOut;
-    std::vector<std::string> notes;    // "frame 12: hovering (0.3 m/s): course over ground kept from ..."
+    std::vector<std::string> notes;  // "frame 12: hovering (0.3 m/s): course over ground kept from ..."
 };
 
 struct FramePosePolicy {

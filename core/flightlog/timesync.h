@@ -28,26 +28,31 @@ struct CameraFix {
 };
 
 struct TimeSyncOptions {
-    double searchCentreS = 0;   // the offset the search is centred on (a camera clock known to be far off)
-    double coarseStepS = 0.1;   // the grid: well inside the cost's basin (seconds wide at survey speeds)
-    double toleranceS = 1e-4;   // the refinement's bracket
+    double searchCentreS = 0;  // the offset the search is centred on (a camera clock known to be far off)
+    double coarseStepS = 0.1;  // the grid: well inside the cost's basin (seconds wide at survey speeds)
+    double toleranceS = 1e-4;  // the refinement's bracket
     int minFixes = 10;
-    double minSpanS = 10;               // the fixes' time span
-    double minCoveredFraction = 0.5;    // of the fixes the track must cover at a tried offset
-    double minRmsSpeedMps = 1.0;        // below: a hover, the positions do not tell times apart
-    double maxUncertaintyS = 0.05;      // a larger statistical uncertainty is refused
+    double minSpanS = 10;             // the fixes' time span
+    double minCoveredFraction = 0.5;  // of the fixes the track must cover at a tried offset
+    double minRmsSpeedMps = 1.0;      // below: a hover, the positions do not tell times apart
+    double maxUncertaintyS = 0.05;    // a larger statistical uncertainty is refused
+    // Two receivers on one drone agree to a few metres: a worse fit is the wrong log (or the wrong frames).
+    double maxResidualRmsM = 10;
     bool solvePositionBias = true;
+    // The track is compared averaged over this window (see timesync.cpp: the log's noise would otherwise
+    // pull the estimate towards offsets between its samples); 0 compares the interpolated track itself.
+    double trackSmoothingS = 1.0;
 };
 
 struct TimeOffsetEstimate {
     bool ok = false;
-    std::string reason;      // why it was refused, when !ok
-    bool estimated = false;  // false: given by the user (--time-offset-s)
-    double offsetS = 0;      // camera clock + offset = GPS time
-    double uncertaintyS = 0;   // one standard deviation, from the residuals
-    double residualRmsM = 0;   // horizontal RMS distance of the fixes from the track at the offset
+    std::string reason;       // why it was refused, when !ok
+    bool estimated = false;   // false: given by the user (--time-offset-s)
+    double offsetS = 0;       // camera clock + offset = GPS time
+    double uncertaintyS = 0;  // one standard deviation, from the residuals
+    double residualRmsM = 0;  // horizontal RMS distance of the fixes from the track at the offset
     double biasEastM = 0, biasNorthM = 0;  // camera fix minus track (0 unless solvePositionBias)
-    double rmsSpeedMps = 0;    // the track's speed at the fixes
+    double rmsSpeedMps = 0;                // the track's speed at the fixes
     int fixesUsed = 0;
     int fixesGiven = 0;
 };

@@ -27,7 +27,9 @@ std::string speedText(const LogPositionSample& from, const LogPositionSample& to
     return text;
 }
 
-std::string fixesText(int count) { return std::to_string(count) + (count == 1 ? " fix" : " fixes"); }
+std::string fixesText(int count) {
+    return std::to_string(count) + (count == 1 ? " fix" : " fixes");
+}
 
 }  // namespace
 
@@ -44,7 +46,8 @@ std::string formatTrackTime(std::int64_t timeUtcUs) {
     return formatUtcTime(ms);
 }
 
-GlitchFilterResult dropGpsGlitches(const std::vector<LogPositionSample>& fixes, const GlitchFilterOptions& options) {
+GlitchFilterResult dropGpsGlitches(const std::vector<LogPositionSample>& fixes,
+                                   const GlitchFilterOptions& options) {
     GlitchFilterResult result;
     if (fixes.empty()) return result;
     const auto maxGlitchUs = static_cast<std::int64_t>(std::llround(options.maxGlitchS * 1e6));

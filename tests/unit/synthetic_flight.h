@@ -34,7 +34,8 @@ class Path {
 // Waypoints flown at constant speed (corners turned instantly).
 class PolylinePath : public Path {
   public:
-    PolylinePath(std::vector<Point> waypoints, double speedMps) : points_(std::move(waypoints)), speed_(speedMps) {
+    PolylinePath(std::vector<Point> waypoints, double speedMps)
+        : points_(std::move(waypoints)), speed_(speedMps) {
         cumulative_.push_back(0);
         for (std::size_t i = 1; i < points_.size(); ++i)
             cumulative_.push_back(cumulative_.back() + std::hypot(points_[i].eastM - points_[i - 1].eastM,
@@ -73,22 +74,23 @@ inline PolylinePath lawnmower(double legM, double spacingM, int legs, double spe
 // at the circle's west point heading (grid) north.
 class CirclePath : public Path {
   public:
-    CirclePath(double radiusM, double speedMps, double durationS) : r_(radiusM), v_(speedMps), d_(durationS) {}
+    CirclePath(double radiusM, double speedMps, double durationS)
+        : r_(radiusM), v_(speedMps), d_(durationS) {}
     Point at(double tS) const override {
         const double a = v_ * tS / r_;  // clockwise angle from the west point
         return {-r_ * std::cos(a), r_ * std::sin(a)};
     }
     // Grid heading of the tangent: north at t = 0, increasing.
-    double gridHeadingDeg(double tS) const {
-        return std::fmod(v_ * tS / r_ * 180 / kPi, 360.0);
-    }
+    double gridHeadingDeg(double tS) const { return std::fmod(v_ * tS / r_ * 180 / kPi, 360.0); }
     double durationS() const override { return d_; }
 
   private:
     double r_, v_, d_;
 };
 
-inline std::int64_t utcUs(double tS) { return kStartUtcUs + static_cast<std::int64_t>(std::llround(tS * 1e6)); }
+inline std::int64_t utcUs(double tS) {
+    return kStartUtcUs + static_cast<std::int64_t>(std::llround(tS * 1e6));
+}
 
 inline LogPositionSample fixAt(const Point& p, double tS, double altitudeMslM = 450) {
     LogPositionSample s;

@@ -129,9 +129,11 @@ TEST(FlightTrack, TimesNotCoveredSayWhy) {
     const FlightTrack track(log);
     const TrackLookup before = track.lookup(utcUs(-2));
     EXPECT_FALSE(before.covered());
-    EXPECT_NE(before.reason.find("before the log: 2 s before its first fix"), std::string::npos) << before.reason;
+    EXPECT_NE(before.reason.find("before the log: 2 s before its first fix"), std::string::npos)
+        << before.reason;
     const TrackLookup after = track.lookup(utcUs(4));
-    EXPECT_NE(after.reason.find("after the log: 0.5 s after its last fix"), std::string::npos) << after.reason;
+    EXPECT_NE(after.reason.find("after the log: 0.5 s after its last fix"), std::string::npos)
+        << after.reason;
     const TrackLookup gap = track.lookup(utcUs(1.7));
     EXPECT_FALSE(gap.covered());
     EXPECT_NE(gap.reason.find("in a gap of 2.5 s between fixes at"), std::string::npos) << gap.reason;
