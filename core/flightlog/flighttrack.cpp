@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "flightlog/angles.h"
 #include "util/error.h"
@@ -12,9 +11,7 @@ namespace spectramap {
 namespace {
 
 std::string secondsText(double seconds) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3g s", seconds);
-    return text;
+    return formatTrackNumber("%.3g s", seconds);
 }
 
 double secondsBetween(std::int64_t aUs, std::int64_t bUs) {
@@ -205,8 +202,7 @@ bool FlightTrack::courseAt(std::int64_t timeUtcUs, std::size_t index, TrackState
         speedMps = std::hypot(v.eastingM, v.northingM);
         courseDeg = wrap360Deg(std::atan2(v.eastingM, v.northingM) * kTrackRadToDeg + gammaDeg);
     }
-    char speed[32];
-    std::snprintf(speed, sizeof speed, "%.2f m/s", speedMps);
+    const std::string speed = formatTrackNumber("%.2f m/s", speedMps);
     if (speedMps >= options_.minCourseSpeedMps) {
         state.headingDeg = courseDeg;
         return true;
@@ -225,8 +221,7 @@ bool FlightTrack::courseAt(std::int64_t timeUtcUs, std::size_t index, TrackState
                             formatTrackTime(positions_[static_cast<std::size_t>(firstGoodCourse_)].timeUtcUs);
         return true;
     }
-    char threshold[32];
-    std::snprintf(threshold, sizeof threshold, "%.2g m/s", options_.minCourseSpeedMps);
+    const std::string threshold = formatTrackNumber("%.2g m/s", options_.minCourseSpeedMps);
     reason = std::string("no heading: no yaw in the log and the drone has not yet moved (") + speed +
              "; a course over ground needs " + threshold + ")";
     return false;

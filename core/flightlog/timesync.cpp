@@ -2,18 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 namespace spectramap {
 
 namespace {
-
-std::string number(const char* format, double value) {
-    char text[48];
-    std::snprintf(text, sizeof text, format, value);
-    return text;
-}
 
 struct Fit {
     double meanSquareM2 = std::numeric_limits<double>::infinity();
@@ -172,15 +165,17 @@ Determination determination(const FlightTrack& track, const std::vector<CameraFi
 }
 
 std::string hoverReason(double speedMps, const TimeSyncOptions& options) {
-    return "the track does not move enough to find the time offset: RMS speed " + number("%.2f", speedMps) +
-           " m/s at the camera's GPS fixes (needs " + number("%.2g", options.minRmsSpeedMps) +
+    return "the track does not move enough to find the time offset: RMS speed " +
+           formatTrackNumber("%.2f", speedMps) + " m/s at the camera's GPS fixes (needs " +
+           formatTrackNumber("%.2g", options.minRmsSpeedMps) +
            " m/s; a hover tells no times apart); give the offset with --time-offset-s";
 }
 
 std::string undeterminedReason(double uncertaintyS, const TimeSyncOptions& options) {
     return "the time offset is not determined: uncertainty " +
-           (std::isfinite(uncertaintyS) ? number("%.3g", uncertaintyS) + " s" : std::string("unbounded")) +
-           " (limit " + number("%.3g", options.maxUncertaintyS) + " s)" +
+           (std::isfinite(uncertaintyS) ? formatTrackNumber("%.3g", uncertaintyS) + " s"
+                                        : std::string("unbounded")) +
+           " (limit " + formatTrackNumber("%.3g", options.maxUncertaintyS) + " s)" +
            (options.solvePositionBias
                 ? std::string("; the track's velocity varies too little to tell a time offset "
                               "from a position bias (one straight leg?)")
@@ -219,8 +214,9 @@ TimeOffsetEstimate estimateTimeOffset(const FlightTrack& track, const std::vecto
         [](const CameraFix& a, const CameraFix& b) { return a.cameraTimeUs < b.cameraTimeUs; });
     const double spanS = static_cast<double>(lastFix->cameraTimeUs - firstFix->cameraTimeUs) * 1e-6;
     if (spanS < options.minSpanS)
-        return refused("the camera GPS fixes span only " + number("%.3g", spanS) + " s (needs " +
-                           number("%.3g", options.minSpanS) + " s) to find the time offset" + advice,
+        return refused("the camera GPS fixes span only " + formatTrackNumber("%.3g", spanS) + " s (needs " +
+                           formatTrackNumber("%.3g", options.minSpanS) + " s) to find the time offset" +
+                           advice,
                        given);
     if (!(searchRangeS > 0) || !(options.coarseStepS > 0))
         return refused("the time offset search range and step must be positive", given);
@@ -237,16 +233,17 @@ TimeOffsetEstimate estimateTimeOffset(const FlightTrack& track, const std::vecto
             bestK = k;
         }
     }
-    const std::string range =
-        number("%.4g", options.searchCentreS) + " +- " + number("%.4g", searchRangeS) + " s";
+    const std::string range = formatTrackNumber("%.4g", options.searchCentreS) + " +- " +
+                              formatTrackNumber("%.4g", searchRangeS) + " s";
     if (!std::isfinite(best.meanSquareM2))
         return refused("the flight log covers too few of the camera's GPS fixes at any time offset in " +
                            range + " (the log and the frames may be from different flights)",
                        given);
     if (std::sqrt(best.meanSquareM2) > options.maxResidualRmsM)
         return refused("the camera's GPS fixes do not follow the flight log's track: residual RMS " +
-                           number("%.3g", std::sqrt(best.meanSquareM2)) + " m at the best time offset in " +
-                           range + " (limit " + number("%.3g", options.maxResidualRmsM) +
+                           formatTrackNumber("%.3g", std::sqrt(best.meanSquareM2)) +
+                           " m at the best time offset in " + range + " (limit " +
+                           formatTrackNumber("%.3g", options.maxResidualRmsM) +
                            " m; the log and the frames may be from different flights)",
                        given);
     // A hover or a straight leg first: their flat cost puts the best offset anywhere, the edge included.
@@ -308,14 +305,14 @@ TimeOffsetEstimate estimateTimeOffset(const FlightTrack& track, const std::vecto
 }
 
 std::string describeTimeOffset(const TimeOffsetEstimate& e) {
-    std::string text = "time offset " + number("%.3f", e.offsetS) + " s";
+    std::string text = "time offset " + formatTrackNumber("%.3f", e.offsetS) + " s";
     if (!e.estimated) return text + " (given)";
-    text += " +- " + number("%.3f", e.uncertaintyS) + " s (estimated from " + std::to_string(e.fixesUsed) +
-            " of " + std::to_string(e.fixesGiven) + " camera GPS fixes, residual RMS " +
-            number("%.2f", e.residualRmsM) + " m";
+    text += " +- " + formatTrackNumber("%.3f", e.uncertaintyS) + " s (estimated from " +
+            std::to_string(e.fixesUsed) + " of " + std::to_string(e.fixesGiven) +
+            " camera GPS fixes, residual RMS " + formatTrackNumber("%.2f", e.residualRmsM) + " m";
     if (e.biasEastM != 0 || e.biasNorthM != 0)
-        text += ", receiver bias " + number("%.2f", e.biasEastM) + " m east, " +
-                number("%.2f", e.biasNorthM) + " m north";
+        text += ", receiver bias " + formatTrackNumber("%.2f", e.biasEastM) + " m east, " +
+                formatTrackNumber("%.2f", e.biasNorthM) + " m north";
     return text + ")";
 }
 

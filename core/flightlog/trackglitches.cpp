@@ -22,9 +22,8 @@ bool reachable(const LogPositionSample& from, const LogPositionSample& to, doubl
 
 std::string speedText(const LogPositionSample& from, const LogPositionSample& to) {
     const double distanceM = horizontalDistanceM(from, to), dtS = secondsBetween(from, to);
-    char text[96];
-    std::snprintf(text, sizeof text, "%.0f m in %.2g s = %.0f m/s", distanceM, dtS, distanceM / dtS);
-    return text;
+    return formatTrackNumber("%.0f m in ", distanceM) + formatTrackNumber("%.2g s = ", dtS) +
+           formatTrackNumber("%.0f m/s", distanceM / dtS);
 }
 
 std::string fixesText(int count) {
@@ -38,6 +37,12 @@ double horizontalDistanceM(const LogPositionSample& a, const LogPositionSample& 
     GeographicLib::Geodesic::WGS84().Inverse(a.latitudeDeg, a.longitudeDeg, b.latitudeDeg, b.longitudeDeg,
                                              distanceM);
     return distanceM;
+}
+
+std::string formatTrackNumber(const char* format, double value) {
+    char text[64];
+    std::snprintf(text, sizeof text, format, value);
+    return text;
 }
 
 std::string formatTrackTime(std::int64_t timeUtcUs) {

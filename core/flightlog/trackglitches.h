@@ -35,5 +35,7 @@ GlitchFilterResult dropGpsGlitches(const std::vector<LogPositionSample>& fixes,
 
 // "2026-12-18T05:05:03.200Z" for a UTC time in microseconds (the warnings' and reasons' form).
 std::string formatTrackTime(std::int64_t timeUtcUs);
+// One number in a warning or reason, printf-style ("%.3g").
+std::string formatTrackNumber(const char* format, double value);
 
 }  // namespace spectramap
