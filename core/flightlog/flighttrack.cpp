@@ -49,6 +49,15 @@ UtmPoint lerp(const UtmPoint& a, const UtmPoint& b, double f) {
     return {a.eastingM + f * (b.eastingM - a.eastingM), a.northingM + f * (b.northingM - a.northingM)};
 }
 
+// Samples out of time order would break the binary search: sorted, with a warning.
+template <typename Sample>
+void sortByTime(std::vector<Sample>& samples, const char* what, std::vector<std::string>& warnings) {
+    auto earlier = [](const Sample& a, const Sample& b) { return a.timeUtcUs < b.timeUtcUs; };
+    if (std::is_sorted(samples.begin(), samples.end(), earlier)) return;
+    std::stable_sort(samples.begin(), samples.end(), earlier);
+    warnings.push_back(std::string(what) + " samples out of time order: sorted");
+}
+
 }  // namespace
 
 const char* headingSourceName(HeadingSource source) {
@@ -69,7 +78,20 @@ FlightTrack::FlightTrack(const FlightLog& log, const TrackOptions& options)
     : options_(options), headings_(log.headings), gimbal_(log.gimbal), warnings_(log.warnings) {
     const std::string name = log.path.empty() ? std::string("flight log") : log.path;
     if (log.positions.empty()) throw Error(name + ": the log has no position fixes");
-    GlitchFilterResult filtered = dropGpsGlitches(log.positions, options.glitches);
+    // A reader passes on what the file holds; a fix without finite coordinates would poison the
+    // interpolation (and the glitch filter's distances), so it goes here, by name.
+    std::vector<LogPositionSample> valid;
+    valid.reserve(log.positions.size());
+    for (const LogPositionSample& p : log.positions)
+        if (std::isfinite(p.altitudeMslM) && p.latitudeDeg >= -80 && p.latitudeDeg <= 84 &&
+            p.longitudeDeg >= -180 && p.longitudeDeg <= 180)
+            valid.push_back(p);
+    if (valid.empty()) throw Error(name + ": the log has no position fix with valid coordinates");
+    if (valid.size() < log.positions.size())
+        warnings_.push_back(std::to_string(log.positions.size() - valid.size()) +
+                            " position fixes without valid coordinates (latitude -80..84, longitude "
+                            "-180..180, a finite altitude) dropped");
+    GlitchFilterResult filtered = dropGpsGlitches(valid, options.glitches);
     positions_ = std::move(filtered.kept);
     warnings_.insert(warnings_.end(), filtered.warnings.begin(), filtered.warnings.end());
     zone_ = UtmZone::forPoint(positions_.front().latitudeDeg, positions_.front().longitudeDeg);
@@ -86,6 +108,19 @@ FlightTrack::FlightTrack(const FlightLog& log, const TrackOptions& options)
         }
         attitudes_.push_back({a.timeUtcUs, a.qw / n, a.qx / n, a.qy / n, a.qz / n});
     }
+    const auto badHeadings =
+        std::erase_if(headings_, [](const LogHeadingSample& h) { return !std::isfinite(h.headingDeg); });
+    const auto badGimbal = std::erase_if(gimbal_, [](const LogGimbalSample& g) {
+        return !std::isfinite(g.pitchDeg) || !std::isfinite(g.rollDeg) ||
+               (g.yawDeg && !std::isfinite(*g.yawDeg));
+    });
+    if (badHeadings > 0)
+        warnings_.push_back(std::to_string(badHeadings) + " heading samples that are not numbers dropped");
+    if (badGimbal > 0)
+        warnings_.push_back(std::to_string(badGimbal) + " gimbal samples that are not numbers dropped");
+    sortByTime(attitudes_, "attitude", warnings_);
+    sortByTime(headings_, "heading", warnings_);
+    sortByTime(gimbal_, "gimbal", warnings_);
     if (badAttitudes > 0)
         warnings_.push_back(std::to_string(badAttitudes) +
                             " attitude samples without a valid quaternion dropped");

@@ -165,3 +165,36 @@ TEST(FlightTrack, EmptyLogIsAnErrorNamingTheFile) {
         EXPECT_STREQ(e.what(), "flight.ulg: the log has no position fixes");
     }
 }
+
+TEST(FlightTrack, FixesWithoutValidCoordinatesAreDroppedByName) {
+    FlightLog log;
+    log.positions = {fixAt({0, 0}, 0), fixAt({0, 1}, 0.2), fixAt({0, 2}, 0.4)};
+    log.positions[1].latitudeDeg = std::nan("");
+    const FlightTrack track(log);
+    EXPECT_EQ(track.positions().size(), 2u);
+    ASSERT_FALSE(track.warnings().empty());
+    EXPECT_EQ(track.warnings().front().rfind("1 position fixes without valid coordinates", 0), 0u)
+        << track.warnings().front();
+    // The track goes straight from the first to the third.
+    EXPECT_NEAR(gridOf(track.at(utcUs(0.2))->latitudeDeg, track.at(utcUs(0.2))->longitudeDeg).northM, 1,
+                1e-4);
+    for (LogPositionSample& p : log.positions) p.longitudeDeg = 200;
+    log.path = "bad.csv";
+    EXPECT_THROW(FlightTrack bad(log), Error);
+}
+
+TEST(FlightTrack, SamplesOutOfOrderAreSortedAndNonNumbersDropped) {
+    FlightLog log;
+    log.positions = {fixAt({0, 0}, 0), fixAt({0, 0}, 1)};
+    log.headings = {{utcUs(1), 20}, {utcUs(0.5), std::nan("")}, {utcUs(0), 10}};
+    const FlightTrack track(log);
+    EXPECT_NEAR(track.at(utcUs(0.5))->headingDeg, 15, 1e-9);
+    bool told = false;
+    bool dropped = false;
+    for (const std::string& w : track.warnings()) {
+        told |= w == "heading samples out of time order: sorted";
+        dropped |= w == "1 heading samples that are not numbers dropped";
+    }
+    EXPECT_TRUE(told);
+    EXPECT_TRUE(dropped);
+}
