@@ -58,6 +58,29 @@ FramePoseResult poseForFrame(const FlightTrack& track, std::int64_t utcUs, const
     return result;
 }
 
+namespace {
+
+// The left-out frames, one line each; a wrong log leaves out thousands: the first ones tell why.
+std::string leftOutListing(const std::vector<LeftOutFrame>& leftOut, std::size_t listed) {
+    std::string text;
+    for (std::size_t i = 0; i < leftOut.size() && i < listed; ++i)
+        text += "\n  frame " + leftOut[i].id + ": " + leftOut[i].reason;
+    if (leftOut.size() > listed) text += "\n  ... and " + std::to_string(leftOut.size() - listed) + " more";
+    return text;
+}
+
+constexpr std::size_t kListedInErrors = 20;
+
+}  // namespace
+
+std::string describeFramePoses(const FramePoseSet& set) {
+    std::string text =
+        std::to_string(set.kept.size()) + (set.kept.size() == 1 ? " frame" : " frames") + " kept";
+    if (set.leftOut.empty()) return text + ", none left out";
+    return text + ", " + std::to_string(set.leftOut.size()) +
+           " left out:" + leftOutListing(set.leftOut, set.leftOut.size());
+}
+
 FramePoseSet poseFrames(const FlightTrack& track, const std::vector<FrameTime>& frames, double timeOffsetS,
                         const CameraMounting& mounting, const FramePosePolicy& policy) {
     FramePoseSet set;
@@ -71,21 +94,13 @@ FramePoseSet poseFrames(const FlightTrack& track, const std::vector<FrameTime>& 
         for (const std::string& note : result.notes) set.notes.push_back("frame " + frame.id + ": " + note);
         set.kept.push_back({frame.id, utcUs, std::move(result)});
     }
-    auto listing = [&set]() {
-        std::string text;
-        constexpr std::size_t kListed = 20;  // a wrong log leaves out thousands: the first ones tell why
-        for (std::size_t i = 0; i < set.leftOut.size() && i < kListed; ++i)
-            text += "\n  frame " + set.leftOut[i].id + ": " + set.leftOut[i].reason;
-        if (set.leftOut.size() > kListed)
-            text += "\n  ... and " + std::to_string(set.leftOut.size() - kListed) + " more";
-        return text;
-    };
     if (policy.strict && !set.leftOut.empty())
         throw Error(std::to_string(set.leftOut.size()) + " of " + std::to_string(frames.size()) +
-                    " frames are not covered by the flight log (--strict):" + listing());
+                    " frames are not covered by the flight log (--strict):" +
+                    leftOutListing(set.leftOut, kListedInErrors));
     if (!frames.empty() && set.kept.empty())
         throw Error("the flight log covers none of the " + std::to_string(frames.size()) +
-                    " frames (wrong log or time offset?):" + listing());
+                    " frames (wrong log or time offset?):" + leftOutListing(set.leftOut, kListedInErrors));
     return set;
 }
 

@@ -62,6 +62,10 @@ struct FramePosePolicy {
     bool strict = false;  // --strict: a frame the track does not cover is an error, not left out
 };
 
+// "118 frames kept, 2 left out:" then one line per left-out frame ("  frame f3: after the log: ..."), for the
+// import to print.
+std::string describeFramePoses(const FramePoseSet& set);
+
 // Poses every frame. Throws Error naming every left-out frame and its reason under strict, and when no
 // frame is kept at all (the log does not cover the frames: a wrong log or time offset).
 FramePoseSet poseFrames(const FlightTrack& track, const std::vector<FrameTime>& frames, double timeOffsetS,

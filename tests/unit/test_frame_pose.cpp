@@ -7,6 +7,8 @@
 
 #include "flightlog/angles.h"
 #include "flightlog/framepose.h"
+#include "flightlog/timesync.h"
+#include "geo/framegeoreferencer.h"
 #include "synthetic_flight.h"
 #include "util/error.h"
 
@@ -198,4 +200,57 @@ TEST(FramePose, LoggedCourseIsPreferredToTheDifferencedOne) {
     const FramePoseResult r = poseForFrame(FlightTrack(log), utcUs(30), {});
     ASSERT_TRUE(r.ok);
     EXPECT_NEAR(r.pose.headingDeg, 93, 1e-9);
+}
+
+TEST(FramePose, EstimatedOffsetPutsEveryFrameWhereItWasTaken) {
+    // The whole chain on a lawnmower at 5 m/s: attitudes at 50 Hz (nose 3 degrees down in forward flight),
+    // the camera's noisy GPS on a clock 3.217 s behind, frames at 2 Hz; estimate the offset, pose the frames
+    // and map each image centre: it must land where the tilted optical axis met the ground then.
+    constexpr double kOffsetS = 3.217, kHeightM = 40, kPitchDeg = -3;
+    const PolylinePath path = lawnmower(200, 20, 6, 5);
+    FlightLog log = logOf(path, 10);
+    auto gridDirectionDeg = [&path](double t) {
+        const Point a = path.at(t - 0.05), b = path.at(t + 0.05);
+        return std::atan2(b.eastM - a.eastM, b.northM - a.northM) * kTrackRadToDeg;
+    };
+    for (int i = 0; i <= static_cast<int>(path.durationS() * 50); ++i) {
+        const double t = i / 50.0;
+        const AttitudeQuaternion q = attitudeFromEuler(gridDirectionDeg(t) + gammaDeg(), kPitchDeg, 0);
+        log.attitudes.push_back({utcUs(t), q.w, q.x, q.y, q.z});
+    }
+    const FlightTrack track(log);
+    const auto fixes = cameraFixesOf(path, 5, kOffsetS, 0.5, 12, 5, path.durationS() - 5);
+    const TimeOffsetEstimate offset = estimateTimeOffset(track, fixes, 10);
+    ASSERT_TRUE(offset.ok) << offset.reason;
+    EXPECT_NEAR(offset.offsetS, kOffsetS, 0.005);
+
+    std::vector<FrameTime> frames;
+    for (int i = 0; i < 2 * static_cast<int>(path.durationS()) + 20; ++i)
+        frames.push_back({"frame_" + std::to_string(i), utcUs(i * 0.5 - 5) - std::llround(kOffsetS * 1e6)});
+    const FramePoseSet set = poseFrames(track, frames, offset.offsetS, {});
+    EXPECT_FALSE(set.leftOut.empty());  // those before take-off and after landing
+    EXPECT_EQ(describeFramePoses(set).rfind(std::to_string(set.kept.size()) + " frames kept, ", 0), 0u);
+    const CameraModel camera = CameraModel::fromFov(100, 100, 40);
+    double worstM = 0;
+    int checked = 0;
+    for (const PosedFrame& f : set.kept) {
+        const double t = static_cast<double>(f.utcUs - kStartUtcUs) * 1e-6 - (offset.offsetS - kOffsetS);
+        if (std::abs(wrap180Deg(gridDirectionDeg(t - 0.1) - gridDirectionDeg(t + 0.1))) > 1e-6)
+            continue;  // a corner
+        CameraPose pose = f.result.pose;
+        pose.heightAglM = kHeightM;
+        EXPECT_NEAR(pose.pitchDeg, kPitchDeg, 1e-6);
+        const UtmPoint centre = FrameGeoreferencer(camera, pose, kZone).centre();
+        // Behind the drone by h tan 3 along its grid direction of flight.
+        const Point at = path.at(t);
+        const double back = kHeightM * std::tan(kPitchDeg * kTrackDegToRad),
+                     dir = gridDirectionDeg(t) * kTrackDegToRad;
+        const double e = kOriginEastM + at.eastM + back * std::sin(dir);
+        const double n = kOriginNorthM + at.northM + back * std::cos(dir);
+        worstM = std::max(worstM, std::hypot(centre.eastingM - e, centre.northingM - n));
+        ++checked;
+    }
+    EXPECT_GT(checked, 400);
+    // What is left: the offset's error (a millisecond or two, at 5 m/s).
+    EXPECT_LT(worstM, 0.025);
 }
