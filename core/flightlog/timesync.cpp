@@ -200,15 +200,26 @@ TimeOffsetEstimate givenTimeOffset(double offsetS) {
     return e;
 }
 
-TimeOffsetEstimate estimateTimeOffset(const FlightTrack& track, const std::vector<CameraFix>& fixes,
+TimeOffsetEstimate estimateTimeOffset(const FlightTrack& track, const std::vector<CameraFix>& givenFixes,
                                       double searchRangeS, const TimeSyncOptions& options) {
-    const int given = static_cast<int>(fixes.size());
+    const int given = static_cast<int>(givenFixes.size());
+    // A fix without coordinates (a camera that had no GPS yet writes zeros or NaN) tells nothing.
+    std::vector<CameraFix> fixes;
+    fixes.reserve(givenFixes.size());
+    for (const CameraFix& f : givenFixes)
+        if (f.latitudeDeg >= -80 && f.latitudeDeg <= 84 && f.longitudeDeg >= -180 && f.longitudeDeg <= 180 &&
+            !(f.latitudeDeg == 0 && f.longitudeDeg == 0))
+            fixes.push_back(f);
     const std::string advice = "; give the offset with --time-offset-s";
-    if (given < options.minFixes)
-        return refused("only " + std::to_string(given) +
-                           " camera GPS fixes to find the time offset from (needs " +
-                           std::to_string(options.minFixes) + ")" + advice,
-                       given);
+    const int valid = static_cast<int>(fixes.size());
+    if (valid < options.minFixes)
+        return refused(
+            "only " + std::to_string(valid) + " camera GPS fixes to find the time offset from (needs " +
+                std::to_string(options.minFixes) + ")" +
+                (valid < given ? "; " + std::to_string(given - valid) + " more have no valid coordinates"
+                               : std::string()) +
+                advice,
+            given);
     const auto [firstFix, lastFix] = std::minmax_element(
         fixes.begin(), fixes.end(),
         [](const CameraFix& a, const CameraFix& b) { return a.cameraTimeUs < b.cameraTimeUs; });

@@ -159,6 +159,17 @@ TEST(TimeSync, TooFewOrTooShortFixesAreRefused) {
     const TimeOffsetEstimate e = estimateTimeOffset(track, few, 10);
     EXPECT_FALSE(e.ok);
     EXPECT_EQ(e.reason.rfind("only 5 camera GPS fixes", 0), 0u) << e.reason;
+    // Fixes without coordinates (a camera before its first GPS fix writes zeros) do not count.
+    auto blank = cameraFixesOf(path, 1, kTrueOffsetS, 0, 1, 10, 60);
+    for (std::size_t i = 5; i < blank.size(); ++i) blank[i].latitudeDeg = blank[i].longitudeDeg = 0;
+    const TimeOffsetEstimate b = estimateTimeOffset(track, blank, 10);
+    EXPECT_FALSE(b.ok);
+    EXPECT_EQ(b.reason.rfind(
+                  "only 5 camera GPS fixes to find the time offset from (needs 10); 46 more have no valid "
+                  "coordinates",
+                  0),
+              0u)
+        << b.reason;
     const auto brief = cameraFixesOf(path, 10, kTrueOffsetS, 0, 1, 10, 15);
     const TimeOffsetEstimate s = estimateTimeOffset(track, brief, 10);
     EXPECT_FALSE(s.ok);
