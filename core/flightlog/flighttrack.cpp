@@ -82,10 +82,19 @@ FlightTrack::FlightTrack(const FlightLog& log, const TrackOptions& options)
     // interpolation (and the glitch filter's distances), so it goes here, by name.
     std::vector<LogPositionSample> valid;
     valid.reserve(log.positions.size());
-    for (const LogPositionSample& p : log.positions)
-        if (std::isfinite(p.altitudeMslM) && p.latitudeDeg >= -80 && p.latitudeDeg <= 84 &&
-            p.longitudeDeg >= -180 && p.longitudeDeg <= 180)
-            valid.push_back(p);
+    auto dropNonFinite = [](std::optional<double>& value) {
+        if (value && !std::isfinite(*value)) value.reset();
+    };
+    for (LogPositionSample p : log.positions) {
+        if (!(std::isfinite(p.altitudeMslM) && p.latitudeDeg >= -80 && p.latitudeDeg <= 84 &&
+              p.longitudeDeg >= -180 && p.longitudeDeg <= 180))
+            continue;
+        // The optional fields go alone: the fix is still good.
+        dropNonFinite(p.heightAboveTakeoffM);
+        dropNonFinite(p.courseDeg);
+        dropNonFinite(p.groundSpeedMps);
+        valid.push_back(p);
+    }
     if (valid.empty()) throw Error(name + ": the log has no position fix with valid coordinates");
     if (valid.size() < log.positions.size())
         warnings_.push_back(std::to_string(log.positions.size() - valid.size()) +

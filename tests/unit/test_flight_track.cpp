@@ -178,6 +178,10 @@ TEST(FlightTrack, FixesWithoutValidCoordinatesAreDroppedByName) {
     // The track goes straight from the first to the third.
     EXPECT_NEAR(gridOf(track.at(utcUs(0.2))->latitudeDeg, track.at(utcUs(0.2))->longitudeDeg).northM, 1,
                 1e-4);
+    // A course that is not a number is no course: the fix stays, the course comes from the positions.
+    log.positions[2].courseDeg = std::nan("");
+    log.positions[2].groundSpeedMps = 5.0;
+    EXPECT_TRUE(std::isfinite(FlightTrack(log).at(utcUs(0.4))->headingDeg));
     for (LogPositionSample& p : log.positions) p.longitudeDeg = 200;
     log.path = "bad.csv";
     EXPECT_THROW(FlightTrack bad(log), Error);
