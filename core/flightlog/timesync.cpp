@@ -171,14 +171,18 @@ std::string hoverReason(double speedMps, const TimeSyncOptions& options) {
            " m/s; a hover tells no times apart); give the offset with --time-offset-s";
 }
 
-std::string undeterminedReason(double uncertaintyS, const TimeSyncOptions& options) {
+// Either the fixes are too few or too noisy for the movement, or the velocity does not vary (one straight
+// leg: a time offset and a position bias look alike); the figures tell which.
+std::string undeterminedReason(double uncertaintyS, const Fit& fit, const TimeSyncOptions& options) {
     return "the time offset is not determined: uncertainty " +
            (std::isfinite(uncertaintyS) ? formatTrackNumber("%.3g", uncertaintyS) + " s"
                                         : std::string("unbounded")) +
-           " (limit " + formatTrackNumber("%.3g", options.maxUncertaintyS) + " s)" +
+           " (limit " + formatTrackNumber("%.3g", options.maxUncertaintyS) + " s) from " +
+           std::to_string(fit.count) + " camera GPS fixes with a residual RMS of " +
+           formatTrackNumber("%.3g", std::sqrt(fit.meanSquareM2)) + " m" +
            (options.solvePositionBias
-                ? std::string("; the track's velocity varies too little to tell a time offset "
-                              "from a position bias (one straight leg?)")
+                ? std::string("; a track whose velocity hardly varies (one straight leg) cannot "
+                              "tell a time offset from a position bias")
                 : std::string()) +
            "; give the offset with --time-offset-s";
 }
@@ -263,7 +267,7 @@ TimeOffsetEstimate estimateTimeOffset(const FlightTrack& track, const std::vecto
     if (coarse.rmsSpeedMps < options.minRmsSpeedMps)
         return refused(hoverReason(coarse.rmsSpeedMps, options), given);
     if (!(coarse.uncertaintyS <= options.maxUncertaintyS))
-        return refused(undeterminedReason(coarse.uncertaintyS, options), given);
+        return refused(undeterminedReason(coarse.uncertaintyS, best, options), given);
     if (bestK == -steps || bestK == steps)
         return refused("the best time offset lies at the edge of the search range " + range +
                            ": widen the search" + advice,
@@ -308,7 +312,7 @@ TimeOffsetEstimate estimateTimeOffset(const FlightTrack& track, const std::vecto
     e.rmsSpeedMps = d.rmsSpeedMps;
     e.uncertaintyS = d.uncertaintyS;
     if (!(e.uncertaintyS <= options.maxUncertaintyS)) {
-        e.reason = undeterminedReason(e.uncertaintyS, options);
+        e.reason = undeterminedReason(e.uncertaintyS, fit, options);
         return e;
     }
     e.ok = true;

@@ -209,3 +209,17 @@ TEST(TimeSync, GivenOffsetSkipsTheEstimate) {
     EXPECT_FALSE(e.estimated);
     EXPECT_EQ(describeTimeOffset(e), "time offset -1.500 s (given)");
 }
+
+TEST(TimeSync, TooNoisyForTheFlightIsRefusedWithTheFigures) {
+    // 8 m of camera GPS noise at 1 Hz over two legs: 8 / 5 / sqrt(70) = 0.19 s, beyond the 50 ms limit.
+    const PolylinePath path = lawnmower(200, 20, 2, 5);
+    const FlightTrack track(logOf(path, 10));
+    const auto fixes = cameraFixesOf(path, 1, kTrueOffsetS, 8, 5, 5, path.durationS() - 5);
+    TimeSyncOptions wide;
+    wide.maxResidualRmsM = 30;
+    const TimeOffsetEstimate e = estimateTimeOffset(track, fixes, 10, wide);
+    EXPECT_FALSE(e.ok);
+    EXPECT_NE(e.reason.find("the time offset is not determined: uncertainty 0."), std::string::npos)
+        << e.reason;
+    EXPECT_NE(e.reason.find("camera GPS fixes with a residual RMS of 1"), std::string::npos) << e.reason;
+}
