@@ -9,7 +9,6 @@
 #include "flightlog/cameramounting.h"
 #include "geo/cameramodel.h"
 #include "geo/framegeoreferencer.h"
-#include "synthetic_flight.h"
 
 using namespace spectramap;
 
