@@ -1,6 +1,6 @@
 # spectramap_core: every algorithm and file format, headless (QtCore at most, never QtGui/QtWidgets).
 # Its folders follow the data flow, lowest first; each includes only from itself and those before it:
-#   util < cube < spectral < calibrate < classify < evaluate < geo < segment < map < export < flightlog < source < plugin < pipeline < demo
+#   util < cube < spectral < calibrate < classify < evaluate < geo < segment < map < export < store < flightlog < source < plugin < pipeline < demo
 # (tests/tools/check_includes.py checks it, as the CTest test layering.includes.)
 file(GLOB_RECURSE SPECTRAMAP_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)

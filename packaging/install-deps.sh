@@ -16,6 +16,8 @@ packages=(
   libopencv-core-dev libopencv-imgproc-dev libeigen3-dev libgdal-dev libgeos-dev gdal-bin libgeographiclib-dev libmatio-dev
   libgtest-dev libgmock-dev python3
   xvfb xauth
+  # The team map's tests start a throw-away PostGIS server (pg_virtualenv, tests/store/postgis_tests.sh).
+  postgresql postgresql-15-postgis-3 postgresql-common
 )
 for group in "$@"; do
   case "$group" in

@@ -35,5 +35,7 @@ int runEvaluate(const QStringList& arguments);
 int runSources(const QStringList& arguments);
 int runLive(const QStringList& arguments);
 int runCalibrate(const QStringList& arguments);
+int runPublish(const QStringList& arguments);
+int runFlights(const QStringList& arguments);
 
 }  // namespace spectramap::cli

@@ -3,7 +3,7 @@
 //                        [--approx thickness|dp|none --tolerance-px T] [--heading-north true|grid]
 //                        --out MAP.gpkg [--shapefile DIR] [--geojson FILE] [--kml FILE]
 //                        [--mosaic CLASSES.tif [--mosaic-cell-m C]] [--ontology MAP.ttl] [--keep-going]
-//                        [--threads N]
+//                        [--threads N] [--publish STORE [--flight-id ID]]
 #include <unistd.h>
 
 #include <algorithm>
@@ -20,6 +20,8 @@
 #include "runfiles.h"
 #include "spectral/import/libraryimport.h"
 #include "stagetable.h"
+#include "store/storeconnection.h"
+#include "storepublish.h"
 #include "util/atomicfile.h"
 #include "util/error.h"
 #include "util/timing.h"
@@ -43,6 +45,10 @@ int runProcess(const QStringList& arguments) {
     parser.addOption({"ontology", "Also write the map as RDF Turtle (GeoSPARQL geometries).", "file"});
     parser.addOption({"mosaic-cell-m", "Mosaic cell size in metres (default: the finest frame GSD).", "m"});
     parser.addOption({"keep-going", "Skip bad frames, write what could be made, then exit 1."});
+    parser.addOption({"publish",
+                      "After writing the map, publish it into this team map store (a .gpkg path or PG:...).",
+                      "store"});
+    parser.addOption({"flight-id", "The flight's id in the store (default: the flight's name).", "id"});
     int exitCode = 0;
     if (!parseOrExplain(parser, arguments, exitCode)) return exitCode;
     for (const char* name : {"flight", "out"})
@@ -63,6 +69,10 @@ int runProcess(const QStringList& arguments) {
     const ThresholdInfo& thresholdInfo = registry.classifierThreshold(options.classify.classifierId);
 
     const Flight flight = loadFlight(pathOption(parser, "flight"));
+    // Checked before the work: a bad id found after an hour's processing loses nothing but is a waste.
+    const std::string flightId =
+        parser.isSet("flight-id") ? parser.value("flight-id").toStdString() : flight.name;
+    if (parser.isSet("publish")) checkFlightId(flightId);
     std::filesystem::path libraryPath = pathOption(parser, "library");
     if (libraryPath.empty()) {
         if (flight.library.empty()) {
@@ -135,6 +145,14 @@ int runProcess(const QStringList& arguments) {
     printStageTable(result.times, frames, frames);
     std::printf("%-22s %12.1f\n", "export", exportMs);
     std::printf("wrote %s\n", pathOption(parser, "out").c_str());
+    if (parser.isSet("publish")) {
+        FlightRecord record = recordForMap(map, flightId, flight.name);
+        record.libraryName = library.name.empty() ? libraryPath.filename().string() : library.name;
+        record.librarySha256 = sha256OfFile(libraryPath);
+        record.classifier = options.classify.classifierId;
+        record.threshold = result.thresholdUsed;
+        publishAndReport(parser.value("publish").toStdString(), record, map);
+    }
     return result.failedFrames() > 0 ? kExitFailure : kExitOk;
 }
 

@@ -33,7 +33,7 @@ import os
 import re
 import sys
 
-CORE_ORDER = ["util", "cube", "spectral", "calibrate", "classify", "evaluate", "geo", "segment", "map", "export", "flightlog", "source",
+CORE_ORDER = ["util", "cube", "spectral", "calibrate", "classify", "evaluate", "geo", "segment", "map", "export", "store", "flightlog", "source",
               "plugin", "pipeline", "demo"]
 RANK = {name: i for i, name in enumerate(CORE_ORDER)}
 FORBIDDEN_QT_MODULES = ("QtGui", "QtWidgets")

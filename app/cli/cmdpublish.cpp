@@ -1,0 +1,35 @@
+// spectramap-cli publish --map FLIGHT.gpkg --to STORE [--flight-id ID] [--name NAME]
+#include "clicommand.h"
+#include "cliparser.h"
+#include "export/mapimport.h"
+#include "store/storeconnection.h"
+#include "storepublish.h"
+
+namespace spectramap::cli {
+
+int runPublish(const QStringList& arguments) {
+    QCommandLineParser parser;
+    parser.setApplicationDescription(
+        "Publish a flight's map (the GeoPackage process wrote) into a team map store: a GeoPackage "
+        "(many flights in one file) or PostGIS (PG:service=NAME or PG:dbname=... host=...; the password "
+        "from the service file, PGPASSFILE or PGPASSWORD, never on the command line). A flight published "
+        "again is replaced in one transaction.");
+    parser.addOption({"map", "The flight's map GeoPackage (written by process or the workstation).", "file"});
+    parser.addOption({"to", "The store: a .gpkg path or PG:...", "store"});
+    parser.addOption({"flight-id", "The flight's id in the store (default: the map file's name).", "id"});
+    parser.addOption({"name", "The flight's name (default: its id).", "text"});
+    int exitCode = 0;
+    if (!parseOrExplain(parser, arguments, exitCode)) return exitCode;
+    for (const char* name : {"map", "to"})
+        if (!requireOption(parser, name, exitCode)) return exitCode;
+    const std::filesystem::path mapPath = pathOption(parser, "map");
+    const std::string flightId =
+        parser.isSet("flight-id") ? parser.value("flight-id").toStdString() : mapPath.stem().string();
+    const std::string name = parser.isSet("name") ? parser.value("name").toStdString() : flightId;
+    checkFlightId(flightId);
+    const SemanticMap map = readMapGeoPackage(mapPath);
+    publishAndReport(parser.value("to").toStdString(), recordForMap(map, flightId, name), map);
+    return kExitOk;
+}
+
+}  // namespace spectramap::cli
