@@ -28,6 +28,7 @@ add_subdirectory(cuvis)
 add_subdirectory(perf)
 
 add_subdirectory(cli)
+add_subdirectory(store)
 
 add_subdirectory(sdk)
 

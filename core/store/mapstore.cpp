@@ -144,6 +144,7 @@ class MapStore::Session {
 
     OGRLayer* layer(const char* name, bool required = true) {
         OGRLayer* l = ds_->GetLayerByName(name);
+        if (!l && required && std::string(name) != kMapFeaturesLayer) layer(kMapFeaturesLayer, false);
         if (!l && required)
             throwStoreError(displayName_, std::string("not a Spectramap map store (no layer \"") + name +
                                               "\"; publish a flight into it first)");
@@ -288,14 +289,18 @@ class GeoPackageStore final : public MapStore {
             throwStoreError(displayName_, "the folder " + dir.string() + " does not exist");
         if (fs::exists(p, ec)) {
             if (!fs::is_regular_file(p, ec)) throwStoreError(displayName_, "not a file");
-            if (!gdal::identifiedAs(p, "GPKG"))
-                throwStoreError(displayName_, "not a GeoPackage (a map store is a .gpkg file or PG:...)");
         } else if (p.extension() != ".gpkg") {
             throwStoreError(displayName_, "a new GeoPackage store wants the extension .gpkg");
         }
     }
 
   protected:
+    // Checked when opened, not before: a writer may be creating the file (under the lock) just then.
+    void checkIsGeoPackage() const {
+        if (!gdal::identifiedAs(store_, "GPKG"))
+            throwStoreError(displayName_, "not a GeoPackage (a map store is a .gpkg file or PG:...)");
+    }
+
     std::unique_ptr<Session> begin(bool write) override {
         // Readers wait for a commit in progress instead of failing with "database is locked".
         CPLConfigOptionSetter busy("OGR_SQLITE_PRAGMA", ("busy_timeout=" + std::to_string(kBusyTimeoutMs)).c_str(),
@@ -304,8 +309,13 @@ class GeoPackageStore final : public MapStore {
         if (!write) {
             std::error_code ec;
             if (!fs::exists(path, ec)) throwStoreError(displayName_, "no such map store (publish a flight first)");
-            return std::make_unique<Session>(displayName_, openDataset(store_, "GPKG", false, displayName_), -1,
-                                             false);
+            // Opened for update even to read: after a writer was killed mid-transaction, SQLite rolls its
+            // hot journal back on the next open, which a read-only connection refuses ("attempt to write a
+            // readonly database"). A file this user may not write is read as it is.
+            checkIsGeoPackage();
+            const bool writable = ::access(store_.c_str(), W_OK) == 0;
+            return std::make_unique<Session>(displayName_, openDataset(store_, "GPKG", writable, displayName_),
+                                             -1, false);
         }
         // One writer at a time, for the whole write, schema creation included; the kernel drops the lock
         // when the process dies.
@@ -324,6 +334,7 @@ class GeoPackageStore final : public MapStore {
                 ds.reset(driver ? driver->Create(store_.c_str(), 0, 0, 0, GDT_Unknown, nullptr) : nullptr);
                 if (!ds) throwStoreError(displayName_, gdal::lastError("cannot create the GeoPackage"));
             } else {
+                checkIsGeoPackage();
                 ds = openDataset(store_, "GPKG", true, displayName_);
             }
             if (ds->StartTransaction() != OGRERR_NONE)

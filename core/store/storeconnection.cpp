@@ -12,7 +12,8 @@ StoreKind storeKindOf(const std::string& store) {
 
 std::string redactPassword(const std::string& text) {
     // key = value, the value quoted (with \' escapes) or up to the next space; libpq allows spaces around '='.
-    static const std::regex keyValue(R"((password\s*=\s*)('(?:[^'\\]|\\.)*'|\S+))", std::regex::icase);
+    // Preceded by the start, a space or "PG:", so a URI's "&password=" is left to the rule below.
+    static const std::regex keyValue(R"(((?:^|[\s:])password\s*=\s*)('(?:[^'\\]|\\.)*'|\S+))", std::regex::icase);
     // URI userinfo: scheme://user:password@host
     static const std::regex uri(R"((postgres(?:ql)?://[^:/@\s]*:)[^@\s]*@)", std::regex::icase);
     // URI parameter: ?password=... or &password=...
