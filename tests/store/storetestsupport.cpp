@@ -129,7 +129,7 @@ std::optional<std::string> freshPostGisStore(const std::string& database) {
     // Only the throw-away cluster: a developer's own PGHOST must never see these drops.
     const char* enabled = std::getenv("SPECTRAMAP_TEST_POSTGIS");
     if (!enabled || std::string(enabled) != "1") return std::nullopt;
-    const std::string create = "dropdb --if-exists -q " + database + " && createdb " + database +
+    const std::string create = "dropdb --if-exists " + database + " && createdb " + database +
                                " && psql -q -d " + database + " -c 'CREATE EXTENSION postgis' >/dev/null";
     if (std::system(create.c_str()) != 0) throw std::runtime_error("cannot create the database " + database);
     return "PG:dbname=" + database;
