@@ -1,10 +1,12 @@
 #include "storetestsupport.h"
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -19,7 +21,12 @@ namespace spectramap::test {
 namespace fs = std::filesystem;
 
 fs::path scratchDir(const std::string& name) {
-    const fs::path dir = fs::path(SPECTRAMAP_STORE_TEST_WORK) / name;
+    // Under the running test's name: ctest -j runs each test in its own process at the same time.
+    std::string test = "none";
+    if (const auto* info = ::testing::UnitTest::GetInstance()->current_test_info())
+        test = std::string(info->test_suite_name()) + "." + info->name();
+    std::replace(test.begin(), test.end(), '/', '_');
+    const fs::path dir = fs::path(SPECTRAMAP_STORE_TEST_WORK) / test / name;
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;

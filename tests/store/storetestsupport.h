@@ -13,7 +13,7 @@
 
 namespace spectramap::test {
 
-// The test's scratch folder (created, emptied).
+// A scratch folder of the running test (created, emptied).
 std::filesystem::path scratchDir(const std::string& name);
 
 // The 6-frame demo flight processed once per test program (spectramap-cli demo-data + process).
