@@ -72,7 +72,11 @@ int runProcess(const QStringList& arguments) {
     // Checked before the work: a bad id found after an hour's processing loses nothing but is a waste.
     const std::string flightId =
         parser.isSet("flight-id") ? parser.value("flight-id").toStdString() : flight.name;
-    if (parser.isSet("publish")) checkFlightId(flightId);
+    std::unique_ptr<MapStore> store;
+    if (parser.isSet("publish")) {
+        checkFlightId(flightId);
+        store = openStoreForPublish(parser.value("publish").toStdString());
+    }
     std::filesystem::path libraryPath = pathOption(parser, "library");
     if (libraryPath.empty()) {
         if (flight.library.empty()) {
@@ -151,7 +155,7 @@ int runProcess(const QStringList& arguments) {
         record.librarySha256 = sha256OfFile(libraryPath);
         record.classifier = options.classify.classifierId;
         record.threshold = result.thresholdUsed;
-        publishAndReport(parser.value("publish").toStdString(), record, map);
+        publishAndReport(*store, record, map);
     }
     return result.failedFrames() > 0 ? kExitFailure : kExitOk;
 }

@@ -27,8 +27,9 @@ int runPublish(const QStringList& arguments) {
         parser.isSet("flight-id") ? parser.value("flight-id").toStdString() : mapPath.stem().string();
     const std::string name = parser.isSet("name") ? parser.value("name").toStdString() : flightId;
     checkFlightId(flightId);
+    const std::unique_ptr<MapStore> store = openStoreForPublish(parser.value("to").toStdString());
     const SemanticMap map = readMapGeoPackage(mapPath);
-    publishAndReport(parser.value("to").toStdString(), recordForMap(map, flightId, name), map);
+    publishAndReport(*store, recordForMap(map, flightId, name), map);
     return kExitOk;
 }
 

@@ -1,18 +1,25 @@
 #include "storepublish.h"
 
 #include <cstdio>
+#include <filesystem>
 
 #include "store/mapstore.h"
 #include "util/timing.h"
 
 namespace spectramap::cli {
 
-void publishAndReport(const std::string& store, const FlightRecord& record, const SemanticMap& map) {
+std::unique_ptr<MapStore> openStoreForPublish(const std::string& store) {
+    std::unique_ptr<MapStore> opened = MapStore::open(store);
+    // A GeoPackage store is created by its first publish; one that exists must be a store already.
+    if (opened->kind() == StoreKind::PostGis || std::filesystem::exists(store)) opened->listFlights();
+    return opened;
+}
+
+void publishAndReport(MapStore& target, const FlightRecord& record, const SemanticMap& map) {
     Stopwatch watch;
-    const std::unique_ptr<MapStore> target = MapStore::open(store);
-    target->publishFlight(record, map);
+    target.publishFlight(record, map);
     std::printf("published flight %s (%zu features, %d frames) to %s in %.0f ms\n", record.flightId.c_str(),
-                map.features().size(), record.frameCount, target->displayName().c_str(), watch.elapsedMs());
+                map.features().size(), record.frameCount, target.displayName().c_str(), watch.elapsedMs());
 }
 
 }  // namespace spectramap::cli

@@ -26,7 +26,7 @@ namespace {
 
 // A store's error: the store named, its password hidden (GDAL's messages may quote the string).
 [[noreturn]] void throwStoreError(const std::string& displayName, const std::string& problem) {
-    throw Error(redactPassword(displayName + ": " + problem));
+    throw Error(redactPassword(displayName) + ": " + redactPassword(problem));
 }
 
 std::string hexColour(const Rgb8& c) {

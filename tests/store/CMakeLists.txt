@@ -18,3 +18,6 @@ add_test(NAME store.postgis COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/postgis_tests.sh
          $<TARGET_FILE:spectramap_store_tests> $<TARGET_FILE:spectramap-cli> ${STORE_TEST_WORK}/postgis)
 set_tests_properties(store.postgis PROPERTIES SKIP_RETURN_CODE 77 RESOURCE_LOCK postgis TIMEOUT 900
     ENVIRONMENT "SPECTRAMAP_PLUGIN_PATH=${SPECTRAMAP_PLUGIN_BUILD_DIR}")
+# Bad store strings through the program: clear errors, no password in the output (no server needed).
+add_test(NAME cli.bad-store-strings COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_store_test.sh
+         $<TARGET_FILE:spectramap-cli> ${STORE_TEST_WORK}/bad-store-strings)
