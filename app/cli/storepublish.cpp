@@ -10,8 +10,9 @@ namespace spectramap::cli {
 
 std::unique_ptr<MapStore> openStoreForPublish(const std::string& store) {
     std::unique_ptr<MapStore> opened = MapStore::open(store);
-    // A GeoPackage store is created by its first publish; one that exists must be a store already.
-    if (opened->kind() == StoreKind::PostGis || std::filesystem::exists(store)) opened->listFlights();
+    // A GeoPackage store is created by its first publish; a file that exists must be a store already (a
+    // database was reached and checked for PostGIS by open; its first publish makes the tables).
+    if (opened->kind() == StoreKind::GeoPackage && std::filesystem::exists(store)) opened->listFlights();
     return opened;
 }
 

@@ -137,6 +137,9 @@ class MapStore::Session {
 
     void commit() {
         if (!transaction_) return;
+        // The layers' bookkeeping (a GeoPackage's feature counts and extents) goes into the same
+        // transaction; GDAL would otherwise write it on close, in commits of its own after ours.
+        ds_->FlushCache(false);
         transaction_ = false;
         if (ds_->CommitTransaction() != OGRERR_NONE)
             throwStoreError(displayName_, gdal::lastError("the transaction did not commit"));

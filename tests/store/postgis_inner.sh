@@ -30,7 +30,7 @@ check ogrinfo-filter bash -c "ogrinfo -ro -q '$pg' -sql \"SELECT count(*) AS n F
 check remove bash -c "'$cli' flights --store '$pg' --remove tuesday && '$cli' flights --store '$pg' | grep -q '^1 flights'"
 # A wrong password given in the string: refused by the server, the string shown redacted.
 "$cli" flights --store "$pg password=wrong$PGPASSWORD" >"$work/wrong-password.log" 2>&1
-check wrong-password-refused bash -c "grep -q 'PG:dbname=$PGDATABASE password=\*\*\* ' '$work/wrong-password.log' &&
+check wrong-password-refused bash -c "grep -q 'PG:dbname=$PGDATABASE password=\*\*\*: ' '$work/wrong-password.log' &&
   grep -q 'password authentication failed' '$work/wrong-password.log'"
 # The cluster's password in no output of ours and no server log.
 logs="$(dirname "${PG_CLUSTER_CONF_ROOT:-/nonexistent}")/log"
