@@ -48,7 +48,8 @@ int runFlights(const QStringList& arguments) {
     parser.addOption({"store", "The store: a .gpkg path or PG:...", "store"});
     parser.addOption({"json", "Print JSON."});
     parser.addOption({"remove", "Remove this flight (and refresh the latest and changes layers).", "id"});
-    parser.addOption({"changes", "Class transitions from flight OLDER to NEWER on their overlap.", "older,newer"});
+    parser.addOption(
+        {"changes", "Class transitions from flight OLDER to NEWER on their overlap.", "older,newer"});
     int exitCode = 0;
     if (!parseOrExplain(parser, arguments, exitCode)) return exitCode;
     if (!requireOption(parser, "store", exitCode)) return exitCode;

@@ -10,8 +10,8 @@
 namespace spectramap {
 
 struct FlightRecord {
-    std::string flightId;       // checkFlightId's form; the key in every layer (column flight_id)
-    std::string name;           // free text
+    std::string flightId;  // checkFlightId's form; the key in every layer (column flight_id)
+    std::string name;      // free text
     std::int64_t startUtcMs = 0, endUtcMs = 0;  // first and last frame
     int frameCount = 0;
     std::string libraryName;    // empty when not known (a map published without its run)
@@ -19,7 +19,7 @@ struct FlightRecord {
     std::string classifier;     // plugin id
     double threshold = 0;       // in the classifier's unit
     std::string spectramapVersion;
-    std::string processedBy;    // user@host
+    std::string processedBy;  // user@host
     std::int64_t processedAtUtcMs = 0;
 };
 

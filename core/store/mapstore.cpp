@@ -114,7 +114,9 @@ std::string flightFilter(const std::string& flightId) {
     return "flight_id = '" + flightId + "'";
 }
 
-OGRMultiPolygon multiPolygonOf(const OGRGeometry* g) { return polygonParts(g, 0); }
+OGRMultiPolygon multiPolygonOf(const OGRGeometry* g) {
+    return polygonParts(g, 0);
+}
 
 }  // namespace
 
@@ -123,7 +125,10 @@ OGRMultiPolygon multiPolygonOf(const OGRGeometry* g) { return polygonParts(g, 0)
 class MapStore::Session {
   public:
     Session(std::string displayName, gdal::DatasetPtr ds, int lockFd, bool transaction)
-        : displayName_(std::move(displayName)), ds_(std::move(ds)), lockFd_(lockFd), transaction_(transaction) {}
+        : displayName_(std::move(displayName)),
+          ds_(std::move(ds)),
+          lockFd_(lockFd),
+          transaction_(transaction) {}
     ~Session() {
         if (transaction_) ds_->RollbackTransaction();
         ds_.reset();
@@ -172,11 +177,13 @@ class MapStore::Session {
                                                       " (one store holds one UTM zone)");
                 continue;
             }
-            // The same column names in both back ends (OGR's defaults differ: geom/fid vs wkb_geometry/ogc_fid).
+            // The same column names in both back ends (OGR's defaults differ: geom/fid vs
+            // wkb_geometry/ogc_fid).
             const char* options[] = {"GEOMETRY_NAME=geom", "FID=fid", nullptr};
             OGRLayer* created = ds_->CreateLayer(spec.name, &srs, spec.geometry, const_cast<char**>(options));
             if (!created)
-                throwStoreError(displayName_, gdal::lastError(std::string("cannot create the layer ") + spec.name));
+                throwStoreError(displayName_,
+                                gdal::lastError(std::string("cannot create the layer ") + spec.name));
             for (const FieldSpec& f : spec.fields) {
                 OGRFieldDefn field(f.name, f.type);
                 field.SetUnique(f.unique);
@@ -196,7 +203,8 @@ class MapStore::Session {
         l->SetAttributeFilter(nullptr);
         for (GIntBig fid : fids)
             if (l->DeleteFeature(fid) != OGRERR_NONE)
-                throwStoreError(displayName_, gdal::lastError(std::string("cannot delete from ") + l->GetName()));
+                throwStoreError(displayName_,
+                                gdal::lastError(std::string("cannot delete from ") + l->GetName()));
         return static_cast<int>(fids.size());
     }
 
@@ -221,8 +229,9 @@ class MapStore::Session {
         while (std::unique_ptr<OGRFeature> f{features->GetNextFeature()}) {
             auto it = byId.find(f->GetFieldAsString("flight_id"));
             if (it == byId.end()) continue;
-            it->second.features.push_back({f->GetFieldAsInteger("class_id"), f->GetFieldAsString("class_name"),
-                                           f->GetFieldAsString("colour"), multiPolygonOf(f->GetGeometryRef())});
+            it->second.features.push_back({f->GetFieldAsInteger("class_id"),
+                                           f->GetFieldAsString("class_name"), f->GetFieldAsString("colour"),
+                                           multiPolygonOf(f->GetGeometryRef())});
         }
         std::vector<FlightGeometry> out;
         for (auto& [id, g] : byId) out.push_back(std::move(g));
@@ -306,19 +315,20 @@ class GeoPackageStore final : public MapStore {
 
     std::unique_ptr<Session> begin(bool write) override {
         // Readers wait for a commit in progress instead of failing with "database is locked".
-        CPLConfigOptionSetter busy("OGR_SQLITE_PRAGMA", ("busy_timeout=" + std::to_string(kBusyTimeoutMs)).c_str(),
-                                   false);
+        CPLConfigOptionSetter busy("OGR_SQLITE_PRAGMA",
+                                   ("busy_timeout=" + std::to_string(kBusyTimeoutMs)).c_str(), false);
         const fs::path path(store_);
         if (!write) {
             std::error_code ec;
-            if (!fs::exists(path, ec)) throwStoreError(displayName_, "no such map store (publish a flight first)");
+            if (!fs::exists(path, ec))
+                throwStoreError(displayName_, "no such map store (publish a flight first)");
             // Opened for update even to read: after a writer was killed mid-transaction, SQLite rolls its
             // hot journal back on the next open, which a read-only connection refuses ("attempt to write a
             // readonly database"). A file this user may not write is read as it is.
             checkIsGeoPackage();
             const bool writable = ::access(store_.c_str(), W_OK) == 0;
-            return std::make_unique<Session>(displayName_, openDataset(store_, "GPKG", writable, displayName_),
-                                             -1, false);
+            return std::make_unique<Session>(displayName_,
+                                             openDataset(store_, "GPKG", writable, displayName_), -1, false);
         }
         // One writer at a time, for the whole write, schema creation included; the kernel drops the lock
         // when the process dies.
@@ -401,7 +411,8 @@ std::unique_ptr<MapStore> MapStore::open(const std::string& store) {
 
 void MapStore::publishFlight(const FlightRecord& record, const SemanticMap& map) {
     checkFlightId(record.flightId);
-    if (map.footprints().empty()) throwStoreError(displayName_, "flight " + record.flightId + " has no frames");
+    if (map.footprints().empty())
+        throwStoreError(displayName_, "flight " + record.flightId + " has no frames");
     auto session = begin(true);
     session->ensureLayers(map.zone().epsg());
     const std::string filter = flightFilter(record.flightId);

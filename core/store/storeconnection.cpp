@@ -7,13 +7,15 @@
 namespace spectramap {
 
 StoreKind storeKindOf(const std::string& store) {
-    return store.rfind("PG:", 0) == 0 || store.rfind("pg:", 0) == 0 ? StoreKind::PostGis : StoreKind::GeoPackage;
+    return store.rfind("PG:", 0) == 0 || store.rfind("pg:", 0) == 0 ? StoreKind::PostGis
+                                                                    : StoreKind::GeoPackage;
 }
 
 std::string redactPassword(const std::string& text) {
-    // key = value, the value quoted (with \' escapes) or up to the next space; libpq allows spaces around '='.
-    // Preceded by the start, a space or "PG:", so a URI's "&password=" is left to the rule below.
-    static const std::regex keyValue(R"(((?:^|[\s:])password\s*=\s*)('(?:[^'\\]|\\.)*'|\S+))", std::regex::icase);
+    // key = value, the value quoted (with \' escapes) or up to the next space; libpq allows spaces around
+    // '='. Preceded by the start, a space or "PG:", so a URI's "&password=" is left to the rule below.
+    static const std::regex keyValue(R"(((?:^|[\s:])password\s*=\s*)('(?:[^'\\]|\\.)*'|\S+))",
+                                     std::regex::icase);
     // URI userinfo: scheme://user:password@host
     static const std::regex uri(R"((postgres(?:ql)?://[^:/@\s]*:)[^@\s]*@)", std::regex::icase);
     // URI parameter: ?password=... or &password=...

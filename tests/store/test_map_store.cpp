@@ -66,7 +66,8 @@ double total(const std::map<std::string, double>& areas) {
 class StoreTest : public ::testing::TestWithParam<StoreKind> {
   protected:
     std::string freshStore(const std::string& name) {
-        if (GetParam() == StoreKind::GeoPackage) return (test::scratchDir("gpkg_" + name) / "team.gpkg").string();
+        if (GetParam() == StoreKind::GeoPackage)
+            return (test::scratchDir("gpkg_" + name) / "team.gpkg").string();
         const auto store = test::freshPostGisStore("spm_" + name);
         if (!store) return {};
         return *store;
@@ -114,8 +115,8 @@ TEST_P(StoreTest, ThreeOverlappingFlightsFromTwoProcessesAllLand) {
     // Where C (the newest) flew, nothing older shows in latest.
     gdal::ensureInitialised();
     const char* drivers[] = {GetParam() == StoreKind::GeoPackage ? "GPKG" : "PostgreSQL", nullptr};
-    gdal::DatasetPtr ds(GDALDataset::FromHandle(
-        GDALOpenEx(store.c_str(), GDAL_OF_VECTOR, drivers, nullptr, nullptr)));
+    gdal::DatasetPtr ds(
+        GDALDataset::FromHandle(GDALOpenEx(store.c_str(), GDAL_OF_VECTOR, drivers, nullptr, nullptr)));
     ASSERT_TRUE(ds);
     OGRLayer* flightsLayer = ds->GetLayerByName("flights");
     flightsLayer->SetAttributeFilter("flight_id = 'C'");
@@ -166,7 +167,8 @@ TEST_P(StoreTest, TheSameFlightFromTwoProcessesEndsAsOneWholeVersion) {
     writeMapGeoPackage(three, dir / "three.gpkg");
     for (int round = 0; round < 2; ++round) {
         const pid_t p1 = test::spawnCli(
-            {"publish", "--map", (dir / "one.gpkg").string(), "--to", store, "--flight-id", "X"}, dir / "1.log");
+            {"publish", "--map", (dir / "one.gpkg").string(), "--to", store, "--flight-id", "X"},
+            dir / "1.log");
         const pid_t p2 = test::spawnCli(
             {"publish", "--map", (dir / "three.gpkg").string(), "--to", store, "--flight-id", "X"},
             dir / "2.log");
@@ -194,9 +196,10 @@ TEST_P(StoreTest, KillNineMidPublishLeavesThePreviousVersion) {
     opened->publishFlight(recordForMap(demo, "K", "small"), demo);
     // How long an undisturbed publish of the big version takes, start-up included.
     const auto start = std::chrono::steady_clock::now();
-    ASSERT_EQ(test::runCli({"publish", "--map", (dir / "big.gpkg").string(), "--to", store, "--flight-id", "K"},
-                           dir / "timing.log"),
-              0)
+    ASSERT_EQ(
+        test::runCli({"publish", "--map", (dir / "big.gpkg").string(), "--to", store, "--flight-id", "K"},
+                     dir / "timing.log"),
+        0)
         << test::readText(dir / "timing.log");
     const double fullMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -210,7 +213,8 @@ TEST_P(StoreTest, KillNineMidPublishLeavesThePreviousVersion) {
     int killedBeforeCommit = 0;
     for (int attempt = 0; attempt < 6; ++attempt) {
         const pid_t child = test::spawnCli(
-            {"publish", "--map", (dir / "big.gpkg").string(), "--to", store, "--flight-id", "K"}, dir / "kill.log");
+            {"publish", "--map", (dir / "big.gpkg").string(), "--to", store, "--flight-id", "K"},
+            dir / "kill.log");
         // Inside the publish (the child's own figure; before it, reading the map): most kills land in
         // the transaction.
         const double delayMs =
@@ -221,14 +225,17 @@ TEST_P(StoreTest, KillNineMidPublishLeavesThePreviousVersion) {
         const auto flights = MapStore::open(store)->listFlights();
         ASSERT_EQ(flights.size(), 1u);
         const FlightSummary& k = flights[0];
-        const bool small = k.record.name == "small" && k.featureCount == static_cast<int>(demo.features().size()) &&
+        const bool small = k.record.name == "small" &&
+                           k.featureCount == static_cast<int>(demo.features().size()) &&
                            sameAreas(k.classAreasM2, areasByName(demo), 1e-9);
-        const bool whole = k.record.name == "K" && k.featureCount == static_cast<int>(big.features().size()) &&
+        const bool whole = k.record.name == "K" &&
+                           k.featureCount == static_cast<int>(big.features().size()) &&
                            sameAreas(k.classAreasM2, areasByName(big), 1e-9);
         EXPECT_TRUE(small || whole) << "attempt " << attempt << ": " << k.featureCount << " features";
         EXPECT_TRUE(sameAreas(MapStore::open(store)->latestClassAreasM2(),
                               small ? areasByName(demo) : areasByName(big), kLatestTolerance));
-        std::printf("attempt %d: delay %.0f ms, status %d, %s\n", attempt, delayMs, status, small ? "previous" : "new");
+        std::printf("attempt %d: delay %.0f ms, status %d, %s\n", attempt, delayMs, status,
+                    small ? "previous" : "new");
         // Killed after its commit (closing, printing) the new version stands, whole: also fine.
         if (status == -SIGKILL && small) ++killedBeforeCommit;
         if (!small) opened->publishFlight(recordForMap(demo, "K", "small"), demo);
@@ -268,9 +275,7 @@ TEST(StoreBadInput, BadStoresAreClearErrors) {
     };
     EXPECT_NE(message("/nonexistent/folder/team.gpkg").find("the folder /nonexistent/folder does not exist"),
               std::string::npos);
-    {
-        std::ofstream(dir / "notes.gpkg") << "not a database\n";
-    }
+    { std::ofstream(dir / "notes.gpkg") << "not a database\n"; }
     EXPECT_NE(message((dir / "notes.gpkg").string()).find("not a GeoPackage"), std::string::npos);
     writeMapGeoPackage(test::demoMap(), dir / "flight.gpkg");
     EXPECT_NE(message((dir / "flight.gpkg").string()).find("a single flight's map, not a map store"),

@@ -11,7 +11,8 @@ TEST(StoreConnection, PasswordsAreRedactedInEveryForm) {
     EXPECT_EQ(redactPassword("PG:password = 'a b\\' c' host=h"), "PG:password = *** host=h");
     EXPECT_EQ(redactPassword("PG:PASSWORD=x"), "PG:PASSWORD=***");
     EXPECT_EQ(redactPassword("postgresql://u:hunter2@db/m"), "postgresql://u:***@db/m");
-    EXPECT_EQ(redactPassword("postgres://db/m?user=u&password=hunter2&x=1"), "postgres://db/m?user=u&password=***&x=1");
+    EXPECT_EQ(redactPassword("postgres://db/m?user=u&password=hunter2&x=1"),
+              "postgres://db/m?user=u&password=***&x=1");
     EXPECT_EQ(redactPassword("PG:service=team"), "PG:service=team");
     EXPECT_EQ(redactPassword("team.gpkg"), "team.gpkg");
 }
