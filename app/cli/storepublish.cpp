@@ -1,7 +1,6 @@
 #include "storepublish.h"
 
 #include <cstdio>
-#include <filesystem>
 
 #include "store/mapstore.h"
 #include "util/timing.h"
@@ -10,9 +9,7 @@ namespace spectramap::cli {
 
 std::unique_ptr<MapStore> openStoreForPublish(const std::string& store) {
     std::unique_ptr<MapStore> opened = MapStore::open(store);
-    // A GeoPackage store is created by its first publish; a file that exists must be a store already (a
-    // database was reached and checked for PostGIS by open; its first publish makes the tables).
-    if (opened->kind() == StoreKind::GeoPackage && std::filesystem::exists(store)) opened->listFlights();
+    opened->checkCanPublish();
     return opened;
 }
 

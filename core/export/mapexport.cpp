@@ -12,23 +12,17 @@
 
 #include "export/layerstyle.h"
 #include "map/rasterize.h"
-#include "util/utctime.h"
 #include "util/atomicfile.h"
 #include "util/error.h"
 #include "util/gdalsupport.h"
 #include "util/rastersize.h"
+#include "util/utctime.h"
 
 namespace spectramap {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string hexColour(const Rgb8& c) {
-    char text[8];
-    std::snprintf(text, sizeof text, "#%02x%02x%02x", c.r, c.g, c.b);
-    return text;
-}
 
 // Transactions make GeoPackage inserts fast; drivers without them refuse politely, which is not an error.
 bool beginTransaction(OGRLayer* layer) {
@@ -94,32 +88,11 @@ void writeLayers(GDALDataset* ds, const SemanticMap& map, const fs::path& path, 
         OGRLayer* layer = ds->CreateLayer(kMapFeaturesLayer, const_cast<OGRSpatialReference*>(srs),
                                           wkbMultiPolygon, const_cast<char**>(options.data()));
         if (!layer) throwFileError(path, gdal::lastError("cannot create the features layer"));
-        addField(layer, "feat_id", OFTInteger, path);
-        addField(layer, "class_id", OFTInteger, path);
-        addField(layer, "class_name", OFTString, path);
-        addField(layer, "inst_label", OFTString, path);
-        addField(layer, "colour", OFTString, path);
-        addField(layer, "area_m2", OFTReal, path);
-        addField(layer, "frames", OFTString, path);
-        addField(layer, "n_frames", OFTInteger, path);
-        addField(layer, "mean_score", OFTReal, path);
+        for (const MapFieldSpec& field : mapFeatureFields()) addField(layer, field.name, field.type, path);
         const bool transaction = beginTransaction(layer);
         for (const auto& [id, f] : map.features()) {
             OGRFeature feature(layer->GetLayerDefn());
-            feature.SetField("feat_id", f.id);
-            feature.SetField("class_id", f.classId);
-            feature.SetField("class_name", f.className.c_str());
-            feature.SetField("inst_label", f.instanceLabel.c_str());
-            feature.SetField("colour", hexColour(f.colour).c_str());
-            feature.SetField("area_m2", f.areaM2);
-            std::string frames;
-            for (int frame : f.frameIds) frames += (frames.empty() ? "" : ",") + std::to_string(frame);
-            feature.SetField("frames", frames.c_str());
-            feature.SetField("n_frames", static_cast<int>(f.frameIds.size()));
-            if (std::isfinite(f.meanScore))
-                feature.SetField("mean_score", f.meanScore);
-            else
-                feature.SetFieldNull(feature.GetFieldIndex("mean_score"));
+            setMapFeatureFields(feature, f);
             if (styles)
                 feature.SetStyleString(
                     ("BRUSH(fc:" + hexColour(f.colour) + "c0);PEN(c:" + hexColour(f.colour) + ")").c_str());
@@ -132,18 +105,12 @@ void writeLayers(GDALDataset* ds, const SemanticMap& map, const fs::path& path, 
         OGRLayer* layer = ds->CreateLayer(kMapFootprintsLayer, const_cast<OGRSpatialReference*>(srs),
                                           wkbPolygon, const_cast<char**>(options.data()));
         if (!layer) throwFileError(path, gdal::lastError("cannot create the footprints layer"));
-        addField(layer, "frame_id", OFTInteger, path);
-        addField(layer, "time_utc", OFTString, path);
-        addField(layer, "gsd_m", OFTReal, path);
-        addField(layer, "area_m2", OFTReal, path);
+        for (const MapFieldSpec& field : mapFootprintFields()) addField(layer, field.name, field.type, path);
         const bool transaction = beginTransaction(layer);
         for (const MapFootprint& fp : map.footprints()) {
             OGRFeature feature(layer->GetLayerDefn());
             const OGRPolygon polygon = fp.polygon();
-            feature.SetField("frame_id", fp.frameId);
-            feature.SetField("time_utc", formatUtcTime(fp.timeUtcMs).c_str());
-            feature.SetField("gsd_m", fp.gsdM);
-            feature.SetField("area_m2", polygon.get_Area());
+            setMapFootprintFields(feature, fp, polygon);
             place(feature, polygon);
             commit(layer, feature, "footprint of frame " + std::to_string(fp.frameId));
         }
@@ -251,6 +218,50 @@ AfterLayers shapefileStyle(const SemanticMap& map, const char* layerName) {
 }
 
 }  // namespace
+
+std::string hexColour(const Rgb8& c) {
+    char text[8];
+    std::snprintf(text, sizeof text, "#%02x%02x%02x", c.r, c.g, c.b);
+    return text;
+}
+
+const std::vector<MapFieldSpec>& mapFeatureFields() {
+    static const std::vector<MapFieldSpec> fields{
+        {"feat_id", OFTInteger},   {"class_id", OFTInteger}, {"class_name", OFTString},
+        {"inst_label", OFTString}, {"colour", OFTString},    {"area_m2", OFTReal},
+        {"frames", OFTString},     {"n_frames", OFTInteger}, {"mean_score", OFTReal}};
+    return fields;
+}
+
+const std::vector<MapFieldSpec>& mapFootprintFields() {
+    static const std::vector<MapFieldSpec> fields{
+        {"frame_id", OFTInteger}, {"time_utc", OFTString}, {"gsd_m", OFTReal}, {"area_m2", OFTReal}};
+    return fields;
+}
+
+void setMapFeatureFields(OGRFeature& row, const MapFeature& f) {
+    row.SetField("feat_id", f.id);
+    row.SetField("class_id", f.classId);
+    row.SetField("class_name", f.className.c_str());
+    row.SetField("inst_label", f.instanceLabel.c_str());
+    row.SetField("colour", hexColour(f.colour).c_str());
+    row.SetField("area_m2", f.areaM2);
+    std::string frames;
+    for (int frame : f.frameIds) frames += (frames.empty() ? "" : ",") + std::to_string(frame);
+    row.SetField("frames", frames.c_str());
+    row.SetField("n_frames", static_cast<int>(f.frameIds.size()));
+    if (std::isfinite(f.meanScore))
+        row.SetField("mean_score", f.meanScore);
+    else
+        row.SetFieldNull(row.GetFieldIndex("mean_score"));
+}
+
+void setMapFootprintFields(OGRFeature& row, const MapFootprint& fp, const OGRPolygon& polygon) {
+    row.SetField("frame_id", fp.frameId);
+    row.SetField("time_utc", formatUtcTime(fp.timeUtcMs).c_str());
+    row.SetField("gsd_m", fp.gsdM);
+    row.SetField("area_m2", polygon.get_Area());
+}
 
 std::string wktForEpsg(int epsg) {
     OGRSpatialReference srs = srsFor(epsg);

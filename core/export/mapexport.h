@@ -7,6 +7,8 @@
 //   footprints: frame_id, time_utc (ISO-8601), gsd_m, area_m2
 // GeoPackage and Shapefile are in the map CRS (UTM, EPSG 326zz/327zz); GeoJSON (RFC 7946) and KML in WGS 84
 // longitude/latitude. KML features carry an OGR style (fill in the class colour).
+#include <ogr_feature.h>
+
 #include <array>
 #include <filesystem>
 #include <string>
@@ -21,6 +23,18 @@ inline constexpr const char* kMapFeaturesLayer = "features";
 inline constexpr const char* kMapFootprintsLayer = "footprints";
 // The QGIS style table in a GeoPackage (see layerstyle.h).
 inline constexpr const char* kLayerStylesTable = "layer_styles";
+
+// The fields of the two layers in order, and one row's values (the geometry is the caller's): every vector
+// export writes them, and the team map store (store/mapstore.h) after its flight_id.
+struct MapFieldSpec {
+    const char* name;
+    OGRFieldType type;
+};
+const std::vector<MapFieldSpec>& mapFeatureFields();
+const std::vector<MapFieldSpec>& mapFootprintFields();
+void setMapFeatureFields(OGRFeature& row, const MapFeature& feature);
+void setMapFootprintFields(OGRFeature& row, const MapFootprint& footprint, const OGRPolygon& polygon);
+std::string hexColour(const Rgb8& colour);  // "#rrggbb"
 
 // Layers "features" and "footprints", and their QGIS styles (class colours) in the table "layer_styles".
 void writeMapGeoPackage(const SemanticMap& map, const std::filesystem::path& path);

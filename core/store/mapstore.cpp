@@ -29,12 +29,6 @@ namespace {
     throw Error(redactPassword(displayName) + ": " + redactPassword(problem));
 }
 
-std::string hexColour(const Rgb8& c) {
-    char text[8];
-    std::snprintf(text, sizeof text, "#%02x%02x%02x", c.r, c.g, c.b);
-    return text;
-}
-
 struct FieldSpec {
     const char* name;
     OGRFieldType type;
@@ -46,6 +40,12 @@ struct LayerSpec {
     OGRwkbGeometryType geometry;
     std::vector<FieldSpec> fields;
 };
+
+std::vector<FieldSpec> withFlightId(const std::vector<MapFieldSpec>& fields) {
+    std::vector<FieldSpec> out{{"flight_id", OFTString}};
+    for (const MapFieldSpec& f : fields) out.push_back({f.name, f.type});
+    return out;
+}
 
 // The schema: flight_id first in every layer, then the fields of a map GeoPackage (mapexport.h).
 const std::vector<LayerSpec>& storeLayers() {
@@ -64,25 +64,8 @@ const std::vector<LayerSpec>& storeLayers() {
           {"version", OFTString},
           {"processed_by", OFTString},
           {"processed_at", OFTString}}},
-        {kMapFeaturesLayer,
-         wkbMultiPolygon,
-         {{"flight_id", OFTString},
-          {"feat_id", OFTInteger},
-          {"class_id", OFTInteger},
-          {"class_name", OFTString},
-          {"inst_label", OFTString},
-          {"colour", OFTString},
-          {"area_m2", OFTReal},
-          {"frames", OFTString},
-          {"n_frames", OFTInteger},
-          {"mean_score", OFTReal}}},
-        {kMapFootprintsLayer,
-         wkbPolygon,
-         {{"flight_id", OFTString},
-          {"frame_id", OFTInteger},
-          {"time_utc", OFTString},
-          {"gsd_m", OFTReal},
-          {"area_m2", OFTReal}}},
+        {kMapFeaturesLayer, wkbMultiPolygon, withFlightId(mapFeatureFields())},
+        {kMapFootprintsLayer, wkbPolygon, withFlightId(mapFootprintFields())},
         {kStoreLatestLayer,
          wkbMultiPolygon,
          {{"flight_id", OFTString},
@@ -306,7 +289,32 @@ class GeoPackageStore final : public MapStore {
         }
     }
 
+    void checkCanPublish() override {
+        std::error_code ec;
+        if (!fs::exists(store_, ec)) return;  // the publish creates it
+        // Shared: waits while a writer holds the file (creating it, say), as a publish would.
+        const int fd = lockFile(LOCK_SH);
+        try {
+            MapStore::checkCanPublish();
+        } catch (...) {
+            ::close(fd);
+            throw;
+        }
+        ::close(fd);
+    }
+
   protected:
+    int lockFile(int operation) const {
+        const std::string lockPath = store_ + ".lock";
+        const int fd = ::open(lockPath.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+        if (fd < 0) throwStoreError(displayName_, "cannot open the lock file " + lockPath);
+        if (::flock(fd, operation) != 0) {
+            ::close(fd);
+            throwStoreError(displayName_, "cannot lock " + lockPath);
+        }
+        return fd;
+    }
+
     // Checked when opened, not before: a writer may be creating the file (under the lock) just then.
     void checkIsGeoPackage() const {
         if (!gdal::identifiedAs(store_, "GPKG"))
@@ -332,13 +340,7 @@ class GeoPackageStore final : public MapStore {
         }
         // One writer at a time, for the whole write, schema creation included; the kernel drops the lock
         // when the process dies.
-        const std::string lockPath = store_ + ".lock";
-        const int fd = ::open(lockPath.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-        if (fd < 0) throwStoreError(displayName_, "cannot open the lock file " + lockPath);
-        if (::flock(fd, LOCK_EX) != 0) {
-            ::close(fd);
-            throwStoreError(displayName_, "cannot lock " + lockPath);
-        }
+        const int fd = lockFile(LOCK_EX);
         try {
             std::error_code ec;
             gdal::DatasetPtr ds;
@@ -409,6 +411,11 @@ std::unique_ptr<MapStore> MapStore::open(const std::string& store) {
     return std::make_unique<GeoPackageStore>(store);
 }
 
+void MapStore::checkCanPublish() {
+    auto session = begin(false);
+    session->layer(kMapFeaturesLayer, false);  // one without flight_id is refused
+}
+
 void MapStore::publishFlight(const FlightRecord& record, const SemanticMap& map) {
     checkFlightId(record.flightId);
     if (map.footprints().empty())
@@ -426,10 +433,7 @@ void MapStore::publishFlight(const FlightRecord& record, const SemanticMap& map)
         OGRFeature row(footprints->GetLayerDefn());
         const OGRPolygon polygon = fp.polygon();
         row.SetField("flight_id", record.flightId.c_str());
-        row.SetField("frame_id", fp.frameId);
-        row.SetField("time_utc", formatUtcTime(fp.timeUtcMs).c_str());
-        row.SetField("gsd_m", fp.gsdM);
-        row.SetField("area_m2", polygon.get_Area());
+        setMapFootprintFields(row, fp, polygon);
         row.SetGeometry(&polygon);
         session->insert(footprints, row);
         polygons.push_back(polygon);
@@ -437,20 +441,7 @@ void MapStore::publishFlight(const FlightRecord& record, const SemanticMap& map)
     for (const auto& [id, f] : map.features()) {
         OGRFeature row(features->GetLayerDefn());
         row.SetField("flight_id", record.flightId.c_str());
-        row.SetField("feat_id", f.id);
-        row.SetField("class_id", f.classId);
-        row.SetField("class_name", f.className.c_str());
-        row.SetField("inst_label", f.instanceLabel.c_str());
-        row.SetField("colour", hexColour(f.colour).c_str());
-        row.SetField("area_m2", f.areaM2);
-        std::string frames;
-        for (int frame : f.frameIds) frames += (frames.empty() ? "" : ",") + std::to_string(frame);
-        row.SetField("frames", frames.c_str());
-        row.SetField("n_frames", static_cast<int>(f.frameIds.size()));
-        if (std::isfinite(f.meanScore))
-            row.SetField("mean_score", f.meanScore);
-        else
-            row.SetFieldNull(row.GetFieldIndex("mean_score"));
+        setMapFeatureFields(row, f);
         row.SetGeometry(&f.geometry);
         session->insert(features, row);
     }

@@ -47,6 +47,10 @@ class MapStore {
     // The store string as it may be printed (redactPassword).
     const std::string& displayName() const { return displayName_; }
 
+    // Whether a publish can go ahead, before the work that makes the map: the server reached, a GeoPackage
+    // that exists being a store (not a single flight's map). Throws Error.
+    virtual void checkCanPublish();
+
     // Adds the flight, or replaces every row of a flight of that id, and refreshes latest and changes, in
     // one transaction. Throws Error for a map in another CRS than the store's, or an empty map.
     void publishFlight(const FlightRecord& record, const SemanticMap& map);

@@ -32,8 +32,10 @@ check remove bash -c "'$cli' flights --store '$pg' --remove tuesday && '$cli' fl
 "$cli" flights --store "$pg password=wrong$PGPASSWORD" >"$work/wrong-password.log" 2>&1
 check wrong-password-refused bash -c "grep -q 'PG:dbname=$PGDATABASE password=\*\*\*: ' '$work/wrong-password.log' &&
   grep -q 'password authentication failed' '$work/wrong-password.log'"
-# The cluster's password in no output of ours and no server log.
 logs="$(dirname "${PG_CLUSTER_CONF_ROOT:-/nonexistent}")/log"
+# The kill -9 test's children died inside their transactions (the server saw them go, and rolled back).
+check killed-in-transaction bash -c "grep -h 'unexpected EOF on client connection with an open transaction' '$logs'/*.log | wc -l | grep -qv '^0$'"
+# The cluster's password in no output of ours and no server log.
 if grep -rlF -- "$PGPASSWORD" "$work" "$logs" 2>/dev/null; then
   echo "FAIL the password appears in the files above"; fail=1
 else

@@ -190,7 +190,7 @@ TEST_P(StoreTest, KillNineMidPublishLeavesThePreviousVersion) {
     const std::string store = freshStore("kill");
     const fs::path dir = test::scratchDir("kill_" + std::to_string(static_cast<int>(GetParam())));
     const SemanticMap& demo = test::demoMap();
-    const SemanticMap big = test::shiftedMap(demo, 0, 0, 0, 20);
+    const SemanticMap big = test::shiftedMap(demo, 0, 0, 0, 40);
     writeMapGeoPackage(big, dir / "big.gpkg");
     auto opened = MapStore::open(store);
     opened->publishFlight(recordForMap(demo, "K", "small"), demo);
@@ -210,18 +210,22 @@ TEST_P(StoreTest, KillNineMidPublishLeavesThePreviousVersion) {
     ASSERT_GT(publishMs, 0) << timing;
     opened->publishFlight(recordForMap(demo, "K", "small"), demo);
     std::mt19937 random(21);
-    int killedBeforeCommit = 0;
-    for (int attempt = 0; attempt < 6; ++attempt) {
+    double startupMs = fullMs - publishMs;
+    int killedBeforeCommit = 0, killedInTransaction = 0;
+    for (int attempt = 0; attempt < 8; ++attempt) {
         const pid_t child = test::spawnCli(
             {"publish", "--map", (dir / "big.gpkg").string(), "--to", store, "--flight-id", "K"},
             dir / "kill.log");
-        // Inside the publish (the child's own figure; before it, reading the map): most kills land in
-        // the transaction.
+        // Inside the publish (the child's own figure; before it, start-up and reading the map): most kills
+        // land in the transaction.
         const double delayMs =
-            fullMs - publishMs + std::uniform_real_distribution<double>(0.0, 0.6)(random) * publishMs;
+            startupMs + std::uniform_real_distribution<double>(0.0, 0.6)(random) * publishMs;
         std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(delayMs * 1000)));
         ::kill(child, SIGKILL);
         const int status = test::waitChild(child);
+        // A GeoPackage writer killed inside its transaction leaves SQLite's hot journal (rolled back by the
+        // next open): proof that the kill hit the write itself, not the start-up.
+        if (GetParam() == StoreKind::GeoPackage && fs::exists(store + "-journal")) ++killedInTransaction;
         const auto flights = MapStore::open(store)->listFlights();
         ASSERT_EQ(flights.size(), 1u);
         const FlightSummary& k = flights[0];
@@ -238,8 +242,12 @@ TEST_P(StoreTest, KillNineMidPublishLeavesThePreviousVersion) {
                     small ? "previous" : "new");
         // Killed after its commit (closing, printing) the new version stands, whole: also fine.
         if (status == -SIGKILL && small) ++killedBeforeCommit;
+        if (status == 0) startupMs *= 0.7;  // a warm start-up is shorter than the measured one
         if (!small) opened->publishFlight(recordForMap(demo, "K", "small"), demo);
     }
+    if (GetParam() == StoreKind::GeoPackage) EXPECT_GE(killedInTransaction, 1);
+    std::printf("%d kills left the previous version, %d inside the transaction (hot journal)\n",
+                killedBeforeCommit, killedInTransaction);
     EXPECT_GE(killedBeforeCommit, 2) << "the publish ended before the kill too often (" << publishMs << " of "
                                      << fullMs << " ms)";
 }
