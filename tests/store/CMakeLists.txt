@@ -21,3 +21,19 @@ set_tests_properties(store.postgis PROPERTIES SKIP_RETURN_CODE 77 RESOURCE_LOCK 
 # Bad store strings through the program: clear errors, no password in the output (no server needed).
 add_test(NAME cli.bad-store-strings COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_store_test.sh
          $<TARGET_FILE:spectramap-cli> ${STORE_TEST_WORK}/bad-store-strings)
+# process --publish into a GeoPackage store, on the CLI tests' demo flight; then the listing names the run.
+set(CLI_DEMO ${CMAKE_BINARY_DIR}/tests/cli/work/demo)
+add_test(NAME cli.process-publish-gpkg
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/expect.sh 0 "published flight d1 [(][0-9]+ features, 2 frames[)] to .*team[.]gpkg in"
+                 -- $<TARGET_FILE:spectramap-cli> process --flight ${CLI_DEMO} --measure sam
+                 --out ${STORE_TEST_WORK}/cli-d1.gpkg --publish ${STORE_TEST_WORK}/cli-team/team.gpkg --flight-id d1)
+add_test(NAME cli.process-publish-gpkg-setup COMMAND ${CMAKE_COMMAND} -E rm -rf ${STORE_TEST_WORK}/cli-team)
+add_test(NAME cli.process-publish-gpkg-mkdir COMMAND ${CMAKE_COMMAND} -E make_directory ${STORE_TEST_WORK}/cli-team)
+set_tests_properties(cli.process-publish-gpkg-setup PROPERTIES FIXTURES_SETUP cli_team_clean)
+set_tests_properties(cli.process-publish-gpkg-mkdir PROPERTIES FIXTURES_SETUP cli_team_dir FIXTURES_REQUIRED cli_team_clean)
+set_tests_properties(cli.process-publish-gpkg PROPERTIES FIXTURES_REQUIRED "demo_flight;cli_team_dir"
+                     FIXTURES_SETUP cli_team_store)
+add_test(NAME cli.flights-json-gpkg
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/expect.sh 0 "\"classifier\": \"classifiers.sam\",.*\"flight_id\": \"d1\",.*\"library_sha256\": \"[0-9a-f]{64}\""
+                 -- bash -c "$<TARGET_FILE:spectramap-cli> flights --store ${STORE_TEST_WORK}/cli-team/team.gpkg --json | tr -d '\\n'")
+set_tests_properties(cli.flights-json-gpkg PROPERTIES FIXTURES_REQUIRED cli_team_store)

@@ -35,6 +35,9 @@ check wrong-password-refused bash -c "grep -q 'PG:dbname=$PGDATABASE password=\*
 logs="$(dirname "${PG_CLUSTER_CONF_ROOT:-/nonexistent}")/log"
 # The kill -9 test's children died inside their transactions (the server saw them go, and rolled back).
 check killed-in-transaction bash -c "grep -h 'unexpected EOF on client connection with an open transaction' '$logs'/*.log | wc -l | grep -qv '^0$'"
+# A database without PostGIS is refused, not filled with bytea geometries.
+createdb plain
+check no-postgis bash -c "'$cli' flights --store PG:dbname=plain 2>&1 | grep -q 'PG:dbname=plain: the database has no PostGIS'"
 # The cluster's password in no output of ours and no server log.
 if grep -rlF -- "$PGPASSWORD" "$work" "$logs" 2>/dev/null; then
   echo "FAIL the password appears in the files above"; fail=1
