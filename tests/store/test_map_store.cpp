@@ -18,6 +18,12 @@
 #include "util/gdalsupport.h"
 
 namespace spectramap {
+
+// gtest names the parameter in test names (ctest -N) by this.
+void PrintTo(StoreKind kind, std::ostream* os) {
+    *os << (kind == StoreKind::GeoPackage ? "GeoPackage" : "PostGIS");
+}
+
 namespace {
 
 namespace fs = std::filesystem;
