@@ -295,6 +295,25 @@ TEST(StoreBadInput, BadStoresAreClearErrors) {
     EXPECT_NE(message((dir / "flight.gpkg").string()).find("a single flight's map, not a map store"),
               std::string::npos);
     EXPECT_NE(message((dir / "missing.gpkg").string()).find("no such map store"), std::string::npos);
+    // One UTM zone per store: a flight of another zone is refused, the store unchanged.
+    const std::string store = (dir / "team.gpkg").string();
+    const SemanticMap& demo = test::demoMap();
+    MapStore::open(store)->publishFlight(recordForMap(demo, "A", "A"), demo);
+    const SemanticMap elsewhere =
+        SemanticMap::restore(UtmZone{33, true}, demo.classes(), demo.footprints(), [&] {
+            std::vector<MapFeature> features;
+            for (const auto& [id, f] : demo.features()) features.push_back(f);
+            return features;
+        }());
+    try {
+        MapStore::open(store)->publishFlight(recordForMap(elsewhere, "B", "B"), elsewhere);
+        ADD_FAILURE() << "a flight of another UTM zone was published";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("the store's map CRS is EPSG:32614, the flight's EPSG:32633"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_EQ(MapStore::open(store)->listFlights().size(), 1u);
     // A server that is not there: named, the password hidden.
     const std::string refused = message("PG:host=127.0.0.1 port=1 dbname=x user=u password=s3cretpw");
     EXPECT_NE(refused.find("password=***"), std::string::npos) << refused;
