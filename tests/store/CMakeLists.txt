@@ -37,3 +37,8 @@ add_test(NAME cli.flights-json-gpkg
          COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/expect.sh 0 "\"classifier\": \"classifiers.sam\",.*\"flight_id\": \"d1\",.*\"library_sha256\": \"[0-9a-f]{64}\""
                  -- bash -c "$<TARGET_FILE:spectramap-cli> flights --store ${STORE_TEST_WORK}/cli-team/team.gpkg --json | tr -d '\\n'")
 set_tests_properties(cli.flights-json-gpkg PROPERTIES FIXTURES_REQUIRED cli_team_store)
+# publish --map with the run's library and classifier: the listing records them.
+add_test(NAME cli.publish-with-run
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/expect.sh 0 "\"classifier\": \"classifiers.sid\",.*\"flight_id\": \"d2\",.*\"library_sha256\": \"[0-9a-f]{64}\",.*\"threshold\": 0.5"
+                 -- bash -c "$<TARGET_FILE:spectramap-cli> publish --map ${STORE_TEST_WORK}/cli-d1.gpkg --to ${STORE_TEST_WORK}/cli-team/team.gpkg --flight-id d2 --library ${CLI_DEMO}/library.json --classifier classifiers.sid --threshold 0.5 >/dev/null && $<TARGET_FILE:spectramap-cli> flights --store ${STORE_TEST_WORK}/cli-team/team.gpkg --json | tr -d '\\n'")
+set_tests_properties(cli.publish-with-run PROPERTIES FIXTURES_REQUIRED cli_team_store)
