@@ -1,0 +1,38 @@
+#include "flightlog/logtidy.h"
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "util/error.h"
+
+namespace spectramap {
+
+namespace {
+
+// Stable, so of two samples at one time the one logged first is kept.
+template <typename Sample>
+void sortAndDedupe(std::vector<Sample>& samples, const char* what, std::vector<std::string>& warnings) {
+    std::stable_sort(samples.begin(), samples.end(),
+                     [](const Sample& a, const Sample& b) { return a.timeUtcUs < b.timeUtcUs; });
+    const auto end = std::unique(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) {
+        return a.timeUtcUs == b.timeUtcUs;
+    });
+    const auto dropped = std::distance(end, samples.end());
+    samples.erase(end, samples.end());
+    if (dropped > 0)
+        warnings.push_back(std::to_string(dropped) + " " + what +
+                           " sample(s) at a time already logged were dropped (the first one kept)");
+}
+
+}  // namespace
+
+void tidyFlightLog(FlightLog& log, const std::filesystem::path& path) {
+    sortAndDedupe(log.positions, "position", log.warnings);
+    sortAndDedupe(log.attitudes, "attitude", log.warnings);
+    sortAndDedupe(log.headings, "heading", log.warnings);
+    sortAndDedupe(log.gimbal, "gimbal", log.warnings);
+    if (log.positions.empty()) throwFileError(path, "holds no position at all (no GPS fix)");
+}
+
+}  // namespace spectramap
