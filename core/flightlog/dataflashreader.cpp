@@ -85,18 +85,18 @@ class DataFlashParser {
             if (size_ - at < 3) {
                 if (data_[at] == kHead1 && (size_ - at < 2 || data_[at + 1] == kHead2))
                     truncated(at, "a message head");
-                skipTo(at, "bytes that are not a message head");
+                skipTo(at, true);
                 continue;
             }
             if (data_[at] != kHead1 || data_[at + 1] != kHead2) {
-                skipTo(at, "bytes that are not a message head");
+                skipTo(at, true);
                 continue;
             }
             const int id = data_[at + 2];
             const auto it = formats_.find(id);
             if (it == formats_.end()) {
                 unknownIds_.push_back("unknown message id " + std::to_string(id) + " at byte " + std::to_string(at));
-                skipTo(at, "");
+                skipTo(at, false);
                 continue;
             }
             const DataFlashFormat& format = it->second;
@@ -127,12 +127,13 @@ class DataFlashParser {
              " runs past the end)");
     }
 
-    // Resynchronises on the next head, as pymavlink does after a bad byte.
-    void skipTo(std::size_t& at, const char* /*why*/) {
+    // Resynchronises on the next head, as pymavlink does after a bad byte (junk: counted as such; else the
+    // message of an unknown id, counted by itself).
+    void skipTo(std::size_t& at, bool junk) {
         std::size_t next = at + 1;
         while (next + 1 < size_ && !(data_[next] == kHead1 && data_[next + 1] == kHead2)) ++next;
         if (next + 1 >= size_) next = size_;
-        skippedBytes_ += next - at;
+        if (junk) skippedBytes_ += next - at;
         at = next;
     }
 
