@@ -35,5 +35,6 @@ int runEvaluate(const QStringList& arguments);
 int runSources(const QStringList& arguments);
 int runLive(const QStringList& arguments);
 int runCalibrate(const QStringList& arguments);
+int runLog(const QStringList& arguments);
 
 }  // namespace spectramap::cli

@@ -27,6 +27,7 @@ const std::vector<CliCommand>& commands() {
         {"sources", "List the camera-source plugins (replay, Cuvis) and what each can open", runSources},
         {"live", "Real-time mapping: map frames from a camera source as they arrive (bounded, drop-oldest)",
          runLive},
+        {"log", "Describe a drone flight log (PX4 ULog, ArduPilot DataFlash, CSV flight record)", runLog},
     };
     return table;
 }

@@ -579,3 +579,44 @@ cli_test(library-pick-window 0 "(created class|added a spectrum to class) \"mean
 set_tests_properties(cli.library-pick-window PROPERTIES FIXTURES_REQUIRED demo_flight)
 cli_test(library-pick-even-window 2 "--window wants an odd number of pixels" ${CLI} library pick --cube x.img --pixel 1,1
          --window 2 --name m --library ${WORK}/picked_even.json)
+
+# Flight logs: log info on each format (the DataFlash and CSV seeds of the fuzz corpora), and bad inputs.
+set(LOG_SEEDS ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus)
+cli_test(log-info-dataflash 0 "Format: +ArduPilot DataFlash" ${CLI} log info ${LOG_SEEDS}/dataflash/arducopter.bin)
+cli_test(log-info-dataflash-utc 0 "Time span: +2024-02-05T10:17:18.789Z" ${CLI} log info
+         ${LOG_SEEDS}/dataflash/arducopter.bin)
+cli_test(log-info-written-ulog-json 0 "\"attitudes\": 8" ${CLI} log info --json ${LOG_SEEDS}/ulog/written.ulg)
+cli_test(log-info-dji 0 "Format: +DJI flight record CSV" ${CLI} log info ${LOG_SEEDS}/csv_flight_log/dji.csv)
+cli_test(log-info-dji-no-fix 0 "Warning: +1 row[(]s[)] without a position fix" ${CLI} log info
+         ${LOG_SEEDS}/csv_flight_log/dji.csv)
+cli_test(log-info-mapped-csv 0 "Headings: +2" ${CLI} log info ${LOG_SEEDS}/csv_flight_log/mapped.csv
+         --log-columns time=t,lat=Lat,lon=Lon,alt=Alt,yaw=Yaw)
+cli_test(log-info-csv-no-mapping 1 "mapped.csv: is not a ULog, a DataFlash log or a DJI flight record CSV" ${CLI}
+         log info ${LOG_SEEDS}/csv_flight_log/mapped.csv)
+cli_test(log-info-bad-role 2 "--log-columns: .*unknown role \"speed\"" ${CLI} log info
+         ${LOG_SEEDS}/csv_flight_log/mapped.csv --log-columns time=t,speed=Lat)
+cli_test(log-info-missing 1 "/nonexistent/log.ulg: no such file" ${CLI} log info /nonexistent/log.ulg)
+cli_test(log-no-action 2 "log wants an action: info" ${CLI} log)
+file(WRITE ${WORK}/log-bad-number.csv "t,Lat,Lon\n1713457800,52.1,13.2\n1713457801,52.x,13.3\n")
+cli_test(log-info-bad-number 1 "log-bad-number.csv: line 3, column 'Lat': \"52.x\" is not a number" ${CLI} log info
+         ${WORK}/log-bad-number.csv --log-columns time=t,lat=Lat,lon=Lon)
+file(WRITE ${WORK}/log-unknown.txt "just some text\n")
+cli_test(log-info-unknown-format 1 "log-unknown.txt: is not a ULog, a DataFlash log or a DJI flight record CSV"
+         ${CLI} log info ${WORK}/log-unknown.txt)
+cli_test(log-info-truncated-seed 1 "tagged_prefix.ulg: truncated at byte 6000" ${CLI} log info
+         ${LOG_SEEDS}/ulog/tagged_prefix.ulg)
+set(PX4_EVENTS ${DATA}/px4_ulog/sample_px4_events.ulg)
+if(EXISTS ${PX4_EVENTS})
+  cli_test(log-info-px4 0 "Positions: +423" ${CLI} log info ${PX4_EVENTS})
+  cli_test(log-info-px4-span 0 "Time span: +2024-03-18T14:49:19.526Z - 2024-03-18T14:49:41.470Z" ${CLI} log info
+           ${PX4_EVENTS})
+  cli_test(log-info-px4-no-fix 0 "\"160 vehicle_gps_position row[(]s[)] without a 3D fix were dropped\"" ${CLI}
+           log info --json ${PX4_EVENTS})
+  # A log cut mid-message, as `head -c` makes it.
+  add_test(NAME cli.log-truncate-px4 COMMAND sh -c "head -c 100000 \"$0\" > \"$1\"" ${PX4_EVENTS}
+           ${WORK}/truncated.ulg)
+  set_tests_properties(cli.log-truncate-px4 PROPERTIES FIXTURES_SETUP truncated_ulog)
+  cli_test(log-info-truncated 1 "truncated.ulg: truncated at byte 100000 [(]a 'D' message of [0-9]+ bytes at byte"
+           ${CLI} log info ${WORK}/truncated.ulg)
+  set_tests_properties(cli.log-info-truncated PROPERTIES FIXTURES_REQUIRED truncated_ulog)
+endif()
