@@ -10,7 +10,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${SPECTRAMAP_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 seconds="${SPECTRAMAP_FUZZ_SECONDS:-60}"
-targets="${SPECTRAMAP_FUZZ_TARGETS:-envi_header envi_speclib library_json usgs_record ecostress csv_library flight_json plugin_metadata}"
+targets="${SPECTRAMAP_FUZZ_TARGETS:-envi_header envi_speclib library_json usgs_record ecostress csv_library flight_json plugin_metadata ulog dataflash csv_flight_log}"
 
 if ! grep -qs '^SPECTRAMAP_FUZZ:BOOL=ON' "$build/CMakeCache.txt"; then
   launcher=()

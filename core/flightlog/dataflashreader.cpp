@@ -21,6 +21,8 @@ constexpr int kFmtLength = 89;  // head 3 + Type 1 + Length 1 + Name 4 + Format 
 constexpr std::int64_t kGpsEpochUnixS = 315964800;  // 1980-01-06T00:00:00Z
 constexpr std::int64_t kGpsLeapSeconds = 18;          // GPS - UTC since 2017-01-01
 constexpr int kGpsFix3d = 3;
+constexpr double kMaxGpsWeek = 10000;  // the year 2171
+constexpr double kWeekMs = 7 * 86400 * 1000.0;
 
 template <typename T>
 double loadAs(const std::uint8_t* at) {
@@ -205,10 +207,13 @@ class Columns {
         return std::nullopt;
     }
     // The boot-clock time in microseconds (TimeUS; older logs: TimeMS).
+    // nullopt when absent or impossible.
     std::optional<std::int64_t> bootUs(std::size_t row) const {
-        if (const auto us = get(row, {"TimeUS"})) return static_cast<std::int64_t>(*us);
-        if (const auto ms = get(row, {"TimeMS"})) return static_cast<std::int64_t>(*ms) * 1000;
-        return std::nullopt;
+        std::optional<double> us = get(row, {"TimeUS"});
+        if (!us)
+            if (const auto ms = get(row, {"TimeMS"})) us = *ms * 1000;
+        if (!us || !plausibleTimeUs(*us)) return std::nullopt;
+        return static_cast<std::int64_t>(*us);
     }
     bool firstInstance(std::size_t row) const { return get(row, {"I", "Instance"}).value_or(0) == 0; }
 
@@ -251,7 +256,8 @@ FlightLog readDataFlashFlightLog(std::string_view bytes, const fs::path& path) {
         for (std::size_t row = 0; row < gpsMessages->rows.size(); ++row) {
             const auto week = gps.get(row, {"GWk", "Week"}), ms = gps.get(row, {"GMS", "TimeMS"});
             const auto boot = gps.bootUs(row);
-            if (!gps.firstInstance(row) || !week || !ms || !boot || *week <= 0 ||
+            if (!gps.firstInstance(row) || !week || !ms || !boot || !(*week >= 1 && *week <= kMaxGpsWeek) ||
+                !(*ms >= 0 && *ms < kWeekMs) ||
                 gps.get(row, {"Status"}).value_or(0) < kGpsFix3d)
                 continue;
             if (gpsMessages->column("TimeUS") < 0) continue;  // GMS doubles as the boot time in old logs
@@ -262,7 +268,14 @@ FlightLog readDataFlashFlightLog(std::string_view bytes, const fs::path& path) {
     std::nth_element(offsetsUs.begin(), offsetsUs.begin() + offsetsUs.size() / 2, offsetsUs.end());
     const std::int64_t bootToUtcUs = offsetsUs[offsetsUs.size() / 2];
 
-    std::size_t noFix = 0;
+    std::size_t noFix = 0, badTimes = 0;
+    // The time on UTC, or nullopt (counted) when the boot time is absent or impossible.
+    const auto utcOf = [&](const Columns& columns, std::size_t row) -> std::optional<std::int64_t> {
+        const auto boot = columns.bootUs(row);
+        if (!boot) ++badTimes;
+        if (!boot) return std::nullopt;
+        return *boot + bootToUtcUs;
+    };
     const Columns gps(*gpsMessages);
     for (std::size_t row = 0; row < gpsMessages->rows.size(); ++row) {
         if (!gps.firstInstance(row)) continue;
@@ -271,8 +284,10 @@ FlightLog readDataFlashFlightLog(std::string_view bytes, const fs::path& path) {
             ++noFix;
             continue;
         }
+        const auto utc = utcOf(gps, row);
+        if (!utc) continue;
         LogPositionSample p;
-        p.timeUtcUs = gps.bootUs(row).value_or(0) + bootToUtcUs;
+        p.timeUtcUs = *utc;
         p.latitudeDeg = *lat;
         p.longitudeDeg = *lon;
         p.altitudeMslM = gps.get(row, {"Alt"}).value_or(0);
@@ -285,8 +300,10 @@ FlightLog readDataFlashFlightLog(std::string_view bytes, const fs::path& path) {
         if (const DataFlashMessages* posMessages = find("POS")) {
             const Columns pos(*posMessages);
             for (std::size_t row = 0; row < posMessages->rows.size(); ++row) {
+                const auto utc = utcOf(pos, row);
+                if (!utc) continue;
                 LogPositionSample p;
-                p.timeUtcUs = pos.bootUs(row).value_or(0) + bootToUtcUs;
+                p.timeUtcUs = *utc;
                 p.latitudeDeg = pos.get(row, {"Lat"}).value_or(0);
                 p.longitudeDeg = pos.get(row, {"Lng"}).value_or(0);
                 p.altitudeMslM = pos.get(row, {"Alt"}).value_or(0);
@@ -301,7 +318,7 @@ FlightLog readDataFlashFlightLog(std::string_view bytes, const fs::path& path) {
         std::vector<std::pair<std::int64_t, double>> heights;
         for (std::size_t row = 0; row < baroMessages->rows.size(); ++row)
             if (const auto alt = baro.get(row, {"Alt"}); alt && baro.firstInstance(row) && std::isfinite(*alt))
-                heights.emplace_back(baro.bootUs(row).value_or(0) + bootToUtcUs, *alt);
+                if (const auto utc = utcOf(baro, row)) heights.emplace_back(*utc, *alt);
         std::sort(heights.begin(), heights.end());
         if (!heights.empty())
             for (LogPositionSample& p : log.positions) {
@@ -318,10 +335,13 @@ FlightLog readDataFlashFlightLog(std::string_view bytes, const fs::path& path) {
         for (std::size_t row = 0; row < attMessages->rows.size(); ++row) {
             const auto roll = att.get(row, {"Roll"}), pitch = att.get(row, {"Pitch"}), yaw = att.get(row, {"Yaw"});
             if (!roll || !pitch || !yaw || !std::isfinite(*roll + *pitch + *yaw)) continue;
+            const auto utc = utcOf(att, row);
+            if (!utc) continue;
             const Quaternion q = quaternionFromEulerDeg(*roll, *pitch, *yaw);
-            log.attitudes.push_back({att.bootUs(row).value_or(0) + bootToUtcUs, q.w, q.x, q.y, q.z});
+            log.attitudes.push_back({*utc, q.w, q.x, q.y, q.z});
         }
     }
+    warnImpossibleTimes(log, badTimes);
     tidyFlightLog(log, path);
     return log;
 }

@@ -27,6 +27,12 @@ void sortAndDedupe(std::vector<Sample>& samples, const char* what, std::vector<s
 
 }  // namespace
 
+void warnImpossibleTimes(FlightLog& log, std::size_t count) {
+    if (count > 0)
+        log.warnings.push_back(std::to_string(count) +
+                               " sample(s) with an impossible time (negative or after the year 2286) dropped");
+}
+
 void tidyFlightLog(FlightLog& log, const std::filesystem::path& path) {
     sortAndDedupe(log.positions, "position", log.warnings);
     sortAndDedupe(log.attitudes, "attitude", log.warnings);

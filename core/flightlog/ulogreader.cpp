@@ -195,6 +195,7 @@ class ULogParser {
             parsed.fields.push_back(std::move(field));
         }
         formats_[text.substr(0, colon)] = std::move(parsed);
+        layouts_.clear();  // a layout may hold the format redefined
     }
 
     void information(const std::uint8_t* body, std::size_t length, std::size_t at) {
@@ -213,6 +214,7 @@ class ULogParser {
         if (depth > kMaxNesting) malformed(at, "format " + name + " nests more than 16 deep (a loop of formats?)");
         const auto it = formats_.find(name);
         if (it == formats_.end()) malformed(at, "subscription to " + name + ", which has no format ('F')");
+        if (it->second.fields.empty()) malformed(at, "format " + name + " has no fields");
         const std::size_t start = offset;
         for (const FormatField& field : it->second.fields) {
             const bool padding = field.name.rfind("_padding", 0) == 0;
@@ -238,6 +240,22 @@ class ULogParser {
         return offset - start;
     }
 
+    struct TopicLayout {
+        std::shared_ptr<const std::vector<ULogField>> fields;
+        std::size_t rowSize = 0;
+        std::size_t trailingPadding = 0;
+    };
+    // Laid out once per format (many instances subscribe to one).
+    const TopicLayout& topicLayout(const std::string& name, std::size_t at) {
+        auto it = layouts_.find(name);
+        if (it != layouts_.end()) return it->second;
+        auto fields = std::make_shared<std::vector<ULogField>>();
+        TopicLayout result;
+        result.rowSize = layout(name, "", 0, 0, *fields, at, &result.trailingPadding);
+        result.fields = std::move(fields);
+        return layouts_.emplace(name, std::move(result)).first->second;
+    }
+
     void subscribe(const std::uint8_t* body, std::size_t length, std::size_t at) {
         if (length < 4) malformed(at, "an add-logged ('A') message shorter than its header");
         Subscription sub;
@@ -248,9 +266,10 @@ class ULogParser {
             ULogTopic topic;
             topic.name = sub.name;
             topic.multiId = sub.multiId;
-            std::size_t trailingPadding = 0;
-            topic.rowSize = layout(sub.name, "", 0, 0, topic.fields, at, &trailingPadding);
-            sub.minimumBytes = topic.rowSize - trailingPadding;
+            const TopicLayout& cached = topicLayout(sub.name, at);
+            topic.layout = cached.fields;
+            topic.rowSize = cached.rowSize;
+            sub.minimumBytes = cached.rowSize - cached.trailingPadding;
             // A topic subscribed again (a new id for the same instance) continues its rows.
             const auto same = std::find_if(result_.topics.begin(), result_.topics.end(), [&](const ULogTopic& t) {
                 return t.name == topic.name && t.multiId == topic.multiId;
@@ -288,6 +307,7 @@ class ULogParser {
     const std::set<std::string>* wanted_;
     ULogData result_;
     std::map<std::string, Format> formats_;
+    std::map<std::string, TopicLayout> layouts_;
     std::map<std::uint16_t, Subscription> subscriptions_;
     std::vector<std::uint64_t> appendedOffsets_;
     std::size_t unknownMessages_ = 0;
@@ -298,9 +318,9 @@ class ULogParser {
 }  // namespace
 
 const ULogField* ULogTopic::field(const std::string& fieldName) const {
-    const auto it = std::find_if(fields.begin(), fields.end(),
+    const auto it = std::find_if(layout->begin(), layout->end(),
                                  [&](const ULogField& f) { return f.name == fieldName; });
-    return it == fields.end() ? nullptr : &*it;
+    return it == layout->end() ? nullptr : &*it;
 }
 
 ULogValue ULogTopic::value(std::size_t row, const ULogField& f) const {
@@ -359,6 +379,12 @@ class TopicReader {
         const ULogField* f = find(name);
         if (!f) return std::nullopt;
         return topic_.number(row, *f);
+    }
+    // The row's timestamp when present and possible.
+    std::optional<std::int64_t> timeUs(std::size_t row, const std::string& name = "timestamp") const {
+        const auto value = integer(row, name);
+        if (!value || !plausibleTimeUs(*value)) return std::nullopt;
+        return value;
     }
     std::optional<std::int64_t> integer(std::size_t row, const std::string& name) const {
         const ULogField* f = find(name);
@@ -422,9 +448,9 @@ FlightLog readULogFlightLog(std::string_view bytes, const fs::path& path) {
         if (!gps.has("timestamp") || !(gps.has("latitude_deg") || gps.has("lat")))
             throwFileError(path, "topic " + gpsTopic->name + " has no timestamp or latitude field");
         for (std::size_t row = 0; row < gps.rows(); ++row) {
-            const auto utc = gps.integer(row, "time_utc_usec").value_or(0);
+            const auto utc = gps.timeUs(row, "time_utc_usec"), boot = gps.timeUs(row);
             const bool fixed = gps.integer(row, "fix_type").value_or(kGpsFix3d) >= kGpsFix3d;
-            if (fixed && utc > 0) offsetsUs.push_back(utc - *gps.integer(row, "timestamp"));
+            if (fixed && utc && boot && *utc > 0) offsetsUs.push_back(*utc - *boot);
         }
     }
     if (offsetsUs.empty())
@@ -432,6 +458,14 @@ FlightLog readULogFlightLog(std::string_view bytes, const fs::path& path) {
     std::nth_element(offsetsUs.begin(), offsetsUs.begin() + offsetsUs.size() / 2, offsetsUs.end());
     const std::int64_t bootToUtcUs = offsetsUs[offsetsUs.size() / 2];
 
+    std::size_t badTimes = 0;
+    // The row's time on UTC, or nullopt (counted) when its timestamp is absent or impossible.
+    const auto utcOf = [&](const TopicReader& topic, std::size_t row) -> std::optional<std::int64_t> {
+        const auto boot = topic.timeUs(row);
+        if (!boot) ++badTimes;
+        if (!boot) return std::nullopt;
+        return *boot + bootToUtcUs;
+    };
     const TopicReader gps(*gpsTopic);
     for (std::size_t row = 0; row < gps.rows(); ++row) {
         const auto fix = gpsFix(gps, row);
@@ -441,8 +475,10 @@ FlightLog readULogFlightLog(std::string_view bytes, const fs::path& path) {
             ++noFix;
             continue;
         }
+        const auto utc = utcOf(gps, row);
+        if (!utc) continue;
         LogPositionSample p;
-        p.timeUtcUs = *gps.integer(row, "timestamp") + bootToUtcUs;
+        p.timeUtcUs = *utc;
         p.latitudeDeg = fix->latitudeDeg;
         p.longitudeDeg = fix->longitudeDeg;
         p.altitudeMslM = fix->altitudeMslM;
@@ -461,8 +497,10 @@ FlightLog readULogFlightLog(std::string_view bytes, const fs::path& path) {
         if (const ULogTopic* global = firstWithRows(data, {"vehicle_global_position"})) {
             const TopicReader pos(*global);
             for (std::size_t row = 0; row < pos.rows(); ++row) {
+                const auto utc = utcOf(pos, row);
+                if (!utc) continue;
                 LogPositionSample p;
-                p.timeUtcUs = pos.integer(row, "timestamp").value_or(0) + bootToUtcUs;
+                p.timeUtcUs = *utc;
                 p.latitudeDeg = pos.number(row, "lat").value_or(0);
                 p.longitudeDeg = pos.number(row, "lon").value_or(0);
                 p.altitudeMslM = pos.number(row, "alt").value_or(0);
@@ -474,8 +512,10 @@ FlightLog readULogFlightLog(std::string_view bytes, const fs::path& path) {
     if (const ULogTopic* attitude = firstWithRows(data, {"vehicle_attitude"})) {
         const TopicReader att(*attitude);
         for (std::size_t row = 0; row < att.rows(); ++row) {
+            const auto utc = utcOf(att, row);
+            if (!utc) continue;
             LogAttitudeSample a;
-            a.timeUtcUs = att.integer(row, "timestamp").value_or(0) + bootToUtcUs;
+            a.timeUtcUs = *utc;
             a.qw = att.number(row, "q[0]").value_or(1);
             a.qx = att.number(row, "q[1]").value_or(0);
             a.qy = att.number(row, "q[2]").value_or(0);
@@ -490,9 +530,11 @@ FlightLog readULogFlightLog(std::string_view bytes, const fs::path& path) {
             const Quaternion q{g.number(row, "q[0]").value_or(1), g.number(row, "q[1]").value_or(0),
                                g.number(row, "q[2]").value_or(0), g.number(row, "q[3]").value_or(0)};
             if (!std::isfinite(q.w + q.x + q.y + q.z)) continue;
+            const auto utc = utcOf(g, row);
+            if (!utc) continue;
             const EulerDeg e = eulerDegFromQuaternion(q);
             LogGimbalSample s;
-            s.timeUtcUs = g.integer(row, "timestamp").value_or(0) + bootToUtcUs;
+            s.timeUtcUs = *utc;
             s.pitchDeg = e.pitchDeg;
             s.rollDeg = e.rollDeg;
             const auto flags = static_cast<std::uint64_t>(g.integer(row, "device_flags").value_or(0));
@@ -500,6 +542,7 @@ FlightLog readULogFlightLog(std::string_view bytes, const fs::path& path) {
             log.gimbal.push_back(s);
         }
     }
+    warnImpossibleTimes(log, badTimes);
     tidyFlightLog(log, path);
     return log;
 }

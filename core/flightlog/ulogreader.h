@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <string_view>
@@ -33,10 +34,12 @@ class ULogTopic {
   public:
     std::string name;
     int multiId = 0;
-    std::size_t rowSize = 0;          // the format's size in bytes; shorter messages are zero-filled
-    std::vector<ULogField> fields;    // padding left out
-    std::vector<std::uint8_t> rows;   // rowCount() * rowSize bytes
+    std::size_t rowSize = 0;  // the format's size in bytes; shorter messages are zero-filled
+    // Padding left out; shared by every subscription of one format (an array of 65535 chars is as many fields).
+    std::shared_ptr<const std::vector<ULogField>> layout;
+    std::vector<std::uint8_t> rows;  // rowCount() * rowSize bytes
 
+    const std::vector<ULogField>& fields() const { return *layout; }
     std::size_t rowCount() const { return rowSize == 0 ? 0 : rows.size() / rowSize; }
     const ULogField* field(const std::string& fieldName) const;
     // The stored value: integers exact (signed or unsigned 64-bit), float and double as double.

@@ -1,7 +1,7 @@
 # libFuzzer targets, one per parser of user files (SPECTRAMAP_FUZZ=ON, clang). Seeds: corpus/<target>/.
 # packaging/fuzz.sh builds them and runs each for a bounded time.
 set(SPECTRAMAP_FUZZ_TARGETS envi_header envi_speclib library_json usgs_record ecostress csv_library
-    flight_json plugin_metadata)
+    flight_json plugin_metadata ulog dataflash csv_flight_log)
 foreach(name ${SPECTRAMAP_FUZZ_TARGETS})
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE spectramap_core)

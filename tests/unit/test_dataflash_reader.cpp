@@ -124,6 +124,22 @@ TEST(DataFlashReader, MalformedFmtIsAnError) {
     expectError(names.bytes(), "2 column names for 3 format characters");
 }
 
+// Found by fuzz_dataflash: a TimeUS of 1.8e19 overflowed the conversion to microseconds (undefined
+// behaviour). Times outside [0, 1e16) us are dropped and counted.
+TEST(DataFlashReader, ImpossibleTimesAreDroppedWithWarning) {
+    std::string bytes = smallLog();
+    DataFlashWriter more;
+    test::defineArduPilotFormats(more);
+    more.write(131, {1.8e19, 0.0, 10.0, 0.0, -5.0, 0.0, 45.0, 0.0, 0.0, 1.0});
+    more.write(130, {1.8e19, 0.0, 3.0, kWeekMs, double(kWeek), 12.0, 0.8, 47.0, 8.0, 488.0, 5.5, 90.0, 0.1, 0.0, 1.0});
+    bytes += more.bytes();
+    const FlightLog log = readFlightLogBytes(bytes, "/x/flight.bin");
+    EXPECT_EQ(log.positions.size(), 2u);
+    EXPECT_EQ(log.attitudes.size(), 1u);
+    ASSERT_EQ(log.warnings.size(), 2u);
+    EXPECT_EQ(log.warnings[1], "2 sample(s) with an impossible time (negative or after the year 2286) dropped");
+}
+
 TEST(DataFlashReader, NoFixIsAnError) {
     DataFlashWriter w;
     test::defineArduPilotFormats(w);

@@ -108,7 +108,7 @@ TEST(ULogReader, NestedTypesArraysAndPadding) {
     EXPECT_EQ(probe->rowSize, 8u + 16 + 2 + 2 + 8 + 3 + 5);
     ASSERT_EQ(probe->rowCount(), 1u);
     std::string names;
-    for (const ULogField& f : probe->fields) names += f.name + ";";
+    for (const ULogField& f : probe->fields()) names += f.name + ";";
     EXPECT_EQ(names, "timestamp;v[0].x;v[0].y;v[1].x;v[1].y;k;w.x;w.y;c[0];c[1];c[2];");
     EXPECT_EQ(probe->number(0, *probe->field("v[1].y")), 4.5);
     EXPECT_EQ(probe->number(0, *probe->field("k")), -3);
@@ -136,6 +136,9 @@ TEST(ULogReader, MalformedDefinitionsAreErrors) {
     expectError(ULogBuilder().subscribe(1, "nothing").bytes(), "subscription to nothing, which has no format");
     expectError(ULogBuilder().message('F', "a:b x;").message('F', "b:a y;").subscribe(1, "a").bytes(),
                 "nests more than 16 deep");
+    // An empty format nested 65535 times, 16 deep, would lay out for ever: refused.
+    expectError(ULogBuilder().message('F', "e:").message('F', "p:e[65535] x;").subscribe(1, "p").bytes(),
+                "format e has no fields");
     expectError(ULogBuilder().message('F', "big:double[9000] a;").subscribe(1, "big").bytes(),
                 "larger than any message can be");
     expectError(ULogBuilder().message('F', "p:uint64_t timestamp;").subscribe(1, "p").data(1, "abc").bytes(),
