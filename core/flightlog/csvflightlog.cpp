@@ -2,7 +2,9 @@
 
 #include <charconv>
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <vector>
 
@@ -17,6 +19,10 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double kMetresPerFoot = 0.3048;
+// DJI records time their rows by milliseconds since the recording began; datetime(utc) is often whole seconds.
+constexpr const char* kElapsedMsRole = "elapsed_ms";
+constexpr const char* kDjiElapsedColumn = "time(millisecond)";
+constexpr double kMaxElapsedMs = 1e12;
 
 // One CSV line into cells; double quotes may enclose a cell (commas inside kept, "" is a quote).
 std::vector<std::string> splitCsv(std::string_view line) {
@@ -179,6 +185,10 @@ FlightLog readCsvFlightLog(std::string_view bytes, const fs::path& path, const L
     std::size_t cellCount = 0;
     std::size_t noFix = 0;
     int lineNo = 0;
+    // Whole-second datetimes with elapsed milliseconds: rows on elapsed time, then all moved by the largest
+    // datetime - elapsed (the datetime is truncated to the second, so the largest is the closest).
+    std::optional<bool> elapsedTimes;
+    std::int64_t elapsedToUtcUs = std::numeric_limits<std::int64_t>::min();
     std::size_t from = 0;
     while (from < bytes.size()) {
         std::size_t end = bytes.find('\n', from);
@@ -203,6 +213,7 @@ FlightLog readCsvFlightLog(std::string_view bytes, const fs::path& path, const L
                     it = index.count(it->second) || it->first == "time" || it->first == "lat" || it->first == "lon"
                              ? std::next(it)
                              : columns.erase(it);
+                if (index.count(kDjiElapsedColumn)) columns[kElapsedMsRole] = kDjiElapsedColumn;
                 log.format = "DJI flight record CSV";
             } else {
                 log.format = "CSV";
@@ -224,7 +235,15 @@ FlightLog readCsvFlightLog(std::string_view bytes, const fs::path& path, const L
             throwFileError(path, "line " + std::to_string(lineNo) + ": has " + std::to_string(cells.size()) +
                                      " cells but the header has " + std::to_string(cellCount));
         const CsvRow row(path, lineNo, byRole, columns, std::move(cells));
-        const std::int64_t timeUs = row.timeUs();
+        std::int64_t timeUs = row.timeUs();
+        if (!elapsedTimes) elapsedTimes = row.has(kElapsedMsRole) && row.cell("time").find('.') == std::string::npos;
+        if (*elapsedTimes) {
+            const double ms = row.required(kElapsedMsRole);
+            if (!(ms >= 0 && ms < kMaxElapsedMs)) row.fail(kElapsedMsRole, row.cell(kElapsedMsRole) + " is out of range");
+            const std::int64_t elapsedUs = std::llround(ms * 1000);
+            elapsedToUtcUs = std::max(elapsedToUtcUs, timeUs - elapsedUs);
+            timeUs = elapsedUs;
+        }
         const auto lat = row.number("lat"), lon = row.number("lon");
         if (lat && (*lat < -90 || *lat > 90)) row.fail("lat", row.cell("lat") + " is outside [-90, 90]");
         if (lon && (*lon < -180 || *lon > 180)) row.fail("lon", row.cell("lon") + " is outside [-180, 180]");
@@ -253,6 +272,11 @@ FlightLog readCsvFlightLog(std::string_view bytes, const fs::path& path, const L
         }
     }
     if (cellCount == 0) throwFileError(path, "is empty (no CSV header, no ULog or DataFlash head)");
+    if (elapsedTimes && *elapsedTimes) {
+        for (auto& s : log.positions) s.timeUtcUs += elapsedToUtcUs;
+        for (auto& s : log.headings) s.timeUtcUs += elapsedToUtcUs;
+        for (auto& s : log.gimbal) s.timeUtcUs += elapsedToUtcUs;
+    }
     if (noFix > 0)
         log.warnings.push_back(std::to_string(noFix) + " row(s) without a position fix (empty or 0,0) dropped");
     tidyFlightLog(log, path);

@@ -374,32 +374,34 @@ class TopicReader {
   public:
     explicit TopicReader(const ULogTopic& topic) : topic_(topic) {}
     std::size_t rows() const { return topic_.rowCount(); }
-    bool has(const std::string& name) const { return topic_.field(name) != nullptr; }
-    std::optional<double> number(std::size_t row, const std::string& name) const {
+    bool has(std::string_view name) const { return find(name) != nullptr; }
+    std::optional<double> number(std::size_t row, std::string_view name) const {
         const ULogField* f = find(name);
         if (!f) return std::nullopt;
         return topic_.number(row, *f);
     }
     // The row's timestamp when present and possible.
-    std::optional<std::int64_t> timeUs(std::size_t row, const std::string& name = "timestamp") const {
+    std::optional<std::int64_t> timeUs(std::size_t row, std::string_view name = "timestamp") const {
         const auto value = integer(row, name);
         if (!value || !plausibleTimeUs(*value)) return std::nullopt;
         return value;
     }
-    std::optional<std::int64_t> integer(std::size_t row, const std::string& name) const {
+    std::optional<std::int64_t> integer(std::size_t row, std::string_view name) const {
         const ULogField* f = find(name);
         if (!f) return std::nullopt;
         return std::visit([](auto v) { return static_cast<std::int64_t>(v); }, topic_.value(row, *f));
     }
 
   private:
-    const ULogField* find(const std::string& name) const {
-        auto it = cache_.find(name);
-        if (it == cache_.end()) it = cache_.emplace(name, topic_.field(name)).first;
-        return it->second;
+    // A few names per topic, all literals: a short list beats a map and allocates nothing per row.
+    const ULogField* find(std::string_view name) const {
+        for (const auto& [known, field] : cache_)
+            if (known == name) return field;
+        cache_.emplace_back(name, topic_.field(std::string(name)));
+        return cache_.back().second;
     }
     const ULogTopic& topic_;
-    mutable std::map<std::string, const ULogField*> cache_;
+    mutable std::vector<std::pair<std::string_view, const ULogField*>> cache_;
 };
 
 const ULogTopic* firstWithRows(const ULogData& data, std::initializer_list<const char*> names) {

@@ -37,6 +37,23 @@ TEST(CsvFlightLog, DjiPresetFromTheHeaderInMetres) {
     EXPECT_EQ(log.warnings[1], "1 position sample(s) at a time already logged were dropped (the first one kept)");
 }
 
+// Airdata-style exports: datetime(utc) in whole seconds, rows 100 ms apart by time(millisecond). Each row gets
+// its own time (the datetime truncated to the second pins the offset), none is dropped as a repeat.
+TEST(CsvFlightLog, DjiWholeSecondDatetimesUseElapsedMilliseconds) {
+    std::string csv = "time(millisecond),datetime(utc),latitude,longitude,compass_heading(degrees)\n";
+    for (int i = 0; i < 25; ++i) {
+        const int ms = 300 + i * 100;  // the recording began at 10:15:29.700
+        const int second = 29 + (700 + ms) / 1000;  // truncated, 30 .. 32
+        csv += std::to_string(ms) + ",2023-05-12 10:15:" + std::to_string(second) + "," +
+               std::to_string(47.3977 + i * 1e-6) + ",8.5456,90\n";
+    }
+    const FlightLog log = readFlightLogBytes(csv, "/x/dji.csv");
+    ASSERT_EQ(log.positions.size(), 25u);
+    EXPECT_TRUE(log.warnings.empty());
+    EXPECT_EQ(log.positions[0].timeUtcUs, 1683886530000000);  // 10:15:30.000
+    EXPECT_EQ(log.positions[24].timeUtcUs, 1683886532400000);  // 10:15:32.400
+}
+
 TEST(CsvFlightLog, ColumnMappingWithUnixSeconds) {
     const LogReadOptions options{parseLogColumns("time=t, lat=Lat,lon=Lon,alt=Alt,yaw=Yaw")};
     const std::string csv = "t,Lat,Lon,Alt,Yaw\n1713457800.25,52.1,13.2,40,-90\n1713457801,52.2,13.3,41,450\n";
