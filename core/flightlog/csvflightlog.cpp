@@ -1,8 +1,8 @@
 #include "flightlog/csvflightlog.h"
 
+#include <algorithm>
 #include <charconv>
 #include <chrono>
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double kMetresPerFoot = 0.3048;
-// DJI records time their rows by milliseconds since the recording began; datetime(utc) is often whole seconds.
+// DJI records time their rows by milliseconds since the recording began; datetime(utc) is often whole
+// seconds.
 constexpr const char* kElapsedMsRole = "elapsed_ms";
 constexpr const char* kDjiElapsedColumn = "time(millisecond)";
 constexpr double kMaxElapsedMs = 1e12;
@@ -79,7 +80,8 @@ std::optional<std::int64_t> parseCalendarTime(const std::string& text) {
                                            std::chrono::day(unsigned(*day))};
     if (!date.ok() || *hour > 23 || *minute > 59 || *second > 60) return std::nullopt;
     std::int64_t us = (std::chrono::sys_days(date).time_since_epoch().count() * 86400LL + *hour * 3600LL +
-                       *minute * 60LL + *second) * 1000000LL;
+                       *minute * 60LL + *second) *
+                      1000000LL;
     std::size_t at = 19;
     if (at < text.size() && (text[at] == '.' || text[at] == ',')) {
         std::int64_t scale = 100000;
@@ -111,8 +113,8 @@ class CsvRow {
         : path_(path), lineNo_(lineNo), index_(index), columns_(columns), cells_(std::move(cells)) {}
 
     [[noreturn]] void fail(const std::string& role, const std::string& problem) const {
-        throwFileError(path_, "line " + std::to_string(lineNo_) + ", column '" + columns_.at(role) + "': " +
-                                  problem);
+        throwFileError(
+            path_, "line " + std::to_string(lineNo_) + ", column '" + columns_.at(role) + "': " + problem);
     }
     bool has(const std::string& role) const { return columns_.count(role) != 0; }
     const std::string& cell(const std::string& role) const { return cells_[index_.at(role)]; }
@@ -204,13 +206,15 @@ FlightLog readCsvFlightLog(std::string_view bytes, const fs::path& path, const L
             for (std::size_t i = 0; i < cells.size(); ++i) index.emplace(cells[i], i);
             if (columns.empty()) {
                 if (!isDjiHeader(index))
-                    throwFileError(path,
-                                   "is not a ULog, a DataFlash log or a DJI flight record CSV (no datetime(utc), "
-                                   "latitude, longitude columns); give the CSV's columns with --log-columns "
-                                   "time=...,lat=...,lon=...");
+                    throwFileError(
+                        path,
+                        "is not a ULog, a DataFlash log or a DJI flight record CSV (no datetime(utc), "
+                        "latitude, longitude columns); give the CSV's columns with --log-columns "
+                        "time=...,lat=...,lon=...");
                 columns = djiFlightRecordColumns();
                 for (auto it = columns.begin(); it != columns.end();)
-                    it = index.count(it->second) || it->first == "time" || it->first == "lat" || it->first == "lon"
+                    it = index.count(it->second) || it->first == "time" || it->first == "lat" ||
+                                 it->first == "lon"
                              ? std::next(it)
                              : columns.erase(it);
                 if (index.count(kDjiElapsedColumn)) columns[kElapsedMsRole] = kDjiElapsedColumn;
@@ -224,8 +228,8 @@ FlightLog readCsvFlightLog(std::string_view bytes, const fs::path& path, const L
             for (const auto& [role, name] : columns) {
                 const auto it = index.find(name);
                 if (it == index.end())
-                    throwFileError(path, "line " + std::to_string(lineNo) + ": the header has no column '" + name +
-                                             "' (for " + role + ")");
+                    throwFileError(path, "line " + std::to_string(lineNo) + ": the header has no column '" +
+                                             name + "' (for " + role + ")");
                 byRole[role] = it->second;
             }
             cellCount = cells.size();
@@ -236,10 +240,12 @@ FlightLog readCsvFlightLog(std::string_view bytes, const fs::path& path, const L
                                      " cells but the header has " + std::to_string(cellCount));
         const CsvRow row(path, lineNo, byRole, columns, std::move(cells));
         std::int64_t timeUs = row.timeUs();
-        if (!elapsedTimes) elapsedTimes = row.has(kElapsedMsRole) && row.cell("time").find('.') == std::string::npos;
+        if (!elapsedTimes)
+            elapsedTimes = row.has(kElapsedMsRole) && row.cell("time").find('.') == std::string::npos;
         if (*elapsedTimes) {
             const double ms = row.required(kElapsedMsRole);
-            if (!(ms >= 0 && ms < kMaxElapsedMs)) row.fail(kElapsedMsRole, row.cell(kElapsedMsRole) + " is out of range");
+            if (!(ms >= 0 && ms < kMaxElapsedMs))
+                row.fail(kElapsedMsRole, row.cell(kElapsedMsRole) + " is out of range");
             const std::int64_t elapsedUs = std::llround(ms * 1000);
             elapsedToUtcUs = std::max(elapsedToUtcUs, timeUs - elapsedUs);
             timeUs = elapsedUs;
@@ -278,7 +284,8 @@ FlightLog readCsvFlightLog(std::string_view bytes, const fs::path& path, const L
         for (auto& s : log.gimbal) s.timeUtcUs += elapsedToUtcUs;
     }
     if (noFix > 0)
-        log.warnings.push_back(std::to_string(noFix) + " row(s) without a position fix (empty or 0,0) dropped");
+        log.warnings.push_back(std::to_string(noFix) +
+                               " row(s) without a position fix (empty or 0,0) dropped");
     tidyFlightLog(log, path);
     return log;
 }

@@ -19,10 +19,12 @@ namespace spectramap {
 LogColumns djiFlightRecordColumns();
 
 // A time as UTC microseconds: ISO 8601 with or without a zone ("2024-04-18T16:30:00.25Z", "+02:00"),
-// "YYYY-MM-DD HH:MM:SS(.fff)" (UTC: flight records write UTC without a zone) or Unix seconds ("1713457800.25").
+// "YYYY-MM-DD HH:MM:SS(.fff)" (UTC: flight records write UTC without a zone) or Unix seconds
+// ("1713457800.25").
 std::optional<std::int64_t> parseLogTimeUtcUs(const std::string& text);
 
 // Error("<path>: line N, column 'name': ...") on a bad cell; no mapping and no DJI header is an Error too.
-FlightLog readCsvFlightLog(std::string_view bytes, const std::filesystem::path& path, const LogColumns& columns);
+FlightLog readCsvFlightLog(std::string_view bytes, const std::filesystem::path& path,
+                           const LogColumns& columns);
 
 }  // namespace spectramap

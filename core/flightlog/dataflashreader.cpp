@@ -19,7 +19,7 @@ constexpr std::uint8_t kHead1 = 0xA3, kHead2 = 0x95;
 constexpr int kFmtId = 128;
 constexpr int kFmtLength = 89;  // head 3 + Type 1 + Length 1 + Name 4 + Format 16 + Columns 64
 constexpr std::int64_t kGpsEpochUnixS = 315964800;  // 1980-01-06T00:00:00Z
-constexpr std::int64_t kGpsLeapSeconds = 18;          // GPS - UTC since 2017-01-01
+constexpr std::int64_t kGpsLeapSeconds = 18;        // GPS - UTC since 2017-01-01
 constexpr int kGpsFix3d = 3;
 constexpr double kMaxGpsWeek = 10000;  // the year 2171
 constexpr double kWeekMs = 7 * 86400 * 1000.0;
@@ -34,35 +34,73 @@ double loadAs(const std::uint8_t* at) {
 // Bytes of one format character; 0 for an unknown one.
 int charBytes(char c) {
     switch (c) {
-        case 'b': case 'B': case 'M': return 1;
-        case 'h': case 'H': case 'c': case 'C': return 2;
-        case 'i': case 'I': case 'f': case 'e': case 'E': case 'L': case 'n': return 4;
-        case 'd': case 'q': case 'Q': return 8;
-        case 'N': return 16;
-        case 'Z': case 'a': return 64;
-        default: return 0;
+        case 'b':
+        case 'B':
+        case 'M':
+            return 1;
+        case 'h':
+        case 'H':
+        case 'c':
+        case 'C':
+            return 2;
+        case 'i':
+        case 'I':
+        case 'f':
+        case 'e':
+        case 'E':
+        case 'L':
+        case 'n':
+            return 4;
+        case 'd':
+        case 'q':
+        case 'Q':
+            return 8;
+        case 'N':
+            return 16;
+        case 'Z':
+        case 'a':
+            return 64;
+        default:
+            return 0;
     }
 }
 
 // One column's value in its unit (c/C/e/E are stored times 100, L is 1e-7 degrees); nullopt for text.
 std::optional<double> decode(char c, const std::uint8_t* at) {
     switch (c) {
-        case 'b': return loadAs<std::int8_t>(at);
-        case 'B': case 'M': return loadAs<std::uint8_t>(at);
-        case 'h': return loadAs<std::int16_t>(at);
-        case 'H': return loadAs<std::uint16_t>(at);
-        case 'i': return loadAs<std::int32_t>(at);
-        case 'I': return loadAs<std::uint32_t>(at);
-        case 'f': return loadAs<float>(at);
-        case 'd': return loadAs<double>(at);
-        case 'c': return loadAs<std::int16_t>(at) / 100.0;
-        case 'C': return loadAs<std::uint16_t>(at) / 100.0;
-        case 'e': return loadAs<std::int32_t>(at) / 100.0;
-        case 'E': return loadAs<std::uint32_t>(at) / 100.0;
-        case 'L': return loadAs<std::int32_t>(at) * 1e-7;
-        case 'q': return loadAs<std::int64_t>(at);
-        case 'Q': return loadAs<std::uint64_t>(at);
-        default: return std::nullopt;  // n N Z text, a int16[32]
+        case 'b':
+            return loadAs<std::int8_t>(at);
+        case 'B':
+        case 'M':
+            return loadAs<std::uint8_t>(at);
+        case 'h':
+            return loadAs<std::int16_t>(at);
+        case 'H':
+            return loadAs<std::uint16_t>(at);
+        case 'i':
+            return loadAs<std::int32_t>(at);
+        case 'I':
+            return loadAs<std::uint32_t>(at);
+        case 'f':
+            return loadAs<float>(at);
+        case 'd':
+            return loadAs<double>(at);
+        case 'c':
+            return loadAs<std::int16_t>(at) / 100.0;
+        case 'C':
+            return loadAs<std::uint16_t>(at) / 100.0;
+        case 'e':
+            return loadAs<std::int32_t>(at) / 100.0;
+        case 'E':
+            return loadAs<std::uint32_t>(at) / 100.0;
+        case 'L':
+            return loadAs<std::int32_t>(at) * 1e-7;
+        case 'q':
+            return loadAs<std::int64_t>(at);
+        case 'Q':
+            return loadAs<std::uint64_t>(at);
+        default:
+            return std::nullopt;  // n N Z text, a int16[32]
     }
 }
 
@@ -74,10 +112,13 @@ std::string fixedText(const std::uint8_t* at, std::size_t size) {
 class DataFlashParser {
   public:
     DataFlashParser(std::string_view bytes, const fs::path& path, const std::vector<std::string>& wanted)
-        : data_(reinterpret_cast<const std::uint8_t*>(bytes.data())), size_(bytes.size()), path_(path),
+        : data_(reinterpret_cast<const std::uint8_t*>(bytes.data())),
+          size_(bytes.size()),
+          path_(path),
           wanted_(wanted) {
         // FMT describes itself; a log's own FMT for 128 is checked against this one.
-        DataFlashFormat fmt{kFmtId, kFmtLength, "FMT", "BBnNZ", {"Type", "Length", "Name", "Format", "Columns"}};
+        DataFlashFormat fmt{
+            kFmtId, kFmtLength, "FMT", "BBnNZ", {"Type", "Length", "Name", "Format", "Columns"}};
         formats_[kFmtId] = fmt;
     }
 
@@ -97,7 +138,8 @@ class DataFlashParser {
             const int id = data_[at + 2];
             const auto it = formats_.find(id);
             if (it == formats_.end()) {
-                unknownIds_.push_back("unknown message id " + std::to_string(id) + " at byte " + std::to_string(at));
+                unknownIds_.push_back("unknown message id " + std::to_string(id) + " at byte " +
+                                      std::to_string(at));
                 skipTo(at, false);
                 continue;
             }
@@ -117,8 +159,10 @@ class DataFlashParser {
             result_.warnings.push_back(std::to_string(skippedBytes_) +
                                        " byte(s) that are not a message were skipped (torn or corrupt data)");
         if (!unknownIds_.empty())
-            result_.warnings.push_back(std::to_string(unknownIds_.size()) + " message(s) with an id no FMT "
-                                       "describes were skipped, the first: " + unknownIds_.front());
+            result_.warnings.push_back(std::to_string(unknownIds_.size()) +
+                                       " message(s) with an id no FMT "
+                                       "describes were skipped, the first: " +
+                                       unknownIds_.front());
         return std::move(result_);
     }
 
@@ -146,8 +190,8 @@ class DataFlashParser {
         format.name = fixedText(body + 2, 4);
         format.format = fixedText(body + 6, 16);
         const std::string columns = fixedText(body + 22, 64);
-        const std::string where = "FMT at byte " + std::to_string(at) + " for id " + std::to_string(format.id) +
-                                  " (" + format.name + ")";
+        const std::string where = "FMT at byte " + std::to_string(at) + " for id " +
+                                  std::to_string(format.id) + " (" + format.name + ")";
         std::size_t from = 0;
         while (from <= columns.size() && !columns.empty()) {
             std::size_t comma = columns.find(',', from);
@@ -233,7 +277,8 @@ std::int64_t gpsWeekMsToUtcUs(int week, std::int64_t weekMs) {
            weekMs * 1000;
 }
 
-DataFlashData parseDataFlash(std::string_view bytes, const fs::path& path, const std::vector<std::string>& wanted) {
+DataFlashData parseDataFlash(std::string_view bytes, const fs::path& path,
+                             const std::vector<std::string>& wanted) {
     return DataFlashParser(bytes, path, wanted).parse();
 }
 
@@ -257,14 +302,15 @@ FlightLog readDataFlashFlightLog(std::string_view bytes, const fs::path& path) {
             const auto week = gps.get(row, {"GWk", "Week"}), ms = gps.get(row, {"GMS", "TimeMS"});
             const auto boot = gps.bootUs(row);
             if (!gps.firstInstance(row) || !week || !ms || !boot || !(*week >= 1 && *week <= kMaxGpsWeek) ||
-                !(*ms >= 0 && *ms < kWeekMs) ||
-                gps.get(row, {"Status"}).value_or(0) < kGpsFix3d)
+                !(*ms >= 0 && *ms < kWeekMs) || gps.get(row, {"Status"}).value_or(0) < kGpsFix3d)
                 continue;
             if (gpsMessages->column("TimeUS") < 0) continue;  // GMS doubles as the boot time in old logs
-            offsetsUs.push_back(gpsWeekMsToUtcUs(static_cast<int>(*week), static_cast<std::int64_t>(*ms)) - *boot);
+            offsetsUs.push_back(gpsWeekMsToUtcUs(static_cast<int>(*week), static_cast<std::int64_t>(*ms)) -
+                                *boot);
         }
     }
-    if (offsetsUs.empty()) throwFileError(path, "has no GPS message with a 3D fix and GPS week/time (GWk, GMS)");
+    if (offsetsUs.empty())
+        throwFileError(path, "has no GPS message with a 3D fix and GPS week/time (GWk, GMS)");
     std::nth_element(offsetsUs.begin(), offsetsUs.begin() + offsetsUs.size() / 2, offsetsUs.end());
     const std::int64_t bootToUtcUs = offsetsUs[offsetsUs.size() / 2];
 
@@ -295,7 +341,8 @@ FlightLog readDataFlashFlightLog(std::string_view bytes, const fs::path& path) {
         p.courseDeg = gps.get(row, {"GCrs"});
         log.positions.push_back(p);
     }
-    if (noFix > 0) log.warnings.push_back(std::to_string(noFix) + " GPS message(s) without a 3D fix were dropped");
+    if (noFix > 0)
+        log.warnings.push_back(std::to_string(noFix) + " GPS message(s) without a 3D fix were dropped");
     if (log.positions.empty())
         if (const DataFlashMessages* posMessages = find("POS")) {
             const Columns pos(*posMessages);
@@ -317,15 +364,17 @@ FlightLog readDataFlashFlightLog(std::string_view bytes, const fs::path& path) {
         const Columns baro(*baroMessages);
         std::vector<std::pair<std::int64_t, double>> heights;
         for (std::size_t row = 0; row < baroMessages->rows.size(); ++row)
-            if (const auto alt = baro.get(row, {"Alt"}); alt && baro.firstInstance(row) && std::isfinite(*alt))
+            if (const auto alt = baro.get(row, {"Alt"});
+                alt && baro.firstInstance(row) && std::isfinite(*alt))
                 if (const auto utc = utcOf(baro, row)) heights.emplace_back(*utc, *alt);
         std::sort(heights.begin(), heights.end());
         if (!heights.empty())
             for (LogPositionSample& p : log.positions) {
                 if (p.heightAboveTakeoffM) continue;
-                auto it = std::lower_bound(heights.begin(), heights.end(), std::make_pair(p.timeUtcUs, -1e300));
-                if (it == heights.end() || (it != heights.begin() && p.timeUtcUs - std::prev(it)->first <
-                                                                         it->first - p.timeUtcUs))
+                auto it =
+                    std::lower_bound(heights.begin(), heights.end(), std::make_pair(p.timeUtcUs, -1e300));
+                if (it == heights.end() ||
+                    (it != heights.begin() && p.timeUtcUs - std::prev(it)->first < it->first - p.timeUtcUs))
                     it = std::prev(it);
                 p.heightAboveTakeoffM = it->second;
             }
@@ -333,7 +382,8 @@ FlightLog readDataFlashFlightLog(std::string_view bytes, const fs::path& path) {
     if (const DataFlashMessages* attMessages = find("ATT")) {
         const Columns att(*attMessages);
         for (std::size_t row = 0; row < attMessages->rows.size(); ++row) {
-            const auto roll = att.get(row, {"Roll"}), pitch = att.get(row, {"Pitch"}), yaw = att.get(row, {"Yaw"});
+            const auto roll = att.get(row, {"Roll"}), pitch = att.get(row, {"Pitch"}),
+                       yaw = att.get(row, {"Yaw"});
             if (!roll || !pitch || !yaw || !std::isfinite(*roll + *pitch + *yaw)) continue;
             const auto utc = utcOf(att, row);
             if (!utc) continue;

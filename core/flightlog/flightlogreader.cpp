@@ -30,8 +30,9 @@ LogColumns parseLogColumns(const std::string& text) {
         const std::string role = lowerCase(trimmed(part.substr(0, equals)));
         const std::string column = trimmed(part.substr(equals + 1));
         if (!kRoles.count(role))
-            throw Error("log columns \"" + text + "\": unknown role \"" + role +
-                        "\" (roles: time, lat, lon, alt, yaw, height, gimbal_yaw, gimbal_pitch, gimbal_roll)");
+            throw Error(
+                "log columns \"" + text + "\": unknown role \"" + role +
+                "\" (roles: time, lat, lon, alt, yaw, height, gimbal_yaw, gimbal_pitch, gimbal_roll)");
         if (column.empty()) throw Error("log columns \"" + text + "\": role " + role + " names no column");
         if (!columns.emplace(role, column).second)
             throw Error("log columns \"" + text + "\": role " + role + " is given twice");
@@ -50,9 +51,12 @@ LogFormat detectLogFormat(std::string_view bytes) {
 FlightLog readFlightLogBytes(std::string_view bytes, const std::filesystem::path& path,
                              const LogReadOptions& options) {
     switch (detectLogFormat(bytes)) {
-        case LogFormat::ULog: return readULogFlightLog(bytes, path);
-        case LogFormat::DataFlash: return readDataFlashFlightLog(bytes, path);
-        case LogFormat::Csv: break;
+        case LogFormat::ULog:
+            return readULogFlightLog(bytes, path);
+        case LogFormat::DataFlash:
+            return readDataFlashFlightLog(bytes, path);
+        case LogFormat::Csv:
+            break;
     }
     return readCsvFlightLog(bytes, path, options.columns);
 }

@@ -13,11 +13,11 @@ namespace {
 // Stable, so of two samples at one time the one logged first is kept.
 template <typename Sample>
 void sortAndDedupe(std::vector<Sample>& samples, const char* what, std::vector<std::string>& warnings) {
-    std::stable_sort(samples.begin(), samples.end(),
-                     [](const Sample& a, const Sample& b) { return a.timeUtcUs < b.timeUtcUs; });
-    const auto end = std::unique(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) {
-        return a.timeUtcUs == b.timeUtcUs;
-    });
+    const auto earlier = [](const Sample& a, const Sample& b) { return a.timeUtcUs < b.timeUtcUs; };
+    if (!std::is_sorted(samples.begin(), samples.end(), earlier))  // logs are in time order but for a few
+        std::stable_sort(samples.begin(), samples.end(), earlier);
+    const auto end = std::unique(samples.begin(), samples.end(),
+                                 [](const Sample& a, const Sample& b) { return a.timeUtcUs == b.timeUtcUs; });
     const auto dropped = std::distance(end, samples.end());
     samples.erase(end, samples.end());
     if (dropped > 0)
@@ -29,8 +29,9 @@ void sortAndDedupe(std::vector<Sample>& samples, const char* what, std::vector<s
 
 void warnImpossibleTimes(FlightLog& log, std::size_t count) {
     if (count > 0)
-        log.warnings.push_back(std::to_string(count) +
-                               " sample(s) with an impossible time (negative or after the year 2286) dropped");
+        log.warnings.push_back(
+            std::to_string(count) +
+            " sample(s) with an impossible time (negative or after the year 2286) dropped");
 }
 
 void tidyFlightLog(FlightLog& log, const std::filesystem::path& path) {

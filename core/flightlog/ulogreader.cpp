@@ -24,7 +24,7 @@ namespace {
 constexpr std::string_view kMagic("ULog\x01\x12\x35", 7);
 constexpr std::size_t kHeaderBytes = 16;
 constexpr std::size_t kMessageHeaderBytes = 3;
-constexpr int kMaxNesting = 16;            // deeper than any PX4 message: a loop of formats, not a message
+constexpr int kMaxNesting = 16;              // deeper than any PX4 message: a loop of formats, not a message
 constexpr std::size_t kMaxRowBytes = 65535;  // a message's size is a uint16
 constexpr std::uint8_t kIncompatDataAppended = 0x01;
 
@@ -37,12 +37,12 @@ T load(const std::uint8_t* at) {
 
 std::optional<std::pair<ULogType, std::size_t>> basicType(std::string_view name) {
     static const std::map<std::string_view, std::pair<ULogType, std::size_t>> types{
-        {"int8_t", {ULogType::Int8, 1}},     {"uint8_t", {ULogType::UInt8, 1}},
-        {"int16_t", {ULogType::Int16, 2}},   {"uint16_t", {ULogType::UInt16, 2}},
-        {"int32_t", {ULogType::Int32, 4}},   {"uint32_t", {ULogType::UInt32, 4}},
-        {"int64_t", {ULogType::Int64, 8}},   {"uint64_t", {ULogType::UInt64, 8}},
-        {"float", {ULogType::Float, 4}},     {"double", {ULogType::Double, 8}},
-        {"bool", {ULogType::Bool, 1}},       {"char", {ULogType::Char, 1}}};
+        {"int8_t", {ULogType::Int8, 1}},   {"uint8_t", {ULogType::UInt8, 1}},
+        {"int16_t", {ULogType::Int16, 2}}, {"uint16_t", {ULogType::UInt16, 2}},
+        {"int32_t", {ULogType::Int32, 4}}, {"uint32_t", {ULogType::UInt32, 4}},
+        {"int64_t", {ULogType::Int64, 8}}, {"uint64_t", {ULogType::UInt64, 8}},
+        {"float", {ULogType::Float, 4}},   {"double", {ULogType::Double, 8}},
+        {"bool", {ULogType::Bool, 1}},     {"char", {ULogType::Char, 1}}};
     const auto it = types.find(name);
     if (it == types.end()) return std::nullopt;
     return it->second;
@@ -70,7 +70,9 @@ struct Subscription {
 class ULogParser {
   public:
     ULogParser(std::string_view bytes, const fs::path& path, const std::set<std::string>* wanted)
-        : data_(reinterpret_cast<const std::uint8_t*>(bytes.data())), size_(bytes.size()), path_(path),
+        : data_(reinterpret_cast<const std::uint8_t*>(bytes.data())),
+          size_(bytes.size()),
+          path_(path),
           wanted_(wanted) {}
 
     ULogData parse() {
@@ -95,7 +97,8 @@ class ULogParser {
             const std::size_t body = at + kMessageHeaderBytes;
             if (length > limit - body) {
                 if (limit == size_)
-                    truncated(at, "a '" + typeText(type) + "' message of " + std::to_string(length) + " bytes");
+                    truncated(at,
+                              "a '" + typeText(type) + "' message of " + std::to_string(length) + " bytes");
                 at = limit;
                 continue;
             }
@@ -105,8 +108,8 @@ class ULogParser {
         if (unknownMessages_ > 0) {
             std::string types;
             for (const char t : unknownTypes_) types += (types.empty() ? "" : ", ") + typeText(t);
-            result_.warnings.push_back(std::to_string(unknownMessages_) +
-                                       " message(s) of unknown type (" + types + ") skipped");
+            result_.warnings.push_back(std::to_string(unknownMessages_) + " message(s) of unknown type (" +
+                                       types + ") skipped");
         }
         if (unknownSubscriptions_ > 0)
             result_.warnings.push_back(std::to_string(unknownSubscriptions_) +
@@ -130,18 +133,30 @@ class ULogParser {
 
     void handle(char type, const std::uint8_t* body, std::size_t length, std::size_t at) {
         switch (type) {
-            case 'B': return flags(body, length, at);
-            case 'F': return format(std::string(reinterpret_cast<const char*>(body), length), at);
-            case 'I': return information(body, length, at);
-            case 'A': return subscribe(body, length, at);
+            case 'B':
+                return flags(body, length, at);
+            case 'F':
+                return format(std::string(reinterpret_cast<const char*>(body), length), at);
+            case 'I':
+                return information(body, length, at);
+            case 'A':
+                return subscribe(body, length, at);
             case 'R':
                 if (length < 2) malformed(at, "a remove-logged ('R') message shorter than its id");
                 subscriptions_.erase(load<std::uint16_t>(body));
                 return;
-            case 'D': return dataMessage(body, length, at);
+            case 'D':
+                return dataMessage(body, length, at);
             // Multi-part info, parameters, default parameters, logged strings (plain and tagged), sync
             // markers and dropouts: nothing the flight log needs.
-            case 'M': case 'P': case 'Q': case 'L': case 'C': case 'S': case 'O': return;
+            case 'M':
+            case 'P':
+            case 'Q':
+            case 'L':
+            case 'C':
+            case 'S':
+            case 'O':
+                return;
             default:
                 ++unknownMessages_;
                 unknownTypes_.insert(type);
@@ -149,7 +164,8 @@ class ULogParser {
     }
 
     void flags(const std::uint8_t* body, std::size_t length, std::size_t at) {
-        if (length < 40) malformed(at, "a flag-bits ('B') message of " + std::to_string(length) + " bytes, not 40");
+        if (length < 40)
+            malformed(at, "a flag-bits ('B') message of " + std::to_string(length) + " bytes, not 40");
         const std::uint8_t* incompat = body + 8;
         if ((incompat[0] & ~kIncompatDataAppended) != 0 ||
             std::any_of(incompat + 1, incompat + 8, [](std::uint8_t b) { return b != 0; }))
@@ -175,7 +191,8 @@ class ULogParser {
             if (item.empty()) continue;
             const std::size_t space = item.find(' ');
             if (space == std::string::npos || space == 0 || space + 1 == item.size())
-                malformed(at, "format " + text.substr(0, colon) + ": field \"" + item + "\" is not \"type name\"");
+                malformed(
+                    at, "format " + text.substr(0, colon) + ": field \"" + item + "\" is not \"type name\"");
             FormatField field;
             field.typeName = item.substr(0, space);
             field.name = item.substr(space + 1);
@@ -186,7 +203,8 @@ class ULogParser {
                 const char* last = field.typeName.data() + (close == std::string::npos ? 0 : close);
                 const auto parsedCount = std::from_chars(first, last, count);
                 if (close == std::string::npos || close + 1 != field.typeName.size() ||
-                    parsedCount.ec != std::errc() || parsedCount.ptr != last || count == 0 || count > kMaxRowBytes)
+                    parsedCount.ec != std::errc() || parsedCount.ptr != last || count == 0 ||
+                    count > kMaxRowBytes)
                     malformed(at, "format " + text.substr(0, colon) + ": field \"" + item +
                                       "\" has a bad array size");
                 field.count = count;
@@ -211,7 +229,8 @@ class ULogParser {
     // Lays out the format name's fields from offset on (nested formats and arrays flattened); the size.
     std::size_t layout(const std::string& name, const std::string& prefix, std::size_t offset, int depth,
                        std::vector<ULogField>& out, std::size_t at, std::size_t* trailingPadding) {
-        if (depth > kMaxNesting) malformed(at, "format " + name + " nests more than 16 deep (a loop of formats?)");
+        if (depth > kMaxNesting)
+            malformed(at, "format " + name + " nests more than 16 deep (a loop of formats?)");
         const auto it = formats_.find(name);
         if (it == formats_.end()) malformed(at, "subscription to " + name + ", which has no format ('F')");
         if (it->second.fields.empty()) malformed(at, "format " + name + " has no fields");
@@ -229,8 +248,8 @@ class ULogParser {
                     offset += basic->second;
                 } else {
                     std::vector<ULogField> nested;
-                    offset += layout(field.typeName, fieldName + ".", offset, depth + 1, padding ? nested : out,
-                                     at, nullptr);
+                    offset += layout(field.typeName, fieldName + ".", offset, depth + 1,
+                                     padding ? nested : out, at, nullptr);
                 }
                 if (offset - start > kMaxRowBytes)
                     malformed(at, "format " + name + " is larger than any message can be (65535 bytes)");
@@ -271,9 +290,9 @@ class ULogParser {
             topic.rowSize = cached.rowSize;
             sub.minimumBytes = cached.rowSize - cached.trailingPadding;
             // A topic subscribed again (a new id for the same instance) continues its rows.
-            const auto same = std::find_if(result_.topics.begin(), result_.topics.end(), [&](const ULogTopic& t) {
-                return t.name == topic.name && t.multiId == topic.multiId;
-            });
+            const auto same = std::find_if(
+                result_.topics.begin(), result_.topics.end(),
+                [&](const ULogTopic& t) { return t.name == topic.name && t.multiId == topic.multiId; });
             if (same != result_.topics.end() && same->rowSize != topic.rowSize)
                 malformed(at, "topic " + sub.name + " subscribed again with another format");
             sub.kept = true;
@@ -318,26 +337,38 @@ class ULogParser {
 }  // namespace
 
 const ULogField* ULogTopic::field(const std::string& fieldName) const {
-    const auto it = std::find_if(layout->begin(), layout->end(),
-                                 [&](const ULogField& f) { return f.name == fieldName; });
+    const auto it =
+        std::find_if(layout->begin(), layout->end(), [&](const ULogField& f) { return f.name == fieldName; });
     return it == layout->end() ? nullptr : &*it;
 }
 
 ULogValue ULogTopic::value(std::size_t row, const ULogField& f) const {
     const std::uint8_t* at = rows.data() + row * rowSize + f.offset;
     switch (f.type) {
-        case ULogType::Int8: return std::int64_t(load<std::int8_t>(at));
-        case ULogType::UInt8: return std::uint64_t(load<std::uint8_t>(at));
-        case ULogType::Int16: return std::int64_t(load<std::int16_t>(at));
-        case ULogType::UInt16: return std::uint64_t(load<std::uint16_t>(at));
-        case ULogType::Int32: return std::int64_t(load<std::int32_t>(at));
-        case ULogType::UInt32: return std::uint64_t(load<std::uint32_t>(at));
-        case ULogType::Int64: return load<std::int64_t>(at);
-        case ULogType::UInt64: return load<std::uint64_t>(at);
-        case ULogType::Float: return double(load<float>(at));
-        case ULogType::Double: return load<double>(at);
-        case ULogType::Bool: return std::uint64_t(at[0] != 0);
-        case ULogType::Char: return std::int64_t(static_cast<char>(at[0]));
+        case ULogType::Int8:
+            return std::int64_t(load<std::int8_t>(at));
+        case ULogType::UInt8:
+            return std::uint64_t(load<std::uint8_t>(at));
+        case ULogType::Int16:
+            return std::int64_t(load<std::int16_t>(at));
+        case ULogType::UInt16:
+            return std::uint64_t(load<std::uint16_t>(at));
+        case ULogType::Int32:
+            return std::int64_t(load<std::int32_t>(at));
+        case ULogType::UInt32:
+            return std::uint64_t(load<std::uint32_t>(at));
+        case ULogType::Int64:
+            return load<std::int64_t>(at);
+        case ULogType::UInt64:
+            return load<std::uint64_t>(at);
+        case ULogType::Float:
+            return double(load<float>(at));
+        case ULogType::Double:
+            return load<double>(at);
+        case ULogType::Bool:
+            return std::uint64_t(at[0] != 0);
+        case ULogType::Char:
+            return std::int64_t(static_cast<char>(at[0]));
     }
     return std::int64_t(0);
 }
@@ -433,8 +464,9 @@ std::optional<Fix> gpsFix(const TopicReader& gps, std::size_t row) {
 }  // namespace
 
 FlightLog readULogFlightLog(std::string_view bytes, const fs::path& path) {
-    static const std::set<std::string> kTopics{"vehicle_gps_position", "sensor_gps", "vehicle_global_position",
-                                               "vehicle_attitude", "gimbal_device_attitude_status"};
+    static const std::set<std::string> kTopics{"vehicle_gps_position", "sensor_gps",
+                                               "vehicle_global_position", "vehicle_attitude",
+                                               "gimbal_device_attitude_status"};
     const ULogData data = parseULog(bytes, path, &kTopics);
     FlightLog log;
     log.path = path.string();
@@ -484,7 +516,8 @@ FlightLog readULogFlightLog(std::string_view bytes, const fs::path& path) {
         p.latitudeDeg = fix->latitudeDeg;
         p.longitudeDeg = fix->longitudeDeg;
         p.altitudeMslM = fix->altitudeMslM;
-        if (const auto speed = gps.number(row, "vel_m_s"); speed && std::isfinite(*speed)) p.groundSpeedMps = speed;
+        if (const auto speed = gps.number(row, "vel_m_s"); speed && std::isfinite(*speed))
+            p.groundSpeedMps = speed;
         if (const auto cog = gps.number(row, "cog_rad"); cog && std::isfinite(*cog)) {
             double deg = std::fmod(*cog * kDegPerRad, 360.0);
             p.courseDeg = deg < 0 ? deg + 360 : deg;
@@ -511,17 +544,22 @@ FlightLog readULogFlightLog(std::string_view bytes, const fs::path& path) {
             log.warnings.push_back("no GPS fix: positions from vehicle_global_position (the fused estimate)");
         }
 
+    // The attitude is the big topic (250 Hz and more): its fields are resolved once, not per row.
     if (const ULogTopic* attitude = firstWithRows(data, {"vehicle_attitude"})) {
+        const ULogField* q[4] = {attitude->field("q[0]"), attitude->field("q[1]"), attitude->field("q[2]"),
+                                 attitude->field("q[3]")};
+        if (!q[0] || !q[1] || !q[2] || !q[3]) throwFileError(path, "topic vehicle_attitude has no q[0..3]");
         const TopicReader att(*attitude);
+        log.attitudes.reserve(att.rows());
         for (std::size_t row = 0; row < att.rows(); ++row) {
             const auto utc = utcOf(att, row);
             if (!utc) continue;
             LogAttitudeSample a;
             a.timeUtcUs = *utc;
-            a.qw = att.number(row, "q[0]").value_or(1);
-            a.qx = att.number(row, "q[1]").value_or(0);
-            a.qy = att.number(row, "q[2]").value_or(0);
-            a.qz = att.number(row, "q[3]").value_or(0);
+            a.qw = attitude->number(row, *q[0]);
+            a.qx = attitude->number(row, *q[1]);
+            a.qy = attitude->number(row, *q[2]);
+            a.qz = attitude->number(row, *q[3]);
             const double norm = std::sqrt(a.qw * a.qw + a.qx * a.qx + a.qy * a.qy + a.qz * a.qz);
             if (std::isfinite(norm) && norm > 0.5) log.attitudes.push_back(a);
         }

@@ -35,7 +35,8 @@ class ULogTopic {
     std::string name;
     int multiId = 0;
     std::size_t rowSize = 0;  // the format's size in bytes; shorter messages are zero-filled
-    // Padding left out; shared by every subscription of one format (an array of 65535 chars is as many fields).
+    // Padding left out; shared by every subscription of one format (an array of 65535 chars is as many
+    // fields).
     std::shared_ptr<const std::vector<ULogField>> layout;
     std::vector<std::uint8_t> rows;  // rowCount() * rowSize bytes
 

@@ -55,8 +55,8 @@ std::string ulogBytes(const FlightLog& log) {
     const auto bootUs = [&](std::int64_t utcUs) { return static_cast<std::uint64_t>(utcUs - bootUtcUs); };
 
     std::string out(kMagic);
-    out += '\x01';                      // version
-    put(out, std::uint64_t{0});         // the logger's start on the boot clock
+    out += '\x01';                             // version
+    put(out, std::uint64_t{0});                // the logger's start on the boot clock
     message(out, 'B', std::string(40, '\0'));  // no compatibility flags, no appended data
     {
         const std::string key = "char[10] sys_name";
@@ -71,8 +71,9 @@ std::string ulogBytes(const FlightLog& log) {
 
     std::size_t p = 0, a = 0;
     while (p < log.positions.size() || a < log.attitudes.size()) {
-        const bool position = a == log.attitudes.size() ||
-                              (p < log.positions.size() && log.positions[p].timeUtcUs <= log.attitudes[a].timeUtcUs);
+        const bool position =
+            a == log.attitudes.size() ||
+            (p < log.positions.size() && log.positions[p].timeUtcUs <= log.attitudes[a].timeUtcUs);
         std::string body;
         if (position) {
             const LogPositionSample& s = log.positions[p++];

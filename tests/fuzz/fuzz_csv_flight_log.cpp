@@ -13,7 +13,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
         if (bytes.substr(0, 8) == "columns:") {
             const std::size_t end = bytes.find('\n');
-            columns = spectramap::parseLogColumns(std::string(bytes.substr(8, end == bytes.npos ? bytes.npos : end - 8)));
+            columns = spectramap::parseLogColumns(
+                std::string(bytes.substr(8, end == bytes.npos ? bytes.npos : end - 8)));
             bytes.remove_prefix(end == bytes.npos ? bytes.size() : end + 1);
         }
         (void)spectramap::readCsvFlightLog(bytes, "/fuzz/log.csv", columns);

@@ -22,7 +22,8 @@ class DataFlashWriter {
     }
 
     // Writes an FMT for id; Length from the format characters.
-    void defineFormat(int id, const std::string& name, const std::string& format, const std::string& columns) {
+    void defineFormat(int id, const std::string& name, const std::string& format,
+                      const std::string& columns) {
         formats_[id] = format;
         int length = 3;
         for (const char c : format) length += bytesOf(c);
@@ -45,12 +46,32 @@ class DataFlashWriter {
 
     static int bytesOf(char c) {
         switch (c) {
-            case 'b': case 'B': case 'M': return 1;
-            case 'h': case 'H': case 'c': case 'C': return 2;
-            case 'i': case 'I': case 'f': case 'e': case 'E': case 'L': case 'n': return 4;
-            case 'd': case 'q': case 'Q': return 8;
-            case 'N': return 16;
-            case 'Z': case 'a': return 64;
+            case 'b':
+            case 'B':
+            case 'M':
+                return 1;
+            case 'h':
+            case 'H':
+            case 'c':
+            case 'C':
+                return 2;
+            case 'i':
+            case 'I':
+            case 'f':
+            case 'e':
+            case 'E':
+            case 'L':
+            case 'n':
+                return 4;
+            case 'd':
+            case 'q':
+            case 'Q':
+                return 8;
+            case 'N':
+                return 16;
+            case 'Z':
+            case 'a':
+                return 64;
         }
         throw std::logic_error("DataFlashWriter: format character");
     }
@@ -73,25 +94,44 @@ class DataFlashWriter {
         bytes_.append(raw, sizeof value);
     }
     void encode(char c, const Value& value) {
-        if (c == 'n' || c == 'N' || c == 'Z') return text(std::get<std::string>(value), std::size_t(bytesOf(c)));
+        if (c == 'n' || c == 'N' || c == 'Z')
+            return text(std::get<std::string>(value), std::size_t(bytesOf(c)));
         const double v = std::get<double>(value);
         switch (c) {
-            case 'b': return put(static_cast<std::int8_t>(v));
-            case 'B': case 'M': return put(static_cast<std::uint8_t>(v));
-            case 'h': return put(static_cast<std::int16_t>(v));
-            case 'H': return put(static_cast<std::uint16_t>(v));
-            case 'i': return put(static_cast<std::int32_t>(v));
-            case 'I': return put(static_cast<std::uint32_t>(v));
-            case 'f': return put(static_cast<float>(v));
-            case 'd': return put(v);
-            case 'c': return put(static_cast<std::int16_t>(std::lround(v * 100)));
-            case 'C': return put(static_cast<std::uint16_t>(std::lround(v * 100)));
-            case 'e': return put(static_cast<std::int32_t>(std::lround(v * 100)));
-            case 'E': return put(static_cast<std::uint32_t>(std::lround(v * 100)));
-            case 'L': return put(static_cast<std::int32_t>(std::llround(v * 1e7)));
-            case 'q': return put(static_cast<std::int64_t>(v));
-            case 'Q': return put(static_cast<std::uint64_t>(v));
-            case 'a': bytes_.append(64, '\0'); return;
+            case 'b':
+                return put(static_cast<std::int8_t>(v));
+            case 'B':
+            case 'M':
+                return put(static_cast<std::uint8_t>(v));
+            case 'h':
+                return put(static_cast<std::int16_t>(v));
+            case 'H':
+                return put(static_cast<std::uint16_t>(v));
+            case 'i':
+                return put(static_cast<std::int32_t>(v));
+            case 'I':
+                return put(static_cast<std::uint32_t>(v));
+            case 'f':
+                return put(static_cast<float>(v));
+            case 'd':
+                return put(v);
+            case 'c':
+                return put(static_cast<std::int16_t>(std::lround(v * 100)));
+            case 'C':
+                return put(static_cast<std::uint16_t>(std::lround(v * 100)));
+            case 'e':
+                return put(static_cast<std::int32_t>(std::lround(v * 100)));
+            case 'E':
+                return put(static_cast<std::uint32_t>(std::lround(v * 100)));
+            case 'L':
+                return put(static_cast<std::int32_t>(std::llround(v * 1e7)));
+            case 'q':
+                return put(static_cast<std::int64_t>(v));
+            case 'Q':
+                return put(static_cast<std::uint64_t>(v));
+            case 'a':
+                bytes_.append(64, '\0');
+                return;
         }
     }
 
@@ -101,8 +141,10 @@ class DataFlashWriter {
 
 // The message types of a current ArduPilot log that the reader reads (column sets of ArduCopter 4.x).
 inline void defineArduPilotFormats(DataFlashWriter& w) {
-    w.defineFormat(130, "GPS", "QBBIHBcLLeffffB", "TimeUS,I,Status,GMS,GWk,NSats,HDop,Lat,Lng,Alt,Spd,GCrs,VZ,Yaw,U");
-    w.defineFormat(131, "ATT", "QccccCCCCB", "TimeUS,DesRoll,Roll,DesPitch,Pitch,DesYaw,Yaw,ErrRP,ErrYaw,AEKF");
+    w.defineFormat(130, "GPS", "QBBIHBcLLeffffB",
+                   "TimeUS,I,Status,GMS,GWk,NSats,HDop,Lat,Lng,Alt,Spd,GCrs,VZ,Yaw,U");
+    w.defineFormat(131, "ATT", "QccccCCCCB",
+                   "TimeUS,DesRoll,Roll,DesPitch,Pitch,DesYaw,Yaw,ErrRP,ErrYaw,AEKF");
     w.defineFormat(132, "POS", "QLLfff", "TimeUS,Lat,Lng,Alt,RelHomeAlt,RelOriginAlt");
     w.defineFormat(133, "BARO", "QBfffcIffB", "TimeUS,I,Alt,Press,Temp,CRt,SMS,Offset,GndTemp,Health");
 }

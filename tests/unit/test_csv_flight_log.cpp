@@ -15,11 +15,12 @@ const std::string kDjiHeader =
     "compass_heading(degrees),gimbal_heading(degrees),gimbal_pitch(degrees),battery_percent\n";
 
 TEST(CsvFlightLog, DjiPresetFromTheHeaderInMetres) {
-    const std::string csv = kDjiHeader +
-                            "2023-05-12 10:15:30.500,0,0,0,1640.4,10,10,0,99\n"  // before the first fix
-                            "2023-05-12 10:15:31.000,47.3977,8.5456,100,1640.4,359.5,12.5,-90,99\n"
-                            "2023-05-12 10:15:31.000,47.3977,8.5456,100,1640.4,359.5,12.5,-90,99\n"  // repeated
-                            "2023-05-12 10:15:32.250,47.3978,8.5457,\"110.5\",1650.9,0.5,14,-88.5,98\n";
+    const std::string csv =
+        kDjiHeader +
+        "2023-05-12 10:15:30.500,0,0,0,1640.4,10,10,0,99\n"  // before the first fix
+        "2023-05-12 10:15:31.000,47.3977,8.5456,100,1640.4,359.5,12.5,-90,99\n"
+        "2023-05-12 10:15:31.000,47.3977,8.5456,100,1640.4,359.5,12.5,-90,99\n"  // repeated
+        "2023-05-12 10:15:32.250,47.3978,8.5457,\"110.5\",1650.9,0.5,14,-88.5,98\n";
     const FlightLog log = readFlightLogBytes(csv, "/x/dji.csv");
     EXPECT_EQ(log.format, "DJI flight record CSV");
     ASSERT_EQ(log.positions.size(), 2u);
@@ -34,15 +35,16 @@ TEST(CsvFlightLog, DjiPresetFromTheHeaderInMetres) {
     EXPECT_DOUBLE_EQ(*log.gimbal[2].yawDeg, 14);
     ASSERT_EQ(log.warnings.size(), 4u);
     EXPECT_EQ(log.warnings[0], "1 row(s) without a position fix (empty or 0,0) dropped");
-    EXPECT_EQ(log.warnings[1], "1 position sample(s) at a time already logged were dropped (the first one kept)");
+    EXPECT_EQ(log.warnings[1],
+              "1 position sample(s) at a time already logged were dropped (the first one kept)");
 }
 
-// Airdata-style exports: datetime(utc) in whole seconds, rows 100 ms apart by time(millisecond). Each row gets
-// its own time (the datetime truncated to the second pins the offset), none is dropped as a repeat.
+// Airdata-style exports: datetime(utc) in whole seconds, rows 100 ms apart by time(millisecond). Each row
+// gets its own time (the datetime truncated to the second pins the offset), none is dropped as a repeat.
 TEST(CsvFlightLog, DjiWholeSecondDatetimesUseElapsedMilliseconds) {
     std::string csv = "time(millisecond),datetime(utc),latitude,longitude,compass_heading(degrees)\n";
     for (int i = 0; i < 25; ++i) {
-        const int ms = 300 + i * 100;  // the recording began at 10:15:29.700
+        const int ms = 300 + i * 100;               // the recording began at 10:15:29.700
         const int second = 29 + (700 + ms) / 1000;  // truncated, 30 .. 32
         csv += std::to_string(ms) + ",2023-05-12 10:15:" + std::to_string(second) + "," +
                std::to_string(47.3977 + i * 1e-6) + ",8.5456,90\n";
@@ -50,13 +52,14 @@ TEST(CsvFlightLog, DjiWholeSecondDatetimesUseElapsedMilliseconds) {
     const FlightLog log = readFlightLogBytes(csv, "/x/dji.csv");
     ASSERT_EQ(log.positions.size(), 25u);
     EXPECT_TRUE(log.warnings.empty());
-    EXPECT_EQ(log.positions[0].timeUtcUs, 1683886530000000);  // 10:15:30.000
+    EXPECT_EQ(log.positions[0].timeUtcUs, 1683886530000000);   // 10:15:30.000
     EXPECT_EQ(log.positions[24].timeUtcUs, 1683886532400000);  // 10:15:32.400
 }
 
 TEST(CsvFlightLog, ColumnMappingWithUnixSeconds) {
     const LogReadOptions options{parseLogColumns("time=t, lat=Lat,lon=Lon,alt=Alt,yaw=Yaw")};
-    const std::string csv = "t,Lat,Lon,Alt,Yaw\n1713457800.25,52.1,13.2,40,-90\n1713457801,52.2,13.3,41,450\n";
+    const std::string csv =
+        "t,Lat,Lon,Alt,Yaw\n1713457800.25,52.1,13.2,40,-90\n1713457801,52.2,13.3,41,450\n";
     const FlightLog log = readFlightLogBytes(csv, "/x/log.csv", options);
     EXPECT_EQ(log.format, "CSV");
     ASSERT_EQ(log.positions.size(), 2u);
@@ -97,7 +100,8 @@ TEST(CsvFlightLog, BadCellsNameLineAndColumn) {
                 "line 2, column 'datetime(utc)': \"12/05/2023 10:15\" is not a time");
     expectError(kDjiHeader + "2023-05-12 10:15:31,97.3,8.5,100,1640,10,10,0,99\n", {},
                 "line 2, column 'latitude': 97.3 is outside [-90, 90]");
-    expectError(kDjiHeader + "2023-05-12 10:15:31,47.3,8.5,100\n", {}, "line 2: has 4 cells but the header has 9");
+    expectError(kDjiHeader + "2023-05-12 10:15:31,47.3,8.5,100\n", {},
+                "line 2: has 4 cells but the header has 9");
     expectError("a,b\n1,2\n", {}, "/x/bad.csv: is not a ULog, a DataFlash log or a DJI flight record CSV");
     expectError("t,y,x\n1,2,3\n", parseLogColumns("time=t,lat=y,lon=lon"), "the header has no column 'lon'");
     expectError("t,y\n1,2\n", parseLogColumns("time=t,lat=y"), "the log columns give no 'lon' column");

@@ -15,8 +15,8 @@ namespace {
 
 using test::DataFlashWriter;
 
-constexpr int kWeek = 2300;               // 2024-02-04 (a Sunday) .. 2024-02-10
-constexpr double kWeekMs = 123456789;     // Tuesday 10:17:36.789 GPS time
+constexpr int kWeek = 2300;                 // 2024-02-04 (a Sunday) .. 2024-02-10
+constexpr double kWeekMs = 123456789;       // Tuesday 10:17:36.789 GPS time
 constexpr std::int64_t kBootUs = 50000000;  // the GPS message's TimeUS
 
 // 2024-02-04T00:00:00Z is 1707004800 s; GPS runs 18 s ahead of UTC.
@@ -26,7 +26,8 @@ std::string smallLog() {
     DataFlashWriter w;
     test::defineArduPilotFormats(w);
     // No fix yet (Status 1): dropped with a warning, no UTC from it.
-    w.write(130, {double(kBootUs - 200000), 0.0, 1.0, 0.0, 0.0, 0.0, 99.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0});
+    w.write(130, {double(kBootUs - 200000), 0.0, 1.0, 0.0, 0.0, 0.0, 99.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+                  0.0});
     w.write(130, {double(kBootUs), 0.0, 3.0, kWeekMs, double(kWeek), 12.0, 0.8, 47.3977419, 8.5455942, 488.01,
                   5.5, 90.0, 0.1, 0.0, 1.0});
     w.write(131, {double(kBootUs + 20000), 0.0, 10.0, 0.0, -5.0, 0.0, 45.0, 0.0, 0.0, 1.0});
@@ -60,8 +61,8 @@ TEST(DataFlashReader, ReadsGpsAttitudeAndBaro) {
     EXPECT_NEAR(*log.positions[0].heightAboveTakeoffM, 12.5, 1e-6);  // BARO Alt nearest in time
     ASSERT_EQ(log.attitudes.size(), 1u);
     EXPECT_EQ(log.attitudes[0].timeUtcUs, kUtcUs + 20000);
-    const EulerDeg e = eulerDegFromQuaternion({log.attitudes[0].qw, log.attitudes[0].qx, log.attitudes[0].qy,
-                                               log.attitudes[0].qz});
+    const EulerDeg e = eulerDegFromQuaternion(
+        {log.attitudes[0].qw, log.attitudes[0].qx, log.attitudes[0].qy, log.attitudes[0].qz});
     EXPECT_NEAR(e.rollDeg, 10, 1e-9);
     EXPECT_NEAR(e.pitchDeg, -5, 1e-9);
     EXPECT_NEAR(e.yawDeg, 45, 1e-9);
@@ -91,8 +92,10 @@ TEST(DataFlashReader, UnknownIdIsSkippedWithWarning) {
     EXPECT_EQ(log.positions.size(), 2u);
     ASSERT_EQ(log.warnings.size(), 3u);
     EXPECT_EQ(log.warnings[0], "3 byte(s) that are not a message were skipped (torn or corrupt data)");
-    EXPECT_EQ(log.warnings[1], "1 message(s) with an id no FMT describes were skipped, the first: unknown message "
-                               "id 7 at byte " + std::to_string(at));
+    EXPECT_EQ(log.warnings[1],
+              "1 message(s) with an id no FMT describes were skipped, the first: unknown message "
+              "id 7 at byte " +
+                  std::to_string(at));
 }
 
 void expectError(const std::string& bytes, const std::string& message) {
@@ -131,13 +134,15 @@ TEST(DataFlashReader, ImpossibleTimesAreDroppedWithWarning) {
     DataFlashWriter more;
     test::defineArduPilotFormats(more);
     more.write(131, {1.8e19, 0.0, 10.0, 0.0, -5.0, 0.0, 45.0, 0.0, 0.0, 1.0});
-    more.write(130, {1.8e19, 0.0, 3.0, kWeekMs, double(kWeek), 12.0, 0.8, 47.0, 8.0, 488.0, 5.5, 90.0, 0.1, 0.0, 1.0});
+    more.write(130, {1.8e19, 0.0, 3.0, kWeekMs, double(kWeek), 12.0, 0.8, 47.0, 8.0, 488.0, 5.5, 90.0, 0.1,
+                     0.0, 1.0});
     bytes += more.bytes();
     const FlightLog log = readFlightLogBytes(bytes, "/x/flight.bin");
     EXPECT_EQ(log.positions.size(), 2u);
     EXPECT_EQ(log.attitudes.size(), 1u);
     ASSERT_EQ(log.warnings.size(), 2u);
-    EXPECT_EQ(log.warnings[1], "2 sample(s) with an impossible time (negative or after the year 2286) dropped");
+    EXPECT_EQ(log.warnings[1],
+              "2 sample(s) with an impossible time (negative or after the year 2286) dropped");
 }
 
 TEST(DataFlashReader, NoFixIsAnError) {

@@ -151,7 +151,8 @@ TEST(ULogReader, TruncatedFileNamesTheByte) {
         (void)parseULog(cut, "/x/cut.ulg");
         FAIL() << "no error";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("/x/cut.ulg: truncated at byte 5000"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("/x/cut.ulg: truncated at byte 5000"), std::string::npos)
+            << e.what();
     }
     // Cut inside the header too.
     EXPECT_THROW((void)parseULog(bytes.substr(0, 10), "/x/h.ulg"), Error);

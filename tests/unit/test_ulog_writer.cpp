@@ -28,7 +28,8 @@ FlightLog sampleLog() {
         log.positions.push_back(p);
         for (int k = 0; k < 4; ++k) {
             const double yaw = (i * 4 + k) * 0.01;
-            log.attitudes.push_back({p.timeUtcUs + k * 50000 - 20000, std::cos(yaw / 2), 0, 0, std::sin(yaw / 2)});
+            log.attitudes.push_back(
+                {p.timeUtcUs + k * 50000 - 20000, std::cos(yaw / 2), 0, 0, std::sin(yaw / 2)});
         }
     }
     return log;
@@ -65,9 +66,7 @@ TEST(ULogWriter, RoundTripKeepsEverySample) {
 // A ULog assembled message by message.
 class ULogBuilder {
   public:
-    ULogBuilder() {
-        bytes_ = std::string("ULog\x01\x12\x35\x01", 8) + std::string(8, '\0');
-    }
+    ULogBuilder() { bytes_ = std::string("ULog\x01\x12\x35\x01", 8) + std::string(8, '\0'); }
     ULogBuilder& message(char type, const std::string& body) {
         const auto size = static_cast<std::uint16_t>(body.size());
         bytes_.append(reinterpret_cast<const char*>(&size), 2);
@@ -97,11 +96,14 @@ std::string raw(T value) {
 TEST(ULogReader, NestedTypesArraysAndPadding) {
     ULogBuilder b;
     b.message('F', "vec:float x;float y;")
-        .message('F', "probe:uint64_t timestamp;vec[2] v;int16_t k;uint8_t[2] _padding0;vec w;int8_t[3] c;uint8_t[5] _padding1;")
+        .message('F',
+                 "probe:uint64_t timestamp;vec[2] v;int16_t k;uint8_t[2] _padding0;vec w;int8_t[3] "
+                 "c;uint8_t[5] _padding1;")
         .subscribe(3, "probe", 1)
         .message('X', "a new message type")  // unknown: skipped with a warning
-        .data(3, raw<std::uint64_t>(7) + raw(1.5f) + raw(2.5f) + raw(3.5f) + raw(4.5f) + raw<std::int16_t>(-3) +
-                     std::string(2, '\0') + raw(5.5f) + raw(6.5f) + std::string("\x01\xfe\x03", 3));
+        .data(3, raw<std::uint64_t>(7) + raw(1.5f) + raw(2.5f) + raw(3.5f) + raw(4.5f) +
+                     raw<std::int16_t>(-3) + std::string(2, '\0') + raw(5.5f) + raw(6.5f) +
+                     std::string("\x01\xfe\x03", 3));
     const ULogData data = parseULog(b.bytes(), "mem.ulg");
     const ULogTopic* probe = data.topic("probe", 1);
     ASSERT_NE(probe, nullptr);
@@ -130,10 +132,12 @@ void expectError(const std::string& bytes, const std::string& message) {
 TEST(ULogReader, MalformedDefinitionsAreErrors) {
     expectError("not a log at all", "/x/bad.ulg: is not a PX4 ULog");
     expectError(ULogBuilder().message('F', "probe uint64_t timestamp;").bytes(), "has no \"name:\"");
-    expectError(ULogBuilder().message('F', "probe:uint64_t;").bytes(), "field \"uint64_t\" is not \"type name\"");
+    expectError(ULogBuilder().message('F', "probe:uint64_t;").bytes(),
+                "field \"uint64_t\" is not \"type name\"");
     expectError(ULogBuilder().message('F', "probe:float[x] a;").bytes(), "has a bad array size");
     expectError(ULogBuilder().message('F', "probe:float[0] a;").bytes(), "has a bad array size");
-    expectError(ULogBuilder().subscribe(1, "nothing").bytes(), "subscription to nothing, which has no format");
+    expectError(ULogBuilder().subscribe(1, "nothing").bytes(),
+                "subscription to nothing, which has no format");
     expectError(ULogBuilder().message('F', "a:b x;").message('F', "b:a y;").subscribe(1, "a").bytes(),
                 "nests more than 16 deep");
     // An empty format nested 65535 times, 16 deep, would lay out for ever: refused.
