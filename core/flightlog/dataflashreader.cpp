@@ -31,8 +31,9 @@ double loadAs(const std::uint8_t* at) {
     return static_cast<double>(value);
 }
 
-// Bytes of one format character; 0 for an unknown one.
-int charBytes(char c) {
+}  // namespace
+
+int dataFlashFieldBytes(char c) {
     switch (c) {
         case 'b':
         case 'B':
@@ -64,6 +65,8 @@ int charBytes(char c) {
             return 0;
     }
 }
+
+namespace {
 
 // One column's value in its unit (c/C/e/E are stored times 100, L is 1e-7 degrees); nullopt for text.
 std::optional<double> decode(char c, const std::uint8_t* at) {
@@ -169,8 +172,7 @@ class DataFlashParser {
   private:
     [[noreturn]] void fail(const std::string& problem) const { throwFileError(path_, problem); }
     [[noreturn]] void truncated(std::size_t at, const std::string& what) const {
-        fail("truncated at byte " + std::to_string(size_) + " (" + what + " at byte " + std::to_string(at) +
-             " runs past the end)");
+        throwTruncatedLog(path_, size_, at, what);
     }
 
     // Resynchronises on the next head, as pymavlink does after a bad byte (junk: counted as such; else the
@@ -201,7 +203,7 @@ class DataFlashParser {
         }
         int bytes = 3;
         for (const char c : format.format) {
-            const int size = charBytes(c);
+            const int size = dataFlashFieldBytes(c);
             if (size == 0) fail(where + ": unknown format character '" + std::string(1, c) + "'");
             bytes += size;
         }
@@ -226,7 +228,7 @@ class DataFlashParser {
         row.reserve(format.format.size());
         for (const char c : format.format) {
             row.push_back(decode(c, body).value_or(std::nan("")));
-            body += charBytes(c);
+            body += dataFlashFieldBytes(c);
         }
         messages.rows.push_back(std::move(row));
     }
@@ -311,17 +313,11 @@ FlightLog readDataFlashFlightLog(std::string_view bytes, const fs::path& path) {
     }
     if (offsetsUs.empty())
         throwFileError(path, "has no GPS message with a 3D fix and GPS week/time (GWk, GMS)");
-    std::nth_element(offsetsUs.begin(), offsetsUs.begin() + offsetsUs.size() / 2, offsetsUs.end());
-    const std::int64_t bootToUtcUs = offsetsUs[offsetsUs.size() / 2];
-
-    std::size_t noFix = 0, badTimes = 0;
-    // The time on UTC, or nullopt (counted) when the boot time is absent or impossible.
-    const auto utcOf = [&](const Columns& columns, std::size_t row) -> std::optional<std::int64_t> {
-        const auto boot = columns.bootUs(row);
-        if (!boot) ++badTimes;
-        if (!boot) return std::nullopt;
-        return *boot + bootToUtcUs;
+    BootToUtc clock(std::move(offsetsUs));
+    const auto utcOf = [&](const Columns& columns, std::size_t row) {
+        return clock.utcUs(columns.bootUs(row));
     };
+    std::size_t noFix = 0;
     const Columns gps(*gpsMessages);
     for (std::size_t row = 0; row < gpsMessages->rows.size(); ++row) {
         if (!gps.firstInstance(row)) continue;
@@ -391,7 +387,7 @@ FlightLog readDataFlashFlightLog(std::string_view bytes, const fs::path& path) {
             log.attitudes.push_back({*utc, q.w, q.x, q.y, q.z});
         }
     }
-    warnImpossibleTimes(log, badTimes);
+    warnImpossibleTimes(log, clock.impossibleTimes());
     tidyFlightLog(log, path);
     return log;
 }

@@ -34,6 +34,9 @@ struct DataFlashData {
     std::vector<std::string> warnings;
 };
 
+// Bytes of one FMT format character; 0 for a character that is not one.
+int dataFlashFieldBytes(char formatChar);
+
 // GPS time (week since 1980-01-06, milliseconds into the week) to UTC microseconds (18 leap seconds).
 std::int64_t gpsWeekMsToUtcUs(int week, std::int64_t weekMs);
 

@@ -1,10 +1,11 @@
 #pragma once
-// What a drone's flight controller logged, in one form whatever wrote it (PX4 ULog, ArduPilot DataFlash, a CSV
-// flight record): time-stamped positions, attitudes and gimbal angles on GPS (UTC) time. The readers below
-// fill it; the track (interpolation, time sync) and the flight import read it and never see the file format.
+// What a drone's flight controller logged, in one form whatever wrote it (PX4 ULog, ArduPilot DataFlash, a
+// CSV flight record): time-stamped positions, attitudes and gimbal angles on GPS (UTC) time. The readers
+// below fill it; the track (interpolation, time sync) and the flight import read it and never see the file
+// format.
 //
-// Times are UTC in microseconds since the Unix epoch. A log whose clock is not yet tied to UTC (no GPS fix) has
-// its samples' UTC times from the first fix's offset between the controller's boot clock and UTC.
+// Times are UTC in microseconds since the Unix epoch. A log whose clock is not yet tied to UTC (no GPS fix)
+// has its samples' UTC times from the first fix's offset between the controller's boot clock and UTC.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -17,9 +18,9 @@ struct LogPositionSample {
     std::int64_t timeUtcUs = 0;
     double latitudeDeg = 0;
     double longitudeDeg = 0;
-    double altitudeMslM = 0;                     // above mean sea level
-    std::optional<double> heightAboveTakeoffM;   // where the log has it (PX4 local z, DJI height)
-    std::optional<double> courseDeg;             // course over ground, clockwise from true north
+    double altitudeMslM = 0;                    // above mean sea level
+    std::optional<double> heightAboveTakeoffM;  // where the log has it (PX4 local z, DJI height)
+    std::optional<double> courseDeg;            // course over ground, clockwise from true north
     std::optional<double> groundSpeedMps;
 };
 

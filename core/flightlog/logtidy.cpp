@@ -27,6 +27,26 @@ void sortAndDedupe(std::vector<Sample>& samples, const char* what, std::vector<s
 
 }  // namespace
 
+void throwTruncatedLog(const std::filesystem::path& path, std::size_t fileBytes, std::size_t at,
+                       const std::string& what) {
+    throwFileError(path, "truncated at byte " + std::to_string(fileBytes) + " (" + what + " at byte " +
+                             std::to_string(at) + " runs past the end)");
+}
+
+BootToUtc::BootToUtc(std::vector<std::int64_t> offsetsUs) {
+    const auto middle = offsetsUs.begin() + static_cast<std::ptrdiff_t>(offsetsUs.size() / 2);
+    std::nth_element(offsetsUs.begin(), middle, offsetsUs.end());
+    offsetUs_ = *middle;
+}
+
+std::optional<std::int64_t> BootToUtc::utcUs(std::optional<std::int64_t> bootUs) {
+    if (!bootUs || !plausibleTimeUs(*bootUs)) {
+        ++impossible_;
+        return std::nullopt;
+    }
+    return *bootUs + offsetUs_;
+}
+
 void warnImpossibleTimes(FlightLog& log, std::size_t count) {
     if (count > 0)
         log.warnings.push_back(

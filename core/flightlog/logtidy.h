@@ -3,7 +3,9 @@
 // with no position refused. Warnings name what was dropped.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "flightlog/flightlog.h"
 
@@ -18,8 +20,28 @@ inline bool plausibleTimeUs(std::int64_t timeUs) {
 inline bool plausibleTimeUs(double timeUs) {
     return timeUs >= 0 && timeUs < static_cast<double>(kMaxLogTimeUs);
 }
+// A controller's boot clock put on UTC: the median of the fixes' UTC - boot offsets (robust to a late
+// message).
+class BootToUtc {
+  public:
+    explicit BootToUtc(std::vector<std::int64_t> offsetsUs);  // not empty
+    std::int64_t offsetUs() const { return offsetUs_; }
+    // The UTC time of a boot time; nullopt (and counted) when the boot time is absent or impossible.
+    std::optional<std::int64_t> utcUs(std::optional<std::int64_t> bootUs);
+    std::size_t impossibleTimes() const { return impossible_; }
+
+  private:
+    std::int64_t offsetUs_ = 0;
+    std::size_t impossible_ = 0;
+};
+
 // "N sample(s) with an impossible time (...) dropped" when count > 0.
 void warnImpossibleTimes(FlightLog& log, std::size_t count);
+
+// The readers' error for a message running past the end: Error("<path>: truncated at byte <fileBytes> (<what>
+// at byte <at> runs past the end)").
+[[noreturn]] void throwTruncatedLog(const std::filesystem::path& path, std::size_t fileBytes, std::size_t at,
+                                    const std::string& what);
 
 // Sorts every series by time and drops repeated times (a warning counts them); Error naming path when there
 // is no position at all.

@@ -120,8 +120,7 @@ class ULogParser {
   private:
     [[noreturn]] void fail(const std::string& problem) const { throwFileError(path_, problem); }
     [[noreturn]] void truncated(std::size_t at, const std::string& what) const {
-        fail("truncated at byte " + std::to_string(size_) + " (" + what + " at byte " + std::to_string(at) +
-             " runs past the end)");
+        throwTruncatedLog(path_, size_, at, what);
     }
     [[noreturn]] void malformed(std::size_t at, const std::string& problem) const {
         fail("malformed message at byte " + std::to_string(at) + ": " + problem);
@@ -473,7 +472,7 @@ FlightLog readULogFlightLog(std::string_view bytes, const fs::path& path) {
     log.format = "PX4 ULog";
     log.warnings = data.warnings;
 
-    // The boot clock's offset to UTC: the median over the fixes that carry UTC (robust to one late message).
+    // The boot clock's offset to UTC from the fixes that carry UTC.
     const ULogTopic* gpsTopic = firstWithRows(data, {"vehicle_gps_position", "sensor_gps"});
     std::vector<std::int64_t> offsetsUs;
     std::size_t noFix = 0;
@@ -489,16 +488,9 @@ FlightLog readULogFlightLog(std::string_view bytes, const fs::path& path) {
     }
     if (offsetsUs.empty())
         throwFileError(path, "has no GPS fix with a UTC time (time_utc_usec) to put the log on UTC");
-    std::nth_element(offsetsUs.begin(), offsetsUs.begin() + offsetsUs.size() / 2, offsetsUs.end());
-    const std::int64_t bootToUtcUs = offsetsUs[offsetsUs.size() / 2];
-
-    std::size_t badTimes = 0;
-    // The row's time on UTC, or nullopt (counted) when its timestamp is absent or impossible.
-    const auto utcOf = [&](const TopicReader& topic, std::size_t row) -> std::optional<std::int64_t> {
-        const auto boot = topic.timeUs(row);
-        if (!boot) ++badTimes;
-        if (!boot) return std::nullopt;
-        return *boot + bootToUtcUs;
+    BootToUtc clock(std::move(offsetsUs));
+    const auto utcOf = [&](const TopicReader& topic, std::size_t row) {
+        return clock.utcUs(topic.timeUs(row));
     };
     const TopicReader gps(*gpsTopic);
     for (std::size_t row = 0; row < gps.rows(); ++row) {
@@ -582,7 +574,7 @@ FlightLog readULogFlightLog(std::string_view bytes, const fs::path& path) {
             log.gimbal.push_back(s);
         }
     }
-    warnImpossibleTimes(log, badTimes);
+    warnImpossibleTimes(log, clock.impossibleTimes());
     tidyFlightLog(log, path);
     return log;
 }

@@ -10,6 +10,8 @@
 #include <variant>
 #include <vector>
 
+#include "flightlog/dataflashreader.h"
+
 namespace spectramap::test {
 
 class DataFlashWriter {
@@ -45,35 +47,9 @@ class DataFlashWriter {
     std::string& bytes() { return bytes_; }
 
     static int bytesOf(char c) {
-        switch (c) {
-            case 'b':
-            case 'B':
-            case 'M':
-                return 1;
-            case 'h':
-            case 'H':
-            case 'c':
-            case 'C':
-                return 2;
-            case 'i':
-            case 'I':
-            case 'f':
-            case 'e':
-            case 'E':
-            case 'L':
-            case 'n':
-                return 4;
-            case 'd':
-            case 'q':
-            case 'Q':
-                return 8;
-            case 'N':
-                return 16;
-            case 'Z':
-            case 'a':
-                return 64;
-        }
-        throw std::logic_error("DataFlashWriter: format character");
+        const int bytes = dataFlashFieldBytes(c);
+        if (bytes == 0) throw std::logic_error("DataFlashWriter: format character");
+        return bytes;
     }
 
   private:

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "errors.h"
 #include "flightlog/csvflightlog.h"
 #include "flightlog/flightlogreader.h"
 #include "util/error.h"
@@ -85,12 +86,9 @@ TEST(CsvFlightLog, TimeFormats) {
 }
 
 void expectError(const std::string& csv, const LogColumns& columns, const std::string& message) {
-    try {
-        (void)readFlightLogBytes(csv, "/x/bad.csv", LogReadOptions{columns});
-        FAIL() << "no error, wanted " << message;
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
-    }
+    EXPECT_TRUE(test::contains(
+        test::errorOf([&] { (void)readFlightLogBytes(csv, "/x/bad.csv", LogReadOptions{columns}); }),
+        message));
 }
 
 TEST(CsvFlightLog, BadCellsNameLineAndColumn) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "dataflashwriter.h"
+#include "errors.h"
 #include "flightlog/dataflashreader.h"
 #include "flightlog/flightlogreader.h"
 #include "flightlog/logangles.h"
@@ -99,12 +100,8 @@ TEST(DataFlashReader, UnknownIdIsSkippedWithWarning) {
 }
 
 void expectError(const std::string& bytes, const std::string& message) {
-    try {
-        (void)readFlightLogBytes(bytes, "/x/bad.bin");
-        FAIL() << "no error, wanted " << message;
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
-    }
+    EXPECT_TRUE(
+        test::contains(test::errorOf([&] { (void)readFlightLogBytes(bytes, "/x/bad.bin"); }), message));
 }
 
 TEST(DataFlashReader, TruncatedMessageNamesTheByte) {

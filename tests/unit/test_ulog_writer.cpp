@@ -6,6 +6,7 @@
 #include <cstring>
 #include <string>
 
+#include "errors.h"
 #include "flightlog/flightlogreader.h"
 #include "flightlog/ulogreader.h"
 #include "flightlog/ulogwriter.h"
@@ -121,12 +122,7 @@ TEST(ULogReader, NestedTypesArraysAndPadding) {
 }
 
 void expectError(const std::string& bytes, const std::string& message) {
-    try {
-        (void)parseULog(bytes, "/x/bad.ulg");
-        FAIL() << "no error, wanted " << message;
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
-    }
+    EXPECT_TRUE(test::contains(test::errorOf([&] { (void)parseULog(bytes, "/x/bad.ulg"); }), message));
 }
 
 TEST(ULogReader, MalformedDefinitionsAreErrors) {
