@@ -8,6 +8,7 @@
 
 #include "errors.h"
 #include "flightlog/flightlogreader.h"
+#include "flightlog/logangles.h"
 #include "flightlog/ulogreader.h"
 #include "flightlog/ulogwriter.h"
 #include "testdata.h"
@@ -119,6 +120,29 @@ TEST(ULogReader, NestedTypesArraysAndPadding) {
     EXPECT_EQ(probe->number(0, *probe->field("c[1]")), -2);
     ASSERT_EQ(data.warnings.size(), 1u);
     EXPECT_EQ(data.warnings[0], "1 message(s) of unknown type (X) skipped");
+}
+
+// A gimbal's attitude (gimbal_device_attitude_status) as Euler angles; its yaw only when in the earth frame.
+TEST(ULogReader, GimbalAttitude) {
+    const FlightLog written = sampleLog();
+    ULogBuilder extra;
+    const Quaternion q = quaternionFromEulerDeg(5, -60, 30);
+    const auto row = [&](std::uint64_t bootUs, std::uint16_t flags) {
+        return raw(bootUs) + raw(float(q.w)) + raw(float(q.x)) + raw(float(q.y)) + raw(float(q.z)) + raw(flags);
+    };
+    extra.message('F', "gimbal_device_attitude_status:uint64_t timestamp;float[4] q;uint16_t device_flags;")
+        .subscribe(7, "gimbal_device_attitude_status")
+        .data(7, row(2000000, 2048))  // YAW_IN_EARTH_FRAME
+        .data(7, row(3000000, 0));     // yaw relative to the vehicle: not a heading
+    const FlightLog log = readFlightLogBytes(ulogBytes(written) + extra.bytes().substr(16), "mem.ulg");
+    ASSERT_EQ(log.gimbal.size(), 2u);
+    // The writer's boot clock starts 1 s before the first sample.
+    EXPECT_EQ(log.gimbal[0].timeUtcUs, written.attitudes.front().timeUtcUs + 1000000);
+    EXPECT_NEAR(log.gimbal[0].pitchDeg, -60, 1e-4);
+    EXPECT_NEAR(log.gimbal[0].rollDeg, 5, 1e-4);
+    ASSERT_TRUE(log.gimbal[0].yawDeg);
+    EXPECT_NEAR(*log.gimbal[0].yawDeg, 30, 1e-4);
+    EXPECT_FALSE(log.gimbal[1].yawDeg);
 }
 
 void expectError(const std::string& bytes, const std::string& message) {
