@@ -358,22 +358,12 @@ FlightLog readDataFlashFlightLog(std::string_view bytes, const fs::path& path) {
     // Height above take-off: the barometer's altitude (relative to its level at boot), nearest in time.
     if (const DataFlashMessages* baroMessages = find("BARO")) {
         const Columns baro(*baroMessages);
-        std::vector<std::pair<std::int64_t, double>> heights;
+        std::vector<HeightSample> heights;
         for (std::size_t row = 0; row < baroMessages->rows.size(); ++row)
             if (const auto alt = baro.get(row, {"Alt"});
                 alt && baro.firstInstance(row) && std::isfinite(*alt))
-                if (const auto utc = utcOf(baro, row)) heights.emplace_back(*utc, *alt);
-        std::sort(heights.begin(), heights.end());
-        if (!heights.empty())
-            for (LogPositionSample& p : log.positions) {
-                if (p.heightAboveTakeoffM) continue;
-                auto it =
-                    std::lower_bound(heights.begin(), heights.end(), std::make_pair(p.timeUtcUs, -1e300));
-                if (it == heights.end() ||
-                    (it != heights.begin() && p.timeUtcUs - std::prev(it)->first < it->first - p.timeUtcUs))
-                    it = std::prev(it);
-                p.heightAboveTakeoffM = it->second;
-            }
+                if (const auto utc = utcOf(baro, row)) heights.push_back({*utc, *alt});
+        fillHeightAboveTakeoff(log.positions, std::move(heights));
     }
     if (const DataFlashMessages* attMessages = find("ATT")) {
         const Columns att(*attMessages);

@@ -101,6 +101,23 @@ std::optional<std::int64_t> BootToUtc::utcUs(std::optional<std::int64_t> bootUs)
     return *bootUs + offsetUs_;
 }
 
+void fillHeightAboveTakeoff(std::vector<LogPositionSample>& positions, std::vector<HeightSample> heights,
+                            std::int64_t maxGapUs) {
+    if (heights.empty()) return;
+    const auto earlier = [](const HeightSample& a, const HeightSample& b) {
+        return a.timeUtcUs < b.timeUtcUs;
+    };
+    std::stable_sort(heights.begin(), heights.end(), earlier);
+    for (LogPositionSample& p : positions) {
+        if (p.heightAboveTakeoffM) continue;
+        auto it = std::lower_bound(heights.begin(), heights.end(), HeightSample{p.timeUtcUs, 0}, earlier);
+        if (it == heights.end() ||
+            (it != heights.begin() && p.timeUtcUs - std::prev(it)->timeUtcUs < it->timeUtcUs - p.timeUtcUs))
+            it = std::prev(it);
+        if (std::abs(it->timeUtcUs - p.timeUtcUs) <= maxGapUs) p.heightAboveTakeoffM = it->heightM;
+    }
+}
+
 void warnImpossibleTimes(FlightLog& log, std::size_t count) {
     if (count > 0)
         log.warnings.push_back(

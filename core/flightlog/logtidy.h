@@ -35,6 +35,15 @@ class BootToUtc {
     std::size_t impossible_ = 0;
 };
 
+// A height above take-off sampled on its own (PX4 local position, ArduPilot barometer), in UTC microseconds.
+struct HeightSample {
+    std::int64_t timeUtcUs = 0;
+    double heightM = 0;
+};
+// Gives each position without a height the nearest height sample in time, when one is within maxGapUs.
+void fillHeightAboveTakeoff(std::vector<LogPositionSample>& positions, std::vector<HeightSample> heights,
+                            std::int64_t maxGapUs = 1000000);
+
 // "N sample(s) with an impossible time (...) dropped" when count > 0.
 void warnImpossibleTimes(FlightLog& log, std::size_t count);
 

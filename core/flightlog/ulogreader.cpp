@@ -463,9 +463,9 @@ std::optional<Fix> gpsFix(const TopicReader& gps, std::size_t row) {
 }  // namespace
 
 FlightLog readULogFlightLog(std::string_view bytes, const fs::path& path) {
-    static const std::set<std::string> kTopics{"vehicle_gps_position", "sensor_gps",
-                                               "vehicle_global_position", "vehicle_attitude",
-                                               "gimbal_device_attitude_status"};
+    static const std::set<std::string> kTopics{"vehicle_gps_position",    "sensor_gps",
+                                               "vehicle_global_position", "vehicle_local_position",
+                                               "vehicle_attitude",        "gimbal_device_attitude_status"};
     const ULogData data = parseULog(bytes, path, &kTopics);
     FlightLog log;
     log.path = path.string();
@@ -536,6 +536,18 @@ FlightLog readULogFlightLog(std::string_view bytes, const fs::path& path) {
             log.warnings.push_back("no GPS fix: positions from vehicle_global_position (the fused estimate)");
         }
 
+    // Height above take-off: up from the local position's origin (where the estimator started, on the
+    // ground).
+    if (const ULogTopic* local = firstWithRows(data, {"vehicle_local_position"})) {
+        const TopicReader pos(*local);
+        std::vector<HeightSample> heights;
+        for (std::size_t row = 0; row < pos.rows(); ++row) {
+            const auto z = pos.number(row, "z");
+            if (!z || !std::isfinite(*z) || pos.integer(row, "z_valid").value_or(1) == 0) continue;
+            if (const auto utc = utcOf(pos, row)) heights.push_back({*utc, -*z});
+        }
+        fillHeightAboveTakeoff(log.positions, std::move(heights));
+    }
     // The attitude is the big topic (250 Hz and more): its fields are resolved once, not per row.
     if (const ULogTopic* attitude = firstWithRows(data, {"vehicle_attitude"})) {
         const ULogField* q[4] = {attitude->field("q[0]"), attitude->field("q[1]"), attitude->field("q[2]"),

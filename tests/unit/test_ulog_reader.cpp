@@ -112,6 +112,16 @@ TEST(ULogReader, FlightLogFromNewGpsMessages) {
         EXPECT_EQ(log.positions[i].longitudeDeg, gps.number(row, *gps.field("longitude_deg")));
         EXPECT_EQ(log.positions[i].altitudeMslM, gps.number(row, *gps.field("altitude_msl_m")));
     }
+    // Height above take-off: -z of the local position nearest in time (this log's boot clock is UTC).
+    const ULogTopic& local = *data.topic("vehicle_local_position");
+    std::size_t nearest = 0;
+    const auto gap = [&](std::size_t r) {
+        return std::abs(local.number(r, *local.field("timestamp")) - double(log.positions[0].timeUtcUs));
+    };
+    for (std::size_t r = 1; r < local.rowCount(); ++r)
+        if (gap(r) < gap(nearest)) nearest = r;
+    ASSERT_TRUE(log.positions[0].heightAboveTakeoffM);
+    EXPECT_EQ(*log.positions[0].heightAboveTakeoffM, -local.number(nearest, *local.field("z")));
     EXPECT_EQ(log.positions.back().timeUtcUs, 1710773381470000);  // the reference's last row
     EXPECT_DOUBLE_EQ(log.positions.back().latitudeDeg, 47.3977417);
     ASSERT_EQ(log.attitudes.size(), 622u);
