@@ -52,12 +52,8 @@ void warnImpossibleTimes(FlightLog& log, std::size_t count);
 [[noreturn]] void throwTruncatedLog(const std::filesystem::path& path, std::size_t fileBytes, std::size_t at,
                                     const std::string& what);
 
-// Faster than any survey drone flies: a fix that far from both neighbours is a GPS glitch.
-inline constexpr double kMaxPlausibleSpeedMps = 100;
-
-// Sorts every series by time and drops repeated times (a warning counts them), then positions that jump away
-// and back at an impossible speed (> kMaxPlausibleSpeedMps from both neighbours: a warning names the first);
-// Error naming path when there is no position at all.
+// Sorts every series by time and drops repeated times (a warning counts them); Error naming path when there
+// is no position at all.
 void tidyFlightLog(FlightLog& log, const std::filesystem::path& path);
 
 }  // namespace spectramap

@@ -71,26 +71,6 @@ TEST(CsvFlightLog, ColumnMappingWithUnixSeconds) {
     EXPECT_DOUBLE_EQ(log.headings[1].headingDeg, 90);
 }
 
-// One fix 1.1 km off between two fixes 1 s apart (a multipath jump): dropped with a named warning; the track
-// itself, at 10 m/s, is kept.
-TEST(CsvFlightLog, GpsGlitchOfImpossibleSpeedIsDropped) {
-    std::string csv = "t,lat,lon\n";
-    for (int i = 0; i < 10; ++i) {
-        const double lat = (i == 4 ? 52.01 : 52.0) + i * 9e-5;  // 9e-5 deg of latitude: 10 m
-        csv += std::to_string(1713457800 + i) + "," + std::to_string(lat) + ",13.0\n";
-    }
-    const FlightLog log =
-        readFlightLogBytes(csv, "/x/glitch.csv", LogReadOptions{parseLogColumns("time=t,lat=lat,lon=lon")});
-    ASSERT_EQ(log.positions.size(), 9u);
-    EXPECT_EQ(log.positions[4].timeUtcUs, 1713457805000000);
-    ASSERT_EQ(log.warnings.size(), 1u);
-    EXPECT_TRUE(log.warnings[0].rfind(
-                    "1 GPS glitch(es) dropped: position(s) reached at an impossible speed (over 100 "
-                    "m/s) and left again; the first: 1123 m/s from the fix before, at 52.0103600",
-                    0) == 0)
-        << log.warnings[0];
-}
-
 TEST(CsvFlightLog, TimeFormats) {
     EXPECT_EQ(parseLogTimeUtcUs("2024-04-18T16:30:00Z"), 1713457800000000);
     EXPECT_EQ(parseLogTimeUtcUs("2024-04-18T16:30:00.123456Z"), 1713457800123456);
