@@ -10,6 +10,9 @@
 #include "pipeline/frameclassifier.h"
 #include "plugin/pluginregistry.h"
 #include "spectral/bandmask.h"
+#include "spectral/cubespectrum.h"
+#include "spectral/labelmeans.h"
+#include "spectral/pixelpick.h"
 #include "util/error.h"
 
 using namespace spectramap;
@@ -64,7 +67,7 @@ TEST(BandMask, LeavesOutBblNoDataNanAndExcludedBands) {
     cube.metadata().sourceFields["bbl"] = "{1, 0, 1, 1, 1}";
     fillBand(cube, 2, kNoData);
     fillBand(cube, 3, std::numeric_limits<double>::quiet_NaN());
-    const BandMask mask = bandMaskFor(cube, {{790, 810}});
+    const BandMask mask = bandMaskFor(cube, BandSelection{{{790, 810}}, {}});
     EXPECT_EQ(mask.use(0), BandUse::Kept);
     EXPECT_EQ(mask.use(1), BandUse::BadBandList);
     EXPECT_EQ(mask.use(2), BandUse::NoData);
@@ -97,15 +100,49 @@ TEST(BandMask, RefusesAMaskThatLeavesNoBand) {
     EXPECT_NE(errorOf([&] { bandMaskFor(empty); }).find("every band is bad (bbl) or holds no data"),
               std::string::npos);
     EXPECT_EQ(errorOf([&] {
-                  bandMaskFor(fiveBandCube(), {{300, 900}});
+                  bandMaskFor(fiveBandCube(), BandSelection{{{300, 900}}, {}});
               }),
-              "/data/five.img: --exclude-nm 300-900 leaves no band of 5 to classify with");
+              "/data/five.img: --exclude-nm 300-900 leaves no band of 5 to classify with (the others are bad or "
+              "hold no data)");
+}
+
+TEST(BandMask, UsesOnlyTheBandNumbersListed) {
+    Cube cube = fiveBandCube();
+    cube.metadata().sourceFields["bbl"] = "{1, 1, 1, 0, 1}";
+    // Band numbers count from 1; a listed band the bbl marks bad stays out for the bbl's reason.
+    const BandMask mask = bandMaskFor(cube, BandSelection{{}, {{2, 2}, {4, 5}}});
+    EXPECT_EQ(mask.use(0), BandUse::Excluded);
+    EXPECT_EQ(mask.use(1), BandUse::Kept);
+    EXPECT_EQ(mask.use(2), BandUse::Excluded);
+    EXPECT_EQ(mask.use(3), BandUse::BadBandList);
+    EXPECT_EQ(mask.use(4), BandUse::Kept);
+    // With --exclude-nm too: both apply.
+    EXPECT_EQ(bandMaskFor(cube, BandSelection{{{790, 810}}, {{2, 5}}}).keptBands(), (std::vector<int>{1, 2}));
+}
+
+TEST(BandMask, RefusesBandNumbersPastTheCubeAndASelectionOfNoGoodBand) {
+    EXPECT_EQ(errorOf([&] { bandMaskFor(fiveBandCube(), BandSelection{{}, {{1, 6}}}); }),
+              "/data/five.img: --bands 1-6 names band 6, and the cube has 5 bands");
+    Cube cube = fiveBandCube();
+    fillBand(cube, 1, kNoData);
+    EXPECT_EQ(errorOf([&] { bandMaskFor(cube, BandSelection{{{600, 800}}, {{2, 5}}}); }),
+              "/data/five.img: --exclude-nm 600-800 with --bands 2-5 leaves no band of 5 to classify with "
+              "(the others are bad or hold no data)");
+}
+
+TEST(BandMask, ParsesAndWritesBandRanges) {
+    const std::vector<BandRange> ranges = parseBandRanges(" 1-120, 135 ,140-218");
+    EXPECT_EQ(ranges, (std::vector<BandRange>{{1, 120}, {135, 135}, {140, 218}}));
+    EXPECT_EQ(bandRangesText(ranges), "1-120,135,140-218");
+    for (const char* bad : {"", "0-5", "5-3", "1.5", "a", "1-", "1-120,", "-3"})
+        EXPECT_NE(errorOf([&] { parseBandRanges(bad); }).find("is no band number or range"), std::string::npos)
+            << bad;
 }
 
 TEST(BandMask, ExcludingWavelengthsNeedsThem) {
     Cube cube = fiveBandCube();
     cube.metadata().wavelengthsNm.clear();
-    EXPECT_NE(errorOf([&] { bandMaskFor(cube, {{400, 450}}); }).find("needs wavelengths"), std::string::npos);
+    EXPECT_NE(errorOf([&] { bandMaskFor(cube, BandSelection{{{400, 450}}, {}}); }).find("needs wavelengths"), std::string::npos);
 }
 
 TEST(BandMask, ParsesAndWritesNmRanges) {
@@ -173,7 +210,7 @@ TEST(BandMask, FrameClassifierScoresOverTheKeptBandsOnly) {
     EXPECT_NEAR(calibrated.bestScore[0], 0.1, 1e-3);
 
     // Excluding 750-850 nm leaves band 4 out too: pixel 5 differs from the reference by 0.05 on 3 bands.
-    options.excludeNm = {{750, 850}};
+    options.bandSelection.excludeNm = {{750, 850}};
     const ClassificationResult excluded = FrameClassifier(registry(), options).classify(cube, library);
     EXPECT_NEAR(excluded.bestScore[5], std::sqrt(3 * 0.05 * 0.05), 1e-3);  // 0.1 over 4 bands
 }
@@ -190,7 +227,7 @@ TEST(BandMask, ClassMeanEvaluationUsesTheKeptBands) {
     EXPECT_EQ(m.unknown(), 0u);
     EXPECT_DOUBLE_EQ(m.overallAccuracy(), 1.0);
     ReferenceEvaluationSettings settings;
-    settings.excludeNm = {{0, 1000}};
+    settings.bandSelection.excludeNm = {{0, 1000}};
     EXPECT_NE(errorOf([&] {
                   evaluateClassMeans(*registry().createClassifier("classifiers.sam"), cube, truth, settings);
               }).find("leaves no band"),
@@ -213,4 +250,52 @@ TEST(BandMask, CompactsManyRowsOverThreads) {
         for (int x = 0; x < 7; ++x)
             for (int k = 0; k < 4; ++k)
                 ASSERT_EQ(kept.sample(x, y, k), cube.sample(x, y, source[k])) << x << "," << y;
+}
+
+// A spectrum taken from a cube with an empty band: the band is a gap (NaN) in the pick and is dropped, with its
+// wavelength, from the reference; the pixel still counts (EnMAP's empty water-vapour bands made every pick fail).
+TEST(CubeSpectrum, APickAndAClassMeanHoldTheBandsWithData) {
+    Cube cube = fiveBandCube();
+    fillBand(cube, 2, kNoData);
+    cube.setSample(1, 0, 4, kNoData);  // pixel 1 lacks a kept band: left out of windows and means
+    const PixelPick one = pickSpectrum(cube, 0, 0);
+    EXPECT_EQ(one.pixelsUsed, 1);
+    EXPECT_TRUE(std::isnan(one.values[2]));
+    EXPECT_NEAR(one.values[4], 0.5, 1e-6);
+    const PixelPick window = pickSpectrum(cube, 1, 0, 3);
+    EXPECT_EQ(window.pixelsUsed, 5) << "six pixels, one without data in a kept band";
+    EXPECT_THROW(pickSpectrum(cube, 1, 0), Error);
+
+    const ReferenceSpectrum reference = spectrumOfKeptBands(cube, one.mask, one.values);
+    EXPECT_EQ(reference.wavelengthsNm, (std::vector<double>{400, 500, 700, 800}));
+    EXPECT_EQ(reference.fwhmNm, (std::vector<double>{10, 11, 13, 14}));
+    ASSERT_EQ(reference.values.size(), 4u);
+    EXPECT_NEAR(reference.values[2], 0.4, 1e-6);
+    EXPECT_EQ(reference.valueUnit, "data");
+
+    LabelRaster labels(LabelImage(3, 2));
+    for (int x = 0; x < 3; ++x) labels.at(x, 0) = 1;
+    const SpectralLibrary library = libraryFromLabels(cube, labels);
+    ASSERT_EQ(library.size(), 1u);
+    const ReferenceSpectrum& mean = library.classes().front().spectra.front();
+    EXPECT_EQ(mean.wavelengthsNm, (std::vector<double>{400, 500, 700, 800}));
+    EXPECT_EQ(mean.provenance.pixelCount, 2) << "pixels 0 and 2 of the first row";
+    EXPECT_NEAR(mean.values[0], 0.1 + 0.01, 1e-6);
+}
+
+// The reference made of the kept bands classifies the cube it came from: its own pixel scores best.
+TEST(CubeSpectrum, AReferenceOfTheKeptBandsClassifiesTheCube) {
+    Cube cube = fiveBandCube();
+    fillBand(cube, 1, kNoData);
+    cube.setSample(2, 1, 0, 0.9);  // the last pixel differs in the first band
+    SpectralLibrary library;
+    for (int p : {0, 5}) {
+        const PixelPick pick = pickSpectrum(cube, p % 3, p / 3);
+        library.addSpectrum(p == 0 ? "first" : "last", spectrumOfKeptBands(cube, pick.mask, pick.values), "");
+    }
+    ClassifyOptions options;
+    options.classifierId = "classifiers.euclidean";
+    const ClassificationResult result = FrameClassifier(registry(), options).classify(cube, library);
+    EXPECT_EQ(result.labels[0], library.classes()[0].id);
+    EXPECT_EQ(result.labels[5], library.classes()[1].id);
 }
