@@ -8,6 +8,7 @@
 #include <map>
 #include <vector>
 
+#include "flightlog/angles.h"
 #include "flightlog/logtidy.h"
 #include "util/error.h"
 #include "util/text.h"
@@ -265,8 +266,7 @@ FlightLog readCsvFlightLog(std::string_view bytes, const fs::path& path, const L
             log.positions.push_back(p);
         }
         if (const auto yaw = row.number("yaw")) {
-            const double deg = std::fmod(*yaw, 360.0);
-            log.headings.push_back({timeUs, deg < 0 ? deg + 360 : deg});
+            log.headings.push_back({timeUs, wrap360Deg(*yaw)});
         }
         if (const auto pitch = row.number("gimbal_pitch")) {
             LogGimbalSample g;

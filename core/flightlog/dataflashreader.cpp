@@ -5,7 +5,7 @@
 #include <cstring>
 #include <optional>
 
-#include "flightlog/logangles.h"
+#include "flightlog/cameramounting.h"
 #include "flightlog/logtidy.h"
 #include "util/error.h"
 
@@ -373,7 +373,7 @@ FlightLog readDataFlashFlightLog(std::string_view bytes, const fs::path& path) {
             if (!roll || !pitch || !yaw || !std::isfinite(*roll + *pitch + *yaw)) continue;
             const auto utc = utcOf(att, row);
             if (!utc) continue;
-            const Quaternion q = quaternionFromEulerDeg(*roll, *pitch, *yaw);
+            const AttitudeQuaternion q = attitudeFromEuler(*yaw, *pitch, *roll);
             log.attitudes.push_back({*utc, q.w, q.x, q.y, q.z});
         }
     }

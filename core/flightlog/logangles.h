@@ -1,17 +1,16 @@
 #pragma once
-// Euler angles (yaw, pitch, roll: ZYX, aerospace, body to NED) to a quaternion and back, for the readers
-// whose logs hold angles (ArduPilot ATT) or whose gimbal logs a quaternion (PX4).
+// A quaternion back to Euler angles, for the gimbal that PX4 logs as a quaternion (the other way,
+// attitudeFromEuler, is the camera mounting's: flightlog/cameramounting.h).
+#include "flightlog/flighttrack.h"
+
 namespace spectramap {
 
-struct Quaternion {
-    double w = 1, x = 0, y = 0, z = 0;
-};
 struct EulerDeg {
     double yawDeg = 0, pitchDeg = 0, rollDeg = 0;
 };
 
-Quaternion quaternionFromEulerDeg(double rollDeg, double pitchDeg, double yawDeg);
-// Yaw in [0, 360), pitch in [-90, 90], roll in (-180, 180].
-EulerDeg eulerDegFromQuaternion(const Quaternion& q);
+// ZYX (aerospace: yaw, then pitch, then roll) of a body-to-NED quaternion. Yaw in [0, 360), pitch in
+// [-90, 90], roll in (-180, 180].
+EulerDeg eulerDegFromQuaternion(const AttitudeQuaternion& q);
 
 }  // namespace spectramap

@@ -5,9 +5,9 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <numbers>
 #include <optional>
 
+#include "flightlog/angles.h"
 #include "flightlog/logangles.h"
 #include "flightlog/logtidy.h"
 #include "util/error.h"
@@ -392,7 +392,6 @@ ULogData readULogFile(const fs::path& path, const std::set<std::string>* wantedT
 
 namespace {
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 // gimbal_device_attitude_status.device_flags: the quaternion's yaw is in the earth frame (else relative to
 // the vehicle's heading); YAW_LOCK is the older flag for the same.
 constexpr std::uint64_t kGimbalYawLock = 16;
@@ -511,8 +510,7 @@ FlightLog readULogFlightLog(std::string_view bytes, const fs::path& path) {
         if (const auto speed = gps.number(row, "vel_m_s"); speed && std::isfinite(*speed))
             p.groundSpeedMps = speed;
         if (const auto cog = gps.number(row, "cog_rad"); cog && std::isfinite(*cog)) {
-            double deg = std::fmod(*cog * kDegPerRad, 360.0);
-            p.courseDeg = deg < 0 ? deg + 360 : deg;
+            p.courseDeg = wrap360Deg(*cog * kTrackRadToDeg);
         }
         log.positions.push_back(p);
     }
@@ -571,8 +569,8 @@ FlightLog readULogFlightLog(std::string_view bytes, const fs::path& path) {
     if (const ULogTopic* gimbalTopic = firstWithRows(data, {"gimbal_device_attitude_status"})) {
         const TopicReader g(*gimbalTopic);
         for (std::size_t row = 0; row < g.rows(); ++row) {
-            const Quaternion q{g.number(row, "q[0]").value_or(1), g.number(row, "q[1]").value_or(0),
-                               g.number(row, "q[2]").value_or(0), g.number(row, "q[3]").value_or(0)};
+            const AttitudeQuaternion q{g.number(row, "q[0]").value_or(1), g.number(row, "q[1]").value_or(0),
+                                       g.number(row, "q[2]").value_or(0), g.number(row, "q[3]").value_or(0)};
             if (!std::isfinite(q.w + q.x + q.y + q.z)) continue;
             const auto utc = utcOf(g, row);
             if (!utc) continue;

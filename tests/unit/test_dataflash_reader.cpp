@@ -6,6 +6,7 @@
 
 #include "dataflashwriter.h"
 #include "errors.h"
+#include "flightlog/cameramounting.h"
 #include "flightlog/dataflashreader.h"
 #include "flightlog/flightlogreader.h"
 #include "flightlog/logangles.h"
@@ -71,13 +72,12 @@ TEST(DataFlashReader, ReadsGpsAttitudeAndBaro) {
     EXPECT_EQ(log.warnings[0], "1 GPS message(s) without a 3D fix were dropped");
 }
 
-// Yaw 90 deg is a quarter turn about the down axis: (cos 45, 0, 0, sin 45).
-TEST(DataFlashReader, EulerToQuaternionConvention) {
-    const Quaternion q = quaternionFromEulerDeg(0, 0, 90);
-    EXPECT_NEAR(q.w, std::sqrt(0.5), 1e-12);
-    EXPECT_NEAR(q.z, std::sqrt(0.5), 1e-12);
-    EXPECT_NEAR(q.x, 0, 1e-12);
-    EXPECT_NEAR(q.y, 0, 1e-12);
+// The gimbal's inverse of the mounting's attitudeFromEuler.
+TEST(DataFlashReader, EulerFromQuaternionInvertsAttitudeFromEuler) {
+    const EulerDeg e = eulerDegFromQuaternion(attitudeFromEuler(200, 30, -40));
+    EXPECT_NEAR(e.yawDeg, 200, 1e-9);
+    EXPECT_NEAR(e.pitchDeg, 30, 1e-9);
+    EXPECT_NEAR(e.rollDeg, -40, 1e-9);
 }
 
 TEST(DataFlashReader, UnknownIdIsSkippedWithWarning) {

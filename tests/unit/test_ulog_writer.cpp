@@ -7,8 +7,8 @@
 #include <string>
 
 #include "errors.h"
+#include "flightlog/cameramounting.h"
 #include "flightlog/flightlogreader.h"
-#include "flightlog/logangles.h"
 #include "flightlog/ulogreader.h"
 #include "flightlog/ulogwriter.h"
 #include "testdata.h"
@@ -126,14 +126,15 @@ TEST(ULogReader, NestedTypesArraysAndPadding) {
 TEST(ULogReader, GimbalAttitude) {
     const FlightLog written = sampleLog();
     ULogBuilder extra;
-    const Quaternion q = quaternionFromEulerDeg(5, -60, 30);
+    const AttitudeQuaternion q = attitudeFromEuler(30, -60, 5);
     const auto row = [&](std::uint64_t bootUs, std::uint16_t flags) {
-        return raw(bootUs) + raw(float(q.w)) + raw(float(q.x)) + raw(float(q.y)) + raw(float(q.z)) + raw(flags);
+        return raw(bootUs) + raw(float(q.w)) + raw(float(q.x)) + raw(float(q.y)) + raw(float(q.z)) +
+               raw(flags);
     };
     extra.message('F', "gimbal_device_attitude_status:uint64_t timestamp;float[4] q;uint16_t device_flags;")
         .subscribe(7, "gimbal_device_attitude_status")
         .data(7, row(2000000, 2048))  // YAW_IN_EARTH_FRAME
-        .data(7, row(3000000, 0));     // yaw relative to the vehicle: not a heading
+        .data(7, row(3000000, 0));    // yaw relative to the vehicle: not a heading
     const FlightLog log = readFlightLogBytes(ulogBytes(written) + extra.bytes().substr(16), "mem.ulg");
     ASSERT_EQ(log.gimbal.size(), 2u);
     // The writer's boot clock starts 1 s before the first sample.
