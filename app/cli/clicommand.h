@@ -37,5 +37,6 @@ int runLive(const QStringList& arguments);
 int runCalibrate(const QStringList& arguments);
 int runPublish(const QStringList& arguments);
 int runFlights(const QStringList& arguments);
+int runLog(const QStringList& arguments);
 
 }  // namespace spectramap::cli
