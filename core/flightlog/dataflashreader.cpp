@@ -129,8 +129,10 @@ class DataFlashParser {
         std::size_t at = 0;
         while (at < size_) {
             if (size_ - at < 3) {
-                if (data_[at] == kHead1 && (size_ - at < 2 || data_[at + 1] == kHead2))
-                    truncated(at, "a message head");
+                if (data_[at] == kHead1 && (size_ - at < 2 || data_[at + 1] == kHead2)) {
+                    cutShort(at, "a message head");
+                    break;
+                }
                 skipTo(at, true);
                 continue;
             }
@@ -147,14 +149,17 @@ class DataFlashParser {
                 continue;
             }
             const DataFlashFormat& format = it->second;
-            if (static_cast<std::size_t>(format.length) > size_ - at)
-                truncated(at, "a " + format.name + " message of " + std::to_string(format.length) + " bytes");
+            if (static_cast<std::size_t>(format.length) > size_ - at) {
+                cutShort(at, "a " + format.name + " message of " + std::to_string(format.length) + " bytes");
+                break;
+            }
             const std::uint8_t* body = data_ + at + 3;
             if (id == kFmtId) {
                 define(body, at);
             } else if (const auto wanted = std::find(wanted_.begin(), wanted_.end(), format.name);
                        wanted != wanted_.end()) {
                 store(format, body);
+                ++dataMessages_;
             }
             at += static_cast<std::size_t>(format.length);
         }
@@ -173,6 +178,12 @@ class DataFlashParser {
     [[noreturn]] void fail(const std::string& problem) const { throwFileError(path_, problem); }
     [[noreturn]] void truncated(std::size_t at, const std::string& what) const {
         throwTruncatedLog(path_, size_, at, what);
+    }
+    // The end of the file inside a message: an error before any wanted message was read, a warning after
+    // (a log cut by a power loss keeps its flight).
+    void cutShort(std::size_t at, const std::string& what) {
+        if (dataMessages_ == 0) truncated(at, what);
+        result_.warnings.push_back(truncatedLogWarning(size_, at, what));
     }
 
     // Resynchronises on the next head, as pymavlink does after a bad byte (junk: counted as such; else the
@@ -240,6 +251,7 @@ class DataFlashParser {
     std::map<int, DataFlashFormat> formats_;
     DataFlashData result_;
     std::size_t skippedBytes_ = 0;
+    std::size_t dataMessages_ = 0;  // wanted messages read so far
     std::vector<std::string> unknownIds_;
 };
 

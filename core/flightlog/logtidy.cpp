@@ -33,6 +33,11 @@ void throwTruncatedLog(const std::filesystem::path& path, std::size_t fileBytes,
                              std::to_string(at) + " runs past the end)");
 }
 
+std::string truncatedLogWarning(std::size_t fileBytes, std::size_t at, const std::string& what) {
+    return "cut short at byte " + std::to_string(fileBytes) + ": " + what + " at byte " + std::to_string(at) +
+           " runs past the end and was dropped; everything before it was read";
+}
+
 BootToUtc::BootToUtc(std::vector<std::int64_t> offsetsUs) {
     const auto middle = offsetsUs.begin() + static_cast<std::ptrdiff_t>(offsetsUs.size() / 2);
     std::nth_element(offsetsUs.begin(), middle, offsetsUs.end());

@@ -51,6 +51,9 @@ void warnImpossibleTimes(FlightLog& log, std::size_t count);
 // at byte <at> runs past the end)").
 [[noreturn]] void throwTruncatedLog(const std::filesystem::path& path, std::size_t fileBytes, std::size_t at,
                                     const std::string& what);
+// A log whose last message is cut by the end of the file after data was read (a power loss, a full card, a
+// copy stopped early: common in the field) keeps what came before; this is the warning that says so.
+std::string truncatedLogWarning(std::size_t fileBytes, std::size_t at, const std::string& what);
 
 // Sorts every series by time and drops repeated times (a warning counts them); Error naming path when there
 // is no position at all.

@@ -88,7 +88,10 @@ class ULogParser {
             for (const std::uint64_t offset : appendedOffsets_)
                 if (offset > at && offset < limit) limit = static_cast<std::size_t>(offset);
             if (limit - at < kMessageHeaderBytes) {
-                if (limit == size_) truncated(at, "a message header");
+                if (limit == size_) {
+                    cutShort(at, "a message header");
+                    break;
+                }
                 at = limit;
                 continue;
             }
@@ -96,9 +99,10 @@ class ULogParser {
             const char type = static_cast<char>(data_[at + 2]);
             const std::size_t body = at + kMessageHeaderBytes;
             if (length > limit - body) {
-                if (limit == size_)
-                    truncated(at,
-                              "a '" + typeText(type) + "' message of " + std::to_string(length) + " bytes");
+                if (limit == size_) {
+                    cutShort(at, "a '" + typeText(type) + "' message of " + std::to_string(length) + " bytes");
+                    break;
+                }
                 at = limit;
                 continue;
             }
@@ -121,6 +125,12 @@ class ULogParser {
     [[noreturn]] void fail(const std::string& problem) const { throwFileError(path_, problem); }
     [[noreturn]] void truncated(std::size_t at, const std::string& what) const {
         throwTruncatedLog(path_, size_, at, what);
+    }
+    // The end of the file inside a message: an error while the definitions are read, a warning once data
+    // messages came (a log cut by a power loss keeps its flight).
+    void cutShort(std::size_t at, const std::string& what) {
+        if (dataMessages_ == 0) truncated(at, what);
+        result_.warnings.push_back(truncatedLogWarning(size_, at, what));
     }
     [[noreturn]] void malformed(std::size_t at, const std::string& problem) const {
         fail("malformed message at byte " + std::to_string(at) + ": " + problem);
@@ -145,6 +155,7 @@ class ULogParser {
                 subscriptions_.erase(load<std::uint16_t>(body));
                 return;
             case 'D':
+                ++dataMessages_;
                 return dataMessage(body, length, at);
             // Multi-part info, parameters, default parameters, logged strings (plain and tagged), sync
             // markers and dropouts: nothing the flight log needs.
@@ -329,6 +340,7 @@ class ULogParser {
     std::map<std::uint16_t, Subscription> subscriptions_;
     std::vector<std::uint64_t> appendedOffsets_;
     std::size_t unknownMessages_ = 0;
+    std::size_t dataMessages_ = 0;  // data (D) messages read so far
     std::set<char> unknownTypes_;
     std::size_t unknownSubscriptions_ = 0;
 };

@@ -632,11 +632,14 @@ if(EXISTS ${PX4_EVENTS})
            ${PX4_EVENTS})
   cli_test(log-info-px4-no-fix 0 "\"160 vehicle_gps_position row[(]s[)] without a 3D fix were dropped\"" ${CLI}
            log info --json ${PX4_EVENTS})
-  # A log cut mid-message, as `head -c` makes it.
-  add_test(NAME cli.log-truncate-px4 COMMAND sh -c "head -c 100000 \"$0\" > \"$1\"" ${PX4_EVENTS}
-           ${WORK}/truncated.ulg)
+  # A log cut mid-message, as `head -c` makes it (or a power loss): cut in its data, what came before is read
+  # with a warning; cut before its first GPS fix with UTC, nothing can be put on UTC.
+  add_test(NAME cli.log-truncate-px4 COMMAND sh -c "head -c 800000 \"$0\" > \"$1\" && head -c 100000 \"$0\" > \"$2\""
+           ${PX4_EVENTS} ${WORK}/truncated.ulg ${WORK}/truncated-early.ulg)
   set_tests_properties(cli.log-truncate-px4 PROPERTIES FIXTURES_SETUP truncated_ulog)
-  cli_test(log-info-truncated 1 "truncated.ulg: truncated at byte 100000 [(]a 'D' message of [0-9]+ bytes at byte"
+  cli_test(log-info-truncated 0 "Warning: +cut short at byte 800000: a 'D' message of [0-9]+ bytes at byte [0-9]+ runs past the end and was dropped"
            ${CLI} log info ${WORK}/truncated.ulg)
-  set_tests_properties(cli.log-info-truncated PROPERTIES FIXTURES_REQUIRED truncated_ulog)
+  cli_test(log-info-truncated-early 1 "truncated-early.ulg: has no GPS fix with a UTC time"
+           ${CLI} log info ${WORK}/truncated-early.ulg)
+  set_tests_properties(cli.log-info-truncated cli.log-info-truncated-early PROPERTIES FIXTURES_REQUIRED truncated_ulog)
 endif()

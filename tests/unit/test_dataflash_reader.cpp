@@ -1,6 +1,8 @@
 // The ArduPilot DataFlash reader on logs written by the tests' DataFlash writer, and on hand-built bytes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <string>
 
@@ -104,10 +106,25 @@ void expectError(const std::string& bytes, const std::string& message) {
         test::contains(test::errorOf([&] { (void)readFlightLogBytes(bytes, "/x/bad.bin"); }), message));
 }
 
+// Cut after data was read: the messages before the cut stay, with a warning; cut before any: an error.
 TEST(DataFlashReader, TruncatedMessageNamesTheByte) {
     const std::string bytes = smallLog();
     const std::string cut = bytes.substr(0, bytes.size() - 5);
-    expectError(cut, "/x/bad.bin: truncated at byte " + std::to_string(cut.size()) + " (a GPS message of");
+    const FlightLog whole = readFlightLogBytes(bytes, "/x/whole.bin");
+    const FlightLog partial = readFlightLogBytes(cut, "/x/cut.bin");
+    ASSERT_LE(partial.positions.size(), whole.positions.size());
+    for (std::size_t i = 0; i < partial.positions.size(); ++i)
+        EXPECT_EQ(partial.positions[i].timeUtcUs, whole.positions[i].timeUtcUs);
+    const std::string expected = "cut short at byte " + std::to_string(cut.size()) + ": a GPS message of";
+    EXPECT_TRUE(std::any_of(partial.warnings.begin(), partial.warnings.end(),
+                            [&](const std::string& w) { return test::contains(w, expected); }))
+        << expected;
+    DataFlashWriter w;
+    w.defineFormat(130, "GPS", "QBB", "TimeUS,I,Status");
+    std::string onlyFormats = w.bytes();
+    onlyFormats += std::string("\xA3\x95\x82\x01", 4);  // a GPS message cut after one byte of its body
+    expectError(onlyFormats, "/x/bad.bin: truncated at byte " + std::to_string(onlyFormats.size()) +
+                                 " (a GPS message of");
 }
 
 TEST(DataFlashReader, MalformedFmtIsAnError) {

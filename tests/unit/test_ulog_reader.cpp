@@ -1,6 +1,7 @@
 // The PX4 ULog reader against pyulog (PX4's own reader): every value in the shared data's reference CSVs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -166,6 +167,24 @@ TEST(ULogReader, TruncatedFileNamesTheByte) {
     }
     // Cut inside the header too.
     EXPECT_THROW((void)parseULog(bytes.substr(0, 10), "/x/h.ulg"), Error);
+}
+
+// Cut inside the data (a power loss, a full card): the flight up to the cut is read, with a warning naming the
+// byte; the positions are a prefix of the whole log's.
+TEST(ULogReader, ALogCutInsideItsDataKeepsWhatCameBefore) {
+    SPECTRAMAP_REQUIRE_SHARED_FILE("px4_ulog/sample_px4_events.ulg");
+    const std::string bytes = readUserFile(ulogDir() / "sample_px4_events.ulg");
+    const FlightLog whole = readFlightLogBytes(bytes, "/x/whole.ulg");
+    const std::string cut = bytes.substr(0, bytes.size() * 3 / 4 + 1);
+    const FlightLog partial = readFlightLogBytes(cut, "/x/cut.ulg");
+    ASSERT_FALSE(partial.positions.empty());
+    EXPECT_LT(partial.positions.size(), whole.positions.size());
+    for (std::size_t i = 0; i < partial.positions.size(); ++i)
+        EXPECT_EQ(partial.positions[i].timeUtcUs, whole.positions[i].timeUtcUs);
+    const std::string expected = "cut short at byte " + std::to_string(cut.size()) + ": ";
+    EXPECT_TRUE(std::any_of(partial.warnings.begin(), partial.warnings.end(),
+                            [&](const std::string& w) { return w.rfind(expected, 0) == 0; }))
+        << "no warning starting \"" << expected << "\"";
 }
 
 }  // namespace
