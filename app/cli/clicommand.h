@@ -38,5 +38,6 @@ int runCalibrate(const QStringList& arguments);
 int runPublish(const QStringList& arguments);
 int runFlights(const QStringList& arguments);
 int runLog(const QStringList& arguments);
+int runFlight(const QStringList& arguments);
 
 }  // namespace spectramap::cli

@@ -32,6 +32,7 @@ const std::vector<CliCommand>& commands() {
         {"live", "Real-time mapping: map frames from a camera source as they arrive (bounded, drop-oldest)",
          runLive},
         {"log", "Describe a drone flight log (PX4 ULog, ArduPilot DataFlash, CSV flight record)", runLog},
+        {"flight", "Import a flight: frames with camera times, poses from the drone's flight log", runFlight},
     };
     return table;
 }

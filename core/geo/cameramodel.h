@@ -42,7 +42,7 @@ struct CameraPose {
     double rollDeg = 0;     // positive: the optical axis tilts to the image right
 
     static CameraPose fromFrame(const FramePose& pose) {
-        return {pose.latitudeDeg, pose.longitudeDeg, pose.heightAglM, pose.headingDeg, 0, 0};
+        return {pose.latitudeDeg, pose.longitudeDeg, pose.heightAglM, pose.headingDeg, pose.pitchDeg, pose.rollDeg};
     }
 };
 

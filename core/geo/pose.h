@@ -29,6 +29,10 @@ struct FramePose {
     double heightAglM = 0;  // above the ground
     double headingDeg = 0;  // clockwise from north, image top along it
     double fovDeg = 0;      // across the image width
+    // The camera's tilt from nadir (CameraPose's conventions), where the pose came from a drone log's attitude
+    // (flight import); 0 for a nadir camera.
+    double pitchDeg = 0;
+    double rollDeg = 0;
 };
 
 // Side of the ground footprint of a nadir camera at heightAglM with that field of view: 2 h tan(fov/2).

@@ -73,6 +73,23 @@ std::string radiometryToJson(const Radiometry& r) {
     return out + "\n  }";
 }
 
+std::string importRecordToJson(const FlightImportRecord& r) {
+    std::string out = "{\n    \"log\": " + jsonString(r.logPath);
+    out += ",\n    \"logFormat\": " + jsonString(r.logFormat);
+    out += ",\n    \"timeOffsetS\": " + jsonNumber(r.timeOffsetS);
+    out += ",\n    \"timeOffsetSource\": " + jsonString(r.timeOffsetEstimated ? "estimated" : "given");
+    if (r.timeOffsetEstimated) {
+        out += ",\n    \"timeOffsetResidualRmsM\": " + jsonNumber(r.timeOffsetResidualRmsM);
+        out += ",\n    \"timeOffsetUncertaintyS\": " + jsonNumber(r.timeOffsetUncertaintyS);
+    }
+    out += ",\n    \"mounting\": { \"boresightYawDeg\": " + jsonNumber(r.boresightYawDeg) +
+           ", \"boresightPitchDeg\": " + jsonNumber(r.boresightPitchDeg) +
+           ", \"boresightRollDeg\": " + jsonNumber(r.boresightRollDeg) +
+           ", \"useGimbal\": " + (r.useGimbal ? "true" : "false") + " }";
+    out += ",\n    \"heightSource\": " + jsonString(r.heightSource);
+    return out + "\n  }";
+}
+
 // ---- reading
 // -------------------------------------------------------------------------------------------------
 
@@ -202,6 +219,8 @@ void validateFlight(const Flight& flight, const fs::path& sourcePath, bool check
         if (!(pose.heightAglM > 0))
             fail("heightAglM must be > 0 (height above the ground), not " + jsonNumber(pose.heightAglM));
         if (!std::isfinite(pose.headingDeg)) fail("headingDeg is not a finite number");
+        if (!std::isfinite(pose.pitchDeg) || !std::isfinite(pose.rollDeg))
+            fail("pitchDeg or rollDeg is not a finite number");
         checkFov(pose.fovDeg, "fovDeg", sourcePath, where);
         if (frame.integrationMs && !(*frame.integrationMs > 0 && std::isfinite(*frame.integrationMs)))
             fail("integrationMs must be > 0 milliseconds, not " + jsonNumber(*frame.integrationMs));
@@ -229,8 +248,9 @@ void validateFlight(const Flight& flight, const fs::path& sourcePath, bool check
 
 int flightSchemaVersionNeeded(const Flight& flight) {
     if (!flight.radiometry.empty() || !flight.camera.bandSelection.empty()) return 2;
+    if (flight.importRecord) return 2;
     for (const FlightFrame& frame : flight.frames)
-        if (frame.integrationMs) return 2;
+        if (frame.integrationMs || frame.pose.pitchDeg != 0 || frame.pose.rollDeg != 0) return 2;
     return 1;
 }
 
@@ -270,6 +290,9 @@ std::string flightToJson(const Flight& flight) {
         out += "      \"headingDeg\": " + jsonNumber(pose.headingDeg) + ",\n";
         out += "      \"fovDeg\": " + jsonNumber(pose.fovDeg);
         if (frame.integrationMs) out += ",\n      \"integrationMs\": " + jsonNumber(*frame.integrationMs);
+        if (pose.pitchDeg != 0 || pose.rollDeg != 0)
+            out += ",\n      \"pitchDeg\": " + jsonNumber(pose.pitchDeg) +
+                   ",\n      \"rollDeg\": " + jsonNumber(pose.rollDeg);
         out += "\n";
         out += "    }";
     }
@@ -277,6 +300,7 @@ std::string flightToJson(const Flight& flight) {
     if (!flight.truth.empty()) out += ",\n  \"truth\": " + jsonString(flight.truth.generic_string());
     if (!flight.library.empty()) out += ",\n  \"library\": " + jsonString(flight.library.generic_string());
     if (!flight.radiometry.empty()) out += ",\n  \"radiometry\": " + radiometryToJson(flight.radiometry);
+    if (flight.importRecord) out += ",\n  \"import\": " + importRecordToJson(*flight.importRecord);
     out += "\n}\n";
     return out;
 }
@@ -354,7 +378,11 @@ Flight flightFromJson(const std::string& json, const fs::path& sourcePath) {
         frame.pose.heightAglM = field.number("heightAglM");
         frame.pose.headingDeg = field.number("headingDeg");
         frame.pose.fovDeg = field.optionalNumber("fovDeg").value_or(flight.camera.fovDeg);
-        if (version >= 2) frame.integrationMs = field.optionalNumber("integrationMs");
+        if (version >= 2) {
+            frame.integrationMs = field.optionalNumber("integrationMs");
+            frame.pose.pitchDeg = field.optionalNumber("pitchDeg").value_or(0);
+            frame.pose.rollDeg = field.optionalNumber("rollDeg").value_or(0);
+        }
         flight.frames.push_back(std::move(frame));
     }
     // Version 1 had no radiometry: a key of that name there is someone else's and ignored, as unknown keys are.

@@ -28,8 +28,10 @@
 //         "heightAglM": 40,                 required, > 0: height above the ground, what scales the footprint
 //         "headingDeg": 0,                  required, clockwise from north; the image top points along it
 //         "fovDeg": 35,                     optional, default camera.fovDeg (zoom lenses)
-//         "integrationMs": 12.5 }           version 2, optional: the exposure (integration) time the frame
+//         "integrationMs": 12.5,            version 2, optional: the exposure (integration) time the frame
 //                                           was taken with; required when the calibration scales by it
+//         "pitchDeg": 1.2, "rollDeg": -0.4 } version 2, optional, default 0: the camera's tilt from nadir
+//                                           (geo/cameramodel.h's CameraPose), from a drone log's attitude
 //     ],
 //     "truth": "truth.tif",                 optional: ground-truth label raster, relative like "cube"
 //     "library": "library.json",            optional: spectral library to classify with
@@ -45,7 +47,17 @@
 //           { "frame": 3, "timeUtc": "...", "relative": [...] } ],   per band, 1 = the reference's light
 //         "source": "panels.json, dark.img" optional, for people
 //       }
-//     }
+//     },
+//     "import": {                           version 2, optional, written by `flight import`, for people (not
+//       "log": "log.ulg",                   read back): the drone log the poses came from, its format,
+//       "logFormat": "PX4 ULog",            the camera clock's offset (camera + offset = GPS time) and how
+//       "timeOffsetS": 2.5,                 it was found ("given" or "estimated", with the fit's residual
+//       "timeOffsetSource": "estimated",    RMS and one-sigma uncertainty), the camera's mounting and where
+//       "timeOffsetResidualRmsM": 0.1,      the height above ground came from ("takeoff": flat ground at the
+//       "timeOffsetUncertaintyS": 0.002,    take-off elevation)
+//       "mounting": { "boresightYawDeg": 0, "boresightPitchDeg": 0, "boresightRollDeg": 0,
+//                     "useGimbal": true },
+//       "heightSource": "takeoff" }
 //   }
 //
 // Unknown keys are ignored, so later minor additions do not break older readers. The camera looks straight
@@ -74,6 +86,19 @@ struct FlightFrame {
     std::optional<double> integrationMs;  // exposure time, when the recording has it
 };
 
+// Where an imported flight's poses came from (the "import" block).
+struct FlightImportRecord {
+    std::string logPath;
+    std::string logFormat;
+    double timeOffsetS = 0;
+    bool timeOffsetEstimated = false;
+    double timeOffsetResidualRmsM = 0;  // estimated only
+    double timeOffsetUncertaintyS = 0;  // estimated only
+    double boresightYawDeg = 0, boresightPitchDeg = 0, boresightRollDeg = 0;
+    bool useGimbal = true;
+    std::string heightSource = "takeoff";
+};
+
 struct Flight {
     std::string name;
     FlightCamera camera;
@@ -81,6 +106,7 @@ struct Flight {
     std::filesystem::path truth;    // empty when the flight has none
     std::filesystem::path library;  // empty when the flight has none
     Radiometry radiometry;          // empty for a version 1 flight
+    std::optional<FlightImportRecord> importRecord;  // written, not read back (see "import" above)
     // The flight file this was read from or saved to (empty for one built in memory): relative paths in the
     // flight are relative to its folder.
     std::filesystem::path file;
@@ -100,7 +126,8 @@ Flight loadFlight(const std::filesystem::path& path);
 // nothing in flight; the saved file's relative paths are written as they are.
 void saveFlight(const Flight& flight, const std::filesystem::path& path);
 
-// The oldest schema version that holds the flight: 1 unless it has radiometry or frame exposure times (so
+// The oldest schema version that holds the flight: 1 unless it has radiometry, frame exposure times, tilted
+// frames or an import record (so
 // older readers, which would ignore them, refuse the file instead).
 int flightSchemaVersionNeeded(const Flight& flight);
 // The JSON text saveFlight writes (keys in the documented order, one frame per block), in that version.

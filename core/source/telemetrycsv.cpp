@@ -22,6 +22,8 @@ namespace {
 
 const std::vector<std::string> kRequiredColumns{"cube",       "time_utc",     "latitude_deg", "longitude_deg",
                                                 "altitude_m", "height_agl_m", "heading_deg"};
+// The import's camera record: the rest of the pose comes from the drone's log.
+const std::vector<std::string> kCameraRecordColumns{"cube", "time_utc"};
 
 std::vector<std::string> splitRow(const std::string& line) {
     std::vector<std::string> cells;
@@ -82,14 +84,12 @@ class RowReader {
     std::vector<std::string> cells_;
 };
 
-}  // namespace
-
-Flight loadTelemetryCsv(const fs::path& csvPath, std::optional<double> fovDeg) {
+// Reads the rows; cameraRecord: only the camera record's columns are required (loadCameraTelemetryCsv).
+CameraTelemetry readTelemetry(const fs::path& csvPath, std::optional<double> fovDeg, bool cameraRecord) {
     std::istringstream lines(readUserFile(csvPath));
+    const std::vector<std::string>& required = cameraRecord ? kCameraRecordColumns : kRequiredColumns;
 
-    Flight flight;
-    flight.file = csvPath;
-    flight.name = csvPath.parent_path().filename().string();
+    CameraTelemetry telemetry;
     std::map<std::string, std::size_t> column;
     std::size_t columnCount = 0;
     std::map<int, int> lineOfId;
@@ -113,9 +113,9 @@ Flight loadTelemetryCsv(const fs::path& csvPath, std::optional<double> fovDeg) {
                     fail("the header names column '" + name + "' twice (columns " +
                          std::to_string(column[name] + 1) + " and " + std::to_string(i + 1) + ")");
             }
-            for (const std::string& name : kRequiredColumns)
+            for (const std::string& name : required)
                 if (!column.count(name))
-                    fail("the header has no column '" + name + "' (needs " + joined(kRequiredColumns) + ")");
+                    fail("the header has no column '" + name + "' (needs " + joined(required) + ")");
             columnCount = cells.size();
             continue;
         }
@@ -125,29 +125,38 @@ Flight loadTelemetryCsv(const fs::path& csvPath, std::optional<double> fovDeg) {
             fail("has " + std::to_string(cells.size()) + " cells but the header has " +
                  std::to_string(columnCount) + " (cells are separated by commas; decimals take a point)");
         const RowReader row(csvPath, lineNo, column, std::move(cells));
-        FlightFrame frame;
-        frame.id = static_cast<int>(flight.frames.size());
+        CameraTelemetryFrame entry;
+        FlightFrame& frame = entry.frame;
+        frame.id = static_cast<int>(telemetry.frames.size());
         if (!row.cell("id").empty()) frame.id = row.wholeNumber("id");
         if (const auto [it, fresh] = lineOfId.emplace(frame.id, lineNo); !fresh)
             fail("'id' " + std::to_string(frame.id) + " is already used on line " +
                  std::to_string(it->second));
         frame.cube = row.cell("cube");
         if (frame.cube.empty()) fail("'cube' is empty");
+        if (row.cell("time_utc").empty())
+            fail("frame " + std::to_string(frame.id) + " has no 'time_utc' (every frame needs the camera's time)");
         const auto time = parseUtcTime(row.cell("time_utc"));
         if (!time) fail("'time_utc' is not ISO-8601 with a zone: \"" + row.cell("time_utc") + "\"");
         frame.timeUtcMs = *time;
-        if (!flight.frames.empty() && frame.timeUtcMs < flight.frames.back().timeUtcMs)
+        const std::vector<CameraTelemetryFrame>& frames = telemetry.frames;
+        if (!frames.empty() && frame.timeUtcMs < frames.back().frame.timeUtcMs)
             fail("'time_utc' " + row.cell("time_utc") + " is before line " +
-                 std::to_string(previousTimeLine) + "'s (" + formatUtcTime(flight.frames.back().timeUtcMs) +
-                 "): rows must be in time order");
+                 std::to_string(previousTimeLine) + "'s (" +
+                 formatUtcTime(frames.back().frame.timeUtcMs) + "): rows must be in time order");
         previousTimeLine = lineNo;
-        frame.pose.latitudeDeg = row.numberIn("latitude_deg", -90, 90, "[-90, 90]");
-        frame.pose.longitudeDeg = row.numberIn("longitude_deg", -180, 180, "[-180, 180]");
-        frame.pose.altitudeM = row.number("altitude_m");
-        frame.pose.heightAglM = row.number("height_agl_m");
-        if (!(frame.pose.heightAglM > 0))
-            fail("'height_agl_m' " + row.cell("height_agl_m") + " must be > 0 (height above the ground)");
-        frame.pose.headingDeg = row.numberIn("heading_deg", -180, 360, "[-180, 360]");
+        entry.hasGps = !cameraRecord || !row.cell("latitude_deg").empty() || !row.cell("longitude_deg").empty();
+        if (entry.hasGps) {
+            frame.pose.latitudeDeg = row.numberIn("latitude_deg", -90, 90, "[-90, 90]");
+            frame.pose.longitudeDeg = row.numberIn("longitude_deg", -180, 180, "[-180, 180]");
+            if (!cameraRecord || !row.cell("altitude_m").empty()) frame.pose.altitudeM = row.number("altitude_m");
+        }
+        if (!cameraRecord) {
+            frame.pose.heightAglM = row.number("height_agl_m");
+            if (!(frame.pose.heightAglM > 0))
+                fail("'height_agl_m' " + row.cell("height_agl_m") + " must be > 0 (height above the ground)");
+            frame.pose.headingDeg = row.numberIn("heading_deg", -180, 360, "[-180, 360]");
+        }
         if (!row.cell("fov_deg").empty()) {
             frame.pose.fovDeg = row.number("fov_deg");
             if (!(frame.pose.fovDeg > 0 && frame.pose.fovDeg < 180))
@@ -155,30 +164,48 @@ Flight loadTelemetryCsv(const fs::path& csvPath, std::optional<double> fovDeg) {
         } else if (fovDeg) {
             frame.pose.fovDeg = *fovDeg;
         } else {
-            fail("no 'fov_deg' for this frame and no field of view given (--fov-deg)");
+            fail(cameraRecord ? "no 'fov_deg' for this frame and no field of view given (--camera-fov-deg)"
+                              : "no 'fov_deg' for this frame and no field of view given (--fov-deg)");
         }
         if (!row.cell("integration_ms").empty()) {
             frame.integrationMs = row.number("integration_ms");
             if (!(*frame.integrationMs > 0))
                 fail("'integration_ms' " + row.cell("integration_ms") + " must be > 0 milliseconds");
         }
-        flight.frames.push_back(frame);
+        telemetry.frames.push_back(std::move(entry));
     }
     if (columnCount == 0) throwFileError(csvPath, "empty: no header row");
-    if (flight.frames.empty()) throwFileError(csvPath, "no frames after the header row");
+    if (telemetry.frames.empty()) throwFileError(csvPath, "no frames after the header row");
 
-    const fs::path firstCube = flight.cubePath(flight.frames.front());
+    const FlightFrame& first = telemetry.frames.front().frame;
+    const fs::path firstCube = first.cube.is_absolute() ? first.cube : csvPath.parent_path() / first.cube;
     std::error_code ec;
     if (!fs::exists(firstCube, ec))
-        throwFileError(csvPath, "frame " + std::to_string(flight.frames.front().id) + ": cube " +
-                                    firstCube.string() + " does not exist");
+        throwFileError(csvPath, "frame " + std::to_string(first.id) + ": cube " + firstCube.string() +
+                                    " does not exist");
     const CubeInfo info = readCubeInfo(firstCube);
-    flight.camera.widthPx = info.width;
-    flight.camera.heightPx = info.height;
-    flight.camera.bands = info.bands;
-    flight.camera.fovDeg = flight.frames.front().pose.fovDeg;
+    telemetry.camera.widthPx = info.width;
+    telemetry.camera.heightPx = info.height;
+    telemetry.camera.bands = info.bands;
+    telemetry.camera.fovDeg = first.pose.fovDeg;
+    return telemetry;
+}
+
+}  // namespace
+
+Flight loadTelemetryCsv(const fs::path& csvPath, std::optional<double> fovDeg) {
+    CameraTelemetry telemetry = readTelemetry(csvPath, fovDeg, false);
+    Flight flight;
+    flight.file = csvPath;
+    flight.name = csvPath.parent_path().filename().string();
+    flight.camera = telemetry.camera;
+    for (CameraTelemetryFrame& entry : telemetry.frames) flight.frames.push_back(std::move(entry.frame));
     validateFlight(flight, csvPath, true);
     return flight;
+}
+
+CameraTelemetry loadCameraTelemetryCsv(const fs::path& csvPath, std::optional<double> fovDeg) {
+    return readTelemetry(csvPath, fovDeg, true);
 }
 
 }  // namespace spectramap

@@ -15,6 +15,7 @@
 // header. The result is validated like a flight file (every cube exists).
 #include <filesystem>
 #include <optional>
+#include <vector>
 
 #include "source/flight.h"
 
@@ -25,5 +26,21 @@ inline constexpr const char* kTelemetryFileName = "telemetry.csv";
 // csvPath is the table; fovDeg is used for rows without fov_deg. Throws Error("<csv>: line N: ...") naming
 // the column.
 Flight loadTelemetryCsv(const std::filesystem::path& csvPath, std::optional<double> fovDeg = std::nullopt);
+
+// The camera's own record, for `flight import` (the poses come from the drone's log): only `cube` and
+// `time_utc` (the camera's clock, which may be off GPS time) are required; `latitude_deg`, `longitude_deg`
+// (and `altitude_m`) where the camera has a GPS, like the Cuvis record: both or neither per row;
+// `height_agl_m` and `heading_deg` are ignored. The frames' poses hold the camera's fix (0 without one);
+// camera holds the first cube's size and bands and the field of view.
+struct CameraTelemetryFrame {
+    FlightFrame frame;  // timeUtcMs on the camera's clock
+    bool hasGps = false;
+};
+struct CameraTelemetry {
+    FlightCamera camera;
+    std::vector<CameraTelemetryFrame> frames;
+};
+CameraTelemetry loadCameraTelemetryCsv(const std::filesystem::path& csvPath,
+                                       std::optional<double> fovDeg = std::nullopt);
 
 }  // namespace spectramap

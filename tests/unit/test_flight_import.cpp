@@ -1,0 +1,163 @@
+// flight import on a synthetic field flight (importcase.h): the demo flight's frames with only the camera's
+// time and GPS, the drone's ULog through the frames' poses; the imported poses must be the demo's.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "enviwriter.h"
+#include "errors.h"
+#include "geo/cameramodel.h"
+#include "importcase.h"
+#include "source/flightimport.h"
+#include "source/telemetrycsv.h"
+#include "testdata.h"
+#include "util/error.h"
+#include "util/inputfile.h"
+
+namespace spectramap {
+namespace {
+
+class FlightImportCase : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        dir_ = new test::TempDir();
+        DemoFlightOptions options;
+        options.frames = 12;  // 3 lines of 4 over 45 s: enough fixes and turns for the time sync
+        options.widthPx = options.heightPx = 16;
+        options.bands = 8;
+        demo_ = new DemoFlightResult(generateDemoFlight(options, dir_->path() / "demo"));
+    }
+    static void TearDownTestSuite() {
+        delete demo_;
+        delete dir_;
+        demo_ = nullptr;
+        dir_ = nullptr;
+    }
+    static const Flight& demo() { return demo_->flight; }
+    static inline test::TempDir* dir_ = nullptr;
+    static inline DemoFlightResult* demo_ = nullptr;
+};
+
+double distanceM(const FramePose& a, const FramePose& b) {
+    const double northM = (a.latitudeDeg - b.latitudeDeg) * 111320.0;
+    const double eastM = (a.longitudeDeg - b.longitudeDeg) * 111320.0 * std::cos(a.latitudeDeg * M_PI / 180);
+    return std::hypot(northM, eastM);
+}
+
+TEST_F(FlightImportCase, EstimatedOffsetGivesTheDemoPoses) {
+    test::TempDir dir;
+    test::writeImportCase(demo(), dir.path());
+    FlightImportOptions options;
+    options.flightFile = dir / "flight.json";
+    const FlightImport import = importFlight(dir / "frames", dir / "log.ulg", options);
+
+    EXPECT_TRUE(import.timeOffset.estimated);
+    EXPECT_NEAR(import.timeOffset.offsetS, test::kImportCaseCameraLagS, 0.010);
+    EXPECT_TRUE(import.poses.leftOut.empty()) << describeFramePoses(import.poses);
+    EXPECT_EQ(import.logFormat, "PX4 ULog");
+    ASSERT_EQ(import.flight.frames.size(), demo().frames.size());
+    for (std::size_t i = 0; i < demo().frames.size(); ++i) {
+        const FlightFrame& got = import.flight.frames[i];
+        const FlightFrame& want = demo().frames[i];
+        SCOPED_TRACE("frame " + std::to_string(want.id));
+        EXPECT_EQ(got.id, want.id);
+        EXPECT_NEAR(got.timeUtcMs, want.timeUtcMs, 10);  // GPS time
+        EXPECT_LT(distanceM(got.pose, want.pose), 0.01);
+        EXPECT_NEAR(got.pose.altitudeM, want.pose.altitudeM, 0.01);
+        EXPECT_NEAR(got.pose.heightAglM, want.pose.heightAglM, 0.01);  // flat ground at the take-off
+        EXPECT_NEAR(std::remainder(got.pose.headingDeg - want.pose.headingDeg, 360.0), 0, 0.1);
+        EXPECT_NEAR(got.pose.pitchDeg, 0, 0.1);
+        EXPECT_NEAR(got.pose.rollDeg, 0, 0.1);
+        EXPECT_EQ(got.pose.fovDeg, want.pose.fovDeg);
+    }
+    EXPECT_GT(import.trackLengthM, 100);
+    EXPECT_EQ(import.trackStartUtcUs, demo().frames.front().timeUtcMs * 1000 - 12000000);
+
+    // Written and read back: version 2, the import block ignored by the reader, cubes found.
+    saveFlight(import.flight, options.flightFile);
+    const std::string text = readUserFile(options.flightFile);
+    EXPECT_TRUE(test::contains(text, "\"version\": 2"));
+    EXPECT_TRUE(test::contains(text, "\"timeOffsetSource\": \"estimated\""));
+    EXPECT_TRUE(test::contains(text, "\"heightSource\": \"takeoff\""));
+    EXPECT_TRUE(test::contains(text, "\"logFormat\": \"PX4 ULog\""));
+    const Flight loaded = loadFlight(options.flightFile);
+    ASSERT_EQ(loaded.frames.size(), demo().frames.size());
+    EXPECT_EQ(loaded.frames[3].pose.latitudeDeg, import.flight.frames[3].pose.latitudeDeg);
+}
+
+TEST_F(FlightImportCase, GivenOffsetNeedsNoCameraGps) {
+    test::TempDir dir;
+    test::writeImportCase(demo(), dir.path(), false);
+    FlightImportOptions options;
+    EXPECT_TRUE(test::contains(test::errorOf([&] { importFlight(dir / "frames", dir / "log.ulg", options); }),
+                               "has no GPS fixes (latitude_deg, longitude_deg) to estimate the camera clock's "
+                               "offset from: give --time-offset-s"));
+    options.timeOffsetS = 2.5;
+    const FlightImport import = importFlight(dir / "frames", dir / "log.ulg", options);
+    EXPECT_FALSE(import.timeOffset.estimated);
+    ASSERT_EQ(import.flight.frames.size(), demo().frames.size());
+    EXPECT_LT(distanceM(import.flight.frames[5].pose, demo().frames[5].pose), 0.01);
+}
+
+TEST_F(FlightImportCase, FrameOutsideTheLogIsLeftOutOrAnErrorWhenStrict) {
+    test::TempDir dir;
+    test::writeImportCase(demo(), dir.path(), true, 60);
+    FlightImportOptions options;
+    const FlightImport import = importFlight(dir / "frames", dir / "log.ulg", options);
+    EXPECT_NEAR(import.timeOffset.offsetS, test::kImportCaseCameraLagS, 0.010);
+    ASSERT_EQ(import.poses.leftOut.size(), 1u);
+    EXPECT_EQ(import.poses.leftOut[0].id, std::to_string(demo().frames.back().id));
+    EXPECT_TRUE(test::contains(import.poses.leftOut[0].reason, "after the log"));
+    EXPECT_EQ(import.flight.frames.size(), demo().frames.size() - 1);
+    EXPECT_TRUE(test::contains(describeFramePoses(import.poses), "11 frames kept, 1 left out:\n  frame 11: "));
+
+    options.strict = true;
+    const std::string error =
+        test::errorOf([&] { importFlight(dir / "frames", dir / "log.ulg", options); });
+    EXPECT_TRUE(test::contains(error, "log.ulg: 1 of 12 frames are not covered by the flight log (--strict)"));
+    EXPECT_TRUE(test::contains(error, "frame 11: after the log"));
+}
+
+TEST_F(FlightImportCase, OffsetTheFixesCannotTellIsRefusedWithTheReason) {
+    test::TempDir dir;
+    Flight few = demo();
+    few.frames.resize(6);  // under the estimator's 10 fixes
+    test::writeImportCase(few, dir.path());
+    const std::string error =
+        test::errorOf([&] { importFlight(dir / "frames", dir / "log.ulg", FlightImportOptions{}); });
+    EXPECT_TRUE(test::contains(error, "frames/telemetry.csv: cannot estimate the camera clock's offset to the "
+                                      "log's GPS time: "));
+    EXPECT_TRUE(test::contains(error, "; give --time-offset-s"));
+}
+
+TEST(FlightImport, HeightAboveGroundIsTheLogsHeightOverTakeoffElseTheAltitudeDifference) {
+    FramePoseResult pose;
+    pose.altitudeMslM = 131;
+    EXPECT_DOUBLE_EQ(heightAboveGroundM(pose, 90), 41);
+    pose.heightAboveTakeoffM = 40.5;
+    EXPECT_DOUBLE_EQ(heightAboveGroundM(pose, 90), 40.5);
+}
+
+TEST(FlightImport, CameraRecordNeedsOnlyCubeAndTime) {
+    test::TempDir dir;
+    const std::string header = "cube,time_utc\n";
+    test::writeText(dir / "telemetry.csv", header + "missing.img,\n");
+    EXPECT_TRUE(test::contains(test::errorOf([&] { loadCameraTelemetryCsv(dir / "telemetry.csv", 30); }),
+                               "telemetry.csv: line 2: frame 0 has no 'time_utc' (every frame needs the "
+                               "camera's time)"));
+    test::writeText(dir / "telemetry.csv", "cube,latitude_deg\nx.img,30\n");
+    EXPECT_TRUE(test::contains(test::errorOf([&] { loadCameraTelemetryCsv(dir / "telemetry.csv", 30); }),
+                               "the header has no column 'time_utc' (needs cube,time_utc)"));
+}
+
+TEST(FlightImport, FramePoseTiltReachesTheCameraPose) {
+    FramePose pose;
+    pose.pitchDeg = 2.5;
+    pose.rollDeg = -1.5;
+    const CameraPose camera = CameraPose::fromFrame(pose);
+    EXPECT_EQ(camera.pitchDeg, 2.5);
+    EXPECT_EQ(camera.rollDeg, -1.5);
+}
+
+}  // namespace
+}  // namespace spectramap
