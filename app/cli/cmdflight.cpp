@@ -30,7 +30,7 @@ bool parseBoresight(const QString& text, CameraMounting& mounting) {
 
 void printImport(const FlightImport& import, const std::filesystem::path& out) {
     std::printf("Log:          %s\n", import.logFormat.c_str());
-    std::printf("Time offset:  %s\n", describeTimeOffset(import.timeOffset).c_str());
+    std::printf("Clock:        %s\n", describeTimeOffset(import.timeOffset).c_str());
     std::printf("Track:        %s\n", describeTrack(import).c_str());
     std::printf("Frames:       %s\n", describeFramePoses(import.poses).c_str());
     for (const std::string& note : import.poses.notes) std::printf("Note:         %s\n", note.c_str());

@@ -643,3 +643,51 @@ if(EXISTS ${PX4_EVENTS})
            ${CLI} log info ${WORK}/truncated-early.ulg)
   set_tests_properties(cli.log-info-truncated cli.log-info-truncated-early PROPERTIES FIXTURES_REQUIRED truncated_ulog)
 endif()
+
+# flight import: the demo's cubes with a camera record (camera time only, 2.5 s behind GPS) and a CSV flight
+# log of a drone that takes off at 16:29:50 and hovers over the frames at 40 m until 16:30:20.
+set(IMPORT ${WORK}/import)
+set(import_log "t,lat,lon,alt,yaw\n1713457790,30.6299,-96.48,90,1.28\n")
+set(import_far_log "t,lat,lon,alt,yaw\n")
+foreach(second RANGE 1713457791 1713457820)
+  string(APPEND import_log "${second},30.6299,-96.48,130,1.28\n${second}.5,30.6299,-96.48,130,1.28\n")
+  math(EXPR far "${second} + 1000")
+  string(APPEND import_far_log "${far},30.6299,-96.48,130,1.28\n")
+endforeach()
+file(WRITE ${IMPORT}/log.csv "${import_log}")
+file(WRITE ${IMPORT}/far.csv "${import_far_log}")
+set(import_cubes ${WORK}/demo/frames)
+file(WRITE ${IMPORT}/ok/telemetry.csv "cube,time_utc\n${import_cubes}/frame_000.img,2024-04-18T16:29:57.500Z\n${import_cubes}/frame_001.img,2024-04-18T16:30:01.031Z\n")
+file(WRITE ${IMPORT}/late/telemetry.csv "cube,time_utc\n${import_cubes}/frame_000.img,2024-04-18T16:29:57.500Z\n${import_cubes}/frame_001.img,2024-04-18T16:31:41.031Z\n")
+file(WRITE ${IMPORT}/no_time/telemetry.csv "cube,time_utc\n${import_cubes}/frame_000.img,\n")
+set(import_args --log-columns time=t,lat=lat,lon=lon,alt=alt,yaw=yaw --camera-fov-deg 35)
+cli_test(flight-import-ok 0 "Frames: +2 frames kept, none left out" ${CLI} flight import --frames ${IMPORT}/ok
+         --log ${IMPORT}/log.csv ${import_args} --time-offset-s 2.5 --out ${IMPORT}/ok/flight.json)
+cli_test(flight-import-ok-offset 0 "Clock: +time offset 2.500 s [(]given[)]" ${CLI} flight import
+         --frames ${IMPORT}/ok --log ${IMPORT}/log.csv ${import_args} --time-offset-s 2.5 --out ${IMPORT}/ok/f2.json)
+cli_test(flight-import-ok-track 0 "Track: +2024-04-18T16:29:50.000Z - 2024-04-18T16:30:20.500Z [(]30.5 s[)]"
+         ${CLI} flight import --frames ${IMPORT}/ok --log ${IMPORT}/log.csv ${import_args} --time-offset-s 2.5
+         --out ${IMPORT}/ok/f3.json)
+cli_test(flight-import-left-out 0 "Frames: +1 frame kept, 1 left out:" ${CLI} flight import
+         --frames ${IMPORT}/late --log ${IMPORT}/log.csv ${import_args} --time-offset-s 2.5)
+cli_test(flight-import-left-out-by-id 0 "  frame 1: after the log" ${CLI} flight import
+         --frames ${IMPORT}/late --log ${IMPORT}/log.csv ${import_args} --time-offset-s 2.5)
+cli_test(flight-import-strict 1 "log.csv: 1 of 2 frames are not covered by the flight log [(]--strict[)]" ${CLI}
+         flight import --frames ${IMPORT}/late --log ${IMPORT}/log.csv ${import_args} --time-offset-s 2.5 --strict)
+cli_test(flight-import-log-not-covering 1 "far.csv: the flight log covers none of the 2 frames" ${CLI}
+         flight import --frames ${IMPORT}/ok --log ${IMPORT}/far.csv ${import_args} --time-offset-s 2.5)
+cli_test(flight-import-no-time 1 "telemetry.csv: line 2: frame 0 has no 'time_utc'" ${CLI} flight import
+         --frames ${IMPORT}/no_time --log ${IMPORT}/log.csv ${import_args} --time-offset-s 2.5)
+cli_test(flight-import-no-camera-gps 1 "has no GPS fixes .* give --time-offset-s" ${CLI} flight import
+         --frames ${IMPORT}/ok --log ${IMPORT}/log.csv ${import_args})
+set_tests_properties(cli.flight-import-ok cli.flight-import-ok-offset cli.flight-import-ok-track
+                     cli.flight-import-left-out cli.flight-import-left-out-by-id cli.flight-import-strict
+                     cli.flight-import-log-not-covering cli.flight-import-no-time cli.flight-import-no-camera-gps
+                     PROPERTIES FIXTURES_REQUIRED demo_flight)
+cli_test(flight-import-no-log 2 "missing required option --log" ${CLI} flight import --frames ${IMPORT}/ok)
+cli_test(flight-import-bad-boresight 2 "--boresight wants three numbers in degrees: yaw,pitch,roll" ${CLI}
+         flight import --frames ${IMPORT}/ok --log ${IMPORT}/log.csv --boresight 1,2)
+cli_test(flight-import-missing-log 1 "/nonexistent/log.ulg: no such file" ${CLI} flight import
+         --frames ${IMPORT}/ok --log /nonexistent/log.ulg ${import_args} --time-offset-s 2.5)
+set_tests_properties(cli.flight-import-missing-log PROPERTIES FIXTURES_REQUIRED demo_flight)
+cli_test(flight-no-action 2 "flight wants an action: import" ${CLI} flight)
