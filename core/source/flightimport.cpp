@@ -145,7 +145,7 @@ FlightImport importFlight(const fs::path& framesDir, const fs::path& logPath, co
 
 std::string describeTrack(const FlightImport& import) {
     char text[160];
-    std::snprintf(text, sizeof text, "track %s - %s (%.1f s), %.1f m",
+    std::snprintf(text, sizeof text, "%s - %s (%.1f s), %.1f m long",
                   formatUtcTime(import.trackStartUtcUs / 1000).c_str(),
                   formatUtcTime(import.trackEndUtcUs / 1000).c_str(),
                   double(import.trackEndUtcUs - import.trackStartUtcUs) / 1e6, import.trackLengthM);

@@ -51,7 +51,7 @@ double heightAboveGroundM(const FramePoseResult& pose, double takeoffAltitudeMsl
 FlightImport importFlight(const std::filesystem::path& framesDir, const std::filesystem::path& logPath,
                           const FlightImportOptions& options);
 
-// "track 2024-04-18T16:29:45.000Z - 2024-04-18T16:31:10.000Z (85.0 s), 412.3 m" for the import to print.
+// "2024-04-18T16:29:45.000Z - 2024-04-18T16:31:10.000Z (85.0 s), 412.3 m long" for the import to print.
 std::string describeTrack(const FlightImport& import);
 
 }  // namespace spectramap

@@ -665,7 +665,7 @@ cli_test(flight-import-ok 0 "Frames: +2 frames kept, none left out" ${CLI} fligh
          --log ${IMPORT}/log.csv ${import_args} --time-offset-s 2.5 --out ${IMPORT}/ok/flight.json)
 cli_test(flight-import-ok-offset 0 "Clock: +time offset 2.500 s [(]given[)]" ${CLI} flight import
          --frames ${IMPORT}/ok --log ${IMPORT}/log.csv ${import_args} --time-offset-s 2.5 --out ${IMPORT}/ok/f2.json)
-cli_test(flight-import-ok-track 0 "Track: +2024-04-18T16:29:50.000Z - 2024-04-18T16:30:20.500Z [(]30.5 s[)]"
+cli_test(flight-import-ok-track 0 "Track: +2024-04-18T16:29:50.000Z - 2024-04-18T16:30:20.500Z [(]30.5 s[)], 0.0 m long"
          ${CLI} flight import --frames ${IMPORT}/ok --log ${IMPORT}/log.csv ${import_args} --time-offset-s 2.5
          --out ${IMPORT}/ok/f3.json)
 cli_test(flight-import-left-out 0 "Frames: +1 frame kept, 1 left out:" ${CLI} flight import
