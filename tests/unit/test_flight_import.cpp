@@ -85,6 +85,28 @@ TEST_F(FlightImportCase, EstimatedOffsetGivesTheDemoPoses) {
     EXPECT_EQ(loaded.frames[3].pose.latitudeDeg, import.flight.frames[3].pose.latitudeDeg);
 }
 
+TEST_F(FlightImportCase, BoresightTiltIsWrittenAsPitchAndRollAndReadBack) {
+    test::TempDir dir;
+    test::writeImportCase(demo(), dir.path());
+    FlightImportOptions options;
+    options.timeOffsetS = test::kImportCaseCameraLagS;
+    options.mounting.boresightPitchDeg = 3;
+    options.mounting.boresightRollDeg = -2;
+    options.flightFile = dir / "flight.json";
+    const FlightImport import = importFlight(dir / "frames", dir / "log.ulg", options);
+    ASSERT_EQ(import.flight.frames.size(), demo().frames.size());
+    EXPECT_NEAR(import.flight.frames[2].pose.pitchDeg, 3, 0.01);
+    EXPECT_NEAR(import.flight.frames[2].pose.rollDeg, -2, 0.01);
+    saveFlight(import.flight, options.flightFile);
+    const std::string text = readUserFile(options.flightFile);
+    EXPECT_TRUE(test::contains(text, "\"timeOffsetSource\": \"given\""));
+    EXPECT_TRUE(test::contains(text, "\"boresightPitchDeg\": 3"));
+    const Flight loaded = loadFlight(options.flightFile);
+    EXPECT_NEAR(loaded.frames[2].pose.pitchDeg, 3, 0.01);
+    EXPECT_NEAR(loaded.frames[2].pose.rollDeg, -2, 0.01);
+    EXPECT_NEAR(CameraPose::fromFrame(loaded.frames[2].pose).pitchDeg, 3, 0.01);
+}
+
 TEST_F(FlightImportCase, GivenOffsetNeedsNoCameraGps) {
     test::TempDir dir;
     test::writeImportCase(demo(), dir.path(), false);
