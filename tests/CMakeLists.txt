@@ -23,6 +23,9 @@ target_compile_definitions(spectramap_unit_tests PRIVATE
     SPECTRAMAP_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/${SPECTRAMAP_PLUGIN_INSTALL_DIR}")
 gtest_discover_tests(spectramap_unit_tests DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "SPECTRAMAP_PLUGIN_PATH=${SPECTRAMAP_PLUGIN_BUILD_DIR}")
+# The CLI tests' field flight for `flight import` (a PX4 log and a camera record).
+add_executable(spectramap_make_import_case tools/make_import_case.cpp)
+target_link_libraries(spectramap_make_import_case PRIVATE spectramap_test_support)
 add_subdirectory(plugins)
 add_subdirectory(cuvis)
 add_subdirectory(perf)

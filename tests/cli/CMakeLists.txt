@@ -690,4 +690,16 @@ cli_test(flight-import-bad-boresight 2 "--boresight wants three numbers in degre
 cli_test(flight-import-missing-log 1 "/nonexistent/log.ulg: no such file" ${CLI} flight import
          --frames ${IMPORT}/ok --log /nonexistent/log.ulg ${import_args} --time-offset-s 2.5)
 set_tests_properties(cli.flight-import-missing-log PROPERTIES FIXTURES_REQUIRED demo_flight)
+# The estimated offset on a PX4 log: the field flight of tests/support/importcase.h (camera 2.5 s behind GPS).
+add_test(NAME cli.flight-import-ulog-setup COMMAND $<TARGET_FILE:spectramap_make_import_case> ${WORK}/import_ulog)
+set_tests_properties(cli.flight-import-ulog-setup PROPERTIES FIXTURES_SETUP import_ulog)
+cli_test(flight-import-ulog-offset 0
+         "Clock: +time offset 2.500 s [+]- 0.00[0-9] s [(]estimated from 12 of 12 camera GPS fixes, residual RMS 0.0[0-9] m"
+         ${CLI} flight import --frames ${WORK}/import_ulog/frames --log ${WORK}/import_ulog/log.ulg)
+cli_test(flight-import-ulog-frames 0 "Frames: +12 frames kept, none left out" ${CLI} flight import
+         --frames ${WORK}/import_ulog/frames --log ${WORK}/import_ulog/log.ulg --out ${WORK}/import_ulog/flight.json)
+cli_test(flight-import-ulog-format 0 "Log: +PX4 ULog" ${CLI} flight import --frames ${WORK}/import_ulog/frames
+         --log ${WORK}/import_ulog/log.ulg --out ${WORK}/import_ulog/f2.json)
+set_tests_properties(cli.flight-import-ulog-offset cli.flight-import-ulog-frames cli.flight-import-ulog-format
+                     PROPERTIES FIXTURES_REQUIRED import_ulog)
 cli_test(flight-no-action 2 "flight wants an action: import" ${CLI} flight)

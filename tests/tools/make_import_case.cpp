@@ -1,0 +1,31 @@
+// make_import_case OUT: what a field team brings home, for the CLI tests of `flight import`: the demo flight
+// (12 frames of 16 x 16 px, 8 bands) in OUT/demo, its cubes with a camera record (camera time 2.5 s behind
+// GPS, the camera's GPS) in OUT/frames/telemetry.csv and the drone's PX4 log through the frames' poses in
+// OUT/log.ulg (tests/support/importcase.h).
+#include <cstdio>
+#include <filesystem>
+
+#include "demo/demoflight.h"
+#include "importcase.h"
+#include "util/error.h"
+
+int main(int argc, char** argv) {
+    if (argc != 2) {
+        std::fprintf(stderr, "usage: make_import_case OUT\n");
+        return 2;
+    }
+    try {
+        const std::filesystem::path out = argv[1];
+        spectramap::DemoFlightOptions options;
+        options.frames = 12;
+        options.widthPx = options.heightPx = 16;
+        options.bands = 8;
+        const spectramap::DemoFlightResult demo = spectramap::generateDemoFlight(options, out / "demo");
+        spectramap::test::writeImportCase(demo.flight, out);
+        std::printf("wrote %s\n", (out / "log.ulg").string().c_str());
+    } catch (const spectramap::Error& e) {
+        std::fprintf(stderr, "make_import_case: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}
