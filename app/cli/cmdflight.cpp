@@ -42,11 +42,14 @@ int import(const QStringList& arguments) {
     QCommandLineParser parser;
     parser.setApplicationDescription(
         "Pose a folder of frames from a drone's flight log: the folder's telemetry.csv gives each frame's "
-        "camera time (and the camera's GPS fixes, if any); the log (PX4 ULog, ArduPilot DataFlash, CSV flight "
-        "record) gives position and attitude. Writes a flight file (schema version 2) over flat ground at the "
+        "camera time (and the camera's GPS fixes, if any); the log (PX4 ULog, ArduPilot DataFlash, CSV "
+        "flight "
+        "record) gives position and attitude. Writes a flight file (schema version 2) over flat ground at "
+        "the "
         "take-off elevation.");
-    parser.addOption({"frames", "Folder with the cubes and telemetry.csv (cube, time_utc[, latitude_deg, "
-                                "longitude_deg, altitude_m, fov_deg, id]).",
+    parser.addOption({"frames",
+                      "Folder with the cubes and telemetry.csv (cube, time_utc[, latitude_deg, "
+                      "longitude_deg, altitude_m, fov_deg, id]).",
                       "dir"});
     parser.addOption({"log", "The drone's flight log.", "log"});
     parser.addOption({"log-columns",
@@ -58,21 +61,23 @@ int import(const QStringList& arguments) {
                       "The camera clock's offset to GPS time in seconds (camera + offset = GPS); default: "
                       "estimated from the camera's GPS fixes.",
                       "seconds"});
-    parser.addOption({"time-offset-search-s", "Offsets tried when estimating: +- this (default 30).", "seconds",
-                      "30"});
+    parser.addOption(
+        {"time-offset-search-s", "Offsets tried when estimating: +- this (default 30).", "seconds", "30"});
     parser.addOption({"max-gap-s", "A frame in a gap of the log longer than this is left out (default 1).",
                       "seconds", "1"});
     parser.addOption({"strict", "A frame the log does not cover is an error, not left out."});
-    parser.addOption({"boresight", "The camera's mounting angles relative to the drone or gimbal, in degrees "
-                                   "(default 0,0,0).",
+    parser.addOption({"boresight",
+                      "The camera's mounting angles relative to the drone or gimbal, in degrees "
+                      "(default 0,0,0).",
                       "yaw,pitch,roll"});
     parser.addOption({"no-gimbal", "Ignore the log's gimbal angles (a camera fixed to the drone's frame)."});
-    parser.addOption({"camera-fov-deg", "Field of view across the image width, for rows without fov_deg.",
-                      "degrees"});
+    parser.addOption(
+        {"camera-fov-deg", "Field of view across the image width, for rows without fov_deg.", "degrees"});
     parser.addOption({"out", "The flight file to write (default DIR/flight.json).", "file"});
     int exitCode = 0;
     if (!parseOrExplain(parser, arguments, exitCode)) return exitCode;
-    if (!requireOption(parser, "frames", exitCode) || !requireOption(parser, "log", exitCode)) return exitCode;
+    if (!requireOption(parser, "frames", exitCode) || !requireOption(parser, "log", exitCode))
+        return exitCode;
     if (!parser.positionalArguments().isEmpty()) {
         printError("flight import takes no positional arguments (try --help)");
         return kExitUsage;

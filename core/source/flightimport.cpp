@@ -39,8 +39,9 @@ TimeOffsetEstimate findTimeOffset(const FlightTrack& track, const CameraTelemetr
             fixes.push_back({entry.frame.timeUtcMs * 1000, entry.frame.pose.latitudeDeg,
                              entry.frame.pose.longitudeDeg, entry.frame.pose.altitudeM});
     if (fixes.empty())
-        throwFileError(csvPath, "the camera record has no GPS fixes (latitude_deg, longitude_deg) to estimate "
-                                "the camera clock's offset from: give --time-offset-s");
+        throwFileError(csvPath,
+                       "the camera record has no GPS fixes (latitude_deg, longitude_deg) to estimate "
+                       "the camera clock's offset from: give --time-offset-s");
     TimeOffsetEstimate estimate = estimateTimeOffset(track, fixes, options.timeOffsetSearchS);
     if (!estimate.ok)
         throwFileError(csvPath, "cannot estimate the camera clock's offset to the log's GPS time: " +
@@ -60,7 +61,8 @@ fs::path cubeForFlight(const fs::path& framesDir, const fs::path& cube, const fs
 
 }  // namespace
 
-FlightImport importFlight(const fs::path& framesDir, const fs::path& logPath, const FlightImportOptions& options) {
+FlightImport importFlight(const fs::path& framesDir, const fs::path& logPath,
+                          const FlightImportOptions& options) {
     const fs::path csvPath = framesDir / kTelemetryFileName;
     const CameraTelemetry telemetry = loadCameraTelemetryCsv(csvPath, options.fovDeg);
     const FlightLog log = readFlightLog(logPath.string(), options.log);
@@ -98,7 +100,8 @@ FlightImport importFlight(const fs::path& framesDir, const fs::path& logPath, co
         const double heightM = heightAboveGroundM(posed.result, takeoffAltitudeMslM);
         if (!(heightM > 0)) {
             char reason[96];
-            std::snprintf(reason, sizeof reason, "%.2f m above the take-off, at or below the ground", heightM);
+            std::snprintf(reason, sizeof reason, "%.2f m above the take-off, at or below the ground",
+                          heightM);
             poses.leftOut.push_back({posed.id, posed.utcUs, reason});
             continue;
         }

@@ -26,7 +26,8 @@ struct ImportCaseWaypoint {
 
 // The waypoint moved metres along a heading (local flat approximation: these are only the legs between
 // frames, whose poses are exact).
-inline ImportCaseWaypoint importCaseMoved(ImportCaseWaypoint w, double alongM, double headingDeg, double dtS) {
+inline ImportCaseWaypoint importCaseMoved(ImportCaseWaypoint w, double alongM, double headingDeg,
+                                          double dtS) {
     const double h = headingDeg * M_PI / 180;
     w.latitudeDeg += alongM * std::cos(h) / 111320.0;
     w.longitudeDeg += alongM * std::sin(h) / (111320.0 * std::cos(w.latitudeDeg * M_PI / 180));
@@ -42,7 +43,8 @@ inline std::vector<ImportCaseWaypoint> importCaseWaypoints(const Flight& flight)
         const ImportCaseWaypoint here{frames[i].timeUtcMs * 1000, p.latitudeDeg, p.longitudeDeg, p.altitudeM,
                                       p.headingDeg};
         const bool lineStart = i == 0 || std::abs(frames[i - 1].pose.headingDeg - p.headingDeg) > 90;
-        const bool lineEnd = i + 1 == frames.size() || std::abs(frames[i + 1].pose.headingDeg - p.headingDeg) > 90;
+        const bool lineEnd =
+            i + 1 == frames.size() || std::abs(frames[i + 1].pose.headingDeg - p.headingDeg) > 90;
         if (i == 0) {  // take off 50 m before the first frame, climb, fly in along the line
             ImportCaseWaypoint ground = importCaseMoved(here, -50, p.headingDeg, -12);
             ground.altitudeMslM = p.altitudeM - p.heightAglM;
@@ -64,7 +66,8 @@ inline std::vector<ImportCaseWaypoint> importCaseWaypoints(const Flight& flight)
 inline FlightLog importCaseLog(const Flight& flight) {
     const std::vector<ImportCaseWaypoint> points = importCaseWaypoints(flight);
     std::vector<std::int64_t> times;
-    for (std::int64_t t = points.front().timeUtcUs; t < points.back().timeUtcUs; t += 100000) times.push_back(t);
+    for (std::int64_t t = points.front().timeUtcUs; t < points.back().timeUtcUs; t += 100000)
+        times.push_back(t);
     for (const ImportCaseWaypoint& w : points) times.push_back(w.timeUtcUs);
     std::sort(times.begin(), times.end());
     times.erase(std::unique(times.begin(), times.end()), times.end());
@@ -102,7 +105,8 @@ inline void writeImportCase(const Flight& flight, const std::filesystem::path& d
         if (i + 1 == flight.frames.size()) cameraMs += std::llround(lastFrameLateS * 1000);
         csv << flight.cubePath(frame).string() << "," << formatUtcTime(cameraMs);
         if (withGps)
-            csv << "," << frame.pose.latitudeDeg << "," << frame.pose.longitudeDeg << "," << frame.pose.altitudeM;
+            csv << "," << frame.pose.latitudeDeg << "," << frame.pose.longitudeDeg << ","
+                << frame.pose.altitudeM;
         csv << "," << frame.pose.fovDeg << "," << frame.id << "\n";
     }
     csv.close();

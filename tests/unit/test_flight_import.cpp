@@ -111,9 +111,10 @@ TEST_F(FlightImportCase, GivenOffsetNeedsNoCameraGps) {
     test::TempDir dir;
     test::writeImportCase(demo(), dir.path(), false);
     FlightImportOptions options;
-    EXPECT_TRUE(test::contains(test::errorOf([&] { importFlight(dir / "frames", dir / "log.ulg", options); }),
-                               "has no GPS fixes (latitude_deg, longitude_deg) to estimate the camera clock's "
-                               "offset from: give --time-offset-s"));
+    EXPECT_TRUE(
+        test::contains(test::errorOf([&] { importFlight(dir / "frames", dir / "log.ulg", options); }),
+                       "has no GPS fixes (latitude_deg, longitude_deg) to estimate the camera clock's "
+                       "offset from: give --time-offset-s"));
     options.timeOffsetS = 2.5;
     const FlightImport import = importFlight(dir / "frames", dir / "log.ulg", options);
     EXPECT_FALSE(import.timeOffset.estimated);
@@ -131,12 +132,13 @@ TEST_F(FlightImportCase, FrameOutsideTheLogIsLeftOutOrAnErrorWhenStrict) {
     EXPECT_EQ(import.poses.leftOut[0].id, std::to_string(demo().frames.back().id));
     EXPECT_TRUE(test::contains(import.poses.leftOut[0].reason, "after the log"));
     EXPECT_EQ(import.flight.frames.size(), demo().frames.size() - 1);
-    EXPECT_TRUE(test::contains(describeFramePoses(import.poses), "11 frames kept, 1 left out:\n  frame 11: "));
+    EXPECT_TRUE(
+        test::contains(describeFramePoses(import.poses), "11 frames kept, 1 left out:\n  frame 11: "));
 
     options.strict = true;
-    const std::string error =
-        test::errorOf([&] { importFlight(dir / "frames", dir / "log.ulg", options); });
-    EXPECT_TRUE(test::contains(error, "log.ulg: 1 of 12 frames are not covered by the flight log (--strict)"));
+    const std::string error = test::errorOf([&] { importFlight(dir / "frames", dir / "log.ulg", options); });
+    EXPECT_TRUE(
+        test::contains(error, "log.ulg: 1 of 12 frames are not covered by the flight log (--strict)"));
     EXPECT_TRUE(test::contains(error, "frame 11: after the log"));
 }
 
@@ -147,8 +149,9 @@ TEST_F(FlightImportCase, OffsetTheFixesCannotTellIsRefusedWithTheReason) {
     test::writeImportCase(few, dir.path());
     const std::string error =
         test::errorOf([&] { importFlight(dir / "frames", dir / "log.ulg", FlightImportOptions{}); });
-    EXPECT_TRUE(test::contains(error, "frames/telemetry.csv: cannot estimate the camera clock's offset to the "
-                                      "log's GPS time: "));
+    EXPECT_TRUE(test::contains(error,
+                               "frames/telemetry.csv: cannot estimate the camera clock's offset to the "
+                               "log's GPS time: "));
     EXPECT_TRUE(test::contains(error, "; give --time-offset-s"));
 }
 
