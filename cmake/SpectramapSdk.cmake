@@ -10,7 +10,7 @@ include(CMakePackageConfigHelpers)
 set(SPECTRAMAP_SDK_HEADERS
     plugin/classifierplugin.h plugin/camerasourceplugin.h plugin/pluginkind.h plugin/pluginmetadata.h
     plugin/sourceoptions.h
-    classify/spectralclassifier.h classify/referenceset.h spectral/bandaffine.h
+    classify/spectralclassifier.h classify/referenceset.h spectral/bandaffine.h spectral/bandmask.h
     calibrate/radiometry.h calibrate/radiometriccalibration.h
     cube/cube.h cube/cubemetadata.h cube/labelimage.h cube/sampletype.h geo/pose.h
     source/flight.h source/framesource.h source/sourcerequest.h
