@@ -3,7 +3,7 @@
 //                        [--approx thickness|dp|none --tolerance-px T] [--heading-north true|grid]
 //                        --out MAP.gpkg [--shapefile DIR] [--geojson FILE] [--kml FILE]
 //                        [--mosaic CLASSES.tif [--mosaic-cell-m C]] [--ontology MAP.ttl] [--keep-going]
-//                        [--threads N]
+//                        [--threads N] [--dem DEM.tif]
 #include <unistd.h>
 
 #include <algorithm>
@@ -34,6 +34,10 @@ int runProcess(const QStringList& arguments) {
         "stitching) and write the semantic map.");
     parser.addOption({"flight", "The flight folder or its flight file.", "path"});
     parser.addOption({"library", "Spectral library (default: the flight's library).", "file"});
+    parser.addOption({"dem",
+                      "Terrain (DEM/DSM, any GDAL raster in any CRS) to georeference on (default: the "
+                      "flight's dem; without one, flat ground heightAglM below each frame).",
+                      "file"});
     addPipelineOptions(parser);
     parser.addOption({"out", "The GeoPackage to write (layers features and footprints).", "file"});
     parser.addOption({"shapefile", "Also write features.shp and footprints.shp into this folder.", "dir"});
@@ -62,7 +66,9 @@ int runProcess(const QStringList& arguments) {
     if (!readPipelineClassifier(parser, registry, options)) return kExitUsage;
     const ThresholdInfo& thresholdInfo = registry.classifierThreshold(options.classify.classifierId);
 
-    const Flight flight = loadFlight(pathOption(parser, "flight"));
+    Flight flight = loadFlight(pathOption(parser, "flight"));
+    // --dem names a file as the user typed it: against the working folder, not the flight's.
+    if (parser.isSet("dem")) flight.dem = std::filesystem::absolute(pathOption(parser, "dem"));
     std::filesystem::path libraryPath = pathOption(parser, "library");
     if (libraryPath.empty()) {
         if (flight.library.empty()) {
@@ -83,6 +89,10 @@ int runProcess(const QStringList& arguments) {
     files.refuseOverlaps();
     const SpectralLibrary library = importLibrary(libraryPath);
 
+    if (!flight.dem.empty())
+        std::printf("ground: DEM %s; heights above ground from altitudeM minus the terrain (the frames' "
+                    "heightAglM not used)\n",
+                    flight.resolve(flight.dem).c_str());
     const bool terminal = isatty(fileno(stderr));
     RunFeedback feedback;
     feedback.setFrameStartedCallback([terminal](const FrameStartedEvent& e) {

@@ -12,6 +12,7 @@ void addFlightInputs(RunFiles& files, const Flight& flight) {
         files.addInput(flight.cubePath(frame), "the cube of frame " + std::to_string(frame.id));
     if (!flight.truth.empty()) files.addInput(flight.resolve(flight.truth), "the flight's truth raster");
     if (!flight.library.empty()) files.addInput(flight.resolve(flight.library), "the flight's library");
+    if (!flight.dem.empty()) files.addInput(flight.resolve(flight.dem), "the flight's DEM");
 }
 
 void addRecordingInputs(RunFiles& files, const fs::path& recording) {

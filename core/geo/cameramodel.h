@@ -40,9 +40,12 @@ struct CameraPose {
     double headingDeg = 0;  // clockwise from north; the image top points along it
     double pitchDeg = 0;    // positive: the optical axis tilts forward, along the heading
     double rollDeg = 0;     // positive: the optical axis tilts to the image right
+    // Above mean sea level: what puts the camera over a terrain (framegeoreferencer.h); flat ground reads
+    // heightAglM instead.
+    std::optional<double> altitudeMslM;
 
     static CameraPose fromFrame(const FramePose& pose) {
-        return {pose.latitudeDeg, pose.longitudeDeg, pose.heightAglM, pose.headingDeg, 0, 0};
+        return {pose.latitudeDeg, pose.longitudeDeg, pose.heightAglM, pose.headingDeg, 0, 0, pose.altitudeM};
     }
 };
 

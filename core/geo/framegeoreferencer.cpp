@@ -3,19 +3,25 @@
 #include <cmath>
 #include <string>
 
+#include "geo/terrainray.h"
 #include "util/error.h"
+#include "util/jsontext.h"
 
 namespace spectramap {
 
 namespace {
 constexpr double kDegToRad = M_PI / 180.0;
+
+std::string imagePoint(double xPx, double yPx) {
+    return "image point " + std::to_string(xPx) + ", " + std::to_string(yPx);
 }
+}  // namespace
 
 FrameGeoreferencer::FrameGeoreferencer(const CameraModel& camera, const CameraPose& pose, const UtmZone& zone,
-                                       HeadingReference reference)
-    : camera_(camera), pose_(pose), zone_(zone) {
+                                       HeadingReference reference, std::shared_ptr<const Terrain> terrain)
+    : camera_(camera), pose_(pose), zone_(zone), terrain_(std::move(terrain)) {
     camera_.validate();
-    if (!(pose.heightAglM > 0)) throw Error("pose: height above ground must be positive");
+    if (!terrain_ && !(pose.heightAglM > 0)) throw Error("pose: height above ground must be positive");
     if (!std::isfinite(pose.headingDeg) || !std::isfinite(pose.pitchDeg) || !std::isfinite(pose.rollDeg))
         throw Error("pose: heading, pitch and roll must be finite");
     double gammaDeg = 0, k = 1;
@@ -26,9 +32,28 @@ FrameGeoreferencer::FrameGeoreferencer(const CameraModel& camera, const CameraPo
     } else {
         gridHeadingDeg_ = pose.headingDeg;
     }
+    heightAglM_ = axisHeightM_ = pose.heightAglM;
+    if (!terrain_) return;
+    if (!pose.altitudeMslM || !std::isfinite(*pose.altitudeMslM))
+        throw Error("pose: over a terrain the camera needs its altitude above sea level");
+    const std::optional<double> under = terrain_->heightMslM(nadir_);
+    if (!under)
+        throw Error("the terrain (" + terrain_->description() + ") has no height under the camera at E " +
+                    json::number(std::round(nadir_.eastingM)) + ", N " +
+                    json::number(std::round(nadir_.northingM)) + " (outside the DEM or no data)");
+    heightAglM_ = *pose.altitudeMslM - *under;
+    if (!(heightAglM_ > 0))
+        throw Error("the camera is below the terrain at E " + json::number(std::round(nadir_.eastingM)) +
+                    ", N " + json::number(std::round(nadir_.northingM)) + " (camera at " +
+                    json::number(*pose.altitudeMslM) + " m, terrain at " + json::number(*under) +
+                    " m above sea level)");
+    double axisGroundMslM = 0;
+    onTerrain(camera_.cxPx(), camera_.cyPx(), &axisGroundMslM);
+    axisHeightM_ = *pose.altitudeMslM - axisGroundMslM;
+    if (!(axisHeightM_ > 0)) throw Error("the optical axis meets the terrain above the camera");
 }
 
-UtmPoint FrameGeoreferencer::toMap(double xPx, double yPx) const {
+FrameGeoreferencer::Ray FrameGeoreferencer::cameraRay(double xPx, double yPx) const {
     // The ray in camera axes: right, forward (image top), down (optical axis).
     double right = (xPx - camera_.cxPx()) / camera_.focalXPx();
     double forward = (camera_.cyPx() - yPx) / camera_.focalYPx();
@@ -45,15 +70,41 @@ UtmPoint FrameGeoreferencer::toMap(double xPx, double yPx) const {
         down = -right * std::sin(q) + down * std::cos(q);
         right = r;
     }
-    if (!(down > 1e-9))
-        throw Error("image point " + std::to_string(xPx) + ", " + std::to_string(yPx) +
-                    " looks above the horizon");
-    const double t = pose_.heightAglM / down * scale_;
-    const double u = right * t, v = forward * t;
+    return {right, forward, down};
+}
+
+UtmPoint FrameGeoreferencer::onFlatGround(double xPx, double yPx, double heightBelowM) const {
+    const Ray ray = cameraRay(xPx, yPx);
+    if (!(ray.down > 1e-9)) throw Error(imagePoint(xPx, yPx) + " looks above the horizon");
+    const double t = heightBelowM / ray.down * scale_;
+    const double u = ray.right * t, v = ray.forward * t;
     const double h = gridHeadingDeg_ * kDegToRad;
     // Image top along the heading: forward = (sin h, cos h), right = (cos h, -sin h) in (east, north).
     return {nadir_.eastingM + u * std::cos(h) + v * std::sin(h),
             nadir_.northingM - u * std::sin(h) + v * std::cos(h)};
+}
+
+UtmPoint FrameGeoreferencer::onTerrain(double xPx, double yPx, double* hitHeightMslM) const {
+    const Ray r = cameraRay(xPx, yPx);
+    const double norm = std::sqrt(r.right * r.right + r.forward * r.forward + r.down * r.down);
+    const double h = gridHeadingDeg_ * kDegToRad;
+    TerrainRay ray;
+    ray.origin = nadir_;
+    ray.originMslM = *pose_.altitudeMslM;
+    ray.east = scale_ * (r.right * std::cos(h) + r.forward * std::sin(h)) / norm;
+    ray.north = scale_ * (-r.right * std::sin(h) + r.forward * std::cos(h)) / norm;
+    ray.up = -r.down / norm;
+    try {
+        const TerrainHit hit = intersectTerrain(*terrain_, ray);
+        if (hitHeightMslM) *hitHeightMslM = hit.heightMslM;
+        return hit.point;
+    } catch (const Error& e) {
+        throw Error(imagePoint(xPx, yPx) + ": " + e.what());
+    }
+}
+
+UtmPoint FrameGeoreferencer::toMap(double xPx, double yPx) const {
+    return terrain_ ? onTerrain(xPx, yPx) : onFlatGround(xPx, yPx, pose_.heightAglM);
 }
 
 std::array<UtmPoint, 4> FrameGeoreferencer::footprint() const {
@@ -66,8 +117,9 @@ double FrameGeoreferencer::gsdM() const {
     auto dist = [](const UtmPoint& a, const UtmPoint& b) {
         return std::hypot(a.eastingM - b.eastingM, a.northingM - b.northingM);
     };
-    const double gx = dist(toMap(cx - 0.5, cy), toMap(cx + 0.5, cy));
-    const double gy = dist(toMap(cx, cy - 0.5), toMap(cx, cy + 0.5));
+    auto at = [&](double x, double y) { return onFlatGround(x, y, axisHeightM_); };
+    const double gx = dist(at(cx - 0.5, cy), at(cx + 0.5, cy));
+    const double gy = dist(at(cx, cy - 0.5), at(cx, cy + 0.5));
     return 0.5 * (gx + gy) / scale_;
 }
 

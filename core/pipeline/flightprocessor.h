@@ -28,7 +28,10 @@ struct ProcessResult {
     int failedFrames() const;
 };
 
-// The map CRS is the UTM zone of the first frame. Throws Error("frame <id> (<cube>): ...") for the first bad
+// The map CRS is the UTM zone of the first frame. With the flight's DEM (Flight::dem) every frame is
+// georeferenced on it (framegeoreferencer.h: heights above ground from altitudeM minus the terrain, the
+// frames' heightAglM not read); without, on flat ground heightAglM below each camera. Throws Error naming
+// the DEM when it cannot be read. Throws Error("frame <id> (<cube>): ...") for the first bad
 // frame unless options.keepGoing; throws for an empty flight. The feedback (may be null) sees every frame
 // start and finish, and a cancel returns the frames done so far (result.canceled; the frame in progress is
 // left out).

@@ -13,15 +13,31 @@ namespace spectramap {
 
 namespace {
 
+// Over a terrain a straight image edge is a curve on the ground: its vertices are mapped at least every
+// kTerrainVertexSpacingPx pixels (flat ground maps lines to lines: the vertices alone, exactly).
 OGRPolygon groundPolygon(const GridPolygon& polygon, const FrameGeoreferencer& georef) {
+    const bool densify = georef.terrain() != nullptr;
     OGRPolygon out;
+    std::vector<UtmPoint> points;
     for (const Ring& ring : polygon.rings) {
         if (ring.size() < 3) continue;
+        points.clear();
+        for (std::size_t i = 0; i < ring.size(); ++i) {
+            const GridPoint& a = ring[i];
+            points.push_back(georef.toMap(a.x, a.y));
+            if (!densify) continue;
+            const GridPoint& b = ring[(i + 1) % ring.size()];
+            const double lengthPx = std::hypot(double(b.x - a.x), double(b.y - a.y));
+            const int pieces = static_cast<int>(std::ceil(lengthPx / kTerrainVertexSpacingPx));
+            for (int k = 1; k < pieces; ++k) {
+                const double f = double(k) / pieces;
+                points.push_back(georef.toMap(a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)));
+            }
+        }
         auto* r = new OGRLinearRing();
-        r->setNumPoints(static_cast<int>(ring.size()) + 1, FALSE);
-        for (std::size_t i = 0; i <= ring.size(); ++i) {
-            const GridPoint& p = ring[i % ring.size()];
-            const UtmPoint g = georef.toMap(p.x, p.y);
+        r->setNumPoints(static_cast<int>(points.size()) + 1, FALSE);
+        for (std::size_t i = 0; i <= points.size(); ++i) {
+            const UtmPoint& g = points[i % points.size()];
             r->setPoint(static_cast<int>(i), g.eastingM, g.northingM);
         }
         out.addRingDirectly(r);
@@ -41,11 +57,13 @@ std::vector<MapClass> mapClassesFor(const SpectralLibrary& library) {
 
 FrameProcessor::FrameProcessor(const SpectralLibrary& library, const PluginRegistry& registry,
                                const PipelineOptions& options,
-                               std::optional<RadiometricCalibration> calibration)
+                               std::optional<RadiometricCalibration> calibration,
+                               std::shared_ptr<const Terrain> terrain)
     : library_(library),
       options_(options),
       classifier_(registry, options.classify),
-      calibration_(std::move(calibration)) {
+      calibration_(std::move(calibration)),
+      terrain_(std::move(terrain)) {
     if (calibration_) calibration_->validate();
 }
 
@@ -60,8 +78,10 @@ FrameOutcome FrameProcessor::process(const Cube& cube, const FlightCamera& fligh
                     " px, the camera " + std::to_string(flightCamera.widthPx) + " x " +
                     std::to_string(flightCamera.heightPx));
     const CameraModel camera = CameraModel::fromFlight(flightCamera, pose.fovDeg);
-    const FrameGeoreferencer georef(camera, CameraPose::fromFrame(pose), map.zone(),
-                                    options_.headingReference);
+    if (terrain_ && !std::isfinite(pose.altitudeM))
+        throw Error("the frame has no altitudeM (above sea level), which the DEM needs");
+    const FrameGeoreferencer georef(camera, CameraPose::fromFrame(pose), map.zone(), options_.headingReference,
+                                    terrain_);
     // The footprint first: one too large for the map is refused before the frame's work is done.
     MapFootprint footprint;
     footprint.frameId = frameId;
@@ -70,8 +90,10 @@ FrameOutcome FrameProcessor::process(const Cube& cube, const FlightCamera& fligh
     footprint.centre = georef.centre();
     for (const UtmPoint& p : georef.footprint()) footprint.corners.push_back(p);
     SemanticMap::checkFootprint(footprint);
-    const FrameGeometry geometry{cube.width(), cube.height(), pose.heightAglM, camera.fovXDeg,
-                                 camera.fovYDeg};
+    // Over a terrain the pixels' ground size follows the camera's height over the ground its axis meets
+    // (the pose's heightAglM is not read); on flat ground that is the pose's heightAglM.
+    const FrameGeometry geometry{cube.width(), cube.height(), terrain_ ? georef.axisHeightM() : pose.heightAglM,
+                                 camera.fovXDeg, camera.fovYDeg};
     if (options_.segment.minAreaM2 > 0) geometry.validate();
 
     // Before any work: a frame without the exposure its calibration needs is refused (throws).

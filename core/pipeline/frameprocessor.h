@@ -4,9 +4,11 @@
 // the map. The one frame step of the one loop (the live runner, which processFlight runs over a replay), so
 // a flight processed in batch and one mapped live make the same map.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "calibrate/radiometriccalibration.h"
+#include "geo/terrain.h"
 #include "map/semanticmap.h"
 #include "pipeline/frameclassifier.h"
 #include "pipeline/frameoutcome.h"
@@ -25,9 +27,12 @@ class FrameProcessor {
     // library must outlive the processor.
     // calibration: the recording's raw counts to reflectance, applied as the first stage (each frame with
     // its own exposure time); nullopt: frames are classified as stored.
+    // terrain: the ground the frames are georeferenced on (terrain.h), in the map's zone; null: flat ground
+    // heightAglM below each camera.
     FrameProcessor(const SpectralLibrary& library, const PluginRegistry& registry,
                    const PipelineOptions& options,
-                   std::optional<RadiometricCalibration> calibration = std::nullopt);
+                   std::optional<RadiometricCalibration> calibration = std::nullopt,
+                   std::shared_ptr<const Terrain> terrain = nullptr);
 
     double thresholdUsed() const { return classifier_.thresholdUsed(); }
 
@@ -47,6 +52,7 @@ class FrameProcessor {
     PipelineOptions options_;
     FrameClassifier classifier_;
     std::optional<RadiometricCalibration> calibration_;
+    std::shared_ptr<const Terrain> terrain_;
 };
 
 // The classes of a library as map classes (instanceLabel "things/<name>" when the library has none).

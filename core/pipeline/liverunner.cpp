@@ -65,7 +65,8 @@ struct LiveRunner::Impl {
     std::unique_ptr<FrameProcessor> makeProcessor() const {
         std::optional<RadiometricCalibration> calibration;
         if (radiometry.calibration) calibration = radiometry.calibration->calibration;
-        return std::make_unique<FrameProcessor>(library, registry, options.pipeline, std::move(calibration));
+        return std::make_unique<FrameProcessor>(library, registry, options.pipeline, std::move(calibration),
+                                                options.terrain);
     }
     HandoverQueue<Arrival> queue;
 
@@ -93,7 +94,11 @@ double percentileMs(std::vector<double> samples, double percent) {
 LiveRunner::LiveRunner(FrameSource& source, const SpectralLibrary& library, const PluginRegistry& registry,
                        LiveOptions options, RunFeedback* feedback)
     : impl_(std::make_unique<Impl>(source, library, registry, std::move(options))),
-      feedback_(feedback ? feedback : &ownFeedback_) {}
+      feedback_(feedback ? feedback : &ownFeedback_) {
+    // A terrain is read in one zone: the frames cannot pick theirs.
+    if (impl_->options.terrain && !impl_->options.mapZone)
+        throw Error("a terrain needs the map's zone set (LiveOptions::mapZone)");
+}
 
 LiveRunner::~LiveRunner() = default;
 

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "geo/terrain.h"
 #include "map/semanticmap.h"
 #include "pipeline/frameoutcome.h"
 #include "pipeline/pipelineoptions.h"
@@ -50,6 +51,9 @@ struct LiveOptions {
     // What the frames' values are and their calibration (the pipeline's first stage); default: the
     // source's own (FrameSource::radiometry).
     std::optional<Radiometry> radiometry;
+    // The ground the frames are georeferenced on, in mapZone (which must then be set); null: flat ground
+    // heightAglM below each camera.
+    std::shared_ptr<const Terrain> terrain;
 };
 
 struct LiveResult {

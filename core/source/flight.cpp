@@ -176,6 +176,7 @@ void validateFlight(const Flight& flight, const fs::path& sourcePath, bool check
         throwFileError(sourcePath, std::string("\"truth\" ") + kOnlyPathsAccepted);
     if (isGdalVirtualPath(flight.library))
         throwFileError(sourcePath, std::string("\"library\" ") + kOnlyPathsAccepted);
+    if (isGdalVirtualPath(flight.dem)) throwFileError(sourcePath, std::string("\"dem\" ") + kOnlyPathsAccepted);
 
     try {
         flight.radiometry.validate(camera.bands);
@@ -227,7 +228,7 @@ void validateFlight(const Flight& flight, const fs::path& sourcePath, bool check
 }
 
 int flightSchemaVersionNeeded(const Flight& flight) {
-    if (!flight.radiometry.empty()) return 2;
+    if (!flight.radiometry.empty() || !flight.dem.empty()) return 2;
     for (const FlightFrame& frame : flight.frames)
         if (frame.integrationMs) return 2;
     return 1;
@@ -270,6 +271,7 @@ std::string flightToJson(const Flight& flight) {
     out += flight.frames.empty() ? "]" : "\n  ]";
     if (!flight.truth.empty()) out += ",\n  \"truth\": " + jsonString(flight.truth.generic_string());
     if (!flight.library.empty()) out += ",\n  \"library\": " + jsonString(flight.library.generic_string());
+    if (!flight.dem.empty()) out += ",\n  \"dem\": " + jsonString(flight.dem.generic_string());
     if (!flight.radiometry.empty()) out += ",\n  \"radiometry\": " + radiometryToJson(flight.radiometry);
     out += "\n}\n";
     return out;
@@ -339,6 +341,7 @@ Flight flightFromJson(const std::string& json, const fs::path& sourcePath) {
         flight.frames.push_back(std::move(frame));
     }
     // Version 1 had no radiometry: a key of that name there is someone else's and ignored, as unknown keys are.
+    if (version >= 2) flight.dem = top.optionalString("dem");
     if (version >= 2 && top.has("radiometry"))
         flight.radiometry = radiometryFromJson(top.object("radiometry"), sourcePath);
     validateFlight(flight, sourcePath, false);

@@ -31,6 +31,10 @@
 //     ],
 //     "truth": "truth.tif",                 optional: ground-truth label raster, relative like "cube"
 //     "library": "library.json",            optional: spectral library to classify with
+//     "dem": "dem.tif",                     version 2, optional: the terrain (DEM/DSM, any GDAL raster in
+//                                           any CRS), relative like "cube": frames are georeferenced on it,
+//                                           their height above ground from altitudeM minus the terrain
+//                                           (heightAglM, still required, is then not read)
 //     "radiometry": {                       version 2, optional: what the cube values are (calibrate/radiometry.h)
 //       "cubeValues": "raw",                "raw" (digital numbers), "reflectance" or "unknown" (default)
 //       "reflectanceBy": "Cuvis SDK",       optional, with "reflectance": who made the cubes reflectance
@@ -78,12 +82,13 @@ struct Flight {
     std::vector<FlightFrame> frames;
     std::filesystem::path truth;    // empty when the flight has none
     std::filesystem::path library;  // empty when the flight has none
+    std::filesystem::path dem;      // the terrain to georeference on; empty: flat ground
     Radiometry radiometry;          // empty for a version 1 flight
     // The flight file this was read from or saved to (empty for one built in memory): relative paths in the
     // flight are relative to its folder.
     std::filesystem::path file;
 
-    // A path from the flight (cube, truth, library) as a usable path: absolute ones as they are, relative
+    // A path from the flight (cube, truth, library, dem) as a usable path: absolute ones as they are, relative
     // ones against the flight file's folder.
     std::filesystem::path resolve(const std::filesystem::path& relative) const;
     std::filesystem::path cubePath(const FlightFrame& frame) const { return resolve(frame.cube); }
@@ -98,7 +103,7 @@ Flight loadFlight(const std::filesystem::path& path);
 // nothing in flight; the saved file's relative paths are written as they are.
 void saveFlight(const Flight& flight, const std::filesystem::path& path);
 
-// The oldest schema version that holds the flight: 1 unless it has radiometry or frame exposure times (so
+// The oldest schema version that holds the flight: 1 unless it has radiometry, frame exposure times or a DEM (so
 // older readers, which would ignore them, refuse the file instead).
 int flightSchemaVersionNeeded(const Flight& flight);
 // The JSON text saveFlight writes (keys in the documented order, one frame per block), in that version.
