@@ -89,8 +89,13 @@ TerrainHit intersectTerrain(const Terrain& terrain, const TerrainRay& ray, doubl
         if (s == sEnd) break;
         s = std::min(s + step, sEnd);
     }
-    throw Error("the ray does not meet the terrain inside the DEM (" + terrain.description() +
-                ") within " + json::number(std::round(std::max(sEnd, 0.0))) + " m of the camera");
+    if (sEnd < 0) throw Error("the ray does not come down to the terrain (it is level or rising above it)");
+    if (holeSincePrev && sEnd < maxRangeM)
+        throw Error("the ray does not meet the terrain inside the DEM (" + terrain.description() +
+                    "): it passes below the terrain's lowest point at " + where(pointAt(sEnd)) +
+                    ", where the DEM has no height (outside it or a no-data hole)");
+    throw Error("the ray does not meet the terrain inside the DEM (" + terrain.description() + ") within " +
+                json::number(std::round(std::max(sEnd, 0.0))) + " m of the camera");
 }
 
 }  // namespace spectramap
