@@ -171,6 +171,26 @@ cli_test(process-exclude-nm 0 "2 of 2 frames, sam threshold" ${CLI} process --fl
 cli_test(process-exclude-nm-every-band 1 "frame_000[.]img: --exclude-nm 300-1100 leaves no band of 40 to classify with"
          ${CLI} process --flight ${WORK}/demo --exclude-nm 300-1100 --out ${WORK}/demo_map_none.gpkg)
 set_tests_properties(cli.process-exclude-nm cli.process-exclude-nm-every-band PROPERTIES FIXTURES_REQUIRED demo_flight)
+# --dem: a missing file, a raster that does not cover the frames (named, with the camera's place), and a DEM flat
+# at the demo's take-off ground (90 m; the unit test TerrainProcess compares its map with the flat one).
+cli_test(process-dem-missing 1 "missing-dem[.]tif: no such file" ${CLI} process --flight ${WORK}/demo
+         --dem ${WORK}/missing-dem.tif --out ${WORK}/demo_map_dem_missing.gpkg)
+set_tests_properties(cli.process-dem-missing PROPERTIES FIXTURES_REQUIRED demo_flight)
+if(EXISTS ${DATA}/enmap_potsdam/labels/enmap_potsdam_tile_160_128.tif)
+  cli_test(process-dem-elsewhere 1 "frame 0 [(].*frame_000[.]img[)]: the terrain [(].*enmap_potsdam_tile_160_128[.]tif[)] has no height under the camera at E [0-9]+, N [0-9]+"
+           ${CLI} process --flight ${WORK}/demo --dem ${DATA}/enmap_potsdam/labels/enmap_potsdam_tile_160_128.tif
+           --out ${WORK}/demo_map_dem_elsewhere.gpkg)
+  set_tests_properties(cli.process-dem-elsewhere PROPERTIES FIXTURES_REQUIRED demo_flight)
+endif()
+find_program(GDAL_CREATE gdal_create)
+if(GDAL_CREATE)
+  add_test(NAME cli.dem-flat-write COMMAND ${GDAL_CREATE} -q -of GTiff -outsize 1000 1000 -bands 1 -burn 90
+           -ot Float32 -a_srs EPSG:32614 -a_ullr 741000 3391800 742000 3390800 ${WORK}/demo_flat_dem.tif)
+  set_tests_properties(cli.dem-flat-write PROPERTIES FIXTURES_SETUP demo_flat_dem)
+  cli_test(process-dem-flat 0 "ground: DEM .*demo_flat_dem[.]tif. heights above ground from altitudeM minus the terrain"
+           ${CLI} process --flight ${WORK}/demo --dem ${WORK}/demo_flat_dem.tif --out ${WORK}/demo_map_dem.gpkg)
+  set_tests_properties(cli.process-dem-flat PROPERTIES FIXTURES_REQUIRED "demo_flight;demo_flat_dem")
+endif()
 cli_test(process-missing-flight 1 "no-such-flight" ${CLI} process --flight ${WORK}/no-such-flight --out ${WORK}/x.gpkg)
 cli_test(process-bad-approx 2 "--approx is thickness, dp or none" ${CLI} process --flight ${WORK}/demo --approx spline
          --out ${WORK}/x.gpkg)
