@@ -107,6 +107,37 @@ UtmPoint FrameGeoreferencer::toMap(double xPx, double yPx) const {
     return terrain_ ? onTerrain(xPx, yPx) : onFlatGround(xPx, yPx, pose_.heightAglM);
 }
 
+void FrameGeoreferencer::appendGroundPath(std::vector<UtmPoint>& out, double x0, double y0, double x1,
+                                          double y1) const {
+    const UtmPoint start = toMap(x0, y0);
+    out.push_back(start);
+    if (!terrain_) return;
+    const int pieces = static_cast<int>(std::ceil(std::hypot(x1 - x0, y1 - y0) / kTerrainVertexSpacingPx));
+    if (pieces < 2) return;
+    std::vector<UtmPoint> path{start};
+    for (int k = 1; k <= pieces; ++k) {
+        const double f = double(k) / pieces;
+        path.push_back(k == pieces ? toMap(x1, y1) : toMap(x0 + f * (x1 - x0), y0 + f * (y1 - y0)));
+    }
+    // Distance of p from the line through a and b.
+    const auto offLine = [](const UtmPoint& a, const UtmPoint& b, const UtmPoint& p) {
+        const double dx = b.eastingM - a.eastingM, dy = b.northingM - a.northingM;
+        const double length = std::hypot(dx, dy);
+        if (length == 0) return std::hypot(p.eastingM - a.eastingM, p.northingM - a.northingM);
+        return std::abs(dx * (p.northingM - a.northingM) - dy * (p.eastingM - a.eastingM)) / length;
+    };
+    // Greedy: from the last kept vertex, reach as far as every vertex between stays on the line.
+    std::size_t anchor = 0;
+    for (std::size_t j = 2; j < path.size(); ++j) {
+        bool straight = true;
+        for (std::size_t m = anchor + 1; m < j && straight; ++m)
+            straight = offLine(path[anchor], path[j], path[m]) <= kTerrainCollinearM;
+        if (straight) continue;
+        anchor = j - 1;
+        out.push_back(path[anchor]);
+    }
+}
+
 std::array<UtmPoint, 4> FrameGeoreferencer::footprint() const {
     const double w = camera_.widthPx, hgt = camera_.heightPx;
     return {toMap(0, 0), toMap(w, 0), toMap(w, hgt), toMap(0, hgt)};

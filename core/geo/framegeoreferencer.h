@@ -15,6 +15,7 @@
 // takes the heading as a grid bearing and metres as grid metres (what the synthetic demo generator does).
 #include <array>
 #include <memory>
+#include <vector>
 
 #include "geo/cameramodel.h"
 #include "geo/terrain.h"
@@ -28,6 +29,9 @@ enum class HeadingReference { TrueNorth, GridNorth };
 // ground between two mapped vertices is then taken as straight over 8 px (a few GSD), under the sub-pixel
 // error of the polygon approximation for terrain that is smooth over that distance.
 inline constexpr double kTerrainVertexSpacingPx = 8.0;
+// A densified vertex this close to the straight line through its kept neighbours is dropped: a tenth of
+// the map's 1 mm snapping grid (SemanticMap::kGridM).
+inline constexpr double kTerrainCollinearM = 1e-4;
 
 class FrameGeoreferencer {
   public:
@@ -45,6 +49,11 @@ class FrameGeoreferencer {
     // Map coordinates of an image point in pixel-corner coordinates. Throws Error naming the image point for
     // a ray that does not reach the ground (above the horizon when tilted; off the DEM over a terrain).
     UtmPoint toMap(double xPx, double yPx) const;
+    // Appends the ground path of the image segment (x0, y0) -> (x1, y1) without its end point, so a ring's
+    // edges chain: on flat ground its start alone (a line maps to a line); over a terrain a vertex at
+    // least every kTerrainVertexSpacingPx, less those within kTerrainCollinearM of the line through the
+    // vertices kept around them (planar ground keeps no more vertices than flat ground).
+    void appendGroundPath(std::vector<UtmPoint>& out, double x0, double y0, double x1, double y1) const;
     // The image's four corners on the ground: top-left, top-right, bottom-right, bottom-left (clockwise in
     // the image, so clockwise on the map too).
     std::array<UtmPoint, 4> footprint() const;

@@ -124,12 +124,72 @@ DemTerrain::DemTerrain(const fs::path& path, const UtmZone& zone) : path_(path) 
     }
     if (fromRaster && !fromRaster->Transform(3, xs, ys))
         throwFileError(path, "the DEM's centre cannot be placed in UTM zone " + std::to_string(zone.zone));
+    if (fromRaster) buildLattice(*fromRaster, transform);
     cellM_ = std::min(std::hypot(xs[1] - xs[0], ys[1] - ys[0]), std::hypot(xs[2] - xs[0], ys[2] - ys[0]));
     if (!(cellM_ > 0) || !std::isfinite(cellM_)) throwFileError(path, "the DEM's cells have no size");
 }
 
+void DemTerrain::buildLattice(OGRCoordinateTransformation& fromRaster, const double* t) {
+    // The DEM's extent in the zone, from its border sampled 64 times a side.
+    constexpr int kPerSide = 64;
+    std::vector<double> xs, ys;
+    for (int i = 0; i <= kPerSide; ++i) {
+        const double f = double(i) / kPerSide;
+        for (const auto& [col, row] : {std::pair{f * width_, 0.0}, {f * width_, double(height_)},
+                                       {0.0, f * height_}, {double(width_), f * height_}}) {
+            xs.push_back(t[0] + col * t[1] + row * t[2]);
+            ys.push_back(t[3] + col * t[4] + row * t[5]);
+        }
+    }
+    std::vector<int> ok(xs.size());
+    fromRaster.Transform(static_cast<int>(xs.size()), xs.data(), ys.data(), nullptr, ok.data());
+    double e0 = 1e300, e1 = -1e300, n0 = 1e300, n1 = -1e300;
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+        if (!ok[i] || !std::isfinite(xs[i]) || !std::isfinite(ys[i])) return;  // a border off the zone
+        e0 = std::min(e0, xs[i]), e1 = std::max(e1, xs[i]);
+        n0 = std::min(n0, ys[i]), n1 = std::max(n1, ys[i]);
+    }
+    const double padM = 0.01 * std::max(e1 - e0, n1 - n0) + 1;
+    e0 -= padM, e1 += padM, n0 -= padM, n1 += padM;
+    Lattice l;
+    l.spacingM = std::max(25.0, std::max(e1 - e0, n1 - n0) / 1000);
+    if (l.spacingM > kMaxLatticeSpacingM) return;
+    l.eastM = e0;
+    l.northM = n0;
+    l.columns = static_cast<int>(std::ceil((e1 - e0) / l.spacingM)) + 1;
+    l.rows = static_cast<int>(std::ceil((n1 - n0) / l.spacingM)) + 1;
+    const std::size_t nodes = static_cast<std::size_t>(l.columns) * l.rows;
+    l.x.resize(nodes);
+    l.y.resize(nodes);
+    for (int j = 0; j < l.rows; ++j)
+        for (int i = 0; i < l.columns; ++i) {
+            l.x[std::size_t(j) * l.columns + i] = e0 + i * l.spacingM;
+            l.y[std::size_t(j) * l.columns + i] = n0 + j * l.spacingM;
+        }
+    std::vector<int> success(nodes);
+    toRaster_->Transform(static_cast<int>(nodes), l.x.data(), l.y.data(), nullptr, success.data());
+    for (std::size_t k = 0; k < nodes; ++k)
+        if (!success[k]) l.x[k] = l.y[k] = std::numeric_limits<double>::quiet_NaN();
+    lattice_ = std::move(l);
+}
+
 std::optional<double> DemTerrain::heightMslM(const UtmPoint& point) const {
     double x = point.eastingM, y = point.northingM;
+    if (!lattice_.x.empty()) {
+        const Lattice& l = lattice_;
+        const double u = (x - l.eastM) / l.spacingM, v = (y - l.northM) / l.spacingM;
+        // Outside the lattice is outside the DEM.
+        if (!(u >= 0 && v >= 0 && u <= l.columns - 1 && v <= l.rows - 1)) return std::nullopt;
+        const int i = std::min(static_cast<int>(u), l.columns - 2), j = std::min(static_cast<int>(v), l.rows - 2);
+        const double fu = u - i, fv = v - j;
+        const std::size_t k = std::size_t(j) * l.columns + i;
+        const auto lerp = [&](const std::vector<double>& a) {
+            return (1 - fv) * ((1 - fu) * a[k] + fu * a[k + 1]) +
+                   fv * ((1 - fu) * a[k + l.columns] + fu * a[k + l.columns + 1]);
+        };
+        const double lx = lerp(l.x), ly = lerp(l.y);
+        if (std::isfinite(lx) && std::isfinite(ly)) return heightAtRasterXY(lx, ly);
+    }
     if (toRaster_) {
         std::lock_guard lock(transformMutex_);
         if (!toRaster_->Transform(1, &x, &y)) return std::nullopt;

@@ -75,6 +75,8 @@ class DemTerrain final : public Terrain {
     double cellSizeM() const { return cellM_; }
     // The height at a point of the raster's own CRS (after axis order OAMS_TRADITIONAL_GIS_ORDER: x east).
     std::optional<double> heightAtRasterXY(double x, double y) const;
+    // The maximum node spacing of the transform lattice (below).
+    static constexpr double kMaxLatticeSpacingM = 1000;
 
   private:
     std::filesystem::path path_;
@@ -87,6 +89,17 @@ class DemTerrain final : public Terrain {
     // thread-safe, so calls are serialised.
     std::unique_ptr<OGRCoordinateTransformation> toRaster_;
     mutable std::mutex transformMutex_;
+    // The same transform sampled on a lattice over the DEM's extent in the zone and interpolated
+    // bilinearly between its nodes (a PROJ call per height made a hilly frame's georeferencing 10 x
+    // slower). Nodes are at most kMaxLatticeSpacingM apart, where a map projection's curvature moves an
+    // interpolated point by well under a micrometre; empty when the raster is in the zone's CRS or too
+    // large for such a lattice (then every height is transformed).
+    struct Lattice {
+        double eastM = 0, northM = 0, spacingM = 0;
+        int columns = 0, rows = 0;
+        std::vector<double> x, y;  // raster CRS at each node, row-major from (eastM, northM); NaN: failed
+    } lattice_;
+    void buildLattice(OGRCoordinateTransformation& fromRaster, const double* geoTransform);
 };
 
 }  // namespace spectramap

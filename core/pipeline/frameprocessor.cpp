@@ -13,10 +13,9 @@ namespace spectramap {
 
 namespace {
 
-// Over a terrain a straight image edge is a curve on the ground: its vertices are mapped at least every
-// kTerrainVertexSpacingPx pixels (flat ground maps lines to lines: the vertices alone, exactly).
+// Over a terrain a straight image edge is a curve on the ground: appendGroundPath densifies it (flat ground
+// maps lines to lines: the vertices alone, exactly).
 OGRPolygon groundPolygon(const GridPolygon& polygon, const FrameGeoreferencer& georef) {
-    const bool densify = georef.terrain() != nullptr;
     OGRPolygon out;
     std::vector<UtmPoint> points;
     for (const Ring& ring : polygon.rings) {
@@ -24,15 +23,8 @@ OGRPolygon groundPolygon(const GridPolygon& polygon, const FrameGeoreferencer& g
         points.clear();
         for (std::size_t i = 0; i < ring.size(); ++i) {
             const GridPoint& a = ring[i];
-            points.push_back(georef.toMap(a.x, a.y));
-            if (!densify) continue;
             const GridPoint& b = ring[(i + 1) % ring.size()];
-            const double lengthPx = std::hypot(double(b.x - a.x), double(b.y - a.y));
-            const int pieces = static_cast<int>(std::ceil(lengthPx / kTerrainVertexSpacingPx));
-            for (int k = 1; k < pieces; ++k) {
-                const double f = double(k) / pieces;
-                points.push_back(georef.toMap(a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)));
-            }
+            georef.appendGroundPath(points, a.x, a.y, b.x, b.y);
         }
         auto* r = new OGRLinearRing();
         r->setNumPoints(static_cast<int>(points.size()) + 1, FALSE);

@@ -6,6 +6,7 @@
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -150,7 +151,8 @@ TEST(Terrain, GeographicDemIsQueriedInTheZone) {
         const UtmPoint p = kZone14.forward(lat, lon);
         const auto h = dem.heightMslM(p);
         ASSERT_TRUE(h);
-        EXPECT_NEAR(*h, linear(lon, lat), 1e-3) << lat << "," << lon;
+        // The transform's lattice (terrain.h) keeps the point to well under a millimetre: 0.2 mm of height.
+        EXPECT_NEAR(*h, linear(lon, lat), 1e-4) << lat << "," << lon;
     }
 }
 
@@ -352,6 +354,50 @@ TEST(TerrainGeoref, NadirCameraOverABankAndATiltedPlane) {
     const std::string m = messageOf([&] { small.footprint(); });
     EXPECT_NE(m.find("image point 0.000000, 0.000000: the ray does not meet the terrain inside the DEM"),
               std::string::npos) << m;
+}
+
+TEST(TerrainGeoref, EdgesAreDensifiedWhereTheGroundBends) {
+    const CameraModel camera = CameraModel::fromFov(200, 200, 35);
+    const CameraPose pose{30.63, -96.48, 40, 0, 0, 0, 130};
+    const UtmPoint nadir = kZone14.forward(30.63, -96.48);
+    std::vector<UtmPoint> path;
+    // Flat ground, and a tilted plane (a pinhole maps lines of any plane to lines): the start alone.
+    const FrameGeoreferencer flat(camera, pose, kZone14, HeadingReference::GridNorth,
+                                  std::make_shared<FlatTerrain>(90));
+    flat.appendGroundPath(path, 10, 20, 190, 150);
+    EXPECT_EQ(path.size(), 1u);
+    const double g = std::tan(10 * kDeg);
+    const auto tiltedPlane = std::make_shared<FunctionTerrain>(
+        [&](double e, double) { return 90 + g * (e - nadir.eastingM); }, 80, 100, 0.25);
+    const FrameGeoreferencer tilted(camera, pose, kZone14, HeadingReference::GridNorth, tiltedPlane);
+    path.clear();
+    tilted.appendGroundPath(path, 10, 20, 190, 150);
+    EXPECT_EQ(path.size(), 1u);
+    // A hill: vertices kept, and every 8 px point of the edge within 0.1 mm of the path kept. (An edge
+    // through the image centre would stay straight: its rays lie in one vertical plane.)
+    const auto hill = std::make_shared<FunctionTerrain>(
+        [&](double e, double n) {
+            return 90 + 4 * std::exp(-(std::pow(e - nadir.eastingM, 2) + std::pow(n - nadir.northingM, 2)) / 50);
+        },
+        90, 94, 0.25);
+    const FrameGeoreferencer hilly(camera, pose, kZone14, HeadingReference::GridNorth, hill);
+    path.clear();
+    hilly.appendGroundPath(path, 0, 60, 200, 60);
+    EXPECT_GT(path.size(), 4u);
+    EXPECT_LE(path.size(), 25u);  // 200 px / 8 px
+    path.push_back(hilly.toMap(200, 60));
+    for (int k = 0; k <= 25; ++k) {
+        const UtmPoint p = hilly.toMap(8.0 * k, 60);
+        double nearest = 1e9;
+        for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+            const UtmPoint &a = path[i], &b = path[i + 1];
+            const double dx = b.eastingM - a.eastingM, dy = b.northingM - a.northingM;
+            const double t = std::clamp(((p.eastingM - a.eastingM) * dx + (p.northingM - a.northingM) * dy) /
+                                            (dx * dx + dy * dy), 0.0, 1.0);
+            nearest = std::min(nearest, std::hypot(a.eastingM + t * dx - p.eastingM, a.northingM + t * dy - p.northingM));
+        }
+        EXPECT_LT(nearest, 1.1 * kTerrainCollinearM) << k;
+    }
 }
 
 namespace {
