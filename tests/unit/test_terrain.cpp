@@ -480,6 +480,15 @@ TEST_F(TerrainProcess, FlatDemAtTheTakeOffElevationMakesTheSameMap) {
     const std::string m = messageOf([&] { processFlight(onDem, demo_->library, *registry_, options); });
     EXPECT_NE(m.find("frame 0 ("), std::string::npos) << m;
     EXPECT_NE(m.find("has no height under the camera"), std::string::npos) << m;
+
+    // Over a DEM a frame without its altitude above sea level cannot be placed: named, not put on flat ground.
+    onDem.dem = "flat_dem.tif";
+    onDem.frames[1].pose.altitudeM = std::numeric_limits<double>::quiet_NaN();
+    const std::string noAltitude = messageOf([&] { processFlight(onDem, demo_->library, *registry_, options); });
+    EXPECT_NE(noAltitude.find("frame 1 ("), std::string::npos) << noAltitude;
+    EXPECT_NE(noAltitude.find("the frame has no altitudeM (above sea level), which the DEM needs"),
+              std::string::npos)
+        << noAltitude;
 }
 
 TEST(TerrainFlight, DemIsWrittenOnlyWhenSetAndResolvedAgainstTheFlight) {
