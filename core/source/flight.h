@@ -51,7 +51,8 @@
 //   }
 //
 // Unknown keys are ignored, so later minor additions do not break older readers. The camera looks straight
-// down (nadir); a frame covers 2 h tan(fovX/2) x 2 h tan(fovY/2) metres of flat ground.
+// down (nadir); a frame covers 2 h tan(fovX/2) x 2 h tan(fovY/2) metres of flat ground (with a "dem": its
+// pixels' rays meet the terrain, geo/framegeoreferencer.h).
 #include <cstdint>
 #include <filesystem>
 #include <optional>
