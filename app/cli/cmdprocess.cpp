@@ -141,6 +141,20 @@ int runProcess(const QStringList& arguments) {
         const MapClass* c = map.findClass(classId);
         std::printf("  %-24s %10.1f m^2\n", c ? c->name.c_str() : "?", areaM2);
     }
+    if (!flight.dem.empty()) {
+        // The DEM's heights next to the flight's: metres apart everywhere hint at another vertical datum.
+        double demLo = 1e300, demHi = -1e300, flightLo = 1e300, flightHi = -1e300;
+        for (const FrameOutcome& f : result.frames) {
+            const FlightFrame* frame = f.ok ? flight.findFrame(f.frameId) : nullptr;
+            if (!frame) continue;
+            demLo = std::min(demLo, f.heightAglM), demHi = std::max(demHi, f.heightAglM);
+            flightLo = std::min(flightLo, frame->pose.heightAglM);
+            flightHi = std::max(flightHi, frame->pose.heightAglM);
+        }
+        if (demLo <= demHi)
+            std::printf("heights above ground from the DEM: %.1f..%.1f m (the flight's heightAglM: %.1f..%.1f m)\n",
+                        demLo, demHi, flightLo, flightHi);
+    }
     const int frames = static_cast<int>(result.frames.size());
     printStageTable(result.times, frames, frames);
     std::printf("%-22s %12.1f\n", "export", exportMs);

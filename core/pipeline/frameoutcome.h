@@ -26,6 +26,9 @@ struct FrameOutcome {
     std::string error;  // when not ok: "frame <id> (<where it came from>): <the problem>"
     int regions = 0;
     int polygons = 0;  // class polygons handed to the map (unknown pixels excluded)
+    // The camera over the ground under it, as georeferenced: the pose's heightAglM on flat ground, over a
+    // DEM its altitudeM minus the terrain (a gap to the flight's heightAglM hints at a vertical datum apart).
+    double heightAglM = 0;
     AddFrameStats stitch;
 };
 

@@ -74,6 +74,7 @@ FrameOutcome FrameProcessor::process(const Cube& cube, const FlightCamera& fligh
         throw Error("the frame has no altitudeM (above sea level), which the DEM needs");
     const FrameGeoreferencer georef(camera, CameraPose::fromFrame(pose), map.zone(), options_.headingReference,
                                     terrain_);
+    outcome.heightAglM = georef.heightAglM();
     // The footprint first: one too large for the map is refused before the frame's work is done.
     MapFootprint footprint;
     footprint.frameId = frameId;

@@ -189,7 +189,11 @@ if(GDAL_CREATE)
   set_tests_properties(cli.dem-flat-write PROPERTIES FIXTURES_SETUP demo_flat_dem)
   cli_test(process-dem-flat 0 "ground: DEM .*demo_flat_dem[.]tif. heights above ground from altitudeM minus the terrain"
            ${CLI} process --flight ${WORK}/demo --dem ${WORK}/demo_flat_dem.tif --out ${WORK}/demo_map_dem.gpkg)
-  set_tests_properties(cli.process-dem-flat PROPERTIES FIXTURES_REQUIRED "demo_flight;demo_flat_dem")
+  # The heights the DEM gave next to the flight's (the demo flies 40 m over its 90 m ground).
+  cli_test(process-dem-flat-heights 0 "heights above ground from the DEM: 40[.]0[.][.]40[.]0 m [(]the flight's heightAglM: 40[.]0[.][.]40[.]0 m[)]"
+           ${CLI} process --flight ${WORK}/demo --dem ${WORK}/demo_flat_dem.tif --out ${WORK}/demo_map_dem_heights.gpkg)
+  set_tests_properties(cli.process-dem-flat cli.process-dem-flat-heights PROPERTIES
+                       FIXTURES_REQUIRED "demo_flight;demo_flat_dem")
 endif()
 cli_test(process-missing-flight 1 "no-such-flight" ${CLI} process --flight ${WORK}/no-such-flight --out ${WORK}/x.gpkg)
 cli_test(process-bad-approx 2 "--approx is thickness, dp or none" ${CLI} process --flight ${WORK}/demo --approx spline

@@ -454,6 +454,7 @@ TEST_F(TerrainProcess, FlatDemAtTheTakeOffElevationMakesTheSameMap) {
             EXPECT_NEAR(a.corners[k].northingM, b.corners[k].northingM, kMm);
         }
     }
+    for (const FrameOutcome& f : dem.frames) EXPECT_NEAR(f.heightAglM, 40, 1e-4) << f.frameId;
     EXPECT_EQ(dem.map.features().size(), flat.map.features().size());
     const auto flatAreas = flat.map.classAreasM2(), demAreas = dem.map.classAreasM2();
     ASSERT_EQ(flatAreas.size(), demAreas.size());
