@@ -21,12 +21,17 @@ const std::vector<CliCommand>& commands() {
         {"calibrate", "Raw counts to reflectance: dark, white reference, panels (empirical line) into the flight",
          runCalibrate},
         {"process", "Whole pipeline over a flight into one georeferenced, stitched map", runProcess},
+        {"publish", "Publish a flight's map into a team map store (GeoPackage or PostGIS), replacing it",
+         runPublish},
+        {"flights", "List a team map store's flights with areas per class; remove one; class changes",
+         runFlights},
         {"evaluate-map", "Compare a map with a truth raster: IoU, areas, edge error", runEvaluateMap},
         {"evaluate", "Accuracy against a truth raster: confusion matrix, OA, kappa, PA/UA, F1, IoU",
          runEvaluate},
         {"sources", "List the camera-source plugins (replay, Cuvis) and what each can open", runSources},
         {"live", "Real-time mapping: map frames from a camera source as they arrive (bounded, drop-oldest)",
          runLive},
+        {"log", "Describe a drone flight log (PX4 ULog, ArduPilot DataFlash, CSV flight record)", runLog},
     };
     return table;
 }

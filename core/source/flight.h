@@ -12,7 +12,9 @@
 //       "bands": 164,                       required, > 0
 //       "fovDeg": 35,                       required, 0 < fov < 180, across the image width
 //       "fovXDeg": 35, "fovYDeg": 35        optional, when the two axes differ
-//     },
+//       "excludeNm": "350-400,960-1000",    version 2, optional: the camera's bands to leave out of every
+//       "useBands": "1-160"                 comparison (as --exclude-nm / --bands), unless a run chooses
+//     },                                    its own
 //     "frames": [                           required, may be empty
 //       { "id": 0,                          required integer, unique
 //         "cube": "frames/frame_000.img",   required: the cube's data file, relative to this file's folder
@@ -104,8 +106,8 @@ Flight loadFlight(const std::filesystem::path& path);
 // nothing in flight; the saved file's relative paths are written as they are.
 void saveFlight(const Flight& flight, const std::filesystem::path& path);
 
-// The oldest schema version that holds the flight: 1 unless it has radiometry, frame exposure times or a DEM (so
-// older readers, which would ignore them, refuse the file instead).
+// The oldest schema version that holds the flight: 1 unless it has radiometry, excluded camera bands, frame
+// exposure times or a DEM (so older readers, which would ignore them, refuse the file instead).
 int flightSchemaVersionNeeded(const Flight& flight);
 // The JSON text saveFlight writes (keys in the documented order, one frame per block), in that version.
 std::string flightToJson(const Flight& flight);

@@ -279,6 +279,22 @@ if(EXISTS ${ENMAP_TILE} AND EXISTS ${ENMAP_LABELS})
   # 1300-1500 nm: 1307, 1319 and 1461-1496 nm besides the six empty bands 1331-1391 nm (no band 1391-1461).
   cli_test(evaluate-enmap-exclude-nm 0 "note: 12 of 224 bands left out [(]6 no data, 6 excluded[)]"
            ${CLI} evaluate --cube ${ENMAP_TILE} --truth ${ENMAP_LABELS} --exclude-nm 1300-1500)
+  # A library picked on the tile holds the 218 bands with data (every pixel lacks the six empty ones), and
+  # classifies the tile; so do class means from the shipped float labels.
+  cli_test(library-pick-enmap 0 "from pixel 5,5 of .*tile_160_160[.]tif"
+           ${CLI} library pick --cube ${ENMAP_TILE} --pixel 5,5 --name roof
+           --library ${WORK}/enmap_picked.json)
+  set_tests_properties(cli.library-pick-enmap PROPERTIES FIXTURES_SETUP enmap_picked)
+  cli_test(classify-enmap-picked 0 "roof +[0-9]+ px" ${CLI} classify --cube ${ENMAP_TILE}
+           --library ${WORK}/enmap_picked.json --out ${WORK}/enmap_picked.tif)
+  set_tests_properties(cli.classify-enmap-picked PROPERTIES FIXTURES_REQUIRED enmap_picked)
+  cli_test(library-from-labels-enmap 0 "4 +class 4 +129 pixels" ${CLI} library from-labels --cube ${ENMAP_TILE}
+           --labels ${ENMAP_LABELS} --out ${WORK}/enmap_means.json)
+  # --bands: the VNIR's bands and the first SWIR ones by number (1-100); the empty bands lie past them.
+  cli_test(evaluate-enmap-bands 0 "note: 124 of 224 bands left out [(]6 no data, 118 excluded[)]. compared over the other 100"
+           ${CLI} evaluate --cube ${ENMAP_TILE} --truth ${ENMAP_LABELS} --bands 1-100)
+  cli_test(evaluate-enmap-bands-past-the-cube 1 "enmap_potsdam_tile_160_160[.]tif: --bands 1-300 names band 300, and the cube has 224 bands"
+           ${CLI} evaluate --cube ${ENMAP_TILE} --truth ${ENMAP_LABELS} --bands 1-300)
 endif()
 if(EXISTS ${SAMSON} AND EXISTS ${SAMSON_GT})
   cli_test(evaluate-samson-endmembers 0 "\"name\": \"Water\"" ${CLI} evaluate --cube ${SAMSON}
@@ -433,6 +449,10 @@ bad_input_test(bbl-length 1 "bblcount[.]img: the bad band list [(]bbl[)] has 3 e
                ${CLI} info ${BAD}/bblcount.hdr)
 bad_input_test(exclude-nm-every-band 1 "one[.]img: --exclude-nm 400-800 leaves no band of 4 to classify with"
                ${CLI} classify --cube ${BAD}/one.hdr --library ${BAD}/good.json --out ${BAD}/x.tif --exclude-nm 400-800)
+bad_input_test(bands-not-a-range 2 "--bands: \"0-3\" is no band number or range FIRST-LAST [(]bands count from 1"
+               ${CLI} classify --cube ${BAD}/one.hdr --library ${BAD}/good.json --out ${BAD}/x.tif --bands 0-3)
+bad_input_test(bands-every-band-out 1 "one[.]img: --exclude-nm 400-600 with --bands 1-2 leaves no band of 4 to classify with"
+               ${CLI} classify --cube ${BAD}/one.hdr --library ${BAD}/good.json --out ${BAD}/x.tif --exclude-nm 400-600 --bands 1-2)
 bad_input_test(exclude-nm-not-a-range 2 "--exclude-nm: \"1340\" is no wavelength range FROM-TO in nm"
                ${CLI} classify --cube ${BAD}/one.hdr --library ${BAD}/good.json --out ${BAD}/x.tif --exclude-nm 1340)
 bad_input_test(info-bbl-band 0 "band 3 [(]650[.]0 nm[)] +bbl"
@@ -603,3 +623,44 @@ cli_test(library-pick-window 0 "(created class|added a spectrum to class) \"mean
 set_tests_properties(cli.library-pick-window PROPERTIES FIXTURES_REQUIRED demo_flight)
 cli_test(library-pick-even-window 2 "--window wants an odd number of pixels" ${CLI} library pick --cube x.img --pixel 1,1
          --window 2 --name m --library ${WORK}/picked_even.json)
+
+# Flight logs: log info on each format (the DataFlash and CSV seeds of the fuzz corpora), and bad inputs.
+set(LOG_SEEDS ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus)
+cli_test(log-info-dataflash 0 "Format: +ArduPilot DataFlash" ${CLI} log info ${LOG_SEEDS}/dataflash/arducopter.bin)
+cli_test(log-info-dataflash-utc 0 "Time span: +2024-02-05T10:17:18.789Z" ${CLI} log info
+         ${LOG_SEEDS}/dataflash/arducopter.bin)
+cli_test(log-info-written-ulog-json 0 "\"attitudes\": 8" ${CLI} log info --json ${LOG_SEEDS}/ulog/written.ulg)
+cli_test(log-info-dji 0 "Format: +DJI flight record CSV" ${CLI} log info ${LOG_SEEDS}/csv_flight_log/dji.csv)
+cli_test(log-info-dji-no-fix 0 "Warning: +1 row[(]s[)] without a position fix" ${CLI} log info
+         ${LOG_SEEDS}/csv_flight_log/dji.csv)
+cli_test(log-info-mapped-csv 0 "Headings: +2" ${CLI} log info ${LOG_SEEDS}/csv_flight_log/mapped.csv
+         --log-columns time=t,lat=Lat,lon=Lon,alt=Alt,yaw=Yaw)
+cli_test(log-info-csv-no-mapping 1 "mapped.csv: is not a ULog, a DataFlash log or a DJI flight record CSV" ${CLI}
+         log info ${LOG_SEEDS}/csv_flight_log/mapped.csv)
+cli_test(log-info-bad-role 2 "--log-columns: .*unknown role \"speed\"" ${CLI} log info
+         ${LOG_SEEDS}/csv_flight_log/mapped.csv --log-columns time=t,speed=Lat)
+cli_test(log-info-missing 1 "/nonexistent/log.ulg: no such file" ${CLI} log info /nonexistent/log.ulg)
+cli_test(log-no-action 2 "log wants an action: info" ${CLI} log)
+file(WRITE ${WORK}/log-bad-number.csv "t,Lat,Lon\n1713457800,52.1,13.2\n1713457801,52.x,13.3\n")
+cli_test(log-info-bad-number 1 "log-bad-number.csv: line 3, column 'Lat': \"52.x\" is not a number" ${CLI} log info
+         ${WORK}/log-bad-number.csv --log-columns time=t,lat=Lat,lon=Lon)
+file(WRITE ${WORK}/log-unknown.txt "just some text\n")
+cli_test(log-info-unknown-format 1 "log-unknown.txt: is not a ULog, a DataFlash log or a DJI flight record CSV"
+         ${CLI} log info ${WORK}/log-unknown.txt)
+cli_test(log-info-truncated-seed 1 "tagged_prefix.ulg: truncated at byte 6000" ${CLI} log info
+         ${LOG_SEEDS}/ulog/tagged_prefix.ulg)
+set(PX4_EVENTS ${DATA}/px4_ulog/sample_px4_events.ulg)
+if(EXISTS ${PX4_EVENTS})
+  cli_test(log-info-px4 0 "Positions: +423" ${CLI} log info ${PX4_EVENTS})
+  cli_test(log-info-px4-span 0 "Time span: +2024-03-18T14:49:19.526Z - 2024-03-18T14:49:41.470Z" ${CLI} log info
+           ${PX4_EVENTS})
+  cli_test(log-info-px4-no-fix 0 "\"160 vehicle_gps_position row[(]s[)] without a 3D fix were dropped\"" ${CLI}
+           log info --json ${PX4_EVENTS})
+  # A log cut mid-message, as `head -c` makes it.
+  add_test(NAME cli.log-truncate-px4 COMMAND sh -c "head -c 100000 \"$0\" > \"$1\"" ${PX4_EVENTS}
+           ${WORK}/truncated.ulg)
+  set_tests_properties(cli.log-truncate-px4 PROPERTIES FIXTURES_SETUP truncated_ulog)
+  cli_test(log-info-truncated 1 "truncated.ulg: truncated at byte 100000 [(]a 'D' message of [0-9]+ bytes at byte"
+           ${CLI} log info ${WORK}/truncated.ulg)
+  set_tests_properties(cli.log-info-truncated PROPERTIES FIXTURES_REQUIRED truncated_ulog)
+endif()
