@@ -21,8 +21,8 @@ namespace spectramap {
 namespace {
 
 // Raster formats a DEM comes in (no VRT and no network driver: a user path reads local files only).
-const std::vector<std::string> kDemDrivers{"GTiff", "COG",  "HFA",  "AAIGrid", "EHdr",    "ENVI",
-                                           "SRTMHGT", "USGSDEM", "GSAG", "GSBG", "GS7BG", "netCDF", "PNG"};
+const std::vector<std::string> kDemDrivers{"GTiff",   "COG",  "HFA",  "AAIGrid", "EHdr",   "ENVI", "SRTMHGT",
+                                           "USGSDEM", "GSAG", "GSBG", "GS7BG",   "netCDF", "PNG"};
 
 // Metres per unit of the band's values: 1 for metres or no unit, feet converted; nullopt for anything else.
 std::optional<double> metresPerUnit(std::string unit) {
@@ -135,8 +135,10 @@ void DemTerrain::buildLattice(OGRCoordinateTransformation& fromRaster, const dou
     std::vector<double> xs, ys;
     for (int i = 0; i <= kPerSide; ++i) {
         const double f = double(i) / kPerSide;
-        for (const auto& [col, row] : {std::pair{f * width_, 0.0}, {f * width_, double(height_)},
-                                       {0.0, f * height_}, {double(width_), f * height_}}) {
+        for (const auto& [col, row] : {std::pair{f * width_, 0.0},
+                                       {f * width_, double(height_)},
+                                       {0.0, f * height_},
+                                       {double(width_), f * height_}}) {
             xs.push_back(t[0] + col * t[1] + row * t[2]);
             ys.push_back(t[3] + col * t[4] + row * t[5]);
         }
@@ -180,7 +182,8 @@ std::optional<double> DemTerrain::heightMslM(const UtmPoint& point) const {
         const double u = (x - l.eastM) / l.spacingM, v = (y - l.northM) / l.spacingM;
         // Outside the lattice is outside the DEM.
         if (!(u >= 0 && v >= 0 && u <= l.columns - 1 && v <= l.rows - 1)) return std::nullopt;
-        const int i = std::min(static_cast<int>(u), l.columns - 2), j = std::min(static_cast<int>(v), l.rows - 2);
+        const int i = std::min(static_cast<int>(u), l.columns - 2),
+                  j = std::min(static_cast<int>(v), l.rows - 2);
         const double fu = u - i, fv = v - j;
         const std::size_t k = std::size_t(j) * l.columns + i;
         const auto lerp = [&](const std::vector<double>& a) {

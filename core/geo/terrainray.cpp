@@ -34,8 +34,8 @@ TerrainHit intersectTerrain(const Terrain& terrain, const TerrainRay& ray, doubl
     };
     if (const auto start = above(0); start && *start < -kOnGroundM)
         throw Error("the camera is below the terrain at " + where(ray.origin) + " (camera at " +
-                    json::number(ray.originMslM) + " m, terrain at " +
-                    json::number(ray.originMslM - *start) + " m above sea level)");
+                    json::number(ray.originMslM) + " m, terrain at " + json::number(ray.originMslM - *start) +
+                    " m above sea level)");
 
     const double top = terrain.maxHeightMslM(), bottom = terrain.minHeightMslM();
     double sBegin = 0, sEnd = maxRangeM;

@@ -66,7 +66,8 @@ void writeDem(const std::filesystem::path& path, int width, int height, const st
     for (int r = 0; r < height; ++r) {
         for (int c = 0; c < width; ++c) {
             const double cx = c + 0.5, cy = r + 0.5;
-            row[c] = static_cast<float>(value(gt[0] + cx * gt[1] + cy * gt[2], gt[3] + cx * gt[4] + cy * gt[5]));
+            row[c] =
+                static_cast<float>(value(gt[0] + cx * gt[1] + cy * gt[2], gt[3] + cx * gt[4] + cy * gt[5]));
         }
         ASSERT_EQ(band->RasterIO(GF_Write, 0, r, width, 1, row.data(), width, 1, GDT_Float32, 0, 0), CE_None);
     }
@@ -79,7 +80,8 @@ constexpr double kE0 = 756000, kN0 = 3392000;  // near the demo site (UTM 14N)
 // Analytic terrains for the ray march (the DEM's bilinear reading is tested on its own).
 class FunctionTerrain final : public Terrain {
   public:
-    FunctionTerrain(std::function<std::optional<double>(double, double)> f, double lo, double hi, double stepM)
+    FunctionTerrain(std::function<std::optional<double>(double, double)> f, double lo, double hi,
+                    double stepM)
         : f_(std::move(f)), lo_(lo), hi_(hi), step_(stepM) {}
     std::optional<double> heightMslM(const UtmPoint& p) const override { return f_(p.eastingM, p.northingM); }
     double minHeightMslM() const override { return lo_; }
@@ -130,9 +132,8 @@ TEST(Terrain, BilinearByHand) {
     test::TempDir dir;
     // 2 x 2 cells of 10 m: 0 10 / 20 30 (top row first).
     const double values[2][2] = {{0, 10}, {20, 30}};
-    writeDem(dir / "hand.tif", 2, 2, {kE0, 10, 0, kN0 + 20, 0, -10}, 32614, [&](double x, double y) {
-        return values[int((kN0 + 20 - y) / 10)][int((x - kE0) / 10)];
-    });
+    writeDem(dir / "hand.tif", 2, 2, {kE0, 10, 0, kN0 + 20, 0, -10}, 32614,
+             [&](double x, double y) { return values[int((kN0 + 20 - y) / 10)][int((x - kE0) / 10)]; });
     const DemTerrain dem(dir / "hand.tif", kZone14);
     EXPECT_NEAR(*dem.heightMslM({kE0 + 10, kN0 + 10}), 15, 1e-9);  // between all four centres
     // A quarter of the way from the top-left centre (5, 15) to the right, three quarters down.
@@ -161,16 +162,18 @@ TEST(Terrain, NoDataCellsHaveNoHeight) {
     // -9999 in the cell (5, 5) of 1 m cells.
     writeDem(
         dir / "holes.tif", 10, 10, {kE0, 1, 0, kN0 + 10, 0, -1}, 32614,
-        [](double x, double y) { return int(x - kE0) == 5 && int(kN0 + 10 - y) == 5 ? -9999.0 : 50.0; }, -9999.0);
+        [](double x, double y) { return int(x - kE0) == 5 && int(kN0 + 10 - y) == 5 ? -9999.0 : 50.0; },
+        -9999.0);
     const DemTerrain dem(dir / "holes.tif", kZone14);
-    EXPECT_FALSE(dem.heightMslM({kE0 + 5.5, kN0 + 4.5}));  // the hole's centre
-    EXPECT_FALSE(dem.heightMslM({kE0 + 6.2, kN0 + 4.5}));  // interpolating with it
+    EXPECT_FALSE(dem.heightMslM({kE0 + 5.5, kN0 + 4.5}));            // the hole's centre
+    EXPECT_FALSE(dem.heightMslM({kE0 + 6.2, kN0 + 4.5}));            // interpolating with it
     EXPECT_NEAR(*dem.heightMslM({kE0 + 7.5, kN0 + 4.5}), 50, 1e-9);  // next centre: its weight is 0
     EXPECT_NEAR(*dem.heightMslM({kE0 + 2, kN0 + 2}), 50, 1e-9);
     EXPECT_DOUBLE_EQ(dem.minHeightMslM(), 50);  // the no-data value is no height
 
-    writeDem(dir / "empty.tif", 4, 4, {kE0, 1, 0, kN0 + 4, 0, -1}, 32614, [](double, double) { return -1.0; },
-             -1.0);
+    writeDem(
+        dir / "empty.tif", 4, 4, {kE0, 1, 0, kN0 + 4, 0, -1}, 32614, [](double, double) { return -1.0; },
+        -1.0);
     EXPECT_NE(messageOf([&] { DemTerrain(dir / "empty.tif", kZone14); }).find("no valid cell"),
               std::string::npos);
 }
@@ -199,7 +202,8 @@ TEST(Terrain, BadDemsAreNamedErrors) {
     writeDem(dir / "nocrs.tif", 4, 4, {kE0, 1, 0, kN0, 0, -1}, 0, [](double, double) { return 1.0; });
     m = messageOf([&] { DemTerrain(dir / "nocrs.tif", kZone14); });
     EXPECT_NE(m.find("nocrs.tif: the DEM has no CRS"), std::string::npos) << m;
-    writeDem(dir / "nogt.tif", 4, 4, {}, 32614, [](double, double) { return 1.0; }, std::nullopt, false);
+    writeDem(
+        dir / "nogt.tif", 4, 4, {}, 32614, [](double, double) { return 1.0; }, std::nullopt, false);
     m = messageOf([&] { DemTerrain(dir / "nogt.tif", kZone14); });
     EXPECT_NE(m.find("nogt.tif: the DEM has no geotransform"), std::string::npos) << m;
 }
@@ -207,7 +211,8 @@ TEST(Terrain, BadDemsAreNamedErrors) {
 TEST(TerrainRay, TiltedPlaneMatchesTheClosedForm) {
     // A plane rising 10 degrees towards the east: h = 100 + tan(10) E. Ray from (0, 0, 140).
     const double g = std::tan(10 * kDeg);
-    const FunctionTerrain plane([&](double e, double) { return 100 + g * e; }, 100 - 20 * g, 100 + 20 * g, 0.25);
+    const FunctionTerrain plane([&](double e, double) { return 100 + g * e; }, 100 - 20 * g, 100 + 20 * g,
+                                0.25);
     for (const auto& [offNadir, azimuth] : {std::pair{0.0, 0.0}, {17.5, 90.0}, {17.5, 270.0}, {25.0, 45.0}}) {
         const TerrainRay ray = rayFrom(140, offNadir, azimuth);
         // 140 + up s = 100 + g east s.
@@ -261,19 +266,23 @@ TEST(TerrainRay, StepBankIsMetAtItsWall) {
 }
 
 TEST(TerrainRay, RefusesWhatItCannotMeet) {
-    const FunctionTerrain flat([](double e, double n) -> std::optional<double> {
-        if (std::hypot(e - 5, n) < 1) return std::nullopt;  // a no-data hole 5 m east
-        if (std::abs(e) > 50 || std::abs(n) > 50) return std::nullopt;  // the DEM's edge
-        return 90.0;
-    }, 90, 90, 0.25);
+    const FunctionTerrain flat(
+        [](double e, double n) -> std::optional<double> {
+            if (std::hypot(e - 5, n) < 1) return std::nullopt;              // a no-data hole 5 m east
+            if (std::abs(e) > 50 || std::abs(n) > 50) return std::nullopt;  // the DEM's edge
+            return 90.0;
+        },
+        90, 90, 0.25);
     std::string m = messageOf([&] { intersectTerrain(flat, rayFrom(80, 0, 0)); });
     EXPECT_NE(m.find("the camera is below the terrain at E 0, N 0 (camera at 80 m, terrain at 90 m"),
-              std::string::npos) << m;
+              std::string::npos)
+        << m;
     m = messageOf([&] { intersectTerrain(flat, rayFrom(130, 80, 0)); });  // 227 m north: off the DEM
     EXPECT_NE(m.find("does not meet the terrain inside the DEM"), std::string::npos) << m;
     m = messageOf([&] { intersectTerrain(flat, rayFrom(130, std::atan(5.0 / 40) / kDeg, 90)); });
     EXPECT_NE(m.find("at E 5, N 0, where the DEM has no height (outside it or a no-data hole)"),
-              std::string::npos) << m;
+              std::string::npos)
+        << m;
     m = messageOf([&] { intersectTerrain(flat, rayFrom(130, -90, 0)); });  // level: never comes down
     EXPECT_NE(m.find("does not meet the terrain"), std::string::npos) << m;
     // Beside the hole the ground is met.
@@ -308,8 +317,8 @@ TEST(TerrainGeoref, NadirCameraOverABankAndATiltedPlane) {
     const CameraModel camera = CameraModel::fromFov(200, 200, 35);
     const CameraPose pose{30.63, -96.48, 40, 0, 0, 0, 130};  // 40 m over the 90 m take-off ground
     const UtmPoint nadir = kZone14.forward(30.63, -96.48);
-    const std::array<double, 6> gt{std::floor(nadir.eastingM) - 40, 0.5, 0, std::floor(nadir.northingM) + 40,
-                                   0, -0.5};
+    const std::array<double, 6> gt{std::floor(nadir.eastingM) - 40,  0.5, 0,
+                                   std::floor(nadir.northingM) + 40, 0,   -0.5};
     // The whole footprint on a bank 3 m above the take-off ground: 37 m below the camera, not 40.
     writeDem(dir / "bank.tif", 160, 160, gt, 32614, [](double, double) { return 93.0; });
     const FrameGeoreferencer flat(camera, pose, kZone14, HeadingReference::GridNorth);
@@ -328,7 +337,8 @@ TEST(TerrainGeoref, NadirCameraOverABankAndATiltedPlane) {
     // A plane tilted 10 degrees up to the east through the take-off ground under the camera: each corner
     // where the ray meets it, against the closed form from the flat ray at 1 m.
     const double g = std::tan(10 * kDeg);
-    writeDem(dir / "tilted.tif", 160, 160, gt, 32614, [&](double x, double) { return 90 + g * (x - nadir.eastingM); });
+    writeDem(dir / "tilted.tif", 160, 160, gt, 32614,
+             [&](double x, double) { return 90 + g * (x - nadir.eastingM); });
     const FrameGeoreferencer tilted(camera, pose, kZone14, HeadingReference::GridNorth,
                                     std::make_shared<DemTerrain>(dir / "tilted.tif", kZone14));
     CameraPose unit = pose;
@@ -347,13 +357,15 @@ TEST(TerrainGeoref, NadirCameraOverABankAndATiltedPlane) {
     const auto c = tilted.footprint();
     EXPECT_LT(c[1].northingM - c[2].northingM, c[0].northingM - c[3].northingM);
     // A DEM that does not reach the image corner: the error names the image point.
-    writeDem(dir / "small.tif", 40, 40, {std::floor(nadir.eastingM) - 10, 0.5, 0, std::floor(nadir.northingM) + 10, 0, -0.5},
-             32614, [](double, double) { return 90.0; });
+    writeDem(dir / "small.tif", 40, 40,
+             {std::floor(nadir.eastingM) - 10, 0.5, 0, std::floor(nadir.northingM) + 10, 0, -0.5}, 32614,
+             [](double, double) { return 90.0; });
     const FrameGeoreferencer small(camera, pose, kZone14, HeadingReference::GridNorth,
                                    std::make_shared<DemTerrain>(dir / "small.tif", kZone14));
     const std::string m = messageOf([&] { small.footprint(); });
     EXPECT_NE(m.find("image point 0.000000, 0.000000: the ray does not meet the terrain inside the DEM"),
-              std::string::npos) << m;
+              std::string::npos)
+        << m;
 }
 
 TEST(TerrainGeoref, EdgesAreDensifiedWhereTheGroundBends) {
@@ -377,7 +389,8 @@ TEST(TerrainGeoref, EdgesAreDensifiedWhereTheGroundBends) {
     // through the image centre would stay straight: its rays lie in one vertical plane.)
     const auto hill = std::make_shared<FunctionTerrain>(
         [&](double e, double n) {
-            return 90 + 4 * std::exp(-(std::pow(e - nadir.eastingM, 2) + std::pow(n - nadir.northingM, 2)) / 50);
+            return 90 +
+                   4 * std::exp(-(std::pow(e - nadir.eastingM, 2) + std::pow(n - nadir.northingM, 2)) / 50);
         },
         90, 94, 0.25);
     const FrameGeoreferencer hilly(camera, pose, kZone14, HeadingReference::GridNorth, hill);
@@ -392,9 +405,11 @@ TEST(TerrainGeoref, EdgesAreDensifiedWhereTheGroundBends) {
         for (std::size_t i = 0; i + 1 < path.size(); ++i) {
             const UtmPoint &a = path[i], &b = path[i + 1];
             const double dx = b.eastingM - a.eastingM, dy = b.northingM - a.northingM;
-            const double t = std::clamp(((p.eastingM - a.eastingM) * dx + (p.northingM - a.northingM) * dy) /
-                                            (dx * dx + dy * dy), 0.0, 1.0);
-            nearest = std::min(nearest, std::hypot(a.eastingM + t * dx - p.eastingM, a.northingM + t * dy - p.northingM));
+            const double t = std::clamp(
+                ((p.eastingM - a.eastingM) * dx + (p.northingM - a.northingM) * dy) / (dx * dx + dy * dy),
+                0.0, 1.0);
+            nearest = std::min(
+                nearest, std::hypot(a.eastingM + t * dx - p.eastingM, a.northingM + t * dy - p.northingM));
         }
         EXPECT_LT(nearest, 1.1 * kTerrainCollinearM) << k;
     }
@@ -470,9 +485,10 @@ TEST_F(TerrainProcess, FlatDemAtTheTakeOffElevationMakesTheSameMap) {
         EXPECT_NEAR(demAreas.at(classId), areaM2, kMm * perimeterM) << classId;
         EXPECT_LT(symmetricDifferenceM2(flat.map, dem.map, classId), kMm * perimeterM) << classId;
     }
-    std::printf("demo flight (6 frames of 48 x 48 px): %.1f ms flat, %.1f ms on the DEM; georeferencing "
-                "%.2f ms flat, %.2f ms on the DEM\n",
-                flatMs, demMs, flat.times.georeferencingMs, dem.times.georeferencingMs);
+    std::printf(
+        "demo flight (6 frames of 48 x 48 px): %.1f ms flat, %.1f ms on the DEM; georeferencing "
+        "%.2f ms flat, %.2f ms on the DEM\n",
+        flatMs, demMs, flat.times.georeferencingMs, dem.times.georeferencingMs);
 
     // A DEM beside the flight: the first frame is named, with where its camera is.
     writeDem(onDem.file.parent_path() / "far_dem.tif", 10, 10, {e0 - 1000, 1, 0, n0, 0, -1}, 32614,
@@ -482,10 +498,12 @@ TEST_F(TerrainProcess, FlatDemAtTheTakeOffElevationMakesTheSameMap) {
     EXPECT_NE(m.find("frame 0 ("), std::string::npos) << m;
     EXPECT_NE(m.find("has no height under the camera"), std::string::npos) << m;
 
-    // Over a DEM a frame without its altitude above sea level cannot be placed: named, not put on flat ground.
+    // Over a DEM a frame without its altitude above sea level cannot be placed: named, not put on flat
+    // ground.
     onDem.dem = "flat_dem.tif";
     onDem.frames[1].pose.altitudeM = std::numeric_limits<double>::quiet_NaN();
-    const std::string noAltitude = messageOf([&] { processFlight(onDem, demo_->library, *registry_, options); });
+    const std::string noAltitude =
+        messageOf([&] { processFlight(onDem, demo_->library, *registry_, options); });
     EXPECT_NE(noAltitude.find("frame 1 ("), std::string::npos) << noAltitude;
     EXPECT_NE(noAltitude.find("the frame has no altitudeM (above sea level), which the DEM needs"),
               std::string::npos)
