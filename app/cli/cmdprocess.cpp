@@ -3,7 +3,7 @@
 //                        [--approx thickness|dp|none --tolerance-px T] [--heading-north true|grid]
 //                        --out MAP.gpkg [--shapefile DIR] [--geojson FILE] [--kml FILE]
 //                        [--mosaic CLASSES.tif [--mosaic-cell-m C]] [--ontology MAP.ttl] [--keep-going]
-//                        [--threads N] [--publish STORE [--flight-id ID]]
+//                        [--threads N] [--publish STORE [--flight-id ID]] [--dem DEM.tif]
 #include <unistd.h>
 
 #include <algorithm>
@@ -36,6 +36,10 @@ int runProcess(const QStringList& arguments) {
         "stitching) and write the semantic map.");
     parser.addOption({"flight", "The flight folder or its flight file.", "path"});
     parser.addOption({"library", "Spectral library (default: the flight's library).", "file"});
+    parser.addOption({"dem",
+                      "Terrain (DEM/DSM, any GDAL raster in any CRS) to georeference on (default: the "
+                      "flight's dem; without one, flat ground heightAglM below each frame).",
+                      "file"});
     addPipelineOptions(parser);
     parser.addOption({"out", "The GeoPackage to write (layers features and footprints).", "file"});
     parser.addOption({"shapefile", "Also write features.shp and footprints.shp into this folder.", "dir"});
@@ -68,7 +72,9 @@ int runProcess(const QStringList& arguments) {
     if (!readPipelineClassifier(parser, registry, options)) return kExitUsage;
     const ThresholdInfo& thresholdInfo = registry.classifierThreshold(options.classify.classifierId);
 
-    const Flight flight = loadFlight(pathOption(parser, "flight"));
+    Flight flight = loadFlight(pathOption(parser, "flight"));
+    // --dem names a file as the user typed it: against the working folder, not the flight's.
+    if (parser.isSet("dem")) flight.dem = std::filesystem::absolute(pathOption(parser, "dem"));
     // Checked before the work: a bad id found after an hour's processing loses nothing but is a waste.
     const std::string flightId =
         parser.isSet("flight-id") ? parser.value("flight-id").toStdString() : flight.name;
@@ -97,6 +103,10 @@ int runProcess(const QStringList& arguments) {
     files.refuseOverlaps();
     const SpectralLibrary library = importLibrary(libraryPath);
 
+    if (!flight.dem.empty())
+        std::printf("ground: DEM %s; heights above ground from altitudeM minus the terrain (the frames' "
+                    "heightAglM not used)\n",
+                    flight.resolve(flight.dem).c_str());
     const bool terminal = isatty(fileno(stderr));
     RunFeedback feedback;
     feedback.setFrameStartedCallback([terminal](const FrameStartedEvent& e) {
@@ -144,6 +154,20 @@ int runProcess(const QStringList& arguments) {
     for (const auto& [classId, areaM2] : map.classAreasM2()) {
         const MapClass* c = map.findClass(classId);
         std::printf("  %-24s %10.1f m^2\n", c ? c->name.c_str() : "?", areaM2);
+    }
+    if (!flight.dem.empty()) {
+        // The DEM's heights next to the flight's: metres apart everywhere hint at another vertical datum.
+        double demLo = 1e300, demHi = -1e300, flightLo = 1e300, flightHi = -1e300;
+        for (const FrameOutcome& f : result.frames) {
+            const FlightFrame* frame = f.ok ? flight.findFrame(f.frameId) : nullptr;
+            if (!frame) continue;
+            demLo = std::min(demLo, f.heightAglM), demHi = std::max(demHi, f.heightAglM);
+            flightLo = std::min(flightLo, frame->pose.heightAglM);
+            flightHi = std::max(flightHi, frame->pose.heightAglM);
+        }
+        if (demLo <= demHi)
+            std::printf("heights above ground from the DEM: %.1f..%.1f m (the flight's heightAglM: %.1f..%.1f m)\n",
+                        demLo, demHi, flightLo, flightHi);
     }
     const int frames = static_cast<int>(result.frames.size());
     printStageTable(result.times, frames, frames);
