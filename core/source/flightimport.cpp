@@ -16,6 +16,13 @@ double heightAboveGroundM(const FramePoseResult& pose, double takeoffAltitudeMsl
     return pose.altitudeMslM - takeoffAltitudeMslM;
 }
 
+std::optional<double> heightAboveGroundM(const FramePoseResult& pose, const Terrain& terrain, const UtmZone& zone) {
+    const std::optional<double> groundM =
+        terrain.heightMslM(zone.forward(pose.pose.latitudeDeg, pose.pose.longitudeDeg));
+    if (!groundM) return std::nullopt;
+    return pose.altitudeMslM - *groundM;
+}
+
 namespace {
 
 double trackLengthM(const FlightTrack& track) {
@@ -93,15 +100,26 @@ FlightImport importFlight(const fs::path& framesDir, const fs::path& logPath,
     flight.name = fs::absolute(framesDir).lexically_normal().parent_path().filename().string();
     flight.camera = telemetry.camera;
     const double takeoffAltitudeMslM = track.positions().front().altitudeMslM;
+    std::unique_ptr<DemTerrain> terrain;
+    if (!options.demPath.empty()) {
+        terrain = std::make_unique<DemTerrain>(options.demPath, track.zone());
+        flight.dem = cubeForFlight(fs::current_path(), options.demPath, options.flightFile);
+    }
     std::size_t next = 0;  // poses.kept follows the telemetry's order
     for (const CameraTelemetryFrame& entry : telemetry.frames) {
         if (next == poses.kept.size() || poses.kept[next].id != std::to_string(entry.frame.id)) continue;
         const PosedFrame& posed = poses.kept[next++];
-        const double heightM = heightAboveGroundM(posed.result, takeoffAltitudeMslM);
-        if (!(heightM > 0)) {
+        const std::optional<double> heightM =
+            terrain ? heightAboveGroundM(posed.result, *terrain, track.zone())
+                    : std::optional<double>(heightAboveGroundM(posed.result, takeoffAltitudeMslM));
+        if (!heightM) {
+            poses.leftOut.push_back({posed.id, posed.utcUs, "the DEM has no height under the camera"});
+            continue;
+        }
+        if (!(*heightM > 0)) {
             char reason[96];
-            std::snprintf(reason, sizeof reason, "%.2f m above the take-off, at or below the ground",
-                          heightM);
+            std::snprintf(reason, sizeof reason, "%.2f m above the %s, at or below the ground", *heightM,
+                          terrain ? "terrain" : "take-off");
             poses.leftOut.push_back({posed.id, posed.utcUs, reason});
             continue;
         }
@@ -112,7 +130,7 @@ FlightImport importFlight(const fs::path& framesDir, const fs::path& logPath,
         frame.pose.latitudeDeg = pose.latitudeDeg;
         frame.pose.longitudeDeg = pose.longitudeDeg;
         frame.pose.altitudeM = posed.result.altitudeMslM;
-        frame.pose.heightAglM = heightM;
+        frame.pose.heightAglM = *heightM;
         frame.pose.headingDeg = pose.headingDeg;
         frame.pose.pitchDeg = pose.pitchDeg;
         frame.pose.rollDeg = pose.rollDeg;
@@ -140,7 +158,7 @@ FlightImport importFlight(const fs::path& framesDir, const fs::path& logPath,
     record.boresightPitchDeg = options.mounting.boresightPitchDeg;
     record.boresightRollDeg = options.mounting.boresightRollDeg;
     record.useGimbal = options.mounting.useGimbal;
-    record.heightSource = "takeoff";
+    record.heightSource = terrain ? "dem" : "takeoff";
     flight.importRecord = record;
     validateFlight(flight, options.flightFile.empty() ? csvPath : options.flightFile, false);
     return result;

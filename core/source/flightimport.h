@@ -15,6 +15,7 @@
 #include "flightlog/flightlogreader.h"
 #include "flightlog/framepose.h"
 #include "flightlog/timesync.h"
+#include "geo/terrain.h"
 #include "source/flight.h"
 
 namespace spectramap {
@@ -29,6 +30,10 @@ struct FlightImportOptions {
     std::optional<double> fovDeg;       // --camera-fov-deg, for rows of the telemetry without fov_deg
     // Where the flight will be written: cube paths are written relative to its folder.
     std::filesystem::path flightFile;
+    // --dem: the terrain (any GDAL raster, any CRS). Each frame's height above ground is then its altitude
+    // above sea level minus the terrain under the camera, and the flight names the DEM (relative to it), so
+    // processing georeferences on the terrain. Empty: flat ground at the take-off elevation.
+    std::filesystem::path demPath;
 };
 
 struct FlightImport {
@@ -42,8 +47,11 @@ struct FlightImport {
 };
 
 // Flat ground at the take-off elevation: the log's height above take-off where it has one, else the altitude
-// above sea level minus the take-off's (the log's first fix). Terrain replaces this one function.
+// above sea level minus the take-off's (the log's first fix).
 double heightAboveGroundM(const FramePoseResult& pose, double takeoffAltitudeMslM);
+// Over terrain: the altitude above sea level minus the terrain under the camera; nullopt where the terrain
+// has no height there.
+std::optional<double> heightAboveGroundM(const FramePoseResult& pose, const Terrain& terrain, const UtmZone& zone);
 
 // framesDir holds telemetry.csv (source/telemetrycsv.h's camera record) and the cubes. Throws Error naming
 // the file: telemetry or log unreadable, no camera fixes and no offset given, the offset not estimable

@@ -724,6 +724,12 @@ cli_test(flight-import-ulog-frames 0 "Frames: +12 frames kept, none left out" ${
          --frames ${WORK}/import_ulog/frames --log ${WORK}/import_ulog/log.ulg --out ${WORK}/import_ulog/flight.json)
 cli_test(flight-import-ulog-format 0 "Log: +PX4 ULog" ${CLI} flight import --frames ${WORK}/import_ulog/frames
          --log ${WORK}/import_ulog/log.ulg --out ${WORK}/import_ulog/f2.json)
+cli_test(flight-import-ulog-no-dem 0 "Ground: +flat at the take-off elevation [(]no --dem[)]" ${CLI} flight import
+         --frames ${WORK}/import_ulog/frames --log ${WORK}/import_ulog/log.ulg --out ${WORK}/import_ulog/f3.json)
+cli_test(flight-import-ulog-missing-dem 1 "/nonexistent/dem.tif" ${CLI} flight import
+         --frames ${WORK}/import_ulog/frames --log ${WORK}/import_ulog/log.ulg --dem /nonexistent/dem.tif
+         --out ${WORK}/import_ulog/f4.json)
 set_tests_properties(cli.flight-import-ulog-offset cli.flight-import-ulog-frames cli.flight-import-ulog-format
+                     cli.flight-import-ulog-no-dem cli.flight-import-ulog-missing-dem
                      PROPERTIES FIXTURES_REQUIRED import_ulog)
 cli_test(flight-no-action 2 "flight wants an action: import" ${CLI} flight)

@@ -2,6 +2,10 @@
 // time and GPS, the drone's ULog through the frames' poses; the imported poses must be the demo's.
 #include <gtest/gtest.h>
 
+#include <gdal_priv.h>
+#include <ogr_spatialref.h>
+
+#include <algorithm>
 #include <cmath>
 
 #include "enviwriter.h"
@@ -83,6 +87,56 @@ TEST_F(FlightImportCase, EstimatedOffsetGivesTheDemoPoses) {
     const Flight loaded = loadFlight(options.flightFile);
     ASSERT_EQ(loaded.frames.size(), demo().frames.size());
     EXPECT_EQ(loaded.frames[3].pose.latitudeDeg, import.flight.frames[3].pose.latitudeDeg);
+}
+
+// A constant-height GeoTIFF in geographic coordinates over [lon0, lon1] x [lat0, lat1].
+void writeFlatDem(const std::filesystem::path& path, double lon0, double lat0, double lon1, double lat1,
+                  double heightM) {
+    GDALAllRegister();
+    GDALDataset* ds = GetGDALDriverManager()->GetDriverByName("GTiff")->Create(path.c_str(), 20, 20, 1,
+                                                                                GDT_Float32, nullptr);
+    ASSERT_TRUE(ds);
+    double t[6] = {lon0, (lon1 - lon0) / 20, 0, lat1, 0, -(lat1 - lat0) / 20};
+    ds->SetGeoTransform(t);
+    OGRSpatialReference srs;
+    srs.importFromEPSG(4326);
+    ds->SetSpatialRef(&srs);
+    std::vector<float> cells(400, static_cast<float>(heightM));
+    ASSERT_EQ(ds->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, 20, 20, cells.data(), 20, 20, GDT_Float32, 0, 0),
+              CE_None);
+    GDALClose(ds);
+}
+
+// --dem: heights above ground from the altitude minus the terrain under the camera (ground 3 m above the
+// take-off here: 3 m less), the flight names the DEM; a DEM beside the flight leaves every frame out.
+TEST_F(FlightImportCase, ADemGivesTheHeightsAboveItsTerrainAndTheFlightNamesIt) {
+    test::TempDir dir;
+    test::writeImportCase(demo(), dir.path());
+    double lat0 = 90, lat1 = -90, lon0 = 180, lon1 = -180;
+    for (const FlightFrame& f : demo().frames) {
+        lat0 = std::min(lat0, f.pose.latitudeDeg), lat1 = std::max(lat1, f.pose.latitudeDeg);
+        lon0 = std::min(lon0, f.pose.longitudeDeg), lon1 = std::max(lon1, f.pose.longitudeDeg);
+    }
+    const FramePose& first = demo().frames.front().pose;
+    const double groundM = first.altitudeM - first.heightAglM + 3;
+    writeFlatDem(dir / "dem.tif", lon0 - 0.01, lat0 - 0.01, lon1 + 0.01, lat1 + 0.01, groundM);
+    FlightImportOptions options;
+    options.flightFile = dir / "flight.json";
+    options.demPath = dir / "dem.tif";
+    const FlightImport import = importFlight(dir / "frames", dir / "log.ulg", options);
+    ASSERT_EQ(import.flight.frames.size(), demo().frames.size());
+    for (std::size_t i = 0; i < demo().frames.size(); ++i)
+        EXPECT_NEAR(import.flight.frames[i].pose.heightAglM, demo().frames[i].pose.heightAglM - 3, 0.01);
+    EXPECT_EQ(import.flight.dem, std::filesystem::path("dem.tif")) << "relative to the flight file";
+    saveFlight(import.flight, options.flightFile);
+    const std::string text = readUserFile(options.flightFile);
+    EXPECT_TRUE(test::contains(text, "\"heightSource\": \"dem\""));
+    EXPECT_EQ(loadFlight(options.flightFile).resolve(loadFlight(options.flightFile).dem), dir / "dem.tif");
+
+    writeFlatDem(dir / "elsewhere.tif", lon1 + 1, lat1 + 1, lon1 + 1.1, lat1 + 1.1, groundM);
+    options.demPath = dir / "elsewhere.tif";
+    EXPECT_TRUE(test::contains(test::errorOf([&] { importFlight(dir / "frames", dir / "log.ulg", options); }),
+                               "the DEM has no height under the camera"));
 }
 
 TEST_F(FlightImportCase, BoresightTiltIsWrittenAsPitchAndRollAndReadBack) {
