@@ -1,5 +1,5 @@
 // spectramap-cli demo-data --out DIR [--frames N] [--size WxH] [--bands B] [--seed S] [--texture] [--raw]
-//                           [--write-reflectance]
+//                           [--write-reflectance] [--terrain]
 #include <QElapsedTimer>
 
 #include <algorithm>
@@ -62,6 +62,12 @@ int runDemoData(const QStringList& arguments) {
          "grey_panel.csv), a lens-cap dark cube "
          "(dark.img) and a library of the materials' reflectance spectra. Calibrate it with "
          "`spectramap-cli calibrate`."});
+    parser.addOption(
+        {"terrain",
+         "Fly over a hill (4 m) and a 3 m bank instead of flat ground, at a constant altitude, and write what "
+         "a field team brings home: frames/telemetry.csv with only the camera's time (2.5 s behind GPS) "
+         "and GPS, the drone's PX4 log (log.ulg) and the terrain (dem.tif). Import it with "
+         "`spectramap-cli flight import --frames OUT/frames --log OUT/log.ulg --dem OUT/dem.tif`."});
     parser.addOption({"write-reflectance",
                       "Also write each frame's true reflectance as float32 ENVI cubes in reflectance/."});
     int exitCode = 0;
@@ -87,6 +93,7 @@ int runDemoData(const QStringList& arguments) {
     options.textured = parser.isSet("texture");
     options.raw = parser.isSet("raw");
     options.writeReflectance = parser.isSet("write-reflectance");
+    options.terrain = parser.isSet("terrain");
     if (!parseSize(parser.value("size"), options.widthPx, options.heightPx)) {
         printError("--size wants WIDTHxHEIGHT with positive numbers, such as 200x200");
         return kExitUsage;
@@ -106,6 +113,10 @@ int runDemoData(const QStringList& arguments) {
         options.bands, result.truthFile.filename().string().c_str(),
         result.libraryFile.filename().string().c_str(), result.library.size(), timer.elapsed() / 1000.0);
     if (options.raw) printRawSummary(result);
+    if (options.terrain)
+        std::printf("field record: camera record %s (camera clock %.3f s behind GPS), drone log %s, DEM %s\n",
+                    result.cameraRecordFile.string().c_str(), options.cameraLagS,
+                    result.logFile.string().c_str(), result.demFile.string().c_str());
     return kExitOk;
 }
 

@@ -10,19 +10,25 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <string>
 #include <thread>
 
 #include "calibrate/panelsfile.h"
 #include "cube/cubewriter.h"
+#include "demo/demofieldrecord.h"
 #include "demo/demonoise.h"
 #include "demo/demopanels.h"
 #include "demo/demospectra.h"
+#include "demo/demoterrain.h"
 #include "demo/materialmodels.h"
 #include "demo/rawcamera.h"
 #include "demo/texturedscene.h"
+#include "flightlog/ulogwriter.h"
+#include "geo/framegeoreferencer.h"
 #include "spectral/libraryjson.h"
 #include "util/error.h"
 
@@ -79,7 +85,8 @@ struct RowTargets {
 
 void renderRows(const DemoFlightOptions& options, const DemoFramePlan& frame, const DemoScene& scene,
                 const SpectralTables& tables, const SpectralTables* reflectanceTables,
-                const RawFrameCamera* raw, int firstRow, int endRow, const RowTargets& target) {
+                const RawFrameCamera* raw, const FrameGeoreferencer* terrainView, int firstRow, int endRow,
+                const RowTargets& target) {
     const FrameAxes axes = frameAxes(options, frame);
     const int width = options.widthPx, height = options.heightPx, bands = options.bands;
     const float* noise0 = noiseTable().data();
@@ -94,7 +101,12 @@ void renderRows(const DemoFlightOptions& options, const DemoFramePlan& frame, co
     std::array<int, 4> materials{};
     GroundTexture texture;
 
+    const DemoUtmOrigin& origin = DemoScene::origin();
     auto ground = [&](double xPx, double yPx) {
+        if (terrainView) {  // where the pixel's ray meets the terrain
+            const UtmPoint p = terrainView->toMap(xPx, yPx);
+            return LocalPointM{p.eastingM - origin.eastingM, p.northingM - origin.northingM};
+        }
         const double u = (xPx - width / 2.0) * axes.gsdM, v = (height / 2.0 - yPx) * axes.gsdM;
         return LocalPointM{frame.eastM + u * axes.rightE + v * axes.forwardE,
                            frame.northM + u * axes.rightN + v * axes.forwardN};
@@ -283,6 +295,8 @@ void validateDemoFlightOptions(const DemoFlightOptions& o) {
     if (!(o.heightAglM > 0 && o.heightAglM < 10000)) fail("heightAglM must be > 0 (and below 10 km)");
     if (!(o.fovDeg > 0 && o.fovDeg < 180)) fail("fovDeg must be between 0 and 180 (exclusive)");
     if (!(o.overlap >= 0 && o.overlap < 0.95)) fail("overlap must be in [0, 0.95)");
+    if (o.raw && o.terrain) fail("the terrain demo has no raw mode");
+    if (!(o.cameraLagS > -3600 && o.cameraLagS < 3600)) fail("cameraLagS must be within an hour");
     if (o.raw && (o.widthPx < 32 || o.heightPx < 32))
         fail("raw frames must be at least 32 x 32 pixels (the reference panels need whole pixels), not " +
              std::to_string(o.widthPx) + " x " + std::to_string(o.heightPx));
@@ -348,7 +362,8 @@ std::vector<DemoFramePlan> planDemoFlight(const DemoFlightOptions& options) {
             f.pose.latitudeDeg = geo.latitudeDeg;
             f.pose.longitudeDeg = geo.longitudeDeg;
             f.pose.altitudeM = DemoScene::kGroundElevationM + f.heightAglM;
-            f.pose.heightAglM = f.heightAglM;
+            f.pose.heightAglM =
+                options.terrain ? f.pose.altitudeM - demoTerrainHeightMslM(f.eastM, f.northM) : f.heightAglM;
             // Telemetry headings are from true north; the frames are laid out on the UTM grid, which is
             // turned by the meridian convergence gamma (grid north clockwise from true north): true = grid +
             // gamma.
@@ -428,6 +443,15 @@ Cube renderFrame(const DemoFlightOptions& options, const DemoFramePlan& frame,
         raw.darkDn.assign(dark.begin(), dark.end());
         raw.panels = panels;
     }
+    // Over the terrain, the frame as the pipeline georeferences it: the pose's true-north heading and
+    // altitude, the ray marched to the terrain.
+    std::optional<FrameGeoreferencer> terrainView;
+    if (options.terrain) {
+        const DemoUtmOrigin& origin = DemoScene::origin();
+        terrainView.emplace(CameraModel::fromFov(options.widthPx, options.heightPx, frame.fovDeg),
+                            CameraPose::fromFrame(frame.pose), UtmZone{origin.zone, origin.northernHemisphere},
+                            HeadingReference::TrueNorth, std::make_shared<DemoTerrain>());
+    }
     threads = renderThreads(options, threads);
     std::uint8_t* data = cube.samples<std::uint8_t>();
     float* reflectance = trueReflectance ? trueReflectance->samples<float>() : nullptr;
@@ -439,7 +463,7 @@ Cube renderFrame(const DemoFlightOptions& options, const DemoFramePlan& frame,
         target.labels = centreLabels ? centreLabels->data() : nullptr;
         target.reflectance = reflectance ? reflectance + first * rowSamples : nullptr;
         renderRows(options, frame, scene, tables, wantReflectance ? &reflectanceTables : nullptr,
-                   options.raw ? &raw : nullptr, first, end, target);
+                   options.raw ? &raw : nullptr, terrainView ? &*terrainView : nullptr, first, end, target);
     };
     std::vector<std::thread> pool;
     for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
@@ -588,6 +612,25 @@ SpectralLibrary pickedLibrary(const DemoFlightOptions& options, const Flight& fl
     return library;
 }
 
+// What a field team brings home over the terrain: the camera's record, the drone's log and the DEM; the
+// flight (the true poses) names the DEM.
+void writeFieldRecord(const DemoFlightOptions& options, const std::vector<DemoFramePlan>& plan,
+                      const LabelRaster& truth, const fs::path& outDir, DemoFlightResult& result) {
+    result.demFile = outDir / "dem.tif";
+    writeDemoDem(truth, result.demFile);
+    result.flight.dem = "dem.tif";
+    result.cameraRecordFile = outDir / "frames" / "telemetry.csv";
+    writeDemoCameraRecord(result.flight, result.cameraRecordFile, options.cameraLagS);
+    // The take-off, on the terrain before the first frame (the flat-ground fallback's ground).
+    const DemoFramePlan& first = plan.front();
+    const double heading = first.headingDeg * kDegToRad;
+    const double takeoffGroundM =
+        demoTerrainHeightMslM(first.eastM - kDemoTakeoffBeforeFirstFrameM * std::sin(heading),
+                              first.northM - kDemoTakeoffBeforeFirstFrameM * std::cos(heading));
+    result.logFile = outDir / "log.ulg";
+    writeULog(demoDroneLog(result.flight, takeoffGroundM), result.logFile);
+}
+
 void createFolder(const fs::path& folder) {
     std::error_code ec;
     fs::create_directories(folder, ec);
@@ -610,7 +653,7 @@ DemoFlightResult generateDemoFlight(const DemoFlightOptions& options, const fs::
 
     Flight& flight = result.flight;
     flight.name = std::string("Spectramap demo flight (") + (options.raw ? "raw counts, " : "") +
-                  (options.textured ? "textured, " : "") + "seed " + std::to_string(options.seed) + ")";
+                  (options.textured ? "textured, " : "") + (options.terrain ? "hill and bank, " : "") + "seed " + std::to_string(options.seed) + ")";
     flight.camera.model = kCameraModel;
     flight.camera.widthPx = options.widthPx;
     flight.camera.heightPx = options.heightPx;
@@ -663,7 +706,9 @@ DemoFlightResult generateDemoFlight(const DemoFlightOptions& options, const fs::
     }
 
     // The texture varies at the centimetre scale: a finer truth keeps it.
-    writeLabelRaster(renderDemoTruth(plan, options, options.textured ? 0.02 : 0.1), result.truthFile);
+    const LabelRaster truth = renderDemoTruth(plan, options, options.textured ? 0.02 : 0.1);
+    writeLabelRaster(truth, result.truthFile);
+    if (options.terrain) writeFieldRecord(options, plan, truth, outDir, result);
 
     if (options.raw) {
         // What the field team brings home besides the frames: the lens-cap frame and the panels' notes.

@@ -41,6 +41,13 @@ struct DemoFlightOptions {
     // says its cubes are raw and carries no calibration (what `spectramap-cli calibrate` adds). Frames of at
     // least 32 x 32 pixels.
     bool raw = false;
+    // Over the hill and bank of demo/demoterrain.h instead of flat ground: every pixel samples the scene where
+    // its ray meets that terrain, the drone flies at a constant altitude (90 m + heightAglM above sea level)
+    // and the folder also holds what a field team brings home: frames/telemetry.csv (the camera's time and
+    // GPS only, its clock cameraLagS behind GPS time), log.ulg (the drone's PX4 log) and dem.tif. Not with
+    // raw.
+    bool terrain = false;
+    double cameraLagS = 2.5;  // options.terrain: camera clock + cameraLagS = GPS time
     // Also write each frame's true reflectance as float32 ENVI cubes in reflectance/ (tests, figures).
     bool writeReflectance = false;
 };
@@ -50,7 +57,7 @@ struct DemoFramePlan {
     int id = 0;
     double eastM = 0, northM = 0;  // footprint centre
     double headingDeg = 0;
-    double heightAglM = 0;
+    double heightAglM = 0;  // above the demo's 90 m plain (pose.heightAglM: above the terrain under it)
     double fovDeg = 0;
     std::int64_t timeUtcMs = 0;
     double illumination = 1.0;  // relative irradiance of this frame (sun angle, haze)
@@ -103,6 +110,8 @@ struct DemoFlightResult {
     std::filesystem::path libraryFile;  // outDir/library.json
     // options.raw: outDir/dark.img, outDir/panels.json (with outDir/grey_panel.csv).
     std::filesystem::path darkFile, panelsFile;
+    // options.terrain: outDir/frames/telemetry.csv, outDir/log.ulg, outDir/dem.tif.
+    std::filesystem::path cameraRecordFile, logFile, demFile;
     std::vector<std::filesystem::path> reflectanceFiles;  // options.writeReflectance: one per frame
     // options.raw: samples of the frames at 255 (saturated; the exposures keep the white panel below it).
     std::size_t saturatedSamples = 0;
@@ -114,7 +123,8 @@ struct DemoFlightResult {
 // Writes outDir/flight.json, outDir/frames/frame_NNN.img (+ .hdr), outDir/truth.tif and outDir/library.json,
 // creating outDir if needed. The library holds, per material seen, the pixel deepest inside a patch of it
 // over all frames (as a user would click it), with its DN spectrum; with options.raw the materials'
-// reflectance spectra instead (demoReflectanceLibrary), and the dark cube and panels file besides.
+// reflectance spectra instead (demoReflectanceLibrary), and the dark cube and panels file besides; with
+// options.terrain the camera record, the drone's log and the DEM besides (the flight names the DEM).
 // Throws Error naming the file that failed.
 DemoFlightResult generateDemoFlight(const DemoFlightOptions& options, const std::filesystem::path& outDir);
 
