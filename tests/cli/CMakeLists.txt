@@ -732,4 +732,45 @@ cli_test(flight-import-ulog-missing-dem 1 "/nonexistent/dem.tif" ${CLI} flight i
 set_tests_properties(cli.flight-import-ulog-offset cli.flight-import-ulog-frames cli.flight-import-ulog-format
                      cli.flight-import-ulog-no-dem cli.flight-import-ulog-missing-dem
                      PROPERTIES FIXTURES_REQUIRED import_ulog)
+# demo-data --terrain: the field team's folder (frames with the camera's time and GPS only, 2.5 s behind GPS,
+# the drone's PX4 log, the DEM) imported with and without the DEM, processed and compared with the truth. With
+# the DEM every class keeps an IoU >= 0.9 and the edges sit within a GSD (0.12 m); flat ground at the take-off
+# elevation loses the crop rows on the hill and the soil on the bank (the figures in docs/flight-track.md).
+set(TERRAIN ${WORK}/demo-terrain)
+cli_test(demo-terrain-data 0 "field record: camera record .*telemetry[.]csv [(]camera clock 2[.]500 s behind GPS[)], drone log .*log[.]ulg, DEM .*dem[.]tif"
+         ${CLI} demo-data --terrain --frames 12 --out ${TERRAIN})
+set_tests_properties(cli.demo-terrain-data PROPERTIES FIXTURES_SETUP demo_terrain)
+cli_test(demo-terrain-import-dem 0 "Clock: +time offset 2[.]50[01] s [+]- 0[.]00[0-9] s [(]estimated from 12 of 12 camera GPS fixes"
+         ${CLI} flight import --frames ${TERRAIN}/frames --log ${TERRAIN}/log.ulg --dem ${TERRAIN}/dem.tif
+         --camera-fov-deg 35 --out ${TERRAIN}/imported_dem.json)
+cli_test(demo-terrain-import-flat 0 "Ground: +flat at the take-off elevation [(]no --dem[)]"
+         ${CLI} flight import --frames ${TERRAIN}/frames --log ${TERRAIN}/log.ulg --camera-fov-deg 35
+         --out ${TERRAIN}/imported_flat.json)
+set_tests_properties(cli.demo-terrain-import-dem PROPERTIES FIXTURES_REQUIRED demo_terrain
+                     FIXTURES_SETUP demo_terrain_import_dem)
+set_tests_properties(cli.demo-terrain-import-flat PROPERTIES FIXTURES_REQUIRED demo_terrain
+                     FIXTURES_SETUP demo_terrain_import_flat)
+foreach(ground dem flat)
+  cli_test(demo-terrain-process-${ground} 0 "12 of 12 frames" ${CLI} process --flight ${TERRAIN}/imported_${ground}.json
+           --library ${TERRAIN}/library.json --out ${TERRAIN}/map_${ground}.gpkg)
+  set_tests_properties(cli.demo-terrain-process-${ground} PROPERTIES FIXTURES_REQUIRED demo_terrain_import_${ground}
+                       FIXTURES_SETUP demo_terrain_map_${ground})
+endforeach()
+set(terrain_classes crop grass bare-soil concrete water wood-pile blue-tarp)
+foreach(class ${terrain_classes})
+  string(REPLACE "-" " " class_name ${class})
+  cli_test(demo-terrain-iou-dem-${class} 0 "^${class_name} +(0[.]9[0-9]{2}|1[.]000) " ${CLI} evaluate-map
+           --map ${TERRAIN}/map_dem.gpkg --truth ${TERRAIN}/truth.tif)
+  set_tests_properties(cli.demo-terrain-iou-dem-${class} PROPERTIES FIXTURES_REQUIRED demo_terrain_map_dem)
+endforeach()
+cli_test(demo-terrain-edges-dem 0 "edge error mean [0-9.]+ m, median 0[.]0[0-9]{2} m, p90 0[.](0[0-9]{2}|1[01][0-9]) m"
+         ${CLI} evaluate-map --map ${TERRAIN}/map_dem.gpkg --truth ${TERRAIN}/truth.tif)
+set_tests_properties(cli.demo-terrain-edges-dem PROPERTIES FIXTURES_REQUIRED demo_terrain_map_dem)
+# Without the DEM: the crop on the hill and the soil by the bank fall well below (0.49 and 0.58 on this flight).
+foreach(class crop bare-soil)
+  string(REPLACE "-" " " class_name ${class})
+  cli_test(demo-terrain-iou-flat-${class} 0 "^${class_name} +0[.][0-7][0-9]{2} " ${CLI} evaluate-map
+           --map ${TERRAIN}/map_flat.gpkg --truth ${TERRAIN}/truth.tif)
+  set_tests_properties(cli.demo-terrain-iou-flat-${class} PROPERTIES FIXTURES_REQUIRED demo_terrain_map_flat)
+endforeach()
 cli_test(flight-no-action 2 "flight wants an action: import" ${CLI} flight)
