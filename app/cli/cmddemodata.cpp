@@ -64,7 +64,8 @@ int runDemoData(const QStringList& arguments) {
          "`spectramap-cli calibrate`."});
     parser.addOption(
         {"terrain",
-         "Fly over a hill (4 m) and a 3 m bank instead of flat ground, at a constant altitude, and write what "
+         "Fly over a hill (4 m) and a 3 m bank instead of flat ground, at a constant altitude, and write "
+         "what "
          "a field team brings home: frames/telemetry.csv with only the camera's time (2.5 s behind GPS) "
          "and GPS, the drone's PX4 log (log.ulg) and the terrain (dem.tif). Import it with "
          "`spectramap-cli flight import --frames OUT/frames --log OUT/log.ulg --dem OUT/dem.tif`."});

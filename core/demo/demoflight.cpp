@@ -449,8 +449,9 @@ Cube renderFrame(const DemoFlightOptions& options, const DemoFramePlan& frame,
     if (options.terrain) {
         const DemoUtmOrigin& origin = DemoScene::origin();
         terrainView.emplace(CameraModel::fromFov(options.widthPx, options.heightPx, frame.fovDeg),
-                            CameraPose::fromFrame(frame.pose), UtmZone{origin.zone, origin.northernHemisphere},
-                            HeadingReference::TrueNorth, std::make_shared<DemoTerrain>());
+                            CameraPose::fromFrame(frame.pose),
+                            UtmZone{origin.zone, origin.northernHemisphere}, HeadingReference::TrueNorth,
+                            std::make_shared<DemoTerrain>());
     }
     threads = renderThreads(options, threads);
     std::uint8_t* data = cube.samples<std::uint8_t>();
@@ -653,7 +654,8 @@ DemoFlightResult generateDemoFlight(const DemoFlightOptions& options, const fs::
 
     Flight& flight = result.flight;
     flight.name = std::string("Spectramap demo flight (") + (options.raw ? "raw counts, " : "") +
-                  (options.textured ? "textured, " : "") + (options.terrain ? "hill and bank, " : "") + "seed " + std::to_string(options.seed) + ")";
+                  (options.textured ? "textured, " : "") + (options.terrain ? "hill and bank, " : "") +
+                  "seed " + std::to_string(options.seed) + ")";
     flight.camera.model = kCameraModel;
     flight.camera.widthPx = options.widthPx;
     flight.camera.heightPx = options.heightPx;

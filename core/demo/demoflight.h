@@ -41,11 +41,11 @@ struct DemoFlightOptions {
     // says its cubes are raw and carries no calibration (what `spectramap-cli calibrate` adds). Frames of at
     // least 32 x 32 pixels.
     bool raw = false;
-    // Over the hill and bank of demo/demoterrain.h instead of flat ground: every pixel samples the scene where
-    // its ray meets that terrain, the drone flies at a constant altitude (90 m + heightAglM above sea level)
-    // and the folder also holds what a field team brings home: frames/telemetry.csv (the camera's time and
-    // GPS only, its clock cameraLagS behind GPS time), log.ulg (the drone's PX4 log) and dem.tif. Not with
-    // raw.
+    // Over the hill and bank of demo/demoterrain.h instead of flat ground: every pixel samples the scene
+    // where its ray meets that terrain, the drone flies at a constant altitude (90 m + heightAglM above sea
+    // level) and the folder also holds what a field team brings home: frames/telemetry.csv (the camera's time
+    // and GPS only, its clock cameraLagS behind GPS time), log.ulg (the drone's PX4 log) and dem.tif. Not
+    // with raw.
     bool terrain = false;
     double cameraLagS = 2.5;  // options.terrain: camera clock + cameraLagS = GPS time
     // Also write each frame's true reflectance as float32 ENVI cubes in reflectance/ (tests, figures).

@@ -35,7 +35,9 @@ std::optional<double> DemoTerrain::heightMslM(const UtmPoint& point) const {
     return demoTerrainHeightMslM(point.eastingM - origin.eastingM, point.northingM - origin.northingM);
 }
 
-double DemoTerrain::minHeightMslM() const { return DemoScene::kGroundElevationM; }
+double DemoTerrain::minHeightMslM() const {
+    return DemoScene::kGroundElevationM;
+}
 double DemoTerrain::maxHeightMslM() const {
     return DemoScene::kGroundElevationM + kHillHeightM + kBankHeightM;
 }

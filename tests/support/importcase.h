@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "demo/demoflight.h"
 #include "demo/demofieldrecord.h"
+#include "demo/demoflight.h"
 #include "flightlog/ulogwriter.h"
 #include "util/utctime.h"
 
@@ -20,7 +20,9 @@ namespace spectramap::test {
 inline constexpr double kImportCaseCameraLagS = 2.5;  // camera clock + 2.5 s = GPS time
 
 // The drone's log: positions and attitudes at 10 Hz and at every frame (demo/demofieldrecord.h).
-inline FlightLog importCaseLog(const Flight& flight) { return demoDroneLog(flight); }
+inline FlightLog importCaseLog(const Flight& flight) {
+    return demoDroneLog(flight);
+}
 
 // frames/telemetry.csv (the camera's record: cube, camera time, GPS) and log.ulg in dir. lastFrameLateS
 // moves the last frame's camera time (not its fix) that much later: a frame the log does not cover.
