@@ -735,7 +735,7 @@ set_tests_properties(cli.flight-import-ulog-offset cli.flight-import-ulog-frames
 # demo-data --terrain: the field team's folder (frames with the camera's time and GPS only, 2.5 s behind GPS,
 # the drone's PX4 log, the DEM) imported with and without the DEM, processed and compared with the truth. With
 # the DEM every class keeps an IoU >= 0.9 and the edges sit within a GSD (0.12 m); flat ground at the take-off
-# elevation loses the crop rows on the hill and the soil on the bank (the figures in docs/flight-track.md).
+# elevation loses the crop rows on the hill and the soil by the bank's west end (figures: docs/flight-track.md).
 set(TERRAIN ${WORK}/demo-terrain)
 cli_test(demo-terrain-data 0 "field record: camera record .*telemetry[.]csv [(]camera clock 2[.]500 s behind GPS[)], drone log .*log[.]ulg, DEM .*dem[.]tif"
          ${CLI} demo-data --terrain --frames 12 --out ${TERRAIN})

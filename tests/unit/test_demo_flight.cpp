@@ -17,6 +17,7 @@
 #include "demo/demoflight.h"
 #include "demo/demoscene.h"
 #include "demo/materialmodels.h"
+#include "demoflightfixture.h"
 #include "source/flight.h"
 #include "spectral/libraryjson.h"
 #include "testdata.h"
@@ -74,26 +75,11 @@ double overlapFraction(const Box& a, const Box& b) {
     return w * h / ((a.east - a.west) * (a.north - a.south));
 }
 
+DemoFlightOptions defaultDemoOptions() {
+    return {};
+}
 // One generated default flight shared by the tests that only read it (generation is the slow part).
-class DemoFlightFiles : public ::testing::Test {
-  protected:
-    static void SetUpTestSuite() {
-        dir_ = new test::TempDir();
-        result_ = new DemoFlightResult(generateDemoFlight(DemoFlightOptions{}, dir_->path()));
-    }
-    static void TearDownTestSuite() {
-        delete result_;
-        delete dir_;
-    }
-    static const fs::path& dir() { return dir_->path(); }
-    static const DemoFlightResult& result() { return *result_; }
-
-  private:
-    static test::TempDir* dir_;
-    static DemoFlightResult* result_;
-};
-test::TempDir* DemoFlightFiles::dir_ = nullptr;
-DemoFlightResult* DemoFlightFiles::result_ = nullptr;
+class DemoFlightFiles : public test::GeneratedDemoFlight<defaultDemoOptions> {};
 
 }  // namespace
 

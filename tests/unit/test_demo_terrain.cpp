@@ -13,6 +13,7 @@
 #include "demo/demoflight.h"
 #include "demo/demoscene.h"
 #include "demo/demoterrain.h"
+#include "demoflightfixture.h"
 #include "flightlog/flightlogreader.h"
 #include "geo/framegeoreferencer.h"
 #include "source/flight.h"
@@ -60,25 +61,8 @@ TEST(DemoTerrain, SurfaceHasAHillAndABankAcrossPartOfTheSite) {
     EXPECT_EQ(terrain.maxHeightMslM(), 97);
 }
 
-class DemoTerrainFiles : public ::testing::Test {
-  protected:
-    static void SetUpTestSuite() {
-        dir_ = new test::TempDir();
-        result_ = new DemoFlightResult(generateDemoFlight(terrainOptions(), dir_->path()));
-    }
-    static void TearDownTestSuite() {
-        delete result_;
-        delete dir_;
-    }
-    static const fs::path& dir() { return dir_->path(); }
-    static const DemoFlightResult& result() { return *result_; }
-
-  private:
-    static test::TempDir* dir_;
-    static DemoFlightResult* result_;
-};
-test::TempDir* DemoTerrainFiles::dir_ = nullptr;
-DemoFlightResult* DemoTerrainFiles::result_ = nullptr;
+// The terrain flight of 12 small frames, generated once for the tests that read it.
+class DemoTerrainFiles : public test::GeneratedDemoFlight<terrainOptions> {};
 
 TEST_F(DemoTerrainFiles, PixelsSampleTheSceneWhereTheirRaysMeetTheWrittenDem) {
     // The written DEM (read as any user's DEM), not the analytic surface the frames were rendered on: the
