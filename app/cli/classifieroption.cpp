@@ -40,15 +40,17 @@ void addClassifierOptions(QCommandLineParser& parser) {
                       "(bands the header's bbl marks bad and bands without data in any pixel are always "
                       "left out).",
                       "ranges"});
-    parser.addOption({"bands",
-                      "The band numbers to compare over, counted from 1 as ENVI and GDAL do, e.g. 1-120,135-218 "
-                      "(default: every band; the cube's bad and empty bands are left out all the same).",
-                      "ranges"});
+    parser.addOption(
+        {"bands",
+         "The band numbers to compare over, counted from 1 as ENVI and GDAL do, e.g. 1-120,135-218 "
+         "(default: every band; the cube's bad and empty bands are left out all the same).",
+         "ranges"});
 }
 
 bool readBandSelectionOptions(const QCommandLineParser& parser, BandSelection& selection) {
     try {
-        if (parser.isSet("exclude-nm")) selection.excludeNm = parseNmRanges(parser.value("exclude-nm").toStdString());
+        if (parser.isSet("exclude-nm"))
+            selection.excludeNm = parseNmRanges(parser.value("exclude-nm").toStdString());
     } catch (const Error& e) {
         printError(std::string("--exclude-nm: ") + e.what());
         return false;

@@ -19,7 +19,8 @@ namespace spectramap::cli {
 
 inline constexpr const char* kDefaultClassifierId = "classifiers.sam";
 
-// --classifier and --measure (and no --threshold: its help text differs by command), --exclude-nm and --bands.
+// --classifier and --measure (and no --threshold: its help text differs by command), --exclude-nm and
+// --bands.
 void addClassifierOptions(QCommandLineParser& parser);
 // --exclude-nm FROM-TO,... (wavelengths) and --bands FIRST-LAST,... (band numbers to use): left out besides
 // the cube's bad bands. Prints the problem and returns false on a bad value; an option not given keeps

@@ -34,10 +34,10 @@ void printImport(const FlightImport& import, const std::filesystem::path& out) {
     std::printf("Track:        %s\n", describeTrack(import).c_str());
     std::printf("Frames:       %s\n", describeFramePoses(import.poses).c_str());
     std::printf("Ground:       %s\n", import.flight.dem.empty()
-                                           ? "flat at the take-off elevation (no --dem)"
-                                           : ("the DEM " + import.flight.dem.string() +
-                                              ": heights above ground from altitude minus the terrain")
-                                                 .c_str());
+                                          ? "flat at the take-off elevation (no --dem)"
+                                          : ("the DEM " + import.flight.dem.string() +
+                                             ": heights above ground from altitude minus the terrain")
+                                                .c_str());
     for (const std::string& note : import.poses.notes) std::printf("Note:         %s\n", note.c_str());
     for (const std::string& warning : import.warnings) std::printf("Warning:      %s\n", warning.c_str());
     std::printf("Wrote %s\n", out.string().c_str());
@@ -78,11 +78,12 @@ int import(const QStringList& arguments) {
     parser.addOption({"no-gimbal", "Ignore the log's gimbal angles (a camera fixed to the drone's frame)."});
     parser.addOption(
         {"camera-fov-deg", "Field of view across the image width, for rows without fov_deg.", "degrees"});
-    parser.addOption({"dem",
-                      "The terrain (DEM/DSM, any GDAL raster in any CRS): heights above ground from the log's "
-                      "altitude minus the terrain under the camera, and the flight georeferences on it "
-                      "(default: flat ground at the take-off elevation).",
-                      "file"});
+    parser.addOption(
+        {"dem",
+         "The terrain (DEM/DSM, any GDAL raster in any CRS): heights above ground from the log's "
+         "altitude minus the terrain under the camera, and the flight georeferences on it "
+         "(default: flat ground at the take-off elevation).",
+         "file"});
     parser.addOption({"out", "The flight file to write (default DIR/flight.json).", "file"});
     int exitCode = 0;
     if (!parseOrExplain(parser, arguments, exitCode)) return exitCode;

@@ -56,9 +56,8 @@ ClassificationOutcome classifyFrame(const PluginRegistry& registry, const Classi
                 const int label = outcome.result.labels[static_cast<std::size_t>(y) * width + x];
                 if (label == 0) continue;
                 const std::vector<double> spectrum =
-                    request.calibration
-                        ? request.calibration->applied(request.cube->spectrumAsDouble(x, y))
-                        : request.cube->spectrumAsDouble(x, y);
+                    request.calibration ? request.calibration->applied(request.cube->spectrumAsDouble(x, y))
+                                        : request.cube->spectrumAsDouble(x, y);
                 std::vector<double>& sum = outcome.classMeans[label];
                 if (sum.empty()) sum.assign(spectrum.size(), 0.0);
                 for (std::size_t b = 0; b < spectrum.size(); ++b) sum[b] += spectrum[b];

@@ -32,14 +32,15 @@ const SpectralLibrary& Workspace::library() const {
 void Workspace::setFlight(std::optional<Flight> flight) {
     flight_ = std::move(flight);
     // Calibration inputs belong to one flight: another flight's are not kept in this session.
-    if (!calibrationInputs_.isEmpty() &&
-        (!flight_ || calibrationInputsFlight(calibrationInputs_) != QString::fromStdString(flight_->file.string())))
+    if (!calibrationInputs_.isEmpty() && (!flight_ || calibrationInputsFlight(calibrationInputs_) !=
+                                                          QString::fromStdString(flight_->file.string())))
         calibrationInputs_ = {};
     emit flightChanged();
     emit sessionChanged(false);
 }
 
-void Workspace::setCube(std::shared_ptr<const Cube> cube, const QString& path, const QString& title, int frameId) {
+void Workspace::setCube(std::shared_ptr<const Cube> cube, const QString& path, const QString& title,
+                        int frameId) {
     cube_ = std::move(cube);
     dataBands_.reset();
     cubePath_ = path;
@@ -84,7 +85,11 @@ std::optional<BandAffine> Workspace::shownCalibration() const {
     try {
         return stored->calibration.affineFor(frame->integrationMs, frame->timeUtcMs);
     } catch (const Error& e) {
-        throw Error(tr("%1: frame %2: %3").arg(cubePath_).arg(frame->id).arg(QString::fromUtf8(e.what())).toStdString());
+        throw Error(tr("%1: frame %2: %3")
+                        .arg(cubePath_)
+                        .arg(frame->id)
+                        .arg(QString::fromUtf8(e.what()))
+                        .toStdString());
     }
 }
 

@@ -84,7 +84,9 @@ class Workspace : public QObject {
 
     // The shown cube's newest classification; a result for a cube no longer shown is dropped (false).
     bool setClassification(std::optional<ClassificationOutcome> outcome);
-    const ClassificationOutcome* classification() const { return classification_ ? &*classification_ : nullptr; }
+    const ClassificationOutcome* classification() const {
+        return classification_ ? &*classification_ : nullptr;
+    }
 
     const ClassificationSettings& classificationSettings() const { return settings_; }
     void setClassificationSettings(const ClassificationSettings& settings);

@@ -100,7 +100,8 @@ class ULogParser {
             const std::size_t body = at + kMessageHeaderBytes;
             if (length > limit - body) {
                 if (limit == size_) {
-                    cutShort(at, "a '" + typeText(type) + "' message of " + std::to_string(length) + " bytes");
+                    cutShort(at,
+                             "a '" + typeText(type) + "' message of " + std::to_string(length) + " bytes");
                     break;
                 }
                 at = limit;

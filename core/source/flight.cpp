@@ -61,7 +61,8 @@ std::string radiometryToJson(const Radiometry& r) {
             out += ",\n      \"illumination\": [";
             for (std::size_t i = 0; i < c.illumination.size(); ++i) {
                 const IlluminationSample& sample = c.illumination[i];
-                out += std::string(i ? "," : "") + "\n        { \"frame\": " + std::to_string(sample.frameId) +
+                out += std::string(i ? "," : "") +
+                       "\n        { \"frame\": " + std::to_string(sample.frameId) +
                        ", \"timeUtc\": " + jsonString(formatUtcTime(sample.timeUtcMs)) +
                        ", \"relative\": " + jsonNumbers(sample.relative) + " }";
             }
@@ -92,7 +93,6 @@ std::string importRecordToJson(const FlightImportRecord& r) {
 
 // ---- reading
 // -------------------------------------------------------------------------------------------------
-
 
 // 1-based line and column of a byte offset, for JSON syntax errors.
 std::string describeOffset(const QByteArray& bytes, int offset) {
@@ -133,7 +133,8 @@ Radiometry radiometryFromJson(const QJsonObject& object, const fs::path& file) {
             const QJsonArray samples = c.array("illumination");
             for (qsizetype i = 0; i < samples.size(); ++i) {
                 const std::string where = "radiometry.calibration.illumination[" + std::to_string(i) + "]";
-                if (!samples[i].isObject()) c.fail("illumination[" + std::to_string(i) + "] must be an object");
+                if (!samples[i].isObject())
+                    c.fail("illumination[" + std::to_string(i) + "] must be an object");
                 const QJsonObject sampleObject = samples[i].toObject();
                 const JsonFieldReader f(sampleObject, file, where);
                 IlluminationSample sample;
@@ -194,7 +195,8 @@ void validateFlight(const Flight& flight, const fs::path& sourcePath, bool check
         throwFileError(sourcePath, std::string("\"truth\" ") + kOnlyPathsAccepted);
     if (isGdalVirtualPath(flight.library))
         throwFileError(sourcePath, std::string("\"library\" ") + kOnlyPathsAccepted);
-    if (isGdalVirtualPath(flight.dem)) throwFileError(sourcePath, std::string("\"dem\" ") + kOnlyPathsAccepted);
+    if (isGdalVirtualPath(flight.dem))
+        throwFileError(sourcePath, std::string("\"dem\" ") + kOnlyPathsAccepted);
 
     try {
         flight.radiometry.validate(camera.bands);
@@ -387,7 +389,8 @@ Flight flightFromJson(const std::string& json, const fs::path& sourcePath) {
         }
         flight.frames.push_back(std::move(frame));
     }
-    // Version 1 had no radiometry: a key of that name there is someone else's and ignored, as unknown keys are.
+    // Version 1 had no radiometry: a key of that name there is someone else's and ignored, as unknown keys
+    // are.
     if (version >= 2) flight.dem = top.optionalString("dem");
     if (version >= 2 && top.has("radiometry"))
         flight.radiometry = radiometryFromJson(top.object("radiometry"), sourcePath);

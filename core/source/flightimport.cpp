@@ -16,7 +16,8 @@ double heightAboveGroundM(const FramePoseResult& pose, double takeoffAltitudeMsl
     return pose.altitudeMslM - takeoffAltitudeMslM;
 }
 
-std::optional<double> heightAboveGroundM(const FramePoseResult& pose, const Terrain& terrain, const UtmZone& zone) {
+std::optional<double> heightAboveGroundM(const FramePoseResult& pose, const Terrain& terrain,
+                                         const UtmZone& zone) {
     const std::optional<double> groundM =
         terrain.heightMslM(zone.forward(pose.pose.latitudeDeg, pose.pose.longitudeDeg));
     if (!groundM) return std::nullopt;

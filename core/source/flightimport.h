@@ -51,7 +51,8 @@ struct FlightImport {
 double heightAboveGroundM(const FramePoseResult& pose, double takeoffAltitudeMslM);
 // Over terrain: the altitude above sea level minus the terrain under the camera; nullopt where the terrain
 // has no height there.
-std::optional<double> heightAboveGroundM(const FramePoseResult& pose, const Terrain& terrain, const UtmZone& zone);
+std::optional<double> heightAboveGroundM(const FramePoseResult& pose, const Terrain& terrain,
+                                         const UtmZone& zone);
 
 // framesDir holds telemetry.csv (source/telemetrycsv.h's camera record) and the cubes. Throws Error naming
 // the file: telemetry or log unreadable, no camera fixes and no offset given, the offset not estimable

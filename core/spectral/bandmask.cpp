@@ -95,7 +95,8 @@ std::vector<BandRange> parseBandRanges(const std::string& text) {
             return v && *v >= 1 && *v <= 1e9 && *v == std::floor(*v);
         };
         if (!isBandNumber(first) || !isBandNumber(last) || *last < *first)
-            throw Error("\"" + item + "\" is no band number or range FIRST-LAST (bands count from 1, such as 1-120)");
+            throw Error("\"" + item +
+                        "\" is no band number or range FIRST-LAST (bands count from 1, such as 1-120)");
         ranges.push_back({static_cast<int>(*first), static_cast<int>(*last)});
     }
     return ranges;

@@ -30,7 +30,8 @@ std::vector<double> withLeftOutBandsAsNan(std::vector<double> values, const Band
     return values;
 }
 
-ReferenceSpectrum spectrumOfKeptBands(const Cube& cube, const BandMask& mask, const std::vector<double>& values) {
+ReferenceSpectrum spectrumOfKeptBands(const Cube& cube, const BandMask& mask,
+                                      const std::vector<double>& values) {
     checkBands(values.size(), mask);
     const auto& wavelengths = cube.metadata().wavelengthsNm;
     const auto& fwhm = cube.metadata().fwhmNm;

@@ -27,6 +27,7 @@ std::vector<double> withLeftOutBandsAsNan(std::vector<double> values, const Band
 
 // A spectrum of the kept bands: their wavelengths, FWHM (where the cube has one per band) and values;
 // valueUnit "data" for a float cube, "DN" otherwise.
-ReferenceSpectrum spectrumOfKeptBands(const Cube& cube, const BandMask& mask, const std::vector<double>& values);
+ReferenceSpectrum spectrumOfKeptBands(const Cube& cube, const BandMask& mask,
+                                      const std::vector<double>& values);
 
 }  // namespace spectramap

@@ -1,7 +1,8 @@
 // A real scene from another sensor in the workstation, as a person would open it: an EnMAP L2A tile over
 // Potsdam (224 bands, VNIR and SWIR overlapping, six bands without data in any pixel, float reflectance).
 // The Bands tab lists what is left out and why, a click plots the pixel with gaps (no -32768 on the axis),
-// two clicked classes classify the tile, and the dock's band selection reaches the classifier and the session.
+// two clicked classes classify the tile, and the dock's band selection reaches the classifier and the
+// session.
 #include <QLineEdit>
 #include <QTabWidget>
 #include <QTableWidget>
@@ -34,7 +35,8 @@ void typeInto(QLineEdit* edit, const QString& text) {
 
 std::size_t labelCount(const MainWindow& window, int label) {
     const auto& labels = window.classification()->result.labels;
-    return static_cast<std::size_t>(std::count(labels.begin(), labels.end(), static_cast<std::uint16_t>(label)));
+    return static_cast<std::size_t>(
+        std::count(labels.begin(), labels.end(), static_cast<std::uint16_t>(label)));
 }
 }  // namespace
 
@@ -55,7 +57,8 @@ class RealSceneTest : public QObject {
         QCOMPARE(bands->summary(), QString("218 of 224 bands compared, 6 left out:"));
         QTableWidget* leftOut = bands->leftOutTable();
         QCOMPARE(leftOut->rowCount(), 6);
-        for (int row = 0; row < 6; ++row) QCOMPARE(leftOut->item(row, 2)->text(), QString("no data in any pixel"));
+        for (int row = 0; row < 6; ++row)
+            QCOMPARE(leftOut->item(row, 2)->text(), QString("no data in any pixel"));
         // The empty bands are the water-vapour window around 1.4 um.
         const double firstNm = leftOut->item(0, 1)->text().toDouble();
         QVERIFY2(firstNm > 1300 && firstNm < 1420, qPrintable(leftOut->item(0, 1)->text()));
@@ -63,24 +66,28 @@ class RealSceneTest : public QObject {
         // A click: the pixel's curve has NaN (a gap) in the six bands, and no -32768 sets the value axis.
         window.pickPixel(5, 5);
         const auto curves = window.spectrumPlot()->shownCurves();
-        const auto pixel = std::find_if(curves.begin(), curves.end(),
-                                        [](const SpectrumPlot::Curve& c) { return c.kind == SpectrumPlot::CurveKind::Pixel; });
+        const auto pixel = std::find_if(curves.begin(), curves.end(), [](const SpectrumPlot::Curve& c) {
+            return c.kind == SpectrumPlot::CurveKind::Pixel;
+        });
         QVERIFY(pixel != curves.end());
         QCOMPARE(pixel->values.size(), std::size_t(224));
-        const long gaps = std::count_if(pixel->values.begin(), pixel->values.end(), [](double v) { return std::isnan(v); });
+        const long gaps =
+            std::count_if(pixel->values.begin(), pixel->values.end(), [](double v) { return std::isnan(v); });
         QCOMPARE(gaps, 6L);
         for (double v : pixel->values) QVERIFY(std::isnan(v) || v > -1000);
 
         // Two classes clicked on the tile (each spectrum the 218 bands with data) classify it.
-        QVERIFY2(window.addClassFromPickedPixel({"roof", QColor(200, 60, 60), "landscape/artificial/roof", 1}),
-                 qPrintable(window.lastError()));
+        QVERIFY2(
+            window.addClassFromPickedPixel({"roof", QColor(200, 60, 60), "landscape/artificial/roof", 1}),
+            qPrintable(window.lastError()));
         window.pickPixel(20, 20);
         QVERIFY2(window.addClassFromPickedPixel({"green", QColor(40, 160, 60), "landscape/vegetation", 3}),
                  qPrintable(window.lastError()));
         QCOMPARE(window.library().size(), std::size_t(2));
         for (const auto& cls : window.library().classes())
             QCOMPARE(cls.spectra.front().values.size(), std::size_t(218));
-        QTRY_VERIFY_WITH_TIMEOUT(window.classification() != nullptr && window.classification()->error.empty() &&
+        QTRY_VERIFY_WITH_TIMEOUT(window.classification() != nullptr &&
+                                     window.classification()->error.empty() &&
                                      window.classification()->result.labels.size() == 32u * 32u,
                                  kTimeoutMs);
         const int roof = window.library().findByName("roof")->id;
@@ -92,8 +99,9 @@ class RealSceneTest : public QObject {
         typeInto(bands->excludeNmEdit(), "1300-1500");
         QCOMPARE(bands->summary(), QString("212 of 224 bands compared, 12 left out:"));
         QCOMPARE(bands->leftOutTable()->rowCount(), 12);
-        QCOMPARE(window.workspace()->classificationSettings().pipeline.classify.bandSelection.excludeNm.size(),
-                 std::size_t(1));
+        QCOMPARE(
+            window.workspace()->classificationSettings().pipeline.classify.bandSelection.excludeNm.size(),
+            std::size_t(1));
         typeInto(bands->bandsEdit(), "1-100");
         QCOMPARE(bands->summary(), QString("100 of 224 bands compared, 124 left out:"));
         const auto selection = window.workspace()->classificationSettings().pipeline.classify.bandSelection;
@@ -128,7 +136,8 @@ class RealSceneTest : public QObject {
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         QVERIFY2(window.openCube(enmapTile()), qPrintable(window.lastError()));
         window.pickPixel(5, 5);
-        QVERIFY(window.addClassFromPickedPixel({"roof", QColor(200, 60, 60), "landscape/artificial/roof", 1}));
+        QVERIFY(
+            window.addClassFromPickedPixel({"roof", QColor(200, 60, 60), "landscape/artificial/roof", 1}));
         window.pickPixel(20, 20);
         QVERIFY(window.addClassFromPickedPixel({"green", QColor(40, 160, 60), "landscape/vegetation", 3}));
         QTRY_VERIFY_WITH_TIMEOUT(window.classification() != nullptr && window.classification()->error.empty(),

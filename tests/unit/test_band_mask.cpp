@@ -99,11 +99,12 @@ TEST(BandMask, RefusesAMaskThatLeavesNoBand) {
     for (int b = 0; b < 5; ++b) fillBand(empty, b, kNoData);
     EXPECT_NE(errorOf([&] { bandMaskFor(empty); }).find("every band is bad (bbl) or holds no data"),
               std::string::npos);
-    EXPECT_EQ(errorOf([&] {
-                  bandMaskFor(fiveBandCube(), BandSelection{{{300, 900}}, {}});
-              }),
-              "/data/five.img: --exclude-nm 300-900 leaves no band of 5 to classify with (the others are bad or "
-              "hold no data)");
+    EXPECT_EQ(
+        errorOf([&] {
+            bandMaskFor(fiveBandCube(), BandSelection{{{300, 900}}, {}});
+        }),
+        "/data/five.img: --exclude-nm 300-900 leaves no band of 5 to classify with (the others are bad or "
+        "hold no data)");
 }
 
 TEST(BandMask, UsesOnlyTheBandNumbersListed) {
@@ -121,11 +122,15 @@ TEST(BandMask, UsesOnlyTheBandNumbersListed) {
 }
 
 TEST(BandMask, RefusesBandNumbersPastTheCubeAndASelectionOfNoGoodBand) {
-    EXPECT_EQ(errorOf([&] { bandMaskFor(fiveBandCube(), BandSelection{{}, {{1, 6}}}); }),
+    EXPECT_EQ(errorOf([&] {
+                  bandMaskFor(fiveBandCube(), BandSelection{{}, {{1, 6}}});
+              }),
               "/data/five.img: --bands 1-6 names band 6, and the cube has 5 bands");
     Cube cube = fiveBandCube();
     fillBand(cube, 1, kNoData);
-    EXPECT_EQ(errorOf([&] { bandMaskFor(cube, BandSelection{{{600, 800}}, {{2, 5}}}); }),
+    EXPECT_EQ(errorOf([&] {
+                  bandMaskFor(cube, BandSelection{{{600, 800}}, {{2, 5}}});
+              }),
               "/data/five.img: --exclude-nm 600-800 with --bands 2-5 leaves no band of 5 to classify with "
               "(the others are bad or hold no data)");
 }
@@ -135,14 +140,18 @@ TEST(BandMask, ParsesAndWritesBandRanges) {
     EXPECT_EQ(ranges, (std::vector<BandRange>{{1, 120}, {135, 135}, {140, 218}}));
     EXPECT_EQ(bandRangesText(ranges), "1-120,135,140-218");
     for (const char* bad : {"", "0-5", "5-3", "1.5", "a", "1-", "1-120,", "-3"})
-        EXPECT_NE(errorOf([&] { parseBandRanges(bad); }).find("is no band number or range"), std::string::npos)
+        EXPECT_NE(errorOf([&] { parseBandRanges(bad); }).find("is no band number or range"),
+                  std::string::npos)
             << bad;
 }
 
 TEST(BandMask, ExcludingWavelengthsNeedsThem) {
     Cube cube = fiveBandCube();
     cube.metadata().wavelengthsNm.clear();
-    EXPECT_NE(errorOf([&] { bandMaskFor(cube, BandSelection{{{400, 450}}, {}}); }).find("needs wavelengths"), std::string::npos);
+    EXPECT_NE(errorOf([&] {
+                  bandMaskFor(cube, BandSelection{{{400, 450}}, {}});
+              }).find("needs wavelengths"),
+              std::string::npos);
 }
 
 TEST(BandMask, ParsesAndWritesNmRanges) {
@@ -252,8 +261,9 @@ TEST(BandMask, CompactsManyRowsOverThreads) {
                 ASSERT_EQ(kept.sample(x, y, k), cube.sample(x, y, source[k])) << x << "," << y;
 }
 
-// A spectrum taken from a cube with an empty band: the band is a gap (NaN) in the pick and is dropped, with its
-// wavelength, from the reference; the pixel still counts (EnMAP's empty water-vapour bands made every pick fail).
+// A spectrum taken from a cube with an empty band: the band is a gap (NaN) in the pick and is dropped, with
+// its wavelength, from the reference; the pixel still counts (EnMAP's empty water-vapour bands made every
+// pick fail).
 TEST(CubeSpectrum, APickAndAClassMeanHoldTheBandsWithData) {
     Cube cube = fiveBandCube();
     fillBand(cube, 2, kNoData);

@@ -28,7 +28,8 @@ TEST(BandRuns, DrawnPiecesGapAtLeftOutBandsAndDroppedWavelengths) {
                         std::vector<double>{1, 1, 1, 1, 1, 1}),
               (Runs{{0, 3}, {3, 6}}));
     EXPECT_EQ(drawnRuns(std::vector<double>{400, 401, 403, 406, 410, 415}, std::vector<double>(6, 1.0)),
-              (Runs{{0, 6}})) << "steps that grow gradually (a library's sampling) stay one line";
+              (Runs{{0, 6}}))
+        << "steps that grow gradually (a library's sampling) stay one line";
     // Both spectrometers and a gap in the second one; no wavelengths: only the values cut.
     EXPECT_EQ(drawnRuns(std::vector<double>{900, 950, 1000, 900, 910, 920, 1000, 1010},
                         std::vector<double>(8, 1.0)),

@@ -116,15 +116,15 @@ TEST(DataFlashReader, TruncatedMessageNamesTheByte) {
     for (std::size_t i = 0; i < partial.positions.size(); ++i)
         EXPECT_EQ(partial.positions[i].timeUtcUs, whole.positions[i].timeUtcUs);
     const std::string expected = "cut short at byte " + std::to_string(cut.size()) + ": a GPS message of";
-    EXPECT_TRUE(std::any_of(partial.warnings.begin(), partial.warnings.end(),
-                            [&](const std::string& w) { return test::contains(w, expected); }))
-        << expected;
+    EXPECT_TRUE(std::any_of(partial.warnings.begin(), partial.warnings.end(), [&](const std::string& w) {
+        return test::contains(w, expected);
+    })) << expected;
     DataFlashWriter w;
     w.defineFormat(130, "GPS", "QBB", "TimeUS,I,Status");
     std::string onlyFormats = w.bytes();
     onlyFormats += std::string("\xA3\x95\x82\x01", 4);  // a GPS message cut after one byte of its body
-    expectError(onlyFormats, "/x/bad.bin: truncated at byte " + std::to_string(onlyFormats.size()) +
-                                 " (a GPS message of");
+    expectError(onlyFormats,
+                "/x/bad.bin: truncated at byte " + std::to_string(onlyFormats.size()) + " (a GPS message of");
 }
 
 TEST(DataFlashReader, MalformedFmtIsAnError) {

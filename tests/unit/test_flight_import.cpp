@@ -94,7 +94,7 @@ void writeFlatDem(const std::filesystem::path& path, double lon0, double lat0, d
                   double heightM) {
     GDALAllRegister();
     GDALDataset* ds = GetGDALDriverManager()->GetDriverByName("GTiff")->Create(path.c_str(), 20, 20, 1,
-                                                                                GDT_Float32, nullptr);
+                                                                               GDT_Float32, nullptr);
     ASSERT_TRUE(ds);
     double t[6] = {lon0, (lon1 - lon0) / 20, 0, lat1, 0, -(lat1 - lat0) / 20};
     ds->SetGeoTransform(t);

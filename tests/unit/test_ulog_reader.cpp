@@ -169,8 +169,8 @@ TEST(ULogReader, TruncatedFileNamesTheByte) {
     EXPECT_THROW((void)parseULog(bytes.substr(0, 10), "/x/h.ulg"), Error);
 }
 
-// Cut inside the data (a power loss, a full card): the flight up to the cut is read, with a warning naming the
-// byte; the positions are a prefix of the whole log's.
+// Cut inside the data (a power loss, a full card): the flight up to the cut is read, with a warning naming
+// the byte; the positions are a prefix of the whole log's.
 TEST(ULogReader, ALogCutInsideItsDataKeepsWhatCameBefore) {
     SPECTRAMAP_REQUIRE_SHARED_FILE("px4_ulog/sample_px4_events.ulg");
     const std::string bytes = readUserFile(ulogDir() / "sample_px4_events.ulg");
