@@ -76,8 +76,11 @@ void BandSelectionForm::setSelection(const BandSelection& selection) {
     refresh();
 }
 
-void BandSelectionForm::setCube(std::shared_ptr<const Cube> cube) {
+void BandSelectionForm::setCube(std::shared_ptr<const Cube> cube, std::optional<BandMask> dataBands,
+                                const QString& problem) {
     cube_ = std::move(cube);
+    dataBands_ = std::move(dataBands);
+    dataProblem_ = problem;
     refresh();
 }
 
@@ -114,9 +117,13 @@ void BandSelectionForm::refresh() {
         summary_->setText(tr("No cube shown"));
         return;
     }
+    if (!dataBands_) {
+        summary_->setText(tr("Cannot classify: %1").arg(dataProblem_));
+        return;
+    }
     BandMask mask;
     try {
-        mask = bandMaskFor(*cube_, selection_);
+        mask = withSelection(*dataBands_, *cube_, selection_);
     } catch (const Error& e) {
         summary_->setText(tr("Cannot classify: %1").arg(QString::fromStdString(e.what())));
         return;

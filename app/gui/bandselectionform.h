@@ -6,6 +6,7 @@
 #include <QWidget>
 
 #include <memory>
+#include <optional>
 
 #include "spectral/bandmask.h"
 
@@ -26,8 +27,9 @@ class BandSelectionForm : public QWidget {
 
     BandSelection selection() const { return selection_; }
     void setSelection(const BandSelection& selection);
-    // The cube whose bands are listed (null: none shown).
-    void setCube(std::shared_ptr<const Cube> cube);
+    // The cube whose bands are listed (null: none shown), with its own mask (cubeDataBands: its bbl and empty
+    // bands, found once by the caller) or the reason it has none; the selection is applied to that mask.
+    void setCube(std::shared_ptr<const Cube> cube, std::optional<BandMask> dataBands, const QString& problem);
 
     // What the tab says: "218 of 224 bands compared", or the reason no band is left.
     QString summary() const;
@@ -44,6 +46,8 @@ class BandSelectionForm : public QWidget {
 
     BandSelection selection_;
     std::shared_ptr<const Cube> cube_;
+    std::optional<BandMask> dataBands_;
+    QString dataProblem_;
     QLineEdit* excludeNmEdit_ = nullptr;
     QLineEdit* bandsEdit_ = nullptr;
     QLabel* summary_ = nullptr;

@@ -335,8 +335,9 @@ void ClassificationPanel::setLegend(const SpectralLibrary& library, const Classi
     }
 }
 
-void ClassificationPanel::setShownCube(std::shared_ptr<const Cube> cube) {
-    bandSelection_->setCube(std::move(cube));
+void ClassificationPanel::setShownCube(std::shared_ptr<const Cube> cube, std::optional<BandMask> dataBands,
+                                       const QString& problem) {
+    bandSelection_->setCube(std::move(cube), std::move(dataBands), problem);
 }
 
 void ClassificationPanel::setStatus(const QString& text) {

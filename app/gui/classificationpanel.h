@@ -58,8 +58,10 @@ class ClassificationPanel : public QWidget {
     std::map<int, double> classThresholds() const;
     ClassThresholdTable* classThresholdTable() const { return classThresholds_; }
     BandSelectionForm* bandSelectionForm() const { return bandSelection_; }
-    // The shown cube, for the Bands tab's list of the bands left out.
-    void setShownCube(std::shared_ptr<const Cube> cube);
+    // The shown cube and its own band mask (or why it has none), for the Bands tab's list of the bands left
+    // out.
+    void setShownCube(std::shared_ptr<const Cube> cube, std::optional<BandMask> dataBands,
+                      const QString& problem);
 
     // Vectorizing the shown frame: the area filter (m^2 on the ground, 0 = off), the approximation
     // (nullopt = exact pixel boundaries) and its tolerance, and which polygons to draw.

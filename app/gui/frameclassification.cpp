@@ -65,7 +65,7 @@ ClassificationOutcome classifyFrame(const PluginRegistry& registry, const Classi
             }
         }
         // A gap in the mean curves where the cube has no data (its no-data value is no reflectance).
-        const BandMask dataBands = cubeDataBands(*request.cube);
+        const BandMask dataBands = request.dataBands ? *request.dataBands : cubeDataBands(*request.cube);
         for (auto& [label, sum] : outcome.classMeans) {
             for (double& v : sum) v /= static_cast<double>(outcome.classPixelCounts[label]);
             sum = withLeftOutBandsAsNan(std::move(sum), dataBands);

@@ -31,6 +31,8 @@ struct ClassificationRequest {
     // The frame's raw-to-reflectance map (RadiometricCalibration::affineFor with the frame's exposure),
     // applied first as a flight run does; the class means are then reflectance too.
     std::optional<BandAffine> calibration;
+    // The cube's own band mask (Workspace::dataBands, found once per cube): gaps in the class means.
+    std::optional<BandMask> dataBands;
     // Vectorizing (the pipeline's pixel-space stage, segmentFrame): polygons are traced when `vectorize` is
     // set, and approximated when segment.approximation names a method; the area filter runs with a geometry
     // and a positive segment.minAreaM2.

@@ -19,9 +19,9 @@
 
 namespace spectramap::gui {
 
-FrameView::FrameView(Workspace* workspace, std::shared_ptr<const PluginRegistry> registry, ImageView* imageView,
-                     SpectrumPlot* plot, ClassificationPanel* panel, std::array<QDoubleSpinBox*, 3> rgbSpins,
-                     std::function<bool()> isLive, QObject* parent)
+FrameView::FrameView(Workspace* workspace, std::shared_ptr<const PluginRegistry> registry,
+                     ImageView* imageView, SpectrumPlot* plot, ClassificationPanel* panel,
+                     std::array<QDoubleSpinBox*, 3> rgbSpins, std::function<bool()> isLive, QObject* parent)
     : QObject(parent),
       workspace_(workspace),
       registry_(std::move(registry)),
@@ -36,8 +36,10 @@ FrameView::FrameView(Workspace* workspace, std::shared_ptr<const PluginRegistry>
     connect(classifyJob_, &BackgroundJob::started, this,
             [this] { classificationPanel_->setStatus(tr("Classifying...")); });
     connect(classificationPanel_, &ClassificationPanel::runRequested, this, &FrameView::runClassification);
-    connect(classificationPanel_, &ClassificationPanel::opacityChanged, imageView_, &ImageView::setOverlayOpacity);
-    connect(classificationPanel_, &ClassificationPanel::edgesToggled, imageView_, &ImageView::setEdgesVisible);
+    connect(classificationPanel_, &ClassificationPanel::opacityChanged, imageView_,
+            &ImageView::setOverlayOpacity);
+    connect(classificationPanel_, &ClassificationPanel::edgesToggled, imageView_,
+            &ImageView::setEdgesVisible);
     connect(classificationPanel_, &ClassificationPanel::polygonsToggled, this, &FrameView::updatePolygons);
     imageView_->setOverlayOpacity(classificationPanel_->overlayOpacity());
     connect(workspace_, &Workspace::calibrationChanged, this, &FrameView::calibrationChanged);
@@ -71,8 +73,9 @@ void FrameView::showLiveFrame(std::shared_ptr<const Cube> cube, const QImage& rg
 
 void FrameView::libraryChanged() {
     refreshLibraryCurves();
-    classificationPanel_->setLegend(workspace_->library(),
-                                    workspace_->classification() ? &workspace_->classification()->result : nullptr);
+    classificationPanel_->setLegend(workspace_->library(), workspace_->classification()
+                                                               ? &workspace_->classification()->result
+                                                               : nullptr);
     updateOverlay();  // colours may have changed
     classificationPanel_->scheduleRun();
 }
@@ -108,7 +111,7 @@ void FrameView::setRgbWavelengths(double redNm, double greenNm, double blueNm) {
 }
 
 void FrameView::showCube(std::shared_ptr<const Cube> cube, const QString& title, const QString& path,
-                          int frameId) {
+                         int frameId) {
     workspace_->setCube(std::move(cube), path, title, frameId);
     const Cube& shown = *workspace_->cube();
     renderFrameImage();
@@ -121,10 +124,20 @@ void FrameView::showCube(std::shared_ptr<const Cube> cube, const QString& title,
     imageView_->setEdges({});
     imageView_->setPolygons({}, {});
     updateFrameGeometry();
-    classificationPanel_->setShownCube(workspace_->cube());
+    showBandsOfCube();
     emit statusMessage(
         tr("%1: %2 x %3 px, %4 bands").arg(title).arg(shown.width()).arg(shown.height()).arg(shown.bands()));
     classificationPanel_->scheduleRun();
+}
+
+// The Bands tab lists the shown cube's bands left out: from the workspace's mask, found once per cube.
+void FrameView::showBandsOfCube() {
+    try {
+        classificationPanel_->setShownCube(workspace_->cube(), workspace_->dataBands(), {});
+    } catch (const std::exception& e) {
+        classificationPanel_->setShownCube(workspace_->cube(), std::nullopt,
+                                           QString::fromStdString(e.what()));
+    }
 }
 
 void FrameView::refreshLibraryCurves() {
@@ -158,6 +171,11 @@ void FrameView::runClassification() {
     request.vectorize = true;
     request.segment = settings.pipeline.segment;
     try {
+        request.dataBands = workspace_->dataBands();
+    } catch (const std::exception&) {
+        // The classification says why (its own mask is refused the same way).
+    }
+    try {
         request.calibration = workspace_->shownCalibration();
     } catch (const std::exception& e) {
         workspace_->setClassification(std::nullopt);
@@ -170,7 +188,8 @@ void FrameView::runClassification() {
     }
     try {
         if (const FlightFrame* frame = workspace_->currentFrame()) {
-            const CameraModel camera = CameraModel::fromFlight(workspace_->flight()->camera, frame->pose.fovDeg);
+            const CameraModel camera =
+                CameraModel::fromFlight(workspace_->flight()->camera, frame->pose.fovDeg);
             request.geometry = FrameGeometry{cube->width(), cube->height(), frame->pose.heightAglM,
                                              camera.fovXDeg, camera.fovYDeg};
         } else {
@@ -183,9 +202,11 @@ void FrameView::runClassification() {
         classificationPanel_->setStatus(tr("No area filter: %1").arg(QString::fromStdString(e.what())));
     }
     // A newer request supersedes the running one: only the newest result is shown.
-    classifyJob_->start([registry = registry_, request = std::move(request)](
-                            JobContext& context) { return classifyFrame(*registry, request, &context.feedback()); },
-                        [this](const ClassificationOutcome& outcome) { applyClassification(outcome); });
+    classifyJob_->start(
+        [registry = registry_, request = std::move(request)](JobContext& context) {
+            return classifyFrame(*registry, request, &context.feedback());
+        },
+        [this](const ClassificationOutcome& outcome) { applyClassification(outcome); });
 }
 
 void FrameView::applyClassification(const ClassificationOutcome& outcome) {
@@ -239,8 +260,8 @@ void FrameView::updateOverlay() {
     const ClassificationOutcome* shown = workspace_->classification();
     if (!shown) return;
     const ClassificationResult& r = shown->result;
-    imageView_->setOverlay(
-        LabelOverlay::labelImage(r.labels, r.width, r.height, LabelOverlay::classColours(workspace_->library())));
+    imageView_->setOverlay(LabelOverlay::labelImage(r.labels, r.width, r.height,
+                                                    LabelOverlay::classColours(workspace_->library())));
     imageView_->setEdges(LabelOverlay::edgeImage(shown->edges, r.width, r.height));
     imageView_->setEdgesVisible(classificationPanel_->edgesShown());
     imageView_->setPolygons(LabelOverlay::polygonPath(shown->exactPolygons),
@@ -274,8 +295,7 @@ void FrameView::showPixel(int x, int y) {
     }
     // Side by side on a calibrated frame: reflectance (what is classified) and the raw counts it came from.
     if (calibration)
-        spectrumPlot_->setPixelSpectrum(name, cube.metadata().wavelengthsNm, calibration->applied(raw),
-                                        raw);
+        spectrumPlot_->setPixelSpectrum(name, cube.metadata().wavelengthsNm, calibration->applied(raw), raw);
     else
         spectrumPlot_->setPixelSpectrum(name, cube.metadata().wavelengthsNm, raw);
 }
@@ -288,6 +308,5 @@ void FrameView::updateFrameGeometry() {
     }
     classificationPanel_->setFrameGeometry(height, fov);
 }
-
 
 }  // namespace spectramap::gui

@@ -52,6 +52,7 @@ class FrameView : public QObject {
     void classificationUpdated();
 
   private:
+    void showBandsOfCube();
     void renderFrameImage();
     void refreshLibraryCurves();
     void runClassification();

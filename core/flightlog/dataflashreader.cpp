@@ -176,14 +176,9 @@ class DataFlashParser {
 
   private:
     [[noreturn]] void fail(const std::string& problem) const { throwFileError(path_, problem); }
-    [[noreturn]] void truncated(std::size_t at, const std::string& what) const {
-        throwTruncatedLog(path_, size_, at, what);
-    }
-    // The end of the file inside a message: an error before any wanted message was read, a warning after
-    // (a log cut by a power loss keeps its flight).
+    // An error before any wanted message was read, a warning after (a power loss keeps the flight).
     void cutShort(std::size_t at, const std::string& what) {
-        if (dataMessages_ == 0) truncated(at, what);
-        result_.warnings.push_back(truncatedLogWarning(size_, at, what));
+        endInsideMessage(path_, size_, at, what, dataMessages_ > 0, result_.warnings);
     }
 
     // Resynchronises on the next head, as pymavlink does after a bad byte (junk: counted as such; else the

@@ -166,16 +166,18 @@ FlightTrack::FlightTrack(const FlightLog& log, const TrackOptions& options)
 template <typename Sample>
 std::optional<FlightTrack::Bracket> FlightTrack::bracket(const std::vector<Sample>& samples,
                                                          std::int64_t timeUtcUs, double maxGapS,
-                                                         const std::string& what, std::string& reason) {
+                                                         const std::string& what, std::string* reason) {
     const std::int64_t first = samples.front().timeUtcUs, last = samples.back().timeUtcUs;
     if (timeUtcUs < first) {
-        reason = "before the log: " + secondsText(secondsBetween(timeUtcUs, first)) + " before its first " +
-                 what + " at " + formatTrackTime(first);
+        if (reason)
+            *reason = "before the log: " + secondsText(secondsBetween(timeUtcUs, first)) +
+                      " before its first " + what + " at " + formatTrackTime(first);
         return std::nullopt;
     }
     if (timeUtcUs > last) {
-        reason = std::string("after the log: ") + secondsText(secondsBetween(last, timeUtcUs)) +
-                 " after its last " + what + " at " + formatTrackTime(last);
+        if (reason)
+            *reason = std::string("after the log: ") + secondsText(secondsBetween(last, timeUtcUs)) +
+                      " after its last " + what + " at " + formatTrackTime(last);
         return std::nullopt;
     }
     const auto after = std::upper_bound(samples.begin(), samples.end(), timeUtcUs,
@@ -184,18 +186,18 @@ std::optional<FlightTrack::Bracket> FlightTrack::bracket(const std::vector<Sampl
     if (index + 1 >= samples.size() || samples[index].timeUtcUs == timeUtcUs) return Bracket{index, 0.0};
     const double gapS = secondsBetween(samples[index].timeUtcUs, samples[index + 1].timeUtcUs);
     if (gapS > maxGapS) {
-        reason = std::string("in a gap of ") + secondsText(gapS) + " between " + what +
-                 (what.back() == 'x' ? "es" : "s") + " at " + formatTrackTime(samples[index].timeUtcUs) +
-                 " and " + formatTrackTime(samples[index + 1].timeUtcUs) + " (limit " + secondsText(maxGapS) +
-                 ")";
+        if (reason)
+            *reason = std::string("in a gap of ") + secondsText(gapS) + " between " + what +
+                      (what.back() == 'x' ? "es" : "s") + " at " + formatTrackTime(samples[index].timeUtcUs) +
+                      " and " + formatTrackTime(samples[index + 1].timeUtcUs) + " (limit " +
+                      secondsText(maxGapS) + ")";
         return std::nullopt;
     }
     return Bracket{index, secondsBetween(samples[index].timeUtcUs, timeUtcUs) / gapS};
 }
 
 std::optional<UtmPoint> FlightTrack::positionAt(std::int64_t timeUtcUs) const {
-    std::string reason;
-    const auto b = bracket(positions_, timeUtcUs, options_.maxPositionGapS, "fix", reason);
+    const auto b = bracket(positions_, timeUtcUs, options_.maxPositionGapS, "fix", nullptr);
     if (!b) return std::nullopt;
     if (b->fraction == 0) return grid_[b->index];
     return lerp(grid_[b->index], grid_[b->index + 1], b->fraction);
@@ -273,7 +275,7 @@ bool FlightTrack::courseAt(std::int64_t timeUtcUs, std::size_t index, TrackState
 
 TrackLookup FlightTrack::lookup(std::int64_t timeUtcUs) const {
     TrackLookup result;
-    const auto pb = bracket(positions_, timeUtcUs, options_.maxPositionGapS, "fix", result.reason);
+    const auto pb = bracket(positions_, timeUtcUs, options_.maxPositionGapS, "fix", &result.reason);
     if (!pb) return result;
     TrackState state;
     state.timeUtcUs = timeUtcUs;
@@ -292,7 +294,7 @@ TrackLookup FlightTrack::lookup(std::int64_t timeUtcUs) const {
 
     std::string reason;
     if (!attitudes_.empty()) {
-        const auto ab = bracket(attitudes_, timeUtcUs, options_.maxAttitudeGapS, "attitude", reason);
+        const auto ab = bracket(attitudes_, timeUtcUs, options_.maxAttitudeGapS, "attitude", &reason);
         if (!ab) {
             result.reason = "attitude " + reason;
             return result;
@@ -303,7 +305,7 @@ TrackLookup FlightTrack::lookup(std::int64_t timeUtcUs) const {
         state.headingDeg = yawDeg(*state.attitude);
         state.headingSource = HeadingSource::Attitude;
     } else if (!headings_.empty()) {
-        const auto hb = bracket(headings_, timeUtcUs, options_.maxAttitudeGapS, "heading", reason);
+        const auto hb = bracket(headings_, timeUtcUs, options_.maxAttitudeGapS, "heading", &reason);
         if (!hb) {
             result.reason = "heading " + reason;
             return result;
@@ -317,7 +319,7 @@ TrackLookup FlightTrack::lookup(std::int64_t timeUtcUs) const {
     }
 
     if (!gimbal_.empty()) {
-        const auto gb = bracket(gimbal_, timeUtcUs, options_.maxAttitudeGapS, "gimbal sample", reason);
+        const auto gb = bracket(gimbal_, timeUtcUs, options_.maxAttitudeGapS, "gimbal sample", &reason);
         if (!gb) {
             result.reason = "gimbal " + reason;
             return result;

@@ -101,10 +101,11 @@ class FlightTrack {
         std::size_t index = 0;  // sample at or before the time
         double fraction = 0;    // towards index + 1
     };
-    // Where the time falls among sorted sample times, or the reason it is not covered.
+    // Where the time falls among sorted sample times, or (into *reason, where given: the time sync asks
+    // thousands of times and needs no text) the reason it is not covered.
     template <typename Sample>
     static std::optional<Bracket> bracket(const std::vector<Sample>& samples, std::int64_t timeUtcUs,
-                                          double maxGapS, const std::string& what, std::string& reason);
+                                          double maxGapS, const std::string& what, std::string* reason);
     bool courseAt(std::int64_t timeUtcUs, std::size_t index, TrackState& state, std::string& reason) const;
 
     TrackOptions options_;

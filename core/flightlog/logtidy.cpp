@@ -38,6 +38,12 @@ std::string truncatedLogWarning(std::size_t fileBytes, std::size_t at, const std
            " runs past the end and was dropped; everything before it was read";
 }
 
+void endInsideMessage(const std::filesystem::path& path, std::size_t fileBytes, std::size_t at,
+                      const std::string& what, bool dataRead, std::vector<std::string>& warnings) {
+    if (!dataRead) throwTruncatedLog(path, fileBytes, at, what);
+    warnings.push_back(truncatedLogWarning(fileBytes, at, what));
+}
+
 BootToUtc::BootToUtc(std::vector<std::int64_t> offsetsUs) {
     const auto middle = offsetsUs.begin() + static_cast<std::ptrdiff_t>(offsetsUs.size() / 2);
     std::nth_element(offsetsUs.begin(), middle, offsetsUs.end());

@@ -54,6 +54,10 @@ void warnImpossibleTimes(FlightLog& log, std::size_t count);
 // A log whose last message is cut by the end of the file after data was read (a power loss, a full card, a
 // copy stopped early: common in the field) keeps what came before; this is the warning that says so.
 std::string truncatedLogWarning(std::size_t fileBytes, std::size_t at, const std::string& what);
+// The end of the file inside a message, for either binary reader: throwTruncatedLog before any data was read
+// (the definitions are incomplete), else the warning added to warnings.
+void endInsideMessage(const std::filesystem::path& path, std::size_t fileBytes, std::size_t at,
+                      const std::string& what, bool dataRead, std::vector<std::string>& warnings);
 
 // Sorts every series by time and drops repeated times (a warning counts them); Error naming path when there
 // is no position at all.

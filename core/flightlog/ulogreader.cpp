@@ -127,11 +127,9 @@ class ULogParser {
     [[noreturn]] void truncated(std::size_t at, const std::string& what) const {
         throwTruncatedLog(path_, size_, at, what);
     }
-    // The end of the file inside a message: an error while the definitions are read, a warning once data
-    // messages came (a log cut by a power loss keeps its flight).
+    // An error while the definitions are read, a warning once data came (a power loss keeps the flight).
     void cutShort(std::size_t at, const std::string& what) {
-        if (dataMessages_ == 0) truncated(at, what);
-        result_.warnings.push_back(truncatedLogWarning(size_, at, what));
+        endInsideMessage(path_, size_, at, what, dataMessages_ > 0, result_.warnings);
     }
     [[noreturn]] void malformed(std::size_t at, const std::string& problem) const {
         fail("malformed message at byte " + std::to_string(at) + ": " + problem);

@@ -83,10 +83,10 @@ FrameOutcome FrameProcessor::process(const Cube& cube, const FlightCamera& fligh
     footprint.centre = georef.centre();
     for (const UtmPoint& p : georef.footprint()) footprint.corners.push_back(p);
     SemanticMap::checkFootprint(footprint);
-    // Over a terrain the pixels' ground size follows the camera's height over the ground its axis meets
-    // (the pose's heightAglM is not read); on flat ground that is the pose's heightAglM.
-    const FrameGeometry geometry{cube.width(), cube.height(), terrain_ ? georef.axisHeightM() : pose.heightAglM,
-                                 camera.fovXDeg, camera.fovYDeg};
+    // The pixels' ground size follows the camera's height over the ground its axis meets: over a terrain
+    // (the pose's heightAglM is not read), and on flat ground, where it is the pose's heightAglM.
+    const FrameGeometry geometry{cube.width(), cube.height(), georef.axisHeightM(), camera.fovXDeg,
+                                 camera.fovYDeg};
     if (options_.segment.minAreaM2 > 0) geometry.validate();
 
     // Before any work: a frame without the exposure its calibration needs is refused (throws).

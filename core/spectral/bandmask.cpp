@@ -49,15 +49,24 @@ std::vector<bool> bandsWithData(const Cube& cube) {
     return found;
 }
 
+// The comma-separated items of a list, trimmed; an empty text or a trailing comma gives an empty item
+// (which no parser below takes).
+std::vector<std::string> listItems(const std::string& text) {
+    std::vector<std::string> items;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        const std::size_t comma = std::min(text.find(',', start), text.size());
+        items.push_back(trimmed(text.substr(start, comma - start)));
+        start = comma + 1;
+    }
+    return items;
+}
+
 }  // namespace
 
 std::vector<NmRange> parseNmRanges(const std::string& text) {
     std::vector<NmRange> ranges;
-    std::size_t start = 0;
-    while (start <= text.size()) {
-        const std::size_t comma = std::min(text.find(',', start), text.size());
-        const std::string item = trimmed(text.substr(start, comma - start));
-        start = comma + 1;
+    for (const std::string& item : listItems(text)) {
         // The dash after the first character: the first one may be a sign.
         const std::size_t dash = item.empty() ? std::string::npos : item.find('-', 1);
         const std::optional<double> from =
@@ -82,11 +91,7 @@ std::string nmRangesText(const std::vector<NmRange>& ranges) {
 
 std::vector<BandRange> parseBandRanges(const std::string& text) {
     std::vector<BandRange> ranges;
-    std::size_t start = 0;
-    while (start <= text.size()) {
-        const std::size_t comma = std::min(text.find(',', start), text.size());
-        const std::string item = trimmed(text.substr(start, comma - start));
-        start = comma + 1;
+    for (const std::string& item : listItems(text)) {
         const std::size_t dash = item.find('-');
         const std::optional<double> first = parseNumber(item.substr(0, dash));
         const std::optional<double> last =
@@ -139,8 +144,28 @@ std::vector<int> BandMask::keptBands() const {
     return kept;
 }
 
-BandMask bandMaskFor(const Cube& cube, const BandSelection& selection) {
-    const std::vector<NmRange>& excludeNm = selection.excludeNm;
+namespace {
+
+// The error for a mask without a kept band: the selection's doing, or the cube's own bands.
+void refuseEmptyMask(const Cube& cube, const BandMask& mask, const BandSelection& selection) {
+    const int bands = mask.bands();
+    if (bands == 0 || mask.keptCount() > 0) return;
+    int excluded = 0;
+    for (int b = 0; b < bands; ++b) excluded += mask.use(b) == BandUse::Excluded;
+    std::string chosen;
+    if (!selection.excludeNm.empty()) chosen = "--exclude-nm " + nmRangesText(selection.excludeNm);
+    if (!selection.useBands.empty())
+        chosen +=
+            (chosen.empty() ? "" : " with ") + std::string("--bands ") + bandRangesText(selection.useBands);
+    throwCubeError(cube, excluded > 0 ? chosen + " leaves no band of " + std::to_string(bands) +
+                                            " to classify with (the others are bad or hold no data)"
+                                      : "every band is bad (bbl) or holds no data in every pixel: no band "
+                                        "left to classify with");
+}
+
+}  // namespace
+
+BandMask cubeDataBands(const Cube& cube) {
     const int bands = cube.bands();
     std::vector<BandUse> uses(bands, BandUse::Kept);
     const auto& fields = cube.metadata().sourceFields;
@@ -159,6 +184,19 @@ BandMask bandMaskFor(const Cube& cube, const BandSelection& selection) {
         for (int b = 0; b < bands; ++b)
             if (uses[b] == BandUse::Kept && !withData[b]) uses[b] = BandUse::NoData;
     }
+    BandMask mask(std::move(uses));
+    refuseEmptyMask(cube, mask, {});
+    return mask;
+}
+
+BandMask withSelection(const BandMask& dataBands, const Cube& cube, const BandSelection& selection) {
+    const std::vector<NmRange>& excludeNm = selection.excludeNm;
+    const int bands = cube.bands();
+    if (dataBands.bands() != bands)
+        throw Error("a band mask of " + std::to_string(dataBands.bands()) + " bands for a cube of " +
+                    std::to_string(bands));
+    std::vector<BandUse> uses(bands);
+    for (int b = 0; b < bands; ++b) uses[b] = dataBands.use(b);
     if (!excludeNm.empty()) {
         if (!cube.hasWavelengths())
             throwCubeError(cube, "--exclude-nm needs wavelengths, and the cube has none");
@@ -180,21 +218,13 @@ BandMask bandMaskFor(const Cube& cube, const BandSelection& selection) {
         }
     }
     BandMask mask(std::move(uses));
-    if (bands > 0 && mask.keptCount() == 0) {
-        int excluded = 0;
-        for (int b = 0; b < bands; ++b) excluded += mask.use(b) == BandUse::Excluded;
-        std::string chosen;
-        if (!excludeNm.empty()) chosen = "--exclude-nm " + nmRangesText(excludeNm);
-        if (!selection.useBands.empty())
-            chosen += (chosen.empty() ? "" : " with ") + std::string("--bands ") +
-                      bandRangesText(selection.useBands);
-        throwCubeError(cube, excluded > 0
-                                 ? chosen + " leaves no band of " + std::to_string(bands) +
-                                       " to classify with (the others are bad or hold no data)"
-                                 : "every band is bad (bbl) or holds no data in every pixel: no band "
-                                   "left to classify with");
-    }
+    refuseEmptyMask(cube, mask, selection);
     return mask;
+}
+
+BandMask bandMaskFor(const Cube& cube, const BandSelection& selection) {
+    const BandMask dataBands = cubeDataBands(cube);
+    return selection.empty() ? dataBands : withSelection(dataBands, cube, selection);
 }
 
 Cube keepBands(const Cube& cube, const BandMask& mask, int threads) {

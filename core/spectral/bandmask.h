@@ -71,6 +71,11 @@ class BandMask {
 // --exclude-nm on a cube without wavelengths, for a --bands number past the cube's bands, and when no band
 // is left.
 BandMask bandMaskFor(const Cube& cube, const BandSelection& selection = {});
+// The two steps of bandMaskFor, for a caller that keeps the first per cube (the workstation): the cube's own
+// mask (its bbl and the bands without data in any pixel: the one pass over the samples), and the user's
+// selection applied to it (no pass over the samples).
+BandMask cubeDataBands(const Cube& cube);
+BandMask withSelection(const BandMask& dataBands, const Cube& cube, const BandSelection& selection);
 
 // A copy of the kept bands only, with the per-band metadata (wavelengths, FWHM, names) to match; rows split
 // over `threads` (0: one per core).

@@ -13,11 +13,6 @@
 
 namespace spectramap {
 
-// The cube's own band mask (bbl and empty bands, no user selection).
-inline BandMask cubeDataBands(const Cube& cube) {
-    return bandMaskFor(cube);
-}
-
 // Whether a pixel's values hold data in every band the mask keeps (finite, not the data ignore value).
 bool holdsDataInKeptBands(const std::vector<double>& values, const Cube& cube, const BandMask& mask);
 

@@ -8,6 +8,10 @@
 #include <QStandardPaths>
 #include <QStringList>
 
+#include <algorithm>
+#include <cstdint>
+
+#include "mainwindow.h"
 #include "mapscene.h"
 
 namespace spectramap::test {
@@ -21,6 +25,13 @@ inline void useTestSettings(const QString& organisation) {
 }
 
 // spectramap-cli with these arguments; true when it ran and exited 0.
+// Pixels of the shown frame's classification holding label (the window must have one).
+inline std::size_t labelCount(const spectramap::gui::MainWindow& window, int label) {
+    const auto& labels = window.classification()->result.labels;
+    return static_cast<std::size_t>(
+        std::count(labels.begin(), labels.end(), static_cast<std::uint16_t>(label)));
+}
+
 inline bool runCli(const QStringList& arguments) {
     QProcess cli;
     cli.start(SPECTRAMAP_CLI, arguments);

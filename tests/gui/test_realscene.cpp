@@ -19,6 +19,7 @@
 #include "workspace.h"
 
 using spectramap::gui::MainWindow;
+using spectramap::test::labelCount;
 using spectramap::gui::SpectrumPlot;
 
 namespace {
@@ -33,11 +34,6 @@ void typeInto(QLineEdit* edit, const QString& text) {
     emit edit->editingFinished();  // what Return or leaving the field does
 }
 
-std::size_t labelCount(const MainWindow& window, int label) {
-    const auto& labels = window.classification()->result.labels;
-    return static_cast<std::size_t>(
-        std::count(labels.begin(), labels.end(), static_cast<std::uint16_t>(label)));
-}
 }  // namespace
 
 class RealSceneTest : public QObject {

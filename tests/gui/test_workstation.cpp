@@ -38,6 +38,7 @@
 #include "spectrumplot.h"
 
 using spectramap::gui::MainWindow;
+using spectramap::test::labelCount;
 
 using spectramap::test::pointInside;
 using spectramap::test::runCli;
@@ -57,11 +58,6 @@ long long featureCount(const QString& path, const char* layer) {
 }
 
 
-std::size_t labelCount(const MainWindow& window, int label) {
-    const auto& labels = window.classification()->result.labels;
-    return static_cast<std::size_t>(
-        std::count(labels.begin(), labels.end(), static_cast<std::uint16_t>(label)));
-}
 }  // namespace
 
 class WorkstationTest : public QObject {
