@@ -10,6 +10,7 @@
 #include "flightlog/angles.h"
 #include "flightlog/logangles.h"
 #include "flightlog/logtidy.h"
+#include "util/checkedcast.h"
 #include "util/error.h"
 #include "util/inputfile.h"
 
@@ -429,7 +430,7 @@ class TopicReader {
     std::optional<std::int64_t> integer(std::size_t row, std::string_view name) const {
         const ULogField* f = find(name);
         if (!f) return std::nullopt;
-        return std::visit([](auto v) { return static_cast<std::int64_t>(v); }, topic_.value(row, *f));
+        return std::visit([](auto v) { return int64Of(v); }, topic_.value(row, *f));
     }
 
   private:

@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "flightlog/flightlogreader.h"
 #include "flightlog/ulogreader.h"
@@ -185,6 +186,54 @@ TEST(ULogReader, ALogCutInsideItsDataKeepsWhatCameBefore) {
     EXPECT_TRUE(std::any_of(partial.warnings.begin(), partial.warnings.end(),
                             [&](const std::string& w) { return w.rfind(expected, 0) == 0; }))
         << "no warning starting \"" << expected << "\"";
+}
+
+// A ULog whose timestamps are float fields (a corrupt or hand-made log): values that are NaN, huge or
+// negative are dropped as impossible times, never cast blindly; the finite ones are read.
+std::string floatTimedGpsLog(const std::vector<double>& bootTimesUs) {
+    std::string out("ULog\x01\x12\x35\x01", 8);
+    const auto put = [](std::string& s, auto v) { s.append(reinterpret_cast<const char*>(&v), sizeof v); };
+    const auto message = [&](char type, const std::string& body) {
+        put(out, static_cast<std::uint16_t>(body.size()));
+        out += type;
+        out += body;
+    };
+    put(out, std::uint64_t{0});
+    message('F',
+            "sensor_gps:double timestamp;double time_utc_usec;double latitude_deg;double longitude_deg;"
+            "double altitude_msl_m;uint8_t fix_type;");
+    std::string subscribe(1, '\0');
+    put(subscribe, std::uint16_t{0});
+    message('A', subscribe + "sensor_gps");
+    for (std::size_t i = 0; i < bootTimesUs.size(); ++i) {
+        std::string body;
+        put(body, std::uint16_t{0});
+        put(body, bootTimesUs[i]);
+        put(body, 1.7e15 + 1e6 * static_cast<double>(i));  // UTC
+        put(body, 30.6 + 1e-5 * static_cast<double>(i));
+        put(body, -96.3);
+        put(body, 100.0);
+        put(body, std::uint8_t{3});
+        message('D', body);
+    }
+    return out;
+}
+
+TEST(ULogReader, FloatTimestampsOutsideTheIntegerRangeAreDroppedNotCast) {
+    const std::vector<double> boot{1e6, std::nan(""), 1e300, -1e300, 2e6, 1e19, 3e6};
+    const FlightLog log = readULogFlightLog(floatTimedGpsLog(boot), "/x/float-times.ulg");
+    ASSERT_EQ(log.positions.size(), 3u);
+    EXPECT_NEAR(log.positions.front().latitudeDeg, 30.6, 1e-9);
+    EXPECT_NEAR(log.positions.back().latitudeDeg, 30.6 + 6e-5, 1e-9);
+}
+
+TEST(ULogReader, NoFloatTimeInRangeSaysThereIsNoUtcFix) {
+    try {
+        (void)readULogFlightLog(floatTimedGpsLog({std::nan(""), 1e300}), "/x/no-times.ulg");
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("/x/no-times.ulg"), std::string::npos) << e.what();
+    }
 }
 
 }  // namespace
