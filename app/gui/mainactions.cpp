@@ -72,6 +72,11 @@ MainActions::MainActions(QMainWindow* window, QUndoStack* undoStack) {
     openFlight = file->addAction(MainWindow::tr("Open &Flight..."));
     openFlight->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
     openFlight->setToolTip(MainWindow::tr("Open a flight (flight.json): its frames, poses and library"));
+    importFlight = file->addAction(MainWindow::tr("&Import Flight..."));
+    importFlight->setObjectName("importFlightAction");
+    importFlight->setToolTip(
+        MainWindow::tr("Pose a folder of frames from the drone's flight log (PX4, ArduPilot, DJI CSV) and "
+                       "write its flight file"));
     newLibrary = file->addAction(MainWindow::tr("&New Library"));
     newLibrary->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N));
     openLibrary = file->addAction(MainWindow::tr("Open &Library..."));

@@ -20,6 +20,7 @@ struct MainActions {
     // File
     QAction* openCube = nullptr;
     QAction* openFlight = nullptr;
+    QAction* importFlight = nullptr;  // frames + a drone's flight log into a flight file
     QAction* newLibrary = nullptr;
     QAction* openLibrary = nullptr;
     QAction* saveLibrary = nullptr;

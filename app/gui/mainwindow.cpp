@@ -24,6 +24,7 @@
 #include "flightjob.h"
 #include "frameview.h"
 #include "imageview.h"
+#include "importflightdialog.h"
 #include "librarydocument.h"
 #include "libraryfiles.h"
 #include "librarypanel.h"
@@ -167,6 +168,7 @@ void MainWindow::connectActions() {
         const QString path = QFileDialog::getOpenFileName(this, tr("Open flight"), {}, tr("Flight (*.json)"));
         if (!path.isEmpty()) openFlight(path);
     });
+    on(a.importFlight, [this] { openImportFlightDialog(); });
     on(a.newLibrary, [this] { newLibrary(); });
     on(a.openLibrary, [this] {
         if (!libraryFiles_->maybeSave()) return;
@@ -615,6 +617,28 @@ CalibrationDialog* MainWindow::openCalibrationDialog() {
 
 CalibrationDialog* MainWindow::calibrationDialog() const {
     return calibrationDialog_.data();
+}
+
+ImportFlightDialog* MainWindow::openImportFlightDialog() {
+    if (importFlightDialog_) {
+        importFlightDialog_->raise();
+        importFlightDialog_->activateWindow();
+        return importFlightDialog_;
+    }
+    auto* dialog = new ImportFlightDialog(this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setErrorSink(
+        [this](const QString& title, const QString& message) { reportError(title, message); });
+    connect(dialog, &ImportFlightDialog::saved, this, [this, dialog](const QString& path) {
+        if (openFlight(path)) dialog->close();
+    });
+    importFlightDialog_ = dialog;
+    dialog->show();
+    return dialog;
+}
+
+ImportFlightDialog* MainWindow::importFlightDialog() const {
+    return importFlightDialog_.data();
 }
 
 void MainWindow::startPanelDrawing() {

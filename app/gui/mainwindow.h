@@ -43,6 +43,7 @@ class ClassFromPixel;
 class ClassificationPanel;
 class FileOpener;
 class FrameView;
+class ImportFlightDialog;
 class ImageView;
 class LibraryDocument;
 class LibraryFiles;
@@ -104,6 +105,10 @@ class MainWindow : public QMainWindow {
     // raises it); nullptr after reporting that no flight is open.
     CalibrationDialog* openCalibrationDialog();
     CalibrationDialog* calibrationDialog() const;
+    // File > Import Flight...: the Import Flight dialog (not modal; one at a time). Its saved flight is
+    // opened as File > Open Flight does (the dialog closes when that worked); its errors are reported here.
+    ImportFlightDialog* openImportFlightDialog();
+    ImportFlightDialog* importFlightDialog() const;
     // Puts the calibration in the open flight (its cubes declared raw counts) and saves the flight file
     // (atomically: the flight in memory and on disk agree); the shown frame is classified calibrated, and
     // Process Flight and Live take it from the flight. false after reporting why (no flight, a run goes, the
@@ -223,6 +228,7 @@ class MainWindow : public QMainWindow {
     std::array<QDoubleSpinBox*, 3> rgbSpins_{};
     LiveJob* liveJob_ = nullptr;
     QPointer<CalibrationDialog> calibrationDialog_;
+    QPointer<ImportFlightDialog> importFlightDialog_;
     ClassPrompt classPrompt_;
     bool dialogsEnabled_ = true;
     QString lastError_;

@@ -30,6 +30,12 @@ MapCanvas::MapCanvas(QWidget* parent) : QWidget(parent) {
     setMouseTracking(true);
     setMinimumSize(200, 150);
     setAutoFillBackground(false);
+    placeholder_ = tr("Process a flight to build the map (Map > Process Flight)");
+}
+
+void MapCanvas::setPlaceholderText(const QString& text) {
+    placeholder_ = text;
+    update();
 }
 
 void MapCanvas::setScene(MapScene scene) {
@@ -107,12 +113,12 @@ void MapCanvas::paintEvent(QPaintEvent*) {
     painter.fillRect(rect(), QColor(246, 246, 242));
     if (scene_.empty()) {
         painter.setPen(QColor(110, 110, 110));
-        painter.drawText(rect(), Qt::AlignCenter,
-                         tr("Process a flight to build the map (Map > Process Flight)"));
+        painter.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap, placeholder_);
         return;
     }
     painter.setRenderHint(QPainter::Antialiasing);
     const QTransform t = mapToWidget();
+    drawTrack(painter, t);
     // Footprints under the features: light fill, dashed outline, frame id at the centre.
     for (const MapSceneFootprint& fp : scene_.footprints) {
         const QPolygonF screen = t.map(fp.polygon);
@@ -171,6 +177,22 @@ void MapCanvas::paintEvent(QPaintEvent*) {
     drawNorthArrow(painter);
     drawScaleBar(painter);
     drawCrs(painter);
+}
+
+// The flight log's track under the footprints: a line with the take-off (filled) and the end (hollow) marked.
+void MapCanvas::drawTrack(QPainter& painter, const QTransform& t) const {
+    if (scene_.track.isEmpty()) return;
+    const QPolygonF screen = t.map(scene_.track);
+    const QColor colour(30, 90, 200);
+    painter.setBrush(Qt::NoBrush);
+    painter.setPen(QPen(QColor(255, 255, 255, 200), 4, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    painter.drawPolyline(screen);
+    painter.setPen(QPen(colour, 2, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    painter.drawPolyline(screen);
+    painter.setBrush(colour);
+    painter.drawEllipse(screen.front(), 5, 5);
+    painter.setBrush(Qt::white);
+    painter.drawEllipse(screen.back(), 4, 4);
 }
 
 void MapCanvas::drawScaleBar(QPainter& painter) const {

@@ -37,6 +37,8 @@ class MapCanvas : public QWidget {
     int frameLabelsDrawn() const { return labelsDrawn_; }
 
     QSize sizeHint() const override { return {640, 480}; }
+    // What an empty canvas says (default: how to build a map).
+    void setPlaceholderText(const QString& text);
 
   signals:
     void featureSelected(int featureId);  // -1: selection cleared
@@ -59,9 +61,11 @@ class MapCanvas : public QWidget {
     void drawNorthArrow(QPainter& painter) const;
     void drawLegend(QPainter& painter) const;
     void drawCrs(QPainter& painter) const;
+    void drawTrack(QPainter& painter, const QTransform& t) const;
     double gridConvergenceDeg() const;
 
     MapScene scene_;
+    QString placeholder_;
     QPointF centre_;  // map coordinates at the widget centre
     double metresPerPixel_ = 1.0;
     bool following_ = true;  // fit each new scene until the user moves the view

@@ -47,9 +47,10 @@ struct MapScene {
     std::vector<MapSceneFeature> features;
     std::vector<MapSceneFootprint> footprints;
     std::vector<MapSceneClass> classes;  // classes with area in the map, in class id order
-    QRectF bounds;                       // of footprints and features
+    QPolygonF track;                     // a flight log's track (Import Flight's preview), else empty
+    QRectF bounds;                       // of footprints, features and the track
 
-    bool empty() const { return footprints.empty() && features.empty(); }
+    bool empty() const { return footprints.empty() && features.empty() && track.isEmpty(); }
     // The topmost feature containing the point (map coordinates), or nullptr.
     const MapSceneFeature* featureAt(const QPointF& mapPoint) const;
     const MapSceneFeature* feature(int id) const;

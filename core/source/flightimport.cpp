@@ -84,6 +84,7 @@ FlightImport importFlight(const fs::path& framesDir, const fs::path& logPath,
     result.trackStartUtcUs = track.firstUtcUs();
     result.trackEndUtcUs = track.lastUtcUs();
     result.trackLengthM = trackLengthM(track);
+    result.trackPositions = track.positions();
     result.timeOffset = findTimeOffset(track, telemetry, csvPath, options);
 
     std::vector<FrameTime> times;

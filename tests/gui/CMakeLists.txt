@@ -48,6 +48,16 @@ if(XVFB_RUN AND SPECTRAMAP_SANITIZE STREQUAL "")
   set_tests_properties(gui.calibration.screenshots.xvfb PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=/tmp"
       TIMEOUT 600)
 endif()
+# File > Import Flight...: a field team's frames and drone log (demo-data --terrain) filled in, previewed (the
+# time offset, the frames kept and left out, the track and footprints on the canvas), saved, opened and
+# processed; bad inputs end in the window's error with nothing written.
+spectramap_gui_test(gui.import-flight spectramap_import_flight_tests test_importflight.cpp)
+if(XVFB_RUN AND SPECTRAMAP_SANITIZE STREQUAL "")
+  add_test(NAME gui.import-flight.screenshots.xvfb
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:spectramap_import_flight_tests> writesScreenshots)
+  set_tests_properties(gui.import-flight.screenshots.xvfb PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=/tmp"
+      TIMEOUT 300)
+endif()
 # A real scene from another sensor (an EnMAP tile): the Bands tab, the plot's gaps, classes clicked on it,
 # the band selection reaching the classifier and the session.
 spectramap_gui_test(gui.realscene spectramap_realscene_tests test_realscene.cpp)

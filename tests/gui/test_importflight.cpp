@@ -1,0 +1,290 @@
+// File > Import Flight... as a person uses it, on what a field team brings home (`demo-data --terrain`: the
+// cubes with the camera's record, 2.5 s behind GPS, the drone's PX4 log and the DEM), plus one frame the log
+// does not cover: the form filled, Preview (the time offset found, the frames kept and the one left out with
+// its reason, the track and the footprints on the dialog's map canvas), Save Flight... (the flight file written,
+// opened in the workstation and processed). Bad inputs (a log that is none, a folder without telemetry.csv, a
+// camera record without GPS to estimate the offset from) end in the window's error, with nothing written.
+#include <QAction>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDateTime>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPointer>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTextStream>
+#include <QtTest>
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "guitestsupport.h"
+#include "importflightdialog.h"
+#include "mainwindow.h"
+#include "mapcanvas.h"
+
+using spectramap::gui::ImportFlightDialog;
+using spectramap::gui::MainWindow;
+namespace fs = std::filesystem;
+
+namespace {
+constexpr int kTimeoutMs = 120000;
+constexpr int kFrames = 16;
+constexpr double kTrueOffsetS = 2.5;  // demo-data --terrain: camera clock + 2.5 s = GPS time
+}  // namespace
+
+class ImportFlightTest : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase() {
+        spectramap::test::useTestSettings("spectramap-import-flight-test");
+        QVERIFY(dir_.isValid());
+        demo_ = dir_.filePath("demo");
+        QVERIFY(spectramap::test::runCli({"demo-data", "--terrain", "--out", demo_, "--size", "48x48", "--bands",
+                                          "8", "--frames", QString::number(kFrames)}));
+        // A frame two minutes after the last one, with no GPS fix: the log does not cover it.
+        QFile csv(demo_ + "/frames/telemetry.csv");
+        QVERIFY(csv.open(QIODevice::ReadOnly));
+        QStringList lines = QString::fromUtf8(csv.readAll()).split('\n', Qt::SkipEmptyParts);
+        csv.close();
+        const QStringList last = lines.back().split(',');
+        const QDateTime lastTime = QDateTime::fromString(last[1], Qt::ISODateWithMs);
+        QVERIFY(lastTime.isValid());
+        lines << last[0] + "," + lastTime.addSecs(120).toString(Qt::ISODateWithMs) + ",,,";
+        QVERIFY(csv.open(QIODevice::Append));
+        QTextStream(&csv) << lines.back() << "\n";
+        csv.close();
+        // The same frames, the camera without GPS (no fixes to estimate the offset from).
+        QVERIFY(QDir().mkpath(dir_.filePath("nogps")));
+        QFile plain(dir_.filePath("nogps/telemetry.csv"));
+        QVERIFY(plain.open(QIODevice::WriteOnly));
+        QTextStream out(&plain);
+        out << "cube,time_utc\n";
+        for (int i = 1; i < lines.size(); ++i) {
+            const QStringList cells = lines[i].split(',');
+            out << demo_ << "/frames/" << cells[0] << "," << cells[1] << "\n";
+        }
+        plain.close();
+        QVERIFY(QDir().mkpath(dir_.filePath("empty")));
+        QFile bad(dir_.filePath("bad.ulg"));
+        QVERIFY(bad.open(QIODevice::WriteOnly));
+        bad.write("this is no flight log\n");
+        bad.close();
+    }
+
+    void previewsSavesAndOpensTheFlight() {
+        MainWindow window;
+        window.setDialogsEnabled(false);
+        window.show();
+        QAction* action = window.findChild<QAction*>("importFlightAction");
+        QVERIFY(action);
+        action->trigger();
+        QPointer<ImportFlightDialog> dialog = window.importFlightDialog();
+        QVERIFY(dialog);
+        QVERIFY(dialog->isVisible());
+        QVERIFY(!dialog->saveButton()->isEnabled());  // nothing previewed yet
+        fill(*dialog, demo_ + "/frames", demo_ + "/log.ulg", demo_ + "/dem.tif");
+
+        QSignalSpy previewed(dialog.data(), &ImportFlightDialog::previewed);
+        QTest::mouseClick(dialog->previewButton(), Qt::LeftButton);
+        QVERIFY(previewed.wait(kTimeoutMs));
+        QVERIFY2(dialog->result().has_value(), qPrintable(window.lastError()));
+        const spectramap::FlightImport& import = dialog->result()->import;
+        // The offset estimated from the camera's fixes, within 10 ms of the truth.
+        QVERIFY(import.timeOffset.estimated);
+        QVERIFY2(std::fabs(import.timeOffset.offsetS - kTrueOffsetS) < 0.010,
+                 qPrintable(QString::number(import.timeOffset.offsetS, 'f', 4)));
+        QVERIFY(dialog->offsetLabel()->text().contains("estimated from 16 of 16 camera GPS fixes"));
+        QVERIFY(dialog->offsetLabel()->text().startsWith("2.50"));
+        QVERIFY(dialog->logLabel()->text().contains("PX4 ULog"));
+        QVERIFY(dialog->heightLabel()->text().contains("dem.tif"));
+        QCOMPARE(dialog->framesLabel()->text(), QString("16 kept, 1 left out"));
+        QCOMPARE(static_cast<int>(import.flight.frames.size()), kFrames);
+        QCOMPARE(dialog->leftOutTable()->rowCount(), 1);
+        QCOMPARE(dialog->leftOutTable()->item(0, 0)->text(), QString("16"));
+        QVERIFY(dialog->leftOutTable()->item(0, 1)->text().startsWith("after the log"));
+
+        // On the canvas: the track as a line, every kept frame's footprint with its id, around its camera.
+        const spectramap::gui::MapScene& scene = dialog->mapCanvas()->scene();
+        QCOMPARE(scene.track.size(), static_cast<qsizetype>(import.trackPositions.size()));
+        QVERIFY(scene.track.size() > 100);
+        QCOMPARE(static_cast<int>(scene.footprints.size()), kFrames);
+        std::set<int> ids;
+        for (std::size_t i = 0; i < scene.footprints.size(); ++i) {
+            const spectramap::gui::MapSceneFootprint& footprint = scene.footprints[i];
+            ids.insert(footprint.frameId);
+            const spectramap::FramePose& pose = import.flight.frames[i].pose;
+            const spectramap::UtmPoint camera = scene.zone.forward(pose.latitudeDeg, pose.longitudeDeg);
+            QVERIFY(footprint.polygon.containsPoint({camera.eastingM, camera.northingM}, Qt::OddEvenFill));
+            // 2 h tan(17.5 deg) wide at about 40 m over the terrain: 25 m, give or take the hill and bank.
+            const QRectF box = footprint.polygon.boundingRect();
+            QVERIFY2(box.width() > 22 && box.width() < 28, qPrintable(QString::number(box.width())));
+        }
+        QCOMPARE(ids.size(), std::size_t(kFrames));
+        QVERIFY(scene.bounds.contains(scene.track.boundingRect()));
+        dialog->mapCanvas()->grab();  // paints
+        QVERIFY(dialog->mapCanvas()->frameLabelsDrawn() > 0);
+
+        // An edited input makes the preview stale: no saving what was not previewed.
+        dialog->maxGapSpin()->setValue(2.0);
+        QVERIFY(!dialog->saveButton()->isEnabled());
+        QVERIFY(!dialog->save(dir_.filePath("stale.json")));
+        QVERIFY(!QFile::exists(dir_.filePath("stale.json")));
+        QTest::mouseClick(dialog->previewButton(), Qt::LeftButton);
+        QVERIFY(previewed.wait(kTimeoutMs));
+        QVERIFY(dialog->saveButton()->isEnabled());
+
+        // Save Flight... into another folder: the cube and DEM paths relative to it; opened in the window.
+        QVERIFY(QDir().mkpath(dir_.filePath("out")));
+        const QString flightFile = dir_.filePath("out/imported.json");
+        QString suggested;
+        dialog->setSavePathPrompt([&suggested, flightFile](const QString& s) {
+            suggested = s;
+            return flightFile;
+        });
+        QSignalSpy saved(dialog.data(), &ImportFlightDialog::saved);
+        QTest::mouseClick(dialog->saveButton(), Qt::LeftButton);
+        QVERIFY(saved.wait(kTimeoutMs) || saved.count() == 1);
+        QCOMPARE(suggested, QDir(demo_ + "/frames").filePath("flight.json"));
+        QVERIFY(QFile::exists(flightFile));
+        QTRY_VERIFY_WITH_TIMEOUT(window.flight().has_value(), kTimeoutMs);
+        QCOMPARE(QString::fromStdString(window.flight()->file.string()), flightFile);
+        QCOMPARE(static_cast<int>(window.flight()->frames.size()), kFrames);
+        QCOMPARE(window.flight()->frames.front().cube.string(), std::string("../demo/frames/frame_000.img"));
+        QCOMPARE(window.flight()->dem.string(), std::string("../demo/dem.tif"));
+        QCOMPARE(window.frameList()->count(), kFrames);
+        QTRY_VERIFY(!dialog);  // done: it closed
+
+        // Ready for Map > Process Flight: every kept frame on the map.
+        QVERIFY(window.openLibrary(demo_ + "/library.json"));
+        QSignalSpy processed(&window, &MainWindow::processingFinished);
+        QVERIFY(window.processFlight());
+        QVERIFY(processed.wait(kTimeoutMs));
+        QVERIFY2(processed.front().at(1).toString().isEmpty(), qPrintable(processed.front().at(1).toString()));
+        QCOMPARE(static_cast<int>(window.processResult()->map.footprints().size()), kFrames);
+    }
+
+    void remembersTheInputs() {
+        {
+            ImportFlightDialog dialog;
+            fill(dialog, demo_ + "/frames", demo_ + "/log.ulg", demo_ + "/dem.tif");
+            dialog.givenOffsetButton()->setChecked(true);
+            dialog.offsetSpin()->setValue(2.5);
+            dialog.boresightSpins()[1]->setValue(-1.5);
+            dialog.strictCheck()->setChecked(false);
+            QSignalSpy previewed(&dialog, &ImportFlightDialog::previewed);
+            QVERIFY(dialog.preview());
+            QVERIFY(previewed.wait(kTimeoutMs));
+            QVERIFY(dialog.result().has_value());
+            QVERIFY(dialog.offsetLabel()->text().contains("given"));
+            QCOMPARE(dialog.result()->import.timeOffset.offsetS, 2.5);
+        }
+        ImportFlightDialog again;
+        QCOMPARE(again.framesEdit()->text(), demo_ + "/frames");
+        QCOMPARE(again.logEdit()->text(), demo_ + "/log.ulg");
+        QCOMPARE(again.demEdit()->text(), demo_ + "/dem.tif");
+        QVERIFY(again.givenOffsetButton()->isChecked());
+        QCOMPARE(again.offsetSpin()->value(), 2.5);
+        QCOMPARE(again.boresightSpins()[1]->value(), -1.5);
+        QVERIFY(again.fovCheck()->isChecked());
+        QCOMPARE(again.fovSpin()->value(), 35.0);
+        QVERIFY(!again.saveButton()->isEnabled());
+    }
+
+    void badInputsAreErrorsAndWriteNothing() {
+        MainWindow window;
+        window.setDialogsEnabled(false);
+        ImportFlightDialog* dialog = window.openImportFlightDialog();
+        QVERIFY(dialog);
+        QCOMPARE(window.openImportFlightDialog(), dialog);  // one at a time
+        dialog->estimateOffsetButton()->setChecked(true);  // the last test remembered a given one
+        dialog->boresightSpins()[1]->setValue(0);
+        QSignalSpy previewed(dialog, &ImportFlightDialog::previewed);
+        const auto previewFails = [&](const QString& frames, const QString& log, const QString& expected) {
+            fill(*dialog, frames, log, QString());
+            const qsizetype before = previewed.count();  // a form that does not read ends at once
+            QTest::mouseClick(dialog->previewButton(), Qt::LeftButton);
+            QTRY_VERIFY_WITH_TIMEOUT(previewed.count() > before, kTimeoutMs);
+            QVERIFY(!dialog->result().has_value());
+            QVERIFY2(window.lastError().contains(expected), qPrintable(window.lastError()));
+            QCOMPARE(dialog->statusLabel()->text(), window.lastError());
+            QVERIFY(dialog->mapCanvas()->scene().empty());
+            QVERIFY(!dialog->saveButton()->isEnabled());
+            QVERIFY(!dialog->save(dir_.filePath("bad.json")));
+            QVERIFY(!QFile::exists(dir_.filePath("bad.json")));
+        };
+        // A log that is none.
+        previewFails(demo_ + "/frames", dir_.filePath("bad.ulg"), "bad.ulg: is not a ULog");
+        // A folder without the camera's record.
+        previewFails(dir_.filePath("empty"), demo_ + "/log.ulg", "telemetry.csv");
+        // No camera fixes: the offset cannot be estimated.
+        previewFails(dir_.filePath("nogps"), demo_ + "/log.ulg", "has no GPS fixes");
+        // Named CSV columns without the time, latitude and longitude.
+        dialog->logColumnsCombo()->setCurrentIndex(1);
+        QVERIFY(dialog->logColumnEdit("time")->isEnabled());
+        previewFails(demo_ + "/frames", demo_ + "/log.ulg", "time, latitude and longitude");
+        dialog->logColumnsCombo()->setCurrentIndex(0);
+        // Strict: the frame the log does not cover is an error.
+        dialog->strictCheck()->setChecked(true);
+        previewFails(demo_ + "/frames", demo_ + "/log.ulg", "1 of 17 frames are not covered");
+        dialog->strictCheck()->setChecked(false);
+        // The same camera record without GPS imports with the offset given.
+        fill(*dialog, dir_.filePath("nogps"), demo_ + "/log.ulg", QString());
+        dialog->givenOffsetButton()->setChecked(true);
+        dialog->offsetSpin()->setValue(kTrueOffsetS);
+        QVERIFY(dialog->preview());
+        QVERIFY(previewed.wait(kTimeoutMs));
+        QVERIFY(dialog->result().has_value());
+        QCOMPARE(dialog->framesLabel()->text(), QString("16 kept, 1 left out"));
+        QVERIFY(dialog->heightLabel()->text().contains("take-off"));
+        QCOMPARE(static_cast<int>(dialog->mapCanvas()->scene().footprints.size()), kFrames);
+    }
+
+    // The dialog with its preview, for a person to look at (run under Xvfb by gui.import-flight.screenshots.xvfb).
+    void writesScreenshots() {
+        MainWindow window;
+        window.setDialogsEnabled(false);
+        window.resize(1500, 950);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        ImportFlightDialog* dialog = window.openImportFlightDialog();
+        fill(*dialog, demo_ + "/frames", demo_ + "/log.ulg", demo_ + "/dem.tif");
+        dialog->estimateOffsetButton()->setChecked(true);
+        dialog->boresightSpins()[1]->setValue(0);
+        QSignalSpy previewed(dialog, &ImportFlightDialog::previewed);
+        QVERIFY(dialog->preview());
+        QVERIFY(previewed.wait(kTimeoutMs));
+        QVERIFY(dialog->result().has_value());
+        QVERIFY(QTest::qWaitForWindowExposed(dialog));
+        QTest::qWait(200);
+        const QDir out(SPECTRAMAP_GUI_SCREENSHOT_DIR);
+        QVERIFY(dialog->grab().save(out.filePath("import_flight_preview.png")));
+    }
+
+  private:
+    // What a person types: the paths (a DEM or none), the field of view the camera record lacks.
+    static void fill(ImportFlightDialog& dialog, const QString& frames, const QString& log, const QString& dem) {
+        for (const auto& [edit, text] : {std::pair{dialog.framesEdit(), frames}, std::pair{dialog.logEdit(), log},
+                                         std::pair{dialog.demEdit(), dem}}) {
+            edit->clear();
+            QTest::keyClicks(edit, text);
+        }
+        dialog.fovCheck()->setChecked(true);
+        dialog.fovSpin()->setValue(35);
+    }
+
+    QTemporaryDir dir_;
+    QString demo_;
+};
+
+QTEST_MAIN(ImportFlightTest)
+#include "test_importflight.moc"
