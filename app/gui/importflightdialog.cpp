@@ -17,6 +17,7 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QRadioButton>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSplitter>
 #include <QTableWidget>
@@ -107,10 +108,10 @@ ImportFlightDialog::ImportFlightDialog(QWidget* parent) : QDialog(parent) {
     leftOut_->horizontalHeader()->setStretchLastSection(true);
     leftOut_->verticalHeader()->hide();
     leftOut_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    leftOut_->setMaximumHeight(110);
+    leftOut_->setMaximumHeight(84);
     messages_ = new QListWidget(results);
     messages_->setObjectName("importMessages");
-    messages_->setMaximumHeight(90);
+    messages_->setMaximumHeight(60);
     messages_->setWordWrap(true);
     status_ = new QLabel(tr("Choose the frames folder and the flight log, then Preview."), results);
     status_->setObjectName("importStatus");
@@ -120,13 +121,14 @@ ImportFlightDialog::ImportFlightDialog(QWidget* parent) : QDialog(parent) {
     resultLayout->addLayout(resultForm);
     resultLayout->addWidget(leftOut_);
     resultLayout->addWidget(messages_);
-    static_cast<QVBoxLayout*>(left->layout())->addWidget(results, 1);
 
     canvas_ = new MapCanvas(this);
     canvas_->setObjectName("importMapCanvas");
     canvas_->setPlaceholderText(
         tr("Preview shows the log's track and each kept frame's footprint here, before any processing."));
-    canvas_->setMinimumSize(420, 360);
+    canvas_->setMinimumSize(420, 300);
+    // The inputs and what the preview found on the left, the map of it on the right.
+    static_cast<QVBoxLayout*>(left->layout())->addWidget(results);
     auto* splitter = new QSplitter(Qt::Horizontal, this);
     splitter->addWidget(left);
     splitter->addWidget(canvas_);
@@ -151,7 +153,7 @@ ImportFlightDialog::ImportFlightDialog(QWidget* parent) : QDialog(parent) {
 
     restoreSettings();
     updateEnabled();
-    resize(1180, 760);
+    resize(1240, 800);
 }
 
 ImportFlightDialog::~ImportFlightDialog() = default;
@@ -203,7 +205,7 @@ void ImportFlightDialog::buildForm(QWidget* formParent) {
     search_ = spin(inputs, 0.1, 86400, 30, 1, tr(" s"));
     search_->setPrefix(tr("± "));
     search_->setObjectName("importSearchSpin");
-    given_ = new QRadioButton(tr("&Given:"), inputs);
+    given_ = new QRadioButton(tr("G&iven:"), inputs);
     given_->setObjectName("importGivenOffset");
     offset_ = spin(inputs, -1e6, 1e6, 0, 3, tr(" s"));
     offset_->setObjectName("importOffsetSpin");
@@ -245,9 +247,16 @@ void ImportFlightDialog::buildForm(QWidget* formParent) {
     strict_->setObjectName("importStrictCheck");
     form->addRow(QString(), strict_);
 
+    // The inputs scroll when the named CSV columns make them taller than the window.
+    auto* scroll = new QScrollArea(formParent);
+    scroll->setWidget(inputs);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll->setMinimumWidth(inputs->sizeHint().width() + 20);
     auto* layout = new QVBoxLayout(formParent);
     layout->setContentsMargins(0, 0, 0, 0);
-    layout->addWidget(inputs);
+    layout->addWidget(scroll, 1);
 
     connect(browseFrames, &QPushButton::clicked, this, [this] {
         const QString dir = QFileDialog::getExistingDirectory(this, tr("Frames folder"), frames_->text());
@@ -380,6 +389,7 @@ void ImportFlightDialog::showPreview(ImportFlightPreview preview) {
         messages_->addItem(tr("Note: %1").arg(QString::fromStdString(note)));
     for (const std::string& problem : preview.notDrawn)
         messages_->addItem(tr("Footprint not drawn: %1").arg(QString::fromStdString(problem)));
+    if (messages_->count() == 0) messages_->addItem(tr("No warnings from the log or the track."));
     canvas_->clear();  // follow (zoom to) the new preview
     canvas_->setScene(preview.scene);
     preview_ = std::move(preview);
@@ -444,6 +454,7 @@ bool ImportFlightDialog::waitForIdle(int timeoutMs) {
 }
 
 void ImportFlightDialog::inputsEdited() {
+    columnsBox_->setVisible(columnsMode_->currentIndex() == 1);
     columnsBox_->setEnabled(columnsMode_->currentIndex() == 1);
     search_->setEnabled(estimate_->isChecked());
     offset_->setEnabled(given_->isChecked());

@@ -72,7 +72,7 @@ MainActions::MainActions(QMainWindow* window, QUndoStack* undoStack) {
     openFlight = file->addAction(MainWindow::tr("Open &Flight..."));
     openFlight->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
     openFlight->setToolTip(MainWindow::tr("Open a flight (flight.json): its frames, poses and library"));
-    importFlight = file->addAction(MainWindow::tr("&Import Flight..."));
+    importFlight = file->addAction(MainWindow::tr("I&mport Flight..."));
     importFlight->setObjectName("importFlightAction");
     importFlight->setToolTip(
         MainWindow::tr("Pose a folder of frames from the drone's flight log (PX4, ArduPilot, DJI CSV) and "

@@ -118,7 +118,6 @@ void MapCanvas::paintEvent(QPaintEvent*) {
     }
     painter.setRenderHint(QPainter::Antialiasing);
     const QTransform t = mapToWidget();
-    drawTrack(painter, t);
     // Footprints under the features: light fill, dashed outline, frame id at the centre.
     for (const MapSceneFootprint& fp : scene_.footprints) {
         const QPolygonF screen = t.map(fp.polygon);
@@ -126,6 +125,7 @@ void MapCanvas::paintEvent(QPaintEvent*) {
         painter.setBrush(QColor(225, 228, 235, 120));
         painter.drawPolygon(screen);
     }
+    drawTrack(painter, t);
     for (const MapSceneFeature& f : scene_.features) {
         QColor fill = f.colour;
         fill.setAlpha(200);
@@ -179,7 +179,7 @@ void MapCanvas::paintEvent(QPaintEvent*) {
     drawCrs(painter);
 }
 
-// The flight log's track under the footprints: a line with the take-off (filled) and the end (hollow) marked.
+// The flight log's track over the footprints: a line with the take-off (filled) and the end (hollow) marked.
 void MapCanvas::drawTrack(QPainter& painter, const QTransform& t) const {
     if (scene_.track.isEmpty()) return;
     const QPolygonF screen = t.map(scene_.track);

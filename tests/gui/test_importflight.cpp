@@ -112,6 +112,8 @@ class ImportFlightTest : public QObject {
         QCOMPARE(dialog->leftOutTable()->rowCount(), 1);
         QCOMPARE(dialog->leftOutTable()->item(0, 0)->text(), QString("16"));
         QVERIFY(dialog->leftOutTable()->item(0, 1)->text().startsWith("after the log"));
+        QCOMPARE(dialog->messageList()->count(), 1);
+        QCOMPARE(dialog->messageList()->item(0)->text(), QString("No warnings from the log or the track."));
 
         // On the canvas: the track as a line, every kept frame's footprint with its id, around its camera.
         const spectramap::gui::MapScene& scene = dialog->mapCanvas()->scene();
@@ -230,6 +232,7 @@ class ImportFlightTest : public QObject {
         previewFails(dir_.filePath("nogps"), demo_ + "/log.ulg", "has no GPS fixes");
         // Named CSV columns without the time, latitude and longitude.
         dialog->logColumnsCombo()->setCurrentIndex(1);
+        QVERIFY(dialog->logColumnEdit("time")->isVisibleTo(dialog));
         QVERIFY(dialog->logColumnEdit("time")->isEnabled());
         previewFails(demo_ + "/frames", demo_ + "/log.ulg", "time, latitude and longitude");
         dialog->logColumnsCombo()->setCurrentIndex(0);
@@ -249,6 +252,48 @@ class ImportFlightTest : public QObject {
         QCOMPARE(static_cast<int>(dialog->mapCanvas()->scene().footprints.size()), kFrames);
     }
 
+    // A CSV flight record with columns of its own names: mapped in the form, no attitude (the heading is the
+    // course over ground, with the track's warning in the list).
+    void namedCsvColumns() {
+        ImportFlightDialog dialog;
+        dialog.setErrorSink([](const QString&, const QString& message) { QFAIL(qPrintable(message)); });
+        fill(dialog, demo_ + "/frames", demo_ + "/log.ulg", QString());
+        dialog.estimateOffsetButton()->setChecked(true);
+        dialog.logColumnsCombo()->setCurrentIndex(0);
+        QSignalSpy previewed(&dialog, &ImportFlightDialog::previewed);
+        QVERIFY(dialog.preview());
+        QVERIFY(previewed.wait(kTimeoutMs));
+        QVERIFY(dialog.result().has_value());
+        // The ULog's positions as a CSV record: epoch seconds, degrees, metres.
+        QFile csv(dir_.filePath("record.csv"));
+        QVERIFY(csv.open(QIODevice::WriteOnly));
+        QTextStream out(&csv);
+        out << "t_s,lat_deg,lon_deg,alt_m\n";
+        for (const spectramap::LogPositionSample& p : dialog.result()->import.trackPositions)
+            out << QString::number(p.timeUtcUs / 1e6, 'f', 3) << "," << QString::number(p.latitudeDeg, 'f', 9)
+                << "," << QString::number(p.longitudeDeg, 'f', 9) << "," << QString::number(p.altitudeMslM, 'f', 3)
+                << "\n";
+        csv.close();
+
+        dialog.logEdit()->setText(dir_.filePath("record.csv"));
+        dialog.logColumnsCombo()->setCurrentIndex(1);
+        for (const auto& [role, column] : {std::pair{"time", "t_s"}, std::pair{"lat", "lat_deg"},
+                                           std::pair{"lon", "lon_deg"}, std::pair{"alt", "alt_m"}})
+            QTest::keyClicks(dialog.logColumnEdit(role), column);
+        QVERIFY(dialog.preview());
+        QVERIFY(previewed.wait(kTimeoutMs));
+        QVERIFY(dialog.result().has_value());
+        QCOMPARE(dialog.logLabel()->text(), QString("CSV (record.csv)"));
+        QVERIFY(std::fabs(dialog.result()->import.timeOffset.offsetS - kTrueOffsetS) < 0.010);
+        QCOMPARE(dialog.framesLabel()->text(), QString("16 kept, 1 left out"));
+        bool courseWarning = false;
+        for (int i = 0; i < dialog.messageList()->count(); ++i)
+            courseWarning |= dialog.messageList()->item(i)->text().startsWith("Warning:") &&
+                             dialog.messageList()->item(i)->text().contains("course over ground");
+        QVERIFY(courseWarning);
+        QCOMPARE(static_cast<int>(dialog.mapCanvas()->scene().footprints.size()), kFrames);
+    }
+
     // The dialog with its preview, for a person to look at (run under Xvfb by gui.import-flight.screenshots.xvfb).
     void writesScreenshots() {
         MainWindow window;
@@ -260,6 +305,7 @@ class ImportFlightTest : public QObject {
         fill(*dialog, demo_ + "/frames", demo_ + "/log.ulg", demo_ + "/dem.tif");
         dialog->estimateOffsetButton()->setChecked(true);
         dialog->boresightSpins()[1]->setValue(0);
+        dialog->logColumnsCombo()->setCurrentIndex(0);  // namedCsvColumns remembered named ones
         QSignalSpy previewed(dialog, &ImportFlightDialog::previewed);
         QVERIFY(dialog->preview());
         QVERIFY(previewed.wait(kTimeoutMs));
@@ -268,6 +314,10 @@ class ImportFlightTest : public QObject {
         QTest::qWait(200);
         const QDir out(SPECTRAMAP_GUI_SCREENSHOT_DIR);
         QVERIFY(dialog->grab().save(out.filePath("import_flight_preview.png")));
+        // The named CSV columns (the DJI record's names as hints).
+        dialog->logColumnsCombo()->setCurrentIndex(1);
+        QTest::qWait(200);
+        QVERIFY(dialog->grab().save(out.filePath("import_flight_csv_columns.png")));
     }
 
   private:

@@ -15,6 +15,7 @@
 #include <memory>
 
 #include "exportdialog.h"
+#include "importflightdialog.h"
 #include "livedialog.h"
 #include "mainwindow.h"
 #include "plotexportdialog.h"
@@ -117,6 +118,8 @@ class TranslationsTest : public QObject {
         problems += dialogProblems("Live Mapping", liveDialog);
         spectramap::gui::PlotExportDialog plotDialog;
         problems += dialogProblems("Plot Image Size", plotDialog);
+        spectramap::gui::ImportFlightDialog importDialog;
+        problems += dialogProblems("Import Flight", importDialog);
         QVERIFY2(problems.isEmpty(), qPrintable(problems.join('\n')));
         if (language == "de") {
             QStringList titles;
