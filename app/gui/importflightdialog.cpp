@@ -51,7 +51,8 @@ QString columnRoleText(const std::string& role) {
     return ImportFlightDialog::tr("Gimbal roll:");
 }
 
-QDoubleSpinBox* spin(QWidget* parent, double min, double max, double value, int decimals, const QString& suffix) {
+QDoubleSpinBox* spin(QWidget* parent, double min, double max, double value, int decimals,
+                     const QString& suffix) {
     auto* box = new QDoubleSpinBox(parent);
     box->setRange(min, max);
     box->setDecimals(decimals);
@@ -169,7 +170,8 @@ void ImportFlightDialog::buildForm(QWidget* formParent) {
     frames_->setToolTip(tr("The cubes and telemetry.csv (the camera's time and, if it has one, its GPS)"));
     log_ = pathRow(form, tr("Flight &log:"), &browseLog);
     log_->setObjectName("importLogEdit");
-    log_->setToolTip(tr("The drone's log: PX4 ULog (.ulg), ArduPilot DataFlash (.bin) or a CSV flight record"));
+    log_->setToolTip(
+        tr("The drone's log: PX4 ULog (.ulg), ArduPilot DataFlash (.bin) or a CSV flight record"));
     columnsMode_ = new QComboBox(inputs);
     columnsMode_->setObjectName("importColumnsMode");
     columnsMode_->addItem(tr("Detect: PX4 ULog, ArduPilot DataFlash or DJI flight record CSV"));
@@ -196,8 +198,9 @@ void ImportFlightDialog::buildForm(QWidget* formParent) {
     dem_ = pathRow(form, tr("&DEM (optional):"), &browseDem);
     dem_->setObjectName("importDemEdit");
     dem_->setPlaceholderText(tr("none: flat ground at the take-off elevation"));
-    dem_->setToolTip(tr("The terrain (DEM/DSM, any GDAL raster in any CRS): heights above ground from the "
-                        "log's altitude minus the terrain, and footprints on it"));
+    dem_->setToolTip(
+        tr("The terrain (DEM/DSM, any GDAL raster in any CRS): heights above ground from the "
+           "log's altitude minus the terrain, and footprints on it"));
 
     estimate_ = new QRadioButton(tr("&Estimate from the camera's GPS within"), inputs);
     estimate_->setObjectName("importEstimateOffset");
@@ -275,7 +278,8 @@ void ImportFlightDialog::buildForm(QWidget* formParent) {
     connect(columnsMode_, &QComboBox::currentIndexChanged, this, &ImportFlightDialog::inputsEdited);
     for (QDoubleSpinBox* box : {search_, offset_, maxGap_, fov_, boresight_[0], boresight_[1], boresight_[2]})
         connect(box, &QDoubleSpinBox::valueChanged, this, &ImportFlightDialog::inputsEdited);
-    for (QAbstractButton* button : std::initializer_list<QAbstractButton*>{estimate_, given_, gimbal_, fovGiven_, strict_})
+    for (QAbstractButton* button :
+         std::initializer_list<QAbstractButton*>{estimate_, given_, gimbal_, fovGiven_, strict_})
         connect(button, &QAbstractButton::toggled, this, &ImportFlightDialog::inputsEdited);
 }
 
@@ -294,14 +298,16 @@ ImportFlightRequest ImportFlightDialog::request() const {
     ImportFlightRequest request;
     const QString frames = frames_->text().trimmed();
     const QString log = log_->text().trimmed();
-    if (frames.isEmpty()) throw Error(tr("Choose the frames folder (the cubes and telemetry.csv).").toStdString());
+    if (frames.isEmpty())
+        throw Error(tr("Choose the frames folder (the cubes and telemetry.csv).").toStdString());
     if (log.isEmpty()) throw Error(tr("Choose the drone's flight log.").toStdString());
     request.framesDir = QFileInfo(frames).absoluteFilePath().toStdString();
     request.logPath = QFileInfo(log).absoluteFilePath().toStdString();
     FlightImportOptions& options = request.options;
     if (columnsMode_->currentIndex() == 1) {
         for (const auto& [role, edit] : columns_)
-            if (!edit->text().trimmed().isEmpty()) options.log.columns[role] = edit->text().trimmed().toStdString();
+            if (!edit->text().trimmed().isEmpty())
+                options.log.columns[role] = edit->text().trimmed().toStdString();
         for (const char* role : {"time", "lat", "lon"})
             if (!options.log.columns.count(role))
                 throw Error(tr("Name the CSV log's time, latitude and longitude columns (or let the "
@@ -354,14 +360,13 @@ void ImportFlightDialog::showPreview(ImportFlightPreview preview) {
                                         QString::fromStdString(preview.request.logPath.filename().string())));
     const TimeOffsetEstimate& offset = import.timeOffset;
     offsetText_->setText(
-        offset.estimated
-            ? tr("%1 s, estimated from %2 of %3 camera GPS fixes (± %4 s, residual RMS %5 m)")
-                  .arg(offset.offsetS, 0, 'f', 3)
-                  .arg(offset.fixesUsed)
-                  .arg(offset.fixesGiven)
-                  .arg(offset.uncertaintyS, 0, 'f', 3)
-                  .arg(offset.residualRmsM, 0, 'f', 2)
-            : tr("%1 s, given").arg(offset.offsetS, 0, 'f', 3));
+        offset.estimated ? tr("%1 s, estimated from %2 of %3 camera GPS fixes (± %4 s, residual RMS %5 m)")
+                               .arg(offset.offsetS, 0, 'f', 3)
+                               .arg(offset.fixesUsed)
+                               .arg(offset.fixesGiven)
+                               .arg(offset.uncertaintyS, 0, 'f', 3)
+                               .arg(offset.residualRmsM, 0, 'f', 2)
+                         : tr("%1 s, given").arg(offset.offsetS, 0, 'f', 3));
     trackText_->setText(tr("%1 to %2 (%3 s), %4 m long, %n position(s)", nullptr,
                            static_cast<int>(import.trackPositions.size()))
                             .arg(utcText(import.trackStartUtcUs), utcText(import.trackEndUtcUs))
@@ -394,7 +399,8 @@ void ImportFlightDialog::showPreview(ImportFlightPreview preview) {
     canvas_->setScene(preview.scene);
     preview_ = std::move(preview);
     stale_ = false;
-    status_->setText(tr("Preview of the import: Save Flight... writes it and opens it for Map > Process Flight."));
+    status_->setText(
+        tr("Preview of the import: Save Flight... writes it and opens it for Map > Process Flight."));
     updateEnabled();
 }
 
@@ -414,12 +420,12 @@ bool ImportFlightDialog::saveWithPrompt() {
     if (!isPreviewCurrent()) return false;
     QSettings settings;
     const QString dir = settings.value(QString(kSettingsGroup) + "/saveDir").toString();
-    const QString suggested =
-        dir.isEmpty() ? QString::fromStdString(preview_->request.options.flightFile.string())
-                      : QDir(dir).filePath(QString(kFlightFileName));
-    const QString path = savePrompt_ ? savePrompt_(suggested)
-                                     : QFileDialog::getSaveFileName(this, tr("Save flight"), suggested,
-                                                                    tr("Flight (*.json)"));
+    const QString suggested = dir.isEmpty()
+                                  ? QString::fromStdString(preview_->request.options.flightFile.string())
+                                  : QDir(dir).filePath(QString(kFlightFileName));
+    const QString path =
+        savePrompt_ ? savePrompt_(suggested)
+                    : QFileDialog::getSaveFileName(this, tr("Save flight"), suggested, tr("Flight (*.json)"));
     return !path.isEmpty() && save(path);
 }
 
@@ -485,7 +491,8 @@ void ImportFlightDialog::restoreSettings() {
     search_->setValue(settings.value("searchS", 30.0).toDouble());
     maxGap_->setValue(settings.value("maxGapS", 1.0).toDouble());
     const QVariantList boresight = settings.value("boresightDeg").toList();
-    for (int i = 0; i < 3; ++i) boresight_[i]->setValue(boresight.size() == 3 ? boresight[i].toDouble() : 0.0);
+    for (int i = 0; i < 3; ++i)
+        boresight_[i]->setValue(boresight.size() == 3 ? boresight[i].toDouble() : 0.0);
     gimbal_->setChecked(settings.value("useGimbal", true).toBool());
     fovGiven_->setChecked(settings.value("fovGiven", false).toBool());
     fov_->setValue(settings.value("fovDeg", 35.0).toDouble());

@@ -20,7 +20,7 @@ struct ImportFlightRequest {
 struct ImportFlightPreview {
     ImportFlightRequest request;
     FlightImport import;
-    MapScene scene;                       // the track and the kept frames' footprints
+    MapScene scene;                     // the track and the kept frames' footprints
     std::vector<std::string> notDrawn;  // "frame 3: ..." for footprints that could not be drawn
 };
 

@@ -1,9 +1,10 @@
 // File > Import Flight... as a person uses it, on what a field team brings home (`demo-data --terrain`: the
 // cubes with the camera's record, 2.5 s behind GPS, the drone's PX4 log and the DEM), plus one frame the log
 // does not cover: the form filled, Preview (the time offset found, the frames kept and the one left out with
-// its reason, the track and the footprints on the dialog's map canvas), Save Flight... (the flight file written,
-// opened in the workstation and processed). Bad inputs (a log that is none, a folder without telemetry.csv, a
-// camera record without GPS to estimate the offset from) end in the window's error, with nothing written.
+// its reason, the track and the footprints on the dialog's map canvas), Save Flight... (the flight file
+// written, opened in the workstation and processed). Bad inputs (a log that is none, a folder without
+// telemetry.csv, a camera record without GPS to estimate the offset from) end in the window's error, with
+// nothing written.
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
@@ -49,8 +50,8 @@ class ImportFlightTest : public QObject {
         spectramap::test::useTestSettings("spectramap-import-flight-test");
         QVERIFY(dir_.isValid());
         demo_ = dir_.filePath("demo");
-        QVERIFY(spectramap::test::runCli({"demo-data", "--terrain", "--out", demo_, "--size", "48x48", "--bands",
-                                          "8", "--frames", QString::number(kFrames)}));
+        QVERIFY(spectramap::test::runCli({"demo-data", "--terrain", "--out", demo_, "--size", "48x48",
+                                          "--bands", "8", "--frames", QString::number(kFrames)}));
         // A frame two minutes after the last one, with no GPS fix: the log does not cover it.
         QFile csv(demo_ + "/frames/telemetry.csv");
         QVERIFY(csv.open(QIODevice::ReadOnly));
@@ -171,7 +172,8 @@ class ImportFlightTest : public QObject {
         QSignalSpy processed(&window, &MainWindow::processingFinished);
         QVERIFY(window.processFlight());
         QVERIFY(processed.wait(kTimeoutMs));
-        QVERIFY2(processed.front().at(1).toString().isEmpty(), qPrintable(processed.front().at(1).toString()));
+        QVERIFY2(processed.front().at(1).toString().isEmpty(),
+                 qPrintable(processed.front().at(1).toString()));
         QCOMPARE(static_cast<int>(window.processResult()->map.footprints().size()), kFrames);
     }
 
@@ -189,6 +191,17 @@ class ImportFlightTest : public QObject {
             QVERIFY(dialog.result().has_value());
             QVERIFY(dialog.offsetLabel()->text().contains("given"));
             QCOMPARE(dialog.result()->import.timeOffset.offsetS, 2.5);
+            // Saved where the preview was imported for (the CLI's default, in the frames folder): the
+            // previewed flight itself, paths relative to that folder; no window to open it.
+            const QString file = demo_ + "/frames/flight.json";
+            QSignalSpy saved(&dialog, &ImportFlightDialog::saved);
+            QVERIFY(dialog.save(file));
+            QVERIFY(saved.wait(kTimeoutMs));
+            const spectramap::Flight flight = spectramap::loadFlight(file.toStdString());
+            QCOMPARE(static_cast<int>(flight.frames.size()), kFrames);
+            QCOMPARE(flight.frames.front().cube.string(), std::string("frame_000.img"));
+            QCOMPARE(flight.dem.string(), std::string("../dem.tif"));
+            QVERIFY(QFile::remove(file));
         }
         ImportFlightDialog again;
         QCOMPARE(again.framesEdit()->text(), demo_ + "/frames");
@@ -208,7 +221,7 @@ class ImportFlightTest : public QObject {
         ImportFlightDialog* dialog = window.openImportFlightDialog();
         QVERIFY(dialog);
         QCOMPARE(window.openImportFlightDialog(), dialog);  // one at a time
-        dialog->estimateOffsetButton()->setChecked(true);  // the last test remembered a given one
+        dialog->estimateOffsetButton()->setChecked(true);   // the last test remembered a given one
         dialog->boresightSpins()[1]->setValue(0);
         QSignalSpy previewed(dialog, &ImportFlightDialog::previewed);
         const auto previewFails = [&](const QString& frames, const QString& log, const QString& expected) {
@@ -271,8 +284,8 @@ class ImportFlightTest : public QObject {
         out << "t_s,lat_deg,lon_deg,alt_m\n";
         for (const spectramap::LogPositionSample& p : dialog.result()->import.trackPositions)
             out << QString::number(p.timeUtcUs / 1e6, 'f', 3) << "," << QString::number(p.latitudeDeg, 'f', 9)
-                << "," << QString::number(p.longitudeDeg, 'f', 9) << "," << QString::number(p.altitudeMslM, 'f', 3)
-                << "\n";
+                << "," << QString::number(p.longitudeDeg, 'f', 9) << ","
+                << QString::number(p.altitudeMslM, 'f', 3) << "\n";
         csv.close();
 
         dialog.logEdit()->setText(dir_.filePath("record.csv"));
@@ -294,7 +307,8 @@ class ImportFlightTest : public QObject {
         QCOMPARE(static_cast<int>(dialog.mapCanvas()->scene().footprints.size()), kFrames);
     }
 
-    // The dialog with its preview, for a person to look at (run under Xvfb by gui.import-flight.screenshots.xvfb).
+    // The dialog with its preview, for a person to look at (run under Xvfb by
+    // gui.import-flight.screenshots.xvfb).
     void writesScreenshots() {
         MainWindow window;
         window.setDialogsEnabled(false);
@@ -322,9 +336,11 @@ class ImportFlightTest : public QObject {
 
   private:
     // What a person types: the paths (a DEM or none), the field of view the camera record lacks.
-    static void fill(ImportFlightDialog& dialog, const QString& frames, const QString& log, const QString& dem) {
-        for (const auto& [edit, text] : {std::pair{dialog.framesEdit(), frames}, std::pair{dialog.logEdit(), log},
-                                         std::pair{dialog.demEdit(), dem}}) {
+    static void fill(ImportFlightDialog& dialog, const QString& frames, const QString& log,
+                     const QString& dem) {
+        for (const auto& [edit, text] :
+             {std::pair{dialog.framesEdit(), frames}, std::pair{dialog.logEdit(), log},
+              std::pair{dialog.demEdit(), dem}}) {
             edit->clear();
             QTest::keyClicks(edit, text);
         }
