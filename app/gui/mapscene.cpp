@@ -26,7 +26,7 @@ MapScene MapScene::fromMap(const SemanticMap& map) {
     for (const MapFootprint& fp : map.footprints()) {
         MapSceneFootprint out;
         out.frameId = fp.frameId;
-        for (const UtmPoint& p : fp.corners) out.polygon << QPointF(p.eastingM, p.northingM);
+        for (const UtmPoint& p : fp.outline) out.polygon << QPointF(p.eastingM, p.northingM);
         scene.bounds = scene.bounds.united(out.polygon.boundingRect());
         scene.footprints.push_back(std::move(out));
     }

@@ -8,10 +8,10 @@
 #include <sstream>
 
 #include "export/mapexport.h"
-#include "util/utctime.h"
 #include "util/error.h"
 #include "util/gdalsupport.h"
 #include "util/uservector.h"
+#include "util/utctime.h"
 
 namespace spectramap {
 
@@ -42,6 +42,24 @@ std::set<int> parseFrameIds(const std::string& text) {
     while (std::getline(in, item, ','))
         if (item.find_first_not_of(" ") != std::string::npos) ids.insert(std::stoi(item));
     return ids;
+}
+
+// The frame's ground centre (the ownership rule's site) is not stored. Flat ground's 4 corners: their mean,
+// as maps have always been read back. A terrain outline's vertices crowd where the ground bends, so their
+// mean leans there: the outline's area centroid instead.
+UtmPoint storedCentre(const OGRPolygon& polygon, const std::vector<UtmPoint>& outline) {
+    UtmPoint centre;
+    if (outline.size() > 4) {
+        OGRPoint centroid;
+        if (polygon.Centroid(&centroid) == OGRERR_NONE && !centroid.IsEmpty())
+            return {centroid.getX(), centroid.getY()};
+    }
+    const double n = static_cast<double>(outline.size());
+    for (const UtmPoint& p : outline) {
+        centre.eastingM += p.eastingM / n;
+        centre.northingM += p.northingM / n;
+    }
+    return centre;
 }
 
 }  // namespace
@@ -81,11 +99,8 @@ SemanticMap readMapGeoPackage(const std::filesystem::path& path) {
             const int n = ring ? ring->getNumPoints() - 1 : 0;  // the ring repeats its first point
             if (n < 3)
                 throw Error(where + ": footprint of frame " + std::to_string(fp.frameId) + " is degenerate");
-            for (int i = 0; i < n; ++i) {
-                fp.corners.push_back({ring->getX(i), ring->getY(i)});
-                fp.centre.eastingM += ring->getX(i) / n;
-                fp.centre.northingM += ring->getY(i) / n;
-            }
+            for (int i = 0; i < n; ++i) fp.outline.push_back({ring->getX(i), ring->getY(i)});
+            fp.centre = storedCentre(*g->toPolygon(), fp.outline);
             storedFootprints.push_back(std::move(fp));
         }
     }

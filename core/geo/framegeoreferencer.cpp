@@ -143,6 +143,16 @@ std::array<UtmPoint, 4> FrameGeoreferencer::footprint() const {
     return {toMap(0, 0), toMap(w, 0), toMap(w, hgt), toMap(0, hgt)};
 }
 
+std::vector<UtmPoint> FrameGeoreferencer::groundOutline() const {
+    const double w = camera_.widthPx, h = camera_.heightPx;
+    std::vector<UtmPoint> outline;
+    appendGroundPath(outline, 0, 0, w, 0);
+    appendGroundPath(outline, w, 0, w, h);
+    appendGroundPath(outline, w, h, 0, h);
+    appendGroundPath(outline, 0, h, 0, 0);
+    return outline;
+}
+
 double FrameGeoreferencer::gsdM() const {
     const double cx = camera_.cxPx(), cy = camera_.cyPx();
     auto dist = [](const UtmPoint& a, const UtmPoint& b) {

@@ -57,6 +57,11 @@ class FrameGeoreferencer {
     // The image's four corners on the ground: top-left, top-right, bottom-right, bottom-left (clockwise in
     // the image, so clockwise on the map too).
     std::array<UtmPoint, 4> footprint() const;
+    // The ground the frame sees: its image border's ground path, the four corners in footprint()'s order
+    // with appendGroundPath's vertices between them. Exactly footprint() on flat ground (and on planar
+    // terrain); over a curved terrain the curved edges, so the map does not give the frame ground it does
+    // not see (or take from it ground it sees).
+    std::vector<UtmPoint> groundOutline() const;
     // The ground centre of the image (the nadir for a nadir camera).
     UtmPoint centre() const { return toMap(camera_.cxPx(), camera_.cyPx()); }
     // Ground sampling distance at the image centre: metres per pixel across the width (mean of both axes);

@@ -83,7 +83,7 @@ int findRoot(std::vector<int>& parent, int i) {
 }  // namespace
 
 OGRPolygon MapFootprint::polygon() const {
-    return polygonOf(corners);
+    return polygonOf(outline);
 }
 
 OGRMultiPolygon polygonParts(const OGRGeometry* geometry, double minAreaM2) {
@@ -107,6 +107,44 @@ std::vector<UtmPoint> clipConvex(const std::vector<UtmPoint>& polygon, double a,
         }
     }
     return out;
+}
+
+bool isConvex(const std::vector<UtmPoint>& ring) {
+    const std::size_t n = ring.size();
+    bool left = false, right = false;
+    for (std::size_t i = 0; i < n; ++i) {
+        const UtmPoint &p = ring[i], &q = ring[(i + 1) % n], &r = ring[(i + 2) % n];
+        const double turn = (q.eastingM - p.eastingM) * (r.northingM - q.northingM) -
+                            (q.northingM - p.northingM) * (r.eastingM - q.eastingM);
+        left = left || turn > 0;
+        right = right || turn < 0;
+    }
+    return !(left && right);
+}
+
+OGRMultiPolygon clipToHalfPlane(const std::vector<UtmPoint>& ring, double a, double b, double c,
+                                const GridOverlay& grid) {
+    OGRMultiPolygon out;
+    if (ring.size() < 3) return out;
+    if (isConvex(ring)) {
+        const std::vector<UtmPoint> kept = clipConvex(ring, a, b, c);
+        if (kept.size() < 3) return out;
+        const OGRPolygon polygon = polygonOf(kept);
+        out.addGeometry(&polygon);
+        return out;
+    }
+    // Sutherland-Hodgman would join a non-convex ring's pieces along the line by zero-width bridges: the
+    // half-plane is cut from the ring's envelope (convex, so by hand) and intersected with the ring.
+    const OGRPolygon whole = polygonOf(ring);
+    const OGREnvelope e = envelopeOf(whole);
+    const double marginM = 1.0;
+    const std::vector<UtmPoint> box{{e.MinX - marginM, e.MaxY + marginM},
+                                    {e.MaxX + marginM, e.MaxY + marginM},
+                                    {e.MaxX + marginM, e.MinY - marginM},
+                                    {e.MinX - marginM, e.MinY - marginM}};
+    const std::vector<UtmPoint> half = clipConvex(box, a, b, c);
+    if (half.size() < 3) return out;
+    return grid.intersection(whole, polygonOf(half));
 }
 
 SemanticMap::SemanticMap(UtmZone zone, std::vector<MapClass> classes, double indexCellM)
@@ -138,10 +176,12 @@ std::map<int, double> SemanticMap::classAreasM2() const {
 
 void SemanticMap::checkFootprint(const MapFootprint& footprint) {
     const std::string frame = "frame " + std::to_string(footprint.frameId);
-    for (const UtmPoint& p : footprint.corners)
+    if (footprint.outline.size() < 3) throw Error("semantic map: " + frame + " has no footprint");
+    for (const UtmPoint& p : footprint.outline)
         if (!std::isfinite(p.eastingM) || !std::isfinite(p.northingM))
             throw Error(frame + ": its ground footprint is not finite (check heightAglM and fovDeg)");
-    const OGREnvelope e = envelopeOf(footprint.polygon());
+    const OGRPolygon polygon = footprint.polygon();
+    const OGREnvelope e = envelopeOf(polygon);
     const double acrossM = std::max(e.MaxX - e.MinX, e.MaxY - e.MinY);
     if (acrossM > kMaxFootprintM) {
         char text[160];
@@ -151,6 +191,11 @@ void SemanticMap::checkFootprint(const MapFootprint& footprint) {
                       acrossM / 1000, kMaxFootprintM / 1000);
         throw Error(frame + text);
     }
+    // A convex ring cannot cross itself; over a terrain a ridge hiding part of the border from the camera
+    // could fold the ground path.
+    if (!isConvex(footprint.outline) && !polygon.IsValid())
+        throw Error(frame +
+                    ": its ground footprint crosses itself (terrain hiding part of the frame's border)");
 }
 
 std::optional<std::vector<SemanticMap::CellKey>> SemanticMap::cellsOf(const OGREnvelope& e) const {
@@ -270,8 +315,6 @@ AddFrameStats SemanticMap::addFrame(const MapFootprint& footprint, const std::ve
     for (const MapFootprint& f : footprints_)
         if (f.frameId == footprint.frameId)
             throw Error("semantic map: frame " + std::to_string(footprint.frameId) + " was already added");
-    if (footprint.corners.size() < 3)
-        throw Error("semantic map: frame " + std::to_string(footprint.frameId) + " has no footprint");
     checkFootprint(footprint);
     AddFrameStats stats;
     const GridOverlay grid(kGridM);
@@ -289,10 +332,12 @@ AddFrameStats SemanticMap::addFrame(const MapFootprint& footprint, const std::ve
         // Nearer to cj than to cn: (p - m) . (cj - cn) > 0, i.e. -(cj - cn) . p <= -(cj - cn) . m.
         const double dx = cj.eastingM - cn.eastingM, dy = cj.northingM - cn.northingM;
         const double mx = 0.5 * (cj.eastingM + cn.eastingM), my = 0.5 * (cj.northingM + cn.northingM);
-        std::vector<UtmPoint> nearer =
-            dx == 0 && dy == 0 ? other.corners : clipConvex(other.corners, -dx, -dy, -(dx * mx + dy * my));
-        if (nearer.size() < 3) continue;
-        const OGRPolygon lost = polygonOf(nearer);
+        // (Frames with one centre: 0 <= 0, the whole footprint.)
+        const OGRMultiPolygon nearer = clipToHalfPlane(other.outline, -dx, -dy, -(dx * mx + dy * my), grid);
+        if (nearer.IsEmpty()) continue;
+        // One piece (always, for a convex outline) is handed over as the polygon it is.
+        const OGRGeometry& lost = nearer.getNumGeometries() == 1 ? *nearer.getGeometryRef(0)
+                                                                 : static_cast<const OGRGeometry&>(nearer);
         if (cellParts.IsEmpty() || !lost.Intersects(&cellParts)) continue;
         ++stats.neighbourFrames;
         cellParts = grid.difference(cellParts, lost);

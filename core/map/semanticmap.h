@@ -5,9 +5,10 @@
 // Ownership rule: where footprints overlap, a ground point takes its class from the frame whose centre is
 // nearest to it (among the frames that see it). Adding frame n therefore computes its cell: its footprint
 // minus, for every earlier overlapping frame j, the part of j's footprint that is nearer to j's centre than
-// to n's (a half-plane clip of a convex quadrilateral, done exactly by hand). The new frame's polygons are
-// clipped to that cell, the cell is cut out of the existing features, and same-class polygons that touch
-// or overlap are unioned into one feature.
+// to n's (a half-plane clip: by hand for a convex outline, flat ground's quadrilateral; by GEOS for the
+// non-convex outline a frame can have over a terrain, whose image edges are curves on the ground). The new
+// frame's polygons are clipped to that cell, the cell is cut out of the existing features, and same-class
+// polygons that touch or overlap are unioned into one feature.
 //
 // Seams: every overlay runs on a fixed 1 mm grid (GridOverlay), so the two sides of a cell boundary share
 // its edge exactly and a same-class union across it leaves no crack (floating overlays left cuts 1e-10 m
@@ -69,8 +70,11 @@ struct MapFootprint {
     int frameId = 0;
     std::int64_t timeUtcMs = 0;
     double gsdM = 0;
-    UtmPoint centre;                // the frame's ground centre (the Voronoi site)
-    std::vector<UtmPoint> corners;  // convex, 4 corners in order
+    UtmPoint centre;  // the frame's ground centre (the Voronoi site)
+    // The ground the frame sees: its image border on the ground, a simple ring in order (not closed). The 4
+    // corners on flat ground; over a terrain the densified ground path of the image edges
+    // (FrameGeoreferencer::groundOutline), which may be non-convex.
+    std::vector<UtmPoint> outline;
     OGRPolygon polygon() const;
 };
 
@@ -108,10 +112,11 @@ class SemanticMap {
     static constexpr double kFootprintCellsAcross = 16;
     static constexpr std::int64_t kMaxCellsPerEnvelope = 4096;
 
-    // Throws Error("frame <id>: ...") for a footprint with non-finite corners or wider than kMaxFootprintM.
+    // Throws Error("frame <id>: ...") for a footprint outline with non-finite or fewer than 3 vertices, one
+    // that crosses itself, or one wider than kMaxFootprintM.
     static void checkFootprint(const MapFootprint& footprint);
 
-    // Adds one frame. footprint.corners must be convex (a frame's ground quadrilateral). A part narrower than
+    // Adds one frame (footprint.outline: a simple ring, convex or not). A part narrower than
     // kSliverWidthPx pixels of footprint.gsdM, or one the clip to the frame's cell leaves under minAreaM2
     // (the area filter), goes to the neighbour it shares the longest boundary with. Throws Error for a frame
     // id already in the map.
@@ -182,5 +187,12 @@ OGRMultiPolygon polygonParts(const OGRGeometry* geometry, double minAreaM2 = 1e-
 
 // A convex polygon clipped to the half-plane a*x + b*y <= c (Sutherland-Hodgman).
 std::vector<UtmPoint> clipConvex(const std::vector<UtmPoint>& polygon, double a, double b, double c);
+// Whether a ring (in order, not closed) turns one way only: what clipConvex may clip exactly.
+bool isConvex(const std::vector<UtmPoint>& ring);
+// The part of a simple ring, convex or not, in the half-plane a*x + b*y <= c: clipConvex's exact result for
+// a convex ring; otherwise the intersection with the half-plane on the grid (one polygon per piece), whose
+// edges along the ring are the ring's edges on the grid, as the features cut from it have them.
+OGRMultiPolygon clipToHalfPlane(const std::vector<UtmPoint>& ring, double a, double b, double c,
+                                const GridOverlay& grid);
 
 }  // namespace spectramap

@@ -61,8 +61,8 @@ FrameProcessor::FrameProcessor(const SpectralLibrary& library, const PluginRegis
 
 FrameOutcome FrameProcessor::process(const Cube& cube, const FlightCamera& flightCamera, int frameId,
                                      std::int64_t timeUtcMs, const FramePose& pose,
-                                     std::optional<double> integrationMs, SemanticMap& map, StageTimes& t, std::vector<std::uint16_t>* labelsOut,
-                                     Feedback* feedback) const {
+                                     std::optional<double> integrationMs, SemanticMap& map, StageTimes& t,
+                                     std::vector<std::uint16_t>* labelsOut, Feedback* feedback) const {
     FrameOutcome outcome;
     outcome.frameId = frameId;
     if (cube.width() != flightCamera.widthPx || cube.height() != flightCamera.heightPx)
@@ -72,8 +72,8 @@ FrameOutcome FrameProcessor::process(const Cube& cube, const FlightCamera& fligh
     const CameraModel camera = CameraModel::fromFlight(flightCamera, pose.fovDeg);
     if (terrain_ && !std::isfinite(pose.altitudeM))
         throw Error("the frame has no altitudeM (above sea level), which the DEM needs");
-    const FrameGeoreferencer georef(camera, CameraPose::fromFrame(pose), map.zone(), options_.headingReference,
-                                    terrain_);
+    const FrameGeoreferencer georef(camera, CameraPose::fromFrame(pose), map.zone(),
+                                    options_.headingReference, terrain_);
     outcome.heightAglM = georef.heightAglM();
     // The footprint first: one too large for the map is refused before the frame's work is done.
     MapFootprint footprint;
@@ -81,7 +81,7 @@ FrameOutcome FrameProcessor::process(const Cube& cube, const FlightCamera& fligh
     footprint.timeUtcMs = timeUtcMs;
     footprint.gsdM = georef.gsdM();
     footprint.centre = georef.centre();
-    for (const UtmPoint& p : georef.footprint()) footprint.corners.push_back(p);
+    footprint.outline = georef.groundOutline();
     SemanticMap::checkFootprint(footprint);
     // The pixels' ground size follows the camera's height over the ground its axis meets: over a terrain
     // (the pose's heightAglM is not read), and on flat ground, where it is the pose's heightAglM.

@@ -734,8 +734,10 @@ set_tests_properties(cli.flight-import-ulog-offset cli.flight-import-ulog-frames
                      PROPERTIES FIXTURES_REQUIRED import_ulog)
 # demo-data --terrain: the field team's folder (frames with the camera's time and GPS only, 2.5 s behind GPS,
 # the drone's PX4 log, the DEM) imported with and without the DEM, processed and compared with the truth. With
-# the DEM every class keeps an IoU >= 0.9 and the edges sit within a GSD (0.12 m); flat ground at the take-off
-# elevation loses the crop rows on the hill and the soil by the bank's west end (figures: docs/flight-track.md).
+# the DEM every class keeps an IoU >= 0.9 and the edges sit within a GSD (0.12 m: mean, median and p90; the
+# footprints follow the frame edges' curved ground path, so no unseen ground counts as edges); flat ground at
+# the take-off elevation loses the crop rows on the hill and the soil by the bank's west end (figures:
+# docs/flight-track.md).
 set(TERRAIN ${WORK}/demo-terrain)
 cli_test(demo-terrain-data 0 "field record: camera record .*telemetry[.]csv [(]camera clock 2[.]500 s behind GPS[)], drone log .*log[.]ulg, DEM .*dem[.]tif"
          ${CLI} demo-data --terrain --frames 12 --out ${TERRAIN})
@@ -763,7 +765,7 @@ foreach(class ${terrain_classes})
            --map ${TERRAIN}/map_dem.gpkg --truth ${TERRAIN}/truth.tif)
   set_tests_properties(cli.demo-terrain-iou-dem-${class} PROPERTIES FIXTURES_REQUIRED demo_terrain_map_dem)
 endforeach()
-cli_test(demo-terrain-edges-dem 0 "edge error mean [0-9.]+ m, median 0[.]0[0-9]{2} m, p90 0[.](0[0-9]{2}|1[01][0-9]) m"
+cli_test(demo-terrain-edges-dem 0 "edge error mean 0[.](0[0-9]{2}|1[01][0-9]|120) m, median 0[.]0[0-9]{2} m, p90 0[.](0[0-9]{2}|1[01][0-9]) m"
          ${CLI} evaluate-map --map ${TERRAIN}/map_dem.gpkg --truth ${TERRAIN}/truth.tif)
 set_tests_properties(cli.demo-terrain-edges-dem PROPERTIES FIXTURES_REQUIRED demo_terrain_map_dem)
 # Without the DEM: the crop on the hill and the soil by the bank fall well below (0.49 and 0.58 on this flight).

@@ -80,7 +80,7 @@ SemanticMap shiftedMap(const SemanticMap& map, double dxM, double dyM, std::int6
             fp.timeUtcMs += dtMs + 60000 * k;
             fp.centre.eastingM += dx;
             fp.centre.northingM += dyM;
-            for (UtmPoint& c : fp.corners) {
+            for (UtmPoint& c : fp.outline) {
                 c.eastingM += dx;
                 c.northingM += dyM;
             }

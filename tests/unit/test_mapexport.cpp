@@ -48,7 +48,7 @@ MapFootprint frame(int id, double cx) {
     f.timeUtcMs = 1713457800000 + id * 1000;
     f.gsdM = 0.125;
     f.centre = {kE0 + cx, kN0};
-    f.corners = {{kE0 + cx - 10, kN0 + 10},
+    f.outline = {{kE0 + cx - 10, kN0 + 10},
                  {kE0 + cx + 10, kN0 + 10},
                  {kE0 + cx + 10, kN0 - 10},
                  {kE0 + cx - 10, kN0 - 10}};
@@ -363,6 +363,47 @@ TEST(Export, GeoPackageReadsBackAsTheSameMap) {
     back.addFrame(next, polygons);
     EXPECT_EQ(back.features().size(), original.features().size());
     EXPECT_NEAR(back.classAreasM2().at(1), original.classAreasM2().at(1), 1e-6);
+}
+
+// Over a terrain a footprint is the frame border's ground path (many vertices where the ground bends): it
+// reads back vertex for vertex, and its centre (not stored) from its area, not from where vertices crowd.
+TEST(Export, TerrainFootprintReadsBackWithItsOutlineAndCentre) {
+    test::TempDir dir;
+    SemanticMap map(UtmZone{14, true}, {{1, "grass", "", {0, 160, 0}}});
+    MapFootprint bowed = frame(0, 0);
+    // The south edge bends 1 m north at its middle, 20 vertices along it (east to west, the ring clockwise).
+    std::vector<UtmPoint> outline(bowed.outline.begin(), bowed.outline.begin() + 3);
+    for (int k = 1; k <= 20; ++k) {
+        const double t = k / 21.0;
+        outline.push_back({kE0 + 10 - 20 * t, kN0 - 10 + std::sin(M_PI * t)});
+    }
+    outline.push_back(bowed.outline[3]);
+    bowed.outline = outline;
+    OGRPolygon whole = bowed.polygon();
+    map.addFrame(bowed, {{1, whole, 0.2}});
+    const auto path = dir.path() / "map.gpkg";
+    writeMapGeoPackage(map, path);
+    const SemanticMap back = readMapGeoPackage(path);
+    ASSERT_EQ(back.footprints().size(), 1u);
+    const MapFootprint& read = back.footprints()[0];
+    ASSERT_EQ(read.outline.size(), outline.size());
+    for (std::size_t i = 0; i < outline.size(); ++i) {
+        EXPECT_NEAR(read.outline[i].eastingM, outline[i].eastingM, 1e-9) << i;
+        EXPECT_NEAR(read.outline[i].northingM, outline[i].northingM, 1e-9) << i;
+    }
+    // The vertices' mean lies 7.8 m south, by the bent edge; the centroid 0.3 m north of the frame centre.
+    EXPECT_NEAR(read.centre.eastingM, kE0, 1e-6);
+    EXPECT_NEAR(read.centre.northingM, kN0, 0.5);
+    // Flat ground's 4 corners: their mean, as always.
+    SemanticMap flat(UtmZone{14, true}, {{1, "grass", "", {0, 160, 0}}});
+    MapFootprint tilted = frame(1, 0);
+    tilted.outline[0].eastingM -= 4;  // a trapezoid: wider in the north
+    tilted.outline[1].eastingM += 4;
+    flat.addFrame(tilted, {});
+    writeMapGeoPackage(flat, dir.path() / "flat.gpkg");
+    const MapFootprint readFlat = readMapGeoPackage(dir.path() / "flat.gpkg").footprints().at(0);
+    EXPECT_NEAR(readFlat.centre.eastingM, kE0, 1e-6);
+    EXPECT_NEAR(readFlat.centre.northingM, kN0, 1e-6);
 }
 
 TEST(Export, ReadingAFileThatIsNoMapNamesIt) {

@@ -149,7 +149,7 @@ TEST(ExportTurtle, FeaturesLabelsAndShapesParseBack) {
     MapFootprint f;
     f.frameId = 7;
     f.centre = {300010, 6250010};
-    f.corners = {{300000, 6250020}, {300020, 6250020}, {300020, 6250000}, {300000, 6250000}};
+    f.outline = {{300000, 6250020}, {300020, 6250020}, {300020, 6250000}, {300000, 6250000}};
     map.addFrame(
         f, {{1, rect(300000, 6250000, 300010, 6250020), 0.25}, {2, rect(300010, 6250000, 300020, 6250020)}});
     const std::string ttl = mapToTurtle(map);
@@ -205,7 +205,7 @@ TEST(ExportTurtle, LabelClassNamesAreDistinctAndStable) {
     MapFootprint f;
     f.frameId = 1;
     f.centre = {300010, 6250010};
-    f.corners = {{300000, 6250020}, {300020, 6250020}, {300020, 6250000}, {300000, 6250000}};
+    f.outline = {{300000, 6250020}, {300020, 6250020}, {300020, 6250000}, {300000, 6250000}};
     map.addFrame(f,
                  {{1, rect(300000, 6250000, 300010, 6250020)}, {2, rect(300010, 6250000, 300020, 6250020)}});
     const std::vector<Triple> triples = TurtleReader(mapToTurtle(map)).read();

@@ -62,7 +62,7 @@ const SemanticMap& bigMap() {
         f.timeUtcMs = 1713457800000;
         f.gsdM = 0.05;
         f.centre = {kE0 + 20, kN0 + 20};
-        f.corners = {{kE0, kN0 + 40}, {kE0 + 40, kN0 + 40}, {kE0 + 40, kN0}, {kE0, kN0}};
+        f.outline = {{kE0, kN0 + 40}, {kE0 + 40, kN0 + 40}, {kE0 + 40, kN0}, {kE0, kN0}};
         std::vector<FramePolygon> polygons;
         for (int i = 0; i < 60; ++i)
             polygons.push_back({1 + i % 2, square(1 + (i % 8) * 4.5, 1 + (i / 8) * 4.5, 3), 0.1 + i * 0.001});

@@ -142,7 +142,7 @@ TEST_F(ProcessDemo, GridNorthReadingTurnsTheFramesByTheConvergence) {
     options.headingReference = HeadingReference::TrueNorth;
     const ProcessResult trueNorth = processFlight(demo_->flight, demo_->library, registry, options);
     const ProcessResult grid = processFlight(demo_->flight, demo_->library, registry, gridOptions());
-    const UtmPoint a = trueNorth.map.footprints()[0].corners[0], b = grid.map.footprints()[0].corners[0];
+    const UtmPoint a = trueNorth.map.footprints()[0].outline[0], b = grid.map.footprints()[0].outline[0];
     const double shiftM = std::hypot(a.eastingM - b.eastingM, a.northingM - b.northingM);
     // Corner 17.8 m from the centre, turned by ~1.28 deg: ~0.4 m.
     EXPECT_NEAR(shiftM, 17.84 * 1.28 * M_PI / 180, 0.05);

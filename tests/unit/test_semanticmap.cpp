@@ -8,7 +8,10 @@
 #include <cmath>
 #include <memory>
 #include <set>
+#include <string>
+#include <vector>
 
+#include "map/gridoverlay.h"
 #include "map/semanticmap.h"
 #include "util/error.h"
 
@@ -43,13 +46,13 @@ MapFootprint footprintAt(int id, double cx, double cy, double half, double rotat
     f.frameId = id;
     f.gsdM = 0.1;
     f.centre = {kE0 + cx, kN0 + cy};
-    f.corners = square(cx, cy, half, rotationDeg);
+    f.outline = square(cx, cy, half, rotationDeg);
     return f;
 }
 
 // A frame that sees one class everywhere.
 std::vector<FramePolygon> whole(const MapFootprint& f, int classId) {
-    return {FramePolygon{classId, polygonOf(f.corners), 0.1}};
+    return {FramePolygon{classId, polygonOf(f.outline), 0.1}};
 }
 
 std::vector<MapClass> classes() {
@@ -118,13 +121,13 @@ TEST(SemanticMap, SeamsHaveNoGapsOrOverlapsWithRotatedFrames) {
             const MapFootprint f = footprintAt(id, col * 14.3 + 0.7 * row, row * 13.1, 10, 7.0 * id - 20);
             // Two classes per frame, split along a line through the frame (a different one in each frame).
             const std::vector<UtmPoint> left =
-                clipConvex(f.corners, 1, 0.3 * id, f.centre.eastingM + 0.3 * id * f.centre.northingM);
+                clipConvex(f.outline, 1, 0.3 * id, f.centre.eastingM + 0.3 * id * f.centre.northingM);
             const std::vector<UtmPoint> right =
-                clipConvex(f.corners, -1, -0.3 * id, -(f.centre.eastingM + 0.3 * id * f.centre.northingM));
+                clipConvex(f.outline, -1, -0.3 * id, -(f.centre.eastingM + 0.3 * id * f.centre.northingM));
             const AddFrameStats stats = map.addFrame(f, {FramePolygon{1 + id % 3, polygonOf(left)},
                                                          FramePolygon{1 + (id + 1) % 3, polygonOf(right)}});
             EXPECT_EQ(stats.sliversDropped, 0);  // a gap in the map
-            const OGRPolygon footprint = polygonOf(f.corners);
+            const OGRPolygon footprint = polygonOf(f.outline);
             footprints.addGeometry(&footprint);
             ++id;
         }
@@ -205,7 +208,7 @@ TEST(SemanticMap, OneClassUnderRotatedFramesIsOneFeatureWithoutCracks) {
         for (int col = 0; col < 4; ++col) {
             const MapFootprint f = footprintAt(id, col * 14.3 + 0.7 * row, row * 13.1, 10, 11.0 * id - 23);
             map.addFrame(f, whole(f, 1));
-            const OGRPolygon footprint = polygonOf(f.corners);
+            const OGRPolygon footprint = polygonOf(f.outline);
             footprints.addGeometry(&footprint);
             ++id;
         }
@@ -290,7 +293,7 @@ TEST(SemanticMap, AFootprintBeyondTheLimitIsAnErrorNamingTheFrame) {
     EXPECT_TRUE(map.footprints().empty());
     EXPECT_EQ(map.indexCellCount(), 0u);
     MapFootprint nan = footprintAt(8, 0, 0, 10);
-    nan.corners[2].eastingM = std::nan("");
+    nan.outline[2].eastingM = std::nan("");
     EXPECT_THROW(map.addFrame(nan, {}), Error);
     // Just under the limit is mapped.
     const MapFootprint limit = footprintAt(9, 0, 0, SemanticMap::kMaxFootprintM / 2 - 1);
@@ -313,4 +316,240 @@ TEST(SemanticMap, AWideStoredFeatureDoesNotFillTheIndex) {
     const MapFootprint next = footprintAt(2, 5, 0, 10);
     const AddFrameStats stats = map.addFrame(next, whole(next, 1));
     EXPECT_EQ(stats.featuresExamined, 1);
+}
+
+namespace {
+
+// A U open to the north (what a frame can see of the ground beyond a ridge, taken to the extreme): the
+// 20 x 20 m square at (0, 0) less x -5..5, y -5..10.
+std::vector<UtmPoint> uShape() {
+    std::vector<UtmPoint> out;
+    for (auto [x, y] : {std::pair{-10.0, 10.0},
+                        {-5.0, 10.0},
+                        {-5.0, -5.0},
+                        {5.0, -5.0},
+                        {5.0, 10.0},
+                        {10.0, 10.0},
+                        {10.0, -10.0},
+                        {-10.0, -10.0}})
+        out.push_back({kE0 + x, kN0 + y});
+    return out;
+}
+
+// A square whose edges bow by bowM at their middles (inward for bowM > 0: not convex), 8 points an edge,
+// clockwise as a frame's outline.
+std::vector<UtmPoint> bowedSquare(double cx, double cy, double half, double bowM) {
+    const std::vector<UtmPoint> corners = square(cx, cy, half);
+    std::vector<UtmPoint> out;
+    for (std::size_t i = 0; i < 4; ++i) {
+        const UtmPoint &a = corners[i], &b = corners[(i + 1) % 4];
+        const double dx = b.eastingM - a.eastingM, dy = b.northingM - a.northingM,
+                     length = std::hypot(dx, dy);
+        for (int k = 0; k < 8; ++k) {
+            const double t = k / 8.0, bend = bowM * std::sin(M_PI * t);
+            // Clockwise: the inside is to the right of a -> b.
+            out.push_back(
+                {a.eastingM + t * dx + bend * dy / length, a.northingM + t * dy - bend * dx / length});
+        }
+    }
+    return out;
+}
+
+MapFootprint outlineFootprint(int id, double cx, double cy, std::vector<UtmPoint> outline) {
+    MapFootprint f;
+    f.frameId = id;
+    f.gsdM = 0.1;
+    f.centre = {kE0 + cx, kN0 + cy};
+    f.outline = std::move(outline);
+    return f;
+}
+
+// The part of polygon p with a*x + b*y <= c, by GEOS (what the test holds the map to).
+OGRPolygon halfOf(const OGRPolygon& p, double a, double b, double c) {
+    OGREnvelope e;
+    p.getEnvelope(&e);
+    const std::vector<UtmPoint> box = clipConvex({{e.MinX - 1, e.MaxY + 1},
+                                                  {e.MaxX + 1, e.MaxY + 1},
+                                                  {e.MaxX + 1, e.MinY - 1},
+                                                  {e.MinX - 1, e.MinY - 1}},
+                                                 a, b, c);
+    if (box.size() < 3) return {};
+    const OGRPolygon halfPlane = polygonOf(box);
+    std::unique_ptr<OGRGeometry> part(p.Intersection(&halfPlane));
+    const OGRMultiPolygon parts = polygonParts(part.get(), 0);
+    return parts.IsEmpty() ? OGRPolygon() : *parts.getGeometryRef(0);
+}
+
+}  // namespace
+
+TEST(SemanticMap, NonConvexFootprintKeepsTheGroundItSeesAndNoMore) {
+    // The U (centre (0, 4)) and a square under it (centre (0, -6), x -6..6, y -12..0): the seam is y = -1.
+    // The U's part nearer its centre is its two prongs above the seam, apart: a clip that bridged them
+    // would take the gap between them (ground the U does not see) from the square.
+    const MapFootprint u = outlineFootprint(0, 0, 4, uShape());
+    const MapFootprint below = footprintAt(1, 0, -6, 6);
+    for (bool uFirst : {true, false}) {
+        SemanticMap map(UtmZone{14, true}, classes());
+        if (uFirst) map.addFrame(u, whole(u, 1));
+        map.addFrame(below, whole(below, 2));
+        if (!uFirst) map.addFrame(u, whole(u, 1));
+        // The U: 250 m2, less its 68 m2 under the square south of the seam. The square: 144 m2, less the
+        // prongs' 2 x 1 x 1 m north of the seam.
+        EXPECT_NEAR(areaOfClass(map, 1), 250 - 68, 1e-3) << uFirst;
+        EXPECT_NEAR(areaOfClass(map, 2), 144 - 2, 1e-3) << uFirst;
+        for (const auto& [id, f] : map.features()) EXPECT_TRUE(f.geometry.IsValid()) << id;
+        // The notch's ground, which only the square sees, is the square's.
+        const OGRPoint inNotch(kE0, kN0 - 0.5), northOfNotch(kE0, kN0 + 5);
+        int notchClass = 0;
+        for (const auto& [id, f] : map.features())
+            if (f.geometry.Contains(&inNotch)) notchClass = f.classId;
+        EXPECT_EQ(notchClass, 2) << uFirst;
+        EXPECT_FALSE(unionOfAll(map)->Contains(&northOfNotch)) << uFirst;
+    }
+    // One class: one feature, the union of the two (a U-shaped field with a square below), without cracks.
+    SemanticMap one(UtmZone{14, true}, classes());
+    one.addFrame(u, whole(u, 1));
+    one.addFrame(below, whole(below, 1));
+    ASSERT_EQ(one.features().size(), 1u);
+    const OGRMultiPolygon& field = one.features().begin()->second.geometry;
+    ASSERT_EQ(field.getNumGeometries(), 1);
+    EXPECT_EQ(field.getGeometryRef(0)->getNumInteriorRings(), 0);
+    EXPECT_NEAR(field.get_Area(), 250 + 144 - 70, 1e-3);
+}
+
+TEST(SemanticMap, BowedFootprintsAreOwnedByTheNearestCentreWithoutGapsOrOverlaps) {
+    // Frames over a terrain: outlines whose edges bow in (not convex) or out, overlapping; each frame sees
+    // two classes split by a line of its own.
+    struct Frame {
+        MapFootprint footprint;
+        double a, b, c;  // its first class where a*x + b*y <= c
+        int first, second;
+    };
+    std::vector<Frame> frames;
+    int id = 0;
+    for (int row = 0; row < 2; ++row)
+        for (int col = 0; col < 3; ++col) {
+            const double cx = col * 15.0 + 0.9 * row, cy = row * 14.0, bowM = id % 2 ? -1.0 : 1.5 + 0.3 * id;
+            Frame f{outlineFootprint(id, cx, cy, bowedSquare(cx, cy, 10, bowM)),
+                    1,
+                    0.4 * id,
+                    0,
+                    1 + id % 3,
+                    1 + (id + 1) % 3};
+            f.c = f.footprint.centre.eastingM + 0.4 * id * f.footprint.centre.northingM;
+            frames.push_back(f);
+            ++id;
+        }
+    ASSERT_FALSE(isConvex(frames[0].footprint.outline));
+    SemanticMap map(UtmZone{14, true}, classes()), one(UtmZone{14, true}, classes());
+    OGRMultiPolygon footprints;
+    for (const Frame& f : frames) {
+        const OGRPolygon footprint = f.footprint.polygon();
+        footprints.addGeometry(&footprint);
+        const AddFrameStats stats =
+            map.addFrame(f.footprint, {FramePolygon{f.first, halfOf(footprint, f.a, f.b, f.c)},
+                                       FramePolygon{f.second, halfOf(footprint, -f.a, -f.b, -f.c)}});
+        EXPECT_EQ(stats.sliversDropped, 0) << f.footprint.frameId;  // a gap in the map
+        one.addFrame(f.footprint, whole(f.footprint, 1));
+    }
+    std::unique_ptr<OGRGeometry> covered(footprints.UnionCascaded());
+    const OGRMultiPolygon coveredParts = polygonParts(covered.get(), 0);
+    double outlineM = 0;
+    for (const OGRPolygon* part : coveredParts)
+        for (const OGRLinearRing* ring : part) outlineM += ring->get_Length();
+    const double snapM2 = outlineM * SemanticMap::kGridM * M_SQRT1_2;
+    // No gap, no overlap: the features' areas add up to the ground the frames cover, and to their union.
+    double sum = 0;
+    for (const auto& [fid, f] : map.features()) {
+        EXPECT_TRUE(f.geometry.IsValid()) << fid;
+        sum += f.geometry.get_Area();
+    }
+    EXPECT_NEAR(sum, coveredParts.get_Area(), snapM2);
+    EXPECT_NEAR(polygonParts(unionOfAll(map).get(), 0).get_Area(), sum, 1e-3);
+    for (const auto& [i, f] : map.features())
+        for (const auto& [k, g] : map.features())
+            if (i < k && f.classId == g.classId)
+                EXPECT_FALSE(f.geometry.Intersects(&g.geometry)) << i << " " << k;
+
+    // Ownership: every ground point (but those within 5 cm of a line that decides it) has the class that
+    // the frame seeing it with the nearest centre gives it.
+    int checked = 0;
+    for (double y = -12; y <= 26; y += 0.53)
+        for (double x = -12; x <= 42; x += 0.61) {
+            const OGRPoint p(kE0 + x, kN0 + y);
+            const Frame* owner = nullptr;
+            double nearestM = 1e9, runnerUpM = 1e9, edgeM = 1e9;
+            for (const Frame& f : frames) {
+                const OGRPolygon footprint = f.footprint.polygon();
+                const OGRLineString border(*footprint.getExteriorRing());
+                edgeM = std::min(edgeM, p.Distance(&border));
+                if (!footprint.Contains(&p)) continue;
+                const double d = std::hypot(p.getX() - f.footprint.centre.eastingM,
+                                            p.getY() - f.footprint.centre.northingM);
+                if (d < nearestM) {
+                    runnerUpM = nearestM, nearestM = d, owner = &f;
+                } else {
+                    runnerUpM = std::min(runnerUpM, d);
+                }
+            }
+            if (!owner || edgeM < 0.05 || runnerUpM - nearestM < 0.1) continue;
+            const double side = owner->a * p.getX() + owner->b * p.getY() - owner->c;
+            if (std::abs(side) / std::hypot(owner->a, owner->b) < 0.05) continue;
+            const int expected = side <= 0 ? owner->first : owner->second;
+            int got = 0;
+            for (const auto& [fid, f] : map.features())
+                if (f.geometry.Contains(&p)) got = f.classId;
+            EXPECT_EQ(got, expected) << x << ", " << y;
+            ++checked;
+        }
+    EXPECT_GT(checked, 2000);
+
+    // One class everywhere: the seams merge into one feature without cracks.
+    ASSERT_EQ(one.features().size(), 1u);
+    const OGRMultiPolygon& field = one.features().begin()->second.geometry;
+    ASSERT_EQ(field.getNumGeometries(), coveredParts.getNumGeometries());
+    EXPECT_EQ(field.getGeometryRef(0)->getNumInteriorRings(),
+              coveredParts.getGeometryRef(0)->getNumInteriorRings());
+    EXPECT_NEAR(field.get_Area(), coveredParts.get_Area(), snapM2);
+    EXPECT_NEAR(field.getGeometryRef(0)->getExteriorRing()->get_Length(),
+                coveredParts.getGeometryRef(0)->getExteriorRing()->get_Length(), 0.01);
+}
+
+TEST(SemanticMap, HalfPlaneClipOfANonConvexRingKeepsItsPiecesApart) {
+    // The U cut at y = 0, its prongs kept: two squares of 5 x 10 m, not one polygon bridging the gap.
+    const GridOverlay grid(SemanticMap::kGridM);
+    const OGRMultiPolygon prongs = clipToHalfPlane(uShape(), 0, -1, -kN0, grid);
+    ASSERT_EQ(prongs.getNumGeometries(), 2);
+    EXPECT_TRUE(prongs.IsValid());
+    EXPECT_NEAR(prongs.get_Area(), 2 * 5 * 10, 1e-6);
+    // A convex ring: clipConvex's points exactly.
+    const std::vector<UtmPoint> box = square(0, 0, 10);
+    const OGRMultiPolygon half = clipToHalfPlane(box, 1, 0, kE0 + 2, grid);
+    ASSERT_EQ(half.getNumGeometries(), 1);
+    const OGRLinearRing* ring = half.getGeometryRef(0)->getExteriorRing();
+    const std::vector<UtmPoint> exact = clipConvex(box, 1, 0, kE0 + 2);
+    ASSERT_EQ(ring->getNumPoints(), static_cast<int>(exact.size()) + 1);
+    for (std::size_t i = 0; i < exact.size(); ++i) {
+        EXPECT_EQ(ring->getX(static_cast<int>(i)), exact[i].eastingM);
+        EXPECT_EQ(ring->getY(static_cast<int>(i)), exact[i].northingM);
+    }
+    EXPECT_TRUE(clipToHalfPlane(uShape(), 0, 1, kN0 - 20, grid).IsEmpty());
+    EXPECT_TRUE(isConvex(box));
+    EXPECT_FALSE(isConvex(uShape()));
+}
+
+TEST(SemanticMap, AFootprintThatCrossesItselfIsAnErrorNamingTheFrame) {
+    // A bow tie.
+    MapFootprint tie = footprintAt(4, 0, 0, 10);
+    std::swap(tie.outline[1], tie.outline[2]);
+    SemanticMap map(UtmZone{14, true}, classes());
+    try {
+        map.addFrame(tie, {});
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("frame 4: its ground footprint crosses itself"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_TRUE(map.footprints().empty());
 }

@@ -97,7 +97,7 @@ std::map<int, int> truthRegions(const LabelRaster& truth, const SemanticMap& map
     constexpr int kShift = 8;  // sub-cell corners
     for (const MapFootprint& fp : map.footprints()) {
         std::vector<cv::Point> corners;
-        for (const UtmPoint& p : fp.corners)
+        for (const UtmPoint& p : fp.outline)
             corners.emplace_back(static_cast<int>(std::lround((p.eastingM - originE) / t[1] * (1 << kShift) -
                                                               0.5 * (1 << kShift))),
                                  static_cast<int>(std::lround((p.northingM - t[3]) / t[5] * (1 << kShift) -

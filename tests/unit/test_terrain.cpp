@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <gdal_priv.h>
+#include <ogr_geometry.h>
 #include <ogr_spatialref.h>
 
 #include <algorithm>
@@ -14,12 +15,14 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "demo/demoscene.h"
 #include "geo/cameramodel.h"
 #include "geo/framegeoreferencer.h"
 #include "geo/terrain.h"
 #include "geo/terrainray.h"
+#include "map/semanticmap.h"
 #include "pipeline/flightprocessor.h"
 #include "smalldemoflight.h"
 #include "source/flight.h"
@@ -415,6 +418,94 @@ TEST(TerrainGeoref, EdgesAreDensifiedWhereTheGroundBends) {
     }
 }
 
+// The frame's footprint is its image border on the ground: the 4 corners (exactly) where a line maps to a
+// line, the ray intersections along the edges over a hill.
+TEST(TerrainGeoref, GroundOutlineIsTheCornersOnFlatGroundAndFollowsTheRaysOverAHill) {
+    const CameraModel camera = CameraModel::fromFov(200, 160, 35);
+    const CameraPose pose{30.63, -96.48, 40, 23, 4, -3, 130};
+    const UtmPoint nadir = kZone14.forward(30.63, -96.48);
+    const FrameGeoreferencer flat(camera, pose, kZone14);
+    const std::vector<UtmPoint> flatOutline = flat.groundOutline();
+    const auto corners = flat.footprint();
+    ASSERT_EQ(flatOutline.size(), 4u);
+    for (std::size_t k = 0; k < 4; ++k) {
+        EXPECT_EQ(flatOutline[k].eastingM, corners[k].eastingM) << k;
+        EXPECT_EQ(flatOutline[k].northingM, corners[k].northingM) << k;
+    }
+    const FrameGeoreferencer level(camera, pose, kZone14, HeadingReference::TrueNorth,
+                                   std::make_shared<FlatTerrain>(90));
+    const std::vector<UtmPoint> levelOutline = level.groundOutline();
+    ASSERT_EQ(levelOutline.size(), 4u);
+    for (std::size_t k = 0; k < 4; ++k) {
+        EXPECT_NEAR(levelOutline[k].eastingM, corners[k].eastingM, 1e-6) << k;
+        EXPECT_NEAR(levelOutline[k].northingM, corners[k].northingM, 1e-6) << k;
+    }
+
+    // A hill beside the nadir, under the frame's right half: the outline is the rays' path along the whole
+    // border (within 1 mm of each pixel's ray between its vertices), through the four corners, and bends
+    // inward where the ground rises nearer the camera (no longer convex).
+    const auto hill = std::make_shared<FunctionTerrain>(
+        [&](double e, double n) {
+            return 90 +
+                   4 * std::exp(-(std::pow(e - nadir.eastingM - 10, 2) + std::pow(n - nadir.northingM, 2)) /
+                                60);
+        },
+        90, 94, 0.25);
+    const FrameGeoreferencer hilly(camera, pose, kZone14, HeadingReference::TrueNorth, hill);
+    const std::vector<UtmPoint> outline = hilly.groundOutline();
+    EXPECT_GT(outline.size(), 8u);
+    EXPECT_LE(outline.size(), 4u + 2 * (200 + 160) / 8);
+    const auto hillCorners = hilly.footprint();
+    std::size_t next = 0;  // the corners in order
+    for (const UtmPoint& p : outline)
+        if (next < 4 && p.eastingM == hillCorners[next].eastingM &&
+            p.northingM == hillCorners[next].northingM)
+            ++next;
+    EXPECT_EQ(next, 4u);
+    EXPECT_FALSE(isConvex(outline));
+    OGRPolygon ring;
+    auto* r = new OGRLinearRing();
+    for (const UtmPoint& p : outline) r->addPoint(p.eastingM, p.northingM);
+    r->addPoint(outline.front().eastingM, outline.front().northingM);
+    ring.addRingDirectly(r);
+    EXPECT_TRUE(ring.IsValid());
+    const auto offOutline = [&](const UtmPoint& p) {
+        double nearest = 1e9;
+        for (std::size_t i = 0; i < outline.size(); ++i) {
+            const UtmPoint &a = outline[i], &b = outline[(i + 1) % outline.size()];
+            const double dx = b.eastingM - a.eastingM, dy = b.northingM - a.northingM;
+            const double t = std::clamp(
+                ((p.eastingM - a.eastingM) * dx + (p.northingM - a.northingM) * dy) / (dx * dx + dy * dy),
+                0.0, 1.0);
+            nearest = std::min(
+                nearest, std::hypot(a.eastingM + t * dx - p.eastingM, a.northingM + t * dy - p.northingM));
+        }
+        return nearest;
+    };
+    // At the densified points (every 8 px) the ray's own point, to 0.1 mm; every pixel between, the chord
+    // off the curve by a small fraction of the GSD (the polygons' edges take the same chords).
+    double atVerticesM = 0, betweenM = 0;
+    for (int x = 0; x <= 200; ++x) {
+        const double offM = std::max(offOutline(hilly.toMap(x, 0)), offOutline(hilly.toMap(x, 160)));
+        (x % 8 == 0 ? atVerticesM : betweenM) = std::max(x % 8 == 0 ? atVerticesM : betweenM, offM);
+    }
+    for (int y = 0; y <= 160; ++y) {
+        const double offM = std::max(offOutline(hilly.toMap(0, y)), offOutline(hilly.toMap(200, y)));
+        (y % 8 == 0 ? atVerticesM : betweenM) = std::max(y % 8 == 0 ? atVerticesM : betweenM, offM);
+    }
+    EXPECT_LT(atVerticesM, kMm);
+    EXPECT_LT(betweenM, 0.05 * hilly.gsdM());
+    // The corners alone would miss the bend by centimetres.
+    double bendM = 0;
+    for (int y = 0; y <= 160; ++y) {
+        const UtmPoint p = hilly.toMap(200, y), &a = hillCorners[1], &b = hillCorners[2];
+        const double dx = b.eastingM - a.eastingM, dy = b.northingM - a.northingM;
+        bendM = std::max(bendM, std::abs(dx * (p.northingM - a.northingM) - dy * (p.eastingM - a.eastingM)) /
+                                    std::hypot(dx, dy));
+    }
+    EXPECT_GT(bendM, 0.05);
+}
+
 namespace {
 
 class TerrainProcess : public test::SmallDemoFlightSuite {};
@@ -447,7 +538,7 @@ TEST_F(TerrainProcess, FlatDemAtTheTakeOffElevationMakesTheSameMap) {
     // A DEM 1 m a cell at the demo's take-off ground (90 m) around every footprint, in the map's zone.
     double e0 = 1e12, e1 = -1e12, n0 = 1e12, n1 = -1e12;
     for (const MapFootprint& f : flat.map.footprints())
-        for (const UtmPoint& p : f.corners) {
+        for (const UtmPoint& p : f.outline) {
             e0 = std::min(e0, p.eastingM), e1 = std::max(e1, p.eastingM);
             n0 = std::min(n0, p.northingM), n1 = std::max(n1, p.northingM);
         }
@@ -464,9 +555,11 @@ TEST_F(TerrainProcess, FlatDemAtTheTakeOffElevationMakesTheSameMap) {
     for (std::size_t i = 0; i < flat.map.footprints().size(); ++i) {
         const MapFootprint &a = flat.map.footprints()[i], &b = dem.map.footprints()[i];
         EXPECT_NEAR(a.gsdM, b.gsdM, 1e-9);
+        ASSERT_EQ(a.outline.size(), 4u);
+        ASSERT_EQ(b.outline.size(), 4u);  // flat ground keeps the corners alone over a DEM too
         for (std::size_t k = 0; k < 4; ++k) {
-            EXPECT_NEAR(a.corners[k].eastingM, b.corners[k].eastingM, kMm);
-            EXPECT_NEAR(a.corners[k].northingM, b.corners[k].northingM, kMm);
+            EXPECT_NEAR(a.outline[k].eastingM, b.outline[k].eastingM, kMm);
+            EXPECT_NEAR(a.outline[k].northingM, b.outline[k].northingM, kMm);
         }
     }
     for (const FrameOutcome& f : dem.frames) EXPECT_NEAR(f.heightAglM, 40, 1e-4) << f.frameId;
