@@ -107,6 +107,14 @@ TerrainRay rayFrom(double altitudeM, double offNadirDeg, double azimuthDeg) {
     return ray;
 }
 
+// Metres from p to the nearest point of the segment a-b.
+double offSegmentM(const UtmPoint& p, const UtmPoint& a, const UtmPoint& b) {
+    const double dx = b.eastingM - a.eastingM, dy = b.northingM - a.northingM;
+    const double t = std::clamp(
+        ((p.eastingM - a.eastingM) * dx + (p.northingM - a.northingM) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+    return std::hypot(a.eastingM + t * dx - p.eastingM, a.northingM + t * dy - p.northingM);
+}
+
 }  // namespace
 
 TEST(Terrain, UtmDemIsBilinearBetweenCellCentres) {
@@ -405,15 +413,8 @@ TEST(TerrainGeoref, EdgesAreDensifiedWhereTheGroundBends) {
     for (int k = 0; k <= 25; ++k) {
         const UtmPoint p = hilly.toMap(8.0 * k, 60);
         double nearest = 1e9;
-        for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-            const UtmPoint &a = path[i], &b = path[i + 1];
-            const double dx = b.eastingM - a.eastingM, dy = b.northingM - a.northingM;
-            const double t = std::clamp(
-                ((p.eastingM - a.eastingM) * dx + (p.northingM - a.northingM) * dy) / (dx * dx + dy * dy),
-                0.0, 1.0);
-            nearest = std::min(
-                nearest, std::hypot(a.eastingM + t * dx - p.eastingM, a.northingM + t * dy - p.northingM));
-        }
+        for (std::size_t i = 0; i + 1 < path.size(); ++i)
+            nearest = std::min(nearest, offSegmentM(p, path[i], path[i + 1]));
         EXPECT_LT(nearest, 1.1 * kTerrainCollinearM) << k;
     }
 }
@@ -471,15 +472,8 @@ TEST(TerrainGeoref, GroundOutlineIsTheCornersOnFlatGroundAndFollowsTheRaysOverAH
     EXPECT_TRUE(ring.IsValid());
     const auto offOutline = [&](const UtmPoint& p) {
         double nearest = 1e9;
-        for (std::size_t i = 0; i < outline.size(); ++i) {
-            const UtmPoint &a = outline[i], &b = outline[(i + 1) % outline.size()];
-            const double dx = b.eastingM - a.eastingM, dy = b.northingM - a.northingM;
-            const double t = std::clamp(
-                ((p.eastingM - a.eastingM) * dx + (p.northingM - a.northingM) * dy) / (dx * dx + dy * dy),
-                0.0, 1.0);
-            nearest = std::min(
-                nearest, std::hypot(a.eastingM + t * dx - p.eastingM, a.northingM + t * dy - p.northingM));
-        }
+        for (std::size_t i = 0; i < outline.size(); ++i)
+            nearest = std::min(nearest, offSegmentM(p, outline[i], outline[(i + 1) % outline.size()]));
         return nearest;
     };
     // At the densified points (every 8 px) the ray's own point, to 0.1 mm; every pixel between, the chord
