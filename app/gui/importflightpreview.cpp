@@ -30,7 +30,7 @@ MapScene importScene(const FlightImport& import, std::vector<std::string>* notDr
                                             HeadingReference::TrueNorth, terrain);
             MapSceneFootprint footprint;
             footprint.frameId = frame.id;
-            for (const UtmPoint& p : georef.footprint())
+            for (const UtmPoint& p : georef.groundOutline())
                 footprint.polygon << QPointF(p.eastingM, p.northingM);
             scene.bounds = scene.bounds.united(footprint.polygon.boundingRect());
             scene.footprints.push_back(std::move(footprint));
