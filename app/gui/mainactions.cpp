@@ -113,6 +113,13 @@ MainActions::MainActions(QMainWindow* window, QUndoStack* undoStack) {
     exportMap->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
     exportMap->setEnabled(false);
     mapMenu->addSeparator();
+    openTeamMap = mapMenu->addAction(MainWindow::tr("Open &Team Map..."));
+    openTeamMap->setObjectName("openTeamMapAction");
+    openTeamMap->setToolTip(MainWindow::tr("Show the flights of a team map store (a GeoPackage or PostGIS)"));
+    publishFlight = mapMenu->addAction(MainWindow::tr("P&ublish Flight..."));
+    publishFlight->setObjectName("publishFlightAction");
+    publishFlight->setToolTip(MainWindow::tr("Publish the processed flight into a team map store"));
+    mapMenu->addSeparator();
     live = mapMenu->addAction(MainWindow::tr("Go &Live..."));
     live->setToolTip(MainWindow::tr("Map frames as a camera (or a replayed recording) delivers them"));
     live->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));

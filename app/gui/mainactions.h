@@ -34,6 +34,8 @@ struct MainActions {
     // Map
     QAction* process = nullptr;
     QAction* exportMap = nullptr;  // disabled until there is a map
+    QAction* openTeamMap = nullptr;
+    QAction* publishFlight = nullptr;
     QAction* live = nullptr;
     QAction* stopLive = nullptr;  // disabled until a live run goes
     QAction* mapAccuracy = nullptr;

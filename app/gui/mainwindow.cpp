@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -41,6 +42,9 @@
 #include "source/inputkind.h"
 #include "spectrumplot.h"
 #include "statusreadouts.h"
+#include "storedialog.h"
+#include "teammappanel.h"
+#include "teammapview.h"
 #include "util/error.h"
 #include "workspace.h"
 
@@ -90,6 +94,27 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
             [this] { libraryFiles_->importWithDialog(); });
     connect(libraryPanel_, &LibraryPanel::exportRequested, this,
             [this] { libraryFiles_->exportWithDialog(); });
+    // The team map: its own canvas tab and a dock with the store's flights (before the actions: the View
+    // menu lists the docks).
+    teamMapCanvas_ = new MapCanvas(this);
+    teamMapCanvas_->setObjectName("TeamMapCanvas");
+    centralTabs_->addTab(teamMapCanvas_, tr("Team Map"));
+    teamMapPanel_ = new TeamMapPanel(teamMapCanvas_, this);
+    auto* teamDock = new QDockWidget(tr("Team Map"), this);
+    teamDock->setObjectName("TeamMapDock");
+    teamDock->setWidget(teamMapPanel_);
+    addDockWidget(Qt::RightDockWidgetArea, teamDock);
+    teamDock->hide();
+    teamMap_ = new TeamMapView(teamMapPanel_, this);
+    connect(teamMap_, &TeamMapView::errorReported, this, &MainWindow::reportError);
+    connect(teamMap_, &TeamMapView::statusMessage, this, showStatus);
+    connect(teamMap_, &TeamMapView::opened, this, [this, teamDock] {
+        teamDock->show();
+        centralTabs_->setCurrentWidget(teamMapCanvas_);
+    });
+    connect(teamMap_, &TeamMapView::published, this, [this](const QString& message) {
+        if (dialogsEnabled_) QMessageBox::information(this, tr("Flight published"), message);
+    });
     actions_ = std::make_unique<MainActions>(this, libraryDoc->undoStack());
     rgbSpins_ = actions_->rgbSpins;
     recentFiles_ = new RecentFiles(actions_->recentMenu, this);
@@ -183,6 +208,18 @@ void MainWindow::connectActions() {
     on(a.exportLibrary, [this] { libraryFiles_->exportWithDialog(); });
     on(a.process, [this] { processFlight(); });
     on(a.exportMap, [this] { mapView_->exportWithDialog(); });
+    on(a.openTeamMap, [this] {
+        StoreDialog dialog(StoreDialog::Purpose::Open, {}, {}, this);
+        if (dialog.exec() == QDialog::Accepted) openTeamMap(dialog.store());
+    });
+    on(a.publishFlight, [this] {
+        if (!processResult()) {
+            publishFlight({});  // says what is missing
+            return;
+        }
+        StoreDialog dialog(StoreDialog::Purpose::Publish, defaultFlightId(), defaultFlightId(), this);
+        if (dialog.exec() == QDialog::Accepted) publishFlight(dialog.store(), dialog.flightId(), dialog.flightName());
+    });
     on(a.live, [this] {
         const QString suggested =
             flight() ? QString::fromStdString(flight()->file.parent_path().string()) : QString();
@@ -481,6 +518,51 @@ bool MainWindow::processFlight() {
     request.library = library();
     centralTabs_->setCurrentWidget(mapCanvas_);
     mapView_->processFlight(std::move(request), classificationPanel_->classifierId());
+    return true;
+}
+
+bool MainWindow::openTeamMap(const QString& store) {
+    if (store.trimmed().isEmpty()) {
+        reportError(tr("Open team map"), tr("Give a store: a .gpkg file or PG:service=NAME"));
+        return false;
+    }
+    teamMap_->open(store);
+    return true;
+}
+
+QString MainWindow::defaultFlightId() const {
+    return flight() ? QString::fromStdString(flight()->name) : QString();
+}
+
+bool MainWindow::publishFlight(const QString& store, const QString& flightId, const QString& name) {
+    const std::shared_ptr<const ProcessResult> result = processResult();
+    if (!result || result->map.footprints().empty()) {
+        reportError(tr("Publish flight"),
+                    tr("Process a flight first (Map > Process Flight): there is no map to publish."));
+        return false;
+    }
+    if (isProcessing() || isLive()) {
+        reportError(tr("Publish flight"), tr("Wait for the running flight processing or live run to end."));
+        return false;
+    }
+    if (store.trimmed().isEmpty()) {
+        reportError(tr("Publish flight"), tr("Give a store: a .gpkg file or PG:service=NAME"));
+        return false;
+    }
+    const QString id = flightId.isEmpty() ? defaultFlightId() : flightId;
+    FlightRecord record =
+        recordForMap(result->map, id.toStdString(), (name.isEmpty() ? id : name).toStdString());
+    // The run as the workstation holds it: the library and classifier it shows (the file hashed when the
+    // library is saved as it is).
+    const QString libraryFile = isLibraryModified() ? QString() : libraryPath();
+    record.libraryName = library().name.empty() && !libraryFile.isEmpty()
+                             ? QFileInfo(libraryFile).fileName().toStdString()
+                             : library().name;
+    record.classifier = classificationPanel_->classifierId();
+    record.threshold = result->thresholdUsed;
+    // The map shared with the worker without a copy: the result is immutable.
+    teamMap_->publish(store, std::move(record), std::shared_ptr<const SemanticMap>(result, &result->map),
+                      libraryFile);
     return true;
 }
 

@@ -55,6 +55,8 @@ class RecentFiles;
 class SessionRecovery;
 class SpectrumPlot;
 class StatusReadouts;
+class TeamMapPanel;
+class TeamMapView;
 class Workspace;
 
 class MainWindow : public QMainWindow {
@@ -99,6 +101,20 @@ class MainWindow : public QMainWindow {
     // Tools > Accuracy Assessment (the Frame tab: needs a cube and a classifier) or Map > Map Accuracy
     // (the Map tab: needs a processed map); nullptr after reporting what is missing.
     AccuracyDialog* openAccuracyAssessment(bool mapTab);
+
+    // Map > Open Team Map...: reads a team map store (a .gpkg path or PG:...) in the background into the
+    // Team Map dock and tab (teamMap()->waitForIdle waits for it); an error goes to a dialog, its password
+    // hidden. false when the string is empty.
+    bool openTeamMap(const QString& store);
+    // Map > Publish Flight...: publishes the processed map into a store in the background (the open team
+    // map is read again when it is that store). An empty flight id or name takes the CLI's default (the
+    // flight's name). false after reporting that there is no processed map or a run goes.
+    bool publishFlight(const QString& store, const QString& flightId = {}, const QString& name = {});
+    // The flight id and name a publish offers: the open flight's name, as `process --publish` takes it.
+    QString defaultFlightId() const;
+    TeamMapView* teamMap() const { return teamMap_; }
+    TeamMapPanel* teamMapPanel() const { return teamMapPanel_; }
+    MapCanvas* teamMapCanvas() const { return teamMapCanvas_; }
 
     // Tools > Calibration...: the open flight's Calibration dialog (not modal; one at a time: a second call
     // raises it); nullptr after reporting that no flight is open.
@@ -215,6 +231,9 @@ class MainWindow : public QMainWindow {
     MapCanvas* mapCanvas_ = nullptr;
     QTabWidget* centralTabs_ = nullptr;
     QTableWidget* featureTable_ = nullptr;
+    MapCanvas* teamMapCanvas_ = nullptr;
+    TeamMapPanel* teamMapPanel_ = nullptr;
+    TeamMapView* teamMap_ = nullptr;
     std::unique_ptr<MainActions> actions_;
     RecentFiles* recentFiles_ = nullptr;
     StatusReadouts* readouts_ = nullptr;

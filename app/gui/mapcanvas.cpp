@@ -108,7 +108,8 @@ void MapCanvas::paintEvent(QPaintEvent*) {
     if (scene_.empty()) {
         painter.setPen(QColor(110, 110, 110));
         painter.drawText(rect(), Qt::AlignCenter,
-                         tr("Process a flight to build the map (Map > Process Flight)"));
+                         emptyText_.isEmpty() ? tr("Process a flight to build the map (Map > Process Flight)")
+                                              : emptyText_);
         return;
     }
     painter.setRenderHint(QPainter::Antialiasing);
@@ -123,8 +124,9 @@ void MapCanvas::paintEvent(QPaintEvent*) {
     for (const MapSceneFeature& f : scene_.features) {
         QColor fill = f.colour;
         fill.setAlpha(200);
-        painter.setPen(QPen(f.colour.darker(160), 0.8));
-        painter.setBrush(fill);
+        const bool solid = f.fill == Qt::SolidPattern;
+        painter.setPen(solid ? QPen(f.colour.darker(160), 0.8) : QPen(f.colour.darker(130), 2, Qt::DashLine));
+        painter.setBrush(solid ? QBrush(fill) : QBrush(f.colour.darker(120), f.fill));
         painter.drawPath(t.map(f.path));
     }
     if (selected_) {
@@ -244,7 +246,7 @@ void MapCanvas::drawLegend(QPainter& painter) const {
     for (int i = 0; i < texts.size(); ++i) {
         const double y = box.y() + 4 + row * (i + 1);
         painter.setPen(scene_.classes[i].colour.darker(160));
-        painter.setBrush(scene_.classes[i].colour);
+        painter.setBrush(QBrush(scene_.classes[i].colour, scene_.classes[i].fill));
         painter.drawRect(QRectF(box.x() + 8, y + 3, 14, row - 8));
         painter.setPen(Qt::black);
         painter.drawText(QRectF(box.x() + 28, y, textWidth + 4, row), Qt::AlignVCenter, texts[i]);

@@ -20,6 +20,8 @@ class MapCanvas : public QWidget {
     void setScene(MapScene scene);
     void clear();
     const MapScene& scene() const { return scene_; }
+    // What an empty canvas says (the default asks to process a flight).
+    void setEmptyText(const QString& text) { emptyText_ = text; }
 
     void zoomToFit();
     void zoomBy(double factor, const QPointF& aboutWidgetPoint);
@@ -62,6 +64,7 @@ class MapCanvas : public QWidget {
     double gridConvergenceDeg() const;
 
     MapScene scene_;
+    QString emptyText_;
     QPointF centre_;  // map coordinates at the widget centre
     double metresPerPixel_ = 1.0;
     bool following_ = true;  // fit each new scene until the user moves the view

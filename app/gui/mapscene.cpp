@@ -20,6 +20,17 @@ void addRing(QPainterPath& path, const OGRLinearRing* ring) {
 
 }  // namespace
 
+QPainterPath pathOf(const OGRMultiPolygon& geometry) {
+    QPainterPath path;
+    path.setFillRule(Qt::OddEvenFill);
+    for (int p = 0; p < geometry.getNumGeometries(); ++p) {
+        const OGRPolygon* polygon = geometry.getGeometryRef(p);
+        addRing(path, polygon->getExteriorRing());
+        for (int h = 0; h < polygon->getNumInteriorRings(); ++h) addRing(path, polygon->getInteriorRing(h));
+    }
+    return path;
+}
+
 MapScene MapScene::fromMap(const SemanticMap& map) {
     MapScene scene;
     scene.zone = map.zone();
@@ -42,13 +53,7 @@ MapScene MapScene::fromMap(const SemanticMap& map) {
         for (int f : feature.frameIds) frames << QString::number(f);
         out.frameIds = frames.join(", ");
         out.meanScore = feature.meanScore;
-        out.path.setFillRule(Qt::OddEvenFill);
-        for (int p = 0; p < feature.geometry.getNumGeometries(); ++p) {
-            const OGRPolygon* polygon = feature.geometry.getGeometryRef(p);
-            addRing(out.path, polygon->getExteriorRing());
-            for (int h = 0; h < polygon->getNumInteriorRings(); ++h)
-                addRing(out.path, polygon->getInteriorRing(h));
-        }
+        out.path = pathOf(feature.geometry);
         scene.bounds = scene.bounds.united(out.path.boundingRect());
         scene.features.push_back(std::move(out));
     }

@@ -12,6 +12,8 @@
 
 #include "geo/utmzone.h"
 
+class OGRMultiPolygon;
+
 namespace spectramap {
 class SemanticMap;
 }
@@ -28,6 +30,7 @@ struct MapSceneFeature {
     QString frameIds;      // "0, 1, 4"
     double meanScore = 0;  // NaN when unknown
     QPainterPath path;     // odd-even fill: holes cut out
+    Qt::BrushStyle fill = Qt::SolidPattern;  // hatched: a change between flights (the team map)
 };
 
 struct MapSceneFootprint {
@@ -40,6 +43,7 @@ struct MapSceneClass {
     QString name;
     QColor colour;
     double areaM2 = 0;
+    Qt::BrushStyle fill = Qt::SolidPattern;  // as its features are drawn
 };
 
 struct MapScene {
@@ -56,6 +60,9 @@ struct MapScene {
 
     static MapScene fromMap(const SemanticMap& map);
 };
+
+// A multipolygon as a path (odd-even fill: holes cut out).
+QPainterPath pathOf(const OGRMultiPolygon& geometry);
 
 }  // namespace spectramap::gui
 

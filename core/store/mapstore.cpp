@@ -255,6 +255,45 @@ class MapStore::Session {
         insert(changes, row);
     }
 
+    // The flights, oldest first, with their areas per class (MapStore::listFlights).
+    std::vector<FlightSummary> flightSummaries() {
+        std::map<std::string, FlightSummary> byId;
+        OGRLayer* flights = layer(kStoreFlightsLayer);
+        flights->ResetReading();
+        while (std::unique_ptr<OGRFeature> f{flights->GetNextFeature()}) {
+            FlightRecord r;
+            r.flightId = f->GetFieldAsString("flight_id");
+            r.name = f->GetFieldAsString("name");
+            r.startUtcMs = parseUtcTime(f->GetFieldAsString("start_utc")).value_or(0);
+            r.endUtcMs = parseUtcTime(f->GetFieldAsString("end_utc")).value_or(0);
+            r.frameCount = f->GetFieldAsInteger("n_frames");
+            r.libraryName = f->GetFieldAsString("library");
+            r.librarySha256 = f->GetFieldAsString("library_sha256");
+            r.classifier = f->GetFieldAsString("classifier");
+            r.threshold = f->GetFieldAsDouble("threshold");
+            r.spectramapVersion = f->GetFieldAsString("version");
+            r.processedBy = f->GetFieldAsString("processed_by");
+            r.processedAtUtcMs = parseUtcTime(f->GetFieldAsString("processed_at")).value_or(0);
+            byId[r.flightId].record = r;
+        }
+        OGRLayer* features = layer(kMapFeaturesLayer);
+        features->ResetReading();
+        features->SetIgnoredFields(std::vector<const char*>{"OGR_GEOMETRY", nullptr}.data());
+        while (std::unique_ptr<OGRFeature> f{features->GetNextFeature()}) {
+            auto it = byId.find(f->GetFieldAsString("flight_id"));
+            if (it == byId.end()) continue;
+            it->second.featureCount += 1;
+            it->second.classAreasM2[f->GetFieldAsString("class_name")] += f->GetFieldAsDouble("area_m2");
+        }
+        features->SetIgnoredFields(nullptr);
+        std::vector<FlightSummary> out;
+        for (auto& [id, s] : byId) out.push_back(std::move(s));
+        std::stable_sort(out.begin(), out.end(), [](const FlightSummary& a, const FlightSummary& b) {
+            return a.record.endUtcMs < b.record.endUtcMs;
+        });
+        return out;
+    }
+
   private:
     std::string displayName_;
     gdal::DatasetPtr ds_;
@@ -481,41 +520,7 @@ void MapStore::removeFlight(const std::string& flightId) {
 
 std::vector<FlightSummary> MapStore::listFlights() {
     auto session = begin(false);
-    std::map<std::string, FlightSummary> byId;
-    OGRLayer* flights = session->layer(kStoreFlightsLayer);
-    flights->ResetReading();
-    while (std::unique_ptr<OGRFeature> f{flights->GetNextFeature()}) {
-        FlightRecord r;
-        r.flightId = f->GetFieldAsString("flight_id");
-        r.name = f->GetFieldAsString("name");
-        r.startUtcMs = parseUtcTime(f->GetFieldAsString("start_utc")).value_or(0);
-        r.endUtcMs = parseUtcTime(f->GetFieldAsString("end_utc")).value_or(0);
-        r.frameCount = f->GetFieldAsInteger("n_frames");
-        r.libraryName = f->GetFieldAsString("library");
-        r.librarySha256 = f->GetFieldAsString("library_sha256");
-        r.classifier = f->GetFieldAsString("classifier");
-        r.threshold = f->GetFieldAsDouble("threshold");
-        r.spectramapVersion = f->GetFieldAsString("version");
-        r.processedBy = f->GetFieldAsString("processed_by");
-        r.processedAtUtcMs = parseUtcTime(f->GetFieldAsString("processed_at")).value_or(0);
-        byId[r.flightId].record = r;
-    }
-    OGRLayer* features = session->layer(kMapFeaturesLayer);
-    features->ResetReading();
-    features->SetIgnoredFields(std::vector<const char*>{"OGR_GEOMETRY", nullptr}.data());
-    while (std::unique_ptr<OGRFeature> f{features->GetNextFeature()}) {
-        auto it = byId.find(f->GetFieldAsString("flight_id"));
-        if (it == byId.end()) continue;
-        it->second.featureCount += 1;
-        it->second.classAreasM2[f->GetFieldAsString("class_name")] += f->GetFieldAsDouble("area_m2");
-    }
-    features->SetIgnoredFields(nullptr);
-    std::vector<FlightSummary> out;
-    for (auto& [id, s] : byId) out.push_back(std::move(s));
-    std::stable_sort(out.begin(), out.end(), [](const FlightSummary& a, const FlightSummary& b) {
-        return a.record.endUtcMs < b.record.endUtcMs;
-    });
-    return out;
+    return session->flightSummaries();
 }
 
 std::map<std::string, double> MapStore::latestClassAreasM2() {
@@ -539,6 +544,49 @@ std::vector<ClassChange> MapStore::changesBetween(const std::string& older, cons
         throwStoreError(displayName_, "no flight \"" + id + "\" in the store");
     };
     return classChanges(find(older), find(newer));
+}
+
+StoreContents MapStore::readContents() {
+    auto session = begin(false);
+    StoreContents out;
+    out.flights = session->flightSummaries();
+    OGRLayer* features = session->layer(kMapFeaturesLayer);
+    out.epsg = epsgOf(features->GetSpatialRef());
+    features->ResetReading();
+    while (std::unique_ptr<OGRFeature> f{features->GetNextFeature()})
+        out.features.push_back({f->GetFieldAsString("flight_id"), f->GetFieldAsInteger("class_id"),
+                                f->GetFieldAsString("class_name"), f->GetFieldAsString("colour"),
+                                f->GetFieldAsDouble("area_m2"), multiPolygonOf(f->GetGeometryRef())});
+    OGRLayer* footprints = session->layer(kMapFootprintsLayer);
+    footprints->ResetReading();
+    while (std::unique_ptr<OGRFeature> f{footprints->GetNextFeature()})
+        out.footprints.push_back({f->GetFieldAsString("flight_id"), f->GetFieldAsInteger("frame_id"),
+                                  multiPolygonOf(f->GetGeometryRef())});
+    OGRLayer* latest = session->layer(kStoreLatestLayer);
+    latest->ResetReading();
+    while (std::unique_ptr<OGRFeature> f{latest->GetNextFeature()}) {
+        LatestPart p;
+        p.flightId = f->GetFieldAsString("flight_id");
+        p.part = {f->GetFieldAsInteger("class_id"), f->GetFieldAsString("class_name"),
+                  f->GetFieldAsString("colour"), multiPolygonOf(f->GetGeometryRef())};
+        p.areaM2 = f->GetFieldAsDouble("area_m2");
+        out.latest.push_back(std::move(p));
+    }
+    OGRLayer* changes = session->layer(kStoreChangesLayer);
+    changes->ResetReading();
+    while (std::unique_ptr<OGRFeature> f{changes->GetNextFeature()}) {
+        ClassChange c;
+        c.fromFlight = f->GetFieldAsString("from_flight");
+        c.toFlight = f->GetFieldAsString("to_flight");
+        c.fromClass = f->GetFieldAsString("from_class");
+        c.toClass = f->GetFieldAsString("to_class");
+        c.fromClassId = f->GetFieldAsInteger("from_id");
+        c.toClassId = f->GetFieldAsInteger("to_id");
+        c.geometry = multiPolygonOf(f->GetGeometryRef());
+        c.areaM2 = f->GetFieldAsDouble("area_m2");
+        out.changes.push_back(std::move(c));
+    }
+    return out;
 }
 
 }  // namespace spectramap

@@ -24,6 +24,7 @@
 #include "map/semanticmap.h"
 #include "store/acrossflights.h"
 #include "store/flightrecord.h"
+#include "store/storecontents.h"
 #include "store/storeconnection.h"
 
 namespace spectramap {
@@ -63,6 +64,8 @@ class MapStore {
     std::map<std::string, double> latestClassAreasM2();
     // Class transitions from flight `older` to `newer` (any two flights of the store).
     std::vector<ClassChange> changesBetween(const std::string& older, const std::string& newer);
+    // Every layer, read in one session (one snapshot on PostGIS): what a viewer draws.
+    StoreContents readContents();
 
   protected:
     MapStore(StoreKind kind, std::string store);

@@ -101,3 +101,16 @@ spectramap_gui_test(gui.live-dialog spectramap_live_dialog_tests test_livedialog
 add_dependencies(spectramap_live_dialog_tests spectramap_source_cuvis_fake)
 set_tests_properties(gui.live-dialog PROPERTIES ENVIRONMENT
     "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp;SPECTRAMAP_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/cuvis/plugins")
+# The team map (Map > Open Team Map, Publish Flight) on GeoPackage stores; on Xvfb its screenshot; and the
+# PostGIS case inside a throw-away cluster (pg_virtualenv, as tests/store does; exit 77 where none starts).
+spectramap_gui_test(gui.teammap spectramap_teammap_tests test_teammap.cpp TIMEOUT 600)
+if(XVFB_RUN AND SPECTRAMAP_SANITIZE STREQUAL "")
+  add_test(NAME gui.teammap.screenshots.xvfb
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:spectramap_teammap_tests> writesScreenshots)
+  set_tests_properties(gui.teammap.screenshots.xvfb PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=/tmp"
+      TIMEOUT 600)
+endif()
+add_test(NAME gui.teammap.postgis COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/teammap_postgis.sh
+         $<TARGET_FILE:spectramap_teammap_tests> ${CMAKE_CURRENT_BINARY_DIR}/teammap-postgis)
+set_tests_properties(gui.teammap.postgis PROPERTIES SKIP_RETURN_CODE 77 RESOURCE_LOCK postgis TIMEOUT 600
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp")
