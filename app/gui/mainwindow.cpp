@@ -103,13 +103,16 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
     auto* teamDock = new QDockWidget(tr("Team Map"), this);
     teamDock->setObjectName("TeamMapDock");
     teamDock->setWidget(teamMapPanel_);
-    addDockWidget(Qt::RightDockWidgetArea, teamDock);
+    // Below the canvas, a tab beside the spectral plot: the wide flight table fits there.
+    addDockWidget(Qt::BottomDockWidgetArea, teamDock);
+    if (auto* plotDock = findChild<QDockWidget*>("SpectralPlotDock")) tabifyDockWidget(plotDock, teamDock);
     teamDock->hide();
     teamMap_ = new TeamMapView(teamMapPanel_, this);
     connect(teamMap_, &TeamMapView::errorReported, this, &MainWindow::reportError);
     connect(teamMap_, &TeamMapView::statusMessage, this, showStatus);
     connect(teamMap_, &TeamMapView::opened, this, [this, teamDock] {
         teamDock->show();
+        teamDock->raise();
         centralTabs_->setCurrentWidget(teamMapCanvas_);
     });
     connect(teamMap_, &TeamMapView::published, this, [this](const QString& message) {

@@ -15,6 +15,7 @@ namespace spectramap::gui {
 namespace {
 constexpr double kMargin = 12;
 constexpr double kDragThresholdPx = 4;
+const QColor kPatternOutline(200, 0, 160);
 }  // namespace
 
 double niceScaleLength(double maxMetres) {
@@ -125,8 +126,9 @@ void MapCanvas::paintEvent(QPaintEvent*) {
         QColor fill = f.colour;
         fill.setAlpha(200);
         const bool solid = f.fill == Qt::SolidPattern;
-        painter.setPen(solid ? QPen(f.colour.darker(160), 0.8) : QPen(f.colour.darker(130), 2, Qt::DashLine));
-        painter.setBrush(solid ? QBrush(fill) : QBrush(f.colour.darker(120), f.fill));
+        // A patterned feature (a change between flights) stands out from the solid ones under it.
+        painter.setPen(solid ? QPen(f.colour.darker(160), 0.8) : QPen(kPatternOutline, 2));
+        painter.setBrush(solid ? QBrush(fill) : QBrush(f.colour.darker(150), f.fill));
         painter.drawPath(t.map(f.path));
     }
     if (selected_) {
@@ -245,8 +247,10 @@ void MapCanvas::drawLegend(QPainter& painter) const {
     painter.setFont(font());
     for (int i = 0; i < texts.size(); ++i) {
         const double y = box.y() + 4 + row * (i + 1);
-        painter.setPen(scene_.classes[i].colour.darker(160));
-        painter.setBrush(QBrush(scene_.classes[i].colour, scene_.classes[i].fill));
+        const bool solid = scene_.classes[i].fill == Qt::SolidPattern;
+        painter.setPen(solid ? QPen(scene_.classes[i].colour.darker(160)) : QPen(kPatternOutline, 2));
+        painter.setBrush(solid ? QBrush(scene_.classes[i].colour)
+                               : QBrush(scene_.classes[i].colour.darker(150), scene_.classes[i].fill));
         painter.drawRect(QRectF(box.x() + 8, y + 3, 14, row - 8));
         painter.setPen(Qt::black);
         painter.drawText(QRectF(box.x() + 28, y, textWidth + 4, row), Qt::AlignVCenter, texts[i]);

@@ -3,6 +3,7 @@
 #include <QCheckBox>
 #include <QDateTime>
 #include <QHeaderView>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QSignalBlocker>
 #include <QTableWidget>
@@ -31,7 +32,10 @@ QTableWidgetItem* readOnly(const QString& text) {
 
 TeamMapPanel::TeamMapPanel(MapCanvas* canvas, QWidget* parent) : QWidget(parent), canvas_(canvas) {
     setObjectName("TeamMapPanel");
-    auto* layout = new QVBoxLayout(this);
+    // The flights and the toggles on the left, the changes on the right.
+    auto* columns = new QHBoxLayout(this);
+    auto* layout = new QVBoxLayout;
+    columns->addLayout(layout, 3);
     storeLabel_ = new QLabel(tr("No team map open (Map > Open Team Map...)"), this);
     storeLabel_->setWordWrap(true);
     layout->addWidget(storeLabel_);
@@ -42,18 +46,21 @@ TeamMapPanel::TeamMapPanel(MapCanvas* canvas, QWidget* parent) : QWidget(parent)
     flights_->verticalHeader()->hide();
     flights_->horizontalHeader()->setStretchLastSection(true);
     flights_->setSelectionBehavior(QAbstractItemView::SelectRows);
-    layout->addWidget(flights_, 2);
+    layout->addWidget(flights_, 1);
     footprints_ = new QCheckBox(tr("&Footprints"), this);
     footprints_->setChecked(selection_.footprints);
     latest_ = new QCheckBox(tr("&Latest (the newest flight at each point)"), this);
     changes_ = new QCheckBox(tr("&Changes (class transitions between flights)"), this);
-    for (QCheckBox* box : {footprints_, latest_, changes_}) layout->addWidget(box);
+    auto* toggles = new QHBoxLayout;
+    for (QCheckBox* box : {footprints_, latest_, changes_}) toggles->addWidget(box);
+    toggles->addStretch();
+    layout->addLayout(toggles);
     changeTable_ = new QTableWidget(0, 3, this);
     changeTable_->setObjectName("teamMapChanges");
     changeTable_->setHorizontalHeaderLabels({tr("Flights"), tr("Change"), tr("Area (m²)")});
     changeTable_->verticalHeader()->hide();
     changeTable_->horizontalHeader()->setStretchLastSection(true);
-    layout->addWidget(changeTable_, 1);
+    columns->addWidget(changeTable_, 2);
     connect(footprints_, &QCheckBox::toggled, this, &TeamMapPanel::setFootprintsShown);
     connect(latest_, &QCheckBox::toggled, this, &TeamMapPanel::setLatestShown);
     connect(changes_, &QCheckBox::toggled, this, &TeamMapPanel::setChangesShown);

@@ -36,12 +36,14 @@ namespace {
 constexpr int kTimeoutMs = 120000;
 constexpr std::int64_t kDayMs = 86400000;
 
-// The map with feature `index` (by id order) given another class of the map: what a later flight over the
-// same ground would see where that ground changed.
-SemanticMap relabelled(const SemanticMap& map, std::size_t index) {
+// The map with its first feature of class `className` given another class of the map: what a later flight
+// over the same ground would see where that ground changed (the first feature when none has that class).
+SemanticMap relabelled(const SemanticMap& map, const std::string& className) {
     std::vector<spectramap::MapFeature> features;
     for (const auto& entry : map.features()) features.push_back(entry.second);
-    spectramap::MapFeature& f = features.at(index % features.size());
+    auto it = std::find_if(features.begin(), features.end(),
+                           [&](const spectramap::MapFeature& f) { return f.className == className; });
+    spectramap::MapFeature& f = it == features.end() ? features.front() : *it;
     for (const spectramap::MapClass& c : map.classes())
         if (c.name != f.className) {
             f.classId = c.classId;
@@ -82,8 +84,8 @@ class TeamMapTest : public QObject {
         QVERIFY(map_->features().size() >= 3);
         store_ = dir_.filePath("team.gpkg");
         const std::unique_ptr<MapStore> store = MapStore::open(store_.toStdString());
-        const SemanticMap tuesday = relabelled(*map_, 0);
-        const SemanticMap wednesday = relabelled(tuesday, map_->features().size() / 2);
+        const SemanticMap tuesday = relabelled(*map_, "water");
+        const SemanticMap wednesday = relabelled(tuesday, "wood pile");
         const std::vector<std::pair<std::string, const SemanticMap*>> flights{
             {"mon", map_.get()}, {"tue", &tuesday}, {"wed", &wednesday}};
         for (std::size_t k = 0; k < flights.size(); ++k) {
