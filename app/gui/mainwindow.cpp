@@ -221,7 +221,8 @@ void MainWindow::connectActions() {
             return;
         }
         StoreDialog dialog(StoreDialog::Purpose::Publish, defaultFlightId(), defaultFlightId(), this);
-        if (dialog.exec() == QDialog::Accepted) publishFlight(dialog.store(), dialog.flightId(), dialog.flightName());
+        if (dialog.exec() == QDialog::Accepted)
+            publishFlight(dialog.store(), dialog.flightId(), dialog.flightName());
     });
     on(a.live, [this] {
         const QString suggested =

@@ -41,10 +41,11 @@ StoreDialog::StoreDialog(Purpose purpose, const QString& flightId, const QString
     connect(browse, &QPushButton::clicked, this, [this] {
         const QString filter = tr("GeoPackage (*.gpkg)");
         // A publish may create the store; opening reads one that exists.
-        const QString path = purpose_ == Purpose::Publish
-                                 ? QFileDialog::getSaveFileName(this, tr("Team map store"), store_->text(), filter,
-                                                                nullptr, QFileDialog::DontConfirmOverwrite)
-                                 : QFileDialog::getOpenFileName(this, tr("Team map store"), store_->text(), filter);
+        const QString path =
+            purpose_ == Purpose::Publish
+                ? QFileDialog::getSaveFileName(this, tr("Team map store"), store_->text(), filter, nullptr,
+                                               QFileDialog::DontConfirmOverwrite)
+                : QFileDialog::getOpenFileName(this, tr("Team map store"), store_->text(), filter);
         if (!path.isEmpty()) store_->setText(path);
     });
     if (purpose == Purpose::Publish) {

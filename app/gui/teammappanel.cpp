@@ -2,8 +2,8 @@
 
 #include <QCheckBox>
 #include <QDateTime>
-#include <QHeaderView>
 #include <QHBoxLayout>
+#include <QHeaderView>
 #include <QLabel>
 #include <QSignalBlocker>
 #include <QTableWidget>
@@ -47,9 +47,9 @@ TeamMapPanel::TeamMapPanel(MapCanvas* canvas, QWidget* parent) : QWidget(parent)
     flights_->horizontalHeader()->setStretchLastSection(true);
     flights_->setSelectionBehavior(QAbstractItemView::SelectRows);
     layout->addWidget(flights_, 1);
-    footprints_ = new QCheckBox(tr("&Footprints"), this);
+    footprints_ = new QCheckBox(tr("Foot&prints"), this);
     footprints_->setChecked(selection_.footprints);
-    latest_ = new QCheckBox(tr("&Latest (the newest flight at each point)"), this);
+    latest_ = new QCheckBox(tr("Late&st (the newest flight at each point)"), this);
     changes_ = new QCheckBox(tr("&Changes (class transitions between flights)"), this);
     auto* toggles = new QHBoxLayout;
     for (QCheckBox* box : {footprints_, latest_, changes_}) toggles->addWidget(box);
@@ -85,7 +85,8 @@ void TeamMapPanel::setData(TeamMapData data) {
     data_ = std::move(data);
     selection_.flights.clear();
     for (const TeamMapFlight& f : data_.flights) selection_.flights.insert(f.flightId);
-    storeLabel_->setText(tr("%1: %n flight(s)", nullptr, static_cast<int>(data_.flights.size())).arg(data_.store));
+    storeLabel_->setText(
+        tr("%1: %n flight(s)", nullptr, static_cast<int>(data_.flights.size())).arg(data_.store));
     fillFlights();
     fillChanges();
     canvas_->clear();  // a new store: zoom to it
@@ -104,11 +105,13 @@ void TeamMapPanel::fillFlights() {
         flights_->setItem(row, kShown, shown);
         flights_->setItem(row, kId, readOnly(f.flightId));
         flights_->setItem(row, kName, readOnly(f.name));
-        flights_->setItem(row, kTime, readOnly(tr("%1 – %2").arg(utcText(f.startUtcMs), utcText(f.endUtcMs))));
+        flights_->setItem(row, kTime,
+                          readOnly(tr("%1 – %2").arg(utcText(f.startUtcMs), utcText(f.endUtcMs))));
         flights_->setItem(row, kFrames, readOnly(QString::number(f.frameCount)));
         flights_->setItem(row, kClassifier, readOnly(f.classifier));
         QStringList areas;
-        for (const auto& area : f.classAreasM2) areas << tr("%1 %2").arg(area.first).arg(area.second, 0, 'f', 1);
+        for (const auto& area : f.classAreasM2)
+            areas << tr("%1 %2").arg(area.first).arg(area.second, 0, 'f', 1);
         flights_->setItem(row, kAreas, readOnly(areas.join(", ")));
     }
     flights_->resizeColumnsToContents();
@@ -127,7 +130,8 @@ void TeamMapPanel::fillChanges() {
 
 void TeamMapPanel::setFlightShown(const QString& flightId, bool shown) {
     for (int row = 0; row < flights_->rowCount(); ++row)
-        if (QTableWidgetItem* item = flights_->item(row, kShown); item->data(Qt::UserRole).toString() == flightId)
+        if (QTableWidgetItem* item = flights_->item(row, kShown);
+            item->data(Qt::UserRole).toString() == flightId)
             item->setCheckState(shown ? Qt::Checked : Qt::Unchecked);  // itemChanged redraws
 }
 
@@ -161,7 +165,9 @@ QString TeamMapPanel::describeAt(const QPointF& mapPoint) const {
     const MapSceneFeature* f = canvas_->scene().featureAt(mapPoint);
     if (!f) return {};
     if (f->fill != Qt::SolidPattern)
-        return tr("Change %1 (flights %2): %3 m²").arg(f->className, f->instanceLabel).arg(f->areaM2, 0, 'f', 1);
+        return tr("Change %1 (flights %2): %3 m²")
+            .arg(f->className, f->instanceLabel)
+            .arg(f->areaM2, 0, 'f', 1);
     return tr("%1, flight %2: %3 m²").arg(f->className, f->instanceLabel).arg(f->areaM2, 0, 'f', 1);
 }
 

@@ -117,7 +117,8 @@ MapScene compose(const TeamMapData& data, const TeamMapSelection& selection) {
     for (const TeamMapFlight& flight : data.flights) {
         if (!selection.flights.count(flight.flightId)) continue;
         if (selection.footprints)
-            scene.footprints.insert(scene.footprints.end(), flight.footprints.begin(), flight.footprints.end());
+            scene.footprints.insert(scene.footprints.end(), flight.footprints.begin(),
+                                    flight.footprints.end());
         for (const MapSceneFeature& f : flight.features) add(f);
     }
     if (selection.latest)

@@ -38,7 +38,7 @@ struct TeamMapData {
     UtmZone zone;
     std::vector<TeamMapFlight> flights;  // oldest first
     std::vector<MapSceneFeature> latest;
-    std::vector<MapSceneFeature> changes;  // hatched, in the newer class's colour
+    std::vector<MapSceneFeature> changes;   // hatched, in the newer class's colour
     std::vector<TeamMapChange> changeRows;  // one per entry of changes
     QRectF bounds;                          // of every flight: the view stays put while toggling
 

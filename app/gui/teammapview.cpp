@@ -13,13 +13,17 @@
 namespace spectramap::gui {
 
 bool sameStore(const QString& a, const QString& b) {
-    if (storeKindOf(a.toStdString()) == StoreKind::PostGis || storeKindOf(b.toStdString()) == StoreKind::PostGis)
+    if (storeKindOf(a.toStdString()) == StoreKind::PostGis ||
+        storeKindOf(b.toStdString()) == StoreKind::PostGis)
         return a.trimmed() == b.trimmed();
     return QFileInfo(a).absoluteFilePath() == QFileInfo(b).absoluteFilePath();
 }
 
 TeamMapView::TeamMapView(TeamMapPanel* panel, QObject* parent)
-    : QObject(parent), panel_(panel), readJob_(new BackgroundJob(this)), publishJob_(new BackgroundJob(this)) {}
+    : QObject(parent),
+      panel_(panel),
+      readJob_(new BackgroundJob(this)),
+      publishJob_(new BackgroundJob(this)) {}
 
 QString TeamMapView::displayName() const {
     return QString::fromStdString(redactPassword(store_.toStdString()));
@@ -54,7 +58,8 @@ void TeamMapView::publish(const QString& store, FlightRecord record, std::shared
                           const QString& libraryFile) {
     const std::string text = store.trimmed().toStdString();
     const QString shown = QString::fromStdString(redactPassword(text));
-    emit statusMessage(tr("Publishing flight %1 to %2...").arg(QString::fromStdString(record.flightId), shown));
+    emit statusMessage(
+        tr("Publishing flight %1 to %2...").arg(QString::fromStdString(record.flightId), shown));
     const std::string library = libraryFile.toStdString();
     publishJob_->start(
         [text, record, map, library](JobContext&) mutable {

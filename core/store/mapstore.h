@@ -24,8 +24,8 @@
 #include "map/semanticmap.h"
 #include "store/acrossflights.h"
 #include "store/flightrecord.h"
-#include "store/storecontents.h"
 #include "store/storeconnection.h"
+#include "store/storecontents.h"
 
 namespace spectramap {
 

@@ -55,14 +55,15 @@ SemanticMap relabelled(const SemanticMap& map, const std::string& className) {
 }
 
 std::size_t count(const std::vector<MapSceneFeature>& features, const QString& flightId) {
-    return static_cast<std::size_t>(std::count_if(features.begin(), features.end(), [&](const MapSceneFeature& f) {
-        return f.fill == Qt::SolidPattern && f.instanceLabel == flightId;
-    }));
+    return static_cast<std::size_t>(std::count_if(
+        features.begin(), features.end(),
+        [&](const MapSceneFeature& f) { return f.fill == Qt::SolidPattern && f.instanceLabel == flightId; }));
 }
 
 std::size_t hatched(const std::vector<MapSceneFeature>& features) {
-    return static_cast<std::size_t>(std::count_if(features.begin(), features.end(),
-                                                  [](const MapSceneFeature& f) { return f.fill != Qt::SolidPattern; }));
+    return static_cast<std::size_t>(
+        std::count_if(features.begin(), features.end(),
+                      [](const MapSceneFeature& f) { return f.fill != Qt::SolidPattern; }));
 }
 
 }  // namespace
@@ -100,13 +101,7 @@ class TeamMapTest : public QObject {
 
     void showsTheFlightsOfAStoreAndTogglesThem() {
         MainWindow window;
-        window.setDialogsEnabled(false);
-        window.resize(1400, 900);
-        window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
-        QVERIFY(window.openTeamMap(store_));
-        QVERIFY(window.teamMap()->waitForIdle(kTimeoutMs));
-        QVERIFY2(window.lastError().isEmpty(), qPrintable(window.lastError()));
+        showTeamMap(window);
         QCOMPARE(window.centralTabs()->currentWidget(), window.teamMapCanvas());
 
         // The list: every flight, oldest first, with what the store says of it.
@@ -126,8 +121,9 @@ class TeamMapTest : public QObject {
             QCOMPARE(flights[row].classAreasM2.size(), s.classAreasM2.size());
             for (const auto& [name, areaM2] : flights[row].classAreasM2) {
                 QVERIFY(std::abs(areaM2 - s.classAreasM2.at(name.toStdString())) < 1e-6);
-                QVERIFY2(table->item(row, 6)->text().contains(QString("%1 %2").arg(name).arg(areaM2, 0, 'f', 1)),
-                         qPrintable(table->item(row, 6)->text()));
+                QVERIFY2(
+                    table->item(row, 6)->text().contains(QString("%1 %2").arg(name).arg(areaM2, 0, 'f', 1)),
+                    qPrintable(table->item(row, 6)->text()));
             }
         }
         QCOMPARE(table->item(0, 1)->text(), QString("mon"));
@@ -217,7 +213,8 @@ class TeamMapTest : public QObject {
             QCOMPARE(flights.size(), std::size_t(1));
             QCOMPARE(flights[0].record.flightId, std::string("demo-1"));
             QCOMPARE(flights[0].record.name, std::string("Demo north"));
-            QCOMPARE(flights[0].featureCount, static_cast<int>(window.processResult()->map.features().size()));
+            QCOMPARE(flights[0].featureCount,
+                     static_cast<int>(window.processResult()->map.features().size()));
             QCOMPARE(flights[0].record.frameCount, 6);
             QCOMPARE(flights[0].record.classifier, window.classificationPanel()->classifierId());
         }
@@ -273,7 +270,8 @@ class TeamMapTest : public QObject {
         QVERIFY(window.openTeamMap(store));
         QVERIFY(window.teamMap()->waitForIdle(kTimeoutMs));
         QCOMPARE(window.teamMapPanel()->flightTable()->rowCount(), 1);
-        QCOMPARE(window.teamMapCanvas()->scene().features.size(), window.processResult()->map.features().size());
+        QCOMPARE(window.teamMapCanvas()->scene().features.size(),
+                 window.processResult()->map.features().size());
         // A wrong password in the string: refused by the server, the message without it.
         const QString password = qEnvironmentVariable("PGPASSWORD");
         QVERIFY(!window.openTeamMap(store + " password=wrong" + password) ||
@@ -285,12 +283,7 @@ class TeamMapTest : public QObject {
     // The team map on the canvas for a person to look at (gui.teammap.screenshots.xvfb runs it on Xvfb).
     void writesScreenshots() {
         MainWindow window;
-        window.setDialogsEnabled(false);
-        window.resize(1500, 950);
-        window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
-        QVERIFY(window.openTeamMap(store_));
-        QVERIFY(window.teamMap()->waitForIdle(kTimeoutMs));
+        showTeamMap(window);
         window.teamMapPanel()->setFlightShown("mon", false);
         window.teamMapPanel()->changesBox()->click();
         QTest::qWait(200);
@@ -300,6 +293,17 @@ class TeamMapTest : public QObject {
     }
 
   private:
+    // The window shown with the three flights' store opened through Map > Open Team Map.
+    void showTeamMap(MainWindow& window) {
+        window.setDialogsEnabled(false);
+        window.resize(1500, 950);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openTeamMap(store_));
+        QVERIFY(window.teamMap()->waitForIdle(kTimeoutMs));
+        QVERIFY2(window.lastError().isEmpty(), qPrintable(window.lastError()));
+    }
+
     void processDemo(MainWindow& window) {
         QVERIFY2(window.openFlight(dir_.filePath("demo")), qPrintable(window.lastError()));
         QSignalSpy done(&window, &MainWindow::processingFinished);
