@@ -142,6 +142,52 @@ TEST_P(StoreTest, ThreeOverlappingFlightsFromTwoProcessesAllLand) {
     EXPECT_FALSE(opened->changesBetween("A", "C").empty());
 }
 
+// What a viewer reads (the workstation's team map): every layer at once, the same as the listing and the
+// latest areas say, in the store's CRS.
+TEST_P(StoreTest, ReadContentsHoldsEveryLayer) {
+    const std::string store = freshStore("contents");
+    const fs::path dir = test::scratchDir("contents_" + std::to_string(static_cast<int>(GetParam())));
+    const std::map<std::string, double> latest = publishThree(store, dir);
+    auto opened = MapStore::open(store);
+    const StoreContents contents = opened->readContents();
+    const std::vector<FlightSummary> flights = opened->listFlights();
+    EXPECT_EQ(contents.epsg, test::demoMap().zone().epsg());
+    ASSERT_EQ(contents.flights.size(), flights.size());
+    for (std::size_t i = 0; i < flights.size(); ++i) {
+        const std::string& id = flights[i].record.flightId;
+        EXPECT_EQ(contents.flights[i].record.flightId, id);
+        std::map<std::string, double> areas;
+        int features = 0, footprints = 0;
+        for (const StoredFeature& f : contents.features)
+            if (f.flightId == id) {
+                ++features;
+                areas[f.className] += f.areaM2;
+                EXPECT_FALSE(f.geometry.IsEmpty());
+                EXPECT_EQ(f.colour.size(), 7u);
+            }
+        for (const StoredFootprint& f : contents.footprints) footprints += f.flightId == id;
+        EXPECT_EQ(features, flights[i].featureCount) << id;
+        EXPECT_TRUE(sameAreas(areas, flights[i].classAreasM2, 1e-9)) << id;
+        EXPECT_EQ(footprints, 6) << id;
+    }
+    std::map<std::string, double> latestAreas;
+    for (const LatestPart& p : contents.latest) latestAreas[p.part.className] += p.areaM2;
+    EXPECT_TRUE(sameAreas(latestAreas, latest, 1e-9));
+    // The stored changes: each flight and the next newer one, as changesBetween computes them.
+    ASSERT_FALSE(contents.changes.empty());
+    double stored = 0, computed = 0;
+    for (const ClassChange& c : contents.changes) {
+        stored += c.areaM2;
+        EXPECT_NE(c.fromClass, c.toClass);
+        EXPECT_NEAR(c.geometry.get_Area(), c.areaM2, 1e-6 * std::max(1.0, c.areaM2));
+    }
+    for (std::size_t i = 0; i + 1 < flights.size(); ++i)
+        for (const ClassChange& c :
+             opened->changesBetween(flights[i].record.flightId, flights[i + 1].record.flightId))
+            computed += c.areaM2;
+    EXPECT_NEAR(stored, computed, 1e-6 * computed);
+}
+
 TEST_P(StoreTest, RepublishReplacesTheFlightWhole) {
     const std::string store = freshStore("republish");
     const fs::path dir = test::scratchDir("republish_" + std::to_string(static_cast<int>(GetParam())));
