@@ -553,6 +553,10 @@ bool MainWindow::publishFlight(const QString& store, const QString& flightId, co
         reportError(tr("Publish flight"), tr("Give a store: a .gpkg file or PG:service=NAME"));
         return false;
     }
+    if (teamMap_->publishJob()->isRunning()) {
+        reportError(tr("Publish flight"), tr("A flight is being published: wait for it to land."));
+        return false;
+    }
     const QString id = flightId.isEmpty() ? defaultFlightId() : flightId;
     FlightRecord record =
         recordForMap(result->map, id.toStdString(), (name.isEmpty() ? id : name).toStdString());

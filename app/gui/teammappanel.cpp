@@ -82,14 +82,21 @@ TeamMapPanel::TeamMapPanel(MapCanvas* canvas, QWidget* parent) : QWidget(parent)
 }
 
 void TeamMapPanel::setData(TeamMapData data) {
+    // The same store read again (after a publish): the flights unchecked stay so, the view stays put.
+    const bool sameStore = data.store == data_.store;
+    std::set<QString> hidden;
+    if (sameStore)
+        for (const TeamMapFlight& f : data_.flights)
+            if (!selection_.flights.count(f.flightId)) hidden.insert(f.flightId);
     data_ = std::move(data);
     selection_.flights.clear();
-    for (const TeamMapFlight& f : data_.flights) selection_.flights.insert(f.flightId);
+    for (const TeamMapFlight& f : data_.flights)
+        if (!hidden.count(f.flightId)) selection_.flights.insert(f.flightId);
     storeLabel_->setText(
         tr("%1: %n flight(s)", nullptr, static_cast<int>(data_.flights.size())).arg(data_.store));
     fillFlights();
     fillChanges();
-    canvas_->clear();  // a new store: zoom to it
+    if (!sameStore) canvas_->clear();  // a new store: zoom to it
     redraw();
 }
 

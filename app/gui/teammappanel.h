@@ -20,7 +20,8 @@ class TeamMapPanel : public QWidget {
   public:
     TeamMapPanel(MapCanvas* canvas, QWidget* parent = nullptr);
 
-    // Shows a store's flights, every one checked (toggles kept), and draws them.
+    // Shows a store's flights, every one checked (the layer toggles kept; the same store read again keeps
+    // its unchecked flights and the view), and draws them.
     void setData(TeamMapData data);
     const TeamMapData& data() const { return data_; }
     const TeamMapSelection& selection() const { return selection_; }

@@ -223,13 +223,21 @@ class TeamMapTest : public QObject {
         QVERIFY(window.openTeamMap(fresh));
         QVERIFY(window.teamMap()->waitForIdle(kTimeoutMs));
         QCOMPARE(window.teamMapPanel()->flightTable()->rowCount(), 1);
+        window.teamMapPanel()->setFlightShown("demo-1", false);
         QVERIFY(window.publishFlight(fresh, "demo-2"));
+        QVERIFY(!window.publishFlight(fresh, "demo-3"));  // one publish at a time
+        QVERIFY2(window.lastError().contains("being published"), qPrintable(window.lastError()));
         QVERIFY(window.teamMap()->waitForIdle(kTimeoutMs));
         QTRY_COMPARE_WITH_TIMEOUT(window.teamMapPanel()->flightTable()->rowCount(), 2, kTimeoutMs);
         QVERIFY(window.teamMap()->waitForIdle(kTimeoutMs));
         QCOMPARE(window.teamMapPanel()->flightTable()->item(0, 1)->text(), QString("demo-1"));
         QCOMPARE(window.teamMapPanel()->flightTable()->item(1, 1)->text(), QString("demo-2"));
         QCOMPARE(window.teamMapPanel()->flightTable()->item(1, 2)->text(), QString("demo-2"));  // name = id
+        // Read again, the flight the user unchecked stays unchecked; the new one shows.
+        QCOMPARE(window.teamMapPanel()->flightTable()->item(0, 0)->checkState(), Qt::Unchecked);
+        QCOMPARE(window.teamMapPanel()->flightTable()->item(1, 0)->checkState(), Qt::Checked);
+        QCOMPARE(window.teamMapCanvas()->scene().features.size(),
+                 window.processResult()->map.features().size());
 
         // Bad stores: each an error with the store named, never a crash.
         const auto failsWith = [&](bool publish, const QString& store, const QString& text) {
