@@ -2,13 +2,19 @@
 // overlapping flights (the list, the areas per class, toggling flights, the latest and changes layers), and
 // Map > Publish Flight of a processed flight into a fresh store, read back through core/store; bad stores
 // end in an error dialog's text with no password in it.
+#include <QAction>
+#include <QApplication>
 #include <QCheckBox>
+#include <QDialogButtonBox>
 #include <QFile>
+#include <QLineEdit>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QtTest>
 
 #include <cmath>
@@ -21,6 +27,7 @@
 #include "mainwindow.h"
 #include "mapcanvas.h"
 #include "store/mapstore.h"
+#include "storedialog.h"
 #include "teammappanel.h"
 #include "teammapview.h"
 
@@ -52,6 +59,27 @@ SemanticMap relabelled(const SemanticMap& map, const std::string& className) {
             break;
         }
     return SemanticMap::restore(map.zone(), map.classes(), map.footprints(), std::move(features));
+}
+
+// Answers the next Store dialog as a person would: looks at it, types the store (and, for a publish, the
+// flight id and name) and presses its OK button.
+void answerStoreDialog(const QString& store, const QString& flightId = {}, const QString& name = {},
+                       std::function<void(spectramap::gui::StoreDialog&)> look = {}) {
+    QTimer::singleShot(100, [=] {
+        auto* dialog = qobject_cast<spectramap::gui::StoreDialog*>(QApplication::activeModalWidget());
+        QVERIFY(dialog != nullptr);
+        if (look) look(*dialog);
+        dialog->storeEdit()->setText(store);
+        if (auto* id = dialog->findChild<QLineEdit*>("flightIdEdit"); id && !flightId.isEmpty())
+            id->setText(flightId);
+        if (auto* edit = dialog->findChild<QLineEdit*>("flightNameEdit"); edit && !name.isEmpty())
+            edit->setText(name);
+        dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+    });
+}
+
+QAction* action(const MainWindow& window, const char* name) {
+    return window.findChild<QAction*>(name);
 }
 
 std::size_t count(const std::vector<MapSceneFeature>& features, const QString& flightId) {
@@ -202,7 +230,13 @@ class TeamMapTest : public QObject {
         const QString fresh = dir_.filePath("fresh/team.gpkg");
         const QString defaultId = window.defaultFlightId();
         QCOMPARE(defaultId, QString::fromStdString(window.flight()->name));  // as process --publish takes it
-        QVERIFY(window.publishFlight(fresh, "demo-1", "Demo north"));
+        // Map > Publish Flight...: the dialog offers the flight's name as id and name.
+        QString offeredId;
+        answerStoreDialog(fresh, "demo-1", "Demo north", [&](spectramap::gui::StoreDialog& dialog) {
+            offeredId = dialog.findChild<QLineEdit*>("flightIdEdit")->text();
+        });
+        action(window, "publishFlightAction")->trigger();
+        QCOMPARE(offeredId, defaultId);
         QVERIFY(window.teamMap()->waitForIdle(kTimeoutMs));
         QVERIFY2(window.lastError().isEmpty(), qPrintable(window.lastError()));
         QVERIFY2(window.statusBar()->currentMessage().startsWith("Published flight demo-1"),
@@ -257,6 +291,12 @@ class TeamMapTest : public QObject {
         // A server that is not there: the password in the string never reaches the message.
         failsWith(false, "PG:host=127.0.0.1 port=1 dbname=team user=field password=hunter2", "password=***");
         QVERIFY(!window.lastError().contains("hunter2"));
+        // Through the dialog: the store it remembers for next time is the last one without a password.
+        answerStoreDialog("PG:host=127.0.0.1 port=1 dbname=team password=hunter2");
+        action(window, "openTeamMapAction")->trigger();
+        QVERIFY(window.teamMap()->waitForIdle(kTimeoutMs));
+        QVERIFY(window.lastError().contains("password=***") && !window.lastError().contains("hunter2"));
+        QCOMPARE(QSettings().value("teamMap/store").toString(), fresh);
         failsWith(true, "PG:host=127.0.0.1 port=1 dbname=team password='s3cret word'", "password=***");
         QVERIFY(!window.lastError().contains("s3cret"));
         QVERIFY(!window.statusBar()->currentMessage().contains("s3cret"));
@@ -307,7 +347,8 @@ class TeamMapTest : public QObject {
         window.resize(1500, 950);
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
-        QVERIFY(window.openTeamMap(store_));
+        answerStoreDialog(store_);  // Map > Open Team Map...
+        action(window, "openTeamMapAction")->trigger();
         QVERIFY(window.teamMap()->waitForIdle(kTimeoutMs));
         QVERIFY2(window.lastError().isEmpty(), qPrintable(window.lastError()));
     }
