@@ -31,6 +31,12 @@ MapCanvas::MapCanvas(QWidget* parent) : QWidget(parent) {
     setMouseTracking(true);
     setMinimumSize(200, 150);
     setAutoFillBackground(false);
+    placeholder_ = tr("Process a flight to build the map (Map > Process Flight)");
+}
+
+void MapCanvas::setPlaceholderText(const QString& text) {
+    placeholder_ = text;
+    update();
 }
 
 void MapCanvas::setScene(MapScene scene) {
@@ -108,9 +114,7 @@ void MapCanvas::paintEvent(QPaintEvent*) {
     painter.fillRect(rect(), QColor(246, 246, 242));
     if (scene_.empty()) {
         painter.setPen(QColor(110, 110, 110));
-        painter.drawText(rect(), Qt::AlignCenter,
-                         emptyText_.isEmpty() ? tr("Process a flight to build the map (Map > Process Flight)")
-                                              : emptyText_);
+        painter.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap, placeholder_);
         return;
     }
     painter.setRenderHint(QPainter::Antialiasing);
@@ -122,6 +126,7 @@ void MapCanvas::paintEvent(QPaintEvent*) {
         painter.setBrush(QColor(225, 228, 235, 120));
         painter.drawPolygon(screen);
     }
+    drawTrack(painter, t);
     for (const MapSceneFeature& f : scene_.features) {
         QColor fill = f.colour;
         fill.setAlpha(200);
@@ -175,6 +180,22 @@ void MapCanvas::paintEvent(QPaintEvent*) {
     drawNorthArrow(painter);
     drawScaleBar(painter);
     drawCrs(painter);
+}
+
+// The flight log's track over the footprints: a line with the take-off (filled) and the end (hollow) marked.
+void MapCanvas::drawTrack(QPainter& painter, const QTransform& t) const {
+    if (scene_.track.isEmpty()) return;
+    const QPolygonF screen = t.map(scene_.track);
+    const QColor colour(30, 90, 200);
+    painter.setBrush(Qt::NoBrush);
+    painter.setPen(QPen(QColor(255, 255, 255, 200), 4, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    painter.drawPolyline(screen);
+    painter.setPen(QPen(colour, 2, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    painter.drawPolyline(screen);
+    painter.setBrush(colour);
+    painter.drawEllipse(screen.front(), 5, 5);
+    painter.setBrush(Qt::white);
+    painter.drawEllipse(screen.back(), 4, 4);
 }
 
 void MapCanvas::drawScaleBar(QPainter& painter) const {

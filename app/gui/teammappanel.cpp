@@ -75,7 +75,7 @@ TeamMapPanel::TeamMapPanel(MapCanvas* canvas, QWidget* parent) : QWidget(parent)
             selection_.flights.erase(id);
         redraw();
     });
-    canvas_->setEmptyText(tr("Open a team map (Map > Open Team Map...) and check its flights"));
+    canvas_->setPlaceholderText(tr("Open a team map (Map > Open Team Map...) and check its flights"));
     connect(canvas_, &MapCanvas::mapPointHovered, this, [this](QPointF mapPoint, bool inside) {
         canvas_->setToolTip(inside ? describeAt(mapPoint) : QString());
     });
