@@ -1011,6 +1011,342 @@ Pixel: %3
     </message>
 </context>
 <context>
+    <name>spectramap::gui::ImportFlightDialog</name>
+    <message>
+        <source>Time (UTC):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Latitude:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Longitude:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Altitude MSL:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Heading:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Height above take-off:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gimbal heading:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gimbal pitch:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gimbal roll:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation type="unfinished">Durchsuchen...</translation>
+    </message>
+    <message>
+        <source>Import Flight</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preview</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Log:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time offset:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Track:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frames:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Height above ground:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frame left out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reason</source>
+        <translation type="unfinished">Grund</translation>
+    </message>
+    <message>
+        <source>Choose the frames folder and the flight log, then Preview.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preview shows the log&apos;s track and each kept frame&apos;s footprint here, before any processing.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Preview</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Save Flight...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write the previewed flight file and open it (then Map &gt; Process Flight)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inputs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Frames folder:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The cubes and telemetry.csv (the camera&apos;s time and, if it has one, its GPS)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Flight &amp;log:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The drone&apos;s log: PX4 ULog (.ulg), ArduPilot DataFlash (.bin) or a CSV flight record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Detect: PX4 ULog, ArduPilot DataFlash or DJI flight record CSV</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CSV with the columns below</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Log &amp;columns:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;DEM (optional):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none: flat ground at the take-off elevation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The terrain (DEM/DSM, any GDAL raster in any CRS): heights above ground from the log&apos;s altitude minus the terrain, and footprints on it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Estimate from the camera&apos;s GPS within</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>± </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>G&amp;iven:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Camera clock + offset = GPS time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clock &amp;offset:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A frame in a longer gap of the log is left out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Longest log &amp;gap:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>yaw </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pitch </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>roll </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> °</source>
+        <translation type="unfinished"> °</translation>
+    </message>
+    <message>
+        <source>&amp;Boresight:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use the log&apos;s gimbal angles</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>For frames without fov_deg:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Field of &amp;view:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Strict: a frame the log does not cover is an error</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frames folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Flight log</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Flight logs (*.ulg *.bin *.csv);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>DEM</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rasters (*.tif *.tiff *.img *.vrt *.asc);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose the frames folder (the cubes and telemetry.csv).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose the drone&apos;s flight log.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Name the CSV log&apos;s time, latitude and longitude columns (or let the log&apos;s format be detected).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot import the flight</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Importing...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 s, estimated from %2 of %3 camera GPS fixes (± %4 s, residual RMS %5 m)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 s, given</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 to %2 (%3 s), %4 m long, %n position(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n kept</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n left out</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>flat ground at the take-off elevation (no DEM)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the DEM %1: the log&apos;s altitude minus the terrain under the camera</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Warning: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Note: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Footprint not drawn: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No warnings from the log or the track.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preview of the import: Save Flight... writes it and opens it for Map &gt; Process Flight.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save flight</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Flight (*.json)</source>
+        <translation type="unfinished">Flug (*.json)</translation>
+    </message>
+    <message>
+        <source>Saving %1...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot save the flight</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The inputs changed since the preview: Preview again before saving.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>spectramap::gui::LibraryDocument</name>
     <message>
         <source>Recovered changes</source>
@@ -1743,6 +2079,62 @@ mit der verarbeiteten Karte</translation>
         <source>Calibration applied and saved to %1</source>
         <translation>Kalibrierung angewendet und gespeichert unter %1</translation>
     </message>
+    <message>
+        <source>I&amp;mport Flight...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pose a folder of frames from the drone&apos;s flight log (PX4, ArduPilot, DJI CSV) and write its flight file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open &amp;Team Map...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the flights of a team map store (a GeoPackage or PostGIS)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>P&amp;ublish Flight...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Publish the processed flight into a team map store</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Team Map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Flight published</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open team map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Give a store: a .gpkg file or PG:service=NAME</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Publish flight</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Process a flight first (Map &gt; Process Flight): there is no map to publish.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wait for the running flight processing or live run to end.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A flight is being published: wait for it to land.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>spectramap::gui::MapAccuracyPanel</name>
@@ -2388,6 +2780,57 @@ mit der verarbeiteten Karte</translation>
     </message>
 </context>
 <context>
+    <name>spectramap::gui::StoreDialog</name>
+    <message>
+        <source>Open Team Map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Publish Flight</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>team.gpkg or PG:service=team</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Browse...</source>
+        <translation type="unfinished">&amp;Durchsuchen...</translation>
+    </message>
+    <message>
+        <source>&amp;Store:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A GeoPackage file, or a PostGIS database as PG:service=NAME or PG:dbname=... host=...; put the password in the service or password file, not here.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GeoPackage (*.gpkg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Team map store</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Flight &amp;id:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Name:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Open</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Publish</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>spectramap::gui::SweepPlot</name>
     <message>
         <source>Overall accuracy</source>
@@ -2420,6 +2863,129 @@ mit der verarbeiteten Karte</translation>
     <message>
         <source>Threshold (%1)</source>
         <translation>Schwellenwert (%1)</translation>
+    </message>
+</context>
+<context>
+    <name>spectramap::gui::TeamMapPanel</name>
+    <message>
+        <source>No team map open (Map &gt; Open Team Map...)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Flight</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation type="unfinished">Name</translation>
+    </message>
+    <message>
+        <source>Time (UTC)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation type="unfinished">Bilder</translation>
+    </message>
+    <message>
+        <source>Classifier</source>
+        <translation type="unfinished">Klassifikator</translation>
+    </message>
+    <message>
+        <source>Area per class (m²)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Foot&amp;prints</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Late&amp;st (the newest flight at each point)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Changes (class transitions between flights)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Flights</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Area (m²)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open a team map (Map &gt; Open Team Map...) and check its flights</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n flight(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 – %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation type="unfinished">%1 %2</translation>
+    </message>
+    <message>
+        <source>Change %1 (flights %2): %3 m²</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, flight %2: %3 m²</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 → %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>spectramap::gui::TeamMapView</name>
+    <message>
+        <source>Reading the team map %1...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Team map %1: %n flight(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Cannot open the team map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Publishing flight %1 to %2...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Published flight %1 (%n feature(s), %2 frames) to %3</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Cannot publish the flight</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
