@@ -1014,336 +1014,336 @@ Pixel: %3
     <name>spectramap::gui::ImportFlightDialog</name>
     <message>
         <source>Time (UTC):</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeit (UTC):</translation>
     </message>
     <message>
         <source>Latitude:</source>
-        <translation type="unfinished"></translation>
+        <translation>Breite:</translation>
     </message>
     <message>
         <source>Longitude:</source>
-        <translation type="unfinished"></translation>
+        <translation>Länge:</translation>
     </message>
     <message>
         <source>Altitude MSL:</source>
-        <translation type="unfinished"></translation>
+        <translation>Höhe MSL:</translation>
     </message>
     <message>
         <source>Heading:</source>
-        <translation type="unfinished"></translation>
+        <translation>Kurs:</translation>
     </message>
     <message>
         <source>Height above take-off:</source>
-        <translation type="unfinished"></translation>
+        <translation>Höhe über Startpunkt:</translation>
     </message>
     <message>
         <source>Gimbal heading:</source>
-        <translation type="unfinished"></translation>
+        <translation>Gimbal-Kurs:</translation>
     </message>
     <message>
         <source>Gimbal pitch:</source>
-        <translation type="unfinished"></translation>
+        <translation>Gimbal-Nickwinkel:</translation>
     </message>
     <message>
         <source>Gimbal roll:</source>
-        <translation type="unfinished"></translation>
+        <translation>Gimbal-Rollwinkel:</translation>
     </message>
     <message>
         <source>Browse...</source>
-        <translation type="unfinished">Durchsuchen...</translation>
+        <translation>Durchsuchen...</translation>
     </message>
     <message>
         <source>Import Flight</source>
-        <translation type="unfinished"></translation>
+        <translation>Flug importieren</translation>
     </message>
     <message>
         <source>Preview</source>
-        <translation type="unfinished"></translation>
+        <translation>Vorschau</translation>
     </message>
     <message>
         <source>Log:</source>
-        <translation type="unfinished"></translation>
+        <translation>Protokoll:</translation>
     </message>
     <message>
         <source>Time offset:</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeitversatz:</translation>
     </message>
     <message>
         <source>Track:</source>
-        <translation type="unfinished"></translation>
+        <translation>Flugspur:</translation>
     </message>
     <message>
         <source>Frames:</source>
-        <translation type="unfinished"></translation>
+        <translation>Bilder:</translation>
     </message>
     <message>
         <source>Height above ground:</source>
-        <translation type="unfinished"></translation>
+        <translation>Höhe über Grund:</translation>
     </message>
     <message>
         <source>Frame left out</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausgelassenes Bild</translation>
     </message>
     <message>
         <source>Reason</source>
-        <translation type="unfinished">Grund</translation>
+        <translation>Grund</translation>
     </message>
     <message>
         <source>Choose the frames folder and the flight log, then Preview.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wählen Sie den Bildordner und das Flugprotokoll und dann Vorschau.</translation>
     </message>
     <message>
         <source>Preview shows the log&apos;s track and each kept frame&apos;s footprint here, before any processing.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Vorschau zeigt hier die Flugspur des Protokolls und den Footprint jedes übernommenen Bilds, noch vor jeder Verarbeitung.</translation>
     </message>
     <message>
         <source>&amp;Preview</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Vorschau</translation>
     </message>
     <message>
         <source>&amp;Save Flight...</source>
-        <translation type="unfinished"></translation>
+        <translation>Flug spei&amp;chern...</translation>
     </message>
     <message>
         <source>Write the previewed flight file and open it (then Map &gt; Process Flight)</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Flugdatei aus der Vorschau schreiben und öffnen (danach Karte &gt; Flug verarbeiten)</translation>
     </message>
     <message>
         <source>Inputs</source>
-        <translation type="unfinished"></translation>
+        <translation>Eingaben</translation>
     </message>
     <message>
         <source>&amp;Frames folder:</source>
-        <translation type="unfinished"></translation>
+        <translation>Bild&amp;ordner:</translation>
     </message>
     <message>
         <source>The cubes and telemetry.csv (the camera&apos;s time and, if it has one, its GPS)</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Würfel und telemetry.csv (die Zeit der Kamera und, falls vorhanden, ihr GPS)</translation>
     </message>
     <message>
         <source>Flight &amp;log:</source>
-        <translation type="unfinished"></translation>
+        <translation>Flug&amp;protokoll:</translation>
     </message>
     <message>
         <source>The drone&apos;s log: PX4 ULog (.ulg), ArduPilot DataFlash (.bin) or a CSV flight record</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Protokoll der Drohne: PX4 ULog (.ulg), ArduPilot DataFlash (.bin) oder eine CSV-Flugaufzeichnung</translation>
     </message>
     <message>
         <source>Detect: PX4 ULog, ArduPilot DataFlash or DJI flight record CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>Erkennen: PX4 ULog, ArduPilot DataFlash oder DJI-Flugaufzeichnung (CSV)</translation>
     </message>
     <message>
         <source>CSV with the columns below</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV mit den Spalten unten</translation>
     </message>
     <message>
         <source>Log &amp;columns:</source>
-        <translation type="unfinished"></translation>
+        <translation>Protokoll&amp;spalten:</translation>
     </message>
     <message>
         <source>&amp;DEM (optional):</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;DEM (optional):</translation>
     </message>
     <message>
         <source>none: flat ground at the take-off elevation</source>
-        <translation type="unfinished"></translation>
+        <translation>keines: ebener Boden auf der Höhe des Startpunkts</translation>
     </message>
     <message>
         <source>The terrain (DEM/DSM, any GDAL raster in any CRS): heights above ground from the log&apos;s altitude minus the terrain, and footprints on it</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Gelände (DEM/DSM, ein beliebiges GDAL-Raster in einem beliebigen Koordinatenbezugssystem): Höhen über Grund aus der Höhe im Protokoll minus Gelände, und Footprints darauf</translation>
     </message>
     <message>
         <source>&amp;Estimate from the camera&apos;s GPS within</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Aus dem GPS der Kamera schätzen, innerhalb von</translation>
     </message>
     <message>
         <source> s</source>
-        <translation type="unfinished"></translation>
+        <translation> s</translation>
     </message>
     <message>
         <source>± </source>
-        <translation type="unfinished"></translation>
+        <translation>± </translation>
     </message>
     <message>
         <source>G&amp;iven:</source>
-        <translation type="unfinished"></translation>
+        <translation>Vor&amp;gegeben:</translation>
     </message>
     <message>
         <source>Camera clock + offset = GPS time</source>
-        <translation type="unfinished"></translation>
+        <translation>Kamerauhr + Versatz = GPS-Zeit</translation>
     </message>
     <message>
         <source>Clock &amp;offset:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Uhrversatz:</translation>
     </message>
     <message>
         <source>A frame in a longer gap of the log is left out</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Bild in einer längeren Lücke des Protokolls wird ausgelassen</translation>
     </message>
     <message>
         <source>Longest log &amp;gap:</source>
-        <translation type="unfinished"></translation>
+        <translation>Längste Protokoll&amp;lücke:</translation>
     </message>
     <message>
         <source>yaw </source>
-        <translation type="unfinished"></translation>
+        <translation>Gieren </translation>
     </message>
     <message>
         <source>pitch </source>
-        <translation type="unfinished"></translation>
+        <translation>Nicken </translation>
     </message>
     <message>
         <source>roll </source>
-        <translation type="unfinished"></translation>
+        <translation>Rollen </translation>
     </message>
     <message>
         <source> °</source>
-        <translation type="unfinished"> °</translation>
+        <translation> °</translation>
     </message>
     <message>
         <source>&amp;Boresight:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Boresight-Winkel:</translation>
     </message>
     <message>
         <source>Use the log&apos;s gimbal angles</source>
-        <translation type="unfinished"></translation>
+        <translation>Gimbal-Winkel des Protokolls verwenden</translation>
     </message>
     <message>
         <source>For frames without fov_deg:</source>
-        <translation type="unfinished"></translation>
+        <translation>Für Bilder ohne fov_deg:</translation>
     </message>
     <message>
         <source>Field of &amp;view:</source>
-        <translation type="unfinished"></translation>
+        <translation>Sicht&amp;feld:</translation>
     </message>
     <message>
         <source>Strict: a frame the log does not cover is an error</source>
-        <translation type="unfinished"></translation>
+        <translation>Streng: Ein Bild, das das Protokoll nicht abdeckt, ist ein Fehler</translation>
     </message>
     <message>
         <source>Frames folder</source>
-        <translation type="unfinished"></translation>
+        <translation>Bildordner</translation>
     </message>
     <message>
         <source>Flight log</source>
-        <translation type="unfinished"></translation>
+        <translation>Flugprotokoll</translation>
     </message>
     <message>
         <source>Flight logs (*.ulg *.bin *.csv);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Flugprotokolle (*.ulg *.bin *.csv);;Alle Dateien (*)</translation>
     </message>
     <message>
         <source>DEM</source>
-        <translation type="unfinished"></translation>
+        <translation>DEM</translation>
     </message>
     <message>
         <source>Rasters (*.tif *.tiff *.img *.vrt *.asc);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Raster (*.tif *.tiff *.img *.vrt *.asc);;Alle Dateien (*)</translation>
     </message>
     <message>
         <source>Choose the frames folder (the cubes and telemetry.csv).</source>
-        <translation type="unfinished"></translation>
+        <translation>Wählen Sie den Bildordner (die Würfel und telemetry.csv).</translation>
     </message>
     <message>
         <source>Choose the drone&apos;s flight log.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wählen Sie das Flugprotokoll der Drohne.</translation>
     </message>
     <message>
         <source>Name the CSV log&apos;s time, latitude and longitude columns (or let the log&apos;s format be detected).</source>
-        <translation type="unfinished"></translation>
+        <translation>Geben Sie die Spalten für Zeit, Breite und Länge des CSV-Protokolls an (oder lassen Sie das Format des Protokolls erkennen).</translation>
     </message>
     <message>
         <source>Cannot import the flight</source>
-        <translation type="unfinished"></translation>
+        <translation>Flug kann nicht importiert werden</translation>
     </message>
     <message>
         <source>Importing...</source>
-        <translation type="unfinished"></translation>
+        <translation>Importiere...</translation>
     </message>
     <message>
         <source>%1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (%2)</translation>
     </message>
     <message>
         <source>%1 s, estimated from %2 of %3 camera GPS fixes (± %4 s, residual RMS %5 m)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s, geschätzt aus %2 von %3 GPS-Fixes der Kamera (± %4 s, RMS-Residuum %5 m)</translation>
     </message>
     <message>
         <source>%1 s, given</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s, vorgegeben</translation>
     </message>
     <message numerus="yes">
         <source>%1 to %2 (%3 s), %4 m long, %n position(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1 bis %2 (%3 s), %4 m lang, %n Position</numerusform>
+            <numerusform>%1 bis %2 (%3 s), %4 m lang, %n Positionen</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>%n kept</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n übernommen</numerusform>
+            <numerusform>%n übernommen</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>%n left out</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n ausgelassen</numerusform>
+            <numerusform>%n ausgelassen</numerusform>
         </translation>
     </message>
     <message>
         <source>flat ground at the take-off elevation (no DEM)</source>
-        <translation type="unfinished"></translation>
+        <translation>ebener Boden auf der Höhe des Startpunkts (kein DEM)</translation>
     </message>
     <message>
         <source>the DEM %1: the log&apos;s altitude minus the terrain under the camera</source>
-        <translation type="unfinished"></translation>
+        <translation>das DEM %1: Höhe im Protokoll minus Gelände unter der Kamera</translation>
     </message>
     <message>
         <source>Warning: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Warnung: %1</translation>
     </message>
     <message>
         <source>Note: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Hinweis: %1</translation>
     </message>
     <message>
         <source>Footprint not drawn: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Footprint nicht gezeichnet: %1</translation>
     </message>
     <message>
         <source>No warnings from the log or the track.</source>
-        <translation type="unfinished"></translation>
+        <translation>Keine Warnungen aus dem Protokoll oder der Flugspur.</translation>
     </message>
     <message>
         <source>Preview of the import: Save Flight... writes it and opens it for Map &gt; Process Flight.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vorschau des Imports: Flug speichern... schreibt den Flug und öffnet ihn für Karte &gt; Flug verarbeiten.</translation>
     </message>
     <message>
         <source>Save flight</source>
-        <translation type="unfinished"></translation>
+        <translation>Flug speichern</translation>
     </message>
     <message>
         <source>Flight (*.json)</source>
-        <translation type="unfinished">Flug (*.json)</translation>
+        <translation>Flug (*.json)</translation>
     </message>
     <message>
         <source>Saving %1...</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 wird gespeichert...</translation>
     </message>
     <message>
         <source>Saved %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 gespeichert</translation>
     </message>
     <message>
         <source>Cannot save the flight</source>
-        <translation type="unfinished"></translation>
+        <translation>Flug kann nicht gespeichert werden</translation>
     </message>
     <message>
         <source>The inputs changed since the preview: Preview again before saving.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Eingaben haben sich seit der Vorschau geändert: Klicken Sie vor dem Speichern erneut auf Vorschau.</translation>
     </message>
 </context>
 <context>
@@ -2081,59 +2081,59 @@ mit der verarbeiteten Karte</translation>
     </message>
     <message>
         <source>I&amp;mport Flight...</source>
-        <translation type="unfinished"></translation>
+        <translation>Flug i&amp;mportieren...</translation>
     </message>
     <message>
         <source>Pose a folder of frames from the drone&apos;s flight log (PX4, ArduPilot, DJI CSV) and write its flight file</source>
-        <translation type="unfinished"></translation>
+        <translation>Einem Bildordner Posen aus dem Flugprotokoll der Drohne zuweisen (PX4, ArduPilot, DJI CSV) und seine Flugdatei schreiben</translation>
     </message>
     <message>
         <source>Open &amp;Team Map...</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Teamkarte öffnen...</translation>
     </message>
     <message>
         <source>Show the flights of a team map store (a GeoPackage or PostGIS)</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Flüge eines Teamkarten-Speichers anzeigen (GeoPackage oder PostGIS)</translation>
     </message>
     <message>
         <source>P&amp;ublish Flight...</source>
-        <translation type="unfinished"></translation>
+        <translation>Flug ve&amp;röffentlichen...</translation>
     </message>
     <message>
         <source>Publish the processed flight into a team map store</source>
-        <translation type="unfinished"></translation>
+        <translation>Den verarbeiteten Flug in einem Teamkarten-Speicher veröffentlichen</translation>
     </message>
     <message>
         <source>Team Map</source>
-        <translation type="unfinished"></translation>
+        <translation>Teamkarte</translation>
     </message>
     <message>
         <source>Flight published</source>
-        <translation type="unfinished"></translation>
+        <translation>Flug veröffentlicht</translation>
     </message>
     <message>
         <source>Open team map</source>
-        <translation type="unfinished"></translation>
+        <translation>Teamkarte öffnen</translation>
     </message>
     <message>
         <source>Give a store: a .gpkg file or PG:service=NAME</source>
-        <translation type="unfinished"></translation>
+        <translation>Geben Sie einen Speicher an: eine .gpkg-Datei oder PG:service=NAME</translation>
     </message>
     <message>
         <source>Publish flight</source>
-        <translation type="unfinished"></translation>
+        <translation>Flug veröffentlichen</translation>
     </message>
     <message>
         <source>Process a flight first (Map &gt; Process Flight): there is no map to publish.</source>
-        <translation type="unfinished"></translation>
+        <translation>Verarbeiten Sie zuerst einen Flug (Karte &gt; Flug verarbeiten): Es gibt keine Karte zu veröffentlichen.</translation>
     </message>
     <message>
         <source>Wait for the running flight processing or live run to end.</source>
-        <translation type="unfinished"></translation>
+        <translation>Warten Sie, bis die laufende Flugverarbeitung oder der Live-Modus beendet ist.</translation>
     </message>
     <message>
         <source>A flight is being published: wait for it to land.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Flug wird gerade veröffentlicht: Warten Sie, bis er gelandet ist.</translation>
     </message>
 </context>
 <context>
@@ -2783,51 +2783,51 @@ mit der verarbeiteten Karte</translation>
     <name>spectramap::gui::StoreDialog</name>
     <message>
         <source>Open Team Map</source>
-        <translation type="unfinished"></translation>
+        <translation>Teamkarte öffnen</translation>
     </message>
     <message>
         <source>Publish Flight</source>
-        <translation type="unfinished"></translation>
+        <translation>Flug veröffentlichen</translation>
     </message>
     <message>
         <source>team.gpkg or PG:service=team</source>
-        <translation type="unfinished"></translation>
+        <translation>team.gpkg oder PG:service=team</translation>
     </message>
     <message>
         <source>&amp;Browse...</source>
-        <translation type="unfinished">&amp;Durchsuchen...</translation>
+        <translation>&amp;Durchsuchen...</translation>
     </message>
     <message>
         <source>&amp;Store:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Speicher:</translation>
     </message>
     <message>
         <source>A GeoPackage file, or a PostGIS database as PG:service=NAME or PG:dbname=... host=...; put the password in the service or password file, not here.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine GeoPackage-Datei oder eine PostGIS-Datenbank als PG:service=NAME oder PG:dbname=... host=...; das Passwort gehört in die Service- oder Passwortdatei, nicht hierher.</translation>
     </message>
     <message>
         <source>GeoPackage (*.gpkg)</source>
-        <translation type="unfinished"></translation>
+        <translation>GeoPackage (*.gpkg)</translation>
     </message>
     <message>
         <source>Team map store</source>
-        <translation type="unfinished"></translation>
+        <translation>Teamkarten-Speicher</translation>
     </message>
     <message>
         <source>Flight &amp;id:</source>
-        <translation type="unfinished"></translation>
+        <translation>Flug-&amp;ID:</translation>
     </message>
     <message>
         <source>&amp;Name:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Name:</translation>
     </message>
     <message>
         <source>&amp;Open</source>
-        <translation type="unfinished"></translation>
+        <translation>Ö&amp;ffnen</translation>
     </message>
     <message>
         <source>&amp;Publish</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Veröffentlichen</translation>
     </message>
 </context>
 <context>
@@ -2869,123 +2869,123 @@ mit der verarbeiteten Karte</translation>
     <name>spectramap::gui::TeamMapPanel</name>
     <message>
         <source>No team map open (Map &gt; Open Team Map...)</source>
-        <translation type="unfinished"></translation>
+        <translation>Keine Teamkarte geöffnet (Karte &gt; Teamkarte öffnen...)</translation>
     </message>
     <message>
         <source>Show</source>
-        <translation type="unfinished"></translation>
+        <translation>Anzeigen</translation>
     </message>
     <message>
         <source>Flight</source>
-        <translation type="unfinished"></translation>
+        <translation>Flug</translation>
     </message>
     <message>
         <source>Name</source>
-        <translation type="unfinished">Name</translation>
+        <translation>Name</translation>
     </message>
     <message>
         <source>Time (UTC)</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeit (UTC)</translation>
     </message>
     <message>
         <source>Frames</source>
-        <translation type="unfinished">Bilder</translation>
+        <translation>Bilder</translation>
     </message>
     <message>
         <source>Classifier</source>
-        <translation type="unfinished">Klassifikator</translation>
+        <translation>Klassifikator</translation>
     </message>
     <message>
         <source>Area per class (m²)</source>
-        <translation type="unfinished"></translation>
+        <translation>Fläche je Klasse (m²)</translation>
     </message>
     <message>
         <source>Foot&amp;prints</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Footprints</translation>
     </message>
     <message>
         <source>Late&amp;st (the newest flight at each point)</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Neueste (der jüngste Flug an jedem Punkt)</translation>
     </message>
     <message>
         <source>&amp;Changes (class transitions between flights)</source>
-        <translation type="unfinished"></translation>
+        <translation>Änderun&amp;gen (Klassenwechsel zwischen Flügen)</translation>
     </message>
     <message>
         <source>Flights</source>
-        <translation type="unfinished"></translation>
+        <translation>Flüge</translation>
     </message>
     <message>
         <source>Change</source>
-        <translation type="unfinished"></translation>
+        <translation>Änderung</translation>
     </message>
     <message>
         <source>Area (m²)</source>
-        <translation type="unfinished"></translation>
+        <translation>Fläche (m²)</translation>
     </message>
     <message>
         <source>Open a team map (Map &gt; Open Team Map...) and check its flights</source>
-        <translation type="unfinished"></translation>
+        <translation>Öffnen Sie eine Teamkarte (Karte &gt; Teamkarte öffnen...) und markieren Sie ihre Flüge</translation>
     </message>
     <message numerus="yes">
         <source>%1: %n flight(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1: %n Flug</numerusform>
+            <numerusform>%1: %n Flüge</numerusform>
         </translation>
     </message>
     <message>
         <source>%1 – %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 – %2</translation>
     </message>
     <message>
         <source>%1 %2</source>
-        <translation type="unfinished">%1 %2</translation>
+        <translation>%1 %2</translation>
     </message>
     <message>
         <source>Change %1 (flights %2): %3 m²</source>
-        <translation type="unfinished"></translation>
+        <translation>Änderung %1 (Flüge %2): %3 m²</translation>
     </message>
     <message>
         <source>%1, flight %2: %3 m²</source>
-        <translation type="unfinished"></translation>
+        <translation>%1, Flug %2: %3 m²</translation>
     </message>
     <message>
         <source>%1 → %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 → %2</translation>
     </message>
 </context>
 <context>
     <name>spectramap::gui::TeamMapView</name>
     <message>
         <source>Reading the team map %1...</source>
-        <translation type="unfinished"></translation>
+        <translation>Lese die Teamkarte %1...</translation>
     </message>
     <message numerus="yes">
         <source>Team map %1: %n flight(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Teamkarte %1: %n Flug</numerusform>
+            <numerusform>Teamkarte %1: %n Flüge</numerusform>
         </translation>
     </message>
     <message>
         <source>Cannot open the team map</source>
-        <translation type="unfinished"></translation>
+        <translation>Teamkarte kann nicht geöffnet werden</translation>
     </message>
     <message>
         <source>Publishing flight %1 to %2...</source>
-        <translation type="unfinished"></translation>
+        <translation>Veröffentliche Flug %1 in %2...</translation>
     </message>
     <message numerus="yes">
         <source>Published flight %1 (%n feature(s), %2 frames) to %3</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Flug %1 (%n Objekt, %2 Bilder) in %3 veröffentlicht</numerusform>
+            <numerusform>Flug %1 (%n Objekte, %2 Bilder) in %3 veröffentlicht</numerusform>
         </translation>
     </message>
     <message>
         <source>Cannot publish the flight</source>
-        <translation type="unfinished"></translation>
+        <translation>Flug kann nicht veröffentlicht werden</translation>
     </message>
 </context>
 <context>

@@ -1014,336 +1014,336 @@ Píxeles: %3
     <name>spectramap::gui::ImportFlightDialog</name>
     <message>
         <source>Time (UTC):</source>
-        <translation type="unfinished"></translation>
+        <translation>Hora (UTC):</translation>
     </message>
     <message>
         <source>Latitude:</source>
-        <translation type="unfinished"></translation>
+        <translation>Latitud:</translation>
     </message>
     <message>
         <source>Longitude:</source>
-        <translation type="unfinished"></translation>
+        <translation>Longitud:</translation>
     </message>
     <message>
         <source>Altitude MSL:</source>
-        <translation type="unfinished"></translation>
+        <translation>Altitud MSL:</translation>
     </message>
     <message>
         <source>Heading:</source>
-        <translation type="unfinished"></translation>
+        <translation>Rumbo:</translation>
     </message>
     <message>
         <source>Height above take-off:</source>
-        <translation type="unfinished"></translation>
+        <translation>Altura sobre el despegue:</translation>
     </message>
     <message>
         <source>Gimbal heading:</source>
-        <translation type="unfinished"></translation>
+        <translation>Rumbo del gimbal:</translation>
     </message>
     <message>
         <source>Gimbal pitch:</source>
-        <translation type="unfinished"></translation>
+        <translation>Cabeceo del gimbal:</translation>
     </message>
     <message>
         <source>Gimbal roll:</source>
-        <translation type="unfinished"></translation>
+        <translation>Alabeo del gimbal:</translation>
     </message>
     <message>
         <source>Browse...</source>
-        <translation type="unfinished">Examinar...</translation>
+        <translation>Examinar...</translation>
     </message>
     <message>
         <source>Import Flight</source>
-        <translation type="unfinished"></translation>
+        <translation>Importar vuelo</translation>
     </message>
     <message>
         <source>Preview</source>
-        <translation type="unfinished"></translation>
+        <translation>Vista previa</translation>
     </message>
     <message>
         <source>Log:</source>
-        <translation type="unfinished"></translation>
+        <translation>Registro:</translation>
     </message>
     <message>
         <source>Time offset:</source>
-        <translation type="unfinished"></translation>
+        <translation>Desfase horario:</translation>
     </message>
     <message>
         <source>Track:</source>
-        <translation type="unfinished"></translation>
+        <translation>Trayectoria:</translation>
     </message>
     <message>
         <source>Frames:</source>
-        <translation type="unfinished"></translation>
+        <translation>Fotogramas:</translation>
     </message>
     <message>
         <source>Height above ground:</source>
-        <translation type="unfinished"></translation>
+        <translation>Altura sobre el terreno:</translation>
     </message>
     <message>
         <source>Frame left out</source>
-        <translation type="unfinished"></translation>
+        <translation>Fotograma omitido</translation>
     </message>
     <message>
         <source>Reason</source>
-        <translation type="unfinished">Motivo</translation>
+        <translation>Motivo</translation>
     </message>
     <message>
         <source>Choose the frames folder and the flight log, then Preview.</source>
-        <translation type="unfinished"></translation>
+        <translation>Elija la carpeta de fotogramas y el registro de vuelo y luego Vista previa.</translation>
     </message>
     <message>
         <source>Preview shows the log&apos;s track and each kept frame&apos;s footprint here, before any processing.</source>
-        <translation type="unfinished"></translation>
+        <translation>La vista previa muestra aquí la trayectoria del registro y la huella de cada fotograma conservado, antes de cualquier procesamiento.</translation>
     </message>
     <message>
         <source>&amp;Preview</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Vista previa</translation>
     </message>
     <message>
         <source>&amp;Save Flight...</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Guardar vuelo...</translation>
     </message>
     <message>
         <source>Write the previewed flight file and open it (then Map &gt; Process Flight)</source>
-        <translation type="unfinished"></translation>
+        <translation>Escribir el archivo de vuelo de la vista previa y abrirlo (luego Mapa &gt; Procesar vuelo)</translation>
     </message>
     <message>
         <source>Inputs</source>
-        <translation type="unfinished"></translation>
+        <translation>Datos de entrada</translation>
     </message>
     <message>
         <source>&amp;Frames folder:</source>
-        <translation type="unfinished"></translation>
+        <translation>Carpeta de &amp;fotogramas:</translation>
     </message>
     <message>
         <source>The cubes and telemetry.csv (the camera&apos;s time and, if it has one, its GPS)</source>
-        <translation type="unfinished"></translation>
+        <translation>Los cubos y telemetry.csv (la hora de la cámara y, si lo tiene, su GPS)</translation>
     </message>
     <message>
         <source>Flight &amp;log:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Registro de vuelo:</translation>
     </message>
     <message>
         <source>The drone&apos;s log: PX4 ULog (.ulg), ArduPilot DataFlash (.bin) or a CSV flight record</source>
-        <translation type="unfinished"></translation>
+        <translation>El registro del dron: PX4 ULog (.ulg), ArduPilot DataFlash (.bin) o un registro de vuelo CSV</translation>
     </message>
     <message>
         <source>Detect: PX4 ULog, ArduPilot DataFlash or DJI flight record CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>Detectar: PX4 ULog, ArduPilot DataFlash o registro de vuelo DJI en CSV</translation>
     </message>
     <message>
         <source>CSV with the columns below</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV con las columnas de abajo</translation>
     </message>
     <message>
         <source>Log &amp;columns:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Columnas del registro:</translation>
     </message>
     <message>
         <source>&amp;DEM (optional):</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;DEM (opcional):</translation>
     </message>
     <message>
         <source>none: flat ground at the take-off elevation</source>
-        <translation type="unfinished"></translation>
+        <translation>ninguno: terreno llano a la altitud del despegue</translation>
     </message>
     <message>
         <source>The terrain (DEM/DSM, any GDAL raster in any CRS): heights above ground from the log&apos;s altitude minus the terrain, and footprints on it</source>
-        <translation type="unfinished"></translation>
+        <translation>El terreno (DEM/DSM, cualquier ráster GDAL en cualquier SRC): alturas sobre el terreno a partir de la altitud del registro menos el terreno, y huellas sobre él</translation>
     </message>
     <message>
         <source>&amp;Estimate from the camera&apos;s GPS within</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Estimar a partir del GPS de la cámara dentro de</translation>
     </message>
     <message>
         <source> s</source>
-        <translation type="unfinished"></translation>
+        <translation> s</translation>
     </message>
     <message>
         <source>± </source>
-        <translation type="unfinished"></translation>
+        <translation>± </translation>
     </message>
     <message>
         <source>G&amp;iven:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Indicado:</translation>
     </message>
     <message>
         <source>Camera clock + offset = GPS time</source>
-        <translation type="unfinished"></translation>
+        <translation>Reloj de la cámara + desfase = hora GPS</translation>
     </message>
     <message>
         <source>Clock &amp;offset:</source>
-        <translation type="unfinished"></translation>
+        <translation>De&amp;sfase del reloj:</translation>
     </message>
     <message>
         <source>A frame in a longer gap of the log is left out</source>
-        <translation type="unfinished"></translation>
+        <translation>Se omite un fotograma situado en un hueco más largo del registro</translation>
     </message>
     <message>
         <source>Longest log &amp;gap:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Hueco máximo del registro:</translation>
     </message>
     <message>
         <source>yaw </source>
-        <translation type="unfinished"></translation>
+        <translation>guiñada </translation>
     </message>
     <message>
         <source>pitch </source>
-        <translation type="unfinished"></translation>
+        <translation>cabeceo </translation>
     </message>
     <message>
         <source>roll </source>
-        <translation type="unfinished"></translation>
+        <translation>alabeo </translation>
     </message>
     <message>
         <source> °</source>
-        <translation type="unfinished"> °</translation>
+        <translation> °</translation>
     </message>
     <message>
         <source>&amp;Boresight:</source>
-        <translation type="unfinished"></translation>
+        <translation>Ángulos de &amp;boresight:</translation>
     </message>
     <message>
         <source>Use the log&apos;s gimbal angles</source>
-        <translation type="unfinished"></translation>
+        <translation>Usar los ángulos del gimbal del registro</translation>
     </message>
     <message>
         <source>For frames without fov_deg:</source>
-        <translation type="unfinished"></translation>
+        <translation>Para fotogramas sin fov_deg:</translation>
     </message>
     <message>
         <source>Field of &amp;view:</source>
-        <translation type="unfinished"></translation>
+        <translation>Ca&amp;mpo de visión:</translation>
     </message>
     <message>
         <source>Strict: a frame the log does not cover is an error</source>
-        <translation type="unfinished"></translation>
+        <translation>Estricto: un fotograma que el registro no cubre es un error</translation>
     </message>
     <message>
         <source>Frames folder</source>
-        <translation type="unfinished"></translation>
+        <translation>Carpeta de fotogramas</translation>
     </message>
     <message>
         <source>Flight log</source>
-        <translation type="unfinished"></translation>
+        <translation>Registro de vuelo</translation>
     </message>
     <message>
         <source>Flight logs (*.ulg *.bin *.csv);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Registros de vuelo (*.ulg *.bin *.csv);;Todos los archivos (*)</translation>
     </message>
     <message>
         <source>DEM</source>
-        <translation type="unfinished"></translation>
+        <translation>DEM</translation>
     </message>
     <message>
         <source>Rasters (*.tif *.tiff *.img *.vrt *.asc);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Rásteres (*.tif *.tiff *.img *.vrt *.asc);;Todos los archivos (*)</translation>
     </message>
     <message>
         <source>Choose the frames folder (the cubes and telemetry.csv).</source>
-        <translation type="unfinished"></translation>
+        <translation>Elija la carpeta de fotogramas (los cubos y telemetry.csv).</translation>
     </message>
     <message>
         <source>Choose the drone&apos;s flight log.</source>
-        <translation type="unfinished"></translation>
+        <translation>Elija el registro de vuelo del dron.</translation>
     </message>
     <message>
         <source>Name the CSV log&apos;s time, latitude and longitude columns (or let the log&apos;s format be detected).</source>
-        <translation type="unfinished"></translation>
+        <translation>Indique las columnas de hora, latitud y longitud del registro CSV (o deje que se detecte el formato del registro).</translation>
     </message>
     <message>
         <source>Cannot import the flight</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede importar el vuelo</translation>
     </message>
     <message>
         <source>Importing...</source>
-        <translation type="unfinished"></translation>
+        <translation>Importando...</translation>
     </message>
     <message>
         <source>%1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (%2)</translation>
     </message>
     <message>
         <source>%1 s, estimated from %2 of %3 camera GPS fixes (± %4 s, residual RMS %5 m)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s, estimado a partir de %2 de %3 posiciones GPS de la cámara (± %4 s, residuo RMS %5 m)</translation>
     </message>
     <message>
         <source>%1 s, given</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s, indicado</translation>
     </message>
     <message numerus="yes">
         <source>%1 to %2 (%3 s), %4 m long, %n position(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1 a %2 (%3 s), %4 m de longitud, %n posición</numerusform>
+            <numerusform>%1 a %2 (%3 s), %4 m de longitud, %n posiciones</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>%n kept</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n conservado</numerusform>
+            <numerusform>%n conservados</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>%n left out</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n omitido</numerusform>
+            <numerusform>%n omitidos</numerusform>
         </translation>
     </message>
     <message>
         <source>flat ground at the take-off elevation (no DEM)</source>
-        <translation type="unfinished"></translation>
+        <translation>terreno llano a la altitud del despegue (sin DEM)</translation>
     </message>
     <message>
         <source>the DEM %1: the log&apos;s altitude minus the terrain under the camera</source>
-        <translation type="unfinished"></translation>
+        <translation>el DEM %1: la altitud del registro menos el terreno bajo la cámara</translation>
     </message>
     <message>
         <source>Warning: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Advertencia: %1</translation>
     </message>
     <message>
         <source>Note: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Nota: %1</translation>
     </message>
     <message>
         <source>Footprint not drawn: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Huella no dibujada: %1</translation>
     </message>
     <message>
         <source>No warnings from the log or the track.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sin advertencias del registro ni de la trayectoria.</translation>
     </message>
     <message>
         <source>Preview of the import: Save Flight... writes it and opens it for Map &gt; Process Flight.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vista previa de la importación: Guardar vuelo... escribe el vuelo y lo abre para Mapa &gt; Procesar vuelo.</translation>
     </message>
     <message>
         <source>Save flight</source>
-        <translation type="unfinished"></translation>
+        <translation>Guardar vuelo</translation>
     </message>
     <message>
         <source>Flight (*.json)</source>
-        <translation type="unfinished">Vuelo (*.json)</translation>
+        <translation>Vuelo (*.json)</translation>
     </message>
     <message>
         <source>Saving %1...</source>
-        <translation type="unfinished"></translation>
+        <translation>Guardando %1...</translation>
     </message>
     <message>
         <source>Saved %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Se guardó %1</translation>
     </message>
     <message>
         <source>Cannot save the flight</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede guardar el vuelo</translation>
     </message>
     <message>
         <source>The inputs changed since the preview: Preview again before saving.</source>
-        <translation type="unfinished"></translation>
+        <translation>Los datos de entrada cambiaron desde la vista previa: pulse de nuevo Vista previa antes de guardar.</translation>
     </message>
 </context>
 <context>
@@ -2081,59 +2081,59 @@ con su mapa procesado</translation>
     </message>
     <message>
         <source>I&amp;mport Flight...</source>
-        <translation type="unfinished"></translation>
+        <translation>I&amp;mportar vuelo...</translation>
     </message>
     <message>
         <source>Pose a folder of frames from the drone&apos;s flight log (PX4, ArduPilot, DJI CSV) and write its flight file</source>
-        <translation type="unfinished"></translation>
+        <translation>Asignar poses a una carpeta de fotogramas a partir del registro de vuelo del dron (PX4, ArduPilot, DJI CSV) y escribir su archivo de vuelo</translation>
     </message>
     <message>
         <source>Open &amp;Team Map...</source>
-        <translation type="unfinished"></translation>
+        <translation>Abrir &amp;mapa de equipo...</translation>
     </message>
     <message>
         <source>Show the flights of a team map store (a GeoPackage or PostGIS)</source>
-        <translation type="unfinished"></translation>
+        <translation>Mostrar los vuelos de un almacén de mapa de equipo (GeoPackage o PostGIS)</translation>
     </message>
     <message>
         <source>P&amp;ublish Flight...</source>
-        <translation type="unfinished"></translation>
+        <translation>P&amp;ublicar vuelo...</translation>
     </message>
     <message>
         <source>Publish the processed flight into a team map store</source>
-        <translation type="unfinished"></translation>
+        <translation>Publicar el vuelo procesado en un almacén de mapa de equipo</translation>
     </message>
     <message>
         <source>Team Map</source>
-        <translation type="unfinished"></translation>
+        <translation>Mapa de equipo</translation>
     </message>
     <message>
         <source>Flight published</source>
-        <translation type="unfinished"></translation>
+        <translation>Vuelo publicado</translation>
     </message>
     <message>
         <source>Open team map</source>
-        <translation type="unfinished"></translation>
+        <translation>Abrir mapa de equipo</translation>
     </message>
     <message>
         <source>Give a store: a .gpkg file or PG:service=NAME</source>
-        <translation type="unfinished"></translation>
+        <translation>Indique un almacén: un archivo .gpkg o PG:service=NAME</translation>
     </message>
     <message>
         <source>Publish flight</source>
-        <translation type="unfinished"></translation>
+        <translation>Publicar vuelo</translation>
     </message>
     <message>
         <source>Process a flight first (Map &gt; Process Flight): there is no map to publish.</source>
-        <translation type="unfinished"></translation>
+        <translation>Procese primero un vuelo (Mapa &gt; Procesar vuelo): no hay ningún mapa que publicar.</translation>
     </message>
     <message>
         <source>Wait for the running flight processing or live run to end.</source>
-        <translation type="unfinished"></translation>
+        <translation>Espere a que termine el procesamiento del vuelo o el modo en vivo en curso.</translation>
     </message>
     <message>
         <source>A flight is being published: wait for it to land.</source>
-        <translation type="unfinished"></translation>
+        <translation>Se está publicando un vuelo: espere a que aterrice.</translation>
     </message>
 </context>
 <context>
@@ -2783,51 +2783,51 @@ con su mapa procesado</translation>
     <name>spectramap::gui::StoreDialog</name>
     <message>
         <source>Open Team Map</source>
-        <translation type="unfinished"></translation>
+        <translation>Abrir mapa de equipo</translation>
     </message>
     <message>
         <source>Publish Flight</source>
-        <translation type="unfinished"></translation>
+        <translation>Publicar vuelo</translation>
     </message>
     <message>
         <source>team.gpkg or PG:service=team</source>
-        <translation type="unfinished"></translation>
+        <translation>team.gpkg o PG:service=team</translation>
     </message>
     <message>
         <source>&amp;Browse...</source>
-        <translation type="unfinished">Exa&amp;minar...</translation>
+        <translation>Exa&amp;minar...</translation>
     </message>
     <message>
         <source>&amp;Store:</source>
-        <translation type="unfinished"></translation>
+        <translation>A&amp;lmacén:</translation>
     </message>
     <message>
         <source>A GeoPackage file, or a PostGIS database as PG:service=NAME or PG:dbname=... host=...; put the password in the service or password file, not here.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un archivo GeoPackage o una base de datos PostGIS como PG:service=NAME o PG:dbname=... host=...; ponga la contraseña en el archivo de servicio o de contraseñas, no aquí.</translation>
     </message>
     <message>
         <source>GeoPackage (*.gpkg)</source>
-        <translation type="unfinished"></translation>
+        <translation>GeoPackage (*.gpkg)</translation>
     </message>
     <message>
         <source>Team map store</source>
-        <translation type="unfinished"></translation>
+        <translation>Almacén del mapa de equipo</translation>
     </message>
     <message>
         <source>Flight &amp;id:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;ID del vuelo:</translation>
     </message>
     <message>
         <source>&amp;Name:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Nombre:</translation>
     </message>
     <message>
         <source>&amp;Open</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Abrir</translation>
     </message>
     <message>
         <source>&amp;Publish</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Publicar</translation>
     </message>
 </context>
 <context>
@@ -2869,123 +2869,123 @@ con su mapa procesado</translation>
     <name>spectramap::gui::TeamMapPanel</name>
     <message>
         <source>No team map open (Map &gt; Open Team Map...)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ningún mapa de equipo abierto (Mapa &gt; Abrir mapa de equipo...)</translation>
     </message>
     <message>
         <source>Show</source>
-        <translation type="unfinished"></translation>
+        <translation>Mostrar</translation>
     </message>
     <message>
         <source>Flight</source>
-        <translation type="unfinished"></translation>
+        <translation>Vuelo</translation>
     </message>
     <message>
         <source>Name</source>
-        <translation type="unfinished">Nombre</translation>
+        <translation>Nombre</translation>
     </message>
     <message>
         <source>Time (UTC)</source>
-        <translation type="unfinished"></translation>
+        <translation>Hora (UTC)</translation>
     </message>
     <message>
         <source>Frames</source>
-        <translation type="unfinished">Fotogramas</translation>
+        <translation>Fotogramas</translation>
     </message>
     <message>
         <source>Classifier</source>
-        <translation type="unfinished">Clasificador</translation>
+        <translation>Clasificador</translation>
     </message>
     <message>
         <source>Area per class (m²)</source>
-        <translation type="unfinished"></translation>
+        <translation>Área por clase (m²)</translation>
     </message>
     <message>
         <source>Foot&amp;prints</source>
-        <translation type="unfinished"></translation>
+        <translation>H&amp;uellas</translation>
     </message>
     <message>
         <source>Late&amp;st (the newest flight at each point)</source>
-        <translation type="unfinished"></translation>
+        <translation>Más &amp;reciente (el vuelo más nuevo en cada punto)</translation>
     </message>
     <message>
         <source>&amp;Changes (class transitions between flights)</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Cambios (transiciones de clase entre vuelos)</translation>
     </message>
     <message>
         <source>Flights</source>
-        <translation type="unfinished"></translation>
+        <translation>Vuelos</translation>
     </message>
     <message>
         <source>Change</source>
-        <translation type="unfinished"></translation>
+        <translation>Cambio</translation>
     </message>
     <message>
         <source>Area (m²)</source>
-        <translation type="unfinished"></translation>
+        <translation>Área (m²)</translation>
     </message>
     <message>
         <source>Open a team map (Map &gt; Open Team Map...) and check its flights</source>
-        <translation type="unfinished"></translation>
+        <translation>Abra un mapa de equipo (Mapa &gt; Abrir mapa de equipo...) y marque sus vuelos</translation>
     </message>
     <message numerus="yes">
         <source>%1: %n flight(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1: %n vuelo</numerusform>
+            <numerusform>%1: %n vuelos</numerusform>
         </translation>
     </message>
     <message>
         <source>%1 – %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 – %2</translation>
     </message>
     <message>
         <source>%1 %2</source>
-        <translation type="unfinished">%1 %2</translation>
+        <translation>%1 %2</translation>
     </message>
     <message>
         <source>Change %1 (flights %2): %3 m²</source>
-        <translation type="unfinished"></translation>
+        <translation>Cambio %1 (vuelos %2): %3 m²</translation>
     </message>
     <message>
         <source>%1, flight %2: %3 m²</source>
-        <translation type="unfinished"></translation>
+        <translation>%1, vuelo %2: %3 m²</translation>
     </message>
     <message>
         <source>%1 → %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 → %2</translation>
     </message>
 </context>
 <context>
     <name>spectramap::gui::TeamMapView</name>
     <message>
         <source>Reading the team map %1...</source>
-        <translation type="unfinished"></translation>
+        <translation>Leyendo el mapa de equipo %1...</translation>
     </message>
     <message numerus="yes">
         <source>Team map %1: %n flight(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Mapa de equipo %1: %n vuelo</numerusform>
+            <numerusform>Mapa de equipo %1: %n vuelos</numerusform>
         </translation>
     </message>
     <message>
         <source>Cannot open the team map</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede abrir el mapa de equipo</translation>
     </message>
     <message>
         <source>Publishing flight %1 to %2...</source>
-        <translation type="unfinished"></translation>
+        <translation>Publicando el vuelo %1 en %2...</translation>
     </message>
     <message numerus="yes">
         <source>Published flight %1 (%n feature(s), %2 frames) to %3</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Vuelo %1 (%n entidad, %2 fotogramas) publicado en %3</numerusform>
+            <numerusform>Vuelo %1 (%n entidades, %2 fotogramas) publicado en %3</numerusform>
         </translation>
     </message>
     <message>
         <source>Cannot publish the flight</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede publicar el vuelo</translation>
     </message>
 </context>
 <context>
