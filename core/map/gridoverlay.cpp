@@ -79,6 +79,21 @@ OGRMultiPolygon GridOverlay::unionOf(const OGRGeometry& polygons, double minArea
     return polygonsOf(context_, GEOSUnaryUnionPrec_r(context_, g.get(), gridM_), minAreaM2, "union");
 }
 
+OGRMultiPolygon GridOverlay::unionClosingGaps(const OGRGeometry& polygons, double gapM) const {
+    const GeosGeometry g = toGeos(context_, polygons);
+    const GeosGeometry joined(context_, GEOSUnaryUnionPrec_r(context_, g.get(), gridM_));
+    if (!joined.get()) throw Error("map grid: GEOS failed in the union");
+    // Mitred both ways, a corner comes back where it was; only a spike sharper than the limit is bevelled.
+    const double mitreLimit = 10;
+    const GeosGeometry grownBy(context_, GEOSBufferWithStyle_r(context_, joined.get(), gapM, 8, GEOSBUF_CAP_FLAT,
+                                                               GEOSBUF_JOIN_MITRE, mitreLimit));
+    if (!grownBy.get()) throw Error("map grid: GEOS failed to grow a union");
+    const GeosGeometry shrunk(context_, GEOSBufferWithStyle_r(context_, grownBy.get(), -gapM, 8, GEOSBUF_CAP_FLAT,
+                                                              GEOSBUF_JOIN_MITRE, mitreLimit));
+    if (!shrunk.get()) throw Error("map grid: GEOS failed to shrink a union");
+    return polygonsOf(context_, GEOSGeom_setPrecision_r(context_, shrunk.get(), gridM_, 0), 1e-6, "closing");
+}
+
 double GridOverlay::sharedBoundaryM(const OGRGeometry& a, const OGRGeometry& b) const {
     const GeosGeometry ga = toGeos(context_, a), gb = toGeos(context_, b);
     const GeosGeometry ba(context_, GEOSBoundary_r(context_, ga.get()));
@@ -93,7 +108,10 @@ double GridOverlay::sharedBoundaryM(const OGRGeometry& a, const OGRGeometry& b) 
                                    e.MaxY + marginM));
     if (!bNearA.get()) throw Error("map grid: GEOS failed to clip a boundary");
     if (GEOSisEmpty_r(context_, bNearA.get())) return 0;
-    const GeosGeometry common(context_, GEOSIntersectionPrec_r(context_, ba.get(), bNearA.get(), gridM_));
+    // Within a grid step and a half: separate overlays round a line both sides share apart by up to that.
+    const GeosGeometry band(context_, GEOSBuffer_r(context_, bNearA.get(), 1.5 * gridM_, 2));
+    if (!band.get()) throw Error("map grid: GEOS failed to widen a boundary");
+    const GeosGeometry common(context_, GEOSIntersection_r(context_, ba.get(), band.get()));
     double lengthM = 0;
     if (!common.get() || !GEOSLength_r(context_, common.get(), &lengthM))
         throw Error("map grid: GEOS failed to measure a shared boundary");

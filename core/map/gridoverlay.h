@@ -29,8 +29,12 @@ class GridOverlay {
     OGRMultiPolygon difference(const OGRGeometry& a, const OGRGeometry& b, double minAreaM2 = 1e-6) const;
     // The union of polygons that may overlap (a collection, a multipolygon or one polygon).
     OGRMultiPolygon unionOf(const OGRGeometry& polygons, double minAreaM2 = 1e-6) const;
-    // Length of the boundary that two polygonal geometries have in common, on the grid (0 when they only meet
-    // at points). Only b's part near a is looked at, so b may be a large feature.
+    // unionOf with gaps narrower than 2 gapM closed (grown by gapM, shrunk back, mitred: corners stay put):
+    // the parts of one feature cut by different overlays meet along lines that each overlay rounded its
+    // own way, up to a grid step apart, which a plain union keeps as a crack or a thin hole.
+    OGRMultiPolygon unionClosingGaps(const OGRGeometry& polygons, double gapM) const;
+    // Length of the boundary that two polygonal geometries have in common: a's boundary within a grid step
+    // and a half of b's (0 when they only meet at points). Only b's part near a is looked at, so b may be a large feature.
     double sharedBoundaryM(const OGRGeometry& a, const OGRGeometry& b) const;
 
   private:

@@ -501,8 +501,9 @@ void SemanticMap::mergeClass(const GridOverlay& grid, int frameId, int classId,
                 keepId = keepId < 0 ? owner[i] : std::min(keepId, owner[i]);
             }
         }
-        // On the grid: edges that two members share dissolve, even where their overlays rounded them apart.
-        merged.geometry = grid.unionOf(all);
+        // On the grid, and closing what lies between members that their overlays rounded apart: edges that
+        // two members share dissolve, and a seam leaves no crack or thin hole.
+        merged.geometry = grid.unionClosingGaps(all, kSeamGapGridSteps * grid.gridM());
         // Absorbed features leave the map before the group comes back as one.
         for (int i : members)
             if (owner[i] >= 0) {

@@ -106,6 +106,9 @@ class SemanticMap {
     // one pixel wide (2A/P just under 1 px) is a mixed pixel on a class edge or a crumb of clipping; a band
     // two pixels wide (just under 2 px) is kept.
     static constexpr double kSliverWidthPx = 1.5;
+    // A same-class union closes gaps narrower than twice this many grid steps: separate overlays round a
+    // shared cut to the grid each their own way, so its two sides can lie up to a step and a half apart.
+    static constexpr double kSeamGapGridSteps = 1.5;
     // The widest ground footprint a frame may have (its envelope's longer side, metres): beyond the flat
     // ground this camera model assumes (the Earth drops 8 m at 10 km from nadir).
     static constexpr double kMaxFootprintM = 20000.0;

@@ -553,3 +553,104 @@ TEST(SemanticMap, AFootprintThatCrossesItselfIsAnErrorNamingTheFrame) {
     }
     EXPECT_TRUE(map.footprints().empty());
 }
+
+namespace {
+
+// 3 x 3 overlapping frames of one kind of outline, in one of three orders.
+std::vector<MapFootprint> gridOfFrames(int layout) {
+    const int kind = layout % 3, order = layout / 3 % 3;
+    std::vector<MapFootprint> frames;
+    int id = 0;
+    for (int row = 0; row < 3; ++row)
+        for (int col = 0; col < 3; ++col) {
+            const double cx = col * (14.0 + 0.137 * layout) + 0.9 * row + 0.0731 * layout,
+                         cy = row * (13.0 + 0.093 * layout);
+            // Flat ground (a rotated quadrilateral), or a terrain's curved edges: bowed out (convex) or in.
+            std::vector<UtmPoint> outline = kind == 0   ? square(cx, cy, 10, 3.0 * id + layout)
+                                            : kind == 1 ? bowedSquare(cx, cy, 10, -(0.3 + 0.05 * id))
+                                                        : bowedSquare(cx, cy, 10, 0.2 + 0.04 * id);
+            frames.push_back(outlineFootprint(id, cx, cy, std::move(outline)));
+            ++id;
+        }
+    if (order == 1) std::reverse(frames.begin(), frames.end());
+    if (order == 2) {
+        std::vector<MapFootprint> shuffled;
+        for (int i : {4, 0, 8, 2, 6, 1, 7, 3, 5}) shuffled.push_back(frames[i]);
+        frames = std::move(shuffled);
+    }
+    return frames;
+}
+
+// What the map is held to: g on the grid with notches narrower than 2 gapM closed (where two inward-bowed
+// outlines meet at a small angle).
+OGRMultiPolygon closedOver(const OGRGeometry& g, double gapM) {
+    const GridOverlay grid(SemanticMap::kGridM);
+    return grid.unionClosingGaps(g, gapM);
+}
+
+// Parts, holes and outline length of a feature against what it should be: a crack (a zero-width inlet)
+// adds twice its length to the outline, a thin hole adds a ring.
+void expectShape(const OGRMultiPolygon& got, const OGRMultiPolygon& expected, const std::string& what) {
+    ASSERT_EQ(got.getNumGeometries(), expected.getNumGeometries()) << what;
+    double gotM = 0, expectedM = 0;
+    int gotHoles = 0, expectedHoles = 0;
+    for (const OGRPolygon* p : got) gotM += p->getExteriorRing()->get_Length(), gotHoles += p->getNumInteriorRings();
+    for (const OGRPolygon* p : expected)
+        expectedM += p->getExteriorRing()->get_Length(), expectedHoles += p->getNumInteriorRings();
+    EXPECT_EQ(gotHoles, expectedHoles) << what;
+    EXPECT_NEAR(gotM, expectedM, 0.01) << what;
+    EXPECT_TRUE(got.IsValid()) << what;
+}
+
+}  // namespace
+
+TEST(SemanticMap, SeamsLeaveNoCracksInAnyLayout) {
+    // Separate overlays (an earlier feature cut by the new cell, the new polygons clipped to it) each round
+    // the crossings they make to the grid their own way, so the two sides of a seam can lie up to a grid
+    // step apart; the union has to close that, or the map keeps a crack (a zero-width inlet, 2.9 m long in
+    // one of these layouts) or a thin hole through uniform ground. Every layout, every order: one class is
+    // one feature, the footprints' union; two classes split by an edge crossing the seams are the union's
+    // parts either side of it.
+    const double gapM = SemanticMap::kSeamGapGridSteps * SemanticMap::kGridM;
+    int layouts = 0;
+    for (int layout = 0; layout < 45; ++layout) {
+        const std::string name = "layout " + std::to_string(layout);
+        const std::vector<MapFootprint> frames = gridOfFrames(layout);
+        // The class edge, at a slant across the flight: grass west of it, road east.
+        const double a = 1, b = 0.35, c = kE0 + 19 + 0.21 * layout + b * (kN0 + 13);
+        SemanticMap one(UtmZone{14, true}, classes()), two(UtmZone{14, true}, classes());
+        OGRMultiPolygon footprints;
+        for (const MapFootprint& f : frames) {
+            const OGRPolygon footprint = f.polygon();
+            footprints.addGeometry(&footprint);
+            one.addFrame(f, whole(f, 1));
+            two.addFrame(f, {FramePolygon{1, halfOf(footprint, a, b, c)}, FramePolygon{2, halfOf(footprint, -a, -b, -c)}});
+        }
+        std::unique_ptr<OGRGeometry> covered(footprints.UnionCascaded());
+        const OGRMultiPolygon truth = polygonParts(covered.get(), 0);
+        double outlineM = 0;
+        for (const OGRLinearRing* ring : truth.getGeometryRef(0)) outlineM += ring->get_Length();
+        // The outline's vertices move onto the map grid: at most half a diagonal step each way.
+        const double snapM2 = outlineM * SemanticMap::kGridM * M_SQRT1_2;
+
+        ASSERT_EQ(one.features().size(), 1u) << name;
+        const OGRMultiPolygon& field = one.features().begin()->second.geometry;
+        expectShape(field, closedOver(truth, gapM), name);
+        EXPECT_NEAR(field.get_Area(), truth.get_Area(), snapM2) << name;
+
+        for (int classId : {1, 2}) {
+            const double sign = classId == 1 ? 1 : -1;
+            const OGRPolygon halfPlane = halfOf(polygonOf(square(30, 13, 200)), sign * a, sign * b, sign * c);
+            std::unique_ptr<OGRGeometry> side(covered->Intersection(&halfPlane));
+            OGRMultiPolygon got;
+            for (const auto& [id, f] : two.features())
+                if (f.classId == classId)
+                    for (const OGRPolygon* p : f.geometry) got.addGeometry(p);
+            const std::string what = name + " class " + std::to_string(classId);
+            expectShape(got, closedOver(*side, gapM), what);
+            EXPECT_NEAR(got.get_Area(), polygonParts(side.get(), 0).get_Area(), snapM2) << what;
+        }
+        ++layouts;
+    }
+    EXPECT_EQ(layouts, 45);
+}
