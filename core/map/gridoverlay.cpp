@@ -85,11 +85,13 @@ OGRMultiPolygon GridOverlay::unionClosingGaps(const OGRGeometry& polygons, doubl
     if (!joined.get()) throw Error("map grid: GEOS failed in the union");
     // Mitred both ways, a corner comes back where it was; only a spike sharper than the limit is bevelled.
     const double mitreLimit = 10;
-    const GeosGeometry grownBy(context_, GEOSBufferWithStyle_r(context_, joined.get(), gapM, 8, GEOSBUF_CAP_FLAT,
-                                                               GEOSBUF_JOIN_MITRE, mitreLimit));
+    const GeosGeometry grownBy(
+        context_, GEOSBufferWithStyle_r(context_, joined.get(), gapM, 8, GEOSBUF_CAP_FLAT, GEOSBUF_JOIN_MITRE,
+                                        mitreLimit));
     if (!grownBy.get()) throw Error("map grid: GEOS failed to grow a union");
-    const GeosGeometry shrunk(context_, GEOSBufferWithStyle_r(context_, grownBy.get(), -gapM, 8, GEOSBUF_CAP_FLAT,
-                                                              GEOSBUF_JOIN_MITRE, mitreLimit));
+    const GeosGeometry shrunk(context_,
+                              GEOSBufferWithStyle_r(context_, grownBy.get(), -gapM, 8, GEOSBUF_CAP_FLAT,
+                                                    GEOSBUF_JOIN_MITRE, mitreLimit));
     if (!shrunk.get()) throw Error("map grid: GEOS failed to shrink a union");
     return polygonsOf(context_, GEOSGeom_setPrecision_r(context_, shrunk.get(), gridM_, 0), 1e-6, "closing");
 }

@@ -34,7 +34,8 @@ class GridOverlay {
     // own way, up to a grid step apart, which a plain union keeps as a crack or a thin hole.
     OGRMultiPolygon unionClosingGaps(const OGRGeometry& polygons, double gapM) const;
     // Length of the boundary that two polygonal geometries have in common: a's boundary within a grid step
-    // and a half of b's (0 when they only meet at points). Only b's part near a is looked at, so b may be a large feature.
+    // and a half of b's (0 when they only meet at points). Only b's part near a is looked at, so b may be a
+    // large feature.
     double sharedBoundaryM(const OGRGeometry& a, const OGRGeometry& b) const;
 
   private:

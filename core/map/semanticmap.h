@@ -10,9 +10,13 @@
 // frame's polygons are clipped to that cell, the cell is cut out of the existing features, and same-class
 // polygons that touch or overlap are unioned into one feature.
 //
-// Seams: every overlay runs on a fixed 1 mm grid (GridOverlay), so the two sides of a cell boundary share
-// its edge exactly and a same-class union across it leaves no crack (floating overlays left cuts 1e-10 m
-// apart: unmerged neighbours or zero-width inlets, drawn as lines through uniform ground). Cell boundaries
+// Seams: every overlay runs on a fixed 1 mm grid (GridOverlay; floating overlays left cuts 1e-10 m apart:
+// unmerged neighbours or zero-width inlets, drawn as lines through uniform ground). The grid alone does not
+// make the two sides of a cell boundary share its edge: the features are cut along it by one overlay and the
+// new polygons clipped to it by another, and each rounds the crossings it makes to the grid its own way,
+// bending the edge through them by up to half a step (a new polygon's own edge along the footprint's, a
+// different segment a fraction of a step off, does the same). So the same-class union closes gaps narrower
+// than 2 kSeamGapGridSteps grid steps, and a sliver's neighbours are those within that of it. Cell boundaries
 // do not follow pixel edges, and two frames place a class edge up to a pixel or two apart, so a cut near a
 // class edge that runs along the seam leaves strips a fraction of a pixel wide; and a pixel straddling two
 // classes often reads as a third, so a long straight class edge gives a line of it one pixel wide ("bare

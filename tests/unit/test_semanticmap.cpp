@@ -594,12 +594,41 @@ void expectShape(const OGRMultiPolygon& got, const OGRMultiPolygon& expected, co
     ASSERT_EQ(got.getNumGeometries(), expected.getNumGeometries()) << what;
     double gotM = 0, expectedM = 0;
     int gotHoles = 0, expectedHoles = 0;
-    for (const OGRPolygon* p : got) gotM += p->getExteriorRing()->get_Length(), gotHoles += p->getNumInteriorRings();
+    for (const OGRPolygon* p : got)
+        gotM += p->getExteriorRing()->get_Length(), gotHoles += p->getNumInteriorRings();
     for (const OGRPolygon* p : expected)
         expectedM += p->getExteriorRing()->get_Length(), expectedHoles += p->getNumInteriorRings();
     EXPECT_EQ(gotHoles, expectedHoles) << what;
     EXPECT_NEAR(gotM, expectedM, 0.01) << what;
     EXPECT_TRUE(got.IsValid()) << what;
+}
+
+// The narrowest a ring comes to itself away from a corner: the least distance from a vertex to a segment
+// more than 10 cm along the ring from it. A crack (the ring running into the ground and back out along
+// the same line) comes within a fraction of a millimetre; a corner's sides, however sharp, do not.
+double narrowestM(const OGRLinearRing& ring) {
+    const int n = ring.getNumPoints() - 1;
+    std::vector<double> along(n + 1, 0);
+    for (int i = 0; i < n; ++i)
+        along[i + 1] =
+            along[i] + std::hypot(ring.getX(i + 1) - ring.getX(i), ring.getY(i + 1) - ring.getY(i));
+    const double perimeterM = along[n], awayM = 0.1;
+    auto apartM = [&](int i, int k) {
+        const double d = std::abs(along[i] - along[k]);
+        return std::min(d, perimeterM - d);
+    };
+    double narrowest = 1e9;
+    for (int i = 0; i < n; ++i)
+        for (int k = 0; k < n; ++k) {
+            if (apartM(i, k) < awayM || apartM(i, k + 1) < awayM) continue;
+            const double ax = ring.getX(k), ay = ring.getY(k), dx = ring.getX(k + 1) - ax,
+                         dy = ring.getY(k + 1) - ay;
+            const double t = std::clamp(
+                ((ring.getX(i) - ax) * dx + (ring.getY(i) - ay) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+            narrowest =
+                std::min(narrowest, std::hypot(ring.getX(i) - ax - t * dx, ring.getY(i) - ay - t * dy));
+        }
+    return narrowest;
 }
 
 }  // namespace
@@ -624,7 +653,8 @@ TEST(SemanticMap, SeamsLeaveNoCracksInAnyLayout) {
             const OGRPolygon footprint = f.polygon();
             footprints.addGeometry(&footprint);
             one.addFrame(f, whole(f, 1));
-            two.addFrame(f, {FramePolygon{1, halfOf(footprint, a, b, c)}, FramePolygon{2, halfOf(footprint, -a, -b, -c)}});
+            two.addFrame(f, {FramePolygon{1, halfOf(footprint, a, b, c)},
+                             FramePolygon{2, halfOf(footprint, -a, -b, -c)}});
         }
         std::unique_ptr<OGRGeometry> covered(footprints.UnionCascaded());
         const OGRMultiPolygon truth = polygonParts(covered.get(), 0);
@@ -636,19 +666,39 @@ TEST(SemanticMap, SeamsLeaveNoCracksInAnyLayout) {
         ASSERT_EQ(one.features().size(), 1u) << name;
         const OGRMultiPolygon& field = one.features().begin()->second.geometry;
         expectShape(field, closedOver(truth, gapM), name);
+        for (const OGRLinearRing* ring : field.getGeometryRef(0))
+            EXPECT_GT(narrowestM(*ring), 2 * gapM) << name;
         EXPECT_NEAR(field.get_Area(), truth.get_Area(), snapM2) << name;
 
+        // Two classes: together the footprints' union, no gap between them; each the union's part on its
+        // side of the edge, but for slivers that went to the other class where the edge runs near a seam.
+        OGRMultiPolygon all;
+        for (const auto& [id, f] : two.features())
+            for (const OGRPolygon* p : f.geometry) all.addGeometry(p);
+        // (Features of different classes are cut apart by separate overlays too: up to a grid step between
+        // them is allowed here, as the same-class union closes it.)
+        expectShape(closedOver(all, gapM), closedOver(truth, gapM), name + " both classes");
         for (int classId : {1, 2}) {
             const double sign = classId == 1 ? 1 : -1;
             const OGRPolygon halfPlane = halfOf(polygonOf(square(30, 13, 200)), sign * a, sign * b, sign * c);
             std::unique_ptr<OGRGeometry> side(covered->Intersection(&halfPlane));
-            OGRMultiPolygon got;
-            for (const auto& [id, f] : two.features())
-                if (f.classId == classId)
-                    for (const OGRPolygon* p : f.geometry) got.addGeometry(p);
+            const OGRMultiPolygon sideParts = polygonParts(side.get(), 0.01);  // smaller: slivers
+            int features = 0, holes = 0, expectedHoles = 0;
+            double areaM2 = 0;
+            for (const OGRPolygon* p : sideParts) expectedHoles += p->getNumInteriorRings();
             const std::string what = name + " class " + std::to_string(classId);
-            expectShape(got, closedOver(*side, gapM), what);
-            EXPECT_NEAR(got.get_Area(), polygonParts(side.get(), 0).get_Area(), snapM2) << what;
+            for (const auto& [id, f] : two.features()) {
+                if (f.classId != classId) continue;
+                features += f.geometry.getNumGeometries();
+                for (const OGRPolygon* p : f.geometry) {
+                    holes += p->getNumInteriorRings();
+                    areaM2 += p->get_Area();
+                    for (const OGRLinearRing* ring : p) EXPECT_GT(narrowestM(*ring), 2 * gapM) << what;
+                }
+            }
+            EXPECT_EQ(features, sideParts.getNumGeometries()) << what;
+            EXPECT_EQ(holes, expectedHoles) << what;
+            EXPECT_NEAR(areaM2, sideParts.get_Area(), 0.5) << what;
         }
         ++layouts;
     }
