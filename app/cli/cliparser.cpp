@@ -81,6 +81,26 @@ bool parseNumberOption(const QCommandLineParser& parser, const QString& name, do
     return ok;
 }
 
+void addSourceOption(QCommandLineParser& parser) {
+    parser.addOption(
+        {"source-option",
+         "A setting the source plugin declares, KEY=VALUE (repeatable; each plugin's keys, types, "
+         "units and defaults: spectramap-cli sources).",
+         "key=value"});
+}
+
+bool parseSourceOptions(const QCommandLineParser& parser, SourceOptions& options) {
+    for (const QString& entry : parser.values("source-option")) {
+        const qsizetype eq = entry.indexOf('=');
+        if (eq <= 0) {
+            printError("--source-option wants KEY=VALUE, not \"" + entry.toStdString() + "\"");
+            return false;
+        }
+        options[entry.left(eq).toStdString()] = entry.mid(eq + 1).toStdString();
+    }
+    return true;
+}
+
 bool parseThreshold(const QString& text, const std::string& unit, double& value) {
     QString t = text.trimmed();
     double factor = 1.0;

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <string>
 
+#include "source/sourcerequest.h"
+
 namespace spectramap::cli {
 
 // Parses; on --help prints help and returns false with exitCode 0; on error prints it and returns false
@@ -25,6 +27,9 @@ bool requireOption(const QCommandLineParser& parser, const QString& name, int& e
 bool parseNumberOption(const QCommandLineParser& parser, const QString& name, double& out);
 // A classifier threshold: "0.25" in the measure's unit, or "14deg" / "14°" when that unit is radians.
 bool parseThreshold(const QString& text, const std::string& unit, double& value);
+// --source-option KEY=VALUE (repeatable): the option added with its help, and its values read into options.
+void addSourceOption(QCommandLineParser& parser);
+bool parseSourceOptions(const QCommandLineParser& parser, SourceOptions& options);
 // Parses "WxH" into two positive integers.
 bool parseSize(const QString& text, int& width, int& height);
 

@@ -1,9 +1,11 @@
-// spectramap-cli flight import --frames DIR --log LOG [...] [--out flight.json]
+// spectramap-cli flight import --frames DIR|SESSION --log LOG [...] [--out flight.json]
 #include <cmath>
 #include <cstdio>
 
 #include "clicommand.h"
 #include "cliparser.h"
+#include "plugin/pluginregistry.h"
+#include "pipeline/pluginsessionframes.h"
 #include "source/flightimport.h"
 #include "source/telemetrycsv.h"
 #include "util/error.h"
@@ -43,19 +45,41 @@ void printImport(const FlightImport& import, const std::filesystem::path& out) {
     std::printf("Wrote %s\n", out.string().c_str());
 }
 
+// The session's camera record through its source plugin, then the same import as a folder's.
+FlightImport importSession(const std::filesystem::path& session, const SourceOptions& sourceOptions,
+                           const std::filesystem::path& logPath, const FlightImportOptions& options) {
+    SourceRequest request;
+    request.path = session;
+    request.fovDeg = options.fovDeg;
+    request.options = sourceOptions;
+    const PluginRegistry registry;
+    CameraRecord record;
+    try {
+        record = registry.readCameraRecord(kSessionSourcePluginId, request);
+    } catch (const Error& e) {
+        throwFileError(session, std::string("reading its camera record through ") + kSessionSourcePluginId +
+                                    ": " + e.what());
+    }
+    // The record names the session as it was given: relative to here.
+    return importFlight(record, session, std::filesystem::current_path(), logPath, options);
+}
+
 int import(const QStringList& arguments) {
     QCommandLineParser parser;
     parser.setApplicationDescription(
-        "Pose a folder of frames from a drone's flight log: the folder's telemetry.csv gives each frame's "
-        "camera time (and the camera's GPS fixes, if any); the log (PX4 ULog, ArduPilot DataFlash, CSV "
+        "Pose a folder of frames or a camera's session file from a drone's flight log: the folder's "
+        "telemetry.csv, or the session's own record (Cuvis .cu3s, read through sources.cuvis), gives each "
+        "frame's camera time (and the camera's GPS fixes, if any); the log (PX4 ULog, ArduPilot DataFlash, CSV "
         "flight "
         "record) gives position and attitude. Writes a flight file (schema version 2) over flat ground at "
         "the "
         "take-off elevation.");
     parser.addOption({"frames",
                       "Folder with the cubes and telemetry.csv (cube, time_utc[, latitude_deg, "
-                      "longitude_deg, altitude_m, fov_deg, id]).",
-                      "dir"});
+                      "longitude_deg, altitude_m, fov_deg, id]), or a Cuvis session file (.cu3s): the "
+                      "flight's frames then name the session's measurements (no cube is extracted).",
+                      "dir|session"});
+    addSourceOption(parser);  // a session's plugin settings (Cuvis: settings-dir)
     parser.addOption({"log", "The drone's flight log.", "log"});
     parser.addOption({"log-columns",
                       "For a CSV log that is not a DJI flight record: which column holds what, as "
@@ -84,7 +108,8 @@ int import(const QStringList& arguments) {
          "altitude minus the terrain under the camera, and the flight georeferences on it "
          "(default: flat ground at the take-off elevation).",
          "file"});
-    parser.addOption({"out", "The flight file to write (default DIR/flight.json).", "file"});
+    parser.addOption(
+        {"out", "The flight file to write (default DIR/flight.json, or flight.json beside the session).", "file"});
     int exitCode = 0;
     if (!parseOrExplain(parser, arguments, exitCode)) return exitCode;
     if (!requireOption(parser, "frames", exitCode) || !requireOption(parser, "log", exitCode))
@@ -133,10 +158,22 @@ int import(const QStringList& arguments) {
             return kExitUsage;
         }
     }
-    const std::filesystem::path framesDir = pathOption(parser, "frames");
+    SourceOptions sourceOptions;
+    if (!parseSourceOptions(parser, sourceOptions)) return kExitUsage;
+    const std::filesystem::path frames = pathOption(parser, "frames");
+    const bool session = frames.extension() == kSessionFileSuffix;
+    std::error_code ec;
+    if (!session && std::filesystem::is_regular_file(frames, ec)) {
+        printError(frames.string() + ": neither a folder of frames (with " + kTelemetryFileName +
+                   ") nor a camera session file (" + kSessionFileSuffix + ")");
+        return kExitUsage;
+    }
+    const std::filesystem::path framesDir = session ? frames.parent_path() : frames;
     options.flightFile = parser.isSet("out") ? pathOption(parser, "out") : framesDir / kFlightFileName;
     if (parser.isSet("dem")) options.demPath = pathOption(parser, "dem");
-    const FlightImport import = importFlight(framesDir, pathOption(parser, "log"), options);
+    const FlightImport import =
+        session ? importSession(frames, sourceOptions, pathOption(parser, "log"), options)
+                : importFlight(framesDir, pathOption(parser, "log"), options);
     saveFlight(import.flight, options.flightFile);
     printImport(import, options.flightFile);
     return kExitOk;

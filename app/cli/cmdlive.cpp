@@ -114,11 +114,7 @@ int runLive(const QStringList& arguments) {
     parser.addOption(
         {"camera",
          "A live camera (Cuvis: --source-option settings-dir=DIR --source-option factory-dir=DIR)."});
-    parser.addOption(
-        {"source-option",
-         "A setting the source plugin declares, KEY=VALUE (repeatable; each plugin's keys, types, "
-         "units and defaults: spectramap-cli sources).",
-         "key=value"});
+    addSourceOption(parser);
     parser.addOption({"depth", "Sample depth for 12-bit camera data: 8 or 16.", "bits", "8"});
     parser.addOption({"rate", "Replay at this rate instead of the recorded times.", "hz"});
     parser.addOption({"fast", "Replay as fast as possible."});
@@ -188,14 +184,7 @@ int runLive(const QStringList& arguments) {
         return kExitUsage;
     }
     request.depth = depth == "16" ? CubeDepth::Bits16 : CubeDepth::Bits8;
-    for (const QString& entry : parser.values("source-option")) {
-        const qsizetype eq = entry.indexOf('=');
-        if (eq <= 0) {
-            printError("--source-option wants KEY=VALUE, not \"" + entry.toStdString() + "\"");
-            return kExitUsage;
-        }
-        request.options[entry.left(eq).toStdString()] = entry.mid(eq + 1).toStdString();
-    }
+    if (!parseSourceOptions(parser, request.options)) return kExitUsage;
 
     // How to process.
     LiveOptions options;

@@ -49,6 +49,7 @@ int runProcess(const QStringList& arguments) {
     parser.addOption({"ontology", "Also write the map as RDF Turtle (GeoSPARQL geometries).", "file"});
     parser.addOption({"mosaic-cell-m", "Mosaic cell size in metres (default: the finest frame GSD).", "m"});
     parser.addOption({"keep-going", "Skip bad frames, write what could be made, then exit 1."});
+    addSourceOption(parser);  // for a flight whose frames are in a camera session (sources.cuvis)
     parser.addOption({"publish",
                       "After writing the map, publish it into this team map store (a .gpkg path or PG:...).",
                       "store"});
@@ -61,6 +62,7 @@ int runProcess(const QStringList& arguments) {
     PipelineOptions options;
     if (!readPipelineOptions(parser, options)) return kExitUsage;
     options.keepGoing = parser.isSet("keep-going");
+    if (!parseSourceOptions(parser, options.sessionSourceOptions)) return kExitUsage;
     double mosaicCellM = 0;
     if (parser.isSet("mosaic-cell-m") &&
         (!parseNumberOption(parser, "mosaic-cell-m", mosaicCellM) || !(mosaicCellM > 0))) {

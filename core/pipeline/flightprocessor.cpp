@@ -3,6 +3,7 @@
 #include "geo/terrain.h"
 #include "pipeline/frameprocessor.h"
 #include "pipeline/liverunner.h"
+#include "pipeline/pluginsessionframes.h"
 #include "source/replaysource.h"
 #include "util/error.h"
 
@@ -21,6 +22,7 @@ ProcessResult processFlight(const Flight& flight, const SpectralLibrary& library
     ReplayOptions replay;
     replay.timing = ReplayTiming::AsFastAsPossible;
     replay.prepareBuffers = false;  // one buffer circulates (lockstep below): nothing to prepare
+    replay.sessionFrames = std::make_shared<PluginSessionFrames>(registry, options.sessionSourceOptions);
     ReplaySource source(flight, replay);
     LiveOptions live;
     live.pipeline = options;

@@ -9,6 +9,7 @@
 
 #include "geo/framegeoreferencer.h"
 #include "segment/approximationchoice.h"
+#include "source/sourcerequest.h"
 #include "spectral/bandmask.h"
 
 namespace spectramap {
@@ -46,6 +47,9 @@ struct PipelineOptions {
     // processFlight: skip bad frames (reported in the result) instead of throwing for the first. A live run
     // always keeps going.
     bool keepGoing = false;
+    // processFlight: the settings of the source plugin that reads the flight's session frames
+    // (pluginsessionframes.h; Cuvis: settings-dir). Not part of a saved workstation session.
+    SourceOptions sessionSourceOptions;
 
     bool operator==(const PipelineOptions&) const = default;
 };

@@ -9,12 +9,13 @@
 
 #include "plugin/pluginkind.h"
 #include "plugin/sourceoptions.h"  // reading the request's options
+#include "source/camerarecord.h"
 #include "source/framesource.h"
 #include "source/sourcerequest.h"
 
 // Bump when CameraSourcePlugin, FrameSource, Frame or SourceRequest change incompatibly. /2: the camera
-// settings left SourceRequest for the options each plugin declares (SourceRequest::options).
-#define SPECTRAMAP_CAMERA_SOURCE_PLUGIN_IID "org.spectramap.CameraSourcePlugin/2"
+// settings left SourceRequest for the options each plugin declares (SourceRequest::options). /3: cameraRecord.
+#define SPECTRAMAP_CAMERA_SOURCE_PLUGIN_IID "org.spectramap.CameraSourcePlugin/3"
 
 namespace spectramap {
 
@@ -41,6 +42,13 @@ class CameraSourcePlugin {
     virtual SourceProbe probe(const SourceRequest& request) const = 0;
     // A new, stopped source. Throws Error naming the file or camera and the problem.
     virtual std::unique_ptr<FrameSource> open(const SourceRequest& request) const = 0;
+    // The recording's camera record without reading its cubes (per frame: which measurement, the capture
+    // time on the camera's clock, the camera's GPS fix where it has one), for `flight import`: frames name
+    // the recording as their cube and their measurement as FlightFrame::sessionFrame. Throws Error naming
+    // the file. Default: the plugin keeps no such record.
+    virtual CameraRecord cameraRecord(const SourceRequest& request) const {
+        throw Error(request.path.string() + ": this source plugin reads no camera record from it");
+    }
 };
 
 template <>

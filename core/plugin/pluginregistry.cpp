@@ -312,10 +312,10 @@ const ThresholdInfo& PluginRegistry::classifierThreshold(const std::string& id) 
     return *record.threshold;  // validation guarantees a threshold for every classifier
 }
 
-std::unique_ptr<FrameSource> PluginRegistry::openSource(const std::string& id,
-                                                        const SourceRequest& request) const {
+const CameraSourcePlugin* PluginRegistry::sourceFor(const std::string& id, const SourceRequest& request,
+                                                    SourceRequest& resolved) const {
     const CameraSourcePlugin* plugin = instance<CameraSourcePlugin>(id);
-    SourceRequest resolved = request;
+    resolved = request;
     try {
         resolved.options = resolveSourceOptions(loadedRecord(id).sourceOptions, request.options);
     } catch (const Error& e) {
@@ -323,7 +323,18 @@ std::unique_ptr<FrameSource> PluginRegistry::openSource(const std::string& id,
     }
     const SourceProbe probe = plugin->probe(resolved);
     if (!probe.canOpen) throw Error("source plugin '" + id + "' cannot open this: " + probe.reason);
-    std::unique_ptr<FrameSource> source = plugin->open(resolved);
+    return plugin;
+}
+
+CameraRecord PluginRegistry::readCameraRecord(const std::string& id, const SourceRequest& request) const {
+    SourceRequest resolved;
+    return sourceFor(id, request, resolved)->cameraRecord(resolved);
+}
+
+std::unique_ptr<FrameSource> PluginRegistry::openSource(const std::string& id,
+                                                        const SourceRequest& request) const {
+    SourceRequest resolved;
+    std::unique_ptr<FrameSource> source = sourceFor(id, request, resolved)->open(resolved);
     if (!source) throw Error("source plugin '" + id + "' returned no source (" + loadedRecord(id).file + ")");
     return source;
 }

@@ -101,6 +101,9 @@ class PluginRegistry {
     // when there is no such plugin, an option is unknown or invalid, the plugin cannot open the request (with
     // its reason) or opening fails.
     std::unique_ptr<FrameSource> openSource(const std::string& id, const SourceRequest& request) const;
+    // The recording's camera record from the source plugin with that id (CameraSourcePlugin::cameraRecord),
+    // the request checked and completed like openSource's. Throws Error like openSource.
+    CameraRecord readCameraRecord(const std::string& id, const SourceRequest& request) const;
 
   private:
     struct Loaded {
@@ -112,6 +115,9 @@ class PluginRegistry {
     void scanFile(const std::filesystem::path& file);
     const Loaded* findLoaded(const std::string& id) const;
     const QObject* rootObject(const std::string& id, const std::string& kind) const;
+    // The source plugin with that id, and the request with its options completed, once it says it can open it.
+    const CameraSourcePlugin* sourceFor(const std::string& id, const SourceRequest& request,
+                                        SourceRequest& resolved) const;
     [[noreturn]] void throwNotLoaded(const std::string& id, const std::string& kind) const;
 
     std::vector<std::filesystem::path> searchPath_;

@@ -214,6 +214,15 @@ void validateFlight(const Flight& flight, const fs::path& sourcePath, bool check
         const FramePose& pose = frame.pose;
         if (!ids.insert(frame.id).second) fail("the id is used by an earlier frame too");
         if (frame.cube.empty()) fail("\"cube\" is empty");
+        if (frame.sessionFrame && *frame.sessionFrame < 0)
+            fail("sessionFrame must be >= 0 (a measurement of the session), not " +
+                 std::to_string(*frame.sessionFrame));
+        if (frame.sessionFrame && frame.cube.extension() != kSessionFileSuffix)
+            fail("has a sessionFrame, but its cube " + frame.cube.generic_string() +
+                 " is not a session file (" + kSessionFileSuffix + ")");
+        if (!frame.sessionFrame && frame.cube.extension() == kSessionFileSuffix)
+            fail("its cube " + frame.cube.generic_string() +
+                 " is a session file: give the measurement as \"sessionFrame\"");
         if (!(pose.latitudeDeg >= -90 && pose.latitudeDeg <= 90))
             fail("latitudeDeg " + jsonNumber(pose.latitudeDeg) + " is outside [-90, 90]");
         if (!(pose.longitudeDeg >= -180 && pose.longitudeDeg <= 180))
@@ -253,7 +262,8 @@ int flightSchemaVersionNeeded(const Flight& flight) {
     if (!flight.radiometry.empty() || !flight.camera.bandSelection.empty() || !flight.dem.empty()) return 2;
     if (flight.importRecord) return 2;
     for (const FlightFrame& frame : flight.frames)
-        if (frame.integrationMs || frame.pose.pitchDeg != 0 || frame.pose.rollDeg != 0) return 2;
+        if (frame.integrationMs || frame.sessionFrame || frame.pose.pitchDeg != 0 || frame.pose.rollDeg != 0)
+            return 2;
     return 1;
 }
 
@@ -285,6 +295,7 @@ std::string flightToJson(const Flight& flight) {
         out += "    {\n";
         out += "      \"id\": " + std::to_string(frame.id) + ",\n";
         out += "      \"cube\": " + jsonString(frame.cube.generic_string()) + ",\n";
+        if (frame.sessionFrame) out += "      \"sessionFrame\": " + std::to_string(*frame.sessionFrame) + ",\n";
         out += "      \"timeUtc\": " + jsonString(formatUtcTime(frame.timeUtcMs)) + ",\n";
         out += "      \"latitudeDeg\": " + jsonNumber(pose.latitudeDeg) + ",\n";
         out += "      \"longitudeDeg\": " + jsonNumber(pose.longitudeDeg) + ",\n";
@@ -384,6 +395,7 @@ Flight flightFromJson(const std::string& json, const fs::path& sourcePath) {
         frame.pose.fovDeg = field.optionalNumber("fovDeg").value_or(flight.camera.fovDeg);
         if (version >= 2) {
             frame.integrationMs = field.optionalNumber("integrationMs");
+            if (frameObject.contains("sessionFrame")) frame.sessionFrame = field.integer("sessionFrame");
             frame.pose.pitchDeg = field.optionalNumber("pitchDeg").value_or(0);
             frame.pose.rollDeg = field.optionalNumber("rollDeg").value_or(0);
         }

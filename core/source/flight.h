@@ -20,6 +20,9 @@
 //         "cube": "frames/frame_000.img",   required: the cube's data file, relative to this file's folder
 //                                           (or absolute); only a path to a local regular file: GDAL
 //                                           virtual file systems (/vsi...), URLs and VRTs are refused
+//         "sessionFrame": 12,               version 2, optional: "cube" is a camera's session file (a
+//                                           Cuvis .cu3s) and the frame is its measurement 12 (0-based,
+//                                           gaps counted), read through the source plugin (sources.cuvis)
 //         "timeUtc": "2024-04-18T16:30:00.000Z",  required ISO-8601 with a zone (Z or +hh:mm);
 //                                                  frames are in non-decreasing time order
 //         "latitudeDeg": 30.63,             required, [-90, 90], WGS 84
@@ -82,10 +85,14 @@ namespace spectramap {
 inline constexpr int kFlightSchemaVersion = 2;  // the newest read and written
 inline constexpr const char* kFlightFormatName = "spectramap-flight";
 inline constexpr const char* kFlightFileName = "flight.json";
+inline constexpr const char* kSessionFileSuffix = ".cu3s";  // a Cuvis camera session: frames by sessionFrame
 
 struct FlightFrame {
     int id = 0;
     std::filesystem::path cube;  // as written in the file; see Flight::resolve
+    // Set: `cube` is a camera session file (a Cuvis .cu3s) and this frame its measurement of that index
+    // (source/sessionframes.h reads it).
+    std::optional<int> sessionFrame;
     std::int64_t timeUtcMs = 0;  // milliseconds since 1970-01-01T00:00:00Z
     FramePose pose;
     std::optional<double> integrationMs;  // exposure time, when the recording has it
@@ -133,7 +140,7 @@ Flight loadFlight(const std::filesystem::path& path);
 void saveFlight(const Flight& flight, const std::filesystem::path& path);
 
 // The oldest schema version that holds the flight: 1 unless it has radiometry, excluded camera bands, frame
-// exposure times, a DEM, tilted frames or an import record (so older readers, which would ignore them, refuse
+// exposure times, session frames, a DEM, tilted frames or an import record (so older readers, which would ignore them, refuse
 // the file instead).
 int flightSchemaVersionNeeded(const Flight& flight);
 // The JSON text saveFlight writes (keys in the documented order, one frame per block), in that version.

@@ -38,21 +38,22 @@ double trackLengthM(const FlightTrack& track) {
     return lengthM;
 }
 
-TimeOffsetEstimate findTimeOffset(const FlightTrack& track, const CameraTelemetry& telemetry,
-                                  const fs::path& csvPath, const FlightImportOptions& options) {
+TimeOffsetEstimate findTimeOffset(const FlightTrack& track, const CameraRecord& telemetry,
+                                  const fs::path& recordFile, const FlightImportOptions& options) {
     if (options.timeOffsetS) return givenTimeOffset(*options.timeOffsetS);
     std::vector<CameraFix> fixes;
-    for (const CameraTelemetryFrame& entry : telemetry.frames)
+    for (const CameraRecordFrame& entry : telemetry.frames)
         if (entry.hasGps)
             fixes.push_back({entry.frame.timeUtcMs * 1000, entry.frame.pose.latitudeDeg,
                              entry.frame.pose.longitudeDeg, entry.frame.pose.altitudeM});
     if (fixes.empty())
-        throwFileError(csvPath,
-                       "the camera record has no GPS fixes (latitude_deg, longitude_deg) to estimate "
-                       "the camera clock's offset from: give --time-offset-s");
+        throwFileError(recordFile, "the camera record has no GPS fixes" +
+                                       (telemetry.gpsFields.empty() ? std::string()
+                                                                    : " (" + telemetry.gpsFields + ")") +
+                                       " to estimate the camera clock's offset from: give --time-offset-s");
     TimeOffsetEstimate estimate = estimateTimeOffset(track, fixes, options.timeOffsetSearchS);
     if (!estimate.ok)
-        throwFileError(csvPath, "cannot estimate the camera clock's offset to the log's GPS time: " +
+        throwFileError(recordFile, "cannot estimate the camera clock's offset to the log's GPS time: " +
                                     estimate.reason + "; give --time-offset-s");
     return estimate;
 }
@@ -72,7 +73,12 @@ fs::path cubeForFlight(const fs::path& framesDir, const fs::path& cube, const fs
 FlightImport importFlight(const fs::path& framesDir, const fs::path& logPath,
                           const FlightImportOptions& options) {
     const fs::path csvPath = framesDir / kTelemetryFileName;
-    const CameraTelemetry telemetry = loadCameraTelemetryCsv(csvPath, options.fovDeg);
+    return importFlight(loadCameraTelemetryCsv(csvPath, options.fovDeg), csvPath, framesDir, logPath, options);
+}
+
+FlightImport importFlight(const CameraRecord& telemetry, const fs::path& recordFile, const fs::path& framesDir,
+                          const fs::path& logPath, const FlightImportOptions& options) {
+    if (telemetry.frames.empty()) throwFileError(recordFile, "the camera record has no frames");
     const FlightLog log = readFlightLog(logPath.string(), options.log);
     TrackOptions trackOptions;
     trackOptions.maxPositionGapS = trackOptions.maxAttitudeGapS = options.maxGapS;
@@ -85,10 +91,10 @@ FlightImport importFlight(const fs::path& framesDir, const fs::path& logPath,
     result.trackEndUtcUs = track.lastUtcUs();
     result.trackLengthM = trackLengthM(track);
     result.trackPositions = track.positions();
-    result.timeOffset = findTimeOffset(track, telemetry, csvPath, options);
+    result.timeOffset = findTimeOffset(track, telemetry, recordFile, options);
 
     std::vector<FrameTime> times;
-    for (const CameraTelemetryFrame& entry : telemetry.frames)
+    for (const CameraRecordFrame& entry : telemetry.frames)
         times.push_back({std::to_string(entry.frame.id), entry.frame.timeUtcMs * 1000});
     FramePoseSet poses;
     try {
@@ -99,7 +105,7 @@ FlightImport importFlight(const fs::path& framesDir, const fs::path& logPath,
 
     Flight& flight = result.flight;
     flight.file = options.flightFile;
-    flight.name = fs::absolute(framesDir).lexically_normal().parent_path().filename().string();
+    flight.name = telemetry.name;
     flight.camera = telemetry.camera;
     const double takeoffAltitudeMslM = track.positions().front().altitudeMslM;
     std::unique_ptr<DemTerrain> terrain;
@@ -108,7 +114,7 @@ FlightImport importFlight(const fs::path& framesDir, const fs::path& logPath,
         flight.dem = cubeForFlight(fs::current_path(), options.demPath, options.flightFile);
     }
     std::size_t next = 0;  // poses.kept follows the telemetry's order
-    for (const CameraTelemetryFrame& entry : telemetry.frames) {
+    for (const CameraRecordFrame& entry : telemetry.frames) {
         if (next == poses.kept.size() || poses.kept[next].id != std::to_string(entry.frame.id)) continue;
         const PosedFrame& posed = poses.kept[next++];
         const std::optional<double> heightM =
@@ -162,7 +168,7 @@ FlightImport importFlight(const fs::path& framesDir, const fs::path& logPath,
     record.useGimbal = options.mounting.useGimbal;
     record.heightSource = terrain ? "dem" : "takeoff";
     flight.importRecord = record;
-    validateFlight(flight, options.flightFile.empty() ? csvPath : options.flightFile, false);
+    validateFlight(flight, options.flightFile.empty() ? recordFile : options.flightFile, false);
     return result;
 }
 

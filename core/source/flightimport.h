@@ -16,6 +16,7 @@
 #include "flightlog/framepose.h"
 #include "flightlog/timesync.h"
 #include "geo/terrain.h"
+#include "source/camerarecord.h"
 #include "source/flight.h"
 
 namespace spectramap {
@@ -56,9 +57,15 @@ double heightAboveGroundM(const FramePoseResult& pose, double takeoffAltitudeMsl
 std::optional<double> heightAboveGroundM(const FramePoseResult& pose, const Terrain& terrain,
                                          const UtmZone& zone);
 
-// framesDir holds telemetry.csv (source/telemetrycsv.h's camera record) and the cubes. Throws Error naming
-// the file: telemetry or log unreadable, no camera fixes and no offset given, the offset not estimable
-// (the estimator's reason, and to give --time-offset-s), no frame covered, a frame left out under strict.
+// The import of a camera record (source/camerarecord.h) however it was read: recordFile names it in errors,
+// and its frames' relative cubes are relative to framesDir. Throws Error naming the file: log unreadable, no
+// camera fixes and no offset given, the offset not estimable (the estimator's reason, and to give
+// --time-offset-s), no frame covered, a frame left out under strict.
+FlightImport importFlight(const CameraRecord& record, const std::filesystem::path& recordFile,
+                          const std::filesystem::path& framesDir, const std::filesystem::path& logPath,
+                          const FlightImportOptions& options);
+// framesDir holds telemetry.csv (source/telemetrycsv.h's camera record) and the cubes; as above, and the
+// telemetry's errors.
 FlightImport importFlight(const std::filesystem::path& framesDir, const std::filesystem::path& logPath,
                           const FlightImportOptions& options);
 

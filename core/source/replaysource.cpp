@@ -100,6 +100,7 @@ void touchPages(const Cube& cube) {
 
 void ReplaySource::prepareBuffers() {
     const FlightFrame& first = flight_.frames.front();
+    if (first.sessionFrame) return;  // the session's reader has its own buffers
     const std::filesystem::path path = flight_.cubePath(first);
     int wanted = kMaxPooledBuffers;
     if (!options_.loop) wanted = std::min<int>(wanted, static_cast<int>(flight_.frames.size()));
@@ -157,15 +158,17 @@ NextStatus ReplaySource::next(int timeoutMs, Frame& frame) {
     }
     const FlightFrame& recorded = flight_.frames[index_];
     const std::filesystem::path cubePath = flight_.cubePath(recorded);
+    const std::string origin =
+        recorded.sessionFrame ? sessionFrameName(cubePath, *recorded.sessionFrame) : cubePath.string();
     ++index_;  // a frame that cannot be read is skipped, not retried forever
     const double readStartMs = clock_->nowMs();
     Cube cube;
     try {
-        cube = readCube(cubePath);
+        cube = readFrameCube(recorded, cubePath);
         checkFrameBands(flight_, recorded, cube.bands());
     } catch (const std::exception& e) {
         throw FrameReadError(recorded.id + static_cast<int>(pass_) * idStride_,
-                             "frame " + std::to_string(recorded.id) + " (" + cubePath.string() + "): " + e.what());
+                             "frame " + std::to_string(recorded.id) + " (" + origin + "): " + e.what());
     }
     const double readMs = clock_->nowMs() - readStartMs;
     clock_->sleepForMs(dueMs - clock_->nowMs());
@@ -175,8 +178,16 @@ NextStatus ReplaySource::next(int timeoutMs, Frame& frame) {
     frame.pose = recorded.pose;
     frame.integrationMs = recorded.integrationMs;
     frame.cube = std::move(cube);
-    frame.origin = cubePath.string();
+    frame.origin = origin;
     return NextStatus::Frame;
+}
+
+Cube ReplaySource::readFrameCube(const FlightFrame& frame, const std::filesystem::path& cubePath) const {
+    if (!frame.sessionFrame) return readCube(cubePath);
+    if (!options_.sessionFrames)
+        throw Error("a frame of a camera session, read only through its source plugin (sources.cuvis), which "
+                    "this replay was not given");
+    return options_.sessionFrames->read(cubePath, frame);
 }
 
 }  // namespace spectramap

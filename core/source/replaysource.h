@@ -11,6 +11,7 @@
 
 #include "source/flight.h"
 #include "source/framesource.h"
+#include "source/sessionframes.h"
 #include "source/sourcerequest.h"
 #include "util/clock.h"
 
@@ -22,6 +23,9 @@ struct ReplayOptions {
     bool loop = false;
     // start() prepares the frame buffers a run circulates (see prepareBuffers); off for tests of timing.
     bool prepareBuffers = true;
+    // Reads the frames that live in a camera session (FlightFrame::sessionFrame); without one such a frame
+    // is an error naming the session and the plugin that reads it.
+    std::shared_ptr<SessionFrameReader> sessionFrames;
 };
 
 class ReplaySource : public FrameSource {
@@ -50,6 +54,8 @@ class ReplaySource : public FrameSource {
     // frame-sized buffers (>= 16 MiB).
     void prepareBuffers();
     double offsetMs(long long pass, int index) const;  // due time relative to the start of pass 0
+    // A cube file, or a session's frame through options_.sessionFrames.
+    Cube readFrameCube(const FlightFrame& frame, const std::filesystem::path& cubePath) const;
 
     Flight flight_;
     ReplayOptions options_;

@@ -85,11 +85,11 @@ class RowReader {
 };
 
 // Reads the rows; cameraRecord: only the camera record's columns are required (loadCameraTelemetryCsv).
-CameraTelemetry readTelemetry(const fs::path& csvPath, std::optional<double> fovDeg, bool cameraRecord) {
+CameraRecord readTelemetry(const fs::path& csvPath, std::optional<double> fovDeg, bool cameraRecord) {
     std::istringstream lines(readUserFile(csvPath));
     const std::vector<std::string>& required = cameraRecord ? kCameraRecordColumns : kRequiredColumns;
 
-    CameraTelemetry telemetry;
+    CameraRecord telemetry;
     std::map<std::string, std::size_t> column;
     std::size_t columnCount = 0;
     std::map<int, int> lineOfId;
@@ -125,7 +125,7 @@ CameraTelemetry readTelemetry(const fs::path& csvPath, std::optional<double> fov
             fail("has " + std::to_string(cells.size()) + " cells but the header has " +
                  std::to_string(columnCount) + " (cells are separated by commas; decimals take a point)");
         const RowReader row(csvPath, lineNo, column, std::move(cells));
-        CameraTelemetryFrame entry;
+        CameraRecordFrame entry;
         FlightFrame& frame = entry.frame;
         frame.id = static_cast<int>(telemetry.frames.size());
         if (!row.cell("id").empty()) frame.id = row.wholeNumber("id");
@@ -139,7 +139,7 @@ CameraTelemetry readTelemetry(const fs::path& csvPath, std::optional<double> fov
         const auto time = parseUtcTime(row.cell("time_utc"));
         if (!time) fail("'time_utc' is not ISO-8601 with a zone: \"" + row.cell("time_utc") + "\"");
         frame.timeUtcMs = *time;
-        const std::vector<CameraTelemetryFrame>& frames = telemetry.frames;
+        const std::vector<CameraRecordFrame>& frames = telemetry.frames;
         if (!frames.empty() && frame.timeUtcMs < frames.back().frame.timeUtcMs)
             fail("'time_utc' " + row.cell("time_utc") + " is before line " +
                  std::to_string(previousTimeLine) + "'s (" +
@@ -194,18 +194,21 @@ CameraTelemetry readTelemetry(const fs::path& csvPath, std::optional<double> fov
 }  // namespace
 
 Flight loadTelemetryCsv(const fs::path& csvPath, std::optional<double> fovDeg) {
-    CameraTelemetry telemetry = readTelemetry(csvPath, fovDeg, false);
+    CameraRecord telemetry = readTelemetry(csvPath, fovDeg, false);
     Flight flight;
     flight.file = csvPath;
     flight.name = csvPath.parent_path().filename().string();
     flight.camera = telemetry.camera;
-    for (CameraTelemetryFrame& entry : telemetry.frames) flight.frames.push_back(std::move(entry.frame));
+    for (CameraRecordFrame& entry : telemetry.frames) flight.frames.push_back(std::move(entry.frame));
     validateFlight(flight, csvPath, true);
     return flight;
 }
 
-CameraTelemetry loadCameraTelemetryCsv(const fs::path& csvPath, std::optional<double> fovDeg) {
-    return readTelemetry(csvPath, fovDeg, true);
+CameraRecord loadCameraTelemetryCsv(const fs::path& csvPath, std::optional<double> fovDeg) {
+    CameraRecord record = readTelemetry(csvPath, fovDeg, true);
+    record.name = fs::absolute(csvPath).lexically_normal().parent_path().parent_path().filename().string();
+    record.gpsFields = "latitude_deg, longitude_deg";
+    return record;
 }
 
 }  // namespace spectramap

@@ -17,6 +17,7 @@
 #include <optional>
 #include <vector>
 
+#include "source/camerarecord.h"
 #include "source/flight.h"
 
 namespace spectramap {
@@ -32,15 +33,7 @@ Flight loadTelemetryCsv(const std::filesystem::path& csvPath, std::optional<doub
 // (and `altitude_m`) where the camera has a GPS, like the Cuvis record: both or neither per row;
 // `height_agl_m` and `heading_deg` are ignored. The frames' poses hold the camera's fix (0 without one);
 // camera holds the first cube's size and bands and the field of view.
-struct CameraTelemetryFrame {
-    FlightFrame frame;  // timeUtcMs on the camera's clock
-    bool hasGps = false;
-};
-struct CameraTelemetry {
-    FlightCamera camera;
-    std::vector<CameraTelemetryFrame> frames;
-};
-CameraTelemetry loadCameraTelemetryCsv(const std::filesystem::path& csvPath,
+CameraRecord loadCameraTelemetryCsv(const std::filesystem::path& csvPath,
                                        std::optional<double> fovDeg = std::nullopt);
 
 }  // namespace spectramap

@@ -1,7 +1,8 @@
 // sources.cuvis against the fake Cuvis C API: session files (gaps, raw-only measurements, 12-bit to
 // 8/16-bit), poses from GPS and the distance estimate, the simulated and the live camera (modes, references,
 // timeouts, lost frames), errors carrying the SDK's message, handles freed, the plugin through the registry,
-// and a live run over a session.
+// a live run over a session, and `flight import` of a session (its camera record, frames that name their
+// measurements, processed through the plugin).
 #include <gtest/gtest.h>
 
 #include <QJsonArray>
@@ -9,6 +10,7 @@
 #include <QJsonObject>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -19,8 +21,11 @@
 #include "demo/demoflight.h"
 #include "errors.h"
 #include "fakecuvis_control.h"
+#include "importsession.h"
+#include "pipeline/flightprocessor.h"
 #include "pipeline/liverunner.h"
 #include "plugin/pluginregistry.h"
+#include "source/flightimport.h"
 #include "testdata.h"
 
 namespace spectramap {
@@ -304,6 +309,152 @@ TEST_F(Cuvis, LiveMappingOverASession) {
     ASSERT_TRUE(result.map.has_value());
     EXPECT_EQ(result.map->footprints().size(), 4u);
     EXPECT_FALSE(result.map->features().empty());
+}
+
+
+// The fake plugin first, then the product's (the classifiers).
+std::vector<fs::path> fakeCuvisSearchPath() {
+    std::vector<fs::path> path = PluginRegistry::defaultSearchPath();
+    path.insert(path.begin(), SPECTRAMAP_FAKE_CUVIS_PLUGIN_DIR);
+    return path;
+}
+
+DemoFlightResult importDemo(const fs::path& dir) {
+    DemoFlightOptions options;
+    options.frames = 12;  // 3 lines of 4 over 45 s: enough fixes and turns for the time sync
+    options.widthPx = options.heightPx = 16;
+    options.bands = 8;
+    return generateDemoFlight(options, dir);
+}
+
+double distanceM(const FramePose& a, const FramePose& b) {
+    const double northM = (a.latitudeDeg - b.latitudeDeg) * 111320.0;
+    const double eastM = (a.longitudeDeg - b.longitudeDeg) * 111320.0 * std::cos(a.latitudeDeg * M_PI / 180);
+    return std::hypot(northM, eastM);
+}
+
+// flight import --frames SESSION: the session's camera record, read through the plugin without its cubes
+// (gaps are no frames, fixes only where the camera had them), posed from the drone's log like a folder's; the
+// frames name their measurements, and processing reads those back through the plugin: the same map as from
+// the cube files with the same poses.
+TEST_F(Cuvis, ASessionIsImportedAndProcessedThroughThePlugin) {
+    test::TempDir work;
+    const DemoFlightResult demo = importDemo(work / "demo");
+    const fs::path session = test::writeImportSession(demo.flight, work.path(), {3, 7}, 60);
+    const PluginRegistry registry(fakeCuvisSearchPath());
+    ASSERT_TRUE(registry.isLoaded("sources.cuvis"));
+    SourceRequest r = request();
+    r.path = session;
+    const CameraRecord record = registry.readCameraRecord("sources.cuvis", r);
+    ASSERT_EQ(record.frames.size(), 12u) << "the gap is no frame";
+    EXPECT_EQ(record.camera.widthPx, 16);
+    EXPECT_EQ(record.camera.heightPx, 16);
+    EXPECT_EQ(record.camera.bands, 8) << "from the first measurement";
+    for (std::size_t i = 0; i < record.frames.size(); ++i) {
+        const CameraRecordFrame& entry = record.frames[i];
+        SCOPED_TRACE("demo frame " + std::to_string(i));
+        EXPECT_EQ(entry.frame.sessionFrame, test::importSessionMeasurement(i));
+        EXPECT_EQ(entry.frame.id, test::importSessionMeasurement(i));
+        EXPECT_EQ(entry.frame.cube, session);
+        EXPECT_EQ(entry.hasGps, i != 3 && i != 7 && i != 11);
+        EXPECT_EQ(entry.frame.timeUtcMs,
+                  demo.flight.frames[i].timeUtcMs - 2500 + (i == 11 ? 60000 : 0)) << "the camera's clock";
+    }
+
+    FlightImportOptions options;
+    options.flightFile = work / "flight.json";
+    const FlightImport import = importFlight(record, session, fs::current_path(), work / "log.ulg", options);
+    EXPECT_TRUE(import.timeOffset.estimated);
+    EXPECT_NEAR(import.timeOffset.offsetS, test::kImportCaseCameraLagS, 0.010);
+    ASSERT_EQ(import.poses.leftOut.size(), 1u) << describeFramePoses(import.poses);
+    EXPECT_EQ(import.poses.leftOut[0].id, "12") << "the late frame, by its measurement";
+    ASSERT_EQ(import.flight.frames.size(), 11u);
+    for (std::size_t i = 0; i < 11; ++i) {
+        const FlightFrame& got = import.flight.frames[i];
+        const FlightFrame& want = demo.flight.frames[i];
+        SCOPED_TRACE("demo frame " + std::to_string(i));
+        EXPECT_EQ(got.sessionFrame, test::importSessionMeasurement(i));
+        EXPECT_EQ(got.cube, fs::path("flight.cu3s")) << "relative to the flight file";
+        EXPECT_NEAR(got.timeUtcMs, want.timeUtcMs, 10);
+        EXPECT_LT(distanceM(got.pose, want.pose), 0.01);
+        EXPECT_NEAR(got.pose.heightAglM, want.pose.heightAglM, 0.01);
+        EXPECT_NEAR(std::remainder(got.pose.headingDeg - want.pose.headingDeg, 360.0), 0, 0.1);
+        EXPECT_EQ(got.integrationMs, std::optional<double>(10));
+    }
+    saveFlight(import.flight, options.flightFile);
+    const Flight loaded = loadFlight(options.flightFile);
+    ASSERT_EQ(loaded.frames.size(), 11u);
+    EXPECT_EQ(loaded.frames[5].sessionFrame, 6) << "the raw-only measurement";
+    EXPECT_EQ(loaded.cubePath(loaded.frames[5]), session);
+
+    PipelineOptions pipeline;
+    pipeline.classify.threads = 1;
+    pipeline.sessionSourceOptions["settings-dir"] = settings().string();
+    const ProcessResult fromSession = processFlight(loaded, demo.library, registry, pipeline);
+    EXPECT_EQ(fromSession.failedFrames(), 0);
+    ASSERT_EQ(fromSession.frames.size(), 11u);
+    EXPECT_EQ(fromSession.map.footprints().size(), 11u);
+    Flight fromFiles = loaded;
+    for (std::size_t i = 0; i < fromFiles.frames.size(); ++i) {
+        fromFiles.frames[i].cube = demo.flight.cubePath(demo.flight.frames[i]);
+        fromFiles.frames[i].sessionFrame.reset();
+    }
+    const ProcessResult expected = processFlight(fromFiles, demo.library, registry, pipeline);
+    ASSERT_FALSE(expected.map.features().empty());
+    EXPECT_EQ(fromSession.map.features().size(), expected.map.features().size());
+    for (std::size_t i = 0; i < 11; ++i) {
+        EXPECT_EQ(fromSession.frames[i].frameId, expected.frames[i].frameId);
+        EXPECT_EQ(fromSession.frames[i].regions, expected.frames[i].regions) << "frame " << i;
+        EXPECT_EQ(fromSession.frames[i].polygons, expected.frames[i].polygons) << "frame " << i;
+    }
+}
+
+// Bad sessions are errors naming the file; a session frame the plugin cannot read (a gap, no plugin) names
+// the frame, the session and the measurement.
+TEST_F(Cuvis, SessionImportAndReadErrorsNameTheFileAndFrame) {
+    test::TempDir work;
+    const PluginRegistry registry(fakeCuvisSearchPath());
+    SourceRequest r = request();
+    auto recordError = [&](const fs::path& path) {
+        r.path = path;
+        return errorOf([&] { registry.readCameraRecord("sources.cuvis", r); });
+    };
+    EXPECT_TRUE(contains(recordError(work / "none.cu3s"), "none.cu3s: no such session file"));
+    writeJson(work / "empty.cu3s", {{"fake_cuvis_session", 1}, {"frames", QJsonArray{}}});
+    EXPECT_TRUE(contains(recordError(work / "empty.cu3s"), "empty.cu3s: the session has no measurements"));
+    std::ofstream(work / "text.cu3s") << "not a session";
+    const std::string notSession = recordError(work / "text.cu3s");
+    EXPECT_TRUE(contains(notSession, "opening session")) << notSession;
+    EXPECT_TRUE(contains(notSession, "text.cu3s")) << notSession;
+    EXPECT_TRUE(contains(recordError(dir_->path() / "demo" / "flight.json"), "not a Cuvis session file (.cu3s)"));
+
+    // A flight whose frames name measurements 0 and 1 of the session: 1 is the gap.
+    Flight flight;
+    flight.file = work / "flight.json";
+    flight.camera = demo_->flight.camera;
+    for (int i = 0; i < 2; ++i) {
+        FlightFrame frame = demo_->flight.frames[i];
+        frame.cube = session();
+        frame.sessionFrame = i;
+        flight.frames.push_back(frame);
+    }
+    PipelineOptions pipeline;
+    pipeline.classify.threads = 1;
+    pipeline.keepGoing = true;
+    pipeline.sessionSourceOptions["settings-dir"] = settings().string();
+    const ProcessResult result = processFlight(flight, demo_->library, registry, pipeline);
+    ASSERT_EQ(result.frames.size(), 2u);
+    EXPECT_TRUE(result.frames[0].ok) << result.frames[0].error;
+    EXPECT_FALSE(result.frames[1].ok);
+    EXPECT_TRUE(contains(result.frames[1].error, "flight.cu3s #1"));
+    EXPECT_TRUE(contains(result.frames[1].error, "no measurement 1 (a gap")) << result.frames[1].error;
+
+    const PluginRegistry withoutCuvis(PluginRegistry::defaultSearchPath());
+    ASSERT_FALSE(withoutCuvis.isLoaded("sources.cuvis"));
+    pipeline.keepGoing = false;
+    const std::string missing = errorOf([&] { processFlight(flight, demo_->library, withoutCuvis, pipeline); });
+    EXPECT_TRUE(contains(missing, "flight.cu3s #0")) << missing;
+    EXPECT_TRUE(contains(missing, "sources.cuvis")) << missing;
 }
 
 }  // namespace

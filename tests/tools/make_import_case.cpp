@@ -1,17 +1,21 @@
 // make_import_case OUT: what a field team brings home, for the CLI tests of `flight import`: the demo flight
 // (12 frames of 16 x 16 px, 8 bands) in OUT/demo, its cubes with a camera record (camera time 2.5 s behind
 // GPS, the camera's GPS) in OUT/frames/telemetry.csv and the drone's PX4 log through the frames' poses in
-// OUT/log.ulg (tests/support/importcase.h).
+// OUT/log.ulg (tests/support/importcase.h). With --session also OUT/flight.cu3s, the same frames as a session
+// of the fake Cuvis SDK, its last frame 60 s after the log (tests/support/importsession.h).
 #include <cstdio>
 #include <filesystem>
+#include <string>
 
 #include "demo/demoflight.h"
 #include "importcase.h"
+#include "importsession.h"
 #include "util/error.h"
 
 int main(int argc, char** argv) {
-    if (argc != 2) {
-        std::fprintf(stderr, "usage: make_import_case OUT\n");
+    const bool session = argc == 3 && std::string(argv[2]) == "--session";
+    if (argc != 2 && !session) {
+        std::fprintf(stderr, "usage: make_import_case OUT [--session]\n");
         return 2;
     }
     try {
@@ -21,7 +25,10 @@ int main(int argc, char** argv) {
         options.widthPx = options.heightPx = 16;
         options.bands = 8;
         const spectramap::DemoFlightResult demo = spectramap::generateDemoFlight(options, out / "demo");
-        spectramap::test::writeImportCase(demo.flight, out);
+        if (session)
+            spectramap::test::writeImportSession(demo.flight, out, {3, 7}, 60);
+        else
+            spectramap::test::writeImportCase(demo.flight, out);
         std::printf("wrote %s\n", (out / "log.ulg").string().c_str());
     } catch (const spectramap::Error& e) {
         std::fprintf(stderr, "make_import_case: %s\n", e.what());

@@ -227,6 +227,40 @@ TEST(FlightFile, RejectsMissingCube) {
     expectLoadError(dir / "flight.json", {"frame 11", "frames/f1.img", "does not exist"});
 }
 
+// Frames in a camera session (version 2): "cube" names the session, "sessionFrame" the measurement; written,
+// read back, the session file required like a cube; a session frame on a cube file, a session without the
+// frame index and a negative index are refused naming the frame.
+TEST(FlightFile, SessionFramesRoundTripAndAreChecked) {
+    test::TempDir dir;
+    Flight flight = sampleFlight(dir.path());
+    for (std::size_t i = 0; i < flight.frames.size(); ++i) {
+        flight.frames[i].cube = "flight.cu3s";
+        flight.frames[i].sessionFrame = static_cast<int>(2 * i);
+    }
+    EXPECT_EQ(flightSchemaVersionNeeded(flight), 2);
+    saveFlight(flight, dir / "flight.json");
+    EXPECT_NE(flightToJson(flight).find("\"sessionFrame\": 4"), std::string::npos);
+    expectLoadError(dir / "flight.json", {"frame 10", "flight.cu3s", "does not exist"});
+    std::ofstream(dir / "flight.cu3s") << "x";
+    const Flight loaded = loadFlight(dir / "flight.json");
+    ASSERT_EQ(loaded.frames.size(), 3u);
+    EXPECT_EQ(loaded.frames[2].sessionFrame, 4);
+    EXPECT_EQ(loaded.cubePath(loaded.frames[2]), dir / "flight.cu3s");
+
+    Flight onCube = sampleFlight(dir.path());
+    onCube.frames[1].sessionFrame = 3;
+    writeText(dir / "oncube.json", flightToJson(onCube));
+    expectLoadError(dir / "oncube.json", {"frame 11", "sessionFrame", "frames/f1.img", "not a session file"});
+    Flight noIndex = flight;
+    noIndex.frames[0].sessionFrame.reset();
+    writeText(dir / "noindex.json", flightToJson(noIndex));
+    expectLoadError(dir / "noindex.json", {"frame 10", "is a session file", "\"sessionFrame\""});
+    Flight negative = flight;
+    negative.frames[1].sessionFrame = -1;
+    writeText(dir / "negative.json", flightToJson(negative));
+    expectLoadError(dir / "negative.json", {"frame 11", "sessionFrame must be >= 0"});
+}
+
 TEST(FlightFile, RejectsMalformedFiles) {
     test::TempDir dir;
     const Flight flight = sampleFlight(dir.path());

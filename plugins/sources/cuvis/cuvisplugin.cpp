@@ -52,6 +52,10 @@ class CuvisPlugin : public QObject, public CameraSourcePlugin {
     std::unique_ptr<FrameSource> open(const SourceRequest& request) const override {
         return cuvis::openCuvisSource(request);
     }
+
+    CameraRecord cameraRecord(const SourceRequest& request) const override {
+        return cuvis::readSessionRecord(request);
+    }
 };
 
 }  // namespace spectramap

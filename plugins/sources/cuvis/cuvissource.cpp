@@ -143,21 +143,30 @@ void readMeasurement(CUVIS_MESU mesu, const CuvisRequest& request, bool rawData,
     CUVIS_MESU_METADATA meta{};
     check(cuvis_measurement_get_metadata(mesu, &meta), "reading the measurement's metadata");
     CUVIS_GPS gps{};
-    const CUVIS_STATUS gpsStatus = cuvis_measurement_get_data_gps(mesu, CUVIS_MESU_GPS_KEY, &gps);
-    if (gpsStatus != status_ok)
+    const bool hasGps = cuvis_measurement_get_data_gps(mesu, CUVIS_MESU_GPS_KEY, &gps) == status_ok;
+    if (hasGps) {
+        frame.pose.latitudeDeg = gps.latitude;  // the struct has longitude first
+        frame.pose.longitudeDeg = gps.longitude;
+        frame.pose.altitudeM = gps.altitude;
+    } else if (request.pose) {
+        // A caller that has the pose from elsewhere (an imported flight's session frames: the drone's log).
+        frame.pose.latitudeDeg = request.pose->latitudeDeg;
+        frame.pose.longitudeDeg = request.pose->longitudeDeg;
+        frame.pose.altitudeM = request.pose->altitudeM;
+    } else {
         throw Error("Cuvis: the measurement has no GPS position (" CUVIS_MESU_GPS_KEY ")");
-    frame.pose.latitudeDeg = gps.latitude;  // the struct has longitude first
-    frame.pose.longitudeDeg = gps.longitude;
-    frame.pose.altitudeM = gps.altitude;
-    // The camera's distance estimate (mm, -1 unset) is the height above ground; otherwise the user's.
+    }
+    // The camera's distance estimate (mm, -1 unset) is the height above ground; otherwise the user's, or the
+    // caller's pose.
     frame.pose.heightAglM = meta.distance > 0 ? meta.distance / 1000.0 : request.camera.heightAglM;
+    if (!(frame.pose.heightAglM > 0) && request.pose) frame.pose.heightAglM = request.pose->heightAglM;
     if (!(frame.pose.heightAglM > 0))
         throw Error(
             "Cuvis: the measurement has no distance estimate: give the height above ground (option "
             "height-agl)");
     frame.pose.headingDeg = request.pose ? request.pose->headingDeg : 0;  // Cuvis records no heading
     frame.pose.fovDeg = request.fovDeg.value_or(kDefaultFovDeg);
-    frame.timeUtcMs = static_cast<std::int64_t>(meta.capture_time != 0 ? meta.capture_time : gps.time);
+    frame.timeUtcMs = static_cast<std::int64_t>(meta.capture_time != 0 ? meta.capture_time : hasGps ? gps.time : 0);
     frame.id = static_cast<int>(meta.measurement_frame_id);
     if (meta.integration_time > 0) frame.integrationMs = meta.integration_time;
     // The SDK's reflectance is scaled: 10000 is 100 %. Said in the cube's metadata, so a reflectance
@@ -333,6 +342,68 @@ class SessionSource : public FrameSource {
     std::optional<std::int64_t> firstTimeMs_;
 };
 
+// The session's camera record: every measurement's index, capture time and GPS fix (where it has one),
+// without copying or converting a cube; the first measurement's image gives the camera's size.
+CameraRecord readRecord(const CuvisRequest& request) {
+    const std::string name = request.path.string();
+    initOnce(request.camera.settingsDir);
+    Session session;
+    check(cuvis_session_file_load(name.c_str(), session.out()), "opening session " + name);
+    CUVIS_INT size = 0;
+    check(cuvis_session_file_get_size(session.get(), session_item_type_frames, &size), "counting frames");
+    CameraRecord record;
+    record.name = std::filesystem::absolute(request.path).lexically_normal().parent_path().filename().string();
+    record.gpsFields = "the measurements' GPS, " CUVIS_MESU_GPS_KEY;
+    record.camera.model = "Cubert (Cuvis)";
+    record.camera.fovDeg = request.fovDeg.value_or(kDefaultFovDeg);
+    Proc proc;
+    for (int index = 0; index < size; ++index) {
+        const std::string where = name + " #" + std::to_string(index);
+        Mesu mesu;
+        const CUVIS_STATUS status =
+            cuvis_session_file_get_mesu(session.get(), index, session_item_type_frames, mesu.out());
+        if (status == status_no_measurement) continue;  // a gap: no frame
+        check(status, "reading measurement " + std::to_string(index) + " of " + name);
+        CUVIS_MESU_METADATA meta{};
+        check(cuvis_measurement_get_metadata(mesu.get(), &meta), "reading the metadata of " + where);
+        CameraRecordFrame entry;
+        FlightFrame& frame = entry.frame;
+        frame.id = index;  // session order, as the session source numbers its frames
+        frame.cube = request.path;
+        frame.sessionFrame = index;
+        frame.pose.fovDeg = record.camera.fovDeg;
+        if (meta.integration_time > 0) frame.integrationMs = meta.integration_time;
+        CUVIS_GPS gps{};
+        entry.hasGps = cuvis_measurement_get_data_gps(mesu.get(), CUVIS_MESU_GPS_KEY, &gps) == status_ok;
+        if (entry.hasGps) {
+            frame.pose.latitudeDeg = gps.latitude;
+            frame.pose.longitudeDeg = gps.longitude;
+            frame.pose.altitudeM = gps.altitude;
+        }
+        frame.timeUtcMs = static_cast<std::int64_t>(meta.capture_time != 0 ? meta.capture_time
+                                                     : entry.hasGps         ? gps.time
+                                                                            : 0);
+        if (frame.timeUtcMs == 0) throw Error(where + ": the measurement has no capture time");
+        if (!record.camera.widthPx) {
+            CUVIS_IMBUFFER image{};
+            if (cuvis_measurement_get_data_image(mesu.get(), CUVIS_MESU_CUBE_KEY, &image) != status_ok) {
+                // Raw data only: one measurement is processed for the size, the others are not.
+                createSessionProcessing(session, proc);
+                check(cuvis_proc_cont_set_args(proc.get(), CUVIS_PROC_ARGS{Cube_Raw, 0}), "processing setup");
+                check(cuvis_proc_cont_apply(proc.get(), mesu.get()), "processing " + where);
+                check(cuvis_measurement_get_data_image(mesu.get(), CUVIS_MESU_CUBE_KEY, &image),
+                      "reading the cube of " + where);
+            }
+            record.camera.widthPx = static_cast<int>(image.width);
+            record.camera.heightPx = static_cast<int>(image.height);
+            record.camera.bands = static_cast<int>(image.channels);
+        }
+        record.frames.push_back(std::move(entry));
+    }
+    if (record.frames.empty()) throw Error(name + ": the session has no measurements");
+    return record;
+}
+
 // A live camera, or the SDK's simulation of one from a session: continuous capture (internal/external
 // trigger) or a software trigger per frame, each frame processed in the chosen mode.
 class CameraSource : public FrameSource {
@@ -486,6 +557,17 @@ void convertRaw12(const std::uint16_t* raw, std::size_t count, CubeDepth depth, 
         std::uint16_t* dst = out.samples<std::uint16_t>();
         for (std::size_t i = 0; i < count; ++i) dst[i] = std::min<std::uint16_t>(raw[i], 4095);
     }
+}
+
+CameraRecord readSessionRecord(const SourceRequest& plainRequest) {
+    const CuvisRequest request(plainRequest);
+    if (request.target != SourceRequest::Target::Recording)
+        throw Error("Cuvis: a camera record is read from a session file, not a " +
+                    sourceTargetName(request.target));
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(request.path, ec))
+        throw Error(request.path.string() + ": no such session file");
+    return readRecord(request);
 }
 
 std::unique_ptr<FrameSource> openCuvisSource(const SourceRequest& plainRequest) {

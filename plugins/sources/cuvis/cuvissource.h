@@ -4,6 +4,7 @@
 // against a fake of the same C API subset (tests/fakes/cuvis), so this logic is covered without hardware.
 #include <memory>
 
+#include "source/camerarecord.h"
 #include "source/framesource.h"
 #include "source/sourcerequest.h"
 
@@ -12,6 +13,10 @@ namespace spectramap::cuvis {
 // Opens what the request names (Recording: session file; Camera; SimulatedCamera: session file). Throws
 // Error with the SDK's own message.
 std::unique_ptr<FrameSource> openCuvisSource(const SourceRequest& request);
+// A session file's camera record (CameraSourcePlugin::cameraRecord): each measurement's index (its frame
+// id and sessionFrame), capture time and GPS fix where it has one, without converting a cube. Gaps are no
+// frames. Throws Error naming the file: not a session, no measurements, a measurement without a time.
+CameraRecord readSessionRecord(const SourceRequest& request);
 
 // 12-bit raw samples (0..4095) to the pipeline's 8-bit (value >> 4, saturated) or 16-bit (as they are)
 // samples. Exposed for tests.

@@ -1,0 +1,40 @@
+#include "pipeline/pluginsessionframes.h"
+
+#include "plugin/pluginregistry.h"
+#include "util/error.h"
+
+namespace spectramap {
+
+PluginSessionFrames::PluginSessionFrames(const PluginRegistry& registry, SourceOptions options)
+    : registry_(registry), options_(std::move(options)) {}
+
+PluginSessionFrames::~PluginSessionFrames() = default;
+
+Cube PluginSessionFrames::read(const std::filesystem::path& session, const FlightFrame& frame) {
+    if (!source_ || open_ != session) {
+        source_.reset();
+        SourceRequest request;
+        request.path = session;
+        request.timing = ReplayTiming::AsFastAsPossible;
+        // The flight has the poses (the drone's log); this one only stands in where a measurement has no GPS
+        // or distance of its own, and the replay replaces every frame's pose with the flight's.
+        request.pose = frame.pose;
+        request.fovDeg = frame.pose.fovDeg;
+        request.options = options_;
+        source_ = registry_.openSource(kSessionSourcePluginId, request);
+        source_->start();
+        open_ = session;
+    }
+    const int index = *frame.sessionFrame;
+    const std::optional<int> count = source_->capabilities().frameCount;
+    if (count && index >= *count)
+        throw Error("the session has measurements 0.." + std::to_string(*count - 1) + ", not " +
+                    std::to_string(index));
+    source_->seek(index);
+    Frame read;
+    if (source_->next(0, read) != NextStatus::Frame || read.id != index)
+        throw Error("the session has no measurement " + std::to_string(index) + " (a gap in the recording)");
+    return std::move(read.cube);
+}
+
+}  // namespace spectramap

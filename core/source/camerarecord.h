@@ -1,0 +1,26 @@
+#pragma once
+// What a camera records of its own frames, for `flight import` (the poses come from the drone's log): per
+// frame its cube (a file, or frame N of a session file), its time on the camera's clock (which may be off GPS
+// time) and the camera's GPS fix where it has one. Read from a folder's telemetry.csv (telemetrycsv.h) or,
+// through its source plugin, from a camera's session file (a Cuvis .cu3s).
+#include <string>
+#include <vector>
+
+#include "source/flight.h"
+
+namespace spectramap {
+
+struct CameraRecordFrame {
+    FlightFrame frame;  // timeUtcMs on the camera's clock; pose: the camera's fix (0 without one)
+    bool hasGps = false;
+};
+
+struct CameraRecord {
+    std::string name;     // the flight's name: the folder above the frames, the session's folder
+    FlightCamera camera;  // image size, bands and field of view
+    std::vector<CameraRecordFrame> frames;
+    // Where the record keeps its fixes, for the message when it has none ("latitude_deg, longitude_deg").
+    std::string gpsFields;
+};
+
+}  // namespace spectramap
