@@ -23,7 +23,7 @@ gtest_discover_tests(spectramap_cuvis_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX cuv
     PROPERTIES ENVIRONMENT "SPECTRAMAP_PLUGIN_PATH=${SPECTRAMAP_PLUGIN_BUILD_DIR}")
 
 # `flight import --frames SESSION` and `process` of the imported flight, the real CLI through the fake plugin:
-# the field flight of tests/support/importsession.h (camera 2.5 s behind GPS, two frames without a fix, the
+# the field flight of tests/support/importsession.h (camera 2.5 s behind GPS, a frame without a fix, the
 # last frame 60 s after the log). Any folder is a settings folder for the fake SDK.
 set(session_work ${CMAKE_CURRENT_BINARY_DIR}/work/import_session)
 set(session_cli ${CMAKE_COMMAND} -E env
@@ -35,11 +35,13 @@ add_test(NAME cuvis.cli.session-import-setup
          COMMAND $<TARGET_FILE:spectramap_make_import_case> ${session_work} --session)
 set_tests_properties(cuvis.cli.session-import-setup PROPERTIES FIXTURES_SETUP cuvis_import_session)
 add_test(NAME cuvis.cli.session-import COMMAND ${expect} 0
-         "Clock: +time offset 2[.]50[0-9] s .*estimated from 9 of 9 camera GPS fixes"
+         "Clock: +time offset 2[.]50[0-9] s .*estimated from 10 of 10 camera GPS fixes"
          -- ${session_cli} flight import --frames ${session_work}/flight.cu3s --log ${session_work}/log.ulg
          ${session_settings})
-add_test(NAME cuvis.cli.session-import-left-out COMMAND ${expect} 0
-         "Frames: +11 frames kept, 1 left out:.*frame 12: after the log"
+add_test(NAME cuvis.cli.session-import-kept COMMAND ${expect} 0 "Frames: +11 frames kept, 1 left out:"
+         -- ${session_cli} flight import --frames ${session_work}/flight.cu3s --log ${session_work}/log.ulg
+         ${session_settings} --out ${session_work}/kept.json)
+add_test(NAME cuvis.cli.session-import-left-out COMMAND ${expect} 0 "^  frame 12: after the log"
          -- ${session_cli} flight import --frames ${session_work}/flight.cu3s --log ${session_work}/log.ulg
          ${session_settings} --out ${session_work}/imported.json)
 set_tests_properties(cuvis.cli.session-import-left-out PROPERTIES FIXTURES_SETUP cuvis_session_imported)
@@ -53,5 +55,6 @@ add_test(NAME cuvis.cli.session-import-missing COMMAND ${expect} 1 "none[.]cu3s:
 add_test(NAME cuvis.cli.session-import-not-frames COMMAND ${expect} 2
          "log[.]ulg: neither a folder of frames [(]with telemetry[.]csv[)] nor a camera session file [(][.]cu3s[)]"
          -- ${session_cli} flight import --frames ${session_work}/log.ulg --log ${session_work}/log.ulg)
-set_tests_properties(cuvis.cli.session-import cuvis.cli.session-import-left-out cuvis.cli.session-import-missing cuvis.cli.session-import-not-frames
+set_tests_properties(cuvis.cli.session-import cuvis.cli.session-import-kept cuvis.cli.session-import-left-out
+                     cuvis.cli.session-import-missing cuvis.cli.session-import-not-frames
                      PROPERTIES FIXTURES_REQUIRED cuvis_import_session)

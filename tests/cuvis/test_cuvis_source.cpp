@@ -23,6 +23,7 @@
 #include "fakecuvis_control.h"
 #include "importsession.h"
 #include "pipeline/flightprocessor.h"
+#include "pipeline/runfeedback.h"
 #include "pipeline/liverunner.h"
 #include "plugin/pluginregistry.h"
 #include "source/flightimport.h"
@@ -319,19 +320,6 @@ std::vector<fs::path> fakeCuvisSearchPath() {
     return path;
 }
 
-DemoFlightResult importDemo(const fs::path& dir) {
-    DemoFlightOptions options;
-    options.frames = 12;  // 3 lines of 4 over 45 s: enough fixes and turns for the time sync
-    options.widthPx = options.heightPx = 16;
-    options.bands = 8;
-    return generateDemoFlight(options, dir);
-}
-
-double distanceM(const FramePose& a, const FramePose& b) {
-    const double northM = (a.latitudeDeg - b.latitudeDeg) * 111320.0;
-    const double eastM = (a.longitudeDeg - b.longitudeDeg) * 111320.0 * std::cos(a.latitudeDeg * M_PI / 180);
-    return std::hypot(northM, eastM);
-}
 
 // flight import --frames SESSION: the session's camera record, read through the plugin without its cubes
 // (gaps are no frames, fixes only where the camera had them), posed from the drone's log like a folder's; the
@@ -339,8 +327,8 @@ double distanceM(const FramePose& a, const FramePose& b) {
 // the cube files with the same poses.
 TEST_F(Cuvis, ASessionIsImportedAndProcessedThroughThePlugin) {
     test::TempDir work;
-    const DemoFlightResult demo = importDemo(work / "demo");
-    const fs::path session = test::writeImportSession(demo.flight, work.path(), {3, 7}, 60);
+    const DemoFlightResult demo = generateDemoFlight(test::importCaseDemoOptions(), work / "demo");
+    const fs::path session = test::writeImportSession(demo.flight, work.path(), {3}, 60);
     const PluginRegistry registry(fakeCuvisSearchPath());
     ASSERT_TRUE(registry.isLoaded("sources.cuvis"));
     SourceRequest r = request();
@@ -356,7 +344,7 @@ TEST_F(Cuvis, ASessionIsImportedAndProcessedThroughThePlugin) {
         EXPECT_EQ(entry.frame.sessionFrame, test::importSessionMeasurement(i));
         EXPECT_EQ(entry.frame.id, test::importSessionMeasurement(i));
         EXPECT_EQ(entry.frame.cube, session);
-        EXPECT_EQ(entry.hasGps, i != 3 && i != 7 && i != 11);
+        EXPECT_EQ(entry.hasGps, i != 3 && i != 11) << "3: no fix; 11: late, no fix";
         EXPECT_EQ(entry.frame.timeUtcMs,
                   demo.flight.frames[i].timeUtcMs - 2500 + (i == 11 ? 60000 : 0)) << "the camera's clock";
     }
@@ -376,7 +364,7 @@ TEST_F(Cuvis, ASessionIsImportedAndProcessedThroughThePlugin) {
         EXPECT_EQ(got.sessionFrame, test::importSessionMeasurement(i));
         EXPECT_EQ(got.cube, fs::path("flight.cu3s")) << "relative to the flight file";
         EXPECT_NEAR(got.timeUtcMs, want.timeUtcMs, 10);
-        EXPECT_LT(distanceM(got.pose, want.pose), 0.01);
+        EXPECT_LT(test::horizontalDistanceM(got.pose, want.pose), 0.01);
         EXPECT_NEAR(got.pose.heightAglM, want.pose.heightAglM, 0.01);
         EXPECT_NEAR(std::remainder(got.pose.headingDeg - want.pose.headingDeg, 360.0), 0, 0.1);
         EXPECT_EQ(got.integrationMs, std::optional<double>(10));
@@ -390,22 +378,27 @@ TEST_F(Cuvis, ASessionIsImportedAndProcessedThroughThePlugin) {
     PipelineOptions pipeline;
     pipeline.classify.threads = 1;
     pipeline.sessionSourceOptions["settings-dir"] = settings().string();
-    const ProcessResult fromSession = processFlight(loaded, demo.library, registry, pipeline);
+    // Every frame read from its measurement: the origin names it, and the cube is the demo's (the session's
+    // 12-bit raw data, DN x 16, back to 8 bits).
+    RunFeedback feedback;
+    std::vector<std::string> origins;
+    std::vector<bool> sameCube;
+    feedback.setFrameStartedCallback([&](const FrameStartedEvent& e) { origins.push_back(e.origin); });
+    feedback.setFrameDoneCallback([&](const FrameDoneEvent& e) {
+        const Cube original = readCube(demo.flight.cubePath(demo.flight.frames[sameCube.size()]));
+        sameCube.push_back(e.cube && e.cube->byteSize() == original.byteSize() &&
+                           std::memcmp(e.cube->bytes(), original.bytes(), original.byteSize()) == 0);
+    });
+    const ProcessResult fromSession = processFlight(loaded, demo.library, registry, pipeline, &feedback);
     EXPECT_EQ(fromSession.failedFrames(), 0);
     ASSERT_EQ(fromSession.frames.size(), 11u);
     EXPECT_EQ(fromSession.map.footprints().size(), 11u);
-    Flight fromFiles = loaded;
-    for (std::size_t i = 0; i < fromFiles.frames.size(); ++i) {
-        fromFiles.frames[i].cube = demo.flight.cubePath(demo.flight.frames[i]);
-        fromFiles.frames[i].sessionFrame.reset();
-    }
-    const ProcessResult expected = processFlight(fromFiles, demo.library, registry, pipeline);
-    ASSERT_FALSE(expected.map.features().empty());
-    EXPECT_EQ(fromSession.map.features().size(), expected.map.features().size());
+    EXPECT_FALSE(fromSession.map.features().empty());
+    ASSERT_EQ(origins.size(), 11u);
+    ASSERT_EQ(sameCube.size(), 11u);
     for (std::size_t i = 0; i < 11; ++i) {
-        EXPECT_EQ(fromSession.frames[i].frameId, expected.frames[i].frameId);
-        EXPECT_EQ(fromSession.frames[i].regions, expected.frames[i].regions) << "frame " << i;
-        EXPECT_EQ(fromSession.frames[i].polygons, expected.frames[i].polygons) << "frame " << i;
+        EXPECT_EQ(origins[i], session.string() + " #" + std::to_string(test::importSessionMeasurement(i)));
+        EXPECT_TRUE(sameCube[i]) << "frame " << i;
     }
 }
 

@@ -19,6 +19,23 @@ namespace spectramap::test {
 
 inline constexpr double kImportCaseCameraLagS = 2.5;  // camera clock + 2.5 s = GPS time
 
+// The demo flight the import cases are made of: 3 lines of 4 frames over 45 s (enough fixes and turns for the
+// time sync), 16 x 16 px, 8 bands.
+inline DemoFlightOptions importCaseDemoOptions() {
+    DemoFlightOptions options;
+    options.frames = 12;
+    options.widthPx = options.heightPx = 16;
+    options.bands = 8;
+    return options;
+}
+
+// Horizontal distance between two poses, metres (local flat approximation: the poses are centimetres apart).
+inline double horizontalDistanceM(const FramePose& a, const FramePose& b) {
+    const double northM = (a.latitudeDeg - b.latitudeDeg) * 111320.0;
+    const double eastM = (a.longitudeDeg - b.longitudeDeg) * 111320.0 * std::cos(a.latitudeDeg * M_PI / 180);
+    return std::hypot(northM, eastM);
+}
+
 // The drone's log: positions and attitudes at 10 Hz and at every frame (demo/demofieldrecord.h).
 inline FlightLog importCaseLog(const Flight& flight) {
     return demoDroneLog(flight);

@@ -2,8 +2,9 @@
 // The field flight of importcase.h as a camera session instead of a folder: OUT/flight.cu3s, a session of the
 // fake Cuvis SDK (tests/fakes/cuvis/fakecuvis_control.h) holding the demo's frames with the camera's time
 // (GPS time - 2.5 s), beside the drone's log OUT/log.ulg. Measurement 1 is a gap, so demo frame i is
-// measurement i + (i > 0); the frames listed in noGps have no GPS fix; lastFrameLateS moves the last frame's
-// camera time that much later (and takes its fix away): a frame the log does not cover.
+// measurement i + (i > 0); measurement 6 (demo frame 5) holds raw data only; the frames listed in noGps have
+// no GPS fix (the time sync wants 10 fixes); lastFrameLateS moves the last frame's camera time that much
+// later (and takes its fix away): a frame the log does not cover.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -19,7 +20,7 @@ inline int importSessionMeasurement(std::size_t demoIndex) {
 }
 
 inline std::filesystem::path writeImportSession(const Flight& flight, const std::filesystem::path& dir,
-                                                const std::set<std::size_t>& noGps = {3, 7},
+                                                const std::set<std::size_t>& noGps = {3},
                                                 double lastFrameLateS = 0) {
     writeImportCase(flight, dir);
     const std::filesystem::path session = dir / "flight.cu3s";

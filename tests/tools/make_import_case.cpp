@@ -20,13 +20,10 @@ int main(int argc, char** argv) {
     }
     try {
         const std::filesystem::path out = argv[1];
-        spectramap::DemoFlightOptions options;
-        options.frames = 12;
-        options.widthPx = options.heightPx = 16;
-        options.bands = 8;
-        const spectramap::DemoFlightResult demo = spectramap::generateDemoFlight(options, out / "demo");
+        const spectramap::DemoFlightResult demo =
+            spectramap::generateDemoFlight(spectramap::test::importCaseDemoOptions(), out / "demo");
         if (session)
-            spectramap::test::writeImportSession(demo.flight, out, {3, 7}, 60);
+            spectramap::test::writeImportSession(demo.flight, out, {3}, 60);
         else
             spectramap::test::writeImportCase(demo.flight, out);
         std::printf("wrote %s\n", (out / "log.ulg").string().c_str());

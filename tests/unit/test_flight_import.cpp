@@ -25,11 +25,7 @@ class FlightImportCase : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
         dir_ = new test::TempDir();
-        DemoFlightOptions options;
-        options.frames = 12;  // 3 lines of 4 over 45 s: enough fixes and turns for the time sync
-        options.widthPx = options.heightPx = 16;
-        options.bands = 8;
-        demo_ = new DemoFlightResult(generateDemoFlight(options, dir_->path() / "demo"));
+        demo_ = new DemoFlightResult(generateDemoFlight(test::importCaseDemoOptions(), dir_->path() / "demo"));
     }
     static void TearDownTestSuite() {
         delete demo_;
@@ -41,12 +37,6 @@ class FlightImportCase : public ::testing::Test {
     static inline test::TempDir* dir_ = nullptr;
     static inline DemoFlightResult* demo_ = nullptr;
 };
-
-double distanceM(const FramePose& a, const FramePose& b) {
-    const double northM = (a.latitudeDeg - b.latitudeDeg) * 111320.0;
-    const double eastM = (a.longitudeDeg - b.longitudeDeg) * 111320.0 * std::cos(a.latitudeDeg * M_PI / 180);
-    return std::hypot(northM, eastM);
-}
 
 TEST_F(FlightImportCase, EstimatedOffsetGivesTheDemoPoses) {
     test::TempDir dir;
@@ -66,7 +56,7 @@ TEST_F(FlightImportCase, EstimatedOffsetGivesTheDemoPoses) {
         SCOPED_TRACE("frame " + std::to_string(want.id));
         EXPECT_EQ(got.id, want.id);
         EXPECT_NEAR(got.timeUtcMs, want.timeUtcMs, 10);  // GPS time
-        EXPECT_LT(distanceM(got.pose, want.pose), 0.01);
+        EXPECT_LT(test::horizontalDistanceM(got.pose, want.pose), 0.01);
         EXPECT_NEAR(got.pose.altitudeM, want.pose.altitudeM, 0.01);
         EXPECT_NEAR(got.pose.heightAglM, want.pose.heightAglM, 0.01);  // flat ground at the take-off
         EXPECT_NEAR(std::remainder(got.pose.headingDeg - want.pose.headingDeg, 360.0), 0, 0.1);
@@ -173,7 +163,7 @@ TEST_F(FlightImportCase, GivenOffsetNeedsNoCameraGps) {
     const FlightImport import = importFlight(dir / "frames", dir / "log.ulg", options);
     EXPECT_FALSE(import.timeOffset.estimated);
     ASSERT_EQ(import.flight.frames.size(), demo().frames.size());
-    EXPECT_LT(distanceM(import.flight.frames[5].pose, demo().frames[5].pose), 0.01);
+    EXPECT_LT(test::horizontalDistanceM(import.flight.frames[5].pose, demo().frames[5].pose), 0.01);
 }
 
 TEST_F(FlightImportCase, FrameOutsideTheLogIsLeftOutOrAnErrorWhenStrict) {
