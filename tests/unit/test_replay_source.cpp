@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include "cube/cubebufferpool.h"
 #include "cube/cubereader.h"
@@ -149,6 +150,44 @@ TEST_F(Replay, AFrameThatCannotBeReadIsNamedAndSkipped) {
     EXPECT_TRUE(contains(message, "frame " + std::to_string(broken.frames[1].id)));
     ASSERT_EQ(source.next(0, frame), NextStatus::Frame);
     EXPECT_EQ(frame.id, broken.frames[2].id);
+}
+
+// Frames in a camera session (sessionFrame) are read through the reader the replay is given (core loads no
+// plugin), named "session #N"; without a reader such a frame fails naming its session and measurement, and
+// the replay moves on.
+TEST_F(Replay, SessionFramesAreReadThroughTheGivenReaderOrNamedWhenThereIsNone) {
+    struct Reader : SessionFrameReader {
+        std::vector<std::string> reads;
+        Cube read(const fs::path& session, const FlightFrame& frame) override {
+            reads.push_back(session.filename().string() + " #" + std::to_string(*frame.sessionFrame));
+            return readCube(demo_->flight.cubePath(demo_->flight.frames[0]));
+        }
+    };
+    Flight session = flight();
+    session.frames[1].cube = dir_->path() / "flight.cu3s";
+    session.frames[1].sessionFrame = 7;
+    ReplayOptions options{ReplayTiming::AsFastAsPossible, 0, false};
+    auto reader = std::make_shared<Reader>();
+    options.sessionFrames = reader;
+    ReplaySource source(session, options);
+    source.start();
+    Frame frame;
+    ASSERT_EQ(source.next(0, frame), NextStatus::Frame);
+    ASSERT_EQ(source.next(0, frame), NextStatus::Frame);
+    EXPECT_EQ(frame.id, session.frames[1].id);
+    EXPECT_EQ(frame.origin, (dir_->path() / "flight.cu3s").string() + " #7");
+    EXPECT_EQ(frame.cube.bands(), 12);
+    EXPECT_EQ(reader->reads, (std::vector<std::string>{"flight.cu3s #7"})) << "only the session frame";
+
+    ReplaySource without(session, {ReplayTiming::AsFastAsPossible, 0, false});
+    without.start();
+    ASSERT_EQ(without.next(0, frame), NextStatus::Frame);
+    const std::string message = errorOf([&] { without.next(0, frame); });
+    EXPECT_TRUE(contains(message, "frame " + std::to_string(session.frames[1].id) + " (")) << message;
+    EXPECT_TRUE(contains(message, "flight.cu3s #7")) << message;
+    EXPECT_TRUE(contains(message, "sources.cuvis")) << message;
+    ASSERT_EQ(without.next(0, frame), NextStatus::Frame);
+    EXPECT_EQ(frame.id, session.frames[2].id);
 }
 
 TEST_F(Replay, StoppedOrNotStartedSourcesHaveEnded) {
