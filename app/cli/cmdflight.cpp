@@ -4,8 +4,8 @@
 
 #include "clicommand.h"
 #include "cliparser.h"
-#include "plugin/pluginregistry.h"
 #include "pipeline/pluginsessionframes.h"
+#include "plugin/pluginregistry.h"
 #include "source/flightimport.h"
 #include "source/telemetrycsv.h"
 #include "util/error.h"
@@ -69,7 +69,8 @@ int import(const QStringList& arguments) {
     parser.setApplicationDescription(
         "Pose a folder of frames or a camera's session file from a drone's flight log: the folder's "
         "telemetry.csv, or the session's own record (Cuvis .cu3s, read through sources.cuvis), gives each "
-        "frame's camera time (and the camera's GPS fixes, if any); the log (PX4 ULog, ArduPilot DataFlash, CSV "
+        "frame's camera time (and the camera's GPS fixes, if any); the log (PX4 ULog, ArduPilot DataFlash, "
+        "CSV "
         "flight "
         "record) gives position and attitude. Writes a flight file (schema version 2) over flat ground at "
         "the "
@@ -109,7 +110,8 @@ int import(const QStringList& arguments) {
          "(default: flat ground at the take-off elevation).",
          "file"});
     parser.addOption(
-        {"out", "The flight file to write (default DIR/flight.json, or flight.json beside the session).", "file"});
+        {"out", "The flight file to write (default DIR/flight.json, or flight.json beside the session).",
+         "file"});
     int exitCode = 0;
     if (!parseOrExplain(parser, arguments, exitCode)) return exitCode;
     if (!requireOption(parser, "frames", exitCode) || !requireOption(parser, "log", exitCode))
@@ -171,9 +173,9 @@ int import(const QStringList& arguments) {
     const std::filesystem::path framesDir = session ? frames.parent_path() : frames;
     options.flightFile = parser.isSet("out") ? pathOption(parser, "out") : framesDir / kFlightFileName;
     if (parser.isSet("dem")) options.demPath = pathOption(parser, "dem");
-    const FlightImport import =
-        session ? importSession(frames, sourceOptions, pathOption(parser, "log"), options)
-                : importFlight(framesDir, pathOption(parser, "log"), options);
+    const FlightImport import = session
+                                    ? importSession(frames, sourceOptions, pathOption(parser, "log"), options)
+                                    : importFlight(framesDir, pathOption(parser, "log"), options);
     saveFlight(import.flight, options.flightFile);
     printImport(import, options.flightFile);
     return kExitOk;

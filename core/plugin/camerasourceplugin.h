@@ -14,7 +14,8 @@
 #include "source/sourcerequest.h"
 
 // Bump when CameraSourcePlugin, FrameSource, Frame or SourceRequest change incompatibly. /2: the camera
-// settings left SourceRequest for the options each plugin declares (SourceRequest::options). /3: cameraRecord.
+// settings left SourceRequest for the options each plugin declares (SourceRequest::options). /3:
+// cameraRecord.
 #define SPECTRAMAP_CAMERA_SOURCE_PLUGIN_IID "org.spectramap.CameraSourcePlugin/3"
 
 namespace spectramap {

@@ -115,7 +115,8 @@ class PluginRegistry {
     void scanFile(const std::filesystem::path& file);
     const Loaded* findLoaded(const std::string& id) const;
     const QObject* rootObject(const std::string& id, const std::string& kind) const;
-    // The source plugin with that id, and the request with its options completed, once it says it can open it.
+    // The source plugin with that id, and the request with its options completed, once it says it can open
+    // it.
     const CameraSourcePlugin* sourceFor(const std::string& id, const SourceRequest& request,
                                         SourceRequest& resolved) const;
     [[noreturn]] void throwNotLoaded(const std::string& id, const std::string& kind) const;

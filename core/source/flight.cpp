@@ -295,7 +295,8 @@ std::string flightToJson(const Flight& flight) {
         out += "    {\n";
         out += "      \"id\": " + std::to_string(frame.id) + ",\n";
         out += "      \"cube\": " + jsonString(frame.cube.generic_string()) + ",\n";
-        if (frame.sessionFrame) out += "      \"sessionFrame\": " + std::to_string(*frame.sessionFrame) + ",\n";
+        if (frame.sessionFrame)
+            out += "      \"sessionFrame\": " + std::to_string(*frame.sessionFrame) + ",\n";
         out += "      \"timeUtc\": " + jsonString(formatUtcTime(frame.timeUtcMs)) + ",\n";
         out += "      \"latitudeDeg\": " + jsonNumber(pose.latitudeDeg) + ",\n";
         out += "      \"longitudeDeg\": " + jsonNumber(pose.longitudeDeg) + ",\n";

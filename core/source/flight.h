@@ -140,8 +140,8 @@ Flight loadFlight(const std::filesystem::path& path);
 void saveFlight(const Flight& flight, const std::filesystem::path& path);
 
 // The oldest schema version that holds the flight: 1 unless it has radiometry, excluded camera bands, frame
-// exposure times, session frames, a DEM, tilted frames or an import record (so older readers, which would ignore them, refuse
-// the file instead).
+// exposure times, session frames, a DEM, tilted frames or an import record (so older readers, which would
+// ignore them, refuse the file instead).
 int flightSchemaVersionNeeded(const Flight& flight);
 // The JSON text saveFlight writes (keys in the documented order, one frame per block), in that version.
 std::string flightToJson(const Flight& flight);

@@ -47,14 +47,14 @@ TimeOffsetEstimate findTimeOffset(const FlightTrack& track, const CameraRecord& 
             fixes.push_back({entry.frame.timeUtcMs * 1000, entry.frame.pose.latitudeDeg,
                              entry.frame.pose.longitudeDeg, entry.frame.pose.altitudeM});
     if (fixes.empty())
-        throwFileError(recordFile, "the camera record has no GPS fixes" +
-                                       (telemetry.gpsFields.empty() ? std::string()
-                                                                    : " (" + telemetry.gpsFields + ")") +
-                                       " to estimate the camera clock's offset from: give --time-offset-s");
+        throwFileError(recordFile,
+                       "the camera record has no GPS fixes" +
+                           (telemetry.gpsFields.empty() ? std::string() : " (" + telemetry.gpsFields + ")") +
+                           " to estimate the camera clock's offset from: give --time-offset-s");
     TimeOffsetEstimate estimate = estimateTimeOffset(track, fixes, options.timeOffsetSearchS);
     if (!estimate.ok)
         throwFileError(recordFile, "cannot estimate the camera clock's offset to the log's GPS time: " +
-                                    estimate.reason + "; give --time-offset-s");
+                                       estimate.reason + "; give --time-offset-s");
     return estimate;
 }
 
@@ -73,11 +73,13 @@ fs::path cubeForFlight(const fs::path& framesDir, const fs::path& cube, const fs
 FlightImport importFlight(const fs::path& framesDir, const fs::path& logPath,
                           const FlightImportOptions& options) {
     const fs::path csvPath = framesDir / kTelemetryFileName;
-    return importFlight(loadCameraTelemetryCsv(csvPath, options.fovDeg), csvPath, framesDir, logPath, options);
+    return importFlight(loadCameraTelemetryCsv(csvPath, options.fovDeg), csvPath, framesDir, logPath,
+                        options);
 }
 
-FlightImport importFlight(const CameraRecord& telemetry, const fs::path& recordFile, const fs::path& framesDir,
-                          const fs::path& logPath, const FlightImportOptions& options) {
+FlightImport importFlight(const CameraRecord& telemetry, const fs::path& recordFile,
+                          const fs::path& framesDir, const fs::path& logPath,
+                          const FlightImportOptions& options) {
     if (telemetry.frames.empty()) throwFileError(recordFile, "the camera record has no frames");
     const FlightLog log = readFlightLog(logPath.string(), options.log);
     TrackOptions trackOptions;

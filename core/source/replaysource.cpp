@@ -185,8 +185,9 @@ NextStatus ReplaySource::next(int timeoutMs, Frame& frame) {
 Cube ReplaySource::readFrameCube(const FlightFrame& frame, const std::filesystem::path& cubePath) const {
     if (!frame.sessionFrame) return readCube(cubePath);
     if (!options_.sessionFrames)
-        throw Error("a frame of a camera session, read only through its source plugin (sources.cuvis), which "
-                    "this replay was not given");
+        throw Error(
+            "a frame of a camera session, read only through its source plugin (sources.cuvis), which "
+            "this replay was not given");
     return options_.sessionFrames->read(cubePath, frame);
 }
 

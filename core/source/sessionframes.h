@@ -13,8 +13,8 @@ namespace spectramap {
 class SessionFrameReader {
   public:
     virtual ~SessionFrameReader() = default;
-    // The cube of measurement frame.sessionFrame of the session `session` (frame.cube, resolved). Throws Error
-    // for a frame that cannot be read.
+    // The cube of measurement frame.sessionFrame of the session `session` (frame.cube, resolved). Throws
+    // Error for a frame that cannot be read.
     virtual Cube read(const std::filesystem::path& session, const FlightFrame& frame) = 0;
 };
 

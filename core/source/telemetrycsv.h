@@ -34,6 +34,6 @@ Flight loadTelemetryCsv(const std::filesystem::path& csvPath, std::optional<doub
 // `height_agl_m` and `heading_deg` are ignored. The frames' poses hold the camera's fix (0 without one);
 // camera holds the first cube's size and bands and the field of view.
 CameraRecord loadCameraTelemetryCsv(const std::filesystem::path& csvPath,
-                                       std::optional<double> fovDeg = std::nullopt);
+                                    std::optional<double> fovDeg = std::nullopt);
 
 }  // namespace spectramap

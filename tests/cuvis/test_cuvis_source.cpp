@@ -23,8 +23,8 @@
 #include "fakecuvis_control.h"
 #include "importsession.h"
 #include "pipeline/flightprocessor.h"
-#include "pipeline/runfeedback.h"
 #include "pipeline/liverunner.h"
+#include "pipeline/runfeedback.h"
 #include "plugin/pluginregistry.h"
 #include "source/flightimport.h"
 #include "testdata.h"
@@ -312,7 +312,6 @@ TEST_F(Cuvis, LiveMappingOverASession) {
     EXPECT_FALSE(result.map->features().empty());
 }
 
-
 // The fake plugin first, then the product's (the classifiers).
 std::vector<fs::path> fakeCuvisSearchPath() {
     std::vector<fs::path> path = PluginRegistry::defaultSearchPath();
@@ -320,11 +319,10 @@ std::vector<fs::path> fakeCuvisSearchPath() {
     return path;
 }
 
-
 // flight import --frames SESSION: the session's camera record, read through the plugin without its cubes
 // (gaps are no frames, fixes only where the camera had them), posed from the drone's log like a folder's; the
-// frames name their measurements, and processing reads those back through the plugin: the same map as from
-// the cube files with the same poses.
+// frames name their measurements, and processing reads those back through the plugin (each frame's cube is
+// its measurement's).
 TEST_F(Cuvis, ASessionIsImportedAndProcessedThroughThePlugin) {
     test::TempDir work;
     const DemoFlightResult demo = generateDemoFlight(test::importCaseDemoOptions(), work / "demo");
@@ -345,8 +343,8 @@ TEST_F(Cuvis, ASessionIsImportedAndProcessedThroughThePlugin) {
         EXPECT_EQ(entry.frame.id, test::importSessionMeasurement(i));
         EXPECT_EQ(entry.frame.cube, session);
         EXPECT_EQ(entry.hasGps, i != 3 && i != 11) << "3: no fix; 11: late, no fix";
-        EXPECT_EQ(entry.frame.timeUtcMs,
-                  demo.flight.frames[i].timeUtcMs - 2500 + (i == 11 ? 60000 : 0)) << "the camera's clock";
+        EXPECT_EQ(entry.frame.timeUtcMs, demo.flight.frames[i].timeUtcMs - 2500 + (i == 11 ? 60000 : 0))
+            << "the camera's clock";
     }
 
     FlightImportOptions options;
@@ -419,7 +417,8 @@ TEST_F(Cuvis, SessionImportAndReadErrorsNameTheFileAndFrame) {
     const std::string notSession = recordError(work / "text.cu3s");
     EXPECT_TRUE(contains(notSession, "opening session")) << notSession;
     EXPECT_TRUE(contains(notSession, "text.cu3s")) << notSession;
-    EXPECT_TRUE(contains(recordError(dir_->path() / "demo" / "flight.json"), "not a Cuvis session file (.cu3s)"));
+    EXPECT_TRUE(
+        contains(recordError(dir_->path() / "demo" / "flight.json"), "not a Cuvis session file (.cu3s)"));
 
     // A flight whose frames name measurements 0 and 1 of the session: 1 is the gap.
     Flight flight;
@@ -445,7 +444,8 @@ TEST_F(Cuvis, SessionImportAndReadErrorsNameTheFileAndFrame) {
     const PluginRegistry withoutCuvis(PluginRegistry::defaultSearchPath());
     ASSERT_FALSE(withoutCuvis.isLoaded("sources.cuvis"));
     pipeline.keepGoing = false;
-    const std::string missing = errorOf([&] { processFlight(flight, demo_->library, withoutCuvis, pipeline); });
+    const std::string missing =
+        errorOf([&] { processFlight(flight, demo_->library, withoutCuvis, pipeline); });
     EXPECT_TRUE(contains(missing, "flight.cu3s #0")) << missing;
     EXPECT_TRUE(contains(missing, "sources.cuvis")) << missing;
 }

@@ -36,8 +36,8 @@ inline std::filesystem::path writeImportSession(const Flight& flight, const std:
             << ", \"integration_ms\": 10, \"stored_cube\": " << (i == 5 ? "false" : "true");
         if (!noGps.count(i) && !(last && lastFrameLateS != 0))
             out << ", \"gps\": {\"latitude\": " << frame.pose.latitudeDeg
-                << ", \"longitude\": " << frame.pose.longitudeDeg << ", \"altitude\": " << frame.pose.altitudeM
-                << ", \"time_ms\": " << cameraMs << "}";
+                << ", \"longitude\": " << frame.pose.longitudeDeg
+                << ", \"altitude\": " << frame.pose.altitudeM << ", \"time_ms\": " << cameraMs << "}";
         out << "}" << (last ? "\n" : ",\n");
         if (i == 0) out << "  {\"dropped\": true},\n";
     }

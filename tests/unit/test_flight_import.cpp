@@ -25,7 +25,8 @@ class FlightImportCase : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
         dir_ = new test::TempDir();
-        demo_ = new DemoFlightResult(generateDemoFlight(test::importCaseDemoOptions(), dir_->path() / "demo"));
+        demo_ =
+            new DemoFlightResult(generateDemoFlight(test::importCaseDemoOptions(), dir_->path() / "demo"));
     }
     static void TearDownTestSuite() {
         delete demo_;

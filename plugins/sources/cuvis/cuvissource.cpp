@@ -166,7 +166,9 @@ void readMeasurement(CUVIS_MESU mesu, const CuvisRequest& request, bool rawData,
             "height-agl)");
     frame.pose.headingDeg = request.pose ? request.pose->headingDeg : 0;  // Cuvis records no heading
     frame.pose.fovDeg = request.fovDeg.value_or(kDefaultFovDeg);
-    frame.timeUtcMs = static_cast<std::int64_t>(meta.capture_time != 0 ? meta.capture_time : hasGps ? gps.time : 0);
+    frame.timeUtcMs = static_cast<std::int64_t>(meta.capture_time != 0 ? meta.capture_time
+                                                : hasGps               ? gps.time
+                                                                       : 0);
     frame.id = static_cast<int>(meta.measurement_frame_id);
     if (meta.integration_time > 0) frame.integrationMs = meta.integration_time;
     // The SDK's reflectance is scaled: 10000 is 100 %. Said in the cube's metadata, so a reflectance
@@ -352,7 +354,8 @@ CameraRecord readRecord(const CuvisRequest& request) {
     CUVIS_INT size = 0;
     check(cuvis_session_file_get_size(session.get(), session_item_type_frames, &size), "counting frames");
     CameraRecord record;
-    record.name = std::filesystem::absolute(request.path).lexically_normal().parent_path().filename().string();
+    record.name =
+        std::filesystem::absolute(request.path).lexically_normal().parent_path().filename().string();
     record.gpsFields = "the measurements' GPS, " CUVIS_MESU_GPS_KEY;
     record.camera.model = "Cubert (Cuvis)";
     record.camera.fovDeg = request.fovDeg.value_or(kDefaultFovDeg);
@@ -381,8 +384,8 @@ CameraRecord readRecord(const CuvisRequest& request) {
             frame.pose.altitudeM = gps.altitude;
         }
         frame.timeUtcMs = static_cast<std::int64_t>(meta.capture_time != 0 ? meta.capture_time
-                                                     : entry.hasGps         ? gps.time
-                                                                            : 0);
+                                                    : entry.hasGps         ? gps.time
+                                                                           : 0);
         if (frame.timeUtcMs == 0) throw Error(where + ": the measurement has no capture time");
         if (!record.camera.widthPx) {
             CUVIS_IMBUFFER image{};
