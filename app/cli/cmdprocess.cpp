@@ -106,9 +106,10 @@ int runProcess(const QStringList& arguments) {
     const SpectralLibrary library = importLibrary(libraryPath);
 
     if (!flight.dem.empty())
-        std::printf("ground: DEM %s; heights above ground from altitudeM minus the terrain (the frames' "
-                    "heightAglM not used)\n",
-                    flight.resolve(flight.dem).c_str());
+        std::printf(
+            "ground: DEM %s; heights above ground from altitudeM minus the terrain (the frames' "
+            "heightAglM not used)\n",
+            flight.resolve(flight.dem).c_str());
     const bool terminal = isatty(fileno(stderr));
     RunFeedback feedback;
     feedback.setFrameStartedCallback([terminal](const FrameStartedEvent& e) {
@@ -168,8 +169,9 @@ int runProcess(const QStringList& arguments) {
             flightHi = std::max(flightHi, frame->pose.heightAglM);
         }
         if (demLo <= demHi)
-            std::printf("heights above ground from the DEM: %.1f..%.1f m (the flight's heightAglM: %.1f..%.1f m)\n",
-                        demLo, demHi, flightLo, flightHi);
+            std::printf(
+                "heights above ground from the DEM: %.1f..%.1f m (the flight's heightAglM: %.1f..%.1f m)\n",
+                demLo, demHi, flightLo, flightHi);
     }
     const int frames = static_cast<int>(result.frames.size());
     printStageTable(result.times, frames, frames);

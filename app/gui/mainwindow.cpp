@@ -125,8 +125,9 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<PluginRegistry> registry
     connect(recentFiles_, &RecentFiles::openRequested, this, &MainWindow::openPath);
     connect(libraryFiles_, &LibraryFiles::fileUsed, recentFiles_, &RecentFiles::add);
     connectActions();
-    frameView_ = new FrameView(workspace_, registry_, imageView_, spectrumPlot_, classificationPanel_, rgbSpins_,
-                               [this] { return isLive(); }, this);
+    frameView_ = new FrameView(
+        workspace_, registry_, imageView_, spectrumPlot_, classificationPanel_, rgbSpins_,
+        [this] { return isLive(); }, this);
     connect(frameView_, &FrameView::statusMessage, this, showStatus);
     connect(frameView_, &FrameView::pixelPicked, actions_->addClass, &QAction::setEnabled);
     connect(frameView_, &FrameView::classificationUpdated, this, &MainWindow::classificationUpdated);
@@ -298,14 +299,19 @@ bool MainWindow::openCube(const QString& path) {
 bool MainWindow::openPath(const QString& path) {
     // Telling a flight from a library reads the file's head: off the GUI thread too.
     return opener_->open<DetectedInput>(
-        opener_->sessionJob(), path, tr("Cannot open"), [](const std::string& p) { return detectInputKind(p); },
+        opener_->sessionJob(), path, tr("Cannot open"),
+        [](const std::string& p) { return detectInputKind(p); },
         [this](const DetectedInput& input) {
             const QString file = QString::fromStdString(input.path.string());
             switch (input.kind) {
-                case InputKind::Flight: return openFlight(file);
-                case InputKind::LibraryJson: return libraryFiles_->maybeSave() && openLibrary(file);
-                case InputKind::LibraryImport: return importLibrary(file);
-                case InputKind::Cube: return openCube(file);
+                case InputKind::Flight:
+                    return openFlight(file);
+                case InputKind::LibraryJson:
+                    return libraryFiles_->maybeSave() && openLibrary(file);
+                case InputKind::LibraryImport:
+                    return importLibrary(file);
+                case InputKind::Cube:
+                    return openCube(file);
             }
             return false;
         });
@@ -317,7 +323,8 @@ bool MainWindow::openFlight(const QString& path) {
         return false;
     }
     return opener_->open<Flight>(
-        opener_->sessionJob(), path, tr("Cannot open flight"), [](const std::string& p) { return loadFlight(p); },
+        opener_->sessionJob(), path, tr("Cannot open flight"),
+        [](const std::string& p) { return loadFlight(p); },
         [this, path](Flight flight) { return applyFlight(std::move(flight), path); });
 }
 
@@ -330,7 +337,8 @@ bool MainWindow::applyFlight(Flight flight, const QString& path) {
         flight.library.empty()
             ? QString()
             : QFileInfo(QString::fromStdString(flight.resolve(flight.library).string())).absoluteFilePath();
-    if (!flightLibrary.isEmpty() && flightLibrary != libraryPath() && libraryFiles_->offerFlightLibrary(flightLibrary))
+    if (!flightLibrary.isEmpty() && flightLibrary != libraryPath() &&
+        libraryFiles_->offerFlightLibrary(flightLibrary))
         openLibrary(flightLibrary);
     clearMap();
     if (calibrationDialog_) calibrationDialog_->close();  // it calibrates the flight that goes
@@ -457,11 +465,11 @@ bool MainWindow::showFrameAt(int row) {
     const std::filesystem::path path = f->cubePath(f->frames[row]);
     const QString file = QString::fromStdString(path.string());
     return opener_->open<Cube>(opener_->sessionJob(), file, tr("Cannot open frame"), readUserCube,
-                                  [this, frameId, file](Cube cube) {
-                                      frameView_->showCube(std::make_shared<const Cube>(std::move(cube)),
-                                               tr("Frame %1").arg(frameId), file, frameId);
-                                      return true;
-                                  });
+                               [this, frameId, file](Cube cube) {
+                                   frameView_->showCube(std::make_shared<const Cube>(std::move(cube)),
+                                                        tr("Frame %1").arg(frameId), file, frameId);
+                                   return true;
+                               });
 }
 
 // Selects and shows the open flight's frame with this id (the one a recovered session names).

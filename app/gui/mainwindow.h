@@ -73,8 +73,8 @@ class MainWindow : public QMainWindow {
     // its result is dropped and it returns false without an error. Each returns false after showing the
     // error in a dialog (or, with dialogs disabled, only storing it).
     bool openCube(const QString& path);
-    // Opens a flight folder or file, a library or a cube by what it is (detectInputKind): what `spectramap PATH`
-    // and a file manager's "Open with" do.
+    // Opens a flight folder or file, a library or a cube by what it is (detectInputKind): what `spectramap
+    // PATH` and a file manager's "Open with" do.
     bool openPath(const QString& path);
     // A new session: the previous map is cleared (after offering to export it, when it is not exported), and
     // the flight's own library offered in place of the current one.

@@ -147,9 +147,9 @@ void MapCanvas::paintEvent(QPaintEvent*) {
     }
     // Frame labels decluttered, newest first: a looped replay or overlapping frames put labels on top of
     // each other, and text drawn many times over itself turns into a smudge.
-    // Labels are 60 x 18 px: two can only overlap when their centres are in the same or a neighbouring cell of
-    // a 60 x 18 px grid, so each paint stays linear in the footprints (a long looped live run has thousands),
-    // and labels off the screen are not considered at all.
+    // Labels are 60 x 18 px: two can only overlap when their centres are in the same or a neighbouring cell
+    // of a 60 x 18 px grid, so each paint stays linear in the footprints (a long looped live run has
+    // thousands), and labels off the screen are not considered at all.
     painter.setPen(QColor(60, 60, 70));
     constexpr double kLabelW = 60, kLabelH = 18;
     std::unordered_map<std::int64_t, std::vector<QRectF>> labelled;

@@ -27,9 +27,9 @@ struct MapSceneFeature {
     QString instanceLabel;
     QColor colour;
     double areaM2 = 0;
-    QString frameIds;      // "0, 1, 4"
-    double meanScore = 0;  // NaN when unknown
-    QPainterPath path;     // odd-even fill: holes cut out
+    QString frameIds;                        // "0, 1, 4"
+    double meanScore = 0;                    // NaN when unknown
+    QPainterPath path;                       // odd-even fill: holes cut out
     Qt::BrushStyle fill = Qt::SolidPattern;  // hatched: a change between flights (the team map)
 };
 

@@ -35,7 +35,8 @@ ProcessResult processFlight(const Flight& flight, const SpectralLibrary& library
     // frames can be read.
     const FramePose& first = flight.frames.front().pose;
     live.mapZone = UtmZone::forPoint(first.latitudeDeg, first.longitudeDeg);
-    if (!flight.dem.empty()) live.terrain = std::make_shared<DemTerrain>(flight.resolve(flight.dem), *live.mapZone);
+    if (!flight.dem.empty())
+        live.terrain = std::make_shared<DemTerrain>(flight.resolve(flight.dem), *live.mapZone);
     LiveRunner runner(source, library, registry, live, feedback);
     LiveResult run = runner.run();
 

@@ -42,7 +42,8 @@
 //                                           any CRS), relative like "cube": frames are georeferenced on it,
 //                                           their height above ground from altitudeM minus the terrain
 //                                           (heightAglM, still required, is then not read)
-//     "radiometry": {                       version 2, optional: what the cube values are (calibrate/radiometry.h)
+//     "radiometry": {                       version 2, optional: what the cube values are
+//     (calibrate/radiometry.h)
 //       "cubeValues": "raw",                "raw" (digital numbers), "reflectance" or "unknown" (default)
 //       "reflectanceBy": "Cuvis SDK",       optional, with "reflectance": who made the cubes reflectance
 //       "calibration": {                    optional, with "raw": raw counts to reflectance, per band b
@@ -115,17 +116,17 @@ struct Flight {
     std::string name;
     FlightCamera camera;
     std::vector<FlightFrame> frames;
-    std::filesystem::path truth;    // empty when the flight has none
-    std::filesystem::path library;  // empty when the flight has none
-    std::filesystem::path dem;      // the terrain to georeference on; empty: flat ground
-    Radiometry radiometry;          // empty for a version 1 flight
+    std::filesystem::path truth;                     // empty when the flight has none
+    std::filesystem::path library;                   // empty when the flight has none
+    std::filesystem::path dem;                       // the terrain to georeference on; empty: flat ground
+    Radiometry radiometry;                           // empty for a version 1 flight
     std::optional<FlightImportRecord> importRecord;  // written, not read back (see "import" above)
     // The flight file this was read from or saved to (empty for one built in memory): relative paths in the
     // flight are relative to its folder.
     std::filesystem::path file;
 
-    // A path from the flight (cube, truth, library, dem) as a usable path: absolute ones as they are, relative
-    // ones against the flight file's folder.
+    // A path from the flight (cube, truth, library, dem) as a usable path: absolute ones as they are,
+    // relative ones against the flight file's folder.
     std::filesystem::path resolve(const std::filesystem::path& relative) const;
     std::filesystem::path cubePath(const FlightFrame& frame) const { return resolve(frame.cube); }
     // The frame with this id, or null.

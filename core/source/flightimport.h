@@ -43,7 +43,7 @@ struct FlightImport {
     TimeOffsetEstimate timeOffset;
     FramePoseSet poses;  // kept and left out (left out also for being at or below the take-off height)
     std::int64_t trackStartUtcUs = 0, trackEndUtcUs = 0;
-    double trackLengthM = 0;            // horizontal, along the log's positions
+    double trackLengthM = 0;  // horizontal, along the log's positions
     // The log's positions (glitches removed): the track the workstation's Import Flight dialog draws.
     std::vector<LogPositionSample> trackPositions;
     std::vector<std::string> warnings;  // the log's and the track's

@@ -135,21 +135,24 @@ CameraRecord readTelemetry(const fs::path& csvPath, std::optional<double> fovDeg
         frame.cube = row.cell("cube");
         if (frame.cube.empty()) fail("'cube' is empty");
         if (row.cell("time_utc").empty())
-            fail("frame " + std::to_string(frame.id) + " has no 'time_utc' (every frame needs the camera's time)");
+            fail("frame " + std::to_string(frame.id) +
+                 " has no 'time_utc' (every frame needs the camera's time)");
         const auto time = parseUtcTime(row.cell("time_utc"));
         if (!time) fail("'time_utc' is not ISO-8601 with a zone: \"" + row.cell("time_utc") + "\"");
         frame.timeUtcMs = *time;
         const std::vector<CameraRecordFrame>& frames = telemetry.frames;
         if (!frames.empty() && frame.timeUtcMs < frames.back().frame.timeUtcMs)
             fail("'time_utc' " + row.cell("time_utc") + " is before line " +
-                 std::to_string(previousTimeLine) + "'s (" +
-                 formatUtcTime(frames.back().frame.timeUtcMs) + "): rows must be in time order");
+                 std::to_string(previousTimeLine) + "'s (" + formatUtcTime(frames.back().frame.timeUtcMs) +
+                 "): rows must be in time order");
         previousTimeLine = lineNo;
-        entry.hasGps = !cameraRecord || !row.cell("latitude_deg").empty() || !row.cell("longitude_deg").empty();
+        entry.hasGps =
+            !cameraRecord || !row.cell("latitude_deg").empty() || !row.cell("longitude_deg").empty();
         if (entry.hasGps) {
             frame.pose.latitudeDeg = row.numberIn("latitude_deg", -90, 90, "[-90, 90]");
             frame.pose.longitudeDeg = row.numberIn("longitude_deg", -180, 180, "[-180, 180]");
-            if (!cameraRecord || !row.cell("altitude_m").empty()) frame.pose.altitudeM = row.number("altitude_m");
+            if (!cameraRecord || !row.cell("altitude_m").empty())
+                frame.pose.altitudeM = row.number("altitude_m");
         }
         if (!cameraRecord) {
             frame.pose.heightAglM = row.number("height_agl_m");

@@ -235,11 +235,12 @@ TEST_F(Cuvis, TheLiveCameraNeedsItsReferencesAndCalibration) {
         LiveOptions live;
         Radiometry calibrated;
         calibrated.cubeValues = CubeValues::RawCounts;
-        calibrated.calibration = StoredCalibration{CalibrationMethod::WhiteReference,
-                                                   {std::vector<double>(12, 0.0), std::vector<double>(12, 1e-3),
-                                                    std::vector<double>(12, 0.0), std::nullopt},
-                                                   {},
-                                                   "test"};
+        calibrated.calibration =
+            StoredCalibration{CalibrationMethod::WhiteReference,
+                              {std::vector<double>(12, 0.0), std::vector<double>(12, 1e-3),
+                               std::vector<double>(12, 0.0), std::nullopt},
+                              {},
+                              "test"};
         live.radiometry = calibrated;
         const PluginRegistry registry;
         SpectralLibrary library;

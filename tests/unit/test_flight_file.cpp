@@ -4,8 +4,8 @@
 #include <fstream>
 #include <string>
 
-#include "source/flight.h"
 #include "errors.h"
+#include "source/flight.h"
 #include "testdata.h"
 #include "util/error.h"
 
@@ -98,7 +98,8 @@ TEST(FlightFile, RoundTripIsExact) {
     EXPECT_EQ(flightToJson(loaded), flightToJson(flight));
 }
 
-// The camera's bands to leave out travel in the flight (version 2); a list that does not parse names the field.
+// The camera's bands to leave out travel in the flight (version 2); a list that does not parse names the
+// field.
 TEST(FlightFile, TheCamerasBandSelectionRoundTrips) {
     test::TempDir dir;
     Flight flight = sampleFlight(dir.path());
