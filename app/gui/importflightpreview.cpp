@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "geo/framegeoreferencer.h"
+#include "pipeline/flightprocessor.h"
 #include "util/error.h"
 
 namespace spectramap::gui {
@@ -13,11 +14,9 @@ MapScene importScene(const FlightImport& import, std::vector<std::string>* notDr
     MapScene scene;
     const Flight& flight = import.flight;
     if (flight.frames.empty()) return scene;
-    // The zone and terrain processing takes (pipeline/flightprocessor.cpp): the first frame's zone.
-    const FramePose& first = flight.frames.front().pose;
-    scene.zone = UtmZone::forPoint(first.latitudeDeg, first.longitudeDeg);
-    std::shared_ptr<const Terrain> terrain;
-    if (!flight.dem.empty()) terrain = std::make_shared<DemTerrain>(flight.resolve(flight.dem), scene.zone);
+    // The zone and terrain processing takes.
+    scene.zone = processingZone(flight);
+    const std::shared_ptr<const Terrain> terrain = processingTerrain(flight, scene.zone);
     for (const LogPositionSample& p : import.trackPositions) {
         const UtmPoint point = scene.zone.forward(p.latitudeDeg, p.longitudeDeg);
         scene.track << QPointF(point.eastingM, point.northingM);

@@ -47,8 +47,7 @@ QString changeText(const QString& fromClass, const QString& toClass) {
 TeamMapData TeamMapData::fromContents(const StoreContents& contents, const QString& storeDisplayName) {
     TeamMapData data;
     data.store = storeDisplayName;
-    if (contents.epsg > 32600 && contents.epsg <= 32760)
-        data.zone = UtmZone{contents.epsg % 100, contents.epsg < 32700};
+    if (const auto zone = UtmZone::fromEpsg(contents.epsg)) data.zone = *zone;
     std::map<std::string, std::size_t> index;
     for (const FlightSummary& s : contents.flights) {
         TeamMapFlight f;
@@ -64,7 +63,9 @@ TeamMapData TeamMapData::fromContents(const StoreContents& contents, const QStri
         index[s.record.flightId] = data.flights.size();
         data.flights.push_back(std::move(f));
     }
+    std::map<std::pair<std::string, std::string>, std::string> colourOf;  // (flight, class) -> colour
     for (const StoredFeature& sf : contents.features) {
+        colourOf.emplace(std::make_pair(sf.flightId, sf.className), sf.colour);
         const auto it = index.find(sf.flightId);
         if (it == index.end()) continue;
         MapSceneFeature f = sceneFeature(sf.classId, sf.className, sf.colour, sf.areaM2, sf.geometry);
@@ -87,12 +88,8 @@ TeamMapData TeamMapData::fromContents(const StoreContents& contents, const QStri
     }
     for (const ClassChange& c : contents.changes) {
         // The newer class's colour, hatched: where the ground now shows that class.
-        std::string colour;
-        for (const StoredFeature& sf : contents.features)
-            if (sf.flightId == c.toFlight && sf.className == c.toClass) {
-                colour = sf.colour;
-                break;
-            }
+        const auto found = colourOf.find({c.toFlight, c.toClass});
+        const std::string colour = found == colourOf.end() ? std::string() : found->second;
         MapSceneFeature f = sceneFeature(c.toClassId, c.toClass, colour, c.areaM2, c.geometry);
         const TeamMapChange row{QString::fromStdString(c.fromFlight), QString::fromStdString(c.toFlight),
                                 QString::fromStdString(c.fromClass), QString::fromStdString(c.toClass),

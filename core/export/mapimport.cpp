@@ -76,9 +76,10 @@ SemanticMap readMapGeoPackage(const std::filesystem::path& path) {
     const OGRSpatialReference* srs = features->GetSpatialRef();
     const char* code = srs ? srs->GetAuthorityCode(nullptr) : nullptr;
     const int epsg = code ? std::atoi(code) : 0;
-    if (!((epsg > 32600 && epsg <= 32660) || (epsg > 32700 && epsg <= 32760)))
+    const std::optional<UtmZone> mapZone = UtmZone::fromEpsg(epsg);
+    if (!mapZone)
         throw Error(where + ": the map CRS is not a WGS 84 / UTM zone (EPSG " + std::to_string(epsg) + ")");
-    const UtmZone zone{epsg % 100, epsg < 32700};
+    const UtmZone zone = *mapZone;
 
     std::vector<MapFootprint> storedFootprints;
     {

@@ -15,6 +15,16 @@ int ProcessResult::failedFrames() const {
     return n;
 }
 
+UtmZone processingZone(const Flight& flight) {
+    const FramePose& first = flight.frames.front().pose;
+    return UtmZone::forPoint(first.latitudeDeg, first.longitudeDeg);
+}
+
+std::shared_ptr<const Terrain> processingTerrain(const Flight& flight, const UtmZone& zone) {
+    if (flight.dem.empty()) return nullptr;
+    return std::make_shared<DemTerrain>(flight.resolve(flight.dem), zone);
+}
+
 ProcessResult processFlight(const Flight& flight, const SpectralLibrary& library,
                             const PluginRegistry& registry, const PipelineOptions& options,
                             RunFeedback* feedback) {
@@ -31,12 +41,8 @@ ProcessResult processFlight(const Flight& flight, const SpectralLibrary& library
     live.overflow = QueueOverflow::WaitForRoom;
     live.lockstep = true;
     live.stopAtFirstError = !options.keepGoing;
-    // The first frame's zone for the whole flight, so a flight across a zone edge stays in one CRS, whichever
-    // frames can be read.
-    const FramePose& first = flight.frames.front().pose;
-    live.mapZone = UtmZone::forPoint(first.latitudeDeg, first.longitudeDeg);
-    if (!flight.dem.empty())
-        live.terrain = std::make_shared<DemTerrain>(flight.resolve(flight.dem), *live.mapZone);
+    live.mapZone = processingZone(flight);
+    live.terrain = processingTerrain(flight, *live.mapZone);
     LiveRunner runner(source, library, registry, live, feedback);
     LiveResult run = runner.run();
 

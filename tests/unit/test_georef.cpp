@@ -128,6 +128,18 @@ TEST(Georef, PitchAndRollMoveTheViewForwardAndRight) {
     EXPECT_THROW(horizon.toMap(100, 0), Error);  // 80 + 17.5 deg: above the horizon
 }
 
+TEST(UtmZoneEpsg, OnlyWgs84UtmCodesGiveAZoneAndRoundTrip) {
+    for (int zone = 1; zone <= 60; ++zone)
+        for (const bool north : {true, false}) {
+            const auto back = UtmZone::fromEpsg(UtmZone{zone, north}.epsg());
+            ASSERT_TRUE(back.has_value());
+            EXPECT_EQ(back->zone, zone);
+            EXPECT_EQ(back->northernHemisphere, north);
+        }
+    for (const int notUtm : {0, 4326, 32600, 32661, 32700, 32761, 3857, 25832})
+        EXPECT_FALSE(UtmZone::fromEpsg(notUtm));
+}
+
 TEST(Georef, ZoneEdgeKeepsTheFirstFramesZone) {
     EXPECT_EQ(UtmZone::forPoint(30, -96.0001).zone, 14);
     EXPECT_EQ(UtmZone::forPoint(30, -95.9999).zone, 15);
