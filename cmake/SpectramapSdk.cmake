@@ -14,7 +14,7 @@ set(SPECTRAMAP_SDK_HEADERS
     calibrate/radiometry.h calibrate/radiometriccalibration.h
     cube/cube.h cube/cubemetadata.h cube/labelimage.h cube/sampletype.h geo/pose.h
     source/camerarecord.h source/flight.h source/framesource.h source/sourcerequest.h
-    util/error.h util/feedback.h util/parallel.h util/utctime.h)
+    util/error.h util/fileerror.h util/feedback.h util/parallel.h util/utctime.h)
 foreach(header ${SPECTRAMAP_SDK_HEADERS})
   get_filename_component(folder ${header} DIRECTORY)
   install(FILES ${PROJECT_SOURCE_DIR}/core/${header} DESTINATION ${SPECTRAMAP_SDK_INCLUDE_DIR}/${folder}

@@ -9,6 +9,7 @@
 #include "source/flightimport.h"
 #include "source/telemetrycsv.h"
 #include "util/error.h"
+#include "util/fileerror.h"
 
 namespace spectramap::cli {
 
@@ -58,7 +59,7 @@ FlightImport importSession(const std::filesystem::path& session, const SourceOpt
         record = registry.readCameraRecord(kSessionSourcePluginId, request);
     } catch (const Error& e) {
         throwFileError(session, std::string("reading its camera record through ") + kSessionSourcePluginId +
-                                    ": " + e.what());
+                                    ": " + problemWithout(e, session));
     }
     // The record names the session as it was given: relative to here.
     return importFlight(record, session, std::filesystem::current_path(), logPath, options);

@@ -2,6 +2,7 @@
 
 #include "plugin/pluginregistry.h"
 #include "util/error.h"
+#include "util/fileerror.h"
 
 namespace spectramap {
 
@@ -11,14 +12,20 @@ PluginSessionFrames::PluginSessionFrames(const PluginRegistry& registry, SourceO
 PluginSessionFrames::~PluginSessionFrames() = default;
 
 Cube PluginSessionFrames::read(const std::filesystem::path& session, const FlightFrame& frame) {
+    try {
+        return readFrom(session, frame);
+    } catch (const Error& e) {
+        throw Error(problemWithout(e, session));  // the caller names the frame and the session
+    }
+}
+
+Cube PluginSessionFrames::readFrom(const std::filesystem::path& session, const FlightFrame& frame) {
     if (!source_ || open_ != session) {
         source_.reset();
         SourceRequest request;
         request.path = session;
         request.timing = ReplayTiming::AsFastAsPossible;
-        // The flight has the poses (the drone's log); this one only stands in where a measurement has no GPS
-        // or distance of its own, and the replay replaces every frame's pose with the flight's.
-        request.pose = frame.pose;
+        request.cubesOnly = true;  // the flight has the poses (the drone's log): the replay sets them
         request.fovDeg = frame.pose.fovDeg;
         request.options = options_;
         source_ = registry_.openSource(kSessionSourcePluginId, request);
@@ -26,11 +33,7 @@ Cube PluginSessionFrames::read(const std::filesystem::path& session, const Fligh
         open_ = session;
     }
     const int index = *frame.sessionFrame;
-    const std::optional<int> count = source_->capabilities().frameCount;
-    if (count && index >= *count)
-        throw Error("the session has measurements 0.." + std::to_string(*count - 1) + ", not " +
-                    std::to_string(index));
-    source_->seek(index);
+    source_->seek(index);  // says which measurements the session has
     Frame read;
     if (source_->next(0, read) != NextStatus::Frame || read.id != index)
         throw Error("the session has no measurement " + std::to_string(index) + " (a gap in the recording)");

@@ -109,6 +109,7 @@ FlightImport importFlight(const CameraRecord& telemetry, const fs::path& recordF
     flight.file = options.flightFile;
     flight.name = telemetry.name;
     flight.camera = telemetry.camera;
+    flight.radiometry = telemetry.radiometry;
     const double takeoffAltitudeMslM = track.positions().front().altitudeMslM;
     std::unique_ptr<DemTerrain> terrain;
     if (!options.demPath.empty()) {

@@ -14,7 +14,8 @@ class SessionFrameReader {
   public:
     virtual ~SessionFrameReader() = default;
     // The cube of measurement frame.sessionFrame of the session `session` (frame.cube, resolved). Throws
-    // Error for a frame that cannot be read.
+    // Error for a frame that cannot be read, not naming the session: the caller names the frame and it
+    // (sessionFrameName), once.
     virtual Cube read(const std::filesystem::path& session, const FlightFrame& frame) = 0;
 };
 

@@ -42,6 +42,9 @@ struct SourceRequest {
     // Where a recording knows too little: a single cube's pose, a session's field of view.
     std::optional<FramePose> pose;
     std::optional<double> fovDeg;
+    // Cubes only, the poses come from elsewhere (an imported flight's session frames: the drone's log): a
+    // frame without a position or height of its own is no error, its pose is left unset.
+    bool cubesOnly = false;
 
     CubeDepth depth = CubeDepth::Bits8;  // for cameras that deliver 12-bit raw data
     SourceOptions options;               // the plugin's declared settings

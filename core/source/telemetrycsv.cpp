@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cube/cubereader.h"
+#include "source/headerradiometry.h"
 #include "spectral/import/importcommon.h"
 #include "util/error.h"
 #include "util/inputfile.h"
@@ -191,6 +192,8 @@ CameraRecord readTelemetry(const fs::path& csvPath, std::optional<double> fovDeg
     telemetry.camera.heightPx = info.height;
     telemetry.camera.bands = info.bands;
     telemetry.camera.fovDeg = first.pose.fovDeg;
+    // What the values are, from the first cube's header like the size.
+    telemetry.radiometry = headerRadiometry(info.metadata, info.sampleType);
     return telemetry;
 }
 
@@ -202,6 +205,7 @@ Flight loadTelemetryCsv(const fs::path& csvPath, std::optional<double> fovDeg) {
     flight.file = csvPath;
     flight.name = csvPath.parent_path().filename().string();
     flight.camera = telemetry.camera;
+    flight.radiometry = telemetry.radiometry;
     for (CameraRecordFrame& entry : telemetry.frames) flight.frames.push_back(std::move(entry.frame));
     validateFlight(flight, csvPath, true);
     return flight;

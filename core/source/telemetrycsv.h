@@ -12,7 +12,8 @@
 // height_agl_m > 0, heading_deg clockwise from north in [-180, 360] (0..360 and -180..180 both occur),
 // fov_deg in (0, 180); `fov_deg` may be left out when the caller gives a field of view; `id` is a whole
 // number, unique, default the row number from 0; `integration_ms`, the exposure time, > 0 (optional). The
-// camera's size and bands come from the first cube's header. The result is validated like a flight file
+// camera's size and bands come from the first cube's header, and so does what the values are where the
+// header says (source/headerradiometry.h; else unknown). The result is validated like a flight file
 // (every cube exists).
 #include <filesystem>
 #include <optional>

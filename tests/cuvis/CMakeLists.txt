@@ -49,12 +49,29 @@ add_test(NAME cuvis.cli.session-process COMMAND ${expect} 0 "11 of 11 frames"
          -- ${session_cli} process --flight ${session_work}/imported.json --library ${session_work}/demo/library.json
          ${session_settings} --out ${session_work}/map.gpkg)
 set_tests_properties(cuvis.cli.session-process PROPERTIES FIXTURES_REQUIRED "cuvis_import_session;cuvis_session_imported")
-add_test(NAME cuvis.cli.session-import-missing COMMAND ${expect} 1 "none[.]cu3s: .*no such session file"
+# The file named once: the import's context, then the plugin's reason.
+add_test(NAME cuvis.cli.session-import-missing COMMAND ${expect} 1
+         "^spectramap-cli: [^ ]*/none[.]cu3s: reading its camera record through sources[.]cuvis: no such session file$"
          -- ${session_cli} flight import --frames ${session_work}/none.cu3s --log ${session_work}/log.ulg
          ${session_settings})
 add_test(NAME cuvis.cli.session-import-not-frames COMMAND ${expect} 2
          "log[.]ulg: neither a folder of frames [(]with telemetry[.]csv[)] nor a camera session file [(][.]cu3s[)]"
          -- ${session_cli} flight import --frames ${session_work}/log.ulg --log ${session_work}/log.ulg)
+# Without the Cuvis plugin (only the product's plugins on the path): importing a session and processing a
+# session flight fail naming sources.cuvis and the file.
+set(no_cuvis_cli ${CMAKE_COMMAND} -E env "SPECTRAMAP_PLUGIN_PATH=${SPECTRAMAP_PLUGIN_BUILD_DIR}"
+    $<TARGET_FILE:spectramap-cli>)
+add_test(NAME cuvis.cli.session-import-without-plugin COMMAND ${expect} 1
+         "^spectramap-cli: [^ ]*/flight[.]cu3s: reading its camera record through sources[.]cuvis: no source plugin with id 'sources[.]cuvis'"
+         -- ${no_cuvis_cli} flight import --frames ${session_work}/flight.cu3s --log ${session_work}/log.ulg
+         --out ${session_work}/without-plugin.json)
+add_test(NAME cuvis.cli.session-process-without-plugin COMMAND ${expect} 1
+         "^spectramap-cli: frame 0 [(][^ ]*/flight[.]cu3s #0[)]: no source plugin with id 'sources[.]cuvis'"
+         -- ${no_cuvis_cli} process --flight ${session_work}/imported.json --library ${session_work}/demo/library.json
+         --out ${session_work}/without-plugin.gpkg)
+set_tests_properties(cuvis.cli.session-process-without-plugin PROPERTIES FIXTURES_REQUIRED
+                     "cuvis_import_session;cuvis_session_imported")
 set_tests_properties(cuvis.cli.session-import cuvis.cli.session-import-kept cuvis.cli.session-import-left-out
                      cuvis.cli.session-import-missing cuvis.cli.session-import-not-frames
+                     cuvis.cli.session-import-without-plugin
                      PROPERTIES FIXTURES_REQUIRED cuvis_import_session)

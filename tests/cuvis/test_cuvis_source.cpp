@@ -157,7 +157,7 @@ TEST_F(Cuvis, ErrorsCarryTheSdkMessage) {
     EXPECT_TRUE(contains(errorOf([&] { cuvis::openCuvisSource(r); }), "none.cu3s: no such session file"));
     r.path = dir_->path() / "demo" / "flight.json";
     const std::string message = errorOf([&] { cuvis::openCuvisSource(r); });
-    EXPECT_TRUE(contains(message, "opening session"));
+    EXPECT_TRUE(contains(message, "opening the session"));
     EXPECT_TRUE(contains(message, "status -1"));
     EXPECT_TRUE(contains(message, "could not open session file"));
     fakecuvis::failNext("cuvis_session_file_get_mesu", "disk read error");
@@ -186,7 +186,30 @@ TEST_F(Cuvis, AMeasurementWithoutGpsOrDistanceIsRefusedNamingIt) {
     ASSERT_EQ(source->next(100, frame), NextStatus::Frame);
     EXPECT_DOUBLE_EQ(frame.pose.heightAglM, 30);
     EXPECT_TRUE(contains(errorOf([&] { source->next(100, frame); }),
-                         "nogps.cu3s #1: Cuvis: the measurement has no GPS"));
+                         "nogps.cu3s: measurement 1: Cuvis: the measurement has no GPS"));
+}
+
+// A caller with the poses from elsewhere (an imported flight's session frames) asks for the cubes only: a
+// measurement without GPS or distance is then no error, and no pose is made up for it.
+TEST_F(Cuvis, CubesOnlyReadsMeasurementsWithoutGpsOrDistance) {
+    const fs::path path = dir_->path() / "cubesonly.cu3s";
+    const std::string cube = demo_->flight.cubePath(demo_->flight.frames[0]).string();
+    writeJson(path, {{"fake_cuvis_session", 1},
+                     {"frames", QJsonArray{QJsonObject{{"cube", QString::fromStdString(cube)}},
+                                           QJsonObject{{"cube", QString::fromStdString(cube)}}}}});
+    SourceRequest r = request();
+    r.path = path;
+    EXPECT_TRUE(contains(errorOf([&] { cuvis::openCuvisSource(r); }), "has no GPS position"));
+    r.cubesOnly = true;
+    auto source = cuvis::openCuvisSource(r);
+    source->start();
+    Frame frame;
+    for (int i = 0; i < 2; ++i) {
+        ASSERT_EQ(source->next(100, frame), NextStatus::Frame) << "measurement " << i;
+        EXPECT_EQ(frame.cube.byteSize(), demoCube(0).byteSize());
+        EXPECT_EQ(frame.pose.latitudeDeg, 0);
+        EXPECT_EQ(frame.pose.heightAglM, 0) << "left to the caller";
+    }
 }
 
 TEST_F(Cuvis, TheSimulatedCameraCapturesContinuouslyWithTimeoutsAndLostFrames) {
@@ -401,6 +424,90 @@ TEST_F(Cuvis, ASessionIsImportedAndProcessedThroughThePlugin) {
     }
 }
 
+std::size_t occurrences(const std::string& text, const std::string& word) {
+    std::size_t n = 0;
+    for (std::size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) ++n;
+    return n;
+}
+
+// What the session's processing mode made of the values goes into the camera record and from there into
+// the imported flight, as the session source says it (raw counts; reflectance the SDK made).
+TEST_F(Cuvis, AnImportedSessionSaysWhatItsValuesAre) {
+    const PluginRegistry registry(fakeCuvisSearchPath());
+    for (const char* mode : {"raw", "reflectance"}) {
+        SCOPED_TRACE(mode);
+        test::TempDir work;
+        const DemoFlightResult demo = generateDemoFlight(test::importCaseDemoOptions(), work / "demo");
+        const fs::path session = test::writeImportSession(demo.flight, work.path(), {3}, 0, mode);
+        SourceRequest r = request();
+        r.path = session;
+        const CameraRecord record = registry.readCameraRecord("sources.cuvis", r);
+        r.cubesOnly = true;  // as a flight's session frames are read: the session has no distances
+        const auto source = registry.openSource("sources.cuvis", r);
+        EXPECT_EQ(record.radiometry.cubeValues, source->radiometry().cubeValues) << "as the source says";
+        EXPECT_EQ(record.radiometry.reflectanceBy, source->radiometry().reflectanceBy);
+
+        FlightImportOptions options;
+        options.flightFile = work / "flight.json";
+        const FlightImport import =
+            importFlight(record, session, fs::current_path(), work / "log.ulg", options);
+        saveFlight(import.flight, options.flightFile);
+        const Flight loaded = loadFlight(options.flightFile);
+        EXPECT_STREQ(cubeValuesName(loaded.radiometry.cubeValues), mode);
+        EXPECT_EQ(loaded.radiometry.reflectanceBy,
+                  std::string(mode) == "reflectance" ? "Cuvis SDK, reflectance processing" : "");
+        EXPECT_FALSE(loaded.radiometry.calibration);
+    }
+}
+
+// A session's errors name the file once, whoever reads it: the plugin's camera record, and a flight's
+// session frame (the replay names the frame and the session, the plugin's reason follows).
+TEST_F(Cuvis, SessionErrorsNameTheFileOnce) {
+    test::TempDir work;
+    const PluginRegistry registry(fakeCuvisSearchPath());
+    SourceRequest r = request();
+    auto recordError = [&](const fs::path& path) {
+        r.path = path;
+        return errorOf([&] { registry.readCameraRecord("sources.cuvis", r); });
+    };
+    EXPECT_EQ(recordError(work / "none.cu3s"), (work / "none.cu3s").string() + ": no such session file");
+    writeJson(
+        work / "untimed.cu3s",
+        {{"fake_cuvis_session", 1},
+         {"frames",
+          QJsonArray{QJsonObject{
+              {"cube", QString::fromStdString(demo_->flight.cubePath(demo_->flight.frames[0]).string())}}}}});
+    EXPECT_EQ(recordError(work / "untimed.cu3s"),
+              (work / "untimed.cu3s").string() + ": measurement 0 has no capture time");
+    // The SDK's failure (the fake in this binary, not in the registry's plugin).
+    fakecuvis::failNext("cuvis_session_file_get_mesu", "disk error");
+    r.path = session();
+    const std::string failed = errorOf([&] { cuvis::readSessionRecord(r); });
+    EXPECT_EQ(occurrences(failed, "flight.cu3s"), 1u) << failed;
+    EXPECT_TRUE(contains(failed, session().string() + ": Cuvis: reading measurement 0 failed")) << failed;
+    EXPECT_TRUE(contains(failed, "disk error")) << failed;
+
+    // A flight's frame of a session the plugin cannot open: the replay names the frame and the session.
+    const fs::path gaps = work / "gaps.cu3s";
+    writeJson(gaps, {{"fake_cuvis_session", 1}, {"frames", QJsonArray{QJsonObject{{"dropped", true}}}}});
+    Flight flight;
+    flight.file = work / "flight.json";
+    flight.camera = demo_->flight.camera;
+    FlightFrame frame = demo_->flight.frames[0];
+    frame.cube = gaps;
+    frame.sessionFrame = 0;
+    flight.frames.push_back(frame);
+    PipelineOptions pipeline;
+    pipeline.classify.threads = 1;
+    pipeline.sessionSourceOptions["settings-dir"] = settings().string();
+    const std::string frameError =
+        errorOf([&] { processFlight(flight, demo_->library, registry, pipeline); });
+    EXPECT_EQ(occurrences(frameError, "gaps.cu3s"), 1u) << frameError;
+    EXPECT_TRUE(
+        contains(frameError, "frame 0 (" + gaps.string() + " #0): the session has no readable measurement"))
+        << frameError;
+}
+
 // Bad sessions are errors naming the file; a session frame the plugin cannot read (a gap, no plugin) names
 // the frame, the session and the measurement.
 TEST_F(Cuvis, SessionImportAndReadErrorsNameTheFileAndFrame) {
@@ -416,7 +523,7 @@ TEST_F(Cuvis, SessionImportAndReadErrorsNameTheFileAndFrame) {
     EXPECT_TRUE(contains(recordError(work / "empty.cu3s"), "empty.cu3s: the session has no measurements"));
     std::ofstream(work / "text.cu3s") << "not a session";
     const std::string notSession = recordError(work / "text.cu3s");
-    EXPECT_TRUE(contains(notSession, "opening session")) << notSession;
+    EXPECT_TRUE(contains(notSession, "opening the session")) << notSession;
     EXPECT_TRUE(contains(notSession, "text.cu3s")) << notSession;
     EXPECT_TRUE(
         contains(recordError(dir_->path() / "demo" / "flight.json"), "not a Cuvis session file (.cu3s)"));

@@ -4,11 +4,13 @@
 // (GPS time - 2.5 s), beside the drone's log OUT/log.ulg. Measurement 1 is a gap, so demo frame i is
 // measurement i + (i > 0); measurement 6 (demo frame 5) holds raw data only; the frames listed in noGps have
 // no GPS fix (the time sync wants 10 fixes); lastFrameLateS moves the last frame's camera time that much
-// later (and takes its fix away): a frame the log does not cover.
+// later (and takes its fix away): a frame the log does not cover. processingMode: the session's (the fake's
+// "processing_mode": raw, reflectance, ...).
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <string>
 
 #include "importcase.h"
 
@@ -21,12 +23,14 @@ inline int importSessionMeasurement(std::size_t demoIndex) {
 
 inline std::filesystem::path writeImportSession(const Flight& flight, const std::filesystem::path& dir,
                                                 const std::set<std::size_t>& noGps = {3},
-                                                double lastFrameLateS = 0) {
+                                                double lastFrameLateS = 0,
+                                                const std::string& processingMode = "raw") {
     writeImportCase(flight, dir);
     const std::filesystem::path session = dir / "flight.cu3s";
     std::ofstream out(session);
     out.precision(12);
-    out << "{ \"fake_cuvis_session\": 1, \"fps\": 4, \"frames\": [\n";
+    out << "{ \"fake_cuvis_session\": 1, \"fps\": 4, \"processing_mode\": \"" << processingMode
+        << "\", \"frames\": [\n";
     for (std::size_t i = 0; i < flight.frames.size(); ++i) {
         const FlightFrame& frame = flight.frames[i];
         const bool last = i + 1 == flight.frames.size();

@@ -200,6 +200,37 @@ TEST_F(FlightImportCase, OffsetTheFixesCannotTellIsRefusedWithTheReason) {
     EXPECT_TRUE(test::contains(error, "; give --time-offset-s"));
 }
 
+// A folder's record says what the values are only where the cubes' headers say it: the demo's 8-bit cubes
+// say nothing (unknown, not taken for raw counts); cubes whose headers say reflectance give a reflectance
+// flight, read back so.
+TEST_F(FlightImportCase, AFoldersRadiometryIsWhatTheCubesHeadersSay) {
+    test::TempDir dir;
+    test::writeImportCase(demo(), dir.path());
+    FlightImportOptions options;
+    options.flightFile = dir / "flight.json";
+    EXPECT_EQ(importFlight(dir / "frames", dir / "log.ulg", options).flight.radiometry.cubeValues,
+              CubeValues::Unknown);
+
+    test::TempDir reflectance;
+    std::filesystem::copy(demo().file.parent_path(), reflectance / "demo",
+                          std::filesystem::copy_options::recursive);
+    Flight copied = demo();
+    copied.file = reflectance / "demo" / demo().file.filename();
+    for (const FlightFrame& frame : copied.frames) {
+        std::filesystem::path header = copied.cubePath(frame);
+        header.replace_extension(".hdr");
+        std::ofstream(header, std::ios::app) << "data units = Reflectance\nreflectance scale factor = 255\n";
+    }
+    test::writeImportCase(copied, reflectance.path());
+    options.flightFile = reflectance / "flight.json";
+    const FlightImport import = importFlight(reflectance / "frames", reflectance / "log.ulg", options);
+    EXPECT_EQ(import.flight.radiometry.cubeValues, CubeValues::Reflectance);
+    saveFlight(import.flight, options.flightFile);
+    const Flight loaded = loadFlight(options.flightFile);
+    EXPECT_EQ(loaded.radiometry.cubeValues, CubeValues::Reflectance);
+    EXPECT_EQ(loaded.radiometry.reflectanceBy, "as the cubes' headers say");
+}
+
 TEST(FlightImport, HeightAboveGroundIsTheLogsHeightOverTakeoffElseTheAltitudeDifference) {
     FramePoseResult pose;
     pose.altitudeMslM = 131;

@@ -8,6 +8,7 @@
 #include "cuvissettings.h"
 #include "util/clock.h"
 #include "util/error.h"
+#include "util/fileerror.h"
 #include "util/timing.h"
 
 // The SDK header (or the tests' fake): macros, unscoped enumerators. Kept to this file.
@@ -84,6 +85,53 @@ void createSessionProcessing(const Session& session, Proc& proc) {
 #endif
 }
 
+// A measurement saved without its cube (no full export) is processed first, into raw counts with the
+// session's references (proc is set up on first use); one with its cube is left as it is.
+void ensureCube(const Session& session, Proc& proc, CUVIS_MESU mesu, const std::string& what) {
+    CUVIS_IMBUFFER probe{};
+    if (cuvis_measurement_get_data_image(mesu, CUVIS_MESU_CUBE_KEY, &probe) == status_ok) return;
+    if (!proc) {
+        createSessionProcessing(session, proc);
+        check(cuvis_proc_cont_set_args(proc.get(), CUVIS_PROC_ARGS{Cube_Raw, 0}), "processing setup");
+    }
+    check(cuvis_proc_cont_apply(proc.get(), mesu), "processing " + what);
+}
+
+// What the camera recorded of a measurement itself: its metadata and its GPS fix, where it has one.
+struct MeasurementFix {
+    CUVIS_MESU_METADATA meta{};
+    bool hasGps = false;
+    CUVIS_GPS gps{};
+    // The capture time, else the fix's time; 0 without either.
+    std::int64_t timeUtcMs() const {
+        return static_cast<std::int64_t>(meta.capture_time != 0 ? meta.capture_time : hasGps ? gps.time : 0);
+    }
+    void placeAt(FramePose& pose) const {
+        pose.latitudeDeg = gps.latitude;  // the struct has longitude first
+        pose.longitudeDeg = gps.longitude;
+        pose.altitudeM = gps.altitude;
+    }
+};
+MeasurementFix readFix(CUVIS_MESU mesu, const std::string& what) {
+    MeasurementFix fix;
+    check(cuvis_measurement_get_metadata(mesu, &fix.meta), "reading the metadata of " + what);
+    fix.hasGps = cuvis_measurement_get_data_gps(mesu, CUVIS_MESU_GPS_KEY, &fix.gps) == status_ok;
+    return fix;
+}
+
+// Runs read, naming `file` in what it throws once: an Error that does not name it becomes a FileError.
+template <class Read>
+auto readingFile(const std::filesystem::path& file, Read&& read) {
+    try {
+        return read();
+    } catch (const FileError& e) {
+        if (e.path() == file) throw;
+        throwFileError(file, e.what());
+    } catch (const Error& e) {
+        throwFileError(file, e.what());
+    }
+}
+
 CUVIS_PROCESSING_MODE sdkMode(CameraProcessing mode) {
     switch (mode) {
         case CameraProcessing::Raw:
@@ -140,16 +188,14 @@ void readMeasurement(CUVIS_MESU mesu, const CuvisRequest& request, bool rawData,
     if (buffer.wavelength)
         for (int b = 0; b < c; ++b) frame.cube.metadata().wavelengthsNm.push_back(buffer.wavelength[b]);
 
-    CUVIS_MESU_METADATA meta{};
-    check(cuvis_measurement_get_metadata(mesu, &meta), "reading the measurement's metadata");
-    CUVIS_GPS gps{};
-    const bool hasGps = cuvis_measurement_get_data_gps(mesu, CUVIS_MESU_GPS_KEY, &gps) == status_ok;
-    if (hasGps) {
-        frame.pose.latitudeDeg = gps.latitude;  // the struct has longitude first
-        frame.pose.longitudeDeg = gps.longitude;
-        frame.pose.altitudeM = gps.altitude;
+    const MeasurementFix fix = readFix(mesu, "the measurement");
+    const CUVIS_MESU_METADATA& meta = fix.meta;
+    if (fix.hasGps) {
+        fix.placeAt(frame.pose);
+    } else if (request.cubesOnly) {
+        // The caller has the poses (an imported flight's session frames: the drone's log).
     } else if (request.pose) {
-        // A caller that has the pose from elsewhere (an imported flight's session frames: the drone's log).
+        // A caller that gives the pose (--pose) for a session without GPS.
         frame.pose.latitudeDeg = request.pose->latitudeDeg;
         frame.pose.longitudeDeg = request.pose->longitudeDeg;
         frame.pose.altitudeM = request.pose->altitudeM;
@@ -160,15 +206,13 @@ void readMeasurement(CUVIS_MESU mesu, const CuvisRequest& request, bool rawData,
     // caller's pose.
     frame.pose.heightAglM = meta.distance > 0 ? meta.distance / 1000.0 : request.camera.heightAglM;
     if (!(frame.pose.heightAglM > 0) && request.pose) frame.pose.heightAglM = request.pose->heightAglM;
-    if (!(frame.pose.heightAglM > 0))
+    if (!(frame.pose.heightAglM > 0) && !request.cubesOnly)
         throw Error(
             "Cuvis: the measurement has no distance estimate: give the height above ground (option "
             "height-agl)");
     frame.pose.headingDeg = request.pose ? request.pose->headingDeg : 0;  // Cuvis records no heading
     frame.pose.fovDeg = request.fovDeg.value_or(kDefaultFovDeg);
-    frame.timeUtcMs = static_cast<std::int64_t>(meta.capture_time != 0 ? meta.capture_time
-                                                : hasGps               ? gps.time
-                                                                       : 0);
+    frame.timeUtcMs = fix.timeUtcMs();
     frame.id = static_cast<int>(meta.measurement_frame_id);
     if (meta.integration_time > 0) frame.integrationMs = meta.integration_time;
     // The SDK's reflectance is scaled: 10000 is 100 %. Said in the cube's metadata, so a reflectance
@@ -212,23 +256,25 @@ FlightCamera cameraFor(const Frame& first, const SourceRequest& request) {
 // A recorded session: every measurement in order (gaps counted as lost), paced like a replay.
 class SessionSource : public FrameSource {
   public:
+    // Throws FileError naming the session (once).
     explicit SessionSource(const CuvisRequest& request) : request_(request) {
-        initOnce(request.camera.settingsDir);
-        check(cuvis_session_file_load(request.path.string().c_str(), session_.out()),
-              "opening session " + request.path.string());
-        CUVIS_INT size = 0;
-        check(cuvis_session_file_get_size(session_.get(), session_item_type_frames, &size),
-              "counting frames");
-        count_ = size;
-        double fps = 0;
-        if (cuvis_session_file_get_fps(session_.get(), &fps) == status_ok && fps > 0) fpsHz_ = fps;
-        // The first frame gives the image size; some sessions hold raw data only and need processing.
-        for (int i = 0; i < count_ && !camera_.widthPx; ++i) {
-            Frame first;
-            if (read(i, first)) camera_ = cameraFor(first, request_);
-        }
-        if (!camera_.widthPx)
-            throw Error(request.path.string() + ": the session has no readable measurement");
+        readingFile(request.path, [&] {
+            initOnce(request.camera.settingsDir);
+            check(cuvis_session_file_load(request.path.string().c_str(), session_.out()),
+                  "opening the session");
+            CUVIS_INT size = 0;
+            check(cuvis_session_file_get_size(session_.get(), session_item_type_frames, &size),
+                  "counting frames");
+            count_ = size;
+            double fps = 0;
+            if (cuvis_session_file_get_fps(session_.get(), &fps) == status_ok && fps > 0) fpsHz_ = fps;
+            // The first frame gives the image size; some sessions hold raw data only and need processing.
+            for (int i = 0; i < count_ && !camera_.widthPx; ++i) {
+                Frame first;
+                if (read(i, first)) camera_ = cameraFor(first, request_);
+            }
+            if (!camera_.widthPx) throw Error("the session has no readable measurement");
+        });
         lost_ = 0;  // gaps met while probing are counted when the run passes them
     }
     std::string description() const override {
@@ -252,8 +298,9 @@ class SessionSource : public FrameSource {
     void stop() override { running_ = false; }
     void seek(int index) override {
         if (index < 0 || index >= count_)
-            throw Error("cannot seek to frame " + std::to_string(index) + ": the session has frames 0.." +
-                        std::to_string(count_ - 1));
+            throwFileError(request_.path, "cannot seek to measurement " + std::to_string(index) +
+                                              ": the session has measurements 0.." +
+                                              std::to_string(count_ - 1));
         index_ = index;
         restartClock();
     }
@@ -276,36 +323,29 @@ class SessionSource : public FrameSource {
     }
 
   private:
-    // False for a gap in the recording.
+    // False for a gap in the recording. Throws FileError naming the session and the measurement.
     bool read(int index, Frame& frame) {
-        Mesu mesu;
-        const CUVIS_STATUS status =
-            cuvis_session_file_get_mesu(session_.get(), index, session_item_type_frames, mesu.out());
-        if (status == status_no_measurement) {
-            ++lost_;
-            return false;
-        }
-        check(status, "reading measurement " + std::to_string(index) + " of " + request_.path.string());
-        CUVIS_IMBUFFER probe{};
-        if (cuvis_measurement_get_data_image(mesu.get(), CUVIS_MESU_CUBE_KEY, &probe) != status_ok) {
-            // Saved without full export: process it first, with the session's references.
-            if (!proc_) {
-                createSessionProcessing(session_, proc_);
-                check(cuvis_proc_cont_set_args(proc_.get(), CUVIS_PROC_ARGS{Cube_Raw, 0}),
-                      "processing setup");
+        return readingFile(request_.path, [&] {
+            const std::string measurement = "measurement " + std::to_string(index);
+            try {
+                Mesu mesu;
+                const CUVIS_STATUS status =
+                    cuvis_session_file_get_mesu(session_.get(), index, session_item_type_frames, mesu.out());
+                if (status == status_no_measurement) {
+                    ++lost_;
+                    return false;
+                }
+                check(status, "reading the measurement");
+                ensureCube(session_, proc_, mesu.get(), "the measurement");
+                CUVIS_PROCESSING_MODE mode = Cube_Raw;
+                readMeasurement(mesu.get(), request_, true, frame, &mode);
+                if (!radiometry_) radiometry_ = radiometryOf(mode);  // the session's, from its first frame
+            } catch (const Error& e) {
+                throw Error(measurement + ": " + e.what());
             }
-            check(cuvis_proc_cont_apply(proc_.get(), mesu.get()),
-                  "processing measurement " + std::to_string(index));
-        }
-        try {
-            CUVIS_PROCESSING_MODE mode = Cube_Raw;
-            readMeasurement(mesu.get(), request_, true, frame, &mode);
-            if (!radiometry_) radiometry_ = radiometryOf(mode);  // the session's, from its first frame
-        } catch (const Error& e) {
-            throw Error(request_.path.string() + " #" + std::to_string(index) + ": " + e.what());
-        }
-        frame.origin = request_.path.string() + " #" + std::to_string(index);
-        return true;
+            frame.origin = request_.path.string() + " #" + std::to_string(index);
+            return true;
+        });
     }
     // Waits until the frame is due (recorded capture times, fixed rate or not at all). A long recorded gap
     // is waited out in one go.
@@ -345,12 +385,13 @@ class SessionSource : public FrameSource {
 };
 
 // The session's camera record: every measurement's index, capture time and GPS fix (where it has one),
-// without copying or converting a cube; the first measurement's image gives the camera's size.
+// without copying or converting a cube; the first measurement's image gives the camera's size, and its
+// processing mode what the values are (as SessionSource says, which reads the same first measurement).
+// Throws Error without naming the file (readSessionRecord names it).
 CameraRecord readRecord(const CuvisRequest& request) {
-    const std::string name = request.path.string();
     initOnce(request.camera.settingsDir);
     Session session;
-    check(cuvis_session_file_load(name.c_str(), session.out()), "opening session " + name);
+    check(cuvis_session_file_load(request.path.string().c_str(), session.out()), "opening the session");
     CUVIS_INT size = 0;
     check(cuvis_session_file_get_size(session.get(), session_item_type_frames, &size), "counting frames");
     CameraRecord record;
@@ -361,49 +402,39 @@ CameraRecord readRecord(const CuvisRequest& request) {
     record.camera.fovDeg = request.fovDeg.value_or(kDefaultFovDeg);
     Proc proc;
     for (int index = 0; index < size; ++index) {
-        const std::string where = name + " #" + std::to_string(index);
+        const std::string measurement = "measurement " + std::to_string(index);
         Mesu mesu;
         const CUVIS_STATUS status =
             cuvis_session_file_get_mesu(session.get(), index, session_item_type_frames, mesu.out());
         if (status == status_no_measurement) continue;  // a gap: no frame
-        check(status, "reading measurement " + std::to_string(index) + " of " + name);
-        CUVIS_MESU_METADATA meta{};
-        check(cuvis_measurement_get_metadata(mesu.get(), &meta), "reading the metadata of " + where);
+        check(status, "reading " + measurement);
+        const bool first = !record.camera.widthPx;
+        // Raw data only: the first measurement is processed for the size, the others are not.
+        if (first) ensureCube(session, proc, mesu.get(), measurement);
+        const MeasurementFix fix = readFix(mesu.get(), measurement);
         CameraRecordFrame entry;
         FlightFrame& frame = entry.frame;
         frame.id = index;  // session order, as the session source numbers its frames
         frame.cube = request.path;
         frame.sessionFrame = index;
         frame.pose.fovDeg = record.camera.fovDeg;
-        if (meta.integration_time > 0) frame.integrationMs = meta.integration_time;
-        CUVIS_GPS gps{};
-        entry.hasGps = cuvis_measurement_get_data_gps(mesu.get(), CUVIS_MESU_GPS_KEY, &gps) == status_ok;
-        if (entry.hasGps) {
-            frame.pose.latitudeDeg = gps.latitude;
-            frame.pose.longitudeDeg = gps.longitude;
-            frame.pose.altitudeM = gps.altitude;
-        }
-        frame.timeUtcMs = static_cast<std::int64_t>(meta.capture_time != 0 ? meta.capture_time
-                                                    : entry.hasGps         ? gps.time
-                                                                           : 0);
-        if (frame.timeUtcMs == 0) throw Error(where + ": the measurement has no capture time");
-        if (!record.camera.widthPx) {
+        if (fix.meta.integration_time > 0) frame.integrationMs = fix.meta.integration_time;
+        entry.hasGps = fix.hasGps;
+        if (fix.hasGps) fix.placeAt(frame.pose);
+        frame.timeUtcMs = fix.timeUtcMs();
+        if (frame.timeUtcMs == 0) throw Error(measurement + " has no capture time");
+        if (first) {
             CUVIS_IMBUFFER image{};
-            if (cuvis_measurement_get_data_image(mesu.get(), CUVIS_MESU_CUBE_KEY, &image) != status_ok) {
-                // Raw data only: one measurement is processed for the size, the others are not.
-                createSessionProcessing(session, proc);
-                check(cuvis_proc_cont_set_args(proc.get(), CUVIS_PROC_ARGS{Cube_Raw, 0}), "processing setup");
-                check(cuvis_proc_cont_apply(proc.get(), mesu.get()), "processing " + where);
-                check(cuvis_measurement_get_data_image(mesu.get(), CUVIS_MESU_CUBE_KEY, &image),
-                      "reading the cube of " + where);
-            }
+            check(cuvis_measurement_get_data_image(mesu.get(), CUVIS_MESU_CUBE_KEY, &image),
+                  "reading the cube of " + measurement);
             record.camera.widthPx = static_cast<int>(image.width);
             record.camera.heightPx = static_cast<int>(image.height);
             record.camera.bands = static_cast<int>(image.channels);
+            record.radiometry = radiometryOf(fix.meta.processing_mode);
         }
         record.frames.push_back(std::move(entry));
     }
-    if (record.frames.empty()) throw Error(name + ": the session has no measurements");
+    if (record.frames.empty()) throw Error("the session has no measurements");
     return record;
 }
 
@@ -569,8 +600,8 @@ CameraRecord readSessionRecord(const SourceRequest& plainRequest) {
                     sourceTargetName(request.target));
     std::error_code ec;
     if (!std::filesystem::is_regular_file(request.path, ec))
-        throw Error(request.path.string() + ": no such session file");
-    return readRecord(request);
+        throwFileError(request.path, "no such session file");
+    return readingFile(request.path, [&] { return readRecord(request); });
 }
 
 std::unique_ptr<FrameSource> openCuvisSource(const SourceRequest& plainRequest) {
@@ -578,7 +609,7 @@ std::unique_ptr<FrameSource> openCuvisSource(const SourceRequest& plainRequest) 
     if (request.target == SourceRequest::Target::Camera) return std::make_unique<CameraSource>(request);
     std::error_code ec;
     if (!std::filesystem::is_regular_file(request.path, ec))
-        throw Error(request.path.string() + ": no such session file");
+        throwFileError(request.path, "no such session file");
     if (request.target == SourceRequest::Target::SimulatedCamera)
         return std::make_unique<CameraSource>(request);
     return std::make_unique<SessionSource>(request);

@@ -30,6 +30,7 @@ struct FakeFrame {
     CUVIS_TIMESTAMP captureTimeMs = 0;
     double distanceMm = -1;
     double integrationMs = 0;
+    CUVIS_PROCESSING_MODE processingMode = Cube_Raw;  // of the stored cube: the session's
 };
 
 struct FakeSession {
@@ -120,9 +121,15 @@ std::shared_ptr<FakeSession> readSession(const std::string& path) {
         f.constantValue = json.value("value").toInt();
         session->frames.push_back(f);
     }
+    const QString mode = json.value("processing_mode").toString("raw");
+    const CUVIS_PROCESSING_MODE processingMode = mode == "reflectance" ? Cube_Reflectance
+                                                 : mode == "dark"      ? Cube_DarkSubtract
+                                                 : mode == "radiance"  ? Cube_SpectralRadiance
+                                                                       : Cube_Raw;
     for (const auto& v : json.value("frames").toArray()) {
         const QJsonObject o = v.toObject();
         FakeFrame f;
+        f.processingMode = processingMode;
         f.dropped = o.value("dropped").toBool(false);
         f.storedCube = o.value("stored_cube").toBool(true);
         f.cube = folder / o.value("cube").toString().toStdString();
@@ -167,14 +174,24 @@ int makeMesu(const FakeFrame& frame, int frameId) {
         for (double nm : cube.metadata().wavelengthsNm)
             m->wavelengths.push_back(static_cast<std::uint32_t>(nm + 0.5));
     }
-    if (frame.storedCube) setCubeFromRaw(*m);
+    if (frame.storedCube && frame.processingMode == Cube_Reflectance) {
+        // As the SDK's reflectance: 10000 is 100 %, here the 8-bit cube's DN / 255.
+        std::vector<float> v(m->raw.size());
+        for (std::size_t i = 0; i < v.size(); ++i) v[i] = 10000.0f * (m->raw[i] / 16) / 255;
+        m->cubeBytes.resize(v.size() * 4);
+        std::memcpy(m->cubeBytes.data(), v.data(), m->cubeBytes.size());
+        m->cubeFormat = imbuffer_format_float;
+        m->hasCube = true;
+    } else if (frame.storedCube) {
+        setCubeFromRaw(*m);
+    }
     m->hasGps = frame.hasGps;
     m->gps = frame.gps;
     m->meta.capture_time = frame.captureTimeMs;
     m->meta.distance = frame.distanceMm;
     m->meta.integration_time = frame.integrationMs;
     m->meta.measurement_frame_id = static_cast<CUVIS_SIZE>(frameId);
-    m->meta.processing_mode = Cube_Raw;
+    m->meta.processing_mode = frame.storedCube ? frame.processingMode : Cube_Raw;  // raw data only
     std::strncpy(m->meta.product_name, "Ultris X20 Plus (fake)", CUVIS_MAXBUF - 1);
     const int handle = state().nextHandle++;
     state().mesus[handle] = m;
@@ -471,6 +488,7 @@ CUVIS_STATUS cuvis_proc_cont_apply(CUVIS_PROC_CONT proc, CUVIS_MESU mesu) {
     switch (p->second.args.processing_mode) {
         case Cube_Raw:
             setCubeFromRaw(out);
+            out.meta.processing_mode = Cube_Raw;
             return status_ok;
         case Cube_DarkSubtract: {
             if (!refs.count(Reference_Dark)) return fail("processing mode needs a dark reference");

@@ -4,6 +4,8 @@
 // A fake session file (.cu3s) is JSON:
 //   { "fake_cuvis_session": 1,
 //     "fps": 4,                                   optional: recorded in internal mode
+//     "processing_mode": "reflectance",           optional, the stored cubes' (raw, dark, reflectance as
+//                                                 float, 10000 = 100 %, radiance); default raw
 //     "frames": [ { "cube": "frames/frame_000.img",   an 8-bit ENVI cube, relative to the session file;
 //                                                      the raw 12-bit data is its DN x 16
 //                   "dropped": false,                 a gap: get_mesu says status_no_measurement

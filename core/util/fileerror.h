@@ -1,0 +1,27 @@
+#pragma once
+// The Error that throwFileError throws: "<path>: <problem>", with the parts kept, so a caller whose own
+// message names the file already ("frame 3 (flight.cu3s #3): ...") takes the problem alone and the file is
+// named once.
+#include <exception>
+#include <filesystem>
+#include <string>
+
+#include "util/error.h"
+
+namespace spectramap {
+
+class FileError : public Error {
+  public:
+    FileError(const std::filesystem::path& path, const std::string& problem);
+    const std::filesystem::path& path() const { return path_; }
+    const std::string& problem() const { return problem_; }
+
+  private:
+    std::filesystem::path path_;
+    std::string problem_;
+};
+
+// What e says without naming `path`: the problem of a FileError about that file, else the whole message.
+std::string problemWithout(const std::exception& e, const std::filesystem::path& path);
+
+}  // namespace spectramap
