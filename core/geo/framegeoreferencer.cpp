@@ -107,18 +107,23 @@ UtmPoint FrameGeoreferencer::toMap(double xPx, double yPx) const {
     return terrain_ ? onTerrain(xPx, yPx) : onFlatGround(xPx, yPx, pose_.heightAglM);
 }
 
-void FrameGeoreferencer::appendGroundPath(std::vector<UtmPoint>& out, double x0, double y0, double x1,
-                                          double y1) const {
-    const UtmPoint start = toMap(x0, y0);
+namespace {
+
+// appendGroundPath with the segment's start on the ground already, and its end where known (a ring's next
+// vertex): over a terrain each ray march costs a walk along the ray.
+void appendEdge(const FrameGeoreferencer& georef, std::vector<UtmPoint>& out, ImagePointPx a, ImagePointPx b,
+                const UtmPoint& start, const UtmPoint* end) {
     out.push_back(start);
-    if (!terrain_) return;
-    const int pieces = static_cast<int>(std::ceil(std::hypot(x1 - x0, y1 - y0) / kTerrainVertexSpacingPx));
+    if (!georef.terrain()) return;
+    const int pieces =
+        static_cast<int>(std::ceil(std::hypot(b.x - a.x, b.y - a.y) / kTerrainVertexSpacingPx));
     if (pieces < 2) return;
     std::vector<UtmPoint> path{start};
-    for (int k = 1; k <= pieces; ++k) {
+    for (int k = 1; k < pieces; ++k) {
         const double f = double(k) / pieces;
-        path.push_back(k == pieces ? toMap(x1, y1) : toMap(x0 + f * (x1 - x0), y0 + f * (y1 - y0)));
+        path.push_back(georef.toMap(a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)));
     }
+    path.push_back(end ? *end : georef.toMap(b.x, b.y));
     // Distance of p from the line through a and b.
     const auto offLine = [](const UtmPoint& a, const UtmPoint& b, const UtmPoint& p) {
         const double dx = b.eastingM - a.eastingM, dy = b.northingM - a.northingM;
@@ -138,6 +143,24 @@ void FrameGeoreferencer::appendGroundPath(std::vector<UtmPoint>& out, double x0,
     }
 }
 
+}  // namespace
+
+void FrameGeoreferencer::appendGroundPath(std::vector<UtmPoint>& out, double x0, double y0, double x1,
+                                          double y1) const {
+    appendEdge(*this, out, {x0, y0}, {x1, y1}, toMap(x0, y0), nullptr);
+}
+
+void FrameGeoreferencer::appendGroundRing(std::vector<UtmPoint>& out,
+                                          const std::vector<ImagePointPx>& ring) const {
+    std::vector<UtmPoint> vertices;
+    vertices.reserve(ring.size());
+    for (const ImagePointPx& p : ring) vertices.push_back(toMap(p.x, p.y));
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+        const std::size_t next = (i + 1) % ring.size();
+        appendEdge(*this, out, ring[i], ring[next], vertices[i], &vertices[next]);
+    }
+}
+
 std::array<UtmPoint, 4> FrameGeoreferencer::footprint() const {
     const double w = camera_.widthPx, hgt = camera_.heightPx;
     return {toMap(0, 0), toMap(w, 0), toMap(w, hgt), toMap(0, hgt)};
@@ -146,10 +169,7 @@ std::array<UtmPoint, 4> FrameGeoreferencer::footprint() const {
 std::vector<UtmPoint> FrameGeoreferencer::groundOutline() const {
     const double w = camera_.widthPx, h = camera_.heightPx;
     std::vector<UtmPoint> outline;
-    appendGroundPath(outline, 0, 0, w, 0);
-    appendGroundPath(outline, w, 0, w, h);
-    appendGroundPath(outline, w, h, 0, h);
-    appendGroundPath(outline, 0, h, 0, 0);
+    appendGroundRing(outline, {{0, 0}, {w, 0}, {w, h}, {0, h}});
     return outline;
 }
 

@@ -33,6 +33,11 @@ inline constexpr double kTerrainVertexSpacingPx = 8.0;
 // the map's 1 mm snapping grid (SemanticMap::kGridM).
 inline constexpr double kTerrainCollinearM = 1e-4;
 
+// A point of the image in pixel-corner coordinates.
+struct ImagePointPx {
+    double x = 0, y = 0;
+};
+
 class FrameGeoreferencer {
   public:
     // Throws Error for an invalid camera or a pose without positive height. With a terrain: the pose needs
@@ -54,6 +59,9 @@ class FrameGeoreferencer {
     // least every kTerrainVertexSpacingPx, less those within kTerrainCollinearM of the line through the
     // vertices kept around them (planar ground keeps no more vertices than flat ground).
     void appendGroundPath(std::vector<UtmPoint>& out, double x0, double y0, double x1, double y1) const;
+    // The ground path of a closed image ring (its vertices in order, not closed), edge by edge as
+    // appendGroundPath, each vertex's ray marched once (it ends one edge and starts the next).
+    void appendGroundRing(std::vector<UtmPoint>& out, const std::vector<ImagePointPx>& ring) const;
     // The image's four corners on the ground: top-left, top-right, bottom-right, bottom-left (clockwise in
     // the image, so clockwise on the map too).
     std::array<UtmPoint, 4> footprint() const;
@@ -61,7 +69,7 @@ class FrameGeoreferencer {
     // with appendGroundPath's vertices between them. Exactly footprint() on flat ground (and on planar
     // terrain); over a curved terrain the curved edges, so the map does not give the frame ground it does
     // not see (or take from it ground it sees).
-    std::vector<UtmPoint> groundOutline() const;
+    std::vector<UtmPoint> groundOutline() const;  // appendGroundRing of the corners
     // The ground centre of the image (the nadir for a nadir camera).
     UtmPoint centre() const { return toMap(camera_.cxPx(), camera_.cyPx()); }
     // Ground sampling distance at the image centre: metres per pixel across the width (mean of both axes);

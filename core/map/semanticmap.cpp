@@ -310,12 +310,17 @@ std::vector<int> SemanticMap::footprintsNear(const OGREnvelope& envelope) const 
     return {indices.begin(), indices.end()};
 }
 
-AddFrameStats SemanticMap::addFrame(const MapFootprint& footprint, const std::vector<FramePolygon>& polygons,
-                                    double minAreaM2) {
+CheckedFootprint SemanticMap::checkedFootprint(MapFootprint footprint) {
+    checkFootprint(footprint);
+    return CheckedFootprint(std::move(footprint));
+}
+
+AddFrameStats SemanticMap::addFrame(const CheckedFootprint& checked,
+                                    const std::vector<FramePolygon>& polygons, double minAreaM2) {
+    const MapFootprint& footprint = checked.footprint();
     for (const MapFootprint& f : footprints_)
         if (f.frameId == footprint.frameId)
             throw Error("semantic map: frame " + std::to_string(footprint.frameId) + " was already added");
-    checkFootprint(footprint);
     AddFrameStats stats;
     const GridOverlay grid(kGridM);
     const OGRPolygon footprintPolygon = footprint.polygon();

@@ -98,6 +98,18 @@ struct AddFrameStats {
     int sliversDropped = 0;    // such parts with no neighbour along a line (unknown ground around them)
 };
 
+// A footprint SemanticMap::checkedFootprint passed: addFrame takes it without checking it again (a frame's
+// footprint is checked before the frame's work is done, then added).
+class CheckedFootprint {
+  public:
+    const MapFootprint& footprint() const { return footprint_; }
+
+  private:
+    friend class SemanticMap;
+    explicit CheckedFootprint(MapFootprint footprint) : footprint_(std::move(footprint)) {}
+    MapFootprint footprint_;
+};
+
 class SemanticMap {
   public:
     // classes: names, labels and colours by class id (polygons of an unknown id get "class <id>").
@@ -122,13 +134,19 @@ class SemanticMap {
     // Throws Error("frame <id>: ...") for a footprint outline with non-finite or fewer than 3 vertices, one
     // that crosses itself, or one wider than kMaxFootprintM.
     static void checkFootprint(const MapFootprint& footprint);
+    // The same check, the footprint kept as checked for addFrame.
+    static CheckedFootprint checkedFootprint(MapFootprint footprint);
 
     // Adds one frame (footprint.outline: a simple ring, convex or not). A part narrower than
     // kSliverWidthPx pixels of footprint.gsdM, or one the clip to the frame's cell leaves under minAreaM2
     // (the area filter), goes to the neighbour it shares the longest boundary with. Throws Error for a frame
     // id already in the map.
-    AddFrameStats addFrame(const MapFootprint& footprint, const std::vector<FramePolygon>& polygons,
+    AddFrameStats addFrame(const CheckedFootprint& footprint, const std::vector<FramePolygon>& polygons,
                            double minAreaM2 = 0);
+    AddFrameStats addFrame(const MapFootprint& footprint, const std::vector<FramePolygon>& polygons,
+                           double minAreaM2 = 0) {
+        return addFrame(checkedFootprint(footprint), polygons, minAreaM2);
+    }
 
     // A map as it was stored (read back from a GeoPackage): its footprints and features taken as they are
     // (already clipped and merged), indexed for further frames. Throws Error for repeated ids.

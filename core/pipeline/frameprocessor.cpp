@@ -13,19 +13,18 @@ namespace spectramap {
 
 namespace {
 
-// Over a terrain a straight image edge is a curve on the ground: appendGroundPath densifies it (flat ground
+// Over a terrain a straight image edge is a curve on the ground: appendGroundRing densifies it (flat ground
 // maps lines to lines: the vertices alone, exactly).
 OGRPolygon groundPolygon(const GridPolygon& polygon, const FrameGeoreferencer& georef) {
     OGRPolygon out;
     std::vector<UtmPoint> points;
+    std::vector<ImagePointPx> imageRing;
     for (const Ring& ring : polygon.rings) {
         if (ring.size() < 3) continue;
         points.clear();
-        for (std::size_t i = 0; i < ring.size(); ++i) {
-            const GridPoint& a = ring[i];
-            const GridPoint& b = ring[(i + 1) % ring.size()];
-            georef.appendGroundPath(points, a.x, a.y, b.x, b.y);
-        }
+        imageRing.clear();
+        for (const GridPoint& p : ring) imageRing.push_back({double(p.x), double(p.y)});
+        georef.appendGroundRing(points, imageRing);
         auto* r = new OGRLinearRing();
         r->setNumPoints(static_cast<int>(points.size()) + 1, FALSE);
         for (std::size_t i = 0; i <= points.size(); ++i) {
@@ -82,7 +81,7 @@ FrameOutcome FrameProcessor::process(const Cube& cube, const FlightCamera& fligh
     footprint.gsdM = georef.gsdM();
     footprint.centre = georef.centre();
     footprint.outline = georef.groundOutline();
-    SemanticMap::checkFootprint(footprint);
+    const CheckedFootprint checked = SemanticMap::checkedFootprint(std::move(footprint));
     // The pixels' ground size follows the camera's height over the ground its axis meets: over a terrain
     // (the pose's heightAglM is not read), and on flat ground, where it is the pose's heightAglM.
     const FrameGeometry geometry{cube.width(), cube.height(), georef.axisHeightM(), camera.fovXDeg,
@@ -126,7 +125,7 @@ FrameOutcome FrameProcessor::process(const Cube& cube, const FlightCamera& fligh
     throwIfCanceled(feedback);  // the last point before the map changes
 
     watch.restart();
-    outcome.stitch = map.addFrame(footprint, ground, options_.segment.minAreaM2);
+    outcome.stitch = map.addFrame(checked, ground, options_.segment.minAreaM2);
     t.stitchingMs += watch.elapsedMs();
     outcome.ok = true;
     return outcome;

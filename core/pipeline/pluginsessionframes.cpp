@@ -2,7 +2,6 @@
 
 #include "plugin/pluginregistry.h"
 #include "util/error.h"
-#include "util/fileerror.h"
 
 namespace spectramap {
 
@@ -12,14 +11,6 @@ PluginSessionFrames::PluginSessionFrames(const PluginRegistry& registry, SourceO
 PluginSessionFrames::~PluginSessionFrames() = default;
 
 Cube PluginSessionFrames::read(const std::filesystem::path& session, const FlightFrame& frame) {
-    try {
-        return readFrom(session, frame);
-    } catch (const Error& e) {
-        throw Error(problemWithout(e, session));  // the caller names the frame and the session
-    }
-}
-
-Cube PluginSessionFrames::readFrom(const std::filesystem::path& session, const FlightFrame& frame) {
     if (!source_ || open_ != session) {
         source_.reset();
         SourceRequest request;

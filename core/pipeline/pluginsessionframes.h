@@ -20,12 +20,10 @@ class PluginSessionFrames : public SessionFrameReader {
     PluginSessionFrames(const PluginRegistry& registry, SourceOptions options);
     ~PluginSessionFrames() override;
     // Throws Error: the plugin is not loaded, the session cannot be opened, the measurement is a gap or past
-    // the session's end; the message does not name the session (the caller names the frame).
+    // the session's end; the plugin's errors name the session as throwFileError does.
     Cube read(const std::filesystem::path& session, const FlightFrame& frame) override;
 
   private:
-    Cube readFrom(const std::filesystem::path& session, const FlightFrame& frame);
-
     const PluginRegistry& registry_;
     SourceOptions options_;
     std::filesystem::path open_;  // the session source_ reads

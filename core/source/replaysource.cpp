@@ -7,6 +7,7 @@
 #include "cube/cubebufferpool.h"
 #include "cube/cubereader.h"
 #include "util/error.h"
+#include "util/fileerror.h"
 
 namespace spectramap {
 
@@ -168,7 +169,8 @@ NextStatus ReplaySource::next(int timeoutMs, Frame& frame) {
         checkFrameBands(flight_, recorded, cube.bands());
     } catch (const std::exception& e) {
         throw FrameReadError(recorded.id + static_cast<int>(pass_) * idStride_,
-                             "frame " + std::to_string(recorded.id) + " (" + origin + "): " + e.what());
+                             "frame " + std::to_string(recorded.id) + " (" + origin +
+                                 "): " + problemWithout(e, cubePath));  // the file named once
     }
     const double readMs = clock_->nowMs() - readStartMs;
     clock_->sleepForMs(dueMs - clock_->nowMs());

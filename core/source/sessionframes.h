@@ -14,8 +14,8 @@ class SessionFrameReader {
   public:
     virtual ~SessionFrameReader() = default;
     // The cube of measurement frame.sessionFrame of the session `session` (frame.cube, resolved). Throws
-    // Error for a frame that cannot be read, not naming the session: the caller names the frame and it
-    // (sessionFrameName), once.
+    // Error for a frame that cannot be read; one that names the session does so as throwFileError does
+    // (util/fileerror.h), so the replay, which names the frame and the session, names it once.
     virtual Cube read(const std::filesystem::path& session, const FlightFrame& frame) = 0;
 };
 

@@ -257,6 +257,19 @@ class MapStore::Session {
 
     // The flights, oldest first, with their areas per class (MapStore::listFlights).
     std::vector<FlightSummary> flightSummaries() {
+        std::map<std::string, FlightSummary> byId = flightRecords();
+        OGRLayer* features = layer(kMapFeaturesLayer);
+        features->ResetReading();
+        features->SetIgnoredFields(std::vector<const char*>{"OGR_GEOMETRY", nullptr}.data());
+        while (std::unique_ptr<OGRFeature> f{features->GetNextFeature()})
+            countFeature(byId, f->GetFieldAsString("flight_id"), f->GetFieldAsString("class_name"),
+                         f->GetFieldAsDouble("area_m2"));
+        features->SetIgnoredFields(nullptr);
+        return inEndOrder(std::move(byId));
+    }
+
+    // The flights layer's records by flight id, without their features' counts yet.
+    std::map<std::string, FlightSummary> flightRecords() {
         std::map<std::string, FlightSummary> byId;
         OGRLayer* flights = layer(kStoreFlightsLayer);
         flights->ResetReading();
@@ -276,16 +289,17 @@ class MapStore::Session {
             r.processedAtUtcMs = parseUtcTime(f->GetFieldAsString("processed_at")).value_or(0);
             byId[r.flightId].record = r;
         }
-        OGRLayer* features = layer(kMapFeaturesLayer);
-        features->ResetReading();
-        features->SetIgnoredFields(std::vector<const char*>{"OGR_GEOMETRY", nullptr}.data());
-        while (std::unique_ptr<OGRFeature> f{features->GetNextFeature()}) {
-            auto it = byId.find(f->GetFieldAsString("flight_id"));
-            if (it == byId.end()) continue;
-            it->second.featureCount += 1;
-            it->second.classAreasM2[f->GetFieldAsString("class_name")] += f->GetFieldAsDouble("area_m2");
-        }
-        features->SetIgnoredFields(nullptr);
+        return byId;
+    }
+    // One feature into its flight's summary (a feature of no stored flight counts nowhere).
+    static void countFeature(std::map<std::string, FlightSummary>& byId, const std::string& flightId,
+                             const std::string& className, double areaM2) {
+        auto it = byId.find(flightId);
+        if (it == byId.end()) return;
+        it->second.featureCount += 1;
+        it->second.classAreasM2[className] += areaM2;
+    }
+    static std::vector<FlightSummary> inEndOrder(std::map<std::string, FlightSummary> byId) {
         std::vector<FlightSummary> out;
         for (auto& [id, s] : byId) out.push_back(std::move(s));
         std::stable_sort(out.begin(), out.end(), [](const FlightSummary& a, const FlightSummary& b) {
@@ -549,14 +563,19 @@ std::vector<ClassChange> MapStore::changesBetween(const std::string& older, cons
 StoreContents MapStore::readContents() {
     auto session = begin(false);
     StoreContents out;
-    out.flights = session->flightSummaries();
+    // One pass over the features: the summaries' counts and areas and the features themselves.
+    std::map<std::string, FlightSummary> flights = session->flightRecords();
     OGRLayer* features = session->layer(kMapFeaturesLayer);
     out.epsg = epsgOf(features->GetSpatialRef());
     features->ResetReading();
-    while (std::unique_ptr<OGRFeature> f{features->GetNextFeature()})
+    while (std::unique_ptr<OGRFeature> f{features->GetNextFeature()}) {
         out.features.push_back({f->GetFieldAsString("flight_id"), f->GetFieldAsInteger("class_id"),
                                 f->GetFieldAsString("class_name"), f->GetFieldAsString("colour"),
                                 f->GetFieldAsDouble("area_m2"), multiPolygonOf(f->GetGeometryRef())});
+        const StoredFeature& added = out.features.back();
+        Session::countFeature(flights, added.flightId, added.className, added.areaM2);
+    }
+    out.flights = Session::inEndOrder(std::move(flights));
     OGRLayer* footprints = session->layer(kMapFootprintsLayer);
     footprints->ResetReading();
     while (std::unique_ptr<OGRFeature> f{footprints->GetNextFeature()})

@@ -146,8 +146,10 @@ TEST_F(Replay, AFrameThatCannotBeReadIsNamedAndSkipped) {
     Frame frame;
     ASSERT_EQ(source.next(0, frame), NextStatus::Frame);
     const std::string message = errorOf([&] { source.next(0, frame); });
-    EXPECT_TRUE(contains(message, "missing.img"));
-    EXPECT_TRUE(contains(message, "frame " + std::to_string(broken.frames[1].id)));
+    EXPECT_TRUE(contains(message, "frame " + std::to_string(broken.frames[1].id) + " (" +
+                                      (dir / "missing.img").string() + "): "))
+        << message;
+    EXPECT_EQ(message.find("missing.img"), message.rfind("missing.img")) << "named once: " << message;
     ASSERT_EQ(source.next(0, frame), NextStatus::Frame);
     EXPECT_EQ(frame.id, broken.frames[2].id);
 }

@@ -379,6 +379,43 @@ TEST(TerrainGeoref, NadirCameraOverABankAndATiltedPlane) {
         << m;
 }
 
+// The outline marches each ray once: a corner ends one edge and starts the next, and is marched for one of
+// them. Its terrain queries are those of the corners and the edges' densified points, each mapped once.
+TEST(TerrainGeoref, TheGroundOutlineMarchesEachRayOnce) {
+    const CameraModel camera = CameraModel::fromFov(40, 24, 35);
+    const CameraPose pose{30.63, -96.48, 40, 10, 2, -1, 130};
+    const UtmPoint nadir = kZone14.forward(30.63, -96.48);
+    long long queries = 0;
+    const auto hill = std::make_shared<FunctionTerrain>(
+        [&](double e, double n) {
+            ++queries;
+            return 90 +
+                   4 * std::exp(-(std::pow(e - nadir.eastingM, 2) + std::pow(n - nadir.northingM, 2)) / 50);
+        },
+        90, 94, 0.25);
+    const FrameGeoreferencer georef(camera, pose, kZone14, HeadingReference::GridNorth, hill);
+    queries = 0;
+    const std::vector<UtmPoint> outline = georef.groundOutline();
+    const long long outlineQueries = queries;
+    ASSERT_GT(outline.size(), 4u) << "densified";
+
+    queries = 0;
+    const double w = camera.widthPx, h = camera.heightPx;
+    const double corners[4][2] = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+    for (int c = 0; c < 4; ++c) {
+        const double* a = corners[c];
+        const double* b = corners[(c + 1) % 4];
+        georef.toMap(a[0], a[1]);
+        const int pieces =
+            static_cast<int>(std::ceil(std::hypot(b[0] - a[0], b[1] - a[1]) / kTerrainVertexSpacingPx));
+        for (int k = 1; k < pieces; ++k) {
+            const double f = double(k) / pieces;
+            georef.toMap(a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]));
+        }
+    }
+    EXPECT_EQ(outlineQueries, queries);
+}
+
 TEST(TerrainGeoref, EdgesAreDensifiedWhereTheGroundBends) {
     const CameraModel camera = CameraModel::fromFov(200, 200, 35);
     const CameraPose pose{30.63, -96.48, 40, 0, 0, 0, 130};
