@@ -530,7 +530,7 @@ bad_input_test(mosaic-cell-too-small 1 "mosaic of 1e-05 m cells [(]a larger cell
 add_test(NAME cli.bad-flight-antimeridian COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/antimeridian_test.sh ${CLI}
          ${WORK}/demo/bad_antimeridian.json ${BAD})
 set_tests_properties(cli.bad-flight-antimeridian PROPERTIES FIXTURES_REQUIRED bad_inputs)
-bad_input_test(flight-band-count 1 "frame 0 .*frame_000.img: the cube has 40 bands, but the flight's camera has 41"
+bad_input_test(flight-band-count 1 "frame 0 [(][^ ]*frame_000[.]img[)]: the cube has 40 bands, but the flight's camera has 41"
                ${CLI} process --flight ${WORK}/demo/bad_bands.json --out ${BAD}/x.gpkg)
 # Telemetry tables: each row exactly the header's cells, each column once, whole numbers in range.
 bad_input_test(telemetry-decimal-comma 1 "tele_comma/telemetry.csv: line 2: has 9 cells but the header has 8" ${CLI} live

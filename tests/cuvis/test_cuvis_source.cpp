@@ -89,6 +89,7 @@ class Cuvis : public ::testing::Test {
         r.options["factory-dir"] = (dir_->path() / "factory").string();
         return r;
     }
+    static fs::path demoCubePath(int index) { return demo_->flight.cubePath(demo_->flight.frames[index]); }
     static const Cube& demoCube(int index) {
         static std::map<int, Cube> cubes;
         if (!cubes.count(index)) cubes[index] = readCube(demo_->flight.cubePath(demo_->flight.frames[index]));
@@ -460,9 +461,10 @@ TEST_F(Cuvis, AnImportedSessionSaysWhatItsValuesAre) {
     }
 }
 
-// A session's errors name the file once, whoever reads it: the plugin's camera record, and a flight's
-// session frame (the replay names the frame and the session, the plugin's reason follows).
-TEST_F(Cuvis, SessionErrorsNameTheFileOnce) {
+// Bad sessions are errors naming the file, once, whoever reads it; a session frame the plugin cannot read (a
+// gap, no plugin) names the frame, the session and the measurement (the replay names the frame and the
+// session, the plugin's reason follows).
+TEST_F(Cuvis, SessionImportAndReadErrorsNameTheFileAndFrame) {
     test::TempDir work;
     const PluginRegistry registry(fakeCuvisSearchPath());
     SourceRequest r = request();
@@ -474,9 +476,7 @@ TEST_F(Cuvis, SessionErrorsNameTheFileOnce) {
     writeJson(
         work / "untimed.cu3s",
         {{"fake_cuvis_session", 1},
-         {"frames",
-          QJsonArray{QJsonObject{
-              {"cube", QString::fromStdString(demo_->flight.cubePath(demo_->flight.frames[0]).string())}}}}});
+         {"frames", QJsonArray{QJsonObject{{"cube", QString::fromStdString(demoCubePath(0).string())}}}}});
     EXPECT_EQ(recordError(work / "untimed.cu3s"),
               (work / "untimed.cu3s").string() + ": measurement 0 has no capture time");
     // The SDK's failure (the fake in this binary, not in the registry's plugin).
@@ -486,39 +486,6 @@ TEST_F(Cuvis, SessionErrorsNameTheFileOnce) {
     EXPECT_EQ(occurrences(failed, "flight.cu3s"), 1u) << failed;
     EXPECT_TRUE(contains(failed, session().string() + ": Cuvis: reading measurement 0 failed")) << failed;
     EXPECT_TRUE(contains(failed, "disk error")) << failed;
-
-    // A flight's frame of a session the plugin cannot open: the replay names the frame and the session.
-    const fs::path gaps = work / "gaps.cu3s";
-    writeJson(gaps, {{"fake_cuvis_session", 1}, {"frames", QJsonArray{QJsonObject{{"dropped", true}}}}});
-    Flight flight;
-    flight.file = work / "flight.json";
-    flight.camera = demo_->flight.camera;
-    FlightFrame frame = demo_->flight.frames[0];
-    frame.cube = gaps;
-    frame.sessionFrame = 0;
-    flight.frames.push_back(frame);
-    PipelineOptions pipeline;
-    pipeline.classify.threads = 1;
-    pipeline.sessionSourceOptions["settings-dir"] = settings().string();
-    const std::string frameError =
-        errorOf([&] { processFlight(flight, demo_->library, registry, pipeline); });
-    EXPECT_EQ(occurrences(frameError, "gaps.cu3s"), 1u) << frameError;
-    EXPECT_TRUE(
-        contains(frameError, "frame 0 (" + gaps.string() + " #0): the session has no readable measurement"))
-        << frameError;
-}
-
-// Bad sessions are errors naming the file; a session frame the plugin cannot read (a gap, no plugin) names
-// the frame, the session and the measurement.
-TEST_F(Cuvis, SessionImportAndReadErrorsNameTheFileAndFrame) {
-    test::TempDir work;
-    const PluginRegistry registry(fakeCuvisSearchPath());
-    SourceRequest r = request();
-    auto recordError = [&](const fs::path& path) {
-        r.path = path;
-        return errorOf([&] { registry.readCameraRecord("sources.cuvis", r); });
-    };
-    EXPECT_TRUE(contains(recordError(work / "none.cu3s"), "none.cu3s: no such session file"));
     writeJson(work / "empty.cu3s", {{"fake_cuvis_session", 1}, {"frames", QJsonArray{}}});
     EXPECT_TRUE(contains(recordError(work / "empty.cu3s"), "empty.cu3s: the session has no measurements"));
     std::ofstream(work / "text.cu3s") << "not a session";
@@ -556,6 +523,17 @@ TEST_F(Cuvis, SessionImportAndReadErrorsNameTheFileAndFrame) {
         errorOf([&] { processFlight(flight, demo_->library, withoutCuvis, pipeline); });
     EXPECT_TRUE(contains(missing, "flight.cu3s #0")) << missing;
     EXPECT_TRUE(contains(missing, "sources.cuvis")) << missing;
+
+    // A session the plugin cannot open.
+    const fs::path gaps = work / "gaps.cu3s";
+    writeJson(gaps, {{"fake_cuvis_session", 1}, {"frames", QJsonArray{QJsonObject{{"dropped", true}}}}});
+    flight.frames.resize(1);
+    flight.frames[0].cube = gaps;
+    const std::string gapsError = errorOf([&] { processFlight(flight, demo_->library, registry, pipeline); });
+    EXPECT_EQ(occurrences(gapsError, "gaps.cu3s"), 1u) << gapsError;
+    EXPECT_TRUE(contains(gapsError, "frame " + std::to_string(flight.frames[0].id) + " (" + gaps.string() +
+                                        " #0): the session has no readable measurement"))
+        << gapsError;
 }
 
 }  // namespace
