@@ -10,6 +10,7 @@
 
 #include "pipeline/frameprocessor.h"
 #include "plugin/pluginregistry.h"
+#include "util/fileerror.h"
 #include "util/clock.h"
 #include "util/error.h"
 #include "util/memorytuning.h"
@@ -264,7 +265,9 @@ LiveResult LiveRunner::run() {
                 break;
             } catch (const std::exception& e) {
                 outcome.ok = false;
-                outcome.error = "frame " + std::to_string(frame.id) + " (" + frame.origin + "): " + e.what();
+                // The frame's file named once: a FileError about it (the cube's own checks) gives its problem.
+                outcome.error = "frame " + std::to_string(frame.id) + " (" + frame.origin +
+                                "): " + problemWithout(e, frame.origin);
             }
         }
         if (!outcome.ok) result.errors.push_back(outcome.error);

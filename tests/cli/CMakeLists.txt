@@ -168,7 +168,7 @@ set_tests_properties(cli.process-timing-table PROPERTIES FIXTURES_REQUIRED demo_
 # --exclude-nm reaches the frames' classifier (FrameClassifier): some bands out, then all.
 cli_test(process-exclude-nm 0 "2 of 2 frames, sam threshold" ${CLI} process --flight ${WORK}/demo
          --exclude-nm 400-450,900-1000 --out ${WORK}/demo_map_exclude.gpkg)
-cli_test(process-exclude-nm-every-band 1 "frame_000[.]img: --exclude-nm 300-1100 leaves no band of 40 to classify with"
+cli_test(process-exclude-nm-every-band 1 "frame 0 [(][^ ]*frame_000[.]img[)]: --exclude-nm 300-1100 leaves no band of 40 to classify with"
          ${CLI} process --flight ${WORK}/demo --exclude-nm 300-1100 --out ${WORK}/demo_map_none.gpkg)
 set_tests_properties(cli.process-exclude-nm cli.process-exclude-nm-every-band PROPERTIES FIXTURES_REQUIRED demo_flight)
 # --dem: a missing file, a raster that does not cover the frames (named, with the camera's place), and a DEM flat
