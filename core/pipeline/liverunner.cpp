@@ -10,9 +10,9 @@
 
 #include "pipeline/frameprocessor.h"
 #include "plugin/pluginregistry.h"
-#include "util/fileerror.h"
 #include "util/clock.h"
 #include "util/error.h"
+#include "util/fileerror.h"
 #include "util/memorytuning.h"
 
 namespace spectramap {

@@ -48,7 +48,12 @@ set_tests_properties(cuvis.cli.session-import-left-out PROPERTIES FIXTURES_SETUP
 add_test(NAME cuvis.cli.session-process COMMAND ${expect} 0 "11 of 11 frames"
          -- ${session_cli} process --flight ${session_work}/imported.json --library ${session_work}/demo/library.json
          ${session_settings} --out ${session_work}/map.gpkg)
-set_tests_properties(cuvis.cli.session-process PROPERTIES FIXTURES_REQUIRED "cuvis_import_session;cuvis_session_imported")
+# The session's processing mode (raw) came with the import: process says what the values are.
+add_test(NAME cuvis.cli.session-process-radiometry COMMAND ${expect} 0 "^cube values: raw counts, not calibrated"
+         -- ${session_cli} process --flight ${session_work}/imported.json --library ${session_work}/demo/library.json
+         ${session_settings} --out ${session_work}/map-radiometry.gpkg)
+set_tests_properties(cuvis.cli.session-process cuvis.cli.session-process-radiometry PROPERTIES
+                     FIXTURES_REQUIRED "cuvis_import_session;cuvis_session_imported")
 # The file named once: the import's context, then the plugin's reason.
 add_test(NAME cuvis.cli.session-import-missing COMMAND ${expect} 1
          "^spectramap-cli: [^ ]*/none[.]cu3s: reading its camera record through sources[.]cuvis: no such session file$"
