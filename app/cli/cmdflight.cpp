@@ -4,10 +4,8 @@
 
 #include "clicommand.h"
 #include "cliparser.h"
-#include "pipeline/pluginsessionframes.h"
+#include "pipeline/sessionimport.h"
 #include "plugin/pluginregistry.h"
-#include "source/flightimport.h"
-#include "source/telemetrycsv.h"
 #include "util/error.h"
 
 namespace spectramap::cli {
@@ -43,25 +41,6 @@ void printImport(const FlightImport& import, const std::filesystem::path& out) {
     for (const std::string& note : import.poses.notes) std::printf("Note:         %s\n", note.c_str());
     for (const std::string& warning : import.warnings) std::printf("Warning:      %s\n", warning.c_str());
     std::printf("Wrote %s\n", out.string().c_str());
-}
-
-// The session's camera record through its source plugin, then the same import as a folder's.
-FlightImport importSession(const std::filesystem::path& session, const SourceOptions& sourceOptions,
-                           const std::filesystem::path& logPath, const FlightImportOptions& options) {
-    SourceRequest request;
-    request.path = session;
-    request.fovDeg = options.fovDeg;
-    request.options = sourceOptions;
-    const PluginRegistry registry;
-    CameraRecord record;
-    try {
-        record = registry.readCameraRecord(kSessionSourcePluginId, request);
-    } catch (const Error& e) {
-        throwFileError(session, std::string("reading its camera record through ") + kSessionSourcePluginId +
-                                    ": " + e.what());
-    }
-    // The record names the session as it was given: relative to here.
-    return importFlight(record, session, std::filesystem::current_path(), logPath, options);
 }
 
 int import(const QStringList& arguments) {
@@ -163,19 +142,19 @@ int import(const QStringList& arguments) {
     SourceOptions sourceOptions;
     if (!parseSourceOptions(parser, sourceOptions)) return kExitUsage;
     const std::filesystem::path frames = pathOption(parser, "frames");
-    const bool session = frames.extension() == kSessionFileSuffix;
-    std::error_code ec;
-    if (!session && std::filesystem::is_regular_file(frames, ec)) {
-        printError(frames.string() + ": neither a folder of frames (with " + kTelemetryFileName +
-                   ") nor a camera session file (" + kSessionFileSuffix + ")");
+    const FramesInputKind kind = framesInputKind(frames);
+    if (kind == FramesInputKind::NotFrames) {
+        printError(frames.string() + ": " + notFramesProblem());
         return kExitUsage;
     }
-    const std::filesystem::path framesDir = session ? frames.parent_path() : frames;
-    options.flightFile = parser.isSet("out") ? pathOption(parser, "out") : framesDir / kFlightFileName;
+    options.flightFile = parser.isSet("out") ? pathOption(parser, "out") : framesFolder(frames) / kFlightFileName;
     if (parser.isSet("dem")) options.demPath = pathOption(parser, "dem");
-    const FlightImport import = session
-                                    ? importSession(frames, sourceOptions, pathOption(parser, "log"), options)
-                                    : importFlight(framesDir, pathOption(parser, "log"), options);
+    // Only a session is read through a plugin: a folder's import loads none.
+    const PluginRegistry registry = kind == FramesInputKind::Session
+                                        ? PluginRegistry()
+                                        : PluginRegistry(std::vector<std::filesystem::path>{});
+    const FlightImport import =
+        importFramesFlight(registry, frames, sourceOptions, pathOption(parser, "log"), options);
     saveFlight(import.flight, options.flightFile);
     printImport(import, options.flightFile);
     return kExitOk;
