@@ -147,7 +147,8 @@ int import(const QStringList& arguments) {
         printError(frames.string() + ": " + notFramesProblem());
         return kExitUsage;
     }
-    options.flightFile = parser.isSet("out") ? pathOption(parser, "out") : framesFolder(frames) / kFlightFileName;
+    options.flightFile =
+        parser.isSet("out") ? pathOption(parser, "out") : framesFolder(frames) / kFlightFileName;
     if (parser.isSet("dem")) options.demPath = pathOption(parser, "dem");
     // Only a session is read through a plugin: a folder's import loads none.
     const PluginRegistry registry = kind == FramesInputKind::Session

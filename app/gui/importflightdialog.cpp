@@ -27,6 +27,12 @@
 #include "flightlog/csvflightlog.h"
 #include "formrow.h"
 #include "mapcanvas.h"
+#include "pipeline/pluginsessionframes.h"
+#include "pipeline/sessionimport.h"
+#include "plugin/pluginregistry.h"
+#include "plugintexts.h"
+#include "sessionsourcesettings.h"
+#include "sourceoptionsform.h"
 #include "util/error.h"
 #include "util/utctime.h"
 
@@ -61,14 +67,19 @@ QDoubleSpinBox* spin(QWidget* parent, double min, double max, double value, int 
     return box;
 }
 
-// A line edit with a Browse button, as one form row.
-QLineEdit* pathRow(QFormLayout* form, const QString& label, QPushButton** browse) {
+// A line edit with a Browse button (and a second one, when asked for), as one form row.
+QLineEdit* pathRow(QFormLayout* form, const QString& label, QPushButton** browse,
+                   QPushButton** secondBrowse = nullptr) {
     auto* edit = new QLineEdit(form->parentWidget());
     edit->setMinimumWidth(280);
     *browse = new QPushButton(ImportFlightDialog::tr("Browse..."), form->parentWidget());
     auto* row = new QHBoxLayout;
     row->addWidget(edit);
     row->addWidget(*browse);
+    if (secondBrowse) {
+        *secondBrowse = new QPushButton(form->parentWidget());
+        row->addWidget(*secondBrowse);
+    }
     addFormRow(form, label, row, edit);
     return edit;
 }
@@ -79,7 +90,8 @@ QString utcText(std::int64_t utcUs) {
 
 }  // namespace
 
-ImportFlightDialog::ImportFlightDialog(QWidget* parent) : QDialog(parent) {
+ImportFlightDialog::ImportFlightDialog(QWidget* parent, std::shared_ptr<const PluginRegistry> registry)
+    : QDialog(parent), registry_(registry ? std::move(registry) : std::make_shared<const PluginRegistry>()) {
     setWindowTitle(tr("Import Flight"));
     setObjectName("ImportFlightDialog");
     job_ = new BackgroundJob(this);
@@ -114,7 +126,9 @@ ImportFlightDialog::ImportFlightDialog(QWidget* parent) : QDialog(parent) {
     messages_->setObjectName("importMessages");
     messages_->setMaximumHeight(60);
     messages_->setWordWrap(true);
-    status_ = new QLabel(tr("Choose the frames folder and the flight log, then Preview."), results);
+    status_ = new QLabel(
+        tr("Choose the frames (a folder or a camera session file) and the flight log, then Preview."),
+        results);
     status_->setObjectName("importStatus");
     status_->setWordWrap(true);
     auto* resultLayout = new QVBoxLayout(results);
@@ -163,11 +177,27 @@ void ImportFlightDialog::buildForm(QWidget* formParent) {
     auto* inputs = new QGroupBox(tr("Inputs"), formParent);
     auto* form = new QFormLayout(inputs);
     QPushButton* browseFrames = nullptr;
+    QPushButton* browseSession = nullptr;
     QPushButton* browseLog = nullptr;
     QPushButton* browseDem = nullptr;
-    frames_ = pathRow(form, tr("&Frames folder:"), &browseFrames);
+    frames_ = pathRow(form, tr("&Frames:"), &browseFrames, &browseSession);
     frames_->setObjectName("importFramesEdit");
-    frames_->setToolTip(tr("The cubes and telemetry.csv (the camera's time and, if it has one, its GPS)"));
+    frames_->setPlaceholderText(
+        tr("a folder with telemetry.csv, or a session file (%1)").arg(kSessionFileSuffix));
+    frames_->setToolTip(
+        tr("A folder of cubes with telemetry.csv (the camera's time and, if it has one, its GPS), or a "
+           "camera "
+           "session file (%1: the camera's own record, read through its source plugin; the flight's frames "
+           "then name the session's measurements)")
+            .arg(kSessionFileSuffix));
+    // A browse for each form: a folder dialog cannot pick a file, nor a file dialog a folder.
+    browseFrames->setText(tr("Folder..."));
+    browseFrames->setToolTip(tr("Choose a frames folder (cubes and telemetry.csv)"));
+    browseSession->setText(tr("Session..."));
+    browseSession->setObjectName("importBrowseSession");
+    browseSession->setToolTip(tr("Choose a camera session file (%1)").arg(kSessionFileSuffix));
+    buildSessionBox(inputs);
+    form->addRow(sessionBox_);
     log_ = pathRow(form, tr("Flight &log:"), &browseLog);
     log_->setObjectName("importLogEdit");
     log_->setToolTip(
@@ -265,6 +295,10 @@ void ImportFlightDialog::buildForm(QWidget* formParent) {
         const QString dir = QFileDialog::getExistingDirectory(this, tr("Frames folder"), frames_->text());
         if (!dir.isEmpty()) frames_->setText(dir);
     });
+    connect(browseSession, &QPushButton::clicked, this, [this] {
+        browseFile(frames_, tr("Camera session"),
+                   tr("Camera sessions (*%1);;All files (*)").arg(kSessionFileSuffix));
+    });
     connect(browseLog, &QPushButton::clicked, this, [this] {
         browseFile(log_, tr("Flight log"), tr("Flight logs (*.ulg *.bin *.csv);;All files (*)"));
     });
@@ -276,11 +310,43 @@ void ImportFlightDialog::buildForm(QWidget* formParent) {
     for (const auto& entry : columns_)
         connect(entry.second, &QLineEdit::textChanged, this, &ImportFlightDialog::inputsEdited);
     connect(columnsMode_, &QComboBox::currentIndexChanged, this, &ImportFlightDialog::inputsEdited);
+    connect(sessionForm_, &SourceOptionsForm::edited, this, &ImportFlightDialog::inputsEdited);
     for (QDoubleSpinBox* box : {search_, offset_, maxGap_, fov_, boresight_[0], boresight_[1], boresight_[2]})
         connect(box, &QDoubleSpinBox::valueChanged, this, &ImportFlightDialog::inputsEdited);
     for (QAbstractButton* button :
          std::initializer_list<QAbstractButton*>{estimate_, given_, gimbal_, fovGiven_, strict_})
         connect(button, &QAbstractButton::toggled, this, &ImportFlightDialog::inputsEdited);
+}
+
+// The session plugin's settings, a field per option it declares; or, without the plugin, why a session
+// cannot be read.
+void ImportFlightDialog::buildSessionBox(QWidget* parent) {
+    const bool loaded = registry_->isLoaded(kSessionSourcePluginId);
+    auto* box = new QGroupBox(
+        loaded ? tr("Session settings (%1)").arg(pluginName(registry_->loadedRecord(kSessionSourcePluginId)))
+               : tr("Session settings"),
+        parent);
+    box->setObjectName("importSessionBox");
+    sessionHint_ = new QLabel(box);
+    sessionHint_->setObjectName("importSessionHint");
+    sessionHint_->setWordWrap(true);
+    sessionHint_->setText(
+        loaded ? tr("The source plugin %1 reads the session with these settings; processing the flight uses "
+                    "the same.")
+                     .arg(kSessionSourcePluginId)
+               : tr("The source plugin %1 that reads camera sessions is not loaded (Help > Plugins): import "
+                    "the session's frames as a folder, or install the plugin.")
+                     .arg(kSessionSourcePluginId));
+    sessionForm_ = new SourceOptionsForm(box);
+    if (loaded) sessionForm_->setDeclaration(registry_->loadedRecord(kSessionSourcePluginId).sourceOptions);
+    auto* layout = new QVBoxLayout(box);
+    layout->addWidget(sessionHint_);
+    layout->addWidget(sessionForm_);
+    sessionBox_ = box;
+}
+
+bool ImportFlightDialog::framesAreSession() const {
+    return framesInputKind(frames_->text().trimmed().toStdString()) == FramesInputKind::Session;
 }
 
 void ImportFlightDialog::browseFile(QLineEdit* edit, const QString& title, const QString& filter) {
@@ -299,9 +365,13 @@ ImportFlightRequest ImportFlightDialog::request() const {
     const QString frames = frames_->text().trimmed();
     const QString log = log_->text().trimmed();
     if (frames.isEmpty())
-        throw Error(tr("Choose the frames folder (the cubes and telemetry.csv).").toStdString());
+        throw Error(tr("Choose the frames: a folder (the cubes and telemetry.csv) or a camera session file "
+                       "(%1).")
+                        .arg(kSessionFileSuffix)
+                        .toStdString());
     if (log.isEmpty()) throw Error(tr("Choose the drone's flight log.").toStdString());
-    request.framesDir = QFileInfo(frames).absoluteFilePath().toStdString();
+    request.frames = QFileInfo(frames).absoluteFilePath().toStdString();
+    if (framesAreSession()) request.sessionOptions = sessionForm_->values();
     request.logPath = QFileInfo(log).absoluteFilePath().toStdString();
     FlightImportOptions& options = request.options;
     if (columnsMode_->currentIndex() == 1) {
@@ -326,7 +396,7 @@ ImportFlightRequest ImportFlightDialog::request() const {
     if (!dem_->text().trimmed().isEmpty())
         options.demPath = QFileInfo(dem_->text().trimmed()).absoluteFilePath().toStdString();
     // Where the CLI writes by default; Save Flight... elsewhere imports again for that file.
-    options.flightFile = request.framesDir / kFlightFileName;
+    options.flightFile = framesFolder(request.frames) / kFlightFileName;
     return request;
 }
 
@@ -341,15 +411,16 @@ bool ImportFlightDialog::preview() {
     }
     rememberSettings();
     status_->setText(tr("Importing..."));
-    job_->start([request](JobContext&) { return previewFlightImport(request); },
-                [this](ImportFlightPreview preview) {
-                    showPreview(std::move(preview));
-                    emit previewed();
-                },
-                [this](const QString& message) {
-                    showError(tr("Cannot import the flight"), message);
-                    emit previewed();
-                });
+    job_->start(
+        [registry = registry_, request](JobContext&) { return previewFlightImport(*registry, request); },
+        [this](ImportFlightPreview preview) {
+            showPreview(std::move(preview));
+            emit previewed();
+        },
+        [this](const QString& message) {
+            showError(tr("Cannot import the flight"), message);
+            emit previewed();
+        });
     updateEnabled();
     return true;
 }
@@ -434,8 +505,8 @@ bool ImportFlightDialog::save(const QString& path) {
     const QString file = QFileInfo(path).absoluteFilePath();
     status_->setText(tr("Saving %1...").arg(file));
     job_->start(
-        [preview = *preview_, file](JobContext&) {
-            saveImportedFlight(preview, file.toStdString());
+        [registry = registry_, preview = *preview_, file](JobContext&) {
+            saveImportedFlight(*registry, preview, file.toStdString());
             return file;
         },
         [this](const QString& written) {
@@ -465,6 +536,7 @@ void ImportFlightDialog::inputsEdited() {
     search_->setEnabled(estimate_->isChecked());
     offset_->setEnabled(given_->isChecked());
     fov_->setEnabled(fovGiven_->isChecked());
+    sessionBox_->setVisible(framesAreSession());
     if (preview_ && !stale_) {
         stale_ = true;
         status_->setText(tr("The inputs changed since the preview: Preview again before saving."));
@@ -497,6 +569,7 @@ void ImportFlightDialog::restoreSettings() {
     fovGiven_->setChecked(settings.value("fovGiven", false).toBool());
     fov_->setValue(settings.value("fovDeg", 35.0).toDouble());
     strict_->setChecked(settings.value("strict", false).toBool());
+    sessionForm_->setValues(rememberedSessionSourceOptions());
     inputsEdited();
 }
 
@@ -519,6 +592,9 @@ void ImportFlightDialog::rememberSettings() const {
     settings.setValue("fovGiven", fovGiven_->isChecked());
     settings.setValue("fovDeg", fov_->value());
     settings.setValue("strict", strict_->isChecked());
+    // What processing reads the flight's session frames with; a form without the plugin has nothing to keep.
+    if (framesAreSession() && sessionForm_->rowCount() > 0)
+        rememberSessionSourceOptions(sessionForm_->values());
 }
 
 }  // namespace spectramap::gui

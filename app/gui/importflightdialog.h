@@ -1,18 +1,21 @@
 #pragma once
-// File > Import Flight...: a folder of frames (cubes + telemetry.csv, the camera's time and GPS) and the
-// drone's flight log (PX4 ULog, ArduPilot DataFlash, a DJI flight record CSV or a CSV with named columns)
-// into a flight file, as `spectramap-cli flight import` does, with every option of it: DEM, the camera
-// clock's offset (given, or estimated within a search range), the longest log gap, the camera's mounting
-// (boresight, gimbal), the field of view, strict. Preview runs the import off the GUI thread and shows the
-// time offset and how it was found, the log's format and warnings, the frames kept and those left out (id
-// and reason), the height source, and on the dialog's map canvas the log's track and each kept frame's
-// footprint, before any processing. Save Flight... writes the flight (atomically) and hands its path to the
-// window, which opens it as File > Open Flight does. Not modal; the inputs are remembered.
+// File > Import Flight...: the frames, a folder (cubes + telemetry.csv, the camera's time and GPS) or a
+// camera session file (.cu3s, its own record read through the session plugin, with that plugin's settings
+// asked for in a form built from what it declares), and the drone's flight log (PX4 ULog, ArduPilot
+// DataFlash, a DJI flight record CSV or a CSV with named columns) into a flight file, as `spectramap-cli
+// flight import` does, with every option of it: DEM, the camera clock's offset (given, or estimated within a
+// search range), the longest log gap, the camera's mounting (boresight, gimbal), the field of view, strict.
+// Preview runs the import off the GUI thread and shows the time offset and how it was found, the log's format
+// and warnings, the frames kept and those left out (id and reason), the height source, and on the dialog's
+// map canvas the log's track and each kept frame's footprint, before any processing. Save Flight... writes
+// the flight (atomically) and hands its path to the window, which opens it as File > Open Flight does. Not
+// modal; the inputs are remembered.
 #include <QDialog>
 
 #include <array>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 
 #include "importflightpreview.h"
@@ -28,15 +31,22 @@ class QRadioButton;
 class QTableWidget;
 class QWidget;
 
+namespace spectramap {
+class PluginRegistry;
+}
+
 namespace spectramap::gui {
 
 class BackgroundJob;
 class MapCanvas;
+class SourceOptionsForm;
 
 class ImportFlightDialog : public QDialog {
     Q_OBJECT
   public:
-    explicit ImportFlightDialog(QWidget* parent = nullptr);
+    // The registry reads sessions (the window's); without one the dialog scans the default plugin path.
+    explicit ImportFlightDialog(QWidget* parent = nullptr,
+                                std::shared_ptr<const PluginRegistry> registry = nullptr);
     ~ImportFlightDialog() override;
 
     using ErrorSink = std::function<void(const QString& title, const QString& message)>;
@@ -60,7 +70,12 @@ class ImportFlightDialog : public QDialog {
     const std::optional<ImportFlightPreview>& result() const { return preview_; }
     bool isPreviewCurrent() const { return preview_.has_value() && !stale_; }
 
-    QLineEdit* framesEdit() const { return frames_; }
+    QLineEdit* framesEdit() const { return frames_; }  // a frames folder or a session file
+    // A session's plugin settings, shown while the frames are a session; the form is empty (and the hint
+    // says why) when the session plugin is not loaded.
+    QWidget* sessionBox() const { return sessionBox_; }
+    SourceOptionsForm* sessionOptionsForm() const { return sessionForm_; }
+    QLabel* sessionHintLabel() const { return sessionHint_; }
     QLineEdit* logEdit() const { return log_; }
     QComboBox* logColumnsCombo() const { return columnsMode_; }  // detect (DJI preset) / named columns
     QLineEdit* logColumnEdit(const std::string& role) const;     // time, lat, lon, alt, yaw, height, ...
@@ -100,7 +115,10 @@ class ImportFlightDialog : public QDialog {
     void inputsEdited();
     void updateEnabled();
     void browseFile(QLineEdit* edit, const QString& title, const QString& filter);
+    void buildSessionBox(QWidget* parent);
+    bool framesAreSession() const;
 
+    std::shared_ptr<const PluginRegistry> registry_;
     ErrorSink errors_;
     SavePathPrompt savePrompt_;
     BackgroundJob* job_ = nullptr;
@@ -108,6 +126,9 @@ class ImportFlightDialog : public QDialog {
     bool stale_ = false;  // the inputs changed since the preview
 
     QLineEdit* frames_ = nullptr;
+    QWidget* sessionBox_ = nullptr;
+    SourceOptionsForm* sessionForm_ = nullptr;
+    QLabel* sessionHint_ = nullptr;
     QLineEdit* log_ = nullptr;
     QComboBox* columnsMode_ = nullptr;
     QWidget* columnsBox_ = nullptr;

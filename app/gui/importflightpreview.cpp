@@ -4,6 +4,7 @@
 
 #include "geo/framegeoreferencer.h"
 #include "pipeline/flightprocessor.h"
+#include "pipeline/sessionimport.h"
 #include "util/error.h"
 
 namespace spectramap::gui {
@@ -40,15 +41,17 @@ MapScene importScene(const FlightImport& import, std::vector<std::string>* notDr
     return scene;
 }
 
-ImportFlightPreview previewFlightImport(const ImportFlightRequest& request) {
+ImportFlightPreview previewFlightImport(const PluginRegistry& registry, const ImportFlightRequest& request) {
     ImportFlightPreview preview;
     preview.request = request;
-    preview.import = importFlight(request.framesDir, request.logPath, request.options);
+    preview.import = importFramesFlight(registry, request.frames, request.sessionOptions, request.logPath,
+                                        request.options);
     preview.scene = importScene(preview.import, &preview.notDrawn);
     return preview;
 }
 
-void saveImportedFlight(const ImportFlightPreview& preview, const fs::path& path) {
+void saveImportedFlight(const PluginRegistry& registry, const ImportFlightPreview& preview,
+                        const fs::path& path) {
     std::error_code ec;
     const fs::path previewedFor = preview.request.options.flightFile;
     if (!previewedFor.empty() && fs::absolute(previewedFor, ec) == fs::absolute(path, ec)) {
@@ -57,7 +60,10 @@ void saveImportedFlight(const ImportFlightPreview& preview, const fs::path& path
     }
     FlightImportOptions options = preview.request.options;
     options.flightFile = path;
-    saveFlight(importFlight(preview.request.framesDir, preview.request.logPath, options).flight, path);
+    const ImportFlightRequest& request = preview.request;
+    saveFlight(
+        importFramesFlight(registry, request.frames, request.sessionOptions, request.logPath, options).flight,
+        path);
 }
 
 }  // namespace spectramap::gui

@@ -39,6 +39,7 @@
 #include "pluginsdialog.h"
 #include "recentfiles.h"
 #include "sessionrecovery.h"
+#include "sessionsourcesettings.h"
 #include "source/flightcalibration.h"
 #include "source/inputkind.h"
 #include "spectrumplot.h"
@@ -528,6 +529,7 @@ bool MainWindow::processFlight() {
     if (isProcessing() || isLive()) return false;
     FlightJobRequest request;
     request.options = classificationPanel_->settings().pipeline;
+    request.options.sessionSourceOptions = rememberedSessionSourceOptions();  // as Import Flight read it
     request.flight = *flight();
     request.library = library();
     centralTabs_->setCurrentWidget(mapCanvas_);
@@ -723,7 +725,7 @@ ImportFlightDialog* MainWindow::openImportFlightDialog() {
         importFlightDialog_->activateWindow();
         return importFlightDialog_;
     }
-    auto* dialog = new ImportFlightDialog(this);
+    auto* dialog = new ImportFlightDialog(this, registry_);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     dialog->setErrorSink(
         [this](const QString& title, const QString& message) { reportError(title, message); });

@@ -45,21 +45,31 @@ void SourceOptionsForm::setDeclaration(const std::vector<SourceOptionInfo>& decl
         using Type = SourceOptionInfo::Type;
         if (option.type == Type::Choice) {
             auto* combo = new QComboBox(this);
-            for (const std::string& value : option.allowedValues) combo->addItem(QString::fromStdString(value));
+            for (const std::string& value : option.allowedValues)
+                combo->addItem(QString::fromStdString(value));
             if (option.defaultValue) combo->setCurrentText(QString::fromStdString(*option.defaultValue));
             field.widget = combo;
             field.value = [combo] { return combo->currentText().toStdString(); };
+            field.setValue = [combo](const std::string& value) {
+                const int index = combo->findText(QString::fromStdString(value));
+                if (index >= 0) combo->setCurrentIndex(index);
+            };
+            connect(combo, &QComboBox::currentIndexChanged, this, &SourceOptionsForm::edited);
             form_->addRow(rowLabel(option), combo);
         } else if (option.type == Type::Boolean) {
             auto* check = new QCheckBox(this);
             check->setChecked(isTrue(option.defaultValue));
             field.widget = check;
             field.value = [check] { return std::string(check->isChecked() ? "true" : "false"); };
+            field.setValue = [check](const std::string& value) { check->setChecked(isTrue(value)); };
+            connect(check, &QCheckBox::toggled, this, &SourceOptionsForm::edited);
             form_->addRow(rowLabel(option), check);
         } else {
             auto* edit = new QLineEdit(this);
-            if (option.defaultValue) edit->setText(QString::fromStdString(*option.defaultValue));
-            else edit->setPlaceholderText(tr("not set"));
+            if (option.defaultValue)
+                edit->setText(QString::fromStdString(*option.defaultValue));
+            else
+                edit->setPlaceholderText(tr("not set"));
             if (option.type == Type::Number) {
                 // The plugin reads numbers with a point in any language.
                 auto* validator = new QDoubleValidator(edit);
@@ -69,6 +79,10 @@ void SourceOptionsForm::setDeclaration(const std::vector<SourceOptionInfo>& decl
             if (option.type == Type::Integer) edit->setValidator(new QIntValidator(edit));
             field.widget = edit;
             field.value = [edit] { return edit->text().trimmed().toStdString(); };
+            field.setValue = [edit](const std::string& value) {
+                edit->setText(QString::fromStdString(value));
+            };
+            connect(edit, &QLineEdit::textChanged, this, &SourceOptionsForm::edited);
             if (option.type == Type::Path) {
                 auto* browse = new QPushButton(tr("Browse..."), this);
                 auto* row = new QHBoxLayout;
@@ -94,6 +108,11 @@ QWidget* SourceOptionsForm::field(const std::string& key) const {
     for (const Field& f : fields_)
         if (f.key == key) return f.widget;
     return nullptr;
+}
+
+void SourceOptionsForm::setValues(const SourceOptions& values) {
+    for (const Field& f : fields_)
+        if (const auto it = values.find(f.key); it != values.end()) f.setValue(it->second);
 }
 
 SourceOptions SourceOptionsForm::values() const {

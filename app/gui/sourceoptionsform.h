@@ -29,12 +29,19 @@ class SourceOptionsForm : public QWidget {
 
     // Every option with a value: the choices and yes/no always, text fields unless left empty.
     SourceOptions values() const;
+    // Sets the fields of the options given (what values() gave, remembered); a key not declared, or a choice
+    // not allowed, is passed over: the declaration may have changed since. Others keep their value.
+    void setValues(const SourceOptions& values);
+
+  signals:
+    void edited();  // a field's value changed
 
   private:
     struct Field {
         std::string key;
         QWidget* widget = nullptr;
         std::function<std::string()> value;  // empty: unset
+        std::function<void(const std::string&)> setValue;
     };
     QFormLayout* form_ = nullptr;
     std::vector<Field> fields_;

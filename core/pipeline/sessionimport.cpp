@@ -28,9 +28,12 @@ FlightImport importFramesFlight(const PluginRegistry& registry, const fs::path& 
                                 const SourceOptions& sessionOptions, const fs::path& logPath,
                                 const FlightImportOptions& options) {
     switch (framesInputKind(frames)) {
-        case FramesInputKind::Folder: return importFlight(frames, logPath, options);
-        case FramesInputKind::NotFrames: throwFileError(frames, notFramesProblem());
-        case FramesInputKind::Session: break;
+        case FramesInputKind::Folder:
+            return importFlight(frames, logPath, options);
+        case FramesInputKind::NotFrames:
+            throwFileError(frames, notFramesProblem());
+        case FramesInputKind::Session:
+            break;
     }
     SourceRequest request;
     request.path = frames;

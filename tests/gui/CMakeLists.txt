@@ -51,7 +51,14 @@ endif()
 # File > Import Flight...: a field team's frames and drone log (demo-data --terrain) filled in, previewed (the
 # time offset, the frames kept and left out, the track and footprints on the canvas), saved, opened and
 # processed; bad inputs end in the window's error with nothing written.
+# Also a Cuvis session (.cu3s, tests/support/importsession.h through spectramap_make_import_case) read through
+# the fake-SDK Cuvis plugin, and the same session without the plugin.
 spectramap_gui_test(gui.import-flight spectramap_import_flight_tests test_importflight.cpp)
+target_compile_definitions(spectramap_import_flight_tests PRIVATE
+    SPECTRAMAP_MAKE_IMPORT_CASE="$<TARGET_FILE:spectramap_make_import_case>"
+    SPECTRAMAP_FAKE_CUVIS_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/cuvis/plugins"
+    SPECTRAMAP_PLUGIN_BUILD_DIR="${SPECTRAMAP_PLUGIN_BUILD_DIR}")
+add_dependencies(spectramap_import_flight_tests spectramap_make_import_case spectramap_source_cuvis_fake)
 if(XVFB_RUN AND SPECTRAMAP_SANITIZE STREQUAL "")
   add_test(NAME gui.import-flight.screenshots.xvfb
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:spectramap_import_flight_tests> writesScreenshots)

@@ -4,7 +4,8 @@
 // its reason, the track and the footprints on the dialog's map canvas), Save Flight... (the flight file
 // written, opened in the workstation and processed). Bad inputs (a log that is none, a folder without
 // telemetry.csv, a camera record without GPS to estimate the offset from) end in the window's error, with
-// nothing written.
+// nothing written. The same for a Cuvis camera session (.cu3s) read through the fake-SDK Cuvis plugin, its
+// settings from the form the plugin declares; without the plugin, choosing a session is an error naming it.
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
@@ -32,6 +33,8 @@
 #include "importflightdialog.h"
 #include "mainwindow.h"
 #include "mapcanvas.h"
+#include "plugin/pluginregistry.h"
+#include "sourceoptionsform.h"
 
 using spectramap::gui::ImportFlightDialog;
 using spectramap::gui::MainWindow;
@@ -41,6 +44,14 @@ namespace {
 constexpr int kTimeoutMs = 120000;
 constexpr int kFrames = 16;
 constexpr double kTrueOffsetS = 2.5;  // demo-data --terrain: camera clock + 2.5 s = GPS time
+// make_import_case --session: 12 frames, frame 3 without a fix, the last (id 12) 60 s after the log.
+constexpr int kSessionFrames = 12;
+
+// The product's plugins with the Cuvis plugin as the tests build it, against the fake SDK, first.
+std::shared_ptr<spectramap::PluginRegistry> fakeCuvisRegistry() {
+    return std::make_shared<spectramap::PluginRegistry>(
+        std::vector<fs::path>{SPECTRAMAP_FAKE_CUVIS_PLUGIN_DIR, SPECTRAMAP_PLUGIN_BUILD_DIR});
+}
 }  // namespace
 
 class ImportFlightTest : public QObject {
@@ -80,6 +91,13 @@ class ImportFlightTest : public QObject {
         QVERIFY(bad.open(QIODevice::WriteOnly));
         bad.write("this is no flight log\n");
         bad.close();
+        // The field flight as a camera session of the fake Cuvis SDK (tests/support/importsession.h).
+        session_ = dir_.filePath("session");
+        QProcess make;
+        make.start(SPECTRAMAP_MAKE_IMPORT_CASE, {session_, "--session"});
+        QVERIFY(make.waitForFinished(kTimeoutMs) && make.exitStatus() == QProcess::NormalExit &&
+                make.exitCode() == 0);
+        QVERIFY(QFile::exists(session_ + "/flight.cu3s"));
     }
 
     void previewsSavesAndOpensTheFlight() {
@@ -307,6 +325,144 @@ class ImportFlightTest : public QObject {
         QCOMPARE(static_cast<int>(dialog.mapCanvas()->scene().footprints.size()), kFrames);
     }
 
+    // A camera session: the Frames field takes the .cu3s, the Cuvis plugin's settings are asked for (its
+    // declared options), the preview shows what a folder's does, Save writes session frames, and the flight
+    // opens and processes through the plugin with the settings the dialog was given.
+    void importsACameraSession() {
+        const std::shared_ptr<spectramap::PluginRegistry> registry = fakeCuvisRegistry();
+        QVERIFY2(registry->isLoaded("sources.cuvis"), "the fake-SDK Cuvis plugin is not on the plugin path");
+        MainWindow window(nullptr, registry);
+        window.setDialogsEnabled(false);
+        window.show();
+        ImportFlightDialog* dialog = window.openImportFlightDialog();
+        QVERIFY(dialog);
+        dialog->estimateOffsetButton()->setChecked(true);
+        dialog->boresightSpins()[1]->setValue(0);
+        dialog->logColumnsCombo()->setCurrentIndex(0);
+        fill(*dialog, demo_ + "/frames", session_ + "/log.ulg", QString());
+        QVERIFY(!dialog->sessionBox()->isVisibleTo(dialog));  // a folder takes no plugin settings
+        fill(*dialog, session_ + "/flight.cu3s", session_ + "/log.ulg", QString());
+        QVERIFY(dialog->sessionBox()->isVisibleTo(dialog));
+        QVERIFY(dialog->framesEdit()->toolTip().contains(".cu3s"));
+        QVERIFY(dialog->sessionHintLabel()->text().contains("sources.cuvis"));
+        // The form is the plugin's declaration: a field per option, settings-dir among them.
+        spectramap::gui::SourceOptionsForm* form = dialog->sessionOptionsForm();
+        QCOMPARE(form->rowCount(),
+                 static_cast<int>(registry->loadedRecord("sources.cuvis").sourceOptions.size()));
+        auto* settingsDir = qobject_cast<QLineEdit*>(form->field("settings-dir"));
+        QVERIFY(settingsDir);
+        settingsDir->clear();
+        QTest::keyClicks(settingsDir, session_ + "/demo");  // any folder is the fake SDK's settings
+
+        QSignalSpy previewed(dialog, &ImportFlightDialog::previewed);
+        QTest::mouseClick(dialog->previewButton(), Qt::LeftButton);
+        QVERIFY(previewed.wait(kTimeoutMs));
+        QVERIFY2(dialog->result().has_value(), qPrintable(window.lastError()));
+        const spectramap::FlightImport& import = dialog->result()->import;
+        QVERIFY(import.timeOffset.estimated);
+        QVERIFY2(std::fabs(import.timeOffset.offsetS - kTrueOffsetS) < 0.010,
+                 qPrintable(QString::number(import.timeOffset.offsetS, 'f', 4)));
+        QVERIFY2(dialog->offsetLabel()->text().contains("estimated from 10 of 10 camera GPS fixes"),
+                 qPrintable(dialog->offsetLabel()->text()));
+        QCOMPARE(dialog->framesLabel()->text(), QString("11 kept, 1 left out"));
+        QCOMPARE(dialog->leftOutTable()->rowCount(), 1);
+        QCOMPARE(dialog->leftOutTable()->item(0, 0)->text(), QString::number(kSessionFrames));
+        QVERIFY2(dialog->leftOutTable()->item(0, 1)->text().startsWith("after the log"),
+                 qPrintable(dialog->leftOutTable()->item(0, 1)->text()));
+        const spectramap::gui::MapScene& scene = dialog->mapCanvas()->scene();
+        QVERIFY(scene.track.size() > 100);
+        QCOMPARE(static_cast<int>(scene.footprints.size()), kSessionFrames - 1);
+        std::set<int> ids;
+        for (const spectramap::gui::MapSceneFootprint& footprint : scene.footprints)
+            ids.insert(footprint.frameId);
+        QCOMPARE(ids.size(), std::size_t(kSessionFrames - 1));
+        QVERIFY(!ids.count(kSessionFrames));
+        // The flight's frames name the session's measurements (measurement 1 is a gap).
+        for (const spectramap::FlightFrame& frame : import.flight.frames) {
+            QVERIFY(frame.sessionFrame.has_value());
+            QCOMPARE(frame.cube.filename().string(), std::string("flight.cu3s"));
+        }
+        // The plugin's settings are inputs too: an edit makes the preview stale.
+        QTest::keyClicks(settingsDir, "/");
+        QVERIFY(!dialog->saveButton()->isEnabled());
+        settingsDir->setText(session_ + "/demo");
+        QTest::mouseClick(dialog->previewButton(), Qt::LeftButton);
+        QVERIFY(previewed.wait(kTimeoutMs));
+        QVERIFY(dialog->isPreviewCurrent());
+
+        // Saved beside the session by default (when no save folder is remembered), here into another
+        // folder; opened in the window.
+        QSettings().remove("importFlight/saveDir");
+        const QString flightFile = dir_.filePath("session-out/imported.json");
+        QVERIFY(QDir().mkpath(dir_.filePath("session-out")));
+        QString suggested;
+        dialog->setSavePathPrompt([&suggested, flightFile](const QString& s) {
+            suggested = s;
+            return flightFile;
+        });
+        QSignalSpy saved(dialog, &ImportFlightDialog::saved);
+        QTest::mouseClick(dialog->saveButton(), Qt::LeftButton);
+        QVERIFY(saved.wait(kTimeoutMs) || saved.count() == 1);
+        QCOMPARE(suggested, QDir(session_).filePath("flight.json"));
+        QTRY_VERIFY_WITH_TIMEOUT(window.flight().has_value(), kTimeoutMs);
+        QCOMPARE(QString::fromStdString(window.flight()->file.string()), flightFile);
+        QCOMPARE(static_cast<int>(window.flight()->frames.size()), kSessionFrames - 1);
+        for (const spectramap::FlightFrame& frame : window.flight()->frames) {
+            QVERIFY(frame.sessionFrame.has_value());
+            QCOMPARE(frame.cube.string(), std::string("../session/flight.cu3s"));
+        }
+
+        // Map > Process Flight reads the session frames through the plugin, with the dialog's settings.
+        QVERIFY(window.openLibrary(session_ + "/demo/library.json"));
+        QSignalSpy processed(&window, &MainWindow::processingFinished);
+        QVERIFY(window.processFlight());
+        QVERIFY(processed.wait(kTimeoutMs));
+        QVERIFY2(processed.front().at(1).toString().isEmpty(),
+                 qPrintable(processed.front().at(1).toString()));
+        QCOMPARE(static_cast<int>(window.processResult()->map.footprints().size()), kSessionFrames - 1);
+
+        // The inputs are remembered, the plugin's settings with them.
+        ImportFlightDialog again(nullptr, registry);
+        QCOMPARE(again.framesEdit()->text(), session_ + "/flight.cu3s");
+        QVERIFY(again.sessionBox()->isVisibleTo(&again));
+        QCOMPARE(qobject_cast<QLineEdit*>(again.sessionOptionsForm()->field("settings-dir"))->text(),
+                 session_ + "/demo");
+    }
+
+    // Without the Cuvis plugin a session cannot be read: the dialog says so when one is chosen, and Preview
+    // is an error naming the plugin, with nothing to save.
+    void sessionWithoutThePluginIsAnError() {
+        ImportFlightDialog dialog(nullptr,
+                                  std::make_shared<spectramap::PluginRegistry>(std::vector<fs::path>{}));
+        QStringList errors;
+        dialog.setErrorSink([&errors](const QString&, const QString& message) { errors << message; });
+        fill(dialog, session_ + "/flight.cu3s", session_ + "/log.ulg", QString());
+        QVERIFY(dialog.sessionBox()->isVisibleTo(&dialog));
+        QCOMPARE(dialog.sessionOptionsForm()->rowCount(), 0);
+        QVERIFY(dialog.sessionHintLabel()->text().contains("sources.cuvis"));
+        QVERIFY(dialog.sessionHintLabel()->text().contains("not loaded"));
+        QSignalSpy previewed(&dialog, &ImportFlightDialog::previewed);
+        QVERIFY(dialog.preview());
+        QTRY_VERIFY_WITH_TIMEOUT(previewed.count() == 1, kTimeoutMs);
+        QVERIFY(!dialog.result().has_value());
+        QCOMPARE(errors.size(), 1);
+        QVERIFY2(errors.front().contains("flight.cu3s") && errors.front().contains("sources.cuvis"),
+                 qPrintable(errors.front()));
+        QCOMPARE(dialog.statusLabel()->text(), errors.front());
+        QVERIFY(!dialog.saveButton()->isEnabled());
+        QVERIFY(!dialog.save(dir_.filePath("nosession.json")));
+        QVERIFY(!QFile::exists(dir_.filePath("nosession.json")));
+        // A file that is neither: the same error as the CLI's.
+        fill(dialog, session_ + "/log.ulg", session_ + "/log.ulg", QString());
+        QVERIFY(!dialog.sessionBox()->isVisibleTo(&dialog));
+        QVERIFY(dialog.preview());
+        QTRY_VERIFY_WITH_TIMEOUT(previewed.count() == 2, kTimeoutMs);
+        QVERIFY2(
+            errors.back().contains("log.ulg: neither a folder of frames (with telemetry.csv) nor a camera "
+                                   "session file (.cu3s)"),
+            qPrintable(errors.back()));
+    }
+
     // The dialog with its preview, for a person to look at (run under Xvfb by
     // gui.import-flight.screenshots.xvfb).
     void writesScreenshots() {
@@ -332,6 +488,20 @@ class ImportFlightTest : public QObject {
         dialog->logColumnsCombo()->setCurrentIndex(1);
         QTest::qWait(200);
         QVERIFY(dialog->grab().save(out.filePath("import_flight_csv_columns.png")));
+        // A camera session: the Cuvis plugin's settings in the form, the preview of its frames.
+        ImportFlightDialog session(nullptr, fakeCuvisRegistry());
+        fill(session, session_ + "/flight.cu3s", session_ + "/log.ulg", QString());
+        session.logColumnsCombo()->setCurrentIndex(0);
+        qobject_cast<QLineEdit*>(session.sessionOptionsForm()->field("settings-dir"))
+            ->setText(session_ + "/demo");
+        QSignalSpy sessionPreviewed(&session, &ImportFlightDialog::previewed);
+        session.show();
+        QVERIFY(session.preview());
+        QVERIFY(sessionPreviewed.wait(kTimeoutMs));
+        QVERIFY(session.result().has_value());
+        QVERIFY(QTest::qWaitForWindowExposed(&session));
+        QTest::qWait(200);
+        QVERIFY(session.grab().save(out.filePath("import_flight_session.png")));
     }
 
   private:
@@ -350,6 +520,7 @@ class ImportFlightTest : public QObject {
 
     QTemporaryDir dir_;
     QString demo_;
+    QString session_;  // make_import_case --session: flight.cu3s, log.ulg, demo/
 };
 
 QTEST_MAIN(ImportFlightTest)
