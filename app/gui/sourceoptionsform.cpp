@@ -85,12 +85,17 @@ void SourceOptionsForm::setDeclaration(const std::vector<SourceOptionInfo>& decl
             connect(edit, &QLineEdit::textChanged, this, &SourceOptionsForm::edited);
             if (option.type == Type::Path) {
                 auto* browse = new QPushButton(tr("Browse..."), this);
+                browse->setObjectName(QString::fromStdString("sourceOptionBrowse:" + option.key));
                 auto* row = new QHBoxLayout;
                 row->addWidget(edit);
                 row->addWidget(browse);
                 const QString title = QString::fromStdString(option.key);
-                connect(browse, &QPushButton::clicked, this, [this, edit, title] {
-                    const QString path = QFileDialog::getOpenFileName(this, title, edit->text());
+                // The declaration has no folder type: a path named "...-dir" (Cuvis: settings-dir) is one.
+                const bool folder = option.key.ends_with("-dir");
+                browse->setToolTip(folder ? tr("Choose a folder") : tr("Choose a file"));
+                connect(browse, &QPushButton::clicked, this, [this, edit, title, folder] {
+                    const QString path = folder ? QFileDialog::getExistingDirectory(this, title, edit->text())
+                                                : QFileDialog::getOpenFileName(this, title, edit->text());
                     if (!path.isEmpty()) edit->setText(path);
                 });
                 form_->addRow(rowLabel(option), row);

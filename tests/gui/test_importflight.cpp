@@ -351,6 +351,11 @@ class ImportFlightTest : public QObject {
                  static_cast<int>(registry->loadedRecord("sources.cuvis").sourceOptions.size()));
         auto* settingsDir = qobject_cast<QLineEdit*>(form->field("settings-dir"));
         QVERIFY(settingsDir);
+        // A settings folder is browsed for as a folder, a reference session as a file.
+        QCOMPARE(form->findChild<QPushButton*>("sourceOptionBrowse:settings-dir")->toolTip(),
+                 QString("Choose a folder"));
+        QCOMPARE(form->findChild<QPushButton*>("sourceOptionBrowse:dark")->toolTip(),
+                 QString("Choose a file"));
         settingsDir->clear();
         QTest::keyClicks(settingsDir, session_ + "/demo");  // any folder is the fake SDK's settings
 
