@@ -113,17 +113,10 @@ class ImportFlightTest : public QObject {
         QVERIFY(!dialog->saveButton()->isEnabled());  // nothing previewed yet
         fill(*dialog, demo_ + "/frames", demo_ + "/log.ulg", demo_ + "/dem.tif");
 
+        previewEstimatesTheOffset(*dialog, window, kFrames);
+        if (QTest::currentTestFailed()) return;
         QSignalSpy previewed(dialog.data(), &ImportFlightDialog::previewed);
-        QTest::mouseClick(dialog->previewButton(), Qt::LeftButton);
-        QVERIFY(previewed.wait(kTimeoutMs));
-        QVERIFY2(dialog->result().has_value(), qPrintable(window.lastError()));
         const spectramap::FlightImport& import = dialog->result()->import;
-        // The offset estimated from the camera's fixes, within 10 ms of the truth.
-        QVERIFY(import.timeOffset.estimated);
-        QVERIFY2(std::fabs(import.timeOffset.offsetS - kTrueOffsetS) < 0.010,
-                 qPrintable(QString::number(import.timeOffset.offsetS, 'f', 4)));
-        QVERIFY(dialog->offsetLabel()->text().contains("estimated from 16 of 16 camera GPS fixes"));
-        QVERIFY(dialog->offsetLabel()->text().startsWith("2.50"));
         QVERIFY(dialog->logLabel()->text().contains("PX4 ULog"));
         QVERIFY(dialog->heightLabel()->text().contains("dem.tif"));
         QCOMPARE(dialog->framesLabel()->text(), QString("16 kept, 1 left out"));
@@ -186,13 +179,7 @@ class ImportFlightTest : public QObject {
         QTRY_VERIFY(!dialog);  // done: it closed
 
         // Ready for Map > Process Flight: every kept frame on the map.
-        QVERIFY(window.openLibrary(demo_ + "/library.json"));
-        QSignalSpy processed(&window, &MainWindow::processingFinished);
-        QVERIFY(window.processFlight());
-        QVERIFY(processed.wait(kTimeoutMs));
-        QVERIFY2(processed.front().at(1).toString().isEmpty(),
-                 qPrintable(processed.front().at(1).toString()));
-        QCOMPARE(static_cast<int>(window.processResult()->map.footprints().size()), kFrames);
+        processesTheFlight(window, demo_ + "/library.json", kFrames);
     }
 
     void remembersTheInputs() {
@@ -359,16 +346,10 @@ class ImportFlightTest : public QObject {
         settingsDir->clear();
         QTest::keyClicks(settingsDir, session_ + "/demo");  // any folder is the fake SDK's settings
 
+        previewEstimatesTheOffset(*dialog, window, 10);  // frame 3 and the late frame 12 have no fix
+        if (QTest::currentTestFailed()) return;
         QSignalSpy previewed(dialog, &ImportFlightDialog::previewed);
-        QTest::mouseClick(dialog->previewButton(), Qt::LeftButton);
-        QVERIFY(previewed.wait(kTimeoutMs));
-        QVERIFY2(dialog->result().has_value(), qPrintable(window.lastError()));
         const spectramap::FlightImport& import = dialog->result()->import;
-        QVERIFY(import.timeOffset.estimated);
-        QVERIFY2(std::fabs(import.timeOffset.offsetS - kTrueOffsetS) < 0.010,
-                 qPrintable(QString::number(import.timeOffset.offsetS, 'f', 4)));
-        QVERIFY2(dialog->offsetLabel()->text().contains("estimated from 10 of 10 camera GPS fixes"),
-                 qPrintable(dialog->offsetLabel()->text()));
         QCOMPARE(dialog->framesLabel()->text(), QString("11 kept, 1 left out"));
         QCOMPARE(dialog->leftOutTable()->rowCount(), 1);
         QCOMPARE(dialog->leftOutTable()->item(0, 0)->text(), QString::number(kSessionFrames));
@@ -418,13 +399,8 @@ class ImportFlightTest : public QObject {
         }
 
         // Map > Process Flight reads the session frames through the plugin, with the dialog's settings.
-        QVERIFY(window.openLibrary(session_ + "/demo/library.json"));
-        QSignalSpy processed(&window, &MainWindow::processingFinished);
-        QVERIFY(window.processFlight());
-        QVERIFY(processed.wait(kTimeoutMs));
-        QVERIFY2(processed.front().at(1).toString().isEmpty(),
-                 qPrintable(processed.front().at(1).toString()));
-        QCOMPARE(static_cast<int>(window.processResult()->map.footprints().size()), kSessionFrames - 1);
+        processesTheFlight(window, session_ + "/demo/library.json", kSessionFrames - 1);
+        if (QTest::currentTestFailed()) return;
 
         // The inputs are remembered, the plugin's settings with them.
         ImportFlightDialog again(nullptr, registry);
@@ -510,6 +486,34 @@ class ImportFlightTest : public QObject {
     }
 
   private:
+    // Preview clicked: a result whose clock offset was estimated from all `fixes` camera fixes, within 10 ms
+    // of the truth.
+    static void previewEstimatesTheOffset(ImportFlightDialog& dialog, const MainWindow& window, int fixes) {
+        QSignalSpy previewed(&dialog, &ImportFlightDialog::previewed);
+        QTest::mouseClick(dialog.previewButton(), Qt::LeftButton);
+        QVERIFY(previewed.wait(kTimeoutMs));
+        QVERIFY2(dialog.result().has_value(), qPrintable(window.lastError()));
+        const spectramap::TimeOffsetEstimate& offset = dialog.result()->import.timeOffset;
+        QVERIFY(offset.estimated);
+        QVERIFY2(std::fabs(offset.offsetS - kTrueOffsetS) < 0.010,
+                 qPrintable(QString::number(offset.offsetS, 'f', 4)));
+        const QString text = dialog.offsetLabel()->text();
+        QVERIFY2(text.startsWith("2.50") &&
+                     text.contains(QString("estimated from %1 of %1 camera GPS fixes").arg(fixes)),
+                 qPrintable(text));
+    }
+
+    // Map > Process Flight of the window's flight with this library: footprints on the map.
+    static void processesTheFlight(MainWindow& window, const QString& library, int footprints) {
+        QVERIFY(window.openLibrary(library));
+        QSignalSpy processed(&window, &MainWindow::processingFinished);
+        QVERIFY(window.processFlight());
+        QVERIFY(processed.wait(kTimeoutMs));
+        QVERIFY2(processed.front().at(1).toString().isEmpty(),
+                 qPrintable(processed.front().at(1).toString()));
+        QCOMPARE(static_cast<int>(window.processResult()->map.footprints().size()), footprints);
+    }
+
     // What a person types: the paths (a DEM or none), the field of view the camera record lacks.
     static void fill(ImportFlightDialog& dialog, const QString& frames, const QString& log,
                      const QString& dem) {
