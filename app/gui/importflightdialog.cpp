@@ -186,9 +186,8 @@ void ImportFlightDialog::buildForm(QWidget* formParent) {
         tr("a folder with telemetry.csv, or a session file (%1)").arg(kSessionFileSuffix));
     frames_->setToolTip(
         tr("A folder of cubes with telemetry.csv (the camera's time and, if it has one, its GPS), or a "
-           "camera "
-           "session file (%1: the camera's own record, read through its source plugin; the flight's frames "
-           "then name the session's measurements)")
+           "camera session file (%1: the camera's own record, read through its source plugin; the flight's "
+           "frames then name the session's measurements)")
             .arg(kSessionFileSuffix));
     // A browse for each form: a folder dialog cannot pick a file, nor a file dialog a folder.
     browseFrames->setText(tr("Folder..."));
@@ -334,8 +333,8 @@ void ImportFlightDialog::buildSessionBox(QWidget* parent) {
         loaded ? tr("The source plugin %1 reads the session with these settings; processing the flight uses "
                     "the same.")
                      .arg(kSessionSourcePluginId)
-               : tr("The source plugin %1 that reads camera sessions is not loaded (Help > Plugins): import "
-                    "the session's frames as a folder, or install the plugin.")
+               : tr("The source plugin %1 that reads camera sessions is not loaded (Help > About Plugins): "
+                    "a session cannot be imported without it.")
                      .arg(kSessionSourcePluginId));
     sessionForm_ = new SourceOptionsForm(box);
     if (loaded) sessionForm_->setDeclaration(registry_->loadedRecord(kSessionSourcePluginId).sourceOptions);
