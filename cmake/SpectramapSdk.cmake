@@ -13,7 +13,8 @@ set(SPECTRAMAP_SDK_HEADERS
     classify/spectralclassifier.h classify/referenceset.h spectral/bandaffine.h spectral/bandmask.h
     calibrate/radiometry.h calibrate/radiometriccalibration.h
     cube/cube.h cube/cubemetadata.h cube/labelimage.h cube/sampletype.h geo/pose.h
-    source/camerarecord.h source/flight.h source/framesource.h source/sourcerequest.h
+    source/camerarecord.h source/flight.h source/framesource.h source/sessionframes.h
+    source/sourcerequest.h
     util/error.h util/feedback.h util/parallel.h util/utctime.h)
 foreach(header ${SPECTRAMAP_SDK_HEADERS})
   get_filename_component(folder ${header} DIRECTORY)

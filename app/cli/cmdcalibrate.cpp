@@ -16,8 +16,11 @@
 #include "cliparser.h"
 #include "cube/cubereader.h"
 #include "cube/cubewriter.h"
+#include "pipeline/pluginsessionframes.h"
+#include "plugin/pluginregistry.h"
 #include "runfiles.h"
 #include "source/flightcalibration.h"
+#include "source/flightframecube.h"
 #include "util/error.h"
 
 namespace fs = std::filesystem;
@@ -57,10 +60,31 @@ fs::path rebased(const Flight& flight, const fs::path& path, const fs::path& out
 
 Flight rebasedFlight(Flight flight, const fs::path& outFile) {
     for (FlightFrame& frame : flight.frames) frame.cube = rebased(flight, frame.cube, outFile);
-    flight.truth = rebased(flight, flight.truth, outFile);
-    flight.library = rebased(flight, flight.library, outFile);
+    for (fs::path* path : {&flight.truth, &flight.library, &flight.dem})
+        *path = rebased(flight, *path, outFile);
     flight.file = outFile;
     return flight;
+}
+
+// The name a frame's reflectance cube is written under: its cube's, or for a frame of a camera session the
+// session's and its measurement ("flight_012"), since every frame of a session shares one file.
+std::string writtenCubeStem(const FlightFrame& frame) {
+    std::string stem = frame.cube.stem().string();
+    if (frame.sessionFrame) {
+        char index[16];
+        std::snprintf(index, sizeof index, "_%03d", *frame.sessionFrame);
+        stem += index;
+    }
+    return stem + "_reflectance";
+}
+
+// The band centres of the flight's frames, for the table: from the first frame's header, or from its cube
+// when it lives in a session.
+std::vector<double> flightWavelengthsNm(const Flight& flight, SessionFrameReader* sessions) {
+    if (flight.frames.empty()) return {};
+    const FlightFrame& first = flight.frames.front();
+    if (!first.sessionFrame) return readCubeInfo(flight.cubePath(first)).metadata.wavelengthsNm;
+    return readFlightFrameCube(flight, first, sessions).metadata().wavelengthsNm;
 }
 
 // Reflectance x 10000 as int16 (negative noise kept), with the header saying so.
@@ -75,8 +99,8 @@ Cube reflectanceCube(const Cube& reflectance) {
     std::int16_t* dst = out.samples<std::int16_t>();
     for (std::size_t i = 0; i < reflectance.sampleCount(); ++i) {
         const float v = in[i];
-        dst[i] = std::isfinite(v) ? static_cast<std::int16_t>(std::lround(std::clamp(
-                                        v * kWrittenReflectanceScale, -32767.0, 32767.0)))
+        dst[i] = std::isfinite(v) ? static_cast<std::int16_t>(std::lround(
+                                        std::clamp(v * kWrittenReflectanceScale, -32767.0, 32767.0)))
                                   : std::numeric_limits<std::int16_t>::min();
     }
     return out;
@@ -88,7 +112,7 @@ QJsonArray jsonNumbers(const std::vector<double>& values) {
     return out;
 }
 
-void printText(const Flight& flight, const CalibrationBuild& build, const fs::path& wavelengthsFrom) {
+void printText(const CalibrationBuild& build, const std::vector<double>& wavelengths) {
     const StoredCalibration& s = build.calibration;
     const RadiometricCalibration& c = s.calibration;
     std::printf("calibration: %s from %s\n", calibrationMethodName(s.method), s.source.c_str());
@@ -99,8 +123,6 @@ void printText(const Flight& flight, const CalibrationBuild& build, const fs::pa
         std::printf("  %-18s %-10s %6d px (%d saturated left out)\n", p.name.c_str(),
                     p.frameId < 0 ? "cube" : ("frame " + std::to_string(p.frameId)).c_str(), p.pixels,
                     p.saturatedPixels);
-    std::vector<double> wavelengths;
-    if (!wavelengthsFrom.empty()) wavelengths = readCubeInfo(wavelengthsFrom).metadata.wavelengthsNm;
     std::printf("%5s %10s %9s %12s %10s%s\n", "band", "nm", "dark_dn", "gain", "offset",
                 s.rmsResidual.empty() ? "" : "  rms_residual");
     for (int b = 0; b < c.bands(); ++b) {
@@ -117,7 +139,6 @@ void printText(const Flight& flight, const CalibrationBuild& build, const fs::pa
         for (double r : s.rmsResidual) worst = std::max(worst, r);
         std::printf("largest rms residual: %.5f reflectance\n", worst);
     }
-    (void)flight;
 }
 
 QJsonObject buildToJson(const CalibrationBuild& build, const fs::path& out) {
@@ -162,17 +183,21 @@ int runCalibrate(const QStringList& arguments) {
     parser.addOption({"dark", "Dark cube (lens cap or the camera's dark session).", "cube"});
     parser.addOption({"white-cube", "White-reference cube recorded on a panel before the flight.", "cube"});
     parser.addOption({"white-reflectance", "The white panel's reflectance, a fraction (default 0.99).", "r"});
-    parser.addOption({"white-spectrum", "The white panel's reflectance spectrum (any library format).", "file"});
+    parser.addOption(
+        {"white-spectrum", "The white panel's reflectance spectrum (any library format).", "file"});
     parser.addOption({"white-integration-ms", "The white-reference cube's exposure time.", "ms"});
-    parser.addOption({"panel", "A panel in a frame: FRAME:X,Y,W,H=REFL (pixels; REFL a fraction or a "
-                               "spectrum file). Repeatable.",
+    parser.addOption({"panel",
+                      "A panel in a frame: FRAME:X,Y,W,H=REFL (pixels; REFL a fraction or a "
+                      "spectrum file). Repeatable.",
                       "spec"});
     parser.addOption({"panels", "A panels file (frame, rectangle and reflectance of each panel).", "file"});
     parser.addOption({"out", "The calibrated flight file to write.", "file"});
-    parser.addOption({"write-cubes", "Also write reflectance cubes (ENVI, int16 x 10000) into this folder; "
-                                     "--out then describes them.",
+    parser.addOption({"write-cubes",
+                      "Also write reflectance cubes (ENVI, int16 x 10000) into this folder; "
+                      "--out then describes them.",
                       "dir"});
     parser.addOption({"json", "Print the calibration as JSON instead of text."});
+    addSourceOption(parser);  // the plugin settings of a flight whose frames are in a camera session
     int exitCode = 0;
     if (!parseOrExplain(parser, arguments, exitCode)) return exitCode;
     for (const char* name : {"flight", "out"})
@@ -208,13 +233,16 @@ int runCalibrate(const QStringList& arguments) {
     for (int i = 0; i < panelTexts.size(); ++i) {
         PanelSpec panel;
         if (!parsePanelOption(panelTexts[i], i, panel)) {
-            printError("--panel \"" + panelTexts[i].toStdString() +
-                       "\" is not FRAME:X,Y,W,H=REFL (pixels, a non-empty rectangle; REFL a fraction in (0, 1.5] "
-                       "or a spectrum file)");
+            printError(
+                "--panel \"" + panelTexts[i].toStdString() +
+                "\" is not FRAME:X,Y,W,H=REFL (pixels, a non-empty rectangle; REFL a fraction in (0, 1.5] "
+                "or a spectrum file)");
             return kExitUsage;
         }
         inputs.panels.panels.push_back(std::move(panel));
     }
+    SourceOptions sessionOptions;
+    if (!parseSourceOptions(parser, sessionOptions)) return kExitUsage;
     if (inputs.whiteCube.empty() && inputs.panels.panels.empty()) {
         printError("give a white-reference cube (--white-cube) or panels (--panel, --panels)");
         return kExitUsage;
@@ -227,6 +255,9 @@ int runCalibrate(const QStringList& arguments) {
                                              ? std::string()
                                              : " (" + flight.radiometry.reflectanceBy + ")") +
                                         ": there is nothing to calibrate");
+    const PluginRegistry registry;
+    if (hasSessionFrames(flight))
+        inputs.sessionFrames = std::make_shared<PluginSessionFrames>(registry, sessionOptions);
     const fs::path out = pathOption(parser, "out");
     const fs::path cubesDir = pathOption(parser, "write-cubes");
     RunFiles files;
@@ -237,7 +268,7 @@ int runCalibrate(const QStringList& arguments) {
     files.addOutput(out, "--out");
     if (!cubesDir.empty())
         for (const FlightFrame& frame : flight.frames)
-            files.addOutput(cubesDir / (frame.cube.stem().string() + "_reflectance.img"), "--write-cubes", true);
+            files.addOutput(cubesDir / (writtenCubeStem(frame) + ".img"), "--write-cubes", true);
     files.refuseOverlaps();
 
     const CalibrationBuild build = buildCalibration(flight, inputs);
@@ -252,17 +283,18 @@ int runCalibrate(const QStringList& arguments) {
         const RadiometricCalibration& c = build.calibration.calibration;
         for (std::size_t i = 0; i < flight.frames.size(); ++i) {
             const FlightFrame& frame = flight.frames[i];
-            const Cube raw = readCube(flight.cubePath(frame));
-            checkFrameBands(flight, frame, raw.bands());
+            const Cube raw = readFlightFrameCube(flight, frame, inputs.sessionFrames.get());
             Cube reflectance = reflectanceCube(c.apply(raw, frame.integrationMs, frame.timeUtcMs));
-            const fs::path written = cubesDir / (frame.cube.stem().string() + "_reflectance.img");
+            const fs::path written = cubesDir / (writtenCubeStem(frame) + ".img");
             writeCubeEnvi(reflectance, written);
-            calibrated.frames[i].cube = fs::absolute(written).lexically_relative(fs::absolute(out).parent_path());
+            calibrated.frames[i].cube =
+                fs::absolute(written).lexically_relative(fs::absolute(out).parent_path());
+            calibrated.frames[i].sessionFrame.reset();  // a cube file of its own now
         }
         calibrated.radiometry.cubeValues = CubeValues::Reflectance;
-        calibrated.radiometry.reflectanceBy =
-            std::string("spectramap-cli calibrate (") + calibrationMethodName(build.calibration.method) + ": " +
-            build.calibration.source + ")";
+        calibrated.radiometry.reflectanceBy = std::string("spectramap-cli calibrate (") +
+                                              calibrationMethodName(build.calibration.method) + ": " +
+                                              build.calibration.source + ")";
         calibrated.radiometry.calibration.reset();
     }
     saveFlight(calibrated, out);
@@ -270,7 +302,7 @@ int runCalibrate(const QStringList& arguments) {
     if (parser.isSet("json")) {
         std::printf("%s", QJsonDocument(buildToJson(build, out)).toJson(QJsonDocument::Indented).constData());
     } else {
-        printText(flight, build, flight.frames.empty() ? fs::path() : flight.cubePath(flight.frames.front()));
+        printText(build, flightWavelengthsNm(flight, inputs.sessionFrames.get()));
         std::printf("wrote %s\n", out.string().c_str());
     }
     return kExitOk;

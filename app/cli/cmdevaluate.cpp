@@ -1,5 +1,6 @@
 // spectramap-cli evaluate --labels PRED.tif --truth GT [--ignore V] [--json] [--csv FILE]
-// spectramap-cli evaluate --cube FILE --truth GT [--classifier ID | --measure M] [--threshold T]
+// spectramap-cli evaluate --cube FILE [--flight F] | --frame ID --flight F [--source-option K=V]
+//                         --truth GT [--classifier ID | --measure M] [--threshold T]
 //                         [--references mean|one-pixel]
 //                         [--draws N] [--seed S] [--sweep FROM:TO:STEP] [--ignore V] [--json] [--csv FILE]
 #include <QJsonArray>
@@ -24,8 +25,10 @@
 #include "evaluate/confusionmatrix.h"
 #include "evaluate/referenceevaluation.h"
 #include "evaluate/thresholdsweep.h"
+#include "pipeline/pluginsessionframes.h"
 #include "plugin/pluginregistry.h"
 #include "source/flight.h"
+#include "source/flightframecube.h"
 #include "truthoption.h"
 #include "util/atomicfile.h"
 #include "util/error.h"
@@ -194,23 +197,36 @@ void checkSameSize(const LabelRaster& a, const QString& aPath, const LabelRaster
                     " is " + std::to_string(b.width) + " x " + std::to_string(b.height));
 }
 
-// The cube as the pipeline classifies it: calibrated with its flight's calibration at its own exposure.
-Cube calibratedFrame(const Flight& flight, const std::filesystem::path& cubePath, Cube cube, bool quiet) {
-    const FlightFrame* frame = nullptr;
+// The frame of the flight whose cube file is cubePath (evaluate --cube FILE --flight F).
+const FlightFrame& frameOfCube(const Flight& flight, const std::filesystem::path& cubePath) {
     std::error_code ec;
     for (const FlightFrame& f : flight.frames)
-        if (std::filesystem::equivalent(flight.cubePath(f), cubePath, ec)) frame = &f;
-    if (!frame) throwFileError(cubePath, "is not a frame of the flight " + flight.file.string());
+        if (!f.sessionFrame && std::filesystem::equivalent(flight.cubePath(f), cubePath, ec)) return f;
+    throwFileError(
+        cubePath,
+        "is not a frame of the flight " + flight.file.string() +
+            (hasSessionFrames(flight) ? " (its frames are in a camera session: give --frame ID)" : ""));
+}
+
+// The frame of the flight with this id (evaluate --frame ID --flight F).
+const FlightFrame& frameById(const Flight& flight, int id) {
+    if (const FlightFrame* frame = flight.findFrame(id)) return *frame;
+    throwFileError(flight.file, "the flight has no frame " + std::to_string(id));
+}
+
+// The cube as the pipeline classifies it: calibrated with its flight's calibration at its own exposure.
+Cube calibratedFrame(const Flight& flight, const FlightFrame& frame, Cube cube, bool quiet) {
     if (!flight.radiometry.calibration) {
         if (!quiet) std::printf("the flight has no calibration: the cube is classified as stored\n");
         return cube;
     }
     const StoredCalibration& c = *flight.radiometry.calibration;
     if (!quiet)
-        std::printf("calibrated (%s, frame %d%s)\n", calibrationMethodName(c.method), frame->id,
-                    frame->integrationMs ? (", " + QString::number(*frame->integrationMs).toStdString() + " ms").c_str()
-                                         : "");
-    return c.calibration.apply(cube, frame->integrationMs, frame->timeUtcMs);
+        std::printf("calibrated (%s, frame %d%s)\n", calibrationMethodName(c.method), frame.id,
+                    frame.integrationMs
+                        ? (", " + QString::number(*frame.integrationMs).toStdString() + " ms").c_str()
+                        : "");
+    return c.calibration.apply(cube, frame.integrationMs, frame.timeUtcMs);
 }
 
 }  // namespace
@@ -234,6 +250,11 @@ int runEvaluate(const QStringList& arguments) {
                       "With --cube: the flight the cube is a frame of; its calibration (raw counts to "
                       "reflectance, at the frame's exposure) is applied first.",
                       "path"});
+    parser.addOption({"frame",
+                      "With --flight, instead of --cube: the flight's frame with this id, read from its cube "
+                      "file or its camera session (Cuvis .cu3s, through sources.cuvis).",
+                      "id"});
+    addSourceOption(parser);  // the camera session's plugin settings, for --frame
     parser.addOption(
         {"ignore", "A further truth value to exclude (default 0: none besides 0).", "value", "0"});
     addClassifierOptions(parser);  // with --cube
@@ -261,10 +282,16 @@ int runEvaluate(const QStringList& arguments) {
     int exitCode = 0;
     if (!parseOrExplain(parser, arguments, exitCode)) return exitCode;
     if (!requireOption(parser, "truth", exitCode)) return exitCode;
-    if (parser.isSet("labels") == parser.isSet("cube")) {
-        printError("evaluate wants either --labels or --cube");
+    if (int(parser.isSet("labels")) + int(parser.isSet("cube")) + int(parser.isSet("frame")) != 1) {
+        printError("evaluate wants one of --labels, --cube or --frame (with --flight)");
         return kExitUsage;
     }
+    if (parser.isSet("frame") && !parser.isSet("flight")) {
+        printError("--frame names a frame of the flight: give --flight too");
+        return kExitUsage;
+    }
+    SourceOptions sessionOptions;
+    if (!parseSourceOptions(parser, sessionOptions)) return kExitUsage;
     bool ok = false;
     ReferenceEvaluationSettings settings;
     settings.ignoreTruth = parser.value("ignore").toInt(&ok);
@@ -287,7 +314,7 @@ int runEvaluate(const QStringList& arguments) {
         for (const char* name : {"classifier", "measure", "threshold", "references", "draws", "seed", "sweep",
                                  "plot", "exclude-nm", "bands"})
             if (parser.isSet(name)) {
-                printError(std::string("--") + name + " needs --cube, not --labels");
+                printError(std::string("--") + name + " needs --cube or --frame, not --labels");
                 return kExitUsage;
             }
         const QString labelsPath = parser.value("labels");
@@ -358,10 +385,28 @@ int runEvaluate(const QStringList& arguments) {
         }
     }
 
-    const QString cubePath = parser.value("cube");
-    Cube cube = readCube(pathArgument(cubePath));
-    if (parser.isSet("flight")) cube = calibratedFrame(loadFlight(pathOption(parser, "flight")),
-                                                       pathArgument(cubePath), std::move(cube), asJson);
+    Cube cube;
+    QString cubePath = parser.value("cube");
+    if (parser.isSet("frame")) {
+        const Flight flight = loadFlight(pathOption(parser, "flight"));
+        const int id = parser.value("frame").toInt(&ok);
+        if (!ok) {
+            printError("--frame wants a frame id (a whole number)");
+            return kExitUsage;
+        }
+        const FlightFrame& frame = frameById(flight, id);
+        const PluginRegistry registry;
+        PluginSessionFrames sessions(registry, sessionOptions);
+        cube = calibratedFrame(flight, frame, readFlightFrameCube(flight, frame, &sessions), asJson);
+        cubePath = QString::fromStdString(flightFrameOrigin(flight, frame));  // how messages name it
+    } else {
+        cube = readCube(pathArgument(cubePath));
+        if (parser.isSet("flight")) {
+            const Flight flight = loadFlight(pathOption(parser, "flight"));
+            cube =
+                calibratedFrame(flight, frameOfCube(flight, pathArgument(cubePath)), std::move(cube), asJson);
+        }
+    }
     const LabelRaster truth = readTruthOption(parser);
     if (truth.width != cube.width() || truth.height != cube.height())
         throw Error(pathArgument(truthPath).string() + ": " + std::to_string(truth.width) + " x " +

@@ -1,5 +1,6 @@
 // spectramap-cli live --source replay|cuvis (--flight REC | --session FILE [--simulate] | --camera ...)
-//                     [--source-option KEY=VALUE ...] [--rate HZ | --fast] [--loop] [--max-frames N]
+//                     [--source-option KEY=VALUE ...] [--session-option KEY=VALUE ...] [--dem FILE]
+//                     [--rate HZ | --fast] [--loop] [--max-frames N]
 //                     [--queue N] [--pose ...] [--fov-deg D] [--depth 8|16] --library LIB.json
 //                     [--classifier ID | --measure M] [--threshold T] [--min-area-m2 A]
 //                     [--approx ...] [--tolerance-px T] [--heading-north true|grid] [--threads N]
@@ -18,9 +19,12 @@
 #include "cliparser.h"
 #include "export/mapexport.h"
 #include "pipeline/liverunner.h"
+#include "pipeline/liveterrain.h"
+#include "pipeline/pluginsessionframes.h"
 #include "pipelineoptions.h"
 #include "plugin/pluginregistry.h"
 #include "runfiles.h"
+#include "source/flightframecube.h"
 #include "source/recording.h"
 #include "spectral/import/libraryimport.h"
 #include "stagetable.h"
@@ -115,6 +119,15 @@ int runLive(const QStringList& arguments) {
         {"camera",
          "A live camera (Cuvis: --source-option settings-dir=DIR --source-option factory-dir=DIR)."});
     addSourceOption(parser);
+    parser.addOption({"session-option",
+                      "A setting of the camera plugin that reads a replayed flight's session frames (frames "
+                      "that are measurements of a Cuvis .cu3s), KEY=VALUE (repeatable; Cuvis: settings-dir).",
+                      "key=value"});
+    parser.addOption({"dem",
+                      "The terrain (DEM/DSM, any GDAL raster in any CRS): frames are georeferenced on it and "
+                      "their height above ground is their altitude minus the terrain. Default: a replayed "
+                      "flight's own \"dem\"; without either, flat ground.",
+                      "file"});
     parser.addOption({"depth", "Sample depth for 12-bit camera data: 8 or 16.", "bits", "8"});
     parser.addOption({"rate", "Replay at this rate instead of the recorded times.", "hz"});
     parser.addOption({"fast", "Replay as fast as possible."});
@@ -185,6 +198,15 @@ int runLive(const QStringList& arguments) {
     }
     request.depth = depth == "16" ? CubeDepth::Bits16 : CubeDepth::Bits8;
     if (!parseSourceOptions(parser, request.options)) return kExitUsage;
+    SourceOptions sessionOptions;
+    for (const QString& entry : parser.values("session-option")) {
+        const qsizetype eq = entry.indexOf('=');
+        if (eq <= 0) {
+            printError("--session-option wants KEY=VALUE, not \"" + entry.toStdString() + "\"");
+            return kExitUsage;
+        }
+        sessionOptions[entry.left(eq).toStdString()] = entry.mid(eq + 1).toStdString();
+    }
 
     // How to process.
     LiveOptions options;
@@ -206,25 +228,35 @@ int runLive(const QStringList& arguments) {
     const PluginRegistry registry;
     if (!readPipelineClassifier(parser, registry, pipeline)) return kExitUsage;
 
+    QString sourceId = parser.value("source");
+    if (!sourceId.contains('.')) sourceId = "sources." + sourceId;
+    // A replayed recording, read here too for what it names (library, DEM) and where it starts (the map's
+    // zone when there is a terrain).
+    const std::optional<Flight> recording = replayedRecording(sourceId.toStdString(), request);
+    const bool flightFile = recording && detectRecording(request.path) == RecordingKind::FlightFile;
     std::filesystem::path libraryPath = pathOption(parser, "library");
     if (libraryPath.empty()) {
         // A replayed flight may name its library; nothing else does.
-        if (request.target == SourceRequest::Target::Recording &&
-            detectRecording(request.path) == RecordingKind::FlightFile) {
-            const Flight flight = loadFlight(request.path);
-            if (!flight.library.empty()) libraryPath = flight.resolve(flight.library);
-        }
+        if (flightFile && !recording->library.empty()) libraryPath = recording->resolve(recording->library);
         if (libraryPath.empty()) {
             printError("give --library (only a replayed flight file can name its own)");
             return kExitUsage;
         }
     }
-    QString sourceId = parser.value("source");
-    if (!sourceId.contains('.')) sourceId = "sources." + sourceId;
+    const std::filesystem::path demPath =
+        liveDemPath(pathOption(parser, "dem"), recording ? &*recording : nullptr);
+    setLiveTerrain(options, demPath, recording ? &*recording : nullptr);
+    if (recording && hasSessionFrames(*recording))
+        request.sessionFrames = std::make_shared<PluginSessionFrames>(registry, sessionOptions);
+    else if (!sessionOptions.empty()) {
+        printError("--session-option is for a replayed flight whose frames are in a camera session");
+        return kExitUsage;
+    }
 
     RunFiles files;
     if (!request.path.empty()) addRecordingInputs(files, request.path);
     files.addInput(libraryPath, "--library");
+    if (!demPath.empty()) files.addInput(demPath, "--dem");
     // The source's file settings (Cuvis: the dark and white references) are inputs too: never an output.
     if (registry.isLoaded(sourceId.toStdString()))
         for (const SourceOptionInfo& declared : registry.loadedRecord(sourceId.toStdString()).sourceOptions) {
@@ -275,6 +307,7 @@ int runLive(const QStringList& arguments) {
         report["features"] = static_cast<qint64>(result.map->features().size());
         report["threshold"] = result.thresholdUsed;
         report["cube_values"] = QString::fromStdString(describeRadiometry(result.radiometry));
+        report["dem"] = options.terrain ? QJsonValue(QString::fromStdString(demPath.string())) : QJsonValue();
         report["queue_capacity"] = static_cast<qint64>(options.queueCapacity);
         report["out"] = QString::fromStdString(out);
         report["stage_ms_mean"] =
@@ -283,6 +316,8 @@ int runLive(const QStringList& arguments) {
     } else {
         std::printf("%s\n", result.sourceDescription.c_str());
         std::printf("cube values: %s\n", describeRadiometry(result.radiometry).c_str());
+        std::printf("terrain: %s\n", options.terrain ? options.terrain->description().c_str()
+                                                     : "flat ground at each frame's height above ground");
         std::printf("received %lld, processed %lld, dropped %lld, failed %lld, lost at source %lld\n",
                     static_cast<long long>(s.received), static_cast<long long>(s.processed),
                     static_cast<long long>(s.dropped), static_cast<long long>(s.failed),

@@ -318,6 +318,7 @@ bool CalibrationDialog::compute() {
         emit computed();
         return false;
     }
+    if (sessionFrames_) in.sessionFrames = sessionFrames_();
     summary_->setText(tr("Computing..."));
     computeButton_->setEnabled(false);
     job_->start([flight = flight_, in](JobContext&) { return buildCalibration(flight, in); },

@@ -42,6 +42,9 @@ class CalibrationDialog : public QDialog {
     using ErrorSink = std::function<void(const QString& title, const QString& message)>;
     void setApplyHandler(ApplyHandler handler) { apply_ = std::move(handler); }
     void setErrorSink(ErrorSink errors) { errors_ = std::move(errors); }
+    // Reads the panels' frames that live in a camera session (MainWindow::sessionFrameReader).
+    using SessionFramesFactory = std::function<std::shared_ptr<SessionFrameReader>()>;
+    void setSessionFrames(SessionFramesFactory factory) { sessionFrames_ = std::move(factory); }
 
     // The form as inputs; throws Error naming the field or panel row that does not read.
     CalibrationInputs inputs() const;
@@ -93,6 +96,7 @@ class CalibrationDialog : public QDialog {
     std::vector<double> wavelengthsNm_;
     ApplyHandler apply_;
     ErrorSink errors_;
+    SessionFramesFactory sessionFrames_;
     BackgroundJob* job_ = nullptr;
     std::optional<CalibrationBuild> result_;
     QString panelsFile_;  // where the panels were loaded from or saved to

@@ -6,6 +6,7 @@
 
 #include "cube/falsergb.h"
 #include "labeloverlay.h"
+#include "pipeline/liveterrain.h"
 #include "plugin/pluginregistry.h"
 
 namespace spectramap::gui {
@@ -36,6 +37,10 @@ bool LiveJob::start(LiveJobRequest request) {
             Outcome outcome;
             try {
                 std::unique_ptr<FrameSource> source = registry->openSource(request.sourceId, request.source);
+                // A replayed flight's own DEM, as `live` takes it.
+                LiveOptions options = request.options;
+                if (const auto recording = replayedRecording(request.sourceId, request.source))
+                    setLiveTerrain(options, liveDemPath({}, &*recording), &*recording);
                 const FalseRgbOptions rgbOptions = request.rgb;
                 // A shown cube's buffer returns to the shared cube buffer pool once the window lets it go,
                 // and the source reads a later frame into it.
@@ -63,7 +68,7 @@ bool LiveJob::start(LiveJobRequest request) {
                         LabelOverlay::labelImage(*e.labels, cube->width(), cube->height(), colours),
                         e.outcome.frameId);
                 });
-                LiveRunner runner(*source, request.library, *registry, request.options, &feedback);
+                LiveRunner runner(*source, request.library, *registry, options, &feedback);
                 {
                     std::lock_guard<std::mutex> lock(runnerMutex_);
                     runner_ = &runner;

@@ -35,12 +35,14 @@
 #include "maindocks.h"
 #include "mapcanvas.h"
 #include "mapview.h"
+#include "pipeline/pluginsessionframes.h"
 #include "plugin/pluginregistry.h"
 #include "pluginsdialog.h"
 #include "recentfiles.h"
 #include "sessionrecovery.h"
 #include "sessionsourcesettings.h"
 #include "source/flightcalibration.h"
+#include "source/flightframecube.h"
 #include "source/inputkind.h"
 #include "spectrumplot.h"
 #include "statusreadouts.h"
@@ -462,15 +464,23 @@ void MainWindow::showFrame(int row) {
 bool MainWindow::showFrameAt(int row) {
     const std::optional<Flight>& f = flight();
     if (!f || row < 0 || row >= static_cast<int>(f->frames.size())) return false;
-    const int frameId = f->frames[row].id;
-    const std::filesystem::path path = f->cubePath(f->frames[row]);
-    const QString file = QString::fromStdString(path.string());
-    return opener_->open<Cube>(opener_->sessionJob(), file, tr("Cannot open frame"), readUserCube,
-                               [this, frameId, file](Cube cube) {
+    const FlightFrame frame = f->frames[row];
+    const QString origin = QString::fromStdString(flightFrameOrigin(*f, frame));
+    // The frame's cube file, or its measurement of a camera session through the camera's plugin.
+    std::function<Cube(const std::string&)> read = [flight = *f, frame,
+                                                    sessions = sessionFrameReader()](const std::string&) {
+        return readFlightFrameCube(flight, frame, sessions.get());
+    };
+    return opener_->open<Cube>(opener_->sessionJob(), origin, tr("Cannot open frame"), std::move(read),
+                               [this, frameId = frame.id, origin](Cube cube) {
                                    frameView_->showCube(std::make_shared<const Cube>(std::move(cube)),
-                                                        tr("Frame %1").arg(frameId), file, frameId);
+                                                        tr("Frame %1").arg(frameId), origin, frameId);
                                    return true;
                                });
+}
+
+std::shared_ptr<SessionFrameReader> MainWindow::sessionFrameReader() const {
+    return std::make_shared<PluginSessionFrames>(*registry_, rememberedSessionSourceOptions());
 }
 
 // Selects and shows the open flight's frame with this id (the one a recovered session names).
@@ -598,6 +608,7 @@ bool MainWindow::startLive(const std::string& sourceId, const SourceRequest& sou
     request.options.pipeline = classificationPanel_->settings().pipeline;
     request.sourceId = sourceId;
     request.source = source;
+    request.source.sessionFrames = sessionFrameReader();  // a replayed flight's frames in a camera session
     request.library = library();
     request.options.queueCapacity = std::max<std::size_t>(1, queueCapacity);
     for (int c = 0; c < 3; ++c) request.rgb.wavelengthsNm[c] = rgbSpins_[c]->value();
@@ -693,6 +704,7 @@ CalibrationDialog* MainWindow::openCalibrationDialog() {
         [this](const QString& title, const QString& message) { reportError(title, message); });
     dialog->setApplyHandler(
         [this](const StoredCalibration& calibration) { return applyCalibration(calibration); });
+    dialog->setSessionFrames([this] { return sessionFrameReader(); });
     const auto remember = [this, dialog] {
         try {
             workspace_->setCalibrationInputs(dialog->inputsJson());

@@ -223,4 +223,28 @@ std::optional<double> DemTerrain::heightAtRasterXY(double x, double y) const {
     return sum;
 }
 
+UtmZone demCentreZone(const fs::path& path) {
+    requireRegularFile(path);
+    gdal::DatasetPtr ds = gdal::openReadOnly(path, kDemDrivers);
+    if (!ds) throwFileError(path, gdal::lastError("not a raster GDAL can read as a DEM"));
+    double transform[6];
+    if (ds->GetGeoTransform(transform) != CE_None)
+        throwFileError(path, "the DEM has no geotransform (where its cells lie is unknown)");
+    const OGRSpatialReference* crs = ds->GetSpatialRef();
+    if (!crs || crs->IsEmpty()) throwFileError(path, "the DEM has no CRS (its coordinates cannot be placed)");
+    const double column = 0.5 * ds->GetRasterXSize(), row = 0.5 * ds->GetRasterYSize();
+    double x = transform[0] + column * transform[1] + row * transform[2];
+    double y = transform[3] + column * transform[4] + row * transform[5];
+    OGRSpatialReference rasterCrs(*crs);
+    rasterCrs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    OGRSpatialReference wgs84;
+    wgs84.importFromEPSG(4326);
+    wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    std::unique_ptr<OGRCoordinateTransformation, TransformDeleter> toWgs84(
+        OGRCreateCoordinateTransformation(&rasterCrs, &wgs84));
+    if (!toWgs84 || !toWgs84->Transform(1, &x, &y) || !std::isfinite(x) || !std::isfinite(y))
+        throwFileError(path, gdal::lastError("the DEM's centre cannot be placed on the earth"));
+    return UtmZone::forPoint(y, x);
+}
+
 }  // namespace spectramap

@@ -102,4 +102,8 @@ class DemTerrain final : public Terrain {
     void buildLattice(OGRCoordinateTransformation& fromRaster, const double* geoTransform);
 };
 
+// The UTM zone of a DEM's centre: the map's zone when the terrain is all that is known before the first
+// frame (a live camera). Throws Error naming the file, as DemTerrain does.
+UtmZone demCentreZone(const std::filesystem::path& path);
+
 }  // namespace spectramap

@@ -427,13 +427,6 @@ Flight loadFlight(const fs::path& path) {
     return flight;
 }
 
-void checkFrameBands(const Flight& flight, const FlightFrame& frame, int cubeBands) {
-    if (cubeBands != flight.camera.bands)
-        throwFileError(flight.cubePath(frame), "the cube has " + std::to_string(cubeBands) +
-                                                   " bands, but the flight's camera has " +
-                                                   std::to_string(flight.camera.bands) + " (camera.bands)");
-}
-
 void saveFlight(const Flight& flight, const fs::path& path) {
     validateFlight(flight, path, false);
     writeFileAtomically(path, flightToJson(flight));

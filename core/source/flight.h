@@ -151,8 +151,4 @@ Flight flightFromJson(const std::string& json, const std::filesystem::path& sour
 // Throws Error("<sourcePath>: ...") for the first problem; checkFiles also requires every cube file to exist.
 void validateFlight(const Flight& flight, const std::filesystem::path& sourcePath, bool checkFiles);
 
-// Throws Error("<cube>: the cube has N bands, but the flight's camera has M") when a frame's cube does not
-// have the camera's band count (a frame from another camera or another processing run).
-void checkFrameBands(const Flight& flight, const FlightFrame& frame, int cubeBands);
-
 }  // namespace spectramap

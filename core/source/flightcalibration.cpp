@@ -8,6 +8,7 @@
 
 #include "calibrate/empiricalline.h"
 #include "cube/cubereader.h"
+#include "source/flightframecube.h"
 #include "util/error.h"
 #include "util/jsontext.h"
 
@@ -49,15 +50,16 @@ void noteSaturation(const Observation& o, std::vector<std::string>& warnings) {
                            " pixels are saturated and were left out");
 }
 
-std::vector<Observation> observePanels(const Flight& flight, const PanelsFile& panels) {
+std::vector<Observation> observePanels(const Flight& flight, const PanelsFile& panels,
+                                       SessionFrameReader* sessions) {
     std::vector<Observation> out;
     std::map<int, Cube> frames;  // each frame read once, however many panels it shows
     for (const PanelSpec& panel : panels.panels) {
         const FlightFrame& frame = frameById(flight, panel.frameId, panels, panel);
         auto it = frames.find(frame.id);
-        if (it == frames.end()) it = frames.emplace(frame.id, readCube(flight.cubePath(frame))).first;
+        if (it == frames.end())
+            it = frames.emplace(frame.id, readFlightFrameCube(flight, frame, sessions)).first;
         const Cube& cube = it->second;
-        checkFrameBands(flight, frame, cube.bands());
         Observation o;
         o.where = "panel \"" + panel.name + "\" (frame " + std::to_string(frame.id) + ")";
         o.integrationMs = frame.integrationMs;
@@ -65,7 +67,7 @@ std::vector<Observation> observePanels(const Flight& flight, const PanelsFile& p
         try {
             mean = panelMean(cube, panel.rect);
         } catch (const Error& e) {
-            throwFileError(panels.file.empty() ? flight.cubePath(frame) : panels.file,
+            throwFileError(panels.file.empty() ? fs::path(flightFrameOrigin(flight, frame)) : panels.file,
                            o.where + ": " + e.what());
         }
         o.report.name = panel.name;
@@ -141,13 +143,14 @@ std::vector<IlluminationSample> measureLight(const Flight& flight, const Radiome
         for (double v : sample.relative) mean += v / bands;
         if (std::abs(mean - 1) > 0.1)
             warnings.push_back("frame " + std::to_string(frame.id) + ": the light is " +
-                               QString::number(mean, 'f', 2).toStdString() +
-                               " of the reference's" + (mean < 1 ? " (a cloud?)" : "") +
+                               QString::number(mean, 'f', 2).toStdString() + " of the reference's" +
+                               (mean < 1 ? " (a cloud?)" : "") +
                                "; frames nearest to it in time are corrected by it");
         samples.push_back(std::move(sample));
     }
-    std::sort(samples.begin(), samples.end(),
-              [](const IlluminationSample& a, const IlluminationSample& b) { return a.timeUtcMs < b.timeUtcMs; });
+    std::sort(samples.begin(), samples.end(), [](const IlluminationSample& a, const IlluminationSample& b) {
+        return a.timeUtcMs < b.timeUtcMs;
+    });
     return samples;
 }
 
@@ -181,7 +184,8 @@ CalibrationBuild buildCalibration(const Flight& flight, const CalibrationInputs&
 
     std::vector<Observation> observations;
     if (!inputs.whiteCube.empty()) observations.push_back(observeWhiteCube(flight, inputs));
-    for (Observation& o : observePanels(flight, inputs.panels)) observations.push_back(std::move(o));
+    for (Observation& o : observePanels(flight, inputs.panels, inputs.sessionFrames.get()))
+        observations.push_back(std::move(o));
     for (const Observation& o : observations) noteSaturation(o, build.warnings);
 
     // One reference exposure for all: the first observation's; every other is scaled to it.
@@ -193,30 +197,34 @@ CalibrationBuild buildCalibration(const Flight& flight, const CalibrationInputs&
     } else if (timed > 0) {
         const auto untimed = std::find_if(observations.begin(), observations.end(),
                                           [](const Observation& o) { return !o.integrationMs; });
-        throw Error(untimed->where + " has no exposure time while other references do (give the white cube's " +
+        throw Error(untimed->where +
+                    " has no exposure time while other references do (give the white cube's " +
                     "integration time)");
     }
     const bool framesTimed = std::any_of(flight.frames.begin(), flight.frames.end(),
                                          [](const FlightFrame& f) { return f.integrationMs.has_value(); });
     if (!referenceMs && framesTimed)
-        build.warnings.push_back("the frames have exposure times but the references have none: frames are not "
-                                 "scaled by exposure");
+        build.warnings.push_back(
+            "the frames have exposure times but the references have none: frames are not "
+            "scaled by exposure");
     if (referenceMs)
         for (const FlightFrame& frame : flight.frames)
             if (!frame.integrationMs)
-                throw Error("frame " + std::to_string(frame.id) +
-                            " has no integrationMs, but the calibration scales frames by their exposure time");
+                throw Error(
+                    "frame " + std::to_string(frame.id) +
+                    " has no integrationMs, but the calibration scales frames by their exposure time");
     if (inputs.darkCube.empty())
-        build.warnings.push_back("no dark reference: " + std::string(observations.size() > 1
-                                                                          ? "the offset takes up the dark level"
-                                                                          : "the dark level is taken as 0"));
+        build.warnings.push_back("no dark reference: " +
+                                 std::string(observations.size() > 1 ? "the offset takes up the dark level"
+                                                                     : "the dark level is taken as 0"));
 
     // The reference: the white cube, else the panels of the first frame showing any. Panels of other frames
     // measure the light there (a cloud) against it.
     std::vector<const Observation*> reference, later;
     for (const Observation& o : observations) {
-        const bool isReference = inputs.whiteCube.empty() ? o.report.frameId == observations.front().report.frameId
-                                                          : o.report.frameId < 0;
+        const bool isReference = inputs.whiteCube.empty()
+                                     ? o.report.frameId == observations.front().report.frameId
+                                     : o.report.frameId < 0;
         (isReference ? reference : later).push_back(&o);
     }
     std::vector<PanelObservation> fitted;
@@ -248,17 +256,22 @@ CalibrationBuild buildCalibration(const Flight& flight, const CalibrationInputs&
             throw Error("the panels' counts do not rise with their reflectance in " + bandList(falling) +
                         " (panels swapped, or a reflectance given wrongly?)");
     }
-    stored.calibration.illumination = measureLight(flight, stored.calibration, reference, later, build.warnings);
-    for (Observation& o : observations) o.report.reference = std::find(reference.begin(), reference.end(), &o) != reference.end();
+    stored.calibration.illumination =
+        measureLight(flight, stored.calibration, reference, later, build.warnings);
+    for (Observation& o : observations)
+        o.report.reference = std::find(reference.begin(), reference.end(), &o) != reference.end();
 
     std::string references;
     for (const Observation& o : observations)
         if (o.report.reference) references += (references.empty() ? "" : ", ") + o.where;
     std::string lightFrames;
     for (const Observation& o : observations)
-        if (!o.report.reference && lightFrames.find(" " + std::to_string(o.report.frameId) + ",") == std::string::npos)
+        if (!o.report.reference &&
+            lightFrames.find(" " + std::to_string(o.report.frameId) + ",") == std::string::npos)
             lightFrames += " " + std::to_string(o.report.frameId) + ",";
-    if (!lightFrames.empty()) references += "; light measured on the panels of frame" + lightFrames.substr(0, lightFrames.size() - 1);
+    if (!lightFrames.empty())
+        references +=
+            "; light measured on the panels of frame" + lightFrames.substr(0, lightFrames.size() - 1);
     stored.source = references + (source.empty() ? "" : "; " + source);
     for (Observation& o : observations) build.panels.push_back(std::move(o.report));
     return build;

@@ -13,6 +13,7 @@
 // cube's) by its frame's integrationMs; the calibration then scales each frame by its own. A white cube's
 // exposure comes from whiteIntegrationMs.
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,16 +21,19 @@
 #include "calibrate/panelsfile.h"
 #include "calibrate/radiometry.h"
 #include "source/flight.h"
+#include "source/sessionframes.h"
 
 namespace spectramap {
 
 struct CalibrationInputs {
-    std::filesystem::path darkCube;           // lens cap / dark session; empty: no dark subtraction
-    std::filesystem::path whiteCube;          // white reference recorded on a panel; may be empty
-    std::optional<double> whiteIntegrationMs;  // its exposure time
-    double whiteReflectance = 0.99;           // the white panel's reflectance (fraction) ...
+    std::filesystem::path darkCube;              // lens cap / dark session; empty: no dark subtraction
+    std::filesystem::path whiteCube;             // white reference recorded on a panel; may be empty
+    std::optional<double> whiteIntegrationMs;    // its exposure time
+    double whiteReflectance = 0.99;              // the white panel's reflectance (fraction) ...
     std::filesystem::path whiteReflectanceFile;  // ... or its spectrum (any library format)
-    PanelsFile panels;                        // panels in the frames; may be empty
+    PanelsFile panels;                           // panels in the frames; may be empty
+    // Reads the panels' frames that live in a camera session (source/sessionframes.h); may be null.
+    std::shared_ptr<SessionFrameReader> sessionFrames;
 };
 
 struct PanelReport {

@@ -6,6 +6,7 @@
 
 #include "cube/cubebufferpool.h"
 #include "cube/cubereader.h"
+#include "source/flightframecube.h"
 #include "util/error.h"
 
 namespace spectramap {
@@ -157,18 +158,15 @@ NextStatus ReplaySource::next(int timeoutMs, Frame& frame) {
         return NextStatus::Timeout;
     }
     const FlightFrame& recorded = flight_.frames[index_];
-    const std::filesystem::path cubePath = flight_.cubePath(recorded);
-    const std::string origin =
-        recorded.sessionFrame ? sessionFrameName(cubePath, *recorded.sessionFrame) : cubePath.string();
+    const std::string origin = flightFrameOrigin(flight_, recorded);
     ++index_;  // a frame that cannot be read is skipped, not retried forever
     const double readStartMs = clock_->nowMs();
     Cube cube;
     try {
-        cube = readFrameCube(recorded, cubePath);
-        checkFrameBands(flight_, recorded, cube.bands());
-    } catch (const std::exception& e) {
+        cube = readFlightFrameCube(flight_, recorded, options_.sessionFrames.get());
+    } catch (const FrameCubeError& e) {
         throw FrameReadError(recorded.id + static_cast<int>(pass_) * idStride_,
-                             "frame " + std::to_string(recorded.id) + " (" + origin + "): " + e.what());
+                             "frame " + std::to_string(recorded.id) + " (" + origin + "): " + e.problem());
     }
     const double readMs = clock_->nowMs() - readStartMs;
     clock_->sleepForMs(dueMs - clock_->nowMs());
@@ -180,15 +178,6 @@ NextStatus ReplaySource::next(int timeoutMs, Frame& frame) {
     frame.cube = std::move(cube);
     frame.origin = origin;
     return NextStatus::Frame;
-}
-
-Cube ReplaySource::readFrameCube(const FlightFrame& frame, const std::filesystem::path& cubePath) const {
-    if (!frame.sessionFrame) return readCube(cubePath);
-    if (!options_.sessionFrames)
-        throw Error(
-            "a frame of a camera session, read only through its source plugin (sources.cuvis), which "
-            "this replay was not given");
-    return options_.sessionFrames->read(cubePath, frame);
 }
 
 }  // namespace spectramap

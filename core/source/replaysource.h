@@ -54,8 +54,6 @@ class ReplaySource : public FrameSource {
     // frame-sized buffers (>= 16 MiB).
     void prepareBuffers();
     double offsetMs(long long pass, int index) const;  // due time relative to the start of pass 0
-    // A cube file, or a session's frame through options_.sessionFrames.
-    Cube readFrameCube(const FlightFrame& frame, const std::filesystem::path& cubePath) const;
 
     Flight flight_;
     ReplayOptions options_;

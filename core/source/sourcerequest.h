@@ -4,10 +4,12 @@
 // (a camera's settings folder, integration time, processing mode) is in its declared options.
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "source/flight.h"
+#include "source/sessionframes.h"
 
 namespace spectramap {
 
@@ -45,6 +47,11 @@ struct SourceRequest {
 
     CubeDepth depth = CubeDepth::Bits8;  // for cameras that deliver 12-bit raw data
     SourceOptions options;               // the plugin's declared settings
+
+    // A replayed flight whose frames live in a camera session (FlightFrame::sessionFrame) reads them
+    // through this (the host holds the camera's plugin, pipeline/pluginsessionframes.h); null: such a frame
+    // is an error naming the plugin.
+    std::shared_ptr<SessionFrameReader> sessionFrames;
 };
 
 // "recording", "camera", "simulated-camera".

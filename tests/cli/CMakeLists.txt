@@ -211,7 +211,9 @@ cli_test(process-ontology 0 "wrote .*demo_map_ttl.gpkg" ${CLI} process --flight 
 set_tests_properties(cli.process-ontology PROPERTIES FIXTURES_REQUIRED demo_flight)
 
 # evaluate: accuracy against a truth raster (confusion matrix, OA, kappa, PA/UA, F1, IoU).
-cli_test(evaluate-no-input 2 "either --labels or --cube" ${CLI} evaluate --truth ${WORK}/truth.tif)
+cli_test(evaluate-no-input 2 "one of --labels, --cube or --frame [(]with --flight[)]" ${CLI} evaluate --truth ${WORK}/truth.tif)
+cli_test(evaluate-frame-without-flight 2 "--frame names a frame of the flight: give --flight too" ${CLI} evaluate
+         --frame 3 --truth ${WORK}/truth.tif)
 cli_test(evaluate-missing-truth 2 "missing required option --truth" ${CLI} evaluate --labels ${WORK}/x.tif)
 cli_test(evaluate-bad-references 2 "--references is mean or one-pixel" ${CLI} evaluate --cube a --truth b
          --references all)
@@ -775,4 +777,26 @@ foreach(class crop bare-soil)
            --map ${TERRAIN}/map_flat.gpkg --truth ${TERRAIN}/truth.tif)
   set_tests_properties(cli.demo-terrain-iou-flat-${class} PROPERTIES FIXTURES_REQUIRED demo_terrain_map_flat)
 endforeach()
+# live takes the terrain as process does: a replayed flight's own "dem", or --dem over a flight imported without
+# one (its heights above ground then come from the altitudes minus the DEM); both maps keep the edges within a
+# GSD. Before, live ignored the flight's DEM and had no --dem.
+cli_test(demo-terrain-live-dem 0 "terrain: .*dem[.]tif" ${CLI} live --flight ${TERRAIN}/imported_dem.json
+         --library ${TERRAIN}/library.json --fast --queue 20 --out ${TERRAIN}/live_dem.gpkg)
+set_tests_properties(cli.demo-terrain-live-dem PROPERTIES FIXTURES_REQUIRED demo_terrain_import_dem
+                     FIXTURES_SETUP demo_terrain_live_dem)
+cli_test(demo-terrain-live-given-dem 0 "terrain: .*dem[.]tif" ${CLI} live --flight ${TERRAIN}/imported_flat.json
+         --dem ${TERRAIN}/dem.tif --library ${TERRAIN}/library.json --fast --queue 20
+         --out ${TERRAIN}/live_given_dem.gpkg)
+set_tests_properties(cli.demo-terrain-live-given-dem PROPERTIES FIXTURES_REQUIRED demo_terrain_import_flat
+                     FIXTURES_SETUP demo_terrain_live_given_dem)
+foreach(run dem given_dem)
+  string(REPLACE "_" "-" run_name ${run})
+  cli_test(demo-terrain-live-edges-${run_name} 0
+           "edge error mean 0[.](0[0-9]{2}|1[01][0-9]|120) m, median 0[.]0[0-9]{2} m, p90 0[.](0[0-9]{2}|1[01][0-9]) m"
+           ${CLI} evaluate-map --map ${TERRAIN}/live_${run}.gpkg --truth ${TERRAIN}/truth.tif)
+  set_tests_properties(cli.demo-terrain-live-edges-${run_name} PROPERTIES FIXTURES_REQUIRED demo_terrain_live_${run})
+endforeach()
+cli_test(demo-terrain-live-bad-dem 1 "README[.]md: .*not a raster" ${CLI} live --flight ${TERRAIN}/imported_flat.json
+         --dem ${PROJECT_SOURCE_DIR}/README.md --library ${TERRAIN}/library.json --fast --out ${TERRAIN}/live_bad.gpkg)
+set_tests_properties(cli.demo-terrain-live-bad-dem PROPERTIES FIXTURES_REQUIRED demo_terrain_import_flat)
 cli_test(flight-no-action 2 "flight wants an action: import" ${CLI} flight)

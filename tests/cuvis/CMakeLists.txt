@@ -58,3 +58,57 @@ add_test(NAME cuvis.cli.session-import-not-frames COMMAND ${expect} 2
 set_tests_properties(cuvis.cli.session-import cuvis.cli.session-import-kept cuvis.cli.session-import-left-out
                      cuvis.cli.session-import-missing cuvis.cli.session-import-not-frames
                      PROPERTIES FIXTURES_REQUIRED cuvis_import_session)
+
+# The imported session flight read by the other commands, like a folder's: live replays it through the host's
+# session reader (--session-option: the camera plugin's settings), evaluate --frame reads one measurement and
+# gives the same figures as the demo cube it holds (measurement 3 = demo frame 2), and calibrate takes its
+# panels from session frames and writes one reflectance cube per measurement (named by it: every frame shares
+# the session file), a flight that then processes without the plugin's settings.
+set(session_fixtures "cuvis_import_session;cuvis_session_imported")
+add_test(NAME cuvis.cli.session-live COMMAND ${expect} 0 "received 11, processed 11, dropped 0, failed 0"
+         -- ${session_cli} live --flight ${session_work}/imported.json --library ${session_work}/demo/library.json
+         --fast --queue 20 --session-option settings-dir=${session_work}/demo --out ${session_work}/live.gpkg)
+add_test(NAME cuvis.cli.session-live-option-without-session COMMAND ${expect} 2
+         "--session-option is for a replayed flight whose frames are in a camera session"
+         -- ${session_cli} live --flight ${session_work}/demo --fast --session-option settings-dir=/tmp
+         --out ${session_work}/live_demo.gpkg)
+add_test(NAME cuvis.cli.session-frame-truth COMMAND ${session_cli} classify --cube
+         ${session_work}/demo/frames/frame_002.img --library ${session_work}/demo/library.json
+         --out ${session_work}/frame2_labels.tif)
+set_tests_properties(cuvis.cli.session-frame-truth PROPERTIES FIXTURES_REQUIRED "${session_fixtures}"
+                     FIXTURES_SETUP cuvis_session_frame_truth)
+add_test(NAME cuvis.cli.session-evaluate-cube COMMAND ${expect} 0 "overall accuracy"
+         -- ${session_cli} evaluate --cube ${session_work}/demo/frames/frame_002.img
+         --truth ${session_work}/frame2_labels.tif --csv ${session_work}/frame2_cube.csv)
+add_test(NAME cuvis.cli.session-evaluate-frame COMMAND ${expect} 0 "overall accuracy"
+         -- ${session_cli} evaluate --frame 3 --flight ${session_work}/imported.json ${session_settings}
+         --truth ${session_work}/frame2_labels.tif --csv ${session_work}/frame2_session.csv)
+set_tests_properties(cuvis.cli.session-evaluate-cube cuvis.cli.session-evaluate-frame PROPERTIES
+                     FIXTURES_REQUIRED "${session_fixtures};cuvis_session_frame_truth"
+                     FIXTURES_SETUP cuvis_session_evaluated)
+add_test(NAME cuvis.cli.session-evaluate-same COMMAND ${CMAKE_COMMAND} -E compare_files
+         ${session_work}/frame2_cube.csv ${session_work}/frame2_session.csv)
+set_tests_properties(cuvis.cli.session-evaluate-same PROPERTIES FIXTURES_REQUIRED cuvis_session_evaluated)
+add_test(NAME cuvis.cli.session-evaluate-no-frame COMMAND ${expect} 1 "imported[.]json: the flight has no frame 1$"
+         -- ${session_cli} evaluate --frame 1 --flight ${session_work}/imported.json ${session_settings}
+         --truth ${session_work}/frame2_labels.tif)
+add_test(NAME cuvis.cli.session-evaluate-cube-of-session COMMAND ${expect} 1
+         "is not a frame of the flight .*give --frame ID"
+         -- ${session_cli} evaluate --cube ${session_work}/demo/frames/frame_002.img
+         --flight ${session_work}/imported.json --truth ${session_work}/frame2_labels.tif)
+add_test(NAME cuvis.cli.session-calibrate COMMAND ${expect} 0 "calibration: white-reference from"
+         -- ${session_cli} calibrate --flight ${session_work}/imported.json ${session_settings}
+         --panel 3:8,8,6,6=0.5 --out ${session_work}/calibrated/flight.json
+         --write-cubes ${session_work}/calibrated/cubes)
+set_tests_properties(cuvis.cli.session-calibrate PROPERTIES FIXTURES_REQUIRED "${session_fixtures}"
+                     FIXTURES_SETUP cuvis_session_calibrated)
+add_test(NAME cuvis.cli.session-calibrated-cube COMMAND ${expect} 0 "16 x 16 pixels"
+         -- ${session_cli} info ${session_work}/calibrated/cubes/flight_003_reflectance.img)
+add_test(NAME cuvis.cli.session-calibrated-process COMMAND ${expect} 0 "11 of 11 frames"
+         -- ${session_cli} process --flight ${session_work}/calibrated/flight.json
+         --library ${session_work}/demo/library.json --out ${session_work}/calibrated/map.gpkg)
+set_tests_properties(cuvis.cli.session-calibrated-cube cuvis.cli.session-calibrated-process PROPERTIES
+                     FIXTURES_REQUIRED cuvis_session_calibrated)
+set_tests_properties(cuvis.cli.session-live cuvis.cli.session-live-option-without-session
+                     cuvis.cli.session-evaluate-no-frame cuvis.cli.session-evaluate-cube-of-session
+                     PROPERTIES FIXTURES_REQUIRED "${session_fixtures}")

@@ -24,8 +24,11 @@
 #include "importsession.h"
 #include "pipeline/flightprocessor.h"
 #include "pipeline/liverunner.h"
+#include "pipeline/pluginsessionframes.h"
 #include "pipeline/runfeedback.h"
 #include "plugin/pluginregistry.h"
+#include "source/flightcalibration.h"
+#include "source/flightframecube.h"
 #include "source/flightimport.h"
 #include "testdata.h"
 
@@ -449,6 +452,87 @@ TEST_F(Cuvis, SessionImportAndReadErrorsNameTheFileAndFrame) {
         errorOf([&] { processFlight(flight, demo_->library, withoutCuvis, pipeline); });
     EXPECT_TRUE(contains(missing, "flight.cu3s #0")) << missing;
     EXPECT_TRUE(contains(missing, "sources.cuvis")) << missing;
+}
+
+// A flight of session frames is read wherever a flight's frames are read, through one reader
+// (source/flightframecube.h): single frames (evaluate --frame, the workstation's frame view), the panels of a
+// calibration, and the replay plugin (live --flight), each giving the demo's own cubes.
+TEST_F(Cuvis, ASessionFlightIsReadWhereverAFlightsFramesAreRead) {
+    test::TempDir work;
+    const DemoFlightResult demo = generateDemoFlight(test::importCaseDemoOptions(), work / "demo");
+    const fs::path session = test::writeImportSession(demo.flight, work.path(), {3}, 60);
+    const PluginRegistry registry(fakeCuvisSearchPath());
+    SourceRequest r = request();
+    r.path = session;
+    FlightImportOptions importOptions;
+    importOptions.flightFile = work / "flight.json";
+    saveFlight(importFlight(registry.readCameraRecord("sources.cuvis", r), session, fs::current_path(),
+                            work / "log.ulg", importOptions)
+                   .flight,
+               importOptions.flightFile);
+    const Flight flight = loadFlight(importOptions.flightFile);
+    ASSERT_EQ(flight.frames.size(), 11u);
+    const SourceOptions sessionOptions{{"settings-dir", settings().string()}};
+    const auto sameBytes = [](const Cube& a, const Cube& b) {
+        return a.byteSize() == b.byteSize() && std::memcmp(a.bytes(), b.bytes(), a.byteSize()) == 0;
+    };
+
+    // Single frames, in any order (the reader seeks).
+    PluginSessionFrames sessions(registry, sessionOptions);
+    for (int i : {4, 0, 10, 2}) {
+        const Cube cube = readFlightFrameCube(flight, flight.frames[i], &sessions);
+        EXPECT_TRUE(sameBytes(cube, readCube(demo.flight.cubePath(demo.flight.frames[i]))))
+            << "demo frame " << i;
+    }
+
+    // Calibration panels on session frames: the same calibration as on the demo's cube files.
+    const auto panel = [](int frameId, PixelRect rect, double reflectance) {
+        PanelSpec p;
+        p.name = "panel on " + std::to_string(frameId);
+        p.frameId = frameId;
+        p.rect = rect;
+        p.reflectance = reflectance;
+        return p;
+    };
+    CalibrationInputs onSession, onFiles;
+    onSession.panels.panels = {panel(flight.frames[0].id, {1, 1, 5, 5}, 0.2),
+                               panel(flight.frames[2].id, {8, 8, 6, 6}, 0.5)};
+    onFiles.panels.panels = {panel(demo.flight.frames[0].id, {1, 1, 5, 5}, 0.2),
+                             panel(demo.flight.frames[2].id, {8, 8, 6, 6}, 0.5)};
+    onSession.sessionFrames = std::make_shared<PluginSessionFrames>(registry, sessionOptions);
+    Flight files = demo.flight;
+    for (FlightFrame& frame : files.frames) frame.integrationMs = flight.frames[0].integrationMs;
+    const CalibrationBuild fromSession = buildCalibration(flight, onSession);
+    const CalibrationBuild fromFiles = buildCalibration(files, onFiles);
+    ASSERT_EQ(fromSession.calibration.calibration.gain.size(), 8u);
+    for (std::size_t b = 0; b < 8; ++b) {
+        EXPECT_DOUBLE_EQ(fromSession.calibration.calibration.gain[b],
+                         fromFiles.calibration.calibration.gain[b]);
+        EXPECT_DOUBLE_EQ(fromSession.calibration.calibration.offset[b],
+                         fromFiles.calibration.calibration.offset[b]);
+    }
+    // Without a session reader the panel's frame is named with the plugin that reads it.
+    onSession.sessionFrames.reset();
+    const std::string noReader = errorOf([&] { buildCalibration(flight, onSession); });
+    EXPECT_TRUE(contains(noReader, "flight.cu3s #0: ")) << noReader;
+    EXPECT_TRUE(contains(noReader, "sources.cuvis")) << noReader;
+
+    // The replay plugin, as live --flight opens it: the host hands it the session reader.
+    SourceRequest replay;
+    replay.path = flight.file;
+    replay.timing = ReplayTiming::AsFastAsPossible;
+    replay.sessionFrames = std::make_shared<PluginSessionFrames>(registry, sessionOptions);
+    const std::unique_ptr<FrameSource> source = registry.openSource("sources.replay", replay);
+    source->start();
+    Frame frame;
+    std::size_t read = 0;
+    while (source->next(0, frame) == NextStatus::Frame) {
+        ASSERT_LT(read, demo.flight.frames.size());
+        EXPECT_EQ(frame.origin, session.string() + " #" + std::to_string(*flight.frames[read].sessionFrame));
+        EXPECT_TRUE(sameBytes(frame.cube, readCube(demo.flight.cubePath(demo.flight.frames[read])))) << read;
+        ++read;
+    }
+    EXPECT_EQ(read, 11u);
 }
 
 }  // namespace

@@ -26,15 +26,18 @@
 #include <QtTest>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <set>
 
+#include "cube/cubereader.h"
 #include "guitestsupport.h"
 #include "importflightdialog.h"
 #include "mainwindow.h"
 #include "mapcanvas.h"
 #include "plugin/pluginregistry.h"
 #include "sourceoptionsform.h"
+#include "workspace.h"
 
 using spectramap::gui::ImportFlightDialog;
 using spectramap::gui::MainWindow;
@@ -397,6 +400,17 @@ class ImportFlightTest : public QObject {
             QVERIFY(frame.sessionFrame.has_value());
             QCOMPARE(frame.cube.string(), std::string("../session/flight.cu3s"));
         }
+        // The frame view reads a session frame through the plugin too, with the dialog's settings: the demo
+        // cube the measurement holds (measurement 3 = demo frame 2), named by the session and measurement.
+        QVERIFY2(window.lastError().isEmpty(), qPrintable(window.lastError()));
+        window.frameList()->setCurrentRow(2);
+        QTRY_VERIFY_WITH_TIMEOUT(window.workspace()->cubePath().endsWith("flight.cu3s #3"), kTimeoutMs);
+        QVERIFY2(window.lastError().isEmpty(), qPrintable(window.lastError()));
+        const spectramap::Cube demoFrame =
+            spectramap::readCube((session_ + "/demo/frames/frame_002.img").toStdString());
+        QVERIFY(window.currentCube());
+        QCOMPARE(window.currentCube()->byteSize(), demoFrame.byteSize());
+        QVERIFY(std::memcmp(window.currentCube()->bytes(), demoFrame.bytes(), demoFrame.byteSize()) == 0);
 
         // Map > Process Flight reads the session frames through the plugin, with the dialog's settings.
         processesTheFlight(window, session_ + "/demo/library.json", kSessionFrames - 1);

@@ -14,6 +14,7 @@
 #include "demo/demoflight.h"
 #include "errors.h"
 #include "plugin/pluginregistry.h"
+#include "source/flightframecube.h"
 #include "source/recording.h"
 #include "source/replaysource.h"
 #include "source/telemetrycsv.h"
@@ -188,6 +189,66 @@ TEST_F(Replay, SessionFramesAreReadThroughTheGivenReaderOrNamedWhenThereIsNone) 
     EXPECT_TRUE(contains(message, "sources.cuvis")) << message;
     ASSERT_EQ(without.next(0, frame), NextStatus::Frame);
     EXPECT_EQ(frame.id, session.frames[2].id);
+}
+
+// How often `what` occurs in `text`.
+int occurrences(const std::string& text, const std::string& what) {
+    int n = 0;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size()))
+        ++n;
+    return n;
+}
+
+// One reader of a flight's frames for every caller (source/flightframecube.h): a cube file or a session's
+// measurement, its band count checked, and every error naming the frame's data once, however many layers
+// (the cube reader, the session's plugin, the replay) report it.
+TEST_F(Replay, AFrameThatCannotBeReadNamesItsFileOnce) {
+    test::TempDir dir;
+    fs::copy(demo_->flight.file.parent_path(), dir / "demo", fs::copy_options::recursive);
+    Flight copy = loadFlight(dir / "demo");
+    const std::string cut = copy.cubePath(copy.frames[2]).string();
+    fs::resize_file(cut, 100);
+    const std::string direct = errorOf([&] { readFlightFrameCube(copy, copy.frames[2], nullptr); });
+    EXPECT_EQ(occurrences(direct, cut), 1) << direct;
+    EXPECT_TRUE(contains(direct, "holds 100 bytes")) << direct;
+    ReplaySource replay(copy, {ReplayTiming::AsFastAsPossible, 0, false});
+    replay.start();
+    Frame frame;
+    ASSERT_EQ(replay.next(0, frame), NextStatus::Frame);
+    ASSERT_EQ(replay.next(0, frame), NextStatus::Frame);
+    const std::string replayed = errorOf([&] { replay.next(0, frame); });
+    EXPECT_EQ(occurrences(replayed, cut), 1) << replayed;
+    EXPECT_TRUE(contains(replayed, "frame " + std::to_string(copy.frames[2].id) + " (" + cut + "): "))
+        << replayed;
+
+    // A session whose plugin names the session file in its own message, and one that gives another cube.
+    struct Reader : SessionFrameReader {
+        int bands = 0;
+        Cube read(const fs::path& session, const FlightFrame& frame) override {
+            if (bands == 0)
+                throw Error(session.string() + ": the session has no measurement " +
+                            std::to_string(*frame.sessionFrame) + " (a gap in the recording)");
+            return Cube(2, 2, bands, SampleType::UInt8, false);
+        }
+    };
+    Flight session = flight();
+    session.frames[1].cube = dir / "flight.cu3s";
+    session.frames[1].sessionFrame = 7;
+    Reader reader;
+    const std::string origin = (dir / "flight.cu3s").string() + " #7";
+    EXPECT_EQ(flightFrameOrigin(session, session.frames[1]), origin);
+    std::string gap = errorOf([&] { readFlightFrameCube(session, session.frames[1], &reader); });
+    EXPECT_EQ(gap, origin + ": the session has no measurement 7 (a gap in the recording)");
+    reader.bands = 5;
+    const std::string bands = errorOf([&] { readFlightFrameCube(session, session.frames[1], &reader); });
+    EXPECT_EQ(bands, origin + ": the cube has 5 bands, but the flight's camera has 12 (camera.bands)");
+    reader.bands = 12;
+    EXPECT_EQ(readFlightFrameCube(session, session.frames[1], &reader).bands(), 12);
+    const std::string none = errorOf([&] { readFlightFrameCube(session, session.frames[1], nullptr); });
+    EXPECT_EQ(occurrences(none, "flight.cu3s"), 1) << none;
+    EXPECT_TRUE(contains(none, "sources.cuvis")) << none;
+    EXPECT_TRUE(hasSessionFrames(session));
+    EXPECT_FALSE(hasSessionFrames(flight()));
 }
 
 TEST_F(Replay, StoppedOrNotStartedSourcesHaveEnded) {

@@ -219,6 +219,26 @@ TEST(Terrain, BadDemsAreNamedErrors) {
     EXPECT_NE(m.find("nogt.tif: the DEM has no geotransform"), std::string::npos) << m;
 }
 
+// A live camera has no frame before the map is started: the DEM's centre picks the zone.
+TEST(Terrain, DemCentreZoneIsTheZoneUnderTheRastersCentre) {
+    test::TempDir dir;
+    const auto flat = [](double, double) { return 90.0; };
+    // EPSG:4326 straddling 96 W (the 14/15 border at -96): the centre at -95.99 lies in zone 15.
+    writeDem(dir / "geo.tif", 20, 20, {-96.01, 0.001, 0, 30.7, 0, -0.001}, 4326, flat);
+    EXPECT_EQ(demCentreZone(dir / "geo.tif").epsg(), 32615);
+    // A UTM DEM of zone 33 north, and one of zone 56 south (Sydney, EPSG:32756).
+    writeDem(dir / "utm33.tif", 10, 10, {500000, 10, 0, 5000100, 0, -10}, 32633, flat);
+    EXPECT_EQ(demCentreZone(dir / "utm33.tif").epsg(), 32633);
+    writeDem(dir / "utm56s.tif", 10, 10, {334000, 10, 0, 6252100, 0, -10}, 32756, flat);
+    EXPECT_EQ(demCentreZone(dir / "utm56s.tif").epsg(), 32756);
+    // The same named errors as reading it.
+    std::string m = messageOf([&] { demCentreZone(dir / "missing.tif"); });
+    EXPECT_NE(m.find("missing.tif: no such file"), std::string::npos) << m;
+    writeDem(dir / "nocrs.tif", 4, 4, {kE0, 1, 0, kN0, 0, -1}, 0, flat);
+    m = messageOf([&] { demCentreZone(dir / "nocrs.tif"); });
+    EXPECT_NE(m.find("nocrs.tif: the DEM has no CRS"), std::string::npos) << m;
+}
+
 TEST(TerrainRay, TiltedPlaneMatchesTheClosedForm) {
     // A plane rising 10 degrees towards the east: h = 100 + tan(10) E. Ray from (0, 0, 140).
     const double g = std::tan(10 * kDeg);

@@ -51,6 +51,7 @@ class ReplayPlugin : public QObject, public CameraSourcePlugin {
         options.timing = request.timing;
         options.rateHz = request.rateHz;
         options.loop = request.loop;
+        options.sessionFrames = request.sessionFrames;
         return std::make_unique<ReplaySource>(loadRecording(request.path, request.pose, request.fovDeg),
                                               options);
     }
