@@ -15,7 +15,7 @@ class SessionFrameReader {
     virtual ~SessionFrameReader() = default;
     // The cube of measurement frame.sessionFrame of the session `session` (frame.cube, resolved). Throws
     // Error for a frame that cannot be read; one that names the session does so as throwFileError does
-    // (util/fileerror.h), so the replay, which names the frame and the session, names it once.
+    // (util/fileerror.h): readFlightFrameCube, which names the frame's data, takes the problem alone.
     virtual Cube read(const std::filesystem::path& session, const FlightFrame& frame) = 0;
 };
 
