@@ -265,7 +265,7 @@ LiveResult LiveRunner::run() {
                 break;
             } catch (const std::exception& e) {
                 outcome.ok = false;
-                // The frame's file named once: a FileError about it (the cube's own checks) gives its problem.
+                // The frame's file named once: a FileError about it (a check of the cube) gives its problem.
                 outcome.error = "frame " + std::to_string(frame.id) + " (" + frame.origin +
                                 "): " + problemWithout(e, frame.origin);
             }
