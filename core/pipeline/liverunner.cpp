@@ -10,6 +10,7 @@
 
 #include "pipeline/frameprocessor.h"
 #include "plugin/pluginregistry.h"
+#include "source/flightframecube.h"
 #include "util/clock.h"
 #include "util/error.h"
 #include "util/memorytuning.h"
@@ -264,7 +265,10 @@ LiveResult LiveRunner::run() {
                 break;
             } catch (const std::exception& e) {
                 outcome.ok = false;
-                outcome.error = "frame " + std::to_string(frame.id) + " (" + frame.origin + "): " + e.what();
+                // Named once: the stages' messages may begin with the frame's file or "frame N".
+                const std::string name = "frame " + std::to_string(frame.id);
+                outcome.error = name + " (" + frame.origin +
+                                "): " + problemAfterOrigin(problemAfterOrigin(e.what(), frame.origin), name);
             }
         }
         if (!outcome.ok) result.errors.push_back(outcome.error);

@@ -6,15 +6,11 @@
 
 namespace spectramap {
 
-namespace {
-
-// A reader's message without the "<origin>: " it may begin with (readCube names its file).
-std::string problemOf(const std::string& message, const std::string& origin) {
+std::string problemAfterOrigin(const std::string& message, const std::string& origin) {
     const std::string prefix = origin + ": ";
-    return message.compare(0, prefix.size(), prefix) == 0 ? message.substr(prefix.size()) : message;
+    return !origin.empty() && message.compare(0, prefix.size(), prefix) == 0 ? message.substr(prefix.size())
+                                                                             : message;
 }
-
-}  // namespace
 
 FrameCubeError::FrameCubeError(std::string origin, std::string problem)
     : Error(origin + ": " + problem), origin_(std::move(origin)), problem_(std::move(problem)) {}
@@ -38,7 +34,7 @@ Cube readFlightFrameCube(const Flight& flight, const FlightFrame& frame, Session
         throw;
     } catch (const std::exception& e) {
         // A session reader may name the session file rather than the frame.
-        throw FrameCubeError(origin, problemOf(problemOf(e.what(), origin), path.string()));
+        throw FrameCubeError(origin, problemAfterOrigin(problemAfterOrigin(e.what(), origin), path.string()));
     }
     if (cube.bands() != flight.camera.bands)
         throw FrameCubeError(origin, "the cube has " + std::to_string(cube.bands()) +

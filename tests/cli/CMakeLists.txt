@@ -168,7 +168,7 @@ set_tests_properties(cli.process-timing-table PROPERTIES FIXTURES_REQUIRED demo_
 # --exclude-nm reaches the frames' classifier (FrameClassifier): some bands out, then all.
 cli_test(process-exclude-nm 0 "2 of 2 frames, sam threshold" ${CLI} process --flight ${WORK}/demo
          --exclude-nm 400-450,900-1000 --out ${WORK}/demo_map_exclude.gpkg)
-cli_test(process-exclude-nm-every-band 1 "frame_000[.]img: --exclude-nm 300-1100 leaves no band of 40 to classify with"
+cli_test(process-exclude-nm-every-band 1 "frame 0 [(][^()]*frame_000[.]img[)]: --exclude-nm 300-1100 leaves no band of 40 to classify with"
          ${CLI} process --flight ${WORK}/demo --exclude-nm 300-1100 --out ${WORK}/demo_map_none.gpkg)
 set_tests_properties(cli.process-exclude-nm cli.process-exclude-nm-every-band PROPERTIES FIXTURES_REQUIRED demo_flight)
 # --dem: a missing file, a raster that does not cover the frames (named, with the camera's place), and a DEM flat
@@ -517,10 +517,10 @@ if(SPECTRAMAP_SANITIZE STREQUAL "")
 else()
   set(IN_BOUNDED_MEMORY sh -c "ASAN_OPTIONS=\"$ASAN_OPTIONS:hard_rss_limit_mb=1500\" exec \"$0\" \"$@\"")
 endif()
-bad_input_test(flight-height-1e9 1 "frame 0 .*: its ground footprint is [0-9.e+]+ km across, more than the 20 km a frame may cover"
+bad_input_test(flight-height-1e9 1 "frame 0 [(][^()]*frame_000[.]img[)]: its ground footprint is [0-9.e+]+ km across, more than the 20 km a frame may cover"
                ${IN_BOUNDED_MEMORY} ${CLI} process
                --flight ${WORK}/demo/bad_height_1e9.json --out ${BAD}/x.gpkg --threads 2)
-bad_input_test(flight-fov-179.9 1 "frame 0 .*: its ground footprint is [0-9.e+]+ km across, more than the 20 km a frame may cover"
+bad_input_test(flight-fov-179.9 1 "frame 0 [(][^()]*frame_000[.]img[)]: its ground footprint is [0-9.e+]+ km across, more than the 20 km a frame may cover"
                ${IN_BOUNDED_MEMORY} ${CLI} process
                --flight ${WORK}/demo/bad_fov_179_9.json --out ${BAD}/x.gpkg --threads 2)
 set_tests_properties(cli.bad-flight-height-1e9 cli.bad-flight-fov-179.9 PROPERTIES TIMEOUT 60)
@@ -532,7 +532,7 @@ bad_input_test(mosaic-cell-too-small 1 "mosaic of 1e-05 m cells [(]a larger cell
 add_test(NAME cli.bad-flight-antimeridian COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/antimeridian_test.sh ${CLI}
          ${WORK}/demo/bad_antimeridian.json ${BAD})
 set_tests_properties(cli.bad-flight-antimeridian PROPERTIES FIXTURES_REQUIRED bad_inputs)
-bad_input_test(flight-band-count 1 "frame 0 .*frame_000.img: the cube has 40 bands, but the flight's camera has 41"
+bad_input_test(flight-band-count 1 "frame 0 [(][^()]*frame_000[.]img[)]: the cube has 40 bands, but the flight's camera has 41"
                ${CLI} process --flight ${WORK}/demo/bad_bands.json --out ${BAD}/x.gpkg)
 # Telemetry tables: each row exactly the header's cells, each column once, whole numbers in range.
 bad_input_test(telemetry-decimal-comma 1 "tele_comma/telemetry.csv: line 2: has 9 cells but the header has 8" ${CLI} live
