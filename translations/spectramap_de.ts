@@ -1089,10 +1089,6 @@ Pixel: %3
         <translation>Grund</translation>
     </message>
     <message>
-        <source>Choose the frames folder and the flight log, then Preview.</source>
-        <translation>Wählen Sie den Bildordner und das Flugprotokoll und dann Vorschau.</translation>
-    </message>
-    <message>
         <source>Preview shows the log&apos;s track and each kept frame&apos;s footprint here, before any processing.</source>
         <translation>Die Vorschau zeigt hier die Flugspur des Protokolls und den Footprint jedes übernommenen Bilds, noch vor jeder Verarbeitung.</translation>
     </message>
@@ -1111,14 +1107,6 @@ Pixel: %3
     <message>
         <source>Inputs</source>
         <translation>Eingaben</translation>
-    </message>
-    <message>
-        <source>&amp;Frames folder:</source>
-        <translation>Bild&amp;ordner:</translation>
-    </message>
-    <message>
-        <source>The cubes and telemetry.csv (the camera&apos;s time and, if it has one, its GPS)</source>
-        <translation>Die Würfel und telemetry.csv (die Zeit der Kamera und, falls vorhanden, ihr GPS)</translation>
     </message>
     <message>
         <source>Flight &amp;log:</source>
@@ -1241,10 +1229,6 @@ Pixel: %3
         <translation>Raster (*.tif *.tiff *.img *.vrt *.asc);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <source>Choose the frames folder (the cubes and telemetry.csv).</source>
-        <translation>Wählen Sie den Bildordner (die Würfel und telemetry.csv).</translation>
-    </message>
-    <message>
         <source>Choose the drone&apos;s flight log.</source>
         <translation>Wählen Sie das Flugprotokoll der Drohne.</translation>
     </message>
@@ -1344,6 +1328,66 @@ Pixel: %3
     <message>
         <source>The inputs changed since the preview: Preview again before saving.</source>
         <translation>Die Eingaben haben sich seit der Vorschau geändert: Klicken Sie vor dem Speichern erneut auf Vorschau.</translation>
+    </message>
+    <message>
+        <source>Choose the frames (a folder or a camera session file) and the flight log, then Preview.</source>
+        <translation>Wählen Sie die Bilder (einen Ordner oder eine Sitzungsdatei der Kamera) und das Flugprotokoll, dann Vorschau.</translation>
+    </message>
+    <message>
+        <source>&amp;Frames:</source>
+        <translation>Bild&amp;er:</translation>
+    </message>
+    <message>
+        <source>a folder with telemetry.csv, or a session file (%1)</source>
+        <translation>ein Ordner mit telemetry.csv oder eine Sitzungsdatei (%1)</translation>
+    </message>
+    <message>
+        <source>A folder of cubes with telemetry.csv (the camera&apos;s time and, if it has one, its GPS), or a camera session file (%1: the camera&apos;s own record, read through its source plugin; the flight&apos;s frames then name the session&apos;s measurements)</source>
+        <translation>Ein Ordner mit Cubes und telemetry.csv (die Zeit der Kamera und, falls vorhanden, ihr GPS) oder eine Sitzungsdatei der Kamera (%1: die eigene Aufzeichnung der Kamera, gelesen über ihr Quell-Plugin; die Bilder des Flugs verweisen dann auf die Messungen der Sitzung)</translation>
+    </message>
+    <message>
+        <source>Folder...</source>
+        <translation>Ordner...</translation>
+    </message>
+    <message>
+        <source>Choose a frames folder (cubes and telemetry.csv)</source>
+        <translation>Einen Bilderordner wählen (Cubes und telemetry.csv)</translation>
+    </message>
+    <message>
+        <source>Session...</source>
+        <translation>Sitzung...</translation>
+    </message>
+    <message>
+        <source>Choose a camera session file (%1)</source>
+        <translation>Eine Sitzungsdatei der Kamera wählen (%1)</translation>
+    </message>
+    <message>
+        <source>Camera session</source>
+        <translation>Kamerasitzung</translation>
+    </message>
+    <message>
+        <source>Camera sessions (*%1);;All files (*)</source>
+        <translation>Kamerasitzungen (*%1);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Session settings (%1)</source>
+        <translation>Sitzungseinstellungen (%1)</translation>
+    </message>
+    <message>
+        <source>Session settings</source>
+        <translation>Sitzungseinstellungen</translation>
+    </message>
+    <message>
+        <source>The source plugin %1 reads the session with these settings; processing the flight uses the same.</source>
+        <translation>Das Quell-Plugin %1 liest die Sitzung mit diesen Einstellungen; die Verarbeitung des Flugs verwendet dieselben.</translation>
+    </message>
+    <message>
+        <source>The source plugin %1 that reads camera sessions is not loaded (Help &gt; About Plugins): a session cannot be imported without it.</source>
+        <translation>Das Quell-Plugin %1, das Kamerasitzungen liest, ist nicht geladen (Hilfe &gt; Über Plugins): ohne es kann keine Sitzung importiert werden.</translation>
+    </message>
+    <message>
+        <source>Choose the frames: a folder (the cubes and telemetry.csv) or a camera session file (%1).</source>
+        <translation>Wählen Sie die Bilder: einen Ordner (die Cubes und telemetry.csv) oder eine Sitzungsdatei der Kamera (%1).</translation>
     </message>
 </context>
 <context>
@@ -2626,6 +2670,14 @@ mit der verarbeiteten Karte</translation>
     <message>
         <source>Browse...</source>
         <translation>Durchsuchen...</translation>
+    </message>
+    <message>
+        <source>Choose a folder</source>
+        <translation>Einen Ordner wählen</translation>
+    </message>
+    <message>
+        <source>Choose a file</source>
+        <translation>Eine Datei wählen</translation>
     </message>
 </context>
 <context>

@@ -1089,10 +1089,6 @@ Píxeles: %3
         <translation>Motivo</translation>
     </message>
     <message>
-        <source>Choose the frames folder and the flight log, then Preview.</source>
-        <translation>Elija la carpeta de fotogramas y el registro de vuelo y luego Vista previa.</translation>
-    </message>
-    <message>
         <source>Preview shows the log&apos;s track and each kept frame&apos;s footprint here, before any processing.</source>
         <translation>La vista previa muestra aquí la trayectoria del registro y la huella de cada fotograma conservado, antes de cualquier procesamiento.</translation>
     </message>
@@ -1111,14 +1107,6 @@ Píxeles: %3
     <message>
         <source>Inputs</source>
         <translation>Datos de entrada</translation>
-    </message>
-    <message>
-        <source>&amp;Frames folder:</source>
-        <translation>Carpeta de &amp;fotogramas:</translation>
-    </message>
-    <message>
-        <source>The cubes and telemetry.csv (the camera&apos;s time and, if it has one, its GPS)</source>
-        <translation>Los cubos y telemetry.csv (la hora de la cámara y, si lo tiene, su GPS)</translation>
     </message>
     <message>
         <source>Flight &amp;log:</source>
@@ -1241,10 +1229,6 @@ Píxeles: %3
         <translation>Rásteres (*.tif *.tiff *.img *.vrt *.asc);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <source>Choose the frames folder (the cubes and telemetry.csv).</source>
-        <translation>Elija la carpeta de fotogramas (los cubos y telemetry.csv).</translation>
-    </message>
-    <message>
         <source>Choose the drone&apos;s flight log.</source>
         <translation>Elija el registro de vuelo del dron.</translation>
     </message>
@@ -1344,6 +1328,66 @@ Píxeles: %3
     <message>
         <source>The inputs changed since the preview: Preview again before saving.</source>
         <translation>Los datos de entrada cambiaron desde la vista previa: pulse de nuevo Vista previa antes de guardar.</translation>
+    </message>
+    <message>
+        <source>Choose the frames (a folder or a camera session file) and the flight log, then Preview.</source>
+        <translation>Elija los fotogramas (una carpeta o un archivo de sesión de la cámara) y el registro de vuelo; luego Vista previa.</translation>
+    </message>
+    <message>
+        <source>&amp;Frames:</source>
+        <translation>&amp;Fotogramas:</translation>
+    </message>
+    <message>
+        <source>a folder with telemetry.csv, or a session file (%1)</source>
+        <translation>una carpeta con telemetry.csv o un archivo de sesión (%1)</translation>
+    </message>
+    <message>
+        <source>A folder of cubes with telemetry.csv (the camera&apos;s time and, if it has one, its GPS), or a camera session file (%1: the camera&apos;s own record, read through its source plugin; the flight&apos;s frames then name the session&apos;s measurements)</source>
+        <translation>Una carpeta de cubos con telemetry.csv (la hora de la cámara y, si lo tiene, su GPS) o un archivo de sesión de la cámara (%1: el registro propio de la cámara, leído a través de su plugin de fuente; los fotogramas del vuelo nombran entonces las mediciones de la sesión)</translation>
+    </message>
+    <message>
+        <source>Folder...</source>
+        <translation>Carpeta...</translation>
+    </message>
+    <message>
+        <source>Choose a frames folder (cubes and telemetry.csv)</source>
+        <translation>Elegir una carpeta de fotogramas (cubos y telemetry.csv)</translation>
+    </message>
+    <message>
+        <source>Session...</source>
+        <translation>Sesión...</translation>
+    </message>
+    <message>
+        <source>Choose a camera session file (%1)</source>
+        <translation>Elegir un archivo de sesión de la cámara (%1)</translation>
+    </message>
+    <message>
+        <source>Camera session</source>
+        <translation>Sesión de la cámara</translation>
+    </message>
+    <message>
+        <source>Camera sessions (*%1);;All files (*)</source>
+        <translation>Sesiones de cámara (*%1);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>Session settings (%1)</source>
+        <translation>Ajustes de la sesión (%1)</translation>
+    </message>
+    <message>
+        <source>Session settings</source>
+        <translation>Ajustes de la sesión</translation>
+    </message>
+    <message>
+        <source>The source plugin %1 reads the session with these settings; processing the flight uses the same.</source>
+        <translation>El plugin de fuente %1 lee la sesión con estos ajustes; el procesamiento del vuelo usa los mismos.</translation>
+    </message>
+    <message>
+        <source>The source plugin %1 that reads camera sessions is not loaded (Help &gt; About Plugins): a session cannot be imported without it.</source>
+        <translation>El plugin de fuente %1 que lee las sesiones de cámara no está cargado (Ayuda &gt; Acerca de los plugins): sin él no se puede importar una sesión.</translation>
+    </message>
+    <message>
+        <source>Choose the frames: a folder (the cubes and telemetry.csv) or a camera session file (%1).</source>
+        <translation>Elija los fotogramas: una carpeta (los cubos y telemetry.csv) o un archivo de sesión de la cámara (%1).</translation>
     </message>
 </context>
 <context>
@@ -2626,6 +2670,14 @@ con su mapa procesado</translation>
     <message>
         <source>Browse...</source>
         <translation>Examinar...</translation>
+    </message>
+    <message>
+        <source>Choose a folder</source>
+        <translation>Elegir una carpeta</translation>
+    </message>
+    <message>
+        <source>Choose a file</source>
+        <translation>Elegir un archivo</translation>
     </message>
 </context>
 <context>
