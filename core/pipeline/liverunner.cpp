@@ -10,9 +10,9 @@
 
 #include "pipeline/frameprocessor.h"
 #include "plugin/pluginregistry.h"
+#include "source/flightframecube.h"
 #include "util/clock.h"
 #include "util/error.h"
-#include "util/fileerror.h"
 #include "util/memorytuning.h"
 
 namespace spectramap {
@@ -265,9 +265,10 @@ LiveResult LiveRunner::run() {
                 break;
             } catch (const std::exception& e) {
                 outcome.ok = false;
-                // The frame's file named once: a FileError about it (a check of the cube) gives its problem.
-                outcome.error = "frame " + std::to_string(frame.id) + " (" + frame.origin +
-                                "): " + problemWithout(e, frame.origin);
+                // Named once: the stages' messages may begin with the frame's file or "frame N".
+                const std::string name = "frame " + std::to_string(frame.id);
+                outcome.error = name + " (" + frame.origin +
+                                "): " + problemAfterOrigin(problemAfterOrigin(e.what(), frame.origin), name);
             }
         }
         if (!outcome.ok) result.errors.push_back(outcome.error);
