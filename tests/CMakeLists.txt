@@ -26,6 +26,7 @@ gtest_discover_tests(spectramap_unit_tests DISCOVERY_TIMEOUT 60
 # The CLI tests' field flight for `flight import` (a PX4 log and a camera record).
 add_executable(spectramap_make_import_case tools/make_import_case.cpp)
 target_link_libraries(spectramap_make_import_case PRIVATE spectramap_test_support)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)  # the checks written in Python (here and in cli/)
 add_subdirectory(plugins)
 add_subdirectory(cuvis)
 add_subdirectory(perf)
@@ -38,7 +39,6 @@ add_subdirectory(sdk)
 # No include runs up the data flow (the order is at the top of check_includes.py), and core stays headless;
 # the fixture holds one breach of each kind (a folder up the flow, an unlisted folder, QtGui by path and by
 # class name, a plugin including app/) beside allowed includes: all five found, nothing else.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 get_target_property(spectramap_qtcore_includes Qt6::Core INTERFACE_INCLUDE_DIRECTORIES)
 list(FILTER spectramap_qtcore_includes INCLUDE REGEX "/QtCore$")
 list(GET spectramap_qtcore_includes 0 spectramap_qtcore_include)

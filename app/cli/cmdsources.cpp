@@ -77,6 +77,9 @@ int runSources(const QStringList& arguments) {
                 QJsonArray values;
                 for (const std::string& v : o.allowedValues) values.append(q(v));
                 if (!values.isEmpty()) option["values"] = values;
+                QJsonArray targetsOf;  // empty: every target
+                for (SourceRequest::Target t : o.targets) targetsOf.append(q(sourceTargetName(t)));
+                if (!targetsOf.isEmpty()) option["targets"] = targetsOf;
                 options.append(option);
             }
             json["options"] = options;
@@ -123,9 +126,12 @@ int runSources(const QStringList& arguments) {
             if (option.contains("unit")) type += " " + option["unit"].toString();
             const QString fallback =
                 option.contains("default") ? ", default " + option["default"].toString() : "";
-            std::printf("    option %-18s %-28s %s\n", option["key"].toString().toUtf8().constData(),
+            QStringList targetsOf;
+            for (const auto& t : option["targets"].toArray()) targetsOf << t.toString();
+            const QString only = targetsOf.isEmpty() ? QString() : " [" + targetsOf.join(", ") + " only]";
+            std::printf("    option %-18s %-28s %s%s\n", option["key"].toString().toUtf8().constData(),
                         (type + fallback).toUtf8().constData(),
-                        option["description"].toString().toUtf8().constData());
+                        option["description"].toString().toUtf8().constData(), only.toUtf8().constData());
         }
         if (p.contains("probe")) {
             const QJsonObject probe = p["probe"].toObject();

@@ -337,7 +337,7 @@ void ImportFlightDialog::buildSessionBox(QWidget* parent) {
                     "a session cannot be imported without it.")
                      .arg(kSessionSourcePluginId));
     sessionForm_ = new SourceOptionsForm(box);
-    if (loaded) sessionForm_->setDeclaration(registry_->loadedRecord(kSessionSourcePluginId).sourceOptions);
+    if (loaded) sessionForm_->setDeclaration(sessionSourceOptions(*registry_));
     auto* layout = new QVBoxLayout(box);
     layout->addWidget(sessionHint_);
     layout->addWidget(sessionForm_);
@@ -568,7 +568,7 @@ void ImportFlightDialog::restoreSettings() {
     fovGiven_->setChecked(settings.value("fovGiven", false).toBool());
     fov_->setValue(settings.value("fovDeg", 35.0).toDouble());
     strict_->setChecked(settings.value("strict", false).toBool());
-    sessionForm_->setValues(rememberedSessionSourceOptions());
+    sessionForm_->setValues(rememberedSessionSourceOptions(*registry_));
     inputsEdited();
 }
 

@@ -83,13 +83,32 @@ LiveDialog::LiveDialog(const PluginRegistry& registry, const QString& suggestedP
     connect(timing_, &QComboBox::currentIndexChanged, this, update);
     update();
     connect(source_, &QComboBox::currentIndexChanged, this, &LiveDialog::showSourceOptions);
+    connect(target_, &QComboBox::currentIndexChanged, this, &LiveDialog::showSourceOptions);
     showSourceOptions();
 }
 
 void LiveDialog::showSourceOptions() {
     const std::string id = source_->currentData().toString().toStdString();
-    options_->setDeclaration(registry_.isLoaded(id) ? registry_.loadedRecord(id).sourceOptions
-                                                    : std::vector<SourceOptionInfo>{});
+    const auto target = static_cast<SourceRequest::Target>(target_->currentData().toInt());
+    // Only what applies to the chosen target (a session has no frame rate); what was typed comes back when
+    // the option is shown again (the same plugin, another target and back).
+    const SourceOptions shown = options_->values();
+    if (id != shownSourceId_) typed_.clear();
+    for (const std::string& key : id == shownSourceId_ ? shownKeys_ : std::vector<std::string>{}) {
+        const auto value = shown.find(key);
+        if (value == shown.end())
+            typed_.erase(key);  // left empty
+        else
+            typed_[key] = value->second;
+    }
+    const std::vector<SourceOptionInfo> declared =
+        registry_.isLoaded(id) ? sourceOptionsFor(registry_.loadedRecord(id).sourceOptions, target)
+                               : std::vector<SourceOptionInfo>{};
+    options_->setDeclaration(declared);
+    options_->setValues(typed_);
+    shownSourceId_ = id;
+    shownKeys_.clear();
+    for (const SourceOptionInfo& option : declared) shownKeys_.push_back(option.key);
     options_->setVisible(options_->rowCount() > 0);
     adjustSize();
 }

@@ -1,8 +1,11 @@
 #pragma once
 // Asks what to map live from: a camera-source plugin (from the registry), what it opens (a recording
-// folder or file), the plugin's own settings (a form built from the options it declares) and the pace of a
-// replay.
+// folder or file), the plugin's own settings (a form of the options it declares for what it opens) and the
+// pace of a replay.
 #include <QDialog>
+
+#include <string>
+#include <vector>
 
 #include "source/sourcerequest.h"
 
@@ -32,6 +35,7 @@ class LiveDialog : public QDialog {
     LiveDialog(const PluginRegistry& registry, const QString& suggestedPath, QWidget* parent = nullptr);
     LiveChoice choice() const;
     QComboBox* sourceCombo() const { return source_; }
+    QComboBox* targetCombo() const { return target_; }
     SourceOptionsForm* sourceOptionsForm() const { return options_; }
 
   private:
@@ -46,6 +50,9 @@ class LiveDialog : public QDialog {
     QDoubleSpinBox* rate_ = nullptr;
     QCheckBox* loop_ = nullptr;
     QSpinBox* queue_ = nullptr;
+    std::string shownSourceId_;           // the plugin whose options the form shows
+    std::vector<std::string> shownKeys_;  // the options it shows
+    SourceOptions typed_;                 // their values, kept while another target hides some
 };
 
 }  // namespace spectramap::gui

@@ -480,7 +480,7 @@ bool MainWindow::showFrameAt(int row) {
 }
 
 std::shared_ptr<SessionFrameReader> MainWindow::sessionFrameReader() const {
-    return std::make_shared<PluginSessionFrames>(*registry_, rememberedSessionSourceOptions());
+    return std::make_shared<PluginSessionFrames>(*registry_, rememberedSessionSourceOptions(*registry_));
 }
 
 // Selects and shows the open flight's frame with this id (the one a recovered session names).
@@ -539,7 +539,8 @@ bool MainWindow::processFlight() {
     if (isProcessing() || isLive()) return false;
     FlightJobRequest request;
     request.options = classificationPanel_->settings().pipeline;
-    request.options.sessionSourceOptions = rememberedSessionSourceOptions();  // as Import Flight read it
+    request.options.sessionSourceOptions =
+        rememberedSessionSourceOptions(*registry_);  // as Import Flight read it
     request.flight = *flight();
     request.library = library();
     centralTabs_->setCurrentWidget(mapCanvas_);

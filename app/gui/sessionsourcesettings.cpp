@@ -2,7 +2,10 @@
 
 #include <QSettings>
 
+#include <algorithm>
+
 #include "pipeline/pluginsessionframes.h"
+#include "plugin/pluginregistry.h"
 
 namespace spectramap::gui {
 
@@ -14,12 +17,23 @@ QString group() {
 
 }  // namespace
 
-SourceOptions rememberedSessionSourceOptions() {
+std::vector<SourceOptionInfo> sessionSourceOptions(const PluginRegistry& registry) {
+    if (!registry.isLoaded(kSessionSourcePluginId)) return {};
+    return sourceOptionsFor(registry.loadedRecord(kSessionSourcePluginId).sourceOptions,
+                            SourceRequest::Target::Recording);
+}
+
+SourceOptions rememberedSessionSourceOptions(const PluginRegistry& registry) {
+    const std::vector<SourceOptionInfo> declared = sessionSourceOptions(registry);
     QSettings settings;
     settings.beginGroup(group());
     SourceOptions options;
-    for (const QString& key : settings.childKeys())
-        options[key.toStdString()] = settings.value(key).toString().toStdString();
+    for (const QString& key : settings.childKeys()) {
+        const std::string name = key.toStdString();
+        if (std::any_of(declared.begin(), declared.end(),
+                        [&](const SourceOptionInfo& option) { return option.key == name; }))
+            options[name] = settings.value(key).toString().toStdString();
+    }
     return options;
 }
 

@@ -317,7 +317,8 @@ const CameraSourcePlugin* PluginRegistry::sourceFor(const std::string& id, const
     const CameraSourcePlugin* plugin = instance<CameraSourcePlugin>(id);
     resolved = request;
     try {
-        resolved.options = resolveSourceOptions(loadedRecord(id).sourceOptions, request.options);
+        resolved.options =
+            resolveSourceOptions(loadedRecord(id).sourceOptions, request.options, request.target);
     } catch (const Error& e) {
         throw Error("source plugin '" + id + "': " + e.what());
     }

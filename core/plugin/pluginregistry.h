@@ -97,8 +97,9 @@ class PluginRegistry {
     const ThresholdInfo& classifierThreshold(const std::string& id) const;
 
     // A new, stopped frame source from the source plugin with that id ("sources.replay"). request.options are
-    // checked against the plugin's declared options and completed with their defaults first. Throws Error
-    // when there is no such plugin, an option is unknown or invalid, the plugin cannot open the request (with
+    // checked against the plugin's declared options for request.target and completed with their defaults
+    // first. Throws Error when there is no such plugin, an option is unknown, for another target or invalid,
+    // the plugin cannot open the request (with
     // its reason) or opening fails.
     std::unique_ptr<FrameSource> openSource(const std::string& id, const SourceRequest& request) const;
     // The recording's camera record from the source plugin with that id (CameraSourcePlugin::cameraRecord),

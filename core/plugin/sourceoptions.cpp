@@ -68,6 +68,41 @@ std::string valueProblem(const SourceOptionInfo& option, const std::string& valu
     return {};
 }
 
+std::optional<SourceRequest::Target> targetFromName(const std::string& name) {
+    using T = SourceRequest::Target;
+    for (T t : {T::Recording, T::Camera, T::SimulatedCamera})
+        if (sourceTargetName(t) == name) return t;
+    return std::nullopt;
+}
+
+std::vector<SourceRequest::Target> parseTargets(const QJsonValue& json, const std::string& named,
+                                                std::vector<std::string>& problems) {
+    std::vector<SourceRequest::Target> targets;
+    if (json.isUndefined()) return targets;  // every target
+    const std::string wanted = named + ": 'targets' lists recording, camera or simulated-camera";
+    if (!json.isArray() || json.toArray().isEmpty()) {
+        problems.push_back(wanted + " (leave it out for all)");
+        return targets;
+    }
+    for (const QJsonValue& v : json.toArray()) {
+        const auto target = targetFromName(v.toString().toStdString());
+        if (!v.isString() || !target) {
+            problems.push_back(
+                wanted + ", not " +
+                (v.isString() ? "'" + v.toString().toStdString() + "'" : std::string("a non-string")));
+            continue;
+        }
+        if (std::find(targets.begin(), targets.end(), *target) == targets.end()) targets.push_back(*target);
+    }
+    return targets;
+}
+
+std::string targetList(const std::vector<SourceRequest::Target>& targets) {
+    std::string text;
+    for (SourceRequest::Target t : targets) text += (text.empty() ? "" : ", ") + sourceTargetName(t);
+    return text;
+}
+
 std::string joined(const std::vector<std::string>& parts) {
     std::string text;
     for (const std::string& part : parts) text += (text.empty() ? "" : "; ") + part;
@@ -159,6 +194,7 @@ std::vector<SourceOptionInfo> parseSourceOptions(const QJsonValue& json, std::ve
         } else if (!def.isUndefined() && !def.isNull()) {
             problems.push_back(named + ": 'default' must be a string, number or bool");
         }
+        option.targets = parseTargets(o.value("targets"), named, problems);
         if (option.defaultValue) {
             const std::string problem = valueProblem(option, *option.defaultValue);
             if (!problem.empty())
@@ -169,8 +205,21 @@ std::vector<SourceOptionInfo> parseSourceOptions(const QJsonValue& json, std::ve
     return options;
 }
 
-SourceOptions resolveSourceOptions(const std::vector<SourceOptionInfo>& declared,
-                                   const SourceOptions& given) {
+bool sourceOptionAppliesTo(const SourceOptionInfo& option, SourceRequest::Target target) {
+    return option.targets.empty() ||
+           std::find(option.targets.begin(), option.targets.end(), target) != option.targets.end();
+}
+
+std::vector<SourceOptionInfo> sourceOptionsFor(const std::vector<SourceOptionInfo>& declared,
+                                               SourceRequest::Target target) {
+    std::vector<SourceOptionInfo> options;
+    for (const SourceOptionInfo& option : declared)
+        if (sourceOptionAppliesTo(option, target)) options.push_back(option);
+    return options;
+}
+
+SourceOptions resolveSourceOptions(const std::vector<SourceOptionInfo>& declared, const SourceOptions& given,
+                                   SourceRequest::Target target) {
     std::vector<std::string> problems;
     SourceOptions resolved;
     for (const auto& entry : given) {
@@ -180,9 +229,15 @@ SourceOptions resolveSourceOptions(const std::vector<SourceOptionInfo>& declared
                                          [&](const SourceOptionInfo& o) { return o.key == key; });
         if (option == declared.end()) {
             std::string known;
-            for (const SourceOptionInfo& o : declared) known += (known.empty() ? "" : ", ") + o.key;
+            for (const SourceOptionInfo& o : sourceOptionsFor(declared, target))
+                known += (known.empty() ? "" : ", ") + o.key;
             problems.push_back("unknown option '" + key + "' (it takes: " + (known.empty() ? "none" : known) +
                                ")");
+            continue;
+        }
+        if (!sourceOptionAppliesTo(*option, target)) {
+            problems.push_back("option '" + key + "' is not for a " + sourceTargetName(target) +
+                               " (only for: " + targetList(option->targets) + ")");
             continue;
         }
         const std::string problem = valueProblem(*option, value);
@@ -194,7 +249,8 @@ SourceOptions resolveSourceOptions(const std::vector<SourceOptionInfo>& declared
     }
     if (!problems.empty()) throw Error(joined(problems));
     for (const SourceOptionInfo& option : declared)
-        if (option.defaultValue && !resolved.count(option.key)) resolved[option.key] = *option.defaultValue;
+        if (option.defaultValue && !resolved.count(option.key) && sourceOptionAppliesTo(option, target))
+            resolved[option.key] = *option.defaultValue;
     return resolved;
 }
 

@@ -6,7 +6,9 @@
 //   "options": [ { "key": "integration-ms", "type": "number", "unit": "ms", "default": 10, "min": 0,
 //                  "description": "...", "description[de]": "..." },
 //                { "key": "processing", "type": "choice", "values": ["raw", "dark"], "default": "raw",
-//                  "description": "..." } ]
+//                  "targets": ["camera", "simulated-camera"], "description": "..." } ]
+// "targets" says what an option is for (a live camera's frame rate means nothing to a recorded session): the
+// forms show it only there, and a value given for another target is an error, not silently ignored.
 #include <QJsonValue>
 
 #include <map>
@@ -28,6 +30,8 @@ struct SourceOptionInfo {
     std::optional<double> min, max;           // Number and Integer only
     std::string description;
     std::map<std::string, std::string> descriptionTranslations;  // by locale, from "description[xx]"
+    // What it applies to ("targets": recording, camera, simulated-camera); empty: every target.
+    std::vector<SourceRequest::Target> targets;
 };
 std::string sourceOptionTypeName(SourceOptionInfo::Type type);  // "string", "path", "number", ...
 
@@ -35,9 +39,16 @@ std::string sourceOptionTypeName(SourceOptionInfo::Type type);  // "string", "pa
 // that is not a valid value, a duplicate key, ...) to `problems`.
 std::vector<SourceOptionInfo> parseSourceOptions(const QJsonValue& json, std::vector<std::string>& problems);
 
-// Checks `given` against the declaration (unknown keys, values of the wrong type, outside the range or not
-// among the allowed values) and returns it completed with the defaults. Throws Error listing every problem.
-SourceOptions resolveSourceOptions(const std::vector<SourceOptionInfo>& declared, const SourceOptions& given);
+bool sourceOptionAppliesTo(const SourceOptionInfo& option, SourceRequest::Target target);
+// The declared options that apply to `target`, in their order (what a form for it shows).
+std::vector<SourceOptionInfo> sourceOptionsFor(const std::vector<SourceOptionInfo>& declared,
+                                               SourceRequest::Target target);
+
+// Checks `given` against the declaration for a request of `target` (unknown keys, options for another
+// target, values of the wrong type, outside the range or not among the allowed values) and returns it
+// completed with the defaults of the options that apply. Throws Error listing every problem.
+SourceOptions resolveSourceOptions(const std::vector<SourceOptionInfo>& declared, const SourceOptions& given,
+                                   SourceRequest::Target target);
 
 // Typed reads of a resolved option, for plugins; throw Error naming the key when it is unset.
 std::string sourceOptionText(const SourceOptions& options, const std::string& key);

@@ -334,8 +334,12 @@ cli_test(live-output-is-a-source-file 1 "the output [(]--out[)] is the input .*t
          --session ${WORK}/demo/frames/frame_000.img --library ${WORK}/demo/library.json
          --source-option dark=${WORK}/demo/truth.tif --out ${WORK}/demo/truth.tif)
 set_tests_properties(cli.live-output-is-a-source-file PROPERTIES FIXTURES_REQUIRED demo_flight)
-cli_test(sources-list-options 0 "option processing +raw[|]dark[|]reflectance[|]radiance, default raw" env
+cli_test(sources-list-options 0 "option processing +raw[|]dark[|]reflectance[|]radiance, default raw .* [[]camera, simulated-camera only[]]" env
          SPECTRAMAP_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/cuvis/plugins ${CLI} sources)
+# The JSON says what each option is for: factory-dir a live camera's only, settings-dir every target's.
+add_test(NAME cli.sources-json-option-targets COMMAND ${CMAKE_COMMAND} -E env
+         SPECTRAMAP_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/cuvis/plugins ${Python3_EXECUTABLE}
+         ${CMAKE_CURRENT_SOURCE_DIR}/check_source_option_targets.py $<TARGET_FILE:spectramap-cli>)
 cli_test(live-replay-json-keys 0 "\"latency_ms_p95\": [0-9.e+-]+," ${CLI} live --flight ${WORK}/demo --fast
          --library ${WORK}/demo/library.json --out ${WORK}/live_map_keys.gpkg --json)
 set_tests_properties(cli.live-replay-json-keys PROPERTIES FIXTURES_REQUIRED demo_flight)

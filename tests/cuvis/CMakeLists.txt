@@ -59,6 +59,11 @@ add_test(NAME cuvis.cli.session-import-missing COMMAND ${expect} 1
          "^spectramap-cli: [^ ]*/none[.]cu3s: reading its camera record through sources[.]cuvis: no such session file$"
          -- ${session_cli} flight import --frames ${session_work}/none.cu3s --log ${session_work}/log.ulg
          ${session_settings})
+# A live camera's setting given for a session is refused naming it, not silently ignored.
+add_test(NAME cuvis.cli.session-import-camera-option COMMAND ${expect} 1
+         "option 'fps' is not for a recording [(]only for: camera, simulated-camera[)]"
+         -- ${session_cli} flight import --frames ${session_work}/flight.cu3s --log ${session_work}/log.ulg
+         ${session_settings} --source-option fps=8 --out ${session_work}/camera-option.json)
 add_test(NAME cuvis.cli.session-import-not-frames COMMAND ${expect} 2
          "log[.]ulg: neither a folder of frames [(]with telemetry[.]csv[)] nor a camera session file [(][.]cu3s[)]"
          -- ${session_cli} flight import --frames ${session_work}/log.ulg --log ${session_work}/log.ulg)
@@ -78,6 +83,7 @@ set_tests_properties(cuvis.cli.session-process-without-plugin PROPERTIES FIXTURE
                      "cuvis_import_session;cuvis_session_imported")
 set_tests_properties(cuvis.cli.session-import cuvis.cli.session-import-kept cuvis.cli.session-import-left-out
                      cuvis.cli.session-import-missing cuvis.cli.session-import-not-frames
+                     cuvis.cli.session-import-camera-option
                      cuvis.cli.session-import-without-plugin
                      PROPERTIES FIXTURES_REQUIRED cuvis_import_session)
 

@@ -89,7 +89,9 @@ class Cuvis : public ::testing::Test {
         r.path = session();
         r.timing = ReplayTiming::AsFastAsPossible;
         r.options["settings-dir"] = settings().string();
-        r.options["factory-dir"] = (dir_->path() / "factory").string();
+        // A live camera's own: the registry refuses it for a recording or a simulation.
+        if (target == SourceRequest::Target::Camera)
+            r.options["factory-dir"] = (dir_->path() / "factory").string();
         return r;
     }
     static fs::path demoCubePath(int index) { return demo_->flight.cubePath(demo_->flight.frames[index]); }
@@ -311,8 +313,23 @@ TEST_F(Cuvis, TheRegistryChecksTheDeclaredOptions) {
     r.options["gain"] = "2";
     EXPECT_TRUE(contains(errorOf([&] { registry.openSource("sources.cuvis", r); }),
                          "source plugin 'sources.cuvis': unknown option 'gain' (it takes: settings-dir, "
-                         "factory-dir, operation-mode,"));
+                         "height-agl)"));
+    // A session is recorded: a live camera's settings are refused for it, not ignored.
     r = request();
+    r.options["fps"] = "8";
+    r.options["processing"] = "reflectance";
+    const std::string forCamera = errorOf([&] { registry.openSource("sources.cuvis", r); });
+    EXPECT_TRUE(
+        contains(forCamera, "option 'fps' is not for a recording (only for: camera, simulated-camera)"))
+        << forCamera;
+    EXPECT_TRUE(contains(forCamera, "option 'processing' is not for a recording")) << forCamera;
+    EXPECT_TRUE(contains(errorOf([&] { registry.readCameraRecord("sources.cuvis", r); }),
+                         "option 'fps' is not for a recording"));
+    r = request(SourceRequest::Target::SimulatedCamera);
+    r.options["factory-dir"] = "/etc/cuvis/factory";
+    EXPECT_TRUE(contains(errorOf([&] { registry.openSource("sources.cuvis", r); }),
+                         "option 'factory-dir' is not for a simulated-camera (only for: camera)"));
+    r = request(SourceRequest::Target::Camera);
     r.options["integration-ms"] = "fast";
     r.options["processing"] = "hdr";
     const std::string message = errorOf([&] { registry.openSource("sources.cuvis", r); });

@@ -19,6 +19,7 @@
 #include <QPointer>
 #include <QPushButton>
 #include <QRadioButton>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -36,6 +37,7 @@
 #include "mainwindow.h"
 #include "mapcanvas.h"
 #include "plugin/pluginregistry.h"
+#include "sessionsourcesettings.h"
 #include "sourceoptionsform.h"
 #include "workspace.h"
 
@@ -335,17 +337,25 @@ class ImportFlightTest : public QObject {
         QVERIFY(dialog->sessionBox()->isVisibleTo(dialog));
         QVERIFY(dialog->framesEdit()->toolTip().contains(".cu3s"));
         QVERIFY(dialog->sessionHintLabel()->text().contains("sources.cuvis"));
-        // The form is the plugin's declaration: a field per option, settings-dir among them.
+        // The form is the plugin's declaration for a recording: a field per option that applies to a
+        // session (settings-dir, height-agl), none of a live camera's (frame rate, trigger, references).
         spectramap::gui::SourceOptionsForm* form = dialog->sessionOptionsForm();
-        QCOMPARE(form->rowCount(),
-                 static_cast<int>(registry->loadedRecord("sources.cuvis").sourceOptions.size()));
+        const auto& declared = registry->loadedRecord("sources.cuvis").sourceOptions;
+        int forRecordings = 0;
+        for (const spectramap::SourceOptionInfo& option : declared) {
+            const bool applies =
+                spectramap::sourceOptionAppliesTo(option, spectramap::SourceRequest::Target::Recording);
+            forRecordings += applies;
+            QVERIFY2((form->field(option.key) != nullptr) == applies, option.key.c_str());
+        }
+        QCOMPARE(form->rowCount(), forRecordings);
+        QVERIFY(form->field("height-agl"));
+        QVERIFY(!form->field("fps") && !form->field("factory-dir") && !form->field("dark"));
         auto* settingsDir = qobject_cast<QLineEdit*>(form->field("settings-dir"));
         QVERIFY(settingsDir);
-        // A settings folder is browsed for as a folder, a reference session as a file.
+        // A settings folder is browsed for as a folder.
         QCOMPARE(form->findChild<QPushButton*>("sourceOptionBrowse:settings-dir")->toolTip(),
                  QString("Choose a folder"));
-        QCOMPARE(form->findChild<QPushButton*>("sourceOptionBrowse:dark")->toolTip(),
-                 QString("Choose a file"));
         settingsDir->clear();
         QTest::keyClicks(settingsDir, session_ + "/demo");  // any folder is the fake SDK's settings
 
@@ -416,7 +426,13 @@ class ImportFlightTest : public QObject {
         processesTheFlight(window, session_ + "/demo/library.json", kSessionFrames - 1);
         if (QTest::currentTestFailed()) return;
 
-        // The inputs are remembered, the plugin's settings with them.
+        // The inputs are remembered, the plugin's settings with them. A live camera's setting remembered by
+        // an earlier version (its form showed them all) is passed over: the plugin would refuse it.
+        QSettings().setValue("sessionSourceOptions/sources.cuvis/processing", "dark");
+        const spectramap::SourceOptions remembered =
+            spectramap::gui::rememberedSessionSourceOptions(*registry);
+        QVERIFY(!remembered.count("processing"));
+        QCOMPARE(remembered.at("settings-dir"), (session_ + "/demo").toStdString());
         ImportFlightDialog again(nullptr, registry);
         QCOMPARE(again.framesEdit()->text(), session_ + "/flight.cu3s");
         QVERIFY(again.sessionBox()->isVisibleTo(&again));

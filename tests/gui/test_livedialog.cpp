@@ -1,9 +1,11 @@
-// The Live dialog builds its settings form from what the chosen source plugin declares: the Cuvis plugin (as
-// the tests build it, against the fake SDK) gets one field per option, at its default, in the right kind of
-// widget; the replay, which declares none, gets no form. The values go into the request the registry checks.
+// The Live dialog builds its settings form from what the chosen source plugin declares for the chosen target:
+// the Cuvis plugin (as the tests build it, against the fake SDK) gets one field per option that applies, at
+// its default, in the right kind of widget; the replay, which declares none, gets no form. The values go
+// into the request the registry checks.
 #include <QCheckBox>
 #include <QComboBox>
 #include <QLineEdit>
+#include <QPushButton>
 #include <QtTest>
 
 #include "livedialog.h"
@@ -28,8 +30,20 @@ class LiveDialogTest : public QObject {
         QCOMPARE(form->rowCount(), 0);
         QVERIFY(dialog.choice().request.options.empty());
 
-        dialog.sourceCombo()->setCurrentIndex(dialog.sourceCombo()->findData(QStringLiteral("sources.cuvis")));
+        dialog.sourceCombo()->setCurrentIndex(
+            dialog.sourceCombo()->findData(QStringLiteral("sources.cuvis")));
         const auto& declared = registry.loadedRecord("sources.cuvis").sourceOptions;
+        using Target = spectramap::SourceRequest::Target;
+        // A recording (the first target) gets only what applies to it: no frame rate, trigger or references.
+        QCOMPARE(dialog.choice().request.target, Target::Recording);
+        QCOMPARE(form->rowCount(),
+                 static_cast<int>(spectramap::sourceOptionsFor(declared, Target::Recording).size()));
+        QVERIFY(form->field("settings-dir") && !form->field("fps") && !form->field("processing"));
+        QVERIFY(!dialog.choice().request.options.count("processing"));
+
+        // A live camera gets every option the plugin declares.
+        dialog.targetCombo()->setCurrentIndex(
+            dialog.targetCombo()->findData(static_cast<int>(Target::Camera)));
         QCOMPARE(form->rowCount(), static_cast<int>(declared.size()));
         QVERIFY(declared.size() >= 10);
         for (const spectramap::SourceOptionInfo& option : declared) {
@@ -41,9 +55,13 @@ class LiveDialogTest : public QObject {
                 QVERIFY2(combo, option.key.c_str());
                 QCOMPARE(combo->count(), static_cast<int>(option.allowedValues.size()));
             } else {
-                QVERIFY2(qobject_cast<QLineEdit*>(field) || qobject_cast<QCheckBox*>(field), option.key.c_str());
+                QVERIFY2(qobject_cast<QLineEdit*>(field) || qobject_cast<QCheckBox*>(field),
+                         option.key.c_str());
             }
         }
+        // A reference session is browsed for as a file.
+        QCOMPARE(form->findChild<QPushButton*>("sourceOptionBrowse:dark")->toolTip(),
+                 QString("Choose a file"));
 
         // At first every option with a default is given at that default, the rest unset.
         spectramap::SourceOptions values = dialog.choice().request.options;
@@ -64,8 +82,21 @@ class LiveDialogTest : public QObject {
         QCOMPARE(values.at("processing"), std::string("dark"));
         QCOMPARE(values.at("integration-ms"), std::string("25"));
         QCOMPARE(values.at("dark"), std::string("/data/dark.cu3s"));
-        const auto resolved = spectramap::resolveSourceOptions(declared, values);
+        const auto resolved = spectramap::resolveSourceOptions(declared, values, Target::Camera);
         QCOMPARE(resolved.at("integration-ms"), std::string("25"));
+
+        // Over to the simulated camera (no factory calibration) and back: what was typed is kept.
+        dialog.targetCombo()->setCurrentIndex(
+            dialog.targetCombo()->findData(static_cast<int>(Target::SimulatedCamera)));
+        QVERIFY(!form->field("factory-dir"));
+        QCOMPARE(dialog.choice().request.options.at("integration-ms"), std::string("25"));
+        dialog.targetCombo()->setCurrentIndex(
+            dialog.targetCombo()->findData(static_cast<int>(Target::Recording)));
+        QVERIFY(!dialog.choice().request.options.count("integration-ms"));
+        dialog.targetCombo()->setCurrentIndex(
+            dialog.targetCombo()->findData(static_cast<int>(Target::Camera)));
+        QCOMPARE(dialog.choice().request.options, values);
+        integration = qobject_cast<QLineEdit*>(form->field("integration-ms"));
 
         // A number field takes no letters.
         integration->clear();
@@ -73,7 +104,8 @@ class LiveDialogTest : public QObject {
         QVERIFY(dialog.choice().request.options.count("integration-ms") == 0);
 
         // Back to the replay: the form goes.
-        dialog.sourceCombo()->setCurrentIndex(dialog.sourceCombo()->findData(QStringLiteral("sources.replay")));
+        dialog.sourceCombo()->setCurrentIndex(
+            dialog.sourceCombo()->findData(QStringLiteral("sources.replay")));
         QCOMPARE(form->rowCount(), 0);
     }
 };

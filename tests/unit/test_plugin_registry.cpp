@@ -505,6 +505,7 @@ const char* kSourceWithOptions = R"({
     "id": "sources.test", "name": "Test", "version": "1.0", "apiVersion": 2, "kind": "source",
     "options": [
         {"key": "integration-ms", "type": "number", "unit": "ms", "min": 0, "max": 100, "default": 10,
+         "targets": ["camera", "simulated-camera"],
          "description": "Integration time.", "description[de]": "Belichtungszeit."},
         {"key": "mode", "type": "choice", "values": ["a", "b"], "default": "a", "description": "Mode."},
         {"key": "frames", "type": "integer", "description": "Frame count."},
@@ -526,6 +527,17 @@ TEST(SourceOptions, AreParsedFromTheMetadata) {
     EXPECT_EQ(meta.sourceOptions[1].allowedValues, (std::vector<std::string>{"a", "b"}));
     EXPECT_EQ(meta.sourceOptions[2].defaultValue, std::nullopt);
     EXPECT_EQ(meta.sourceOptions[3].defaultValue, "false");
+    using T = SourceRequest::Target;
+    EXPECT_EQ(time.targets, (std::vector<T>{T::Camera, T::SimulatedCamera}));
+    EXPECT_TRUE(meta.sourceOptions[1].targets.empty()) << "no 'targets': every target";
+    EXPECT_FALSE(sourceOptionAppliesTo(time, T::Recording));
+    EXPECT_TRUE(sourceOptionAppliesTo(time, T::SimulatedCamera));
+    EXPECT_TRUE(sourceOptionAppliesTo(meta.sourceOptions[1], T::Recording));
+    std::vector<std::string> recordingKeys;
+    for (const SourceOptionInfo& o : sourceOptionsFor(meta.sourceOptions, T::Recording))
+        recordingKeys.push_back(o.key);
+    EXPECT_EQ(recordingKeys, (std::vector<std::string>{"mode", "frames", "mirror", "dir"}));
+    EXPECT_EQ(sourceOptionsFor(meta.sourceOptions, T::Camera).size(), 5u);
 }
 
 TEST(SourceOptions, BadDeclarationsAreRejected) {
@@ -556,24 +568,40 @@ TEST(SourceOptions, BadDeclarationsAreRejected) {
                         {"key": "g", "type": "path", "description": "y"}])")
                   .find("duplicate option 'g'"),
               std::string::npos);
+    EXPECT_NE(error(R"([{"key": "g", "type": "path", "targets": ["drone"], "description": "x"}])")
+                  .find("option 'g': 'targets' lists recording, camera or simulated-camera, not 'drone'"),
+              std::string::npos);
+    EXPECT_NE(error(R"([{"key": "g", "type": "path", "targets": [], "description": "x"}])")
+                  .find("option 'g': 'targets' lists recording, camera or simulated-camera (leave it out"),
+              std::string::npos);
+    EXPECT_NE(error(R"([{"key": "g", "type": "path", "targets": "camera", "description": "x"}])")
+                  .find("option 'g': 'targets' lists"),
+              std::string::npos);
 }
 
 TEST(SourceOptions, ValuesAreCheckedAndDefaultsFilledIn) {
     const std::vector<SourceOptionInfo> declared =
         parsePluginMetadata(QByteArray(kSourceWithOptions)).sourceOptions;
-    const SourceOptions resolved = resolveSourceOptions(declared, {{"frames", "3"}, {"dir", "/tmp/x"}});
+    using T = SourceRequest::Target;
+    const SourceOptions resolved =
+        resolveSourceOptions(declared, {{"frames", "3"}, {"dir", "/tmp/x"}}, T::Camera);
     EXPECT_EQ(resolved, (SourceOptions{{"integration-ms", "10"},
                                        {"mode", "a"},
                                        {"frames", "3"},
                                        {"mirror", "false"},
                                        {"dir", "/tmp/x"}}));
     EXPECT_EQ(sourceOptionNumber(resolved, "integration-ms"), 10.0);
-    EXPECT_FALSE(sourceOptionIsSet(resolveSourceOptions(declared, {}), "frames")) << "no default: unset";
+    EXPECT_FALSE(sourceOptionIsSet(resolveSourceOptions(declared, {}, T::Camera), "frames"))
+        << "no default: unset";
+    // A recording gets the defaults of what applies to it only: no integration time.
+    EXPECT_EQ(resolveSourceOptions(declared, {}, T::Recording),
+              (SourceOptions{{"mode", "a"}, {"mirror", "false"}}));
 
     const std::string message = errorOf([&] {
         resolveSourceOptions(
             declared,
-            {{"gain", "2"}, {"integration-ms", "200"}, {"frames", "2.5"}, {"mode", "c"}, {"mirror", "yes"}});
+            {{"gain", "2"}, {"integration-ms", "200"}, {"frames", "2.5"}, {"mode", "c"}, {"mirror", "yes"}},
+            T::Camera);
     });
     EXPECT_NE(message.find("unknown option 'gain' (it takes: integration-ms, mode, frames, mirror, dir)"),
               std::string::npos)
@@ -583,9 +611,21 @@ TEST(SourceOptions, ValuesAreCheckedAndDefaultsFilledIn) {
     EXPECT_NE(message.find("option 'mode' is one of a, b, not 'c'"), std::string::npos) << message;
     EXPECT_NE(message.find("option 'mirror' is true or false, not 'yes'"), std::string::npos) << message;
     EXPECT_NE(errorOf([&] {
-                  resolveSourceOptions({}, {{"x", "1"}});
+                  resolveSourceOptions({}, {{"x", "1"}}, T::Recording);
               }).find("(it takes: none)"),
               std::string::npos);
+
+    // An option for a camera given to a recording is refused, not ignored; "it takes" lists what applies.
+    const std::string forCamera = errorOf([&] {
+        resolveSourceOptions(declared, {{"integration-ms", "20"}, {"gain", "1"}}, T::Recording);
+    });
+    EXPECT_NE(forCamera.find("option 'integration-ms' is not for a recording (only for: camera, "
+                             "simulated-camera)"),
+              std::string::npos)
+        << forCamera;
+    EXPECT_NE(forCamera.find("unknown option 'gain' (it takes: mode, frames, mirror, dir)"),
+              std::string::npos)
+        << forCamera;
 }
 
 TEST(SourceOptions, TheRegistryRefusesAnUndeclaredOptionBeforeTheSourceOpens) {
