@@ -15,8 +15,8 @@
 
 // Bump when CameraSourcePlugin, FrameSource, Frame or SourceRequest change incompatibly. /2: the camera
 // settings left SourceRequest for the options each plugin declares (SourceRequest::options). /3:
-// cameraRecord.
-#define SPECTRAMAP_CAMERA_SOURCE_PLUGIN_IID "org.spectramap.CameraSourcePlugin/3"
+// cameraRecord. /4: SourceRequest::sessionFrames and cubesOnly, CameraRecord::radiometry.
+#define SPECTRAMAP_CAMERA_SOURCE_PLUGIN_IID "org.spectramap.CameraSourcePlugin/4"
 
 namespace spectramap {
 

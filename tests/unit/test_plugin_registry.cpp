@@ -269,7 +269,7 @@ TEST(PluginRegistry, UnknownInterfaceIsRejected) {
     ASSERT_FALSE(registry.records().empty());
     for (const auto& record : registry.records()) {
         EXPECT_EQ(record.status, PluginStatus::Rejected);
-        const std::string iid = record.kind == "source" ? "org.spectramap.CameraSourcePlugin/3"
+        const std::string iid = record.kind == "source" ? "org.spectramap.CameraSourcePlugin/4"
                                                         : "org.spectramap.ClassifierPlugin/2";
         EXPECT_NE(record.reason.find("unknown interface '" + iid + "'"), std::string::npos) << record.reason;
     }
