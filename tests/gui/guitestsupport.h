@@ -1,11 +1,9 @@
 #pragma once
-// What the workstation's QTest suites share: settings of their own, running the real CLI (to write demo
-// flights) and finding a point inside a shown map feature to click.
+// What the workstation's QTest suites share: settings of their own (testsettings.h), running the real CLI (to
+// write demo flights) and finding a point inside a shown map feature to click.
 #include <QCoreApplication>
 #include <QPointF>
 #include <QProcess>
-#include <QSettings>
-#include <QStandardPaths>
 #include <QStringList>
 
 #include <algorithm>
@@ -13,18 +11,10 @@
 
 #include "mainwindow.h"
 #include "mapscene.h"
+#include "testsettings.h"
 
 namespace spectramap::test {
 
-// QSettings (recent files, window state) under a test location and organisation, emptied: a suite never reads
-// or changes the user's, and starts from none.
-inline void useTestSettings(const QString& organisation) {
-    QStandardPaths::setTestModeEnabled(true);
-    QCoreApplication::setOrganizationName(organisation);
-    QSettings().clear();
-}
-
-// spectramap-cli with these arguments; true when it ran and exited 0.
 // Pixels of the shown frame's classification holding label (the window must have one).
 inline std::size_t labelCount(const spectramap::gui::MainWindow& window, int label) {
     const auto& labels = window.classification()->result.labels;
@@ -32,6 +22,7 @@ inline std::size_t labelCount(const spectramap::gui::MainWindow& window, int lab
         std::count(labels.begin(), labels.end(), static_cast<std::uint16_t>(label)));
 }
 
+// spectramap-cli with these arguments; true when it ran and exited 0.
 inline bool runCli(const QStringList& arguments) {
     QProcess cli;
     cli.start(SPECTRAMAP_CLI, arguments);

@@ -7,8 +7,6 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QRegularExpression>
-#include <QSettings>
-#include <QStandardPaths>
 #include <QTranslator>
 #include <QtTest>
 
@@ -20,6 +18,7 @@
 #include "mainwindow.h"
 #include "plotexportdialog.h"
 #include "plugin/pluginregistry.h"
+#include "testsettings.h"
 
 using spectramap::gui::MainWindow;
 
@@ -87,11 +86,7 @@ QStringList dialogProblems(const QString& where, const QWidget& dialog) {
 class TranslationsTest : public QObject {
     Q_OBJECT
   private slots:
-    void initTestCase() {
-        QStandardPaths::setTestModeEnabled(true);
-        QCoreApplication::setOrganizationName("SpectramapTest");
-        QSettings().clear();
-    }
+    void initTestCase() { spectramap::test::useTestSettings("SpectramapTest"); }
 
     void mnemonics_data() {
         QTest::addColumn<QString>("language");

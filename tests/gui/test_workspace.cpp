@@ -1,7 +1,7 @@
 // The session state and the work off the GUI thread: the Workspace (state, and its session JSON read back,
-// old files included), the BackgroundJob (newest result only, cancel, drop, errors, progress) and opening user
-// files off the GUI thread (the event loop keeps running while a file is slow, a superseded open is dropped,
-// a FIFO is refused at once).
+// old files included), the BackgroundJob (newest result only, cancel, drop, errors, progress) and opening
+// user files off the GUI thread (the event loop keeps running while a file is slow, a superseded open is
+// dropped, a FIFO is refused at once).
 #include <QDir>
 #include <QElapsedTimer>
 #include <QProgressDialog>
@@ -49,8 +49,7 @@ class WorkspaceTest : public QObject {
     Q_OBJECT
   private slots:
     void initTestCase() {
-        QStandardPaths::setTestModeEnabled(true);
-        QCoreApplication::setOrganizationName("SpectramapWorkspaceTest");
+        test::useTestSettings("SpectramapWorkspaceTest");
         qputenv("SPECTRAMAP_AUTOSAVE_DIR", QDir(autosave_.path()).absolutePath().toUtf8());
         QVERIFY(test::runCli({"demo-data", "--out", demo_.path(), "--frames", "2", "--size", "48x48"}));
         const QDir frames(demo_.filePath("frames"));
@@ -127,7 +126,8 @@ class WorkspaceTest : public QObject {
         QCOMPARE(file.settings.pipeline.segment.minAreaM2, settings.pipeline.segment.minAreaM2);
         QVERIFY(file.settings.pipeline.segment.approximation == settings.pipeline.segment.approximation);
         QCOMPARE(file.settings.pipeline.segment.tolerancePx, settings.pipeline.segment.tolerancePx);
-        QVERIFY2(file.settings == settings, "the whole value round-trips (threshold, heading, keep going too)");
+        QVERIFY2(file.settings == settings,
+                 "the whole value round-trips (threshold, heading, keep going too)");
 
         // Exact boundaries survive too (nullopt is not "missing").
         settings.pipeline.segment.approximation.reset();
@@ -139,13 +139,16 @@ class WorkspaceTest : public QObject {
     void oldSessionFilesNameTheMeasure() {
         QJsonObject old;
         old["classifier"] = "sam";
-        QCOMPARE(SessionFile::fromJson(old).settings.pipeline.classify.classifierId, std::string("classifiers.sam"));
+        QCOMPARE(SessionFile::fromJson(old).settings.pipeline.classify.classifierId,
+                 std::string("classifiers.sam"));
         QJsonObject older;
         older["measure"] = "SID";
-        QCOMPARE(SessionFile::fromJson(older).settings.pipeline.classify.classifierId, std::string("classifiers.sid"));
+        QCOMPARE(SessionFile::fromJson(older).settings.pipeline.classify.classifierId,
+                 std::string("classifiers.sid"));
         QJsonObject plugin;
         plugin["classifier"] = "classifiers.chebyshev";  // any plugin id is kept as it is
-        QCOMPARE(SessionFile::fromJson(plugin).settings.pipeline.classify.classifierId, std::string("classifiers.chebyshev"));
+        QCOMPARE(SessionFile::fromJson(plugin).settings.pipeline.classify.classifierId,
+                 std::string("classifiers.chebyshev"));
     }
 
     // The approximation is stored by its name (as the CLI's --approx); files with the old codes still read.
@@ -195,7 +198,8 @@ class WorkspaceTest : public QObject {
         QCOMPARE(back.pipeline.segment.tolerancePx, 4.0);
         QVERIFY(back.pipeline.segment.approximation == s.pipeline.segment.approximation);
         // The workspace follows the panel (what the autosave writes).
-        QCOMPARE(window.workspace()->classificationSettings().pipeline.classify.classifierId, s.pipeline.classify.classifierId);
+        QCOMPARE(window.workspace()->classificationSettings().pipeline.classify.classifierId,
+                 s.pipeline.classify.classifierId);
     }
 
     void jobDeliversOnlyTheNewestResult() {
