@@ -51,10 +51,12 @@ mapfile -t readme_commands < <(awk '/^```sh$/ {inside = 1; next} inside && /^```
 command -v mmdebstrap > /dev/null || "$repo/packaging/install-deps.sh" --fresh-machine-check
 mkdir -p "$cache/apt-archives/partial" "$cache/ccache"
 [ -f "$cache/ccache/ccache.conf" ] || echo "max_size = 8G" > "$cache/ccache/ccache.conf"
-if [ ! -s "$tarball" ]; then
+# A regular, non-empty tar only: an earlier run's tool may have left a directory under that name.
+if [ ! -f "$tarball" ] || [ ! -s "$tarball" ]; then
   say "making the minimal Debian 12 root (mmdebstrap, cached in $tarball)"
-  rm -f "$tarball.tmp"
-  mmdebstrap --quiet --variant=minbase --include=ca-certificates,git,sudo bookworm "$tarball.tmp" \
+  rm -rf --one-file-system "$tarball" "$tarball.tmp"
+  # --format: mmdebstrap guesses it from the name's extension, and '.tmp' made it write a directory.
+  mmdebstrap --quiet --format=tar --variant=minbase --include=ca-certificates,git,sudo bookworm "$tarball.tmp" \
     "deb http://deb.debian.org/debian bookworm main" \
     "deb http://deb.debian.org/debian bookworm-updates main" \
     "deb http://deb.debian.org/debian-security bookworm-security main"
