@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "cube/cubereader.h"
+#include "util/fileerror.h"
 
 namespace spectramap {
 
@@ -33,8 +34,13 @@ Cube readFlightFrameCube(const Flight& flight, const FlightFrame& frame, Session
     } catch (const FrameCubeError&) {
         throw;
     } catch (const std::exception& e) {
-        // A session reader may name the session file rather than the frame.
-        throw FrameCubeError(origin, problemAfterOrigin(problemAfterOrigin(e.what(), origin), path.string()));
+        // A session reader names the session file (a FileError, or a plain Error beginning with the path) and
+        // may name the measurement: the origin ("flight.cu3s #12") says both.
+        std::string problem =
+            problemAfterOrigin(problemAfterOrigin(problemWithout(e, path), origin), path.string());
+        if (frame.sessionFrame)
+            problem = problemAfterOrigin(problem, "measurement " + std::to_string(*frame.sessionFrame));
+        throw FrameCubeError(origin, problem);
     }
     if (cube.bands() != flight.camera.bands)
         throw FrameCubeError(origin, "the cube has " + std::to_string(cube.bands()) +

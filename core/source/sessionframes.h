@@ -15,7 +15,8 @@ class SessionFrameReader {
     virtual ~SessionFrameReader() = default;
     // The cube of measurement frame.sessionFrame of the session `session` (frame.cube, resolved). Throws
     // Error for a frame that cannot be read; one that names the session does so as throwFileError does
-    // (util/fileerror.h): readFlightFrameCube, which names the frame's data, takes the problem alone.
+    // (util/fileerror.h), and its problem may begin "measurement N: ": readFlightFrameCube, which names the
+    // frame's data as "flight.cu3s #N", takes the rest alone.
     virtual Cube read(const std::filesystem::path& session, const FlightFrame& frame) = 0;
 };
 

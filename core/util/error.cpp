@@ -7,6 +7,8 @@ namespace spectramap {
 FileError::FileError(const std::filesystem::path& path, const std::string& problem)
     : Error(path.string() + ": " + problem), path_(path), problem_(problem) {}
 
+FileError::~FileError() = default;
+
 void throwFileError(const std::filesystem::path& path, const std::string& problem) {
     throw FileError(path, problem);
 }

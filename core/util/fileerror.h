@@ -13,6 +13,8 @@ namespace spectramap {
 class FileError : public Error {
   public:
     FileError(const std::filesystem::path& path, const std::string& problem);
+    // Out of line: one type_info for the host and every plugin, so a plugin's FileError is still one here.
+    ~FileError() override;
     const std::filesystem::path& path() const { return path_; }
     const std::string& problem() const { return problem_; }
 

@@ -328,10 +328,11 @@ set_tests_properties(cli.live-undeclared-source-option PROPERTIES FIXTURES_REQUI
 cli_test(live-bad-source-option 2 "--source-option wants KEY=VALUE, not \"gain\"" ${CLI} live --flight ${WORK}/demo
          --source-option gain --out ${WORK}/x.gpkg)
 # (The Cuvis plugin as the tests build it, against the fake SDK.)
-# A source's declared file settings are inputs of the run: the output may not be one of them.
+# A source's declared file settings are inputs of the run: the output may not be one of them (a simulated
+# camera takes a dark reference).
 cli_test(live-output-is-a-source-file 1 "the output [(]--out[)] is the input .*truth.tif [(]--source-option dark[)]"
          env SPECTRAMAP_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/cuvis/plugins ${CLI} live --source cuvis
-         --session ${WORK}/demo/frames/frame_000.img --library ${WORK}/demo/library.json
+         --session ${WORK}/demo/frames/frame_000.img --simulate --library ${WORK}/demo/library.json
          --source-option dark=${WORK}/demo/truth.tif --out ${WORK}/demo/truth.tif)
 set_tests_properties(cli.live-output-is-a-source-file PROPERTIES FIXTURES_REQUIRED demo_flight)
 cli_test(sources-list-options 0 "option processing +raw[|]dark[|]reflectance[|]radiance, default raw .* [[]camera, simulated-camera only[]]" env

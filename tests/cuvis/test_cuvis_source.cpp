@@ -554,6 +554,34 @@ TEST_F(Cuvis, SessionImportAndReadErrorsNameTheFileAndFrame) {
     EXPECT_TRUE(contains(gapsError, "frame " + std::to_string(flight.frames[0].id) + " (" + gaps.string() +
                                         " #0): the session has no readable measurement"))
         << gapsError;
+
+    // A measurement whose cube cannot be read, and one past the session's end: each names the session and
+    // the measurement once ("bad.cu3s #1" says both).
+    const fs::path bad = work / "bad.cu3s";
+    writeJson(bad,
+              {{"fake_cuvis_session", 1},
+               {"frames",
+                QJsonArray{QJsonObject{{"cube", QString::fromStdString(demoCubePath(0).string())}},
+                           QJsonObject{{"cube", QString::fromStdString((work / "missing.img").string())}}}}});
+    flight.frames.resize(2);
+    for (int i = 0; i < 2; ++i) flight.frames[i].cube = bad;
+    flight.frames[0].sessionFrame = 1;
+    flight.frames[1].sessionFrame = 5;
+    pipeline.keepGoing = true;
+    const ProcessResult badResult = processFlight(flight, demo_->library, registry, pipeline);
+    ASSERT_EQ(badResult.frames.size(), 2u);
+    for (const auto& frame : badResult.frames) {
+        EXPECT_FALSE(frame.ok);
+        EXPECT_EQ(occurrences(frame.error, "bad.cu3s"), 1u) << frame.error;
+        EXPECT_FALSE(contains(frame.error, "measurement 1:")) << frame.error;
+    }
+    EXPECT_TRUE(
+        contains(badResult.frames[0].error, "(" + bad.string() + " #1): " + (work / "missing.img").string()))
+        << badResult.frames[0].error;
+    EXPECT_TRUE(contains(
+        badResult.frames[1].error,
+        "(" + bad.string() + " #5): cannot seek to measurement 5: the session has measurements 0..1"))
+        << badResult.frames[1].error;
 }
 
 // A flight of session frames is read wherever a flight's frames are read, through one reader

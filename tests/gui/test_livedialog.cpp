@@ -107,6 +107,14 @@ class LiveDialogTest : public QObject {
         dialog.sourceCombo()->setCurrentIndex(
             dialog.sourceCombo()->findData(QStringLiteral("sources.replay")));
         QCOMPARE(form->rowCount(), 0);
+        // And to the Cuvis plugin again: a new form at its defaults (what was typed belonged to the other
+        // visit).
+        dialog.sourceCombo()->setCurrentIndex(
+            dialog.sourceCombo()->findData(QStringLiteral("sources.cuvis")));
+        QCOMPARE(form->rowCount(), static_cast<int>(declared.size()));
+        QCOMPARE(dialog.choice().request.options.at("integration-ms"), std::string("10"));
+        QCOMPARE(dialog.choice().request.options.at("processing"), std::string("raw"));
+        QVERIFY(!dialog.choice().request.options.count("dark"));
     }
 };
 

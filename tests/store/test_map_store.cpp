@@ -168,6 +168,9 @@ TEST_P(StoreTest, ReadContentsHoldsEveryLayer) {
         for (const StoredFootprint& f : contents.footprints) footprints += f.flightId == id;
         EXPECT_EQ(features, flights[i].featureCount) << id;
         EXPECT_TRUE(sameAreas(areas, flights[i].classAreasM2, 1e-9)) << id;
+        // The contents' own summary (what the team map's table shows) says the same as the listing.
+        EXPECT_EQ(contents.flights[i].featureCount, flights[i].featureCount) << id;
+        EXPECT_TRUE(sameAreas(contents.flights[i].classAreasM2, flights[i].classAreasM2, 1e-9)) << id;
         EXPECT_EQ(footprints, 6) << id;
     }
     std::map<std::string, double> latestAreas;

@@ -125,7 +125,7 @@ auto readingFile(const std::filesystem::path& file, Read&& read) {
     try {
         return read();
     } catch (const FileError& e) {
-        if (e.path() == file) throw;
+        if (e.path().lexically_normal() == file.lexically_normal()) throw;
         throwFileError(file, e.what());
     } catch (const Error& e) {
         throwFileError(file, e.what());
