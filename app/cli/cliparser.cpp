@@ -89,11 +89,12 @@ void addSourceOption(QCommandLineParser& parser) {
          "key=value"});
 }
 
-bool parseSourceOptions(const QCommandLineParser& parser, SourceOptions& options) {
-    for (const QString& entry : parser.values("source-option")) {
+bool parseSourceOptions(const QCommandLineParser& parser, SourceOptions& options, const char* optionName) {
+    for (const QString& entry : parser.values(optionName)) {
         const qsizetype eq = entry.indexOf('=');
         if (eq <= 0) {
-            printError("--source-option wants KEY=VALUE, not \"" + entry.toStdString() + "\"");
+            printError(std::string("--") + optionName + " wants KEY=VALUE, not \"" + entry.toStdString() +
+                       "\"");
             return false;
         }
         options[entry.left(eq).toStdString()] = entry.mid(eq + 1).toStdString();

@@ -29,7 +29,10 @@ bool parseNumberOption(const QCommandLineParser& parser, const QString& name, do
 bool parseThreshold(const QString& text, const std::string& unit, double& value);
 // --source-option KEY=VALUE (repeatable): the option added with its help, and its values read into options.
 void addSourceOption(QCommandLineParser& parser);
-bool parseSourceOptions(const QCommandLineParser& parser, SourceOptions& options);
+// The KEY=VALUE entries of --optionName (repeatable) into options; false (after saying why) for one without
+// a key or '='.
+bool parseSourceOptions(const QCommandLineParser& parser, SourceOptions& options,
+                        const char* optionName = "source-option");
 // Parses "WxH" into two positive integers.
 bool parseSize(const QString& text, int& width, int& height);
 

@@ -395,7 +395,6 @@ int runEvaluate(const QStringList& arguments) {
             return kExitUsage;
         }
         const FlightFrame& frame = frameById(flight, id);
-        const PluginRegistry registry;
         PluginSessionFrames sessions(registry, sessionOptions);
         cube = calibratedFrame(flight, frame, readFlightFrameCube(flight, frame, &sessions), asJson);
         cubePath = QString::fromStdString(flightFrameOrigin(flight, frame));  // how messages name it

@@ -199,14 +199,7 @@ int runLive(const QStringList& arguments) {
     request.depth = depth == "16" ? CubeDepth::Bits16 : CubeDepth::Bits8;
     if (!parseSourceOptions(parser, request.options)) return kExitUsage;
     SourceOptions sessionOptions;
-    for (const QString& entry : parser.values("session-option")) {
-        const qsizetype eq = entry.indexOf('=');
-        if (eq <= 0) {
-            printError("--session-option wants KEY=VALUE, not \"" + entry.toStdString() + "\"");
-            return kExitUsage;
-        }
-        sessionOptions[entry.left(eq).toStdString()] = entry.mid(eq + 1).toStdString();
-    }
+    if (!parseSourceOptions(parser, sessionOptions, "session-option")) return kExitUsage;
 
     // How to process.
     LiveOptions options;
@@ -261,7 +254,7 @@ int runLive(const QStringList& arguments) {
     if (registry.isLoaded(sourceId.toStdString()))
         for (const SourceOptionInfo& declared : registry.loadedRecord(sourceId.toStdString()).sourceOptions) {
             const auto given = request.options.find(declared.key);
-            if (declared.type == SourceOptionInfo::Type::Path && given != request.options.end())
+            if (isFileSystemOption(declared) && given != request.options.end())
                 files.addInput(given->second, "--source-option " + declared.key);
         }
     files.addOutput(pathOption(parser, "out"), "--out");

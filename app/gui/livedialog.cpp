@@ -14,6 +14,7 @@
 #include <QVBoxLayout>
 
 #include "formrow.h"
+#include "pipeline/liveterrain.h"  // kReplaySourcePluginId
 #include "plugin/pluginregistry.h"
 #include "plugintexts.h"
 #include "sourceoptionsform.h"
@@ -29,7 +30,7 @@ LiveDialog::LiveDialog(const PluginRegistry& registry, const QString& suggestedP
         source_->addItem(pluginName(record), QString::fromStdString(id));
         source_->setItemData(source_->count() - 1, pluginDescription(record), Qt::ToolTipRole);
     }
-    const int replay = source_->findData(QStringLiteral("sources.replay"));
+    const int replay = source_->findData(QString::fromLatin1(kReplaySourcePluginId));
     if (replay >= 0) source_->setCurrentIndex(replay);
     target_ = new QComboBox(this);
     target_->addItem(tr("Recording (flight, cube folder + telemetry, session file)"),

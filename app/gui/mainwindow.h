@@ -179,7 +179,8 @@ class MainWindow : public QMainWindow {
     LibraryPanel* libraryPanel() const { return libraryPanel_; }
     const PluginRegistry& pluginRegistry() const { return *registry_; }
     // A reader of the flight frames that live in a camera session (through the camera's plugin, with the
-    // settings Import Flight remembered, sessionsourcesettings.h); a new one per use, since the reads run on worker threads.
+    // settings Import Flight remembered, sessionsourcesettings.h); a new one per use, since the reads run on
+    // worker threads.
     std::shared_ptr<SessionFrameReader> sessionFrameReader() const;
     // The newest classification of the shown cube (nullptr before the first or after a failure).
     const ClassificationOutcome* classification() const;

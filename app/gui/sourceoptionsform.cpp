@@ -83,15 +83,14 @@ void SourceOptionsForm::setDeclaration(const std::vector<SourceOptionInfo>& decl
                 edit->setText(QString::fromStdString(value));
             };
             connect(edit, &QLineEdit::textChanged, this, &SourceOptionsForm::edited);
-            if (option.type == Type::Path) {
+            if (isFileSystemOption(option)) {
                 auto* browse = new QPushButton(tr("Browse..."), this);
                 browse->setObjectName(QString::fromStdString("sourceOptionBrowse:" + option.key));
                 auto* row = new QHBoxLayout;
                 row->addWidget(edit);
                 row->addWidget(browse);
                 const QString title = QString::fromStdString(option.key);
-                // The declaration has no folder type: a path named "...-dir" (Cuvis: settings-dir) is one.
-                const bool folder = option.key.ends_with("-dir");
+                const bool folder = option.type == Type::Folder;
                 browse->setToolTip(folder ? tr("Choose a folder") : tr("Choose a file"));
                 connect(browse, &QPushButton::clicked, this, [this, edit, title, folder] {
                     const QString path = folder ? QFileDialog::getExistingDirectory(this, title, edit->text())

@@ -1,9 +1,9 @@
 #pragma once
 // The settings form of a camera-source plugin, built from the options its metadata declares (the QGIS
 // provider source-select idea without plugin GUI code): a choice is a combo box, a yes/no a check box, a path
-// a line edit with Browse, a number or text a line edit with the unit beside it; each shows the default and
-// the plugin's description in the user's language. The registry checks the values when the source opens, so
-// a bad value comes back as the plugin's own error message.
+// or a folder a line edit with Browse (a file or a folder dialog), a number or text a line edit with the unit
+// beside it; each shows the default and the plugin's description in the user's language. The registry checks
+// the values when the source opens, so a bad value comes back as the plugin's own error message.
 #include <QWidget>
 
 #include <functional>

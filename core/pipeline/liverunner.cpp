@@ -10,9 +10,9 @@
 
 #include "pipeline/frameprocessor.h"
 #include "plugin/pluginregistry.h"
-#include "source/flightframecube.h"
 #include "util/clock.h"
 #include "util/error.h"
+#include "util/fileerror.h"
 #include "util/memorytuning.h"
 
 namespace spectramap {
@@ -268,7 +268,7 @@ LiveResult LiveRunner::run() {
                 // Named once: the stages' messages may begin with the frame's file or "frame N".
                 const std::string name = "frame " + std::to_string(frame.id);
                 outcome.error = name + " (" + frame.origin +
-                                "): " + problemAfterOrigin(problemAfterOrigin(e.what(), frame.origin), name);
+                                "): " + problemAfter(problemAfter(e.what(), frame.origin), name);
             }
         }
         if (!outcome.ok) result.errors.push_back(outcome.error);

@@ -16,7 +16,8 @@ namespace {
 using Type = SourceOptionInfo::Type;
 
 std::optional<Type> typeFromName(const std::string& name) {
-    for (Type t : {Type::String, Type::Path, Type::Number, Type::Integer, Type::Boolean, Type::Choice})
+    for (Type t :
+         {Type::String, Type::Path, Type::Folder, Type::Number, Type::Integer, Type::Boolean, Type::Choice})
         if (sourceOptionTypeName(t) == name) return t;
     return std::nullopt;
 }
@@ -33,6 +34,7 @@ std::string valueProblem(const SourceOptionInfo& option, const std::string& valu
     switch (option.type) {
         case Type::String:
         case Type::Path:
+        case Type::Folder:
             return {};
         case Type::Boolean:
             return value == "true" || value == "false" ? std::string() : "is true or false";
@@ -117,6 +119,8 @@ std::string sourceOptionTypeName(SourceOptionInfo::Type type) {
             return "string";
         case Type::Path:
             return "path";
+        case Type::Folder:
+            return "folder";
         case Type::Number:
             return "number";
         case Type::Integer:
@@ -127,6 +131,10 @@ std::string sourceOptionTypeName(SourceOptionInfo::Type type) {
             return "choice";
     }
     return "string";
+}
+
+bool isFileSystemOption(const SourceOptionInfo& option) {
+    return option.type == Type::Path || option.type == Type::Folder;
 }
 
 std::vector<SourceOptionInfo> parseSourceOptions(const QJsonValue& json, std::vector<std::string>& problems) {
@@ -156,7 +164,7 @@ std::vector<SourceOptionInfo> parseSourceOptions(const QJsonValue& json, std::ve
         if (!keys.insert(option.key).second) problems.push_back("duplicate " + named);
         const auto type = typeFromName(o.value("type").toString().toStdString());
         if (!type) {
-            problems.push_back(named + ": 'type' is string, path, number, integer, bool or choice");
+            problems.push_back(named + ": 'type' is string, path, folder, number, integer, bool or choice");
             continue;
         }
         option.type = *type;

@@ -21,7 +21,7 @@
 namespace spectramap {
 
 struct SourceOptionInfo {
-    enum class Type { String, Path, Number, Integer, Boolean, Choice };
+    enum class Type { String, Path, Folder, Number, Integer, Boolean, Choice };  // Path: a file
     std::string key;  // lower-case, '-'-separated: "integration-ms"
     Type type = Type::String;
     std::string unit;                         // "ms", "Hz", "m"; empty when it has none
@@ -33,7 +33,9 @@ struct SourceOptionInfo {
     // What it applies to ("targets": recording, camera, simulated-camera); empty: every target.
     std::vector<SourceRequest::Target> targets;
 };
-std::string sourceOptionTypeName(SourceOptionInfo::Type type);  // "string", "path", "number", ...
+std::string sourceOptionTypeName(SourceOptionInfo::Type type);  // "string", "path", "folder", "number", ...
+// A path or a folder: a setting naming something on disk.
+bool isFileSystemOption(const SourceOptionInfo& option);
 
 // Parses a source plugin's "options" array; appends one message per problem (an unknown type, a default
 // that is not a valid value, a duplicate key, ...) to `problems`.

@@ -7,12 +7,6 @@
 
 namespace spectramap {
 
-std::string problemAfterOrigin(const std::string& message, const std::string& origin) {
-    const std::string prefix = origin + ": ";
-    return !origin.empty() && message.compare(0, prefix.size(), prefix) == 0 ? message.substr(prefix.size())
-                                                                             : message;
-}
-
 FrameCubeError::FrameCubeError(std::string origin, std::string problem)
     : Error(origin + ": " + problem), origin_(std::move(origin)), problem_(std::move(problem)) {}
 
@@ -36,11 +30,11 @@ Cube readFlightFrameCube(const Flight& flight, const FlightFrame& frame, Session
     } catch (const std::exception& e) {
         // A session reader names the session file (a FileError, or a plain Error beginning with the path) and
         // may name the measurement: the origin ("flight.cu3s #12") says both.
-        std::string problem =
-            problemAfterOrigin(problemAfterOrigin(problemWithout(e, path), origin), path.string());
-        if (frame.sessionFrame)
-            problem = problemAfterOrigin(problem, "measurement " + std::to_string(*frame.sessionFrame));
-        throw FrameCubeError(origin, problem);
+        const std::string problem = problemWithout(e, path);
+        throw FrameCubeError(origin,
+                             frame.sessionFrame
+                                 ? problemAfter(problem, "measurement " + std::to_string(*frame.sessionFrame))
+                                 : problem);
     }
     if (cube.bands() != flight.camera.bands)
         throw FrameCubeError(origin, "the cube has " + std::to_string(cube.bands()) +

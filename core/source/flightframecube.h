@@ -33,10 +33,6 @@ class FrameCubeError : public Error {
 // Throws FrameCubeError.
 Cube readFlightFrameCube(const Flight& flight, const FlightFrame& frame, SessionFrameReader* sessions);
 
-// A message about a frame without the "<origin>: " it may begin with (readers and stages name their file), so
-// "frame 3 (<origin>): <problem>" names the file once.
-std::string problemAfterOrigin(const std::string& message, const std::string& origin);
-
 // Whether any frame lives in a camera session.
 bool hasSessionFrames(const Flight& flight);
 

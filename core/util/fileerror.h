@@ -23,7 +23,10 @@ class FileError : public Error {
     std::string problem_;
 };
 
-// What e says without naming `path`: the problem of a FileError about that file, else the whole message.
+// What e says without naming `path`: the problem of a FileError about that file (however the path is spelt),
+// a message beginning "<path>: " without it (a plain Error written that way), else the whole message.
 std::string problemWithout(const std::exception& e, const std::filesystem::path& path);
+// message without the "<subject>: " it may begin with ("frame 3: ...", "flight.cu3s #3: ...").
+std::string problemAfter(const std::string& message, const std::string& subject);
 
 }  // namespace spectramap

@@ -34,6 +34,14 @@ TEST(FileError, ProblemWithoutTheFileItNames) {
     EXPECT_EQ(problemWithout(Error("no source plugin with id 'sources.cuvis'"), "flight.cu3s"),
               "no source plugin with id 'sources.cuvis'");
     EXPECT_EQ(problemWithout(std::runtime_error("out of memory"), "flight.cu3s"), "out of memory");
+    EXPECT_EQ(problemWithout(Error("flight.cu3s: a gap"), "flight.cu3s"), "a gap")
+        << "a plain Error written as throwFileError writes it";
+}
+
+TEST(FileError, ProblemAfterASubject) {
+    EXPECT_EQ(problemAfter("frame 3: no pose", "frame 3"), "no pose");
+    EXPECT_EQ(problemAfter("frame 30: no pose", "frame 3"), "frame 30: no pose");
+    EXPECT_EQ(problemAfter("no pose", ""), "no pose");
 }
 
 }  // namespace

@@ -510,7 +510,7 @@ const char* kSourceWithOptions = R"({
         {"key": "mode", "type": "choice", "values": ["a", "b"], "default": "a", "description": "Mode."},
         {"key": "frames", "type": "integer", "description": "Frame count."},
         {"key": "mirror", "type": "bool", "default": false, "description": "Mirror."},
-        {"key": "dir", "type": "path", "description": "A folder."}
+        {"key": "dir", "type": "folder", "description": "A folder."}
     ]})";
 
 TEST(SourceOptions, AreParsedFromTheMetadata) {
@@ -527,6 +527,9 @@ TEST(SourceOptions, AreParsedFromTheMetadata) {
     EXPECT_EQ(meta.sourceOptions[1].allowedValues, (std::vector<std::string>{"a", "b"}));
     EXPECT_EQ(meta.sourceOptions[2].defaultValue, std::nullopt);
     EXPECT_EQ(meta.sourceOptions[3].defaultValue, "false");
+    EXPECT_EQ(meta.sourceOptions[4].type, SourceOptionInfo::Type::Folder);
+    EXPECT_TRUE(isFileSystemOption(meta.sourceOptions[4]));
+    EXPECT_FALSE(isFileSystemOption(meta.sourceOptions[2]));
     using T = SourceRequest::Target;
     EXPECT_EQ(time.targets, (std::vector<T>{T::Camera, T::SimulatedCamera}));
     EXPECT_TRUE(meta.sourceOptions[1].targets.empty()) << "no 'targets': every target";

@@ -119,16 +119,18 @@ MeasurementFix readFix(CUVIS_MESU mesu, const std::string& what) {
     return fix;
 }
 
+void requireSessionFile(const std::filesystem::path& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) throwFileError(path, "no such session file");
+}
+
 // Runs read, naming `file` in what it throws once: an Error that does not name it becomes a FileError.
 template <class Read>
 auto readingFile(const std::filesystem::path& file, Read&& read) {
     try {
         return read();
-    } catch (const FileError& e) {
-        if (e.path().lexically_normal() == file.lexically_normal()) throw;
-        throwFileError(file, e.what());
     } catch (const Error& e) {
-        throwFileError(file, e.what());
+        throwFileError(file, problemWithout(e, file));
     }
 }
 
@@ -598,18 +600,14 @@ CameraRecord readSessionRecord(const SourceRequest& plainRequest) {
     if (request.target != SourceRequest::Target::Recording)
         throw Error("Cuvis: a camera record is read from a session file, not a " +
                     sourceTargetName(request.target));
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(request.path, ec))
-        throwFileError(request.path, "no such session file");
+    requireSessionFile(request.path);
     return readingFile(request.path, [&] { return readRecord(request); });
 }
 
 std::unique_ptr<FrameSource> openCuvisSource(const SourceRequest& plainRequest) {
     const CuvisRequest request(plainRequest);
     if (request.target == SourceRequest::Target::Camera) return std::make_unique<CameraSource>(request);
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(request.path, ec))
-        throwFileError(request.path, "no such session file");
+    requireSessionFile(request.path);
     if (request.target == SourceRequest::Target::SimulatedCamera)
         return std::make_unique<CameraSource>(request);
     return std::make_unique<SessionSource>(request);
